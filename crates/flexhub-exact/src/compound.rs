@@ -1,0 +1,205 @@
+//! The stable evaluation of the frequency determinant: the compound
+//! (exterior-square) system of the two clamp solutions, integrated by
+//! Frobenius expansions re-centred step by step.
+//!
+//! Write the mode equation (seed eq. 20, in terms of the shared eigenvalue
+//! `s`) as `y' = A(xi) y` with `y = (phi, phi', phi'', phi''')` and
+//!
+//! ```text
+//! phi'''' = s phi + c1(xi) phi' + c2(xi) phi'',
+//! c1 = -eta^2 (alpha + xi),   c2 = eta^2 g(xi)   (so c2' = c1).
+//! ```
+//!
+//! For two solutions `a`, `b` the minors `m_ij = a_i b_j - a_j b_i`
+//! (`i < j`, order `01, 02, 03, 12, 13, 23`) obey the linear system
+//!
+//! ```text
+//! m01' = m02                 m12' = m13
+//! m02' = m12 + m03           m13' = m23 - s m01 + c2 m12
+//! m03' = m13 + c1 m01 + c2 m02
+//! m23' = -s m02 - c1 m12
+//! ```
+//!
+//! The clamp solutions `psi_2`, `psi_3` start at `m23 = 1`, all others 0,
+//! and the free-end determinant of seed eq. (29) is the linear form
+//!
+//! ```text
+//! D = m23 + mu (1 + alpha) eta^2 m12 - mu s m02   at xi = 1.
+//! ```
+//!
+//! Why this is stable: the minors are the Pluecker coordinates of the
+//! 2-plane spanned by the clamp solutions. Forward integration attracts
+//! that plane to the span of the fastest-growing solution and the neutral
+//! (oscillatory) pair; the error in the neutral direction, which carries the
+//! frequency information, is only accumulated rounding (it neither grows
+//! nor decays), and contamination by the decaying solution dies out. The
+//! vector is rescaled to unit max-norm after every step (a positive factor,
+//! so the sign of `D` and its continuity in `s` are kept).
+//!
+//! Each step expands the minors in a Taylor (Frobenius) series about the
+//! step's start; the coefficients of `A` are polynomials of degree <= 2, so
+//! the recurrence is short and exact. Step lengths keep `rho h <= 3`, where
+//! `rho` bounds the growth rate of the minors (Fujiwara's bound on the
+//! characteristic roots, doubled), so no step cancels more than a few bits.
+
+use crate::series::DetValue;
+use crate::Problem;
+
+/// Target for `rho * h` on each step of the compound system.
+const RHO_H: f64 = 3.0;
+/// Taylor terms allowed per step before giving up (never reached for
+/// `rho h <= 3`: about 30 terms reach 1e-18).
+const MAX_TAYLOR: usize = 120;
+
+/// Local polynomial coefficients of `c1` and `c2` about `x0`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct LocalCoefficients {
+    /// `c1(x0 + t) = c1[0] + c1[1] t`.
+    pub c1: [f64; 2],
+    /// `c2(x0 + t) = c2[0] + c2[1] t + c2[2] t^2`.
+    pub c2: [f64; 3],
+}
+
+impl LocalCoefficients {
+    pub(crate) fn at(problem: &Problem, x0: f64) -> Self {
+        let e2 = problem.eta * problem.eta;
+        let slope = -e2 * (problem.alpha + x0);
+        Self {
+            c1: [slope, -e2],
+            c2: [e2 * problem.g(x0), slope, -0.5 * e2],
+        }
+    }
+}
+
+/// Upper bound on the modulus of the characteristic roots of `A(xi)` over
+/// the beam (Fujiwara's bound on `lambda^4 - c2 lambda^2 - c1 lambda - s`).
+pub(crate) fn root_bound(problem: &Problem, s: f64) -> f64 {
+    let e2 = problem.eta * problem.eta;
+    let c2_max = e2 * problem.epsilon();
+    let c1_max = e2 * (problem.alpha + 1.0);
+    2.0 * c2_max.sqrt().max(c1_max.cbrt()).max(s.abs().sqrt().sqrt())
+}
+
+/// Number of equal steps for a system whose solutions grow at most like
+/// `exp(rate xi)`, keeping `rate h <= rho_h`.
+pub(crate) fn step_count(rate: f64, rho_h: f64) -> usize {
+    ((rate / rho_h).ceil() as usize).clamp(4, 1 << 22)
+}
+
+/// Advances the minors `m` (order 01, 02, 03, 12, 13, 23) from `x0` by `h`.
+///
+/// Works on scaled Taylor coefficients `n_k = m_k h^k`, whose sum is the
+/// value at `x0 + h`. Returns `false` if the series failed to converge.
+fn step(m: &mut [f64; 6], s: f64, lc: &LocalCoefficients, h: f64, buf: &mut Vec<[f64; 6]>) -> bool {
+    buf.clear();
+    buf.push(*m);
+    let mut total = *m;
+    let scale = m.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
+    let (c1, c2) = (lc.c1, lc.c2);
+    for k in 0..MAX_TAYLOR {
+        // Products (c * m)_k of the polynomial coefficient with the series,
+        // in scaled form: sum_j c_j h^j n_{k-j}.
+        let get = |j: usize, idx: usize| -> f64 {
+            if j <= k {
+                buf[k - j][idx]
+            } else {
+                0.0
+            }
+        };
+        let c1m01 = c1[0] * get(0, 0) + c1[1] * h * get(1, 0);
+        let c1m12 = c1[0] * get(0, 3) + c1[1] * h * get(1, 3);
+        let c2m02 = c2[0] * get(0, 1) + c2[1] * h * get(1, 1) + c2[2] * h * h * get(2, 1);
+        let c2m12 = c2[0] * get(0, 3) + c2[1] * h * get(1, 3) + c2[2] * h * h * get(2, 3);
+        let n = &buf[k];
+        let f = h / (k as f64 + 1.0);
+        let next = [
+            f * n[1],
+            f * (n[3] + n[2]),
+            f * (n[4] + c1m01 + c2m02),
+            f * n[4],
+            f * (n[5] - s * n[0] + c2m12),
+            f * (-s * n[1] - c1m12),
+        ];
+        let mut big = 0.0_f64;
+        for i in 0..6 {
+            total[i] += next[i];
+            big = big.max(next[i].abs());
+        }
+        buf.push(next);
+        let tot = total.iter().fold(scale, |acc, v| acc.max(v.abs()));
+        if !tot.is_finite() {
+            return false;
+        }
+        // The recurrence reaches back two terms: stop after three small ones.
+        if k >= 2 {
+            let recent = buf[k - 1..=k + 1]
+                .iter()
+                .flat_map(|r| r.iter())
+                .fold(0.0_f64, |acc, v| acc.max(v.abs()));
+            if recent <= 1e-18 * tot {
+                *m = total;
+                return true;
+            }
+        }
+    }
+    false
+}
+
+/// The frequency determinant by the stepped compound system.
+///
+/// `value` carries the method's own positive scaling; `error` is an
+/// estimate (not a bound) of the accumulated rounding, `steps * 8 EPSILON`
+/// times the size of the terms of the final linear form. Returns `None`
+/// if a local series fails to converge (it does not, in the validated
+/// range).
+#[must_use]
+pub fn determinant(problem: &Problem, s: f64) -> Option<DetValue> {
+    determinant_with(problem, s, RHO_H)
+}
+
+/// [`determinant`] with an explicit step target `rho h` (for convergence tests).
+#[must_use]
+pub fn determinant_with(problem: &Problem, s: f64, rho_h: f64) -> Option<DetValue> {
+    let rate = 2.0 * root_bound(problem, s);
+    let steps = step_count(rate, rho_h);
+    let h = 1.0 / steps as f64;
+    let mut m = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    let mut buf = Vec::with_capacity(64);
+    for i in 0..steps {
+        let x0 = i as f64 * h;
+        let lc = LocalCoefficients::at(problem, x0);
+        if !step(&mut m, s, &lc, h, &mut buf) {
+            return None;
+        }
+        let norm = m.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
+        if !(norm > 0.0 && norm.is_finite()) {
+            return None;
+        }
+        for v in &mut m {
+            *v /= norm;
+        }
+    }
+    let ct = problem.mu * (1.0 + problem.alpha) * problem.eta * problem.eta;
+    let ms = problem.mu * s;
+    let terms = [m[5], ct * m[3], -ms * m[1]];
+    let value = terms.iter().sum::<f64>();
+    let size = terms.iter().map(|t| t.abs()).sum::<f64>();
+    let error = 8.0 * steps as f64 * f64::EPSILON * size;
+    Some(DetValue { value, error })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Plane;
+
+    #[test]
+    fn agrees_in_sign_with_the_series_where_the_series_is_accurate() {
+        let p = Problem::new(Plane::OutOfPlane, 3.0, 0.5, 0.3).unwrap();
+        for &s in &[5.0, 40.0, 300.0, 2000.0, 9000.0] {
+            let a = crate::series::determinant(&p, s).unwrap();
+            let b = determinant(&p, s).unwrap();
+            assert_eq!(a.value.signum(), b.value.signum(), "s = {s}");
+        }
+    }
+}

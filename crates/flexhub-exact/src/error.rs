@@ -1,0 +1,48 @@
+//! The crate's one error type.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when asking the exact solver a question.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum ExactError {
+    /// A parameter is NaN, infinite, negative or outside the validated range.
+    #[error("invalid parameter `{name}` = {value}: {reason}")]
+    InvalidParameter {
+        /// Parameter name as the user spells it (`eta`, `alpha`, `mu`, ...).
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// Why it was rejected.
+        reason: &'static str,
+    },
+    /// A mode number of zero, or past the validated count.
+    #[error("invalid mode number {mode}: modes are numbered 1..={max}")]
+    InvalidMode {
+        /// The rejected mode number.
+        mode: usize,
+        /// The largest mode the solver validates.
+        max: usize,
+    },
+    /// The root search could not certify the requested roots
+    /// (a bracket was lost or a mode shape has the wrong number of nodes).
+    #[error("root search failed for mode {mode} at eta = {eta}: {reason}")]
+    RootSearch {
+        /// Mode being searched (1-based).
+        mode: usize,
+        /// Rotation parameter of the failed problem.
+        eta: f64,
+        /// What went wrong.
+        reason: String,
+    },
+    /// The error estimate of the answer exceeds the requested accuracy.
+    #[error("accuracy lost: estimated relative error {estimate:e} exceeds {limit:e} ({method})")]
+    AccuracyLost {
+        /// Estimated relative error of the frequency.
+        estimate: f64,
+        /// The accuracy that was asked for.
+        limit: f64,
+        /// Which evaluation method lost it.
+        method: &'static str,
+    },
+}
