@@ -11,5 +11,12 @@ fn main() {
         best = best.min(t.elapsed().as_secs_f64());
     }
     println!("best of 5: {:.3} ms", best * 1e3);
-    match sp.unwrap() { Ok(sp) => for k in 0..sp.omega.len() { println!("{} {:.15} {:e} {:?}", k+1, sp.omega[k], sp.error_estimate[k], sp.method[k]); }, Err(e) => println!("{e}") }
+    match sp.unwrap() {
+        Ok(sp) => {
+            for k in 0..sp.omega.len() {
+                println!("{} {:.15} {:e} {:?}", k + 1, sp.omega[k], sp.error_estimate[k], sp.method[k]);
+            }
+        }
+        Err(e) => println!("{e}"),
+    }
 }

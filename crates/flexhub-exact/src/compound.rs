@@ -39,8 +39,8 @@
 //! Each step expands the minors in a Taylor (Frobenius) series about the
 //! step's start; the coefficients of `A` are polynomials of degree <= 2, so
 //! the recurrence is short and exact. Step lengths keep `rho h <= 3`, where
-//! `rho` bounds the growth rate of the minors (Fujiwara's bound on the
-//! characteristic roots, doubled), so no step cancels more than a few bits.
+//! `rho` bounds the growth rate of the minors (twice the bound of
+//! `root_bound` on the characteristic roots), so no step cancels more than a few bits.
 
 use crate::series::DetValue;
 use crate::Problem;
@@ -64,20 +64,19 @@ impl LocalCoefficients {
     pub(crate) fn at(problem: &Problem, x0: f64) -> Self {
         let e2 = problem.eta * problem.eta;
         let slope = -e2 * (problem.alpha + x0);
-        Self {
-            c1: [slope, -e2],
-            c2: [e2 * problem.g(x0), slope, -0.5 * e2],
-        }
+        Self { c1: [slope, -e2], c2: [e2 * problem.g(x0), slope, -0.5 * e2] }
     }
 }
 
 /// Upper bound on the modulus of the characteristic roots of `A(xi)` over
-/// the beam (Fujiwara's bound on `lambda^4 - c2 lambda^2 - c1 lambda - s`).
+/// the beam: every root of `lambda^4 = c2 lambda^2 + c1 lambda + s` has
+/// `|lambda| <= sqrt(c2) + |c1|^(1/3) + s^(1/4)` (if `x` exceeds that sum
+/// then `x^4 > x^2 (c2 + |c1|^(2/3) + s^(1/2)) >= c2 x^2 + |c1| x + s`).
 pub(crate) fn root_bound(problem: &Problem, s: f64) -> f64 {
     let e2 = problem.eta * problem.eta;
     let c2_max = e2 * problem.epsilon();
     let c1_max = e2 * (problem.alpha + 1.0);
-    2.0 * c2_max.sqrt().max(c1_max.cbrt()).max(s.abs().sqrt().sqrt())
+    c2_max.sqrt() + c1_max.cbrt() + s.abs().sqrt().sqrt()
 }
 
 /// Number of equal steps for a system whose solutions grow at most like
@@ -132,10 +131,8 @@ fn step(m: &mut [f64; 6], s: f64, lc: &LocalCoefficients, h: f64, buf: &mut Vec<
         }
         // The recurrence reaches back two terms: stop after three small ones.
         if k >= 2 {
-            let recent = buf[k - 1..=k + 1]
-                .iter()
-                .flat_map(|r| r.iter())
-                .fold(0.0_f64, |acc, v| acc.max(v.abs()));
+            let recent =
+                buf[k - 1..=k + 1].iter().flat_map(|r| r.iter()).fold(0.0_f64, |acc, v| acc.max(v.abs()));
             if recent <= 1e-18 * tot {
                 *m = total;
                 return true;

@@ -29,7 +29,7 @@ use crate::{compound, series, shape, ExactError, Problem};
 use roots::{find_root_brent, Convergency};
 
 /// Ratio between consecutive scan points in `omega_in`.
-pub const SCAN_RATIO: f64 = 1.04;
+pub const SCAN_RATIO: f64 = 1.05;
 /// Largest `eta` for which the `f64` series is even tried (past it the
 /// running bound always exceeds [`SERIES_BOUND`]; this only saves time).
 pub const SERIES_ETA_LIMIT: f64 = 25.0;
@@ -117,7 +117,7 @@ fn brackets(problem: &Problem, modes: usize) -> Result<Vec<(f64, f64)>, ExactErr
     let mut out = Vec::with_capacity(modes);
     let mut w0 = omega_in_lower_bound(problem.mu);
     let mut d0 = sign(problem, w0).ok_or_else(|| lost(1, w0))?;
-    // 1.04^2000 covers omega_in up to 1e34 from the lower bound.
+    // 1.05^2000 covers omega_in up to 1e42 from the lower bound.
     for _ in 0..2000 {
         if out.len() == modes {
             return Ok(out);
@@ -133,12 +133,17 @@ fn brackets(problem: &Problem, modes: usize) -> Result<Vec<(f64, f64)>, ExactErr
     Err(ExactError::RootSearch {
         mode: out.len() + 1,
         eta: problem.eta,
-        reason: "the scan found no root below omega_in = 1e34".into(),
+        reason: "the scan found no root below omega_in = 1e42".into(),
     })
 }
 
 /// Brent's method on one method's determinant; `(w, relative error of w)`.
-fn polish_with(problem: &Problem, method: Method, (a, b): (f64, f64), mode: usize) -> Result<(f64, f64), ExactError> {
+fn polish_with(
+    problem: &Problem,
+    method: Method,
+    (a, b): (f64, f64),
+    mode: usize,
+) -> Result<(f64, f64), ExactError> {
     let f = |w: f64| det(problem, method, w).map_or(f64::NAN, |d| d.value);
     let w = find_root_brent(a, b, f, &mut RelativeConvergency).map_err(|e| ExactError::RootSearch {
         mode,
@@ -200,11 +205,7 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
         let mode = k + 1;
         let (w, rel, method) = polish(problem, bracket, mode)?;
         if rel > 1e-10 {
-            return Err(ExactError::AccuracyLost {
-                estimate: rel,
-                limit: 1e-10,
-                method: "compound",
-            });
+            return Err(ExactError::AccuracyLost { estimate: rel, limit: 1e-10, method: "compound" });
         }
         let s = w * w + problem.eta * problem.eta;
         let nodes = shape::node_count(problem, s);
@@ -212,7 +213,10 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
             return Err(ExactError::RootSearch {
                 mode,
                 eta: problem.eta,
-                reason: format!("certification failed: the mode shape has {nodes:?} interior nodes, expected {}", mode - 1),
+                reason: format!(
+                    "certification failed: the mode shape has {nodes:?} interior nodes, expected {}",
+                    mode - 1
+                ),
             });
         }
         // Relative error of omega in the asked plane from that of w.

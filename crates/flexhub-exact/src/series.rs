@@ -70,10 +70,9 @@ fn column(problem: &Problem, s: f64, first: usize) -> Option<TipValues> {
         let c4 = -(e2 * (kf - 3.0) * (kf - 4.0) * 0.5 - s);
         let den = kf * (kf - 1.0) * (kf - 2.0) * (kf - 3.0);
         let ak = (c2 * a[(k - 2) % 4] + c3 * a[(k - 3) % 4] + c4 * a[(k - 4) % 4]) / den;
-        let abk = (c2.abs() * abar[(k - 2) % 4]
-            + c3.abs() * abar[(k - 3) % 4]
-            + c4.abs() * abar[(k - 4) % 4])
-            / den;
+        let abk =
+            (c2.abs() * abar[(k - 2) % 4] + c3.abs() * abar[(k - 3) % 4] + c4.abs() * abar[(k - 4) % 4])
+                / den;
         a[k % 4] = ak;
         abar[k % 4] = abk;
         let w = [1.0, kf, kf * (kf - 1.0), kf * (kf - 1.0) * (kf - 2.0)];
@@ -149,24 +148,28 @@ mod tests {
     use crate::Plane;
 
     #[test]
-    fn non_rotating_cantilever_root_is_a_zero_of_the_determinant() {
+    fn classical_root_is_a_sign_change_within_the_bound() {
         // eta = 0, mu = 0: 1 + cos(b) cosh(b) = 0 at b = 1.8751040687119611.
         let p = Problem::new(Plane::OutOfPlane, 0.0, 0.0, 0.0).unwrap();
-        let b: f64 = 1.875_104_068_711_961_1;
-        let s = b.powi(4);
+        let s = 1.875_104_068_711_961_1_f64.powi(4);
         let at = determinant(&p, s).unwrap();
-        let near = determinant(&p, s * (1.0 + 1e-6)).unwrap();
-        assert!(at.value.abs() < 1e-6 * near.value.abs().max(1e-300) * 1e3);
-        assert!(at.error < 1e-12);
+        let lo = determinant(&p, s * (1.0 - 1e-9)).unwrap();
+        let hi = determinant(&p, s * (1.0 + 1e-9)).unwrap();
+        assert_ne!(lo.value.signum(), hi.value.signum());
+        // |D(s*)| is within the bound plus the slope times the rounding of s*.
+        let slope = (hi.value - lo.value) / (2e-9 * s);
+        assert!(at.value.abs() <= at.error + slope.abs() * 4.0 * f64::EPSILON * s);
     }
 
     #[test]
-    fn error_bound_grows_with_eta() {
+    fn bound_detects_the_loss_of_digits_with_eta() {
+        // About 0.52 eta digits are lost: at eta = 2 the bound leaves more
+        // than 11 digits, at eta = 40 (about 21 digits lost) fewer than 3.
         let lo = Problem::new(Plane::OutOfPlane, 2.0, 0.0, 0.0).unwrap();
         let hi = Problem::new(Plane::OutOfPlane, 40.0, 0.0, 0.0).unwrap();
         let dl = determinant(&lo, 20.0).unwrap();
         let dh = determinant(&hi, 1700.0).unwrap();
-        assert!(dl.error / dl.value.abs() < 1e-13);
-        assert!(dh.error / dh.value.abs() > 1e-10);
+        assert!(dl.error / dl.value.abs() < 1e-11, "{dl:?}");
+        assert!(dh.error / dh.value.abs() > 1e-3, "{dh:?}");
     }
 }

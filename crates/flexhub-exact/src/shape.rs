@@ -129,7 +129,7 @@ fn clamp_solution(problem: &Problem, s: f64) -> (f64, Vec<[f64; 4]>) {
             c = [c0, c1];
             // Keep the scale bounded; the shape is renormalised later.
             let n = c[0].hypot(c[1]);
-            if n > 1e100 || n < 1e-100 {
+            if !(1e-100..=1e100).contains(&n) {
                 for st in states.iter_mut().skip(i) {
                     for v in st.iter_mut() {
                         *v /= n;

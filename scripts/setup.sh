@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs everything the workspace needs that cargo does not fetch itself.
+# Idempotent: a second run only checks. Run as root on a fresh machine.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+if [ -x "$here/setup-mujoco.sh" ]; then
+  bash "$here/setup-mujoco.sh"
+fi
+rustup component list --installed 2>/dev/null | grep -q '^rustfmt' || rustup component add rustfmt 2>/dev/null || true
+rustup component list --installed 2>/dev/null | grep -q '^clippy' || rustup component add clippy 2>/dev/null || true
