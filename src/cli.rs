@@ -23,6 +23,22 @@ pub enum Command {
     Exact(ExactArgs),
     /// Exact mode shape (CSV `xi,phi`).
     Shape(ShapeArgs),
+    /// Regenerate the comparisons report (README.md, CSV, SVG).
+    Report(ReportArgs),
+}
+
+/// `flexhub report`.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Output folder.
+    #[arg(long, default_value = "comparisons/report")]
+    pub out: std::path::PathBuf,
+    /// Fewer points and shorter runs (about two minutes), for CI.
+    #[arg(long)]
+    pub quick: bool,
+    /// No progress bars.
+    #[arg(long)]
+    pub no_progress: bool,
 }
 
 /// Everything the CLI can fail with; printed as one line.
@@ -34,6 +50,9 @@ pub enum CliError {
     /// A malformed argument the parser could not reject by itself.
     #[error("invalid argument `{name}`: {reason}")]
     Argument { name: &'static str, reason: String },
+    /// The report failed.
+    #[error(transparent)]
+    Report(#[from] flexhub_comparisons::ReportError),
     /// Writing the output failed.
     #[error("cannot write output: {0}")]
     Io(#[from] std::io::Error),

@@ -17,6 +17,11 @@ fn main() -> ExitCode {
     let result = match args.command {
         cli::Command::Exact(a) => exact_cmd::exact(&a, &mut out),
         cli::Command::Shape(a) => exact_cmd::shape(&a, &mut out),
+        cli::Command::Report(a) => {
+            let mut options = flexhub_comparisons::ReportOptions::new(&a.out, a.quick);
+            options.progress = !a.no_progress;
+            flexhub_comparisons::run(&options).map_err(cli::CliError::from)
+        }
     };
     match result.and_then(|()| out.flush().map_err(cli::CliError::from)) {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,48 @@
+//! # flexhub-comparisons
+//!
+//! The harness behind `flexhub report`: runs every model on the same cases
+//! and writes `comparisons/report/` — a `README.md` readable on its own,
+//! one CSV per table and plot, and SVG plots.
+//!
+//! Determinism: every CSV is a pure function of the code and the options
+//! (no timings, no thread-count dependence: parallel work is collected in
+//! input order). Timings go to files whose names start with `timing_`.
+#![deny(missing_docs)]
+
+mod output;
+mod plot;
+mod seed_figures;
+
+pub use output::{Report, ReportError};
+
+use std::path::PathBuf;
+
+/// Options of one report run.
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub struct ReportOptions {
+    /// Output folder (created if missing).
+    pub out: PathBuf,
+    /// Fewer points and shorter runs, for CI (about two minutes).
+    pub quick: bool,
+    /// Show progress bars on stderr.
+    pub progress: bool,
+}
+
+impl ReportOptions {
+    /// Options writing to `out`.
+    #[must_use]
+    pub fn new(out: impl Into<PathBuf>, quick: bool) -> Self {
+        Self { out: out.into(), quick, progress: true }
+    }
+}
+
+/// Runs the whole report.
+///
+/// # Errors
+/// [`ReportError`] when a model fails where it must not, or on I/O.
+pub fn run(options: &ReportOptions) -> Result<(), ReportError> {
+    let mut report = Report::create(&options.out, options.quick)?;
+    seed_figures::write(&mut report, options)?;
+    report.finish()
+}

@@ -1,0 +1,135 @@
+//! SVG line plots (plotters' SVG backend; text is emitted as SVG `<text>`,
+//! so no font files are needed).
+
+use crate::ReportError;
+use plotters::prelude::*;
+use std::path::Path;
+
+/// One curve: legend label and points.
+pub struct Series {
+    /// Legend label.
+    pub label: String,
+    /// `(x, y)` points, in order.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// Axis scale.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Scale {
+    /// Linear axis.
+    Linear,
+    /// Base-10 logarithmic axis (non-positive values are dropped).
+    Log,
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+];
+
+fn range(series: &[Series], pick: impl Fn(&(f64, f64)) -> f64, scale: Scale) -> (f64, f64) {
+    let vals = series.iter().flat_map(|s| s.points.iter().map(&pick)).filter(|v| v.is_finite());
+    let vals: Vec<f64> = match scale {
+        Scale::Linear => vals.collect(),
+        Scale::Log => vals.filter(|v| *v > 0.0).collect(),
+    };
+    let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    match scale {
+        Scale::Linear => {
+            let pad = ((hi - lo) * 0.05).max(1e-12);
+            (lo - pad, hi + pad)
+        }
+        Scale::Log => (lo / 2.0, hi * 2.0),
+    }
+}
+
+/// Draws a line plot to `path`.
+///
+/// # Errors
+/// [`ReportError::Plot`] when plotters fails.
+pub fn lines(
+    path: &Path,
+    title: &str,
+    (xlabel, xscale): (&str, Scale),
+    (ylabel, yscale): (&str, Scale),
+    series: &[Series],
+) -> Result<(), ReportError> {
+    let err = |e: String| ReportError::Plot { path: path.into(), reason: e };
+    let root = SVGBackend::new(path, (800, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+    let (x0, x1) = range(series, |p| p.0, xscale);
+    let (y0, y1) = range(series, |p| p.1, yscale);
+    let keep = |p: &(f64, f64)| {
+        p.0.is_finite()
+            && p.1.is_finite()
+            && (xscale == Scale::Linear || p.0 > 0.0)
+            && (yscale == Scale::Linear || p.1 > 0.0)
+    };
+    macro_rules! draw {
+        ($chart:expr) => {{
+            let mut chart = $chart;
+            chart
+                .configure_mesh()
+                .x_desc(xlabel)
+                .y_desc(ylabel)
+                .draw()
+                .map_err(|e| err(e.to_string()))?;
+            for (i, s) in series.iter().enumerate() {
+                let color = PALETTE[i % PALETTE.len()];
+                let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(keep).collect();
+                chart
+                    .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
+                    .map_err(|e| err(e.to_string()))?
+                    .label(s.label.clone())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+                if pts.len() <= 40 {
+                    chart
+                        .draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())))
+                        .map_err(|e| err(e.to_string()))?;
+                }
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .position(SeriesLabelPosition::UpperLeft)
+                .draw()
+                .map_err(|e| err(e.to_string()))?;
+        }};
+    }
+    macro_rules! builder {
+        () => {
+            ChartBuilder::on(&root)
+                .caption(title, ("sans-serif", 20))
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(70)
+        };
+    }
+    match (xscale, yscale) {
+        (Scale::Linear, Scale::Linear) => {
+            draw!(builder!().build_cartesian_2d(x0..x1, y0..y1).map_err(|e| err(e.to_string()))?)
+        }
+        (Scale::Linear, Scale::Log) => draw!(builder!()
+            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+            .map_err(|e| err(e.to_string()))?),
+        (Scale::Log, Scale::Linear) => draw!(builder!()
+            .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+            .map_err(|e| err(e.to_string()))?),
+        (Scale::Log, Scale::Log) => draw!(builder!()
+            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .map_err(|e| err(e.to_string()))?),
+    }
+    root.present().map_err(|e| err(e.to_string()))?;
+    Ok(())
+}
