@@ -23,8 +23,64 @@ pub enum Command {
     Exact(ExactArgs),
     /// Exact mode shape (CSV `xi,phi`).
     Shape(ShapeArgs),
+    /// Eigen-analysis of the modal beam model at constant spin (CSV `mode,omega,sigma`).
+    Modal(ModalArgs),
+    /// Spin-up of a scene (CSV `t,tip_inplane,tip_axial`, seconds and metres).
+    Spinup(SpinupArgs),
     /// Regenerate the comparisons report (README.md, CSV, SVG).
     Report(ReportArgs),
+}
+
+/// `flexhub modal`.
+#[derive(Debug, Args)]
+pub struct ModalArgs {
+    /// `linear` (conventional floating frame) or `stiffened` (with geometric stiffness).
+    #[arg(long, value_parser = parse_model)]
+    pub model: flexhub_beam::Model,
+    /// `static` (non-rotating cantilever modes) or `rotating` (exact modes at --design-eta).
+    #[arg(long, default_value = "static")]
+    pub basis: String,
+    /// Number of assumed modes in the basis.
+    #[arg(long)]
+    pub n: usize,
+    #[command(flatten)]
+    pub model_args: ModelArgs,
+    /// Rotation parameter eta.
+    #[arg(long, allow_negative_numbers = true)]
+    pub eta: f64,
+    /// How many eigenvalues to print (default: all n).
+    #[arg(long)]
+    pub modes: Option<usize>,
+    /// Design eta of the rotating basis (default: --eta).
+    #[arg(long, allow_negative_numbers = true)]
+    pub design_eta: Option<f64>,
+}
+
+/// `flexhub spinup`.
+#[derive(Debug, Args)]
+pub struct SpinupArgs {
+    /// `linear` or `stiffened` (modal beam).
+    #[arg(long, value_parser = parse_model)]
+    pub model: flexhub_beam::Model,
+    /// Scene file (TOML).
+    #[arg(long, default_value = "models/kane.toml")]
+    pub scene: std::path::PathBuf,
+    /// Final spin rate Omega_s [rad/s] (default: the scene's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub omega_s: Option<f64>,
+    /// End time [s] (default: the scene's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub t_end: Option<f64>,
+    /// Time step [s]; rounded down to a divisor of the 0.01 s output interval.
+    #[arg(long, default_value_t = 0.001, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// Assumed modes per plane.
+    #[arg(long, default_value_t = 4)]
+    pub modes: usize,
+}
+
+fn parse_model(text: &str) -> Result<flexhub_beam::Model, String> {
+    text.parse().map_err(|_| format!("unknown model `{text}` (expected `linear` or `stiffened`)"))
 }
 
 /// `flexhub report`.
@@ -50,6 +106,9 @@ pub enum CliError {
     /// A malformed argument the parser could not reject by itself.
     #[error("invalid argument `{name}`: {reason}")]
     Argument { name: &'static str, reason: String },
+    /// The beam model rejected its input or failed.
+    #[error(transparent)]
+    Beam(#[from] flexhub_beam::BeamError),
     /// The report failed.
     #[error(transparent)]
     Report(#[from] flexhub_comparisons::ReportError),

@@ -3,6 +3,7 @@
 //! Every subcommand prints CSV to stdout. Bad input gives one line on
 //! stderr and exit code 2 (usage errors from `clap` also exit with 2).
 
+mod beam_cmd;
 mod cli;
 mod exact_cmd;
 
@@ -17,6 +18,8 @@ fn main() -> ExitCode {
     let result = match args.command {
         cli::Command::Exact(a) => exact_cmd::exact(&a, &mut out),
         cli::Command::Shape(a) => exact_cmd::shape(&a, &mut out),
+        cli::Command::Modal(a) => beam_cmd::modal(&a, &mut out),
+        cli::Command::Spinup(a) => beam_cmd::spinup(&a, &mut out),
         cli::Command::Report(a) => {
             let mut options = flexhub_comparisons::ReportOptions::new(&a.out, a.quick);
             options.progress = !a.no_progress;

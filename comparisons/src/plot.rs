@@ -15,6 +15,7 @@ pub struct Series {
 
 /// Axis scale.
 #[derive(Clone, Copy, PartialEq, Eq)]
+#[allow(dead_code)] // Log is used by the model sections as they land.
 pub enum Scale {
     /// Linear axis.
     Linear,
@@ -78,12 +79,7 @@ pub fn lines(
     macro_rules! draw {
         ($chart:expr) => {{
             let mut chart = $chart;
-            chart
-                .configure_mesh()
-                .x_desc(xlabel)
-                .y_desc(ylabel)
-                .draw()
-                .map_err(|e| err(e.to_string()))?;
+            chart.configure_mesh().x_desc(xlabel).y_desc(ylabel).draw().map_err(|e| err(e.to_string()))?;
             for (i, s) in series.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];
                 let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(keep).collect();

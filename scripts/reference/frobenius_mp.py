@@ -72,9 +72,12 @@ def main():
         if row[0] == "eta":
             continue
         eta, alpha, mu, mode, guess = row
-        # Digits lost grow like eta * sqrt(g(0)) / ln(10); add 40 to spare.
+        # Digits lost: the columns grow like exp(1.2 eta sqrt(2 g(0))) / 2
+        # (MODEL.md: 2 * 0.6 * eta / ln 10 digits at g(0) = 1/2), i.e.
+        # about 0.74 eta sqrt(g(0)) digits; take 0.8 and add 40 to spare.
+        # The second solve at P + 40 digits checks that P was enough.
         g0 = float(alpha) + 0.5 + float(mu) * (1 + float(alpha))
-        p = int(40 + 1.2 * float(eta) * g0 ** 0.5)
+        p = int(40 + 0.8 * float(eta) * g0 ** 0.5)
         r1 = root(eta, alpha, mu, guess, p)
         r2 = root(eta, alpha, mu, guess, p + 40)
         mp.mp.dps = p + 40

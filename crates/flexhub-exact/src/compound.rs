@@ -88,28 +88,25 @@ pub(crate) fn step_count(rate: f64, rho_h: f64) -> usize {
 /// Advances the minors `m` (order 01, 02, 03, 12, 13, 23) from `x0` by `h`.
 ///
 /// Works on scaled Taylor coefficients `n_k = m_k h^k`, whose sum is the
-/// value at `x0 + h`. Returns `false` if the series failed to converge.
-fn step(m: &mut [f64; 6], s: f64, lc: &LocalCoefficients, h: f64, buf: &mut Vec<[f64; 6]>) -> bool {
-    buf.clear();
-    buf.push(*m);
+/// value at `x0 + h`; the recurrence reaches back two terms, kept in a
+/// ring of three. Returns `false` if the series failed to converge.
+fn step(m: &mut [f64; 6], s: f64, lc: &LocalCoefficients, h: f64) -> bool {
+    let (c1, c2) = (lc.c1, lc.c2);
+    // Coefficients pre-multiplied by the powers of h they meet.
+    let (a0, a1) = (c1[0], c1[1] * h);
+    let (b0, b1, b2) = (c2[0], c2[1] * h, c2[2] * h * h);
+    let mut ring = [*m, [0.0; 6], [0.0; 6]];
     let mut total = *m;
     let scale = m.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
-    let (c1, c2) = (lc.c1, lc.c2);
+    let mut quiet = 0;
     for k in 0..MAX_TAYLOR {
-        // Products (c * m)_k of the polynomial coefficient with the series,
-        // in scaled form: sum_j c_j h^j n_{k-j}.
-        let get = |j: usize, idx: usize| -> f64 {
-            if j <= k {
-                buf[k - j][idx]
-            } else {
-                0.0
-            }
-        };
-        let c1m01 = c1[0] * get(0, 0) + c1[1] * h * get(1, 0);
-        let c1m12 = c1[0] * get(0, 3) + c1[1] * h * get(1, 3);
-        let c2m02 = c2[0] * get(0, 1) + c2[1] * h * get(1, 1) + c2[2] * h * h * get(2, 1);
-        let c2m12 = c2[0] * get(0, 3) + c2[1] * h * get(1, 3) + c2[2] * h * h * get(2, 3);
-        let n = &buf[k];
+        let n = ring[k % 3];
+        let p = ring[(k + 2) % 3]; // n_{k-1} (zero for k = 0)
+        let q = ring[(k + 1) % 3]; // n_{k-2} (zero for k < 2)
+        let c1m01 = a0 * n[0] + a1 * p[0];
+        let c1m12 = a0 * n[3] + a1 * p[3];
+        let c2m02 = b0 * n[1] + b1 * p[1] + b2 * q[1];
+        let c2m12 = b0 * n[3] + b1 * p[3] + b2 * q[3];
         let f = h / (k as f64 + 1.0);
         let next = [
             f * n[1],
@@ -124,19 +121,19 @@ fn step(m: &mut [f64; 6], s: f64, lc: &LocalCoefficients, h: f64, buf: &mut Vec<
             total[i] += next[i];
             big = big.max(next[i].abs());
         }
-        buf.push(next);
+        ring[(k + 1) % 3] = next;
         let tot = total.iter().fold(scale, |acc, v| acc.max(v.abs()));
         if !tot.is_finite() {
             return false;
         }
-        // The recurrence reaches back two terms: stop after three small ones.
-        if k >= 2 {
-            let recent =
-                buf[k - 1..=k + 1].iter().flat_map(|r| r.iter()).fold(0.0_f64, |acc, v| acc.max(v.abs()));
-            if recent <= 1e-18 * tot {
+        if big <= 1e-18 * tot {
+            quiet += 1;
+            if quiet >= 3 {
                 *m = total;
                 return true;
             }
+        } else {
+            quiet = 0;
         }
     }
     false
@@ -161,11 +158,10 @@ pub fn determinant_with(problem: &Problem, s: f64, rho_h: f64) -> Option<DetValu
     let steps = step_count(rate, rho_h);
     let h = 1.0 / steps as f64;
     let mut m = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-    let mut buf = Vec::with_capacity(64);
     for i in 0..steps {
         let x0 = i as f64 * h;
         let lc = LocalCoefficients::at(problem, x0);
-        if !step(&mut m, s, &lc, h, &mut buf) {
+        if !step(&mut m, s, &lc, h) {
             return None;
         }
         let norm = m.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));

@@ -204,10 +204,20 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
     for (k, bracket) in found.into_iter().enumerate() {
         let mode = k + 1;
         let (w, rel, method) = polish(problem, bracket, mode)?;
-        if rel > 1e-10 {
-            return Err(ExactError::AccuracyLost { estimate: rel, limit: 1e-10, method: "compound" });
-        }
         let s = w * w + problem.eta * problem.eta;
+        // Relative error of omega in the asked plane from that of w.
+        let omega = problem.omega_from_s(s);
+        let rel_omega = rel * w * w / (omega * omega);
+        if rel_omega > 1e-10 {
+            return Err(ExactError::AccuracyLost {
+                estimate: rel_omega,
+                limit: 1e-10,
+                method: match method {
+                    Method::Series => "series",
+                    Method::Compound => "compound",
+                },
+            });
+        }
         let nodes = shape::node_count(problem, s);
         if nodes != Some(mode - 1) {
             return Err(ExactError::RootSearch {
@@ -219,9 +229,6 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
                 ),
             });
         }
-        // Relative error of omega in the asked plane from that of w.
-        let omega = problem.omega_from_s(s);
-        let rel_omega = rel * w * w / (omega * omega);
         spectrum.omega.push(omega);
         spectrum.s.push(s);
         spectrum.error_estimate.push(rel_omega);

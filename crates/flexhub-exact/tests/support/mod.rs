@@ -59,6 +59,8 @@
 //! grows the widths geometrically (ratio 1/SIGMA) to a uniform interior.
 
 #![allow(dead_code)]
+// Index loops mirror the element/mode formulas they implement.
+#![allow(clippy::needless_range_loop)]
 
 use flexhub_exact::Plane;
 use nalgebra::{DMatrix, SymmetricEigen};
@@ -233,15 +235,16 @@ impl Mesh {
         Self { nodes: vec![0.0, 1.0], p }
     }
 
-    /// Schwab-Suri-type boundary-layer mesh: an element of width
-    /// `kappa p delta` at each end whose layer is thinner than the
+    /// Schwab-Suri-type boundary-layer mesh of degree `p`: an element of
+    /// width `layer delta` at each end whose layer is thinner than the
     /// interior element size `1 / interior`, widths growing by `1/SIGMA`
-    /// into a uniform interior.
-    pub fn graded(beam: &Beam, interior: usize, p: usize, kappa: f64) -> Self {
+    /// into a uniform interior. The breakpoints do not depend on `p`, so
+    /// raising `p` on them gives nested spaces (monotone Ritz values).
+    pub fn graded(beam: &Beam, interior: usize, p: usize, layer: f64) -> Self {
         let big = 1.0 / interior as f64;
         let end_widths = |delta: f64| -> Vec<f64> {
             let mut w = Vec::new();
-            let mut cur = kappa * p as f64 * delta;
+            let mut cur = layer * delta;
             while cur < SIGMA * big {
                 w.push(cur);
                 cur /= SIGMA;
@@ -285,7 +288,8 @@ impl Mesh {
     /// Global index of local function `i` of element `e` (`None`: clamped).
     fn global(&self, e: usize, i: usize) -> Option<usize> {
         let ne = self.elements();
-        let node_dof = |node: usize, which: usize| -> Option<usize> { (node > 0).then(|| 2 * (node - 1) + which) };
+        let node_dof =
+            |node: usize, which: usize| -> Option<usize> { (node > 0).then(|| 2 * (node - 1) + which) };
         match i {
             0 => node_dof(e, 0),
             1 => node_dof(e, 1),
@@ -310,9 +314,8 @@ fn assemble(beam: &Beam, plane: Plane, mesh: &Mesh) -> (DMatrix<f64>, DMatrix<f6
     };
     let (mut leg, mut f) = (Vec::new(), Vec::new());
     let nl = p + 1;
-    let idx: Vec<Vec<Option<usize>>> = (0..mesh.elements())
-        .map(|e| (0..nl).map(|i| mesh.global(e, i)).collect())
-        .collect();
+    let idx: Vec<Vec<Option<usize>>> =
+        (0..mesh.elements()).map(|e| (0..nl).map(|i| mesh.global(e, i)).collect()).collect();
     for e in 0..mesh.elements() {
         let (a, b) = (mesh.nodes[e], mesh.nodes[e + 1]);
         let h = b - a;
@@ -418,7 +421,7 @@ pub fn solve(beam: &Beam, plane: Plane, mesh: &Mesh, modes: usize) -> RitzSoluti
     let d: Vec<f64> = (0..n).map(|i| 1.0 / k[(i, i)].sqrt()).collect();
     let ks = DMatrix::from_fn(n, n, |i, j| k[(i, j)] * d[i] * d[j]);
     let ms = DMatrix::from_fn(n, n, |i, j| m[(i, j)] * d[i] * d[j]);
-    let l = ks.cholesky().expect("stiffness is positive definite").l();
+    let l = ks.clone().cholesky().expect("stiffness is positive definite").l();
     let x = l.solve_lower_triangular(&ms).expect("non-singular L");
     let c = l.solve_lower_triangular(&x.transpose()).expect("non-singular L");
     let c = (&c + c.transpose()) * 0.5;
@@ -426,15 +429,76 @@ pub fn solve(beam: &Beam, plane: Plane, mesh: &Mesh, modes: usize) -> RitzSoluti
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
     let lt = l.transpose();
-    let mut lambda = Vec::with_capacity(modes);
-    let mut vectors = Vec::with_capacity(modes);
+    let mut sol = RitzSolution {
+        mesh: mesh.clone(),
+        plane,
+        lambda: Vec::with_capacity(modes),
+        vectors: Vec::with_capacity(modes),
+    };
     for &i in order.iter().take(modes) {
-        lambda.push(1.0 / eig.eigenvalues[i]);
         let y = eig.eigenvectors.column(i).into_owned();
         let z = lt.solve_upper_triangular(&y).expect("non-singular L");
-        vectors.push((0..n).map(|j| z[j] * d[j]).collect());
+        let mut x = z;
+        // The reduced matrix gives lambda_k to ~ eps lambda_k / lambda_1 only
+        // (absolute error eps * its norm 1/lambda_1), too coarse when a heavy
+        // tip mass makes lambda_1 small. Two steps of inverse iteration with
+        // the estimate as shift, then the Rayleigh quotient by quadrature of
+        // the (pointwise non-negative) energy densities: relative error ~ eps.
+        let shift = 1.0 / eig.eigenvalues[i];
+        let lu = (&ks - &ms * shift).lu();
+        for _ in 0..2 {
+            let rhs = &ms * &x;
+            if let Some(next) = lu.solve(&rhs) {
+                let norm = next.norm();
+                if norm.is_finite() && norm > 0.0 {
+                    x = next / norm;
+                }
+            }
+        }
+        sol.vectors.push((0..n).map(|j| x[j] * d[j]).collect());
+        let k_idx = sol.vectors.len();
+        let (stiff, mass) = sol.energies(beam, k_idx);
+        sol.lambda.push(stiff / mass);
     }
-    RitzSolution { mesh: mesh.clone(), plane, lambda, vectors }
+    // Refinement may reorder nearly equal values in principle; keep ascending.
+    let mut pairs: Vec<(f64, Vec<f64>)> = sol.lambda.drain(..).zip(sol.vectors.drain(..)).collect();
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (l, v) in pairs {
+        sol.lambda.push(l);
+        sol.vectors.push(v);
+    }
+    sol
+}
+
+impl RitzSolution {
+    /// `(K(u, u), M(u, u))` of mode `k` by Gauss quadrature of the energy
+    /// densities on every element (`p + 2` points: exact for degree `2p`);
+    /// in-plane `K_in = K - eta^2 M`.
+    pub fn energies(&self, beam: &Beam, k: usize) -> (f64, f64) {
+        let mesh = &self.mesh;
+        let q = gauss(mesh.p + 2);
+        let e2 = beam.eta * beam.eta;
+        let (mut bend, mut tens, mut mass) = (0.0, 0.0, 0.0);
+        for e in 0..mesh.elements() {
+            let (a, b) = (mesh.nodes[e], mesh.nodes[e + 1]);
+            let h = b - a;
+            for (&t, &wt) in q.x.iter().zip(&q.w) {
+                let xi = a + 0.5 * h * (t + 1.0);
+                let w = 0.5 * h * wt;
+                let [u, u1, u2] = self.eval_raw(k, xi);
+                bend += w * u2 * u2;
+                tens += w * beam.g(xi) * u1 * u1;
+                mass += w * u * u;
+            }
+        }
+        let tip = self.eval_raw(k, 1.0)[0];
+        mass += beam.mu * tip * tip;
+        let stiff = bend + e2 * tens;
+        match self.plane {
+            Plane::OutOfPlane => (stiff, mass),
+            Plane::InPlane => (stiff - e2 * mass, mass),
+        }
+    }
 }
 
 /// Outcome of an adaptive solve.
@@ -453,30 +517,45 @@ pub struct Adaptive {
 /// first `modes` eigenvalues change by less than `tol` (relative) or
 /// `p > p_max`.
 pub fn ritz_adaptive(beam: &Beam, plane: Plane, modes: usize, tol: f64, p_max: usize) -> Adaptive {
-    adapt(beam, plane, modes, tol, p_max, |p| Mesh::single(p))
+    adapt(beam, plane, modes, tol, p_max, Mesh::single)
 }
 
 /// Boundary-layer h-p FEM, `p` raised until converged as in [`ritz_adaptive`].
 pub fn fem_adaptive(beam: &Beam, plane: Plane, modes: usize, tol: f64, p_max: usize) -> Adaptive {
-    adapt(beam, plane, modes, tol, p_max, |p| Mesh::graded(beam, INTERIOR, p, KAPPA))
+    adapt(beam, plane, modes, tol, p_max, |p| Mesh::graded(beam, INTERIOR, p, LAYER))
 }
 
 /// Uniform interior elements of the h-p mesh.
 pub const INTERIOR: usize = 4;
-/// Layer element width in units of `p delta`.
-pub const KAPPA: f64 = 0.5;
+/// Width of the end element in units of the layer width `delta` (Schwab
+/// and Suri: `O(p delta)`, here for the degrees `p ~ 10-30` used).
+pub const LAYER: f64 = 8.0;
 
-fn adapt(beam: &Beam, plane: Plane, modes: usize, tol: f64, p_max: usize, mesh: impl Fn(usize) -> Mesh) -> Adaptive {
-    let mut p = modes + 6;
+fn adapt(
+    beam: &Beam,
+    plane: Plane,
+    modes: usize,
+    tol: f64,
+    p_max: usize,
+    mesh: impl Fn(usize) -> Mesh,
+) -> Adaptive {
+    let mut p = P_START;
     let mut prev = solve(beam, plane, &mesh(p), modes);
     loop {
-        let next_p = p + (p / 4).max(2);
+        // Small steps while cheap, then about 20 % per level.
+        let next_p = p + (p / 5).max(2);
         let next = solve(beam, plane, &mesh(next_p), modes);
+        // In-plane, omega_in^2 = s - eta^2 can be ~1e-4 s (heavy tip mass,
+        // eta = 1000), and no f64 method working with energies resolves it
+        // better than ~eps s; so the change is measured against
+        // max(omega_in^2, 1e-3 s): still <= 1e-12 * 1e-3 s, i.e. far below
+        // the 1e-8 being confirmed, wherever omega_in^2 >= 1e-7 s.
+        let shift = if plane == Plane::InPlane { beam.eta * beam.eta } else { 0.0 };
         let change = prev
             .lambda
             .iter()
             .zip(&next.lambda)
-            .map(|(a, b)| ((a - b) / b).abs())
+            .map(|(a, b)| (a - b).abs() / b.abs().max(1e-3 * (b + shift)))
             .fold(0.0, f64::max);
         if change < tol || next_p >= p_max {
             return Adaptive { solution: next, last_change: change, converged: change < tol };
@@ -485,6 +564,10 @@ fn adapt(beam: &Beam, plane: Plane, modes: usize, tol: f64, p_max: usize, mesh: 
         prev = next;
     }
 }
+
+/// First degree tried by the adaptive solvers (enough for mode 10 to be
+/// represented on one element: 11 functions).
+pub const P_START: usize = 12;
 
 // ---------------------------------------------------------------------------
 // Closed forms

@@ -1,0 +1,285 @@
+//! Assumed-mode bases: the shape functions `phi_k(xi)` of the expansion
+//! `u(x, t) = sum_k phi_k(x / l) q_k(t)`.
+//!
+//! Two choices, both clamped at the root (`phi(0) = phi'(0) = 0`) and
+//! normalised to `max |phi| = 1` with `phi(1) > 0`:
+//!
+//! * [`Basis::Static`]: the non-rotating cantilever modes *with the tip
+//!   mass* (the seed problem at `eta = 0`; `alpha` plays no role there).
+//! * [`Basis::Rotating`]: the exact modes of the seed problem at a design
+//!   `eta` (seed eq. 20 with eq. 9's free-end condition), for the beam's
+//!   own `alpha` and `mu` -- the seed's point that modes change with speed.
+//!
+//! Both planes use the same functions: the in-plane and out-of-plane
+//! eigenproblems share their eigenfunctions (`MODEL.md`: they differ only
+//! by the shift `s = omega^2 + eta^2`).
+//!
+//! ## Where the shapes come from
+//!
+//! For `n <= 10` and parameters inside the exact solver's validated range
+//! (`eta <= 1000`, `alpha <= 10`, `mu <= 100`) they are
+//! [`flexhub_exact::mode_shape`]. Otherwise ([`ShapeSource::Ritz`]) they
+//! are computed here: the first `n` eigenvectors of a large polynomial
+//! Rayleigh-Ritz model of the same eigenproblem (`n + 24` integrated
+//! Legendre functions `psi_j'' = P_j(2 xi - 1)`, `psi_j(0) = psi_j'(0) = 0`,
+//! whose stiffness matrix is diagonal). Its low modes agree with the exact
+//! ones to about 1e-10 (tested), so the two sources are interchangeable.
+//! If the exact solver reports an error, the Ritz source is used instead.
+
+use crate::matrices::ModalIntegrals;
+use crate::{linalg, BeamError};
+use flexhub_exact::quadrature::GaussLegendre;
+use flexhub_exact::{Plane, Problem};
+use nalgebra::DMatrix;
+
+/// Which assumed modes to expand the deflection in.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[non_exhaustive]
+pub enum Basis {
+    /// Non-rotating clamped-free modes with the tip mass (`eta = 0`).
+    #[default]
+    Static,
+    /// Exact modes of the spinning beam at the nondimensional rotation
+    /// parameter `design_eta = Omega_d sqrt(rhoA l^4 / EI)` (in-plane `EI`).
+    Rotating {
+        /// Design rotation parameter `eta_d >= 0` \[-\].
+        design_eta: f64,
+    },
+}
+
+impl Basis {
+    /// The `eta` at which the basis functions are modes (0 for [`Basis::Static`]).
+    #[must_use]
+    pub fn design_eta(&self) -> f64 {
+        match *self {
+            Basis::Static => 0.0,
+            Basis::Rotating { design_eta } => design_eta,
+        }
+    }
+}
+
+/// Where a basis' shape functions were computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShapeSource {
+    /// [`flexhub_exact::mode_shape`].
+    Exact,
+    /// This crate's polynomial Rayleigh-Ritz eigenvectors.
+    Ritz,
+}
+
+/// Extra Ritz functions beyond the number of modes wanted.
+const RITZ_EXTRA: usize = 24;
+
+/// A set of `n` shape functions, evaluable on `\[0, 1\]`.
+pub(crate) enum Shapes {
+    Exact(Vec<flexhub_exact::ModeShape>),
+    /// Coefficients (Ritz functions x modes) on the integrated Legendre functions.
+    Ritz(DMatrix<f64>),
+}
+
+/// `(psi_j, psi_j', psi_j'')` for `j < m` at `xi` (derivatives in `xi`).
+fn legendre_functions(m: usize, xi: f64, out: &mut Vec<[f64; 3]>) {
+    let y = 2.0 * xi - 1.0;
+    let mut p = vec![0.0; m + 2];
+    p[0] = 1.0;
+    if m + 2 > 1 {
+        p[1] = y;
+    }
+    for k in 2..m + 2 {
+        let kf = k as f64;
+        p[k] = ((2.0 * kf - 1.0) * y * p[k - 1] - (kf - 1.0) * p[k - 2]) / kf;
+    }
+    // Q_k = int_{-1}^y P_k, R_k = int_{-1}^y Q_k.
+    let mut q = vec![0.0; m + 1];
+    q[0] = y + 1.0;
+    for k in 1..=m {
+        q[k] = (p[k + 1] - p[k - 1]) / (2.0 * k as f64 + 1.0);
+    }
+    out.clear();
+    for k in 0..m {
+        let r =
+            if k == 0 { 0.5 * (y + 1.0) * (y + 1.0) } else { (q[k + 1] - q[k - 1]) / (2.0 * k as f64 + 1.0) };
+        out.push([0.25 * r, 0.5 * q[k], p[k]]);
+    }
+}
+
+impl Shapes {
+    /// Builds `n` shapes of `basis` for tip-mass ratio `mu` and hub ratio `alpha`.
+    pub(crate) fn new(basis: Basis, n: usize, alpha: f64, mu: f64) -> Result<(Self, ShapeSource), BeamError> {
+        let eta = basis.design_eta();
+        if n <= flexhub_exact::MAX_MODES {
+            if let Ok(problem) = Problem::new(Plane::OutOfPlane, eta, alpha, mu) {
+                let shapes: Result<Vec<_>, _> =
+                    (1..=n).map(|k| flexhub_exact::mode_shape(&problem, k)).collect();
+                if let Ok(shapes) = shapes {
+                    return Ok((Shapes::Exact(shapes), ShapeSource::Exact));
+                }
+            }
+        }
+        Ok((Shapes::Ritz(ritz_modes(n, eta, alpha, mu)?), ShapeSource::Ritz))
+    }
+
+    /// Number of shapes.
+    pub(crate) fn len(&self) -> usize {
+        match self {
+            Shapes::Exact(s) => s.len(),
+            Shapes::Ritz(c) => c.ncols(),
+        }
+    }
+
+    /// `[phi_k, phi_k', phi_k'']` for every shape `k` at `xi`.
+    pub(crate) fn eval(&self, xi: f64, out: &mut Vec<[f64; 3]>, scratch: &mut Vec<[f64; 3]>) {
+        out.clear();
+        match self {
+            Shapes::Exact(s) => out.extend(s.iter().map(|m| {
+                let y = m.eval(xi);
+                [y[0], y[1], y[2]]
+            })),
+            Shapes::Ritz(c) => {
+                legendre_functions(c.nrows(), xi, scratch);
+                for k in 0..c.ncols() {
+                    let mut v = [0.0; 3];
+                    for (j, f) in scratch.iter().enumerate() {
+                        for d in 0..3 {
+                            v[d] += c[(j, k)] * f[d];
+                        }
+                    }
+                    out.push(v);
+                }
+            }
+        }
+    }
+}
+
+/// First `n` modes of the seed eigenproblem at `eta` by Rayleigh-Ritz on
+/// `n + RITZ_EXTRA` integrated Legendre functions: the Galerkin form of
+/// seed eq. (20) (out-of-plane; the in-plane modes are the same), i.e.
+/// `(K + eta^2 G) c = s (A + mu t t^T) c`.
+fn ritz_modes(n: usize, eta: f64, alpha: f64, mu: f64) -> Result<DMatrix<f64>, BeamError> {
+    let m = n + RITZ_EXTRA;
+    // psi products have degree <= 2 (m + 1): m + 3 Gauss points are exact.
+    let rule = GaussLegendre::new(m + 3);
+    let mut f = Vec::new();
+    let (mut a, mut k, mut g) = (DMatrix::zeros(m, m), DMatrix::zeros(m, m), DMatrix::zeros(m, m));
+    for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
+        legendre_functions(m, x, &mut f);
+        let gx = alpha * (1.0 - x) + 0.5 * (1.0 - x * x) + mu * (1.0 + alpha);
+        for i in 0..m {
+            for j in 0..m {
+                a[(i, j)] += w * f[i][0] * f[j][0];
+                k[(i, j)] += w * f[i][2] * f[j][2];
+                g[(i, j)] += w * gx * f[i][1] * f[j][1];
+            }
+        }
+    }
+    legendre_functions(m, 1.0, &mut f);
+    for i in 0..m {
+        for j in 0..m {
+            a[(i, j)] += mu * f[i][0] * f[j][0];
+        }
+    }
+    let stiff = k + g * (eta * eta);
+    let (_, vecs) = linalg::sym_generalized(&stiff, &a)?;
+    let mut c = vecs.columns(0, n).into_owned();
+    // Normalise: max |phi| = 1 on a fine grid, phi(1) > 0.
+    let samples = 2001;
+    for col in 0..n {
+        let (mut peak, mut tip) = (0.0_f64, 0.0);
+        for s in 0..samples {
+            let x = s as f64 / (samples - 1) as f64;
+            legendre_functions(m, x, &mut f);
+            let v: f64 = (0..m).map(|j| c[(j, col)] * f[j][0]).sum();
+            peak = peak.max(v.abs());
+            if s == samples - 1 {
+                tip = v;
+            }
+        }
+        let scale = if tip < 0.0 { -1.0 / peak } else { 1.0 / peak };
+        if !scale.is_finite() {
+            return Err(BeamError::Singular { what: "Ritz mode normalisation" });
+        }
+        c.column_mut(col).scale_mut(scale);
+    }
+    Ok(c)
+}
+
+/// A basis with its precomputed nondimensional integrals.
+#[derive(Debug, Clone)]
+pub struct ModalBasis {
+    /// Which modes.
+    pub basis: Basis,
+    /// Hub radius ratio `alpha = R / l` the shapes were computed for \[-\].
+    pub alpha: f64,
+    /// Tip mass ratio `mu = M / (rhoA l)` the shapes were computed for \[-\].
+    pub mu: f64,
+    /// Where the shapes came from.
+    pub source: ShapeSource,
+    /// The nondimensional integrals of the shapes.
+    pub integrals: ModalIntegrals,
+}
+
+impl ModalBasis {
+    /// Builds `n` shape functions and their integrals.
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidCount`] for `n = 0`; [`BeamError::InvalidParameter`]
+    /// for a non-finite or negative `alpha`, `mu` or design `eta`.
+    pub fn new(basis: Basis, n: usize, alpha: f64, mu: f64) -> Result<Self, BeamError> {
+        if n == 0 {
+            return Err(BeamError::InvalidCount {
+                name: "modes",
+                value: n,
+                reason: "need at least one mode",
+            });
+        }
+        if n > crate::MAX_BASIS {
+            return Err(BeamError::InvalidCount {
+                name: "modes",
+                value: n,
+                reason: "more than the supported 64 modes",
+            });
+        }
+        crate::error::non_negative("alpha", alpha)?;
+        crate::error::non_negative("mu", mu)?;
+        crate::error::non_negative("design_eta", basis.design_eta())?;
+        let (shapes, source) = Shapes::new(basis, n, alpha, mu)?;
+        let integrals = ModalIntegrals::from_shapes(&shapes);
+        Ok(Self { basis, alpha, mu, source, integrals })
+    }
+
+    /// Number of modes `n`.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.integrals.tip.len()
+    }
+
+    /// Always false: a basis has at least one mode.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn integrated_legendre_functions_are_clamped_and_consistent() {
+        let mut f = Vec::new();
+        legendre_functions(6, 0.0, &mut f);
+        for v in &f {
+            assert!(v[0].abs() < 1e-15 && v[1].abs() < 1e-15);
+        }
+        // Finite-difference check of psi' and psi''.
+        let (x, h) = (0.37, 1e-5);
+        let (mut a, mut b, mut c) = (Vec::new(), Vec::new(), Vec::new());
+        legendre_functions(6, x - h, &mut a);
+        legendre_functions(6, x, &mut b);
+        legendre_functions(6, x + h, &mut c);
+        for j in 0..6 {
+            assert!(((c[j][0] - a[j][0]) / (2.0 * h) - b[j][1]).abs() < 1e-8);
+            assert!(((c[j][1] - a[j][1]) / (2.0 * h) - b[j][2]).abs() < 1e-8);
+        }
+    }
+}

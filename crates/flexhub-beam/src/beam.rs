@@ -1,0 +1,447 @@
+//! The beam object, its builder, and the assembly of the equations of
+//! motion from the precomputed matrices.
+
+use crate::basis::{Basis, ModalBasis};
+use crate::error::{non_negative, positive};
+use crate::integrate::{Integrator, Workspace};
+use crate::matrices::BeamMatrices;
+use crate::motion::{BaseMotion, Coefficients};
+use crate::BeamError;
+use nalgebra::{DMatrix, DVector};
+
+/// Which floating-frame model to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub enum Model {
+    /// Conventional floating-frame model: every inertial term of the
+    /// deflection, no geometric stiffness. Diverges in-plane above the
+    /// first non-rotating frequency.
+    Linear,
+    /// [`Model::Linear`] plus the geometric stiffness of the axial
+    /// inertial load (seed eqs. 5-6).
+    #[default]
+    Stiffened,
+}
+
+impl std::str::FromStr for Model {
+    type Err = String;
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        match text {
+            "linear" => Ok(Model::Linear),
+            "stiffened" => Ok(Model::Stiffened),
+            other => Err(format!("unknown model `{other}` (expected `linear` or `stiffened`)")),
+        }
+    }
+}
+
+/// Physical parameters of a beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BeamParameters {
+    /// Length `l` \[m\].
+    pub length: f64,
+    /// Mass per unit length `rhoA` \[kg/m\].
+    pub rho_a: f64,
+    /// In-plane (`y`) bending stiffness `EI` \[N m^2\].
+    pub ei: f64,
+    /// Out-of-plane (`z`) bending stiffness \[N m^2\].
+    pub ei_out: f64,
+    /// Tip point mass `M` \[kg\].
+    pub tip_mass: f64,
+    /// Clamp offset `R` along the base `x` axis \[m\].
+    pub hub_radius: f64,
+}
+
+impl BeamParameters {
+    /// `alpha = R / l` \[-\].
+    #[must_use]
+    pub fn alpha(&self) -> f64 {
+        self.hub_radius / self.length
+    }
+    /// `mu = M / (rhoA l)` \[-\].
+    #[must_use]
+    pub fn mu(&self) -> f64 {
+        self.tip_mass / (self.rho_a * self.length)
+    }
+    /// Time scale `sqrt(rhoA l^4 / EI)` of the in-plane bending \[s\].
+    #[must_use]
+    pub fn time_scale(&self) -> f64 {
+        (self.rho_a * self.length.powi(4) / self.ei).sqrt()
+    }
+}
+
+/// Builder of a [`FlexBeam`] (rapier style: defaults, chained setters,
+/// validation in [`FlexBeamBuilder::build`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[must_use]
+pub struct FlexBeamBuilder {
+    params: BeamParameters,
+    modes: usize,
+    basis: Basis,
+    basis_omega: Option<f64>,
+    model: Model,
+    integrator: Integrator,
+}
+
+impl FlexBeamBuilder {
+    /// A beam of `length` \[m\], mass per length `rho_a` \[kg/m\] and bending
+    /// stiffness `ei` \[N m^2\] in both planes; no tip mass, no hub offset,
+    /// 4 static modes, [`Model::Stiffened`], [`Integrator::ImplicitMidpoint`].
+    pub fn new(length: f64, rho_a: f64, ei: f64) -> Self {
+        Self {
+            params: BeamParameters { length, rho_a, ei, ei_out: ei, tip_mass: 0.0, hub_radius: 0.0 },
+            modes: 4,
+            basis: Basis::Static,
+            basis_omega: None,
+            model: Model::Stiffened,
+            integrator: Integrator::ImplicitMidpoint,
+        }
+    }
+    /// Out-of-plane (`z`) bending stiffness \[N m^2\] (default: `ei`).
+    pub fn ei_out(mut self, ei_out: f64) -> Self {
+        self.params.ei_out = ei_out;
+        self
+    }
+    /// Tip point mass \[kg\] (default 0).
+    pub fn tip_mass(mut self, m: f64) -> Self {
+        self.params.tip_mass = m;
+        self
+    }
+    /// Clamp offset `R` from the base origin along the base `x` axis \[m\] (default 0).
+    pub fn hub_radius(mut self, r: f64) -> Self {
+        self.params.hub_radius = r;
+        self
+    }
+    /// Number of assumed modes per bending plane (default 4).
+    pub fn modes(mut self, n: usize) -> Self {
+        self.modes = n;
+        self
+    }
+    /// Basis (default [`Basis::Static`]).
+    pub fn basis(mut self, basis: Basis) -> Self {
+        self.basis = basis;
+        self.basis_omega = None;
+        self
+    }
+    /// Rotating basis designed for the spin rate `omega` \[rad/s\]
+    /// (converted to `eta_d` with the in-plane `EI` at build time).
+    pub fn rotating_basis_at(mut self, omega: f64) -> Self {
+        self.basis_omega = Some(omega);
+        self
+    }
+    /// Model (default [`Model::Stiffened`]).
+    pub fn model(mut self, model: Model) -> Self {
+        self.model = model;
+        self
+    }
+    /// Time integrator (default [`Integrator::ImplicitMidpoint`]).
+    pub fn integrator(mut self, integrator: Integrator) -> Self {
+        self.integrator = integrator;
+        self
+    }
+
+    /// Validates the parameters, builds the basis and the matrices.
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidParameter`] naming the first non-finite,
+    /// negative or (where required) zero parameter; [`BeamError::InvalidCount`]
+    /// for `modes = 0`; errors of the basis construction.
+    pub fn build(self) -> Result<FlexBeam, BeamError> {
+        let p = self.params;
+        positive("length", p.length)?;
+        positive("rho_a", p.rho_a)?;
+        positive("ei", p.ei)?;
+        positive("ei_out", p.ei_out)?;
+        non_negative("tip_mass", p.tip_mass)?;
+        non_negative("hub_radius", p.hub_radius)?;
+        self.integrator.validate()?;
+        let basis = match self.basis_omega {
+            Some(w) => Basis::Rotating {
+                design_eta: crate::error::finite("omega_design", w)?.abs() * p.time_scale(),
+            },
+            None => self.basis,
+        };
+        let modal = ModalBasis::new(basis, self.modes, p.alpha(), p.mu())?;
+        FlexBeam::from_basis(p, &modal, self.model, self.integrator)
+    }
+}
+
+/// Deflection state: generalised coordinates of both planes,
+/// `q = [q_y; q_z]` (2n) \[m\], their rates \[m/s\] and accelerations \[m/s^2\].
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeamState {
+    /// Time \[s\].
+    pub time: f64,
+    /// Modal coordinates `[q_y; q_z]`, 2n \[m\].
+    pub q: DVector<f64>,
+    /// Modal rates, 2n \[m/s\].
+    pub v: DVector<f64>,
+    /// Modal accelerations from the equations of motion at `time`, 2n \[m/s^2\].
+    pub a: DVector<f64>,
+}
+
+/// Force and torque of the beam on its base at the clamp's base frame
+/// origin, base-frame components.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Reaction {
+    /// Force on the base \[N\].
+    pub force: nalgebra::Vector3<f64>,
+    /// Torque on the base about the base frame's origin \[N m\].
+    pub torque: nalgebra::Vector3<f64>,
+}
+
+/// A flexible cantilever on a moving base (see the crate docs).
+#[derive(Debug, Clone)]
+pub struct FlexBeam {
+    pub(crate) params: BeamParameters,
+    pub(crate) basis: Basis,
+    pub(crate) matrices: BeamMatrices,
+    pub(crate) model: Model,
+    pub(crate) integrator: Integrator,
+    pub(crate) state: BeamState,
+    /// `M^{-1}`, n x n \[1/kg\].
+    pub(crate) mass_inverse: DMatrix<f64>,
+    pub(crate) work: Workspace,
+    pub(crate) reaction: Reaction,
+}
+
+impl FlexBeam {
+    /// A beam from parameters and an existing basis (whose `alpha`, `mu`
+    /// need not match: any basis is admissible; it is only optimal for its own).
+    ///
+    /// # Errors
+    /// [`BeamError::Singular`] if the modal mass is not positive definite.
+    pub fn from_basis(
+        params: BeamParameters,
+        modal: &ModalBasis,
+        model: Model,
+        integrator: Integrator,
+    ) -> Result<Self, BeamError> {
+        let p = params;
+        let matrices =
+            BeamMatrices::new(&modal.integrals, p.length, p.rho_a, p.ei, p.ei_out, p.tip_mass, p.hub_radius);
+        let n = matrices.modes();
+        let mass_inverse = matrices
+            .mass
+            .clone()
+            .cholesky()
+            .ok_or(BeamError::Singular { what: "modal mass matrix" })?
+            .inverse();
+        let state = BeamState {
+            time: 0.0,
+            q: DVector::zeros(2 * n),
+            v: DVector::zeros(2 * n),
+            a: DVector::zeros(2 * n),
+        };
+        Ok(Self {
+            params,
+            basis: modal.basis,
+            matrices,
+            model,
+            integrator,
+            state,
+            mass_inverse,
+            work: Workspace::new(n),
+            reaction: Reaction::default(),
+        })
+    }
+
+    /// Physical parameters.
+    #[must_use]
+    pub fn parameters(&self) -> &BeamParameters {
+        &self.params
+    }
+    /// The basis the beam was built with.
+    #[must_use]
+    pub fn basis(&self) -> Basis {
+        self.basis
+    }
+    /// The precomputed matrices.
+    #[must_use]
+    pub fn matrices(&self) -> &BeamMatrices {
+        &self.matrices
+    }
+    /// Number of modes per plane.
+    #[must_use]
+    pub fn modes(&self) -> usize {
+        self.matrices.modes()
+    }
+    /// Current model.
+    #[must_use]
+    pub fn model(&self) -> Model {
+        self.model
+    }
+    /// Switches the model (no matrix is rebuilt).
+    pub fn set_model(&mut self, model: Model) {
+        self.model = model;
+    }
+    /// Current integrator.
+    #[must_use]
+    pub fn integrator(&self) -> Integrator {
+        self.integrator
+    }
+    /// Switches the integrator.
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidParameter`] for a bad `rho_inf`.
+    pub fn set_integrator(&mut self, integrator: Integrator) -> Result<(), BeamError> {
+        integrator.validate()?;
+        self.integrator = integrator;
+        Ok(())
+    }
+    /// The deflection state.
+    #[must_use]
+    pub fn state(&self) -> &BeamState {
+        &self.state
+    }
+    /// Replaces the deflection state (e.g. an initial condition); `a` is
+    /// recomputed from the equations of motion under `motion`.
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidCount`] if the vectors are not `2n` long,
+    /// [`BeamError::InvalidParameter`] if an entry is not finite.
+    pub fn set_state(
+        &mut self,
+        time: f64,
+        q: DVector<f64>,
+        v: DVector<f64>,
+        motion: &BaseMotion,
+    ) -> Result<(), BeamError> {
+        let n2 = 2 * self.modes();
+        for (name, x) in [("q", &q), ("v", &v)] {
+            if x.len() != n2 {
+                return Err(BeamError::InvalidCount {
+                    name,
+                    value: x.len(),
+                    reason: "must have 2 n entries",
+                });
+            }
+            if let Some(bad) = x.iter().find(|e| !e.is_finite()) {
+                return Err(BeamError::InvalidParameter { name, value: *bad, reason: "must be finite" });
+            }
+        }
+        crate::error::finite("time", time)?;
+        self.state.time = time;
+        self.state.q = q;
+        self.state.v = v;
+        self.refresh_acceleration(motion);
+        self.state.a.clone_into(&mut self.work.alg_a);
+        Ok(())
+    }
+
+    /// Assembles `K_eff` (2n x 2n) \[N/m\], the gyroscopic matrix `C`
+    /// (2n x 2n) \[N s/m\] and the load `F` (2n) \[N\] for one base motion.
+    ///
+    /// ```text
+    /// K_eff = | K_y + s G - c_yy M      -c_yz M       |     C = 2 omega_x | 0  -M |
+    ///         |  -c_zy M            K_z + s G - c_zz M |                   | M   0 |
+    /// s G   = (omega_y^2 + omega_z^2) G_W + (g_x - a_Ox) G_A     (Stiffened only)
+    /// F_y   = (g_y - a_Oy) p0 - (dot omega_z + omega_x omega_y) p1
+    /// F_z   = (g_z - a_Oz) p0 + (dot omega_y - omega_x omega_z) p1
+    /// ```
+    /// with `c_yy = omega_x^2 + omega_z^2`, `c_zz = omega_x^2 + omega_y^2`,
+    /// `c_yz = dot omega_x - omega_y omega_z`, `c_zy = -(dot omega_x + omega_y omega_z)`.
+    #[allow(non_snake_case)]
+    pub(crate) fn assemble(
+        &self,
+        c: &Coefficients,
+        K: &mut DMatrix<f64>,
+        C: &mut DMatrix<f64>,
+        F: &mut DVector<f64>,
+    ) {
+        let m = &self.matrices;
+        let n = m.modes();
+        let stiff = self.model == Model::Stiffened;
+        for j in 0..n {
+            for i in 0..n {
+                let mass = m.mass[(i, j)];
+                let mut geo = 0.0;
+                if stiff {
+                    geo =
+                        c.spin_tension * m.geometric_spin[(i, j)] + c.axial_force * m.geometric_axial[(i, j)];
+                }
+                K[(i, j)] = m.stiffness_y[(i, j)] + geo - c.soft_yy * mass;
+                K[(n + i, n + j)] = m.stiffness_z[(i, j)] + geo - c.soft_zz * mass;
+                K[(i, n + j)] = -c.couple_yz * mass;
+                K[(n + i, j)] = -c.couple_zy * mass;
+                C[(i, j)] = 0.0;
+                C[(n + i, n + j)] = 0.0;
+                C[(i, n + j)] = -c.gyro * mass;
+                C[(n + i, j)] = c.gyro * mass;
+            }
+            F[j] = c.uniform_y * m.load_uniform[j] + c.moment_y * m.load_moment[j];
+            F[n + j] = c.uniform_z * m.load_uniform[j] + c.moment_z * m.load_moment[j];
+        }
+    }
+
+    /// `y <- M_s^{-1} x` for the block-diagonal `M_s = diag(M, M)`.
+    pub(crate) fn apply_mass_inverse(&self, x: &DVector<f64>, y: &mut DVector<f64>) {
+        let n = self.modes();
+        let mi = &self.mass_inverse;
+        for i in 0..n {
+            let (mut sy, mut sz) = (0.0, 0.0);
+            for j in 0..n {
+                sy += mi[(i, j)] * x[j];
+                sz += mi[(i, j)] * x[n + j];
+            }
+            y[i] = sy;
+            y[n + i] = sz;
+        }
+    }
+
+    /// Recomputes `state.a = M^{-1} (F - C v - K q)` and the reaction under `motion`.
+    pub(crate) fn refresh_acceleration(&mut self, motion: &BaseMotion) {
+        let c = motion.coefficients();
+        let mut w = std::mem::take(&mut self.work);
+        self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
+        self.residual_acceleration(&mut w);
+        self.work = w;
+        self.reaction = self.compute_reaction(motion);
+    }
+
+    /// `state.a = M^{-1}(F - C v - K q)` with `w.k, w.c, w.f` already assembled.
+    pub(crate) fn residual_acceleration(&mut self, w: &mut Workspace) {
+        w.rhs.copy_from(&w.f);
+        w.rhs.gemv(-1.0, &w.c, &self.state.v, 1.0);
+        w.rhs.gemv(-1.0, &w.k, &self.state.q, 1.0);
+        let mut a = std::mem::replace(&mut self.state.a, DVector::zeros(0));
+        self.apply_mass_inverse(&w.rhs, &mut a);
+        self.state.a = a;
+    }
+
+    /// Tip deflection `(axial, in-plane, out-of-plane)` in the base frame \[m\]:
+    /// `axial = -1/2 int (v'^2 + w'^2) dx` (foreshortening, negative = inward),
+    /// `in-plane = v(l)` (`+y`, the direction of rotation for a spin about `+z`),
+    /// `out-of-plane = w(l)` (`+z`).
+    #[must_use]
+    pub fn tip_deflection(&self) -> [f64; 3] {
+        let n = self.modes();
+        let m = &self.matrices;
+        let qy = self.state.q.rows(0, n);
+        let qz = self.state.q.rows(n, n);
+        let axial = -0.5
+            * ((qy.transpose() * &m.foreshortening * qy)[0] + (qz.transpose() * &m.foreshortening * qz)[0]);
+        [axial, m.tip.dot(&qy), m.tip.dot(&qz)]
+    }
+
+    /// The rotating-frame energy (Jacobi integral) under a constant base
+    /// motion: `H = 1/2 v^T M v + 1/2 q^T K_sym q - F^T q` \[J\]. Conserved
+    /// by the exact flow when `motion` is constant and `dot omega_x = 0`.
+    #[must_use]
+    pub fn jacobi_energy(&self, motion: &BaseMotion) -> f64 {
+        let n2 = 2 * self.modes();
+        let (mut k, mut c, mut f) = (DMatrix::zeros(n2, n2), DMatrix::zeros(n2, n2), DVector::zeros(n2));
+        self.assemble(&motion.coefficients(), &mut k, &mut c, &mut f);
+        let ks = (&k + k.transpose()) * 0.5;
+        let s = &self.state;
+        let n = self.modes();
+        let kin = 0.5
+            * ((s.v.rows(0, n).transpose() * &self.matrices.mass * s.v.rows(0, n))[0]
+                + (s.v.rows(n, n).transpose() * &self.matrices.mass * s.v.rows(n, n))[0]);
+        kin + 0.5 * (s.q.transpose() * ks * &s.q)[0] - f.dot(&s.q)
+    }
+
+    /// Reaction of the beam on its base after the last step (or `set_state`).
+    #[must_use]
+    pub fn reaction(&self) -> Reaction {
+        self.reaction
+    }
+}

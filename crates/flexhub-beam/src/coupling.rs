@@ -1,0 +1,60 @@
+//! Reaction of the beam on its base: what a host engine (the rapier hook)
+//! applies to the body the beam is attached to.
+//!
+//! With `r = (X + 0, v, w)`, `X = R + x`, the position of a beam point in
+//! the base frame and `a = a_O + dot omega x r + omega x (omega x r) + 2 omega x r' + r''`
+//! its absolute acceleration, Newton and Euler for the beam (tip mass
+//! included) give the force and the torque about the base origin that the
+//! beam exerts on its base:
+//!
+//! ```text
+//! F   = int (g - a) dm
+//!     = m g - m a_O - dot omega x S - omega x (omega x S) - 2 omega x S' - S''
+//! tau = int r x (g - a) dm
+//!     = -[ S x (a_O - g) + J dot omega + omega x (J omega) + H_c + H_r ]
+//! ```
+//!
+//! with the first moment `S = int r dm = (S_x, p0 . q_y, p0 . q_z)`, the
+//! inertia tensor about the origin `J` to first order in `q`
+//! (`J_yy = J_zz = int X^2 dm`, `J_xy = -p1 . q_y`, `J_xz = -p1 . q_z`),
+//! the Coriolis moment `H_c = int r x (2 omega x r') dm = -2 omega_x (0, p1 . q_y', p1 . q_z')`
+//! and the relative moment `H_r = int r x r'' dm = (0, -p1 . q_z'', p1 . q_y'')`.
+//! Terms of second order in the deflection are dropped, as in the
+//! equations of motion; the rigid-beam part is exact.
+
+use crate::beam::{FlexBeam, Reaction};
+use crate::motion::BaseMotion;
+use nalgebra::{Matrix3, Vector3};
+
+impl FlexBeam {
+    /// Reaction (force, torque about the base origin) under `motion` for
+    /// the current state, including the rigid beam's own inertia and weight.
+    #[must_use]
+    pub fn compute_reaction(&self, motion: &BaseMotion) -> Reaction {
+        let m = &self.matrices;
+        let n = m.modes();
+        let s = &self.state;
+        let dot = |v: &nalgebra::DVector<f64>, x: &nalgebra::DVector<f64>, off: usize| -> f64 {
+            (0..n).map(|i| v[i] * x[off + i]).sum()
+        };
+        let (p0, p1) = (&m.load_uniform, &m.load_moment);
+        let sv = Vector3::new(m.first_moment, dot(p0, &s.q, 0), dot(p0, &s.q, n));
+        let sd = Vector3::new(0.0, dot(p0, &s.v, 0), dot(p0, &s.v, n));
+        let sdd = Vector3::new(0.0, dot(p0, &s.a, 0), dot(p0, &s.a, n));
+        let (w, wd, a0, g) = (
+            motion.angular_velocity,
+            motion.angular_acceleration,
+            motion.linear_acceleration,
+            motion.gravity,
+        );
+        let force =
+            (g - a0) * m.total_mass - wd.cross(&sv) - w.cross(&w.cross(&sv)) - 2.0 * w.cross(&sd) - sdd;
+        let (py, pz) = (dot(p1, &s.q, 0), dot(p1, &s.q, n));
+        let i0 = m.second_moment;
+        let j = Matrix3::new(0.0, -py, -pz, -py, i0, 0.0, -pz, 0.0, i0);
+        let hc = Vector3::new(0.0, dot(p1, &s.v, 0), dot(p1, &s.v, n)) * (-2.0 * w.x);
+        let hr = Vector3::new(0.0, -dot(p1, &s.a, n), dot(p1, &s.a, 0));
+        let torque = -(sv.cross(&(a0 - g)) + j * wd + w.cross(&(j * w)) + hc + hr);
+        Reaction { force, torque }
+    }
+}

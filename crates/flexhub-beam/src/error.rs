@@ -1,0 +1,99 @@
+//! The crate's one error type.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when building, analysing or driving a beam.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum BeamError {
+    /// A physical or numerical parameter is NaN, infinite, negative or zero
+    /// where that is not allowed.
+    #[error("invalid parameter `{name}` = {value}: {reason}")]
+    InvalidParameter {
+        /// Parameter name as the user spells it (`length`, `rho_a`, `ei`, `dt`, ...).
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// Why it was rejected.
+        reason: &'static str,
+    },
+    /// A count (`modes`, `n`) that must be at least one, or is too large.
+    #[error("invalid count `{name}` = {value}: {reason}")]
+    InvalidCount {
+        /// Parameter name (`modes`, `n`).
+        name: &'static str,
+        /// The rejected value.
+        value: usize,
+        /// Why it was rejected.
+        reason: &'static str,
+    },
+    /// A scene file could not be parsed or holds an invalid value.
+    #[error("scene error at line {line}, column {column}{}: {message}", field_suffix(.field))]
+    Scene {
+        /// 1-based line of the offending text (0 if unknown).
+        line: usize,
+        /// 1-based column of the offending text (0 if unknown).
+        column: usize,
+        /// Dotted field name (`beam.length`), when known.
+        field: Option<String>,
+        /// What is wrong.
+        message: String,
+    },
+    /// A scene file could not be read.
+    #[error("cannot read scene `{path}`: {message}")]
+    Io {
+        /// The path that was asked for.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// The exact solver (used to build a basis) refused.
+    #[error("basis construction: {0}")]
+    Exact(#[from] flexhub_exact::ExactError),
+    /// A matrix that must be positive definite (the modal mass) or
+    /// non-singular (a step's iteration matrix) is not.
+    #[error("singular or indefinite matrix: {what}")]
+    Singular {
+        /// Which matrix.
+        what: &'static str,
+    },
+}
+
+fn field_suffix(field: &Option<String>) -> String {
+    match field {
+        Some(f) => format!(" (field `{f}`)"),
+        None => String::new(),
+    }
+}
+
+/// Checks that `value` is finite and positive.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, BeamError> {
+    check(name, value, false)
+}
+
+/// Checks that `value` is finite and non-negative.
+pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<f64, BeamError> {
+    check(name, value, true)
+}
+
+/// Checks that `value` is finite (any sign).
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, BeamError> {
+    if value.is_nan() {
+        Err(BeamError::InvalidParameter { name, value, reason: "must be a number" })
+    } else if value.is_infinite() {
+        Err(BeamError::InvalidParameter { name, value, reason: "must be finite" })
+    } else {
+        Ok(value)
+    }
+}
+
+fn check(name: &'static str, value: f64, zero_ok: bool) -> Result<f64, BeamError> {
+    finite(name, value)?;
+    if value < 0.0 {
+        Err(BeamError::InvalidParameter { name, value, reason: "must not be negative" })
+    } else if value == 0.0 && !zero_ok {
+        Err(BeamError::InvalidParameter { name, value, reason: "must be positive" })
+    } else {
+        Ok(value)
+    }
+}

@@ -1,0 +1,252 @@
+//! Time integration of the modal equations for a prescribed base motion.
+//!
+//! The equations (crate docs) are linear with time-varying coefficients,
+//!
+//! ```text
+//! M_s q'' + C(t) q' + K(t) q = F(t),      M_s = diag(M, M) constant,
+//! ```
+//!
+//! so each implicit step is one dense `2n x 2n` solve; the
+//! parameter-only matrices are never rebuilt, only recombined with the
+//! scalar coefficients of the current base motion.
+//!
+//! ## Schemes
+//!
+//! * [`Integrator::ImplicitMidpoint`] (reports): `x_{k+1} = x_k + h f(t_{k+1/2}, (x_k + x_{k+1})/2)`.
+//!   Second order, A-stable, symplectic and symmetric; **no numerical
+//!   damping** (amplification factor of modulus 1 for every undamped
+//!   mode). Phase error: a mode of frequency `w` advances by
+//!   `2 atan(w h / 2)` per step, i.e. its frequency is `w (1 - (w h)^2 / 12 + ...)`.
+//!   For constant coefficients it is the Cayley transform and preserves
+//!   every quadratic first integral exactly, so at constant spin the
+//!   Jacobi integral [`crate::FlexBeam::jacobi_energy`] is conserved to
+//!   round-off (tested). Eliminating the velocity, one step solves
+//!   `(M_s + h/2 C + h^2/4 K) dq = h M_s v_k + h^2/2 (F - K q_k)`,
+//!   `q_{k+1} = q_k + dq`, `v_{k+1} = 2 dq / h - v_k`.
+//! * [`Integrator::GeneralizedAlpha`] (game steps): Chung & Hulbert (1993)
+//!   with `alpha_m = (2 rho - 1)/(rho + 1)`, `alpha_f = rho/(rho + 1)`,
+//!   `gamma = 1/2 - alpha_m + alpha_f`, `beta = (1 - alpha_m + alpha_f)^2 / 4`.
+//!   Second order, unconditionally stable for linear systems, with
+//!   spectral radius `rho_inf` as `w h -> infinity`: modes far above the
+//!   step's resolution (`w h >> 1`, e.g. the high modes at `h = 1/60 s`)
+//!   are damped instead of ringing at an aliased frequency, while the
+//!   low modes keep an energy error of `O((w h)^3)` per period.
+//!   `rho_inf = 1` is the trapezoidal rule (no damping).
+
+use crate::beam::FlexBeam;
+use crate::error::positive;
+use crate::linalg::solve_in_place;
+use crate::motion::BaseMotion;
+use crate::BeamError;
+use nalgebra::{DMatrix, DVector};
+
+/// Time-integration scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[non_exhaustive]
+pub enum Integrator {
+    /// Implicit midpoint rule: second order, symplectic, no numerical damping.
+    #[default]
+    ImplicitMidpoint,
+    /// Generalized-alpha (Chung & Hulbert 1993): second order, controlled
+    /// high-frequency damping.
+    GeneralizedAlpha {
+        /// Spectral radius at infinite frequency, in `\[0, 1\]` (0.6 is a
+        /// good game default; 1 gives no damping).
+        rho_inf: f64,
+    },
+}
+
+impl Integrator {
+    /// The game-step default: generalized-alpha with `rho_inf = 0.6`.
+    #[must_use]
+    pub fn game() -> Self {
+        Integrator::GeneralizedAlpha { rho_inf: 0.6 }
+    }
+
+    pub(crate) fn validate(&self) -> Result<(), BeamError> {
+        if let Integrator::GeneralizedAlpha { rho_inf } = *self {
+            crate::error::non_negative("rho_inf", rho_inf)?;
+            if rho_inf > 1.0 {
+                return Err(BeamError::InvalidParameter {
+                    name: "rho_inf",
+                    value: rho_inf,
+                    reason: "must be at most 1",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Fraction `c` of the step at which the scheme samples the base
+    /// motion (`t_k + c h`): 1/2 for the midpoint rule, `1 - alpha_f` for
+    /// generalized-alpha.
+    #[must_use]
+    pub fn sample_fraction(&self) -> f64 {
+        match *self {
+            Integrator::ImplicitMidpoint => 0.5,
+            Integrator::GeneralizedAlpha { rho_inf } => 1.0 - rho_inf / (rho_inf + 1.0),
+        }
+    }
+}
+
+/// Preallocated buffers of one beam's step (no allocation per step).
+#[derive(Debug, Clone)]
+pub(crate) struct Workspace {
+    pub k: DMatrix<f64>,
+    pub c: DMatrix<f64>,
+    pub s: DMatrix<f64>,
+    pub f: DVector<f64>,
+    pub rhs: DVector<f64>,
+    pub tmp: DVector<f64>,
+    /// Algorithmic acceleration of generalized-alpha.
+    pub alg_a: DVector<f64>,
+}
+
+impl Workspace {
+    pub(crate) fn new(n: usize) -> Self {
+        let n2 = 2 * n;
+        Self {
+            k: DMatrix::zeros(n2, n2),
+            c: DMatrix::zeros(n2, n2),
+            s: DMatrix::zeros(n2, n2),
+            f: DVector::zeros(n2),
+            rhs: DVector::zeros(n2),
+            tmp: DVector::zeros(n2),
+            alg_a: DVector::zeros(n2),
+        }
+    }
+}
+
+impl Default for Workspace {
+    fn default() -> Self {
+        Self::new(0)
+    }
+}
+
+impl FlexBeam {
+    /// Advances the deflection by `dt` \[s\] with the base motion held
+    /// constant over the step (the usual game-engine coupling), then
+    /// updates accelerations and [`FlexBeam::reaction`].
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidParameter`] for a non-finite or non-positive
+    /// `dt`; [`BeamError::Singular`] if the step matrix is singular.
+    pub fn step(&mut self, dt: f64, motion: &BaseMotion) -> Result<(), BeamError> {
+        positive("dt", dt)?;
+        let c = motion.coefficients();
+        let mut w = std::mem::take(&mut self.work);
+        self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
+        let result = self.advance(dt, &mut w);
+        if result.is_ok() {
+            self.residual_acceleration(&mut w);
+        }
+        self.work = w;
+        result?;
+        self.reaction = self.compute_reaction(motion);
+        Ok(())
+    }
+
+    /// Advances by `dt` \[s\] under a base motion given as a function of
+    /// time, sampled where the scheme needs it
+    /// ([`Integrator::sample_fraction`]) and at the step's end.
+    ///
+    /// # Errors
+    /// As [`FlexBeam::step`].
+    pub fn step_with(&mut self, dt: f64, motion: impl Fn(f64) -> BaseMotion) -> Result<(), BeamError> {
+        positive("dt", dt)?;
+        let t0 = self.state.time;
+        let c = motion(t0 + self.integrator.sample_fraction() * dt).coefficients();
+        let mut w = std::mem::take(&mut self.work);
+        self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
+        let result = self.advance(dt, &mut w);
+        self.work = w;
+        result?;
+        self.refresh_acceleration(&motion(self.state.time));
+        Ok(())
+    }
+
+    /// One step with `w.k, w.c, w.f` assembled at the scheme's sample time.
+    #[allow(non_snake_case)]
+    fn advance(&mut self, h: f64, w: &mut Workspace) -> Result<(), BeamError> {
+        let n = self.modes();
+        let mass = &self.matrices.mass;
+        let st = &mut self.state;
+        match self.integrator {
+            Integrator::ImplicitMidpoint => {
+                // S = M_s + h/2 C + h^2/4 K; rhs = h M_s v + h^2/2 (F - K q).
+                let (a, b) = (0.5 * h, 0.25 * h * h);
+                for j in 0..2 * n {
+                    for i in 0..2 * n {
+                        w.s[(i, j)] = a * w.c[(i, j)] + b * w.k[(i, j)];
+                    }
+                }
+                w.rhs.copy_from(&w.f);
+                w.rhs.gemv(-1.0, &w.k, &st.q, 1.0);
+                w.rhs.scale_mut(0.5 * h * h);
+                add_block_mass(&mut w.s, &mut w.rhs, mass, 1.0, h, &st.v, n);
+                solve_in_place(&mut w.s, &mut w.rhs)?;
+                st.q += &w.rhs;
+                st.v.axpy(2.0 / h, &w.rhs, -1.0);
+            }
+            Integrator::GeneralizedAlpha { rho_inf } => {
+                let am = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
+                let af = rho_inf / (rho_inf + 1.0);
+                let gamma = 0.5 - am + af;
+                let beta = 0.25 * (1.0 - am + af) * (1.0 - am + af);
+                let (cc, ck) = ((1.0 - af) * gamma * h, (1.0 - af) * beta * h * h);
+                for j in 0..2 * n {
+                    for i in 0..2 * n {
+                        w.s[(i, j)] = cc * w.c[(i, j)] + ck * w.k[(i, j)];
+                    }
+                }
+                // rhs = F - am M a - C [v + (1-af) h (1-gamma) a] - K [q + (1-af)(h v + h^2 (1/2-beta) a)]
+                let a_n = &w.alg_a;
+                w.tmp.copy_from(&st.v);
+                w.tmp.axpy((1.0 - af) * h * (1.0 - gamma), a_n, 1.0);
+                w.rhs.copy_from(&w.f);
+                w.rhs.gemv(-1.0, &w.c, &w.tmp, 1.0);
+                w.tmp.copy_from(&st.q);
+                w.tmp.axpy((1.0 - af) * h, &st.v, 1.0);
+                w.tmp.axpy((1.0 - af) * h * h * (0.5 - beta), a_n, 1.0);
+                w.rhs.gemv(-1.0, &w.k, &w.tmp, 1.0);
+                let a_copy = w.alg_a.clone_owned();
+                add_block_mass(&mut w.s, &mut w.rhs, mass, 1.0 - am, -am, &a_copy, n);
+                solve_in_place(&mut w.s, &mut w.rhs)?;
+                // Newmark updates with a_{n+1} = rhs.
+                let a1 = &w.rhs;
+                st.q.axpy(h, &st.v, 1.0);
+                st.q.axpy(h * h * (0.5 - beta), &a_copy, 1.0);
+                st.q.axpy(h * h * beta, a1, 1.0);
+                st.v.axpy(h * (1.0 - gamma), &a_copy, 1.0);
+                st.v.axpy(h * gamma, a1, 1.0);
+                w.alg_a.copy_from(a1);
+            }
+        }
+        st.time += h;
+        if st.q.iter().chain(st.v.iter()).any(|x| !x.is_finite()) {
+            return Err(BeamError::Singular { what: "step produced a non-finite state (overflow)" });
+        }
+        Ok(())
+    }
+}
+
+/// `s += sm diag(M, M)`, `rhs += sr diag(M, M) x`.
+fn add_block_mass(
+    s: &mut DMatrix<f64>,
+    rhs: &mut DVector<f64>,
+    m: &DMatrix<f64>,
+    sm: f64,
+    sr: f64,
+    x: &DVector<f64>,
+    n: usize,
+) {
+    for j in 0..n {
+        for i in 0..n {
+            let v = m[(i, j)];
+            s[(i, j)] += sm * v;
+            s[(n + i, n + j)] += sm * v;
+            rhs[i] += sr * v * x[j];
+            rhs[n + i] += sr * v * x[n + j];
+        }
+    }
+}

@@ -1,0 +1,174 @@
+//! Modal matrices: the nondimensional shape integrals (computed once per
+//! basis) and the physical matrices of one beam (computed once per beam).
+//!
+//! With `u(x) = sum_k phi_k(x / l) q_k` (`q_k` in metres, `phi_k`
+//! dimensionless) the Galerkin projection of the energy in the crate docs
+//! gives, per bending plane,
+//!
+//! ```text
+//! M    = rhoA l int phi_i phi_j dxi + M_tip phi_i(1) phi_j(1)            [kg]
+//! K    = EI / l^3 int phi_i'' phi_j'' dxi                               [N/m]
+//! G_W  = (1/l) int N_W(x) phi_i' phi_j' dxi                             [kg]
+//!      = rhoA l int (alpha (1 - xi) + (1 - xi^2)/2) phi_i' phi_j'
+//!        + M_tip (1 + alpha) int phi_i' phi_j'          (seed eqs. 5-6, per Omega^2)
+//! G_A  = (1/l) int N_A(x) phi_i' phi_j' dxi                             [kg/m]
+//!      = rhoA int (1 - xi) phi_i' phi_j' + (M_tip / l) int phi_i' phi_j'
+//!                                                (per unit axial specific force)
+//! p0   = rhoA l int phi_i + M_tip phi_i(1)                              [kg]
+//! p1   = rhoA l int (R + l xi) phi_i + M_tip (R + l) phi_i(1)           [kg m]
+//! D    = (1/l) int phi_i' phi_j'                                         [1/m]
+//! ```
+//!
+//! `N_W(x) = rhoA (R (l - x) + (l^2 - x^2)/2) + M_tip (l + R)` is the
+//! seed's `G(x)` of eq. (6) and `N_A(x) = rhoA (l - x) + M_tip` the tension
+//! per unit axial specific force. `D` gives the foreshortening
+//! `-1/2 int u'^2 dx = -1/2 q^T D q`.
+
+use crate::basis::Shapes;
+use flexhub_exact::quadrature::GaussLegendre;
+use nalgebra::{DMatrix, DVector};
+
+/// Gauss points per panel of the composite rule used for the integrals.
+const POINTS: usize = 12;
+/// Panels of the composite rule (mode 10 has 9 interior nodes; 192
+/// points integrate its products to round-off).
+const PANELS: usize = 16;
+
+/// Nondimensional integrals of the `n` shape functions over `xi in \[0, 1\]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalIntegrals {
+    /// `int phi_i phi_j`, n x n \[-\].
+    pub mass: DMatrix<f64>,
+    /// `phi_i(1)`, n \[-\].
+    pub tip: DVector<f64>,
+    /// `int phi_i'' phi_j''`, n x n \[-\].
+    pub stiffness: DMatrix<f64>,
+    /// `int phi_i' phi_j'`, n x n \[-\].
+    pub slope: DMatrix<f64>,
+    /// `int (1 - xi) phi_i' phi_j'`, n x n \[-\].
+    pub slope_linear: DMatrix<f64>,
+    /// `int (1 - xi^2)/2 phi_i' phi_j'`, n x n \[-\].
+    pub slope_quadratic: DMatrix<f64>,
+    /// `int phi_i`, n \[-\].
+    pub first: DVector<f64>,
+    /// `int xi phi_i`, n \[-\].
+    pub moment: DVector<f64>,
+}
+
+impl ModalIntegrals {
+    pub(crate) fn from_shapes(shapes: &Shapes) -> Self {
+        let n = shapes.len();
+        let mut s = Self {
+            mass: DMatrix::zeros(n, n),
+            tip: DVector::zeros(n),
+            stiffness: DMatrix::zeros(n, n),
+            slope: DMatrix::zeros(n, n),
+            slope_linear: DMatrix::zeros(n, n),
+            slope_quadratic: DMatrix::zeros(n, n),
+            first: DVector::zeros(n),
+            moment: DVector::zeros(n),
+        };
+        let rule = GaussLegendre::new(POINTS);
+        let (mut f, mut scratch) = (Vec::new(), Vec::new());
+        rule.composite(PANELS, |x, w| {
+            shapes.eval(x, &mut f, &mut scratch);
+            for i in 0..n {
+                s.first[i] += w * f[i][0];
+                s.moment[i] += w * x * f[i][0];
+                for j in 0..=i {
+                    s.mass[(i, j)] += w * f[i][0] * f[j][0];
+                    s.stiffness[(i, j)] += w * f[i][2] * f[j][2];
+                    let d = w * f[i][1] * f[j][1];
+                    s.slope[(i, j)] += d;
+                    s.slope_linear[(i, j)] += (1.0 - x) * d;
+                    s.slope_quadratic[(i, j)] += 0.5 * (1.0 - x * x) * d;
+                }
+            }
+        });
+        for m in [&mut s.mass, &mut s.stiffness, &mut s.slope, &mut s.slope_linear, &mut s.slope_quadratic] {
+            for i in 0..n {
+                for j in 0..i {
+                    m[(j, i)] = m[(i, j)];
+                }
+            }
+        }
+        shapes.eval(1.0, &mut f, &mut scratch);
+        for (t, v) in s.tip.iter_mut().zip(&f) {
+            *t = v[0];
+        }
+        s
+    }
+}
+
+/// Physical modal matrices of one beam, per bending plane (both planes use
+/// the same shapes, so only the stiffness differs between them).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeamMatrices {
+    /// Modal mass `M`, n x n \[kg\].
+    pub mass: DMatrix<f64>,
+    /// Elastic stiffness of the in-plane (`y`) deflection, n x n \[N/m\].
+    pub stiffness_y: DMatrix<f64>,
+    /// Elastic stiffness of the out-of-plane (`z`) deflection, n x n \[N/m\].
+    pub stiffness_z: DMatrix<f64>,
+    /// Geometric stiffness per unit `(omega_y^2 + omega_z^2)`, `G_W`, n x n \[kg\].
+    pub geometric_spin: DMatrix<f64>,
+    /// Geometric stiffness per unit axial specific force, `G_A`, n x n \[kg/m\].
+    pub geometric_axial: DMatrix<f64>,
+    /// Load vector per unit transverse specific force, `p0`, n \[kg\].
+    pub load_uniform: DVector<f64>,
+    /// Load vector per unit transverse specific force gradient, `p1`, n \[kg m\].
+    pub load_moment: DVector<f64>,
+    /// Foreshortening matrix `D`, n x n \[1/m\].
+    pub foreshortening: DMatrix<f64>,
+    /// Tip values `phi_i(1)`, n \[-\].
+    pub tip: DVector<f64>,
+    /// Total mass of beam and tip mass \[kg\].
+    pub total_mass: f64,
+    /// First moment `int X dm` of the undeformed beam about the base origin \[kg m\].
+    pub first_moment: f64,
+    /// Second moment `int X^2 dm` of the undeformed beam about the base origin \[kg m^2\].
+    pub second_moment: f64,
+}
+
+impl BeamMatrices {
+    /// Physical matrices for a beam of `length` \[m\], `rho_a` \[kg/m\],
+    /// bending stiffnesses `ei_y`, `ei_z` \[N m^2\], `tip_mass` \[kg\] and
+    /// clamp offset `hub_radius` \[m\], from the shape integrals.
+    #[must_use]
+    pub fn new(
+        integrals: &ModalIntegrals,
+        length: f64,
+        rho_a: f64,
+        ei_y: f64,
+        ei_z: f64,
+        tip_mass: f64,
+        hub_radius: f64,
+    ) -> Self {
+        let (l, r, mt) = (length, hub_radius, tip_mass);
+        let alpha = r / l;
+        let tt = &integrals.tip * integrals.tip.transpose();
+        let beam_mass = rho_a * l;
+        Self {
+            mass: &integrals.mass * beam_mass + &tt * mt,
+            stiffness_y: &integrals.stiffness * (ei_y / (l * l * l)),
+            stiffness_z: &integrals.stiffness * (ei_z / (l * l * l)),
+            geometric_spin: (&integrals.slope_linear * alpha + &integrals.slope_quadratic) * beam_mass
+                + &integrals.slope * (mt * (1.0 + alpha)),
+            geometric_axial: &integrals.slope_linear * rho_a + &integrals.slope * (mt / l),
+            load_uniform: &integrals.first * beam_mass + &integrals.tip * mt,
+            load_moment: (&integrals.first * r + &integrals.moment * l) * beam_mass
+                + &integrals.tip * (mt * (r + l)),
+            foreshortening: &integrals.slope / l,
+            tip: integrals.tip.clone(),
+            total_mass: beam_mass + mt,
+            first_moment: beam_mass * (r + 0.5 * l) + mt * (r + l),
+            second_moment: rho_a * ((r + l).powi(3) - r.powi(3)) / 3.0 + mt * (r + l) * (r + l),
+        }
+    }
+
+    /// Number of modes per plane.
+    #[must_use]
+    pub fn modes(&self) -> usize {
+        self.tip.len()
+    }
+}

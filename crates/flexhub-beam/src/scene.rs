@@ -1,0 +1,274 @@
+//! TOML scenes (`models/*.toml`) and the spin-up driver the CLI calls.
+//!
+//! ```toml
+//! [beam]
+//! length = 10.0        # m
+//! rho_a = 1.2          # kg/m
+//! ei = 14000.0         # N m^2 (in-plane)
+//! # ei_out = 14000.0   # N m^2 (out-of-plane, default = ei)
+//! tip_mass = 0.0       # kg
+//! hub_radius = 0.0     # m
+//!
+//! [spinup]             # Kane, Ryan & Banerjee (1987)
+//! omega_s = 6.0        # rad/s
+//! t_s = 15.0           # s
+//! t_end = 20.0         # s
+//! ```
+
+use crate::beam::{FlexBeamBuilder, Model};
+use crate::error::{finite, non_negative, positive};
+use crate::integrate::Integrator;
+use crate::motion::SpinUpProfile;
+use crate::BeamError;
+use serde::Deserialize;
+use toml::Spanned;
+
+/// A beam's physical parameters as read from a scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SceneBeam {
+    /// Length \[m\].
+    pub length: f64,
+    /// Mass per length \[kg/m\].
+    pub rho_a: f64,
+    /// In-plane bending stiffness \[N m^2\].
+    pub ei: f64,
+    /// Out-of-plane bending stiffness \[N m^2\].
+    pub ei_out: f64,
+    /// Tip mass \[kg\].
+    pub tip_mass: f64,
+    /// Hub radius (clamp offset) \[m\].
+    pub hub_radius: f64,
+}
+
+/// The spin-up manoeuvre of a scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SceneSpinup {
+    /// Final spin rate `Omega_s` \[rad/s\].
+    pub omega_s: f64,
+    /// Spin-up time `T_s` \[s\].
+    pub t_s: f64,
+    /// End of the simulation \[s\].
+    pub t_end: f64,
+}
+
+/// A validated scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scene {
+    /// The beam.
+    pub beam: SceneBeam,
+    /// The manoeuvre.
+    pub spinup: SceneSpinup,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBeam {
+    length: Spanned<f64>,
+    rho_a: Spanned<f64>,
+    ei: Spanned<f64>,
+    ei_out: Option<Spanned<f64>>,
+    #[serde(default)]
+    tip_mass: Option<Spanned<f64>>,
+    #[serde(default)]
+    hub_radius: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSpinup {
+    omega_s: Spanned<f64>,
+    t_s: Spanned<f64>,
+    t_end: Spanned<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScene {
+    beam: RawBeam,
+    spinup: RawSpinup,
+}
+
+/// 1-based (line, column) of a byte offset.
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    (line, col)
+}
+
+/// The dotted key (`table.key`) written on the line holding `offset`, if any.
+fn key_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
+    let line = &text[start..end];
+    let table = text[..start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('[') && l.ends_with(']'))
+        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+    let key = line
+        .split_once('=')
+        .map(|(k, _)| k.trim().to_string())
+        .filter(|k| !k.is_empty() && !k.starts_with('['));
+    match (table, key) {
+        (Some(t), Some(k)) => Some(format!("{t}.{k}")),
+        (None, Some(k)) => Some(k),
+        (Some(t), None) => Some(t),
+        (None, None) => None,
+    }
+}
+
+fn parse_error(text: &str, e: &toml::de::Error) -> BeamError {
+    let message = e.message().to_string();
+    let offset = e.span().map_or(0, |s| s.start);
+    let (line, column) = if e.span().is_some() { line_col(text, offset) } else { (0, 0) };
+    // serde names the field in backticks for missing/unknown fields.
+    let named = message.split('`').nth(1).map(str::to_string);
+    let field = if message.contains("missing field") || message.contains("unknown field") {
+        let table = key_at(text, offset).map(|k| k.split('.').next().unwrap_or("").to_string());
+        named.map(|f| match table {
+            Some(t) if !t.is_empty() && t != f => format!("{t}.{f}"),
+            _ => f,
+        })
+    } else if e.span().is_some() {
+        key_at(text, offset)
+    } else {
+        None
+    };
+    BeamError::Scene { line, column, field, message }
+}
+
+fn checked(
+    text: &str,
+    field: &'static str,
+    value: &Spanned<f64>,
+    check: fn(&'static str, f64) -> Result<f64, BeamError>,
+) -> Result<f64, BeamError> {
+    let v = *value.get_ref();
+    check(field, v).map_err(|e| {
+        let (line, column) = line_col(text, value.span().start);
+        BeamError::Scene { line, column, field: Some(field.to_string()), message: e.to_string() }
+    })
+}
+
+impl Scene {
+    /// Parses and validates a scene.
+    ///
+    /// # Errors
+    /// [`BeamError::Scene`] with the line, column and field of malformed
+    /// TOML, a missing or unknown field, a wrong type, or an invalid value
+    /// (non-finite or non-positive length, density, stiffness, times;
+    /// negative tip mass or hub radius).
+    pub fn from_toml_str(text: &str) -> Result<Self, BeamError> {
+        let raw: RawScene = toml::from_str(text).map_err(|e| parse_error(text, &e))?;
+        let b = &raw.beam;
+        let ei = checked(text, "beam.ei", &b.ei, positive)?;
+        let beam = SceneBeam {
+            length: checked(text, "beam.length", &b.length, positive)?,
+            rho_a: checked(text, "beam.rho_a", &b.rho_a, positive)?,
+            ei,
+            ei_out: match &b.ei_out {
+                Some(v) => checked(text, "beam.ei_out", v, positive)?,
+                None => ei,
+            },
+            tip_mass: match &b.tip_mass {
+                Some(v) => checked(text, "beam.tip_mass", v, non_negative)?,
+                None => 0.0,
+            },
+            hub_radius: match &b.hub_radius {
+                Some(v) => checked(text, "beam.hub_radius", v, non_negative)?,
+                None => 0.0,
+            },
+        };
+        let s = &raw.spinup;
+        let spinup = SceneSpinup {
+            omega_s: checked(text, "spinup.omega_s", &s.omega_s, finite)?,
+            t_s: checked(text, "spinup.t_s", &s.t_s, positive)?,
+            t_end: checked(text, "spinup.t_end", &s.t_end, non_negative)?,
+        };
+        Ok(Self { beam, spinup })
+    }
+
+    /// Reads and parses a scene file.
+    ///
+    /// # Errors
+    /// [`BeamError::Io`] if the file cannot be read, else as [`Scene::from_toml_str`].
+    pub fn from_path(path: impl AsRef<std::path::Path>) -> Result<Self, BeamError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| BeamError::Io { path: path.display().to_string(), message: e.to_string() })?;
+        Self::from_toml_str(&text)
+    }
+
+    /// A builder for the scene's beam.
+    pub fn beam_builder(&self) -> FlexBeamBuilder {
+        let b = &self.beam;
+        FlexBeamBuilder::new(b.length, b.rho_a, b.ei)
+            .ei_out(b.ei_out)
+            .tip_mass(b.tip_mass)
+            .hub_radius(b.hub_radius)
+    }
+
+    /// The scene's spin-up profile.
+    #[must_use]
+    pub fn profile(&self) -> SpinUpProfile {
+        SpinUpProfile { omega_s: self.spinup.omega_s, t_s: self.spinup.t_s }
+    }
+}
+
+/// One output row of [`spinup`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpinupRow {
+    /// Time \[s\].
+    pub t: f64,
+    /// Tip deflection in the rotating frame, in the direction of rotation \[m\].
+    pub tip_inplane: f64,
+    /// Axial tip displacement (foreshortening), positive outward \[m\].
+    pub tip_axial: f64,
+}
+
+/// Interval between output rows of [`spinup`] \[s\].
+pub const SPINUP_OUTPUT_INTERVAL: f64 = 0.01;
+
+/// Simulates the scene's spin-up with `model`, `modes` static modes per
+/// plane and the implicit midpoint rule, returning one row per 0.01 s
+/// from `t = 0` to `t_end` (the scene's `omega_s` is used; set
+/// `scene.spinup.omega_s` to override it). The step is `dt` if it
+/// divides 0.01 s, else the largest `0.01 / k <= dt`
+/// (`dt >= 0.01` gives 0.01).
+///
+/// # Errors
+/// [`BeamError::InvalidParameter`] for a non-finite or non-positive `dt`
+/// or a negative `t_end`; [`BeamError::InvalidCount`] for `modes = 0`;
+/// step errors (a Linear run long enough to overflow `f64`).
+pub fn spinup(
+    scene: &Scene,
+    model: Model,
+    dt: f64,
+    t_end: f64,
+    modes: usize,
+) -> Result<Vec<SpinupRow>, BeamError> {
+    positive("dt", dt)?;
+    non_negative("t_end", t_end)?;
+    let mut beam =
+        scene.beam_builder().modes(modes).model(model).integrator(Integrator::ImplicitMidpoint).build()?;
+    let profile = scene.profile();
+    let sub = ((SPINUP_OUTPUT_INTERVAL / dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    let h = SPINUP_OUTPUT_INTERVAL / sub as f64;
+    let rows = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() as usize + 1;
+    let mut out = Vec::with_capacity(rows);
+    for r in 0..rows {
+        if r > 0 {
+            for s in 0..sub {
+                // Re-anchor the clock to avoid drift from summing h.
+                beam.state.time = (r - 1) as f64 * SPINUP_OUTPUT_INTERVAL + s as f64 * h;
+                beam.step_with(h, |t| profile.motion(t))?;
+            }
+        }
+        let [axial, inplane, _] = beam.tip_deflection();
+        out.push(SpinupRow { t: r as f64 * SPINUP_OUTPUT_INTERVAL, tip_inplane: inplane, tip_axial: axial });
+    }
+    Ok(out)
+}

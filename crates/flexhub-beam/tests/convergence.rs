@@ -1,0 +1,108 @@
+//! Invariant: the Stiffened discrete model is a Rayleigh-Ritz
+//! approximation of the seed problem (eqs. 8-9), so its frequencies lie
+//! above the exact ones of `flexhub-exact` and converge to them as the
+//! number of modes `n` grows, at the algebraic rate documented in the
+//! README note (about `n^-5` for `eta <= 10`, pre-asymptotic `n^-1.3..-3.3`
+//! at `eta = 50` for `n <= 16`), in both planes, for both bases; and the
+//! rotating basis reproduces the exact frequencies at its design `eta`.
+
+#![allow(clippy::needless_range_loop)] // index loops mirror the modal equations
+
+use flexhub_beam::{modal_eigen, Basis, ModalRequest, Model, Plane};
+use flexhub_exact::{frequencies, Problem};
+
+struct Errs<'a>(&'a [f64]);
+impl std::fmt::LowerExp for Errs<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for e in self.0 {
+            write!(f, " {e:.2e}")?;
+        }
+        Ok(())
+    }
+}
+
+/// Relative error of the discrete first frequency.
+fn error(basis: Basis, n: usize, plane: Plane, eta: f64, alpha: f64, mu: f64, exact: f64) -> f64 {
+    let mut r = ModalRequest::new(plane, eta);
+    r.model = Model::Stiffened;
+    r.basis = basis;
+    r.n = n;
+    r.alpha = alpha;
+    r.mu = mu;
+    r.modes = 1;
+    let e = modal_eigen(&r).expect("modal analysis");
+    assert_eq!(e[0].sigma, 0.0, "stiffened model must be stable (seed eq. 18)");
+    (e[0].omega - exact) / exact
+}
+
+/// Quadrature and eigen-solver round-off on a relative frequency error,
+/// amplified in-plane by `omega_out^2 / omega_in^2`: the Ritz upper bound
+/// may be violated by this much.
+const ROUND_OFF: f64 = 1e-10;
+
+#[test]
+fn stiffened_frequencies_converge_to_exact_in_both_bases_and_planes() {
+    let cases = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (0.5, 0.5)];
+    for &(alpha, mu) in &cases {
+        for &eta in &[0.0, 1.0, 5.0, 10.0, 50.0] {
+            for plane in [Plane::OutOfPlane, Plane::InPlane] {
+                let exact = frequencies(&Problem::new(plane, eta, alpha, mu).unwrap(), 1).unwrap().omega[0];
+                let amplify = if plane == Plane::InPlane { 1.0 + eta * eta / (exact * exact) } else { 1.0 };
+                for basis in [Basis::Static, Basis::Rotating { design_eta: 10.0 }] {
+                    let ns = [2usize, 4, 8, 16];
+                    let errs: Vec<f64> =
+                        ns.iter().map(|&n| error(basis, n, plane, eta, alpha, mu, exact)).collect();
+                    println!("alpha {alpha} mu {mu} eta {eta:>4} {plane:?} {basis:?}: {:.2e}", Errs(&errs));
+                    let floor = ROUND_OFF * amplify;
+                    for (k, e) in errs.iter().enumerate() {
+                        assert!(*e > -floor, "below the Ritz bound: n = {}, err = {e:e}", ns[k]);
+                    }
+                    // Converged cases (eta = 0 static, eta = design rotating) sit at round-off.
+                    let resolved = errs[1] > 1e3 * floor;
+                    if !resolved {
+                        assert!(errs.iter().all(|e| e.abs() < 1e3 * floor), "{:e}", Errs(&errs));
+                        continue;
+                    }
+                    // Documented rate: doubling n gains at least 2^3 for eta <= 10 and
+                    // 2^1 at eta = 50 (measured: 2^3.4..2^5 and 2^1.3..2^3.3).
+                    let gain = if eta <= 10.0 { 8.0 } else { 2.0 };
+                    for w in 1..errs.len() - 1 {
+                        if errs[w + 1] > 1e3 * floor {
+                            assert!(
+                                errs[w] / errs[w + 1] > gain,
+                                "rate too low between n = {} and {}: {:e}",
+                                ns[w],
+                                ns[w + 1],
+                                Errs(&errs)
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn rotating_basis_reproduces_exact_at_its_design_eta() {
+    for &(alpha, mu) in &[(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (2.0, 0.3)] {
+        for &eta in &[1.0, 5.0, 10.0, 50.0] {
+            let mut r = ModalRequest::new(Plane::OutOfPlane, eta);
+            r.basis = Basis::Rotating { design_eta: eta };
+            r.n = 4;
+            r.alpha = alpha;
+            r.mu = mu;
+            for plane in [Plane::OutOfPlane, Plane::InPlane] {
+                r.plane = plane;
+                let exact = frequencies(&Problem::new(plane, eta, alpha, mu).unwrap(), 4).unwrap();
+                let got = modal_eigen(&r).unwrap();
+                for k in 0..4 {
+                    let amplify =
+                        if plane == Plane::InPlane { exact.s[k] / exact.omega[k].powi(2) } else { 1.0 };
+                    let rel = (got[k].omega - exact.omega[k]).abs() / exact.omega[k];
+                    assert!(rel < ROUND_OFF * amplify, "mode {} eta {eta} {plane:?}: {rel:e}", k + 1);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,63 @@
+//! `flexhub modal` and `flexhub spinup`.
+
+use crate::cli::{sig15, CliError, ModalArgs, SpinupArgs};
+use flexhub_beam::{modal_eigen, spinup as run_spinup, Basis, ModalRequest, Scene};
+use std::io::Write;
+
+pub fn modal(args: &ModalArgs, out: &mut impl Write) -> Result<(), CliError> {
+    let basis = match args.basis.as_str() {
+        "static" => {
+            if args.design_eta.is_some() {
+                return Err(CliError::Argument {
+                    name: "design-eta",
+                    reason: "only meaningful with --basis rotating".into(),
+                });
+            }
+            Basis::Static
+        }
+        "rotating" => Basis::Rotating { design_eta: args.design_eta.unwrap_or(args.eta) },
+        other => {
+            return Err(CliError::Argument {
+                name: "basis",
+                reason: format!("unknown basis `{other}` (expected `static` or `rotating`)"),
+            })
+        }
+    };
+    let mut req = ModalRequest::new(args.model_args.plane, args.eta);
+    req.model = args.model;
+    req.basis = basis;
+    req.n = args.n;
+    req.alpha = args.model_args.alpha;
+    req.mu = args.model_args.mu;
+    req.modes = args.modes.unwrap_or(args.n);
+    let eig = modal_eigen(&req)?;
+    let mut csv = csv::Writer::from_writer(out);
+    csv.write_record(["mode", "omega", "sigma"])?;
+    for (k, e) in eig.iter().enumerate() {
+        csv.write_record([(k + 1).to_string(), sig15(e.omega), sig15(e.sigma)])?;
+    }
+    csv.flush()?;
+    Ok(())
+}
+
+pub fn spinup(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
+    let mut scene = Scene::from_path(&args.scene)?;
+    if let Some(w) = args.omega_s {
+        if !w.is_finite() || w < 0.0 {
+            return Err(CliError::Argument {
+                name: "omega-s",
+                reason: format!("must be finite and >= 0, got {w}"),
+            });
+        }
+        scene.spinup.omega_s = w;
+    }
+    let t_end = args.t_end.unwrap_or(scene.spinup.t_end);
+    let rows = run_spinup(&scene, args.model, args.dt, t_end, args.modes)?;
+    let mut csv = csv::Writer::from_writer(out);
+    csv.write_record(["t", "tip_inplane", "tip_axial"])?;
+    for r in &rows {
+        csv.write_record([format!("{:.2}", r.t), sig15(r.tip_inplane), sig15(r.tip_axial)])?;
+    }
+    csv.flush()?;
+    Ok(())
+}
