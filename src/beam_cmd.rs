@@ -52,11 +52,21 @@ pub fn spinup(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         scene.spinup.omega_s = w;
     }
     let t_end = args.t_end.unwrap_or(scene.spinup.t_end);
-    let rows = run_spinup(&scene, args.model, args.dt, t_end, args.modes)?;
+    let rows: Vec<(f64, f64, f64)> = match args.model.as_str() {
+        "mujoco-chain" => crate::chain_cmd::mujoco_spinup(&scene, args.links, args.dt, t_end)?,
+        other => {
+            let model = crate::cli::parse_model(other)
+                .map_err(|reason| CliError::Argument { name: "model", reason })?;
+            run_spinup(&scene, model, args.dt, t_end, args.modes)?
+                .iter()
+                .map(|r| (r.t, r.tip_inplane, r.tip_axial))
+                .collect()
+        }
+    };
     let mut csv = csv::Writer::from_writer(out);
     csv.write_record(["t", "tip_inplane", "tip_axial"])?;
     for r in &rows {
-        csv.write_record([format!("{:.2}", r.t), sig15(r.tip_inplane), sig15(r.tip_axial)])?;
+        csv.write_record([format!("{:.2}", r.0), sig15(r.1), sig15(r.2)])?;
     }
     csv.flush()?;
     Ok(())

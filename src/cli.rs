@@ -27,8 +27,33 @@ pub enum Command {
     Modal(ModalArgs),
     /// Spin-up of a scene (CSV `t,tip_inplane,tip_axial`, seconds and metres).
     Spinup(SpinupArgs),
+    /// Frequencies of a rigid-link chain in an engine at constant spin (CSV `mode,omega`).
+    Chain(ChainArgs),
     /// Regenerate the comparisons report (README.md, CSV, SVG).
     Report(ReportArgs),
+}
+
+/// `flexhub chain`.
+#[derive(Debug, Args)]
+pub struct ChainArgs {
+    /// Engine: `mujoco` (MuJoCo 2.2.2).
+    #[arg(long)]
+    pub engine: String,
+    /// Number of links N.
+    #[arg(long)]
+    pub links: usize,
+    #[command(flatten)]
+    pub model_args: ModelArgs,
+    /// Rotation parameter eta.
+    #[arg(long, allow_negative_numbers = true)]
+    pub eta: f64,
+    /// Number of modes.
+    #[arg(long, default_value_t = 3)]
+    pub modes: usize,
+    /// `linearise` (eigenvalues of mjd_transitionFD about steady spin) or `fit`
+    /// (spectrum of a simulated free vibration, 80 time units, Hann window, refined peak).
+    #[arg(long, default_value = "linearise")]
+    pub method: String,
 }
 
 /// `flexhub modal`.
@@ -59,9 +84,12 @@ pub struct ModalArgs {
 /// `flexhub spinup`.
 #[derive(Debug, Args)]
 pub struct SpinupArgs {
-    /// `linear` or `stiffened` (modal beam).
-    #[arg(long, value_parser = parse_model)]
-    pub model: flexhub_beam::Model,
+    /// `linear` or `stiffened` (modal beam), or `mujoco-chain` (MuJoCo 2.2 link chain, --links).
+    #[arg(long)]
+    pub model: String,
+    /// Links of a chain model.
+    #[arg(long, default_value_t = 32)]
+    pub links: usize,
     /// Scene file (TOML).
     #[arg(long, default_value = "models/kane.toml")]
     pub scene: std::path::PathBuf,
@@ -79,7 +107,7 @@ pub struct SpinupArgs {
     pub modes: usize,
 }
 
-fn parse_model(text: &str) -> Result<flexhub_beam::Model, String> {
+pub fn parse_model(text: &str) -> Result<flexhub_beam::Model, String> {
     text.parse().map_err(|_| format!("unknown model `{text}` (expected `linear` or `stiffened`)"))
 }
 
@@ -109,6 +137,9 @@ pub enum CliError {
     /// The beam model rejected its input or failed.
     #[error(transparent)]
     Beam(#[from] flexhub_beam::BeamError),
+    /// MuJoCo rejected its input or failed.
+    #[error(transparent)]
+    Mujoco(#[from] flexhub_mujoco::MujocoError),
     /// The report failed.
     #[error(transparent)]
     Report(#[from] flexhub_comparisons::ReportError),

@@ -4,6 +4,7 @@
 //! stderr and exit code 2 (usage errors from `clap` also exit with 2).
 
 mod beam_cmd;
+mod chain_cmd;
 mod cli;
 mod exact_cmd;
 
@@ -20,6 +21,7 @@ fn main() -> ExitCode {
         cli::Command::Shape(a) => exact_cmd::shape(&a, &mut out),
         cli::Command::Modal(a) => beam_cmd::modal(&a, &mut out),
         cli::Command::Spinup(a) => beam_cmd::spinup(&a, &mut out),
+        cli::Command::Chain(a) => chain_cmd::chain(&a, &mut out),
         cli::Command::Report(a) => {
             let mut options = flexhub_comparisons::ReportOptions::new(&a.out, a.quick);
             options.progress = !a.no_progress;

@@ -1,0 +1,89 @@
+//! The crate's one error type.
+
+use crate::engine::Warning;
+
+/// Everything that can go wrong between a chain description and a number.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MujocoError {
+    /// A user-supplied parameter is out of its domain.
+    #[error("invalid parameter {name} = {value}: {reason}")]
+    InvalidParameter {
+        /// Parameter name as in the public API.
+        name: &'static str,
+        /// The offending value (integers converted to `f64`).
+        value: f64,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// More links than MuJoCo 2.2.2's MJCF parser can nest.
+    #[error("{links} links exceed MuJoCo 2.2.2's MJCF body-nesting limit ({max} links per chain)")]
+    TooManyLinks {
+        /// Requested number of links.
+        links: usize,
+        /// Largest chain this crate generates for 2.2.2.
+        max: usize,
+    },
+    /// MuJoCo refused the model; `message` is MuJoCo's own error buffer.
+    #[error("MuJoCo could not load the model: {message}")]
+    Load {
+        /// Text of MuJoCo's error buffer.
+        message: String,
+    },
+    /// A name looked up in the model does not exist.
+    #[error("no {kind} named {name:?} in the model")]
+    UnknownName {
+        /// Object kind ("body", "joint", "site").
+        kind: &'static str,
+        /// The name looked up.
+        name: String,
+    },
+    /// MuJoCo raised a warning during a step. For the `Bad*` warnings MuJoCo
+    /// has already *reset* the state; the run is void and no number from
+    /// it is reported.
+    #[error(
+        "MuJoCo warning {warning:?} at step {step} (t = {time}); the simulation state is not trustworthy"
+    )]
+    Unstable {
+        /// Which of MuJoCo's warning counters increased.
+        warning: Warning,
+        /// Index of the step (counted by this crate's [`crate::engine::Data`]) that raised it.
+        step: u64,
+        /// Simulation time when it was detected \[s\].
+        time: f64,
+    },
+    /// The discrete transition matrix has an eigenvalue outside the unit
+    /// circle: the chosen integrator and time step amplify some mode.
+    #[error("linearised step map is unstable: spectral radius {spectral_radius} > 1 (dt = {dt})")]
+    UnstableStepMap {
+        /// Largest eigenvalue modulus of the chain block of `A`.
+        spectral_radius: f64,
+        /// Time step \[s\].
+        dt: f64,
+    },
+    /// Fewer oscillatory modes were found than requested.
+    #[error("found only {found} of {wanted} requested modes ({method})")]
+    MissingModes {
+        /// Modes found.
+        found: usize,
+        /// Modes requested.
+        wanted: usize,
+        /// Which method ran out.
+        method: &'static str,
+    },
+    /// Reading a model file failed.
+    #[error("cannot read {path}: {source}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The OS error.
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+impl MujocoError {
+    pub(crate) fn invalid(name: &'static str, value: f64, reason: &'static str) -> Self {
+        Self::InvalidParameter { name, value, reason }
+    }
+}

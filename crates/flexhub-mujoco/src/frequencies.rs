@@ -1,0 +1,295 @@
+//! Natural frequencies of a chain at constant spin, two independent ways.
+//!
+//! Both measure the *discrete* step map `x_n -> x_{n+1}` of MuJoCo's
+//! integrator, whose oscillatory eigenvalues are `exp(+- i theta)` with
+//! `theta` the phase advance per step, and convert `theta` to an angular
+//! frequency with the integrator's own dispersion relation:
+//!
+//! * semi-implicit Euler (`v' = v + dt a(q, v)`, `q' = q + dt v'`) applied to
+//!   `M q'' + K q = 0` has the map `[[1 - dt^2 w^2, dt], [-dt w^2, 1]]` per
+//!   mode, so `cos theta = 1 - w^2 dt^2 / 2`, i.e. exactly
+//!   `w = (2 / dt) sin(theta / 2)`. The linearised chain about steady spin
+//!   has this form: its gyroscopic matrix vanishes because every
+//!   `d r / d q_i` of the straight chain is parallel (all lateral), so
+//!   `d r/d q_i x d r/d q_j = 0`. The time-step error is removed, not just
+//!   made small (checked in `tests/linearise_vs_fit.rs`).
+//! * RK4 and implicit: `w = theta / dt`, with the integrators' own
+//!   `O(dt^4)` resp. `O(dt)` phase errors left in.
+//!
+//! [`Method::Linearise`]: `mjd_transitionFD` (centred, `eps = 1e-6`) at the
+//! steady-spin state gives `A`; the hub's two rows and columns are dropped
+//! (the hub's motion is prescribed), and the eigenvalues of the remaining
+//! `2N x 2N` block are computed with nalgebra. An eigenvalue of modulus
+//! above `1 + 1e-6` is an unstable map and an error.
+//!
+//! [`Method::Fit`]: free vibration. From steady spin, an impulse on the last
+//! link (tip deflection amplitude about `1e-5 l`, far in the linear range)
+//! starts a free vibration that runs for `duration` nondimensional time
+//! units; the linearised tip deflection `sum_k q_k (l - x_k)` is recorded
+//! every step, Hann-windowed and its spectrum (zero-padded FFT, rustfft)
+//! scanned for peaks, each refined by golden-section maximisation of the
+//! windowed DTFT. Bin width `2 pi / T` (`0.079` for the default `T = 80`);
+//! after refinement the error is set by leakage from other peaks, which a
+//! Hann window keeps below `~1e-6` relative for the modes requested here.
+
+use std::f64::consts::PI;
+
+use nalgebra::DMatrix;
+use rustfft::{num_complex::Complex, FftPlanner};
+
+use crate::drive::{HubDrive, SpinProfile};
+use crate::engine::{Data, Integrator, Model, ObjKind};
+use crate::{ChainSpec, MujocoError};
+
+/// How to get frequencies out of MuJoCo.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Method {
+    /// Eigenvalues of the finite-difference transition matrix.
+    Linearise,
+    /// Spectrum of a simulated free vibration lasting `duration`
+    /// nondimensional time units.
+    Fit {
+        /// Record length in units of `sqrt(rhoA l^4 / EI)`.
+        duration: f64,
+    },
+}
+
+impl Method {
+    /// Free-vibration fit with the default record length (80).
+    pub const FIT: Method = Method::Fit { duration: 80.0 };
+}
+
+/// Centred finite-difference step for `mjd_transitionFD`.
+const FD_EPS: f64 = 1e-6;
+/// Allowed excess of the spectral radius over 1 (finite-difference noise).
+const RADIUS_TOL: f64 = 1e-6;
+
+/// The lowest `modes` natural frequencies of `spec` spinning at the
+/// nondimensional rate `eta`, nondimensional (units of
+/// `sqrt(EI / (rhoA l^4))`), ascending.
+///
+/// # Errors
+/// Invalid `eta`/`modes`, load errors, [`MujocoError::Unstable`] /
+/// [`MujocoError::UnstableStepMap`] when the time step is too large,
+/// [`MujocoError::MissingModes`] when fewer modes are found.
+pub fn chain_frequencies(
+    spec: &ChainSpec,
+    eta: f64,
+    modes: usize,
+    method: Method,
+) -> Result<Vec<f64>, MujocoError> {
+    if !(eta.is_finite() && eta >= 0.0) {
+        return Err(MujocoError::invalid("eta", eta, "must be finite and >= 0"));
+    }
+    if modes == 0 || modes > spec.links {
+        return Err(MujocoError::invalid("modes", modes as f64, "must be in 1..=links"));
+    }
+    let scale = spec.time_scale();
+    let omega = eta / scale;
+    let model = Model::from_xml_str(&spec.to_mjcf()?)?;
+    let theta = match method {
+        Method::Linearise => step_phases_linearised(&model, spec, omega)?,
+        Method::Fit { duration } => {
+            if !(duration.is_finite() && duration > 0.0) {
+                return Err(MujocoError::invalid("duration", duration, "must be finite and > 0"));
+            }
+            step_phases_fitted(&model, spec, omega, duration * scale, modes)?
+        }
+    };
+    let dt = model.timestep();
+    let name = match method {
+        Method::Linearise => "linearise",
+        Method::Fit { .. } => "fit",
+    };
+    if theta.len() < modes {
+        return Err(MujocoError::MissingModes { found: theta.len(), wanted: modes, method: name });
+    }
+    Ok(theta.iter().take(modes).map(|&th| phase_to_omega(th, dt, spec.integrator) * scale).collect())
+}
+
+/// Angular frequency \[rad/s\] from the phase advance per step `theta`.
+pub fn phase_to_omega(theta: f64, dt: f64, integrator: Integrator) -> f64 {
+    match integrator {
+        Integrator::Euler => 2.0 * (theta / 2.0).sin() / dt,
+        Integrator::Rk4 | Integrator::Implicit => theta / dt,
+    }
+}
+
+fn steady_state<'m>(
+    model: &'m Model,
+    spec: &ChainSpec,
+    omega: f64,
+) -> Result<(Data<'m>, HubDrive), MujocoError> {
+    let mut data = Data::new(model);
+    let drive = HubDrive::new(model, spec, SpinProfile::Constant { omega })?;
+    drive.place(&mut data);
+    data.forward()?;
+    Ok((data, drive))
+}
+
+/// Phase advances per step of the chain's oscillatory eigenvalues,
+/// ascending, from the transition matrix with the hub's rows removed.
+fn step_phases_linearised(model: &Model, spec: &ChainSpec, omega: f64) -> Result<Vec<f64>, MujocoError> {
+    let (mut data, drive) = steady_state(model, spec, omega)?;
+    let a = data.transition_matrix(FD_EPS, true)?;
+    let nv = model.nv();
+    let hub = drive.dof();
+    let keep: Vec<usize> = (0..2 * nv).filter(|&i| i != hub && i != nv + hub).collect();
+    let chain = DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
+    let eig = chain.complex_eigenvalues();
+    let radius = eig.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    if radius > 1.0 + RADIUS_TOL {
+        return Err(MujocoError::UnstableStepMap { spectral_radius: radius, dt: model.timestep() });
+    }
+    let mut theta: Vec<f64> = eig.iter().filter(|z| z.im > 0.0).map(|z| z.im.atan2(z.re)).collect();
+    theta.sort_by(f64::total_cmp);
+    Ok(theta)
+}
+
+/// Phase advances per step of the lowest `modes` spectral peaks of a
+/// simulated free vibration of `duration` \[s\].
+fn step_phases_fitted(
+    model: &Model,
+    spec: &ChainSpec,
+    omega: f64,
+    duration: f64,
+    modes: usize,
+) -> Result<Vec<f64>, MujocoError> {
+    let (mut data, mut drive) = steady_state(model, spec, omega)?;
+    let dt = model.timestep();
+    let n = (duration / dt).round() as usize;
+    let last = model.id(ObjKind::Body, &format!("link{}", spec.links - 1))?;
+    // Lever arm of joint k to the tip [m]; the signal is the linearised
+    // tip deflection relative to the hub.
+    let joints: Vec<(usize, f64)> = (0..spec.links)
+        .map(|k| {
+            let j = model.id(ObjKind::Joint, &format!("j{k}"))?;
+            Ok((model.joint_qpos(j), spec.length - k as f64 * spec.link_length()))
+        })
+        .collect::<Result<_, MujocoError>>()?;
+    // Impulse P on the last link for one step; P = 1e-5 rhoA l^2 / T
+    // (T the time scale) gives a tip amplitude of order 1e-5 l.
+    let p = 1e-5 * spec.rho_a * spec.length * spec.length / spec.time_scale();
+    let dir = match spec.plane {
+        flexhub_exact::Plane::InPlane => 1,    // world y (hub angle 0 at t = 0)
+        flexhub_exact::Plane::OutOfPlane => 2, // world z
+    };
+    data.xfrc_applied_mut()[6 * last + dir] = p / dt;
+    let mut signal = Vec::with_capacity(n);
+    for i in 0..n {
+        drive.step(&mut data)?;
+        if i == 0 {
+            data.xfrc_applied_mut()[6 * last + dir] = 0.0;
+        }
+        let q = data.qpos();
+        signal.push(joints.iter().map(|&(a, lever)| q[a] * lever).sum::<f64>());
+    }
+    Ok(spectral_peaks(&signal, modes))
+}
+
+/// The lowest `count` spectral peaks of `x` (sampled once per step), as
+/// phase advances per sample in `(0, pi)`.
+fn spectral_peaks(x: &[f64], count: usize) -> Vec<f64> {
+    let n = x.len();
+    if n < 16 {
+        return Vec::new();
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let w: Vec<f64> = x
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| (v - mean) * (0.5 - 0.5 * (2.0 * PI * i as f64 / (n - 1) as f64).cos()))
+        .collect();
+    let pad = 4;
+    let len = (n * pad).next_power_of_two();
+    let mut buf: Vec<Complex<f64>> = w.iter().map(|&v| Complex::new(v, 0.0)).collect();
+    buf.resize(len, Complex::new(0.0, 0.0));
+    FftPlanner::new().plan_fft_forward(len).process(&mut buf);
+    let mag: Vec<f64> = buf[..len / 2].iter().map(|z| z.norm()).collect();
+    let peak = mag.iter().copied().fold(0.0, f64::max);
+    // A Hann main lobe is +-2 bins of the unpadded record wide and its
+    // sidelobes fall monotonically, so a true peak is the maximum over
+    // +-4 unpadded bins; sidelobes never are.
+    let half = 4 * len / n + 1;
+    let bin = 2.0 * PI / len as f64;
+    let mut out = Vec::new();
+    for k in 1..mag.len().saturating_sub(1) {
+        if mag[k] < 1e-6 * peak {
+            continue;
+        }
+        let lo = k.saturating_sub(half);
+        let hi = (k + half).min(mag.len() - 1);
+        if (lo..=hi).all(|j| j == k || mag[j] < mag[k]) {
+            out.push(refine(&w, (k as f64 - 1.0) * bin, (k as f64 + 1.0) * bin));
+            if out.len() == count {
+                break;
+            }
+        }
+    }
+    out
+}
+
+/// `|sum_i w_i exp(-i theta i)|`, the windowed DTFT magnitude.
+fn dtft(w: &[f64], theta: f64) -> f64 {
+    let (s, c) = theta.sin_cos();
+    let rot = Complex::new(c, -s);
+    let mut z = Complex::new(1.0, 0.0);
+    let mut acc = Complex::new(0.0, 0.0);
+    for (i, &v) in w.iter().enumerate() {
+        acc += z * v;
+        z *= rot;
+        if i % 1024 == 1023 {
+            // Re-anchor the phasor to stop round-off drift.
+            let (s, c) = (theta * (i + 1) as f64).sin_cos();
+            z = Complex::new(c, -s);
+        }
+    }
+    acc.norm()
+}
+
+/// Golden-section maximisation of the DTFT on `[a, b]`.
+fn refine(w: &[f64], mut a: f64, mut b: f64) -> f64 {
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let mut c = b - g * (b - a);
+    let mut d = a + g * (b - a);
+    let (mut fc, mut fd) = (dtft(w, c), dtft(w, d));
+    for _ in 0..60 {
+        if fc > fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - g * (b - a);
+            fc = dtft(w, c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + g * (b - a);
+            fd = dtft(w, d);
+        }
+    }
+    (a + b) / 2.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn peaks_of_two_tones() {
+        let (t1, t2) = (0.0123, 0.0789);
+        let x: Vec<f64> =
+            (0..20000).map(|i| (t1 * i as f64).sin() + 0.05 * (t2 * i as f64 + 0.3).cos()).collect();
+        let p = spectral_peaks(&x, 2);
+        assert_eq!(p.len(), 2);
+        assert!((p[0] / t1 - 1.0).abs() < 1e-5, "{p:?}");
+        assert!((p[1] / t2 - 1.0).abs() < 1e-5, "{p:?}");
+    }
+
+    #[test]
+    fn euler_dispersion_inverts() {
+        let (w, dt) = (3.0, 0.1);
+        let theta = (1.0 - w * w * dt * dt / 2.0f64).acos();
+        assert!((phase_to_omega(theta, dt, Integrator::Euler) - w).abs() < 1e-12);
+    }
+}

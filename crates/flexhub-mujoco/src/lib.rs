@@ -1,0 +1,20 @@
+//! # flexhub-mujoco
+//!
+//! The seed's rotating cantilever as a chain of rigid hinged links in
+//! MuJoCo 2.2.2: an MJCF generator ([`mjcf`]), a safe wrapper over the C
+//! API ([`engine`], the crate's only `unsafe`), hub driving ([`drive`]) and
+//! natural frequencies by linearisation or by a fitted free vibration
+//! ([`frequencies`]).
+#![deny(missing_docs)]
+
+pub mod engine;
+mod error;
+pub mod mjcf;
+
+pub use error::MujocoError;
+pub use mjcf::{ChainSpec, StiffnessScheme, MAX_LINKS};
+pub mod drive;
+pub mod frequencies;
+
+pub use drive::{run_profile, HubDrive, SpinProfile};
+pub use frequencies::{chain_frequencies, Method};
