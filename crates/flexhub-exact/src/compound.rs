@@ -85,21 +85,77 @@ pub(crate) fn step_count(rate: f64, rho_h: f64) -> usize {
     ((rate / rho_h).ceil() as usize).clamp(4, 1 << 22)
 }
 
+/// The arithmetic the compound system runs in: `f64`, or double-double
+/// ([`twofloat::TwoFloat`], about 106 bits) for the ill-conditioned corner
+/// of the range (see [`determinant_dd`]).
+pub trait Real:
+    Copy
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Div<Output = Self>
+    + std::ops::Neg<Output = Self>
+    + PartialOrd
+{
+    /// Unit roundoff of the type, for error estimates.
+    const EPS: f64;
+    /// Conversion from `f64` (exact).
+    fn of(x: f64) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// Nearest `f64`.
+    fn to_f64(self) -> f64;
+}
+
+impl Real for f64 {
+    const EPS: f64 = f64::EPSILON;
+    fn of(x: f64) -> Self {
+        x
+    }
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    fn to_f64(self) -> f64 {
+        self
+    }
+}
+
+impl Real for twofloat::TwoFloat {
+    // TwoFloat's documented accuracy is about 2^-104 per operation.
+    const EPS: f64 = 1.0e-31;
+    fn of(x: f64) -> Self {
+        twofloat::TwoFloat::from(x)
+    }
+    fn abs(self) -> Self {
+        twofloat::TwoFloat::abs(&self)
+    }
+    fn to_f64(self) -> f64 {
+        self.hi() + self.lo()
+    }
+}
+
+fn max_abs<R: Real>(v: &[R; 6]) -> f64 {
+    v.iter().fold(0.0_f64, |acc, x| acc.max(x.abs().to_f64()))
+}
+
 /// Advances the minors `m` (order 01, 02, 03, 12, 13, 23) from `x0` by `h`.
 ///
 /// Works on scaled Taylor coefficients `n_k = m_k h^k`, whose sum is the
 /// value at `x0 + h`; the recurrence reaches back two terms, kept in a
 /// ring of three. Returns `false` if the series failed to converge.
-fn step(m: &mut [f64; 6], s: f64, lc: &LocalCoefficients, h: f64) -> bool {
+fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
     let (c1, c2) = (lc.c1, lc.c2);
     // Coefficients pre-multiplied by the powers of h they meet.
-    let (a0, a1) = (c1[0], c1[1] * h);
-    let (b0, b1, b2) = (c2[0], c2[1] * h, c2[2] * h * h);
-    let mut ring = [*m, [0.0; 6], [0.0; 6]];
+    let (a0, a1) = (R::of(c1[0]), R::of(c1[1] * h));
+    let (b0, b1, b2) = (R::of(c2[0]), R::of(c2[1] * h), R::of(c2[2] * h * h));
+    let zero = [R::of(0.0); 6];
+    let mut ring = [*m, zero, zero];
     let mut total = *m;
-    let scale = m.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
+    let scale = max_abs(m);
     let mut quiet = 0;
-    for k in 0..MAX_TAYLOR {
+    // Terms below this fraction of the sum are negligible in R.
+    let negligible = (R::EPS * 1e-2).max(1e-36);
+    for k in 0..MAX_TAYLOR * 2 {
         let n = ring[k % 3];
         let p = ring[(k + 2) % 3]; // n_{k-1} (zero for k = 0)
         let q = ring[(k + 1) % 3]; // n_{k-2} (zero for k < 2)
@@ -107,26 +163,25 @@ fn step(m: &mut [f64; 6], s: f64, lc: &LocalCoefficients, h: f64) -> bool {
         let c1m12 = a0 * n[3] + a1 * p[3];
         let c2m02 = b0 * n[1] + b1 * p[1] + b2 * q[1];
         let c2m12 = b0 * n[3] + b1 * p[3] + b2 * q[3];
-        let f = h / (k as f64 + 1.0);
+        let f = R::of(h / (k as f64 + 1.0));
         let next = [
             f * n[1],
             f * (n[3] + n[2]),
             f * (n[4] + c1m01 + c2m02),
             f * n[4],
             f * (n[5] - s * n[0] + c2m12),
-            f * (-s * n[1] - c1m12),
+            f * (-(s * n[1]) - c1m12),
         ];
-        let mut big = 0.0_f64;
         for i in 0..6 {
-            total[i] += next[i];
-            big = big.max(next[i].abs());
+            total[i] = total[i] + next[i];
         }
+        let big = max_abs(&next);
         ring[(k + 1) % 3] = next;
-        let tot = total.iter().fold(scale, |acc, v| acc.max(v.abs()));
+        let tot = max_abs(&total).max(scale);
         if !tot.is_finite() {
             return false;
         }
-        if big <= 1e-18 * tot {
+        if big <= negligible * tot {
             quiet += 1;
             if quiet >= 3 {
                 *m = total;
@@ -148,36 +203,60 @@ fn step(m: &mut [f64; 6], s: f64, lc: &LocalCoefficients, h: f64) -> bool {
 /// range).
 #[must_use]
 pub fn determinant(problem: &Problem, s: f64) -> Option<DetValue> {
-    determinant_with(problem, s, RHO_H)
+    determinant_in(problem, s, RHO_H)
 }
 
 /// [`determinant`] with an explicit step target `rho h` (for convergence tests).
 #[must_use]
 pub fn determinant_with(problem: &Problem, s: f64, rho_h: f64) -> Option<DetValue> {
-    let rate = 2.0 * root_bound(problem, s);
+    determinant_in(problem, s, rho_h)
+}
+
+/// [`determinant`] in double-double arithmetic, with `s = w^2 + eta^2`
+/// formed in double-double from the in-plane frequency `w`.
+///
+/// Used where the free-end linear form cancels: with a heavy tip mass the
+/// terms `mu (1 + alpha) eta^2 m12` and `mu s m02` are each up to
+/// `1e8` times `D`, and the in-plane frequency `w^2 = s - eta^2` is a small
+/// difference of large numbers. Rounding the minors in `f64` then costs
+/// more digits than the problem's own sensitivity (the coefficients are
+/// still `f64`: that perturbs the beam itself by 1e-16 relative, which
+/// moves `s` by about `1e-16 s`, harmless against the 1e-10 target).
+#[must_use]
+pub fn determinant_dd(problem: &Problem, w: f64) -> Option<DetValue> {
+    use twofloat::TwoFloat;
+    let s = TwoFloat::from(w) * TwoFloat::from(w) + TwoFloat::from(problem.eta) * TwoFloat::from(problem.eta);
+    determinant_in(problem, s, RHO_H)
+}
+
+fn determinant_in<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<DetValue> {
+    let s64 = s.to_f64();
+    let rate = 2.0 * root_bound(problem, s64);
     let steps = step_count(rate, rho_h);
     let h = 1.0 / steps as f64;
-    let mut m = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    let mut m = [R::of(0.0); 6];
+    m[5] = R::of(1.0);
     for i in 0..steps {
         let x0 = i as f64 * h;
         let lc = LocalCoefficients::at(problem, x0);
         if !step(&mut m, s, &lc, h) {
             return None;
         }
-        let norm = m.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
+        let norm = max_abs(&m);
         if !(norm > 0.0 && norm.is_finite()) {
             return None;
         }
+        let inv = R::of(1.0) / R::of(norm);
         for v in &mut m {
-            *v /= norm;
+            *v = *v * inv;
         }
     }
-    let ct = problem.mu * (1.0 + problem.alpha) * problem.eta * problem.eta;
-    let ms = problem.mu * s;
-    let terms = [m[5], ct * m[3], -ms * m[1]];
-    let value = terms.iter().sum::<f64>();
-    let size = terms.iter().map(|t| t.abs()).sum::<f64>();
-    let error = 8.0 * steps as f64 * f64::EPSILON * size;
+    let ct = R::of(problem.mu * (1.0 + problem.alpha)) * R::of(problem.eta) * R::of(problem.eta);
+    let ms = R::of(problem.mu) * s;
+    let terms = [m[5], ct * m[3], -(ms * m[1])];
+    let value = (terms[0] + terms[1] + terms[2]).to_f64();
+    let size = terms.iter().map(|t| t.abs().to_f64()).sum::<f64>();
+    let error = 8.0 * steps as f64 * R::EPS * size;
     Some(DetValue { value, error })
 }
 

@@ -38,6 +38,11 @@ pub const SERIES_ETA_LIMIT: f64 = 25.0;
 /// bound is rigorous, and typically 10^2-10^3 above the real error).
 pub const SERIES_BOUND: f64 = 5e-11;
 
+/// Largest *estimated* relative frequency error accepted from the `f64`
+/// compound method before escalating to double-double (a tenth of the
+/// published 1e-10 target, since it is an estimate, not a bound).
+pub const COMPOUND_ESTIMATE: f64 = 1e-11;
+
 /// How a frequency was evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
@@ -45,6 +50,8 @@ pub enum Method {
     Series,
     /// The stepped compound-matrix expansion.
     Compound,
+    /// The stepped compound-matrix expansion in double-double arithmetic.
+    CompoundDd,
 }
 
 /// Frequencies of the first modes of one problem.
@@ -83,6 +90,7 @@ fn det(problem: &Problem, method: Method, w: f64) -> Option<DetValue> {
     match method {
         Method::Series => series::determinant(problem, s),
         Method::Compound => compound::determinant(problem, s),
+        Method::CompoundDd => compound::determinant_dd(problem, w),
     }
 }
 
@@ -161,27 +169,49 @@ fn polish_with(
     Ok((w, err_w / w))
 }
 
-/// Polishes one bracket: by the series when its bound certifies the
-/// root, else by the compound method, started in a tight bracket around
-/// the series' estimate when that one holds a sign change.
+/// Factor turning a relative error of `w = omega_in` into one of the
+/// frequency in the problem's plane: `w^2 / omega^2`.
+fn plane_factor(problem: &Problem, w: f64) -> f64 {
+    let s = w * w + problem.eta * problem.eta;
+    let omega = problem.omega_from_s(s);
+    w * w / (omega * omega)
+}
+
+/// Polishes one bracket; returns `(w, relative error of w, method)`.
+///
+/// By the series when its bound certifies the root; else by the compound
+/// method (started in a tight bracket around the series' estimate when
+/// that one holds a sign change); and when even that estimate exceeds
+/// [`COMPOUND_ESTIMATE`] in the problem's plane, by the compound method in
+/// double-double arithmetic.
 fn polish(problem: &Problem, bracket: (f64, f64), mode: usize) -> Result<(f64, f64, Method), ExactError> {
-    let mut bracket = bracket;
+    let tight_around = |w: f64, rel: f64, bracket: (f64, f64), method: Method| {
+        let half = (100.0 * rel).clamp(1e-13, 1e-3) * w;
+        let tight = ((w - half).max(bracket.0), (w + half).min(bracket.1));
+        let sl = det(problem, method, tight.0).map(|d| d.value.signum());
+        let sh = det(problem, method, tight.1).map(|d| d.value.signum());
+        if matches!((sl, sh), (Some(l), Some(h)) if l != h) {
+            tight
+        } else {
+            bracket
+        }
+    };
+    let mut start = bracket;
     if problem.eta <= SERIES_ETA_LIMIT {
         if let Ok((w, rel)) = polish_with(problem, Method::Series, bracket, mode) {
-            if rel <= SERIES_BOUND {
+            if rel * plane_factor(problem, w) <= SERIES_BOUND {
                 return Ok((w, rel, Method::Series));
             }
-            let half = (100.0 * rel).clamp(1e-12, 1e-3) * w;
-            let tight = ((w - half).max(bracket.0), (w + half).min(bracket.1));
-            let sl = det(problem, Method::Compound, tight.0).map(|d| d.value.signum());
-            let sh = det(problem, Method::Compound, tight.1).map(|d| d.value.signum());
-            if matches!((sl, sh), (Some(l), Some(h)) if l != h) {
-                bracket = tight;
-            }
+            start = tight_around(w, rel, bracket, Method::Compound);
         }
     }
-    let (w, rel) = polish_with(problem, Method::Compound, bracket, mode)?;
-    Ok((w, rel, Method::Compound))
+    let (w, rel) = polish_with(problem, Method::Compound, start, mode)?;
+    if rel * plane_factor(problem, w) <= COMPOUND_ESTIMATE {
+        return Ok((w, rel, Method::Compound));
+    }
+    let start = tight_around(w, rel, bracket, Method::CompoundDd);
+    let (w, rel) = polish_with(problem, Method::CompoundDd, start, mode)?;
+    Ok((w, rel, Method::CompoundDd))
 }
 
 /// The first `modes` natural frequencies of `problem`.
@@ -215,6 +245,7 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
                 method: match method {
                     Method::Series => "series",
                     Method::Compound => "compound",
+                    Method::CompoundDd => "compound, double-double",
                 },
             });
         }

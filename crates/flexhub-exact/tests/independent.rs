@@ -21,16 +21,15 @@
 //! Series -> Compound switch, chosen to keep this file under 60 s (the
 //! crate itself needs up to ~13 s for ten modes at eta = 1000 with
 //! alpha = 10, mu = 100; the reference needs < 0.3 s per point).
-//! Points where the crate returns `AccuracyLost` (see
-//! `crate_reports_accuracy_lost_at_large_eta_with_small_tip_mass`) are
-//! excluded from the agreement grid and pinned by their own test.
+//! Heavy tip masses at large eta, where the crate escalates to
+//! double-double in-plane, have their own test in both planes.
 
 // Index loops mirror the mode-by-mode formulas they check.
 #![allow(clippy::needless_range_loop)]
 
 mod support;
 
-use flexhub_exact::{frequencies, ExactError, Method, Plane, Problem};
+use flexhub_exact::{frequencies, Method, Plane, Problem};
 use support::{fem_adaptive, rel, ritz_adaptive, Beam};
 
 /// Agreement required by the issue.
@@ -144,23 +143,33 @@ fn global_ritz_confirms_the_crate_where_one_element_suffices() {
 }
 
 #[test]
-fn crate_reports_accuracy_lost_at_large_eta_with_small_tip_mass() {
-    // Measured: at eta = 1000, alpha = 0 the compound method's error
-    // estimate exceeds its 1e-10 limit for mu = 1 and mu = 100, and the
-    // crate returns a typed error rather than a wrong digit. This pins the
-    // current behaviour (a gap in the validated range, reported to the
-    // lead); when it is fixed, this test must be replaced by grid points
-    // in independent agreement.
-    for &mu in &[1.0, 100.0] {
-        let p = Problem::new(Plane::OutOfPlane, 1000.0, 0.0, mu).unwrap();
-        match frequencies(&p, 1) {
-            Err(ExactError::AccuracyLost { .. }) => {}
-            Ok(sp) => {
-                // Fixed: then it has to agree with the reference.
-                let r = fem_adaptive(&Beam::new(1000.0, 0.0, mu), Plane::OutOfPlane, 1, REF_TOL, P_MAX);
-                assert!(rel(r.solution.lambda[0].sqrt(), sp.omega[0]) <= AGREE);
+fn heavy_tip_mass_at_large_eta_agrees_in_both_planes() {
+    // These points once returned AccuracyLost in-plane: with a heavy tip
+    // mass the free-end linear form cancels (terms ~ mu eta^2 = 1e8 times
+    // D) and omega_in^2 = s - eta^2 is a small difference; the crate now
+    // escalates to double-double there. Both planes are solved by the
+    // crate separately and compared with the reference's own in-plane
+    // stiffness K - eta^2 M, whose assembly rounds at eps * eta^2 / omega_in^2
+    // <= 1e-12 relative here, far inside the 1e-8 agreement.
+    let points = [
+        (30.0, 0.0, 100.0),
+        (300.0, 0.0, 1.0),
+        (300.0, 0.0, 100.0),
+        (1000.0, 0.0, 0.1),
+        (1000.0, 0.0, 100.0),
+    ];
+    for &(eta, alpha, mu) in &points {
+        let beam = Beam::new(eta, alpha, mu);
+        for plane in [Plane::OutOfPlane, Plane::InPlane] {
+            let crate_omega = frequencies(&Problem::new(plane, eta, alpha, mu).unwrap(), 10)
+                .unwrap_or_else(|e| panic!("crate failed at {beam:?} {plane:?}: {e}"))
+                .omega;
+            let r = fem_adaptive(&beam, plane, 10, REF_TOL, P_MAX);
+            assert!(r.converged, "reference not converged at {beam:?} {plane:?}");
+            for k in 0..10 {
+                let d = rel(r.solution.lambda[k].sqrt(), crate_omega[k]);
+                assert!(d <= AGREE, "{beam:?} {plane:?} mode {}: {d:e}", k + 1);
             }
-            Err(e) => panic!("unexpected error kind: {e}"),
         }
     }
 }
