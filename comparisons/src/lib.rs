@@ -9,9 +9,15 @@
 //! input order). Timings go to files whose names start with `timing_`.
 #![deny(missing_docs)]
 
+mod common;
+mod extremes;
+pub mod family;
+mod frequencies;
 mod output;
 mod plot;
 mod seed_figures;
+mod speed;
+mod spinup;
 
 pub use output::{Report, ReportError};
 
@@ -44,5 +50,11 @@ impl ReportOptions {
 pub fn run(options: &ReportOptions) -> Result<(), ReportError> {
     let mut report = Report::create(&options.out, options.quick)?;
     seed_figures::write(&mut report, options)?;
+    // The modal-beam sections; each runs every setting listed for it in
+    // `family::settings`, so a new model family needs no change here.
+    frequencies::write(&mut report, options)?;
+    spinup::write(&mut report, options)?;
+    speed::write(&mut report, options)?;
+    extremes::write(&mut report, options)?;
     report.finish()
 }

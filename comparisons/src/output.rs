@@ -27,6 +27,14 @@ pub enum ReportError {
     /// The exact solver failed on a case the report relies on.
     #[error("exact solver: {0}")]
     Exact(#[from] flexhub_exact::ExactError),
+    /// A model or scene the report relies on failed.
+    #[error("{what}: {reason}")]
+    Model {
+        /// What was being done.
+        what: String,
+        /// Why it failed.
+        reason: String,
+    },
     /// Plotting failed.
     #[error("plot {path}: {reason}")]
     Plot {

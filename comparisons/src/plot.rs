@@ -15,7 +15,6 @@ pub struct Series {
 
 /// Axis scale.
 #[derive(Clone, Copy, PartialEq, Eq)]
-#[allow(dead_code)] // Log is used by the model sections as they land.
 pub enum Scale {
     /// Linear axis.
     Linear,
@@ -54,6 +53,21 @@ fn range(series: &[Series], pick: impl Fn(&(f64, f64)) -> f64, scale: Scale) -> 
     }
 }
 
+/// A tick label: `1e-7` style at the decades of a log axis (plotters'
+/// default prints binary round-off digits there), else the value rounded
+/// to six significant digits.
+fn tick(v: f64, scale: Scale) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let e = v.abs().log10();
+    if scale == Scale::Log && (e - e.round()).abs() < 1e-6 {
+        return format!("1e{}", e.round());
+    }
+    let m = 10f64.powi(5 - e.floor() as i32);
+    format!("{}", (v * m).round() / m)
+}
+
 /// Draws a line plot to `path`.
 ///
 /// # Errors
@@ -79,7 +93,14 @@ pub fn lines(
     macro_rules! draw {
         ($chart:expr) => {{
             let mut chart = $chart;
-            chart.configure_mesh().x_desc(xlabel).y_desc(ylabel).draw().map_err(|e| err(e.to_string()))?;
+            chart
+                .configure_mesh()
+                .x_desc(xlabel)
+                .y_desc(ylabel)
+                .x_label_formatter(&|v| tick(*v, xscale))
+                .y_label_formatter(&|v| tick(*v, yscale))
+                .draw()
+                .map_err(|e| err(e.to_string()))?;
             for (i, s) in series.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];
                 let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(keep).collect();

@@ -63,10 +63,20 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
             if !agrees {
                 off.push(format!("eta = {eta}, mode {}: printed {printed:.4}, exact {ours:.10}", k + 1));
             }
-            rows.push(vec![num(eta), (k + 1).to_string(), format!("{printed:.4}"), num(*ours), agrees.to_string()]);
+            rows.push(vec![
+                num(eta),
+                (k + 1).to_string(),
+                format!("{printed:.4}"),
+                num(*ours),
+                agrees.to_string(),
+            ]);
         }
     }
-    report.csv("published_table.csv", &["eta", "mode", "wright_1982", "flexhub_exact", "rounds_to_printed"], &rows)?;
+    report.csv(
+        "published_table.csv",
+        &["eta", "mode", "wright_1982", "flexhub_exact", "rounds_to_printed"],
+        &rows,
+    )?;
     let _ = writeln!(
         md,
         "**Published check** (`published_table.csv`): out-of-plane, alpha = mu = 0, against the table of \

@@ -1,0 +1,515 @@
+//! Model families: the common face every model shows the report.
+//!
+//! A *family* is one way of modelling the spinning cantilever (the modal
+//! beam today; the rapier chain, the rapier-hooked beam and the MuJoCo
+//! chain later). One value of a type implementing [`Family`] is one
+//! *setting* of that family's knobs (modes `n`, links `N`, step `dt`,
+//! integrator, ...). The sections ask a setting three questions:
+//!
+//! * [`Family::frequencies`]: the nondimensional `omega_k` (and growth
+//!   rates `sigma_k`) of the seed problem at constant spin, on an `eta`
+//!   sweep (section a, section d's eigen column);
+//! * [`Family::spinup`]: the Kane-Ryan-Banerjee spin-up of a scene
+//!   (section b);
+//! * [`Family::free_vibration`] and [`Family::stepper`]: a simulated free
+//!   vibration at constant spin, and a bare step loop to time (sections c
+//!   and d).
+//!
+//! A family that cannot answer a question returns `Err(reason)`; the
+//! sections print the reason instead of a number. To add a family:
+//! implement [`Family`] for its settings struct and add settings to the
+//! lists in [`settings`] (one list per section).
+
+use flexhub_beam::{
+    spinup, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SceneBeam,
+    SpinupRow,
+};
+use nalgebra::DVector;
+
+/// One eigenvalue pair `sigma +- i omega` of a model at constant spin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mode {
+    /// Oscillation frequency `omega >= 0` (nondimensional or rad/s, as stated by the caller).
+    pub omega: f64,
+    /// Growth rate `sigma` (> 0: the mode grows), same units as `omega`.
+    pub sigma: f64,
+}
+
+/// A physical beam spinning at a constant rate about an axis
+/// perpendicular to it: the setting of the time-stepping measurements.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpinCase {
+    /// Beam parameters (a scene's beam with its tip mass and hub radius set).
+    pub beam: SceneBeam,
+    /// Spin rate `Omega` \[rad/s\].
+    pub omega: f64,
+    /// Bending plane observed.
+    pub plane: Plane,
+}
+
+impl SpinCase {
+    /// The beam of `scene` with `alpha = R / l`, `mu = M / (rhoA l)` and
+    /// the spin `Omega = eta / T`, `T = sqrt(rhoA l^4 / EI)` (MODEL.md).
+    #[must_use]
+    pub fn nondimensional(scene: &Scene, plane: Plane, eta: f64, alpha: f64, mu: f64) -> Self {
+        let mut beam = scene.beam;
+        beam.hub_radius = alpha * beam.length;
+        beam.tip_mass = mu * beam.rho_a * beam.length;
+        let t = (beam.rho_a * beam.length.powi(4) / beam.ei).sqrt();
+        Self { beam, omega: eta / t, plane }
+    }
+
+    /// Time scale `T = sqrt(rhoA l^4 / EI)` \[s\]: physical `omega` = nondimensional / `T`.
+    #[must_use]
+    pub fn time_scale(&self) -> f64 {
+        (self.beam.rho_a * self.beam.length.powi(4) / self.beam.ei).sqrt()
+    }
+}
+
+/// A free vibration measured from a simulation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measured {
+    /// Frequency of the simulated oscillation \[rad/s\].
+    pub omega: f64,
+    /// Growth rate of the simulated oscillation \[1/s\] (< 0: numerical damping).
+    pub sigma: f64,
+    /// Steps simulated.
+    pub steps: usize,
+}
+
+/// One setting of a model family (see the module docs).
+pub trait Family: Send + Sync {
+    /// Family name, the same for every setting ("modal beam").
+    fn family(&self) -> &'static str;
+    /// Short label of this setting for legends and tables.
+    fn label(&self) -> String;
+    /// Knob values, `name=value` joined by `;` (one CSV column).
+    fn knobs(&self) -> String;
+    /// Time step of the time-stepping runs \[s\].
+    fn dt(&self) -> f64;
+    /// Nondimensional modes `1..=modes` of the seed problem (spin at
+    /// `eta`, hub ratio `alpha`, tip-mass ratio `mu`, one `plane`), one
+    /// entry per `eta` in `etas`, in order.
+    fn frequencies(
+        &self,
+        plane: Plane,
+        alpha: f64,
+        mu: f64,
+        etas: &[f64],
+        modes: usize,
+    ) -> Vec<Result<Vec<Mode>, String>>;
+    /// The Kane-Ryan-Banerjee spin-up of `scene`: tip rows every 0.01 s
+    /// to the scene's `t_end`.
+    ///
+    /// # Errors
+    /// A reason, when the setting cannot run the scene.
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String>;
+    /// Free vibration of mode `mode` (1-based) at the constant spin of
+    /// `case`, simulated for at most `max_steps` steps.
+    ///
+    /// # Errors
+    /// A reason, when the setting cannot be built or stepped.
+    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> Result<Measured, String>;
+    /// A ready-to-run step loop at the constant spin of `case` (set-up
+    /// excluded from what is timed): each call advances one step of [`Family::dt`].
+    ///
+    /// # Errors
+    /// A reason, when the setting cannot be built.
+    fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String>;
+}
+
+/// Formats a time step: `1/60` for the game step, else `1e-3`-style.
+#[must_use]
+pub fn fmt_dt(dt: f64) -> String {
+    if (dt * 60.0 - 1.0).abs() < 1e-12 {
+        "1/60".into()
+    } else {
+        format!("{dt:e}")
+    }
+}
+
+/// Formats an integrator.
+#[must_use]
+pub fn fmt_integrator(i: Integrator) -> String {
+    match i {
+        Integrator::ImplicitMidpoint => "midpoint".into(),
+        Integrator::GeneralizedAlpha { rho_inf } => format!("gen-alpha({rho_inf})"),
+        _ => "other".into(),
+    }
+}
+
+/// The modal beam of `flexhub-beam`: model, basis, modes, integrator, step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModalBeam {
+    /// Linear or Stiffened.
+    pub model: Model,
+    /// Assumed-mode basis (a rotating basis' `design_eta` is nondimensional).
+    pub basis: Basis,
+    /// Assumed modes per plane.
+    pub n: usize,
+    /// Time integrator.
+    pub integrator: Integrator,
+    /// Time step \[s\].
+    pub dt: f64,
+}
+
+impl ModalBeam {
+    /// Static basis, implicit midpoint, `dt` = 1 ms.
+    #[must_use]
+    pub fn new(model: Model, n: usize) -> Self {
+        Self { model, basis: Basis::Static, n, integrator: Integrator::ImplicitMidpoint, dt: 1e-3 }
+    }
+    /// With basis `basis`.
+    #[must_use]
+    pub fn basis(self, basis: Basis) -> Self {
+        Self { basis, ..self }
+    }
+    /// With step `dt` \[s\].
+    #[must_use]
+    pub fn dt(self, dt: f64) -> Self {
+        Self { dt, ..self }
+    }
+    /// With integrator `integrator`.
+    #[must_use]
+    pub fn integrator(self, integrator: Integrator) -> Self {
+        Self { integrator, ..self }
+    }
+
+    fn model_name(&self) -> &'static str {
+        match self.model {
+            Model::Linear => "Linear",
+            Model::Stiffened => "Stiffened",
+        }
+    }
+
+    fn basis_name(&self) -> String {
+        match self.basis {
+            Basis::Static => "static".into(),
+            Basis::Rotating { design_eta } => format!("rotating(eta_d={design_eta})"),
+            _ => "other".into(),
+        }
+    }
+
+    /// The physical beam of `case`.
+    fn build(&self, case: &SpinCase) -> Result<FlexBeam, String> {
+        let b = &case.beam;
+        FlexBeamBuilder::new(b.length, b.rho_a, b.ei)
+            .ei_out(b.ei_out)
+            .tip_mass(b.tip_mass)
+            .hub_radius(b.hub_radius)
+            .modes(self.n)
+            .basis(self.basis)
+            .model(self.model)
+            .integrator(self.integrator)
+            .build()
+            .map_err(|e| e.to_string())
+    }
+}
+
+impl Family for ModalBeam {
+    fn family(&self) -> &'static str {
+        "modal beam"
+    }
+
+    fn label(&self) -> String {
+        format!("{} {} n={}", self.model_name(), self.basis_name(), self.n)
+    }
+
+    fn knobs(&self) -> String {
+        format!(
+            "model={};basis={};n={};integrator={};dt={}",
+            self.model_name().to_lowercase(),
+            self.basis_name(),
+            self.n,
+            fmt_integrator(self.integrator),
+            fmt_dt(self.dt)
+        )
+    }
+
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Eigen-analysis of the discrete (in space) model, `K_eff x = s M x`
+    /// (`flexhub_beam::modal_eigen` with the beam built once per sweep).
+    fn frequencies(
+        &self,
+        plane: Plane,
+        alpha: f64,
+        mu: f64,
+        etas: &[f64],
+        modes: usize,
+    ) -> Vec<Result<Vec<Mode>, String>> {
+        let beam = FlexBeamBuilder::new(1.0, 1.0, 1.0)
+            .hub_radius(alpha)
+            .tip_mass(mu)
+            .modes(self.n)
+            .basis(self.basis)
+            .model(self.model)
+            .build();
+        let beam = match beam {
+            Ok(b) => b,
+            Err(e) => return etas.iter().map(|_| Err(e.to_string())).collect(),
+        };
+        etas.iter()
+            .map(|&eta| {
+                let s = beam
+                    .plane_eigenvalues(plane, &BaseMotion::spin_z(eta, 0.0))
+                    .map_err(|e| e.to_string())?;
+                Ok(s.iter()
+                    .take(modes)
+                    .map(|&s| {
+                        if s >= 0.0 {
+                            Mode { omega: s.sqrt(), sigma: 0.0 }
+                        } else {
+                            Mode { omega: 0.0, sigma: (-s).sqrt() }
+                        }
+                    })
+                    .collect())
+            })
+            .collect()
+    }
+
+    /// `flexhub_beam::spinup` (static basis, implicit midpoint only).
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+        if self.basis != Basis::Static || self.integrator != Integrator::ImplicitMidpoint {
+            return Err("the spin-up driver uses the static basis and the implicit midpoint rule".into());
+        }
+        spinup(scene, self.model, self.dt, scene.spinup.t_end, self.n).map_err(|e| e.to_string())
+    }
+
+    /// Starts in the discrete model's mode `mode` (`q_0 = x_k`, `v_0 = 0`,
+    /// `x_k` the `k`-th eigenvector of the plane block at `case.omega`),
+    /// steps, and fits the one-step map of the modal coordinate
+    /// ([`fit_one_step`]). The run covers about one radian of the mode's
+    /// phase (at least [`MIN_STEPS`] steps, at most `max_steps`) and stops
+    /// early once the amplitude has grown `1e8`-fold.
+    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> Result<Measured, String> {
+        let mut beam = self.build(case)?;
+        let n = self.n;
+        if mode == 0 || mode > n {
+            return Err(format!("mode {mode} needs n >= {mode}"));
+        }
+        let motion = BaseMotion::spin_z(case.omega, 0.0);
+        let (s, x) = beam.plane_modes(case.plane, &motion).map_err(|e| e.to_string())?;
+        let k = mode - 1;
+        let w = s[k].abs().sqrt();
+        let scale = if w > 0.0 { w } else { 1.0 };
+        let off = if case.plane == Plane::InPlane { 0 } else { n };
+        let xk: DVector<f64> = x.column(k).into_owned();
+        // Projection weights: p = x_k^T M q (x_k is mass-normalised).
+        let weights = &beam.matrices().mass * &xk;
+        let mut q = DVector::zeros(2 * n);
+        q.rows_mut(off, n).copy_from(&xk);
+        beam.set_state(0.0, q, DVector::zeros(2 * n), &motion).map_err(|e| e.to_string())?;
+        let h = self.dt;
+        let wanted = if w > 0.0 { (1.0 / (w * h)).ceil() as usize } else { max_steps };
+        let steps = wanted.clamp(MIN_STEPS.min(max_steps), max_steps);
+        let sample = |b: &FlexBeam| {
+            let st = b.state();
+            let p = weights.dot(&st.q.rows(off, n));
+            let pd = weights.dot(&st.v.rows(off, n));
+            [p, pd / scale]
+        };
+        let mut xs = Vec::with_capacity(steps + 1);
+        xs.push(sample(&beam));
+        for _ in 0..steps {
+            beam.step(h, &motion).map_err(|e| e.to_string())?;
+            let z = sample(&beam);
+            xs.push(z);
+            if z[0].hypot(z[1]) > 1e8 {
+                break;
+            }
+        }
+        // Generalized-alpha's spurious root decays like rho^j: skip its transient.
+        let skip = if self.integrator == Integrator::ImplicitMidpoint { 0 } else { (xs.len() / 10).min(40) };
+        let (omega, sigma) = fit_one_step(&xs[skip..], h)
+            .ok_or_else(|| "free vibration: one-step map not identifiable".to_string())?;
+        Ok(Measured { omega, sigma, steps: xs.len() - 1 })
+    }
+
+    fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String> {
+        let mut beam = self.build(case)?;
+        let n = self.n;
+        let motion = BaseMotion::spin_z(case.omega, 0.0);
+        let q = DVector::from_fn(2 * n, |i, _| 1e-3 / (1.0 + i as f64));
+        beam.set_state(0.0, q, DVector::zeros(2 * n), &motion).map_err(|e| e.to_string())?;
+        let h = self.dt;
+        Ok(Box::new(move || beam.step(h, &motion).map_err(|e| e.to_string())))
+    }
+}
+
+/// Fewest steps of a free-vibration run.
+pub const MIN_STEPS: usize = 200;
+
+/// Frequency and growth rate of a sampled free vibration `x_j` (2-vectors
+/// `(p, p'/w)` of one mode, step `h`).
+///
+/// The samples of one mode of a linear one-step scheme at constant
+/// coefficients obey `x_{j+1} = A x_j` exactly (A is 2 x 2); `B = A - I`
+/// is fitted by least squares, each pair weighted by `1/|x_j|^2` so that
+/// a growing signal does not drown its start. The eigenvalues
+/// `lambda = 1 + mu` of `A` give
+///
+/// ```text
+/// omega = arg(lambda) / h,     sigma = ln|lambda| / h
+/// ```
+///
+/// Fitting `B` rather than `A` keeps the relative precision of a small
+/// phase step `theta = omega h` at about `eps / theta` instead of `eps / theta^2`.
+#[must_use]
+pub fn fit_one_step(xs: &[[f64; 2]], h: f64) -> Option<(f64, f64)> {
+    let (mut g, mut r) = ([[0.0; 2]; 2], [[0.0; 2]; 2]);
+    for pair in xs.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        let norm2 = a[0] * a[0] + a[1] * a[1];
+        if !(norm2 > 0.0 && norm2.is_finite()) {
+            continue;
+        }
+        let d = [b[0] - a[0], b[1] - a[1]];
+        for i in 0..2 {
+            for j in 0..2 {
+                g[i][j] += a[i] * a[j] / norm2;
+                r[i][j] += d[i] * a[j] / norm2;
+            }
+        }
+    }
+    let det_g = g[0][0] * g[1][1] - g[0][1] * g[1][0];
+    if det_g.is_nan() || det_g.abs() <= 1e-300 {
+        return None;
+    }
+    let gi = [[g[1][1] / det_g, -g[0][1] / det_g], [-g[1][0] / det_g, g[0][0] / det_g]];
+    let mut b = [[0.0; 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            b[i][j] = r[i][0] * gi[0][j] + r[i][1] * gi[1][j];
+        }
+    }
+    let tr = b[0][0] + b[1][1];
+    let det = b[0][0] * b[1][1] - b[0][1] * b[1][0];
+    let disc = 0.25 * tr * tr - det;
+    let (omega, sigma) = if disc < 0.0 {
+        // |lambda|^2 = (1 + tr/2)^2 - disc = 1 + tr + det.
+        let theta = (-disc).sqrt().atan2(1.0 + 0.5 * tr);
+        (theta / h, 0.5 * (tr + det).ln_1p() / h)
+    } else {
+        let root = disc.sqrt();
+        let (l1, l2) = (1.0 + 0.5 * tr + root, 1.0 + 0.5 * tr - root);
+        let l = if l1.abs() >= l2.abs() { l1 } else { l2 };
+        let omega = if l > 0.0 { 0.0 } else { std::f64::consts::PI / h };
+        (omega, l.abs().ln() / h)
+    };
+    (omega.is_finite() && sigma.is_finite()).then_some((omega, sigma))
+}
+
+/// The settings each section sweeps, one list per section. A new family
+/// adds its settings here.
+pub mod settings {
+    use super::{Family, ModalBeam};
+    use flexhub_beam::{Basis, Integrator, Model};
+
+    /// Design `eta` of the rotating basis in the frequency sweeps.
+    pub const DESIGN_ETA: f64 = 10.0;
+
+    /// Section a: every setting whose frequencies are plotted against `eta`.
+    #[must_use]
+    pub fn frequency_sweep() -> Vec<Box<dyn Family>> {
+        let mut v: Vec<Box<dyn Family>> = Vec::new();
+        for basis in [Basis::Static, Basis::Rotating { design_eta: DESIGN_ETA }] {
+            for n in [1, 2, 4, 8] {
+                v.push(Box::new(ModalBeam::new(Model::Stiffened, n).basis(basis)));
+            }
+        }
+        v.push(Box::new(ModalBeam::new(Model::Linear, 4)));
+        v
+    }
+
+    /// Section b: the settings drawn against time (`Linear`, `Stiffened`, `n = 4`, 1 ms).
+    #[must_use]
+    pub fn spinup_curves() -> Vec<Box<dyn Family>> {
+        vec![Box::new(ModalBeam::new(Model::Linear, 4)), Box::new(ModalBeam::new(Model::Stiffened, 4))]
+    }
+
+    /// Section b: convergence studies, `(knob, settings from coarse to fine)`.
+    #[must_use]
+    pub fn spinup_convergence(quick: bool) -> Vec<(&'static str, Vec<Box<dyn Family>>)> {
+        let ns: &[usize] = if quick { &[1, 2, 4, 8] } else { &[1, 2, 4, 8, 12] };
+        let dts: &[f64] =
+            if quick { &[0.01, 0.005, 0.0025, 0.00125] } else { &[0.01, 0.005, 0.0025, 0.00125, 0.000625] };
+        let by_n =
+            ns.iter().map(|&n| Box::new(ModalBeam::new(Model::Stiffened, n)) as Box<dyn Family>).collect();
+        let by_dt = dts
+            .iter()
+            .map(|&dt| Box::new(ModalBeam::new(Model::Stiffened, 4).dt(dt)) as Box<dyn Family>)
+            .collect();
+        vec![("n", by_n), ("dt", by_dt)]
+    }
+
+    /// Section c: the speed-vs-accuracy grid (`design_eta` is the case's
+    /// `eta` for the rotating basis: exact in space by construction).
+    #[must_use]
+    pub fn speed_grid(quick: bool, design_eta: f64) -> Vec<Box<dyn Family>> {
+        let dts: &[f64] = if quick {
+            &[1e-4, 1e-3, 1e-2, 1.0 / 60.0]
+        } else {
+            &[1e-4, 2.5e-4, 5e-4, 1e-3, 2.5e-3, 5e-3, 1e-2, 1.0 / 60.0]
+        };
+        let mut v: Vec<Box<dyn Family>> = Vec::new();
+        for integrator in [Integrator::ImplicitMidpoint, Integrator::game()] {
+            for n in [1, 2, 4, 8] {
+                for &dt in dts {
+                    v.push(Box::new(ModalBeam::new(Model::Stiffened, n).integrator(integrator).dt(dt)));
+                }
+            }
+        }
+        for n in [2, 4] {
+            for &dt in dts {
+                v.push(Box::new(
+                    ModalBeam::new(Model::Stiffened, n).basis(Basis::Rotating { design_eta }).dt(dt),
+                ));
+            }
+        }
+        v
+    }
+
+    /// Section d: the settings run at the extremes, at step `dt` (`n = 4`, implicit midpoint).
+    #[must_use]
+    pub fn extremes(dt: f64) -> Vec<Box<dyn Family>> {
+        vec![
+            Box::new(ModalBeam::new(Model::Linear, 4).dt(dt)),
+            Box::new(ModalBeam::new(Model::Stiffened, 4).dt(dt)),
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_step_fit_recovers_a_rotation_and_a_growth() {
+        let (h, w, s) = (1e-3, 3.0, 0.2);
+        let xs: Vec<[f64; 2]> = (0..400)
+            .map(|j| {
+                let t = j as f64 * h;
+                let a = (s * t).exp();
+                [a * (w * t).cos(), a * (w * t).sin()]
+            })
+            .collect();
+        let (om, sg) = fit_one_step(&xs, h).unwrap();
+        assert!((om - w).abs() < 1e-9 * w, "{om}");
+        assert!((sg - s).abs() < 1e-8, "{sg}");
+        let grow: Vec<[f64; 2]> =
+            (0..400).map(|j| [(2.0 * j as f64 * h).cosh(), (2.0 * j as f64 * h).sinh()]).collect();
+        let (om, sg) = fit_one_step(&grow, h).unwrap();
+        assert_eq!(om, 0.0);
+        assert!((sg - 2.0).abs() < 1e-7, "{sg}");
+    }
+
+    #[test]
+    fn dt_labels() {
+        assert_eq!(fmt_dt(1.0 / 60.0), "1/60");
+        assert_eq!(fmt_dt(1e-3), "1e-3");
+        assert_eq!(fmt_dt(2.5e-4), "2.5e-4");
+    }
+}

@@ -1,0 +1,380 @@
+//! Section 2: `omega_1`, `omega_2` against `eta`, in-plane and
+//! out-of-plane, every frequency-capable setting against flexhub-exact;
+//! relative errors on log axes; the Linear model's divergence marked.
+
+use crate::common::{progress, rel_err, sci};
+use crate::family::{settings, Family, Mode};
+use crate::output::{num, Report};
+use crate::plot::{lines, Scale, Series};
+use crate::{ReportError, ReportOptions};
+use flexhub_exact::{frequencies, Plane, Problem};
+use rayon::prelude::*;
+use std::fmt::Write as _;
+
+/// The `(alpha, mu)` cases: the seed's base case and one with a hub and a tip mass.
+const CASES: [(f64, f64); 2] = [(0.0, 0.0), (1.0, 0.5)];
+const PLANES: [Plane; 2] = [Plane::InPlane, Plane::OutOfPlane];
+/// Relative errors below this (round-off) are drawn at it on the log plots.
+const ERROR_FLOOR: f64 = 1e-12;
+/// Eta at which the summary tables are read.
+const ETA_TABLE: f64 = 10.0;
+
+fn plane_name(p: Plane) -> &'static str {
+    match p {
+        Plane::InPlane => "in-plane",
+        Plane::OutOfPlane => "out-of-plane",
+    }
+}
+
+fn plane_tag(p: Plane) -> &'static str {
+    match p {
+        Plane::InPlane => "in",
+        Plane::OutOfPlane => "out",
+    }
+}
+
+/// Exact `omega_1, omega_2` on the grid.
+fn exact_sweep(plane: Plane, alpha: f64, mu: f64, etas: &[f64]) -> Result<Vec<[f64; 2]>, ReportError> {
+    etas.par_iter()
+        .map(|&eta| {
+            let s = frequencies(&Problem::new(plane, eta, alpha, mu)?, 2)?;
+            Ok([s.omega[0], s.omega[1]])
+        })
+        .collect()
+}
+
+/// The `eta` where mode 1 of `setting` starts to grow, by bisection
+/// between `lo` (stable) and `hi` (growing), to 1e-11.
+fn onset(setting: &dyn Family, plane: Plane, alpha: f64, mu: f64, mut lo: f64, mut hi: f64) -> f64 {
+    let grows = |eta: f64| {
+        setting.frequencies(plane, alpha, mu, &[eta], 1)[0].as_ref().is_ok_and(|m| m[0].sigma > 0.0)
+    };
+    while hi - lo > 1e-11 * hi.max(1.0) {
+        let mid = 0.5 * (lo + hi);
+        if grows(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// One setting's sweep: per eta, per mode, the mode (None if missing).
+type Sweep = Vec<[Option<Mode>; 2]>;
+
+fn as_sweep(res: Vec<Result<Vec<Mode>, String>>) -> (Sweep, Option<String>) {
+    let mut first_err = None;
+    let sweep = res
+        .into_iter()
+        .map(|r| match r {
+            Ok(m) => [m.first().copied(), m.get(1).copied()],
+            Err(e) => {
+                first_err.get_or_insert(e);
+                [None, None]
+            }
+        })
+        .collect();
+    (sweep, first_err)
+}
+
+pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportError> {
+    let n_eta = if options.quick { 11 } else { 41 };
+    let etas: Vec<f64> = (0..n_eta).map(|i| 20.0 * i as f64 / (n_eta - 1) as f64).collect();
+    let settings = settings::frequency_sweep();
+    let mut md = String::new();
+    md.push_str("## 2. omega_1, omega_2 against eta: the modal beam against the exact solution\n\n");
+    let _ = writeln!(
+        md,
+        "Eigen-analysis of each discrete model at constant spin (`K_eff x = s M x`, one bending plane, \
+         seed problem in its nondimensional form) against `flexhub-exact`, on {n_eta} values of eta in [0, 20], \
+         for (alpha, mu) = (0, 0) and (1, 0.5). Settings: Stiffened modal beam with n = 1, 2, 4, 8 modes in the \
+         static basis (non-rotating modes) and in the rotating basis designed at eta_d = {}; the conventional \
+         Linear model with n = 4 static modes. Command: `flexhub report{}` (section 2); one point: \
+         `flexhub modal --model stiffened --basis static --n 4 --plane in --alpha 0 --mu 0 --eta 10 --modes 2` \
+         against `flexhub exact --plane in --alpha 0 --mu 0 --eta 10 --modes 2`. \
+         Data: `beam_frequencies.csv` (every point), `beam_frequency_errors.csv` (table below), \
+         `beam_divergence_onset.csv`.\n",
+        settings::DESIGN_ETA,
+        if options.quick { " --quick" } else { "" }
+    );
+
+    // Exact reference.
+    let mut exact = Vec::new();
+    for &(alpha, mu) in &CASES {
+        for plane in PLANES {
+            exact.push(exact_sweep(plane, alpha, mu, &etas)?);
+        }
+    }
+    // Every setting on every (case, plane), in parallel, collected in order.
+    let n_set = settings.len();
+    let jobs: Vec<(usize, usize, usize)> = (0..CASES.len())
+        .flat_map(|c| (0..PLANES.len()).flat_map(move |p| (0..n_set).map(move |s| (c, p, s))))
+        .collect();
+    let bar = progress(options, jobs.len(), "2 frequencies vs eta");
+    let sweeps: Vec<(Sweep, Option<String>)> = jobs
+        .par_iter()
+        .map(|&(c, p, s)| {
+            let (alpha, mu) = CASES[c];
+            let r = as_sweep(settings[s].frequencies(PLANES[p], alpha, mu, &etas, 2));
+            bar.inc(1);
+            r
+        })
+        .collect();
+    bar.finish_and_clear();
+    let sweep_of = |c: usize, p: usize, s: usize| &sweeps[(c * PLANES.len() + p) * settings.len() + s];
+
+    // Long CSV of every point.
+    let mut rows = Vec::new();
+    for (j, &(c, p, s)) in jobs.iter().enumerate() {
+        let (alpha, mu) = CASES[c];
+        let ex = &exact[c * PLANES.len() + p];
+        for (i, &eta) in etas.iter().enumerate() {
+            for (k, &m) in sweeps[j].0[i].iter().enumerate() {
+                rows.push(vec![
+                    num(alpha),
+                    num(mu),
+                    plane_tag(PLANES[p]).into(),
+                    settings[s].family().into(),
+                    settings[s].label(),
+                    settings[s].knobs(),
+                    num(eta),
+                    (k + 1).to_string(),
+                    m.map_or("n/a".into(), |m| num(m.omega)),
+                    m.map_or("n/a".into(), |m| num(m.sigma)),
+                    num(ex[i][k]),
+                    num(rel_err(m.map(|m| m.omega), Some(ex[i][k]))),
+                ]);
+            }
+        }
+    }
+    report.csv(
+        "beam_frequencies.csv",
+        &[
+            "alpha", "mu", "plane", "family", "setting", "knobs", "eta", "mode", "omega", "sigma", "exact",
+            "rel_err",
+        ],
+        &rows,
+    )?;
+    let failures: Vec<String> = jobs
+        .iter()
+        .enumerate()
+        .filter_map(|(j, &(c, p, s))| {
+            sweeps[j].1.as_ref().map(|e| {
+                format!(
+                    "{} ({}, alpha {}, mu {}): {e}",
+                    settings[s].label(),
+                    plane_name(PLANES[p]),
+                    CASES[c].0,
+                    CASES[c].1
+                )
+            })
+        })
+        .collect();
+
+    // Plots: frequency and relative error, per case, plane and mode.
+    for (c, &(alpha, mu)) in CASES.iter().enumerate() {
+        for (p, &plane) in PLANES.iter().enumerate() {
+            let ex = &exact[c * PLANES.len() + p];
+            for k in 0..2 {
+                let tag = format!("alpha{alpha}_mu{mu}_{}_omega{}", plane_tag(plane), k + 1);
+                let mut freq = vec![Series {
+                    label: "exact".into(),
+                    points: etas.iter().zip(ex).map(|(&e, w)| (e, w[k])).collect(),
+                }];
+                let mut err = Vec::new();
+                for (s, setting) in settings.iter().enumerate() {
+                    let sw = &sweep_of(c, p, s).0;
+                    let pts = |f: &dyn Fn(&Mode, usize) -> f64| -> Vec<(f64, f64)> {
+                        etas.iter()
+                            .enumerate()
+                            .filter_map(|(i, &e)| sw[i][k].map(|m| (e, f(&m, i))))
+                            .collect()
+                    };
+                    let label = setting.label();
+                    let linear = label.starts_with("Linear");
+                    if linear || label.ends_with("n=2") || label == "Stiffened static n=8" {
+                        freq.push(Series { label: label.clone(), points: pts(&|m, _| m.omega) });
+                    }
+                    if linear {
+                        let sigma = pts(&|m, _| m.sigma);
+                        if sigma.iter().any(|q| q.1 > 0.0) {
+                            freq.push(Series { label: format!("{label}: growth rate sigma"), points: sigma });
+                        }
+                    } else {
+                        let floor = |e: f64| e.abs().max(ERROR_FLOOR);
+                        err.push(Series {
+                            label,
+                            points: pts(&|m, i| floor((m.omega - ex[i][k]) / ex[i][k])),
+                        });
+                    }
+                }
+                let what = format!("{} omega_{}, alpha = {alpha}, mu = {mu}", plane_name(plane), k + 1);
+                let file = format!("beam_freq_{tag}.svg");
+                lines(
+                    &report.path(&file),
+                    &what,
+                    ("eta", Scale::Linear),
+                    (&format!("omega_{} (sigma for the growth rate)", k + 1), Scale::Linear),
+                    &freq,
+                )?;
+                let efile = format!("beam_freqerr_{tag}.svg");
+                lines(
+                    &report.path(&efile),
+                    &format!("relative error of {what}"),
+                    ("eta", Scale::Linear),
+                    ("|omega - exact| / exact", Scale::Log),
+                    &err,
+                )?;
+                if c == 0 {
+                    let _ = writeln!(md, "![{what}]({file}) ![relative error of {what}]({efile})");
+                }
+            }
+        }
+    }
+    let _ = writeln!(
+        md,
+        "\nPlots for alpha = 1, mu = 0.5: `beam_freq_alpha1_mu0.5_*.svg`, `beam_freqerr_alpha1_mu0.5_*.svg`. \
+         Relative errors are plotted as absolute values on a log axis; values below 1e-12 (round-off: the static \
+         basis at eta = 0, the rotating basis at its design eta) are drawn at 1e-12.\n"
+    );
+
+    // Table at eta = 10, and observed order from n = 4 to 8.
+    let i10 = etas.iter().position(|&e| (e - ETA_TABLE).abs() < 1e-12).unwrap_or(etas.len() / 2);
+    let mut table = Vec::new();
+    let _ = writeln!(
+        md,
+        "**Relative error at eta = {}** (`beam_frequency_errors.csv`; the Stiffened errors are positive: a \
+         Rayleigh-Ritz upper bound; `order` is the observed p in error ~ n^-p from n = 4 to n = 8):\n",
+        etas[i10]
+    );
+    md.push_str("| alpha, mu | plane | setting | err omega_1 | err omega_2 | order p (omega_1) |\n|---|---|---|---|---|---|\n");
+    for (c, &(alpha, mu)) in CASES.iter().enumerate() {
+        for (p, &plane) in PLANES.iter().enumerate() {
+            let ex = &exact[c * PLANES.len() + p][i10];
+            let errs: Vec<[f64; 2]> = (0..settings.len())
+                .map(|s| {
+                    let m = sweep_of(c, p, s).0[i10];
+                    [rel_err(m[0].map(|m| m.omega), Some(ex[0])), rel_err(m[1].map(|m| m.omega), Some(ex[1]))]
+                })
+                .collect();
+            for (s, setting) in settings.iter().enumerate() {
+                let label = setting.label();
+                let order = label.strip_suffix("n=4").and_then(|stem| {
+                    let s8 = settings.iter().position(|o| o.label() == format!("{stem}n=8"))?;
+                    let (e4, e8) = (errs[s][0], errs[s8][0]);
+                    (e4 > 1e-12 && e8 > 1e-12).then(|| (e4 / e8).log2())
+                });
+                let sigma = sweep_of(c, p, s).0[i10][0].map_or(0.0, |m| m.sigma);
+                let e1 =
+                    if sigma > 0.0 { format!("diverged (sigma_1 = {:.4})", sigma) } else { sci(errs[s][0]) };
+                let _ = writeln!(
+                    md,
+                    "| {alpha}, {mu} | {} | {label} | {e1} | {} | {} |",
+                    plane_name(plane),
+                    sci(errs[s][1]),
+                    order.map_or(String::new(), |p| format!("{p:.2}"))
+                );
+                table.push(vec![
+                    num(alpha),
+                    num(mu),
+                    plane_tag(plane).into(),
+                    setting.family().into(),
+                    label,
+                    setting.knobs(),
+                    num(etas[i10]),
+                    num(errs[s][0]),
+                    num(errs[s][1]),
+                    num(sigma),
+                    order.map_or("n/a".into(), num),
+                ]);
+            }
+        }
+    }
+    report.csv(
+        "beam_frequency_errors.csv",
+        &[
+            "alpha",
+            "mu",
+            "plane",
+            "family",
+            "setting",
+            "knobs",
+            "eta",
+            "rel_err_omega1",
+            "rel_err_omega2",
+            "sigma1",
+            "order_n4_n8",
+        ],
+        &table,
+    )?;
+
+    // Divergence: every setting whose in-plane mode 1 grows somewhere on the grid.
+    let mut onset_rows = Vec::new();
+    let mut onset_md = String::new();
+    for (c, &(alpha, mu)) in CASES.iter().enumerate() {
+        let exact0 = exact[c * PLANES.len()][0][0];
+        for (s, setting) in settings.iter().enumerate() {
+            for (p, &plane) in PLANES.iter().enumerate() {
+                let sw = &sweep_of(c, p, s).0;
+                let Some(i) = sw.iter().position(|m| m[0].is_some_and(|m| m.sigma > 0.0)) else { continue };
+                let lo = if i == 0 { 0.0 } else { etas[i - 1] };
+                let eta_star = onset(setting.as_ref(), plane, alpha, mu, lo, etas[i]);
+                let _ = writeln!(
+                    onset_md,
+                    "| {alpha}, {mu} | {} | {} | {eta_star:.10} | {exact0:.10} | {} |",
+                    plane_name(plane),
+                    setting.label(),
+                    sci(eta_star - exact0)
+                );
+                onset_rows.push(vec![
+                    num(alpha),
+                    num(mu),
+                    plane_tag(plane).into(),
+                    setting.family().into(),
+                    setting.label(),
+                    setting.knobs(),
+                    num(eta_star),
+                    num(exact0),
+                    num(eta_star - exact0),
+                ]);
+            }
+        }
+    }
+    report.csv(
+        "beam_divergence_onset.csv",
+        &[
+            "alpha",
+            "mu",
+            "plane",
+            "family",
+            "setting",
+            "knobs",
+            "onset_eta",
+            "exact_omega1_at_eta0",
+            "difference",
+        ],
+        &onset_rows,
+    )?;
+    let stiff_stable = jobs.iter().enumerate().all(|(j, &(_, _, s))| {
+        !settings[s].label().starts_with("Stiffened")
+            || sweeps[j].0.iter().all(|m| m.iter().flatten().all(|m| m.sigma == 0.0))
+    });
+    let _ = writeln!(
+        md,
+        "\n**Divergence** (`beam_divergence_onset.csv`): a setting diverges where its first mode has \
+         `s = omega^2 < 0` (growth rate `sigma = sqrt(-s)` > 0, plotted as \"growth rate sigma\" above). \
+         The Linear model drops the geometric stiffness, so in-plane `omega_1^2 = omega_1(0)^2 - eta^2` and it \
+         diverges exactly at eta = omega_1(0) (seed, section 1); out-of-plane it has neither softening nor \
+         stiffening and keeps its non-rotating frequencies (errors grow like the stiffening it misses). Onset by \
+         bisection (to 1e-11) against the exact non-rotating frequency:\n\n\
+         | alpha, mu | plane | setting | onset eta | exact omega_1(0) | difference |\n|---|---|---|---|---|---|\n{onset_md}\n\
+         Stiffened settings: {} on the whole grid (sigma = 0 at every point, both planes, both cases).\n",
+        if stiff_stable { "stable" } else { "NOT stable" }
+    );
+    if !failures.is_empty() {
+        let _ = writeln!(md, "Settings that failed: {}.\n", failures.join("; "));
+    }
+    report.md(&md);
+    Ok(())
+}
