@@ -53,7 +53,18 @@ pub fn spinup(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
     }
     let t_end = args.t_end.unwrap_or(scene.spinup.t_end);
     let rows: Vec<(f64, f64, f64)> = match args.model.as_str() {
-        "mujoco-chain" => crate::chain_cmd::mujoco_spinup(&scene, args.links, args.dt, t_end)?,
+        "mujoco" | "mujoco-chain" => crate::chain_cmd::mujoco_spinup(&scene, args.links, args.dt, t_end)?,
+        "rapier-chain" => crate::chain_cmd::rapier_spinup(&scene, args.links, args.dt, t_end)?,
+        "rapier-hook" => flexhub_rapier::hook::hook_spinup(
+            &scene,
+            flexhub_beam::Model::Stiffened,
+            args.dt,
+            t_end,
+            args.modes,
+        )?
+        .iter()
+        .map(|r| (r.t, r.tip_inplane, r.tip_axial))
+        .collect(),
         other => {
             let model = crate::cli::parse_model(other)
                 .map_err(|reason| CliError::Argument { name: "model", reason })?;

@@ -22,10 +22,20 @@ pub fn chain(args: &ChainArgs, out: &mut impl Write) -> Result<(), CliError> {
             let spec = ChainSpec::nondimensional(m.plane, args.links, m.alpha, m.mu)?;
             chain_frequencies(&spec, args.eta, args.modes, method)?
         }
+        "rapier" => {
+            if args.method != "fit" && args.method != "linearise" {
+                return Err(CliError::Argument {
+                    name: "method",
+                    reason: format!("unknown method `{}` (the rapier chain is always fitted)", args.method),
+                });
+            }
+            let spec = flexhub_rapier::ChainSpec::new(args.links, m.plane, args.eta, m.alpha, m.mu)?;
+            flexhub_rapier::chain_frequencies(&spec, args.modes, &flexhub_rapier::SimSettings::default())?
+        }
         other => {
             return Err(CliError::Argument {
                 name: "engine",
-                reason: format!("unknown engine `{other}` (expected `mujoco`)"),
+                reason: format!("unknown engine `{other}` (expected `mujoco` or `rapier`)"),
             })
         }
     };
@@ -67,4 +77,38 @@ pub fn mujoco_spinup(
     let profile = SpinProfile::KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
     let run = run_profile(&spec, profile, t_end, 0.01)?;
     Ok(run.samples.iter().map(|s| (s.t, s.tip_inplane, s.tip_axial)).collect())
+}
+
+/// The scene's spin-up as a rapier chain of `links` links, sampled every
+/// 0.01 s: `(t, tip_inplane, tip_axial)`, with the largest step
+/// `0.01 / k <= dt`.
+pub fn rapier_spinup(
+    scene: &Scene,
+    links: usize,
+    dt: f64,
+    t_end: f64,
+) -> Result<Vec<(f64, f64, f64)>, CliError> {
+    let b = &scene.beam;
+    let chain = flexhub_rapier::PhysicalChain::new(
+        links,
+        flexhub_rapier::Plane::InPlane,
+        b.length,
+        b.rho_a,
+        b.ei,
+        b.hub_radius,
+        b.tip_mass,
+    )?;
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(CliError::Argument { name: "dt", reason: format!("must be finite and > 0, got {dt}") });
+    }
+    let k = (0.01 / dt).ceil().max(1.0);
+    let spin = flexhub_rapier::KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
+    let series = flexhub_rapier::spinup(&chain, &spin, 0.01 / k, t_end, k as usize)?;
+    Ok(series
+        .t
+        .iter()
+        .zip(&series.tip_inplane)
+        .zip(&series.tip_axial)
+        .map(|((t, y), x)| (*t, *y, *x))
+        .collect())
 }

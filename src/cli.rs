@@ -29,14 +29,29 @@ pub enum Command {
     Spinup(SpinupArgs),
     /// Frequencies of a rigid-link chain in an engine at constant spin (CSV `mode,omega`).
     Chain(ChainArgs),
+    /// Pick the cheapest beam model that meets a scene's accuracy (with reasons).
+    Advise(AdviseArgs),
     /// Regenerate the comparisons report (README.md, CSV, SVG).
     Report(ReportArgs),
+}
+
+/// `flexhub advise`.
+#[derive(Debug, Args)]
+pub struct AdviseArgs {
+    /// Scene file (TOML, e.g. models/kane.toml).
+    pub scene: std::path::PathBuf,
+    /// Relative tolerance on the quantity (overrides the scene's [accuracy]).
+    #[arg(long, allow_negative_numbers = true)]
+    pub tolerance: Option<f64>,
+    /// `freq` (natural frequencies) or `tip` (tip deflection).
+    #[arg(long)]
+    pub quantity: Option<String>,
 }
 
 /// `flexhub chain`.
 #[derive(Debug, Args)]
 pub struct ChainArgs {
-    /// Engine: `mujoco` (MuJoCo 2.2.2).
+    /// Engine: `mujoco` (MuJoCo 2.2.2) or `rapier` (rapier3d multibody chain).
     #[arg(long)]
     pub engine: String,
     /// Number of links N.
@@ -50,8 +65,9 @@ pub struct ChainArgs {
     /// Number of modes.
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
-    /// `linearise` (eigenvalues of mjd_transitionFD about steady spin) or `fit`
+    /// MuJoCo: `linearise` (eigenvalues of mjd_transitionFD about steady spin) or `fit`
     /// (spectrum of a simulated free vibration, 80 time units, Hann window, refined peak).
+    /// rapier: always a matrix-pencil fit of a simulated free vibration (`fit`).
     #[arg(long, default_value = "linearise")]
     pub method: String,
 }
@@ -84,7 +100,9 @@ pub struct ModalArgs {
 /// `flexhub spinup`.
 #[derive(Debug, Args)]
 pub struct SpinupArgs {
-    /// `linear` or `stiffened` (modal beam), or `mujoco-chain` (MuJoCo 2.2 link chain, --links).
+    /// `linear` or `stiffened` (modal beam), `mujoco` (MuJoCo 2.2 link chain, --links)
+    /// `rapier-chain` (rapier multibody chain, --links) or `rapier-hook` (the Stiffened
+    /// modal beam hooked onto a kinematic rapier hub).
     #[arg(long)]
     pub model: String,
     /// Links of a chain model.
@@ -137,9 +155,18 @@ pub enum CliError {
     /// The beam model rejected its input or failed.
     #[error(transparent)]
     Beam(#[from] flexhub_beam::BeamError),
+    /// The rapier hook rejected its input or failed.
+    #[error(transparent)]
+    Hook(#[from] flexhub_rapier::HookError),
+    /// rapier chain rejected its input or failed.
+    #[error(transparent)]
+    Rapier(#[from] flexhub_rapier::RapierError),
     /// MuJoCo rejected its input or failed.
     #[error(transparent)]
     Mujoco(#[from] flexhub_mujoco::MujocoError),
+    /// The advisor rejected the scene or found no adequate model.
+    #[error(transparent)]
+    Advice(#[from] flexhub_advisor::AdviceError),
     /// The report failed.
     #[error(transparent)]
     Report(#[from] flexhub_comparisons::ReportError),

@@ -22,6 +22,7 @@ fn main() -> ExitCode {
         cli::Command::Modal(a) => beam_cmd::modal(&a, &mut out),
         cli::Command::Spinup(a) => beam_cmd::spinup(&a, &mut out),
         cli::Command::Chain(a) => chain_cmd::chain(&a, &mut out),
+        cli::Command::Advise(a) => advise(&a, &mut out),
         cli::Command::Report(a) => {
             let mut options = flexhub_comparisons::ReportOptions::new(&a.out, a.quick);
             options.progress = !a.no_progress;
@@ -41,4 +42,19 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+fn advise(args: &cli::AdviseArgs, out: &mut impl Write) -> Result<(), cli::CliError> {
+    let scene = flexhub_advisor::AdviceScene::from_path(&args.scene)?;
+    let quantity = match &args.quantity {
+        None => None,
+        Some(q) => Some(q.parse::<flexhub_advisor::Quantity>().map_err(|_| cli::CliError::Argument {
+            name: "quantity",
+            reason: format!("unknown quantity `{q}` (expected `freq` or `tip`)"),
+        })?),
+    };
+    let request = scene.request(args.tolerance, quantity)?;
+    let advice = flexhub_advisor::advise(&scene, &request)?;
+    write!(out, "{advice}")?;
+    Ok(())
 }

@@ -1,0 +1,106 @@
+//! Predicted cost of one time step: a flop-count model fitted to the
+//! beam crate's measured step costs (`crates/flexhub-beam/README.md`,
+//! "Bench", Stiffened, criterion median).
+//!
+//! One implicit step of the `2n`-unknown system (`m = 2n`) recombines the
+//! precomputed matrices into `K_eff`, `C` (O(m^2)), forms the step matrix
+//! and right-hand side (O(m^2)), and factors and solves it densely
+//! (`2/3 m^3` flops), plus a fixed overhead (reaction, acceleration
+//! refresh, call). So
+//!
+//! ```text
+//! t(n) = c0 + c2 m^2 + c3 m^3,    m = 2 n                          [ns]
+//! ```
+//!
+//! fitted by least squares on the *relative* residuals to the five
+//! measured points. The Linear model skips the geometric-stiffness terms
+//! of the assembly (two planes, `n^2` entries, 3 flops each, see
+//! [`StepCost::linear_ns`]); its cost is the Stiffened one less those flops
+//! at the fitted price per flop of the factorisation, `c3 / (2/3)`.
+//! The rigid model has no beam degree of freedom: 0 ns.
+//! The basis does not change the cost (same matrix sizes), nor does the
+//! integrator to this model's resolution (one dense solve per step either way).
+//! The decision is deterministic: the fit uses the fixed measured table.
+
+/// Measured Stiffened step costs: (modes per plane, ns per step).
+pub const MEASURED_STEP_NS: [(usize, f64); 5] =
+    [(1, 235.0), (2, 455.0), (4, 1140.0), (8, 3800.0), (16, 17400.0)];
+
+/// The fitted cost model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepCost {
+    /// Fixed cost per step \[ns\].
+    pub c0: f64,
+    /// Cost per `m^2` \[ns\].
+    pub c2: f64,
+    /// Cost per `m^3` \[ns\].
+    pub c3: f64,
+}
+
+impl Default for StepCost {
+    fn default() -> Self {
+        Self::fit(&MEASURED_STEP_NS)
+    }
+}
+
+impl StepCost {
+    /// Least-squares fit of `c0 + c2 m^2 + c3 m^3` to `(n, ns)` points,
+    /// minimising the sum of squared relative residuals.
+    ///
+    /// # Panics
+    /// If fewer than three distinct points are given (a bug: the table is fixed).
+    #[must_use]
+    pub fn fit(points: &[(usize, f64)]) -> Self {
+        let mut a = nalgebra::Matrix3::<f64>::zeros();
+        let mut b = nalgebra::Vector3::<f64>::zeros();
+        for &(n, t) in points {
+            let m = 2.0 * n as f64;
+            // Row scaled by 1 / t: relative residuals.
+            let row = nalgebra::Vector3::new(1.0, m * m, m * m * m) / t;
+            a += row * row.transpose();
+            b += row; // target t / t = 1
+        }
+        let c = a.lu().solve(&b).expect("three distinct points determine the fit");
+        Self { c0: c[0], c2: c[1], c3: c[2] }
+    }
+
+    /// Stiffened step cost with `n` modes per plane \[ns\].
+    #[must_use]
+    pub fn stiffened_ns(&self, n: usize) -> f64 {
+        let m = 2.0 * n as f64;
+        self.c0 + self.c2 * m * m + self.c3 * m * m * m
+    }
+
+    /// Price of one flop of the dense factorisation \[ns\].
+    #[must_use]
+    pub fn ns_per_flop(&self) -> f64 {
+        self.c3 / (2.0 / 3.0)
+    }
+
+    /// Linear step cost \[ns\]: the Stiffened cost less the geometric
+    /// terms of the assembly, `2 planes x n^2 entries x 3 flops`
+    /// (`c_spin G_W + c_axial G_A` added to each entry).
+    #[must_use]
+    pub fn linear_ns(&self, n: usize) -> f64 {
+        let saved = 6.0 * (n * n) as f64;
+        (self.stiffened_ns(n) - saved * self.ns_per_flop()).max(0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fit_reproduces_the_measured_costs() {
+        let c = StepCost::default();
+        for &(n, t) in &MEASURED_STEP_NS {
+            let r = c.stiffened_ns(n) / t;
+            assert!((0.75..1.33).contains(&r), "n = {n}: fit {} vs measured {t}", c.stiffened_ns(n));
+            assert!(c.linear_ns(n) < c.stiffened_ns(n));
+        }
+        for n in 1..16 {
+            assert!(c.stiffened_ns(n + 1) > c.stiffened_ns(n), "cost must grow with n");
+        }
+    }
+}

@@ -1,0 +1,116 @@
+//! The crate's one error type.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when reading a scene or advising on it.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum AdviceError {
+    /// A scene file is malformed, misses a field, has an unknown field, a
+    /// wrong type or an invalid value.
+    #[error("scene error at line {line}, column {column}{}: {message}", field_suffix(.field))]
+    Scene {
+        /// 1-based line of the offending text (0 if unknown).
+        line: usize,
+        /// 1-based column of the offending text (0 if unknown).
+        column: usize,
+        /// Dotted field name (`motion.max_spin_rate`), when known.
+        field: Option<String>,
+        /// What is wrong.
+        message: String,
+    },
+    /// A scene file could not be read.
+    #[error("cannot read scene `{path}`: {message}")]
+    Io {
+        /// The path that was asked for.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// A request or scene parameter is NaN, infinite or out of range.
+    #[error("invalid parameter `{name}` = {value}: {reason}")]
+    InvalidParameter {
+        /// Parameter name (`tolerance`, `dt`, `max_spin_rate`, ...).
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// Why it was rejected.
+        reason: &'static str,
+    },
+    /// Two values of a scene or request contradict each other
+    /// (`min_spin_rate > max_spin_rate`, a `[spinup]` faster than `[motion]`, ...).
+    #[error("contradictory scene: {message}")]
+    Contradiction {
+        /// Which values and why.
+        message: String,
+    },
+    /// Only the Linear model was allowed, and its in-plane first mode
+    /// diverges inside the scene's spin range (seed, section 1).
+    #[error(
+        "the Linear model diverges in-plane: the scene spins up to {spin_max} rad/s but Linear's first \
+         in-plane frequency sqrt(omega_1(0)^2 - Omega^2) vanishes at Omega = {spin_onset} rad/s \
+         (eta = {eta_onset}); allow the Stiffened model"
+    )]
+    LinearDiverges {
+        /// The scene's largest spin rate \[rad/s\].
+        spin_max: f64,
+        /// Divergence onset `Omega* = omega_1(0)` \[rad/s\].
+        spin_onset: f64,
+        /// The onset as the nondimensional `eta* = omega_1(0)` (in-plane `EI`) \[-\].
+        eta_onset: f64,
+    },
+    /// No allowed model meets the tolerance.
+    #[error("no allowed model meets the tolerance {tolerance:e}: the best is {best_model} at a predicted {best_error:e} ({reason})")]
+    NoModelMeetsTolerance {
+        /// The requested tolerance.
+        tolerance: f64,
+        /// Smallest predicted error of any allowed candidate.
+        best_error: f64,
+        /// That candidate.
+        best_model: String,
+        /// What limits it (modal truncation, time step, ...).
+        reason: String,
+    },
+    /// The beam crate refused (basis construction, singular matrix).
+    #[error("beam model: {0}")]
+    Beam(#[from] flexhub_beam::BeamError),
+    /// The exact solver refused.
+    #[error("exact solver: {0}")]
+    Exact(#[from] flexhub_exact::ExactError),
+}
+
+fn field_suffix(field: &Option<String>) -> String {
+    match field {
+        Some(f) => format!(" (field `{f}`)"),
+        None => String::new(),
+    }
+}
+
+/// `value` must be finite and positive.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, AdviceError> {
+    finite(name, value)?;
+    if value <= 0.0 {
+        return Err(AdviceError::InvalidParameter { name, value, reason: "must be positive" });
+    }
+    Ok(value)
+}
+
+/// `value` must be finite and non-negative.
+pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<f64, AdviceError> {
+    finite(name, value)?;
+    if value < 0.0 {
+        return Err(AdviceError::InvalidParameter { name, value, reason: "must not be negative" });
+    }
+    Ok(value)
+}
+
+/// `value` must be finite.
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, AdviceError> {
+    if value.is_nan() {
+        Err(AdviceError::InvalidParameter { name, value, reason: "must be a number" })
+    } else if value.is_infinite() {
+        Err(AdviceError::InvalidParameter { name, value, reason: "must be finite" })
+    } else {
+        Ok(value)
+    }
+}

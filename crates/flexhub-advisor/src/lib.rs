@@ -1,0 +1,59 @@
+//! # flexhub-advisor
+//!
+//! Model only what a scene requires: given a beam, the envelope of its
+//! base motion (spin range, angular acceleration, gravity, bandwidth), the
+//! host's time step and the accuracy wanted on a quantity, [`advise`]
+//! returns the cheapest model that meets the tolerance -- rigid, Linear
+//! with `n` modes, or Stiffened with `n` modes on a static or rotating
+//! basis -- with the modes to integrate and the ones the host's `dt`
+//! cannot resolve (quasi-static), the predicted error, the predicted cost
+//! per step and one line of reasoning per decision.
+//!
+//! ```no_run
+//! use flexhub_advisor::{advise, AdviceScene, Quantity};
+//! let scene = AdviceScene::from_path("models/kane.toml")?;
+//! let request = scene.request(Some(1e-3), Some(Quantity::Frequency))?;
+//! let advice = advise(&scene, &request)?;
+//! println!("{advice}");
+//! let beam = advice.build_beam()?; // None for a rigid choice
+//! # Ok::<(), flexhub_advisor::AdviceError>(())
+//! ```
+//!
+//! ## Where the predictions come from
+//!
+//! * Modal error ([`predict`]): the discrete model's eigen-analysis
+//!   against `flexhub-exact` at the ends of the spin range, computed for
+//!   `n <= 8` on one nested 8-mode basis per candidate basis and
+//!   extrapolated to `n <= 16` with the observed order `p(6 -> 8)` (the
+//!   beam README's measured algebraic convergence).
+//! * Time step ([`timestep`]): the integrator's discrete frequency,
+//!   `(2/h) atan(w h / 2)` for the midpoint rule (`(w h)^2 / 12` phase
+//!   error), the amplification matrix for generalized-alpha.
+//! * Quasi-static truncation: a mode's dynamic part at the excitation
+//!   bandwidth, `r^2 / |1 - r^2|`, `r = bandwidth / omega_k`.
+//! * Cost ([`cost`]): `c0 + c2 (2n)^2 + c3 (2n)^3` fitted to the beam
+//!   crate's measured step costs; deterministic.
+//!
+//! [`validation_set`] runs the advisor on 35 scenes and measures the chosen
+//! model (eigen-analysis against the exact solver, plus the integrator's
+//! frequency from a simulated free vibration), and a brute-force search
+//! for the cheapest configuration that actually meets the tolerance.
+#![deny(missing_docs)]
+
+mod advise;
+mod build;
+pub mod cost;
+mod error;
+pub mod predict;
+mod request;
+mod scene;
+pub mod timestep;
+pub mod validation;
+
+pub use advise::{advise, Advice, Candidate, Choice, ModeAdvice, PREDICTION_SPINS};
+pub use build::builder_for;
+pub use error::AdviceError;
+pub use predict::Role;
+pub use request::{AdviceRequest, Allowed, PlaneSet, Quantity, MAX_MODES_OF_INTEREST};
+pub use scene::{AdviceScene, Host, MotionEnvelope, SceneAccuracy, DEFAULT_DT};
+pub use validation::{validation_set, ValidationRow};

@@ -1,0 +1,519 @@
+//! Advice scenes: a `models/kane.toml`-compatible TOML file with the
+//! envelope of the base motion, the host's time step and the accuracy wanted.
+//!
+//! ```toml
+//! [beam]                          # exactly as models/kane.toml
+//! length = 10.0                   # m
+//! rho_a = 1.2                     # kg/m
+//! ei = 14000.0                    # N m^2 (in-plane)
+//! # ei_out = 14000.0              # N m^2 (out-of-plane, default = ei)
+//! tip_mass = 0.0                  # kg
+//! hub_radius = 0.0                # m
+//!
+//! [spinup]                        # optional, as models/kane.toml
+//! omega_s = 6.0                   # rad/s
+//! t_s = 15.0                      # s
+//! t_end = 20.0                    # s
+//!
+//! [motion]                        # optional when [spinup] is present
+//! min_spin_rate = 0.0             # rad/s (default 0)
+//! max_spin_rate = 6.0             # rad/s
+//! max_angular_acceleration = 0.8  # rad/s^2
+//! gravity = 0.0                   # m/s^2, magnitude (default 0)
+//! bandwidth = 0.42                # rad/s, highest frequency of the base motion
+//!                                 # (default: max(max_spin_rate, 2 pi / t_s))
+//!
+//! [host]                          # optional
+//! dt = 0.001                     # s (default 0.001, the `flexhub spinup` step;
+//!                                 #  a game host sets 0.016666666666666666)
+//! integrator = "midpoint"         # or "generalized-alpha" (default "midpoint")
+//! # rho_inf = 0.6                 # generalized-alpha only (default 0.6)
+//!
+//! [accuracy]                      # optional (the CLI may give them instead)
+//! quantity = "freq"               # or "tip"
+//! tolerance = 1e-3                # relative
+//! modes = 1                       # frequencies that must meet it, 1..=4 (default 1)
+//! planes = "both"                 # "in", "out" or "both" (default "both")
+//! models = ["rigid", "linear", "stiffened"]   # allowed (default: all)
+//! rotating_basis = true           # may the Stiffened model use a rotating basis (default true)
+//! ```
+//!
+//! Without `[motion]`, the envelope is the Kane spin-up's:
+//! `max_spin_rate = |omega_s|`, `max_angular_acceleration = 2 |omega_s| / t_s`
+//! (the peak of `dOmega/dt = (omega_s/t_s)(1 - cos(2 pi t/t_s))`),
+//! `bandwidth = 2 pi / t_s`, no gravity. So `models/kane.toml` is an advice
+//! scene as it stands.
+
+use crate::error::{finite, non_negative, positive};
+use crate::request::{Allowed, PlaneSet, Quantity};
+use crate::AdviceError;
+use flexhub_beam::{Integrator, SceneBeam};
+use serde::Deserialize;
+use toml::Spanned;
+
+/// Host time step when a scene has no `[host] dt`: the `flexhub spinup` default \[s\].
+pub const DEFAULT_DT: f64 = 1e-3;
+
+/// Envelope of the base motion: a spin about an axis perpendicular to the beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotionEnvelope {
+    /// Slowest spin the model must be accurate at \[rad/s\].
+    pub min_spin_rate: f64,
+    /// Fastest spin \[rad/s\].
+    pub max_spin_rate: f64,
+    /// Largest angular acceleration \[rad/s^2\].
+    pub max_angular_acceleration: f64,
+    /// Gravity magnitude, applied as a transverse load in both planes (the worst case) \[m/s^2\].
+    pub gravity: f64,
+    /// Highest frequency present in the base motion \[rad/s\].
+    pub bandwidth: f64,
+}
+
+/// The host engine's stepping.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Host {
+    /// Time step \[s\].
+    pub dt: f64,
+    /// The integrator the beam will be stepped with.
+    pub integrator: Integrator,
+}
+
+/// The accuracy a scene asks for (all optional: the CLI may supply them).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SceneAccuracy {
+    /// Quantity of interest.
+    pub quantity: Option<Quantity>,
+    /// Relative tolerance.
+    pub tolerance: Option<f64>,
+    /// Number of frequencies that must meet the tolerance.
+    pub modes: Option<usize>,
+    /// Bending planes of interest.
+    pub planes: Option<PlaneSet>,
+    /// Allowed model families.
+    pub allowed: Option<Allowed>,
+}
+
+/// A validated advice scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AdviceScene {
+    /// The beam (same fields as `models/kane.toml`).
+    pub beam: SceneBeam,
+    /// The envelope of the base motion.
+    pub motion: MotionEnvelope,
+    /// The host's time step and integrator.
+    pub host: Host,
+    /// What the scene file says about accuracy.
+    pub accuracy: SceneAccuracy,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBeam {
+    length: Spanned<f64>,
+    rho_a: Spanned<f64>,
+    ei: Spanned<f64>,
+    ei_out: Option<Spanned<f64>>,
+    tip_mass: Option<Spanned<f64>>,
+    hub_radius: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSpinup {
+    omega_s: Spanned<f64>,
+    t_s: Spanned<f64>,
+    t_end: Spanned<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMotion {
+    min_spin_rate: Option<Spanned<f64>>,
+    max_spin_rate: Spanned<f64>,
+    max_angular_acceleration: Spanned<f64>,
+    gravity: Option<Spanned<f64>>,
+    bandwidth: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawHost {
+    dt: Option<Spanned<f64>>,
+    integrator: Option<Spanned<String>>,
+    rho_inf: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawAccuracy {
+    quantity: Option<Spanned<String>>,
+    tolerance: Option<Spanned<f64>>,
+    modes: Option<Spanned<i64>>,
+    planes: Option<Spanned<String>>,
+    models: Option<Spanned<Vec<String>>>,
+    rotating_basis: Option<bool>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScene {
+    beam: RawBeam,
+    spinup: Option<RawSpinup>,
+    motion: Option<RawMotion>,
+    host: Option<RawHost>,
+    accuracy: Option<RawAccuracy>,
+}
+
+/// 1-based (line, column) of a byte offset.
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    (line, col)
+}
+
+/// The table header (`[motion]`) in force at `offset` (including a header on its own line).
+fn table_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
+    text[..end]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('[') && l.contains(']'))
+        .map(|l| l[1..l.find(']').unwrap_or(l.len())].trim().to_string())
+}
+
+fn parse_error(text: &str, e: &toml::de::Error) -> AdviceError {
+    let message = e.message().to_string();
+    let (line, column) = e.span().map_or((0, 0), |s| line_col(text, s.start));
+    let named = message.split('`').nth(1).map(str::to_string);
+    let field = if message.contains("missing field") || message.contains("unknown field") {
+        let table = e.span().and_then(|s| table_at(text, s.start));
+        named.map(|f| match table {
+            Some(t) if !t.is_empty() && t != f => format!("{t}.{f}"),
+            _ => f,
+        })
+    } else {
+        e.span().and_then(|s| {
+            let start = text[..s.start.min(text.len())].rfind('\n').map_or(0, |i| i + 1);
+            let key = text[start..].split_once('=').map(|(k, _)| k.trim().to_string());
+            match (table_at(text, s.start), key) {
+                (Some(t), Some(k)) if !k.starts_with('[') => Some(format!("{t}.{k}")),
+                (_, Some(k)) if !k.starts_with('[') => Some(k),
+                (t, _) => t,
+            }
+        })
+    };
+    AdviceError::Scene { line, column, field, message }
+}
+
+/// Locates a value error at its span.
+fn at<T>(text: &str, field: &str, span: std::ops::Range<usize>, e: AdviceError) -> Result<T, AdviceError> {
+    let (line, column) = line_col(text, span.start);
+    Err(AdviceError::Scene { line, column, field: Some(field.to_string()), message: e.to_string() })
+}
+
+fn checked(
+    text: &str,
+    field: &'static str,
+    value: &Spanned<f64>,
+    check: fn(&'static str, f64) -> Result<f64, AdviceError>,
+) -> Result<f64, AdviceError> {
+    match check(field, *value.get_ref()) {
+        Ok(v) => Ok(v),
+        Err(e) => at(text, field, value.span(), e),
+    }
+}
+
+fn opt(
+    text: &str,
+    field: &'static str,
+    value: &Option<Spanned<f64>>,
+    check: fn(&'static str, f64) -> Result<f64, AdviceError>,
+) -> Result<Option<f64>, AdviceError> {
+    value.as_ref().map(|v| checked(text, field, v, check)).transpose()
+}
+
+fn contradiction<T>(
+    text: &str,
+    field: &str,
+    span: std::ops::Range<usize>,
+    message: String,
+) -> Result<T, AdviceError> {
+    at(text, field, span, AdviceError::Contradiction { message })
+}
+
+impl AdviceScene {
+    /// Parses and validates a scene.
+    ///
+    /// # Errors
+    /// [`AdviceError::Scene`] with line, column and field for malformed
+    /// TOML, a missing or unknown field, a wrong type, an invalid value
+    /// (NaN, infinite, non-positive length/density/stiffness/dt/tolerance,
+    /// negative masses, radii, rates), or contradictory values
+    /// (`min_spin_rate > max_spin_rate`, a `[spinup]` outside the
+    /// `[motion]` envelope, `rho_inf` with the midpoint rule, neither
+    /// `[motion]` nor `[spinup]`).
+    pub fn from_toml_str(text: &str) -> Result<Self, AdviceError> {
+        let raw: RawScene = toml::from_str(text).map_err(|e| parse_error(text, &e))?;
+        let b = &raw.beam;
+        let ei = checked(text, "beam.ei", &b.ei, positive)?;
+        let beam = SceneBeam {
+            length: checked(text, "beam.length", &b.length, positive)?,
+            rho_a: checked(text, "beam.rho_a", &b.rho_a, positive)?,
+            ei,
+            ei_out: opt(text, "beam.ei_out", &b.ei_out, positive)?.unwrap_or(ei),
+            tip_mass: opt(text, "beam.tip_mass", &b.tip_mass, non_negative)?.unwrap_or(0.0),
+            hub_radius: opt(text, "beam.hub_radius", &b.hub_radius, non_negative)?.unwrap_or(0.0),
+        };
+        let spin = match &raw.spinup {
+            Some(s) => {
+                let omega_s = checked(text, "spinup.omega_s", &s.omega_s, finite)?.abs();
+                let t_s = checked(text, "spinup.t_s", &s.t_s, positive)?;
+                checked(text, "spinup.t_end", &s.t_end, non_negative)?;
+                Some((omega_s, t_s, s.omega_s.span()))
+            }
+            None => None,
+        };
+        let motion = match (&raw.motion, spin.clone()) {
+            (Some(m), _) => {
+                let max = checked(text, "motion.max_spin_rate", &m.max_spin_rate, non_negative)?;
+                let min = opt(text, "motion.min_spin_rate", &m.min_spin_rate, non_negative)?.unwrap_or(0.0);
+                if min > max {
+                    let span = m.min_spin_rate.as_ref().map_or(0..0, Spanned::span);
+                    return contradiction(
+                        text,
+                        "motion.min_spin_rate",
+                        span,
+                        format!("min_spin_rate = {min} exceeds max_spin_rate = {max}"),
+                    );
+                }
+                let acc = checked(
+                    text,
+                    "motion.max_angular_acceleration",
+                    &m.max_angular_acceleration,
+                    non_negative,
+                )?;
+                if let Some((omega_s, t_s, span)) = spin.clone() {
+                    if omega_s > max * (1.0 + 1e-12) {
+                        return contradiction(
+                            text,
+                            "spinup.omega_s",
+                            span,
+                            format!(
+                                "the spin-up reaches {omega_s} rad/s, above motion.max_spin_rate = {max}"
+                            ),
+                        );
+                    }
+                    let peak = 2.0 * omega_s / t_s;
+                    if peak > acc * (1.0 + 1e-12) {
+                        return contradiction(
+                            text,
+                            "motion.max_angular_acceleration",
+                            m.max_angular_acceleration.span(),
+                            format!("the spin-up's peak angular acceleration 2 omega_s / t_s = {peak} exceeds {acc}"),
+                        );
+                    }
+                }
+                let default_bw =
+                    spin.as_ref().map_or(max, |(_, t_s, _)| max.max(2.0 * std::f64::consts::PI / *t_s));
+                MotionEnvelope {
+                    min_spin_rate: min,
+                    max_spin_rate: max,
+                    max_angular_acceleration: acc,
+                    gravity: opt(text, "motion.gravity", &m.gravity, non_negative)?.unwrap_or(0.0),
+                    bandwidth: opt(text, "motion.bandwidth", &m.bandwidth, non_negative)?
+                        .unwrap_or(default_bw),
+                }
+            }
+            (None, Some((omega_s, t_s, _))) => MotionEnvelope {
+                min_spin_rate: 0.0,
+                max_spin_rate: omega_s,
+                max_angular_acceleration: 2.0 * omega_s / t_s,
+                gravity: 0.0,
+                bandwidth: omega_s.max(2.0 * std::f64::consts::PI / t_s),
+            },
+            (None, None) => {
+                return Err(AdviceError::Scene {
+                    line: 0,
+                    column: 0,
+                    field: Some("motion".into()),
+                    message: "missing table `[motion]` (or a `[spinup]` to derive it from)".into(),
+                })
+            }
+        };
+        let host = match &raw.host {
+            None => Host { dt: DEFAULT_DT, integrator: Integrator::ImplicitMidpoint },
+            Some(h) => {
+                let dt = opt(text, "host.dt", &h.dt, positive)?.unwrap_or(DEFAULT_DT);
+                let rho = opt(text, "host.rho_inf", &h.rho_inf, non_negative)?;
+                if let (Some(r), Some(s)) = (rho, &h.rho_inf) {
+                    if r > 1.0 {
+                        return at(
+                            text,
+                            "host.rho_inf",
+                            s.span(),
+                            AdviceError::InvalidParameter {
+                                name: "rho_inf",
+                                value: r,
+                                reason: "must be at most 1",
+                            },
+                        );
+                    }
+                }
+                let integrator = match h.integrator.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
+                    None | Some(("midpoint", _)) | Some(("implicit-midpoint", _)) => {
+                        if let Some(s) = &h.rho_inf {
+                            return contradiction(
+                                text,
+                                "host.rho_inf",
+                                s.span(),
+                                "rho_inf is a generalized-alpha parameter; the integrator is the midpoint rule".into(),
+                            );
+                        }
+                        Integrator::ImplicitMidpoint
+                    }
+                    Some(("generalized-alpha", _)) | Some(("game", _)) => {
+                        Integrator::GeneralizedAlpha { rho_inf: rho.unwrap_or(0.6) }
+                    }
+                    Some((other, span)) => {
+                        return at(
+                            text,
+                            "host.integrator",
+                            span,
+                            AdviceError::Contradiction {
+                                message: format!(
+                                "unknown integrator `{other}` (expected `midpoint` or `generalized-alpha`)"
+                            ),
+                            },
+                        )
+                    }
+                };
+                Host { dt, integrator }
+            }
+        };
+        let accuracy = match &raw.accuracy {
+            None => SceneAccuracy::default(),
+            Some(a) => parse_accuracy(text, a)?,
+        };
+        Ok(Self { beam, motion, host, accuracy })
+    }
+
+    /// Reads and parses a scene file.
+    ///
+    /// # Errors
+    /// [`AdviceError::Io`] if the file cannot be read, else as [`AdviceScene::from_toml_str`].
+    pub fn from_path(path: impl AsRef<std::path::Path>) -> Result<Self, AdviceError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| AdviceError::Io { path: path.display().to_string(), message: e.to_string() })?;
+        Self::from_toml_str(&text)
+    }
+
+    /// `alpha = R / l` \[-\].
+    #[must_use]
+    pub fn alpha(&self) -> f64 {
+        self.beam.hub_radius / self.beam.length
+    }
+
+    /// `mu = M / (rhoA l)` \[-\].
+    #[must_use]
+    pub fn mu(&self) -> f64 {
+        self.beam.tip_mass / (self.beam.rho_a * self.beam.length)
+    }
+
+    /// Bending time scale `sqrt(rhoA l^4 / EI)` of the in-plane (`EI`) or
+    /// out-of-plane (`EI_out`) bending \[s\]; `eta = Omega` times it.
+    #[must_use]
+    pub fn time_scale(&self, plane: flexhub_beam::Plane) -> f64 {
+        let ei = match plane {
+            flexhub_beam::Plane::InPlane => self.beam.ei,
+            flexhub_beam::Plane::OutOfPlane => self.beam.ei_out,
+        };
+        (self.beam.rho_a * self.beam.length.powi(4) / ei).sqrt()
+    }
+}
+
+fn parse_accuracy(text: &str, a: &RawAccuracy) -> Result<SceneAccuracy, AdviceError> {
+    let quantity = match &a.quantity {
+        None => None,
+        Some(q) => match q.get_ref().parse::<Quantity>() {
+            Ok(q) => Some(q),
+            Err(message) => {
+                return at(text, "accuracy.quantity", q.span(), AdviceError::Contradiction { message })
+            }
+        },
+    };
+    let tolerance = match &a.tolerance {
+        None => None,
+        Some(t) => match crate::request::check_tolerance(*t.get_ref()) {
+            Ok(v) => Some(v),
+            Err(e) => return at(text, "accuracy.tolerance", t.span(), e),
+        },
+    };
+    let modes = match &a.modes {
+        None => None,
+        Some(m) => {
+            let v = *m.get_ref();
+            if v < 1 || v > crate::MAX_MODES_OF_INTEREST as i64 {
+                return at(
+                    text,
+                    "accuracy.modes",
+                    m.span(),
+                    AdviceError::InvalidParameter {
+                        name: "modes",
+                        value: v as f64,
+                        reason: "must be in 1..=4",
+                    },
+                );
+            }
+            Some(v as usize)
+        }
+    };
+    let planes = match &a.planes {
+        None => None,
+        Some(p) => match p.get_ref().parse::<PlaneSet>() {
+            Ok(p) => Some(p),
+            Err(message) => {
+                return at(text, "accuracy.planes", p.span(), AdviceError::Contradiction { message })
+            }
+        },
+    };
+    let allowed = match &a.models {
+        None => a.rotating_basis.map(|r| Allowed { rotating_basis: r, ..Allowed::default() }),
+        Some(list) => {
+            let mut al = Allowed { rigid: false, linear: false, stiffened: false, rotating_basis: true };
+            for m in list.get_ref() {
+                match m.as_str() {
+                    "rigid" => al.rigid = true,
+                    "linear" => al.linear = true,
+                    "stiffened" => al.stiffened = true,
+                    other => {
+                        return at(
+                            text,
+                            "accuracy.models",
+                            list.span(),
+                            AdviceError::Contradiction {
+                                message: format!(
+                                    "unknown model `{other}` (expected rigid, linear, stiffened)"
+                                ),
+                            },
+                        )
+                    }
+                }
+            }
+            if !(al.rigid || al.linear || al.stiffened) {
+                return at(
+                    text,
+                    "accuracy.models",
+                    list.span(),
+                    AdviceError::Contradiction { message: "no model allowed".into() },
+                );
+            }
+            al.rotating_basis = a.rotating_basis.unwrap_or(true);
+            Some(al)
+        }
+    };
+    Ok(SceneAccuracy { quantity, tolerance, modes, planes, allowed })
+}

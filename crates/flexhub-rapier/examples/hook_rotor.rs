@@ -1,0 +1,58 @@
+//! A spinning two-blade rotor: a dynamic hub on a revolute joint, spun up
+//! by a torque-limited velocity motor for 3 s, then released to spin freely; both blades
+//! are the Kane beam of `models/kane.toml` hooked to the hub. Prints the
+//! hub rate, the blade tip deflections and the rotor's angular momentum
+//! about the axis (constant once the motor is off).
+//!
+//! `cargo run -p flexhub-rapier --example hook_rotor`
+use flexhub_beam::Scene;
+use flexhub_rapier::hook::FlexBeamSet;
+use flexhub_rapier::rapier::prelude::*;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))?;
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    let hub =
+        world.insert_body(RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false));
+    world.insert_collider(ColliderBuilder::cylinder(0.2, 0.5).density(500.0), Some(hub));
+    // Torque-limited velocity motor: about 3 s to reach omega_s (a torque
+    // jump would hit the blades with an impulsive spin-up).
+    let axis = RevoluteJointBuilder::new(Vector::Z)
+        .motor_velocity(scene.spinup.omega_s as f32, 1.0e4)
+        .motor_max_force(1.7e3);
+    let joint = world.insert_impulse_joint(ground, hub, axis);
+
+    let mut beams = FlexBeamSet::new();
+    let mut blades = Vec::new();
+    for angle in [0.0, std::f32::consts::PI] {
+        let beam = scene.beam_builder().modes(4).build()?;
+        let frame = Pose::from_rotation(Rotation::from_rotation_z(angle));
+        blades.push(beams.insert(beam, hub, frame, &mut world.bodies, &world.colliders)?);
+    }
+
+    let steps_per_s = 60;
+    for k in 1..=8 * steps_per_s {
+        if k == 3 * steps_per_s {
+            // Motor off: the rotor spins freely from here on.
+            world.impulse_joints.get_mut(joint, true).unwrap().data.set_motor_max_force(JointAxis::AngX, 0.0);
+        }
+        beams.step_world(&mut world)?;
+        if k % 30 == 0 {
+            let rate = world.bodies[hub].angvel().z;
+            let tips: Vec<String> =
+                blades.iter().map(|&b| format!("{:+.4}", beams[b].beam().tip_deflection()[1])).collect();
+            let p = beams.axial_momentum(hub, &world.bodies).unwrap();
+            let tip = beams[blades[0]].centreline(&world.bodies, 2)?[1];
+            println!(
+                "t = {:4.1} s  Omega = {rate:6.3} rad/s  tip v = {} m  P = {p:10.3} kg m^2/s  tip at ({:+.2}, {:+.2})",
+                k as f32 / steps_per_s as f32,
+                tips.join(", "),
+                tip.x,
+                tip.y
+            );
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,423 @@
+//! A rapier multibody chain built from MJCF, on a hub with a prescribed spin.
+//!
+//! ## How the hub is prescribed
+//! rapier's multibody ignores the velocity of a kinematic *root*: a
+//! multibody rooted on a kinematic body gets a fixed root joint with no
+//! degree of freedom, and `Multibody::update_velocities` then overwrites the
+//! root's velocity with zero each step, so the links would never feel the
+//! spin (no centrifugal stiffening, no Coriolis). The hub is therefore a
+//! *link*: a fixed `ground` body is the root, and the hub hangs on it by a
+//! **kinematic** revolute multibody joint about `z`
+//! (`MultibodyJointSet::insert_kinematic`). Before every step the hub's
+//! generalised velocity is set to `(theta(t + dt) - theta(t)) / dt`, so its
+//! angle advances exactly, and after every step the angle is snapped to
+//! `theta(t + dt)` (an O(eps) correction), making it exact to round-off.
+//!
+//! A kinematic dof's acceleration is not part of rapier's multibody forward
+//! dynamics (the kinematic rows are dropped from the mass matrix), so the
+//! links would not feel the hub's angular acceleration. Its inertial
+//! (Euler) load is added as user forces on every link, d'Alembert style:
+//!
+//! ```text
+//! F_i = - m_i Omega_dot x (c_i - o),      T_i = - I_i Omega_dot
+//! ```
+//!
+//! with `c_i` the link's centre of mass, `o` a point of the spin axis and
+//! `Omega_dot = (v_n - v_{n-1}) / dt` the jump of the hub rate at the start of
+//! step `n`. Projected on the links' dofs this is exactly the missing
+//! `- M_qh Omega_dot` term.
+//!
+//! ## Springs
+//! MJCF `stiffness`/`springref` become rapier's implicit multibody joint
+//! springs (`MultibodyJoint::set_spring`), integrated by backward Euler
+//! inside the multibody's own mass-matrix solve: unconditionally stable for
+//! any `N` and `dt`, with a numerical damping ratio `~ omega dt / 2` per mode
+//! and a frequency error `- (omega dt)^2 / 3`. rapier's default angular
+//! damping of `0.1` on every multibody dof is overwritten with the MJCF
+//! `damping` (default 0), and `armature` is copied.
+
+// `Real` is f32 or f64 by feature: the casts are needed in one of the two builds.
+#![allow(clippy::unnecessary_cast)]
+
+use crate::mjcf::{combine, Inertial, JointKind, MjcfModel};
+use crate::rapier::prelude::*;
+use crate::RapierError;
+
+/// Prescribed hub angle `theta(t)` \[rad\] (and rate \[rad/s\]).
+pub trait SpinProfile {
+    /// Hub angle at time `t`.
+    fn angle(&self, t: f64) -> f64;
+    /// Hub rate at time `t`.
+    fn rate(&self, t: f64) -> f64;
+}
+
+/// Constant spin `theta = Omega t`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConstantSpin(pub f64);
+
+impl SpinProfile for ConstantSpin {
+    fn angle(&self, t: f64) -> f64 {
+        self.0 * t
+    }
+    fn rate(&self, _t: f64) -> f64 {
+        self.0
+    }
+}
+
+/// Kane, Ryan & Banerjee (1987) spin-up:
+///
+/// ```text
+/// Omega(t) = (Omega_s / T_s) (t - (T_s / 2 pi) sin(2 pi t / T_s)),  t < T_s
+///          = Omega_s,                                                 t >= T_s
+/// theta(t) = (Omega_s / T_s) (t^2/2 + (T_s / 2 pi)^2 (cos(2 pi t / T_s) - 1)),  t < T_s
+///          = Omega_s T_s / 2 + Omega_s (t - T_s),                              t >= T_s
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KaneSpinUp {
+    /// Final rate `Omega_s` \[rad/s\].
+    pub omega_s: f64,
+    /// Spin-up time `T_s` \[s\].
+    pub t_s: f64,
+}
+
+impl SpinProfile for KaneSpinUp {
+    fn angle(&self, t: f64) -> f64 {
+        let (w, ts) = (self.omega_s, self.t_s);
+        if t < ts {
+            let c = ts / (2.0 * std::f64::consts::PI);
+            w / ts * (t * t / 2.0 + c * c * ((t / c).cos() - 1.0))
+        } else {
+            w * ts / 2.0 + w * (t - ts)
+        }
+    }
+    fn rate(&self, t: f64) -> f64 {
+        let (w, ts) = (self.omega_s, self.t_s);
+        if t < ts {
+            let c = ts / (2.0 * std::f64::consts::PI);
+            w / ts * (t - c * (t / c).sin())
+        } else {
+            w
+        }
+    }
+}
+
+/// A link chain in a rapier [`PhysicsWorld`], its hub on a prescribed spin about `z`.
+pub struct RapierChain {
+    /// The rapier world (gravity zero, one solver iteration, no sleeping).
+    pub world: PhysicsWorld,
+    hub: RigidBodyHandle,
+    hub_joint: MultibodyJointHandle,
+    links: Vec<RigidBodyHandle>,
+    tip_body: RigidBodyHandle,
+    tip_local: Vector,
+    time: f64,
+    hub_rate: f64,
+}
+
+fn v3(a: [f64; 3]) -> Vector {
+    Vector::new(a[0] as Real, a[1] as Real, a[2] as Real)
+}
+
+impl RapierChain {
+    /// Builds the chain from MJCF text (see [`crate::mjcf`] for the subset).
+    ///
+    /// The single child of `<worldbody>` is the hub; its one hinge is the
+    /// spin joint (its axis must be `z`). Every descendant with one hinge
+    /// becomes a dynamic rapier body on a revolute multibody joint; a
+    /// descendant without joints is welded to its parent (mass merged).
+    /// The tip is the site `tip` (else the centre of mass of the last body).
+    ///
+    /// # Errors
+    /// [`RapierError::Mjcf`] for a file that is not such a chain,
+    /// [`RapierError::JointRejected`] if rapier refuses a joint.
+    pub fn from_mjcf(text: &str) -> Result<Self, RapierError> {
+        Self::from_model(&MjcfModel::parse(text)?)
+    }
+
+    /// Builds the chain from a parsed model; see [`RapierChain::from_mjcf`].
+    ///
+    /// # Errors
+    /// As [`RapierChain::from_mjcf`].
+    pub fn from_model(model: &MjcfModel) -> Result<Self, RapierError> {
+        let err = |element: &str, reason: String| RapierError::Mjcf { element: element.to_owned(), reason };
+        let tops: Vec<usize> =
+            (0..model.bodies.len()).filter(|&i| model.bodies[i].parent.is_none()).collect();
+        if tops.len() != 1 {
+            return Err(err(
+                "worldbody",
+                format!("expected exactly one top-level body (the hub), found {}", tops.len()),
+            ));
+        }
+        let nb = model.bodies.len();
+        // owner[i]: the jointed body that body i is welded into; offset[i]: body i's
+        // origin in the owner's frame; world[i]: body i's origin in the world.
+        let mut owner = vec![0usize; nb];
+        let mut offset = vec![[0.0f64; 3]; nb];
+        let mut world = vec![[0.0f64; 3]; nb];
+        let mut mass: Vec<Option<Inertial>> = vec![None; nb];
+        for (i, b) in model.bodies.iter().enumerate() {
+            let hinges = b.joints.iter().filter(|j| j.kind == JointKind::Hinge).count();
+            if hinges != b.joints.len() || hinges > 1 {
+                return Err(err(
+                    &format!("body `{}`/joint", b.name),
+                    "each body needs at most one joint, of type hinge".into(),
+                ));
+            }
+            match b.parent {
+                None => {
+                    if hinges != 1 {
+                        return Err(err(
+                            &format!("body `{}`", b.name),
+                            "the hub needs one hinge (the spin joint)".into(),
+                        ));
+                    }
+                    world[i] = b.pos;
+                    owner[i] = i;
+                }
+                Some(p) => {
+                    world[i] = [0, 1, 2].map(|k| world[p][k] + b.pos[k]);
+                    if hinges == 1 {
+                        owner[i] = i;
+                    } else {
+                        owner[i] = owner[p];
+                        offset[i] = [0, 1, 2].map(|k| offset[p][k] + b.pos[k]);
+                    }
+                }
+            }
+            if let Some(m) = b.inertial {
+                let o = owner[i];
+                let shifted = Inertial { pos: [0, 1, 2].map(|k| m.pos[k] + offset[i][k]), ..m };
+                mass[o] = Some(match mass[o] {
+                    None => shifted,
+                    Some(acc) => combine(acc, shifted),
+                });
+            }
+        }
+
+        let mut w = PhysicsWorld::new();
+        w.gravity = Vector::ZERO;
+        w.integration_parameters.num_solver_iterations = 1;
+        let ground = w.bodies.insert(RigidBodyBuilder::fixed());
+        let mut handle = vec![None; nb];
+        let mut links = Vec::new();
+        let mut hub_joint = None;
+        for (i, b) in model.bodies.iter().enumerate() {
+            if owner[i] != i {
+                continue;
+            }
+            let m = mass[i].unwrap_or(Inertial { pos: [0.0; 3], mass: 0.0, diaginertia: [0.0; 3] });
+            let is_hub = b.parent.is_none();
+            let positive = m.mass > 0.0 && m.diaginertia.iter().all(|x| *x > 0.0);
+            if !is_hub && !positive {
+                return Err(err(
+                    &format!("body `{}`/inertial", b.name),
+                    "a jointed link needs positive mass and inertia".into(),
+                ));
+            }
+            let mprops = if is_hub && m.mass <= 0.0 {
+                MassProperties::new(Vector::ZERO, 1.0, Vector::ONE)
+            } else {
+                MassProperties::new(v3(m.pos), m.mass as Real, v3(m.diaginertia))
+            };
+            let rb = RigidBodyBuilder::dynamic()
+                .translation(v3(world[i]))
+                .additional_mass_properties(mprops)
+                .can_sleep(false)
+                .build();
+            let h = w.bodies.insert(rb);
+            handle[i] = Some(h);
+            let j = &b.joints[0];
+            let n = (j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] + j.axis[2] * j.axis[2]).sqrt();
+            if n.is_nan() || n <= 0.0 {
+                return Err(err(&format!("body `{}`/joint/@axis", b.name), "zero axis".into()));
+            }
+            let axis = v3(j.axis.map(|a| a / n));
+            let (parent_handle, anchor1) = match b.parent {
+                None => (ground, v3([0, 1, 2].map(|k| world[i][k] + j.pos[k]))),
+                Some(p) => {
+                    let o = owner[p];
+                    (
+                        handle[o].expect("owners precede their welded children"),
+                        v3([0, 1, 2].map(|k| offset[p][k] + b.pos[k] + j.pos[k])),
+                    )
+                }
+            };
+            let joint =
+                RevoluteJointBuilder::new(axis).local_anchor1(anchor1).local_anchor2(v3(j.pos)).build();
+            let jh = if is_hub {
+                if (j.axis[2] / n - 1.0).abs() > 1e-12 {
+                    return Err(err("hub/joint/@axis", "the spin axis must be z".into()));
+                }
+                w.multibody_joints.insert_kinematic(parent_handle, h, joint, true)
+            } else {
+                w.multibody_joints.insert(parent_handle, h, joint, true)
+            }
+            .ok_or_else(|| RapierError::JointRejected { body: b.name.clone() })?;
+            let (mb, link_id) = w.multibody_joints.get_mut(jh).expect("just inserted");
+            let dof = mb.link(link_id).expect("link exists").assembly_id();
+            mb.damping_mut()[dof] = if is_hub { 0.0 } else { j.damping as Real };
+            mb.armature_mut()[dof] = if is_hub { 0.0 } else { j.armature as Real };
+            if !is_hub && j.stiffness != 0.0 {
+                // A revolute joint's free dof is the angular X axis of its frame.
+                mb.link_mut(link_id).expect("link exists").joint.set_spring(
+                    3,
+                    j.stiffness as Real,
+                    j.springref as Real,
+                );
+            }
+            if is_hub {
+                hub_joint = Some(jh);
+            } else {
+                links.push(h);
+            }
+        }
+        let hub = handle[tops[0]].expect("hub inserted");
+        let (tip_body, tip_local) = match model.site("tip") {
+            Some((b, p)) => {
+                (handle[owner[b]].expect("owner inserted"), v3([0, 1, 2].map(|k| offset[b][k] + p[k])))
+            }
+            None => {
+                let last = *links.last().unwrap_or(&hub);
+                let com = w.bodies[last].mass_properties().local_mprops.local_com;
+                (last, com)
+            }
+        };
+        Ok(Self {
+            world: w,
+            hub,
+            hub_joint: hub_joint.expect("hub joint inserted"),
+            links,
+            tip_body,
+            tip_local,
+            time: 0.0,
+            hub_rate: 0.0,
+        })
+    }
+
+    /// Number of hinged links.
+    #[must_use]
+    pub fn num_links(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Handles of the hinged links, root first.
+    #[must_use]
+    pub fn links(&self) -> &[RigidBodyHandle] {
+        &self.links
+    }
+
+    /// The hub body.
+    #[must_use]
+    pub fn hub(&self) -> RigidBodyHandle {
+        self.hub
+    }
+
+    /// Simulated time.
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Generalised velocities of the hinges (hub excluded) \[rad/s\].
+    #[must_use]
+    pub fn hinge_velocities(&self) -> Vec<f64> {
+        let (mb, hub_link) = self.world.multibody_joints.get(self.hub_joint).expect("hub joint");
+        let skip = mb.link(hub_link).expect("hub link").assembly_id() + 1;
+        mb.generalized_velocity().iter().skip(skip).map(|v| *v as f64).collect()
+    }
+
+    /// Sets the hinge velocities (hub excluded), e.g. to excite free vibration.
+    ///
+    /// # Panics
+    /// If `v.len()` is not the number of hinges (a caller bug).
+    pub fn set_hinge_velocities(&mut self, v: &[f64]) {
+        let (mb, hub_link) = self.world.multibody_joints.get_mut(self.hub_joint).expect("hub joint");
+        let skip = mb.link(hub_link).expect("hub link").assembly_id() + 1;
+        let mut gv = mb.generalized_velocity_mut();
+        assert_eq!(gv.len() - skip, v.len(), "one velocity per hinge");
+        for (k, x) in v.iter().enumerate() {
+            gv[skip + k] = *x as Real;
+        }
+    }
+
+    /// Current hub angle, read back from rapier \[rad\].
+    #[must_use]
+    pub fn hub_angle(&self) -> f64 {
+        let (mb, l) = self.world.multibody_joints.get(self.hub_joint).expect("hub joint");
+        mb.link(l).expect("hub link").joint().coords()[3] as f64
+    }
+
+    /// Starts the hub at rate `rate` at the current time, the links co-rotating
+    /// (their relative velocities unchanged), without an Euler impulse.
+    pub fn set_hub_rate(&mut self, rate: f64) {
+        self.hub_rate = rate;
+        self.write_hub_rate(rate);
+    }
+
+    fn write_hub_rate(&mut self, rate: f64) {
+        let (mb, l) = self.world.multibody_joints.get_mut(self.hub_joint).expect("hub joint");
+        let dof = mb.link(l).expect("hub link").assembly_id();
+        mb.generalized_velocity_mut()[dof] = rate as Real;
+    }
+
+    /// Advances one step of `dt` with the hub on `profile`.
+    ///
+    /// # Errors
+    /// [`RapierError::Diverged`] if the tip position becomes non-finite.
+    pub fn step(&mut self, dt: f64, profile: &dyn SpinProfile) -> Result<(), RapierError> {
+        let t0 = self.time;
+        let t1 = t0 + dt;
+        let theta1 = profile.angle(t1);
+        let rate = (theta1 - profile.angle(t0)) / dt;
+        let omega_dot = (rate - self.hub_rate) / dt;
+        self.hub_rate = rate;
+        self.write_hub_rate(rate);
+        self.world.integration_parameters.dt = dt as Real;
+        let axis_point = self.world.bodies[self.hub].translation();
+        for &h in &self.links {
+            let rb = &mut self.world.bodies[h];
+            rb.reset_forces(false);
+            rb.reset_torques(false);
+            if omega_dot != 0.0 {
+                let wdot = Vector::new(0.0, 0.0, omega_dot as Real);
+                let mp = rb.mass_properties();
+                let com = mp.world_com;
+                let m = mp.local_mprops.mass();
+                let rot = Matrix::from_quat(*rb.rotation());
+                let inertia = rot * mp.local_mprops.reconstruct_inertia_matrix() * rot.transpose();
+                rb.add_force(-m * wdot.cross(com - axis_point), false);
+                rb.add_torque(-(inertia * wdot), false);
+            }
+        }
+        self.world.step();
+        self.time = t1;
+        // Snap the hub angle to the exact value (removes the O(eps) drift of q += dt v).
+        let (mb, l) = self.world.multibody_joints.get_mut(self.hub_joint).expect("hub joint");
+        let link = mb.link_mut(l).expect("hub link");
+        let err = theta1 as Real - link.joint.coords()[3];
+        if err != 0.0 {
+            link.joint.apply_displacement(&[err]);
+            mb.forward_kinematics(&self.world.bodies, false);
+            mb.update_rigid_bodies(&mut self.world.bodies, false);
+        }
+        let p = self.tip_world();
+        if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+            return Err(RapierError::Diverged { t: t1 });
+        }
+        Ok(())
+    }
+
+    /// Tip position in the world \[m\].
+    #[must_use]
+    pub fn tip_world(&self) -> Vector {
+        self.world.bodies[self.tip_body].position().transform_point(self.tip_local)
+    }
+
+    /// Tip position in the hub (rotating) frame: `x` radial, `y` in-plane
+    /// lateral, `z` out-of-plane \[m\].
+    #[must_use]
+    pub fn tip_in_hub_frame(&self) -> [f64; 3] {
+        let p = self.world.bodies[self.hub].position().inverse_transform_point(self.tip_world());
+        [p.x as f64, p.y as f64, p.z as f64]
+    }
+}

@@ -1,0 +1,81 @@
+//! The Kane, Ryan & Banerjee (1987) spin-up manoeuvre on a rapier chain.
+
+use crate::chain::{KaneSpinUp, RapierChain};
+use crate::mjcf::PhysicalChain;
+use crate::spec::positive;
+use crate::{Plane, RapierError};
+
+impl PhysicalChain {
+    /// Kane's beam: `L = 10 m`, `rhoA = 1.2 kg/m`, `EI = 14000 N m^2`, no hub
+    /// radius, no tip mass, in-plane, `links` links.
+    ///
+    /// # Errors
+    /// [`RapierError::InvalidParameter`] for `links == 0`.
+    pub fn kane(links: usize) -> Result<Self, RapierError> {
+        Self::new(links, Plane::InPlane, 10.0, 1.2, 14_000.0, 0.0, 0.0)
+    }
+}
+
+impl KaneSpinUp {
+    /// Kane's manoeuvre: `Omega_s` \[rad/s\] reached in `T_s = 15 s`.
+    #[must_use]
+    pub fn kane(omega_s: f64) -> Self {
+        Self { omega_s, t_s: 15.0 }
+    }
+}
+
+/// Tip deflection time series of a spin-up, hub frame.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SpinUpSeries {
+    /// Sample times \[s\].
+    pub t: Vec<f64>,
+    /// Tip lateral deflection in the plane of rotation (hub-frame `y`) \[m\].
+    pub tip_inplane: Vec<f64>,
+    /// Tip axial (radial) displacement, hub-frame `x` minus `R + L` \[m\]
+    /// (the foreshortening of the bent chain; rigid links do not stretch).
+    pub tip_axial: Vec<f64>,
+}
+
+/// Runs `spin` on `chain` from rest for `t_end` seconds with step `dt`,
+/// sampling every `sample_every` steps (and at `t = 0`).
+///
+/// # Errors
+/// Invalid inputs ([`RapierError::InvalidParameter`]), or divergence.
+pub fn spinup(
+    chain: &PhysicalChain,
+    spin: &KaneSpinUp,
+    dt: f64,
+    t_end: f64,
+    sample_every: usize,
+) -> Result<SpinUpSeries, RapierError> {
+    chain.validate()?;
+    positive("dt", dt)?;
+    positive("t_end", t_end)?;
+    crate::spec::non_negative("omega_s", spin.omega_s.abs())?;
+    positive("t_s", spin.t_s)?;
+    if sample_every == 0 {
+        return Err(RapierError::InvalidParameter {
+            name: "sample_every",
+            value: 0.0,
+            reason: "must be >= 1",
+        });
+    }
+    let mut c = RapierChain::from_mjcf(&chain.to_mjcf())?;
+    let x0 = chain.hub_radius + chain.length;
+    let mut out = SpinUpSeries::default();
+    let record = |c: &RapierChain, out: &mut SpinUpSeries| {
+        let p = c.tip_in_hub_frame();
+        out.t.push(c.time());
+        out.tip_inplane.push(p[1]);
+        out.tip_axial.push(p[0] - x0);
+    };
+    record(&c, &mut out);
+    let steps = (t_end / dt).round() as usize;
+    for k in 0..steps {
+        c.step(dt, spin)?;
+        if (k + 1) % sample_every == 0 {
+            record(&c, &mut out);
+        }
+    }
+    Ok(out)
+}
