@@ -214,6 +214,10 @@ pub struct TipSample {
     pub tip_outofplane: f64,
 }
 
+/// Most steps [`run_profile`] (and the free-vibration fit) will take; a
+/// longer request is refused as an absurd time step rather than run.
+pub const MAX_STEPS: u64 = 100_000_000;
+
 /// Result of [`run_profile`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProfileRun {
@@ -242,7 +246,8 @@ pub fn tip_deflection(data: &Data<'_>, drive: &HubDrive, spec: &ChainSpec, tip_s
 /// `sample_every` \[s\] (rounded to whole steps).
 ///
 /// # Errors
-/// Invalid `t_end`/`sample_every`, a model that does not load, or
+/// Invalid `t_end`/`sample_every`, more than [`MAX_STEPS`] steps, a model
+/// that does not load, or
 /// [`MujocoError::Unstable`] if MuJoCo warned (the run is then discarded).
 pub fn run_profile(
     spec: &ChainSpec,
@@ -263,8 +268,12 @@ pub fn run_profile(
     drive.place(&mut data);
     data.forward()?;
     let dt = model.timestep();
+    let steps = t_end / dt;
+    if steps > MAX_STEPS as f64 {
+        return Err(MujocoError::invalid("t_end / timestep", steps, "more steps than MAX_STEPS (1e8)"));
+    }
+    let steps = steps.round() as u64;
     let every = ((sample_every / dt).round() as u64).max(1);
-    let steps = (t_end / dt).round() as u64;
     let mut samples = Vec::with_capacity((steps / every + 1) as usize);
     samples.push(tip_deflection(&data, &drive, spec, tip));
     for n in 1..=steps {

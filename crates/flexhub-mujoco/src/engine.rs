@@ -511,13 +511,13 @@ impl<'m> Data<'m> {
         std::array::from_fn(|i| w[i].number)
     }
 
-    fn check(&self, before: [i32; 8]) -> Result<(), MujocoError> {
+    /// `time`: the simulation time when the call started (after a reset
+    /// MuJoCo has zeroed `d->time`, so the current value would mislead).
+    fn check(&self, before: [i32; 8], time: f64) -> Result<(), MujocoError> {
         let after = self.warning_counts();
         match (0..8).find(|&i| after[i] > before[i]) {
             None => Ok(()),
-            Some(i) => {
-                Err(MujocoError::Unstable { warning: Warning::ALL[i], step: self.steps, time: self.time() })
-            }
+            Some(i) => Err(MujocoError::Unstable { warning: Warning::ALL[i], step: self.steps, time }),
         }
     }
 
@@ -528,11 +528,11 @@ impl<'m> Data<'m> {
     /// step (for NaN/huge state it has already reset the state; the caller
     /// must discard the run).
     pub fn step(&mut self) -> Result<(), MujocoError> {
-        let before = self.warning_counts();
+        let (before, time) = (self.warning_counts(), self.time());
         // SAFETY: model and data are live and belong together (`Data::new`).
         unsafe { sys::mj_step(self.model.ptr.as_ptr(), self.ptr.as_ptr()) };
         self.steps += 1;
-        self.check(before)
+        self.check(before, time)
     }
 
     /// `mj_forward`: recompute positions, velocities and accelerations
@@ -541,10 +541,10 @@ impl<'m> Data<'m> {
     /// # Errors
     /// As [`Data::step`].
     pub fn forward(&mut self) -> Result<(), MujocoError> {
-        let before = self.warning_counts();
+        let (before, time) = (self.warning_counts(), self.time());
         // SAFETY: model and data are live and belong together.
         unsafe { sys::mj_forward(self.model.ptr.as_ptr(), self.ptr.as_ptr()) };
-        self.check(before)
+        self.check(before, time)
     }
 
     /// `mj_resetData`: back to `qpos0`, zero velocity, time 0, zero
@@ -578,7 +578,7 @@ impl<'m> Data<'m> {
         let mut b = vec![0.0; (nx * nu).max(1)];
         let mut c = vec![0.0; (ns * nx).max(1)];
         let mut d = vec![0.0; (ns * nu).max(1)];
-        let before = self.warning_counts();
+        let (before, time) = (self.warning_counts(), self.time());
         // SAFETY: model and data are live and belong together; `a`, `b`,
         // `c`, `d` are writable buffers of at least the sizes the header
         // requires (A: nx*nx, B: nx*nu, C: ns*nx, D: ns*nu). MuJoCo restores
@@ -595,7 +595,7 @@ impl<'m> Data<'m> {
                 d.as_mut_ptr(),
             );
         }
-        self.check(before)?;
+        self.check(before, time)?;
         Ok(DMatrix::from_row_slice(nx, nx, &a))
     }
 }

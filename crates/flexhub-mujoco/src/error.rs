@@ -49,7 +49,7 @@ pub enum MujocoError {
         warning: Warning,
         /// Index of the step (counted by this crate's [`crate::engine::Data`]) that raised it.
         step: u64,
-        /// Simulation time when it was detected \[s\].
+        /// Simulation time at the start of the call that raised it \[s\].
         time: f64,
     },
     /// The discrete transition matrix has an eigenvalue outside the unit
@@ -60,6 +60,31 @@ pub enum MujocoError {
         spectral_radius: f64,
         /// Time step \[s\].
         dt: f64,
+    },
+    /// The stability bisection found no bracket: no stable step down to
+    /// `1e-3`, or no unstable one up to `1e3`, times the analytic estimate.
+    #[error("no {integrator:?} stability limit bracketed (gave up at dt = {dt})")]
+    NoStabilityLimit {
+        /// Integrator.
+        integrator: crate::engine::Integrator,
+        /// Last time step tried \[s\].
+        dt: f64,
+    },
+    /// The simulated run just below the spectral-radius limit did not stay
+    /// bounded (or MuJoCo warned: `growth` infinite).
+    #[error("simulated run at dt = {dt} below the stability limit grew by {growth}")]
+    StabilityCrossCheck {
+        /// Time step of the run \[s\].
+        dt: f64,
+        /// Joint-angle growth, last quarter over first quarter.
+        growth: f64,
+    },
+    /// The eigenvalue iteration on the step map did not converge (seen for
+    /// absurdly small time steps, whose map is the identity to round-off).
+    #[error("eigenvalues of the {size}x{size} step map did not converge")]
+    EigenSolver {
+        /// Matrix size.
+        size: usize,
     },
     /// Fewer oscillatory modes were found than requested.
     #[error("found only {found} of {wanted} requested modes ({method})")]

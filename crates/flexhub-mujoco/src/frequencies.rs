@@ -59,6 +59,13 @@ impl Method {
     pub const FIT: Method = Method::Fit { duration: 80.0 };
 }
 
+/// Most steps a free-vibration fit records (its signal is held in memory,
+/// 8 bytes a step); a longer request is refused as an absurd time step.
+pub const MAX_FIT_STEPS: u64 = 10_000_000;
+
+/// Schur iterations allowed per matrix row before giving up.
+const SCHUR_MAX_ITER_PER_ROW: usize = 100;
+
 /// Centred finite-difference step for `mjd_transitionFD`.
 const FD_EPS: f64 = 1e-6;
 /// Allowed excess of the spectral radius over 1 (finite-difference noise).
@@ -115,7 +122,7 @@ pub fn phase_to_omega(theta: f64, dt: f64, integrator: Integrator) -> f64 {
     }
 }
 
-fn steady_state<'m>(
+pub(crate) fn steady_state<'m>(
     model: &'m Model,
     spec: &ChainSpec,
     omega: f64,
@@ -130,13 +137,7 @@ fn steady_state<'m>(
 /// Phase advances per step of the chain's oscillatory eigenvalues,
 /// ascending, from the transition matrix with the hub's rows removed.
 fn step_phases_linearised(model: &Model, spec: &ChainSpec, omega: f64) -> Result<Vec<f64>, MujocoError> {
-    let (mut data, drive) = steady_state(model, spec, omega)?;
-    let a = data.transition_matrix(FD_EPS, true)?;
-    let nv = model.nv();
-    let hub = drive.dof();
-    let keep: Vec<usize> = (0..2 * nv).filter(|&i| i != hub && i != nv + hub).collect();
-    let chain = DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
-    let eig = chain.complex_eigenvalues();
+    let eig = chain_step_eigenvalues(model, spec, omega)?;
     let radius = eig.iter().map(|z| z.norm()).fold(0.0, f64::max);
     if radius > 1.0 + RADIUS_TOL {
         return Err(MujocoError::UnstableStepMap { spectral_radius: radius, dt: model.timestep() });
@@ -144,6 +145,30 @@ fn step_phases_linearised(model: &Model, spec: &ChainSpec, omega: f64) -> Result
     let mut theta: Vec<f64> = eig.iter().filter(|z| z.im > 0.0).map(|z| z.im.atan2(z.re)).collect();
     theta.sort_by(f64::total_cmp);
     Ok(theta)
+}
+
+/// Eigenvalues of the chain block (hub's position and velocity rows and
+/// columns removed) of `mjd_transitionFD` (centred, `eps = 1e-6`) at steady
+/// spin `omega` \[rad/s\], for the time step and integrator in `model`.
+pub(crate) fn chain_step_eigenvalues(
+    model: &Model,
+    spec: &ChainSpec,
+    omega: f64,
+) -> Result<Vec<Complex<f64>>, MujocoError> {
+    let (mut data, drive) = steady_state(model, spec, omega)?;
+    let a = data.transition_matrix(FD_EPS, true)?;
+    let nv = model.nv();
+    let hub = drive.dof();
+    let keep: Vec<usize> = (0..2 * nv).filter(|&i| i != hub && i != nv + hub).collect();
+    let chain = DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
+    // Bounded Schur iteration: nalgebra's default (`complex_eigenvalues`)
+    // iterates without limit and can hang on a near-identity map (absurdly
+    // small dt); give up with a typed error instead.
+    let n = chain.nrows();
+    let schur = chain
+        .try_schur(f64::EPSILON, SCHUR_MAX_ITER_PER_ROW * n.max(1))
+        .ok_or(MujocoError::EigenSolver { size: n })?;
+    Ok(schur.complex_eigenvalues().iter().copied().collect())
 }
 
 /// Phase advances per step of the lowest `modes` spectral peaks of a
@@ -157,7 +182,11 @@ fn step_phases_fitted(
 ) -> Result<Vec<f64>, MujocoError> {
     let (mut data, mut drive) = steady_state(model, spec, omega)?;
     let dt = model.timestep();
-    let n = (duration / dt).round() as usize;
+    let n = duration / dt;
+    if n > MAX_FIT_STEPS as f64 {
+        return Err(MujocoError::invalid("duration / timestep", n, "more steps than MAX_FIT_STEPS (1e7)"));
+    }
+    let n = n.round() as usize;
     let last = model.id(ObjKind::Body, &format!("link{}", spec.links - 1))?;
     // Lever arm of joint k to the tip [m]; the signal is the linearised
     // tip deflection relative to the hub.

@@ -1,0 +1,40 @@
+//! Stability-limit table for the README: largest stable dt (nondimensional,
+//! units of sqrt(rhoA l^4 / EI)) of the in-plane chain at constant spin,
+//! N = 10, 20, 50, 95, eta = 0 and 10, Euler / RK4 / implicit, by the
+//! strict criterion (rho <= 1 + 1e-6) and the blow-up boundary
+//! (rho <= 1 + 1e-2), with the analytic estimate and the simulated
+//! cross-check.
+//!
+//! `cargo run --release -p flexhub-mujoco --example stability_table [N...]`
+
+use flexhub_exact::Plane;
+use flexhub_mujoco::engine::Integrator;
+use flexhub_mujoco::stability::{stability_analysis, BLOWUP_TOL, RADIUS_TOL};
+use flexhub_mujoco::ChainSpec;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let ns: Vec<usize> = std::env::args().skip(1).map(|s| s.parse()).collect::<Result<_, _>>()?;
+    let ns = if ns.is_empty() { vec![10, 20, 50, 95] } else { ns };
+    println!("| N | eta | integrator | dt strict | dt blow-up | dt analytic | strict/analytic | blow-up/analytic | growth at 0.99 strict | fails at 1.01 strict |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for &n in &ns {
+        for eta in [0.0, 10.0] {
+            for integ in [Integrator::Euler, Integrator::Rk4, Integrator::Implicit] {
+                let spec = ChainSpec::nondimensional(Plane::InPlane, n, 0.0, 0.0)?;
+                let strict = stability_analysis(&spec, eta, integ, RADIUS_TOL)?;
+                let loose = stability_analysis(&spec, eta, integ, BLOWUP_TOL)?;
+                println!(
+                    "| {n} | {eta} | {integ:?} | {:.5e} | {:.5e} | {:.5e} | {:.4} | {:.4} | {:.2} | {} |",
+                    strict.dt,
+                    loose.dt,
+                    strict.dt_analytic,
+                    strict.dt / strict.dt_analytic,
+                    loose.dt / loose.dt_analytic,
+                    strict.growth_below,
+                    strict.unstable_above
+                );
+            }
+        }
+    }
+    Ok(())
+}

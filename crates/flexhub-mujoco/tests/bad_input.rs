@@ -1,0 +1,121 @@
+//! Bad input never panics and always comes back as a typed error:
+//! ChainSpec constructors and field edits, chain_frequencies and
+//! run_profile with NaN, infinities, negatives, zero or too many links and
+//! absurd time steps. Only inputs that must be rejected before MuJoCo runs
+//! are generated, except the absurd-but-finite time steps, which are run
+//! for a few steps (32 cases each, so the suite stays fast).
+
+use flexhub_exact::Plane;
+use flexhub_mujoco::{
+    chain_frequencies, run_profile, ChainSpec, Method, MujocoError, SpinProfile, MAX_LINKS,
+};
+use proptest::prelude::*;
+
+/// Any f64 that is not a valid positive finite parameter.
+fn bad_positive() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(0.0),
+        Just(-0.0),
+        -1e300..-1e-300f64,
+    ]
+}
+
+/// Any f64 that is not a valid non-negative finite parameter.
+fn bad_nonneg() -> impl Strategy<Value = f64> {
+    prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY), -1e300..-1e-300f64]
+}
+
+fn typed(e: &MujocoError) -> bool {
+    matches!(e, MujocoError::InvalidParameter { .. } | MujocoError::TooManyLinks { .. })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn bad_physical_parameters(field in 0usize..5, bad in bad_positive(), badz in bad_nonneg()) {
+        let mut p = [1.0, 1.0, 1.0, 0.0, 0.0];
+        p[field] = if field < 3 { bad } else { badz };
+        let r = ChainSpec::physical(Plane::InPlane, 10, p[0], p[1], p[2], p[3], p[4]);
+        prop_assert!(matches!(&r, Err(e) if typed(e)), "{:?}", r);
+    }
+
+    #[test]
+    fn link_counts(links in prop_oneof![Just(0usize), (MAX_LINKS + 1)..10_000usize]) {
+        let r = ChainSpec::nondimensional(Plane::OutOfPlane, links, 0.0, 0.0);
+        prop_assert!(matches!(&r, Err(e) if typed(e)), "{:?}", r);
+    }
+
+    #[test]
+    fn edited_fields_are_caught_downstream(which in 0usize..6, bad in bad_positive()) {
+        let mut spec = ChainSpec::nondimensional(Plane::InPlane, 5, 0.0, 0.0).unwrap();
+        match which {
+            0 => spec.links = 0,
+            1 => spec.links = MAX_LINKS + 1,
+            2 => spec.section_radius = bad,
+            3 => spec.armature_ratio = bad,
+            4 => spec.timestep = bad,
+            _ => spec.gravity[2] = f64::NAN,
+        }
+        let f = chain_frequencies(&spec, 1.0, 1, Method::Linearise);
+        prop_assert!(matches!(&f, Err(e) if typed(e)), "{:?}", f);
+        let r = run_profile(&spec, SpinProfile::KANE, 0.1, 0.01);
+        prop_assert!(matches!(&r, Err(e) if typed(e)), "{:?}", r.map(|r| r.samples.len()));
+    }
+
+    #[test]
+    fn bad_timesteps(dt in bad_positive()) {
+        let spec = ChainSpec::kane(5).unwrap();
+        prop_assert!(spec.with_timestep(dt).is_err());
+    }
+
+    #[test]
+    fn bad_run_arguments(eta in bad_nonneg(), t in bad_nonneg(), every in bad_positive(), modes in prop_oneof![Just(0usize), 6usize..100]) {
+        let spec = ChainSpec::nondimensional(Plane::InPlane, 5, 0.0, 0.0).unwrap();
+        for m in [Method::Linearise, Method::FIT, Method::Fit { duration: every }] {
+            let f = chain_frequencies(&spec, eta, 1, m);
+            prop_assert!(matches!(&f, Err(e) if typed(e)), "{:?}", f);
+            let f = chain_frequencies(&spec, 1.0, modes, m);
+            prop_assert!(matches!(&f, Err(e) if typed(e)), "{:?}", f);
+        }
+        let f = chain_frequencies(&spec, 1.0, 1, Method::Fit { duration: every });
+        prop_assert!(matches!(&f, Err(e) if typed(e)), "{:?}", f);
+        let r = run_profile(&spec, SpinProfile::KANE, t, 0.01);
+        prop_assert!(matches!(&r, Err(e) if typed(e)), "t_end");
+        let r = run_profile(&spec, SpinProfile::KANE, 1.0, every);
+        prop_assert!(matches!(&r, Err(e) if typed(e)), "sample_every");
+        let r = run_profile(&spec, SpinProfile::Constant { omega: f64::NAN }, 1.0, 0.01);
+        prop_assert!(matches!(&r, Err(e) if typed(e)), "omega");
+        let r = run_profile(&spec, SpinProfile::KaneSpinUp { omega_s: 6.0, t_s: every }, 1.0, 0.01);
+        prop_assert!(matches!(&r, Err(e) if typed(e)), "t_s");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    /// Absurd but valid-looking steps: tiny ones (< 1e-8 s) ask for more
+    /// steps than MAX_STEPS / MAX_FIT_STEPS and are refused at once; large
+    /// ones (1e-4 s .. 1e6 s, at most 1e4 steps) run and either finish or
+    /// come back as Unstable / UnstableStepMap, never a panic. (The range in
+    /// between is valid and merely slow, so it is not sampled.)
+    #[test]
+    fn absurd_timesteps(exp in prop_oneof![-300.0..-8.5f64, -4.0..6.0f64]) {
+        let dt = 10f64.powf(exp);
+        let spec = ChainSpec::kane(5).unwrap().with_timestep(dt).unwrap();
+        let r = run_profile(&spec, SpinProfile::KANE, 1.0, 0.5);
+        match &r {
+            Ok(_) => prop_assert!(dt >= 1e-4, "dt {}", dt),
+            Err(MujocoError::InvalidParameter { .. }) => prop_assert!(dt < 1e-8, "dt {}", dt),
+            Err(MujocoError::Unstable { .. }) => {}
+            Err(e) => prop_assert!(false, "dt {}: {}", dt, e),
+        }
+        let f = chain_frequencies(&spec, 3.0, 1, Method::Linearise);
+        prop_assert!(matches!(&f, Ok(_) | Err(MujocoError::Unstable { .. }) | Err(MujocoError::UnstableStepMap { .. }) | Err(MujocoError::MissingModes { .. }) | Err(MujocoError::EigenSolver { .. })), "dt {}: {:?}", dt, f);
+        let f = chain_frequencies(&spec, 3.0, 1, Method::Fit { duration: 2.0 });
+        prop_assert!(matches!(&f, Ok(_) | Err(MujocoError::Unstable { .. }) | Err(MujocoError::InvalidParameter { .. }) | Err(MujocoError::MissingModes { .. })), "dt {}: {:?}", dt, f);
+    }
+}
