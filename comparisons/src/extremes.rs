@@ -214,7 +214,8 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
             let m = eig.as_ref().ok().and_then(|v| v.get(k).copied());
             row.push(m.map_or("n/a".into(), |m| num(m.omega)));
             row.push(m.map_or("n/a".into(), |m| num(m.sigma)));
-            let stable = m.is_some_and(|m| m.sigma == 0.0);
+            // The rapier estimate carries the implicit springs' damping (sigma < 0).
+            let stable = m.is_some_and(|m| m.sigma <= 0.0);
             row.push(num(if stable { rel_err(m.map(|m| m.omega), ex.map(|e| e[k])) } else { f64::NAN }));
         }
         for k in 0..2 {
@@ -400,6 +401,37 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
         );
     }
 
+    // The link chains, one table for all of them.
+    let chain_sets: Vec<usize> = (0..n_set).filter(|&s| s != lin && s != stf).collect();
+    if !chain_sets.is_empty() {
+        let _ = writeln!(
+            md,
+            "\n**The link chains at the extremes** ({}; every dt as above; `sim err` at dt = {}; the reason is the \
+             first error's, if any):\n\n| eta | mu | alpha | setting | verdicts | sim err omega_1 | sim err omega_2 | reason |\n|---|---|---|---|---|---|---|---|",
+            chain_sets.iter().map(|&s| names[s].as_str()).collect::<Vec<_>>().join(", "),
+            fmt_dt(dts[d_mid])
+        );
+        for (c, &(eta, mu, alpha)) in cases.iter().enumerate() {
+            for &s in &chain_sets {
+                let reason = (0..dts.len())
+                    .find_map(|d| match &verdicts[(c * dts.len() + d) * n_set + s] {
+                        Verdict::Error(e) => Some(format!("dt = {}: {e}", fmt_dt(dts[d]))),
+                        _ => None,
+                    })
+                    .unwrap_or_default();
+                let _ = writeln!(
+                    md,
+                    "| {eta} | {mu} | {alpha} | {} | {} | {} | {} | {reason} |",
+                    names[s],
+                    summary(c, s),
+                    sim_err(c, d_mid, s, 0),
+                    sim_err(c, d_mid, s, 1)
+                );
+            }
+        }
+    }
+    let chain_md = chain_failures(&names, &chain_sets, &jobs, &verdicts, dts, n_set);
+
     // Why the failures happen, with counts from the table.
     let count = |s: usize, f: &dyn Fn(&Verdict) -> bool| {
         jobs.iter().enumerate().filter(|(j, &(_, _, sj))| sj == s && f(&verdicts[*j])).count()
@@ -444,6 +476,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
          typed error, while the modal beam still answers (its static basis then comes from its own Rayleigh-Ritz \
          shapes) but without a reference to judge it (`extremes_out_of_range.csv`):\n\n\
          | eta | mu | alpha | exact omega_1 / omega_2 | setting | model omega_1 / omega_2 |\n|---|---|---|---|---|---|\n{oor_md}\n\
+         {chain_md}\n\
          **Cost** per simulated second (`timing_extremes.csv`; the step cost does not depend on eta, mu, alpha):\n\n{cost_md}",
         names[lin],
         names[stf],
@@ -451,4 +484,74 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     );
     report.md(&md);
     Ok(())
+}
+
+/// Why the chains fail, with counts: MuJoCo's Euler step limit and nesting
+/// limit, rapier's record cost and damping.
+fn chain_failures(
+    names: &[String],
+    chain_sets: &[usize],
+    jobs: &[(usize, usize, usize)],
+    verdicts: &[Verdict],
+    dts: &[f64],
+    n_set: usize,
+) -> String {
+    let mut md = String::new();
+    for &s in chain_sets {
+        let per_dt: Vec<String> = (0..dts.len())
+            .map(|d| {
+                let of = |f: &dyn Fn(&Verdict) -> bool| {
+                    jobs.iter()
+                        .enumerate()
+                        .filter(|(j, &(_, dj, sj))| sj == s && dj == d && f(&verdicts[*j]))
+                        .count()
+                };
+                let total = of(&|_| true);
+                format!(
+                    "dt = {}: {} stable, {} diverged (numerical), {} diverged (model), {} error of {total}",
+                    fmt_dt(dts[d]),
+                    of(&|v| *v == Verdict::Stable),
+                    of(&|v| *v == Verdict::DivergedNumerical),
+                    of(&|v| *v == Verdict::DivergedPhysical),
+                    of(&|v| matches!(v, Verdict::Error(_)))
+                )
+            })
+            .collect();
+        let _ = writeln!(md, "* {}: {}.", names[s], per_dt.join("; "));
+    }
+    if chain_sets.is_empty() {
+        return md;
+    }
+    let _ = n_set;
+    let kane = flexhub_mujoco::ChainSpec::kane(20).map(|s| 2.0 / s.omega_max_estimate());
+    let nesting = match flexhub_mujoco::ChainSpec::nondimensional(
+        Plane::InPlane,
+        flexhub_mujoco::MAX_LINKS + 1,
+        0.0,
+        0.0,
+    ) {
+        Err(e) => format!("`{e}`"),
+        Ok(_) => "accepted".into(),
+    };
+    let _ = writeln!(
+        md,
+        "* Why the MuJoCo chain fails: semi-implicit Euler is stable only for dt < 2/omega_max, omega_max the \
+         chain's highest frequency (the zig-zag mode, `omega_max^2 ~ 48 EI/(rhoA h^4)`, plus the centrifugal \
+         stiffening at high eta and the tip mass's effect on the last link). For the Kane beam with N = 20 that \
+         limit is {} s, so every step from 1e-3 s up diverges (spectral radius of the step map > 1: *diverged \
+         (numerical)*), at any eta; the limit falls as 1/N^2, so a finer chain needs a proportionally smaller \
+         step. The chain cannot be refined past {} links: MuJoCo 2.2.2's XML reader stops at a nesting depth \
+         that leaves 96 bodies (hub + 95 links); N = {} gives {nesting}.\n\
+         * Why the rapier chain fails: its implicit springs never blow up, but (i) they damp a mode with \
+         zeta ~ omega dt / 2, so at large omega dt (eta >= 100 at the game step) the modes are damped out before \
+         the fit can see them (`matrix pencil: 0 of 2 modes found`); (ii) a free-vibration record of 1.5 periods \
+         of omega_1 at dt = 1e-5 s needs more steps than allowed (its cost per simulated second at N = 8 is in \
+         the cost list below and grows faster than N^2, section 4), reported as an error rather than run. A \
+         rapier run counted as *diverged* is a fit with a negative damping ratio; a run whose state became \
+         non-finite is an error (`diverged at t = ...`).",
+        kane.map_or("n/a".into(), |d| format!("{d:.3e}")),
+        flexhub_mujoco::MAX_LINKS,
+        flexhub_mujoco::MAX_LINKS + 1,
+    );
+    md
 }

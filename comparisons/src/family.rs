@@ -1,8 +1,8 @@
 //! Model families: the common face every model shows the report.
 //!
-//! A *family* is one way of modelling the spinning cantilever (the modal
-//! beam today; the rapier chain, the rapier-hooked beam and the MuJoCo
-//! chain later). One value of a type implementing [`Family`] is one
+//! A *family* is one way of modelling the spinning cantilever: the modal
+//! beam (here), the MuJoCo and the rapier link chains ([`crate::chains`]);
+//! the rapier-hooked beam later. One value of a type implementing [`Family`] is one
 //! *setting* of that family's knobs (modes `n`, links `N`, step `dt`,
 //! integrator, ...). The sections ask a setting three questions:
 //!
@@ -406,14 +406,24 @@ pub fn fit_one_step(xs: &[[f64; 2]], h: f64) -> Option<(f64, f64)> {
 /// adds its settings here.
 pub mod settings {
     use super::{Family, ModalBeam};
+    use crate::chains::{ChainStep, MujocoChain, RapierLinkChain};
     use flexhub_beam::{Basis, Integrator, Model};
+    use flexhub_mujoco::engine::Integrator as MjIntegrator;
 
     /// Design `eta` of the rotating basis in the frequency sweeps.
     pub const DESIGN_ETA: f64 = 10.0;
+    /// Step of the rapier chain \[s\] (of the Kane beam; 1.08e-3 in units of its time scale).
+    pub const RAPIER_DT: f64 = 1e-3;
+    /// Step of the MuJoCo spin-up runs: this fraction of semi-implicit Euler's limit.
+    pub const MUJOCO_SPINUP_LIMIT: f64 = 0.5;
+
+    fn boxed<F: Family + 'static>(f: F) -> Box<dyn Family> {
+        Box::new(f)
+    }
 
     /// Section a: every setting whose frequencies are plotted against `eta`.
     #[must_use]
-    pub fn frequency_sweep() -> Vec<Box<dyn Family>> {
+    pub fn frequency_sweep(quick: bool) -> Vec<Box<dyn Family>> {
         let mut v: Vec<Box<dyn Family>> = Vec::new();
         for basis in [Basis::Static, Basis::Rotating { design_eta: DESIGN_ETA }] {
             for n in [1, 2, 4, 8] {
@@ -421,13 +431,26 @@ pub mod settings {
             }
         }
         v.push(Box::new(ModalBeam::new(Model::Linear, 4)));
+        for n in [10, 20, 40, 80] {
+            v.push(boxed(MujocoChain::new(n)));
+        }
+        let rapier: &[usize] = if quick { &[8, 16] } else { &[8, 16, 32] };
+        for &n in rapier {
+            v.push(boxed(RapierLinkChain::new(n, RAPIER_DT)));
+        }
         v
     }
 
-    /// Section b: the settings drawn against time (`Linear`, `Stiffened`, `n = 4`, 1 ms).
+    /// Section b: the settings drawn against time (`Linear`, `Stiffened`,
+    /// `n = 4`, 1 ms; MuJoCo and rapier chains with 32 links).
     #[must_use]
     pub fn spinup_curves() -> Vec<Box<dyn Family>> {
-        vec![Box::new(ModalBeam::new(Model::Linear, 4)), Box::new(ModalBeam::new(Model::Stiffened, 4))]
+        vec![
+            Box::new(ModalBeam::new(Model::Linear, 4)),
+            Box::new(ModalBeam::new(Model::Stiffened, 4)),
+            boxed(MujocoChain::new(32).step(ChainStep::Limit(MUJOCO_SPINUP_LIMIT))),
+            boxed(RapierLinkChain::new(32, RAPIER_DT)),
+        ]
     }
 
     /// Section b: convergence studies, `(knob, settings from coarse to fine)`.
@@ -442,7 +465,13 @@ pub mod settings {
             .iter()
             .map(|&dt| Box::new(ModalBeam::new(Model::Stiffened, 4).dt(dt)) as Box<dyn Family>)
             .collect();
-        vec![("n", by_n), ("dt", by_dt)]
+        let mj: &[usize] = if quick { &[8, 16, 32] } else { &[8, 16, 32, 64] };
+        let by_mj = mj
+            .iter()
+            .map(|&n| boxed(MujocoChain::new(n).step(ChainStep::Limit(MUJOCO_SPINUP_LIMIT))))
+            .collect();
+        let by_rp = [8, 16, 32].iter().map(|&n| boxed(RapierLinkChain::new(n, RAPIER_DT))).collect();
+        vec![("n", by_n), ("dt", by_dt), ("N (MuJoCo)", by_mj), ("N (rapier)", by_rp)]
     }
 
     /// Section c: the speed-vs-accuracy grid (`design_eta` is the case's
@@ -469,15 +498,36 @@ pub mod settings {
                 ));
             }
         }
+        // MuJoCo: links N at three steps (fractions of the Euler limit), and
+        // the other two integrators at the default step.
+        let mj: &[usize] = if quick { &[10, 20, 40, 64, 95] } else { &[10, 20, 30, 40, 50, 64, 80, 95] };
+        for f in [0.25, 0.5, 0.9] {
+            for &n in mj {
+                v.push(boxed(MujocoChain::new(n).step(ChainStep::Limit(f))));
+            }
+        }
+        for integrator in [MjIntegrator::Rk4, MjIntegrator::Implicit] {
+            for n in [20, 64] {
+                v.push(boxed(MujocoChain::new(n).integrator(integrator)));
+            }
+        }
+        // rapier: links N at 1 ms (its cost grows about as N^3).
+        let rp: &[usize] = if quick { &[8, 16, 32] } else { &[8, 16, 32, 48, 64] };
+        for &n in rp {
+            v.push(boxed(RapierLinkChain::new(n, RAPIER_DT)));
+        }
         v
     }
 
-    /// Section d: the settings run at the extremes, at step `dt` (`n = 4`, implicit midpoint).
+    /// Section d: the settings run at the extremes, at step `dt` (`n = 4`,
+    /// implicit midpoint; MuJoCo N = 20, Euler; rapier N = 8).
     #[must_use]
     pub fn extremes(dt: f64) -> Vec<Box<dyn Family>> {
         vec![
             Box::new(ModalBeam::new(Model::Linear, 4).dt(dt)),
             Box::new(ModalBeam::new(Model::Stiffened, 4).dt(dt)),
+            boxed(MujocoChain::new(20).step(ChainStep::Seconds(dt))),
+            boxed(RapierLinkChain::new(8, dt)),
         ]
     }
 }

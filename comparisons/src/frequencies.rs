@@ -81,21 +81,30 @@ fn as_sweep(res: Vec<Result<Vec<Mode>, String>>) -> (Sweep, Option<String>) {
 pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportError> {
     let n_eta = if options.quick { 11 } else { 41 };
     let etas: Vec<f64> = (0..n_eta).map(|i| 20.0 * i as f64 / (n_eta - 1) as f64).collect();
-    let settings = settings::frequency_sweep();
+    let settings = settings::frequency_sweep(options.quick);
     let mut md = String::new();
-    md.push_str("## 2. omega_1, omega_2 against eta: the modal beam against the exact solution\n\n");
+    md.push_str(
+        "## 2. omega_1, omega_2 against eta: modal beam and link chains against the exact solution\n\n",
+    );
     let _ = writeln!(
         md,
         "Eigen-analysis of each discrete model at constant spin (`K_eff x = s M x`, one bending plane, \
          seed problem in its nondimensional form) against `flexhub-exact`, on {n_eta} values of eta in [0, 20], \
          for (alpha, mu) = (0, 0) and (1, 0.5). Settings: Stiffened modal beam with n = 1, 2, 4, 8 modes in the \
          static basis (non-rotating modes) and in the rotating basis designed at eta_d = {}; the conventional \
-         Linear model with n = 4 static modes. Command: `flexhub report{}` (section 2); one point: \
+         Linear model with n = 4 static modes; the MuJoCo 2.2.2 link chain with N = 10, 20, 40, 80 links \
+         (linearisation of one Euler step at steady spin, `mjd_transitionFD`, phase converted by the Euler \
+         dispersion relation: the chain's own frequency, no time error); the rapier link chain with N = {} \
+         links (matrix-pencil fit of a simulated free vibration at dt = {} s of the Kane beam, i.e. {:.3e} in \
+         units of the time scale; its time error, about -(omega dt)^2/3, is included). Command: `flexhub report{}` (section 2); one point: \
          `flexhub modal --model stiffened --basis static --n 4 --plane in --alpha 0 --mu 0 --eta 10 --modes 2` \
          against `flexhub exact --plane in --alpha 0 --mu 0 --eta 10 --modes 2`. \
          Data: `beam_frequencies.csv` (every point), `beam_frequency_errors.csv` (table below), \
          `beam_divergence_onset.csv`.\n",
         settings::DESIGN_ETA,
+        if options.quick { "8, 16" } else { "8, 16, 32" },
+        settings::RAPIER_DT,
+        settings::RAPIER_DT / (1.2f64 * 1e4 / 14000.0).sqrt(),
         if options.quick { " --quick" } else { "" }
     );
 
@@ -245,7 +254,8 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     let _ = writeln!(
         md,
         "**Relative error at eta = {}** (`beam_frequency_errors.csv`; the Stiffened errors are positive: a \
-         Rayleigh-Ritz upper bound; `order` is the observed p in error ~ n^-p from n = 4 to n = 8):\n",
+         Rayleigh-Ritz upper bound; the chains' are negative: rigid links are too flexible; `order` is the \
+         observed p in error ~ n^-p from n = 4 to n = 8, and for the chains in error ~ N^-p from N to 2N):\n",
         etas[i10]
     );
     md.push_str("| alpha, mu | plane | setting | err omega_1 | err omega_2 | order p (omega_1) |\n|---|---|---|---|---|---|\n");
@@ -260,9 +270,14 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
                 .collect();
             for (s, setting) in settings.iter().enumerate() {
                 let label = setting.label();
-                let order = label.strip_suffix("n=4").and_then(|stem| {
-                    let s8 = settings.iter().position(|o| o.label() == format!("{stem}n=8"))?;
-                    let (e4, e8) = (errs[s][0], errs[s8][0]);
+                // Modal beam: n = 4 -> 8; chains: N -> 2N (same label stem).
+                let finer = label.strip_suffix("n=4").map(|stem| format!("{stem}n=8")).or_else(|| {
+                    let (stem, k) = label.rsplit_once("N=")?;
+                    Some(format!("{stem}N={}", 2 * k.parse::<usize>().ok()?))
+                });
+                let order = finer.and_then(|finer| {
+                    let s8 = settings.iter().position(|o| o.label() == finer)?;
+                    let (e4, e8) = (errs[s][0].abs(), errs[s8][0].abs());
                     (e4 > 1e-12 && e8 > 1e-12).then(|| (e4 / e8).log2())
                 });
                 let sigma = sweep_of(c, p, s).0[i10][0].map_or(0.0, |m| m.sigma);

@@ -9,6 +9,7 @@
 //! input order). Timings go to files whose names start with `timing_`.
 #![deny(missing_docs)]
 
+pub mod chains;
 mod common;
 mod extremes;
 pub mod family;

@@ -280,7 +280,13 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
          calibrated (by doubling, which doubles as the warm-up) to last at least {} ms; median and spread \
          `(max - min)/median`. The rotating basis \
          is designed at this very eta, so it is exact in space by construction (an upper bound on what a \
-         speed-tuned basis can do). Command: `flexhub report{}` (section 4). \
+         speed-tuned basis can do). The link chains: the MuJoCo chain's error is that of its linearised \
+         step map at steady spin (`mjd_transitionFD`; omega = arg(lambda)/dt of mode k, which is what its \
+         simulation does in the linear range, Euler's phase error included; `rel_err_omega*_space_only` is the \
+         chain's own frequency without it); the rapier chain's is a matrix-pencil fit of a simulated free \
+         vibration (omega = Im s; the `space_only` column is the estimator's |s|, which includes the time error \
+         as well). Their knobs are the links N (MuJoCo also its step, as a fraction of semi-implicit Euler's \
+         limit 2/omega_max, and its integrator). Command: `flexhub report{}` (section 4). \
          Data: `speed_accuracy.csv` (deterministic), `timing_speed.csv`, `timing_speed_pareto.csv`.\n",
         case.omega,
         exact[0],
@@ -309,8 +315,9 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
             sci(acc[i].err[1])
         )
     };
-    let any = cheapest(&|_| true);
-    let stat = cheapest(&|i| grid[i].knobs().contains("basis=static"));
+    let modal = |i: usize| grid[i].family() == "modal beam";
+    let any = cheapest(&|i| modal(i));
+    let stat = cheapest(&|i| modal(i) && grid[i].knobs().contains("basis=static"));
     let _ = writeln!(
         md,
         "**Headline: cheapest modal-beam setting with <= {} % error on both omega_1 and omega_2**: {}. \
@@ -319,6 +326,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
         any.map_or("none in the grid".into(), describe),
         stat.map_or("none in the grid".into(), describe)
     );
+    md.push_str(&chains_headline(report, &grid, &acc, &cost, any, stat, &machine)?);
     for (title, f) in [
         ("**Pareto front** (`timing_speed_pareto.csv`; each setting is cheaper than every more accurate one)", &front),
         ("**Pareto front of the static basis** (the basis that knows nothing of the spin rate)", &front_static),
@@ -361,4 +369,296 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
 /// The `integrator=` value of a knob string.
 fn integrator_of(knobs: &str) -> String {
     knobs.split(';').find_map(|kv| kv.strip_prefix("integrator=")).unwrap_or("").to_string()
+}
+
+/// `links=` value of a knob string.
+fn links_of(knobs: &str) -> Option<usize> {
+    knobs.split(';').find_map(|kv| kv.strip_prefix("links=")).and_then(|v| v.parse().ok())
+}
+
+/// A knob string without its `links=` entry: the settings of one N-sequence.
+fn without_links(knobs: &str) -> String {
+    knobs.split(';').filter(|kv| !kv.starts_with("links=")).collect::<Vec<_>>().join(";")
+}
+
+/// Where an N-sequence would reach the target, from its two finest members.
+struct Extrapolation {
+    /// The sequence (family and knobs without N).
+    group: String,
+    /// The two finest N measured.
+    n: [usize; 2],
+    /// Observed orders p of the error of omega_1, omega_2 (e ~ N^-p).
+    order: [f64; 2],
+    /// N where max(|err_1|, |err_2|) = TARGET.
+    n_target: f64,
+    /// Observed cost exponent q (cost ~ N^q) and the cost extrapolated to `n_target`.
+    cost_exponent: f64,
+    cost: f64,
+}
+
+fn extrapolate(
+    grid: &[Box<dyn crate::family::Family>],
+    acc: &[Accuracy],
+    cost: &[Option<Timing>],
+    family: &str,
+) -> Option<Extrapolation> {
+    let mut groups: Vec<(String, Vec<(usize, usize)>)> = Vec::new();
+    for (i, s) in grid.iter().enumerate() {
+        if s.family() != family || !acc[i].worst().is_finite() || cost[i].is_none() {
+            continue;
+        }
+        let Some(n) = links_of(&s.knobs()) else { continue };
+        let g = without_links(&s.knobs());
+        match groups.iter_mut().find(|x| x.0 == g) {
+            Some(x) => x.1.push((n, i)),
+            None => groups.push((g, vec![(n, i)])),
+        }
+    }
+    groups
+        .into_iter()
+        .filter_map(|(group, mut members)| {
+            members.sort_unstable();
+            let [(n1, i1), (n2, i2)] = members.get(members.len().checked_sub(2)?..)?.try_into().ok()?;
+            let ratio = n2 as f64 / n1 as f64;
+            let order = [0, 1].map(|k| (acc[i1].err[k].abs() / acc[i2].err[k].abs()).ln() / ratio.ln());
+            let n_target = (0..2)
+                .map(|k| n2 as f64 * (acc[i2].err[k].abs() / TARGET).max(1.0).powf(1.0 / order[k]))
+                .fold(0.0, f64::max);
+            let (c1, c2) = (cost[i1]?.median, cost[i2]?.median);
+            let q = (c2 / c1).ln() / ratio.ln();
+            let c = c2 * (n_target / n2 as f64).powf(q);
+            (order.iter().all(|p| p.is_finite() && *p > 0.0) && c.is_finite()).then_some(Extrapolation {
+                group,
+                n: [n1, n2],
+                order,
+                n_target,
+                cost_exponent: q,
+                cost: c,
+            })
+        })
+        .min_by(|a, b| a.cost.total_cmp(&b.cost))
+}
+
+/// The issue's headline: CPU time to reach `TARGET` on omega_1 and omega_2,
+/// cheapest MuJoCo chain / cheapest rapier chain / flexhub, with the
+/// extrapolation for a family that does not reach it in the grid.
+fn chains_headline(
+    report: &mut Report,
+    grid: &[Box<dyn crate::family::Family>],
+    acc: &[Accuracy],
+    cost: &[Option<Timing>],
+    flexhub_any: Option<usize>,
+    flexhub_static: Option<usize>,
+    machine: &str,
+) -> Result<String, ReportError> {
+    let mut md = String::new();
+    let reach = |family: &str| {
+        (0..grid.len())
+            .filter(|&i| grid[i].family() == family && cost[i].is_some() && acc[i].worst() <= TARGET)
+            .min_by(|&a, &b| cost[a].map_or(0.0, |c| c.median).total_cmp(&cost[b].map_or(0.0, |c| c.median)))
+    };
+    // Plot: each chain N-sequence, error against cost.
+    let mut series: Vec<Series> = Vec::new();
+    let mut seen: Vec<String> = Vec::new();
+    for (i, s) in grid.iter().enumerate() {
+        if s.family() == "modal beam" {
+            continue;
+        }
+        let g = format!("{}: {}", s.family(), without_links(&s.knobs()));
+        if seen.contains(&g) {
+            continue;
+        }
+        seen.push(g.clone());
+        let mut pts: Vec<(f64, f64)> = (i..grid.len())
+            .filter(|&j| {
+                grid[j].family() == s.family() && without_links(&grid[j].knobs()) == without_links(&s.knobs())
+            })
+            .filter_map(|j| Some((cost[j]?.median, acc[j].worst())))
+            .filter(|p| p.1.is_finite())
+            .collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        series.push(Series { label: g, points: pts });
+    }
+    let modal_static: Vec<(f64, f64)> = {
+        let mut v: Vec<(f64, f64)> = (0..grid.len())
+            .filter(|&i| grid[i].family() == "modal beam" && grid[i].knobs().contains("basis=static"))
+            .filter_map(|i| Some((cost[i]?.median, acc[i].worst())))
+            .filter(|p| p.1.is_finite())
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut best = f64::INFINITY;
+        v.retain(|p| {
+            let keep = p.1 < 0.99 * best;
+            if keep {
+                best = p.1;
+            }
+            keep
+        });
+        v
+    };
+    series.push(Series { label: "modal beam, static basis: Pareto front".into(), points: modal_static });
+    lines(
+        &report.path("speed_chains.svg"),
+        "eta = 10 in-plane, link chains: error vs cost (each curve: links N)",
+        ("CPU s per simulated s", Scale::Log),
+        ("max(|err omega_1|, |err omega_2|)", Scale::Log),
+        &series,
+    )?;
+
+    let _ = writeln!(
+        md,
+        "**Headline: CPU time to reach <= {} % error on omega_1 and omega_2** (eta = 10, in-plane; CPU seconds \
+         per simulated second of the cheapest setting that reaches it; all measured in this run; {machine}):\n",
+        100.0 * TARGET
+    );
+    md.push_str("| family | cheapest setting | N | CPU s / sim s (median) | min - max over reps | err omega_1 | err omega_2 | ratio to flexhub (median) | ratio range |\n|---|---|---|---|---|---|---|---|---|\n");
+    let mut rows = Vec::new();
+    let base = flexhub_any.and_then(|i| cost[i]);
+    let base_static = flexhub_static.and_then(|i| cost[i]);
+    let mut ratios: Vec<(String, f64)> = Vec::new();
+    let mut notes = String::new();
+    for family in ["MuJoCo chain", "rapier chain", "modal beam"] {
+        let shown = if family == "modal beam" { "flexhub (modal beam)" } else { family };
+        let best = if family == "modal beam" { flexhub_any } else { reach(family) };
+        match (best, base) {
+            (Some(i), Some(b)) => {
+                let c = cost[i].unwrap_or(Timing { median: f64::NAN, min: f64::NAN, max: f64::NAN });
+                let r = c.median / b.median;
+                ratios.push((shown.to_string(), r));
+                let _ = writeln!(
+                    md,
+                    "| {shown} | {} | {} | {} | {} - {} | {} | {} | {:.3} | {:.3} - {:.3} |",
+                    grid[i].label(),
+                    links_of(&grid[i].knobs()).map_or("-".into(), |n| n.to_string()),
+                    sci(c.median),
+                    sci(c.min),
+                    sci(c.max),
+                    sci(acc[i].err[0]),
+                    sci(acc[i].err[1]),
+                    r,
+                    c.min / b.max,
+                    c.max / b.min
+                );
+                rows.push(vec![
+                    family.into(),
+                    "measured".into(),
+                    grid[i].label(),
+                    grid[i].knobs(),
+                    num(c.median),
+                    num(c.min),
+                    num(c.max),
+                    num(acc[i].err[0]),
+                    num(acc[i].err[1]),
+                    num(r),
+                ]);
+            }
+            (None, Some(b)) => match extrapolate(grid, acc, cost, family) {
+                Some(x) => {
+                    let r = x.cost / b.median;
+                    ratios.push((format!("{shown} (extrapolated)"), r));
+                    let limit = if family == "MuJoCo chain" && x.n_target > flexhub_mujoco::MAX_LINKS as f64 {
+                        format!(
+                            " — beyond MuJoCo 2.2.2's nesting limit of {} links, so not reachable at all",
+                            flexhub_mujoco::MAX_LINKS
+                        )
+                    } else {
+                        String::new()
+                    };
+                    let _ = writeln!(
+                        md,
+                        "| {shown} | none in the grid; extrapolated ({}) | {:.0} | {} (extrapolated) | | | | {:.3} | |",
+                        x.group,
+                        x.n_target,
+                        sci(x.cost),
+                        r
+                    );
+                    let _ = writeln!(
+                        notes,
+                        "* {shown}: no setting tried reaches {} %. From the two finest chains of the sequence `{}` \
+                         (N = {} and {}), the observed orders of the omega_1 and omega_2 errors are p = {:.2} and \
+                         {:.2} (the 1/N^2 of the discretisation); extrapolating e(N) = e({}) ({}/N)^p, the target \
+                         needs N = {:.0}{limit}; the step cost grows as N^{:.2} between the two (per simulated \
+                         second), giving {} CPU s per simulated second there.",
+                        100.0 * TARGET,
+                        x.group,
+                        x.n[0],
+                        x.n[1],
+                        x.order[0],
+                        x.order[1],
+                        x.n[1],
+                        x.n[1],
+                        x.n_target,
+                        x.cost_exponent,
+                        sci(x.cost)
+                    );
+                    rows.push(vec![
+                        family.into(),
+                        "extrapolated".into(),
+                        x.group.clone(),
+                        format!(
+                            "N={:.1};p1={:.3};p2={:.3};q={:.3}",
+                            x.n_target, x.order[0], x.order[1], x.cost_exponent
+                        ),
+                        num(x.cost),
+                        "n/a".into(),
+                        "n/a".into(),
+                        num(TARGET),
+                        num(TARGET),
+                        num(r),
+                    ]);
+                }
+                None => {
+                    let _ = writeln!(
+                        md,
+                        "| {shown} | none in the grid, no N-sequence to extrapolate | | | | | | | |"
+                    );
+                }
+            },
+            _ => {
+                let _ =
+                    writeln!(md, "| {shown} | n/a (no flexhub setting reaches the target) | | | | | | | |");
+            }
+        }
+    }
+    let _ = writeln!(md, "\n{notes}");
+    let rt = |x: f64| if x >= 100.0 { format!("{x:.0}") } else { format!("{x:.3}") };
+    if ratios.len() == 3 {
+        let _ = writeln!(
+            md,
+            "**Ratio MuJoCo : rapier : flexhub = {} : {} : 1** (CPU time per simulated second at <= {} % \
+             on both frequencies; flexhub = {}).{}\n",
+            rt(ratios[0].1),
+            rt(ratios[1].1),
+            100.0 * TARGET,
+            flexhub_any.map_or(String::new(), |i| grid[i].label()),
+            match (flexhub_static, base_static, base) {
+                (Some(i), Some(bs), Some(b)) => format!(
+                    " Against flexhub's cheapest static-basis setting ({}, which needs no knowledge of the spin \
+                     rate): {} : {} : 1.",
+                    grid[i].label(),
+                    rt(ratios[0].1 * b.median / bs.median),
+                    rt(ratios[1].1 * b.median / bs.median)
+                ),
+                _ => String::new(),
+            }
+        );
+    }
+    let _ = writeln!(md, "![link chains: error vs cost](speed_chains.svg)\n");
+    report.csv(
+        "timing_headline.csv",
+        &[
+            "family",
+            "status",
+            "setting",
+            "knobs",
+            "cpu_s_per_sim_s_median",
+            "cpu_s_per_sim_s_min",
+            "cpu_s_per_sim_s_max",
+            "rel_err_omega1",
+            "rel_err_omega2",
+            "ratio_to_flexhub",
+        ],
+        &rows,
+    )?;
+    Ok(md)
 }

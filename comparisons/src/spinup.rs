@@ -67,15 +67,20 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
          for t < T_s = {} s, then constant, to t = {} s, for Omega_s = 4, 6, 10 rad/s — all three above the first \
          frequency, where the conventional model diverges. Tip deflection in the direction of rotation \
          (negative: a lag), sampled every 0.01 s. Command: `flexhub report{}` (section 3); one run: \
-         `flexhub spinup --model stiffened --omega-s 6 --modes 4 --dt 0.001`. Data: `spinup_tip.csv`, \
-         `spinup_peaks.csv`, `spinup_convergence.csv`.\n",
+         `flexhub spinup --model stiffened --omega-s 6 --modes 4 --dt 0.001`. Link chains: the MuJoCo 2.2.2 \
+         chain (`flexhub_mujoco::run_profile`: hub on a servo with a 1e8 armature, semi-implicit Euler at {} of \
+         its stability limit 2/omega_max, rounded down to a divisor of 0.01 s) and the rapier chain \
+         (`flexhub_rapier::spinup`: kinematic hub joint, implicit springs, f32, dt = {} s), both with 32 links \
+         on the curves. Data: `spinup_tip.csv`, `spinup_peaks.csv`, `spinup_convergence.csv`.\n",
         base.beam.length,
         base.beam.rho_a,
         base.beam.ei,
         3.516015268500152 * (base.beam.ei / (base.beam.rho_a * length.powi(4))).sqrt(),
         base.spinup.t_s,
         base.spinup.t_end,
-        if options.quick { " --quick" } else { "" }
+        if options.quick { " --quick" } else { "" },
+        settings::MUJOCO_SPINUP_LIMIT,
+        settings::RAPIER_DT
     );
 
     // All runs (curves and convergence studies), in parallel, in order.
@@ -90,18 +95,34 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
             }
         }
     }
-    let bar = progress(options, jobs.len(), "3 spin-up runs");
-    let runs: Vec<Result<Vec<SpinupRow>, String>> = jobs
+    // A setting listed twice (a curve that is also a study point) runs once.
+    let key = |&(w, f): &(usize, &dyn Family)| format!("{w}|{}|{}", f.family(), f.knobs());
+    let mut unique: Vec<usize> = Vec::new();
+    let slot: Vec<usize> = jobs
+        .iter()
+        .enumerate()
+        .map(|(j, job)| match unique.iter().position(|&u| key(&jobs[u]) == key(job)) {
+            Some(p) => p,
+            None => {
+                unique.push(j);
+                unique.len() - 1
+            }
+        })
+        .collect();
+    let bar = progress(options, unique.len(), "3 spin-up runs");
+    let computed: Vec<Result<Vec<SpinupRow>, String>> = unique
         .par_iter()
-        .map(|&(w, f)| {
+        .map(|&j| {
+            let (w, f) = jobs[j];
             let r = f.spinup(&scene_at(&base, OMEGA_S[w]));
             bar.inc(1);
             r
         })
         .collect();
     bar.finish_and_clear();
+    let runs: Vec<&Result<Vec<SpinupRow>, String>> = slot.iter().map(|&u| &computed[u]).collect();
     let per_omega = curves.len() + studies.iter().map(|(_, l)| l.len()).sum::<usize>();
-    let run = |w: usize, j: usize| &runs[w * per_omega + j];
+    let run = |w: usize, j: usize| runs[w * per_omega + j];
 
     // Curves: CSV, plots, peak table.
     let mut tip_rows = Vec::new();
@@ -225,10 +246,13 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     // Convergence studies.
     let _ = writeln!(
         md,
-        "**Convergence of the Stiffened peak** (`spinup_convergence.csv`): peak in-plane tip deflection per \
-         knob, all else at n = 4, dt = 1 ms (the driver rounds dt down to a divisor of the 0.01 s output \
-         interval). `change` is the difference to the previous, coarser setting; `ratio` is the ratio of \
-         successive changes (4 for a second-order scheme in dt).\n"
+        "**Convergence of the peak** (`spinup_convergence.csv`): peak in-plane tip deflection per knob: for \
+         the Stiffened modal beam n and dt, all else at n = 4, dt = 1 ms (the driver rounds dt down to a \
+         divisor of the 0.01 s output interval); for the chains the number of links N (MuJoCo at {} of the \
+         Euler limit, rapier at {} s). `change` is the difference to the previous, coarser setting; `ratio` is \
+         the ratio of successive changes (4 for a second-order scheme in dt, or in 1/N for the chains).\n",
+        settings::MUJOCO_SPINUP_LIMIT,
+        settings::RAPIER_DT
     );
     md.push_str("| Omega_s | knob | setting | peak tip [m] | change | ratio |\n|---|---|---|---|---|---|\n");
     let mut conv_rows = Vec::new();
