@@ -40,7 +40,7 @@ pub enum Command {
 pub struct AdviseArgs {
     /// Scene file (TOML, e.g. models/kane.toml).
     pub scene: std::path::PathBuf,
-    /// Relative tolerance on the quantity (overrides the scene's [accuracy]).
+    /// Relative tolerance on the quantity (overrides the accuracy section of the scene).
     #[arg(long, allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
     /// `freq` (natural frequencies) or `tip` (tip deflection).
@@ -111,13 +111,13 @@ pub struct SpinupArgs {
     /// Scene file (TOML).
     #[arg(long, default_value = "models/kane.toml")]
     pub scene: std::path::PathBuf,
-    /// Final spin rate Omega_s [rad/s] (default: the scene's).
+    /// Final spin rate Omega_s in rad/s (default: the scene's).
     #[arg(long, allow_negative_numbers = true)]
     pub omega_s: Option<f64>,
-    /// End time [s] (default: the scene's).
+    /// End time in seconds (default: the scene's).
     #[arg(long, allow_negative_numbers = true)]
     pub t_end: Option<f64>,
-    /// Time step [s]; rounded down to a divisor of the 0.01 s output interval.
+    /// Time step in seconds; rounded down to a divisor of the 0.01 s output interval.
     #[arg(long, default_value_t = 0.001, allow_negative_numbers = true)]
     pub dt: f64,
     /// Assumed modes per plane.
