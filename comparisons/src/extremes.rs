@@ -406,7 +406,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     if !chain_sets.is_empty() {
         let _ = writeln!(
             md,
-            "\n**The link chains at the extremes** ({}; every dt as above; `sim err` at dt = {}; the reason is the \
+            "\n**The link chains and the hooked beam at the extremes** ({}; every dt as above; `sim err` at dt = {}; the reason is the \
              first error's, if any):\n\n| eta | mu | alpha | setting | verdicts | sim err omega_1 | sim err omega_2 | reason |\n|---|---|---|---|---|---|---|---|",
             chain_sets.iter().map(|&s| names[s].as_str()).collect::<Vec<_>>().join(", "),
             fmt_dt(dts[d_mid])

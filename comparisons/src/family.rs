@@ -2,7 +2,7 @@
 //!
 //! A *family* is one way of modelling the spinning cantilever: the modal
 //! beam (here), the MuJoCo and the rapier link chains ([`crate::chains`]);
-//! the rapier-hooked beam later. One value of a type implementing [`Family`] is one
+//! the rapier-hooked beam ([`crate::hooked`]). One value of a type implementing [`Family`] is one
 //! *setting* of that family's knobs (modes `n`, links `N`, step `dt`,
 //! integrator, ...). The sections ask a setting three questions:
 //!
@@ -191,7 +191,7 @@ impl ModalBeam {
     }
 
     /// The physical beam of `case`.
-    fn build(&self, case: &SpinCase) -> Result<FlexBeam, String> {
+    pub(crate) fn build(&self, case: &SpinCase) -> Result<FlexBeam, String> {
         let b = &case.beam;
         FlexBeamBuilder::new(b.length, b.rho_a, b.ei)
             .ei_out(b.ei_out)
@@ -203,6 +203,93 @@ impl ModalBeam {
             .integrator(self.integrator)
             .build()
             .map_err(|e| e.to_string())
+    }
+
+    /// Names of the model and basis, for labels.
+    pub(crate) fn names(&self) -> (&'static str, String) {
+        (self.model_name(), self.basis_name())
+    }
+
+    /// The beam of `case` started in its own mode `mode` (`q_0 = x_k`,
+    /// `v_0 = 0`, `x_k` the `k`-th eigenvector of the plane block at
+    /// `case.omega`), with the projection and run length of
+    /// [`Family::free_vibration`].
+    pub(crate) fn mode_start(
+        &self,
+        case: &SpinCase,
+        mode: usize,
+        max_steps: usize,
+    ) -> Result<ModeStart, String> {
+        let mut beam = self.build(case)?;
+        let n = self.n;
+        if mode == 0 || mode > n {
+            return Err(format!("mode {mode} needs n >= {mode}"));
+        }
+        let motion = BaseMotion::spin_z(case.omega, 0.0);
+        let (s, x) = beam.plane_modes(case.plane, &motion).map_err(|e| e.to_string())?;
+        let k = mode - 1;
+        let w = s[k].abs().sqrt();
+        let scale = if w > 0.0 { w } else { 1.0 };
+        let off = if case.plane == Plane::InPlane { 0 } else { n };
+        let xk: DVector<f64> = x.column(k).into_owned();
+        // Projection weights: p = x_k^T M q (x_k is mass-normalised).
+        let weights = &beam.matrices().mass * &xk;
+        let mut q = DVector::zeros(2 * n);
+        q.rows_mut(off, n).copy_from(&xk);
+        beam.set_state(0.0, q, DVector::zeros(2 * n), &motion).map_err(|e| e.to_string())?;
+        let wanted = if w > 0.0 { (1.0 / (w * self.dt)).ceil() as usize } else { max_steps };
+        let steps = wanted.clamp(MIN_STEPS.min(max_steps), max_steps);
+        Ok(ModeStart {
+            beam,
+            motion,
+            steps,
+            weights,
+            off,
+            scale,
+            skip_transient: self.integrator != Integrator::ImplicitMidpoint,
+        })
+    }
+}
+
+/// A modal beam started in one of its modes: what [`ModalBeam::mode_start`]
+/// hands to a free-vibration driver.
+pub(crate) struct ModeStart {
+    /// The beam, in its mode.
+    pub beam: FlexBeam,
+    /// The constant spin.
+    pub motion: BaseMotion,
+    /// Steps to run (about one radian of phase, clamped).
+    pub steps: usize,
+    /// Projection weights `M x_k` of the plane block.
+    pub weights: DVector<f64>,
+    /// Offset of the plane block in `q`.
+    pub off: usize,
+    /// `|omega_k|` of the model (rate scale of the samples), or 1.
+    pub scale: f64,
+    /// The integrator has a spurious root whose transient is skipped.
+    pub skip_transient: bool,
+}
+
+impl ModeStart {
+    /// The sample `(p, p' / w)` of the current state of `beam`.
+    pub fn sample(&self, beam: &FlexBeam) -> [f64; 2] {
+        let n = self.weights.len();
+        let st = beam.state();
+        let p = self.weights.dot(&st.q.rows(self.off, n));
+        let pd = self.weights.dot(&st.v.rows(self.off, n));
+        [p, pd / self.scale]
+    }
+
+    /// Frequency and growth rate of the recorded samples `xs` at step `h`.
+    ///
+    /// # Errors
+    /// When the one-step map is not identifiable.
+    pub fn fit(&self, xs: &[[f64; 2]], h: f64) -> Result<Measured, String> {
+        // Generalized-alpha's spurious root decays like rho^j: skip its transient.
+        let skip = if self.skip_transient { (xs.len() / 10).min(40) } else { 0 };
+        let (omega, sigma) = fit_one_step(&xs[skip..], h)
+            .ok_or_else(|| "free vibration: one-step map not identifiable".to_string())?;
+        Ok(Measured { omega, sigma, steps: xs.len() - 1 })
     }
 }
 
@@ -285,47 +372,19 @@ impl Family for ModalBeam {
     /// phase (at least [`MIN_STEPS`] steps, at most `max_steps`) and stops
     /// early once the amplitude has grown `1e8`-fold.
     fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> Result<Measured, String> {
-        let mut beam = self.build(case)?;
-        let n = self.n;
-        if mode == 0 || mode > n {
-            return Err(format!("mode {mode} needs n >= {mode}"));
-        }
-        let motion = BaseMotion::spin_z(case.omega, 0.0);
-        let (s, x) = beam.plane_modes(case.plane, &motion).map_err(|e| e.to_string())?;
-        let k = mode - 1;
-        let w = s[k].abs().sqrt();
-        let scale = if w > 0.0 { w } else { 1.0 };
-        let off = if case.plane == Plane::InPlane { 0 } else { n };
-        let xk: DVector<f64> = x.column(k).into_owned();
-        // Projection weights: p = x_k^T M q (x_k is mass-normalised).
-        let weights = &beam.matrices().mass * &xk;
-        let mut q = DVector::zeros(2 * n);
-        q.rows_mut(off, n).copy_from(&xk);
-        beam.set_state(0.0, q, DVector::zeros(2 * n), &motion).map_err(|e| e.to_string())?;
+        let mut start = self.mode_start(case, mode, max_steps)?;
         let h = self.dt;
-        let wanted = if w > 0.0 { (1.0 / (w * h)).ceil() as usize } else { max_steps };
-        let steps = wanted.clamp(MIN_STEPS.min(max_steps), max_steps);
-        let sample = |b: &FlexBeam| {
-            let st = b.state();
-            let p = weights.dot(&st.q.rows(off, n));
-            let pd = weights.dot(&st.v.rows(off, n));
-            [p, pd / scale]
-        };
-        let mut xs = Vec::with_capacity(steps + 1);
-        xs.push(sample(&beam));
-        for _ in 0..steps {
-            beam.step(h, &motion).map_err(|e| e.to_string())?;
-            let z = sample(&beam);
+        let mut xs = Vec::with_capacity(start.steps + 1);
+        xs.push(start.sample(&start.beam));
+        for _ in 0..start.steps {
+            start.beam.step(h, &start.motion).map_err(|e| e.to_string())?;
+            let z = start.sample(&start.beam);
             xs.push(z);
             if z[0].hypot(z[1]) > 1e8 {
                 break;
             }
         }
-        // Generalized-alpha's spurious root decays like rho^j: skip its transient.
-        let skip = if self.integrator == Integrator::ImplicitMidpoint { 0 } else { (xs.len() / 10).min(40) };
-        let (omega, sigma) = fit_one_step(&xs[skip..], h)
-            .ok_or_else(|| "free vibration: one-step map not identifiable".to_string())?;
-        Ok(Measured { omega, sigma, steps: xs.len() - 1 })
+        start.fit(&xs, h)
     }
 
     fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String> {
@@ -407,6 +466,7 @@ pub fn fit_one_step(xs: &[[f64; 2]], h: f64) -> Option<(f64, f64)> {
 pub mod settings {
     use super::{Family, ModalBeam};
     use crate::chains::{ChainStep, MujocoChain, RapierLinkChain};
+    use crate::hooked::HookedModalBeam;
     use flexhub_beam::{Basis, Integrator, Model};
     use flexhub_mujoco::engine::Integrator as MjIntegrator;
 
@@ -431,6 +491,7 @@ pub mod settings {
             }
         }
         v.push(Box::new(ModalBeam::new(Model::Linear, 4)));
+        v.push(boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, 4))));
         for n in [10, 20, 40, 80] {
             v.push(boxed(MujocoChain::new(n)));
         }
@@ -442,7 +503,8 @@ pub mod settings {
     }
 
     /// Section b: the settings drawn against time (`Linear`, `Stiffened`,
-    /// `n = 4`, 1 ms; MuJoCo and rapier chains with 32 links).
+    /// `n = 4`, 1 ms; MuJoCo and rapier chains with 32 links; the
+    /// Stiffened beam through the rapier hook).
     #[must_use]
     pub fn spinup_curves() -> Vec<Box<dyn Family>> {
         vec![
@@ -450,6 +512,7 @@ pub mod settings {
             Box::new(ModalBeam::new(Model::Stiffened, 4)),
             boxed(MujocoChain::new(32).step(ChainStep::Limit(MUJOCO_SPINUP_LIMIT))),
             boxed(RapierLinkChain::new(32, RAPIER_DT)),
+            boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, 4))),
         ]
     }
 
@@ -471,7 +534,17 @@ pub mod settings {
             .map(|&n| boxed(MujocoChain::new(n).step(ChainStep::Limit(MUJOCO_SPINUP_LIMIT))))
             .collect();
         let by_rp = [8, 16, 32].iter().map(|&n| boxed(RapierLinkChain::new(n, RAPIER_DT))).collect();
-        vec![("n", by_n), ("dt", by_dt), ("N (MuJoCo)", by_mj), ("N (rapier)", by_rp)]
+        let by_hook = dts
+            .iter()
+            .map(|&dt| boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, 4).dt(dt))))
+            .collect();
+        vec![
+            ("n", by_n),
+            ("dt", by_dt),
+            ("N (MuJoCo)", by_mj),
+            ("N (rapier)", by_rp),
+            ("dt (hooked)", by_hook),
+        ]
     }
 
     /// Section c: the speed-vs-accuracy grid (`design_eta` is the case's
@@ -516,6 +589,18 @@ pub mod settings {
         for &n in rp {
             v.push(boxed(RapierLinkChain::new(n, RAPIER_DT)));
         }
+        // The hooked beam: the Stiffened beam through rapier, both bases.
+        for n in [1, 2, 4, 8] {
+            for &dt in dts {
+                v.push(boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, n).dt(dt))));
+            }
+        }
+        for n in [2, 4] {
+            for &dt in dts {
+                let beam = ModalBeam::new(Model::Stiffened, n).basis(Basis::Rotating { design_eta }).dt(dt);
+                v.push(boxed(HookedModalBeam::new(beam)));
+            }
+        }
         v
     }
 
@@ -528,6 +613,7 @@ pub mod settings {
             Box::new(ModalBeam::new(Model::Stiffened, 4).dt(dt)),
             boxed(MujocoChain::new(20).step(ChainStep::Seconds(dt))),
             boxed(RapierLinkChain::new(8, dt)),
+            boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, 4).dt(dt))),
         ]
     }
 }

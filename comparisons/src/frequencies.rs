@@ -96,7 +96,10 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
          (linearisation of one Euler step at steady spin, `mjd_transitionFD`, phase converted by the Euler \
          dispersion relation: the chain's own frequency, no time error); the rapier link chain with N = {} \
          links (matrix-pencil fit of a simulated free vibration at dt = {} s of the Kane beam, i.e. {:.3e} in \
-         units of the time scale; its time error, about -(omega dt)^2/3, is included). Command: `flexhub report{}` (section 2); one point: \
+         units of the time scale; its time error, about -(omega dt)^2/3, is included); the rapier-hooked \
+         beam (Stiffened, n = 4 static modes, on a prescribed kinematic rapier hub: zero crossings of a free \
+         vibration stepped through the hook and rapier, 64 steps per period, midpoint dispersion inverted, \
+         resolution below 1e-6; it must sit on the standalone n = 4 curve). Command: `flexhub report{}` (section 2); one point: \
          `flexhub modal --model stiffened --basis static --n 4 --plane in --alpha 0 --mu 0 --eta 10 --modes 2` \
          against `flexhub exact --plane in --alpha 0 --mu 0 --eta 10 --modes 2`. \
          Data: `beam_frequencies.csv` (every point), `beam_frequency_errors.csv` (table below), \

@@ -9,11 +9,13 @@
 //! input order). Timings go to files whose names start with `timing_`.
 #![deny(missing_docs)]
 
+mod advisor_section;
 pub mod chains;
 mod common;
 mod extremes;
 pub mod family;
 mod frequencies;
+pub mod hooked;
 mod output;
 mod plot;
 mod seed_figures;
@@ -57,5 +59,6 @@ pub fn run(options: &ReportOptions) -> Result<(), ReportError> {
     spinup::write(&mut report, options)?;
     speed::write(&mut report, options)?;
     extremes::write(&mut report, options)?;
+    advisor_section::write(&mut report)?;
     report.finish()
 }

@@ -286,7 +286,10 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
          chain's own frequency without it); the rapier chain's is a matrix-pencil fit of a simulated free \
          vibration (omega = Im s; the `space_only` column is the estimator's |s|, which includes the time error \
          as well). Their knobs are the links N (MuJoCo also its step, as a fraction of semi-implicit Euler's \
-         limit 2/omega_max, and its integrator). Command: `flexhub report{}` (section 4). \
+         limit 2/omega_max, and its integrator). The rapier-hooked beam is the modal beam (static or rotating \
+         basis, implicit midpoint) attached through `flexhub_rapier::hook` to a kinematic rapier hub, each step \
+         the hook's step then rapier's (`PhysicsWorld::step` of the one-body world): its error is the \
+         standalone beam's, its cost what a game pays for it. Command: `flexhub report{}` (section 4). \
          Data: `speed_accuracy.csv` (deterministic), `timing_speed.csv`, `timing_speed_pareto.csv`.\n",
         case.omega,
         exact[0],
@@ -461,7 +464,7 @@ fn chains_headline(
     let mut series: Vec<Series> = Vec::new();
     let mut seen: Vec<String> = Vec::new();
     for (i, s) in grid.iter().enumerate() {
-        if s.family() == "modal beam" {
+        if !s.family().ends_with("chain") {
             continue;
         }
         let g = format!("{}: {}", s.family(), without_links(&s.knobs()));
@@ -517,7 +520,7 @@ fn chains_headline(
     let base_static = flexhub_static.and_then(|i| cost[i]);
     let mut ratios: Vec<(String, f64)> = Vec::new();
     let mut notes = String::new();
-    for family in ["MuJoCo chain", "rapier chain", "modal beam"] {
+    for family in ["MuJoCo chain", "rapier chain", "rapier-hooked beam", "modal beam"] {
         let shown = if family == "modal beam" { "flexhub (modal beam)" } else { family };
         let best = if family == "modal beam" { flexhub_any } else { reach(family) };
         match (best, base) {
@@ -622,22 +625,24 @@ fn chains_headline(
     }
     let _ = writeln!(md, "\n{notes}");
     let rt = |x: f64| if x >= 100.0 { format!("{x:.0}") } else { format!("{x:.3}") };
-    if ratios.len() == 3 {
+    if ratios.len() == 4 {
         let _ = writeln!(
             md,
-            "**Ratio MuJoCo : rapier : flexhub = {} : {} : 1** (CPU time per simulated second at <= {} % \
-             on both frequencies; flexhub = {}).{}\n",
+            "**Ratio MuJoCo chain : rapier chain : flexhub beam through the rapier hook : flexhub = {} : {} : {} : 1** \
+             (CPU time per simulated second at <= {} % on both frequencies; flexhub = {}).{}\n",
             rt(ratios[0].1),
             rt(ratios[1].1),
+            rt(ratios[2].1),
             100.0 * TARGET,
             flexhub_any.map_or(String::new(), |i| grid[i].label()),
             match (flexhub_static, base_static, base) {
                 (Some(i), Some(bs), Some(b)) => format!(
                     " Against flexhub's cheapest static-basis setting ({}, which needs no knowledge of the spin \
-                     rate): {} : {} : 1.",
+                     rate): {} : {} : {} : 1.",
                     grid[i].label(),
                     rt(ratios[0].1 * b.median / bs.median),
-                    rt(ratios[1].1 * b.median / bs.median)
+                    rt(ratios[1].1 * b.median / bs.median),
+                    rt(ratios[2].1 * b.median / bs.median)
                 ),
                 _ => String::new(),
             }

@@ -71,7 +71,9 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
          chain (`flexhub_mujoco::run_profile`: hub on a servo with a 1e8 armature, semi-implicit Euler at {} of \
          its stability limit 2/omega_max, rounded down to a divisor of 0.01 s) and the rapier chain \
          (`flexhub_rapier::spinup`: kinematic hub joint, implicit springs, f32, dt = {} s), both with 32 links \
-         on the curves. Data: `spinup_tip.csv`, `spinup_peaks.csv`, `spinup_convergence.csv`.\n",
+         on the curves; the rapier-hooked beam (`flexhub_rapier::hook::hook_spinup`: Stiffened, n = 4, 1 ms, on \
+         a position-based kinematic rapier hub prescribed the same Omega(t); it must match the standalone \
+         beam to round-off). Data: `spinup_tip.csv`, `spinup_peaks.csv`, `spinup_convergence.csv`.\n",
         base.beam.length,
         base.beam.rho_a,
         base.beam.ei,
@@ -248,7 +250,8 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
         md,
         "**Convergence of the peak** (`spinup_convergence.csv`): peak in-plane tip deflection per knob: for \
          the Stiffened modal beam n and dt, all else at n = 4, dt = 1 ms (the driver rounds dt down to a \
-         divisor of the 0.01 s output interval); for the chains the number of links N (MuJoCo at {} of the \
+         divisor of the 0.01 s output interval) and the same dt sequence for the beam through the rapier \
+         hook; for the chains the number of links N (MuJoCo at {} of the \
          Euler limit, rapier at {} s). `change` is the difference to the previous, coarser setting; `ratio` is \
          the ratio of successive changes (4 for a second-order scheme in dt, or in 1/N for the chains).\n",
         settings::MUJOCO_SPINUP_LIMIT,
