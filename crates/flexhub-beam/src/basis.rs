@@ -203,6 +203,53 @@ fn ritz_modes(n: usize, eta: f64, alpha: f64, mu: f64) -> Result<DMatrix<f64>, B
     Ok(c)
 }
 
+/// The shape functions of a basis, evaluable anywhere on `[0, 1]`
+/// ([`crate::FlexBeam::shape_functions`]).
+pub struct ShapeFunctions {
+    shapes: Shapes,
+    scratch: Vec<[f64; 3]>,
+}
+
+impl std::fmt::Debug for ShapeFunctions {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ShapeFunctions").field("modes", &self.shapes.len()).finish_non_exhaustive()
+    }
+}
+
+impl ShapeFunctions {
+    /// `n` shapes of `basis` for the ratios `alpha`, `mu` (as [`ModalBasis::new`]).
+    ///
+    /// # Errors
+    /// As [`ModalBasis::new`].
+    pub fn new(basis: Basis, n: usize, alpha: f64, mu: f64) -> Result<Self, BeamError> {
+        if n == 0 || n > crate::MAX_BASIS {
+            return Err(BeamError::InvalidCount { name: "modes", value: n, reason: "must be in 1..=64" });
+        }
+        crate::error::non_negative("alpha", alpha)?;
+        crate::error::non_negative("mu", mu)?;
+        crate::error::non_negative("design_eta", basis.design_eta())?;
+        let (shapes, _) = Shapes::new(basis, n, alpha, mu)?;
+        Ok(Self { shapes, scratch: Vec::new() })
+    }
+
+    /// Number of shapes `n`.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.shapes.len()
+    }
+
+    /// Always false: there is at least one shape.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// `[phi_k, dphi_k/dxi, d2phi_k/dxi2]` of every shape `k` at `xi` (into `out`, cleared first).
+    pub fn eval(&mut self, xi: f64, out: &mut Vec<[f64; 3]>) {
+        self.shapes.eval(xi, out, &mut self.scratch);
+    }
+}
+
 /// A basis with its precomputed nondimensional integrals.
 #[derive(Debug, Clone)]
 pub struct ModalBasis {

@@ -1,7 +1,7 @@
 //! The beam object, its builder, and the assembly of the equations of
 //! motion from the precomputed matrices.
 
-use crate::basis::{Basis, ModalBasis};
+use crate::basis::{Basis, ModalBasis, ShapeFunctions};
 use crate::error::{non_negative, positive};
 use crate::integrate::{Integrator, Workspace};
 use crate::matrices::BeamMatrices;
@@ -201,6 +201,8 @@ pub struct FlexBeam {
     pub(crate) mass_inverse: DMatrix<f64>,
     pub(crate) work: Workspace,
     pub(crate) reaction: Reaction,
+    /// `alpha`, `mu` the basis' shapes were computed for (to rebuild them, [`FlexBeam::shape_functions`]).
+    pub(crate) shape_ratios: (f64, f64),
 }
 
 impl FlexBeam {
@@ -241,6 +243,7 @@ impl FlexBeam {
             mass_inverse,
             work: Workspace::new(n),
             reaction: Reaction::default(),
+            shape_ratios: (modal.alpha, modal.mu),
         })
     }
 
@@ -437,6 +440,54 @@ impl FlexBeam {
             * ((s.v.rows(0, n).transpose() * &self.matrices.mass * s.v.rows(0, n))[0]
                 + (s.v.rows(n, n).transpose() * &self.matrices.mass * s.v.rows(n, n))[0]);
         kin + 0.5 * (s.q.transpose() * ks * &s.q)[0] - f.dot(&s.q)
+    }
+
+    /// Applies a generalised impulse `J` (2n, `[J_y; J_z]`) \[N s\] to the
+    /// modal rates: `v <- v + diag(M, M)^{-1} J` (the velocity jump of a
+    /// force `Q` acting over a short time, `J = int Q dt`). A point force
+    /// `F` at arc length `x` gives `Q_yk = phi_k(x / l) F_y`,
+    /// `Q_zk = phi_k(x / l) F_z` (the virtual work `F . delta r`,
+    /// [`FlexBeam::shape_functions`]). The accelerations `state().a` are
+    /// those of the next step (they are not recomputed here).
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidCount`] if `impulse` is not `2n` long,
+    /// [`BeamError::InvalidParameter`] if an entry is not finite.
+    pub fn apply_generalized_impulse(&mut self, impulse: &[f64]) -> Result<(), BeamError> {
+        let n = self.modes();
+        if impulse.len() != 2 * n {
+            return Err(BeamError::InvalidCount {
+                name: "impulse",
+                value: impulse.len(),
+                reason: "must have 2 n entries",
+            });
+        }
+        if let Some(bad) = impulse.iter().find(|e| !e.is_finite()) {
+            return Err(BeamError::InvalidParameter { name: "impulse", value: *bad, reason: "must be finite" });
+        }
+        let mi = &self.mass_inverse;
+        for i in 0..n {
+            let (mut dy, mut dz) = (0.0, 0.0);
+            for j in 0..n {
+                dy += mi[(i, j)] * impulse[j];
+                dz += mi[(i, j)] * impulse[n + j];
+            }
+            self.state.v[i] += dy;
+            self.state.v[n + i] += dz;
+        }
+        Ok(())
+    }
+
+    /// The beam's shape functions `phi_k(xi)`, rebuilt from its basis
+    /// (the same computation the basis used, so the values agree with
+    /// the matrices; [`crate::basis`]). Costly (an eigen- or Ritz
+    /// solve): call once, then evaluate.
+    ///
+    /// # Errors
+    /// Errors of the basis construction.
+    pub fn shape_functions(&self) -> Result<ShapeFunctions, BeamError> {
+        let (alpha, mu) = self.shape_ratios;
+        ShapeFunctions::new(self.basis, self.modes(), alpha, mu)
     }
 
     /// Reaction of the beam on its base after the last step (or `set_state`).

@@ -147,7 +147,7 @@ pub mod matrices;
 pub mod motion;
 pub mod scene;
 
-pub use basis::{Basis, ModalBasis, ShapeSource};
+pub use basis::{Basis, ModalBasis, ShapeFunctions, ShapeSource};
 pub use beam::{BeamParameters, BeamState, FlexBeam, FlexBeamBuilder, Model, Reaction};
 pub use eigen::{modal_eigen, ModalEigen, ModalRequest};
 pub use error::BeamError;
