@@ -173,6 +173,7 @@
 
 mod coupled;
 mod drivers;
+mod impulse;
 mod render;
 
 pub use drivers::{hook_frequencies, hook_spinup, spinup_angle, HookFrequencies};

@@ -87,6 +87,7 @@ pub use rapier3d_f64 as rapier;
 compile_error!("enable feature `f32` (default) or `f64`");
 
 pub mod chain;
+pub mod contact;
 mod error;
 pub mod estimate;
 pub mod frequencies;
@@ -96,6 +97,7 @@ pub mod spec;
 pub mod spinup;
 
 pub use chain::{ConstantSpin, KaneSpinUp, RapierChain, SpinProfile};
+pub use contact::{BeamShape, ContactError, ContactSettings, FlexContacts};
 pub use error::RapierError;
 pub use frequencies::{chain_frequencies, free_vibration, FreeVibration, SimSettings};
 pub use hook::{FlexBeamHandle, FlexBeamSet, HookError, HookedBeam};

@@ -1,0 +1,286 @@
+//! The chain of capsules on the deformed centreline of one beam.
+//!
+//! Nodes at `xi_j = j / S` (`j = 0..=S`) of the centreline (K1 of
+//! [`flexhub_beam`]) in the base frame,
+//!
+//! ```text
+//! r_j = (R + l xi_j - s_j, sum_k phi_k(xi_j) q_yk, sum_k phi_k(xi_j) q_zk),     s_j = 1/2 (q_y^T D_j q_y + q_z^T D_j q_z)
+//! D_j = (1/l) int_0^{xi_j} phi' phi'^T dxi                                                  (G1)
+//! ```
+//!
+//! are exact (the tables `phi_k(xi_j)` and `D_j` are computed once, by an
+//! 8-point Gauss rule per segment on the beam's own shape functions); capsule
+//! `j` joins `r_j` and `r_{j+1}`. A point at fraction `t` of segment `j`
+//! moves with the nodes, `r = (1 - t) r_j + t r_{j+1}`, so its
+//! displacement's gradient in `q` is the interpolated table (G2, used by
+//! the contact loads):
+//!
+//! ```text
+//! d r_y / d q_y = phi_bar = (1 - t) phi(xi_j) + t phi(xi_{j+1}),    d r_x / d q_y = -D_bar q_y,   D_bar = (1 - t) D_j + t D_{j+1}     (G2)
+//! ```
+//!
+//! The chord of a segment of length `h = l / S` deviates from the curve
+//! by at most `h^2 kappa_max / 8` (`kappa_max` the largest curvature of the
+//! centreline on it): the tolerance of `tests/contact_geometry.rs`.
+
+use super::ContactError;
+use crate::hook::{FlexBeamHandle, HookedBeam};
+use crate::rapier::math::{Real, Vector};
+use crate::rapier::parry::bounding_volume::Aabb;
+use crate::rapier::parry::shape::Capsule;
+use flexhub_beam::FlexBeam;
+use flexhub_exact::quadrature::GaussLegendre;
+use nalgebra::{DMatrix, Isometry3, Point3, Vector3};
+
+/// Largest segment count accepted.
+pub const MAX_SEGMENTS: usize = 4096;
+/// Tolerance on `|phi_k(1) - tip_k|` between the rebuilt shapes and the beam's matrices.
+const TIP_MATCH: f64 = 1e-9;
+/// Gauss points per segment for the foreshortening tables (G1).
+const GAUSS_POINTS: usize = 8;
+
+/// The default segment count for a beam of `length`, cross-section
+/// `radius` and `modes` per plane: 8 segments per half wavelength of the
+/// highest mode (mode `n` has a half wavelength of about
+/// `l / (n - 1/2)`: `beta_n ~ (n - 1/2) pi`), at least 4, and not more than
+/// `l / radius` (segments shorter than the radius add no geometric
+/// detail the capsules can show), at most 256.
+#[must_use]
+pub fn default_segments(length: f64, radius: f64, modes: usize) -> usize {
+    let by_modes = (8.0 * (modes as f64 - 0.5)).ceil().max(4.0);
+    let by_radius = (length / radius).ceil().max(4.0);
+    by_modes.min(by_radius).min(256.0) as usize
+}
+
+/// Collision shape settings of one beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct BeamShape {
+    /// Capsule radius (the beam's cross-section half-thickness) \[m\].
+    pub radius: f64,
+    /// Number of capsules along the beam; `None` = [`default_segments`].
+    pub segments: Option<usize>,
+}
+
+impl BeamShape {
+    /// Capsules of `radius` \[m\], default segment count.
+    #[must_use]
+    pub fn new(radius: f64) -> Self {
+        Self { radius, segments: None }
+    }
+    /// Sets the number of capsules.
+    #[must_use]
+    pub fn segments(mut self, segments: usize) -> Self {
+        self.segments = Some(segments);
+        self
+    }
+}
+
+/// The capsule chain of one beam: shape tables and the current nodes.
+#[derive(Debug, Clone)]
+pub struct BeamGeometry {
+    pub(crate) handle: FlexBeamHandle,
+    pub(crate) radius: f64,
+    pub(crate) segments: usize,
+    pub(crate) modes: usize,
+    length: f64,
+    hub_radius: f64,
+    /// `phi_k(xi_j)`, (S + 1) x n, row `j` at `j * n`.
+    pub(crate) phi: Vec<f64>,
+    /// `D_j` (G1), (S + 1) blocks of n x n (column-major) \[1/m\].
+    pub(crate) fore: Vec<f64>,
+    /// `M^{-1}` of the beam, n x n \[1/kg\].
+    pub(crate) mass_inverse: DMatrix<f64>,
+    /// Nodes in the base frame \[m\].
+    pub(crate) local: Vec<Point3<f64>>,
+    /// Nodes in world coordinates \[m\].
+    pub(crate) world: Vec<Vector>,
+    /// World pose of the base frame at the last update.
+    pub(crate) base: Isometry3<f64>,
+    /// World AABB of the chain (radius included).
+    pub(crate) aabb: Aabb,
+}
+
+impl BeamGeometry {
+    /// Tables for `beam` (validated `shape`).
+    pub(crate) fn new(handle: FlexBeamHandle, beam: &FlexBeam, shape: &BeamShape) -> Result<Self, ContactError> {
+        let r = shape.radius;
+        if !(r.is_finite() && r > 0.0) {
+            return Err(ContactError::InvalidParameter {
+                name: "radius",
+                value: r,
+                reason: "must be finite and positive",
+            });
+        }
+        let p = beam.parameters();
+        let n = beam.modes();
+        let s = shape.segments.unwrap_or_else(|| default_segments(p.length, r, n));
+        if s == 0 || s > MAX_SEGMENTS {
+            return Err(ContactError::InvalidCount {
+                name: "segments",
+                value: s,
+                reason: "must be in 1..=4096",
+            });
+        }
+        let mut shapes = beam.shape_functions()?;
+        let mut out = Vec::with_capacity(n);
+        shapes.eval(1.0, &mut out);
+        let tip = &beam.matrices().tip;
+        for k in 0..n {
+            if (out[k][0] - tip[k]).abs() > TIP_MATCH * tip[k].abs().max(1.0) {
+                return Err(ContactError::ShapeMismatch { mode: k + 1 });
+            }
+        }
+        let mut phi = vec![0.0; (s + 1) * n];
+        let mut fore = vec![0.0; (s + 1) * n * n];
+        let rule = GaussLegendre::new(GAUSS_POINTS);
+        let h = 1.0 / s as f64;
+        let mut acc = vec![0.0; n * n];
+        for j in 0..=s {
+            let xi = j as f64 * h;
+            shapes.eval(xi, &mut out);
+            for k in 0..n {
+                phi[j * n + k] = out[k][0];
+            }
+            fore[j * n * n..(j + 1) * n * n].copy_from_slice(&acc);
+            if j < s {
+                for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
+                    shapes.eval(xi + x * h, &mut out);
+                    for a in 0..n {
+                        for b in 0..n {
+                            acc[a + b * n] += w * h * out[a][1] * out[b][1] / p.length;
+                        }
+                    }
+                }
+            }
+        }
+        let mass_inverse = beam
+            .matrices()
+            .mass
+            .clone()
+            .cholesky()
+            .ok_or(ContactError::Hook(crate::hook::HookError::Singular { what: "modal mass matrix" }))?
+            .inverse();
+        Ok(Self {
+            handle,
+            radius: r,
+            segments: s,
+            modes: n,
+            length: p.length,
+            hub_radius: p.hub_radius,
+            phi,
+            fore,
+            mass_inverse,
+            local: vec![Point3::origin(); s + 1],
+            world: vec![Vector::ZERO; s + 1],
+            base: Isometry3::identity(),
+            aabb: Aabb::new_invalid(),
+        })
+    }
+
+    /// The beam this chain follows.
+    #[must_use]
+    pub fn beam(&self) -> FlexBeamHandle {
+        self.handle
+    }
+    /// Capsule radius \[m\].
+    #[must_use]
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+    /// Number of capsules.
+    #[must_use]
+    pub fn segments(&self) -> usize {
+        self.segments
+    }
+    /// Nodes of the chain in the beam's base frame at the last update \[m\].
+    #[must_use]
+    pub fn local_nodes(&self) -> &[Point3<f64>] {
+        &self.local
+    }
+    /// Nodes of the chain in world coordinates at the last update \[m\].
+    #[must_use]
+    pub fn world_nodes(&self) -> &[Vector] {
+        &self.world
+    }
+    /// World AABB of the chain at the last update.
+    #[must_use]
+    pub fn aabb(&self) -> &Aabb {
+        &self.aabb
+    }
+    /// Capsule `j` in world coordinates.
+    ///
+    /// # Panics
+    /// If `j >= segments()`.
+    #[must_use]
+    pub fn capsule(&self, j: usize) -> Capsule {
+        Capsule::new(self.world[j], self.world[j + 1], self.radius as Real)
+    }
+
+    /// `D_j q_b` for plane block `q_b` (n entries), into `out`.
+    pub(crate) fn fore_times(&self, j: usize, q: &[f64], out: &mut [f64]) {
+        let n = self.modes;
+        let d = &self.fore[j * n * n..(j + 1) * n * n];
+        for a in 0..n {
+            out[a] = (0..n).map(|b| d[a + b * n] * q[b]).sum();
+        }
+    }
+
+    /// Recomputes the nodes from the beam's state and the base pose (G1). No allocation.
+    pub(crate) fn update(&mut self, hooked: &HookedBeam, base: Isometry3<f64>) {
+        let beam = hooked.beam();
+        let n = self.modes;
+        let q = beam.state().q.as_slice();
+        let (qy, qz) = q.split_at(n);
+        let s = self.segments;
+        let mut lo = Vector3::repeat(f64::INFINITY);
+        let mut hi = Vector3::repeat(f64::NEG_INFINITY);
+        for j in 0..=s {
+            let row = &self.phi[j * n..(j + 1) * n];
+            let (mut v, mut w) = (0.0, 0.0);
+            for k in 0..n {
+                v += row[k] * qy[k];
+                w += row[k] * qz[k];
+            }
+            let d = &self.fore[j * n * n..(j + 1) * n * n];
+            let mut fs = 0.0;
+            for b in 0..n {
+                for a in 0..n {
+                    fs += d[a + b * n] * (qy[a] * qy[b] + qz[a] * qz[b]);
+                }
+            }
+            let xi = j as f64 / s as f64;
+            let local = Point3::new(self.hub_radius + self.length * xi - 0.5 * fs, v, w);
+            let world = base * local;
+            lo = lo.inf(&world.coords);
+            hi = hi.sup(&world.coords);
+            self.local[j] = local;
+            self.world[j] = Vector::new(world.x as Real, world.y as Real, world.z as Real);
+        }
+        let r = self.radius;
+        // Widen by the radius and by one f32 rounding of the coordinates.
+        let pad = Vector3::repeat(r) + (lo.abs().sup(&hi.abs())) * (4.0 * f64::from(Real::EPSILON));
+        let (lo, hi) = (lo - pad, hi + pad);
+        self.aabb = Aabb::new(
+            Vector::new(lo.x as Real, lo.y as Real, lo.z as Real),
+            Vector::new(hi.x as Real, hi.y as Real, hi.z as Real),
+        );
+        self.base = base;
+    }
+
+    /// AABB of capsule `j` (world).
+    pub(crate) fn segment_aabb(&self, j: usize) -> Aabb {
+        let (a, b) = (self.world[j], self.world[j + 1]);
+        let r = self.radius as Real;
+        Aabb::new(a.min(b) - Vector::splat(r), a.max(b) + Vector::splat(r))
+    }
+
+    /// Fraction `t` of segment `j` of the axis point closest to `p` (world), and `xi`.
+    pub(crate) fn locate(&self, j: usize, p: Vector) -> (f64, f64) {
+        let (a, b) = (self.world[j], self.world[j + 1]);
+        let ab = b - a;
+        let len2 = ab.length_squared();
+        let t = if len2 > 0.0 { f64::from((p - a).dot(ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+        (t, (j as f64 + t) / self.segments as f64)
+    }
+}
