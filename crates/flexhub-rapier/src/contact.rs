@@ -291,6 +291,8 @@ pub struct FlexContacts {
     contacts: Vec<BeamContact>,
     /// Generalised impulses of the step, 2n per entry, flat.
     impulses: Vec<f64>,
+    /// Those of the previous step (for the mid-kick rates of the damping).
+    previous: Vec<f64>,
     offsets: Vec<usize>,
     /// `(body, impulse, point)` for dynamic bodies, world.
     body_impulses: Vec<(RigidBodyHandle, Vector3<f64>, Vector3<f64>)>,
@@ -353,6 +355,7 @@ impl FlexContacts {
             off += 2 * g.modes;
         }
         self.impulses.resize(off, 0.0);
+        self.previous.resize(off, 0.0);
         let widest = self.entries.iter().map(|g| g.modes).max().unwrap_or(0);
         self.scratch.resize(6 * widest, 0.0);
         Ok(())
@@ -369,6 +372,7 @@ impl FlexContacts {
             off += 2 * g.modes;
         }
         self.impulses.truncate(off);
+        self.previous.truncate(off);
         before != self.entries.len()
     }
 
@@ -447,6 +451,7 @@ impl FlexContacts {
         self.raw.clear();
         self.contacts.clear();
         self.body_impulses.clear();
+        std::mem::swap(&mut self.impulses, &mut self.previous);
         self.impulses.iter_mut().for_each(|x| *x = 0.0);
         self.find(beams, colliders)?;
         let mut i = 0;
@@ -539,7 +544,23 @@ impl FlexContacts {
         let (phi_bar, rest) = self.scratch.split_at_mut(n);
         let (dqy, rest) = rest.split_at_mut(n);
         let (dqz, rest) = rest.split_at_mut(n);
-        let (tmp, _) = rest.split_at_mut(n);
+        let (tmp, rest) = rest.split_at_mut(n);
+        let (rate_y, rest) = rest.split_at_mut(n);
+        let (rate_z, _) = rest.split_at_mut(n);
+        // Modal rates at the step's start in the leapfrog sense: the state's
+        // rates are half a kick behind (v + M^{-1} J_prev / 2, the previous
+        // step's kick standing in for this one's).
+        let off = self.offsets[raw.entry];
+        let prev = &self.previous[off..off + 2 * n];
+        for a in 0..n {
+            let (mut dy, mut dz) = (0.0, 0.0);
+            for b in 0..n {
+                dy += g.mass_inverse[(a, b)] * prev[b];
+                dz += g.mass_inverse[(a, b)] * prev[n + b];
+            }
+            rate_y[a] = vy[a] + 0.5 * dy;
+            rate_z[a] = vz[a] + 0.5 * dz;
+        }
         let j0 = raw.segment;
         for k in 0..n {
             phi_bar[k] = (1.0 - t) * g.phi[j0 * n + k] + t * g.phi[(j0 + 1) * n + k];
@@ -581,7 +602,8 @@ impl FlexContacts {
         let c = 2.0 * s.damping_ratio * (k * m_eff / npair).sqrt();
         // Velocities of the beam's material point at P and of the other body there.
         let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
-        let elastic = Vector3::new(-(dot(dqy, vy) + dot(dqz, vz)), dot(phi_bar, vy), dot(phi_bar, vz));
+        let elastic =
+            Vector3::new(-(dot(dqy, rate_y) + dot(dqz, rate_z)), dot(phi_bar, rate_y), dot(phi_bar, rate_z));
         let v_beam = point_velocity(host_rb, &p, h) + rot * elastic;
         let v_other = other.map_or_else(Vector3::zeros, |(_, rb)| point_velocity(rb, &p, h));
         let rate = raw.normal.dot(&(v_other - v_beam));
@@ -591,7 +613,6 @@ impl FlexContacts {
         }
         let force = raw.normal * f;
         let fb = rot.inverse() * force;
-        let off = self.offsets[raw.entry];
         for kk in 0..n {
             self.impulses[off + kk] += h * (fb.y * phi_bar[kk] - fb.x * dqy[kk]);
             self.impulses[off + n + kk] += h * (fb.z * phi_bar[kk] - fb.x * dqz[kk]);
