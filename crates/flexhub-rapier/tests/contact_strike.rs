@@ -1,0 +1,172 @@
+//! A free two-blade rotor (dynamic hub on a revolute joint, the Kane
+//! blades of `models/kane.toml` hooked to it) spinning at 1 rad/s strikes
+//! a box at game steps, `dt = 1/60`, tip speed 10 m/s:
+//!
+//! * against a **fixed** box: no NaN; the penetration stays below the
+//!   box's half thickness (no tunnelling); every contact force is
+//!   positive and the contact lasts several steps; the rotor bounces
+//!   (its axial momentum reverses, `-1 <= P_end / P_0 < 0`); the energy (rigid + elastic +
+//!   penalty) never exceeds its initial value by more than the
+//!   symplectic-Euler bound `kappa / 2` of the energy carried into the
+//!   contact (kappa = 1), and ends below it; the axial angular momentum changes by
+//!   exactly the contact torques' impulse (to `f32` rounding: `8 eps` per step of `|P|`);
+//! * against a **free** box: the axial angular momentum of rotor + box is
+//!   conserved to the same rounding bound (the contact pair is equal and
+//!   opposite at one point).
+use flexhub_beam::Scene;
+use flexhub_rapier::contact::{BeamShape, ContactSettings, FlexContacts};
+use flexhub_rapier::hook::FlexBeamSet;
+use flexhub_rapier::rapier::prelude::*;
+use ::nalgebra::Vector3;
+
+const OMEGA0: f32 = 1.0;
+const STEPS: usize = 150;
+
+struct Rotor {
+    world: PhysicsWorld,
+    beams: FlexBeamSet,
+    contacts: FlexContacts,
+    hub: RigidBodyHandle,
+    block: RigidBodyHandle,
+}
+
+fn rotor(free_box: bool) -> Rotor {
+    let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml")).unwrap();
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    world.integration_parameters.dt = 1.0 / 60.0;
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    let hub = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .angvel(Vector::new(0.0, 0.0, OMEGA0))
+            .gyroscopic_forces_enabled(false)
+            .can_sleep(false),
+    );
+    world.insert_collider(ColliderBuilder::cylinder(0.2, 0.5).density(500.0), Some(hub));
+    world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Z));
+    let mut beams = FlexBeamSet::new();
+    let mut contacts = FlexContacts::new(ContactSettings::default()).unwrap();
+    for angle in [0.0, std::f32::consts::PI] {
+        let beam = scene.beam_builder().modes(4).build().unwrap();
+        let frame = Pose::from_rotation(Rotation::from_rotation_z(angle));
+        let h = beams.insert(beam, hub, frame, &mut world.bodies, &world.colliders).unwrap();
+        contacts.insert(&beams, &world.bodies, h, BeamShape::new(0.1)).unwrap();
+    }
+    // A 1 m cube at radius 8.5 m, 0.5 rad ahead of blade 0, faces aligned with the blade.
+    let (r, a) = (8.5_f32, 0.5_f32);
+    let body = if free_box {
+        RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false)
+    } else {
+        RigidBodyBuilder::fixed()
+    };
+    let block = world.insert_body(
+        body.translation(Vector::new(r * a.cos(), r * a.sin(), 0.0)).rotation(Vector::new(0.0, 0.0, a)),
+    );
+    world.insert_collider(ColliderBuilder::cuboid(0.5, 0.5, 0.5).density(20.0), Some(block));
+    Rotor { world, beams, contacts, hub, block }
+}
+
+fn to64(v: Vector) -> Vector3<f64> {
+    Vector3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z))
+}
+
+/// Angular momentum of a rigid body about the world z axis through the origin \[kg m^2/s\].
+fn axial_momentum_of(rb: &RigidBody) -> f64 {
+    let c = to64(rb.center_of_mass());
+    let lin = to64(rb.linvel()) * f64::from(rb.mass());
+    let w = rb.angvel();
+    let iw = rb.mass_properties().effective_angular_inertia() * w;
+    c.cross(&lin).z + f64::from(iw.z)
+}
+
+#[derive(Default)]
+struct Record {
+    energy: Vec<f64>,
+    momentum: Vec<f64>,
+    force: Vec<f64>,
+    depth: Vec<f64>,
+    /// Angular impulse of the contact forces on the beams about z, per step.
+    torque_impulse: Vec<f64>,
+}
+
+fn run(free_box: bool) -> (Rotor, Record) {
+    let mut s = rotor(free_box);
+    let dt = 1.0 / 60.0;
+    let mut rec = Record::default();
+    for _ in 0..STEPS {
+        s.contacts.step(dt, &mut s.beams, &mut s.world.bodies, &s.world.colliders).unwrap();
+        let cs = s.contacts.contacts();
+        rec.force.push(cs.iter().map(|c| c.force).sum());
+        rec.depth.push(cs.iter().map(|c| c.depth).fold(0.0, f64::max));
+        rec.torque_impulse.push(cs.iter().map(|c| c.point.cross(&c.force_vector()).z * dt).sum());
+        for c in cs {
+            assert!(c.force > 0.0 && c.force.is_finite());
+            assert!(c.frequency_ratio < 2.0);
+        }
+        let potential: f64 = cs.iter().map(|c| c.potential_energy()).sum();
+        s.beams.step_world(&mut s.world).unwrap();
+        let e = s.beams.energy(s.hub, &s.world.bodies).unwrap();
+        let block = &s.world.bodies[s.block];
+        let e_box = 0.5 * f64::from(block.mass()) * to64(block.linvel()).norm_squared()
+            + 0.5 * f64::from(block.angvel().dot(block.mass_properties().effective_angular_inertia() * block.angvel()));
+        rec.energy.push(e + e_box + potential);
+        rec.momentum.push(s.beams.axial_momentum(s.hub, &s.world.bodies).unwrap());
+        assert!(rec.energy.last().unwrap().is_finite());
+    }
+    (s, rec)
+}
+
+#[test]
+fn blade_strikes_a_fixed_box() {
+    let (_, rec) = run(false);
+    let e0 = rec.energy[0];
+    let p0 = rec.momentum[0];
+    let p_end = *rec.momentum.last().unwrap();
+    let steps_in_contact = rec.force.iter().filter(|f| **f > 0.0).count();
+    let max_depth = rec.depth.iter().copied().fold(0.0, f64::max);
+    let e_max = rec.energy.iter().copied().fold(0.0, f64::max);
+    let e_end = *rec.energy.last().unwrap();
+    let peak = rec.force.iter().copied().fold(0.0, f64::max);
+    eprintln!(
+        "fixed box: contact steps {steps_in_contact}, peak force {peak:.1} N, max depth {max_depth:.4} m, \
+         E0 {e0:.3} J, Emax/E0 - 1 = {:.3e}, Eend/E0 = {:.4}, P_end/P0 = {:.4}",
+        e_max / e0 - 1.0,
+        e_end / e0,
+        p_end / p0
+    );
+    assert!(steps_in_contact >= 3, "the contact is resolved over several steps");
+    assert!(max_depth < 0.5, "no tunnelling: depth {max_depth} < half thickness 0.5 m");
+    // The rotor bounces: its total axial momentum reverses, and no more than fully. (The hub
+    // rate itself swings with the blades' in-plane vibration: hub 20 kg m^2 against 800.)
+    assert!(p_end < 0.0 && p_end >= -p0, "bounce: P {p0} -> {p_end}");
+    // kappa / 2 of the energy carried in (the symplectic-Euler shadow energy of the contact spring).
+    assert!(e_max <= e0 * (1.0 + 0.5), "energy bounded: {e_max} vs {e0}");
+    assert!(e_end < e0, "the damped contact dissipates");
+    // Momentum: P changes by the contact torques' impulse only.
+    let impulse: f64 = rec.torque_impulse.iter().sum();
+    let tol = 8.0 * f64::from(Real::EPSILON) * STEPS as f64 * p0.abs();
+    eprintln!(
+        "dP = {:.6e}, contact angular impulse {impulse:.6e}, difference {:.3e} (tolerance {tol:.3e})",
+        p_end - p0,
+        p_end - p0 - impulse
+    );
+    assert!((p_end - p0 - impulse).abs() <= tol);
+}
+
+#[test]
+fn momentum_is_exchanged_with_a_free_box() {
+    let (s, rec) = run(true);
+    let block = &s.world.bodies[s.block];
+    let l_box = axial_momentum_of(block);
+    let p0 = rec.momentum[0];
+    let p_end = *rec.momentum.last().unwrap();
+    let total = p_end + l_box;
+    let tol = 8.0 * f64::from(Real::EPSILON) * STEPS as f64 * p0.abs();
+    eprintln!(
+        "free box: rotor P {p0:.4} -> {p_end:.4}, box {l_box:.4}, total drift {:.3e} (tolerance {tol:.3e}), box speed {:.3} m/s",
+        total - p0,
+        to64(block.linvel()).norm()
+    );
+    assert!(l_box > 0.1 * p0.abs(), "the box took momentum");
+    assert!((total - p0).abs() <= tol);
+}
