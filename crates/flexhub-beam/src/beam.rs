@@ -463,7 +463,11 @@ impl FlexBeam {
             });
         }
         if let Some(bad) = impulse.iter().find(|e| !e.is_finite()) {
-            return Err(BeamError::InvalidParameter { name: "impulse", value: *bad, reason: "must be finite" });
+            return Err(BeamError::InvalidParameter {
+                name: "impulse",
+                value: *bad,
+                reason: "must be finite",
+            });
         }
         let mi = &self.mass_inverse;
         for i in 0..n {

@@ -10,7 +10,8 @@ use nalgebra::DVector;
 fn impulse_changes_modal_momentum_by_itself() {
     let mut beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().unwrap();
     let n = beam.modes();
-    let j: Vec<f64> = (0..2 * n).map(|i| 0.3 * (i as f64 + 1.0) * if i % 2 == 0 { 1.0 } else { -1.0 }).collect();
+    let j: Vec<f64> =
+        (0..2 * n).map(|i| 0.3 * (i as f64 + 1.0) * if i % 2 == 0 { 1.0 } else { -1.0 }).collect();
     beam.apply_generalized_impulse(&j).unwrap();
     let v = &beam.state().v;
     let m = &beam.matrices().mass;
@@ -19,7 +20,9 @@ fn impulse_changes_modal_momentum_by_itself() {
         for i in 0..n {
             let want = j[plane * n + i];
             // One n x n product of O(1) entries: a few eps of the largest term.
-            assert!((mv[i] - want).abs() <= 64.0 * f64::EPSILON * j.iter().map(|x| x.abs()).fold(0.0, f64::max));
+            assert!(
+                (mv[i] - want).abs() <= 64.0 * f64::EPSILON * j.iter().map(|x| x.abs()).fold(0.0, f64::max)
+            );
         }
     }
     // The beam steps on from the kicked state.
@@ -43,7 +46,8 @@ fn bad_impulses_are_typed_errors() {
 #[test]
 fn rebuilt_shapes_match_the_matrices() {
     for modes in [4, 12] {
-        let beam = FlexBeamBuilder::new(2.0, 3.0, 50.0).tip_mass(0.7).hub_radius(0.4).modes(modes).build().unwrap();
+        let beam =
+            FlexBeamBuilder::new(2.0, 3.0, 50.0).tip_mass(0.7).hub_radius(0.4).modes(modes).build().unwrap();
         let mut shapes = beam.shape_functions().unwrap();
         assert_eq!(shapes.len(), modes);
         let mut out = Vec::new();
@@ -63,7 +67,10 @@ fn rebuilt_shapes_match_the_matrices() {
         }
         for k in 0..modes {
             let p0 = 3.0 * 2.0 * first[k] + 0.7 * m.tip[k];
-            assert!((p0 - m.load_uniform[k]).abs() <= 1e-10 * m.load_uniform[k].abs().max(1.0), "p0 of mode {k}");
+            assert!(
+                (p0 - m.load_uniform[k]).abs() <= 1e-10 * m.load_uniform[k].abs().max(1.0),
+                "p0 of mode {k}"
+            );
         }
     }
 }

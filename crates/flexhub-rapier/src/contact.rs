@@ -419,7 +419,11 @@ impl FlexContacts {
     ///
     /// # Errors
     /// As [`FlexContacts::step`] and [`FlexBeamSet::step`].
-    pub fn step_world(&mut self, beams: &mut FlexBeamSet, world: &mut PhysicsWorld) -> Result<(), ContactError> {
+    pub fn step_world(
+        &mut self,
+        beams: &mut FlexBeamSet,
+        world: &mut PhysicsWorld,
+    ) -> Result<(), ContactError> {
         let dt = f64::from(world.integration_parameters.dt);
         self.step(dt, beams, &mut world.bodies, &world.colliders)?;
         beams.step_world(world)?;
@@ -496,13 +500,26 @@ impl FlexContacts {
                     }
                     let capsule = g.capsule(j);
                     // Unsupported shape pairs are skipped (parry pairs capsules with every built-in shape).
-                    let Ok(Some(c)) = query::contact(&Pose::IDENTITY, &capsule, co.position(), co.shape(), 0.0)
+                    let Ok(Some(c)) =
+                        query::contact(&Pose::IDENTITY, &capsule, co.position(), co.shape(), 0.0)
                     else {
                         continue;
                     };
                     if c.dist < 0.0 {
                         let point = (vec_in(c.point1) + vec_in(c.point2)) * 0.5;
-                        let normal = -vec_in(c.normal1);
+                        let mut normal = -vec_in(c.normal1);
+                        // Lateral contacts only, except off the free end (C3).
+                        let axis = vec_in(g.world[j + 1] - g.world[j]);
+                        let (t, _) = g.locate(j, vec_out(&point));
+                        let end_on = j + 1 == g.segments && t >= 1.0;
+                        if !end_on && axis.norm_squared() > 0.0 {
+                            let e = axis.normalize();
+                            let along = normal.dot(&e);
+                            if along.abs() > AXIAL_LIMIT {
+                                continue;
+                            }
+                            normal -= e * along;
+                        }
                         if normal.iter().all(|x| x.is_finite()) && normal.norm_squared() > 0.0 {
                             self.raw.push(Raw {
                                 entry: e,
@@ -535,7 +552,10 @@ impl FlexContacts {
         let hooked = beams.get(g.handle).ok_or(HookError::MissingBeam(g.handle))?;
         let host = hooked.body();
         let host_rb = bodies.get(host).ok_or(HookError::MissingBody { body: host })?;
-        let other = colliders.get(raw.collider).and_then(|c| c.parent()).and_then(|b| bodies.get(b).map(|rb| (b, rb)));
+        let other = colliders
+            .get(raw.collider)
+            .and_then(|c| c.parent())
+            .and_then(|b| bodies.get(b).map(|rb| (b, rb)));
         let p = raw.point;
         let (t, xi) = g.locate(raw.segment, vec_out(&p));
         let st = hooked.beam().state();
@@ -642,6 +662,11 @@ impl FlexContacts {
         Ok(())
     }
 }
+
+/// Largest `|n . e|` (normal against the capsule axis `e`) of a contact
+/// kept on an inner capsule: 0.5, normals within 30 degrees of the axis
+/// are dropped (C3).
+const AXIAL_LIMIT: f64 = 0.5;
 
 /// Mobility `n . m^{-1} n + (r x n) . I^{-1} (r x n)` of a rigid body at `p` along `n` \[1/kg\].
 fn mobility(rb: &RigidBody, p: &Vector3<f64>, n: &Vector3<f64>) -> f64 {

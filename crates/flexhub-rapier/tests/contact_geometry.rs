@@ -7,13 +7,13 @@
 //! rapier's `Real`; a ray hits the beam where the deformed shape is, and
 //! misses where the undeformed one would be; bad shape settings are typed
 //! errors.
+use ::nalgebra::{DVector, Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use flexhub_beam::{BaseMotion, FlexBeamBuilder};
 use flexhub_exact::quadrature::GaussLegendre;
 use flexhub_exact::{ModeShape, Plane, Problem};
 use flexhub_rapier::contact::{BeamShape, ContactError, ContactSettings, FlexContacts};
 use flexhub_rapier::hook::{FlexBeamHandle, FlexBeamSet};
 use flexhub_rapier::rapier::prelude::*;
-use ::nalgebra::{DVector, Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 const L: f64 = 10.0;
 const R: f64 = 0.5;
@@ -121,7 +121,9 @@ fn capsules_sit_on_the_deformed_centreline() {
     let rounding = 4.0 * f64::from(Real::EPSILON) * 13.0;
     for segments in [8, 32, 128] {
         let mut contacts = FlexContacts::new(ContactSettings::default()).unwrap();
-        contacts.insert(&s.beams, &s.world.bodies, s.beam, BeamShape::new(RADIUS).segments(segments)).unwrap();
+        contacts
+            .insert(&s.beams, &s.world.bodies, s.beam, BeamShape::new(RADIUS).segments(segments))
+            .unwrap();
         let g = contacts.geometry(s.beam).unwrap();
         let nodes: Vec<Vector3<f64>> = g.world_nodes().iter().map(|&v| to64(v)).collect();
         assert_eq!(nodes.len(), segments + 1);
@@ -135,7 +137,10 @@ fn capsules_sit_on_the_deformed_centreline() {
         let mut worst = 0.0_f64;
         for i in 0..=4000 {
             let p = (base * centreline(&shapes, &s.q, i as f64 / 4000.0)).coords;
-            let d = nodes.windows(2).map(|w| point_segment_distance(&p, &w[0], &w[1])).fold(f64::INFINITY, f64::min);
+            let d = nodes
+                .windows(2)
+                .map(|w| point_segment_distance(&p, &w[0], &w[1]))
+                .fold(f64::INFINITY, f64::min);
             worst = worst.max(d);
         }
         eprintln!("S = {segments}: chord error {worst:.3e} m, bound {bound:.3e} m");
@@ -195,7 +200,10 @@ fn a_ray_hits_the_deformed_beam_not_the_undeformed_one() {
     let pose = Pose::from_translation(Vector::new(c.x as Real, c.y as Real, c.z as Real));
     assert!(contacts.intersect_shape(&pose, &ball).is_some());
     // Scene query merged with rapier's pipeline: a collider below the beam is hit second.
-    s.world.insert_collider(ColliderBuilder::cuboid(20.0, 20.0, 0.1).translation(Vector::new(0.0, 0.0, -3.0)), None);
+    s.world.insert_collider(
+        ColliderBuilder::cuboid(20.0, 20.0, 0.1).translation(Vector::new(0.0, 0.0, -3.0)),
+        None,
+    );
     s.world.step();
     let ray = Ray::new(Vector::new(c.x as Real, c.y as Real, 20.0), Vector::new(0.0, 0.0, -1.0));
     let pipeline = s.world.query_pipeline();

@@ -37,8 +37,11 @@ fn static_point_load_through_contact_matches_the_beam_model() {
     let depth0 = 0.1;
     let x_edge = r_hub + l - 0.05;
     world.insert_collider(
-        ColliderBuilder::cuboid(0.5, 0.5, 0.5)
-            .translation(Vector::new((x_edge + 0.5) as Real, (radius - depth0 + 0.5) as Real, 0.0)),
+        ColliderBuilder::cuboid(0.5, 0.5, 0.5).translation(Vector::new(
+            (x_edge + 0.5) as Real,
+            (radius - depth0 + 0.5) as Real,
+            0.0,
+        )),
         None,
     );
     // Penalty k = 100 N/m (the tip's own stiffness is 3 EI / l^3 = 42 N/m), damped; at dt = 0.05
@@ -82,7 +85,10 @@ fn static_point_load_through_contact_matches_the_beam_model() {
     let a = c.xi * l;
     let tip_eb = -force * a * a * (3.0 * l - a) / (6.0 * ei);
     let tip = b.tip_deflection()[1];
-    let tail: f64 = (n + 1..20_000).map(|k| (k as f64 - 0.5) * std::f64::consts::PI).map(|bk| 4.0 * l.powi(3) / (bk.powi(4) * ei)).sum();
+    let tail: f64 = (n + 1..20_000)
+        .map(|k| (k as f64 - 0.5) * std::f64::consts::PI)
+        .map(|bk| 4.0 * l.powi(3) / (bk.powi(4) * ei))
+        .sum();
     let truncation = force * tail;
     // The axial part of the force (compressive, |F_x|) softens the cantilever by at most the factor
     // 1 / (1 - |F_x| / P_cr) - 1 ~ |F_x| / P_cr, P_cr = pi^2 EI / (4 l^2) (Euler buckling of a cantilever).
@@ -95,5 +101,10 @@ fn static_point_load_through_contact_matches_the_beam_model() {
     assert!((tip - tip_eb).abs() <= truncation + geometric + rounding, "(b)");
     // The load is what the penalty says: k (depth0 - deflection under the box edge) within the same rounding.
     // At rest the damper carries nothing: f = k delta (the rate is a rounding of the stationary state).
-    assert!((c.force - 100.0 * c.depth).abs() <= 1e-3 * c.force, "f {} vs k delta {}", c.force, 100.0 * c.depth);
+    assert!(
+        (c.force - 100.0 * c.depth).abs() <= 1e-3 * c.force,
+        "f {} vs k delta {}",
+        c.force,
+        100.0 * c.depth
+    );
 }

@@ -13,11 +13,11 @@
 //! * against a **free** box: the axial angular momentum of rotor + box is
 //!   conserved to the same rounding bound (the contact pair is equal and
 //!   opposite at one point).
+use ::nalgebra::Vector3;
 use flexhub_beam::Scene;
 use flexhub_rapier::contact::{BeamShape, ContactSettings, FlexContacts};
 use flexhub_rapier::hook::FlexBeamSet;
 use flexhub_rapier::rapier::prelude::*;
-use ::nalgebra::Vector3;
 
 const OMEGA0: f32 = 1.0;
 const STEPS: usize = 150;
@@ -30,30 +30,47 @@ struct Rotor {
     block: RigidBodyHandle,
 }
 
-fn rotor(free_box: bool) -> Rotor {
-    let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml")).unwrap();
+/// The Kane blades (`models/kane.toml`, 10 m, very flexible) or the stiff
+/// 5 m blades of `models/contact_rotor.toml`.
+#[derive(Clone, Copy)]
+enum Blades {
+    Kane,
+    Stiff,
+}
+
+fn rotor(free_box: bool, omega0: f32, settings: ContactSettings) -> Rotor {
+    rotor_of(Blades::Kane, free_box, omega0, settings)
+}
+
+fn rotor_of(blades: Blades, free_box: bool, omega0: f32, settings: ContactSettings) -> Rotor {
+    let (file, capsule, r) = match blades {
+        Blades::Kane => ("kane.toml", 0.1, 8.5_f32),
+        Blades::Stiff => ("contact_rotor.toml", 0.05, 4.3_f32),
+    };
+    let path = format!("{}/../../models/{file}", env!("CARGO_MANIFEST_DIR"));
+    let scene = Scene::from_path(path).unwrap();
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::ZERO;
     world.integration_parameters.dt = 1.0 / 60.0;
     let ground = world.insert_body(RigidBodyBuilder::fixed());
     let hub = world.insert_body(
         RigidBodyBuilder::dynamic()
-            .angvel(Vector::new(0.0, 0.0, OMEGA0))
+            .angvel(Vector::new(0.0, 0.0, omega0))
             .gyroscopic_forces_enabled(false)
             .can_sleep(false),
     );
     world.insert_collider(ColliderBuilder::cylinder(0.2, 0.5).density(500.0), Some(hub));
     world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Z));
     let mut beams = FlexBeamSet::new();
-    let mut contacts = FlexContacts::new(ContactSettings::default()).unwrap();
+    let mut contacts = FlexContacts::new(settings).unwrap();
     for angle in [0.0, std::f32::consts::PI] {
         let beam = scene.beam_builder().modes(4).build().unwrap();
         let frame = Pose::from_rotation(Rotation::from_rotation_z(angle));
         let h = beams.insert(beam, hub, frame, &mut world.bodies, &world.colliders).unwrap();
-        contacts.insert(&beams, &world.bodies, h, BeamShape::new(0.1)).unwrap();
+        contacts.insert(&beams, &world.bodies, h, BeamShape::new(capsule)).unwrap();
     }
-    // A 1 m cube at radius 8.5 m, 0.5 rad ahead of blade 0, faces aligned with the blade.
-    let (r, a) = (8.5_f32, 0.5_f32);
+    // A 1 m cube at radius r, 0.5 rad ahead of blade 0, faces aligned with the blade.
+    let a = 0.5_f32;
     let body = if free_box {
         RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false)
     } else {
@@ -87,31 +104,77 @@ struct Record {
     depth: Vec<f64>,
     /// Angular impulse of the contact forces on the beams about z, per step.
     torque_impulse: Vec<f64>,
+    /// Largest `omega_c dt` of any contact.
+    kappa: f64,
+    /// Some blade axis crossed the box's mid-plane.
+    passed: bool,
+    /// A step failed or produced a non-finite energy.
+    diverged: bool,
+    /// A contact force was not positive and finite.
+    bad_force: bool,
 }
 
 fn run(free_box: bool) -> (Rotor, Record) {
-    let mut s = rotor(free_box);
+    run_with(free_box, OMEGA0, ContactSettings::default(), STEPS)
+}
+
+fn run_with(free_box: bool, omega0: f32, settings: ContactSettings, steps: usize) -> (Rotor, Record) {
+    run_of(rotor(free_box, omega0, settings), steps)
+}
+
+fn run_of(mut s: Rotor, steps: usize) -> (Rotor, Record) {
     let dt = 1.0 / 60.0;
     let mut rec = Record::default();
-    for _ in 0..STEPS {
-        s.contacts.step(dt, &mut s.beams, &mut s.world.bodies, &s.world.colliders).unwrap();
+    let mut prev_y: Vec<(bool, f32)> = Vec::new();
+    for _ in 0..steps {
+        if s.contacts.step(dt, &mut s.beams, &mut s.world.bodies, &s.world.colliders).is_err() {
+            rec.diverged = true;
+            break;
+        }
         let cs = s.contacts.contacts();
         rec.force.push(cs.iter().map(|c| c.force).sum());
         rec.depth.push(cs.iter().map(|c| c.depth).fold(0.0, f64::max));
         rec.torque_impulse.push(cs.iter().map(|c| c.point.cross(&c.force_vector()).z * dt).sum());
         for c in cs {
-            assert!(c.force > 0.0 && c.force.is_finite());
-            assert!(c.frequency_ratio < 2.0);
+            rec.bad_force |= !(c.force > 0.0 && c.force.is_finite());
+            rec.kappa = rec.kappa.max(c.frequency_ratio);
+        }
+        // Tunnelling: a blade node inside the box's footprint crossing its mid-plane
+        // (box-local y from negative to positive or back, both within the box).
+        let block = *s.world.bodies[s.block].position();
+        let mut k = 0;
+        for g in s.contacts.iter() {
+            for &p in g.world_nodes() {
+                let l = block.inverse_transform_point(p);
+                let inside = l.x.abs() < 0.5 && l.z.abs() < 0.5 && l.y.abs() < 0.5;
+                if k < prev_y.len() {
+                    let (was_inside, y0) = prev_y[k];
+                    rec.passed |= inside && was_inside && y0 * l.y < 0.0;
+                    prev_y[k] = (inside, l.y);
+                } else {
+                    prev_y.push((inside, l.y));
+                }
+                k += 1;
+            }
         }
         let potential: f64 = cs.iter().map(|c| c.potential_energy()).sum();
-        s.beams.step_world(&mut s.world).unwrap();
+        if s.beams.step_world(&mut s.world).is_err() {
+            rec.diverged = true;
+            break;
+        }
         let e = s.beams.energy(s.hub, &s.world.bodies).unwrap();
         let block = &s.world.bodies[s.block];
         let e_box = 0.5 * f64::from(block.mass()) * to64(block.linvel()).norm_squared()
-            + 0.5 * f64::from(block.angvel().dot(block.mass_properties().effective_angular_inertia() * block.angvel()));
+            + 0.5
+                * f64::from(
+                    block.angvel().dot(block.mass_properties().effective_angular_inertia() * block.angvel()),
+                );
         rec.energy.push(e + e_box + potential);
         rec.momentum.push(s.beams.axial_momentum(s.hub, &s.world.bodies).unwrap());
-        assert!(rec.energy.last().unwrap().is_finite());
+        if !rec.energy.last().unwrap().is_finite() {
+            rec.diverged = true;
+            break;
+        }
     }
     (s, rec)
 }
@@ -135,6 +198,9 @@ fn blade_strikes_a_fixed_box() {
         p_end / p0
     );
     assert!(steps_in_contact >= 3, "the contact is resolved over several steps");
+    assert!(!rec.diverged && !rec.bad_force, "finite, positive forces, no failed step");
+    assert!(rec.kappa < 2.0, "stable frequency ratio");
+    assert!(!rec.passed, "no blade axis past the box's mid-plane");
     assert!(max_depth < 0.5, "no tunnelling: depth {max_depth} < half thickness 0.5 m");
     // The rotor bounces: its total axial momentum reverses, and no more than fully. (The hub
     // rate itself swings with the blades' in-plane vibration: hub 20 kg m^2 against 800.)
@@ -156,6 +222,7 @@ fn blade_strikes_a_fixed_box() {
 #[test]
 fn momentum_is_exchanged_with_a_free_box() {
     let (s, rec) = run(true);
+    assert!(!rec.diverged && !rec.bad_force);
     let block = &s.world.bodies[s.block];
     let l_box = axial_momentum_of(block);
     let p0 = rec.momentum[0];
@@ -169,4 +236,43 @@ fn momentum_is_exchanged_with_a_free_box() {
     );
     assert!(l_box > 0.1 * p0.abs(), "the box took momentum");
     assert!((total - p0).abs() <= tol);
+}
+
+/// The measured limits of the contact model (run by hand, prints a table):
+/// `cargo test --release -p flexhub-rapier --test contact_strike -- --ignored --nocapture`.
+#[test]
+#[ignore = "a parameter sweep for the notes, ~1 s"]
+fn limits_sweep() {
+    for (blades, name, tip, omegas) in [
+        (Blades::Kane, "Kane blades", 10.0, [0.5_f32, 1.0, 1.5, 2.0, 3.0, 4.0]),
+        (Blades::Stiff, "stiff blades", 5.3, [1.0_f32, 2.0, 4.0, 6.0, 8.0, 12.0]),
+    ] {
+        eprintln!(
+            "{name}\nomega0  tip_speed  kappa  stiffness  max_depth  passed  Emax/E0  P_end/P0  diverged"
+        );
+        for &omega0 in &omegas {
+            for &(kappa, k) in
+                &[(0.5, None), (1.0, None), (1.5, None), (1.9, None), (1.0, Some(2.0e4)), (1.0, Some(2.0e5))]
+            {
+                let mut settings = ContactSettings::default().with_frequency_ratio(kappa);
+                if let Some(k) = k {
+                    settings = settings.with_stiffness(k);
+                }
+                let (_, rec) = run_of(rotor_of(blades, false, omega0, settings), 2 * STEPS);
+                let e0 = rec.energy[0];
+                let e_max = rec.energy.iter().copied().fold(0.0, f64::max);
+                let depth = rec.depth.iter().copied().fold(0.0, f64::max);
+                eprintln!(
+                    "{omega0:6.1}  {:9.1}  {:5.2}  {:>9}  {depth:9.3}  {:6}  {:7.3}  {:8.3}  {}",
+                    tip * omega0,
+                    rec.kappa,
+                    k.map_or("auto".to_string(), |k: f64| format!("{k:.0e}")),
+                    rec.passed,
+                    e_max / e0,
+                    rec.momentum.last().unwrap() / rec.momentum[0],
+                    rec.diverged
+                );
+            }
+        }
+    }
 }

@@ -103,7 +103,11 @@ pub struct BeamGeometry {
 
 impl BeamGeometry {
     /// Tables for `beam` (validated `shape`).
-    pub(crate) fn new(handle: FlexBeamHandle, beam: &FlexBeam, shape: &BeamShape) -> Result<Self, ContactError> {
+    pub(crate) fn new(
+        handle: FlexBeamHandle,
+        beam: &FlexBeam,
+        shape: &BeamShape,
+    ) -> Result<Self, ContactError> {
         let r = shape.radius;
         if !(r.is_finite() && r > 0.0) {
             return Err(ContactError::InvalidParameter {

@@ -17,7 +17,11 @@ impl FlexBeamSet {
     /// # Errors
     /// [`HookError::MissingBeam`]; [`HookError::Beam`] for a wrong length
     /// or a non-finite entry (nothing is changed then).
-    pub fn apply_generalized_impulse(&mut self, handle: FlexBeamHandle, impulse: &[f64]) -> Result<(), HookError> {
+    pub fn apply_generalized_impulse(
+        &mut self,
+        handle: FlexBeamHandle,
+        impulse: &[f64],
+    ) -> Result<(), HookError> {
         let b = self.get_mut(handle).ok_or(HookError::MissingBeam(handle))?;
         b.beam.apply_generalized_impulse(impulse)?;
         for (p, j) in b.p.iter_mut().zip(impulse) {
