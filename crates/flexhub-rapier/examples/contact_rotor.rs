@@ -158,14 +158,14 @@ fn svg(title: &str, rows: &[Row], blade: &[Vector], block: &Pose) -> String {
     );
     let t_max = rows.last().map_or(1.0, |r| r.t);
     let panel = |s: &mut String, y0: f64, title: &str, unit: &str, series: &[(&str, Vec<f64>)]| {
-        let (x0, pw, ph) = (70.0, 480.0, 220.0);
+        let (x0, pw, ph) = (95.0, 460.0, 220.0);
         let lo = series.iter().flat_map(|(_, v)| v.iter().copied()).fold(0.0, f64::min);
         let hi = series.iter().flat_map(|(_, v)| v.iter().copied()).fold(0.0, f64::max);
         let span = if hi > lo { hi - lo } else { 1.0 };
         let _ = writeln!(s, "<rect x='{x0}' y='{y0}' width='{pw}' height='{ph}' fill='none' stroke='#888'/>");
         let _ = writeln!(s, "<text x='{x0}' y='{}'>{title}</text>", y0 - 6.0);
         let _ =
-            writeln!(s, "<text x='{}' y='{}' text-anchor='end'>{hi:.3} {unit}</text>", x0 - 4.0, y0 + 10.0);
+            writeln!(s, "<text x='{}' y='{}' text-anchor='end'>{hi:.4} {unit}</text>", x0 - 4.0, y0 + 10.0);
         let _ = writeln!(s, "<text x='{}' y='{}' text-anchor='end'>{lo:.3} {unit}</text>", x0 - 4.0, y0 + ph);
         let _ = writeln!(
             s,

@@ -56,7 +56,10 @@
 //! w_body = n . m^{-1} n + (r x n) . I^{-1} (r x n)           (dynamic bodies only, r = P - centre of mass)
 //! ```
 //!
-//! with `N` the number of contacts of the same beam-collider pair in the
+//! where `d(delta)/dt = n . (v_other - v_beam)` uses the velocities the
+//! bodies last moved with (rapier's, and the modes' `(q_k - q_{k-1}) / dt`,
+//! the leapfrog drift velocity; the beam's stored rates are off by part of
+//! a kick), and `N` is the number of contacts of the same beam-collider pair in the
 //! step (so a pair's total stiffness is `kappa^2 m_eff / dt^2`), `kappa`
 //! [`ContactSettings::frequency_ratio`] (default 1) and `zeta`
 //! [`ContactSettings::damping_ratio`] (default 0.3), or the user's own `k`
@@ -291,8 +294,7 @@ pub struct FlexContacts {
     contacts: Vec<BeamContact>,
     /// Generalised impulses of the step, 2n per entry, flat.
     impulses: Vec<f64>,
-    /// Those of the previous step (for the mid-kick rates of the damping).
-    previous: Vec<f64>,
+
     offsets: Vec<usize>,
     /// `(body, impulse, point)` for dynamic bodies, world.
     body_impulses: Vec<(RigidBodyHandle, Vector3<f64>, Vector3<f64>)>,
@@ -355,7 +357,6 @@ impl FlexContacts {
             off += 2 * g.modes;
         }
         self.impulses.resize(off, 0.0);
-        self.previous.resize(off, 0.0);
         let widest = self.entries.iter().map(|g| g.modes).max().unwrap_or(0);
         self.scratch.resize(6 * widest, 0.0);
         Ok(())
@@ -372,7 +373,6 @@ impl FlexContacts {
             off += 2 * g.modes;
         }
         self.impulses.truncate(off);
-        self.previous.truncate(off);
         before != self.entries.len()
     }
 
@@ -455,7 +455,6 @@ impl FlexContacts {
         self.raw.clear();
         self.contacts.clear();
         self.body_impulses.clear();
-        std::mem::swap(&mut self.impulses, &mut self.previous);
         self.impulses.iter_mut().for_each(|x| *x = 0.0);
         self.find(beams, colliders)?;
         let mut i = 0;
@@ -467,6 +466,11 @@ impl FlexContacts {
                 self.resolve(dt, &raw, end - i, beams, bodies, colliders)?;
             }
             i = end;
+        }
+        for g in &mut self.entries {
+            let q = beams.get(g.handle).ok_or(HookError::MissingBeam(g.handle))?.beam().state().q.as_slice();
+            g.previous_q.copy_from_slice(q);
+            g.has_previous = true;
         }
         for (e, g) in self.entries.iter().enumerate() {
             let j = &self.impulses[self.offsets[e]..self.offsets[e] + 2 * g.modes];
@@ -567,19 +571,18 @@ impl FlexContacts {
         let (tmp, rest) = rest.split_at_mut(n);
         let (rate_y, rest) = rest.split_at_mut(n);
         let (rate_z, _) = rest.split_at_mut(n);
-        // Modal rates at the step's start in the leapfrog sense: the state's
-        // rates are half a kick behind (v + M^{-1} J_prev / 2, the previous
-        // step's kick standing in for this one's).
-        let off = self.offsets[raw.entry];
-        let prev = &self.previous[off..off + 2 * n];
+        // Modal rates of the last drift, (q_k - q_{k-1}) / h: the leapfrog
+        // velocity the state moved with (the stored rates are off by part of
+        // a kick, how much depends on the beam's integrator); the state's
+        // rates on the first step.
         for a in 0..n {
-            let (mut dy, mut dz) = (0.0, 0.0);
-            for b in 0..n {
-                dy += g.mass_inverse[(a, b)] * prev[b];
-                dz += g.mass_inverse[(a, b)] * prev[n + b];
+            if g.has_previous {
+                rate_y[a] = (qy[a] - g.previous_q[a]) / h;
+                rate_z[a] = (qz[a] - g.previous_q[n + a]) / h;
+            } else {
+                rate_y[a] = vy[a];
+                rate_z[a] = vz[a];
             }
-            rate_y[a] = vy[a] + 0.5 * dy;
-            rate_z[a] = vz[a] + 0.5 * dz;
         }
         let j0 = raw.segment;
         for k in 0..n {
@@ -633,6 +636,7 @@ impl FlexContacts {
         }
         let force = raw.normal * f;
         let fb = rot.inverse() * force;
+        let off = self.offsets[raw.entry];
         for kk in 0..n {
             self.impulses[off + kk] += h * (fb.y * phi_bar[kk] - fb.x * dqy[kk]);
             self.impulses[off + n + kk] += h * (fb.z * phi_bar[kk] - fb.x * dqz[kk]);

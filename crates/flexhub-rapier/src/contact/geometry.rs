@@ -99,6 +99,10 @@ pub struct BeamGeometry {
     pub(crate) base: Isometry3<f64>,
     /// World AABB of the chain (radius included).
     pub(crate) aabb: Aabb,
+    /// Modal coordinates at the last contact step, 2n \[m\] (for the damping's rates).
+    pub(crate) previous_q: Vec<f64>,
+    /// Whether `previous_q` holds a step.
+    pub(crate) has_previous: bool,
 }
 
 impl BeamGeometry {
@@ -179,6 +183,8 @@ impl BeamGeometry {
             world: vec![Vector::ZERO; s + 1],
             base: Isometry3::identity(),
             aabb: Aabb::new_invalid(),
+            previous_q: vec![0.0; 2 * n],
+            has_previous: false,
         })
     }
 
