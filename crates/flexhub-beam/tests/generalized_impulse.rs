@@ -2,6 +2,7 @@
 //! `diag(M, M)^{-1} J` (so the modal momentum `M v` by `J`, to round-off),
 //! and the rebuilt shape functions are the basis' own (their tip values
 //! are the matrices' `phi_k(1)`, and `int phi_k` is `p0 / (rhoA l)`).
+#![allow(clippy::needless_range_loop)] // Index loops over modes, as the matrices are written.
 use flexhub_beam::{BaseMotion, BeamError, FlexBeamBuilder};
 use flexhub_exact::quadrature::GaussLegendre;
 use nalgebra::DVector;

@@ -87,23 +87,58 @@
 //! contact's own vibration (coefficient of restitution about
 //! `exp(-pi zeta / sqrt(1 - zeta^2)) = 0.37` for a point mass).
 //!
-//! ## Limits (measured: the module's tests and `examples/contact_rotor.rs`)
+//! **Lateral normals (C3).** A short capsule straddling a face of a body
+//! that spans it (a blade crossing a box) would leave through the side
+//! face: parry's minimum-translation normal then points along the beam
+//! and resists nothing. On every capsule but the free end's cap, normals
+//! within 30 degrees of the capsule axis are dropped (the neighbouring
+//! capsules carry the load) and the rest are projected normal to the
+//! axis; the tip cap keeps end-on contacts.
 //!
-//! * **Tunnelling**: nothing sweeps. A contact is found only if a capsule
-//!   overlaps the collider at a step's start, and the normal is parry's
-//!   minimum-translation direction, which flips once a capsule's axis
-//!   passes the middle of a thin body. Keep `V dt + V dt / kappa` below
-//!   the other body's half thickness plus the capsule radius.
-//! * **Stiffness**: a user stiffness above `4 m_eff / dt^2 / N`
-//!   (`omega_c dt >= 2`) is unstable; [`BeamContact::frequency_ratio`]
+//! ## Measured limits
+//!
+//! From `tests/contact_strike.rs` (`limits_sweep`, run with
+//! `cargo test --release -p flexhub-rapier --test contact_strike -- --ignored --nocapture`):
+//! a free two-blade rotor strikes a fixed 1 m cube at `dt = 1/60`, for 5 s.
+//!
+//! * **Stiff blades** (`models/contact_rotor.toml`, 5 m, `omega_1` = 44 rad/s,
+//!   capsule radius 0.05 m, cube at 4.3 m): with the automatic stiffness the
+//!   energy (rigid + elastic + penalty) never exceeded its initial value
+//!   (to 1e-3) for any `kappa` in 0.5-1.9 up to 64 m/s tip speed. The
+//!   penetration is `~ V_c dt / kappa` (V_c the speed of the contact point):
+//!   0.14 m at 5.3 m/s, 0.41 m at 21 m/s (`kappa = 1`). The blade **tunnels**
+//!   (its axis crosses the cube's mid-plane) from 32 m/s tip speed at
+//!   `kappa = 1`, 64 m/s at `kappa = 1.5`, and from 10.6 m/s at `kappa = 0.5`;
+//!   `kappa = 1.9` held at 64 m/s. Rule of thumb (sufficient):
+//!   `V_c dt (1 + 1 / kappa) <` the half thickness plus the capsule radius.
+//! * **Kane blades** (`models/kane.toml`, 10 m, `omega_1` = 3.8 rad/s,
+//!   radius 0.1 m, cube at 8.5 m): fine to 10 m/s tip speed (energy never
+//!   above its initial value for `kappa <= 1`; up to 1.26x for
+//!   `kappa = 1.5` and 2x for 1.9, the `kappa / 2` shadow-energy estimate);
+//!   from 15 m/s the strike bends the blade by more than a third of its length
+//!   and the coupled step diverges: that is outside the small-deflection
+//!   beam model, not a contact instability the stiff blades show.
+//! * **User stiffness**: `omega_c dt >= 2` diverges (2e5 N/m on the stiff
+//!   rotor, `omega_c dt = 4.4-6.2`); [`BeamContact::frequency_ratio`]
 //!   reports `omega_c dt` of every contact.
-//! * **Frictionless** (normal force only), **beam-beam** contacts are not
-//!   detected, and the candidate search is a loop over the collider set
-//!   (`O(colliders)` AABB tests per beam and step): for large scenes,
-//!   filter colliders with a query pipeline first (not implemented).
+//!
+//! ## Other limits
+//!
+//! * **Tunnelling** is not swept: a contact is found only if a capsule
+//!   overlaps the collider at a step's start, and parry's normal flips once
+//!   a capsule's axis passes the middle of a body.
+//! * **Frictionless** (normal force only); **beam-beam** contacts are not
+//!   detected; the candidate search is a loop over the collider set
+//!   (`O(colliders)` AABB tests per beam and step; for large scenes filter
+//!   colliders with a query pipeline first, not implemented).
 //! * The elastic mobility uses the modal mass only (no gyroscopic or
-//!   centrifugal stiffness), exact for the impulse, approximate for the
-//!   stability bound on fast spinning hubs.
+//!   centrifugal stiffness), and a dynamic host's free-body mobility
+//!   (joints ignored): exact for the impulse, approximate for the stability
+//!   bound.
+//! * Cost (`benches/contact.rs`, 4 modes): moving the capsules costs 0.05,
+//!   0.16 and 0.67 of the beam's own step for 8, 32 and 128 segments; a
+//!   contact step with one contact (S = 32, capsule-cuboid by GJK/EPA)
+//!   1.06, without contact (AABB rejection) 0.23.
 
 mod geometry;
 mod queries;
@@ -542,6 +577,7 @@ impl FlexContacts {
     }
 
     /// Loads of one contact (C1-C2, G2), shared by `pair` contacts of the same beam-collider pair.
+    #[allow(clippy::needless_range_loop)] // index loops mirror (G2)
     fn resolve(
         &mut self,
         h: f64,
