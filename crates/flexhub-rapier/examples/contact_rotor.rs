@@ -19,9 +19,9 @@ use flexhub_rapier::hook::FlexBeamSet;
 use flexhub_rapier::rapier::prelude::*;
 use std::fmt::Write as _;
 
-const DT: f32 = 1.0 / 60.0;
-const BOX_RADIUS: f32 = 4.3;
-const BOX_ANGLE: f32 = 0.5;
+const DT: Real = 1.0 / 60.0;
+const BOX_RADIUS: Real = 4.3;
+const BOX_ANGLE: Real = 0.5;
 
 struct Row {
     t: f64,
@@ -41,7 +41,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         std::path::PathBuf::from(args.iter().find(|a| !a.starts_with("--")).map_or(".", String::as_str));
     std::fs::create_dir_all(&out)?;
     let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/contact_rotor.toml"))?;
-    let omega0 = scene.spinup.omega_s as f32;
+    let omega0 = scene.spinup.omega_s as Real;
 
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::ZERO;
@@ -58,7 +58,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut beams = FlexBeamSet::new();
     let mut contacts = FlexContacts::new(ContactSettings::default())?;
     let mut blades = Vec::new();
-    for angle in [0.0, std::f32::consts::PI] {
+    for angle in [0.0, std::f64::consts::PI as Real] {
         let beam = scene.beam_builder().modes(4).build()?;
         let frame = Pose::from_rotation(Rotation::from_rotation_z(angle));
         let h = beams.insert(beam, hub, frame, &mut world.bodies, &world.colliders)?;
@@ -78,7 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let mut rows = Vec::new();
     let mut peak = (0.0, Vec::new(), Pose::IDENTITY);
-    let steps = (scene.spinup.t_end as f32 / DT).round() as usize;
+    let steps = (scene.spinup.t_end as Real / DT).round() as usize;
     for k in 1..=steps {
         contacts.step_world(&mut beams, &mut world)?;
         let cs = contacts.contacts();
@@ -95,7 +95,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let box_momentum = f64::from(c.x * v.y - c.y * v.x + iw.z);
         let box_energy = 0.5 * f64::from(b.linvel().length_squared() * b.mass() + w.dot(iw));
         rows.push(Row {
-            t: f64::from(k as f32 * DT),
+            t: f64::from(k as Real * DT),
             omega: f64::from(world.bodies[hub].angvel().z),
             tips: [beams[blades[0]].beam().tip_deflection()[1], beams[blades[1]].beam().tip_deflection()[1]],
             force,
@@ -215,7 +215,7 @@ fn svg(title: &str, rows: &[Row], blade: &[Vector], block: &Pose) -> String {
     // Top view at the peak force: the blade's capsule axes and the box, 1 m = 50 px.
     let (cx, cy, scale) = (600.0, 560.0, 50.0);
     let _ = writeln!(s, "<text x='{}' y='60'>Top view at the peak force (blade 0, box)</text>", cx);
-    let to = |x: f32, y: f32| (cx + scale * f64::from(x), cy - scale * f64::from(y));
+    let to = |x: Real, y: Real| (cx + scale * f64::from(x), cy - scale * f64::from(y));
     let pts: Vec<String> =
         blade.iter().map(|p| to(p.x, p.y)).map(|(x, y)| format!("{x:.1},{y:.1}")).collect();
     let _ = writeln!(

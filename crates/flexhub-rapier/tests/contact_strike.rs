@@ -9,7 +9,7 @@
 //!   penalty) never exceeds its initial value by more than the
 //!   symplectic-Euler bound `kappa / 2` of the energy carried into the
 //!   contact (kappa = 1), and ends below it; the axial angular momentum changes by
-//!   exactly the contact torques' impulse (to `f32` rounding: `8 eps` per step of `|P|`);
+//!   exactly the contact torques' impulse (to the rounding of rapier's `Real`: `8 eps` per step of `|P|`);
 //! * against a **free** box: the axial angular momentum of rotor + box is
 //!   conserved to the same rounding bound (the contact pair is equal and
 //!   opposite at one point).
@@ -19,7 +19,7 @@ use flexhub_rapier::contact::{BeamShape, ContactSettings, FlexContacts};
 use flexhub_rapier::hook::FlexBeamSet;
 use flexhub_rapier::rapier::prelude::*;
 
-const OMEGA0: f32 = 1.0;
+const OMEGA0: Real = 1.0;
 const STEPS: usize = 150;
 
 struct Rotor {
@@ -38,14 +38,14 @@ enum Blades {
     Stiff,
 }
 
-fn rotor(free_box: bool, omega0: f32, settings: ContactSettings) -> Rotor {
+fn rotor(free_box: bool, omega0: Real, settings: ContactSettings) -> Rotor {
     rotor_of(Blades::Kane, free_box, omega0, settings)
 }
 
-fn rotor_of(blades: Blades, free_box: bool, omega0: f32, settings: ContactSettings) -> Rotor {
+fn rotor_of(blades: Blades, free_box: bool, omega0: Real, settings: ContactSettings) -> Rotor {
     let (file, capsule, r) = match blades {
-        Blades::Kane => ("kane.toml", 0.1, 8.5_f32),
-        Blades::Stiff => ("contact_rotor.toml", 0.05, 4.3_f32),
+        Blades::Kane => ("kane.toml", 0.1, 8.5 as Real),
+        Blades::Stiff => ("contact_rotor.toml", 0.05, 4.3 as Real),
     };
     let path = format!("{}/../../models/{file}", env!("CARGO_MANIFEST_DIR"));
     let scene = Scene::from_path(path).unwrap();
@@ -63,14 +63,14 @@ fn rotor_of(blades: Blades, free_box: bool, omega0: f32, settings: ContactSettin
     world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Z));
     let mut beams = FlexBeamSet::new();
     let mut contacts = FlexContacts::new(settings).unwrap();
-    for angle in [0.0, std::f32::consts::PI] {
+    for angle in [0.0, std::f64::consts::PI as Real] {
         let beam = scene.beam_builder().modes(4).build().unwrap();
         let frame = Pose::from_rotation(Rotation::from_rotation_z(angle));
         let h = beams.insert(beam, hub, frame, &mut world.bodies, &world.colliders).unwrap();
         contacts.insert(&beams, &world.bodies, h, BeamShape::new(capsule)).unwrap();
     }
     // A 1 m cube at radius r, 0.5 rad ahead of blade 0, faces aligned with the blade.
-    let a = 0.5_f32;
+    let a: Real = 0.5;
     let body = if free_box {
         RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false)
     } else {
@@ -118,14 +118,14 @@ fn run(free_box: bool) -> (Rotor, Record) {
     run_with(free_box, OMEGA0, ContactSettings::default(), STEPS)
 }
 
-fn run_with(free_box: bool, omega0: f32, settings: ContactSettings, steps: usize) -> (Rotor, Record) {
+fn run_with(free_box: bool, omega0: Real, settings: ContactSettings, steps: usize) -> (Rotor, Record) {
     run_of(rotor(free_box, omega0, settings), steps)
 }
 
 fn run_of(mut s: Rotor, steps: usize) -> (Rotor, Record) {
     let dt = 1.0 / 60.0;
     let mut rec = Record::default();
-    let mut prev_y: Vec<(bool, f32)> = Vec::new();
+    let mut prev_y: Vec<(bool, Real)> = Vec::new();
     for _ in 0..steps {
         if s.contacts.step(dt, &mut s.beams, &mut s.world.bodies, &s.world.colliders).is_err() {
             rec.diverged = true;
@@ -244,8 +244,8 @@ fn momentum_is_exchanged_with_a_free_box() {
 #[ignore = "a parameter sweep for the notes, ~1 s"]
 fn limits_sweep() {
     for (blades, name, tip, omegas) in [
-        (Blades::Kane, "Kane blades", 10.0, [0.5_f32, 1.0, 1.5, 2.0, 3.0, 4.0]),
-        (Blades::Stiff, "stiff blades", 5.3, [1.0_f32, 2.0, 4.0, 6.0, 8.0, 12.0]),
+        (Blades::Kane, "Kane blades", 10.0, [0.5 as Real, 1.0, 1.5, 2.0, 3.0, 4.0]),
+        (Blades::Stiff, "stiff blades", 5.3, [1.0 as Real, 2.0, 4.0, 6.0, 8.0, 12.0]),
     ] {
         eprintln!(
             "{name}\nomega0  tip_speed  kappa  stiffness  max_depth  passed  Emax/E0  P_end/P0  diverged"
