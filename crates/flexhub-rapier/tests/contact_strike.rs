@@ -43,9 +43,9 @@ fn rotor(free_box: bool, omega0: Real, settings: ContactSettings) -> Rotor {
 }
 
 fn rotor_of(blades: Blades, free_box: bool, omega0: Real, settings: ContactSettings) -> Rotor {
-    let (file, capsule, r) = match blades {
-        Blades::Kane => ("kane.toml", 0.1, 8.5 as Real),
-        Blades::Stiff => ("contact_rotor.toml", 0.05, 4.3 as Real),
+    let (file, capsule, r): (&str, f64, Real) = match blades {
+        Blades::Kane => ("kane.toml", 0.1, 8.5),
+        Blades::Stiff => ("contact_rotor.toml", 0.05, 4.3),
     };
     let path = format!("{}/../../models/{file}", env!("CARGO_MANIFEST_DIR"));
     let scene = Scene::from_path(path).unwrap();
@@ -243,10 +243,11 @@ fn momentum_is_exchanged_with_a_free_box() {
 #[test]
 #[ignore = "a parameter sweep for the notes, ~1 s"]
 fn limits_sweep() {
-    for (blades, name, tip, omegas) in [
-        (Blades::Kane, "Kane blades", 10.0, [0.5 as Real, 1.0, 1.5, 2.0, 3.0, 4.0]),
-        (Blades::Stiff, "stiff blades", 5.3, [1.0 as Real, 2.0, 4.0, 6.0, 8.0, 12.0]),
-    ] {
+    let sweeps: [(Blades, &str, Real, [Real; 6]); 2] = [
+        (Blades::Kane, "Kane blades", 10.0, [0.5, 1.0, 1.5, 2.0, 3.0, 4.0]),
+        (Blades::Stiff, "stiff blades", 5.3, [1.0, 2.0, 4.0, 6.0, 8.0, 12.0]),
+    ];
+    for (blades, name, tip, omegas) in sweeps {
         eprintln!(
             "{name}\nomega0  tip_speed  kappa  stiffness  max_depth  passed  Emax/E0  P_end/P0  diverged"
         );
