@@ -91,37 +91,45 @@
 //! that spans it (a blade crossing a box) would leave through the side
 //! face: parry's minimum-translation normal then points along the beam
 //! and resists nothing. On every capsule but the free end's cap, normals
-//! within 30 degrees of the capsule axis are dropped (the neighbouring
-//! capsules carry the load) and the rest are projected normal to the
-//! axis; the tip cap keeps end-on contacts.
+//! within 60 degrees of the capsule axis are dropped (the neighbouring
+//! capsules carry the load); the tip cap keeps end-on contacts. The kept
+//! normals are used as they are: projecting them normal to the axis would
+//! make the force no longer the gradient of `1/2 k delta^2`, and that was
+//! measured to pump energy into a whipping blade.
 //!
 //! ## Measured limits
 //!
 //! From `tests/contact_strike.rs` (`limits_sweep`, run with
 //! `cargo test --release -p flexhub-rapier --test contact_strike -- --ignored --nocapture`):
-//! a free two-blade rotor strikes a fixed 1 m cube at `dt = 1/60`, for 5 s.
+//! a free two-blade rotor (hub 20 kg m^2) strikes a fixed 1 m cube at
+//! `dt = 1/60`, for 5 s; "tunnels" = a blade axis crosses the cube's mid-plane.
 //!
 //! * **Stiff blades** (`models/contact_rotor.toml`, 5 m, `omega_1` = 44 rad/s,
-//!   capsule radius 0.05 m, cube at 4.3 m): with the automatic stiffness the
-//!   energy (rigid + elastic + penalty) never exceeded its initial value
-//!   (to 1e-3) for any `kappa` in 0.5-1.9 up to 64 m/s tip speed. The
-//!   penetration is `~ V_c dt / kappa` (V_c the speed of the contact point):
-//!   0.14 m at 5.3 m/s, 0.41 m at 21 m/s (`kappa = 1`). The blade **tunnels**
-//!   (its axis crosses the cube's mid-plane) from 32 m/s tip speed at
-//!   `kappa = 1`, 64 m/s at `kappa = 1.5`, and from 10.6 m/s at `kappa = 0.5`;
-//!   `kappa = 1.9` held at 64 m/s. Rule of thumb (sufficient):
-//!   `V_c dt (1 + 1 / kappa) <` the half thickness plus the capsule radius.
+//!   capsule radius 0.05 m, cube at 4.3 m), automatic stiffness: until a
+//!   blade tunnels the energy (rigid + elastic + penalty) never exceeded its
+//!   initial value (to 1e-3), for every `kappa` in 0.5-1.9. The penetration
+//!   is `~ V_c dt / kappa` (`V_c` the speed of the contact point): 0.14 m at
+//!   5.3 m/s tip speed, 0.41 m at 21 m/s (`kappa = 1`). No tunnelling up to
+//!   21 m/s at `kappa = 1` (tunnels at 32), 42 m/s at 1.5 (tunnels at 64,
+//!   and then the energy explodes), 64 m/s at 1.9; `kappa = 0.5` tunnels
+//!   from 10.6 m/s. Rule of thumb: `V_c dt (1 + 1 / kappa)` below the half
+//!   thickness plus the capsule radius.
 //! * **Kane blades** (`models/kane.toml`, 10 m, `omega_1` = 3.8 rad/s,
-//!   radius 0.1 m, cube at 8.5 m): fine to 10 m/s tip speed (energy never
-//!   above its initial value for `kappa <= 1`; up to 1.26x for
-//!   `kappa = 1.5` and 2x for 1.9, the `kappa / 2` shadow-energy estimate);
-//!   from 15 m/s the strike bends the blade by more than a third of its length
-//!   and the coupled step diverges: that is outside the small-deflection
-//!   beam model, not a contact instability the stiff blades show.
+//!   radius 0.1 m, cube at 8.5 m): stable to 10 m/s tip speed, energy never
+//!   above its initial value for `kappa <= 1`, up to 1.22x for `kappa = 1.5`
+//!   and 1.73x for 1.9 (the `kappa / 2` shadow-energy estimate). From 15 m/s
+//!   the strike bends the blade by more than a third of its length, the
+//!   blade whips into the cube again and again and the run diverges at every
+//!   `kappa`: this case is beyond the model (small deflections, and a
+//!   penalty whose one-sided switching is not energy-neutral). On a 100x
+//!   heavier hub the Kane blade at 10 m/s stayed bounded for `kappa <= 1`
+//!   but gained 7-15x for `kappa = 1.5-1.9`: keep the default `kappa = 1`
+//!   for very flexible beams.
 //! * **User stiffness**: `omega_c dt >= 2` diverges (2e5 N/m on the stiff
-//!   rotor, `omega_c dt = 4.4-6.2`); [`BeamContact::frequency_ratio`]
-//!   reports `omega_c dt` of every contact.
-//!
+//!   rotor, `omega_c dt = 4.3-6.1`; 2e4 N/m on the Kane rotor, 3.1);
+//!   2e4 N/m on the stiff rotor (`omega_c dt = 1.8-1.95`) was fine.
+//!   [`BeamContact::frequency_ratio`] reports `omega_c dt` of every contact.
+
 //! ## Other limits
 //!
 //! * **Tunnelling** is not swept: a contact is found only if a capsule
@@ -546,18 +554,16 @@ impl FlexContacts {
                     };
                     if c.dist < 0.0 {
                         let point = (vec_in(c.point1) + vec_in(c.point2)) * 0.5;
-                        let mut normal = -vec_in(c.normal1);
+                        let normal = -vec_in(c.normal1);
                         // Lateral contacts only, except off the free end (C3).
                         let axis = vec_in(g.world[j + 1] - g.world[j]);
                         let (t, _) = g.locate(j, vec_out(&point));
                         let end_on = j + 1 == g.segments && t >= 1.0;
-                        if !end_on && axis.norm_squared() > 0.0 {
-                            let e = axis.normalize();
-                            let along = normal.dot(&e);
-                            if along.abs() > AXIAL_LIMIT {
-                                continue;
-                            }
-                            normal -= e * along;
+                        if !end_on
+                            && axis.norm_squared() > 0.0
+                            && normal.dot(&axis.normalize()).abs() > AXIAL_LIMIT
+                        {
+                            continue;
                         }
                         if normal.iter().all(|x| x.is_finite()) && normal.norm_squared() > 0.0 {
                             self.raw.push(Raw {
@@ -704,7 +710,7 @@ impl FlexContacts {
 }
 
 /// Largest `|n . e|` (normal against the capsule axis `e`) of a contact
-/// kept on an inner capsule: 0.5, normals within 30 degrees of the axis
+/// kept on an inner capsule: 0.5, normals within 60 degrees of the axis
 /// are dropped (C3).
 const AXIAL_LIMIT: f64 = 0.5;
 
