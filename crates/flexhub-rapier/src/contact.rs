@@ -143,10 +143,12 @@
 //!   centrifugal stiffness), and a dynamic host's free-body mobility
 //!   (joints ignored): exact for the impulse, approximate for the stability
 //!   bound.
-//! * Cost (`benches/contact.rs`, 4 modes): moving the capsules costs 0.05,
-//!   0.16 and 0.67 of the beam's own step for 8, 32 and 128 segments; a
-//!   contact step with one contact (S = 32, capsule-cuboid by GJK/EPA)
-//!   1.06, without contact (AABB rejection) 0.23.
+//! * Cost (`benches/contact.rs`, 4 modes, two runs on a shared 2-core
+//!   machine; the beam's own step 7-8 us): moving the capsules costs 0.05,
+//!   0.16-0.19 and 0.53-0.67 of the beam's step for 8, 32 and 128
+//!   segments; a contact step with one contact (S = 32, capsule-cuboid by
+//!   parry's GJK/EPA) 0.7-1.1, without contact (AABB rejection) 0.23. The
+//!   shape update allocates nothing; parry's penetration query may.
 
 mod geometry;
 mod queries;

@@ -17,6 +17,9 @@
 //! * [`frequencies`]: [`chain_frequencies`], free vibration at constant spin
 //!   and a matrix-pencil fit ([`estimate`]).
 //! * [`mod@spinup`]: Kane's spin-up time series ([`spinup()`]).
+//! * [`contact`]: the hooked beams in the scene: parry capsules on the
+//!   deformed centreline ([`FlexContacts`]), ray/point/shape queries, and
+//!   penalty contact with rapier's colliders whose loads enter the modes.
 //!
 //! ## Discretisation (where the springs sit)
 //! A rigid-link chain stores bending energy only in its hinges,
