@@ -12,7 +12,9 @@
 //!   exactly the contact torques' impulse (to the rounding of rapier's `Real`: `8 eps` per step of `|P|`);
 //! * against a **free** box: the axial angular momentum of rotor + box is
 //!   conserved to the same rounding bound (the contact pair is equal and
-//!   opposite at one point).
+//!   opposite at one point);
+//! * a *kinematic* rotor (prescribed beams) gives a free box exactly the
+//!   impulses its contacts report.
 use ::nalgebra::Vector3;
 use flexhub_beam::Scene;
 use flexhub_rapier::contact::{BeamShape, ContactSettings, FlexContacts};
@@ -276,4 +278,50 @@ fn limits_sweep() {
             }
         }
     }
+}
+
+/// A *kinematic* (velocity-based) rotor, whose beams follow the prescribed
+/// motion, knocks a free box away: the box's linear momentum is exactly the
+/// sum of the impulses the contacts gave it (`-dt F`), to the same rounding
+/// bound, and the blade's tip takes the opposite load (it bends backwards).
+#[test]
+fn kinematic_rotor_pushes_a_free_box() {
+    let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml")).unwrap();
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    world.integration_parameters.dt = 1.0 / 60.0;
+    let hub =
+        world.insert_body(RigidBodyBuilder::kinematic_velocity_based().angvel(Vector::new(0.0, 0.0, 1.0)));
+    let mut beams = FlexBeamSet::new();
+    let mut contacts = FlexContacts::new(ContactSettings::default()).unwrap();
+    let beam = scene.beam_builder().modes(4).build().unwrap();
+    let h = beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    contacts.insert(&beams, &world.bodies, h, BeamShape::new(0.1)).unwrap();
+    let a: Real = 0.5;
+    let block = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .gyroscopic_forces_enabled(false)
+            .can_sleep(false)
+            .translation(Vector::new(8.5 * a.cos(), 8.5 * a.sin(), 0.0))
+            .rotation(Vector::new(0.0, 0.0, a)),
+    );
+    world.insert_collider(ColliderBuilder::cuboid(0.5, 0.5, 0.5).density(20.0), Some(block));
+    let dt = 1.0 / 60.0;
+    let mut given = Vector3::zeros();
+    let mut min_tip = 0.0_f64;
+    for _ in 0..STEPS {
+        contacts.step(dt, &mut beams, &mut world.bodies, &world.colliders).unwrap();
+        for c in contacts.contacts() {
+            given -= c.force_vector() * dt;
+        }
+        beams.step_world(&mut world).unwrap();
+        min_tip = min_tip.min(beams[h].beam().tip_deflection()[1]);
+    }
+    let b = &world.bodies[block];
+    let p = to64(b.linvel()) * f64::from(b.mass());
+    let tol = 8.0 * f64::from(Real::EPSILON) * STEPS as f64 * given.norm();
+    eprintln!("kinematic rotor: box momentum {p:?}, impulses given {given:?}, tip min {min_tip:.3} m");
+    assert!(given.norm() > 0.0, "the box was hit");
+    assert!((p - given).norm() <= tol, "|p - sum J| = {:e} > {tol:e}", (p - given).norm());
+    assert!(min_tip < 0.0, "the blade is bent backwards by the strike");
 }
