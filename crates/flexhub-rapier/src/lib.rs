@@ -17,6 +17,9 @@
 //! * [`frequencies`]: [`chain_frequencies`], free vibration at constant spin
 //!   and a matrix-pencil fit ([`estimate`]).
 //! * [`mod@spinup`]: Kane's spin-up time series ([`spinup()`]).
+//! * [`contact`]: the hooked beams in the scene: parry capsules on the
+//!   deformed centreline ([`FlexContacts`]), ray/point/shape queries, and
+//!   penalty contact with rapier's colliders whose loads enter the modes.
 //!
 //! ## Discretisation (where the springs sit)
 //! A rigid-link chain stores bending energy only in its hinges,
@@ -87,6 +90,7 @@ pub use rapier3d_f64 as rapier;
 compile_error!("enable feature `f32` (default) or `f64`");
 
 pub mod chain;
+pub mod contact;
 mod error;
 pub mod estimate;
 pub mod frequencies;
@@ -96,6 +100,7 @@ pub mod spec;
 pub mod spinup;
 
 pub use chain::{ConstantSpin, KaneSpinUp, RapierChain, SpinProfile};
+pub use contact::{BeamShape, ContactError, ContactSettings, FlexContacts};
 pub use error::RapierError;
 pub use frequencies::{chain_frequencies, free_vibration, FreeVibration, SimSettings};
 pub use hook::{FlexBeamHandle, FlexBeamSet, HookError, HookedBeam};
