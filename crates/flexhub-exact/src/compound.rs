@@ -46,7 +46,7 @@ use crate::series::DetValue;
 use crate::Problem;
 
 /// Target for `rho * h` on each step of the compound system.
-const RHO_H: f64 = 3.0;
+const RHO_H: f64 = 6.0;
 /// Taylor terms allowed per step before giving up (never reached for
 /// `rho h <= 3`: about 30 terms reach 1e-18).
 const MAX_TAYLOR: usize = 120;
@@ -149,16 +149,17 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
     let (a0, a1) = (R::of(c1[0]), R::of(c1[1] * h));
     let (b0, b1, b2) = (R::of(c2[0]), R::of(c2[1] * h), R::of(c2[2] * h * h));
     let zero = [R::of(0.0); 6];
-    let mut ring = [*m, zero, zero];
+    // n_k, n_{k-1}, n_{k-2}.
+    let (mut n, mut p, mut q) = (*m, zero, zero);
     let mut total = *m;
     let scale = max_abs(m);
+    // max |total|, refreshed only when the terms come near the threshold
+    // (until then a stale, smaller value only makes the test stricter).
+    let mut tot = scale;
     let mut quiet = 0;
     // Terms below this fraction of the sum are negligible in R.
     let negligible = (R::EPS * 1e-2).max(1e-36);
     for k in 0..MAX_TAYLOR * 2 {
-        let n = ring[k % 3];
-        let p = ring[(k + 2) % 3]; // n_{k-1} (zero for k = 0)
-        let q = ring[(k + 1) % 3]; // n_{k-2} (zero for k < 2)
         let c1m01 = a0 * n[0] + a1 * p[0];
         let c1m12 = a0 * n[3] + a1 * p[3];
         let c2m02 = b0 * n[1] + b1 * p[1] + b2 * q[1];
@@ -176,14 +177,19 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
             total[i] = total[i] + next[i];
         }
         let big = max_abs(&next);
-        ring[(k + 1) % 3] = next;
-        let tot = max_abs(&total).max(scale);
-        if !tot.is_finite() {
+        if !big.is_finite() {
             return false;
+        }
+        (q, p, n) = (p, n, next);
+        if big <= 1e3 * negligible * tot {
+            tot = max_abs(&total).max(scale);
         }
         if big <= negligible * tot {
             quiet += 1;
             if quiet >= 3 {
+                if !tot.is_finite() {
+                    return false;
+                }
                 *m = total;
                 return true;
             }
@@ -229,13 +235,33 @@ pub fn determinant_dd(problem: &Problem, w: f64) -> Option<DetValue> {
     determinant_in(problem, s, RHO_H)
 }
 
+/// One evaluation of the compound system at `s`: the determinant and the
+/// eigenvalue count (see [`eigenvalue_count`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Evaluation {
+    /// The frequency determinant with its error estimate.
+    pub det: DetValue,
+    /// Number of eigenvalues below `s`, when every sign it needs is resolved.
+    pub count: Option<usize>,
+}
+
 fn determinant_in<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<DetValue> {
+    evaluate(problem, s, rho_h).map(|e| e.det)
+}
+
+/// Integrates the compound system at `s`; returns the determinant and the
+/// eigenvalue count of [`eigenvalue_count`].
+fn evaluate<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<Evaluation> {
     let s64 = s.to_f64();
     let rate = 2.0 * root_bound(problem, s64);
     let steps = step_count(rate, rho_h);
     let h = 1.0 / steps as f64;
     let mut m = [R::of(0.0); 6];
     m[5] = R::of(1.0);
+    // Sign changes of m01 = det [[a, b], [a', b']] at the step points: the
+    // conjugate points of the clamp. Near the clamp m01 = xi^4 > 0.
+    let mut conjugate = 0usize;
+    let mut last = 1.0_f64;
     for i in 0..steps {
         let x0 = i as f64 * h;
         let lc = LocalCoefficients::at(problem, x0);
@@ -250,6 +276,11 @@ fn determinant_in<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<DetVal
         for v in &mut m {
             *v = *v * inv;
         }
+        let m01 = m[0].to_f64();
+        if m01 != 0.0 && m01.signum() != last {
+            conjugate += 1;
+            last = m01.signum();
+        }
     }
     let ct = R::of(problem.mu * (1.0 + problem.alpha)) * R::of(problem.eta) * R::of(problem.eta);
     let ms = R::of(problem.mu) * s;
@@ -257,7 +288,63 @@ fn determinant_in<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<DetVal
     let value = (terms[0] + terms[1] + terms[2]).to_f64();
     let size = terms.iter().map(|t| t.abs().to_f64()).sum::<f64>();
     let error = 8.0 * steps as f64 * R::EPS * size;
-    Some(DetValue { value, error })
+    let det = DetValue { value, error };
+    Some(Evaluation { det, count: end_count(conjugate, value, m[0].to_f64(), m[1].to_f64()) })
+}
+
+/// Completes the eigenvalue count from the conjugate points and the
+/// free-end minors (see [`eigenvalue_count`]): the number of negative
+/// eigenvalues of the end stiffness
+/// `K = [[m13 - mu s m01, -m12], [-m12, m02]] / m01`, whose determinant is
+/// `D / m01`. `None` when a sign it needs is zero.
+fn end_count(conjugate: usize, d: f64, m01: f64, m02: f64) -> Option<usize> {
+    if d == 0.0 || m01 == 0.0 {
+        return None;
+    }
+    let negative = if (d > 0.0) != (m01 > 0.0) {
+        1
+    } else if m02 == 0.0 {
+        return None;
+    } else if (m02 > 0.0) == (m01 > 0.0) {
+        0
+    } else {
+        2
+    };
+    Some(conjugate + negative)
+}
+
+/// The determinant and eigenvalue count at `s` from one `f64` integration.
+pub(crate) fn evaluate_f64(problem: &Problem, s: f64) -> Option<Evaluation> {
+    evaluate(problem, s, RHO_H)
+}
+
+/// Number of eigenvalues `s_k` of the shared problem strictly below `s`
+/// (a Sturm-type count, Wittrick-Williams form), from one integration of
+/// the compound system; `None` if `s` is (to rounding) an eigenvalue or
+/// the integration fails.
+///
+/// The eigenvalues are the critical values of the Rayleigh quotient of
+/// `Q_s(u) = int (u''^2 + c2 u'^2 - s u^2) - mu s u(1)^2` on clamped `u`,
+/// so the count is the number of negative directions of `Q_s`. Split the
+/// clamped functions into those with `u(1) = u'(1) = 0` and the
+/// `Q_s`-orthogonal plane of clamp solutions: the count is
+///
+/// * `J0`, the negative directions on the first part, i.e. the eigenvalues
+///   below `s` of the clamped-clamped beam. Those eigenvalues on `[0, x]`
+///   fall strictly and continuously from infinity as `x` grows, so `J0`
+///   is the number of `x` in `(0, 1)` where a clamp solution also has
+///   `u(x) = u'(x) = 0`: the zeros of the minor `m01(x)`, counted as its
+///   sign changes at the step points; plus
+/// * the negative eigenvalues of `Q_s` on the clamp solutions, a 2x2 form
+///   in the end values `(u(1), u'(1))` (the end stiffness `K` above).
+///
+/// A double zero of `m01`, or two zeros inside one step, would be missed;
+/// callers use the count only as a consistency certificate (every count
+/// must fit the bracketing), so a miscount is a typed error, not a wrong
+/// frequency.
+#[must_use]
+pub fn eigenvalue_count(problem: &Problem, s: f64) -> Option<usize> {
+    evaluate_f64(problem, s).and_then(|e| e.count)
 }
 
 #[cfg(test)]

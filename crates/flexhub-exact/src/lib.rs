@@ -54,6 +54,7 @@
 
 pub mod compound;
 mod error;
+mod estimate;
 pub mod problem;
 pub mod quadrature;
 pub mod roots;
