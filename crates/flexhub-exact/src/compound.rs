@@ -34,21 +34,28 @@
 //! frequency information, is only accumulated rounding (it neither grows
 //! nor decays), and contamination by the decaying solution dies out. The
 //! vector is rescaled to unit max-norm after every step (a positive factor,
-//! so the sign of `D` and its continuity in `s` are kept).
+//! so the sign of `D` and its continuity in `s` are kept), and the returned
+//! `D` is divided by the 2-norm of the other five minors (positive again),
+//! which keeps it a smooth function of `s` for root finding.
 //!
 //! Each step expands the minors in a Taylor (Frobenius) series about the
 //! step's start; the coefficients of `A` are polynomials of degree <= 2, so
-//! the recurrence is short and exact. Step lengths keep `rho h <= 3`, where
-//! `rho` bounds the growth rate of the minors (twice the bound of
-//! `root_bound` on the characteristic roots), so no step cancels more than a few bits.
+//! the recurrence is short and exact. Step lengths keep `rho h <= 8`, where
+//! `rho` is twice the bound of `root_bound` on the characteristic roots,
+//! hence a bound on the eigenvalues of the local compound generator (sums
+//! of two roots). The sums are run to 1e-18 of their size. A longer step
+//! costs fewer terms per unit length but lets the terms outgrow the sum
+//! (rounding); the bound is pessimistic (the real growth is about half of
+//! it), and at `rho h = 8` the arbitrary-precision table shows no loss
+//! against `rho h = 3` (worst 4.9e-14 over it, both planes checked).
 
 use crate::series::DetValue;
 use crate::Problem;
 
 /// Target for `rho * h` on each step of the compound system.
-const RHO_H: f64 = 6.0;
+const RHO_H: f64 = 8.0;
 /// Taylor terms allowed per step before giving up (never reached for
-/// `rho h <= 3`: about 30 terms reach 1e-18).
+/// `rho h <= 8`: about 45 terms reach 1e-18).
 const MAX_TAYLOR: usize = 120;
 
 /// Local polynomial coefficients of `c1` and `c2` about `x0`.
@@ -143,7 +150,10 @@ fn max_abs<R: Real>(v: &[R; 6]) -> f64 {
 /// Works on scaled Taylor coefficients `n_k = m_k h^k`, whose sum is the
 /// value at `x0 + h`; the recurrence reaches back two terms, kept in a
 /// ring of three. Returns `false` if the series failed to converge.
-fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
+///
+/// `inner` receives `m01` at `x0 + h/3` and `x0 + 2h/3` (same scaling as
+/// the input), for the conjugate-point count of [`eigenvalue_count`].
+fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &mut [f64; 2]) -> bool {
     let (c1, c2) = (lc.c1, lc.c2);
     // Coefficients pre-multiplied by the powers of h they meet.
     let (a0, a1) = (R::of(c1[0]), R::of(c1[1] * h));
@@ -152,6 +162,10 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
     // n_k, n_{k-1}, n_{k-2}.
     let (mut n, mut p, mut q) = (*m, zero, zero);
     let mut total = *m;
+    // Partial sums of m01 at tau = 1/3, 2/3 of the step.
+    let mut sub = [m[0]; 2];
+    let mut pw = [R::of(1.0); 2];
+    let tau = [R::of(1.0 / 3.0), R::of(2.0 / 3.0)];
     let scale = max_abs(m);
     // max |total|, refreshed only when the terms come near the threshold
     // (until then a stale, smaller value only makes the test stricter).
@@ -176,6 +190,10 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
         for i in 0..6 {
             total[i] = total[i] + next[i];
         }
+        for i in 0..2 {
+            pw[i] = pw[i] * tau[i];
+            sub[i] = sub[i] + pw[i] * next[0];
+        }
         let big = max_abs(&next);
         if !big.is_finite() {
             return false;
@@ -191,6 +209,7 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
                     return false;
                 }
                 *m = total;
+                *inner = sub.map(R::to_f64);
                 return true;
             }
         } else {
@@ -203,8 +222,9 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
 /// The frequency determinant by the stepped compound system.
 ///
 /// `value` carries the method's own positive scaling; `error` is an
-/// estimate (not a bound) of the accumulated rounding, `steps * 8 EPSILON`
-/// times the size of the terms of the final linear form. Returns `None`
+/// estimate (not a bound) of the accumulated rounding, `8 EPSILON` per
+/// integration length `3 / rho` times the size of the terms of the final
+/// linear form. Returns `None`
 /// if a local series fails to converge (it does not, in the validated
 /// range).
 #[must_use]
@@ -265,7 +285,8 @@ fn evaluate<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<Evaluation> 
     for i in 0..steps {
         let x0 = i as f64 * h;
         let lc = LocalCoefficients::at(problem, x0);
-        if !step(&mut m, s, &lc, h) {
+        let mut inner = [0.0; 2];
+        if !step(&mut m, s, &lc, h, &mut inner) {
             return None;
         }
         let norm = max_abs(&m);
@@ -276,10 +297,11 @@ fn evaluate<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<Evaluation> 
         for v in &mut m {
             *v = *v * inv;
         }
-        let m01 = m[0].to_f64();
-        if m01 != 0.0 && m01.signum() != last {
-            conjugate += 1;
-            last = m01.signum();
+        for m01 in [inner[0], inner[1], m[0].to_f64()] {
+            if m01 != 0.0 && m01.signum() != last {
+                conjugate += 1;
+                last = m01.signum();
+            }
         }
     }
     let ct = R::of(problem.mu * (1.0 + problem.alpha)) * R::of(problem.eta) * R::of(problem.eta);
@@ -287,9 +309,19 @@ fn evaluate<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<Evaluation> 
     let terms = [m[5], ct * m[3], -(ms * m[1])];
     let value = (terms[0] + terms[1] + terms[2]).to_f64();
     let size = terms.iter().map(|t| t.abs().to_f64()).sum::<f64>();
-    let error = 8.0 * steps as f64 * R::EPS * size;
-    let det = DetValue { value, error };
-    Some(Evaluation { det, count: end_count(conjugate, value, m[0].to_f64(), m[1].to_f64()) })
+    // Calibrated per length of a `rho h = 3` step (the step of the original
+    // calibration), not per actual step: longer steps sum longer series.
+    let error = 8.0 * step_count(rate, 3.0) as f64 * R::EPS * size;
+    let count = end_count(conjugate, value, m[0].to_f64(), m[1].to_f64());
+    // Scale by the 2-norm of the minors other than m23: a positive factor
+    // that keeps D smooth in s. (The max-norm scaling alone leaves
+    // D = +-1 wherever m23 dominates, a step that defeats interpolation.)
+    let others = m[..5].iter().map(|v| v.to_f64() * v.to_f64()).sum::<f64>().sqrt();
+    if !(others > 0.0 && others.is_finite()) {
+        return None;
+    }
+    let det = DetValue { value: value / others, error: error / others };
+    Some(Evaluation { det, count })
 }
 
 /// Completes the eigenvalue count from the conjugate points and the

@@ -21,10 +21,13 @@
 
 use crate::Problem;
 
-/// Number of elements of the estimating mesh for the first `modes` modes.
+/// Number of (nearly uniform) elements of the estimating mesh for the
+/// first `modes` modes of `problem`: more where each determinant of the
+/// exact solver costs more (its cost grows like `eta`), since a tighter
+/// estimate saves determinants and this model stays cheap beside them.
 #[must_use]
-pub(crate) fn elements(modes: usize) -> usize {
-    10 + 2 * modes
+pub(crate) fn elements(problem: &Problem, modes: usize) -> usize {
+    10 + 2 * modes + (problem.eta / 20.0).min(50.0) as usize
 }
 
 /// Relative margin below the estimate of mode `k` that holds its error: a
@@ -35,8 +38,8 @@ pub(crate) fn elements(modes: usize) -> usize {
 /// large eta). A margin that is too small only costs a bisection step of
 /// the caller, never correctness.
 #[must_use]
-pub(crate) fn margin(k: usize, modes: usize) -> f64 {
-    3.0 * (k as f64 / elements(modes) as f64).powi(4) + 2e-5
+pub(crate) fn margin(k: usize, elements: usize) -> f64 {
+    3.0 * (k as f64 / elements as f64).powi(4) + 2e-5
 }
 /// First element over the boundary-layer width.
 const LAYER_FRACTION: f64 = 0.1;
@@ -158,14 +161,16 @@ impl FiniteElements {
         Self { stiffness, mass }
     }
 
-    /// Number of eigenvalues of the model below `sigma` (the negative
-    /// pivots of `K - sigma M`, Sylvester's law of inertia).
-    pub(crate) fn count_below(&self, sigma: f64) -> usize {
-        // Banded L D L^T by columns; only the last BAND columns of the
-        // factor are live: window[k % (BAND + 1)] = (d_k, [L(k + r, k)]).
+    /// Inertia and determinant of `K - sigma M` by a banded `L D L^T`
+    /// factorisation: the number of eigenvalues of the model below `sigma`
+    /// (the negative pivots, Sylvester's law of inertia) and `ln |det|`.
+    fn factor(&self, sigma: f64) -> (usize, f64) {
+        // Only the last BAND columns of the factor are live:
+        // window[k % (BAND + 1)] = (d_k, [L(k + r, k)]).
         let n = self.stiffness.rows.len();
         let mut window = [(0.0_f64, [0.0_f64; BAND + 1]); BAND + 1];
         let mut negative = 0;
+        let mut log_det = 0.0;
         for j in 0..n {
             // Column j of A = K - sigma M on and below the diagonal.
             let (kr, mr) = (&self.stiffness.rows[j], &self.mass.rows[j]);
@@ -188,31 +193,41 @@ impl FiniteElements {
             if pivot < 0.0 {
                 negative += 1;
             }
+            log_det += pivot.abs().ln();
             let mut l = [0.0; BAND + 1];
             for r in 1..=BAND {
                 l[r] = if j + r < n { col[r] / pivot } else { 0.0 };
             }
             window[j % (BAND + 1)] = (pivot, l);
         }
-        negative
+        (negative, log_det)
     }
 
     /// Estimates of the first `modes` eigenvalues, each an interval
     /// `(lo, hi)` holding the model's eigenvalue (an upper bound of the
-    /// exact one), of relative width a quarter of `margin(k)`; `None` if the
-    /// bisection cannot find them. `floor` is a lower bound of them all.
+    /// exact one), of relative width a twentieth of `margin(k)`;
+    /// `None` if they cannot be found. `floor` is a lower bound of them all.
+    ///
+    /// Each eigenvalue is isolated by bisection on the inertia, then found
+    /// by Brent's method on the determinant, which has exactly one simple
+    /// zero in the isolating interval.
     pub(crate) fn eigenvalues(
         &self,
         modes: usize,
         floor: f64,
         margin: impl Fn(usize) -> f64,
     ) -> Option<Vec<(f64, f64)>> {
-        // Every trial so far, as (sigma, count), ascending in sigma.
-        let mut seen: Vec<(f64, usize)> = vec![(floor.max(0.0), 0)];
+        // Every trial so far, as (sigma, count, ln |det|), ascending in sigma.
+        let lo = floor.max(0.0);
+        let first = self.factor(lo);
+        if first.0 != 0 {
+            return None;
+        }
+        let mut seen: Vec<(f64, usize, f64)> = vec![(lo, first.0, first.1)];
         let mut hi = floor.max(1.0) * 2.0;
         loop {
-            let c = self.count_below(hi);
-            seen.push((hi, c));
+            let (c, l) = self.factor(hi);
+            seen.push((hi, c, l));
             if c >= modes {
                 break;
             }
@@ -223,26 +238,38 @@ impl FiniteElements {
         }
         let mut out = Vec::with_capacity(modes);
         for k in 1..=modes {
-            // Bisect the tightest known (a, b) with count(a) < k <= count(b).
-            let j = seen.iter().position(|p| p.1 >= k)?;
-            let (mut a, mut b) = (seen[j - 1].0, seen[j].0);
-            let width = 0.25 * margin(k);
-            for _ in 0..200 {
-                if b - a <= width * b {
-                    break;
+            // Isolate: count(a) = k - 1, count(b) = k.
+            let (a, b) = loop {
+                let j = seen.iter().position(|p| p.1 >= k)?;
+                let (a, b) = (seen[j - 1], seen[j]);
+                if a.1 + 1 == k && b.1 == k {
+                    break (a, b);
                 }
-                let m = if a > 0.0 { (a * b).sqrt() } else { 0.5 * b };
-                let m = if m > a && m < b { m } else { 0.5 * (a + b) };
-                let c = self.count_below(m);
-                let at = seen.partition_point(|p| p.0 < m);
-                seen.insert(at, (m, c));
-                if c >= k {
-                    b = m;
-                } else {
-                    a = m;
+                let m = if a.0 > 0.0 { (a.0 * b.0).sqrt() } else { 0.5 * b.0 };
+                let m = if m > a.0 && m < b.0 { m } else { 0.5 * (a.0 + b.0) };
+                if !(m > a.0 && m < b.0) {
+                    return None;
                 }
-            }
-            out.push((a, b));
+                let (c, l) = self.factor(m);
+                seen.insert(j, (m, c, l));
+            };
+            // det(K - sigma M) = det(M) prod (lambda_i - sigma), signed by
+            // the parity of the count, scaled by the value at `a`.
+            let f = |c: usize, l: f64| {
+                let sign = if c % 2 == 0 { 1.0 } else { -1.0 };
+                sign * (l - a.2).exp()
+            };
+            let tol = 0.02 * margin(k);
+            let x = crate::roots::brent(
+                |sigma| {
+                    let (c, l) = self.factor(sigma);
+                    Some(f(c, l))
+                },
+                |sigma| tol * sigma.abs(),
+                (a.0, f(a.1, a.2)),
+                (b.0, f(b.1, b.2)),
+            )?;
+            out.push(((x * (1.0 - 2.0 * tol)).max(a.0), (x * (1.0 + 2.0 * tol)).min(b.0)));
         }
         Some(out)
     }
@@ -265,12 +292,11 @@ mod tests {
             let p = Problem::new(Plane::OutOfPlane, f[0], f[1], f[2]).unwrap();
             let (k, s) = (f[3] as usize, f[4] * f[4]);
             for modes in [k, 10] {
-                let est = FiniteElements::new(&p, elements(modes))
-                    .eigenvalues(k, f[0] * f[0], |j| margin(j, modes))
-                    .unwrap();
+                let n = elements(&p, modes);
+                let est = FiniteElements::new(&p, n).eigenvalues(k, f[0] * f[0], |j| margin(j, n)).unwrap();
                 let (lo, hi) = est[k - 1];
                 assert!(hi >= s * (1.0 - 1e-12), "{line}: {hi} below {s}");
-                assert!(lo * (1.0 - margin(k, modes)) < s, "{line}: margin too small, {lo} vs {s}");
+                assert!(lo * (1.0 - margin(k, n)) < s, "{line}: margin too small, {lo} vs {s}");
             }
         }
     }

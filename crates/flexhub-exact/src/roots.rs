@@ -1,8 +1,20 @@
-//! Root bracketing, polishing and certification.
+//! Root isolation, polishing and certification.
 //!
 //! All roots are sought in the in-plane frequency `w = omega_in >= 0`
-//! (`s = w^2 + eta^2`), whatever the plane asked for, because in that
-//! variable two facts give a safe scan:
+//! (`s = w^2 + eta^2`), whatever the plane asked for.
+//!
+//! **Isolation, with its certificate.** Every evaluation of the compound
+//! system at `s` also yields `N(s)`, the number of eigenvalues below `s`
+//! ([`compound::eigenvalue_count`]: conjugate points of the clamp plus the
+//! inertia of the free-end stiffness). A bracket `(a, b)` with
+//! `N(a) = k - 1`, `N(b) = k` and a sign change of the determinant holds
+//! the `k`-th eigenvalue and no other, so the root polished inside it *is*
+//! mode `k`: nothing can be skipped or duplicated. The brackets are placed
+//! around cheap estimates (a small finite-element model, private module `estimate`,
+//! whose eigenvalues are upper bounds): one probe just above the estimate
+//! and one a safe margin below; where the probes do not isolate a root,
+//! `w` is doubled and the brackets are bisected on the count. The lowest
+//! point needs no evaluation:
 //!
 //! * **Lower bound.** `d(omega_in^2)/d(eta^2) = (int g phi'^2 - int phi^2 -
 //!   mu phi(1)^2) / m(phi) > 0` for every mode (Hellmann-Feynman; the
@@ -10,18 +22,23 @@
 //!   and `g >= (1 - xi^2)/2 + mu`). So every in-plane frequency exceeds the
 //!   non-rotating one, which exceeds Dunkerley's lower bound
 //!   `1 / (1/omega_b^2 + mu/3)` with `omega_b = 3.5160` (beam alone) and
-//!   `3/mu` (tip mass on a massless cantilever). This is also the proof of
-//!   the seed's periodicity claim: `omega_in^2 > 0`, i.e. `lambda^2 < 0`.
-//! * **Separation.** Consecutive frequencies of modes 1..=11 differ by a
-//!   ratio of at least about 1.10 over the validated range (tested), so
-//!   a geometric scan with ratio [`SCAN_RATIO`] cannot put two roots in one
-//!   interval; if it ever did, certification below catches it.
+//!   `3/mu` (tip mass on a massless cantilever): `N = 0` there. This is
+//!   also the proof of the seed's periodicity claim: `omega_in^2 > 0`,
+//!   i.e. `lambda^2 < 0`.
 //!
-//! Each sign change is polished by Brent's method (`roots` crate) to the
-//! bracket width of a few ulps. Each root is then **certified**: the mode
-//! shape of root `k` must have exactly `k - 1` interior nodes (the
-//! oscillation property of this self-adjoint problem with positive
-//! tension). A failure is a typed error, never a silent answer.
+//! **Polishing.** Brent-Dekker on the determinant inside the certified
+//! bracket, to a few ulps: by the `f64` series where its rigorous bound
+//! accepts the root, else by the compound method, escalated to
+//! double-double where the compound estimate is too large.
+//!
+//! **Fallback.** Should a count ever be unavailable or inconsistent (none
+//! is over the tests), the previous search takes over: a geometric scan
+//! with ratio [`SCAN_RATIO`] from the lower bound (consecutive frequencies
+//! of modes 1..=11 differ by a ratio of at least about 1.10 over the
+//! validated range, tested), each root then certified by the node count of
+//! its mode shape (`k - 1` interior nodes, the oscillation property of this
+//! self-adjoint problem with positive tension). A failure is a typed error,
+//! never a silent answer.
 
 use crate::estimate::{self, FiniteElements};
 use crate::problem::check_mode;
@@ -30,9 +47,16 @@ use crate::{compound, series, shape, ExactError, Problem};
 
 /// Ratio between consecutive scan points in `omega_in`.
 pub const SCAN_RATIO: f64 = 1.05;
-/// Largest `eta` for which the `f64` series is even tried (past it the
-/// running bound always exceeds [`SERIES_BOUND`]; this only saves time).
-pub const SERIES_ETA_LIMIT: f64 = 25.0;
+/// Largest `eta` for which the `f64` series is even tried. Its bound
+/// passes [`SERIES_BOUND`] only up to eta = 9.0 (mode 2, alpha = mu = 0;
+/// `series_switch_eta` in `tests/independent.rs`), and alpha, mu > 0 raise
+/// the tension `eps` that drives its cancellation. Past the limit the
+/// compound method is used directly; the limit only saves time (a series
+/// root that fails its bound costs more than it saves as a starting point).
+pub const SERIES_ETA_LIMIT: f64 = 9.5;
+/// Highest mode for which the series is tried: from mode 4 on its bound
+/// fails already at eta = 0 (it is 10^2-10^3 pessimistic there).
+const SERIES_MODE_LIMIT: usize = 3;
 /// Largest *bound* on the relative error of `omega_in` for which the
 /// series' root is accepted (half the published 1e-10 target: the running
 /// bound is rigorous, and typically 10^2-10^3 above the real error).
@@ -79,7 +103,7 @@ pub struct Spectrum {
 /// one-sided convergence ends in ~40 bisections; each evaluation here costs
 /// a whole integration of the beam. `None` if `f` fails or 200 iterations
 /// do not converge.
-fn brent(
+pub(crate) fn brent(
     mut f: impl FnMut(f64) -> Option<f64>,
     tol_at: impl Fn(f64) -> f64,
     (mut a, mut fa): (f64, f64),
@@ -249,12 +273,13 @@ fn polish_with(
     let tol = |w: f64| 2.0 * f64::EPSILON * w.abs().max((w * w + e2) / (4.0 * w.abs()));
     let w = brent(&mut f, tol, (a, fa), (b, fb)).ok_or_else(|| failed("no sign change or no convergence"))?;
     // Error of the root: |error of D| / |dD/dw|, the slope by a difference
-    // over a step of 1e-9..1e-6 w (an evaluated point when there is one).
+    // to an evaluated point within 1e-5 w whose value stands well clear of
+    // its error (else to a new point 1e-7 w away).
     let at = seen.iter().copied().min_by(|x, y| (x.0 - w).abs().total_cmp(&(y.0 - w).abs()));
     let near = seen
         .iter()
         .copied()
-        .filter(|p| (1e-9..=1e-6).contains(&((p.0 - w).abs() / w)))
+        .filter(|p| p.0 != w && (p.0 - w).abs() <= 1e-5 * w && p.1.value.abs() >= 100.0 * p.1.error)
         .min_by(|x, y| (x.0 - w).abs().total_cmp(&(y.0 - w).abs()));
     let at = match at {
         Some(p) if p.0 == w => Some(p.1),
@@ -310,7 +335,7 @@ fn polish(
         }
     };
     let mut start = (bracket, ends);
-    if problem.eta <= SERIES_ETA_LIMIT {
+    if problem.eta <= SERIES_ETA_LIMIT && mode <= SERIES_MODE_LIMIT {
         if let Ok((w, rel)) = polish_with(problem, Method::Series, bracket, None, mode) {
             if rel * plane_factor(problem, w) <= SERIES_BOUND {
                 return Ok((w, rel, Method::Series));
@@ -364,11 +389,10 @@ fn isolate(problem: &Problem, modes: usize) -> Option<Vec<Bracket>> {
     let e2 = problem.eta * problem.eta;
     let lower = omega_in_lower_bound(problem.mu);
     let mut pts = vec![Probe { w: lower, count: 0, det: None }];
-    if let Some(est) = FiniteElements::new(problem, estimate::elements(modes))
-        .eigenvalues(modes, e2, |k| estimate::margin(k, modes))
-    {
+    let n = estimate::elements(problem, modes);
+    if let Some(est) = FiniteElements::new(problem, n).eigenvalues(modes, e2, |k| estimate::margin(k, n)) {
         for (k, &(lo, hi)) in est.iter().enumerate() {
-            for s in [lo * (1.0 - estimate::margin(k + 1, modes)), hi * (1.0 + 1e-9)] {
+            for s in [lo * (1.0 - estimate::margin(k + 1, n)), hi * (1.0 + 1e-9)] {
                 let w = (s - e2).max(0.0).sqrt();
                 if w > pts[pts.len() - 1].w {
                     pts.push(probe(problem, w)?);
