@@ -43,6 +43,9 @@ pub(crate) fn margin(k: usize, elements: usize) -> f64 {
 }
 /// First element over the boundary-layer width.
 const LAYER_FRACTION: f64 = 0.1;
+/// `2^500` and `2^-500`, exact.
+const POW2_500: f64 = 3.273_390_607_896_142e150;
+const POW2_M500: f64 = 1.0 / POW2_500;
 /// Half-bandwidth of the assembled matrices (two nodes of two unknowns).
 const BAND: usize = 3;
 
@@ -170,7 +173,9 @@ impl FiniteElements {
         let n = self.stiffness.rows.len();
         let mut window = [(0.0_f64, [0.0_f64; BAND + 1]); BAND + 1];
         let mut negative = 0;
-        let mut log_det = 0.0;
+        // |det| = mant * 2^exp, mant kept in [2^-500, 2^500] by exact
+        // power-of-two rescaling (cheaper than a logarithm per pivot).
+        let (mut mant, mut exp) = (1.0_f64, 0_i32);
         for j in 0..n {
             // Column j of A = K - sigma M on and below the diagonal.
             let (kr, mr) = (&self.stiffness.rows[j], &self.mass.rows[j]);
@@ -193,14 +198,19 @@ impl FiniteElements {
             if pivot < 0.0 {
                 negative += 1;
             }
-            log_det += pivot.abs().ln();
+            mant *= pivot.abs();
+            if !(POW2_M500..=POW2_500).contains(&mant) {
+                let e = if mant > 1.0 { 500 } else { -500 };
+                mant *= if e > 0 { POW2_M500 } else { POW2_500 };
+                exp += e;
+            }
             let mut l = [0.0; BAND + 1];
             for r in 1..=BAND {
                 l[r] = if j + r < n { col[r] / pivot } else { 0.0 };
             }
             window[j % (BAND + 1)] = (pivot, l);
         }
-        (negative, log_det)
+        (negative, mant.ln() + f64::from(exp) * std::f64::consts::LN_2)
     }
 
     /// Estimates of the first `modes` eigenvalues, each an interval
