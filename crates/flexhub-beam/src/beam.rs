@@ -305,8 +305,39 @@ impl FlexBeam {
         v: DVector<f64>,
         motion: &BaseMotion,
     ) -> Result<(), BeamError> {
+        self.check_state(time, &q, &v)?;
+        self.state.time = time;
+        self.state.q = q;
+        self.state.v = v;
+        self.refresh_acceleration(motion);
+        self.state.a.clone_into(&mut self.work.alg_a);
+        Ok(())
+    }
+
+    /// [`FlexBeam::set_state`] copying from borrowed vectors into the
+    /// beam's own storage (no allocation: for per-step use).
+    ///
+    /// # Errors
+    /// As [`FlexBeam::set_state`].
+    pub fn set_state_from(
+        &mut self,
+        time: f64,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        motion: &BaseMotion,
+    ) -> Result<(), BeamError> {
+        self.check_state(time, q, v)?;
+        self.state.time = time;
+        self.state.q.copy_from(q);
+        self.state.v.copy_from(v);
+        self.refresh_acceleration(motion);
+        self.state.a.clone_into(&mut self.work.alg_a);
+        Ok(())
+    }
+
+    fn check_state(&self, time: f64, q: &DVector<f64>, v: &DVector<f64>) -> Result<(), BeamError> {
         let n2 = 2 * self.modes();
-        for (name, x) in [("q", &q), ("v", &v)] {
+        for (name, x) in [("q", q), ("v", v)] {
             if x.len() != n2 {
                 return Err(BeamError::InvalidCount {
                     name,
@@ -319,11 +350,6 @@ impl FlexBeam {
             }
         }
         crate::error::finite("time", time)?;
-        self.state.time = time;
-        self.state.q = q;
-        self.state.v = v;
-        self.refresh_acceleration(motion);
-        self.state.a.clone_into(&mut self.work.alg_a);
         Ok(())
     }
 

@@ -309,6 +309,8 @@ pub struct HookedBeam {
     normal_momentum: Vector3<f64>,
     /// Step-average angular velocity (world) and frame-origin velocity (world) of the last step.
     last_rates: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Per-step quantities of the coupled step of a dynamic host.
+    work: StepWork,
 }
 
 impl std::fmt::Debug for HookedBeam {
@@ -512,6 +514,7 @@ impl FlexBeamSet {
             linear_momentum: Vector3::zeros(),
             normal_momentum: Vector3::zeros(),
             last_rates: None,
+            work: StepWork::default(),
         };
         let handle = match self.free.pop() {
             Some(index) => {
@@ -578,17 +581,11 @@ impl FlexBeamSet {
     /// The beam of `handle`.
     #[must_use]
     pub fn get(&self, handle: FlexBeamHandle) -> Option<&HookedBeam> {
-        match self.slots.get(handle.index as usize)? {
-            Slot::Occupied { generation, beam } if *generation == handle.generation => Some(beam),
-            _ => None,
-        }
+        slot(&self.slots, handle)
     }
 
     fn get_mut(&mut self, handle: FlexBeamHandle) -> Option<&mut HookedBeam> {
-        match self.slots.get_mut(handle.index as usize)? {
-            Slot::Occupied { generation, beam } if *generation == handle.generation => Some(beam),
-            _ => None,
-        }
+        slot_mut(&mut self.slots, handle)
     }
 
     /// Iterates over `(handle, beam)`.
@@ -719,152 +716,181 @@ impl FlexBeamSet {
                 reason: "must be finite",
             });
         }
-        let bodies_with_beams: Vec<RigidBodyHandle> = self.hosts.keys().copied().collect();
-        for body in bodies_with_beams {
-            let handles = self.hosts[&body].beams.clone();
+        // Disjoint borrows: the host table is read while the beams are stepped.
+        let Self { slots, hosts, .. } = self;
+        for (&body, host) in hosts.iter() {
             let rb = bodies.get_mut(body).ok_or(HookError::MissingBody { body })?;
             if rb.is_dynamic() {
-                self.step_dynamic(body, &handles, rb, h, g)?;
+                step_dynamic(slots, body, &host.beams, rb, h, g)?;
             } else {
-                for handle in handles {
-                    let b = self.get_mut(handle).ok_or(HookError::MissingBeam(handle))?;
+                for &handle in &host.beams {
+                    let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
                     b.step_prescribed(rb, h, g)?;
                 }
             }
         }
         Ok(())
     }
+}
 
-    /// The coupled spin step of one dynamic host (module docs, H1-H6).
-    fn step_dynamic(
-        &mut self,
-        body: RigidBodyHandle,
-        handles: &[FlexBeamHandle],
-        rb: &mut RigidBody,
-        h: f64,
-        g: Vector3<f64>,
-    ) -> Result<(), HookError> {
-        let pose = iso(rb.position());
-        let (c, v_c, omega) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
-        let mass = f64::from(rb.mass());
-        if !(c.iter().chain(v_c.iter()).chain(omega.iter()).all(|x| x.is_finite()) && mass.is_finite()) {
-            return Err(HookError::InvalidParameter {
-                name: "host state",
-                value: f64::NAN,
-                reason: "position, velocity and mass must be finite",
-            });
-        }
-        let first = self.get(handles[0]).ok_or(HookError::MissingBeam(handles[0]))?;
-        let base0 = pose * first.frame;
-        let a = base0.rotation * Vector3::z();
-        let o = base0.translation.vector;
-        let ic = world_inertia(rb);
-        let j = a.dot(&(ic * a)) + mass * a.cross(&(c - o)).norm_squared();
-        let omega_cur = omega.dot(&a);
-        // Per-beam setup: sign, loads, previous momentum.
-        struct Work {
-            handle: FlexBeamHandle,
-            sign: f64,
-            loads: Loads,
-            base: Isometry3<f64>,
-            origin_velocity: Vector3<f64>,
-        }
-        let mut work = Vec::with_capacity(handles.len());
-        let mut previous = 0.0;
-        for &handle in handles {
-            let b = self.get(handle).ok_or(HookError::MissingBeam(handle))?;
-            let base = pose * b.frame;
-            let cos = (base.rotation * Vector3::z()).dot(&a);
-            if cos.abs() < 1.0 - AXIS_TOLERANCE {
-                return Err(HookError::NonParallelAxes { body, cos: cos.abs() });
-            }
-            let origin = base.translation.vector;
-            let origin_velocity = v_c + omega.cross(&(origin - c));
-            let a_o = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| (origin_velocity - vo) / h);
-            let f = base.rotation.inverse() * (g - a_o);
-            previous += cos.signum() * b.spin_momentum;
-            work.push(Work {
-                handle,
-                sign: cos.signum(),
-                loads: Loads { axial: f.x, y: f.y, z: f.z },
-                base,
-                origin_velocity,
-            });
-        }
-        // Newton on Omega_bar, to round-off: the residual is a sum of terms
-        // of size |P|, so it is resolved to ~eps |P| / (dF/dOmega).
-        let mut w = omega_cur;
-        let mut trials = Vec::with_capacity(work.len());
-        let mut correction = f64::INFINITY;
-        let mut converged = false;
-        for _ in 0..NEWTON_ITERATIONS {
-            trials.clear();
-            let (mut f, mut df) = (j * (w - omega_cur) - previous, j);
-            let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
-            for wk in &work {
-                let b = self.get(wk.handle).ok_or(HookError::MissingBeam(wk.handle))?;
-                let st = b.beam.state();
-                let t = b.coupling.trial(h, wk.sign * w, &wk.loads, &st.q, &b.p)?;
-                f += wk.sign * t.momentum;
-                df += t.d_momentum;
-                size += t.momentum.abs();
-                trials.push(t);
-            }
-            if converged {
-                break;
-            }
-            let last = correction;
-            correction = -f / df;
-            w += correction;
-            if !w.is_finite() {
-                break;
-            }
-            let tol = NEWTON_TOLERANCE * (w.abs() + size / df.abs());
-            // Converged, or stagnating at round-off.
-            converged = correction.abs() <= tol
-                || (correction.abs() <= 64.0 * tol && correction.abs() >= 0.5 * last.abs());
-        }
-        if !converged || !w.is_finite() {
-            return Err(HookError::NoConvergence { body, correction });
-        }
-        // Write the coupled rate back to rapier.
-        let dw = w - omega_cur;
-        let new_omega = omega + a * dw;
-        rb.set_angvel(vec_out(&new_omega), true);
-        rb.set_linvel(vec_out(&(v_c + a.cross(&(c - o)) * dw)), true);
-        // Advance the beams and exchange the normal momenta.
-        let (mut impulse, mut angular_impulse) = (Vector3::zeros(), Vector3::zeros());
-        for (wk, t) in work.iter().zip(&trials) {
-            let b = self.get_mut(wk.handle).ok_or(HookError::MissingBeam(wk.handle))?;
-            let st = b.beam.state();
-            let adv = b.coupling.advance(h, t, &wk.loads, &st.q, &b.p);
-            let time = st.time + h;
-            let omega_b = wk.base.rotation.inverse() * new_omega;
-            let motion = BaseMotion {
-                angular_velocity: omega_b,
-                gravity: wk.base.rotation.inverse() * g,
-                ..BaseMotion::default()
-            };
-            b.beam.set_state(time, adv.q, adv.v, &motion)?;
-            b.p = adv.p;
-            b.spin_momentum = t.momentum;
-            b.elastic_energy = adv.energy;
-            let (lin, ang) = b.elastic_momenta(&wk.base, &omega_b);
-            let ang_normal = ang - a * ang.dot(&a);
-            impulse -= lin - b.linear_momentum;
-            angular_impulse -= ang_normal - b.normal_momentum;
-            b.linear_momentum = lin;
-            b.normal_momentum = ang_normal;
-            b.last_rates = Some((new_omega, wk.origin_velocity));
-        }
-        if impulse.norm_squared() > 0.0 {
-            rb.apply_impulse_at_point(vec_out(&impulse), vec_out(&o), true);
-        }
-        if angular_impulse.norm_squared() > 0.0 {
-            rb.apply_torque_impulse(vec_out(&angular_impulse), true);
-        }
-        Ok(())
+/// The beam of `handle` in `slots`.
+fn slot(slots: &[Slot], handle: FlexBeamHandle) -> Option<&HookedBeam> {
+    match slots.get(handle.index as usize)? {
+        Slot::Occupied { generation, beam } if *generation == handle.generation => Some(beam),
+        _ => None,
     }
+}
+
+fn slot_mut(slots: &mut [Slot], handle: FlexBeamHandle) -> Option<&mut HookedBeam> {
+    match slots.get_mut(handle.index as usize)? {
+        Slot::Occupied { generation, beam } if *generation == handle.generation => Some(beam),
+        _ => None,
+    }
+}
+
+/// Per-beam quantities of one coupled step (kept in the beam: no per-step allocation).
+#[derive(Debug, Clone, Copy, Default)]
+struct StepWork {
+    /// `+1` if the beam's `z` is along the host's coupled axis, `-1` if anti-parallel.
+    sign: f64,
+    /// Base-frame specific loads of the step.
+    loads: Loads,
+    /// World pose of the base frame at the step's start.
+    base: Isometry3<f64>,
+    /// World velocity of the frame origin at the step's start \[m/s\].
+    origin_velocity: Vector3<f64>,
+}
+
+/// The coupled spin step of one dynamic host (module docs, H1-H6).
+fn step_dynamic(
+    slots: &mut [Slot],
+    body: RigidBodyHandle,
+    handles: &[FlexBeamHandle],
+    rb: &mut RigidBody,
+    h: f64,
+    g: Vector3<f64>,
+) -> Result<(), HookError> {
+    let pose = iso(rb.position());
+    let (c, v_c, omega) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
+    let mass = f64::from(rb.mass());
+    if !(c.iter().chain(v_c.iter()).chain(omega.iter()).all(|x| x.is_finite()) && mass.is_finite()) {
+        return Err(HookError::InvalidParameter {
+            name: "host state",
+            value: f64::NAN,
+            reason: "position, velocity and mass must be finite",
+        });
+    }
+    let Some(&first) = handles.first() else { return Ok(()) };
+    let base0 = pose * slot(slots, first).ok_or(HookError::MissingBeam(first))?.frame;
+    let a = base0.rotation * Vector3::z();
+    let o = base0.translation.vector;
+    let ic = world_inertia(rb);
+    let j = a.dot(&(ic * a)) + mass * a.cross(&(c - o)).norm_squared();
+    let omega_cur = omega.dot(&a);
+    // Per-beam setup: sign, loads, previous momentum, rate-independent parts of (H4).
+    let mut previous = 0.0;
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
+        let base = pose * b.frame;
+        let cos = (base.rotation * Vector3::z()).dot(&a);
+        if cos.abs() < 1.0 - AXIS_TOLERANCE {
+            return Err(HookError::NonParallelAxes { body, cos: cos.abs() });
+        }
+        let origin = base.translation.vector;
+        let origin_velocity = v_c + omega.cross(&(origin - c));
+        let a_o = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| (origin_velocity - vo) / h);
+        let f = base.rotation.inverse() * (g - a_o);
+        previous += cos.signum() * b.spin_momentum;
+        let loads = Loads { axial: f.x, y: f.y, z: f.z };
+        b.work = StepWork { sign: cos.signum(), loads, base, origin_velocity };
+        b.coupling.prepare(h, &loads, &b.beam.state().q, &b.p);
+    }
+    // Newton on Omega_bar, to round-off: the residual is a sum of terms
+    // of size |P|, so it is resolved to ~eps |P| / (dF/dOmega). The last
+    // correction is applied to the trials to first order
+    // (`SpinCoupling::shift`, error O(correction^2)) instead of solving
+    // again, once it is round-off sized, or once Newton's own error
+    // estimate `|F''| correction^2 / (2 |F'|)` for the step after it (`F''`
+    // by the secant of the last two derivatives) is below the tolerance.
+    let mut w = omega_cur;
+    let mut correction = f64::INFINITY;
+    let mut previous_slope: Option<(f64, f64)> = None;
+    let mut converged = false;
+    for _ in 0..NEWTON_ITERATIONS {
+        let (mut f, mut df) = (j * (w - omega_cur) - previous, j);
+        let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
+        for &handle in handles {
+            let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
+            let sign = b.work.sign;
+            let (gb, dgb) = b.coupling.trial(h, sign * w, &b.beam.state().q)?;
+            f += sign * gb;
+            df += dgb;
+            size += gb.abs();
+        }
+        let last = correction;
+        correction = -f / df;
+        let next = w + correction;
+        if !next.is_finite() {
+            break;
+        }
+        let tol = NEWTON_TOLERANCE * (next.abs() + size / df.abs());
+        let predicted = previous_slope.map_or(f64::INFINITY, |(w0, df0)| {
+            let curvature = (df - df0) / (w - w0);
+            0.5 * (curvature / df).abs() * correction * correction
+        });
+        previous_slope = Some((w, df));
+        // Converged, or stagnating at round-off.
+        converged = correction.abs() <= tol
+            || predicted <= tol
+            || (correction.abs() <= 64.0 * tol && correction.abs() >= 0.5 * last.abs());
+        if converged {
+            for &handle in handles {
+                let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
+                b.coupling.shift(b.work.sign * correction);
+            }
+        }
+        w = next;
+        if converged {
+            break;
+        }
+    }
+    if !converged || !w.is_finite() {
+        return Err(HookError::NoConvergence { body, correction });
+    }
+    // Write the coupled rate back to rapier.
+    let dw = w - omega_cur;
+    let new_omega = omega + a * dw;
+    rb.set_angvel(vec_out(&new_omega), true);
+    rb.set_linvel(vec_out(&(v_c + a.cross(&(c - o)) * dw)), true);
+    // Advance the beams and exchange the normal momenta.
+    let (mut impulse, mut angular_impulse) = (Vector3::zeros(), Vector3::zeros());
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
+        let wk = b.work;
+        let time = b.beam.state().time + h;
+        let energy = b.coupling.advance(h, &wk.loads, &b.beam.state().q, &mut b.p);
+        let r_inv = wk.base.rotation.inverse();
+        let omega_b = r_inv * new_omega;
+        let motion = BaseMotion { angular_velocity: omega_b, gravity: r_inv * g, ..BaseMotion::default() };
+        let (q_next, v_next) = b.coupling.next_state();
+        b.beam.set_state_from(time, q_next, v_next, &motion)?;
+        b.spin_momentum = b.coupling.trial_momentum();
+        b.elastic_energy = energy;
+        let (lin, ang) = b.elastic_momenta(&wk.base, &omega_b);
+        let ang_normal = ang - a * ang.dot(&a);
+        impulse -= lin - b.linear_momentum;
+        angular_impulse -= ang_normal - b.normal_momentum;
+        b.linear_momentum = lin;
+        b.normal_momentum = ang_normal;
+        b.last_rates = Some((new_omega, wk.origin_velocity));
+    }
+    if impulse.norm_squared() > 0.0 {
+        rb.apply_impulse_at_point(vec_out(&impulse), vec_out(&o), true);
+    }
+    if angular_impulse.norm_squared() > 0.0 {
+        rb.apply_torque_impulse(vec_out(&angular_impulse), true);
+    }
+    Ok(())
 }
 
 impl std::ops::Index<FlexBeamHandle> for FlexBeamSet {

@@ -1,0 +1,59 @@
+//! The hook benchmark's scene (`benches/hook.rs`) as a plain program, for
+//! instruction counts under callgrind (repeatable where wall-clock timings
+//! on a shared machine are not): a dynamic hub on a revolute joint to the
+//! ground with one collider, stepped `steps` times at `dt = 1/60`, bare
+//! (`bare`), with a 4-mode beam hooked on (`hooked`: hook step + rapier
+//! step), or the hook step alone (`hook-only`).
+//!
+//! ```text
+//! cargo build --release -p flexhub-rapier --example hook_cost
+//! valgrind --tool=callgrind target/release/examples/hook_cost hooked 600
+//! ```
+//! The per-step cost is the difference of two runs with different
+//! `steps` divided by the step difference (this cancels the setup).
+use flexhub_beam::FlexBeamBuilder;
+use flexhub_rapier::hook::FlexBeamSet;
+use flexhub_rapier::rapier::prelude::*;
+use std::hint::black_box;
+
+fn scene() -> (PhysicsWorld, RigidBodyHandle) {
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    world.integration_parameters.dt = 1.0 / 60.0;
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    let hub = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .angvel(Vector::new(0.0, 0.0, 2.0))
+            .gyroscopic_forces_enabled(false)
+            .can_sleep(false),
+    );
+    world.insert_collider(ColliderBuilder::ball(0.5).density(1000.0), Some(hub));
+    world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Z));
+    (world, hub)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let usage = "usage: hook_cost bare|hooked|hook-only [steps]";
+    let mode = args.first().map(String::as_str).ok_or(usage)?;
+    let steps: usize = match args.get(1) {
+        Some(s) => s.parse().map_err(|_| usage)?,
+        None => 600,
+    };
+    let (mut world, hub) = scene();
+    let mut beams = FlexBeamSet::new();
+    if mode != "bare" {
+        let beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build()?;
+        beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)?;
+    }
+    for _ in 0..steps {
+        match mode {
+            "bare" => black_box(&mut world).step(),
+            "hooked" => beams.step_world(black_box(&mut world))?,
+            "hook-only" => beams.step(1.0 / 60.0, Vector::ZERO, black_box(&mut world.bodies))?,
+            _ => return Err(usage.into()),
+        }
+    }
+    println!("{mode}: {steps} steps, hub rate {} rad/s", world.bodies[hub].angvel().z);
+    Ok(())
+}
