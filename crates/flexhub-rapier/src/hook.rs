@@ -94,12 +94,19 @@
 //! is the root of the scalar equation
 //!
 //! ```text
-//! J (Omega_bar - Omega_rapier) + sum_b s_b [g_b(s_b Omega_bar) - g_b,prev] = 0
+//! J (Omega_bar - Omega_rapier) + sum_b s_b [g_b(s_b Omega_bar) - g_b,prev - h tau_b(q_bar)] = 0
+//! tau = -f_x p0 . q_y - 1/2 f_y (q_y^T G_A q_y + q_z^T G_A q_z)                                   (H7)
 //! ```
 //!
-//! (`s_b = +-1` for beams whose `z` is anti-parallel to `a`), solved by
-//! Newton's method with the analytic derivative (`dq_bar/dOmega = S^{-1}(-c + h Omega A q_bar)`)
-//! to `16 eps` relative. `Omega_rapier` is what rapier holds after its last
+//! (`s_b = +-1` for beams whose `z` is anti-parallel to `a`). `tau` is
+//! `dL/dtheta`: with gravity (or an accelerating origin) `theta` is not
+//! cyclic, because the base-frame loads `f` turn with the hub
+//! (`df/dtheta = (f_y, -f_x, 0)`); it is the torque of `f` on the
+//! *deflected* mass, which rapier (holding the undeformed beam) does not
+//! apply. It is evaluated at the step's `q_bar` with `f` from the step's
+//! start. The equation is solved by Newton's method with the analytic
+//! derivative (`dq_bar/dOmega = S^{-1}(-c + h Omega A q_bar)`) to `16 eps`
+//! relative. `Omega_rapier` is what rapier holds after its last
 //! step, so `J Omega_rapier + sum g_prev` is the total momentum *including*
 //! whatever torques rapier applied (motors, joints, contacts, user torques):
 //! those change `P` by exactly their impulse, nothing else does. The
@@ -159,13 +166,28 @@
 //!   about its centre of mass, not about the frame origin the coupling
 //!   assumes, and blows up. Put such hubs on a revolute joint (or balance
 //!   them, e.g. a two-blade rotor).
-//! * **Joint motors act after the coupled step**: the motor's torque is
-//!   part of what rapier applies and the momentum balance accounts for it
-//!   exactly, but its stiffness is not in the implicit solve. A stiff
-//!   position servo (motor frequency `omega_m h` near 1) on a hub whose
-//!   inertia is comparable to the beam's is then an explicit, unstable
-//!   coupling (seen at `k = 4e4 N m/rad`, hub 7 kg m^2, beam 10 kg m^2,
-//!   `dt = 1/60`; `k = 2e3` is fine). A torque-limited or moderate motor works.
+//! * **Angle- and rate-dependent hub torques are a first-order
+//!   splitting.** The torque about the axis that the hook can read before
+//!   rapier's step (user torque and force, gravity on the folded body) is
+//!   put into the coupled step's momentum balance and subtracted again
+//!   from the rate written back, so rapier's step restores it and the hub
+//!   ends the step at the coupled rate; joint motors (and contacts) cannot
+//!   be read and reach the beam one step late. Either way rapier applies
+//!   a velocity change over its substeps (4 by default), so the hub
+//!   advances by `h (Omega_bar - 3/8 h tau / J)` instead of the beam's
+//!   `h Omega_bar`. Momentum stays exact (the next step's balance starts
+//!   from what rapier holds), but for a torque that depends on the angle
+//!   (a spring, a position servo) this lag is not conservative: measured
+//!   at `dt = 1/60` (`tests/hook_servo.rs`), an undamped user spring on a
+//!   rotor gains energy for any stiffness (10 % in 10 s at
+//!   `k = 50 N m/rad`, hub 5.2 kg m^2, blades 20.8 kg m^2); with damping
+//!   between about 30 and 300 N m s/rad it is stable up to
+//!   `k = 1e4 N m/rad`. rapier position motors on the arm of
+//!   `examples/hook_arm.rs` (link 7 kg m^2, beam 10 kg m^2) are stable
+//!   only with damping 1e2-4e2 N m s/rad up to `k = 2e3`, with 1e2 up to
+//!   `k = 1e4`, and not at `k = 4e4` nor undamped. Folding a motor into
+//!   the implicit spin solve would need its law and rapier's substep
+//!   weights in the hook; not done.
 //! * A revolute joint's axis is rapier's local `AngX` whatever the axis
 //!   given to `RevoluteJointBuilder::new`: set motors on `JointAxis::AngX`.
 //! * The clamp offset along the beam is the beam's `hub_radius`, not the
@@ -787,6 +809,12 @@ fn step_dynamic(
     let ic = world_inertia(rb);
     let j = a.dot(&(ic * a)) + mass * a.cross(&(c - o)).norm_squared();
     let omega_cur = omega.dot(&a);
+    // The torque about the axis that rapier is about to apply in its own
+    // step and that the hook can read (user torque and force, gravity on
+    // the folded body): taken into this step's balance and pre-compensated
+    // in the rate written back (module docs, "Limits").
+    let force = vec_in(rb.user_force()) + g * (mass * f64::from(rb.gravity_scale()));
+    let torque = a.dot(&(vec_in(rb.user_torque()) + (c - o).cross(&force)));
     // Per-beam setup: sign, loads, previous momentum, rate-independent parts of (H4).
     let mut previous = 0.0;
     for &handle in handles {
@@ -817,15 +845,15 @@ fn step_dynamic(
     let mut previous_slope: Option<(f64, f64)> = None;
     let mut converged = false;
     for _ in 0..NEWTON_ITERATIONS {
-        let (mut f, mut df) = (j * (w - omega_cur) - previous, j);
+        let (mut f, mut df) = (j * (w - omega_cur) - previous - h * torque, j);
         let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
         for &handle in handles {
             let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
             let sign = b.work.sign;
-            let (gb, dgb) = b.coupling.trial(h, sign * w, &b.beam.state().q)?;
-            f += sign * gb;
-            df += dgb;
-            size += gb.abs();
+            let t = b.coupling.trial(h, sign * w, &b.beam.state().q)?;
+            f += sign * (t.momentum - h * t.torque);
+            df += t.d_momentum - h * t.d_torque;
+            size += t.momentum.abs() + (h * t.torque).abs();
         }
         let last = correction;
         correction = -f / df;
@@ -857,11 +885,13 @@ fn step_dynamic(
     if !converged || !w.is_finite() {
         return Err(HookError::NoConvergence { body, correction });
     }
-    // Write the coupled rate back to rapier.
+    // Write the coupled rate back to rapier, less the rate change its step
+    // will add for `torque`, so that the hub moves with the coupled rate.
     let dw = w - omega_cur;
     let new_omega = omega + a * dw;
-    rb.set_angvel(vec_out(&new_omega), true);
-    rb.set_linvel(vec_out(&(v_c + a.cross(&(c - o)) * dw)), true);
+    let dw_body = dw - h * torque / j;
+    rb.set_angvel(vec_out(&(omega + a * dw_body)), true);
+    rb.set_linvel(vec_out(&(v_c + a.cross(&(c - o)) * dw_body)), true);
     // Advance the beams and exchange the normal momenta.
     let (mut impulse, mut angular_impulse) = (Vector3::zeros(), Vector3::zeros());
     for &handle in handles {

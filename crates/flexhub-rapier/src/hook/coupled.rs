@@ -95,6 +95,19 @@ impl StepBlock {
     }
 }
 
+/// What one trial contributes to the spin equation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TrialSums {
+    /// Elastic spin momentum `g` (H3) \[kg m^2/s\].
+    pub momentum: f64,
+    /// `dg / dw` \[kg m^2\].
+    pub d_momentum: f64,
+    /// Load torque on the deflection `tau` (H7) \[N m\].
+    pub torque: f64,
+    /// `d tau / dw` \[N m s\].
+    pub d_torque: f64,
+}
+
 /// The modal Lagrangian of one beam spinning about its base `z` axis,
 /// with its step scratch.
 #[derive(Debug, Clone)]
@@ -112,6 +125,15 @@ pub(crate) struct SpinCoupling {
     momentum: f64,
     /// `dg / dw` at the trial \[kg m^2\].
     d_momentum: f64,
+    /// Torque of the specific loads on the deflection about the base `z`
+    /// at the trial's midpoint, `tau` (H7) \[N m\].
+    torque: f64,
+    /// `d tau / dw` \[N m s\].
+    d_torque: f64,
+    /// Loads of the step (from [`SpinCoupling::prepare`]).
+    loads: Loads,
+    /// True if `G_A` is not zero (Stiffened model).
+    stiffened: bool,
     /// End-of-step coordinates from [`SpinCoupling::advance`], 2n \[m\].
     q_next: DVector<f64>,
     /// End-of-step rates from [`SpinCoupling::advance`], 2n \[m/s\].
@@ -222,6 +244,10 @@ impl SpinCoupling {
             w: 0.0,
             momentum: 0.0,
             d_momentum: 0.0,
+            torque: 0.0,
+            d_torque: 0.0,
+            loads: Loads::default(),
+            stiffened: stiff,
             q_next: DVector::zeros(2 * n),
             v_next: DVector::zeros(2 * n),
         })
@@ -271,6 +297,7 @@ impl SpinCoupling {
     /// `(q_k, p_k)` under `loads`; call once per step before the trials.
     pub(crate) fn prepare(&mut self, h: f64, loads: &Loads, q: &DVector<f64>, p: &DVector<f64>) {
         let n = self.n;
+        self.loads = *loads;
         for (b, (blk, sb)) in self.blocks.iter().zip(self.step.iter_mut()).enumerate() {
             let (fa, ft) = loads.of_block(b);
             let (qk, pk) = (&q.as_slice()[b * n..(b + 1) * n], &p.as_slice()[b * n..(b + 1) * n]);
@@ -291,13 +318,17 @@ impl SpinCoupling {
 
     /// Solves (H4) for the midpoint coordinates at the trial rate `w`
     /// (after [`SpinCoupling::prepare`]) and differentiates them with
-    /// respect to `w`; returns `(g, dg/dw)` (H3).
+    /// respect to `w`; returns the elastic spin momentum `g` (H3), the
+    /// load torque `tau` (H7) and their derivatives.
     ///
     /// # Errors
     /// [`HookError::Singular`] if the step matrix is singular.
-    pub(crate) fn trial(&mut self, h: f64, w: f64, q: &DVector<f64>) -> Result<(f64, f64), HookError> {
+    pub(crate) fn trial(&mut self, h: f64, w: f64, q: &DVector<f64>) -> Result<TrialSums, HookError> {
         let n = self.n;
         let (mut g, mut dg) = (0.0, 0.0);
+        // tau = -f_x p0.q_y - 1/2 f_y (q_y^T G_A q_y + q_z^T G_A q_z)   (H7)
+        let (mut tau, mut dtau) = (0.0, 0.0);
+        let (fx, fy) = (self.loads.axial, self.loads.y);
         for (b, (blk, sb)) in self.blocks.iter().zip(self.step.iter_mut()).enumerate() {
             let qk = &q.as_slice()[b * n..(b + 1) * n];
             let (spin, c) = (blk.spin.as_slice(), blk.coupling.as_slice());
@@ -339,11 +370,25 @@ impl SpinCoupling {
             let vbar_c = (dot(c, qm) - dot(c, qk)) * (2.0 / h);
             g += w * qaq + vbar_c;
             dg += qaq + 2.0 * w * dot(aq, dq) + dot(c, dq) * (2.0 / h);
+            if b == 0 {
+                tau -= fx * dot(self.p0.as_slice(), qm);
+                dtau -= fx * dot(self.p0.as_slice(), dq);
+            }
+            if self.stiffened {
+                // G_A q_bar into tmp
+                let gq = sb.tmp.as_mut_slice();
+                gq.fill(0.0);
+                mat_vec(gq, blk.axial.as_slice(), qm, 1.0);
+                tau -= 0.5 * fy * dot(qm, gq);
+                dtau -= fy * dot(dq, gq);
+            }
         }
         self.w = w;
         self.momentum = g;
         self.d_momentum = dg;
-        Ok((g, dg))
+        self.torque = tau;
+        self.d_torque = dtau;
+        Ok(TrialSums { momentum: g, d_momentum: dg, torque: tau, d_torque: dtau })
     }
 
     /// Moves the last trial to `w + dw` to first order (`q_bar += dq dw`,
@@ -355,6 +400,7 @@ impl SpinCoupling {
         }
         self.w += dw;
         self.momentum += self.d_momentum * dw;
+        self.torque += self.d_torque * dw;
     }
 
     /// Elastic spin momentum `g` of the last trial (H3) \[kg m^2/s\].
@@ -428,10 +474,17 @@ mod tests {
     use super::*;
     use flexhub_beam::FlexBeamBuilder;
 
-    /// `(H4)` solved directly with nalgebra's LU, and `g` (H3), for comparison.
-    fn direct(c: &SpinCoupling, h: f64, w: f64, loads: &Loads, q: &DVector<f64>, p: &DVector<f64>) -> f64 {
+    /// `(H4)` solved directly with nalgebra's LU, and `(g, tau)` (H3, H7), for comparison.
+    fn direct(
+        c: &SpinCoupling,
+        h: f64,
+        w: f64,
+        loads: &Loads,
+        q: &DVector<f64>,
+        p: &DVector<f64>,
+    ) -> (f64, f64) {
         let n = c.n;
-        let mut g = 0.0;
+        let (mut g, mut tau) = (0.0, 0.0);
         for (b, blk) in c.blocks.iter().enumerate() {
             let (fa, ft) = loads.of_block(b);
             let s =
@@ -441,8 +494,12 @@ mod tests {
                 p.rows(b * n, n) + &blk.mass * qk * (2.0 / h) - &blk.coupling * w + &c.p0 * (0.5 * h * ft);
             let qb = s.lu().solve(&r).unwrap();
             g += w * qb.dot(&(&blk.spin * &qb)) + blk.coupling.dot(&(&qb - qk)) * (2.0 / h);
+            if b == 0 {
+                tau -= loads.axial * c.p0.dot(&qb);
+            }
+            tau -= 0.5 * loads.y * qb.dot(&(&blk.axial * &qb));
         }
-        g
+        (g, tau)
     }
 
     fn setup(model: Model) -> (SpinCoupling, DVector<f64>, DVector<f64>, Loads) {
@@ -457,7 +514,8 @@ mod tests {
     /// `w h = 3`: indefinite step matrix) both agree with a direct LU
     /// solve to round-off (`1e3 eps` relative: condition of the 3 x 3 step
     /// matrices times the entries summed), and `dg/dw` agrees with a
-    /// central difference to its `O(dw^2)` truncation.
+    /// central difference to its `O(dw^2)` truncation; likewise the load
+    /// torque `tau` (H7) and its derivative.
     #[test]
     fn trial_matches_a_direct_solve_on_both_paths() {
         let h = 1.0 / 60.0;
@@ -470,13 +528,19 @@ mod tests {
             c.prepare(h, &loads, &q, &p);
             let mut s = &c.step[0].base - &c.blocks[0].spin * (0.5 * h * w * w);
             assert_eq!(cholesky_in_place(s.as_mut_slice(), c.n), positive, "path taken at w = {w}");
-            let (g, dg) = c.trial(h, w, &q).unwrap();
-            let g_ref = direct(&c, h, w, &loads, &q, &p);
-            assert!((g - g_ref).abs() <= 1e3 * f64::EPSILON * g_ref.abs(), "w = {w}: {g} vs {g_ref}");
+            let t = c.trial(h, w, &q).unwrap();
+            let (g_ref, tau_ref) = direct(&c, h, w, &loads, &q, &p);
+            for (what, x, r) in [("g", t.momentum, g_ref), ("tau", t.torque, tau_ref)] {
+                assert!((x - r).abs() <= 1e3 * f64::EPSILON * r.abs(), "w = {w}: {what} {x} vs {r}");
+            }
             let dw = 1e-4 * w;
-            let fd =
-                (direct(&c, h, w + dw, &loads, &q, &p) - direct(&c, h, w - dw, &loads, &q, &p)) / (2.0 * dw);
-            assert!((dg - fd).abs() <= 1e-6 * fd.abs(), "w = {w}: dg {dg} vs {fd}");
+            let (gp, tp) = direct(&c, h, w + dw, &loads, &q, &p);
+            let (gm, tm) = direct(&c, h, w - dw, &loads, &q, &p);
+            for (what, d, fd) in
+                [("dg", t.d_momentum, (gp - gm) / (2.0 * dw)), ("dtau", t.d_torque, (tp - tm) / (2.0 * dw))]
+            {
+                assert!((d - fd).abs() <= 1e-6 * fd.abs(), "w = {w}: {what} {d} vs {fd}");
+            }
         }
     }
 
