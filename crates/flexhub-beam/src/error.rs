@@ -71,6 +71,19 @@ pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, BeamError>
     check(name, value, false)
 }
 
+/// Checks a time step: finite, positive, and with `dt^2` and `1 / dt^2`
+/// representable as normal numbers (`1.5e-154 < dt < 1.3e154` s), since the
+/// step matrices scale with `dt^2` and the rate updates with `1 / dt`.
+pub(crate) fn step_size(name: &'static str, value: f64) -> Result<f64, BeamError> {
+    positive(name, value)?;
+    let sq = value * value;
+    if sq.is_normal() && (1.0 / sq).is_normal() {
+        Ok(value)
+    } else {
+        Err(BeamError::InvalidParameter { name, value, reason: "dt^2 under- or overflows" })
+    }
+}
+
 /// Checks that `value` is finite and non-negative.
 pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<f64, BeamError> {
     check(name, value, true)

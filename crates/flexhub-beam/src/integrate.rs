@@ -34,7 +34,7 @@
 //!   `rho_inf = 1` is the trapezoidal rule (no damping).
 
 use crate::beam::FlexBeam;
-use crate::error::positive;
+use crate::error::step_size;
 use crate::linalg::solve_in_place;
 use crate::motion::BaseMotion;
 use crate::BeamError;
@@ -130,9 +130,9 @@ impl FlexBeam {
     ///
     /// # Errors
     /// [`BeamError::InvalidParameter`] for a non-finite or non-positive
-    /// `dt`; [`BeamError::Singular`] if the step matrix is singular.
+    /// `dt`, or one whose square under- or overflows; [`BeamError::Singular`] if the step matrix is singular.
     pub fn step(&mut self, dt: f64, motion: &BaseMotion) -> Result<(), BeamError> {
-        positive("dt", dt)?;
+        step_size("dt", dt)?;
         let c = motion.coefficients();
         let mut w = std::mem::take(&mut self.work);
         self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
@@ -153,7 +153,7 @@ impl FlexBeam {
     /// # Errors
     /// As [`FlexBeam::step`].
     pub fn step_with(&mut self, dt: f64, motion: impl Fn(f64) -> BaseMotion) -> Result<(), BeamError> {
-        positive("dt", dt)?;
+        step_size("dt", dt)?;
         let t0 = self.state.time;
         let c = motion(t0 + self.integrator.sample_fraction() * dt).coefficients();
         let mut w = std::mem::take(&mut self.work);

@@ -495,6 +495,14 @@ impl FlexBeamSet {
         let frame64 = checked_frame(&frame)?;
         let rb = bodies.get_mut(body).ok_or(HookError::MissingBody { body })?;
         let dynamic = rb.is_dynamic();
+        let omega_w = vec_in(rb.angvel());
+        if let Some(bad) = omega_w.iter().find(|x| !x.is_finite()).filter(|_| dynamic) {
+            return Err(HookError::InvalidParameter {
+                name: "host angular velocity",
+                value: *bad,
+                reason: "a dynamic host's angular velocity must be finite",
+            });
+        }
         let first = !self.hosts.contains_key(&body);
         if first {
             rb.recompute_mass_properties_from_colliders(colliders);
@@ -515,9 +523,10 @@ impl FlexBeamSet {
         }
         let coupling = SpinCoupling::new(&beam)?;
         let shapes = render::ShapeTable::new(&beam);
-        // Initial conjugate momentum from the beam's state and the host's spin.
-        let omega_w = vec_in(rb.angvel());
-        let w_b = omega_w.dot(&(rb_rotation(rb) * frame64.rotation * Vector3::z()));
+        // Initial conjugate momentum from the beam's state and the host's
+        // spin (dynamic hosts; unused for prescribed ones).
+        let w_b =
+            if dynamic { omega_w.dot(&(rb_rotation(rb) * frame64.rotation * Vector3::z())) } else { 0.0 };
         let st = beam.state();
         let p = coupling.momentum_of(w_b, &st.v);
         let spin_momentum = coupling.spin_momentum_of(w_b, &st.q, &st.v);
@@ -723,11 +732,12 @@ impl FlexBeamSet {
     /// [`HookError::NoConvergence`], beam errors.
     pub fn step(&mut self, dt: f64, gravity: Vector, bodies: &mut RigidBodySet) -> Result<(), HookError> {
         let h = dt;
-        if !(h.is_finite() && h > 0.0) {
+        // dt^2 and 1/dt^2 must be normal numbers (the step matrices scale with both).
+        if !(h.is_finite() && h > 0.0 && (h * h).is_normal() && (1.0 / (h * h)).is_normal()) {
             return Err(HookError::InvalidParameter {
                 name: "dt",
                 value: h,
-                reason: "must be finite and positive",
+                reason: "must be finite and positive, with dt^2 neither under- nor overflowing",
             });
         }
         let g = vec_in(gravity);

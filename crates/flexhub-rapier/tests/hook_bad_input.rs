@@ -3,10 +3,15 @@
 //! frames, a dynamic host without mass, mass-only additional mass, beams
 //! with different spin axes on one dynamic host, prescribing the motion
 //! of a dynamic host, bad step sizes, hosts removed behind the set's back,
-//! and stale beam handles.
+//! and stale beam handles. Property tests (seeded) feed random and
+//! adversarial values (NaN, infinities, zero, negative, huge) to the
+//! attach frame, the host's type, mass and spin, the step size and
+//! gravity: every call returns a typed error or succeeds, never panics,
+//! and a successful step leaves every beam and host state finite.
 use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder};
 use flexhub_rapier::hook::{FlexBeamSet, HookError};
 use flexhub_rapier::rapier::prelude::*;
+use proptest::prelude::*;
 
 fn beam() -> FlexBeam {
     FlexBeamBuilder::new(2.0, 1.0, 100.0).modes(2).build().unwrap()
@@ -84,7 +89,8 @@ fn prescribing_a_dynamic_host_and_bad_steps_are_errors() {
     let h = beams.insert(beam(), hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
     let err = beams.prescribe(h, &world.bodies, |_| BaseMotion::default()).unwrap_err();
     assert_eq!(err, HookError::PrescribedOnDynamic(h));
-    for dt in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+    // 1e-300 and 1e200: dt^2 under- and overflows (found by the property test below).
+    for dt in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-300, 1e200] {
         let err = beams.step(dt, world.gravity, &mut world.bodies).unwrap_err();
         assert!(matches!(err, HookError::InvalidParameter { name: "dt", .. }), "{err:?}");
     }
@@ -94,6 +100,26 @@ fn prescribing_a_dynamic_host_and_bad_steps_are_errors() {
     world.remove_body(hub);
     let err = beams.step(1.0 / 60.0, world.gravity, &mut world.bodies).unwrap_err();
     assert_eq!(err, HookError::MissingBody { body: hub });
+}
+
+/// Found by the property test: a NaN spin on a dynamic host made the
+/// beam's momenta NaN; on a kinematic (position-based) host it is unused.
+#[test]
+fn non_finite_spin_of_a_dynamic_host_is_an_error() {
+    let mut world = PhysicsWorld::new();
+    let hub = world.insert_body(RigidBodyBuilder::dynamic().angvel(Vector::new(0.0, 0.0, f32::NAN)));
+    world.insert_collider(ColliderBuilder::ball(0.3).density(1000.0), Some(hub));
+    let driven = world.insert_body(RigidBodyBuilder::kinematic_position_based().angvel(Vector::new(
+        0.0,
+        f32::NAN,
+        0.0,
+    )));
+    let mut beams = FlexBeamSet::new();
+    let err = beams.insert(beam(), hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap_err();
+    assert!(matches!(err, HookError::InvalidParameter { name: "host angular velocity", .. }), "{err:?}");
+    assert!(beams.is_empty() && beams.beams_on(hub).is_empty());
+    let h = beams.insert(beam(), driven, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    assert!(beams[h].spin_momentum().is_finite() && beams[h].elastic_energy().is_finite());
 }
 
 #[test]
@@ -115,4 +141,96 @@ fn stale_handles_are_rejected_and_removal_restores_the_host() {
     let h2 = beams.insert(beam(), hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
     assert_ne!(h, h2, "a reused slot gets a new generation");
     assert!(beams.get(h).is_none() && beams.get(h2).is_some());
+}
+
+/// Adversarial or ordinary `f32`.
+fn any_f32(range: std::ops::Range<f32>) -> impl Strategy<Value = f32> {
+    // Weighted so that most cases get past attaching (7 frame components).
+    prop_oneof![
+        1 => Just(f32::NAN),
+        1 => Just(f32::INFINITY),
+        1 => Just(f32::NEG_INFINITY),
+        1 => Just(0.0),
+        1 => Just(-1.0),
+        1 => Just(1e30),
+        1 => Just(-1e30),
+        40 => range,
+    ]
+}
+
+/// Adversarial or ordinary `f64`.
+fn any_f64(range: std::ops::Range<f64>) -> impl Strategy<Value = f64> {
+    // Weighted so that most cases get past attaching (7 frame components).
+    prop_oneof![
+        1 => Just(f64::NAN),
+        1 => Just(f64::INFINITY),
+        1 => Just(f64::NEG_INFINITY),
+        1 => Just(0.0),
+        1 => Just(-1.0),
+        1 => Just(1e300),
+        1 => Just(1e-300),
+        40 => range,
+    ]
+}
+
+fn finite_after_step(beams: &FlexBeamSet, world: &PhysicsWorld, hub: RigidBodyHandle) -> bool {
+    let beams_ok = beams.iter().all(|(_, b)| {
+        let st = b.beam().state();
+        st.q.iter().chain(st.v.iter()).chain(st.a.iter()).all(|x| x.is_finite())
+            && b.spin_momentum().is_finite()
+            && b.elastic_energy().is_finite()
+    });
+    // The hook writes the velocities of dynamic hosts only (a kinematic
+    // host keeps whatever the user gave it).
+    let rb = &world.bodies[hub];
+    beams_ok && (!rb.is_dynamic() || rb.angvel().is_finite() && rb.linvel().is_finite())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 256,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(4),
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn random_attach_and_step_parameters_give_typed_errors_or_finite_states(
+        t in [any_f32(-10.0..10.0), any_f32(-10.0..10.0), any_f32(-10.0..10.0)],
+        r in [any_f32(-1.0..1.0), any_f32(-1.0..1.0), any_f32(-1.0..1.0), any_f32(-1.0..1.0)],
+        body_type in 0usize..3,
+        density in any_f32(0.1..5000.0),
+        spin in any_f32(-20.0..20.0),
+        dt in any_f64(1e-4..0.1),
+        gravity in [any_f32(-20.0..20.0), any_f32(-20.0..20.0), any_f32(-20.0..20.0)],
+        steps in 1usize..4,
+    ) {
+        let mut world = PhysicsWorld::new();
+        let builder = match body_type {
+            0 => RigidBodyBuilder::dynamic(),
+            1 => RigidBodyBuilder::kinematic_position_based(),
+            _ => RigidBodyBuilder::kinematic_velocity_based(),
+        };
+        let hub = world.insert_body(builder.angvel(Vector::new(0.0, 0.0, spin)));
+        world.insert_collider(ColliderBuilder::ball(0.3).density(density), Some(hub));
+        let frame = Pose::from_parts(Vector::new(t[0], t[1], t[2]), Rotation::from_xyzw(r[0], r[1], r[2], r[3]));
+        let mut beams = FlexBeamSet::new();
+        match beams.insert(beam(), hub, frame, &mut world.bodies, &world.colliders) {
+            Ok(_) => {}
+            Err(HookError::NonFiniteFrame { .. } | HookError::ZeroMassHost { .. }
+                | HookError::InvalidParameter { .. } | HookError::Singular { .. }) => return Ok(()),
+            Err(other) => prop_assert!(false, "unexpected insert error {other:?}"),
+        }
+        let g = Vector::new(gravity[0], gravity[1], gravity[2]);
+        for _ in 0..steps {
+            match beams.step(dt, g, &mut world.bodies) {
+                Ok(()) => prop_assert!(
+                    finite_after_step(&beams, &world, hub),
+                    "a successful step left a non-finite state (dt {dt}, gravity {g:?}, spin {spin})"
+                ),
+                Err(HookError::InvalidParameter { .. } | HookError::NoConvergence { .. }
+                    | HookError::Beam(_) | HookError::Singular { .. }) => break,
+                Err(other) => prop_assert!(false, "unexpected step error {other:?}"),
+            }
+        }
+    }
 }
