@@ -376,22 +376,30 @@ impl FlexBeam {
         let m = &self.matrices;
         let n = m.modes();
         let stiff = self.model == Model::Stiffened;
+        // Column-major slices (same arithmetic as element indexing, without
+        // the bounds checks): entry (i, j) of an n x n block is `[i + j n]`,
+        // of the 2n x 2n matrices `[i + j 2n]`.
+        let (mass, ky, kz) = (m.mass.as_slice(), m.stiffness_y.as_slice(), m.stiffness_z.as_slice());
+        let (gw, ga) = (m.geometric_spin.as_slice(), m.geometric_axial.as_slice());
+        let (k, cm) = (K.as_mut_slice(), C.as_mut_slice());
+        let n2 = 2 * n;
         for j in 0..n {
+            let (top, bottom) = (j * n2, (n + j) * n2);
             for i in 0..n {
-                let mass = m.mass[(i, j)];
+                let e = i + j * n;
+                let mass = mass[e];
                 let mut geo = 0.0;
                 if stiff {
-                    geo =
-                        c.spin_tension * m.geometric_spin[(i, j)] + c.axial_force * m.geometric_axial[(i, j)];
+                    geo = c.spin_tension * gw[e] + c.axial_force * ga[e];
                 }
-                K[(i, j)] = m.stiffness_y[(i, j)] + geo - c.soft_yy * mass;
-                K[(n + i, n + j)] = m.stiffness_z[(i, j)] + geo - c.soft_zz * mass;
-                K[(i, n + j)] = -c.couple_yz * mass;
-                K[(n + i, j)] = -c.couple_zy * mass;
-                C[(i, j)] = 0.0;
-                C[(n + i, n + j)] = 0.0;
-                C[(i, n + j)] = -c.gyro * mass;
-                C[(n + i, j)] = c.gyro * mass;
+                k[top + i] = ky[e] + geo - c.soft_yy * mass;
+                k[bottom + n + i] = kz[e] + geo - c.soft_zz * mass;
+                k[bottom + i] = -c.couple_yz * mass;
+                k[top + n + i] = -c.couple_zy * mass;
+                cm[top + i] = 0.0;
+                cm[bottom + n + i] = 0.0;
+                cm[bottom + i] = -c.gyro * mass;
+                cm[top + n + i] = c.gyro * mass;
             }
             F[j] = c.uniform_y * m.load_uniform[j] + c.moment_y * m.load_moment[j];
             F[n + j] = c.uniform_z * m.load_uniform[j] + c.moment_z * m.load_moment[j];

@@ -370,11 +370,11 @@ impl SpinCoupling {
             let vbar_c = (dot(c, qm) - dot(c, qk)) * (2.0 / h);
             g += w * qaq + vbar_c;
             dg += qaq + 2.0 * w * dot(aq, dq) + dot(c, dq) * (2.0 / h);
-            if b == 0 {
+            if b == 0 && fx != 0.0 {
                 tau -= fx * dot(self.p0.as_slice(), qm);
                 dtau -= fx * dot(self.p0.as_slice(), dq);
             }
-            if self.stiffened {
+            if self.stiffened && fy != 0.0 {
                 // G_A q_bar into tmp
                 let gq = sb.tmp.as_mut_slice();
                 gq.fill(0.0);
