@@ -166,28 +166,34 @@
 //!   about its centre of mass, not about the frame origin the coupling
 //!   assumes, and blows up. Put such hubs on a revolute joint (or balance
 //!   them, e.g. a two-blade rotor).
-//! * **Angle- and rate-dependent hub torques are a first-order
-//!   splitting.** The torque about the axis that the hook can read before
-//!   rapier's step (user torque and force, gravity on the folded body) is
-//!   put into the coupled step's momentum balance and subtracted again
-//!   from the rate written back, so rapier's step restores it and the hub
-//!   ends the step at the coupled rate; joint motors (and contacts) cannot
-//!   be read and reach the beam one step late. Either way rapier applies
-//!   a velocity change over its substeps (4 by default), so the hub
-//!   advances by `h (Omega_bar - 3/8 h tau / J)` instead of the beam's
-//!   `h Omega_bar`. Momentum stays exact (the next step's balance starts
-//!   from what rapier holds), but for a torque that depends on the angle
-//!   (a spring, a position servo) this lag is not conservative: measured
-//!   at `dt = 1/60` (`tests/hook_servo.rs`), an undamped user spring on a
-//!   rotor gains energy for any stiffness (10 % in 10 s at
-//!   `k = 50 N m/rad`, hub 5.2 kg m^2, blades 20.8 kg m^2); with damping
-//!   between about 30 and 300 N m s/rad it is stable up to
-//!   `k = 1e4 N m/rad`. rapier position motors on the arm of
-//!   `examples/hook_arm.rs` (link 7 kg m^2, beam 10 kg m^2) are stable
-//!   only with damping 1e2-4e2 N m s/rad up to `k = 2e3`, with 1e2 up to
-//!   `k = 1e4`, and not at `k = 4e4` nor undamped. Folding a motor into
-//!   the implicit spin solve would need its law and rapier's substep
-//!   weights in the hook; not done.
+//! * **Hub torques.** A torque about the axis that the hook can read
+//!   before rapier's step (user torque, and the torque about the frame
+//!   origin of user forces and gravity at the centre of mass) is put into
+//!   the coupled step's momentum balance and subtracted again from the
+//!   rate written back, so that the hub moves with the coupled rate when
+//!   rapier re-applies it. rapier spreads a pure torque's rate change over
+//!   its `N` solver substeps, so the hub advances by
+//!   `h (rate + (N + 1)/(2N) dOmega)`: the pre-compensation uses that
+//!   share and carries the rest into the next step's balance
+//!   ([`FlexBeamSet::set_solver_substeps`]); for forces at the centre of
+//!   mass of a jointed hub the full change is subtracted (measured: this
+//!   keeps rapier's own energy behaviour of a swinging arm). Momentum
+//!   stays exact: each step's balance starts from what rapier holds.
+//!   Measured at `dt = 1/60` (`tests/hook_servo.rs`; rotor hub 5.2 kg m^2,
+//!   blades 20.8 kg m^2): an undamped user spring servo is stable up to
+//!   `k = 3.5e3 N m/rad` (1.3e4 at 120 Hz, 4.0e4 at 240 Hz, i.e. an
+//!   explicit `omega h` limit), with damping 10-300 N m s/rad up to `1e4`.
+//! * **Joint motors act after the coupled step.** The hook cannot read a
+//!   motor's torque (nor contact impulses): it reaches the beam one step
+//!   late, through the next balance (momentum still exact). That lag is
+//!   not conservative for a position servo: measured on the arm of
+//!   `examples/hook_arm.rs` (link 7 kg m^2, beam 10 kg m^2, `dt = 1/60`)
+//!   a rapier position motor is stable only with damping 1e2-4e2 N m s/rad
+//!   up to `k = 2e3 N m/rad` and with 1e2 up to `k = 1e4`, and not at
+//!   `k = 4e4` nor undamped. A stiff servo should be written as a user
+//!   torque (`RigidBody::add_torque` before the hook's step, as in
+//!   `tests/hook_servo.rs`); folding rapier's motor law into the implicit
+//!   solve is not done.
 //! * A revolute joint's axis is rapier's local `AngX` whatever the axis
 //!   given to `RevoluteJointBuilder::new`: set motors on `JointAxis::AngX`.
 //! * The clamp offset along the beam is the beam's `hub_radius`, not the
@@ -417,6 +423,10 @@ struct Host {
     /// The user's own additional mass properties, restored on removal.
     user_additional: MassProperties,
     beams: Vec<FlexBeamHandle>,
+    /// Axial momentum taken into the last coupled step that rapier's
+    /// rate does not hold yet (pre-compensated torque impulse, see
+    /// `step_dynamic`) \[kg m^2/s\].
+    carry: f64,
 }
 
 #[derive(Debug)]
@@ -432,6 +442,8 @@ pub struct FlexBeamSet {
     free: Vec<u32>,
     hosts: HashMap<RigidBodyHandle, Host>,
     len: usize,
+    /// rapier's solver substeps per step (`num_solver_iterations`); 0 = rapier's default, 4.
+    substeps: usize,
 }
 
 /// Rigid mass properties of an undeformed beam in its base frame.
@@ -511,7 +523,7 @@ impl FlexBeamSet {
             if dynamic && !(mass > 0.0 && mass.is_finite()) {
                 return Err(HookError::ZeroMassHost { body, mass });
             }
-            self.hosts.insert(body, Host { user_additional, beams: Vec::new() });
+            self.hosts.insert(body, Host { user_additional, beams: Vec::new(), carry: 0.0 });
         } else if dynamic {
             if let Some(&other) = self.hosts[&body].beams.first() {
                 let a = self.get(other).map(|b| b.frame.rotation * Vector3::z()).unwrap_or_else(Vector3::z);
@@ -709,12 +721,24 @@ impl FlexBeamSet {
         Some(kin + host.beams.iter().filter_map(|&h| self.get(h)).map(|b| b.elastic_energy).sum::<f64>())
     }
 
+    /// Tells the set how many solver substeps rapier runs per step
+    /// (`IntegrationParameters::num_solver_iterations`; 0, the initial
+    /// value, means rapier's default, 4): the coupled step pre-compensates
+    /// the hub rate for the share of a user torque that rapier's substeps
+    /// apply before the hub moves (module docs, "Limits").
+    /// [`FlexBeamSet::step_world`] reads it from the world; call this when
+    /// stepping with [`FlexBeamSet::step`] and non-default iterations.
+    pub fn set_solver_substeps(&mut self, substeps: usize) {
+        self.substeps = substeps;
+    }
+
     /// Convenience: [`FlexBeamSet::step`] with the world's `dt` and
-    /// gravity, then `world.step()`.
+    /// gravity (and solver substeps), then `world.step()`.
     ///
     /// # Errors
     /// As [`FlexBeamSet::step`] (rapier is not stepped on error).
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), HookError> {
+        self.substeps = world.integration_parameters.num_solver_iterations;
         self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies)?;
         world.step();
         Ok(())
@@ -749,11 +773,12 @@ impl FlexBeamSet {
             });
         }
         // Disjoint borrows: the host table is read while the beams are stepped.
+        let substeps = if self.substeps == 0 { 4 } else { self.substeps };
         let Self { slots, hosts, .. } = self;
-        for (&body, host) in hosts.iter() {
+        for (&body, host) in hosts.iter_mut() {
             let rb = bodies.get_mut(body).ok_or(HookError::MissingBody { body })?;
             if rb.is_dynamic() {
-                step_dynamic(slots, body, &host.beams, rb, h, g)?;
+                step_dynamic(slots, body, host, substeps, rb, h, g)?;
             } else {
                 for &handle in &host.beams {
                     let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
@@ -797,7 +822,8 @@ struct StepWork {
 fn step_dynamic(
     slots: &mut [Slot],
     body: RigidBodyHandle,
-    handles: &[FlexBeamHandle],
+    host: &mut Host,
+    substeps: usize,
     rb: &mut RigidBody,
     h: f64,
     g: Vector3<f64>,
@@ -812,6 +838,7 @@ fn step_dynamic(
             reason: "position, velocity and mass must be finite",
         });
     }
+    let handles = &host.beams[..];
     let Some(&first) = handles.first() else { return Ok(()) };
     let base0 = pose * slot(slots, first).ok_or(HookError::MissingBeam(first))?.frame;
     let a = base0.rotation * Vector3::z();
@@ -824,7 +851,9 @@ fn step_dynamic(
     // the folded body): taken into this step's balance and pre-compensated
     // in the rate written back (module docs, "Limits").
     let force = vec_in(rb.user_force()) + g * (mass * f64::from(rb.gravity_scale()));
-    let torque = a.dot(&(vec_in(rb.user_torque()) + (c - o).cross(&force)));
+    // (pure torque, torque of the forces at the centre of mass)
+    let (torque_user, torque_force) = (a.dot(&vec_in(rb.user_torque())), a.dot(&(c - o).cross(&force)));
+    let torque = torque_user + torque_force;
     // Per-beam setup: sign, loads, previous momentum, rate-independent parts of (H4).
     let mut previous = 0.0;
     for &handle in handles {
@@ -855,7 +884,7 @@ fn step_dynamic(
     let mut previous_slope: Option<(f64, f64)> = None;
     let mut converged = false;
     for _ in 0..NEWTON_ITERATIONS {
-        let (mut f, mut df) = (j * (w - omega_cur) - previous - h * torque, j);
+        let (mut f, mut df) = (j * (w - omega_cur) - previous - host.carry - h * torque, j);
         let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
         for &handle in handles {
             let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
@@ -899,7 +928,17 @@ fn step_dynamic(
     // will add for `torque`, so that the hub moves with the coupled rate.
     let dw = w - omega_cur;
     let new_omega = omega + a * dw;
-    let dw_body = dw - h * torque / j;
+    // rapier adds a pure torque's rate change over its `N` substeps, so
+    // the hub advances by `h (rate + (N + 1) / (2 N) dOmega)`:
+    // pre-compensate by that share, so that it moves with the coupled
+    // rate, and carry the rest of the impulse (which rapier's rate will
+    // then hold in excess) into the next step's balance. Forces at the
+    // centre of mass (gravity) reach a jointed hub's rotation through the
+    // joint solve; measured, the full pre-compensation keeps rapier's own
+    // energy behaviour there, the substep share does not (tests/hook_servo.rs).
+    let share = (substeps as f64 + 1.0) / (2.0 * substeps as f64);
+    let dw_body = dw - (share * torque_user + torque_force) * h / j;
+    host.carry = (share - 1.0) * h * torque_user;
     rb.set_angvel(vec_out(&(omega + a * dw_body)), true);
     rb.set_linvel(vec_out(&(v_c + a.cross(&(c - o)) * dw_body)), true);
     // Advance the beams and exchange the normal momenta.

@@ -1,22 +1,22 @@
 //! Hubs driven by torques that depend on the hub's own angle or rate
-//! (servos, springs, gravity on an unbalanced arm). The torques the hook
-//! can read before rapier's step (user torque and force, gravity on the
-//! folded body) are taken into the coupled step's momentum balance and
-//! pre-compensated in the rate written back; rapier's joint motors cannot
-//! be read and act on the beam one step late. Either way rapier applies
-//! the velocity change over its 4 substeps, so the hub advances by
-//! `h (Omega_bar - 3/8 h tau / J)` while the beam assumed `h Omega_bar`: a
-//! non-conservative first-order lag for an angle-dependent torque (module
-//! docs of `flexhub_rapier::hook`, "Limits"). These tests pin down the
+//! (servos, springs, gravity on an unbalanced arm). A torque rapier
+//! applies after the hook's coupled step reaches the beam one step late,
+//! a lag that is not conservative for an angle-dependent torque; the
+//! torques the hook can read before rapier's step (user torque and force,
+//! gravity) are therefore taken into the coupled step and pre-compensated
+//! in the rate written back, with the share rapier's 4 solver substeps
+//! apply before the hub moves (module docs of `flexhub_rapier::hook`,
+//! "Limits"). Joint motors cannot be read. These tests pin down the
 //! measured stable ranges ("stable": energy gain below 10 % over 10 s;
 //! `cargo test --release -p flexhub-rapier --test hook_servo -- --ignored --nocapture`
 //! prints the scans):
 //!
-//! * a user spring-damper `tau = k (theta_0 - theta) - d Omega` on a
-//!   balanced rotor (hub 5.2 kg m^2, blades 20.8 kg m^2) at `dt = 1/60`
-//!   is stable for `k` up to 1e4 N m/rad with `d` between about 30 and
-//!   300 N m s/rad (k = 2e3, d = 1e2 tested here); undamped it gains
-//!   energy for any `k` (over 10 % in 10 s already at k = 50);
+//! * an undamped user spring servo `tau = k (theta_0 - theta)` on a
+//!   balanced rotor (hub 5.2 kg m^2, blades 20.8 kg m^2) at `dt = 1/60` is
+//!   stable up to k = 3.5e3 N m/rad (1.3e4 at 120 Hz, 4.0e4 at 240 Hz:
+//!   an explicit `omega h` limit); tested at half of it, and with
+//!   damping (k = 2e3, d = 1e2; damping 10-300 N m s/rad is stable up to
+//!   k = 1e4);
 //! * the moderate rapier position servo of `examples/hook_arm.rs`
 //!   (k = 2e3 N m/rad, d = 4e2 N m s/rad) tracks its target and its
 //!   response does not grow (rapier motors: stable only with d = 1e2-4e2
@@ -164,6 +164,13 @@ fn arm(motor: Option<(f32, f32)>, dt: f32) -> Option<ArmRun> {
         }
     }
     Some(run)
+}
+
+#[test]
+fn undamped_user_spring_servo_at_half_the_measured_limit_is_stable() {
+    let gain = spring_rotor(1.75e3, 0.0, DT).expect("diverged");
+    println!("user spring k = 1.75e3, dt = 1/60: max energy gain over 10 s {gain:.3e}");
+    assert!(gain <= STABLE_GAIN, "energy gain {gain}");
 }
 
 #[test]
