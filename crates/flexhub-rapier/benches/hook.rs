@@ -2,12 +2,17 @@
 //! a revolute joint to the ground, one collider) against the same scene
 //! with a 4-mode beam hooked to the hub (coupled spin step + rapier step),
 //! and the hook's step alone. The overhead ratio is
-//! `(hooked - bare) / bare`.
+//! `(hooked - bare) / bare`. Two groups: batches of 600 steps from a
+//! fresh scene (`hook_600_steps`), and single steps of one long-running
+//! scene (`hook_steady_state`; the free rotor conserves its energy, so the
+//! state stays bounded however many steps criterion runs). Instruction
+//! counts of the same scenes: `examples/hook_cost.rs` under callgrind.
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::hook::FlexBeamSet;
 use flexhub_rapier::rapier::prelude::*;
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 fn scene() -> (PhysicsWorld, RigidBodyHandle) {
     let mut world = PhysicsWorld::new();
@@ -37,6 +42,27 @@ fn hooked() -> (PhysicsWorld, FlexBeamSet) {
     (world, beams)
 }
 
+/// Steps per scene in the steady-state group (100 s of game time: long
+/// enough to amortise the scene's cold start, short enough that the
+/// unbalanced hub's slow drift of its rate stays small).
+const LONG: u64 = 6000;
+
+/// Times `iters` single steps, on fresh scenes of `LONG` steps each, one
+/// untimed second of warm-up per scene.
+fn steady<S>(iters: u64, mut setup: impl FnMut() -> S, mut step: impl FnMut(&mut S)) -> Duration {
+    let (mut total, mut done) = (Duration::ZERO, 0);
+    while done < iters {
+        let mut s = setup();
+        (0..60).for_each(|_| step(&mut s));
+        let n = (iters - done).min(LONG);
+        let start = Instant::now();
+        (0..n).for_each(|_| step(&mut s));
+        total += start.elapsed();
+        done += n;
+    }
+    total
+}
+
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("hook_600_steps");
     g.sample_size(20);
@@ -63,6 +89,23 @@ fn bench(c: &mut Criterion) {
             },
             BatchSize::LargeInput,
         )
+    });
+    g.finish();
+    let mut g = c.benchmark_group("hook_steady_state");
+    g.bench_function("rapier_step_1_body", |b| {
+        b.iter_custom(|iters| steady(iters, || scene().0, |world| black_box(world).step()))
+    });
+    g.bench_function("rapier_step_1_body_plus_4_mode_beam", |b| {
+        b.iter_custom(|iters| {
+            steady(iters, hooked, |(world, beams)| beams.step_world(black_box(world)).unwrap())
+        })
+    });
+    g.bench_function("hook_step_only_4_modes", |b| {
+        b.iter_custom(|iters| {
+            steady(iters, hooked, |(world, beams)| {
+                beams.step(1.0 / 60.0, Vector::ZERO, black_box(&mut world.bodies)).unwrap()
+            })
+        })
     });
     g.finish();
 }

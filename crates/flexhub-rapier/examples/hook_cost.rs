@@ -3,7 +3,9 @@
 //! on a shared machine are not): a dynamic hub on a revolute joint to the
 //! ground with one collider, stepped `steps` times at `dt = 1/60`, bare
 //! (`bare`), with a 4-mode beam hooked on (`hooked`: hook step + rapier
-//! step), or the hook step alone (`hook-only`).
+//! step), the hook step alone (`hook-only`), or rapier's step alone with
+//! the beam attached (`folded`: its rigid mass folded into the hub, the
+//! beam not stepped).
 //!
 //! ```text
 //! cargo build --release -p flexhub-rapier --example hook_cost
@@ -34,7 +36,7 @@ fn scene() -> (PhysicsWorld, RigidBodyHandle) {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: hook_cost bare|hooked|hook-only [steps]";
+    let usage = "usage: hook_cost bare|hooked|hook-only|folded [steps]";
     let mode = args.first().map(String::as_str).ok_or(usage)?;
     let steps: usize = match args.get(1) {
         Some(s) => s.parse().map_err(|_| usage)?,
@@ -48,7 +50,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     for _ in 0..steps {
         match mode {
-            "bare" => black_box(&mut world).step(),
+            "bare" | "folded" => black_box(&mut world).step(),
             "hooked" => beams.step_world(black_box(&mut world))?,
             "hook-only" => beams.step(1.0 / 60.0, Vector::ZERO, black_box(&mut world.bodies))?,
             _ => return Err(usage.into()),
