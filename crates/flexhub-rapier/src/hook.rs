@@ -198,6 +198,27 @@
 //!   given to `RevoluteJointBuilder::new`: set motors on `JointAxis::AngX`.
 //! * The clamp offset along the beam is the beam's `hub_radius`, not the
 //!   frame: keep the frame origin on the rotation axis.
+//! * **Denormals in rapier's f32 solver.** A hub whose centre of mass is
+//!   off the joint axis (one beam folded in) makes rapier's own step about
+//!   1.5x slower in wall time for ~10 % more instructions (denormal f32
+//!   operands in the joint solve: with the CPU's flush-to-zero /
+//!   denormals-are-zero flags set the difference vanishes; measured with
+//!   `examples/hook_cost.rs`, modes `bare` and `folded`).
+//!
+//! ## Cost
+//!
+//! A step allocates nothing (scratch is sized at attach time; the LU
+//! fallback of `hook/coupled.rs` excepted). Measured with callgrind on
+//! the scene of `benches/hook.rs` (`examples/hook_cost.rs`, one 4-mode
+//! beam on a 1-body hub): rapier's bare step 35.1k instructions; the
+//! hook's step 13.6k alone, 18k in the running coupled scene (two Newton
+//! trials: each factors two `n x n` step matrices and solves four
+//! systems), of which 4.8k is the beam's acceleration and reaction
+//! refresh ([`FlexBeam::set_state_from`]). The whole hooked step is
+//! 56.2k, 1.6x the bare one. The arithmetic alone (trials, update,
+//! refresh, about 2000 flops at `n = 4`) puts the hook's floor at several
+//! thousand instructions, i.e. well above 10 % of rapier's step for a
+//! 1-body scene; the ratio falls with the size of the rapier scene.
 
 mod coupled;
 mod drivers;
