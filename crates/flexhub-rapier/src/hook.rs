@@ -198,6 +198,15 @@
 //!   given to `RevoluteJointBuilder::new`: set motors on `JointAxis::AngX`.
 //! * The clamp offset along the beam is the beam's `hub_radius`, not the
 //!   frame: keep the frame origin on the rotation axis.
+//! * **Long runs of an unbalanced hub on a revolute joint** (the
+//!   benchmark's scene: one beam, no torque) are not stable: the rate
+//!   drifts (2.0 to 1.28 rad/s over 4e5 steps at 60 Hz, about 2 h of game
+//!   time) and then wanders through zero; the Newton step then fails
+//!   (`NoConvergence`, near 6e5 steps). The code before the allocation-free
+//!   rewrite wanders the same way (1.32 to 0.50 to 2.02 rad/s between 5e5
+//!   and 7e5 steps). A balanced rotor (`tests/hook_free_hub.rs`) does not.
+//!   Presumably the joint's reaction impulses, which the hook cannot read
+//!   (the class of the motors below); not investigated further.
 //! * **Denormals in rapier's f32 solver.** A hub whose centre of mass is
 //!   off the joint axis (one beam folded in) makes rapier's own step about
 //!   1.5x slower in wall time for ~10 % more instructions (denormal f32
