@@ -206,7 +206,7 @@
 //!   rewrite wanders the same way (1.32 to 0.50 to 2.02 rad/s between 5e5
 //!   and 7e5 steps). A balanced rotor (`tests/hook_free_hub.rs`) does not.
 //!   Presumably the joint's reaction impulses, which the hook cannot read
-//!   (the class of the motors below); not investigated further.
+//!   (the class of the joint motors above); not investigated further.
 //! * **Denormals in rapier's f32 solver.** A hub whose centre of mass is
 //!   off the joint axis (one beam folded in) makes rapier's own step about
 //!   1.5x slower in wall time for ~10 % more instructions (denormal f32
