@@ -94,12 +94,19 @@
 //! is the root of the scalar equation
 //!
 //! ```text
-//! J (Omega_bar - Omega_rapier) + sum_b s_b [g_b(s_b Omega_bar) - g_b,prev] = 0
+//! J (Omega_bar - Omega_rapier) + sum_b s_b [g_b(s_b Omega_bar) - g_b,prev - h tau_b(q_bar)] = 0
+//! tau = -f_x p0 . q_y - 1/2 f_y (q_y^T G_A q_y + q_z^T G_A q_z)                                   (H7)
 //! ```
 //!
-//! (`s_b = +-1` for beams whose `z` is anti-parallel to `a`), solved by
-//! Newton's method with the analytic derivative (`dq_bar/dOmega = S^{-1}(-c + h Omega A q_bar)`)
-//! to `16 eps` relative. `Omega_rapier` is what rapier holds after its last
+//! (`s_b = +-1` for beams whose `z` is anti-parallel to `a`). `tau` is
+//! `dL/dtheta`: with gravity (or an accelerating origin) `theta` is not
+//! cyclic, because the base-frame loads `f` turn with the hub
+//! (`df/dtheta = (f_y, -f_x, 0)`); it is the torque of `f` on the
+//! *deflected* mass, which rapier (holding the undeformed beam) does not
+//! apply. It is evaluated at the step's `q_bar` with `f` from the step's
+//! start. The equation is solved by Newton's method with the analytic
+//! derivative (`dq_bar/dOmega = S^{-1}(-c + h Omega A q_bar)`) to `16 eps`
+//! relative. `Omega_rapier` is what rapier holds after its last
 //! step, so `J Omega_rapier + sum g_prev` is the total momentum *including*
 //! whatever torques rapier applied (motors, joints, contacts, user torques):
 //! those change `P` by exactly their impulse, nothing else does. The
@@ -159,17 +166,68 @@
 //!   about its centre of mass, not about the frame origin the coupling
 //!   assumes, and blows up. Put such hubs on a revolute joint (or balance
 //!   them, e.g. a two-blade rotor).
-//! * **Joint motors act after the coupled step**: the motor's torque is
-//!   part of what rapier applies and the momentum balance accounts for it
-//!   exactly, but its stiffness is not in the implicit solve. A stiff
-//!   position servo (motor frequency `omega_m h` near 1) on a hub whose
-//!   inertia is comparable to the beam's is then an explicit, unstable
-//!   coupling (seen at `k = 4e4 N m/rad`, hub 7 kg m^2, beam 10 kg m^2,
-//!   `dt = 1/60`; `k = 2e3` is fine). A torque-limited or moderate motor works.
+//! * **Hub torques.** A torque about the axis that the hook can read
+//!   before rapier's step (user torque, and the torque about the frame
+//!   origin of user forces and gravity at the centre of mass) is put into
+//!   the coupled step's momentum balance and subtracted again from the
+//!   rate written back, so that the hub moves with the coupled rate when
+//!   rapier re-applies it. rapier spreads a pure torque's rate change over
+//!   its `N` solver substeps, so the hub advances by
+//!   `h (rate + (N + 1)/(2N) dOmega)`: the pre-compensation uses that
+//!   share and carries the rest into the next step's balance
+//!   ([`FlexBeamSet::set_solver_substeps`]); for forces at the centre of
+//!   mass of a jointed hub the full change is subtracted (measured: this
+//!   keeps rapier's own energy behaviour of a swinging arm). Momentum
+//!   stays exact: each step's balance starts from what rapier holds.
+//!   Measured at `dt = 1/60` (`tests/hook_servo.rs`; rotor hub 5.2 kg m^2,
+//!   blades 20.8 kg m^2): an undamped user spring servo is stable up to
+//!   `k = 3.5e3 N m/rad` (1.3e4 at 120 Hz, 4.0e4 at 240 Hz, i.e. an
+//!   explicit `omega h` limit), with damping 10-300 N m s/rad up to `1e4`.
+//! * **Joint motors act after the coupled step.** The hook cannot read a
+//!   motor's torque (nor contact impulses): it reaches the beam one step
+//!   late, through the next balance (momentum still exact). That lag is
+//!   not conservative for a position servo: measured on the arm of
+//!   `examples/hook_arm.rs` (link 7 kg m^2, beam 10 kg m^2, `dt = 1/60`)
+//!   a rapier position motor is stable only with damping 1e2-4e2 N m s/rad
+//!   up to `k = 2e3 N m/rad` and with 1e2 up to `k = 1e4`, and not at
+//!   `k = 4e4` nor undamped. A stiff servo should be written as a user
+//!   torque (`RigidBody::add_torque` before the hook's step, as in
+//!   `tests/hook_servo.rs`); folding rapier's motor law into the implicit
+//!   solve is not done.
 //! * A revolute joint's axis is rapier's local `AngX` whatever the axis
 //!   given to `RevoluteJointBuilder::new`: set motors on `JointAxis::AngX`.
 //! * The clamp offset along the beam is the beam's `hub_radius`, not the
 //!   frame: keep the frame origin on the rotation axis.
+//! * **Long runs of an unbalanced hub on a revolute joint** (the
+//!   benchmark's scene: one beam, no torque) are not stable: the rate
+//!   drifts (2.0 to 1.28 rad/s over 4e5 steps at 60 Hz, about 2 h of game
+//!   time) and then wanders through zero; the Newton step then fails
+//!   (`NoConvergence`, near 6e5 steps). The code before the allocation-free
+//!   rewrite wanders the same way (1.32 to 0.50 to 2.02 rad/s between 5e5
+//!   and 7e5 steps). A balanced rotor (`tests/hook_free_hub.rs`) does not.
+//!   Presumably the joint's reaction impulses, which the hook cannot read
+//!   (the class of the joint motors above); not investigated further.
+//! * **Denormals in rapier's f32 solver.** A hub whose centre of mass is
+//!   off the joint axis (one beam folded in) makes rapier's own step about
+//!   1.5x slower in wall time for ~10 % more instructions (denormal f32
+//!   operands in the joint solve: with the CPU's flush-to-zero /
+//!   denormals-are-zero flags set the difference vanishes; measured with
+//!   `examples/hook_cost.rs`, modes `bare` and `folded`).
+//!
+//! ## Cost
+//!
+//! A step allocates nothing (scratch is sized at attach time; the LU
+//! fallback of `hook/coupled.rs` excepted). Measured with callgrind on
+//! the scene of `benches/hook.rs` (`examples/hook_cost.rs`, one 4-mode
+//! beam on a 1-body hub): rapier's bare step 35.1k instructions; the
+//! hook's step 13.6k alone, 18k in the running coupled scene (two Newton
+//! trials: each factors two `n x n` step matrices and solves four
+//! systems), of which 4.8k is the beam's acceleration and reaction
+//! refresh ([`FlexBeam::set_state_from`]). The whole hooked step is
+//! 56.2k, 1.6x the bare one. The arithmetic alone (trials, update,
+//! refresh, about 2000 flops at `n = 4`) puts the hook's floor at several
+//! thousand instructions, i.e. well above 10 % of rapier's step for a
+//! 1-body scene; the ratio falls with the size of the rapier scene.
 
 mod coupled;
 mod drivers;
@@ -310,6 +368,8 @@ pub struct HookedBeam {
     normal_momentum: Vector3<f64>,
     /// Step-average angular velocity (world) and frame-origin velocity (world) of the last step.
     last_rates: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Per-step quantities of the coupled step of a dynamic host.
+    work: StepWork,
 }
 
 impl std::fmt::Debug for HookedBeam {
@@ -394,6 +454,10 @@ struct Host {
     /// The user's own additional mass properties, restored on removal.
     user_additional: MassProperties,
     beams: Vec<FlexBeamHandle>,
+    /// Axial momentum taken into the last coupled step that rapier's
+    /// rate does not hold yet (pre-compensated torque impulse, see
+    /// `step_dynamic`) \[kg m^2/s\].
+    carry: f64,
 }
 
 #[derive(Debug)]
@@ -409,6 +473,8 @@ pub struct FlexBeamSet {
     free: Vec<u32>,
     hosts: HashMap<RigidBodyHandle, Host>,
     len: usize,
+    /// rapier's solver substeps per step (`num_solver_iterations`); 0 = rapier's default, 4.
+    substeps: usize,
 }
 
 /// Rigid mass properties of an undeformed beam in its base frame.
@@ -472,6 +538,14 @@ impl FlexBeamSet {
         let frame64 = checked_frame(&frame)?;
         let rb = bodies.get_mut(body).ok_or(HookError::MissingBody { body })?;
         let dynamic = rb.is_dynamic();
+        let omega_w = vec_in(rb.angvel());
+        if let Some(bad) = omega_w.iter().find(|x| !x.is_finite()).filter(|_| dynamic) {
+            return Err(HookError::InvalidParameter {
+                name: "host angular velocity",
+                value: *bad,
+                reason: "a dynamic host's angular velocity must be finite",
+            });
+        }
         let first = !self.hosts.contains_key(&body);
         if first {
             rb.recompute_mass_properties_from_colliders(colliders);
@@ -480,7 +554,7 @@ impl FlexBeamSet {
             if dynamic && !(mass > 0.0 && mass.is_finite()) {
                 return Err(HookError::ZeroMassHost { body, mass });
             }
-            self.hosts.insert(body, Host { user_additional, beams: Vec::new() });
+            self.hosts.insert(body, Host { user_additional, beams: Vec::new(), carry: 0.0 });
         } else if dynamic {
             if let Some(&other) = self.hosts[&body].beams.first() {
                 let a = self.get(other).map(|b| b.frame.rotation * Vector3::z()).unwrap_or_else(Vector3::z);
@@ -492,9 +566,10 @@ impl FlexBeamSet {
         }
         let coupling = SpinCoupling::new(&beam)?;
         let shapes = render::ShapeTable::new(&beam);
-        // Initial conjugate momentum from the beam's state and the host's spin.
-        let omega_w = vec_in(rb.angvel());
-        let w_b = omega_w.dot(&(rb_rotation(rb) * frame64.rotation * Vector3::z()));
+        // Initial conjugate momentum from the beam's state and the host's
+        // spin (dynamic hosts; unused for prescribed ones).
+        let w_b =
+            if dynamic { omega_w.dot(&(rb_rotation(rb) * frame64.rotation * Vector3::z())) } else { 0.0 };
         let st = beam.state();
         let p = coupling.momentum_of(w_b, &st.v);
         let spin_momentum = coupling.spin_momentum_of(w_b, &st.q, &st.v);
@@ -513,6 +588,7 @@ impl FlexBeamSet {
             linear_momentum: Vector3::zeros(),
             normal_momentum: Vector3::zeros(),
             last_rates: None,
+            work: StepWork::default(),
         };
         let handle = match self.free.pop() {
             Some(index) => {
@@ -579,17 +655,11 @@ impl FlexBeamSet {
     /// The beam of `handle`.
     #[must_use]
     pub fn get(&self, handle: FlexBeamHandle) -> Option<&HookedBeam> {
-        match self.slots.get(handle.index as usize)? {
-            Slot::Occupied { generation, beam } if *generation == handle.generation => Some(beam),
-            _ => None,
-        }
+        slot(&self.slots, handle)
     }
 
     fn get_mut(&mut self, handle: FlexBeamHandle) -> Option<&mut HookedBeam> {
-        match self.slots.get_mut(handle.index as usize)? {
-            Slot::Occupied { generation, beam } if *generation == handle.generation => Some(beam),
-            _ => None,
-        }
+        slot_mut(&mut self.slots, handle)
     }
 
     /// Iterates over `(handle, beam)`.
@@ -682,12 +752,24 @@ impl FlexBeamSet {
         Some(kin + host.beams.iter().filter_map(|&h| self.get(h)).map(|b| b.elastic_energy).sum::<f64>())
     }
 
+    /// Tells the set how many solver substeps rapier runs per step
+    /// (`IntegrationParameters::num_solver_iterations`; 0, the initial
+    /// value, means rapier's default, 4): the coupled step pre-compensates
+    /// the hub rate for the share of a user torque that rapier's substeps
+    /// apply before the hub moves (module docs, "Limits").
+    /// [`FlexBeamSet::step_world`] reads it from the world; call this when
+    /// stepping with [`FlexBeamSet::step`] and non-default iterations.
+    pub fn set_solver_substeps(&mut self, substeps: usize) {
+        self.substeps = substeps;
+    }
+
     /// Convenience: [`FlexBeamSet::step`] with the world's `dt` and
-    /// gravity, then `world.step()`.
+    /// gravity (and solver substeps), then `world.step()`.
     ///
     /// # Errors
     /// As [`FlexBeamSet::step`] (rapier is not stepped on error).
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), HookError> {
+        self.substeps = world.integration_parameters.num_solver_iterations;
         self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies)?;
         world.step();
         Ok(())
@@ -705,11 +787,12 @@ impl FlexBeamSet {
     /// [`HookError::NoConvergence`], beam errors.
     pub fn step(&mut self, dt: f64, gravity: Vector, bodies: &mut RigidBodySet) -> Result<(), HookError> {
         let h = dt;
-        if !(h.is_finite() && h > 0.0) {
+        // dt^2 and 1/dt^2 must be normal numbers (the step matrices scale with both).
+        if !(h.is_finite() && h > 0.0 && (h * h).is_normal() && (1.0 / (h * h)).is_normal()) {
             return Err(HookError::InvalidParameter {
                 name: "dt",
                 value: h,
-                reason: "must be finite and positive",
+                reason: "must be finite and positive, with dt^2 neither under- nor overflowing",
             });
         }
         let g = vec_in(gravity);
@@ -720,152 +803,204 @@ impl FlexBeamSet {
                 reason: "must be finite",
             });
         }
-        let bodies_with_beams: Vec<RigidBodyHandle> = self.hosts.keys().copied().collect();
-        for body in bodies_with_beams {
-            let handles = self.hosts[&body].beams.clone();
+        // Disjoint borrows: the host table is read while the beams are stepped.
+        let substeps = if self.substeps == 0 { 4 } else { self.substeps };
+        let Self { slots, hosts, .. } = self;
+        for (&body, host) in hosts.iter_mut() {
             let rb = bodies.get_mut(body).ok_or(HookError::MissingBody { body })?;
             if rb.is_dynamic() {
-                self.step_dynamic(body, &handles, rb, h, g)?;
+                step_dynamic(slots, body, host, substeps, rb, h, g)?;
             } else {
-                for handle in handles {
-                    let b = self.get_mut(handle).ok_or(HookError::MissingBeam(handle))?;
+                for &handle in &host.beams {
+                    let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
                     b.step_prescribed(rb, h, g)?;
                 }
             }
         }
         Ok(())
     }
+}
 
-    /// The coupled spin step of one dynamic host (module docs, H1-H6).
-    fn step_dynamic(
-        &mut self,
-        body: RigidBodyHandle,
-        handles: &[FlexBeamHandle],
-        rb: &mut RigidBody,
-        h: f64,
-        g: Vector3<f64>,
-    ) -> Result<(), HookError> {
-        let pose = iso(rb.position());
-        let (c, v_c, omega) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
-        let mass = f64::from(rb.mass());
-        if !(c.iter().chain(v_c.iter()).chain(omega.iter()).all(|x| x.is_finite()) && mass.is_finite()) {
-            return Err(HookError::InvalidParameter {
-                name: "host state",
-                value: f64::NAN,
-                reason: "position, velocity and mass must be finite",
-            });
-        }
-        let first = self.get(handles[0]).ok_or(HookError::MissingBeam(handles[0]))?;
-        let base0 = pose * first.frame;
-        let a = base0.rotation * Vector3::z();
-        let o = base0.translation.vector;
-        let ic = world_inertia(rb);
-        let j = a.dot(&(ic * a)) + mass * a.cross(&(c - o)).norm_squared();
-        let omega_cur = omega.dot(&a);
-        // Per-beam setup: sign, loads, previous momentum.
-        struct Work {
-            handle: FlexBeamHandle,
-            sign: f64,
-            loads: Loads,
-            base: Isometry3<f64>,
-            origin_velocity: Vector3<f64>,
-        }
-        let mut work = Vec::with_capacity(handles.len());
-        let mut previous = 0.0;
-        for &handle in handles {
-            let b = self.get(handle).ok_or(HookError::MissingBeam(handle))?;
-            let base = pose * b.frame;
-            let cos = (base.rotation * Vector3::z()).dot(&a);
-            if cos.abs() < 1.0 - AXIS_TOLERANCE {
-                return Err(HookError::NonParallelAxes { body, cos: cos.abs() });
-            }
-            let origin = base.translation.vector;
-            let origin_velocity = v_c + omega.cross(&(origin - c));
-            let a_o = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| (origin_velocity - vo) / h);
-            let f = base.rotation.inverse() * (g - a_o);
-            previous += cos.signum() * b.spin_momentum;
-            work.push(Work {
-                handle,
-                sign: cos.signum(),
-                loads: Loads { axial: f.x, y: f.y, z: f.z },
-                base,
-                origin_velocity,
-            });
-        }
-        // Newton on Omega_bar, to round-off: the residual is a sum of terms
-        // of size |P|, so it is resolved to ~eps |P| / (dF/dOmega).
-        let mut w = omega_cur;
-        let mut trials = Vec::with_capacity(work.len());
-        let mut correction = f64::INFINITY;
-        let mut converged = false;
-        for _ in 0..NEWTON_ITERATIONS {
-            trials.clear();
-            let (mut f, mut df) = (j * (w - omega_cur) - previous, j);
-            let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
-            for wk in &work {
-                let b = self.get(wk.handle).ok_or(HookError::MissingBeam(wk.handle))?;
-                let st = b.beam.state();
-                let t = b.coupling.trial(h, wk.sign * w, &wk.loads, &st.q, &b.p)?;
-                f += wk.sign * t.momentum;
-                df += t.d_momentum;
-                size += t.momentum.abs();
-                trials.push(t);
-            }
-            if converged {
-                break;
-            }
-            let last = correction;
-            correction = -f / df;
-            w += correction;
-            if !w.is_finite() {
-                break;
-            }
-            let tol = NEWTON_TOLERANCE * (w.abs() + size / df.abs());
-            // Converged, or stagnating at round-off.
-            converged = correction.abs() <= tol
-                || (correction.abs() <= 64.0 * tol && correction.abs() >= 0.5 * last.abs());
-        }
-        if !converged || !w.is_finite() {
-            return Err(HookError::NoConvergence { body, correction });
-        }
-        // Write the coupled rate back to rapier.
-        let dw = w - omega_cur;
-        let new_omega = omega + a * dw;
-        rb.set_angvel(vec_out(&new_omega), true);
-        rb.set_linvel(vec_out(&(v_c + a.cross(&(c - o)) * dw)), true);
-        // Advance the beams and exchange the normal momenta.
-        let (mut impulse, mut angular_impulse) = (Vector3::zeros(), Vector3::zeros());
-        for (wk, t) in work.iter().zip(&trials) {
-            let b = self.get_mut(wk.handle).ok_or(HookError::MissingBeam(wk.handle))?;
-            let st = b.beam.state();
-            let adv = b.coupling.advance(h, t, &wk.loads, &st.q, &b.p);
-            let time = st.time + h;
-            let omega_b = wk.base.rotation.inverse() * new_omega;
-            let motion = BaseMotion {
-                angular_velocity: omega_b,
-                gravity: wk.base.rotation.inverse() * g,
-                ..BaseMotion::default()
-            };
-            b.beam.set_state(time, adv.q, adv.v, &motion)?;
-            b.p = adv.p;
-            b.spin_momentum = t.momentum;
-            b.elastic_energy = adv.energy;
-            let (lin, ang) = b.elastic_momenta(&wk.base, &omega_b);
-            let ang_normal = ang - a * ang.dot(&a);
-            impulse -= lin - b.linear_momentum;
-            angular_impulse -= ang_normal - b.normal_momentum;
-            b.linear_momentum = lin;
-            b.normal_momentum = ang_normal;
-            b.last_rates = Some((new_omega, wk.origin_velocity));
-        }
-        if impulse.norm_squared() > 0.0 {
-            rb.apply_impulse_at_point(vec_out(&impulse), vec_out(&o), true);
-        }
-        if angular_impulse.norm_squared() > 0.0 {
-            rb.apply_torque_impulse(vec_out(&angular_impulse), true);
-        }
-        Ok(())
+/// The beam of `handle` in `slots`.
+fn slot(slots: &[Slot], handle: FlexBeamHandle) -> Option<&HookedBeam> {
+    match slots.get(handle.index as usize)? {
+        Slot::Occupied { generation, beam } if *generation == handle.generation => Some(beam),
+        _ => None,
     }
+}
+
+fn slot_mut(slots: &mut [Slot], handle: FlexBeamHandle) -> Option<&mut HookedBeam> {
+    match slots.get_mut(handle.index as usize)? {
+        Slot::Occupied { generation, beam } if *generation == handle.generation => Some(beam),
+        _ => None,
+    }
+}
+
+/// Per-beam quantities of one coupled step (kept in the beam: no per-step allocation).
+#[derive(Debug, Clone, Copy, Default)]
+struct StepWork {
+    /// `+1` if the beam's `z` is along the host's coupled axis, `-1` if anti-parallel.
+    sign: f64,
+    /// Base-frame specific loads of the step.
+    loads: Loads,
+    /// World pose of the base frame at the step's start.
+    base: Isometry3<f64>,
+    /// World velocity of the frame origin at the step's start \[m/s\].
+    origin_velocity: Vector3<f64>,
+}
+
+/// The coupled spin step of one dynamic host (module docs, H1-H6).
+fn step_dynamic(
+    slots: &mut [Slot],
+    body: RigidBodyHandle,
+    host: &mut Host,
+    substeps: usize,
+    rb: &mut RigidBody,
+    h: f64,
+    g: Vector3<f64>,
+) -> Result<(), HookError> {
+    let pose = iso(rb.position());
+    let (c, v_c, omega) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
+    let mass = f64::from(rb.mass());
+    if !(c.iter().chain(v_c.iter()).chain(omega.iter()).all(|x| x.is_finite()) && mass.is_finite()) {
+        return Err(HookError::InvalidParameter {
+            name: "host state",
+            value: f64::NAN,
+            reason: "position, velocity and mass must be finite",
+        });
+    }
+    let handles = &host.beams[..];
+    let Some(&first) = handles.first() else { return Ok(()) };
+    let base0 = pose * slot(slots, first).ok_or(HookError::MissingBeam(first))?.frame;
+    let a = base0.rotation * Vector3::z();
+    let o = base0.translation.vector;
+    let ic = world_inertia(rb);
+    let j = a.dot(&(ic * a)) + mass * a.cross(&(c - o)).norm_squared();
+    let omega_cur = omega.dot(&a);
+    // The torque about the axis that rapier is about to apply in its own
+    // step and that the hook can read (user torque and force, gravity on
+    // the folded body): taken into this step's balance and pre-compensated
+    // in the rate written back (module docs, "Limits").
+    let force = vec_in(rb.user_force()) + g * (mass * f64::from(rb.gravity_scale()));
+    // (pure torque, torque of the forces at the centre of mass)
+    let (torque_user, torque_force) = (a.dot(&vec_in(rb.user_torque())), a.dot(&(c - o).cross(&force)));
+    let torque = torque_user + torque_force;
+    // Per-beam setup: sign, loads, previous momentum, rate-independent parts of (H4).
+    let mut previous = 0.0;
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
+        let base = pose * b.frame;
+        let cos = (base.rotation * Vector3::z()).dot(&a);
+        if cos.abs() < 1.0 - AXIS_TOLERANCE {
+            return Err(HookError::NonParallelAxes { body, cos: cos.abs() });
+        }
+        let origin = base.translation.vector;
+        let origin_velocity = v_c + omega.cross(&(origin - c));
+        let a_o = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| (origin_velocity - vo) / h);
+        let f = base.rotation.inverse() * (g - a_o);
+        previous += cos.signum() * b.spin_momentum;
+        let loads = Loads { axial: f.x, y: f.y, z: f.z };
+        b.work = StepWork { sign: cos.signum(), loads, base, origin_velocity };
+        b.coupling.prepare(h, &loads, &b.beam.state().q, &b.p);
+    }
+    // Newton on Omega_bar, to round-off: the residual is a sum of terms
+    // of size |P|, so it is resolved to ~eps |P| / (dF/dOmega). The last
+    // correction is applied to the trials to first order
+    // (`SpinCoupling::shift`, error O(correction^2)) instead of solving
+    // again, once it is round-off sized, or once Newton's own error
+    // estimate `|F''| correction^2 / (2 |F'|)` for the step after it (`F''`
+    // by the secant of the last two derivatives) is below the tolerance.
+    let mut w = omega_cur;
+    let mut correction = f64::INFINITY;
+    let mut previous_slope: Option<(f64, f64)> = None;
+    let mut converged = false;
+    for _ in 0..NEWTON_ITERATIONS {
+        let (mut f, mut df) = (j * (w - omega_cur) - previous - host.carry - h * torque, j);
+        let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
+        for &handle in handles {
+            let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
+            let sign = b.work.sign;
+            let t = b.coupling.trial(h, sign * w, &b.beam.state().q)?;
+            f += sign * (t.momentum - h * t.torque);
+            df += t.d_momentum - h * t.d_torque;
+            size += t.momentum.abs() + (h * t.torque).abs();
+        }
+        let last = correction;
+        correction = -f / df;
+        let next = w + correction;
+        if !next.is_finite() {
+            break;
+        }
+        let tol = NEWTON_TOLERANCE * (next.abs() + size / df.abs());
+        let predicted = previous_slope.map_or(f64::INFINITY, |(w0, df0)| {
+            let curvature = (df - df0) / (w - w0);
+            0.5 * (curvature / df).abs() * correction * correction
+        });
+        previous_slope = Some((w, df));
+        // Converged, or stagnating at round-off.
+        converged = correction.abs() <= tol
+            || predicted <= tol
+            || (correction.abs() <= 64.0 * tol && correction.abs() >= 0.5 * last.abs());
+        if converged {
+            for &handle in handles {
+                let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
+                b.coupling.shift(b.work.sign * correction);
+            }
+        }
+        w = next;
+        if converged {
+            break;
+        }
+    }
+    if !converged || !w.is_finite() {
+        return Err(HookError::NoConvergence { body, correction });
+    }
+    // Write the coupled rate back to rapier, less the rate change its step
+    // will add for `torque`, so that the hub moves with the coupled rate.
+    let dw = w - omega_cur;
+    let new_omega = omega + a * dw;
+    // rapier adds a pure torque's rate change over its `N` substeps, so
+    // the hub advances by `h (rate + (N + 1) / (2 N) dOmega)`:
+    // pre-compensate by that share, so that it moves with the coupled
+    // rate, and carry the rest of the impulse (which rapier's rate will
+    // then hold in excess) into the next step's balance. Forces at the
+    // centre of mass (gravity) reach a jointed hub's rotation through the
+    // joint solve; measured, the full pre-compensation keeps rapier's own
+    // energy behaviour there, the substep share does not (tests/hook_servo.rs).
+    let share = (substeps as f64 + 1.0) / (2.0 * substeps as f64);
+    let dw_body = dw - (share * torque_user + torque_force) * h / j;
+    host.carry = (share - 1.0) * h * torque_user;
+    rb.set_angvel(vec_out(&(omega + a * dw_body)), true);
+    rb.set_linvel(vec_out(&(v_c + a.cross(&(c - o)) * dw_body)), true);
+    // Advance the beams and exchange the normal momenta.
+    let (mut impulse, mut angular_impulse) = (Vector3::zeros(), Vector3::zeros());
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(HookError::MissingBeam(handle))?;
+        let wk = b.work;
+        let time = b.beam.state().time + h;
+        let energy = b.coupling.advance(h, &wk.loads, &b.beam.state().q, &mut b.p);
+        let r_inv = wk.base.rotation.inverse();
+        let omega_b = r_inv * new_omega;
+        let motion = BaseMotion { angular_velocity: omega_b, gravity: r_inv * g, ..BaseMotion::default() };
+        let (q_next, v_next) = b.coupling.next_state();
+        b.beam.set_state_from(time, q_next, v_next, &motion)?;
+        b.spin_momentum = b.coupling.trial_momentum();
+        b.elastic_energy = energy;
+        let (lin, ang) = b.elastic_momenta(&wk.base, &omega_b);
+        let ang_normal = ang - a * ang.dot(&a);
+        impulse -= lin - b.linear_momentum;
+        angular_impulse -= ang_normal - b.normal_momentum;
+        b.linear_momentum = lin;
+        b.normal_momentum = ang_normal;
+        b.last_rates = Some((new_omega, wk.origin_velocity));
+    }
+    if impulse.norm_squared() > 0.0 {
+        rb.apply_impulse_at_point(vec_out(&impulse), vec_out(&o), true);
+    }
+    if angular_impulse.norm_squared() > 0.0 {
+        rb.apply_torque_impulse(vec_out(&angular_impulse), true);
+    }
+    Ok(())
 }
 
 impl std::ops::Index<FlexBeamHandle> for FlexBeamSet {
