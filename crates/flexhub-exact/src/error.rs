@@ -24,6 +24,16 @@ pub enum ExactError {
         /// The largest mode the solver validates.
         max: usize,
     },
+    /// A count (points, samples) of zero or past what is sensible.
+    #[error("invalid {name} {value}: {reason}")]
+    InvalidCount {
+        /// What is counted (`quadrature points`, ...).
+        name: &'static str,
+        /// The rejected count.
+        value: usize,
+        /// Why it was rejected.
+        reason: &'static str,
+    },
     /// The root search could not certify the requested roots
     /// (a bracket was lost or a mode shape has the wrong number of nodes).
     #[error("root search failed for mode {mode} at eta = {eta}: {reason}")]

@@ -89,10 +89,21 @@ impl Problem {
     /// # Errors
     /// [`ExactError::InvalidParameter`] naming the first bad parameter.
     pub fn new(plane: Plane, eta: f64, alpha: f64, mu: f64) -> Result<Self, ExactError> {
-        check("eta", eta, MAX_ETA)?;
-        check("alpha", alpha, MAX_ALPHA)?;
-        check("mu", mu, MAX_MU)?;
-        Ok(Self { plane, eta, alpha, mu })
+        let problem = Self { plane, eta, alpha, mu };
+        problem.validate()?;
+        Ok(problem)
+    }
+
+    /// The checks of [`Problem::new`] on an existing value (the fields are
+    /// public, so a problem may be built by hand; every solver entry point
+    /// calls this first).
+    ///
+    /// # Errors
+    /// [`ExactError::InvalidParameter`] naming the first bad parameter.
+    pub fn validate(&self) -> Result<(), ExactError> {
+        check("eta", self.eta, MAX_ETA)?;
+        check("alpha", self.alpha, MAX_ALPHA)?;
+        check("mu", self.mu, MAX_MU)
     }
 
     /// The same problem in the other bending plane.

@@ -1,5 +1,11 @@
 //! Gauss-Legendre quadrature on `[0, 1]`.
 
+use crate::ExactError;
+
+/// Largest point count [`GaussLegendre::try_new`] accepts (the Newton
+/// iteration is O(n^2) per rule).
+pub const MAX_POINTS: usize = 10_000;
+
 /// Gauss-Legendre rule with `n` points on `[0, 1]`.
 #[derive(Debug, Clone)]
 pub struct GaussLegendre {
@@ -10,10 +16,26 @@ pub struct GaussLegendre {
 }
 
 impl GaussLegendre {
+    /// [`GaussLegendre::new`] for a point count fed by a user.
+    ///
+    /// # Errors
+    /// [`ExactError::InvalidCount`] for `n == 0` or `n` above 10 000.
+    pub fn try_new(n: usize) -> Result<Self, ExactError> {
+        if n == 0 || n > MAX_POINTS {
+            return Err(ExactError::InvalidCount {
+                name: "quadrature points",
+                value: n,
+                reason: "must be between 1 and 10000",
+            });
+        }
+        Ok(Self::new(n))
+    }
+
     /// Nodes by Newton's method on `P_n` from Tricomi's initial guesses.
     ///
     /// # Panics
-    /// If `n == 0` (a bug in the caller).
+    /// If `n == 0` (a bug in the caller: the crates pass constants; use
+    /// [`GaussLegendre::try_new`] for a count fed by a user).
     #[must_use]
     pub fn new(n: usize) -> Self {
         assert!(n > 0, "a quadrature rule needs at least one point");

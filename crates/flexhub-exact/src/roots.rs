@@ -463,11 +463,13 @@ fn isolate(problem: &Problem, modes: usize) -> Option<Vec<Bracket>> {
 /// the node count of its mode shape (`k - 1` interior nodes).
 ///
 /// # Errors
-/// [`ExactError::InvalidMode`] for `modes` outside `1..=10`;
-/// [`ExactError::RootSearch`] if a root cannot be bracketed, polished or
+/// [`ExactError::InvalidParameter`] for a hand-made `problem` outside the
+/// range of [`Problem::new`]; [`ExactError::InvalidMode`] for `modes`
+/// outside `1..=10`; [`ExactError::RootSearch`] if a root cannot be bracketed, polished or
 /// certified; [`ExactError::AccuracyLost`] if even the stable method's
 /// error estimate exceeds 1e-10.
 pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactError> {
+    problem.validate()?;
     check_mode(modes)?;
     let (found, isolated) = match isolate(problem, modes) {
         Some(found) => (found, true),
