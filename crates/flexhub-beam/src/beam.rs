@@ -66,6 +66,21 @@ impl BeamParameters {
     pub fn time_scale(&self) -> f64 {
         (self.rho_a * self.length.powi(4) / self.ei).sqrt()
     }
+
+    /// Checks every parameter: `length`, `rho_a`, `ei`, `ei_out` finite
+    /// and positive, `tip_mass`, `hub_radius` finite and non-negative.
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidParameter`] naming the first bad parameter.
+    pub fn validate(&self) -> Result<(), BeamError> {
+        positive("length", self.length)?;
+        positive("rho_a", self.rho_a)?;
+        positive("ei", self.ei)?;
+        positive("ei_out", self.ei_out)?;
+        non_negative("tip_mass", self.tip_mass)?;
+        non_negative("hub_radius", self.hub_radius)?;
+        Ok(())
+    }
 }
 
 /// Builder of a [`FlexBeam`] (rapier style: defaults, chained setters,
@@ -79,6 +94,7 @@ pub struct FlexBeamBuilder {
     basis_omega: Option<f64>,
     model: Model,
     integrator: Integrator,
+    allow_divergence: bool,
 }
 
 impl FlexBeamBuilder {
@@ -93,6 +109,7 @@ impl FlexBeamBuilder {
             basis_omega: None,
             model: Model::Stiffened,
             integrator: Integrator::ImplicitMidpoint,
+            allow_divergence: false,
         }
     }
     /// Out-of-plane (`z`) bending stiffness \[N m^2\] (default: `ei`).
@@ -137,6 +154,13 @@ impl FlexBeamBuilder {
         self.integrator = integrator;
         self
     }
+    /// Lets a [`Model::Linear`] beam step under a base motion that makes it
+    /// diverge (default `false`: such a step is refused with
+    /// [`BeamError::LinearDivergence`]; see [`FlexBeam::set_allow_divergence`]).
+    pub fn allow_divergence(mut self, allow: bool) -> Self {
+        self.allow_divergence = allow;
+        self
+    }
 
     /// Validates the parameters, builds the basis and the matrices.
     ///
@@ -146,12 +170,7 @@ impl FlexBeamBuilder {
     /// for `modes = 0`; errors of the basis construction.
     pub fn build(self) -> Result<FlexBeam, BeamError> {
         let p = self.params;
-        positive("length", p.length)?;
-        positive("rho_a", p.rho_a)?;
-        positive("ei", p.ei)?;
-        positive("ei_out", p.ei_out)?;
-        non_negative("tip_mass", p.tip_mass)?;
-        non_negative("hub_radius", p.hub_radius)?;
+        p.validate()?;
         self.integrator.validate()?;
         let basis = match self.basis_omega {
             Some(w) => Basis::Rotating {
@@ -160,7 +179,9 @@ impl FlexBeamBuilder {
             None => self.basis,
         };
         let modal = ModalBasis::new(basis, self.modes, p.alpha(), p.mu())?;
-        FlexBeam::from_basis(p, &modal, self.model, self.integrator)
+        let mut beam = FlexBeam::from_basis(p, &modal, self.model, self.integrator)?;
+        beam.allow_divergence = self.allow_divergence;
+        Ok(beam)
     }
 }
 
@@ -201,6 +222,12 @@ pub struct FlexBeam {
     pub(crate) mass_inverse: DMatrix<f64>,
     pub(crate) work: Workspace,
     pub(crate) reaction: Reaction,
+    /// Whether a Linear beam may step under a diverging motion.
+    pub(crate) allow_divergence: bool,
+    /// Eigenvalues of `K_y x = lambda M x`, ascending, n \[1/s^2\].
+    pub(crate) bending_eigenvalues: Vec<f64>,
+    /// `ei_out / ei`: the out-of-plane eigenvalues are this times `bending_eigenvalues` \[-\].
+    pub(crate) ei_ratio: f64,
 }
 
 impl FlexBeam {
@@ -208,7 +235,10 @@ impl FlexBeam {
     /// need not match: any basis is admissible; it is only optimal for its own).
     ///
     /// # Errors
-    /// [`BeamError::Singular`] if the modal mass is not positive definite.
+    /// [`BeamError::InvalidParameter`] for a bad parameter
+    /// ([`BeamParameters::validate`]) or `rho_inf`; [`BeamError::Singular`]
+    /// if the matrices overflow `f64` (absurd magnitudes) or the modal mass
+    /// is not positive definite.
     pub fn from_basis(
         params: BeamParameters,
         modal: &ModalBasis,
@@ -216,8 +246,16 @@ impl FlexBeam {
         integrator: Integrator,
     ) -> Result<Self, BeamError> {
         let p = params;
+        p.validate()?;
+        integrator.validate()?;
         let matrices =
             BeamMatrices::new(&modal.integrals, p.length, p.rho_a, p.ei, p.ei_out, p.tip_mass, p.hub_radius);
+        if !matrices.is_finite() {
+            return Err(BeamError::Singular {
+                what: "beam matrices overflow f64 (parameters of absurd magnitude)",
+            });
+        }
+        let (bending_eigenvalues, _) = crate::linalg::sym_generalized(&matrices.stiffness_y, &matrices.mass)?;
         let n = matrices.modes();
         let mass_inverse = matrices
             .mass
@@ -241,7 +279,56 @@ impl FlexBeam {
             mass_inverse,
             work: Workspace::new(n),
             reaction: Reaction::default(),
+            allow_divergence: false,
+            bending_eigenvalues,
+            ei_ratio: p.ei_out / p.ei,
         })
+    }
+
+    /// Whether a [`Model::Linear`] beam may step under a diverging motion.
+    #[must_use]
+    pub fn allows_divergence(&self) -> bool {
+        self.allow_divergence
+    }
+    /// Lets (`true`) or forbids (`false`, the default) a [`Model::Linear`]
+    /// beam to step under a base motion that makes it diverge.
+    ///
+    /// Forbidden steps return [`BeamError::LinearDivergence`] and leave
+    /// the state untouched. The test, on the motion held over the step:
+    /// the symmetric rotating-frame stiffness `K_eff` has a negative
+    /// eigenvalue and either there is no gyroscopic term (`omega_x = 0`)
+    /// or the number of negative eigenvalues is odd (Kelvin-Tait-Chetaev:
+    /// gyroscopic forces cannot stabilise an odd degree of instability).
+    /// An even count with `omega_x != 0` may be gyroscopically stable and
+    /// is let through.
+    pub fn set_allow_divergence(&mut self, allow: bool) {
+        self.allow_divergence = allow;
+    }
+
+    /// The most negative eigenvalue of the symmetric rotating-frame
+    /// stiffness \[1/s^2\] when a Linear step under `c` must be refused
+    /// (see [`FlexBeam::set_allow_divergence`]), else `None`.
+    ///
+    /// `K_y = (EI / EI_out) K_z` share their `M`-orthonormal eigenvectors,
+    /// so the symmetric part of `K_eff` splits into one 2x2 block per mode:
+    /// `[lambda_i - c_yy, b; b, r lambda_i - c_zz]`, `b = omega_y omega_z`.
+    pub(crate) fn linear_divergence(&self, c: &Coefficients) -> Option<f64> {
+        if self.model != Model::Linear || self.allow_divergence {
+            return None;
+        }
+        let b = -0.5 * (c.couple_yz + c.couple_zy);
+        let (mut negatives, mut lowest) = (0usize, f64::INFINITY);
+        for &ly in &self.bending_eigenvalues {
+            let (p, r) = (ly - c.soft_yy, self.ei_ratio * ly - c.soft_zz);
+            let (mid, half) = (0.5 * (p + r), (0.5 * (p - r)).hypot(b));
+            for e in [mid - half, mid + half] {
+                if e < 0.0 {
+                    negatives += 1;
+                    lowest = lowest.min(e);
+                }
+            }
+        }
+        (negatives > 0 && (c.gyro == 0.0 || negatives % 2 == 1)).then_some(lowest)
     }
 
     /// Physical parameters.
@@ -297,7 +384,9 @@ impl FlexBeam {
     ///
     /// # Errors
     /// [`BeamError::InvalidCount`] if the vectors are not `2n` long,
-    /// [`BeamError::InvalidParameter`] if an entry is not finite.
+    /// [`BeamError::InvalidParameter`] if an entry, `time` or a component
+    /// of `motion` is not finite, or if the state is so large that the
+    /// accelerations overflow (`q`). On error the state is unchanged.
     pub fn set_state(
         &mut self,
         time: f64,
@@ -319,10 +408,21 @@ impl FlexBeam {
             }
         }
         crate::error::finite("time", time)?;
-        self.state.time = time;
-        self.state.q = q;
-        self.state.v = v;
+        motion.validate()?;
+        let a = self.state.a.clone();
+        let old = std::mem::replace(&mut self.state, BeamState { time, q, v, a });
+        let old_reaction = self.reaction;
         self.refresh_acceleration(motion);
+        if !self.outputs_finite() {
+            let value = self.state.q.amax().max(self.state.v.amax());
+            self.state = old;
+            self.reaction = old_reaction;
+            return Err(BeamError::InvalidParameter {
+                name: "q",
+                value,
+                reason: "state of absurd magnitude: the accelerations or reaction overflow f64",
+            });
+        }
         self.state.a.clone_into(&mut self.work.alg_a);
         Ok(())
     }
@@ -415,11 +515,16 @@ impl FlexBeam {
     pub fn tip_deflection(&self) -> [f64; 3] {
         let n = self.modes();
         let m = &self.matrices;
-        let qy = self.state.q.rows(0, n);
-        let qz = self.state.q.rows(n, n);
-        let axial = -0.5
-            * ((qy.transpose() * &m.foreshortening * qy)[0] + (qz.transpose() * &m.foreshortening * qz)[0]);
-        [axial, m.tip.dot(&qy), m.tip.dot(&qz)]
+        let q = &self.state.q;
+        // Quadratic forms by hand: no temporary matrices (no allocation).
+        let mut quad = 0.0;
+        for j in 0..n {
+            for i in 0..n {
+                let f = m.foreshortening[(i, j)];
+                quad += f * (q[i] * q[j] + q[n + i] * q[n + j]);
+            }
+        }
+        [-0.5 * quad, m.tip.dot(&q.rows(0, n)), m.tip.dot(&q.rows(n, n))]
     }
 
     /// The rotating-frame energy (Jacobi integral) under a constant base

@@ -50,6 +50,21 @@ pub enum BeamError {
     /// The exact solver (used to build a basis) refused.
     #[error("basis construction: {0}")]
     Exact(#[from] flexhub_exact::ExactError),
+    /// The [`crate::Model::Linear`] model was asked to step under a base
+    /// motion that makes it diverge (its rotating-frame stiffness has a
+    /// negative eigenvalue that no gyroscopic coupling can stabilise), and
+    /// the beam was not built with
+    /// [`crate::FlexBeamBuilder::allow_divergence`].
+    #[error(
+        "the Linear model diverges under this base motion (lowest rotating-frame stiffness eigenvalue \
+         {eigenvalue:e} 1/s^2 < 0 at t = {time}); use Model::Stiffened, or opt in with allow_divergence(true)"
+    )]
+    LinearDivergence {
+        /// The most negative eigenvalue of the mass-normalised rotating-frame stiffness \[1/s^2\].
+        eigenvalue: f64,
+        /// Time of the refused step's start \[s\].
+        time: f64,
+    },
     /// A matrix that must be positive definite (the modal mass) or
     /// non-singular (a step's iteration matrix) is not.
     #[error("singular or indefinite matrix: {what}")]
@@ -85,6 +100,11 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, BeamError> {
     } else {
         Ok(value)
     }
+}
+
+/// Checks that every component of `v` is finite.
+pub(crate) fn finite_vector(name: &'static str, v: &nalgebra::Vector3<f64>) -> Result<(), BeamError> {
+    v.iter().try_for_each(|&x| finite(name, x).map(|_| ()))
 }
 
 fn check(name: &'static str, value: f64, zero_ok: bool) -> Result<f64, BeamError> {

@@ -40,6 +40,12 @@ use crate::motion::BaseMotion;
 use crate::BeamError;
 use nalgebra::{DMatrix, DVector};
 
+/// Largest modal coordinate or rate a step may produce \[m, m/s\]:
+/// beyond it the step counts as an overflow (refused, state rolled back),
+/// so that quadratic outputs (foreshortening, energies: `q^T A q`) stay
+/// far inside `f64` (`1e100^2 = 1e200`, times matrix norms up to `1e100`).
+pub const STATE_LIMIT: f64 = 1e100;
+
 /// Time-integration scheme.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[non_exhaustive]
@@ -100,6 +106,14 @@ pub(crate) struct Workspace {
     pub tmp: DVector<f64>,
     /// Algorithmic acceleration of generalized-alpha.
     pub alg_a: DVector<f64>,
+    /// State at the start of the step (restored if the step fails).
+    pub q0: DVector<f64>,
+    /// Rates at the start of the step.
+    pub v0: DVector<f64>,
+    /// Algorithmic acceleration at the start of the step.
+    pub a0: DVector<f64>,
+    /// Accelerations of the state at the start of the step.
+    pub acc0: DVector<f64>,
 }
 
 impl Workspace {
@@ -113,6 +127,10 @@ impl Workspace {
             rhs: DVector::zeros(n2),
             tmp: DVector::zeros(n2),
             alg_a: DVector::zeros(n2),
+            q0: DVector::zeros(n2),
+            v0: DVector::zeros(n2),
+            a0: DVector::zeros(n2),
+            acc0: DVector::zeros(n2),
         }
     }
 }
@@ -130,20 +148,20 @@ impl FlexBeam {
     ///
     /// # Errors
     /// [`BeamError::InvalidParameter`] for a non-finite or non-positive
-    /// `dt`; [`BeamError::Singular`] if the step matrix is singular.
+    /// `dt` or a non-finite component of `motion`;
+    /// [`BeamError::LinearDivergence`] for a Linear beam that would diverge
+    /// under `motion` (unless opted in, [`FlexBeam::set_allow_divergence`]);
+    /// [`BeamError::Singular`] if the step matrix is singular or the state
+    /// overflows. On any error the state is left as it was.
     pub fn step(&mut self, dt: f64, motion: &BaseMotion) -> Result<(), BeamError> {
         positive("dt", dt)?;
-        let c = motion.coefficients();
-        let mut w = std::mem::take(&mut self.work);
-        self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
-        let result = self.advance(dt, &mut w);
-        if result.is_ok() {
-            self.residual_acceleration(&mut w);
+        if !(self.state.time + dt).is_finite() {
+            return Err(BeamError::InvalidParameter { name: "dt", value: dt, reason: "overflows the clock" });
         }
-        self.work = w;
-        result?;
-        self.reaction = self.compute_reaction(motion);
-        Ok(())
+        motion.validate()?;
+        let c = motion.coefficients();
+        self.check_divergence(&c)?;
+        self.advance_and_finish(dt, &c, motion, false)
     }
 
     /// Advances by `dt` \[s\] under a base motion given as a function of
@@ -155,14 +173,68 @@ impl FlexBeam {
     pub fn step_with(&mut self, dt: f64, motion: impl Fn(f64) -> BaseMotion) -> Result<(), BeamError> {
         positive("dt", dt)?;
         let t0 = self.state.time;
-        let c = motion(t0 + self.integrator.sample_fraction() * dt).coefficients();
+        let t1 = t0 + dt;
+        if !t1.is_finite() {
+            return Err(BeamError::InvalidParameter { name: "dt", value: dt, reason: "overflows the clock" });
+        }
+        let sampled = motion(t0 + self.integrator.sample_fraction() * dt);
+        sampled.validate()?;
+        let end = motion(t1);
+        end.validate()?;
+        let c = sampled.coefficients();
+        self.check_divergence(&c)?;
+        self.advance_and_finish(dt, &c, &end, true)
+    }
+
+    /// One step under the coefficients `c`, then the accelerations and the
+    /// reaction under `end` (re-assembled if `reassemble`); any overflow
+    /// rolls the whole state back and is an error.
+    fn advance_and_finish(
+        &mut self,
+        dt: f64,
+        c: &crate::motion::Coefficients,
+        end: &BaseMotion,
+        reassemble: bool,
+    ) -> Result<(), BeamError> {
         let mut w = std::mem::take(&mut self.work);
-        self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
-        let result = self.advance(dt, &mut w);
+        self.assemble(c, &mut w.k, &mut w.c, &mut w.f);
+        w.acc0.copy_from(&self.state.a);
+        let (t0, r0) = (self.state.time, self.reaction);
+        let mut result = self.advance(dt, &mut w);
+        if result.is_ok() {
+            if reassemble {
+                self.assemble(&end.coefficients(), &mut w.k, &mut w.c, &mut w.f);
+            }
+            self.residual_acceleration(&mut w);
+            self.reaction = self.compute_reaction(end);
+            if !self.outputs_finite() {
+                let st = &mut self.state;
+                st.q.copy_from(&w.q0);
+                st.v.copy_from(&w.v0);
+                st.a.copy_from(&w.acc0);
+                st.time = t0;
+                w.alg_a.copy_from(&w.a0);
+                self.reaction = r0;
+                result = Err(BeamError::Singular {
+                    what: "accelerations or reaction overflow f64 (base motion of absurd magnitude)",
+                });
+            }
+        }
         self.work = w;
-        result?;
-        self.refresh_acceleration(&motion(self.state.time));
-        Ok(())
+        result
+    }
+
+    /// Accelerations and reaction are finite.
+    pub(crate) fn outputs_finite(&self) -> bool {
+        let r = &self.reaction;
+        self.state.a.iter().chain(r.force.iter()).chain(r.torque.iter()).all(|x| x.is_finite())
+    }
+
+    fn check_divergence(&self, c: &crate::motion::Coefficients) -> Result<(), BeamError> {
+        match self.linear_divergence(c) {
+            Some(eigenvalue) => Err(BeamError::LinearDivergence { eigenvalue, time: self.state.time }),
+            None => Ok(()),
+        }
     }
 
     /// One step with `w.k, w.c, w.f` assembled at the scheme's sample time.
@@ -171,7 +243,10 @@ impl FlexBeam {
         let n = self.modes();
         let mass = &self.matrices.mass;
         let st = &mut self.state;
-        match self.integrator {
+        w.q0.copy_from(&st.q);
+        w.v0.copy_from(&st.v);
+        w.a0.copy_from(&w.alg_a);
+        let solved = match self.integrator {
             Integrator::ImplicitMidpoint => {
                 // S = M_s + h/2 C + h^2/4 K; rhs = h M_s v + h^2/2 (F - K q).
                 let (a, b) = (0.5 * h, 0.25 * h * h);
@@ -184,9 +259,10 @@ impl FlexBeam {
                 w.rhs.gemv(-1.0, &w.k, &st.q, 1.0);
                 w.rhs.scale_mut(0.5 * h * h);
                 add_block_mass(&mut w.s, &mut w.rhs, mass, 1.0, h, &st.v, n);
-                solve_in_place(&mut w.s, &mut w.rhs)?;
-                st.q += &w.rhs;
-                st.v.axpy(2.0 / h, &w.rhs, -1.0);
+                solve_in_place(&mut w.s, &mut w.rhs).map(|()| {
+                    st.q += &w.rhs;
+                    st.v.axpy(2.0 / h, &w.rhs, -1.0);
+                })
             }
             Integrator::GeneralizedAlpha { rho_inf } => {
                 let am = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
@@ -209,24 +285,36 @@ impl FlexBeam {
                 w.tmp.axpy((1.0 - af) * h, &st.v, 1.0);
                 w.tmp.axpy((1.0 - af) * h * h * (0.5 - beta), a_n, 1.0);
                 w.rhs.gemv(-1.0, &w.k, &w.tmp, 1.0);
-                let a_copy = w.alg_a.clone_owned();
-                add_block_mass(&mut w.s, &mut w.rhs, mass, 1.0 - am, -am, &a_copy, n);
-                solve_in_place(&mut w.s, &mut w.rhs)?;
-                // Newmark updates with a_{n+1} = rhs.
-                let a1 = &w.rhs;
-                st.q.axpy(h, &st.v, 1.0);
-                st.q.axpy(h * h * (0.5 - beta), &a_copy, 1.0);
-                st.q.axpy(h * h * beta, a1, 1.0);
-                st.v.axpy(h * (1.0 - gamma), &a_copy, 1.0);
-                st.v.axpy(h * gamma, a1, 1.0);
-                w.alg_a.copy_from(a1);
+                add_block_mass(&mut w.s, &mut w.rhs, mass, 1.0 - am, -am, &w.a0, n);
+                solve_in_place(&mut w.s, &mut w.rhs).map(|()| {
+                    // Newmark updates with a_{n+1} = rhs.
+                    let (a0, a1) = (&w.a0, &w.rhs);
+                    st.q.axpy(h, &st.v, 1.0);
+                    st.q.axpy(h * h * (0.5 - beta), a0, 1.0);
+                    st.q.axpy(h * h * beta, a1, 1.0);
+                    st.v.axpy(h * (1.0 - gamma), a0, 1.0);
+                    st.v.axpy(h * gamma, a1, 1.0);
+                    w.alg_a.copy_from(a1);
+                })
+            }
+        };
+        let finite = || st.q.iter().chain(st.v.iter()).chain(w.alg_a.iter()).all(|x| x.abs() <= STATE_LIMIT);
+        let result = match solved {
+            Ok(()) if finite() => Ok(()),
+            Ok(()) => Err(BeamError::Singular {
+                what: "step produced a non-finite or overflowing state (|q|, |v| > 1e100)",
+            }),
+            Err(e) => Err(e),
+        };
+        match result {
+            Ok(()) => st.time += h,
+            Err(_) => {
+                st.q.copy_from(&w.q0);
+                st.v.copy_from(&w.v0);
+                w.alg_a.copy_from(&w.a0);
             }
         }
-        st.time += h;
-        if st.q.iter().chain(st.v.iter()).any(|x| !x.is_finite()) {
-            return Err(BeamError::Singular { what: "step produced a non-finite state (overflow)" });
-        }
-        Ok(())
+        result
     }
 }
 

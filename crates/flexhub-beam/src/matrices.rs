@@ -171,4 +171,20 @@ impl BeamMatrices {
     pub fn modes(&self) -> usize {
         self.tip.len()
     }
+
+    /// Whether every entry of every matrix and vector is finite.
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        let all = |x: &[f64]| x.iter().all(|v| v.is_finite());
+        all(self.mass.as_slice())
+            && all(self.stiffness_y.as_slice())
+            && all(self.stiffness_z.as_slice())
+            && all(self.geometric_spin.as_slice())
+            && all(self.geometric_axial.as_slice())
+            && all(self.load_uniform.as_slice())
+            && all(self.load_moment.as_slice())
+            && all(self.foreshortening.as_slice())
+            && all(self.tip.as_slice())
+            && [self.total_mass, self.first_moment, self.second_moment].iter().all(|v| v.is_finite())
+    }
 }

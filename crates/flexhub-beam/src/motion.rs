@@ -46,6 +46,20 @@ impl BaseMotion {
         Self { gravity: g, ..self }
     }
 
+    /// Checks that every component is finite.
+    ///
+    /// # Errors
+    /// [`crate::BeamError::InvalidParameter`] naming the first non-finite
+    /// field (`angular_velocity`, `angular_acceleration`,
+    /// `linear_acceleration`, `gravity`).
+    pub fn validate(&self) -> Result<(), crate::BeamError> {
+        use crate::error::finite_vector;
+        finite_vector("angular_velocity", &self.angular_velocity)?;
+        finite_vector("angular_acceleration", &self.angular_acceleration)?;
+        finite_vector("linear_acceleration", &self.linear_acceleration)?;
+        finite_vector("gravity", &self.gravity)
+    }
+
     /// The coefficients of the linearised loads (crate docs, "Equations
     /// of motion").
     pub(crate) fn coefficients(&self) -> Coefficients {

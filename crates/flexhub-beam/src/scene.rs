@@ -232,6 +232,10 @@ pub struct SpinupRow {
 /// Interval between output rows of [`spinup`] \[s\].
 pub const SPINUP_OUTPUT_INTERVAL: f64 = 0.01;
 
+/// Most time steps one [`spinup`] run may take (about a minute of
+/// stepping a 4-mode beam); longer requests are refused, not run.
+pub const SPINUP_MAX_STEPS: u64 = 100_000_000;
+
 /// Simulates the scene's spin-up with `model`, `modes` static modes per
 /// plane and the implicit midpoint rule, returning one row per 0.01 s
 /// from `t = 0` to `t_end` (the scene's `omega_s` is used; set
@@ -239,10 +243,15 @@ pub const SPINUP_OUTPUT_INTERVAL: f64 = 0.01;
 /// divides 0.01 s, else the largest `0.01 / k <= dt`
 /// (`dt >= 0.01` gives 0.01).
 ///
+/// This driver shows the Linear model's divergence on purpose: it builds
+/// the beam with [`FlexBeamBuilder::allow_divergence`]`(true)`.
+///
 /// # Errors
-/// [`BeamError::InvalidParameter`] for a non-finite or non-positive `dt`
-/// or a negative `t_end`; [`BeamError::InvalidCount`] for `modes = 0`;
-/// step errors (a Linear run long enough to overflow `f64`).
+/// [`BeamError::InvalidParameter`] for a non-finite or non-positive `dt`,
+/// a negative `t_end`, a run of more than [`SPINUP_MAX_STEPS`] steps, or a
+/// bad scene value (the scene's fields are public: they are checked
+/// again); [`BeamError::InvalidCount`] for `modes = 0`; step errors (a
+/// Linear run long enough to overflow `f64`).
 pub fn spinup(
     scene: &Scene,
     model: Model,
@@ -252,12 +261,28 @@ pub fn spinup(
 ) -> Result<Vec<SpinupRow>, BeamError> {
     positive("dt", dt)?;
     non_negative("t_end", t_end)?;
-    let mut beam =
-        scene.beam_builder().modes(modes).model(model).integrator(Integrator::ImplicitMidpoint).build()?;
+    finite("omega_s", scene.spinup.omega_s)?;
+    positive("t_s", scene.spinup.t_s)?;
+    let sub = ((SPINUP_OUTPUT_INTERVAL / dt) * (1.0 - 1e-12)).ceil().max(1.0);
+    let rows = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() + 1.0;
+    if sub * (rows - 1.0) > SPINUP_MAX_STEPS as f64 {
+        let (name, value) = if sub > 1.0 { ("dt", dt) } else { ("t_end", t_end) };
+        return Err(BeamError::InvalidParameter {
+            name,
+            value,
+            reason: "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
+        });
+    }
+    let (sub, rows) = (sub as usize, rows as usize);
+    let mut beam = scene
+        .beam_builder()
+        .modes(modes)
+        .model(model)
+        .integrator(Integrator::ImplicitMidpoint)
+        .allow_divergence(true)
+        .build()?;
     let profile = scene.profile();
-    let sub = ((SPINUP_OUTPUT_INTERVAL / dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
     let h = SPINUP_OUTPUT_INTERVAL / sub as f64;
-    let rows = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() as usize + 1;
     let mut out = Vec::with_capacity(rows);
     for r in 0..rows {
         if r > 0 {

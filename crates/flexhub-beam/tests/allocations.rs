@@ -1,0 +1,71 @@
+//! Invariant: stepping a beam allocates no memory, so a run of any length
+//! keeps a constant footprint. Measured with a counting global allocator
+//! (per thread, so the harness' own threads do not interfere): after one
+//! warm-up step, 10^4 steps of `step` and `step_with`, with both
+//! integrators and both models, at spin and with gravity, perform zero
+//! heap allocations (exact count, no tolerance).
+
+use flexhub_beam::{BaseMotion, FlexBeamBuilder, Integrator, Model};
+use nalgebra::Vector3;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
+}
+
+// SAFETY: forwards every call to the system allocator unchanged; the only
+// addition is a thread-local counter that itself never allocates.
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> u64 {
+    ALLOCATIONS.with(Cell::get)
+}
+
+#[test]
+fn stepping_allocates_nothing() {
+    let motion = BaseMotion::spin_z(2.0, 0.1).with_gravity(Vector3::new(-9.81, 0.5, -1.0));
+    for model in [Model::Stiffened, Model::Linear] {
+        for integrator in [Integrator::ImplicitMidpoint, Integrator::game()] {
+            let mut beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0)
+                .modes(6)
+                .model(model)
+                .integrator(integrator)
+                .build()
+                .unwrap();
+            beam.step(1e-3, &motion).unwrap();
+            beam.step_with(1e-3, |t| BaseMotion::spin_z(2.0 + 0.1 * t, 0.1)).unwrap();
+            let before = allocations();
+            for _ in 0..5_000 {
+                beam.step(1e-3, &motion).unwrap();
+                beam.step_with(1e-3, |t| BaseMotion::spin_z(2.0 + 0.1 * t, 0.1)).unwrap();
+                std::hint::black_box(beam.tip_deflection());
+                std::hint::black_box(beam.reaction());
+            }
+            let used = allocations() - before;
+            println!("{model:?} {integrator:?}: {used} allocations in 10^4 steps");
+            assert_eq!(used, 0, "{model:?} {integrator:?}");
+        }
+    }
+}
