@@ -201,6 +201,8 @@ impl ModalBeam {
             .basis(self.basis)
             .model(self.model)
             .integrator(self.integrator)
+            // The report measures the Linear model's divergence on purpose.
+            .allow_divergence(true)
             .build()
             .map_err(|e| e.to_string())
     }

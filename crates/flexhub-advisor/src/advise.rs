@@ -225,12 +225,13 @@ pub(crate) fn design_etas(scene: &AdviceScene) -> Vec<f64> {
 ///
 /// # Errors
 /// [`AdviceError::InvalidParameter`] / [`AdviceError::Contradiction`] for
-/// a bad request; [`AdviceError::LinearDiverges`] if only Linear (and
+/// a bad request or a bad hand-made scene ([`AdviceScene::validate`]); [`AdviceError::LinearDiverges`] if only Linear (and
 /// possibly rigid, failing) is allowed and it diverges in-plane inside the
 /// spin range; [`AdviceError::NoModelMeetsTolerance`] if nothing allowed
 /// meets the tolerance; exact-solver and beam errors for parameters
 /// outside their validated ranges.
 pub fn advise(scene: &AdviceScene, request: &AdviceRequest) -> Result<Advice, AdviceError> {
+    scene.validate()?;
     request.validate()?;
     let tol = request.tolerance;
     let planes = request.planes.planes();

@@ -343,6 +343,22 @@ impl AdviceScene {
                 })
             }
         };
+        let m = &motion;
+        let derived = [m.max_angular_acceleration, m.bandwidth];
+        if let (Some(s), false) = (&raw.spinup, derived.iter().all(|v| v.is_finite())) {
+            // Only the values derived from [spinup] (2 omega_s / t_s,
+            // 2 pi / t_s) can overflow: the others were checked finite.
+            return contradiction(
+                text,
+                "spinup.t_s",
+                s.t_s.span(),
+                format!(
+                    "the envelope derived from omega_s = {} and t_s = {} overflows f64",
+                    s.omega_s.get_ref(),
+                    s.t_s.get_ref()
+                ),
+            );
+        }
         let host = match &raw.host {
             None => Host { dt: DEFAULT_DT, integrator: Integrator::ImplicitMidpoint },
             Some(h) => {
@@ -409,6 +425,61 @@ impl AdviceScene {
         let text = std::fs::read_to_string(path)
             .map_err(|e| AdviceError::Io { path: path.display().to_string(), message: e.to_string() })?;
         Self::from_toml_str(&text)
+    }
+
+    /// Checks every value of a scene built by hand (the fields are
+    /// public, so [`AdviceScene::from_toml_str`]'s checks can be bypassed):
+    /// beam values as in the scene file, a finite non-negative envelope
+    /// with `min_spin_rate <= max_spin_rate`, a positive `dt`,
+    /// `rho_inf` in `[0, 1]`, a tolerance (if any) in `(0, 1)`, and
+    /// finite ratios `alpha`, `mu` and time scales.
+    ///
+    /// # Errors
+    /// [`AdviceError::InvalidParameter`] naming the field (`beam.length`,
+    /// `motion.max_spin_rate`, `host.dt`, ...); [`AdviceError::Contradiction`]
+    /// for `min_spin_rate > max_spin_rate`.
+    pub fn validate(&self) -> Result<(), AdviceError> {
+        let b = &self.beam;
+        positive("beam.length", b.length)?;
+        positive("beam.rho_a", b.rho_a)?;
+        positive("beam.ei", b.ei)?;
+        positive("beam.ei_out", b.ei_out)?;
+        non_negative("beam.tip_mass", b.tip_mass)?;
+        non_negative("beam.hub_radius", b.hub_radius)?;
+        finite("alpha", self.alpha())?;
+        finite("mu", self.mu())?;
+        for plane in [flexhub_beam::Plane::InPlane, flexhub_beam::Plane::OutOfPlane] {
+            positive("time_scale", self.time_scale(plane))?;
+        }
+        let m = &self.motion;
+        non_negative("motion.min_spin_rate", m.min_spin_rate)?;
+        non_negative("motion.max_spin_rate", m.max_spin_rate)?;
+        non_negative("motion.max_angular_acceleration", m.max_angular_acceleration)?;
+        non_negative("motion.gravity", m.gravity)?;
+        non_negative("motion.bandwidth", m.bandwidth)?;
+        if m.min_spin_rate > m.max_spin_rate {
+            return Err(AdviceError::Contradiction {
+                message: format!(
+                    "min_spin_rate = {} exceeds max_spin_rate = {}",
+                    m.min_spin_rate, m.max_spin_rate
+                ),
+            });
+        }
+        positive("host.dt", self.host.dt)?;
+        if let Integrator::GeneralizedAlpha { rho_inf } = self.host.integrator {
+            non_negative("host.rho_inf", rho_inf)?;
+            if rho_inf > 1.0 {
+                return Err(AdviceError::InvalidParameter {
+                    name: "host.rho_inf",
+                    value: rho_inf,
+                    reason: "must be at most 1",
+                });
+            }
+        }
+        if let Some(t) = self.accuracy.tolerance {
+            crate::request::check_tolerance(t)?;
+        }
+        Ok(())
     }
 
     /// `alpha = R / l` \[-\].
