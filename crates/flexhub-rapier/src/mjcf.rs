@@ -139,6 +139,17 @@ impl MjcfModel {
     }
 }
 
+/// Magnitude bound of every number a chain may hold: rapier's `f32`
+/// arithmetic squares lengths, masses and rates (inertias, energies,
+/// centrifugal terms), which stays finite and normal only inside
+/// `sqrt(f32::MIN_POSITIVE) ~ 1e-19 .. sqrt(f32::MAX) ~ 1.8e19`.
+pub const REPRESENTABLE: (f64, f64) = (1e-18, 1e18);
+
+/// `x` is zero or its magnitude lies within [`REPRESENTABLE`].
+fn representable(x: f64) -> bool {
+    x == 0.0 || (REPRESENTABLE.0..=REPRESENTABLE.1).contains(&x.abs())
+}
+
 fn mjcf_err(element: &str, reason: impl Into<String>) -> RapierError {
     RapierError::Mjcf { element: element.to_owned(), reason: reason.into() }
 }
@@ -154,6 +165,14 @@ fn numbers(node: roxmltree::Node<'_, '_>, attr: &str) -> Result<Option<Vec<f64>>
         .collect::<Result<Vec<_>, _>>()?;
     if v.iter().any(|x| !x.is_finite()) {
         return Err(mjcf_err(&element(), "non-finite number"));
+    }
+    if let Some(x) = v.iter().find(|x| !representable(**x)) {
+        return Err(mjcf_err(
+            &element(),
+            format!(
+                "{x:e} is outside the range rapier's f32 bodies can hold (0 or 1e-18 ..= 1e18 in magnitude)"
+            ),
+        ));
     }
     Ok(Some(v))
 }
@@ -264,7 +283,10 @@ fn geom_inertial(node: roxmltree::Node<'_, '_>) -> Result<Option<Inertial>, Rapi
     let kind = node.attribute("type").unwrap_or("sphere");
     let size = numbers(node, "size")?.unwrap_or_default();
     let density = scalar(node, "density", 1000.0)?;
-    let explicit = numbers(node, "mass")?.map(|v| v[0]);
+    let explicit = match node.attribute("mass") {
+        None => None,
+        Some(_) => Some(scalar(node, "mass", 0.0)?),
+    };
     let r = size.first().copied().unwrap_or(0.0);
     let (center, half_len, axis) = if let Some(ft) = numbers(node, "fromto")? {
         if ft.len() != 6 {
@@ -381,7 +403,9 @@ impl PhysicalChain {
     ///
     /// # Errors
     /// [`RapierError::InvalidParameter`] for `links == 0`, a non-positive
-    /// length, `rhoA` or `EI`, a negative hub radius or tip mass, or NaN.
+    /// length, `rhoA` or `EI`, a negative hub radius or tip mass, NaN, or
+    /// values whose link lengths, masses, inertias or stiffnesses fall
+    /// outside [`REPRESENTABLE`].
     pub fn new(
         links: usize,
         plane: Plane,
@@ -422,6 +446,30 @@ impl PhysicalChain {
         positive("length", self.length)?;
         positive("rho_a", self.rho_a)?;
         positive("ei", self.ei)?;
+        // Every number the MJCF will hold must be representable.
+        let bad = |name: &'static str, value: f64| RapierError::InvalidParameter {
+            name,
+            value,
+            reason: "gives a chain value outside rapier's f32 range (0 or 1e-18 ..= 1e18)",
+        };
+        for (name, value) in [("hub_radius", self.hub_radius), ("tip_mass", self.tip_mass)] {
+            if !representable(value) {
+                return Err(bad(name, value));
+            }
+        }
+        for (len, k) in self.segments() {
+            let m = self.rho_a * len;
+            let it = m * len * len / 12.0;
+            if !(representable(len) && representable(0.01 * self.length)) {
+                return Err(bad("length", self.length));
+            }
+            if !(representable(m) && representable(it) && representable(AXIAL_INERTIA_FRACTION * it)) {
+                return Err(bad("rho_a", self.rho_a));
+            }
+            if k.is_some_and(|k| !representable(k)) {
+                return Err(bad("ei", self.ei));
+            }
+        }
         Ok(())
     }
 

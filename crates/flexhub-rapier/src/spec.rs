@@ -46,8 +46,9 @@ impl ChainSpec {
     /// A validated spec with the default discretisation.
     ///
     /// # Errors
-    /// [`RapierError::InvalidParameter`] for `links == 0` or a non-finite
-    /// or negative `eta`, `alpha`, `mu`.
+    /// [`RapierError::InvalidParameter`] for `links == 0` or more than
+    /// [`MAX_LINKS`], or a non-finite, negative or absurd (above
+    /// [`MAX_RATIO`]) `eta`, `alpha`, `mu`.
     pub fn new(links: usize, plane: Plane, eta: f64, alpha: f64, mu: f64) -> Result<Self, RapierError> {
         let spec = Self { links, plane, eta, alpha, mu, discretisation: Discretisation::default() };
         spec.validate()?;
@@ -87,12 +88,25 @@ impl ChainSpec {
                 reason: "the mid-point scheme needs at least two hinges",
             });
         }
-        non_negative("eta", self.eta)?;
-        non_negative("alpha", self.alpha)?;
-        non_negative("mu", self.mu)?;
+        for (name, value) in [("eta", self.eta), ("alpha", self.alpha), ("mu", self.mu)] {
+            non_negative(name, value)?;
+            if value > MAX_RATIO {
+                return Err(RapierError::InvalidParameter {
+                    name,
+                    value,
+                    reason: "absurdly large (more than 1e6): the f32 chain cannot represent it",
+                });
+            }
+        }
         Ok(())
     }
 }
+
+/// Largest `eta`, `alpha` and `mu` of a [`ChainSpec`] \[-\]: far past any
+/// rotor (the exact solver validates 1000, 10 and 100), and small enough
+/// that rapier's `f32` positions, masses and rates, and their squares, stay
+/// finite.
+pub const MAX_RATIO: f64 = 1e6;
 
 /// Largest supported number of links.
 pub const MAX_LINKS: usize = 2000;

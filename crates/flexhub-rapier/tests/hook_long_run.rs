@@ -1,0 +1,151 @@
+//! Long runs through the hook: a free rotor (dynamic hub, two hooked
+//! Kane beams, no external torque) keeps its angular momentum about the
+//! spin axis over `N` rapier steps, and stepping does not grow memory.
+//!
+//! Momentum: the hook's variational midpoint step conserves the discrete
+//! momentum exactly up to its Newton tolerance; what remains is rapier's
+//! `f32` storage of the hub's angular velocity, rounded once per step
+//! (relative error at most `eps_32 / 2`). The worst case adds those
+//! linearly, `N eps_32 / 2`, which is the bound asserted; independent
+//! roundings add like a random walk, `sqrt(N) eps_32 / 2`, printed next to
+//! the measured drift for comparison.
+//!
+//! Memory: a counting global allocator tracks live heap bytes on the test
+//! thread (rapier runs single-threaded here). Buffers reach their working
+//! size early (a 3.3 kB rise in the first 1000 steps, and one 48-byte
+//! buffer growth between steps 1.3e5 and 2.6e5 seen in the 10^6 run); a
+//! leak grows with the number of steps, so the live bytes at the end must
+//! equal those at half the run (exact, no tolerance). The live bytes at
+//! each power of two are printed.
+//!
+//! CI runs 10^4 steps; the 10^6-step run is behind `#[ignore]`:
+//! `cargo test -p flexhub-rapier --release --test hook_long_run -- --ignored --nocapture`.
+
+use ::nalgebra::DVector;
+use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder};
+use flexhub_rapier::hook::FlexBeamSet;
+use flexhub_rapier::rapier::prelude::*;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+
+thread_local! {
+    static LIVE: Cell<i64> = const { Cell::new(0) };
+}
+
+fn track(delta: i64) {
+    let _ = LIVE.try_with(|c| c.set(c.get() + delta));
+}
+
+// SAFETY: forwards every call to the system allocator unchanged; the only
+// addition is a thread-local counter that itself never allocates.
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        track(layout.size() as i64);
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        track(-(layout.size() as i64));
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        track(new_size as i64 - layout.size() as i64);
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn live_bytes() -> i64 {
+    LIVE.with(Cell::get)
+}
+
+const DT: f32 = 1.0 / 60.0;
+
+fn beam(tip_y: f64, tip_z: f64, spin: f64) -> FlexBeam {
+    let mut b = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().unwrap();
+    let n = b.modes();
+    let mut q = DVector::zeros(2 * n);
+    let tip1 = b.matrices().tip[0];
+    q[0] = tip_y / tip1;
+    q[n] = tip_z / tip1;
+    b.set_state(0.0, q, DVector::zeros(2 * n), &BaseMotion::spin_z(spin, 0.0)).unwrap();
+    b
+}
+
+/// Runs `steps` steps of a free rotor (hub inertia equal to the blades')
+/// spinning at 2 rad/s; returns (max relative momentum drift, live-bytes
+/// growth after the warm-up).
+fn run(steps: usize) -> (f64, i64) {
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    world.integration_parameters.dt = DT;
+    let j_beams = 2.0 * 1.2 * 1000.0 / 3.0;
+    let r = 0.5_f64;
+    let mass = j_beams / (0.4 * r * r);
+    let density = mass / (4.0 / 3.0 * std::f64::consts::PI * r.powi(3));
+    let hub = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .lock_translations()
+            .enabled_rotations(false, false, true)
+            .angvel(Vector::new(0.0, 0.0, 2.0))
+            .gyroscopic_forces_enabled(false)
+            .can_sleep(false),
+    );
+    world.insert_collider(ColliderBuilder::ball(r as f32).density(density as f32), Some(hub));
+    let mut beams = FlexBeamSet::new();
+    let frames = [Pose::IDENTITY, Pose::from_rotation(Rotation::from_rotation_z(std::f32::consts::PI))];
+    for (frame, (ty, tz)) in frames.into_iter().zip([(0.5, 0.3), (-0.2, 0.0)]) {
+        beams.insert(beam(ty, tz, 2.0), hub, frame, &mut world.bodies, &world.colliders).unwrap();
+    }
+    let p0 = beams.axial_momentum(hub, &world.bodies).unwrap();
+    let mut drift = 0.0_f64;
+    let mut after_warm_up = 0;
+    let start = live_bytes();
+    for k in 1..=steps {
+        beams.step_world(&mut world).unwrap();
+        if k == steps / 2 {
+            after_warm_up = live_bytes();
+        }
+        if k.is_power_of_two() || k == steps {
+            println!("  step {k:>8}: live heap {} bytes above the start", live_bytes() - start);
+        }
+        if k % 100 == 0 || k == steps {
+            let p = beams.axial_momentum(hub, &world.bodies).unwrap();
+            drift = drift.max(((p - p0) / p0).abs());
+        }
+    }
+    let growth = live_bytes() - after_warm_up;
+    let (n, e) = (steps as f64, f64::from(f32::EPSILON));
+    println!(
+        "{steps} steps: max |P - P0| / P0 = {drift:.3e} (random walk sqrt(N) eps32/2 = {:.2e}, \
+         linear bound N eps32/2 = {:.2e}); live heap growth over the second half: {growth} bytes",
+        n.sqrt() * e / 2.0,
+        n * e / 2.0
+    );
+    (drift, growth)
+}
+
+fn check(steps: usize) {
+    let (drift, growth) = run(steps);
+    let bound = steps as f64 * f64::from(f32::EPSILON) / 2.0;
+    assert!(drift <= bound, "momentum drift {drift:e} above the linear rounding bound {bound:e}");
+    assert!(growth <= 0, "memory grew by {growth} bytes");
+}
+
+#[test]
+fn free_rotor_momentum_and_memory_over_1e4_steps() {
+    check(10_000);
+}
+
+#[test]
+#[ignore = "10^6 rapier steps (minutes); run with --ignored"]
+fn free_rotor_momentum_and_memory_over_1e6_steps() {
+    check(1_000_000);
+}
