@@ -270,6 +270,29 @@ impl ChainSpec {
                 return Err(MujocoError::invalid("gravity", g, "must be finite"));
             }
         }
+        // Every number the MJCF holds must be finite (MuJoCo reads f64):
+        // absurd magnitudes overflow the derived masses, inertias and springs.
+        let h = self.link_length();
+        let m = self.rho_a * h;
+        let r = self.section_radius;
+        let derived = [
+            ("link mass rho_a l / N", m),
+            ("beam mass rho_a l", self.rho_a * self.length),
+            ("link inertia", m * (3.0 * r * r + h * h) / 12.0),
+            ("axial inertia J", self.axial_inertia()),
+            ("hub armature armature_ratio J", self.armature_ratio * self.axial_inertia()),
+            ("joint stiffness EI N / l", 2.0 * self.ei / h),
+            ("omega_max", self.omega_max_estimate()),
+        ];
+        for (name, v) in derived {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(MujocoError::invalid(
+                    name,
+                    v,
+                    "derived value overflows or underflows f64 (a parameter of absurd magnitude)",
+                ));
+            }
+        }
         Ok(())
     }
 
@@ -278,8 +301,10 @@ impl ChainSpec {
     /// # Errors
     /// [`MujocoError::InvalidParameter`] for `N = 0`, non-finite or
     /// non-positive length, `rhoA`, `EI`, section radius, armature ratio or
-    /// time step, negative or non-finite hub radius or tip mass;
-    /// [`MujocoError::TooManyLinks`] above [`MAX_LINKS`].
+    /// time step, negative or non-finite hub radius or tip mass, or values
+    /// whose derived masses, inertias or springs overflow or underflow (the
+    /// error names the derived quantity); [`MujocoError::TooManyLinks`]
+    /// above [`MAX_LINKS`].
     pub fn validate(&self) -> Result<(), MujocoError> {
         self.validate_shape()?;
         if !(self.timestep.is_finite() && self.timestep > 0.0) {

@@ -1,0 +1,119 @@
+//! Invariant: the MJCF generator never writes a number MuJoCo cannot
+//! read, and a generated model never panics or yields NaN when loaded and
+//! stepped. Every public field of `ChainSpec` (and the constructors'
+//! arguments) is drawn from adversarial values (NaN, +-inf, +-0,
+//! subnormals, +-1e300) mixed with sensible ones: `to_mjcf` either
+//! refuses with a typed error naming a field, or writes finite numbers
+//! only; such a model loads or is refused by MuJoCo with a typed error,
+//! and 20 steps end in finite positions or a typed `Unstable` error
+//! (MuJoCo's own warnings). Seeded proptest, 192 cases.
+
+use flexhub_exact::Plane;
+use flexhub_mujoco::engine::{Data, Model};
+use flexhub_mujoco::{ChainSpec, MujocoError};
+use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
+
+fn adversarial() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(0.0),
+        Just(-0.0),
+        Just(-1.0),
+        Just(5e-324),
+        Just(1e-300),
+        Just(1e300),
+        Just(-1e300),
+    ]
+}
+
+fn mixed(sane: std::ops::Range<f64>) -> impl Strategy<Value = f64> {
+    prop_oneof![2 => sane, 1 => adversarial()]
+}
+
+const FIELDS: [&str; 11] = [
+    "links",
+    "length",
+    "rho_a",
+    "ei",
+    "hub_radius",
+    "tip_mass",
+    "section_radius",
+    "armature_ratio",
+    "gravity",
+    "timestep",
+    "eta",
+];
+
+/// Derived quantities the validation names when they overflow.
+const DERIVED: [&str; 7] = [
+    "link mass",
+    "beam mass",
+    "link inertia",
+    "axial inertia",
+    "hub armature",
+    "joint stiffness",
+    "omega_max",
+];
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 192, rng_seed: RngSeed::Fixed(111), failure_persistence: None, ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn generated_models_are_finite_and_load_or_are_refused(
+        links in 0usize..6, length in mixed(0.5..20.0), rho_a in mixed(0.1..5.0), ei in mixed(10.0..1e5),
+        hub in mixed(0.0..2.0), tip in mixed(0.0..2.0), section in mixed(1e-4..1e-2),
+        armature in mixed(1.0..1e9), g in mixed(-10.0..10.0), dt in mixed(1e-5..1e-3),
+        inplane in any::<bool>(),
+    ) {
+        let plane = if inplane { Plane::InPlane } else { Plane::OutOfPlane };
+        let spec = match ChainSpec::physical(plane, links, length, rho_a, ei, hub, tip) {
+            Ok(s) => s,
+            Err(e) => {
+                let ok = match &e {
+                    MujocoError::InvalidParameter { name, .. } => FIELDS.contains(name) || DERIVED.iter().any(|d| name.starts_with(d)),
+                    MujocoError::TooManyLinks { .. } => true,
+                    _ => false,
+                };
+                prop_assert!(ok, "{:?}", e);
+                return Ok(());
+            }
+        };
+        let mut spec = spec;
+        spec.section_radius = section;
+        spec.armature_ratio = armature;
+        spec.gravity = [0.0, g, 0.0];
+        spec.timestep = dt;
+        let xml = match spec.to_mjcf() {
+            Ok(x) => x,
+            Err(e) => {
+                prop_assert!(matches!(e, MujocoError::InvalidParameter { .. }), "{:?}", e);
+                return Ok(());
+            }
+        };
+        let lower = xml.to_lowercase();
+        prop_assert!(!lower.contains("nan") && !lower.contains("inf"), "{}", xml);
+        let model = match Model::from_xml_str(&xml) {
+            Ok(m) => m,
+            Err(e) => {
+                // A typed refusal (MuJoCo's compiler message), not a crash.
+                prop_assert!(matches!(e, MujocoError::Load { .. } | MujocoError::InvalidParameter { .. }), "{:?}", e);
+                return Ok(());
+            }
+        };
+        let mut data = Data::new(&model);
+        for _ in 0..20 {
+            match data.step() {
+                Ok(()) => prop_assert!(data.qpos().iter().all(|x| x.is_finite())),
+                Err(e) => {
+                    prop_assert!(matches!(e, MujocoError::Unstable { .. }), "{:?}", e);
+                    break;
+                }
+            }
+        }
+    }
+}
