@@ -515,9 +515,14 @@ impl<'m> Data<'m> {
     /// MuJoCo has zeroed `d->time`, so the current value would mislead).
     fn check(&self, before: [i32; 8], time: f64) -> Result<(), MujocoError> {
         let after = self.warning_counts();
-        match (0..8).find(|&i| after[i] > before[i]) {
-            None => Ok(()),
-            Some(i) => Err(MujocoError::Unstable { warning: Warning::ALL[i], step: self.steps, time }),
+        if let Some(i) = (0..8).find(|&i| after[i] > before[i]) {
+            return Err(MujocoError::Unstable { warning: Warning::ALL[i], step: self.steps, time });
+        }
+        let finite = self.time().is_finite() && self.qpos().iter().chain(self.qvel()).all(|x| x.is_finite());
+        if finite {
+            Ok(())
+        } else {
+            Err(MujocoError::NonFinite { step: self.steps, time })
         }
     }
 
@@ -526,7 +531,8 @@ impl<'m> Data<'m> {
     /// # Errors
     /// [`MujocoError::Unstable`] if MuJoCo raised any warning during the
     /// step (for NaN/huge state it has already reset the state; the caller
-    /// must discard the run).
+    /// must discard the run); [`MujocoError::NonFinite`] if the state is
+    /// non-finite without a warning.
     pub fn step(&mut self) -> Result<(), MujocoError> {
         let (before, time) = (self.warning_counts(), self.time());
         // SAFETY: model and data are live and belong together (`Data::new`).

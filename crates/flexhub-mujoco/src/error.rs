@@ -52,6 +52,15 @@ pub enum MujocoError {
         /// Simulation time at the start of the call that raised it \[s\].
         time: f64,
     },
+    /// A step left a non-finite position, velocity or time in the state
+    /// without MuJoCo raising a warning (e.g. an absurd time step).
+    #[error("the state became non-finite at step {step} (t = {time}); the simulation blew up")]
+    NonFinite {
+        /// Index of the step that produced it.
+        step: u64,
+        /// Simulation time at the start of that call \[s\].
+        time: f64,
+    },
     /// The discrete transition matrix has an eigenvalue outside the unit
     /// circle: the chosen integrator and time step amplify some mode.
     #[error("linearised step map is unstable: spectral radius {spectral_radius} > 1 (dt = {dt})")]

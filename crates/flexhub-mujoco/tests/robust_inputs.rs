@@ -5,7 +5,8 @@
 //! subnormals, +-1e300) mixed with sensible ones: `to_mjcf` either
 //! refuses with a typed error naming a field, or writes finite numbers
 //! only; such a model loads or is refused by MuJoCo with a typed error,
-//! and 20 steps end in finite positions or a typed `Unstable` error
+//! and 20 steps end in finite positions or a typed `Unstable` /
+//! `NonFinite` error
 //! (MuJoCo's own warnings). Seeded proptest, 192 cases.
 
 use flexhub_exact::Plane;
@@ -110,7 +111,7 @@ proptest! {
             match data.step() {
                 Ok(()) => prop_assert!(data.qpos().iter().all(|x| x.is_finite())),
                 Err(e) => {
-                    prop_assert!(matches!(e, MujocoError::Unstable { .. }), "{:?}", e);
+                    prop_assert!(matches!(e, MujocoError::Unstable { .. } | MujocoError::NonFinite { .. }), "{:?}", e);
                     break;
                 }
             }
