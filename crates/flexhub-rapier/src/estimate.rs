@@ -50,8 +50,8 @@ const SVD_MAX_ITERATIONS: usize = 10_000;
 ///
 /// # Errors
 /// [`RapierError::Estimation`] for a record too short for the order, or a
-/// failed or non-converging decomposition, a non-finite or all-zero
-/// record, or poles that overflow; [`RapierError::InvalidParameter`] for a
+/// failed or non-converging decomposition, a non-finite record, or poles
+/// that overflow; [`RapierError::InvalidParameter`] for a
 /// non-positive `delta`.
 pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, RapierError> {
     crate::spec::positive("delta", delta)?;
@@ -63,14 +63,8 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
     if y.iter().any(|v| !v.is_finite()) {
         return Err(RapierError::Estimation("non-finite sample"));
     }
-    // Work on y / max|y|: the decompositions then never see overflowing or
-    // subnormal entries (amplitudes are scaled back at the end).
-    let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    if scale == 0.0 {
-        return Err(RapierError::Estimation("all-zero record"));
-    }
     let rows = n - l;
-    let hankel = DMatrix::from_fn(rows, l + 1, |r, c| y[r + c] / scale);
+    let hankel = DMatrix::from_fn(rows, l + 1, |r, c| y[r + c]);
     // Bounded iterations: an SVD that does not converge is an error, not a hang.
     let svd = hankel
         .try_svd(false, true, f64::EPSILON, SVD_MAX_ITERATIONS)
@@ -94,7 +88,7 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
         .complex_eigenvalues();
     // Amplitudes by least squares on the Vandermonde system y_k = sum h_i z_i^k.
     let vand = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
-    let b = DVector::from_fn(n, |k, _| Complex::new(y[k] / scale, 0.0));
+    let b = DVector::from_fn(n, |k, _| Complex::new(y[k], 0.0));
     let h = vand
         .try_svd(true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
         .ok_or(RapierError::Estimation("SVD did not converge"))?
@@ -110,7 +104,7 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
                 omega: s.norm(),
                 omega_damped: s.im,
                 zeta: -s.re / s.norm(),
-                amplitude: 2.0 * hi.norm() * scale,
+                amplitude: 2.0 * hi.norm(),
             }
         })
         .collect();
