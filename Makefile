@@ -3,7 +3,7 @@
 #   make test     install what the tests need, then run them
 # Both install their prerequisites themselves (idempotent).
 
-.PHONY: setup test report check
+.PHONY: setup test report check long fuzz
 
 setup:
 	bash scripts/setup.sh
@@ -19,3 +19,12 @@ check: test
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets --release -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --release
+
+# The robustness runs too slow for CI (ROBUSTNESS.md): 10^6-step long runs
+# (ignored tests) and a bounded cargo-fuzz run (default 300 s per target).
+long:
+	cargo test --release -p flexhub-beam --test long_run -- --ignored --nocapture
+	cargo test --release -p flexhub-rapier --test hook_long_run -- --ignored --nocapture
+
+fuzz:
+	bash scripts/fuzz.sh $(or $(FUZZ_SECONDS),300)

@@ -16,5 +16,10 @@ fuzz_target!(|data: &[u8]| {
         }
         assert!(scene.alpha().is_finite() && scene.mu().is_finite());
         assert!(scene.host.dt.is_finite() && scene.host.dt > 0.0);
+        let m = scene.motion;
+        for v in [m.min_spin_rate, m.max_spin_rate, m.max_angular_acceleration, m.gravity, m.bandwidth] {
+            assert!(v.is_finite() && v >= 0.0, "accepted a non-finite envelope {m:?}");
+        }
+        assert!(scene.validate().is_ok(), "the parser accepted what validate() refuses");
     }
 });

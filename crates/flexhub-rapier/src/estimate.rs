@@ -38,20 +38,18 @@ pub struct Pole {
     pub amplitude: f64,
 }
 
-/// Iteration cap of the singular value and Schur decompositions
-/// (nalgebra's default is unbounded: a record with one sample 1e300 times
-/// the others ran the Schur iteration for minutes; converging ones take a
-/// few iterations per eigenvalue).
-const SVD_MAX_ITERATIONS: usize = 10_000;
+/// Range of the record's largest magnitude `max |y|` that the
+/// decompositions handle: its square must stay finite and normal.
+pub const MAGNITUDE: (f64, f64) = (1e-150, 1e150);
 
 /// Fits `order` complex exponentials to `y` sampled every `delta` and returns
 /// the oscillatory poles (positive frequency below Nyquist), lowest
 /// frequency first.
 ///
 /// # Errors
-/// [`RapierError::Estimation`] for a record too short for the order, or a
-/// failed or non-converging decomposition, a non-finite record, or poles
-/// that overflow; [`RapierError::InvalidParameter`] for a
+/// [`RapierError::Estimation`] for a record too short for the order, a
+/// non-finite record or one whose magnitude is outside [`MAGNITUDE`], a
+/// failed decomposition, or poles that overflow; [`RapierError::InvalidParameter`] for a
 /// non-positive `delta`.
 pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, RapierError> {
     crate::spec::positive("delta", delta)?;
@@ -63,12 +61,17 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
     if y.iter().any(|v| !v.is_finite()) {
         return Err(RapierError::Estimation("non-finite sample"));
     }
+    // The decompositions square the samples (norms, Householder vectors):
+    // outside this range those squares overflow or go subnormal, NaN
+    // appears inside nalgebra's unbounded iterations and they never end
+    // (a record with one sample of 1e300 ran for minutes).
+    let peak = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if !(MAGNITUDE.0..=MAGNITUDE.1).contains(&peak) {
+        return Err(RapierError::Estimation("record magnitude outside 1e-150 ..= 1e150 (rescale it)"));
+    }
     let rows = n - l;
     let hankel = DMatrix::from_fn(rows, l + 1, |r, c| y[r + c]);
-    // Bounded iterations: an SVD that does not converge is an error, not a hang.
-    let svd = hankel
-        .try_svd(false, true, f64::EPSILON, SVD_MAX_ITERATIONS)
-        .ok_or(RapierError::Estimation("SVD did not converge"))?;
+    let svd = hankel.svd(false, true);
     let v_t = svd.v_t.ok_or(RapierError::Estimation("SVD failed"))?;
     let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
     idx.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
@@ -77,21 +80,18 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
     let vt = DMatrix::from_fn(m, l + 1, |r, c| v_t[(idx[r], c)]);
     let v1t = vt.columns(0, l).into_owned();
     let v2t = vt.columns(1, l).into_owned();
-    let pinv = v1t
-        .try_svd(true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
-        .ok_or(RapierError::Estimation("SVD did not converge"))?
-        .pseudo_inverse(1e-14)
-        .map_err(|_| RapierError::Estimation("pseudo-inverse failed"))?;
+    let pinv = v1t.pseudo_inverse(1e-14).map_err(|_| RapierError::Estimation("pseudo-inverse failed"))?;
     let a = &v2t * pinv;
-    let z = crate::rapier::na::linalg::Schur::try_new(a, f64::EPSILON, SVD_MAX_ITERATIONS)
-        .ok_or(RapierError::Estimation("eigenvalue iteration did not converge"))?
-        .complex_eigenvalues();
+    if !a.iter().all(|x| x.is_finite()) {
+        // NaN would never let the Schur iteration converge.
+        return Err(RapierError::Estimation("non-finite pencil matrix"));
+    }
+    let z = a.complex_eigenvalues();
     // Amplitudes by least squares on the Vandermonde system y_k = sum h_i z_i^k.
     let vand = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
     let b = DVector::from_fn(n, |k, _| Complex::new(y[k], 0.0));
     let h = vand
-        .try_svd(true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
-        .ok_or(RapierError::Estimation("SVD did not converge"))?
+        .svd(true, true)
         .solve(&b, 1e-14)
         .map_err(|_| RapierError::Estimation("amplitude solve failed"))?;
     let mut poles: Vec<Pole> = z
@@ -100,12 +100,7 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
         .filter(|(zi, _)| zi.im > 0.0)
         .map(|(zi, hi)| {
             let s = Complex::new(zi.norm().ln(), zi.im.atan2(zi.re)) / delta;
-            Pole {
-                omega: s.norm(),
-                omega_damped: s.im,
-                zeta: -s.re / s.norm(),
-                amplitude: 2.0 * hi.norm(),
-            }
+            Pole { omega: s.norm(), omega_damped: s.im, zeta: -s.re / s.norm(), amplitude: 2.0 * hi.norm() }
         })
         .collect();
     let finite = |p: &Pole| [p.omega, p.omega_damped, p.zeta, p.amplitude].iter().all(|x| x.is_finite());
