@@ -98,6 +98,12 @@ fn spinup_flags() {
         &["spinup", "--model", "linear", "--t-end", "0.2", "--dt", "0.005", "--modes", "2"],
         &["--omega-s"],
     );
+    for model in ["rapier-chain", "mujoco"] {
+        sweep(
+            &["spinup", "--model", model, "--links", "4", "--t-end", "0.05", "--dt", "0.005"],
+            &["--t-end", "--dt", "--links", "--omega-s"],
+        );
+    }
 }
 
 #[test]

@@ -101,4 +101,4 @@ pub use frequencies::{chain_frequencies, free_vibration, FreeVibration, SimSetti
 pub use hook::{FlexBeamHandle, FlexBeamSet, HookError, HookedBeam};
 pub use mjcf::{MjcfModel, PhysicalChain};
 pub use spec::{ChainSpec, Discretisation, Plane};
-pub use spinup::{spinup, SpinUpSeries};
+pub use spinup::{spinup, SpinUpSeries, MAX_SPINUP_STEPS};

@@ -36,11 +36,16 @@ pub struct SpinUpSeries {
     pub tip_axial: Vec<f64>,
 }
 
+/// Most steps one [`spinup`] run may take; longer requests (a `dt` of
+/// 1e-300, a `t_end` of 1e300) are refused instead of running for ever.
+pub const MAX_SPINUP_STEPS: u64 = 100_000_000;
+
 /// Runs `spin` on `chain` from rest for `t_end` seconds with step `dt`,
 /// sampling every `sample_every` steps (and at `t = 0`).
 ///
 /// # Errors
-/// Invalid inputs ([`RapierError::InvalidParameter`]), or divergence.
+/// Invalid inputs ([`RapierError::InvalidParameter`], including a run of
+/// more than [`MAX_SPINUP_STEPS`] steps), or divergence.
 pub fn spinup(
     chain: &PhysicalChain,
     spin: &KaneSpinUp,
@@ -70,7 +75,16 @@ pub fn spinup(
         out.tip_axial.push(p[0] - x0);
     };
     record(&c, &mut out);
-    let steps = (t_end / dt).round() as usize;
+    let steps = (t_end / dt).round();
+    if steps > MAX_SPINUP_STEPS as f64 {
+        let (name, value) = if dt < 1e-3 { ("dt", dt) } else { ("t_end", t_end) };
+        return Err(RapierError::InvalidParameter {
+            name,
+            value,
+            reason: "the run would take more than MAX_SPINUP_STEPS = 1e8 steps",
+        });
+    }
+    let steps = steps as usize;
     for k in 0..steps {
         c.step(dt, spin)?;
         if (k + 1) % sample_every == 0 {

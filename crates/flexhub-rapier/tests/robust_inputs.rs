@@ -210,3 +210,44 @@ proptest! {
         }
     }
 }
+
+/// Runs `f` on a thread; `None` if it takes longer than `secs`.
+fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) -> Option<T> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(secs)).ok()
+}
+
+#[test]
+fn absurdly_long_chain_spinups_are_refused_not_run() {
+    let chain = PhysicalChain::new(4, Plane::InPlane, 10.0, 1.2, 14000.0, 0.0, 0.0).unwrap();
+    let spin = KaneSpinUp { omega_s: 6.0, t_s: 15.0 };
+    for (dt, t_end, name) in [(1e-300, 0.02, "dt"), (1e-3, 1e300, "t_end"), (1e-3, 1e12, "t_end")] {
+        let r = within(30, move || flexhub_rapier::spinup(&chain, &spin, dt, t_end, 1).map(|s| s.t.len()));
+        match r {
+            Some(Err(flexhub_rapier::RapierError::InvalidParameter { name: got, .. })) => {
+                assert_eq!(got, name)
+            }
+            other => panic!("dt {dt} t_end {t_end}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+#[ignore = "hook/drivers.rs (owned by the hook-performance work): hook_spinup has no step cap -- dt = 1e-300 \
+            runs for ever, t_end = 1e300 overflows the row count and returns an empty series"]
+fn absurdly_long_hook_spinups_are_refused_not_run() {
+    let scene =
+        flexhub_beam::Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))
+            .unwrap();
+    for (dt, t_end) in [(1e-300, 0.02), (1e-3, 1e300)] {
+        let s = scene;
+        let r = within(30, move || {
+            flexhub_rapier::hook::hook_spinup(&s, flexhub_beam::Model::Stiffened, dt, t_end, 2)
+                .map(|r| r.len())
+        });
+        assert!(matches!(r, Some(Err(_))), "dt {dt} t_end {t_end}: {r:?}");
+    }
+}
