@@ -38,13 +38,18 @@ pub struct Pole {
     pub amplitude: f64,
 }
 
+/// Range of the record's largest magnitude `max |y|` that the
+/// decompositions handle: its square must stay finite and normal.
+pub const MAGNITUDE: (f64, f64) = (1e-150, 1e150);
+
 /// Fits `order` complex exponentials to `y` sampled every `delta` and returns
 /// the oscillatory poles (positive frequency below Nyquist), lowest
 /// frequency first.
 ///
 /// # Errors
-/// [`RapierError::Estimation`] for a record too short for the order, or a
-/// failed decomposition; [`RapierError::InvalidParameter`] for a
+/// [`RapierError::Estimation`] for a record too short for the order, a
+/// non-finite record or one whose magnitude is outside [`MAGNITUDE`], a
+/// failed decomposition, or poles that overflow; [`RapierError::InvalidParameter`] for a
 /// non-positive `delta`.
 pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, RapierError> {
     crate::spec::positive("delta", delta)?;
@@ -55,6 +60,14 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
     }
     if y.iter().any(|v| !v.is_finite()) {
         return Err(RapierError::Estimation("non-finite sample"));
+    }
+    // The decompositions square the samples (norms, Householder vectors):
+    // outside this range those squares overflow or go subnormal, NaN
+    // appears inside nalgebra's unbounded iterations and they never end
+    // (a record with one sample of 1e300 ran for minutes).
+    let peak = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if !(MAGNITUDE.0..=MAGNITUDE.1).contains(&peak) {
+        return Err(RapierError::Estimation("record magnitude outside 1e-150 ..= 1e150 (rescale it)"));
     }
     let rows = n - l;
     let hankel = DMatrix::from_fn(rows, l + 1, |r, c| y[r + c]);
@@ -69,6 +82,10 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
     let v2t = vt.columns(1, l).into_owned();
     let pinv = v1t.pseudo_inverse(1e-14).map_err(|_| RapierError::Estimation("pseudo-inverse failed"))?;
     let a = &v2t * pinv;
+    if !a.iter().all(|x| x.is_finite()) {
+        // NaN would never let the Schur iteration converge.
+        return Err(RapierError::Estimation("non-finite pencil matrix"));
+    }
     let z = a.complex_eigenvalues();
     // Amplitudes by least squares on the Vandermonde system y_k = sum h_i z_i^k.
     let vand = DMatrix::from_fn(n, m, |k, i| z[i].powu(k as u32));
@@ -86,6 +103,10 @@ pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, R
             Pole { omega: s.norm(), omega_damped: s.im, zeta: -s.re / s.norm(), amplitude: 2.0 * hi.norm() }
         })
         .collect();
+    let finite = |p: &Pole| [p.omega, p.omega_damped, p.zeta, p.amplitude].iter().all(|x| x.is_finite());
+    if !poles.iter().all(finite) {
+        return Err(RapierError::Estimation("a pole overflows f64 (sample interval too small?)"));
+    }
     poles.sort_by(|a, b| a.omega_damped.total_cmp(&b.omega_damped));
     Ok(poles)
 }
