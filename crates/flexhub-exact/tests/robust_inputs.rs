@@ -49,8 +49,6 @@ proptest! {
     })]
 
     #[test]
-    #[ignore = "exact crate (owned by the speed helper): frequencies() does not re-validate a hand-made \
-                Problem (public fields); see the robustness report"]
     fn hand_made_problems_are_refused_or_answered_finite(
         eta in mixed(0.0..50.0), alpha in mixed(0.0..5.0), mu in mixed(0.0..5.0),
         inplane in any::<bool>(), modes in 1usize..4,
@@ -63,9 +61,11 @@ proptest! {
                 prop_assert!(valid, "answered an invalid problem {:?}: {:?}", p, s.omega);
                 prop_assert!(s.omega.iter().all(|w| w.is_finite()));
             }
+            // An invalid problem is refused naming a parameter; a valid one
+            // is never refused as invalid.
             Err(e) => prop_assert!(
-                !valid || !matches!(e, ExactError::InvalidParameter { .. }),
-                "{:?}", e
+                valid != matches!(e, ExactError::InvalidParameter { .. }),
+                "{:?} for {:?}", e, p
             ),
         }
         if valid {
@@ -96,9 +96,10 @@ proptest! {
 }
 
 #[test]
-#[ignore = "exact crate (owned by the speed helper): GaussLegendre::new(0) panics by design (documented \
-            `# Panics`); a typed error would need an API change there"]
-fn a_zero_point_quadrature_rule_is_not_a_panic() {
-    let r = std::panic::catch_unwind(|| flexhub_exact::quadrature::GaussLegendre::new(0));
-    assert!(r.is_ok(), "GaussLegendre::new(0) panicked");
+fn a_zero_point_quadrature_rule_is_a_typed_error() {
+    use flexhub_exact::quadrature::GaussLegendre;
+    assert!(matches!(GaussLegendre::try_new(0), Err(ExactError::InvalidCount { value: 0, .. })));
+    assert!(GaussLegendre::try_new(usize::MAX).is_err());
+    let one = GaussLegendre::try_new(1).expect("one point is a rule");
+    assert!((one.nodes[0] - 0.5).abs() < 1e-15 && (one.weights[0] - 1.0).abs() < 1e-15);
 }

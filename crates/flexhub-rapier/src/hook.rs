@@ -788,11 +788,11 @@ impl FlexBeamSet {
     pub fn step(&mut self, dt: f64, gravity: Vector, bodies: &mut RigidBodySet) -> Result<(), HookError> {
         let h = dt;
         // dt^2 and 1/dt^2 must be normal numbers (the step matrices scale with both).
-        if !(h.is_finite() && h > 0.0 && (h * h).is_normal() && (1.0 / (h * h)).is_normal()) {
+        if !(h.is_finite() && h > 0.0 && (h * h).is_normal() && (1.0 / (h * h)).is_normal() && h <= MAX_STEP) {
             return Err(HookError::InvalidParameter {
                 name: "dt",
                 value: h,
-                reason: "must be finite and positive, with dt^2 neither under- nor overflowing",
+                reason: "must be positive, at most MAX_STEP = 1000 s, with dt^2 neither under- nor overflowing",
             });
         }
         let g = vec_in(gravity);
@@ -820,6 +820,11 @@ impl FlexBeamSet {
         Ok(())
     }
 }
+
+/// Longest step [`FlexBeamSet::step`] takes \[s\]: no game or robot steps
+/// this long, and past it the host's `f32` velocities and positions can
+/// overflow within one step.
+pub const MAX_STEP: f64 = 1e3;
 
 /// The beam of `handle` in `slots`.
 fn slot(slots: &[Slot], handle: FlexBeamHandle) -> Option<&HookedBeam> {
@@ -969,9 +974,19 @@ fn step_dynamic(
     // energy behaviour there, the substep share does not (tests/hook_servo.rs).
     let share = (substeps as f64 + 1.0) / (2.0 * substeps as f64);
     let dw_body = dw - (share * torque_user + torque_force) * h / j;
+    let (angvel, linvel) = (vec_out(&(omega + a * dw_body)), vec_out(&(v_c + a.cross(&(c - o)) * dw_body)));
+    let finite = |v: &Vector| v.x.is_finite() && v.y.is_finite() && v.z.is_finite();
+    if !(finite(&angvel) && finite(&linvel)) {
+        // Nothing has been changed yet: refuse rather than hand rapier an infinity.
+        return Err(HookError::InvalidParameter {
+            name: "dt",
+            value: h,
+            reason: "the coupled host velocity overflows rapier's floating-point type",
+        });
+    }
     host.carry = (share - 1.0) * h * torque_user;
-    rb.set_angvel(vec_out(&(omega + a * dw_body)), true);
-    rb.set_linvel(vec_out(&(v_c + a.cross(&(c - o)) * dw_body)), true);
+    rb.set_angvel(angvel, true);
+    rb.set_linvel(linvel, true);
     // Advance the beams and exchange the normal momenta.
     let (mut impulse, mut angular_impulse) = (Vector3::zeros(), Vector3::zeros());
     for &handle in handles {

@@ -38,7 +38,7 @@ pub struct SpinUpSeries {
 
 /// Most steps one [`spinup`] run may take; longer requests (a `dt` of
 /// 1e-300, a `t_end` of 1e300) are refused instead of running for ever.
-pub const MAX_SPINUP_STEPS: u64 = 100_000_000;
+pub const MAX_SPINUP_STEPS: u64 = flexhub_beam::SPINUP_MAX_STEPS;
 
 /// Runs `spin` on `chain` from rest for `t_end` seconds with step `dt`,
 /// sampling every `sample_every` steps (and at `t = 0`).

@@ -147,7 +147,14 @@ proptest! {
         world.insert_collider(ColliderBuilder::ball(0.5).density(100.0), Some(hub));
         let mut beams = FlexBeamSet::new();
         let beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(2).build().unwrap();
-        let h = beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+        // A non-finite host spin is refused at attach time already.
+        let h = match beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders) {
+            Ok(h) => h,
+            Err(e) => {
+                prop_assert!(!(spin as f32).is_finite() && format!("{e:?}").contains("InvalidParameter"), "{:?}", e);
+                return Ok(());
+            }
+        };
         let gravity = Vector::new(g.0 as f32, g.1 as f32, g.2 as f32);
         match beams.step(dt, gravity, &mut world.bodies) {
             Ok(()) => {
@@ -236,8 +243,6 @@ fn absurdly_long_chain_spinups_are_refused_not_run() {
 }
 
 #[test]
-#[ignore = "hook/drivers.rs (owned by the hook-performance work): hook_spinup has no step cap -- dt = 1e-300 \
-            runs for ever, t_end = 1e300 overflows the row count and returns an empty series"]
 fn absurdly_long_hook_spinups_are_refused_not_run() {
     let scene =
         flexhub_beam::Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))
@@ -248,6 +253,9 @@ fn absurdly_long_hook_spinups_are_refused_not_run() {
             flexhub_rapier::hook::hook_spinup(&s, flexhub_beam::Model::Stiffened, dt, t_end, 2)
                 .map(|r| r.len())
         });
-        assert!(matches!(r, Some(Err(_))), "dt {dt} t_end {t_end}: {r:?}");
+        assert!(
+            matches!(r, Some(Err(flexhub_rapier::HookError::InvalidParameter { .. }))),
+            "dt {dt} t_end {t_end}: {r:?}"
+        );
     }
 }

@@ -8,7 +8,7 @@ use crate::rapier::math::{Pose, Real, Rotation, Vector};
 use crate::rapier::pipeline::PhysicsWorld;
 use flexhub_beam::{
     BaseMotion, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpProfile, SpinupRow,
-    SPINUP_OUTPUT_INTERVAL,
+    SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL,
 };
 use nalgebra::DVector;
 
@@ -46,7 +46,8 @@ fn spin_pose(theta: f64) -> Pose {
 /// else the largest `0.01 / k <= dt`), and identical to it to round-off.
 ///
 /// # Errors
-/// [`HookError::InvalidParameter`] for a bad `dt` or `t_end`; beam errors.
+/// [`HookError::InvalidParameter`] for a bad `dt` or `t_end`, or a run of
+/// more than [`SPINUP_MAX_STEPS`] steps; beam errors.
 pub fn hook_spinup(
     scene: &Scene,
     model: Model,
@@ -71,10 +72,20 @@ pub fn hook_spinup(
     let handle = beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)?;
     let profile = scene.profile();
     beams.prescribe(handle, &world.bodies, move |t| profile.motion(t))?;
-    let sub = ((SPINUP_OUTPUT_INTERVAL / dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    // Step and row counts in f64 first: a tiny `dt` or a huge `t_end`
+    // must be refused, not loop for ever or overflow the row count.
+    let sub_f = ((SPINUP_OUTPUT_INTERVAL / dt) * (1.0 - 1e-12)).ceil().max(1.0);
+    let rows_f = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() + 1.0;
+    if sub_f * (rows_f - 1.0) > SPINUP_MAX_STEPS as f64 {
+        return Err(HookError::InvalidParameter {
+            name: if sub_f > SPINUP_MAX_STEPS as f64 { "dt" } else { "t_end" },
+            value: if sub_f > SPINUP_MAX_STEPS as f64 { dt } else { t_end },
+            reason: "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
+        });
+    }
+    let (sub, rows) = (sub_f as usize, rows_f as usize);
     let h = SPINUP_OUTPUT_INTERVAL / sub as f64;
     world.integration_parameters.dt = h as Real;
-    let rows = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() as usize + 1;
     let mut out = Vec::with_capacity(rows);
     for r in 0..rows {
         if r > 0 {
