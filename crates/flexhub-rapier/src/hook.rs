@@ -788,11 +788,13 @@ impl FlexBeamSet {
     pub fn step(&mut self, dt: f64, gravity: Vector, bodies: &mut RigidBodySet) -> Result<(), HookError> {
         let h = dt;
         // dt^2 and 1/dt^2 must be normal numbers (the step matrices scale with both).
-        if !(h.is_finite() && h > 0.0 && (h * h).is_normal() && (1.0 / (h * h)).is_normal() && h <= MAX_STEP) {
+        if !(h.is_finite() && h > 0.0 && (h * h).is_normal() && (1.0 / (h * h)).is_normal() && h <= MAX_STEP)
+        {
             return Err(HookError::InvalidParameter {
                 name: "dt",
                 value: h,
-                reason: "must be positive, at most MAX_STEP = 1000 s, with dt^2 neither under- nor overflowing",
+                reason:
+                    "must be positive, at most MAX_STEP = 1000 s, with dt^2 neither under- nor overflowing",
             });
         }
         let g = vec_in(gravity);

@@ -7,8 +7,8 @@ use crate::rapier::dynamics::RigidBodyBuilder;
 use crate::rapier::math::{Pose, Real, Rotation, Vector};
 use crate::rapier::pipeline::PhysicsWorld;
 use flexhub_beam::{
-    BaseMotion, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpProfile, SpinupRow,
-    SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL,
+    BaseMotion, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpProfile, SpinupRow, SPINUP_MAX_STEPS,
+    SPINUP_OUTPUT_INTERVAL,
 };
 use nalgebra::DVector;
 
