@@ -47,6 +47,7 @@
 use crate::error::{finite, non_negative, positive};
 use crate::request::{Allowed, PlaneSet, Quantity};
 use crate::AdviceError;
+use flexhub_beam::toml_location::{line_col, locate, Location};
 use flexhub_beam::{Integrator, SceneBeam};
 use serde::Deserialize;
 use toml::Spanned;
@@ -164,48 +165,9 @@ struct RawScene {
     accuracy: Option<RawAccuracy>,
 }
 
-/// 1-based (line, column) of a byte offset.
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-    (line, col)
-}
-
-/// The table header (`[motion]`) in force at `offset` (including a header on its own line).
-fn table_at(text: &str, offset: usize) -> Option<String> {
-    let offset = offset.min(text.len());
-    let end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
-    text[..end]
-        .lines()
-        .rev()
-        .map(str::trim)
-        .find(|l| l.starts_with('[') && l.contains(']'))
-        .map(|l| l[1..l.find(']').unwrap_or(l.len())].trim().to_string())
-}
-
 fn parse_error(text: &str, e: &toml::de::Error) -> AdviceError {
-    let message = e.message().to_string();
-    let (line, column) = e.span().map_or((0, 0), |s| line_col(text, s.start));
-    let named = message.split('`').nth(1).map(str::to_string);
-    let field = if message.contains("missing field") || message.contains("unknown field") {
-        let table = e.span().and_then(|s| table_at(text, s.start));
-        named.map(|f| match table {
-            Some(t) if !t.is_empty() && t != f => format!("{t}.{f}"),
-            _ => f,
-        })
-    } else {
-        e.span().and_then(|s| {
-            let start = text[..s.start.min(text.len())].rfind('\n').map_or(0, |i| i + 1);
-            let key = text[start..].split_once('=').map(|(k, _)| k.trim().to_string());
-            match (table_at(text, s.start), key) {
-                (Some(t), Some(k)) if !k.starts_with('[') => Some(format!("{t}.{k}")),
-                (_, Some(k)) if !k.starts_with('[') => Some(k),
-                (t, _) => t,
-            }
-        })
-    };
-    AdviceError::Scene { line, column, field, message }
+    let Location { line, column, field } = locate(text, e);
+    AdviceError::Scene { line, column, field, message: e.message().to_string() }
 }
 
 /// Locates a value error at its span.

@@ -146,6 +146,7 @@ mod linalg;
 pub mod matrices;
 pub mod motion;
 pub mod scene;
+pub mod toml_location;
 
 pub use basis::{Basis, ModalBasis, ShapeFunctions, ShapeSource};
 pub use beam::{BeamParameters, BeamState, FlexBeam, FlexBeamBuilder, Model, Reaction};

@@ -19,6 +19,7 @@ use crate::beam::{FlexBeamBuilder, Model};
 use crate::error::{finite, non_negative, positive};
 use crate::integrate::Integrator;
 use crate::motion::SpinUpProfile;
+use crate::toml_location::{line_col, locate, Location};
 use crate::BeamError;
 use serde::Deserialize;
 use toml::Spanned;
@@ -88,56 +89,9 @@ struct RawScene {
     spinup: RawSpinup,
 }
 
-/// 1-based (line, column) of a byte offset.
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-    (line, col)
-}
-
-/// The dotted key (`table.key`) written on the line holding `offset`, if any.
-fn key_at(text: &str, offset: usize) -> Option<String> {
-    let offset = offset.min(text.len());
-    let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
-    let end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
-    let line = &text[start..end];
-    let table = text[..start]
-        .lines()
-        .rev()
-        .map(str::trim)
-        .find(|l| l.starts_with('[') && l.ends_with(']'))
-        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
-    let key = line
-        .split_once('=')
-        .map(|(k, _)| k.trim().to_string())
-        .filter(|k| !k.is_empty() && !k.starts_with('['));
-    match (table, key) {
-        (Some(t), Some(k)) => Some(format!("{t}.{k}")),
-        (None, Some(k)) => Some(k),
-        (Some(t), None) => Some(t),
-        (None, None) => None,
-    }
-}
-
 fn parse_error(text: &str, e: &toml::de::Error) -> BeamError {
-    let message = e.message().to_string();
-    let offset = e.span().map_or(0, |s| s.start);
-    let (line, column) = if e.span().is_some() { line_col(text, offset) } else { (0, 0) };
-    // serde names the field in backticks for missing/unknown fields.
-    let named = message.split('`').nth(1).map(str::to_string);
-    let field = if message.contains("missing field") || message.contains("unknown field") {
-        let table = key_at(text, offset).map(|k| k.split('.').next().unwrap_or("").to_string());
-        named.map(|f| match table {
-            Some(t) if !t.is_empty() && t != f => format!("{t}.{f}"),
-            _ => f,
-        })
-    } else if e.span().is_some() {
-        key_at(text, offset)
-    } else {
-        None
-    };
-    BeamError::Scene { line, column, field, message }
+    let Location { line, column, field } = locate(text, e);
+    BeamError::Scene { line, column, field, message: e.message().to_string() }
 }
 
 fn checked(
