@@ -34,21 +34,28 @@
 //! frequency information, is only accumulated rounding (it neither grows
 //! nor decays), and contamination by the decaying solution dies out. The
 //! vector is rescaled to unit max-norm after every step (a positive factor,
-//! so the sign of `D` and its continuity in `s` are kept).
+//! so the sign of `D` and its continuity in `s` are kept), and the returned
+//! `D` is divided by the 2-norm of the other five minors (positive again),
+//! which keeps it a smooth function of `s` for root finding.
 //!
 //! Each step expands the minors in a Taylor (Frobenius) series about the
 //! step's start; the coefficients of `A` are polynomials of degree <= 2, so
-//! the recurrence is short and exact. Step lengths keep `rho h <= 3`, where
-//! `rho` bounds the growth rate of the minors (twice the bound of
-//! `root_bound` on the characteristic roots), so no step cancels more than a few bits.
+//! the recurrence is short and exact. Step lengths keep `rho h <= 8`, where
+//! `rho` is twice the bound of `root_bound` on the characteristic roots,
+//! hence a bound on the eigenvalues of the local compound generator (sums
+//! of two roots). The sums are run to 1e-18 of their size. A longer step
+//! costs fewer terms per unit length but lets the terms outgrow the sum
+//! (rounding); the bound is pessimistic (the real growth is about half of
+//! it), and at `rho h = 8` the arbitrary-precision table shows no loss
+//! against `rho h = 3` (worst 4.9e-14 over it, both planes checked).
 
 use crate::series::DetValue;
 use crate::Problem;
 
 /// Target for `rho * h` on each step of the compound system.
-const RHO_H: f64 = 3.0;
+const RHO_H: f64 = 8.0;
 /// Taylor terms allowed per step before giving up (never reached for
-/// `rho h <= 3`: about 30 terms reach 1e-18).
+/// `rho h <= 8`: about 45 terms reach 1e-18).
 const MAX_TAYLOR: usize = 120;
 
 /// Local polynomial coefficients of `c1` and `c2` about `x0`.
@@ -143,22 +150,30 @@ fn max_abs<R: Real>(v: &[R; 6]) -> f64 {
 /// Works on scaled Taylor coefficients `n_k = m_k h^k`, whose sum is the
 /// value at `x0 + h`; the recurrence reaches back two terms, kept in a
 /// ring of three. Returns `false` if the series failed to converge.
-fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
+///
+/// `inner` receives `m01` at `x0 + h/3` and `x0 + 2h/3` (same scaling as
+/// the input), for the conjugate-point count of [`eigenvalue_count`].
+fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &mut [f64; 2]) -> bool {
     let (c1, c2) = (lc.c1, lc.c2);
     // Coefficients pre-multiplied by the powers of h they meet.
     let (a0, a1) = (R::of(c1[0]), R::of(c1[1] * h));
     let (b0, b1, b2) = (R::of(c2[0]), R::of(c2[1] * h), R::of(c2[2] * h * h));
     let zero = [R::of(0.0); 6];
-    let mut ring = [*m, zero, zero];
+    // n_k, n_{k-1}, n_{k-2}.
+    let (mut n, mut p, mut q) = (*m, zero, zero);
     let mut total = *m;
+    // Partial sums of m01 at tau = 1/3, 2/3 of the step.
+    let mut sub = [m[0]; 2];
+    let mut pw = [R::of(1.0); 2];
+    let tau = [R::of(1.0 / 3.0), R::of(2.0 / 3.0)];
     let scale = max_abs(m);
+    // max |total|, refreshed only when the terms come near the threshold
+    // (until then a stale, smaller value only makes the test stricter).
+    let mut tot = scale;
     let mut quiet = 0;
     // Terms below this fraction of the sum are negligible in R.
     let negligible = (R::EPS * 1e-2).max(1e-36);
     for k in 0..MAX_TAYLOR * 2 {
-        let n = ring[k % 3];
-        let p = ring[(k + 2) % 3]; // n_{k-1} (zero for k = 0)
-        let q = ring[(k + 1) % 3]; // n_{k-2} (zero for k < 2)
         let c1m01 = a0 * n[0] + a1 * p[0];
         let c1m12 = a0 * n[3] + a1 * p[3];
         let c2m02 = b0 * n[1] + b1 * p[1] + b2 * q[1];
@@ -175,16 +190,26 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
         for i in 0..6 {
             total[i] = total[i] + next[i];
         }
+        for i in 0..2 {
+            pw[i] = pw[i] * tau[i];
+            sub[i] = sub[i] + pw[i] * next[0];
+        }
         let big = max_abs(&next);
-        ring[(k + 1) % 3] = next;
-        let tot = max_abs(&total).max(scale);
-        if !tot.is_finite() {
+        if !big.is_finite() {
             return false;
+        }
+        (q, p, n) = (p, n, next);
+        if big <= 1e3 * negligible * tot {
+            tot = max_abs(&total).max(scale);
         }
         if big <= negligible * tot {
             quiet += 1;
             if quiet >= 3 {
+                if !tot.is_finite() {
+                    return false;
+                }
                 *m = total;
+                *inner = sub.map(R::to_f64);
                 return true;
             }
         } else {
@@ -197,8 +222,9 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64) -> bool {
 /// The frequency determinant by the stepped compound system.
 ///
 /// `value` carries the method's own positive scaling; `error` is an
-/// estimate (not a bound) of the accumulated rounding, `steps * 8 EPSILON`
-/// times the size of the terms of the final linear form. Returns `None`
+/// estimate (not a bound) of the accumulated rounding, `8 EPSILON` per
+/// integration length `3 / rho` times the size of the terms of the final
+/// linear form. Returns `None`
 /// if a local series fails to converge (it does not, in the validated
 /// range).
 #[must_use]
@@ -229,17 +255,38 @@ pub fn determinant_dd(problem: &Problem, w: f64) -> Option<DetValue> {
     determinant_in(problem, s, RHO_H)
 }
 
+/// One evaluation of the compound system at `s`: the determinant and the
+/// eigenvalue count (see [`eigenvalue_count`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Evaluation {
+    /// The frequency determinant with its error estimate.
+    pub det: DetValue,
+    /// Number of eigenvalues below `s`, when every sign it needs is resolved.
+    pub count: Option<usize>,
+}
+
 fn determinant_in<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<DetValue> {
+    evaluate(problem, s, rho_h).map(|e| e.det)
+}
+
+/// Integrates the compound system at `s`; returns the determinant and the
+/// eigenvalue count of [`eigenvalue_count`].
+fn evaluate<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<Evaluation> {
     let s64 = s.to_f64();
     let rate = 2.0 * root_bound(problem, s64);
     let steps = step_count(rate, rho_h);
     let h = 1.0 / steps as f64;
     let mut m = [R::of(0.0); 6];
     m[5] = R::of(1.0);
+    // Sign changes of m01 = det [[a, b], [a', b']] at the step points: the
+    // conjugate points of the clamp. Near the clamp m01 = xi^4 > 0.
+    let mut conjugate = 0usize;
+    let mut last = 1.0_f64;
     for i in 0..steps {
         let x0 = i as f64 * h;
         let lc = LocalCoefficients::at(problem, x0);
-        if !step(&mut m, s, &lc, h) {
+        let mut inner = [0.0; 2];
+        if !step(&mut m, s, &lc, h, &mut inner) {
             return None;
         }
         let norm = max_abs(&m);
@@ -250,14 +297,86 @@ fn determinant_in<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<DetVal
         for v in &mut m {
             *v = *v * inv;
         }
+        for m01 in [inner[0], inner[1], m[0].to_f64()] {
+            if m01 != 0.0 && m01.signum() != last {
+                conjugate += 1;
+                last = m01.signum();
+            }
+        }
     }
     let ct = R::of(problem.mu * (1.0 + problem.alpha)) * R::of(problem.eta) * R::of(problem.eta);
     let ms = R::of(problem.mu) * s;
     let terms = [m[5], ct * m[3], -(ms * m[1])];
     let value = (terms[0] + terms[1] + terms[2]).to_f64();
     let size = terms.iter().map(|t| t.abs().to_f64()).sum::<f64>();
-    let error = 8.0 * steps as f64 * R::EPS * size;
-    Some(DetValue { value, error })
+    // Calibrated per length of a `rho h = 3` step (the step of the original
+    // calibration), not per actual step: longer steps sum longer series.
+    let error = 8.0 * step_count(rate, 3.0) as f64 * R::EPS * size;
+    let count = end_count(conjugate, value, m[0].to_f64(), m[1].to_f64());
+    // Scale by the 2-norm of the minors other than m23: a positive factor
+    // that keeps D smooth in s. (The max-norm scaling alone leaves
+    // D = +-1 wherever m23 dominates, a step that defeats interpolation.)
+    let others = m[..5].iter().map(|v| v.to_f64() * v.to_f64()).sum::<f64>().sqrt();
+    if !(others > 0.0 && others.is_finite()) {
+        return None;
+    }
+    let det = DetValue { value: value / others, error: error / others };
+    Some(Evaluation { det, count })
+}
+
+/// Completes the eigenvalue count from the conjugate points and the
+/// free-end minors (see [`eigenvalue_count`]): the number of negative
+/// eigenvalues of the end stiffness
+/// `K = [[m13 - mu s m01, -m12], [-m12, m02]] / m01`, whose determinant is
+/// `D / m01`. `None` when a sign it needs is zero.
+fn end_count(conjugate: usize, d: f64, m01: f64, m02: f64) -> Option<usize> {
+    if d == 0.0 || m01 == 0.0 {
+        return None;
+    }
+    let negative = if (d > 0.0) != (m01 > 0.0) {
+        1
+    } else if m02 == 0.0 {
+        return None;
+    } else if (m02 > 0.0) == (m01 > 0.0) {
+        0
+    } else {
+        2
+    };
+    Some(conjugate + negative)
+}
+
+/// The determinant and eigenvalue count at `s` from one `f64` integration.
+pub(crate) fn evaluate_f64(problem: &Problem, s: f64) -> Option<Evaluation> {
+    evaluate(problem, s, RHO_H)
+}
+
+/// Number of eigenvalues `s_k` of the shared problem strictly below `s`
+/// (a Sturm-type count, Wittrick-Williams form), from one integration of
+/// the compound system; `None` if `s` is (to rounding) an eigenvalue or
+/// the integration fails.
+///
+/// The eigenvalues are the critical values of the Rayleigh quotient of
+/// `Q_s(u) = int (u''^2 + c2 u'^2 - s u^2) - mu s u(1)^2` on clamped `u`,
+/// so the count is the number of negative directions of `Q_s`. Split the
+/// clamped functions into those with `u(1) = u'(1) = 0` and the
+/// `Q_s`-orthogonal plane of clamp solutions: the count is
+///
+/// * `J0`, the negative directions on the first part, i.e. the eigenvalues
+///   below `s` of the clamped-clamped beam. Those eigenvalues on `[0, x]`
+///   fall strictly and continuously from infinity as `x` grows, so `J0`
+///   is the number of `x` in `(0, 1)` where a clamp solution also has
+///   `u(x) = u'(x) = 0`: the zeros of the minor `m01(x)`, counted as its
+///   sign changes at the step points; plus
+/// * the negative eigenvalues of `Q_s` on the clamp solutions, a 2x2 form
+///   in the end values `(u(1), u'(1))` (the end stiffness `K` above).
+///
+/// A double zero of `m01`, or two zeros inside one step, would be missed;
+/// callers use the count only as a consistency certificate (every count
+/// must fit the bracketing), so a miscount is a typed error, not a wrong
+/// frequency.
+#[must_use]
+pub fn eigenvalue_count(problem: &Problem, s: f64) -> Option<usize> {
+    evaluate_f64(problem, s).and_then(|e| e.count)
 }
 
 #[cfg(test)]

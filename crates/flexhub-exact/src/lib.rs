@@ -37,13 +37,16 @@
 //!   matrix method). The determinant is a linear function of those minors,
 //!   and the minors' dominant growth is exactly the growth of the wanted
 //!   2-plane, so nothing cancels; the vector is renormalised every step.
-//! * [`roots`]: brackets by a geometric scan in `omega_in` starting from a
-//!   proven lower bound (Dunkerley's bound, and monotonicity in `eta`) with
-//!   a ratio well below the smallest ratio of consecutive frequencies,
-//!   then polishes with Brent's method. Every returned mode is certified by
-//!   its node count (mode `k` has `k - 1` interior zeros, the oscillation
-//!   property of this self-adjoint fourth-order problem), so a skipped or
-//!   duplicated root is a typed error, never a silent answer.
+//!   The same integration counts the eigenvalues below `s`
+//!   ([`compound::eigenvalue_count`], a Sturm / Wittrick-Williams count).
+//! * [`roots`]: isolates each eigenvalue in a bracket whose two counts
+//!   (`k - 1` and `k`) prove that it holds mode `k` and no other, placed
+//!   around cheap finite-element estimates (private module `estimate`),
+//!   then polishes with Brent's method inside it; so a skipped or
+//!   duplicated root is impossible. Should the counts ever fail, a
+//!   geometric scan from a proven lower bound takes over, certified by the
+//!   node count of each mode shape (mode `k` has `k - 1` interior zeros);
+//!   a failure is a typed error, never a silent answer.
 //! * [`shape`]: mode shapes by Godunov-Conte continuous orthonormalisation
 //!   of the two clamp solutions with the same local expansions.
 //!
@@ -54,6 +57,7 @@
 
 pub mod compound;
 mod error;
+mod estimate;
 pub mod problem;
 pub mod quadrature;
 pub mod roots;

@@ -1,8 +1,20 @@
-//! Root bracketing, polishing and certification.
+//! Root isolation, polishing and certification.
 //!
 //! All roots are sought in the in-plane frequency `w = omega_in >= 0`
-//! (`s = w^2 + eta^2`), whatever the plane asked for, because in that
-//! variable two facts give a safe scan:
+//! (`s = w^2 + eta^2`), whatever the plane asked for.
+//!
+//! **Isolation, with its certificate.** Every evaluation of the compound
+//! system at `s` also yields `N(s)`, the number of eigenvalues below `s`
+//! ([`compound::eigenvalue_count`]: conjugate points of the clamp plus the
+//! inertia of the free-end stiffness). A bracket `(a, b)` with
+//! `N(a) = k - 1`, `N(b) = k` and a sign change of the determinant holds
+//! the `k`-th eigenvalue and no other, so the root polished inside it *is*
+//! mode `k`: nothing can be skipped or duplicated. The brackets are placed
+//! around cheap estimates (a small finite-element model, private module `estimate`,
+//! whose eigenvalues are upper bounds): one probe just above the estimate
+//! and one a safe margin below; where the probes do not isolate a root,
+//! `w` is doubled and the brackets are bisected on the count. The lowest
+//! point needs no evaluation:
 //!
 //! * **Lower bound.** `d(omega_in^2)/d(eta^2) = (int g phi'^2 - int phi^2 -
 //!   mu phi(1)^2) / m(phi) > 0` for every mode (Hellmann-Feynman; the
@@ -10,29 +22,41 @@
 //!   and `g >= (1 - xi^2)/2 + mu`). So every in-plane frequency exceeds the
 //!   non-rotating one, which exceeds Dunkerley's lower bound
 //!   `1 / (1/omega_b^2 + mu/3)` with `omega_b = 3.5160` (beam alone) and
-//!   `3/mu` (tip mass on a massless cantilever). This is also the proof of
-//!   the seed's periodicity claim: `omega_in^2 > 0`, i.e. `lambda^2 < 0`.
-//! * **Separation.** Consecutive frequencies of modes 1..=11 differ by a
-//!   ratio of at least about 1.10 over the validated range (tested), so
-//!   a geometric scan with ratio [`SCAN_RATIO`] cannot put two roots in one
-//!   interval; if it ever did, certification below catches it.
+//!   `3/mu` (tip mass on a massless cantilever): `N = 0` there. This is
+//!   also the proof of the seed's periodicity claim: `omega_in^2 > 0`,
+//!   i.e. `lambda^2 < 0`.
 //!
-//! Each sign change is polished by Brent's method (`roots` crate) to the
-//! bracket width of a few ulps. Each root is then **certified**: the mode
-//! shape of root `k` must have exactly `k - 1` interior nodes (the
-//! oscillation property of this self-adjoint problem with positive
-//! tension). A failure is a typed error, never a silent answer.
+//! **Polishing.** Brent-Dekker on the determinant inside the certified
+//! bracket, to a few ulps: by the `f64` series where its rigorous bound
+//! accepts the root, else by the compound method, escalated to
+//! double-double where the compound estimate is too large.
+//!
+//! **Fallback.** Should a count ever be unavailable or inconsistent (none
+//! is over the tests), the previous search takes over: a geometric scan
+//! with ratio [`SCAN_RATIO`] from the lower bound (consecutive frequencies
+//! of modes 1..=11 differ by a ratio of at least about 1.10 over the
+//! validated range, tested), each root then certified by the node count of
+//! its mode shape (`k - 1` interior nodes, the oscillation property of this
+//! self-adjoint problem with positive tension). A failure is a typed error,
+//! never a silent answer.
 
+use crate::estimate::{self, FiniteElements};
 use crate::problem::check_mode;
 use crate::series::DetValue;
 use crate::{compound, series, shape, ExactError, Problem};
-use roots::{find_root_brent, Convergency};
 
 /// Ratio between consecutive scan points in `omega_in`.
 pub const SCAN_RATIO: f64 = 1.05;
-/// Largest `eta` for which the `f64` series is even tried (past it the
-/// running bound always exceeds [`SERIES_BOUND`]; this only saves time).
-pub const SERIES_ETA_LIMIT: f64 = 25.0;
+/// Largest `eta` for which the `f64` series is even tried. Its bound
+/// passes [`SERIES_BOUND`] only up to eta = 9.0 (mode 2, alpha = mu = 0;
+/// `series_switch_eta` in `tests/independent.rs`), and alpha, mu > 0 raise
+/// the tension `eps` that drives its cancellation. Past the limit the
+/// compound method is used directly; the limit only saves time (a series
+/// root that fails its bound costs more than it saves as a starting point).
+pub const SERIES_ETA_LIMIT: f64 = 9.5;
+/// Highest mode for which the series is tried: from mode 4 on its bound
+/// fails already at eta = 0 (it is 10^2-10^3 pessimistic there).
+const SERIES_MODE_LIMIT: usize = 3;
 /// Largest *bound* on the relative error of `omega_in` for which the
 /// series' root is accepted (half the published 1e-10 target: the running
 /// bound is rigorous, and typically 10^2-10^3 above the real error).
@@ -70,18 +94,88 @@ pub struct Spectrum {
     pub method: Vec<Method>,
 }
 
-struct RelativeConvergency;
-
-impl Convergency<f64> for RelativeConvergency {
-    fn is_root_found(&mut self, y: f64) -> bool {
-        y == 0.0
+/// Brent-Dekker root finding (zeroin) on a bracket `[a, b]` whose values
+/// `fa`, `fb` have opposite signs (or one is zero), until the bracket is
+/// no wider than `2 tol(root)`.
+///
+/// Written here rather than taken from the `roots` crate: its Brent
+/// evaluates `f` twice per iteration and lacks Dekker's minimum step, so a
+/// one-sided convergence ends in ~40 bisections; each evaluation here costs
+/// a whole integration of the beam. `None` if `f` fails or 200 iterations
+/// do not converge.
+pub(crate) fn brent(
+    mut f: impl FnMut(f64) -> Option<f64>,
+    tol_at: impl Fn(f64) -> f64,
+    (mut a, mut fa): (f64, f64),
+    (mut b, mut fb): (f64, f64),
+) -> Option<f64> {
+    if fa == 0.0 {
+        return Some(a);
     }
-    fn is_converged(&mut self, x1: f64, x2: f64) -> bool {
-        (x1 - x2).abs() <= 4.0 * f64::EPSILON * x1.abs().max(x2.abs())
+    if fb == 0.0 {
+        return Some(b);
     }
-    fn is_iteration_limit_reached(&mut self, iter: usize) -> bool {
-        iter > 200
+    if (fa > 0.0) == (fb > 0.0) || !(fa.is_finite() && fb.is_finite()) {
+        return None;
     }
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..200 {
+        if (fb > 0.0) == (fc > 0.0) {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = tol_at(b);
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 {
+            return Some(b);
+        }
+        if e.abs() >= tol && fa.abs() > fb.abs() {
+            // Secant (two points) or inverse quadratic interpolation.
+            let s = fb / fa;
+            let (mut p, mut q) = if a == c {
+                (2.0 * m * s, 1.0 - s)
+            } else {
+                let q = fa / fc;
+                let r = fb / fc;
+                (s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0)), (q - 1.0) * (r - 1.0) * (s - 1.0))
+            };
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < 3.0 * m * q - (tol * q).abs() && p < (0.5 * e * q).abs() {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        } else {
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b)?;
+        if !fb.is_finite() {
+            return None;
+        }
+    }
+    None
 }
 
 /// Evaluates the determinant as a function of `w = omega_in` by one method.
@@ -146,26 +240,63 @@ fn brackets(problem: &Problem, modes: usize) -> Result<Vec<(f64, f64)>, ExactErr
 }
 
 /// Brent's method on one method's determinant; `(w, relative error of w)`.
+///
+/// `ends` may carry the determinant already known at the bracket ends.
 fn polish_with(
     problem: &Problem,
     method: Method,
     (a, b): (f64, f64),
+    ends: Option<(f64, f64)>,
     mode: usize,
 ) -> Result<(f64, f64), ExactError> {
-    let f = |w: f64| det(problem, method, w).map_or(f64::NAN, |d| d.value);
-    let w = find_root_brent(a, b, f, &mut RelativeConvergency).map_err(|e| ExactError::RootSearch {
+    let failed = |why: &str| ExactError::RootSearch {
         mode,
         eta: problem.eta,
-        reason: format!("Brent's method failed: {e}"),
-    })?;
-    // Error of the root: |error of D| / |dD/dw|, slope by central difference.
-    let dw = (w * 1e-7).max(1e-12);
-    let (lo, hi, at) = (det(problem, method, w - dw), det(problem, method, w + dw), det(problem, method, w));
-    let (Some(lo), Some(hi), Some(at)) = (lo, hi, at) else {
+        reason: format!("Brent's method failed: {why}"),
+    };
+    let mut seen: Vec<(f64, DetValue)> = Vec::with_capacity(16);
+    let mut f = |w: f64| {
+        let d = det(problem, method, w)?;
+        seen.push((w, d));
+        Some(d.value)
+    };
+    let (fa, fb) = match ends {
+        Some(v) => v,
+        None => (
+            f(a).ok_or_else(|| failed("no value at the bracket"))?,
+            f(b).ok_or_else(|| failed("no value at the bracket"))?,
+        ),
+    };
+    // A few ulps of w, or of s = w^2 + eta^2 where that is coarser (small
+    // in-plane w at large eta: below it the determinant is rounding noise).
+    let e2 = problem.eta * problem.eta;
+    let tol = |w: f64| 2.0 * f64::EPSILON * w.abs().max((w * w + e2) / (4.0 * w.abs()));
+    let w = brent(&mut f, tol, (a, fa), (b, fb)).ok_or_else(|| failed("no sign change or no convergence"))?;
+    // Error of the root: |error of D| / |dD/dw|, the slope by a difference
+    // to an evaluated point within 1e-5 w whose value stands well clear of
+    // its error (else to a new point 1e-7 w away).
+    let at = seen.iter().copied().min_by(|x, y| (x.0 - w).abs().total_cmp(&(y.0 - w).abs()));
+    let near = seen
+        .iter()
+        .copied()
+        .filter(|p| p.0 != w && (p.0 - w).abs() <= 1e-5 * w && p.1.value.abs() >= 100.0 * p.1.error)
+        .min_by(|x, y| (x.0 - w).abs().total_cmp(&(y.0 - w).abs()));
+    let at = match at {
+        Some(p) if p.0 == w => Some(p.1),
+        _ => det(problem, method, w),
+    };
+    let near = match near {
+        Some(p) => Some(p),
+        None => {
+            let dw = (w * 1e-7).max(1e-12);
+            det(problem, method, w + dw).map(|d| (w + dw, d))
+        }
+    };
+    let (Some(at), Some((wn, dn))) = (at, near) else {
         return Ok((w, f64::INFINITY));
     };
-    let slope = (hi.value - lo.value) / (2.0 * dw);
-    let err_w = at.error.max(lo.error).max(hi.error) / slope.abs() + 2.0 * f64::EPSILON * w;
+    let slope = (dn.value - at.value) / (wn - w);
+    let err_w = at.error.max(dn.error) / slope.abs() + 2.0 * f64::EPSILON * w;
     Ok((w, err_w / w))
 }
 
@@ -177,44 +308,159 @@ fn plane_factor(problem: &Problem, w: f64) -> f64 {
     w * w / (omega * omega)
 }
 
+/// A bracket in `w` and, when known, the compound determinant at its ends.
+type Bracket = ((f64, f64), Option<(f64, f64)>);
+
 /// Polishes one bracket; returns `(w, relative error of w, method)`.
 ///
 /// By the series when its bound certifies the root; else by the compound
 /// method (started in a tight bracket around the series' estimate when
 /// that one holds a sign change); and when even that estimate exceeds
 /// [`COMPOUND_ESTIMATE`] in the problem's plane, by the compound method in
-/// double-double arithmetic.
-fn polish(problem: &Problem, bracket: (f64, f64), mode: usize) -> Result<(f64, f64, Method), ExactError> {
-    let tight_around = |w: f64, rel: f64, bracket: (f64, f64), method: Method| {
+/// double-double arithmetic. Every root is sought inside `bracket`.
+fn polish(
+    problem: &Problem,
+    (bracket, ends): Bracket,
+    mode: usize,
+) -> Result<(f64, f64, Method), ExactError> {
+    let tight_around = |w: f64, rel: f64, method: Method| -> Bracket {
         let half = (100.0 * rel).clamp(1e-13, 1e-3) * w;
         let tight = ((w - half).max(bracket.0), (w + half).min(bracket.1));
-        let sl = det(problem, method, tight.0).map(|d| d.value.signum());
-        let sh = det(problem, method, tight.1).map(|d| d.value.signum());
-        if matches!((sl, sh), (Some(l), Some(h)) if l != h) {
-            tight
-        } else {
-            bracket
+        let lo = det(problem, method, tight.0).map(|d| d.value);
+        let hi = det(problem, method, tight.1).map(|d| d.value);
+        match (lo, hi) {
+            (Some(l), Some(h)) if l != 0.0 && h != 0.0 && (l > 0.0) != (h > 0.0) => (tight, Some((l, h))),
+            _ if method == Method::Compound => (bracket, ends),
+            _ => (bracket, None),
         }
     };
-    let mut start = bracket;
-    if problem.eta <= SERIES_ETA_LIMIT {
-        if let Ok((w, rel)) = polish_with(problem, Method::Series, bracket, mode) {
+    let mut start = (bracket, ends);
+    if problem.eta <= SERIES_ETA_LIMIT && mode <= SERIES_MODE_LIMIT {
+        if let Ok((w, rel)) = polish_with(problem, Method::Series, bracket, None, mode) {
             if rel * plane_factor(problem, w) <= SERIES_BOUND {
                 return Ok((w, rel, Method::Series));
             }
-            start = tight_around(w, rel, bracket, Method::Compound);
+            start = tight_around(w, rel, Method::Compound);
         }
     }
-    let (w, rel) = polish_with(problem, Method::Compound, start, mode)?;
+    let (w, rel) = polish_with(problem, Method::Compound, start.0, start.1, mode)?;
     if rel * plane_factor(problem, w) <= COMPOUND_ESTIMATE {
         return Ok((w, rel, Method::Compound));
     }
-    let start = tight_around(w, rel, bracket, Method::CompoundDd);
-    let (w, rel) = polish_with(problem, Method::CompoundDd, start, mode)?;
+    let start = tight_around(w, rel, Method::CompoundDd);
+    let (w, rel) = polish_with(problem, Method::CompoundDd, start.0, start.1, mode)?;
     Ok((w, rel, Method::CompoundDd))
 }
 
+/// One point of the isolating search: `w`, the eigenvalue count below it
+/// and the compound determinant there (`None` until needed, for the proven
+/// lower bound whose count is known to be zero without evaluating).
+#[derive(Debug, Clone, Copy)]
+struct Probe {
+    w: f64,
+    count: usize,
+    det: Option<f64>,
+}
+
+fn probe(problem: &Problem, w: f64) -> Option<Probe> {
+    let e = compound::evaluate_f64(problem, w * w + problem.eta * problem.eta)?;
+    (e.det.value != 0.0).then_some(Probe { w, count: e.count?, det: Some(e.det.value) })
+}
+
+/// Largest number of probes the isolating search may spend before it
+/// hands over to the scan (a safeguard, never reached in the tests).
+const MAX_PROBES: usize = 120;
+
+/// Isolates each of the first `modes` eigenvalues in a bracket `(a, b)`
+/// with `count(a) = k - 1`, `count(b) = k` and a sign change of the
+/// determinant: a bracket that provably holds the `k`-th eigenvalue and no
+/// other (see [`compound::eigenvalue_count`]). `None` whenever a count is
+/// unavailable or inconsistent (counts must not fall as `w` rises, each
+/// isolated bracket must show its sign change); the caller then falls back
+/// to the scan.
+///
+/// The probes start at the proven lower bound (count 0, see the module
+/// docs) and at two points around each finite-element estimate
+/// ([`crate::estimate`], an upper bound of its eigenvalue); should they
+/// not isolate every eigenvalue, `w` is doubled until `modes` eigenvalues
+/// lie below, and every bracket holding more than one is bisected
+/// geometrically.
+fn isolate(problem: &Problem, modes: usize) -> Option<Vec<Bracket>> {
+    let e2 = problem.eta * problem.eta;
+    let lower = omega_in_lower_bound(problem.mu);
+    let mut pts = vec![Probe { w: lower, count: 0, det: None }];
+    let n = estimate::elements(problem, modes);
+    if let Some(est) = FiniteElements::new(problem, n).eigenvalues(modes, e2, |k| estimate::margin(k, n)) {
+        for (k, &(lo, hi)) in est.iter().enumerate() {
+            for s in [lo * (1.0 - estimate::margin(k + 1, n)), hi * (1.0 + 1e-9)] {
+                let w = (s - e2).max(0.0).sqrt();
+                if w > pts[pts.len() - 1].w {
+                    pts.push(probe(problem, w)?);
+                }
+            }
+        }
+    }
+    if pts.windows(2).any(|p| p[1].count < p[0].count) {
+        return None;
+    }
+    while pts[pts.len() - 1].count < modes {
+        if pts.len() >= MAX_PROBES {
+            return None;
+        }
+        let next = probe(problem, 2.0 * pts[pts.len() - 1].w)?;
+        if next.count < pts[pts.len() - 1].count {
+            return None;
+        }
+        pts.push(next);
+    }
+    let mut out = Vec::with_capacity(modes);
+    for k in 1..=modes {
+        loop {
+            // The first point with count >= k, and the one before it.
+            let j = pts.iter().position(|p| p.count >= k)?;
+            let (a, b) = (pts[j - 1], pts[j]);
+            if a.count + 1 == k && b.count == k {
+                let da = match a.det {
+                    Some(d) => d,
+                    None => {
+                        let p = probe(problem, a.w)?;
+                        if p.count != a.count {
+                            return None;
+                        }
+                        pts[j - 1] = p;
+                        p.det?
+                    }
+                };
+                let db = b.det?;
+                if (da > 0.0) == (db > 0.0) {
+                    return None;
+                }
+                out.push(((a.w, b.w), Some((da, db))));
+                break;
+            }
+            let mid = (a.w * b.w).sqrt();
+            if pts.len() >= MAX_PROBES || !(mid > a.w && mid < b.w) {
+                return None;
+            }
+            let p = probe(problem, mid)?;
+            if p.count < a.count || p.count > b.count {
+                return None;
+            }
+            pts.insert(j, p);
+        }
+    }
+    Some(out)
+}
+
 /// The first `modes` natural frequencies of `problem`.
+///
+/// Each eigenvalue is isolated by the eigenvalue count
+/// ([`compound::eigenvalue_count`]) in a bracket that holds it and no
+/// other, then polished inside that bracket: the bracket is the
+/// certificate that root `k` is the `k`-th eigenvalue. Should the counts
+/// ever be unavailable or inconsistent, the geometric scan from the proven
+/// lower bound takes over, and each of its roots is certified instead by
+/// the node count of its mode shape (`k - 1` interior nodes).
 ///
 /// # Errors
 /// [`ExactError::InvalidParameter`] for a hand-made `problem` outside the
@@ -225,7 +471,10 @@ fn polish(problem: &Problem, bracket: (f64, f64), mode: usize) -> Result<(f64, f
 pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactError> {
     problem.validate()?;
     check_mode(modes)?;
-    let found = brackets(problem, modes)?;
+    let (found, isolated) = match isolate(problem, modes) {
+        Some(found) => (found, true),
+        None => (brackets(problem, modes)?.into_iter().map(|b| (b, None)).collect(), false),
+    };
     let mut spectrum = Spectrum {
         problem: *problem,
         omega: Vec::with_capacity(modes),
@@ -251,16 +500,18 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
                 },
             });
         }
-        let nodes = shape::node_count(problem, s);
-        if nodes != Some(mode - 1) {
-            return Err(ExactError::RootSearch {
-                mode,
-                eta: problem.eta,
-                reason: format!(
-                    "certification failed: the mode shape has {nodes:?} interior nodes, expected {}",
-                    mode - 1
-                ),
-            });
+        if !isolated {
+            let nodes = shape::node_count(problem, s);
+            if nodes != Some(mode - 1) {
+                return Err(ExactError::RootSearch {
+                    mode,
+                    eta: problem.eta,
+                    reason: format!(
+                        "certification failed: the mode shape has {nodes:?} interior nodes, expected {}",
+                        mode - 1
+                    ),
+                });
+            }
         }
         spectrum.omega.push(omega);
         spectrum.s.push(s);
