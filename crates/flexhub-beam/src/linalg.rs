@@ -5,10 +5,30 @@ use nalgebra::{DMatrix, DVector};
 
 /// Eigenvalues (ascending) and mass-normalised eigenvectors (columns) of
 /// the symmetric-definite pencil `K x = s M x`, by Cholesky reduction
-/// `L^{-1} K L^{-T}` and the symmetric QR algorithm.
+/// `A = L^{-1} K L^{-T}` and the symmetric QR algorithm of nalgebra.
+///
+/// The eigenvalue paired with each eigenvector is its Rayleigh quotient
+/// `y^T A y`, not the value nalgebra lists beside it: nalgebra 0.33's
+/// `SymmetricEigen` can list two eigenvalues in swapped order relative to
+/// their (correct, orthonormal) eigenvectors. That happens in its closing
+/// 2 x 2 step when the off-diagonal entry is above its deflation threshold
+/// `EPSILON (|d0| + |d1|)` but the rotation's defining vector is below the
+/// absolute `EPSILON` of `GivensRotation::try_new` (both after scaling `A`
+/// by its largest entry): the needed quarter-turn is skipped while the
+/// eigenvalues are overwritten in `Matrix2::eigenvalues` order (upstream
+/// issue dimforge/nalgebra#1109). A nearly diagonal `A` -- the modal
+/// matrices of a basis of exact modes at its design speed -- meets it.
+/// The Rayleigh quotient is, for each vector, the `s` of least residual
+/// `||A y - s y||`, so no pairing can be better. (The vectors themselves
+/// keep nalgebra's accuracy. Its closing 2 x 2 step builds the rotation
+/// from `lambda - d1`, which cancels when the off-diagonal entry is small,
+/// so they can be well short of backward-stable: residuals of 5e-10
+/// `||A||` occur for 2-mode bases in the advisor's tests. No residual
+/// certificate is therefore imposed here.)
 ///
 /// # Errors
-/// [`BeamError::Singular`] if `M` is not positive definite.
+/// [`BeamError::Singular`] if `M` is not positive definite, or if an
+/// eigenvalue comes out non-finite.
 pub(crate) fn sym_generalized(
     k: &DMatrix<f64>,
     m: &DMatrix<f64>,
@@ -22,10 +42,18 @@ pub(crate) fn sym_generalized(
         .solve_lower_triangular(&linv_k.transpose())
         .ok_or(BeamError::Singular { what: "modal mass matrix" })?;
     let a = (&a_t + a_t.transpose()) * 0.5;
-    let eig = a.symmetric_eigen();
+    let eig = a.clone().symmetric_eigen();
+    let mut rayleigh = Vec::with_capacity(n);
+    for y in eig.eigenvectors.column_iter() {
+        let s = y.dot(&(&a * y)) / y.norm_squared();
+        if !s.is_finite() {
+            return Err(BeamError::Singular { what: "reduced stiffness matrix (non-finite eigenvalue)" });
+        }
+        rayleigh.push(s);
+    }
     let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-    let vals: Vec<f64> = order.iter().map(|&i| eig.eigenvalues[i]).collect();
+    order.sort_by(|&i, &j| rayleigh[i].total_cmp(&rayleigh[j]));
+    let vals: Vec<f64> = order.iter().map(|&i| rayleigh[i]).collect();
     let mut y = DMatrix::zeros(n, n);
     for (c, &i) in order.iter().enumerate() {
         y.set_column(c, &eig.eigenvectors.column(i));
@@ -93,6 +121,46 @@ mod tests {
         let mut w = a.clone();
         solve_in_place(&mut w, &mut b).unwrap();
         assert!((b - x).amax() < 1e-12);
+    }
+
+    /// The reduced matrix of the 3-mode rotating basis (design `eta` 2.5)
+    /// at its design speed, digit for digit: nalgebra 0.33's
+    /// `SymmetricEigen` lists its first two eigenvalues swapped against
+    /// their eigenvectors (dimforge/nalgebra#1109). Each returned pair must
+    /// satisfy `K x = s M x` to round-off, and the
+    /// eigenvectors of this nearly diagonal matrix are the unit vectors.
+    #[test]
+    fn nearly_diagonal_pencil_pairs_each_eigenvalue_with_its_vector() {
+        let (d, e01, e02, e12) = (
+            [1.5781459551966254e1, 6.063916501887109e2, 4.56380547624895e3],
+            3.293072808558564e-13,
+            -1.6500558348591723e-13,
+            -7.272866100914529e-12,
+        );
+        let k = DMatrix::from_row_slice(3, 3, &[d[0], e01, e02, e01, d[1], e12, e02, e12, d[2]]);
+        let raw = k.clone().symmetric_eigen();
+        let raw_misfit = (0..3)
+            .map(|j| {
+                let y = raw.eigenvectors.column(j);
+                let r: DVector<f64> = &k * y - y * raw.eigenvalues[j];
+                r.norm()
+            })
+            .fold(0.0, f64::max);
+        // Documents the upstream defect this function works around (if a
+        // nalgebra update fixes it, this line is the one to drop).
+        assert!(raw_misfit > 1.0, "nalgebra pairs this matrix correctly now: {raw_misfit:e}");
+        let m = DMatrix::identity(3, 3);
+        let (s, x) = sym_generalized(&k, &m).unwrap();
+        // e_j misses by its off-diagonal column (< 1e-11 here); allow that
+        // plus 8 n EPSILON ||K|| of rounding in the reduction.
+        let off = (&k - DMatrix::from_diagonal(&k.diagonal())).norm();
+        let tol = off + 8.0 * 3.0 * f64::EPSILON * k.norm();
+        for j in 0..3 {
+            assert!((s[j] - d[j]).abs() <= tol, "eigenvalue {j}: {} vs {}", s[j], d[j]);
+            let r = &k * x.column(j) - &m * x.column(j) * s[j];
+            assert!(r.norm() <= tol, "pair {j}: residual {:e}", r.norm());
+            assert!((x[(j, j)].abs() - 1.0).abs() <= 1e-14, "vector {j} is not e_{j}: {}", x.column(j));
+        }
     }
 
     #[test]
