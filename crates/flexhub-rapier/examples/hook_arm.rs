@@ -22,8 +22,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // A moderate position servo: a very stiff one (4e4 N m/rad here) is
     // beyond the hook (the motor acts after the coupled step; see the
     // module docs of `flexhub_rapier::hook`, "Limits").
-    let stiff: f32 = 2.0e3;
-    let damp: f32 = 4.0e2;
+    let stiff: Real = 2.0e3;
+    let damp: Real = 4.0e2;
     let mut world = PhysicsWorld::new(); // gravity -9.81 y: the arm swings in the vertical x-y plane
     let base = world.insert_body(RigidBodyBuilder::fixed());
     let link =
@@ -42,8 +42,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let arm = beams.insert(builder.build()?, link, frame, &mut world.bodies, &world.colliders)?;
 
     for k in 1..=600 {
-        let t = k as f32 / 60.0;
-        let target = 60f32.to_radians() * (0.8 * t).sin();
+        let t = k as Real / 60.0;
+        let target = Real::to_radians(60.0) * (0.8 * t).sin();
         world.impulse_joints.get_mut(joint, true).unwrap().data.set_motor_position(
             JointAxis::AngX,
             target,
