@@ -14,21 +14,9 @@ use flexhub_rapier::rapier::prelude::*;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-fn scene() -> (PhysicsWorld, RigidBodyHandle) {
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    world.integration_parameters.dt = 1.0 / 60.0;
-    let ground = world.insert_body(RigidBodyBuilder::fixed());
-    let hub = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .angvel(Vector::new(0.0, 0.0, 2.0))
-            .gyroscopic_forces_enabled(false)
-            .can_sleep(false),
-    );
-    world.insert_collider(ColliderBuilder::ball(0.5).density(1000.0), Some(hub));
-    world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Z));
-    (world, hub)
-}
+#[path = "support/hook_scene.rs"]
+mod hook_scene;
+use hook_scene::scene;
 
 /// Steps per timed batch (10 s of game time); each batch starts from a
 /// fresh scene so that millions of iterations do not drift the state.
