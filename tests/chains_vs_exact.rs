@@ -34,7 +34,7 @@
 
 use flexhub_chain::{ChainSpec, Section};
 use flexhub_comparisons::chains::{mujoco_step_modes, rapier_free_vibration, RapierLinkChain, RecordPlan};
-use flexhub_comparisons::family::Family;
+use flexhub_comparisons::family::{Family, ModeQuery};
 use flexhub_exact::{Plane, Problem};
 use flexhub_mujoco::engine::Model;
 use flexhub_mujoco::{chain_frequencies, ChainModel, Method};
@@ -79,8 +79,9 @@ fn rapier_chain_converges_at_second_order() {
     let (coarse, fine) = (RapierLinkChain::new(16, 1e-3), RapierLinkChain::new(32, 1e-3));
     for plane in [Plane::InPlane, Plane::OutOfPlane] {
         let etas = [0.0, 10.0];
-        let wc = coarse.frequencies(plane, 0.0, 0.0, &etas, 2);
-        let wf = fine.frequencies(plane, 0.0, 0.0, &etas, 2);
+        let query = ModeQuery { plane, alpha: 0.0, mu: 0.0, modes: 2 };
+        let wc = coarse.frequencies(&query, &etas);
+        let wf = fine.frequencies(&query, &etas);
         for (i, &eta) in etas.iter().enumerate() {
             let ex = exact(plane, eta);
             let (mc, mf) = (wc[i].as_ref().expect("N = 16"), wf[i].as_ref().expect("N = 32"));

@@ -1,6 +1,7 @@
 //! Helpers shared by the model sections: progress bars, timing, the
 //! machine description, errors against the exact solution.
 
+use crate::families::FamilyError;
 use crate::ReportOptions;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::time::Instant;
@@ -76,11 +77,11 @@ impl Timing {
 /// # Errors
 /// The first step error.
 pub fn time_steps(
-    step: &mut dyn FnMut() -> Result<(), String>,
+    step: &mut dyn FnMut() -> Result<(), FamilyError>,
     min_steps: usize,
     min_seconds: f64,
     reps: usize,
-) -> Result<(Timing, usize), String> {
+) -> Result<(Timing, usize), FamilyError> {
     let mut steps = min_steps.max(1);
     loop {
         let t = Instant::now();

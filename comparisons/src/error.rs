@@ -32,14 +32,9 @@ pub enum ReportError {
     /// The advisor failed on its validation set.
     #[error("advisor: {0}")]
     Advisor(#[from] flexhub_advisor::AdviceError),
-    /// A model or scene the report relies on failed.
-    #[error("{what}: {reason}")]
-    Model {
-        /// What was being done.
-        what: String,
-        /// Why it failed.
-        reason: String,
-    },
+    /// A model setting failed where the report relies on it.
+    #[error("model setting: {0}")]
+    Family(#[from] crate::families::FamilyError),
     /// Plotting failed.
     #[error("plot {path}: {reason}")]
     Plot {

@@ -6,7 +6,7 @@
 //! validated range.
 
 use crate::common::{progress, rel_err, sci, time_steps, Timing};
-use crate::families::{fmt_dt, kane_scene, settings, Measured, Mode, SpinCase};
+use crate::families::{fmt_dt, kane_scene, settings, FamilyError, Measured, Mode, ModeQuery, SpinCase};
 use crate::output::{num, Report};
 use crate::{ReportError, ReportOptions};
 use flexhub_exact::{frequencies, Plane, Problem};
@@ -48,14 +48,14 @@ impl Verdict {
 const GROWTH_TOL: f64 = 1e-7;
 
 fn verdict(
-    sim: &[Result<Measured, String>; 2],
-    eigen: &Result<Vec<Mode>, String>,
+    sim: &[Result<Measured, FamilyError>; 2],
+    eigen: &Result<Vec<Mode>, FamilyError>,
     time_scale: f64,
 ) -> Verdict {
     let mut grows = false;
     for m in sim {
         match m {
-            Err(e) => return Verdict::Error(e.clone()),
+            Err(e) => return Verdict::Error(e.to_string()),
             Ok(m) => grows |= m.sigma > GROWTH_TOL * m.omega.max(1.0 / time_scale),
         }
     }
@@ -69,7 +69,7 @@ fn verdict(
 
 /// One (case, setting, dt) run.
 struct Run {
-    sim: [Result<Measured, String>; 2],
+    sim: [Result<Measured, FamilyError>; 2],
 }
 
 pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportError> {
@@ -98,23 +98,19 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
                 .map(|&(eta, mu, alpha)| {
                     let r = Problem::new(Plane::InPlane, eta, alpha, mu)
                         .and_then(|p| frequencies(&p, 2))
-                        .map(|s| [s.omega[0], s.omega[1]])
-                        .map_err(|e| e.to_string());
+                        .map(|s| [s.omega[0], s.omega[1]]);
                     bar.inc(1);
                     r
                 })
                 .collect::<Vec<_>>()
         },
         || {
-            let eigen: Vec<Result<Vec<Mode>, String>> = (0..cases.len() * n_set)
+            let eigen: Vec<Result<Vec<Mode>, FamilyError>> = (0..cases.len() * n_set)
                 .into_par_iter()
                 .map(|j| {
                     let (eta, mu, alpha) = cases[j / n_set];
                     let s = &settings::extremes(dts[0])[j % n_set];
-                    let r = s
-                        .frequencies(Plane::InPlane, alpha, mu, &[eta], 2)
-                        .pop()
-                        .unwrap_or(Err("no result".into()));
+                    let r = s.frequencies_at(&ModeQuery { plane: Plane::InPlane, alpha, mu, modes: 2 }, eta);
                     bar.inc(1);
                     r
                 })
@@ -204,7 +200,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
             setting.knobs(),
             fmt_dt(dts[d]),
             ex.map_or_else(
-                || format!("error: {}", exact[c].as_ref().err().map_or("", |e| e.as_str())),
+                || format!("error: {}", exact[c].as_ref().err().map_or(String::new(), ToString::to_string)),
                 |e| num(e[0]),
             ),
             ex.map_or("n/a".into(), |e| num(e[1])),
@@ -283,8 +279,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
             Err(e) => format!("error: {e}"),
         };
         for s in settings::extremes(1e-3) {
-            let eig =
-                s.frequencies(Plane::InPlane, alpha, mu, &[eta], 2).pop().unwrap_or(Err("no result".into()));
+            let eig = s.frequencies_at(&ModeQuery { plane: Plane::InPlane, alpha, mu, modes: 2 }, eta);
             let eig_text = match &eig {
                 Ok(v) => v
                     .iter()

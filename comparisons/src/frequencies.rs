@@ -4,7 +4,7 @@
 
 use crate::cells::{Num, Value};
 use crate::common::{progress, rel_err, sci};
-use crate::families::{settings, Family, Mode};
+use crate::families::{settings, Family, FamilyError, Mode, ModeQuery};
 use crate::output::Report;
 use crate::plot::{lines, Scale, Series};
 use crate::{ReportError, ReportOptions};
@@ -49,7 +49,8 @@ fn exact_sweep(plane: Plane, alpha: f64, mu: f64, etas: &[f64]) -> Result<Vec<[f
 /// between `lo` (stable) and `hi` (growing), to 1e-11.
 fn onset(setting: &dyn Family, plane: Plane, alpha: f64, mu: f64, mut lo: f64, mut hi: f64) -> f64 {
     let grows = |eta: f64| {
-        setting.frequencies(plane, alpha, mu, &[eta], 1)[0].as_ref().is_ok_and(|m| m[0].sigma > 0.0)
+        let query = ModeQuery { plane, alpha, mu, modes: 1 };
+        setting.frequencies_at(&query, eta).is_ok_and(|m| m[0].sigma > 0.0)
     };
     while hi - lo > 1e-11 * hi.max(1.0) {
         let mid = 0.5 * (lo + hi);
@@ -65,7 +66,7 @@ fn onset(setting: &dyn Family, plane: Plane, alpha: f64, mu: f64, mut lo: f64, m
 /// One setting's sweep: per eta, per mode, the mode (None if missing).
 type Sweep = Vec<[Option<Mode>; 2]>;
 
-fn as_sweep(res: Vec<Result<Vec<Mode>, String>>) -> (Sweep, Option<String>) {
+fn as_sweep(res: Vec<Result<Vec<Mode>, FamilyError>>) -> (Sweep, Option<FamilyError>) {
     let mut first_err = None;
     let sweep = res
         .into_iter()
@@ -140,7 +141,7 @@ struct Sweeps {
     /// Per `(case, plane)`: exact `omega_1, omega_2` per eta.
     exact: Vec<Vec<[f64; 2]>>,
     /// Per `(case, plane, setting)`, in that order.
-    sweeps: Vec<(Sweep, Option<String>)>,
+    sweeps: Vec<(Sweep, Option<FamilyError>)>,
 }
 
 impl Sweeps {
@@ -148,7 +149,7 @@ impl Sweeps {
         &self.exact[c * PLANES.len() + p]
     }
 
-    fn sweep(&self, c: usize, p: usize, s: usize) -> &(Sweep, Option<String>) {
+    fn sweep(&self, c: usize, p: usize, s: usize) -> &(Sweep, Option<FamilyError>) {
         &self.sweeps[(c * PLANES.len() + p) * self.settings.len() + s]
     }
 
@@ -179,7 +180,8 @@ fn measure(options: &ReportOptions) -> Result<Sweeps, ReportError> {
         .par_iter()
         .map(|&(c, p, s)| {
             let (alpha, mu) = CASES[c];
-            let r = as_sweep(all.settings[s].frequencies(PLANES[p], alpha, mu, &all.etas, 2));
+            let query = ModeQuery { plane: PLANES[p], alpha, mu, modes: 2 };
+            let r = as_sweep(all.settings[s].frequencies(&query, &all.etas));
             bar.inc(1);
             r
         })

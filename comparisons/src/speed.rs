@@ -6,7 +6,7 @@
 //! live only in `timing_speed*.csv` and the README text.
 
 use crate::common::{machine, progress, rel_err, sci, time_steps, Timing};
-use crate::families::{fmt_dt, kane_scene, settings, SpinCase};
+use crate::families::{fmt_dt, kane_scene, settings, FamilyError, ModeQuery, SpinCase};
 use crate::output::{num, Report};
 use crate::plot::{lines, Scale, Series};
 use crate::{ReportError, ReportOptions};
@@ -22,7 +22,7 @@ const TARGET: f64 = 1e-3;
 /// Accuracy of one setting.
 struct Accuracy {
     /// Simulated `omega_k` \[rad/s\] or the reason there is none.
-    sim: [Result<(f64, f64), String>; 2],
+    sim: [Result<(f64, f64), FamilyError>; 2],
     /// Relative errors of the simulated frequencies.
     err: [f64; 2],
     /// Relative errors of the semi-discrete model (eigen-analysis, no time error).
@@ -56,11 +56,9 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
         .map(|s| {
             let sim = [1, 2].map(|k| s.free_vibration(&case, k, max_steps).map(|m| (m.omega, m.sigma)));
             let err = [0, 1].map(|k| rel_err(sim[k].as_ref().ok().map(|m| m.0), Some(exact[k])));
-            let eig = s
-                .frequencies(Plane::InPlane, 0.0, 0.0, &[ETA], 2)
-                .pop()
-                .and_then(Result::ok)
-                .unwrap_or_default();
+            let eig =
+                s.frequencies_at(&ModeQuery { plane: Plane::InPlane, alpha: 0.0, mu: 0.0, modes: 2 }, ETA);
+            let eig = eig.unwrap_or_default();
             let eigen_err = [0, 1].map(|k| rel_err(eig.get(k).map(|m| m.omega), Some(ex.omega[k])));
             bar.inc(1);
             Accuracy { sim, err, eigen_err }
@@ -110,7 +108,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     let reps = if options.quick { 3 } else { 7 };
     let min_seconds = if options.quick { 0.005 } else { 0.02 };
     let bar = progress(options, grid.len(), "4 speed: timing");
-    let mut timings: Vec<Result<(Timing, usize), String>> = Vec::new();
+    let mut timings: Vec<Result<(Timing, usize), FamilyError>> = Vec::new();
     for s in &grid {
         timings.push(s.stepper(&case).and_then(|mut step| time_steps(&mut *step, 100, min_seconds, reps)));
         bar.inc(1);

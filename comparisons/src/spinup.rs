@@ -4,7 +4,7 @@
 
 use crate::cells::{Num, Value};
 use crate::common::{progress, sci};
-use crate::families::{fmt_dt, kane_scene, settings, Family};
+use crate::families::{fmt_dt, kane_scene, settings, Family, FamilyError};
 use crate::output::Report;
 use crate::plot::{lines, Scale, Series};
 use crate::{ReportError, ReportOptions};
@@ -93,7 +93,7 @@ struct ConvergenceRow {
     value: String,
 }
 
-type Run = Result<Vec<SpinupRow>, String>;
+type Run = Result<Vec<SpinupRow>, FamilyError>;
 
 /// Every run of the section: per `OMEGA_S`, the curves, then each study's settings.
 struct Runs<'a> {
@@ -193,7 +193,7 @@ fn curve_rows(runs: &Runs<'_>, length: f64) -> (Vec<TipRow>, Vec<PeakRow>) {
                     Value::Text("error".into()),
                     Value::or_na(None),
                     Value::or_na(None),
-                    Value::Text(e.clone()),
+                    Value::Text(e.to_string()),
                 )),
             }
         }

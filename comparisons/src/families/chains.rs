@@ -38,7 +38,7 @@
 //!   built from any MJCF file (signal: the linearised tip lateral velocity
 //!   from the hinge rates), for the "one file, two engines" test.
 
-use super::{fmt_dt, kane_scene, Family, Measured, Mode, SpinCase};
+use super::{fmt_dt, kane_scene, Family, FamilyError, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
 use flexhub_beam::{Plane, Scene, SceneBeam, SpinupRow, SPINUP_OUTPUT_INTERVAL};
 use flexhub_mujoco::engine::{Data, Integrator as MjIntegrator, Model as MjModel};
 use flexhub_mujoco::{ChainModel as MjSpec, HubDrive, Method, SpinProfile};
@@ -133,7 +133,7 @@ impl MujocoChain {
     }
 
     /// The chain of a physical beam, in `plane`.
-    fn physical(&self, beam: &SceneBeam, plane: Plane) -> Result<MjSpec, String> {
+    fn physical(&self, beam: &SceneBeam, plane: Plane) -> Result<MjSpec, FamilyError> {
         let spec = MjSpec::physical(
             plane,
             self.links,
@@ -142,10 +142,9 @@ impl MujocoChain {
             plane_ei(beam, plane),
             beam.hub_radius,
             beam.tip_mass,
-        )
-        .map_err(|e| e.to_string())?;
+        )?;
         let dt = self.dt_for(&spec, 1.0);
-        Ok(spec.with_timestep(dt).map_err(|e| e.to_string())?.with_integrator(self.integrator))
+        Ok(spec.with_timestep(dt)?.with_integrator(self.integrator))
     }
 }
 
@@ -168,14 +167,13 @@ pub struct StepModes {
 /// (centred, `eps = 1e-6`), hub rows and columns dropped, eigenvalues.
 ///
 /// # Errors
-/// MuJoCo's error text.
-pub fn mujoco_step_modes(model: &MjModel, spec: &MjSpec, omega: f64) -> Result<StepModes, String> {
-    let s = |e: flexhub_mujoco::MujocoError| e.to_string();
+/// [`FamilyError::Mujoco`].
+pub fn mujoco_step_modes(model: &MjModel, spec: &MjSpec, omega: f64) -> Result<StepModes, FamilyError> {
     let mut data = Data::new(model);
-    let drive = HubDrive::new(model, spec, SpinProfile::Constant { omega }).map_err(s)?;
+    let drive = HubDrive::new(model, spec, SpinProfile::Constant { omega })?;
     drive.place(&mut data);
-    data.forward().map_err(s)?;
-    let a = data.transition_matrix(1e-6, true).map_err(s)?;
+    data.forward()?;
+    let a = data.transition_matrix(1e-6, true)?;
     let nv = model.nv();
     let hub = drive.dof();
     let keep: Vec<usize> = (0..2 * nv).filter(|&i| i != hub && i != nv + hub).collect();
@@ -228,40 +226,25 @@ impl Family for MujocoChain {
     }
 
     /// `flexhub_mujoco::chain_frequencies` by linearisation (no time error).
-    fn frequencies(
-        &self,
-        plane: Plane,
-        alpha: f64,
-        mu: f64,
-        etas: &[f64],
-        modes: usize,
-    ) -> Vec<Result<Vec<Mode>, String>> {
-        let spec = MjSpec::nondimensional(plane, self.links, alpha, mu).and_then(|spec| {
-            let dt = self.dt_for(&spec, time_scale(&reference_beam(), plane));
-            Ok(spec.with_timestep(dt)?.with_integrator(self.integrator))
-        });
-        let spec = match spec {
-            Ok(s) => s,
-            Err(e) => return etas.iter().map(|_| Err(e.to_string())).collect(),
-        };
-        etas.iter()
-            .map(|&eta| {
-                flexhub_mujoco::chain_frequencies(&spec, eta, modes.min(self.links), Method::Linearise)
-                    .map(|w| w.into_iter().map(|omega| Mode { omega, sigma: 0.0 }).collect())
-                    .map_err(|e| e.to_string())
-            })
-            .collect()
+    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+        let spec = MjSpec::nondimensional(query.plane, self.links, query.alpha, query.mu)?;
+        let dt = self.dt_for(&spec, time_scale(&reference_beam(), query.plane));
+        let spec = spec.with_timestep(dt)?.with_integrator(self.integrator);
+        let modes = query.modes.min(self.links);
+        Ok(Box::new(move |eta| {
+            let w = flexhub_mujoco::chain_frequencies(&spec, eta, modes, Method::Linearise)?;
+            Ok(w.into_iter().map(|omega| Mode { omega, sigma: 0.0 }).collect())
+        }))
     }
 
     /// `flexhub_mujoco::run_profile` on the Kane profile (step rounded down
     /// to a divisor of the 0.01 s output interval).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError> {
         let spec = self.physical(&scene.beam, Plane::InPlane)?;
         let dt = divisor_step(spec.options.timestep);
-        let spec = spec.with_timestep(dt).map_err(|e| e.to_string())?;
+        let spec = spec.with_timestep(dt)?;
         let profile = SpinProfile::KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
-        let run = flexhub_mujoco::run_profile(&spec, profile, scene.spinup.t_end, SPINUP_OUTPUT_INTERVAL)
-            .map_err(|e| e.to_string())?;
+        let run = flexhub_mujoco::run_profile(&spec, profile, scene.spinup.t_end, SPINUP_OUTPUT_INTERVAL)?;
         Ok(run
             .samples
             .iter()
@@ -274,29 +257,31 @@ impl Family for MujocoChain {
             .collect())
     }
 
-    fn free_vibration(&self, case: &SpinCase, mode: usize, _max_steps: usize) -> Result<Measured, String> {
+    fn free_vibration(
+        &self,
+        case: &SpinCase,
+        mode: usize,
+        _max_steps: usize,
+    ) -> Result<Measured, FamilyError> {
         let spec = self.physical(&case.beam, case.plane)?;
-        let model =
-            MjModel::from_xml_str(&spec.to_mjcf().map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+        let model = MjModel::from_xml_str(&spec.to_mjcf()?)?;
         let m = mujoco_step_modes(&model, &spec, case.omega)?;
         let &(omega, sigma) = m
             .modes
             .get(mode.wrapping_sub(1))
-            .ok_or_else(|| format!("the step map has {} oscillatory modes, not {mode}", m.modes.len()))?;
+            .ok_or(FamilyError::StepMapModes { found: m.modes.len(), mode })?;
         let sigma = if m.radius > 1.0 + RADIUS_TOL { sigma.max(m.radius.ln() / m.dt) } else { sigma };
         Ok(Measured { omega, sigma, steps: m.steps })
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String> {
+    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
         let spec = self.physical(&case.beam, case.plane)?;
-        let model =
-            MjModel::from_xml_str(&spec.to_mjcf().map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+        let model = MjModel::from_xml_str(&spec.to_mjcf()?)?;
         // `Data` borrows its model; the model (a few hundred kB) lives for
         // the rest of the process, once per timed setting.
         let model: &'static MjModel = Box::leak(Box::new(model));
         let mut data = Data::new(model);
-        let mut drive = HubDrive::new(model, &spec, SpinProfile::Constant { omega: case.omega })
-            .map_err(|e| e.to_string())?;
+        let mut drive = HubDrive::new(model, &spec, SpinProfile::Constant { omega: case.omega })?;
         drive.place(&mut data);
         let hub = drive.dof();
         for (i, v) in data.qvel_mut().iter_mut().enumerate() {
@@ -304,7 +289,7 @@ impl Family for MujocoChain {
                 *v = 1e-3;
             }
         }
-        data.forward().map_err(|e| e.to_string())?;
-        Ok(Box::new(move || drive.step(&mut data).map_err(|e| e.to_string())))
+        data.forward()?;
+        Ok(Box::new(move || Ok(drive.step(&mut data)?)))
     }
 }

@@ -1,6 +1,7 @@
 //! The [`Family`] trait and the data it answers with: [`Mode`],
-//! [`SpinCase`], [`Measured`].
+//! [`SpinCase`], [`Measured`]; the question [`ModeQuery`].
 
+use super::FamilyError;
 use flexhub_beam::{Plane, Scene, SceneBeam, SpinupRow};
 
 /// One eigenvalue pair `sigma +- i omega` of a model at constant spin.
@@ -11,6 +12,28 @@ pub struct Mode {
     /// Growth rate `sigma` (> 0: the mode grows), same units as `omega`.
     pub sigma: f64,
 }
+
+/// A frequency question: the seed problem of one bending plane with hub
+/// ratio `alpha = R / l` and tip-mass ratio `mu = M / (rhoA l)` (its spin
+/// `eta` varies), modes `1..=modes`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeQuery {
+    /// Bending plane.
+    pub plane: Plane,
+    /// Hub ratio `alpha`.
+    pub alpha: f64,
+    /// Tip-mass ratio `mu`.
+    pub mu: f64,
+    /// Modes wanted.
+    pub modes: usize,
+}
+
+/// The answer of a setting prepared for a [`ModeQuery`]: the modes at one
+/// nondimensional spin `eta`.
+pub type ModesAt<'a> = Box<dyn Fn(f64) -> Result<Vec<Mode>, FamilyError> + 'a>;
+
+/// One step of a ready-to-run loop ([`Family::stepper`]).
+pub type Stepper<'a> = Box<dyn FnMut() -> Result<(), FamilyError> + 'a>;
 
 /// A physical beam spinning at a constant rate about an axis
 /// perpendicular to it: the setting of the time-stepping measurements.
@@ -64,35 +87,47 @@ pub trait Family: Send + Sync {
     fn knobs(&self) -> String;
     /// Time step of the time-stepping runs \[s\].
     fn dt(&self) -> f64;
-    /// Nondimensional modes `1..=modes` of the seed problem (spin at
-    /// `eta`, hub ratio `alpha`, tip-mass ratio `mu`, one `plane`), one
-    /// entry per `eta` in `etas`, in order.
-    fn frequencies(
-        &self,
-        plane: Plane,
-        alpha: f64,
-        mu: f64,
-        etas: &[f64],
-        modes: usize,
-    ) -> Vec<Result<Vec<Mode>, String>>;
+    /// Prepares the setting for `query` (what does not depend on `eta` is
+    /// built once): the nondimensional modes `1..=query.modes` of the seed
+    /// problem at a spin `eta`.
+    ///
+    /// # Errors
+    /// Why the setting cannot answer `query` at all.
+    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError>;
+    /// The modes of `query` at each `eta` of `etas`, in order ([`Family::modes_at`]
+    /// on a sweep; a setting that cannot answer gives its reason at every `eta`).
+    fn frequencies(&self, query: &ModeQuery, etas: &[f64]) -> Vec<Result<Vec<Mode>, FamilyError>> {
+        match self.modes_at(query) {
+            Ok(at) => etas.iter().map(|&eta| at(eta)).collect(),
+            Err(e) => etas.iter().map(|_| Err(e.clone())).collect(),
+        }
+    }
+    /// The modes of `query` at one `eta`.
+    ///
+    /// # Errors
+    /// As [`Family::modes_at`] and its answer.
+    fn frequencies_at(&self, query: &ModeQuery, eta: f64) -> Result<Vec<Mode>, FamilyError> {
+        self.modes_at(query).and_then(|at| at(eta))
+    }
     /// The Kane-Ryan-Banerjee spin-up of `scene`: tip rows every 0.01 s
     /// to the scene's `t_end`.
     ///
     /// # Errors
-    /// A reason, when the setting cannot run the scene.
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String>;
+    /// Why the setting cannot run the scene.
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError>;
     /// Free vibration of mode `mode` (1-based) at the constant spin of
     /// `case`, simulated for at most `max_steps` steps.
     ///
     /// # Errors
-    /// A reason, when the setting cannot be built or stepped.
-    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> Result<Measured, String>;
+    /// Why the setting cannot be built or stepped.
+    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize)
+        -> Result<Measured, FamilyError>;
     /// A ready-to-run step loop at the constant spin of `case` (set-up
     /// excluded from what is timed): each call advances one step of [`Family::dt`].
     ///
     /// # Errors
-    /// A reason, when the setting cannot be built.
-    fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String>;
+    /// Why the setting cannot be built.
+    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError>;
 }
 
 /// Formats a time step: `1/60` for the game step, else `1e-3`-style.

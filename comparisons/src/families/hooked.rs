@@ -10,8 +10,8 @@
 //! plots, and its cost is the standalone beam's plus the hook's
 //! book-keeping plus a rapier step of a one-body world — what a game pays.
 
-use super::{Family, Measured, ModalBeam, Mode, SpinCase};
-use flexhub_beam::{Integrator, Plane, Scene, SpinupRow};
+use super::{Family, FamilyError, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use flexhub_beam::{Integrator, Scene, SpinupRow};
 use flexhub_rapier::flex_body::{hook_frequencies, hook_spinup, FlexBodyHandle, FlexBodySet};
 use flexhub_rapier::rapier::dynamics::{RigidBodyBuilder, RigidBodyHandle};
 use flexhub_rapier::rapier::math::{Pose, Real, Rotation, Vector};
@@ -47,28 +47,26 @@ struct World {
 }
 
 impl World {
-    fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> Result<Self, String> {
+    fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> Result<Self, FamilyError> {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::ZERO;
         world.integration_parameters.dt = h as Real;
         let hub = world.insert_body(RigidBodyBuilder::kinematic_position_based());
         let mut beams = FlexBodySet::new();
-        let handle = beams
-            .insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)
-            .map_err(|e| e.to_string())?;
+        let handle = beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)?;
         let motion = flexhub_beam::BaseMotion::spin_z(omega, 0.0);
-        beams.prescribe(handle, &world.bodies, move |_| motion).map_err(|e| e.to_string())?;
+        beams.prescribe(handle, &world.bodies, move |_| motion)?;
         Ok(Self { world, hub, beams, handle, omega, step: 0, h })
     }
 
-    fn advance(&mut self) -> Result<(), String> {
+    fn advance(&mut self) -> Result<(), FamilyError> {
         let t0 = self.step as f64 * self.h;
-        self.beams.set_time(self.handle, t0).map_err(|e| e.to_string())?;
+        self.beams.set_time(self.handle, t0)?;
         let angle = self.omega * (t0 + self.h);
         self.world.bodies[self.hub].set_next_kinematic_position(Pose::from_rotation(
             Rotation::from_axis_angle(Vector::Z, angle as Real),
         ));
-        self.beams.step(self.h, self.world.gravity, &mut self.world.bodies).map_err(|e| e.to_string())?;
+        self.beams.step(self.h, self.world.gravity, &mut self.world.bodies)?;
         self.world.step();
         self.step += 1;
         Ok(())
@@ -96,36 +94,31 @@ impl Family for HookedModalBeam {
     /// `flexhub_rapier::flex_body::hook_frequencies`: zero crossings of a
     /// free vibration simulated through the hook (64 steps per period,
     /// 32 periods, midpoint dispersion inverted; resolution below 1e-6).
-    fn frequencies(
-        &self,
-        plane: Plane,
-        alpha: f64,
-        mu: f64,
-        etas: &[f64],
-        modes: usize,
-    ) -> Vec<Result<Vec<Mode>, String>> {
-        let builder = self.beam.nondimensional_builder(alpha, mu);
-        etas.iter()
-            .map(|&eta| {
-                let count = modes.min(self.beam.n);
-                let f = hook_frequencies(builder, plane, eta, count).map_err(|e| e.to_string())?;
-                Ok(f.omega.iter().map(|&omega| Mode { omega, sigma: 0.0 }).collect())
-            })
-            .collect()
+    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+        let builder = self.beam.nondimensional_builder(query.alpha, query.mu);
+        let (plane, count) = (query.plane, query.modes.min(self.beam.n));
+        Ok(Box::new(move |eta| {
+            let f = hook_frequencies(builder, plane, eta, count)?;
+            Ok(f.omega.iter().map(|&omega| Mode { omega, sigma: 0.0 }).collect())
+        }))
     }
 
     /// `flexhub_rapier::flex_body::hook_spinup` (static basis).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError> {
         if self.beam.basis != flexhub_beam::Basis::Static {
-            return Err("the hooked spin-up driver uses the static basis".into());
+            return Err(FamilyError::Unsupported("the hooked spin-up driver uses the static basis"));
         }
-        hook_spinup(scene, self.beam.model, self.beam.dt, scene.spinup.t_end, self.beam.n)
-            .map_err(|e| e.to_string())
+        Ok(hook_spinup(scene, self.beam.model, self.beam.dt, scene.spinup.t_end, self.beam.n)?)
     }
 
     /// As [`ModalBeam`]'s (start in the model's mode, fit the one-step
     /// map), with every step taken through the hook and rapier.
-    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> Result<Measured, String> {
+    fn free_vibration(
+        &self,
+        case: &SpinCase,
+        mode: usize,
+        max_steps: usize,
+    ) -> Result<Measured, FamilyError> {
         let start = self.beam.mode_start(case, mode, max_steps)?;
         let h = self.beam.dt;
         let mut w = World::new(start.beam.clone(), case.omega, h)?;
@@ -142,7 +135,7 @@ impl Family for HookedModalBeam {
         start.fit(&xs, h)
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String> {
+    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
         let start = self.beam.mode_start(case, 1, 1)?;
         let mut w = World::new(start.beam, case.omega, self.beam.dt)?;
         Ok(Box::new(move || w.advance()))

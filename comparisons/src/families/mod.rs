@@ -6,7 +6,7 @@
 //! *setting* of that family's knobs (modes `n`, links `N`, step `dt`,
 //! integrator, ...). The sections ask a setting three questions:
 //!
-//! * [`Family::frequencies`]: the nondimensional `omega_k` (and growth
+//! * [`Family::modes_at`] (and [`Family::frequencies`] on a sweep): the nondimensional `omega_k` (and growth
 //!   rates `sigma_k`) of the seed problem at constant spin, on an `eta`
 //!   sweep (section a, section d's eigen column);
 //! * [`Family::spinup`]: the Kane-Ryan-Banerjee spin-up of a scene
@@ -15,12 +15,13 @@
 //!   vibration at constant spin, and a bare step loop to time (sections c
 //!   and d).
 //!
-//! A family that cannot answer a question returns `Err(reason)`; the
-//! sections print the reason instead of a number. To add a family:
+//! A family that cannot answer a question returns a [`FamilyError`]; the
+//! sections print its text instead of a number. To add a family:
 //! implement [`Family`] for its settings struct and add settings to the
 //! lists in [`settings`] (one list per section).
 
 pub mod chains;
+mod error;
 mod family;
 mod fit;
 pub mod hooked;
@@ -28,7 +29,8 @@ mod kane;
 mod modal;
 pub mod settings;
 
-pub use family::{fmt_dt, Family, Measured, Mode, SpinCase};
+pub use error::FamilyError;
+pub use family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
 pub use fit::fit_one_step;
 pub use kane::kane_scene;
 pub use modal::{fmt_integrator, ModalBeam, MIN_STEPS};

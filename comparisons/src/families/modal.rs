@@ -1,8 +1,9 @@
 //! The modal beam of `flexhub-beam` as a family ([`ModalBeam`]), and its
 //! start in one of its own modes ([`ModeStart`]) shared with the hooked beam.
 
-use super::family::{fmt_dt, Family, Measured, Mode, SpinCase};
+use super::family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
 use super::fit::fit_one_step;
+use super::FamilyError;
 use flexhub_beam::{
     spinup, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinupRow,
 };
@@ -82,9 +83,9 @@ impl ModalBeam {
     }
 
     /// The physical beam of `case`.
-    pub(crate) fn build(&self, case: &SpinCase) -> Result<FlexBeam, String> {
+    pub(crate) fn build(&self, case: &SpinCase) -> Result<FlexBeam, FamilyError> {
         let b = &case.beam;
-        FlexBeamBuilder::new(b.length, b.rho_a, b.ei)
+        Ok(FlexBeamBuilder::new(b.length, b.rho_a, b.ei)
             .ei_out(b.ei_out)
             .tip_mass(b.tip_mass)
             .hub_radius(b.hub_radius)
@@ -94,8 +95,7 @@ impl ModalBeam {
             .integrator(self.integrator)
             // The report measures the Linear model's divergence on purpose.
             .allow_divergence(true)
-            .build()
-            .map_err(|e| e.to_string())
+            .build()?)
     }
 
     /// Names of the model and basis, for labels.
@@ -112,14 +112,14 @@ impl ModalBeam {
         case: &SpinCase,
         mode: usize,
         max_steps: usize,
-    ) -> Result<ModeStart, String> {
+    ) -> Result<ModeStart, FamilyError> {
         let mut beam = self.build(case)?;
         let n = self.n;
         if mode == 0 || mode > n {
-            return Err(format!("mode {mode} needs n >= {mode}"));
+            return Err(FamilyError::NoSuchMode { mode });
         }
         let motion = BaseMotion::spin_z(case.omega, 0.0);
-        let (s, x) = beam.plane_modes(case.plane, &motion).map_err(|e| e.to_string())?;
+        let (s, x) = beam.plane_modes(case.plane, &motion)?;
         let k = mode - 1;
         let w = s[k].abs().sqrt();
         let scale = if w > 0.0 { w } else { 1.0 };
@@ -129,7 +129,7 @@ impl ModalBeam {
         let weights = &beam.matrices().mass * &xk;
         let mut q = DVector::zeros(2 * n);
         q.rows_mut(off, n).copy_from(&xk);
-        beam.set_state(0.0, q, DVector::zeros(2 * n), &motion).map_err(|e| e.to_string())?;
+        beam.set_state(0.0, q, DVector::zeros(2 * n), &motion)?;
         let wanted = if w > 0.0 { (1.0 / (w * self.dt)).ceil() as usize } else { max_steps };
         let steps = wanted.clamp(MIN_STEPS.min(max_steps), max_steps);
         Ok(ModeStart {
@@ -177,11 +177,10 @@ impl ModeStart {
     ///
     /// # Errors
     /// When the one-step map is not identifiable.
-    pub fn fit(&self, xs: &[[f64; 2]], h: f64) -> Result<Measured, String> {
+    pub fn fit(&self, xs: &[[f64; 2]], h: f64) -> Result<Measured, FamilyError> {
         // Generalized-alpha's spurious root decays like rho^j: skip its transient.
         let skip = if self.skip_transient { (xs.len() / 10).min(40) } else { 0 };
-        let (omega, sigma) = fit_one_step(&xs[skip..], h)
-            .ok_or_else(|| "free vibration: one-step map not identifiable".to_string())?;
+        let (omega, sigma) = fit_one_step(&xs[skip..], h).ok_or(FamilyError::NotIdentifiable)?;
         Ok(Measured { omega, sigma, steps: xs.len() - 1 })
     }
 }
@@ -211,45 +210,33 @@ impl Family for ModalBeam {
     }
 
     /// Eigen-analysis of the discrete (in space) model, `K_eff x = s M x`
-    /// (`flexhub_beam::modal_eigen` with the beam built once per sweep).
-    fn frequencies(
-        &self,
-        plane: Plane,
-        alpha: f64,
-        mu: f64,
-        etas: &[f64],
-        modes: usize,
-    ) -> Vec<Result<Vec<Mode>, String>> {
-        let beam = self.nondimensional_builder(alpha, mu).build();
-        let beam = match beam {
-            Ok(b) => b,
-            Err(e) => return etas.iter().map(|_| Err(e.to_string())).collect(),
-        };
-        etas.iter()
-            .map(|&eta| {
-                let s = beam
-                    .plane_eigenvalues(plane, &BaseMotion::spin_z(eta, 0.0))
-                    .map_err(|e| e.to_string())?;
-                Ok(s.iter()
-                    .take(modes)
-                    .map(|&s| {
-                        if s >= 0.0 {
-                            Mode { omega: s.sqrt(), sigma: 0.0 }
-                        } else {
-                            Mode { omega: 0.0, sigma: (-s).sqrt() }
-                        }
-                    })
-                    .collect())
-            })
-            .collect()
+    /// (`flexhub_beam::modal_eigen` with the beam built once per query).
+    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+        let beam = self.nondimensional_builder(query.alpha, query.mu).build()?;
+        let (plane, modes) = (query.plane, query.modes);
+        Ok(Box::new(move |eta| {
+            let s = beam.plane_eigenvalues(plane, &BaseMotion::spin_z(eta, 0.0))?;
+            Ok(s.iter()
+                .take(modes)
+                .map(|&s| {
+                    if s >= 0.0 {
+                        Mode { omega: s.sqrt(), sigma: 0.0 }
+                    } else {
+                        Mode { omega: 0.0, sigma: (-s).sqrt() }
+                    }
+                })
+                .collect())
+        }))
     }
 
     /// `flexhub_beam::spinup` (static basis, implicit midpoint only).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError> {
         if self.basis != Basis::Static || self.integrator != Integrator::ImplicitMidpoint {
-            return Err("the spin-up driver uses the static basis and the implicit midpoint rule".into());
+            return Err(FamilyError::Unsupported(
+                "the spin-up driver uses the static basis and the implicit midpoint rule",
+            ));
         }
-        spinup(scene, self.model, self.dt, scene.spinup.t_end, self.n).map_err(|e| e.to_string())
+        Ok(spinup(scene, self.model, self.dt, scene.spinup.t_end, self.n)?)
     }
 
     /// Starts in the discrete model's mode `mode` (`q_0 = x_k`, `v_0 = 0`,
@@ -258,13 +245,18 @@ impl Family for ModalBeam {
     /// ([`fit_one_step`]). The run covers about one radian of the mode's
     /// phase (at least [`MIN_STEPS`] steps, at most `max_steps`) and stops
     /// early once the amplitude has grown `1e8`-fold.
-    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> Result<Measured, String> {
+    fn free_vibration(
+        &self,
+        case: &SpinCase,
+        mode: usize,
+        max_steps: usize,
+    ) -> Result<Measured, FamilyError> {
         let mut start = self.mode_start(case, mode, max_steps)?;
         let h = self.dt;
         let mut xs = Vec::with_capacity(start.steps + 1);
         xs.push(start.sample(&start.beam));
         for _ in 0..start.steps {
-            start.beam.step(h, &start.motion).map_err(|e| e.to_string())?;
+            start.beam.step(h, &start.motion)?;
             let z = start.sample(&start.beam);
             xs.push(z);
             if z[0].hypot(z[1]) > 1e8 {
@@ -274,14 +266,14 @@ impl Family for ModalBeam {
         start.fit(&xs, h)
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String> {
+    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
         let mut beam = self.build(case)?;
         let n = self.n;
         let motion = BaseMotion::spin_z(case.omega, 0.0);
         let q = DVector::from_fn(2 * n, |i, _| 1e-3 / (1.0 + i as f64));
-        beam.set_state(0.0, q, DVector::zeros(2 * n), &motion).map_err(|e| e.to_string())?;
+        beam.set_state(0.0, q, DVector::zeros(2 * n), &motion)?;
         let h = self.dt;
-        Ok(Box::new(move || beam.step(h, &motion).map_err(|e| e.to_string())))
+        Ok(Box::new(move || Ok(beam.step(h, &motion)?)))
     }
 }
 

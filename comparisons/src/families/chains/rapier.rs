@@ -1,7 +1,7 @@
 //! The rapier link chain family (module docs of [`super`]).
 
 use super::{divisor_step, plane_ei, reference_beam, time_scale};
-use crate::families::{fmt_dt, Family, Measured, Mode, SpinCase};
+use crate::families::{fmt_dt, Family, FamilyError, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
 use flexhub_beam::{
     BaseMotion, FlexBeamBuilder, Model as BeamModel, Plane, Scene, SpinupRow, SPINUP_OUTPUT_INTERVAL,
 };
@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use std::sync::Mutex;
 
 /// A cached matrix-pencil fit: the poles and the steps it cost, or why it failed.
-type PoleFit = Result<(Vec<Pole>, usize), String>;
+type PoleFit = Result<(Vec<Pole>, usize), FamilyError>;
 
 /// The rapier link chain: links and step.
 #[derive(Debug)]
@@ -31,30 +31,21 @@ impl RapierLinkChain {
         Self { links, dt, cache: Mutex::new(HashMap::new()) }
     }
 
-    /// Nondimensional free vibration (`l = rhoA = EI = 1`), cached.
-    fn modes_nd(
-        &self,
-        plane: Plane,
-        alpha: f64,
-        mu: f64,
-        eta: f64,
-        dt: f64,
-        max_steps: usize,
-    ) -> Result<(Vec<Pole>, usize), String> {
+    /// Nondimensional free vibration (`l = rhoA = EI = 1`) of `query`'s
+    /// plane, `alpha` and `mu` at spin `eta`, cached (modes 1 and 2).
+    fn modes_nd(&self, query: &ModeQuery, eta: f64, dt: f64, max_steps: usize) -> PoleFit {
+        let &ModeQuery { plane, alpha, mu, .. } = query;
         let plan = RecordPlan::new(plane, alpha, mu, eta, dt, max_steps)?;
         let key = format!("{plane:?}|{alpha:e}|{mu:e}|{eta:.12e}|{dt:.12e}|{}|{}", plan.steps, plan.stride);
         if let Some(r) = self.cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
             return r;
         }
         let r = (|| {
-            let spec = ChainSpec::nondimensional(plane, self.links, alpha, mu)
-                .map_err(|e| e.to_string())?
-                .with_section(Section::Line);
+            let spec = ChainSpec::nondimensional(plane, self.links, alpha, mu)?.with_section(Section::Line);
             let mut settings = SimSettings::default();
             settings.dt = dt;
             settings.t_end = Some(plan.steps as f64 * dt);
-            let fv =
-                flexhub_rapier_chain::free_vibration(&spec, eta, 2, &settings).map_err(|e| e.to_string())?;
+            let fv = flexhub_rapier_chain::free_vibration(&spec, eta, 2, &settings)?;
             Ok((select_modes(&fv.poles, eta, 2)?, plan.steps))
         })();
         if let Ok(mut c) = self.cache.lock() {
@@ -98,15 +89,14 @@ impl RecordPlan {
         eta: f64,
         dt: f64,
         max_steps: usize,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, FamilyError> {
         let beam = FlexBeamBuilder::new(1.0, 1.0, 1.0)
             .hub_radius(alpha)
             .tip_mass(mu)
             .modes(4)
             .model(BeamModel::Stiffened)
-            .build()
-            .map_err(|e| e.to_string())?;
-        let s = beam.plane_eigenvalues(plane, &BaseMotion::spin_z(eta, 0.0)).map_err(|e| e.to_string())?;
+            .build()?;
+        let s = beam.plane_eigenvalues(plane, &BaseMotion::spin_z(eta, 0.0))?;
         let (w1, w2) = (s[0].abs().sqrt(), s[1].abs().sqrt());
         let period = 2.0 * std::f64::consts::PI / w1;
         // flexhub_rapier_chain's record: four periods of its lower bound on omega_1,
@@ -116,11 +106,7 @@ impl RecordPlan {
         let t_end = t_default.min(SAMPLES as f64 * 2.0 * pi / (6.0 * w2)).max(1.5 * period);
         let steps = (t_end / dt).ceil() as usize;
         if steps > max_steps {
-            return Err(format!(
-                "a free-vibration record ({:.1} periods of omega_1) needs {steps} steps at this dt, more than the \
-                 {max_steps} allowed",
-                t_end / period
-            ));
+            return Err(FamilyError::RecordTooLong { periods: t_end / period, steps, max_steps });
         }
         let stride = steps.div_ceil(SAMPLES).max(1);
         Ok(Self { dt, steps, stride, amplitude: 1e-3 })
@@ -140,10 +126,10 @@ pub fn rapier_free_vibration(
     eta: f64,
     plan: &RecordPlan,
     modes: usize,
-) -> Result<(Vec<Pole>, usize), String> {
+) -> Result<(Vec<Pole>, usize), FamilyError> {
     let n = hinges.len();
     if chain.num_links() != n || n == 0 {
-        return Err(format!("{} hinge positions for {} links", n, chain.num_links()));
+        return Err(FamilyError::HingeCount { hinges: n, links: chain.num_links() });
     }
     chain.set_hub_rate(eta);
     // The excitation of `flexhub_rapier_chain::free_vibration`: slope rates
@@ -166,7 +152,7 @@ pub fn rapier_free_vibration(
     let mut y = Vec::with_capacity(plan.steps / plan.stride + 1);
     let mut acc = 0.0;
     for k in 0..plan.steps {
-        chain.step(plan.dt, &profile).map_err(|e| e.to_string())?;
+        chain.step(plan.dt, &profile)?;
         acc += chain.hinge_velocities().iter().zip(&lever).map(|(v, l)| v * l).sum::<f64>();
         if (k + 1) % plan.stride == 0 {
             y.push(acc / plan.stride as f64);
@@ -175,7 +161,7 @@ pub fn rapier_free_vibration(
     }
     let delta = plan.dt * plan.stride as f64;
     let order = 2 * (modes + SPARE_MODES).min(n);
-    let poles = matrix_pencil(&y, delta, order).map_err(|e| e.to_string())?;
+    let poles = matrix_pencil(&y, delta, order)?;
     Ok((select_modes(&poles, eta, modes)?, plan.steps))
 }
 
@@ -186,7 +172,7 @@ pub fn rapier_free_vibration(
 ///
 /// # Errors
 /// Fewer than `modes` such poles.
-pub fn select_modes(poles: &[Pole], eta: f64, modes: usize) -> Result<Vec<Pole>, String> {
+pub fn select_modes(poles: &[Pole], eta: f64, modes: usize) -> Result<Vec<Pole>, FamilyError> {
     let biggest = poles.iter().map(|p| p.amplitude).fold(0.0, f64::max);
     let round_off_line = |p: &Pole| {
         let k = (p.omega_damped / (2.0 * eta)).round();
@@ -202,13 +188,16 @@ pub fn select_modes(poles: &[Pole], eta: f64, modes: usize) -> Result<Vec<Pole>,
         .take(modes)
         .collect();
     if selected.len() < modes {
-        return Err(format!("matrix pencil: {} of {modes} modes found", selected.len()));
+        return Err(FamilyError::ModesFound { found: selected.len(), wanted: modes });
     }
     Ok(selected)
 }
 
 /// Steps allowed to one nondimensional frequency estimate.
 const FREQ_MAX_STEPS: usize = 50_000;
+
+/// What the rapier estimate answers.
+const TWO_MODES: FamilyError = FamilyError::Unsupported("the rapier estimate fits modes 1 and 2");
 
 impl Family for RapierLinkChain {
     fn family(&self) -> &'static str {
@@ -229,32 +218,23 @@ impl Family for RapierLinkChain {
 
     /// Matrix pencil on a simulated free vibration (time error included),
     /// `sigma = -zeta |s|` (the implicit springs' numerical damping).
-    fn frequencies(
-        &self,
-        plane: Plane,
-        alpha: f64,
-        mu: f64,
-        etas: &[f64],
-        modes: usize,
-    ) -> Vec<Result<Vec<Mode>, String>> {
-        let dt = self.dt / time_scale(&reference_beam(), plane);
-        etas.iter()
-            .map(|&eta| {
-                if modes > 2 {
-                    return Err("the rapier estimate fits modes 1 and 2".into());
-                }
-                let (poles, _) = self.modes_nd(plane, alpha, mu, eta, dt, FREQ_MAX_STEPS)?;
-                Ok(poles
-                    .iter()
-                    .take(modes)
-                    .map(|p| Mode { omega: p.omega, sigma: -p.zeta * p.omega })
-                    .collect())
-            })
-            .collect()
+    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+        if query.modes > 2 {
+            return Err(TWO_MODES);
+        }
+        let (query, dt) = (*query, self.dt / time_scale(&reference_beam(), query.plane));
+        Ok(Box::new(move |eta| {
+            let (poles, _) = self.modes_nd(&query, eta, dt, FREQ_MAX_STEPS)?;
+            Ok(poles
+                .iter()
+                .take(query.modes)
+                .map(|p| Mode { omega: p.omega, sigma: -p.zeta * p.omega })
+                .collect())
+        }))
     }
 
     /// `flexhub_rapier_chain::spinup` (step rounded down to a divisor of 0.01 s).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError> {
         let b = &scene.beam;
         let phys = ChainSpec::physical(
             Plane::InPlane,
@@ -264,14 +244,12 @@ impl Family for RapierLinkChain {
             b.ei,
             b.hub_radius,
             b.tip_mass,
-        )
-        .map_err(|e| e.to_string())?
+        )?
         .with_section(Section::Line);
         let dt = divisor_step(self.dt);
         let every = (SPINUP_OUTPUT_INTERVAL / dt).round() as usize;
         let spin = KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
-        let run = flexhub_rapier_chain::spinup(&phys, &spin, dt, scene.spinup.t_end, every)
-            .map_err(|e| e.to_string())?;
+        let run = flexhub_rapier_chain::spinup(&phys, &spin, dt, scene.spinup.t_end, every)?;
         Ok((0..run.t.len())
             .map(|i| SpinupRow {
                 t: i as f64 * SPINUP_OUTPUT_INTERVAL,
@@ -283,29 +261,34 @@ impl Family for RapierLinkChain {
 
     /// The nondimensional run of the case (`eta = Omega T`, `dt / T`),
     /// converted back: `omega = Im(s) / T`, `sigma = Re(s) / T`.
-    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> Result<Measured, String> {
+    fn free_vibration(
+        &self,
+        case: &SpinCase,
+        mode: usize,
+        max_steps: usize,
+    ) -> Result<Measured, FamilyError> {
         if mode == 0 || mode > 2 {
-            return Err("the rapier estimate fits modes 1 and 2".into());
+            return Err(TWO_MODES);
         }
         let b = &case.beam;
         let t = time_scale(b, case.plane);
         let (alpha, mu) = (b.hub_radius / b.length, b.tip_mass / (b.rho_a * b.length));
-        let (poles, steps) = self.modes_nd(case.plane, alpha, mu, case.omega * t, self.dt / t, max_steps)?;
+        let query = ModeQuery { plane: case.plane, alpha, mu, modes: 2 };
+        let (poles, steps) = self.modes_nd(&query, case.omega * t, self.dt / t, max_steps)?;
         let p = poles[mode - 1];
         Ok(Measured { omega: p.omega_damped / t, sigma: -p.zeta * p.omega / t, steps })
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String> {
+    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
         let b = &case.beam;
         let ei = plane_ei(b, case.plane);
         let phys =
-            ChainSpec::physical(case.plane, self.links, b.length, b.rho_a, ei, b.hub_radius, b.tip_mass)
-                .map_err(|e| e.to_string())?
+            ChainSpec::physical(case.plane, self.links, b.length, b.rho_a, ei, b.hub_radius, b.tip_mass)?
                 .with_section(Section::Line);
-        let mut chain = RapierChain::from_spec(&phys).map_err(|e| e.to_string())?;
+        let mut chain = RapierChain::from_spec(&phys)?;
         chain.set_hub_rate(case.omega);
         chain.set_hinge_velocities(&vec![1e-3; self.links]);
         let (dt, spin) = (self.dt, ConstantSpin(case.omega));
-        Ok(Box::new(move || chain.step(dt, &spin).map_err(|e| e.to_string())))
+        Ok(Box::new(move || Ok(chain.step(dt, &spin)?)))
     }
 }

@@ -1,0 +1,110 @@
+//! [`FamilyError`]: why a setting could not answer one of the
+//! [`Family`](super::Family) questions.
+//!
+//! The sections print the error's text in place of the number (a CSV cell,
+//! a table row), so an engine's error keeps its own words
+//! (`#[error(transparent)]`).
+
+use std::sync::Arc;
+use thiserror::Error;
+
+/// Why a setting could not answer: an engine's error, or a question the
+/// setting cannot answer.
+#[derive(Debug, Clone, Error)]
+#[non_exhaustive]
+pub enum FamilyError {
+    /// The modal beam (`flexhub-beam`).
+    #[error(transparent)]
+    Beam(#[from] flexhub_beam::BeamError),
+    /// The engine-independent chain description or its estimator (`flexhub-chain`).
+    #[error(transparent)]
+    Chain(#[from] flexhub_chain::ChainError),
+    /// The rapier link chain (`flexhub-rapier-chain`).
+    #[error(transparent)]
+    RapierChain(#[from] flexhub_rapier_chain::RapierChainError),
+    /// The beam hooked on a rapier body (`flexhub-rapier`).
+    #[error(transparent)]
+    FlexBody(#[from] flexhub_rapier::flex_body::FlexBodyError),
+    /// The MuJoCo chain (`flexhub-mujoco`); shared, because MuJoCo's error
+    /// (it may hold an I/O error) cannot be cloned and a cached answer is
+    /// handed out more than once.
+    #[error(transparent)]
+    Mujoco(#[from] Arc<flexhub_mujoco::MujocoError>),
+    /// The setting does not answer this question (the sentence says why).
+    #[error("{0}")]
+    Unsupported(&'static str),
+    /// A mode the setting does not have.
+    #[error("mode {mode} needs n >= {mode}")]
+    NoSuchMode {
+        /// The mode asked for (1-based).
+        mode: usize,
+    },
+    /// A MuJoCo step map with fewer oscillatory modes than asked for.
+    #[error("the step map has {found} oscillatory modes, not {mode}")]
+    StepMapModes {
+        /// Oscillatory modes of the step map.
+        found: usize,
+        /// The mode asked for (1-based).
+        mode: usize,
+    },
+    /// The one-step map of a free vibration could not be fitted.
+    #[error("free vibration: one-step map not identifiable")]
+    NotIdentifiable,
+    /// Fewer modes among a matrix-pencil fit's poles than asked for.
+    #[error("matrix pencil: {found} of {wanted} modes found")]
+    ModesFound {
+        /// Poles that pass as modes.
+        found: usize,
+        /// Modes asked for.
+        wanted: usize,
+    },
+    /// A free-vibration record longer than the steps allowed.
+    #[error(
+        "a free-vibration record ({periods:.1} periods of omega_1) needs {steps} steps at this dt, more than \
+         the {max_steps} allowed"
+    )]
+    RecordTooLong {
+        /// Periods of `omega_1` the record covers.
+        periods: f64,
+        /// Steps it needs.
+        steps: usize,
+        /// Steps allowed.
+        max_steps: usize,
+    },
+    /// Hinge positions that do not match the chain.
+    #[error("{hinges} hinge positions for {links} links")]
+    HingeCount {
+        /// Hinge positions given.
+        hinges: usize,
+        /// Links of the chain.
+        links: usize,
+    },
+}
+
+impl From<flexhub_mujoco::MujocoError> for FamilyError {
+    fn from(e: flexhub_mujoco::MujocoError) -> Self {
+        Self::Mujoco(Arc::new(e))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_texts_are_the_former_ones() {
+        let long = FamilyError::RecordTooLong { periods: 1.5, steps: 120, max_steps: 100 };
+        assert_eq!(
+            long.to_string(),
+            "a free-vibration record (1.5 periods of omega_1) needs 120 steps at this dt, more than the 100 \
+             allowed"
+        );
+        assert_eq!(
+            FamilyError::ModesFound { found: 0, wanted: 2 }.to_string(),
+            "matrix pencil: 0 of 2 modes found"
+        );
+        let e = flexhub_mujoco::MujocoError::Load { message: "bad".into() };
+        let text = e.to_string();
+        assert_eq!(FamilyError::from(e).to_string(), text);
+    }
+}
