@@ -4,7 +4,7 @@
 
 use crate::cells::Num;
 use crate::output::Report;
-use crate::plot::{lines, Scale, Series};
+use crate::plot::{Axes, Scale, Series};
 use crate::ReportError;
 use flexhub_advisor::ValidationRow;
 use serde::Serialize;
@@ -69,13 +69,8 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
     // Scatter: the first series is drawn as a sorted line with markers.
     let mut sorted = series;
     sorted[0].points.sort_by(|a, b| a.0.total_cmp(&b.0));
-    lines(
-        &report.path("advisor_validation.svg"),
-        "Advisor: predicted vs measured error",
-        ("measured error", Scale::Log),
-        ("predicted error", Scale::Log),
-        &sorted,
-    )?;
+    let axes = Axes { x: ("measured error", Scale::Log), y: ("predicted error", Scale::Log) };
+    axes.draw(&report.path("advisor_validation.svg"), "Advisor: predicted vs measured error", &sorted)?;
     let mut md = String::new();
     md.push_str("## Advisor validation\n\n");
     let _ = writeln!(

@@ -1,7 +1,7 @@
 //! Helpers shared by the model sections: progress bars, timing, the
 //! machine description, errors against the exact solution.
 
-use crate::families::FamilyError;
+use crate::families::FamilyResult;
 use crate::ReportOptions;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::time::Instant;
@@ -61,6 +61,16 @@ impl Timing {
         Self { median, min: samples[0], max: samples[k - 1] }
     }
 
+    /// The timing divided by `dt`: seconds per step become CPU seconds per
+    /// simulated second.
+    #[must_use]
+    pub fn per(self, dt: f64) -> Self {
+        Self { median: self.median / dt, min: self.min / dt, max: self.max / dt }
+    }
+
+    /// Nothing measured (every field `NaN`).
+    pub const NONE: Self = Self { median: f64::NAN, min: f64::NAN, max: f64::NAN };
+
     /// Run-to-run spread `(max - min) / median`.
     #[must_use]
     pub fn spread(&self) -> f64 {
@@ -77,11 +87,11 @@ impl Timing {
 /// # Errors
 /// The first step error.
 pub fn time_steps(
-    step: &mut dyn FnMut() -> Result<(), FamilyError>,
+    step: &mut dyn FnMut() -> FamilyResult<()>,
     min_steps: usize,
     min_seconds: f64,
     reps: usize,
-) -> Result<(Timing, usize), FamilyError> {
+) -> FamilyResult<(Timing, usize)> {
     let mut steps = min_steps.max(1);
     loop {
         let t = Instant::now();

@@ -23,6 +23,14 @@ pub enum ReportError {
         /// The underlying error.
         source: csv::Error,
     },
+    /// A row type the CSV writer cannot name the columns of (a bug).
+    #[error("table {path}: {source}")]
+    Table {
+        /// The file.
+        path: PathBuf,
+        /// What is not a cell.
+        source: crate::cells::NotARow,
+    },
     /// The exact solver failed on a case the report relies on.
     #[error("exact solver: {0}")]
     Exact(#[from] flexhub_exact::ExactError),

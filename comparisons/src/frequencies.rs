@@ -2,11 +2,11 @@
 //! out-of-plane, every frequency-capable setting against flexhub-exact;
 //! relative errors on log axes; the Linear model's divergence marked.
 
-use crate::cells::{Num, Value};
+use crate::cells::{Num, SettingCells, Value};
 use crate::common::{progress, rel_err, sci};
-use crate::families::{settings, Family, FamilyError, Mode, ModeQuery};
+use crate::families::{settings, Family, FamilyError, FamilyResult, Mode, ModeQuery};
 use crate::output::Report;
-use crate::plot::{lines, Scale, Series};
+use crate::plot::{Axes, Scale, Series};
 use crate::{ReportError, ReportOptions};
 use flexhub_exact::{frequencies, Plane, Problem};
 use rayon::prelude::*;
@@ -18,6 +18,8 @@ const CASES: [(f64, f64); 2] = [(0.0, 0.0), (1.0, 0.5)];
 const PLANES: [Plane; 2] = [Plane::InPlane, Plane::OutOfPlane];
 /// Relative errors below this (round-off) are drawn at it on the log plots.
 const ERROR_FLOOR: f64 = 1e-12;
+/// The horizontal axis of the plots.
+const ETA_AXIS: (&str, Scale) = ("eta", Scale::Linear);
 /// Eta at which the summary tables are read.
 const ETA_TABLE: f64 = 10.0;
 
@@ -66,7 +68,7 @@ fn onset(setting: &dyn Family, plane: Plane, alpha: f64, mu: f64, mut lo: f64, m
 /// One setting's sweep: per eta, per mode, the mode (None if missing).
 type Sweep = Vec<[Option<Mode>; 2]>;
 
-fn as_sweep(res: Vec<Result<Vec<Mode>, FamilyError>>) -> (Sweep, Option<FamilyError>) {
+fn as_sweep(res: Vec<FamilyResult<Vec<Mode>>>) -> (Sweep, Option<FamilyError>) {
     let mut first_err = None;
     let sweep = res
         .into_iter()
@@ -81,15 +83,38 @@ fn as_sweep(res: Vec<Result<Vec<Mode>, FamilyError>>) -> (Sweep, Option<FamilyEr
     (sweep, first_err)
 }
 
-/// One point of one setting's sweep (`beam_frequencies.csv`).
+/// The columns naming a case of the section: `alpha`, `mu`, `plane`.
 #[derive(Serialize)]
-struct PointRow {
+struct CaseCells {
     alpha: Num,
     mu: Num,
     plane: &'static str,
-    family: &'static str,
-    setting: String,
-    knobs: String,
+    #[serde(skip)]
+    plane_name: &'static str,
+}
+
+impl CaseCells {
+    fn of(c: usize, p: usize) -> Self {
+        let plane = PLANES[p];
+        Self {
+            alpha: Num(CASES[c].0),
+            mu: Num(CASES[c].1),
+            plane: plane_tag(plane),
+            plane_name: plane_name(plane),
+        }
+    }
+
+    /// The first columns of a Markdown table row: case, plane, setting.
+    fn lead(&self, setting: &SettingCells) -> String {
+        format!("| {}, {} | {} | {} |", self.alpha.0, self.mu.0, self.plane_name, setting.setting)
+    }
+}
+
+/// One point of one setting's sweep (`beam_frequencies.csv`).
+#[derive(Serialize)]
+struct PointRow {
+    case: CaseCells,
+    setting: SettingCells,
     eta: Num,
     mode: usize,
     omega: Value,
@@ -101,36 +126,24 @@ struct PointRow {
 /// One setting's errors at `ETA_TABLE` (`beam_frequency_errors.csv`).
 #[derive(Serialize)]
 struct ErrorRow {
-    alpha: Num,
-    mu: Num,
-    plane: &'static str,
-    family: &'static str,
-    setting: String,
-    knobs: String,
+    case: CaseCells,
+    setting: SettingCells,
     eta: Num,
     rel_err_omega1: Num,
     rel_err_omega2: Num,
     sigma1: Num,
     /// Observed order from n = 4 to 8 (N to 2N for the chains).
     order_n4_n8: Value,
-    #[serde(skip)]
-    plane_name: &'static str,
 }
 
 /// Where a setting's mode 1 starts to grow (`beam_divergence_onset.csv`).
 #[derive(Serialize)]
 struct OnsetRow {
-    alpha: Num,
-    mu: Num,
-    plane: &'static str,
-    family: &'static str,
-    setting: String,
-    knobs: String,
+    case: CaseCells,
+    setting: SettingCells,
     onset_eta: Num,
     exact_omega1_at_eta0: Num,
     difference: Num,
-    #[serde(skip)]
-    plane_name: &'static str,
 }
 
 /// Every sweep of the section: the exact reference and each setting's, per
@@ -194,17 +207,12 @@ fn measure(options: &ReportOptions) -> Result<Sweeps, ReportError> {
 fn point_rows(all: &Sweeps) -> Vec<PointRow> {
     let mut rows = Vec::new();
     for (c, p, s) in all.jobs() {
-        let (alpha, mu) = CASES[c];
-        let (ex, setting) = (all.exact(c, p), &all.settings[s]);
+        let ex = all.exact(c, p);
         for (i, &eta) in all.etas.iter().enumerate() {
             for (k, &m) in all.sweep(c, p, s).0[i].iter().enumerate() {
                 rows.push(PointRow {
-                    alpha: Num(alpha),
-                    mu: Num(mu),
-                    plane: plane_tag(PLANES[p]),
-                    family: setting.family(),
-                    setting: setting.label(),
-                    knobs: setting.knobs(),
+                    case: CaseCells::of(c, p),
+                    setting: SettingCells::of(all.settings[s].as_ref()),
                     eta: Num(eta),
                     mode: k + 1,
                     omega: Value::or_na(m.map(|m| m.omega)),
@@ -266,22 +274,11 @@ fn plot_mode(report: &Report, all: &Sweeps, c: usize, p: usize, k: usize) -> Res
         }
     }
     let what = format!("{} omega_{}, alpha = {alpha}, mu = {mu}", plane_name(plane), k + 1);
-    let file = format!("beam_freq_{tag}.svg");
-    lines(
-        &report.path(&file),
-        &what,
-        ("eta", Scale::Linear),
-        (&format!("omega_{} (sigma for the growth rate)", k + 1), Scale::Linear),
-        &freq,
-    )?;
-    let efile = format!("beam_freqerr_{tag}.svg");
-    lines(
-        &report.path(&efile),
-        &format!("relative error of {what}"),
-        ("eta", Scale::Linear),
-        ("|omega - exact| / exact", Scale::Log),
-        &err,
-    )?;
+    let (file, efile) = (format!("beam_freq_{tag}.svg"), format!("beam_freqerr_{tag}.svg"));
+    let ylabel = format!("omega_{} (sigma for the growth rate)", k + 1);
+    Axes { x: ETA_AXIS, y: (&ylabel, Scale::Linear) }.draw(&report.path(&file), &what, &freq)?;
+    let error_axes = Axes { x: ETA_AXIS, y: ("|omega - exact| / exact", Scale::Log) };
+    error_axes.draw(&report.path(&efile), &format!("relative error of {what}"), &err)?;
     Ok(if c == 0 {
         format!("![{what}]({file}) ![relative error of {what}]({efile})\n")
     } else {
@@ -306,8 +303,8 @@ fn observed_order(settings: &[Box<dyn Family>], errs: &[[f64; 2]], s: usize) -> 
 /// Every setting's errors at eta index `i10`.
 fn error_rows(all: &Sweeps, i10: usize) -> Vec<ErrorRow> {
     let mut rows = Vec::new();
-    for (c, &(alpha, mu)) in CASES.iter().enumerate() {
-        for (p, &plane) in PLANES.iter().enumerate() {
+    for c in 0..CASES.len() {
+        for p in 0..PLANES.len() {
             let ex = &all.exact(c, p)[i10];
             let errs: Vec<[f64; 2]> = (0..all.settings.len())
                 .map(|s| {
@@ -317,18 +314,13 @@ fn error_rows(all: &Sweeps, i10: usize) -> Vec<ErrorRow> {
                 .collect();
             for (s, setting) in all.settings.iter().enumerate() {
                 rows.push(ErrorRow {
-                    alpha: Num(alpha),
-                    mu: Num(mu),
-                    plane: plane_tag(plane),
-                    family: setting.family(),
-                    setting: setting.label(),
-                    knobs: setting.knobs(),
+                    case: CaseCells::of(c, p),
+                    setting: SettingCells::of(setting.as_ref()),
                     eta: Num(all.etas[i10]),
                     rel_err_omega1: Num(errs[s][0]),
                     rel_err_omega2: Num(errs[s][1]),
                     sigma1: Num(all.sweep(c, p, s).0[i10][0].map_or(0.0, |m| m.sigma)),
                     order_n4_n8: Value::or_na(observed_order(&all.settings, &errs, s)),
-                    plane_name: plane_name(plane),
                 });
             }
         }
@@ -350,11 +342,8 @@ fn error_table(rows: &[ErrorRow], eta: f64) -> String {
             if sigma > 0.0 { format!("diverged (sigma_1 = {sigma:.4})") } else { sci(r.rel_err_omega1.0) };
         let _ = writeln!(
             md,
-            "| {}, {} | {} | {} | {e1} | {} | {} |",
-            r.alpha.0,
-            r.mu.0,
-            r.plane_name,
-            r.setting,
+            "{} {e1} | {} | {} |",
+            r.case.lead(&r.setting),
             sci(r.rel_err_omega2.0),
             r.order_n4_n8.num().map_or(String::new(), |p| format!("{p:.2}"))
         );
@@ -374,16 +363,11 @@ fn onset_rows(all: &Sweeps) -> Vec<OnsetRow> {
                 let lo = if i == 0 { 0.0 } else { all.etas[i - 1] };
                 let eta_star = onset(setting.as_ref(), plane, alpha, mu, lo, all.etas[i]);
                 rows.push(OnsetRow {
-                    alpha: Num(alpha),
-                    mu: Num(mu),
-                    plane: plane_tag(plane),
-                    family: setting.family(),
-                    setting: setting.label(),
-                    knobs: setting.knobs(),
+                    case: CaseCells::of(c, p),
+                    setting: SettingCells::of(setting.as_ref()),
                     onset_eta: Num(eta_star),
                     exact_omega1_at_eta0: Num(exact0),
                     difference: Num(eta_star - exact0),
-                    plane_name: plane_name(plane),
                 });
             }
         }
@@ -397,11 +381,8 @@ fn onset_text(all: &Sweeps, rows: &[OnsetRow]) -> String {
     for r in rows {
         let _ = writeln!(
             table,
-            "| {}, {} | {} | {} | {:.10} | {:.10} | {} |",
-            r.alpha.0,
-            r.mu.0,
-            r.plane_name,
-            r.setting,
+            "{} {:.10} | {:.10} | {} |",
+            r.case.lead(&r.setting),
             r.onset_eta.0,
             r.exact_omega1_at_eta0.0,
             sci(r.difference.0)

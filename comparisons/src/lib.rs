@@ -22,6 +22,7 @@ mod seed_figures;
 mod speed;
 mod spinup;
 
+pub use cells::NotARow;
 pub use error::ReportError;
 pub use families::{chains, hooked};
 pub use output::Report;

@@ -1,5 +1,6 @@
 //! The report being written: its folder, its README text, its CSV files.
 
+use crate::cells::header;
 use crate::ReportError;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -67,15 +68,20 @@ impl Report {
     }
 
     /// Writes a CSV file of typed rows: the header is the field names of
-    /// `R`, the cells their serialised values (the `cells` module of this crate). An
+    /// `R` (a nested struct's in its place: `cells::header`), the cells
+    /// their serialised values (the `cells` module of this crate). An
     /// empty table writes an empty file (the header comes from a row).
     ///
     /// # Errors
-    /// [`ReportError::Csv`].
+    /// [`ReportError::Csv`]; [`ReportError::Table`] when `R` is not a row.
     pub fn rows<R: Serialize>(&self, name: &str, rows: &[R]) -> Result<(), ReportError> {
         let path = self.path(name);
         let err = |source| ReportError::Csv { path: path.clone(), source };
-        let mut w = csv::Writer::from_path(&path).map_err(err)?;
+        let mut w = csv::WriterBuilder::new().has_headers(false).from_path(&path).map_err(err)?;
+        if let Some(first) = rows.first() {
+            let names = header(first).map_err(|source| ReportError::Table { path: path.clone(), source })?;
+            w.write_record(names).map_err(err)?;
+        }
         for r in rows {
             w.serialize(r).map_err(err)?;
         }

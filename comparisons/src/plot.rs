@@ -68,6 +68,29 @@ fn tick(v: f64, scale: Scale) -> String {
     format!("{}", (v * m).round() / m)
 }
 
+/// The axes of a plot: label and scale of `x`, then of `y`.
+#[derive(Clone, Copy)]
+pub struct Axes<'a> {
+    /// Label and scale of the horizontal axis.
+    pub x: (&'a str, Scale),
+    /// Label and scale of the vertical axis.
+    pub y: (&'a str, Scale),
+}
+
+/// Worst frequency error against cost, both on log axes (section 4).
+pub const ERROR_VS_COST: Axes<'static> =
+    Axes { x: ("CPU s per simulated s", Scale::Log), y: ("max(|err omega_1|, |err omega_2|)", Scale::Log) };
+
+impl Axes<'_> {
+    /// Draws `series` on these axes to `path` ([`lines`]).
+    ///
+    /// # Errors
+    /// [`ReportError::Plot`] when plotters fails.
+    pub fn draw(&self, path: &Path, title: &str, series: &[Series]) -> Result<(), ReportError> {
+        lines(path, title, self.x, self.y, series)
+    }
+}
+
 /// Draws a line plot to `path`.
 ///
 /// # Errors

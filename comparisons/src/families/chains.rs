@@ -38,7 +38,10 @@
 //!   built from any MJCF file (signal: the linearised tip lateral velocity
 //!   from the hinge rates), for the "one file, two engines" test.
 
-use super::{fmt_dt, kane_scene, Family, FamilyError, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use super::{
+    fmt_dt, kane_scene, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase,
+    Stepper,
+};
 use flexhub_beam::{Plane, Scene, SceneBeam, SpinupRow, SPINUP_OUTPUT_INTERVAL};
 use flexhub_mujoco::engine::{Data, Integrator as MjIntegrator, Model as MjModel};
 use flexhub_mujoco::{ChainModel as MjSpec, HubDrive, Method, SpinProfile};
@@ -108,20 +111,12 @@ pub struct MujocoChain {
 }
 
 impl MujocoChain {
-    /// `N` links, Euler, the default step (a quarter of the Euler limit).
+    /// `N` links, Euler, the default step (a quarter of the Euler limit);
+    /// another step or integrator by struct update
+    /// (`MujocoChain { step, ..MujocoChain::new(n) }`).
     #[must_use]
     pub fn new(links: usize) -> Self {
         Self { links, integrator: MjIntegrator::Euler, step: ChainStep::Limit(0.25) }
-    }
-    /// With integrator `integrator`.
-    #[must_use]
-    pub fn integrator(self, integrator: MjIntegrator) -> Self {
-        Self { integrator, ..self }
-    }
-    /// With step `step`.
-    #[must_use]
-    pub fn step(self, step: ChainStep) -> Self {
-        Self { step, ..self }
     }
 
     /// The step of `spec` (`t_scale` converts seconds to the spec's time unit).
@@ -133,7 +128,7 @@ impl MujocoChain {
     }
 
     /// The chain of a physical beam, in `plane`.
-    fn physical(&self, beam: &SceneBeam, plane: Plane) -> Result<MjSpec, FamilyError> {
+    fn physical(&self, beam: &SceneBeam, plane: Plane) -> FamilyResult<MjSpec> {
         let spec = MjSpec::physical(
             plane,
             self.links,
@@ -168,7 +163,7 @@ pub struct StepModes {
 ///
 /// # Errors
 /// [`FamilyError::Mujoco`].
-pub fn mujoco_step_modes(model: &MjModel, spec: &MjSpec, omega: f64) -> Result<StepModes, FamilyError> {
+pub fn mujoco_step_modes(model: &MjModel, spec: &MjSpec, omega: f64) -> FamilyResult<StepModes> {
     let mut data = Data::new(model);
     let drive = HubDrive::new(model, spec, SpinProfile::Constant { omega })?;
     drive.place(&mut data);
@@ -226,7 +221,7 @@ impl Family for MujocoChain {
     }
 
     /// `flexhub_mujoco::chain_frequencies` by linearisation (no time error).
-    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+    fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>> {
         let spec = MjSpec::nondimensional(query.plane, self.links, query.alpha, query.mu)?;
         let dt = self.dt_for(&spec, time_scale(&reference_beam(), query.plane));
         let spec = spec.with_timestep(dt)?.with_integrator(self.integrator);
@@ -239,7 +234,7 @@ impl Family for MujocoChain {
 
     /// `flexhub_mujoco::run_profile` on the Kane profile (step rounded down
     /// to a divisor of the 0.01 s output interval).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError> {
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinupRow>> {
         let spec = self.physical(&scene.beam, Plane::InPlane)?;
         let dt = divisor_step(spec.options.timestep);
         let spec = spec.with_timestep(dt)?;
@@ -257,12 +252,7 @@ impl Family for MujocoChain {
             .collect())
     }
 
-    fn free_vibration(
-        &self,
-        case: &SpinCase,
-        mode: usize,
-        _max_steps: usize,
-    ) -> Result<Measured, FamilyError> {
+    fn free_vibration(&self, case: &SpinCase, mode: usize, _max_steps: usize) -> FamilyResult<Measured> {
         let spec = self.physical(&case.beam, case.plane)?;
         let model = MjModel::from_xml_str(&spec.to_mjcf()?)?;
         let m = mujoco_step_modes(&model, &spec, case.omega)?;
@@ -274,7 +264,7 @@ impl Family for MujocoChain {
         Ok(Measured { omega, sigma, steps: m.steps })
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
+    fn stepper(&self, case: &SpinCase) -> FamilyResult<Stepper<'_>> {
         let spec = self.physical(&case.beam, case.plane)?;
         let model = MjModel::from_xml_str(&spec.to_mjcf()?)?;
         // `Data` borrows its model; the model (a few hundred kB) lives for

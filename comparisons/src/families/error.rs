@@ -8,6 +8,9 @@
 use std::sync::Arc;
 use thiserror::Error;
 
+/// What a setting answers: `T`, or why it cannot.
+pub type FamilyResult<T> = Result<T, FamilyError>;
+
 /// Why a setting could not answer: an engine's error, or a question the
 /// setting cannot answer.
 #[derive(Debug, Clone, Error)]

@@ -1,7 +1,7 @@
 //! The [`Family`] trait and the data it answers with: [`Mode`],
 //! [`SpinCase`], [`Measured`]; the question [`ModeQuery`].
 
-use super::FamilyError;
+use super::FamilyResult;
 use flexhub_beam::{Plane, Scene, SceneBeam, SpinupRow};
 
 /// One eigenvalue pair `sigma +- i omega` of a model at constant spin.
@@ -30,10 +30,10 @@ pub struct ModeQuery {
 
 /// The answer of a setting prepared for a [`ModeQuery`]: the modes at one
 /// nondimensional spin `eta`.
-pub type ModesAt<'a> = Box<dyn Fn(f64) -> Result<Vec<Mode>, FamilyError> + 'a>;
+pub type ModesAt<'a> = Box<dyn Fn(f64) -> FamilyResult<Vec<Mode>> + 'a>;
 
 /// One step of a ready-to-run loop ([`Family::stepper`]).
-pub type Stepper<'a> = Box<dyn FnMut() -> Result<(), FamilyError> + 'a>;
+pub type Stepper<'a> = Box<dyn FnMut() -> FamilyResult<()> + 'a>;
 
 /// A physical beam spinning at a constant rate about an axis
 /// perpendicular to it: the setting of the time-stepping measurements.
@@ -93,10 +93,10 @@ pub trait Family: Send + Sync {
     ///
     /// # Errors
     /// Why the setting cannot answer `query` at all.
-    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError>;
+    fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>>;
     /// The modes of `query` at each `eta` of `etas`, in order ([`Family::modes_at`]
     /// on a sweep; a setting that cannot answer gives its reason at every `eta`).
-    fn frequencies(&self, query: &ModeQuery, etas: &[f64]) -> Vec<Result<Vec<Mode>, FamilyError>> {
+    fn frequencies(&self, query: &ModeQuery, etas: &[f64]) -> Vec<FamilyResult<Vec<Mode>>> {
         match self.modes_at(query) {
             Ok(at) => etas.iter().map(|&eta| at(eta)).collect(),
             Err(e) => etas.iter().map(|_| Err(e.clone())).collect(),
@@ -106,7 +106,7 @@ pub trait Family: Send + Sync {
     ///
     /// # Errors
     /// As [`Family::modes_at`] and its answer.
-    fn frequencies_at(&self, query: &ModeQuery, eta: f64) -> Result<Vec<Mode>, FamilyError> {
+    fn frequencies_at(&self, query: &ModeQuery, eta: f64) -> FamilyResult<Vec<Mode>> {
         self.modes_at(query).and_then(|at| at(eta))
     }
     /// The Kane-Ryan-Banerjee spin-up of `scene`: tip rows every 0.01 s
@@ -114,20 +114,19 @@ pub trait Family: Send + Sync {
     ///
     /// # Errors
     /// Why the setting cannot run the scene.
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError>;
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinupRow>>;
     /// Free vibration of mode `mode` (1-based) at the constant spin of
     /// `case`, simulated for at most `max_steps` steps.
     ///
     /// # Errors
     /// Why the setting cannot be built or stepped.
-    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize)
-        -> Result<Measured, FamilyError>;
+    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> FamilyResult<Measured>;
     /// A ready-to-run step loop at the constant spin of `case` (set-up
     /// excluded from what is timed): each call advances one step of [`Family::dt`].
     ///
     /// # Errors
     /// Why the setting cannot be built.
-    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError>;
+    fn stepper(&self, case: &SpinCase) -> FamilyResult<Stepper<'_>>;
 }
 
 /// Formats a time step: `1/60` for the game step, else `1e-3`-style.

@@ -10,7 +10,9 @@
 //! plots, and its cost is the standalone beam's plus the hook's
 //! book-keeping plus a rapier step of a one-body world — what a game pays.
 
-use super::{Family, FamilyError, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use super::{
+    Family, FamilyError, FamilyResult, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase, Stepper,
+};
 use flexhub_beam::{Integrator, Scene, SpinupRow};
 use flexhub_rapier::flex_body::{hook_frequencies, hook_spinup, FlexBodyHandle, FlexBodySet};
 use flexhub_rapier::rapier::dynamics::{RigidBodyBuilder, RigidBodyHandle};
@@ -47,7 +49,7 @@ struct World {
 }
 
 impl World {
-    fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> Result<Self, FamilyError> {
+    fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> FamilyResult<Self> {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::ZERO;
         world.integration_parameters.dt = h as Real;
@@ -59,7 +61,7 @@ impl World {
         Ok(Self { world, hub, beams, handle, omega, step: 0, h })
     }
 
-    fn advance(&mut self) -> Result<(), FamilyError> {
+    fn advance(&mut self) -> FamilyResult<()> {
         let t0 = self.step as f64 * self.h;
         self.beams.set_time(self.handle, t0)?;
         let angle = self.omega * (t0 + self.h);
@@ -94,7 +96,7 @@ impl Family for HookedModalBeam {
     /// `flexhub_rapier::flex_body::hook_frequencies`: zero crossings of a
     /// free vibration simulated through the hook (64 steps per period,
     /// 32 periods, midpoint dispersion inverted; resolution below 1e-6).
-    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+    fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>> {
         let builder = self.beam.nondimensional_builder(query.alpha, query.mu);
         let (plane, count) = (query.plane, query.modes.min(self.beam.n));
         Ok(Box::new(move |eta| {
@@ -104,7 +106,7 @@ impl Family for HookedModalBeam {
     }
 
     /// `flexhub_rapier::flex_body::hook_spinup` (static basis).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError> {
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinupRow>> {
         if self.beam.basis != flexhub_beam::Basis::Static {
             return Err(FamilyError::Unsupported("the hooked spin-up driver uses the static basis"));
         }
@@ -113,12 +115,7 @@ impl Family for HookedModalBeam {
 
     /// As [`ModalBeam`]'s (start in the model's mode, fit the one-step
     /// map), with every step taken through the hook and rapier.
-    fn free_vibration(
-        &self,
-        case: &SpinCase,
-        mode: usize,
-        max_steps: usize,
-    ) -> Result<Measured, FamilyError> {
+    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> FamilyResult<Measured> {
         let start = self.beam.mode_start(case, mode, max_steps)?;
         let h = self.beam.dt;
         let mut w = World::new(start.beam.clone(), case.omega, h)?;
@@ -135,7 +132,7 @@ impl Family for HookedModalBeam {
         start.fit(&xs, h)
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
+    fn stepper(&self, case: &SpinCase) -> FamilyResult<Stepper<'_>> {
         let start = self.beam.mode_start(case, 1, 1)?;
         let mut w = World::new(start.beam, case.omega, self.beam.dt)?;
         Ok(Box::new(move || w.advance()))

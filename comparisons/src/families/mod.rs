@@ -29,7 +29,7 @@ mod kane;
 mod modal;
 pub mod settings;
 
-pub use error::FamilyError;
+pub use error::{FamilyError, FamilyResult};
 pub use family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
 pub use fit::fit_one_step;
 pub use kane::kane_scene;

@@ -3,7 +3,7 @@
 
 use super::family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
 use super::fit::fit_one_step;
-use super::FamilyError;
+use super::{FamilyError, FamilyResult};
 use flexhub_beam::{
     spinup, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinupRow,
 };
@@ -83,7 +83,7 @@ impl ModalBeam {
     }
 
     /// The physical beam of `case`.
-    pub(crate) fn build(&self, case: &SpinCase) -> Result<FlexBeam, FamilyError> {
+    pub(crate) fn build(&self, case: &SpinCase) -> FamilyResult<FlexBeam> {
         let b = &case.beam;
         Ok(FlexBeamBuilder::new(b.length, b.rho_a, b.ei)
             .ei_out(b.ei_out)
@@ -112,7 +112,7 @@ impl ModalBeam {
         case: &SpinCase,
         mode: usize,
         max_steps: usize,
-    ) -> Result<ModeStart, FamilyError> {
+    ) -> FamilyResult<ModeStart> {
         let mut beam = self.build(case)?;
         let n = self.n;
         if mode == 0 || mode > n {
@@ -177,7 +177,7 @@ impl ModeStart {
     ///
     /// # Errors
     /// When the one-step map is not identifiable.
-    pub fn fit(&self, xs: &[[f64; 2]], h: f64) -> Result<Measured, FamilyError> {
+    pub fn fit(&self, xs: &[[f64; 2]], h: f64) -> FamilyResult<Measured> {
         // Generalized-alpha's spurious root decays like rho^j: skip its transient.
         let skip = if self.skip_transient { (xs.len() / 10).min(40) } else { 0 };
         let (omega, sigma) = fit_one_step(&xs[skip..], h).ok_or(FamilyError::NotIdentifiable)?;
@@ -211,7 +211,7 @@ impl Family for ModalBeam {
 
     /// Eigen-analysis of the discrete (in space) model, `K_eff x = s M x`
     /// (`flexhub_beam::modal_eigen` with the beam built once per query).
-    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+    fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>> {
         let beam = self.nondimensional_builder(query.alpha, query.mu).build()?;
         let (plane, modes) = (query.plane, query.modes);
         Ok(Box::new(move |eta| {
@@ -230,7 +230,7 @@ impl Family for ModalBeam {
     }
 
     /// `flexhub_beam::spinup` (static basis, implicit midpoint only).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError> {
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinupRow>> {
         if self.basis != Basis::Static || self.integrator != Integrator::ImplicitMidpoint {
             return Err(FamilyError::Unsupported(
                 "the spin-up driver uses the static basis and the implicit midpoint rule",
@@ -245,12 +245,7 @@ impl Family for ModalBeam {
     /// ([`fit_one_step`]). The run covers about one radian of the mode's
     /// phase (at least [`MIN_STEPS`] steps, at most `max_steps`) and stops
     /// early once the amplitude has grown `1e8`-fold.
-    fn free_vibration(
-        &self,
-        case: &SpinCase,
-        mode: usize,
-        max_steps: usize,
-    ) -> Result<Measured, FamilyError> {
+    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> FamilyResult<Measured> {
         let mut start = self.mode_start(case, mode, max_steps)?;
         let h = self.dt;
         let mut xs = Vec::with_capacity(start.steps + 1);
@@ -266,7 +261,7 @@ impl Family for ModalBeam {
         start.fit(&xs, h)
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
+    fn stepper(&self, case: &SpinCase) -> FamilyResult<Stepper<'_>> {
         let mut beam = self.build(case)?;
         let n = self.n;
         let motion = BaseMotion::spin_z(case.omega, 0.0);

@@ -47,7 +47,7 @@ pub fn spinup_curves() -> Vec<Box<dyn Family>> {
     vec![
         Box::new(ModalBeam::new(Model::Linear, 4)),
         Box::new(ModalBeam::new(Model::Stiffened, 4)),
-        boxed(MujocoChain::new(32).step(ChainStep::Limit(MUJOCO_SPINUP_LIMIT))),
+        boxed(MujocoChain { step: ChainStep::Limit(MUJOCO_SPINUP_LIMIT), ..MujocoChain::new(32) }),
         boxed(RapierLinkChain::new(32, RAPIER_DT)),
         boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, 4))),
     ]
@@ -65,8 +65,10 @@ pub fn spinup_convergence(quick: bool) -> Vec<(&'static str, Vec<Box<dyn Family>
         .map(|&dt| Box::new(ModalBeam::new(Model::Stiffened, 4).dt(dt)) as Box<dyn Family>)
         .collect();
     let mj: &[usize] = if quick { &[8, 16, 32] } else { &[8, 16, 32, 64] };
-    let by_mj =
-        mj.iter().map(|&n| boxed(MujocoChain::new(n).step(ChainStep::Limit(MUJOCO_SPINUP_LIMIT)))).collect();
+    let by_mj = mj
+        .iter()
+        .map(|&n| boxed(MujocoChain { step: ChainStep::Limit(MUJOCO_SPINUP_LIMIT), ..MujocoChain::new(n) }))
+        .collect();
     let by_rp = [8, 16, 32].iter().map(|&n| boxed(RapierLinkChain::new(n, RAPIER_DT))).collect();
     let by_hook = dts
         .iter()
@@ -104,12 +106,12 @@ pub fn speed_grid(quick: bool, design_eta: f64) -> Vec<Box<dyn Family>> {
     let mj: &[usize] = if quick { &[10, 20, 40, 64, 95] } else { &[10, 20, 30, 40, 50, 64, 80, 95] };
     for f in [0.25, 0.5, 0.9] {
         for &n in mj {
-            v.push(boxed(MujocoChain::new(n).step(ChainStep::Limit(f))));
+            v.push(boxed(MujocoChain { step: ChainStep::Limit(f), ..MujocoChain::new(n) }));
         }
     }
     for integrator in [MjIntegrator::Rk4, MjIntegrator::Implicit] {
         for n in [20, 64] {
-            v.push(boxed(MujocoChain::new(n).integrator(integrator)));
+            v.push(boxed(MujocoChain { integrator, ..MujocoChain::new(n) }));
         }
     }
     // rapier: links N at 1 ms (its cost grows about as N^3).
@@ -139,7 +141,7 @@ pub fn extremes(dt: f64) -> Vec<Box<dyn Family>> {
     vec![
         Box::new(ModalBeam::new(Model::Linear, 4).dt(dt)),
         Box::new(ModalBeam::new(Model::Stiffened, 4).dt(dt)),
-        boxed(MujocoChain::new(20).step(ChainStep::Seconds(dt))),
+        boxed(MujocoChain { step: ChainStep::Seconds(dt), ..MujocoChain::new(20) }),
         boxed(RapierLinkChain::new(8, dt)),
         boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, 4).dt(dt))),
     ]

@@ -1,7 +1,9 @@
 //! The rapier link chain family (module docs of [`super`]).
 
 use super::{divisor_step, plane_ei, reference_beam, time_scale};
-use crate::families::{fmt_dt, Family, FamilyError, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use crate::families::{
+    fmt_dt, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper,
+};
 use flexhub_beam::{
     BaseMotion, FlexBeamBuilder, Model as BeamModel, Plane, Scene, SpinupRow, SPINUP_OUTPUT_INTERVAL,
 };
@@ -11,7 +13,7 @@ use std::collections::HashMap;
 use std::sync::Mutex;
 
 /// A cached matrix-pencil fit: the poles and the steps it cost, or why it failed.
-type PoleFit = Result<(Vec<Pole>, usize), FamilyError>;
+type PoleFit = FamilyResult<(Vec<Pole>, usize)>;
 
 /// The rapier link chain: links and step.
 #[derive(Debug)]
@@ -82,14 +84,7 @@ impl RecordPlan {
     ///
     /// # Errors
     /// When 1.5 periods need more than `max_steps` steps.
-    pub fn new(
-        plane: Plane,
-        alpha: f64,
-        mu: f64,
-        eta: f64,
-        dt: f64,
-        max_steps: usize,
-    ) -> Result<Self, FamilyError> {
+    pub fn new(plane: Plane, alpha: f64, mu: f64, eta: f64, dt: f64, max_steps: usize) -> FamilyResult<Self> {
         let beam = FlexBeamBuilder::new(1.0, 1.0, 1.0)
             .hub_radius(alpha)
             .tip_mass(mu)
@@ -126,7 +121,7 @@ pub fn rapier_free_vibration(
     eta: f64,
     plan: &RecordPlan,
     modes: usize,
-) -> Result<(Vec<Pole>, usize), FamilyError> {
+) -> FamilyResult<(Vec<Pole>, usize)> {
     let n = hinges.len();
     if chain.num_links() != n || n == 0 {
         return Err(FamilyError::HingeCount { hinges: n, links: chain.num_links() });
@@ -172,7 +167,7 @@ pub fn rapier_free_vibration(
 ///
 /// # Errors
 /// Fewer than `modes` such poles.
-pub fn select_modes(poles: &[Pole], eta: f64, modes: usize) -> Result<Vec<Pole>, FamilyError> {
+pub fn select_modes(poles: &[Pole], eta: f64, modes: usize) -> FamilyResult<Vec<Pole>> {
     let biggest = poles.iter().map(|p| p.amplitude).fold(0.0, f64::max);
     let round_off_line = |p: &Pole| {
         let k = (p.omega_damped / (2.0 * eta)).round();
@@ -218,7 +213,7 @@ impl Family for RapierLinkChain {
 
     /// Matrix pencil on a simulated free vibration (time error included),
     /// `sigma = -zeta |s|` (the implicit springs' numerical damping).
-    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+    fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>> {
         if query.modes > 2 {
             return Err(TWO_MODES);
         }
@@ -234,7 +229,7 @@ impl Family for RapierLinkChain {
     }
 
     /// `flexhub_rapier_chain::spinup` (step rounded down to a divisor of 0.01 s).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, FamilyError> {
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinupRow>> {
         let b = &scene.beam;
         let phys = ChainSpec::physical(
             Plane::InPlane,
@@ -261,12 +256,7 @@ impl Family for RapierLinkChain {
 
     /// The nondimensional run of the case (`eta = Omega T`, `dt / T`),
     /// converted back: `omega = Im(s) / T`, `sigma = Re(s) / T`.
-    fn free_vibration(
-        &self,
-        case: &SpinCase,
-        mode: usize,
-        max_steps: usize,
-    ) -> Result<Measured, FamilyError> {
+    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> FamilyResult<Measured> {
         if mode == 0 || mode > 2 {
             return Err(TWO_MODES);
         }
@@ -279,7 +269,7 @@ impl Family for RapierLinkChain {
         Ok(Measured { omega: p.omega_damped / t, sigma: -p.zeta * p.omega / t, steps })
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
+    fn stepper(&self, case: &SpinCase) -> FamilyResult<Stepper<'_>> {
         let b = &case.beam;
         let ei = plane_ei(b, case.plane);
         let phys =
