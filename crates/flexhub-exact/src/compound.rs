@@ -319,10 +319,7 @@ fn evaluate<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<Evaluation> 
     let h = 1.0 / steps as f64;
     let mut m = [R::of(0.0); 6];
     m[5] = R::of(1.0);
-    // Sign changes of m01 = det [[a, b], [a', b']] at the step points: the
-    // conjugate points of the clamp. Near the clamp m01 = xi^4 > 0.
-    let mut conjugate = 0usize;
-    let mut last = 1.0_f64;
+    let mut conjugate = ConjugatePoints::new();
     for i in 0..steps {
         let x0 = i as f64 * h;
         let lc = LocalCoefficients::at(problem, x0);
@@ -330,39 +327,73 @@ fn evaluate<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<Evaluation> 
         if !step(&mut m, s, &lc, h, &mut inner) {
             return None;
         }
-        let norm = max_abs(&m);
+        conjugate.after_step(&mut m, inner)?;
+    }
+    let ct = R::of(problem.mu * (1.0 + problem.alpha)) * R::of(problem.eta) * R::of(problem.eta);
+    let ms = R::of(problem.mu) * s;
+    // Calibrated per length of a `rho h = 3` step (the step of the original
+    // calibration), not per actual step: longer steps sum longer series.
+    conjugate.finish(&m, &[m[5], ct * m[3], -(ms * m[1])], step_count(rate, 3.0) as f64)
+}
+
+/// What a sweep of the compound system carries from step to step besides
+/// the minors: the clamp's conjugate points, counted as the sign changes
+/// of `m01 = det [[a, b], [a', b']]` at the step points (near the clamp
+/// `m01 = xi^4 > 0`). Shared by the uniform and the section sweeps, whose
+/// minors are `[m01, m02, ..., last]` (`N` = 6 and 5).
+pub(crate) struct ConjugatePoints {
+    count: usize,
+    last: f64,
+}
+
+impl ConjugatePoints {
+    pub(crate) fn new() -> Self {
+        Self { count: 0, last: 1.0 }
+    }
+
+    /// After one step: rescales the minors by their max-norm (`None` when
+    /// it is zero or not finite) and counts the sign changes of `m01` at
+    /// the step's two inner points (`inner`) and its end.
+    pub(crate) fn after_step<R: Real, const N: usize>(&mut self, m: &mut [R; N], inner: [f64; 2]) -> Option<()> {
+        let norm = max_abs(m);
         if !(norm > 0.0 && norm.is_finite()) {
             return None;
         }
         let inv = R::of(1.0) / R::of(norm);
-        for v in &mut m {
+        for v in m.iter_mut() {
             *v = *v * inv;
         }
         for m01 in [inner[0], inner[1], m[0].to_f64()] {
-            if m01 != 0.0 && m01.signum() != last {
-                conjugate += 1;
-                last = m01.signum();
+            if m01 != 0.0 && m01.signum() != self.last {
+                self.count += 1;
+                self.last = m01.signum();
             }
         }
+        Some(())
     }
-    let ct = R::of(problem.mu * (1.0 + problem.alpha)) * R::of(problem.eta) * R::of(problem.eta);
-    let ms = R::of(problem.mu) * s;
-    let terms = [m[5], ct * m[3], -(ms * m[1])];
-    let value = (terms[0] + terms[1] + terms[2]).to_f64();
-    let size = terms.iter().map(|t| t.abs().to_f64()).sum::<f64>();
-    // Calibrated per length of a `rho h = 3` step (the step of the original
-    // calibration), not per actual step: longer steps sum longer series.
-    let error = 8.0 * step_count(rate, 3.0) as f64 * R::EPS * size;
-    let count = end_count(conjugate, value, m[0].to_f64(), m[1].to_f64());
-    // Scale by the 2-norm of the minors other than m23: a positive factor
-    // that keeps D smooth in s. (The max-norm scaling alone leaves
-    // D = +-1 wherever m23 dominates, a step that defeats interpolation.)
-    let others = m[..5].iter().map(|v| v.to_f64() * v.to_f64()).sum::<f64>().sqrt();
-    if !(others > 0.0 && others.is_finite()) {
-        return None;
+
+    /// At the free end: the determinant `D = sum of terms`, its rounding
+    /// estimate `8 length_units EPS sum |terms|`, and the eigenvalue count.
+    /// `D` is scaled by the 2-norm of the minors other than the last (a
+    /// positive factor that keeps `D` smooth in `s`; the max-norm scaling
+    /// alone leaves `D = +-1` wherever the last minor dominates, a step
+    /// that defeats interpolation).
+    pub(crate) fn finish<R: Real, const N: usize>(
+        &self,
+        m: &[R; N],
+        terms: &[R],
+        length_units: f64,
+    ) -> Option<Evaluation> {
+        let value = terms[1..].iter().fold(terms[0], |sum, &t| sum + t).to_f64();
+        let size = terms.iter().map(|t| t.abs().to_f64()).sum::<f64>();
+        let error = 8.0 * length_units * R::EPS * size;
+        let count = end_count(self.count, value, m[0].to_f64(), m[1].to_f64());
+        let others = m[..N - 1].iter().map(|v| v.to_f64() * v.to_f64()).sum::<f64>().sqrt();
+        if !(others > 0.0 && others.is_finite()) {
+            return None;
+        }
+        Some(Evaluation { det: DetValue { value: value / others, error: error / others }, count })
     }
-    let det = DetValue { value: value / others, error: error / others };
-    Some(Evaluation { det, count })
 }
 
 /// Completes the eigenvalue count from the conjugate points and the

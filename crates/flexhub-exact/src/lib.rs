@@ -66,6 +66,7 @@ mod error;
 mod estimate;
 pub mod nonuniform;
 pub mod problem;
+pub mod published;
 pub mod quadrature;
 pub mod roots;
 pub mod section;

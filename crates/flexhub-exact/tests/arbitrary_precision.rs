@@ -31,19 +31,42 @@ fn reference() -> Vec<(f64, f64, f64, usize, f64)> {
         .collect()
 }
 
+/// The crate's first ten frequencies in one plane, solved once per
+/// `(eta, alpha, mu)` (the reference lists a point's modes in a row).
+struct Solved {
+    plane: Plane,
+    last: Option<((f64, f64, f64), Vec<f64>)>,
+}
+
+impl Solved {
+    fn new(plane: Plane) -> Self {
+        Self { plane, last: None }
+    }
+
+    /// `omega_mode` (1-based) at `(eta, alpha, mu)`.
+    fn omega(&mut self, eta: f64, alpha: f64, mu: f64, mode: usize) -> f64 {
+        let key = (eta, alpha, mu);
+        match &self.last {
+            Some((k, omega)) if *k == key => omega[mode - 1],
+            _ => {
+                let p = Problem::new(self.plane, eta, alpha, mu).unwrap();
+                let omega = frequencies(&p, 10).unwrap().omega;
+                let got = omega[mode - 1];
+                self.last = Some((key, omega));
+                got
+            }
+        }
+    }
+}
+
 #[test]
 fn out_of_plane_matches_the_arbitrary_precision_series() {
     let rows = reference();
     assert!(rows.len() >= 100, "reference table too small: {}", rows.len());
     let mut worst = (0.0_f64, 0.0, 0.0, 0.0, 0);
-    let mut cache: Option<((f64, f64, f64), Vec<f64>)> = None;
+    let mut solved = Solved::new(Plane::OutOfPlane);
     for &(eta, alpha, mu, mode, omega_ref) in &rows {
-        let key = (eta, alpha, mu);
-        if cache.as_ref().map(|c| c.0) != Some(key) {
-            let p = Problem::new(Plane::OutOfPlane, eta, alpha, mu).unwrap();
-            cache = Some((key, frequencies(&p, 10).unwrap().omega));
-        }
-        let got = cache.as_ref().unwrap().1[mode - 1];
+        let got = solved.omega(eta, alpha, mu, mode);
         let rel = (got - omega_ref).abs() / omega_ref;
         if rel > worst.0 {
             worst = (rel, eta, alpha, mu, mode);
@@ -59,14 +82,9 @@ fn out_of_plane_matches_the_arbitrary_precision_series() {
 #[test]
 fn in_plane_matches_the_arbitrary_precision_series() {
     let rows = reference();
-    let mut cache: Option<((f64, f64, f64), Vec<f64>)> = None;
+    let mut solved = Solved::new(Plane::InPlane);
     for &(eta, alpha, mu, mode, omega_ref) in &rows {
-        let key = (eta, alpha, mu);
-        if cache.as_ref().map(|c| c.0) != Some(key) {
-            let p = Problem::new(Plane::InPlane, eta, alpha, mu).unwrap();
-            cache = Some((key, frequencies(&p, 10).unwrap().omega));
-        }
-        let got = cache.as_ref().unwrap().1[mode - 1];
+        let got = solved.omega(eta, alpha, mu, mode);
         let w2 = omega_ref * omega_ref - eta * eta;
         let want = w2.sqrt();
         let amplification = omega_ref * omega_ref / w2;

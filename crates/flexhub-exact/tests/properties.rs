@@ -51,6 +51,25 @@ fn solve(p: &Problem, modes: usize) -> Result<Option<Spectrum>, TestCaseError> {
 /// Relative accuracy claimed by the crate; differences must exceed twice it.
 const CLAIMED: f64 = 1e-10;
 
+/// The first two out-of-plane frequencies at `hi = (eta, alpha, mu)` lie
+/// above those at `lo` by more than twice the claimed accuracy (points
+/// where either solve has no answer are skipped, see [`solve`]).
+fn assert_rises(lo: (f64, f64, f64), hi: (f64, f64, f64)) -> Result<(), TestCaseError> {
+    let at = |(eta, alpha, mu)| solve(&Problem::new(Plane::OutOfPlane, eta, alpha, mu).unwrap(), 2);
+    if let (Some(lo), Some(hi)) = (at(lo)?, at(hi)?) {
+        for k in 0..2 {
+            prop_assert!(
+                hi.omega[k] > lo.omega[k] * (1.0 + 2.0 * CLAIMED),
+                "mode {}: {} -> {}",
+                k + 1,
+                lo.omega[k],
+                hi.omega[k]
+            );
+        }
+    }
+    Ok(())
+}
+
 #[test]
 fn periodicity_in_plane_frequencies_are_real() {
     runner(8, 0x5eed_0001)
@@ -79,20 +98,7 @@ fn frequencies_rise_with_eta() {
             // Step large enough that the rise (>= ~ 2 eta d eta int g phi'^2 / m s)
             // dwarfs the 1e-10 accuracy.
             let d = 1.0 + 0.05 * eta;
-            let lo = solve(&Problem::new(Plane::OutOfPlane, eta, alpha, mu).unwrap(), 2)?;
-            let hi = solve(&Problem::new(Plane::OutOfPlane, eta + d, alpha, mu).unwrap(), 2)?;
-            if let (Some(lo), Some(hi)) = (lo, hi) {
-                for k in 0..2 {
-                    prop_assert!(
-                        hi.omega[k] > lo.omega[k] * (1.0 + 2.0 * CLAIMED),
-                        "mode {}: {} -> {}",
-                        k + 1,
-                        lo.omega[k],
-                        hi.omega[k]
-                    );
-                }
-            }
-            Ok(())
+            assert_rises((eta, alpha, mu), (eta + d, alpha, mu))
         })
         .unwrap();
 }
@@ -101,20 +107,7 @@ fn frequencies_rise_with_eta() {
 fn frequencies_rise_with_alpha_when_rotating() {
     runner(5, 0x5eed_0003)
         .run(&(1.0..=1000.0f64, 0.0..=9.5f64, 0.0..=100.0f64), |(eta, alpha, mu)| {
-            let lo = solve(&Problem::new(Plane::OutOfPlane, eta, alpha, mu).unwrap(), 2)?;
-            let hi = solve(&Problem::new(Plane::OutOfPlane, eta, alpha + 0.5, mu).unwrap(), 2)?;
-            if let (Some(lo), Some(hi)) = (lo, hi) {
-                for k in 0..2 {
-                    prop_assert!(
-                        hi.omega[k] > lo.omega[k] * (1.0 + 2.0 * CLAIMED),
-                        "mode {}: {} -> {}",
-                        k + 1,
-                        lo.omega[k],
-                        hi.omega[k]
-                    );
-                }
-            }
-            Ok(())
+            assert_rises((eta, alpha, mu), (eta, alpha + 0.5, mu))
         })
         .unwrap();
 }

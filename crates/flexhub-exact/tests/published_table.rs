@@ -21,6 +21,7 @@
 
 mod support;
 
+use flexhub_exact::published::WRIGHT_1982;
 use flexhub_exact::{frequencies, Plane, Problem};
 
 /// The crate's published relative accuracy.
@@ -41,20 +42,12 @@ fn check(eta: f64, printed: &[f64], decimals: i32) {
 
 #[test]
 fn wright_et_al_1982_table_to_every_printed_digit() {
-    let table: &[(f64, [f64; 3])] = &[
-        (0.0, [3.5160, 22.0345, 61.6972]),
-        (1.0, [3.6817, 22.1810, 61.8418]),
-        (2.0, [4.1373, 22.6149, 62.2732]),
-        (5.0, [6.4495, 25.4461, 65.2050]),
-        (10.0, [11.2023, 33.6404, 74.6493]),
-        (12.0, [13.1702, 37.6031, 79.6145]),
-    ];
-    for (eta, row) in table {
-        if *eta == 1.0 {
+    for (eta, row) in WRIGHT_1982 {
+        if eta == 1.0 {
             // Modes 2 and 3 of this row are fine; mode 1 is the misprint.
             check(1.0, &[KNOWN_MISPRINT_REPLACEMENT, row[1], row[2]], 4);
         } else {
-            check(*eta, row, 4);
+            check(eta, &row, 4);
         }
     }
 }

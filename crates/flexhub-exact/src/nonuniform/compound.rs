@@ -37,7 +37,7 @@
 //! not settle within the term limit is halved and retried.
 
 use super::SectionProblem;
-use crate::compound::{end_count, max_abs, Evaluation, Real, TaylorSum};
+use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum};
 use crate::series::DetValue;
 
 /// Target for `rho * h` on each step (as the uniform solver).
@@ -127,7 +127,7 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
     let s64 = s.to_f64();
     let mut v = [R::of(0.0); 5];
     v[4] = R::of(1.0);
-    let (mut conjugate, mut last) = (0usize, 1.0_f64);
+    let mut conjugate = ConjugatePoints::new();
     let mut length_units = 0.0;
     for j in 0..p.x.len() - 1 {
         let (mut x0, end) = (p.x[j], p.x[j + 1]);
@@ -151,35 +151,13 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
                 v = saved;
                 h *= 0.5;
             }
-            let norm = max_abs(&v);
-            if !(norm > 0.0 && norm.is_finite()) {
-                return None;
-            }
-            let inv = R::of(1.0) / R::of(norm);
-            for x in &mut v {
-                *x = *x * inv;
-            }
-            for m01 in [inner[0], inner[1], v[0].to_f64()] {
-                if m01 != 0.0 && m01.signum() != last {
-                    conjugate += 1;
-                    last = m01.signum();
-                }
-            }
+            conjugate.after_step(&mut v, inner)?;
             length_units += (rho * h / 3.0).max(1.0);
             x0 = if h == end - x0 { end } else { x0 + h };
         }
     }
     let ms = R::of(p.mu()) * s;
-    let terms = [v[4], -(ms * v[1])];
-    let value = (terms[0] + terms[1]).to_f64();
-    let size = terms.iter().map(|t| t.abs().to_f64()).sum::<f64>();
-    let error = 8.0 * length_units * R::EPS * size;
-    let count = end_count(conjugate, value, v[0].to_f64(), v[1].to_f64());
-    let others = v[..4].iter().map(|x| x.to_f64() * x.to_f64()).sum::<f64>().sqrt();
-    if !(others > 0.0 && others.is_finite()) {
-        return None;
-    }
-    Some(Evaluation { det: DetValue { value: value / others, error: error / others }, count })
+    conjugate.finish(&v, &[v[4], -(ms * v[1])], length_units)
 }
 
 /// The frequency determinant of a section problem at `s`.

@@ -43,10 +43,8 @@ impl SectionProblem {
         check("eta", eta, MAX_ETA)?;
         check("alpha", alpha, MAX_ALPHA)?;
         check("mu", mu, MAX_MU)?;
-        let (m0, e0) = (section.mass()[0], section.stiffness(plane)[0]);
         let x = section.stations().to_vec();
-        let m: Vec<f64> = section.mass().iter().map(|v| v / m0).collect();
-        let e: Vec<f64> = section.stiffness(plane).iter().map(|v| v / e0).collect();
+        let (m, e) = section.root_scaled(plane);
         let n = x.len();
         let mut g = vec![mu * (1.0 + alpha); n];
         for j in (0..n - 1).rev() {

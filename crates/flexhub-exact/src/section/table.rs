@@ -145,6 +145,15 @@ impl Section {
         }
     }
 
+    /// Mass per length and bending stiffness in `plane` at the stations,
+    /// each divided by its root value (the nondimensional `m`, `e` of a
+    /// [`crate::SectionProblem`]).
+    #[must_use]
+    pub fn root_scaled(&self, plane: Plane) -> (Vec<f64>, Vec<f64>) {
+        let scaled = |column: &[f64]| column.iter().map(|v| v / column[0]).collect();
+        (scaled(&self.mass), scaled(self.stiffness(plane)))
+    }
+
     /// Mass per length at `xi` (clamped to `[0, 1]`) \[kg/m\].
     #[must_use]
     pub fn mass_at(&self, xi: f64) -> f64 {

@@ -219,24 +219,27 @@ impl Beam {
     }
 }
 
-/// What the assembly needs of a beam: the rotation parameter, the tip
-/// mass and the coefficients `[e, m, g]` (stiffness, mass per length and
-/// tension profile, nondimensional) at `xi`.
+/// What the assembly needs of a beam: its three groups (the rotation
+/// parameter, the tip mass) and the coefficients `[e, m, g]` (stiffness,
+/// mass per length and tension profile, nondimensional) at `xi`.
 pub trait Model {
-    /// Rotation parameter.
-    fn eta(&self) -> f64;
-    /// Tip mass ratio.
-    fn mu(&self) -> f64;
+    /// The nondimensional groups (root values for a section table).
+    fn groups(&self) -> Beam;
     /// `[e(xi), m(xi), g(xi)]`.
     fn coefficients(&self, xi: f64) -> [f64; 3];
+    /// Rotation parameter.
+    fn eta(&self) -> f64 {
+        self.groups().eta
+    }
+    /// Tip mass ratio.
+    fn mu(&self) -> f64 {
+        self.groups().mu
+    }
 }
 
 impl Model for Beam {
-    fn eta(&self) -> f64 {
-        self.eta
-    }
-    fn mu(&self) -> f64 {
-        self.mu
+    fn groups(&self) -> Beam {
+        *self
     }
     fn coefficients(&self, xi: f64) -> [f64; 3] {
         [1.0, 1.0, self.g(xi)]
@@ -326,13 +329,39 @@ impl Mesh {
     }
 }
 
+/// One Gauss point of a mesh: its element, the element's length `h`,
+/// the reference coordinate `t` in `[-1, 1]`, the point `xi` and its
+/// weight `w` (the Gauss weight times `h / 2`).
+struct QuadPoint {
+    element: usize,
+    h: f64,
+    t: f64,
+    xi: f64,
+    w: f64,
+}
+
+impl Mesh {
+    /// Every element's `p + 2` Gauss points (exact for degree `2p`), element by element.
+    fn quadrature(&self) -> Vec<QuadPoint> {
+        let q = gauss(self.p + 2);
+        let mut points = Vec::with_capacity(self.elements() * q.x.len());
+        for element in 0..self.elements() {
+            let (a, b) = (self.nodes[element], self.nodes[element + 1]);
+            let h = b - a;
+            for (&t, &wt) in q.x.iter().zip(&q.w) {
+                points.push(QuadPoint { element, h, t, xi: a + 0.5 * h * (t + 1.0), w: 0.5 * h * wt });
+            }
+        }
+        points
+    }
+}
+
 /// Assembled stiffness and mass for `plane` (in-plane: shifted stiffness).
 fn assemble(beam: &impl Model, plane: Plane, mesh: &Mesh) -> (DMatrix<f64>, DMatrix<f64>) {
     let n = mesh.dofs();
     let p = mesh.p;
     let mut k = DMatrix::<f64>::zeros(n, n);
     let mut m = DMatrix::<f64>::zeros(n, n);
-    let q = gauss(p + 2);
     let e2 = beam.eta() * beam.eta();
     let shift = match plane {
         Plane::OutOfPlane => 0.0,
@@ -342,24 +371,17 @@ fn assemble(beam: &impl Model, plane: Plane, mesh: &Mesh) -> (DMatrix<f64>, DMat
     let nl = p + 1;
     let idx: Vec<Vec<Option<usize>>> =
         (0..mesh.elements()).map(|e| (0..nl).map(|i| mesh.global(e, i)).collect()).collect();
-    for e in 0..mesh.elements() {
-        let (a, b) = (mesh.nodes[e], mesh.nodes[e + 1]);
-        let h = b - a;
-        for (&t, &wt) in q.x.iter().zip(&q.w) {
-            let xi = a + 0.5 * h * (t + 1.0);
-            let w = 0.5 * h * wt;
-            let [stiff, line_mass, g] = beam.coefficients(xi);
-            let tension = e2 * g;
-            local_functions(p, h, t, &mut leg, &mut f);
-            for i in 0..nl {
-                let Some(gi) = idx[e][i] else { continue };
-                for j in 0..nl {
-                    let Some(gj) = idx[e][j] else { continue };
-                    let mass = line_mass * (f[i][0] * f[j][0]);
-                    k[(gi, gj)] +=
-                        w * (stiff * f[i][2] * f[j][2] + tension * f[i][1] * f[j][1] - shift * mass);
-                    m[(gi, gj)] += w * mass;
-                }
+    for QuadPoint { element: e, h, t, xi, w } in mesh.quadrature() {
+        let [stiff, line_mass, g] = beam.coefficients(xi);
+        let tension = e2 * g;
+        local_functions(p, h, t, &mut leg, &mut f);
+        for i in 0..nl {
+            let Some(gi) = idx[e][i] else { continue };
+            for j in 0..nl {
+                let Some(gj) = idx[e][j] else { continue };
+                let mass = line_mass * (f[i][0] * f[j][0]);
+                k[(gi, gj)] += w * (stiff * f[i][2] * f[j][2] + tension * f[i][1] * f[j][1] - shift * mass);
+                m[(gi, gj)] += w * mass;
             }
         }
     }
@@ -503,22 +525,14 @@ impl RitzSolution {
     /// densities on every element (`p + 2` points: exact for degree `2p`);
     /// in-plane `K_in = K - eta^2 M`.
     pub fn energies(&self, beam: &impl Model, k: usize) -> (f64, f64) {
-        let mesh = &self.mesh;
-        let q = gauss(mesh.p + 2);
         let e2 = beam.eta() * beam.eta();
         let (mut bend, mut tens, mut mass) = (0.0, 0.0, 0.0);
-        for e in 0..mesh.elements() {
-            let (a, b) = (mesh.nodes[e], mesh.nodes[e + 1]);
-            let h = b - a;
-            for (&t, &wt) in q.x.iter().zip(&q.w) {
-                let xi = a + 0.5 * h * (t + 1.0);
-                let w = 0.5 * h * wt;
-                let [u, u1, u2] = self.eval_raw(k, xi);
-                let [stiff, line_mass, g] = beam.coefficients(xi);
-                bend += w * stiff * u2 * u2;
-                tens += w * g * u1 * u1;
-                mass += w * line_mass * u * u;
-            }
+        for QuadPoint { xi, w, .. } in self.mesh.quadrature() {
+            let [u, u1, u2] = self.eval_raw(k, xi);
+            let [stiff, line_mass, g] = beam.coefficients(xi);
+            bend += w * stiff * u2 * u2;
+            tens += w * g * u1 * u1;
+            mass += w * line_mass * u * u;
         }
         let tip = self.eval_raw(k, 1.0)[0];
         mass += beam.mu() * tip * tip;

@@ -13,19 +13,16 @@
 //! rule per segment (exact for the quadratic integrand), not by the
 //! crate's closed form. Nothing is shared with `flexhub_exact::nonuniform`.
 
-use super::{adapt, Adaptive, Mesh, Model};
+use super::{adapt, Adaptive, Beam, Mesh, Model};
 use flexhub_exact::{Plane, Section};
 
 /// A nondimensional beam with a section table (root-scaled, as the crate
 /// documents `SectionProblem`), for the reference.
 #[derive(Debug, Clone)]
 pub struct Tapered {
-    /// Rotation parameter (root values).
-    pub eta: f64,
-    /// Hub radius over length.
-    pub alpha: f64,
-    /// Tip mass over root mass per length times length.
-    pub mu: f64,
+    /// The groups, root-scaled: `eta`, hub radius over length, tip mass
+    /// over root mass per length times length.
+    pub groups: Beam,
     x: Vec<f64>,
     m: Vec<f64>,
     e: Vec<f64>,
@@ -51,17 +48,14 @@ fn segment_integral(a: f64, b: f64, ma: f64, mb: f64, alpha: f64) -> f64 {
 impl Tapered {
     /// The beam of `section` bending in `plane` (edge column in-plane, flap out-of-plane).
     pub fn new(section: &Section, plane: Plane, eta: f64, alpha: f64, mu: f64) -> Self {
-        let m0 = section.mass()[0];
-        let e0 = section.stiffness(plane)[0];
         let x = section.stations().to_vec();
-        let m: Vec<f64> = section.mass().iter().map(|v| v / m0).collect();
-        let e: Vec<f64> = section.stiffness(plane).iter().map(|v| v / e0).collect();
+        let (m, e) = section.root_scaled(plane);
         let n = x.len();
         let mut tail = vec![mu * (1.0 + alpha); n];
         for j in (0..n - 1).rev() {
             tail[j] = tail[j + 1] + segment_integral(x[j], x[j + 1], m[j], m[j + 1], alpha);
         }
-        Self { eta, alpha, mu, x, m, e, tail }
+        Self { groups: Beam::new(eta, alpha, mu), x, m, e, tail }
     }
 
     fn locate(&self, xi: f64) -> (usize, f64) {
@@ -83,17 +77,14 @@ impl Tapered {
 }
 
 impl Model for Tapered {
-    fn eta(&self) -> f64 {
-        self.eta
-    }
-    fn mu(&self) -> f64 {
-        self.mu
+    fn groups(&self) -> Beam {
+        self.groups
     }
     fn coefficients(&self, xi: f64) -> [f64; 3] {
         let (j, t) = self.locate(xi);
         let e = self.e[j] + t * (self.e[j + 1] - self.e[j]);
         let m = self.m[j] + t * (self.m[j + 1] - self.m[j]);
-        let g = self.tail[j + 1] + segment_integral(xi, self.x[j + 1], m, self.m[j + 1], self.alpha);
+        let g = self.tail[j + 1] + segment_integral(xi, self.x[j + 1], m, self.m[j + 1], self.groups.alpha);
         [e, m, g]
     }
 }
