@@ -36,12 +36,9 @@ pub(crate) fn rigid_candidate(
     let (err, why) = match request.quantity {
         Quantity::Frequency => (1.0, "a rigid beam has no bending frequency"),
         Quantity::TipDeflection => {
-            let mut worst = 0.0_f64;
-            for &p in request.planes.planes() {
-                for &w in ends {
-                    worst = worst.max(reference_tip(scene, p, w)?.abs() / scene.beam.length);
-                }
-            }
+            let tips = grid(request.planes.planes(), ends, |p, w| reference_tip(scene, p, w))?;
+            let worst =
+                tips.iter().fold(0.0_f64, |worst, &(_, _, tip)| worst.max(tip.abs() / scene.beam.length));
             (worst, "misses the whole quasi-static tip deflection")
         }
     };
@@ -74,9 +71,10 @@ pub(crate) fn family_candidates(
             }
             b => anchor_basis(scene, b)?,
         };
+        let grid = FamilyGrid { scene, modal: &modal, model: fam.model, planes, ends };
         let rows = match request.quantity {
-            Quantity::Frequency => frequency_rows(scene, request, &modal, fam.model, planes, ends)?,
-            Quantity::TipDeflection => tip_rows(scene, &modal, fam.model, planes, ends)?,
+            Quantity::Frequency => grid.frequency_rows(request)?,
+            Quantity::TipDeflection => grid.tip_rows()?,
         };
         for (n, mut c) in rows.into_iter().enumerate() {
             let n = n + 1;
@@ -107,116 +105,124 @@ fn empty_candidate() -> Candidate {
     }
 }
 
-/// Frequency predictions for `n = 1..=16` of one family.
-fn frequency_rows(
-    scene: &AdviceScene,
-    request: &AdviceRequest,
-    modal: &flexhub_beam::ModalBasis,
-    model: Model,
+/// `f` at every `(plane, spin)` of the prediction grid, plane by plane.
+fn grid<T>(
     planes: &[Plane],
     ends: &[f64],
-) -> Result<Vec<Candidate>, AdviceError> {
-    let k = request.modes;
-    let mut points = Vec::new();
-    let mut exact = Vec::new();
+    mut f: impl FnMut(Plane, f64) -> Result<T, AdviceError>,
+) -> Result<Vec<(Plane, f64, T)>, AdviceError> {
+    let mut out = Vec::with_capacity(planes.len() * ends.len());
     for &plane in planes {
         for &w in ends {
-            let ex = exact_omegas(scene, plane, w, k)?;
+            out.push((plane, w, f(plane, w)?));
+        }
+    }
+    Ok(out)
+}
+
+/// One family's anchor basis and the grid (planes of interest times the
+/// spins of the envelope's ends) its error is predicted on.
+struct FamilyGrid<'a> {
+    scene: &'a AdviceScene,
+    modal: &'a flexhub_beam::ModalBasis,
+    model: Model,
+    planes: &'a [Plane],
+    ends: &'a [f64],
+}
+
+impl FamilyGrid<'_> {
+    /// Frequency predictions for `n = 1..=16`.
+    fn frequency_rows(&self, request: &AdviceRequest) -> Result<Vec<Candidate>, AdviceError> {
+        let (scene, model) = (self.scene, self.model);
+        let omegas = grid(self.planes, self.ends, |plane, w| exact_omegas(scene, plane, w, request.modes))?;
+        let mut points = Vec::new();
+        let mut exact = Vec::new();
+        for (plane, w, ex) in omegas {
             for (mode, e) in ex.into_iter().enumerate() {
                 points.push(Point { plane, omega: w, mode });
                 exact.push(e);
             }
         }
-    }
-    let table = ModalTable::new(scene, modal, model, points, exact)?;
-    let (h, integ) = (scene.host.dt, scene.host.integrator);
-    let mut out = Vec::new();
-    for n in 1..=MAX_MODES {
-        let mut c = empty_candidate();
-        c.predicted_error = 0.0;
-        for (i, p) in table.points.iter().enumerate() {
-            let e_m = table.err[n - 1][i];
-            let (bound, signed, e_t) = frequency_total(integ, h, table.exact[i], e_m);
-            if bound > c.predicted_error
-                || (bound.is_infinite() && c.predicted_error.is_finite())
-                || c.worst_plane.is_none()
-            {
-                c.predicted_error = bound;
-                c.predicted_signed = signed;
-                c.modal_error = e_m;
-                c.time_error = e_t;
-                c.worst_plane = Some(p.plane);
-                c.worst_spin = p.omega;
-                c.extrapolation_order = if n > ANCHOR_MODES { table.order[i] } else { None };
+        let table = ModalTable::new(scene, self.modal, model, points, exact)?;
+        let (h, integ) = (scene.host.dt, scene.host.integrator);
+        let mut out = Vec::new();
+        for n in 1..=MAX_MODES {
+            let mut c = empty_candidate();
+            c.predicted_error = 0.0;
+            for (i, p) in table.points.iter().enumerate() {
+                let e_m = table.err[n - 1][i];
+                let (bound, signed, e_t) = frequency_total(integ, h, table.exact[i], e_m);
+                if bound > c.predicted_error
+                    || (bound.is_infinite() && c.predicted_error.is_finite())
+                    || c.worst_plane.is_none()
+                {
+                    c.predicted_error = bound;
+                    c.predicted_signed = signed;
+                    c.modal_error = e_m;
+                    c.time_error = e_t;
+                    c.worst_plane = Some(p.plane);
+                    c.worst_spin = p.omega;
+                    c.extrapolation_order = if n > ANCHOR_MODES { table.order[i] } else { None };
+                }
             }
+            out.push(c);
         }
-        out.push(c);
+        Ok(out)
     }
-    Ok(out)
-}
 
-/// Tip predictions for `n = 1..=16` of one family.
-fn tip_rows(
-    scene: &AdviceScene,
-    modal: &flexhub_beam::ModalBasis,
-    model: Model,
-    planes: &[Plane],
-    ends: &[f64],
-) -> Result<Vec<Candidate>, AdviceError> {
-    let l = scene.beam.length;
-    let hi = scene.motion.max_spin_rate;
-    let mut refs = Vec::new();
-    for &plane in planes {
-        for &w in ends {
-            refs.push((plane, w, reference_tip(scene, plane, w)?));
-        }
-    }
-    // Computed static errors and dynamic budgets for n <= 8.
-    let mut stat: Vec<Vec<f64>> = Vec::new();
-    let mut budget: Vec<Vec<f64>> = Vec::new();
-    for n in 1..=ANCHOR_MODES {
-        let beam = beam_from(scene, modal, n, model)?;
-        stat.push(
-            refs.iter()
-                .map(|&(p, w, r)| static_tip(&beam, scene, p, w).map_or(f64::INFINITY, |d| (d - r) / l))
-                .collect(),
-        );
-        let mut b = Vec::new();
-        for &p in planes {
-            let modes = tip_mode_errors(&beam, scene, p, hi)?;
-            b.push(modes.iter().map(|&(_, dy, qs)| dy.min(qs)).sum::<f64>());
-        }
-        budget.push(b);
-    }
-    let mut out = Vec::new();
-    for n in 1..=MAX_MODES {
-        let mut c = empty_candidate();
-        c.predicted_error = 0.0;
-        let bi = budget[n.min(ANCHOR_MODES) - 1].clone();
-        for (i, &(p, w, _)) in refs.iter().enumerate() {
-            let (e, order) = if n <= ANCHOR_MODES {
-                (stat[n - 1][i], None)
-            } else {
-                extrapolate(
-                    stat[crate::predict::ORDER_FROM - 1][i],
-                    stat[ANCHOR_MODES - 1][i],
-                    n,
-                    model == Model::Linear,
-                )
-            };
-            let pi = planes.iter().position(|q| *q == p).unwrap_or(0);
-            let total = e.abs() + bi[pi];
-            if total > c.predicted_error || c.worst_plane.is_none() || total.is_infinite() {
-                c.predicted_error = total;
-                c.predicted_signed = e;
-                c.modal_error = e;
-                c.quasi_static_error = bi[pi];
-                c.worst_plane = Some(p);
-                c.worst_spin = w;
-                c.extrapolation_order = order;
+    /// Tip predictions for `n = 1..=16`.
+    fn tip_rows(&self) -> Result<Vec<Candidate>, AdviceError> {
+        let (scene, modal, model, planes) = (self.scene, self.modal, self.model, self.planes);
+        let l = scene.beam.length;
+        let hi = scene.motion.max_spin_rate;
+        let refs = grid(planes, self.ends, |plane, w| reference_tip(scene, plane, w))?;
+        // Computed static errors and dynamic budgets for n <= 8.
+        let mut stat: Vec<Vec<f64>> = Vec::new();
+        let mut budget: Vec<Vec<f64>> = Vec::new();
+        for n in 1..=ANCHOR_MODES {
+            let beam = beam_from(scene, modal, n, model)?;
+            stat.push(
+                refs.iter()
+                    .map(|&(p, w, r)| static_tip(&beam, scene, p, w).map_or(f64::INFINITY, |d| (d - r) / l))
+                    .collect(),
+            );
+            let mut b = Vec::new();
+            for &p in planes {
+                let modes = tip_mode_errors(&beam, scene, p, hi)?;
+                b.push(modes.iter().map(|&(_, dy, qs)| dy.min(qs)).sum::<f64>());
             }
+            budget.push(b);
         }
-        out.push(c);
+        let mut out = Vec::new();
+        for n in 1..=MAX_MODES {
+            let mut c = empty_candidate();
+            c.predicted_error = 0.0;
+            let bi = budget[n.min(ANCHOR_MODES) - 1].clone();
+            for (i, &(p, w, _)) in refs.iter().enumerate() {
+                let (e, order) = if n <= ANCHOR_MODES {
+                    (stat[n - 1][i], None)
+                } else {
+                    extrapolate(
+                        stat[crate::predict::ORDER_FROM - 1][i],
+                        stat[ANCHOR_MODES - 1][i],
+                        n,
+                        model == Model::Linear,
+                    )
+                };
+                let pi = planes.iter().position(|q| *q == p).unwrap_or(0);
+                let total = e.abs() + bi[pi];
+                if total > c.predicted_error || c.worst_plane.is_none() || total.is_infinite() {
+                    c.predicted_error = total;
+                    c.predicted_signed = e;
+                    c.modal_error = e;
+                    c.quasi_static_error = bi[pi];
+                    c.worst_plane = Some(p);
+                    c.worst_spin = w;
+                    c.extrapolation_order = order;
+                }
+            }
+            out.push(c);
+        }
+        Ok(out)
     }
-    Ok(out)
 }

@@ -57,11 +57,12 @@ impl PlaneSet {
 impl std::str::FromStr for PlaneSet {
     type Err = String;
     fn from_str(text: &str) -> Result<Self, Self::Err> {
-        match text {
-            "in" | "inplane" | "in-plane" => Ok(PlaneSet::InPlane),
-            "out" | "outofplane" | "out-of-plane" => Ok(PlaneSet::OutOfPlane),
-            "both" => Ok(PlaneSet::Both),
-            other => Err(format!("unknown planes `{other}` (expected `in`, `out` or `both`)")),
+        // One plane is spelled as a `Plane` is.
+        match (text, text.parse::<Plane>()) {
+            ("both", _) => Ok(PlaneSet::Both),
+            (_, Ok(Plane::InPlane)) => Ok(PlaneSet::InPlane),
+            (_, Ok(Plane::OutOfPlane)) => Ok(PlaneSet::OutOfPlane),
+            (other, Err(_)) => Err(format!("unknown planes `{other}` (expected `in`, `out` or `both`)")),
         }
     }
 }

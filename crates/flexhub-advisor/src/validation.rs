@@ -70,6 +70,37 @@ pub struct ValidationRow {
     pub advice: Advice,
 }
 
+impl ValidationRow {
+    /// Header of the Markdown table [`ValidationRow::markdown_row`] fills.
+    pub const MARKDOWN_HEADER: &'static str =
+        "| scene | choice | predicted | measured | ratio | conservative | cost ns | cheapest | cost ns |\n\
+         |---|---|---|---|---|---|---|---|---|";
+
+    /// The row in the Markdown table of [`ValidationRow::MARKDOWN_HEADER`]
+    /// (as the `validation_table` example prints it).
+    #[must_use]
+    pub fn markdown_row(&self) -> String {
+        format!(
+            "| {} | {} | {:.2e} | {:.2e} | {:.2} | {} | {:.0} | {} | {:.0} |",
+            self.label,
+            self.choice_text,
+            self.predicted_error,
+            self.measured_error,
+            self.ratio,
+            self.conservative,
+            self.chosen_cost_ns,
+            self.cheapest,
+            self.cheapest_cost_ns
+        )
+    }
+
+    /// How far the prediction is off, either way: `max(ratio, 1 / ratio)` (>= 1).
+    #[must_use]
+    pub fn ratio_factor(&self) -> f64 {
+        self.ratio.max(1.0 / self.ratio)
+    }
+}
+
 /// Spins the measurement samples, evenly over the range (the prediction
 /// uses [`crate::advise::PREDICTION_SPINS`] = 9; these are those and the eight between).
 pub const MEASURED_SPINS: usize = 17;

@@ -37,40 +37,22 @@ fn invalid_values_carry_line_and_field() {
         }
         other => panic!("{other:?}"),
     }
-    assert_eq!(
-        field_of(&format!("{BEAM}{MOTION}[accuracy]\ntolerance = nan\n")).as_deref(),
-        Some("accuracy.tolerance")
-    );
-    assert_eq!(
-        field_of(&format!("{BEAM}{MOTION}[accuracy]\ntolerance = 0.0\n")).as_deref(),
-        Some("accuracy.tolerance")
-    );
-    assert_eq!(
-        field_of(&format!("{BEAM}{MOTION}[accuracy]\ntolerance = 2.0\n")).as_deref(),
-        Some("accuracy.tolerance")
-    );
-    assert_eq!(
-        field_of(&format!("{BEAM}{MOTION}[accuracy]\nquantity = \"speed\"\n")).as_deref(),
-        Some("accuracy.quantity")
-    );
-    assert_eq!(
-        field_of(&format!("{BEAM}{MOTION}[accuracy]\nmodes = 0\n")).as_deref(),
-        Some("accuracy.modes")
-    );
-    assert_eq!(
-        field_of(&format!("[beam]\nlength = nan\nrho_a = 1.2\nei = 1.0\n{MOTION}")).as_deref(),
-        Some("beam.length")
-    );
-    assert_eq!(
-        field_of(&format!("{BEAM}[motion]\nmax_spin_rate = inf\nmax_angular_acceleration = 1.0\n"))
-            .as_deref(),
-        Some("motion.max_spin_rate")
-    );
-    assert_eq!(
-        field_of(&format!("{BEAM}[motion]\nmax_spin_rate = \"fast\"\nmax_angular_acceleration = 1.0\n"))
-            .as_deref(),
-        Some("motion.max_spin_rate")
-    );
+    let accuracy = |line: &str| format!("{BEAM}{MOTION}[accuracy]\n{line}\n");
+    let motion =
+        |spin: &str| format!("{BEAM}[motion]\nmax_spin_rate = {spin}\nmax_angular_acceleration = 1.0\n");
+    let cases = [
+        (accuracy("tolerance = nan"), "accuracy.tolerance"),
+        (accuracy("tolerance = 0.0"), "accuracy.tolerance"),
+        (accuracy("tolerance = 2.0"), "accuracy.tolerance"),
+        (accuracy("quantity = \"speed\""), "accuracy.quantity"),
+        (accuracy("modes = 0"), "accuracy.modes"),
+        (format!("[beam]\nlength = nan\nrho_a = 1.2\nei = 1.0\n{MOTION}"), "beam.length"),
+        (motion("inf"), "motion.max_spin_rate"),
+        (motion("\"fast\""), "motion.max_spin_rate"),
+    ];
+    for (text, field) in &cases {
+        assert_eq!(field_of(text).as_deref(), Some(*field), "{text}");
+    }
 }
 
 #[test]

@@ -34,20 +34,9 @@ fn at_least_30_varied_scenes() {
 #[test]
 fn chosen_models_meet_the_tolerance_and_predictions_hold() {
     let mut worst: f64 = 1.0;
-    println!("| scene | choice | predicted | measured | ratio | upper est. | cost ns | cheapest | cost ns |");
+    println!("{}", ValidationRow::MARKDOWN_HEADER);
     for r in rows() {
-        println!(
-            "| {} | {} | {:.2e} | {:.2e} | {:.2} | {} | {:.0} | {} | {:.0} |",
-            r.label,
-            r.choice_text,
-            r.predicted_error,
-            r.measured_error,
-            r.ratio,
-            r.conservative,
-            r.chosen_cost_ns,
-            r.cheapest,
-            r.cheapest_cost_ns
-        );
+        println!("{}", r.markdown_row());
         assert!(
             r.measured_error <= r.tolerance + EXACT_ACCURACY,
             "{}: measured {:e} above tolerance {:e}",
@@ -64,7 +53,7 @@ fn chosen_models_meet_the_tolerance_and_predictions_hold() {
             r.predicted_error,
             r.measured_error
         );
-        worst = worst.max(r.ratio.max(1.0 / r.ratio));
+        worst = worst.max(r.ratio_factor());
     }
     println!("worst predicted/measured ratio: {worst:.3}");
 }
