@@ -9,10 +9,11 @@
 
 use std::time::Instant;
 
-use flexhub_exact::Plane;
-use flexhub_mujoco::engine::{Data, Integrator, Model};
+use flexhub_mujoco::engine::{Data, Model};
 use flexhub_mujoco::stability::{stability_analysis, BLOWUP_TOL, RADIUS_TOL};
 use flexhub_mujoco::ChainModel;
+
+mod support;
 
 const ETA: f64 = 10.0;
 
@@ -39,13 +40,18 @@ fn time_per_step(spec: &ChainModel) -> Result<f64, Box<dyn std::error::Error>> {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let ns: Vec<usize> = std::env::args().skip(1).map(|s| s.parse()).collect::<Result<_, _>>()?;
-    let ns = if ns.is_empty() { vec![10, 20, 50, 95] } else { ns };
-    println!("| N | integrator | us/step | dt blow-up | CPU s per sim. unit (blow-up dt) | dt strict | CPU s per sim. unit (strict dt) |");
-    println!("|---|---|---|---|---|---|---|");
-    for &n in &ns {
-        for integ in [Integrator::Euler, Integrator::Rk4, Integrator::Implicit] {
-            let spec = ChainModel::nondimensional(Plane::InPlane, n, 0.0, 0.0)?;
+    support::print_header(&[
+        "N",
+        "integrator",
+        "us/step",
+        "dt blow-up",
+        "CPU s per sim. unit (blow-up dt)",
+        "dt strict",
+        "CPU s per sim. unit (strict dt)",
+    ]);
+    for n in support::link_counts()? {
+        for integ in support::INTEGRATORS {
+            let spec = support::chain(n)?;
             let loose = stability_analysis(&spec, ETA, integ, BLOWUP_TOL)?.dt;
             let strict = stability_analysis(&spec, ETA, integ, RADIUS_TOL)?.dt;
             let step = time_per_step(&spec.with_integrator(integ).with_timestep(0.9 * loose)?)?;

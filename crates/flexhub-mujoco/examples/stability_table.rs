@@ -7,20 +7,27 @@
 //!
 //! `cargo run --release -p flexhub-mujoco --example stability_table [N...]`
 
-use flexhub_exact::Plane;
-use flexhub_mujoco::engine::Integrator;
 use flexhub_mujoco::stability::{stability_analysis, BLOWUP_TOL, RADIUS_TOL};
-use flexhub_mujoco::ChainModel;
+
+mod support;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let ns: Vec<usize> = std::env::args().skip(1).map(|s| s.parse()).collect::<Result<_, _>>()?;
-    let ns = if ns.is_empty() { vec![10, 20, 50, 95] } else { ns };
-    println!("| N | eta | integrator | dt strict | dt blow-up | dt analytic | strict/analytic | blow-up/analytic | growth at 0.99 strict | fails at 1.01 strict |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
-    for &n in &ns {
+    support::print_header(&[
+        "N",
+        "eta",
+        "integrator",
+        "dt strict",
+        "dt blow-up",
+        "dt analytic",
+        "strict/analytic",
+        "blow-up/analytic",
+        "growth at 0.99 strict",
+        "fails at 1.01 strict",
+    ]);
+    for n in support::link_counts()? {
         for eta in [0.0, 10.0] {
-            for integ in [Integrator::Euler, Integrator::Rk4, Integrator::Implicit] {
-                let spec = ChainModel::nondimensional(Plane::InPlane, n, 0.0, 0.0)?;
+            for integ in support::INTEGRATORS {
+                let spec = support::chain(n)?;
                 let strict = stability_analysis(&spec, eta, integ, RADIUS_TOL)?;
                 let loose = stability_analysis(&spec, eta, integ, BLOWUP_TOL)?;
                 println!(
