@@ -213,6 +213,32 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
     pub(crate) fn inner(&self) -> [f64; 2] {
         self.sub.map(R::to_f64)
     }
+
+    /// One step: sums the terms `term(k)`, `k = 0, 1, ...` (scaled
+    /// coefficients `n_{k+1}`) onto `m` until the sum settles; then `m`
+    /// holds the value at the step's end, `inner` its `m01` at a third and
+    /// two thirds of the step, and the answer is `true`. `false` if a term
+    /// is not finite or `max_terms` pass first.
+    pub(crate) fn step(
+        m: &mut [R; N],
+        inner: &mut [f64; 2],
+        max_terms: usize,
+        mut term: impl FnMut(usize) -> [R; N],
+    ) -> bool {
+        let mut sum = Self::new(m);
+        for k in 0..max_terms {
+            match sum.add(&term(k)) {
+                Some(true) => {
+                    *m = sum.total;
+                    *inner = sum.inner();
+                    return true;
+                }
+                Some(false) => return false,
+                None => {}
+            }
+        }
+        false
+    }
 }
 
 /// Advances the minors `m` (order 01, 02, 03, 12, 13, 23) from `x0` by `h`.
@@ -231,8 +257,7 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
     let zero = [R::of(0.0); 6];
     // n_k, n_{k-1}, n_{k-2}.
     let (mut n, mut p, mut q) = (*m, zero, zero);
-    let mut sum = TaylorSum::new(m);
-    for k in 0..MAX_TAYLOR * 2 {
+    TaylorSum::step(m, inner, MAX_TAYLOR * 2, |k| {
         let c1m01 = a0 * n[0] + a1 * p[0];
         let c1m12 = a0 * n[3] + a1 * p[3];
         let c2m02 = b0 * n[1] + b1 * p[1] + b2 * q[1];
@@ -247,17 +272,8 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
             f * (-(s * n[1]) - c1m12),
         ];
         (q, p, n) = (p, n, next);
-        match sum.add(&next) {
-            Some(true) => {
-                *m = sum.total;
-                *inner = sum.inner();
-                return true;
-            }
-            Some(false) => return false,
-            None => {}
-        }
-    }
-    false
+        next
+    })
 }
 
 /// The frequency determinant by the stepped compound system.

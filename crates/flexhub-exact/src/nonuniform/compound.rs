@@ -92,8 +92,7 @@ fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2])
     let zero = [r(0.0); 5];
     // hist[d] = scaled coefficients n_{k-d}.
     let mut hist = [*v, zero, zero, zero];
-    let mut sum = TaylorSum::new(v);
-    for k in 0..MAX_TERMS {
+    TaylorSum::step(v, inner, MAX_TERMS, |k| {
         let n = &hist;
         let conv = |c: &[R], i: usize| c.iter().enumerate().fold(r(0.0), |acc, (d, &cd)| acc + cd * n[d][i]);
         let f = r(h / (k as f64 + 1.0));
@@ -107,17 +106,8 @@ fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2])
             f * (conv(&th, 3) - conv(&q, 1)),
         ];
         hist = [next, hist[0], hist[1], hist[2]];
-        match sum.add(&next) {
-            Some(true) => {
-                *v = sum.total;
-                *inner = sum.inner();
-                return true;
-            }
-            Some(false) => return false,
-            None => {}
-        }
-    }
-    false
+        next
+    })
 }
 
 /// Integrates the compound system at `s`: the determinant (scaled by the
