@@ -370,7 +370,11 @@ impl ConjugatePoints {
     /// After one step: rescales the minors by their max-norm (`None` when
     /// it is zero or not finite) and counts the sign changes of `m01` at
     /// the step's two inner points (`inner`) and its end.
-    pub(crate) fn after_step<R: Real, const N: usize>(&mut self, m: &mut [R; N], inner: [f64; 2]) -> Option<()> {
+    pub(crate) fn after_step<R: Real, const N: usize>(
+        &mut self,
+        m: &mut [R; N],
+        inner: [f64; 2],
+    ) -> Option<()> {
         let norm = max_abs(m);
         if !(norm > 0.0 && norm.is_finite()) {
             return None;
