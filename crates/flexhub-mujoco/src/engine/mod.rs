@@ -9,7 +9,7 @@
 //! * MuJoCo does not fail a step: on a NaN or an `|x| > 1e10` it *resets the
 //!   state*, bumps a counter in `d->warning` and carries on. [`Data::step`]
 //!   compares those counters before and after every step and turns any
-//!   increase into [`MujocoError::Unstable`]; a reset run never yields
+//!   increase into [`crate::MujocoError::Unstable`]; a reset run never yields
 //!   numbers.
 //! * MuJoCo's default warning handler prints and appends to
 //!   `MUJOCO_LOG.TXT` in the working directory; it is replaced once per
