@@ -5,21 +5,11 @@ use crate::cells::{Fixed, Num};
 use crate::output::{num, Report};
 use crate::plot::{lines, Scale, Series};
 use crate::{ReportError, ReportOptions};
+use flexhub_exact::published::WRIGHT_1982;
 use flexhub_exact::{frequencies, mac, mode_shape, Plane, Problem};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write as _;
-
-/// Published out-of-plane values (Wright, Smith, Thresher & Wang 1982),
-/// `alpha = mu = 0`, as restated in MODEL.md: `(eta, [omega_1..3])`.
-const WRIGHT_1982: [(f64, [f64; 3]); 6] = [
-    (0.0, [3.5160, 22.0345, 61.6972]),
-    (1.0, [3.6817, 22.1810, 61.8418]),
-    (2.0, [4.1373, 22.6149, 62.2732]),
-    (5.0, [6.4495, 25.4461, 65.2050]),
-    (10.0, [11.2023, 33.6404, 74.6493]),
-    (12.0, [13.1702, 37.6031, 79.6145]),
-];
 
 /// One mode-shape figure: file, title, mode, labelled problems.
 type ShapeFigure = (&'static str, &'static str, usize, Vec<(String, Problem)>);
