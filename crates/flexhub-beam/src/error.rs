@@ -66,6 +66,13 @@ pub enum BeamError {
         /// Which matrix.
         what: &'static str,
     },
+    /// The beam's shape functions, rebuilt for its centreline, do not
+    /// reproduce its matrices' tip values (a broken basis; never expected).
+    #[error("the rebuilt shape of mode {mode} does not match the beam's matrices")]
+    ShapeMismatch {
+        /// The 1-based mode.
+        mode: usize,
+    },
 }
 
 fn field_suffix(field: &Option<String>) -> String {

@@ -138,6 +138,7 @@
 
 pub mod basis;
 mod beam;
+pub mod centreline;
 pub mod coupling;
 pub mod eigen;
 mod error;
@@ -150,6 +151,7 @@ pub mod toml_location;
 
 pub use basis::{Basis, ModalBasis, ShapeFunctions, ShapeSource};
 pub use beam::{BeamParameters, BeamState, FlexBeam, FlexBeamBuilder, Model, Reaction};
+pub use centreline::{CentrelineTable, MAX_CENTRELINE_SEGMENTS};
 pub use coupling::ElasticMomenta;
 pub use eigen::{modal_eigen, ModalEigen, ModalRequest};
 pub use error::BeamError;

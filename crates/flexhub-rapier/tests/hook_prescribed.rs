@@ -64,13 +64,15 @@ fn kinematic_body_follows_the_prescribed_angle_and_renders_the_deflection() {
     assert!(err <= 4.0 * f64::from(f32::EPSILON) * theta.max(1.0), "pose angle error {err:e}");
     // The rendered tip is the beam's tip deflection rotated by theta.
     let b = &beams[handle];
-    let line = b.centreline_local(33);
+    let line = b.centreline_local(33).unwrap();
     let [axial, inplane, out] = b.beam().tip_deflection();
     let tip = line.last().unwrap();
     let l = scene.beam.length;
     assert!((tip.y - inplane).abs() <= 1e-12 * l && (tip.z - out).abs() <= 1e-12 * l);
-    // Foreshortening by the trapezoidal rule on 33 points: O((1/32)^2) relative.
-    assert!((tip.x - (l + axial)).abs() <= 0.01 * axial.abs() + 1e-12 * l, "x {} vs {}", tip.x, l + axial);
+    // The table's foreshortening is exact for the beam's shapes (8-point
+    // Gauss per segment on smooth shapes): the tip's is the matrices', to
+    // the shapes' own match tolerance (1e-9).
+    assert!((tip.x - (l + axial)).abs() <= 1e-9 * axial.abs() + 1e-12 * l, "x {} vs {}", tip.x, l + axial);
     let world_tip = b.centreline(&world.bodies, 33).unwrap()[32];
     let expect = ::nalgebra::Rotation3::from_axis_angle(&::nalgebra::Vector3::z_axis(), theta) * tip.coords;
     let d = (::nalgebra::Vector3::new(world_tip.x as f64, world_tip.y as f64, world_tip.z as f64) - expect)

@@ -1,19 +1,11 @@
 //! The chain of capsules on the deformed centreline of one beam.
 //!
-//! Nodes at `xi_j = j / S` (`j = 0..=S`) of the centreline (K1 of
-//! [`flexhub_beam`]) in the base frame,
-//!
-//! ```text
-//! r_j = (R + l xi_j - s_j, sum_k phi_k(xi_j) q_yk, sum_k phi_k(xi_j) q_zk),     s_j = 1/2 (q_y^T D_j q_y + q_z^T D_j q_z)
-//! D_j = (1/l) int_0^{xi_j} phi' phi'^T dxi                                                  (G1)
-//! ```
-//!
-//! are exact (the tables `phi_k(xi_j)` and `D_j` are computed once, by an
-//! 8-point Gauss rule per segment on the beam's own shape functions); capsule
-//! `j` joins `r_j` and `r_{j+1}`. A point at fraction `t` of segment `j`
-//! moves with the nodes, `r = (1 - t) r_j + t r_{j+1}`, so its
-//! displacement's gradient in `q` is the interpolated table (G2, used by
-//! the contact loads):
+//! The nodes are those of the beam's [`CentrelineTable`] (crate docs of
+//! [`flexhub_beam::centreline`], C1): exact for the beam's shape
+//! functions, tables computed once. Capsule `j` joins nodes `r_j` and
+//! `r_{j+1}`. A point at fraction `t` of segment `j` moves with the nodes,
+//! `r = (1 - t) r_j + t r_{j+1}`, so its displacement's gradient in `q` is
+//! the interpolated table (G2, used by the contact loads):
 //!
 //! ```text
 //! d r_y / d q_y = phi_bar = (1 - t) phi(xi_j) + t phi(xi_{j+1}),    d r_x / d q_y = -D_bar q_y,   D_bar = (1 - t) D_j + t D_{j+1}     (G2)
@@ -27,16 +19,11 @@ use crate::flex_body::{FlexBody, FlexBodyError, FlexBodyHandle};
 use crate::rapier::math::{Real, Vector};
 use crate::rapier::parry::bounding_volume::Aabb;
 use crate::rapier::parry::shape::Capsule;
-use flexhub_beam::{BeamState, FlexBeam};
-use flexhub_exact::quadrature::GaussLegendre;
+use flexhub_beam::{BeamState, CentrelineTable, FlexBeam};
 use nalgebra::{DMatrix, Isometry3, Point3, Vector3};
 
 /// Largest segment count accepted.
-pub const MAX_SEGMENTS: usize = 4096;
-/// Tolerance on `|phi_k(1) - tip_k|` between the rebuilt shapes and the beam's matrices.
-const TIP_MATCH: f64 = 1e-9;
-/// Gauss points per segment for the foreshortening tables (G1).
-const GAUSS_POINTS: usize = 8;
+pub const MAX_SEGMENTS: usize = flexhub_beam::MAX_CENTRELINE_SEGMENTS;
 
 /// The default segment count for a beam of `length`, cross-section
 /// `radius` and `modes` per plane: 8 segments per half wavelength of the
@@ -82,12 +69,8 @@ pub struct FlexBodyGeometry {
     pub(crate) radius: f64,
     pub(crate) segments: usize,
     pub(crate) modes: usize,
-    length: f64,
-    hub_radius: f64,
-    /// `phi_k(xi_j)`, (S + 1) x n, row `j` at `j * n`.
-    pub(crate) phi: Vec<f64>,
-    /// `D_j` (G1), (S + 1) blocks of n x n (column-major) \[1/m\].
-    pub(crate) fore: Vec<f64>,
+    /// `phi_k(xi_j)` and `D_j` at the nodes.
+    pub(crate) table: CentrelineTable,
     /// `M^{-1}` of the beam, n x n \[1/kg\].
     pub(crate) mass_inverse: DMatrix<f64>,
     /// Nodes in the base frame \[m\].
@@ -129,38 +112,7 @@ impl FlexBodyGeometry {
                 reason: "must be in 1..=4096",
             });
         }
-        let mut shapes = beam.shape_functions()?;
-        let mut out = Vec::with_capacity(n);
-        shapes.eval(1.0, &mut out);
-        let tip = &beam.matrices().tip;
-        for k in 0..n {
-            if (out[k][0] - tip[k]).abs() > TIP_MATCH * tip[k].abs().max(1.0) {
-                return Err(FlexBodyError::ShapeMismatch { mode: k + 1 });
-            }
-        }
-        let mut phi = vec![0.0; (s + 1) * n];
-        let mut fore = vec![0.0; (s + 1) * n * n];
-        let rule = GaussLegendre::new(GAUSS_POINTS);
-        let h = 1.0 / s as f64;
-        let mut acc = vec![0.0; n * n];
-        for j in 0..=s {
-            let xi = j as f64 * h;
-            shapes.eval(xi, &mut out);
-            for k in 0..n {
-                phi[j * n + k] = out[k][0];
-            }
-            fore[j * n * n..(j + 1) * n * n].copy_from_slice(&acc);
-            if j < s {
-                for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
-                    shapes.eval(xi + x * h, &mut out);
-                    for a in 0..n {
-                        for b in 0..n {
-                            acc[a + b * n] += w * h * out[a][1] * out[b][1] / p.length;
-                        }
-                    }
-                }
-            }
-        }
+        let table = CentrelineTable::new(beam, s)?;
         let mass_inverse = beam
             .matrices()
             .mass
@@ -173,10 +125,7 @@ impl FlexBodyGeometry {
             radius: r,
             segments: s,
             modes: n,
-            length: p.length,
-            hub_radius: p.hub_radius,
-            phi,
-            fore,
+            table,
             mass_inverse,
             local: vec![Point3::origin(); s + 1],
             world: vec![Vector::ZERO; s + 1],
@@ -226,15 +175,6 @@ impl FlexBodyGeometry {
         Capsule::new(self.world[j], self.world[j + 1], self.radius as Real)
     }
 
-    /// `D_j q_b` for plane block `q_b` (n entries), into `out`.
-    pub(crate) fn fore_times(&self, j: usize, q: &[f64], out: &mut [f64]) {
-        let n = self.modes;
-        let d = &self.fore[j * n * n..(j + 1) * n * n];
-        for a in 0..n {
-            out[a] = (0..n).map(|b| d[a + b * n] * q[b]).sum();
-        }
-    }
-
     /// Modal rates of the last drift, `(q_k - q_{k-1}) / h`, per plane: the
     /// leapfrog velocity the state moved with (the stored rates are off by
     /// part of a kick, how much depends on the beam's integrator); the
@@ -268,44 +208,27 @@ impl FlexBodyGeometry {
         tmp: &mut [f64],
     ) {
         let n = self.modes;
+        let (p0, p1) = (self.table.phi(j0), self.table.phi(j0 + 1));
         for k in 0..n {
-            phi_bar[k] = (1.0 - t) * self.phi[j0 * n + k] + t * self.phi[(j0 + 1) * n + k];
+            phi_bar[k] = (1.0 - t) * p0[k] + t * p1[k];
         }
         for (plane, d) in dq.into_iter().enumerate() {
             let qb = &q[plane * n..(plane + 1) * n];
-            self.fore_times(j0, qb, d);
-            self.fore_times(j0 + 1, qb, tmp);
+            self.table.fore_times(j0, qb, d);
+            self.table.fore_times(j0 + 1, qb, tmp);
             for k in 0..n {
                 d[k] = (1.0 - t) * d[k] + t * tmp[k];
             }
         }
     }
 
-    /// Recomputes the nodes from the beam's state and the base pose (G1). No allocation.
+    /// Recomputes the nodes from the beam's state and the base pose (C1). No allocation.
     pub(crate) fn update(&mut self, hooked: &FlexBody, base: Isometry3<f64>) {
-        let beam = hooked.beam();
-        let n = self.modes;
-        let q = beam.state().q.as_slice();
-        let (qy, qz) = q.split_at(n);
-        let s = self.segments;
+        let q = hooked.beam().state().q.as_slice();
         let mut lo = Vector3::repeat(f64::INFINITY);
         let mut hi = Vector3::repeat(f64::NEG_INFINITY);
-        for j in 0..=s {
-            let row = &self.phi[j * n..(j + 1) * n];
-            let (mut v, mut w) = (0.0, 0.0);
-            for k in 0..n {
-                v += row[k] * qy[k];
-                w += row[k] * qz[k];
-            }
-            let d = &self.fore[j * n * n..(j + 1) * n * n];
-            let mut fs = 0.0;
-            for b in 0..n {
-                for a in 0..n {
-                    fs += d[a + b * n] * (qy[a] * qy[b] + qz[a] * qz[b]);
-                }
-            }
-            let xi = j as f64 / s as f64;
-            let local = Point3::new(self.hub_radius + self.length * xi - 0.5 * fs, v, w);
+        for j in 0..=self.segments {
+            let local = self.table.node(j, q);
             let world = base * local;
             lo = lo.inf(&world.coords);
             hi = hi.sup(&world.coords);

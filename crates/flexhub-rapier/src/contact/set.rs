@@ -70,7 +70,7 @@ impl FlexContactSet {
     /// non-finite radius, [`FlexBodyError::InvalidCount`] for zero (or more
     /// than [`MAX_SEGMENTS`](super::MAX_SEGMENTS)) segments, [`FlexBodyError::AlreadyAttached`],
     /// [`FlexBodyError::MissingBeam`] / [`FlexBodyError::MissingBody`] for a missing beam or host,
-    /// [`FlexBodyError::ShapeMismatch`], [`FlexBodyError::Beam`].
+    /// [`FlexBodyError::Beam`] (also when the rebuilt shapes do not match the beam).
     pub fn insert(
         &mut self,
         beams: &FlexBodySet,

@@ -1,14 +1,14 @@
 //! A beam attached to a rigid body: the [`FlexBody`] and what it reports.
 
 use super::dynamic_step::StepWork;
-use super::render::ShapeTable;
 use super::spin_coupling::SpinCoupling;
 use super::FlexBodyError;
 use crate::convert::{iso, vec_out};
 use crate::rapier::dynamics::{RigidBodyHandle, RigidBodySet};
 use crate::rapier::math::{Pose, Vector};
-use flexhub_beam::{BaseMotion, FlexBeam};
+use flexhub_beam::{BaseMotion, CentrelineTable, FlexBeam};
 use nalgebra::{DVector, Isometry3, Vector3};
+use std::sync::Mutex;
 
 /// A motion function for [`FlexBodySet::prescribe`](crate::FlexBodySet::prescribe): time \[s\] -> base motion (base-frame components).
 pub type MotionFn = Box<dyn Fn(f64) -> BaseMotion + Send + Sync>;
@@ -22,7 +22,8 @@ pub struct FlexBody {
     pub(super) frame: Isometry3<f64>,
     pub(super) prescribed: Option<MotionFn>,
     pub(super) coupling: SpinCoupling,
-    pub(super) shapes: ShapeTable,
+    /// The centreline table of the last `centreline` call (built on first use).
+    pub(super) centreline: Mutex<Option<CentrelineTable>>,
     /// Conjugate modal momentum `p` (H2), 2n \[kg m/s\].
     pub(super) p: DVector<f64>,
     /// Elastic spin momentum `g` of the last step about the beam's own `+z` (H3) \[kg m^2/s\].
@@ -89,29 +90,31 @@ impl FlexBody {
         Ok(iso(rb.position()) * self.frame)
     }
     /// `points >= 2` points along the deformed centreline, root to tip,
-    /// in world coordinates (see `render` notes: shapes of the
-    /// first `min(n, 10)` modes).
+    /// in world coordinates (all modes, exact foreshortening:
+    /// [`CentrelineTable`]; the last point is the tip of
+    /// [`FlexBeam::tip_deflection`]). The table is kept for the next call
+    /// with the same `points`.
     ///
     /// # Errors
-    /// [`FlexBodyError::MissingBody`] if the host is gone.
+    /// [`FlexBodyError::MissingBody`] if the host is gone;
+    /// [`FlexBodyError::Beam`] for `points > 4097`.
     pub fn centreline(&self, bodies: &RigidBodySet, points: usize) -> Result<Vec<Vector>, FlexBodyError> {
         let pose = self.base_pose(bodies)?;
-        Ok(self
-            .shapes
-            .centreline(&self.beam, points.max(2))
-            .into_iter()
-            .map(|p| vec_out(&(pose * p).coords))
-            .collect())
+        Ok(self.centreline_local(points)?.into_iter().map(|p| vec_out(&(pose * p).coords)).collect())
     }
     /// Points along the deformed centreline in the beam's base frame, f64 \[m\].
-    #[must_use]
-    pub fn centreline_local(&self, points: usize) -> Vec<nalgebra::Point3<f64>> {
-        self.shapes.centreline(&self.beam, points.max(2))
-    }
-    /// Number of modes the renderer draws (the first `min(n, 10)` whose
-    /// shapes it could rebuild).
-    #[must_use]
-    pub fn rendered_modes(&self) -> usize {
-        self.shapes.len()
+    ///
+    /// # Errors
+    /// [`FlexBodyError::Beam`] for `points > 4097`.
+    pub fn centreline_local(&self, points: usize) -> Result<Vec<nalgebra::Point3<f64>>, FlexBodyError> {
+        let segments = points.max(2) - 1;
+        let mut cached = self.centreline.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let table = match cached.take() {
+            Some(t) if t.segments() == segments => t,
+            _ => CentrelineTable::new(&self.beam, segments)?,
+        };
+        let nodes = table.nodes(self.beam.state().q.as_slice());
+        *cached = Some(table);
+        Ok(nodes)
     }
 }

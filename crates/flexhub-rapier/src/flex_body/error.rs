@@ -89,12 +89,6 @@ pub enum FlexBodyError {
         /// The domain.
         reason: &'static str,
     },
-    /// The rebuilt shape functions do not reproduce the beam's tip values.
-    #[error("shape function of mode {mode} does not match the beam's matrices")]
-    ShapeMismatch {
-        /// 1-based mode number.
-        mode: usize,
-    },
     /// The beam already has collision shapes in the contact set.
     #[error("beam {0:?} already has collision shapes")]
     AlreadyAttached(FlexBodyHandle),

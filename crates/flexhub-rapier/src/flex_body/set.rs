@@ -2,7 +2,6 @@
 //! the rigid beams into their hosts' mass properties, and the step.
 
 use super::dynamic_step::{StepWork, AXIS_TOLERANCE};
-use super::render::ShapeTable;
 use super::spin_coupling::SpinCoupling;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, rb_rotation, vec_in, world_inertia};
@@ -133,7 +132,6 @@ impl FlexBodySet {
             }
         }
         let coupling = SpinCoupling::new(&beam)?;
-        let shapes = ShapeTable::new(&beam);
         // Initial conjugate momentum from the beam's state and the host's
         // spin (dynamic hosts; unused for prescribed ones).
         let w_b =
@@ -149,7 +147,7 @@ impl FlexBodySet {
             frame: frame64,
             prescribed: None,
             coupling,
-            shapes,
+            centreline: std::sync::Mutex::new(None),
             p,
             spin_momentum,
             elastic_energy,
