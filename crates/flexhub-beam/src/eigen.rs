@@ -15,9 +15,9 @@
 //!   decomposition.
 
 use crate::basis::Basis;
-use crate::beam::{FlexBeam, FlexBeamBuilder, Model};
 use crate::motion::BaseMotion;
 use crate::{linalg, BeamError};
+use crate::{FlexBeam, FlexBeamBuilder, Model};
 use flexhub_exact::Plane;
 use nalgebra::{DMatrix, DVector};
 

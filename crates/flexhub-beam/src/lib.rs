@@ -138,6 +138,7 @@
 
 pub mod basis;
 mod beam;
+mod builder;
 pub mod centreline;
 pub mod coupling;
 pub mod eigen;
@@ -150,7 +151,8 @@ pub mod scene;
 pub mod toml_location;
 
 pub use basis::{Basis, ModalBasis, ShapeFunctions, ShapeSource};
-pub use beam::{BeamParameters, BeamState, FlexBeam, FlexBeamBuilder, Model, Reaction};
+pub use beam::{BeamState, FlexBeam, Reaction};
+pub use builder::{BeamParameters, FlexBeamBuilder, Model};
 pub use centreline::{CentrelineTable, MAX_CENTRELINE_SEGMENTS};
 pub use coupling::ElasticMomenta;
 pub use eigen::{modal_eigen, ModalEigen, ModalRequest};

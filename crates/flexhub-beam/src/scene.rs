@@ -15,31 +15,18 @@
 //! t_end = 20.0         # s
 //! ```
 
-use crate::beam::{FlexBeamBuilder, Model};
 use crate::integrate::Integrator;
 use crate::motion::SpinUpProfile;
 use crate::toml_location::{line_col, locate, Location};
-use crate::BeamError;
+use crate::{BeamError, BeamParameters};
+use crate::{FlexBeamBuilder, Model};
 use flexhub_check::{finite, non_negative, positive, ParamError};
 use serde::Deserialize;
 use toml::Spanned;
 
-/// A beam's physical parameters as read from a scene.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SceneBeam {
-    /// Length \[m\].
-    pub length: f64,
-    /// Mass per length \[kg/m\].
-    pub rho_a: f64,
-    /// In-plane bending stiffness \[N m^2\].
-    pub ei: f64,
-    /// Out-of-plane bending stiffness \[N m^2\].
-    pub ei_out: f64,
-    /// Tip mass \[kg\].
-    pub tip_mass: f64,
-    /// Hub radius (clamp offset) \[m\].
-    pub hub_radius: f64,
-}
+/// A beam's physical parameters as read from a scene's `[beam]` table:
+/// the beam's own [`BeamParameters`] (one type for both).
+pub type SceneBeam = BeamParameters;
 
 /// The spin-up manoeuvre of a scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,24 +46,6 @@ pub struct Scene {
     pub beam: SceneBeam,
     /// The manoeuvre.
     pub spinup: SceneSpinup,
-}
-
-impl SceneBeam {
-    /// Checks every value: `length`, `rho_a`, `ei`, `ei_out` finite and
-    /// positive, `tip_mass`, `hub_radius` finite and not negative. Errors
-    /// name the scene field (`beam.length`, ...).
-    ///
-    /// # Errors
-    /// [`ParamError`] for the first bad value.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        positive("beam.length", self.length)?;
-        positive("beam.rho_a", self.rho_a)?;
-        positive("beam.ei", self.ei)?;
-        positive("beam.ei_out", self.ei_out)?;
-        non_negative("beam.tip_mass", self.tip_mass)?;
-        non_negative("beam.hub_radius", self.hub_radius)?;
-        Ok(())
-    }
 }
 
 impl SceneSpinup {
@@ -119,8 +88,8 @@ pub struct BeamTable {
 
 impl BeamTable {
     /// The beam with defaults filled in, validated by
-    /// [`SceneBeam::validate`]; `text` is the scene the table was read
-    /// from.
+    /// [`BeamParameters::validate`]; `text` is the scene the table was
+    /// read from. Errors name the scene field (`beam.length`, ...).
     ///
     /// # Errors
     /// [`BeamError::Scene`] with the line, column and field of the first
@@ -137,15 +106,15 @@ impl BeamTable {
             hub_radius: v(&self.hub_radius, 0.0),
         };
         beam.validate().map_err(|e| {
-            let span = match e.name {
-                "beam.length" => &self.length,
-                "beam.rho_a" => &self.rho_a,
-                "beam.ei_out" => self.ei_out.as_ref().unwrap_or(&self.ei),
-                "beam.tip_mass" => self.tip_mass.as_ref().unwrap_or(&self.ei),
-                "beam.hub_radius" => self.hub_radius.as_ref().unwrap_or(&self.ei),
-                _ => &self.ei,
+            let (field, span) = match e.name {
+                "length" => ("beam.length", &self.length),
+                "rho_a" => ("beam.rho_a", &self.rho_a),
+                "ei_out" => ("beam.ei_out", self.ei_out.as_ref().unwrap_or(&self.ei)),
+                "tip_mass" => ("beam.tip_mass", self.tip_mass.as_ref().unwrap_or(&self.ei)),
+                "hub_radius" => ("beam.hub_radius", self.hub_radius.as_ref().unwrap_or(&self.ei)),
+                _ => ("beam.ei", &self.ei),
             };
-            value_error(text, span, e)
+            value_error(text, span, ParamError { name: field, ..e })
         })?;
         Ok(beam)
     }

@@ -1,19 +1,14 @@
 //! The crate's error type.
 
+use flexhub_check::ParamError;
+
 /// Everything that can go wrong describing, writing or reading a chain.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ChainError {
     /// A numeric input is out of its domain (NaN, infinite, negative, zero...).
-    #[error("invalid parameter `{name}` = {value}: {reason}")]
-    InvalidParameter {
-        /// The field or argument name (or the derived quantity at fault).
-        name: &'static str,
-        /// The offending value (as `f64`; counts are converted).
-        value: f64,
-        /// What the domain is.
-        reason: &'static str,
-    },
+    #[error(transparent)]
+    InvalidParameter(#[from] ParamError),
     /// The MJCF text is not well-formed XML.
     #[error("MJCF is not well-formed XML: {0}")]
     Xml(String),
@@ -29,12 +24,4 @@ pub enum ChainError {
     /// A sampled response could not be turned into frequencies.
     #[error("frequency estimation failed: {0}")]
     Estimation(&'static str),
-}
-
-impl ChainError {
-    /// [`ChainError::InvalidParameter`].
-    #[must_use]
-    pub fn invalid(name: &'static str, value: f64, reason: &'static str) -> Self {
-        Self::InvalidParameter { name, value, reason }
-    }
 }

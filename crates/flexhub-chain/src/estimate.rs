@@ -52,7 +52,7 @@ pub const MAGNITUDE: (f64, f64) = (1e-150, 1e150);
 /// failed decomposition, or poles that overflow; [`ChainError::InvalidParameter`] for a
 /// non-positive `delta`.
 pub fn matrix_pencil(y: &[f64], delta: f64, order: usize) -> Result<Vec<Pole>, ChainError> {
-    crate::spec::positive("delta", delta)?;
+    flexhub_check::positive("delta", delta)?;
     let n = y.len();
     let l = n / 3;
     if order == 0 || l < order + 1 || n - l < order + 1 {

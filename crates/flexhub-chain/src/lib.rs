@@ -79,11 +79,10 @@ mod spec;
 
 pub use error::ChainError;
 pub use estimate::{matrix_pencil, Pole};
+pub use flexhub_check::{ParamError, Reason};
 pub use mjcf::{Integrator, MjcfModel, MjcfOptions};
 pub use segments::{Inertial, Segment};
-pub use spec::{
-    non_negative, positive, ChainSpec, Discretisation, Plane, Section, AXIAL_INERTIA_FRACTION, MAX_LINKS,
-};
+pub use spec::{ChainSpec, Discretisation, Plane, Section, AXIAL_INERTIA_FRACTION, MAX_LINKS};
 
 /// The README's example, run as a doctest.
 #[doc = include_str!("../README.md")]

@@ -1,6 +1,12 @@
 //! The chain description and its validation.
 
 use crate::ChainError;
+use flexhub_check::{non_negative, positive, ParamError};
+
+/// The rule broken by a derived mass, inertia, spring or time step that is
+/// not a finite positive number.
+pub(crate) const DERIVED_OVERFLOW: &str =
+    "derived value overflows or underflows f64 (a parameter of absurd magnitude)";
 pub use flexhub_exact::Plane;
 
 /// Where the joint springs sit along the beam (see the crate docs for the
@@ -213,21 +219,23 @@ impl ChainSpec {
     /// error names the derived quantity).
     pub fn validate(&self) -> Result<(), ChainError> {
         if self.links == 0 {
-            return Err(ChainError::invalid("links", 0.0, "a chain needs at least one link"));
+            return Err(ParamError::rule("links", 0.0, "a chain needs at least one link").into());
         }
         if self.links > MAX_LINKS {
-            return Err(ChainError::invalid(
+            return Err(ParamError::rule(
                 "links",
                 self.links as f64,
                 "more links than the supported maximum (2000)",
-            ));
+            )
+            .into());
         }
         if self.discretisation == Discretisation::CellMidpoint && self.links < 2 {
-            return Err(ChainError::invalid(
+            return Err(ParamError::rule(
                 "links",
                 self.links as f64,
                 "the cell-midpoint scheme needs at least two hinges",
-            ));
+            )
+            .into());
         }
         for (name, v) in [("length", self.length), ("rho_a", self.rho_a), ("ei", self.ei)] {
             positive(name, v)?;
@@ -251,11 +259,7 @@ impl ChainSpec {
         ];
         for (name, v) in derived {
             if !(v.is_finite() && v > 0.0) {
-                return Err(ChainError::invalid(
-                    name,
-                    v,
-                    "derived value overflows or underflows f64 (a parameter of absurd magnitude)",
-                ));
+                return Err(ParamError::rule(name, v, DERIVED_OVERFLOW).into());
             }
         }
         Ok(())
@@ -277,32 +281,6 @@ impl ChainSpec {
             }
         }
     }
-}
-
-/// `Ok` for a finite value `>= 0`.
-///
-/// # Errors
-/// [`ChainError::InvalidParameter`] naming `name` otherwise.
-pub fn non_negative(name: &'static str, value: f64) -> Result<(), ChainError> {
-    if !value.is_finite() {
-        return Err(ChainError::invalid(name, value, "must be finite"));
-    }
-    if value < 0.0 {
-        return Err(ChainError::invalid(name, value, "must be >= 0"));
-    }
-    Ok(())
-}
-
-/// `Ok` for a finite value `> 0`.
-///
-/// # Errors
-/// [`ChainError::InvalidParameter`] naming `name` otherwise.
-pub fn positive(name: &'static str, value: f64) -> Result<(), ChainError> {
-    non_negative(name, value)?;
-    if value == 0.0 {
-        return Err(ChainError::invalid(name, value, "must be > 0"));
-    }
-    Ok(())
 }
 
 #[cfg(test)]

@@ -23,7 +23,7 @@ proptest! {
                 prop_assert!(!text.contains("NaN") && !text.contains("inf"), "{}", text);
             }
             Err(e) => prop_assert!(
-                matches!(e, ChainError::InvalidParameter { .. } | ChainError::Estimation { .. }),
+                matches!(e, ChainError::InvalidParameter(_) | ChainError::Estimation { .. }),
                 "{:?}", e
             ),
         }

@@ -117,9 +117,7 @@ pub enum MujocoError {
 impl From<flexhub_chain::ChainError> for MujocoError {
     fn from(e: flexhub_chain::ChainError) -> Self {
         match e {
-            flexhub_chain::ChainError::InvalidParameter { name, value, reason } => {
-                Self::InvalidParameter(flexhub_check::ParamError::rule(name, value, reason))
-            }
+            flexhub_chain::ChainError::InvalidParameter(p) => Self::InvalidParameter(p),
             other => Self::Chain(other),
         }
     }

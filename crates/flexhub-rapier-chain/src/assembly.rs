@@ -4,8 +4,8 @@
 //! a parsed MJCF model (bodies without a joint welded into their parent);
 //! [`crate::RapierChain`] turns either into a multibody the same way.
 
-use flexhub_chain::mjcf::{representable, JointKind, MjcfModel};
-use flexhub_chain::{ChainSpec, Inertial};
+use flexhub_chain::mjcf::{representable, Joint, JointKind, MjcfModel};
+use flexhub_chain::{ChainError, ChainSpec, Inertial, ParamError};
 
 use crate::RapierChainError;
 
@@ -24,18 +24,22 @@ pub(crate) struct JointedBody {
     pub mass: Option<Inertial>,
     /// Joint anchor in the parent's frame (the world's for the hub) \[m\].
     pub anchor_parent: [f64; 3],
-    /// Joint anchor in the body's frame \[m\].
-    pub anchor_body: [f64; 3],
-    /// Hinge axis (body frame, not normalised).
-    pub axis: [f64; 3],
-    /// Spring stiffness \[N m/rad\].
-    pub stiffness: f64,
-    /// Spring rest angle \[rad\].
-    pub springref: f64,
-    /// Viscous damping \[N m s/rad\].
-    pub damping: f64,
-    /// Armature \[kg m^2\].
-    pub armature: f64,
+    /// The hinge, as MJCF describes it (its `pos` is the anchor in the body's frame).
+    pub joint: Joint,
+}
+
+/// A hinge about `axis` at the body's origin with the spring `stiffness`.
+fn hinge(axis: [f64; 3], stiffness: f64) -> Joint {
+    Joint {
+        name: String::new(),
+        kind: JointKind::Hinge,
+        pos: [0.0; 3],
+        axis,
+        stiffness,
+        springref: 0.0,
+        damping: 0.0,
+        armature: 0.0,
+    }
 }
 
 /// The hub (first) and the links, parents before children, and where the tip is.
@@ -56,6 +60,8 @@ const HUB_MASS: Inertial = Inertial { pos: [0.0; 3], mass: 1.0, diaginertia: [1.
 /// enough that rapier's `f32` positions, masses and rates, and their
 /// squares, stay finite.
 pub const MAX_RATIO: f64 = 1e6;
+/// The rule broken by a ratio above [`MAX_RATIO`].
+pub(crate) const ABSURD_RATIO: &str = "absurdly large (more than 1e6): the f32 chain cannot represent it";
 
 impl Assembly {
     /// The chain of `spec`: the hub on a `z` hinge at the origin, then one
@@ -71,12 +77,7 @@ impl Assembly {
             world: [0.0; 3],
             mass: Some(HUB_MASS),
             anchor_parent: [0.0; 3],
-            anchor_body: [0.0; 3],
-            axis: [0.0, 0.0, 1.0],
-            stiffness: 0.0,
-            springref: 0.0,
-            damping: 0.0,
-            armature: 0.0,
+            joint: hinge([0.0, 0.0, 1.0], 0.0),
         };
         // Where the next segment starts, in the world and in the frame of
         // the body it hangs from.
@@ -99,12 +100,7 @@ impl Assembly {
                 world: [world, 0.0, 0.0],
                 mass: Some(seg.inertial),
                 anchor_parent: [in_parent, 0.0, 0.0],
-                anchor_body: [0.0; 3],
-                axis,
-                stiffness,
-                springref: 0.0,
-                damping: 0.0,
-                armature: 0.0,
+                joint: hinge(axis, stiffness),
             });
             world += seg.length;
             in_parent = seg.length;
@@ -168,12 +164,7 @@ impl Assembly {
                     world: world[i],
                     mass: None,
                     anchor_parent,
-                    anchor_body: j.pos,
-                    axis: j.axis,
-                    stiffness: j.stiffness,
-                    springref: j.springref,
-                    damping: j.damping,
-                    armature: j.armature,
+                    joint: j.clone(),
                 });
             } else {
                 let p = b.parent.expect("a top-level body has a hinge");
@@ -192,24 +183,22 @@ impl Assembly {
 }
 
 fn mjcf_err(element: &str, reason: String) -> RapierChainError {
-    RapierChainError::Mjcf { element: element.to_owned(), reason }
+    RapierChainError::Chain(ChainError::Mjcf { element: element.to_owned(), reason })
 }
 
 /// Every number the chain of `spec` gives rapier must be representable in
 /// `f32` and squarable ([`flexhub_chain::mjcf::REPRESENTABLE`]).
 fn check_f32(spec: &ChainSpec) -> Result<(), RapierChainError> {
-    let bad = |name: &'static str, value: f64| RapierChainError::InvalidParameter {
-        name,
-        value,
-        reason: "gives a chain value outside rapier's f32 range (0 or 1e-18 ..= 1e18)",
+    let bad = |name: &'static str, value: f64| {
+        RapierChainError::from(ParamError::rule(
+            name,
+            value,
+            "gives a chain value outside rapier's f32 range (0 or 1e-18 ..= 1e18)",
+        ))
     };
     for (name, value) in [("hub_radius", spec.hub_radius), ("tip_mass", spec.tip_mass)] {
         if value > MAX_RATIO {
-            return Err(RapierChainError::InvalidParameter {
-                name,
-                value,
-                reason: "absurdly large (more than 1e6): the f32 chain cannot represent it",
-            });
+            return Err(ParamError::rule(name, value, ABSURD_RATIO).into());
         }
         if !representable(value) {
             return Err(bad(name, value));

@@ -40,7 +40,7 @@
 // `Real` is f32 or f64 by feature: the casts are needed in one of the two builds.
 #![allow(clippy::unnecessary_cast)]
 
-use flexhub_chain::{ChainSpec, Inertial, MjcfModel};
+use flexhub_chain::{ChainError, ChainSpec, Inertial, MjcfModel};
 
 use crate::assembly::{Assembly, JointedBody};
 use crate::rapier::prelude::*;
@@ -122,7 +122,7 @@ fn v3(a: [f64; 3]) -> Vector {
 }
 
 fn mjcf_err(element: &str, reason: &str) -> RapierChainError {
-    RapierChainError::Mjcf { element: element.to_owned(), reason: reason.to_owned() }
+    RapierChainError::Chain(ChainError::Mjcf { element: element.to_owned(), reason: reason.to_owned() })
 }
 
 /// The dynamic rapier body of `b` (a massless hub gets unit mass: its
@@ -176,7 +176,7 @@ impl RapierChain {
     /// The tip is the site `tip` (else the centre of mass of the last body).
     ///
     /// # Errors
-    /// [`RapierChainError::Xml`] / [`RapierChainError::Mjcf`] for a file that
+    /// [`RapierChainError::Chain`] ([`flexhub_chain::ChainError::Xml`] / [`flexhub_chain::ChainError::Mjcf`]) for a file that
     /// is not such a chain, [`RapierChainError::JointRejected`] if rapier
     /// refuses a joint.
     pub fn from_mjcf(text: &str) -> Result<Self, RapierChainError> {
@@ -203,17 +203,17 @@ impl RapierChain {
             let is_hub = b.parent.is_none();
             let h = w.bodies.insert(rigid_body(b)?);
             handles.push(h);
-            let n = (b.axis[0] * b.axis[0] + b.axis[1] * b.axis[1] + b.axis[2] * b.axis[2]).sqrt();
+            let n = b.joint.axis.iter().map(|a| a * a).sum::<f64>().sqrt();
             if n.is_nan() || n <= 0.0 {
                 return Err(mjcf_err(&format!("body `{}`/joint/@axis", b.name), "zero axis"));
             }
-            let joint = RevoluteJointBuilder::new(v3(b.axis.map(|x| x / n)))
+            let joint = RevoluteJointBuilder::new(v3(b.joint.axis.map(|x| x / n)))
                 .local_anchor1(v3(b.anchor_parent))
-                .local_anchor2(v3(b.anchor_body))
+                .local_anchor2(v3(b.joint.pos))
                 .build();
             let jh = match b.parent {
                 None => {
-                    if (b.axis[2] / n - 1.0).abs() > 1e-12 {
+                    if (b.joint.axis[2] / n - 1.0).abs() > 1e-12 {
                         return Err(mjcf_err("hub/joint/@axis", "the spin axis must be z"));
                     }
                     w.multibody_joints.insert_kinematic(ground, h, joint, true)
@@ -223,14 +223,14 @@ impl RapierChain {
             .ok_or_else(|| RapierChainError::JointRejected { body: b.name.clone() })?;
             let (mb, link_id) = w.multibody_joints.get_mut(jh).expect("just inserted");
             let dof = mb.link(link_id).expect("link exists").assembly_id();
-            mb.damping_mut()[dof] = if is_hub { 0.0 } else { b.damping as Real };
-            mb.armature_mut()[dof] = if is_hub { 0.0 } else { b.armature as Real };
-            if !is_hub && b.stiffness != 0.0 {
+            mb.damping_mut()[dof] = if is_hub { 0.0 } else { b.joint.damping as Real };
+            mb.armature_mut()[dof] = if is_hub { 0.0 } else { b.joint.armature as Real };
+            if !is_hub && b.joint.stiffness != 0.0 {
                 // A revolute joint's free dof is the angular X axis of its frame.
                 mb.link_mut(link_id).expect("link exists").joint.set_spring(
                     3,
-                    b.stiffness as Real,
-                    b.springref as Real,
+                    b.joint.stiffness as Real,
+                    b.joint.springref as Real,
                 );
             }
             if is_hub {

@@ -1,42 +1,26 @@
 //! The crate's error type.
 
-use flexhub_chain::ChainError;
+use flexhub_chain::{ChainError, ParamError};
 
 /// Everything that can go wrong building or running a rapier chain.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum RapierChainError {
     /// A numeric input is out of its domain (NaN, infinite, negative, zero...).
-    #[error("invalid parameter `{name}` = {value}: {reason}")]
-    InvalidParameter {
-        /// The field or argument name.
-        name: &'static str,
-        /// The offending value (as `f64`; counts are converted).
-        value: f64,
-        /// What the domain is.
-        reason: &'static str,
-    },
-    /// The MJCF text is not well-formed XML.
-    #[error("MJCF is not well-formed XML: {0}")]
-    Xml(String),
-    /// The MJCF is well-formed but uses something outside the supported subset,
-    /// or misses something the chain needs.
-    #[error("MJCF {element}: {reason}")]
-    Mjcf {
-        /// The element (and attribute) at fault, e.g. `body/@pos`.
-        element: String,
-        /// What is wrong.
-        reason: String,
-    },
+    #[error(transparent)]
+    InvalidParameter(#[from] ParamError),
+    /// The chain description or its MJCF was refused (not well-formed XML,
+    /// outside the supported subset, a failed fit): [`ChainError`]'s kinds
+    /// other than a bad parameter, which is lifted to
+    /// [`RapierChainError::InvalidParameter`].
+    #[error(transparent)]
+    Chain(ChainError),
     /// rapier refused a joint (e.g. it would close a kinematic loop).
     #[error("rapier rejected the joint into body `{body}`")]
     JointRejected {
         /// The MJCF body name (or index) of the child.
         body: String,
     },
-    /// The simulated response could not be turned into frequencies.
-    #[error("frequency estimation failed: {0}")]
-    Estimation(&'static str),
     /// The simulation produced non-finite values.
     #[error("simulation diverged at t = {t}")]
     Diverged {
@@ -45,19 +29,14 @@ pub enum RapierChainError {
     },
 }
 
-/// The description's errors keep their kind (a bad parameter stays
-/// [`RapierChainError::InvalidParameter`], and so on).
+/// A bad parameter stays [`RapierChainError::InvalidParameter`] whichever
+/// crate found it; the description's other errors are
+/// [`RapierChainError::Chain`].
 impl From<ChainError> for RapierChainError {
     fn from(e: ChainError) -> Self {
         match e {
-            ChainError::InvalidParameter { name, value, reason } => {
-                Self::InvalidParameter { name, value, reason }
-            }
-            ChainError::Xml(m) => Self::Xml(m),
-            ChainError::Mjcf { element, reason } => Self::Mjcf { element, reason },
-            ChainError::Estimation(m) => Self::Estimation(m),
-            // `ChainError` is non-exhaustive: a future kind is reported by its text.
-            other => Self::Mjcf { element: "chain".into(), reason: other.to_string() },
+            ChainError::InvalidParameter(p) => Self::InvalidParameter(p),
+            other => Self::Chain(other),
         }
     }
 }

@@ -18,7 +18,8 @@
 //!    windows of `stride` steps (an FIR filter: it keeps the exponentials'
 //!    poles) and fit with [`flexhub_chain::matrix_pencil`].
 
-use flexhub_chain::{matrix_pencil, non_negative, positive, ChainSpec, Plane, Pole};
+use flexhub_chain::{matrix_pencil, ChainError, ChainSpec, ParamError, Plane, Pole};
+use flexhub_check::{non_negative, positive};
 
 use crate::chain::{ConstantSpin, RapierChain};
 use crate::{RapierChainError, MAX_RATIO};
@@ -58,20 +59,17 @@ impl SimSettings {
         if let Some(t) = self.t_end {
             positive("t_end", t)?;
             if t < 10.0 * self.dt {
-                return Err(RapierChainError::InvalidParameter {
-                    name: "t_end",
-                    value: t,
-                    reason: "must cover at least 10 steps",
-                });
+                return Err(ParamError::rule("t_end", t, "must cover at least 10 steps").into());
             }
         }
         positive("amplitude", self.amplitude)?;
         if self.max_samples < 30 {
-            return Err(RapierChainError::InvalidParameter {
-                name: "max_samples",
-                value: self.max_samples as f64,
-                reason: "the estimator needs at least 30 samples",
-            });
+            return Err(ParamError::rule(
+                "max_samples",
+                self.max_samples as f64,
+                "the estimator needs at least 30 samples",
+            )
+            .into());
         }
         Ok(())
     }
@@ -108,19 +106,11 @@ pub fn free_vibration(
     spec.validate()?;
     non_negative("eta", eta)?;
     if eta > MAX_RATIO {
-        return Err(RapierChainError::InvalidParameter {
-            name: "eta",
-            value: eta,
-            reason: "absurdly large (more than 1e6): the f32 chain cannot represent it",
-        });
+        return Err(ParamError::rule("eta", eta, crate::assembly::ABSURD_RATIO).into());
     }
     settings.validate()?;
     if modes == 0 || modes > spec.links {
-        return Err(RapierChainError::InvalidParameter {
-            name: "modes",
-            value: modes as f64,
-            reason: "must be in 1..=links",
-        });
+        return Err(ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
     }
     let t_scale = spec.time_scale();
     let mut chain = RapierChain::from_spec(spec)?;
@@ -169,7 +159,7 @@ pub fn free_vibration(
     let selected: Vec<Pole> =
         poles.iter().copied().filter(|p| p.zeta < 0.3 && p.amplitude > 1e-3 * biggest).take(modes).collect();
     if selected.len() < modes {
-        return Err(RapierChainError::Estimation("fewer modes found than requested"));
+        return Err(RapierChainError::Chain(ChainError::Estimation("fewer modes found than requested")));
     }
     Ok(FreeVibration { delta, tip, poles, modes: selected })
 }

@@ -1,6 +1,7 @@
 //! The Kane, Ryan & Banerjee (1987) spin-up manoeuvre on a rapier chain.
 
-use flexhub_chain::{non_negative, positive, ChainSpec};
+use flexhub_chain::{ChainSpec, ParamError};
+use flexhub_check::{non_negative, positive};
 
 use crate::chain::{KaneSpinUp, RapierChain};
 use crate::RapierChainError;
@@ -48,11 +49,7 @@ pub fn spinup(
     non_negative("omega_s", spin.omega_s.abs())?;
     positive("t_s", spin.t_s)?;
     if sample_every == 0 {
-        return Err(RapierChainError::InvalidParameter {
-            name: "sample_every",
-            value: 0.0,
-            reason: "must be >= 1",
-        });
+        return Err(ParamError::rule("sample_every", 0.0, "must be >= 1").into());
     }
     let mut c = RapierChain::from_spec(chain)?;
     let x0 = chain.hub_radius + chain.length;
@@ -67,11 +64,12 @@ pub fn spinup(
     let steps = (t_end / dt).round();
     if steps > MAX_SPINUP_STEPS as f64 {
         let (name, value) = if dt < 1e-3 { ("dt", dt) } else { ("t_end", t_end) };
-        return Err(RapierChainError::InvalidParameter {
+        return Err(ParamError::rule(
             name,
             value,
-            reason: "the run would take more than MAX_SPINUP_STEPS = 1e8 steps",
-        });
+            "the run would take more than MAX_SPINUP_STEPS = 1e8 steps",
+        )
+        .into());
     }
     let steps = steps as usize;
     for k in 0..steps {

@@ -4,12 +4,12 @@
 //! and impossible mode counts give typed `InvalidParameter` errors naming
 //! the field; malformed or unsupported MJCF gives `Xml` / `Mjcf`.
 
-use flexhub_chain::{ChainError, ChainSpec, Plane, Section};
+use flexhub_chain::{ChainError, ChainSpec, ParamError, Plane, Section};
 use flexhub_rapier_chain::{chain_frequencies, RapierChain, RapierChainError, SimSettings};
 
 fn name_of(e: impl Into<RapierChainError>) -> &'static str {
     match e.into() {
-        RapierChainError::InvalidParameter { name, .. } => name,
+        RapierChainError::InvalidParameter(ParamError { name, .. }) => name,
         other => panic!("expected InvalidParameter, got {other:?}"),
     }
 }
@@ -52,14 +52,29 @@ fn settings_and_modes_are_validated() {
 
 #[test]
 fn bad_mjcf_is_a_typed_error() {
-    assert!(matches!(RapierChain::from_mjcf("<mujoco><worldbody>"), Err(RapierChainError::Xml(_))));
-    assert!(matches!(RapierChain::from_mjcf("<robot/>"), Err(RapierChainError::Mjcf { .. })));
+    assert!(matches!(
+        RapierChain::from_mjcf("<mujoco><worldbody>"),
+        Err(RapierChainError::Chain(ChainError::Xml(_)))
+    ));
+    assert!(matches!(
+        RapierChain::from_mjcf("<robot/>"),
+        Err(RapierChainError::Chain(ChainError::Mjcf { .. }))
+    ));
     let no_hub_joint = r#"<mujoco><worldbody><body name="hub"/></worldbody></mujoco>"#;
-    assert!(matches!(RapierChain::from_mjcf(no_hub_joint), Err(RapierChainError::Mjcf { .. })));
+    assert!(matches!(
+        RapierChain::from_mjcf(no_hub_joint),
+        Err(RapierChainError::Chain(ChainError::Mjcf { .. }))
+    ));
     let massless = r#"<mujoco><worldbody><body name="hub"><joint axis="0 0 1"/>
         <body name="a" pos="1 0 0"><joint axis="0 0 1" stiffness="1"/></body></body></worldbody></mujoco>"#;
-    assert!(matches!(RapierChain::from_mjcf(massless), Err(RapierChainError::Mjcf { .. })));
+    assert!(matches!(
+        RapierChain::from_mjcf(massless),
+        Err(RapierChainError::Chain(ChainError::Mjcf { .. }))
+    ));
     let bad_number =
         r#"<mujoco><worldbody><body name="hub" pos="0 x 0"><joint/></body></worldbody></mujoco>"#;
-    assert!(matches!(RapierChain::from_mjcf(bad_number), Err(RapierChainError::Mjcf { .. })));
+    assert!(matches!(
+        RapierChain::from_mjcf(bad_number),
+        Err(RapierChainError::Chain(ChainError::Mjcf { .. }))
+    ));
 }

@@ -6,7 +6,7 @@
 //! Each call returns a typed error or finite results. Seeded proptest,
 //! bounded case counts.
 
-use flexhub_chain::{ChainSpec, MjcfModel, MjcfOptions, Plane, Section};
+use flexhub_chain::{ChainError, ChainSpec, MjcfModel, MjcfOptions, ParamError, Plane, Section};
 use flexhub_rapier_chain::{ConstantSpin, KaneSpinUp, RapierChain, RapierChainError};
 use flexhub_test_support::{config, mixed};
 use proptest::prelude::*;
@@ -29,7 +29,7 @@ proptest! {
     ) {
         let plane = if inplane { Plane::InPlane } else { Plane::OutOfPlane };
         match ChainSpec::nondimensional(plane, links, alpha, mu) {
-            Err(e) => prop_assert!(matches!(e, flexhub_chain::ChainError::InvalidParameter { .. }), "{:?}", e),
+            Err(e) => prop_assert!(matches!(e, flexhub_chain::ChainError::InvalidParameter(_)), "{:?}", e),
             Ok(spec) => {
                 prop_assert!(spec.validate().is_ok());
                 match RapierChain::from_spec(&line(spec)) {
@@ -40,7 +40,7 @@ proptest! {
                             Err(e) => prop_assert!(matches!(e, RapierChainError::Diverged { .. }), "{:?}", e),
                         }
                     }
-                    Err(e) => prop_assert!(matches!(e, RapierChainError::InvalidParameter { .. }), "{:?}", e),
+                    Err(e) => prop_assert!(matches!(e, RapierChainError::InvalidParameter(_)), "{:?}", e),
                 }
             }
         }
@@ -52,13 +52,13 @@ proptest! {
         hub in mixed(0.0..2.0), tip in mixed(0.0..2.0),
     ) {
         match ChainSpec::physical(Plane::InPlane, links, length, rho_a, ei, hub, tip) {
-            Err(e) => prop_assert!(matches!(e, flexhub_chain::ChainError::InvalidParameter { .. }), "{:?}", e),
+            Err(e) => prop_assert!(matches!(e, flexhub_chain::ChainError::InvalidParameter(_)), "{:?}", e),
             Ok(chain) => {
                 let chain = line(chain);
                 let text = match chain.to_mjcf(&MjcfOptions::for_chain(&chain)) {
                     Ok(t) => t,
                     Err(e) => {
-                        prop_assert!(matches!(e, flexhub_chain::ChainError::InvalidParameter { .. }), "{:?}", e);
+                        prop_assert!(matches!(e, flexhub_chain::ChainError::InvalidParameter(_)), "{:?}", e);
                         return Ok(());
                     }
                 };
@@ -69,10 +69,10 @@ proptest! {
                             prop_assert!(finite_tip(&c));
                             match c.step(1e-3, &ConstantSpin(1.0)) {
                                 Ok(()) => prop_assert!(finite_tip(&c)),
-                                Err(e) => prop_assert!(!matches!(e, RapierChainError::Xml(_)), "{:?}", e),
+                                Err(e) => prop_assert!(!matches!(e, RapierChainError::Chain(ChainError::Xml(_))), "{:?}", e),
                             }
                         }
-                        Err(e) => prop_assert!(!matches!(e, RapierChainError::Xml(_)), "{:?}", e),
+                        Err(e) => prop_assert!(!matches!(e, RapierChainError::Chain(ChainError::Xml(_))), "{:?}", e),
                     }
                 }
             }
@@ -94,7 +94,7 @@ proptest! {
         match result {
             Ok(()) => prop_assert!(finite_tip(&chain)),
             Err(e) => prop_assert!(
-                matches!(e, RapierChainError::InvalidParameter { .. } | RapierChainError::Diverged { .. }),
+                matches!(e, RapierChainError::InvalidParameter(_) | RapierChainError::Diverged { .. }),
                 "{:?}", e
             ),
         }
@@ -168,7 +168,7 @@ fn absurdly_long_chain_spinups_are_refused_not_run() {
         let r =
             within(30, move || flexhub_rapier_chain::spinup(&chain, &spin, dt, t_end, 1).map(|s| s.t.len()));
         match r {
-            Some(Err(RapierChainError::InvalidParameter { name: got, .. })) => {
+            Some(Err(RapierChainError::InvalidParameter(ParamError { name: got, .. }))) => {
                 assert_eq!(got, name)
             }
             other => panic!("dt {dt} t_end {t_end}: {other:?}"),

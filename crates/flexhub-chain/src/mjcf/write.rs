@@ -29,8 +29,9 @@
 
 use std::fmt::Write as _;
 
-use crate::spec::{ChainSpec, Discretisation, Section};
+use crate::spec::{ChainSpec, Discretisation, Section, DERIVED_OVERFLOW};
 use crate::{ChainError, Plane};
+use flexhub_check::ParamError;
 
 /// MuJoCo's integrators, as MJCF names them (`<option integrator=>`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -95,25 +96,13 @@ impl MjcfOptions {
     /// time step or armature ratio, non-finite gravity, or a hub armature
     /// that overflows.
     pub fn validate(&self, spec: &ChainSpec) -> Result<(), ChainError> {
-        if !(self.armature_ratio.is_finite() && self.armature_ratio > 0.0) {
-            return Err(ChainError::invalid("armature_ratio", self.armature_ratio, "must be finite and > 0"));
-        }
-        for g in self.gravity {
-            if !g.is_finite() {
-                return Err(ChainError::invalid("gravity", g, "must be finite"));
-            }
-        }
+        flexhub_check::positive("armature_ratio", self.armature_ratio)?;
+        flexhub_check::all_finite("gravity", &self.gravity)?;
         let armature = self.armature_ratio * spec.axial_inertia();
         if !(armature.is_finite() && armature > 0.0) {
-            return Err(ChainError::invalid(
-                "hub armature armature_ratio J",
-                armature,
-                "derived value overflows or underflows f64 (a parameter of absurd magnitude)",
-            ));
+            return Err(ParamError::rule("hub armature armature_ratio J", armature, DERIVED_OVERFLOW).into());
         }
-        if !(self.timestep.is_finite() && self.timestep > 0.0) {
-            return Err(ChainError::invalid("timestep", self.timestep, "must be finite and > 0"));
-        }
+        flexhub_check::positive("timestep", self.timestep)?;
         Ok(())
     }
 }

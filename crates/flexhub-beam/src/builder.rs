@@ -1,0 +1,183 @@
+//! The beam's parameters, the floating-frame model choice and the
+//! builder of a [`FlexBeam`].
+
+use crate::basis::{Basis, ModalBasis};
+use crate::integrate::Integrator;
+use crate::{BeamError, FlexBeam};
+use flexhub_check::{non_negative, positive, ParamError};
+
+/// Which floating-frame model to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub enum Model {
+    /// Conventional floating-frame model: every inertial term of the
+    /// deflection, no geometric stiffness. Diverges in-plane above the
+    /// first non-rotating frequency.
+    Linear,
+    /// [`Model::Linear`] plus the geometric stiffness of the axial
+    /// inertial load (seed eqs. 5-6).
+    #[default]
+    Stiffened,
+}
+
+impl std::str::FromStr for Model {
+    type Err = String;
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        match text {
+            "linear" => Ok(Model::Linear),
+            "stiffened" => Ok(Model::Stiffened),
+            other => Err(format!("unknown model `{other}` (expected `linear` or `stiffened`)")),
+        }
+    }
+}
+
+/// Physical parameters of a beam.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BeamParameters {
+    /// Length `l` \[m\].
+    pub length: f64,
+    /// Mass per unit length `rhoA` \[kg/m\].
+    pub rho_a: f64,
+    /// In-plane (`y`) bending stiffness `EI` \[N m^2\].
+    pub ei: f64,
+    /// Out-of-plane (`z`) bending stiffness \[N m^2\].
+    pub ei_out: f64,
+    /// Tip point mass `M` \[kg\].
+    pub tip_mass: f64,
+    /// Clamp offset `R` along the base `x` axis \[m\].
+    pub hub_radius: f64,
+}
+
+impl BeamParameters {
+    /// `alpha = R / l` \[-\].
+    #[must_use]
+    pub fn alpha(&self) -> f64 {
+        self.hub_radius / self.length
+    }
+    /// `mu = M / (rhoA l)` \[-\].
+    #[must_use]
+    pub fn mu(&self) -> f64 {
+        self.tip_mass / (self.rho_a * self.length)
+    }
+    /// Time scale `sqrt(rhoA l^4 / EI)` of the in-plane bending \[s\].
+    #[must_use]
+    pub fn time_scale(&self) -> f64 {
+        (self.rho_a * self.length.powi(4) / self.ei).sqrt()
+    }
+
+    /// Checks every parameter: `length`, `rho_a`, `ei`, `ei_out` finite
+    /// and positive, `tip_mass`, `hub_radius` finite and non-negative.
+    ///
+    /// # Errors
+    /// [`ParamError`] naming the first bad parameter.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        positive("length", self.length)?;
+        positive("rho_a", self.rho_a)?;
+        positive("ei", self.ei)?;
+        positive("ei_out", self.ei_out)?;
+        non_negative("tip_mass", self.tip_mass)?;
+        non_negative("hub_radius", self.hub_radius)?;
+        Ok(())
+    }
+}
+
+/// Builder of a [`FlexBeam`] (rapier style: defaults, chained setters,
+/// validation in [`FlexBeamBuilder::build`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[must_use]
+pub struct FlexBeamBuilder {
+    params: BeamParameters,
+    modes: usize,
+    basis: Basis,
+    basis_omega: Option<f64>,
+    model: Model,
+    integrator: Integrator,
+    allow_divergence: bool,
+}
+
+impl FlexBeamBuilder {
+    /// A beam of `length` \[m\], mass per length `rho_a` \[kg/m\] and bending
+    /// stiffness `ei` \[N m^2\] in both planes; no tip mass, no hub offset,
+    /// 4 static modes, [`Model::Stiffened`], [`Integrator::ImplicitMidpoint`].
+    pub fn new(length: f64, rho_a: f64, ei: f64) -> Self {
+        Self {
+            params: BeamParameters { length, rho_a, ei, ei_out: ei, tip_mass: 0.0, hub_radius: 0.0 },
+            modes: 4,
+            basis: Basis::Static,
+            basis_omega: None,
+            model: Model::Stiffened,
+            integrator: Integrator::ImplicitMidpoint,
+            allow_divergence: false,
+        }
+    }
+    /// Out-of-plane (`z`) bending stiffness \[N m^2\] (default: `ei`).
+    pub fn ei_out(mut self, ei_out: f64) -> Self {
+        self.params.ei_out = ei_out;
+        self
+    }
+    /// Tip point mass \[kg\] (default 0).
+    pub fn tip_mass(mut self, m: f64) -> Self {
+        self.params.tip_mass = m;
+        self
+    }
+    /// Clamp offset `R` from the base origin along the base `x` axis \[m\] (default 0).
+    pub fn hub_radius(mut self, r: f64) -> Self {
+        self.params.hub_radius = r;
+        self
+    }
+    /// Number of assumed modes per bending plane (default 4).
+    pub fn modes(mut self, n: usize) -> Self {
+        self.modes = n;
+        self
+    }
+    /// Basis (default [`Basis::Static`]).
+    pub fn basis(mut self, basis: Basis) -> Self {
+        self.basis = basis;
+        self.basis_omega = None;
+        self
+    }
+    /// Rotating basis designed for the spin rate `omega` \[rad/s\]
+    /// (converted to `eta_d` with the in-plane `EI` at build time).
+    pub fn rotating_basis_at(mut self, omega: f64) -> Self {
+        self.basis_omega = Some(omega);
+        self
+    }
+    /// Model (default [`Model::Stiffened`]).
+    pub fn model(mut self, model: Model) -> Self {
+        self.model = model;
+        self
+    }
+    /// Time integrator (default [`Integrator::ImplicitMidpoint`]).
+    pub fn integrator(mut self, integrator: Integrator) -> Self {
+        self.integrator = integrator;
+        self
+    }
+    /// Lets a [`Model::Linear`] beam step under a base motion that makes it
+    /// diverge (default `false`: such a step is refused with
+    /// [`BeamError::LinearDivergence`]; see [`FlexBeam::set_allow_divergence`]).
+    pub fn allow_divergence(mut self, allow: bool) -> Self {
+        self.allow_divergence = allow;
+        self
+    }
+
+    /// Validates the parameters, builds the basis and the matrices.
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidParameter`] naming the first non-finite,
+    /// negative or (where required) zero parameter; [`BeamError::InvalidCount`]
+    /// for `modes = 0`; errors of the basis construction.
+    pub fn build(self) -> Result<FlexBeam, BeamError> {
+        let p = self.params;
+        p.validate()?;
+        self.integrator.validate()?;
+        let basis = match self.basis_omega {
+            Some(w) => Basis::Rotating {
+                design_eta: flexhub_check::finite("omega_design", w)?.abs() * p.time_scale(),
+            },
+            None => self.basis,
+        };
+        let modal = ModalBasis::new(basis, self.modes, p.alpha(), p.mu())?;
+        let mut beam = FlexBeam::from_basis(p, &modal, self.model, self.integrator)?;
+        beam.allow_divergence = self.allow_divergence;
+        Ok(beam)
+    }
+}
