@@ -14,9 +14,9 @@ use flexhub_rapier::rapier::prelude::*;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-#[path = "support/hook_scene.rs"]
-mod hook_scene;
-use hook_scene::scene;
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::hook_bench_scene as scene;
 
 /// Steps per timed batch (10 s of game time); each batch starts from a
 /// fresh scene so that millions of iterations do not drift the state.

@@ -18,9 +18,9 @@ use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 use std::hint::black_box;
 
-#[path = "../benches/support/hook_scene.rs"]
-mod hook_scene;
-use hook_scene::scene;
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::hook_bench_scene as scene;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -8,6 +8,7 @@
 //! misses where the undeformed one would be; bad shape settings are typed
 //! errors.
 use ::nalgebra::{DVector, Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use flexhub_beam::ParamError;
 use flexhub_beam::{BaseMotion, FlexBeamBuilder};
 use flexhub_exact::quadrature::GaussLegendre;
 use flexhub_exact::{ModeShape, Plane, Problem};
@@ -227,11 +228,17 @@ fn bad_shape_and_settings_are_typed_errors() {
     let mut contacts = FlexContactSet::new(FlexContactSettings::default()).unwrap();
     for r in [0.0, -0.1, f64::NAN, f64::INFINITY] {
         let e = contacts.insert(&s.beams, &s.world.bodies, s.beam, FlexBodyShape::new(r)).unwrap_err();
-        assert!(matches!(e, FlexBodyError::InvalidParameter { name: "radius", .. }), "{e}");
+        assert!(matches!(e, FlexBodyError::InvalidParameter(ParamError { name: "radius", .. })), "{e}");
     }
     let e =
         contacts.insert(&s.beams, &s.world.bodies, s.beam, FlexBodyShape::new(0.1).segments(0)).unwrap_err();
-    assert!(matches!(e, FlexBodyError::InvalidCount { name: "segments", value: 0, .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            FlexBodyError::Beam(flexhub_beam::BeamError::InvalidCount { name: "segments", value: 0, .. })
+        ),
+        "{e}"
+    );
     contacts.insert(&s.beams, &s.world.bodies, s.beam, FlexBodyShape::new(0.1)).unwrap();
     assert!(matches!(
         contacts.insert(&s.beams, &s.world.bodies, s.beam, FlexBodyShape::new(0.1)),
@@ -246,14 +253,14 @@ fn bad_shape_and_settings_are_typed_errors() {
         FlexContactSettings::default().with_frequency_ratio(0.0),
         FlexContactSettings::default().with_damping_ratio(-0.1),
     ] {
-        assert!(matches!(FlexContactSet::new(settings), Err(FlexBodyError::InvalidParameter { .. })));
+        assert!(matches!(FlexContactSet::new(settings), Err(FlexBodyError::InvalidParameter(_))));
     }
     let mut world = s.world;
     let mut beams = s.beams;
     for dt in [0.0, -1.0, f64::NAN] {
         assert!(matches!(
             contacts.step(dt, &mut beams, &mut world.bodies, &world.colliders),
-            Err(FlexBodyError::InvalidParameter { name: "dt", .. })
+            Err(FlexBodyError::InvalidParameter(ParamError { name: "dt", .. }))
         ));
     }
     // A removed beam is a typed error at the next step, not a panic.

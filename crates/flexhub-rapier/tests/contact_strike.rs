@@ -21,6 +21,8 @@ use flexhub_rapier::contact::{FlexBodyShape, FlexContactSet, FlexContactSettings
 use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 
+mod support;
+
 const OMEGA0: Real = 1.0;
 const STEPS: usize = 150;
 
@@ -51,18 +53,9 @@ fn rotor_of(blades: Blades, free_box: bool, omega0: Real, settings: FlexContactS
     };
     let path = format!("{}/../../models/{file}", env!("CARGO_MANIFEST_DIR"));
     let scene = Scene::from_path(path).unwrap();
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    world.integration_parameters.dt = 1.0 / 60.0;
-    let ground = world.insert_body(RigidBodyBuilder::fixed());
-    let hub = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .angvel(Vector::new(0.0, 0.0, omega0))
-            .gyroscopic_forces_enabled(false)
-            .can_sleep(false),
-    );
+    let mut world = support::world(1.0 / 60.0);
+    let hub = support::jointed_hub(&mut world, omega0);
     world.insert_collider(ColliderBuilder::cylinder(0.2, 0.5).density(500.0), Some(hub));
-    world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Z));
     let mut beams = FlexBodySet::new();
     let mut contacts = FlexContactSet::new(settings).unwrap();
     for angle in [0.0, std::f64::consts::PI as Real] {

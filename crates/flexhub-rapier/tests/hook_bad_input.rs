@@ -8,6 +8,7 @@
 //! attach frame, the host's type, mass and spin, the step size and
 //! gravity: every call returns a typed error or succeeds, never panics,
 //! and a successful step leaves every beam and host state finite.
+use flexhub_beam::ParamError;
 use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder};
 use flexhub_rapier::flex_body::{FlexBodyError, FlexBodySet};
 use flexhub_rapier::rapier::prelude::*;
@@ -95,10 +96,10 @@ fn prescribing_a_dynamic_host_and_bad_steps_are_errors() {
     // 1e-300 and 1e200: dt^2 under- and overflows (found by the property test below).
     for dt in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-300, 1e200] {
         let err = beams.step(dt, world.gravity, &mut world.bodies).unwrap_err();
-        assert!(matches!(err, FlexBodyError::InvalidParameter { name: "dt", .. }), "{err:?}");
+        assert!(matches!(err, FlexBodyError::InvalidParameter(ParamError { name: "dt", .. })), "{err:?}");
     }
     let err = beams.step(1.0 / 60.0, Vector::new(0.0, f32::NAN, 0.0), &mut world.bodies).unwrap_err();
-    assert!(matches!(err, FlexBodyError::InvalidParameter { name: "gravity", .. }), "{err:?}");
+    assert!(matches!(err, FlexBodyError::InvalidParameter(ParamError { name: "gravity", .. })), "{err:?}");
     // The host removed from rapier behind the set's back.
     world.remove_body(hub);
     let err = beams.step(1.0 / 60.0, world.gravity, &mut world.bodies).unwrap_err();
@@ -119,7 +120,10 @@ fn non_finite_spin_of_a_dynamic_host_is_an_error() {
     )));
     let mut beams = FlexBodySet::new();
     let err = beams.insert(beam(), hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap_err();
-    assert!(matches!(err, FlexBodyError::InvalidParameter { name: "host angular velocity", .. }), "{err:?}");
+    assert!(
+        matches!(err, FlexBodyError::InvalidParameter(ParamError { name: "host angular velocity", .. })),
+        "{err:?}"
+    );
     assert!(beams.is_empty() && beams.beams_on(hub).is_empty());
     let h = beams.insert(beam(), driven, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
     assert!(beams[h].spin_momentum().is_finite() && beams[h].elastic_energy().is_finite());
@@ -220,7 +224,7 @@ proptest! {
         match beams.insert(beam(), hub, frame, &mut world.bodies, &world.colliders) {
             Ok(_) => {}
             Err(FlexBodyError::NonFiniteFrame { .. } | FlexBodyError::ZeroMassHost { .. }
-                | FlexBodyError::InvalidParameter { .. } | FlexBodyError::Singular { .. }) => return Ok(()),
+                | FlexBodyError::InvalidParameter(_) | FlexBodyError::Singular { .. }) => return Ok(()),
             Err(other) => prop_assert!(false, "unexpected insert error {other:?}"),
         }
         let g = Vector::new(gravity[0], gravity[1], gravity[2]);
@@ -230,7 +234,7 @@ proptest! {
                     finite_after_step(&beams, &world, hub),
                     "a successful step left a non-finite state (dt {dt}, gravity {g:?}, spin {spin})"
                 ),
-                Err(FlexBodyError::InvalidParameter { .. } | FlexBodyError::NoConvergence { .. }
+                Err(FlexBodyError::InvalidParameter(_) | FlexBodyError::NoConvergence { .. }
                     | FlexBodyError::Beam(_) | FlexBodyError::Singular { .. }) => break,
                 Err(other) => prop_assert!(false, "unexpected step error {other:?}"),
             }

@@ -13,26 +13,13 @@
 //! nonlinear coupling terms and is `O((Omega h)^2 (q / l)^2)` relative:
 //! with `Omega h = 1/30` and `q / l = 0.05` about 3e-6; we allow no gain
 //! above 1e-5 (plus the same f32 velocity rounding, 2 eps_32 relative).
-use ::nalgebra::DVector;
-use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder};
 use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 
+mod support;
+
 const DT: f32 = 1.0 / 60.0;
 const STEPS: usize = 600; // 10 s
-
-/// Kane beam (l = 10 m, rhoA = 1.2 kg/m, EI = 14000 N m^2), first-mode
-/// deflection `tip_y`, `tip_z` [m] at rest in the rotating frame.
-fn beam(modes: usize, tip_y: f64, tip_z: f64, spin: f64) -> FlexBeam {
-    let mut b = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(modes).build().unwrap();
-    let n = b.modes();
-    let mut q = DVector::zeros(2 * n);
-    let tip1 = b.matrices().tip[0];
-    q[0] = tip_y / tip1;
-    q[n] = tip_z / tip1;
-    b.set_state(0.0, q, DVector::zeros(2 * n), &BaseMotion::spin_z(spin, 0.0)).unwrap();
-    b
-}
 
 struct Run {
     momentum_drift: f64,
@@ -43,27 +30,19 @@ struct Run {
 /// Two-blade rotor on a hub whose translations and tilts are locked, so
 /// it spins about z through its centre; hub inertia `ratio` times the blades'.
 fn rotor(ratio: f64, modes: usize, spin: f64) -> Run {
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    world.integration_parameters.dt = DT;
+    let mut world = support::world(DT);
     let j_beams = 2.0 * 1.2 * 1000.0 / 3.0; // 2 x rhoA l^3 / 3 [kg m^2]
     let (r, j_hub) = (0.5_f64, ratio * j_beams);
-    let mass = j_hub / (0.4 * r * r);
-    let density = mass / (4.0 / 3.0 * std::f64::consts::PI * r.powi(3));
-    let hub = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .lock_translations()
-            .enabled_rotations(false, false, true)
-            .angvel(Vector::new(0.0, 0.0, spin as f32))
-            .gyroscopic_forces_enabled(false)
-            .can_sleep(false),
-    );
+    let density = support::ball_density(j_hub, r);
+    let hub = support::locked_hub(&mut world, spin as f32);
     world.insert_collider(ColliderBuilder::ball(r as f32).density(density as f32), Some(hub));
     let mut beams = FlexBodySet::new();
     let frames = [Pose::IDENTITY, Pose::from_rotation(Rotation::from_rotation_z(std::f32::consts::PI))];
     let tips = [(0.5, 0.3), (-0.2, 0.0)];
     for (frame, (ty, tz)) in frames.into_iter().zip(tips) {
-        beams.insert(beam(modes, ty, tz, spin), hub, frame, &mut world.bodies, &world.colliders).unwrap();
+        beams
+            .insert(support::kane_beam(modes, ty, tz, spin), hub, frame, &mut world.bodies, &world.colliders)
+            .unwrap();
     }
     let p0 = beams.axial_momentum(hub, &world.bodies).unwrap();
     beams.step_world(&mut world).unwrap();

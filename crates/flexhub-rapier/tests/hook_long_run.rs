@@ -21,12 +21,12 @@
 //! CI runs 10^4 steps; the 10^6-step run is behind `#[ignore]`:
 //! `cargo test -p flexhub-rapier --release --test hook_long_run -- --ignored --nocapture`.
 
-use ::nalgebra::DVector;
-use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder};
 use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
+
+mod support;
 
 struct Counting;
 
@@ -68,41 +68,22 @@ fn live_bytes() -> i64 {
 
 const DT: f32 = 1.0 / 60.0;
 
-fn beam(tip_y: f64, tip_z: f64, spin: f64) -> FlexBeam {
-    let mut b = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().unwrap();
-    let n = b.modes();
-    let mut q = DVector::zeros(2 * n);
-    let tip1 = b.matrices().tip[0];
-    q[0] = tip_y / tip1;
-    q[n] = tip_z / tip1;
-    b.set_state(0.0, q, DVector::zeros(2 * n), &BaseMotion::spin_z(spin, 0.0)).unwrap();
-    b
-}
-
 /// Runs `steps` steps of a free rotor (hub inertia equal to the blades')
 /// spinning at 2 rad/s; returns (max relative momentum drift, live-bytes
 /// growth after the warm-up).
 fn run(steps: usize) -> (f64, i64) {
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    world.integration_parameters.dt = DT;
+    let mut world = support::world(DT);
     let j_beams = 2.0 * 1.2 * 1000.0 / 3.0;
     let r = 0.5_f64;
-    let mass = j_beams / (0.4 * r * r);
-    let density = mass / (4.0 / 3.0 * std::f64::consts::PI * r.powi(3));
-    let hub = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .lock_translations()
-            .enabled_rotations(false, false, true)
-            .angvel(Vector::new(0.0, 0.0, 2.0))
-            .gyroscopic_forces_enabled(false)
-            .can_sleep(false),
-    );
+    let density = support::ball_density(j_beams, r);
+    let hub = support::locked_hub(&mut world, 2.0);
     world.insert_collider(ColliderBuilder::ball(r as f32).density(density as f32), Some(hub));
     let mut beams = FlexBodySet::new();
     let frames = [Pose::IDENTITY, Pose::from_rotation(Rotation::from_rotation_z(std::f32::consts::PI))];
     for (frame, (ty, tz)) in frames.into_iter().zip([(0.5, 0.3), (-0.2, 0.0)]) {
-        beams.insert(beam(ty, tz, 2.0), hub, frame, &mut world.bodies, &world.colliders).unwrap();
+        beams
+            .insert(support::kane_beam(4, ty, tz, 2.0), hub, frame, &mut world.bodies, &world.colliders)
+            .unwrap();
     }
     let p0 = beams.axial_momentum(hub, &world.bodies).unwrap();
     let mut drift = 0.0_f64;

@@ -7,36 +7,25 @@
 //! The debug renderer (feature `debug-render`:
 //! `cargo test --release -p flexhub-rapier --features debug-render --test hook_multi`)
 //! draws `points - 1` segments per beam, end to end, from its clamp.
-use flexhub_beam::{BaseMotion, FlexBeamBuilder};
+use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::{FlexBodyHandle, FlexBodySet};
 use flexhub_rapier::rapier::prelude::*;
+
+mod support;
 
 const DT: f32 = 1.0 / 60.0;
 
 /// Adds a free rotor (two blades, spinning at 2 rad/s, one blade bent
 /// at rest) and/or a kinematic hub at `x = 20 m` carrying a prescribed beam.
 fn build(rotor: bool, kinematic: bool) -> (PhysicsWorld, FlexBodySet, Vec<FlexBodyHandle>) {
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    world.integration_parameters.dt = DT;
+    let mut world = support::world(DT);
     let mut beams = FlexBodySet::new();
     let mut handles = Vec::new();
     if rotor {
-        let hub = world.insert_body(
-            RigidBodyBuilder::dynamic()
-                .lock_translations()
-                .enabled_rotations(false, false, true)
-                .angvel(Vector::new(0.0, 0.0, 2.0))
-                .gyroscopic_forces_enabled(false)
-                .can_sleep(false),
-        );
+        let hub = support::locked_hub(&mut world, 2.0);
         world.insert_collider(ColliderBuilder::ball(0.5).density(500.0), Some(hub));
         for (angle, tip) in [(0.0_f32, 0.3_f32), (std::f32::consts::PI, 0.0)] {
-            let mut b = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().unwrap();
-            let n = b.modes();
-            let mut q = ::nalgebra::DVector::zeros(2 * n);
-            q[0] = f64::from(tip) / b.matrices().tip[0];
-            b.set_state(0.0, q, ::nalgebra::DVector::zeros(2 * n), &BaseMotion::spin_z(2.0, 0.0)).unwrap();
+            let b = support::kane_beam(4, f64::from(tip), 0.0, 2.0);
             let frame = Pose::from_rotation(Rotation::from_rotation_z(angle));
             handles.push(beams.insert(b, hub, frame, &mut world.bodies, &world.colliders).unwrap());
         }

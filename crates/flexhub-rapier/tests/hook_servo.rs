@@ -28,6 +28,8 @@ use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 
+mod support;
+
 const DT: f32 = 1.0 / 60.0;
 
 /// Target of the servos: +-60 degrees at 0.8 rad/s.
@@ -54,16 +56,8 @@ impl Peaks {
 /// energy gain `max (E - E_0) / E_0` over 10 s, `E` the rotor's energy plus
 /// `1/2 k (theta - 0.3)^2`; `None` if the hook reports an error.
 fn spring_rotor(k: f32, d: f32, dt: f32) -> Option<f64> {
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    world.integration_parameters.dt = dt;
-    let hub = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .lock_translations()
-            .enabled_rotations(false, false, true)
-            .gyroscopic_forces_enabled(false)
-            .can_sleep(false),
-    );
+    let mut world = support::world(dt);
+    let hub = support::locked_hub(&mut world, 0.0);
     world.insert_collider(ColliderBuilder::ball(0.5).density(100.0), Some(hub));
     let mut beams = FlexBodySet::new();
     for a in [0.0, std::f32::consts::PI] {
@@ -114,18 +108,11 @@ fn arm(motor: Option<(f32, f32)>, dt: f32) -> Option<ArmRun> {
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::new(0.0, -g as f32, 0.0);
     world.integration_parameters.dt = dt;
-    let base = world.insert_body(RigidBodyBuilder::fixed());
-    let link =
-        world.insert_body(RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false));
-    world.insert_collider(
-        ColliderBuilder::cuboid(0.5, 0.08, 0.08).translation(Vector::new(0.5, 0.0, 0.0)).density(800.0),
-        Some(link),
-    );
     let mut joint = RevoluteJointBuilder::new(Vector::Z);
     if let Some((k, d)) = motor {
         joint = joint.motor_position(0.0, k, d);
     }
-    let joint = world.insert_impulse_joint(base, link, joint);
+    let (link, joint) = support::arm_link(&mut world, joint);
     let mut beams = FlexBodySet::new();
     let b = FlexBeamBuilder::new(2.0, 1.2, 560.0).hub_radius(1.0).modes(4).build().unwrap();
     let handle = beams.insert(b, link, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();

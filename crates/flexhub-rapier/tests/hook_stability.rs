@@ -20,6 +20,8 @@ use flexhub_beam::{BaseMotion, FlexBeamBuilder, Integrator, SpinUpProfile};
 use flexhub_rapier::flex_body::{spinup_angle, FlexBodySet};
 use flexhub_rapier::rapier::prelude::*;
 
+mod support;
+
 const DT: f32 = 1.0 / 60.0;
 
 fn all_finite(beams: &FlexBodySet) -> bool {
@@ -31,17 +33,8 @@ fn all_finite(beams: &FlexBodySet) -> bool {
 #[test]
 fn free_hub_with_unresolved_modes_keeps_its_energy() {
     for modes in [1, 4, 16] {
-        let mut world = PhysicsWorld::new();
-        world.gravity = Vector::ZERO;
-        world.integration_parameters.dt = DT;
-        let hub = world.insert_body(
-            RigidBodyBuilder::dynamic()
-                .lock_translations()
-                .enabled_rotations(false, false, true)
-                .angvel(Vector::new(0.0, 0.0, 3.0))
-                .gyroscopic_forces_enabled(false)
-                .can_sleep(false),
-        );
+        let mut world = support::world(DT);
+        let hub = support::locked_hub(&mut world, 3.0);
         world.insert_collider(ColliderBuilder::ball(0.5).density(2000.0), Some(hub));
         let mut beams = FlexBodySet::new();
         for angle in [0.0, std::f32::consts::PI] {
@@ -82,9 +75,7 @@ fn free_hub_with_unresolved_modes_keeps_its_energy() {
 fn prescribed_fast_spinup_with_game_integrator_stays_bounded() {
     let profile = SpinUpProfile { omega_s: 6.0, t_s: 2.0 };
     for modes in [1, 4, 16] {
-        let mut world = PhysicsWorld::new();
-        world.gravity = Vector::ZERO;
-        world.integration_parameters.dt = DT;
+        let mut world = support::world(DT);
         let hub = world.insert_body(RigidBodyBuilder::kinematic_position_based());
         let mut beams = FlexBodySet::new();
         let b = FlexBeamBuilder::new(10.0, 1.2, 14000.0)

@@ -68,7 +68,7 @@ fn absurdly_long_hook_spinups_are_refused_not_run() {
                 .map(|r| r.len())
         });
         assert!(
-            matches!(r, Some(Err(flexhub_rapier::FlexBodyError::InvalidParameter { .. }))),
+            matches!(r, Some(Err(flexhub_rapier::FlexBodyError::InvalidParameter(_)))),
             "dt {dt} t_end {t_end}: {r:?}"
         );
     }

@@ -94,24 +94,11 @@ impl FlexBodyGeometry {
         beam: &FlexBeam,
         shape: &FlexBodyShape,
     ) -> Result<Self, FlexBodyError> {
-        let r = shape.radius;
-        if !(r.is_finite() && r > 0.0) {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "radius",
-                value: r,
-                reason: "must be finite and positive",
-            });
-        }
+        let r = flexhub_check::positive("radius", shape.radius)?;
         let p = beam.parameters();
         let n = beam.modes();
         let s = shape.segments.unwrap_or_else(|| default_segments(p.length, r, n));
-        if s == 0 || s > MAX_SEGMENTS {
-            return Err(FlexBodyError::InvalidCount {
-                name: "segments",
-                value: s,
-                reason: "must be in 1..=4096",
-            });
-        }
+        // The table refuses a segment count outside 1..=MAX_SEGMENTS.
         let table = CentrelineTable::new(beam, s)?;
         let mass_inverse = beam
             .matrices()

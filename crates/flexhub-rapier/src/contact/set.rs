@@ -67,10 +67,12 @@ impl FlexContactSet {
     ///
     /// # Errors
     /// [`FlexBodyError::InvalidParameter`] for a zero, negative or
-    /// non-finite radius, [`FlexBodyError::InvalidCount`] for zero (or more
-    /// than [`MAX_SEGMENTS`](super::MAX_SEGMENTS)) segments, [`FlexBodyError::AlreadyAttached`],
+    /// non-finite radius, [`FlexBodyError::AlreadyAttached`],
     /// [`FlexBodyError::MissingBeam`] / [`FlexBodyError::MissingBody`] for a missing beam or host,
-    /// [`FlexBodyError::Beam`] (also when the rebuilt shapes do not match the beam).
+    /// [`FlexBodyError::Beam`] for zero (or more than
+    /// [`MAX_SEGMENTS`](super::MAX_SEGMENTS)) segments (the beam's
+    /// [`flexhub_beam::CentrelineTable`] refuses them) and when the rebuilt
+    /// shapes do not match the beam.
     pub fn insert(
         &mut self,
         beams: &FlexBodySet,
@@ -179,13 +181,7 @@ impl FlexContactSet {
         bodies: &mut RigidBodySet,
         colliders: &ColliderSet,
     ) -> Result<(), FlexBodyError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "dt",
-                value: dt,
-                reason: "must be finite and positive",
-            });
-        }
+        flexhub_check::positive("dt", dt)?;
         self.update_shapes(beams, bodies)?;
         self.raw.clear();
         self.contacts.clear();

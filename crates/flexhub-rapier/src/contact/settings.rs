@@ -1,6 +1,7 @@
 //! Settings of the penalty contact.
 
 use crate::flex_body::FlexBodyError;
+use flexhub_beam::ParamError;
 
 /// Settings of the penalty contact (module docs, C1-C2).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,30 +44,17 @@ impl FlexContactSettings {
 
     pub(super) fn validate(&self) -> Result<(), FlexBodyError> {
         if let Some(k) = self.stiffness {
-            if !(k.is_finite() && k > 0.0) {
-                return Err(FlexBodyError::InvalidParameter {
-                    name: "stiffness",
-                    value: k,
-                    reason: "must be finite and positive",
-                });
-            }
+            flexhub_check::positive("stiffness", k)?;
         }
         let kappa = self.frequency_ratio;
         if !(kappa > 0.0 && kappa < 2.0) {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "frequency_ratio",
-                value: kappa,
-                reason: "must be in (0, 2) (symplectic Euler is unstable at 2)",
-            });
+            return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+                "frequency_ratio",
+                kappa,
+                "must be in (0, 2) (symplectic Euler is unstable at 2)",
+            )));
         }
-        let zeta = self.damping_ratio;
-        if !(zeta.is_finite() && zeta >= 0.0) {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "damping_ratio",
-                value: zeta,
-                reason: "must be finite and non-negative",
-            });
-        }
+        flexhub_check::non_negative("damping_ratio", self.damping_ratio)?;
         Ok(())
     }
 }

@@ -6,19 +6,14 @@ use super::{FlexBodyError, FlexBodySet};
 use crate::rapier::dynamics::RigidBodyBuilder;
 use crate::rapier::math::{Pose, Real, Rotation, Vector};
 use crate::rapier::pipeline::PhysicsWorld;
+use flexhub_beam::ParamError;
 use flexhub_beam::{
     BaseMotion, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpProfile, SpinupRow, SPINUP_MAX_STEPS,
     SPINUP_OUTPUT_INTERVAL,
 };
 use nalgebra::DVector;
 
-fn positive(name: &'static str, value: f64) -> Result<f64, FlexBodyError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(FlexBodyError::InvalidParameter { name, value, reason: "must be finite and positive" })
-    }
-}
+use flexhub_check::{non_negative, positive};
 
 /// Hub angle `theta(t) = int_0^t Omega` of the Kane spin-up profile \[rad\]:
 /// `(Omega_s / T_s) (t^2/2 + (T_s / 2 pi)^2 (cos(2 pi t / T_s) - 1))` for
@@ -56,13 +51,7 @@ pub fn hook_spinup(
     modes: usize,
 ) -> Result<Vec<SpinupRow>, FlexBodyError> {
     positive("dt", dt)?;
-    if !(t_end.is_finite() && t_end >= 0.0) {
-        return Err(FlexBodyError::InvalidParameter {
-            name: "t_end",
-            value: t_end,
-            reason: "must be finite and >= 0",
-        });
-    }
+    non_negative("t_end", t_end)?;
     let beam =
         scene.beam_builder().modes(modes).model(model).integrator(Integrator::ImplicitMidpoint).build()?;
     let mut world = PhysicsWorld::new();
@@ -77,11 +66,11 @@ pub fn hook_spinup(
     let sub_f = ((SPINUP_OUTPUT_INTERVAL / dt) * (1.0 - 1e-12)).ceil().max(1.0);
     let rows_f = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() + 1.0;
     if sub_f * (rows_f - 1.0) > SPINUP_MAX_STEPS as f64 {
-        return Err(FlexBodyError::InvalidParameter {
-            name: if sub_f > SPINUP_MAX_STEPS as f64 { "dt" } else { "t_end" },
-            value: if sub_f > SPINUP_MAX_STEPS as f64 { dt } else { t_end },
-            reason: "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
-        });
+        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+            if sub_f > SPINUP_MAX_STEPS as f64 { "dt" } else { "t_end" },
+            if sub_f > SPINUP_MAX_STEPS as f64 { dt } else { t_end },
+            "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
+        )));
     }
     let (sub, rows) = (sub_f as usize, rows_f as usize);
     let h = SPINUP_OUTPUT_INTERVAL / sub as f64;
@@ -150,21 +139,15 @@ pub fn hook_frequencies(
     eta: f64,
     count: usize,
 ) -> Result<HookFrequencies, FlexBodyError> {
-    if !(eta.is_finite() && eta >= 0.0) {
-        return Err(FlexBodyError::InvalidParameter {
-            name: "eta",
-            value: eta,
-            reason: "must be finite and >= 0",
-        });
-    }
+    non_negative("eta", eta)?;
     let probe = builder.integrator(Integrator::ImplicitMidpoint).build()?;
     let n = probe.modes();
     if count == 0 || count > n {
-        return Err(FlexBodyError::InvalidParameter {
-            name: "count",
-            value: count as f64,
-            reason: "must be between 1 and the number of modes",
-        });
+        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+            "count",
+            count as f64,
+            "must be between 1 and the number of modes",
+        )));
     }
     let scale = probe.parameters().time_scale();
     let spin = eta / scale;
@@ -176,11 +159,11 @@ pub fn hook_frequencies(
     let (mut omega, mut model_omega) = (Vec::with_capacity(count), Vec::with_capacity(count));
     for (k, &s_k) in eig.iter().enumerate().take(count) {
         if s_k.is_nan() || s_k <= 0.0 {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "mode eigenvalue",
-                value: s_k,
-                reason: "not a vibration at this spin (divergence)",
-            });
+            return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+                "mode eigenvalue",
+                s_k,
+                "not a vibration at this spin (divergence)",
+            )));
         }
         let wk = s_k.sqrt();
         model_omega.push(wk * scale);
@@ -208,11 +191,11 @@ pub fn hook_frequencies(
             world.step();
             samples.push(mx.dot(&beams[handle].beam().state().q.rows(off, n)));
         }
-        let wd = crossing_frequency(&samples, h).ok_or(FlexBodyError::InvalidParameter {
-            name: "free vibration",
-            value: f64::NAN,
-            reason: "fewer than two zero crossings",
-        })?;
+        let wd = crossing_frequency(&samples, h).ok_or(FlexBodyError::InvalidParameter(ParamError::rule(
+            "free vibration",
+            f64::NAN,
+            "fewer than two zero crossings",
+        )))?;
         omega.push(2.0 / h * (0.5 * wd * h).tan() * scale);
     }
     Ok(HookFrequencies { eta, plane, omega, model_omega })

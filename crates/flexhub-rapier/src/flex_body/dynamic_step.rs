@@ -10,6 +10,7 @@ use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{RigidBody, RigidBodyHandle};
 use crate::rapier::math::Vector;
 use flexhub_beam::BaseMotion;
+use flexhub_beam::ParamError;
 use nalgebra::{Isometry3, Vector3};
 
 /// Per-beam quantities of one coupled step (kept in the beam: no per-step allocation).
@@ -39,11 +40,11 @@ pub(super) fn step_dynamic(
     let (c, v_c, omega) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
     let mass = f64::from(rb.mass());
     if !(c.iter().chain(v_c.iter()).chain(omega.iter()).all(|x| x.is_finite()) && mass.is_finite()) {
-        return Err(FlexBodyError::InvalidParameter {
-            name: "host state",
-            value: f64::NAN,
-            reason: "position, velocity and mass must be finite",
-        });
+        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+            "host state",
+            f64::NAN,
+            "position, velocity and mass must be finite",
+        )));
     }
     let handles = &host.beams[..];
     let Some(&first) = handles.first() else { return Ok(()) };
@@ -99,11 +100,11 @@ pub(super) fn step_dynamic(
     let finite = |v: &Vector| v.x.is_finite() && v.y.is_finite() && v.z.is_finite();
     if !(finite(&angvel) && finite(&linvel)) {
         // Nothing has been changed yet: refuse rather than hand rapier an infinity.
-        return Err(FlexBodyError::InvalidParameter {
-            name: "dt",
-            value: h,
-            reason: "the coupled host velocity overflows rapier's floating-point type",
-        });
+        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+            "dt",
+            h,
+            "the coupled host velocity overflows rapier's floating-point type",
+        )));
     }
     host.carry = (share - 1.0) * h * torque_user;
     rb.set_angvel(angvel, true);

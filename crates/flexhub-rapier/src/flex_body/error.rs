@@ -2,7 +2,7 @@
 
 use super::FlexBodyHandle;
 use crate::rapier::dynamics::RigidBodyHandle;
-use flexhub_beam::BeamError;
+use flexhub_beam::{BeamError, ParamError};
 use thiserror::Error;
 
 /// Everything that can go wrong attaching, stepping, rendering or
@@ -55,16 +55,10 @@ pub enum FlexBodyError {
     /// motion is the coupled solution, not prescribed).
     #[error("beam {0:?} is on a dynamic host: its base motion cannot be prescribed")]
     PrescribedOnDynamic(FlexBodyHandle),
-    /// A step size, gravity or body state is NaN or infinite, or `dt <= 0`.
-    #[error("invalid `{name}` = {value}: {reason}")]
-    InvalidParameter {
-        /// Which quantity.
-        name: &'static str,
-        /// The rejected value.
-        value: f64,
-        /// Why.
-        reason: &'static str,
-    },
+    /// A step size, gravity, setting or body state is NaN or infinite,
+    /// or out of its domain (`dt <= 0`, ...).
+    #[error(transparent)]
+    InvalidParameter(#[from] ParamError),
     /// A step matrix is singular.
     #[error("singular matrix: {what}")]
     Singular {

@@ -6,6 +6,7 @@ use super::{FlexBody, FlexBodyError};
 use crate::convert::{iso, vec_in};
 use crate::rapier::dynamics::{RigidBody, RigidBodyType};
 use flexhub_beam::BaseMotion;
+use flexhub_beam::ParamError;
 use nalgebra::Vector3;
 
 impl FlexBody {
@@ -27,11 +28,11 @@ impl FlexBody {
             (w, vec_in(rb.linvel()) + w.cross(&(now.translation.vector - c)))
         };
         if !(omega_w.iter().chain(origin_velocity.iter()).all(|x| x.is_finite())) {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "host motion",
-                value: f64::NAN,
-                reason: "kinematic pose or velocity is not finite",
-            });
+            return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+                "host motion",
+                f64::NAN,
+                "kinematic pose or velocity is not finite",
+            )));
         }
         match &self.prescribed {
             Some(f) => self.beam.step_with(h, f)?,

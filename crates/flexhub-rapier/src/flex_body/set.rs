@@ -10,6 +10,7 @@ use crate::rapier::geometry::ColliderSet;
 use crate::rapier::math::{Pose, Real, Vector};
 use crate::rapier::parry::mass_properties::MassProperties;
 use crate::rapier::pipeline::PhysicsWorld;
+use flexhub_beam::ParamError;
 use flexhub_beam::{BaseMotion, FlexBeam};
 use nalgebra::{Isometry3, Vector3};
 use std::collections::HashMap;
@@ -107,11 +108,11 @@ impl FlexBodySet {
         let dynamic = rb.is_dynamic();
         let omega_w = vec_in(rb.angvel());
         if let Some(bad) = omega_w.iter().find(|x| !x.is_finite()).filter(|_| dynamic) {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "host angular velocity",
-                value: *bad,
-                reason: "a dynamic host's angular velocity must be finite",
-            });
+            return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+                "host angular velocity",
+                *bad,
+                "a dynamic host's angular velocity must be finite",
+            )));
         }
         let first = !self.hosts.contains_key(&body);
         if first {
@@ -356,21 +357,14 @@ impl FlexBodySet {
         // dt^2 and 1/dt^2 must be normal numbers (the step matrices scale with both).
         if !(h.is_finite() && h > 0.0 && (h * h).is_normal() && (1.0 / (h * h)).is_normal() && h <= MAX_STEP)
         {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "dt",
-                value: h,
-                reason:
-                    "must be positive, at most MAX_STEP = 1000 s, with dt^2 neither under- nor overflowing",
-            });
+            return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+                "dt",
+                h,
+                "must be positive, at most MAX_STEP = 1000 s, with dt^2 neither under- nor overflowing",
+            )));
         }
         let g = vec_in(gravity);
-        if let Some(bad) = g.iter().find(|x| !x.is_finite()) {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "gravity",
-                value: *bad,
-                reason: "must be finite",
-            });
-        }
+        flexhub_check::all_finite("gravity", g.iter())?;
         // Disjoint borrows: the host table is read while the beams are stepped.
         let substeps = if self.substeps == 0 { 4 } else { self.substeps };
         let Self { slots, hosts, .. } = self;
