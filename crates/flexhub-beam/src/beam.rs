@@ -366,16 +366,10 @@ impl FlexBeam {
     /// `y <- M_s^{-1} x` for the block-diagonal `M_s = diag(M, M)`.
     pub(crate) fn apply_mass_inverse(&self, x: &DVector<f64>, y: &mut DVector<f64>) {
         let n = self.modes();
-        let mi = &self.mass_inverse;
-        for i in 0..n {
-            let (mut sy, mut sz) = (0.0, 0.0);
-            for j in 0..n {
-                sy += mi[(i, j)] * x[j];
-                sz += mi[(i, j)] * x[n + j];
-            }
+        mass_inverse_blocks(&self.mass_inverse, x.as_slice(), |i, sy, sz| {
             y[i] = sy;
             y[n + i] = sz;
-        }
+        });
     }
 
     /// Recomputes `state.a = M^{-1} (F - C v - K q)` and the reaction under `motion`.
@@ -456,17 +450,19 @@ impl FlexBeam {
             });
         }
         flexhub_check::all_finite("impulse", impulse)?;
-        let mi = &self.mass_inverse;
-        for i in 0..n {
-            let (mut dy, mut dz) = (0.0, 0.0);
-            for j in 0..n {
-                dy += mi[(i, j)] * impulse[j];
-                dz += mi[(i, j)] * impulse[n + j];
-            }
-            self.state.v[i] += dy;
-            self.state.v[n + i] += dz;
-        }
+        let v = &mut self.state.v;
+        mass_inverse_blocks(&self.mass_inverse, impulse, |i, dy, dz| {
+            v[i] += dy;
+            v[n + i] += dz;
+        });
         Ok(())
+    }
+
+    /// The modal mass matrix' inverse `M^{-1}` (n x n, one plane's block;
+    /// both planes share it) \[1/kg\].
+    #[must_use]
+    pub fn mass_inverse(&self) -> &DMatrix<f64> {
+        &self.mass_inverse
     }
 
     /// The beam's shape functions `phi_k(xi)`, rebuilt from its basis
@@ -485,5 +481,19 @@ impl FlexBeam {
     #[must_use]
     pub fn reaction(&self) -> Reaction {
         self.reaction
+    }
+}
+
+/// `M^{-1} x_y` and `M^{-1} x_z` for `x = [x_y; x_z]` (2n), row by row:
+/// `out(i, (M^{-1} x_y)_i, (M^{-1} x_z)_i)`. No allocation.
+fn mass_inverse_blocks(mi: &DMatrix<f64>, x: &[f64], mut out: impl FnMut(usize, f64, f64)) {
+    let n = mi.nrows();
+    for i in 0..n {
+        let (mut sy, mut sz) = (0.0, 0.0);
+        for j in 0..n {
+            sy += mi[(i, j)] * x[j];
+            sz += mi[(i, j)] * x[n + j];
+        }
+        out(i, sy, sz);
     }
 }

@@ -6,7 +6,7 @@
 use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
-use flexhub_test_support::{config, mixed};
+use flexhub_test_support::{config, mixed, within};
 use proptest::prelude::*;
 
 proptest! {
@@ -45,15 +45,6 @@ proptest! {
             Err(e) => prop_assert!(format!("{e:?}").contains("InvalidParameter") || format!("{e:?}").contains("Beam"), "{:?}", e),
         }
     }
-}
-
-/// Runs `f` on a thread; `None` if it takes longer than `secs`.
-fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) -> Option<T> {
-    let (tx, rx) = std::sync::mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    rx.recv_timeout(std::time::Duration::from_secs(secs)).ok()
 }
 
 #[test]

@@ -100,13 +100,7 @@ impl FlexBodyGeometry {
         let s = shape.segments.unwrap_or_else(|| default_segments(p.length, r, n));
         // The table refuses a segment count outside 1..=MAX_SEGMENTS.
         let table = CentrelineTable::new(beam, s)?;
-        let mass_inverse = beam
-            .matrices()
-            .mass
-            .clone()
-            .cholesky()
-            .ok_or(FlexBodyError::Singular { what: "modal mass matrix" })?
-            .inverse();
+        let mass_inverse = beam.mass_inverse().clone();
         Ok(Self {
             handle,
             radius: r,

@@ -23,7 +23,7 @@
 
 use crate::flex_body::FlexBodyError;
 use flexhub_beam::{FlexBeam, Model};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, DVectorView};
 
 /// Base-frame specific loads on the beam over one step: `f = g - a_O`
 /// \[m/s^2\].
@@ -233,8 +233,7 @@ impl SpinCoupling {
             axial: ga,
             coupling: DVector::zeros(n),
         };
-        let mass_inverse =
-            m.mass.clone().cholesky().ok_or(FlexBodyError::Singular { what: "modal mass matrix" })?.inverse();
+        let mass_inverse = beam.mass_inverse().clone();
         Ok(Self {
             n,
             blocks: [y, z],
@@ -264,33 +263,30 @@ impl SpinCoupling {
         p
     }
 
+    /// `sum_b f(block_b, q_b, v_b)` over the two planes of a node state.
+    fn sum_blocks(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        f: impl Fn(&Block, DVectorView<'_, f64>, DVectorView<'_, f64>) -> f64,
+    ) -> f64 {
+        let n = self.n;
+        self.blocks.iter().enumerate().map(|(b, blk)| f(blk, q.rows(b * n, n), v.rows(b * n, n))).sum()
+    }
+
     /// Elastic spin momentum `g = w q^T A q + c^T v` of a node state (H3).
     pub(crate) fn spin_momentum_of(&self, w: f64, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
-        let n = self.n;
-        self.blocks
-            .iter()
-            .enumerate()
-            .map(|(b, blk)| {
-                let qb = q.rows(b * n, n);
-                w * (qb.transpose() * &blk.spin * qb)[0] + blk.coupling.dot(&v.rows(b * n, n))
-            })
-            .sum()
+        self.sum_blocks(q, v, |blk, qb, vb| w * (qb.transpose() * &blk.spin * qb)[0] + blk.coupling.dot(&vb))
     }
 
     /// Energy (H6 per beam, no loads) of a node state \[J\].
     pub(crate) fn energy_of(&self, w: f64, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
-        let n = self.n;
-        self.blocks
-            .iter()
-            .enumerate()
-            .map(|(b, blk)| {
-                let (qb, vb) = (q.rows(b * n, n), v.rows(b * n, n));
-                0.5 * w * w * (qb.transpose() * &blk.spin * qb)[0]
-                    + w * blk.coupling.dot(&vb)
-                    + 0.5 * (vb.transpose() * &blk.mass * vb)[0]
-                    + 0.5 * (qb.transpose() * &blk.stiffness * qb)[0]
-            })
-            .sum()
+        self.sum_blocks(q, v, |blk, qb, vb| {
+            0.5 * w * w * (qb.transpose() * &blk.spin * qb)[0]
+                + w * blk.coupling.dot(&vb)
+                + 0.5 * (vb.transpose() * &blk.mass * vb)[0]
+                + 0.5 * (qb.transpose() * &blk.stiffness * qb)[0]
+        })
     }
 
     /// Forms the rate-independent parts of (H4) for a step of `h` from
