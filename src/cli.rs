@@ -2,7 +2,8 @@
 //! arguments live with the command in `commands/`), the seed model's
 //! shared arguments, and the CLI's error type.
 
-use crate::commands::{advise::AdviseArgs, chain::ChainArgs, exact::ExactArgs, modal::ModalArgs};
+use crate::commands::modal::ModalArgs;
+use crate::commands::{advise::AdviseArgs, campbell::CampbellArgs, chain::ChainArgs, exact::ExactArgs};
 use crate::commands::{report::ReportArgs, shape::ShapeArgs, spinup::SpinupArgs};
 use crate::values::PlaneArg;
 use clap::{Args, Parser, Subcommand};
@@ -34,6 +35,9 @@ pub enum Command {
     Spinup(SpinupArgs),
     /// Frequencies of a rigid-link chain in an engine at constant spin (CSV `mode,omega`).
     Chain(ChainArgs),
+    /// Exact flap and edge frequencies of a beam with a section table over rotor speeds
+    /// (CSV `rpm,plane,mode,freq_hz`; plane `flap` = out of the plane of rotation, `edge` = in it).
+    Campbell(CampbellArgs),
     /// Pick the cheapest beam model that meets a scene's accuracy (with reasons).
     Advise(AdviseArgs),
     /// Regenerate the comparisons report (README.md, CSV, SVG).

@@ -21,6 +21,7 @@ fn main() -> ExitCode {
         cli::Command::Modal(a) => commands::modal::run(&a, &mut out),
         cli::Command::Spinup(a) => commands::spinup::run(&a, &mut out),
         cli::Command::Chain(a) => commands::chain::run(&a, &mut out),
+        cli::Command::Campbell(a) => commands::campbell::run(&a, &mut out),
         cli::Command::Advise(a) => commands::advise::run(&a, &mut out),
         cli::Command::Report(a) => commands::report::run(&a),
     };

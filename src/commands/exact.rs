@@ -59,9 +59,15 @@ pub fn run(args: &ExactArgs, out: &mut impl Write) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Parses `START:STOP:COUNT` into the list of values.
+/// Parses `START:STOP:COUNT` (of `--eta-range`) into the list of values.
 pub fn parse_range(text: &str) -> Result<Vec<f64>, CliError> {
-    let bad = |reason: String| CliError::Argument { name: "eta-range", reason };
+    parse_range_named("eta-range", text)
+}
+
+/// [`parse_range`] for the option `name`: `COUNT` equally spaced values
+/// from `START` to `STOP`, both ends included.
+pub fn parse_range_named(name: &'static str, text: &str) -> Result<Vec<f64>, CliError> {
+    let bad = |reason: String| CliError::Argument { name, reason };
     let parts: Vec<&str> = text.split(':').collect();
     let [a, b, n] = parts.as_slice() else {
         return Err(bad(format!("`{text}` is not START:STOP:COUNT")));

@@ -1,6 +1,7 @@
 //! One module per subcommand: its arguments and the function that runs it.
 
 pub mod advise;
+pub mod campbell;
 pub mod chain;
 pub mod exact;
 pub mod modal;

@@ -1,0 +1,89 @@
+//! `flexhub campbell` prints the exact flap and edge frequencies of a beam
+//! with a section table at each rotor speed; for the NREL 5 MW blade at 0
+//! and 12.1 rpm they are the eigenvalues of its variational form, checked
+//! against the independent h-p finite-element reference of
+//! `crates/flexhub-exact/tests/support` (stations as breakpoints, degree
+//! raised until the eigenvalues change by less than 1e-12 between levels).
+//! The tolerance comes from that measured convergence: 100 times the last
+//! change (at least 1e-13, the reference's rounding floor), well inside the
+//! crate's 1e-10 target; the CLI prints 15 significant digits.
+
+#[path = "../crates/flexhub-exact/tests/support/mod.rs"]
+mod support;
+
+use flexhub_exact::{Plane, SectionBeam};
+use std::process::Command;
+use support::tapered::{section_adaptive, Tapered};
+
+fn flexhub(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).args(args).output().expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).expect("utf-8"),
+        String::from_utf8(out.stderr).expect("utf-8"),
+    )
+}
+
+const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/nrel5mw_blade.toml");
+
+#[test]
+fn the_nrel_blade_at_0_and_12_1_rpm_matches_the_independent_reference() {
+    let (code, out, err) = flexhub(&["campbell", SCENE, "--rpm", "0:12.1:2", "--modes", "3"]);
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "rpm,plane,mode,freq_hz");
+    assert_eq!(lines.len(), 1 + 2 * 2 * 3);
+    let blade = SectionBeam::from_file(SCENE.as_ref()).expect("reads");
+    let (l, alpha) = (blade.length(), blade.hub_radius() / blade.length());
+    for line in &lines[1..] {
+        let f: Vec<&str> = line.split(',').collect();
+        let (rpm, mode): (f64, usize) = (f[0].parse().unwrap(), f[2].parse().unwrap());
+        let plane = match f[1] {
+            "flap" => Plane::OutOfPlane,
+            "edge" => Plane::InPlane,
+            other => panic!("plane {other}"),
+        };
+        let hz: f64 = f[3].parse().unwrap();
+        // The reference, from the table itself (root-scaled groups).
+        let s = blade.section();
+        let (m0, e0) = (s.mass()[0], s.stiffness(plane)[0]);
+        let scale = (e0 / (m0 * l.powi(4))).sqrt();
+        let eta = rpm * std::f64::consts::TAU / 60.0 / scale;
+        let reference = section_adaptive(&Tapered::new(s, plane, eta, alpha, 0.0), plane, 3, 1e-12, 40, 1);
+        assert!(reference.converged, "reference not converged: {:e}", reference.last_change);
+        let expected = reference.solution.lambda[mode - 1].sqrt() * scale / std::f64::consts::TAU;
+        let tol = 100.0 * reference.last_change.max(1e-13);
+        let rel = ((hz - expected) / expected).abs();
+        assert!(rel <= tol, "{line}: {hz} vs reference {expected} ({rel:e} > {tol:e})");
+    }
+}
+
+#[test]
+fn the_nrel_blade_is_near_the_published_flap_frequency() {
+    // Sanity only, with its own tolerance: the OC3 code comparison of the
+    // NREL 5 MW turbine (Jonkman et al. 2010, figure 6; median over the
+    // participating codes as tabulated in the Ashes documentation of OC3
+    // phase I, load case 1.2) gives 0.6955 Hz for the first blade
+    // collective flap mode, a full-system mode (hub, drivetrain and tower
+    // included, ElastoDyn's 4.5 % blade mass factor applied), so 10 % is allowed.
+    let (code, out, err) = flexhub(&["campbell", SCENE, "--rpm", "0:0:1", "--modes", "1"]);
+    assert_eq!(code, 0, "{err}");
+    let flap: f64 = out.lines().nth(1).unwrap().split(',').nth(3).unwrap().parse().unwrap();
+    assert!((flap / 0.6955 - 1.0).abs() < 0.1, "flap {flap}");
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_code_2() {
+    for args in [
+        vec!["campbell", "no/such/scene.toml"],
+        vec!["campbell", SCENE, "--rpm", "0:12:0"],
+        vec!["campbell", SCENE, "--rpm", "-5:5:3"],
+        vec!["campbell", SCENE, "--modes", "0"],
+        vec!["campbell", SCENE, "--modes", "11"],
+    ] {
+        let (code, out, err) = flexhub(&args);
+        assert_eq!(code, 2, "{args:?}: {out}{err}");
+        assert!(out.is_empty(), "{args:?} printed {out}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    }
+}
