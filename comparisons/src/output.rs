@@ -51,22 +51,6 @@ impl Report {
         }
     }
 
-    /// Writes a CSV file with a header and rows of already formatted cells.
-    ///
-    /// # Errors
-    /// [`ReportError::Csv`].
-    pub fn csv(&self, name: &str, header: &[&str], rows: &[Vec<String>]) -> Result<(), ReportError> {
-        let path = self.path(name);
-        let err = |source| ReportError::Csv { path: path.clone(), source };
-        let mut w = csv::Writer::from_path(&path).map_err(err)?;
-        w.write_record(header).map_err(err)?;
-        for r in rows {
-            w.write_record(r).map_err(err)?;
-        }
-        w.flush().map_err(|source| ReportError::Io { path: path.clone(), source })?;
-        Ok(())
-    }
-
     /// Writes a CSV file of typed rows: the header is the field names of
     /// `R` (a nested struct's in its place: `cells::header`), the cells
     /// their serialised values (the `cells` module of this crate). An
