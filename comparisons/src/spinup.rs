@@ -8,7 +8,7 @@ use crate::families::{fmt_dt, kane_scene, settings, Family};
 use crate::output::Report;
 use crate::plot::{lines, Scale, Series};
 use crate::{ReportError, ReportOptions};
-use flexhub_beam::{Scene, SpinupRow};
+use flexhub_beam::{Scene, SpinUpRow};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -26,7 +26,7 @@ struct Peak {
     exceeds_length_at: Option<f64>,
 }
 
-fn peak(rows: &[SpinupRow], length: f64) -> Peak {
+fn peak(rows: &[SpinUpRow], length: f64) -> Peak {
     let mut best = rows[0];
     for r in rows {
         if r.tip_inplane.abs() > best.tip_inplane.abs() {
@@ -93,7 +93,7 @@ struct ConvergenceRow {
     value: String,
 }
 
-type Run = Result<Vec<SpinupRow>, String>;
+type Run = Result<Vec<SpinUpRow>, String>;
 
 /// Every run of the section: per `OMEGA_S`, the curves, then each study's settings.
 struct Runs<'a> {
@@ -250,10 +250,10 @@ fn intro(base: &Scene, options: &ReportOptions) -> String {
          frequency, where the conventional model diverges. Tip deflection in the direction of rotation \
          (negative: a lag), sampled every 0.01 s. Command: `flexhub report{}` (section 3); one run: \
          `flexhub spinup --model stiffened --omega-s 6 --modes 4 --dt 0.001`. Link chains: the MuJoCo 2.2.2 \
-         chain (`flexhub_mujoco::run_profile`: hub on a servo with a 1e8 armature, semi-implicit Euler at {} of \
+         chain (`flexhub_mujoco::spinup`: hub on a servo with a 1e8 armature, semi-implicit Euler at {} of \
          its stability limit 2/omega_max, rounded down to a divisor of 0.01 s) and the rapier chain \
          (`flexhub_rapier_chain::spinup`: kinematic hub joint, implicit springs, f32, dt = {} s), both with 32 links \
-         on the curves; the rapier-hooked beam (`flexhub_rapier::flex_body::hook_spinup`: Stiffened, n = 4, 1 ms, on \
+         on the curves; the rapier-hooked beam (`families::hooked::experiments::hook_spinup`: Stiffened, n = 4, 1 ms, on \
          a position-based kinematic rapier hub prescribed the same Omega(t); it must match the standalone \
          beam to round-off). Data: `spinup_tip.csv`, `spinup_peaks.csv`, `spinup_convergence.csv`.\n\n",
         base.beam.length,

@@ -3,9 +3,11 @@
 use crate::cli::{sig15, CliError};
 use crate::values::SpinupModelArg;
 use clap::Args;
-use flexhub_beam::{spinup as run_spinup, Model, Scene};
-use flexhub_chain::{ChainSpec, Section};
-use flexhub_mujoco::{run_profile, ChainModel, SpinProfile};
+use flexhub_beam::{Model, Plane, Scene};
+use flexhub_chain::{ChainError, ChainSpec, Section};
+use flexhub_comparisons::families::hooked::experiments::hook_spinup;
+use flexhub_mujoco::{ChainModel, MujocoError};
+use flexhub_rapier_chain::RapierChainError;
 use std::io::Write;
 
 /// `flexhub spinup`.
@@ -40,85 +42,38 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         scene.spinup.omega_s = flexhub_check::non_negative("omega-s", w)?;
     }
     let t_end = args.t_end.unwrap_or(scene.spinup.t_end);
-    let rows: Vec<(f64, f64, f64)> = match args.model {
-        SpinupModelArg::Mujoco => mujoco_spinup(&scene, args.links, args.dt, t_end)?,
-        SpinupModelArg::RapierChain => rapier_spinup(&scene, args.links, args.dt, t_end)?,
-        SpinupModelArg::RapierHook => flexhub_rapier::flex_body::hook_spinup(
-            &scene,
-            flexhub_beam::Model::Stiffened,
-            args.dt,
-            t_end,
-            args.modes,
-        )?
-        .iter()
-        .map(|r| (r.t, r.tip_inplane, r.tip_axial))
-        .collect(),
-        SpinupModelArg::Linear | SpinupModelArg::Stiffened => {
-            let model = if args.model == SpinupModelArg::Linear { Model::Linear } else { Model::Stiffened };
-            run_spinup(&scene, model, args.dt, t_end, args.modes)?
-                .iter()
-                .map(|r| (r.t, r.tip_inplane, r.tip_axial))
-                .collect()
+    // Each model's own spin-up, as the report's families call it: one
+    // profile (the scene's), one clock and sub-step rule, one row type.
+    let profile = scene.profile();
+    let rows = match args.model {
+        SpinupModelArg::Mujoco => {
+            let spec = ChainModel::new(scene_chain(&scene, args.links).map_err(MujocoError::from)?)?;
+            // `dt` if it is below the chain's stability-derived default step.
+            let dt = flexhub_check::positive("dt", args.dt)?.min(spec.default_timestep());
+            flexhub_mujoco::spinup(&spec.with_timestep(dt)?, &profile, t_end)?
+        }
+        SpinupModelArg::RapierChain => {
+            let chain = scene_chain(&scene, args.links).map_err(RapierChainError::from)?;
+            let chain = chain.with_section(Section::Line);
+            flexhub_rapier_chain::spinup(&chain, &profile, args.dt, t_end)?
+        }
+        SpinupModelArg::RapierHook => hook_spinup(&scene, Model::Stiffened, args.dt, t_end, args.modes)?,
+        SpinupModelArg::Linear => flexhub_beam::spinup(&scene, Model::Linear, args.dt, t_end, args.modes)?,
+        SpinupModelArg::Stiffened => {
+            flexhub_beam::spinup(&scene, Model::Stiffened, args.dt, t_end, args.modes)?
         }
     };
     let mut csv = csv::Writer::from_writer(out);
     csv.write_record(["t", "tip_inplane", "tip_axial"])?;
     for r in &rows {
-        csv.write_record([format!("{:.2}", r.0), sig15(r.1), sig15(r.2)])?;
+        csv.write_record([format!("{:.2}", r.t), sig15(r.tip_inplane), sig15(r.tip_axial)])?;
     }
     csv.flush()?;
     Ok(())
 }
 
-/// The scene's spin-up as a MuJoCo chain of `links` links, sampled every
-/// 0.01 s: `(t, tip_inplane, tip_axial)`. `dt` is used if it is below the
-/// chain's stability-derived default step, which is used otherwise.
-fn mujoco_spinup(scene: &Scene, links: usize, dt: f64, t_end: f64) -> Result<Vec<(f64, f64, f64)>, CliError> {
+/// The scene's beam as an in-plane chain of `links` links.
+fn scene_chain(scene: &Scene, links: usize) -> Result<ChainSpec, ChainError> {
     let b = &scene.beam;
-    let spec = ChainModel::physical(
-        flexhub_beam::Plane::InPlane,
-        links,
-        b.length,
-        b.rho_a,
-        b.ei,
-        b.hub_radius,
-        b.tip_mass,
-    )?;
-    flexhub_check::positive("dt", dt)?;
-    // Largest divisor of the 0.01 s output interval not above min(dt, default).
-    let limit = dt.min(spec.default_timestep());
-    let k = (0.01 / limit).ceil().max(1.0);
-    let spec = spec.with_timestep(0.01 / k)?;
-    let profile = SpinProfile::KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
-    let run = run_profile(&spec, profile, t_end, 0.01)?;
-    Ok(run.samples.iter().map(|s| (s.t, s.tip_inplane, s.tip_axial)).collect())
-}
-
-/// The scene's spin-up as a rapier chain of `links` links, sampled every
-/// 0.01 s: `(t, tip_inplane, tip_axial)`, with the largest step
-/// `0.01 / k <= dt`.
-fn rapier_spinup(scene: &Scene, links: usize, dt: f64, t_end: f64) -> Result<Vec<(f64, f64, f64)>, CliError> {
-    let b = &scene.beam;
-    let chain = ChainSpec::physical(
-        flexhub_beam::Plane::InPlane,
-        links,
-        b.length,
-        b.rho_a,
-        b.ei,
-        b.hub_radius,
-        b.tip_mass,
-    )
-    .map_err(flexhub_rapier_chain::RapierChainError::from)?
-    .with_section(Section::Line);
-    flexhub_check::positive("dt", dt)?;
-    let k = (0.01 / dt).ceil().max(1.0);
-    let spin = flexhub_rapier_chain::KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
-    let series = flexhub_rapier_chain::spinup(&chain, &spin, 0.01 / k, t_end, k as usize)?;
-    Ok(series
-        .t
-        .iter()
-        .zip(&series.tip_inplane)
-        .zip(&series.tip_axial)
-        .map(|((t, y), x)| (*t, *y, *x))
-        .collect())
+    ChainSpec::physical(Plane::InPlane, links, b.length, b.rho_a, b.ei, b.hub_radius, b.tip_mass)
 }

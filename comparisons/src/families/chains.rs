@@ -39,9 +39,9 @@
 //!   from the hinge rates), for the "one file, two engines" test.
 
 use super::{fmt_dt, kane_scene, Family, Measured, Mode, SpinCase};
-use flexhub_beam::{Plane, Scene, SceneBeam, SpinupRow, SPINUP_OUTPUT_INTERVAL};
+use flexhub_beam::{Plane, Scene, SceneBeam, SpinProfile, SpinUpRow};
 use flexhub_mujoco::engine::{Data, Integrator as MjIntegrator, Model as MjModel};
-use flexhub_mujoco::{ChainModel as MjSpec, HubDrive, Method, SpinProfile};
+use flexhub_mujoco::{ChainModel as MjSpec, HubDrive, Method};
 use nalgebra::DMatrix;
 use std::sync::OnceLock;
 
@@ -74,11 +74,6 @@ fn plane_ei(beam: &SceneBeam, plane: Plane) -> f64 {
 /// Time scale `sqrt(rhoA l^4 / EI)` of `beam` in `plane` \[s\].
 fn time_scale(beam: &SceneBeam, plane: Plane) -> f64 {
     (beam.rho_a * beam.length.powi(4) / plane_ei(beam, plane)).sqrt()
-}
-
-/// `dt` rounded down to a whole divisor of the spin-up output interval.
-fn divisor_step(dt: f64) -> f64 {
-    SPINUP_OUTPUT_INTERVAL / (SPINUP_OUTPUT_INTERVAL / dt).ceil()
 }
 
 /// Allowed excess of a step map's spectral radius over 1 (finite-difference noise).
@@ -253,25 +248,11 @@ impl Family for MujocoChain {
             .collect()
     }
 
-    /// `flexhub_mujoco::run_profile` on the Kane profile (step rounded down
-    /// to a divisor of the 0.01 s output interval).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+    /// [`flexhub_mujoco::spinup`] on the scene's profile (the step rounded
+    /// down by the shared sub-step rule).
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, String> {
         let spec = self.physical(&scene.beam, Plane::InPlane)?;
-        let dt = divisor_step(spec.options.timestep);
-        let spec = spec.with_timestep(dt).map_err(|e| e.to_string())?;
-        let profile = SpinProfile::KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
-        let run = flexhub_mujoco::run_profile(&spec, profile, scene.spinup.t_end, SPINUP_OUTPUT_INTERVAL)
-            .map_err(|e| e.to_string())?;
-        Ok(run
-            .samples
-            .iter()
-            .enumerate()
-            .map(|(i, s)| SpinupRow {
-                t: i as f64 * SPINUP_OUTPUT_INTERVAL,
-                tip_inplane: s.tip_inplane,
-                tip_axial: s.tip_axial,
-            })
-            .collect())
+        flexhub_mujoco::spinup(&spec, &scene.profile(), scene.spinup.t_end).map_err(|e| e.to_string())
     }
 
     fn free_vibration(&self, case: &SpinCase, mode: usize, _max_steps: usize) -> Result<Measured, String> {

@@ -1,7 +1,7 @@
 //! The [`Family`] trait and the data it answers with: [`Mode`],
 //! [`SpinCase`], [`Measured`].
 
-use flexhub_beam::{Plane, Scene, SceneBeam, SpinupRow};
+use flexhub_beam::{Plane, Scene, SceneBeam, SpinUpRow};
 
 /// One eigenvalue pair `sigma +- i omega` of a model at constant spin.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -80,7 +80,7 @@ pub trait Family: Send + Sync {
     ///
     /// # Errors
     /// A reason, when the setting cannot run the scene.
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String>;
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, String>;
     /// Free vibration of mode `mode` (1-based) at the constant spin of
     /// `case`, simulated for at most `max_steps` steps.
     ///

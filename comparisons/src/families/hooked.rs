@@ -5,17 +5,17 @@
 //!
 //! The hub is *prescribed*: the kinematic body follows the spin angle and
 //! the beam is given the same `Omega(t)` in f64, so the hooked beam must
-//! reproduce the standalone beam to round-off (`flexhub-rapier`'s
-//! `tests/hook_prescribed.rs` checks it); the report shows it on the same
-//! plots, and its cost is the standalone beam's plus the hook's
-//! book-keeping plus a rapier step of a one-body world — what a game pays.
+//! reproduce the standalone beam to round-off (`tests/hook_prescribed.rs`
+//! checks it); the report shows it on the same plots, and its cost is the
+//! standalone beam's plus the hook's book-keeping plus a rapier step of a
+//! one-body world — what a game pays. The world and the two experiments
+//! (spin-up, free-vibration frequencies) are in [`experiments`].
 
 use super::{Family, Measured, ModalBeam, Mode, SpinCase};
-use flexhub_beam::{Integrator, Plane, Scene, SpinupRow};
-use flexhub_rapier::flex_body::{hook_frequencies, hook_spinup, FlexBodyHandle, FlexBodySet};
-use flexhub_rapier::rapier::dynamics::{RigidBodyBuilder, RigidBodyHandle};
-use flexhub_rapier::rapier::math::{Pose, Real, Rotation, Vector};
-use flexhub_rapier::rapier::pipeline::PhysicsWorld;
+use flexhub_beam::{Integrator, Plane, Scene, SpinProfile, SpinUpRow};
+
+pub mod experiments;
+use experiments::{hook_frequencies, hook_spinup, HookedHub};
 
 /// The hooked beam: a [`ModalBeam`] setting (implicit midpoint) on a
 /// prescribed rapier hub.
@@ -34,42 +34,21 @@ impl HookedModalBeam {
     }
 }
 
-/// A one-body rapier world with the beam of `start` hooked on a kinematic hub
-/// spinning at the constant rate `omega` about `z`.
+/// A [`HookedHub`] at the constant spin `omega`, stepped `h` at a time.
 struct World {
-    world: PhysicsWorld,
-    hub: RigidBodyHandle,
-    beams: FlexBodySet,
-    handle: FlexBodyHandle,
-    omega: f64,
+    hooked: HookedHub,
     step: usize,
     h: f64,
 }
 
 impl World {
     fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> Result<Self, String> {
-        let mut world = PhysicsWorld::new();
-        world.gravity = Vector::ZERO;
-        world.integration_parameters.dt = h as Real;
-        let hub = world.insert_body(RigidBodyBuilder::kinematic_position_based());
-        let mut beams = FlexBodySet::new();
-        let handle = beams
-            .insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)
-            .map_err(|e| e.to_string())?;
-        let motion = flexhub_beam::BaseMotion::spin_z(omega, 0.0);
-        beams.prescribe(handle, &world.bodies, move |_| motion).map_err(|e| e.to_string())?;
-        Ok(Self { world, hub, beams, handle, omega, step: 0, h })
+        let hooked = HookedHub::new(beam, SpinProfile::Constant { omega }, h).map_err(|e| e.to_string())?;
+        Ok(Self { hooked, step: 0, h })
     }
 
     fn advance(&mut self) -> Result<(), String> {
-        let t0 = self.step as f64 * self.h;
-        self.beams.set_time(self.handle, t0).map_err(|e| e.to_string())?;
-        let angle = self.omega * (t0 + self.h);
-        self.world.bodies[self.hub].set_next_kinematic_position(Pose::from_rotation(
-            Rotation::from_axis_angle(Vector::Z, angle as Real),
-        ));
-        self.beams.step(self.h, self.world.gravity, &mut self.world.bodies).map_err(|e| e.to_string())?;
-        self.world.step();
+        self.hooked.step(self.step as f64 * self.h, self.h).map_err(|e| e.to_string())?;
         self.step += 1;
         Ok(())
     }
@@ -93,7 +72,7 @@ impl Family for HookedModalBeam {
         self.beam.dt
     }
 
-    /// `flexhub_rapier::flex_body::hook_frequencies`: zero crossings of a
+    /// [`hook_frequencies`]: zero crossings of a
     /// free vibration simulated through the hook (64 steps per period,
     /// 32 periods, midpoint dispersion inverted; resolution below 1e-6).
     fn frequencies(
@@ -114,8 +93,8 @@ impl Family for HookedModalBeam {
             .collect()
     }
 
-    /// `flexhub_rapier::flex_body::hook_spinup` (static basis).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+    /// [`hook_spinup`] (static basis).
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, String> {
         if self.beam.basis != flexhub_beam::Basis::Static {
             return Err("the hooked spin-up driver uses the static basis".into());
         }
@@ -130,10 +109,10 @@ impl Family for HookedModalBeam {
         let h = self.beam.dt;
         let mut w = World::new(start.beam.clone(), case.omega, h)?;
         let mut xs = Vec::with_capacity(start.steps + 1);
-        xs.push(start.sample(w.beams[w.handle].beam()));
+        xs.push(start.sample(w.hooked.beam()));
         for _ in 0..start.steps {
             w.advance()?;
-            let z = start.sample(w.beams[w.handle].beam());
+            let z = start.sample(w.hooked.beam());
             xs.push(z);
             if z[0].hypot(z[1]) > 1e8 {
                 break;

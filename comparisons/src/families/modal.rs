@@ -4,7 +4,7 @@
 use super::family::{fmt_dt, Family, Measured, Mode, SpinCase};
 use super::fit::fit_one_step;
 use flexhub_beam::{
-    spinup, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinupRow,
+    spinup, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpRow,
 };
 use nalgebra::DVector;
 
@@ -245,7 +245,7 @@ impl Family for ModalBeam {
     }
 
     /// `flexhub_beam::spinup` (static basis, implicit midpoint only).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, String> {
         if self.basis != Basis::Static || self.integrator != Integrator::ImplicitMidpoint {
             return Err("the spin-up driver uses the static basis and the implicit midpoint rule".into());
         }

@@ -7,7 +7,8 @@
 //! spin ([`modal_eigen`], [`FlexBeam::eigen`]), time integration for a
 //! prescribed base motion ([`FlexBeam::step`], [`Integrator`]), the
 //! reaction on the base ([`FlexBeam::reaction`]) and TOML scenes with the
-//! Kane-Ryan-Banerjee spin-up ([`Scene`], [`spinup`]).
+//! Kane-Ryan-Banerjee spin-up ([`Scene`], [`spinup()`]) on one spin
+//! profile type shared by every backend ([`SpinProfile`]).
 //!
 //! ```
 //! use flexhub_beam::{BaseMotion, FlexBeamBuilder, Model};
@@ -146,6 +147,8 @@ mod linalg;
 pub mod matrices;
 pub mod motion;
 pub mod scene;
+pub mod spin;
+pub mod spinup;
 pub mod toml_location;
 
 pub use basis::{Basis, ModalBasis, ShapeFunctions, ShapeSource};
@@ -156,11 +159,10 @@ pub use error::BeamError;
 pub use flexhub_check::{ParamError, Reason};
 pub use flexhub_exact::Plane;
 pub use integrate::{Integrator, STATE_LIMIT};
-pub use motion::{BaseMotion, SpinUpProfile};
-pub use scene::{
-    spinup, BeamTable, Scene, SceneBeam, SceneSpinup, SpinupRow, SpinupTable, SPINUP_MAX_STEPS,
-    SPINUP_OUTPUT_INTERVAL,
-};
+pub use motion::BaseMotion;
+pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
+pub use spin::{SpinProfile, UserSpin};
+pub use spinup::{spinup, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL};
 
 /// Largest number of modes per plane a basis may have.
 pub const MAX_BASIS: usize = 64;

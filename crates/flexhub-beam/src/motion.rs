@@ -108,38 +108,3 @@ pub(crate) struct Coefficients {
     /// `dot omega_y - omega_x omega_z`, multiplies `p1`.
     pub moment_z: f64,
 }
-
-/// The Kane, Ryan & Banerjee (1987) spin-up: spin about `z` with
-///
-/// ```text
-/// Omega(t) = (Omega_s / T_s) (t - (T_s / 2 pi) sin(2 pi t / T_s))   for t < T_s
-///          = Omega_s                                                for t >= T_s
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpinUpProfile {
-    /// Final spin rate `Omega_s` \[rad/s\].
-    pub omega_s: f64,
-    /// Spin-up duration `T_s` \[s\].
-    pub t_s: f64,
-}
-
-impl SpinUpProfile {
-    /// `(Omega(t), dOmega/dt(t))` \[rad/s, rad/s^2\].
-    #[must_use]
-    pub fn rate(&self, t: f64) -> (f64, f64) {
-        if t >= self.t_s {
-            (self.omega_s, 0.0)
-        } else {
-            let k = self.omega_s / self.t_s;
-            let ph = 2.0 * std::f64::consts::PI * t / self.t_s;
-            (k * (t - self.t_s / (2.0 * std::f64::consts::PI) * ph.sin()), k * (1.0 - ph.cos()))
-        }
-    }
-
-    /// The base motion at time `t` \[s\].
-    #[must_use]
-    pub fn motion(&self, t: f64) -> BaseMotion {
-        let (w, wd) = self.rate(t);
-        BaseMotion::spin_z(w, wd)
-    }
-}

@@ -1,4 +1,4 @@
-//! TOML scenes (`models/*.toml`) and the spin-up driver the CLI calls.
+//! TOML scenes (`models/*.toml`); [`crate::spinup()`] runs their spin-up.
 //!
 //! ```toml
 //! [beam]
@@ -15,9 +15,8 @@
 //! t_end = 20.0         # s
 //! ```
 
-use crate::beam::{FlexBeamBuilder, Model};
-use crate::integrate::Integrator;
-use crate::motion::SpinUpProfile;
+use crate::beam::FlexBeamBuilder;
+use crate::spin::SpinProfile;
 use crate::toml_location::{line_col, locate, Location};
 use crate::BeamError;
 use flexhub_check::{finite, non_negative, positive, ParamError};
@@ -240,90 +239,9 @@ impl Scene {
             .hub_radius(b.hub_radius)
     }
 
-    /// The scene's spin-up profile.
+    /// The scene's spin-up profile ([`SpinProfile::KaneSpinUp`]).
     #[must_use]
-    pub fn profile(&self) -> SpinUpProfile {
-        SpinUpProfile { omega_s: self.spinup.omega_s, t_s: self.spinup.t_s }
+    pub fn profile(&self) -> SpinProfile {
+        SpinProfile::KaneSpinUp { omega_s: self.spinup.omega_s, t_s: self.spinup.t_s }
     }
-}
-
-/// One output row of [`spinup`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpinupRow {
-    /// Time \[s\].
-    pub t: f64,
-    /// Tip deflection in the rotating frame, in the direction of rotation \[m\].
-    pub tip_inplane: f64,
-    /// Axial tip displacement (foreshortening), positive outward \[m\].
-    pub tip_axial: f64,
-}
-
-/// Interval between output rows of [`spinup`] \[s\].
-pub const SPINUP_OUTPUT_INTERVAL: f64 = 0.01;
-
-/// Most time steps one [`spinup`] run may take (about a minute of
-/// stepping a 4-mode beam); longer requests are refused, not run.
-pub const SPINUP_MAX_STEPS: u64 = 100_000_000;
-
-/// Simulates the scene's spin-up with `model`, `modes` static modes per
-/// plane and the implicit midpoint rule, returning one row per 0.01 s
-/// from `t = 0` to `t_end` (the scene's `omega_s` is used; set
-/// `scene.spinup.omega_s` to override it). The step is `dt` if it
-/// divides 0.01 s, else the largest `0.01 / k <= dt`
-/// (`dt >= 0.01` gives 0.01).
-///
-/// This driver shows the Linear model's divergence on purpose: it builds
-/// the beam with [`FlexBeamBuilder::allow_divergence`]`(true)`.
-///
-/// # Errors
-/// [`BeamError::InvalidParameter`] for a non-finite or non-positive `dt`,
-/// a negative `t_end`, a run of more than [`SPINUP_MAX_STEPS`] steps, or a
-/// bad scene value (the scene's fields are public: they are checked
-/// again); [`BeamError::InvalidCount`] for `modes = 0`; step errors (a
-/// Linear run long enough to overflow `f64`).
-pub fn spinup(
-    scene: &Scene,
-    model: Model,
-    dt: f64,
-    t_end: f64,
-    modes: usize,
-) -> Result<Vec<SpinupRow>, BeamError> {
-    positive("dt", dt)?;
-    non_negative("t_end", t_end)?;
-    finite("omega_s", scene.spinup.omega_s)?;
-    positive("t_s", scene.spinup.t_s)?;
-    let sub = ((SPINUP_OUTPUT_INTERVAL / dt) * (1.0 - 1e-12)).ceil().max(1.0);
-    let rows = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() + 1.0;
-    if sub * (rows - 1.0) > SPINUP_MAX_STEPS as f64 {
-        let (name, value) = if sub > 1.0 { ("dt", dt) } else { ("t_end", t_end) };
-        return Err(ParamError::rule(
-            name,
-            value,
-            "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
-        )
-        .into());
-    }
-    let (sub, rows) = (sub as usize, rows as usize);
-    let mut beam = scene
-        .beam_builder()
-        .modes(modes)
-        .model(model)
-        .integrator(Integrator::ImplicitMidpoint)
-        .allow_divergence(true)
-        .build()?;
-    let profile = scene.profile();
-    let h = SPINUP_OUTPUT_INTERVAL / sub as f64;
-    let mut out = Vec::with_capacity(rows);
-    for r in 0..rows {
-        if r > 0 {
-            for s in 0..sub {
-                // Re-anchor the clock to avoid drift from summing h.
-                beam.state.time = (r - 1) as f64 * SPINUP_OUTPUT_INTERVAL + s as f64 * h;
-                beam.step_with(h, |t| profile.motion(t))?;
-            }
-        }
-        let [axial, inplane, _] = beam.tip_deflection();
-        out.push(SpinupRow { t: r as f64 * SPINUP_OUTPUT_INTERVAL, tip_inplane: inplane, tip_axial: axial });
-    }
-    Ok(out)
 }

@@ -9,7 +9,7 @@
 
 #![allow(clippy::needless_range_loop)] // index loops mirror the modal equations
 
-use flexhub_beam::{spinup, Model, Scene, SpinupRow};
+use flexhub_beam::{spinup, Model, Scene, SpinUpRow};
 
 fn scene(omega_s: f64) -> Scene {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml");
@@ -18,7 +18,7 @@ fn scene(omega_s: f64) -> Scene {
     s
 }
 
-fn peak(rows: &[SpinupRow]) -> f64 {
+fn peak(rows: &[SpinUpRow]) -> f64 {
     rows.iter().map(|r| r.tip_inplane.abs()).fold(0.0, f64::max)
 }
 
@@ -32,7 +32,7 @@ fn linear_diverges_at_six_and_is_bounded_at_two() {
     assert!(pf > 1e6, "{pf}");
     // After T_s the spin is constant at 6 rad/s: the growth rate must be
     // sqrt(Omega^2 - omega_1^2) of the discrete in-plane block (eta > omega_1).
-    let tail: Vec<&SpinupRow> = fast.iter().filter(|r| r.t >= 17.0).collect();
+    let tail: Vec<&SpinUpRow> = fast.iter().filter(|r| r.t >= 17.0).collect();
     let (a, b) = (tail[0], tail[tail.len() - 1]);
     let rate = (b.tip_inplane.abs().ln() - a.tip_inplane.abs().ln()) / (b.t - a.t);
     let w1 = 3.516_015_268_5 * (14000.0_f64 / (1.2 * 1e4)).sqrt();

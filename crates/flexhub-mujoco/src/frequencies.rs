@@ -37,9 +37,10 @@ use std::f64::consts::PI;
 use nalgebra::DMatrix;
 use rustfft::{num_complex::Complex, FftPlanner};
 
-use crate::drive::{HubDrive, SpinProfile};
+use crate::drive::HubDrive;
 use crate::engine::{Data, Integrator, Model, ObjKind};
 use crate::{ChainModel, MujocoError};
+use flexhub_beam::SpinProfile;
 use flexhub_check::{non_negative, positive, ParamError};
 
 /// How to get frequencies out of MuJoCo.

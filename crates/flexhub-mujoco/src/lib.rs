@@ -21,6 +21,7 @@ pub mod drive;
 pub mod frequencies;
 pub mod stability;
 
-pub use drive::{run_profile, HubDrive, SpinProfile};
+pub use drive::{spinup, spinup_tracked, HubDrive, Tracking};
+pub use flexhub_beam::{SpinProfile, SpinUpRow};
 pub use frequencies::{chain_frequencies, Method};
 pub use stability::{stability_analysis, stability_limit, StabilityLimit};

@@ -82,10 +82,11 @@
 
 use nalgebra::Complex;
 
-use crate::drive::{HubDrive, SpinProfile};
+use crate::drive::HubDrive;
 use crate::engine::{Data, Integrator, Model, ObjKind};
 use crate::frequencies::chain_step_eigenvalues;
 use crate::{ChainModel, MujocoError};
+use flexhub_beam::SpinProfile;
 use flexhub_check::ParamError;
 
 /// Allowed excess of the step map's spectral radius over 1.

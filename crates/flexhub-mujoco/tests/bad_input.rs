@@ -1,15 +1,13 @@
 //! Bad input never panics and always comes back as a typed error:
 //! ChainModel constructors and field edits, chain_frequencies and
-//! run_profile with NaN, infinities, negatives, zero or too many links and
+//! spinup with NaN, infinities, negatives, zero or too many links and
 //! absurd time steps. Only inputs that must be rejected before MuJoCo runs
 //! are generated, except the absurd-but-finite time steps, which are run
 //! for a few steps (32 cases each, so the suite stays fast).
 
 use flexhub_chain::Section;
 use flexhub_exact::Plane;
-use flexhub_mujoco::{
-    chain_frequencies, run_profile, ChainModel, Method, MujocoError, SpinProfile, MAX_LINKS,
-};
+use flexhub_mujoco::{chain_frequencies, spinup, ChainModel, Method, MujocoError, SpinProfile, MAX_LINKS};
 use flexhub_test_support::{bad_non_negative, bad_positive};
 use proptest::prelude::*;
 
@@ -47,8 +45,8 @@ proptest! {
         }
         let f = chain_frequencies(&spec, 1.0, 1, Method::Linearise);
         prop_assert!(matches!(&f, Err(e) if typed(e)), "{:?}", f);
-        let r = run_profile(&spec, SpinProfile::KANE, 0.1, 0.01);
-        prop_assert!(matches!(&r, Err(e) if typed(e)), "{:?}", r.map(|r| r.samples.len()));
+        let r = spinup(&spec, &SpinProfile::KANE, 0.1);
+        prop_assert!(matches!(&r, Err(e) if typed(e)), "{:?}", r.map(|r| r.len()));
     }
 
     #[test]
@@ -68,13 +66,11 @@ proptest! {
         }
         let f = chain_frequencies(&spec, 1.0, 1, Method::Fit { duration: every });
         prop_assert!(matches!(&f, Err(e) if typed(e)), "{:?}", f);
-        let r = run_profile(&spec, SpinProfile::KANE, t, 0.01);
+        let r = spinup(&spec, &SpinProfile::KANE, t);
         prop_assert!(matches!(&r, Err(e) if typed(e)), "t_end");
-        let r = run_profile(&spec, SpinProfile::KANE, 1.0, every);
-        prop_assert!(matches!(&r, Err(e) if typed(e)), "sample_every");
-        let r = run_profile(&spec, SpinProfile::Constant { omega: f64::NAN }, 1.0, 0.01);
+        let r = spinup(&spec, &SpinProfile::Constant { omega: f64::NAN }, 1.0);
         prop_assert!(matches!(&r, Err(e) if typed(e)), "omega");
-        let r = run_profile(&spec, SpinProfile::KaneSpinUp { omega_s: 6.0, t_s: every }, 1.0, 0.01);
+        let r = spinup(&spec, &SpinProfile::KaneSpinUp { omega_s: 6.0, t_s: every }, 1.0);
         prop_assert!(matches!(&r, Err(e) if typed(e)), "t_s");
     }
 }
@@ -83,7 +79,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
 
     /// Absurd but valid-looking steps: tiny ones (< 1e-8 s) ask for more
-    /// steps than MAX_STEPS / MAX_FIT_STEPS and are refused at once; large
+    /// steps than SPINUP_MAX_STEPS / MAX_FIT_STEPS and are refused at once; large
     /// ones (1e-4 s .. 1e6 s, at most 1e4 steps) run and either finish or
     /// come back as Unstable / UnstableStepMap, never a panic. (The range in
     /// between is valid and merely slow, so it is not sampled.)
@@ -91,7 +87,7 @@ proptest! {
     fn absurd_timesteps(exp in prop_oneof![-300.0..-8.5f64, -4.0..6.0f64]) {
         let dt = 10f64.powf(exp);
         let spec = ChainModel::kane(5).unwrap().with_timestep(dt).unwrap();
-        let r = run_profile(&spec, SpinProfile::KANE, 1.0, 0.5);
+        let r = spinup(&spec, &SpinProfile::KANE, 1.0);
         match &r {
             Ok(_) => prop_assert!(dt >= 1e-4, "dt {}", dt),
             Err(MujocoError::InvalidParameter(_)) => prop_assert!(dt < 1e-8, "dt {}", dt),

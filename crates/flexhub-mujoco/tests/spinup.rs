@@ -12,33 +12,33 @@
 //! angle error dt max|dOmega/dt| (2 / w_c) / 2 = 10 dt^2 max|dOmega/dt|.
 //! 5 % slack covers the O(1/armature_ratio) beam reaction.
 
-use flexhub_mujoco::{run_profile, ChainModel, MujocoError, SpinProfile};
+use flexhub_mujoco::{spinup, spinup_tracked, ChainModel, MujocoError, SpinProfile};
 
 const T_END: f64 = 20.0;
-const SAMPLE: f64 = 0.01;
 
-/// Kane chain with dt = SAMPLE / k, the largest such step at most `frac`
-/// times the default, so samples fall on the same times for every N.
+/// Kane chain at `frac` times the default step (the spin-up rounds it down
+/// to a divisor of the output interval, so rows fall on the same times for
+/// every N).
 fn kane(n: usize, frac: f64) -> ChainModel {
     let s = ChainModel::kane(n).unwrap();
-    let k = (SAMPLE / (frac * s.options.timestep)).ceil();
-    s.with_timestep(SAMPLE / k).unwrap()
+    s.with_timestep(frac * s.options.timestep).unwrap()
 }
 
 fn peak_lag(spec: &ChainModel) -> f64 {
-    let run = run_profile(spec, SpinProfile::KANE, T_END, SAMPLE).unwrap();
-    run.samples.iter().map(|s| s.tip_inplane).fold(f64::INFINITY, f64::min)
+    let rows = spinup(spec, &SpinProfile::KANE, T_END).unwrap();
+    rows.iter().map(|r| r.tip_inplane).fold(f64::INFINITY, f64::min)
 }
 
 #[test]
 fn hub_tracks_the_prescription() {
     let spec = kane(16, 1.0);
-    let run = run_profile(&spec, SpinProfile::KANE, T_END, SAMPLE).unwrap();
+    let (rows, tracking) = spinup_tracked(&spec, &SpinProfile::KANE, T_END).unwrap();
     let acc_max = 2.0 * 6.0 / 15.0;
-    let dt = spec.options.timestep;
-    assert!(run.tracking.rate <= 1.05 * 0.5 * dt * acc_max, "{:?}", run.tracking);
-    assert!(run.tracking.angle <= 1.05 * 10.0 * dt * dt * acc_max, "{:?}", run.tracking);
-    assert_eq!(run.samples.len(), (T_END / SAMPLE).round() as usize + 1);
+    // The step actually taken: the default rounded down to a divisor of 0.01 s.
+    let dt = flexhub_beam::SpinUpClock::new(spec.options.timestep, T_END).unwrap().h;
+    assert!(tracking.rate <= 1.05 * 0.5 * dt * acc_max, "{tracking:?}");
+    assert!(tracking.angle <= 1.05 * 10.0 * dt * dt * acc_max, "{tracking:?}");
+    assert_eq!(rows.len(), 2001);
 }
 
 #[test]
@@ -62,5 +62,5 @@ fn peak_lag_converges_in_dt() {
 fn blow_up_is_an_error() {
     let spec = ChainModel::kane(20).unwrap();
     let big = spec.with_timestep(20.0 * spec.options.timestep).unwrap();
-    assert!(matches!(run_profile(&big, SpinProfile::KANE, T_END, SAMPLE), Err(MujocoError::Unstable { .. })));
+    assert!(matches!(spinup(&big, &SpinProfile::KANE, T_END), Err(MujocoError::Unstable { .. })));
 }

@@ -19,7 +19,7 @@ use flexhub_exact::Plane;
 use flexhub_mujoco::engine::Integrator;
 use flexhub_mujoco::stability::{omega_max_spinning, stability_analysis, step_map_radius, RADIUS_TOL};
 use flexhub_mujoco::{
-    chain_frequencies, run_profile, stability_limit, ChainModel, Method, MujocoError, SpinProfile,
+    chain_frequencies, spinup, stability_limit, ChainModel, Method, MujocoError, SpinProfile,
 };
 
 fn nd(n: usize) -> ChainModel {
@@ -75,13 +75,13 @@ fn twice_the_limit_is_a_typed_error() {
     let eta = 6.0 * kane.time_scale();
     let dt = stability_limit(&kane, eta, Integrator::Euler).unwrap();
     let big = kane.with_timestep(2.0 * dt).unwrap();
-    match run_profile(&big, SpinProfile::KANE, 20.0, 0.01) {
+    match spinup(&big, &SpinProfile::KANE, 20.0) {
         Err(MujocoError::Unstable { .. }) => {}
-        other => panic!("expected Unstable at twice the limit, got {:?}", other.map(|r| r.samples.len())),
+        other => panic!("expected Unstable at twice the limit, got {:?}", other.map(|r| r.len())),
     }
     // ... while at 0.9 of it the same run completes.
     let ok = kane.with_timestep(0.9 * dt).unwrap();
-    assert!(run_profile(&ok, SpinProfile::KANE, 20.0, 0.01).is_ok());
+    assert!(spinup(&ok, &SpinProfile::KANE, 20.0).is_ok());
 }
 
 #[test]

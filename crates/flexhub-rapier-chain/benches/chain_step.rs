@@ -3,7 +3,7 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexhub_chain::{ChainSpec, Plane, Section};
-use flexhub_rapier_chain::{ConstantSpin, RapierChain};
+use flexhub_rapier_chain::{RapierChain, SpinProfile};
 
 fn chain_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("rapier_chain_step");
@@ -13,7 +13,7 @@ fn chain_step(c: &mut Criterion) {
         let mut chain = RapierChain::from_spec(&spec.with_section(Section::Line)).expect("valid chain");
         chain.set_hub_rate(5.0);
         chain.set_hinge_velocities(&vec![1e-3; n]);
-        let spin = ConstantSpin(5.0);
+        let spin = SpinProfile::Constant { omega: 5.0 };
         group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
             b.iter(|| chain.step(1e-3, &spin).expect("finite"));
         });

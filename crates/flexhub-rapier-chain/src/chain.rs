@@ -40,69 +40,12 @@
 // `Real` is f32 or f64 by feature: the casts are needed in one of the two builds.
 #![allow(clippy::unnecessary_cast)]
 
+use flexhub_beam::SpinProfile;
 use flexhub_chain::{ChainSpec, Inertial, MjcfModel};
 
 use crate::assembly::{Assembly, JointedBody};
 use crate::rapier::prelude::*;
 use crate::RapierChainError;
-
-/// Prescribed hub angle `theta(t)` \[rad\] (and rate \[rad/s\]).
-pub trait SpinProfile {
-    /// Hub angle at time `t`.
-    fn angle(&self, t: f64) -> f64;
-    /// Hub rate at time `t`.
-    fn rate(&self, t: f64) -> f64;
-}
-
-/// Constant spin `theta = Omega t`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ConstantSpin(pub f64);
-
-impl SpinProfile for ConstantSpin {
-    fn angle(&self, t: f64) -> f64 {
-        self.0 * t
-    }
-    fn rate(&self, _t: f64) -> f64 {
-        self.0
-    }
-}
-
-/// Kane, Ryan & Banerjee (1987) spin-up:
-///
-/// ```text
-/// Omega(t) = (Omega_s / T_s) (t - (T_s / 2 pi) sin(2 pi t / T_s)),  t < T_s
-///          = Omega_s,                                                 t >= T_s
-/// theta(t) = (Omega_s / T_s) (t^2/2 + (T_s / 2 pi)^2 (cos(2 pi t / T_s) - 1)),  t < T_s
-///          = Omega_s T_s / 2 + Omega_s (t - T_s),                              t >= T_s
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct KaneSpinUp {
-    /// Final rate `Omega_s` \[rad/s\].
-    pub omega_s: f64,
-    /// Spin-up time `T_s` \[s\].
-    pub t_s: f64,
-}
-
-impl SpinProfile for KaneSpinUp {
-    fn angle(&self, t: f64) -> f64 {
-        let (w, ts) = (self.omega_s, self.t_s);
-        if t < ts {
-            let c = ts / (2.0 * std::f64::consts::PI);
-            w / ts * (t * t / 2.0 + c * c * ((t / c).cos() - 1.0))
-        } else {
-            w * ts / 2.0 + w * (t - ts)
-        }
-    }
-    fn rate(&self, t: f64) -> f64 {
-        let (w, ts) = (self.omega_s, self.t_s);
-        if t < ts {
-            let c = ts / (2.0 * std::f64::consts::PI);
-            w / ts * (t - c * (t / c).sin())
-        } else {
-            w
-        }
-    }
-}
 
 /// A link chain in a rapier [`PhysicsWorld`], its hub on a prescribed spin about `z`.
 pub struct RapierChain {
@@ -324,11 +267,11 @@ impl RapierChain {
         mb.generalized_velocity_mut()[dof] = rate as Real;
     }
 
-    /// Advances one step of `dt` with the hub on `profile`.
+    /// Advances one step of `dt` with the hub on `profile`'s angle.
     ///
     /// # Errors
     /// [`RapierChainError::Diverged`] if the tip position becomes non-finite.
-    pub fn step(&mut self, dt: f64, profile: &dyn SpinProfile) -> Result<(), RapierChainError> {
+    pub fn step(&mut self, dt: f64, profile: &SpinProfile) -> Result<(), RapierChainError> {
         let t0 = self.time;
         let t1 = t0 + dt;
         let theta1 = profile.angle(t1);

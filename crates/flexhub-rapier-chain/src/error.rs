@@ -61,3 +61,21 @@ impl From<ChainError> for RapierChainError {
         }
     }
 }
+
+/// A parameter refused by a shared check (`flexhub_check`: the spin
+/// profile, the spin-up clock) is [`RapierChainError::InvalidParameter`].
+impl From<flexhub_beam::ParamError> for RapierChainError {
+    fn from(e: flexhub_beam::ParamError) -> Self {
+        use flexhub_beam::Reason;
+        let reason = match e.reason {
+            Reason::NotANumber => "must be a number",
+            Reason::NotFinite => "must be finite",
+            Reason::Negative => "must not be negative",
+            Reason::NotPositive => "must be positive",
+            Reason::Rule(rule) => rule,
+            // `Reason` is non-exhaustive; a range or a future rule.
+            _ => "out of its domain",
+        };
+        Self::InvalidParameter { name: e.name, value: e.value, reason }
+    }
+}

@@ -20,8 +20,9 @@
 
 use flexhub_chain::{matrix_pencil, non_negative, positive, ChainSpec, Plane, Pole};
 
-use crate::chain::{ConstantSpin, RapierChain};
+use crate::chain::RapierChain;
 use crate::{RapierChainError, MAX_RATIO};
+use flexhub_beam::SpinProfile;
 
 /// Simulation and estimation settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -150,7 +151,7 @@ pub fn free_vibration(
         Plane::InPlane => 1,
         Plane::OutOfPlane => 2,
     };
-    let profile = ConstantSpin(eta / t_scale);
+    let profile = SpinProfile::Constant { omega: eta / t_scale };
     let dt = settings.dt * t_scale;
     let mut tip = Vec::with_capacity(steps / stride + 1);
     let mut acc = 0.0;

@@ -28,7 +28,8 @@
 //!   hub's angular acceleration is fed back, is in the module docs.
 //! * [`frequencies`]: [`chain_frequencies`], free vibration at constant spin
 //!   and a matrix-pencil fit ([`flexhub_chain::estimate`]).
-//! * [`mod@spinup`]: Kane's spin-up time series ([`spinup()`]).
+//! * [`mod@spinup`]: Kane's spin-up ([`spinup()`], rows of the shared
+//!   [`SpinUpRow`] on the shared clock of `flexhub-beam`).
 //!
 //! The discretisation (where the springs sit, `1/N^2` convergence, measured
 //! errors) is described once, in `flexhub-chain`'s crate docs.
@@ -80,10 +81,11 @@ pub mod frequencies;
 pub mod spinup;
 
 pub use assembly::MAX_RATIO;
-pub use chain::{ConstantSpin, KaneSpinUp, RapierChain, SpinProfile};
+pub use chain::RapierChain;
 pub use error::RapierChainError;
+pub use flexhub_beam::{SpinProfile, SpinUpRow};
 pub use frequencies::{chain_frequencies, free_vibration, FreeVibration, SimSettings};
-pub use spinup::{spinup, SpinUpSeries, MAX_SPINUP_STEPS};
+pub use spinup::spinup;
 
 /// The README's example, run as a doctest.
 #[doc = include_str!("../README.md")]

@@ -6,7 +6,7 @@
 //! at constant spin.
 
 use flexhub_chain::{ChainSpec, Discretisation, MjcfOptions, Plane, Section};
-use flexhub_rapier_chain::{ConstantSpin, RapierChain};
+use flexhub_rapier_chain::{RapierChain, SpinProfile};
 
 /// The chain built from a spec and the chain built from the spec's MJCF
 /// hold the same links: bit-identical masses, inertias and positions (the
@@ -31,7 +31,7 @@ fn spec_and_its_mjcf_build_the_same_chain() {
             assert_eq!(ra.translation(), rb.translation(), "{d:?}");
         }
         assert_eq!(direct.tip_world(), file.tip_world());
-        let spin = ConstantSpin(3.0);
+        let spin = SpinProfile::Constant { omega: 3.0 };
         for c in [&mut direct, &mut file] {
             c.set_hub_rate(3.0);
             c.set_hinge_velocities(&[1e-2; 5]);
@@ -76,7 +76,7 @@ fn tolerant_reader_and_prescribed_hub() {
 </mujoco>"#;
     let mut c = RapierChain::from_mjcf(xml).unwrap();
     assert_eq!(c.num_links(), 2);
-    let spin = ConstantSpin(3.0);
+    let spin = SpinProfile::Constant { omega: 3.0 };
     c.set_hub_rate(3.0);
     let dt = 1e-3;
     for _ in 0..1000 {

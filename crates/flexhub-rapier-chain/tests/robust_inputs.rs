@@ -7,7 +7,7 @@
 //! bounded case counts.
 
 use flexhub_chain::{ChainSpec, MjcfModel, MjcfOptions, Plane, Section};
-use flexhub_rapier_chain::{ConstantSpin, KaneSpinUp, RapierChain, RapierChainError};
+use flexhub_rapier_chain::{RapierChain, RapierChainError, SpinProfile};
 use flexhub_test_support::{config, mixed};
 use proptest::prelude::*;
 
@@ -35,7 +35,7 @@ proptest! {
                 match RapierChain::from_spec(&line(spec)) {
                     Ok(mut c) => {
                         prop_assert!(finite_tip(&c));
-                        match c.step(1e-3, &ConstantSpin(eta)) {
+                        match c.step(1e-3, &SpinProfile::Constant { omega: eta }) {
                             Ok(()) => prop_assert!(finite_tip(&c)),
                             Err(e) => prop_assert!(matches!(e, RapierChainError::Diverged { .. }), "{:?}", e),
                         }
@@ -67,7 +67,7 @@ proptest! {
                     match built {
                         Ok(mut c) => {
                             prop_assert!(finite_tip(&c));
-                            match c.step(1e-3, &ConstantSpin(1.0)) {
+                            match c.step(1e-3, &SpinProfile::Constant { omega: 1.0 }) {
                                 Ok(()) => prop_assert!(finite_tip(&c)),
                                 Err(e) => prop_assert!(!matches!(e, RapierChainError::Xml(_)), "{:?}", e),
                             }
@@ -87,9 +87,9 @@ proptest! {
         let spec = line(ChainSpec::nondimensional(Plane::InPlane, 3, 0.0, 0.0).unwrap());
         let mut chain = RapierChain::from_spec(&spec).unwrap();
         let result = if kane {
-            chain.step(dt, &KaneSpinUp { omega_s, t_s })
+            chain.step(dt, &SpinProfile::KaneSpinUp { omega_s, t_s })
         } else {
-            chain.step(dt, &ConstantSpin(omega))
+            chain.step(dt, &SpinProfile::Constant { omega })
         };
         match result {
             Ok(()) => prop_assert!(finite_tip(&chain)),
@@ -143,7 +143,7 @@ proptest! {
         if let Ok(model) = MjcfModel::parse(&text) {
             if let Ok(mut chain) = RapierChain::from_model(&model) {
                 prop_assert!(finite_tip(&chain), "non-finite tip from\n{}", text);
-                if chain.step(1e-3, &ConstantSpin(1.0)).is_ok() {
+                if chain.step(1e-3, &SpinProfile::Constant { omega: 1.0 }).is_ok() {
                     prop_assert!(finite_tip(&chain), "non-finite tip after a step from\n{}", text);
                 }
             }
@@ -163,10 +163,10 @@ fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) 
 #[test]
 fn absurdly_long_chain_spinups_are_refused_not_run() {
     let chain = line(ChainSpec::kane(4).unwrap());
-    let spin = KaneSpinUp { omega_s: 6.0, t_s: 15.0 };
     for (dt, t_end, name) in [(1e-300, 0.02, "dt"), (1e-3, 1e300, "t_end"), (1e-3, 1e12, "t_end")] {
-        let r =
-            within(30, move || flexhub_rapier_chain::spinup(&chain, &spin, dt, t_end, 1).map(|s| s.t.len()));
+        let r = within(30, move || {
+            flexhub_rapier_chain::spinup(&chain, &SpinProfile::KANE, dt, t_end).map(|s| s.len())
+        });
         match r {
             Some(Err(RapierChainError::InvalidParameter { name: got, .. })) => {
                 assert_eq!(got, name)

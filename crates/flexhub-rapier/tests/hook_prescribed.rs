@@ -1,39 +1,17 @@
 //! Prescribed hub: a beam hooked to a position-based kinematic body that
-//! follows the Kane spin-up `theta(t)` reproduces the standalone beam model
-//! (`flexhub_beam::spinup`, same `Omega(t)`) to round-off.
-//!
-//! With a prescribed motion function the hook feeds the beam exactly the
-//! `Omega(t)` samples the standalone driver uses, so both runs perform the
-//! same f64 operations: the tolerance is a few ulps of the largest tip
-//! deflection, `4 eps_64 max|tip|` per row. The rapier body follows the
-//! same angle in f32 (rendering only); its pose is checked to f32
-//! round-off of the angle, `4 eps_32 theta`.
-use flexhub_beam::{spinup, Model, Scene};
-use flexhub_rapier::flex_body::{hook_spinup, spinup_angle, FlexBodySet};
+//! follows the Kane spin-up `theta(t)` (`SpinProfile::angle`) and is
+//! prescribed the same profile's `Omega(t)`: the body follows the angle in
+//! f32 (rendering only), its pose checked to f32 round-off of the angle,
+//! `4 eps_32 theta`, and the rendered centreline is the beam's deflection
+//! rotated by that angle. (That the hooked spin-up reproduces the
+//! standalone beam to round-off is checked with the experiment itself, in
+//! comparisons' `tests/hook_prescribed.rs`.)
+use flexhub_beam::Scene;
+use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 
 fn scene() -> Scene {
     Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml")).unwrap()
-}
-
-#[test]
-fn hooked_spinup_matches_standalone_beam() {
-    let scene = scene();
-    for (model, modes) in [(Model::Stiffened, 4), (Model::Linear, 2)] {
-        let t_end = 3.0;
-        let reference = spinup(&scene, model, 0.005, t_end, modes).unwrap();
-        let hooked = hook_spinup(&scene, model, 0.005, t_end, modes).unwrap();
-        assert_eq!(reference.len(), hooked.len());
-        let peak = reference.iter().fold(0.0_f64, |m, r| m.max(r.tip_inplane.abs()));
-        let tol = 4.0 * f64::EPSILON * peak;
-        let mut worst = 0.0_f64;
-        for (a, b) in reference.iter().zip(&hooked) {
-            assert_eq!(a.t, b.t);
-            worst = worst.max((a.tip_inplane - b.tip_inplane).abs()).max((a.tip_axial - b.tip_axial).abs());
-        }
-        println!("{model:?}: max |hook - standalone| = {worst:.2e} (tol {tol:.2e}, peak tip {peak:.3e} m)");
-        assert!(worst <= tol, "{model:?}: {worst:e} > {tol:e}");
-    }
 }
 
 #[test]
@@ -48,15 +26,16 @@ fn kinematic_body_follows_the_prescribed_angle_and_renders_the_deflection() {
     let mut beams = FlexBodySet::new();
     let beam = scene.beam_builder().modes(4).build().unwrap();
     let handle = beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
-    beams.prescribe(handle, &world.bodies, move |t| profile.motion(t)).unwrap();
+    let motion = profile.clone();
+    beams.prescribe(handle, &world.bodies, move |t| motion.motion(t)).unwrap();
     let steps = 300;
     for k in 0..steps {
-        let theta = spinup_angle(&profile, (k + 1) as f64 * h);
+        let theta = profile.angle((k + 1) as f64 * h);
         world.bodies[hub]
             .set_next_kinematic_position(Pose::from_rotation(Rotation::from_rotation_z(theta as f32)));
         beams.step_world(&mut world).unwrap();
     }
-    let theta = spinup_angle(&profile, steps as f64 * h);
+    let theta = profile.angle(steps as f64 * h);
     let (axis, angle) = world.bodies[hub].rotation().to_axis_angle();
     let angle = f64::from(angle) * f64::from(axis.z).signum();
     let wrapped = (angle - theta).rem_euclid(std::f64::consts::TAU);

@@ -16,8 +16,8 @@
 //! thirds, and every state is finite. A hub on a revolute joint driven by
 //! a velocity motor (robot-arm-like, gravity on) likewise.
 use ::nalgebra::DVector;
-use flexhub_beam::{BaseMotion, FlexBeamBuilder, Integrator, SpinUpProfile};
-use flexhub_rapier::flex_body::{spinup_angle, FlexBodySet};
+use flexhub_beam::{BaseMotion, FlexBeamBuilder, Integrator, SpinProfile};
+use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 
 const DT: f32 = 1.0 / 60.0;
@@ -80,7 +80,7 @@ fn free_hub_with_unresolved_modes_keeps_its_energy() {
 
 #[test]
 fn prescribed_fast_spinup_with_game_integrator_stays_bounded() {
-    let profile = SpinUpProfile { omega_s: 6.0, t_s: 2.0 };
+    let profile = SpinProfile::KaneSpinUp { omega_s: 6.0, t_s: 2.0 };
     for modes in [1, 4, 16] {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::ZERO;
@@ -95,7 +95,7 @@ fn prescribed_fast_spinup_with_game_integrator_stays_bounded() {
         let handle = beams.insert(b, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
         let (mut early, mut late) = (0.0_f64, 0.0_f64);
         for k in 0..600 {
-            let theta = spinup_angle(&profile, (k + 1) as f64 * f64::from(DT));
+            let theta = profile.angle((k + 1) as f64 * f64::from(DT));
             world.bodies[hub]
                 .set_next_kinematic_position(Pose::from_rotation(Rotation::from_rotation_z(theta as f32)));
             beams.step_world(&mut world).unwrap(); // motion read from the kinematic poses

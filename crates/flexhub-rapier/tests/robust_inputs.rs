@@ -1,7 +1,8 @@
 //! Invariant: no public entry point of flexhub-rapier panics or yields NaN
 //! on adversarial numbers (NaN, +-inf, +-0, subnormals, +-1e300): the
-//! hook's step and its spin-up. Each call returns a typed error or finite
-//! results. Seeded proptest, bounded case counts.
+//! hook's step. Each call returns a typed error or finite results. Seeded
+//! proptest, bounded case counts. (The hooked spin-up experiment's absurd
+//! runs are refused in comparisons' `tests/robust_inputs.rs`.)
 
 use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::FlexBodySet;
@@ -44,32 +45,5 @@ proptest! {
             }
             Err(e) => prop_assert!(format!("{e:?}").contains("InvalidParameter") || format!("{e:?}").contains("Beam"), "{:?}", e),
         }
-    }
-}
-
-/// Runs `f` on a thread; `None` if it takes longer than `secs`.
-fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) -> Option<T> {
-    let (tx, rx) = std::sync::mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    rx.recv_timeout(std::time::Duration::from_secs(secs)).ok()
-}
-
-#[test]
-fn absurdly_long_hook_spinups_are_refused_not_run() {
-    let scene =
-        flexhub_beam::Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))
-            .unwrap();
-    for (dt, t_end) in [(1e-300, 0.02), (1e-3, 1e300)] {
-        let s = scene;
-        let r = within(30, move || {
-            flexhub_rapier::flex_body::hook_spinup(&s, flexhub_beam::Model::Stiffened, dt, t_end, 2)
-                .map(|r| r.len())
-        });
-        assert!(
-            matches!(r, Some(Err(flexhub_rapier::FlexBodyError::InvalidParameter { .. }))),
-            "dt {dt} t_end {t_end}: {r:?}"
-        );
     }
 }

@@ -1,12 +1,10 @@
 //! The rapier link chain family (module docs of [`super`]).
 
-use super::{divisor_step, plane_ei, reference_beam, time_scale};
+use super::{plane_ei, reference_beam, time_scale};
 use crate::families::{fmt_dt, Family, Measured, Mode, SpinCase};
-use flexhub_beam::{
-    BaseMotion, FlexBeamBuilder, Model as BeamModel, Plane, Scene, SpinupRow, SPINUP_OUTPUT_INTERVAL,
-};
+use flexhub_beam::{BaseMotion, FlexBeamBuilder, Model as BeamModel, Plane, Scene, SpinProfile, SpinUpRow};
 use flexhub_chain::{matrix_pencil, ChainSpec, Pole, Section};
-use flexhub_rapier_chain::{ConstantSpin, KaneSpinUp, RapierChain, SimSettings};
+use flexhub_rapier_chain::{RapierChain, SimSettings};
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -162,7 +160,7 @@ pub fn rapier_free_vibration(
         .collect();
     chain.set_hinge_velocities(&rates);
     let lever: Vec<f64> = hinges.iter().map(|x| 1.0 - x).collect();
-    let profile = ConstantSpin(eta);
+    let profile = SpinProfile::Constant { omega: eta };
     let mut y = Vec::with_capacity(plan.steps / plan.stride + 1);
     let mut acc = 0.0;
     for k in 0..plan.steps {
@@ -253,8 +251,9 @@ impl Family for RapierLinkChain {
             .collect()
     }
 
-    /// `flexhub_rapier_chain::spinup` (step rounded down to a divisor of 0.01 s).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinupRow>, String> {
+    /// [`flexhub_rapier_chain::spinup`] on the scene's profile (the step
+    /// rounded down by the shared sub-step rule).
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, String> {
         let b = &scene.beam;
         let phys = ChainSpec::physical(
             Plane::InPlane,
@@ -267,18 +266,8 @@ impl Family for RapierLinkChain {
         )
         .map_err(|e| e.to_string())?
         .with_section(Section::Line);
-        let dt = divisor_step(self.dt);
-        let every = (SPINUP_OUTPUT_INTERVAL / dt).round() as usize;
-        let spin = KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
-        let run = flexhub_rapier_chain::spinup(&phys, &spin, dt, scene.spinup.t_end, every)
-            .map_err(|e| e.to_string())?;
-        Ok((0..run.t.len())
-            .map(|i| SpinupRow {
-                t: i as f64 * SPINUP_OUTPUT_INTERVAL,
-                tip_inplane: run.tip_inplane[i],
-                tip_axial: run.tip_axial[i],
-            })
-            .collect())
+        flexhub_rapier_chain::spinup(&phys, &scene.profile(), self.dt, scene.spinup.t_end)
+            .map_err(|e| e.to_string())
     }
 
     /// The nondimensional run of the case (`eta = Omega T`, `dt / T`),
@@ -305,7 +294,7 @@ impl Family for RapierLinkChain {
         let mut chain = RapierChain::from_spec(&phys).map_err(|e| e.to_string())?;
         chain.set_hub_rate(case.omega);
         chain.set_hinge_velocities(&vec![1e-3; self.links]);
-        let (dt, spin) = (self.dt, ConstantSpin(case.omega));
+        let (dt, spin) = (self.dt, SpinProfile::Constant { omega: case.omega });
         Ok(Box::new(move || chain.step(dt, &spin).map_err(|e| e.to_string())))
     }
 }

@@ -77,13 +77,10 @@ mod render;
 mod set;
 mod spin_coupling;
 
-mod drivers;
-
 #[doc = include_str!("theory.md")]
 pub mod theory {}
 
 pub use body::{FlexBody, MotionFn};
-pub use drivers::{hook_frequencies, hook_spinup, spinup_angle, HookFrequencies};
 pub use error::FlexBodyError;
 pub use handle::FlexBodyHandle;
 pub use render::BEAM_DEBUG_COLOR;

@@ -1,106 +1,105 @@
-//! Drivers that run the seed's experiments *through the hook*: the Kane
-//! spin-up on a kinematic hub, and free-vibration frequencies at constant
-//! spin.
+//! The seed's experiments run *through the plugin* (`flexhub_rapier::flex_body`):
+//! the spin-up on a kinematic hub ([`hook_spinup`]) and free-vibration
+//! frequencies at constant spin ([`hook_frequencies`]). They measure the
+//! plugin; they are not part of its runtime API.
+//!
+//! Both use one world ([`HookedHub`]): a position-based kinematic hub at
+//! the origin following a [`SpinProfile`]'s angle about world `z`, one
+//! beam attached at the hub's origin and prescribed the same profile's
+//! rate and acceleration in f64 (the hub's f32 pose is for rendering only),
+//! so the hooked beam reproduces the standalone beam to round-off.
 
-use super::{FlexBodyError, FlexBodySet};
-use crate::rapier::dynamics::RigidBodyBuilder;
-use crate::rapier::math::{Pose, Real, Rotation, Vector};
-use crate::rapier::pipeline::PhysicsWorld;
 use flexhub_beam::{
-    BaseMotion, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpProfile, SpinupRow, SPINUP_MAX_STEPS,
-    SPINUP_OUTPUT_INTERVAL,
+    BaseMotion, BeamError, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinProfile,
+    SpinUpClock, SpinUpRow,
 };
+use flexhub_rapier::flex_body::{FlexBodyError, FlexBodyHandle, FlexBodySet};
+use flexhub_rapier::rapier::dynamics::{RigidBodyBuilder, RigidBodyHandle};
+use flexhub_rapier::rapier::math::{Pose, Real, Rotation, Vector};
+use flexhub_rapier::rapier::pipeline::PhysicsWorld;
 use nalgebra::DVector;
 
-fn positive(name: &'static str, value: f64) -> Result<f64, FlexBodyError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(FlexBodyError::InvalidParameter { name, value, reason: "must be finite and positive" })
+/// A one-body rapier world (no gravity): a kinematic hub on `profile`'s
+/// angle, one beam hooked at its origin and prescribed the same spin.
+pub struct HookedHub {
+    world: PhysicsWorld,
+    hub: RigidBodyHandle,
+    beams: FlexBodySet,
+    handle: FlexBodyHandle,
+    profile: SpinProfile,
+}
+
+impl HookedHub {
+    /// Hooks `beam` to a new kinematic hub following `profile`; rapier's
+    /// step is `h` \[s\].
+    ///
+    /// # Errors
+    /// The plugin's, attaching or prescribing the beam.
+    pub fn new(beam: FlexBeam, profile: SpinProfile, h: f64) -> Result<Self, FlexBodyError> {
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::ZERO;
+        world.integration_parameters.dt = h as Real;
+        let hub = world.insert_body(RigidBodyBuilder::kinematic_position_based());
+        let mut beams = FlexBodySet::new();
+        let handle = beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)?;
+        let motion = profile.clone();
+        beams.prescribe(handle, &world.bodies, move |t| motion.motion(t))?;
+        Ok(Self { world, hub, beams, handle, profile })
+    }
+
+    /// One step of `h` \[s\] from `t0` \[s\]: the beam's clock set to `t0`,
+    /// the hub's next pose at the angle of `t0 + h`, the plugin's step, then
+    /// rapier's.
+    ///
+    /// # Errors
+    /// The plugin's step.
+    pub fn step(&mut self, t0: f64, h: f64) -> Result<(), FlexBodyError> {
+        self.beams.set_time(self.handle, t0)?;
+        let theta = self.profile.angle(t0 + h);
+        let pose = Pose::from_rotation(Rotation::from_axis_angle(Vector::Z, theta as Real));
+        self.world.bodies[self.hub].set_next_kinematic_position(pose);
+        self.beams.step(h, self.world.gravity, &mut self.world.bodies)?;
+        self.world.step();
+        Ok(())
+    }
+
+    /// The hooked beam.
+    #[must_use]
+    pub fn beam(&self) -> &FlexBeam {
+        self.beams[self.handle].beam()
     }
 }
 
-/// Hub angle `theta(t) = int_0^t Omega` of the Kane spin-up profile \[rad\]:
-/// `(Omega_s / T_s) (t^2/2 + (T_s / 2 pi)^2 (cos(2 pi t / T_s) - 1))` for
-/// `t < T_s`, then `Omega_s T_s / 2 + Omega_s (t - T_s)`.
-#[must_use]
-pub fn spinup_angle(profile: &SpinUpProfile, t: f64) -> f64 {
-    let (ws, ts) = (profile.omega_s, profile.t_s);
-    if t >= ts {
-        0.5 * ws * ts + ws * (t - ts)
-    } else {
-        let c = ts / (2.0 * std::f64::consts::PI);
-        ws / ts * (0.5 * t * t + c * c * ((t / c).cos() - 1.0))
-    }
-}
-
-fn spin_pose(theta: f64) -> Pose {
-    Pose::from_rotation(Rotation::from_axis_angle(Vector::Z, theta as Real))
-}
-
-/// The scene's spin-up through the hook: a position-based kinematic hub
-/// follows `theta(t)` about world `z`, the beam (static basis, `modes` per
-/// plane, implicit midpoint) is attached at the hub's origin and
-/// prescribed the same `Omega(t)`; rows every 0.01 s as
-/// [`flexhub_beam::spinup`] (same step rule: `dt` if it divides 0.01 s,
-/// else the largest `0.01 / k <= dt`), and identical to it to round-off.
+/// The scene's spin-up through the hook ([`HookedHub`] on the scene's
+/// profile; the beam: static basis, `modes` per plane, implicit midpoint),
+/// on the shared clock ([`SpinUpClock`]: rows every 0.01 s, `dt` rounded
+/// down by the sub-step rule) as [`flexhub_beam::spinup()`], and identical
+/// to it to round-off.
 ///
 /// # Errors
-/// [`FlexBodyError::InvalidParameter`] for a bad `dt` or `t_end`, or a run of
-/// more than [`SPINUP_MAX_STEPS`] steps; beam errors.
+/// [`FlexBodyError::Beam`] for a bad `dt`, `t_end` or profile, or a run of
+/// more than [`flexhub_beam::SPINUP_MAX_STEPS`] steps; beam errors.
 pub fn hook_spinup(
     scene: &Scene,
     model: Model,
     dt: f64,
     t_end: f64,
     modes: usize,
-) -> Result<Vec<SpinupRow>, FlexBodyError> {
-    positive("dt", dt)?;
-    if !(t_end.is_finite() && t_end >= 0.0) {
-        return Err(FlexBodyError::InvalidParameter {
-            name: "t_end",
-            value: t_end,
-            reason: "must be finite and >= 0",
-        });
-    }
+) -> Result<Vec<SpinUpRow>, FlexBodyError> {
+    let profile = scene.profile();
+    profile.validate().map_err(BeamError::from)?;
+    let clock = SpinUpClock::new(dt, t_end).map_err(BeamError::from)?;
     let beam =
         scene.beam_builder().modes(modes).model(model).integrator(Integrator::ImplicitMidpoint).build()?;
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    let hub = world.insert_body(RigidBodyBuilder::kinematic_position_based());
-    let mut beams = FlexBodySet::new();
-    let handle = beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)?;
-    let profile = scene.profile();
-    beams.prescribe(handle, &world.bodies, move |t| profile.motion(t))?;
-    // Step and row counts in f64 first: a tiny `dt` or a huge `t_end`
-    // must be refused, not loop for ever or overflow the row count.
-    let sub_f = ((SPINUP_OUTPUT_INTERVAL / dt) * (1.0 - 1e-12)).ceil().max(1.0);
-    let rows_f = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() + 1.0;
-    if sub_f * (rows_f - 1.0) > SPINUP_MAX_STEPS as f64 {
-        return Err(FlexBodyError::InvalidParameter {
-            name: if sub_f > SPINUP_MAX_STEPS as f64 { "dt" } else { "t_end" },
-            value: if sub_f > SPINUP_MAX_STEPS as f64 { dt } else { t_end },
-            reason: "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
-        });
-    }
-    let (sub, rows) = (sub_f as usize, rows_f as usize);
-    let h = SPINUP_OUTPUT_INTERVAL / sub as f64;
-    world.integration_parameters.dt = h as Real;
-    let mut out = Vec::with_capacity(rows);
-    for r in 0..rows {
-        if r > 0 {
-            for s in 0..sub {
-                let t0 = (r - 1) as f64 * SPINUP_OUTPUT_INTERVAL + s as f64 * h;
-                beams.set_time(handle, t0)?;
-                world.bodies[hub].set_next_kinematic_position(spin_pose(spinup_angle(&profile, t0 + h)));
-                beams.step(h, world.gravity, &mut world.bodies)?;
-                world.step();
-            }
-        }
-        let [axial, inplane, _] = beams[handle].beam().tip_deflection();
-        out.push(SpinupRow { t: r as f64 * SPINUP_OUTPUT_INTERVAL, tip_inplane: inplane, tip_axial: axial });
-    }
-    Ok(out)
+    let mut hooked = HookedHub::new(beam, profile, clock.h)?;
+    clock.run(
+        &mut hooked,
+        |hooked, t0| hooked.step(t0, clock.h),
+        |hooked| {
+            let [axial, inplane, _] = hooked.beam().tip_deflection();
+            Ok((inplane, axial))
+        },
+    )
 }
 
 /// Nondimensional free-vibration frequencies of a hooked beam at constant spin.
@@ -189,24 +188,15 @@ pub fn hook_frequencies(
         let mut q = DVector::zeros(2 * n);
         q.rows_mut(off, n).copy_from(&(&x * (1e-3 * length / x.amax())));
         beam.set_state(0.0, q, DVector::zeros(2 * n), &motion)?;
-        let mut world = PhysicsWorld::new();
-        world.gravity = Vector::ZERO;
         let h = 2.0 * std::f64::consts::PI / wk / STEPS_PER_PERIOD as f64;
-        world.integration_parameters.dt = h as Real;
-        let hub = world.insert_body(RigidBodyBuilder::kinematic_position_based());
-        let mut beams = FlexBodySet::new();
-        let handle = beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)?;
-        beams.prescribe(handle, &world.bodies, move |_| motion)?;
+        let mut hooked = HookedHub::new(beam, SpinProfile::Constant { omega: spin }, h)?;
         let steps = STEPS_PER_PERIOD * PERIODS;
         let mx = &mass * &x;
         let mut samples = Vec::with_capacity(steps + 1);
-        samples.push(mx.dot(&beams[handle].beam().state().q.rows(off, n)));
+        samples.push(mx.dot(&hooked.beam().state().q.rows(off, n)));
         for s in 0..steps {
-            beams.set_time(handle, s as f64 * h)?;
-            world.bodies[hub].set_next_kinematic_position(spin_pose(spin * (s + 1) as f64 * h));
-            beams.step(h, world.gravity, &mut world.bodies)?;
-            world.step();
-            samples.push(mx.dot(&beams[handle].beam().state().q.rows(off, n)));
+            hooked.step(s as f64 * h, h)?;
+            samples.push(mx.dot(&hooked.beam().state().q.rows(off, n)));
         }
         let wd = crossing_frequency(&samples, h).ok_or(FlexBodyError::InvalidParameter {
             name: "free vibration",

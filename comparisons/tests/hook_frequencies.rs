@@ -11,7 +11,7 @@
 //! averaged over 64 crossings spanning 32 periods: below 4e-5 / 32 ~ 1.2e-6
 //! relative; we allow 2e-6.
 use flexhub_beam::{FlexBeamBuilder, Plane};
-use flexhub_rapier::flex_body::hook_frequencies;
+use flexhub_comparisons::families::hooked::experiments::hook_frequencies;
 
 #[test]
 fn hooked_free_vibration_recovers_the_modal_frequencies() {

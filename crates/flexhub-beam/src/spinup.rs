@@ -1,0 +1,220 @@
+//! The spin-up experiment: its sub-step rule, its clock and its rows,
+//! shared by every backend (modal beam, hooked beam, rapier and MuJoCo
+//! chains), and the modal beam's own spin-up driver.
+//!
+//! Every backend reports one [`SpinUpRow`] per [`SPINUP_OUTPUT_INTERVAL`]
+//! and steps with the largest `h = 0.01 s / k <= dt` ([`substeps`]), so
+//! rows of different models line up sample for sample.
+//!
+//! ```
+//! use flexhub_beam::{spinup, Model, Scene};
+//!
+//! let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))?;
+//! let rows = spinup(&scene, Model::Stiffened, 1e-3, 0.1, 2)?;
+//! assert_eq!(rows.len(), 11);
+//! assert!((rows[10].t - 0.1).abs() < 1e-15);
+//! # Ok::<(), flexhub_beam::BeamError>(())
+//! ```
+
+use serde::Serialize;
+
+use crate::beam::Model;
+use crate::integrate::Integrator;
+use crate::scene::Scene;
+use crate::BeamError;
+use flexhub_check::{non_negative, positive, ParamError};
+
+/// Interval between output rows of a spin-up \[s\].
+pub const SPINUP_OUTPUT_INTERVAL: f64 = 0.01;
+
+/// Most time steps one spin-up run may take (about a minute of stepping
+/// a 4-mode beam); longer requests are refused, not run.
+pub const SPINUP_MAX_STEPS: u64 = 100_000_000;
+
+/// One output row of a spin-up, whichever model produced it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SpinUpRow {
+    /// Time \[s\].
+    pub t: f64,
+    /// Tip deflection in the rotating frame, in the direction of rotation \[m\].
+    pub tip_inplane: f64,
+    /// Axial tip displacement (foreshortening), positive outward \[m\].
+    pub tip_axial: f64,
+}
+
+/// The sub-step rule: the number `k >= 1` of equal steps per output
+/// interval, the smallest with `interval / k <= dt`, i.e. the step
+/// `interval / k` is the largest divisor of the interval not above `dt`.
+///
+/// A `dt` that divides the interval to round-off (`0.01 / 3` for
+/// `interval = 0.01`) gives exactly that divisor: the quotient is shrunk by
+/// a relative `1e-12` before rounding up, so `interval / dt = 3.0000000000000004`
+/// counts as 3. `dt >= interval` gives 1. The result is a whole number as
+/// `f64`, unbounded (a tiny `dt` gives a huge count: compare it with a step
+/// budget before converting); a non-positive or NaN `dt` is the caller's
+/// to refuse (it gives infinity or 1).
+///
+/// ```
+/// use flexhub_beam::substeps;
+///
+/// assert_eq!(substeps(0.01, 1e-3), 10.0);
+/// assert_eq!(substeps(0.01, 0.01 / 3.0), 3.0);
+/// assert_eq!(substeps(0.01, 0.004), 3.0); // 0.01 / 3 <= 0.004 < 0.01 / 2
+/// assert_eq!(substeps(0.01, 1.0), 1.0);
+/// ```
+#[must_use]
+pub fn substeps(interval: f64, dt: f64) -> f64 {
+    ((interval / dt) * (1.0 - 1e-12)).ceil().max(1.0)
+}
+
+/// The time grid of one spin-up run: `rows` rows every
+/// [`SPINUP_OUTPUT_INTERVAL`] from `t = 0`, each after `substeps` steps of `h`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpinUpClock {
+    /// Steps per output interval ([`substeps`]).
+    pub substeps: usize,
+    /// Output rows, the first at `t = 0`.
+    pub rows: usize,
+    /// Step \[s\]: `SPINUP_OUTPUT_INTERVAL / substeps`.
+    pub h: f64,
+}
+
+impl SpinUpClock {
+    /// The grid for a requested step `dt` \[s\] up to `t_end` \[s\] (rows at
+    /// every whole interval up to `t_end`, to a relative `1e-9`).
+    ///
+    /// # Errors
+    /// A [`ParamError`] for a non-finite or non-positive `dt`, a negative
+    /// or non-finite `t_end`, or a run of more than [`SPINUP_MAX_STEPS`]
+    /// steps (naming `dt` if one interval alone needs more, else `t_end`).
+    pub fn new(dt: f64, t_end: f64) -> Result<Self, ParamError> {
+        positive("dt", dt)?;
+        non_negative("t_end", t_end)?;
+        // Step and row counts in f64 first: a tiny `dt` or a huge `t_end`
+        // must be refused, not loop for ever or overflow the row count.
+        let sub = substeps(SPINUP_OUTPUT_INTERVAL, dt);
+        let rows = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() + 1.0;
+        let max = SPINUP_MAX_STEPS as f64;
+        if sub * (rows - 1.0) > max {
+            let (name, value) = if sub > max { ("dt", dt) } else { ("t_end", t_end) };
+            return Err(ParamError::rule(
+                name,
+                value,
+                "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
+            ));
+        }
+        let (substeps, rows) = (sub as usize, rows as usize);
+        Ok(Self { substeps, rows, h: SPINUP_OUTPUT_INTERVAL / substeps as f64 })
+    }
+
+    /// Start time of step `s` (`0..substeps`) of the interval ending at row
+    /// `r >= 1` \[s\], computed afresh (no drift from summing `h`).
+    #[must_use]
+    pub fn step_start(&self, r: usize, s: usize) -> f64 {
+        (r - 1) as f64 * SPINUP_OUTPUT_INTERVAL + s as f64 * self.h
+    }
+
+    /// Runs the grid on `state`: `sample` gives `(tip_inplane, tip_axial)`
+    /// at `t = 0` and after every interval, `step(state, t0)` takes one step
+    /// of [`Self::h`] from `t0` ([`Self::step_start`]).
+    ///
+    /// # Errors
+    /// The first error of `step` or `sample`.
+    pub fn run<S, E>(
+        &self,
+        state: &mut S,
+        mut step: impl FnMut(&mut S, f64) -> Result<(), E>,
+        mut sample: impl FnMut(&mut S) -> Result<(f64, f64), E>,
+    ) -> Result<Vec<SpinUpRow>, E> {
+        let mut out = Vec::with_capacity(self.rows);
+        for r in 0..self.rows {
+            if r > 0 {
+                for s in 0..self.substeps {
+                    step(state, self.step_start(r, s))?;
+                }
+            }
+            let (tip_inplane, tip_axial) = sample(state)?;
+            out.push(SpinUpRow { t: r as f64 * SPINUP_OUTPUT_INTERVAL, tip_inplane, tip_axial });
+        }
+        Ok(out)
+    }
+}
+
+/// Simulates the scene's spin-up with `model`, `modes` static modes per
+/// plane and the implicit midpoint rule, returning one row per 0.01 s
+/// from `t = 0` to `t_end` (the scene's `omega_s` is used; set
+/// `scene.spinup.omega_s` to override it), stepping by [`SpinUpClock`].
+///
+/// This driver shows the Linear model's divergence on purpose: it builds
+/// the beam with [`crate::FlexBeamBuilder::allow_divergence`]`(true)`.
+///
+/// # Errors
+/// [`BeamError::InvalidParameter`] for a bad `dt` or `t_end` (as
+/// [`SpinUpClock::new`]) or a bad scene value (the scene's fields are
+/// public: they are checked again); [`BeamError::InvalidCount`] for
+/// `modes = 0`; step errors (a Linear run long enough to overflow `f64`).
+pub fn spinup(
+    scene: &Scene,
+    model: Model,
+    dt: f64,
+    t_end: f64,
+    modes: usize,
+) -> Result<Vec<SpinUpRow>, BeamError> {
+    positive("dt", dt)?;
+    non_negative("t_end", t_end)?;
+    let profile = scene.profile();
+    profile.validate()?;
+    let clock = SpinUpClock::new(dt, t_end)?;
+    let mut beam = scene
+        .beam_builder()
+        .modes(modes)
+        .model(model)
+        .integrator(Integrator::ImplicitMidpoint)
+        .allow_divergence(true)
+        .build()?;
+    clock.run(
+        &mut beam,
+        |beam, t0| {
+            beam.state.time = t0;
+            beam.step_with(clock.h, |t| profile.motion(t))
+        },
+        |beam| {
+            let [axial, inplane, _] = beam.tip_deflection();
+            Ok((inplane, axial))
+        },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn substeps_edge_cases() {
+        // Every exact divisor 0.01 / k is kept, for k up to 10^4.
+        for k in 1..=10_000u32 {
+            assert_eq!(substeps(0.01, 0.01 / f64::from(k)), f64::from(k), "k = {k}");
+        }
+        // Just below a divisor (by more than the 1e-12 allowance) rounds down to the next one.
+        assert_eq!(substeps(0.01, 0.005 * (1.0 - 1e-9)), 3.0);
+        // At or above the interval: one step of the interval.
+        assert_eq!(substeps(0.01, 0.01), 1.0);
+        assert_eq!(substeps(0.01, 1e300), 1.0);
+        // Tiny steps: a huge count, left to the caller's budget.
+        assert!(substeps(0.01, 1e-300) > 1e297);
+        assert_eq!(substeps(0.01, 5e-324), f64::INFINITY);
+    }
+
+    #[test]
+    fn the_clock_counts_rows_and_refuses_absurd_runs() {
+        let c = SpinUpClock::new(1e-3, 20.0).unwrap();
+        assert_eq!((c.substeps, c.rows), (10, 2001));
+        assert_eq!(SpinUpClock::new(0.004, 0.0).unwrap().rows, 1);
+        let name = |dt, t_end| SpinUpClock::new(dt, t_end).unwrap_err().name;
+        assert_eq!(name(0.0, 1.0), "dt");
+        assert_eq!(name(f64::NAN, 1.0), "dt");
+        assert_eq!(name(1e-3, -1.0), "t_end");
+        assert_eq!(name(1e-300, 0.02), "dt");
+        assert_eq!(name(1e-3, 1e12), "t_end");
+    }
+}
