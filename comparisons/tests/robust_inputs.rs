@@ -6,15 +6,7 @@
 use flexhub_beam::{BeamError, Model, Scene};
 use flexhub_comparisons::families::hooked::experiments::hook_spinup;
 use flexhub_rapier::flex_body::FlexBodyError;
-
-/// Runs `f` on a thread; `None` if it takes longer than `secs`.
-fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) -> Option<T> {
-    let (tx, rx) = std::sync::mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    rx.recv_timeout(std::time::Duration::from_secs(secs)).ok()
-}
+use flexhub_test_support::within;
 
 #[test]
 fn absurdly_long_hook_spinups_are_refused_not_run() {

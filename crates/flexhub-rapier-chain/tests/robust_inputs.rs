@@ -8,7 +8,7 @@
 
 use flexhub_chain::{ChainSpec, MjcfModel, MjcfOptions, Plane, Section};
 use flexhub_rapier_chain::{RapierChain, RapierChainError, SpinProfile};
-use flexhub_test_support::{config, mixed};
+use flexhub_test_support::{config, mixed, within};
 use proptest::prelude::*;
 
 fn finite_tip(chain: &RapierChain) -> bool {
@@ -149,15 +149,6 @@ proptest! {
             }
         }
     }
-}
-
-/// Runs `f` on a thread; `None` if it takes longer than `secs`.
-fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) -> Option<T> {
-    let (tx, rx) = std::sync::mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    rx.recv_timeout(std::time::Duration::from_secs(secs)).ok()
 }
 
 #[test]

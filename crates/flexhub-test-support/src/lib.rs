@@ -106,3 +106,18 @@ pub fn toml_literal(sane: std::ops::Range<f64>) -> impl Strategy<Value = String>
         2 => sane.prop_map(|x| format!("{x:e}")),
     ]
 }
+
+/// Runs `f` on its own thread and waits at most `secs` seconds for it:
+/// `None` if it is still running then (the thread is left to finish on
+/// its own). For "refused at once, not run for ever" checks.
+///
+/// ```
+/// assert_eq!(flexhub_test_support::within(5, || 2 + 2), Some(4));
+/// ```
+pub fn within<T: Send + 'static>(secs: u64, f: impl FnOnce() -> T + Send + 'static) -> Option<T> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(secs)).ok()
+}
