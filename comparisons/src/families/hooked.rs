@@ -11,8 +11,8 @@
 //! one-body world — what a game pays. The world and the two experiments
 //! (spin-up, free-vibration frequencies) are in [`experiments`].
 
-use super::{Family, Measured, ModalBeam, Mode, SpinCase};
-use flexhub_beam::{Integrator, Plane, Scene, SpinProfile, SpinUpRow};
+use super::{Family, FamilyError, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use flexhub_beam::{Integrator, Scene, SpinProfile, SpinUpRow};
 
 pub mod experiments;
 use experiments::{hook_frequencies, hook_spinup, HookedHub};
@@ -42,13 +42,13 @@ struct World {
 }
 
 impl World {
-    fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> Result<Self, String> {
-        let hooked = HookedHub::new(beam, SpinProfile::Constant { omega }, h).map_err(|e| e.to_string())?;
+    fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> Result<Self, FamilyError> {
+        let hooked = HookedHub::new(beam, SpinProfile::Constant { omega }, h)?;
         Ok(Self { hooked, step: 0, h })
     }
 
-    fn advance(&mut self) -> Result<(), String> {
-        self.hooked.step(self.step as f64 * self.h, self.h).map_err(|e| e.to_string())?;
+    fn advance(&mut self) -> Result<(), FamilyError> {
+        self.hooked.step(self.step as f64 * self.h, self.h)?;
         self.step += 1;
         Ok(())
     }
@@ -75,36 +75,31 @@ impl Family for HookedModalBeam {
     /// [`hook_frequencies`]: zero crossings of a
     /// free vibration simulated through the hook (64 steps per period,
     /// 32 periods, midpoint dispersion inverted; resolution below 1e-6).
-    fn frequencies(
-        &self,
-        plane: Plane,
-        alpha: f64,
-        mu: f64,
-        etas: &[f64],
-        modes: usize,
-    ) -> Vec<Result<Vec<Mode>, String>> {
-        let builder = self.beam.nondimensional_builder(alpha, mu);
-        etas.iter()
-            .map(|&eta| {
-                let count = modes.min(self.beam.n);
-                let f = hook_frequencies(builder, plane, eta, count).map_err(|e| e.to_string())?;
-                Ok(f.omega.iter().map(|&omega| Mode { omega, sigma: 0.0 }).collect())
-            })
-            .collect()
+    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+        let builder = self.beam.nondimensional_builder(query.alpha, query.mu);
+        let (plane, count) = (query.plane, query.modes.min(self.beam.n));
+        Ok(Box::new(move |eta| {
+            let f = hook_frequencies(builder, plane, eta, count)?;
+            Ok(f.omega.iter().map(|&omega| Mode { omega, sigma: 0.0 }).collect())
+        }))
     }
 
     /// [`hook_spinup`] (static basis).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, String> {
+    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, FamilyError> {
         if self.beam.basis != flexhub_beam::Basis::Static {
-            return Err("the hooked spin-up driver uses the static basis".into());
+            return Err(FamilyError::Unsupported("the hooked spin-up driver uses the static basis"));
         }
-        hook_spinup(scene, self.beam.model, self.beam.dt, scene.spinup.t_end, self.beam.n)
-            .map_err(|e| e.to_string())
+        Ok(hook_spinup(scene, self.beam.model, self.beam.dt, scene.spinup.t_end, self.beam.n)?)
     }
 
     /// As [`ModalBeam`]'s (start in the model's mode, fit the one-step
     /// map), with every step taken through the hook and rapier.
-    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> Result<Measured, String> {
+    fn free_vibration(
+        &self,
+        case: &SpinCase,
+        mode: usize,
+        max_steps: usize,
+    ) -> Result<Measured, FamilyError> {
         let start = self.beam.mode_start(case, mode, max_steps)?;
         let h = self.beam.dt;
         let mut w = World::new(start.beam.clone(), case.omega, h)?;
@@ -121,7 +116,7 @@ impl Family for HookedModalBeam {
         start.fit(&xs, h)
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Box<dyn FnMut() -> Result<(), String> + '_>, String> {
+    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
         let start = self.beam.mode_start(case, 1, 1)?;
         let mut w = World::new(start.beam, case.omega, self.beam.dt)?;
         Ok(Box::new(move || w.advance()))
