@@ -37,7 +37,7 @@
 //! not settle within the term limit is halved and retried.
 
 use super::SectionProblem;
-use crate::compound::{end_count, max_abs, Evaluation, Real, TaylorSum};
+use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum};
 use crate::series::DetValue;
 
 /// Target for `rho * h` on each step (as the uniform solver).
@@ -92,8 +92,7 @@ fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2])
     let zero = [r(0.0); 5];
     // hist[d] = scaled coefficients n_{k-d}.
     let mut hist = [*v, zero, zero, zero];
-    let mut sum = TaylorSum::new(v);
-    for k in 0..MAX_TERMS {
+    TaylorSum::step(v, inner, MAX_TERMS, |k| {
         let n = &hist;
         let conv = |c: &[R], i: usize| c.iter().enumerate().fold(r(0.0), |acc, (d, &cd)| acc + cd * n[d][i]);
         let f = r(h / (k as f64 + 1.0));
@@ -107,17 +106,8 @@ fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2])
             f * (conv(&th, 3) - conv(&q, 1)),
         ];
         hist = [next, hist[0], hist[1], hist[2]];
-        match sum.add(&next) {
-            Some(true) => {
-                *v = sum.total;
-                *inner = sum.inner();
-                return true;
-            }
-            Some(false) => return false,
-            None => {}
-        }
-    }
-    false
+        next
+    })
 }
 
 /// Integrates the compound system at `s`: the determinant (scaled by the
@@ -127,7 +117,7 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
     let s64 = s.to_f64();
     let mut v = [R::of(0.0); 5];
     v[4] = R::of(1.0);
-    let (mut conjugate, mut last) = (0usize, 1.0_f64);
+    let mut conjugate = ConjugatePoints::new();
     let mut length_units = 0.0;
     for j in 0..p.x.len() - 1 {
         let (mut x0, end) = (p.x[j], p.x[j + 1]);
@@ -151,35 +141,13 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
                 v = saved;
                 h *= 0.5;
             }
-            let norm = max_abs(&v);
-            if !(norm > 0.0 && norm.is_finite()) {
-                return None;
-            }
-            let inv = R::of(1.0) / R::of(norm);
-            for x in &mut v {
-                *x = *x * inv;
-            }
-            for m01 in [inner[0], inner[1], v[0].to_f64()] {
-                if m01 != 0.0 && m01.signum() != last {
-                    conjugate += 1;
-                    last = m01.signum();
-                }
-            }
+            conjugate.after_step(&mut v, inner)?;
             length_units += (rho * h / 3.0).max(1.0);
             x0 = if h == end - x0 { end } else { x0 + h };
         }
     }
     let ms = R::of(p.mu()) * s;
-    let terms = [v[4], -(ms * v[1])];
-    let value = (terms[0] + terms[1]).to_f64();
-    let size = terms.iter().map(|t| t.abs().to_f64()).sum::<f64>();
-    let error = 8.0 * length_units * R::EPS * size;
-    let count = end_count(conjugate, value, v[0].to_f64(), v[1].to_f64());
-    let others = v[..4].iter().map(|x| x.to_f64() * x.to_f64()).sum::<f64>().sqrt();
-    if !(others > 0.0 && others.is_finite()) {
-        return None;
-    }
-    Some(Evaluation { det: DetValue { value: value / others, error: error / others }, count })
+    conjugate.finish(&v, &[v[4], -(ms * v[1])], length_units)
 }
 
 /// The frequency determinant of a section problem at `s`.
