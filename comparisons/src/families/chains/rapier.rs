@@ -231,7 +231,7 @@ impl Family for RapierLinkChain {
         }))
     }
 
-    /// [`flexhub_rapier_chain::spinup`] on the scene's profile (the step
+    /// [`flexhub_rapier_chain::spinup()`] on the scene's profile (the step
     /// rounded down by the shared sub-step rule).
     fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, FamilyError> {
         let b = &scene.beam;
