@@ -18,10 +18,10 @@
 
 use serde::Serialize;
 
-use crate::beam::Model;
 use crate::integrate::Integrator;
 use crate::scene::Scene;
 use crate::BeamError;
+use crate::Model;
 use flexhub_check::{non_negative, positive, ParamError};
 
 /// Interval between output rows of a spin-up \[s\].

@@ -10,9 +10,10 @@
 //! so the hooked beam reproduces the standalone beam to round-off.
 
 use flexhub_beam::{
-    BaseMotion, BeamError, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinProfile,
+    BaseMotion, FlexBeam, FlexBeamBuilder, Integrator, Model, ParamError, Plane, Scene, SpinProfile,
     SpinUpClock, SpinUpRow,
 };
+use flexhub_check::non_negative;
 use flexhub_rapier::flex_body::{FlexBodyError, FlexBodyHandle, FlexBodySet};
 use flexhub_rapier::rapier::dynamics::{RigidBodyBuilder, RigidBodyHandle};
 use flexhub_rapier::rapier::math::{Pose, Real, Rotation, Vector};
@@ -77,7 +78,7 @@ impl HookedHub {
 /// to it to round-off.
 ///
 /// # Errors
-/// [`FlexBodyError::Beam`] for a bad `dt`, `t_end` or profile, or a run of
+/// [`FlexBodyError::InvalidParameter`] for a bad `dt`, `t_end` or profile, or a run of
 /// more than [`flexhub_beam::SPINUP_MAX_STEPS`] steps; beam errors.
 pub fn hook_spinup(
     scene: &Scene,
@@ -87,8 +88,8 @@ pub fn hook_spinup(
     modes: usize,
 ) -> Result<Vec<SpinUpRow>, FlexBodyError> {
     let profile = scene.profile();
-    profile.validate().map_err(BeamError::from)?;
-    let clock = SpinUpClock::new(dt, t_end).map_err(BeamError::from)?;
+    profile.validate()?;
+    let clock = SpinUpClock::new(dt, t_end)?;
     let beam =
         scene.beam_builder().modes(modes).model(model).integrator(Integrator::ImplicitMidpoint).build()?;
     let mut hooked = HookedHub::new(beam, profile, clock.h)?;
@@ -149,21 +150,15 @@ pub fn hook_frequencies(
     eta: f64,
     count: usize,
 ) -> Result<HookFrequencies, FlexBodyError> {
-    if !(eta.is_finite() && eta >= 0.0) {
-        return Err(FlexBodyError::InvalidParameter {
-            name: "eta",
-            value: eta,
-            reason: "must be finite and >= 0",
-        });
-    }
+    non_negative("eta", eta)?;
     let probe = builder.integrator(Integrator::ImplicitMidpoint).build()?;
     let n = probe.modes();
     if count == 0 || count > n {
-        return Err(FlexBodyError::InvalidParameter {
-            name: "count",
-            value: count as f64,
-            reason: "must be between 1 and the number of modes",
-        });
+        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+            "count",
+            count as f64,
+            "must be between 1 and the number of modes",
+        )));
     }
     let scale = probe.parameters().time_scale();
     let spin = eta / scale;
@@ -175,11 +170,11 @@ pub fn hook_frequencies(
     let (mut omega, mut model_omega) = (Vec::with_capacity(count), Vec::with_capacity(count));
     for (k, &s_k) in eig.iter().enumerate().take(count) {
         if s_k.is_nan() || s_k <= 0.0 {
-            return Err(FlexBodyError::InvalidParameter {
-                name: "mode eigenvalue",
-                value: s_k,
-                reason: "not a vibration at this spin (divergence)",
-            });
+            return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+                "mode eigenvalue",
+                s_k,
+                "not a vibration at this spin (divergence)",
+            )));
         }
         let wk = s_k.sqrt();
         model_omega.push(wk * scale);
@@ -198,11 +193,11 @@ pub fn hook_frequencies(
             hooked.step(s as f64 * h, h)?;
             samples.push(mx.dot(&hooked.beam().state().q.rows(off, n)));
         }
-        let wd = crossing_frequency(&samples, h).ok_or(FlexBodyError::InvalidParameter {
-            name: "free vibration",
-            value: f64::NAN,
-            reason: "fewer than two zero crossings",
-        })?;
+        let wd = crossing_frequency(&samples, h).ok_or(FlexBodyError::InvalidParameter(ParamError::rule(
+            "free vibration",
+            f64::NAN,
+            "fewer than two zero crossings",
+        )))?;
         omega.push(2.0 / h * (0.5 * wd * h).tan() * scale);
     }
     Ok(HookFrequencies { eta, plane, omega, model_omega })
