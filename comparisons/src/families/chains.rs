@@ -38,7 +38,10 @@
 //!   built from any MJCF file (signal: the linearised tip lateral velocity
 //!   from the hinge rates), for the "one file, two engines" test.
 
-use super::{fmt_dt, kane_scene, Family, FamilyError, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use super::{
+    fmt_dt, kane_scene, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase,
+    Stepper,
+};
 use flexhub_beam::{Plane, Scene, SceneBeam, SpinProfile, SpinUpRow};
 use flexhub_mujoco::engine::{Data, Integrator as MjIntegrator, Model as MjModel};
 use flexhub_mujoco::{ChainModel as MjSpec, HubDrive, Method};
@@ -103,20 +106,12 @@ pub struct MujocoChain {
 }
 
 impl MujocoChain {
-    /// `N` links, Euler, the default step (a quarter of the Euler limit).
+    /// `N` links, Euler, the default step (a quarter of the Euler limit);
+    /// another step or integrator by struct update
+    /// (`MujocoChain { step, ..MujocoChain::new(n) }`).
     #[must_use]
     pub fn new(links: usize) -> Self {
         Self { links, integrator: MjIntegrator::Euler, step: ChainStep::Limit(0.25) }
-    }
-    /// With integrator `integrator`.
-    #[must_use]
-    pub fn integrator(self, integrator: MjIntegrator) -> Self {
-        Self { integrator, ..self }
-    }
-    /// With step `step`.
-    #[must_use]
-    pub fn step(self, step: ChainStep) -> Self {
-        Self { step, ..self }
     }
 
     /// The step of `spec` (`t_scale` converts seconds to the spec's time unit).
@@ -128,7 +123,7 @@ impl MujocoChain {
     }
 
     /// The chain of a physical beam, in `plane`.
-    fn physical(&self, beam: &SceneBeam, plane: Plane) -> Result<MjSpec, FamilyError> {
+    fn physical(&self, beam: &SceneBeam, plane: Plane) -> FamilyResult<MjSpec> {
         let spec = MjSpec::physical(
             plane,
             self.links,
@@ -163,7 +158,7 @@ pub struct StepModes {
 ///
 /// # Errors
 /// [`FamilyError::Mujoco`].
-pub fn mujoco_step_modes(model: &MjModel, spec: &MjSpec, omega: f64) -> Result<StepModes, FamilyError> {
+pub fn mujoco_step_modes(model: &MjModel, spec: &MjSpec, omega: f64) -> FamilyResult<StepModes> {
     let mut data = Data::new(model);
     let drive = HubDrive::new(model, spec, SpinProfile::Constant { omega })?;
     drive.place(&mut data);
@@ -221,7 +216,7 @@ impl Family for MujocoChain {
     }
 
     /// `flexhub_mujoco::chain_frequencies` by linearisation (no time error).
-    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+    fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>> {
         let spec = MjSpec::nondimensional(query.plane, self.links, query.alpha, query.mu)?;
         let dt = self.dt_for(&spec, time_scale(&reference_beam(), query.plane));
         let spec = spec.with_timestep(dt)?.with_integrator(self.integrator);
@@ -234,17 +229,12 @@ impl Family for MujocoChain {
 
     /// [`flexhub_mujoco::spinup`] on the scene's profile (the step rounded
     /// down by the shared sub-step rule).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, FamilyError> {
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
         let spec = self.physical(&scene.beam, Plane::InPlane)?;
         Ok(flexhub_mujoco::spinup(&spec, &scene.profile(), scene.spinup.t_end)?)
     }
 
-    fn free_vibration(
-        &self,
-        case: &SpinCase,
-        mode: usize,
-        _max_steps: usize,
-    ) -> Result<Measured, FamilyError> {
+    fn free_vibration(&self, case: &SpinCase, mode: usize, _max_steps: usize) -> FamilyResult<Measured> {
         let spec = self.physical(&case.beam, case.plane)?;
         let model = MjModel::from_xml_str(&spec.to_mjcf()?)?;
         let m = mujoco_step_modes(&model, &spec, case.omega)?;
@@ -256,7 +246,7 @@ impl Family for MujocoChain {
         Ok(Measured { omega, sigma, steps: m.steps })
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
+    fn stepper(&self, case: &SpinCase) -> FamilyResult<Stepper<'_>> {
         let spec = self.physical(&case.beam, case.plane)?;
         let model = MjModel::from_xml_str(&spec.to_mjcf()?)?;
         // `Data` borrows its model; the model (a few hundred kB) lives for

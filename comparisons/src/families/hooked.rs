@@ -11,7 +11,9 @@
 //! one-body world — what a game pays. The world and the two experiments
 //! (spin-up, free-vibration frequencies) are in [`experiments`].
 
-use super::{Family, FamilyError, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use super::{
+    Family, FamilyError, FamilyResult, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase, Stepper,
+};
 use flexhub_beam::{Integrator, Scene, SpinProfile, SpinUpRow};
 
 pub mod experiments;
@@ -42,12 +44,12 @@ struct World {
 }
 
 impl World {
-    fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> Result<Self, FamilyError> {
+    fn new(beam: flexhub_beam::FlexBeam, omega: f64, h: f64) -> FamilyResult<Self> {
         let hooked = HookedHub::new(beam, SpinProfile::Constant { omega }, h)?;
         Ok(Self { hooked, step: 0, h })
     }
 
-    fn advance(&mut self) -> Result<(), FamilyError> {
+    fn advance(&mut self) -> FamilyResult<()> {
         self.hooked.step(self.step as f64 * self.h, self.h)?;
         self.step += 1;
         Ok(())
@@ -75,7 +77,7 @@ impl Family for HookedModalBeam {
     /// [`hook_frequencies`]: zero crossings of a
     /// free vibration simulated through the hook (64 steps per period,
     /// 32 periods, midpoint dispersion inverted; resolution below 1e-6).
-    fn modes_at(&self, query: &ModeQuery) -> Result<ModesAt<'_>, FamilyError> {
+    fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>> {
         let builder = self.beam.nondimensional_builder(query.alpha, query.mu);
         let (plane, count) = (query.plane, query.modes.min(self.beam.n));
         Ok(Box::new(move |eta| {
@@ -85,7 +87,7 @@ impl Family for HookedModalBeam {
     }
 
     /// [`hook_spinup`] (static basis).
-    fn spinup(&self, scene: &Scene) -> Result<Vec<SpinUpRow>, FamilyError> {
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
         if self.beam.basis != flexhub_beam::Basis::Static {
             return Err(FamilyError::Unsupported("the hooked spin-up driver uses the static basis"));
         }
@@ -94,12 +96,7 @@ impl Family for HookedModalBeam {
 
     /// As [`ModalBeam`]'s (start in the model's mode, fit the one-step
     /// map), with every step taken through the hook and rapier.
-    fn free_vibration(
-        &self,
-        case: &SpinCase,
-        mode: usize,
-        max_steps: usize,
-    ) -> Result<Measured, FamilyError> {
+    fn free_vibration(&self, case: &SpinCase, mode: usize, max_steps: usize) -> FamilyResult<Measured> {
         let start = self.beam.mode_start(case, mode, max_steps)?;
         let h = self.beam.dt;
         let mut w = World::new(start.beam.clone(), case.omega, h)?;
@@ -116,7 +113,7 @@ impl Family for HookedModalBeam {
         start.fit(&xs, h)
     }
 
-    fn stepper(&self, case: &SpinCase) -> Result<Stepper<'_>, FamilyError> {
+    fn stepper(&self, case: &SpinCase) -> FamilyResult<Stepper<'_>> {
         let start = self.beam.mode_start(case, 1, 1)?;
         let mut w = World::new(start.beam, case.omega, self.beam.dt)?;
         Ok(Box::new(move || w.advance()))
