@@ -2,7 +2,7 @@
 //! [`SpinCase`], [`Measured`]; the question [`ModeQuery`].
 
 use super::FamilyResult;
-use flexhub_beam::{Plane, Scene, SceneBeam, SpinupRow};
+use flexhub_beam::{Plane, Scene, SceneBeam, SpinUpRow};
 
 /// One eigenvalue pair `sigma +- i omega` of a model at constant spin.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -114,7 +114,7 @@ pub trait Family: Send + Sync {
     ///
     /// # Errors
     /// Why the setting cannot run the scene.
-    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinupRow>>;
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>>;
     /// Free vibration of mode `mode` (1-based) at the constant spin of
     /// `case`, simulated for at most `max_steps` steps.
     ///

@@ -5,7 +5,7 @@ use super::family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase
 use super::fit::fit_one_step;
 use super::{FamilyError, FamilyResult};
 use flexhub_beam::{
-    spinup, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinupRow,
+    spinup, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpRow,
 };
 use nalgebra::DVector;
 
@@ -230,7 +230,7 @@ impl Family for ModalBeam {
     }
 
     /// `flexhub_beam::spinup` (static basis, implicit midpoint only).
-    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinupRow>> {
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
         if self.basis != Basis::Static || self.integrator != Integrator::ImplicitMidpoint {
             return Err(FamilyError::Unsupported(
                 "the spin-up driver uses the static basis and the implicit midpoint rule",

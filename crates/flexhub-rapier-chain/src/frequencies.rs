@@ -21,8 +21,9 @@
 use flexhub_chain::{matrix_pencil, ChainError, ChainSpec, ParamError, Plane, Pole};
 use flexhub_check::{non_negative, positive};
 
-use crate::chain::{ConstantSpin, RapierChain};
+use crate::chain::RapierChain;
 use crate::{RapierChainError, MAX_RATIO};
+use flexhub_beam::SpinProfile;
 
 /// Simulation and estimation settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -140,7 +141,7 @@ pub fn free_vibration(
         Plane::InPlane => 1,
         Plane::OutOfPlane => 2,
     };
-    let profile = ConstantSpin(eta / t_scale);
+    let profile = SpinProfile::Constant { omega: eta / t_scale };
     let dt = settings.dt * t_scale;
     let mut tip = Vec::with_capacity(steps / stride + 1);
     let mut acc = 0.0;

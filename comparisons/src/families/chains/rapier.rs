@@ -1,14 +1,12 @@
 //! The rapier link chain family (module docs of [`super`]).
 
-use super::{divisor_step, plane_ei, reference_beam, time_scale};
+use super::{plane_ei, reference_beam, time_scale};
 use crate::families::{
     fmt_dt, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper,
 };
-use flexhub_beam::{
-    BaseMotion, FlexBeamBuilder, Model as BeamModel, Plane, Scene, SpinupRow, SPINUP_OUTPUT_INTERVAL,
-};
+use flexhub_beam::{BaseMotion, FlexBeamBuilder, Model as BeamModel, Plane, Scene, SpinProfile, SpinUpRow};
 use flexhub_chain::{matrix_pencil, ChainSpec, Pole, Section};
-use flexhub_rapier_chain::{ConstantSpin, KaneSpinUp, RapierChain, SimSettings};
+use flexhub_rapier_chain::{RapierChain, SimSettings};
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -143,7 +141,7 @@ pub fn rapier_free_vibration(
         .collect();
     chain.set_hinge_velocities(&rates);
     let lever: Vec<f64> = hinges.iter().map(|x| 1.0 - x).collect();
-    let profile = ConstantSpin(eta);
+    let profile = SpinProfile::Constant { omega: eta };
     let mut y = Vec::with_capacity(plan.steps / plan.stride + 1);
     let mut acc = 0.0;
     for k in 0..plan.steps {
@@ -228,8 +226,9 @@ impl Family for RapierLinkChain {
         }))
     }
 
-    /// `flexhub_rapier_chain::spinup` (step rounded down to a divisor of 0.01 s).
-    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinupRow>> {
+    /// [`flexhub_rapier_chain::spinup()`] on the scene's profile (the step
+    /// rounded down by the shared sub-step rule).
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
         let b = &scene.beam;
         let phys = ChainSpec::physical(
             Plane::InPlane,
@@ -241,17 +240,7 @@ impl Family for RapierLinkChain {
             b.tip_mass,
         )?
         .with_section(Section::Line);
-        let dt = divisor_step(self.dt);
-        let every = (SPINUP_OUTPUT_INTERVAL / dt).round() as usize;
-        let spin = KaneSpinUp { omega_s: scene.spinup.omega_s, t_s: scene.spinup.t_s };
-        let run = flexhub_rapier_chain::spinup(&phys, &spin, dt, scene.spinup.t_end, every)?;
-        Ok((0..run.t.len())
-            .map(|i| SpinupRow {
-                t: i as f64 * SPINUP_OUTPUT_INTERVAL,
-                tip_inplane: run.tip_inplane[i],
-                tip_axial: run.tip_axial[i],
-            })
-            .collect())
+        Ok(flexhub_rapier_chain::spinup(&phys, &scene.profile(), self.dt, scene.spinup.t_end)?)
     }
 
     /// The nondimensional run of the case (`eta = Omega T`, `dt / T`),
@@ -278,7 +267,7 @@ impl Family for RapierLinkChain {
         let mut chain = RapierChain::from_spec(&phys)?;
         chain.set_hub_rate(case.omega);
         chain.set_hinge_velocities(&vec![1e-3; self.links]);
-        let (dt, spin) = (self.dt, ConstantSpin(case.omega));
+        let (dt, spin) = (self.dt, SpinProfile::Constant { omega: case.omega });
         Ok(Box::new(move || Ok(chain.step(dt, &spin)?)))
     }
 }
