@@ -20,6 +20,20 @@
 //!   for the approximate `tau`; the same bound as `tests/chains_vs_exact.rs`),
 //!   for the median of three excitation amplitudes (rapier's energy guard
 //!   makes a single run amplitude-dependent, see flexhub-rapier-chain's docs).
+//!
+//! Known failure (why the test is ignored; measured 2026-12-17 with a probe
+//! that prints every fitted pole): in f32, rapier's spinning chain shows
+//! excitation-independent lines at 2, 6 and 12 times `eta` (amplitudes
+//! about 1e-6 to 7e-6 of `l`, also with no excitation; absent in f64, so
+//! round-off tied to the hub angle). For the `alpha = mu = 1` file at
+//! `eta = 10`, the 60 line is 1.5 % above mode 2 (59.13), closer than the
+//! record's resolution, and the pencil's mode 2 is biased (+2.2e-3, and
+//! -3.8e-3 or +2.5e-2 at the other amplitudes); in f64 it is +9.35e-5 at
+//! every amplitude and scales as `dt^2` (+2.4e-5 at `dt/2`). The f64 series
+//! also shows that at `eta = 10` the time error is `tau ~ +0.023 (omega
+//! dt)^2` for mode 2, not the `-(omega dt)^2/3` assumed above (the joint
+//! springs carry only ~7 % of mode 2's stiffness there), so the bound holds
+//! by a factor ~20 for a clean estimate but its sign argument does not.
 
 use std::path::Path;
 
@@ -74,9 +88,10 @@ fn rapier_file(text: &str, spec: &ChainModel, eta: f64) -> Vec<f64> {
 }
 
 #[test]
-#[ignore = "fails on one case, left open: chain_inplane_N20_alpha1_mu1.xml at eta 10, mode 2, rapier is \
-            +2.2e-3 above MuJoCo against a bound of 2.1e-3 (the time error predicts a shift below); every \
-            other file, mode and eta passes (run with --ignored)"]
+#[ignore = "fails on one case, left open (issue 15): chain_inplane_N20_alpha1_mu1.xml at eta 10, mode 2, \
+            rapier f32 is +2.2e-3 above MuJoCo against a bound of 2.1e-3: an f32 round-off line at 6 eta = 60 \
+            lies 1.5 % above mode 2 and the matrix pencil merges them (in f64 the line is gone and the case \
+            is +9.4e-5); every other file, mode and eta passes (run with --ignored)"]
 fn every_model_file_gives_the_same_frequencies_in_both_engines() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
     let canonical = canonical_models();
