@@ -45,7 +45,7 @@ fn exact(plane: Plane, eta: f64) -> Vec<f64> {
 }
 
 fn mujoco(plane: Plane, links: usize, eta: f64) -> Vec<f64> {
-    let spec = ChainModel::nondimensional(plane, links, 0.0, 0.0).expect("spec");
+    let spec = ChainModel::new(ChainSpec::nondimensional(plane, links, 0.0, 0.0).unwrap()).expect("spec");
     chain_frequencies(&spec, eta, 2, Method::Linearise).expect("linearisation")
 }
 
@@ -103,7 +103,8 @@ fn one_mjcf_file_two_engines() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/chain_inplane_N20.xml");
     let text = std::fs::read_to_string(path).expect("committed model");
     // The file is the generator's N = 20 in-plane chain (alpha = mu = 0).
-    let spec = ChainModel::nondimensional(Plane::InPlane, 20, 0.0, 0.0).expect("spec");
+    let spec =
+        ChainModel::new(ChainSpec::nondimensional(Plane::InPlane, 20, 0.0, 0.0).unwrap()).expect("spec");
     assert_eq!(
         spec.to_mjcf().expect("mjcf"),
         text,

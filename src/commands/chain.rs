@@ -4,7 +4,7 @@ use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{EngineArg, MethodArg};
 use clap::Args;
 use flexhub_chain::{ChainSpec, Section};
-use flexhub_mujoco::{chain_frequencies, ChainModel, Method};
+use flexhub_mujoco::{chain_frequencies, ChainModel, Method, MujocoError};
 use std::io::Write;
 
 /// `flexhub chain`.
@@ -40,7 +40,9 @@ pub fn run(args: &ChainArgs, out: &mut impl Write) -> Result<(), CliError> {
                 MethodArg::Linearise => Method::Linearise,
                 MethodArg::Fit => Method::FIT,
             };
-            let spec = ChainModel::nondimensional(plane, args.links, m.alpha, m.mu)?;
+            let spec = ChainSpec::nondimensional(plane, args.links, m.alpha, m.mu)
+                .map_err(MujocoError::from)
+                .and_then(ChainModel::new)?;
             chain_frequencies(&spec, args.eta, args.modes, method)?
         }
         // The rapier chain is always fitted, whatever `--method` says.

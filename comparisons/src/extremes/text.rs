@@ -6,6 +6,7 @@ use super::{Verdict, GROWTH_TOL};
 use crate::common::{rel_err, sci};
 use crate::families::fmt_dt;
 use flexhub_exact::Plane;
+use flexhub_mujoco::{ChainModel, ChainSpec, MujocoError};
 use std::fmt::Write as _;
 
 impl Extremes {
@@ -259,13 +260,14 @@ impl Extremes {
 
 /// Why the MuJoCo and the rapier chain fail (the limits computed).
 fn chain_causes() -> String {
-    let kane = flexhub_mujoco::ChainModel::kane(20).map(|s| 2.0 / s.omega_max_estimate());
-    let nesting = match flexhub_mujoco::ChainModel::nondimensional(
-        Plane::InPlane,
-        flexhub_mujoco::MAX_LINKS + 1,
-        0.0,
-        0.0,
-    ) {
+    let kane = ChainSpec::kane(20)
+        .map_err(MujocoError::from)
+        .and_then(ChainModel::new)
+        .map(|s| 2.0 / s.omega_max_estimate());
+    let nesting = match ChainSpec::nondimensional(Plane::InPlane, flexhub_mujoco::MAX_LINKS + 1, 0.0, 0.0)
+        .map_err(MujocoError::from)
+        .and_then(ChainModel::new)
+    {
         Err(e) => format!("`{e}`"),
         Ok(_) => "accepted".into(),
     };

@@ -43,6 +43,7 @@ use super::{
     Stepper,
 };
 use flexhub_beam::{Plane, Scene, SceneBeam, SpinProfile, SpinUpRow};
+use flexhub_chain::ChainSpec;
 use flexhub_mujoco::engine::{Data, Integrator as MjIntegrator, Model as MjModel};
 use flexhub_mujoco::{ChainModel as MjSpec, HubDrive, Method};
 use nalgebra::DMatrix;
@@ -124,7 +125,7 @@ impl MujocoChain {
 
     /// The chain of a physical beam, in `plane`.
     fn physical(&self, beam: &SceneBeam, plane: Plane) -> FamilyResult<MjSpec> {
-        let spec = MjSpec::physical(
+        let spec = MjSpec::new(ChainSpec::physical(
             plane,
             self.links,
             beam.length,
@@ -132,7 +133,7 @@ impl MujocoChain {
             plane_ei(beam, plane),
             beam.hub_radius,
             beam.tip_mass,
-        )?;
+        )?)?;
         let dt = self.dt_for(&spec, 1.0);
         Ok(spec.with_timestep(dt)?.with_integrator(self.integrator))
     }
@@ -217,7 +218,7 @@ impl Family for MujocoChain {
 
     /// `flexhub_mujoco::chain_frequencies` by linearisation (no time error).
     fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>> {
-        let spec = MjSpec::nondimensional(query.plane, self.links, query.alpha, query.mu)?;
+        let spec = MjSpec::new(ChainSpec::nondimensional(query.plane, self.links, query.alpha, query.mu)?)?;
         let dt = self.dt_for(&spec, time_scale(&reference_beam(), query.plane));
         let spec = spec.with_timestep(dt)?.with_integrator(self.integrator);
         let modes = query.modes.min(self.links);

@@ -7,27 +7,11 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum AdviceError {
-    /// A scene file is malformed, misses a field, has an unknown field, a
-    /// wrong type or an invalid value.
-    #[error("scene error at line {line}, column {column}{}: {message}", field_suffix(.field))]
-    Scene {
-        /// 1-based line of the offending text (0 if unknown).
-        line: usize,
-        /// 1-based column of the offending text (0 if unknown).
-        column: usize,
-        /// Dotted field name (`motion.max_spin_rate`), when known.
-        field: Option<String>,
-        /// What is wrong.
-        message: String,
-    },
-    /// A scene file could not be read.
-    #[error("cannot read scene `{path}`: {message}")]
-    Io {
-        /// The path that was asked for.
-        path: String,
-        /// The operating system's message.
-        message: String,
-    },
+    /// A scene file could not be read, is malformed, misses a field, has an
+    /// unknown field, a wrong type, an invalid value or a contradiction
+    /// (flexhub-beam's scene error, shared by both scene parsers).
+    #[error(transparent)]
+    Scene(#[from] flexhub_beam::SceneError),
     /// A request or scene parameter is NaN, infinite or out of range.
     #[error(transparent)]
     InvalidParameter(#[from] ParamError),
@@ -71,11 +55,4 @@ pub enum AdviceError {
     /// The exact solver refused.
     #[error("exact solver: {0}")]
     Exact(#[from] flexhub_exact::ExactError),
-}
-
-fn field_suffix(field: &Option<String>) -> String {
-    match field {
-        Some(f) => format!(" (field `{f}`)"),
-        None => String::new(),
-    }
 }

@@ -60,6 +60,7 @@ pub use advice::{Advice, Candidate, Choice, ModeAdvice};
 pub use advise::{advise, PREDICTION_SPINS};
 pub use build::builder_for;
 pub use error::AdviceError;
+pub use flexhub_beam::SceneError;
 pub use flexhub_check::{ParamError, Reason};
 pub use predict::Role;
 pub use request::{AdviceRequest, Allowed, PlaneSet, Quantity, MAX_MODES_OF_INTEREST};

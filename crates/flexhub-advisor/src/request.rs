@@ -2,7 +2,7 @@
 
 use crate::scene::AdviceScene;
 use crate::AdviceError;
-use flexhub_beam::Plane;
+use flexhub_beam::{Plane, SceneError};
 use flexhub_check::{finite, ParamError, Reason};
 
 /// The quantity whose error the tolerance bounds.
@@ -156,12 +156,10 @@ impl AdviceScene {
         quantity: Option<Quantity>,
     ) -> Result<AdviceRequest, AdviceError> {
         let a = &self.accuracy;
-        let tolerance = tolerance.or(a.tolerance).ok_or_else(|| AdviceError::Scene {
-            line: 0,
-            column: 0,
-            field: Some("accuracy.tolerance".into()),
-            message: "no tolerance: give [accuracy] tolerance or --tolerance".into(),
-        })?;
+        let missing = || {
+            SceneError::field("accuracy.tolerance", "no tolerance: give [accuracy] tolerance or --tolerance")
+        };
+        let tolerance = tolerance.or(a.tolerance).ok_or_else(missing)?;
         let req = AdviceRequest {
             tolerance,
             quantity: quantity.or(a.quantity).unwrap_or(Quantity::Frequency),

@@ -46,8 +46,8 @@
 
 use crate::request::{Allowed, PlaneSet, Quantity};
 use crate::AdviceError;
-use flexhub_beam::toml_location::{line_col, locate, Location};
-use flexhub_beam::{BeamError, BeamTable, Integrator, SceneBeam, SpinupTable};
+use flexhub_beam::scene_error::read_scene;
+use flexhub_beam::{BeamTable, Integrator, SceneBeam, SceneError, SpinupTable};
 use flexhub_check::{finite, in_range, non_negative, positive, ParamError};
 use serde::Deserialize;
 use toml::Spanned;
@@ -157,25 +157,9 @@ struct Spin {
     span: std::ops::Range<usize>,
 }
 
-fn parse_error(text: &str, e: &toml::de::Error) -> AdviceError {
-    let Location { line, column, field } = locate(text, e);
-    AdviceError::Scene { line, column, field, message: e.message().to_string() }
-}
-
-/// A located error of one of flexhub-beam's tables, as the advisor's own.
-fn beam_scene_error(e: BeamError) -> AdviceError {
-    match e {
-        BeamError::Scene { line, column, field, message } => {
-            AdviceError::Scene { line, column, field, message }
-        }
-        other => other.into(),
-    }
-}
-
 /// Locates a value error at its span.
 fn at<T>(text: &str, field: &str, span: std::ops::Range<usize>, e: AdviceError) -> Result<T, AdviceError> {
-    let (line, column) = line_col(text, span.start);
-    Err(AdviceError::Scene { line, column, field: Some(field.to_string()), message: e.to_string() })
+    Err(SceneError::at(text, field, span, e).into())
 }
 
 /// A check of one value, [`flexhub_check`]'s shape.
@@ -292,7 +276,7 @@ impl AdviceScene {
     /// Parses and validates a scene.
     ///
     /// # Errors
-    /// [`AdviceError::Scene`] with line, column and field for malformed
+    /// [`AdviceError::Scene`] ([`SceneError::Invalid`]) with line, column and field for malformed
     /// TOML, a missing or unknown field, a wrong type, an invalid value
     /// (NaN, infinite, non-positive length/density/stiffness/dt/tolerance,
     /// negative masses, radii, rates), or contradictory values
@@ -300,11 +284,11 @@ impl AdviceScene {
     /// `[motion]` envelope, `rho_inf` with the midpoint rule, neither
     /// `[motion]` nor `[spinup]`).
     pub fn from_toml_str(text: &str) -> Result<Self, AdviceError> {
-        let raw: RawScene = toml::from_str(text).map_err(|e| parse_error(text, &e))?;
-        let beam = raw.beam.to_beam(text).map_err(beam_scene_error)?;
+        let raw: RawScene = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
+        let beam = raw.beam.to_beam(text)?;
         let spin = match &raw.spinup {
             Some(table) => {
-                let s = table.to_spinup(text).map_err(beam_scene_error)?;
+                let s = table.to_spinup(text)?;
                 Some(Spin { omega_s: s.omega_s.abs(), t_s: s.t_s, span: table.omega_s.span() })
             }
             None => None,
@@ -313,12 +297,8 @@ impl AdviceScene {
             (Some(m), _) => parse_motion(text, m, spin.as_ref())?,
             (None, Some(s)) => MotionEnvelope::of_spinup(s.omega_s, s.t_s),
             (None, None) => {
-                return Err(AdviceError::Scene {
-                    line: 0,
-                    column: 0,
-                    field: Some("motion".into()),
-                    message: "missing table `[motion]` (or a `[spinup]` to derive it from)".into(),
-                })
+                let message = "missing table `[motion]` (or a `[spinup]` to derive it from)";
+                return Err(SceneError::field("motion", message).into());
             }
         };
         let derived = [motion.max_angular_acceleration, motion.bandwidth];
@@ -346,12 +326,10 @@ impl AdviceScene {
     /// Reads and parses a scene file.
     ///
     /// # Errors
-    /// [`AdviceError::Io`] if the file cannot be read, else as [`AdviceScene::from_toml_str`].
+    /// [`AdviceError::Scene`] ([`SceneError::Io`]) if the file cannot be
+    /// read, else as [`AdviceScene::from_toml_str`].
     pub fn from_path(path: impl AsRef<std::path::Path>) -> Result<Self, AdviceError> {
-        let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| AdviceError::Io { path: path.display().to_string(), message: e.to_string() })?;
-        Self::from_toml_str(&text)
+        Self::from_toml_str(&read_scene(path.as_ref())?)
     }
 
     /// Checks every value of a scene built by hand (the fields are

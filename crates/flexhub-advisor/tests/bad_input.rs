@@ -3,7 +3,7 @@
 //! the field (and, for a file, the line), never a panic or a silent default.
 
 use flexhub_advisor::ParamError;
-use flexhub_advisor::{advise, AdviceError, AdviceRequest, AdviceScene, Quantity};
+use flexhub_advisor::{advise, AdviceError, AdviceRequest, AdviceScene, Quantity, SceneError};
 use proptest::prelude::*;
 
 const BEAM: &str = "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 14000.0\n";
@@ -11,7 +11,7 @@ const MOTION: &str = "[motion]\nmax_spin_rate = 6.0\nmax_angular_acceleration = 
 
 fn field_of(text: &str) -> Option<String> {
     match AdviceScene::from_toml_str(text) {
-        Err(AdviceError::Scene { field, .. }) => field,
+        Err(AdviceError::Scene(SceneError::Invalid { field, .. })) => field,
         other => panic!("expected a scene error for\n{text}\ngot {other:?}"),
     }
 }
@@ -31,7 +31,7 @@ fn missing_fields_are_named() {
 fn invalid_values_carry_line_and_field() {
     let text = format!("{BEAM}{MOTION}[host]\ndt = -0.01\n");
     match AdviceScene::from_toml_str(&text) {
-        Err(AdviceError::Scene { line, field, .. }) => {
+        Err(AdviceError::Scene(SceneError::Invalid { line, field, .. })) => {
             assert_eq!(line, 9);
             assert_eq!(field.as_deref(), Some("host.dt"));
         }
@@ -58,7 +58,9 @@ fn invalid_values_carry_line_and_field() {
 #[test]
 fn contradictions_are_refused() {
     let msg = |text: String| match AdviceScene::from_toml_str(&text) {
-        Err(AdviceError::Scene { message, field, .. }) => (field.unwrap_or_default(), message),
+        Err(AdviceError::Scene(SceneError::Invalid { message, field, .. })) => {
+            (field.unwrap_or_default(), message)
+        }
         other => panic!("{other:?}"),
     };
     let (f, m) = msg(format!(
@@ -80,7 +82,7 @@ fn contradictions_are_refused() {
 fn a_tolerance_is_required_somewhere() {
     let s = AdviceScene::from_toml_str(&format!("{BEAM}{MOTION}")).unwrap();
     assert!(
-        matches!(s.request(None, None), Err(AdviceError::Scene { field: Some(f), .. }) if f == "accuracy.tolerance")
+        matches!(s.request(None, None), Err(AdviceError::Scene(SceneError::Invalid { field: Some(f), .. })) if f == "accuracy.tolerance")
     );
     assert!(s.request(Some(1e-3), None).is_ok());
     let s = AdviceScene::from_toml_str(&format!(
@@ -94,7 +96,10 @@ fn a_tolerance_is_required_somewhere() {
 
 #[test]
 fn missing_file_is_an_io_error() {
-    assert!(matches!(AdviceScene::from_path("/nonexistent/scene.toml"), Err(AdviceError::Io { .. })));
+    assert!(matches!(
+        AdviceScene::from_path("/nonexistent/scene.toml"),
+        Err(AdviceError::Scene(SceneError::Io { .. }))
+    ));
 }
 
 proptest! {

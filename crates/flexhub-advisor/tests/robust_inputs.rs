@@ -8,7 +8,9 @@
 //! `advise` give a typed error or an advice with finite predictions.
 //! Seeded proptest, bounded case counts.
 
-use flexhub_advisor::{advise, AdviceError, AdviceRequest, AdviceScene, Host, MotionEnvelope, Quantity};
+use flexhub_advisor::{
+    advise, AdviceError, AdviceRequest, AdviceScene, Host, MotionEnvelope, Quantity, SceneError,
+};
 use flexhub_beam::{Integrator, SceneBeam};
 use flexhub_test_support::{config, mixed, toml_literal};
 use proptest::prelude::*;
@@ -65,7 +67,7 @@ proptest! {
         }
         match AdviceScene::from_toml_str(&text) {
             Ok(s) => prop_assert!(finite_scene(&s), "accepted non-finite values from\n{}\n{:?}", text, s),
-            Err(AdviceError::Scene { field, .. }) => {
+            Err(AdviceError::Scene(SceneError::Invalid { field, .. })) => {
                 let field = field.unwrap_or_default();
                 prop_assert!(
                     KEYS.iter().any(|(t, k)| field == format!("{t}.{k}") || field == *t) || field.is_empty(),
@@ -105,7 +107,7 @@ proptest! {
                 prop_assert!(!text.contains("NaN") && !text.contains("inf"), "{}", text);
             }
             Err(e) => prop_assert!(
-                !matches!(e, AdviceError::Io { .. } | AdviceError::Scene { .. }),
+                !matches!(e, AdviceError::Scene(_)),
                 "{:?}", e
             ),
         }
@@ -120,7 +122,7 @@ fn an_envelope_derived_from_an_extreme_spinup_is_refused_not_infinite() {
                 [spinup]\nomega_s = 1e300\nt_s = 1e-300\nt_end = 1.0\n";
     match AdviceScene::from_toml_str(text) {
         Ok(s) => panic!("accepted {:?}", s.motion),
-        Err(AdviceError::Scene { field, line, .. }) => {
+        Err(AdviceError::Scene(SceneError::Invalid { field, line, .. })) => {
             assert!(field.as_deref().is_some_and(|f| f.starts_with("spinup.")), "{field:?}");
             assert!(line >= 5, "line {line}");
         }

@@ -21,26 +21,9 @@ pub enum BeamError {
         /// Why it was rejected.
         reason: &'static str,
     },
-    /// A scene file could not be parsed or holds an invalid value.
-    #[error("scene error at line {line}, column {column}{}: {message}", field_suffix(.field))]
-    Scene {
-        /// 1-based line of the offending text (0 if unknown).
-        line: usize,
-        /// 1-based column of the offending text (0 if unknown).
-        column: usize,
-        /// Dotted field name (`beam.length`), when known.
-        field: Option<String>,
-        /// What is wrong.
-        message: String,
-    },
-    /// A scene file could not be read.
-    #[error("cannot read scene `{path}`: {message}")]
-    Io {
-        /// The path that was asked for.
-        path: String,
-        /// The operating system's message.
-        message: String,
-    },
+    /// A scene file could not be read, or holds an invalid value.
+    #[error(transparent)]
+    Scene(#[from] crate::SceneError),
     /// The exact solver (used to build a basis) refused.
     #[error("basis construction: {0}")]
     Exact(#[from] flexhub_exact::ExactError),
@@ -73,13 +56,6 @@ pub enum BeamError {
         /// The 1-based mode.
         mode: usize,
     },
-}
-
-fn field_suffix(field: &Option<String>) -> String {
-    match field {
-        Some(f) => format!(" (field `{f}`)"),
-        None => String::new(),
-    }
 }
 
 /// Checks a time step: finite, positive, and with `dt^2` and `1 / dt^2`

@@ -149,6 +149,7 @@ mod linalg;
 pub mod matrices;
 pub mod motion;
 pub mod scene;
+pub mod scene_error;
 pub mod spin;
 pub mod spinup;
 pub mod toml_location;
@@ -165,6 +166,7 @@ pub use flexhub_exact::Plane;
 pub use integrate::{Integrator, STATE_LIMIT};
 pub use motion::BaseMotion;
 pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
+pub use scene_error::SceneError;
 pub use spin::{SpinProfile, UserSpin};
 pub use spinup::{spinup, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL};
 

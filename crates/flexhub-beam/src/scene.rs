@@ -15,8 +15,8 @@
 //! t_end = 20.0         # s
 //! ```
 
+use crate::scene_error::{read_scene, SceneError};
 use crate::spin::SpinProfile;
-use crate::toml_location::{line_col, locate, Location};
 use crate::FlexBeamBuilder;
 use crate::{BeamError, BeamParameters};
 use flexhub_check::{finite, non_negative, positive, ParamError};
@@ -91,9 +91,9 @@ impl BeamTable {
     /// read from. Errors name the scene field (`beam.length`, ...).
     ///
     /// # Errors
-    /// [`BeamError::Scene`] with the line, column and field of the first
+    /// [`SceneError::Invalid`] with the line, column and field of the first
     /// bad value.
-    pub fn to_beam(&self, text: &str) -> Result<SceneBeam, BeamError> {
+    pub fn to_beam(&self, text: &str) -> Result<SceneBeam, SceneError> {
         let v = |x: &Option<Spanned<f64>>, default: f64| x.as_ref().map_or(default, |x| *x.get_ref());
         let ei = *self.ei.get_ref();
         let beam = SceneBeam {
@@ -137,9 +137,9 @@ impl SpinupTable {
     /// the scene the table was read from.
     ///
     /// # Errors
-    /// [`BeamError::Scene`] with the line, column and field of the first
+    /// [`SceneError::Invalid`] with the line, column and field of the first
     /// bad value.
-    pub fn to_spinup(&self, text: &str) -> Result<SceneSpinup, BeamError> {
+    pub fn to_spinup(&self, text: &str) -> Result<SceneSpinup, SceneError> {
         let spinup = SceneSpinup {
             omega_s: *self.omega_s.get_ref(),
             t_s: *self.t_s.get_ref(),
@@ -164,39 +164,31 @@ struct RawScene {
     spinup: SpinupTable,
 }
 
-fn parse_error(text: &str, e: &toml::de::Error) -> BeamError {
-    let Location { line, column, field } = locate(text, e);
-    BeamError::Scene { line, column, field, message: e.message().to_string() }
-}
-
 /// A bad value of a scene, located at its place in `text`.
-fn value_error(text: &str, value: &Spanned<f64>, e: ParamError) -> BeamError {
-    let (line, column) = line_col(text, value.span().start);
-    BeamError::Scene { line, column, field: Some(e.name.to_string()), message: e.to_string() }
+fn value_error(text: &str, value: &Spanned<f64>, e: ParamError) -> SceneError {
+    SceneError::at(text, e.name, value.span(), e)
 }
 
 impl Scene {
     /// Parses and validates a scene.
     ///
     /// # Errors
-    /// [`BeamError::Scene`] with the line, column and field of malformed
+    /// [`BeamError::Scene`] ([`SceneError::Invalid`]) with the line, column and field of malformed
     /// TOML, a missing or unknown field, a wrong type, or an invalid value
     /// (non-finite or non-positive length, density, stiffness, times;
     /// negative tip mass or hub radius).
     pub fn from_toml_str(text: &str) -> Result<Self, BeamError> {
-        let raw: RawScene = toml::from_str(text).map_err(|e| parse_error(text, &e))?;
+        let raw: RawScene = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
         Ok(Self { beam: raw.beam.to_beam(text)?, spinup: raw.spinup.to_spinup(text)? })
     }
 
     /// Reads and parses a scene file.
     ///
     /// # Errors
-    /// [`BeamError::Io`] if the file cannot be read, else as [`Scene::from_toml_str`].
+    /// [`BeamError::Scene`] ([`SceneError::Io`]) if the file cannot be
+    /// read, else as [`Scene::from_toml_str`].
     pub fn from_path(path: impl AsRef<std::path::Path>) -> Result<Self, BeamError> {
-        let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| BeamError::Io { path: path.display().to_string(), message: e.to_string() })?;
-        Self::from_toml_str(&text)
+        Self::from_toml_str(&read_scene(path.as_ref())?)
     }
 
     /// A builder for the scene's beam.

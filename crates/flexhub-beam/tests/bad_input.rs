@@ -10,6 +10,7 @@
 use flexhub_beam::ParamError;
 use flexhub_beam::{
     modal_eigen, spinup, BaseMotion, BeamError, FlexBeamBuilder, ModalRequest, Model, Plane, Scene,
+    SceneError,
 };
 use proptest::prelude::*;
 
@@ -55,7 +56,7 @@ const GOOD: &str =
 
 fn scene_err(text: &str) -> (usize, Option<String>) {
     match Scene::from_toml_str(text).unwrap_err() {
-        BeamError::Scene { line, field, .. } => (line, field),
+        BeamError::Scene(SceneError::Invalid { line, field, .. }) => (line, field),
         other => panic!("unexpected {other:?}"),
     }
 }
@@ -77,7 +78,10 @@ fn scene_errors_carry_line_and_field() {
     let (_, field) = scene_err(&GOOD.replace("t_s = 15.0\n", ""));
     assert!(field.unwrap().ends_with("t_s"));
     // Unreadable file.
-    assert!(matches!(Scene::from_path("/nonexistent/scene.toml"), Err(BeamError::Io { .. })));
+    assert!(matches!(
+        Scene::from_path("/nonexistent/scene.toml"),
+        Err(BeamError::Scene(SceneError::Io { .. }))
+    ));
 }
 
 proptest! {

@@ -11,7 +11,7 @@
 use flexhub_beam::ParamError;
 use flexhub_beam::{
     modal_eigen, spinup, BaseMotion, Basis, BeamError, BeamParameters, FlexBeam, FlexBeamBuilder, Integrator,
-    ModalBasis, ModalRequest, Model, Plane, Scene, SceneBeam, SceneSpinup,
+    ModalBasis, ModalRequest, Model, Plane, Scene, SceneBeam, SceneError, SceneSpinup,
 };
 use flexhub_test_support::{config, mixed, toml_literal};
 use nalgebra::{DVector, Vector3};
@@ -207,7 +207,7 @@ proptest! {
                 prop_assert!([b.tip_mass, b.hub_radius].iter().all(|v| v.is_finite() && *v >= 0.0));
                 prop_assert!(s.spinup.omega_s.is_finite() && s.spinup.t_s > 0.0 && s.spinup.t_end >= 0.0);
             }
-            Err(BeamError::Scene { line, field, .. }) => {
+            Err(BeamError::Scene(SceneError::Invalid { line, field, .. })) => {
                 // The first bad value is reported on its own line, by its dotted name.
                 prop_assert!(line >= 2, "line {} for\n{}", line, text);
                 let field = field.unwrap_or_default();

@@ -14,7 +14,7 @@
 use std::ops::Deref;
 
 use flexhub_chain::mjcf::{default_timestep, nested_bodies};
-use flexhub_chain::{ChainSpec, Discretisation, Integrator, MjcfOptions, Plane};
+use flexhub_chain::{ChainSpec, Discretisation, Integrator, MjcfOptions};
 
 use crate::MujocoError;
 
@@ -52,38 +52,6 @@ impl ChainModel {
         let model = Self { chain, options: MjcfOptions::for_chain(&chain) };
         model.validate()?;
         Ok(model)
-    }
-
-    /// [`ChainSpec::nondimensional`] with the default options.
-    ///
-    /// # Errors
-    /// See [`ChainModel::validate`].
-    pub fn nondimensional(plane: Plane, links: usize, alpha: f64, mu: f64) -> Result<Self, MujocoError> {
-        Self::new(ChainSpec::nondimensional(plane, links, alpha, mu)?)
-    }
-
-    /// [`ChainSpec::physical`] with the default options.
-    ///
-    /// # Errors
-    /// See [`ChainModel::validate`].
-    pub fn physical(
-        plane: Plane,
-        links: usize,
-        length: f64,
-        rho_a: f64,
-        ei: f64,
-        hub_radius: f64,
-        tip_mass: f64,
-    ) -> Result<Self, MujocoError> {
-        Self::new(ChainSpec::physical(plane, links, length, rho_a, ei, hub_radius, tip_mass)?)
-    }
-
-    /// [`ChainSpec::kane`] with the default options.
-    ///
-    /// # Errors
-    /// See [`ChainModel::validate`].
-    pub fn kane(links: usize) -> Result<Self, MujocoError> {
-        Self::new(ChainSpec::kane(links)?)
     }
 
     /// Builder-style time step override.
@@ -158,12 +126,19 @@ pub fn canonical_models() -> Vec<(&'static str, ChainModel)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use flexhub_chain::Plane;
 
     #[test]
     fn rejects_bad_input() {
-        assert!(matches!(ChainModel::kane(MAX_LINKS + 1), Err(MujocoError::TooManyLinks { .. })));
-        assert!(ChainModel::nondimensional(Plane::InPlane, 0, 0.0, 0.0).is_err());
-        let ok = ChainModel::kane(10).unwrap();
+        assert!(matches!(
+            ChainSpec::kane(MAX_LINKS + 1).map_err(MujocoError::from).and_then(ChainModel::new),
+            Err(MujocoError::TooManyLinks { .. })
+        ));
+        assert!(ChainSpec::nondimensional(Plane::InPlane, 0, 0.0, 0.0)
+            .map_err(MujocoError::from)
+            .and_then(ChainModel::new)
+            .is_err());
+        let ok = ChainModel::new(ChainSpec::kane(10).unwrap()).unwrap();
         assert!(ok.with_timestep(0.0).is_err());
         assert!(ok.with_timestep(f64::NAN).is_err());
     }

@@ -7,7 +7,9 @@
 
 use flexhub_chain::Section;
 use flexhub_exact::Plane;
-use flexhub_mujoco::{chain_frequencies, spinup, ChainModel, Method, MujocoError, SpinProfile, MAX_LINKS};
+use flexhub_mujoco::{
+    chain_frequencies, spinup, ChainModel, ChainSpec, Method, MujocoError, SpinProfile, MAX_LINKS,
+};
 use flexhub_test_support::{bad_non_negative, bad_positive};
 use proptest::prelude::*;
 
@@ -22,19 +24,19 @@ proptest! {
     fn bad_physical_parameters(field in 0usize..5, bad in bad_positive(), badz in bad_non_negative()) {
         let mut p = [1.0, 1.0, 1.0, 0.0, 0.0];
         p[field] = if field < 3 { bad } else { badz };
-        let r = ChainModel::physical(Plane::InPlane, 10, p[0], p[1], p[2], p[3], p[4]);
+        let r = ChainSpec::physical(Plane::InPlane, 10, p[0], p[1], p[2], p[3], p[4]).map_err(MujocoError::from).and_then(ChainModel::new);
         prop_assert!(matches!(&r, Err(e) if typed(e)), "{:?}", r);
     }
 
     #[test]
     fn link_counts(links in prop_oneof![Just(0usize), (MAX_LINKS + 1)..10_000usize]) {
-        let r = ChainModel::nondimensional(Plane::OutOfPlane, links, 0.0, 0.0);
+        let r = ChainSpec::nondimensional(Plane::OutOfPlane, links, 0.0, 0.0).map_err(MujocoError::from).and_then(ChainModel::new);
         prop_assert!(matches!(&r, Err(e) if typed(e)), "{:?}", r);
     }
 
     #[test]
     fn edited_fields_are_caught_downstream(which in 0usize..6, bad in bad_positive()) {
-        let mut spec = ChainModel::nondimensional(Plane::InPlane, 5, 0.0, 0.0).unwrap();
+        let mut spec = ChainModel::new(ChainSpec::nondimensional(Plane::InPlane, 5, 0.0, 0.0).unwrap()).unwrap();
         match which {
             0 => spec.chain.links = 0,
             1 => spec.chain.links = MAX_LINKS + 1,
@@ -51,13 +53,13 @@ proptest! {
 
     #[test]
     fn bad_timesteps(dt in bad_positive()) {
-        let spec = ChainModel::kane(5).unwrap();
+        let spec = ChainModel::new(ChainSpec::kane(5).unwrap()).unwrap();
         prop_assert!(spec.with_timestep(dt).is_err());
     }
 
     #[test]
     fn bad_run_arguments(eta in bad_non_negative(), t in bad_non_negative(), every in bad_positive(), modes in prop_oneof![Just(0usize), 6usize..100]) {
-        let spec = ChainModel::nondimensional(Plane::InPlane, 5, 0.0, 0.0).unwrap();
+        let spec = ChainModel::new(ChainSpec::nondimensional(Plane::InPlane, 5, 0.0, 0.0).unwrap()).unwrap();
         for m in [Method::Linearise, Method::FIT, Method::Fit { duration: every }] {
             let f = chain_frequencies(&spec, eta, 1, m);
             prop_assert!(matches!(&f, Err(e) if typed(e)), "{:?}", f);
@@ -86,7 +88,7 @@ proptest! {
     #[test]
     fn absurd_timesteps(exp in prop_oneof![-300.0..-8.5f64, -4.0..6.0f64]) {
         let dt = 10f64.powf(exp);
-        let spec = ChainModel::kane(5).unwrap().with_timestep(dt).unwrap();
+        let spec = ChainModel::new(ChainSpec::kane(5).unwrap()).unwrap().with_timestep(dt).unwrap();
         let r = spinup(&spec, &SpinProfile::KANE, 1.0);
         match &r {
             Ok(_) => prop_assert!(dt >= 1e-4, "dt {}", dt),

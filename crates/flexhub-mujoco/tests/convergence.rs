@@ -12,12 +12,14 @@
 //! accepts order 2 and rejects anything below 1.7.
 
 use flexhub_exact::{Plane, Problem};
-use flexhub_mujoco::{chain_frequencies, ChainModel, Discretisation, Method};
+use flexhub_mujoco::{chain_frequencies, ChainModel, ChainSpec, Discretisation, Method};
 
 const MODES: usize = 3;
 
 fn chain(plane: Plane, n: usize, alpha: f64, mu: f64, eta: f64, scheme: Discretisation) -> Vec<f64> {
-    let spec = ChainModel::nondimensional(plane, n, alpha, mu).unwrap().with_discretisation(scheme);
+    let spec = ChainModel::new(ChainSpec::nondimensional(plane, n, alpha, mu).unwrap())
+        .unwrap()
+        .with_discretisation(scheme);
     chain_frequencies(&spec, eta, MODES, Method::Linearise).unwrap()
 }
 

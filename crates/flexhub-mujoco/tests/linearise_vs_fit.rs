@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 
 use flexhub_exact::Plane;
 use flexhub_mujoco::engine::Integrator;
-use flexhub_mujoco::{chain_frequencies, ChainModel, Method, MujocoError};
+use flexhub_mujoco::{chain_frequencies, ChainModel, ChainSpec, Method, MujocoError};
 
 const MODES: usize = 3;
 
@@ -33,7 +33,7 @@ fn fit_agrees_with_linearisation() {
         (Plane::OutOfPlane, 5.0, 0.5, 0.5),
     ];
     for (plane, eta, alpha, mu) in cases {
-        let spec = ChainModel::nondimensional(plane, 10, alpha, mu).unwrap();
+        let spec = ChainModel::new(ChainSpec::nondimensional(plane, 10, alpha, mu).unwrap()).unwrap();
         let lin = chain_frequencies(&spec, eta, MODES, Method::Linearise).unwrap();
         let fit = chain_frequencies(&spec, eta, MODES, Method::FIT).unwrap();
         for k in 0..MODES {
@@ -51,7 +51,7 @@ fn fit_agrees_with_linearisation() {
 #[test]
 fn euler_dispersion_removes_the_time_step() {
     for plane in [Plane::InPlane, Plane::OutOfPlane] {
-        let spec = ChainModel::nondimensional(plane, 20, 0.0, 0.0).unwrap();
+        let spec = ChainModel::new(ChainSpec::nondimensional(plane, 20, 0.0, 0.0).unwrap()).unwrap();
         let dt = spec.options.timestep;
         let w = chain_frequencies(&spec, 10.0, MODES, Method::Linearise).unwrap();
         let half = chain_frequencies(&spec.with_timestep(dt / 2.0).unwrap(), 10.0, MODES, Method::Linearise)
@@ -76,7 +76,7 @@ fn euler_dispersion_removes_the_time_step() {
 fn too_large_a_step_is_an_error() {
     // Semi-implicit Euler is stable for w_max dt < 2; the default dt is a
     // quarter of that, so 10x the default must be refused, not reported.
-    let spec = ChainModel::nondimensional(Plane::InPlane, 20, 0.0, 0.0).unwrap();
+    let spec = ChainModel::new(ChainSpec::nondimensional(Plane::InPlane, 20, 0.0, 0.0).unwrap()).unwrap();
     let big = spec.with_timestep(10.0 * spec.options.timestep).unwrap();
     assert!(matches!(
         chain_frequencies(&big, 5.0, MODES, Method::Linearise),
@@ -93,8 +93,9 @@ fn rk4_amplifies_under_spin() {
     // A stability finding, pinned so that a change is noticed: at the
     // default dt (a quarter of Euler's limit) RK4 is stable at rest but its
     // step map has spectral radius above 1 at eta = 10, and the error says so.
-    let spec =
-        ChainModel::nondimensional(Plane::InPlane, 20, 0.0, 0.0).unwrap().with_integrator(Integrator::Rk4);
+    let spec = ChainModel::new(ChainSpec::nondimensional(Plane::InPlane, 20, 0.0, 0.0).unwrap())
+        .unwrap()
+        .with_integrator(Integrator::Rk4);
     assert!(chain_frequencies(&spec, 0.0, MODES, Method::Linearise).is_ok());
     match chain_frequencies(&spec, 10.0, MODES, Method::Linearise) {
         Err(MujocoError::UnstableStepMap { spectral_radius, .. }) => assert!(spectral_radius > 1.0 + 1e-5),

@@ -7,7 +7,7 @@
 
 use flexhub_exact::Plane;
 use flexhub_mujoco::engine::Model;
-use flexhub_mujoco::{ChainModel, MujocoError, MAX_LINKS};
+use flexhub_mujoco::{ChainModel, ChainSpec, MujocoError, MAX_LINKS};
 
 fn nested_bodies(depth: usize) -> String {
     let mut s = String::from("<mujoco><worldbody>");
@@ -25,7 +25,8 @@ fn nested_bodies(depth: usize) -> String {
 #[test]
 fn largest_chain_loads() {
     for mu in [0.0, 0.5] {
-        let spec = ChainModel::nondimensional(Plane::InPlane, MAX_LINKS, 0.2, mu).unwrap();
+        let spec =
+            ChainModel::new(ChainSpec::nondimensional(Plane::InPlane, MAX_LINKS, 0.2, mu).unwrap()).unwrap();
         let model = Model::from_xml_str(&spec.to_mjcf().unwrap()).unwrap();
         assert_eq!(model.nv(), MAX_LINKS + 1);
     }
@@ -33,7 +34,10 @@ fn largest_chain_loads() {
 
 #[test]
 fn one_more_link_is_a_typed_error() {
-    let err = ChainModel::nondimensional(Plane::OutOfPlane, MAX_LINKS + 1, 0.0, 0.0).unwrap_err();
+    let err = ChainSpec::nondimensional(Plane::OutOfPlane, MAX_LINKS + 1, 0.0, 0.0)
+        .map_err(MujocoError::from)
+        .and_then(ChainModel::new)
+        .unwrap_err();
     assert!(
         matches!(err, MujocoError::TooManyLinks { links, max } if links == MAX_LINKS + 1 && max == MAX_LINKS)
     );

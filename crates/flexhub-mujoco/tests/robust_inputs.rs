@@ -13,7 +13,7 @@ use flexhub_chain::Section;
 use flexhub_exact::Plane;
 use flexhub_mujoco::engine::{Data, Model};
 use flexhub_mujoco::ParamError;
-use flexhub_mujoco::{ChainModel, MujocoError};
+use flexhub_mujoco::{ChainModel, ChainSpec, MujocoError};
 use flexhub_test_support::{adversarial, config};
 use proptest::prelude::*;
 
@@ -58,7 +58,7 @@ proptest! {
         inplane in any::<bool>(),
     ) {
         let plane = if inplane { Plane::InPlane } else { Plane::OutOfPlane };
-        let spec = match ChainModel::physical(plane, links, length, rho_a, ei, hub, tip) {
+        let spec = match ChainSpec::physical(plane, links, length, rho_a, ei, hub, tip).map_err(MujocoError::from).and_then(ChainModel::new) {
             Ok(s) => s,
             Err(e) => {
                 let ok = match &e {

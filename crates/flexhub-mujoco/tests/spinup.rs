@@ -12,7 +12,7 @@
 //! angle error dt max|dOmega/dt| (2 / w_c) / 2 = 10 dt^2 max|dOmega/dt|.
 //! 5 % slack covers the O(1/armature_ratio) beam reaction.
 
-use flexhub_mujoco::{spinup, spinup_tracked, ChainModel, MujocoError, SpinProfile};
+use flexhub_mujoco::{spinup, spinup_tracked, ChainModel, ChainSpec, MujocoError, SpinProfile};
 
 const T_END: f64 = 20.0;
 
@@ -20,7 +20,7 @@ const T_END: f64 = 20.0;
 /// to a divisor of the output interval, so rows fall on the same times for
 /// every N).
 fn kane(n: usize, frac: f64) -> ChainModel {
-    let s = ChainModel::kane(n).unwrap();
+    let s = ChainModel::new(ChainSpec::kane(n).unwrap()).unwrap();
     s.with_timestep(frac * s.options.timestep).unwrap()
 }
 
@@ -60,7 +60,7 @@ fn peak_lag_converges_in_dt() {
 
 #[test]
 fn blow_up_is_an_error() {
-    let spec = ChainModel::kane(20).unwrap();
+    let spec = ChainModel::new(ChainSpec::kane(20).unwrap()).unwrap();
     let big = spec.with_timestep(20.0 * spec.options.timestep).unwrap();
     assert!(matches!(spinup(&big, &SpinProfile::KANE, T_END), Err(MujocoError::Unstable { .. })));
 }

@@ -19,11 +19,11 @@ use flexhub_exact::Plane;
 use flexhub_mujoco::engine::Integrator;
 use flexhub_mujoco::stability::{omega_max_spinning, stability_analysis, step_map_radius, RADIUS_TOL};
 use flexhub_mujoco::{
-    chain_frequencies, spinup, stability_limit, ChainModel, Method, MujocoError, SpinProfile,
+    chain_frequencies, spinup, stability_limit, ChainModel, ChainSpec, Method, MujocoError, SpinProfile,
 };
 
 fn nd(n: usize) -> ChainModel {
-    ChainModel::nondimensional(Plane::InPlane, n, 0.0, 0.0).unwrap()
+    ChainModel::new(ChainSpec::nondimensional(Plane::InPlane, n, 0.0, 0.0).unwrap()).unwrap()
 }
 
 #[test]
@@ -71,7 +71,7 @@ fn twice_the_limit_is_a_typed_error() {
         Err(MujocoError::Unstable { .. })
     ));
     // The Kane spin-up chain (eta = 6 rad/s times its time scale).
-    let kane = ChainModel::kane(10).unwrap();
+    let kane = ChainModel::new(ChainSpec::kane(10).unwrap()).unwrap();
     let eta = 6.0 * kane.time_scale();
     let dt = stability_limit(&kane, eta, Integrator::Euler).unwrap();
     let big = kane.with_timestep(2.0 * dt).unwrap();

@@ -3,7 +3,7 @@
 
 use flexhub_exact::Plane;
 use flexhub_mujoco::engine::Integrator;
-use flexhub_mujoco::ChainModel;
+use flexhub_mujoco::{ChainModel, ChainSpec, MujocoError};
 
 /// The three MuJoCo integrators, in the tables' order.
 pub const INTEGRATORS: [Integrator; 3] = [Integrator::Euler, Integrator::Rk4, Integrator::Implicit];
@@ -22,5 +22,7 @@ pub fn print_header(columns: &[&str]) {
 
 /// The tabulated chain: `n` links, in-plane, nondimensional, no hub, no tip mass.
 pub fn chain(n: usize) -> Result<ChainModel, flexhub_mujoco::MujocoError> {
-    ChainModel::nondimensional(Plane::InPlane, n, 0.0, 0.0)
+    ChainSpec::nondimensional(Plane::InPlane, n, 0.0, 0.0)
+        .map_err(MujocoError::from)
+        .and_then(ChainModel::new)
 }

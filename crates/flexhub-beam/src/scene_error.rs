@@ -1,0 +1,87 @@
+//! The one scene error: what this crate's scene parser and
+//! `flexhub-advisor`'s return when a TOML scene cannot be read or holds
+//! something they refuse, located by [`crate::toml_location`].
+
+use crate::toml_location::{line_col, locate, Location};
+use std::ops::Range;
+use std::path::Path;
+use thiserror::Error;
+
+/// A scene file that cannot be read, or holds what a scene parser refuses.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum SceneError {
+    /// A scene file is malformed, misses a field, has an unknown field, a
+    /// wrong type, an invalid value, or values that contradict each other.
+    #[error("scene error at line {line}, column {column}{}: {message}", field_suffix(.field))]
+    Invalid {
+        /// 1-based line of the offending text (0 if unknown).
+        line: usize,
+        /// 1-based column of the offending text (0 if unknown).
+        column: usize,
+        /// Dotted field name (`beam.length`, `motion.max_spin_rate`), when known.
+        field: Option<String>,
+        /// What is wrong.
+        message: String,
+    },
+    /// A scene file could not be read.
+    #[error("cannot read scene `{path}`: {message}")]
+    Io {
+        /// The path that was asked for.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+}
+
+fn field_suffix(field: &Option<String>) -> String {
+    match field {
+        Some(f) => format!(" (field `{f}`)"),
+        None => String::new(),
+    }
+}
+
+impl SceneError {
+    /// A `toml` deserialisation error of `text`, located by [`locate`].
+    #[must_use]
+    pub fn parse(text: &str, e: &toml::de::Error) -> Self {
+        let Location { line, column, field } = locate(text, e);
+        Self::Invalid { line, column, field, message: e.message().to_string() }
+    }
+
+    /// A refused value of `field`, written at `span` of `text`.
+    #[must_use]
+    pub fn at(text: &str, field: &str, span: Range<usize>, message: impl ToString) -> Self {
+        let (line, column) = line_col(text, span.start);
+        Self::Invalid { line, column, field: Some(field.to_string()), message: message.to_string() }
+    }
+
+    /// A field that is missing or wrong as a whole (no place in the text).
+    #[must_use]
+    pub fn field(field: &str, message: impl ToString) -> Self {
+        Self::Invalid { line: 0, column: 0, field: Some(field.to_string()), message: message.to_string() }
+    }
+}
+
+/// The text of the scene file at `path`.
+///
+/// # Errors
+/// [`SceneError::Io`] if it cannot be read.
+pub fn read_scene(path: &Path) -> Result<String, SceneError> {
+    std::fs::read_to_string(path)
+        .map_err(|e| SceneError::Io { path: path.display().to_string(), message: e.to_string() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_line_column_and_field() {
+        let text = "[beam]\nlength = -1\n";
+        let e = SceneError::at(text, "beam.length", 16..18, "must be positive");
+        assert_eq!(e.to_string(), "scene error at line 2, column 10 (field `beam.length`): must be positive");
+        let e = read_scene(Path::new("/nonexistent/scene.toml")).unwrap_err();
+        assert!(e.to_string().starts_with("cannot read scene `/nonexistent/scene.toml`: "), "{e}");
+    }
+}
