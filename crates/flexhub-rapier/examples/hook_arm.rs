@@ -9,6 +9,9 @@ use flexhub_beam::Scene;
 use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 
+#[path = "../tests/support/mod.rs"]
+mod support;
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))?;
     // The scene's beam scaled to 1/5 of its length (EI by 1/25: a stiff
@@ -25,15 +28,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let stiff: Real = 2.0e3;
     let damp: Real = 4.0e2;
     let mut world = PhysicsWorld::new(); // gravity -9.81 y: the arm swings in the vertical x-y plane
-    let base = world.insert_body(RigidBodyBuilder::fixed());
-    let link =
-        world.insert_body(RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false));
-    world.insert_collider(
-        ColliderBuilder::cuboid(0.5, 0.08, 0.08).translation(Vector::new(0.5, 0.0, 0.0)).density(800.0),
-        Some(link),
-    );
     let motor = RevoluteJointBuilder::new(Vector::Z).motor_position(0.0, stiff, damp);
-    let joint = world.insert_impulse_joint(base, link, motor);
+    let (link, joint) = support::arm_link(&mut world, motor);
 
     let mut beams = FlexBodySet::new();
     // The base frame sits on the joint axis (base z = joint axis); the clamp

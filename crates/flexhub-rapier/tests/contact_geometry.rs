@@ -188,7 +188,7 @@ fn a_ray_hits_the_deformed_beam_not_the_undeformed_one() {
         // Rounding: the time of impact (~20 m) and the nodes in Real, 8 eps of 20 m.
         let tol = chord * chord / (2.0 * RADIUS) + chord + 8.0 * f64::from(Real::EPSILON) * 20.0;
         assert!((zhit - want).abs() <= tol, "xi {xi}: hit at z {zhit}, deformed top at {want}");
-        assert!((hit.xi - xi).abs() <= 1.0 / segments as f64, "xi {xi}: hit xi {}", hit.xi);
+        assert!((hit.location.xi - xi).abs() <= 1.0 / segments as f64, "xi {xi}: hit xi {}", hit.location.xi);
         // The undeformed beam is at (R + x, 0, 0): a ray there passes beside the deformed one.
         let ray0 = Ray::new(Vector::new(c.x as Real, 0.0, 20.0), down);
         assert!(c.y > 3.0 * RADIUS, "deflection large enough for the check");

@@ -82,7 +82,7 @@ fn static_point_load_through_contact_matches_the_beam_model() {
     // (b) Euler-Bernoulli tip deflection under F at a.
     let force = -c.force * c.normal.y;
     let axial = (c.force * c.normal.x).abs();
-    let a = c.xi * l;
+    let a = c.location.xi * l;
     let tip_eb = -force * a * a * (3.0 * l - a) / (6.0 * ei);
     let tip = b.tip_deflection()[1];
     let tail: f64 = (n + 1..20_000)

@@ -129,7 +129,7 @@ fn run_of(mut s: Rotor, steps: usize) -> (Rotor, Record) {
         let cs = s.contacts.contacts();
         rec.force.push(cs.iter().map(|c| c.force).sum());
         rec.depth.push(cs.iter().map(|c| c.depth).fold(0.0, f64::max));
-        rec.torque_impulse.push(cs.iter().map(|c| c.point.cross(&c.force_vector()).z * dt).sum());
+        rec.torque_impulse.push(cs.iter().map(|c| c.location.point.cross(&c.force_vector()).z * dt).sum());
         for c in cs {
             rec.bad_force |= !(c.force > 0.0 && c.force.is_finite());
             rec.kappa = rec.kappa.max(c.frequency_ratio);

@@ -1,22 +1,16 @@
 //! One contact of the last contact step.
 
-use crate::flex_body::FlexBodyHandle;
+use super::FlexBodyLocation;
 use crate::rapier::geometry::ColliderHandle;
 use nalgebra::Vector3;
 
 /// One contact of the last [`FlexContactSet::step`](crate::FlexContactSet::step).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlexContact {
-    /// The beam.
-    pub beam: FlexBodyHandle,
+    /// The contact point `P` on the beam.
+    pub location: FlexBodyLocation,
     /// The other collider.
     pub collider: ColliderHandle,
-    /// Capsule index along the beam (0 at the root).
-    pub segment: usize,
-    /// Arc-length fraction `x / l` of the contact on the beam \[-\].
-    pub xi: f64,
-    /// Contact point `P`, world \[m\].
-    pub point: Vector3<f64>,
     /// Unit normal, world: the direction of the force on the beam.
     pub normal: Vector3<f64>,
     /// Penetration depth \[m\].

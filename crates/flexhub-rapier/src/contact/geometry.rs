@@ -15,6 +15,8 @@
 //! by at most `h^2 kappa_max / 8` (`kappa_max` the largest curvature of the
 //! centreline on it): the tolerance of `tests/contact_geometry.rs`.
 
+use super::FlexBodyLocation;
+use crate::convert::vec_in;
 use crate::flex_body::{FlexBody, FlexBodyError, FlexBodyHandle};
 use crate::rapier::math::{Real, Vector};
 use crate::rapier::parry::bounding_volume::Aabb;
@@ -232,6 +234,12 @@ impl FlexBodyGeometry {
         let (a, b) = (self.world[j], self.world[j + 1]);
         let r = self.radius as Real;
         Aabb::new(a.min(b) - Vector::splat(r), a.max(b) + Vector::splat(r))
+    }
+
+    /// Where `p` (world, on or near capsule `j`) is on this beam.
+    pub(crate) fn location(&self, j: usize, p: Vector) -> FlexBodyLocation {
+        let (_, xi) = self.locate(j, p);
+        FlexBodyLocation { beam: self.handle, segment: j, xi, point: vec_in(p) }
     }
 
     /// Fraction `t` of segment `j` of the axis point closest to `p` (world), and `xi`.

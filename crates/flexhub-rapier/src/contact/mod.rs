@@ -30,7 +30,7 @@
 //! assert!(touched && world.bodies[cube].translation().y > -1.0); // (free fall: -19 m)
 //! let ray = Ray::new(Vector::new(4.8, 2.0, 0.0), Vector::new(0.0, -1.0, 0.0));
 //! let hit = contacts.cast_ray(&ray, 10.0, true).expect("the beam is under the ray");
-//! assert!(hit.xi > 0.9 && hit.point.y < 0.05); // near the tip, below the straight beam's top
+//! assert!(hit.location.xi > 0.9 && hit.location.point.y < 0.05); // near the tip, below the straight beam's top
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
@@ -42,6 +42,7 @@
 mod detect;
 mod flex_contact;
 mod geometry;
+mod location;
 mod queries;
 mod resolve;
 mod set;
@@ -52,6 +53,7 @@ pub mod theory {}
 
 pub use flex_contact::FlexContact;
 pub use geometry::{default_segments, FlexBodyGeometry, FlexBodyShape, MAX_SEGMENTS};
+pub use location::FlexBodyLocation;
 pub use queries::{FlexBodyPointProjection, FlexBodyRayHit, SceneRayHit};
 pub use set::FlexContactSet;
 pub use settings::FlexContactSettings;

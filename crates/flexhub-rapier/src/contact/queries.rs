@@ -1,7 +1,7 @@
 //! Scene queries against the deformed beams: rays, points, shapes (parry
 //! on the capsule chains, after an AABB test per beam and per capsule).
 
-use super::FlexContactSet;
+use super::{FlexBodyLocation, FlexContactSet};
 use crate::convert::vec_in;
 use crate::flex_body::FlexBodyHandle;
 use crate::rapier::geometry::ColliderHandle;
@@ -15,16 +15,10 @@ use nalgebra::Vector3;
 /// A ray's first hit on a beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlexBodyRayHit {
-    /// The beam.
-    pub beam: FlexBodyHandle,
-    /// Capsule index.
-    pub segment: usize,
-    /// Arc-length fraction `x / l` of the axis point nearest the hit \[-\].
-    pub xi: f64,
+    /// The hit point.
+    pub location: FlexBodyLocation,
     /// Ray parameter of the hit (distance for a unit direction).
     pub time_of_impact: Real,
-    /// Hit point, world \[m\].
-    pub point: Vector3<f64>,
     /// Surface normal at the hit, world.
     pub normal: Vector3<f64>,
 }
@@ -32,14 +26,8 @@ pub struct FlexBodyRayHit {
 /// The point of the beams nearest a query point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlexBodyPointProjection {
-    /// The beam.
-    pub beam: FlexBodyHandle,
-    /// Capsule index.
-    pub segment: usize,
-    /// Arc-length fraction of the nearest axis point \[-\].
-    pub xi: f64,
-    /// Nearest surface point, world \[m\].
-    pub point: Vector3<f64>,
+    /// The nearest surface point.
+    pub location: FlexBodyLocation,
     /// Distance from the query point to the surface (0 inside for a solid query) \[m\].
     pub distance: f64,
     /// Whether the query point is inside a capsule.
@@ -73,14 +61,10 @@ impl FlexContactSet {
                 if let Some(hit) = g.capsule(j).cast_local_ray_and_get_normal(ray, limit, solid) {
                     if hit.time_of_impact <= limit {
                         let point = ray.point_at(hit.time_of_impact);
-                        let (_, xi) = g.locate(j, point);
                         limit = hit.time_of_impact;
                         best = Some(FlexBodyRayHit {
-                            beam: g.handle,
-                            segment: j,
-                            xi,
+                            location: g.location(j, point),
                             time_of_impact: hit.time_of_impact,
-                            point: vec_in(point),
                             normal: vec_in(hit.normal),
                         });
                     }
@@ -127,12 +111,8 @@ impl FlexContactSet {
                 let d = f64::from((proj.point - point).length());
                 let d = if proj.is_inside && solid { 0.0 } else { d };
                 if best.as_ref().is_none_or(|b| d < b.distance) {
-                    let (_, xi) = g.locate(j, proj.point);
                     best = Some(FlexBodyPointProjection {
-                        beam: g.handle,
-                        segment: j,
-                        xi,
-                        point: vec_in(proj.point),
+                        location: g.location(j, proj.point),
                         distance: d,
                         is_inside: proj.is_inside,
                     });

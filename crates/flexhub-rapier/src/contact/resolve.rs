@@ -3,7 +3,7 @@
 //! impulse on the modes (G2).
 
 use super::set::Raw;
-use super::{FlexContact, FlexContactSet};
+use super::{FlexBodyLocation, FlexContact, FlexContactSet};
 use crate::convert::{vec_in, vec_out};
 use crate::flex_body::{FlexBodyError, FlexBodySet};
 use crate::rapier::dynamics::{RigidBody, RigidBodySet, RigidBodyType};
@@ -93,11 +93,8 @@ impl FlexContactSet {
             }
         }
         self.contacts.push(FlexContact {
-            beam: g.handle,
+            location: FlexBodyLocation { beam: g.handle, segment: raw.segment, xi, point: p },
             collider: raw.collider,
-            segment: raw.segment,
-            xi,
-            point: p,
             normal: raw.normal,
             depth: raw.depth,
             force: f,

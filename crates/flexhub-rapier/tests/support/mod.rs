@@ -1,5 +1,6 @@
-//! Scenes shared by the plugin's tests, benches and the `hook_cost`
-//! example (included with `#[path]`), so that each is written once.
+//! Scenes shared by the plugin's tests, benches and the `hook_cost`,
+//! `hook_arm` and `contact_rotor` examples (included with `#[path]`), so
+//! that each is written once.
 #![allow(dead_code)] // each includer uses a part
 
 use ::nalgebra::DVector;
