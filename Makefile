@@ -12,7 +12,7 @@ test: setup
 	cargo test --workspace --release
 
 report: setup
-	cargo run --release -- report --out comparisons/report
+	cargo run --release -- report --out comparisons/report --readme README.md
 	cargo run --release -- report --quick --no-progress --out comparisons/report-quick
 
 check: test

@@ -43,6 +43,9 @@ pub enum ReportError {
     /// A model setting failed where the report relies on it.
     #[error("model setting: {0}")]
     Family(#[from] crate::families::FamilyError),
+    /// The README given to `--readme` has no (or broken) headline markers.
+    #[error("README headline block: {0} (see `flexhub_comparisons::headline::BEGIN`)")]
+    Readme(&'static str),
     /// Plotting failed.
     #[error("plot {path}: {reason}")]
     Plot {

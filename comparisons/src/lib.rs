@@ -16,6 +16,7 @@ mod error;
 mod extremes;
 pub mod families;
 mod frequencies;
+pub mod headline;
 mod output;
 mod plot;
 mod seed_figures;

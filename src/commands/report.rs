@@ -15,10 +15,20 @@ pub struct ReportArgs {
     /// No progress bars.
     #[arg(long)]
     pub no_progress: bool,
+    /// Also rewrite this file's headline block (between the markers of
+    /// `flexhub_comparisons::headline`) from the new report's CSVs.
+    #[arg(long)]
+    pub readme: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     let mut options = flexhub_comparisons::ReportOptions::new(&args.out, args.quick);
     options.progress = !args.no_progress;
-    Ok(flexhub_comparisons::run(&options)?)
+    flexhub_comparisons::run(&options)?;
+    if let Some(readme) = &args.readme {
+        let block = flexhub_comparisons::headline::readme_block(&args.out)?;
+        let text = std::fs::read_to_string(readme)?;
+        std::fs::write(readme, flexhub_comparisons::headline::splice(&text, &block)?)?;
+    }
+    Ok(())
 }

@@ -77,6 +77,6 @@ pub use error::ExactError;
 pub use flexhub_check::{ParamError, Reason};
 pub use nonuniform::{SectionProblem, SectionSpectrum};
 pub use problem::{Plane, Problem, MAX_ALPHA, MAX_ETA, MAX_MODES, MAX_MU};
-pub use roots::{frequencies, Method, Spectrum};
+pub use roots::{frequencies, Certificate, Method, Spectrum};
 pub use section::{Section, SectionBeam};
 pub use shape::{mac, mode_shape, ModeShape};

@@ -92,6 +92,17 @@ pub struct Spectrum {
     pub error_estimate: Vec<f64>,
     /// The method that produced each `omega_k`.
     pub method: Vec<Method>,
+    /// What certifies that each `omega_k` is the `k`-th eigenvalue.
+    pub certificate: Vec<Certificate>,
+}
+
+/// What certifies that a root is the `k`-th eigenvalue (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Certificate {
+    /// Isolated in a bracket `(a, b)` with eigenvalue counts `k - 1` and `k`.
+    EigenvalueCount,
+    /// Found by the fallback scan; its mode shape has `k - 1` interior nodes.
+    NodeCount,
 }
 
 /// Brent-Dekker root finding (zeroin) on a bracket `[a, b]` whose values
@@ -515,6 +526,7 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
         s: Vec::with_capacity(modes),
         error_estimate: Vec::with_capacity(modes),
         method: Vec::with_capacity(modes),
+        certificate: Vec::with_capacity(modes),
     };
     for (k, bracket) in found.into_iter().enumerate() {
         let mode = k + 1;
@@ -551,6 +563,11 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
         spectrum.s.push(s);
         spectrum.error_estimate.push(rel_omega);
         spectrum.method.push(method);
+        spectrum.certificate.push(if isolated {
+            Certificate::EigenvalueCount
+        } else {
+            Certificate::NodeCount
+        });
     }
     Ok(spectrum)
 }

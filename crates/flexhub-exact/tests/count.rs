@@ -11,7 +11,7 @@
 //! eta = 1000), from the solver itself.
 
 use flexhub_exact::compound::eigenvalue_count;
-use flexhub_exact::{frequencies, Plane, Problem};
+use flexhub_exact::{frequencies, Certificate, Plane, Problem};
 
 /// Checks the count around the ascending eigenvalues `s` of `p`.
 fn check(p: &Problem, s: &[f64]) {
@@ -64,6 +64,13 @@ fn count_is_exact_over_the_corners_of_the_range() {
                     continue;
                 };
                 check(&p, &sp.s);
+                // The crate docs say the node-count fallback is never needed
+                // over the tests; the report counts the certificates it prints.
+                assert!(
+                    sp.certificate.iter().all(|&c| c == Certificate::EigenvalueCount),
+                    "{p:?}: {:?}",
+                    sp.certificate
+                );
             }
         }
     }
