@@ -86,19 +86,7 @@ pub(crate) fn parameters(scene: &AdviceScene) -> BeamParameters {
 
 /// The first `n` functions of a basis (leading blocks of its integrals).
 pub(crate) fn truncate(modal: &ModalBasis, n: usize) -> ModalBasis {
-    let i = &modal.integrals;
-    let sq = |m: &DMatrix<f64>| m.view((0, 0), (n, n)).into_owned();
-    let v = |x: &DVector<f64>| x.rows(0, n).into_owned();
-    let integrals = flexhub_beam::matrices::ModalIntegrals {
-        mass: sq(&i.mass),
-        tip: v(&i.tip),
-        stiffness: sq(&i.stiffness),
-        slope: sq(&i.slope),
-        slope_linear: sq(&i.slope_linear),
-        slope_quadratic: sq(&i.slope_quadratic),
-        first: v(&i.first),
-        moment: v(&i.moment),
-    };
+    let integrals = modal.integrals.leading(n);
     ModalBasis { basis: modal.basis, alpha: modal.alpha, mu: modal.mu, source: modal.source, integrals }
 }
 

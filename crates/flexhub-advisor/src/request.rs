@@ -163,9 +163,9 @@ impl AdviceScene {
         let req = AdviceRequest {
             tolerance,
             quantity: quantity.or(a.quantity).unwrap_or(Quantity::Frequency),
-            modes: a.modes.unwrap_or(1),
-            planes: a.planes.unwrap_or_default(),
-            allowed: a.allowed.unwrap_or_default(),
+            modes: a.modes,
+            planes: a.planes,
+            allowed: a.allowed,
         };
         req.validate()?;
         Ok(req)

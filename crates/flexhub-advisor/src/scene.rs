@@ -79,19 +79,34 @@ pub struct Host {
     pub integrator: Integrator,
 }
 
-/// The accuracy a scene asks for (all optional: the CLI may supply them).
-#[derive(Debug, Clone, PartialEq, Default)]
+/// The accuracy a scene asks for: the quantity and the tolerance may be
+/// left to the CLI (`--quantity`, `--tolerance`); the rest default as
+/// [`AdviceRequest::new`](crate::AdviceRequest::new)'s (first frequency,
+/// both planes, every model).
+#[derive(Debug, Clone, PartialEq)]
 pub struct SceneAccuracy {
-    /// Quantity of interest.
+    /// Quantity of interest, if the scene names it.
     pub quantity: Option<Quantity>,
-    /// Relative tolerance.
+    /// Relative tolerance, if the scene gives it.
     pub tolerance: Option<f64>,
-    /// Number of frequencies that must meet the tolerance.
-    pub modes: Option<usize>,
-    /// Bending planes of interest.
-    pub planes: Option<PlaneSet>,
-    /// Allowed model families.
-    pub allowed: Option<Allowed>,
+    /// Number of frequencies that must meet the tolerance (default 1).
+    pub modes: usize,
+    /// Bending planes of interest (default both).
+    pub planes: PlaneSet,
+    /// Allowed model families (default all).
+    pub allowed: Allowed,
+}
+
+impl Default for SceneAccuracy {
+    fn default() -> Self {
+        Self {
+            quantity: None,
+            tolerance: None,
+            modes: 1,
+            planes: PlaneSet::default(),
+            allowed: Allowed::default(),
+        }
+    }
 }
 
 /// A validated advice scene.
@@ -474,5 +489,12 @@ fn parse_accuracy(text: &str, a: &RawAccuracy) -> Result<SceneAccuracy, AdviceEr
             Some(al)
         }
     };
-    Ok(SceneAccuracy { quantity, tolerance, modes, planes, allowed })
+    let d = SceneAccuracy::default();
+    Ok(SceneAccuracy {
+        quantity,
+        tolerance,
+        modes: modes.unwrap_or(d.modes),
+        planes: planes.unwrap_or(d.planes),
+        allowed: allowed.unwrap_or(d.allowed),
+    })
 }

@@ -43,28 +43,35 @@ pub struct ModalIntegrals {
     pub tip: DVector<f64>,
     /// `int phi_i'' phi_j''`, n x n \[-\].
     pub stiffness: DMatrix<f64>,
-    /// `int phi_i' phi_j'`, n x n \[-\].
-    pub slope: DMatrix<f64>,
-    /// `int (1 - xi) phi_i' phi_j'`, n x n \[-\].
-    pub slope_linear: DMatrix<f64>,
-    /// `int (1 - xi^2)/2 phi_i' phi_j'`, n x n \[-\].
-    pub slope_quadratic: DMatrix<f64>,
+    /// The slope products `int w(xi) phi_i' phi_j'` that the tensions weigh.
+    pub slope: SlopeIntegrals,
     /// `int phi_i`, n \[-\].
     pub first: DVector<f64>,
     /// `int xi phi_i`, n \[-\].
     pub moment: DVector<f64>,
 }
 
+/// `int w(xi) phi_i' phi_j'` for the three weights of the axial tensions
+/// `N_W`, `N_A` (module docs), each n x n \[-\].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlopeIntegrals {
+    /// `w = 1` (tip mass; the foreshortening `D`).
+    pub uniform: DMatrix<f64>,
+    /// `w = 1 - xi` (beam mass outboard of `xi`).
+    pub linear: DMatrix<f64>,
+    /// `w = (1 - xi^2)/2` (centrifugal load of the beam mass outboard of `xi`).
+    pub quadratic: DMatrix<f64>,
+}
+
 impl ModalIntegrals {
     pub(crate) fn from_shapes(shapes: &Shapes) -> Self {
         let n = shapes.len();
+        let zeros = || DMatrix::zeros(n, n);
         let mut s = Self {
-            mass: DMatrix::zeros(n, n),
+            mass: zeros(),
             tip: DVector::zeros(n),
-            stiffness: DMatrix::zeros(n, n),
-            slope: DMatrix::zeros(n, n),
-            slope_linear: DMatrix::zeros(n, n),
-            slope_quadratic: DMatrix::zeros(n, n),
+            stiffness: zeros(),
+            slope: SlopeIntegrals { uniform: zeros(), linear: zeros(), quadratic: zeros() },
             first: DVector::zeros(n),
             moment: DVector::zeros(n),
         };
@@ -79,13 +86,14 @@ impl ModalIntegrals {
                     s.mass[(i, j)] += w * f[i][0] * f[j][0];
                     s.stiffness[(i, j)] += w * f[i][2] * f[j][2];
                     let d = w * f[i][1] * f[j][1];
-                    s.slope[(i, j)] += d;
-                    s.slope_linear[(i, j)] += (1.0 - x) * d;
-                    s.slope_quadratic[(i, j)] += 0.5 * (1.0 - x * x) * d;
+                    s.slope.uniform[(i, j)] += d;
+                    s.slope.linear[(i, j)] += (1.0 - x) * d;
+                    s.slope.quadratic[(i, j)] += 0.5 * (1.0 - x * x) * d;
                 }
             }
         });
-        for m in [&mut s.mass, &mut s.stiffness, &mut s.slope, &mut s.slope_linear, &mut s.slope_quadratic] {
+        let w = &mut s.slope;
+        for m in [&mut s.mass, &mut s.stiffness, &mut w.uniform, &mut w.linear, &mut w.quadratic] {
             for i in 0..n {
                 for j in 0..i {
                     m[(j, i)] = m[(i, j)];
@@ -97,6 +105,29 @@ impl ModalIntegrals {
             *t = v[0];
         }
         s
+    }
+
+    /// The integrals of the first `n` shape functions (their leading blocks).
+    ///
+    /// # Panics
+    /// If `n` exceeds the number of shape functions.
+    #[must_use]
+    pub fn leading(&self, n: usize) -> Self {
+        let sq = |m: &DMatrix<f64>| m.view((0, 0), (n, n)).into_owned();
+        let v = |x: &DVector<f64>| x.rows(0, n).into_owned();
+        let w = &self.slope;
+        Self {
+            mass: sq(&self.mass),
+            tip: v(&self.tip),
+            stiffness: sq(&self.stiffness),
+            slope: SlopeIntegrals {
+                uniform: sq(&w.uniform),
+                linear: sq(&w.linear),
+                quadratic: sq(&w.quadratic),
+            },
+            first: v(&self.first),
+            moment: v(&self.moment),
+        }
     }
 }
 
@@ -148,17 +179,18 @@ impl BeamMatrices {
         let alpha = r / l;
         let tt = &integrals.tip * integrals.tip.transpose();
         let beam_mass = rho_a * l;
+        let w = &integrals.slope;
         Self {
             mass: &integrals.mass * beam_mass + &tt * mt,
             stiffness_y: &integrals.stiffness * (ei_y / (l * l * l)),
             stiffness_z: &integrals.stiffness * (ei_z / (l * l * l)),
-            geometric_spin: (&integrals.slope_linear * alpha + &integrals.slope_quadratic) * beam_mass
-                + &integrals.slope * (mt * (1.0 + alpha)),
-            geometric_axial: &integrals.slope_linear * rho_a + &integrals.slope * (mt / l),
+            geometric_spin: (&w.linear * alpha + &w.quadratic) * beam_mass
+                + &w.uniform * (mt * (1.0 + alpha)),
+            geometric_axial: &w.linear * rho_a + &w.uniform * (mt / l),
             load_uniform: &integrals.first * beam_mass + &integrals.tip * mt,
             load_moment: (&integrals.first * r + &integrals.moment * l) * beam_mass
                 + &integrals.tip * (mt * (r + l)),
-            foreshortening: &integrals.slope / l,
+            foreshortening: &w.uniform / l,
             tip: integrals.tip.clone(),
             total_mass: beam_mass + mt,
             first_moment: beam_mass * (r + 0.5 * l) + mt * (r + l),
