@@ -87,3 +87,83 @@ fn bad_input_is_one_line_and_exit_code_2() {
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
     }
 }
+
+/// The crossings file of `--crossings`: (plane, mode, harmonic, rpm, Hz).
+fn crossings_of(args: &[&str], file: &std::path::Path) -> Vec<(String, usize, usize, f64, f64)> {
+    let (code, _, err) = flexhub(args);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(file).expect("crossings written");
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("plane,mode,harmonic,rpm,freq_hz"));
+    lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (
+                f[0].to_string(),
+                f[1].parse().unwrap(),
+                f[2].parse().unwrap(),
+                f[3].parse().unwrap(),
+                f[4].parse().unwrap(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn crossings_are_roots_of_the_exact_frequency_minus_the_harmonic_and_none_is_missed() {
+    // The diagram of the report: 0-20 rpm, modes 1-3 per plane, 21 speeds.
+    let dir = std::env::temp_dir().join(format!("flexhub-campbell-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (svg, csv) = (dir.join("c.svg"), dir.join("c.csv"));
+    let args = [
+        "campbell",
+        SCENE,
+        "--rpm",
+        "0:20:21",
+        "--svg",
+        svg.to_str().unwrap(),
+        "--crossings",
+        csv.to_str().unwrap(),
+    ];
+    let found = crossings_of(&args, &csv);
+    let blade = SectionBeam::from_file(SCENE.as_ref()).expect("reads");
+    // Each crossing is a root: the exact frequency at that speed is the
+    // harmonic, to the 1e-9 rpm tolerance times the slope (< 1 Hz/rpm).
+    for (plane, mode, n, rpm, hz) in &found {
+        let p = if plane == "flap" { Plane::OutOfPlane } else { Plane::InPlane };
+        let f = blade.frequencies_hz(p, rpm * std::f64::consts::TAU / 60.0, *mode).unwrap()[mode - 1];
+        assert!((f - hz).abs() < 1e-8, "{plane} {mode} x {n}P at {rpm}: f = {f}, line {hz}");
+        assert!((hz - *n as f64 * rpm / 60.0).abs() < 1e-12);
+    }
+    // None is missed: a 201-speed scan finds the same (mode, harmonic)
+    // sign changes (the frequencies vary smoothly; no tangency in range).
+    let mut scanned = Vec::new();
+    for (p, name) in [(Plane::OutOfPlane, "flap"), (Plane::InPlane, "edge")] {
+        let speeds: Vec<f64> = (0..=200).map(|i| f64::from(i) * 0.1).collect();
+        let f: Vec<Vec<f64>> = speeds
+            .iter()
+            .map(|r| blade.frequencies_hz(p, r * std::f64::consts::TAU / 60.0, 3).unwrap())
+            .collect();
+        for mode in 1..=3 {
+            for n in 1..=6 {
+                let g: Vec<f64> =
+                    speeds.iter().zip(&f).map(|(r, f)| f[mode - 1] - n as f64 * r / 60.0).collect();
+                for i in 1..g.len() {
+                    if g[i - 1].signum() != g[i].signum() {
+                        scanned.push((name.to_string(), mode, n));
+                    }
+                }
+            }
+        }
+    }
+    let listed: Vec<(String, usize, usize)> =
+        found.iter().map(|(p, m, n, _, _)| (p.clone(), *m, *n)).collect();
+    assert_eq!(listed, scanned);
+    assert!(!found.is_empty(), "the blade's first flap mode crosses 3P below 20 rpm");
+    // The SVG holds the diagram, the harmonic labels and the crossing table.
+    let picture = std::fs::read_to_string(&svg).expect("svg written");
+    for label in ["1P", "6P", "flap 1", "edge 3", "Crossings:"] {
+        assert!(picture.contains(label), "svg lacks {label}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -10,6 +10,8 @@
 #![deny(missing_docs)]
 
 mod advisor_section;
+pub mod campbell;
+mod campbell_section;
 mod cells;
 mod common;
 mod error;
@@ -66,6 +68,7 @@ pub fn run(options: &ReportOptions) -> Result<(), ReportError> {
     spinup::write(&mut report, options)?;
     speed::write(&mut report, options)?;
     extremes::write(&mut report, options)?;
+    campbell_section::write(&mut report)?;
     advisor_section::write(&mut report)?;
     report.finish()
 }

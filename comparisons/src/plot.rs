@@ -173,3 +173,86 @@ pub fn lines(
     root.present().map_err(|e| err(e.to_string()))?;
     Ok(())
 }
+
+/// A Campbell diagram: frequency `curves` in colour, excitation `lines`
+/// (`nP`) in grey with their label at the right end, and a text `table`
+/// (the crossings) below the chart.
+///
+/// # Errors
+/// [`ReportError::Plot`] when plotters fails.
+pub fn campbell_svg(
+    path: &Path,
+    title: &str,
+    curves: &[Series],
+    lines: &[Series],
+    table: &[String],
+) -> Result<(), ReportError> {
+    let err = |e: String| ReportError::Plot { path: path.into(), reason: e };
+    let table_height = 24 + 16 * u32::try_from(table.len()).unwrap_or(u32::MAX / 32);
+    let root = SVGBackend::new(path, (900, 600 + table_height)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
+    let (chart_area, table_area) = root.split_vertically(600);
+    let (x0, x1) = range(curves, |p| p.0, Scale::Linear);
+    let (_, y1) = range(curves, |p| p.1, Scale::Linear);
+    let mut chart = ChartBuilder::on(&chart_area)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0.max(0.0)..x1, 0.0..y1)
+        .map_err(|e| err(e.to_string()))?;
+    chart
+        .configure_mesh()
+        .x_desc("rotor speed [rpm]")
+        .y_desc("frequency [Hz]")
+        .x_label_formatter(&|v| tick(*v, Scale::Linear))
+        .y_label_formatter(&|v| tick(*v, Scale::Linear))
+        .draw()
+        .map_err(|e| err(e.to_string()))?;
+    let grey = RGBColor(150, 150, 150);
+    for l in lines {
+        // Clip each line to the frequency range so its label stays inside.
+        let clipped: Vec<(f64, f64)> = match l.points[..] {
+            [(xa, ya), (xb, yb)] if yb > y1 => vec![(xa, ya), (xa + (xb - xa) * (y1 - ya) / (yb - ya), y1)],
+            _ => l.points.clone(),
+        };
+        chart
+            .draw_series(LineSeries::new(clipped.clone(), grey.stroke_width(1)))
+            .map_err(|e| err(e.to_string()))?;
+        if let Some(&end) = clipped.last() {
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    l.label.clone(),
+                    end,
+                    ("sans-serif", 13).into_font().color(&grey),
+                )))
+                .map_err(|e| err(e.to_string()))?;
+        }
+    }
+    for (i, s) in curves.iter().enumerate() {
+        let color = PALETTE[i % PALETTE.len()];
+        chart
+            .draw_series(LineSeries::new(s.points.clone(), color.stroke_width(2)))
+            .map_err(|e| err(e.to_string()))?
+            .label(s.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()
+        .map_err(|e| err(e.to_string()))?;
+    let style = ("sans-serif", 13).into_font();
+    let heading = if table.is_empty() { "No crossings in this range." } else { "Crossings:" };
+    table_area
+        .draw(&Text::new(heading.to_string(), (20, 4), style.clone()))
+        .map_err(|e| err(e.to_string()))?;
+    for (i, row) in table.iter().enumerate() {
+        let y = 20 + 16 * i32::try_from(i).unwrap_or(i32::MAX / 32);
+        table_area.draw(&Text::new(row.clone(), (30, y), style.clone())).map_err(|e| err(e.to_string()))?;
+    }
+    root.present().map_err(|e| err(e.to_string()))?;
+    Ok(())
+}

@@ -1,10 +1,13 @@
 //! `flexhub campbell`: exact flap and edge frequencies of a beam with a
-//! section table over a range of rotor speeds (a Campbell diagram as CSV).
+//! section table over a range of rotor speeds (a Campbell diagram as CSV),
+//! optionally drawn with its `1P..6P` lines and crossings
+//! (`flexhub_comparisons::campbell`).
 
 use crate::cli::{sig15, CliError};
 use crate::commands::exact::parse_range_named;
 use clap::Args;
-use flexhub_exact::{Plane, SectionBeam};
+use flexhub_comparisons::campbell::Campbell;
+use flexhub_exact::SectionBeam;
 use std::io::Write;
 
 /// `flexhub campbell`.
@@ -18,28 +21,41 @@ pub struct CampbellArgs {
     /// Number of modes per plane, 1..=10.
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
+    /// Also draw the diagram, with the 1P..6P lines and a table of their
+    /// crossings, to this SVG file.
+    #[arg(long)]
+    pub svg: Option<std::path::PathBuf>,
+    /// Also write the crossings (plane, mode, harmonic, rpm, freq_hz) to
+    /// this CSV file.
+    #[arg(long)]
+    pub crossings: Option<std::path::PathBuf>,
 }
-
-/// Plane names of the CSV: `flap` = out of the plane of rotation, `edge` = in it.
-const PLANES: [(Plane, &str); 2] = [(Plane::OutOfPlane, "flap"), (Plane::InPlane, "edge")];
 
 /// Prints CSV `rpm,plane,mode,freq_hz`; everything is solved before anything is printed.
 pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
     let beam = SectionBeam::from_file(&args.scene)?;
     let speeds = parse_range_named("rpm", &args.rpm)?;
-    let mut rows = Vec::with_capacity(speeds.len() * 2 * args.modes);
-    for &rpm in &speeds {
-        let spin = flexhub_check::non_negative("rpm", rpm)? * std::f64::consts::TAU / 60.0;
-        for (plane, name) in PLANES {
-            for (k, hz) in beam.frequencies_hz(plane, spin, args.modes)?.into_iter().enumerate() {
-                rows.push([format!("{rpm}"), name.to_string(), (k + 1).to_string(), sig15(hz)]);
+    let diagram = Campbell::new(&beam, &speeds, args.modes)?;
+    if args.svg.is_some() || args.crossings.is_some() {
+        let crossings = diagram.crossings(&beam)?;
+        if let Some(path) = &args.svg {
+            let title = format!("Campbell diagram: {}", args.scene.display());
+            diagram.svg(path, &title, &crossings)?;
+        }
+        if let Some(path) = &args.crossings {
+            let mut csv = csv::Writer::from_path(path)?;
+            for c in &crossings {
+                csv.serialize(c)?;
             }
+            csv.flush()?;
         }
     }
     let mut csv = csv::Writer::from_writer(out);
     csv.write_record(["rpm", "plane", "mode", "freq_hz"])?;
-    for row in rows {
-        csv.write_record(row)?;
+    for (i, rpm) in diagram.rpm.iter().enumerate() {
+        for c in &diagram.curves {
+            csv.write_record([format!("{rpm}"), c.plane.to_string(), c.mode.to_string(), sig15(c.hz[i])])?;
+        }
     }
     csv.flush()?;
     Ok(())

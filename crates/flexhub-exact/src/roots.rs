@@ -113,8 +113,9 @@ pub enum Certificate {
 /// evaluates `f` twice per iteration and lacks Dekker's minimum step, so a
 /// one-sided convergence ends in ~40 bisections; each evaluation here costs
 /// a whole integration of the beam. `None` if `f` fails or 200 iterations
-/// do not converge.
-pub(crate) fn brent(
+/// do not converge. Public for the other root searches of the workspace
+/// (a Campbell diagram's crossings), so that there is one root finder.
+pub fn brent(
     mut f: impl FnMut(f64) -> Option<f64>,
     tol_at: impl Fn(f64) -> f64,
     (mut a, mut fa): (f64, f64),
