@@ -91,6 +91,19 @@ impl Axes<'_> {
     }
 }
 
+/// The legend box of every plot, upper left.
+fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()
+        .map_err(|e| e.to_string())
+}
+
 /// Draws a line plot to `path`.
 ///
 /// # Errors
@@ -138,13 +151,7 @@ pub fn lines(
                         .map_err(|e| err(e.to_string()))?;
                 }
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperLeft)
-                .draw()
-                .map_err(|e| err(e.to_string()))?;
+            legend(&mut chart).map_err(err)?;
         }};
     }
     macro_rules! builder {
@@ -237,13 +244,7 @@ pub fn campbell_svg(
             .label(s.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(|e| err(e.to_string()))?;
+    legend(&mut chart).map_err(err)?;
     let style = ("sans-serif", 13).into_font();
     let heading = if table.is_empty() { "No crossings in this range." } else { "Crossings:" };
     table_area

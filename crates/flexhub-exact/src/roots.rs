@@ -78,13 +78,15 @@ pub enum Method {
     CompoundDd,
 }
 
-/// Frequencies of the first modes of one problem.
+/// Frequencies of the first modes of one problem: a uniform [`Problem`]
+/// (the default) or a [`crate::SectionProblem`] ([`crate::SectionSpectrum`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Spectrum {
+pub struct Spectrum<P = Problem> {
     /// The problem solved.
-    pub problem: Problem,
+    pub problem: P,
     /// Nondimensional natural frequencies `omega_k` in the problem's plane,
-    /// ascending, mode 1 first.
+    /// ascending, mode 1 first (a section problem's in units
+    /// `sqrt(EI_0 / (rhoA_0 l^4))`).
     pub omega: Vec<f64>,
     /// Shared eigenvalues `s_k` (`omega_out^2`).
     pub s: Vec<f64>,
@@ -94,6 +96,35 @@ pub struct Spectrum {
     pub method: Vec<Method>,
     /// What certifies that each `omega_k` is the `k`-th eigenvalue.
     pub certificate: Vec<Certificate>,
+}
+
+impl<P> Spectrum<P> {
+    /// An empty spectrum of `problem`, room for `modes` roots.
+    pub(crate) fn empty(problem: P, modes: usize) -> Self {
+        Self {
+            problem,
+            omega: Vec::with_capacity(modes),
+            s: Vec::with_capacity(modes),
+            error_estimate: Vec::with_capacity(modes),
+            method: Vec::with_capacity(modes),
+            certificate: Vec::with_capacity(modes),
+        }
+    }
+
+    /// Appends the next root: `omega` and its `s`, relative error, method, certificate.
+    pub(crate) fn push(
+        &mut self,
+        (omega, s): (f64, f64),
+        rel: f64,
+        method: Method,
+        certificate: Certificate,
+    ) {
+        self.omega.push(omega);
+        self.s.push(s);
+        self.error_estimate.push(rel);
+        self.method.push(method);
+        self.certificate.push(certificate);
+    }
 }
 
 /// What certifies that a root is the `k`-th eigenvalue (module docs).
@@ -521,14 +552,7 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
         Some(found) => (found, true),
         None => (brackets(problem, modes)?.into_iter().map(|b| (b, None)).collect(), false),
     };
-    let mut spectrum = Spectrum {
-        problem: *problem,
-        omega: Vec::with_capacity(modes),
-        s: Vec::with_capacity(modes),
-        error_estimate: Vec::with_capacity(modes),
-        method: Vec::with_capacity(modes),
-        certificate: Vec::with_capacity(modes),
-    };
+    let mut spectrum = Spectrum::empty(*problem, modes);
     for (k, bracket) in found.into_iter().enumerate() {
         let mode = k + 1;
         let (w, rel, method) = polish(problem, bracket, mode)?;
@@ -560,15 +584,8 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
                 });
             }
         }
-        spectrum.omega.push(omega);
-        spectrum.s.push(s);
-        spectrum.error_estimate.push(rel_omega);
-        spectrum.method.push(method);
-        spectrum.certificate.push(if isolated {
-            Certificate::EigenvalueCount
-        } else {
-            Certificate::NodeCount
-        });
+        let certificate = if isolated { Certificate::EigenvalueCount } else { Certificate::NodeCount };
+        spectrum.push((omega, s), rel_omega, method, certificate);
     }
     Ok(spectrum)
 }

@@ -6,23 +6,16 @@ use super::{compound, SectionProblem};
 use crate::compound::Evaluation;
 use crate::estimate::{self, FiniteElements};
 use crate::problem::check_mode;
-use crate::roots::{isolate, polish_by, probe, Certified, Method, Probe, COMPOUND_ESTIMATE};
+use crate::roots::{
+    isolate, polish_by, probe, Certificate, Certified, Method, Probe, Spectrum, COMPOUND_ESTIMATE,
+};
 use crate::ExactError;
 
-/// Frequencies of the first modes of a section problem.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SectionSpectrum {
-    /// Nondimensional natural frequencies `omega_k` in the problem's plane
-    /// (units `sqrt(EI_0 / (rhoA_0 l^4))`), ascending.
-    pub omega: Vec<f64>,
-    /// Eigenvalues `s_k` of the shared problem (`omega_out^2`).
-    pub s: Vec<f64>,
-    /// Estimated relative error of each `omega_k`.
-    pub error_estimate: Vec<f64>,
-    /// [`Method::Compound`], or [`Method::CompoundDd`] where `f64` did
-    /// not reach the accuracy target.
-    pub method: Vec<Method>,
-}
+/// Frequencies of the first modes of a section problem (every root
+/// isolated by the eigenvalue count: there is no fallback; methods
+/// [`Method::Compound`], or [`Method::CompoundDd`] where `f64` did not
+/// reach the accuracy target).
+pub type SectionSpectrum = Spectrum<SectionProblem>;
 
 /// Estimating mesh: `n` uniform elements with every station added, and a
 /// geometric grading into the clamp's boundary layer (as the uniform
@@ -108,7 +101,7 @@ pub fn frequencies(problem: &SectionProblem, modes: usize) -> Result<SectionSpec
         eta,
         reason: "the eigenvalue counts could not isolate the roots".into(),
     })?;
-    let mut out = SectionSpectrum { omega: vec![], s: vec![], error_estimate: vec![], method: vec![] };
+    let mut out = SectionSpectrum::empty(problem.clone(), modes);
     for (k, (bracket, ends)) in brackets.into_iter().enumerate() {
         let mode = k + 1;
         let f64_det = |w: f64| compound::determinant(problem, w * w + eta * eta);
@@ -132,10 +125,7 @@ pub fn frequencies(problem: &SectionProblem, modes: usize) -> Result<SectionSpec
             });
         }
         let s = w * w + eta * eta;
-        out.omega.push(problem.omega_from_s(s));
-        out.s.push(s);
-        out.error_estimate.push(rel_omega);
-        out.method.push(method);
+        out.push((problem.omega_from_s(s), s), rel_omega, method, Certificate::EigenvalueCount);
     }
     Ok(out)
 }
