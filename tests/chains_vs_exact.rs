@@ -16,9 +16,10 @@
 //!   N = 20 (1.88 at `alpha = 1`, `mu = 0.5`; section 2 of the report), so
 //!   the window is `2 +- 0.15`; and the Richardson value
 //!   `(4 w(2N) - w(N)) / 3` must be at least 4x closer to exact than `w(2N)`.
-//! * rapier (matrix pencil on a simulated free vibration, f32, implicit
-//!   springs): `e(N) = C / N^2 + tau_k`, with the time error
-//!   `tau_k ~ -(omega_k dt)^2 / 3` independent of N (`flexhub-rapier-chain`'s docs).
+//! * rapier (linearised step map, f32, implicit springs, modes identified by
+//!   shape): `e(N) = C / N^2 + tau_k`, with the time error
+//!   `|tau_k| <= 5 (omega_k dt)^2 / 24` independent of N (derived in
+//!   `tests/models_in_both_engines.rs`).
 //!   With `r = |tau_k| / |e(2N)|` the observed order from N to 2N is
 //!   `2 - log2((1 + r) / (1 + r/4))` for a bias of the same sign, so the window
 //!   is `[2 - log2((1 + r)/(1 + r/4)) - 0.15, 2.15]`, 0.15 covering the
@@ -28,17 +29,16 @@
 //!   (MuJoCo's links carry the extra `m r^2 / 4` of the 1e-3 l section,
 //!   a relative 2.5e-7) and springs, so the chains are the same
 //!   semi-discrete system; the MuJoCo value has no time error, the rapier one
-//!   has `tau_k`. Hence `|w_rapier / w_mujoco - 1| <= 1.5 (omega_k dt)^2 / 3 +
-//!   1e-4` (1e-4 for the estimator and f32, 1.5 for the approximate `tau`),
-//!   for the median of three excitation amplitudes (see the test).
+//!   has `tau_k`. Hence `|w_rapier / w_mujoco - 1| <= 1.5 (5/24) (omega_k dt)^2
+//!   + 2e-5` (as in `tests/models_in_both_engines.rs`).
 
 use flexhub_chain::{ChainSpec, Section};
-use flexhub_comparisons::chains::{mujoco_step_modes, rapier_free_vibration, RapierLinkChain, RecordPlan};
+use flexhub_comparisons::chains::{mujoco_step_modes, RapierLinkChain};
 use flexhub_comparisons::family::{Family, ModeQuery};
 use flexhub_exact::{Plane, Problem};
 use flexhub_mujoco::engine::Model;
 use flexhub_mujoco::{chain_frequencies, ChainModel, Method};
-use flexhub_rapier_chain::RapierChain;
+use flexhub_rapier_chain::{linear_modes, ChainUnits, LinearSettings, RapierChain};
 
 fn exact(plane: Plane, eta: f64) -> Vec<f64> {
     flexhub_exact::frequencies(&Problem::new(plane, eta, 0.0, 0.0).expect("problem"), 2).expect("exact").omega
@@ -88,7 +88,7 @@ fn rapier_chain_converges_at_second_order() {
             for k in 0..2 {
                 let (e1, e2) = (mc[k].omega / ex[k] - 1.0, mf[k].omega / ex[k] - 1.0);
                 let p = (e1 / e2).log2();
-                let r = (ex[k] * dt).powi(2) / 3.0 / e2.abs();
+                let r = 5.0 * (ex[k] * dt).powi(2) / 24.0 / e2.abs();
                 let lower = 2.0 - ((1.0 + r) / (1.0 + r / 4.0)).log2() - 0.15;
                 eprintln!("rapier {plane:?} eta {eta} mode {}: e16 {e1:+.3e} e32 {e2:+.3e} p {p:.3} window [{lower:.3}, 2.15]", k + 1);
                 assert!(e2 < 0.0, "from below");
@@ -110,7 +110,6 @@ fn one_mjcf_file_two_engines() {
         "models/chain_inplane_N20.xml is not the generator's output"
     );
     let model = Model::from_xml_str(&text).expect("MuJoCo loads the file");
-    let hinges: Vec<f64> = (0..20).map(|j| j as f64 / 20.0).collect();
     let dt = rapier_dt();
     for eta in [0.0, 10.0] {
         // MuJoCo: step map of the file's model, Euler dispersion removed.
@@ -119,35 +118,23 @@ fn one_mjcf_file_two_engines() {
             m.modes.iter().take(2).map(|&(w, _)| 2.0 * (w * m.dt / 2.0).sin() / m.dt).collect();
         // rapier: the same file, and the report's rapier chain built from its
         // description (line-of-mass links), same measurement.
-        let plan = RecordPlan::new(Plane::InPlane, 0.0, 0.0, eta, dt, 100_000).expect("plan");
         let own = ChainSpec::nondimensional(Plane::InPlane, 20, 0.0, 0.0)
             .expect("spec")
             .with_section(Section::Line);
-        // rapier's multibody "energy guard" switches its Coriolis solve with the
-        // state, so one run can be off by ~3e-3 (measured: this file at eta = 10,
-        // amplitude 1e-3: -3.3e-3; 3e-4: -3e-5; flexhub-rapier-chain's docs advise two
-        // amplitudes): the median over three amplitudes is compared.
-        let median = |build: &dyn Fn() -> RapierChain, k: usize| {
-            let mut w: Vec<f64> = [1e-3, 6e-4, 3e-4]
-                .iter()
-                .map(|&a| {
-                    let chain = build();
-                    assert_eq!(chain.num_links(), 20);
-                    let mut plan = plan;
-                    plan.amplitude = a;
-                    rapier_free_vibration(chain, &hinges, eta, &plan, 2).expect("rapier free vibration").0[k]
-                        .omega
-                })
-                .collect();
-            w.sort_by(f64::total_cmp);
-            w[1]
+        let problem = Problem::new(Plane::InPlane, eta, 0.0, 0.0).expect("problem");
+        let units = ChainUnits { time_scale: 1.0, length: 1.0, hub_radius: 0.0 };
+        let mut settings = LinearSettings::default();
+        settings.dt = dt;
+        let modes = |build: &dyn Fn() -> Result<RapierChain, flexhub_rapier_chain::RapierChainError>| {
+            let m = linear_modes(build, units, &problem, 2, &settings).expect("rapier modes identified");
+            m.modes.iter().map(|m| m.omega).collect::<Vec<f64>>()
         };
+        let w_file = modes(&|| RapierChain::from_mjcf(&text));
+        let w_own = modes(&|| RapierChain::from_spec(&own));
         let ex = exact(Plane::InPlane, eta);
         for k in 0..2 {
-            let from_file = || RapierChain::from_mjcf(&text).expect("rapier reads the file");
-            let from_spec = || RapierChain::from_spec(&own).expect("rapier builds the spec");
-            let (w_file, w_own) = (median(&from_file, k), median(&from_spec, k));
-            let tol = 1.5 * (w_mj[k] * dt).powi(2) / 3.0 + 1e-4;
+            let (w_file, w_own) = (w_file[k], w_own[k]);
+            let tol = 1.5 * 5.0 * (w_mj[k] * dt).powi(2) / 24.0 + 2e-5;
             eprintln!(
                 "eta {eta} mode {}: exact {:.6} MuJoCo(file) {:.6} rapier(file) {w_file:.6} rapier(own) {w_own:.6} \
                  diff file {:+.2e} own {:+.2e} tol {tol:.1e}",

@@ -13,35 +13,38 @@
 //!   (`e(N) = C/N^2 (1 + O(N^-2))`; with the order measured between 1.88
 //!   and 2.02 in `tests/chains_vs_exact.rs`, Richardson leaves at most
 //!   `|4 - 2^p| / 3 / 2^p = 1/30` of `e(N)`).
-//! * rapier (matrix pencil on a free vibration, f32, implicit springs) reads
-//!   the same masses, inertias and springs, so it differs from MuJoCo only by
-//!   its time error `tau_k ~ -(omega_k dt)^2 / 3`: `|w_rapier / w_mujoco - 1|
-//!   <= 1.5 (omega_k dt)^2 / 3 + 1e-4` (1e-4 for the estimator and f32, 1.5
-//!   for the approximate `tau`; the same bound as `tests/chains_vs_exact.rs`),
-//!   for the median of three excitation amplitudes (rapier's energy guard
-//!   makes a single run amplitude-dependent, see flexhub-rapier-chain's docs).
-//!
-//! Known failure (why the test is ignored; measured 2026-12-17 with a probe
-//! that prints every fitted pole): in f32, rapier's spinning chain shows
-//! excitation-independent lines at 2, 6 and 12 times `eta` (amplitudes
-//! about 1e-6 to 7e-6 of `l`, also with no excitation; absent in f64, so
-//! round-off tied to the hub angle). For the `alpha = mu = 1` file at
-//! `eta = 10`, the 60 line is 1.5 % above mode 2 (59.13), closer than the
-//! record's resolution, and the pencil's mode 2 is biased (+2.2e-3, and
-//! -3.8e-3 or +2.5e-2 at the other amplitudes); in f64 it is +9.35e-5 at
-//! every amplitude and scales as `dt^2` (+2.4e-5 at `dt/2`). The f64 series
-//! also shows that at `eta = 10` the time error is `tau ~ +0.023 (omega
-//! dt)^2` for mode 2, not the `-(omega dt)^2/3` assumed above (the joint
-//! springs carry only ~7 % of mode 2's stiffness there), so the bound holds
-//! by a factor ~20 for a clean estimate but its sign argument does not.
+//! * rapier (linearised step map, f32, implicit springs, modes identified
+//!   by MAC against the exact shapes: `flexhub_rapier_chain::linear_modes`,
+//!   the report's code, on the chain rapier builds from the file) reads the
+//!   same masses, inertias and springs, so it differs from MuJoCo only by its
+//!   time error `tau_k` and the linearisation's noise. Time error: rapier
+//!   steps `v+ = v + dt (-K_g q - K_s q - K_s dt v+)`, `q+ = q + dt v+`
+//!   (springs `K_s` backward Euler, the centrifugal stiffness `K_g`
+//!   explicit; Coriolis vanishes at the straight chain), so a mode with
+//!   `omega^2 = omega_s^2 + omega_g^2` and spring fraction
+//!   `f = omega_s^2 / omega^2` has, with `y = (omega dt)^2`,
+//!   `|lambda|^2 = 1 / (1 + f y)` and
+//!   `cos(arg lambda) = (2 + (f - 1) y) / (2 sqrt(1 + f y))`, whence
+//!   `|s| dt = sqrt(arg(lambda)^2 + ln^2 |lambda|)` gives
+//!   `|s| / omega - 1 = y (1/24 - f/4) + O(y^2)`: between `-5 y / 24` (all
+//!   springs, `eta = 0`) and `+y / 24` whatever `f`. Measured (this file,
+//!   `eta = 0`, mode 2: `-0.20 y`; dt/2, dt/4 scale as `dt^2`) and the f64
+//!   pencil's `+0.023 y` for mode 2 of the `alpha = mu = 1` file at
+//!   `eta = 10` (`f ~ 0.07`) agree with it; an earlier version of this test
+//!   assumed `-y / 3` throughout, whose sign is wrong at `eta = 10`. Noise: the
+//!   linearisation's frequencies move by at most `1e-5` (relative) when its
+//!   perturbation goes from `1e-3` to `3e-3` rad or its span from 0.25 to 1
+//!   rad of mode 1 (`flexhub-rapier-chain/tests/linearise.rs`). Bound:
+//!   `|w_rapier / w_mujoco - 1| <= 1.5 (5/24) (omega_k dt)^2 + 2e-5` (1.5 for
+//!   the `O(y^2)` remainder, 2e-5 twice the noise).
 
 use std::path::Path;
 
-use flexhub_comparisons::chains::{mujoco_step_modes, rapier_free_vibration, RecordPlan};
+use flexhub_comparisons::chains::mujoco_step_modes;
 use flexhub_exact::{Plane, Problem};
 use flexhub_mujoco::engine::Model;
 use flexhub_mujoco::{canonical_models, chain_frequencies, ChainModel, Method};
-use flexhub_rapier_chain::RapierChain;
+use flexhub_rapier_chain::{linear_modes, ChainUnits, LinearSettings, RapierChain};
 
 /// Step of the report's rapier chain: 1 ms of the Kane beam, nondimensional.
 fn rapier_dt() -> f64 {
@@ -56,42 +59,18 @@ fn mujoco_file(model: &Model, spec: &ChainModel, eta: f64) -> Vec<f64> {
 }
 
 /// rapier's two lowest frequencies of the chain in `text` (of `spec`),
-/// nondimensional: the median over three amplitudes, per mode.
-fn rapier_file(text: &str, spec: &ChainModel, eta: f64) -> Vec<f64> {
-    let (t, l) = (spec.time_scale(), spec.length);
-    let (alpha, mu) = (spec.hub_radius / l, spec.tip_mass / (spec.rho_a * l));
-    let nd_plan = RecordPlan::new(spec.plane, alpha, mu, eta, rapier_dt(), 100_000).expect("plan");
-    // The file is in physical units: rates over T, steps times T, hinges over l.
-    let mut hinges = vec![0.0];
-    for s in spec.segments().iter().take(spec.links - 1) {
-        hinges.push(hinges.last().unwrap() + s.length / l);
-    }
-    let mut runs: Vec<Vec<f64>> = [1e-3, 6e-4, 3e-4]
-        .iter()
-        .map(|&a| {
-            let chain = RapierChain::from_mjcf(text).expect("rapier reads the file");
-            assert_eq!(chain.num_links(), spec.links);
-            let mut plan = nd_plan;
-            plan.dt = nd_plan.dt * t;
-            plan.amplitude = a / t;
-            let (poles, _) =
-                rapier_free_vibration(chain, &hinges, eta / t, &plan, 2).expect("free vibration");
-            poles.iter().map(|p| p.omega * t).collect()
-        })
-        .collect();
-    (0..2)
-        .map(|k| {
-            runs.sort_by(|a, b| a[k].total_cmp(&b[k]));
-            runs[1][k]
-        })
-        .collect()
+/// nondimensional, identified against `problem`.
+fn rapier_file(text: &str, spec: &ChainModel, problem: &Problem) -> Vec<f64> {
+    let units = ChainUnits { time_scale: spec.time_scale(), length: spec.length, hub_radius: spec.hub_radius };
+    let build = || RapierChain::from_mjcf(text);
+    assert_eq!(build().expect("rapier reads the file").num_links(), spec.links);
+    let mut settings = LinearSettings::default();
+    settings.dt = rapier_dt();
+    let m = linear_modes(&build, units, problem, 2, &settings).expect("rapier modes identified");
+    m.modes.iter().map(|m| m.omega).collect()
 }
 
 #[test]
-#[ignore = "fails on one case, left open (issue 15): chain_inplane_N20_alpha1_mu1.xml at eta 10, mode 2, \
-            rapier f32 is +2.2e-3 above MuJoCo against a bound of 2.1e-3: an f32 round-off line at 6 eta = 60 \
-            lies 1.5 % above mode 2 and the matrix pencil merges them (in f64 the line is gone and the case \
-            is +9.4e-5); every other file, mode and eta passes (run with --ignored)"]
 fn every_model_file_gives_the_same_frequencies_in_both_engines() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
     let canonical = canonical_models();
@@ -122,12 +101,12 @@ fn every_model_file_gives_the_same_frequencies_in_both_engines() {
             let ex = flexhub_exact::frequencies(&problem, 2).expect("exact").omega;
             let w_mj = mujoco_file(&model, spec, eta);
             let w_fine = chain_frequencies(&fine, eta, 2, Method::Linearise).expect("2N chain");
-            let w_rp = rapier_file(&text, spec, eta);
+            let w_rp = rapier_file(&text, spec, &problem);
             for k in 0..2 {
                 let e = w_mj[k] / ex[k] - 1.0;
                 let rich = (4.0 * w_fine[k] - w_mj[k]) / 3.0 / ex[k] - 1.0;
                 let diff = w_rp[k] / w_mj[k] - 1.0;
-                let tol = 1.5 * (w_mj[k] * dt).powi(2) / 3.0 + 1e-4;
+                let tol = 1.5 * 5.0 * (w_mj[k] * dt).powi(2) / 24.0 + 2e-5;
                 eprintln!(
                     "{name} eta {eta} mode {}: exact {:.6} MuJoCo {:.6} ({e:+.2e}, Richardson {rich:+.1e}) \
                      rapier {:.6} ({diff:+.2e}, tol {tol:.1e})",

@@ -26,7 +26,8 @@ pub struct ChainArgs {
     pub modes: usize,
     /// MuJoCo: `linearise` (eigenvalues of mjd_transitionFD about steady spin) or `fit`
     /// (spectrum of a simulated free vibration, 80 time units, Hann window, refined peak).
-    /// rapier: always a matrix-pencil fit of a simulated free vibration (`fit`).
+    /// rapier: always the linearised step map at steady spin, each mode identified by its shape
+    /// against the exact mode (the report's rapier chain runs the same code).
     #[arg(long, value_enum, default_value_t = MethodArg::Linearise)]
     pub method: MethodArg,
 }
@@ -43,12 +44,12 @@ pub fn run(args: &ChainArgs, out: &mut impl Write) -> Result<(), CliError> {
             let spec = ChainModel::nondimensional(plane, args.links, m.alpha, m.mu)?;
             chain_frequencies(&spec, args.eta, args.modes, method)?
         }
-        // The rapier chain is always fitted, whatever `--method` says.
+        // The rapier chain is always linearised, whatever `--method` says.
         EngineArg::Rapier => {
             let spec = ChainSpec::nondimensional(plane, args.links, m.alpha, m.mu)
                 .map_err(flexhub_rapier_chain::RapierChainError::from)?
                 .with_section(Section::Line);
-            let settings = flexhub_rapier_chain::SimSettings::default();
+            let settings = flexhub_rapier_chain::LinearSettings::default();
             flexhub_rapier_chain::chain_frequencies(&spec, args.eta, args.modes, &settings)?
         }
     };

@@ -49,7 +49,7 @@ use nalgebra::DMatrix;
 use std::sync::OnceLock;
 
 mod rapier;
-pub use rapier::{rapier_free_vibration, select_modes, RapierLinkChain, RecordPlan};
+pub use rapier::RapierLinkChain;
 
 /// The beam the physical time steps refer to: `models/kane.toml`.
 fn reference_beam() -> SceneBeam {

@@ -22,6 +22,9 @@ pub enum FamilyError {
     /// The engine-independent chain description or its estimator (`flexhub-chain`).
     #[error(transparent)]
     Chain(#[from] flexhub_chain::ChainError),
+    /// The exact solver (`flexhub-exact`).
+    #[error(transparent)]
+    Exact(#[from] flexhub_exact::ExactError),
     /// The rapier link chain (`flexhub-rapier-chain`).
     #[error(transparent)]
     RapierChain(#[from] flexhub_rapier_chain::RapierChainError),
@@ -53,34 +56,13 @@ pub enum FamilyError {
     /// The one-step map of a free vibration could not be fitted.
     #[error("free vibration: one-step map not identifiable")]
     NotIdentifiable,
-    /// Fewer modes among a matrix-pencil fit's poles than asked for.
-    #[error("matrix pencil: {found} of {wanted} modes found")]
-    ModesFound {
-        /// Poles that pass as modes.
-        found: usize,
-        /// Modes asked for.
-        wanted: usize,
-    },
-    /// A free-vibration record longer than the steps allowed.
-    #[error(
-        "a free-vibration record ({periods:.1} periods of omega_1) needs {steps} steps at this dt, more than \
-         the {max_steps} allowed"
-    )]
-    RecordTooLong {
-        /// Periods of `omega_1` the record covers.
-        periods: f64,
+    /// A linearisation that needs more steps than allowed.
+    #[error("a linearisation (4 N K steps) needs {steps} steps at this dt, more than the {max_steps} allowed")]
+    LinearisationTooLong {
         /// Steps it needs.
         steps: usize,
         /// Steps allowed.
         max_steps: usize,
-    },
-    /// Hinge positions that do not match the chain.
-    #[error("{hinges} hinge positions for {links} links")]
-    HingeCount {
-        /// Hinge positions given.
-        hinges: usize,
-        /// Links of the chain.
-        links: usize,
     },
 }
 
@@ -96,15 +78,10 @@ mod tests {
 
     #[test]
     fn the_texts_are_the_former_ones() {
-        let long = FamilyError::RecordTooLong { periods: 1.5, steps: 120, max_steps: 100 };
+        let long = FamilyError::LinearisationTooLong { steps: 120, max_steps: 100 };
         assert_eq!(
             long.to_string(),
-            "a free-vibration record (1.5 periods of omega_1) needs 120 steps at this dt, more than the 100 \
-             allowed"
-        );
-        assert_eq!(
-            FamilyError::ModesFound { found: 0, wanted: 2 }.to_string(),
-            "matrix pencil: 0 of 2 modes found"
+            "a linearisation (4 N K steps) needs 120 steps at this dt, more than the 100 allowed"
         );
         let e = flexhub_mujoco::MujocoError::Load { message: "bad".into() };
         let text = e.to_string();

@@ -21,6 +21,18 @@ pub enum ChainError {
         /// What is wrong.
         reason: String,
     },
+    /// No eigenvector of a chain's step map is this mode of the beam
+    /// ([`crate::modes::identify`]'s rule).
+    #[error("mode {mode} not identified: best MAC against the exact mode {best_mac:.4} (needs >= {})", crate::modes::MAC_MIN)]
+    ModeNotIdentified {
+        /// Mode number, 1-based.
+        mode: usize,
+        /// Largest MAC of any eigenvector against the exact mode (0 if none).
+        best_mac: f64,
+    },
+    /// The exact solver refused the beam the chain discretises.
+    #[error(transparent)]
+    Exact(#[from] flexhub_exact::ExactError),
     /// A sampled response could not be turned into frequencies.
     #[error("frequency estimation failed: {0}")]
     Estimation(&'static str),

@@ -74,6 +74,7 @@
 mod error;
 pub mod estimate;
 pub mod mjcf;
+pub mod modes;
 mod segments;
 mod spec;
 
@@ -81,6 +82,7 @@ pub use error::ChainError;
 pub use estimate::{matrix_pencil, Pole};
 pub use flexhub_check::{ParamError, Reason};
 pub use mjcf::{Integrator, MjcfModel, MjcfOptions};
+pub use modes::{identify, ChainGeometry, ChainMode, StepMap};
 pub use segments::{Inertial, Segment};
 pub use spec::{ChainSpec, Discretisation, Plane, Section, AXIAL_INERTIA_FRACTION, MAX_LINKS};
 

@@ -56,6 +56,9 @@ pub struct RapierChain {
     links: Vec<RigidBodyHandle>,
     tip_body: RigidBodyHandle,
     tip_local: Vector,
+    /// Distance from the spin axis of each hinge, and of the tip, in the
+    /// straight chain as built \[m\].
+    radii: (Vec<f64>, f64),
     time: f64,
     hub_rate: f64,
 }
@@ -189,6 +192,8 @@ impl RapierChain {
                 (last, w.bodies[last].mass_properties().local_mprops.local_com)
             }
         };
+        let hinge_radii = a.bodies[1..].iter().map(|b| b.world[0] + b.joint.pos[0]).collect();
+        let tip_radius = w.bodies[tip_body].position().transform_point(tip_local).x as f64;
         Ok(Self {
             world: w,
             hub,
@@ -196,6 +201,7 @@ impl RapierChain {
             links,
             tip_body,
             tip_local,
+            radii: (hinge_radii, tip_radius),
             time: 0.0,
             hub_rate: 0.0,
         })
@@ -231,6 +237,47 @@ impl RapierChain {
         let (mb, hub_link) = self.world.multibody_joints.get(self.hub_joint).expect("hub joint");
         let skip = mb.link(hub_link).expect("hub link").assembly_id() + 1;
         mb.generalized_velocity().iter().skip(skip).map(|v| *v as f64).collect()
+    }
+
+    /// Distances from the spin axis of the hinges, root first, and of the
+    /// tip, in the straight chain as built \[m\] (where a mode shape is
+    /// sampled).
+    #[must_use]
+    pub fn radii(&self) -> (&[f64], f64) {
+        (&self.radii.0, self.radii.1)
+    }
+
+    /// Relative rotations of the hinges (hub excluded), root first \[rad\].
+    #[must_use]
+    pub fn hinge_angles(&self) -> Vec<f64> {
+        let (mb, hub_link) = self.world.multibody_joints.get(self.hub_joint).expect("hub joint");
+        let skip = mb.link(hub_link).expect("hub link").assembly_id() + 1;
+        let mut by_dof: Vec<(usize, f64)> = mb
+            .links()
+            .filter(|l| l.assembly_id() >= skip)
+            .map(|l| (l.assembly_id(), l.joint().coords()[3] as f64))
+            .collect();
+        by_dof.sort_by_key(|p| p.0);
+        by_dof.into_iter().map(|p| p.1).collect()
+    }
+
+    /// Sets the hinge rotations (hub excluded) and moves the links there.
+    ///
+    /// # Panics
+    /// If `q.len()` is not the number of hinges (a caller bug).
+    pub fn set_hinge_angles(&mut self, q: &[f64]) {
+        let (mb, hub_link) = self.world.multibody_joints.get_mut(self.hub_joint).expect("hub joint");
+        let skip = mb.link(hub_link).expect("hub link").assembly_id() + 1;
+        assert_eq!(mb.ndofs() - skip, q.len(), "one angle per hinge");
+        for link in mb.links_mut() {
+            let dof = link.assembly_id();
+            if dof >= skip {
+                let d = q[dof - skip] as Real - link.joint().coords()[3];
+                link.joint.apply_displacement(&[d]);
+            }
+        }
+        mb.forward_kinematics(&self.world.bodies, false);
+        mb.update_rigid_bodies(&mut self.world.bodies, false);
     }
 
     /// Sets the hinge velocities (hub excluded), e.g. to excite free vibration.

@@ -10,11 +10,11 @@
 //!
 //! ```
 //! use flexhub_chain::{ChainSpec, Plane, Section};
-//! use flexhub_rapier_chain::{chain_frequencies, SimSettings};
+//! use flexhub_rapier_chain::{chain_frequencies, LinearSettings};
 //!
 //! // 16 links, nondimensional (l = rhoA = EI = 1), line-of-mass links.
 //! let spec = ChainSpec::nondimensional(Plane::OutOfPlane, 16, 0.0, 0.0)?.with_section(Section::Line);
-//! let w = chain_frequencies(&spec, 5.0, 1, &SimSettings::default())?;
+//! let w = chain_frequencies(&spec, 5.0, 1, &LinearSettings::default())?;
 //! let exact = flexhub_exact::frequencies(&flexhub_exact::Problem::new(Plane::OutOfPlane, 5.0, 0.0, 0.0)?, 1)?;
 //! // O(1/N^2) from below: -0.3 % at N = 16 (see flexhub-chain's docs).
 //! assert!((w[0] / exact.omega[0] - 1.0).abs() < 5e-3);
@@ -26,8 +26,10 @@
 //!   (exact angle), the links on revolute joints with rapier's implicit
 //!   joint springs. Why the hub is not a kinematic root body, and how the
 //!   hub's angular acceleration is fed back, is in the module docs.
-//! * [`frequencies`]: [`chain_frequencies`], free vibration at constant spin
-//!   and a matrix-pencil fit ([`flexhub_chain::estimate`]).
+//! * [`linearise`]: [`chain_modes`] / [`chain_frequencies`], the step map
+//!   linearised at constant spin by centred finite differences, each mode
+//!   identified by its shape against the exact mode
+//!   ([`flexhub_chain::modes`]): mode `k` or an error, never another mode.
 //! * [`mod@spinup`]: Kane's spin-up ([`spinup()`], rows of the shared
 //!   [`SpinUpRow`] on the shared clock of `flexhub-beam`).
 //!
@@ -77,14 +79,14 @@ compile_error!("enable feature `f32` (default) or `f64`");
 mod assembly;
 pub mod chain;
 mod error;
-pub mod frequencies;
+pub mod linearise;
 pub mod spinup;
 
 pub use assembly::MAX_RATIO;
 pub use chain::RapierChain;
 pub use error::RapierChainError;
 pub use flexhub_beam::{SpinProfile, SpinUpRow};
-pub use frequencies::{chain_frequencies, free_vibration, FreeVibration, SimSettings};
+pub use linearise::{chain_frequencies, chain_modes, linear_modes, ChainUnits, LinearModes, LinearSettings};
 pub use spinup::spinup;
 
 /// The README's example, run as a doctest.

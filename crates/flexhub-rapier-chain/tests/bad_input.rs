@@ -5,7 +5,7 @@
 //! the field; malformed or unsupported MJCF gives `Xml` / `Mjcf`.
 
 use flexhub_chain::{ChainError, ChainSpec, ParamError, Plane, Section};
-use flexhub_rapier_chain::{chain_frequencies, RapierChain, RapierChainError, SimSettings};
+use flexhub_rapier_chain::{chain_frequencies, RapierChain, RapierChainError, LinearSettings};
 
 fn name_of(e: impl Into<RapierChainError>) -> &'static str {
     match e.into() {
@@ -34,12 +34,12 @@ fn spec_fields_are_validated() {
 #[test]
 fn settings_and_modes_are_validated() {
     let spec = nd(Plane::InPlane, 4, 0.0, 0.0).unwrap();
-    let mut s = SimSettings::default();
+    let mut s = LinearSettings::default();
     s.dt = 0.0;
     assert_eq!(name_of(chain_frequencies(&spec, 1.0, 1, &s).unwrap_err()), "dt");
     s.dt = f64::NAN;
     assert_eq!(name_of(chain_frequencies(&spec, 1.0, 1, &s).unwrap_err()), "dt");
-    let s = SimSettings::default();
+    let s = LinearSettings::default();
     assert_eq!(name_of(chain_frequencies(&spec, f64::NAN, 1, &s).unwrap_err()), "eta");
     assert_eq!(name_of(chain_frequencies(&spec, -1.0, 1, &s).unwrap_err()), "eta");
     assert_eq!(name_of(chain_frequencies(&spec, 1.0, 0, &s).unwrap_err()), "modes");

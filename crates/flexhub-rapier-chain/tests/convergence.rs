@@ -1,6 +1,6 @@
 //! Invariant: the rapier link chain is a consistent discretisation of the
-//! rotating Euler-Bernoulli cantilever. Its free-vibration frequencies at
-//! constant spin converge to the exact ones (flexhub-exact, seed eq. 29) as
+//! rotating Euler-Bernoulli cantilever. Its frequencies at constant spin
+//! (linearised step map, modes identified by shape) converge to the exact ones (flexhub-exact, seed eq. 29) as
 //! `N` grows, at second order (`e_N ~ C / N^2`, derived in flexhub-chain's crate docs),
 //! in-plane and out-of-plane for `eta` in {0, 5, 10}; and the stiffening is
 //! visible: `omega_1(eta = 10) > omega_1(eta = 0)` in both planes.
@@ -10,13 +10,13 @@
 //! next term of the error expansion is `O(N^-4)` (the scheme is symmetric),
 //! i.e. a relative perturbation `~ (pi k / N)^2 / 12 < 0.1` of the ratio
 //! at `N = 8`, mode `k <= 2`, plus the integrator's `(omega dt)^2 / 3 < 1e-4`
-//! and the estimator's `< 1e-6` (see `estimate`), giving `|d p| < 0.2`;
+//! and the linearisation's `< 2e-5` (see `linearise`), giving `|d p| < 0.2`;
 //! 0.35 leaves margin for the in-plane cases, whose `omega^2 = omega_out^2 - eta^2`
 //! amplifies the error. The Richardson value `(4 omega_2N - omega_N) / 3` must
 //! then be at least 4x closer to the exact value than `omega_2N`.
 
 use flexhub_chain::{ChainSpec, Plane, Section};
-use flexhub_rapier_chain::{chain_frequencies, SimSettings};
+use flexhub_rapier_chain::{chain_frequencies, LinearSettings};
 
 fn spec(links: usize, plane: Plane) -> ChainSpec {
     ChainSpec::nondimensional(plane, links, 0.0, 0.0).unwrap().with_section(Section::Line)
@@ -31,7 +31,7 @@ fn exact(plane: Plane, eta: f64, modes: usize) -> Vec<f64> {
 fn check(plane: Plane, eta: f64) -> f64 {
     let modes = 2;
     let ex = exact(plane, eta, modes);
-    let s = SimSettings::default();
+    let s = LinearSettings::default();
     let w8 = chain_frequencies(&spec(8, plane), eta, modes, &s).unwrap();
     let w16 = chain_frequencies(&spec(16, plane), eta, modes, &s).unwrap();
     for k in 0..modes {

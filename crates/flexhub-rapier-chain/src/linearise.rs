@@ -1,0 +1,236 @@
+//! Natural frequencies of the rapier chain by linearising its step map at
+//! steady spin, each mode identified by its shape
+//! ([`flexhub_chain::modes`]: mode `k` or "not identified", never another
+//! mode, whatever the number of modes asked for).
+//!
+//! Procedure (nondimensional time `tau = t / T`, `T = sqrt(rhoA l^4 / EI)`,
+//! so the hub rate is `eta` and frequencies are the seed's `omega`):
+//! 1. The straight radial chain at hub rate `eta` is an exact equilibrium
+//!    (hinge angles and rates zero). For each of the `2N` states (hinge
+//!    angle `j`, hinge rate `j`) a fresh chain starts at `+eps_j` and at
+//!    `-eps_j` and is stepped `K` times; the centred difference of the final
+//!    states over `2 eps_j` is column `j` of the Jacobian of `K` steps.
+//!    Cost: `4 N K` steps.
+//! 2. [`flexhub_chain::identify`] takes its eigenvalues (`s = ln(lambda) /
+//!    (K dt)` on the right branch) and identifies each by MAC against the
+//!    exact mode shape on the chain's links.
+//!
+//! Error budget (f32 rapier, the defaults; measured in `tests/linearise.rs`):
+//! * `K` makes mode 1 turn [`LinearSettings::phase`] = 1 rad (from the
+//!   exact `omega_1`): the relative frequency error is the map's error over
+//!   the phase turned, so a longer span helps until the modes' own
+//!   numerical damping matters; higher modes turn more (no aliasing issue:
+//!   the branch comes from the eigenvector, see `flexhub_chain::modes`).
+//! * `eps` = [`LinearSettings::perturbation`] rad for angles and
+//!   `eps omega_1` for rates: centred differences leave `O(eps^2)` of the
+//!   cubic geometric terms (relative `~1e-8` at `1e-4`), while f32
+//!   round-off in the final state (`~6e-8` of the hub-frame numbers, which
+//!   are `O(1)`) enters the map as `~6e-8 / eps`: `6e-4` of an entry at
+//!   `eps = 1e-4`... but round-off that does not depend on the
+//!   perturbation (the hub angle's) cancels in the difference. The
+//!   measured effect of `eps` from `1e-4` to `1e-3` on the frequencies is
+//!   in the test.
+//! * rapier's energy guard (crate docs) switches the Coriolis solve with
+//!   the state's amplitude; the perturbations here are small enough that
+//!   its relative margin (`1e-2` of the kinetic energy) decides, as for the
+//!   free vibration at the default amplitude.
+//!
+//! The frequencies include rapier's time error (the implicit springs':
+//! about `-(omega dt)^2 / 3` for a spring-dominated mode), like those of a
+//! simulated free vibration: `omega_damped` is what a run oscillates at.
+
+use flexhub_chain::{identify, ChainGeometry, ChainMode, ChainSpec, ParamError, StepMap};
+use flexhub_check::{non_negative, positive};
+use flexhub_exact::Problem;
+
+use crate::chain::RapierChain;
+use crate::{RapierChainError, SpinProfile, MAX_RATIO};
+
+/// Linearisation settings (nondimensional time).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct LinearSettings {
+    /// Time step `dt` (nondimensional `tau`).
+    pub dt: f64,
+    /// Angle perturbation `eps` \[rad\]; rates are perturbed by `eps omega_1`.
+    pub perturbation: f64,
+    /// Phase mode 1 turns over the linearised span \[rad\]; sets `K`.
+    pub phase: f64,
+}
+
+impl Default for LinearSettings {
+    fn default() -> Self {
+        Self { dt: 1e-3, perturbation: 1e-3, phase: 0.5 }
+    }
+}
+
+impl LinearSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`RapierChainError::InvalidParameter`] for a non-positive or
+    /// non-finite field.
+    pub fn validate(&self) -> Result<(), RapierChainError> {
+        positive("dt", self.dt)?;
+        positive("perturbation", self.perturbation)?;
+        positive("phase", self.phase)?;
+        Ok(())
+    }
+
+    /// Steps `K` so that a mode of frequency `omega_1` turns `phase`.
+    #[must_use]
+    pub fn steps(&self, omega_1: f64) -> usize {
+        ((self.phase / (omega_1 * self.dt)).round() as usize).max(1)
+    }
+}
+
+/// The identified modes of one linearisation and what it cost.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearModes {
+    /// Modes `1..=modes`, nondimensional.
+    pub modes: Vec<ChainMode>,
+    /// Steps simulated (`4 N K`).
+    pub steps: usize,
+}
+
+/// The units of a chain built in physical units: its time scale `T`, length
+/// `l` and hub radius `R` (`1, 1, alpha` for a nondimensional chain).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChainUnits {
+    /// `T = sqrt(rhoA l^4 / EI)` \[s\].
+    pub time_scale: f64,
+    /// `l` \[m\].
+    pub length: f64,
+    /// `R` \[m\].
+    pub hub_radius: f64,
+}
+
+impl ChainUnits {
+    /// The units of `spec`.
+    #[must_use]
+    pub fn of(spec: &ChainSpec) -> Self {
+        Self { time_scale: spec.time_scale(), length: spec.length, hub_radius: spec.hub_radius }
+    }
+}
+
+/// The Jacobian of `steps` steps of `dt` (the chain's units) of the chains
+/// `build` makes, spinning at `rate` (module docs, step 1); `eps` is the
+/// angle perturbation, `eps_rate` the rate one.
+///
+/// # Errors
+/// Whatever `build` returns, divergence, or a non-finite map.
+pub fn step_map(
+    build: &dyn Fn() -> Result<RapierChain, RapierChainError>,
+    rate: f64,
+    dt: f64,
+    steps: usize,
+    (eps, eps_rate): (f64, f64),
+) -> Result<StepMap, RapierChainError> {
+    let n = build()?.num_links();
+    let profile = SpinProfile::Constant { omega: rate };
+    let run = |state: &[f64]| -> Result<Vec<f64>, RapierChainError> {
+        let mut chain = build()?;
+        chain.set_hub_rate(rate);
+        chain.set_hinge_angles(&state[..n]);
+        chain.set_hinge_velocities(&state[n..]);
+        for _ in 0..steps {
+            chain.step(dt, &profile)?;
+        }
+        let mut out = chain.hinge_angles();
+        out.extend(chain.hinge_velocities());
+        Ok(out)
+    };
+    let columns = (0..2 * n)
+        .map(|j| {
+            let e = if j < n { eps } else { eps_rate };
+            let mut x = vec![0.0; 2 * n];
+            x[j] = e;
+            let plus = run(&x)?;
+            x[j] = -e;
+            let minus = run(&x)?;
+            Ok(plus.iter().zip(&minus).map(|(p, m)| (p - m) / (2.0 * e)).collect())
+        })
+        .collect::<Result<Vec<Vec<f64>>, RapierChainError>>()?;
+    Ok(StepMap::from_columns(&columns, dt, steps)?)
+}
+
+/// Modes `1..=modes` of the chains `build` makes (in `units`), the beam
+/// being `problem` (nondimensional: its `eta` is the spin), by
+/// linearisation (module docs). Frequencies are nondimensional.
+///
+/// # Errors
+/// Invalid settings or `modes`, whatever `build` returns, divergence, or
+/// [`flexhub_chain::ChainError::ModeNotIdentified`] (as
+/// [`RapierChainError::Chain`]) for the first mode not identified.
+pub fn linear_modes(
+    build: &dyn Fn() -> Result<RapierChain, RapierChainError>,
+    units: ChainUnits,
+    problem: &Problem,
+    modes: usize,
+    settings: &LinearSettings,
+) -> Result<LinearModes, RapierChainError> {
+    settings.validate()?;
+    let omega_1 = flexhub_exact::frequencies(problem, 1).map_err(flexhub_chain::ChainError::from)?.omega[0];
+    let k = settings.steps(omega_1);
+    let t = units.time_scale;
+    let eps = (settings.perturbation, settings.perturbation * omega_1 / t);
+    let map = step_map(build, problem.eta / t, settings.dt * t, k, eps)?;
+    let chain = build()?;
+    let (hinges, tip) = chain.radii();
+    let geometry = ChainGeometry::from_radii(hinges, tip, units.hub_radius, units.length);
+    // The map in nondimensional time: angles unchanged, rates times T.
+    let mut nd = map.clone();
+    let n = map.links();
+    for i in 0..2 * n {
+        for j in 0..2 * n {
+            let row = if i < n { 1.0 } else { t };
+            let col = if j < n { 1.0 } else { 1.0 / t };
+            nd.matrix[(i, j)] *= row * col;
+        }
+    }
+    nd.dt = settings.dt;
+    let modes = identify(&nd, &geometry, problem, modes)?;
+    Ok(LinearModes { modes, steps: 4 * n * k })
+}
+
+/// Modes `1..=modes` of the chain of `spec` spinning at the nondimensional
+/// rate `eta`, by linearisation: what `flexhub chain --engine rapier` and
+/// the report's rapier chain both call.
+///
+/// # Errors
+/// Invalid spec, `eta`, `modes` or settings
+/// ([`RapierChainError::InvalidParameter`]), divergence, or a mode not
+/// identified ([`RapierChainError::Chain`]).
+pub fn chain_modes(
+    spec: &ChainSpec,
+    eta: f64,
+    modes: usize,
+    settings: &LinearSettings,
+) -> Result<LinearModes, RapierChainError> {
+    spec.validate()?;
+    settings.validate()?;
+    non_negative("eta", eta)?;
+    if eta > MAX_RATIO {
+        return Err(ParamError::rule("eta", eta, crate::assembly::ABSURD_RATIO).into());
+    }
+    if modes == 0 || modes > spec.links {
+        return Err(ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
+    }
+    let (alpha, mu) = (spec.hub_radius / spec.length, spec.tip_mass / (spec.rho_a * spec.length));
+    let problem = Problem::new(spec.plane, eta, alpha, mu).map_err(flexhub_chain::ChainError::from)?;
+    linear_modes(&|| RapierChain::from_spec(spec), ChainUnits::of(spec), &problem, modes, settings)
+}
+
+/// The first `modes` nondimensional natural frequencies (`|s|`) of the
+/// chain of `spec` at the nondimensional spin `eta` ([`chain_modes`]).
+///
+/// # Errors
+/// See [`chain_modes`].
+pub fn chain_frequencies(
+    spec: &ChainSpec,
+    eta: f64,
+    modes: usize,
+    settings: &LinearSettings,
+) -> Result<Vec<f64>, RapierChainError> {
+    Ok(chain_modes(spec, eta, modes, settings)?.modes.iter().map(|m| m.omega).collect())
+}
