@@ -30,7 +30,7 @@
 //!   a relative 2.5e-7) and springs, so the chains are the same
 //!   semi-discrete system; the MuJoCo value has no time error, the rapier one
 //!   has `tau_k`. Hence `|w_rapier / w_mujoco - 1| <= 1.5 (5/24) (omega_k dt)^2
-//!   + 2e-5` (as in `tests/models_in_both_engines.rs`).
+//!   + 4e-5` (as in `tests/models_in_both_engines.rs`).
 
 use flexhub_chain::{ChainSpec, Section};
 use flexhub_comparisons::chains::{mujoco_step_modes, RapierLinkChain};
@@ -134,7 +134,7 @@ fn one_mjcf_file_two_engines() {
         let ex = exact(Plane::InPlane, eta);
         for k in 0..2 {
             let (w_file, w_own) = (w_file[k], w_own[k]);
-            let tol = 1.5 * 5.0 * (w_mj[k] * dt).powi(2) / 24.0 + 2e-5;
+            let tol = 1.5 * 5.0 * (w_mj[k] * dt).powi(2) / 24.0 + 4e-5;
             eprintln!(
                 "eta {eta} mode {}: exact {:.6} MuJoCo(file) {:.6} rapier(file) {w_file:.6} rapier(own) {w_own:.6} \
                  diff file {:+.2e} own {:+.2e} tol {tol:.1e}",

@@ -20,8 +20,10 @@ fn flexhub(args: &[&str]) -> (i32, String, String) {
 
 fn rapier_rows(modes: usize) -> Vec<String> {
     let m = modes.to_string();
-    let args =
-        ["chain", "--engine", "rapier", "--links", "6", "--plane", "in", "--eta", "0", "--mu", "1", "--modes", &m];
+    let args = [
+        "chain", "--engine", "rapier", "--links", "6", "--plane", "in", "--eta", "0", "--mu", "1", "--modes",
+        &m,
+    ];
     let (code, out, err) = flexhub(&args);
     assert_eq!(code, 0, "{err}");
     let lines: Vec<String> = out.lines().map(str::to_owned).collect();
@@ -37,7 +39,8 @@ fn rapier_mode_1_does_not_depend_on_the_modes_asked_for() {
     assert_eq!(rows[0][1], rows[2][1]);
     assert_eq!(rows[1][2], rows[2][2], "mode 2 too");
     // The library call the report's rapier family makes, same chain.
-    let spec = ChainSpec::nondimensional(Plane::InPlane, 6, 0.0, 1.0).expect("spec").with_section(Section::Line);
+    let spec =
+        ChainSpec::nondimensional(Plane::InPlane, 6, 0.0, 1.0).expect("spec").with_section(Section::Line);
     let w = chain_frequencies(&spec, 0.0, 3, &LinearSettings::default()).expect("modes identified");
     for (k, row) in rows[2][1..].iter().enumerate() {
         let printed: f64 = row.split(',').nth(1).expect("omega").parse().expect("number");

@@ -32,11 +32,11 @@
 //!   pencil's `+0.023 y` for mode 2 of the `alpha = mu = 1` file at
 //!   `eta = 10` (`f ~ 0.07`) agree with it; an earlier version of this test
 //!   assumed `-y / 3` throughout, whose sign is wrong at `eta = 10`. Noise: the
-//!   linearisation's frequencies move by at most `1e-5` (relative) when its
-//!   perturbation goes from `1e-3` to `3e-3` rad or its span from 0.25 to 1
+//!   linearisation's frequencies move by at most `2e-5` (relative) when its
+//!   perturbation goes from `1e-3` to `3e-3` rad or its span from 0.5 to 1
 //!   rad of mode 1 (`flexhub-rapier-chain/tests/linearise.rs`). Bound:
-//!   `|w_rapier / w_mujoco - 1| <= 1.5 (5/24) (omega_k dt)^2 + 2e-5` (1.5 for
-//!   the `O(y^2)` remainder, 2e-5 twice the noise).
+//!   `|w_rapier / w_mujoco - 1| <= 1.5 (5/24) (omega_k dt)^2 + 4e-5` (1.5 for
+//!   the `O(y^2)` remainder, 4e-5 twice the noise).
 
 use std::path::Path;
 
@@ -61,7 +61,8 @@ fn mujoco_file(model: &Model, spec: &ChainModel, eta: f64) -> Vec<f64> {
 /// rapier's two lowest frequencies of the chain in `text` (of `spec`),
 /// nondimensional, identified against `problem`.
 fn rapier_file(text: &str, spec: &ChainModel, problem: &Problem) -> Vec<f64> {
-    let units = ChainUnits { time_scale: spec.time_scale(), length: spec.length, hub_radius: spec.hub_radius };
+    let units =
+        ChainUnits { time_scale: spec.time_scale(), length: spec.length, hub_radius: spec.hub_radius };
     let build = || RapierChain::from_mjcf(text);
     assert_eq!(build().expect("rapier reads the file").num_links(), spec.links);
     let mut settings = LinearSettings::default();
@@ -106,7 +107,7 @@ fn every_model_file_gives_the_same_frequencies_in_both_engines() {
                 let e = w_mj[k] / ex[k] - 1.0;
                 let rich = (4.0 * w_fine[k] - w_mj[k]) / 3.0 / ex[k] - 1.0;
                 let diff = w_rp[k] / w_mj[k] - 1.0;
-                let tol = 1.5 * 5.0 * (w_mj[k] * dt).powi(2) / 24.0 + 2e-5;
+                let tol = 1.5 * 5.0 * (w_mj[k] * dt).powi(2) / 24.0 + 4e-5;
                 eprintln!(
                     "{name} eta {eta} mode {}: exact {:.6} MuJoCo {:.6} ({e:+.2e}, Richardson {rich:+.1e}) \
                      rapier {:.6} ({diff:+.2e}, tol {tol:.1e})",

@@ -415,8 +415,10 @@ fn intro(options: &ReportOptions, n_eta: usize) -> String {
          Linear model with n = 4 static modes; the MuJoCo 2.2.2 link chain with N = 10, 20, 40, 80 links \
          (linearisation of one Euler step at steady spin, `mjd_transitionFD`, phase converted by the Euler \
          dispersion relation: the chain's own frequency, no time error); the rapier link chain with N = {} \
-         links (matrix-pencil fit of a simulated free vibration at dt = {} s of the Kane beam, i.e. {:.3e} in \
-         units of the time scale; its time error, about -(omega dt)^2/3, is included); the rapier-hooked \
+         links (step map at steady spin linearised by centred differences at dt = {} s of the Kane beam, i.e. \
+         {:.3e} in units of the time scale, each mode identified by MAC >= 0.9 against the exact mode shape or \
+         listed as not identified; its time error, (omega dt)^2 (1/24 - f/4) with f the springs' share of the \
+         mode's stiffness, is included; `flexhub chain --engine rapier` runs the same code); the rapier-hooked \
          beam (Stiffened, n = 4 static modes, on a prescribed kinematic rapier hub: zero crossings of a free \
          vibration stepped through the hook and rapier, 64 steps per period, midpoint dispersion inverted, \
          resolution below 1e-6; it must sit on the standalone n = 4 curve). Command: `flexhub report{}` (section 2); one point: \

@@ -20,23 +20,18 @@
 //!   eigenvalue (round-off seeds it), which is what a run beyond
 //!   semi-implicit Euler's limit `dt < 2 / omega_max` shows.
 //! * [`RapierLinkChain`] (knobs: links `N`, step `dt`; rapier3d 0.36 in
-//!   `f32`): frequencies by the **matrix pencil** (`flexhub_chain::estimate`)
-//!   on a simulated free vibration at constant spin, both for
-//!   [`Family::frequencies`] and [`Family::free_vibration`] (rapier's implicit
-//!   springs have no separable time error): `flexhub_rapier_chain::free_vibration`
-//!   (its excitation, record and fit), with the modes picked from its fitted
-//!   poles by [`select_modes`]. In f32 the hub-frame tip position carries
-//!   round-off lines at multiples of `2 eta` (measured: amplitude ~2e-3 of
-//!   mode 1 at `N = 32`, `eta = 10`, where `flexhub_rapier_chain::chain_frequencies`
-//!   returns the line at 20.0 as mode 2, an error of -38 %); lines at
-//!   `2 k eta` with less than 1 % of the largest amplitude are discarded.
-//!   The record is the crate's (four periods of a lower bound on `omega_1`,
-//!   400 samples) unless `eta` is so high that this leaves fewer than six
-//!   samples per period of `omega_2`; runs are made in the nondimensional
-//!   form (`l = rhoA = EI = 1`, the same chain rescaled) and cached per
-//!   setting. [`rapier_free_vibration`] is the same measurement on a chain
-//!   built from any MJCF file (signal: the linearised tip lateral velocity
-//!   from the hinge rates), for the "one file, two engines" test.
+//!   `f32`): frequencies from rapier's step map at steady spin, linearised
+//!   by centred finite differences and each mode identified by MAC against
+//!   the exact mode shape (`flexhub_rapier_chain::chain_modes`, the code
+//!   `flexhub chain --engine rapier` runs; the rule is
+//!   `flexhub_chain::modes`): mode `k` or a listed failure, never another
+//!   mode. Both [`Family::frequencies`] (`|s|`) and
+//!   [`Family::free_vibration`] (`Im s`, `Re s`) come from it (rapier's
+//!   implicit springs have no separable time error). The f32 round-off
+//!   lines at multiples of `2 eta` that made the former free-vibration fit
+//!   return another mode do not depend on the perturbation and cancel in
+//!   the centred difference. Runs are made in the nondimensional form
+//!   (`l = rhoA = EI = 1`, the same chain rescaled) and cached per setting.
 
 use super::{
     fmt_dt, kane_scene, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase,

@@ -57,7 +57,9 @@ pub enum FamilyError {
     #[error("free vibration: one-step map not identifiable")]
     NotIdentifiable,
     /// A linearisation that needs more steps than allowed.
-    #[error("a linearisation (4 N K steps) needs {steps} steps at this dt, more than the {max_steps} allowed")]
+    #[error(
+        "a linearisation (4 N K steps) needs {steps} steps at this dt, more than the {max_steps} allowed"
+    )]
     LinearisationTooLong {
         /// Steps it needs.
         steps: usize,

@@ -232,9 +232,9 @@ impl Speed {
              speed-tuned basis can do). The link chains: the MuJoCo chain's error is that of its linearised \
              step map at steady spin (`mjd_transitionFD`; omega = arg(lambda)/dt of mode k, which is what its \
              simulation does in the linear range, Euler's phase error included; `rel_err_omega*_space_only` is the \
-             chain's own frequency without it); the rapier chain's is a matrix-pencil fit of a simulated free \
-             vibration (omega = Im s; the `space_only` column is the estimator's |s|, which includes the time error \
-             as well). Their knobs are the links N (MuJoCo also its step, as a fraction of semi-implicit Euler's \
+             chain's own frequency without it); the rapier chain's is its step map linearised at steady spin, \
+             each mode identified by its shape (omega = Im s; the `space_only` column is |s|, which includes the \
+             time error as well). Their knobs are the links N (MuJoCo also its step, as a fraction of semi-implicit Euler's \
              limit 2/omega_max, and its integrator). The rapier-hooked beam is the modal beam (static or rotating \
              basis, implicit midpoint) attached through `flexhub_rapier::flex_body` to a kinematic rapier hub, each step \
              the hook's step then rapier's (`PhysicsWorld::step` of the one-body world): its error is the \

@@ -23,7 +23,10 @@ pub enum ChainError {
     },
     /// No eigenvector of a chain's step map is this mode of the beam
     /// ([`crate::modes::identify`]'s rule).
-    #[error("mode {mode} not identified: best MAC against the exact mode {best_mac:.4} (needs >= {})", crate::modes::MAC_MIN)]
+    #[error(
+        "mode {mode} not identified: best MAC against the exact mode {best_mac:.4} (needs >= {})",
+        crate::modes::MAC_MIN
+    )]
     ModeNotIdentified {
         /// Mode number, 1-based.
         mode: usize,

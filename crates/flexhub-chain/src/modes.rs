@@ -242,10 +242,7 @@ pub fn identify(
                 .flatten()
                 .filter(|&j| j < shapes.len())
                 .all(|j| mac(&real(&shapes[k]), &shapes[j]) < MAC_MIN_SEPARATION);
-            let best = pairs
-                .iter()
-                .map(|p| (mac(&p.psi, &shapes[k]), p))
-                .max_by(|a, b| a.0.total_cmp(&b.0));
+            let best = pairs.iter().map(|p| (mac(&p.psi, &shapes[k]), p)).max_by(|a, b| a.0.total_cmp(&b.0));
             match best {
                 Some((m, p)) if m >= MAC_MIN && separated => Ok(ChainMode {
                     mode: k + 1,
@@ -315,7 +312,8 @@ mod tests {
         let (problem, geometry, shapes) = setup();
         // Mode 2's frequency below mode 1's, and both turning many cycles in
         // the span (branch from the eigenvector): still found by shape.
-        let omegas: Vec<f64> = (0..N).map(|m| [30.0, 7.0][..].get(m).copied().unwrap_or(100.0 + 50.0 * m as f64)).collect();
+        let omegas: Vec<f64> =
+            (0..N).map(|m| [30.0, 7.0][..].get(m).copied().unwrap_or(100.0 + 50.0 * m as f64)).collect();
         let map = synthetic(&shapes, &omegas, 1e-4, 2000);
         let found = identify(&map, &geometry, &problem, 2).unwrap();
         for (k, m) in found.iter().enumerate() {
@@ -338,7 +336,9 @@ mod tests {
         let one = identify(&map, &geometry, &problem, 1).unwrap();
         assert!((one[0].omega - 5.0).abs() < 1e-9);
         match identify(&map, &geometry, &problem, 2) {
-            Err(ChainError::ModeNotIdentified { mode: 2, best_mac }) => assert!(best_mac < MAC_MIN, "{best_mac}"),
+            Err(ChainError::ModeNotIdentified { mode: 2, best_mac }) => {
+                assert!(best_mac < MAC_MIN, "{best_mac}")
+            }
             other => panic!("expected mode 2 not identified, got {other:?}"),
         }
     }

@@ -32,8 +32,9 @@
 //! MJCF `stiffness`/`springref` become rapier's implicit multibody joint
 //! springs (`MultibodyJoint::set_spring`), integrated by backward Euler
 //! inside the multibody's own mass-matrix solve: unconditionally stable for
-//! any `N` and `dt`, with a numerical damping ratio `~ omega dt / 2` per mode
-//! and a frequency error `- (omega dt)^2 / 3`. rapier's default angular
+//! any `N` and `dt`, with a numerical damping ratio `~ f omega dt / 2` per
+//! mode and a frequency error `(omega dt)^2 (1/24 - f/4)` (`f` the springs'
+//! share of the mode's stiffness; crate docs). rapier's default angular
 //! damping of `0.1` on every multibody dof is overwritten with the MJCF
 //! `damping` (default 0), and `armature` is copied.
 

@@ -39,10 +39,13 @@
 //! ## Springs and the time step
 //! rapier's multibody joint springs are implicit (backward Euler in the
 //! multibody's mass-matrix solve): stable at any `dt` and `N`, with
-//! numerical damping `zeta ~ omega dt / 2` and a frequency error
-//! `-(omega dt)^2 / 3` per mode (`1.3e-5` for mode 1 at `eta = 10`,
-//! `dt = 1e-3`). The centrifugal, Coriolis and gyroscopic terms are
-//! rapier's own (semi-implicit Coriolis).
+//! numerical damping `zeta ~ f omega dt / 2` and a frequency error
+//! `|s| / omega - 1 = (omega dt)^2 (1/24 - f/4)` per mode, `f` the share of
+//! the mode's stiffness carried by the springs (the centrifugal share is
+//! explicit): `-5 (omega dt)^2 / 24` at `eta = 0`, `+0.023 (omega dt)^2` for
+//! mode 2 at `eta = 10` (derivation and measurements in the workspace test
+//! `tests/models_in_both_engines.rs`). The centrifugal, Coriolis and
+//! gyroscopic terms are rapier's own (semi-implicit Coriolis).
 //!
 //! ## Precision
 //! Feature `f32` (default) uses `rapier3d`; feature `f64` uses

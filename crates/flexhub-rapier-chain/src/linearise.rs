@@ -15,29 +15,27 @@
 //!    (K dt)` on the right branch) and identifies each by MAC against the
 //!    exact mode shape on the chain's links.
 //!
-//! Error budget (f32 rapier, the defaults; measured in `tests/linearise.rs`):
-//! * `K` makes mode 1 turn [`LinearSettings::phase`] = 1 rad (from the
-//!   exact `omega_1`): the relative frequency error is the map's error over
-//!   the phase turned, so a longer span helps until the modes' own
-//!   numerical damping matters; higher modes turn more (no aliasing issue:
-//!   the branch comes from the eigenvector, see `flexhub_chain::modes`).
-//! * `eps` = [`LinearSettings::perturbation`] rad for angles and
-//!   `eps omega_1` for rates: centred differences leave `O(eps^2)` of the
-//!   cubic geometric terms (relative `~1e-8` at `1e-4`), while f32
-//!   round-off in the final state (`~6e-8` of the hub-frame numbers, which
-//!   are `O(1)`) enters the map as `~6e-8 / eps`: `6e-4` of an entry at
-//!   `eps = 1e-4`... but round-off that does not depend on the
-//!   perturbation (the hub angle's) cancels in the difference. The
-//!   measured effect of `eps` from `1e-4` to `1e-3` on the frequencies is
-//!   in the test.
-//! * rapier's energy guard (crate docs) switches the Coriolis solve with
-//!   the state's amplitude; the perturbations here are small enough that
-//!   its relative margin (`1e-2` of the kinetic energy) decides, as for the
-//!   free vibration at the default amplitude.
+//! Error budget (f32 rapier; measured in `tests/linearise.rs` and while
+//! choosing the defaults, N = 16 and 20, `eta` 0 and 10):
+//! * `K` makes mode 1 turn [`LinearSettings::phase`] = 0.5 rad (from the
+//!   exact `omega_1`); higher modes turn more (no aliasing issue: the branch
+//!   comes from the eigenvector, see `flexhub_chain::modes`). The relative
+//!   frequency error is the map's error over the phase turned.
+//! * `eps` = [`LinearSettings::perturbation`] = 2e-3 rad for angles and
+//!   `eps omega_1` for rates. f32 round-off that depends on the
+//!   perturbation enters the map as `~1/eps` (measured: mode 2 of the
+//!   `alpha = mu = 1`, `eta = 10` chain moved by `4e-4` relative between
+//!   spans at `eps = 1e-4`, by `1.7e-5` at `1e-3`); round-off that does not
+//!   (the hub angle's, which made the old free-vibration fit see lines at
+//!   `2k eta`) cancels in the centred difference. The cubic terms (and
+//!   rapier's amplitude-dependent energy guard) enter as `eps^2`: measured
+//!   `-0.3 eps^2` on that mode 2 (`-3e-5` at `eps = 1e-2`, `-1.2e-6` at
+//!   `2e-3`). At the defaults the spread over `eps` in `1e-3..3e-3` and
+//!   spans `0.5..1` rad is below `2e-5` (the test).
 //!
-//! The frequencies include rapier's time error (the implicit springs':
-//! about `-(omega dt)^2 / 3` for a spring-dominated mode), like those of a
-//! simulated free vibration: `omega_damped` is what a run oscillates at.
+//! The frequencies include rapier's time error (`(omega dt)^2 (1/24 -
+//! f/4)`, crate docs), like those of a simulated free vibration:
+//! `omega_damped` is what a run oscillates at.
 
 use flexhub_chain::{identify, ChainGeometry, ChainMode, ChainSpec, ParamError, StepMap};
 use flexhub_check::{non_negative, positive};
@@ -60,7 +58,7 @@ pub struct LinearSettings {
 
 impl Default for LinearSettings {
     fn default() -> Self {
-        Self { dt: 1e-3, perturbation: 1e-3, phase: 0.5 }
+        Self { dt: 1e-3, perturbation: 2e-3, phase: 0.5 }
     }
 }
 

@@ -5,7 +5,7 @@
 //! the field; malformed or unsupported MJCF gives `Xml` / `Mjcf`.
 
 use flexhub_chain::{ChainError, ChainSpec, ParamError, Plane, Section};
-use flexhub_rapier_chain::{chain_frequencies, RapierChain, RapierChainError, LinearSettings};
+use flexhub_rapier_chain::{chain_frequencies, LinearSettings, RapierChain, RapierChainError};
 
 fn name_of(e: impl Into<RapierChainError>) -> &'static str {
     match e.into() {

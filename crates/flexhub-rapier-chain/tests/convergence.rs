@@ -9,7 +9,7 @@
 //! `2N`, the observed order `log2(e_N / e_2N)` must lie in `2 +- 0.35`: the
 //! next term of the error expansion is `O(N^-4)` (the scheme is symmetric),
 //! i.e. a relative perturbation `~ (pi k / N)^2 / 12 < 0.1` of the ratio
-//! at `N = 8`, mode `k <= 2`, plus the integrator's `(omega dt)^2 / 3 < 1e-4`
+//! at `N = 8`, mode `k <= 2`, plus the integrator's `5 (omega dt)^2 / 24 < 1e-4`
 //! and the linearisation's `< 2e-5` (see `linearise`), giving `|d p| < 0.2`;
 //! 0.35 leaves margin for the in-plane cases, whose `omega^2 = omega_out^2 - eta^2`
 //! amplifies the error. The Richardson value `(4 omega_2N - omega_N) / 3` must
