@@ -281,12 +281,13 @@ fn chain_causes() -> String {
          (numerical)*), at any eta; the limit falls as 1/N^2, so a finer chain needs a proportionally smaller \
          step. The chain cannot be refined past {} links: MuJoCo 2.2.2's XML reader stops at a nesting depth \
          that leaves 96 bodies (hub + 95 links); N = {} gives {nesting}.\n\
-         * Why the rapier chain fails: its implicit springs never blow up, but (i) they damp a mode with \
-         zeta ~ omega dt / 2, so at large omega dt (eta >= 100 at the game step) the modes are damped out before \
-         the fit can see them (`matrix pencil: 0 of 2 modes found`); (ii) a free-vibration record of 1.5 periods \
-         of omega_1 at dt = 1e-5 s needs more steps than allowed (its cost per simulated second at N = 8 is in \
-         the cost list below and grows faster than N^2, section 4), reported as an error rather than run. A \
-         rapier run counted as *diverged* is a fit with a negative damping ratio; a run whose state became \
+         * Why the rapier chain fails: its frequencies come from its step map linearised at steady spin \
+         (`4 N K` steps, K the steps of half a radian of omega_1), each mode identified by MAC >= 0.9 against the \
+         exact shape; (i) where the chain's mode no longer resembles the exact one (coarse N = 8 against a large \
+         tip mass or spin) it is reported as `mode k not identified` with its best MAC, never as another mode; \
+         (ii) at dt = 1e-5 s, or with a tip mass that lowers omega_1, the linearisation needs more steps than \
+         allowed and is reported as an error rather than run. A rapier run counted as *diverged* has a step-map \
+         eigenvalue growing faster than the linearisation's noise (Re s > 2e-5 |s|); a run whose state became \
          non-finite is an error (`diverged at t = ...`).",
         kane.map_or("n/a".into(), |d| format!("{d:.3e}")),
         flexhub_mujoco::MAX_LINKS,

@@ -89,7 +89,9 @@ pub use assembly::MAX_RATIO;
 pub use chain::RapierChain;
 pub use error::RapierChainError;
 pub use flexhub_beam::{SpinProfile, SpinUpRow};
-pub use linearise::{chain_frequencies, chain_modes, linear_modes, ChainUnits, LinearModes, LinearSettings};
+pub use linearise::{
+    chain_frequencies, chain_modes, linear_modes, ChainUnits, LinearModes, LinearSettings, SIGMA_NOISE,
+};
 pub use spinup::spinup;
 
 /// The README's example, run as a doctest.

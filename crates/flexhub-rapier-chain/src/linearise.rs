@@ -44,6 +44,13 @@ use flexhub_exact::Problem;
 use crate::chain::RapierChain;
 use crate::{RapierChainError, SpinProfile, MAX_RATIO};
 
+/// Growth or decay rates `|Re s|` up to this fraction of `|s|` are the
+/// linearisation's noise and reported as 0: its relative frequency noise
+/// (below `2e-5`, module docs) is a phase error `2e-5 |s| K dt` of the
+/// eigenvalue, and its modulus is as uncertain, so `Re s = ln|lambda| /
+/// (K dt)` is known to `~2e-5 |s|`.
+pub const SIGMA_NOISE: f64 = 2e-5;
+
 /// Linearisation settings (nondimensional time).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
@@ -187,7 +194,12 @@ pub fn linear_modes(
         }
     }
     nd.dt = settings.dt;
-    let modes = identify(&nd, &geometry, problem, modes)?;
+    let mut modes = identify(&nd, &geometry, problem, modes)?;
+    for m in &mut modes {
+        if m.sigma.abs() <= SIGMA_NOISE * m.omega {
+            m.sigma = 0.0;
+        }
+    }
     Ok(LinearModes { modes, steps: 4 * n * k })
 }
 
