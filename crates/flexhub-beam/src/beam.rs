@@ -3,6 +3,7 @@
 
 use crate::basis::{Basis, ModalBasis, ShapeFunctions};
 use crate::builder::{BeamParameters, Model};
+use crate::damping::ModalDamping;
 use crate::integrate::{Integrator, Workspace};
 use crate::matrices::BeamMatrices;
 use crate::motion::{BaseMotion, Coefficients};
@@ -57,6 +58,8 @@ pub struct FlexBeam {
     pub(crate) bending_eigenvalues: Vec<f64>,
     /// `ei_out / ei`: the out-of-plane eigenvalues are this times `bending_eigenvalues` \[-\].
     pub(crate) ei_ratio: f64,
+    /// Modal damping (`crate::damping`; zero by default).
+    pub(crate) damping: ModalDamping,
 }
 
 impl FlexBeam {
@@ -84,7 +87,8 @@ impl FlexBeam {
                 what: "beam matrices overflow f64 (parameters of absurd magnitude)",
             });
         }
-        let (bending_eigenvalues, _) = crate::linalg::sym_generalized(&matrices.stiffness_y, &matrices.mass)?;
+        let (bending_eigenvalues, natural_modes) =
+            crate::linalg::sym_generalized(&matrices.stiffness_y, &matrices.mass)?;
         let n = matrices.modes();
         let mass_inverse = matrices
             .mass
@@ -113,6 +117,7 @@ impl FlexBeam {
             allow_divergence: false,
             bending_eigenvalues,
             ei_ratio: p.ei_out / p.ei,
+            damping: ModalDamping::none(natural_modes),
         })
     }
 
@@ -134,6 +139,23 @@ impl FlexBeam {
     /// is let through.
     pub fn set_allow_divergence(&mut self, allow: bool) {
         self.allow_divergence = allow;
+    }
+
+    /// Checks a base motion held over a step as [`FlexBeam::step`] does
+    /// for a [`Model::Linear`] beam (see [`FlexBeam::set_allow_divergence`]),
+    /// without stepping: for drivers that advance the modes themselves
+    /// (the rapier hook's coupled step of a free hub).
+    ///
+    /// # Errors
+    /// [`BeamError::LinearDivergence`] if a Linear beam that does not
+    /// allow divergence would diverge under `motion`;
+    /// [`BeamError::InvalidParameter`] for a non-finite `motion`.
+    pub fn check_linear_divergence(&self, motion: &BaseMotion) -> Result<(), BeamError> {
+        motion.validate()?;
+        match self.linear_divergence(&motion.coefficients()) {
+            Some(eigenvalue) => Err(BeamError::LinearDivergence { eigenvalue, time: self.state.time }),
+            None => Ok(()),
+        }
     }
 
     /// The most negative eigenvalue of the symmetric rotating-frame
@@ -314,13 +336,13 @@ impl FlexBeam {
     /// (2n x 2n) \[N s/m\] and the load `F` (2n) \[N\] for one base motion.
     ///
     /// ```text
-    /// K_eff = | K_y + s G - c_yy M      -c_yz M       |     C = 2 omega_x | 0  -M |
-    ///         |  -c_zy M            K_z + s G - c_zz M |                   | M   0 |
+    /// K_eff = | K_y + s G - c_yy M      -c_yz M       |     C = 2 omega_x | 0  -M | + | D_y  0  |
+    ///         |  -c_zy M            K_z + s G - c_zz M |                   | M   0 |   |  0  D_z |
     /// s G   = (omega_y^2 + omega_z^2) G_W + (g_x - a_Ox) G_A     (Stiffened only)
     /// F_y   = (g_y - a_Oy) p0 - (dot omega_z + omega_x omega_y) p1
     /// F_z   = (g_z - a_Oz) p0 + (dot omega_y - omega_x omega_z) p1
     /// ```
-    /// with `c_yy = omega_x^2 + omega_z^2`, `c_zz = omega_x^2 + omega_y^2`,
+    /// (`D_y`, `D_z` the modal damping, [`crate::damping`]) with `c_yy = omega_x^2 + omega_z^2`, `c_zz = omega_x^2 + omega_y^2`,
     /// `c_yz = dot omega_x - omega_y omega_z`, `c_zy = -(dot omega_x + omega_y omega_z)`.
     #[allow(non_snake_case)]
     pub(crate) fn assemble(
@@ -338,6 +360,8 @@ impl FlexBeam {
         // of the 2n x 2n matrices `[i + j 2n]`.
         let (mass, ky, kz) = (m.mass.as_slice(), m.stiffness_y.as_slice(), m.stiffness_z.as_slice());
         let (gw, ga) = (m.geometric_spin.as_slice(), m.geometric_axial.as_slice());
+        let [dy, dz] = &self.damping.matrices;
+        let (dy, dz) = (dy.as_slice(), dz.as_slice());
         let (k, cm) = (K.as_mut_slice(), C.as_mut_slice());
         let n2 = 2 * n;
         for j in 0..n {
@@ -353,8 +377,8 @@ impl FlexBeam {
                 k[bottom + n + i] = kz[e] + geo - c.soft_zz * mass;
                 k[bottom + i] = -c.couple_yz * mass;
                 k[top + n + i] = -c.couple_zy * mass;
-                cm[top + i] = 0.0;
-                cm[bottom + n + i] = 0.0;
+                cm[top + i] = dy[e];
+                cm[bottom + n + i] = dz[e];
                 cm[bottom + i] = -c.gyro * mass;
                 cm[top + n + i] = c.gyro * mass;
             }
@@ -414,7 +438,8 @@ impl FlexBeam {
 
     /// The rotating-frame energy (Jacobi integral) under a constant base
     /// motion: `H = 1/2 v^T M v + 1/2 q^T K_sym q - F^T q` \[J\]. Conserved
-    /// by the exact flow when `motion` is constant and `dot omega_x = 0`.
+    /// by the exact flow when `motion` is constant, `dot omega_x = 0` and
+    /// the beam is undamped ([`crate::damping`]; with damping it decays).
     #[must_use]
     pub fn jacobi_energy(&self, motion: &BaseMotion) -> f64 {
         let n2 = 2 * self.modes();

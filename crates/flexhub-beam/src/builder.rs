@@ -92,6 +92,8 @@ pub struct FlexBeamBuilder {
     model: Model,
     integrator: Integrator,
     allow_divergence: bool,
+    /// Modal damping ratio of every mode \[-\].
+    damping: f64,
 }
 
 impl FlexBeamBuilder {
@@ -107,6 +109,7 @@ impl FlexBeamBuilder {
             model: Model::Stiffened,
             integrator: Integrator::ImplicitMidpoint,
             allow_divergence: false,
+            damping: 0.0,
         }
     }
     /// Out-of-plane (`z`) bending stiffness \[N m^2\] (default: `ei`).
@@ -159,6 +162,15 @@ impl FlexBeamBuilder {
         self
     }
 
+    /// Modal damping ratio `zeta` of every natural bending mode (default 0:
+    /// undamped; [`crate::GAME_DAMPING_RATIO`] for games). Mode `i` of
+    /// the non-rotating beam decays as `exp(-zeta omega_i t)`; per-mode
+    /// ratios: [`FlexBeam::set_modal_damping`]; the matrices: [`crate::damping`].
+    pub fn damping(mut self, zeta: f64) -> Self {
+        self.damping = zeta;
+        self
+    }
+
     /// Validates the parameters, builds the basis and the matrices.
     ///
     /// # Errors
@@ -178,6 +190,9 @@ impl FlexBeamBuilder {
         let modal = ModalBasis::new(basis, self.modes, p.alpha(), p.mu())?;
         let mut beam = FlexBeam::from_basis(p, &modal, self.model, self.integrator)?;
         beam.allow_divergence = self.allow_divergence;
+        if self.damping != 0.0 {
+            beam.set_modal_damping(&vec![self.damping; self.modes])?;
+        }
         Ok(beam)
     }
 }

@@ -21,4 +21,6 @@ mod convert;
 pub mod flex_body;
 
 pub use contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};
-pub use flex_body::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodySet};
+pub use flex_body::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodySet, FlexBodyWarning};
+/// The beam model, re-exported so that one dependency suffices.
+pub use flexhub_beam;

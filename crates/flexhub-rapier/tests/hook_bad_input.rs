@@ -229,13 +229,17 @@ proptest! {
         }
         let g = Vector::new(gravity[0], gravity[1], gravity[2]);
         for _ in 0..steps {
+            // The beams alone, on purpose (bad parameters are the point
+            // here, not the lock-step with rapier of `hook_misuse.rs`).
+            beams.forget_step_history();
             match beams.step(dt, g, &mut world.bodies) {
                 Ok(()) => prop_assert!(
                     finite_after_step(&beams, &world, hub),
                     "a successful step left a non-finite state (dt {dt}, gravity {g:?}, spin {spin})"
                 ),
                 Err(FlexBodyError::InvalidParameter(_) | FlexBodyError::NoConvergence { .. }
-                    | FlexBodyError::Beam(_) | FlexBodyError::Singular { .. }) => break,
+                    | FlexBodyError::Beam(_) | FlexBodyError::Singular { .. }
+                    | FlexBodyError::StepTooLong { .. } | FlexBodyError::InertiaNotPhysical { .. }) => break,
                 Err(other) => prop_assert!(false, "unexpected step error {other:?}"),
             }
         }

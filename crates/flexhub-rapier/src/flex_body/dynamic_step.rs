@@ -3,14 +3,15 @@
 //! Newton's method on the discrete momentum balance, the rate written
 //! back to rapier, the normal momenta exchanged as impulses.
 
+use super::checks::AXIS_TOLERANCE;
 use super::set::{slot, slot_mut, Host, Slot};
 use super::spin_coupling::Loads;
 use super::FlexBodyError;
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{RigidBody, RigidBodyHandle};
 use crate::rapier::math::Vector;
-use flexhub_beam::BaseMotion;
 use flexhub_beam::ParamError;
+use flexhub_beam::{BaseMotion, FlexBeam};
 use nalgebra::{Isometry3, Vector3};
 
 /// Per-beam quantities of one coupled step (kept in the beam: no per-step allocation).
@@ -48,12 +49,14 @@ pub(super) fn step_dynamic(
     }
     let handles = &host.beams[..];
     let Some(&first) = handles.first() else { return Ok(()) };
+    check_step_length(slots, handles, body, h)?;
     let base0 = pose * slot(slots, first).ok_or(FlexBodyError::MissingBeam(first))?.frame;
     let a = base0.rotation * Vector3::z();
     let o = base0.translation.vector;
     let ic = world_inertia(rb);
     let j = a.dot(&(ic * a)) + mass * a.cross(&(c - o)).norm_squared();
     let omega_cur = omega.dot(&a);
+    check_rate(body, h, omega_cur, "hub rate")?;
     // The torque about the axis that rapier is about to apply in its own
     // step and that the hook can read (user torque and force, gravity on
     // the folded body): taken into this step's balance and pre-compensated
@@ -64,6 +67,8 @@ pub(super) fn step_dynamic(
     let torque = torque_user + torque_force;
     // Per-beam setup: sign, loads, previous momentum, rate-independent parts of (H4).
     let mut previous = 0.0;
+    // The beams' rigid inertia about the axis (folded into `j`).
+    let mut rigid_beams = 0.0;
     for &handle in handles {
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let base = pose * b.frame;
@@ -76,16 +81,27 @@ pub(super) fn step_dynamic(
         let a_o = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| (origin_velocity - vo) / h);
         let f = base.rotation.inverse() * (g - a_o);
         previous += cos.signum() * b.spin_momentum;
+        rigid_beams += rigid_axial_inertia(&b.beam, &base, &a, &o);
         let loads = Loads { axial: f.x, y: f.y, z: f.z };
         b.work = StepWork { sign: cos.signum(), loads, base, origin_velocity };
         b.coupling.prepare(h, &loads, &b.beam.state().q, &b.p);
     }
     let balance = Balance { j, omega_cur, previous, carry: host.carry, torque };
     let w = solve_rate(slots, handles, body, &balance, h)?;
+    check_rate(body, h, w, "coupled hub rate")?;
+    check_inertia(slots, handles, body, j, j - rigid_beams)?;
     // Write the coupled rate back to rapier, less the rate change its step
     // will add for `torque`, so that the hub moves with the coupled rate.
     let dw = w - omega_cur;
     let new_omega = omega + a * dw;
+    // A Linear beam refuses a diverging motion as on a prescribed host.
+    for &handle in handles {
+        let b = slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        let r_inv = b.work.base.rotation.inverse();
+        let motion =
+            BaseMotion { angular_velocity: r_inv * new_omega, gravity: r_inv * g, ..BaseMotion::default() };
+        b.beam.check_linear_divergence(&motion)?;
+    }
     // rapier adds a pure torque's rate change over its `N` substeps, so
     // the hub advances by `h (rate + (N + 1) / (2 N) dOmega)`:
     // pre-compensate by that share, so that it moves with the coupled
@@ -235,11 +251,73 @@ fn advance_beams(
     Ok((impulse, angular_impulse))
 }
 
-/// Beams whose `z` axes deviate by more than this from the host's coupled
-/// axis (`1 - |cos|`) are rejected (about 0.08 degrees; f32 frames are
-/// exact to ~1e-7).
-pub(super) const AXIS_TOLERANCE: f64 = 1e-6;
+/// The largest `rate * dt` the coupled step takes (theory page, "Step
+/// length"): the implicit midpoint rule advances a mode of frequency `w`
+/// by `2 atan(w h / 2)` per step, a quarter period at `w h = 2` (its
+/// frequency then off by 21 %); and at `|Omega| h < 2` the in-plane step
+/// matrix `(2/h - h Omega^2 / 2) M + ...` of the Linear model stays
+/// positive definite and the loads sampled at the step's start turn by
+/// less than 2 rad in the base frame.
+pub(super) const MAX_RATE_STEP: f64 = 2.0;
 /// Newton tolerance on the hub rate, relative to `|Omega| + |P| / J`.
 const NEWTON_TOLERANCE: f64 = 16.0 * f64::EPSILON;
 /// Newton iterations before [`FlexBodyError::NoConvergence`].
 const NEWTON_ITERATIONS: usize = 30;
+
+/// Refuses a step longer than [`MAX_RATE_STEP`] over the lowest bending
+/// frequency of any beam on the host.
+fn check_step_length(
+    slots: &[Slot],
+    handles: &[super::FlexBodyHandle],
+    body: RigidBodyHandle,
+    h: f64,
+) -> Result<(), FlexBodyError> {
+    for &handle in handles {
+        let b = slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        check_rate(body, h, b.beam.lowest_frequency(), "the beam's lowest bending frequency")?;
+    }
+    Ok(())
+}
+
+/// Refuses `|rate| h > MAX_RATE_STEP`.
+fn check_rate(body: RigidBodyHandle, h: f64, rate: f64, what: &'static str) -> Result<(), FlexBodyError> {
+    if rate.abs() * h > MAX_RATE_STEP {
+        return Err(FlexBodyError::StepTooLong {
+            body,
+            dt: h,
+            limit: MAX_RATE_STEP / rate.abs(),
+            rate,
+            what,
+        });
+    }
+    Ok(())
+}
+
+/// The undeformed beam's inertia about the axis `a` through `o` (world),
+/// `I_zz,c + m |a x (c - o)|^2` with its centre of mass `c` on the base `x` \[kg m^2\].
+fn rigid_axial_inertia(beam: &FlexBeam, base: &Isometry3<f64>, a: &Vector3<f64>, o: &Vector3<f64>) -> f64 {
+    let m = beam.matrices();
+    let xc = m.first_moment / m.total_mass;
+    let c = base * nalgebra::Point3::new(xc, 0.0, 0.0);
+    (m.second_moment - m.total_mass * xc * xc) + m.total_mass * a.cross(&(c.coords - o)).norm_squared()
+}
+
+/// Refuses a solution whose spin-axis inertia `J + sum q_bar^T A q_bar`
+/// (H2) is below the host's own, `J - sum J_rigid`: the real deformed
+/// beams only add `int ((X - s)^2 + v^2) dm >= 0` to it.
+fn check_inertia(
+    slots: &[Slot],
+    handles: &[super::FlexBodyHandle],
+    body: RigidBodyHandle,
+    j: f64,
+    host: f64,
+) -> Result<(), FlexBodyError> {
+    let mut inertia = j;
+    for &handle in handles {
+        inertia += slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?.coupling.spin_inertia();
+    }
+    if inertia < host.max(0.0) {
+        return Err(FlexBodyError::InertiaNotPhysical { body, inertia, host });
+    }
+    Ok(())
+}

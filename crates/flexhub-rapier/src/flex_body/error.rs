@@ -86,6 +86,88 @@ pub enum FlexBodyError {
     /// The beam already has collision shapes in the contact set.
     #[error("beam {0:?} already has collision shapes")]
     AlreadyAttached(FlexBodyHandle),
+    /// A beam's frame `z` (the axis the coupled step spins it about) has
+    /// a component along a world axis about which the dynamic host's
+    /// rotation is locked (`enabled_rotations`, `lock_rotations`).
+    #[error(
+        "the frame's z axis (world {axis:?}) is not a free rotation axis of dynamic host {body:?} \
+         (rotations locked about world x, y, z: {locked:?}): the coupled step spins the beam about \
+         its frame's z, so build the frame with z along the host's free axis \
+         (for a host free about world y only: Rotation::from_rotation_x(-FRAC_PI_2) turns z onto y)"
+    )]
+    AxisNotFree {
+        /// The host.
+        body: RigidBodyHandle,
+        /// The frame's `z` in world coordinates.
+        axis: [f64; 3],
+        /// Which world rotation axes are locked.
+        locked: [bool; 3],
+    },
+    /// The step is longer than the coupled step of a dynamic host allows:
+    /// `rate * dt <= 2` for the beams' lowest bending frequency and the
+    /// hub's rate (theory page, "Step length").
+    #[error(
+        "dt = {dt} s is too long for the coupled step of host {body:?}: {what} ({rate} rad/s) needs \
+         rate * dt <= 2, i.e. dt <= {limit} s; step with a smaller dt (or several sub-steps per frame)"
+    )]
+    StepTooLong {
+        /// The host.
+        body: RigidBodyHandle,
+        /// The refused step \[s\].
+        dt: f64,
+        /// The longest step allowed \[s\].
+        limit: f64,
+        /// The rate that sets the limit \[rad/s\].
+        rate: f64,
+        /// Which rate (`lowest bending frequency`, `hub rate`, `coupled hub rate`).
+        what: &'static str,
+    },
+    /// The beams and rapier were not stepped in lock-step: the beams
+    /// twice with no rapier step in between, or rapier without the beams
+    /// between two [`FlexBodySet::step_world`](crate::FlexBodySet::step_world) calls (module docs, "Stepping").
+    #[error(
+        "host {body:?}: {what}; step the beams exactly once per rapier step, with rapier's dt \
+         (FlexBodySet::step_world does both); after moving a host by hand call \
+         FlexBodySet::forget_step_history"
+    )]
+    StepOrder {
+        /// The host.
+        body: RigidBodyHandle,
+        /// What was seen.
+        what: &'static str,
+    },
+    /// The spin-axis inertia of the second-order model (host plus the
+    /// beams, `J + sum q^T A q`) fell below the host's own inertia,
+    /// which the real deformed beams can never do: the deflection is far
+    /// outside the small-deflection range (theory page, "Large deflection").
+    #[error(
+        "the spin-axis inertia of host {body:?} and its beams in the small-deflection model fell to \
+         {inertia} kg m^2, below the host's own {host} kg m^2 (the deformed beams cannot reduce it): \
+         the beams deflect far outside the model's range; stiffen or shorten them, make the host heavier, \
+         or switch gravity off"
+    )]
+    InertiaNotPhysical {
+        /// The host.
+        body: RigidBodyHandle,
+        /// `J + sum q^T A q` \[kg m^2\].
+        inertia: f64,
+        /// The host's own inertia about the axis, beams excluded \[kg m^2\].
+        host: f64,
+    },
+    /// In strict mode ([`FlexBodySet::set_strict`](crate::FlexBodySet::set_strict)): a beam's tip deflection
+    /// over its length exceeds the small-deflection limit (the step has
+    /// been taken; [`FlexBodyWarning::LargeDeflection`](crate::flex_body::FlexBodyWarning::LargeDeflection) otherwise);
+    /// in any mode, a beam on a dynamic host past
+    /// [`DEFLECTION_HARD_LIMIT`](crate::flex_body::DEFLECTION_HARD_LIMIT).
+    #[error("beam {beam:?}: tip deflection / length = {ratio} exceeds the small-deflection limit {limit}")]
+    LargeDeflection {
+        /// The beam.
+        beam: FlexBodyHandle,
+        /// `|tip transverse deflection| / length` \[-\].
+        ratio: f64,
+        /// The limit ([`FlexBodySet::deflection_limit`](crate::FlexBodySet::deflection_limit)).
+        limit: f64,
+    },
     /// The beam itself refused (bad step, overflow, shape functions that
     /// do not reproduce its matrices).
     #[error("beam: {0}")]

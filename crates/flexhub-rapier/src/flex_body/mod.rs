@@ -28,9 +28,38 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! Call [`FlexBodySet::step`] once per frame *before* rapier's step (after
-//! setting kinematic targets), with the same `dt`; [`FlexBodySet::step_world`]
-//! does both for a [`PhysicsWorld`](crate::rapier::pipeline::PhysicsWorld).
+//! ## Stepping
+//!
+//! [`FlexBodySet::step_world`] is the one call per frame (after setting
+//! kinematic targets and user forces): the beams' step with the world's
+//! `dt` and gravity, then rapier's, so neither can be forgotten, doubled
+//! or given another `dt` (the beams' `dt` *is* rapier's). Both halves of
+//! a misuse are caught exactly, from the host's state bit for bit (no
+//! tolerance, so no false alarm from joints, motors or contacts): each
+//! step records the pose and velocities it leaves, and the next refuses
+//! ([`FlexBodyError::StepOrder`]) a host that was to move but is still,
+//! bit for bit, where the last step left it (the beams stepped twice), and
+//! `step_world` refuses a host that moved since its own rapier step
+//! (rapier stepped without the beams). The low-level [`FlexBodySet::step`]
+//! (for a rapier pipeline driven by hand) must come right before
+//! rapier's step, once per rapier step, with rapier's `dt`: there a
+//! forgotten beam step and a `dt` other than rapier's cannot be seen
+//! from the bodies (rapier keeps no step counter) and are the caller's to
+//! get right. After moving a host by hand (`set_position`), call
+//! [`FlexBodySet::forget_step_history`].
+//!
+//! ## Range and warnings
+//!
+//! The beam model keeps the deflection to second order. After each step
+//! [`FlexBodySet::warnings`] lists the beams whose tip deflection over
+//! length exceeds [`FlexBodySet::deflection_limit`] (default
+//! [`DEFLECTION_LIMIT`] = 0.1, derived there); with
+//! [`FlexBodySet::set_strict`] the step returns
+//! [`FlexBodyError::LargeDeflection`] instead. Far past the range, a
+//! dynamic host's step refuses a spin-axis inertia below the host's own
+//! ([`FlexBodyError::InertiaNotPhysical`], theory page) and, in any mode,
+//! a beam whose tip is displaced sideways by more than its length
+//! ([`DEFLECTION_HARD_LIMIT`]).
 //!
 //! ## Frames
 //!
@@ -39,7 +68,21 @@
 //! in-plane deflection `+y`, out-of-plane `+z`). **For a dynamic host the
 //! base `z` axis must be the hub's rotation axis** (the revolute joint's
 //! axis) and the frame origin should lie on it: that axis is the one whose
-//! rotation is solved together with the modes.
+//! rotation is solved together with the modes. A frame whose `z` has a
+//! component along a world axis about which the host's rotation is
+//! locked (`enabled_rotations`, `lock_rotations`) is refused at
+//! insertion ([`FlexBodyError::AxisNotFree`]); a joint's axis cannot be
+//! seen at insertion and is the user's to match. On a host with every
+//! rotation free, only the rate about the frame's `z` is coupled to the
+//! modes today: tilting rates and translations of a dynamic host do not
+//! drive them (theory page, "other directions"), so a tumbling host's
+//! beams are not modelled.
+//!
+//! On a dynamic host the step must resolve the beams' lowest bending
+//! mode and the hub's turn: `omega_1 dt <= 2` and `|Omega| dt <= 2`
+//! ([`FlexBodyError::StepTooLong`]; theory page, "Step length"). The
+//! beam's modal damping ([`flexhub_beam::damping`]) acts on every host;
+//! its [`flexhub_beam::Integrator`] only on prescribed ones.
 //!
 //! ## Prescribed hubs (kinematic or fixed host)
 //!
@@ -68,6 +111,7 @@
 //! translations, joint motors) and the cost are on the [`theory`] page.
 
 mod body;
+mod checks;
 mod dynamic_step;
 mod error;
 mod handle;
@@ -81,6 +125,7 @@ mod spin_coupling;
 pub mod theory {}
 
 pub use body::{FlexBody, MotionFn};
+pub use checks::{FlexBodyWarning, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT};
 pub use error::FlexBodyError;
 pub use handle::FlexBodyHandle;
 pub use render::BEAM_DEBUG_COLOR;

@@ -1,9 +1,10 @@
 //! The set that owns the flexible bodies: attaching, detaching, folding
 //! the rigid beams into their hosts' mass properties, and the step.
 
-use super::dynamic_step::{StepWork, AXIS_TOLERANCE};
+use super::checks::{check_axis_free, StepStamp, AXIS_TOLERANCE};
+use super::dynamic_step::StepWork;
 use super::spin_coupling::SpinCoupling;
-use super::{FlexBody, FlexBodyError, FlexBodyHandle};
+use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, rb_rotation, vec_in, world_inertia};
 use crate::rapier::dynamics::{RigidBody, RigidBodyAdditionalMassProps, RigidBodyHandle, RigidBodySet};
 use crate::rapier::geometry::ColliderSet;
@@ -25,6 +26,8 @@ pub(super) struct Host {
     /// rate does not hold yet (pre-compensated torque impulse, see
     /// `step_dynamic`) \[kg m^2/s\].
     pub(super) carry: f64,
+    /// What the beams' last step saw of the host (`checks`).
+    pub(super) stamp: Option<StepStamp>,
 }
 
 /// A slot of the set's generational arena.
@@ -39,10 +42,16 @@ pub(super) enum Slot {
 pub struct FlexBodySet {
     slots: Vec<Slot>,
     free: Vec<u32>,
-    hosts: HashMap<RigidBodyHandle, Host>,
+    pub(super) hosts: HashMap<RigidBodyHandle, Host>,
     len: usize,
     /// rapier's solver substeps per step (`num_solver_iterations`); 0 = rapier's default, 4.
     substeps: usize,
+    /// The small-deflection limit; `None` = [`DEFLECTION_LIMIT`].
+    pub(super) deflection_limit: Option<f64>,
+    /// Large deflections are errors instead of warnings.
+    pub(super) strict: bool,
+    /// Warnings of the last step.
+    pub(super) warnings: Vec<FlexBodyWarning>,
 }
 
 /// Rigid mass properties of an undeformed beam in its base frame.
@@ -94,7 +103,9 @@ impl FlexBodySet {
     /// [`FlexBodyError::MissingBody`], [`FlexBodyError::NonFiniteFrame`],
     /// [`FlexBodyError::ZeroMassHost`] (dynamic host without mass of its own),
     /// [`FlexBodyError::AdditionalMassOnly`], [`FlexBodyError::NonParallelAxes`]
-    /// (dynamic host whose beams' `z` axes differ), [`FlexBodyError::Singular`].
+    /// (dynamic host whose beams' `z` axes differ), [`FlexBodyError::AxisNotFree`]
+    /// (dynamic host whose rotation is locked about a world axis along
+    /// which the frame's `z` has a component), [`FlexBodyError::Singular`].
     pub fn insert(
         &mut self,
         beam: FlexBeam,
@@ -114,6 +125,9 @@ impl FlexBodySet {
                 "a dynamic host's angular velocity must be finite",
             )));
         }
+        if dynamic {
+            check_axis_free(rb, body, &(rb_rotation(rb) * frame64.rotation * Vector3::z()))?;
+        }
         let first = !self.hosts.contains_key(&body);
         if first {
             rb.recompute_mass_properties_from_colliders(colliders);
@@ -122,7 +136,7 @@ impl FlexBodySet {
             if dynamic && !(mass > 0.0 && mass.is_finite()) {
                 return Err(FlexBodyError::ZeroMassHost { body, mass });
             }
-            self.hosts.insert(body, Host { user_additional, beams: Vec::new(), carry: 0.0 });
+            self.hosts.insert(body, Host { user_additional, beams: Vec::new(), carry: 0.0, stamp: None });
         } else if dynamic {
             if let Some(&other) = self.hosts[&body].beams.first() {
                 let a = self.get(other).map(|b| b.frame.rotation * Vector3::z()).unwrap_or_else(Vector3::z);
@@ -330,28 +344,51 @@ impl FlexBodySet {
         self.substeps = substeps;
     }
 
-    /// Convenience: [`FlexBodySet::step`] with the world's `dt` and
-    /// gravity (and solver substeps), then `world.step()`.
+    /// The one call per frame: [`FlexBodySet::step`] with the world's `dt`
+    /// and gravity (and solver substeps), then `world.step()`. A host that
+    /// moved since the last call's rapier step (rapier stepped without the
+    /// beams) is refused with [`FlexBodyError::StepOrder`] (module docs,
+    /// "Stepping").
     ///
     /// # Errors
-    /// As [`FlexBodySet::step`] (rapier is not stepped on error).
+    /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`]. rapier is
+    /// not stepped on error.
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), FlexBodyError> {
+        for (&body, host) in &self.hosts {
+            let rb = world.bodies.get(body).ok_or(FlexBodyError::MissingBody { body })?;
+            if let Some(stamp) = &host.stamp {
+                stamp.check_untouched(rb, body)?;
+            }
+        }
         self.substeps = world.integration_parameters.num_solver_iterations;
         self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies)?;
         world.step();
+        for (&body, host) in &mut self.hosts {
+            if let (Some(stamp), Some(rb)) = (&mut host.stamp, world.bodies.get(body)) {
+                stamp.after_world(rb);
+            }
+        }
         Ok(())
     }
 
     /// Advances every beam by `dt` \[s\] and couples it to its host (module
-    /// docs). Call right before rapier's step with the same `dt` (given in
-    /// f64 here so that prescribed beams step exactly like the standalone
-    /// beam; rapier's own `dt` is `Real`).
+    /// docs). The low-level half of [`FlexBodySet::step_world`]: call it
+    /// right before rapier's step, once per rapier step, with rapier's `dt`
+    /// (given in f64 here so that prescribed beams step exactly like the
+    /// standalone beam; rapier's own `dt` is `Real`). A second call with
+    /// no rapier step in between is refused ([`FlexBodyError::StepOrder`],
+    /// module docs, "Stepping"). After the step, [`FlexBodySet::warnings`] lists the
+    /// beams outside the small-deflection range.
     ///
     /// # Errors
     /// [`FlexBodyError::InvalidParameter`] for a bad `dt` or gravity or a
     /// non-finite host state, [`FlexBodyError::MissingBody`] if a host was
-    /// removed from `bodies`, [`FlexBodyError::NonParallelAxes`],
-    /// [`FlexBodyError::NoConvergence`], beam errors.
+    /// removed from `bodies`, [`FlexBodyError::StepOrder`] (nothing is
+    /// stepped then), [`FlexBodyError::NonParallelAxes`],
+    /// [`FlexBodyError::StepTooLong`], [`FlexBodyError::InertiaNotPhysical`],
+    /// [`FlexBodyError::NoConvergence`] (dynamic hosts),
+    /// [`FlexBodyError::LargeDeflection`] (strict mode, after the step),
+    /// beam errors ([`flexhub_beam::BeamError::LinearDivergence`] on any host).
     pub fn step(&mut self, dt: f64, gravity: Vector, bodies: &mut RigidBodySet) -> Result<(), FlexBodyError> {
         let h = dt;
         // dt^2 and 1/dt^2 must be normal numbers (the step matrices scale with both).
@@ -367,6 +404,13 @@ impl FlexBodySet {
         flexhub_check::all_finite("gravity", g.iter())?;
         // Disjoint borrows: the host table is read while the beams are stepped.
         let substeps = if self.substeps == 0 { 4 } else { self.substeps };
+        // Lock-step with rapier, checked for every host before any is stepped.
+        for (&body, host) in &self.hosts {
+            let rb = bodies.get(body).ok_or(FlexBodyError::MissingBody { body })?;
+            if let Some(stamp) = &host.stamp {
+                stamp.check_repeat(rb, body)?;
+            }
+        }
         let Self { slots, hosts, .. } = self;
         for (&body, host) in hosts.iter_mut() {
             let rb = bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?;
@@ -378,8 +422,9 @@ impl FlexBodySet {
                     b.step_prescribed(rb, h, g)?;
                 }
             }
+            host.stamp = Some(StepStamp::of(rb, h));
         }
-        Ok(())
+        self.check_deflections(bodies)
     }
 }
 

@@ -58,6 +58,8 @@ struct Block {
     axial: DMatrix<f64>,
     /// `c` of `Omega c^T q'`: `p1` in-plane, 0 out-of-plane, n \[kg m\].
     coupling: DVector<f64>,
+    /// Modal damping `D` (`flexhub_beam::damping`), n x n \[N s/m\].
+    damping: DMatrix<f64>,
 }
 
 /// One plane's per-step scratch (sizes fixed at attach time).
@@ -134,6 +136,8 @@ pub(crate) struct SpinCoupling {
     loads: Loads,
     /// True if `G_A` is not zero (Stiffened model).
     stiffened: bool,
+    /// True if the beam has modal damping (`D != 0`).
+    damped: bool,
     /// End-of-step coordinates from [`SpinCoupling::advance`], 2n \[m\].
     q_next: DVector<f64>,
     /// End-of-step rates from [`SpinCoupling::advance`], 2n \[m/s\].
@@ -225,6 +229,7 @@ impl SpinCoupling {
             spin: &m.mass - &gw,
             axial: ga.clone(),
             coupling: m.load_moment.clone(),
+            damping: beam.damping_matrices().0.clone(),
         };
         let z = Block {
             mass: m.mass.clone(),
@@ -232,6 +237,7 @@ impl SpinCoupling {
             spin: -gw,
             axial: ga,
             coupling: DVector::zeros(n),
+            damping: beam.damping_matrices().1.clone(),
         };
         let mass_inverse = beam.mass_inverse().clone();
         Ok(Self {
@@ -247,6 +253,7 @@ impl SpinCoupling {
             d_torque: 0.0,
             loads: Loads::default(),
             stiffened: stiff,
+            damped: beam.modal_damping().iter().any(|&z| z > 0.0),
             q_next: DVector::zeros(2 * n),
             v_next: DVector::zeros(2 * n),
         })
@@ -297,18 +304,21 @@ impl SpinCoupling {
         for (b, (blk, sb)) in self.blocks.iter().zip(self.step.iter_mut()).enumerate() {
             let (fa, ft) = loads.of_block(b);
             let (qk, pk) = (&q.as_slice()[b * n..(b + 1) * n], &p.as_slice()[b * n..(b + 1) * n]);
-            // base = 2/h M + h/2 (K + f_x G_A)
-            let (mass, stiffness, axial) =
-                (blk.mass.as_slice(), blk.stiffness.as_slice(), blk.axial.as_slice());
+            // base = 2/h M + h/2 (K + f_x G_A) + D
+            let (mass, stiffness, axial, damping) =
+                (blk.mass.as_slice(), blk.stiffness.as_slice(), blk.axial.as_slice(), blk.damping.as_slice());
             for (k, x) in sb.base.as_mut_slice().iter_mut().enumerate() {
-                *x = (2.0 / h) * mass[k] + (0.5 * h) * (stiffness[k] + fa * axial[k]);
+                *x = (2.0 / h) * mass[k] + (0.5 * h) * (stiffness[k] + fa * axial[k]) + damping[k];
             }
-            // rhs = p_k + 2/h M q_k + h/2 f_t p0
+            // rhs = p_k + 2/h M q_k + D q_k + h/2 f_t p0
             let rhs = sb.rhs.as_mut_slice();
             for ((r, pk), p0) in rhs.iter_mut().zip(pk).zip(self.p0.as_slice()) {
                 *r = pk + (0.5 * h * ft) * p0;
             }
             mat_vec(rhs, mass, qk, 2.0 / h);
+            if self.damped {
+                mat_vec(rhs, damping, qk, 1.0);
+            }
         }
     }
 
@@ -399,6 +409,20 @@ impl SpinCoupling {
         self.torque += self.d_torque * dw;
     }
 
+    /// The deflection's share of the spin-axis inertia at the last trial's
+    /// midpoint, `q_bar^T A q_bar` over both planes (H2) \[kg m^2\].
+    pub(crate) fn spin_inertia(&self) -> f64 {
+        let n = self.n;
+        let mut sum = 0.0;
+        for (blk, sb) in self.blocks.iter().zip(&self.step) {
+            let (a, q) = (blk.spin.as_slice(), sb.q_mid.as_slice());
+            for (j, qj) in q.iter().enumerate() {
+                sum += qj * dot(&a[j * n..(j + 1) * n], q);
+            }
+        }
+        sum
+    }
+
     /// Elastic spin momentum `g` of the last trial (H3) \[kg m^2/s\].
     pub(crate) fn trial_momentum(&self) -> f64 {
         self.momentum
@@ -425,9 +449,18 @@ impl SpinCoupling {
             mat_vec(kq, blk.stiffness.as_slice(), qm, 1.0);
             mat_vec(kq, blk.axial.as_slice(), qm, fa);
             let (qkq, qaq, p0q) = (dot(qm, kq), dot(qm, aq), dot(p0, qm));
-            // p_{k+1} = p_k + h (w^2 A q_bar - K q_bar + f p0), in place;
-            // then kq <- p_{k+1} - w c
+            // p_{k+1} = p_k + h (w^2 A q_bar - K q_bar + f p0) - h D v_bar, in place
+            // (h D v_bar = 2 D (q_bar - q_k)); then kq <- p_{k+1} - w c
             let pb = &mut p.as_mut_slice()[range.clone()];
+            if self.damped {
+                let d = blk.damping.as_slice();
+                for (j, (qmj, qkj)) in qm.iter().zip(qk).enumerate() {
+                    let s = -2.0 * (qmj - qkj);
+                    for (pi, dij) in pb.iter_mut().zip(&d[j * n..(j + 1) * n]) {
+                        *pi += dij * s;
+                    }
+                }
+            }
             for i in 0..n {
                 pb[i] += h * (w * w * aq[i] - kq[i] + ft * p0[i]);
                 kq[i] = pb[i] - w * c[i];

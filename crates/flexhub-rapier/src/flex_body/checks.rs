@@ -1,0 +1,229 @@
+//! The checks that make misuse loud: the attachment axis of a dynamic
+//! host, the beams stepped in lock-step with rapier, and the beams'
+//! small-deflection range (warnings, strict mode).
+
+use super::{FlexBodyError, FlexBodyHandle};
+use crate::convert::{iso, vec_in};
+use crate::rapier::dynamics::{LockedAxes, RigidBody, RigidBodyHandle, RigidBodySet, RigidBodyType};
+use crate::rapier::math::{Pose, Real, Vector};
+use nalgebra::Vector3;
+
+/// Default small-deflection limit of `|tip transverse deflection| / length`
+/// (theory page, "Large deflection"): the floating-frame model keeps the
+/// deflection to second order, so its first neglected terms are of
+/// relative size `theta^2 / 3` in the tip slope `theta` (`tan theta -
+/// theta`); a cantilever's tip slope is `theta = 4/3 d / l` under a
+/// uniform load, so `d / l = 0.1` gives `theta = 0.13 rad` and neglected
+/// terms of 0.6 %.
+pub const DEFLECTION_LIMIT: f64 = 0.1;
+
+/// Tip deflection over length past which a beam on a *dynamic* host is
+/// refused even outside strict mode: a tip displaced sideways by more
+/// than the beam's length is no deflected inextensible beam at all, and
+/// on a dynamic host that state feeds back into rapier's bodies (on a
+/// prescribed host, one-way coupled, it stays a warning).
+pub const DEFLECTION_HARD_LIMIT: f64 = 1.0;
+
+/// Something the last [`FlexBodySet::step`](crate::FlexBodySet::step) wants
+/// the user to know ([`FlexBodySet::warnings`](crate::FlexBodySet::warnings)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum FlexBodyWarning {
+    /// A beam's tip deflection over its length exceeds the small-deflection
+    /// limit ([`FlexBodySet::set_deflection_limit`](crate::FlexBodySet::set_deflection_limit)):
+    /// its results are outside the model's range.
+    LargeDeflection {
+        /// The beam.
+        beam: FlexBodyHandle,
+        /// `|tip transverse deflection| / length` \[-\].
+        ratio: f64,
+        /// The limit \[-\].
+        limit: f64,
+    },
+}
+
+impl std::fmt::Display for FlexBodyWarning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FlexBodyWarning::LargeDeflection { beam, ratio, limit } => write!(
+                f,
+                "beam {beam:?}: tip deflection / length = {ratio:.3} exceeds the small-deflection limit \
+                 {limit} (results outside the model's range)"
+            ),
+        }
+    }
+}
+
+/// Tolerance on `1 - |cos|` between axes (about 0.08 degrees; f32
+/// frames are exact to ~1e-7).
+pub(super) const AXIS_TOLERANCE: f64 = 1e-6;
+
+/// Refuses a frame whose `z` (world `axis`) has a component along a
+/// world axis about which the dynamic host's rotation is locked: larger
+/// than `sqrt(2 AXIS_TOLERANCE)`, the sine of the axis tolerance.
+pub(super) fn check_axis_free(
+    rb: &RigidBody,
+    body: RigidBodyHandle,
+    axis: &Vector3<f64>,
+) -> Result<(), FlexBodyError> {
+    let flags = rb.locked_axes();
+    let locked =
+        [LockedAxes::ROTATION_LOCKED_X, LockedAxes::ROTATION_LOCKED_Y, LockedAxes::ROTATION_LOCKED_Z]
+            .map(|f| flags.contains(f));
+    let along_locked: f64 = (0..3).filter(|&k| locked[k]).map(|k| axis[k] * axis[k]).sum();
+    if along_locked.sqrt() > (2.0 * AXIS_TOLERANCE).sqrt() {
+        return Err(FlexBodyError::AxisNotFree { body, axis: [axis.x, axis.y, axis.z], locked });
+    }
+    Ok(())
+}
+
+/// What the beams' last step saw of a host, to tell at the next step
+/// whether rapier stepped in between (exactly: a rapier step moves a
+/// moving host's pose, and nothing but a step or the user's hand does).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct StepStamp {
+    /// Pose and velocities at the end of the beams' step (rapier's own values).
+    pose: Pose,
+    angvel: Vector,
+    linvel: Vector,
+    /// The host was to move by more than the pose's resolution in the next rapier step.
+    moving: bool,
+    /// The pose right after [`FlexBodySet::step_world`](crate::FlexBodySet::step_world)'s rapier step.
+    after_world: Option<Pose>,
+}
+
+/// Bitwise-equal poses (rapier's `Real` values).
+fn same_pose(a: &Pose, b: &Pose) -> bool {
+    a.translation == b.translation && a.rotation == b.rotation
+}
+
+impl StepStamp {
+    /// The stamp of a host after the beams' step of `dt`: moving if it
+    /// turns by more than 64 `Real` epsilons or shifts by more than 64
+    /// epsilons of its position (plus 1 m) in one step of `dt`.
+    pub(super) fn of(rb: &RigidBody, dt: f64) -> Self {
+        let eps = 64.0 * f64::from(Real::EPSILON);
+        let now = iso(rb.position());
+        let (turn, shift) = if rb.body_type() == RigidBodyType::KinematicPositionBased {
+            let next = iso(rb.next_position());
+            (
+                (next.rotation * now.rotation.inverse()).angle(),
+                (next.translation.vector - now.translation.vector).norm(),
+            )
+        } else {
+            (vec_in(rb.angvel()).norm() * dt, vec_in(rb.linvel()).norm() * dt)
+        };
+        let moving = !rb.is_fixed() && (turn > eps || shift > eps * (1.0 + now.translation.vector.norm()));
+        Self { pose: *rb.position(), angvel: rb.angvel(), linvel: rb.linvel(), moving, after_world: None }
+    }
+
+    /// Notes the host's pose after `step_world`'s rapier step.
+    pub(super) fn after_world(&mut self, rb: &RigidBody) {
+        self.after_world = Some(*rb.position());
+    }
+
+    /// Refuses a beams' step with no rapier step since the last one: a
+    /// moving host whose pose and velocities are still, bit for bit, those
+    /// the last beams' step left.
+    pub(super) fn check_repeat(&self, rb: &RigidBody, body: RigidBodyHandle) -> Result<(), FlexBodyError> {
+        if self.moving
+            && same_pose(rb.position(), &self.pose)
+            && rb.angvel() == self.angvel
+            && rb.linvel() == self.linvel
+        {
+            return Err(FlexBodyError::StepOrder {
+                body,
+                what: "the beams were stepped again with no rapier step in between",
+            });
+        }
+        Ok(())
+    }
+
+    /// Refuses a [`FlexBodySet::step_world`](crate::FlexBodySet::step_world) after the host moved since the
+    /// last one's rapier step (rapier stepped without the beams, or the
+    /// host was moved by hand).
+    pub(super) fn check_untouched(&self, rb: &RigidBody, body: RigidBodyHandle) -> Result<(), FlexBodyError> {
+        match &self.after_world {
+            Some(p) if !same_pose(rb.position(), p) => Err(FlexBodyError::StepOrder {
+                body,
+                what: "the host moved since the last step_world: rapier was stepped without the beams",
+            }),
+            _ => Ok(()),
+        }
+    }
+}
+
+impl crate::FlexBodySet {
+    /// Warnings of the last [`FlexBodySet::step`](crate::FlexBodySet::step)
+    /// (empty when none): beams whose tip deflection over length exceeds
+    /// [`FlexBodySet::deflection_limit`](crate::FlexBodySet::deflection_limit).
+    #[must_use]
+    pub fn warnings(&self) -> &[FlexBodyWarning] {
+        &self.warnings
+    }
+
+    /// The small-deflection limit of `|tip transverse deflection| / length`
+    /// (default [`DEFLECTION_LIMIT`]).
+    #[must_use]
+    pub fn deflection_limit(&self) -> f64 {
+        self.deflection_limit.unwrap_or(DEFLECTION_LIMIT)
+    }
+
+    /// Sets the small-deflection limit (module docs of `DEFLECTION_LIMIT`
+    /// for the default's derivation).
+    ///
+    /// # Errors
+    /// [`FlexBodyError::InvalidParameter`] unless `limit` is finite and positive.
+    pub fn set_deflection_limit(&mut self, limit: f64) -> Result<(), FlexBodyError> {
+        self.deflection_limit = Some(flexhub_check::positive("deflection limit", limit)?);
+        Ok(())
+    }
+
+    /// Strict mode: a beam past the small-deflection limit makes the
+    /// step return [`FlexBodyError::LargeDeflection`] (after the step)
+    /// instead of a warning (default `false`).
+    pub fn set_strict(&mut self, strict: bool) {
+        self.strict = strict;
+    }
+
+    /// Forgets what the last step saw of every host: call after moving a
+    /// host by hand (`set_position`), or before stepping the beams again
+    /// after stepping rapier alone on purpose, so that the next step does
+    /// not report [`FlexBodyError::StepOrder`].
+    pub fn forget_step_history(&mut self) {
+        for host in self.hosts.values_mut() {
+            host.stamp = None;
+        }
+    }
+
+    /// Lists the beams past the deflection limit in [`FlexBodySet::warnings`](crate::FlexBodySet::warnings);
+    /// in strict mode the first is an error, and so is, in any mode, a
+    /// beam on a dynamic host past [`DEFLECTION_HARD_LIMIT`].
+    pub(super) fn check_deflections(&mut self, bodies: &RigidBodySet) -> Result<(), FlexBodyError> {
+        let limit = self.deflection_limit();
+        let mut found = std::mem::take(&mut self.warnings);
+        found.clear();
+        let mut hard = None;
+        for (beam, b) in self.iter() {
+            let [_, v, w] = b.beam().tip_deflection();
+            let ratio = v.hypot(w) / b.beam().parameters().length;
+            if ratio > limit {
+                found.push(FlexBodyWarning::LargeDeflection { beam, ratio, limit });
+            }
+            let dynamic = bodies.get(b.body()).is_some_and(RigidBody::is_dynamic);
+            if hard.is_none() && dynamic && ratio > DEFLECTION_HARD_LIMIT {
+                hard = Some(FlexBodyError::LargeDeflection { beam, ratio, limit: DEFLECTION_HARD_LIMIT });
+            }
+        }
+        self.warnings = found;
+        if let Some(e) = hard {
+            return Err(e);
+        }
+        match self.warnings.first() {
+            Some(&FlexBodyWarning::LargeDeflection { beam, ratio, limit }) if self.strict => {
+                Err(FlexBodyError::LargeDeflection { beam, ratio, limit })
+            }
+            _ => Ok(()),
+        }
+    }
+}
