@@ -166,6 +166,7 @@ pub use error::BeamError;
 pub use flexhub_check::{ParamError, Reason};
 pub use flexhub_exact::Plane;
 pub use integrate::{Integrator, STATE_LIMIT};
+pub use linalg::solve_in_place;
 pub use motion::BaseMotion;
 pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
 pub use scene_error::SceneError;

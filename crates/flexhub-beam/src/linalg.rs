@@ -65,11 +65,12 @@ pub(crate) fn sym_generalized(
 }
 
 /// Solves `a x = b` in place by Gaussian elimination with partial
-/// pivoting; `a` is destroyed, `b` becomes `x`. No allocation.
+/// pivoting; `a` is destroyed, `b` becomes `x`. No allocation (the step
+/// of the beam and the rapier hook's coupled step of a free host).
 ///
 /// # Errors
 /// [`BeamError::Singular`] if a pivot is exactly zero or not finite.
-pub(crate) fn solve_in_place(a: &mut DMatrix<f64>, b: &mut DVector<f64>) -> Result<(), BeamError> {
+pub fn solve_in_place(a: &mut DMatrix<f64>, b: &mut DVector<f64>) -> Result<(), BeamError> {
     let n = a.nrows();
     for c in 0..n {
         let mut p = c;

@@ -10,7 +10,7 @@
 //! and a successful step leaves every beam and host state finite.
 use flexhub_beam::ParamError;
 use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder};
-use flexhub_rapier::flex_body::{FlexBodyError, FlexBodySet};
+use flexhub_rapier::flex_body::{FlexBodyError, FlexBodySet, HostCoupling};
 use flexhub_rapier::rapier::prelude::*;
 use proptest::prelude::*;
 
@@ -80,10 +80,15 @@ fn beams_on_a_dynamic_host_must_share_the_spin_axis() {
     // Anti-parallel z is fine (the sign is tracked), a tilted one is not.
     let flipped = Pose::from_rotation(Rotation::from_rotation_x(std::f32::consts::PI));
     beams.insert(beam(), hub, flipped, &mut world.bodies, &world.colliders).unwrap();
+    // On a host coupled about the spin axis only; a free host takes any frame.
+    beams.set_host_coupling(hub, HostCoupling::SpinAxis).unwrap();
     let tilted = Pose::from_rotation(Rotation::from_rotation_x(0.3));
     let err = beams.insert(beam(), hub, tilted, &mut world.bodies, &world.colliders).unwrap_err();
     assert!(matches!(err, FlexBodyError::NonParallelAxes { body, .. } if body == hub), "{err:?}");
     assert_eq!(beams.len(), 2);
+    beams.set_host_coupling(hub, HostCoupling::Free).unwrap();
+    beams.insert(beam(), hub, tilted, &mut world.bodies, &world.colliders).unwrap();
+    assert_eq!(beams.len(), 3);
 }
 
 #[test]

@@ -16,7 +16,8 @@ mod support;
 const DT: f32 = 1.0 / 60.0;
 
 /// Adds a free rotor (two blades, spinning at 2 rad/s, one blade bent
-/// at rest) and/or a kinematic hub at `x = 20 m` carrying a prescribed beam.
+/// at rest) and/or a kinematic hub at `x = 20 m` carrying a prescribed
+/// beam clamped off its axis.
 fn build(rotor: bool, kinematic: bool) -> (PhysicsWorld, FlexBodySet, Vec<FlexBodyHandle>) {
     let mut world = support::world(DT);
     let mut beams = FlexBodySet::new();
@@ -36,8 +37,11 @@ fn build(rotor: bool, kinematic: bool) -> (PhysicsWorld, FlexBodySet, Vec<FlexBo
                 .translation(Vector::new(20.0, 0.0, 0.0))
                 .angvel(Vector::new(0.0, 0.0, 1.5)),
         );
+        // Clamped 1 m off the spin axis: the clamp's centripetal acceleration
+        // loads the beam sideways (a beam on the axis only stretches).
         let b = FlexBeamBuilder::new(5.0, 1.0, 2000.0).modes(3).build().unwrap();
-        handles.push(beams.insert(b, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap());
+        let frame = Pose::from_translation(Vector::new(0.0, 1.0, 0.0));
+        handles.push(beams.insert(b, hub, frame, &mut world.bodies, &world.colliders).unwrap());
     }
     (world, beams, handles)
 }

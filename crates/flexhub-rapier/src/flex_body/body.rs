@@ -1,6 +1,8 @@
 //! A beam attached to a rigid body: the [`FlexBody`] and what it reports.
 
 use super::dynamic_step::StepWork;
+use super::free_coupling::FreeCoupling;
+use super::free_step::FreeStepWork;
 use super::spin_coupling::SpinCoupling;
 use super::FlexBodyError;
 use crate::convert::{iso, vec_out};
@@ -38,6 +40,12 @@ pub struct FlexBody {
     pub(super) last_rates: Option<(Vector3<f64>, Vector3<f64>)>,
     /// Per-step quantities of the coupled step of a dynamic host.
     pub(super) work: StepWork,
+    /// The beam's side of a free host's step (F1-F4).
+    pub(super) free: FreeCoupling,
+    /// `p` holds the free step's conjugate momentum (F2), not the spin-axis one (H2).
+    pub(super) free_ready: bool,
+    /// Results of the last free step's last trial.
+    pub(super) free_step: FreeStepWork,
 }
 
 impl std::fmt::Debug for FlexBody {
@@ -80,6 +88,19 @@ impl FlexBody {
     #[must_use]
     pub fn elastic_energy(&self) -> f64 {
         self.elastic_energy
+    }
+    /// Elastic linear momentum \[kg m/s\] and angular momentum about the
+    /// world origin \[kg m^2/s\] (world components) of the last step's
+    /// midpoint on a free host ([`HostCoupling::Free`](crate::flex_body::HostCoupling::Free), F4-F6
+    /// of the theory page): what the deflection adds to the momenta of the
+    /// rigid beam rapier holds. Zero on other hosts and before the first step.
+    #[must_use]
+    pub fn elastic_momenta(&self) -> (Vector3<f64>, Vector3<f64>) {
+        if self.free_ready {
+            self.free_step.momenta
+        } else {
+            (Vector3::zeros(), Vector3::zeros())
+        }
     }
     /// World pose of the beam's base frame.
     ///

@@ -73,6 +73,14 @@ pub(super) fn step_dynamic(
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let base = pose * b.frame;
         let cos = (base.rotation * Vector3::z()).dot(&a);
+        if b.free_ready {
+            // The host took the free step before: its conjugate momentum (H2) afresh.
+            let st = b.beam.state();
+            let w_b = omega.dot(&(base.rotation * Vector3::z()));
+            b.p = b.coupling.momentum_of(w_b, &st.v);
+            b.spin_momentum = b.coupling.spin_momentum_of(w_b, &st.q, &st.v);
+            b.free_ready = false;
+        }
         if cos.abs() < 1.0 - AXIS_TOLERANCE {
             return Err(FlexBodyError::NonParallelAxes { body, cos: cos.abs() });
         }
@@ -266,7 +274,7 @@ const NEWTON_ITERATIONS: usize = 30;
 
 /// Refuses a step longer than [`MAX_RATE_STEP`] over the lowest bending
 /// frequency of any beam on the host.
-fn check_step_length(
+pub(super) fn check_step_length(
     slots: &[Slot],
     handles: &[super::FlexBodyHandle],
     body: RigidBodyHandle,
@@ -280,7 +288,12 @@ fn check_step_length(
 }
 
 /// Refuses `|rate| h > MAX_RATE_STEP`.
-fn check_rate(body: RigidBodyHandle, h: f64, rate: f64, what: &'static str) -> Result<(), FlexBodyError> {
+pub(super) fn check_rate(
+    body: RigidBodyHandle,
+    h: f64,
+    rate: f64,
+    what: &'static str,
+) -> Result<(), FlexBodyError> {
     if rate.abs() * h > MAX_RATE_STEP {
         return Err(FlexBodyError::StepTooLong {
             body,

@@ -1,7 +1,7 @@
 //! The plugin's error type.
 
 use super::FlexBodyHandle;
-use crate::rapier::dynamics::RigidBodyHandle;
+use crate::rapier::dynamics::{RigidBodyHandle, RigidBodyType};
 use flexhub_beam::{BeamError, ParamError};
 use thiserror::Error;
 
@@ -167,6 +167,28 @@ pub enum FlexBodyError {
         ratio: f64,
         /// The limit ([`FlexBodySet::deflection_limit`](crate::FlexBodySet::deflection_limit)).
         limit: f64,
+    },
+    /// The host's body type changed since its first beam was attached:
+    /// the rigid beams' mass is folded into dynamic hosts only and the
+    /// step differs per type, so the set cannot follow the change.
+    #[error(
+        "host {body:?} changed from {was:?} to {now:?} since its beams were attached: remove its beams \
+         (FlexBodySet::remove) before changing the body type and insert them again after"
+    )]
+    HostTypeChanged {
+        /// The host.
+        body: RigidBodyHandle,
+        /// Its type when the first beam was attached.
+        was: RigidBodyType,
+        /// Its type now.
+        now: RigidBodyType,
+    },
+    /// The axis or radial direction given to [`frame_about`](crate::flex_body::frame_about)
+    /// is zero, not finite, or (radial) parallel to the axis.
+    #[error("frame_about: {what}")]
+    DegenerateFrame {
+        /// What is wrong.
+        what: &'static str,
     },
     /// The beam itself refused (bad step, overflow, shape functions that
     /// do not reproduce its matrices).

@@ -114,6 +114,9 @@ mod body;
 mod checks;
 mod dynamic_step;
 mod error;
+mod frame;
+mod free_coupling;
+mod free_step;
 mod handle;
 mod impulse;
 mod prescribed_step;
@@ -127,6 +130,8 @@ pub mod theory {}
 pub use body::{FlexBody, MotionFn};
 pub use checks::{FlexBodyWarning, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT};
 pub use error::FlexBodyError;
+pub use frame::{frame_about, rotor_frames};
+pub use free_step::HostCoupling;
 pub use handle::FlexBodyHandle;
 pub use render::BEAM_DEBUG_COLOR;
 pub use set::{FlexBodySet, MAX_STEP};

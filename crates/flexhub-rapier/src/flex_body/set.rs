@@ -3,10 +3,14 @@
 
 use super::checks::{check_axis_free, StepStamp, AXIS_TOLERANCE};
 use super::dynamic_step::StepWork;
+use super::free_coupling::FreeCoupling;
+use super::free_step::{FreeStepWork, HostCoupling};
 use super::spin_coupling::SpinCoupling;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, rb_rotation, vec_in, world_inertia};
-use crate::rapier::dynamics::{RigidBody, RigidBodyAdditionalMassProps, RigidBodyHandle, RigidBodySet};
+use crate::rapier::dynamics::{
+    RigidBody, RigidBodyAdditionalMassProps, RigidBodyHandle, RigidBodySet, RigidBodyType,
+};
 use crate::rapier::geometry::ColliderSet;
 use crate::rapier::math::{Pose, Real, Vector};
 use crate::rapier::parry::mass_properties::MassProperties;
@@ -17,7 +21,7 @@ use nalgebra::{Isometry3, Vector3};
 use std::collections::HashMap;
 
 /// The beams of one host body.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub(super) struct Host {
     /// The user's own additional mass properties, restored on removal.
     user_additional: MassProperties,
@@ -28,6 +32,35 @@ pub(super) struct Host {
     pub(super) carry: f64,
     /// What the beams' last step saw of the host (`checks`).
     pub(super) stamp: Option<StepStamp>,
+    /// The host's body type when its first beam was attached: the rigid
+    /// beams are folded into dynamic hosts only, so a later change is refused.
+    pub(super) body_type: RigidBodyType,
+    /// The user's choice of coupling ([`FlexBodySet::set_host_coupling`]).
+    pub(super) coupling: HostCoupling,
+    /// Whether the host has a joint: known while [`FlexBodySet::step_world`] steps.
+    pub(super) jointed: Option<bool>,
+    /// `dt` of the last free step (its midpoint configuration, F5).
+    pub(super) free_h: Option<f64>,
+    /// As `carry`, for a free host's angular momentum \[kg m^2/s\].
+    pub(super) carry_free: Vector3<f64>,
+}
+
+impl Host {
+    /// Whether the host can only take the spin-axis step (its beams must
+    /// then share the frame `z`): chosen so, or with a locked axis. A
+    /// free host takes frames of any orientation.
+    fn spin_axis_only(&self, rb: &RigidBody) -> bool {
+        self.coupling == HostCoupling::SpinAxis || !rb.locked_axes().is_empty()
+    }
+
+    /// Whether the host takes the free step (F1-F7) rather than the spin-axis one (H1-H7).
+    fn is_free(&self, rb: &RigidBody) -> bool {
+        match self.coupling {
+            HostCoupling::Free => true,
+            HostCoupling::SpinAxis => false,
+            _ => self.jointed == Some(false) && rb.locked_axes().is_empty(),
+        }
+    }
 }
 
 /// A slot of the set's generational arena.
@@ -45,7 +78,7 @@ pub struct FlexBodySet {
     pub(super) hosts: HashMap<RigidBodyHandle, Host>,
     len: usize,
     /// rapier's solver substeps per step (`num_solver_iterations`); 0 = rapier's default, 4.
-    substeps: usize,
+    pub(super) substeps: usize,
     /// The small-deflection limit; `None` = [`DEFLECTION_LIMIT`].
     pub(super) deflection_limit: Option<f64>,
     /// Large deflections are errors instead of warnings.
@@ -103,7 +136,9 @@ impl FlexBodySet {
     /// [`FlexBodyError::MissingBody`], [`FlexBodyError::NonFiniteFrame`],
     /// [`FlexBodyError::ZeroMassHost`] (dynamic host without mass of its own),
     /// [`FlexBodyError::AdditionalMassOnly`], [`FlexBodyError::NonParallelAxes`]
-    /// (dynamic host whose beams' `z` axes differ), [`FlexBodyError::AxisNotFree`]
+    /// (beams' `z` axes differ on a dynamic host with a locked axis or set to
+    /// [`HostCoupling::SpinAxis`]; on a jointed host with
+    /// [`HostCoupling::Auto`] the step refuses them), [`FlexBodyError::AxisNotFree`]
     /// (dynamic host whose rotation is locked about a world axis along
     /// which the frame's `z` has a component), [`FlexBodyError::Singular`].
     pub fn insert(
@@ -136,8 +171,19 @@ impl FlexBodySet {
             if dynamic && !(mass > 0.0 && mass.is_finite()) {
                 return Err(FlexBodyError::ZeroMassHost { body, mass });
             }
-            self.hosts.insert(body, Host { user_additional, beams: Vec::new(), carry: 0.0, stamp: None });
-        } else if dynamic {
+            let host = Host {
+                user_additional,
+                beams: Vec::new(),
+                carry: 0.0,
+                stamp: None,
+                body_type: rb.body_type(),
+                coupling: HostCoupling::Auto,
+                jointed: None,
+                free_h: None,
+                carry_free: Vector3::zeros(),
+            };
+            self.hosts.insert(body, host);
+        } else if dynamic && self.hosts[&body].spin_axis_only(rb) {
             if let Some(&other) = self.hosts[&body].beams.first() {
                 let a = self.get(other).map(|b| b.frame.rotation * Vector3::z()).unwrap_or_else(Vector3::z);
                 let cos = (frame64.rotation * Vector3::z()).dot(&a).abs();
@@ -147,6 +193,7 @@ impl FlexBodySet {
             }
         }
         let coupling = SpinCoupling::new(&beam)?;
+        let free = FreeCoupling::new(&beam);
         // Initial conjugate momentum from the beam's state and the host's
         // spin (dynamic hosts; unused for prescribed ones).
         let w_b =
@@ -170,6 +217,9 @@ impl FlexBodySet {
             normal_momentum: Vector3::zeros(),
             last_rates: None,
             work: StepWork::default(),
+            free,
+            free_ready: false,
+            free_step: FreeStepWork::default(),
         };
         let handle = match self.free.pop() {
             Some(index) => {
@@ -219,12 +269,15 @@ impl FlexBodySet {
         Some(beam.beam)
     }
 
-    /// Sets the host's additional mass properties to the user's own plus
-    /// every attached beam's rigid properties.
+    /// Sets a dynamic host's additional mass properties to the user's own
+    /// plus every attached beam's rigid properties. Kinematic and fixed
+    /// hosts keep their own: their motion is the user's, and rapier turns
+    /// a velocity-based kinematic body about its centre of mass, which the
+    /// beams' mass would move off the body's own (issue 14).
     fn refold(&self, body: RigidBodyHandle, bodies: &mut RigidBodySet, colliders: &ColliderSet) {
         let (Some(host), Some(rb)) = (self.hosts.get(&body), bodies.get_mut(body)) else { return };
         let mut total = host.user_additional;
-        for &h in &host.beams {
+        for &h in host.beams.iter().filter(|_| host.body_type == RigidBodyType::Dynamic) {
             if let Some(b) = self.get(h) {
                 total += rigid_mass_properties(&b.beam).transform_by(&b.frame_pose);
             }
@@ -361,7 +414,16 @@ impl FlexBodySet {
             }
         }
         self.substeps = world.integration_parameters.num_solver_iterations;
-        self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies)?;
+        for (&body, host) in &mut self.hosts {
+            let jointed = world.impulse_joints.attached_joints(body).next().is_some()
+                || world.multibody_joints.rigid_body_link(body).is_some();
+            host.jointed = Some(jointed);
+        }
+        let stepped = self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies);
+        for host in self.hosts.values_mut() {
+            host.jointed = None;
+        }
+        stepped?;
         world.step();
         for (&body, host) in &mut self.hosts {
             if let (Some(stamp), Some(rb)) = (&mut host.stamp, world.bodies.get(body)) {
@@ -407,6 +469,13 @@ impl FlexBodySet {
         // Lock-step with rapier, checked for every host before any is stepped.
         for (&body, host) in &self.hosts {
             let rb = bodies.get(body).ok_or(FlexBodyError::MissingBody { body })?;
+            if rb.body_type() != host.body_type {
+                return Err(FlexBodyError::HostTypeChanged {
+                    body,
+                    was: host.body_type,
+                    now: rb.body_type(),
+                });
+            }
             if let Some(stamp) = &host.stamp {
                 stamp.check_repeat(rb, body)?;
             }
@@ -414,7 +483,9 @@ impl FlexBodySet {
         let Self { slots, hosts, .. } = self;
         for (&body, host) in hosts.iter_mut() {
             let rb = bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?;
-            if rb.is_dynamic() {
+            if rb.is_dynamic() && host.is_free(rb) {
+                super::free_step::step_free(slots, body, host, substeps, rb, h, g)?;
+            } else if rb.is_dynamic() {
                 super::dynamic_step::step_dynamic(slots, body, host, substeps, rb, h, g)?;
             } else {
                 for &handle in &host.beams {

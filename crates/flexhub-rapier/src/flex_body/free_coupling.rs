@@ -1,0 +1,429 @@
+//! The beam side of a free host's coupled step (theory page, F1-F5): the
+//! discrete Euler-Lagrange equations of one beam's `2n` modal coordinates
+//! for a trial base motion (angular velocity about every axis, specific
+//! load `f = g - a_O`), the elastic momenta and energy at the step's
+//! midpoint, and the advance to the end of the step.
+//!
+//! With `Omega = (w_x, w_y, w_z)` and `f` in base components, held over
+//! the step, the Lagrangian of the deflection (second order, the kinetic
+//! energy `1/2 int |V_O + Omega x r + r'|^2 dm` of [`flexhub_beam`] less
+//! its rigid part) is
+//!
+//! ```text
+//! L = 1/2 q'^T MM q' + q'^T (b + w_x E q) + 1/2 q^T (A - KK - f_x GA) q + q^T F          (F1)
+//! b = [w_z p1 + V_y p0; -w_y p1 + V_z p0]    E = [0 -M; M 0]
+//! F = [(g_y + t_y) p0 - w_x w_y p1; (g_z + t_z) p0 - w_x w_z p1],   t = V_O x Omega
+//! A = [(w_x^2 + w_z^2) M - s G_W    -w_y w_z M ;  -w_y w_z M    (w_x^2 + w_y^2) M - s G_W],  s = w_y^2 + w_z^2
+//! ```
+//!
+//! (`MM`, `KK`, `GA` block-diagonal; `G_W = G_A = 0` for the Linear
+//! model; `V_O` the origin's velocity, `f_x = g_x - a_Ox`); its
+//! Euler-Lagrange equation is the beam crate's (K4): `d/dt (V p0) - t p0 = a_O p0`
+//! is the origin's acceleration load. The
+//! variational midpoint rule (`q_bar`, `v_bar = (q_{k+1} - q_k) / h`,
+//! conjugate momentum `p = MM v + b + w_x E q`, `Omega` and `V_O` held at
+//! their midpoint values over the step) gives
+//!
+//! ```text
+//! (2/h MM + 2 w_x E + h/2 (KK + f_x GA - A) + DD) q_bar = p_k + (2/h MM + w_x E + DD) q_k - b + h/2 F   (F2)
+//! p_{k+1} = p_k + h (-w_x E v_bar + (A - KK - f_x GA) q_bar + F) - h DD v_bar                          (F3)
+//! ```
+//!
+//! (`DD` the modal damping). The midpoint elastic angular momentum about
+//! the base origin is `dL/dOmega` (F4 in [`FreeCoupling::trial`]).
+
+use crate::flex_body::FlexBodyError;
+use flexhub_beam::{solve_in_place, FlexBeam, Model};
+use nalgebra::{DMatrix, DVector, Vector3};
+
+/// The base motion of one trial, base-frame components.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct FreeMotion {
+    /// Angular velocity `Omega` \[rad/s\].
+    pub omega: Vector3<f64>,
+    /// Specific load `f = g - a_O` \[m/s^2\]; only its axial part `f_x`
+    /// (the Stiffened model's `G_A` term) is used: the transverse loads are
+    /// gravity's plus the origin's velocity `V_O` in the conjugate momentum.
+    pub load: Vector3<f64>,
+    /// Gravity \[m/s^2\].
+    pub gravity: Vector3<f64>,
+    /// Velocity of the base origin `V_O` \[m/s\].
+    pub origin_velocity: Vector3<f64>,
+}
+
+/// What one trial gives the host's balance, base-frame components.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct ElasticMidpoint {
+    /// Elastic linear momentum `S' + Omega x S` \[kg m/s\].
+    pub linear: Vector3<f64>,
+    /// Elastic angular momentum about the base origin, `dL/dOmega + S x V_O` \[kg m^2/s\].
+    pub angular: Vector3<f64>,
+    /// Elastic first moment `S = (-1/2 q^T GA q, p0 . q_y, p0 . q_z)` \[kg m\].
+    pub first_moment: Vector3<f64>,
+}
+
+/// One beam's matrices of (F1) and the scratch of its trials (sized at attach time).
+#[derive(Debug, Clone)]
+pub(crate) struct FreeCoupling {
+    n: usize,
+    mass: DMatrix<f64>,
+    mass_inverse: DMatrix<f64>,
+    stiffness: [DMatrix<f64>; 2],
+    damping: [DMatrix<f64>; 2],
+    /// `G_W` (zero for Linear).
+    gw: DMatrix<f64>,
+    /// `G_A` (zero for Linear).
+    ga: DMatrix<f64>,
+    p0: DVector<f64>,
+    p1: DVector<f64>,
+    /// Step matrix of (F2), factored in place, 2n x 2n.
+    s: DMatrix<f64>,
+    /// `q_bar` of the last trial, 2n.
+    q_mid: DVector<f64>,
+    /// `v_bar` of the last trial, 2n.
+    v_mid: DVector<f64>,
+    /// Scratch, n (three).
+    t: [DVector<f64>; 3],
+    /// Motion of the last trial.
+    motion: FreeMotion,
+    /// Momenta of the last trial.
+    last: ElasticMidpoint,
+    /// End of step from [`FreeCoupling::advance`], 2n each.
+    q_next: DVector<f64>,
+    v_next: DVector<f64>,
+}
+
+/// `y[i] += alpha (A x)[i]` for a column-major n x n `A` given as a slice.
+fn mat_vec(y: &mut [f64], a: &DMatrix<f64>, x: &[f64], alpha: f64) {
+    let n = y.len();
+    for (col, xj) in a.as_slice().chunks_exact(n).zip(x) {
+        let s = alpha * xj;
+        for (yi, aij) in y.iter_mut().zip(col) {
+            *yi += aij * s;
+        }
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+impl FreeCoupling {
+    /// The beam's matrices for (F1); scratch for its trials.
+    pub(crate) fn new(beam: &FlexBeam) -> Self {
+        let m = beam.matrices();
+        let n = m.modes();
+        let stiff = beam.model() == Model::Stiffened;
+        let zero = DMatrix::zeros(n, n);
+        let (gw, ga) =
+            if stiff { (m.geometric_spin.clone(), m.geometric_axial.clone()) } else { (zero.clone(), zero) };
+        let (dy, dz) = beam.damping_matrices();
+        Self {
+            n,
+            mass: m.mass.clone(),
+            mass_inverse: beam.mass_inverse().clone(),
+            stiffness: [m.stiffness_y.clone(), m.stiffness_z.clone()],
+            damping: [dy.clone(), dz.clone()],
+            gw,
+            ga,
+            p0: m.load_uniform.clone(),
+            p1: m.load_moment.clone(),
+            s: DMatrix::zeros(2 * n, 2 * n),
+            q_mid: DVector::zeros(2 * n),
+            v_mid: DVector::zeros(2 * n),
+            t: [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)],
+            motion: FreeMotion::default(),
+            last: ElasticMidpoint::default(),
+            q_next: DVector::zeros(2 * n),
+            v_next: DVector::zeros(2 * n),
+        }
+    }
+
+    /// Conjugate momentum `p = MM v + b + w_x E q + [V_y p0; V_z p0]` of a node state under `motion` (base).
+    pub(crate) fn momentum_of(
+        &self,
+        motion: &FreeMotion,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        p: &mut DVector<f64>,
+    ) {
+        let n = self.n;
+        let (omega, vo) = (&motion.omega, &motion.origin_velocity);
+        let (qs, vs) = (q.as_slice(), v.as_slice());
+        let ps = p.as_mut_slice();
+        ps.fill(0.0);
+        let (py, pz) = ps.split_at_mut(n);
+        mat_vec(py, &self.mass, &vs[..n], 1.0);
+        mat_vec(pz, &self.mass, &vs[n..], 1.0);
+        // w_x E q = w_x [-M q_z; M q_y]
+        mat_vec(py, &self.mass, &qs[n..], -omega.x);
+        mat_vec(pz, &self.mass, &qs[..n], omega.x);
+        for i in 0..n {
+            py[i] += omega.z * self.p1[i] + vo.y * self.p0[i];
+            pz[i] += -omega.y * self.p1[i] + vo.z * self.p0[i];
+        }
+    }
+
+    /// Solves (F2) for the trial `motion` from the node `(q_k, p_k)` and
+    /// returns the midpoint elastic momenta (F4):
+    ///
+    /// ```text
+    /// L_x = v_bar^T E q_bar + w_x (q_y^T M q_y + q_z^T M q_z) - w_y p1.q_y - w_z p1.q_z
+    /// L_y = -p1.v_z + w_y (q_z^T M q_z - Gq) - w_z q_y^T M q_z - w_x p1.q_y
+    /// L_z =  p1.v_y + w_z (q_y^T M q_y - Gq) - w_y q_y^T M q_z - w_x p1.q_z        (F4)
+    /// ```
+    ///
+    /// (`Gq = q_y^T G_W q_y + q_z^T G_W q_z`) plus `S x V_O`, the moment of
+    /// the elastic first moment carried at the origin's velocity.
+    ///
+    /// # Errors
+    /// [`FlexBodyError::Beam`] if the step matrix is singular.
+    pub(crate) fn trial(
+        &mut self,
+        h: f64,
+        motion: &FreeMotion,
+        q: &DVector<f64>,
+        p: &DVector<f64>,
+    ) -> Result<ElasticMidpoint, FlexBodyError> {
+        let n = self.n;
+        let (w, vo) = (motion.omega, motion.origin_velocity);
+        let f = Vector3::new(motion.load.x, motion.gravity.y, motion.gravity.z);
+        // The transport load of the origin's velocity, p0 (V_O x Omega).
+        let t = vo.cross(&w);
+        self.motion = *motion;
+        let spin = w.y * w.y + w.z * w.z;
+        let soft = [w.x * w.x + w.z * w.z, w.x * w.x + w.y * w.y];
+        let cross = 0.5 * h * w.y * w.z;
+        // The step matrix of (F2), block by block.
+        for (b, soft_b) in soft.iter().enumerate() {
+            for j in 0..n {
+                for i in 0..n {
+                    let (m, k, d) = (self.mass[(i, j)], self.stiffness[b][(i, j)], self.damping[b][(i, j)]);
+                    let g = 0.5 * h * (spin * self.gw[(i, j)] + f.x * self.ga[(i, j)]);
+                    self.s[(b * n + i, b * n + j)] = (2.0 / h) * m + d + 0.5 * h * (k - soft_b * m) + g;
+                }
+            }
+        }
+        for j in 0..n {
+            for i in 0..n {
+                let m = self.mass[(i, j)];
+                // rows y, columns z: 2 w_x E_yz + h/2 w_y w_z M = (-2 w_x + h/2 w_y w_z) M
+                self.s[(i, n + j)] = (cross - 2.0 * w.x) * m;
+                self.s[(n + i, j)] = (cross + 2.0 * w.x) * m;
+            }
+        }
+        // Right-hand side of (F2) into q_mid.
+        let (qs, ps) = (q.as_slice(), p.as_slice());
+        let x = self.q_mid.as_mut_slice();
+        x.copy_from_slice(ps);
+        {
+            let (xy, xz) = x.split_at_mut(n);
+            mat_vec(xy, &self.mass, &qs[..n], 2.0 / h);
+            mat_vec(xz, &self.mass, &qs[n..], 2.0 / h);
+            mat_vec(xy, &self.mass, &qs[n..], -w.x);
+            mat_vec(xz, &self.mass, &qs[..n], w.x);
+            mat_vec(xy, &self.damping[0], &qs[..n], 1.0);
+            mat_vec(xz, &self.damping[1], &qs[n..], 1.0);
+            for i in 0..n {
+                let (p0, p1) = (self.p0[i], self.p1[i]);
+                xy[i] += -w.z * p1 - vo.y * p0 + 0.5 * h * ((f.y + t.y) * p0 - w.x * w.y * p1);
+                xz[i] += w.y * p1 - vo.z * p0 + 0.5 * h * ((f.z + t.z) * p0 - w.x * w.z * p1);
+            }
+        }
+        solve_in_place(&mut self.s, &mut self.q_mid)?;
+        for ((v, qm), qk) in self.v_mid.iter_mut().zip(self.q_mid.iter()).zip(qs) {
+            *v = (qm - qk) * (2.0 / h);
+        }
+        self.last = self.midpoint_momenta();
+        Ok(self.last)
+    }
+
+    /// (F4) of a node state `(q, v)` under `motion` (a beam's first step).
+    pub(crate) fn node_momenta(
+        &mut self,
+        motion: &FreeMotion,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+    ) -> ElasticMidpoint {
+        self.motion = *motion;
+        self.q_mid.copy_from(q);
+        self.v_mid.copy_from(v);
+        self.midpoint_momenta()
+    }
+
+    /// (F4) at the last trial, plus `S x V_O`.
+    fn midpoint_momenta(&mut self) -> ElasticMidpoint {
+        let n = self.n;
+        let FreeMotion { omega: w, origin_velocity, .. } = self.motion;
+        let (q, v) = (self.q_mid.as_slice(), self.v_mid.as_slice());
+        let (qy, qz, vy, vz) = (&q[..n], &q[n..], &v[..n], &v[n..]);
+        let [mqy, mqz, gq] = &mut self.t;
+        mqy.fill(0.0);
+        mqz.fill(0.0);
+        mat_vec(mqy.as_mut_slice(), &self.mass, qy, 1.0);
+        mat_vec(mqz.as_mut_slice(), &self.mass, qz, 1.0);
+        let (mqy, mqz) = (mqy.as_slice(), mqz.as_slice());
+        let (qmq_y, qmq_z, qy_mqz) = (dot(qy, mqy), dot(qz, mqz), dot(qy, mqz));
+        // v^T E q = -v_y . M q_z + v_z . M q_y
+        let v_e_q = -dot(vy, mqz) + dot(vz, mqy);
+        let gqs = gq.as_mut_slice();
+        let mut quad = |m: &DMatrix<f64>| {
+            gqs.fill(0.0);
+            mat_vec(gqs, m, qy, 1.0);
+            let a = dot(qy, gqs);
+            gqs.fill(0.0);
+            mat_vec(gqs, m, qz, 1.0);
+            a + dot(qz, gqs)
+        };
+        let (gw_q, ga_q) = (quad(&self.gw), quad(&self.ga));
+        let (p0, p1) = (self.p0.as_slice(), self.p1.as_slice());
+        let (p1qy, p1qz, p1vy, p1vz) = (dot(p1, qy), dot(p1, qz), dot(p1, vy), dot(p1, vz));
+        let s1 = Vector3::new(0.0, dot(p0, qy), dot(p0, qz));
+        let angular = Vector3::new(
+            v_e_q + w.x * (qmq_y + qmq_z) - w.y * p1qy - w.z * p1qz,
+            -p1vz + w.y * (qmq_z - gw_q) - w.z * qy_mqz - w.x * p1qy,
+            p1vy + w.z * (qmq_y - gw_q) - w.y * qy_mqz - w.x * p1qz,
+        ) + s1.cross(&origin_velocity);
+        let linear = Vector3::new(0.0, dot(p0, vy), dot(p0, vz)) + w.cross(&s1);
+        ElasticMidpoint { linear, angular, first_moment: s1 + Vector3::new(-0.5 * ga_q, 0.0, 0.0) }
+    }
+
+    /// Advances the node momentum `p` in place by (F3) at the last trial and
+    /// leaves `q_{k+1}`, `v_{k+1} = MM^{-1} (p_{k+1} - b - w_x E q_{k+1})` in
+    /// [`FreeCoupling::next_state`]; returns the energy of the deflection
+    /// at the end node ([`FreeCoupling::node_energy`]) \[J\].
+    pub(crate) fn advance(&mut self, h: f64, q: &DVector<f64>, p: &mut DVector<f64>) -> f64 {
+        let n = self.n;
+        let FreeMotion { omega: w, origin_velocity: vo, .. } = self.motion;
+        let f = Vector3::new(self.motion.load.x, self.motion.gravity.y, self.motion.gravity.z) + vo.cross(&w);
+        let (qs, ps) = (q.as_slice(), p.as_mut_slice());
+        let (qm, vm) = (self.q_mid.as_slice(), self.v_mid.as_slice());
+        let soft = [w.x * w.x + w.z * w.z, w.x * w.x + w.y * w.y];
+        let spin = w.y * w.y + w.z * w.z;
+        for (b, soft_b) in soft.iter().enumerate() {
+            let (r, o) = (b * n..(b + 1) * n, (1 - b) * n..(2 - b) * n);
+            let [t0, t1, t2] = &mut self.t;
+            let (mq, kq, gq) = (t0.as_mut_slice(), t1.as_mut_slice(), t2.as_mut_slice());
+            // (A - KK - f_x GA) q_bar in this block's rows:
+            // soft M q_b - w_y w_z M q_o - (spin G_W + f_x G_A) q_b - K q_b
+            mq.fill(0.0);
+            kq.fill(0.0);
+            gq.fill(0.0);
+            mat_vec(mq, &self.mass, &qm[r.clone()], *soft_b);
+            mat_vec(mq, &self.mass, &qm[o.clone()], -w.y * w.z);
+            mat_vec(kq, &self.stiffness[b], &qm[r.clone()], 1.0);
+            mat_vec(gq, &self.gw, &qm[r.clone()], spin);
+            mat_vec(gq, &self.ga, &qm[r.clone()], f.x);
+            let pb = &mut ps[r.clone()];
+            for i in 0..n {
+                pb[i] += h * (mq[i] - gq[i] - kq[i]);
+            }
+            // -w_x E v_bar (rows y: +w_x M v_z, rows z: -w_x M v_y), the
+            // loads F and the damping -DD v_bar.
+            let sign = if b == 0 { 1.0 } else { -1.0 };
+            mq.fill(0.0);
+            mat_vec(mq, &self.mass, &vm[o], sign * w.x);
+            mat_vec(mq, &self.damping[b], &vm[r], -1.0);
+            let (ft, wt) = if b == 0 { (f.y, w.y) } else { (f.z, w.z) };
+            for i in 0..n {
+                pb[i] += h * (mq[i] + ft * self.p0[i] - w.x * wt * self.p1[i]);
+            }
+        }
+        // q_{k+1} = 2 q_bar - q_k; v_{k+1} = MM^{-1} (p_{k+1} - b - w_x E q_{k+1}).
+        for i in 0..2 * n {
+            self.q_next[i] = 2.0 * qm[i] - qs[i];
+        }
+        let p1 = self.p1.as_slice();
+        let qn = self.q_next.as_slice();
+        let [t0, t1, _] = &mut self.t;
+        let (ry, rz) = (t0.as_mut_slice(), t1.as_mut_slice());
+        let p0 = self.p0.as_slice();
+        for i in 0..n {
+            ry[i] = ps[i] - w.z * p1[i] - vo.y * p0[i];
+            rz[i] = ps[n + i] + w.y * p1[i] - vo.z * p0[i];
+        }
+        mat_vec(ry, &self.mass, &qn[n..], w.x);
+        mat_vec(rz, &self.mass, &qn[..n], -w.x);
+        let vn = self.v_next.as_mut_slice();
+        vn.fill(0.0);
+        let (vy_next, vz_next) = vn.split_at_mut(n);
+        mat_vec(vy_next, &self.mass_inverse, ry, 1.0);
+        mat_vec(vz_next, &self.mass_inverse, rz, 1.0);
+        let motion = self.motion;
+        let (qn, vn) = (std::mem::take(&mut self.q_next), std::mem::take(&mut self.v_next));
+        let energy = self.node_energy(&motion, &qn, &vn);
+        (self.q_next, self.v_next) = (qn, vn);
+        energy
+    }
+
+    /// The deflection's energy in a node state `(q, v)` under `motion`: its
+    /// share of the kinetic energy `1/2 int |V|^2 dm` (the kinetic terms of
+    /// (F1) plus `V_O . (S' + Omega x S)`), its strain energy and its
+    /// potential in gravity `-g . S` \[J\].
+    pub(crate) fn node_energy(&mut self, motion: &FreeMotion, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
+        let n = self.n;
+        let FreeMotion { omega: w, gravity, origin_velocity, .. } = *motion;
+        let (q, v) = (q.as_slice(), v.as_slice());
+        let (qy, qz, vy, vz) = (&q[..n], &q[n..], &v[..n], &v[n..]);
+        let [t0, t1, t2] = &mut self.t;
+        let (a, b, c) = (t0.as_mut_slice(), t1.as_mut_slice(), t2.as_mut_slice());
+        let quad = |m: &DMatrix<f64>, x: &[f64], y: &[f64], out: &mut [f64]| {
+            out.fill(0.0);
+            mat_vec(out, m, y, 1.0);
+            dot(x, out)
+        };
+        let (qmq_y, qmq_z, qy_mqz) =
+            (quad(&self.mass, qy, qy, a), quad(&self.mass, qz, qz, a), quad(&self.mass, qy, qz, a));
+        let (vmv, gw_q, ga_q) = (
+            quad(&self.mass, vy, vy, a) + quad(&self.mass, vz, vz, a),
+            quad(&self.gw, qy, qy, b) + quad(&self.gw, qz, qz, b),
+            quad(&self.ga, qy, qy, c) + quad(&self.ga, qz, qz, c),
+        );
+        let strain = 0.5 * (quad(&self.stiffness[0], qy, qy, a) + quad(&self.stiffness[1], qz, qz, a));
+        let v_e_q = quad(&self.mass, qy, vz, a) - quad(&self.mass, qz, vy, a);
+        let (p0, p1) = (self.p0.as_slice(), self.p1.as_slice());
+        let spin = w.y * w.y + w.z * w.z;
+        let half_a = 0.5 * ((w.x * w.x + w.z * w.z) * qmq_y + (w.x * w.x + w.y * w.y) * qmq_z - spin * gw_q)
+            - w.y * w.z * qy_mqz;
+        let kinetic = 0.5 * vmv + w.z * dot(p1, vy) - w.y * dot(p1, vz) + w.x * v_e_q + half_a
+            - w.x * (w.y * dot(p1, qy) + w.z * dot(p1, qz));
+        let s1 = Vector3::new(0.0, dot(p0, qy), dot(p0, qz));
+        let linear = Vector3::new(0.0, dot(p0, vy), dot(p0, vz)) + w.cross(&s1);
+        let first = s1 + Vector3::new(-0.5 * ga_q, 0.0, 0.0);
+        kinetic + origin_velocity.dot(&linear) + strain - gravity.dot(&first)
+    }
+
+    /// `(q_{k+1}, v_{k+1})` of the last [`FreeCoupling::advance`].
+    pub(crate) fn next_state(&self) -> (&DVector<f64>, &DVector<f64>) {
+        (&self.q_next, &self.v_next)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use flexhub_beam::FlexBeamBuilder;
+
+    #[test]
+    fn fixed_base_midpoint_conserves_energy() {
+        let beam = FlexBeamBuilder::new(3.0, 1.0, 4000.0).modes(3).build().unwrap();
+        let mut c = FreeCoupling::new(&beam);
+        let n = 3;
+        let mut q = DVector::zeros(2 * n);
+        q[0] = 0.05;
+        q[n] = -0.02;
+        let v = DVector::zeros(2 * n);
+        let mut p = DVector::zeros(2 * n);
+        let motion = FreeMotion::default();
+        c.momentum_of(&motion, &q, &v, &mut p);
+        let e0 = c.node_energy(&motion, &q, &v);
+        let mut worst = 0.0_f64;
+        for _ in 0..600 {
+            c.trial(1.0 / 60.0, &motion, &q, &p).unwrap();
+            let e = c.advance(1.0 / 60.0, &q, &mut p);
+            q.copy_from(&c.q_next);
+            worst = worst.max(((e - e0) / e0).abs());
+        }
+        assert!(worst < 1e-12, "{worst}");
+    }
+}

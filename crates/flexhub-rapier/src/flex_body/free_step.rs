@@ -1,0 +1,393 @@
+//! The coupled step of a free host (theory page, "Free hosts", F1-F7):
+//! the host's whole velocity (angular about every axis, linear) and every
+//! beam's modes solved together on the discrete balance of the total
+//! linear and angular momentum, then written back to rapier.
+
+use super::dynamic_step::{check_rate, check_step_length};
+use super::free_coupling::{ElasticMidpoint, FreeMotion};
+use super::set::{slot_mut, Host, Slot};
+use super::{FlexBodyError, FlexBodyHandle};
+use crate::convert::{iso, vec_in, vec_out, world_inertia};
+use crate::rapier::dynamics::{RigidBody, RigidBodyHandle};
+use flexhub_beam::{BaseMotion, ParamError};
+use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
+
+/// How a dynamic host's motion is coupled to its beams' modes
+/// ([`FlexBodySet::set_host_coupling`](crate::FlexBodySet::set_host_coupling)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum HostCoupling {
+    /// [`HostCoupling::Free`] for a host with no joint and no locked axis
+    /// when stepped by [`FlexBodySet::step_world`](crate::FlexBodySet::step_world)
+    /// (which sees the joints), [`HostCoupling::SpinAxis`] otherwise.
+    #[default]
+    Auto,
+    /// The rate about the beams' shared frame `z` is solved with the
+    /// modes; the other momenta are exchanged as impulses (a hub on a
+    /// revolute joint or with its other rotations locked: theory page, H1-H7).
+    SpinAxis,
+    /// The host's whole motion is solved with the modes on the balance of
+    /// its total linear and angular momentum (a free-floating host: no
+    /// joint; theory page, F1-F7). rapier's gyroscopic forces are switched
+    /// off on the host: the balance integrates its rotation.
+    Free,
+}
+
+/// What every trial of one step shares.
+struct Geometry {
+    h: f64,
+    g: Vector3<f64>,
+    substeps: usize,
+    rotation: UnitQuaternion<f64>,
+    com: Vector3<f64>,
+    local_com: Vector3<f64>,
+    inertia: Matrix3<f64>,
+    mass: f64,
+}
+
+/// Rotation by half of what rapier's step turns a body spinning at `w`:
+/// rapier's `N` substeps each turn it by `2 atan(|w| h / (2 N))` about `w`.
+pub(super) fn half_turn(w: &Vector3<f64>, h: f64, substeps: usize) -> UnitQuaternion<f64> {
+    let rate = w.norm();
+    if rate == 0.0 {
+        return UnitQuaternion::identity();
+    }
+    let n = substeps as f64;
+    UnitQuaternion::from_scaled_axis(w * (n * (rate * h / (2.0 * n)).atan() / rate))
+}
+
+/// Rigid angular momentum about the world origin at the step's midpoint
+/// configuration: `Rot(w, phi/2) I(R_k) w + m c_k x v` (F5).
+fn rigid_angular(geo: &Geometry, w: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    half_turn(w, geo.h, geo.substeps) * (geo.inertia * w) + geo.com.cross(v) * geo.mass
+}
+
+/// One trial of every beam at the host velocity `(w, v)`: the summed
+/// elastic `(angular about the world origin less h tau_g, linear)` momenta (F6).
+fn evaluate(
+    slots: &mut [Slot],
+    handles: &[FlexBodyHandle],
+    geo: &Geometry,
+    w: &Vector3<f64>,
+    v: &Vector3<f64>,
+) -> Result<(Vector3<f64>, Vector3<f64>), FlexBodyError> {
+    let h = geo.h;
+    let r_mid = half_turn(w, h, geo.substeps) * geo.rotation;
+    let c_mid = geo.com + v * (0.5 * h);
+    let (mut ang, mut lin) = (Vector3::zeros(), Vector3::zeros());
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        let base = r_mid * b.frame.rotation;
+        let o_mid = c_mid + r_mid * (b.frame.translation.vector - geo.local_com);
+        let v_o = v + w.cross(&(o_mid - c_mid));
+        let a_o = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| (v_o - vo) / h);
+        let inv = base.inverse();
+        let motion = FreeMotion {
+            omega: inv * w,
+            load: inv * (geo.g - a_o),
+            gravity: inv * geo.g,
+            origin_velocity: inv * v_o,
+        };
+        let e = b.free.trial(h, &motion, &b.beam.state().q, &b.p)?;
+        let (p_w, l_w) = world_momenta(&e, &base, &o_mid);
+        lin += p_w;
+        ang += l_w - h * (base * e.first_moment).cross(&geo.g);
+        b.free_step = FreeStepWork {
+            base,
+            origin: o_mid,
+            origin_velocity: v_o,
+            acceleration: a_o,
+            momenta: (p_w, l_w),
+        };
+    }
+    Ok((ang, lin))
+}
+
+/// Elastic momenta in world components, the angular one about the world origin.
+fn world_momenta(
+    e: &ElasticMidpoint,
+    base: &UnitQuaternion<f64>,
+    origin: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let p = base * e.linear;
+    (p, base * e.angular + origin.cross(&p))
+}
+
+/// Per-beam results of the last trial of a free step.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct FreeStepWork {
+    base: UnitQuaternion<f64>,
+    origin: Vector3<f64>,
+    origin_velocity: Vector3<f64>,
+    acceleration: Vector3<f64>,
+    /// `(linear, angular about the world origin)` elastic momenta \[kg m/s, kg m^2/s\].
+    pub(super) momenta: (Vector3<f64>, Vector3<f64>),
+}
+
+/// Newton iterations before [`FlexBodyError::NoConvergence`].
+const ITERATIONS: usize = 30;
+/// Tolerance on the host velocity, relative to its scale.
+const TOLERANCE: f64 = 16.0 * f64::EPSILON;
+
+/// `[u x]`, the cross-product matrix.
+fn skew(u: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -u.z, u.y, u.z, 0.0, -u.x, -u.y, u.x, 0.0)
+}
+
+/// The coupled step of a free host (module docs; theory page F1-F7).
+pub(super) fn step_free(
+    slots: &mut [Slot],
+    body: RigidBodyHandle,
+    host: &mut Host,
+    substeps: usize,
+    rb: &mut RigidBody,
+    h: f64,
+    g: Vector3<f64>,
+) -> Result<(), FlexBodyError> {
+    let pose = iso(rb.position());
+    let (c, v, w) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
+    let mass = f64::from(rb.mass());
+    if !(c.iter().chain(v.iter()).chain(w.iter()).all(|x| x.is_finite()) && mass.is_finite() && mass > 0.0) {
+        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+            "host state",
+            f64::NAN,
+            "position, velocity and mass must be finite",
+        )));
+    }
+    let handles = &host.beams[..];
+    if handles.is_empty() {
+        return Ok(());
+    }
+    check_step_length(slots, handles, body, h)?;
+    check_rate(body, h, w.norm(), "host angular velocity")?;
+    if rb.gyroscopic_forces_enabled() {
+        rb.enable_gyroscopic_forces(false);
+    }
+    let geo = Geometry {
+        h,
+        g,
+        substeps,
+        rotation: pose.rotation,
+        com: c,
+        local_com: vec_in(rb.mass_properties().local_mprops.local_com),
+        inertia: world_inertia(rb),
+        mass,
+    };
+    // The momenta this step starts from: rapier's (at the last step's
+    // midpoint configuration) plus the beams' of the last step (F5).
+    let back = host.free_h.map_or_else(UnitQuaternion::identity, |hp| half_turn(&w, hp, substeps).inverse());
+    let mut l_start = back * (geo.inertia * w) + c.cross(&v) * mass - host.carry_free;
+    let mut p_start = v * mass;
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        if !b.free_ready {
+            init_beam(b, &geo, &w, &v);
+        }
+        p_start += b.free_step.momenta.0;
+        l_start += b.free_step.momenta.1;
+    }
+    // Readable loads rapier applies in its step (user force and torque, gravity).
+    let force = vec_in(rb.user_force()) + g * (mass * f64::from(rb.gravity_scale()));
+    let torque = vec_in(rb.user_torque());
+    let (l_target, p_target) = (l_start + torque * h, p_start + force * h);
+    let (w_new, v_new) =
+        solve(slots, handles, body, &geo, (w, v + force * (h / mass)), (l_target, p_target))?;
+    check_rate(body, h, w_new.norm(), "coupled host angular velocity")?;
+    // Written back less what rapier's step adds for the readable loads
+    // (the torque's substep share, module docs "Limits"; the force in full).
+    let share = (substeps as f64 + 1.0) / (2.0 * substeps as f64);
+    let inv_inertia = geo.inertia.try_inverse().unwrap_or_else(Matrix3::zeros);
+    let (angvel, linvel) = (w_new - inv_inertia * (torque * (share * h)), v_new - force * (h / mass));
+    if !(angvel.iter().chain(linvel.iter()).all(|x| x.is_finite())) {
+        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+            "dt",
+            h,
+            "the coupled host velocity is not finite",
+        )));
+    }
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        let inv = b.free_step.base.inverse();
+        let motion = BaseMotion { angular_velocity: inv * w_new, gravity: inv * g, ..BaseMotion::default() };
+        b.beam.check_linear_divergence(&motion)?;
+    }
+    host.carry_free = torque * ((share - 1.0) * h);
+    host.free_h = Some(h);
+    rb.set_angvel(vec_out(&angvel), true);
+    rb.set_linvel(vec_out(&linvel), true);
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        advance_beam(b, h, g, &w_new)?;
+    }
+    Ok(())
+}
+
+/// A beam's first free step: its conjugate momentum (F2) and its elastic
+/// momenta at the current state, so that the first balance holds them.
+fn init_beam(b: &mut super::FlexBody, geo: &Geometry, w: &Vector3<f64>, v: &Vector3<f64>) {
+    let base = geo.rotation * b.frame.rotation;
+    let origin = geo.com + geo.rotation * (b.frame.translation.vector - geo.local_com);
+    let v_o = v + w.cross(&(origin - geo.com));
+    let inv = base.inverse();
+    let motion =
+        FreeMotion { omega: inv * w, load: inv * geo.g, gravity: inv * geo.g, origin_velocity: inv * v_o };
+    let st = b.beam.state();
+    b.free.momentum_of(&motion, &st.q, &st.v, &mut b.p);
+    let e = b.free.node_momenta(&motion, &st.q, &st.v);
+    let momenta = world_momenta(&e, &base, &origin);
+    b.free_step =
+        FreeStepWork { base, origin, origin_velocity: v_o, acceleration: Vector3::zeros(), momenta };
+    b.free_ready = true;
+}
+
+/// Chord Newton on the host velocity `(w, v)` for the momentum balance
+/// `(L, P)(w, v) = targets` (F7): the rigid part of the Jacobian analytic,
+/// the beams' part by forward differences at the first iterate.
+fn solve(
+    slots: &mut [Slot],
+    handles: &[FlexBodyHandle],
+    body: RigidBodyHandle,
+    geo: &Geometry,
+    (mut w, mut v): (Vector3<f64>, Vector3<f64>),
+    (l_target, p_target): (Vector3<f64>, Vector3<f64>),
+) -> Result<(Vector3<f64>, Vector3<f64>), FlexBodyError> {
+    let m = geo.mass;
+    let mut jac = Matrix6::zeros();
+    let rigid = geo.inertia + (skew(&w) * geo.inertia - skew(&(geo.inertia * w))) * (0.5 * geo.h);
+    jac.fixed_view_mut::<3, 3>(0, 0).copy_from(&rigid);
+    jac.fixed_view_mut::<3, 3>(0, 3).copy_from(&(skew(&geo.com) * m));
+    jac.fixed_view_mut::<3, 3>(3, 3).copy_from(&(Matrix3::identity() * m));
+    let (l0, p0) = evaluate(slots, handles, geo, &w, &v)?;
+    for k in 0..6 {
+        let (mut wk, mut vk) = (w, v);
+        let delta = if k < 3 {
+            let d = 1e-6 * (w.norm() + 1.0);
+            wk[k] += d;
+            d
+        } else {
+            let d = 1e-6 * (v.norm() + 1.0);
+            vk[k - 3] += d;
+            d
+        };
+        let (lk, pk) = evaluate(slots, handles, geo, &wk, &vk)?;
+        let mut col = jac.column_mut(k);
+        for i in 0..3 {
+            col[i] += (lk[i] - l0[i]) / delta;
+            col[3 + i] += (pk[i] - p0[i]) / delta;
+        }
+    }
+    let lu = jac.lu();
+    let trace = geo.inertia.trace() / 3.0;
+    let mut last = f64::INFINITY;
+    for _ in 0..ITERATIONS {
+        let (l_el, p_el) = evaluate(slots, handles, geo, &w, &v)?;
+        let rl = rigid_angular(geo, &w, &v) + l_el - l_target;
+        let rp = v * m + p_el - p_target;
+        let r = Vector6::new(rl.x, rl.y, rl.z, rp.x, rp.y, rp.z);
+        let Some(dx) = lu.solve(&r) else { break };
+        let (dw, dv) = (-Vector3::new(dx[0], dx[1], dx[2]), -Vector3::new(dx[3], dx[4], dx[5]));
+        // One velocity scale for both parts (`ell` the radius of gyration):
+        // the residual's round-off floor from the terms it sums.
+        let ell = (trace * 3.0 / m).sqrt();
+        let scale = v.norm()
+            + w.norm() * ell
+            + (p_target.norm() + p_el.norm()) / m
+            + (l_target.norm() + rigid_angular(geo, &w, &v).norm() + l_el.norm()) / (m * ell);
+        let size = (dw.norm() * ell).max(dv.norm()) / scale.max(f64::MIN_POSITIVE);
+        w += dw;
+        v += dv;
+        if !size.is_finite() {
+            break;
+        }
+        // Converged, or stagnating at round-off.
+        if size <= TOLERANCE || (size <= 64.0 * TOLERANCE && size >= 0.5 * last) {
+            return Ok((w, v));
+        }
+        last = size;
+    }
+    Err(FlexBodyError::NoConvergence { body, correction: last })
+}
+
+/// Advances one beam to the solved host velocity (F3) and records its
+/// momenta, energy and the origin's velocity for the next step.
+fn advance_beam(
+    b: &mut super::FlexBody,
+    h: f64,
+    g: Vector3<f64>,
+    w: &Vector3<f64>,
+) -> Result<(), FlexBodyError> {
+    let work = b.free_step;
+    let time = b.beam.state().time + h;
+    let energy = b.free.advance(h, &b.beam.state().q, &mut b.p);
+    let inv = work.base.inverse();
+    let omega_b = inv * w;
+    let previous = b.last_rates.map_or(omega_b, |(w0, _)| inv * w0);
+    let motion = BaseMotion {
+        angular_velocity: omega_b,
+        angular_acceleration: (omega_b - previous) / h,
+        linear_acceleration: inv * work.acceleration,
+        gravity: inv * g,
+    };
+    let (q_next, v_next) = b.free.next_state();
+    b.beam.set_state_from(time, q_next, v_next, &motion)?;
+    b.elastic_energy = energy;
+    let axis = work.base * Vector3::z();
+    b.spin_momentum = axis.dot(&(work.momenta.1 - work.origin.cross(&work.momenta.0)));
+    b.last_rates = Some((*w, work.origin_velocity));
+    Ok(())
+}
+
+impl super::FlexBodySet {
+    /// Chooses how `body`'s motion is coupled to its beams (default
+    /// [`HostCoupling::Auto`]); kept until its last beam is removed.
+    ///
+    /// # Errors
+    /// [`FlexBodyError::MissingBody`] if no beam is attached to `body`.
+    pub fn set_host_coupling(
+        &mut self,
+        body: RigidBodyHandle,
+        coupling: HostCoupling,
+    ) -> Result<(), FlexBodyError> {
+        let host = self.hosts.get_mut(&body).ok_or(FlexBodyError::MissingBody { body })?;
+        host.coupling = coupling;
+        Ok(())
+    }
+
+    /// The coupling chosen for `body` ([`FlexBodySet::set_host_coupling`]);
+    /// `None` if no beam is attached to it.
+    #[must_use]
+    pub fn host_coupling(&self, body: RigidBodyHandle) -> Option<HostCoupling> {
+        self.hosts.get(&body).map(|h| h.coupling)
+    }
+
+    /// Total linear momentum \[kg m/s\] and angular momentum about the
+    /// world origin \[kg m^2/s\] of `body` and its beams, world components:
+    /// rapier's rigid body (the undeformed beams folded in) plus the beams'
+    /// elastic momenta ([`FlexBody::elastic_momenta`](crate::FlexBody::elastic_momenta)).
+    /// On a free host the rigid part is taken at the last step's midpoint
+    /// configuration (`Rot(omega, -phi/2) I omega`, theory page F5): the
+    /// quantity the free step conserves exactly. `None` if the body carries
+    /// no beam or is gone.
+    #[must_use]
+    pub fn momentum(
+        &self,
+        body: RigidBodyHandle,
+        bodies: &crate::rapier::dynamics::RigidBodySet,
+    ) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        let host = self.hosts.get(&body)?;
+        let rb = bodies.get(body)?;
+        let (c, v, w) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
+        let mass = f64::from(rb.mass());
+        let substeps = if self.substeps == 0 { 4 } else { self.substeps };
+        let back =
+            host.free_h.map_or_else(UnitQuaternion::identity, |hp| half_turn(&w, hp, substeps).inverse());
+        let (mut p, mut l) =
+            (v * mass, back * (world_inertia(rb) * w) + c.cross(&v) * mass - host.carry_free);
+        for b in host.beams.iter().filter_map(|&h| self.get(h)) {
+            let (pe, le) = b.elastic_momenta();
+            p += pe;
+            l += le;
+        }
+        Some((p, l))
+    }
+}

@@ -1,0 +1,171 @@
+//! Free hosts (no joint, no locked axis: `HostCoupling::Free`): the host's
+//! whole motion and its beams' modes solved together on the balance of
+//! the total linear and angular momentum (theory page, F1-F7).
+//!
+//! * A free-floating box tumbling near its intermediate principal axis
+//!   with four beams at skew frames, no gravity (the scene is about zero
+//!   gravity), 60 s at dt = 1/60: the momenta the step balances (rapier's
+//!   rigid body at the step's midpoint configuration plus the beams'
+//!   elastic momenta, computed here from rapier's state) are conserved to
+//!   the Newton tolerance plus rapier's storage rounding. With the `f64`
+//!   feature that is far below the issue's 1e-6; with `f32` (default)
+//!   each step rounds the angular velocity, the linear velocity and the
+//!   orientation to f32 (relative `eps_32 / 2` per component), a random
+//!   walk of `sqrt(N)` steps: we allow `3 sqrt(N) eps_32` (2.1e-5 for
+//!   N = 3600), plus the rounding of the position in the moment `c x P`
+//!   (bound computed from the run). The energy (rapier's kinetic energy
+//!   plus the beams', each at its own step point) oscillates, boundedly,
+//!   by the coupling terms evaluated at the node and at the midpoint of a
+//!   step (`O(omega_i h)` of the coupling energy); it must not grow.
+use ::nalgebra::{DVector, Matrix3, UnitQuaternion, Vector3};
+use flexhub_beam::{BaseMotion, FlexBeamBuilder};
+use flexhub_rapier::flex_body::{frame_about, FlexBodySet, HostCoupling};
+use flexhub_rapier::rapier::prelude::*;
+
+const DT: f64 = 1.0 / 60.0;
+
+fn v64(v: Vector) -> Vector3<f64> {
+    Vector3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z))
+}
+
+/// rapier's rigid momenta of `rb` at the midpoint of the step it just
+/// took (rapier's 4 substeps turn it by `2 atan(|w| h / 8)` each about `w`).
+fn rigid_momenta(rb: &RigidBody) -> (Vector3<f64>, Vector3<f64>) {
+    let (c, v, w) = (v64(rb.center_of_mass()), v64(rb.linvel()), v64(rb.angvel()));
+    let m = f64::from(rb.mass());
+    let q = rb.rotation();
+    let r = UnitQuaternion::from_quaternion(::nalgebra::Quaternion::new(
+        f64::from(q.w),
+        f64::from(q.x),
+        f64::from(q.y),
+        f64::from(q.z),
+    ));
+    let local = rb.mass_properties().local_mprops.reconstruct_inertia_matrix();
+    let i_local = Matrix3::from_fn(|i, k| f64::from(local.col(k)[i]));
+    let i_world = r.to_rotation_matrix().matrix() * i_local * r.to_rotation_matrix().matrix().transpose();
+    let half = if w.norm() > 0.0 { w * (4.0 * (w.norm() * DT / 8.0).atan() / w.norm()) } else { w };
+    let back = UnitQuaternion::from_scaled_axis(-half);
+    (v * m, back * (i_world * w) + c.cross(&v) * m)
+}
+
+fn total_momenta(
+    beams: &FlexBodySet,
+    world: &PhysicsWorld,
+    body: RigidBodyHandle,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let (mut p, mut l) = rigid_momenta(&world.bodies[body]);
+    for &b in beams.beams_on(body) {
+        let (pe, le) = beams[b].elastic_momenta();
+        p += pe;
+        l += le;
+    }
+    (p, l)
+}
+
+/// A beam of `length` with a first-mode tip deflection `tip` in both planes.
+fn beam(length: f64, ei: f64, tip: f64) -> flexhub_beam::FlexBeam {
+    let mut b = FlexBeamBuilder::new(length, 1.0, ei).modes(3).build().unwrap();
+    let n = b.modes();
+    let mut q = DVector::zeros(2 * n);
+    q[0] = tip / b.matrices().tip[0];
+    q[n] = -0.5 * tip / b.matrices().tip[0];
+    b.set_state(0.0, q, DVector::zeros(2 * n), &BaseMotion::default()).unwrap();
+    b
+}
+
+/// A box (principal moments about 1 : 2.2 : 2.6 with the beams) with four
+/// beams at skew frames, tumbling at `rate` about its intermediate axis
+/// (plus 1 % about the major one), drifting at (0.3, -0.2, 0.1) m/s.
+fn satellite(world: &mut PhysicsWorld, rate: f64) -> (FlexBodySet, RigidBodyHandle) {
+    let body = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
+    world.insert_collider(ColliderBuilder::cuboid(0.4, 0.8, 1.2).density(300.0), Some(body));
+    let mut beams = FlexBodySet::new();
+    let mounts = [
+        (Vector::new(1.0, 0.2, 0.1), Vector::new(0.4, 0.1, 0.0), 3.0, 4000.0, 0.05),
+        (Vector::new(-0.3, 1.0, 0.5), Vector::new(-0.4, 0.3, 0.6), 2.5, 3000.0, -0.04),
+        (Vector::new(0.2, -0.4, 1.0), Vector::new(0.0, -0.8, -0.5), 2.0, 2500.0, 0.03),
+        (Vector::new(0.6, 0.6, -0.8), Vector::new(0.2, 0.5, -1.2), 3.5, 6000.0, 0.06),
+    ];
+    for (axis, origin, length, ei, tip) in mounts {
+        // The radial direction: outward from the centre, normal to the axis.
+        let frame = frame_about(axis, origin, origin).unwrap();
+        beams.insert(beam(length, ei, tip), body, frame, &mut world.bodies, &world.colliders).unwrap();
+    }
+    beams.set_host_coupling(body, HostCoupling::Free).unwrap();
+    let rb = &mut world.bodies[body];
+    let local = rb.mass_properties().local_mprops.reconstruct_inertia_matrix();
+    let i_local = Matrix3::from_fn(|i, k| f64::from(local.col(k)[i]));
+    let eig = i_local.symmetric_eigen();
+    let mut order = [0, 1, 2];
+    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    let (mid, major) =
+        (eig.eigenvectors.column(order[1]).into_owned(), eig.eigenvectors.column(order[2]).into_owned());
+    let w = (mid + major * 0.01) * rate;
+    rb.set_angvel(Vector::new(w.x as Real, w.y as Real, w.z as Real), true);
+    rb.set_linvel(Vector::new(0.3, -0.2, 0.1), true);
+    (beams, body)
+}
+
+#[test]
+fn a_tumbling_satellite_conserves_momentum_and_gains_no_energy() {
+    let steps = 3600;
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    world.integration_parameters.dt = DT as Real;
+    let rate = 1.0;
+    let (mut beams, body) = satellite(&mut world, rate);
+    beams.step_world(&mut world).unwrap();
+    let (p0, l0) = total_momenta(&beams, &world, body);
+    let e0 = beams.energy(body, &world.bodies).unwrap();
+    let (mut dp, mut dl, mut tip) = (0.0_f64, 0.0_f64, 0.0_f64);
+    // Energy gain over the first and the last third.
+    let mut gain = [0.0_f64; 3];
+    let local_rate = |world: &PhysicsWorld| {
+        let rb = &world.bodies[body];
+        v64(rb.rotation().inverse() * rb.angvel())
+    };
+    let w0 = local_rate(&world);
+    let mut turned = 0.0_f64;
+    let (mass, mut c_max) = (f64::from(world.bodies[body].mass()), 0.0_f64);
+    for k in 1..steps {
+        beams.step_world(&mut world).unwrap();
+        let (p, l) = total_momenta(&beams, &world, body);
+        dp = dp.max((p - p0).norm() / p0.norm());
+        dl = dl.max((l - l0).norm() / l0.norm());
+        let e = beams.energy(body, &world.bodies).unwrap();
+        c_max = c_max.max(v64(world.bodies[body].center_of_mass()).norm());
+        let third = 3 * k / steps;
+        gain[third] = gain[third].max((e - e0) / e0);
+        turned = turned.max(local_rate(&world).angle(&w0));
+        for &b in beams.beams_on(body) {
+            let [_, y, z] = beams[b].beam().tip_deflection();
+            tip = tip.max(y.hypot(z));
+        }
+    }
+    // f32: each step rounds the angular and linear velocity, the
+    // orientation and the position to f32 (relative eps_32 / 2 per
+    // component): the angular momentum about the origin moves by up to
+    // eps_32 (|L| + m |c| |v|) per step, the linear one by eps_32 |P|.
+    let eps = f64::from(f32::EPSILON);
+    let f64_build = std::mem::size_of::<Real>() == 8;
+    let walk = 2.0 * (steps as f64).sqrt() * eps;
+    let (bound_p, bound_l) = if f64_build {
+        (1e-6, 1e-6)
+    } else {
+        (walk, walk * (1.0 + mass * c_max * p0.norm() / mass / l0.norm()))
+    };
+    println!(
+        "free satellite, 60 s: |dP|/|P| = {dp:.2e} (bound {bound_p:.1e}), |dL|/|L| = {dl:.2e} (bound {bound_l:.1e}), \
+         max energy gain over each third {:.2e} {:.2e} {:.2e}, max tip {tip:.3} m, \
+         body-frame rate turned up to {turned:.2} rad",
+        gain[0], gain[1], gain[2]
+    );
+    assert!(dp <= bound_p && dl <= bound_l, "momentum drift: linear {dp:.3e}, angular {dl:.3e}");
+    // Not growing: the energy's excursion over the last third stays within
+    // that of the first third (the bounded oscillation of the symmetric
+    // scheme; 10 % for where in its period each window's maximum falls).
+    assert!(gain[2] <= 1.1 * gain[0], "energy grows: {gain:?}");
+    // It tumbles: the rate leaves the intermediate axis (by more than 1 rad).
+    assert!(turned > 1.0, "the rate stayed within {turned} rad of its start");
+    assert!(tip < 0.5, "tip {tip}");
+}
