@@ -48,7 +48,7 @@ use crate::request::{Allowed, PlaneSet, Quantity};
 use crate::AdviceError;
 use flexhub_beam::scene_error::read_scene;
 use flexhub_beam::{BeamTable, Integrator, SceneBeam, SceneError, SpinupTable};
-use flexhub_check::{finite, in_range, non_negative, positive, ParamError};
+use flexhub_check::{check_all, finite, in_range, non_negative, positive, ParamError, Rule};
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -366,11 +366,13 @@ impl AdviceScene {
             positive("time_scale", self.time_scale(plane))?;
         }
         let m = &self.motion;
-        non_negative("motion.min_spin_rate", m.min_spin_rate)?;
-        non_negative("motion.max_spin_rate", m.max_spin_rate)?;
-        non_negative("motion.max_angular_acceleration", m.max_angular_acceleration)?;
-        non_negative("motion.gravity", m.gravity)?;
-        non_negative("motion.bandwidth", m.bandwidth)?;
+        check_all(&[
+            ("motion.min_spin_rate", m.min_spin_rate, Rule::NonNegative),
+            ("motion.max_spin_rate", m.max_spin_rate, Rule::NonNegative),
+            ("motion.max_angular_acceleration", m.max_angular_acceleration, Rule::NonNegative),
+            ("motion.gravity", m.gravity, Rule::NonNegative),
+            ("motion.bandwidth", m.bandwidth, Rule::NonNegative),
+        ])?;
         if m.min_spin_rate > m.max_spin_rate {
             return Err(AdviceError::Contradiction {
                 message: format!(

@@ -4,7 +4,7 @@
 use crate::basis::{Basis, ModalBasis};
 use crate::integrate::Integrator;
 use crate::{BeamError, FlexBeam};
-use flexhub_check::{non_negative, positive, ParamError};
+use flexhub_check::{check_all, ParamError, Rule};
 
 /// Which floating-frame model to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
@@ -70,13 +70,14 @@ impl BeamParameters {
     /// # Errors
     /// [`ParamError`] naming the first bad parameter.
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive("length", self.length)?;
-        positive("rho_a", self.rho_a)?;
-        positive("ei", self.ei)?;
-        positive("ei_out", self.ei_out)?;
-        non_negative("tip_mass", self.tip_mass)?;
-        non_negative("hub_radius", self.hub_radius)?;
-        Ok(())
+        check_all(&[
+            ("length", self.length, Rule::Positive),
+            ("rho_a", self.rho_a, Rule::Positive),
+            ("ei", self.ei, Rule::Positive),
+            ("ei_out", self.ei_out, Rule::Positive),
+            ("tip_mass", self.tip_mass, Rule::NonNegative),
+            ("hub_radius", self.hub_radius, Rule::NonNegative),
+        ])
     }
 }
 
@@ -96,6 +97,20 @@ pub struct FlexBeamBuilder {
     damping: f64,
 }
 
+/// Writes the builder's one-field setters: each stores its argument in
+/// the field it names and returns the builder (the builder idiom, once).
+macro_rules! setters {
+    ($($(#[$doc:meta])* $name:ident: $ty:ty => $($field:ident).+;)*) => {
+        $(
+            $(#[$doc])*
+            pub fn $name(mut self, value: $ty) -> Self {
+                self.$($field).+ = value;
+                self
+            }
+        )*
+    };
+}
+
 impl FlexBeamBuilder {
     /// A beam of `length` \[m\], mass per length `rho_a` \[kg/m\] and bending
     /// stiffness `ei` \[N m^2\] in both planes; no tip mass, no hub offset,
@@ -112,25 +127,28 @@ impl FlexBeamBuilder {
             damping: 0.0,
         }
     }
-    /// Out-of-plane (`z`) bending stiffness \[N m^2\] (default: `ei`).
-    pub fn ei_out(mut self, ei_out: f64) -> Self {
-        self.params.ei_out = ei_out;
-        self
-    }
-    /// Tip point mass \[kg\] (default 0).
-    pub fn tip_mass(mut self, m: f64) -> Self {
-        self.params.tip_mass = m;
-        self
-    }
-    /// Clamp offset `R` from the base origin along the base `x` axis \[m\] (default 0).
-    pub fn hub_radius(mut self, r: f64) -> Self {
-        self.params.hub_radius = r;
-        self
-    }
-    /// Number of assumed modes per bending plane (default 4).
-    pub fn modes(mut self, n: usize) -> Self {
-        self.modes = n;
-        self
+    setters! {
+        /// Out-of-plane (`z`) bending stiffness \[N m^2\] (default: `ei`).
+        ei_out: f64 => params.ei_out;
+        /// Tip point mass \[kg\] (default 0).
+        tip_mass: f64 => params.tip_mass;
+        /// Clamp offset `R` from the base origin along the base `x` axis \[m\] (default 0).
+        hub_radius: f64 => params.hub_radius;
+        /// Number of assumed modes per bending plane (default 4).
+        modes: usize => modes;
+        /// Model (default [`Model::Stiffened`]).
+        model: Model => model;
+        /// Time integrator (default [`Integrator::ImplicitMidpoint`]).
+        integrator: Integrator => integrator;
+        /// Lets a [`Model::Linear`] beam step under a base motion that makes it
+        /// diverge (default `false`: such a step is refused with
+        /// [`BeamError::LinearDivergence`]; see [`FlexBeam::set_allow_divergence`]).
+        allow_divergence: bool => allow_divergence;
+        /// Modal damping ratio `zeta` of every natural bending mode (default 0:
+        /// undamped; [`crate::GAME_DAMPING_RATIO`] for games). Mode `i` of
+        /// the non-rotating beam decays as `exp(-zeta omega_i t)`; per-mode
+        /// ratios: [`FlexBeam::set_modal_damping`]; the matrices: [`crate::damping`].
+        damping: f64 => damping;
     }
     /// Basis (default [`Basis::Static`]).
     pub fn basis(mut self, basis: Basis) -> Self {
@@ -142,32 +160,6 @@ impl FlexBeamBuilder {
     /// (converted to `eta_d` with the in-plane `EI` at build time).
     pub fn rotating_basis_at(mut self, omega: f64) -> Self {
         self.basis_omega = Some(omega);
-        self
-    }
-    /// Model (default [`Model::Stiffened`]).
-    pub fn model(mut self, model: Model) -> Self {
-        self.model = model;
-        self
-    }
-    /// Time integrator (default [`Integrator::ImplicitMidpoint`]).
-    pub fn integrator(mut self, integrator: Integrator) -> Self {
-        self.integrator = integrator;
-        self
-    }
-    /// Lets a [`Model::Linear`] beam step under a base motion that makes it
-    /// diverge (default `false`: such a step is refused with
-    /// [`BeamError::LinearDivergence`]; see [`FlexBeam::set_allow_divergence`]).
-    pub fn allow_divergence(mut self, allow: bool) -> Self {
-        self.allow_divergence = allow;
-        self
-    }
-
-    /// Modal damping ratio `zeta` of every natural bending mode (default 0:
-    /// undamped; [`crate::GAME_DAMPING_RATIO`] for games). Mode `i` of
-    /// the non-rotating beam decays as `exp(-zeta omega_i t)`; per-mode
-    /// ratios: [`FlexBeam::set_modal_damping`]; the matrices: [`crate::damping`].
-    pub fn damping(mut self, zeta: f64) -> Self {
-        self.damping = zeta;
         self
     }
 

@@ -19,7 +19,7 @@ use crate::scene_error::{read_scene, SceneError};
 use crate::spin::SpinProfile;
 use crate::FlexBeamBuilder;
 use crate::{BeamError, BeamParameters};
-use flexhub_check::{finite, non_negative, positive, ParamError};
+use flexhub_check::{check_all, ParamError, Rule};
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -55,10 +55,11 @@ impl SceneSpinup {
     /// # Errors
     /// [`ParamError`] for the first bad value.
     pub fn validate(&self) -> Result<(), ParamError> {
-        finite("spinup.omega_s", self.omega_s)?;
-        positive("spinup.t_s", self.t_s)?;
-        non_negative("spinup.t_end", self.t_end)?;
-        Ok(())
+        check_all(&[
+            ("spinup.omega_s", self.omega_s, Rule::Finite),
+            ("spinup.t_s", self.t_s, Rule::Positive),
+            ("spinup.t_end", self.t_end, Rule::NonNegative),
+        ])
     }
 }
 

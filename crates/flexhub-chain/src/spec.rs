@@ -1,7 +1,7 @@
 //! The chain description and its validation.
 
 use crate::ChainError;
-use flexhub_check::{non_negative, positive, ParamError};
+use flexhub_check::{check_all, positive, ParamError, Rule};
 
 /// The rule broken by a derived mass, inertia, spring or time step that is
 /// not a finite positive number.
@@ -237,14 +237,16 @@ impl ChainSpec {
             )
             .into());
         }
-        for (name, v) in [("length", self.length), ("rho_a", self.rho_a), ("ei", self.ei)] {
-            positive(name, v)?;
-        }
+        check_all(&[
+            ("length", self.length, Rule::Positive),
+            ("rho_a", self.rho_a, Rule::Positive),
+            ("ei", self.ei, Rule::Positive),
+            ("hub_radius", self.hub_radius, Rule::NonNegative),
+            ("tip_mass", self.tip_mass, Rule::NonNegative),
+        ])?;
         if let Section::Cylinder { radius } = self.section {
             positive("section_radius", radius)?;
         }
-        non_negative("hub_radius", self.hub_radius)?;
-        non_negative("tip_mass", self.tip_mass)?;
         // Every number a model holds must be finite: absurd magnitudes
         // overflow the derived masses, inertias and springs.
         let h = self.link_length();

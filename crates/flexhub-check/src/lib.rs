@@ -137,6 +137,49 @@ pub fn all_finite<'a>(
     values.into_iter().try_for_each(|&v| finite(name, v).map(|_| ()))
 }
 
+/// Which of this crate's checks a value must pass, for [`check_all`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rule {
+    /// [`finite`].
+    Finite,
+    /// [`non_negative`].
+    NonNegative,
+    /// [`positive`].
+    Positive,
+}
+
+impl Rule {
+    /// Applies the rule to `value`, returning it when it passes.
+    ///
+    /// # Errors
+    /// As the function the rule names.
+    pub fn check(self, name: &'static str, value: f64) -> Result<f64, ParamError> {
+        match self {
+            Self::Finite => finite(name, value),
+            Self::NonNegative => non_negative(name, value),
+            Self::Positive => positive(name, value),
+        }
+    }
+}
+
+/// Checks each `(name, value, rule)` in order and returns the first
+/// failure, so that a `validate` method reads as the table of its rules:
+///
+/// ```
+/// use flexhub_check::{check_all, Reason, Rule};
+///
+/// let (dt, t_end) = (1e-3, -1.0);
+/// let err = check_all(&[("dt", dt, Rule::Positive), ("t_end", t_end, Rule::NonNegative)])
+///     .unwrap_err();
+/// assert_eq!((err.name, err.reason), ("t_end", Reason::Negative));
+/// ```
+///
+/// # Errors
+/// The [`ParamError`] of the first value that breaks its rule.
+pub fn check_all(checks: &[(&'static str, f64, Rule)]) -> Result<(), ParamError> {
+    checks.iter().try_for_each(|&(name, value, rule)| rule.check(name, value).map(|_| ()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -38,7 +38,7 @@
 //! `omega_damped` is what a run oscillates at.
 
 use flexhub_chain::{identify, ChainGeometry, ChainMode, ChainSpec, ParamError, StepMap};
-use flexhub_check::{non_negative, positive};
+use flexhub_check::{check_all, non_negative, Rule};
 use flexhub_exact::Problem;
 
 use crate::chain::RapierChain;
@@ -76,10 +76,11 @@ impl LinearSettings {
     /// [`RapierChainError::InvalidParameter`] for a non-positive or
     /// non-finite field.
     pub fn validate(&self) -> Result<(), RapierChainError> {
-        positive("dt", self.dt)?;
-        positive("perturbation", self.perturbation)?;
-        positive("phase", self.phase)?;
-        Ok(())
+        Ok(check_all(&[
+            ("dt", self.dt, Rule::Positive),
+            ("perturbation", self.perturbation, Rule::Positive),
+            ("phase", self.phase, Rule::Positive),
+        ])?)
     }
 
     /// Steps `K` so that a mode of frequency `omega_1` turns `phase`.
