@@ -7,9 +7,12 @@
 //! scene (`hook_steady_state`; the free rotor conserves its energy, so the
 //! state stays bounded however many steps criterion runs). Instruction
 //! counts of the same scenes: `examples/hook_cost.rs` under callgrind.
+//! A third group (`hook_free_host_600_steps`) times the free host's step
+//! (`HostCoupling::Free`, F1-F7 of the theory page): the same ball hub
+//! with no joint, floating, with the same beam.
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use flexhub_beam::FlexBeamBuilder;
-use flexhub_rapier::flex_body::FlexBodySet;
+use flexhub_rapier::flex_body::{FlexBodySet, HostCoupling};
 use flexhub_rapier::rapier::prelude::*;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -27,6 +30,24 @@ fn hooked() -> (PhysicsWorld, FlexBodySet) {
     let mut beams = FlexBodySet::new();
     let beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().unwrap();
     beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    (world, beams)
+}
+
+/// The free-host scene: the bench's hub without its joint, floating.
+fn free_scene() -> (PhysicsWorld, RigidBodyHandle) {
+    let mut world = support::world(1.0 / 60.0);
+    let hub =
+        world.insert_body(RigidBodyBuilder::dynamic().angvel(Vector::new(0.0, 0.0, 2.0)).can_sleep(false));
+    world.insert_collider(ColliderBuilder::ball(0.5).density(1000.0), Some(hub));
+    (world, hub)
+}
+
+fn free_hooked() -> (PhysicsWorld, FlexBodySet) {
+    let (mut world, hub) = free_scene();
+    let mut beams = FlexBodySet::new();
+    let beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().unwrap();
+    beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    beams.set_host_coupling(hub, HostCoupling::Free).unwrap();
     (world, beams)
 }
 
@@ -94,6 +115,23 @@ fn bench(c: &mut Criterion) {
                 beams.step(1.0 / 60.0, Vector::ZERO, black_box(&mut world.bodies)).unwrap()
             })
         })
+    });
+    g.finish();
+    let mut g = c.benchmark_group("hook_free_host_600_steps");
+    g.sample_size(10);
+    g.bench_function("rapier_step_1_free_body", |b| {
+        b.iter_batched_ref(
+            || free_scene().0,
+            |world| (0..STEPS).for_each(|_| black_box(&mut *world).step()),
+            BatchSize::LargeInput,
+        )
+    });
+    g.bench_function("rapier_step_1_free_body_plus_4_mode_beam", |b| {
+        b.iter_batched_ref(
+            free_hooked,
+            |(world, beams)| (0..STEPS).for_each(|_| beams.step_world(black_box(&mut *world)).unwrap()),
+            BatchSize::LargeInput,
+        )
     });
     g.finish();
 }

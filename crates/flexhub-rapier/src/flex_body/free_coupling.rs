@@ -11,22 +11,21 @@
 //!
 //! ```text
 //! L = 1/2 q'^T MM q' + q'^T (b + w_x E q) + 1/2 q^T (A - KK - f_x GA) q + q^T F          (F1)
-//! b = [w_z p1 + V_y p0; -w_y p1 + V_z p0]    E = [0 -M; M 0]
-//! F = [(g_y + t_y) p0 - w_x w_y p1; (g_z + t_z) p0 - w_x w_z p1],   t = V_O x Omega
+//! b = [w_z p1; -w_y p1]    E = [0 -M; M 0]    F = [g_y p0 - w_x w_y p1; g_z p0 - w_x w_z p1]
 //! A = [(w_x^2 + w_z^2) M - s G_W    -w_y w_z M ;  -w_y w_z M    (w_x^2 + w_y^2) M - s G_W],  s = w_y^2 + w_z^2
 //! ```
 //!
 //! (`MM`, `KK`, `GA` block-diagonal; `G_W = G_A = 0` for the Linear
-//! model; `V_O` the origin's velocity, `f_x = g_x - a_Ox`); its
-//! Euler-Lagrange equation is the beam crate's (K4): `d/dt (V p0) - t p0 = a_O p0`
-//! is the origin's acceleration load. The
+//! model; `f_x = g_x - a_Ox`); with the origin's acceleration `a_O`
+//! taken as the impulse `-p0 R^T (v_O,k - v_O,k-1)` on `p` at each node,
+//! its Euler-Lagrange equation is the beam crate's (K4). The
 //! variational midpoint rule (`q_bar`, `v_bar = (q_{k+1} - q_k) / h`,
 //! conjugate momentum `p = MM v + b + w_x E q`, `Omega` and `V_O` held at
 //! their midpoint values over the step) gives
 //!
 //! ```text
-//! (2/h MM + 2 w_x E + h/2 (KK + f_x GA - A) + DD) q_bar = p_k + (2/h MM + w_x E + DD) q_k - b + h/2 F   (F2)
-//! p_{k+1} = p_k + h (-w_x E v_bar + (A - KK - f_x GA) q_bar + F) - h DD v_bar                          (F3)
+//! (2/h MM + 2 w_x E + h/2 (KK + f_x GA - A) + DD) q_bar = p_k^+ + (2/h MM + w_x E + DD) q_k - b + h/2 F   (F2)
+//! p_{k+1} = p_k^+ + h (-w_x E v_bar + (A - KK - f_x GA) q_bar + F) - h DD v_bar,  p_k^+ = p_k - p0 dV_O      (F3)
 //! ```
 //!
 //! (`DD` the modal damping). The midpoint elastic angular momentum about
@@ -47,8 +46,11 @@ pub(crate) struct FreeMotion {
     pub load: Vector3<f64>,
     /// Gravity \[m/s^2\].
     pub gravity: Vector3<f64>,
-    /// Velocity of the base origin `V_O` \[m/s\].
+    /// Velocity of the base origin `V_O` \[m/s\] (the momenta's `S x V_O`, the energy's `V_O . P`).
     pub origin_velocity: Vector3<f64>,
+    /// The change of the origin's velocity since the last step, `R^T (v_O,k - v_O,k-1)`
+    /// \[m/s\]: an impulse `-p0 dV` on the modes at the node.
+    pub origin_jump: Vector3<f64>,
 }
 
 /// What one trial gives the host's balance, base-frame components.
@@ -139,7 +141,7 @@ impl FreeCoupling {
         }
     }
 
-    /// Conjugate momentum `p = MM v + b + w_x E q + [V_y p0; V_z p0]` of a node state under `motion` (base).
+    /// Conjugate momentum `p = MM v + b + w_x E q` of a node state under `motion` (base).
     pub(crate) fn momentum_of(
         &self,
         motion: &FreeMotion,
@@ -148,7 +150,7 @@ impl FreeCoupling {
         p: &mut DVector<f64>,
     ) {
         let n = self.n;
-        let (omega, vo) = (&motion.omega, &motion.origin_velocity);
+        let omega = &motion.omega;
         let (qs, vs) = (q.as_slice(), v.as_slice());
         let ps = p.as_mut_slice();
         ps.fill(0.0);
@@ -159,8 +161,26 @@ impl FreeCoupling {
         mat_vec(py, &self.mass, &qs[n..], -omega.x);
         mat_vec(pz, &self.mass, &qs[..n], omega.x);
         for i in 0..n {
-            py[i] += omega.z * self.p1[i] + vo.y * self.p0[i];
-            pz[i] += -omega.y * self.p1[i] + vo.z * self.p0[i];
+            py[i] += omega.z * self.p1[i];
+            pz[i] -= omega.y * self.p1[i];
+        }
+    }
+
+    /// `p -= p0 dV` in both planes for a change `dV` of the origin's velocity (base).
+    pub(crate) fn add_origin_impulse(&self, dv: &Vector3<f64>, p: &mut DVector<f64>) {
+        let n = self.n;
+        for i in 0..n {
+            p[i] -= dv.y * self.p0[i];
+            p[n + i] -= dv.z * self.p0[i];
+        }
+    }
+
+    /// `p += b(dOmega)` for a change `dOmega` of the base's angular velocity (base).
+    pub(crate) fn add_rate_change(&self, dw: &Vector3<f64>, p: &mut DVector<f64>) {
+        let n = self.n;
+        for i in 0..n {
+            p[i] += dw.z * self.p1[i];
+            p[n + i] -= dw.y * self.p1[i];
         }
     }
 
@@ -186,10 +206,8 @@ impl FreeCoupling {
         p: &DVector<f64>,
     ) -> Result<ElasticMidpoint, FlexBodyError> {
         let n = self.n;
-        let (w, vo) = (motion.omega, motion.origin_velocity);
+        let (w, jump) = (motion.omega, motion.origin_jump);
         let f = Vector3::new(motion.load.x, motion.gravity.y, motion.gravity.z);
-        // The transport load of the origin's velocity, p0 (V_O x Omega).
-        let t = vo.cross(&w);
         self.motion = *motion;
         let spin = w.y * w.y + w.z * w.z;
         let soft = [w.x * w.x + w.z * w.z, w.x * w.x + w.y * w.y];
@@ -226,8 +244,8 @@ impl FreeCoupling {
             mat_vec(xz, &self.damping[1], &qs[n..], 1.0);
             for i in 0..n {
                 let (p0, p1) = (self.p0[i], self.p1[i]);
-                xy[i] += -w.z * p1 - vo.y * p0 + 0.5 * h * ((f.y + t.y) * p0 - w.x * w.y * p1);
-                xz[i] += w.y * p1 - vo.z * p0 + 0.5 * h * ((f.z + t.z) * p0 - w.x * w.z * p1);
+                xy[i] += -w.z * p1 - jump.y * p0 + 0.5 * h * (f.y * p0 - w.x * w.y * p1);
+                xz[i] += w.y * p1 - jump.z * p0 + 0.5 * h * (f.z * p0 - w.x * w.z * p1);
             }
         }
         solve_in_place(&mut self.s, &mut self.q_mid)?;
@@ -294,9 +312,14 @@ impl FreeCoupling {
     /// at the end node ([`FreeCoupling::node_energy`]) \[J\].
     pub(crate) fn advance(&mut self, h: f64, q: &DVector<f64>, p: &mut DVector<f64>) -> f64 {
         let n = self.n;
-        let FreeMotion { omega: w, origin_velocity: vo, .. } = self.motion;
-        let f = Vector3::new(self.motion.load.x, self.motion.gravity.y, self.motion.gravity.z) + vo.cross(&w);
+        let FreeMotion { omega: w, origin_jump: jump, .. } = self.motion;
+        let f = Vector3::new(self.motion.load.x, self.motion.gravity.y, self.motion.gravity.z);
         let (qs, ps) = (q.as_slice(), p.as_mut_slice());
+        // The origin's velocity change, an impulse at the node k.
+        for i in 0..n {
+            ps[i] -= jump.y * self.p0[i];
+            ps[n + i] -= jump.z * self.p0[i];
+        }
         let (qm, vm) = (self.q_mid.as_slice(), self.v_mid.as_slice());
         let soft = [w.x * w.x + w.z * w.z, w.x * w.x + w.y * w.y];
         let spin = w.y * w.y + w.z * w.z;
@@ -337,10 +360,9 @@ impl FreeCoupling {
         let qn = self.q_next.as_slice();
         let [t0, t1, _] = &mut self.t;
         let (ry, rz) = (t0.as_mut_slice(), t1.as_mut_slice());
-        let p0 = self.p0.as_slice();
         for i in 0..n {
-            ry[i] = ps[i] - w.z * p1[i] - vo.y * p0[i];
-            rz[i] = ps[n + i] + w.y * p1[i] - vo.z * p0[i];
+            ry[i] = ps[i] - w.z * p1[i];
+            rz[i] = ps[n + i] + w.y * p1[i];
         }
         mat_vec(ry, &self.mass, &qn[n..], w.x);
         mat_vec(rz, &self.mass, &qn[..n], -w.x);

@@ -80,13 +80,15 @@ fn evaluate(
         let base = r_mid * b.frame.rotation;
         let o_mid = c_mid + r_mid * (b.frame.translation.vector - geo.local_com);
         let v_o = v + w.cross(&(o_mid - c_mid));
-        let a_o = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| (v_o - vo) / h);
+        let jump = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| v_o - vo);
+        let a_o = jump / h;
         let inv = base.inverse();
         let motion = FreeMotion {
             omega: inv * w,
             load: inv * (geo.g - a_o),
             gravity: inv * geo.g,
             origin_velocity: inv * v_o,
+            origin_jump: inv * jump,
         };
         let e = b.free.trial(h, &motion, &b.beam.state().q, &b.p)?;
         let (p_w, l_w) = world_momenta(&e, &base, &o_mid);
@@ -163,6 +165,12 @@ pub(super) fn step_free(
     if rb.gyroscopic_forces_enabled() {
         rb.enable_gyroscopic_forces(false);
     }
+    // Where the centre of mass would be had rapier moved it at the last
+    // solved velocity: its substeps add the readable force's impulse while
+    // they move it, `(1 - share) h^2 F / m` short of that. The balance's
+    // moments `c x P` use this point throughout, so that the path's offset
+    // is no spurious torque (F5).
+    let c = c + host.path_shift;
     let geo = Geometry {
         h,
         g,
@@ -178,18 +186,22 @@ pub(super) fn step_free(
     let back = host.free_h.map_or_else(UnitQuaternion::identity, |hp| half_turn(&w, hp, substeps).inverse());
     let mut l_start = back * (geo.inertia * w) + c.cross(&v) * mass - host.carry_free;
     let mut p_start = v * mass;
+    // Readable loads rapier applies in its step (user force and torque, gravity).
+    let force = vec_in(rb.user_force()) + g * (mass * f64::from(rb.gravity_scale()));
+    let torque = vec_in(rb.user_torque());
     for &handle in handles {
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         if !b.free_ready {
-            init_beam(b, &geo, &w, &v);
+            // The rates' changes at the start (readable force; torque and gyroscopic).
+            let alpha = geo.inertia.try_inverse().unwrap_or_else(Matrix3::zeros)
+                * (torque - w.cross(&(geo.inertia * w)));
+            init_beam(b, &geo, &w, &v, (&(force / mass), &alpha));
         }
         p_start += b.free_step.momenta.0;
         l_start += b.free_step.momenta.1;
     }
-    // Readable loads rapier applies in its step (user force and torque, gravity).
-    let force = vec_in(rb.user_force()) + g * (mass * f64::from(rb.gravity_scale()));
-    let torque = vec_in(rb.user_torque());
-    let (l_target, p_target) = (l_start + torque * h, p_start + force * h);
+    // (the force acts at the centre of mass: its moment about the origin too)
+    let (l_target, p_target) = (l_start + (torque + c.cross(&force)) * h, p_start + force * h);
     let (w_new, v_new) =
         solve(slots, handles, body, &geo, (w, v + force * (h / mass)), (l_target, p_target))?;
     check_rate(body, h, w_new.norm(), "coupled host angular velocity")?;
@@ -212,6 +224,7 @@ pub(super) fn step_free(
         b.beam.check_linear_divergence(&motion)?;
     }
     host.carry_free = torque * ((share - 1.0) * h);
+    host.path_shift = force * ((1.0 - share) * h * h / mass);
     host.free_h = Some(h);
     rb.set_angvel(vec_out(&angvel), true);
     rb.set_linvel(vec_out(&linvel), true);
@@ -224,20 +237,41 @@ pub(super) fn step_free(
 
 /// A beam's first free step: its conjugate momentum (F2) and its elastic
 /// momenta at the current state, so that the first balance holds them.
-fn init_beam(b: &mut super::FlexBody, geo: &Geometry, w: &Vector3<f64>, v: &Vector3<f64>) {
+fn init_beam(
+    b: &mut super::FlexBody,
+    geo: &Geometry,
+    w: &Vector3<f64>,
+    v: &Vector3<f64>,
+    (accel, alpha): (&Vector3<f64>, &Vector3<f64>),
+) {
     let base = geo.rotation * b.frame.rotation;
     let origin = geo.com + geo.rotation * (b.frame.translation.vector - geo.local_com);
     let v_o = v + w.cross(&(origin - geo.com));
     let inv = base.inverse();
-    let motion =
-        FreeMotion { omega: inv * w, load: inv * geo.g, gravity: inv * geo.g, origin_velocity: inv * v_o };
+    let motion = FreeMotion {
+        omega: inv * w,
+        load: inv * geo.g,
+        gravity: inv * geo.g,
+        origin_velocity: inv * v_o,
+        origin_jump: Vector3::zeros(),
+    };
     let st = b.beam.state();
     b.free.momentum_of(&motion, &st.q, &st.v, &mut b.p);
+    // rapier's velocity is the one of the step to come, so the first jump
+    // of the origin's velocity spans a whole step from it while the beam's
+    // state is at the node, half a step in: the node momentum holds the
+    // other half, `p0 h/2 a_O` (F3), with `a_O` the readable force's and
+    // the centripetal acceleration (else a falling beam starts with a kick).
+    let a_o = inv * (accel + w.cross(&w.cross(&(origin - geo.com))));
+    b.free.add_origin_impulse(&(a_o * (-0.5 * geo.h)), &mut b.p);
+    b.free.add_rate_change(&((inv * alpha) * (0.5 * geo.h)), &mut b.p);
     let e = b.free.node_momenta(&motion, &st.q, &st.v);
     let momenta = world_momenta(&e, &base, &origin);
     b.free_step =
         FreeStepWork { base, origin, origin_velocity: v_o, acceleration: Vector3::zeros(), momenta };
     b.free_ready = true;
+    // The first step's change of the origin's velocity is from now.
+    b.last_rates = b.last_rates.or(Some((*w, v_o)));
 }
 
 /// Chord Newton on the host velocity `(w, v)` for the momentum balance
@@ -363,7 +397,10 @@ impl super::FlexBodySet {
     /// Total linear momentum \[kg m/s\] and angular momentum about the
     /// world origin \[kg m^2/s\] of `body` and its beams, world components:
     /// rapier's rigid body (the undeformed beams folded in) plus the beams'
-    /// elastic momenta ([`FlexBody::elastic_momenta`](crate::FlexBody::elastic_momenta)).
+    /// elastic momenta ([`FlexBody::elastic_momenta`](crate::FlexBody::elastic_momenta) on a free host; on a
+    /// spin-axis host the axial momentum (H3) and the exchanged ones of the
+    /// last step, so only the axial component about the axis is the
+    /// conserved one there).
     /// On a free host the rigid part is taken at the last step's midpoint
     /// configuration (`Rot(omega, -phi/2) I omega`, theory page F5): the
     /// quantity the free step conserves exactly. `None` if the body carries
@@ -376,15 +413,26 @@ impl super::FlexBodySet {
     ) -> Option<(Vector3<f64>, Vector3<f64>)> {
         let host = self.hosts.get(&body)?;
         let rb = bodies.get(body)?;
-        let (c, v, w) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
+        let (c, v, w) =
+            (vec_in(rb.center_of_mass()) + host.path_shift, vec_in(rb.linvel()), vec_in(rb.angvel()));
         let mass = f64::from(rb.mass());
         let substeps = if self.substeps == 0 { 4 } else { self.substeps };
         let back =
             host.free_h.map_or_else(UnitQuaternion::identity, |hp| half_turn(&w, hp, substeps).inverse());
         let (mut p, mut l) =
             (v * mass, back * (world_inertia(rb) * w) + c.cross(&v) * mass - host.carry_free);
+        let pose = iso(rb.position());
         for b in host.beams.iter().filter_map(|&h| self.get(h)) {
-            let (pe, le) = b.elastic_momenta();
+            let (pe, le) = if b.free_ready {
+                b.elastic_momenta()
+            } else {
+                // Spin-axis step: the axial part (H3) about the beam's z and
+                // the exchanged ones, about the frame origin.
+                let base = pose * b.frame;
+                let o = base.translation.vector;
+                let axial = base.rotation * Vector3::z() * b.spin_momentum;
+                (b.linear_momentum, b.normal_momentum + axial + o.cross(&b.linear_momentum))
+            };
             p += pe;
             l += le;
         }

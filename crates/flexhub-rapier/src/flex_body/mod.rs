@@ -65,18 +65,33 @@
 //!
 //! A beam is attached at a local `frame` of its host body: the beam's base
 //! frame of [`flexhub_beam`] (clamp at `(R, 0, 0)`, beam along `+x`,
-//! in-plane deflection `+y`, out-of-plane `+z`). **For a dynamic host the
-//! base `z` axis must be the hub's rotation axis** (the revolute joint's
-//! axis) and the frame origin should lie on it: that axis is the one whose
-//! rotation is solved together with the modes. A frame whose `z` has a
-//! component along a world axis about which the host's rotation is
-//! locked (`enabled_rotations`, `lock_rotations`) is refused at
-//! insertion ([`FlexBodyError::AxisNotFree`]); a joint's axis cannot be
-//! seen at insertion and is the user's to match. On a host with every
-//! rotation free, only the rate about the frame's `z` is coupled to the
-//! modes today: tilting rates and translations of a dynamic host do not
-//! drive them (theory page, "other directions"), so a tumbling host's
-//! beams are not modelled.
+//! in-plane deflection `+y`, out-of-plane `+z`). [`frame_about`] builds it
+//! from the hub's axis and the blade's direction (Y-up and Z-up rotors
+//! alike), [`rotor_frames`] a rotor's evenly spaced blades.
+//!
+//! How a **dynamic** host's motion reaches the modes is its
+//! [`HostCoupling`] ([`FlexBodySet::set_host_coupling`]):
+//!
+//! * [`HostCoupling::Free`] (chosen by [`HostCoupling::Auto`] in
+//!   [`FlexBodySet::step_world`] for a host with no joint and no locked
+//!   axis): every component of the host's motion drives the modes (angular
+//!   velocity and acceleration about all axes, the frame origin's
+//!   acceleration, gravity), beams may sit at frames of any orientation,
+//!   and the host's whole velocity is solved with the modes on the balance
+//!   of the total linear and angular momentum (theory page, "Free hosts").
+//!   rapier's gyroscopic forces are switched off on such a host (the
+//!   balance integrates its rotation).
+//! * [`HostCoupling::SpinAxis`] (the `Auto` choice for a jointed host, a
+//!   host with a locked axis, and in the low-level [`FlexBodySet::step`],
+//!   which cannot see joints): **the base `z` axis must be the hub's
+//!   rotation axis** (the revolute joint's axis) and the frame origin
+//!   should lie on it; that rate is solved with the modes, the other
+//!   momenta are exchanged as impulses, and tilting rates of the host do
+//!   not drive the modes (theory page, H1-H7). A frame whose `z` has a
+//!   component along a world axis about which the host's rotation is
+//!   locked (`enabled_rotations`, `lock_rotations`) is refused at
+//!   insertion ([`FlexBodyError::AxisNotFree`]); a joint's axis cannot be
+//!   seen at insertion and is the user's to match.
 //!
 //! On a dynamic host the step must resolve the beams' lowest bending
 //! mode and the hub's turn: `omega_1 dt <= 2` and `|Omega| dt <= 2`
@@ -102,11 +117,18 @@
 //!
 //! ## Free hubs (dynamic host)
 //!
-//! The rigid beam is folded into the host's mass properties; the elastic
+//! The rigid beam is folded into the host's mass properties (dynamic
+//! hosts only: a kinematic or fixed host keeps its own, so a beam never
+//! moves the point a velocity-based kinematic host turns about; a host
+//! whose body type changes under its beams is refused,
+//! [`FlexBodyError::HostTypeChanged`]). On a spin-axis host the elastic
 //! part about the spin axis (base `z`) is solved together with the hub's
 //! rate by a variational midpoint step that conserves the angular
 //! momentum about that axis and has no secular energy drift; the other
-//! elastic momenta are exchanged as impulses. The derivation (H1-H7),
+//! elastic momenta are exchanged as impulses. On a free host the same
+//! midpoint rule runs on all `2n` modes under the host's whole motion and
+//! the host's velocity solves the balance of its total momenta, which are
+//! conserved to the Newton tolerance. The derivations (H1-H7, F1-F7),
 //! the rapier behaviours met while testing (gyroscopic forces, locked
 //! translations, joint motors) and the cost are on the [`theory`] page.
 

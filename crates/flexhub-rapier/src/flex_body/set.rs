@@ -43,6 +43,8 @@ pub(super) struct Host {
     pub(super) free_h: Option<f64>,
     /// As `carry`, for a free host's angular momentum \[kg m^2/s\].
     pub(super) carry_free: Vector3<f64>,
+    /// A free host's centre of mass at the last solved velocity less rapier's (`free_step`) \[m\].
+    pub(super) path_shift: Vector3<f64>,
 }
 
 impl Host {
@@ -181,6 +183,7 @@ impl FlexBodySet {
                 jointed: None,
                 free_h: None,
                 carry_free: Vector3::zeros(),
+                path_shift: Vector3::zeros(),
             };
             self.hosts.insert(body, host);
         } else if dynamic && self.hosts[&body].spin_axis_only(rb) {
