@@ -27,6 +27,28 @@ pub(super) struct StepWork {
     origin_velocity: Vector3<f64>,
 }
 
+/// A dynamic host's pose, centre of mass, linear and angular velocity
+/// (world) and mass, f64.
+pub(super) type HostState = (Isometry3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>, f64);
+
+/// The [`HostState`] of `rb`.
+///
+/// # Errors
+/// [`FlexBodyError::InvalidParameter`] if any is not finite.
+pub(super) fn host_state(rb: &RigidBody) -> Result<HostState, FlexBodyError> {
+    let pose = iso(rb.position());
+    let (c, v, w) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
+    let mass = f64::from(rb.mass());
+    if !(c.iter().chain(v.iter()).chain(w.iter()).all(|x| x.is_finite()) && mass.is_finite()) {
+        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
+            "host state",
+            f64::NAN,
+            "position, velocity and mass must be finite",
+        )));
+    }
+    Ok((pose, c, v, w, mass))
+}
+
 /// The coupled spin step of one dynamic host (module docs, H1-H6).
 pub(super) fn step_dynamic(
     slots: &mut [Slot],
@@ -37,16 +59,7 @@ pub(super) fn step_dynamic(
     h: f64,
     g: Vector3<f64>,
 ) -> Result<(), FlexBodyError> {
-    let pose = iso(rb.position());
-    let (c, v_c, omega) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
-    let mass = f64::from(rb.mass());
-    if !(c.iter().chain(v_c.iter()).chain(omega.iter()).all(|x| x.is_finite()) && mass.is_finite()) {
-        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
-            "host state",
-            f64::NAN,
-            "position, velocity and mass must be finite",
-        )));
-    }
+    let (pose, c, v_c, omega, mass) = host_state(rb)?;
     let handles = &host.beams[..];
     let Some(&first) = handles.first() else { return Ok(()) };
     check_step_length(slots, handles, body, h)?;

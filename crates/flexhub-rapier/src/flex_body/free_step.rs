@@ -3,7 +3,7 @@
 //! beam's modes solved together on the discrete balance of the total
 //! linear and angular momentum, then written back to rapier.
 
-use super::dynamic_step::{check_rate, check_step_length};
+use super::dynamic_step::{check_rate, check_step_length, host_state};
 use super::free_coupling::{ElasticMidpoint, FreeMotion};
 use super::set::{slot_mut, Host, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
@@ -131,11 +131,6 @@ const ITERATIONS: usize = 30;
 /// Tolerance on the host velocity, relative to its scale.
 const TOLERANCE: f64 = 16.0 * f64::EPSILON;
 
-/// `[u x]`, the cross-product matrix.
-fn skew(u: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -u.z, u.y, u.z, 0.0, -u.x, -u.y, u.x, 0.0)
-}
-
 /// The coupled step of a free host (module docs; theory page F1-F7).
 pub(super) fn step_free(
     slots: &mut [Slot],
@@ -146,16 +141,7 @@ pub(super) fn step_free(
     h: f64,
     g: Vector3<f64>,
 ) -> Result<(), FlexBodyError> {
-    let pose = iso(rb.position());
-    let (c, v, w) = (vec_in(rb.center_of_mass()), vec_in(rb.linvel()), vec_in(rb.angvel()));
-    let mass = f64::from(rb.mass());
-    if !(c.iter().chain(v.iter()).chain(w.iter()).all(|x| x.is_finite()) && mass.is_finite() && mass > 0.0) {
-        return Err(FlexBodyError::InvalidParameter(ParamError::rule(
-            "host state",
-            f64::NAN,
-            "position, velocity and mass must be finite",
-        )));
-    }
+    let (pose, c, v, w, mass) = host_state(rb)?;
     let handles = &host.beams[..];
     if handles.is_empty() {
         return Ok(());
@@ -287,9 +273,10 @@ fn solve(
 ) -> Result<(Vector3<f64>, Vector3<f64>), FlexBodyError> {
     let m = geo.mass;
     let mut jac = Matrix6::zeros();
-    let rigid = geo.inertia + (skew(&w) * geo.inertia - skew(&(geo.inertia * w))) * (0.5 * geo.h);
+    let rigid =
+        geo.inertia + (w.cross_matrix() * geo.inertia - (geo.inertia * w).cross_matrix()) * (0.5 * geo.h);
     jac.fixed_view_mut::<3, 3>(0, 0).copy_from(&rigid);
-    jac.fixed_view_mut::<3, 3>(0, 3).copy_from(&(skew(&geo.com) * m));
+    jac.fixed_view_mut::<3, 3>(0, 3).copy_from(&(geo.com.cross_matrix() * m));
     jac.fixed_view_mut::<3, 3>(3, 3).copy_from(&(Matrix3::identity() * m));
     let (l0, p0) = evaluate(slots, handles, geo, &w, &v)?;
     for k in 0..6 {
