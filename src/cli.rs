@@ -4,7 +4,7 @@
 
 use crate::commands::modal::ModalArgs;
 use crate::commands::{advise::AdviseArgs, campbell::CampbellArgs, chain::ChainArgs, exact::ExactArgs};
-use crate::commands::{report::ReportArgs, shape::ShapeArgs, spinup::SpinupArgs};
+use crate::commands::{report::ReportArgs, shape::ShapeArgs, simulate::SimulateArgs, spinup::SpinupArgs};
 use crate::values::PlaneArg;
 use clap::{Args, Parser, Subcommand};
 use flexhub_exact::ExactError;
@@ -40,6 +40,8 @@ pub enum Command {
     Campbell(CampbellArgs),
     /// Pick the cheapest beam model that meets a scene's accuracy (with reasons).
     Advise(AdviseArgs),
+    /// Run a rapier scene with hooked beams from TOML (CSV: t, momenta, energy, beam tips, body states, warnings).
+    Simulate(SimulateArgs),
     /// Regenerate the comparisons report (README.md, CSV, SVG).
     Report(ReportArgs),
 }
@@ -71,6 +73,9 @@ pub enum CliError {
     /// The advisor rejected the scene or found no adequate model.
     #[error(transparent)]
     Advice(#[from] flexhub_advisor::AdviceError),
+    /// A `simulate` scene was refused or its run failed.
+    #[error(transparent)]
+    Simulate(#[from] flexhub_scene::SimError),
     /// The report failed.
     #[error(transparent)]
     Report(#[from] flexhub_comparisons::ReportError),

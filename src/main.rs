@@ -23,6 +23,7 @@ fn main() -> ExitCode {
         cli::Command::Chain(a) => commands::chain::run(&a, &mut out),
         cli::Command::Campbell(a) => commands::campbell::run(&a, &mut out),
         cli::Command::Advise(a) => commands::advise::run(&a, &mut out),
+        cli::Command::Simulate(a) => commands::simulate::run(&a, &mut out),
         cli::Command::Report(a) => commands::report::run(&a),
     };
     match result.and_then(|()| out.flush().map_err(cli::CliError::from)) {

@@ -7,4 +7,5 @@ pub mod exact;
 pub mod modal;
 pub mod report;
 pub mod shape;
+pub mod simulate;
 pub mod spinup;

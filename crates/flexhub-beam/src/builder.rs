@@ -78,6 +78,15 @@ impl BeamParameters {
         non_negative("hub_radius", self.hub_radius)?;
         Ok(())
     }
+
+    /// A builder for a beam with these parameters (modes, basis, model
+    /// and damping at their defaults).
+    pub fn builder(&self) -> FlexBeamBuilder {
+        FlexBeamBuilder::new(self.length, self.rho_a, self.ei)
+            .ei_out(self.ei_out)
+            .tip_mass(self.tip_mass)
+            .hub_radius(self.hub_radius)
+    }
 }
 
 /// Builder of a [`FlexBeam`] (rapier style: defaults, chained setters,

@@ -193,11 +193,7 @@ impl Scene {
 
     /// A builder for the scene's beam.
     pub fn beam_builder(&self) -> FlexBeamBuilder {
-        let b = &self.beam;
-        FlexBeamBuilder::new(b.length, b.rho_a, b.ei)
-            .ei_out(b.ei_out)
-            .tip_mass(b.tip_mass)
-            .hub_radius(b.hub_radius)
+        self.beam.builder()
     }
 
     /// The scene's spin-up profile ([`SpinProfile::KaneSpinUp`]).

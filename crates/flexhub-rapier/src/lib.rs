@@ -17,7 +17,7 @@ pub use rapier3d_f64 as rapier;
 compile_error!("enable feature `f32` (default) or `f64`");
 
 pub mod contact;
-mod convert;
+pub mod convert;
 pub mod flex_body;
 
 pub use contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};

@@ -1,0 +1,359 @@
+//! From the validated tables to rapier: bodies and their colliders,
+//! joints and motors, the MJCF rigid part, and the hooked beams.
+
+use crate::tables::{checked, finite3, finite3_or, refused};
+use crate::tables::{BasisWord, BeamEntry, BodyKind, BodyTable, JointKind, JointTable, ModelWord};
+use crate::tables::{MjcfTable, MotorTable, ShapeKind};
+use ::nalgebra::{Rotation3, UnitQuaternion, Vector3};
+use flexhub_beam::{FlexBeamBuilder, Model, SceneError};
+use flexhub_check::{finite, non_negative, positive};
+use flexhub_rapier::contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};
+use flexhub_rapier::rapier::prelude::*;
+use flexhub_rapier::{FlexBodyHandle, FlexBodySet};
+use rapier3d_mjcf::{MjcfLoaderOptions, MjcfRobot};
+use std::collections::HashMap;
+use std::path::Path;
+use toml::Spanned;
+
+/// Named rigid bodies, in the order the CSV lists them.
+pub(crate) type Names = Vec<(String, RigidBodyHandle)>;
+
+fn v3(a: [f64; 3]) -> Vector {
+    Vector::new(a[0] as Real, a[1] as Real, a[2] as Real)
+}
+
+fn name_taken(text: &str, names: &Names, name: &Spanned<String>, field: &str) -> Result<(), SceneError> {
+    if names.iter().any(|(n, _)| n == name.get_ref()) {
+        return Err(refused(text, field, name, format!("a body named `{}` exists already", name.get_ref())));
+    }
+    Ok(())
+}
+
+/// The handle of the body called `name`, or a located error.
+fn lookup(
+    text: &str,
+    names: &Names,
+    name: &Spanned<String>,
+    field: &str,
+) -> Result<RigidBodyHandle, SceneError> {
+    names.iter().find(|(n, _)| n == name.get_ref()).map(|(_, h)| *h).ok_or_else(|| {
+        let known: Vec<&str> = names.iter().map(|(n, _)| n.as_str()).collect();
+        refused(
+            text,
+            field,
+            name,
+            format!("no body named `{}` (bodies: {})", name.get_ref(), known.join(", ")),
+        )
+    })
+}
+
+/// Loads the MJCF rigid part into `world`; returns its named bodies, its
+/// joints by name, and its gravity.
+pub(crate) fn insert_mjcf(
+    text: &str,
+    base: &Path,
+    table: &MjcfTable,
+    world: &mut PhysicsWorld,
+) -> Result<(Names, HashMap<String, ImpulseJointHandle>, Vector), SceneError> {
+    let path = base.join(table.file.get_ref());
+    let options = MjcfLoaderOptions {
+        make_roots_fixed: table.fixed_root.unwrap_or(true),
+        rigid_body_blueprint: RigidBodyBuilder::dynamic()
+            .gyroscopic_forces_enabled(table.gyroscopic.unwrap_or(true))
+            .can_sleep(false),
+        ..Default::default()
+    };
+    let (robot, _) = MjcfRobot::from_file(&path, options).map_err(|e| {
+        refused(text, "mjcf.file", &table.file, format!("cannot load `{}`: {e:#}", path.display()))
+    })?;
+    let gravity = robot.gravity;
+    let body_names: Vec<Option<String>> = robot.bodies.iter().map(|b| b.name.clone()).collect();
+    let mut joint_names: Vec<(usize, String)> =
+        robot.joint_name_to_idx.iter().map(|(n, &i)| (i, n.clone())).collect();
+    joint_names.sort();
+    let handles =
+        robot.insert_using_impulse_joints(&mut world.bodies, &mut world.colliders, &mut world.impulse_joints);
+    let mut names = Names::new();
+    for (name, handle) in body_names.into_iter().zip(&handles.bodies).skip(1) {
+        if let (Some(name), Some(h)) = (name, handle) {
+            world.bodies[h.body].wake_up(true);
+            names.push((name, h.body));
+        }
+    }
+    let joints =
+        joint_names.into_iter().filter_map(|(i, n)| handles.joints.get(i).map(|j| (n, j.joint))).collect();
+    Ok((names, joints, gravity))
+}
+
+/// One `[[body]]`: the body and its collider.
+pub(crate) fn insert_body(
+    text: &str,
+    b: &BodyTable,
+    names: &mut Names,
+    world: &mut PhysicsWorld,
+) -> Result<(), SceneError> {
+    name_taken(text, names, &b.name, "body.name")?;
+    let position = finite3_or(text, &b.position, "body.position", [0.0; 3])?;
+    let rotation = finite3_or(text, &b.rotation, "body.rotation", [0.0; 3])?;
+    let builder = match b.kind {
+        BodyKind::Dynamic => RigidBodyBuilder::dynamic(),
+        BodyKind::Kinematic => RigidBodyBuilder::kinematic_velocity_based(),
+        BodyKind::Fixed => RigidBodyBuilder::fixed(),
+    };
+    let builder = builder
+        .pose(Pose::new(v3(position), v3(rotation)))
+        .linvel(v3(finite3_or(text, &b.linvel, "body.linvel", [0.0; 3])?))
+        .angvel(v3(finite3_or(text, &b.angvel, "body.angvel", [0.0; 3])?))
+        .gyroscopic_forces_enabled(b.gyroscopic.unwrap_or(true))
+        .can_sleep(false);
+    let collider = collider_of(text, b)?;
+    if collider.is_none() && b.kind == BodyKind::Dynamic {
+        return Err(refused(
+            text,
+            "body.shape",
+            &b.name,
+            "a dynamic body needs a `shape` (its mass and inertia)",
+        ));
+    }
+    let handle = world.insert_body(builder);
+    if let Some(c) = collider {
+        world.insert_collider(c, Some(handle));
+    }
+    names.push((b.name.get_ref().clone(), handle));
+    Ok(())
+}
+
+fn collider_of(text: &str, b: &BodyTable) -> Result<Option<ColliderBuilder>, SceneError> {
+    let Some(shape) = b.shape else {
+        return match (&b.density, &b.mass) {
+            (Some(d), _) => Err(refused(text, "body.density", d, "a density needs a `shape`")),
+            (_, Some(m)) => Err(refused(text, "body.mass", m, "a mass needs a `shape`")),
+            _ => Ok(None),
+        };
+    };
+    let need = |x: &Option<Spanned<f64>>, field: &'static str| -> Result<Real, SceneError> {
+        match x {
+            Some(x) => Ok(checked(text, x, positive, field)? as Real),
+            None => Err(refused(text, field, &b.name, format!("shape `{shape:?}` needs `{}`", &field[5..]))),
+        }
+    };
+    let builder = match shape {
+        ShapeKind::Ball => ColliderBuilder::ball(need(&b.radius, "body.radius")?),
+        ShapeKind::Cylinder => ColliderBuilder::cylinder(
+            need(&b.half_height, "body.half_height")?,
+            need(&b.radius, "body.radius")?,
+        ),
+        ShapeKind::Capsule => ColliderBuilder::capsule_y(
+            need(&b.half_height, "body.half_height")?,
+            need(&b.radius, "body.radius")?,
+        ),
+        ShapeKind::Cuboid => {
+            let h = b.half_extents.as_ref().ok_or_else(|| {
+                refused(text, "body.half_extents", &b.name, "shape `cuboid` needs `half_extents`")
+            })?;
+            let e = finite3(text, h, "body.half_extents")?;
+            if e.iter().any(|&x| x <= 0.0) {
+                return Err(refused(text, "body.half_extents", h, "every half extent must be positive"));
+            }
+            ColliderBuilder::cuboid(e[0] as Real, e[1] as Real, e[2] as Real)
+        }
+    };
+    Ok(Some(match (&b.density, &b.mass) {
+        (Some(_), Some(m)) => {
+            return Err(refused(text, "body.mass", m, "give `density` or `mass`, not both"))
+        }
+        (Some(d), None) => builder.density(checked(text, d, positive, "body.density")? as Real),
+        (None, Some(m)) => builder.mass(checked(text, m, positive, "body.mass")? as Real),
+        (None, None) => builder,
+    }))
+}
+
+/// One `[[joint]]`.
+pub(crate) fn insert_joint(
+    text: &str,
+    j: &JointTable,
+    names: &Names,
+    world: &mut PhysicsWorld,
+) -> Result<(), SceneError> {
+    let b1 = lookup(text, names, &j.body1, "joint.body1")?;
+    let b2 = lookup(text, names, &j.body2, "joint.body2")?;
+    let a1 = v3(finite3_or(text, &j.anchor1, "joint.anchor1", [0.0; 3])?);
+    let a2 = v3(finite3_or(text, &j.anchor2, "joint.anchor2", [0.0; 3])?);
+    if j.kind != JointKind::Revolute {
+        let extra = [
+            ("joint.axis", j.axis.as_ref().map(Spanned::span)),
+            ("joint.limits", j.limits.as_ref().map(Spanned::span)),
+            ("joint.motor", j.motor.as_ref().map(Spanned::span)),
+        ];
+        if let Some((field, Some(span))) = extra.into_iter().find(|(_, s)| s.is_some()) {
+            return Err(SceneError::at(
+                text,
+                field,
+                span,
+                format!("only a revolute joint takes `{}`", &field[6..]),
+            ));
+        }
+    }
+    let mut joint: GenericJoint = match j.kind {
+        JointKind::Fixed => FixedJointBuilder::new().local_anchor1(a1).local_anchor2(a2).build().into(),
+        JointKind::Spherical => {
+            SphericalJointBuilder::new().local_anchor1(a1).local_anchor2(a2).build().into()
+        }
+        JointKind::Revolute => {
+            let axis = j
+                .axis
+                .as_ref()
+                .ok_or_else(|| refused(text, "joint.axis", &j.body2, "a revolute joint needs `axis`"))?;
+            let a = finite3(text, axis, "joint.axis")?;
+            if a.iter().all(|&x| x == 0.0) {
+                return Err(refused(text, "joint.axis", axis, "the axis must not be zero"));
+            }
+            let mut r = RevoluteJointBuilder::new(v3(a).normalize()).local_anchor1(a1).local_anchor2(a2);
+            if let Some(l) = &j.limits {
+                let [lo, hi] = *l.get_ref();
+                if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+                    return Err(refused(text, "joint.limits", l, "limits must be finite with min < max"));
+                }
+                r = r.limits([lo as Real, hi as Real]);
+            }
+            r.build().into()
+        }
+    };
+    if let Some(m) = &j.motor {
+        if m.get_ref().joint.is_some() {
+            return Err(refused(
+                text,
+                "joint.motor.joint",
+                m,
+                "`joint` names an MJCF joint ([[mjcf.motor]] only)",
+            ));
+        }
+        apply_motor(text, m.get_ref(), &mut joint)?;
+    }
+    world.insert_impulse_joint(b1, b2, joint);
+    Ok(())
+}
+
+/// Sets a motor on the joint's rotation about its axis (rapier's `AngX`).
+pub(crate) fn apply_motor(text: &str, m: &MotorTable, joint: &mut GenericJoint) -> Result<(), SceneError> {
+    let opt = |x: &Option<Spanned<f64>>, check: fn(&'static str, f64) -> _, field| {
+        x.as_ref().map(|x| checked(text, x, check, field)).transpose()
+    };
+    let velocity = opt(&m.target_velocity, finite, "motor.target_velocity")?;
+    let position = opt(&m.target_position, finite, "motor.target_position")?;
+    let stiffness = opt(&m.stiffness, non_negative, "motor.stiffness")?;
+    let damping = opt(&m.damping, non_negative, "motor.damping")?;
+    let max = opt(&m.max_torque, positive, "motor.max_torque")?;
+    let at = m.joint.as_ref().map_or(0..0, Spanned::span);
+    if velocity.is_none() && position.is_none() {
+        return Err(SceneError::at(
+            text,
+            "motor.target_velocity",
+            at,
+            "a motor needs `target_velocity` or `target_position`",
+        ));
+    }
+    if position.is_some() && stiffness.is_none() {
+        return Err(SceneError::at(text, "motor.stiffness", at, "a position target needs `stiffness`"));
+    }
+    let Some(damping) = damping else {
+        return Err(SceneError::at(text, "motor.damping", at, "a motor needs `damping` (its velocity gain)"));
+    };
+    let r = |x: Option<f64>| x.unwrap_or(0.0) as Real;
+    joint.set_motor(JointAxis::AngX, r(position), r(velocity), r(stiffness), damping as Real);
+    if let Some(max) = max {
+        joint.set_motor_max_force(JointAxis::AngX, max as Real);
+    }
+    Ok(())
+}
+
+/// The beam's base frame in its host's frame: `z` along `axis`, `x` along
+/// `direction` less its part along `axis`.
+fn frame_of(text: &str, e: &BeamEntry) -> Result<Pose, SceneError> {
+    let origin = finite3_or(text, &e.origin, "beam.origin", [0.0; 3])?;
+    let z = Vector3::from(finite3(text, &e.axis, "beam.axis")?);
+    let d = Vector3::from(finite3(text, &e.direction, "beam.direction")?);
+    let z = z
+        .try_normalize(1e-12)
+        .ok_or_else(|| refused(text, "beam.axis", &e.axis, "the axis must not be zero"))?;
+    let x = (d - z * z.dot(&d)).try_normalize(1e-9 * d.norm().max(f64::MIN_POSITIVE)).ok_or_else(|| {
+        refused(text, "beam.direction", &e.direction, "the direction must not be zero or along the axis")
+    })?;
+    let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_basis_unchecked(&[x, z.cross(&x), z]));
+    let rot = Rotation::from_xyzw(q.i as Real, q.j as Real, q.k as Real, q.w as Real);
+    Ok(Pose::from_parts(v3(origin), rot))
+}
+
+/// The located beam error of a `[[beam]]` entry whose properties or model the beam refuses.
+fn beam_error(text: &str, e: &BeamEntry, error: &flexhub_beam::BeamError) -> SceneError {
+    refused(text, "beam.properties", &e.properties, error)
+}
+
+/// One `[[beam]]`: builds the beam, hooks it to its host, and gives it
+/// capsules when it has a `collider_radius`.
+pub(crate) fn insert_beam(
+    text: &str,
+    e: &BeamEntry,
+    names: &Names,
+    world: &mut PhysicsWorld,
+    beams: &mut FlexBodySet,
+    contacts: &mut Option<FlexContactSet>,
+) -> Result<FlexBodyHandle, SceneError> {
+    let host = lookup(text, names, &e.host, "beam.host")?;
+    let props = e.properties.get_ref().to_beam(text).map_err(|err| match err {
+        SceneError::Invalid { line, column, field, message } => SceneError::Invalid {
+            line,
+            column,
+            field: field.map(|f| f.replacen("beam.", "beam.properties.", 1)),
+            message,
+        },
+        other => other,
+    })?;
+    let frame = frame_of(text, e)?;
+    let mut builder: FlexBeamBuilder = props.builder();
+    if let Some(n) = &e.modes {
+        let modes = usize::try_from(*n.get_ref())
+            .ok()
+            .filter(|&n| n >= 1)
+            .ok_or_else(|| refused(text, "beam.modes", n, "must be a positive whole number"))?;
+        builder = builder.modes(modes);
+    } else {
+        builder = builder.modes(4);
+    }
+    builder = builder.model(match e.model {
+        ModelWord::Stiffened => Model::Stiffened,
+        ModelWord::Linear => Model::Linear,
+    });
+    match (e.basis, &e.design_rate) {
+        (BasisWord::Rotating, Some(rate)) => {
+            builder = builder.rotating_basis_at(checked(text, rate, non_negative, "beam.design_rate")?)
+        }
+        (BasisWord::Rotating, None) => {
+            return Err(refused(text, "beam.design_rate", &e.name, "a rotating basis needs `design_rate`"))
+        }
+        (BasisWord::Static, Some(rate)) => {
+            return Err(refused(text, "beam.design_rate", rate, "`design_rate` needs `basis = \"rotating\"`"))
+        }
+        (BasisWord::Static, None) => {}
+    }
+    if let Some(z) = &e.damping {
+        builder = builder.damping(checked(text, z, non_negative, "beam.damping")?);
+    }
+    let beam = builder.build().map_err(|err| beam_error(text, e, &err))?;
+    let handle = beams
+        .insert(beam, host, frame, &mut world.bodies, &world.colliders)
+        .map_err(|err| refused(text, "beam.host", &e.host, err))?;
+    if let Some(r) = &e.collider_radius {
+        let radius = checked(text, r, positive, "beam.collider_radius")?;
+        let set = match contacts {
+            Some(set) => set,
+            None => contacts.insert(
+                FlexContactSet::new(FlexContactSettings::default())
+                    .map_err(|err| refused(text, "beam.collider_radius", r, err))?,
+            ),
+        };
+        set.insert(beams, &world.bodies, handle, FlexBodyShape::new(radius))
+            .map_err(|err| refused(text, "beam.collider_radius", r, err))?;
+    }
+    Ok(handle)
+}

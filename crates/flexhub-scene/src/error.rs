@@ -1,0 +1,60 @@
+//! [`SimError`], the crate's one error.
+
+use flexhub_beam::SceneError;
+use flexhub_rapier::FlexBodyError;
+use thiserror::Error;
+
+/// What loading or running a scene can fail with.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum SimError {
+    /// The scene file cannot be read or holds what the loader refuses
+    /// (line, column and field in the [`SceneError`]; `path` when read from a file).
+    #[error("{}{source}", path.as_ref().map_or(String::new(), |p| format!("{p}: ")))]
+    Scene {
+        /// The scene file, when the scene came from one.
+        path: Option<String>,
+        /// The located error.
+        #[source]
+        source: SceneError,
+    },
+    /// A step failed (the plugin's typed error), at simulated time `time`.
+    #[error("step at t = {time} s: {source}")]
+    Step {
+        /// Simulated time of the failed step's start \[s\].
+        time: f64,
+        /// The plugin's error.
+        #[source]
+        source: FlexBodyError,
+    },
+    /// A run option (`--dt`, `--t-end`) is out of its domain.
+    #[error("invalid option `--{name}`: {message}")]
+    Option {
+        /// The option's name.
+        name: &'static str,
+        /// What is wrong.
+        message: String,
+    },
+    /// The row consumer failed (e.g. writing the CSV).
+    #[error("cannot write a row: {0}")]
+    Output(String),
+}
+
+impl From<SceneError> for SimError {
+    fn from(source: SceneError) -> Self {
+        Self::Scene { path: None, source }
+    }
+}
+
+impl SimError {
+    /// The same error, naming the scene file it came from.
+    #[must_use]
+    pub fn in_file(self, path: &std::path::Path) -> Self {
+        match self {
+            Self::Scene { path: None, source } => {
+                Self::Scene { path: Some(path.display().to_string()), source }
+            }
+            other => other,
+        }
+    }
+}
