@@ -42,11 +42,13 @@ fn field_suffix(field: &Option<String>) -> String {
 }
 
 impl SceneError {
-    /// A `toml` deserialisation error of `text`, located by [`locate`].
+    /// A `toml` deserialisation error of `text`, located by [`locate`]
+    /// (the parser's message on one line: its line breaks become `; `).
     #[must_use]
     pub fn parse(text: &str, e: &toml::de::Error) -> Self {
         let Location { line, column, field } = locate(text, e);
-        Self::Invalid { line, column, field, message: e.message().to_string() }
+        let message = e.message().trim().lines().collect::<Vec<_>>().join("; ");
+        Self::Invalid { line, column, field, message }
     }
 
     /// A refused value of `field`, written at `span` of `text`.

@@ -31,18 +31,16 @@ fn floor_boundary(text: &str, offset: usize) -> usize {
     o
 }
 
-/// The table header (`[motion]`) in force at `offset`, a header on the
-/// offset's own line included.
+/// The table header (`[motion]`, or `[[body]]` for an array of tables)
+/// in force at `offset`, a header on the offset's own line included.
 #[must_use]
 pub fn table_at(text: &str, offset: usize) -> Option<String> {
     let offset = floor_boundary(text, offset);
     let end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
-    text[..end]
-        .lines()
-        .rev()
-        .map(str::trim)
-        .find(|l| l.starts_with('[') && l.contains(']'))
-        .map(|l| l[1..l.find(']').unwrap_or(l.len())].trim().to_string())
+    text[..end].lines().rev().map(str::trim).find(|l| l.starts_with('[') && l.contains(']')).map(|l| {
+        let name = l.trim_start_matches('[');
+        name[..name.find(']').unwrap_or(name.len())].trim().to_string()
+    })
 }
 
 /// The dotted key (`table.key`) written on the line holding `offset`, or
@@ -98,5 +96,7 @@ mod tests {
         assert_eq!(key_at(text, text.find("x").unwrap()).as_deref(), Some("spinup.t_s"));
         assert_eq!(table_at(text, 0).as_deref(), Some("beam"));
         assert_eq!(line_col("é", 1), (1, 1));
+        let array = "[[body]]\nradius = 1\n";
+        assert_eq!(key_at(array, array.find("radius").unwrap()).as_deref(), Some("body.radius"));
     }
 }

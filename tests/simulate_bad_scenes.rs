@@ -1,0 +1,214 @@
+//! Invariant: `flexhub simulate` refuses a bad scene before stepping, with
+//! exit code 2 and one line on stderr that names the file, the line and
+//! column, and the field (`FILE: scene error at line L, column C (field
+//! `F`): ...`), one test per kind of mistake: malformed TOML, unknown and
+//! missing fields, a bad word, a bad number, a bad beam property,
+//! contradicting or missing shape data, unknown body and joint names, a
+//! step that does not divide the output interval, a degenerate beam frame,
+//! a beam the plugin refuses to attach, an MJCF file that cannot be loaded;
+//! and a bad command-line option or an unreadable file, named as such.
+
+use std::process::Command;
+
+/// A good scene (a one-blade rotor on a revolute joint); each test breaks one thing.
+const GOOD: &str = r#"[world]
+dt = 0.005
+t_end = 0.02
+
+[[body]]
+name = "ground"
+type = "fixed"
+
+[[body]]
+name = "hub"
+shape = "ball"
+radius = 0.3
+density = 2000.0
+gyroscopic = false
+
+[[joint]]
+type = "revolute"
+body1 = "ground"
+body2 = "hub"
+axis = [0.0, 1.0, 0.0]
+
+[[beam]]
+name = "blade"
+host = "hub"
+axis = [0.0, 1.0, 0.0]
+direction = [1.0, 0.0, 0.0]
+[beam.properties]
+length = 5.0
+rho_a = 10.0
+ei = 1.0e6
+"#;
+
+/// Writes `text` as a scene file named after the test and runs `flexhub simulate` on it.
+fn run(name: &str, text: &str, extra: &[&str]) -> (i32, String, String) {
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("bad_scene_{name}.toml"));
+    std::fs::write(&path, text).expect("writes the scene");
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub"))
+        .arg("simulate")
+        .arg(&path)
+        .args(extra)
+        .output()
+        .expect("runs");
+    let path = path.display().to_string();
+    (out.status.code().unwrap_or(-1), path, String::from_utf8(out.stderr).expect("utf-8"))
+}
+
+/// `GOOD` with `from` replaced by `to` must fail at `line` with `field`
+/// and a message containing `says`.
+fn refused(name: &str, from: &str, to: &str, line: usize, field: &str, says: &str) {
+    assert!(GOOD.contains(from), "{from}");
+    let (code, path, err) = run(name, &GOOD.replacen(from, to, 1), &[]);
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    let head = format!("flexhub: error: {path}: scene error at line {line}, column ");
+    assert!(err.starts_with(&head), "{err}\nexpected it to start with {head}");
+    assert!(err.contains(&format!("(field `{field}`)")), "{err}\nexpected field {field}");
+    assert!(err.contains(says), "{err}\nexpected it to say {says}");
+}
+
+#[test]
+fn the_good_scene_runs() {
+    let (code, _, err) = run("good", GOOD, &[]);
+    assert_eq!(code, 0, "{err}");
+}
+
+#[test]
+fn malformed_toml_is_located() {
+    refused("malformed", "radius = 0.3", "radius = = 0.3", 12, "body.radius", "");
+}
+
+#[test]
+fn an_unknown_field_is_named() {
+    refused("unknown", "radius = 0.3", "radus = 0.3", 12, "body.radus", "unknown field `radus`");
+}
+
+#[test]
+fn a_missing_field_is_named() {
+    // Located at the header of the table that misses it.
+    refused("missing", "host = \"hub\"\n", "", 22, "beam.host", "missing field `host`");
+}
+
+#[test]
+fn a_bad_word_is_located() {
+    refused("word", "type = \"revolute\"", "type = \"hinge\"", 17, "joint.type", "unknown variant `hinge`");
+}
+
+#[test]
+fn a_bad_number_is_located() {
+    refused(
+        "number",
+        "radius = 0.3",
+        "radius = -0.3",
+        12,
+        "body.radius",
+        "invalid parameter `body.radius` = -0.3",
+    );
+}
+
+#[test]
+fn a_bad_beam_property_is_located() {
+    refused("property", "length = 5.0", "length = 0.0", 28, "beam.properties.length", "must be positive");
+}
+
+#[test]
+fn density_and_mass_together_are_refused() {
+    refused("both", "density = 2000.0", "density = 2000.0\nmass = 10.0", 14, "body.mass", "not both");
+}
+
+#[test]
+fn a_dynamic_body_without_shape_is_refused() {
+    refused(
+        "shapeless",
+        "shape = \"ball\"\nradius = 0.3\ndensity = 2000.0\n",
+        "",
+        10,
+        "body.shape",
+        "needs a `shape`",
+    );
+}
+
+#[test]
+fn an_unknown_body_is_named() {
+    refused("body", "body2 = \"hub\"", "body2 = \"rotor\"", 19, "joint.body2", "no body named `rotor`");
+    refused("host", "host = \"hub\"", "host = \"rotor\"", 24, "beam.host", "no body named `rotor`");
+}
+
+#[test]
+fn a_step_that_does_not_divide_the_output_interval_is_refused() {
+    refused("dt", "dt = 0.005", "dt = 0.003", 2, "world.dt", "must divide the 0.01 s output interval");
+}
+
+#[test]
+fn a_beam_direction_along_its_axis_is_refused() {
+    refused(
+        "frame",
+        "direction = [1.0, 0.0, 0.0]",
+        "direction = [0.0, 2.0, 0.0]",
+        26,
+        "beam.direction",
+        "along the axis",
+    );
+}
+
+#[test]
+fn a_beam_the_plugin_refuses_is_located_at_its_host() {
+    // A second beam on the same dynamic hub whose base z is not parallel
+    // to the first one's (the plugin's `NonParallelAxes`).
+    let second =
+        "\n[[beam]]\nname = \"skew\"\nhost = \"hub\"\naxis = [1.0, 0.0, 0.0]\ndirection = [0.0, 0.0, 1.0]\n\
+                  [beam.properties]\nlength = 5.0\nrho_a = 10.0\nei = 1.0e6\n";
+    let (code, path, err) = run("plugin", &format!("{GOOD}{second}"), &[]);
+    assert_eq!(code, 2, "{err}");
+    let head = format!("flexhub: error: {path}: scene error at line 34, column ");
+    assert!(err.starts_with(&head) && err.contains("(field `beam.host`)"), "{err}");
+    assert!(err.contains("parallel"), "{err}");
+}
+
+#[test]
+fn a_missing_mjcf_file_is_located() {
+    let text = GOOD.replacen(
+        "[[body]]\nname = \"ground\"",
+        "[mjcf]\nfile = \"nowhere.xml\"\n\n[[body]]\nname = \"ground\"",
+        1,
+    );
+    let (code, path, err) = run("mjcf", &text, &[]);
+    assert_eq!(code, 2, "{err}");
+    let head =
+        format!("flexhub: error: {path}: scene error at line 6, column 8 (field `mjcf.file`): cannot load");
+    assert!(err.starts_with(&head), "{err}");
+}
+
+#[test]
+fn an_unknown_mjcf_joint_is_named() {
+    let arm = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/scenes/robot_arm.toml"))
+        .expect("reads")
+        .replace("robot_arm.xml", concat!(env!("CARGO_MANIFEST_DIR"), "/models/scenes/robot_arm.xml"))
+        .replacen("joint = \"elbow\"", "joint = \"wrist\"", 1);
+    let (code, path, err) = run("mjcf_joint", &arm, &[]);
+    assert_eq!(code, 2, "{err}");
+    let line = arm.lines().position(|l| l.starts_with("joint = \"wrist\"")).expect("line") + 1;
+    let head =
+        format!("flexhub: error: {path}: scene error at line {line}, column 9 (field `mjcf.motor.joint`)");
+    assert!(err.starts_with(&head) && err.contains("no MJCF joint named `wrist`"), "{err}");
+}
+
+#[test]
+fn bad_options_and_unreadable_files_are_named() {
+    let (code, _, err) = run("option", GOOD, &["--dt", "0.003"]);
+    assert_eq!(code, 2);
+    assert!(err.starts_with("flexhub: error: invalid option `--dt`: must divide"), "{err}");
+    let (code, _, err) = run("t_end", GOOD, &["--t-end", "-1"]);
+    assert_eq!(code, 2);
+    assert!(err.starts_with("flexhub: error: invalid option `--t-end`:"), "{err}");
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub"))
+        .args(["simulate", "/nonexistent/scene.toml"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).expect("utf-8");
+    assert!(err.starts_with("flexhub: error: cannot read scene `/nonexistent/scene.toml`: "), "{err}");
+}

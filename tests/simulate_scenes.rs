@@ -1,0 +1,178 @@
+//! Invariant: each scene shipped in `models/scenes/` runs through
+//! `flexhub simulate` with gravity where it has it, prints the columns
+//! issue 14 names (one row per 0.01 s, every number finite), and stays
+//! bounded inside the beam model's small-deflection range: every tip
+//! deflection below `DEFLECTION_LIMIT` (0.1) of its length and no warning.
+//! Where a scene's physics gives a number, it is checked against it: the
+//! Y-up rotor's droop against the static tip deflection of a cantilever
+//! under its own weight (`g rhoA l^4 / (8 EI)`, swinging to at most twice
+//! that when released straight, plus the higher modes' share: 2.5x), and
+//! the free satellite's momenta at `t = 0` against their values computed
+//! by hand from the scene's numbers (rapier stores masses and inertias in
+//! `f32`: relative tolerance 8 `f32` epsilons).
+//! Short end times keep CI fast (a second of simulated time each).
+
+use flexhub_rapier::flex_body::DEFLECTION_LIMIT;
+use std::collections::HashMap;
+use std::process::Command;
+
+const SCENES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/scenes");
+
+struct Table {
+    header: Vec<String>,
+    rows: Vec<HashMap<String, String>>,
+}
+
+impl Table {
+    fn num(&self, row: usize, column: &str) -> f64 {
+        self.rows[row][column].parse().unwrap_or_else(|_| panic!("{column} is not a number"))
+    }
+    fn max_abs(&self, column: &str) -> f64 {
+        (0..self.rows.len()).map(|r| self.num(r, column).abs()).fold(0.0, f64::max)
+    }
+}
+
+/// `flexhub simulate` on a shipped scene, parsed.
+fn simulate(scene: &str, t_end: &str) -> Table {
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub"))
+        .args(["simulate", &format!("{SCENES}/{scene}"), "--t-end", t_end])
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{scene}: {}", String::from_utf8_lossy(&out.stderr));
+    let mut reader = csv::Reader::from_reader(out.stdout.as_slice());
+    let header: Vec<String> = reader.headers().expect("header").iter().map(str::to_string).collect();
+    let rows = reader
+        .records()
+        .map(|r| header.iter().cloned().zip(r.expect("row").iter().map(str::to_string)).collect())
+        .collect();
+    Table { header, rows }
+}
+
+/// The columns issue 14 names, for these beams and bodies.
+fn expected_header(beams: &[&str], bodies: &[&str]) -> Vec<String> {
+    let mut h: Vec<String> = ["t", "linear_momentum_x", "linear_momentum_y", "linear_momentum_z"]
+        .into_iter()
+        .chain(["angular_momentum_x", "angular_momentum_y", "angular_momentum_z", "energy"])
+        .map(str::to_string)
+        .collect();
+    for b in beams {
+        h.extend(["tip_axial", "tip_inplane", "tip_outofplane"].map(|c| format!("{b}.{c}")));
+    }
+    for b in bodies {
+        let c = ["x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"];
+        h.extend(c.map(|c| format!("{b}.{c}")));
+    }
+    h.push("warnings".to_string());
+    h
+}
+
+/// Rows every 0.01 s, all numbers finite, no warning, every tip inside
+/// the model's range (`lengths`: each beam's length).
+fn check_bounded(t: &Table, t_end: f64, beams: &[(&str, f64)]) {
+    let rows = (t_end / 0.01).round() as usize + 1;
+    assert_eq!(t.rows.len(), rows);
+    for (k, row) in t.rows.iter().enumerate() {
+        assert!((t.num(k, "t") - k as f64 * 0.01).abs() < 1e-9, "row {k} at t = {}", row["t"]);
+        for c in t.header.iter().filter(|c| *c != "warnings") {
+            assert!(t.num(k, c).is_finite(), "{c} = {} at row {k}", row[c]);
+        }
+        assert_eq!(row["warnings"], "", "row {k}");
+    }
+    for (b, length) in beams {
+        for c in ["tip_inplane", "tip_outofplane"] {
+            let m = t.max_abs(&format!("{b}.{c}"));
+            assert!(m < DEFLECTION_LIMIT * length, "{b}.{c} reaches {m} m");
+        }
+    }
+}
+
+#[test]
+fn rotor_y_up_spins_up_and_droops_by_its_static_deflection() {
+    let t = simulate("rotor_y_up.toml", "1");
+    assert_eq!(t.header, expected_header(&["blade_a", "blade_b"], &["ground", "hub"]));
+    check_bounded(&t, 1.0, &[("blade_a", 5.0), ("blade_b", 5.0)]);
+    // Gravity -9.81 along y = the blades' base z: static droop g rhoA l^4 / (8 EI).
+    let stat = 9.81 * 10.0 * 5.0_f64.powi(4) / (8.0 * 1.0e6);
+    for b in ["blade_a", "blade_b"] {
+        let droop = (0..t.rows.len()).map(|r| -t.num(r, &format!("{b}.tip_outofplane"))).fold(0.0, f64::max);
+        assert!(droop > stat && droop < 2.5 * stat, "{b}: droop {droop} m, static {stat} m");
+    }
+    // The motor spins the hub up about y, towards its 6 rad/s target.
+    let last = t.rows.len() - 1;
+    let w = t.num(last, "hub.wy");
+    assert!(w > 0.5 && w < 6.0 + 1e-3, "hub rate {w} rad/s");
+}
+
+#[test]
+fn tilting_rotor_tilts_its_shaft_and_stays_bounded() {
+    let t = simulate("tilting_rotor.toml", "1");
+    assert_eq!(t.header, expected_header(&["blade_a", "blade_b"], &["ground", "nacelle", "hub"]));
+    check_bounded(&t, 1.0, &[("blade_a", 4.0), ("blade_b", 4.0)]);
+    // The shaft (the hub's position above the tilt axis) has tilted.
+    let last = t.rows.len() - 1;
+    let tilt = t.num(last, "hub.z").atan2(t.num(last, "hub.y"));
+    assert!(tilt > 0.1, "shaft tilt {tilt} rad");
+}
+
+#[test]
+fn satellite_free_is_bounded_and_starts_with_the_momenta_of_its_numbers() {
+    let t = simulate("satellite_free.toml", "1");
+    let booms = ["boom_px", "boom_nx", "boom_py", "boom_ny"];
+    assert_eq!(t.header, expected_header(&booms, &["bus"]));
+    check_bounded(&t, 1.0, &booms.map(|b| (b, 4.0)));
+    // The scene's numbers: a 1.2 x 1.0 x 0.8 m bus of 300 kg/m^3 at
+    // (1, -2, 0.5) and four 4 kg booms (1 kg/m) from its faces, straight
+    // and at rest relative to it at t = 0 (no elastic momenta).
+    let (a, b, c) = (1.2_f64, 1.0_f64, 0.8_f64);
+    let m_bus = 300.0 * a * b * c;
+    let boom = |r: f64| ((r + 4.0).powi(3) - r.powi(3)) / 3.0; // int x^2 dm over a boom [kg m^2]
+    let (bx, by) = (2.0 * boom(0.6), 2.0 * boom(0.5)); // booms along x, along y
+    let inertia = [
+        m_bus / 12.0 * (b * b + c * c) + by,
+        m_bus / 12.0 * (a * a + c * c) + bx,
+        m_bus / 12.0 * (a * a + b * b) + bx + by,
+    ];
+    let mass = m_bus + 16.0;
+    let (pos, v, w) = ([1.0, -2.0, 0.5], [0.1, 0.0, -0.05], [0.05, -0.03, 0.5]);
+    let p = v.map(|x| mass * x);
+    let l = [
+        pos[1] * p[2] - pos[2] * p[1] + inertia[0] * w[0],
+        pos[2] * p[0] - pos[0] * p[2] + inertia[1] * w[1],
+        pos[0] * p[1] - pos[1] * p[0] + inertia[2] * w[2],
+    ];
+    let tol = 8.0 * f64::from(f32::EPSILON);
+    let norm = |x: [f64; 3]| x.iter().map(|v| v * v).sum::<f64>().sqrt();
+    for (name, want) in [("linear_momentum", p), ("angular_momentum", l)] {
+        let got = ["x", "y", "z"].map(|c| t.num(0, &format!("{name}_{c}")));
+        let err = norm([got[0] - want[0], got[1] - want[1], got[2] - want[2]]) / norm(want);
+        assert!(err < tol, "{name}: {got:?} against {want:?} (relative {err:e})");
+    }
+}
+
+#[test]
+fn robot_arm_from_mjcf_moves_its_flexible_forearm_under_gravity() {
+    let t = simulate("robot_arm.toml", "1");
+    assert_eq!(t.header, expected_header(&["flex_forearm"], &["base", "upper_arm", "forearm"]));
+    check_bounded(&t, 1.0, &[("flex_forearm", 1.5)]);
+    // Gravity -z (the MJCF file's) along the beam's base z: it droops.
+    let last = t.rows.len() - 1;
+    assert!(t.num(last, "flex_forearm.tip_outofplane") < 0.0);
+    // The shoulder's velocity motor turns the arm about z.
+    assert!(t.num(last, "upper_arm.wz") > 0.1, "shoulder rate {}", t.num(last, "upper_arm.wz"));
+}
+
+#[test]
+fn blade_strike_knocks_the_free_box_away() {
+    let t = simulate("blade_strike.toml", "0.6");
+    let bodies = ["ground", "floor", "hub", "box"];
+    assert_eq!(t.header, expected_header(&["blade_a", "blade_b"], &bodies));
+    check_bounded(&t, 0.6, &[("blade_a", 5.0), ("blade_b", 5.0)]);
+    // The box rests until blade_a reaches it (0.5 rad ahead at 2 rad/s,
+    // less its half width: about 0.2 s), then moves off.
+    assert!(t.num(10, "box.vx").abs() + t.num(10, "box.vz").abs() < 1e-2);
+    let last = t.rows.len() - 1;
+    let speed = t.num(last, "box.vx").hypot(t.num(last, "box.vz"));
+    assert!(speed > 1.0, "box speed {speed} m/s");
+    // The strike bent the blade in the plane of rotation.
+    assert!(t.max_abs("blade_a.tip_inplane") > 1e-2);
+}
