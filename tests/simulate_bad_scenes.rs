@@ -138,6 +138,12 @@ fn an_unknown_body_is_named() {
 }
 
 #[test]
+fn a_motor_without_damping_is_located_at_the_motor() {
+    let motor = "axis = [0.0, 1.0, 0.0]\nmotor = { target_velocity = 6.0 }";
+    refused("motor", "axis = [0.0, 1.0, 0.0]", motor, 21, "motor.damping", "needs `damping`");
+}
+
+#[test]
 fn a_step_that_does_not_divide_the_output_interval_is_refused() {
     refused("dt", "dt = 0.005", "dt = 0.003", 2, "world.dt", "must divide the 0.01 s output interval");
 }

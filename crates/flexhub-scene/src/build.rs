@@ -228,14 +228,20 @@ pub(crate) fn insert_joint(
                 "`joint` names an MJCF joint ([[mjcf.motor]] only)",
             ));
         }
-        apply_motor(text, m.get_ref(), &mut joint)?;
+        apply_motor(text, m.get_ref(), m.span(), &mut joint)?;
     }
     world.insert_impulse_joint(b1, b2, joint);
     Ok(())
 }
 
-/// Sets a motor on the joint's rotation about its axis (rapier's `AngX`).
-pub(crate) fn apply_motor(text: &str, m: &MotorTable, joint: &mut GenericJoint) -> Result<(), SceneError> {
+/// Sets a motor on the joint's rotation about its axis (rapier's `AngX`);
+/// `at` is where the motor is written (for errors about it as a whole).
+pub(crate) fn apply_motor(
+    text: &str,
+    m: &MotorTable,
+    at: std::ops::Range<usize>,
+    joint: &mut GenericJoint,
+) -> Result<(), SceneError> {
     let opt = |x: &Option<Spanned<f64>>, check: fn(&'static str, f64) -> _, field| {
         x.as_ref().map(|x| checked(text, x, check, field)).transpose()
     };
@@ -244,7 +250,6 @@ pub(crate) fn apply_motor(text: &str, m: &MotorTable, joint: &mut GenericJoint) 
     let stiffness = opt(&m.stiffness, non_negative, "motor.stiffness")?;
     let damping = opt(&m.damping, non_negative, "motor.damping")?;
     let max = opt(&m.max_torque, positive, "motor.max_torque")?;
-    let at = m.joint.as_ref().map_or(0..0, Spanned::span);
     if velocity.is_none() && position.is_none() {
         return Err(SceneError::at(
             text,
@@ -254,7 +259,12 @@ pub(crate) fn apply_motor(text: &str, m: &MotorTable, joint: &mut GenericJoint) 
         ));
     }
     if position.is_some() && stiffness.is_none() {
-        return Err(SceneError::at(text, "motor.stiffness", at, "a position target needs `stiffness`"));
+        return Err(SceneError::at(
+            text,
+            "motor.stiffness",
+            at.clone(),
+            "a position target needs `stiffness`",
+        ));
     }
     let Some(damping) = damping else {
         return Err(SceneError::at(text, "motor.damping", at, "a motor needs `damping` (its velocity gain)"));

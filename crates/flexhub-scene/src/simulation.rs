@@ -106,7 +106,7 @@ impl Simulation {
                     )
                 })?;
                 let joint = world.impulse_joints.get_mut(*h, true).expect("inserted by the loader");
-                apply_motor(text, motor, &mut joint.data)?;
+                apply_motor(text, motor, name.span(), &mut joint.data)?;
             }
         }
         let w = &file.world;
