@@ -71,6 +71,9 @@ pub enum CliError {
     /// The advisor rejected the scene or found no adequate model.
     #[error(transparent)]
     Advice(#[from] flexhub_advisor::AdviceError),
+    /// The reference beam rejected its input or failed.
+    #[error(transparent)]
+    Reference(#[from] flexhub_reference::ReferenceError),
     /// The report failed.
     #[error(transparent)]
     Report(#[from] flexhub_comparisons::ReportError),

@@ -30,13 +30,18 @@ pub enum ModelArg {
     Linear,
     /// With the geometric (centrifugal) stiffness.
     Stiffened,
+    /// The geometrically exact reference beam (`--elements`, `--ea-ratio`),
+    /// linearised about the steady spin.
+    Reference,
 }
 
-impl From<ModelArg> for flexhub_beam::Model {
-    fn from(m: ModelArg) -> Self {
-        match m {
-            ModelArg::Linear => Self::Linear,
-            ModelArg::Stiffened => Self::Stiffened,
+impl ModelArg {
+    /// The modal beam's model, `None` for the reference beam.
+    pub fn beam_model(self) -> Option<flexhub_beam::Model> {
+        match self {
+            Self::Linear => Some(flexhub_beam::Model::Linear),
+            Self::Stiffened => Some(flexhub_beam::Model::Stiffened),
+            Self::Reference => None,
         }
     }
 }
@@ -83,6 +88,8 @@ pub enum SpinupModelArg {
     RapierChain,
     /// The Stiffened modal beam hooked onto a kinematic rapier hub.
     RapierHook,
+    /// The geometrically exact reference beam (`--elements`, `--ea-ratio`).
+    Reference,
 }
 
 /// `advise --quantity`.

@@ -1,9 +1,12 @@
-//! `flexhub modal`: eigen-analysis of the modal beam at constant spin.
+//! `flexhub modal`: eigen-analysis at constant spin, of the modal beam or
+//! of the reference beam linearised about its steady spin.
 
 use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{BasisArg, ModelArg};
 use clap::Args;
-use flexhub_beam::{modal_eigen, Basis, ModalRequest};
+use flexhub_beam::{modal_eigen, Basis, ModalRequest, Model};
+use flexhub_exact::Problem;
+use flexhub_reference::{DEFAULT_EA_RATIO, DEFAULT_ELEMENTS};
 use std::io::Write;
 
 /// `flexhub modal`.
@@ -12,51 +15,92 @@ pub struct ModalArgs {
     /// The beam model.
     #[arg(long, value_enum)]
     pub model: ModelArg,
-    /// The assumed modes.
+    /// The assumed modes (modal beams).
     #[arg(long, value_enum, default_value_t = BasisArg::Static)]
     pub basis: BasisArg,
-    /// Number of assumed modes in the basis.
+    /// Number of assumed modes in the basis (modal beams; required for them).
     #[arg(long)]
-    pub n: usize,
+    pub n: Option<usize>,
     #[command(flatten)]
     pub model_args: ModelArgs,
     /// Rotation parameter eta.
     #[arg(long, allow_negative_numbers = true)]
     pub eta: f64,
-    /// How many eigenvalues to print (default: all n).
+    /// How many eigenvalues to print (default: all n; the reference beam: 4).
     #[arg(long)]
     pub modes: Option<usize>,
     /// Design eta of the rotating basis (default: --eta).
     #[arg(long, allow_negative_numbers = true)]
     pub design_eta: Option<f64>,
+    /// Elements of the reference beam (default 16).
+    #[arg(long)]
+    pub elements: Option<usize>,
+    /// K = EA l^2 / EI of the reference beam (default 1e7, nearly inextensible).
+    #[arg(long, allow_negative_numbers = true)]
+    pub ea_ratio: Option<f64>,
 }
 
+/// Eigenvalues printed for the reference beam unless `--modes` says otherwise.
+const REFERENCE_MODES: usize = 4;
+
 pub fn run(args: &ModalArgs, out: &mut impl Write) -> Result<(), CliError> {
+    let rows = match args.model.beam_model() {
+        Some(model) => beam_rows(args, model)?,
+        None => reference_rows(args)?,
+    };
+    let mut csv = csv::Writer::from_writer(out);
+    csv.write_record(["mode", "omega", "sigma"])?;
+    for (k, (omega, sigma)) in rows.iter().enumerate() {
+        csv.write_record([(k + 1).to_string(), sig15(*omega), sig15(*sigma)])?;
+    }
+    csv.flush()?;
+    Ok(())
+}
+
+fn only_with(name: &'static str, given: bool, model: &str) -> Result<(), CliError> {
+    if given {
+        return Err(CliError::Argument { name, reason: format!("only meaningful with --model {model}") });
+    }
+    Ok(())
+}
+
+/// `(omega, sigma)` of the modal beam.
+fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError> {
+    only_with("elements", args.elements.is_some(), "reference")?;
+    only_with("ea-ratio", args.ea_ratio.is_some(), "reference")?;
+    let n = args.n.ok_or(CliError::Argument {
+        name: "n",
+        reason: "the number of assumed modes is required for the modal beams".into(),
+    })?;
     let basis = match args.basis {
         BasisArg::Static => {
-            if args.design_eta.is_some() {
-                return Err(CliError::Argument {
-                    name: "design-eta",
-                    reason: "only meaningful with --basis rotating".into(),
-                });
-            }
+            only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
             Basis::Static
         }
         BasisArg::Rotating => Basis::Rotating { design_eta: args.design_eta.unwrap_or(args.eta) },
     };
     let mut req = ModalRequest::new(args.model_args.plane.into(), args.eta);
-    req.model = args.model.into();
+    req.model = model;
     req.basis = basis;
-    req.n = args.n;
+    req.n = n;
     req.alpha = args.model_args.alpha;
     req.mu = args.model_args.mu;
-    req.modes = args.modes.unwrap_or(args.n);
-    let eig = modal_eigen(&req)?;
-    let mut csv = csv::Writer::from_writer(out);
-    csv.write_record(["mode", "omega", "sigma"])?;
-    for (k, e) in eig.iter().enumerate() {
-        csv.write_record([(k + 1).to_string(), sig15(e.omega), sig15(e.sigma)])?;
-    }
-    csv.flush()?;
-    Ok(())
+    req.modes = args.modes.unwrap_or(n);
+    Ok(modal_eigen(&req)?.iter().map(|e| (e.omega, e.sigma)).collect())
+}
+
+/// `(omega, sigma)` of the reference beam about its steady spin.
+fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
+    only_with("n", args.n.is_some(), "linear/stiffened (the reference beam takes --elements)")?;
+    only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
+    only_with("basis", args.basis == BasisArg::Rotating, "linear/stiffened")?;
+    let m = &args.model_args;
+    let problem = Problem::new(m.plane.into(), args.eta, m.alpha, m.mu)?;
+    let modes = flexhub_reference::modal(
+        &problem,
+        args.elements.unwrap_or(DEFAULT_ELEMENTS),
+        args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO),
+        args.modes.unwrap_or(REFERENCE_MODES),
+    )?;
+    Ok(modes.iter().map(|e| (e.omega, e.sigma)).collect())
 }

@@ -8,6 +8,7 @@ use flexhub_chain::{ChainError, ChainSpec, Section};
 use flexhub_comparisons::families::hooked::experiments::hook_spinup;
 use flexhub_mujoco::{ChainModel, MujocoError};
 use flexhub_rapier_chain::RapierChainError;
+use flexhub_reference::{ReferenceBeam, DEFAULT_EA_RATIO, DEFAULT_ELEMENTS};
 use std::io::Write;
 
 /// `flexhub spinup`.
@@ -34,6 +35,12 @@ pub struct SpinupArgs {
     /// Assumed modes per plane.
     #[arg(long, default_value_t = 4)]
     pub modes: usize,
+    /// Elements of the reference beam.
+    #[arg(long, default_value_t = DEFAULT_ELEMENTS)]
+    pub elements: usize,
+    /// K = EA l^2 / EI of the reference beam (nearly inextensible by default).
+    #[arg(long, default_value_t = DEFAULT_EA_RATIO, allow_negative_numbers = true)]
+    pub ea_ratio: f64,
 }
 
 pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
@@ -62,6 +69,10 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         SpinupModelArg::Stiffened => {
             flexhub_beam::spinup(&scene, Model::Stiffened, args.dt, t_end, args.modes)?
         }
+        SpinupModelArg::Reference => ReferenceBeam::new(scene.beam)
+            .elements(args.elements)
+            .ea_ratio(args.ea_ratio)
+            .spinup(&profile, args.dt, t_end)?,
     };
     let mut csv = csv::Writer::from_writer(out);
     csv.write_record(["t", "tip_inplane", "tip_axial"])?;

@@ -1,0 +1,141 @@
+//! The banded Newton matrix of the free degrees of freedom and its LU
+//! factorisation without pivoting.
+//!
+//! With the nodal ordering (node k: `r` then `r'`, 6 values) an element
+//! couples two consecutive nodes, so every matrix of the beam has
+//! half-bandwidth 11. Newton's matrix in a time step is
+//! `2M/h^2 + K_T + (small skew and centrifugal parts)`: its symmetric part is
+//! positive definite for a stable beam and `Omega h` small, so Gaussian
+//! elimination without pivoting neither breaks down nor grows; a zero or
+//! non-finite pivot is reported, not divided by.
+
+/// Half-bandwidth of every beam matrix (two nodes of 6 values, minus one).
+pub const HALF_BAND: usize = 11;
+
+/// Receives matrix entries `(i, j, value)` by full degree-of-freedom index
+/// (the clamped root node's indices `0..6` included; a sink drops them).
+pub trait Sink {
+    /// Adds `value` to entry `(i, j)`.
+    fn add(&mut self, i: usize, j: usize, value: f64);
+}
+
+/// A square band matrix of the free degrees of freedom (full index minus
+/// the 6 clamped ones), half-bandwidth [`HALF_BAND`].
+#[derive(Debug, Clone)]
+pub struct Band {
+    n: usize,
+    /// Row-major band storage: entry `(i, j)` at `i * W + (j + HALF_BAND - i)`.
+    a: Vec<f64>,
+}
+
+/// Band storage width.
+const W: usize = 2 * HALF_BAND + 1;
+
+/// Clamped degrees of freedom of the root node.
+pub const CLAMPED: usize = 6;
+
+impl Band {
+    /// A zero matrix of `n` free degrees of freedom.
+    #[must_use]
+    pub fn zeros(n: usize) -> Self {
+        Self { n, a: vec![0.0; n * W] }
+    }
+
+    /// Sets every entry to zero (keeps the storage).
+    pub fn clear(&mut self) {
+        self.a.fill(0.0);
+    }
+
+    fn at(&self, i: usize, j: usize) -> usize {
+        i * W + (j + HALF_BAND - i)
+    }
+
+    /// Factorises in place (`L U`, unit lower `L`) and solves `A x = b`,
+    /// overwriting `b` with `x`.
+    ///
+    /// # Errors
+    /// `Err(k)` with the index of the first zero or non-finite pivot.
+    pub fn solve_in_place(&mut self, b: &mut [f64]) -> Result<(), usize> {
+        let n = self.n;
+        for k in 0..n {
+            let pivot = self.a[self.at(k, k)];
+            if pivot == 0.0 || !pivot.is_finite() {
+                return Err(k);
+            }
+            let end = (k + HALF_BAND + 1).min(n);
+            for i in k + 1..end {
+                let ik = self.at(i, k);
+                let l = self.a[ik] / pivot;
+                if l == 0.0 {
+                    continue;
+                }
+                self.a[ik] = l;
+                for j in k + 1..end {
+                    let (ij, kj) = (self.at(i, j), self.at(k, j));
+                    self.a[ij] -= l * self.a[kj];
+                }
+                b[i] -= l * b[k];
+            }
+        }
+        for k in (0..n).rev() {
+            let end = (k + HALF_BAND + 1).min(n);
+            let mut s = b[k];
+            for j in k + 1..end {
+                s -= self.a[self.at(k, j)] * b[j];
+            }
+            b[k] = s / self.a[self.at(k, k)];
+            if !b[k].is_finite() {
+                return Err(k);
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Sink for Band {
+    fn add(&mut self, i: usize, j: usize, value: f64) {
+        if i < CLAMPED || j < CLAMPED {
+            return;
+        }
+        let (i, j) = (i - CLAMPED, j - CLAMPED);
+        debug_assert!(i.abs_diff(j) <= HALF_BAND, "entry ({i}, {j}) outside the band");
+        let k = self.at(i, j);
+        self.a[k] += value;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A diagonally dominant band system, nonsymmetric, solved to round-off.
+    #[test]
+    fn solves_a_band_system() {
+        let n = 40;
+        let mut m = Band::zeros(n);
+        let entry = |i: usize, j: usize| {
+            if i == j {
+                30.0
+            } else {
+                ((i * 7 + j * 3) % 5) as f64 - 2.0 + 0.1 * (i as f64 - j as f64)
+            }
+        };
+        for i in 0..n {
+            for j in i.saturating_sub(HALF_BAND)..(i + HALF_BAND + 1).min(n) {
+                m.add(i + CLAMPED, j + CLAMPED, entry(i, j));
+            }
+        }
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        let mut b = vec![0.0; n];
+        for i in 0..n {
+            for j in i.saturating_sub(HALF_BAND)..(i + HALF_BAND + 1).min(n) {
+                b[i] += entry(i, j) * x[j];
+            }
+        }
+        m.solve_in_place(&mut b).unwrap();
+        for i in 0..n {
+            assert!((b[i] - x[i]).abs() < 1e-13, "x[{i}]");
+        }
+        assert_eq!(Band::zeros(3).solve_in_place(&mut [1.0, 1.0, 1.0]), Err(0));
+    }
+}

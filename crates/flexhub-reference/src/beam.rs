@@ -1,0 +1,111 @@
+//! [`ReferenceBeam`]: the physical beam (the workspace's one
+//! [`BeamParameters`]), its mesh and its axial stiffness, checked once.
+
+use crate::ReferenceError;
+use flexhub_beam::BeamParameters;
+use flexhub_check::{all_finite, in_range};
+
+/// Elements of the mesh unless asked otherwise.
+pub const DEFAULT_ELEMENTS: usize = 16;
+
+/// Most elements a mesh may have (the band solver is O(elements); the
+/// modal eigen-analysis is dense, O(elements^3)).
+pub const MAX_ELEMENTS: usize = 256;
+
+/// Default `K = EA l^2 / EI`: the inextensible limit to about `1e-7`
+/// relative (the axial strain under the Kane beam's centrifugal load at
+/// `Omega = 6 rad/s` is `1.5e-6` at this `K`; its effect on the tip and on
+/// the frequencies falls like `1 / K`, measured in `tests/ea_limit.rs`).
+pub const DEFAULT_EA_RATIO: f64 = 1e7;
+
+/// Smallest and largest `K = EA l^2 / EI` accepted.
+pub const EA_RATIO_RANGE: (f64, f64) = (1e2, 1e12);
+
+/// The geometrically exact beam: a [`BeamParameters`] (length, `rhoA`,
+/// `EI`, tip mass, hub radius), a mesh of `elements` ANCF cable elements,
+/// the axial stiffness as `ea_ratio = EA l^2 / EI`, and gravity.
+///
+/// ```
+/// use flexhub_beam::Scene;
+/// use flexhub_reference::ReferenceBeam;
+///
+/// let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))?;
+/// let beam = ReferenceBeam::new(scene.beam).elements(4);
+/// let rows = beam.spinup(&scene.profile(), 1e-3, 0.5)?;
+/// assert_eq!(rows.len(), 51);
+/// // Spinning up from rest, the tip lags behind the hub.
+/// assert!(rows[50].tip_inplane < 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReferenceBeam {
+    /// The physical beam; `ei` and `ei_out` must be equal (one isotropic
+    /// section: see the crate docs, "Kept and left out").
+    pub beam: BeamParameters,
+    /// Number of equal elements.
+    pub elements: usize,
+    /// `K = EA l^2 / EI` \[-\].
+    pub ea_ratio: f64,
+    /// Acceleration of gravity in the inertial (hub) frame, whose `z` axis
+    /// is the spin axis \[m/s^2\].
+    pub gravity: [f64; 3],
+}
+
+impl ReferenceBeam {
+    /// The beam with [`DEFAULT_ELEMENTS`], [`DEFAULT_EA_RATIO`] and no gravity.
+    #[must_use]
+    pub fn new(beam: BeamParameters) -> Self {
+        Self { beam, elements: DEFAULT_ELEMENTS, ea_ratio: DEFAULT_EA_RATIO, gravity: [0.0; 3] }
+    }
+
+    /// Sets the number of elements.
+    #[must_use]
+    pub fn elements(mut self, elements: usize) -> Self {
+        self.elements = elements;
+        self
+    }
+
+    /// Sets `K = EA l^2 / EI`.
+    #[must_use]
+    pub fn ea_ratio(mut self, ea_ratio: f64) -> Self {
+        self.ea_ratio = ea_ratio;
+        self
+    }
+
+    /// Sets gravity \[m/s^2\] in the inertial frame.
+    #[must_use]
+    pub fn gravity(mut self, gravity: [f64; 3]) -> Self {
+        self.gravity = gravity;
+        self
+    }
+
+    /// Axial stiffness `EA = K EI / l^2` \[N\].
+    #[must_use]
+    pub fn ea(&self) -> f64 {
+        self.ea_ratio * self.beam.ei / (self.beam.length * self.beam.length)
+    }
+
+    /// Checks everything: the beam ([`BeamParameters::validate`]), one
+    /// bending stiffness, `1 <= elements <=` [`MAX_ELEMENTS`], `ea_ratio`
+    /// in [`EA_RATIO_RANGE`], finite gravity.
+    ///
+    /// # Errors
+    /// [`ReferenceError::InvalidParameter`], [`ReferenceError::InvalidCount`]
+    /// or [`ReferenceError::Anisotropic`].
+    pub fn validate(&self) -> Result<(), ReferenceError> {
+        self.beam.validate()?;
+        if self.beam.ei_out != self.beam.ei {
+            return Err(ReferenceError::Anisotropic { ei: self.beam.ei, ei_out: self.beam.ei_out });
+        }
+        if self.elements == 0 || self.elements > MAX_ELEMENTS {
+            return Err(ReferenceError::InvalidCount {
+                name: "elements",
+                value: self.elements,
+                reason: "must be between 1 and 256",
+            });
+        }
+        in_range("ea_ratio", self.ea_ratio, EA_RATIO_RANGE.0, EA_RATIO_RANGE.1)?;
+        all_finite("gravity", &self.gravity)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,77 @@
+//! # flexhub-reference
+//!
+//! The project's own time-domain truth: a geometrically exact beam on a
+//! spinning hub, built from 3D ANCF cable elements (nodal positions and
+//! slopes, cubic Hermite interpolation, constant mass matrix), with finite
+//! axial stiffness `EA = K EI / l^2` approaching the inextensible beam as
+//! `K` grows, a tip mass, a hub radius, gravity, and an exactly
+//! energy-conserving implicit integrator solved by Newton's method.
+//!
+//! It is slow next to the modal beams (a band solve of `6 N` unknowns per
+//! Newton iteration) and keeps every term of the rotating-frame dynamics:
+//! large rotations, foreshortening and its Coriolis force, the axial load
+//! that follows the deflection, and axial elasticity.
+//!
+//! ```
+//! use flexhub_beam::Scene;
+//! use flexhub_reference::ReferenceBeam;
+//!
+//! // The Kane, Ryan & Banerjee spin-up, first 0.2 s, 4 elements.
+//! let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))?;
+//! let rows = ReferenceBeam::new(scene.beam).elements(4).spinup(&scene.profile(), 1e-3, 0.2)?;
+//! assert_eq!(rows.len(), 21);
+//! assert!(rows[20].tip_inplane < 0.0 && rows[20].tip_axial <= 0.0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Small vibrations about the steady spin, nondimensional as
+//! `flexhub-exact` ([`modal()`]):
+//!
+//! ```
+//! use flexhub_exact::{frequencies, Plane, Problem};
+//! use flexhub_reference::modal;
+//!
+//! let problem = Problem::new(Plane::InPlane, 5.0, 0.5, 0.2)?;
+//! let reference = modal(&problem, 8, 1e9, 2)?;
+//! let exact = frequencies(&problem, 2)?;
+//! assert!((reference[0].omega / exact.omega[0] - 1.0).abs() < 1e-5);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! ## Kept and left out
+//!
+//! Kept: everything in the equations of [`theory`] (T1-T9). Left out:
+//! torsion and shear (slender, isotropic, no torque about the beam's
+//! axis); two different bending stiffnesses (`ei != ei_out` is refused
+//! with [`ReferenceError::Anisotropic`]: the bending energy
+//! `EI/2 int |r''|^2` has no section frame to tell the planes apart);
+//! base motions other than a spin about `z` (the equations are written in
+//! the frame of that spin); a torque-driven hub.
+//!
+//! ## Stages
+//!
+//! `element` (one element's shapes and matrices) -> `mesh` (assembly,
+//! axial energy) -> `step` (the integrator, the Jacobi integral) and
+//! `statics` (the steady spin) -> `spinup` ([`ReferenceBeam::spinup`]) and
+//! `modal` ([`modal()`]); `band` is the band LU both Newton solves use.
+#![deny(missing_docs)]
+
+pub mod band;
+mod beam;
+pub mod element;
+mod error;
+pub mod mesh;
+pub mod modal;
+pub mod statics;
+pub mod step;
+pub mod spinup;
+
+pub mod theory {
+    #![doc = include_str!("theory.md")]
+}
+
+pub use beam::{ReferenceBeam, DEFAULT_EA_RATIO, DEFAULT_ELEMENTS, EA_RATIO_RANGE, MAX_ELEMENTS};
+pub use error::ReferenceError;
+pub use modal::{modal, ReferenceMode};
+pub use spinup::ReferenceRun;
+pub use step::{jacobi_integral, Drive, State, StepInfo};

@@ -1,0 +1,288 @@
+//! The assembled beam: the mesh's constant matrices applied element by
+//! element, the axial energy with its gradient and tangent, and the
+//! component patterns of the rotating frame (theory T2-T6).
+//!
+//! Vectors are *full*: `6 (elements + 1)` values, node `k` at
+//! `6k..6k+6` (`r` then `r'`), so the scalar Hermite value `s = 2k` (the
+//! position) or `2k + 1` (the slope) of component `c` sits at `3 s + c`.
+//! The root node (indices `0..6`) is clamped: its displacement and velocity
+//! stay zero and matrix sinks drop its rows and columns.
+
+use crate::band::Sink;
+use crate::element::{self, AxialQuadrature};
+use crate::ReferenceBeam;
+
+/// Component pattern `(c, d, coefficient)` of a 3 x 3 block.
+pub type Pattern = &'static [(usize, usize, f64)];
+
+/// The identity: `M (x) I`.
+pub const IDENTITY: Pattern = &[(0, 0, 1.0), (1, 1, 1.0), (2, 2, 1.0)];
+/// The spin axis' cross product `J v = e_z x v`: `M (x) J` (theory T6).
+pub const SPIN: Pattern = &[(0, 1, -1.0), (1, 0, 1.0)];
+/// The projection on the plane of rotation `P = -J^2`: `M (x) P`.
+pub const PLANE: Pattern = &[(0, 0, 1.0), (1, 1, 1.0)];
+
+/// The assembled beam.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    /// Number of elements.
+    pub elements: usize,
+    /// Beam length `l` \[m\].
+    pub length: f64,
+    /// Hub radius `R` \[m\].
+    pub hub_radius: f64,
+    /// Tip point mass \[kg\].
+    pub tip_mass: f64,
+    /// Element mass matrix (scalar, T2).
+    me: [[f64; 4]; 4],
+    /// Element bending matrix (scalar, T3).
+    ke: [[f64; 4]; 4],
+    /// Element unit body-force load (scalar, T5).
+    fe: [f64; 4],
+    /// Axial quadrature (T4).
+    axial: AxialQuadrature,
+    /// The straight reference configuration `r = (R + x, 0, 0)`,
+    /// `r' = e_x` (full vector) \[m, -\].
+    pub q_ref: Vec<f64>,
+}
+
+impl Mesh {
+    /// The mesh of a beam (already validated).
+    #[must_use]
+    pub fn new(beam: &ReferenceBeam) -> Self {
+        let p = &beam.beam;
+        let n = beam.elements;
+        let le = p.length / n as f64;
+        let mut q_ref = vec![0.0; 6 * (n + 1)];
+        for k in 0..=n {
+            q_ref[6 * k] = p.hub_radius + le * k as f64;
+            q_ref[6 * k + 3] = 1.0;
+        }
+        Self {
+            elements: n,
+            length: p.length,
+            hub_radius: p.hub_radius,
+            tip_mass: p.tip_mass,
+            me: element::mass(le, p.rho_a),
+            ke: element::bending(le, p.ei),
+            fe: element::unit_load(le, p.rho_a),
+            axial: AxialQuadrature::new(le, beam.ea()),
+            q_ref,
+        }
+    }
+
+    /// Length of a full vector.
+    #[must_use]
+    pub fn dofs(&self) -> usize {
+        6 * (self.elements + 1)
+    }
+
+    /// Full index of the tip node's position.
+    #[must_use]
+    pub fn tip_index(&self) -> usize {
+        6 * self.elements
+    }
+
+    fn apply(&self, mat: &[[f64; 4]; 4], x: &[f64], out: &mut [f64]) {
+        for e in 0..self.elements {
+            let base = 6 * e;
+            for (a, row) in mat.iter().enumerate() {
+                for (b, &m) in row.iter().enumerate() {
+                    for c in 0..3 {
+                        out[base + 3 * a + c] += m * x[base + 3 * b + c];
+                    }
+                }
+            }
+        }
+    }
+
+    /// `out += M x`: beam mass (T2) plus the tip point mass.
+    pub fn mass_apply(&self, x: &[f64], out: &mut [f64]) {
+        self.apply(&self.me, x, out);
+        let t = self.tip_index();
+        for c in 0..3 {
+            out[t + c] += self.tip_mass * x[t + c];
+        }
+    }
+
+    /// `out += K_b x`: the bending stiffness (T3).
+    pub fn bending_apply(&self, x: &[f64], out: &mut [f64]) {
+        self.apply(&self.ke, x, out);
+    }
+
+    /// `out += F`: the load of the body force `g` \[m/s^2\] on the beam
+    /// and the tip mass (T5).
+    pub fn gravity_load(&self, g: [f64; 3], out: &mut [f64]) {
+        for e in 0..self.elements {
+            for (a, f) in self.fe.iter().enumerate() {
+                for c in 0..3 {
+                    out[6 * e + 3 * a + c] += f * g[c];
+                }
+            }
+        }
+        let t = self.tip_index();
+        for c in 0..3 {
+            out[t + c] += self.tip_mass * g[c];
+        }
+    }
+
+    fn add_matrix(&self, mat: &[[f64; 4]; 4], pattern: Pattern, scale: f64, sink: &mut impl Sink) {
+        for e in 0..self.elements {
+            let base = 6 * e;
+            for (a, row) in mat.iter().enumerate() {
+                for (b, &m) in row.iter().enumerate() {
+                    for &(c, d, k) in pattern {
+                        sink.add(base + 3 * a + c, base + 3 * b + d, scale * k * m);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Adds `scale M (x) pattern` (beam and tip mass).
+    pub fn add_mass(&self, pattern: Pattern, scale: f64, sink: &mut impl Sink) {
+        self.add_matrix(&self.me, pattern, scale, sink);
+        let t = self.tip_index();
+        for &(c, d, k) in pattern {
+            sink.add(t + c, t + d, scale * k * self.tip_mass);
+        }
+    }
+
+    /// Adds `scale K_b`.
+    pub fn add_bending(&self, scale: f64, sink: &mut impl Sink) {
+        self.add_matrix(&self.ke, IDENTITY, scale, sink);
+    }
+
+    /// Theory T4: the axial energy `U_a(d) = EA/2 int eps^2 dx` \[J\] of the
+    /// displacement `d` (full vector); adds `grad_scale * dU_a/dd` to `grad`
+    /// and `hess_scale * d^2U_a/dd^2` to `hess` when given.
+    pub fn axial(
+        &self,
+        d: &[f64],
+        mut grad: Option<(&mut [f64], f64)>,
+        mut hess: Option<(&mut dyn FnMut(usize, usize, f64), f64)>,
+    ) -> f64 {
+        let mut energy = 0.0;
+        let mut de = [[0.0; 3]; 4];
+        for e in 0..self.elements {
+            let base = 6 * e;
+            for (a, da) in de.iter_mut().enumerate() {
+                da.copy_from_slice(&d[base + 3 * a..base + 3 * a + 3]);
+            }
+            for (w, g) in &self.axial.points {
+                let (dp, eps) = element::strain(g, &de);
+                energy += 0.5 * w * eps * eps;
+                let rp = [1.0 + dp[0], dp[1], dp[2]];
+                if let Some((grad, s)) = grad.as_mut() {
+                    for (a, ga) in g.iter().enumerate() {
+                        for c in 0..3 {
+                            grad[base + 3 * a + c] += *s * w * eps * ga * rp[c];
+                        }
+                    }
+                }
+                if let Some((add, s)) = hess.as_mut() {
+                    for (a, ga) in g.iter().enumerate() {
+                        for (b, gb) in g.iter().enumerate() {
+                            let f = *s * w * ga * gb;
+                            for c in 0..3 {
+                                for dd in 0..3 {
+                                    let delta = if c == dd { eps } else { 0.0 };
+                                    add(base + 3 * a + c, base + 3 * b + dd, f * (delta + rp[c] * rp[dd]));
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        energy
+    }
+
+    /// Adds `scale d^2U_a/dd^2` at `d` to `sink`.
+    pub fn add_axial_tangent(&self, d: &[f64], scale: f64, sink: &mut impl Sink) {
+        let mut add = |i, j, v| sink.add(i, j, v);
+        self.axial(d, None, Some((&mut add, scale)));
+    }
+}
+
+/// `J v` per 3-vector block of a full vector (theory T6).
+pub fn spin_j(x: &[f64], out: &mut [f64]) {
+    for (o, v) in out.chunks_exact_mut(3).zip(x.chunks_exact(3)) {
+        o[0] = -v[1];
+        o[1] = v[0];
+        o[2] = 0.0;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use flexhub_beam::BeamParameters;
+
+    fn beam() -> ReferenceBeam {
+        let p = BeamParameters {
+            length: 2.0,
+            rho_a: 1.5,
+            ei: 3.0,
+            ei_out: 3.0,
+            tip_mass: 0.4,
+            hub_radius: 0.5,
+        };
+        ReferenceBeam::new(p).elements(3).ea_ratio(1e3)
+    }
+
+    struct Dense(Vec<Vec<f64>>);
+    impl Sink for Dense {
+        fn add(&mut self, i: usize, j: usize, v: f64) {
+            self.0[i][j] += v;
+        }
+    }
+
+    /// The axial gradient and tangent are the derivatives of the axial
+    /// energy: central differences agree to their O(h^2) truncation.
+    #[test]
+    fn axial_gradient_and_tangent_are_derivatives() {
+        let m = Mesh::new(&beam());
+        let n = m.dofs();
+        let d: Vec<f64> =
+            (0..n).map(|i| if i < 6 { 0.0 } else { 0.05 * ((i as f64) * 1.3).sin() }).collect();
+        let mut g = vec![0.0; n];
+        m.axial(&d, Some((&mut g, 1.0)), None);
+        let mut h = Dense(vec![vec![0.0; n]; n]);
+        m.add_axial_tangent(&d, 1.0, &mut h);
+        let step = 1e-5;
+        for i in 6..n {
+            let mut dp = d.clone();
+            let mut dm = d.clone();
+            dp[i] += step;
+            dm[i] -= step;
+            let fd = (m.axial(&dp, None, None) - m.axial(&dm, None, None)) / (2.0 * step);
+            assert!((fd - g[i]).abs() < 1e-6 * (1.0 + g[i].abs()), "grad {i}: {fd} vs {}", g[i]);
+            let (mut gp, mut gm) = (vec![0.0; n], vec![0.0; n]);
+            m.axial(&dp, Some((&mut gp, 1.0)), None);
+            m.axial(&dm, Some((&mut gm, 1.0)), None);
+            for j in 6..n {
+                let fd = (gp[j] - gm[j]) / (2.0 * step);
+                assert!((fd - h.0[j][i]).abs() < 1e-6 * (1.0 + fd.abs()), "hess {j},{i}");
+            }
+        }
+    }
+
+    /// A rigid translation and the straight configuration carry no bending
+    /// energy; the mass matrix gives the beam's plus the tip's mass.
+    #[test]
+    fn rigid_modes_and_total_mass() {
+        let b = beam();
+        let m = Mesh::new(&b);
+        let n = m.dofs();
+        let mut out = vec![0.0; n];
+        m.bending_apply(&m.q_ref, &mut out);
+        assert!(out.iter().all(|v| v.abs() < 1e-12), "{out:?}");
+        let unit_x: Vec<f64> = (0..n).map(|i| if i % 6 == 0 { 1.0 } else { 0.0 }).collect();
+        let mut mx = vec![0.0; n];
+        m.mass_apply(&unit_x, &mut mx);
+        let total: f64 = unit_x.iter().zip(&mx).map(|(a, b)| a * b).sum();
+        let expected = b.beam.rho_a * b.beam.length + b.beam.tip_mass;
+        assert!((total - expected).abs() < 1e-13 * expected);
+    }
+}

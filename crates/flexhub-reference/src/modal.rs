@@ -1,0 +1,158 @@
+//! Theory T9: small vibrations about the steady spin. Linearised about
+//! the steady state `d*` of [`crate::statics`], the motion in the rotating
+//! frame is the gyroscopic problem
+//!
+//! ```text
+//! M x'' + G x' + K x = 0,   G = 2 Omega M (x) J,   K = K_T(d*) = K_b + d^2U_a/dd^2(d*) - Omega^2 M (x) P
+//! ```
+//!
+//! The out-of-plane (`z`) motion decouples exactly (`J` and `P` have no
+//! `z` row); the in-plane motion keeps `x` and `y` together (Coriolis
+//! couples bending to the axial motion, which vanishes as `EA` grows, the
+//! seed's inextensible limit). The eigenvalues `lambda = sigma + i omega`
+//! are those of the first-order system; they are computed as the inverses
+//! of the eigenvalues of
+//!
+//! ```text
+//! A^-1 = [ -K^-1 G   -K^-1 M ]
+//!        [    I          0   ]
+//! ```
+//!
+//! whose largest eigenvalues are the lowest modes: the stiff axial
+//! modes (frequencies near `sqrt(K)`) then cost no accuracy.
+//!
+//! ```
+//! use flexhub_exact::{Plane, Problem};
+//! use flexhub_reference::{modal, DEFAULT_EA_RATIO};
+//!
+//! // Out of plane at eta = 10 (Wright et al. 1982: omega_1 = 11.2023).
+//! let problem = Problem::new(Plane::OutOfPlane, 10.0, 0.0, 0.0)?;
+//! let modes = modal(&problem, 8, DEFAULT_EA_RATIO, 2)?;
+//! assert!((modes[0].omega - 11.2023).abs() < 1e-3);
+//! assert!(modes[0].sigma.abs() < 1e-9);
+//! # Ok::<(), flexhub_reference::ReferenceError>(())
+//! ```
+
+use crate::band::Sink;
+use crate::mesh::{Mesh, IDENTITY, PLANE, SPIN};
+use crate::statics::steady_state;
+use crate::{ReferenceBeam, ReferenceError};
+use flexhub_beam::BeamParameters;
+use flexhub_exact::{Plane, Problem};
+use nalgebra::{DMatrix, Schur};
+
+/// One eigenvalue `lambda = sigma + i omega` of the linearised motion,
+/// nondimensional (`sqrt(EI / (rhoA l^4))` units, as `flexhub-exact`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReferenceMode {
+    /// Frequency `omega = Im lambda >= 0`.
+    pub omega: f64,
+    /// Growth rate `sigma = Re lambda` (zero for the stable beam, to round-off).
+    pub sigma: f64,
+}
+
+/// Iterations allowed to nalgebra's Schur decomposition.
+const SCHUR_ITERATIONS: usize = 100_000;
+
+/// A dense matrix over the degrees of freedom of one plane.
+struct PlaneSink {
+    /// Full index -> row, for the kept degrees of freedom.
+    map: Vec<Option<usize>>,
+    m: DMatrix<f64>,
+}
+
+impl Sink for PlaneSink {
+    fn add(&mut self, i: usize, j: usize, value: f64) {
+        if let (Some(a), Some(b)) = (self.map[i], self.map[j]) {
+            self.m[(a, b)] += value;
+        }
+    }
+}
+
+/// The lowest `modes` eigenvalues of the reference beam (nondimensional:
+/// `l = rhoA = EI = 1`, `R = alpha`, tip mass `mu`, `Omega = eta`,
+/// `EA = ea_ratio`) with `elements` elements, linearised about the steady
+/// spin in the problem's plane, ascending in `omega`.
+///
+/// # Errors
+/// [`ReferenceError::Problem`] for a bad problem, the checks of
+/// [`ReferenceBeam::validate`], [`ReferenceError::InvalidCount`] for
+/// `modes` of zero or more than the plane's degrees of freedom, the
+/// steady state's errors ([`steady_state`]), [`ReferenceError::Singular`]
+/// or [`ReferenceError::Eigen`].
+pub fn modal(
+    problem: &Problem,
+    elements: usize,
+    ea_ratio: f64,
+    modes: usize,
+) -> Result<Vec<ReferenceMode>, ReferenceError> {
+    problem.validate()?;
+    let p = BeamParameters {
+        length: 1.0,
+        rho_a: 1.0,
+        ei: 1.0,
+        ei_out: 1.0,
+        tip_mass: problem.mu,
+        hub_radius: problem.alpha,
+    };
+    let beam = ReferenceBeam::new(p).elements(elements).ea_ratio(ea_ratio);
+    beam.validate()?;
+    let components: &[usize] = match problem.plane {
+        Plane::InPlane => &[0, 1],
+        Plane::OutOfPlane => &[2],
+    };
+    let bending_dofs = 2 * elements;
+    if modes == 0 || modes > bending_dofs {
+        return Err(ReferenceError::InvalidCount {
+            name: "modes",
+            value: modes,
+            reason: "must be between 1 and 2 x elements",
+        });
+    }
+    let mesh = Mesh::new(&beam);
+    let om = problem.eta;
+    let d = steady_state(&mesh, om, [0.0; 3])?;
+    let mut map = vec![None; mesh.dofs()];
+    let mut n = 0;
+    for (i, slot) in map.iter_mut().enumerate().skip(6) {
+        if components.contains(&(i % 3)) {
+            *slot = Some(n);
+            n += 1;
+        }
+    }
+    let sink = |f: &dyn Fn(&mut PlaneSink)| {
+        let mut s = PlaneSink { map: map.clone(), m: DMatrix::zeros(n, n) };
+        f(&mut s);
+        s.m
+    };
+    let mass = sink(&|s| mesh.add_mass(IDENTITY, 1.0, s));
+    let gyro = sink(&|s| mesh.add_mass(SPIN, 2.0 * om, s));
+    let stiff = sink(&|s| {
+        mesh.add_bending(1.0, s);
+        mesh.add_axial_tangent(&d, 1.0, s);
+        mesh.add_mass(PLANE, -om * om, s);
+    });
+    let lu = stiff.lu();
+    let singular = || ReferenceError::Singular { stage: "eigen-analysis", t: 0.0, pivot: 0 };
+    let kg = lu.solve(&gyro).ok_or_else(singular)?;
+    let km = lu.solve(&mass).ok_or_else(singular)?;
+    let mut inv = DMatrix::zeros(2 * n, 2 * n);
+    inv.view_mut((0, 0), (n, n)).copy_from(&(-kg));
+    inv.view_mut((0, n), (n, n)).copy_from(&(-km));
+    inv.view_mut((n, 0), (n, n)).fill_with_identity();
+    let schur = Schur::try_new(inv, f64::EPSILON, SCHUR_ITERATIONS).ok_or(ReferenceError::Eigen { index: 0 })?;
+    let mut out = Vec::with_capacity(n);
+    for (index, nu) in schur.complex_eigenvalues().iter().enumerate() {
+        if !(nu.re.is_finite() && nu.im.is_finite()) {
+            return Err(ReferenceError::Eigen { index });
+        }
+        let lambda = nu.inv();
+        // One of each conjugate pair (Im > 0), and the growing one of a real pair.
+        if lambda.im > 0.0 || (lambda.im == 0.0 && lambda.re >= 0.0) {
+            out.push(ReferenceMode { omega: lambda.im, sigma: lambda.re });
+        }
+    }
+    out.sort_by(|a, b| a.omega.total_cmp(&b.omega));
+    out.truncate(modes);
+    Ok(out)
+}

@@ -1,0 +1,111 @@
+//! The spin-up experiment on the reference beam: the workspace's one
+//! [`SpinProfile`], [`SpinUpClock`] and [`SpinUpRow`], so its rows line up
+//! with every other model's sample for sample.
+
+use crate::mesh::Mesh;
+use crate::step::{Drive, State, StepInfo, Stepper};
+use crate::{ReferenceBeam, ReferenceError};
+use flexhub_beam::{SpinProfile, SpinUpClock, SpinUpRow};
+use flexhub_check::finite;
+
+/// Gravity `g` given in the inertial frame, seen in the frame turned by
+/// `theta` \[rad\] about `z`: `R_z(-theta) g`.
+#[must_use]
+pub fn rotating_gravity(g: [f64; 3], theta: f64) -> [f64; 3] {
+    let (s, c) = theta.sin_cos();
+    [c * g[0] + s * g[1], -s * g[0] + c * g[1], g[2]]
+}
+
+/// The hub's motion at `t` \[s\] from a profile, gravity turned into the
+/// rotating frame; every value checked finite.
+///
+/// # Errors
+/// [`ReferenceError::InvalidParameter`] naming `omega`, `omega_dot` or
+/// `theta` when the profile gives a non-finite value.
+pub fn drive_at(profile: &SpinProfile, gravity: [f64; 3], t: f64) -> Result<Drive, ReferenceError> {
+    let omega = finite("omega", profile.rate(t))?;
+    let omega_dot = finite("omega_dot", profile.acceleration(t))?;
+    let theta = finite("theta", profile.angle(t))?;
+    Ok(Drive { omega, omega_dot, gravity: rotating_gravity(gravity, theta) })
+}
+
+/// A running reference beam: mesh, state and integrator.
+#[derive(Debug, Clone)]
+pub struct ReferenceRun {
+    mesh: Mesh,
+    /// The state in the rotating frame.
+    pub state: State,
+    stepper: Stepper,
+}
+
+impl ReferenceRun {
+    /// The beam straight and at rest at `t = 0`.
+    ///
+    /// # Errors
+    /// As [`ReferenceBeam::validate`].
+    pub fn new(beam: &ReferenceBeam) -> Result<Self, ReferenceError> {
+        beam.validate()?;
+        let mesh = Mesh::new(beam);
+        Ok(Self { state: State::at_rest(&mesh), stepper: Stepper::new(&mesh), mesh })
+    }
+
+    /// The mesh.
+    #[must_use]
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// One step of `h` \[s\] under `drive` (the hub's motion at the step's
+    /// midpoint).
+    ///
+    /// # Errors
+    /// As [`Stepper::step`].
+    pub fn step(&mut self, h: f64, drive: &Drive) -> Result<StepInfo, ReferenceError> {
+        self.stepper.step(&self.mesh, &mut self.state, h, drive)
+    }
+
+    /// Tip displacement in the rotating frame: `(in-plane y, axial x - (R + l))` \[m\].
+    #[must_use]
+    pub fn tip(&self) -> (f64, f64) {
+        let t = self.mesh.tip_index();
+        (self.state.d[t + 1], self.state.d[t])
+    }
+}
+
+impl ReferenceBeam {
+    /// Simulates the beam from rest under the hub's spin `profile` with
+    /// steps of the largest `0.01 s / k <= dt` up to `t_end` \[s\], one
+    /// [`SpinUpRow`] per 0.01 s (tip displacement in the rotating frame:
+    /// `tip_inplane = y`, `tip_axial = x - (R + l)`).
+    ///
+    /// # Errors
+    /// The checks of [`ReferenceBeam::validate`], of [`SpinUpClock::new`]
+    /// and of the profile, and a step's [`ReferenceError::NoConvergence`]
+    /// or [`ReferenceError::Singular`].
+    pub fn spinup(&self, profile: &SpinProfile, dt: f64, t_end: f64) -> Result<Vec<SpinUpRow>, ReferenceError> {
+        profile.validate()?;
+        let clock = SpinUpClock::new(dt, t_end)?;
+        let mut run = ReferenceRun::new(self)?;
+        let g = self.gravity;
+        clock.run(
+            &mut run,
+            |run, t0| {
+                run.state.t = t0;
+                let drive = drive_at(profile, g, t0 + 0.5 * clock.h)?;
+                run.step(clock.h, &drive).map(|_| ())
+            },
+            |run| Ok(run.tip()),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gravity_turns_with_the_hub() {
+        let g = rotating_gravity([1.0, 0.0, -9.81], std::f64::consts::FRAC_PI_2);
+        assert!((g[0]).abs() < 1e-15 && (g[1] + 1.0).abs() < 1e-15 && g[2] == -9.81);
+    }
+}
