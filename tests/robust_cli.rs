@@ -89,6 +89,30 @@ fn modal_flags() {
 }
 
 #[test]
+fn reference_flags() {
+    sweep(
+        &[
+            "modal",
+            "--model",
+            "reference",
+            "--plane",
+            "in",
+            "--eta",
+            "3",
+            "--elements",
+            "4",
+            "--ea-ratio",
+            "1e6",
+        ],
+        &["--eta", "--alpha", "--mu", "--modes", "--elements", "--ea-ratio"],
+    );
+    sweep(
+        &["spinup", "--model", "reference", "--elements", "2", "--ea-ratio", "1e6", "--t-end", "0.02"],
+        &["--elements", "--ea-ratio", "--dt", "--t-end", "--omega-s"],
+    );
+}
+
+#[test]
 fn spinup_flags() {
     sweep(
         &["spinup", "--model", "stiffened", "--t-end", "0.2", "--dt", "0.005", "--modes", "2"],

@@ -3,7 +3,7 @@
 
 use crate::ReferenceError;
 use flexhub_beam::BeamParameters;
-use flexhub_check::{all_finite, in_range};
+use flexhub_check::{all_finite, in_range, ParamError};
 
 /// Elements of the mesh unless asked otherwise.
 pub const DEFAULT_ELEMENTS: usize = 16;
@@ -14,12 +14,20 @@ pub const MAX_ELEMENTS: usize = 256;
 
 /// Default `K = EA l^2 / EI`: the inextensible limit to about `1e-7`
 /// relative (the axial strain under the Kane beam's centrifugal load at
-/// `Omega = 6 rad/s` is `1.5e-6` at this `K`; its effect on the tip and on
-/// the frequencies falls like `1 / K`, measured in `tests/ea_limit.rs`).
+/// `Omega = 6 rad/s` is `1.5e-6` at this `K`; its effect on the
+/// frequencies falls like `1 / K`, measured in `tests/modal_vs_exact.rs`:
+/// in-plane at eta = 10 it is `-7e-4 / (K / 1e5)` relative).
 pub const DEFAULT_EA_RATIO: f64 = 1e7;
 
 /// Smallest and largest `K = EA l^2 / EI` accepted.
 pub const EA_RATIO_RANGE: (f64, f64) = (1e2, 1e12);
+
+/// Largest `K N^2` accepted (`N` elements): the stiffest axial modes over
+/// the softest bending ones scale like `K N^2`, and round-off in `f64`
+/// (`2.2e-16 K N^2`) must stay below `1e-3`. Measured: the in-plane
+/// eigen-analysis at eta = 10 fails (a spurious `omega = 0`) at
+/// `K N^2 = 4e13` and `1e14` and is right at `1e13` and below.
+pub const MAX_EA_RATIO_TIMES_ELEMENTS_SQUARED: f64 = 4.5e12;
 
 /// The geometrically exact beam: a [`BeamParameters`] (length, `rhoA`,
 /// `EI`, tip mass, hub radius), a mesh of `elements` ANCF cable elements,
@@ -105,6 +113,15 @@ impl ReferenceBeam {
             });
         }
         in_range("ea_ratio", self.ea_ratio, EA_RATIO_RANGE.0, EA_RATIO_RANGE.1)?;
+        let n = self.elements as f64;
+        if self.ea_ratio * n * n > MAX_EA_RATIO_TIMES_ELEMENTS_SQUARED {
+            return Err(ParamError::rule(
+                "ea_ratio",
+                self.ea_ratio,
+                "times elements^2 must be at most 4.5e12 (past it round-off swamps the bending modes)",
+            )
+            .into());
+        }
         all_finite("gravity", &self.gravity)?;
         Ok(())
     }

@@ -35,12 +35,7 @@ pub fn shape(xi: f64, le: f64) -> [f64; 4] {
 #[must_use]
 pub fn shape_dx(xi: f64, le: f64) -> [f64; 4] {
     let x2 = xi * xi;
-    [
-        6.0 * (x2 - xi) / le,
-        1.0 - 4.0 * xi + 3.0 * x2,
-        6.0 * (xi - x2) / le,
-        3.0 * x2 - 2.0 * xi,
-    ]
+    [6.0 * (x2 - xi) / le, 1.0 - 4.0 * xi + 3.0 * x2, 6.0 * (xi - x2) / le, 3.0 * x2 - 2.0 * xi]
 }
 
 /// Theory T2: the consistent mass matrix `rhoA int N_a N_b dx` of one

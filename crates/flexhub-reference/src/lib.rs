@@ -32,8 +32,9 @@
 //! use flexhub_reference::modal;
 //!
 //! let problem = Problem::new(Plane::InPlane, 5.0, 0.5, 0.2)?;
-//! let reference = modal(&problem, 8, 1e9, 2)?;
+//! let reference = modal(&problem, 16, 1e9, 2)?;
 //! let exact = frequencies(&problem, 2)?;
+//! // 16 cubic elements: 1e-6 relative (h^4, tests/modal_vs_exact.rs).
 //! assert!((reference[0].omega / exact.omega[0] - 1.0).abs() < 1e-5);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
@@ -62,15 +63,18 @@ pub mod element;
 mod error;
 pub mod mesh;
 pub mod modal;
+pub mod spinup;
 pub mod statics;
 pub mod step;
-pub mod spinup;
 
 pub mod theory {
     #![doc = include_str!("theory.md")]
 }
 
-pub use beam::{ReferenceBeam, DEFAULT_EA_RATIO, DEFAULT_ELEMENTS, EA_RATIO_RANGE, MAX_ELEMENTS};
+pub use beam::{
+    ReferenceBeam, DEFAULT_EA_RATIO, DEFAULT_ELEMENTS, EA_RATIO_RANGE, MAX_EA_RATIO_TIMES_ELEMENTS_SQUARED,
+    MAX_ELEMENTS,
+};
 pub use error::ReferenceError;
 pub use modal::{modal, ReferenceMode};
 pub use spinup::ReferenceRun;

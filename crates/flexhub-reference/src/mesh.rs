@@ -220,14 +220,8 @@ mod tests {
     use flexhub_beam::BeamParameters;
 
     fn beam() -> ReferenceBeam {
-        let p = BeamParameters {
-            length: 2.0,
-            rho_a: 1.5,
-            ei: 3.0,
-            ei_out: 3.0,
-            tip_mass: 0.4,
-            hub_radius: 0.5,
-        };
+        let p =
+            BeamParameters { length: 2.0, rho_a: 1.5, ei: 3.0, ei_out: 3.0, tip_mass: 0.4, hub_radius: 0.5 };
         ReferenceBeam::new(p).elements(3).ea_ratio(1e3)
     }
 
@@ -244,8 +238,7 @@ mod tests {
     fn axial_gradient_and_tangent_are_derivatives() {
         let m = Mesh::new(&beam());
         let n = m.dofs();
-        let d: Vec<f64> =
-            (0..n).map(|i| if i < 6 { 0.0 } else { 0.05 * ((i as f64) * 1.3).sin() }).collect();
+        let d: Vec<f64> = (0..n).map(|i| if i < 6 { 0.0 } else { 0.05 * ((i as f64) * 1.3).sin() }).collect();
         let mut g = vec![0.0; n];
         m.axial(&d, Some((&mut g, 1.0)), None);
         let mut h = Dense(vec![vec![0.0; n]; n]);

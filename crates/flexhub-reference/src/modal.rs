@@ -27,8 +27,8 @@
 //!
 //! // Out of plane at eta = 10 (Wright et al. 1982: omega_1 = 11.2023).
 //! let problem = Problem::new(Plane::OutOfPlane, 10.0, 0.0, 0.0)?;
-//! let modes = modal(&problem, 8, DEFAULT_EA_RATIO, 2)?;
-//! assert!((modes[0].omega - 11.2023).abs() < 1e-3);
+//! let modes = modal(&problem, 16, DEFAULT_EA_RATIO, 2)?;
+//! assert!((modes[0].omega - 11.2023).abs() < 1e-4);
 //! assert!(modes[0].sigma.abs() < 1e-9);
 //! # Ok::<(), flexhub_reference::ReferenceError>(())
 //! ```
@@ -140,7 +140,8 @@ pub fn modal(
     inv.view_mut((0, 0), (n, n)).copy_from(&(-kg));
     inv.view_mut((0, n), (n, n)).copy_from(&(-km));
     inv.view_mut((n, 0), (n, n)).fill_with_identity();
-    let schur = Schur::try_new(inv, f64::EPSILON, SCHUR_ITERATIONS).ok_or(ReferenceError::Eigen { index: 0 })?;
+    let schur =
+        Schur::try_new(inv, f64::EPSILON, SCHUR_ITERATIONS).ok_or(ReferenceError::Eigen { index: 0 })?;
     let mut out = Vec::with_capacity(n);
     for (index, nu) in schur.complex_eigenvalues().iter().enumerate() {
         if !(nu.re.is_finite() && nu.im.is_finite()) {

@@ -82,7 +82,12 @@ impl ReferenceBeam {
     /// The checks of [`ReferenceBeam::validate`], of [`SpinUpClock::new`]
     /// and of the profile, and a step's [`ReferenceError::NoConvergence`]
     /// or [`ReferenceError::Singular`].
-    pub fn spinup(&self, profile: &SpinProfile, dt: f64, t_end: f64) -> Result<Vec<SpinUpRow>, ReferenceError> {
+    pub fn spinup(
+        &self,
+        profile: &SpinProfile,
+        dt: f64,
+        t_end: f64,
+    ) -> Result<Vec<SpinUpRow>, ReferenceError> {
         profile.validate()?;
         let clock = SpinUpClock::new(dt, t_end)?;
         let mut run = ReferenceRun::new(self)?;

@@ -48,8 +48,11 @@ pub fn steady_state(mesh: &Mesh, omega: f64, gravity: [f64; 3]) -> Result<Vec<f6
         for (b, (r, f)) in rhs.iter_mut().zip(r[CLAMPED..].iter().zip(&pq[CLAMPED..])) {
             *b = f - r;
         }
-        band.solve_in_place(&mut rhs)
-            .map_err(|pivot| ReferenceError::Singular { stage: "steady spin", t: 0.0, pivot })?;
+        band.solve_in_place(&mut rhs).map_err(|pivot| ReferenceError::Singular {
+            stage: "steady spin",
+            t: 0.0,
+            pivot,
+        })?;
         increment = 0.0;
         for (d, x) in d[CLAMPED..].iter_mut().zip(&rhs) {
             *d += x;

@@ -153,7 +153,13 @@ impl Stepper {
     /// [`ReferenceError::NoConvergence`] after [`MAX_NEWTON_ITERATIONS`],
     /// [`ReferenceError::Singular`] for a zero or non-finite pivot; `s` is
     /// then unchanged.
-    pub fn step(&mut self, mesh: &Mesh, s: &mut State, h: f64, drive: &Drive) -> Result<StepInfo, ReferenceError> {
+    pub fn step(
+        &mut self,
+        mesh: &Mesh,
+        s: &mut State,
+        h: f64,
+        drive: &Drive,
+    ) -> Result<StepInfo, ReferenceError> {
         let n = mesh.dofs();
         let scale = mesh.length + mesh.hub_radius;
         self.g_n.fill(0.0);
@@ -165,8 +171,12 @@ impl Stepper {
         for iterations in 0..=MAX_NEWTON_ITERATIONS {
             self.residual(mesh, s, h, drive);
             if increment <= NEWTON_TOLERANCE * scale {
-                let energy_residual =
-                    self.r[CLAMPED..].iter().zip(&self.delta[CLAMPED..]).map(|(r, d)| r * d).sum::<f64>().abs();
+                let energy_residual = self.r[CLAMPED..]
+                    .iter()
+                    .zip(&self.delta[CLAMPED..])
+                    .map(|(r, d)| r * d)
+                    .sum::<f64>()
+                    .abs();
                 for i in CLAMPED..n {
                     s.d[i] += self.delta[i];
                     s.v[i] = 2.0 * self.delta[i] / h - s.v[i];
@@ -181,9 +191,11 @@ impl Stepper {
             for (b, r) in self.rhs.iter_mut().zip(&self.r[CLAMPED..]) {
                 *b = -r;
             }
-            self.band
-                .solve_in_place(&mut self.rhs)
-                .map_err(|pivot| ReferenceError::Singular { stage: "time step", t: s.t, pivot })?;
+            self.band.solve_in_place(&mut self.rhs).map_err(|pivot| ReferenceError::Singular {
+                stage: "time step",
+                t: s.t,
+                pivot,
+            })?;
             increment = 0.0;
             for (d, x) in self.delta[CLAMPED..].iter_mut().zip(&self.rhs) {
                 *d += x;

@@ -1,0 +1,87 @@
+//! Invariant: `flexhub spinup --model reference` and `flexhub modal
+//! --model reference` print what the library (`flexhub_reference`) returns
+//! for the same beam, digit for digit at the printed 15 significant
+//! digits, with the other spin-up models' time grid and header; and the
+//! modal beam's options are refused with the reference model (and the
+//! reference's with the modal beams).
+
+use flexhub_beam::Scene;
+use flexhub_exact::{Plane, Problem};
+use flexhub_reference::ReferenceBeam;
+use std::process::Command;
+
+fn flexhub(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).expect("utf-8"),
+        String::from_utf8(out.stderr).expect("utf-8"),
+    )
+}
+
+fn column(out: &str, i: usize) -> Vec<f64> {
+    out.lines().skip(1).map(|l| l.split(',').nth(i).expect("column").parse().expect("number")).collect()
+}
+
+#[test]
+fn spinup_prints_the_library_rows() {
+    let args = ["spinup", "--model", "reference", "--elements", "3", "--ea-ratio", "1e6", "--t-end", "0.3"];
+    let (code, out, err) = flexhub(&args);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out.lines().next(), Some("t,tip_inplane,tip_axial"));
+    let (_, stiff, _) = flexhub(&["spinup", "--model", "stiffened", "--t-end", "0.3"]);
+    assert_eq!(column(&out, 0), column(&stiff, 0), "the same time grid");
+    let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/models/kane.toml")).expect("scene");
+    let rows = ReferenceBeam::new(scene.beam)
+        .elements(3)
+        .ea_ratio(1e6)
+        .spinup(&scene.profile(), 1e-3, 0.3)
+        .expect("library");
+    for (printed, row) in column(&out, 1).iter().zip(&rows) {
+        assert!((printed - row.tip_inplane).abs() <= 1e-14 * row.tip_inplane.abs(), "{printed} vs {row:?}");
+    }
+}
+
+#[test]
+fn modal_prints_the_library_eigenvalues() {
+    let args =
+        ["modal", "--model", "reference", "--plane", "in", "--eta", "10", "--alpha", "0.5", "--mu", "0.2"];
+    let (code, out, err) =
+        flexhub(&[&args[..], &["--elements", "8", "--ea-ratio", "1e8", "--modes", "3"]].concat());
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out.lines().next(), Some("mode,omega,sigma"));
+    let p = Problem::new(Plane::InPlane, 10.0, 0.5, 0.2).expect("problem");
+    let lib = flexhub_reference::modal(&p, 8, 1e8, 3).expect("library");
+    let printed = column(&out, 1);
+    assert_eq!(printed.len(), 3);
+    for (w, m) in printed.iter().zip(&lib) {
+        assert!((w / m.omega - 1.0).abs() < 1e-14, "{w} vs {}", m.omega);
+    }
+    // Defaults: 16 elements, K = 1e7, 4 modes.
+    let (code, out, _) = flexhub(&args);
+    assert_eq!(code, 0);
+    let lib = flexhub_reference::modal(&p, 16, 1e7, 4).expect("library");
+    let printed = column(&out, 1);
+    assert_eq!(printed.len(), 4);
+    assert!((printed[0] / lib[0].omega - 1.0).abs() < 1e-14);
+}
+
+#[test]
+fn options_of_the_other_models_are_refused() {
+    let base = ["modal", "--plane", "in", "--eta", "3"];
+    for extra in [
+        &["--model", "reference", "--n", "4"][..],
+        &["--model", "reference", "--basis", "rotating"],
+        &["--model", "stiffened", "--n", "4", "--elements", "8"],
+        &["--model", "stiffened", "--n", "4", "--ea-ratio", "1e7"],
+        &["--model", "stiffened"],
+    ] {
+        let (code, out, err) = flexhub(&[&base[..], extra].concat());
+        assert_eq!(code, 2, "{extra:?}: {out}");
+        assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
+    }
+}
