@@ -55,6 +55,7 @@ impl Band {
     ///
     /// # Errors
     /// `Err(k)` with the index of the first zero or non-finite pivot.
+    #[allow(clippy::needless_range_loop)] // index loops mirror the band elimination
     pub fn solve_in_place(&mut self, b: &mut [f64]) -> Result<(), usize> {
         let n = self.n;
         for k in 0..n {
@@ -105,6 +106,7 @@ impl Sink for Band {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // index loops mirror the matrices
 mod tests {
     use super::*;
 

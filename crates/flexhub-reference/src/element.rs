@@ -111,6 +111,7 @@ pub fn strain(g: &[f64; 4], d: &[[f64; 3]; 4]) -> ([f64; 3], f64) {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // index loops mirror the matrices
 mod tests {
     use super::*;
 

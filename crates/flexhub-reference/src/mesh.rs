@@ -22,6 +22,9 @@ pub const SPIN: Pattern = &[(0, 1, -1.0), (1, 0, 1.0)];
 /// The projection on the plane of rotation `P = -J^2`: `M (x) P`.
 pub const PLANE: Pattern = &[(0, 0, 1.0), (1, 1, 1.0)];
 
+/// A scaled tangent sink for [`Mesh::axial`]: `(add(i, j, value), scale)`.
+pub type TangentSink<'a> = (&'a mut dyn FnMut(usize, usize, f64), f64);
+
 /// The assembled beam.
 #[derive(Debug, Clone)]
 pub struct Mesh {
@@ -160,7 +163,7 @@ impl Mesh {
         &self,
         d: &[f64],
         mut grad: Option<(&mut [f64], f64)>,
-        mut hess: Option<(&mut dyn FnMut(usize, usize, f64), f64)>,
+        mut hess: Option<TangentSink<'_>>,
     ) -> f64 {
         let mut energy = 0.0;
         let mut de = [[0.0; 3]; 4];
