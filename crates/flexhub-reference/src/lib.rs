@@ -39,6 +39,20 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
+//! ## Measured
+//!
+//! - Frequencies about the steady spin converge to flexhub-exact at order
+//!   4 in the elements (observed 3.7-4.0 over 6 cases x 2 planes x 2 modes,
+//!   `tests/modal_vs_exact.rs`); in-plane the finite-`EA` shift falls like
+//!   `1/K` (`-7e-4` at `K = 1e5`, eta = 10).
+//! - Kane peak tip deflection (`K = 1e7`, `tests/kane_convergence.rs`,
+//!   `--ignored`): order 4.0 in the elements (N = 16, 32, 64), 2.0 in the
+//!   time step; converged -0.40010316, -0.57375107, -0.85786447 m at
+//!   `Omega_s` = 4, 6, 10 rad/s, Richardson error 6e-8, 9e-8, 1.8e-7 m;
+//!   at N = 64, `K = 1e7` to `1e9` moves the `Omega_s = 6` peak by 9e-7 m.
+//! - The Jacobi integral at constant spin is conserved to 5e-12 J of
+//!   7200 J over 3000 steps (`tests/energy.rs`).
+//!
 //! ## Kept and left out
 //!
 //! Kept: everything in the equations of [`theory`] (T1-T9). Left out:
