@@ -76,6 +76,9 @@ pub enum CliError {
     /// A `simulate` scene was refused or its run failed.
     #[error(transparent)]
     Simulate(#[from] flexhub_scene::SimError),
+    /// The reference beam rejected its input or failed.
+    #[error(transparent)]
+    Reference(#[from] flexhub_reference::ReferenceError),
     /// The report failed.
     #[error(transparent)]
     Report(#[from] flexhub_comparisons::ReportError),
