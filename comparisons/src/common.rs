@@ -1,10 +1,9 @@
 //! Helpers shared by the model sections: progress bars, timing, the
 //! machine description, errors against the exact solution.
 
-use crate::families::FamilyResult;
+use crate::families::{FamilyError, FamilyResult};
 use crate::ReportOptions;
 use indicatif::{ProgressBar, ProgressStyle};
-use std::time::Instant;
 
 /// A progress bar on stderr, hidden unless `options.progress`.
 pub fn progress(options: &ReportOptions, len: usize, what: &str) -> ProgressBar {
@@ -78,40 +77,64 @@ impl Timing {
     }
 }
 
-/// Wall-clock seconds per call of `step`: the step count is doubled from
+/// The largest run-to-run spread `(max - min) / median` a reported timing
+/// may have (issue 15): a setting whose repetitions spread more is timed
+/// again with twice the steps per repetition, up to [`RETIMES`] times.
+pub const MAX_SPREAD: f64 = 0.4;
+
+/// How many times a setting is re-timed with longer repetitions before
+/// its timing is reported with the spread it has.
+pub const RETIMES: usize = 4;
+
+/// Thread CPU seconds since an arbitrary start (`CLOCK_THREAD_CPUTIME_ID`
+/// through the `cpu-time` crate): time this thread ran, not the wall
+/// clock, so other processes on a loaded machine do not count.
+fn thread_seconds() -> FamilyResult<f64> {
+    cpu_time::ThreadTime::try_now()
+        .map(|t| t.as_duration().as_secs_f64())
+        .map_err(|_| FamilyError::Unsupported("this platform gives no thread CPU clock"))
+}
+
+/// Thread CPU seconds of `steps` calls of `step`.
+fn run(step: &mut dyn FnMut() -> FamilyResult<()>, steps: usize) -> FamilyResult<f64> {
+    let start = thread_seconds()?;
+    for _ in 0..steps {
+        step()?;
+    }
+    Ok(thread_seconds()? - start)
+}
+
+/// Thread CPU seconds per call of `step`: the step count is doubled from
 /// `min_steps` until one repetition lasts at least `min_seconds` (these
 /// calibration runs are the warm-up), then `reps` repetitions of that
-/// count are timed on this thread. Returns the per-step timing and the
-/// step count of a repetition.
+/// count are timed; while their spread exceeds [`MAX_SPREAD`] the count
+/// is doubled and all `reps` are timed again (at most [`RETIMES`] times).
+/// Returns the per-step timing and the step count of a repetition.
 ///
 /// # Errors
-/// The first step error.
+/// The first step error; [`FamilyError::Unsupported`] without a thread clock.
 pub fn time_steps(
     step: &mut dyn FnMut() -> FamilyResult<()>,
     min_steps: usize,
     min_seconds: f64,
     reps: usize,
 ) -> FamilyResult<(Timing, usize)> {
+    const MAX_STEPS: usize = 1 << 26;
     let mut steps = min_steps.max(1);
-    loop {
-        let t = Instant::now();
-        for _ in 0..steps {
-            step()?;
-        }
-        if t.elapsed().as_secs_f64() >= min_seconds || steps >= 1 << 26 {
-            break;
-        }
+    while run(step, steps)? < min_seconds && steps < MAX_STEPS {
         steps *= 2;
     }
-    let mut samples = Vec::with_capacity(reps);
-    for _ in 0..reps {
-        let t = Instant::now();
-        for _ in 0..steps {
-            step()?;
+    let mut retimes = 0;
+    loop {
+        let samples =
+            (0..reps.max(1)).map(|_| run(step, steps).map(|t| t / steps as f64)).collect::<Result<_, _>>()?;
+        let timing = Timing::of(samples);
+        if timing.spread() <= MAX_SPREAD || retimes == RETIMES || steps >= MAX_STEPS {
+            return Ok((timing, steps));
         }
-        samples.push(t.elapsed().as_secs_f64() / steps as f64);
+        retimes += 1;
+        steps *= 2;
     }
-    Ok((Timing::of(samples), steps))
 }
 
 /// One line describing the machine and build: CPU model, logical CPUs,
@@ -135,6 +158,6 @@ pub fn machine() -> String {
     let profile = if cfg!(debug_assertions) { "debug (debug assertions on)" } else { "release (optimised)" };
     format!(
         "{cpu}, {nproc} logical CPUs (nproc), load average {load} at the start of the timings; \
-         build profile: {profile}; timings by `std::time::Instant` on one thread"
+         build profile: {profile}; timings are thread CPU time (`CLOCK_THREAD_CPUTIME_ID`) on one thread"
     )
 }

@@ -26,7 +26,9 @@ struct Timing {
     cpu_s_per_sim_s_median: Option<f64>,
     cpu_s_per_sim_s_min: Option<f64>,
     cpu_s_per_sim_s_max: Option<f64>,
+    spread: Option<f64>,
     ratio_to_flexhub: Option<f64>,
+    ratio_to_flexhub_static: Option<f64>,
 }
 
 /// A `beam_divergence_onset.csv` row.
@@ -81,58 +83,46 @@ fn ratio(x: f64) -> String {
     }
 }
 
-/// The cost table and the ratio sentence of `timing_headline.csv`.
+/// The cost table and the ratio sentences of `timing_headline.csv`.
 fn timing(dir: &Path, md: &mut String) -> Result<(), ReportError> {
     let rows: Vec<Timing> = read(dir, "timing_headline.csv")?;
     let measured: Vec<&Timing> = rows.iter().filter(|r| r.status == "measured").collect();
     md.push_str(
-        "| family | cheapest setting | wall-clock s / simulated s (median, one thread) | min - max |\n|---|---|---|---|\n",
+        "| family | cheapest setting | thread CPU s / simulated s (median) | min - max | spread |\n\
+         |---|---|---|---|---|\n",
     );
+    let cell = |x: Option<f64>| x.map_or("n/a".into(), short);
     for r in &measured {
-        let cell = |x: Option<f64>| x.map_or("n/a".into(), short);
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} - {} |",
+            "| {} | {} | {} | {} - {} | {} |",
             r.family,
             r.setting,
             cell(r.cpu_s_per_sim_s_median),
             cell(r.cpu_s_per_sim_s_min),
-            cell(r.cpu_s_per_sim_s_max)
+            cell(r.cpu_s_per_sim_s_max),
+            r.spread.map_or("n/a".into(), |x| format!("{:.0} %", 100.0 * x))
         );
     }
-    let flexhub = measured.iter().find(|r| r.ratio_to_flexhub == Some(1.0));
-    let (Some(base), true) = (flexhub, measured.len() == rows.len()) else {
+    if measured.len() != rows.len() {
         let _ = writeln!(md, "\nNot every family reached the target in this run: no ratio is given.\n");
         return Ok(());
+    }
+    let names: Vec<&str> = rows.iter().map(|r| r.family.as_str()).collect();
+    let join = |f: fn(&Timing) -> Option<f64>| {
+        rows.iter().map(|r| f(r).map_or("n/a".into(), ratio)).collect::<Vec<_>>().join(" : ")
     };
-    let others: Vec<&&Timing> = measured.iter().filter(|r| r.ratio_to_flexhub != Some(1.0)).collect();
-    let names: Vec<&str> = others.iter().map(|r| r.family.as_str()).collect();
-    let medians: Vec<String> =
-        others.iter().map(|r| r.ratio_to_flexhub.map_or("n/a".into(), ratio)).collect();
-    let ranges: Vec<String> = others
-        .iter()
-        .map(|r| {
-            match (
-                r.cpu_s_per_sim_s_min,
-                r.cpu_s_per_sim_s_max,
-                base.cpu_s_per_sim_s_min,
-                base.cpu_s_per_sim_s_max,
-            ) {
-                (Some(lo), Some(hi), Some(blo), Some(bhi)) => {
-                    format!("{}-{}", ratio(lo / bhi), ratio(hi / blo))
-                }
-                _ => "n/a".into(),
-            }
-        })
-        .collect();
+    let spread = rows.iter().filter_map(|r| r.spread).fold(0.0, f64::max);
     let _ = writeln!(
         md,
-        "\ni.e. {} : {} = {} : 1 (medians; over the repetitions of this one run the ratios range over {}). \
-         These are wall-clock timings on a shared machine, not CPU time.\n",
+        "\n{} = {} (medians, to the rotating basis, which is built from the exact modes at this eta) = {} \
+         (to the static basis, which knows nothing of the spin rate). Each rapier-hooked line runs the \
+         settings of the standalone line after it. Thread CPU time; the largest spread in the table is \
+         {:.0} %.\n",
         names.join(" : "),
-        base.family,
-        medians.join(" : "),
-        ranges.join(", ")
+        join(|r| r.ratio_to_flexhub),
+        join(|r| r.ratio_to_flexhub_static),
+        100.0 * spread
     );
     Ok(())
 }

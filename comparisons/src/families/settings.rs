@@ -119,10 +119,14 @@ pub fn speed_grid(quick: bool, design_eta: f64) -> Vec<Box<dyn Family>> {
     for &n in rp {
         v.push(boxed(RapierLinkChain::new(n, RAPIER_DT)));
     }
-    // The hooked beam: the Stiffened beam through rapier, both bases.
-    for n in [1, 2, 4, 8] {
-        for &dt in dts {
-            v.push(boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, n).dt(dt))));
+    // The hooked beam: the Stiffened beam through rapier, every
+    // standalone setting above (the headline compares each with its twin).
+    for integrator in [Integrator::ImplicitMidpoint, Integrator::game()] {
+        for n in [1, 2, 4, 8] {
+            for &dt in dts {
+                let beam = ModalBeam::new(Model::Stiffened, n).integrator(integrator).dt(dt);
+                v.push(boxed(HookedModalBeam::new(beam)));
+            }
         }
     }
     for n in [2, 4] {

@@ -15,8 +15,60 @@ use crate::ReportError;
 use serde::Serialize;
 use std::fmt::Write as _;
 
-/// The families of the headline, in its order; the last is flexhub's.
-const FAMILIES: [&str; 4] = ["MuJoCo chain", "rapier chain", "rapier-hooked beam", "modal beam"];
+/// What one line of the headline shows.
+#[derive(Debug, Clone, Copy)]
+enum Pick {
+    /// A link-chain family's cheapest setting within the target (or its
+    /// extrapolation along an N-sequence).
+    Chain(&'static str),
+    /// flexhub's cheapest standalone modal beam within the target in one
+    /// basis (`static_basis`: the spin-agnostic one; else the rotating
+    /// basis built from the exact modes at the test's eta).
+    Modal { static_basis: bool },
+    /// The modal beam through the rapier plugin with exactly the settings
+    /// of the `Modal` line of the same basis.
+    Hooked { static_basis: bool },
+}
+
+/// The headline's lines, in order, with the names they are printed under.
+/// Ratios are to the rotating basis' line (the last) and, in the ratio
+/// sentence, also to the static basis' line.
+const LINES: [(Pick, &str); 6] = [
+    (Pick::Chain("MuJoCo chain"), "MuJoCo chain"),
+    (Pick::Chain("rapier chain"), "rapier chain"),
+    (Pick::Hooked { static_basis: true }, "rapier-hooked beam, static basis"),
+    (Pick::Modal { static_basis: true }, "modal beam, static basis"),
+    (Pick::Hooked { static_basis: false }, "rapier-hooked beam, rotating basis"),
+    (Pick::Modal { static_basis: false }, "modal beam, rotating basis"),
+];
+
+/// flexhub's settings the headline compares with: its cheapest
+/// standalone modal beam within the target in the static and in the
+/// rotating basis.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Flexhub {
+    /// Static basis (no knowledge of the spin rate).
+    pub static_basis: Option<usize>,
+    /// Rotating basis designed at the test's eta (the ratios' base).
+    pub rotating: Option<usize>,
+}
+
+impl Flexhub {
+    fn of(self, static_basis: bool) -> Option<usize> {
+        if static_basis {
+            self.static_basis
+        } else {
+            self.rotating
+        }
+    }
+}
+
+/// The hooked setting with exactly the knobs of standalone setting `i`.
+fn hooked_twin(sp: &Speed, i: usize) -> Option<usize> {
+    let knobs = format!("{};host=", sp.grid[i].knobs());
+    (0..sp.grid.len())
+        .find(|&j| sp.grid[j].family() == "rapier-hooked beam" && sp.grid[j].knobs().starts_with(&knobs))
+}
 
 /// Where an N-sequence would reach the target, from its two finest members.
 struct Extrapolation {
@@ -92,6 +144,8 @@ enum Line {
     Extrapolated { x: Extrapolation, ratio: f64 },
     /// Nothing reaches the target and there is no N-sequence.
     NoSequence,
+    /// No flexhub setting of this basis (or no hooked twin of it) in the grid.
+    NoSetting,
     /// No flexhub setting reaches the target: nothing to compare with.
     NoBase,
 }
@@ -106,31 +160,43 @@ struct HeadlineRow {
     cpu_s_per_sim_s_median: Num,
     cpu_s_per_sim_s_min: Value,
     cpu_s_per_sim_s_max: Value,
+    /// `(max - min) / median` over the repetitions.
+    spread: Value,
     rel_err_omega1: Num,
     rel_err_omega2: Num,
+    /// Cost over the rotating basis' line.
     ratio_to_flexhub: Num,
+    /// Cost over the static basis' line.
+    ratio_to_flexhub_static: Num,
 }
 
 impl Line {
-    fn of(sp: &Speed, family: &str, flexhub: Option<usize>) -> Self {
-        let Some(base) = flexhub.and_then(|i| sp.cost[i]) else { return Self::NoBase };
-        let best =
-            if family == "modal beam" { flexhub } else { sp.cheapest(&|i| sp.grid[i].family() == family) };
-        match best {
-            Some(i) => Self::Measured { setting: i, ratio: sp.median(i) / base.median },
-            None => extrapolate(sp, family)
-                .map_or(Self::NoSequence, |x| Self::Extrapolated { ratio: x.cost / base.median, x }),
+    fn of(sp: &Speed, pick: Pick, flexhub: Flexhub) -> Self {
+        let Some(base) = flexhub.rotating.and_then(|i| sp.cost[i]) else { return Self::NoBase };
+        let measured = |i: usize| Self::Measured { setting: i, ratio: sp.median(i) / base.median };
+        match pick {
+            Pick::Modal { static_basis } => flexhub.of(static_basis).map_or(Self::NoSetting, measured),
+            Pick::Hooked { static_basis } => {
+                flexhub.of(static_basis).and_then(|i| hooked_twin(sp, i)).map_or(Self::NoSetting, measured)
+            }
+            Pick::Chain(family) => match sp.cheapest(&|i| sp.grid[i].family() == family) {
+                Some(i) => measured(i),
+                None => extrapolate(sp, family)
+                    .map_or(Self::NoSequence, |x| Self::Extrapolated { ratio: x.cost / base.median, x }),
+            },
         }
     }
 
     fn ratio(&self) -> Option<f64> {
         match self {
             Self::Measured { ratio, .. } | Self::Extrapolated { ratio, .. } => Some(*ratio),
-            Self::NoSequence | Self::NoBase => None,
+            Self::NoSequence | Self::NoSetting | Self::NoBase => None,
         }
     }
 
-    fn row(&self, sp: &Speed, family: &'static str) -> Option<HeadlineRow> {
+    /// The CSV row; `to_static` converts a ratio to the rotating basis'
+    /// line into one to the static basis' line.
+    fn row(&self, sp: &Speed, family: &'static str, to_static: f64) -> Option<HeadlineRow> {
         match self {
             &Self::Measured { setting: i, ratio } => {
                 let c = sp.cost[i].unwrap_or(Timing::NONE);
@@ -142,9 +208,11 @@ impl Line {
                     cpu_s_per_sim_s_median: Num(c.median),
                     cpu_s_per_sim_s_min: Value::Num(c.min),
                     cpu_s_per_sim_s_max: Value::Num(c.max),
+                    spread: Value::Num(c.spread()),
                     rel_err_omega1: Num(sp.acc[i].err[0]),
                     rel_err_omega2: Num(sp.acc[i].err[1]),
                     ratio_to_flexhub: Num(ratio),
+                    ratio_to_flexhub_static: Num(ratio * to_static),
                 })
             }
             Self::Extrapolated { x, ratio } => Some(HeadlineRow {
@@ -158,27 +226,29 @@ impl Line {
                 cpu_s_per_sim_s_median: Num(x.cost),
                 cpu_s_per_sim_s_min: Value::or_na(None),
                 cpu_s_per_sim_s_max: Value::or_na(None),
+                spread: Value::or_na(None),
                 rel_err_omega1: Num(TARGET),
                 rel_err_omega2: Num(TARGET),
                 ratio_to_flexhub: Num(*ratio),
+                ratio_to_flexhub_static: Num(ratio * to_static),
             }),
-            Self::NoSequence | Self::NoBase => None,
+            Self::NoSequence | Self::NoSetting | Self::NoBase => None,
         }
     }
 
     /// The table row, and the note below the table (extrapolations only).
-    fn text(&self, sp: &Speed, family: &str, base: Timing) -> (String, String) {
-        let shown = if family == "modal beam" { "flexhub (modal beam)" } else { family };
+    fn text(&self, sp: &Speed, shown: &str, base: Timing) -> (String, String) {
         match self {
             &Self::Measured { setting: i, ratio } => {
                 let c = sp.cost[i].unwrap_or(Timing::NONE);
                 let row = format!(
-                    "| {shown} | {} | {} | {} | {} - {} | {} | {} | {ratio:.3} | {:.3} - {:.3} |\n",
+                    "| {shown} | {} | {} | {} | {} - {} | {:.0} % | {} | {} | {ratio:.3} | {:.3} - {:.3} |\n",
                     sp.grid[i].label(),
                     links_of(&sp.grid[i].knobs()).map_or("-".into(), |n| n.to_string()),
                     sci(c.median),
                     sci(c.min),
                     sci(c.max),
+                    100.0 * c.spread(),
                     sci(sp.acc[i].err[0]),
                     sci(sp.acc[i].err[1]),
                     c.min / base.max,
@@ -188,19 +258,23 @@ impl Line {
             }
             Self::Extrapolated { x, ratio } => {
                 let row = format!(
-                    "| {shown} | none in the grid; extrapolated ({}) | {:.0} | {} (extrapolated) | | | | {ratio:.3} | |\n",
+                    "| {shown} | none in the grid; extrapolated ({}) | {:.0} | {} (extrapolated) | | | | | {ratio:.3} | |\n",
                     x.group,
                     x.n_target,
                     sci(x.cost),
                 );
-                (row, extrapolation_note(shown, family, x))
+                (row, extrapolation_note(shown, x))
             }
             Self::NoSequence => (
-                format!("| {shown} | none in the grid, no N-sequence to extrapolate | | | | | | | |\n"),
+                format!("| {shown} | none in the grid, no N-sequence to extrapolate | | | | | | | | |\n"),
                 String::new(),
             ),
             Self::NoBase => (
-                format!("| {shown} | n/a (no flexhub setting reaches the target) | | | | | | | |\n"),
+                format!("| {shown} | n/a (no rotating-basis setting reaches the target) | | | | | | | | |\n"),
+                String::new(),
+            ),
+            Self::NoSetting => (
+                format!("| {shown} | none in the grid reaches the target | | | | | | | | |\n"),
                 String::new(),
             ),
         }
@@ -208,8 +282,8 @@ impl Line {
 }
 
 /// How an extrapolation was made, for the note below the table.
-fn extrapolation_note(shown: &str, family: &str, x: &Extrapolation) -> String {
-    let limit = if family == "MuJoCo chain" && x.n_target > flexhub_mujoco::MAX_LINKS as f64 {
+fn extrapolation_note(shown: &str, x: &Extrapolation) -> String {
+    let limit = if shown == "MuJoCo chain" && x.n_target > flexhub_mujoco::MAX_LINKS as f64 {
         format!(
             " — beyond MuJoCo 2.2.2's nesting limit of {} links, so not reachable at all",
             flexhub_mujoco::MAX_LINKS
@@ -261,69 +335,56 @@ fn plot(report: &Report, sp: &Speed) -> Result<(), ReportError> {
 }
 
 /// Writes `timing_headline.csv` and `speed_chains.svg`; returns the
-/// headline's Markdown (`flexhub_any`, `flexhub_static`: flexhub's cheapest
-/// setting within the target, and its cheapest in the static basis).
-pub(super) fn write(
-    report: &Report,
-    sp: &Speed,
-    flexhub_any: Option<usize>,
-    flexhub_static: Option<usize>,
-) -> Result<String, ReportError> {
+/// headline's Markdown.
+pub(super) fn write(report: &Report, sp: &Speed, flexhub: Flexhub) -> Result<String, ReportError> {
     plot(report, sp)?;
-    let lines = FAMILIES.map(|family| Line::of(sp, family, flexhub_any));
-    let rows: Vec<HeadlineRow> = lines.iter().zip(FAMILIES).filter_map(|(l, f)| l.row(sp, f)).collect();
+    let lines = LINES.map(|(pick, _)| Line::of(sp, pick, flexhub));
+    let cost = |i: Option<usize>| i.and_then(|i| sp.cost[i]).map_or(f64::NAN, |c| c.median);
+    let to_static = cost(flexhub.rotating) / cost(flexhub.static_basis);
+    let rows: Vec<HeadlineRow> =
+        lines.iter().zip(LINES).filter_map(|(l, (_, name))| l.row(sp, name, to_static)).collect();
     report.rows("timing_headline.csv", &rows)?;
     let mut md = format!(
-        "**Headline: CPU time to reach <= {} % error on omega_1 and omega_2** (eta = 10, in-plane; CPU seconds \
-         per simulated second of the cheapest setting that reaches it; all measured in this run; {}):\n\n",
+        "**Headline: CPU time to reach <= {} % error on omega_1 and omega_2** (eta = 10, in-plane; thread CPU \
+         seconds per simulated second of the cheapest setting that reaches it; all measured in this run; {}). \
+         The rotating basis is built from the exact modes at this very eta (exact in space by construction: \
+         what a basis tuned to the spin rate can do); the static basis uses the non-rotating modes and knows \
+         nothing of the spin rate; each rapier-hooked line runs exactly the settings of the standalone line \
+         below it through the plugin on a kinematic hub:\n\n",
         100.0 * TARGET,
         sp.machine
     );
-    md.push_str("| family | cheapest setting | N | CPU s / sim s (median) | min - max over reps | err omega_1 | err omega_2 | ratio to flexhub (median) | ratio range |\n|---|---|---|---|---|---|---|---|---|\n");
-    let base = flexhub_any.and_then(|i| sp.cost[i]).unwrap_or(Timing::NONE);
+    md.push_str("| family | cheapest setting | N | CPU s / sim s (median) | min - max over reps | spread | err omega_1 | err omega_2 | ratio to rotating basis (median) | ratio range |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    let base = flexhub.rotating.and_then(|i| sp.cost[i]).unwrap_or(Timing::NONE);
     let mut notes = String::new();
-    for (line, family) in lines.iter().zip(FAMILIES) {
-        let (row, note) = line.text(sp, family, base);
+    for (line, (_, name)) in lines.iter().zip(LINES) {
+        let (row, note) = line.text(sp, name, base);
         md.push_str(&row);
         notes.push_str(&note);
     }
     let _ = writeln!(md, "\n{notes}");
-    let ratios: Vec<f64> = lines.iter().filter_map(Line::ratio).collect();
-    if let [mujoco, rapier, hooked, _] = ratios[..] {
-        md.push_str(&ratio_text([mujoco, rapier, hooked], sp, flexhub_any, flexhub_static));
-    }
+    md.push_str(&ratio_text(&lines, to_static));
     md.push_str("![link chains: error vs cost](speed_chains.svg)\n\n");
     Ok(md)
 }
 
-/// The ratio sentence: the three others' cost over flexhub's.
-fn ratio_text(
-    ratios: [f64; 3],
-    sp: &Speed,
-    flexhub_any: Option<usize>,
-    flexhub_static: Option<usize>,
-) -> String {
+/// The ratio sentences: every line's cost over the rotating basis' line
+/// and over the static basis' line (`to_static` converts the first into
+/// the second).
+fn ratio_text(lines: &[Line; 6], to_static: f64) -> String {
     let rt = |x: f64| if x >= 100.0 { format!("{x:.0}") } else { format!("{x:.3}") };
-    let against_static =
-        match (flexhub_static, flexhub_static.and_then(|i| sp.cost[i]), flexhub_any.and_then(|i| sp.cost[i]))
-        {
-            (Some(i), Some(bs), Some(b)) => {
-                let [m, r, h] = ratios.map(|x| rt(x * b.median / bs.median));
-                format!(
-                " Against flexhub's cheapest static-basis setting ({}, which needs no knowledge of the spin \
-                 rate): {m} : {r} : {h} : 1.",
-                sp.grid[i].label()
-            )
-            }
-            _ => String::new(),
-        };
+    let names: Vec<&str> = LINES.iter().map(|(_, name)| *name).collect();
+    let ratios: Option<Vec<f64>> = lines.iter().map(Line::ratio).collect();
+    let Some(ratios) = ratios else {
+        return "Not every line has a cost in this run: no ratio sentence.\n\n".into();
+    };
+    let join = |f: f64| ratios.iter().map(|r| rt(r * f)).collect::<Vec<_>>().join(" : ");
     format!(
-        "**Ratio MuJoCo chain : rapier chain : flexhub beam through the rapier hook : flexhub = {} : {} : {} : 1** \
-         (CPU time per simulated second at <= {} % on both frequencies; flexhub = {}).{against_static}\n\n",
-        rt(ratios[0]),
-        rt(ratios[1]),
-        rt(ratios[2]),
+        "**Cost ratios** (CPU time per simulated second at <= {} % on both frequencies), {}:\n\n\
+         * to the rotating basis: {}\n* to the static basis: {}\n\n",
         100.0 * TARGET,
-        flexhub_any.map_or(String::new(), |i| sp.grid[i].label()),
+        names.join(" : "),
+        join(1.0),
+        join(to_static),
     )
 }

@@ -225,9 +225,11 @@ impl Speed {
              (its eigenvalue `lambda` gives omega = arg(lambda)/dt and the growth ln|lambda|/dt); this measures \
              the space error of the n-mode model and the time error of the integrator together \
              (`rel_err_omega*_space_only` in the CSV is the eigen-analysis of the semi-discrete model alone). Cost: \
-             wall-clock seconds of the bare step loop per simulated second, {} repetitions of a step count \
-             calibrated (by doubling, which doubles as the warm-up) to last at least {} ms; median and spread \
-             `(max - min)/median`. The rotating basis \
+             thread CPU seconds (`CLOCK_THREAD_CPUTIME_ID`, so other processes on the machine do not count) of \
+             the bare step loop per simulated second, {} repetitions of a step count calibrated (by doubling, \
+             which doubles as the warm-up) to last at least {} ms; median and spread `(max - min)/median`; a \
+             setting whose spread exceeds {:.0} % is timed again with twice the steps, at most {} times. The \
+             rotating basis \
              is designed at this very eta, so it is exact in space by construction (an upper bound on what a \
              speed-tuned basis can do). The link chains: the MuJoCo chain's error is that of its linearised \
              step map at steady spin (`mjd_transitionFD`; omega = arg(lambda)/dt of mode k, which is what its \
@@ -246,6 +248,8 @@ impl Speed {
             self.max_steps,
             self.reps,
             1e3 * self.min_seconds,
+            100.0 * crate::common::MAX_SPREAD,
+            crate::common::RETIMES,
             if options.quick { " --quick" } else { "" }
         ));
         md.push_str(&format!("**Machine**: {}.\n\n", self.machine));
@@ -262,12 +266,15 @@ impl Speed {
         if sorted.is_empty() {
             return String::new();
         }
+        let over = sorted.iter().filter(|&&x| x > crate::common::MAX_SPREAD).count();
         format!(
-            "Run-to-run spread over all {} timed settings: median {:.0} %, worst {:.0} %. n = 1 has no omega_2 \
-             and is left out of the front and the plots (its omega_1 error is in the CSV).\n\n",
+            "Run-to-run spread over all {} timed settings: median {:.0} %, worst {:.0} %; {over} of them above \
+             the {:.0} % bound after re-timing. n = 1 has no omega_2 and is left out of the front and the \
+             plots (its omega_1 error is in the CSV).\n\n",
             sorted.len(),
             100.0 * sorted[sorted.len() / 2],
-            100.0 * sorted[sorted.len() - 1]
+            100.0 * sorted[sorted.len() - 1],
+            100.0 * crate::common::MAX_SPREAD,
         )
     }
 }

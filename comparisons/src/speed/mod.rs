@@ -29,18 +29,21 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     report.rows("timing_speed_pareto.csv", &fronts.rows(&sp))?;
     fronts.plots(report, &sp)?;
     let mut md = sp.intro(options);
-    let any = sp.cheapest(&|i| sp.is_modal(i));
-    let stat = sp.cheapest(&|i| sp.is_modal(i) && sp.is_static(i));
+    let flexhub = headline::Flexhub {
+        static_basis: sp.cheapest(&|i| sp.is_modal(i) && sp.is_static(i)),
+        rotating: sp.cheapest(&|i| sp.is_modal(i) && !sp.is_static(i)),
+    };
     let describe = |i: usize| sp.describe(i);
     let _ = writeln!(
         md,
-        "**Headline: cheapest modal-beam setting with <= {} % error on both omega_1 and omega_2**: {}. \
-         In the static basis (no knowledge of the spin rate): {}.\n",
+        "**Cheapest modal-beam setting with <= {} % error on both omega_1 and omega_2**, in the rotating basis \
+         (built from the exact modes at eta = {ETA}): {}; in the static basis (no knowledge of the spin rate): \
+         {}.\n",
         100.0 * TARGET,
-        any.map_or("none in the grid".into(), describe),
-        stat.map_or("none in the grid".into(), describe)
+        flexhub.rotating.map_or("none in the grid".into(), describe),
+        flexhub.static_basis.map_or("none in the grid".into(), describe)
     );
-    md.push_str(&headline::write(report, &sp, any, stat)?);
+    md.push_str(&headline::write(report, &sp, flexhub)?);
     md.push_str(&fronts.tables(&sp));
     md.push_str(&sp.spread_text());
     report.md(&md);
