@@ -54,18 +54,29 @@ fn range(series: &[Series], pick: impl Fn(&(f64, f64)) -> f64, scale: Scale) -> 
 }
 
 /// A tick label: `1e-7` style at the decades of a log axis (plotters'
-/// default prints binary round-off digits there), else the value rounded
-/// to six significant digits.
-fn tick(v: f64, scale: Scale) -> String {
+/// default prints binary round-off digits there), `0` on a linear axis
+/// for a value below a millionth of the axis `span` (a tick at binary
+/// round-off of zero, `-2.2e-16`, otherwise prints as such), else the
+/// value rounded to six significant digits (in `1.5e-5` form outside
+/// `[1e-3, 1e6)`).
+fn tick(v: f64, scale: Scale, span: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return format!("{v}");
+    }
+    if scale == Scale::Linear && v.abs() < 1e-6 * span.abs() {
+        return "0".into();
     }
     let e = v.abs().log10();
     if scale == Scale::Log && (e - e.round()).abs() < 1e-6 {
         return format!("1e{}", e.round());
     }
     let m = 10f64.powi(5 - e.floor() as i32);
-    format!("{}", (v * m).round() / m)
+    let rounded = (v * m).round() / m;
+    if (-3.0..6.0).contains(&e.floor()) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
 }
 
 /// The axes of a plot: label and scale of `x`, then of `y`.
@@ -133,8 +144,8 @@ pub fn lines(
                 .configure_mesh()
                 .x_desc(xlabel)
                 .y_desc(ylabel)
-                .x_label_formatter(&|v| tick(*v, xscale))
-                .y_label_formatter(&|v| tick(*v, yscale))
+                .x_label_formatter(&|v| tick(*v, xscale, x1 - x0))
+                .y_label_formatter(&|v| tick(*v, yscale, y1 - y0))
                 .draw()
                 .map_err(|e| err(e.to_string()))?;
             for (i, s) in series.iter().enumerate() {
@@ -212,8 +223,8 @@ pub fn campbell_svg(
         .configure_mesh()
         .x_desc("rotor speed [rpm]")
         .y_desc("frequency [Hz]")
-        .x_label_formatter(&|v| tick(*v, Scale::Linear))
-        .y_label_formatter(&|v| tick(*v, Scale::Linear))
+        .x_label_formatter(&|v| tick(*v, Scale::Linear, x1 - x0))
+        .y_label_formatter(&|v| tick(*v, Scale::Linear, y1))
         .draw()
         .map_err(|e| err(e.to_string()))?;
     let grey = RGBColor(150, 150, 150);
@@ -256,4 +267,19 @@ pub fn campbell_svg(
     }
     root.present().map_err(|e| err(e.to_string()))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_short_and_zero_is_zero() {
+        assert_eq!(tick(-f64::EPSILON, Scale::Linear, 0.6), "0");
+        assert_eq!(tick(0.25, Scale::Linear, 1.0), "0.25");
+        assert_eq!(tick(1e-7 * (1.0 + 1e-12), Scale::Log, 1.0), "1e-7");
+        assert_eq!(tick(1.0 / 3.0, Scale::Linear, 1.0), "0.333333");
+        // A genuinely small value on a small axis stays.
+        assert_eq!(tick(2e-16, Scale::Linear, 1e-15), "2e-16");
+    }
 }

@@ -7,6 +7,7 @@
 //! measures ([`measure`]), then renders the Pareto fronts ([`pareto`]) and
 //! the headline against the link chains ([`headline`]).
 
+mod advisor_cost;
 mod headline;
 mod measure;
 mod pareto;
@@ -44,6 +45,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
         flexhub.static_basis.map_or("none in the grid".into(), describe)
     );
     md.push_str(&headline::write(report, &sp, flexhub)?);
+    md.push_str(&advisor_cost::write(report, &sp)?);
     md.push_str(&fronts.tables(&sp));
     md.push_str(&sp.spread_text());
     report.md(&md);
