@@ -61,16 +61,21 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
     let lo = points.iter().map(|p| p.0.min(p.1)).fold(f64::INFINITY, f64::min);
     let hi = points.iter().map(|p| p.0.max(p.1)).fold(0.0_f64, f64::max);
     let series = vec![
-        Series { label: "scenes (measured, predicted)".into(), points: points.clone() },
-        Series { label: "predicted = measured".into(), points: vec![(lo, lo), (hi, hi)] },
-        Series { label: "factor 2 above".into(), points: vec![(lo, 2.0 * lo), (hi, 2.0 * hi)] },
-        Series { label: "factor 2 below".into(), points: vec![(lo, 0.5 * lo), (hi, 0.5 * hi)] },
+        Series { label: "scenes (measured, predicted)".into(), points: points.clone(), scatter: true },
+        Series { label: "predicted = measured".into(), points: vec![(lo, lo), (hi, hi)], scatter: false },
+        Series {
+            label: "factor 2 above".into(),
+            points: vec![(lo, 2.0 * lo), (hi, 2.0 * hi)],
+            scatter: false,
+        },
+        Series {
+            label: "factor 2 below".into(),
+            points: vec![(lo, 0.5 * lo), (hi, 0.5 * hi)],
+            scatter: false,
+        },
     ];
-    // Scatter: the first series is drawn as a sorted line with markers.
-    let mut sorted = series;
-    sorted[0].points.sort_by(|a, b| a.0.total_cmp(&b.0));
     let axes = Axes { x: ("measured error", Scale::Log), y: ("predicted error", Scale::Log) };
-    axes.draw(&report.path("advisor_validation.svg"), "Advisor: predicted vs measured error", &sorted)?;
+    axes.draw(&report.path("advisor_validation.svg"), "Advisor: predicted vs measured error", &series)?;
     let mut md = String::new();
     md.push_str("## Advisor validation\n\n");
     let _ = writeln!(

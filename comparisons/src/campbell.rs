@@ -153,6 +153,7 @@ impl Campbell {
             .map(|c| Series {
                 label: format!("{} {}", c.plane, c.mode),
                 points: self.rpm.iter().copied().zip(c.hz.iter().copied()).collect(),
+                scatter: false,
             })
             .collect();
         let top = self.rpm.last().copied().unwrap_or(0.0);
@@ -160,6 +161,7 @@ impl Campbell {
             .map(|n| Series {
                 label: format!("{n}P"),
                 points: vec![(0.0, 0.0), (top, n as f64 * top / 60.0)],
+                scatter: false,
             })
             .collect();
         let table: Vec<String> = crossings

@@ -251,6 +251,7 @@ fn plot_mode(report: &Report, all: &Sweeps, c: usize, p: usize, k: usize) -> Res
     let mut freq = vec![Series {
         label: "exact".into(),
         points: all.etas.iter().zip(ex).map(|(&e, w)| (e, w[k])).collect(),
+        scatter: false,
     }];
     let mut err = Vec::new();
     for (s, setting) in all.settings.iter().enumerate() {
@@ -261,16 +262,24 @@ fn plot_mode(report: &Report, all: &Sweeps, c: usize, p: usize, k: usize) -> Res
         let label = setting.label();
         let linear = label.starts_with("Linear");
         if linear || label.ends_with("n=2") || label == "Stiffened static n=8" {
-            freq.push(Series { label: label.clone(), points: pts(&|m, _| m.omega) });
+            freq.push(Series { label: label.clone(), points: pts(&|m, _| m.omega), scatter: false });
         }
         if linear {
             let sigma = pts(&|m, _| m.sigma);
             if sigma.iter().any(|q| q.1 > 0.0) {
-                freq.push(Series { label: format!("{label}: growth rate sigma"), points: sigma });
+                freq.push(Series {
+                    label: format!("{label}: growth rate sigma"),
+                    points: sigma,
+                    scatter: false,
+                });
             }
         } else {
             let floor = |e: f64| e.abs().max(ERROR_FLOOR);
-            err.push(Series { label, points: pts(&|m, i| floor((m.omega - ex[i][k]) / ex[i][k])) });
+            err.push(Series {
+                label,
+                points: pts(&|m, i| floor((m.omega - ex[i][k]) / ex[i][k])),
+                scatter: false,
+            });
         }
     }
     let what = format!("{} omega_{}, alpha = {alpha}, mu = {mu}", plane_name(plane), k + 1);

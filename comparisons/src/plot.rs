@@ -11,6 +11,8 @@ pub struct Series {
     pub label: String,
     /// `(x, y)` points, in order.
     pub points: Vec<(f64, f64)>,
+    /// Drawn as unjoined markers (a scatter plot) instead of a line.
+    pub scatter: bool,
 }
 
 /// Axis scale.
@@ -151,6 +153,14 @@ pub fn lines(
             for (i, s) in series.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];
                 let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(keep).collect();
+                if s.scatter {
+                    chart
+                        .draw_series(pts.iter().map(|p| Circle::new(*p, 4, color.filled())))
+                        .map_err(|e| err(e.to_string()))?
+                        .label(s.label.clone())
+                        .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+                    continue;
+                }
                 chart
                     .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
                     .map_err(|e| err(e.to_string()))?

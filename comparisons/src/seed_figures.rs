@@ -255,6 +255,7 @@ fn frequency_figures(
             .map(|(d, p)| Series {
                 label: format!("{pname} = {p}"),
                 points: etas.iter().zip(d.iter()).map(|(&e, w)| (e, w[k])).collect(),
+                scatter: false,
             })
             .collect();
         lines(
@@ -321,7 +322,7 @@ fn shape_figures(report: &Report, md: &mut String) -> Result<(), ReportError> {
                 xi: Num(x),
                 phi: Num(y),
             }));
-            series.push(Series { label: label.clone(), points: pts });
+            series.push(Series { label: label.clone(), points: pts, scatter: false });
         }
         lines(&report.path(file), title, ("xi", Scale::Linear), ("phi", Scale::Linear), &series)?;
         let _ = writeln!(md, "![{title}]({file})");

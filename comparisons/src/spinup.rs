@@ -318,13 +318,14 @@ fn curve_plots(
             .fold(0.0_f64, |b, v| b.max(v.abs()));
         let clip = if bound > 0.0 { 3.0 * bound } else { length };
         let mut series = Vec::new();
+        let mut curves: Vec<(&str, Vec<(f64, f64)>)> = Vec::new();
         for p in peaks.iter().filter(|p| at(p) && p.peak_tip.num().is_some()) {
             let rows: Vec<&TipRow> = tips
                 .iter()
                 .filter(|r| r.omega_s.0 == omega_s && r.knobs == p.knobs && r.family == p.family)
                 .collect();
             let left = rows.iter().find(|r| r.tip_inplane.0.abs() > clip).map(|r| r.t.0);
-            let points = rows
+            let points: Vec<(f64, f64)> = rows
                 .iter()
                 .take_while(|r| r.tip_inplane.0.abs() <= clip)
                 .map(|r| (r.t.0, r.tip_inplane.0))
@@ -333,10 +334,12 @@ fn curve_plots(
                 Some(t) => format!("{} (off the plot from t = {t:.2} s)", p.setting),
                 None => p.setting.clone(),
             };
-            series.push(Series { label, points });
+            curves.push((&p.setting, points.clone()));
+            series.push(Series { label, points, scatter: false });
             log_series.push(Series {
                 label: format!("{}, Omega_s = {omega_s}", p.setting),
                 points: rows.iter().map(|r| (r.t.0, r.tip_inplane.0.abs())).collect(),
+                scatter: false,
             });
         }
         let file = format!("spinup_tip_Os{omega_s}.svg");
@@ -348,6 +351,9 @@ fn curve_plots(
             &series,
         )?;
         let _ = write!(images, "![spin-up Omega_s = {omega_s}]({file}) ");
+        if let Some(diff) = difference_plot(report, omega_s, &curves)? {
+            let _ = write!(images, "![difference to Stiffened, Omega_s = {omega_s}]({diff}) ");
+        }
     }
     lines(
         &report.path("spinup_tip_log.svg"),
@@ -357,6 +363,38 @@ fn curve_plots(
         &log_series,
     )?;
     Ok(format!("\n{images}![spin-up, log scale](spinup_tip_log.svg)\n"))
+}
+
+/// The curves lie on top of each other at plot scale: each curve minus
+/// the first Stiffened one, at the times both have (within the clip),
+/// drawn to `spinup_diff_Os{omega_s}.svg`; `None` without a Stiffened curve.
+fn difference_plot(
+    report: &Report,
+    omega_s: f64,
+    curves: &[(&str, Vec<(f64, f64)>)],
+) -> Result<Option<String>, ReportError> {
+    let Some((reference, base)) = curves.iter().find(|c| c.0.starts_with("Stiffened")) else {
+        return Ok(None);
+    };
+    let at = |t: f64| base.iter().find(|p| (p.0 - t).abs() <= 1e-9 * t.abs().max(1.0)).map(|p| p.1);
+    let series: Vec<Series> = curves
+        .iter()
+        .filter(|c| c.0 != *reference)
+        .map(|(label, points)| Series {
+            label: format!("{label} - {reference}"),
+            points: points.iter().filter_map(|&(t, y)| Some((t, y - at(t)?))).collect(),
+            scatter: false,
+        })
+        .collect();
+    let file = format!("spinup_diff_Os{omega_s}.svg");
+    lines(
+        &report.path(&file),
+        &format!("Kane spin-up, Omega_s = {omega_s} rad/s: tip deflection minus {reference}'s"),
+        ("t [s]", Scale::Linear),
+        ("difference [m]", Scale::Linear),
+        &series,
+    )?;
+    Ok(Some(file))
 }
 
 /// The convergence table in Markdown.

@@ -57,7 +57,8 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
     for model in [Model::Stiffened, Model::Linear] {
         for n in MODES {
             let beam = ModalBeam::new(model, n).dt(DT);
-            let t = beam.stepper(&sp.case).and_then(|mut step| time_steps(&mut *step, 100, min_seconds, reps));
+            let t =
+                beam.stepper(&sp.case).and_then(|mut step| time_steps(&mut *step, 100, min_seconds, reps));
             measured.push((model, n, t.ok().map(|(t, _)| t)));
         }
     }
@@ -90,10 +91,10 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
         })
         .collect();
     report.rows("timing_advisor_cost.csv", &rows)?;
-    let worst = rows.iter().map(|r| r.advisor_over_measured.0.max(1.0 / r.advisor_over_measured.0)).fold(
-        f64::NAN,
-        |a: f64, b| if b.is_nan() || a > b { a } else { b },
-    );
+    let worst = rows
+        .iter()
+        .map(|r| r.advisor_over_measured.0.max(1.0 / r.advisor_over_measured.0))
+        .fold(f64::NAN, |a: f64, b| if b.is_nan() || a > b { a } else { b });
     let agrees = rows.iter().all(|r| {
         let x = r.advisor_over_measured.0;
         x.is_finite() && (1.0 / COST_AGREEMENT..=COST_AGREEMENT).contains(&x)

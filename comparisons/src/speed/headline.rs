@@ -325,11 +325,19 @@ fn plot(report: &Report, sp: &Speed) -> Result<(), ReportError> {
             sp.grid[*j].family() == s.family()
                 && without_links(&sp.grid[*j].knobs()) == without_links(&s.knobs())
         };
-        series.push(Series { label: g, points: cost_curve(sp, (0..sp.grid.len()).filter(same)) });
+        series.push(Series {
+            label: g,
+            points: cost_curve(sp, (0..sp.grid.len()).filter(same)),
+            scatter: false,
+        });
     }
     let modal_static = cost_curve(sp, (0..sp.grid.len()).filter(|&i| sp.is_modal(i) && sp.is_static(i)));
     let front = front_of(modal_static.into_iter(), |p| p.1);
-    series.push(Series { label: "modal beam, static basis: Pareto front".into(), points: front });
+    series.push(Series {
+        label: "modal beam, static basis: Pareto front".into(),
+        points: front,
+        scatter: false,
+    });
     let title = "eta = 10 in-plane, link chains: error vs cost (each curve: links N)";
     ERROR_VS_COST.draw(&report.path("speed_chains.svg"), title, &series)
 }

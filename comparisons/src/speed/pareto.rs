@@ -89,6 +89,7 @@ impl Fronts {
         let front = Series {
             label: "Pareto front".into(),
             points: self.all.iter().map(|&i| (sp.median(i), sp.acc[i].worst())).collect(),
+            scatter: false,
         };
         for (file, title, pick) in [
             ("speed_midpoint.svg", "implicit midpoint", "midpoint"),
@@ -100,10 +101,11 @@ impl Fronts {
                 .map(|(label, _, idx)| Series {
                     label: label.clone(),
                     points: cost_curve(sp, idx.iter().copied()),
+                    scatter: false,
                 })
                 .filter(|s| !s.points.is_empty())
                 .collect();
-            series.push(Series { label: front.label.clone(), points: front.points.clone() });
+            series.push(Series { label: front.label.clone(), points: front.points.clone(), scatter: false });
             let title =
                 format!("eta = 10 in-plane, {title}: error vs cost (each curve: dt from 1/60 to 1e-4)");
             ERROR_VS_COST.draw(&report.path(file), &title, &series)?;
