@@ -4,10 +4,13 @@
 
 use crate::cells::{Num, SettingCells, Value};
 use crate::common::{progress, rel_err, sci};
-use crate::families::{settings, Family, FamilyError, FamilyResult, Mode, ModeQuery};
+use crate::families::{
+    kane_scene, settings, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, SpinCase, GROWTH_TOL,
+};
 use crate::output::Report;
 use crate::plot::{Axes, Scale, Series};
 use crate::{ReportError, ReportOptions};
+use flexhub_beam::Scene;
 use flexhub_exact::{frequencies, Plane, Problem};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -144,7 +147,34 @@ struct OnsetRow {
     onset_eta: Num,
     exact_omega1_at_eta0: Num,
     difference: Num,
+    /// Growth rate `sigma T` of mode 1 simulated at [`CONFIRM_BELOW`] and
+    /// [`CONFIRM_ABOVE`] times the onset (time domain, the setting's own
+    /// free vibration; nondimensional).
+    sim_sigma_below: Num,
+    sim_sigma_above: Num,
+    /// `confirmed` when the simulation is bounded below and grows above
+    /// ([`Measured::grows`]), else `NOT confirmed`.
+    time_domain: &'static str,
 }
+
+/// Where a claimed onset is checked in the time domain, as fractions of it.
+const CONFIRM_BELOW: f64 = 0.9;
+/// See [`CONFIRM_BELOW`].
+const CONFIRM_ABOVE: f64 = 1.1;
+
+/// Mode 1 of `setting` simulated at `eta` (its free vibration; `None` on error).
+fn simulate_mode1(
+    scene: &Scene,
+    setting: &dyn Family,
+    (plane, alpha, mu): (Plane, f64, f64),
+    eta: f64,
+) -> Option<Measured> {
+    let case = SpinCase::nondimensional(scene, plane, eta, alpha, mu);
+    setting.free_vibration(&case, 1, TIME_DOMAIN_STEPS).ok()
+}
+
+/// Step cap of an onset's time-domain check.
+const TIME_DOMAIN_STEPS: usize = 200_000;
 
 /// Every sweep of the section: the exact reference and each setting's, per
 /// `(case, plane)`.
@@ -361,7 +391,7 @@ fn error_table(rows: &[ErrorRow], eta: f64) -> String {
 }
 
 /// Every setting whose mode 1 grows somewhere on the grid: the onset by bisection.
-fn onset_rows(all: &Sweeps) -> Vec<OnsetRow> {
+fn onset_rows(all: &Sweeps, scene: &Scene) -> Vec<OnsetRow> {
     let mut rows = Vec::new();
     for (c, &(alpha, mu)) in CASES.iter().enumerate() {
         let exact0 = all.exact(c, 0)[0][0];
@@ -371,12 +401,20 @@ fn onset_rows(all: &Sweeps) -> Vec<OnsetRow> {
                 let Some(i) = sw.iter().position(|m| m[0].is_some_and(|m| m.sigma > 0.0)) else { continue };
                 let lo = if i == 0 { 0.0 } else { all.etas[i - 1] };
                 let eta_star = onset(setting.as_ref(), plane, alpha, mu, lo, all.etas[i]);
+                let t = SpinCase::nondimensional(scene, plane, eta_star, alpha, mu).time_scale();
+                let [below, above] = [CONFIRM_BELOW, CONFIRM_ABOVE]
+                    .map(|f| simulate_mode1(scene, setting.as_ref(), (plane, alpha, mu), f * eta_star));
+                let confirmed = below.is_some_and(|m| !m.grows(t)) && above.is_some_and(|m| m.grows(t));
+                let sigma_nd = |m: Option<Measured>| Num(m.map_or(f64::NAN, |m| m.sigma * t));
                 rows.push(OnsetRow {
                     case: CaseCells::of(c, p),
                     setting: SettingCells::of(setting.as_ref()),
                     onset_eta: Num(eta_star),
                     exact_omega1_at_eta0: Num(exact0),
                     difference: Num(eta_star - exact0),
+                    sim_sigma_below: sigma_nd(below),
+                    sim_sigma_above: sigma_nd(above),
+                    time_domain: if confirmed { "confirmed" } else { "NOT confirmed" },
                 });
             }
         }
@@ -390,11 +428,14 @@ fn onset_text(all: &Sweeps, rows: &[OnsetRow]) -> String {
     for r in rows {
         let _ = writeln!(
             table,
-            "{} {:.10} | {:.10} | {} |",
+            "{} {:.10} | {:.10} | {} | {} ({} / {}) |",
             r.case.lead(&r.setting),
             r.onset_eta.0,
             r.exact_omega1_at_eta0.0,
-            sci(r.difference.0)
+            sci(r.difference.0),
+            r.time_domain,
+            sci(r.sim_sigma_below.0),
+            sci(r.sim_sigma_above.0)
         );
     }
     let stiff_stable = all.jobs().into_iter().all(|(c, p, s)| {
@@ -407,8 +448,12 @@ fn onset_text(all: &Sweeps, rows: &[OnsetRow]) -> String {
          The Linear model drops the geometric stiffness, so in-plane `omega_1^2 = omega_1(0)^2 - eta^2` and it \
          diverges exactly at eta = omega_1(0) (seed, section 1); out-of-plane it has neither softening nor \
          stiffening and keeps its non-rotating frequencies (errors grow like the stiffening it misses). Onset by \
-         bisection (to 1e-11) against the exact non-rotating frequency:\n\n\
-         | alpha, mu | plane | setting | onset eta | exact omega_1(0) | difference |\n|---|---|---|---|---|---|\n{table}\n\
+         bisection (to 1e-11) against the exact non-rotating frequency. Each onset is checked in the time \
+         domain: mode 1 of the same setting, simulated (its free vibration at constant spin) at {CONFIRM_BELOW} \
+         and {CONFIRM_ABOVE} times the onset, must stay bounded below it and grow above it (growth: sigma above \
+         {GROWTH_TOL:e} of the mode's frequency scale); the column gives the verdict and the simulated sigma T \
+         below / above:\n\n\
+         | alpha, mu | plane | setting | onset eta | exact omega_1(0) | difference | time domain (sigma T below / above) |\n|---|---|---|---|---|---|---|\n{table}\n\
          Stiffened settings: {} on the whole grid (sigma = 0 at every point, both planes, both cases).\n\n",
         if stiff_stable { "stable" } else { "NOT stable" }
     )
@@ -464,7 +509,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     let errors = error_rows(&all, i10);
     md.push_str(&error_table(&errors, etas[i10]));
     report.rows("beam_frequency_errors.csv", &errors)?;
-    let onsets = onset_rows(&all);
+    let onsets = onset_rows(&all, &kane_scene()?);
     report.rows("beam_divergence_onset.csv", &onsets)?;
     md.push_str(&onset_text(&all, &onsets));
     let failures = failures(&all);

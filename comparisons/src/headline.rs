@@ -21,14 +21,29 @@ pub const END: &str = "<!-- headline end -->";
 #[derive(Deserialize)]
 struct Timing {
     family: String,
+    /// The clock of the timings; a report from before the column was
+    /// added timed with the wall clock.
+    #[serde(default = "wall_clock")]
+    clock: String,
     status: String,
     setting: String,
     cpu_s_per_sim_s_median: Option<f64>,
     cpu_s_per_sim_s_min: Option<f64>,
     cpu_s_per_sim_s_max: Option<f64>,
-    spread: Option<f64>,
     ratio_to_flexhub: Option<f64>,
+    #[serde(default)]
     ratio_to_flexhub_static: Option<f64>,
+}
+
+fn wall_clock() -> String {
+    "wall-clock".into()
+}
+
+impl Timing {
+    /// `(max - min) / median` over the repetitions (`None` if any is missing).
+    fn spread(&self) -> Option<f64> {
+        Some((self.cpu_s_per_sim_s_max? - self.cpu_s_per_sim_s_min?) / self.cpu_s_per_sim_s_median?)
+    }
 }
 
 /// A `beam_divergence_onset.csv` row.
@@ -87,9 +102,10 @@ fn ratio(x: f64) -> String {
 fn timing(dir: &Path, md: &mut String) -> Result<(), ReportError> {
     let rows: Vec<Timing> = read(dir, "timing_headline.csv")?;
     let measured: Vec<&Timing> = rows.iter().filter(|r| r.status == "measured").collect();
-    md.push_str(
-        "| family | cheapest setting | thread CPU s / simulated s (median) | min - max | spread |\n\
-         |---|---|---|---|---|\n",
+    let clock = rows.first().map_or("n/a", |r| r.clock.as_str());
+    let _ = writeln!(
+        md,
+        "| family | cheapest setting | {clock} s / simulated s (median) | min - max | spread |\n|---|---|---|---|---|"
     );
     let cell = |x: Option<f64>| x.map_or("n/a".into(), short);
     for r in &measured {
@@ -101,7 +117,7 @@ fn timing(dir: &Path, md: &mut String) -> Result<(), ReportError> {
             cell(r.cpu_s_per_sim_s_median),
             cell(r.cpu_s_per_sim_s_min),
             cell(r.cpu_s_per_sim_s_max),
-            r.spread.map_or("n/a".into(), |x| format!("{:.0} %", 100.0 * x))
+            r.spread().map_or("n/a".into(), |x| format!("{:.0} %", 100.0 * x))
         );
     }
     if measured.len() != rows.len() {
@@ -112,16 +128,22 @@ fn timing(dir: &Path, md: &mut String) -> Result<(), ReportError> {
     let join = |f: fn(&Timing) -> Option<f64>| {
         rows.iter().map(|r| f(r).map_or("n/a".into(), ratio)).collect::<Vec<_>>().join(" : ")
     };
-    let spread = rows.iter().filter_map(|r| r.spread).fold(0.0, f64::max);
+    let spread = measured.iter().filter_map(|r| r.spread()).fold(0.0, f64::max);
+    let to_static = if rows.iter().all(|r| r.ratio_to_flexhub_static.is_some()) {
+        format!(
+            " = {} (to the static basis, which knows nothing of the spin rate)",
+            join(|r| r.ratio_to_flexhub_static)
+        )
+    } else {
+        String::new()
+    };
     let _ = writeln!(
         md,
-        "\n{} = {} (medians, to the rotating basis, which is built from the exact modes at this eta) = {} \
-         (to the static basis, which knows nothing of the spin rate). Each rapier-hooked line runs the \
-         settings of the standalone line after it. Thread CPU time; the largest spread in the table is \
-         {:.0} %.\n",
+        "\n{} = {} (medians, to the rotating basis, which is built from the exact modes at this eta){to_static}. \
+         Each rapier-hooked line runs the settings of the standalone line after it. Clock: {clock}; the largest \
+         spread (max - min over the median of the repetitions) in the table is {:.0} %.\n",
         names.join(" : "),
         join(|r| r.ratio_to_flexhub),
-        join(|r| r.ratio_to_flexhub_static),
         100.0 * spread
     );
     Ok(())

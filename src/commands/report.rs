@@ -19,12 +19,18 @@ pub struct ReportArgs {
     /// `flexhub_comparisons::headline`) from the new report's CSVs.
     #[arg(long)]
     pub readme: Option<std::path::PathBuf>,
+    /// Do not run the report: only rewrite `--readme`'s headline from the
+    /// report already in `--out`.
+    #[arg(long, requires = "readme")]
+    pub headline_only: bool,
 }
 
 pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     let mut options = flexhub_comparisons::ReportOptions::new(&args.out, args.quick);
     options.progress = !args.no_progress;
-    flexhub_comparisons::run(&options)?;
+    if !args.headline_only {
+        flexhub_comparisons::run(&options)?;
+    }
     if let Some(readme) = &args.readme {
         let block = flexhub_comparisons::headline::readme_block(&args.out)?;
         let text = std::fs::read_to_string(readme)?;

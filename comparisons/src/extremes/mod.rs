@@ -41,17 +41,12 @@ impl Verdict {
     }
 }
 
-/// A measured growth rate counts as growth above this fraction of the
-/// mode's own frequency scale (the fit of a conservative midpoint run
-/// returns `|sigma| < 1e-9` of it; see the CSV's `sim_sigma` columns).
-const GROWTH_TOL: f64 = 1e-7;
-
 fn verdict(sim: &[FamilyResult<Measured>; 2], eigen: &FamilyResult<Vec<Mode>>, time_scale: f64) -> Verdict {
     let mut grows = false;
     for m in sim {
         match m {
             Err(e) => return Verdict::Error(e.to_string()),
-            Ok(m) => grows |= m.sigma > GROWTH_TOL * m.omega.max(1.0 / time_scale),
+            Ok(m) => grows |= m.grows(time_scale),
         }
     }
     let model_grows = eigen.as_ref().is_ok_and(|v| v.iter().any(|m| m.sigma > 0.0));

@@ -2,9 +2,10 @@
 //! errors, and why the failures happen (with counts from the runs).
 
 use super::grid::Extremes;
-use super::{Verdict, GROWTH_TOL};
+use super::Verdict;
 use crate::common::{rel_err, sci};
 use crate::families::fmt_dt;
+use crate::families::GROWTH_TOL;
 use flexhub_exact::Plane;
 use flexhub_mujoco::{ChainModel, ChainSpec, MujocoError};
 use std::fmt::Write as _;

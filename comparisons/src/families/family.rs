@@ -77,6 +77,21 @@ pub struct Measured {
     pub steps: usize,
 }
 
+/// A measured growth rate counts as growth above this fraction of the
+/// mode's own frequency scale (the fit of a conservative midpoint run
+/// returns `|sigma| < 1e-9` of it; see the extremes CSV's `sim_sigma` columns).
+pub const GROWTH_TOL: f64 = 1e-7;
+
+impl Measured {
+    /// The simulated motion grows: `sigma` above [`GROWTH_TOL`] of the
+    /// larger of its frequency and `1 / time_scale` (a non-oscillating,
+    /// purely growing mode has `omega = 0`).
+    #[must_use]
+    pub fn grows(&self, time_scale: f64) -> bool {
+        self.sigma > GROWTH_TOL * self.omega.max(1.0 / time_scale)
+    }
+}
+
 /// One setting of a model family (see the module docs).
 pub trait Family: Send + Sync {
     /// Family name, the same for every setting ("modal beam").

@@ -30,7 +30,7 @@ mod modal;
 pub mod settings;
 
 pub use error::{FamilyError, FamilyResult};
-pub use family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+pub use family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper, GROWTH_TOL};
 pub use fit::fit_one_step;
 pub use kane::kane_scene;
 pub use modal::{fmt_integrator, ModalBeam, MIN_STEPS};

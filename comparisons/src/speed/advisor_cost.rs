@@ -10,11 +10,11 @@
 use super::measure::Speed;
 use crate::cells::Num;
 use crate::common::{time_steps, Timing};
-use crate::families::{Family, ModalBeam};
+use crate::families::{kane_scene, Family, ModalBeam, SpinCase};
 use crate::output::Report;
 use crate::ReportError;
 use flexhub_advisor::cost::StepCost;
-use flexhub_beam::Model;
+use flexhub_beam::{Model, Plane};
 use serde::Serialize;
 use std::fmt::Write as _;
 
@@ -24,6 +24,10 @@ const MODES: [usize; 5] = [1, 2, 4, 8, 16];
 /// Step of the timed beam \[s\] (the cost of one implicit step does not
 /// depend on it).
 const DT: f64 = 1e-3;
+
+/// Spin of the timed beam, as `eta`: below the Linear model's in-plane
+/// onset (3.516), so both models step; the cost does not depend on it.
+const ETA: f64 = 1.0;
 
 /// The advisor's cost model agrees with a run when every predicted step
 /// cost is within this factor of the measured median: the advisor ranks
@@ -53,12 +57,13 @@ struct CostRow {
 pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> {
     let (min_seconds, reps) = (sp.min_seconds, sp.reps);
     let advisor = StepCost::default();
+    let case = SpinCase::nondimensional(&kane_scene()?, Plane::InPlane, ETA, 0.0, 0.0);
     let mut measured: Vec<(Model, usize, Option<Timing>)> = Vec::new();
     for model in [Model::Stiffened, Model::Linear] {
         for n in MODES {
             let beam = ModalBeam::new(model, n).dt(DT);
             let t =
-                beam.stepper(&sp.case).and_then(|mut step| time_steps(&mut *step, 100, min_seconds, reps));
+                beam.stepper(&case).and_then(|mut step| time_steps(&mut *step, 100, min_seconds, reps));
             measured.push((model, n, t.ok().map(|(t, _)| t)));
         }
     }
@@ -102,7 +107,8 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
     let mut md = String::from("**The advisor's cost model against this run** (`timing_advisor_cost.csv`): ");
     let _ = write!(
         md,
-        "the standalone beam's step (static basis, implicit midpoint, dt = {DT} s), timed as above, at n = {MODES:?}, \
+        "the standalone beam's step (the Kane beam at eta = {ETA}, static basis, implicit midpoint, dt = {DT} s), timed \
+         as above, at n = {MODES:?}, \
          Stiffened and Linear, beside `flexhub_advisor::cost::StepCost`'s prediction (fitted to such a run). The \
          worst predicted/measured ratio either way is {worst:.2}: the model **{}** with this run (criterion: every \
          ratio within {COST_AGREEMENT:.3}x, below which two models whose costs differ by a doubling of n cannot \

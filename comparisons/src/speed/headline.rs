@@ -15,6 +15,10 @@ use crate::ReportError;
 use serde::Serialize;
 use std::fmt::Write as _;
 
+/// The clock every timing of the report is read from
+/// ([`crate::common::time_steps`]), as `timing_headline.csv` names it.
+pub const CLOCK: &str = "thread CPU";
+
 /// What one line of the headline shows.
 #[derive(Debug, Clone, Copy)]
 enum Pick {
@@ -154,6 +158,8 @@ enum Line {
 #[derive(Serialize)]
 struct HeadlineRow {
     family: &'static str,
+    /// The clock of the timings ([`CLOCK`]).
+    clock: &'static str,
     status: &'static str,
     setting: String,
     knobs: String,
@@ -202,6 +208,7 @@ impl Line {
                 let c = sp.cost[i].unwrap_or(Timing::NONE);
                 Some(HeadlineRow {
                     family,
+                    clock: CLOCK,
                     status: "measured",
                     setting: sp.grid[i].label(),
                     knobs: sp.grid[i].knobs(),
@@ -217,6 +224,7 @@ impl Line {
             }
             Self::Extrapolated { x, ratio } => Some(HeadlineRow {
                 family,
+                clock: CLOCK,
                 status: "extrapolated",
                 setting: x.group.clone(),
                 knobs: format!(
