@@ -62,17 +62,15 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
     for model in [Model::Stiffened, Model::Linear] {
         for n in MODES {
             let beam = ModalBeam::new(model, n).dt(DT);
-            let t =
-                beam.stepper(&case).and_then(|mut step| time_steps(&mut *step, 100, min_seconds, reps));
+            let t = beam.stepper(&case).and_then(|mut step| time_steps(&mut *step, 100, min_seconds, reps));
             measured.push((model, n, t.ok().map(|(t, _)| t)));
         }
     }
-    let stiffened: Vec<(usize, f64)> = measured
-        .iter()
-        .filter(|m| m.0 == Model::Stiffened)
-        .filter_map(|&(_, n, t)| Some((n, 1e9 * t?.median)))
-        .collect();
-    let refit = (stiffened.len() >= 3).then(|| StepCost::fit(&stiffened));
+    let table = |which: Model| -> Vec<(usize, f64)> {
+        measured.iter().filter(|m| m.0 == which).filter_map(|&(_, n, t)| Some((n, 1e9 * t?.median))).collect()
+    };
+    let (stiffened, linear) = (table(Model::Stiffened), table(Model::Linear));
+    let refit = (stiffened.len() >= 3 && linear.len() >= 3).then(|| StepCost::fit(&stiffened, &linear));
     let predict = |c: &StepCost, model: Model, n: usize| match model {
         Model::Linear => c.linear_ns(n),
         _ => c.stiffened_ns(n),
@@ -112,7 +110,7 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
          Stiffened and Linear, beside `flexhub_advisor::cost::StepCost`'s prediction (fitted to such a run). The \
          worst predicted/measured ratio either way is {worst:.2}: the model **{}** with this run (criterion: every \
          ratio within {COST_AGREEMENT:.3}x, below which two models whose costs differ by a doubling of n cannot \
-         swap). `refit_ns` is the same model fitted to this run's Stiffened timings.\n\n",
+         swap). `refit_ns` is the same model fitted to this run's timings.\n\n",
         if agrees { "agrees" } else { "does not agree" }
     );
     Ok(md)
