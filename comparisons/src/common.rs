@@ -1,7 +1,7 @@
 //! Helpers shared by the model sections: progress bars, timing, the
 //! machine description, errors against the exact solution.
 
-use crate::families::{FamilyError, FamilyResult};
+use crate::families::{FamilyError, FamilyResult, Stepper};
 use crate::ReportOptions;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -134,6 +134,52 @@ pub fn time_steps(
         }
         retimes += 1;
         steps *= 2;
+    }
+}
+
+/// Thread CPU seconds per step of each of `steppers`, measured in
+/// interleaved rounds so that a slow change of the machine's load (which
+/// thread CPU time still feels, through shared caches and cores) falls on
+/// every setting alike: each stepper's step count is calibrated as in
+/// [`time_steps`], then `reps` rounds time every stepper once in turn;
+/// while some stepper's spread exceeds [`MAX_SPREAD`], its step count is
+/// doubled and all rounds are timed again (at most [`RETIMES`] times).
+/// Ratios between the steppers are what this measures best.
+///
+/// # Errors
+/// Per stepper, its first step error; [`FamilyError::Unsupported`]
+/// without a thread clock.
+pub fn time_interleaved(
+    steppers: &mut [Stepper<'_>],
+    min_seconds: f64,
+    reps: usize,
+) -> Vec<FamilyResult<Timing>> {
+    let mut steps: Vec<FamilyResult<usize>> =
+        steppers.iter_mut().map(|s| time_steps(&mut **s, 100, min_seconds, 1).map(|(_, n)| n)).collect();
+    let mut retimes = 0;
+    loop {
+        let mut samples: Vec<FamilyResult<Vec<f64>>> = steps.iter().map(|_| Ok(Vec::new())).collect();
+        for _ in 0..reps.max(1) {
+            for ((step, n), acc) in steppers.iter_mut().zip(&steps).zip(&mut samples) {
+                let (Ok(n), Ok(v)) = (n, acc.as_mut()) else { continue };
+                match run(&mut **step, *n) {
+                    Ok(t) => v.push(t / *n as f64),
+                    Err(e) => *acc = Err(e),
+                }
+            }
+        }
+        let timings: Vec<FamilyResult<Timing>> =
+            steps.iter().zip(samples).map(|(n, v)| n.clone().and_then(|_| v.map(Timing::of))).collect();
+        let wide = |t: &FamilyResult<Timing>| t.as_ref().is_ok_and(|t| t.spread() > MAX_SPREAD);
+        if retimes == RETIMES || !timings.iter().any(wide) {
+            return timings;
+        }
+        for (n, t) in steps.iter_mut().zip(&timings) {
+            if let (Ok(n), true) = (n.as_mut(), wide(t)) {
+                *n *= 2;
+            }
+        }
+        retimes += 1;
     }
 }
 

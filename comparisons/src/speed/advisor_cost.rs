@@ -9,8 +9,8 @@
 
 use super::measure::Speed;
 use crate::cells::Num;
-use crate::common::{time_steps, Timing};
-use crate::families::{kane_scene, Family, ModalBeam, SpinCase};
+use crate::common::{time_interleaved, Timing};
+use crate::families::{kane_scene, Family, FamilyResult, ModalBeam, SpinCase, Stepper};
 use crate::output::Report;
 use crate::ReportError;
 use flexhub_advisor::cost::StepCost;
@@ -30,9 +30,10 @@ const DT: f64 = 1e-3;
 const ETA: f64 = 1.0;
 
 /// The advisor's cost model agrees with a run when every predicted step
-/// cost is within this factor of the measured median: the advisor ranks
-/// models whose costs differ by at least 2x (n doubles), so a factor
-/// below sqrt(2) cannot reorder two of them.
+/// cost, divided by the run's median predicted/measured ratio (the
+/// machine's speed that day), is within this factor of the measured
+/// median: the advisor ranks models whose costs differ by at least 2x (n
+/// doubles), so a factor below sqrt(2) cannot reorder two of them.
 pub const COST_AGREEMENT: f64 = std::f64::consts::SQRT_2;
 
 /// One timed model and mode count.
@@ -58,14 +59,24 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
     let (min_seconds, reps) = (sp.min_seconds, sp.reps);
     let advisor = StepCost::default();
     let case = SpinCase::nondimensional(&kane_scene()?, Plane::InPlane, ETA, 0.0, 0.0);
-    let mut measured: Vec<(Model, usize, Option<Timing>)> = Vec::new();
-    for model in [Model::Stiffened, Model::Linear] {
-        for n in MODES {
-            let beam = ModalBeam::new(model, n).dt(DT);
-            let t = beam.stepper(&case).and_then(|mut step| time_steps(&mut *step, 100, min_seconds, reps));
-            measured.push((model, n, t.ok().map(|(t, _)| t)));
-        }
+    let settings: Vec<(Model, usize)> =
+        [Model::Stiffened, Model::Linear].into_iter().flat_map(|m| MODES.map(|n| (m, n))).collect();
+    let beams: Vec<ModalBeam> = settings.iter().map(|&(m, n)| ModalBeam::new(m, n).dt(DT)).collect();
+    let built: Vec<FamilyResult<Stepper<'_>>> = beams.iter().map(|b| b.stepper(&case)).collect();
+    let mut steppers: Vec<Stepper<'_>> = Vec::new();
+    let mut index: Vec<Option<usize>> = Vec::new();
+    for s in built {
+        index.push(s.ok().map(|s| {
+            steppers.push(s);
+            steppers.len() - 1
+        }));
     }
+    let timings = time_interleaved(&mut steppers, min_seconds, reps);
+    let measured: Vec<(Model, usize, Option<Timing>)> = settings
+        .iter()
+        .zip(&index)
+        .map(|(&(m, n), i)| (m, n, i.and_then(|i| timings[i].as_ref().ok().copied())))
+        .collect();
     let table = |which: Model| -> Vec<(usize, f64)> {
         measured.iter().filter(|m| m.0 == which).filter_map(|&(_, n, t)| Some((n, 1e9 * t?.median))).collect()
     };
@@ -94,24 +105,27 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
         })
         .collect();
     report.rows("timing_advisor_cost.csv", &rows)?;
-    let worst = rows
-        .iter()
-        .map(|r| r.advisor_over_measured.0.max(1.0 / r.advisor_over_measured.0))
-        .fold(f64::NAN, |a: f64, b| if b.is_nan() || a > b { a } else { b });
-    let agrees = rows.iter().all(|r| {
-        let x = r.advisor_over_measured.0;
-        x.is_finite() && (1.0 / COST_AGREEMENT..=COST_AGREEMENT).contains(&x)
-    });
+    // The machine's speed today scales every cost alike; the advisor
+    // ranks by ratios, so the criterion is on the ratios after dividing
+    // out the run's median scale.
+    let mut ratios: Vec<f64> =
+        rows.iter().map(|r| r.advisor_over_measured.0).filter(|x| x.is_finite() && *x > 0.0).collect();
+    ratios.sort_by(f64::total_cmp);
+    let scale = ratios.get(ratios.len() / 2).copied().unwrap_or(f64::NAN);
+    let worst = ratios.iter().map(|x| (x / scale).max(scale / x)).fold(0.0, f64::max);
+    let agrees = ratios.len() == rows.len() && worst <= COST_AGREEMENT;
     let mut md = String::from("**The advisor's cost model against this run** (`timing_advisor_cost.csv`): ");
     let _ = write!(
         md,
-        "the standalone beam's step (the Kane beam at eta = {ETA}, static basis, implicit midpoint, dt = {DT} s), timed \
-         as above, at n = {MODES:?}, \
-         Stiffened and Linear, beside `flexhub_advisor::cost::StepCost`'s prediction (fitted to such a run). The \
-         worst predicted/measured ratio either way is {worst:.2}: the model **{}** with this run (criterion: every \
-         ratio within {COST_AGREEMENT:.3}x, below which two models whose costs differ by a doubling of n cannot \
-         swap). `refit_ns` is the same model fitted to this run's timings.\n\n",
-        if agrees { "agrees" } else { "does not agree" }
+        "the standalone beam's step (the Kane beam at eta = {ETA}, static basis, implicit midpoint, dt = {DT} s), \
+         Stiffened and Linear at n = {MODES:?}, timed in {} interleaved rounds (so that a change of the machine's \
+         load falls on all ten alike), beside `flexhub_advisor::cost::StepCost`'s prediction (fitted to such a \
+         run). Predicted/measured is {scale:.2} at the median (this machine today against the table's run) and \
+         within {worst:.2}x of that everywhere: the model's relative costs **{}** with this run (criterion: \
+         within {COST_AGREEMENT:.3}x, below which two models whose costs differ by a doubling of n cannot swap; the \
+         advisor ranks by these ratios). `refit_ns` is the same model fitted to this run's timings.\n\n",
+        reps,
+        if agrees { "agree" } else { "do not agree" }
     );
     Ok(md)
 }

@@ -16,23 +16,26 @@
 //!
 //! fitted by least squares on the *relative* residuals to the five
 //! measured points of that model (the Linear model skips the
-//! geometric-stiffness terms of the assembly and their refresh, which the
-//! measurement shows costs far more than its flop count: 38 %-45 % of the
-//! Stiffened step at n = 1-8, 29 % at n = 16, so it gets its own fit).
+//! geometric-stiffness terms of the assembly; measured, it costs the same
+//! as the Stiffened step to within the timing noise, and is fitted on its
+//! own so the table says what was measured). The absolute numbers depend
+//! on the machine and its load; the advisor compares models by ratio,
+//! which is what the report checks.
 //! The rigid model has no beam degree of freedom: 0 ns.
 //! The basis does not change the cost (same matrix sizes), nor does the
 //! integrator to this model's resolution (one dense solve per step either way).
 //! The decision is deterministic: the fit uses the fixed measured tables.
 
 /// Measured Stiffened step costs: (modes per plane, ns per step), from
-/// `timing_advisor_cost.csv` of the quick report run of 2026-12-18
-/// (thread CPU time; spreads 2 %-21 %).
+/// `comparisons/report-quick/timing_advisor_cost.csv` of the run of
+/// 2026-12-18 13:00 UTC (thread CPU time; spreads 0.2 %-5 %).
 pub const MEASURED_STEP_NS: [(usize, f64); 5] =
-    [(1, 963.0), (2, 1491.0), (4, 2930.0), (8, 8015.0), (16, 24469.0)];
+    [(1, 534.0), (2, 790.0), (4, 1527.0), (8, 4238.0), (16, 17409.0)];
 
-/// Measured Linear step costs, the same run (spreads 1 %-12 %).
+/// Measured Linear step costs, the same run (spreads 2 %-17 %): the same
+/// as the Stiffened ones to within the run's noise.
 pub const MEASURED_LINEAR_STEP_NS: [(usize, f64); 5] =
-    [(1, 596.0), (2, 837.0), (4, 1656.0), (8, 4408.0), (16, 17356.0)];
+    [(1, 534.0), (2, 816.0), (4, 1587.0), (8, 4180.0), (16, 17254.0)];
 
 /// The cost model `c0 + c2 m^2 + c3 m^3` of one model's step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -119,7 +122,7 @@ mod tests {
     #[test]
     fn fit_reproduces_the_measured_costs() {
         // Three coefficients through five points measured with spreads up
-        // to 21 %: the fit must stay within that noise, 1.33x either way.
+        // to 17 %: the fit must stay within 1.33x either way.
         let c = StepCost::default();
         for (table, model) in [(&MEASURED_STEP_NS, c.stiffened), (&MEASURED_LINEAR_STEP_NS, c.linear)] {
             for &(n, t) in table {
