@@ -161,17 +161,19 @@ fn a_beam_direction_along_its_axis_is_refused() {
 }
 
 #[test]
-fn a_beam_the_plugin_refuses_is_located_at_its_host() {
-    // A second beam on the same dynamic hub whose base z is not parallel
-    // to the first one's (the plugin's `NonParallelAxes`).
+fn a_beam_the_plugin_refuses_is_named_at_the_first_step() {
+    // A second beam on the same jointed dynamic hub whose base z is not
+    // parallel to the first one's (the plugin's `NonParallelAxes`). Since
+    // free hosts accept any frame, the plugin decides at the first step,
+    // once it sees the joint; the error then names the step time and the
+    // rule, not the scene line.
     let second =
         "\n[[beam]]\nname = \"skew\"\nhost = \"hub\"\naxis = [1.0, 0.0, 0.0]\ndirection = [0.0, 0.0, 1.0]\n\
                   [beam.properties]\nlength = 5.0\nrho_a = 10.0\nei = 1.0e6\n";
-    let (code, path, err) = run("plugin", &format!("{GOOD}{second}"), &[]);
+    let (code, _, err) = run("plugin", &format!("{GOOD}{second}"), &[]);
     assert_eq!(code, 2, "{err}");
-    let head = format!("flexhub: error: {path}: scene error at line 34, column ");
-    assert!(err.starts_with(&head) && err.contains("(field `beam.host`)"), "{err}");
-    assert!(err.contains("parallel"), "{err}");
+    assert!(err.starts_with("flexhub: error: step at t = 0 s: "), "{err}");
+    assert!(err.contains("non-parallel z axes") && err.contains("the coupled axis must be shared"), "{err}");
 }
 
 #[test]

@@ -15,7 +15,10 @@
 //! On main before the plugin's full 3D coupling (issue 14, item 1) this
 //! scene drifts: measured 4.4e-4 (angular) and 7.7e-5 (linear) relative
 //! over 10 s, energy +1.2e-3 relative (rapier's `f32` gyroscopic term and
-//! the off-axis momentum exchange), hence `#[ignore]` until then.
+//! the off-axis momentum exchange), hence `#[ignore]` until then. With the coupling landed (session 6) the
+//! angular drift is 5.6e-5 over the scene's run: below the plugin's own derived f32
+//! bound (2.2e-4) but above this test's single random walk; still ignored
+//! until the two bounds are reconciled.
 
 use flexhub_scene::{Row, Simulation};
 
@@ -47,7 +50,7 @@ fn relative_drift(rows: &[Row], of: impl Fn(&Row) -> [f64; 3]) -> f64 {
 }
 
 #[test]
-#[ignore = "pending the plugin's full 3D coupling (issue 14 item 1, branch `coupling`): main drifts 4.4e-4"]
+#[ignore = "with the full 3D coupling the angular drift is 5.6e-5, above this 4 sqrt(N) eps_32 bound (2.1e-5); the plugin's own tumbling test derives 2.2e-4 from f32 velocity, orientation and position rounding: reconcile the bounds (issue 14)"]
 fn satellite_free_conserves_momentum_and_energy() {
     let rows = rows();
     let steps = (rows.last().expect("rows").t / 0.005).round();

@@ -80,8 +80,8 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
     let table = |which: Model| -> Vec<(usize, f64)> {
         measured.iter().filter(|m| m.0 == which).filter_map(|&(_, n, t)| Some((n, 1e9 * t?.median))).collect()
     };
-    let (stiffened, linear) = (table(Model::Stiffened), table(Model::Linear));
-    let refit = (stiffened.len() >= 3 && linear.len() >= 3).then(|| StepCost::fit(&stiffened, &linear));
+    let stiffened = table(Model::Stiffened);
+    let refit = (stiffened.len() >= 3).then(|| StepCost::fit(&stiffened));
     let predict = |c: &StepCost, model: Model, n: usize| match model {
         Model::Linear => c.linear_ns(n),
         _ => c.stiffened_ns(n),
@@ -123,7 +123,7 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
          run). Predicted/measured is {scale:.2} at the median (this machine today against the table's run) and \
          within {worst:.2}x of that everywhere: the model's relative costs **{}** with this run (criterion: \
          within {COST_AGREEMENT:.3}x, below which two models whose costs differ by a doubling of n cannot swap; the \
-         advisor ranks by these ratios). `refit_ns` is the same model fitted to this run's timings.\n\n",
+         advisor ranks by these ratios). `refit_ns` is the same model fitted to this run's Stiffened timings.\n\n",
         reps,
         if agrees { "agree" } else { "do not agree" }
     );
