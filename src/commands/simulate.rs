@@ -11,10 +11,10 @@ use std::io::Write;
 pub struct SimulateArgs {
     /// Scene file (TOML, e.g. models/scenes/rotor_y_up.toml; format in docs/simulate.md).
     pub scene: std::path::PathBuf,
-    /// End time [s] (overrides the scene's `world.t_end`).
+    /// End time in seconds (overrides the scene's `world.t_end`).
     #[arg(long, allow_negative_numbers = true)]
     pub t_end: Option<f64>,
-    /// Step [s] (overrides the scene's `world.dt`); must divide 0.01 s.
+    /// Step in seconds (overrides the scene's `world.dt`); must divide 0.01 s.
     #[arg(long, allow_negative_numbers = true)]
     pub dt: Option<f64>,
 }

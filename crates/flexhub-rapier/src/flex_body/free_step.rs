@@ -374,7 +374,7 @@ impl super::FlexBodySet {
         Ok(())
     }
 
-    /// The coupling chosen for `body` ([`FlexBodySet::set_host_coupling`]);
+    /// The coupling chosen for `body` ([`super::FlexBodySet::set_host_coupling`]);
     /// `None` if no beam is attached to it.
     #[must_use]
     pub fn host_coupling(&self, body: RigidBodyHandle) -> Option<HostCoupling> {
