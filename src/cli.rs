@@ -46,48 +46,43 @@ pub enum Command {
     Report(ReportArgs),
 }
 
-/// Everything the CLI can fail with; printed as one line.
-#[derive(Debug, Error)]
-pub enum CliError {
-    /// Bad parameters for the exact solver.
-    #[error(transparent)]
-    Exact(#[from] ExactError),
-    /// A number out of its domain (`--omega-s`, `--dt`).
-    #[error(transparent)]
-    Param(#[from] flexhub_check::ParamError),
-    /// A malformed argument the parser could not reject by itself.
-    #[error("invalid argument `{name}`: {reason}")]
-    Argument { name: &'static str, reason: String },
-    /// The beam model rejected its input or failed.
-    #[error(transparent)]
-    Beam(#[from] flexhub_beam::BeamError),
-    /// The rapier hook rejected its input or failed.
-    #[error(transparent)]
-    Hook(#[from] flexhub_rapier::FlexBodyError),
-    /// rapier chain rejected its input or failed.
-    #[error(transparent)]
-    Rapier(#[from] flexhub_rapier_chain::RapierChainError),
-    /// MuJoCo rejected its input or failed.
-    #[error(transparent)]
-    Mujoco(#[from] flexhub_mujoco::MujocoError),
-    /// The advisor rejected the scene or found no adequate model.
-    #[error(transparent)]
-    Advice(#[from] flexhub_advisor::AdviceError),
-    /// A `simulate` scene was refused or its run failed.
-    #[error(transparent)]
-    Simulate(#[from] flexhub_scene::SimError),
-    /// The reference beam rejected its input or failed.
-    #[error(transparent)]
-    Reference(#[from] flexhub_reference::ReferenceError),
-    /// The report failed.
-    #[error(transparent)]
-    Report(#[from] flexhub_comparisons::ReportError),
-    /// Writing the output failed.
-    #[error("cannot write output: {0}")]
-    Io(#[from] std::io::Error),
-    /// CSV writer failure.
-    #[error("cannot write CSV: {0}")]
-    Csv(#[from] csv::Error),
+/// Declares [`CliError`]: one variant per crate whose error passes through
+/// with its own words (`#[error(transparent)]`, `#[from]` so that `?`
+/// converts it), then the CLI's own variants.
+macro_rules! cli_error {
+    (passes { $($variant:ident: $ty:ty),+ $(,)? } own { $($own:tt)* }) => {
+        /// Everything the CLI can fail with; printed as one line.
+        #[derive(Debug, Error)]
+        pub enum CliError {
+            $(
+                #[doc = concat!("`", stringify!($ty), "`, passed through with its own words.")]
+                #[error(transparent)]
+                $variant(#[from] $ty),
+            )+
+            $($own)*
+        }
+    };
+}
+
+cli_error! {
+    passes {
+        Exact: ExactError, Param: flexhub_check::ParamError, Beam: flexhub_beam::BeamError,
+        Hook: flexhub_rapier::FlexBodyError, Rapier: flexhub_rapier_chain::RapierChainError,
+        Mujoco: flexhub_mujoco::MujocoError, Advice: flexhub_advisor::AdviceError,
+        Simulate: flexhub_scene::SimError, Reference: flexhub_reference::ReferenceError,
+        Report: flexhub_comparisons::ReportError,
+    }
+    own {
+        /// A malformed argument the parser could not reject by itself.
+        #[error("invalid argument `{name}`: {reason}")]
+        Argument { name: &'static str, reason: String },
+        /// Writing the output failed.
+        #[error("cannot write output: {0}")]
+        Io(#[from] std::io::Error),
+        /// CSV writer failure.
+        #[error("cannot write CSV: {0}")]
+        Csv(#[from] csv::Error),
+    }
 }
 
 /// The seed model's nondimensional parameters, shared by several subcommands.

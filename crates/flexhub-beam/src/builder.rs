@@ -106,20 +106,6 @@ pub struct FlexBeamBuilder {
     damping: f64,
 }
 
-/// Writes the builder's one-field setters: each stores its argument in
-/// the field it names and returns the builder (the builder idiom, once).
-macro_rules! setters {
-    ($($(#[$doc:meta])* $name:ident: $ty:ty => $($field:ident).+;)*) => {
-        $(
-            $(#[$doc])*
-            pub fn $name(mut self, value: $ty) -> Self {
-                self.$($field).+ = value;
-                self
-            }
-        )*
-    };
-}
-
 impl FlexBeamBuilder {
     /// A beam of `length` \[m\], mass per length `rho_a` \[kg/m\] and bending
     /// stiffness `ei` \[N m^2\] in both planes; no tip mass, no hub offset,
@@ -136,7 +122,7 @@ impl FlexBeamBuilder {
             damping: 0.0,
         }
     }
-    setters! {
+    flexhub_check::setters! {
         /// Out-of-plane (`z`) bending stiffness \[N m^2\] (default: `ei`).
         ei_out: f64 => params.ei_out;
         /// Tip point mass \[kg\] (default 0).

@@ -155,18 +155,13 @@ impl ChainSpec {
         Self::physical(Plane::InPlane, links, 10.0, 1.2, 14_000.0, 0.0, 0.0)
     }
 
-    /// The same chain with another discretisation.
-    #[must_use]
-    pub fn with_discretisation(mut self, discretisation: Discretisation) -> Self {
-        self.discretisation = discretisation;
-        self
-    }
-
-    /// The same chain with another section.
-    #[must_use]
-    pub fn with_section(mut self, section: Section) -> Self {
-        self.section = section;
-        self
+    flexhub_check::setters! {
+        /// The same chain with another discretisation.
+        #[must_use]
+        with_discretisation: Discretisation => discretisation;
+        /// The same chain with another section.
+        #[must_use]
+        with_section: Section => section;
     }
 
     /// Cell length `h = l / N` \[m\].

@@ -209,3 +209,43 @@ mod tests {
         assert_eq!(e.to_string(), "invalid parameter `tol` = 2: must lie in [0, 1]");
     }
 }
+
+/// Writes a builder's one-field setters, the builder idiom written once
+/// for every flexhub builder: each setter takes its argument by value,
+/// stores it in the field it names (a path such as `params.tip_mass`
+/// reaches into a nested field) and returns the builder. Attributes and
+/// docs before a line go onto its setter.
+///
+/// ```
+/// #[derive(Debug, Default)]
+/// pub struct Settings {
+///     size: usize,
+///     scale: f64,
+/// }
+///
+/// impl Settings {
+///     flexhub_check::setters! {
+///         /// Sets the size.
+///         #[must_use]
+///         size: usize => size;
+///         /// Sets the scale.
+///         #[must_use]
+///         with_scale: f64 => scale;
+///     }
+/// }
+///
+/// let s = Settings::default().size(3).with_scale(0.5);
+/// assert_eq!((s.size, s.scale), (3, 0.5));
+/// ```
+#[macro_export]
+macro_rules! setters {
+    ($($(#[$attr:meta])* $name:ident: $ty:ty => $($field:ident).+;)*) => {
+        $(
+            $(#[$attr])*
+            pub fn $name(mut self, value: $ty) -> Self {
+                self.$($field).+ = value;
+                self
+            }
+        )*
+    };
+}

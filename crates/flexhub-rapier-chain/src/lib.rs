@@ -76,9 +76,6 @@
 pub use rapier3d as rapier;
 #[cfg(feature = "f64")]
 pub use rapier3d_f64 as rapier;
-#[cfg(not(any(feature = "f32", feature = "f64")))]
-compile_error!("enable feature `f32` (default) or `f64`");
-
 mod assembly;
 pub mod chain;
 mod error;
@@ -98,3 +95,7 @@ pub use spinup::spinup;
 #[doc = include_str!("../README.md")]
 #[cfg(doctest)]
 pub struct ReadmeDoctest;
+
+// Without a precision feature there is no rapier to build on.
+#[cfg(not(any(feature = "f32", feature = "f64")))]
+compile_error!("enable feature `f32` (default) or `f64`");

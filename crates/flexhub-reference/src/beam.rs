@@ -66,25 +66,16 @@ impl ReferenceBeam {
         Self { beam, elements: DEFAULT_ELEMENTS, ea_ratio: DEFAULT_EA_RATIO, gravity: [0.0; 3] }
     }
 
-    /// Sets the number of elements.
-    #[must_use]
-    pub fn elements(mut self, elements: usize) -> Self {
-        self.elements = elements;
-        self
-    }
-
-    /// Sets `K = EA l^2 / EI`.
-    #[must_use]
-    pub fn ea_ratio(mut self, ea_ratio: f64) -> Self {
-        self.ea_ratio = ea_ratio;
-        self
-    }
-
-    /// Sets gravity \[m/s^2\] in the inertial frame.
-    #[must_use]
-    pub fn gravity(mut self, gravity: [f64; 3]) -> Self {
-        self.gravity = gravity;
-        self
+    flexhub_check::setters! {
+        /// Sets the number of elements.
+        #[must_use]
+        elements: usize => elements;
+        /// Sets `K = EA l^2 / EI`.
+        #[must_use]
+        ea_ratio: f64 => ea_ratio;
+        /// Sets gravity \[m/s^2\] in the inertial frame.
+        #[must_use]
+        gravity: [f64; 3] => gravity;
     }
 
     /// Axial stiffness `EA = K EI / l^2` \[N\].

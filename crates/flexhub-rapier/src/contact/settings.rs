@@ -29,17 +29,13 @@ impl FlexContactSettings {
         self.stiffness = Some(k);
         self
     }
-    /// The frequency ratio `kappa` of the automatic stiffness.
-    #[must_use]
-    pub fn with_frequency_ratio(mut self, kappa: f64) -> Self {
-        self.frequency_ratio = kappa;
-        self
-    }
-    /// The damping ratio `zeta`.
-    #[must_use]
-    pub fn with_damping_ratio(mut self, zeta: f64) -> Self {
-        self.damping_ratio = zeta;
-        self
+    flexhub_check::setters! {
+        /// The frequency ratio `kappa` of the automatic stiffness.
+        #[must_use]
+        with_frequency_ratio: f64 => frequency_ratio;
+        /// The damping ratio `zeta`.
+        #[must_use]
+        with_damping_ratio: f64 => damping_ratio;
     }
 
     pub(super) fn validate(&self) -> Result<(), FlexBodyError> {

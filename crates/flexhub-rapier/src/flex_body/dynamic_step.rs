@@ -31,6 +31,23 @@ pub(super) struct StepWork {
 /// (world) and mass, f64.
 pub(super) type HostState = (Isometry3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>, f64);
 
+/// What both dynamic-host steps ([`step_dynamic`], the free host's
+/// `step_free`) are given: read and checked once by the set's step, which
+/// has already refused a step too long for any of the host's beams.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct HostStep {
+    /// The host.
+    pub body: RigidBodyHandle,
+    /// rapier's substeps per step.
+    pub substeps: usize,
+    /// The step \[s\].
+    pub h: f64,
+    /// Gravity (world) \[m/s^2\].
+    pub g: Vector3<f64>,
+    /// The host's state at the step's start.
+    pub state: HostState,
+}
+
 /// The [`HostState`] of `rb`.
 ///
 /// # Errors
@@ -52,17 +69,13 @@ pub(super) fn host_state(rb: &RigidBody) -> Result<HostState, FlexBodyError> {
 /// The coupled spin step of one dynamic host (module docs, H1-H6).
 pub(super) fn step_dynamic(
     slots: &mut [Slot],
-    body: RigidBodyHandle,
     host: &mut Host,
-    substeps: usize,
     rb: &mut RigidBody,
-    h: f64,
-    g: Vector3<f64>,
+    step: &HostStep,
 ) -> Result<(), FlexBodyError> {
-    let (pose, c, v_c, omega, mass) = host_state(rb)?;
+    let HostStep { body, substeps, h, g, state: (pose, c, v_c, omega, mass) } = *step;
     let handles = &host.beams[..];
     let Some(&first) = handles.first() else { return Ok(()) };
-    check_step_length(slots, handles, body, h)?;
     let base0 = pose * slot(slots, first).ok_or(FlexBodyError::MissingBeam(first))?.frame;
     let a = base0.rotation * Vector3::z();
     let o = base0.translation.vector;

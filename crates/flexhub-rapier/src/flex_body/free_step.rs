@@ -3,7 +3,7 @@
 //! beam's modes solved together on the discrete balance of the total
 //! linear and angular momentum, then written back to rapier.
 
-use super::dynamic_step::{check_rate, check_step_length, host_state};
+use super::dynamic_step::{check_rate, HostStep};
 use super::free_coupling::{ElasticMidpoint, FreeMotion};
 use super::set::{slot_mut, Host, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
@@ -134,19 +134,12 @@ const TOLERANCE: f64 = 16.0 * f64::EPSILON;
 /// The coupled step of a free host (module docs; theory page F1-F7).
 pub(super) fn step_free(
     slots: &mut [Slot],
-    body: RigidBodyHandle,
     host: &mut Host,
-    substeps: usize,
     rb: &mut RigidBody,
-    h: f64,
-    g: Vector3<f64>,
+    step: &HostStep,
 ) -> Result<(), FlexBodyError> {
-    let (pose, c, v, w, mass) = host_state(rb)?;
+    let HostStep { body, substeps, h, g, state: (pose, c, v, w, mass) } = *step;
     let handles = &host.beams[..];
-    if handles.is_empty() {
-        return Ok(());
-    }
-    check_step_length(slots, handles, body, h)?;
     check_rate(body, h, w.norm(), "host angular velocity")?;
     if rb.gyroscopic_forces_enabled() {
         rb.enable_gyroscopic_forces(false);

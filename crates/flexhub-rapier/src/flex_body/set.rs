@@ -2,7 +2,7 @@
 //! the rigid beams into their hosts' mass properties, and the step.
 
 use super::checks::{check_axis_free, StepStamp, AXIS_TOLERANCE};
-use super::dynamic_step::StepWork;
+use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
 use super::free_coupling::FreeCoupling;
 use super::free_step::{FreeStepWork, HostCoupling};
 use super::spin_coupling::SpinCoupling;
@@ -486,11 +486,15 @@ impl FlexBodySet {
         let Self { slots, hosts, .. } = self;
         for (&body, host) in hosts.iter_mut() {
             let rb = bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?;
-            if rb.is_dynamic() && host.is_free(rb) {
-                super::free_step::step_free(slots, body, host, substeps, rb, h, g)?;
-            } else if rb.is_dynamic() {
-                super::dynamic_step::step_dynamic(slots, body, host, substeps, rb, h, g)?;
-            } else {
+            if rb.is_dynamic() && !host.beams.is_empty() {
+                check_step_length(slots, &host.beams, body, h)?;
+                let step = HostStep { body, substeps, h, g, state: host_state(rb)? };
+                if host.is_free(rb) {
+                    super::free_step::step_free(slots, host, rb, &step)?;
+                } else {
+                    super::dynamic_step::step_dynamic(slots, host, rb, &step)?;
+                }
+            } else if !rb.is_dynamic() {
                 for &handle in &host.beams {
                     let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
                     b.step_prescribed(rb, h, g)?;
