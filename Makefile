@@ -14,6 +14,7 @@ test: setup
 report: setup
 	cargo run --release -- report --out comparisons/report --readme README.md
 	cargo run --release -- report --quick --no-progress --out comparisons/report-quick
+	bash scripts/check_animation.sh comparisons/report/spinup_animation.svg
 
 check: test
 	cargo fmt --all --check

@@ -8,3 +8,9 @@ if [ -x "$here/setup-mujoco.sh" ]; then
 fi
 rustup component list --installed 2>/dev/null | grep '^rustfmt' >/dev/null || rustup component add rustfmt 2>/dev/null || true
 rustup component list --installed 2>/dev/null | grep '^clippy' >/dev/null || rustup component add clippy 2>/dev/null || true
+# Headless Chromium (Debian package) for the animation's browser check
+# (scripts/check_animation.sh, comparisons/tests/animation_browser.rs).
+if ! command -v chromium >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends chromium >/dev/null \
+    || { apt-get update >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends chromium >/dev/null; }
+fi

@@ -97,3 +97,14 @@ pub fn num(x: f64) -> String {
         format!("{x:.9e}")
     }
 }
+
+/// Appends one Markdown table row, `| a | b | ... |`, to `md`.
+pub fn md_row<S: AsRef<str>>(md: &mut String, cells: &[S]) {
+    md.push('|');
+    for c in cells {
+        md.push(' ');
+        md.push_str(c.as_ref());
+        md.push_str(" |");
+    }
+    md.push('\n');
+}

@@ -28,6 +28,9 @@ pub enum FamilyError {
     /// The rapier link chain (`flexhub-rapier-chain`).
     #[error(transparent)]
     RapierChain(#[from] flexhub_rapier_chain::RapierChainError),
+    /// The geometrically exact reference beam (`flexhub-reference`).
+    #[error(transparent)]
+    Reference(#[from] flexhub_reference::ReferenceError),
     /// The beam hooked on a rapier body (`flexhub-rapier`).
     #[error(transparent)]
     FlexBody(#[from] flexhub_rapier::flex_body::FlexBodyError),

@@ -2,7 +2,7 @@
 //!
 //! A *family* is one way of modelling the spinning cantilever: the modal
 //! beam ([`ModalBeam`]), the MuJoCo and the rapier link chains ([`chains`]);
-//! the rapier-hooked beam ([`hooked`]). One value of a type implementing [`Family`] is one
+//! the rapier-hooked beam ([`hooked`]); the geometrically exact reference beam ([`ReferenceFamily`]). One value of a type implementing [`Family`] is one
 //! *setting* of that family's knobs (modes `n`, links `N`, step `dt`,
 //! integrator, ...). The sections ask a setting three questions:
 //!
@@ -27,6 +27,7 @@ mod fit;
 pub mod hooked;
 mod kane;
 mod modal;
+mod reference;
 pub mod settings;
 
 pub use error::{FamilyError, FamilyResult};
@@ -34,3 +35,4 @@ pub use family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, S
 pub use fit::fit_one_step;
 pub use kane::kane_scene;
 pub use modal::{fmt_integrator, ModalBeam, MIN_STEPS};
+pub use reference::ReferenceFamily;

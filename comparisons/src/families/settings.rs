@@ -3,7 +3,7 @@
 
 use super::chains::{ChainStep, MujocoChain, RapierLinkChain};
 use super::hooked::HookedModalBeam;
-use super::{Family, ModalBeam};
+use super::{Family, ModalBeam, ReferenceFamily};
 use flexhub_beam::{Basis, Integrator, Model};
 use flexhub_mujoco::engine::Integrator as MjIntegrator;
 
@@ -74,7 +74,24 @@ pub fn spinup_convergence(quick: bool) -> Vec<(&'static str, Vec<Box<dyn Family>
         .iter()
         .map(|&dt| boxed(HookedModalBeam::new(ModalBeam::new(Model::Stiffened, 4).dt(dt))))
         .collect();
-    vec![("n", by_n), ("dt", by_dt), ("N (MuJoCo)", by_mj), ("N (rapier)", by_rp), ("dt (hooked)", by_hook)]
+    // The reference beam: elements at 1 ms, then the step (halving
+    // divisors of the 0.01 s output interval) at one element count.
+    let (ref_ns, ref_n_dt, ref_dts): (&[usize], usize, &[f64]) = if quick {
+        (&[8, 16, 32], 8, &[5e-3, 2.5e-3, 1.25e-3])
+    } else {
+        (&[16, 32, 64], 16, &[5e-3, 2.5e-3, 1.25e-3, 6.25e-4])
+    };
+    let by_ref = ref_ns.iter().map(|&elements| boxed(ReferenceFamily { elements, dt: 1e-3 })).collect();
+    let by_ref_dt = ref_dts.iter().map(|&dt| boxed(ReferenceFamily { elements: ref_n_dt, dt })).collect();
+    vec![
+        ("n", by_n),
+        ("dt", by_dt),
+        ("N (MuJoCo)", by_mj),
+        ("N (rapier)", by_rp),
+        ("dt (hooked)", by_hook),
+        ("N (reference)", by_ref),
+        ("dt (reference)", by_ref_dt),
+    ]
 }
 
 /// Section c: the speed-vs-accuracy grid (`design_eta` is the case's

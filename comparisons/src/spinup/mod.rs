@@ -1,11 +1,15 @@
 //! Section 3: the Kane-Ryan-Banerjee spin-up (`models/kane.toml`) at
 //! `Omega_s` = 4, 6, 10 rad/s: tip deflection against time, the peak
-//! deflection table and its convergence in each knob.
+//! deflection table, its convergence in each knob, and each family's
+//! converged peak against the reference beam ([`converged`]).
+
+mod animation;
+mod converged;
 
 use crate::cells::{Num, Value};
 use crate::common::{progress, sci};
 use crate::families::{fmt_dt, kane_scene, settings, Family, FamilyError};
-use crate::output::Report;
+use crate::output::{md_row, Report};
 use crate::plot::{lines, Scale, Series};
 use crate::{ReportError, ReportOptions};
 use flexhub_beam::{Scene, SpinUpRow};
@@ -231,7 +235,7 @@ fn convergence_rows(runs: &Runs<'_>, length: f64) -> Vec<ConvergenceRow> {
                     peak_tip: Value::or(peak_v, "error"),
                     change: Value::or_na(change),
                     ratio: Value::or_na(ratio),
-                    value: if *knob == "dt" { fmt_dt(s.dt()) } else { s.label() },
+                    value: if knob.starts_with("dt") { fmt_dt(s.dt()) } else { s.label() },
                 });
             }
         }
@@ -343,25 +347,15 @@ fn curve_plots(
             });
         }
         let file = format!("spinup_tip_Os{omega_s}.svg");
-        lines(
-            &report.path(&file),
-            &format!("Kane spin-up, Omega_s = {omega_s} rad/s: in-plane tip deflection"),
-            ("t [s]", Scale::Linear),
-            ("tip deflection [m]", Scale::Linear),
-            &series,
-        )?;
+        let title = format!("Kane spin-up, Omega_s = {omega_s} rad/s: in-plane tip deflection");
+        time_plot(report, &file, &title, ("tip deflection [m]", Scale::Linear), &series)?;
         let _ = write!(images, "![spin-up Omega_s = {omega_s}]({file}) ");
         if let Some(diff) = difference_plot(report, omega_s, &curves)? {
             let _ = write!(images, "![difference to Stiffened, Omega_s = {omega_s}]({diff}) ");
         }
     }
-    lines(
-        &report.path("spinup_tip_log.svg"),
-        "Kane spin-up: |tip deflection|, log scale",
-        ("t [s]", Scale::Linear),
-        ("|tip deflection| [m]", Scale::Log),
-        &log_series,
-    )?;
+    let title = "Kane spin-up: |tip deflection|, log scale";
+    time_plot(report, "spinup_tip_log.svg", title, ("|tip deflection| [m]", Scale::Log), &log_series)?;
     Ok(format!("\n{images}![spin-up, log scale](spinup_tip_log.svg)\n"))
 }
 
@@ -387,14 +381,20 @@ fn difference_plot(
         })
         .collect();
     let file = format!("spinup_diff_Os{omega_s}.svg");
-    lines(
-        &report.path(&file),
-        &format!("Kane spin-up, Omega_s = {omega_s} rad/s: tip deflection minus {reference}'s"),
-        ("t [s]", Scale::Linear),
-        ("difference [m]", Scale::Linear),
-        &series,
-    )?;
+    let title = format!("Kane spin-up, Omega_s = {omega_s} rad/s: tip deflection minus {reference}'s");
+    time_plot(report, &file, &title, ("difference [m]", Scale::Linear), &series)?;
     Ok(Some(file))
+}
+
+/// A plot against time, `t [s]` on a linear axis, into `file` of the report.
+fn time_plot(
+    report: &Report,
+    file: &str,
+    title: &str,
+    y: (&str, Scale),
+    series: &[Series],
+) -> Result<(), ReportError> {
+    lines(&report.path(file), title, ("t [s]", Scale::Linear), y, series)
 }
 
 /// The convergence table in Markdown.
@@ -411,15 +411,16 @@ fn convergence_table(rows: &[ConvergenceRow]) -> String {
     );
     md.push_str("| Omega_s | knob | setting | peak tip [m] | change | ratio |\n|---|---|---|---|---|---|\n");
     for r in rows {
-        let _ = writeln!(
-            md,
-            "| {} | {} | {} | {} | {} | {} |",
-            r.omega_s.0,
-            r.knob,
-            r.value,
-            r.peak_tip.num().map_or("error".into(), |p| format!("{p:.8}")),
-            r.change.num().map_or(String::new(), sci),
-            r.ratio.num().map_or(String::new(), |r| format!("{r:.2}"))
+        md_row(
+            &mut md,
+            &[
+                r.omega_s.0.to_string(),
+                r.knob.to_string(),
+                r.value.clone(),
+                r.peak_tip.num().map_or("error".into(), |p| format!("{p:.8}")),
+                r.change.num().map_or(String::new(), sci),
+                r.ratio.num().map_or(String::new(), |r| format!("{r:.2}")),
+            ],
         );
     }
     md.push('\n');
@@ -438,11 +439,15 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     md.push_str(&peak_table(&peaks, length));
     let images = curve_plots(report, &tips, &peaks, length)?;
     let _ = writeln!(md, "{images}");
+    md.push_str(&animation::write(report, &base)?);
     report.rows("spinup_tip.csv", &tips)?;
     report.rows("spinup_peaks.csv", &peaks)?;
     md.push_str(&convergence_table(&conv));
+    let limits = converged::converged_rows(&conv, &OMEGA_S);
+    md.push_str(&converged::converged_text(&limits));
     report.md(&md);
     report.rows("spinup_convergence.csv", &conv)?;
+    report.rows("spinup_converged.csv", &limits)?;
     Ok(())
 }
 

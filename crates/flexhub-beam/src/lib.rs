@@ -171,7 +171,9 @@ pub use motion::BaseMotion;
 pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
 pub use scene_error::SceneError;
 pub use spin::{SpinProfile, UserSpin};
-pub use spinup::{spinup, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL};
+pub use spinup::{
+    spinup, spinup_observed, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL,
+};
 
 /// Largest number of modes per plane a basis may have.
 pub const MAX_BASIS: usize = 64;

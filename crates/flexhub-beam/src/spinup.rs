@@ -21,7 +21,7 @@ use serde::Serialize;
 use crate::integrate::Integrator;
 use crate::scene::Scene;
 use crate::BeamError;
-use crate::Model;
+use crate::{FlexBeam, Model};
 use flexhub_check::{non_negative, positive, ParamError};
 
 /// Interval between output rows of a spin-up \[s\].
@@ -160,6 +160,23 @@ pub fn spinup(
     t_end: f64,
     modes: usize,
 ) -> Result<Vec<SpinUpRow>, BeamError> {
+    spinup_observed(scene, model, dt, t_end, modes, |_| Ok(()))
+}
+
+/// [`spinup`], showing the beam to `observe` at every output row (the
+/// first at `t = 0`): what a caller draws or records beyond the tip
+/// (the deformed centreline of [`FlexBeam::centreline`], the modal state).
+///
+/// # Errors
+/// As [`spinup`], and the first error `observe` returns.
+pub fn spinup_observed(
+    scene: &Scene,
+    model: Model,
+    dt: f64,
+    t_end: f64,
+    modes: usize,
+    mut observe: impl FnMut(&FlexBeam) -> Result<(), BeamError>,
+) -> Result<Vec<SpinUpRow>, BeamError> {
     positive("dt", dt)?;
     non_negative("t_end", t_end)?;
     let profile = scene.profile();
@@ -179,6 +196,7 @@ pub fn spinup(
             beam.step_with(clock.h, |t| profile.motion(t))
         },
         |beam| {
+            observe(beam)?;
             let [axial, inplane, _] = beam.tip_deflection();
             Ok((inplane, axial))
         },

@@ -89,7 +89,7 @@ pub use flexhub_beam::{SpinProfile, SpinUpRow};
 pub use linearise::{
     chain_frequencies, chain_modes, linear_modes, ChainUnits, LinearModes, LinearSettings, SIGMA_NOISE,
 };
-pub use spinup::spinup;
+pub use spinup::{spinup, spinup_observed};
 
 /// The README's example, run as a doctest.
 #[doc = include_str!("../README.md")]

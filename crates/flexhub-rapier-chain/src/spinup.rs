@@ -24,6 +24,22 @@ pub fn spinup(
     dt: f64,
     t_end: f64,
 ) -> Result<Vec<SpinUpRow>, RapierChainError> {
+    spinup_observed(chain, spin, dt, t_end, |_| Ok(()))
+}
+
+/// [`spinup`], showing the chain to `observe` at every output row (the
+/// first at `t = 0`): its hinge angles ([`RapierChain::hinge_angles`])
+/// and radii ([`RapierChain::radii`]) give the deformed centreline.
+///
+/// # Errors
+/// As [`spinup`], and the first error `observe` returns.
+pub fn spinup_observed(
+    chain: &ChainSpec,
+    spin: &SpinProfile,
+    dt: f64,
+    t_end: f64,
+    mut observe: impl FnMut(&RapierChain) -> Result<(), RapierChainError>,
+) -> Result<Vec<SpinUpRow>, RapierChainError> {
     chain.validate()?;
     spin.validate()?;
     let clock = SpinUpClock::new(dt, t_end)?;
@@ -33,6 +49,7 @@ pub fn spinup(
         &mut c,
         |c, _| c.step(clock.h, spin),
         |c| {
+            observe(c)?;
             let p = c.tip_in_hub_frame();
             Ok((p[1], p[0] - x0))
         },

@@ -26,6 +26,24 @@ pub struct RapierLinkChain {
 }
 
 impl RapierLinkChain {
+    /// The scene's beam as this setting's in-plane chain (line sections).
+    ///
+    /// # Errors
+    /// The chain description's checks.
+    pub fn scene_chain(&self, scene: &Scene) -> FamilyResult<ChainSpec> {
+        let b = &scene.beam;
+        let spec = ChainSpec::physical(
+            Plane::InPlane,
+            self.links,
+            b.length,
+            b.rho_a,
+            b.ei,
+            b.hub_radius,
+            b.tip_mass,
+        )?;
+        Ok(spec.with_section(Section::Line))
+    }
+
     /// `N` links at `dt` \[s\].
     #[must_use]
     pub fn new(links: usize, dt: f64) -> Self {
@@ -102,18 +120,12 @@ impl Family for RapierLinkChain {
     /// [`flexhub_rapier_chain::spinup()`] on the scene's profile (the step
     /// rounded down by the shared sub-step rule).
     fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
-        let b = &scene.beam;
-        let phys = ChainSpec::physical(
-            Plane::InPlane,
-            self.links,
-            b.length,
-            b.rho_a,
-            b.ei,
-            b.hub_radius,
-            b.tip_mass,
-        )?
-        .with_section(Section::Line);
-        Ok(flexhub_rapier_chain::spinup(&phys, &scene.profile(), self.dt, scene.spinup.t_end)?)
+        Ok(flexhub_rapier_chain::spinup(
+            &self.scene_chain(scene)?,
+            &scene.profile(),
+            self.dt,
+            scene.spinup.t_end,
+        )?)
     }
 
     /// The nondimensional run of the case (`eta = Omega T`, `dt / T`),

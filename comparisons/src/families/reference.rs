@@ -1,0 +1,63 @@
+//! The geometrically exact reference beam (`flexhub-reference`) as a
+//! family: the time-domain truth of the spin-up section, with `N` ANCF
+//! elements and step `dt` as its knobs.
+
+use super::{FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use crate::families::{fmt_dt, Family};
+use flexhub_beam::{Scene, SpinUpRow};
+use flexhub_exact::Problem;
+use flexhub_reference::{modal, ReferenceBeam, DEFAULT_EA_RATIO};
+
+/// One setting of the reference beam: `elements` elements, step `dt`,
+/// `K = EA l^2 / EI` at [`DEFAULT_EA_RATIO`] (nearly inextensible).
+#[derive(Debug, Clone, Copy)]
+pub struct ReferenceFamily {
+    /// Elements `N`.
+    pub elements: usize,
+    /// Step \[s\].
+    pub dt: f64,
+}
+
+impl Family for ReferenceFamily {
+    fn family(&self) -> &'static str {
+        "reference beam"
+    }
+
+    /// The step is a knob (`knobs`), not in the label: the step study's
+    /// points share the label of the space study's point they refine.
+    fn label(&self) -> String {
+        format!("reference N={}", self.elements)
+    }
+
+    fn knobs(&self) -> String {
+        format!("elements={};dt={};ea_ratio={DEFAULT_EA_RATIO:e}", self.elements, fmt_dt(self.dt))
+    }
+
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Linearised about the steady spin (`flexhub_reference::modal`).
+    fn modes_at(&self, query: &ModeQuery) -> FamilyResult<ModesAt<'_>> {
+        let q = *query;
+        Ok(Box::new(move |eta| {
+            let problem = Problem { plane: q.plane, eta, alpha: q.alpha, mu: q.mu };
+            let modes = modal(&problem, self.elements, DEFAULT_EA_RATIO, q.modes)?;
+            Ok(modes.into_iter().map(|m| Mode { omega: m.omega, sigma: m.sigma }).collect())
+        }))
+    }
+
+    /// [`ReferenceBeam::spinup`] on the scene's beam and profile.
+    fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
+        let beam = ReferenceBeam::new(scene.beam).elements(self.elements);
+        Ok(beam.spinup(&scene.profile(), self.dt, scene.spinup.t_end)?)
+    }
+
+    fn free_vibration(&self, _case: &SpinCase, _mode: usize, _max_steps: usize) -> FamilyResult<Measured> {
+        Err(FamilyError::Unsupported("the reference beam answers frequencies by linearisation only"))
+    }
+
+    fn stepper(&self, _case: &SpinCase) -> FamilyResult<Stepper<'_>> {
+        Err(FamilyError::Unsupported("the reference beam is the truth, not a timed setting"))
+    }
+}
