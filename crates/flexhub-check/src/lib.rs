@@ -180,36 +180,6 @@ pub fn check_all(checks: &[(&'static str, f64, Rule)]) -> Result<(), ParamError>
     checks.iter().try_for_each(|&(name, value, rule)| rule.check(name, value).map(|_| ()))
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn each_rule_names_its_reason() {
-        assert_eq!(finite("x", f64::NAN).unwrap_err().reason, Reason::NotANumber);
-        assert_eq!(finite("x", f64::NEG_INFINITY).unwrap_err().reason, Reason::NotFinite);
-        assert_eq!(non_negative("x", -1e-300).unwrap_err().reason, Reason::Negative);
-        assert_eq!(non_negative("x", -0.0), Ok(-0.0));
-        assert_eq!(positive("x", 0.0).unwrap_err().reason, Reason::NotPositive);
-        assert_eq!(positive("x", f64::INFINITY).unwrap_err().reason, Reason::NotFinite);
-        assert_eq!(positive("x", f64::MIN_POSITIVE), Ok(f64::MIN_POSITIVE));
-        assert_eq!(
-            in_range("x", 2.0, 0.0, 1.0).unwrap_err().reason,
-            Reason::OutOfRange { min: 0.0, max: 1.0 }
-        );
-        assert_eq!(in_range("x", 1.0, 0.0, 1.0), Ok(1.0));
-        assert_eq!(all_finite("v", &[1.0, f64::NAN]).unwrap_err().reason, Reason::NotANumber);
-    }
-
-    #[test]
-    fn messages_complete_one_sentence() {
-        let e = ParamError::rule("t_end", 0.5, "must cover at least 10 steps");
-        assert_eq!(e.to_string(), "invalid parameter `t_end` = 0.5: must cover at least 10 steps");
-        let e = in_range("tol", 2.0, 0.0, 1.0).unwrap_err();
-        assert_eq!(e.to_string(), "invalid parameter `tol` = 2: must lie in [0, 1]");
-    }
-}
-
 /// Writes a builder's one-field setters, the builder idiom written once
 /// for every flexhub builder: each setter takes its argument by value,
 /// stores it in the field it names (a path such as `params.tip_mass`
@@ -248,4 +218,34 @@ macro_rules! setters {
             }
         )*
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_rule_names_its_reason() {
+        assert_eq!(finite("x", f64::NAN).unwrap_err().reason, Reason::NotANumber);
+        assert_eq!(finite("x", f64::NEG_INFINITY).unwrap_err().reason, Reason::NotFinite);
+        assert_eq!(non_negative("x", -1e-300).unwrap_err().reason, Reason::Negative);
+        assert_eq!(non_negative("x", -0.0), Ok(-0.0));
+        assert_eq!(positive("x", 0.0).unwrap_err().reason, Reason::NotPositive);
+        assert_eq!(positive("x", f64::INFINITY).unwrap_err().reason, Reason::NotFinite);
+        assert_eq!(positive("x", f64::MIN_POSITIVE), Ok(f64::MIN_POSITIVE));
+        assert_eq!(
+            in_range("x", 2.0, 0.0, 1.0).unwrap_err().reason,
+            Reason::OutOfRange { min: 0.0, max: 1.0 }
+        );
+        assert_eq!(in_range("x", 1.0, 0.0, 1.0), Ok(1.0));
+        assert_eq!(all_finite("v", &[1.0, f64::NAN]).unwrap_err().reason, Reason::NotANumber);
+    }
+
+    #[test]
+    fn messages_complete_one_sentence() {
+        let e = ParamError::rule("t_end", 0.5, "must cover at least 10 steps");
+        assert_eq!(e.to_string(), "invalid parameter `t_end` = 0.5: must cover at least 10 steps");
+        let e = in_range("tol", 2.0, 0.0, 1.0).unwrap_err();
+        assert_eq!(e.to_string(), "invalid parameter `tol` = 2: must lie in [0, 1]");
+    }
 }
