@@ -1,14 +1,26 @@
-//! The advisor's validation: predicted vs measured error over the
-//! advisor's validation scenes, and the chosen cost vs the cheapest
-//! configuration that actually met the tolerance (brute force).
+//! The advisor's validation: predicted vs simulated error over the
+//! advisor's validation scenes (the quick subset in `--quick`), and the
+//! chosen cost vs the cheapest configuration that met the tolerance in
+//! simulation.
 
-use crate::cells::Num;
+use crate::cells::{Num, Value};
 use crate::output::Report;
 use crate::plot::{Axes, Scale, Series};
 use crate::ReportError;
-use flexhub_advisor::ValidationRow;
+use flexhub_advisor::validation::tip::{REFERENCE_ELEMENTS, REFERENCE_SHARE, REFERENCE_STEP};
+use flexhub_advisor::validation::AGREEMENT_FACTOR;
+use flexhub_advisor::{Quantity, ValidationRow, ValidationScope};
 use serde::Serialize;
 use std::fmt::Write as _;
+
+/// A verdict word.
+fn word(yes: bool) -> &'static str {
+    if yes {
+        "yes"
+    } else {
+        "no"
+    }
+}
 
 /// One validation scene (`advisor_validation.csv`).
 #[derive(Serialize)]
@@ -19,18 +31,27 @@ struct AdvisorRow {
     eta_max: Num,
     alpha: Num,
     mu: Num,
+    gravity: Num,
     dt: Num,
     choice: String,
     predicted_error: Num,
     measured_error: Num,
     predicted_over_measured: Num,
     conservative: bool,
+    reference_error: Num,
+    peak_tip_over_l: Value,
+    adequate: &'static str,
+    agree: &'static str,
+    cheapest: &'static str,
     chosen_cost_ns: Num,
-    cheapest_cost_ns: Num,
+    cheapest_choice: String,
+    cheapest_cost_ns: Value,
+    cheapest_error: Value,
 }
 
 impl AdvisorRow {
     fn of(r: &ValidationRow) -> Self {
+        let finite = |x: f64| Value::or_na(x.is_finite().then_some(x));
         Self {
             scene: r.label.clone(),
             quantity: format!("{:?}", r.quantity),
@@ -38,61 +59,122 @@ impl AdvisorRow {
             eta_max: Num(r.eta_max),
             alpha: Num(r.alpha),
             mu: Num(r.mu),
+            gravity: Num(r.gravity),
             dt: Num(r.dt),
             choice: r.choice_text.clone(),
             predicted_error: Num(r.predicted_error),
             measured_error: Num(r.measured_error),
-            predicted_over_measured: Num(r.predicted_error / r.measured_error),
+            predicted_over_measured: Num(r.ratio),
             conservative: r.conservative,
+            reference_error: Num(r.reference_error),
+            peak_tip_over_l: finite(r.peak_tip_over_l),
+            adequate: word(r.adequate()),
+            agree: word(r.agrees()),
+            cheapest: word(r.cheapest_chosen()),
             chosen_cost_ns: Num(r.chosen_cost_ns),
-            cheapest_cost_ns: Num(r.cheapest_cost_ns),
+            cheapest_choice: r.cheapest.to_string(),
+            cheapest_cost_ns: finite(r.cheapest_cost_ns),
+            cheapest_error: finite(r.cheapest_error),
         }
     }
 }
 
-pub fn write(report: &mut Report) -> Result<(), ReportError> {
-    let rows = flexhub_advisor::validation_set()?;
-    let csv: Vec<AdvisorRow> = rows.iter().map(AdvisorRow::of).collect();
-    let worst = csv.iter().map(|r| r.predicted_over_measured.0).fold(1.0_f64, |w, q| w.max(q.max(1.0 / q)));
-    let within = rows.iter().filter(|r| r.measured_error <= r.tolerance).count();
-    let cheapest = rows.iter().filter(|r| r.chosen_cost_ns <= r.cheapest_cost_ns * (1.0 + 1e-12)).count();
-    report.rows("advisor_validation.csv", &csv)?;
-    let points: Vec<(f64, f64)> = rows.iter().map(|r| (r.measured_error, r.predicted_error)).collect();
-    let lo = points.iter().map(|p| p.0.min(p.1)).fold(f64::INFINITY, f64::min);
-    let hi = points.iter().map(|p| p.0.max(p.1)).fold(0.0_f64, f64::max);
+/// Labels of the rows failing `test`, or "none".
+fn listed(rows: &[ValidationRow], test: impl Fn(&ValidationRow) -> bool) -> String {
+    let v: Vec<String> = rows.iter().filter(|r| test(r)).map(|r| format!("`{}`", r.label)).collect();
+    if v.is_empty() {
+        "none".into()
+    } else {
+        v.join(", ")
+    }
+}
+
+fn plot(report: &Report, rows: &[ValidationRow]) -> Result<(), ReportError> {
+    let points = |q: Quantity| -> Vec<(f64, f64)> {
+        rows.iter().filter(|r| r.quantity == q).map(|r| (r.measured_error, r.predicted_error)).collect()
+    };
+    let all: Vec<(f64, f64)> = rows.iter().map(|r| (r.measured_error, r.predicted_error)).collect();
+    let lo = all.iter().map(|p| p.0.min(p.1)).fold(f64::INFINITY, f64::min);
+    let hi = all.iter().map(|p| p.0.max(p.1)).fold(0.0_f64, f64::max);
+    let f = AGREEMENT_FACTOR;
     let series = vec![
-        Series { label: "scenes (measured, predicted)".into(), points: points.clone(), scatter: true },
+        Series { label: "frequency scenes".into(), points: points(Quantity::Frequency), scatter: true },
+        Series { label: "tip scenes".into(), points: points(Quantity::TipDeflection), scatter: true },
         Series { label: "predicted = measured".into(), points: vec![(lo, lo), (hi, hi)], scatter: false },
         Series {
-            label: "factor 2 above".into(),
-            points: vec![(lo, 2.0 * lo), (hi, 2.0 * hi)],
+            label: format!("factor {f} above"),
+            points: vec![(lo, f * lo), (hi, f * hi)],
             scatter: false,
         },
         Series {
-            label: "factor 2 below".into(),
-            points: vec![(lo, 0.5 * lo), (hi, 0.5 * hi)],
+            label: format!("factor {f} below"),
+            points: vec![(lo, lo / f), (hi, hi / f)],
             scatter: false,
         },
     ];
-    let axes = Axes { x: ("measured error", Scale::Log), y: ("predicted error", Scale::Log) };
-    axes.draw(&report.path("advisor_validation.svg"), "Advisor: predicted vs measured error", &series)?;
+    let axes = Axes { x: ("simulated error", Scale::Log), y: ("predicted error", Scale::Log) };
+    axes.draw(&report.path("advisor_validation.svg"), "Advisor: predicted vs simulated error", &series)
+}
+
+pub fn write(report: &mut Report) -> Result<(), ReportError> {
+    let scope = if report.quick { ValidationScope::Quick } else { ValidationScope::Full };
+    let rows = flexhub_advisor::validation_set(scope)?;
+    let csv: Vec<AdvisorRow> = rows.iter().map(AdvisorRow::of).collect();
+    report.rows("advisor_validation.csv", &csv)?;
+    plot(report, &rows)?;
+    let count = |f: fn(&ValidationRow) -> bool| rows.iter().filter(|r| f(r)).count();
+    let of = |q: Quantity| rows.iter().filter(|r| r.quantity == q).count();
+    let (n, n_freq, n_tip) = (rows.len(), of(Quantity::Frequency), of(Quantity::TipDeflection));
+    let worst = rows.iter().map(ValidationRow::ratio_factor).fold(1.0_f64, f64::max);
+    let ref_share = rows.iter().map(|r| r.reference_error / r.tolerance).fold(0.0_f64, f64::max);
+    let peak = rows.iter().map(|r| r.peak_tip_over_l).filter(|p| p.is_finite()).fold(0.0_f64, f64::max);
+    let tips = || rows.iter().filter(|r| r.quantity == Quantity::TipDeflection);
+    let ref_within = tips().filter(|r| r.reference_error <= REFERENCE_SHARE * r.tolerance).count();
+    let small = tips().filter(|r| r.peak_tip_over_l.powi(3) <= 0.1 * r.tolerance).count();
     let mut md = String::new();
     md.push_str("## Advisor validation\n\n");
     let _ = writeln!(
         md,
         "`flexhub advise SCENE.toml [--tolerance REL] [--quantity freq|tip]` picks the cheapest model meeting a \
-         tolerance (crate `flexhub-advisor`). Over its {} validation scenes (eta 0-100, tip masses, hub radii, \
-         game and report steps, tolerances 1e-1..1e-5): the chosen model met the tolerance in {within} of {}, \
-         the worst predicted/measured ratio (either way) is {worst:.2}, and the chosen cost equals the cheapest \
-         configuration that actually met the tolerance (brute force over models, bases, n <= 16) in {cheapest} \
-         of {} (`advisor_validation.csv`; the others are flagged conservative n > 8 extrapolations). Measured \
-         error: the chosen beam's frequency error against flexhub-exact from a simulated free vibration with \
-         its own integrator; for tip scenes only the quasi-static part is measured.\n",
-        rows.len(),
-        rows.len(),
-        rows.len()
+         tolerance (crate `flexhub-advisor`). Its validation {} simulates the chosen model -- the beam \
+         `Advice::build_beam` gives a user, stepped at the host dt -- on {n} scenes ({n_freq} frequency, \
+         {n_tip} tip; eta 0-100, tip masses, hub radii, gravity, host steps from 1e-6 s to 1/60 s with 1/240 s, \
+         both integrators, tolerances 1e-1..1e-5) against independent references, never the advisor's own \
+         predictors: frequency scenes read the frequency of a simulated free vibration at 17 spins over the \
+         range and compare it with flexhub-exact; tip scenes step the beam through a Kane spin-up inside the \
+         motion envelope (gravity along the spin axis, from static equilibrium) and compare its tip, sample by \
+         sample, with the geometrically exact reference beam (flexhub-reference, {REFERENCE_ELEMENTS} elements \
+         and steps of {REFERENCE_STEP} s or less, refined per scene until its Richardson error estimate in \
+         elements (order 4) and step (order 2) is at most {REFERENCE_SHARE} of the tolerance or the budget is \
+         spent; within that share on {ref_within} of {n_tip} tip scenes, largest estimate {ref_share:.2e} of the \
+         tolerance). The cheapest adequate model is found \
+         the same way: every family the advisor weighs, n from 1 up, simulated in increasing cost of the same \
+         step-cost table, the first that meets the tolerance.\n",
+        if report.quick { "(quick subset; the full report runs every scene)" } else { "(full set)" }
     );
-    md.push_str("![Advisor: predicted vs measured error](advisor_validation.svg)\n\n");
+    let _ = writeln!(
+        md,
+        "Verdicts (`advisor_validation.csv`), computed per scene: *adequate* = simulated error plus the \
+         reference's error estimate <= tolerance: {} of {n} (not adequate: {}); *agree* = predicted and \
+         simulated error within a factor {AGREEMENT_FACTOR} either way: {} of {n} (worst factor {worst:.2}; \
+         predictions below half the simulated error: {}); *cheapest* = chosen cost <= the cheapest simulated \
+         adequate cost: {} of {n} (not cheapest: {}).\n",
+        count(ValidationRow::adequate),
+        listed(&rows, |r| !r.adequate()),
+        count(ValidationRow::agrees),
+        listed(&rows, |r| r.ratio < 1.0 / AGREEMENT_FACTOR),
+        count(ValidationRow::cheapest_chosen),
+        listed(&rows, |r| !r.cheapest_chosen()),
+    );
+    let _ = writeln!(
+        md,
+        "The modal models are linear in the deflection; the geometrically exact reference keeps the terms they \
+         drop, which grow faster than the deflection. The tip scenes are chosen in the \
+         small-deflection range: the largest reference tip deflection over the length (`peak_tip_over_l`, at \
+         most {peak:.3} here) has a cube of at most a tenth of the tolerance on {small} of {n_tip} tip scenes. \
+         The advisor's tip predictions are validated in that range only.\n"
+    );
+    md.push_str("![Advisor: predicted vs simulated error](advisor_validation.svg)\n\n");
     report.md(&md);
     Ok(())
 }

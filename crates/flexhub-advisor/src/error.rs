@@ -55,4 +55,7 @@ pub enum AdviceError {
     /// The exact solver refused.
     #[error("exact solver: {0}")]
     Exact(#[from] flexhub_exact::ExactError),
+    /// The validation's reference beam refused or failed (a Newton solve).
+    #[error("reference beam: {0}")]
+    Reference(#[from] flexhub_reference::ReferenceError),
 }

@@ -38,10 +38,13 @@
 //! * Cost ([`cost`]): `c0 + c2 (2n)^2 + c3 (2n)^3` fitted to the beam
 //!   crate's measured step costs; deterministic.
 //!
-//! [`validation_set`] runs the advisor on 35 scenes and measures the chosen
-//! model (eigen-analysis against the exact solver, plus the integrator's
-//! frequency from a simulated free vibration), and a brute-force search
-//! for the cheapest configuration that actually meets the tolerance.
+//! [`validation_set`] runs the advisor on its validation scenes (62; a
+//! quick subset of 15) and *simulates* each choice against independent
+//! references: frequency scenes against `flexhub-exact` (the frequency of
+//! a simulated free vibration), tip scenes against a converged run of the
+//! geometrically exact reference beam (`flexhub-reference`) of a spin-up
+//! inside the motion envelope; the cheapest adequate configuration is
+//! found by simulating the candidates too ([`validation`]).
 #![deny(missing_docs)]
 
 mod advice;
@@ -65,4 +68,4 @@ pub use flexhub_check::{ParamError, Reason};
 pub use predict::Role;
 pub use request::{AdviceRequest, Allowed, PlaneSet, Quantity, MAX_MODES_OF_INTEREST};
 pub use scene::{AdviceScene, Host, MotionEnvelope, SceneAccuracy, DEFAULT_DT};
-pub use validation::{validation_set, ValidationRow};
+pub use validation::{validation_set, ValidationRow, ValidationScope};
