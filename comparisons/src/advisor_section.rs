@@ -8,7 +8,7 @@ use crate::output::Report;
 use crate::plot::{Axes, Scale, Series};
 use crate::ReportError;
 use flexhub_advisor::validation::tip::{REFERENCE_ELEMENTS, REFERENCE_SHARE, REFERENCE_STEP};
-use flexhub_advisor::validation::AGREEMENT_FACTOR;
+use flexhub_advisor::validation::{AGREEMENT_FACTOR, MEASURED_SPINS};
 use flexhub_advisor::{Quantity, ValidationRow, ValidationScope};
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -89,6 +89,30 @@ fn listed(rows: &[ValidationRow], test: impl Fn(&ValidationRow) -> bool) -> Stri
     }
 }
 
+/// What the scenes span, from the rows: eta, steps, tolerances, and how
+/// many have gravity, a tip mass, a hub radius, 1/60 s, 1/240 s, generalized-alpha.
+fn coverage(rows: &[ValidationRow]) -> String {
+    let range = |f: fn(&ValidationRow) -> f64| {
+        let lo = rows.iter().map(f).fold(f64::INFINITY, f64::min);
+        let hi = rows.iter().map(f).fold(0.0_f64, f64::max);
+        (lo, hi)
+    };
+    let count = |f: &dyn Fn(&ValidationRow) -> bool| rows.iter().filter(|r| f(r)).count();
+    let (e0, e1) = range(|r| r.eta_max);
+    let (d0, d1) = range(|r| r.dt);
+    let (t0, t1) = range(|r| r.tolerance);
+    format!(
+        "largest eta {e0}..{e1}, host steps {d0:.1e}..{d1:.1e} s, tolerances {t0:.0e}..{t1:.0e}; {} with gravity, \
+         {} with a tip mass, {} with a hub radius, {} at 1/60 s, {} at 1/240 s, {} with generalized-alpha",
+        count(&|r| r.gravity > 0.0),
+        count(&|r| r.mu > 0.0),
+        count(&|r| r.alpha > 0.0),
+        count(&|r| r.dt == 1.0 / 60.0),
+        count(&|r| r.dt == 1.0 / 240.0),
+        count(&|r| matches!(r.advice.host.integrator, flexhub_beam::Integrator::GeneralizedAlpha { .. })),
+    )
+}
+
 fn plot(report: &Report, rows: &[ValidationRow]) -> Result<(), ReportError> {
     let points = |q: Quantity| -> Vec<(f64, f64)> {
         rows.iter().filter(|r| r.quantity == q).map(|r| (r.measured_error, r.predicted_error)).collect()
@@ -138,9 +162,8 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
         "`flexhub advise SCENE.toml [--tolerance REL] [--quantity freq|tip]` picks the cheapest model meeting a \
          tolerance (crate `flexhub-advisor`). Its validation {} simulates the chosen model -- the beam \
          `Advice::build_beam` gives a user, stepped at the host dt -- on {n} scenes ({n_freq} frequency, \
-         {n_tip} tip; eta 0-100, tip masses, hub radii, gravity, host steps from 1e-6 s to 1/60 s with 1/240 s, \
-         both integrators, tolerances 1e-1..1e-5) against independent references, never the advisor's own \
-         predictors: frequency scenes read the frequency of a simulated free vibration at 17 spins over the \
+         {n_tip} tip; {}) against independent references, never the advisor's own \
+         predictors: frequency scenes read the frequency of a simulated free vibration at {MEASURED_SPINS} spins over the \
          range and compare it with flexhub-exact; tip scenes step the beam through a Kane spin-up inside the \
          motion envelope (gravity along the spin axis, from static equilibrium) and compare its tip, sample by \
          sample, with the geometrically exact reference beam (flexhub-reference, {REFERENCE_ELEMENTS} elements \
@@ -150,7 +173,8 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
          tolerance). The cheapest adequate model is found \
          the same way: every family the advisor weighs, n from 1 up, simulated in increasing cost of the same \
          step-cost table, the first that meets the tolerance.\n",
-        if report.quick { "(quick subset; the full report runs every scene)" } else { "(full set)" }
+        if report.quick { "(quick subset; the full report runs every scene)" } else { "(full set)" },
+        coverage(&rows)
     );
     let _ = writeln!(
         md,
