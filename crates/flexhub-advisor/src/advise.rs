@@ -121,7 +121,7 @@ fn scene_reason(scene: &AdviceScene) -> String {
 
 /// The allowed beam families: Linear (unless it diverges), Stiffened on
 /// the static basis and on each rotating design point.
-fn families(scene: &AdviceScene, allowed: Allowed, linear_diverges: bool) -> Vec<Family> {
+pub(crate) fn families(scene: &AdviceScene, allowed: Allowed, linear_diverges: bool) -> Vec<Family> {
     let mut families = Vec::new();
     if allowed.linear && !linear_diverges {
         families.push(Family { model: Model::Linear, basis: Basis::Static });

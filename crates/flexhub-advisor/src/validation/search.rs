@@ -14,7 +14,6 @@
 use super::frequency::frequency_error;
 use super::tip::ReferenceTips;
 use crate::advice::Choice;
-use crate::advise::design_etas;
 use crate::build::builder_for;
 use crate::cost::StepCost;
 use crate::predict::{exact_omegas, MAX_MODES};
@@ -36,23 +35,15 @@ pub struct Cheapest {
     pub simulated: usize,
 }
 
-/// The families the advisor weighs in `scene` for `req`.
+/// The families the advisor weighs in `scene` for `req` (its own rule:
+/// Linear unless it diverges in-plane inside the range).
 fn families(scene: &AdviceScene, req: &AdviceRequest) -> Result<Vec<(Model, Basis)>, AdviceError> {
     let onset = exact_omegas(scene, Plane::InPlane, 0.0, 1)?[0];
-    let mut families = Vec::new();
     let diverges = req.planes.planes().contains(&Plane::InPlane) && scene.motion.max_spin_rate >= onset;
-    if req.allowed.linear && !diverges {
-        families.push((Model::Linear, Basis::Static));
-    }
-    if req.allowed.stiffened {
-        families.push((Model::Stiffened, Basis::Static));
-        if req.allowed.rotating_basis {
-            for eta in design_etas(scene) {
-                families.push((Model::Stiffened, Basis::Rotating { design_eta: eta }));
-            }
-        }
-    }
-    Ok(families)
+    Ok(crate::advise::families(scene, req.allowed, diverges)
+        .into_iter()
+        .map(|f| (f.model, f.basis))
+        .collect())
 }
 
 /// The cheapest configuration whose simulated error meets the tolerance
