@@ -93,7 +93,7 @@ fn every_model_file_gives_the_same_frequencies_in_both_engines() {
         let model = Model::from_xml_file(&path).expect("MuJoCo loads the file");
         let l = spec.length;
         let (alpha, mu) = (spec.hub_radius / l, spec.tip_mass / (spec.rho_a * l));
-        let mut fine = spec.chain;
+        let mut fine = spec.chain.clone();
         fine.links = 2 * spec.links;
         let fine = ChainModel::new(fine).expect("2N chain");
         let dt = rapier_dt();

@@ -132,7 +132,9 @@ pub struct ChainMode {
     pub omega_damped: f64,
     /// Growth rate `Re s` (negative: the integrator's numerical damping).
     pub sigma: f64,
-    /// MAC of its shape against the exact mode.
+    /// MAC of its shape against the exact mode (`0` for a mode taken in
+    /// frequency order by [`in_frequency_order`], whose shape was not
+    /// compared).
     pub mac: f64,
 }
 
@@ -258,6 +260,43 @@ pub fn identify(
             }
         })
         .collect()
+}
+
+/// Modes `1..=modes` of the chain whose step map is `map`, taken as its
+/// oscillatory eigenvalues in ascending `|s|` (each on its branch, module
+/// docs steps 1-2; no shape check: `mac` is 0): for a beam with a section
+/// table, whose exact mode shapes flexhub-exact does not give. For a chain
+/// of a planar Sturm-Liouville problem the frequency order is the mode
+/// order (as MuJoCo's linearisation also takes it); a misordered mode would
+/// show as a frequency that does not converge to the exact one in `N`,
+/// which the section tests check. `omega_ref` (an estimate of `omega_1`)
+/// balances rates against angles.
+///
+/// # Errors
+/// [`ChainError::InvalidParameter`] for `modes` outside `1..=links`;
+/// [`ChainError::Estimation`] for a failed decomposition or fewer
+/// oscillatory eigenvalues than `modes`.
+pub fn in_frequency_order(map: &StepMap, omega_ref: f64, modes: usize) -> Result<Vec<ChainMode>, ChainError> {
+    if modes == 0 || modes > map.links() {
+        return Err(flexhub_check::ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
+    }
+    let mut pairs = eigenpairs(map, omega_ref.max(1e-3))?;
+    pairs.sort_by(|a, b| a.s.norm().total_cmp(&b.s.norm()));
+    if pairs.len() < modes {
+        return Err(ChainError::Estimation("fewer oscillatory eigenvalues than modes asked for"));
+    }
+    Ok(pairs
+        .iter()
+        .take(modes)
+        .enumerate()
+        .map(|(k, p)| ChainMode {
+            mode: k + 1,
+            omega: p.s.norm(),
+            omega_damped: p.s.im,
+            sigma: p.s.re,
+            mac: 0.0,
+        })
+        .collect())
 }
 
 #[cfg(test)]

@@ -3,7 +3,8 @@
 //! inner end. Both the MJCF writer and the rapier builder read these, so
 //! the two engines get the same numbers.
 
-use crate::spec::{ChainSpec, Discretisation};
+use crate::spec::{ChainSpec, Discretisation, Section, AXIAL_INERTIA_FRACTION};
+use flexhub_exact::quadrature::GaussLegendre;
 
 /// A body's mass properties in its own frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,9 +68,13 @@ pub struct Segment {
 
 impl ChainSpec {
     /// The segments, root first (see [`Discretisation`] for the lengths and
-    /// springs of each scheme).
+    /// springs of each scheme; with a [`ChainSpec::table`], see
+    /// [`ChainSpec::table_segments`]).
     #[must_use]
     pub fn segments(&self) -> Vec<Segment> {
+        if let Some(table) = &self.table {
+            return self.table_segments(table);
+        }
         let n = self.links;
         let h = self.link_length();
         let k = self.ei / h;
@@ -105,12 +110,111 @@ impl ChainSpec {
             .collect()
     }
 
+    /// The segments of a beam with a section table, root first: the
+    /// lengths and hinges of [`Discretisation`], each link's mass, centre
+    /// of mass and transverse moment the integrals of the table's `rhoA`
+    /// over its span (`int rhoA`, `int rhoA x`, `int rhoA (x - x_c)^2`,
+    /// exact: Gauss-Legendre on every piece between stations,
+    /// [`flexhub_exact::Section::integrate`]), plus the section's own
+    /// `m r^2 / 4` for a [`Section::Cylinder`] (axial moments as
+    /// [`ChainSpec::section_inertia`]); each hinge's spring the mean `EI` of
+    /// the plane over its tributary length `L_j` (the half cells on either
+    /// side of it, cut at the root) over `L_j`:
+    ///
+    /// ```text
+    /// k_j = int_{trib j} EI dx / L_j^2     (RootSpring, CellMidpoint)
+    /// k_j = int_{trib j} EI dx / (L_j h)   (UniformSprings)
+    /// ```
+    ///
+    /// which is `2 EI/h` at the root and `EI/h` inside for a uniform `EI`
+    /// (the uniform schemes' springs, their energy argument in the crate
+    /// docs, with the curvature's weight `EI` averaged where it varies).
+    #[must_use]
+    pub fn table_segments(&self, table: &flexhub_exact::Section) -> Vec<Segment> {
+        let (n, l) = (self.links, self.length);
+        let h = 1.0 / n as f64; // in xi
+                                // (start, length) in xi and the hinge's tributary (a, b, divisor
+                                // in xi) at the segment's inner end.
+        type Hinge = Option<(f64, f64, f64)>;
+        let trib = |x: f64| ((x - h / 2.0).max(0.0), x + h / 2.0);
+        let shape: Vec<(f64, f64, Hinge)> = match self.discretisation {
+            Discretisation::RootSpring | Discretisation::UniformSprings => (0..n)
+                .map(|j| {
+                    let x = j as f64 * h;
+                    let (a, b) = trib(x);
+                    let div = if self.discretisation == Discretisation::RootSpring { b - a } else { h };
+                    (x, h, Some((a, b, (b - a) * div)))
+                })
+                .collect(),
+            Discretisation::CellMidpoint => {
+                let mut s = vec![(0.0, h / 2.0, None)];
+                s.extend((0..n).map(|j| {
+                    let x = (j as f64 + 0.5) * h;
+                    let len = if j + 1 == n { h / 2.0 } else { h };
+                    (x, len, Some((j as f64 * h, (j + 1) as f64 * h, h * h)))
+                }));
+                s
+            }
+        };
+        let rule = GaussLegendre::new(2);
+        let last = shape.len() - 1;
+        shape
+            .into_iter()
+            .enumerate()
+            .map(|(j, (x0, len, hinge))| {
+                let [m0, m1, _] = moments(table, x0, x0 + len, x0);
+                let xc = m1 / m0; // from the segment's start, in xi
+                let [_, _, m2] = moments(table, x0, x0 + len, x0 + xc);
+                let mass = m0 * l;
+                let line = m2 * l.powi(3);
+                let diaginertia = match self.section {
+                    Section::Cylinder { radius: r } => [mass * r * r / 2.0, line + mass * r * r / 4.0, 0.0],
+                    Section::Line => [AXIAL_INERTIA_FRACTION * line, line, 0.0],
+                };
+                let rod = Inertial {
+                    pos: [xc * l, 0.0, 0.0],
+                    mass,
+                    diaginertia: [diaginertia[0], diaginertia[1], diaginertia[1]],
+                };
+                let inertial = if j == last && self.tip_mass > 0.0 {
+                    rod.combine(Inertial {
+                        pos: [len * l, 0.0, 0.0],
+                        mass: self.tip_mass,
+                        diaginertia: [0.0; 3],
+                    })
+                } else {
+                    rod
+                };
+                let stiffness = hinge.map(|(a, b, div)| {
+                    let mut ei = 0.0;
+                    table.integrate(a, b, &rule, |x, w| ei += w * table.stiffness_at(self.plane, x));
+                    ei / (div * l)
+                });
+                Segment { length: len * l, inertial, stiffness }
+            })
+            .collect()
+    }
+
     /// Joint spring constants \[N m/rad\], root first (the welded stub of
     /// the cell-midpoint scheme has none).
     #[must_use]
     pub fn joint_stiffness(&self) -> Vec<f64> {
         self.segments().iter().filter_map(|s| s.stiffness).collect()
     }
+}
+
+/// `[int m, int m (xi - c), int m (xi - c)^2]` over `[a, b]` (in `xi`) of
+/// the table's mass per length \[kg/m\], exact (the integrands are cubic
+/// between stations: 2-point Gauss-Legendre on every piece).
+pub(crate) fn moments(table: &flexhub_exact::Section, a: f64, b: f64, c: f64) -> [f64; 3] {
+    let mut out = [0.0; 3];
+    table.integrate(a, b, &GaussLegendre::new(2), |x, w| {
+        let m = w * table.mass_at(x);
+        out[0] += m;
+        out[1] += m * (x - c);
+        out[2] += m * (x - c) * (x - c);
+    });
+    out
 }
 
 #[cfg(test)]
@@ -122,9 +226,9 @@ mod tests {
     fn root_spring_is_doubled() {
         let s = ChainSpec::nondimensional(Plane::InPlane, 4, 0.0, 0.0).unwrap();
         assert_eq!(s.joint_stiffness(), vec![8.0, 4.0, 4.0, 4.0]);
-        let u = s.with_discretisation(Discretisation::UniformSprings);
+        let u = s.clone().with_discretisation(Discretisation::UniformSprings);
         assert_eq!(u.joint_stiffness(), vec![4.0; 4]);
-        let c = s.with_discretisation(Discretisation::CellMidpoint);
+        let c = s.clone().with_discretisation(Discretisation::CellMidpoint);
         assert_eq!(c.joint_stiffness(), vec![4.0; 4]);
         assert_eq!(c.segments().len(), 5);
     }

@@ -2,6 +2,8 @@
 
 use crate::ChainError;
 use flexhub_check::{check_all, positive, ParamError, Rule};
+use flexhub_exact::{Section as SectionTable, SectionBeam};
+use std::sync::Arc;
 
 /// The rule broken by a derived mass, inertia, spring or time step that is
 /// not a finite positive number.
@@ -79,7 +81,14 @@ pub const MAX_LINKS: usize = 2000;
 /// A beam on a hub, discretised as a chain of rigid links; physical SI
 /// units (the nondimensional chain has `l = rhoA = EI = 1`, so times are
 /// the seed's `tau` and a spin rate is `eta`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+///
+/// A beam whose section varies along the span carries its
+/// [`flexhub_exact::Section`] table in [`ChainSpec::table`]
+/// ([`ChainSpec::from_section_beam`]); `rho_a` and `ei` are then the
+/// table's root values (the scales of [`flexhub_exact::SectionProblem`])
+/// and every link gets its own mass, inertia and spring from the table
+/// ([`ChainSpec::segments`]).
+#[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub struct ChainSpec {
     /// Bending plane: in-plane (hinges parallel to the spin axis `z`) or
@@ -90,9 +99,11 @@ pub struct ChainSpec {
     pub links: usize,
     /// Beam length `l` \[m\].
     pub length: f64,
-    /// Mass per length `rhoA` \[kg/m\].
+    /// Mass per length `rhoA` \[kg/m\] (with a [`ChainSpec::table`]: its
+    /// root value).
     pub rho_a: f64,
-    /// Bending stiffness `EI` \[N m^2\].
+    /// Bending stiffness `EI` \[N m^2\] (with a [`ChainSpec::table`]: its
+    /// root value in the chain's plane).
     pub ei: f64,
     /// Hub radius `R` \[m\].
     pub hub_radius: f64,
@@ -102,6 +113,10 @@ pub struct ChainSpec {
     pub section: Section,
     /// Spring placement.
     pub discretisation: Discretisation,
+    /// The section table of a non-uniform beam (stations as fractions of
+    /// `length`; the column of `plane` for the springs), or `None` for the
+    /// uniform beam of `rho_a`, `ei`.
+    pub table: Option<Arc<SectionTable>>,
 }
 
 impl ChainSpec {
@@ -140,6 +155,7 @@ impl ChainSpec {
             tip_mass,
             section: Section::Cylinder { radius: 1e-3 * length },
             discretisation: Discretisation::RootSpring,
+            table: None,
         };
         spec.validate()?;
         Ok(spec)
@@ -153,6 +169,43 @@ impl ChainSpec {
     /// See [`ChainSpec::validate`].
     pub fn kane(links: usize) -> Result<Self, ChainError> {
         Self::physical(Plane::InPlane, links, 10.0, 1.2, 14_000.0, 0.0, 0.0)
+    }
+
+    /// The chain of `links` links of a beam with a section table, bending
+    /// in `plane`: `rho_a`, `ei` are the table's root values, and a table
+    /// that is uniform gives exactly the uniform chain ([`ChainSpec::table`]
+    /// is then `None`, so its segments and MJCF are byte for byte those of
+    /// [`ChainSpec::physical`]).
+    ///
+    /// ```
+    /// use flexhub_chain::{ChainSpec, Plane};
+    /// use flexhub_exact::{Section, SectionBeam};
+    /// let taper = Section::new(vec![0.0, 1.0], vec![2.0, 1.0], vec![8.0, 1.0], vec![8.0, 1.0])?;
+    /// let beam = SectionBeam::new(taper, 1.0, 0.0, 0.0)?;
+    /// let spec = ChainSpec::from_section_beam(Plane::InPlane, 10, &beam)?;
+    /// let m: Vec<f64> = spec.segments().iter().map(|s| s.inertial.mass).collect();
+    /// assert!((m.iter().sum::<f64>() - 1.5).abs() < 1e-14 && m[0] > m[9]);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// See [`ChainSpec::validate`].
+    pub fn from_section_beam(plane: Plane, links: usize, beam: &SectionBeam) -> Result<Self, ChainError> {
+        let table = beam.section();
+        let mut spec = Self::physical(
+            plane,
+            links,
+            beam.length(),
+            table.mass()[0],
+            table.stiffness(plane)[0],
+            beam.hub_radius(),
+            beam.tip_mass(),
+        )?;
+        if !table.is_uniform() {
+            spec.table = Some(Arc::new(table.clone()));
+            spec.validate()?;
+        }
+        Ok(spec)
     }
 
     /// The same chain with another discretisation.
@@ -183,19 +236,44 @@ impl ChainSpec {
 
     /// Rigid beam's inertia about the spin axis,
     /// `J = rhoA ((R + l)^3 - R^3) / 3 + M (R + l)^2` \[kg m^2\].
+    /// With a table, `int rhoA (R + x)^2 dx + M (R + l)^2`.
     #[must_use]
     pub fn axial_inertia(&self) -> f64 {
         let (r, l) = (self.hub_radius, self.length);
-        self.rho_a * ((r + l).powi(3) - r.powi(3)) / 3.0 + self.tip_mass * (r + l).powi(2)
+        let tip = self.tip_mass * (r + l).powi(2);
+        match &self.table {
+            None => self.rho_a * ((r + l).powi(3) - r.powi(3)) / 3.0 + tip,
+            Some(t) => {
+                let rod = crate::segments::moments(t, 0.0, 1.0, -r / l);
+                rod[2] * l.powi(3) + tip
+            }
+        }
+    }
+
+    /// Mass of the beam without the tip mass, `int rhoA dx` \[kg\].
+    #[must_use]
+    pub fn beam_mass(&self) -> f64 {
+        match &self.table {
+            None => self.rho_a * self.length,
+            Some(t) => crate::segments::moments(t, 0.0, 1.0, 0.0)[0] * self.length,
+        }
     }
 
     /// Estimated highest chain frequency \[rad/s\]: the zig-zag mode of
     /// links turning alternately about their centres,
-    /// `omega_max^2 = 4 (EI/h) / (rhoA h^3 / 12) = 48 EI / (rhoA h^4)`.
+    /// `omega_max^2 = 4 (EI/h) / (rhoA h^3 / 12) = 48 EI / (rhoA h^4)`
+    /// (with a table: the largest `EI / rhoA` of its stations).
     #[must_use]
     pub fn omega_max_estimate(&self) -> f64 {
         let h = self.link_length();
-        (48.0 * self.ei / (self.rho_a * h.powi(4))).sqrt()
+        match &self.table {
+            None => (48.0 * self.ei / (self.rho_a * h.powi(4))).sqrt(),
+            Some(t) => {
+                let e = t.stiffness(self.plane).iter().zip(t.mass());
+                let ratio = e.map(|(e, m)| e / m).fold(0.0, f64::max);
+                (48.0 * ratio / h.powi(4)).sqrt()
+            }
+        }
     }
 
     /// Hinge axis in the hub frame (spin about `z`, beam along `x`).
@@ -262,6 +340,20 @@ impl ChainSpec {
         for (name, v) in derived {
             if !(v.is_finite() && v > 0.0) {
                 return Err(ParamError::rule(name, v, DERIVED_OVERFLOW).into());
+            }
+        }
+        if self.table.is_some() {
+            for seg in self.segments() {
+                let m = seg.inertial;
+                let values = [m.mass, m.diaginertia[0], m.diaginertia[1], seg.stiffness.unwrap_or(1.0)];
+                if let Some(&v) = values.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+                    return Err(ParamError::rule(
+                        "link mass, inertia or spring from the table",
+                        v,
+                        DERIVED_OVERFLOW,
+                    )
+                    .into());
+                }
             }
         }
         Ok(())

@@ -39,7 +39,7 @@ fn writer_and_reader_agree_bit_for_bit() {
     let base = ChainSpec::physical(Plane::OutOfPlane, 5, 2.0, 3.0, 7.0, 0.5, 0.25).unwrap();
     for d in [Discretisation::RootSpring, Discretisation::CellMidpoint, Discretisation::UniformSprings] {
         for section in [Section::Line, Section::Cylinder { radius: 0.01 }] {
-            round_trip(&base.with_discretisation(d).with_section(section));
+            round_trip(&base.clone().with_discretisation(d).with_section(section));
         }
     }
     round_trip(&ChainSpec::kane(20).unwrap());

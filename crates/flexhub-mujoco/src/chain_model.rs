@@ -23,7 +23,7 @@ use crate::MujocoError;
 pub const MAX_LINKS: usize = 95;
 
 /// A chain and its MuJoCo options; reads as its [`ChainSpec`] (`Deref`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub struct ChainModel {
     /// The chain.
@@ -49,7 +49,8 @@ impl ChainModel {
     pub fn new(chain: ChainSpec) -> Result<Self, MujocoError> {
         check_nesting(&chain)?;
         chain.validate()?;
-        let model = Self { chain, options: MjcfOptions::for_chain(&chain) };
+        let options = MjcfOptions::for_chain(&chain);
+        let model = Self { chain, options };
         model.validate()?;
         Ok(model)
     }
@@ -119,7 +120,10 @@ fn check_nesting(chain: &ChainSpec) -> Result<(), MujocoError> {
 pub fn canonical_models() -> Vec<(&'static str, ChainModel)> {
     flexhub_chain::mjcf::canonical_models()
         .into_iter()
-        .map(|(name, chain)| (name, ChainModel { chain, options: MjcfOptions::for_chain(&chain) }))
+        .map(|(name, chain)| {
+            let options = MjcfOptions::for_chain(&chain);
+            (name, ChainModel { chain, options })
+        })
         .collect()
 }
 
@@ -139,7 +143,7 @@ mod tests {
             .and_then(ChainModel::new)
             .is_err());
         let ok = ChainModel::new(ChainSpec::kane(10).unwrap()).unwrap();
-        assert!(ok.with_timestep(0.0).is_err());
-        assert!(ok.with_timestep(f64::NAN).is_err());
+        assert!(ok.clone().with_timestep(0.0).is_err());
+        assert!(ok.clone().with_timestep(f64::NAN).is_err());
     }
 }

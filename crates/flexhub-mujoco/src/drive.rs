@@ -153,7 +153,7 @@ pub fn spinup_tracked(
 ) -> Result<(Vec<SpinUpRow>, Tracking), MujocoError> {
     spec.validate()?;
     let clock = SpinUpClock::new(spec.options.timestep, t_end)?;
-    let spec = spec.with_timestep(clock.h)?;
+    let spec = spec.clone().with_timestep(clock.h)?;
     let model = Model::from_xml_str(&spec.to_mjcf()?)?;
     let tip = model.id(ObjKind::Site, "tip")?;
     let drive = HubDrive::new(&model, &spec, profile.clone())?;

@@ -206,7 +206,7 @@ pub fn stability_analysis(
         return Err(ParamError::rule("radius_tol", radius_tol, "must be in (0, 1)").into());
     }
     spec.validate()?;
-    let spec = (*spec).with_integrator(integrator);
+    let spec = spec.clone().with_integrator(integrator);
     let omega = eta / spec.time_scale();
     let dt_analytic = analytic_limit(&spec, eta, integrator);
     let mut model = Model::from_xml_str(&spec.to_mjcf()?)?;
@@ -300,7 +300,7 @@ pub fn perturbed_run(spec: &ChainModel, eta: f64, dt: f64, steps: usize) -> Resu
     if steps < 4 {
         return Err(ParamError::rule("steps", steps as f64, "need at least 4").into());
     }
-    let spec = (*spec).with_timestep(dt)?;
+    let spec = spec.clone().with_timestep(dt)?;
     let scale = spec.time_scale();
     let model = Model::from_xml_str(&spec.to_mjcf()?)?;
     let mut data = Data::new(&model);

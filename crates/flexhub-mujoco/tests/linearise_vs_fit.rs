@@ -54,8 +54,9 @@ fn euler_dispersion_removes_the_time_step() {
         let spec = ChainModel::new(ChainSpec::nondimensional(plane, 20, 0.0, 0.0).unwrap()).unwrap();
         let dt = spec.options.timestep;
         let w = chain_frequencies(&spec, 10.0, MODES, Method::Linearise).unwrap();
-        let half = chain_frequencies(&spec.with_timestep(dt / 2.0).unwrap(), 10.0, MODES, Method::Linearise)
-            .unwrap();
+        let half =
+            chain_frequencies(&spec.clone().with_timestep(dt / 2.0).unwrap(), 10.0, MODES, Method::Linearise)
+                .unwrap();
         for k in 0..MODES {
             assert!((w[k] / half[k] - 1.0).abs() < 1e-6, "{plane:?} mode {}: {} vs {}", k + 1, w[k], half[k]);
         }
@@ -77,7 +78,7 @@ fn too_large_a_step_is_an_error() {
     // Semi-implicit Euler is stable for w_max dt < 2; the default dt is a
     // quarter of that, so 10x the default must be refused, not reported.
     let spec = ChainModel::new(ChainSpec::nondimensional(Plane::InPlane, 20, 0.0, 0.0).unwrap()).unwrap();
-    let big = spec.with_timestep(10.0 * spec.options.timestep).unwrap();
+    let big = spec.clone().with_timestep(10.0 * spec.options.timestep).unwrap();
     assert!(matches!(
         chain_frequencies(&big, 5.0, MODES, Method::Linearise),
         Err(MujocoError::UnstableStepMap { .. })

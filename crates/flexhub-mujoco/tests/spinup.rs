@@ -21,7 +21,7 @@ const T_END: f64 = 20.0;
 /// every N).
 fn kane(n: usize, frac: f64) -> ChainModel {
     let s = ChainModel::new(ChainSpec::kane(n).unwrap()).unwrap();
-    s.with_timestep(frac * s.options.timestep).unwrap()
+    s.clone().with_timestep(frac * s.options.timestep).unwrap()
 }
 
 fn peak_lag(spec: &ChainModel) -> f64 {
@@ -61,6 +61,6 @@ fn peak_lag_converges_in_dt() {
 #[test]
 fn blow_up_is_an_error() {
     let spec = ChainModel::new(ChainSpec::kane(20).unwrap()).unwrap();
-    let big = spec.with_timestep(20.0 * spec.options.timestep).unwrap();
+    let big = spec.clone().with_timestep(20.0 * spec.options.timestep).unwrap();
     assert!(matches!(spinup(&big, &SpinProfile::KANE, T_END), Err(MujocoError::Unstable { .. })));
 }

@@ -74,7 +74,7 @@ fn twice_the_limit_is_a_typed_error() {
     let kane = ChainModel::new(ChainSpec::kane(10).unwrap()).unwrap();
     let eta = 6.0 * kane.time_scale();
     let dt = stability_limit(&kane, eta, Integrator::Euler).unwrap();
-    let big = kane.with_timestep(2.0 * dt).unwrap();
+    let big = kane.clone().with_timestep(2.0 * dt).unwrap();
     match spinup(&big, &SpinProfile::KANE, 20.0) {
         Err(MujocoError::Unstable { .. }) => {}
         other => panic!("expected Unstable at twice the limit, got {:?}", other.map(|r| r.len())),
@@ -91,8 +91,8 @@ fn rk4_spin_growth_is_first_order_in_dt() {
     // quarter rho - 1 (window 3..5 for the observed exponent 2 +- 0.3).
     let spec = nd(10).with_integrator(Integrator::Rk4);
     let e = 2.0 / omega_max_spinning(&spec, 10.0);
-    let r1 = step_map_radius(&spec.with_timestep(0.2 * e).unwrap(), 10.0).unwrap() - 1.0;
-    let r2 = step_map_radius(&spec.with_timestep(0.1 * e).unwrap(), 10.0).unwrap() - 1.0;
+    let r1 = step_map_radius(&spec.clone().with_timestep(0.2 * e).unwrap(), 10.0).unwrap() - 1.0;
+    let r2 = step_map_radius(&spec.clone().with_timestep(0.1 * e).unwrap(), 10.0).unwrap() - 1.0;
     assert!(r2 > 10.0 * RADIUS_TOL, "{r1} {r2}");
     assert!((3.0..5.0).contains(&(r1 / r2)), "{r1} {r2}");
     // Consequence: the strict RK4 limit under spin is far below Euler's,

@@ -37,9 +37,9 @@
 //! f/4)`, crate docs), like those of a simulated free vibration:
 //! `omega_damped` is what a run oscillates at.
 
-use flexhub_chain::{identify, ChainGeometry, ChainMode, ChainSpec, ParamError, StepMap};
+use flexhub_chain::{identify, in_frequency_order, ChainGeometry, ChainMode, ChainSpec, ParamError, StepMap};
 use flexhub_check::{check_all, non_negative, Rule};
-use flexhub_exact::Problem;
+use flexhub_exact::{nonuniform, Problem, SectionProblem};
 
 use crate::chain::RapierChain;
 use crate::{RapierChainError, SpinProfile, MAX_RATIO};
@@ -177,10 +177,58 @@ pub fn linear_modes(
 ) -> Result<LinearModes, RapierChainError> {
     settings.validate()?;
     let omega_1 = flexhub_exact::frequencies(problem, 1).map_err(flexhub_chain::ChainError::from)?.omega[0];
+    let (nd, geometry, steps) = nondimensional_map(build, units, problem.eta, omega_1, settings)?;
+    let modes = identify(&nd, &geometry, problem, modes)?;
+    Ok(LinearModes { modes: quiet(modes), steps })
+}
+
+/// As [`linear_modes`] for a beam with a section table (its
+/// nondimensional [`SectionProblem`], root scales): the modes are taken in
+/// frequency order ([`flexhub_chain::in_frequency_order`]; flexhub-exact
+/// has no mode shapes of a section problem to identify them by).
+///
+/// # Errors
+/// As [`linear_modes`], with [`flexhub_chain::ChainError::Estimation`] for
+/// too few oscillatory eigenvalues in place of a mode not identified.
+pub fn linear_modes_section(
+    build: &dyn Fn() -> Result<RapierChain, RapierChainError>,
+    units: ChainUnits,
+    problem: &SectionProblem,
+    modes: usize,
+    settings: &LinearSettings,
+) -> Result<LinearModes, RapierChainError> {
+    settings.validate()?;
+    let exact = nonuniform::frequencies(problem, 1).map_err(flexhub_chain::ChainError::from)?;
+    let omega_1 = exact.omega[0];
+    let (nd, _, steps) = nondimensional_map(build, units, problem.eta(), omega_1, settings)?;
+    let modes = in_frequency_order(&nd, omega_1, modes)?;
+    Ok(LinearModes { modes: quiet(modes), steps })
+}
+
+/// Growth rates within [`SIGMA_NOISE`] reported as 0.
+fn quiet(mut modes: Vec<ChainMode>) -> Vec<ChainMode> {
+    for m in &mut modes {
+        if m.sigma.abs() <= SIGMA_NOISE * m.omega {
+            m.sigma = 0.0;
+        }
+    }
+    modes
+}
+
+/// The step map of the chains `build` makes at the nondimensional spin
+/// `eta`, in nondimensional time (module docs, step 1), the chain's
+/// geometry and the steps it cost (`4 N K`).
+fn nondimensional_map(
+    build: &dyn Fn() -> Result<RapierChain, RapierChainError>,
+    units: ChainUnits,
+    eta: f64,
+    omega_1: f64,
+    settings: &LinearSettings,
+) -> Result<(StepMap, ChainGeometry, usize), RapierChainError> {
     let k = settings.steps(omega_1);
     let t = units.time_scale;
     let eps = (settings.perturbation, settings.perturbation * omega_1 / t);
-    let map = step_map(build, problem.eta / t, settings.dt * t, k, eps)?;
+    let map = step_map(build, eta / t, settings.dt * t, k, eps)?;
     let chain = build()?;
     let (hinges, tip) = chain.radii();
     let geometry = ChainGeometry::from_radii(hinges, tip, units.hub_radius, units.length);
@@ -195,13 +243,7 @@ pub fn linear_modes(
         }
     }
     nd.dt = settings.dt;
-    let mut modes = identify(&nd, &geometry, problem, modes)?;
-    for m in &mut modes {
-        if m.sigma.abs() <= SIGMA_NOISE * m.omega {
-            m.sigma = 0.0;
-        }
-    }
-    Ok(LinearModes { modes, steps: 4 * n * k })
+    Ok((nd, geometry, 4 * n * k))
 }
 
 /// Modes `1..=modes` of the chain of `spec` spinning at the nondimensional
@@ -228,8 +270,14 @@ pub fn chain_modes(
         return Err(ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
     }
     let (alpha, mu) = (spec.hub_radius / spec.length, spec.tip_mass / (spec.rho_a * spec.length));
-    let problem = Problem::new(spec.plane, eta, alpha, mu).map_err(flexhub_chain::ChainError::from)?;
-    linear_modes(&|| RapierChain::from_spec(spec), ChainUnits::of(spec), &problem, modes, settings)
+    let build = || RapierChain::from_spec(spec);
+    let chain_error = flexhub_chain::ChainError::from;
+    if let Some(table) = &spec.table {
+        let problem = SectionProblem::new(spec.plane, eta, alpha, mu, table).map_err(chain_error)?;
+        return linear_modes_section(&build, ChainUnits::of(spec), &problem, modes, settings);
+    }
+    let problem = Problem::new(spec.plane, eta, alpha, mu).map_err(chain_error)?;
+    linear_modes(&build, ChainUnits::of(spec), &problem, modes, settings)
 }
 
 /// The first `modes` nondimensional natural frequencies (`|s|`) of the

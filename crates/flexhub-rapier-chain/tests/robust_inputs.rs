@@ -155,6 +155,7 @@ proptest! {
 fn absurdly_long_chain_spinups_are_refused_not_run() {
     let chain = line(ChainSpec::kane(4).unwrap());
     for (dt, t_end, name) in [(1e-300, 0.02, "dt"), (1e-3, 1e300, "t_end"), (1e-3, 1e12, "t_end")] {
+        let chain = chain.clone();
         let r = within(30, move || {
             flexhub_rapier_chain::spinup(&chain, &SpinProfile::KANE, dt, t_end).map(|s| s.len())
         });

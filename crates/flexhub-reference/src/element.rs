@@ -10,6 +10,7 @@
 //! scalar one here times the 3 x 3 identity.
 
 use flexhub_exact::quadrature::GaussLegendre;
+use flexhub_exact::{Plane, Section};
 
 /// Gauss points per element for the axial energy: 2, reduced
 /// integration (theory T4). Exact integration of `eps^2` (5 points)
@@ -36,6 +37,58 @@ pub fn shape(xi: f64, le: f64) -> [f64; 4] {
 pub fn shape_dx(xi: f64, le: f64) -> [f64; 4] {
     let x2 = xi * xi;
     [6.0 * (x2 - xi) / le, 1.0 - 4.0 * xi + 3.0 * x2, 6.0 * (xi - x2) / le, 3.0 * x2 - 2.0 * xi]
+}
+
+/// Theory T1: the shape functions' second derivatives `d^2N_a/dx^2`
+/// \[1/m^2, 1/m\] (curvatures `r'' = sum_a N_a'' e_a`).
+#[must_use]
+pub fn shape_dxx(xi: f64, le: f64) -> [f64; 4] {
+    [
+        (12.0 * xi - 6.0) / (le * le),
+        (6.0 * xi - 4.0) / le,
+        (6.0 - 12.0 * xi) / (le * le),
+        (6.0 * xi - 2.0) / le,
+    ]
+}
+
+/// One element's matrices for a section table (T2, T3, T5 with variable
+/// coefficients): `int rhoA(x) N_a N_b dx`, `int EI(x) N_a'' N_b'' dx` and
+/// `int rhoA(x) N_a dx` over the element `[x0, x0 + le]` of a beam of
+/// length `length` \[m\], with `rhoA`, `EI` (the column of `plane`) the
+/// table linear between its stations; exact (4-point Gauss-Legendre on
+/// every piece of the element between stations,
+/// [`flexhub_exact::Section::integrate`]: the integrands are polynomials
+/// of degree <= 7 there). For a uniform table they are [`mass`],
+/// [`bending`] and [`unit_load`] to rounding.
+#[must_use]
+pub fn tabled(x0: f64, le: f64, length: f64, table: &Section, plane: Plane) -> ElementMatrices {
+    let mut out = ElementMatrices { mass: [[0.0; 4]; 4], bending: [[0.0; 4]; 4], load: [0.0; 4] };
+    let rule = GaussLegendre::new(4);
+    table.integrate(x0 / length, (x0 + le) / length, &rule, |xi, w| {
+        let t = (xi * length - x0) / le;
+        let dx = w * length;
+        let (m, e) = (table.mass_at(xi) * dx, table.stiffness_at(plane, xi) * dx);
+        let (n, b) = (shape(t, le), shape_dxx(t, le));
+        for a in 0..4 {
+            out.load[a] += m * n[a];
+            for c in 0..4 {
+                out.mass[a][c] += m * n[a] * n[c];
+                out.bending[a][c] += e * b[a] * b[c];
+            }
+        }
+    });
+    out
+}
+
+/// An element's scalar matrices (4 x 4, ordered `[r_i, r'_i, r_j, r'_j]`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementMatrices {
+    /// Mass matrix (T2) \[kg, kg m, kg m^2\].
+    pub mass: [[f64; 4]; 4],
+    /// Bending matrix (T3) \[N/m, N, N m\].
+    pub bending: [[f64; 4]; 4],
+    /// Unit body-force load (T5) \[kg, kg m\].
+    pub load: [f64; 4],
 }
 
 /// Theory T2: the consistent mass matrix `rhoA int N_a N_b dx` of one
@@ -87,9 +140,17 @@ impl AxialQuadrature {
     /// The rule for an element of length `le` \[m\] and axial stiffness `ea` \[N\].
     #[must_use]
     pub fn new(le: f64, ea: f64) -> Self {
+        Self::varying(le, |_| ea)
+    }
+
+    /// The rule for an element of length `le` \[m\] whose axial stiffness
+    /// at `t = x / le` in `[0, 1]` is `ea(t)` \[N\], sampled at the Gauss
+    /// points.
+    #[must_use]
+    pub fn varying(le: f64, ea: impl Fn(f64) -> f64) -> Self {
         let rule = GaussLegendre::new(AXIAL_GAUSS_POINTS);
         let points =
-            rule.nodes.iter().zip(&rule.weights).map(|(&x, &w)| (ea * w * le, shape_dx(x, le))).collect();
+            rule.nodes.iter().zip(&rule.weights).map(|(&x, &w)| (ea(x) * w * le, shape_dx(x, le))).collect();
         Self { points }
     }
 }

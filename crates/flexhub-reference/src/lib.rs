@@ -90,6 +90,6 @@ pub use beam::{
     MAX_ELEMENTS,
 };
 pub use error::ReferenceError;
-pub use modal::{modal, ReferenceMode};
+pub use modal::{modal, modal_section, ReferenceMode};
 pub use spinup::ReferenceRun;
 pub use step::{jacobi_integral, Drive, State, StepInfo};

@@ -11,6 +11,7 @@
 use crate::band::Sink;
 use crate::element::{self, AxialQuadrature};
 use crate::ReferenceBeam;
+use flexhub_exact::{Plane, Section};
 
 /// Component pattern `(c, d, coefficient)` of a 3 x 3 block.
 pub type Pattern = &'static [(usize, usize, f64)];
@@ -36,14 +37,14 @@ pub struct Mesh {
     pub hub_radius: f64,
     /// Tip point mass \[kg\].
     pub tip_mass: f64,
-    /// Element mass matrix (scalar, T2).
-    me: [[f64; 4]; 4],
-    /// Element bending matrix (scalar, T3).
-    ke: [[f64; 4]; 4],
-    /// Element unit body-force load (scalar, T5).
-    fe: [f64; 4],
-    /// Axial quadrature (T4).
-    axial: AxialQuadrature,
+    /// Element mass matrices (scalar, T2), one per element.
+    me: Vec<[[f64; 4]; 4]>,
+    /// Element bending matrices (scalar, T3).
+    ke: Vec<[[f64; 4]; 4]>,
+    /// Element unit body-force loads (scalar, T5).
+    fe: Vec<[f64; 4]>,
+    /// Axial quadratures (T4).
+    axial: Vec<AxialQuadrature>,
     /// The straight reference configuration `r = (R + x, 0, 0)`,
     /// `r' = e_x` (full vector) \[m, -\].
     pub q_ref: Vec<f64>,
@@ -53,6 +54,50 @@ impl Mesh {
     /// The mesh of a beam (already validated).
     #[must_use]
     pub fn new(beam: &ReferenceBeam) -> Self {
+        let p = &beam.beam;
+        let n = beam.elements;
+        let le = p.length / n as f64;
+        Self {
+            me: vec![element::mass(le, p.rho_a); n],
+            ke: vec![element::bending(le, p.ei); n],
+            fe: vec![element::unit_load(le, p.rho_a); n],
+            axial: vec![AxialQuadrature::new(le, beam.ea()); n],
+            ..Self::straight(beam)
+        }
+    }
+
+    /// The mesh of a beam (already validated) whose section varies as
+    /// `table` (stations as fractions of the length; `rhoA` and the `EI`
+    /// of `plane` in place of the beam's, [`element::tabled`]); the axial
+    /// stiffness follows the bending one, `EA(x) = K EI(x) / l^2` with
+    /// the beam's `K = ea_ratio`, so the inextensible limit is as close
+    /// everywhere along the span. Every component bends with the one `EI`
+    /// of `plane`: exact for the planar problems (the modal analysis of
+    /// one plane, a spin-up in the plane of rotation), not for motion in
+    /// both planes at once.
+    #[must_use]
+    pub fn with_table(beam: &ReferenceBeam, table: &Section, plane: Plane) -> Self {
+        let p = &beam.beam;
+        let n = beam.elements;
+        let le = p.length / n as f64;
+        let k = beam.ea_ratio / (p.length * p.length);
+        let elements: Vec<_> =
+            (0..n).map(|e| element::tabled(e as f64 * le, le, p.length, table, plane)).collect();
+        let axial = (0..n).map(|e| {
+            let ea = |t: f64| k * table.stiffness_at(plane, (e as f64 + t) * le / p.length);
+            AxialQuadrature::varying(le, ea)
+        });
+        Self {
+            me: elements.iter().map(|m| m.mass).collect(),
+            ke: elements.iter().map(|m| m.bending).collect(),
+            fe: elements.iter().map(|m| m.load).collect(),
+            axial: axial.collect(),
+            ..Self::straight(beam)
+        }
+    }
+
+    /// The straight reference configuration, without element matrices.
+    fn straight(beam: &ReferenceBeam) -> Self {
         let p = &beam.beam;
         let n = beam.elements;
         let le = p.length / n as f64;
@@ -66,10 +111,10 @@ impl Mesh {
             length: p.length,
             hub_radius: p.hub_radius,
             tip_mass: p.tip_mass,
-            me: element::mass(le, p.rho_a),
-            ke: element::bending(le, p.ei),
-            fe: element::unit_load(le, p.rho_a),
-            axial: AxialQuadrature::new(le, beam.ea()),
+            me: Vec::new(),
+            ke: Vec::new(),
+            fe: Vec::new(),
+            axial: Vec::new(),
             q_ref,
         }
     }
@@ -86,8 +131,8 @@ impl Mesh {
         6 * self.elements
     }
 
-    fn apply(&self, mat: &[[f64; 4]; 4], x: &[f64], out: &mut [f64]) {
-        for e in 0..self.elements {
+    fn apply(&self, mats: &[[[f64; 4]; 4]], x: &[f64], out: &mut [f64]) {
+        for (e, mat) in mats.iter().enumerate() {
             let base = 6 * e;
             for (a, row) in mat.iter().enumerate() {
                 for (b, &m) in row.iter().enumerate() {
@@ -116,8 +161,8 @@ impl Mesh {
     /// `out += F`: the load of the body force `g` \[m/s^2\] on the beam
     /// and the tip mass (T5).
     pub fn gravity_load(&self, g: [f64; 3], out: &mut [f64]) {
-        for e in 0..self.elements {
-            for (a, f) in self.fe.iter().enumerate() {
+        for (e, fe) in self.fe.iter().enumerate() {
+            for (a, f) in fe.iter().enumerate() {
                 for c in 0..3 {
                     out[6 * e + 3 * a + c] += f * g[c];
                 }
@@ -129,8 +174,8 @@ impl Mesh {
         }
     }
 
-    fn add_matrix(&self, mat: &[[f64; 4]; 4], pattern: Pattern, scale: f64, sink: &mut impl Sink) {
-        for e in 0..self.elements {
+    fn add_matrix(&self, mats: &[[[f64; 4]; 4]], pattern: Pattern, scale: f64, sink: &mut impl Sink) {
+        for (e, mat) in mats.iter().enumerate() {
             let base = 6 * e;
             for (a, row) in mat.iter().enumerate() {
                 for (b, &m) in row.iter().enumerate() {
@@ -167,12 +212,12 @@ impl Mesh {
     ) -> f64 {
         let mut energy = 0.0;
         let mut de = [[0.0; 3]; 4];
-        for e in 0..self.elements {
+        for (e, axial) in self.axial.iter().enumerate() {
             let base = 6 * e;
             for (a, da) in de.iter_mut().enumerate() {
                 da.copy_from_slice(&d[base + 3 * a..base + 3 * a + 3]);
             }
-            for (w, g) in &self.axial.points {
+            for (w, g) in &axial.points {
                 let (dp, eps) = element::strain(g, &de);
                 energy += 0.5 * w * eps * eps;
                 let rp = [1.0 + dp[0], dp[1], dp[2]];

@@ -22,7 +22,7 @@
 //! modes (frequencies near `sqrt(K)`) then cost no accuracy.
 //!
 //! ```
-//! use flexhub_exact::{Plane, Problem};
+//! use flexhub_exact::{Plane, Problem, Section, SectionProblem};
 //! use flexhub_reference::{modal, DEFAULT_EA_RATIO};
 //!
 //! // Out of plane at eta = 10 (Wright et al. 1982: omega_1 = 11.2023).
@@ -38,7 +38,7 @@ use crate::mesh::{Mesh, IDENTITY, PLANE, SPIN};
 use crate::statics::steady_state;
 use crate::{ReferenceBeam, ReferenceError};
 use flexhub_beam::BeamParameters;
-use flexhub_exact::{Plane, Problem};
+use flexhub_exact::{Plane, Problem, Section, SectionProblem};
 use nalgebra::{DMatrix, Schur};
 
 /// One eigenvalue `lambda = sigma + i omega` of the linearised motion,
@@ -87,20 +87,53 @@ pub fn modal(
     modes: usize,
 ) -> Result<Vec<ReferenceMode>, ReferenceError> {
     problem.validate()?;
-    let p = BeamParameters {
-        length: 1.0,
-        rho_a: 1.0,
-        ei: 1.0,
-        ei_out: 1.0,
-        tip_mass: problem.mu,
-        hub_radius: problem.alpha,
-    };
+    let beam = nondimensional(problem.alpha, problem.mu, elements, ea_ratio, modes)?;
+    plane_modes(&Mesh::new(&beam), problem.plane, problem.eta, modes)
+}
+
+/// As [`modal()`] for a beam with a section table: the nondimensional
+/// [`SectionProblem`] (scaled by the root values, so `eta`, `mu` and the
+/// frequencies are in its units), each element's matrices integrated from
+/// the interpolated table ([`Mesh::with_table`]: `rhoA(x)` and the `EI(x)`
+/// of the problem's plane; `EA(x) = ea_ratio EI(x)`, nondimensional).
+///
+/// ```
+/// use flexhub_exact::{nonuniform, Plane, Section, SectionProblem};
+/// use flexhub_reference::{modal_section, DEFAULT_EA_RATIO};
+///
+/// let taper = Section::new(vec![0.0, 1.0], vec![1.0, 0.5], vec![1.0, 0.5], vec![1.0, 0.5])?;
+/// let problem = SectionProblem::new(Plane::OutOfPlane, 3.0, 0.1, 0.0, &taper)?;
+/// let reference = modal_section(&problem, 16, DEFAULT_EA_RATIO, 2)?;
+/// let exact = nonuniform::frequencies(&problem, 2)?;
+/// assert!((reference[1].omega / exact.omega[1] - 1.0).abs() < 1e-5);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// As [`modal()`].
+pub fn modal_section(
+    problem: &SectionProblem,
+    elements: usize,
+    ea_ratio: f64,
+    modes: usize,
+) -> Result<Vec<ReferenceMode>, ReferenceError> {
+    let beam = nondimensional(problem.alpha(), problem.mu(), elements, ea_ratio, modes)?;
+    let e = problem.stiffness().to_vec();
+    let table = Section::new(problem.stations().to_vec(), problem.mass().to_vec(), e.clone(), e)?;
+    plane_modes(&Mesh::with_table(&beam, &table, problem.plane()), problem.plane(), problem.eta(), modes)
+}
+
+/// The checked nondimensional beam (`l = rhoA = EI = 1`) of a modal request.
+fn nondimensional(
+    alpha: f64,
+    mu: f64,
+    elements: usize,
+    ea_ratio: f64,
+    modes: usize,
+) -> Result<ReferenceBeam, ReferenceError> {
+    let p = BeamParameters { length: 1.0, rho_a: 1.0, ei: 1.0, ei_out: 1.0, tip_mass: mu, hub_radius: alpha };
     let beam = ReferenceBeam::new(p).elements(elements).ea_ratio(ea_ratio);
     beam.validate()?;
-    let components: &[usize] = match problem.plane {
-        Plane::InPlane => &[0, 1],
-        Plane::OutOfPlane => &[2],
-    };
     let bending_dofs = 2 * elements;
     if modes == 0 || modes > bending_dofs {
         return Err(ReferenceError::InvalidCount {
@@ -109,9 +142,22 @@ pub fn modal(
             reason: "must be between 1 and 2 x elements",
         });
     }
-    let mesh = Mesh::new(&beam);
-    let om = problem.eta;
-    let d = steady_state(&mesh, om, [0.0; 3])?;
+    Ok(beam)
+}
+
+/// The lowest `modes` eigenvalues of `mesh` in `plane` about the steady
+/// spin `om` (the module docs' eigenproblem).
+fn plane_modes(
+    mesh: &Mesh,
+    plane: Plane,
+    om: f64,
+    modes: usize,
+) -> Result<Vec<ReferenceMode>, ReferenceError> {
+    let components: &[usize] = match plane {
+        Plane::InPlane => &[0, 1],
+        Plane::OutOfPlane => &[2],
+    };
+    let d = steady_state(mesh, om, [0.0; 3])?;
     let mut map = vec![None; mesh.dofs()];
     let mut n = 0;
     for (i, slot) in map.iter_mut().enumerate().skip(6) {

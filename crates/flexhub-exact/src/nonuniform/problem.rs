@@ -78,6 +78,25 @@ impl SectionProblem {
         self.mu
     }
 
+    /// Stations `0 = xi_0 < ... < xi_n = 1`.
+    #[must_use]
+    pub fn stations(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Mass per length over its root value, `m(xi_j)`, at the stations.
+    #[must_use]
+    pub fn mass(&self) -> &[f64] {
+        &self.m
+    }
+
+    /// Bending stiffness in the problem's plane over its root value,
+    /// `e(xi_j)`, at the stations.
+    #[must_use]
+    pub fn stiffness(&self) -> &[f64] {
+        &self.e
+    }
+
     /// Segment holding `xi` (the last for `xi = 1`).
     pub(crate) fn segment(&self, xi: f64) -> usize {
         self.x.partition_point(|&s| s <= xi).clamp(1, self.x.len() - 1) - 1

@@ -1,6 +1,7 @@
 //! The section table: mass per length and the two bending stiffnesses at
 //! stations along the span, linear between stations.
 
+use crate::quadrature::GaussLegendre;
 use crate::{ExactError, Plane};
 
 /// Cross-section properties of a beam along its span, **linear between
@@ -170,6 +171,38 @@ impl Section {
     #[must_use]
     pub fn is_uniform(&self) -> bool {
         [&self.mass, &self.flap, &self.edge].iter().all(|c| c.iter().all(|&v| v == c[0]))
+    }
+
+    /// Calls `f(xi, w)` at every node of the Gauss-Legendre `rule` on
+    /// each piece of `[a, b]` (clamped to `[0, 1]`) between stations, `w`
+    /// the weight in units of `xi`: a sum that integrates, over `[a, b]`,
+    /// any integrand that is a polynomial of degree `<= 2 n - 1` on every
+    /// segment of the table (`n` the rule's points), e.g. a column (linear
+    /// between stations) times a polynomial, exactly. The one quadrature of
+    /// the interpolated table that the chains' link lumping and the
+    /// reference beam's element matrices use.
+    ///
+    /// ```
+    /// use flexhub_exact::{quadrature::GaussLegendre, Section};
+    /// let s = Section::new(vec![0.0, 0.5, 1.0], vec![2.0, 1.0, 1.0], vec![1.0; 3], vec![1.0; 3])?;
+    /// let mut mass = 0.0;
+    /// s.integrate(0.25, 1.0, &GaussLegendre::new(2), |xi, w| mass += w * s.mass_at(xi));
+    /// assert!((mass - (0.25 * 1.25 + 0.5)).abs() < 1e-15);
+    /// # Ok::<(), flexhub_exact::ExactError>(())
+    /// ```
+    pub fn integrate(&self, a: f64, b: f64, rule: &GaussLegendre, mut f: impl FnMut(f64, f64)) {
+        let (a, b) = (a.clamp(0.0, 1.0), b.clamp(0.0, 1.0));
+        let inner = self.station.iter().copied().filter(|&x| x > a && x < b);
+        let mut lo = a;
+        for hi in inner.chain([b]) {
+            let width = hi - lo;
+            if width > 0.0 {
+                for (x, w) in rule.nodes.iter().zip(&rule.weights) {
+                    f(lo + width * x, width * w);
+                }
+            }
+            lo = hi;
+        }
     }
 
     fn interpolate(&self, values: &[f64], xi: f64) -> f64 {
