@@ -104,6 +104,25 @@ pub struct ModelArgs {
     pub mu: f64,
 }
 
+impl ModelArgs {
+    /// Refuses `--alpha` and `--mu` beside a `--section` scene, which gives
+    /// the hub radius and tip mass itself.
+    ///
+    /// # Errors
+    /// [`CliError::Argument`] naming the first one given.
+    pub fn none_beside_a_section(&self) -> Result<(), CliError> {
+        for (name, value) in [("alpha", self.alpha), ("mu", self.mu)] {
+            if value != 0.0 {
+                return Err(CliError::Argument {
+                    name,
+                    reason: "the --section scene gives the hub radius and tip mass".into(),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Formats a value with 15 significant digits in plain decimal notation.
 pub fn sig15(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {

@@ -3,9 +3,11 @@
 use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{EngineArg, MethodArg};
 use clap::Args;
-use flexhub_chain::{ChainSpec, Section};
+use flexhub_chain::{ChainSpec, Section as LinkSection};
+use flexhub_exact::SectionBeam;
 use flexhub_mujoco::{chain_frequencies, ChainModel, Method, MujocoError};
 use std::io::Write;
+use std::path::PathBuf;
 
 /// `flexhub chain`.
 #[derive(Debug, Args)]
@@ -30,27 +32,41 @@ pub struct ChainArgs {
     /// against the exact mode (the report's rapier chain runs the same code).
     #[arg(long, value_enum, default_value_t = MethodArg::Linearise)]
     pub method: MethodArg,
+    /// A beam with a section table (a TOML scene, e.g. models/nrel5mw_blade.toml): each link's
+    /// mass, inertia and spring from the table; hub radius and tip mass from the scene (not
+    /// --alpha, --mu); --eta and the frequencies in the root's units sqrt(EI_0 / (rhoA_0 l^4)).
+    #[arg(long)]
+    pub section: Option<PathBuf>,
+}
+
+/// The chain of the arguments: the nondimensional uniform one of
+/// `--alpha`, `--mu`, or the physical one of the `--section` scene (the
+/// engines take and give `eta` and frequencies in the chain's time scale,
+/// the table's root values: the section problem's units).
+fn chain_spec(args: &ChainArgs) -> Result<ChainSpec, CliError> {
+    let m = &args.model_args;
+    let plane = m.plane.into();
+    let Some(path) = &args.section else {
+        return Ok(ChainSpec::nondimensional(plane, args.links, m.alpha, m.mu).map_err(MujocoError::from)?);
+    };
+    m.none_beside_a_section()?;
+    let beam = SectionBeam::from_file(path)?;
+    Ok(ChainSpec::from_section_beam(plane, args.links, &beam).map_err(MujocoError::from)?)
 }
 
 pub fn run(args: &ChainArgs, out: &mut impl Write) -> Result<(), CliError> {
-    let m = &args.model_args;
-    let plane = m.plane.into();
     let omega = match args.engine {
         EngineArg::Mujoco => {
             let method = match args.method {
                 MethodArg::Linearise => Method::Linearise,
                 MethodArg::Fit => Method::FIT,
             };
-            let spec = ChainSpec::nondimensional(plane, args.links, m.alpha, m.mu)
-                .map_err(MujocoError::from)
-                .and_then(ChainModel::new)?;
+            let spec = ChainModel::new(chain_spec(args)?)?;
             chain_frequencies(&spec, args.eta, args.modes, method)?
         }
         // The rapier chain is always linearised, whatever `--method` says.
         EngineArg::Rapier => {
-            let spec = ChainSpec::nondimensional(plane, args.links, m.alpha, m.mu)
-                .map_err(flexhub_rapier_chain::RapierChainError::from)?
-                .with_section(Section::Line);
+            let spec = chain_spec(args)?.with_section(LinkSection::Line);
             let settings = flexhub_rapier_chain::LinearSettings::default();
             flexhub_rapier_chain::chain_frequencies(&spec, args.eta, args.modes, &settings)?
         }

@@ -5,9 +5,10 @@ use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{BasisArg, ModelArg};
 use clap::Args;
 use flexhub_beam::{modal_eigen, Basis, ModalRequest, Model};
-use flexhub_exact::Problem;
+use flexhub_exact::{Problem, SectionBeam};
 use flexhub_reference::{DEFAULT_EA_RATIO, DEFAULT_ELEMENTS};
 use std::io::Write;
+use std::path::PathBuf;
 
 /// `flexhub modal`.
 #[derive(Debug, Args)]
@@ -38,6 +39,12 @@ pub struct ModalArgs {
     /// K = EA l^2 / EI of the reference beam (default 1e7, nearly inextensible).
     #[arg(long, allow_negative_numbers = true)]
     pub ea_ratio: Option<f64>,
+    /// The reference beam only: a beam with a section table (a TOML scene, e.g.
+    /// models/nrel5mw_blade.toml), its elements integrated from the table; hub radius and tip
+    /// mass from the scene (not --alpha, --mu); --eta and the frequencies in the root's units
+    /// sqrt(EI_0 / (rhoA_0 l^4)).
+    #[arg(long)]
+    pub section: Option<PathBuf>,
 }
 
 /// Eigenvalues printed for the reference beam unless `--modes` says otherwise.
@@ -68,6 +75,7 @@ fn only_with(name: &'static str, given: bool, model: &str) -> Result<(), CliErro
 fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError> {
     only_with("elements", args.elements.is_some(), "reference")?;
     only_with("ea-ratio", args.ea_ratio.is_some(), "reference")?;
+    only_with("section", args.section.is_some(), "reference")?;
     let n = args.n.ok_or(CliError::Argument {
         name: "n",
         reason: "the number of assumed modes is required for the modal beams".into(),
@@ -95,12 +103,16 @@ fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
     only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
     only_with("basis", args.basis == BasisArg::Rotating, "linear/stiffened")?;
     let m = &args.model_args;
-    let problem = Problem::new(m.plane.into(), args.eta, m.alpha, m.mu)?;
-    let modes = flexhub_reference::modal(
-        &problem,
-        args.elements.unwrap_or(DEFAULT_ELEMENTS),
-        args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO),
-        args.modes.unwrap_or(REFERENCE_MODES),
-    )?;
+    let elements = args.elements.unwrap_or(DEFAULT_ELEMENTS);
+    let ea_ratio = args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO);
+    let count = args.modes.unwrap_or(REFERENCE_MODES);
+    let modes = if let Some(path) = &args.section {
+        m.none_beside_a_section()?;
+        let problem = SectionBeam::from_file(path)?.problem_at_eta(m.plane.into(), args.eta)?;
+        flexhub_reference::modal_section(&problem, elements, ea_ratio, count)?
+    } else {
+        let problem = Problem::new(m.plane.into(), args.eta, m.alpha, m.mu)?;
+        flexhub_reference::modal(&problem, elements, ea_ratio, count)?
+    };
     Ok(modes.iter().map(|e| (e.omega, e.sigma)).collect())
 }

@@ -53,13 +53,22 @@
 //! - The Jacobi integral at constant spin is conserved to 5e-12 J of
 //!   7200 J over 3000 steps (`tests/energy.rs`).
 //!
+//! - With a section table ([`modal_section`], `tests/modal_sections.rs`):
+//!   a closed-form taper converges at order 4 in the elements (N = 8, 16,
+//!   32); the NREL 5 MW blade, whose 49 stations the elements do not
+//!   resolve at these N, at a lower order (printed by the test), the
+//!   Richardson estimate within a factor 3 of the error at N = 16.
+//!
 //! ## Kept and left out
 //!
 //! Kept: everything in the equations of [`theory`] (T1-T9). Left out:
 //! torsion and shear (slender, isotropic, no torque about the beam's
 //! axis); two different bending stiffnesses (`ei != ei_out` is refused
 //! with [`ReferenceError::Anisotropic`]: the bending energy
-//! `EI/2 int |r''|^2` has no section frame to tell the planes apart);
+//! `EI/2 int |r''|^2` has no section frame to tell the planes apart; a
+//! section table's flap and edge columns are used one plane at a time,
+//! [`modal_section`] taking the `EI(x)` of its problem's plane, exact for
+//! that planar problem);
 //! base motions other than a spin about `z` (the equations are written in
 //! the frame of that spin); a torque-driven hub.
 //!

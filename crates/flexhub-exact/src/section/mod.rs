@@ -96,8 +96,17 @@ impl SectionBeam {
     /// rate, or groups outside the validated range.
     pub fn problem(&self, plane: Plane, spin: f64) -> Result<SectionProblem, ExactError> {
         check("spin", spin, false)?;
+        self.problem_at_eta(plane, spin / self.frequency_scale(plane))
+    }
+
+    /// The nondimensional problem in `plane` at the nondimensional spin
+    /// `eta` (root values, see [`SectionProblem`]).
+    ///
+    /// # Errors
+    /// [`ExactError::InvalidParameter`] for groups outside the validated
+    /// range.
+    pub fn problem_at_eta(&self, plane: Plane, eta: f64) -> Result<SectionProblem, ExactError> {
         let m0 = self.section.mass()[0];
-        let eta = spin / self.frequency_scale(plane);
         let alpha = self.hub_radius / self.length;
         let mu = self.tip_mass / (m0 * self.length);
         SectionProblem::new(plane, eta, alpha, mu, &self.section)

@@ -1,0 +1,156 @@
+//! Invariant: `flexhub chain --section SCENE` and `flexhub modal --model
+//! reference --section SCENE` run the beam of a section scene (printing
+//! what the library returns for it, digit for digit, and within the
+//! chain's and reference's measured discretisation errors of the exact
+//! non-uniform frequencies), and refuse a bad table (unsorted stations,
+//! a negative or NaN value) with the exact crate's typed, located error
+//! (row and column) and a non-zero exit, never a panic or a NaN.
+
+use flexhub_exact::{nonuniform, Plane, SectionBeam};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn flexhub(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).args(args).output().expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).expect("utf-8"),
+        String::from_utf8(out.stderr).expect("utf-8"),
+    )
+}
+
+const TAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/tapered_link.toml");
+
+fn column(out: &str, i: usize) -> Vec<f64> {
+    out.lines().skip(1).map(|l| l.split(',').nth(i).unwrap().parse().unwrap()).collect()
+}
+
+#[test]
+fn section_scenes_run_in_the_chains_and_the_reference_beam() {
+    let beam = SectionBeam::from_file(Path::new(TAPER)).unwrap();
+    let p = beam.problem_at_eta(Plane::OutOfPlane, 3.0).unwrap();
+    let exact = nonuniform::frequencies(&p, 2).unwrap().omega;
+    let (code, out, err) = flexhub(&[
+        "chain",
+        "--engine",
+        "mujoco",
+        "--links",
+        "40",
+        "--plane",
+        "out",
+        "--eta",
+        "3",
+        "--modes",
+        "2",
+        "--section",
+        TAPER,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // 40 links: the taper's measured 2nd-order error is below 1e-3 x (8/40)^2 x 3 = 1.2e-4 ... at most 1e-3.
+    for (w, e) in column(&out, 1).iter().zip(&exact) {
+        assert!((w / e - 1.0).abs() < 2e-3, "chain {w} vs exact {e}");
+    }
+    let (code, out, err) = flexhub(&[
+        "modal",
+        "--model",
+        "reference",
+        "--plane",
+        "out",
+        "--eta",
+        "3",
+        "--modes",
+        "2",
+        "--elements",
+        "16",
+        "--section",
+        TAPER,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let lib = flexhub_reference::modal_section(&p, 16, flexhub_reference::DEFAULT_EA_RATIO, 2).unwrap();
+    let printed = column(&out, 1);
+    for (w, m) in printed.iter().zip(&lib) {
+        assert!((w / m.omega - 1.0).abs() < 1e-14, "{w} vs {}", m.omega);
+    }
+    for (w, e) in printed.iter().zip(&exact) {
+        assert!((w / e - 1.0).abs() < 1e-5, "reference {w} vs exact {e}");
+    }
+}
+
+/// A scene beside a table `csv` in a fresh folder.
+fn scene_with(name: &str, csv: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("flexhub-cli-section-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("t.csv"), csv).unwrap();
+    let scene = dir.join("s.toml");
+    std::fs::write(&scene, "[beam]\nlength = 2.0\nhub_radius = 0.1\n\n[section]\nfile = \"t.csv\"\n")
+        .unwrap();
+    scene
+}
+
+#[test]
+fn bad_tables_are_typed_located_errors_through_each_entry_point() {
+    let bad = [
+        ("unsorted", "station,mass,flap,edge\n0,1,1,1\n0.7,1,1,1\n0.5,1,1,1\n1,1,1,1\n", "row 2", "station"),
+        ("negative", "station,mass,flap,edge\n0,1,1,1\n0.5,-2,1,1\n1,1,1,1\n", "row 1", "mass"),
+        ("nan", "station,mass,flap,edge\n0,1,1,1\n0.5,1,NaN,1\n1,1,1,1\n", "row 1", "flap"),
+    ];
+    for (name, csv, row, col) in bad {
+        let scene = scene_with(name, csv);
+        let s = scene.to_str().unwrap();
+        for args in [
+            vec![
+                "chain",
+                "--engine",
+                "mujoco",
+                "--links",
+                "8",
+                "--plane",
+                "in",
+                "--eta",
+                "1",
+                "--section",
+                s,
+            ],
+            vec![
+                "chain",
+                "--engine",
+                "rapier",
+                "--links",
+                "8",
+                "--plane",
+                "in",
+                "--eta",
+                "1",
+                "--section",
+                s,
+            ],
+            vec!["modal", "--model", "reference", "--plane", "in", "--eta", "1", "--section", s],
+        ] {
+            let (code, out, err) = flexhub(&args);
+            assert_ne!(code, 0, "{name} {args:?}: {out}");
+            assert!(!err.contains("panicked"), "{name}: {err}");
+            assert!(err.contains(row) && err.contains(col), "{name} {args:?}: {err}");
+        }
+    }
+}
+
+#[test]
+fn alpha_and_mu_are_refused_beside_a_section() {
+    let (code, _, err) = flexhub(&[
+        "chain",
+        "--engine",
+        "mujoco",
+        "--links",
+        "8",
+        "--plane",
+        "in",
+        "--eta",
+        "1",
+        "--alpha",
+        "0.5",
+        "--section",
+        TAPER,
+    ]);
+    assert_ne!(code, 0);
+    assert!(err.contains("alpha"), "{err}");
+}
