@@ -30,6 +30,10 @@ pub enum ModelArg {
     Linear,
     /// With the geometric (centrifugal) stiffness.
     Stiffened,
+    /// Second order in the deflection (linearised about the straight beam
+    /// it is the Stiffened model: same frequencies).
+    #[value(alias = "nonlinear")]
+    SecondOrder,
     /// The geometrically exact reference beam (`--elements`, `--ea-ratio`),
     /// linearised about the steady spin.
     Reference,
@@ -41,6 +45,7 @@ impl ModelArg {
         match self {
             Self::Linear => Some(flexhub_beam::Model::Linear),
             Self::Stiffened => Some(flexhub_beam::Model::Stiffened),
+            Self::SecondOrder => Some(flexhub_beam::Model::SecondOrder),
             Self::Reference => None,
         }
     }
@@ -81,6 +86,10 @@ pub enum SpinupModelArg {
     Linear,
     /// Modal beam, Stiffened model.
     Stiffened,
+    /// Modal beam, second-order model (foreshortening, its Coriolis force
+    /// and inertia, the deflection-dependent axial load).
+    #[value(alias = "nonlinear")]
+    SecondOrder,
     /// MuJoCo 2.2 link chain (`--links`).
     #[value(alias = "mujoco-chain")]
     Mujoco,

@@ -69,6 +69,9 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         SpinupModelArg::Stiffened => {
             flexhub_beam::spinup(&scene, Model::Stiffened, args.dt, t_end, args.modes)?
         }
+        SpinupModelArg::SecondOrder => {
+            flexhub_beam::spinup(&scene, Model::SecondOrder, args.dt, t_end, args.modes)?
+        }
         SpinupModelArg::Reference => ReferenceBeam::new(scene.beam)
             .elements(args.elements)
             .ea_ratio(args.ea_ratio)

@@ -71,6 +71,7 @@ impl ModalBeam {
         match self.model {
             Model::Linear => "Linear",
             Model::Stiffened => "Stiffened",
+            Model::SecondOrder => "SecondOrder",
         }
     }
 

@@ -60,6 +60,8 @@ pub struct FlexBeam {
     pub(crate) ei_ratio: f64,
     /// Modal damping (`crate::damping`; zero by default).
     pub(crate) damping: ModalDamping,
+    /// Tables and rates of [`Model::SecondOrder`] (built for it).
+    pub(crate) second: Option<Box<crate::second_step::SecondOrder>>,
 }
 
 impl FlexBeam {
@@ -102,7 +104,14 @@ impl FlexBeam {
             v: DVector::zeros(2 * n),
             a: DVector::zeros(2 * n),
         };
+        let mut second = None;
+        if model == Model::SecondOrder {
+            let (shapes, _) = crate::basis::Shapes::new(modal.basis, n, modal.alpha, modal.mu)?;
+            let tables = crate::second_order::Tables::new(&shapes, &p);
+            second = Some(Box::new(crate::second_step::SecondOrder::new(tables, n)));
+        }
         Ok(Self {
+            second,
             params,
             basis: modal.basis,
             matrices,
@@ -209,9 +218,19 @@ impl FlexBeam {
     pub fn model(&self) -> Model {
         self.model
     }
-    /// Switches the model (no matrix is rebuilt).
+    /// Switches the model (no matrix is rebuilt; a switch to
+    /// [`Model::SecondOrder`] builds its tables at the next step).
     pub fn set_model(&mut self, model: Model) {
         self.model = model;
+        self.invalidate_rates();
+    }
+
+    /// Forgets the second-order foreshortening rates (rebuilt from the
+    /// state at the next step).
+    pub(crate) fn invalidate_rates(&mut self) {
+        if let Some(s) = self.second.as_mut() {
+            s.sigma_valid = false;
+        }
     }
     /// Current integrator.
     #[must_use]
@@ -249,6 +268,7 @@ impl FlexBeam {
     ) -> Result<(), BeamError> {
         self.check_state(time, &q, &v, motion)?;
         self.backup_state();
+        self.invalidate_rates();
         self.state.time = time;
         self.state.q = q;
         self.state.v = v;
@@ -269,6 +289,7 @@ impl FlexBeam {
     ) -> Result<(), BeamError> {
         self.check_state(time, q, v, motion)?;
         self.backup_state();
+        self.invalidate_rates();
         self.state.time = time;
         self.state.q.copy_from(q);
         self.state.v.copy_from(v);
@@ -354,7 +375,7 @@ impl FlexBeam {
     ) {
         let m = &self.matrices;
         let n = m.modes();
-        let stiff = self.model == Model::Stiffened;
+        let stiff = self.model != Model::Linear;
         // Column-major slices (same arithmetic as element indexing, without
         // the bounds checks): entry (i, j) of an n x n block is `[i + j n]`,
         // of the 2n x 2n matrices `[i + j 2n]`.
@@ -401,13 +422,19 @@ impl FlexBeam {
         let c = motion.coefficients();
         let mut w = std::mem::take(&mut self.work);
         self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
-        self.residual_acceleration(&mut w);
+        self.residual_acceleration(&mut w, motion);
         self.work = w;
         self.reaction = self.compute_reaction(motion);
     }
 
-    /// `state.a = M^{-1}(F - C v - K q)` with `w.k, w.c, w.f` already assembled.
-    pub(crate) fn residual_acceleration(&mut self, w: &mut Workspace) {
+    /// `state.a = M^{-1}(F - C v - K q)` with `w.k, w.c, w.f` already
+    /// assembled for `motion` (for [`Model::SecondOrder`] its continuous
+    /// equations, [`crate::second_step`]).
+    pub(crate) fn residual_acceleration(&mut self, w: &mut Workspace, motion: &BaseMotion) {
+        if self.model == Model::SecondOrder {
+            self.second_order_acceleration(w, motion);
+            return;
+        }
         w.rhs.copy_from(&w.f);
         w.rhs.gemv(-1.0, &w.c, &self.state.v, 1.0);
         w.rhs.gemv(-1.0, &w.k, &self.state.q, 1.0);
@@ -440,6 +467,9 @@ impl FlexBeam {
     /// motion: `H = 1/2 v^T M v + 1/2 q^T K_sym q - F^T q` \[J\]. Conserved
     /// by the exact flow when `motion` is constant, `dot omega_x = 0` and
     /// the beam is undamped ([`crate::damping`]; with damping it decays).
+    /// For [`Model::SecondOrder`] plus its second-order potential and the
+    /// axial kinetic energy of the foreshortening rates the step carries
+    /// (the energy its step conserves, [`crate::second_step`]).
     #[must_use]
     pub fn jacobi_energy(&self, motion: &BaseMotion) -> f64 {
         let n2 = 2 * self.modes();
@@ -451,7 +481,8 @@ impl FlexBeam {
         let kin = 0.5
             * ((s.v.rows(0, n).transpose() * &self.matrices.mass * s.v.rows(0, n))[0]
                 + (s.v.rows(n, n).transpose() * &self.matrices.mass * s.v.rows(n, n))[0]);
-        kin + 0.5 * (s.q.transpose() * ks * &s.q)[0] - f.dot(&s.q)
+        let second = if self.model == Model::SecondOrder { self.second_order_energy(motion) } else { 0.0 };
+        kin + 0.5 * (s.q.transpose() * ks * &s.q)[0] - f.dot(&s.q) + second
     }
 
     /// Applies a generalised impulse `J` (2n, `[J_y; J_z]`) \[N s\] to the
@@ -475,6 +506,7 @@ impl FlexBeam {
             });
         }
         flexhub_check::all_finite("impulse", impulse)?;
+        self.invalidate_rates();
         let v = &mut self.state.v;
         mass_inverse_blocks(&self.mass_inverse, impulse, |i, dy, dz| {
             v[i] += dy;

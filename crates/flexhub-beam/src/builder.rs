@@ -17,6 +17,17 @@ pub enum Model {
     /// inertial load (seed eqs. 5-6).
     #[default]
     Stiffened,
+    /// [`Model::Stiffened`] plus every term of second order in the
+    /// deflection it drops: the foreshortening's axial displacement with
+    /// its inertia and Coriolis force, the rigid loads on the foreshortened
+    /// shape, the deflection-dependent axial load, and the fourth-order
+    /// terms of the inextensible foreshortening and curvature (crate docs,
+    /// "Kept and dropped terms"; [`crate::second_order`]). The equations
+    /// are cubic in `q`; the step is the energy-consistent midpoint rule
+    /// solved by Newton's method ([`crate::second_step`]). Implicit
+    /// midpoint only; linearised about the straight beam it is
+    /// [`Model::Stiffened`] (eigen-analysis).
+    SecondOrder,
 }
 
 impl std::str::FromStr for Model {
@@ -25,7 +36,10 @@ impl std::str::FromStr for Model {
         match text {
             "linear" => Ok(Model::Linear),
             "stiffened" => Ok(Model::Stiffened),
-            other => Err(format!("unknown model `{other}` (expected `linear` or `stiffened`)")),
+            "second-order" | "nonlinear" => Ok(Model::SecondOrder),
+            other => Err(format!(
+                "unknown model `{other}` (expected `linear`, `stiffened` or `second-order`)"
+            )),
         }
     }
 }
@@ -182,6 +196,14 @@ impl FlexBeamBuilder {
         let p = self.params;
         p.validate()?;
         self.integrator.validate()?;
+        if let (Model::SecondOrder, Integrator::GeneralizedAlpha { rho_inf }) = (self.model, self.integrator) {
+            return Err(ParamError::rule(
+                "rho_inf",
+                rho_inf,
+                "the SecondOrder model steps with the implicit midpoint rule only",
+            )
+            .into());
+        }
         let basis = match self.basis_omega {
             Some(w) => Basis::Rotating {
                 design_eta: flexhub_check::finite("omega_design", w)?.abs() * p.time_scale(),

@@ -49,6 +49,18 @@ pub enum BeamError {
         /// Which matrix.
         what: &'static str,
     },
+    /// The Newton solve of a [`crate::Model::SecondOrder`] step did not
+    /// converge (a deflection or step too large for the iteration; the
+    /// state is rolled back: retry with a smaller step).
+    #[error(
+        "the SecondOrder step did not converge in {iterations} Newton iterations (last increment {increment:e} m); use a smaller dt"
+    )]
+    NoConvergence {
+        /// Iterations taken.
+        iterations: usize,
+        /// Max-norm of the last Newton increment \[m\].
+        increment: f64,
+    },
     /// The beam's shape functions, rebuilt for its centreline, do not
     /// reproduce its matrices' tip values (a broken basis; never expected).
     #[error("the rebuilt shape of mode {mode} does not match the beam's matrices")]

@@ -37,7 +37,7 @@ use crate::beam::FlexBeam;
 use crate::error::step_size;
 use crate::linalg::solve_in_place;
 use crate::motion::BaseMotion;
-use crate::BeamError;
+use crate::{BeamError, Model};
 use flexhub_check::ParamError;
 use nalgebra::{DMatrix, DVector};
 
@@ -156,7 +156,7 @@ impl FlexBeam {
         motion.validate()?;
         let c = motion.coefficients();
         self.check_divergence(&c)?;
-        self.advance_and_finish(dt, &c, motion, false)
+        self.advance_and_finish(dt, (&c, motion), motion, false)
     }
 
     /// Advances by `dt` \[s\] under a base motion given as a function of
@@ -178,7 +178,7 @@ impl FlexBeam {
         end.validate()?;
         let c = sampled.coefficients();
         self.check_divergence(&c)?;
-        self.advance_and_finish(dt, &c, &end, true)
+        self.advance_and_finish(dt, (&c, &sampled), &end, true)
     }
 
     /// One step under the coefficients `c`, then the accelerations and the
@@ -187,7 +187,7 @@ impl FlexBeam {
     fn advance_and_finish(
         &mut self,
         dt: f64,
-        c: &crate::motion::Coefficients,
+        (c, sampled): (&crate::motion::Coefficients, &BaseMotion),
         end: &BaseMotion,
         reassemble: bool,
     ) -> Result<(), BeamError> {
@@ -195,12 +195,16 @@ impl FlexBeam {
         self.assemble(c, &mut w.k, &mut w.c, &mut w.f);
         w.acc0.copy_from(&self.state.a);
         let (t0, r0) = (self.state.time, self.reaction);
-        let mut result = self.advance(dt, &mut w);
+        let mut result = if self.model == Model::SecondOrder {
+            self.advance_second_order(dt, &mut w, &crate::second_order::Loads::new(sampled))
+        } else {
+            self.advance(dt, &mut w)
+        };
         if result.is_ok() {
             if reassemble {
                 self.assemble(&end.coefficients(), &mut w.k, &mut w.c, &mut w.f);
             }
-            self.residual_acceleration(&mut w);
+            self.residual_acceleration(&mut w, end);
             self.reaction = self.compute_reaction(end);
             if !self.outputs_finite() {
                 let st = &mut self.state;

@@ -1,8 +1,8 @@
 //! # flexhub-beam
 //!
 //! A uniform Euler-Bernoulli cantilever on a moving rigid base, in a
-//! floating frame, expanded in `n` assumed modes per bending plane; two
-//! models ([`Model::Linear`], [`Model::Stiffened`]), two bases
+//! floating frame, expanded in `n` assumed modes per bending plane; three
+//! models ([`Model::Linear`], [`Model::Stiffened`], [`Model::SecondOrder`]), two bases
 //! ([`Basis::Static`], [`Basis::Rotating`]), eigen-analysis at constant
 //! spin ([`modal_eigen`], [`FlexBeam::eigen`]), time integration for a
 //! prescribed base motion ([`FlexBeam::step`], [`Integrator`]), the
@@ -90,13 +90,30 @@
 //!   This term is the same order as the softening (both `Omega^2 u`):
 //!   dropping it, as the conventional [`Model::Linear`] does, is what makes
 //!   the in-plane model diverge for `eta > omega_1(0)` (seed, section 1).
-//! * **Dropped**: the axial Coriolis force of the foreshortening
+//! * **Dropped (Linear and Stiffened)**: the axial Coriolis force of the foreshortening
 //!   (`2 omega x s' e_x`, quadratic in the rates), the transverse part of
 //!   `omega x (omega x s e_x)` and `dot omega x s e_x` (second order),
-//!   changes of `N` due to the deflection itself, axial elasticity, rotary
-//!   and shear inertia of the cross section, and the tip mass' rotary
-//!   inertia (Euler-Bernoulli).
-//!
+//!   changes of `N` due to the deflection itself, the axial inertia of
+//!   the foreshortening, axial elasticity, rotary and shear inertia of
+//!   the cross section, and the tip mass' rotary inertia (Euler-Bernoulli).
+//! * **Kept (SecondOrder only)**: everything of fourth order in the
+//!   energy (third order in the equations) that Stiffened drops, with the
+//!   axial displacement `-s` of (K1) in the kinematics
+//!   ([`second_order`], S1-S6): the Coriolis force of the foreshortening
+//!   and on it, the rigid (Euler, centrifugal, base-acceleration, gravity)
+//!   loads on the foreshortened shape, the deflection-dependent axial load
+//!   (`N` from the actual, not the undeformed, configuration), the axial
+//!   inertia `s''` (the mass matrix `M_s + int u u^T dm`, `u = ds/dq`,
+//!   stays positive definite), and the fourth-order terms of the exact
+//!   inextensible foreshortening and curvature. Still dropped: terms of
+//!   sixth order in the energy, axial elasticity (inextensible: no axial
+//!   modes), rotary and shear inertia, torsion (for `EI_y != EI_z` bent
+//!   in both planes the curvature term is the twist-free symmetric form).
+//!   The reaction ([`FlexBeam::reaction`]) stays first order. Measured
+//!   against the geometrically exact reference (`flexhub-reference`):
+//!   the Kane peaks agree to a few `1e-6` relative where Stiffened is
+//!   `1e-3` off (`tests/second_order.rs`).
+
 //! ## Equations of motion
 //!
 //! Hamilton's principle (seed eq. 7) with `v = sum phi_k(x/l) q_yk`,
@@ -151,6 +168,8 @@ pub mod matrices;
 pub mod motion;
 pub mod scene;
 pub mod scene_error;
+pub mod second_order;
+pub mod second_step;
 pub mod spin;
 pub mod spinup;
 pub mod toml_location;
@@ -170,6 +189,8 @@ pub use linalg::solve_in_place;
 pub use motion::BaseMotion;
 pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
 pub use scene_error::SceneError;
+pub use second_order::SecondOrderTerms;
+pub use second_step::{SECOND_ORDER_MAX_ITERATIONS, SECOND_ORDER_TOLERANCE};
 pub use spin::{SpinProfile, UserSpin};
 pub use spinup::{spinup, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL};
 

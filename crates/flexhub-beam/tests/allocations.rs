@@ -2,7 +2,8 @@
 //! keeps a constant footprint. Measured with a counting global allocator
 //! (per thread, so the harness' own threads do not interfere): after one
 //! warm-up step, 10^4 steps of `step` and `step_with`, with both
-//! integrators and both models, at spin and with gravity, perform zero
+//! integrators and the Linear and Stiffened models (the SecondOrder model
+//! with its implicit midpoint rule), at spin and with gravity, perform zero
 //! heap allocations (exact count, no tolerance).
 
 use flexhub_beam::{BaseMotion, FlexBeamBuilder, Integrator, Model};
@@ -46,8 +47,12 @@ fn allocations() -> u64 {
 #[test]
 fn stepping_allocates_nothing() {
     let motion = BaseMotion::spin_z(2.0, 0.1).with_gravity(Vector3::new(-9.81, 0.5, -1.0));
-    for model in [Model::Stiffened, Model::Linear] {
-        for integrator in [Integrator::ImplicitMidpoint, Integrator::game()] {
+    let cases = [Model::Stiffened, Model::Linear]
+        .into_iter()
+        .flat_map(|m| [(m, Integrator::ImplicitMidpoint), (m, Integrator::game())])
+        .chain([(Model::SecondOrder, Integrator::ImplicitMidpoint)]);
+    for (model, integrator) in cases {
+        {
             let mut beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0)
                 .modes(6)
                 .model(model)

@@ -51,6 +51,38 @@ fn builder_names_the_bad_parameter() {
     assert_eq!(name_of(modal_eigen(&r).unwrap_err()), "modes");
 }
 
+/// The SecondOrder model steps with the implicit midpoint rule only:
+/// generalized-alpha is refused at build and, switched to later, at the
+/// step (state untouched); a step its Newton solve cannot finish is a
+/// typed error with the state rolled back.
+#[test]
+fn second_order_refuses_what_it_cannot_step() {
+    let game = flexhub_beam::Integrator::game();
+    let so = || FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(3).model(Model::SecondOrder);
+    assert_eq!(name_of(so().integrator(game).build().unwrap_err()), "rho_inf");
+    let mut beam = so().build().unwrap();
+    beam.set_integrator(game).unwrap();
+    let before = beam.state().clone();
+    assert_eq!(name_of(beam.step(1e-3, &BaseMotion::spin_z(1.0, 0.0)).unwrap_err()), "rho_inf");
+    assert_eq!(beam.state(), &before);
+    // A deflection of twice the length at 100 rad/s, one step of 1 s: far
+    // outside the model (slope ~ 3), the Newton solve diverges.
+    let mut beam = so().build().unwrap();
+    let mut q = nalgebra::DVector::zeros(6);
+    q[0] = 20.0;
+    let motion = BaseMotion::spin_z(100.0, 50.0);
+    beam.set_state(0.0, q, nalgebra::DVector::zeros(6), &motion).unwrap();
+    let before = beam.state().clone();
+    match beam.step(1.0, &motion).unwrap_err() {
+        BeamError::NoConvergence { iterations, .. } => assert_eq!(iterations, flexhub_beam::SECOND_ORDER_MAX_ITERATIONS),
+        BeamError::Singular { .. } => {}
+        other => panic!("unexpected {other:?}"),
+    }
+    assert_eq!(beam.state(), &before);
+    assert_eq!("second-order".parse::<Model>(), Ok(Model::SecondOrder));
+    assert_eq!("nonlinear".parse::<Model>(), Ok(Model::SecondOrder));
+}
+
 const GOOD: &str =
     "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 14000.0\n\n[spinup]\nomega_s = 6.0\nt_s = 15.0\nt_end = 20.0\n";
 

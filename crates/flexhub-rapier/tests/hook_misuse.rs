@@ -316,3 +316,16 @@ fn modal_damping_on_a_dynamic_host_decays_a_free_vibration_and_keeps_the_axial_m
     let p = beams.axial_momentum(hub, &world.bodies).unwrap();
     assert!(((p - p0) / p0).abs() < 1e-5, "momentum {p0} -> {p}");
 }
+
+#[test]
+fn a_second_order_beam_is_refused_at_insertion() {
+    // The hook advances the modes with the first-order equations itself:
+    // the SecondOrder model is refused, not run as Stiffened.
+    let mut world = PhysicsWorld::new();
+    let hub = y_hub(&mut world, 2000.0, 2.0);
+    let mut beams = FlexBodySet::new();
+    let beam = kane().model(Model::SecondOrder).build().unwrap();
+    let err = beams.insert(beam, hub, y_up(0.0), &mut world.bodies, &world.colliders).unwrap_err();
+    assert!(matches!(err, FlexBodyError::UnsupportedModel { model: Model::SecondOrder }), "{err}");
+    assert!(beams.is_empty());
+}

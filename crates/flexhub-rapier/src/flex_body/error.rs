@@ -59,6 +59,14 @@ pub enum FlexBodyError {
     /// or out of its domain (`dt <= 0`, ...).
     #[error(transparent)]
     InvalidParameter(#[from] ParamError),
+    /// The beam's model is not supported by the hook (the rapier hook
+    /// advances the modes itself, with the first-order Linear and
+    /// Stiffened equations; [`flexhub_beam::Model::SecondOrder`] is refused).
+    #[error("the rapier hook does not support the {model:?} model (use Model::Stiffened or Model::Linear)")]
+    UnsupportedModel {
+        /// The refused model.
+        model: flexhub_beam::Model,
+    },
     /// A step matrix is singular.
     #[error("singular matrix: {what}")]
     Singular {

@@ -142,7 +142,8 @@ impl FlexBodySet {
     /// [`HostCoupling::SpinAxis`]; on a jointed host with
     /// [`HostCoupling::Auto`] the step refuses them), [`FlexBodyError::AxisNotFree`]
     /// (dynamic host whose rotation is locked about a world axis along
-    /// which the frame's `z` has a component), [`FlexBodyError::Singular`].
+    /// which the frame's `z` has a component), [`FlexBodyError::Singular`],
+    /// [`FlexBodyError::UnsupportedModel`] (a [`flexhub_beam::Model::SecondOrder`] beam).
     pub fn insert(
         &mut self,
         beam: FlexBeam,
@@ -151,6 +152,9 @@ impl FlexBodySet {
         bodies: &mut RigidBodySet,
         colliders: &ColliderSet,
     ) -> Result<FlexBodyHandle, FlexBodyError> {
+        if beam.model() == flexhub_beam::Model::SecondOrder {
+            return Err(FlexBodyError::UnsupportedModel { model: beam.model() });
+        }
         let frame64 = checked_frame(&frame)?;
         let rb = bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?;
         let dynamic = rb.is_dynamic();

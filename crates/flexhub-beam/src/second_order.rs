@@ -1,0 +1,488 @@
+//! The terms [`crate::Model::SecondOrder`] adds to [`crate::Model::Stiffened`]:
+//! the foreshortening `s(x) = 1/2 int_0^x (v'^2 + w'^2)` moves the beam's
+//! points axially by `-s`, so (crate docs, "Kept and dropped terms") the
+//! position is `r = (X - s, v, w)` exactly, the kinetic energy keeps
+//! `1/2 int s'^2 dm` and the rotating-frame loads act on `r`, not on the
+//! undeformed `(X, v, w)`. To fourth order in the energy (cubic in the
+//! equations) this adds, per unit mass at each point,
+//!
+//! ```text
+//! Coriolis of the foreshortening   2 s' (omega_z, -omega_y) on (v, w);   2 (omega_y w' - omega_z v') on -s   (S1)
+//! rigid loads on -s e_x            -s (A_yx, A_zx) on (v, w)                                             (S2)
+//! deflection-dependent axial load  (-A_xx s + A_xy v + A_xz w) on -s                                     (S3)
+//! axial inertia                    -s'' on -s  (mass matrix M_s + int u u^T dm, u = ds/dq)               (S4)
+//! exact foreshortening             U = 1/8 int N (v'^2 + w'^2)^2 dx  (s' = 1 - sqrt(1 - v'^2 - w'^2))   (S5)
+//! exact curvature                  U = 1/2 int c (EI_y v'v'' + EI_z w'w'') dx,  c = v'v'' + w'w''        (S6)
+//! ```
+//!
+//! with `A = (|omega|^2 I - omega omega^T) - [dot omega]x` (the rigid
+//! load per unit mass is `g - a_O + A r`) and `N` the Stiffened tension.
+//! (S6) is exact for one bending plane and for `EI_y = EI_z`; for two
+//! different stiffnesses bent in both planes it is the symmetric form
+//! without the section's twist (torsion is not modelled).
+//!
+//! Every term is a quadratic polynomial in the point values `s`, `v`, `w`,
+//! `v'^2 + w'^2`, `c` (themselves quadratic or linear in `q`), so the
+//! discrete gradient is the midpoint gradient with those values averaged
+//! over the step's ends (`second_step.rs`). The integrals run on the same
+//! composite Gauss rule as [`crate::matrices`], with the foreshortening
+//! matrices `D(xi) = int_0^xi phi' phi'^T` tabulated at its nodes (computed
+//! once per beam).
+
+use crate::basis::Shapes;
+use crate::builder::BeamParameters;
+use crate::motion::BaseMotion;
+use flexhub_exact::quadrature::GaussLegendre;
+
+/// Gauss points per panel of the second-order tables' rule.
+const POINTS: usize = 12;
+
+/// Panels of that rule for `n` modes: `max(2, ceil(n / 3))`. Measured: at
+/// `n = 8` the Kane peak (`Omega_s = 6`) with 2, 3 and 16 panels agrees
+/// to 1e-10 m (the integrands are smooth products of four shapes; the
+/// cost of a step is proportional to the number of points).
+fn panels(n: usize) -> usize {
+    n.div_ceil(3).max(2)
+}
+
+/// Which second-order terms a [`crate::Model::SecondOrder`] beam keeps
+/// (module docs of `second_order`, S1-S6): all by default. Switching
+/// some off measures what each contributes (`tests/second_order.rs`); a
+/// partial set is no longer energy-consistent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[allow(clippy::struct_excessive_bools)]
+pub struct SecondOrderTerms {
+    /// (S1) The Coriolis force of the foreshortening and on it.
+    pub coriolis: bool,
+    /// (S2) The rigid (Euler, centrifugal) loads on the foreshortened shape.
+    pub foreshortened_loads: bool,
+    /// (S3) The deflection-dependent part of the axial load.
+    pub axial_load: bool,
+    /// (S4) The axial inertia of the foreshortening (`s''`).
+    pub axial_inertia: bool,
+    /// (S5) The fourth-order term of the inextensible foreshortening.
+    pub exact_foreshortening: bool,
+    /// (S6) The fourth-order term of the exact curvature.
+    pub exact_curvature: bool,
+}
+
+impl Default for SecondOrderTerms {
+    fn default() -> Self {
+        Self::all()
+    }
+}
+
+impl SecondOrderTerms {
+    /// Every term (the model proper).
+    #[must_use]
+    pub fn all() -> Self {
+        Self {
+            coriolis: true,
+            foreshortened_loads: true,
+            axial_load: true,
+            axial_inertia: true,
+            exact_foreshortening: true,
+            exact_curvature: true,
+        }
+    }
+    /// No term: the model steps as [`crate::Model::Stiffened`] (through the
+    /// second-order integrator).
+    #[must_use]
+    pub fn none() -> Self {
+        Self {
+            coriolis: false,
+            foreshortened_loads: false,
+            axial_load: false,
+            axial_inertia: false,
+            exact_foreshortening: false,
+            exact_curvature: false,
+        }
+    }
+}
+
+/// The base motion's coefficients of the second-order terms.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Loads {
+    axx: f64,
+    axy: f64,
+    axz: f64,
+    ayx: f64,
+    azx: f64,
+    wy: f64,
+    wz: f64,
+    /// The Stiffened tension's coefficients (`N = spin N_W + axial N_A`).
+    spin: f64,
+    axial: f64,
+}
+
+impl Loads {
+    pub(crate) fn new(m: &BaseMotion) -> Self {
+        let (w, a) = (m.angular_velocity, m.angular_acceleration);
+        let f = m.gravity - m.linear_acceleration;
+        Self {
+            axx: w.y * w.y + w.z * w.z,
+            axy: -w.x * w.y + a.z,
+            axz: -w.x * w.z - a.y,
+            ayx: -w.x * w.y - a.z,
+            azx: -w.x * w.z + a.y,
+            wy: w.y,
+            wz: w.z,
+            spin: w.y * w.y + w.z * w.z,
+            axial: f.x,
+        }
+    }
+}
+
+/// The point values of one configuration at every point (module docs):
+/// foreshortening `s` \[m\] and, in `xi`-derivatives, the slopes
+/// `p = phi' . q` and curvatures `r = phi'' . q` of both planes \[m\].
+#[derive(Debug, Clone, Default)]
+pub(crate) struct PointValues {
+    pub s: Vec<f64>,
+    pub py: Vec<f64>,
+    pub pz: Vec<f64>,
+    pub ry: Vec<f64>,
+    pub rz: Vec<f64>,
+}
+
+impl PointValues {
+    fn new(points: usize) -> Self {
+        let z = || vec![0.0; points];
+        Self { s: z(), py: z(), pz: z(), ry: z(), rz: z() }
+    }
+}
+
+/// Shape values at the quadrature nodes and the tip, and the beam's
+/// weights there (computed once per beam).
+#[derive(Debug, Clone)]
+pub(crate) struct Tables {
+    n: usize,
+    /// Quadrature nodes on the beam; index `points` is the tip mass.
+    points: usize,
+    phi: Vec<f64>,
+    dphi: Vec<f64>,
+    ddphi: Vec<f64>,
+    /// `D(xi_k)`, column-major n x n per point \[-\].
+    fore: Vec<f64>,
+    /// Mass of each point \[kg\].
+    mass: Vec<f64>,
+    /// `xi` weight of each beam node \[-\].
+    weight: Vec<f64>,
+    /// `N_W`, `N_A` at each beam node \[kg\], \[kg/m\] x m.
+    n_w: Vec<f64>,
+    n_a: Vec<f64>,
+    length: f64,
+    ei: [f64; 2],
+}
+
+fn push_shapes(t: &mut Tables, f: &[[f64; 3]]) {
+    for v in f {
+        t.phi.push(v[0]);
+        t.dphi.push(v[1]);
+        t.ddphi.push(v[2]);
+    }
+}
+
+fn add_slopes(d: &mut [f64], f: &[[f64; 3]], w: f64) {
+    let n = f.len();
+    for j in 0..n {
+        for i in 0..n {
+            d[i + j * n] += w * f[i][1] * f[j][1];
+        }
+    }
+}
+
+impl Tables {
+    pub(crate) fn new(shapes: &Shapes, p: &BeamParameters) -> Self {
+        let n = shapes.len();
+        let panels_n = panels(n);
+        let points = panels_n * POINTS;
+        let (l, r, mt) = (p.length, p.hub_radius, p.tip_mass);
+        let mut t = Tables {
+            n,
+            points,
+            phi: Vec::with_capacity((points + 1) * n),
+            dphi: Vec::with_capacity((points + 1) * n),
+            ddphi: Vec::with_capacity((points + 1) * n),
+            fore: Vec::with_capacity((points + 1) * n * n),
+            mass: Vec::with_capacity(points + 1),
+            weight: Vec::with_capacity(points),
+            n_w: Vec::with_capacity(points),
+            n_a: Vec::with_capacity(points),
+            length: l,
+            ei: [p.ei, p.ei_out],
+        };
+        let rule = GaussLegendre::new(POINTS);
+        let width = 1.0 / panels_n as f64;
+        let (mut f, mut g, mut scratch) = (Vec::new(), Vec::new(), Vec::new());
+        let mut start = vec![0.0; n * n];
+        for panel in 0..panels_n {
+            let a = panel as f64 * width;
+            for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
+                let xi = a + width * x;
+                // D(xi) = D(a) + int_a^xi phi' phi'^T, on the same rule scaled to [a, xi].
+                let mut d = start.clone();
+                let sub = xi - a;
+                for (&y, &wy) in rule.nodes.iter().zip(&rule.weights) {
+                    shapes.eval(a + sub * y, &mut g, &mut scratch);
+                    add_slopes(&mut d, &g, sub * wy);
+                }
+                t.fore.extend_from_slice(&d);
+                shapes.eval(xi, &mut f, &mut scratch);
+                push_shapes(&mut t, &f);
+                let xl = l * xi;
+                t.mass.push(p.rho_a * l * width * w);
+                t.weight.push(width * w);
+                t.n_w.push(p.rho_a * (r * (l - xl) + 0.5 * (l * l - xl * xl)) + mt * (l + r));
+                t.n_a.push(p.rho_a * (l - xl) + mt);
+            }
+            for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
+                shapes.eval(a + width * x, &mut g, &mut scratch);
+                add_slopes(&mut start, &g, width * w);
+            }
+        }
+        shapes.eval(1.0, &mut f, &mut scratch);
+        push_shapes(&mut t, &f);
+        t.fore.extend_from_slice(&start);
+        t.mass.push(mt);
+        t
+    }
+
+    /// Number of points (beam nodes and the tip).
+    pub(crate) fn len(&self) -> usize {
+        self.points + 1
+    }
+
+    /// A zeroed set of point values.
+    pub(crate) fn point_values(&self) -> PointValues {
+        PointValues::new(self.len())
+    }
+
+    /// `u_k = ds_k/dq = D_k q / l` into `u` (2n) and `s_k = 1/2 u_k . q` \[m\].
+    fn foreshortening(&self, k: usize, q: &[f64], u: &mut [f64]) -> f64 {
+        let n = self.n;
+        let d = &self.fore[k * n * n..(k + 1) * n * n];
+        let il = 1.0 / self.length;
+        u.fill(0.0);
+        let (uy, uz) = u.split_at_mut(n);
+        for (j, col) in d.chunks_exact(n).enumerate() {
+            let (a, b) = (q[j] * il, q[n + j] * il);
+            for ((y, z), c) in uy.iter_mut().zip(uz.iter_mut()).zip(col) {
+                *y += c * a;
+                *z += c * b;
+            }
+        }
+        0.5 * u.iter().zip(q).map(|(a, b)| a * b).sum::<f64>()
+    }
+
+    /// `(phi . x_y, phi . x_z)` for the shape values `f` at point `k`.
+    fn pair(&self, f: &[f64], k: usize, x: &[f64]) -> (f64, f64) {
+        let n = self.n;
+        let f = &f[k * n..(k + 1) * n];
+        let (mut y, mut z) = (0.0, 0.0);
+        for i in 0..n {
+            y += f[i] * x[i];
+            z += f[i] * x[n + i];
+        }
+        (y, z)
+    }
+
+    /// The point values of configuration `q` into `out`; `u` is scratch (2n).
+    pub(crate) fn values(&self, q: &[f64], u: &mut [f64], out: &mut PointValues) {
+        for k in 0..self.len() {
+            out.s[k] = self.foreshortening(k, q, u);
+            (out.py[k], out.pz[k]) = self.pair(&self.dphi, k, q);
+            (out.ry[k], out.rz[k]) = self.pair(&self.ddphi, k, q);
+        }
+    }
+
+    /// The second-order generalised force of a step from `q0` (point
+    /// values `v0`) to `q0 + dq`, evaluated as the discrete gradient
+    /// (module docs), with the rate `rate` (`dq / h`; the state's rate
+    /// for the continuous force, `dq = 0`), into `out` (2n, overwritten).
+    /// `kinetic(k, u_k, ds_k)` gives the weight of `dm_k u_k` to subtract
+    /// (the axial inertia, S4). With `mass_out`, also accumulates
+    /// `sum dm u_m u_m^T` into it (2n x 2n, column-major).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn force(
+        &self,
+        terms: &SecondOrderTerms,
+        loads: &Loads,
+        (q0, v0): (&[f64], &PointValues),
+        dq: &[f64],
+        rate: &[f64],
+        (u, qm): (&mut [f64], &mut [f64]),
+        mut kinetic: impl FnMut(usize, &[f64], f64) -> f64,
+        out: &mut [f64],
+        mut mass_out: Option<&mut [f64]>,
+    ) {
+        let n = self.n;
+        let n2 = 2 * n;
+        out.fill(0.0);
+        for ((m, a), b) in qm.iter_mut().zip(q0).zip(dq) {
+            *m = a + 0.5 * b;
+        }
+        let il = 1.0 / self.length;
+        for k in 0..self.len() {
+            // u at the midpoint q_m = q0 + dq/2 (in `qm`), column by column.
+            let d = &self.fore[k * n * n..(k + 1) * n * n];
+            u.fill(0.0);
+            let (uy, uz) = u.split_at_mut(n);
+            for (j, col) in d.chunks_exact(n).enumerate() {
+                let (a, b) = (qm[j] * il, qm[n + j] * il);
+                for ((y, z), c) in uy.iter_mut().zip(uz.iter_mut()).zip(col) {
+                    *y += c * a;
+                    *z += c * b;
+                }
+            }
+            let ds: f64 = u.iter().zip(dq).map(|(a, b)| a * b).sum();
+            let s_bar = v0.s[k] + 0.5 * ds;
+            let dm = self.mass[k];
+            let (phi_y, phi_z) = self.pair(&self.phi, k, q0);
+            let (dv, dw) = self.pair(&self.phi, k, dq);
+            let (vm, wm) = (phi_y + 0.5 * dv, phi_z + 0.5 * dw);
+            let (vd, wd) = self.pair(&self.phi, k, rate);
+            let sd: f64 = (0..n2).map(|i| u[i] * rate[i]).sum();
+            // Coefficients of dm u (axial) and dm phi (transverse y, z).
+            let (mut cu, mut cy, mut cz) = (0.0, 0.0, 0.0);
+            if terms.coriolis {
+                cy += 2.0 * loads.wz * sd;
+                cz -= 2.0 * loads.wy * sd;
+                cu += 2.0 * (loads.wy * wd - loads.wz * vd);
+            }
+            if terms.foreshortened_loads {
+                cy -= loads.ayx * s_bar;
+                cz -= loads.azx * s_bar;
+            }
+            if terms.axial_load {
+                cu -= -loads.axx * s_bar + loads.axy * vm + loads.axz * wm;
+            }
+            if terms.axial_inertia {
+                cu -= kinetic(k, u, ds);
+            }
+            let phi = &self.phi[k * n..(k + 1) * n];
+            for i in 0..n {
+                out[i] += dm * (cu * u[i] + cy * phi[i]);
+                out[n + i] += dm * (cu * u[n + i] + cz * phi[i]);
+            }
+            if let (Some(m), true) = (mass_out.as_deref_mut(), terms.axial_inertia) {
+                for (col, &uj) in m.chunks_exact_mut(n2).zip(u.iter()) {
+                    let uj = dm * uj;
+                    for (x, &ui) in col.iter_mut().zip(u.iter()) {
+                        *x += ui * uj;
+                    }
+                }
+            }
+            if k < self.points {
+                self.geometry_force(terms, loads, k, v0, dq, out);
+            }
+        }
+    }
+
+    /// Subtracts the discrete gradients of (S5) and (S6) at beam node `k`.
+    fn geometry_force(
+        &self,
+        terms: &SecondOrderTerms,
+        loads: &Loads,
+        k: usize,
+        v0: &PointValues,
+        dq: &[f64],
+        out: &mut [f64],
+    ) {
+        if !(terms.exact_foreshortening || terms.exact_curvature) {
+            return;
+        }
+        let n = self.n;
+        let l = self.length;
+        let (dpy, dpz) = self.pair(&self.dphi, k, dq);
+        let (dry, drz) = self.pair(&self.ddphi, k, dq);
+        // Midpoint and end values of the slopes and curvatures.
+        let (py, pz, ry, rz) = (v0.py[k], v0.pz[k], v0.ry[k], v0.rz[k]);
+        let (pym, pzm, rym, rzm) = (py + 0.5 * dpy, pz + 0.5 * dpz, ry + 0.5 * dry, rz + 0.5 * drz);
+        let (py1, pz1, ry1, rz1) = (py + dpy, pz + dpz, ry + dry, rz + drz);
+        let dphi = &self.dphi[k * n..(k + 1) * n];
+        let ddphi = &self.ddphi[k * n..(k + 1) * n];
+        let w = self.weight[k];
+        let (mut gy, mut gz) = (0.0, 0.0);
+        let (mut hy, mut hz) = (0.0, 0.0);
+        if terms.exact_foreshortening {
+            // U = w N / (8 l^3) A^2, A = p_y^2 + p_z^2; grad = w N / (2 l^3) A_bar p_m phi'.
+            let tension = loads.spin * self.n_w[k] + loads.axial * self.n_a[k];
+            let a_bar = 0.5 * (py * py + pz * pz + py1 * py1 + pz1 * pz1);
+            let c = w * tension / (2.0 * l * l * l) * a_bar;
+            gy += c * pym;
+            gz += c * pzm;
+        }
+        if terms.exact_curvature {
+            // U = w / (2 l^5) C CE; grad_y = w / (2 l^5) (CE_bar + EI_y C_bar) (phi' r_y + phi'' p_y).
+            let [ey, ez] = self.ei;
+            let c_bar = 0.5 * (py * ry + pz * rz + py1 * ry1 + pz1 * rz1);
+            let ce_bar = 0.5 * (ey * (py * ry + py1 * ry1) + ez * (pz * rz + pz1 * rz1));
+            let c = w / (2.0 * l.powi(5));
+            let (cy, cz) = (c * (ce_bar + ey * c_bar), c * (ce_bar + ez * c_bar));
+            gy += cy * rym;
+            gz += cz * rzm;
+            hy += cy * pym;
+            hz += cz * pzm;
+        }
+        for i in 0..n {
+            out[i] -= gy * dphi[i] + hy * ddphi[i];
+            out[n + i] -= gz * dphi[i] + hz * ddphi[i];
+        }
+    }
+
+    /// The second-order potential `V_nl(q)` \[J\] under a constant motion
+    /// (point values `v` of `q`) and the axial kinetic energy
+    /// `1/2 sum dm sigma_k^2` of the foreshortening rates `sigma` \[J\].
+    pub(crate) fn energy(
+        &self,
+        terms: &SecondOrderTerms,
+        loads: &Loads,
+        q: &[f64],
+        v: &PointValues,
+        sigma: &[f64],
+    ) -> f64 {
+        let l = self.length;
+        let [ey, ez] = self.ei;
+        let mut e = 0.0;
+        for k in 0..self.len() {
+            let dm = self.mass[k];
+            let s = v.s[k];
+            let (vk, wk) = self.pair(&self.phi, k, q);
+            if terms.axial_load {
+                // The (S2)-(S3) potential s (A_xy v + A_xz w) - A_xx s^2 / 2 (A symmetric at constant spin).
+                e += dm * (s * (loads.axy * vk + loads.axz * wk) - 0.5 * loads.axx * s * s);
+            }
+            if terms.axial_inertia {
+                e += 0.5 * dm * sigma[k] * sigma[k];
+            }
+            if k < self.points {
+                let w = self.weight[k];
+                if terms.exact_foreshortening {
+                    let tension = loads.spin * self.n_w[k] + loads.axial * self.n_a[k];
+                    let a = v.py[k] * v.py[k] + v.pz[k] * v.pz[k];
+                    e += w * tension / (8.0 * l * l * l) * a * a;
+                }
+                if terms.exact_curvature {
+                    let (cy, cz) = (v.py[k] * v.ry[k], v.pz[k] * v.rz[k]);
+                    e += w / (2.0 * l.powi(5)) * (cy + cz) * (ey * cy + ez * cz);
+                }
+            }
+        }
+        e
+    }
+
+    /// `sigma_k = u_k(q) . v` (the foreshortening rates of a state) into `sigma`.
+    pub(crate) fn rates(&self, q: &[f64], v: &[f64], u: &mut [f64], sigma: &mut [f64]) {
+        for (k, out) in sigma.iter_mut().enumerate() {
+            self.foreshortening(k, q, u);
+            *out = u.iter().zip(v).map(|(a, b)| a * b).sum();
+        }
+    }
+
+    /// `u_k(x) . x = 2 s_k(x)` for a rate vector `x` (the `s''` term of the
+    /// continuous acceleration, `v^T (du/dq) v`).
+    pub(crate) fn double_foreshortening(&self, k: usize, x: &[f64], u: &mut [f64]) -> f64 {
+        2.0 * self.foreshortening(k, x, u)
+    }
+}

@@ -1,0 +1,95 @@
+//! Invariant: the drooping blade of issue 16 (the Kane beam horizontal
+//! under 1 g along the spin axis, released straight and at rest and spun
+//! up to Omega_s = 6 rad/s over 20 s) is within 1e-3 of the geometrically
+//! exact reference in the second-order modal model where the Stiffened
+//! one is not. The tip droops to 2.09 m (slope about 0.3) and the droop
+//! couples into the plane of rotation: the reference's in-plane peak is
+//! -1.0645 m against the Stiffened -0.574.
+//!
+//! Measured (`drooping_blade_peaks_measured`, `--ignored`): reference
+//! N = 16 and 32 at 1 ms differ by 1.1e-4 (in-plane) and 7.5e-5 (droop)
+//! relative; the modal beams at n = 6 and 8 by below 1.2e-5. Against the
+//! N = 32 reference, SecondOrder n = 8: in-plane -3.61e-3, droop +6.94e-4;
+//! Stiffened: in-plane -0.460, droop +1.84e-2. Asserted: the SecondOrder
+//! droop within 1e-3 (the gap plus both discretisation residuals is 7.7e-4),
+//! its in-plane peak within 1e-2 (the fourth power of the slope, 8e-3, is
+//! the order of the terms it drops), and the Stiffened droop outside 1e-3.
+
+use flexhub_beam::{FlexBeam, Model, Scene, SpinUpClock};
+use flexhub_reference::spinup::drive_at;
+use flexhub_reference::{ReferenceBeam, ReferenceRun};
+use nalgebra::Vector3;
+
+const G: [f64; 3] = [0.0, 0.0, -9.81];
+
+fn kane() -> Scene {
+    Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml")).expect("scene")
+}
+
+/// (peak in-plane, peak droop) of `samples` at the 0.01 s grid.
+fn peaks(samples: &[(f64, f64)]) -> (f64, f64) {
+    let pick = |f: fn(&(f64, f64)) -> f64| {
+        samples.iter().map(f).fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a })
+    };
+    (pick(|s| s.0), pick(|s| s.1))
+}
+
+fn reference(elements: usize, dt: f64, t_end: f64) -> (f64, f64) {
+    let scene = kane();
+    let profile = scene.profile();
+    let clock = SpinUpClock::new(dt, t_end).unwrap();
+    let beam = ReferenceBeam::new(scene.beam).elements(elements).gravity(G);
+    let mut run = ReferenceRun::new(&beam).unwrap();
+    let mut samples = Vec::new();
+    clock
+        .run(
+            &mut run,
+            |run, t0| {
+                run.state.t = t0;
+                let drive = drive_at(&profile, G, t0 + 0.5 * clock.h)?;
+                run.step(clock.h, &drive).map(|_| ())
+            },
+            |run| {
+                let t = run.mesh().tip_index();
+                samples.push((run.state.d[t + 1], run.state.d[t + 2]));
+                Ok::<_, flexhub_reference::ReferenceError>((0.0, 0.0))
+            },
+        )
+        .unwrap();
+    peaks(&samples)
+}
+
+fn modal(model: Model, n: usize, dt: f64, t_end: f64) -> (f64, f64) {
+    let scene = kane();
+    let profile = scene.profile();
+    let clock = SpinUpClock::new(dt, t_end).unwrap();
+    let mut beam: FlexBeam = scene.beam_builder().modes(n).model(model).build().unwrap();
+    let gfn relative(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    (a.0 / b.0 - 1.0, a.1 / b.1 - 1.0)
+}
+
+#[test]
+fn the_drooping_blade_is_within_1e_3_in_second_order_only() {
+    let t_end = kane().spinup.t_end;
+    let r = reference(16, 1e-3, t_end);
+    let second = relative(modal(Model::SecondOrder, 6, 1e-3, t_end), r);
+    let stiff = relative(modal(Model::Stiffened, 6, 1e-3, t_end), r);
+    println!("reference N = 16 {r:?}; relative (in-plane, droop): SecondOrder {second:?}, Stiffened {stiff:?}");
+    assert!(second.1.abs() <= 1e-3, "{second:?}");
+    assert!(second.0.abs() <= 1e-2, "{second:?}");
+    assert!(stiff.1.abs() > 1e-3 && stiff.0.abs() > 1e-1, "{stiff:?}");
+}
+
+#[test]
+#[ignore = "measurement, about a minute"]
+fn drooping_blade_peaks_measured() {
+    let t_end = kane().spinup.t_end;
+    let r = [16, 32].map(|e| reference(e, 1e-3, t_end));
+    println!("reference N = 16, 32 at 1 ms: {r:?}");
+    for model in [Model::Stiffened, Model::SecondOrder] {
+        for n in [6, 8] {
+            let m = modal(model, n, 1e-3, t_end);
+            println!("{model:?} n = {n}: {m:?}; relative to N = 32 (in-plane, droop): {:?}", relative(m, r[1]));
+        }
+    }
+}
