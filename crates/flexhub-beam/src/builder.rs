@@ -37,9 +37,9 @@ impl std::str::FromStr for Model {
             "linear" => Ok(Model::Linear),
             "stiffened" => Ok(Model::Stiffened),
             "second-order" | "nonlinear" => Ok(Model::SecondOrder),
-            other => Err(format!(
-                "unknown model `{other}` (expected `linear`, `stiffened` or `second-order`)"
-            )),
+            other => {
+                Err(format!("unknown model `{other}` (expected `linear`, `stiffened` or `second-order`)"))
+            }
         }
     }
 }
@@ -196,7 +196,8 @@ impl FlexBeamBuilder {
         let p = self.params;
         p.validate()?;
         self.integrator.validate()?;
-        if let (Model::SecondOrder, Integrator::GeneralizedAlpha { rho_inf }) = (self.model, self.integrator) {
+        if let (Model::SecondOrder, Integrator::GeneralizedAlpha { rho_inf }) = (self.model, self.integrator)
+        {
             return Err(ParamError::rule(
                 "rho_inf",
                 rho_inf,

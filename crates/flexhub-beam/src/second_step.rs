@@ -277,7 +277,22 @@ fn add_mass(s: &mut DMatrix<f64>, m: &DMatrix<f64>, n: usize) {
 /// Solves `R(dq) = S dq - rhs - h^2/2 Q(dq) = 0` for `so.dq` (module docs).
 fn newton(so: &mut SecondOrder, h: f64, w: &Workspace, loads: &Loads) -> Result<(), BeamError> {
     let SecondOrder {
-        tables, terms, sigma, sigma0, sigma_valid, values, s_start, u, qm, dq, rate, delta, force, jac, tangent, ..
+        tables,
+        terms,
+        sigma,
+        sigma0,
+        sigma_valid,
+        values,
+        s_start,
+        u,
+        qm,
+        dq,
+        rate,
+        delta,
+        force,
+        jac,
+        tangent,
+        ..
     } = so;
     let q0 = w.q0.as_slice();
     if !*sigma_valid {

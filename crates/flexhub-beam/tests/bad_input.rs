@@ -74,7 +74,9 @@ fn second_order_refuses_what_it_cannot_step() {
     beam.set_state(0.0, q, nalgebra::DVector::zeros(6), &motion).unwrap();
     let before = beam.state().clone();
     match beam.step(1.0, &motion).unwrap_err() {
-        BeamError::NoConvergence { iterations, .. } => assert_eq!(iterations, flexhub_beam::SECOND_ORDER_MAX_ITERATIONS),
+        BeamError::NoConvergence { iterations, .. } => {
+            assert_eq!(iterations, flexhub_beam::SECOND_ORDER_MAX_ITERATIONS)
+        }
         BeamError::Singular { .. } => {}
         other => panic!("unexpected {other:?}"),
     }

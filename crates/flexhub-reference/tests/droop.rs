@@ -64,7 +64,30 @@ fn modal(model: Model, n: usize, dt: f64, t_end: f64) -> (f64, f64) {
     let profile = scene.profile();
     let clock = SpinUpClock::new(dt, t_end).unwrap();
     let mut beam: FlexBeam = scene.beam_builder().modes(n).model(model).build().unwrap();
-    let gfn relative(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    let g = Vector3::from(G);
+    let mut samples = Vec::new();
+    clock
+        .run(
+            &mut beam,
+            |b, t0| {
+                // The clock's start times, not a sum of steps (no-op but for round-off drift).
+                if (b.state().time - t0).abs() > 1e-9 {
+                    let (q, v) = (b.state().q.clone(), b.state().v.clone());
+                    b.set_state(t0, q, v, &profile.motion(t0).with_gravity(g))?;
+                }
+                b.step_with(clock.h, |t| profile.motion(t).with_gravity(g))
+            },
+            |b| {
+                let d = b.tip_deflection();
+                samples.push((d[1], d[2]));
+                Ok::<_, flexhub_beam::BeamError>((0.0, 0.0))
+            },
+        )
+        .unwrap();
+    peaks(&samples)
+}
+
+fn relative(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
     (a.0 / b.0 - 1.0, a.1 / b.1 - 1.0)
 }
 
@@ -74,7 +97,9 @@ fn the_drooping_blade_is_within_1e_3_in_second_order_only() {
     let r = reference(16, 1e-3, t_end);
     let second = relative(modal(Model::SecondOrder, 6, 1e-3, t_end), r);
     let stiff = relative(modal(Model::Stiffened, 6, 1e-3, t_end), r);
-    println!("reference N = 16 {r:?}; relative (in-plane, droop): SecondOrder {second:?}, Stiffened {stiff:?}");
+    println!(
+        "reference N = 16 {r:?}; relative (in-plane, droop): SecondOrder {second:?}, Stiffened {stiff:?}"
+    );
     assert!(second.1.abs() <= 1e-3, "{second:?}");
     assert!(second.0.abs() <= 1e-2, "{second:?}");
     assert!(stiff.1.abs() > 1e-3 && stiff.0.abs() > 1e-1, "{stiff:?}");
@@ -89,7 +114,10 @@ fn drooping_blade_peaks_measured() {
     for model in [Model::Stiffened, Model::SecondOrder] {
         for n in [6, 8] {
             let m = modal(model, n, 1e-3, t_end);
-            println!("{model:?} n = {n}: {m:?}; relative to N = 32 (in-plane, droop): {:?}", relative(m, r[1]));
+            println!(
+                "{model:?} n = {n}: {m:?}; relative to N = 32 (in-plane, droop): {:?}",
+                relative(m, r[1])
+            );
         }
     }
 }
