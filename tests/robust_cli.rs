@@ -122,6 +122,10 @@ fn spinup_flags() {
         &["spinup", "--model", "linear", "--t-end", "0.2", "--dt", "0.005", "--modes", "2"],
         &["--omega-s"],
     );
+    sweep(
+        &["spinup", "--model", "second-order", "--t-end", "0.2", "--dt", "0.005", "--modes", "2"],
+        &["--t-end", "--dt", "--modes", "--omega-s"],
+    );
     for model in ["rapier-chain", "mujoco"] {
         sweep(
             &["spinup", "--model", model, "--links", "4", "--t-end", "0.05", "--dt", "0.005"],

@@ -192,7 +192,9 @@ pub use scene_error::SceneError;
 pub use second_order::SecondOrderTerms;
 pub use second_step::{SECOND_ORDER_MAX_ITERATIONS, SECOND_ORDER_TOLERANCE};
 pub use spin::{SpinProfile, UserSpin};
-pub use spinup::{spinup, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL};
+pub use spinup::{
+    peak_tip_inplane, spinup, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL,
+};
 
 /// Largest number of modes per plane a basis may have.
 pub const MAX_BASIS: usize = 64;

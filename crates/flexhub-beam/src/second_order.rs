@@ -445,7 +445,7 @@ impl Tables {
         let l = self.length;
         let [ey, ez] = self.ei;
         let mut e = 0.0;
-        for k in 0..self.len() {
+        for (k, &sig) in sigma.iter().enumerate() {
             let dm = self.mass[k];
             let s = v.s[k];
             let (vk, wk) = self.pair(&self.phi, k, q);
@@ -454,7 +454,7 @@ impl Tables {
                 e += dm * (s * (loads.axy * vk + loads.axz * wk) - 0.5 * loads.axx * s * s);
             }
             if terms.axial_inertia {
-                e += 0.5 * dm * sigma[k] * sigma[k];
+                e += 0.5 * dm * sig * sig;
             }
             if k < self.points {
                 let w = self.weight[k];

@@ -42,6 +42,19 @@ pub struct SpinUpRow {
     pub tip_axial: f64,
 }
 
+/// The peak of a spin-up as the report takes it: the `tip_inplane` of the
+/// row of largest magnitude (0 for no rows) \[m\].
+///
+/// ```
+/// use flexhub_beam::{peak_tip_inplane, SpinUpRow};
+/// let row = |tip_inplane| SpinUpRow { t: 0.0, tip_inplane, tip_axial: 0.0 };
+/// assert_eq!(peak_tip_inplane(&[row(0.1), row(-0.3), row(0.2)]), -0.3);
+/// ```
+#[must_use]
+pub fn peak_tip_inplane(rows: &[SpinUpRow]) -> f64 {
+    rows.iter().map(|r| r.tip_inplane).fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a })
+}
+
 /// The sub-step rule: the number `k >= 1` of equal steps per output
 /// interval, the smallest with `interval / k <= dt`, i.e. the step
 /// `interval / k` is the largest divisor of the interval not above `dt`.

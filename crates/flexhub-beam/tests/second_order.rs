@@ -10,7 +10,8 @@
 //! finite `K`), -0.85786447 (error 1.8e-7) m.
 
 use flexhub_beam::{
-    spinup, BaseMotion, FlexBeamBuilder, Integrator, Model, Scene, SecondOrderTerms, SpinUpClock, SpinUpRow,
+    peak_tip_inplane, spinup, BaseMotion, FlexBeamBuilder, Integrator, Model, Scene, SecondOrderTerms,
+    SpinUpClock,
 };
 
 fn kane(omega_s: f64) -> Scene {
@@ -20,14 +21,9 @@ fn kane(omega_s: f64) -> Scene {
     s
 }
 
-/// The report's peak: the row of largest |tip_inplane|.
-fn peak(rows: &[SpinUpRow]) -> f64 {
-    rows.iter().map(|r| r.tip_inplane).fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a })
-}
-
 fn run(omega_s: f64, model: Model, n: usize, dt: f64) -> f64 {
     let s = kane(omega_s);
-    peak(&spinup(&s, model, dt, s.spinup.t_end, n).expect("spin-up"))
+    peak_tip_inplane(&spinup(&s, model, dt, s.spinup.t_end, n).expect("spin-up"))
 }
 
 /// The Kane spin-up with only `terms` of the second-order model.
@@ -51,7 +47,7 @@ fn run_terms(omega_s: f64, terms: SecondOrderTerms, n: usize, dt: f64) -> f64 {
             |b| Ok::<_, flexhub_beam::BeamError>((b.tip_deflection()[1], b.tip_deflection()[0])),
         )
         .unwrap();
-    peak(&rows)
+    peak_tip_inplane(&rows)
 }
 
 /// (Omega_s, converged reference peak, its error estimate) [rad/s, m, m].

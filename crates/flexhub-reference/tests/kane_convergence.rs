@@ -10,7 +10,7 @@
 //! kane_convergence -- --ignored --nocapture`, about 2 minutes) measures
 //! both orders at Omega_s = 4, 6 and 10 rad/s and prints the converged peaks.
 
-use flexhub_beam::{Scene, SpinUpRow};
+use flexhub_beam::{peak_tip_inplane, Scene};
 use flexhub_reference::ReferenceBeam;
 
 fn kane(omega_s: f64) -> Scene {
@@ -20,15 +20,10 @@ fn kane(omega_s: f64) -> Scene {
     s
 }
 
-/// The report's peak: the row of largest |tip_inplane|.
-fn peak(rows: &[SpinUpRow]) -> f64 {
-    rows.iter().map(|r| r.tip_inplane).fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a })
-}
-
 fn run(omega_s: f64, elements: usize, dt: f64, k: f64) -> f64 {
     let scene = kane(omega_s);
     let beam = ReferenceBeam::new(scene.beam).elements(elements).ea_ratio(k);
-    peak(&beam.spinup(&scene.profile(), dt, scene.spinup.t_end).expect("spin-up"))
+    peak_tip_inplane(&beam.spinup(&scene.profile(), dt, scene.spinup.t_end).expect("spin-up"))
 }
 
 /// Observed order from three values at a refinement ratio of 2, and the
