@@ -83,6 +83,9 @@ pub fn spinup_convergence(quick: bool) -> Vec<(&'static str, Vec<Box<dyn Family>
     };
     let by_ref = ref_ns.iter().map(|&elements| boxed(ReferenceFamily { elements, dt: 1e-3 })).collect();
     let by_ref_dt = ref_dts.iter().map(|&dt| boxed(ReferenceFamily { elements: ref_n_dt, dt })).collect();
+    // The second-order model: the Stiffened studies with the dropped terms added back.
+    let by_second = ns.iter().map(|&n| boxed(ModalBeam::new(Model::SecondOrder, n))).collect();
+    let by_second_dt = dts.iter().map(|&dt| boxed(ModalBeam::new(Model::SecondOrder, 4).dt(dt))).collect();
     vec![
         ("n", by_n),
         ("dt", by_dt),
@@ -91,6 +94,8 @@ pub fn spinup_convergence(quick: bool) -> Vec<(&'static str, Vec<Box<dyn Family>
         ("dt (hooked)", by_hook),
         ("N (reference)", by_ref),
         ("dt (reference)", by_ref_dt),
+        ("n (second order)", by_second),
+        ("dt (second order)", by_second_dt),
     ]
 }
 

@@ -25,8 +25,21 @@ struct Recipe {
     time: Option<&'static str>,
 }
 
-const RECIPES: [Recipe; 4] = [
-    Recipe { family: "Stiffened modal beam", space: "n", doubling: false, time: Some("dt") },
+/// The Stiffened beam, and the same beam with its dropped terms added back.
+const STIFFENED: &str = "Stiffened modal beam";
+const SECOND_ORDER: &str = "SecondOrder modal beam";
+/// The share of the Stiffened gap the second-order model must close, at
+/// every spin rate, for the gap to be named as the dropped terms' share.
+pub const EXPLAINED_SHARE: f64 = 0.9;
+
+const RECIPES: [Recipe; 5] = [
+    Recipe { family: STIFFENED, space: "n", doubling: false, time: Some("dt") },
+    Recipe {
+        family: SECOND_ORDER,
+        space: "n (second order)",
+        doubling: false,
+        time: Some("dt (second order)"),
+    },
     Recipe { family: "MuJoCo chain", space: "N (MuJoCo)", doubling: true, time: None },
     Recipe { family: "rapier chain", space: "N (rapier)", doubling: true, time: None },
     Recipe { family: "reference beam", space: "N (reference)", doubling: true, time: Some("dt (reference)") },
@@ -227,39 +240,63 @@ pub(super) fn converged_text(rows: &[ConvergedRow]) -> String {
 }
 
 /// What the Stiffened beam's gaps say, computed: their size against the
-/// error estimates, and whether they grow with the spin rate.
+/// error estimates, whether they grow with the spin rate, and how much of
+/// each the second-order model (the dropped terms added back) closes.
 fn gap_sentence(rows: &[ConvergedRow]) -> String {
     let of = |family: &str| -> Vec<&ConvergedRow> { rows.iter().filter(|r| r.family == family).collect() };
-    let beam = of("Stiffened modal beam");
-    let gaps: Vec<(f64, f64, f64)> = beam
-        .iter()
-        .filter_map(|r| {
-            Some((r.omega_s.0, r.relative_gap.num()?, r.gap_to_reference.num()? / r.error_estimate.num()?))
-        })
-        .collect();
+    let gap = |r: &ConvergedRow| {
+        Some((r.omega_s.0, r.relative_gap.num()?, r.gap_to_reference.num()? / r.error_estimate.num()?))
+    };
+    let gaps: Vec<(f64, f64, f64)> = of(STIFFENED).into_iter().filter_map(gap).collect();
     if gaps.is_empty() {
         return "No converged gap of the Stiffened beam in this run.\n\n".into();
     }
     let listed: Vec<String> = gaps.iter().map(|(w, g, _)| format!("{} at Omega_s = {w}", sci(*g))).collect();
     let grows = gaps.windows(2).all(|w| w[1].1.abs() > w[0].1.abs());
     let least = gaps.iter().map(|g| g.2.abs()).fold(f64::INFINITY, f64::min);
-    let agreeing: Vec<&str> = ["MuJoCo chain", "rapier chain"]
+    let agreeing: Vec<&str> = ["MuJoCo chain", "rapier chain", SECOND_ORDER]
         .into_iter()
         .filter(|f| {
             let v = of(f);
             !v.is_empty() && v.iter().all(|r| r.verdict == "agrees")
         })
         .collect();
+    let second: Vec<(f64, f64, f64)> = of(SECOND_ORDER).into_iter().filter_map(gap).collect();
+    let closed: Vec<(f64, f64, f64)> = gaps
+        .iter()
+        .filter_map(|&(w, g, _)| second.iter().find(|s| s.0 == w).map(|s| (w, s.1, 1.0 - s.1 / g)))
+        .collect();
+    let explained = closed.len() == gaps.len() && closed.iter().all(|c| c.2 >= EXPLAINED_SHARE);
+    let closes: Vec<String> = closed
+        .iter()
+        .map(|(w, g, share)| format!("{} ({:.1} % closed) at Omega_s = {w}", sci(*g), 100.0 * share))
+        .collect();
+    let verdict = if explained {
+        format!(
+            "Confirmed (criterion: at least {:.0} % of the gap closed at every spin rate): the Stiffened beam's gap is \
+             the share of the terms it drops.",
+            100.0 * EXPLAINED_SHARE
+        )
+    } else {
+        format!(
+            "Not confirmed (criterion: at least {:.0} % of the gap closed at every spin rate): the dropped terms do \
+             not account for the whole gap in this run.",
+            100.0 * EXPLAINED_SHARE
+        )
+    };
     format!(
         "The Stiffened beam's relative gap to the reference is {}; the smallest is {least:.0} times the beam's \
-         own error estimate, and it {} with the spin rate. Chains that agree with the reference at every spin \
-         rate: {}. The chains and the reference keep every term of the rotating beam; the Stiffened model \
-         keeps the geometric stiffness to first order and drops the foreshortening's axial Coriolis force, \
-         the deflection-dependent axial load and the rigid loads on the foreshortened shape (crate docs of \
-         `flexhub-beam`, \"Kept and dropped terms\"): the gap is those terms' share.\n\n",
+         own error estimate, and it {} with the spin rate. Families that agree with the reference at every spin \
+         rate: {}. The chains and the reference keep every term of the rotating beam; the Stiffened model keeps \
+         the geometric stiffness to first order and drops the foreshortening's axial Coriolis force and inertia, \
+         the rigid loads on the foreshortened shape, the deflection-dependent axial load and the fourth-order \
+         terms of the exact foreshortening and curvature (crate docs of `flexhub-beam`, \"Kept and dropped \
+         terms\"). The second-order model (`Model::SecondOrder`) adds exactly those terms back; its relative gap \
+         is {}. {verdict} (What each term does alone: `cargo test --release -p flexhub-beam --test second_order -- --ignored`.)\n\n",
         listed.join(", "),
         if grows { "grows" } else { "does not grow monotonically" },
         if agreeing.is_empty() { "none".into() } else { agreeing.join(", ") },
+        if closes.is_empty() { "not measured in this run".into() } else { closes.join(", ") },
     )
 }
 
