@@ -34,7 +34,8 @@ fn verdicts_follow_the_criterion_and_the_claims_hold() {
         let truth = at("reference beam");
         for r in rows.iter().filter(|r| r["omega_s"] == w && r["family"] != "reference beam") {
             let gap = num(r, "peak_tip") - num(truth, "peak_tip");
-            assert!((gap - num(r, "gap_to_reference")).abs() <= 1e-9 * gap.abs().max(1e-12) + 1e-15, "{r:?}");
+            // Each peak is written with 10 significant digits (|peak| < 1 m: 5e-11 m each).
+            assert!((gap - num(r, "gap_to_reference")).abs() <= 2e-10 + 1e-9 * gap.abs(), "{r:?}");
             let agrees = gap.abs() <= AGREEMENT_FACTOR * (num(r, "error_estimate") + num(truth, "error_estimate"));
             assert_eq!(r["verdict"], if agrees { "agrees" } else { "differs" }, "{r:?}");
         }
