@@ -36,7 +36,8 @@ fn verdicts_follow_the_criterion_and_the_claims_hold() {
             let gap = num(r, "peak_tip") - num(truth, "peak_tip");
             // Each peak is written with 10 significant digits (|peak| < 1 m: 5e-11 m each).
             assert!((gap - num(r, "gap_to_reference")).abs() <= 2e-10 + 1e-9 * gap.abs(), "{r:?}");
-            let agrees = gap.abs() <= AGREEMENT_FACTOR * (num(r, "error_estimate") + num(truth, "error_estimate"));
+            let agrees =
+                gap.abs() <= AGREEMENT_FACTOR * (num(r, "error_estimate") + num(truth, "error_estimate"));
             assert_eq!(r["verdict"], if agrees { "agrees" } else { "differs" }, "{r:?}");
         }
         for family in ["SecondOrder modal beam", "MuJoCo chain"] {
