@@ -1,4 +1,4 @@
-//! The energy-consistent step of [`Model::SecondOrder`] and its
+//! The energy-consistent step of [`Model::SecondOrder`](crate::Model::SecondOrder) and its
 //! continuous accelerations.
 //!
 //! ## The scheme
@@ -101,19 +101,19 @@ impl SecondOrder {
 }
 
 impl FlexBeam {
-    /// The second-order terms kept by a [`Model::SecondOrder`] beam
+    /// The second-order terms kept by a [`Model::SecondOrder`](crate::Model::SecondOrder) beam
     /// (all by default).
     #[must_use]
     pub fn second_order_terms(&self) -> SecondOrderTerms {
         self.second.as_ref().map_or_else(SecondOrderTerms::all, |s| s.terms)
     }
 
-    /// Chooses the second-order terms a [`Model::SecondOrder`] beam keeps
+    /// Chooses the second-order terms a [`Model::SecondOrder`](crate::Model::SecondOrder) beam keeps
     /// (a measurement tool: a partial set is not energy-consistent).
     ///
     /// # Errors
     /// Errors of the basis construction when the beam was not built as
-    /// [`Model::SecondOrder`] (its tables are built now).
+    /// [`Model::SecondOrder`](crate::Model::SecondOrder) (its tables are built now).
     pub fn set_second_order_terms(&mut self, terms: SecondOrderTerms) -> Result<(), BeamError> {
         self.ensure_second_order()?;
         if let Some(s) = self.second.as_mut() {
@@ -123,7 +123,7 @@ impl FlexBeam {
     }
 
     /// Builds the second-order tables if missing (a beam switched to
-    /// [`Model::SecondOrder`] by [`FlexBeam::set_model`]).
+    /// [`Model::SecondOrder`](crate::Model::SecondOrder) by [`FlexBeam::set_model`]).
     pub(crate) fn ensure_second_order(&mut self) -> Result<(), BeamError> {
         if self.second.is_none() {
             let (alpha, mu) = self.shape_ratios;
