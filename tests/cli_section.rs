@@ -21,6 +21,13 @@ fn flexhub(args: &[&str]) -> (i32, String, String) {
 
 const TAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/tapered_link.toml");
 
+/// `flexhub chain` on `engine`, 8 links, in-plane, eta = 1, then `extra`.
+fn chain_args<'a>(engine: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec!["chain", "--engine", engine, "--links", "8", "--plane", "in", "--eta", "1"];
+    args.extend_from_slice(extra);
+    args
+}
+
 fn column(out: &str, i: usize) -> Vec<f64> {
     out.lines().skip(1).map(|l| l.split(',').nth(i).unwrap().parse().unwrap()).collect()
 }
@@ -98,32 +105,8 @@ fn bad_tables_are_typed_located_errors_through_each_entry_point() {
         let scene = scene_with(name, csv);
         let s = scene.to_str().unwrap();
         for args in [
-            vec![
-                "chain",
-                "--engine",
-                "mujoco",
-                "--links",
-                "8",
-                "--plane",
-                "in",
-                "--eta",
-                "1",
-                "--section",
-                s,
-            ],
-            vec![
-                "chain",
-                "--engine",
-                "rapier",
-                "--links",
-                "8",
-                "--plane",
-                "in",
-                "--eta",
-                "1",
-                "--section",
-                s,
-            ],
+            chain_args("mujoco", &["--section", s]),
+            chain_args("rapier", &["--section", s]),
             vec!["modal", "--model", "reference", "--plane", "in", "--eta", "1", "--section", s],
         ] {
             let (code, out, err) = flexhub(&args);
@@ -136,21 +119,7 @@ fn bad_tables_are_typed_located_errors_through_each_entry_point() {
 
 #[test]
 fn alpha_and_mu_are_refused_beside_a_section() {
-    let (code, _, err) = flexhub(&[
-        "chain",
-        "--engine",
-        "mujoco",
-        "--links",
-        "8",
-        "--plane",
-        "in",
-        "--eta",
-        "1",
-        "--alpha",
-        "0.5",
-        "--section",
-        TAPER,
-    ]);
+    let (code, _, err) = flexhub(&chain_args("mujoco", &["--alpha", "0.5", "--section", TAPER]));
     assert_ne!(code, 0);
     assert!(err.contains("alpha"), "{err}");
 }
