@@ -11,18 +11,11 @@
 #[path = "../crates/flexhub-exact/tests/support/mod.rs"]
 mod support;
 
-use flexhub_exact::{Plane, SectionBeam};
-use std::process::Command;
-use support::tapered::{section_adaptive, Tapered};
+mod cli_support;
 
-fn flexhub(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).args(args).output().expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).expect("utf-8"),
-        String::from_utf8(out.stderr).expect("utf-8"),
-    )
-}
+use cli_support::flexhub;
+use flexhub_exact::{Plane, SectionBeam};
+use support::tapered::{section_adaptive, Tapered};
 
 const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/nrel5mw_blade.toml");
 

@@ -5,18 +5,11 @@
 //! rapier chain calls (`flexhub_rapier_chain::chain_modes`) returns for the
 //! same chain, digit for digit.
 
+mod cli_support;
+
+use cli_support::flexhub;
 use flexhub_chain::{ChainSpec, Plane, Section};
 use flexhub_rapier_chain::{chain_frequencies, LinearSettings};
-use std::process::Command;
-
-fn flexhub(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).args(args).output().expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).expect("utf-8"),
-        String::from_utf8(out.stderr).expect("utf-8"),
-    )
-}
 
 fn rapier_rows(modes: usize) -> Vec<String> {
     let m = modes.to_string();

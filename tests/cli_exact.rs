@@ -2,16 +2,9 @@
 //! solver computes, in the documented CSV formats, and turn every kind of
 //! bad input into one line on stderr with exit code 2 (never a panic).
 
-use std::process::Command;
+mod cli_support;
 
-fn flexhub(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).args(args).output().expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).expect("utf-8"),
-        String::from_utf8(out.stderr).expect("utf-8"),
-    )
-}
+use cli_support::flexhub;
 
 #[test]
 fn exact_out_of_plane_eta_10_prints_the_reference_digits() {

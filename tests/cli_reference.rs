@@ -5,23 +5,12 @@
 //! modal beam's options are refused with the reference model (and the
 //! reference's with the modal beams).
 
+mod cli_support;
+
+use cli_support::flexhub;
 use flexhub_beam::Scene;
 use flexhub_exact::{Plane, Problem};
 use flexhub_reference::ReferenceBeam;
-use std::process::Command;
-
-fn flexhub(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_flexhub"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).expect("utf-8"),
-        String::from_utf8(out.stderr).expect("utf-8"),
-    )
-}
 
 fn column(out: &str, i: usize) -> Vec<f64> {
     out.lines().skip(1).map(|l| l.split(',').nth(i).expect("column").parse().expect("number")).collect()

@@ -6,20 +6,19 @@
 //! a negative or NaN value) with the exact crate's typed, located error
 //! (row and column) and a non-zero exit, never a panic or a NaN.
 
+mod cli_support;
+
+use cli_support::flexhub;
 use flexhub_exact::{nonuniform, Plane, SectionBeam};
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn flexhub(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).args(args).output().expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).expect("utf-8"),
-        String::from_utf8(out.stderr).expect("utf-8"),
-    )
-}
 
 const TAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/tapered_link.toml");
+
+/// The problem both commands solve: out of plane at `eta = 3`, two modes.
+const PROBLEM: &[&str] = &["--plane", "out", "--eta", "3", "--modes", "2"];
+
+/// The taper's section table.
+const SECTION: &[&str] = &["--section", TAPER];
 
 /// `flexhub chain` on `engine`, 8 links, in-plane, eta = 1, then `extra`.
 fn chain_args<'a>(engine: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
@@ -37,41 +36,15 @@ fn section_scenes_run_in_the_chains_and_the_reference_beam() {
     let beam = SectionBeam::from_file(Path::new(TAPER)).unwrap();
     let p = beam.problem_at_eta(Plane::OutOfPlane, 3.0).unwrap();
     let exact = nonuniform::frequencies(&p, 2).unwrap().omega;
-    let (code, out, err) = flexhub(&[
-        "chain",
-        "--engine",
-        "mujoco",
-        "--links",
-        "40",
-        "--plane",
-        "out",
-        "--eta",
-        "3",
-        "--modes",
-        "2",
-        "--section",
-        TAPER,
-    ]);
+    let (code, out, err) =
+        flexhub(&[&["chain", "--engine", "mujoco", "--links", "40"], PROBLEM, SECTION].concat());
     assert_eq!(code, 0, "{err}");
     // 40 links: the taper's measured 2nd-order error is below 1e-3 x (8/40)^2 x 3 = 1.2e-4 ... at most 1e-3.
     for (w, e) in column(&out, 1).iter().zip(&exact) {
         assert!((w / e - 1.0).abs() < 2e-3, "chain {w} vs exact {e}");
     }
-    let (code, out, err) = flexhub(&[
-        "modal",
-        "--model",
-        "reference",
-        "--plane",
-        "out",
-        "--eta",
-        "3",
-        "--modes",
-        "2",
-        "--elements",
-        "16",
-        "--section",
-        TAPER,
-    ]);
+    let (code, out, err) =
+        flexhub(&[&["modal", "--model", "reference", "--elements", "16"], PROBLEM, SECTION].concat());
     assert_eq!(code, 0, "{err}");
     let lib = flexhub_reference::modal_section(&p, 16, flexhub_reference::DEFAULT_EA_RATIO, 2).unwrap();
     let printed = column(&out, 1);

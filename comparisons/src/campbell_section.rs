@@ -3,7 +3,7 @@
 
 use crate::campbell::Campbell;
 use crate::cells::Num;
-use crate::output::{num, Report};
+use crate::output::{md_row, num, Report};
 use crate::ReportError;
 use flexhub_exact::SectionBeam;
 use serde::Serialize;
@@ -69,15 +69,8 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
     );
     md.push_str("| plane | mode | harmonic | rpm | Hz |\n|---|---|---|---|---|\n");
     for c in &crossings {
-        let _ = writeln!(
-            md,
-            "| {} | {} | {}P | {} | {} |",
-            c.plane,
-            c.mode,
-            c.harmonic,
-            num(c.rpm),
-            num(c.freq_hz)
-        );
+        let harmonic = format!("{}P", c.harmonic);
+        md_row(&mut md, &[c.plane.to_string(), c.mode.to_string(), harmonic, num(c.rpm), num(c.freq_hz)]);
     }
     if crossings.is_empty() {
         md.push_str("| none | | | | |\n");

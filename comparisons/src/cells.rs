@@ -25,7 +25,8 @@ impl SettingCells {
     /// The cells of `setting`.
     #[must_use]
     pub fn of(setting: &dyn Family) -> Self {
-        Self { family: setting.family(), setting: setting.label(), knobs: setting.knobs() }
+        let d = setting.describe();
+        Self { family: d.family, setting: d.label, knobs: d.knobs }
     }
 }
 

@@ -7,6 +7,7 @@
 //! --readme README.md` splices it in ([`splice`]); a test checks that the
 //! committed README matches the committed full report.
 
+use crate::output::md_row;
 use crate::ReportError;
 use serde::Deserialize;
 use std::fmt::Write as _;
@@ -109,16 +110,9 @@ fn timing(dir: &Path, md: &mut String) -> Result<(), ReportError> {
     );
     let cell = |x: Option<f64>| x.map_or("n/a".into(), short);
     for r in &measured {
-        let _ = writeln!(
-            md,
-            "| {} | {} | {} | {} - {} | {} |",
-            r.family,
-            r.setting,
-            cell(r.cpu_s_per_sim_s_median),
-            cell(r.cpu_s_per_sim_s_min),
-            cell(r.cpu_s_per_sim_s_max),
-            r.spread().map_or("n/a".into(), |x| format!("{:.0} %", 100.0 * x))
-        );
+        let range = format!("{} - {}", cell(r.cpu_s_per_sim_s_min), cell(r.cpu_s_per_sim_s_max));
+        let spread = r.spread().map_or("n/a".into(), |x| format!("{:.0} %", 100.0 * x));
+        md_row(md, &[r.family.clone(), r.setting.clone(), cell(r.cpu_s_per_sim_s_median), range, spread]);
     }
     if measured.len() != rows.len() {
         let _ = writeln!(md, "\nNot every family reached the target in this run: no ratio is given.\n");

@@ -34,8 +34,8 @@
 //!   (`l = rhoA = EI = 1`, the same chain rescaled) and cached per setting.
 
 use super::{
-    fmt_dt, kane_scene, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase,
-    Stepper,
+    fmt_dt, kane_scene, Description, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt,
+    SpinCase, Stepper,
 };
 use flexhub_beam::{Plane, Scene, SceneBeam, SpinProfile, SpinUpRow};
 use flexhub_chain::ChainSpec;
@@ -184,31 +184,21 @@ fn integrator_name(i: MjIntegrator) -> &'static str {
 }
 
 impl Family for MujocoChain {
-    fn family(&self) -> &'static str {
-        "MuJoCo chain"
-    }
-
-    fn label(&self) -> String {
-        let dt = match self.step {
-            ChainStep::Limit(f) if (f - 0.25).abs() < 1e-12 => String::new(),
-            ChainStep::Limit(f) => format!(" dt={f}lim"),
-            ChainStep::Seconds(_) => String::new(),
+    /// The step `dt` on the beam of `models/kane.toml`.
+    fn describe(&self) -> Description {
+        let (label_dt, knob_dt) = match self.step {
+            ChainStep::Limit(f) if (f - 0.25).abs() < 1e-12 => (String::new(), format!("{f}*euler_limit")),
+            ChainStep::Limit(f) => (format!(" dt={f}lim"), format!("{f}*euler_limit")),
+            ChainStep::Seconds(s) => (String::new(), fmt_dt(s)),
         };
-        format!("MuJoCo {}{dt} N={}", integrator_name(self.integrator), self.links)
-    }
-
-    fn knobs(&self) -> String {
-        let dt = match self.step {
-            ChainStep::Limit(f) => format!("{f}*euler_limit"),
-            ChainStep::Seconds(s) => fmt_dt(s),
-        };
-        format!("links={};integrator={};dt={dt}", self.links, integrator_name(self.integrator))
-    }
-
-    /// On the beam of `models/kane.toml`.
-    fn dt(&self) -> f64 {
+        let (links, integrator) = (self.links, integrator_name(self.integrator));
         let beam = reference_beam();
-        self.physical(&beam, Plane::InPlane).map_or(f64::NAN, |s| s.options.timestep)
+        Description {
+            family: "MuJoCo chain",
+            label: format!("MuJoCo {integrator}{label_dt} N={links}"),
+            knobs: format!("links={links};integrator={integrator};dt={knob_dt}"),
+            dt: self.physical(&beam, Plane::InPlane).map_or(f64::NAN, |s| s.options.timestep),
+        }
     }
 
     /// `flexhub_mujoco::chain_frequencies` by linearisation (no time error).

@@ -1,4 +1,4 @@
-//! The [`Family`] trait and the data it answers with: [`Mode`],
+//! The [`Family`] trait, its [`Description`] and the data it answers with: [`Mode`],
 //! [`SpinCase`], [`Measured`]; the question [`ModeQuery`].
 
 use super::FamilyResult;
@@ -92,16 +92,40 @@ impl Measured {
     }
 }
 
+/// What names one setting in every table and what it steps with
+/// ([`Family::describe`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Description {
+    /// Family name, the same for every setting ("modal beam").
+    pub family: &'static str,
+    /// Short label of this setting for legends and tables.
+    pub label: String,
+    /// Knob values, `name=value` joined by `;` (one CSV column).
+    pub knobs: String,
+    /// Time step of the time-stepping runs \[s\].
+    pub dt: f64,
+}
+
 /// One setting of a model family (see the module docs).
 pub trait Family: Send + Sync {
-    /// Family name, the same for every setting ("modal beam").
-    fn family(&self) -> &'static str;
-    /// Short label of this setting for legends and tables.
-    fn label(&self) -> String;
-    /// Knob values, `name=value` joined by `;` (one CSV column).
-    fn knobs(&self) -> String;
-    /// Time step of the time-stepping runs \[s\].
-    fn dt(&self) -> f64;
+    /// The setting's family, label, knobs and step, computed together.
+    fn describe(&self) -> Description;
+    /// [`Description::family`].
+    fn family(&self) -> &'static str {
+        self.describe().family
+    }
+    /// [`Description::label`].
+    fn label(&self) -> String {
+        self.describe().label
+    }
+    /// [`Description::knobs`].
+    fn knobs(&self) -> String {
+        self.describe().knobs
+    }
+    /// [`Description::dt`] \[s\].
+    fn dt(&self) -> f64 {
+        self.describe().dt
+    }
     /// Prepares the setting for `query` (what does not depend on `eta` is
     /// built once): the nondimensional modes `1..=query.modes` of the seed
     /// problem at a spin `eta`.

@@ -12,7 +12,8 @@
 //! (spin-up, free-vibration frequencies) are in [`experiments`].
 
 use super::{
-    Family, FamilyError, FamilyResult, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase, Stepper,
+    Description, Family, FamilyError, FamilyResult, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase,
+    Stepper,
 };
 use flexhub_beam::{Integrator, Scene, SpinProfile, SpinUpRow};
 
@@ -57,21 +58,14 @@ impl World {
 }
 
 impl Family for HookedModalBeam {
-    fn family(&self) -> &'static str {
-        "rapier-hooked beam"
-    }
-
-    fn label(&self) -> String {
+    fn describe(&self) -> Description {
         let (model, basis) = self.beam.names();
-        format!("hooked {model} {basis} n={}", self.beam.n)
-    }
-
-    fn knobs(&self) -> String {
-        format!("{};host=rapier kinematic hub", self.beam.knobs())
-    }
-
-    fn dt(&self) -> f64 {
-        self.beam.dt
+        Description {
+            family: "rapier-hooked beam",
+            label: format!("hooked {model} {basis} n={}", self.beam.n),
+            knobs: format!("{};host=rapier kinematic hub", self.beam.knobs()),
+            dt: self.beam.dt,
+        }
     }
 
     /// [`hook_frequencies`]: zero crossings of a

@@ -31,7 +31,9 @@ mod reference;
 pub mod settings;
 
 pub use error::{FamilyError, FamilyResult};
-pub use family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper, GROWTH_TOL};
+pub use family::{
+    fmt_dt, Description, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper, GROWTH_TOL,
+};
 pub use fit::fit_one_step;
 pub use kane::kane_scene;
 pub use modal::{fmt_integrator, ModalBeam, MIN_STEPS};

@@ -1,7 +1,7 @@
 //! The modal beam of `flexhub-beam` as a family ([`ModalBeam`]), and its
 //! start in one of its own modes ([`ModeStart`]) shared with the hooked beam.
 
-use super::family::{fmt_dt, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
+use super::family::{fmt_dt, Description, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
 use super::fit::fit_one_step;
 use super::{FamilyError, FamilyResult};
 use flexhub_beam::{
@@ -187,27 +187,19 @@ impl ModeStart {
 }
 
 impl Family for ModalBeam {
-    fn family(&self) -> &'static str {
-        "modal beam"
-    }
-
-    fn label(&self) -> String {
-        format!("{} {} n={}", self.model_name(), self.basis_name(), self.n)
-    }
-
-    fn knobs(&self) -> String {
-        format!(
-            "model={};basis={};n={};integrator={};dt={}",
-            self.model_name().to_lowercase(),
-            self.basis_name(),
-            self.n,
-            fmt_integrator(self.integrator),
-            fmt_dt(self.dt)
-        )
-    }
-
-    fn dt(&self) -> f64 {
-        self.dt
+    fn describe(&self) -> Description {
+        let (model, basis, n) = (self.model_name(), self.basis_name(), self.n);
+        Description {
+            family: "modal beam",
+            label: format!("{model} {basis} n={n}"),
+            knobs: format!(
+                "model={};basis={basis};n={n};integrator={};dt={}",
+                model.to_lowercase(),
+                fmt_integrator(self.integrator),
+                fmt_dt(self.dt)
+            ),
+            dt: self.dt,
+        }
     }
 
     /// Eigen-analysis of the discrete (in space) model, `K_eff x = s M x`

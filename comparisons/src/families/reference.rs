@@ -3,7 +3,7 @@
 //! elements and step `dt` as its knobs.
 
 use super::{FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper};
-use crate::families::{fmt_dt, Family};
+use crate::families::{fmt_dt, Description, Family};
 use flexhub_beam::{Scene, SpinUpRow};
 use flexhub_exact::Problem;
 use flexhub_reference::{modal, ReferenceBeam, DEFAULT_EA_RATIO};
@@ -19,22 +19,13 @@ pub struct ReferenceFamily {
 }
 
 impl Family for ReferenceFamily {
-    fn family(&self) -> &'static str {
-        "reference beam"
-    }
-
-    /// The step is a knob (`knobs`), not in the label: the step study's
-    /// points share the label of the space study's point they refine.
-    fn label(&self) -> String {
-        format!("reference N={}", self.elements)
-    }
-
-    fn knobs(&self) -> String {
-        format!("elements={};dt={};ea_ratio={DEFAULT_EA_RATIO:e}", self.elements, fmt_dt(self.dt))
-    }
-
-    fn dt(&self) -> f64 {
-        self.dt
+    /// The step is a knob, not in the label: the step study's points
+    /// share the label of the space study's point they refine.
+    fn describe(&self) -> Description {
+        let knobs =
+            format!("elements={};dt={};ea_ratio={DEFAULT_EA_RATIO:e}", self.elements, fmt_dt(self.dt));
+        let label = format!("reference N={}", self.elements);
+        Description { family: "reference beam", label, knobs, dt: self.dt }
     }
 
     /// Linearised about the steady spin (`flexhub_reference::modal`).

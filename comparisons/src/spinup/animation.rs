@@ -156,8 +156,7 @@ fn svg(curves: &[Curve], length: f64, hub: f64, seconds: f64) -> String {
 /// # Errors
 /// A run's error, or the file's.
 pub fn write(report: &Report, base: &Scene) -> Result<String, ReportError> {
-    let mut scene = *base;
-    scene.spinup.omega_s = OMEGA_S;
+    let scene = base.with_omega_s(OMEGA_S);
     let curves = [
         modal_curve(&scene, Model::Linear, "Linear static n=4", "#d62728")?,
         chain_curve(&scene)?,
@@ -192,8 +191,7 @@ mod tests {
     /// the tip (f32 bodies: to a few f32 ulps of the 10 m length).
     #[test]
     fn the_drawn_chain_ends_at_rapiers_tip() {
-        let mut scene = crate::families::kane_scene().unwrap();
-        scene.spinup.omega_s = OMEGA_S;
+        let scene = crate::families::kane_scene().unwrap().with_omega_s(OMEGA_S);
         let spec = RapierLinkChain::new(8, settings::RAPIER_DT).scene_chain(&scene).unwrap();
         let x0 = spec.hub_radius + spec.length;
         let mut drawn = Vec::new();

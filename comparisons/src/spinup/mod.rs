@@ -8,7 +8,7 @@ mod converged;
 
 use crate::cells::{Num, Value};
 use crate::common::{progress, sci};
-use crate::families::{fmt_dt, kane_scene, settings, Family, FamilyError};
+use crate::families::{fmt_dt, kane_scene, settings, Description, Family, FamilyError};
 use crate::output::{md_row, Report};
 use crate::plot::{lines, Scale, Series};
 use crate::{ReportError, ReportOptions};
@@ -43,12 +43,6 @@ fn peak(rows: &[SpinUpRow], length: f64) -> Peak {
         end: rows[rows.len() - 1].tip_inplane,
         exceeds_length_at: rows.iter().find(|r| r.tip_inplane.abs() > length).map(|r| r.t),
     }
-}
-
-fn scene_at(base: &Scene, omega_s: f64) -> Scene {
-    let mut s = *base;
-    s.spinup.omega_s = omega_s;
-    s
 }
 
 /// One sample of a spin-up curve (`spinup_tip.csv`).
@@ -149,7 +143,7 @@ fn measure<'a>(
         .par_iter()
         .map(|&j| {
             let (w, f) = jobs[j];
-            let r = f.spinup(&scene_at(base, OMEGA_S[w]));
+            let r = f.spinup(&base.with_omega_s(OMEGA_S[w]));
             bar.inc(1);
             r
         })
@@ -163,7 +157,7 @@ fn curve_rows(runs: &Runs<'_>, length: f64) -> (Vec<TipRow>, Vec<PeakRow>) {
     let (mut tips, mut peaks) = (Vec::new(), Vec::new());
     for (w, &omega_s) in OMEGA_S.iter().enumerate() {
         for (j, c) in runs.curves.iter().enumerate() {
-            let (family, setting, knobs) = (c.family(), c.label(), c.knobs());
+            let Description { family, label: setting, knobs, .. } = c.describe();
             let row = |peak_tip, t_peak, tip_t_end, exceeds_length_at| PeakRow {
                 omega_s: Num(omega_s),
                 family,

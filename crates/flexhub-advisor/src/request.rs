@@ -19,15 +19,10 @@ pub enum Quantity {
     TipDeflection,
 }
 
-impl std::str::FromStr for Quantity {
-    type Err = String;
-    fn from_str(text: &str) -> Result<Self, Self::Err> {
-        match text {
-            "freq" | "frequency" => Ok(Quantity::Frequency),
-            "tip" | "tip-deflection" => Ok(Quantity::TipDeflection),
-            other => Err(format!("unknown quantity `{other}` (expected `freq` or `tip`)")),
-        }
-    }
+flexhub_check::from_words! {
+    Quantity, "quantity":
+    ["freq", "frequency"] => Quantity::Frequency,
+    ["tip", "tip-deflection"] => Quantity::TipDeflection,
 }
 
 /// Bending planes of interest.

@@ -299,11 +299,7 @@ impl FlexBeam {
     /// Copies the state and reaction into the workspace's start-of-step
     /// buffers (no allocation), for [`FlexBeam::install`] to roll back.
     fn backup_state(&mut self) {
-        let w = &mut self.work;
-        w.q0.copy_from(&self.state.q);
-        w.v0.copy_from(&self.state.v);
-        w.acc0.copy_from(&self.state.a);
-        w.a0.copy_from(&w.alg_a);
+        self.work.save_start(&self.state);
         self.backup_time_reaction = (self.state.time, self.reaction);
     }
 
@@ -314,11 +310,7 @@ impl FlexBeam {
         self.refresh_acceleration(motion);
         if !self.outputs_finite() {
             let value = self.state.q.amax().max(self.state.v.amax());
-            let w = &self.work;
-            self.state.q.copy_from(&w.q0);
-            self.state.v.copy_from(&w.v0);
-            self.state.a.copy_from(&w.acc0);
-            self.work.alg_a.copy_from(&self.work.a0);
+            self.work.restore_start(&mut self.state);
             (self.state.time, self.reaction) = self.backup_time_reaction;
             return Err(ParamError::rule(
                 "q",

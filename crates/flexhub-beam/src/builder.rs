@@ -30,18 +30,11 @@ pub enum Model {
     SecondOrder,
 }
 
-impl std::str::FromStr for Model {
-    type Err = String;
-    fn from_str(text: &str) -> Result<Self, Self::Err> {
-        match text {
-            "linear" => Ok(Model::Linear),
-            "stiffened" => Ok(Model::Stiffened),
-            "second-order" | "nonlinear" => Ok(Model::SecondOrder),
-            other => {
-                Err(format!("unknown model `{other}` (expected `linear`, `stiffened` or `second-order`)"))
-            }
-        }
-    }
+flexhub_check::from_words! {
+    Model, "model":
+    ["linear"] => Model::Linear,
+    ["stiffened"] => Model::Stiffened,
+    ["second-order", "nonlinear"] => Model::SecondOrder,
 }
 
 /// Physical parameters of a beam.

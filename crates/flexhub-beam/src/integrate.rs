@@ -33,7 +33,7 @@
 //!   low modes keep an energy error of `O((w h)^3)` per period.
 //!   `rho_inf = 1` is the trapezoidal rule (no damping).
 
-use crate::beam::FlexBeam;
+use crate::beam::{BeamState, FlexBeam};
 use crate::error::step_size;
 use crate::linalg::solve_in_place;
 use crate::motion::BaseMotion;
@@ -135,6 +135,38 @@ impl Default for Workspace {
     }
 }
 
+impl Workspace {
+    /// Saves the state `st` (coordinates, rates, accelerations) and the
+    /// algorithmic acceleration as the start of a step.
+    pub(crate) fn save_start(&mut self, st: &BeamState) {
+        self.q0.copy_from(&st.q);
+        self.v0.copy_from(&st.v);
+        self.acc0.copy_from(&st.a);
+        self.a0.copy_from(&self.alg_a);
+    }
+
+    /// Rolls `st` and the algorithmic acceleration back to what
+    /// [`Workspace::save_start`] saved (the caller restores time and reaction).
+    pub(crate) fn restore_start(&mut self, st: &mut BeamState) {
+        st.q.copy_from(&self.q0);
+        st.v.copy_from(&self.v0);
+        st.a.copy_from(&self.acc0);
+        self.alg_a.copy_from(&self.a0);
+    }
+}
+
+/// Refuses a step whose `values` (coordinates, rates, ...) leave
+/// [`STATE_LIMIT`] or are NaN: [`BeamError::Singular`].
+pub(crate) fn within_state_limit<'a>(mut values: impl Iterator<Item = &'a f64>) -> Result<(), BeamError> {
+    if values.all(|x| x.abs() <= STATE_LIMIT) {
+        Ok(())
+    } else {
+        Err(BeamError::Singular {
+            what: "step produced a non-finite or overflowing state (|q|, |v| > 1e100)",
+        })
+    }
+}
+
 impl FlexBeam {
     /// Advances the deflection by `dt` \[s\] with the base motion held
     /// constant over the step (the usual game-engine coupling), then
@@ -193,7 +225,6 @@ impl FlexBeam {
     ) -> Result<(), BeamError> {
         let mut w = std::mem::take(&mut self.work);
         self.assemble(c, &mut w.k, &mut w.c, &mut w.f);
-        w.acc0.copy_from(&self.state.a);
         let (t0, r0) = (self.state.time, self.reaction);
         let mut result = if self.model == Model::SecondOrder {
             self.advance_second_order(dt, &mut w, &crate::second_order::Loads::new(sampled))
@@ -207,12 +238,8 @@ impl FlexBeam {
             self.residual_acceleration(&mut w, end);
             self.reaction = self.compute_reaction(end);
             if !self.outputs_finite() {
-                let st = &mut self.state;
-                st.q.copy_from(&w.q0);
-                st.v.copy_from(&w.v0);
-                st.a.copy_from(&w.acc0);
-                st.time = t0;
-                w.alg_a.copy_from(&w.a0);
+                w.restore_start(&mut self.state);
+                self.state.time = t0;
                 self.reaction = r0;
                 result = Err(BeamError::Singular {
                     what: "accelerations or reaction overflow f64 (base motion of absurd magnitude)",
@@ -242,9 +269,7 @@ impl FlexBeam {
         let n = self.modes();
         let mass = &self.matrices.mass;
         let st = &mut self.state;
-        w.q0.copy_from(&st.q);
-        w.v0.copy_from(&st.v);
-        w.a0.copy_from(&w.alg_a);
+        w.save_start(st);
         let solved = match self.integrator {
             Integrator::ImplicitMidpoint => {
                 // S = M_s + h/2 C + h^2/4 K; rhs = h M_s v + h^2/2 (F - K q).
@@ -297,21 +322,11 @@ impl FlexBeam {
                 })
             }
         };
-        let finite = || st.q.iter().chain(st.v.iter()).chain(w.alg_a.iter()).all(|x| x.abs() <= STATE_LIMIT);
-        let result = match solved {
-            Ok(()) if finite() => Ok(()),
-            Ok(()) => Err(BeamError::Singular {
-                what: "step produced a non-finite or overflowing state (|q|, |v| > 1e100)",
-            }),
-            Err(e) => Err(e),
-        };
+        let result =
+            solved.and_then(|()| within_state_limit(st.q.iter().chain(st.v.iter()).chain(w.alg_a.iter())));
         match result {
             Ok(()) => st.time += h,
-            Err(_) => {
-                st.q.copy_from(&w.q0);
-                st.v.copy_from(&w.v0);
-                w.alg_a.copy_from(&w.a0);
-            }
+            Err(_) => w.restore_start(st),
         }
         result
     }

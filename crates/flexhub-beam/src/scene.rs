@@ -197,6 +197,14 @@ impl Scene {
         self.beam.builder()
     }
 
+    /// The scene with its spin-up's final rate `omega_s` \[rad/s\] replaced
+    /// (not checked: [`SceneSpinup::validate`] refuses a bad one).
+    #[must_use]
+    pub fn with_omega_s(mut self, omega_s: f64) -> Self {
+        self.spinup.omega_s = omega_s;
+        self
+    }
+
     /// The scene's spin-up profile ([`SpinProfile::KaneSpinUp`]).
     #[must_use]
     pub fn profile(&self) -> SpinProfile {

@@ -35,7 +35,7 @@
 //! [`BeamError::NoConvergence`]; the state is rolled back.
 
 use crate::beam::FlexBeam;
-use crate::integrate::{Integrator, Workspace, STATE_LIMIT};
+use crate::integrate::{within_state_limit, Integrator, Workspace};
 use crate::linalg::solve_in_place;
 use crate::motion::BaseMotion;
 use crate::second_order::{Loads, PointValues, SecondOrderTerms, Tables};
@@ -154,9 +154,7 @@ impl FlexBeam {
         let n = self.modes();
         let mut so = self.second.take().expect("tables built above");
         let st = &mut self.state;
-        w.q0.copy_from(&st.q);
-        w.v0.copy_from(&st.v);
-        w.a0.copy_from(&w.alg_a);
+        w.save_start(st);
         let solved = midpoint_matrices(h, w, &self.matrices.mass, n)
             .and_then(|()| newton(&mut so, h, w, loads))
             .and_then(|()| {
@@ -166,19 +164,12 @@ impl FlexBeam {
                 st.v.scale_mut(2.0 / h);
                 st.v -= &w.v0;
                 finish_rates(&mut so, h, st.q.as_slice());
-                if st.q.iter().chain(st.v.iter()).all(|x| x.abs() <= STATE_LIMIT) {
-                    Ok(())
-                } else {
-                    Err(BeamError::Singular {
-                        what: "step produced a non-finite or overflowing state (|q|, |v| > 1e100)",
-                    })
-                }
+                within_state_limit(st.q.iter().chain(st.v.iter()))
             });
         match solved {
             Ok(()) => st.time += h,
             Err(_) => {
-                st.q.copy_from(&w.q0);
-                st.v.copy_from(&w.v0);
+                w.restore_start(st);
                 so.sigma.copy_from_slice(&so.sigma0);
             }
         }

@@ -14,11 +14,10 @@ use flexhub_beam::{
     SpinUpClock,
 };
 
+const KANE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml");
+
 fn kane(omega_s: f64) -> Scene {
-    let mut s =
-        Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml")).expect("scene");
-    s.spinup.omega_s = omega_s;
-    s
+    Scene::from_path(KANE).expect("scene").with_omega_s(omega_s)
 }
 
 fn run(omega_s: f64, model: Model, n: usize, dt: f64) -> f64 {

@@ -13,9 +13,7 @@ use flexhub_beam::{spinup, Model, Scene, SpinUpRow};
 
 fn scene(omega_s: f64) -> Scene {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml");
-    let mut s = Scene::from_path(path).expect("models/kane.toml");
-    s.spinup.omega_s = omega_s;
-    s
+    Scene::from_path(path).expect("models/kane.toml").with_omega_s(omega_s)
 }
 
 fn peak(rows: &[SpinUpRow]) -> f64 {

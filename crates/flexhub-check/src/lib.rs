@@ -1,7 +1,8 @@
 //! # flexhub-check
 //!
 //! The one place where a flexhub crate checks a real-valued parameter
-//! supplied by its user, and the one shape of the error it returns.
+//! supplied by its user, and the one shape of the error it returns (and,
+//! [`word`], the one way a setting spelled as a word is read).
 //! Every check returns the value itself, so a constructor reads as a list
 //! of the rules its inputs obey:
 //!
@@ -178,6 +179,65 @@ impl Rule {
 /// The [`ParamError`] of the first value that breaks its rule.
 pub fn check_all(checks: &[(&'static str, f64, Rule)]) -> Result<(), ParamError> {
     checks.iter().try_for_each(|&(name, value, rule)| rule.check(name, value).map(|_| ()))
+}
+
+/// Reads one word of a closed vocabulary, the one `FromStr` idiom of the
+/// flexhub crates' word-valued settings (a model, a plane, a quantity):
+/// the value of the first entry whose spellings include `text`, else the
+/// message `unknown {what} `{text}` (expected ...)` listing each entry's
+/// first spelling.
+///
+/// ```
+/// let words: &[(&[&str], u8)] = &[(&["one", "1"], 1), (&["two"], 2), (&["three"], 3)];
+/// assert_eq!(flexhub_check::word("number", "1", words), Ok(1));
+/// assert_eq!(
+///     flexhub_check::word("number", "four", words).unwrap_err(),
+///     "unknown number `four` (expected `one`, `two` or `three`)"
+/// );
+/// ```
+///
+/// # Errors
+/// The message above when no entry spells `text`.
+pub fn word<T: Copy>(what: &str, text: &str, words: &[(&[&str], T)]) -> Result<T, String> {
+    if let Some(&(_, value)) = words.iter().find(|(spellings, _)| spellings.contains(&text)) {
+        return Ok(value);
+    }
+    let names: Vec<String> = words.iter().filter_map(|(s, _)| s.first()).map(|s| format!("`{s}`")).collect();
+    let expected = match names.split_last() {
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    };
+    Err(format!("unknown {what} `{text}` (expected {expected})"))
+}
+
+/// Writes `impl FromStr` for a word-valued setting through [`word`]: the
+/// type, the name its error gives it, then each value after its spellings
+/// (the first is the one the error lists).
+///
+/// ```
+/// #[derive(Debug, Clone, Copy, PartialEq)]
+/// pub enum Size {
+///     Small,
+///     Large,
+/// }
+///
+/// flexhub_check::from_words! { Size, "size": ["small", "s"] => Size::Small, ["large"] => Size::Large }
+///
+/// assert_eq!("s".parse::<Size>(), Ok(Size::Small));
+/// assert_eq!("huge".parse::<Size>().unwrap_err(), "unknown size `huge` (expected `small` or `large`)");
+/// ```
+#[macro_export]
+macro_rules! from_words {
+    ($ty:ty, $what:literal: $([$($spelling:literal),+] => $value:expr),+ $(,)?) => {
+        impl ::std::str::FromStr for $ty {
+            type Err = ::std::string::String;
+            fn from_str(text: &str) -> ::std::result::Result<Self, Self::Err> {
+                let words: &[(&[&str], $ty)] = &[$((&[$($spelling),+], $value)),+];
+                $crate::word($what, text, words)
+            }
+        }
+    };
 }
 
 /// Writes a builder's one-field setters, the builder idiom written once

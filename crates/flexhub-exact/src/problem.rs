@@ -44,15 +44,10 @@ impl Plane {
     }
 }
 
-impl std::str::FromStr for Plane {
-    type Err = String;
-    fn from_str(text: &str) -> Result<Self, Self::Err> {
-        match text {
-            "in" | "inplane" | "in-plane" => Ok(Plane::InPlane),
-            "out" | "outofplane" | "out-of-plane" => Ok(Plane::OutOfPlane),
-            other => Err(format!("unknown plane `{other}` (expected `in` or `out`)")),
-        }
-    }
+flexhub_check::from_words! {
+    Plane, "plane":
+    ["in", "inplane", "in-plane"] => Plane::InPlane,
+    ["out", "outofplane", "out-of-plane"] => Plane::OutOfPlane,
 }
 
 /// A validated instance of the seed model.

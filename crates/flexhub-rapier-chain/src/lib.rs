@@ -87,8 +87,7 @@ pub use chain::RapierChain;
 pub use error::RapierChainError;
 pub use flexhub_beam::{SpinProfile, SpinUpRow};
 pub use linearise::{
-    chain_frequencies, chain_modes, linear_modes, linear_modes_section, ChainUnits, LinearModes,
-    LinearSettings, SIGMA_NOISE,
+    chain_frequencies, chain_modes, linear_modes, ChainUnits, LinearModes, LinearSettings, SIGMA_NOISE,
 };
 pub use spinup::{spinup, spinup_observed};
 

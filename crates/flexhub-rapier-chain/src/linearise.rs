@@ -182,29 +182,6 @@ pub fn linear_modes(
     Ok(LinearModes { modes: quiet(modes), steps })
 }
 
-/// As [`linear_modes`] for a beam with a section table (its
-/// nondimensional [`SectionProblem`], root scales): the modes are taken in
-/// frequency order ([`flexhub_chain::in_frequency_order`]; flexhub-exact
-/// has no mode shapes of a section problem to identify them by).
-///
-/// # Errors
-/// As [`linear_modes`], with [`flexhub_chain::ChainError::Estimation`] for
-/// too few oscillatory eigenvalues in place of a mode not identified.
-pub fn linear_modes_section(
-    build: &dyn Fn() -> Result<RapierChain, RapierChainError>,
-    units: ChainUnits,
-    problem: &SectionProblem,
-    modes: usize,
-    settings: &LinearSettings,
-) -> Result<LinearModes, RapierChainError> {
-    settings.validate()?;
-    let exact = nonuniform::frequencies(problem, 1).map_err(flexhub_chain::ChainError::from)?;
-    let omega_1 = exact.omega[0];
-    let (nd, _, steps) = nondimensional_map(build, units, problem.eta(), omega_1, settings)?;
-    let modes = in_frequency_order(&nd, omega_1, modes)?;
-    Ok(LinearModes { modes: quiet(modes), steps })
-}
-
 /// Growth rates within [`SIGMA_NOISE`] reported as 0.
 fn quiet(mut modes: Vec<ChainMode>) -> Vec<ChainMode> {
     for m in &mut modes {
@@ -248,12 +225,18 @@ fn nondimensional_map(
 
 /// Modes `1..=modes` of the chain of `spec` spinning at the nondimensional
 /// rate `eta`, by linearisation: what `flexhub chain --engine rapier` and
-/// the report's rapier chain both call.
+/// the report's rapier chain both call. A chain with a section table (its
+/// nondimensional [`SectionProblem`], root scales) has its modes taken in
+/// frequency order ([`flexhub_chain::in_frequency_order`]; flexhub-exact
+/// has no mode shapes of a section problem to identify them by); any other
+/// is identified by shape ([`linear_modes`]).
 ///
 /// # Errors
 /// Invalid spec, `eta`, `modes` or settings
 /// ([`RapierChainError::InvalidParameter`]), divergence, or a mode not
-/// identified ([`RapierChainError::Chain`]).
+/// identified ([`RapierChainError::Chain`]; with a section table,
+/// [`flexhub_chain::ChainError::Estimation`] for too few oscillatory
+/// eigenvalues).
 pub fn chain_modes(
     spec: &ChainSpec,
     eta: f64,
@@ -274,7 +257,9 @@ pub fn chain_modes(
     let chain_error = flexhub_chain::ChainError::from;
     if let Some(table) = &spec.table {
         let problem = SectionProblem::new(spec.plane, eta, alpha, mu, table).map_err(chain_error)?;
-        return linear_modes_section(&build, ChainUnits::of(spec), &problem, modes, settings);
+        let omega_1 = nonuniform::frequencies(&problem, 1).map_err(chain_error)?.omega[0];
+        let (nd, _, steps) = nondimensional_map(&build, ChainUnits::of(spec), eta, omega_1, settings)?;
+        return Ok(LinearModes { modes: quiet(in_frequency_order(&nd, omega_1, modes)?), steps });
     }
     let problem = Problem::new(spec.plane, eta, alpha, mu).map_err(chain_error)?;
     linear_modes(&build, ChainUnits::of(spec), &problem, modes, settings)

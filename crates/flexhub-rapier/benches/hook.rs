@@ -10,7 +10,8 @@
 //! A third group (`hook_free_host_600_steps`) times the free host's step
 //! (`HostCoupling::Free`, F1-F7 of the theory page): the same ball hub
 //! with no joint, floating, with the same beam.
-use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkGroup, Criterion};
 use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::{FlexBodySet, HostCoupling};
 use flexhub_rapier::rapier::prelude::*;
@@ -25,12 +26,23 @@ use support::hook_bench_scene as scene;
 /// fresh scene so that millions of iterations do not drift the state.
 const STEPS: usize = 600;
 
-fn hooked() -> (PhysicsWorld, FlexBodySet) {
-    let (mut world, hub) = scene();
+/// A scene (a world and its hub) with the bench's 4-mode beam hooked to
+/// the hub, coupled as `coupling` says (else as `step_world` chooses).
+fn hook(
+    (mut world, hub): (PhysicsWorld, RigidBodyHandle),
+    coupling: Option<HostCoupling>,
+) -> (PhysicsWorld, FlexBodySet) {
     let mut beams = FlexBodySet::new();
     let beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().unwrap();
     beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    if let Some(coupling) = coupling {
+        beams.set_host_coupling(hub, coupling).unwrap();
+    }
     (world, beams)
+}
+
+fn hooked() -> (PhysicsWorld, FlexBodySet) {
+    hook(scene(), None)
 }
 
 /// The free-host scene: the bench's hub without its joint, floating.
@@ -43,12 +55,32 @@ fn free_scene() -> (PhysicsWorld, RigidBodyHandle) {
 }
 
 fn free_hooked() -> (PhysicsWorld, FlexBodySet) {
-    let (mut world, hub) = free_scene();
-    let mut beams = FlexBodySet::new();
-    let beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().unwrap();
-    beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
-    beams.set_host_coupling(hub, HostCoupling::Free).unwrap();
-    (world, beams)
+    hook(free_scene(), Some(HostCoupling::Free))
+}
+
+/// Batches of [`STEPS`] steps from a fresh scene: rapier alone on `bare`'s
+/// world (`names[0]`), then the beams' step and rapier's on `hooked`'s
+/// (`names[1]`).
+fn batches(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    names: [&str; 2],
+    bare: fn() -> PhysicsWorld,
+    hooked: fn() -> (PhysicsWorld, FlexBodySet),
+) {
+    g.bench_function(names[0], |b| {
+        b.iter_batched_ref(
+            bare,
+            |world| (0..STEPS).for_each(|_| black_box(&mut *world).step()),
+            BatchSize::LargeInput,
+        )
+    });
+    g.bench_function(names[1], |b| {
+        b.iter_batched_ref(
+            hooked,
+            |(world, beams)| (0..STEPS).for_each(|_| beams.step_world(black_box(&mut *world)).unwrap()),
+            BatchSize::LargeInput,
+        )
+    });
 }
 
 /// Steps per scene in the steady-state group (100 s of game time: long
@@ -75,20 +107,7 @@ fn steady<S>(iters: u64, mut setup: impl FnMut() -> S, mut step: impl FnMut(&mut
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("hook_600_steps");
     g.sample_size(20);
-    g.bench_function("rapier_step_1_body", |b| {
-        b.iter_batched_ref(
-            || scene().0,
-            |world| (0..STEPS).for_each(|_| black_box(&mut *world).step()),
-            BatchSize::LargeInput,
-        )
-    });
-    g.bench_function("rapier_step_1_body_plus_4_mode_beam", |b| {
-        b.iter_batched_ref(
-            hooked,
-            |(world, beams)| (0..STEPS).for_each(|_| beams.step_world(black_box(&mut *world)).unwrap()),
-            BatchSize::LargeInput,
-        )
-    });
+    batches(&mut g, ["rapier_step_1_body", "rapier_step_1_body_plus_4_mode_beam"], || scene().0, hooked);
     g.bench_function("hook_step_only_4_modes", |b| {
         b.iter_batched_ref(
             hooked,
@@ -119,20 +138,8 @@ fn bench(c: &mut Criterion) {
     g.finish();
     let mut g = c.benchmark_group("hook_free_host_600_steps");
     g.sample_size(10);
-    g.bench_function("rapier_step_1_free_body", |b| {
-        b.iter_batched_ref(
-            || free_scene().0,
-            |world| (0..STEPS).for_each(|_| black_box(&mut *world).step()),
-            BatchSize::LargeInput,
-        )
-    });
-    g.bench_function("rapier_step_1_free_body_plus_4_mode_beam", |b| {
-        b.iter_batched_ref(
-            free_hooked,
-            |(world, beams)| (0..STEPS).for_each(|_| beams.step_world(black_box(&mut *world)).unwrap()),
-            BatchSize::LargeInput,
-        )
-    });
+    let names = ["rapier_step_1_free_body", "rapier_step_1_free_body_plus_4_mode_beam"];
+    batches(&mut g, names, || free_scene().0, free_hooked);
     g.finish();
 }
 

@@ -4,7 +4,8 @@
 //! `tests/robust_inputs.rs` share (a dev-dependency only, never
 //! published): a seeded proptest configuration and the adversarial values
 //! that have broken numerical code before, as numbers and as the TOML
-//! literals a scene file may hold.
+//! literals a scene file may hold; and the counting global allocator of the
+//! tests that a step allocates nothing ([`CountingAllocator`]).
 //!
 //! ```
 //! use flexhub_test_support::{bad_positive, config, mixed};
@@ -24,6 +25,9 @@
 //! ```
 #![deny(missing_docs)]
 
+mod alloc;
+
+pub use alloc::{allocations, live_bytes, CountingAllocator};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 

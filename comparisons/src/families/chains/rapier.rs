@@ -2,7 +2,8 @@
 
 use super::{plane_ei, reference_beam, time_scale};
 use crate::families::{
-    fmt_dt, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper,
+    fmt_dt, Description, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase,
+    Stepper,
 };
 use flexhub_beam::{Plane, Scene, SpinProfile, SpinUpRow};
 use flexhub_chain::{ChainMode, ChainSpec, Section};
@@ -87,20 +88,9 @@ const FREQ_MAX_STEPS: usize = 50_000;
 const TWO_MODES: FamilyError = FamilyError::Unsupported("the rapier estimate identifies modes 1 and 2");
 
 impl Family for RapierLinkChain {
-    fn family(&self) -> &'static str {
-        "rapier chain"
-    }
-
-    fn label(&self) -> String {
-        format!("rapier N={}", self.links)
-    }
-
-    fn knobs(&self) -> String {
-        format!("links={};dt={};precision=f32", self.links, fmt_dt(self.dt))
-    }
-
-    fn dt(&self) -> f64 {
-        self.dt
+    fn describe(&self) -> Description {
+        let knobs = format!("links={};dt={};precision=f32", self.links, fmt_dt(self.dt));
+        Description { family: "rapier chain", label: format!("rapier N={}", self.links), knobs, dt: self.dt }
     }
 
     /// Linearised step map, modes identified by shape (time error

@@ -40,10 +40,11 @@ use nalgebra::{DMatrix, DVector, Vector3};
 pub(crate) struct FreeMotion {
     /// Angular velocity `Omega` \[rad/s\].
     pub omega: Vector3<f64>,
-    /// Specific load `f = g - a_O` \[m/s^2\]; only its axial part `f_x`
-    /// (the Stiffened model's `G_A` term) is used: the transverse loads are
-    /// gravity's plus the origin's velocity `V_O` in the conjugate momentum.
-    pub load: Vector3<f64>,
+    /// Axial part `f_x` of the specific load `f = g - a_O` \[m/s^2\], the
+    /// Stiffened model's `G_A` term (the only part used: the transverse
+    /// loads are gravity's plus the origin's velocity `V_O` in the conjugate
+    /// momentum).
+    pub axial_load: f64,
     /// Gravity \[m/s^2\].
     pub gravity: Vector3<f64>,
     /// Velocity of the base origin `V_O` \[m/s\] (the momenta's `S x V_O`, the energy's `V_O . P`).
@@ -207,7 +208,7 @@ impl FreeCoupling {
     ) -> Result<ElasticMidpoint, FlexBodyError> {
         let n = self.n;
         let (w, jump) = (motion.omega, motion.origin_jump);
-        let f = Vector3::new(motion.load.x, motion.gravity.y, motion.gravity.z);
+        let f = Vector3::new(motion.axial_load, motion.gravity.y, motion.gravity.z);
         self.motion = *motion;
         let spin = w.y * w.y + w.z * w.z;
         let soft = [w.x * w.x + w.z * w.z, w.x * w.x + w.y * w.y];
@@ -313,7 +314,7 @@ impl FreeCoupling {
     pub(crate) fn advance(&mut self, h: f64, q: &DVector<f64>, p: &mut DVector<f64>) -> f64 {
         let n = self.n;
         let FreeMotion { omega: w, origin_jump: jump, .. } = self.motion;
-        let f = Vector3::new(self.motion.load.x, self.motion.gravity.y, self.motion.gravity.z);
+        let f = Vector3::new(self.motion.axial_load, self.motion.gravity.y, self.motion.gravity.z);
         let (qs, ps) = (q.as_slice(), p.as_mut_slice());
         // The origin's velocity change, an impulse at the node k.
         for i in 0..n {

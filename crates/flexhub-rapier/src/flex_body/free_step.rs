@@ -85,7 +85,7 @@ fn evaluate(
         let inv = base.inverse();
         let motion = FreeMotion {
             omega: inv * w,
-            load: inv * (geo.g - a_o),
+            axial_load: (inv * (geo.g - a_o)).x,
             gravity: inv * geo.g,
             origin_velocity: inv * v_o,
             origin_jump: inv * jump,
@@ -227,10 +227,11 @@ fn init_beam(
     let origin = geo.com + geo.rotation * (b.frame.translation.vector - geo.local_com);
     let v_o = v + w.cross(&(origin - geo.com));
     let inv = base.inverse();
+    let gravity = inv * geo.g;
     let motion = FreeMotion {
         omega: inv * w,
-        load: inv * geo.g,
-        gravity: inv * geo.g,
+        axial_load: gravity.x,
+        gravity,
         origin_velocity: inv * v_o,
         origin_jump: Vector3::zeros(),
     };
