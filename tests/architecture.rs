@@ -84,8 +84,12 @@ fn the_diagram_is_the_dependency_graph() {
     let (arrows, names) = diagram();
     assert!(crates.len() >= 12, "read {} manifests", crates.len());
     for (used, user) in &arrows {
-        let deps = crates.get(user).unwrap_or_else(|| panic!("`{user}` in the diagram is no workspace crate"));
-        assert!(deps.contains(used), "the diagram draws {used} <- {user}; {user}'s [dependencies] do not have it");
+        let deps =
+            crates.get(user).unwrap_or_else(|| panic!("`{user}` in the diagram is no workspace crate"));
+        assert!(
+            deps.contains(used),
+            "the diagram draws {used} <- {user}; {user}'s [dependencies] do not have it"
+        );
     }
     for (user, deps) in &crates {
         if user == "flexhub-test-support" {
