@@ -238,6 +238,11 @@ impl ShapeFunctions {
         self.shapes.len()
     }
 
+    /// The shapes themselves (for the matrices of a section table).
+    pub(crate) fn shapes(&self) -> &Shapes {
+        &self.shapes
+    }
+
     /// Always false: there is at least one shape.
     #[must_use]
     pub fn is_empty(&self) -> bool {

@@ -62,6 +62,8 @@ pub struct FlexBeam {
     pub(crate) damping: ModalDamping,
     /// Tables and rates of [`Model::SecondOrder`] (built for it).
     pub(crate) second: Option<Box<crate::second_step::SecondOrder>>,
+    /// The section table of a beam built from one ([`crate::SectionBuilder`]).
+    pub(crate) section: Option<Box<crate::section::SectionData>>,
 }
 
 impl FlexBeam {
@@ -81,9 +83,30 @@ impl FlexBeam {
     ) -> Result<Self, BeamError> {
         let p = params;
         p.validate()?;
-        integrator.validate()?;
         let matrices =
             BeamMatrices::new(&modal.integrals, p.length, p.rho_a, p.ei, p.ei_out, p.tip_mass, p.hub_radius);
+        let mut beam =
+            Self::from_matrices(params, modal.basis, (modal.alpha, modal.mu), matrices, integrator)?;
+        beam.model = model;
+        if model == Model::SecondOrder {
+            let (shapes, _) = crate::basis::Shapes::new(modal.basis, beam.modes(), modal.alpha, modal.mu)?;
+            let tables = crate::second_order::Tables::new(&shapes, &p);
+            beam.second = Some(Box::new(crate::second_step::SecondOrder::new(tables, beam.modes())));
+        }
+        Ok(beam)
+    }
+
+    /// A [`Model::Stiffened`] beam from its matrices on the shapes of
+    /// `basis` for the ratios `shape_ratios = (alpha, mu)`.
+    pub(crate) fn from_matrices(
+        params: BeamParameters,
+        basis: Basis,
+        shape_ratios: (f64, f64),
+        matrices: BeamMatrices,
+        integrator: Integrator,
+    ) -> Result<Self, BeamError> {
+        let p = params;
+        integrator.validate()?;
         if !matrices.is_finite() {
             return Err(BeamError::Singular {
                 what: "beam matrices overflow f64 (parameters of absurd magnitude)",
@@ -104,25 +127,20 @@ impl FlexBeam {
             v: DVector::zeros(2 * n),
             a: DVector::zeros(2 * n),
         };
-        let mut second = None;
-        if model == Model::SecondOrder {
-            let (shapes, _) = crate::basis::Shapes::new(modal.basis, n, modal.alpha, modal.mu)?;
-            let tables = crate::second_order::Tables::new(&shapes, &p);
-            second = Some(Box::new(crate::second_step::SecondOrder::new(tables, n)));
-        }
         Ok(Self {
-            second,
+            second: None,
+            section: None,
             params,
-            basis: modal.basis,
+            basis,
             matrices,
-            model,
+            model: Model::Stiffened,
             integrator,
             state,
             mass_inverse,
             work: Workspace::new(n),
             reaction: Reaction::default(),
             backup_time_reaction: (0.0, Reaction::default()),
-            shape_ratios: (modal.alpha, modal.mu),
+            shape_ratios,
             allow_divergence: false,
             bending_eigenvalues,
             ei_ratio: p.ei_out / p.ei,
@@ -173,21 +191,29 @@ impl FlexBeam {
     ///
     /// `K_y = (EI / EI_out) K_z` share their `M`-orthonormal eigenvectors,
     /// so the symmetric part of `K_eff` splits into one 2x2 block per mode:
-    /// `[lambda_i - c_yy, b; b, r lambda_i - c_zz]`, `b = omega_y omega_z`.
+    /// `[lambda_i - c_yy, b; b, r lambda_i - c_zz]`, `b = omega_y omega_z`
+    /// (for a section table whose planes are not proportional, the coupled
+    /// `2n` problem, [`crate::section`]).
     pub(crate) fn linear_divergence(&self, c: &Coefficients) -> Option<f64> {
         if self.model != Model::Linear || self.allow_divergence {
             return None;
         }
         let b = -0.5 * (c.couple_yz + c.couple_zy);
         let (mut negatives, mut lowest) = (0usize, f64::INFINITY);
-        for &ly in &self.bending_eigenvalues {
-            let (p, r) = (ly - c.soft_yy, self.ei_ratio * ly - c.soft_zz);
-            let (mid, half) = (0.5 * (p + r), (0.5 * (p - r)).hypot(b));
-            for e in [mid - half, mid + half] {
-                if e < 0.0 {
-                    negatives += 1;
-                    lowest = lowest.min(e);
-                }
+        let mut count = |e: f64| {
+            if e < 0.0 {
+                negatives += 1;
+                lowest = lowest.min(e);
+            }
+        };
+        if let Some(planes) = self.general_planes() {
+            planes.linear_stiffness_eigenvalues(c, b).into_iter().for_each(&mut count);
+        } else {
+            for &ly in &self.bending_eigenvalues {
+                let (p, r) = (ly - c.soft_yy, self.ei_ratio * ly - c.soft_zz);
+                let (mid, half) = (0.5 * (p + r), (0.5 * (p - r)).hypot(b));
+                count(mid - half);
+                count(mid + half);
             }
         }
         (negatives > 0 && (c.gyro == 0.0 || negatives % 2 == 1)).then_some(lowest)

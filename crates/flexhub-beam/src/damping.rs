@@ -76,6 +76,11 @@ impl FlexBeam {
         for &z in ratios {
             flexhub_check::non_negative("damping ratio", z)?;
         }
+        if self.general_planes().is_some() && ratios.iter().any(|&z| z > 0.0) {
+            return Err(BeamError::SectionUnsupported {
+                what: "modal damping when the flap-to-edge stiffness ratio varies along the span",
+            });
+        }
         let M = &self.matrices.mass;
         let MX = M * &self.damping.modes;
         let mut planes = [DMatrix::zeros(n, n), DMatrix::zeros(n, n)];
@@ -119,6 +124,9 @@ impl FlexBeam {
     /// modes, the smaller of the in-plane and out-of-plane ones \[rad/s\].
     #[must_use]
     pub fn lowest_frequency(&self) -> f64 {
+        if let Some(planes) = self.general_planes() {
+            return planes.lowest().max(0.0).sqrt();
+        }
         let l1 = self.bending_eigenvalues.first().copied().unwrap_or(0.0).max(0.0);
         (l1 * self.ei_ratio.min(1.0)).sqrt()
     }

@@ -61,6 +61,13 @@ pub enum BeamError {
         /// Max-norm of the last Newton increment \[m\].
         increment: f64,
     },
+    /// A feature that a beam built from a section table does not support
+    /// ([`crate::section`]).
+    #[error("not available for a beam with a section table: {what}")]
+    SectionUnsupported {
+        /// What was asked for.
+        what: &'static str,
+    },
     /// The beam's shape functions, rebuilt for its centreline, do not
     /// reproduce its matrices' tip values (a broken basis; never expected).
     #[error("the rebuilt shape of mode {mode} does not match the beam's matrices")]

@@ -170,6 +170,7 @@ pub mod scene;
 pub mod scene_error;
 pub mod second_order;
 pub mod second_step;
+pub mod section;
 pub mod spin;
 pub mod spinup;
 pub mod toml_location;
@@ -191,6 +192,7 @@ pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
 pub use scene_error::SceneError;
 pub use second_order::SecondOrderTerms;
 pub use second_step::{SECOND_ORDER_MAX_ITERATIONS, SECOND_ORDER_TOLERANCE};
+pub use section::SectionBuilder;
 pub use spin::{SpinProfile, UserSpin};
 pub use spinup::{
     peak_tip_inplane, spinup, spinup_observed, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS,

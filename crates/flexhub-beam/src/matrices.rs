@@ -26,6 +26,7 @@
 
 use crate::basis::Shapes;
 use flexhub_exact::quadrature::GaussLegendre;
+use flexhub_exact::{Plane, SectionBeam};
 use nalgebra::{DMatrix, DVector};
 
 /// Gauss points per panel of the composite rule used for the integrals.
@@ -218,5 +219,92 @@ impl BeamMatrices {
             && all(self.foreshortening.as_slice())
             && all(self.tip.as_slice())
             && [self.total_mass, self.first_moment, self.second_moment].iter().all(|v| v.is_finite())
+    }
+}
+
+/// Tension weights of a section table at `xi`: `(N_A, N_W)` of the module
+/// docs with the table's `rhoA(x)`, `N_A = int_x^l rhoA ds + M_tip` \[kg\],
+/// `N_W = int_x^l rhoA(s) (R + s) ds + M_tip (R + l)` \[kg m\]. The tail
+/// integrals use [`flexhub_exact::Section::integrate`] with two points per piece: exact,
+/// the integrands being linear and quadratic between stations.
+fn section_tension(beam: &SectionBeam, rule: &GaussLegendre, xi: f64) -> (f64, f64) {
+    let (s, l, r, mt) = (beam.section(), beam.length(), beam.hub_radius(), beam.tip_mass());
+    let (mut outboard, mut moment) = (0.0, 0.0);
+    s.integrate(xi, 1.0, rule, |t, w| {
+        let m = w * s.mass_at(t);
+        outboard += m;
+        moment += m * t;
+    });
+    (l * outboard + mt, l * (r * outboard + l * moment) + mt * (r + l))
+}
+
+impl BeamMatrices {
+    /// Physical matrices of a beam with a section table (`rhoA(x)`, the
+    /// in-plane `EI` from the table's `edge` column, the out-of-plane one
+    /// from `flap`) on the given shapes: the integrals of the module docs
+    /// with the properties inside them, summed by [`flexhub_exact::Section::integrate`]
+    /// on each of the uniform rule's panels, so that every piece between
+    /// stations gets its own Gauss rule and the table's kinks fall on
+    /// piece ends. A uniform table reproduces [`BeamMatrices::new`] to
+    /// round-off (tested).
+    pub(crate) fn from_section(shapes: &Shapes, beam: &SectionBeam) -> Self {
+        let n = shapes.len();
+        let (s, l, r, mt) = (beam.section(), beam.length(), beam.hub_radius(), beam.tip_mass());
+        let zeros = || DMatrix::zeros(n, n);
+        let [mut mass, mut ky, mut kz, mut gw, mut ga, mut fore] = [(); 6].map(|()| zeros());
+        let (mut p0, mut p1) = (DVector::zeros(n), DVector::zeros(n));
+        let mut moments = [0.0; 3];
+        let (rule, tail) = (GaussLegendre::new(POINTS), GaussLegendre::new(2));
+        let (mut f, mut scratch) = (Vec::new(), Vec::new());
+        for panel in 0..PANELS {
+            let (a, b) = (panel as f64 / PANELS as f64, (panel + 1) as f64 / PANELS as f64);
+            s.integrate(a, b, &rule, |x, w| {
+                shapes.eval(x, &mut f, &mut scratch);
+                let rho = w * l * s.mass_at(x);
+                let (ey, ez) = (s.stiffness_at(Plane::InPlane, x), s.stiffness_at(Plane::OutOfPlane, x));
+                let (na, nw) = section_tension(beam, &tail, x);
+                let arm = r + l * x;
+                moments[0] += rho;
+                moments[1] += rho * arm;
+                moments[2] += rho * arm * arm;
+                for i in 0..n {
+                    p0[i] += rho * f[i][0];
+                    p1[i] += rho * arm * f[i][0];
+                    for j in 0..=i {
+                        mass[(i, j)] += rho * f[i][0] * f[j][0];
+                        let bend = w * f[i][2] * f[j][2] / (l * l * l);
+                        ky[(i, j)] += ey * bend;
+                        kz[(i, j)] += ez * bend;
+                        let slope = w * f[i][1] * f[j][1] / l;
+                        gw[(i, j)] += nw * slope;
+                        ga[(i, j)] += na * slope;
+                        fore[(i, j)] += slope;
+                    }
+                }
+            });
+        }
+        for m in [&mut mass, &mut ky, &mut kz, &mut gw, &mut ga, &mut fore] {
+            for i in 0..n {
+                for j in 0..i {
+                    m[(j, i)] = m[(i, j)];
+                }
+            }
+        }
+        shapes.eval(1.0, &mut f, &mut scratch);
+        let tip = DVector::from_iterator(n, f.iter().map(|v| v[0]));
+        Self {
+            mass: mass + &tip * tip.transpose() * mt,
+            stiffness_y: ky,
+            stiffness_z: kz,
+            geometric_spin: gw,
+            geometric_axial: ga,
+            load_uniform: p0 + &tip * mt,
+            load_moment: p1 + &tip * (mt * (r + l)),
+            foreshortening: fore,
+            tip,
+            total_mass: moments[0] + mt,
+            first_moment: moments[1] + mt * (r + l),
+            second_moment: moments[2] + mt * (r + l) * (r + l),
+        }
     }
 }

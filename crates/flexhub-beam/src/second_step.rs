@@ -125,6 +125,9 @@ impl FlexBeam {
     /// Builds the second-order tables if missing (a beam switched to
     /// [`Model::SecondOrder`](crate::Model::SecondOrder) by [`FlexBeam::set_model`]).
     pub(crate) fn ensure_second_order(&mut self) -> Result<(), BeamError> {
+        if self.section.is_some() {
+            return Err(BeamError::SectionUnsupported { what: "the SecondOrder model" });
+        }
         if self.second.is_none() {
             let (alpha, mu) = self.shape_ratios;
             let (shapes, _) = crate::basis::Shapes::new(self.basis, self.modes(), alpha, mu)?;

@@ -1,0 +1,247 @@
+//! Beams whose section varies along the span: a [`FlexBeam`] built from a
+//! [`SectionBeam`] (the section table of [`flexhub_exact::Section`] with
+//! length, hub radius and tip mass).
+//!
+//! ## What is built
+//!
+//! The matrices of [`crate::matrices`] with `rhoA(x)` and both `EI(x)`
+//! inside the integrals (the in-plane `K_y` from the table's `edge`
+//! column, the out-of-plane `K_z` from `flap`; the tension weights
+//! `N_W(x) = int_x^l rhoA(s) (R + s) ds + M_tip (R + l)` and
+//! `N_A(x) = int_x^l rhoA ds + M_tip` from the table's mass), each summed
+//! piece by piece between the table's stations so that its kinks are
+//! respected ([`flexhub_exact::Section::integrate`]).
+//!
+//! ## Basis
+//!
+//! Only [`Basis::Static`]: the non-rotating modes of the *uniform*
+//! cantilever with the same hub ratio `alpha = R / l` and the tip-mass
+//! ratio `mu = M_tip / (m_beam)` of the table's total beam mass. They are
+//! clamped at the root, complete, and so a valid Rayleigh-Ritz basis for
+//! any table: the frequencies converge to the exact ones of the table from
+//! above as the number of modes grows (measured in `tests/section.rs`),
+//! more slowly the further the table is from uniform. A rotating basis
+//! (the table's own exact shapes at a design speed) is not available:
+//! [`Basis::Rotating`] is refused with [`BeamError::SectionUnsupported`].
+//!
+//! ## Models
+//!
+//! [`Model::Linear`] and [`Model::Stiffened`]. [`Model::SecondOrder`]
+//! (whose tables assume a uniform beam) is refused with
+//! [`BeamError::SectionUnsupported`], also when switched to later by
+//! [`FlexBeam::set_model`] (at its next step).
+//!
+//! ## Two planes
+//!
+//! A uniform beam's `K_z` is `EI_z / EI_y` times its `K_y`; a table whose
+//! flap-to-edge ratio varies along the span has no such factor, so the two
+//! planes have different natural modes. The Linear model's divergence
+//! check then solves the coupled `2n` symmetric problem instead of `n`
+//! 2x2 blocks, and modal damping (defined in the shared natural modes,
+//! [`crate::damping`]) is refused with [`BeamError::SectionUnsupported`].
+//!
+//! [`FlexBeam::parameters`] of such a beam holds span averages: `rho_a` the
+//! mean mass per length, `ei` and `ei_out` the mean edge and flap
+//! stiffness (the matrices use the table itself).
+//!
+//! ```
+//! use flexhub_beam::{Model, Plane, SectionBuilder};
+//! use flexhub_exact::{Section, SectionBeam};
+//! let section = Section::new(vec![0.0, 1.0], vec![2.0, 1.0], vec![800.0, 100.0], vec![800.0, 100.0])?;
+//! let link = SectionBeam::new(section, 1.0, 0.1, 0.0)?;
+//! let beam = SectionBuilder::new(&link).modes(6).model(Model::Stiffened).build()?;
+//! let omega = beam.plane_eigenvalues(Plane::OutOfPlane, &flexhub_beam::BaseMotion::spin_z(0.0, 0.0))?[0].sqrt();
+//! let exact = link.frequencies_hz(Plane::OutOfPlane, 0.0, 1)?[0] * std::f64::consts::TAU;
+//! assert!(omega >= exact && omega < exact * (1.0 + 1e-4));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use crate::basis::{Basis, ShapeFunctions};
+use crate::builder::{BeamParameters, Model};
+use crate::integrate::Integrator;
+use crate::matrices::BeamMatrices;
+use crate::motion::Coefficients;
+use crate::{BeamError, FlexBeam};
+use flexhub_exact::quadrature::GaussLegendre;
+use flexhub_exact::{Plane, SectionBeam};
+use nalgebra::DMatrix;
+
+/// Relative spread of the flap-to-edge stiffness ratio along the span
+/// under which the two planes are treated as proportional (`K_z = r K_y`
+/// to this relative accuracy, far below any modelling error).
+const PROPORTIONAL: f64 = 1e-12;
+
+/// The section of a beam built from a table, and, when its planes are not
+/// proportional, their separate natural frequencies.
+#[derive(Debug, Clone)]
+pub(crate) struct SectionData {
+    pub beam: SectionBeam,
+    pub planes: Option<GeneralPlanes>,
+}
+
+/// `L^{-1} K L^{-T}` of each plane (`M = L L^T`): the mass-normalised
+/// stiffness of planes that do not share their natural modes.
+#[derive(Debug, Clone)]
+pub(crate) struct GeneralPlanes {
+    whitened: [DMatrix<f64>; 2],
+    /// Lowest eigenvalue of each plane's `K x = lambda M x` \[1/s^2\].
+    lowest: [f64; 2],
+}
+
+impl GeneralPlanes {
+    fn new(m: &BeamMatrices) -> Result<Self, BeamError> {
+        let chol = m.mass.clone().cholesky().ok_or(BeamError::Singular { what: "modal mass matrix" })?;
+        let whiten = |k: &DMatrix<f64>| {
+            let mut x = k.clone();
+            chol.l_dirty().solve_lower_triangular_mut(&mut x);
+            let mut y = x.transpose();
+            chol.l_dirty().solve_lower_triangular_mut(&mut y);
+            (&y + y.transpose()) * 0.5
+        };
+        let whitened = [whiten(&m.stiffness_y), whiten(&m.stiffness_z)];
+        let low = |a: &DMatrix<f64>| a.symmetric_eigenvalues().min();
+        let lowest = [low(&whitened[0]), low(&whitened[1])];
+        Ok(Self { whitened, lowest })
+    }
+
+    /// Eigenvalues of the symmetric part of the Linear model's mass-normalised
+    /// rotating-frame stiffness `[A_y - c_yy I, b I; b I, A_z - c_zz I]`.
+    pub(crate) fn linear_stiffness_eigenvalues(&self, c: &Coefficients, b: f64) -> Vec<f64> {
+        let n = self.whitened[0].nrows();
+        let mut k = DMatrix::zeros(2 * n, 2 * n);
+        k.view_mut((0, 0), (n, n)).copy_from(&self.whitened[0]);
+        k.view_mut((n, n), (n, n)).copy_from(&self.whitened[1]);
+        for i in 0..n {
+            k[(i, i)] -= c.soft_yy;
+            k[(n + i, n + i)] -= c.soft_zz;
+            k[(i, n + i)] = b;
+            k[(n + i, i)] = b;
+        }
+        k.symmetric_eigenvalues().iter().copied().collect()
+    }
+
+    /// The lower of the two planes' lowest eigenvalues \[1/s^2\].
+    pub(crate) fn lowest(&self) -> f64 {
+        self.lowest[0].min(self.lowest[1])
+    }
+}
+
+/// Builder of a [`FlexBeam`] from a section table (module docs): 4 static
+/// modes, [`Model::Stiffened`], [`Integrator::ImplicitMidpoint`], no damping.
+#[derive(Debug, Clone)]
+#[must_use]
+pub struct SectionBuilder {
+    beam: SectionBeam,
+    modes: usize,
+    basis: Basis,
+    model: Model,
+    integrator: Integrator,
+    allow_divergence: bool,
+    damping: f64,
+}
+
+impl SectionBuilder {
+    /// A builder for `beam` with the defaults of the type docs.
+    pub fn new(beam: &SectionBeam) -> Self {
+        Self {
+            beam: beam.clone(),
+            modes: 4,
+            basis: Basis::Static,
+            model: Model::Stiffened,
+            integrator: Integrator::ImplicitMidpoint,
+            allow_divergence: false,
+            damping: 0.0,
+        }
+    }
+    flexhub_check::setters! {
+        /// Number of assumed modes per bending plane (default 4).
+        modes: usize => modes;
+        /// Basis (default and only supported: [`Basis::Static`]).
+        basis: Basis => basis;
+        /// Model (default [`Model::Stiffened`]; [`Model::SecondOrder`] is refused).
+        model: Model => model;
+        /// Time integrator (default [`Integrator::ImplicitMidpoint`]).
+        integrator: Integrator => integrator;
+        /// As [`crate::FlexBeamBuilder::allow_divergence`].
+        allow_divergence: bool => allow_divergence;
+        /// Modal damping ratio of every mode (as [`crate::FlexBeamBuilder::damping`];
+        /// refused for a table whose planes are not proportional).
+        damping: f64 => damping;
+    }
+
+    /// The span averages of the table as uniform parameters (module docs).
+    fn averages(&self) -> BeamParameters {
+        let s = self.beam.section();
+        let rule = GaussLegendre::new(1);
+        let mut mean = [0.0; 3];
+        s.integrate(0.0, 1.0, &rule, |x, w| {
+            mean[0] += w * s.mass_at(x);
+            mean[1] += w * s.stiffness_at(Plane::InPlane, x);
+            mean[2] += w * s.stiffness_at(Plane::OutOfPlane, x);
+        });
+        BeamParameters {
+            length: self.beam.length(),
+            rho_a: mean[0],
+            ei: mean[1],
+            ei_out: mean[2],
+            tip_mass: self.beam.tip_mass(),
+            hub_radius: self.beam.hub_radius(),
+        }
+    }
+
+    /// Whether the flap-to-edge ratio is constant along the span.
+    fn proportional(&self) -> bool {
+        let s = self.beam.section();
+        let (flap, edge) = (s.stiffness(Plane::OutOfPlane), s.stiffness(Plane::InPlane));
+        let r0 = flap[0] / edge[0];
+        flap.iter().zip(edge).all(|(f, e)| (f / e - r0).abs() <= PROPORTIONAL * r0)
+    }
+
+    /// Builds the shapes, the matrices and the beam.
+    ///
+    /// # Errors
+    /// [`BeamError::SectionUnsupported`] for [`Model::SecondOrder`], a
+    /// basis other than [`Basis::Static`], or damping on a table whose
+    /// planes are not proportional; [`BeamError::InvalidCount`] for
+    /// `modes` outside `1..=64`; [`BeamError::InvalidParameter`] for a bad
+    /// damping ratio or integrator; [`BeamError::Singular`] as
+    /// [`FlexBeam::from_basis`].
+    pub fn build(self) -> Result<FlexBeam, BeamError> {
+        if self.model == Model::SecondOrder {
+            return Err(BeamError::SectionUnsupported { what: "the SecondOrder model" });
+        }
+        if self.basis != Basis::Static {
+            return Err(BeamError::SectionUnsupported {
+                what: "a rotating basis (only the static basis is available for a table)",
+            });
+        }
+        let p = self.averages();
+        p.validate()?;
+        let shapes = ShapeFunctions::new(Basis::Static, self.modes, p.alpha(), p.mu())?;
+        let matrices = BeamMatrices::from_section(shapes.shapes(), &self.beam);
+        let planes = if self.proportional() { None } else { Some(GeneralPlanes::new(&matrices)?) };
+        let mut beam =
+            FlexBeam::from_matrices(p, Basis::Static, (p.alpha(), p.mu()), matrices, self.integrator)?;
+        beam.model = self.model;
+        beam.allow_divergence = self.allow_divergence;
+        beam.section = Some(Box::new(SectionData { beam: self.beam, planes }));
+        if self.damping != 0.0 {
+            beam.set_modal_damping(&vec![self.damping; self.modes])?;
+        }
+        Ok(beam)
+    }
+}
+
+impl FlexBeam {
+    /// The section table the beam was built from ([`SectionBuilder`]), if any.
+    #[must_use]
+    pub fn section(&self) -> Option<&SectionBeam> {
+        self.section.as_ref().map(|s| &s.beam)
+    }
+
+    /// The mass-normalised stiffness of the two planes when they are not
+    /// proportional (a section beam whose flap-to-edge ratio varies).
+    pub(crate) fn general_planes(&self) -> Option<&GeneralPlanes> {
+        self.section.as_ref().and_then(|s| s.planes.as_ref())
+    }
+}
