@@ -16,6 +16,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write as _;
 
+pub mod band;
+
 /// The `(alpha, mu)` cases: the seed's base case and one with a hub and a tip mass.
 const CASES: [(f64, f64); 2] = [(0.0, 0.0), (1.0, 0.5)];
 const PLANES: [Plane; 2] = [Plane::InPlane, Plane::OutOfPlane];
@@ -330,10 +332,10 @@ fn plot_mode(report: &Report, all: &Sweeps, c: usize, p: usize, k: usize) -> Res
 /// every setting.
 fn observed_order(settings: &[Box<dyn Family>], errs: &[[f64; 2]], s: usize) -> Option<f64> {
     let label = settings[s].label();
-    let finer = label.strip_suffix("n=4").map(|stem| format!("{stem}n=8")).or_else(|| {
-        let (stem, k) = label.rsplit_once("N=")?;
-        Some(format!("{stem}N={}", 2 * k.parse::<usize>().ok()?))
-    });
+    let finer = label
+        .strip_suffix("n=4")
+        .map(|stem| format!("{stem}n=8"))
+        .or_else(|| band::chain_links(&label).map(|(stem, k)| format!("{stem}N={}", 2 * k)));
     let s8 = settings.iter().position(|o| Some(o.label()) == finer)?;
     let (e4, e8) = (errs[s][0].abs(), errs[s8][0].abs());
     (e4 > 1e-12 && e8 > 1e-12).then(|| (e4 / e8).log2())
@@ -509,6 +511,9 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     let errors = error_rows(&all, i10);
     md.push_str(&error_table(&errors, etas[i10]));
     report.rows("beam_frequency_errors.csv", &errors)?;
+    let band_rows = band::rows(&all);
+    report.rows("beam_chain_band.csv", &band_rows)?;
+    md.push_str(&band::text(&band_rows));
     let onsets = onset_rows(&all, &kane_scene()?);
     report.rows("beam_divergence_onset.csv", &onsets)?;
     md.push_str(&onset_text(&all, &onsets));
