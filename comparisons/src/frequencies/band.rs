@@ -134,10 +134,10 @@ pub(super) fn rows(all: &Sweeps) -> Vec<BandRow> {
         for (c, p) in (0..CASES.len()).flat_map(|c| (0..PLANES.len()).map(move |p| (c, p))) {
             let ex = all.exact(c, p);
             for (i, &eta) in all.etas.iter().enumerate() {
-                for k in 0..2 {
+                for (k, &exact) in ex[i].iter().enumerate() {
                     let errs: Vec<f64> = fam
                         .iter()
-                        .map(|&(s, _)| rel_err(all.sweep(c, p, s).0[i][k].map(|m| m.omega), Some(ex[i][k])))
+                        .map(|&(s, _)| rel_err(all.sweep(c, p, s).0[i][k].map(|m| m.omega), Some(exact)))
                         .collect();
                     for (j, band) in verdicts(&links, &errs).into_iter().enumerate() {
                         let (s, n) = fam[j];
