@@ -6,7 +6,7 @@ use super::{FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinC
 use crate::families::{fmt_dt, Family};
 use flexhub_beam::{Scene, SpinUpRow};
 use flexhub_exact::Problem;
-use flexhub_reference::{modal, ReferenceBeam, DEFAULT_EA_RATIO};
+use flexhub_reference::{modal, Drive, ReferenceBeam, ReferenceRun, DEFAULT_EA_RATIO};
 
 /// One setting of the reference beam: `elements` elements, step `dt`,
 /// `K = EA l^2 / EI` at [`DEFAULT_EA_RATIO`] (nearly inextensible).
@@ -57,7 +57,16 @@ impl Family for ReferenceFamily {
         Err(FamilyError::Unsupported("the reference beam answers frequencies by linearisation only"))
     }
 
-    fn stepper(&self, _case: &SpinCase) -> FamilyResult<Stepper<'_>> {
-        Err(FamilyError::Unsupported("the reference beam is the truth, not a timed setting"))
+    /// From rest at the constant spin of `case` (no gravity): the beam
+    /// stretches and vibrates axially, so every step runs its Newton loop.
+    fn stepper(&self, case: &SpinCase) -> FamilyResult<Stepper<'_>> {
+        let beam = ReferenceBeam::new(case.beam).elements(self.elements);
+        let mut run = ReferenceRun::new(&beam)?;
+        let drive = Drive { omega: case.omega, omega_dot: 0.0, gravity: [0.0; 3] };
+        let h = self.dt;
+        Ok(Box::new(move || {
+            run.step(h, &drive)?;
+            Ok(())
+        }))
     }
 }

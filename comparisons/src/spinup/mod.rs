@@ -5,6 +5,7 @@
 
 mod animation;
 mod converged;
+mod hierarchy;
 
 use crate::cells::{Num, Value};
 use crate::common::{progress, sci};
@@ -445,6 +446,8 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     md.push_str(&convergence_table(&conv));
     let limits = converged::converged_rows(&conv, &OMEGA_S);
     md.push_str(&converged::converged_text(&limits));
+    let ladder = hierarchy::rows(&curves, &studies, &peaks, &conv, &limits);
+    md.push_str(&hierarchy::write(report, &base, &curves, &studies, &ladder, options.quick)?);
     report.md(&md);
     report.rows("spinup_convergence.csv", &conv)?;
     report.rows("spinup_converged.csv", &limits)?;

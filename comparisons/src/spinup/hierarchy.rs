@@ -1,0 +1,262 @@
+//! The model hierarchy on the Kane spin-up (issue 16 item 5): every rung of
+//! the ladder (rigid, Linear, Stiffened, second order, the geometrically
+//! exact reference, and the link chains beside them) with its peak error
+//! against the converged reference and its cost, and for each error level
+//! the cheapest rung that stays below it at every spin rate.
+//!
+//! The truth is the reference family's converged peak of
+//! [`super::converged`] (Richardson in elements plus its step correction);
+//! a setting's error bound is `|peak - truth| / |truth|` plus the truth's own
+//! relative error estimate. The cost is thread CPU seconds per simulated
+//! second of the bare step loop at the constant final spin `Omega_s = 6`
+//! rad/s ([`time_interleaved`]: every rung timed in the same rounds); the
+//! Linear model diverges there and is timed at [`LINEAR_TIMING_SPIN`] (its
+//! step costs the same at any spin: constant matrices).
+
+use super::converged::ConvergedRow;
+use super::{ConvergenceRow, PeakRow, OMEGA_S};
+use crate::cells::{Num, Value};
+use crate::common::{sci, time_interleaved, Timing, MAX_SPREAD};
+use crate::families::{Family, SpinCase, Stepper};
+use crate::output::Report;
+use crate::ReportError;
+use flexhub_beam::{Plane, Scene};
+use serde::Serialize;
+use std::fmt::Write as _;
+
+/// A convergence study of the section: its knob and settings, coarse to fine.
+type Study = (&'static str, Vec<Box<dyn Family>>);
+
+/// The error levels of the validity statement.
+pub const LEVELS: [f64; 3] = [1e-2, 1e-3, 1e-4];
+/// The spin at which every rung but Linear is timed \[rad/s\].
+pub const TIMING_SPIN: f64 = 6.0;
+/// The spin at which the Linear model is timed \[rad/s\] (below its divergence).
+pub const LINEAR_TIMING_SPIN: f64 = 2.0;
+
+/// The studies of the section that are rungs, with the rung's name.
+const RUNGS: [(&str, &str); 5] = [
+    ("n", "Stiffened"),
+    ("n (second order)", "second order"),
+    ("N (reference)", "reference"),
+    ("N (MuJoCo)", "MuJoCo chain"),
+    ("N (rapier)", "rapier chain"),
+];
+
+/// One setting at one spin rate (`hierarchy_kane.csv`).
+#[derive(Serialize)]
+pub(super) struct HierarchyRow {
+    omega_s: Num,
+    rung: &'static str,
+    setting: String,
+    knobs: String,
+    peak_tip: Value,
+    /// `|peak - truth| / |truth|` plus the truth's relative error estimate.
+    error_bound: Value,
+}
+
+/// One setting's cost (`timing_hierarchy.csv`).
+#[derive(Serialize)]
+struct CostRow {
+    rung: &'static str,
+    setting: String,
+    knobs: String,
+    spin: Num,
+    cpu_s_per_sim_s: Value,
+    min: Value,
+    max: Value,
+    spread: Value,
+}
+
+/// The rungs' settings: `(rung, setting)` from the curves (Linear) and studies.
+fn settings<'a>(curves: &'a [Box<dyn Family>], studies: &'a [Study]) -> Vec<(&'static str, &'a dyn Family)> {
+    let mut out: Vec<(&'static str, &dyn Family)> = curves
+        .iter()
+        .filter(|c| c.family() == "modal beam" && c.label().starts_with("Linear"))
+        .map(|c| ("Linear", c.as_ref()))
+        .collect();
+    for (knob, rung) in RUNGS {
+        if let Some((_, list)) = studies.iter().find(|(k, _)| *k == knob) {
+            out.extend(list.iter().map(|s| (rung, s.as_ref())));
+        }
+    }
+    out
+}
+
+/// The truth at `omega_s`: the reference's converged peak and its relative error.
+fn truth(limits: &[ConvergedRow], omega_s: f64) -> Option<(f64, f64)> {
+    let r = limits.iter().find(|r| r.omega_s.0 == omega_s && r.family == "reference beam")?;
+    let (v, e) = (r.peak_tip.num()?, r.error_estimate.num()?);
+    Some((v, e / v.abs()))
+}
+
+/// Every rung's error at every spin rate.
+pub(super) fn rows(
+    curves: &[Box<dyn Family>],
+    studies: &[Study],
+    peaks: &[PeakRow],
+    conv: &[ConvergenceRow],
+    limits: &[ConvergedRow],
+) -> Vec<HierarchyRow> {
+    let mut rows = Vec::new();
+    for omega_s in OMEGA_S {
+        let Some((truth, rel)) = truth(limits, omega_s) else { continue };
+        let bound = |p: f64| (p - truth).abs() / truth.abs() + rel;
+        rows.push(HierarchyRow {
+            omega_s: Num(omega_s),
+            rung: "rigid",
+            setting: "rigid".into(),
+            knobs: String::new(),
+            peak_tip: Value::Num(0.0),
+            error_bound: Value::Num(bound(0.0)),
+        });
+        for (rung, s) in settings(curves, studies) {
+            let (label, knobs) = (s.label(), s.knobs());
+            let peak = peaks
+                .iter()
+                .find(|p| p.omega_s.0 == omega_s && p.knobs == knobs && p.setting == label)
+                .map(|p| p.peak_tip.clone())
+                .or_else(|| {
+                    conv.iter()
+                        .find(|c| c.omega_s.0 == omega_s && c.knobs == knobs && c.setting == label)
+                        .map(|c| c.peak_tip.clone())
+                })
+                .unwrap_or(Value::or_na(None));
+            let error_bound = Value::or_na(peak.num().map(bound));
+            rows.push(HierarchyRow {
+                omega_s: Num(omega_s),
+                rung,
+                setting: label,
+                knobs,
+                peak_tip: peak,
+                error_bound,
+            });
+        }
+    }
+    rows
+}
+
+/// Times every rung's settings in interleaved rounds; rows and timings in order.
+fn costs(
+    base: &Scene,
+    curves: &[Box<dyn Family>],
+    studies: &[Study],
+    quick: bool,
+) -> Vec<(CostRow, Option<Timing>)> {
+    let (min_seconds, reps) = if quick { (0.005, 3) } else { (0.02, 7) };
+    let list = settings(curves, studies);
+    let case = |rung: &str| {
+        let omega = if rung == "Linear" { LINEAR_TIMING_SPIN } else { TIMING_SPIN };
+        SpinCase { beam: base.beam, omega, plane: Plane::InPlane }
+    };
+    let mut steppers: Vec<Stepper<'_>> = Vec::new();
+    let mut index = Vec::new();
+    for &(rung, s) in &list {
+        index.push(s.stepper(&case(rung)).ok().map(|st| {
+            steppers.push(st);
+            steppers.len() - 1
+        }));
+    }
+    let timings = time_interleaved(&mut steppers, min_seconds, reps);
+    list.iter()
+        .zip(index)
+        .map(|(&(rung, s), i)| {
+            let t = i.and_then(|i| timings[i].as_ref().ok().copied()).map(|t| t.per(s.dt()));
+            let cell = |f: fn(&Timing) -> f64| Value::or(t.as_ref().map(f), "not timed");
+            let row = CostRow {
+                rung,
+                setting: s.label(),
+                knobs: s.knobs(),
+                spin: Num(case(rung).omega),
+                cpu_s_per_sim_s: cell(|t| t.median),
+                min: cell(|t| t.min),
+                max: cell(|t| t.max),
+                spread: cell(Timing::spread),
+            };
+            (row, t)
+        })
+        .collect()
+}
+
+/// The cheapest setting whose error bound is below `level` at every spin
+/// rate: `(setting, cost)`; settings without a timing are not candidates.
+fn cheapest<'a>(
+    rows: &'a [HierarchyRow],
+    costs: &'a [(CostRow, Option<Timing>)],
+    level: f64,
+) -> Option<(&'a str, f64)> {
+    costs
+        .iter()
+        .filter_map(|(c, t)| Some((c, t.as_ref()?.median)))
+        .filter(|(c, _)| {
+            let mine: Vec<&HierarchyRow> =
+                rows.iter().filter(|r| r.knobs == c.knobs && r.setting == c.setting).collect();
+            mine.len() == OMEGA_S.len()
+                && mine.iter().all(|r| r.error_bound.num().is_some_and(|e| e <= level))
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(c, m)| (c.setting.as_str(), m))
+}
+
+/// Writes `hierarchy_kane.csv` and `timing_hierarchy.csv`; returns the text.
+///
+/// # Errors
+/// A CSV could not be written.
+pub(super) fn write(
+    report: &Report,
+    base: &Scene,
+    curves: &[Box<dyn Family>],
+    studies: &[Study],
+    rows: &[HierarchyRow],
+    quick: bool,
+) -> Result<String, ReportError> {
+    let costs = costs(base, curves, studies, quick);
+    report.rows("hierarchy_kane.csv", rows)?;
+    let cost_rows: Vec<&CostRow> = costs.iter().map(|(c, _)| c).collect();
+    report.rows("timing_hierarchy.csv", &cost_rows)?;
+    let mut md = format!(
+        "**The model hierarchy on this case** (`hierarchy_kane.csv`, `timing_hierarchy.csv`): each rung's peak \
+         error bound, `|peak - truth| / |truth|` plus the truth's own relative error estimate, with the \
+         reference's converged peak above as the truth, and its cost, thread CPU seconds per simulated second \
+         of the bare step loop at the constant spin {TIMING_SPIN} rad/s (the Linear model, which diverges there, \
+         at {LINEAR_TIMING_SPIN} rad/s: its matrices do not depend on the spin), every setting timed in the \
+         same interleaved rounds (median, spread `(max - min)/median`, bound {:.0} %):\n\n\
+         | rung | setting | err Omega_s = 4 | err 6 | err 10 | CPU s / sim s | spread |\n|---|---|---|---|---|---|---|\n",
+        100.0 * MAX_SPREAD
+    );
+    let mut names: Vec<(&str, &str, &str)> = Vec::new();
+    for r in rows {
+        if !names.iter().any(|n| n.1 == r.setting && n.2 == r.knobs) {
+            names.push((r.rung, &r.setting, &r.knobs));
+        }
+    }
+    for (rung, setting, knobs) in names {
+        let errs: Vec<String> = OMEGA_S
+            .iter()
+            .map(|&w| {
+                rows.iter()
+                    .find(|r| r.omega_s.0 == w && r.setting == setting && r.knobs == knobs)
+                    .and_then(|r| r.error_bound.num())
+                    .map_or("n/a".into(), sci)
+            })
+            .collect();
+        let cost = costs.iter().find(|(c, _)| c.setting == setting && c.knobs == knobs).and_then(|(_, t)| *t);
+        let (median, spread) = cost
+            .map_or(("-".into(), "-".into()), |t| (sci(t.median), format!("{:.0} %", 100.0 * t.spread())));
+        let _ = writeln!(md, "| {rung} | {setting} | {} | {median} | {spread} |", errs.join(" | "));
+    }
+    md.push_str("\nCheapest setting whose error bound stays below each level at all three spin rates (computed from the table):");
+    for level in LEVELS {
+        let _ = write!(
+            md,
+            " {level:e}: {};",
+            cheapest(rows, &costs, level).map_or("none of the timed settings".into(), |(s, c)| format!(
+                "{s} ({} CPU s / sim s)",
+                sci(c)
+            ))
+        );
+    }
+    md.pop();
+    md.push_str(".\n\n");
+    Ok(md)
+}
