@@ -123,3 +123,148 @@ fn alpha_and_mu_are_refused_beside_a_section() {
     assert_ne!(code, 0);
     assert!(err.contains("alpha"), "{err}");
 }
+
+const BLADE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/nrel5mw_blade.toml");
+
+/// `flexhub modal --model stiffened --section` prints the library's
+/// `modal_eigen_section` digit for digit (15 significant digits: 1e-14),
+/// above the exact frequencies (Rayleigh-Ritz) and within the Ritz bound
+/// `e_8 <= 2 (f_4 - f_8)` of `crates/flexhub-beam/tests/section.rs`.
+#[test]
+fn modal_beams_take_a_section_table() {
+    let beam = SectionBeam::from_file(Path::new(TAPER)).unwrap();
+    let p = beam.problem_at_eta(Plane::OutOfPlane, 3.0).unwrap();
+    let exact = nonuniform::frequencies(&p, 3).unwrap().omega;
+    let (code, out, err) = flexhub(&[
+        "modal",
+        "--model",
+        "stiffened",
+        "--n",
+        "8",
+        "--plane",
+        "out",
+        "--eta",
+        "3",
+        "--modes",
+        "3",
+        "--section",
+        TAPER,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let printed = column(&out, 1);
+    let lib = |n: usize| {
+        let mut req = flexhub_beam::ModalRequest::new(Plane::OutOfPlane, 3.0);
+        req.n = n;
+        req.modes = 3;
+        flexhub_beam::modal_eigen_section(&req, &beam).unwrap()
+    };
+    let (four, eight) = (lib(4), lib(8));
+    for k in 0..3 {
+        assert!((printed[k] / eight[k].omega - 1.0).abs() < 1e-14, "{} vs {}", printed[k], eight[k].omega);
+        let e8 = printed[k] - exact[k];
+        assert!(
+            e8 > -1e-10 * exact[k] && e8 <= 2.0 * (four[k].omega - eight[k].omega),
+            "mode {}: {e8}",
+            k + 1
+        );
+    }
+}
+
+/// `flexhub campbell --model stiffened --n 8` prints the modal beam's
+/// frequencies (the library's `SectionBuilder` beam, digit for digit),
+/// above the exact ones that `--model exact` prints; `--model linear`
+/// agrees with stiffened at rest and lacks the stiffening at speed.
+#[test]
+fn campbell_prints_the_modal_beams() {
+    let run = |model: &str, n: Option<&str>| {
+        let mut args = vec!["campbell", BLADE, "--rpm", "0:12.1:2", "--modes", "3", "--model", model];
+        if let Some(n) = n {
+            args.extend(["--n", n]);
+        }
+        let (code, out, err) = flexhub(&args);
+        assert_eq!(code, 0, "{err}");
+        column(&out, 3)
+    };
+    let (exact, stiff, linear) = (run("exact", None), run("stiffened", Some("8")), run("linear", Some("8")));
+    assert_eq!(exact.len(), 12);
+    let beam = SectionBeam::from_file(Path::new(BLADE)).unwrap();
+    let built = flexhub_beam::SectionBuilder::new(&beam).modes(8).build().unwrap();
+    let mut i = 0;
+    for rpm in [0.0, 12.1] {
+        let motion = flexhub_beam::BaseMotion::spin_z(rpm * std::f64::consts::TAU / 60.0, 0.0);
+        for plane in [Plane::OutOfPlane, Plane::InPlane] {
+            let s = built.plane_eigenvalues(plane, &motion).unwrap();
+            for s in s.iter().take(3) {
+                let hz = s.sqrt() / std::f64::consts::TAU;
+                assert!((stiff[i] / hz - 1.0).abs() < 1e-14, "{} vs {hz}", stiff[i]);
+                assert!(
+                    stiff[i] > exact[i] * (1.0 - 1e-10),
+                    "row {i}: {} below exact {}",
+                    stiff[i],
+                    exact[i]
+                );
+                if rpm == 0.0 {
+                    assert_eq!(linear[i], stiff[i]);
+                } else if plane == Plane::OutOfPlane {
+                    assert!(linear[i] < stiff[i], "row {i}");
+                }
+                i += 1;
+            }
+        }
+    }
+}
+
+#[test]
+fn campbell_and_modal_refuse_what_a_table_cannot_do() {
+    for args in [
+        vec!["campbell", BLADE, "--n", "4"],
+        vec!["campbell", BLADE, "--model", "linear", "--n", "2", "--modes", "3"],
+        vec![
+            "modal",
+            "--model",
+            "second-order",
+            "--n",
+            "4",
+            "--plane",
+            "in",
+            "--eta",
+            "1",
+            "--section",
+            TAPER,
+        ],
+        vec![
+            "modal",
+            "--model",
+            "stiffened",
+            "--basis",
+            "rotating",
+            "--n",
+            "4",
+            "--plane",
+            "in",
+            "--eta",
+            "1",
+            "--section",
+            TAPER,
+        ],
+        vec![
+            "modal",
+            "--model",
+            "stiffened",
+            "--n",
+            "4",
+            "--plane",
+            "in",
+            "--eta",
+            "1",
+            "--mu",
+            "1",
+            "--section",
+            TAPER,
+        ],
+    ] {
+        let (code, out, err) = flexhub(&args);
+        assert_ne!(code, 0, "{args:?}: {out}");
+        assert!(!err.contains("panicked") && err.contains("error"), "{args:?}: {err}");
+    }
+}

@@ -1,18 +1,20 @@
-//! Campbell diagrams of a beam with a section table: the exact flap and
-//! edge frequencies over a range of rotor speeds, the `nP` excitation
-//! lines (`n` times the rotor speed) and their crossings. Used by `flexhub
-//! campbell` and by the report's Campbell section.
+//! Campbell diagrams of a beam with a section table: the flap and edge
+//! frequencies over a range of rotor speeds, exact or of a modal beam
+//! ([`CampbellModel`]), the `nP` excitation lines (`n` times the rotor
+//! speed) and their crossings. Used by `flexhub campbell` and by the
+//! report's Campbell section.
 //!
 //! A crossing of mode `k` with `nP` is a root of `g(rpm) = f_k(rpm) - n
 //! rpm / 60` (`f` in Hz). It is bracketed by a sign change of `g` between
 //! two consecutive speeds of the diagram and polished by Brent-Dekker
-//! ([`flexhub_exact::roots::brent`]) on the exact solver to [`RPM_TOL`]: a
+//! ([`flexhub_exact::roots::brent`]) on the same model to [`RPM_TOL`]: a
 //! crossing between two speeds where `g` changes sign twice (a tangency)
 //! is not seen, so the speed grid sets the resolution of the search, not
 //! of its answers.
 
 use crate::plot::{campbell_svg, Series};
 use crate::ReportError;
+use flexhub_beam::{BaseMotion, BeamError, FlexBeam, Model, SectionBuilder};
 use flexhub_exact::{ExactError, Plane, SectionBeam};
 use serde::Serialize;
 use std::path::Path;
@@ -62,6 +64,80 @@ pub struct Crossing {
     pub freq_hz: f64,
 }
 
+/// Which model gives a diagram's frequencies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CampbellModel {
+    /// The exact solver of the table (`flexhub-exact`).
+    #[default]
+    Exact,
+    /// The modal beam of the table ([`SectionBuilder`]: static basis) with `n` modes per plane.
+    Modal {
+        /// [`Model::Linear`] or [`Model::Stiffened`].
+        model: Model,
+        /// Modes per plane.
+        n: usize,
+    },
+}
+
+/// The frequencies of one [`CampbellModel`] of a beam (a modal beam is built once).
+#[derive(Debug)]
+pub struct Solver<'a> {
+    beam: &'a SectionBeam,
+    modal: Option<FlexBeam>,
+}
+
+impl<'a> Solver<'a> {
+    /// The solver of `model` for `beam`.
+    ///
+    /// # Errors
+    /// What [`SectionBuilder::build`] refuses.
+    pub fn new(beam: &'a SectionBeam, model: CampbellModel) -> Result<Self, ReportError> {
+        let modal = match model {
+            CampbellModel::Exact => None,
+            CampbellModel::Modal { model, n } => {
+                Some(SectionBuilder::new(beam).modes(n).model(model).build()?)
+            }
+        };
+        Ok(Self { beam, modal })
+    }
+
+    /// The beam.
+    #[must_use]
+    pub fn beam(&self) -> &SectionBeam {
+        self.beam
+    }
+
+    /// The first `modes` frequencies in `plane` at the spin `omega` \[rad/s\],
+    /// in Hz (rotating frame).
+    ///
+    /// # Errors
+    /// The exact solver's error; for a modal beam, [`BeamError::InvalidCount`]
+    /// for more modes than it has and [`BeamError::LinearDivergence`] where a
+    /// mode has no frequency (the Linear model's in-plane divergence).
+    pub fn hz(&self, plane: Plane, omega: f64, modes: usize) -> Result<Vec<f64>, ReportError> {
+        let Some(beam) = &self.modal else { return Ok(self.beam.frequencies_hz(plane, omega, modes)?) };
+        if modes > beam.modes() {
+            return Err(BeamError::InvalidCount {
+                name: "modes",
+                value: modes,
+                reason: "more than the basis has",
+            }
+            .into());
+        }
+        let s = beam.plane_eigenvalues(plane, &BaseMotion::spin_z(omega, 0.0))?;
+        s.into_iter()
+            .take(modes)
+            .map(|s| {
+                if s >= 0.0 {
+                    Ok(s.sqrt() / std::f64::consts::TAU)
+                } else {
+                    Err(BeamError::LinearDivergence { eigenvalue: s, time: 0.0 }.into())
+                }
+            })
+            .collect()
+    }
+}
+
 fn spin(rpm: f64) -> Result<f64, ExactError> {
     Ok(flexhub_check::non_negative("rpm", rpm)? * std::f64::consts::TAU / 60.0)
 }
@@ -71,15 +147,20 @@ fn plane_of(name: &str) -> Plane {
 }
 
 impl Campbell {
-    /// The first `modes` flap and edge frequencies of `beam` at each of
-    /// `rpm` (ascending, >= 0).
+    /// The first `modes` flap and edge frequencies of the solver's model
+    /// at each of `rpm` (ascending, >= 0).
     ///
     /// # Errors
-    /// A negative or non-finite speed, speeds not ascending, or the exact
-    /// solver's error.
-    pub fn new(beam: &SectionBeam, rpm: &[f64], modes: usize) -> Result<Self, ExactError> {
+    /// A negative or non-finite speed, speeds not ascending, or the
+    /// model's error ([`Solver::hz`]).
+    pub fn new(solver: &Solver<'_>, rpm: &[f64], modes: usize) -> Result<Self, ReportError> {
         if let Some(w) = rpm.windows(2).find(|w| w[1] <= w[0]) {
-            return Err(flexhub_check::ParamError::rule("rpm", w[1], "rotor speeds must ascend").into());
+            return Err(ExactError::from(flexhub_check::ParamError::rule(
+                "rpm",
+                w[1],
+                "rotor speeds must ascend",
+            ))
+            .into());
         }
         let mut curves: Vec<Curve> = PLANES
             .iter()
@@ -88,7 +169,7 @@ impl Campbell {
         for &r in rpm {
             let omega = spin(r)?;
             for (p, &(plane, _)) in PLANES.iter().enumerate() {
-                for (k, hz) in beam.frequencies_hz(plane, omega, modes)?.into_iter().enumerate() {
+                for (k, hz) in solver.hz(plane, omega, modes)?.into_iter().enumerate() {
                     curves[p * modes + k].hz.push(hz);
                 }
             }
@@ -100,9 +181,9 @@ impl Campbell {
     /// ordered by plane, mode, harmonic and speed (module docs).
     ///
     /// # Errors
-    /// The exact solver's error while polishing, or a bracket Brent cannot
-    /// close ([`ExactError::RootSearch`]).
-    pub fn crossings(&self, beam: &SectionBeam) -> Result<Vec<Crossing>, ExactError> {
+    /// A bracket Brent cannot close ([`ExactError::RootSearch`]; the
+    /// model's errors while polishing end the search there).
+    pub fn crossings(&self, solver: &Solver<'_>) -> Result<Vec<Crossing>, ExactError> {
         let mut out = Vec::new();
         for c in &self.curves {
             let plane = plane_of(c.plane);
@@ -114,7 +195,7 @@ impl Campbell {
                         continue;
                     }
                     let f = |r: f64| {
-                        let hz = beam.frequencies_hz(plane, spin(r).ok()?, c.mode).ok()?;
+                        let hz = solver.hz(plane, spin(r).ok()?, c.mode).ok()?;
                         Some(hz[c.mode - 1] - line(r))
                     };
                     let r = flexhub_exact::roots::brent(

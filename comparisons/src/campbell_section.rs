@@ -1,7 +1,8 @@
 //! Section 6: the Campbell diagram of the NREL 5 MW blade
-//! (`models/nrel5mw_blade.toml`), exact, with its `nP` crossings.
+//! (`models/nrel5mw_blade.toml`), exact, with its `nP` crossings, and the
+//! modal beam's error and cost on it (`campbell_models.rs`).
 
-use crate::campbell::Campbell;
+use crate::campbell::{Campbell, CampbellModel, Solver};
 use crate::cells::Num;
 use crate::output::{num, Report};
 use crate::ReportError;
@@ -34,8 +35,9 @@ struct CrossingRow {
 pub fn write(report: &mut Report) -> Result<(), ReportError> {
     let beam = SectionBeam::from_file(SCENE.as_ref())?;
     let speeds: Vec<f64> = (0..=20).map(f64::from).collect();
-    let diagram = Campbell::new(&beam, &speeds, 3)?;
-    let crossings = diagram.crossings(&beam)?;
+    let exact = Solver::new(&beam, CampbellModel::Exact)?;
+    let diagram = Campbell::new(&exact, &speeds, 3)?;
+    let crossings = diagram.crossings(&exact)?;
     let mut points = Vec::new();
     for (i, &rpm) in diagram.rpm.iter().enumerate() {
         for c in &diagram.curves {
@@ -64,8 +66,7 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
          (`flexhub-exact`, compound-matrix stepping over the table) of modes 1-3 in each plane at 0-20 rpm, and \
          every crossing with 1P-6P (a sign change of `f_k - n rpm/60` between two of the 21 speeds, polished by \
          Brent on the exact solver to 1e-9 rpm). Command: `flexhub campbell models/nrel5mw_blade.toml --rpm \
-         0:20:21 --svg FILE --crossings FILE`. Only the exact solver reads section tables today: the modal \
-         beam, the hook, the chains and the advisor do not yet, so no model error or cost is given here.\n"
+         0:20:21 --svg FILE --crossings FILE` (`--model linear|stiffened --n N` for the modal beam's).\n"
     );
     md.push_str("| plane | mode | harmonic | rpm | Hz |\n|---|---|---|---|---|\n");
     for c in &crossings {
@@ -83,6 +84,7 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
         md.push_str("| none | | | | |\n");
     }
     let _ = writeln!(md, "\n![Campbell diagram]({svg})\n");
+    md.push_str(&crate::campbell_models::write(report, &exact)?);
     report.md(&md);
     Ok(())
 }

@@ -11,6 +11,7 @@
 
 mod advisor_section;
 pub mod campbell;
+mod campbell_models;
 mod campbell_section;
 mod cells;
 mod common;

@@ -1,12 +1,13 @@
-//! `flexhub campbell`: exact flap and edge frequencies of a beam with a
-//! section table over a range of rotor speeds (a Campbell diagram as CSV),
-//! optionally drawn with its `1P..6P` lines and crossings
-//! (`flexhub_comparisons::campbell`).
+//! `flexhub campbell`: flap and edge frequencies of a beam with a section
+//! table over a range of rotor speeds (a Campbell diagram as CSV), exact
+//! or of the modal beam, optionally drawn with its `1P..6P` lines and
+//! crossings (`flexhub_comparisons::campbell`).
 
 use crate::cli::{sig15, CliError};
 use crate::commands::exact::parse_range_named;
-use clap::Args;
-use flexhub_comparisons::campbell::Campbell;
+use clap::{Args, ValueEnum};
+use flexhub_beam::Model;
+use flexhub_comparisons::campbell::{Campbell, CampbellModel, Solver};
 use flexhub_exact::SectionBeam;
 use std::io::Write;
 
@@ -18,9 +19,15 @@ pub struct CampbellArgs {
     /// Rotor speeds as START:STOP:COUNT in rpm (COUNT equally spaced values, both ends included; >= 0).
     #[arg(long, default_value = "0:20:21", allow_hyphen_values = true)]
     pub rpm: String,
-    /// Number of modes per plane, 1..=10.
+    /// Number of modes per plane, 1..=10 (the modal beam: at most --n).
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
+    /// Which model gives the frequencies.
+    #[arg(long, value_enum, default_value_t = CampbellModelArg::Exact)]
+    pub model: CampbellModelArg,
+    /// Assumed modes per plane of the modal beam (linear, stiffened; default 8).
+    #[arg(long)]
+    pub n: Option<usize>,
     /// Also draw the diagram, with the 1P..6P lines and a table of their
     /// crossings, to this SVG file.
     #[arg(long)]
@@ -31,13 +38,41 @@ pub struct CampbellArgs {
     pub crossings: Option<std::path::PathBuf>,
 }
 
+/// `campbell --model`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum CampbellModelArg {
+    /// The exact solver of the table.
+    Exact,
+    /// The modal beam without geometric stiffness (static basis).
+    Linear,
+    /// The modal beam with the centrifugal geometric stiffness (static basis).
+    Stiffened,
+}
+
+/// Modes per plane of the modal beam unless `--n` says otherwise.
+const DEFAULT_N: usize = 8;
+
+fn model(args: &CampbellArgs) -> Result<CampbellModel, CliError> {
+    let modal = |model| CampbellModel::Modal { model, n: args.n.unwrap_or(DEFAULT_N) };
+    match args.model {
+        CampbellModelArg::Exact if args.n.is_some() => Err(CliError::Argument {
+            name: "n",
+            reason: "only meaningful with --model linear or stiffened".into(),
+        }),
+        CampbellModelArg::Exact => Ok(CampbellModel::Exact),
+        CampbellModelArg::Linear => Ok(modal(Model::Linear)),
+        CampbellModelArg::Stiffened => Ok(modal(Model::Stiffened)),
+    }
+}
+
 /// Prints CSV `rpm,plane,mode,freq_hz`; everything is solved before anything is printed.
 pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
     let beam = SectionBeam::from_file(&args.scene)?;
     let speeds = parse_range_named("rpm", &args.rpm)?;
-    let diagram = Campbell::new(&beam, &speeds, args.modes)?;
+    let solver = Solver::new(&beam, model(args)?)?;
+    let diagram = Campbell::new(&solver, &speeds, args.modes)?;
     if args.svg.is_some() || args.crossings.is_some() {
-        let crossings = diagram.crossings(&beam)?;
+        let crossings = diagram.crossings(&solver)?;
         if let Some(path) = &args.svg {
             let title = format!("Campbell diagram: {}", args.scene.display());
             diagram.svg(path, &title, &crossings)?;

@@ -4,7 +4,7 @@
 use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{BasisArg, ModelArg};
 use clap::Args;
-use flexhub_beam::{modal_eigen, Basis, ModalRequest, Model};
+use flexhub_beam::{modal_eigen, modal_eigen_section, Basis, ModalRequest, Model};
 use flexhub_exact::{Problem, SectionBeam};
 use flexhub_reference::{DEFAULT_EA_RATIO, DEFAULT_ELEMENTS};
 use std::io::Write;
@@ -39,10 +39,10 @@ pub struct ModalArgs {
     /// K = EA l^2 / EI of the reference beam (default 1e7, nearly inextensible).
     #[arg(long, allow_negative_numbers = true)]
     pub ea_ratio: Option<f64>,
-    /// The reference beam only: a beam with a section table (a TOML scene, e.g.
-    /// models/nrel5mw_blade.toml), its elements integrated from the table; hub radius and tip
-    /// mass from the scene (not --alpha, --mu); --eta and the frequencies in the root's units
-    /// sqrt(EI_0 / (rhoA_0 l^4)).
+    /// A beam with a section table (a TOML scene, e.g. models/nrel5mw_blade.toml): the
+    /// reference beam's elements or the modal beam's matrices (linear, stiffened; static
+    /// basis) integrated from the table; hub radius and tip mass from the scene (not --alpha,
+    /// --mu); --eta and the frequencies in the root's units sqrt(EI_0 / (rhoA_0 l^4)).
     #[arg(long)]
     pub section: Option<PathBuf>,
 }
@@ -75,7 +75,6 @@ fn only_with(name: &'static str, given: bool, model: &str) -> Result<(), CliErro
 fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError> {
     only_with("elements", args.elements.is_some(), "reference")?;
     only_with("ea-ratio", args.ea_ratio.is_some(), "reference")?;
-    only_with("section", args.section.is_some(), "reference")?;
     let n = args.n.ok_or(CliError::Argument {
         name: "n",
         reason: "the number of assumed modes is required for the modal beams".into(),
@@ -94,6 +93,11 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
     req.alpha = args.model_args.alpha;
     req.mu = args.model_args.mu;
     req.modes = args.modes.unwrap_or(n);
+    if let Some(path) = &args.section {
+        args.model_args.none_beside_a_section()?;
+        let table = SectionBeam::from_file(path)?;
+        return Ok(modal_eigen_section(&req, &table)?.iter().map(|e| (e.omega, e.sigma)).collect());
+    }
     Ok(modal_eigen(&req)?.iter().map(|e| (e.omega, e.sigma)).collect())
 }
 

@@ -18,7 +18,7 @@ use crate::basis::Basis;
 use crate::motion::BaseMotion;
 use crate::{linalg, BeamError};
 use crate::{FlexBeam, FlexBeamBuilder, Model};
-use flexhub_exact::Plane;
+use flexhub_exact::{Plane, SectionBeam};
 use nalgebra::{DMatrix, DVector};
 
 /// One eigenvalue `sigma +- i omega` of the discrete model.
@@ -92,9 +92,34 @@ pub fn modal_eigen(req: &ModalRequest) -> Result<Vec<ModalEigen>, BeamError> {
         .basis(req.basis)
         .model(req.model)
         .build()?;
-    let s = beam.plane_eigenvalues(req.plane, &BaseMotion::spin_z(req.eta, 0.0))?;
+    lowest(&beam, req, 1.0)
+}
+
+/// As [`modal_eigen`] for the modal beam of a section table
+/// ([`crate::SectionBuilder`]; `req.alpha` and `req.mu` are not used: the
+/// table's hub radius and tip mass are), with `eta` and the frequencies in
+/// the units of the table's root in `req.plane`, `sqrt(EI_0 / (rhoA_0 l^4))`
+/// (as [`flexhub_exact::SectionProblem`]).
+///
+/// # Errors
+/// As [`modal_eigen`]; [`BeamError::SectionUnsupported`] for what
+/// [`crate::SectionBuilder::build`] refuses.
+pub fn modal_eigen_section(req: &ModalRequest, table: &SectionBeam) -> Result<Vec<ModalEigen>, BeamError> {
+    flexhub_check::non_negative("eta", req.eta)?;
+    if req.modes == 0 || req.modes > req.n {
+        return Err(BeamError::InvalidCount { name: "modes", value: req.modes, reason: "must be in 1..=n" });
+    }
+    let beam = crate::SectionBuilder::new(table).modes(req.n).basis(req.basis).model(req.model).build()?;
+    lowest(&beam, req, table.frequency_scale(req.plane))
+}
+
+/// The lowest `req.modes` eigenvalues of `beam` in `req.plane` under a spin
+/// `req.eta scale` about `z`, in units of `scale` \[rad/s\].
+fn lowest(beam: &FlexBeam, req: &ModalRequest, scale: f64) -> Result<Vec<ModalEigen>, BeamError> {
+    let s = beam.plane_eigenvalues(req.plane, &BaseMotion::spin_z(req.eta * scale, 0.0))?;
     Ok(s.into_iter()
         .take(req.modes)
+        .map(|s| s / (scale * scale))
         .map(|s| {
             if s >= 0.0 {
                 ModalEigen { omega: s.sqrt(), sigma: 0.0 }

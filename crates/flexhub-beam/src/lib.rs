@@ -181,7 +181,7 @@ pub use builder::{BeamParameters, FlexBeamBuilder, Model};
 pub use centreline::{CentrelineTable, MAX_CENTRELINE_SEGMENTS};
 pub use coupling::ElasticMomenta;
 pub use damping::GAME_DAMPING_RATIO;
-pub use eigen::{modal_eigen, ModalEigen, ModalRequest};
+pub use eigen::{modal_eigen, modal_eigen_section, ModalEigen, ModalRequest};
 pub use error::BeamError;
 pub use flexhub_check::{ParamError, Reason};
 pub use flexhub_exact::Plane;
