@@ -28,15 +28,22 @@ fn chain_args<'a>(engine: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
     args
 }
 
+/// The tapered link and its first `modes` exact out-of-plane frequencies at eta = 3.
+fn taper_out_of_plane_at_eta_3(modes: usize) -> (SectionBeam, Vec<f64>) {
+    let beam = SectionBeam::from_file(Path::new(TAPER)).unwrap();
+    let p = beam.problem_at_eta(Plane::OutOfPlane, 3.0).unwrap();
+    let exact = nonuniform::frequencies(&p, modes).unwrap().omega;
+    (beam, exact)
+}
+
 fn column(out: &str, i: usize) -> Vec<f64> {
     out.lines().skip(1).map(|l| l.split(',').nth(i).unwrap().parse().unwrap()).collect()
 }
 
 #[test]
 fn section_scenes_run_in_the_chains_and_the_reference_beam() {
-    let beam = SectionBeam::from_file(Path::new(TAPER)).unwrap();
+    let (beam, exact) = taper_out_of_plane_at_eta_3(2);
     let p = beam.problem_at_eta(Plane::OutOfPlane, 3.0).unwrap();
-    let exact = nonuniform::frequencies(&p, 2).unwrap().omega;
     let (code, out, err) = flexhub(&[
         "chain",
         "--engine",
@@ -132,11 +139,8 @@ const BLADE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/nrel5mw_blade.t
 /// `e_8 <= 2 (f_4 - f_8)` of `crates/flexhub-beam/tests/section.rs`.
 #[test]
 fn modal_beams_take_a_section_table() {
-    let beam = SectionBeam::from_file(Path::new(TAPER)).unwrap();
-    let p = beam.problem_at_eta(Plane::OutOfPlane, 3.0).unwrap();
-    let exact = nonuniform::frequencies(&p, 3).unwrap().omega;
-    let (code, out, err) = flexhub(&[
-        "modal",
+    let (beam, exact) = taper_out_of_plane_at_eta_3(3);
+    let (code, out, err) = flexhub(&modal_section_args(&[
         "--model",
         "stiffened",
         "--n",
@@ -147,9 +151,7 @@ fn modal_beams_take_a_section_table() {
         "3",
         "--modes",
         "3",
-        "--section",
-        TAPER,
-    ]);
+    ]));
     assert_eq!(code, 0, "{err}");
     let printed = column(&out, 1);
     let lib = |n: usize| {
@@ -214,26 +216,20 @@ fn campbell_prints_the_modal_beams() {
     }
 }
 
+/// `flexhub modal --section TAPER`, then `extra`.
+fn modal_section_args(extra: &[&'static str]) -> Vec<&'static str> {
+    let mut args = vec!["modal", "--section", TAPER];
+    args.extend_from_slice(extra);
+    args
+}
+
 #[test]
 fn campbell_and_modal_refuse_what_a_table_cannot_do() {
     for args in [
         vec!["campbell", BLADE, "--n", "4"],
         vec!["campbell", BLADE, "--model", "linear", "--n", "2", "--modes", "3"],
-        vec![
-            "modal",
-            "--model",
-            "second-order",
-            "--n",
-            "4",
-            "--plane",
-            "in",
-            "--eta",
-            "1",
-            "--section",
-            TAPER,
-        ],
-        vec![
-            "modal",
+        modal_section_args(&["--model", "second-order", "--n", "4", "--plane", "in", "--eta", "1"]),
+        modal_section_args(&[
             "--model",
             "stiffened",
             "--basis",
@@ -244,24 +240,8 @@ fn campbell_and_modal_refuse_what_a_table_cannot_do() {
             "in",
             "--eta",
             "1",
-            "--section",
-            TAPER,
-        ],
-        vec![
-            "modal",
-            "--model",
-            "stiffened",
-            "--n",
-            "4",
-            "--plane",
-            "in",
-            "--eta",
-            "1",
-            "--mu",
-            "1",
-            "--section",
-            TAPER,
-        ],
+        ]),
+        modal_section_args(&["--model", "stiffened", "--mu", "1", "--n", "4", "--plane", "in", "--eta", "1"]),
     ] {
         let (code, out, err) = flexhub(&args);
         assert_ne!(code, 0, "{args:?}: {out}");
