@@ -327,7 +327,7 @@ impl FlexBeam {
             )
             .into());
         }
-        self.state.a.clone_into(&mut self.work.alg_a);
+        self.work.alg_a.copy_from(&self.state.a);
         Ok(())
     }
 

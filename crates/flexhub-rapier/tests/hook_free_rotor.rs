@@ -2,7 +2,7 @@
 //! an axis off the frames' `z`), under rapier's gravity: the tilt drives
 //! the blades' modes (gyroscopic flap loads that the spin-axis coupling
 //! would not see), the run stays bounded, the linear momentum follows
-//! gravity's impulse, and a free host's step allocates nothing of its own.
+//! gravity's impulse, and neither dynamic step allocates after warm-up.
 use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::{rotor_frames, FlexBodySet, HostCoupling};
 use flexhub_rapier::rapier::prelude::*;
@@ -96,8 +96,13 @@ fn a_tilting_rotor_stays_bounded_and_its_tilt_drives_the_flap() {
     assert!(dp <= bound, "linear momentum off gravity's impulse by {dp:.3e}");
 }
 
-/// Allocations per step of `mode` after three warm-up steps (the free
-/// step's first one initialises the beams' momenta).
+/// Allocations of the beams' step of `mode` in 100 steps after three
+/// warm-up steps (the free step's first one initialises the beams'
+/// momenta). Before each beams' step the host is touched once through
+/// `RigidBodySet::get_mut`, as any user code setting a force would: rapier
+/// hands its list of modified bodies to its pipeline at each step and the
+/// first `get_mut` after that allocates a new one, whoever makes it. The
+/// count is then the hook's own.
 fn allocations_per_100_steps(mode: HostCoupling) -> u64 {
     let (mut world, mut beams, body) = tilting_rotor();
     beams.set_host_coupling(body, mode).unwrap();
@@ -108,6 +113,7 @@ fn allocations_per_100_steps(mode: HostCoupling) -> u64 {
     }
     let mut counted = 0;
     for _ in 0..100 {
+        world.bodies.get_mut(body).unwrap().reset_forces(false);
         let before = allocations();
         beams.step(dt, g, &mut world.bodies).unwrap();
         counted += allocations() - before;
@@ -116,13 +122,12 @@ fn allocations_per_100_steps(mode: HostCoupling) -> u64 {
     counted
 }
 
-/// The free step allocates nothing of its own: no more than the
-/// spin-axis step of the same rotor (measured: both 3 per step, from
-/// the set's common per-step code, not from either coupled step).
+/// Neither dynamic step allocates after warm-up: every buffer is sized at
+/// attach time (theory page, "Cost").
 #[test]
-fn a_free_step_allocates_no_more_than_the_spin_axis_step() {
+fn the_dynamic_steps_allocate_nothing_after_warm_up() {
     let (free, spin) =
         (allocations_per_100_steps(HostCoupling::Free), allocations_per_100_steps(HostCoupling::SpinAxis));
     println!("allocations in 100 steps: free {free}, spin axis {spin}");
-    assert!(free <= spin, "free {free} > spin axis {spin}");
+    assert_eq!((free, spin), (0, 0), "allocations in 100 steps (free, spin axis)");
 }
