@@ -9,13 +9,28 @@ use crate::rapier::math::{Pose, Real, Vector};
 use nalgebra::Vector3;
 
 /// Default small-deflection limit of `|tip transverse deflection| / length`
-/// (theory page, "Large deflection"): the floating-frame model keeps the
-/// deflection to second order, so its first neglected terms are of
-/// relative size `theta^2 / 3` in the tip slope `theta` (`tan theta -
-/// theta`); a cantilever's tip slope is `theta = 4/3 d / l` under a
-/// uniform load, so `d / l = 0.1` gives `theta = 0.13 rad` and neglected
-/// terms of 0.6 %.
+/// (theory page, "Large deflection"): the deflection `d/l` at which the
+/// measured error law `e / l <= C (d/l)^3` ([`DEFLECTION_ERROR_CONSTANT`]
+/// `C` = 0.8) reaches [`DEFLECTION_ERROR_LEVEL`] (1e-3 of the length),
+/// `(1e-3 / 0.8)^(1/3) = 0.108`, rounded down to one digit. At the limit
+/// the tip is off by at most `8e-4 l` (0.8 % of its deflection); past
+/// it the error grows as the cube (measured `6.1e-3 l` at `d/l = 0.2`,
+/// `1.9e-2 l` at 0.3).
 pub const DEFLECTION_LIMIT: f64 = 0.1;
+
+/// `C` of the measured small-deflection error law `e / l <= C (d/l)^3`
+/// of a hooked (Linear or Stiffened) beam: `e` its static tip error
+/// against the geometrically exact beam, `d/l` its tip deflection over
+/// length. The model keeps the deflection to second order, so the first
+/// term it drops is of relative size `theta^2` in the tip slope `theta ~
+/// d/l`. Measured (`tests/deflection_range.rs`, the Kane blade drooping
+/// under gravity): `e / (d/l)^3` = 0.80 at rest for `d/l` = 0.02-0.1
+/// (0.71 at 0.3), 0.16-0.23 spinning at 6 rad/s; `C` is the upper end.
+pub const DEFLECTION_ERROR_CONSTANT: f64 = 0.8;
+
+/// The tip error over length, `e / l`, that [`DEFLECTION_LIMIT`] allows
+/// under the law of [`DEFLECTION_ERROR_CONSTANT`].
+pub const DEFLECTION_ERROR_LEVEL: f64 = 1e-3;
 
 /// Tip deflection over length past which a beam on a *dynamic* host is
 /// refused even outside strict mode: a tip displaced sideways by more

@@ -150,7 +150,9 @@ mod spin_coupling;
 pub mod theory {}
 
 pub use body::{FlexBody, MotionFn};
-pub use checks::{FlexBodyWarning, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT};
+pub use checks::{
+    FlexBodyWarning, DEFLECTION_ERROR_CONSTANT, DEFLECTION_ERROR_LEVEL, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT,
+};
 pub use error::FlexBodyError;
 pub use frame::{frame_about, rotor_frames};
 pub use free_step::HostCoupling;
