@@ -53,7 +53,7 @@
 //! The beam model keeps the deflection to second order. After each step
 //! [`FlexBodySet::warnings`] lists the beams whose tip deflection over
 //! length exceeds [`FlexBodySet::deflection_limit`] (default
-//! [`DEFLECTION_LIMIT`] = 0.1, derived there); with
+//! [`DEFLECTION_LIMIT`] = 0.1, from the error law measured there); with
 //! [`FlexBodySet::set_strict`] the step returns
 //! [`FlexBodyError::LargeDeflection`] instead. Far past the range, a
 //! dynamic host's step refuses a spin-axis inertia below the host's own
