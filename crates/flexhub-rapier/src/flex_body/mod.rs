@@ -151,7 +151,8 @@ pub mod theory {}
 
 pub use body::{FlexBody, MotionFn};
 pub use checks::{
-    FlexBodyWarning, DEFLECTION_ERROR_CONSTANT, DEFLECTION_ERROR_LEVEL, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT,
+    FlexBodyWarning, DEFLECTION_ERROR_CONSTANT, DEFLECTION_ERROR_LEVEL, DEFLECTION_HARD_LIMIT,
+    DEFLECTION_LIMIT,
 };
 pub use error::FlexBodyError;
 pub use frame::{frame_about, rotor_frames};
