@@ -9,7 +9,8 @@
 //! exactly, from the host's state bit for bit), and a beam
 //! drooping outside the small-deflection range (a warning, an error in
 //! strict mode; a light hub whose model inertia would turn negative is
-//! refused instead of running away). Modal damping on a dynamic host
+//! refused instead of running away, and so is a free host whose model
+//! inertia is not positive definite). Modal damping on a dynamic host
 //! decays a free vibration as `exp(-zeta omega_1 t)` and keeps the
 //! angular momentum about the axis.
 use ::nalgebra::{DVector, Vector3};
@@ -328,4 +329,44 @@ fn a_second_order_beam_is_refused_at_insertion() {
     let err = beams.insert(beam, hub, y_up(0.0), &mut world.bodies, &world.colliders).unwrap_err();
     assert!(matches!(err, FlexBodyError::UnsupportedModel { model: Model::SecondOrder }), "{err}");
     assert!(beams.is_empty());
+}
+
+/// A light free ball (0.1 m, density 10: 0.04 kg, 1.7e-4 kg m^2) with one
+/// 10 m Stiffened blade (4 modes, no gravity, at rest) started bent in
+/// plane to a tip deflection of `ratio` of its length (first mode).
+fn bent_boom(ratio: f64) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    let body = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
+    world.insert_collider(ColliderBuilder::ball(0.1).density(10.0), Some(body));
+    let mut beam = FlexBeamBuilder::new(10.0, 1.2, 1.4e4).modes(4).model(Model::Stiffened).build().unwrap();
+    let mut q = DVector::zeros(8);
+    q[0] = 1.0;
+    beam.set_state(0.0, q.clone(), DVector::zeros(8), &BaseMotion::default()).unwrap();
+    q[0] = ratio * 10.0 / beam.tip_deflection()[1];
+    beam.set_state(0.0, q, DVector::zeros(8), &BaseMotion::default()).unwrap();
+    let mut beams = FlexBodySet::new();
+    beams.insert(beam, body, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    (world, beams, body)
+}
+
+/// A free host's inertia (host plus beams about the centre of mass) must
+/// stay positive definite: a blade bent to 90 % of its length (inside
+/// `DEFLECTION_HARD_LIMIT`) on a light free body is refused at its first
+/// step (measured: the model's smallest principal inertia is -33 kg m^2,
+/// the undeformed body's 1.7e-4), one bent 30 % steps (+12.5 kg m^2).
+#[test]
+fn a_free_host_whose_model_inertia_is_not_positive_is_refused() {
+    let (mut world, mut beams, body) = bent_boom(0.9);
+    let end = beams.step_world(&mut world);
+    println!("bent 90 %: {end:?}");
+    match end {
+        Err(FlexBodyError::InertiaNotPhysical { body: b, inertia, host, axis }) => {
+            assert!(b == body && inertia < 0.0 && host == 0.0, "{inertia} {host}");
+            assert!((axis.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-12, "{axis:?}");
+        }
+        other => panic!("expected InertiaNotPhysical, got {other:?}"),
+    }
+    let (mut world, mut beams, _) = bent_boom(0.3);
+    beams.step_world(&mut world).unwrap();
 }

@@ -123,7 +123,7 @@ pub(super) fn step_dynamic(
     let balance = Balance { j, omega_cur, previous, carry: host.carry, torque };
     let w = solve_rate(slots, handles, body, &balance, h)?;
     check_rate(body, h, w, "coupled hub rate")?;
-    check_inertia(slots, handles, body, j, j - rigid_beams)?;
+    check_inertia(slots, handles, body, (j, j - rigid_beams), &a)?;
     // Write the coupled rate back to rapier, less the rate change its step
     // will add for `torque`, so that the hub moves with the coupled rate.
     let dw = w - omega_cur;
@@ -348,15 +348,15 @@ fn check_inertia(
     slots: &[Slot],
     handles: &[super::FlexBodyHandle],
     body: RigidBodyHandle,
-    j: f64,
-    host: f64,
+    (j, host): (f64, f64),
+    a: &Vector3<f64>,
 ) -> Result<(), FlexBodyError> {
     let mut inertia = j;
     for &handle in handles {
         inertia += slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?.coupling.spin_inertia();
     }
     if inertia < host.max(0.0) {
-        return Err(FlexBodyError::InertiaNotPhysical { body, inertia, host });
+        return Err(FlexBodyError::InertiaNotPhysical { body, inertia, host, axis: [a.x, a.y, a.z] });
     }
     Ok(())
 }

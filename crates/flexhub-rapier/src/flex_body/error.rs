@@ -144,23 +144,30 @@ pub enum FlexBodyError {
         /// What was seen.
         what: &'static str,
     },
-    /// The spin-axis inertia of the second-order model (host plus the
-    /// beams, `J + sum q^T A q`) fell below the host's own inertia,
-    /// which the real deformed beams can never do: the deflection is far
-    /// outside the small-deflection range (theory page, "Large deflection").
+    /// The inertia of the second-order model (host plus its beams) fell
+    /// below a bound the real deformed beams can never cross: on a
+    /// spin-axis host ([`HostCoupling::SpinAxis`](crate::flex_body::HostCoupling::SpinAxis)) its inertia about the
+    /// axis, `J + sum q^T A q`, below the host's own; on a free host
+    /// ([`HostCoupling::Free`](crate::flex_body::HostCoupling::Free)) its smallest principal inertia about the
+    /// centre of mass, below zero. The deflection is far outside the
+    /// small-deflection range (theory page, "Large deflection").
     #[error(
-        "the spin-axis inertia of host {body:?} and its beams in the small-deflection model fell to \
-         {inertia} kg m^2, below the host's own {host} kg m^2 (the deformed beams cannot reduce it): \
-         the beams deflect far outside the model's range; stiffen or shorten them, make the host heavier, \
-         or switch gravity off"
+        "the inertia of host {body:?} and its beams about the world axis {axis:?} in the small-deflection \
+         model fell to {inertia} kg m^2, below {host} kg m^2, which the deformed beams cannot do: the beams \
+         deflect far outside the model's range; stiffen or shorten them, make the host heavier, or switch \
+         gravity off"
     )]
     InertiaNotPhysical {
         /// The host.
         body: RigidBodyHandle,
-        /// `J + sum q^T A q` \[kg m^2\].
+        /// The model's inertia about `axis` \[kg m^2\].
         inertia: f64,
-        /// The host's own inertia about the axis, beams excluded \[kg m^2\].
+        /// The bound: the host's own inertia about the spin axis, beams
+        /// excluded (spin-axis step), or 0 (free step) \[kg m^2\].
         host: f64,
+        /// The axis (world, unit): the spin axis, or the free host's
+        /// principal axis of the smallest inertia.
+        axis: [f64; 3],
     },
     /// In strict mode ([`FlexBodySet::set_strict`](crate::FlexBodySet::set_strict)): a beam's tip deflection
     /// over its length exceeds the small-deflection limit (the step has

@@ -33,7 +33,7 @@
 
 use crate::flex_body::FlexBodyError;
 use flexhub_beam::{solve_in_place, FlexBeam, Model};
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
 /// The base motion of one trial, base-frame components.
 #[derive(Debug, Clone, Copy, Default)]
@@ -62,6 +62,9 @@ pub(crate) struct ElasticMidpoint {
     pub angular: Vector3<f64>,
     /// Elastic first moment `S = (-1/2 q^T GA q, p0 . q_y, p0 . q_z)` \[kg m\].
     pub first_moment: Vector3<f64>,
+    /// Elastic change of the inertia about the base origin, `dL/dOmega`
+    /// at the midpoint deflection (the `Omega` terms of F4, symmetric) \[kg m^2\].
+    pub inertia: Matrix3<f64>,
 }
 
 /// One beam's matrices of (F1) and the scratch of its trials (sized at attach time).
@@ -297,13 +300,15 @@ impl FreeCoupling {
         let (p0, p1) = (self.p0.as_slice(), self.p1.as_slice());
         let (p1qy, p1qz, p1vy, p1vz) = (dot(p1, qy), dot(p1, qz), dot(p1, vy), dot(p1, vz));
         let s1 = Vector3::new(0.0, dot(p0, qy), dot(p0, qz));
-        let angular = Vector3::new(
-            v_e_q + w.x * (qmq_y + qmq_z) - w.y * p1qy - w.z * p1qz,
-            -p1vz + w.y * (qmq_z - gw_q) - w.z * qy_mqz - w.x * p1qy,
-            p1vy + w.z * (qmq_y - gw_q) - w.y * qy_mqz - w.x * p1qz,
-        ) + s1.cross(&origin_velocity);
+        #[rustfmt::skip]
+        let inertia = Matrix3::new(
+            qmq_y + qmq_z, -p1qy, -p1qz,
+            -p1qy, qmq_z - gw_q, -qy_mqz,
+            -p1qz, -qy_mqz, qmq_y - gw_q,
+        );
+        let angular = inertia * w + Vector3::new(v_e_q, -p1vz, p1vy) + s1.cross(&origin_velocity);
         let linear = Vector3::new(0.0, dot(p0, vy), dot(p0, vz)) + w.cross(&s1);
-        ElasticMidpoint { linear, angular, first_moment: s1 + Vector3::new(-0.5 * ga_q, 0.0, 0.0) }
+        ElasticMidpoint { linear, angular, first_moment: s1 + Vector3::new(-0.5 * ga_q, 0.0, 0.0), inertia }
     }
 
     /// Advances the node momentum `p` in place by (F3) at the last trial and

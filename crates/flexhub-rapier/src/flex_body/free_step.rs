@@ -5,7 +5,7 @@
 
 use super::dynamic_step::{check_rate, HostStep};
 use super::free_coupling::{ElasticMidpoint, FreeMotion};
-use super::set::{slot_mut, Host, Slot};
+use super::set::{slot, slot_mut, Host, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{RigidBody, RigidBodyHandle};
@@ -100,6 +100,8 @@ fn evaluate(
             origin_velocity: v_o,
             acceleration: a_o,
             momenta: (p_w, l_w),
+            inertia: e.inertia,
+            first_moment: e.first_moment,
         };
     }
     Ok((ang, lin))
@@ -124,6 +126,10 @@ pub(super) struct FreeStepWork {
     acceleration: Vector3<f64>,
     /// `(linear, angular about the world origin)` elastic momenta \[kg m/s, kg m^2/s\].
     pub(super) momenta: (Vector3<f64>, Vector3<f64>),
+    /// [`ElasticMidpoint::inertia`] (base frame, about the origin) \[kg m^2\].
+    inertia: Matrix3<f64>,
+    /// [`ElasticMidpoint::first_moment`] (base frame) \[kg m\].
+    first_moment: Vector3<f64>,
 }
 
 /// Newton iterations before [`FlexBodyError::NoConvergence`].
@@ -183,6 +189,7 @@ pub(super) fn step_free(
     let (l_target, p_target) = (l_start + (torque + c.cross(&force)) * h, p_start + force * h);
     let (w_new, v_new) =
         solve(slots, handles, body, &geo, (w, v + force * (h / mass)), (l_target, p_target))?;
+    check_inertia(slots, handles, body, &geo, &v_new)?;
     check_rate(body, h, w_new.norm(), "coupled host angular velocity")?;
     // Written back less what rapier's step adds for the readable loads
     // (the torque's substep share, module docs "Limits"; the force in full).
@@ -210,6 +217,44 @@ pub(super) fn step_free(
     for &handle in handles {
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         advance_beam(b, h, g, &w_new)?;
+    }
+    Ok(())
+}
+
+/// Refuses a solution whose rotational inertia of host plus beams about
+/// the centre of mass (rapier's, the undeformed beams folded in, plus
+/// every beam's [`ElasticMidpoint::inertia`] and the moment of its
+/// elastic first moment `S` about the centre, `2 (d . S) 1 - d S^T - S d^T`
+/// with `d` the frame origin less the centre) at the solution's midpoint
+/// is not positive definite: any real body's inertia is (theory page,
+/// "Large deflection").
+fn check_inertia(
+    slots: &[Slot],
+    handles: &[FlexBodyHandle],
+    body: RigidBodyHandle,
+    geo: &Geometry,
+    v: &Vector3<f64>,
+) -> Result<(), FlexBodyError> {
+    let c_mid = geo.com + v * (0.5 * geo.h);
+    let mut total = geo.inertia;
+    for &handle in handles {
+        let work = slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?.free_step;
+        let r = work.base.to_rotation_matrix();
+        let (s, d) = (work.base * work.first_moment, work.origin - c_mid);
+        total += r * work.inertia * r.transpose() + Matrix3::identity() * (2.0 * d.dot(&s))
+            - (d * s.transpose() + s * d.transpose());
+    }
+    let eigen = ((total + total.transpose()) * 0.5).symmetric_eigen();
+    let k = eigen.eigenvalues.imin();
+    let inertia = eigen.eigenvalues[k];
+    if !(inertia > 0.0) {
+        let axis = eigen.eigenvectors.column(k);
+        return Err(FlexBodyError::InertiaNotPhysical {
+            body,
+            inertia,
+            host: 0.0,
+            axis: [axis[0], axis[1], axis[2]],
+        });
     }
     Ok(())
 }
@@ -246,8 +291,14 @@ fn init_beam(
     b.free.add_rate_change(&((inv * alpha) * (0.5 * geo.h)), &mut b.p);
     let e = b.free.node_momenta(&motion, &st.q, &st.v);
     let momenta = world_momenta(&e, &base, &origin);
-    b.free_step =
-        FreeStepWork { base, origin, origin_velocity: v_o, acceleration: Vector3::zeros(), momenta };
+    b.free_step = FreeStepWork {
+        base,
+        origin,
+        origin_velocity: v_o,
+        acceleration: Vector3::zeros(),
+        momenta,
+        ..FreeStepWork::default()
+    };
     b.free_ready = true;
     // The first step's change of the origin's velocity is from now.
     b.last_rates = b.last_rates.or(Some((*w, v_o)));

@@ -57,6 +57,7 @@
 //! [`FlexBodySet::set_strict`] the step returns
 //! [`FlexBodyError::LargeDeflection`] instead. Far past the range, a
 //! dynamic host's step refuses a spin-axis inertia below the host's own
+//! and a free host's inertia that is not positive definite
 //! ([`FlexBodyError::InertiaNotPhysical`], theory page) and, in any mode,
 //! a beam whose tip is displaced sideways by more than its length
 //! ([`DEFLECTION_HARD_LIMIT`]).
