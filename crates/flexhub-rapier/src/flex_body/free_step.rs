@@ -247,7 +247,7 @@ fn check_inertia(
     let eigen = ((total + total.transpose()) * 0.5).symmetric_eigen();
     let k = eigen.eigenvalues.imin();
     let inertia = eigen.eigenvalues[k];
-    if !(inertia > 0.0) {
+    if inertia.is_nan() || inertia <= 0.0 {
         let axis = eigen.eigenvectors.column(k);
         return Err(FlexBodyError::InertiaNotPhysical {
             body,
