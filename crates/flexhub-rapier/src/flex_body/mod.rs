@@ -53,10 +53,11 @@
 //! The beam model keeps the deflection to second order. After each step
 //! [`FlexBodySet::warnings`] lists the beams whose tip deflection over
 //! length exceeds [`FlexBodySet::deflection_limit`] (default
-//! [`DEFLECTION_LIMIT`] = 0.1, derived there); with
+//! [`DEFLECTION_LIMIT`] = 0.1, from the error law measured there); with
 //! [`FlexBodySet::set_strict`] the step returns
 //! [`FlexBodyError::LargeDeflection`] instead. Far past the range, a
 //! dynamic host's step refuses a spin-axis inertia below the host's own
+//! and a free host's inertia that is not positive definite
 //! ([`FlexBodyError::InertiaNotPhysical`], theory page) and, in any mode,
 //! a beam whose tip is displaced sideways by more than its length
 //! ([`DEFLECTION_HARD_LIMIT`]).
@@ -150,7 +151,10 @@ mod spin_coupling;
 pub mod theory {}
 
 pub use body::{FlexBody, MotionFn};
-pub use checks::{FlexBodyWarning, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT};
+pub use checks::{
+    FlexBodyWarning, DEFLECTION_ERROR_CONSTANT, DEFLECTION_ERROR_LEVEL, DEFLECTION_HARD_LIMIT,
+    DEFLECTION_LIMIT,
+};
 pub use error::FlexBodyError;
 pub use frame::{frame_about, rotor_frames};
 pub use free_step::HostCoupling;
