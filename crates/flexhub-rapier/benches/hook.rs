@@ -9,7 +9,16 @@
 //! counts of the same scenes: `examples/hook_cost.rs` under callgrind.
 //! A third group (`hook_free_host_600_steps`) times the free host's step
 //! (`HostCoupling::Free`, F1-F7 of the theory page): the same ball hub
-//! with no joint, floating, with the same beam.
+//! with no joint, floating, with the same beam. A fourth
+//! (`hook_beam_vs_jointed_body_600_steps`) puts the beam side by side
+//! with its rapier yardstick (issue 14, item 8): the same jointed hub
+//! alone, with one more dynamic body (a bar of the beam's mass) on a
+//! revolute joint, and with the beam; the cost ratio of a beam to a
+//! jointed body is `(beam - alone) / (bar - alone)`. Measured (session
+//! 8, 2 cores shared by four jobs, load 5-8: timings are noisy) per 600
+//! steps: alone 5.60 ms, bar 10.82 ms, beam 10.64 ms, ratio 0.97 (0.88 to
+//! 1.05 from criterion's confidence bounds), i.e. a 4-mode beam costs
+//! about what one jointed rapier body does (the issue's goal: <= 1).
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::{FlexBodySet, HostCoupling};
@@ -49,6 +58,30 @@ fn free_hooked() -> (PhysicsWorld, FlexBodySet) {
     beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
     beams.set_host_coupling(hub, HostCoupling::Free).unwrap();
     (world, beams)
+}
+
+/// The bench's jointed hub with, instead of the beam, one more rapier
+/// dynamic body of the beam's mass (a 10 m bar, 12 kg, from the hub's
+/// surface out along `x`) on a revolute joint about the hub's axis
+/// (contacts between the two off, as the beam has no collider): the
+/// issue's yardstick for the cost of a beam (item 8).
+fn with_jointed_bar() -> PhysicsWorld {
+    let (mut world, hub) = scene();
+    let bar = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .translation(Vector::new(5.5, 0.0, 0.0))
+            .angvel(Vector::new(0.0, 0.0, 2.0))
+            .linvel(Vector::new(0.0, 11.0, 0.0))
+            .gyroscopic_forces_enabled(false)
+            .can_sleep(false),
+    );
+    world.insert_collider(ColliderBuilder::cuboid(5.0, 0.05, 0.05).density(120.0), Some(bar));
+    let joint = RevoluteJointBuilder::new(Vector::Z)
+        .local_anchor1(Vector::new(0.5, 0.0, 0.0))
+        .local_anchor2(Vector::new(-5.0, 0.0, 0.0))
+        .contacts_enabled(false);
+    world.insert_impulse_joint(hub, bar, joint);
+    world
 }
 
 /// Steps per scene in the steady-state group (100 s of game time: long
@@ -129,6 +162,30 @@ fn bench(c: &mut Criterion) {
     g.bench_function("rapier_step_1_free_body_plus_4_mode_beam", |b| {
         b.iter_batched_ref(
             free_hooked,
+            |(world, beams)| (0..STEPS).for_each(|_| beams.step_world(black_box(&mut *world)).unwrap()),
+            BatchSize::LargeInput,
+        )
+    });
+    g.finish();
+    let mut g = c.benchmark_group("hook_beam_vs_jointed_body_600_steps");
+    g.sample_size(20);
+    g.bench_function("hub_alone", |b| {
+        b.iter_batched_ref(
+            || scene().0,
+            |world| (0..STEPS).for_each(|_| black_box(&mut *world).step()),
+            BatchSize::LargeInput,
+        )
+    });
+    g.bench_function("hub_plus_jointed_bar", |b| {
+        b.iter_batched_ref(
+            with_jointed_bar,
+            |world| (0..STEPS).for_each(|_| black_box(&mut *world).step()),
+            BatchSize::LargeInput,
+        )
+    });
+    g.bench_function("hub_plus_4_mode_beam", |b| {
+        b.iter_batched_ref(
+            hooked,
             |(world, beams)| (0..STEPS).for_each(|_| beams.step_world(black_box(&mut *world)).unwrap()),
             BatchSize::LargeInput,
         )
