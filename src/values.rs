@@ -58,6 +58,8 @@ pub enum BasisArg {
     Static,
     /// Exact modes at `--design-eta`.
     Rotating,
+    /// Static modes with their centrifugal static corrections (spin-agnostic).
+    Enriched,
 }
 
 /// `chain --engine`.

@@ -65,6 +65,8 @@ fn options_of_the_other_models_are_refused() {
     for extra in [
         &["--model", "reference", "--n", "4"][..],
         &["--model", "reference", "--basis", "rotating"],
+        &["--model", "reference", "--basis", "enriched"],
+        &["--model", "stiffened", "--n", "4", "--basis", "enriched", "--design-eta", "3"],
         &["--model", "stiffened", "--n", "4", "--elements", "8"],
         &["--model", "stiffened", "--n", "4", "--ea-ratio", "1e7"],
         &["--model", "stiffened"],
@@ -72,5 +74,31 @@ fn options_of_the_other_models_are_refused() {
         let (code, out, err) = flexhub(&[&base[..], extra].concat());
         assert_eq!(code, 2, "{extra:?}: {out}");
         assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
+    }
+}
+
+/// `modal --basis enriched` prints the library's enriched-basis
+/// frequencies, and at `n = 8` the case (in-plane, eta 10, mu 1,
+/// where the static basis is 1.8e-3 off) is within 1e-4 of exact
+/// (`crates/flexhub-beam/tests/convergence.rs` measures the whole range).
+#[test]
+fn modal_enriched_basis_is_the_library_and_within_1e_4_at_eight_modes() {
+    let args = ["modal", "--model", "stiffened", "--basis", "enriched", "--n", "8", "--plane", "in"];
+    let (code, out, err) = flexhub(&[&args[..], &["--eta", "10", "--mu", "1", "--modes", "2"]].concat());
+    assert_eq!(code, 0, "{err}");
+    let printed = column(&out, 1);
+    let mut r = flexhub_beam::ModalRequest::new(Plane::InPlane, 10.0);
+    r.basis = flexhub_beam::Basis::Enriched;
+    r.n = 8;
+    r.mu = 1.0;
+    r.modes = 2;
+    let lib = flexhub_beam::modal_eigen(&r).expect("library");
+    let exact =
+        flexhub_exact::frequencies(&Problem::new(Plane::InPlane, 10.0, 0.0, 1.0).expect("problem"), 2)
+            .expect("exact");
+    assert_eq!(printed.len(), 2);
+    for k in 0..2 {
+        assert!((printed[k] / lib[k].omega - 1.0).abs() < 1e-14, "{} vs {}", printed[k], lib[k].omega);
+        assert!((printed[k] / exact.omega[k] - 1.0).abs() < 1e-4, "{} vs {}", printed[k], exact.omega[k]);
     }
 }

@@ -220,3 +220,25 @@ fn bad_options_and_unreadable_files_are_named() {
     let err = String::from_utf8(out.stderr).expect("utf-8");
     assert!(err.starts_with("flexhub: error: cannot read scene `/nonexistent/scene.toml`: "), "{err}");
 }
+
+#[test]
+fn an_enriched_basis_runs_and_takes_no_design_rate() {
+    let enriched = GOOD.replacen(
+        "direction = [1.0, 0.0, 0.0]\n",
+        "direction = [1.0, 0.0, 0.0]\nbasis = \"enriched\"\n",
+        1,
+    );
+    let (code, _, err) = run("enriched", &enriched, &[]);
+    assert_eq!(code, 0, "{err}");
+    let (code, path, err) = run(
+        "enriched_rate",
+        &enriched.replacen("basis = \"enriched\"\n", "basis = \"enriched\"\ndesign_rate = 3.0\n", 1),
+        &[],
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(err.starts_with(&format!("flexhub: error: {path}: scene error at line 28, column ")), "{err}");
+    assert!(
+        err.contains("(field `beam.design_rate`)") && err.contains("needs `basis = \"rotating\"`"),
+        "{err}"
+    );
+}

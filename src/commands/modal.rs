@@ -85,6 +85,10 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
             Basis::Static
         }
         BasisArg::Rotating => Basis::Rotating { design_eta: args.design_eta.unwrap_or(args.eta) },
+        BasisArg::Enriched => {
+            only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
+            Basis::Enriched
+        }
     };
     let mut req = ModalRequest::new(args.model_args.plane.into(), args.eta);
     req.model = model;
@@ -105,7 +109,7 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
 fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
     only_with("n", args.n.is_some(), "linear/stiffened (the reference beam takes --elements)")?;
     only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
-    only_with("basis", args.basis == BasisArg::Rotating, "linear/stiffened")?;
+    only_with("basis", args.basis != BasisArg::Static, "linear/stiffened")?;
     let m = &args.model_args;
     let elements = args.elements.unwrap_or(DEFAULT_ELEMENTS);
     let ea_ratio = args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO);

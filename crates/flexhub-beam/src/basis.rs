@@ -10,6 +10,19 @@
 //!   `eta` (seed eq. 20 with eq. 9's free-end condition), for the beam's
 //!   own `alpha` and `mu` -- the seed's point that modes change with speed.
 //!
+//! * [`Basis::Enriched`]: spin-agnostic like the static basis, but each
+//!   of its first `ceil(n/2)` static modes `phi_j` brings its *centrifugal
+//!   static correction* `K^-1 G phi_j`, the static response of the beam to
+//!   the load that the centrifugal tension (seed eq. 6) puts on `phi_j`,
+//!   for `j = 1..=floor(n/2)`. The space they span holds the first-order
+//!   change of each mode with `eta^2` in quasi-static form, for any spin,
+//!   hub radius and tip mass (`G` has both). The `n` functions are that
+//!   space's own non-rotating modes (its Ritz eigenvectors of `K` and the
+//!   mass), so the mass and stiffness stay diagonal. Measured
+//!   (`tests/convergence.rs`): at `n = 8`, `eta <= 10`, `alpha, mu <= 1`
+//!   every `omega_1`, `omega_2` in both planes is within 1e-5 of exact
+//!   (the static basis: 1.8e-3), 7e-7 at `n = 10`.
+//!
 //! Both planes use the same functions: the in-plane and out-of-plane
 //! eigenproblems share their eigenfunctions (`MODEL.md`: they differ only
 //! by the shift `s = omega^2 + eta^2`).
@@ -19,7 +32,7 @@
 //! For `n <= 10` and parameters inside the exact solver's validated range
 //! (`eta <= 1000`, `alpha <= 10`, `mu <= 100`) they are
 //! [`flexhub_exact::mode_shape`]. Otherwise ([`ShapeSource::Ritz`]) they
-//! are computed here: the first `n` eigenvectors of a large polynomial
+//! are computed here (and always for [`Basis::Enriched`]): the first `n` eigenvectors of a large polynomial
 //! Rayleigh-Ritz model of the same eigenproblem (`n + 24` integrated
 //! Legendre functions `psi_j'' = P_j(2 xi - 1)`, `psi_j(0) = psi_j'(0) = 0`,
 //! whose stiffness matrix is diagonal). Its low modes agree with the exact
@@ -30,7 +43,7 @@ use crate::matrices::ModalIntegrals;
 use crate::{linalg, BeamError};
 use flexhub_exact::quadrature::GaussLegendre;
 use flexhub_exact::{Plane, Problem};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 /// Which assumed modes to expand the deflection in.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -45,14 +58,21 @@ pub enum Basis {
         /// Design rotation parameter `eta_d >= 0` \[-\].
         design_eta: f64,
     },
+    /// The first `ceil(n/2)` static modes with the centrifugal static
+    /// corrections `K^-1 G phi_j` of the first `floor(n/2)` (module docs):
+    /// independent of the spin, converging fast at high `eta` and with
+    /// heavy tip masses.
+    Enriched,
 }
 
 impl Basis {
-    /// The `eta` at which the basis functions are modes (0 for [`Basis::Static`]).
+    /// The `eta` at which the basis functions are modes (0 for [`Basis::Static`]
+    /// and for [`Basis::Enriched`], whose functions are its space's
+    /// non-rotating modes).
     #[must_use]
     pub fn design_eta(&self) -> f64 {
         match *self {
-            Basis::Static => 0.0,
+            Basis::Static | Basis::Enriched => 0.0,
             Basis::Rotating { design_eta } => design_eta,
         }
     }
@@ -107,6 +127,9 @@ impl Shapes {
     /// Builds `n` shapes of `basis` for tip-mass ratio `mu` and hub ratio `alpha`.
     pub(crate) fn new(basis: Basis, n: usize, alpha: f64, mu: f64) -> Result<(Self, ShapeSource), BeamError> {
         let eta = basis.design_eta();
+        if basis == Basis::Enriched {
+            return Ok((Shapes::Ritz(enriched_modes(n, alpha, mu)?), ShapeSource::Ritz));
+        }
         if n <= flexhub_exact::MAX_MODES {
             if let Ok(problem) = Problem::new(Plane::OutOfPlane, eta, alpha, mu) {
                 let shapes: Result<Vec<_>, _> =
@@ -151,39 +174,89 @@ impl Shapes {
     }
 }
 
-/// First `n` modes of the seed eigenproblem at `eta` by Rayleigh-Ritz on
-/// `n + RITZ_EXTRA` integrated Legendre functions: the Galerkin form of
-/// seed eq. (20) (out-of-plane; the in-plane modes are the same), i.e.
-/// `(K + eta^2 G) c = s (A + mu t t^T) c`.
-fn ritz_modes(n: usize, eta: f64, alpha: f64, mu: f64) -> Result<DMatrix<f64>, BeamError> {
-    let m = n + RITZ_EXTRA;
-    // psi products have degree <= 2 (m + 1): m + 3 Gauss points are exact.
-    let rule = GaussLegendre::new(m + 3);
-    let mut f = Vec::new();
-    let (mut a, mut k, mut g) = (DMatrix::zeros(m, m), DMatrix::zeros(m, m), DMatrix::zeros(m, m));
-    for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
-        legendre_functions(m, x, &mut f);
-        let gx = alpha * (1.0 - x) + 0.5 * (1.0 - x * x) + mu * (1.0 + alpha);
-        for i in 0..m {
-            for j in 0..m {
-                a[(i, j)] += w * f[i][0] * f[j][0];
-                k[(i, j)] += w * f[i][2] * f[j][2];
-                g[(i, j)] += w * gx * f[i][1] * f[j][1];
+/// The Galerkin form of seed eq. (20) (out-of-plane; the in-plane modes
+/// are the same) on `m` integrated Legendre functions: `(K + eta^2 G) c =
+/// s A c`, `A` with the tip mass.
+struct Galerkin {
+    k: DMatrix<f64>,
+    g: DMatrix<f64>,
+    a: DMatrix<f64>,
+}
+
+impl Galerkin {
+    fn new(m: usize, alpha: f64, mu: f64) -> Self {
+        // psi products have degree <= 2 (m + 1): m + 3 Gauss points are exact.
+        let rule = GaussLegendre::new(m + 3);
+        let mut f = Vec::new();
+        let (mut a, mut k, mut g) = (DMatrix::zeros(m, m), DMatrix::zeros(m, m), DMatrix::zeros(m, m));
+        for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
+            legendre_functions(m, x, &mut f);
+            let gx = alpha * (1.0 - x) + 0.5 * (1.0 - x * x) + mu * (1.0 + alpha);
+            for i in 0..m {
+                for j in 0..m {
+                    a[(i, j)] += w * f[i][0] * f[j][0];
+                    k[(i, j)] += w * f[i][2] * f[j][2];
+                    g[(i, j)] += w * gx * f[i][1] * f[j][1];
+                }
             }
         }
-    }
-    legendre_functions(m, 1.0, &mut f);
-    for i in 0..m {
-        for j in 0..m {
-            a[(i, j)] += mu * f[i][0] * f[j][0];
+        legendre_functions(m, 1.0, &mut f);
+        for i in 0..m {
+            for j in 0..m {
+                a[(i, j)] += mu * f[i][0] * f[j][0];
+            }
         }
+        Self { k, g, a }
     }
-    let stiff = k + g * (eta * eta);
-    let (_, vecs) = linalg::sym_generalized(&stiff, &a)?;
-    let mut c = vecs.columns(0, n).into_owned();
-    // Normalise: max |phi| = 1 on a fine grid, phi(1) > 0.
+}
+
+/// First `n` modes of the seed eigenproblem at `eta` by Rayleigh-Ritz on
+/// `n + RITZ_EXTRA` integrated Legendre functions ([`Galerkin`]).
+fn ritz_modes(n: usize, eta: f64, alpha: f64, mu: f64) -> Result<DMatrix<f64>, BeamError> {
+    let gal = Galerkin::new(n + RITZ_EXTRA, alpha, mu);
+    let stiff = &gal.k + &gal.g * (eta * eta);
+    let (_, vecs) = linalg::sym_generalized(&stiff, &gal.a)?;
+    normalised(vecs.columns(0, n).into_owned())
+}
+
+/// [`Basis::Enriched`]: the static modes `phi_1..phi_p`, `p = ceil(n/2)`,
+/// and `K^-1 G phi_j` for `j <= n - p`, on `n + RITZ_EXTRA` integrated
+/// Legendre functions, made mass-orthonormal (modified Gram-Schmidt,
+/// twice) and rotated onto the space's own non-rotating modes.
+fn enriched_modes(n: usize, alpha: f64, mu: f64) -> Result<DMatrix<f64>, BeamError> {
+    let gal = Galerkin::new(n + RITZ_EXTRA, alpha, mu);
+    let (_, modes) = linalg::sym_generalized(&gal.k, &gal.a)?;
+    let stiffness =
+        gal.k.clone().cholesky().ok_or(BeamError::Singular { what: "Legendre stiffness matrix" })?;
+    let p = n.div_ceil(2);
+    let mut space: Vec<DVector<f64>> = (0..p).map(|j| modes.column(j).into_owned()).collect();
+    space.extend((0..n - p).map(|j| stiffness.solve(&(&gal.g * modes.column(j)))));
+    let mut basis: Vec<DVector<f64>> = Vec::with_capacity(n);
+    for mut v in space {
+        for _ in 0..2 {
+            for u in &basis {
+                let c = u.dot(&(&gal.a * &v));
+                v.axpy(-c, u, 1.0);
+            }
+        }
+        let norm = v.dot(&(&gal.a * &v)).sqrt();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return Err(BeamError::Singular { what: "enriched basis (dependent corrections)" });
+        }
+        basis.push(v / norm);
+    }
+    let v = DMatrix::from_columns(&basis);
+    let (_, y) = linalg::sym_generalized(&(v.transpose() * &gal.k * &v), &(v.transpose() * &gal.a * &v))?;
+    normalised(v * y)
+}
+
+/// Scales each column of Legendre coefficients to `max |phi| = 1` on a
+/// fine grid with `phi(1) > 0`.
+fn normalised(mut c: DMatrix<f64>) -> Result<DMatrix<f64>, BeamError> {
+    let m = c.nrows();
+    let mut f = Vec::new();
     let samples = 2001;
-    for col in 0..n {
+    for col in 0..c.ncols() {
         let (mut peak, mut tip) = (0.0_f64, 0.0);
         for s in 0..samples {
             let x = s as f64 / (samples - 1) as f64;

@@ -2,8 +2,8 @@
 //!
 //! A uniform Euler-Bernoulli cantilever on a moving rigid base, in a
 //! floating frame, expanded in `n` assumed modes per bending plane; three
-//! models ([`Model::Linear`], [`Model::Stiffened`], [`Model::SecondOrder`]), two bases
-//! ([`Basis::Static`], [`Basis::Rotating`]), eigen-analysis at constant
+//! models ([`Model::Linear`], [`Model::Stiffened`], [`Model::SecondOrder`]), three bases
+//! ([`Basis::Static`], [`Basis::Rotating`], [`Basis::Enriched`]), eigen-analysis at constant
 //! spin ([`modal_eigen`], [`FlexBeam::eigen`]), time integration for a
 //! prescribed base motion ([`FlexBeam::step`], [`Integrator`]), the
 //! reaction on the base ([`FlexBeam::reaction`]) and TOML scenes with the

@@ -106,3 +106,54 @@ fn rotating_basis_reproduces_exact_at_its_design_eta() {
         }
     }
 }
+
+/// Worst relative error of `omega_1`, `omega_2` (both planes) of the
+/// Stiffened model on `basis` with `n` modes over the issue's range
+/// `eta <= 10`, `alpha, mu <= 1`; each error is also checked against the
+/// Ritz bound.
+fn worst_low_pair(basis: Basis, n: usize) -> f64 {
+    let mut worst = 0.0_f64;
+    for &alpha in &[0.0, 0.5, 1.0] {
+        for &mu in &[0.0, 0.5, 1.0] {
+            for &eta in &[0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 10.0] {
+                for plane in [Plane::OutOfPlane, Plane::InPlane] {
+                    let exact = frequencies(&Problem::new(plane, eta, alpha, mu).unwrap(), 2).unwrap();
+                    let mut r = ModalRequest::new(plane, eta);
+                    r.basis = basis;
+                    r.n = n;
+                    r.alpha = alpha;
+                    r.mu = mu;
+                    r.modes = 2;
+                    let got = modal_eigen(&r).expect("modal analysis");
+                    for k in 0..2 {
+                        let amplify = exact.s[k] / exact.omega[k].powi(2);
+                        let e = (got[k].omega - exact.omega[k]) / exact.omega[k];
+                        assert!(e > -ROUND_OFF * amplify, "below the Ritz bound: {basis:?} n = {n}: {e:e}");
+                        worst = worst.max(e);
+                    }
+                }
+            }
+        }
+    }
+    worst
+}
+
+/// Issue 16 item 3: the spin-agnostic enriched basis at `n = 8` holds
+/// every `omega_1`, `omega_2` within 1e-4 for `eta <= 10`, `alpha, mu <=
+/// 1` (the static basis: 1.8e-3 at `eta = 10`, `mu = 1`, in-plane), and
+/// the module docs' figures hold: within 1e-5 at `n = 8` and 1e-6 at
+/// `n = 10` (measured 6.9e-6 and 6.9e-7), each step of two modes gaining
+/// at least a factor 5 (measured 10-40) from `n = 4`.
+#[test]
+fn enriched_basis_holds_the_two_lowest_frequencies_to_1e_4_at_eight_modes() {
+    let ns = [4usize, 6, 8, 10];
+    let enriched: Vec<f64> = ns.iter().map(|&n| worst_low_pair(Basis::Enriched, n)).collect();
+    let fixed = worst_low_pair(Basis::Static, 8);
+    println!("enriched n = {ns:?}: {:.2e}; static n = 8: {fixed:.2e}", Errs(&enriched));
+    assert!(enriched[2] < 1e-4, "issue 16's target at n = 8: {:e}", enriched[2]);
+    assert!(enriched[2] < 1e-5 && enriched[3] < 1e-6, "documented figures: {:e}", Errs(&enriched));
+    for w in enriched.windows(2) {
+        assert!(w[0] / w[1] > 5.0, "rate too low: {:e}", Errs(&enriched));
+    }
+    assert!(fixed > 10.0 * enriched[2], "the static basis should be far worse: {fixed:e}");
+}

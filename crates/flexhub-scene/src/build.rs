@@ -5,7 +5,7 @@ use crate::tables::{checked, finite3, finite3_or, refused};
 use crate::tables::{BasisWord, BeamEntry, BodyKind, BodyTable, JointKind, JointTable, ModelWord};
 use crate::tables::{MjcfTable, MotorTable, ShapeKind};
 use ::nalgebra::{Rotation3, UnitQuaternion, Vector3};
-use flexhub_beam::{FlexBeamBuilder, Model, SceneError};
+use flexhub_beam::{Basis, FlexBeamBuilder, Model, SceneError};
 use flexhub_check::{finite, non_negative, positive};
 use flexhub_rapier::contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};
 use flexhub_rapier::rapier::prelude::*;
@@ -341,9 +341,10 @@ pub(crate) fn insert_beam(
         (BasisWord::Rotating, None) => {
             return Err(refused(text, "beam.design_rate", &e.name, "a rotating basis needs `design_rate`"))
         }
-        (BasisWord::Static, Some(rate)) => {
+        (BasisWord::Static | BasisWord::Enriched, Some(rate)) => {
             return Err(refused(text, "beam.design_rate", rate, "`design_rate` needs `basis = \"rotating\"`"))
         }
+        (BasisWord::Enriched, None) => builder = builder.basis(Basis::Enriched),
         (BasisWord::Static, None) => {}
     }
     if let Some(z) = &e.damping {

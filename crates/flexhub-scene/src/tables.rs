@@ -192,6 +192,9 @@ pub enum BasisWord {
     Static,
     /// Exact modes at the spin rate `design_rate`.
     Rotating,
+    /// Static modes with their centrifugal static corrections
+    /// ([`flexhub_beam::Basis::Enriched`]): spin-agnostic, fast at high spin.
+    Enriched,
 }
 
 /// `[[beam]]`: a hooked beam, its attachment and model; its physical
@@ -216,7 +219,7 @@ pub struct BeamEntry {
     /// `model`: `stiffened` (default) or `linear`.
     #[serde(default)]
     pub model: ModelWord,
-    /// `basis`: `static` (default) or `rotating`.
+    /// `basis`: `static` (default), `rotating` or `enriched`.
     #[serde(default)]
     pub basis: BasisWord,
     /// `design_rate` \[rad/s\]: the spin rate of a rotating basis.
