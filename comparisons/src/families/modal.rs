@@ -5,7 +5,7 @@ use super::family::{fmt_dt, Description, Family, Measured, Mode, ModeQuery, Mode
 use super::fit::fit_one_step;
 use super::{FamilyError, FamilyResult};
 use flexhub_beam::{
-    spinup, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpRow,
+    spinup_in_basis, BaseMotion, Basis, FlexBeam, FlexBeamBuilder, Integrator, Model, Plane, Scene, SpinUpRow,
 };
 use nalgebra::DVector;
 
@@ -79,6 +79,7 @@ impl ModalBeam {
         match self.basis {
             Basis::Static => "static".into(),
             Basis::Rotating { design_eta } => format!("rotating(eta_d={design_eta})"),
+            Basis::Enriched => "enriched".into(),
             _ => "other".into(),
         }
     }
@@ -222,14 +223,15 @@ impl Family for ModalBeam {
         }))
     }
 
-    /// `flexhub_beam::spinup` (static basis, implicit midpoint only).
+    /// `flexhub_beam::spinup_in_basis` (static or enriched basis, implicit midpoint only).
     fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
-        if self.basis != Basis::Static || self.integrator != Integrator::ImplicitMidpoint {
+        let spin_agnostic = matches!(self.basis, Basis::Static | Basis::Enriched);
+        if !spin_agnostic || self.integrator != Integrator::ImplicitMidpoint {
             return Err(FamilyError::Unsupported(
-                "the spin-up driver uses the static basis and the implicit midpoint rule",
+                "the spin-up driver uses a spin-agnostic basis (static, enriched) and the implicit midpoint rule",
             ));
         }
-        Ok(spinup(scene, self.model, self.dt, scene.spinup.t_end, self.n)?)
+        Ok(spinup_in_basis(scene, self.model, self.basis, self.dt, scene.spinup.t_end, self.n)?)
     }
 
     /// Starts in the discrete model's mode `mode` (`q_0 = x_k`, `v_0 = 0`,

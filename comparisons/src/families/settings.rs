@@ -22,7 +22,7 @@ fn boxed<F: Family + 'static>(f: F) -> Box<dyn Family> {
 #[must_use]
 pub fn frequency_sweep(quick: bool) -> Vec<Box<dyn Family>> {
     let mut v: Vec<Box<dyn Family>> = Vec::new();
-    for basis in [Basis::Static, Basis::Rotating { design_eta: DESIGN_ETA }] {
+    for basis in [Basis::Static, Basis::Rotating { design_eta: DESIGN_ETA }, Basis::Enriched] {
         for n in [1, 2, 4, 8] {
             v.push(Box::new(ModalBeam::new(Model::Stiffened, n).basis(basis)));
         }
@@ -86,6 +86,8 @@ pub fn spinup_convergence(quick: bool) -> Vec<(&'static str, Vec<Box<dyn Family>
     // The second-order model: the Stiffened studies with the dropped terms added back.
     let by_second = ns.iter().map(|&n| boxed(ModalBeam::new(Model::SecondOrder, n))).collect();
     let by_second_dt = dts.iter().map(|&dt| boxed(ModalBeam::new(Model::SecondOrder, 4).dt(dt))).collect();
+    // Both models again in the enriched basis (static modes plus their centrifugal corrections).
+    let enriched = |model| ns.iter().map(|&n| boxed(ModalBeam::new(model, n).basis(Basis::Enriched))).collect();
     vec![
         ("n", by_n),
         ("dt", by_dt),
@@ -96,6 +98,8 @@ pub fn spinup_convergence(quick: bool) -> Vec<(&'static str, Vec<Box<dyn Family>
         ("dt (reference)", by_ref_dt),
         ("n (second order)", by_second),
         ("dt (second order)", by_second_dt),
+        ("n (enriched)", enriched(Model::Stiffened)),
+        ("n (second order, enriched)", enriched(Model::SecondOrder)),
     ]
 }
 

@@ -467,7 +467,9 @@ fn intro(options: &ReportOptions, n_eta: usize) -> String {
          Eigen-analysis of each discrete model at constant spin (`K_eff x = s M x`, one bending plane, \
          seed problem in its nondimensional form) against `flexhub-exact`, on {n_eta} values of eta in [0, 20], \
          for (alpha, mu) = (0, 0) and (1, 0.5). Settings: Stiffened modal beam with n = 1, 2, 4, 8 modes in the \
-         static basis (non-rotating modes) and in the rotating basis designed at eta_d = {}; the conventional \
+         static basis (non-rotating modes), in the rotating basis designed at eta_d = {} and in the enriched \
+         basis (the first ceil(n/2) static modes and the static responses K^-1 G phi_j to their centrifugal \
+         loads: spin-agnostic, `--basis enriched`); the conventional \
          Linear model with n = 4 static modes; the MuJoCo 2.2.2 link chain with N = 10, 20, 40, 80 links \
          (linearisation of one Euler step at steady spin, `mjd_transitionFD`, phase converted by the Euler \
          dispersion relation: the chain's own frequency, no time error); the rapier link chain with N = {} \

@@ -35,9 +35,11 @@ pub const TIMING_SPIN: f64 = 6.0;
 pub const LINEAR_TIMING_SPIN: f64 = 2.0;
 
 /// The studies of the section that are rungs, with the rung's name.
-const RUNGS: [(&str, &str); 5] = [
+const RUNGS: [(&str, &str); 7] = [
     ("n", "Stiffened"),
+    ("n (enriched)", "Stiffened"),
     ("n (second order)", "second order"),
+    ("n (second order, enriched)", "second order"),
     ("N (reference)", "reference"),
     ("N (MuJoCo)", "MuJoCo chain"),
     ("N (rapier)", "rapier chain"),

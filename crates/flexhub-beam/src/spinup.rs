@@ -21,7 +21,7 @@ use serde::Serialize;
 use crate::integrate::Integrator;
 use crate::scene::Scene;
 use crate::BeamError;
-use crate::{FlexBeam, Model};
+use crate::{Basis, FlexBeam, Model};
 use flexhub_check::{non_negative, positive, ParamError};
 
 /// Interval between output rows of a spin-up \[s\].
@@ -176,6 +176,22 @@ pub fn spinup(
     spinup_observed(scene, model, dt, t_end, modes, |_| Ok(()))
 }
 
+/// [`spinup`] in the assumed modes `basis` instead of the static ones
+/// (e.g. [`Basis::Enriched`]).
+///
+/// # Errors
+/// As [`spinup`], and the basis' construction errors.
+pub fn spinup_in_basis(
+    scene: &Scene,
+    model: Model,
+    basis: Basis,
+    dt: f64,
+    t_end: f64,
+    modes: usize,
+) -> Result<Vec<SpinUpRow>, BeamError> {
+    run_spinup(scene, (model, basis), dt, t_end, modes, |_| Ok(()))
+}
+
 /// [`spinup`], showing the beam to `observe` at every output row (the
 /// first at `t = 0`): what a caller draws or records beyond the tip
 /// (the deformed centreline of [`FlexBeam::centreline`], the modal state).
@@ -185,6 +201,18 @@ pub fn spinup(
 pub fn spinup_observed(
     scene: &Scene,
     model: Model,
+    dt: f64,
+    t_end: f64,
+    modes: usize,
+    observe: impl FnMut(&FlexBeam) -> Result<(), BeamError>,
+) -> Result<Vec<SpinUpRow>, BeamError> {
+    run_spinup(scene, (model, Basis::Static), dt, t_end, modes, observe)
+}
+
+/// The one spin-up loop of [`spinup_observed`] and [`spinup_in_basis`].
+fn run_spinup(
+    scene: &Scene,
+    (model, basis): (Model, Basis),
     dt: f64,
     t_end: f64,
     modes: usize,
@@ -199,6 +227,7 @@ pub fn spinup_observed(
         .beam_builder()
         .modes(modes)
         .model(model)
+        .basis(basis)
         .integrator(Integrator::ImplicitMidpoint)
         .allow_divergence(true)
         .build()?;
