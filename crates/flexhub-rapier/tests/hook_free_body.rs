@@ -4,22 +4,21 @@
 //!
 //! * A free-floating box tumbling near its intermediate principal axis
 //!   with four beams at skew frames, no gravity (the scene is about zero
-//!   gravity), 60 s at dt = 1/60: the momenta the step balances (rapier's
-//!   rigid body at the step's midpoint configuration plus the beams'
-//!   elastic momenta, computed here from rapier's state) are conserved to
-//!   the Newton tolerance plus rapier's storage rounding. With the `f64`
-//!   feature that is far below the issue's 1e-6; with `f32` (default)
-//!   each step rounds the angular velocity, the linear velocity and the
-//!   orientation to f32 (relative `eps_32 / 2` per component), a random
-//!   walk of `sqrt(N)` steps: we allow `3 sqrt(N) eps_32` (2.1e-5 for
-//!   N = 3600), plus the rounding of the position in the moment `c x P`
-//!   (bound computed from the run). The energy (rapier's kinetic energy
-//!   plus the beams', each at its own step point) oscillates, boundedly,
-//!   by the coupling terms evaluated at the node and at the midpoint of a
-//!   step (`O(omega_i h)` of the coupling energy); it must not grow.
+//!   gravity), 60 s at dt = 1/60: the momenta the step balances
+//!   ([`FlexBodySet::momentum`]: rapier's rigid body at the step's
+//!   midpoint configuration plus the beams' elastic momenta) are conserved
+//!   to the Newton tolerance plus rapier's storage rounding. With the
+//!   `f64` feature that is below the issue's 1e-6; with `f32` (default)
+//!   the bound is [`storage_drift_bound`] (its docs derive it: the
+//!   position's rounding adds up linearly, the velocities' and the
+//!   orientation's as a random walk) at the run's largest scales. The
+//!   energy (rapier's kinetic energy plus the beams', each at its own step
+//!   point) oscillates, boundedly, by the coupling terms evaluated at the
+//!   node and at the midpoint of a step (`O(omega_i h)` of the coupling
+//!   energy); it must not grow.
 use ::nalgebra::{DVector, Matrix3, UnitQuaternion, Vector3};
 use flexhub_beam::{BaseMotion, FlexBeamBuilder};
-use flexhub_rapier::flex_body::{frame_about, FlexBodySet, HostCoupling};
+use flexhub_rapier::flex_body::{frame_about, storage_drift_bound, FlexBodySet, HostCoupling, MotionScales};
 use flexhub_rapier::rapier::prelude::*;
 
 const DT: f64 = 1.0 / 60.0;
@@ -28,38 +27,12 @@ fn v64(v: Vector) -> Vector3<f64> {
     Vector3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z))
 }
 
-/// rapier's rigid momenta of `rb` at the midpoint of the step it just
-/// took (rapier's 4 substeps turn it by `2 atan(|w| h / 8)` each about `w`).
-fn rigid_momenta(rb: &RigidBody) -> (Vector3<f64>, Vector3<f64>) {
-    let (c, v, w) = (v64(rb.center_of_mass()), v64(rb.linvel()), v64(rb.angvel()));
-    let m = f64::from(rb.mass());
-    let q = rb.rotation();
-    let r = UnitQuaternion::from_quaternion(::nalgebra::Quaternion::new(
-        f64::from(q.w),
-        f64::from(q.x),
-        f64::from(q.y),
-        f64::from(q.z),
-    ));
-    let local = rb.mass_properties().local_mprops.reconstruct_inertia_matrix();
-    let i_local = Matrix3::from_fn(|i, k| f64::from(local.col(k)[i]));
-    let i_world = r.to_rotation_matrix().matrix() * i_local * r.to_rotation_matrix().matrix().transpose();
-    let half = if w.norm() > 0.0 { w * (4.0 * (w.norm() * DT / 8.0).atan() / w.norm()) } else { w };
-    let back = UnitQuaternion::from_scaled_axis(-half);
-    (v * m, back * (i_world * w) + c.cross(&v) * m)
-}
-
 fn total_momenta(
     beams: &FlexBodySet,
     world: &PhysicsWorld,
     body: RigidBodyHandle,
 ) -> (Vector3<f64>, Vector3<f64>) {
-    let (mut p, mut l) = rigid_momenta(&world.bodies[body]);
-    for &b in beams.beams_on(body) {
-        let (pe, le) = beams[b].elastic_momenta();
-        p += pe;
-        l += le;
-    }
-    (p, l)
+    beams.momentum(body, &world.bodies).expect("the host carries beams")
 }
 
 /// A beam of `length` with a first-mode tip deflection `tip` in both planes.
@@ -126,14 +99,14 @@ fn a_tumbling_satellite_conserves_momentum_and_gains_no_energy() {
     };
     let w0 = local_rate(&world);
     let mut turned = 0.0_f64;
-    let (mass, mut c_max) = (f64::from(world.bodies[body].mass()), 0.0_f64);
+    let mut scales = MotionScales::of(&world.bodies[body]);
     for k in 1..steps {
         beams.step_world(&mut world).unwrap();
         let (p, l) = total_momenta(&beams, &world, body);
         dp = dp.max((p - p0).norm() / p0.norm());
         dl = dl.max((l - l0).norm() / l0.norm());
         let e = beams.energy(body, &world.bodies).unwrap();
-        c_max = c_max.max(v64(world.bodies[body].center_of_mass()).norm());
+        scales = scales.max(MotionScales::of(&world.bodies[body]));
         let third = 3 * k / steps;
         gain[third] = gain[third].max((e - e0) / e0);
         turned = turned.max(local_rate(&world).angle(&w0));
@@ -142,18 +115,11 @@ fn a_tumbling_satellite_conserves_momentum_and_gains_no_energy() {
             tip = tip.max(y.hypot(z));
         }
     }
-    // f32: each step rounds the angular and linear velocity, the
-    // orientation and the position to f32 (relative eps_32 / 2 per
-    // component): the angular momentum about the origin moves by up to
-    // eps_32 (|L| + m |c| |v|) per step, the linear one by eps_32 |P|.
-    let eps = f64::from(f32::EPSILON);
     let f64_build = std::mem::size_of::<Real>() == 8;
-    let walk = 2.0 * (steps as f64).sqrt() * eps;
-    let (bound_p, bound_l) = if f64_build {
-        (1e-6, 1e-6)
-    } else {
-        (walk, walk * (1.0 + mass * c_max * p0.norm() / mass / l0.norm()))
-    };
+    let substeps = world.integration_parameters.num_solver_iterations;
+    let rounding = storage_drift_bound(steps as u64, substeps, &scales);
+    let (bound_p, bound_l) =
+        if f64_build { (1e-6, 1e-6) } else { (rounding.linear / p0.norm(), rounding.angular / l0.norm()) };
     println!(
         "free satellite, 60 s: |dP|/|P| = {dp:.2e} (bound {bound_p:.1e}), |dL|/|L| = {dl:.2e} (bound {bound_l:.1e}), \
          max energy gain over each third {:.2e} {:.2e} {:.2e}, max tip {tip:.3} m, \

@@ -88,13 +88,13 @@ impl Simulation {
 
     /// The state now, with the warnings gathered since the last row.
     ///
-    /// Momenta: every non-fixed body from rapier (the rigid beams are
-    /// folded into their hosts), plus each beam's elastic part: the beam's
+    /// Momenta: a dynamic body carrying beams gives the plugin's momenta of
+    /// it plus its beams, [`flexhub_rapier::FlexBodySet::momentum`] (the
+    /// quantity its step conserves); every other non-fixed body rapier's
+    /// (the rigid beams are folded into their hosts), plus, on a kinematic
+    /// host, each beam's elastic part: the beam's
     /// [`flexhub_beam::FlexBeam::elastic_momenta`] at its host's angular
-    /// velocity, rotated to the world and moved to the origin; on a dynamic
-    /// host the part about the base `z` is the plugin's conserved
-    /// [`flexhub_rapier::FlexBody::spin_momentum`] (which keeps the
-    /// second-order term the beam's first-order momenta drop).
+    /// velocity, rotated to the world and moved to the origin.
     /// Energy: rapier's kinetic energy of the bodies, `-m g . c` of the
     /// bodies, and per beam the plugin's elastic energy on a dynamic host
     /// ([`flexhub_rapier::FlexBody::elastic_energy`], with the beam's
@@ -105,8 +105,11 @@ impl Simulation {
     pub fn row(&mut self) -> Row {
         let g = vec_in(self.world.gravity);
         let (mut p, mut l, mut energy) = (Vector3::zeros(), Vector3::zeros(), 0.0);
-        for (_, rb) in self.world.bodies.iter() {
+        for (h, rb) in self.world.bodies.iter() {
             let (dp, dl, e) = rigid(rb, &g);
+            // A dynamic host's momenta are the plugin's (host plus beams).
+            let hosted = rb.is_dynamic().then(|| self.beams.momentum(h, &self.world.bodies)).flatten();
+            let (dp, dl) = hosted.unwrap_or((dp, dl));
             (p, l, energy) = (p + dp, l + dl, energy + e);
         }
         let mut tips = Vec::with_capacity(self.beam_names.len());
@@ -114,16 +117,16 @@ impl Simulation {
             let b = &self.beams[h];
             tips.push(b.beam().tip_deflection());
             let Some(rb) = self.world.bodies.get(b.body()) else { continue };
+            if rb.is_dynamic() {
+                // (its momenta are in its host's, above)
+                energy += b.elastic_energy();
+                continue;
+            }
             let base = iso(rb.position()) * iso(b.frame());
             let w = base.rotation.inverse() * vec_in(rb.angvel());
-            let mut em = b.beam().elastic_momenta(&w);
-            if rb.is_dynamic() {
-                em.angular.z = b.spin_momentum();
-                energy += b.elastic_energy();
-            } else {
-                let motion = BaseMotion::constant_spin(w).with_gravity(base.rotation.inverse() * g);
-                energy += b.beam().jacobi_energy(&motion);
-            }
+            let em = b.beam().elastic_momenta(&w);
+            let motion = BaseMotion::constant_spin(w).with_gravity(base.rotation.inverse() * g);
+            energy += b.beam().jacobi_energy(&motion);
             let lin = base.rotation * em.linear;
             p += lin;
             l += base.rotation * em.angular + base.translation.vector.cross(&lin);

@@ -144,6 +144,7 @@ mod handle;
 mod impulse;
 mod prescribed_step;
 mod render;
+mod rounding;
 mod set;
 mod spin_coupling;
 
@@ -160,4 +161,5 @@ pub use frame::{frame_about, rotor_frames};
 pub use free_step::HostCoupling;
 pub use handle::FlexBodyHandle;
 pub use render::BEAM_DEBUG_COLOR;
+pub use rounding::{storage_drift_bound, DriftBound, MotionScales};
 pub use set::{FlexBodySet, MAX_STEP};
