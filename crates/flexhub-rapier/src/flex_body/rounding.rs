@@ -59,7 +59,7 @@ pub struct DriftBound {
     pub angular: f64,
 }
 
-/// Standard deviations the bound allows: a 3-vector random walk leaves
+/// Standard deviations the bound allows ([`storage_drift_bound`]): a 3-vector random walk leaves
 /// `4 sigma` with probability below `1e-8`, and its largest excursion
 /// over the run at most twice as often (reflection principle).
 const SIGMAS: f64 = 4.0;
@@ -96,7 +96,7 @@ const SIGMAS: f64 = 4.0;
 ///   (`E |dx|^2 <= u^2 |x|^2 / 3`), per step `E |dL|^2 <= (u^2 / 3)
 ///   (I_max^2 |omega|^2 (1 + 64 s) + m^2 |c|^2 |v|^2)` and
 ///   `E |dP|^2 <= (u^2 / 3) m^2 |v|^2`, and after `N` steps the bound is
-///   [`SIGMAS`] = 4 standard deviations, `4 sqrt(N) sigma`.
+///   4 standard deviations, `4 sqrt(N) sigma`.
 ///
 /// The bound is the sum of both parts. The scales are worst cases
 /// (largest moment, errors aligned), so it is an upper bound.
