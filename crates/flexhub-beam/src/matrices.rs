@@ -222,20 +222,58 @@ impl BeamMatrices {
     }
 }
 
-/// Tension weights of a section table at `xi`: `(N_A, N_W)` of the module
-/// docs with the table's `rhoA(x)`, `N_A = int_x^l rhoA ds + M_tip` \[kg\],
-/// `N_W = int_x^l rhoA(s) (R + s) ds + M_tip (R + l)` \[kg m\]. The tail
-/// integrals use [`flexhub_exact::Section::integrate`] with two points per piece: exact,
-/// the integrands being linear and quadratic between stations.
-fn section_tension(beam: &SectionBeam, rule: &GaussLegendre, xi: f64) -> (f64, f64) {
-    let (s, l, r, mt) = (beam.section(), beam.length(), beam.hub_radius(), beam.tip_mass());
-    let (mut outboard, mut moment) = (0.0, 0.0);
-    s.integrate(xi, 1.0, rule, |t, w| {
-        let m = w * s.mass_at(t);
-        outboard += m;
-        moment += m * t;
-    });
-    (l * outboard + mt, l * (r * outboard + l * moment) + mt * (r + l))
+/// Tension weights of a section table: `(N_A, N_W)` of the module docs
+/// with the table's `rhoA(x)`, `N_A = int_x^l rhoA ds + M_tip` \[kg\],
+/// `N_W = int_x^l rhoA(s) (R + s) ds + M_tip (R + l)` \[kg m\].
+///
+/// The tails `int_xi^1 m` and `int_xi^1 m t` are precomputed once at every
+/// station (cumulative from the tip), so a weight costs one piece, not a
+/// sum over the stations outboard. Each piece uses
+/// [`flexhub_exact::Section::integrate`] with two points: exact, the
+/// integrands being linear and quadratic between stations.
+struct SectionTension<'a> {
+    beam: &'a SectionBeam,
+    rule: GaussLegendre,
+    /// `(int_{x_j}^1 m, int_{x_j}^1 m t)` at each station `x_j`.
+    tails: Vec<(f64, f64)>,
+}
+
+impl<'a> SectionTension<'a> {
+    fn new(beam: &'a SectionBeam) -> Self {
+        let rule = GaussLegendre::new(2);
+        let s = beam.section();
+        let x = s.stations();
+        let mut tails = vec![(0.0, 0.0); x.len()];
+        for j in (0..x.len() - 1).rev() {
+            let piece = Self::piece(beam, &rule, x[j], x[j + 1]);
+            tails[j] = (tails[j + 1].0 + piece.0, tails[j + 1].1 + piece.1);
+        }
+        Self { beam, rule, tails }
+    }
+
+    /// `(int_a^b m, int_a^b m t)` over `[a, b]`.
+    fn piece(beam: &SectionBeam, rule: &GaussLegendre, a: f64, b: f64) -> (f64, f64) {
+        let s = beam.section();
+        let (mut mass, mut moment) = (0.0, 0.0);
+        s.integrate(a, b, rule, |t, w| {
+            let m = w * s.mass_at(t);
+            mass += m;
+            moment += m * t;
+        });
+        (mass, moment)
+    }
+
+    /// `(N_A, N_W)` at `xi`.
+    fn at(&self, xi: f64) -> (f64, f64) {
+        let b = self.beam;
+        let (l, r, mt) = (b.length(), b.hub_radius(), b.tip_mass());
+        let x = b.section().stations();
+        // The first station outboard of xi (the tip for xi = 1).
+        let j = x.partition_point(|&s| s <= xi).min(x.len() - 1);
+        let piece = Self::piece(b, &self.rule, xi, x[j]);
+        let (outboard, moment) = (piece.0 + self.tails[j].0, piece.1 + self.tails[j].1);
+        (l * outboard + mt, l * (r * outboard + l * moment) + mt * (r + l))
+    }
 }
 
 impl BeamMatrices {
@@ -254,7 +292,7 @@ impl BeamMatrices {
         let [mut mass, mut ky, mut kz, mut gw, mut ga, mut fore] = [(); 6].map(|()| zeros());
         let (mut p0, mut p1) = (DVector::zeros(n), DVector::zeros(n));
         let mut moments = [0.0; 3];
-        let (rule, tail) = (GaussLegendre::new(POINTS), GaussLegendre::new(2));
+        let (rule, tension) = (GaussLegendre::new(POINTS), SectionTension::new(beam));
         let (mut f, mut scratch) = (Vec::new(), Vec::new());
         for panel in 0..PANELS {
             let (a, b) = (panel as f64 / PANELS as f64, (panel + 1) as f64 / PANELS as f64);
@@ -262,7 +300,7 @@ impl BeamMatrices {
                 shapes.eval(x, &mut f, &mut scratch);
                 let rho = w * l * s.mass_at(x);
                 let (ey, ez) = (s.stiffness_at(Plane::InPlane, x), s.stiffness_at(Plane::OutOfPlane, x));
-                let (na, nw) = section_tension(beam, &tail, x);
+                let (na, nw) = tension.at(x);
                 let arm = r + l * x;
                 moments[0] += rho;
                 moments[1] += rho * arm;
