@@ -72,6 +72,7 @@ pub mod roots;
 pub mod section;
 pub mod series;
 pub mod shape;
+mod zeroin;
 
 pub use error::ExactError;
 pub use flexhub_check::{ParamError, Reason};

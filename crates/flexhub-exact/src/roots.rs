@@ -44,6 +44,8 @@ use crate::estimate::{self, FiniteElements};
 use crate::problem::check_mode;
 use crate::series::DetValue;
 use crate::{compound, series, shape, ExactError, Problem};
+pub use crate::zeroin::brent;
+use crate::zeroin::brent_accepting;
 
 /// Ratio between consecutive scan points in `omega_in`.
 pub const SCAN_RATIO: f64 = 1.05;
@@ -66,6 +68,12 @@ pub const SERIES_BOUND: f64 = 5e-11;
 /// compound method before escalating to double-double (a tenth of the
 /// published 1e-10 target, since it is an estimate, not a bound).
 pub const COMPOUND_ESTIMATE: f64 = 1e-11;
+
+/// Relative size of the interpolation step at which the root polish
+/// stops (a hundredth of [`COMPOUND_ESTIMATE`], and counted in full in the
+/// error estimate): the superlinear convergence of Brent's interpolation
+/// makes the error of the accepted point far smaller than the step.
+pub const ACCEPT: f64 = 1e-13;
 
 /// How a frequency was evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -134,91 +142,6 @@ pub enum Certificate {
     EigenvalueCount,
     /// Found by the fallback scan; its mode shape has `k - 1` interior nodes.
     NodeCount,
-}
-
-/// Brent-Dekker root finding (zeroin) on a bracket `[a, b]` whose values
-/// `fa`, `fb` have opposite signs (or one is zero), until the bracket is
-/// no wider than `2 tol(root)`.
-///
-/// Written here rather than taken from the `roots` crate: its Brent
-/// evaluates `f` twice per iteration and lacks Dekker's minimum step, so a
-/// one-sided convergence ends in ~40 bisections; each evaluation here costs
-/// a whole integration of the beam. `None` if `f` fails or 200 iterations
-/// do not converge. Public for the other root searches of the workspace
-/// (a Campbell diagram's crossings), so that there is one root finder.
-pub fn brent(
-    mut f: impl FnMut(f64) -> Option<f64>,
-    tol_at: impl Fn(f64) -> f64,
-    (mut a, mut fa): (f64, f64),
-    (mut b, mut fb): (f64, f64),
-) -> Option<f64> {
-    if fa == 0.0 {
-        return Some(a);
-    }
-    if fb == 0.0 {
-        return Some(b);
-    }
-    if (fa > 0.0) == (fb > 0.0) || !(fa.is_finite() && fb.is_finite()) {
-        return None;
-    }
-    let (mut c, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    for _ in 0..200 {
-        if (fb > 0.0) == (fc > 0.0) {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        let tol = tol_at(b);
-        let m = 0.5 * (c - b);
-        if m.abs() <= tol || fb == 0.0 {
-            return Some(b);
-        }
-        if e.abs() >= tol && fa.abs() > fb.abs() {
-            // Secant (two points) or inverse quadratic interpolation.
-            let s = fb / fa;
-            let (mut p, mut q) = if a == c {
-                (2.0 * m * s, 1.0 - s)
-            } else {
-                let q = fa / fc;
-                let r = fb / fc;
-                (s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0)), (q - 1.0) * (r - 1.0) * (s - 1.0))
-            };
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < 3.0 * m * q - (tol * q).abs() && p < (0.5 * e * q).abs() {
-                e = d;
-                d = p / q;
-            } else {
-                d = m;
-                e = m;
-            }
-        } else {
-            d = m;
-            e = m;
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol { d } else { tol.copysign(m) };
-        fb = f(b)?;
-        if !fb.is_finite() {
-            return None;
-        }
-    }
-    None
 }
 
 /// Evaluates the determinant as a function of `w = omega_in` by one method.
@@ -322,32 +245,42 @@ pub(crate) fn polish_by(
     // in-plane w at large eta: below it the determinant is rounding noise).
     let e2 = eta * eta;
     let tol = |w: f64| 2.0 * f64::EPSILON * w.abs().max((w * w + e2) / (4.0 * w.abs()));
-    let w = brent(&mut f, tol, (a, fa), (b, fb)).ok_or_else(|| failed("no sign change or no convergence"))?;
-    // Error of the root: |error of D| / |dD/dw|, the slope by a difference
-    // to an evaluated point within 1e-5 w whose value stands well clear of
-    // its error (else to a new point 1e-7 w away).
+    // Stop once the interpolation's next correction is below ACCEPT (its
+    // error is then far smaller still), without the evaluation that would
+    // only shrink the bracket to the ulps of `tol`.
+    let accept = |w: f64| ACCEPT * w.abs();
+    let w = brent_accepting(&mut f, tol, accept, (a, fa), (b, fb))
+        .ok_or_else(|| failed("no sign change or no convergence"))?;
+    // Error of the root: |error of D| / |dD/dw| at the evaluated point
+    // nearest to `w`, plus the distance to it (a bound on the error of the
+    // last correction); the slope by a difference to another evaluated
+    // point within 1e-5 w whose value stands well clear of its error (else
+    // to a new point 1e-7 w away).
     let at = seen.iter().copied().min_by(|x, y| (x.0 - w).abs().total_cmp(&(y.0 - w).abs()));
+    let at = match at {
+        Some(p) if (p.0 - w).abs() <= accept(w) => Some(p),
+        _ => det(w).map(|d| (w, d)),
+    };
+    let Some((wa, at)) = at else {
+        return Ok((w, f64::INFINITY));
+    };
     let near = seen
         .iter()
         .copied()
-        .filter(|p| p.0 != w && (p.0 - w).abs() <= 1e-5 * w && p.1.value.abs() >= 100.0 * p.1.error)
+        .filter(|p| p.0 != wa && (p.0 - w).abs() <= 1e-5 * w && p.1.value.abs() >= 100.0 * p.1.error)
         .min_by(|x, y| (x.0 - w).abs().total_cmp(&(y.0 - w).abs()));
-    let at = match at {
-        Some(p) if p.0 == w => Some(p.1),
-        _ => det(w),
-    };
     let near = match near {
         Some(p) => Some(p),
         None => {
             let dw = (w * 1e-7).max(1e-12);
-            det(w + dw).map(|d| (w + dw, d))
+            det(wa + dw).map(|d| (wa + dw, d))
         }
     };
-    let (Some(at), Some((wn, dn))) = (at, near) else {
+    let Some((wn, dn)) = near else {
         return Ok((w, f64::INFINITY));
     };
-    let slope = (dn.value - at.value) / (wn - w);
-    let err_w = at.error.max(dn.error) / slope.abs() + 2.0 * f64::EPSILON * w;
+    let slope = (dn.value - at.value) / (wn - wa);
+    let err_w = at.error.max(dn.error) / slope.abs() + (w - wa).abs() + 2.0 * f64::EPSILON * w;
     Ok((w, err_w / w))
 }
 
