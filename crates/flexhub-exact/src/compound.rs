@@ -58,6 +58,21 @@ const RHO_H: f64 = 8.0;
 /// `rho h <= 8`: about 45 terms reach 1e-18).
 const MAX_TAYLOR: usize = 120;
 
+/// Most Taylor terms any step may sum (the uniform and the section sweeps).
+pub(crate) const MAX_TERMS: usize = 2 * MAX_TAYLOR;
+
+/// `RECIPROCALS[k] = 1 / (k + 1)`, the factor of the Taylor recurrences'
+/// term `k` (a table, so that no term divides).
+pub(crate) const RECIPROCALS: [f64; MAX_TERMS] = {
+    let mut r = [0.0; MAX_TERMS];
+    let mut k = 0;
+    while k < MAX_TERMS {
+        r[k] = 1.0 / (k as f64 + 1.0);
+        k += 1;
+    }
+    r
+};
+
 /// Local polynomial coefficients of `c1` and `c2` about `x0`.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct LocalCoefficients {
@@ -255,14 +270,15 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
     let (a0, a1) = (R::of(c1[0]), R::of(c1[1] * h));
     let (b0, b1, b2) = (R::of(c2[0]), R::of(c2[1] * h), R::of(c2[2] * h * h));
     let zero = [R::of(0.0); 6];
-    // n_k, n_{k-1}, n_{k-2}.
-    let (mut n, mut p, mut q) = (*m, zero, zero);
-    TaylorSum::step(m, inner, MAX_TAYLOR * 2, |k| {
+    // ring[k & 3] = n_k (n_{-1} = n_{-2} = 0).
+    let mut ring = [*m, zero, zero, zero];
+    TaylorSum::step(m, inner, MAX_TERMS, |k| {
+        let (n, p, q) = (&ring[k & 3], &ring[k.wrapping_sub(1) & 3], &ring[k.wrapping_sub(2) & 3]);
         let c1m01 = a0 * n[0] + a1 * p[0];
         let c1m12 = a0 * n[3] + a1 * p[3];
         let c2m02 = b0 * n[1] + b1 * p[1] + b2 * q[1];
         let c2m12 = b0 * n[3] + b1 * p[3] + b2 * q[3];
-        let f = R::of(h / (k as f64 + 1.0));
+        let f = R::of(h * RECIPROCALS[k]);
         let next = [
             f * n[1],
             f * (n[3] + n[2]),
@@ -271,7 +287,7 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
             f * (n[5] - s * n[0] + c2m12),
             f * (-(s * n[1]) - c1m12),
         ];
-        (q, p, n) = (p, n, next);
+        ring[(k + 1) & 3] = next;
         next
     })
 }

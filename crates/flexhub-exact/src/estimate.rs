@@ -220,8 +220,9 @@ impl FiniteElements {
                 exp += e;
             }
             let mut l = [0.0; BAND + 1];
+            let inv = 1.0 / pivot;
             for r in 1..=BAND {
-                l[r] = if j + r < n { col[r] / pivot } else { 0.0 };
+                l[r] = if j + r < n { col[r] * inv } else { 0.0 };
             }
             window[j % (BAND + 1)] = (pivot, l);
         }
@@ -285,11 +286,14 @@ impl FiniteElements {
                 sign * (l - a.2).exp()
             };
             let tol = 0.02 * margin(k);
-            let x = crate::roots::brent(
+            // Stopped at an interpolation step below the tolerance too: the
+            // estimate needs no more.
+            let x = crate::zeroin::brent_accepting(
                 |sigma| {
                     let (c, l) = self.factor(sigma);
                     Some(f(c, l))
                 },
+                |sigma| tol * sigma.abs(),
                 |sigma| tol * sigma.abs(),
                 (a.0, f(a.1, a.2)),
                 (b.0, f(b.1, b.2)),

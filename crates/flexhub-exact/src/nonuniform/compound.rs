@@ -37,15 +37,13 @@
 //! not settle within the term limit is halved and retried.
 
 use super::SectionProblem;
-use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum};
+use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum, MAX_TERMS, RECIPROCALS};
 use crate::series::DetValue;
 
 /// Target for `rho * h` on each step (as the uniform solver).
 const RHO_H: f64 = 8.0;
 /// Largest step over the distance to the pole of `1/e`.
 const POLE_FRACTION: f64 = 1.0 / 3.0;
-/// Taylor terms allowed per step.
-const MAX_TERMS: usize = 240;
 /// Halvings of a step allowed before the integration gives up.
 const MAX_HALVINGS: usize = 30;
 
@@ -89,23 +87,25 @@ fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2])
     let th = [r(lc.t[0]), r(lc.t[1] * h), r(lc.t[2] * h * h), r(lc.t[3] * h * h * h)];
     let q = [s * r(lc.m[0]), s * r(lc.m[1] * h)];
     let eq = [s * r(e0 * lc.m[0]), s * r((e0 * lc.m[1] + e1 * lc.m[0]) * h), s * r(e1 * lc.m[1] * h * h)];
+    let inv_e0 = 1.0 / e0;
     let zero = [r(0.0); 5];
-    // hist[d] = scaled coefficients n_{k-d}.
-    let mut hist = [*v, zero, zero, zero];
+    // ring[k & 3] = n_k (n_{-1} = n_{-2} = n_{-3} = 0).
+    let mut ring = [*v, zero, zero, zero];
     TaylorSum::step(v, inner, MAX_TERMS, |k| {
-        let n = &hist;
-        let conv = |c: &[R], i: usize| c.iter().enumerate().fold(r(0.0), |acc, (d, &cd)| acc + cd * n[d][i]);
-        let f = r(h / (k as f64 + 1.0));
-        let g = r(h / ((k as f64 + 1.0) * e0));
+        let n = |d: usize| &ring[k.wrapping_sub(d) & 3];
+        let conv = |c: &[R], i: usize| c.iter().enumerate().fold(r(0.0), |acc, (d, &cd)| acc + cd * n(d)[i]);
+        let hk = h * RECIPROCALS[k];
+        let (f, g) = (r(hk), r(hk * inv_e0));
         let ke1 = r(k as f64 * e1);
+        let n0 = n(0);
         let next = [
-            g * (n[0][1] - ke1 * n[0][0]),
-            f * (r(2.0) * n[0][2] + conv(&th, 0)),
-            f * n[0][3],
-            g * (n[0][4] - conv(&eq, 0) - ke1 * n[0][3]),
+            g * (n0[1] - ke1 * n0[0]),
+            f * (r(2.0) * n0[2] + conv(&th, 0)),
+            f * n0[3],
+            g * (n0[4] - conv(&eq, 0) - ke1 * n0[3]),
             f * (conv(&th, 3) - conv(&q, 1)),
         ];
-        hist = [next, hist[0], hist[1], hist[2]];
+        ring[(k + 1) & 3] = next;
         next
     })
 }

@@ -17,12 +17,18 @@ use crate::ExactError;
 /// reach the accuracy target).
 pub type SectionSpectrum = Spectrum<SectionProblem>;
 
-/// Estimating mesh: `n` uniform elements with every station added, and a
-/// geometric grading into the clamp's boundary layer (as the uniform
-/// estimate's mesh).
+/// Estimating mesh: every station, each piece between stations split
+/// evenly into elements no longer than `1 / n` (so the model is at least
+/// as fine as `n` uniform elements, and no element straddles a kink of the
+/// table), and a geometric grading into the clamp's boundary layer (as the
+/// uniform estimate's mesh).
 fn mesh(p: &SectionProblem, n: usize) -> Vec<f64> {
     let layer = if p.eta() > 0.0 { 1.0 / (p.eta() * p.g[0].sqrt()) } else { 1.0 };
-    let mut x: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).chain(p.x.iter().copied()).collect();
+    let mut x = vec![0.0];
+    for pair in p.x.windows(2) {
+        let pieces = ((pair[1] - pair[0]) * n as f64).ceil().max(1.0) as usize;
+        x.extend((1..=pieces).map(|i| pair[0] + (pair[1] - pair[0]) * i as f64 / pieces as f64));
+    }
     let mut h = 0.1 * layer;
     while h < 1.0 / n as f64 {
         x.push(h);
@@ -51,8 +57,13 @@ impl Certified for SectionProblem {
             let j = self.segment(xi);
             (self.stiffness_in(j, xi).0, self.mass_in(j, xi).0, e2 * self.tension_in(j, xi))
         };
-        let model = FiniteElements::assemble(&mesh(self, n), coefficients, self.mu());
-        let est = model.eigenvalues(modes, e2, |k| estimate::margin(k, n));
+        let x = mesh(self, n);
+        // The margins follow the longest element (as fine as `fine`
+        // uniform ones; at least `n`, more where the stations are dense).
+        let longest = x.windows(2).map(|p| p[1] - p[0]).fold(0.0, f64::max);
+        let fine = ((1.0 / longest).floor() as usize).max(n);
+        let model = FiniteElements::assemble(&x, coefficients, self.mu());
+        let est = model.eigenvalues(modes, e2, |k| estimate::margin(k, fine));
         // Below the first estimate (an upper bound); its count is evaluated,
         // and halved until it is 0 (every omega_in^2 > 0, so w -> 0 ends it).
         let first = est.as_ref().map_or(1.0, |e| (e[0].0 - e2).max(0.0).sqrt());
@@ -60,7 +71,7 @@ impl Certified for SectionProblem {
         for _ in 0..60 {
             let p = probe(self, w)?;
             if p.count == 0 {
-                return Some((p, est.map(|e| estimate::probes(&e, n))));
+                return Some((p, est.map(|e| estimate::probes(&e, fine))));
             }
             w *= 0.5;
         }
