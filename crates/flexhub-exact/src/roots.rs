@@ -43,9 +43,9 @@
 use crate::estimate::{self, FiniteElements};
 use crate::problem::check_mode;
 use crate::series::DetValue;
-use crate::{compound, series, shape, ExactError, Problem};
 pub use crate::zeroin::brent;
 use crate::zeroin::brent_accepting;
+use crate::{compound, series, shape, ExactError, Problem};
 
 /// Ratio between consecutive scan points in `omega_in`.
 pub const SCAN_RATIO: f64 = 1.05;
