@@ -136,6 +136,14 @@ pub(super) struct FreeStepWork {
 const ITERATIONS: usize = 30;
 /// Tolerance on the host velocity, relative to its scale.
 const TOLERANCE: f64 = 16.0 * f64::EPSILON;
+/// A correction of a full Newton step (fresh Jacobian) that no longer
+/// halves while below this is round-off, and the iterate is accepted:
+/// there the step's quadratic error, `size^2 <= 1e-18`, is far below the
+/// residual's floor, which is set by the beams' elastic force sums (up to
+/// `1e-12` of the host velocity's scale measured on a 0.04 kg free ball
+/// carrying a 10 m blade, `tests/hook_free_light.rs`) that the scale does
+/// not see.
+const ROUND_OFF_FLOOR: f64 = 1e-9;
 
 /// The coupled step of a free host (module docs; theory page F1-F7).
 pub(super) fn step_free(
@@ -305,17 +313,14 @@ fn init_beam(
     b.last_rates = b.last_rates.or(Some((*w, v_o)));
 }
 
-/// Chord Newton on the host velocity `(w, v)` for the momentum balance
-/// `(L, P)(w, v) = targets` (F7): the rigid part of the Jacobian analytic,
-/// the beams' part by forward differences at the first iterate.
-fn solve(
+/// The Jacobian of the momentum balance at `(w, v)` (F7), factored: the
+/// rigid part analytic, the beams' part by forward differences.
+fn jacobian(
     slots: &mut [Slot],
     handles: &[FlexBodyHandle],
-    body: RigidBodyHandle,
     geo: &Geometry,
-    (mut w, mut v): (Vector3<f64>, Vector3<f64>),
-    (l_target, p_target): (Vector3<f64>, Vector3<f64>),
-) -> Result<(Vector3<f64>, Vector3<f64>), FlexBodyError> {
+    (w, v): (Vector3<f64>, Vector3<f64>),
+) -> Result<nalgebra::LU<f64, nalgebra::U6, nalgebra::U6>, FlexBodyError> {
     let m = geo.mass;
     let mut jac = Matrix6::zeros();
     let rigid =
@@ -342,7 +347,26 @@ fn solve(
             col[3 + i] += (pk[i] - p0[i]) / delta;
         }
     }
-    let lu = jac.lu();
+    Ok(jac.lu())
+}
+
+/// Newton on the host velocity `(w, v)` for the momentum balance
+/// `(L, P)(w, v) = targets` (F7): the Jacobian of the first iterate is
+/// kept while the corrections contract at least fourfold (chord Newton),
+/// and computed afresh at the current iterate when they do not (on a
+/// light host the beams' coupling terms, which grow with the rate, are
+/// most of the Jacobian: the chord step from rest then overshoots).
+fn solve(
+    slots: &mut [Slot],
+    handles: &[FlexBodyHandle],
+    body: RigidBodyHandle,
+    geo: &Geometry,
+    (mut w, mut v): (Vector3<f64>, Vector3<f64>),
+    (l_target, p_target): (Vector3<f64>, Vector3<f64>),
+) -> Result<(Vector3<f64>, Vector3<f64>), FlexBodyError> {
+    let m = geo.mass;
+    let mut lu = jacobian(slots, handles, geo, (w, v))?;
+    let mut fresh = true;
     let trace = geo.inertia.trace() / 3.0;
     let mut last = f64::INFINITY;
     for _ in 0..ITERATIONS {
@@ -360,15 +384,25 @@ fn solve(
             + (p_target.norm() + p_el.norm()) / m
             + (l_target.norm() + rigid_angular(geo, &w, &v).norm() + l_el.norm()) / (m * ell);
         let size = (dw.norm() * ell).max(dv.norm()) / scale.max(f64::MIN_POSITIVE);
-        w += dw;
-        v += dv;
         if !size.is_finite() {
             break;
         }
-        // Converged, or stagnating at round-off.
-        if size <= TOLERANCE || (size <= 64.0 * TOLERANCE && size >= 0.5 * last) {
+        let stalled = size > 0.5 * last;
+        if size > 0.25 * last && !fresh && size > TOLERANCE {
+            // Not contracting: a fresh Jacobian here, and the step again.
+            lu = jacobian(slots, handles, geo, (w, v))?;
+            fresh = true;
+            continue;
+        }
+        w += dw;
+        v += dv;
+        // Converged, or a Newton step on a Jacobian of (within round-off)
+        // this iterate stalled at round-off.
+        if size <= TOLERANCE || (stalled && fresh && size <= ROUND_OFF_FLOOR) {
             return Ok((w, v));
         }
+        // The Jacobian stays that of the iterate while the steps are round-off.
+        fresh &= size <= ROUND_OFF_FLOOR;
         last = size;
     }
     Err(FlexBodyError::NoConvergence { body, correction: last })
