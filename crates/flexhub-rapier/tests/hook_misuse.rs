@@ -10,11 +10,13 @@
 //! drooping outside the small-deflection range (a warning, an error in
 //! strict mode; a light hub whose model inertia would turn negative is
 //! refused instead of running away, and so is a free host whose model
-//! inertia is not positive definite). Modal damping on a dynamic host
+//! inertia is not positive definite). The generalized-alpha integrator on
+//! a dynamic host (which steps host and modes with one midpoint rule) is
+//! refused at insertion, not silently replaced. Modal damping on a dynamic host
 //! decays a free vibration as `exp(-zeta omega_1 t)` and keeps the
 //! angular momentum about the axis.
 use ::nalgebra::{DVector, Vector3};
-use flexhub_beam::{BaseMotion, BeamError, FlexBeamBuilder, Model};
+use flexhub_beam::{BaseMotion, BeamError, FlexBeamBuilder, Integrator, Model};
 use flexhub_rapier::flex_body::{
     FlexBodyError, FlexBodySet, FlexBodyWarning, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT,
 };
@@ -368,5 +370,25 @@ fn a_free_host_whose_model_inertia_is_not_positive_is_refused() {
         other => panic!("expected InertiaNotPhysical, got {other:?}"),
     }
     let (mut world, mut beams, _) = bent_boom(0.3);
+    beams.step_world(&mut world).unwrap();
+}
+
+#[test]
+fn the_game_integrator_is_refused_on_a_dynamic_host() {
+    // Before: accepted and silently stepped with the implicit midpoint rule.
+    let mut world = PhysicsWorld::new();
+    let hub = y_hub(&mut world, 2000.0, 2.0);
+    let mut beams = FlexBodySet::new();
+    let game = || kane().integrator(Integrator::game()).build().unwrap();
+    let err = beams.insert(game(), hub, y_up(0.0), &mut world.bodies, &world.colliders).unwrap_err();
+    assert!(
+        matches!(err, FlexBodyError::UnsupportedIntegrator { integrator } if integrator == Integrator::game()),
+        "{err}"
+    );
+    assert!(err.to_string().contains("GAME_DAMPING_RATIO"), "{err}");
+    assert!(beams.is_empty());
+    // On a kinematic host it is the beam's own integrator, and accepted.
+    let kinematic = world.insert_body(RigidBodyBuilder::kinematic_position_based());
+    beams.insert(game(), kinematic, y_up(0.0), &mut world.bodies, &world.colliders).unwrap();
     beams.step_world(&mut world).unwrap();
 }

@@ -67,6 +67,23 @@ pub enum FlexBodyError {
         /// The refused model.
         model: flexhub_beam::Model,
     },
+    /// A beam whose integrator is not the implicit midpoint rule on a
+    /// dynamic host. A dynamic host's step is one variational midpoint
+    /// rule for the host and the modes together, whose discrete momentum
+    /// balance is what conserves the momenta of host plus beams (theory
+    /// page, H1-H7, F1-F7); the generalized-alpha integrator's numerical
+    /// damping would need the host's equations weighted the same way, a
+    /// different coupled scheme, so it acts on prescribed hosts only. For
+    /// damping on a dynamic host use the beam's modal damping
+    /// ([`flexhub_beam::GAME_DAMPING_RATIO`]).
+    #[error(
+        "the {integrator:?} integrator acts on beams of kinematic or fixed hosts only; a dynamic host \
+         steps its beams with the implicit midpoint rule (use modal damping, e.g. GAME_DAMPING_RATIO, instead)"
+    )]
+    UnsupportedIntegrator {
+        /// The refused integrator.
+        integrator: flexhub_beam::Integrator,
+    },
     /// A step matrix is singular.
     #[error("singular matrix: {what}")]
     Singular {

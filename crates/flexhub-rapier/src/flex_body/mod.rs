@@ -98,7 +98,10 @@
 //! mode and the hub's turn: `omega_1 dt <= 2` and `|Omega| dt <= 2`
 //! ([`FlexBodyError::StepTooLong`]; theory page, "Step length"). The
 //! beam's modal damping ([`flexhub_beam::damping`]) acts on every host;
-//! its [`flexhub_beam::Integrator`] only on prescribed ones.
+//! its [`flexhub_beam::Integrator`] only on prescribed ones: a beam with
+//! the generalized-alpha integrator is refused on a dynamic host
+//! ([`FlexBodyError::UnsupportedIntegrator`]), whose step is one
+//! momentum-conserving midpoint rule for host and modes together.
 //!
 //! ## Prescribed hubs (kinematic or fixed host)
 //!

@@ -143,7 +143,9 @@ impl FlexBodySet {
     /// [`HostCoupling::Auto`] the step refuses them), [`FlexBodyError::AxisNotFree`]
     /// (dynamic host whose rotation is locked about a world axis along
     /// which the frame's `z` has a component), [`FlexBodyError::Singular`],
-    /// [`FlexBodyError::UnsupportedModel`] (a [`flexhub_beam::Model::SecondOrder`] beam).
+    /// [`FlexBodyError::UnsupportedModel`] (a [`flexhub_beam::Model::SecondOrder`] beam),
+    /// [`FlexBodyError::UnsupportedIntegrator`] (a beam whose integrator is
+    /// not the implicit midpoint rule, on a dynamic host).
     pub fn insert(
         &mut self,
         beam: FlexBeam,
@@ -158,6 +160,9 @@ impl FlexBodySet {
         let frame64 = checked_frame(&frame)?;
         let rb = bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?;
         let dynamic = rb.is_dynamic();
+        if dynamic && beam.integrator() != flexhub_beam::Integrator::ImplicitMidpoint {
+            return Err(FlexBodyError::UnsupportedIntegrator { integrator: beam.integrator() });
+        }
         let omega_w = vec_in(rb.angvel());
         if let Some(bad) = omega_w.iter().find(|x| !x.is_finite()).filter(|_| dynamic) {
             return Err(FlexBodyError::InvalidParameter(ParamError::rule(
