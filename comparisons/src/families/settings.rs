@@ -87,7 +87,8 @@ pub fn spinup_convergence(quick: bool) -> Vec<(&'static str, Vec<Box<dyn Family>
     let by_second = ns.iter().map(|&n| boxed(ModalBeam::new(Model::SecondOrder, n))).collect();
     let by_second_dt = dts.iter().map(|&dt| boxed(ModalBeam::new(Model::SecondOrder, 4).dt(dt))).collect();
     // Both models again in the enriched basis (static modes plus their centrifugal corrections).
-    let enriched = |model| ns.iter().map(|&n| boxed(ModalBeam::new(model, n).basis(Basis::Enriched))).collect();
+    let enriched =
+        |model| ns.iter().map(|&n| boxed(ModalBeam::new(model, n).basis(Basis::Enriched))).collect();
     vec![
         ("n", by_n),
         ("dt", by_dt),
