@@ -163,8 +163,9 @@ pub(crate) fn max_abs<R: Real, const N: usize>(v: &[R; N]) -> f64 {
 /// The partial sums of one step's Taylor series of the minors (scaled
 /// terms `n_k = m_k h^k`, so the sum is the value at the step's end), the
 /// first minor `m01` also summed at a third and two thirds of the step
-/// (for the conjugate-point count), and the stopping rule: three terms in
-/// a row below `1e-2 EPS` of the sum.
+/// (for the conjugate-point count), and the stopping rule: two terms in
+/// a row below `1e-2 EPS` of the sum (the terms fall factorially by then,
+/// so the tail is below a hundredth of the rounding of the sum).
 pub(crate) struct TaylorSum<R: Real, const N: usize> {
     /// The partial sum.
     pub total: [R; N],
@@ -174,6 +175,8 @@ pub(crate) struct TaylorSum<R: Real, const N: usize> {
     // max |total|, refreshed only when the terms come near the threshold
     // (until then a stale, smaller value only makes the test stricter).
     tot: f64,
+    // 1e3 negligible tot: terms above it are far from settling.
+    near: f64,
     quiet: u32,
     negligible: f64,
 }
@@ -182,15 +185,17 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
     /// Starts the sums at the step's initial value.
     pub(crate) fn new(start: &[R; N]) -> Self {
         let scale = max_abs(start);
+        // Terms below this fraction of the sum are negligible in R.
+        let negligible = (R::EPS * 1e-2).max(1e-36);
         Self {
             total: *start,
             sub: [start[0]; 2],
             pw: [R::of(1.0); 2],
             scale,
             tot: scale,
+            near: 1e3 * negligible * scale,
             quiet: 0,
-            // Terms below this fraction of the sum are negligible in R.
-            negligible: (R::EPS * 1e-2).max(1e-36),
+            negligible,
         }
     }
 
@@ -206,16 +211,21 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
             self.pw[i] = self.pw[i] * tau[i];
             self.sub[i] = self.sub[i] + self.pw[i] * next[0];
         }
-        let big = max_abs(next);
-        if !big.is_finite() {
-            return Some(false);
+        // The term's 1-norm (at least its max-norm, so the test is only
+        // stricter; and a NaN or infinite component shows in it).
+        let big = next.iter().fold(0.0_f64, |acc, x| acc + x.abs().to_f64());
+        if big > self.near {
+            if !big.is_finite() {
+                return Some(false);
+            }
+            self.quiet = 0;
+            return None;
         }
-        if big <= 1e3 * self.negligible * self.tot {
-            self.tot = max_abs(&self.total).max(self.scale);
-        }
+        self.tot = max_abs(&self.total).max(self.scale);
+        self.near = 1e3 * self.negligible * self.tot;
         if big <= self.negligible * self.tot {
             self.quiet += 1;
-            if self.quiet >= 3 {
+            if self.quiet >= 2 {
                 return Some(self.tot.is_finite());
             }
         } else {
@@ -269,15 +279,17 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
     // Coefficients pre-multiplied by the powers of h they meet.
     let (a0, a1) = (R::of(c1[0]), R::of(c1[1] * h));
     let (b0, b1, b2) = (R::of(c2[0]), R::of(c2[1] * h), R::of(c2[2] * h * h));
-    let zero = [R::of(0.0); 6];
-    // ring[k & 3] = n_k (n_{-1} = n_{-2} = 0).
-    let mut ring = [*m, zero, zero, zero];
-    TaylorSum::step(m, inner, MAX_TERMS, |k| {
-        let (n, p, q) = (&ring[k & 3], &ring[k.wrapping_sub(1) & 3], &ring[k.wrapping_sub(2) & 3]);
-        let c1m01 = a0 * n[0] + a1 * p[0];
-        let c1m12 = a0 * n[3] + a1 * p[3];
-        let c2m02 = b0 * n[1] + b1 * p[1] + b2 * q[1];
-        let c2m12 = b0 * n[3] + b1 * p[3] + b2 * q[3];
+    let zero = R::of(0.0);
+    // n = n_k; the recurrence reads back only (p0, p1, p3) of n_{k-1} and
+    // (q1, q3) of n_{k-2}, kept in scalars.
+    let mut n = *m;
+    let (mut p0, mut p1, mut p3, mut q1, mut q3) = (zero, zero, zero, zero, zero);
+    let mut sum = TaylorSum::new(m);
+    for k in 0..MAX_TERMS {
+        let c1m01 = a0 * n[0] + a1 * p0;
+        let c1m12 = a0 * n[3] + a1 * p3;
+        let c2m02 = b0 * n[1] + b1 * p1 + b2 * q1;
+        let c2m12 = b0 * n[3] + b1 * p3 + b2 * q3;
         let f = R::of(h * RECIPROCALS[k]);
         let next = [
             f * n[1],
@@ -287,9 +299,20 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
             f * (n[5] - s * n[0] + c2m12),
             f * (-(s * n[1]) - c1m12),
         ];
-        ring[(k + 1) & 3] = next;
-        next
-    })
+        (q1, q3) = (p1, p3);
+        (p0, p1, p3) = (n[0], n[1], n[3]);
+        n = next;
+        match sum.add(&next) {
+            Some(true) => {
+                *m = sum.total;
+                *inner = sum.inner();
+                return true;
+            }
+            Some(false) => return false,
+            None => {}
+        }
+    }
+    false
 }
 
 /// The frequency determinant by the stepped compound system.

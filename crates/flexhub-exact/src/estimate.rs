@@ -183,29 +183,31 @@ impl FiniteElements {
     /// factorisation: the number of eigenvalues of the model below `sigma`
     /// (the negative pivots, Sylvester's law of inertia) and `ln |det|`.
     fn factor(&self, sigma: f64) -> (usize, f64) {
-        // Only the last BAND columns of the factor are live:
-        // window[k % (BAND + 1)] = (d_k, [L(k + r, k)]).
-        let n = self.stiffness.rows.len();
-        let mut window = [(0.0_f64, [0.0_f64; BAND + 1]); BAND + 1];
+        // Only the last BAND = 3 columns of the factor are live, as
+        // (d_k, [L(k + 1, k), L(k + 2, k), L(k + 3, k)]) for k = j - 1,
+        // j - 2, j - 3 (zero before the first column). Entries past the
+        // matrix's end are zero in K and M, hence in L: no bounds to test.
+        let mut prev = [(0.0_f64, [0.0_f64; BAND]); BAND];
         let mut negative = 0;
         // |det| = mant * 2^exp, mant kept in [2^-500, 2^500] by exact
         // power-of-two rescaling (cheaper than a logarithm per pivot).
         let (mut mant, mut exp) = (1.0_f64, 0_i32);
-        for j in 0..n {
+        for (kr, mr) in self.stiffness.rows.iter().zip(&self.mass.rows) {
             // Column j of A = K - sigma M on and below the diagonal.
-            let (kr, mr) = (&self.stiffness.rows[j], &self.mass.rows[j]);
-            let mut col = [0.0; BAND + 1];
-            for r in 0..=BAND {
-                col[r] = kr[r] - sigma * mr[r];
-            }
-            // Subtract the contributions of the pivots k = j - t.
-            for t in 1..=BAND.min(j) {
-                let (dk, lk) = &window[(j - t) % (BAND + 1)];
-                let ljk = lk[t] * dk;
-                for r in 0..=BAND - t {
-                    col[r] -= lk[t + r] * ljk;
-                }
-            }
+            let mut col =
+                [kr[0] - sigma * mr[0], kr[1] - sigma * mr[1], kr[2] - sigma * mr[2], kr[3] - sigma * mr[3]];
+            // Subtract the contributions of the pivots k = j - 1, j - 2, j - 3.
+            let (d, l) = prev[0];
+            let a = l[0] * d;
+            col[0] -= l[0] * a;
+            col[1] -= l[1] * a;
+            col[2] -= l[2] * a;
+            let (d, l) = prev[1];
+            let a = l[1] * d;
+            col[0] -= l[1] * a;
+            col[1] -= l[2] * a;
+            let (d, l) = prev[2];
+            col[0] -= l[2] * (l[2] * d);
             let mut pivot = col[0];
             if pivot == 0.0 {
                 pivot = f64::EPSILON * (kr[0].abs() + sigma.abs() * mr[0]);
@@ -219,12 +221,8 @@ impl FiniteElements {
                 mant *= if e > 0 { POW2_M500 } else { POW2_500 };
                 exp += e;
             }
-            let mut l = [0.0; BAND + 1];
             let inv = 1.0 / pivot;
-            for r in 1..=BAND {
-                l[r] = if j + r < n { col[r] * inv } else { 0.0 };
-            }
-            window[j % (BAND + 1)] = (pivot, l);
+            prev = [(pivot, [col[1] * inv, col[2] * inv, col[3] * inv]), prev[0], prev[1]];
         }
         (negative, mant.ln() + f64::from(exp) * std::f64::consts::LN_2)
     }

@@ -32,7 +32,7 @@
 //! the `e y' = f` form). Steps end at every station (the table's kinks),
 //! and are at most `RHO_H / rho` long (`rho` twice the bound on the local
 //! characteristic roots, `lambda^4 = (T/e) lambda^2 + q/e`) and a third of
-//! the distance to the pole of `1/e`; each series is summed until three
+//! the distance to the pole of `1/e`; each series is summed until two
 //! terms in a row fall below `1e-18` of the sum; a step whose series does
 //! not settle within the term limit is halved and retried.
 

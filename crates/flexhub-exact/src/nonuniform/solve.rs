@@ -64,14 +64,22 @@ impl Certified for SectionProblem {
         let fine = ((1.0 / longest).floor() as usize).max(n);
         let model = FiniteElements::assemble(&x, coefficients, self.mu());
         let est = model.eigenvalues(modes, e2, |k| estimate::margin(k, fine));
-        // Below the first estimate (an upper bound); its count is evaluated,
-        // and halved until it is 0 (every omega_in^2 > 0, so w -> 0 ends it).
-        let first = est.as_ref().map_or(1.0, |e| (e[0].0 - e2).max(0.0).sqrt());
-        let mut w = 0.5 * first.max(1e-3);
+        // Every s_k exceeds eta^2 (w = 0): the Rayleigh quotient's tension
+        // term alone is at least eta^2, since `int m u^2 + mu u(1)^2 <=
+        // int g u'^2` for clamped `u` (Cauchy-Schwarz, `u(x)^2 <= x int_0^x
+        // u'^2`, and `g(t) >= int_t^1 m x dx + mu (1 + alpha)`). So w = 0 has
+        // count 0 without an evaluation, and is evaluated only should it
+        // end a bracket (when the probes miss mode 1).
+        if let Some(e) = est {
+            return Some((Probe { w: 0.0, count: 0, det: None }, Some(estimate::probes(&e, fine))));
+        }
+        // No estimates: a point with count 0 below w = 1 by halving, as the
+        // start of the doubling search.
+        let mut w = 0.5;
         for _ in 0..60 {
             let p = probe(self, w)?;
             if p.count == 0 {
-                return Some((p, est.map(|e| estimate::probes(&e, fine))));
+                return Some((p, None));
             }
             w *= 0.5;
         }
