@@ -70,10 +70,10 @@ pub const SERIES_BOUND: f64 = 5e-11;
 pub const COMPOUND_ESTIMATE: f64 = 1e-11;
 
 /// Relative size of the interpolation step at which the root polish
-/// stops (a hundredth of [`COMPOUND_ESTIMATE`], and counted in full in the
+/// stops (a tenth of [`COMPOUND_ESTIMATE`], and counted in full in the
 /// error estimate): the superlinear convergence of Brent's interpolation
 /// makes the error of the accepted point far smaller than the step.
-pub const ACCEPT: f64 = 1e-13;
+pub const ACCEPT: f64 = 1e-12;
 
 /// How a frequency was evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -25,6 +25,8 @@ pub struct SectionProblem {
     pub(crate) e: Vec<f64>,
     /// `g(x_j)`.
     pub(crate) g: Vec<f64>,
+    /// Slopes `dm/dxi` and `de/dxi` of each segment `[x_j, x_{j+1}]`.
+    slopes: Vec<(f64, f64)>,
 }
 
 /// `int_0^len m(x0 + u) (alpha + x0 + u) du` for `m(x0 + u) = m0 + dm u`.
@@ -51,7 +53,13 @@ impl SectionProblem {
             let len = x[j + 1] - x[j];
             g[j] = g[j + 1] + tension_integral(m[j], (m[j + 1] - m[j]) / len, alpha + x[j], len);
         }
-        Ok(Self { plane, eta, alpha, mu, x, m, e, g })
+        let slopes = (0..n - 1)
+            .map(|j| {
+                let len = x[j + 1] - x[j];
+                ((m[j + 1] - m[j]) / len, (e[j + 1] - e[j]) / len)
+            })
+            .collect();
+        Ok(Self { plane, eta, alpha, mu, x, m, e, g, slopes })
     }
 
     /// Bending plane.
@@ -104,13 +112,13 @@ impl SectionProblem {
 
     /// `(m, dm/dxi)` at `xi` within segment `j`.
     pub(crate) fn mass_in(&self, j: usize, xi: f64) -> (f64, f64) {
-        let dm = (self.m[j + 1] - self.m[j]) / (self.x[j + 1] - self.x[j]);
+        let dm = self.slopes[j].0;
         (self.m[j] + dm * (xi - self.x[j]), dm)
     }
 
     /// `(e, de/dxi)` at `xi` within segment `j`.
     pub(crate) fn stiffness_in(&self, j: usize, xi: f64) -> (f64, f64) {
-        let de = (self.e[j + 1] - self.e[j]) / (self.x[j + 1] - self.x[j]);
+        let de = self.slopes[j].1;
         (self.e[j] + de * (xi - self.x[j]), de)
     }
 
