@@ -285,12 +285,12 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
     let mut n = *m;
     let (mut p0, mut p1, mut p3, mut q1, mut q3) = (zero, zero, zero, zero, zero);
     let mut sum = TaylorSum::new(m);
-    for k in 0..MAX_TERMS {
+    for &reciprocal in &RECIPROCALS {
         let c1m01 = a0 * n[0] + a1 * p0;
         let c1m12 = a0 * n[3] + a1 * p3;
         let c2m02 = b0 * n[1] + b1 * p1 + b2 * q1;
         let c2m12 = b0 * n[3] + b1 * p3 + b2 * q3;
-        let f = R::of(h * RECIPROCALS[k]);
+        let f = R::of(h * reciprocal);
         let next = [
             f * n[1],
             f * (n[3] + n[2]),
