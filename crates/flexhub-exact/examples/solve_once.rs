@@ -9,13 +9,26 @@
 //! `CASE` is `uniform` (the uniform solver, alpha = mu = 0, out-of-plane),
 //! `uniform_table` (the section solver on a uniform table), `taper` (the
 //! bench's 50-station taper) or `nrel5mw` (the blade at 12.1 rpm, flap;
-//! `ETA` ignored). Prints the frequencies and the method of each.
-use flexhub_exact::{frequencies, nonuniform, Plane, Problem, Section, SectionBeam, SectionProblem};
+//! `ETA` ignored). Prints the frequencies and the method of each. An
+//! optional third argument `REPS` repeats the solve (for CPU time by
+//! `/usr/bin/time`, less sensitive to the load than criterion's wall time).
+use flexhub_exact::{frequencies, nonuniform, Method, Plane, Problem, Section, SectionBeam, SectionProblem};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let case = args.get(1).map_or("uniform", String::as_str);
     let eta: f64 = args.get(2).map_or(Ok(10.0), |s| s.parse())?;
+    let reps: usize = args.get(3).map_or(Ok(1), |s| s.parse())?;
+    for _ in 1..reps {
+        std::hint::black_box(solve(case, eta)?);
+    }
+    let (omega, method) = solve(case, eta)?;
+    println!("{omega:?} {method:?}");
+    Ok(())
+}
+
+/// The frequencies and methods of `case` at `eta` (module docs).
+fn solve(case: &str, eta: f64) -> Result<(Vec<f64>, Vec<Method>), Box<dyn std::error::Error>> {
     let section = |s: &Section| SectionProblem::new(Plane::OutOfPlane, eta, 0.0, 0.0, s);
     let (omega, method) = match case {
         "uniform" => {
@@ -35,14 +48,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (s.omega, s.method)
         }
         "nrel5mw" => {
-            let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
-            let blade = SectionBeam::from_file(&dir.join("nrel5mw_blade.toml"))?;
-            let p = blade.problem(Plane::OutOfPlane, 12.1 * std::f64::consts::TAU / 60.0)?;
-            let s = nonuniform::frequencies(&p, 5)?;
+            // Read once: the repeats time the solve, not the file.
+            static BLADE: std::sync::OnceLock<SectionProblem> = std::sync::OnceLock::new();
+            let p = match BLADE.get() {
+                Some(p) => p,
+                None => {
+                    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
+                    let blade = SectionBeam::from_file(&dir.join("nrel5mw_blade.toml"))?;
+                    let p = blade.problem(Plane::OutOfPlane, 12.1 * std::f64::consts::TAU / 60.0)?;
+                    BLADE.get_or_init(|| p)
+                }
+            };
+            let s = nonuniform::frequencies(p, 5)?;
             (s.omega, s.method)
         }
         other => return Err(format!("unknown case {other}").into()),
     };
-    println!("{omega:?} {method:?}");
-    Ok(())
+    Ok((omega, method))
 }
