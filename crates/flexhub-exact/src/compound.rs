@@ -286,18 +286,20 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
     let (mut p0, mut p1, mut p3, mut q1, mut q3) = (zero, zero, zero, zero, zero);
     let mut sum = TaylorSum::new(m);
     for &reciprocal in &RECIPROCALS {
-        let c1m01 = a0 * n[0] + a1 * p0;
-        let c1m12 = a0 * n[3] + a1 * p3;
-        let c2m02 = b0 * n[1] + b1 * p1 + b2 * q1;
-        let c2m12 = b0 * n[3] + b1 * p3 + b2 * q3;
+        // Grouped so that the chain from n_k to n_{k+1} is one product and
+        // two sums: the factors and the older terms' share come first.
         let f = R::of(h * reciprocal);
+        let (fa0, fb0, fs) = (f * a0, f * b0, f * s);
+        let old2 = f * (a1 * p0 + b1 * p1 + b2 * q1);
+        let old4 = f * (b1 * p3 + b2 * q3);
+        let old5 = -(f * (a1 * p3));
         let next = [
             f * n[1],
-            f * (n[3] + n[2]),
-            f * (n[4] + c1m01 + c2m02),
+            f * n[3] + f * n[2],
+            (f * n[4] + fa0 * n[0]) + (fb0 * n[1] + old2),
             f * n[4],
-            f * (n[5] - s * n[0] + c2m12),
-            f * (-(s * n[1]) - c1m12),
+            (f * n[5] - fs * n[0]) + (fb0 * n[3] + old4),
+            (old5 - fs * n[1]) - fa0 * n[3],
         ];
         (q1, q3) = (p1, p3);
         (p0, p1, p3) = (n[0], n[1], n[3]);

@@ -93,17 +93,21 @@ fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2])
     let mut ring = [*v, zero, zero, zero];
     TaylorSum::step(v, inner, MAX_TERMS, |k| {
         let n = |d: usize| &ring[k.wrapping_sub(d) & 3];
-        let conv = |c: &[R], i: usize| c.iter().enumerate().fold(r(0.0), |acc, (d, &cd)| acc + cd * n(d)[i]);
         let hk = h * RECIPROCALS[k];
         let (f, g) = (r(hk), r(hk * inv_e0));
-        let ke1 = r(k as f64 * e1);
-        let n0 = n(0);
+        let gke1 = g * r(k as f64 * e1);
+        let (n0, n1, n2, n3) = (n(0), n(1), n(2), n(3));
+        // Grouped so that the chain from n_k to n_{k+1} is one product and
+        // two sums: the older terms' share (d >= 1) comes first.
+        let old1 = f * (th[1] * n1[0] + th[2] * n2[0] + th[3] * n3[0]);
+        let old3 = g * (eq[1] * n1[0] + eq[2] * n2[0]);
+        let old4 = f * ((th[1] * n1[3] + th[2] * n2[3] + th[3] * n3[3]) - q[1] * n1[1]);
         let next = [
-            g * (n0[1] - ke1 * n0[0]),
-            f * (r(2.0) * n0[2] + conv(&th, 0)),
+            g * n0[1] - gke1 * n0[0],
+            (r(2.0) * f * n0[2] + f * th[0] * n0[0]) + old1,
             f * n0[3],
-            g * (n0[4] - conv(&eq, 0) - ke1 * n0[3]),
-            f * (conv(&th, 3) - conv(&q, 1)),
+            (g * n0[4] - g * eq[0] * n0[0]) - (gke1 * n0[3] + old3),
+            (f * th[0] * n0[3] - f * q[0] * n0[1]) + old4,
         ];
         ring[(k + 1) & 3] = next;
         next
