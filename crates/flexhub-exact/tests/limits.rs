@@ -8,9 +8,11 @@
 //! Tolerances: the closed-form roots are found here by bisection to
 //! `1e-15 b` (`1e-13` asked), i.e. `2e-15` on `omega = b^2`. At eta = 0
 //! the determinant has no cancellation (series columns O(cosh b) <= 1e7,
-//! summed to 1e-18 relative, roots polished to 4 ulps), so `1e-12` on
-//! omega is the achievable f64 accuracy with two orders of margin for the
-//! conditioning of mode 10; it is tighter than the crate's 1e-10 target on
+//! summed to 1e-18 relative; roots polished until Brent's next step is
+//! below `roots::ACCEPT = 1e-12` of the root, and that step is counted in
+//! full in the error estimate, while the root's actual error is far
+//! smaller, the steps converging superlinearly), so `1e-12` on omega is
+//! the polish's own bound; it is tighter than the crate's 1e-10 target on
 //! purpose, as the brief asks. Independently, the true error must not
 //! exceed the crate's own `error_estimate` (honest reporting).
 
