@@ -36,9 +36,13 @@ pub struct ModalArgs {
     /// Elements of the reference beam (default 16).
     #[arg(long)]
     pub elements: Option<usize>,
-    /// K = EA l^2 / EI of the reference beam (default 1e7, nearly inextensible).
+    /// K = EA l^2 / EI of the reference beam (default 1e7, nearly inextensible) or of the
+    /// second-order beam (default: inextensible; its frequencies about the stretched steady spin).
     #[arg(long, allow_negative_numbers = true)]
     pub ea_ratio: Option<f64>,
+    /// Axial shapes of the extensible second-order beam (default 6; with --ea-ratio).
+    #[arg(long)]
+    pub axial_modes: Option<usize>,
     /// A beam with a section table (a TOML scene, e.g. models/nrel5mw_blade.toml): the
     /// reference beam's elements or the modal beam's matrices (linear, stiffened; static
     /// basis) integrated from the table; hub radius and tip mass from the scene (not --alpha,
@@ -74,7 +78,10 @@ fn only_with(name: &'static str, given: bool, model: &str) -> Result<(), CliErro
 /// `(omega, sigma)` of the modal beam.
 fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError> {
     only_with("elements", args.elements.is_some(), "reference")?;
-    only_with("ea-ratio", args.ea_ratio.is_some(), "reference")?;
+    if model != Model::SecondOrder {
+        only_with("ea-ratio", args.ea_ratio.is_some(), "reference or second-order")?;
+    }
+    only_with("axial-modes", args.axial_modes.is_some() && args.ea_ratio.is_none(), "second-order --ea-ratio")?;
     let n = args.n.ok_or(CliError::Argument {
         name: "n",
         reason: "the number of assumed modes is required for the modal beams".into(),
@@ -93,6 +100,10 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
     req.alpha = args.model_args.alpha;
     req.mu = args.model_args.mu;
     req.modes = args.modes.unwrap_or(n);
+    req.ea_ratio = args.ea_ratio;
+    if let Some(m) = args.axial_modes {
+        req.axial_modes = m;
+    }
     if let Some(path) = &args.section {
         args.model_args.none_beside_a_section()?;
         let table = SectionBeam::from_file(path)?;
@@ -106,6 +117,7 @@ fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
     only_with("n", args.n.is_some(), "linear/stiffened (the reference beam takes --elements)")?;
     only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
     only_with("basis", args.basis == BasisArg::Rotating, "linear/stiffened")?;
+    only_with("axial-modes", args.axial_modes.is_some(), "second-order --ea-ratio")?;
     let m = &args.model_args;
     let elements = args.elements.unwrap_or(DEFAULT_ELEMENTS);
     let ea_ratio = args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO);

@@ -89,9 +89,7 @@ impl FlexBeam {
             Self::from_matrices(params, modal.basis, (modal.alpha, modal.mu), matrices, integrator)?;
         beam.model = model;
         if model == Model::SecondOrder {
-            let (shapes, _) = crate::basis::Shapes::new(modal.basis, beam.modes(), modal.alpha, modal.mu)?;
-            let tables = crate::second_order::Tables::new(&shapes, &p);
-            beam.second = Some(Box::new(crate::second_step::SecondOrder::new(tables, beam.modes())));
+            beam.build_second_order(None)?;
         }
         Ok(beam)
     }
@@ -462,7 +460,8 @@ impl FlexBeam {
     }
 
     /// Tip deflection `(axial, in-plane, out-of-plane)` in the base frame \[m\]:
-    /// `axial = -1/2 int (v'^2 + w'^2) dx` (foreshortening, negative = inward),
+    /// `axial = -1/2 int (v'^2 + w'^2) dx` (foreshortening, negative = inward;
+    /// plus the stretch `u_e(l)` of an extensible [`Model::SecondOrder`] beam),
     /// `in-plane = v(l)` (`+y`, the direction of rotation for a spin about `+z`),
     /// `out-of-plane = w(l)` (`+z`).
     #[must_use]
@@ -478,7 +477,13 @@ impl FlexBeam {
                 quad += f * (q[i] * q[j] + q[n + i] * q[n + j]);
             }
         }
-        [-0.5 * quad, m.tip.dot(&q.rows(0, n)), m.tip.dot(&q.rows(n, n))]
+        // An extensible SecondOrder beam's tip stretch u_e(l) = a_1 (`crate::axial`).
+        let stretch = match (&self.second, self.model) {
+            (Some(so), Model::SecondOrder) => so.axial.first().copied(),
+            _ => None,
+        };
+        let axial = -0.5 * quad;
+        [stretch.map_or(axial, |a| axial + a), m.tip.dot(&q.rows(0, n)), m.tip.dot(&q.rows(n, n))]
     }
 
     /// The rotating-frame energy (Jacobi integral) under a constant base

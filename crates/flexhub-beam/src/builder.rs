@@ -1,6 +1,7 @@
 //! The beam's parameters, the floating-frame model choice and the
 //! builder of a [`FlexBeam`].
 
+use crate::axial::Extensible;
 use crate::basis::{Basis, ModalBasis};
 use crate::integrate::Integrator;
 use crate::{BeamError, FlexBeam};
@@ -111,6 +112,10 @@ pub struct FlexBeamBuilder {
     allow_divergence: bool,
     /// Modal damping ratio of every mode \[-\].
     damping: f64,
+    /// `K = EA l^2 / EI` of an extensible [`Model::SecondOrder`] beam (`None`: inextensible).
+    ea_ratio: Option<f64>,
+    /// Axial shapes of an extensible beam.
+    axial_modes: usize,
 }
 
 impl FlexBeamBuilder {
@@ -127,6 +132,8 @@ impl FlexBeamBuilder {
             integrator: Integrator::ImplicitMidpoint,
             allow_divergence: false,
             damping: 0.0,
+            ea_ratio: None,
+            axial_modes: crate::axial::DEFAULT_AXIAL_MODES,
         }
     }
     flexhub_check::setters! {
@@ -152,6 +159,22 @@ impl FlexBeamBuilder {
         /// ratios: [`FlexBeam::set_modal_damping`]; the matrices: [`crate::damping`].
         damping: f64 => damping;
     }
+    /// Finite axial stiffness `K = EA l^2 / EI` (`EI` in-plane) of a
+    /// [`Model::SecondOrder`] beam: axial shapes and the stretch's
+    /// couplings ([`crate::axial`], term S7 of [`crate::second_order`]).
+    /// Default: unset, the inextensible model. Refused by
+    /// [`FlexBeamBuilder::build`] for the other models.
+    pub fn ea_ratio(mut self, ea_ratio: f64) -> Self {
+        self.ea_ratio = Some(ea_ratio);
+        self
+    }
+    /// Number of axial shapes of an extensible beam (default
+    /// [`crate::axial::DEFAULT_AXIAL_MODES`]; used only with
+    /// [`FlexBeamBuilder::ea_ratio`]).
+    pub fn axial_modes(mut self, modes: usize) -> Self {
+        self.axial_modes = modes;
+        self
+    }
     /// Basis (default [`Basis::Static`]).
     pub fn basis(mut self, basis: Basis) -> Self {
         self.basis = basis;
@@ -169,8 +192,10 @@ impl FlexBeamBuilder {
     ///
     /// # Errors
     /// [`BeamError::InvalidParameter`] naming the first non-finite,
-    /// negative or (where required) zero parameter; [`BeamError::InvalidCount`]
-    /// for `modes = 0`; errors of the basis construction.
+    /// negative or (where required) zero parameter, also a bad `ea_ratio`
+    /// or one set for a model other than [`Model::SecondOrder`];
+    /// [`BeamError::InvalidCount`] for `modes = 0` or `axial_modes` out of
+    /// `1..=`[`crate::axial::MAX_AXIAL_MODES`]; errors of the basis construction.
     pub fn build(self) -> Result<FlexBeam, BeamError> {
         let p = self.params;
         p.validate()?;
@@ -184,6 +209,18 @@ impl FlexBeamBuilder {
             )
             .into());
         }
+        let extensible = self.ea_ratio.map(|k| Extensible { ea_ratio: k, modes: self.axial_modes });
+        if let Some(e) = extensible {
+            e.validate()?;
+            if self.model != Model::SecondOrder {
+                return Err(ParamError::rule(
+                    "ea_ratio",
+                    e.ea_ratio,
+                    "a finite axial stiffness is modelled by Model::SecondOrder only",
+                )
+                .into());
+            }
+        }
         let basis = match self.basis_omega {
             Some(w) => Basis::Rotating {
                 design_eta: flexhub_check::finite("omega_design", w)?.abs() * p.time_scale(),
@@ -192,6 +229,9 @@ impl FlexBeamBuilder {
         };
         let modal = ModalBasis::new(basis, self.modes, p.alpha(), p.mu())?;
         let mut beam = FlexBeam::from_basis(p, &modal, self.model, self.integrator)?;
+        if extensible.is_some() {
+            beam.build_second_order(extensible)?;
+        }
         beam.allow_divergence = self.allow_divergence;
         if self.damping != 0.0 {
             beam.set_modal_damping(&vec![self.damping; self.modes])?;

@@ -53,6 +53,13 @@ pub struct ModalRequest {
     pub mu: f64,
     /// How many eigenvalues to return (`<= n`).
     pub modes: usize,
+    /// `K = EA l^2 / EI` of an extensible [`Model::SecondOrder`] beam
+    /// (`None`: inextensible; [`crate::FlexBeamBuilder::ea_ratio`]): its
+    /// frequencies about the stretched steady spin
+    /// ([`FlexBeam::second_order_eigen`]).
+    pub ea_ratio: Option<f64>,
+    /// Axial shapes of an extensible beam.
+    pub axial_modes: usize,
 }
 
 impl ModalRequest {
@@ -68,6 +75,8 @@ impl ModalRequest {
             alpha: 0.0,
             mu: 0.0,
             modes: 4,
+            ea_ratio: None,
+            axial_modes: crate::axial::DEFAULT_AXIAL_MODES,
         }
     }
 }
@@ -78,21 +87,28 @@ impl ModalRequest {
 ///
 /// # Errors
 /// [`BeamError::InvalidParameter`] for a non-finite or negative `eta`,
-/// `alpha`, `mu`; [`BeamError::InvalidCount`] for `n = 0`, `modes = 0` or
-/// `modes > n`; basis construction errors.
+/// `alpha`, `mu`, a bad `ea_ratio` or one beside a model other than
+/// [`Model::SecondOrder`]; [`BeamError::InvalidCount`] for `n = 0`,
+/// `modes = 0`, `modes > n` or bad `axial_modes`; basis construction
+/// errors; with `ea_ratio`, those of [`FlexBeam::second_order_eigen`].
 pub fn modal_eigen(req: &ModalRequest) -> Result<Vec<ModalEigen>, BeamError> {
     flexhub_check::non_negative("eta", req.eta)?;
     if req.modes == 0 || req.modes > req.n {
         return Err(BeamError::InvalidCount { name: "modes", value: req.modes, reason: "must be in 1..=n" });
     }
-    let beam = FlexBeamBuilder::new(1.0, 1.0, 1.0)
+    let mut builder = FlexBeamBuilder::new(1.0, 1.0, 1.0)
         .hub_radius(req.alpha)
         .tip_mass(req.mu)
         .modes(req.n)
         .basis(req.basis)
-        .model(req.model)
-        .build()?;
-    lowest(&beam, req, 1.0)
+        .model(req.model);
+    if let Some(k) = req.ea_ratio {
+        builder = builder.ea_ratio(k).axial_modes(req.axial_modes);
+        let beam = builder.build()?;
+        let all = beam.second_order_eigen(&BaseMotion::spin_z(req.eta, 0.0), Some(req.plane))?;
+        return Ok(all.into_iter().take(req.modes).collect());
+    }
+    lowest(&builder.build()?, req, 1.0)
 }
 
 /// As [`modal_eigen`] for the modal beam of a section table
@@ -103,9 +119,12 @@ pub fn modal_eigen(req: &ModalRequest) -> Result<Vec<ModalEigen>, BeamError> {
 ///
 /// # Errors
 /// As [`modal_eigen`]; [`BeamError::SectionUnsupported`] for what
-/// [`crate::SectionBuilder::build`] refuses.
+/// [`crate::SectionBuilder::build`] refuses and for `ea_ratio`.
 pub fn modal_eigen_section(req: &ModalRequest, table: &SectionBeam) -> Result<Vec<ModalEigen>, BeamError> {
     flexhub_check::non_negative("eta", req.eta)?;
+    if req.ea_ratio.is_some() {
+        return Err(BeamError::SectionUnsupported { what: "a finite axial stiffness (ea_ratio)" });
+    }
     if req.modes == 0 || req.modes > req.n {
         return Err(BeamError::InvalidCount { name: "modes", value: req.modes, reason: "must be in 1..=n" });
     }
@@ -193,27 +212,33 @@ impl FlexBeam {
                 A[(n2 + i, n2 + j)] = -out[i];
             }
         }
-        let lam = A.complex_eigenvalues();
-        if lam.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
-            return Err(BeamError::Singular { what: "state-space eigen-decomposition" });
-        }
-        let scale = lam.iter().fold(0.0_f64, |a, z| a.max(z.norm()));
-        let tol = 1e-9 * scale;
-        let mut complex: Vec<ModalEigen> = Vec::new();
-        let mut real: Vec<f64> = Vec::new();
-        for z in lam.iter() {
-            if z.im > tol {
-                complex.push(ModalEigen { omega: z.im, sigma: z.re });
-            } else if z.im.abs() <= tol {
-                real.push(z.re);
-            }
-        }
-        real.sort_by(|a, b| b.total_cmp(a));
-        let keep = real.len() / 2 + real.len() % 2;
-        let mut all: Vec<ModalEigen> =
-            real.into_iter().take(keep).map(|s| ModalEigen { omega: 0.0, sigma: s }).collect();
-        all.extend(complex);
-        all.sort_by(|a, b| a.omega.total_cmp(&b.omega).then(a.sigma.total_cmp(&b.sigma)));
-        Ok(all)
+        eigen_pairs(&A)
     }
+}
+
+/// The eigenvalues of a real first-order matrix `a` of a Hamiltonian
+/// system as [`FlexBeam::eigen`] reports them.
+pub(crate) fn eigen_pairs(a: &DMatrix<f64>) -> Result<Vec<ModalEigen>, BeamError> {
+    let lam = a.complex_eigenvalues();
+    if lam.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        return Err(BeamError::Singular { what: "state-space eigen-decomposition" });
+    }
+    let scale = lam.iter().fold(0.0_f64, |a, z| a.max(z.norm()));
+    let tol = 1e-9 * scale;
+    let mut complex: Vec<ModalEigen> = Vec::new();
+    let mut real: Vec<f64> = Vec::new();
+    for z in lam.iter() {
+        if z.im > tol {
+            complex.push(ModalEigen { omega: z.im, sigma: z.re });
+        } else if z.im.abs() <= tol {
+            real.push(z.re);
+        }
+    }
+    real.sort_by(|a, b| b.total_cmp(a));
+    let keep = real.len() / 2 + real.len() % 2;
+    let mut all: Vec<ModalEigen> =
+        real.into_iter().take(keep).map(|s| ModalEigen { omega: 0.0, sigma: s }).collect();
+    all.extend(complex);
+    all.sort_by(|a, b| a.omega.total_cmp(&b.omega).then(a.sigma.total_cmp(&b.sigma)));
+    Ok(all)
 }

@@ -105,9 +105,12 @@
 //!   (`N` from the actual, not the undeformed, configuration), the axial
 //!   inertia `s''` (the mass matrix `M_s + int u u^T dm`, `u = ds/dq`,
 //!   stays positive definite), and the fourth-order terms of the exact
-//!   inextensible foreshortening and curvature. Still dropped: terms of
-//!   sixth order in the energy, axial elasticity (inextensible: no axial
-//!   modes), rotary and shear inertia, torsion (for `EI_y != EI_z` bent
+//!   inextensible foreshortening and curvature; with
+//!   [`FlexBeamBuilder::ea_ratio`] also axial elasticity (S7, [`axial`]:
+//!   axial shapes, the stretch's Coriolis coupling, the loads on the
+//!   stretched position). Still dropped: terms of
+//!   sixth order in the energy, axial elasticity unless `ea_ratio` is set
+//!   (inextensible: no axial modes), rotary and shear inertia, torsion (for `EI_y != EI_z` bent
 //!   in both planes the curvature term is the twist-free symmetric form).
 //!   The reaction ([`FlexBeam::reaction`]) stays first order. Measured
 //!   against the geometrically exact reference (`flexhub-reference`):
@@ -154,6 +157,7 @@
 //! and in the README note.
 #![deny(missing_docs)]
 
+pub mod axial;
 pub mod basis;
 mod beam;
 mod builder;
@@ -168,6 +172,7 @@ pub mod matrices;
 pub mod motion;
 pub mod scene;
 pub mod scene_error;
+pub mod second_modal;
 pub mod second_order;
 pub mod second_step;
 pub mod section;
@@ -190,6 +195,7 @@ pub use linalg::solve_in_place;
 pub use motion::BaseMotion;
 pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
 pub use scene_error::SceneError;
+pub use axial::{Extensible, DEFAULT_AXIAL_MODES};
 pub use second_order::SecondOrderTerms;
 pub use second_step::{SECOND_ORDER_MAX_ITERATIONS, SECOND_ORDER_TOLERANCE};
 pub use section::SectionBuilder;

@@ -13,13 +13,18 @@
 //! axial inertia                    -s'' on -s  (mass matrix M_s + int u u^T dm, u = ds/dq)               (S4)
 //! exact foreshortening             U = 1/8 int N (v'^2 + w'^2)^2 dx  (s' = 1 - sqrt(1 - v'^2 - w'^2))   (S5)
 //! exact curvature                  U = 1/2 int c (EI_y v'v'' + EI_z w'w'') dx,  c = v'v'' + w'w''        (S6)
+//! axial elasticity (finite EA)     -s -> u_e - s in S1-S4, U_a = EA/2 int u_e'^2 dx                      (S7)
 //! ```
 //!
 //! with `A = (|omega|^2 I - omega omega^T) - [dot omega]x` (the rigid
 //! load per unit mass is `g - a_O + A r`) and `N` the Stiffened tension.
 //! (S6) is exact for one bending plane and for `EI_y = EI_z`; for two
 //! different stiffnesses bent in both planes it is the symmetric form
-//! without the section's twist (torsion is not modelled).
+//! without the section's twist (torsion is not modelled). (S7), only
+//! with [`crate::FlexBeamBuilder::ea_ratio`], adds axial coordinates
+//! `a` (the stretch `u_e = sum a_j psi_j`); its derivation is in
+//! [`crate::axial`]. The vectors of this module then run over `(q, a)`
+//! (`2n + m` entries) and `s` stands for the shortening `s - psi . a`.
 //!
 //! Every term is a quadratic polynomial in the point values `s`, `v`, `w`,
 //! `v'^2 + w'^2`, `c` (themselves quadratic or linear in `q`), so the
@@ -29,6 +34,7 @@
 //! matrices `D(xi) = int_0^xi phi' phi'^T` tabulated at its nodes (computed
 //! once per beam).
 
+use crate::axial::Extensible;
 use crate::basis::Shapes;
 use crate::builder::BeamParameters;
 use crate::motion::BaseMotion;
@@ -36,6 +42,10 @@ use flexhub_exact::quadrature::GaussLegendre;
 
 /// Gauss points per panel of the second-order tables' rule.
 const POINTS: usize = 12;
+
+/// Gauss points of the strain energy's discrete gradient (S7): exact for
+/// its gradient, a polynomial of degree 5 along the step.
+const AVF_POINTS: usize = 3;
 
 /// Panels of that rule for `n` modes: `max(2, ceil(n / 3))`. Measured: at
 /// `n = 8` the Kane peak (`Omega_s = 6`) with 2, 3 and 16 panels agrees
@@ -173,6 +183,17 @@ pub(crate) struct Tables {
     n_a: Vec<f64>,
     length: f64,
     ei: [f64; 2],
+    /// Axial shapes (S7): `m`, `psi_j` at every point (`m` per point),
+    /// `R + X` at every point \[m\], the stiffnesses `k_j` \[N/m\].
+    m: usize,
+    psi: Vec<f64>,
+    arm: Vec<f64>,
+    ka: Vec<f64>,
+    /// `psi_j'` at the beam nodes (`xi`-derivatives), `EA` \[N\], and the
+    /// 3-point Gauss rule of the strain energy's discrete gradient.
+    dpsi: Vec<f64>,
+    ea: f64,
+    avf: GaussLegendre,
 }
 
 fn push_shapes(t: &mut Tables, f: &[[f64; 3]]) {
@@ -193,8 +214,9 @@ fn add_slopes(d: &mut [f64], f: &[[f64; 3]], w: f64) {
 }
 
 impl Tables {
-    pub(crate) fn new(shapes: &Shapes, p: &BeamParameters) -> Self {
+    pub(crate) fn new(shapes: &Shapes, p: &BeamParameters, axial: Option<Extensible>) -> Self {
         let n = shapes.len();
+        let m = axial.map_or(0, |a| a.modes);
         let panels_n = panels(n);
         let points = panels_n * POINTS;
         let (l, r, mt) = (p.length, p.hub_radius, p.tip_mass);
@@ -211,6 +233,13 @@ impl Tables {
             n_a: Vec::with_capacity(points),
             length: l,
             ei: [p.ei, p.ei_out],
+            m,
+            psi: Vec::with_capacity((points + 1) * m),
+            arm: Vec::with_capacity(points + 1),
+            ka: axial.map_or_else(Vec::new, |a| a.stiffnesses(l, p.ei)),
+            dpsi: Vec::with_capacity(points * m),
+            ea: axial.map_or(0.0, |a| a.ea_ratio * p.ei / (l * l)),
+            avf: GaussLegendre::new(AVF_POINTS),
         };
         let rule = GaussLegendre::new(POINTS);
         let width = 1.0 / panels_n as f64;
@@ -231,6 +260,11 @@ impl Tables {
                 shapes.eval(xi, &mut f, &mut scratch);
                 push_shapes(&mut t, &f);
                 let xl = l * xi;
+                let mut psi = [Vec::new(), Vec::new()];
+                crate::axial::shapes(xi, m, &mut psi);
+                t.psi.extend_from_slice(&psi[0]);
+                t.dpsi.extend_from_slice(&psi[1]);
+                t.arm.push(r + xl);
                 t.mass.push(p.rho_a * l * width * w);
                 t.weight.push(width * w);
                 t.n_w.push(p.rho_a * (r * (l - xl) + 0.5 * (l * l - xl * xl)) + mt * (l + r));
@@ -245,6 +279,10 @@ impl Tables {
         push_shapes(&mut t, &f);
         t.fore.extend_from_slice(&start);
         t.mass.push(mt);
+        let mut psi = [Vec::new(), Vec::new()];
+        crate::axial::shapes(1.0, m, &mut psi);
+        t.psi.extend_from_slice(&psi[0]);
+        t.arm.push(r + l);
         t
     }
 
@@ -258,13 +296,48 @@ impl Tables {
         PointValues::new(self.len())
     }
 
-    /// `u_k = ds_k/dq = D_k q / l` into `u` (2n) and `s_k = 1/2 u_k . q` \[m\].
+    /// Number of coordinates, `2n + m` (bending of both planes, axial).
+    pub(crate) fn coordinates(&self) -> usize {
+        2 * self.n + self.m
+    }
+
+    /// Number `m` of axial coordinates (0: inextensible).
+    pub(crate) fn axial_modes(&self) -> usize {
+        self.m
+    }
+
+    /// The axial stiffnesses `k_j` \[N/m\] (S7; empty when inextensible).
+    pub(crate) fn axial_stiffness(&self) -> &[f64] {
+        &self.ka
+    }
+
+    /// `psi_j` at point `k` (S7; empty when inextensible).
+    fn psi_at(&self, k: usize) -> &[f64] {
+        &self.psi[k * self.m..(k + 1) * self.m]
+    }
+
+    /// `u_k = dx_k/d(q, a) = (D_k q / l, -psi_k)` into `u` (`2n + m`) and
+    /// the shortening `x_k = 1/2 u_k . q - psi_k . a` \[m\] (S7; without
+    /// axial coordinates `x_k = s_k`).
     fn foreshortening(&self, k: usize, q: &[f64], u: &mut [f64]) -> f64 {
+        let n2 = 2 * self.n;
+        let s = self.bending_foreshortening(k, q, u);
+        let mut x = s;
+        for ((uj, &p), &a) in u[n2..].iter_mut().zip(self.psi_at(k)).zip(&q[n2..]) {
+            *uj = -p;
+            x -= p * a;
+        }
+        x
+    }
+
+    /// `ds_k/dq = D_k q / l` into `u[..2n]` (the rest zeroed) and the
+    /// bending foreshortening `s_k = 1/2 u_k . q` \[m\].
+    fn bending_foreshortening(&self, k: usize, q: &[f64], u: &mut [f64]) -> f64 {
         let n = self.n;
         let d = &self.fore[k * n * n..(k + 1) * n * n];
         let il = 1.0 / self.length;
         u.fill(0.0);
-        let (uy, uz) = u.split_at_mut(n);
+        let (uy, uz) = u[..2 * n].split_at_mut(n);
         for (j, col) in d.chunks_exact(n).enumerate() {
             let (a, b) = (q[j] * il, q[n + j] * il);
             for ((y, z), c) in uy.iter_mut().zip(uz.iter_mut()).zip(col) {
@@ -272,7 +345,7 @@ impl Tables {
                 *z += c * b;
             }
         }
-        0.5 * u.iter().zip(q).map(|(a, b)| a * b).sum::<f64>()
+        0.5 * u[..2 * n].iter().zip(q).map(|(a, b)| a * b).sum::<f64>()
     }
 
     /// `(phi . x_y, phi . x_z)` for the shape values `f` at point `k`.
@@ -327,13 +400,17 @@ impl Tables {
             // u at the midpoint q_m = q0 + dq/2 (in `qm`), column by column.
             let d = &self.fore[k * n * n..(k + 1) * n * n];
             u.fill(0.0);
-            let (uy, uz) = u.split_at_mut(n);
+            let (uy, uz) = u[..n2].split_at_mut(n);
             for (j, col) in d.chunks_exact(n).enumerate() {
                 let (a, b) = (qm[j] * il, qm[n + j] * il);
                 for ((y, z), c) in uy.iter_mut().zip(uz.iter_mut()).zip(col) {
                     *y += c * a;
                     *z += c * b;
                 }
+            }
+            let psi = self.psi_at(k);
+            for (uj, &p) in u[n2..].iter_mut().zip(psi) {
+                *uj = -p;
             }
             let ds: f64 = u.iter().zip(dq).map(|(a, b)| a * b).sum();
             let s_bar = v0.s[k] + 0.5 * ds;
@@ -342,7 +419,7 @@ impl Tables {
             let (dv, dw) = self.pair(&self.phi, k, dq);
             let (vm, wm) = (phi_y + 0.5 * dv, phi_z + 0.5 * dw);
             let (vd, wd) = self.pair(&self.phi, k, rate);
-            let sd: f64 = (0..n2).map(|i| u[i] * rate[i]).sum();
+            let sd: f64 = (0..u.len()).map(|i| u[i] * rate[i]).sum();
             // Coefficients of dm u (axial) and dm phi (transverse y, z).
             let (mut cu, mut cy, mut cz) = (0.0, 0.0, 0.0);
             if terms.coriolis {
@@ -365,8 +442,15 @@ impl Tables {
                 out[i] += dm * (cu * u[i] + cy * phi[i]);
                 out[n + i] += dm * (cu * u[n + i] + cz * phi[i]);
             }
+            if self.m > 0 {
+                // (S7) the undeformed configuration's axial load on u_e (module `axial`).
+                let f0 = loads.axial + loads.spin * self.arm[k];
+                for ((o, &uj), &p) in out[n2..].iter_mut().zip(&u[n2..]).zip(psi) {
+                    *o += dm * (cu * uj + f0 * p);
+                }
+            }
             if let (Some(m), true) = (mass_out.as_deref_mut(), terms.axial_inertia) {
-                for (col, &uj) in m.chunks_exact_mut(n2).zip(u.iter()) {
+                for (col, &uj) in m.chunks_exact_mut(u.len()).zip(u.iter()) {
                     let uj = dm * uj;
                     for (x, &ui) in col.iter_mut().zip(u.iter()) {
                         *x += ui * uj;
@@ -376,6 +460,60 @@ impl Tables {
             if k < self.points {
                 self.geometry_force(terms, loads, k, v0, dq, out);
             }
+        }
+        if self.m > 0 {
+            for k in 0..self.points {
+                self.strain_force(k, q0, dq, out);
+            }
+        }
+    }
+
+    /// (S7) The strain energy density `EA/2 eps^2` of module `axial` per
+    /// unit `xi` \[J\] and its derivatives in `e` and `s'`, for the stretch
+    /// `e = u_e'` and `s' = (v'^2 + w'^2)/2`: `eps = e + e^2/2 - e s'`.
+    fn strain_density(&self, e: f64, sp: f64) -> (f64, [f64; 2]) {
+        let (l, ea) = (self.length, self.ea);
+        let eps = e + 0.5 * e * e - e * sp;
+        (0.5 * l * ea * eps * eps, [l * ea * eps * (1.0 + e - sp), -l * ea * eps * e])
+    }
+
+    /// `(e, s')` at beam node `k` of the configuration `q` (physical derivatives).
+    fn strain_values(&self, k: usize, q: &[f64]) -> [f64; 2] {
+        let (n2, m, l) = (2 * self.n, self.m, self.length);
+        let (py, pz) = self.pair(&self.dphi, k, q);
+        let e: f64 = self.dpsi[k * m..(k + 1) * m].iter().zip(&q[n2..]).map(|(p, a)| p * a).sum::<f64>() / l;
+        [e, (py * py + pz * pz) / (2.0 * l * l)]
+    }
+
+    /// Subtracts the discrete gradient of the strain energy (S7) at beam
+    /// node `k` over the step `q0 -> q0 + dq`: the average of the gradient
+    /// along the segment (exact on the 3-point rule: the energy is a
+    /// polynomial of degree 6 in the coordinates).
+    fn strain_force(&self, k: usize, q0: &[f64], dq: &[f64], out: &mut [f64]) {
+        let (n, m, l) = (self.n, self.m, self.length);
+        let n2 = 2 * n;
+        let (py0, pz0) = self.pair(&self.dphi, k, q0);
+        let (dpy, dpz) = self.pair(&self.dphi, k, dq);
+        let [e0, _] = self.strain_values(k, q0);
+        let dpsi = &self.dpsi[k * m..(k + 1) * m];
+        let de: f64 = dpsi.iter().zip(&dq[n2..]).map(|(p, a)| p * a).sum::<f64>() / l;
+        let l2 = l * l;
+        let (mut ce, mut cy, mut cz) = (0.0, 0.0, 0.0);
+        for (&tau, &wt) in self.avf.nodes.iter().zip(&self.avf.weights) {
+            let (py, pz, e) = (py0 + tau * dpy, pz0 + tau * dpz, e0 + tau * de);
+            let (_, [ue, usp]) = self.strain_density(e, (py * py + pz * pz) / (2.0 * l2));
+            ce += wt * ue / l;
+            cy += wt * usp * py / l2;
+            cz += wt * usp * pz / l2;
+        }
+        let w = self.weight[k];
+        let dphi = &self.dphi[k * n..(k + 1) * n];
+        for i in 0..n {
+            out[i] -= w * cy * dphi[i];
+            out[n + i] -= w * cz * dphi[i];
+        }
+        for j in 0..m {
+            out[n2 + j] -= w * ce * dpsi[j];
         }
     }
 
@@ -444,10 +582,16 @@ impl Tables {
     ) -> f64 {
         let l = self.length;
         let [ey, ez] = self.ei;
+        let n2 = 2 * self.n;
         let mut e = 0.0;
         for (k, &sig) in sigma.iter().enumerate() {
             let dm = self.mass[k];
             let s = v.s[k];
+            if self.m > 0 {
+                // (S7) the work of F_0 on u_e.
+                let stretch: f64 = self.psi_at(k).iter().zip(&q[n2..]).map(|(p, a)| p * a).sum();
+                e -= dm * (loads.axial + loads.spin * self.arm[k]) * stretch;
+            }
             let (vk, wk) = self.pair(&self.phi, k, q);
             if terms.axial_load {
                 // The (S2)-(S3) potential s (A_xy v + A_xz w) - A_xx s^2 / 2 (A symmetric at constant spin).
@@ -458,6 +602,10 @@ impl Tables {
             }
             if k < self.points {
                 let w = self.weight[k];
+                if self.m > 0 {
+                    let [se, sp] = self.strain_values(k, q);
+                    e += w * self.strain_density(se, sp).0;
+                }
                 if terms.exact_foreshortening {
                     let tension = loads.spin * self.n_w[k] + loads.axial * self.n_a[k];
                     let a = v.py[k] * v.py[k] + v.pz[k] * v.pz[k];
@@ -480,9 +628,10 @@ impl Tables {
         }
     }
 
-    /// `u_k(x) . x = 2 s_k(x)` for a rate vector `x` (the `s''` term of the
-    /// continuous acceleration, `v^T (du/dq) v`).
+    /// `2 s_k(x)` of the bending part of a rate vector `x` (the `x''` term
+    /// of the continuous acceleration, `v^T (du/dq) v`: `u` is linear in
+    /// `q`, constant in `a`).
     pub(crate) fn double_foreshortening(&self, k: usize, x: &[f64], u: &mut [f64]) -> f64 {
-        2.0 * self.foreshortening(k, x, u)
+        2.0 * self.bending_foreshortening(k, x, u)
     }
 }

@@ -27,6 +27,14 @@
 //! `ds_k/dt = u_k . v` to `O(h^2)` (both are second-order accurate rates
 //! of the same `s_k(t)`); [`FlexBeam::set_state`] resets it to `u_k . v`.
 //!
+//! **Axial coordinates** (finite `EA`, [`crate::axial`]). The stretch
+//! coordinates `a` join `q` in every vector of the solve (`2n + m`
+//! entries); they have no linear part of their own (their inertia is in
+//! the `sigma` term, their stiffness and load in `Q`), so their rows of
+//! the residual are `-h^2/2 Q_a`, their rates `a'` are updated like `v`
+//! (`a'_1 = 2 da / h - a'_0`), and the tangent's axial block is
+//! `h^2/4 diag(k_j) + sum dm psi psi^T`.
+//!
 //! **Solve.** Newton's method with the tangent `S + sum dm u u^T` (`S` the
 //! linear step matrix, the second term the axial inertia); the remaining
 //! second-order terms of the tangent are left out (they are `O(eps h
@@ -34,6 +42,7 @@
 //! at that rate. Failure to converge in [`SECOND_ORDER_MAX_ITERATIONS`] is
 //! [`BeamError::NoConvergence`]; the state is rolled back.
 
+use crate::axial::Extensible;
 use crate::beam::FlexBeam;
 use crate::integrate::{within_state_limit, Integrator, Workspace};
 use crate::linalg::solve_in_place;
@@ -50,11 +59,21 @@ pub const SECOND_ORDER_TOLERANCE: f64 = 1e-13;
 /// Newton iterations allowed per step before [`BeamError::NoConvergence`].
 pub const SECOND_ORDER_MAX_ITERATIONS: usize = 50;
 
-/// The second-order model's tables, foreshortening rates and buffers.
+/// The second-order model's tables, foreshortening rates, axial state and buffers.
 #[derive(Debug, Clone)]
 pub(crate) struct SecondOrder {
-    tables: Tables,
+    pub(crate) tables: Tables,
     pub(crate) terms: SecondOrderTerms,
+    /// The axial stiffness, if finite (S7).
+    pub(crate) extensible: Option<Extensible>,
+    /// Axial coordinates `a` and rates `a'` (`m`), and their step-start copies.
+    pub(crate) axial: Vec<f64>,
+    pub(crate) axial_rate: Vec<f64>,
+    axial0: Vec<f64>,
+    axial_rate0: Vec<f64>,
+    /// `(q, a)` and `(v, a')` of a configuration (`2n + m`).
+    qx: Vec<f64>,
+    vx: Vec<f64>,
     sigma: Vec<f64>,
     sigma0: Vec<f64>,
     /// Whether `sigma` belongs to the current state (else rebuilt from `u . v`).
@@ -75,13 +94,21 @@ pub(crate) struct SecondOrder {
 }
 
 impl SecondOrder {
-    pub(crate) fn new(tables: Tables, n: usize) -> Self {
+    pub(crate) fn new(tables: Tables, extensible: Option<Extensible>) -> Self {
         let points = tables.len();
-        let n2 = 2 * n;
+        let n2 = tables.coordinates();
+        let m = tables.axial_modes();
         Self {
             values: tables.point_values(),
             tables,
             terms: SecondOrderTerms::all(),
+            extensible,
+            axial: vec![0.0; m],
+            axial_rate: vec![0.0; m],
+            axial0: vec![0.0; m],
+            axial_rate0: vec![0.0; m],
+            qx: vec![0.0; n2],
+            vx: vec![0.0; n2],
             sigma: vec![0.0; points],
             sigma0: vec![0.0; points],
             sigma_valid: false,
@@ -125,16 +152,41 @@ impl FlexBeam {
     /// Builds the second-order tables if missing (a beam switched to
     /// [`Model::SecondOrder`](crate::Model::SecondOrder) by [`FlexBeam::set_model`]).
     pub(crate) fn ensure_second_order(&mut self) -> Result<(), BeamError> {
+        if self.second.is_none() {
+            self.build_second_order(None)?;
+        }
+        Ok(())
+    }
+
+    /// (Re)builds the second-order tables for the axial stiffness
+    /// `extensible` (`None`: inextensible); the axial coordinates start at rest.
+    pub(crate) fn build_second_order(&mut self, extensible: Option<Extensible>) -> Result<(), BeamError> {
         if self.section.is_some() {
             return Err(BeamError::SectionUnsupported { what: "the SecondOrder model" });
         }
-        if self.second.is_none() {
-            let (alpha, mu) = self.shape_ratios;
-            let (shapes, _) = crate::basis::Shapes::new(self.basis, self.modes(), alpha, mu)?;
-            let tables = Tables::new(&shapes, &self.params);
-            self.second = Some(Box::new(SecondOrder::new(tables, self.modes())));
+        if let Some(e) = extensible {
+            e.validate()?;
         }
+        let (alpha, mu) = self.shape_ratios;
+        let (shapes, _) = crate::basis::Shapes::new(self.basis, self.modes(), alpha, mu)?;
+        let tables = Tables::new(&shapes, &self.params, extensible);
+        self.second = Some(Box::new(SecondOrder::new(tables, extensible)));
         Ok(())
+    }
+
+    /// The finite axial stiffness of an extensible
+    /// [`Model::SecondOrder`](crate::Model::SecondOrder) beam
+    /// ([`crate::FlexBeamBuilder::ea_ratio`]; `None`: inextensible).
+    #[must_use]
+    pub fn extensible(&self) -> Option<Extensible> {
+        self.second.as_ref().and_then(|s| s.extensible)
+    }
+
+    /// The axial coordinates `a` \[m\] of an extensible beam (the stretch
+    /// `u_e = sum a_j psi_j`, [`crate::axial`]; empty when inextensible).
+    #[must_use]
+    pub fn axial_coordinates(&self) -> &[f64] {
+        self.second.as_ref().map_or(&[], |s| s.axial.as_slice())
     }
 
     /// One second-order step of `h` with `w.k, w.c, w.f` assembled at the
@@ -155,25 +207,35 @@ impl FlexBeam {
         }
         self.ensure_second_order()?;
         let n = self.modes();
+        let n2 = 2 * n;
         let mut so = self.second.take().expect("tables built above");
         let st = &mut self.state;
         w.save_start(st);
+        so.axial0.copy_from_slice(&so.axial);
+        so.axial_rate0.copy_from_slice(&so.axial_rate);
         let solved = midpoint_matrices(h, w, &self.matrices.mass, n)
             .and_then(|()| newton(&mut so, h, w, loads))
             .and_then(|()| {
                 st.q.copy_from(&w.q0);
-                st.q += &so.dq;
-                st.v.copy_from(&so.dq);
+                st.q += &so.dq.rows(0, n2);
+                st.v.copy_from(&so.dq.rows(0, n2));
                 st.v.scale_mut(2.0 / h);
                 st.v -= &w.v0;
+                for j in 0..so.axial.len() {
+                    let da = so.dq[n2 + j];
+                    so.axial[j] = so.axial0[j] + da;
+                    so.axial_rate[j] = 2.0 * da / h - so.axial_rate0[j];
+                }
                 finish_rates(&mut so, h, st.q.as_slice());
-                within_state_limit(st.q.iter().chain(st.v.iter()))
+                within_state_limit(st.q.iter().chain(st.v.iter()).chain(so.axial.iter()))
             });
         match solved {
             Ok(()) => st.time += h,
             Err(_) => {
                 w.restore_start(st);
                 so.sigma.copy_from_slice(&so.sigma0);
+                so.axial.copy_from_slice(&so.axial0);
+                so.axial_rate.copy_from_slice(&so.axial_rate0);
             }
         }
         self.second = Some(so);
@@ -182,7 +244,8 @@ impl FlexBeam {
 
     /// `state.a` from the continuous equations under `motion` with
     /// `w.k, w.c, w.f` assembled for it: `(M_s + sum dm u u^T) a =
-    /// F - C v - K q + Q(q, v) - sum dm u (u(v) . v)`. A singular solve
+    /// F - C v - K q + Q(q, v) - sum dm u (u(v) . v)` over `(q, a)` (the
+    /// axial accelerations are solved for and not kept). A singular solve
     /// leaves NaN (refused by the caller's finiteness check).
     pub(crate) fn second_order_acceleration(&mut self, w: &mut Workspace, motion: &BaseMotion) {
         let Some(so) = self.second.as_mut() else {
@@ -190,19 +253,24 @@ impl FlexBeam {
             return;
         };
         let n = self.matrices.modes();
+        let n2 = 2 * n;
         let loads = Loads::new(motion);
         let st = &self.state;
         w.rhs.copy_from(&w.f);
         w.rhs.gemv(-1.0, &w.c, &st.v, 1.0);
         w.rhs.gemv(-1.0, &w.k, &st.q, 1.0);
-        let SecondOrder { tables, terms, values, u, u2, qm, force, zero, jac, delta, .. } = &mut **so;
-        tables.values(st.q.as_slice(), u, values);
+        let SecondOrder {
+            tables, terms, values, u, u2, qm, force, zero, jac, delta, qx, vx, axial, axial_rate, ..
+        } = &mut **so;
+        join(qx, st.q.as_slice(), axial);
+        join(vx, st.v.as_slice(), axial_rate);
+        tables.values(qx, u, values);
         jac.fill(0.0);
-        let v = st.v.as_slice();
+        let v = vx.as_slice();
         tables.force(
             terms,
             &loads,
-            (st.q.as_slice(), values),
+            (qx, values),
             zero.as_slice(),
             v,
             (u, qm),
@@ -211,29 +279,40 @@ impl FlexBeam {
             Some(jac.as_mut_slice()),
         );
         add_mass(jac, &self.matrices.mass, n);
-        delta.copy_from(&w.rhs);
+        delta.rows_mut(0, n2).copy_from(&w.rhs);
+        delta.rows_mut(n2, delta.len() - n2).fill(0.0);
         *delta += &*force;
         if solve_in_place(jac, delta).is_ok() {
-            self.state.a.copy_from(delta);
+            self.state.a.copy_from(&delta.rows(0, n2));
         } else {
             self.state.a.fill(f64::NAN);
         }
     }
 
-    /// The second-order part of [`FlexBeam::jacobi_energy`] \[J\].
+    /// The second-order part of [`FlexBeam::jacobi_energy`] \[J\] (with the
+    /// axial strain energy and the load's work on the stretch, S7).
     pub(crate) fn second_order_energy(&self, motion: &BaseMotion) -> f64 {
         let Some(so) = self.second.as_ref() else { return 0.0 };
         let t = &so.tables;
-        let (q, v) = (self.state.q.as_slice(), self.state.v.as_slice());
+        let (mut q, mut v) = (vec![0.0; t.coordinates()], vec![0.0; t.coordinates()]);
+        join(&mut q, self.state.q.as_slice(), &so.axial);
+        join(&mut v, self.state.v.as_slice(), &so.axial_rate);
         let mut values = t.point_values();
         let mut u = vec![0.0; q.len()];
-        t.values(q, &mut u, &mut values);
+        t.values(&q, &mut u, &mut values);
         let mut sigma = so.sigma.clone();
         if !so.sigma_valid {
-            t.rates(q, v, &mut u, &mut sigma);
+            t.rates(&q, &v, &mut u, &mut sigma);
         }
-        t.energy(&so.terms, &Loads::new(motion), q, &values, &sigma)
+        t.energy(&so.terms, &Loads::new(motion), &q, &values, &sigma)
     }
+}
+
+/// `out = (bending, axial)`.
+fn join(out: &mut [f64], bending: &[f64], axial: &[f64]) {
+    let (b, a) = out.split_at_mut(bending.len());
+    b.copy_from_slice(bending);
+    a.copy_from_slice(axial);
 }
 
 /// `w.s = M_s + h/2 C + h^2/4 K`, `w.rhs = h M_s v_0 + h^2/2 (F - K q_0)`.
@@ -259,7 +338,7 @@ fn midpoint_matrices(h: f64, w: &mut Workspace, mass: &DMatrix<f64>, n: usize) -
 }
 
 /// `s += diag(M, M)`.
-fn add_mass(s: &mut DMatrix<f64>, m: &DMatrix<f64>, n: usize) {
+pub(crate) fn add_mass(s: &mut DMatrix<f64>, m: &DMatrix<f64>, n: usize) {
     for j in 0..n {
         for i in 0..n {
             s[(i, j)] += m[(i, j)];
@@ -268,7 +347,18 @@ fn add_mass(s: &mut DMatrix<f64>, m: &DMatrix<f64>, n: usize) {
     }
 }
 
-/// Solves `R(dq) = S dq - rhs - h^2/2 Q(dq) = 0` for `so.dq` (module docs).
+/// `m` (`(2n + m) x (2n + m)`) `= [s 0; 0 diag(axial)]`.
+fn block_diagonal(m: &mut DMatrix<f64>, s: &DMatrix<f64>, axial: impl Iterator<Item = f64>) {
+    let n2 = s.nrows();
+    m.fill(0.0);
+    m.view_mut((0, 0), (n2, n2)).copy_from(s);
+    for (j, d) in axial.enumerate() {
+        m[(n2 + j, n2 + j)] = d;
+    }
+}
+
+/// Solves `R(dq) = S dq - rhs - h^2/2 Q(dq) = 0` for `so.dq` (module docs;
+/// over `(q, a)`, the axial rows without a linear part).
 fn newton(so: &mut SecondOrder, h: f64, w: &Workspace, loads: &Loads) -> Result<(), BeamError> {
     let SecondOrder {
         tables,
@@ -286,28 +376,39 @@ fn newton(so: &mut SecondOrder, h: f64, w: &Workspace, loads: &Loads) -> Result<
         force,
         jac,
         tangent,
+        qx,
+        vx,
+        axial,
+        axial_rate,
         ..
     } = so;
-    let q0 = w.q0.as_slice();
+    let n2 = w.q0.len();
+    let m = axial.len();
+    join(qx, w.q0.as_slice(), axial);
+    let q0 = qx.as_slice();
     if !*sigma_valid {
-        tables.rates(q0, w.v0.as_slice(), u, sigma);
+        join(vx, w.v0.as_slice(), axial_rate);
+        tables.rates(q0, vx, u, sigma);
         *sigma_valid = true;
     }
     sigma0.copy_from_slice(sigma);
     tables.values(q0, u, values);
     s_start.copy_from_slice(&values.s);
-    // Predictor: the linear (Stiffened) step.
-    jac.copy_from(&w.s);
-    dq.copy_from(&w.rhs);
+    // Predictor: the linear (Stiffened) step, the axial coordinates at their rates.
+    block_diagonal(jac, &w.s, std::iter::repeat(1.0).take(m));
+    dq.rows_mut(0, n2).copy_from(&w.rhs);
+    for (d, &r) in dq.as_mut_slice()[n2..].iter_mut().zip(axial_rate.iter()) {
+        *d = h * r;
+    }
     solve_in_place(jac, dq)?;
-    let scale0 = w.q0.amax();
+    let scale0 = q0.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
     let mut last = f64::INFINITY;
     for it in 0..SECOND_ORDER_MAX_ITERATIONS {
         rate.copy_from(dq);
         rate.scale_mut(1.0 / h);
-        // The tangent (S + sum dm u u^T at the predictor), frozen after the first iteration.
+        // The tangent (S + h^2/4 diag(k) + sum dm u u^T at the predictor), frozen after the first iteration.
         if it == 0 {
-            tangent.copy_from(&w.s);
+            block_diagonal(tangent, &w.s, tables.axial_stiffness().iter().map(|k| 0.25 * h * h * k));
         }
         let s0 = &*sigma0;
         tables.force(
@@ -322,9 +423,10 @@ fn newton(so: &mut SecondOrder, h: f64, w: &Workspace, loads: &Loads) -> Result<
             (it == 0).then_some(tangent.as_mut_slice()),
         );
         jac.copy_from(tangent);
-        // delta = S dq - rhs - h^2/2 Q.
-        delta.gemv(1.0, &w.s, dq, 0.0);
-        *delta -= &w.rhs;
+        // delta = S dq - rhs - h^2/2 Q (no linear part in the axial rows).
+        delta.rows_mut(0, n2).gemv(1.0, &w.s, &dq.rows(0, n2), 0.0);
+        delta.rows_mut(0, n2).zip_apply(&w.rhs, |d, r| *d -= r);
+        delta.rows_mut(n2, m).fill(0.0);
         delta.axpy(-0.5 * h * h, force, 1.0);
         solve_in_place(jac, delta)?;
         *dq -= &*delta;
@@ -339,10 +441,12 @@ fn newton(so: &mut SecondOrder, h: f64, w: &Workspace, loads: &Loads) -> Result<
     Err(BeamError::NoConvergence { iterations: SECOND_ORDER_MAX_ITERATIONS, increment: last })
 }
 
-/// `sigma_1 = 2 (s(q_1) - s(q_0)) / h - sigma_0` at every point.
+/// `sigma_1 = 2 (x(q_1) - x(q_0)) / h - sigma_0` at every point (with the
+/// new axial coordinates in `so.axial`).
 fn finish_rates(so: &mut SecondOrder, h: f64, q1: &[f64]) {
-    let SecondOrder { tables, sigma, sigma0, values, s_start, u, .. } = so;
-    tables.values(q1, u, values);
+    let SecondOrder { tables, sigma, sigma0, values, s_start, u, qx, axial, .. } = so;
+    join(qx, q1, axial);
+    tables.values(qx, u, values);
     for k in 0..sigma.len() {
         sigma[k] = 2.0 * (values.s[k] - s_start[k]) / h - sigma0[k];
     }

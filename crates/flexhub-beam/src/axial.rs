@@ -1,0 +1,195 @@
+//! Finite axial stiffness `EA` in [`crate::Model::SecondOrder`] (term S7
+//! of [`crate::second_order`]), chosen on the builder by
+//! [`crate::FlexBeamBuilder::ea_ratio`] as `K = EA l^2 / EI` (`EI` the
+//! in-plane stiffness; unset: the inextensible model, unchanged).
+//!
+//! ## Kinematics and strain
+//!
+//! A point at `X` moves to `(X + u, v, w)` with the axial displacement
+//! `u = u_e - s`: the elastic stretch `u_e(X) = sum_j a_j psi_j(X/l)` (new
+//! coordinates `a`, \[m\]) minus the foreshortening `s` of the bending
+//! shape (`s' = (v'^2 + w'^2)/2`). The Green strain of the centreline is
+//! then, with `e = u_e'`, exactly
+//!
+//! ```text
+//! eps = u' + (u'^2 + v'^2 + w'^2)/2 = e + e^2/2 - e s' + s'^2/2
+//! U_a = EA/2 int_0^l (e + e^2/2 - e s')^2 dx
+//! ```
+//!
+//! The dropped `s'^2/2` is the fourth-order foreshortening S5 already
+//! keeps (with the inextensible tension; the difference is `O(eps s'^2)`).
+//! `U_a` is a polynomial of degree 6 in `(q, a)`. Its quadratic part
+//! `1/2 sum_j k_j a_j^2`, `k_j = EA / (l (2j - 1))` (diagonal), is the
+//! step's Newton tangent; the term `-EA e^2 s'` is what makes the bending
+//! tension the second Piola-Kirchhoff `S = T / (1 + e)` of the axial force
+//! `T`, a first-order effect in `1/K` as large as the tension of the
+//! stretched position (below). The shapes are the integrated Legendre
+//! polynomials `psi_j(xi) = int_0^xi P_{j-1}(2t - 1) dt` (`psi_j(0) = 0`,
+//! `psi_j'` orthogonal, so the basis is well conditioned; `psi_1 = xi` and
+//! `psi_j(1) = 0` for `j >= 2`, so the tip stretch is `a_1`). They span the
+//! polynomials of degree `m` that vanish at the clamp, which converge
+//! exponentially to the smooth stretch of a centrifugally loaded bar, also
+//! with a tip mass (whose load gives `u_e'(l) != 0`, which the fixed-free
+//! bar modes `sin((2j-1) pi xi / 2)` cannot represent).
+//!
+//! ## What changes in the equations
+//!
+//! Every second-order term S1-S4 of [`crate::second_order`] was written
+//! for the axial position `-s`; with `x = s - psi . a` (the shortening, the
+//! negative axial displacement) in its place, each keeps its form and
+//! its gradient `u = ds/dq` extends to `(ds/dq, -psi)` over `(q, a)`:
+//!
+//! * S1: the Coriolis force of the axial velocity `-x'` on `(v, w)` and of
+//!   the transverse velocities on the axial coordinate: now linear in the
+//!   rates (`-2 omega_z a' psi` on `v`, its transpose on `a`), the coupling
+//!   that lowers the in-plane frequencies;
+//! * S2, S3: the rigid loads on the stretched position `X - x`, so the
+//!   tension gains the centrifugal load of the stretch
+//!   (`omega^2 int_x^l u_e dm`) and the bar its centrifugal softening
+//!   (`-A_xx int psi psi^T dm`);
+//! * S4: the axial inertia `int x'^2 dm / 2` carries the bar's kinetic
+//!   energy (the mass matrix `M_s + int u u^T dm` now includes
+//!   `int psi psi^T dm`).
+//!
+//! New are only `U_a` and the work of the undeformed configuration's
+//! axial load `F_0 = f_x + A_xx (R + X)` (per unit mass) on `u_e`,
+//! `-int F_0 psi . a dm` (on `-s` it is the Stiffened geometric stiffness,
+//! already in the linear part). The step's discrete gradient of `U_a` is
+//! the average of its gradient along the step (3-point Gauss, exact for
+//! its degree), so the step stays energy-consistent.
+//!
+//! ## Dropped, and the limit `K -> infinity`
+//!
+//! The bending energy stays that of the transverse curvature (S6): the
+//! stretch gradient `u_e''` does not bend the beam, and the root clamps
+//! `u_e(0) = 0` only, not the root strain. (A cable element with bending
+//! energy `EI/2 int |r''|^2` and a clamped root slope `r'(0) = e_x`, such
+//! as `flexhub-reference`, adds both; they make boundary layers of width
+//! `l / sqrt(K)` at the root and tip and change the frequency shift by
+//! `O(K^-1.5)` relative, measured in `flexhub-reference/tests/axial_shift.rs`.)
+//! The bending stiffness is not scaled by the stretch. As `K` grows the
+//! axial modes stiffen like `sqrt(K)` and the model tends to the
+//! inextensible one at the rate `1/K`.
+
+use flexhub_check::ParamError;
+
+/// Axial modes of an extensible beam unless
+/// [`crate::FlexBeamBuilder::axial_modes`] says otherwise.
+pub const DEFAULT_AXIAL_MODES: usize = 6;
+
+/// Largest number of axial modes accepted: the second-order tables'
+/// 12-point Gauss panels integrate `psi_i' psi_j'` (degree `2m - 2`)
+/// exactly up to it.
+pub const MAX_AXIAL_MODES: usize = 12;
+
+/// An extensible beam's axial stiffness and its Ritz basis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extensible {
+    /// `K = EA l^2 / EI` \[-\].
+    pub ea_ratio: f64,
+    /// Number `m` of axial shapes `psi_1..psi_m`.
+    pub modes: usize,
+}
+
+impl Extensible {
+    /// Checks `ea_ratio` (finite, positive) and `modes` (`1..=`[`MAX_AXIAL_MODES`]).
+    ///
+    /// # Errors
+    /// [`crate::BeamError::InvalidParameter`] for a bad `ea_ratio`,
+    /// [`crate::BeamError::InvalidCount`] for a bad `modes`.
+    pub fn validate(&self) -> Result<(), crate::BeamError> {
+        flexhub_check::positive("ea_ratio", self.ea_ratio)?;
+        if !self.ea_ratio.is_finite() {
+            return Err(ParamError::rule("ea_ratio", self.ea_ratio, "must be finite (unset: inextensible)").into());
+        }
+        if self.modes == 0 || self.modes > MAX_AXIAL_MODES {
+            return Err(crate::BeamError::InvalidCount {
+                name: "axial_modes",
+                value: self.modes,
+                reason: "must be in 1..=12",
+            });
+        }
+        Ok(())
+    }
+
+    /// The stiffnesses `k_j = EA / (l (2j - 1))` \[N/m\] for a beam of
+    /// `length` \[m\] and in-plane `ei` \[N m^2\] (module docs).
+    #[must_use]
+    pub fn stiffnesses(&self, length: f64, ei: f64) -> Vec<f64> {
+        let ea = self.ea_ratio * ei / (length * length);
+        (1..=self.modes).map(|j| ea / (length * (2 * j - 1) as f64)).collect()
+    }
+}
+
+/// `psi_j(xi)` and `psi_j'(xi)` (`xi`-derivative), `j = 1..m`, appended to
+/// `out` (module docs; Legendre values by their recurrence).
+pub(crate) fn shapes(xi: f64, m: usize, out: &mut [Vec<f64>; 2]) {
+    let y = 2.0 * xi - 1.0;
+    let mut p = vec![1.0, y];
+    for k in 1..m {
+        let kf = k as f64;
+        p.push(((2.0 * kf + 1.0) * y * p[k] - kf * p[k - 1]) / (kf + 1.0));
+    }
+    for j in 1..=m {
+        let value = if j == 1 { xi } else { (p[j] - p[j - 2]) / (2.0 * (2 * j - 1) as f64) };
+        out[0].push(value);
+        out[1].push(p[j - 1]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use flexhub_exact::quadrature::GaussLegendre;
+
+    /// The derivatives are those of the values (central differences:
+    /// truncation `h^2/6 |psi_j'''| <= h^2/6 4 P_7''(1) < 3e-10` at
+    /// `h = 1e-6`, round-off `~1e-10`), `psi_j(0) = 0`, `psi_j(1) = [j = 1]`,
+    /// and the stiffness integral `int psi_i' psi_j' = delta_ij / (2j - 1)`
+    /// (Gauss with `m + 1` points, exact for degree `2m - 2`: round-off only).
+    #[test]
+    fn shapes_are_integrated_legendre_polynomials() {
+        let m = 8;
+        let eval = |x: f64| {
+            let mut out = [Vec::new(), Vec::new()];
+            shapes(x, m, &mut out);
+            out
+        };
+        assert!(eval(0.0)[0].iter().all(|v| v.abs() < 1e-15));
+        let tip = eval(1.0);
+        assert!((tip[0][0] - 1.0).abs() < 1e-15 && tip[0][1..].iter().all(|v| v.abs() < 1e-14));
+        let rule = GaussLegendre::new(m + 1);
+        let h = 1e-6;
+        let mut gram = vec![0.0; m * m];
+        for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
+            let (at, plus, minus) = (eval(x), eval(x + h), eval(x - h));
+            for j in 0..m {
+                let fd = (plus[0][j] - minus[0][j]) / (2.0 * h);
+                assert!((fd - at[1][j]).abs() < 1e-7 * (1.0 + at[1][j].abs()), "{j}");
+            }
+            for i in 0..m {
+                for j in 0..m {
+                    gram[i + j * m] += w * at[1][i] * at[1][j];
+                }
+            }
+        }
+        for i in 0..m {
+            for j in 0..m {
+                let want = if i == j { 1.0 / (2 * j + 1) as f64 } else { 0.0 };
+                assert!((gram[i + j * m] - want).abs() < 1e-14, "{i} {j} {}", gram[i + j * m]);
+            }
+        }
+    }
+
+    #[test]
+    fn bad_stiffness_and_counts_are_typed_errors() {
+        for k in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let e = Extensible { ea_ratio: k, modes: 4 }.validate().unwrap_err();
+            assert!(e.to_string().contains("ea_ratio"), "{e}");
+        }
+        for m in [0, MAX_AXIAL_MODES + 1] {
+            let e = Extensible { ea_ratio: 1e4, modes: m }.validate().unwrap_err();
+            assert!(e.to_string().contains("axial_modes"), "{e}");
+        }
+    }
+}
