@@ -3,7 +3,8 @@
 //! for the same beam, digit for digit at the printed 15 significant
 //! digits, with the other spin-up models' time grid and header; and the
 //! modal beam's options are refused with the reference model (and the
-//! reference's with the modal beams).
+//! reference's with the modal beams); `flexhub modal --model second-order
+//! --ea-ratio K` prints the library's extensible second-order frequencies.
 
 mod cli_support;
 
@@ -71,6 +72,36 @@ fn options_of_the_other_models_are_refused() {
     ] {
         let (code, out, err) = flexhub(&[&base[..], extra].concat());
         assert_eq!(code, 2, "{extra:?}: {out}");
+        assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
+    }
+}
+
+/// `flexhub modal --model second-order --ea-ratio K` prints the library's
+/// frequencies about the stretched steady spin (`modal_eigen` with
+/// `ea_ratio`); bad axial input is refused with one line.
+#[test]
+fn second_order_modal_takes_the_axial_stiffness() {
+    let args =
+        ["modal", "--model", "second-order", "--plane", "in", "--eta", "10", "--n", "6", "--modes", "2"];
+    let (code, out, err) = flexhub(&[&args[..], &["--ea-ratio", "1e4", "--axial-modes", "5"]].concat());
+    assert_eq!(code, 0, "{err}");
+    let mut req = flexhub_beam::ModalRequest::new(Plane::InPlane, 10.0);
+    req.model = flexhub_beam::Model::SecondOrder;
+    (req.n, req.modes, req.ea_ratio, req.axial_modes) = (6, 2, Some(1e4), 5);
+    let lib = flexhub_beam::modal_eigen(&req).expect("library");
+    let printed = column(&out, 1);
+    assert_eq!(printed.len(), 2);
+    for (w, m) in printed.iter().zip(&lib) {
+        assert!((w / m.omega - 1.0).abs() < 1e-14, "{w} vs {}", m.omega);
+    }
+    for extra in [
+        &["--ea-ratio", "-1"][..],
+        &["--ea-ratio", "nan"],
+        &["--ea-ratio", "1e4", "--axial-modes", "0"],
+        &["--axial-modes", "4"],
+    ] {
+        let (code, out, err) = flexhub(&[&args[..], extra].concat());
+        assert_ne!(code, 0, "{extra:?}: {out}");
         assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
     }
 }

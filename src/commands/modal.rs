@@ -81,7 +81,11 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
     if model != Model::SecondOrder {
         only_with("ea-ratio", args.ea_ratio.is_some(), "reference or second-order")?;
     }
-    only_with("axial-modes", args.axial_modes.is_some() && args.ea_ratio.is_none(), "second-order --ea-ratio")?;
+    only_with(
+        "axial-modes",
+        args.axial_modes.is_some() && args.ea_ratio.is_none(),
+        "second-order --ea-ratio",
+    )?;
     let n = args.n.ok_or(CliError::Argument {
         name: "n",
         reason: "the number of assumed modes is required for the modal beams".into(),

@@ -71,6 +71,7 @@
 //! axial modes stiffen like `sqrt(K)` and the model tends to the
 //! inextensible one at the rate `1/K`.
 
+use crate::second_order::Tables;
 use flexhub_check::ParamError;
 
 /// Axial modes of an extensible beam unless
@@ -100,7 +101,9 @@ impl Extensible {
     pub fn validate(&self) -> Result<(), crate::BeamError> {
         flexhub_check::positive("ea_ratio", self.ea_ratio)?;
         if !self.ea_ratio.is_finite() {
-            return Err(ParamError::rule("ea_ratio", self.ea_ratio, "must be finite (unset: inextensible)").into());
+            return Err(
+                ParamError::rule("ea_ratio", self.ea_ratio, "must be finite (unset: inextensible)").into()
+            );
         }
         if self.modes == 0 || self.modes > MAX_AXIAL_MODES {
             return Err(crate::BeamError::InvalidCount {
@@ -134,6 +137,58 @@ pub(crate) fn shapes(xi: f64, m: usize, out: &mut [Vec<f64>; 2]) {
         let value = if j == 1 { xi } else { (p[j] - p[j - 2]) / (2.0 * (2 * j - 1) as f64) };
         out[0].push(value);
         out[1].push(p[j - 1]);
+    }
+}
+
+/// The strain energy (module docs) on the second-order tables' points.
+impl Tables {
+    /// (S7) The strain energy density `EA/2 eps^2` of module `axial` per
+    /// unit `xi` \[J\] and its derivatives in `e` and `s'`, for the stretch
+    /// `e = u_e'` and `s' = (v'^2 + w'^2)/2`: `eps = e + e^2/2 - e s'`.
+    pub(crate) fn strain_density(&self, e: f64, sp: f64) -> (f64, [f64; 2]) {
+        let (l, ea) = (self.length, self.ea);
+        let eps = e + 0.5 * e * e - e * sp;
+        (0.5 * l * ea * eps * eps, [l * ea * eps * (1.0 + e - sp), -l * ea * eps * e])
+    }
+
+    /// `(e, s')` at beam node `k` of the configuration `q` (physical derivatives).
+    pub(crate) fn strain_values(&self, k: usize, q: &[f64]) -> [f64; 2] {
+        let (n2, m, l) = (2 * self.n, self.m, self.length);
+        let (py, pz) = self.pair(&self.dphi, k, q);
+        let e: f64 = self.dpsi[k * m..(k + 1) * m].iter().zip(&q[n2..]).map(|(p, a)| p * a).sum::<f64>() / l;
+        [e, (py * py + pz * pz) / (2.0 * l * l)]
+    }
+
+    /// Subtracts the discrete gradient of the strain energy (S7) at beam
+    /// node `k` over the step `q0 -> q0 + dq`: the average of the gradient
+    /// along the segment (exact on the 3-point rule: the energy is a
+    /// polynomial of degree 6 in the coordinates).
+    pub(crate) fn strain_force(&self, k: usize, q0: &[f64], dq: &[f64], out: &mut [f64]) {
+        let (n, m, l) = (self.n, self.m, self.length);
+        let n2 = 2 * n;
+        let (py0, pz0) = self.pair(&self.dphi, k, q0);
+        let (dpy, dpz) = self.pair(&self.dphi, k, dq);
+        let [e0, _] = self.strain_values(k, q0);
+        let dpsi = &self.dpsi[k * m..(k + 1) * m];
+        let de: f64 = dpsi.iter().zip(&dq[n2..]).map(|(p, a)| p * a).sum::<f64>() / l;
+        let l2 = l * l;
+        let (mut ce, mut cy, mut cz) = (0.0, 0.0, 0.0);
+        for (&tau, &wt) in self.avf.nodes.iter().zip(&self.avf.weights) {
+            let (py, pz, e) = (py0 + tau * dpy, pz0 + tau * dpz, e0 + tau * de);
+            let (_, [ue, usp]) = self.strain_density(e, (py * py + pz * pz) / (2.0 * l2));
+            ce += wt * ue / l;
+            cy += wt * usp * py / l2;
+            cz += wt * usp * pz / l2;
+        }
+        let w = self.weight[k];
+        let dphi = &self.dphi[k * n..(k + 1) * n];
+        for i in 0..n {
+            out[i] -= w * cy * dphi[i];
+            out[n + i] -= w * cz * dphi[i];
+        }
+        for j in 0..m {
+            out[n2 + j] -= w * ce * dpsi[j];
+        }
     }
 }
 

@@ -180,6 +180,7 @@ pub mod spin;
 pub mod spinup;
 pub mod toml_location;
 
+pub use axial::{Extensible, DEFAULT_AXIAL_MODES};
 pub use basis::{Basis, ModalBasis, ShapeFunctions, ShapeSource};
 pub use beam::{BeamState, FlexBeam, Reaction};
 pub use builder::{BeamParameters, FlexBeamBuilder, Model};
@@ -195,7 +196,6 @@ pub use linalg::solve_in_place;
 pub use motion::BaseMotion;
 pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
 pub use scene_error::SceneError;
-pub use axial::{Extensible, DEFAULT_AXIAL_MODES};
 pub use second_order::SecondOrderTerms;
 pub use second_step::{SECOND_ORDER_MAX_ITERATIONS, SECOND_ORDER_TOLERANCE};
 pub use section::SectionBuilder;

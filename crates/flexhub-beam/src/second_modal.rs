@@ -185,7 +185,8 @@ impl FlexBeam {
                 Some(mass.as_mut_slice()),
             );
             add_mass(&mut mass, &self.matrices.mass, n);
-            let pick = |a: &DMatrix<f64>| DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
+            let pick =
+                |a: &DMatrix<f64>| DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
             let (m, k, g) = (pick(&mass), pick(&stiff), pick(&gyro));
             let lu = m.lu();
             let singular = || BeamError::Singular { what: "second-order mass matrix" };

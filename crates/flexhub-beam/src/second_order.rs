@@ -166,34 +166,34 @@ impl PointValues {
 /// weights there (computed once per beam).
 #[derive(Debug, Clone)]
 pub(crate) struct Tables {
-    n: usize,
+    pub(crate) n: usize,
     /// Quadrature nodes on the beam; index `points` is the tip mass.
     points: usize,
-    phi: Vec<f64>,
-    dphi: Vec<f64>,
+    pub(crate) phi: Vec<f64>,
+    pub(crate) dphi: Vec<f64>,
     ddphi: Vec<f64>,
     /// `D(xi_k)`, column-major n x n per point \[-\].
     fore: Vec<f64>,
     /// Mass of each point \[kg\].
     mass: Vec<f64>,
     /// `xi` weight of each beam node \[-\].
-    weight: Vec<f64>,
+    pub(crate) weight: Vec<f64>,
     /// `N_W`, `N_A` at each beam node \[kg\], \[kg/m\] x m.
     n_w: Vec<f64>,
     n_a: Vec<f64>,
-    length: f64,
+    pub(crate) length: f64,
     ei: [f64; 2],
     /// Axial shapes (S7): `m`, `psi_j` at every point (`m` per point),
     /// `R + X` at every point \[m\], the stiffnesses `k_j` \[N/m\].
-    m: usize,
+    pub(crate) m: usize,
     psi: Vec<f64>,
     arm: Vec<f64>,
     ka: Vec<f64>,
     /// `psi_j'` at the beam nodes (`xi`-derivatives), `EA` \[N\], and the
     /// 3-point Gauss rule of the strain energy's discrete gradient.
-    dpsi: Vec<f64>,
-    ea: f64,
-    avf: GaussLegendre,
+    pub(crate) dpsi: Vec<f64>,
+    pub(crate) ea: f64,
+    pub(crate) avf: GaussLegendre,
 }
 
 fn push_shapes(t: &mut Tables, f: &[[f64; 3]]) {
@@ -349,7 +349,7 @@ impl Tables {
     }
 
     /// `(phi . x_y, phi . x_z)` for the shape values `f` at point `k`.
-    fn pair(&self, f: &[f64], k: usize, x: &[f64]) -> (f64, f64) {
+    pub(crate) fn pair(&self, f: &[f64], k: usize, x: &[f64]) -> (f64, f64) {
         let n = self.n;
         let f = &f[k * n..(k + 1) * n];
         let (mut y, mut z) = (0.0, 0.0);
@@ -465,55 +465,6 @@ impl Tables {
             for k in 0..self.points {
                 self.strain_force(k, q0, dq, out);
             }
-        }
-    }
-
-    /// (S7) The strain energy density `EA/2 eps^2` of module `axial` per
-    /// unit `xi` \[J\] and its derivatives in `e` and `s'`, for the stretch
-    /// `e = u_e'` and `s' = (v'^2 + w'^2)/2`: `eps = e + e^2/2 - e s'`.
-    fn strain_density(&self, e: f64, sp: f64) -> (f64, [f64; 2]) {
-        let (l, ea) = (self.length, self.ea);
-        let eps = e + 0.5 * e * e - e * sp;
-        (0.5 * l * ea * eps * eps, [l * ea * eps * (1.0 + e - sp), -l * ea * eps * e])
-    }
-
-    /// `(e, s')` at beam node `k` of the configuration `q` (physical derivatives).
-    fn strain_values(&self, k: usize, q: &[f64]) -> [f64; 2] {
-        let (n2, m, l) = (2 * self.n, self.m, self.length);
-        let (py, pz) = self.pair(&self.dphi, k, q);
-        let e: f64 = self.dpsi[k * m..(k + 1) * m].iter().zip(&q[n2..]).map(|(p, a)| p * a).sum::<f64>() / l;
-        [e, (py * py + pz * pz) / (2.0 * l * l)]
-    }
-
-    /// Subtracts the discrete gradient of the strain energy (S7) at beam
-    /// node `k` over the step `q0 -> q0 + dq`: the average of the gradient
-    /// along the segment (exact on the 3-point rule: the energy is a
-    /// polynomial of degree 6 in the coordinates).
-    fn strain_force(&self, k: usize, q0: &[f64], dq: &[f64], out: &mut [f64]) {
-        let (n, m, l) = (self.n, self.m, self.length);
-        let n2 = 2 * n;
-        let (py0, pz0) = self.pair(&self.dphi, k, q0);
-        let (dpy, dpz) = self.pair(&self.dphi, k, dq);
-        let [e0, _] = self.strain_values(k, q0);
-        let dpsi = &self.dpsi[k * m..(k + 1) * m];
-        let de: f64 = dpsi.iter().zip(&dq[n2..]).map(|(p, a)| p * a).sum::<f64>() / l;
-        let l2 = l * l;
-        let (mut ce, mut cy, mut cz) = (0.0, 0.0, 0.0);
-        for (&tau, &wt) in self.avf.nodes.iter().zip(&self.avf.weights) {
-            let (py, pz, e) = (py0 + tau * dpy, pz0 + tau * dpz, e0 + tau * de);
-            let (_, [ue, usp]) = self.strain_density(e, (py * py + pz * pz) / (2.0 * l2));
-            ce += wt * ue / l;
-            cy += wt * usp * py / l2;
-            cz += wt * usp * pz / l2;
-        }
-        let w = self.weight[k];
-        let dphi = &self.dphi[k * n..(k + 1) * n];
-        for i in 0..n {
-            out[i] -= w * cy * dphi[i];
-            out[n + i] -= w * cz * dphi[i];
-        }
-        for j in 0..m {
-            out[n2 + j] -= w * ce * dpsi[j];
         }
     }
 

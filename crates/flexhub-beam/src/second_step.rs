@@ -260,7 +260,21 @@ impl FlexBeam {
         w.rhs.gemv(-1.0, &w.c, &st.v, 1.0);
         w.rhs.gemv(-1.0, &w.k, &st.q, 1.0);
         let SecondOrder {
-            tables, terms, values, u, u2, qm, force, zero, jac, delta, qx, vx, axial, axial_rate, ..
+            tables,
+            terms,
+            values,
+            u,
+            u2,
+            qm,
+            force,
+            zero,
+            jac,
+            delta,
+            qx,
+            vx,
+            axial,
+            axial_rate,
+            ..
         } = &mut **so;
         join(qx, st.q.as_slice(), axial);
         join(vx, st.v.as_slice(), axial_rate);
@@ -395,7 +409,7 @@ fn newton(so: &mut SecondOrder, h: f64, w: &Workspace, loads: &Loads) -> Result<
     tables.values(q0, u, values);
     s_start.copy_from_slice(&values.s);
     // Predictor: the linear (Stiffened) step, the axial coordinates at their rates.
-    block_diagonal(jac, &w.s, std::iter::repeat(1.0).take(m));
+    block_diagonal(jac, &w.s, std::iter::repeat_n(1.0, m));
     dq.rows_mut(0, n2).copy_from(&w.rhs);
     for (d, &r) in dq.as_mut_slice()[n2..].iter_mut().zip(axial_rate.iter()) {
         *d = h * r;

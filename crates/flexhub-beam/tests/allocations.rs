@@ -3,7 +3,7 @@
 //! (per thread, so the harness' own threads do not interfere): after one
 //! warm-up step, 10^4 steps of `step` and `step_with`, with both
 //! integrators and the Linear and Stiffened models (the SecondOrder model
-//! with its implicit midpoint rule), at spin and with gravity, perform zero
+//! with its implicit midpoint rule, inextensible and with finite `EA`), at spin and with gravity, perform zero
 //! heap allocations (exact count, no tolerance).
 
 use flexhub_beam::{BaseMotion, FlexBeamBuilder, Integrator, Model};
@@ -18,16 +18,19 @@ fn stepping_allocates_nothing() {
     let motion = BaseMotion::spin_z(2.0, 0.1).with_gravity(Vector3::new(-9.81, 0.5, -1.0));
     let cases = [Model::Stiffened, Model::Linear]
         .into_iter()
-        .flat_map(|m| [(m, Integrator::ImplicitMidpoint), (m, Integrator::game())])
-        .chain([(Model::SecondOrder, Integrator::ImplicitMidpoint)]);
-    for (model, integrator) in cases {
+        .flat_map(|m| [(m, Integrator::ImplicitMidpoint, None), (m, Integrator::game(), None)])
+        .chain([
+            (Model::SecondOrder, Integrator::ImplicitMidpoint, None),
+            (Model::SecondOrder, Integrator::ImplicitMidpoint, Some(1e4)),
+        ]);
+    for (model, integrator, ea_ratio) in cases {
         {
-            let mut beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0)
-                .modes(6)
-                .model(model)
-                .integrator(integrator)
-                .build()
-                .unwrap();
+            let mut builder =
+                FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(6).model(model).integrator(integrator);
+            if let Some(k) = ea_ratio {
+                builder = builder.ea_ratio(k);
+            }
+            let mut beam = builder.build().unwrap();
             beam.step(1e-3, &motion).unwrap();
             beam.step_with(1e-3, |t| BaseMotion::spin_z(2.0 + 0.1 * t, 0.1)).unwrap();
             let before = allocations();
@@ -38,8 +41,8 @@ fn stepping_allocates_nothing() {
                 std::hint::black_box(beam.reaction());
             }
             let used = allocations() - before;
-            println!("{model:?} {integrator:?}: {used} allocations in 10^4 steps");
-            assert_eq!(used, 0, "{model:?} {integrator:?}");
+            println!("{model:?} {integrator:?} {ea_ratio:?}: {used} allocations in 10^4 steps");
+            assert_eq!(used, 0, "{model:?} {integrator:?} {ea_ratio:?}");
         }
     }
 }
