@@ -64,9 +64,12 @@
 //! stretch gradient `u_e''` does not bend the beam, and the root clamps
 //! `u_e(0) = 0` only, not the root strain. (A cable element with bending
 //! energy `EI/2 int |r''|^2` and a clamped root slope `r'(0) = e_x`, such
-//! as `flexhub-reference`, adds both; they make boundary layers of width
-//! `l / sqrt(K)` at the root and tip and change the frequency shift by
-//! `O(K^-1.5)` relative, measured in `flexhub-reference/tests/axial_shift.rs`.)
+//! as `flexhub-reference`, adds both, with boundary layers of width
+//! `l / sqrt(K)`; its frequency shifts at finite `K` differ from this
+//! model's by more than both discretisation errors, less as `K` grows:
+//! `flexhub-reference/tests/axial_shift.rs`. Against an extensible beam
+//! solved independently the shifts agree to `<= 3e-7` relative of
+//! `omega_1`: `tests/extensible.rs`.)
 //! The bending stiffness is not scaled by the stretch. As `K` grows the
 //! axial modes stiffen like `sqrt(K)` and the model tends to the
 //! inextensible one at the rate `1/K`.
