@@ -105,3 +105,23 @@ fn second_order_modal_takes_the_axial_stiffness() {
         assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
     }
 }
+
+/// `flexhub spinup --model second-order --ea-ratio K` prints
+/// `flexhub_beam::spinup_extensible`'s rows.
+#[test]
+fn second_order_spinup_takes_the_axial_stiffness() {
+    let args = ["spinup", "--model", "second-order", "--modes", "3", "--ea-ratio", "1e4", "--t-end", "0.5"];
+    let (code, out, err) = flexhub(&args);
+    assert_eq!(code, 0, "{err}");
+    let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/models/kane.toml")).expect("scene");
+    let rows = flexhub_beam::spinup_extensible(&scene, 1e-3, 0.5, 3, 1e4).expect("library");
+    let (inplane, axial) = (column(&out, 1), column(&out, 2));
+    assert_eq!(inplane.len(), rows.len());
+    for ((w, a), row) in inplane.iter().zip(&axial).zip(&rows) {
+        assert!((w - row.tip_inplane).abs() <= 1e-14 * row.tip_inplane.abs().max(1e-300), "{w} vs {row:?}");
+        assert!((a - row.tip_axial).abs() <= 1e-14 * row.tip_axial.abs().max(1e-300), "{a} vs {row:?}");
+    }
+    let (code, _, err) = flexhub(&["spinup", "--model", "second-order", "--ea-ratio", "0", "--t-end", "0.1"]);
+    assert_ne!(code, 0);
+    assert!(err.contains("ea_ratio"), "{err}");
+}

@@ -38,9 +38,10 @@ pub struct SpinupArgs {
     /// Elements of the reference beam.
     #[arg(long, default_value_t = DEFAULT_ELEMENTS)]
     pub elements: usize,
-    /// K = EA l^2 / EI of the reference beam (nearly inextensible by default).
-    #[arg(long, default_value_t = DEFAULT_EA_RATIO, allow_negative_numbers = true)]
-    pub ea_ratio: f64,
+    /// K = EA l^2 / EI of the reference beam (default 1e7, nearly inextensible) or of the
+    /// second-order beam (default: inextensible).
+    #[arg(long, allow_negative_numbers = true)]
+    pub ea_ratio: Option<f64>,
 }
 
 pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
@@ -69,12 +70,13 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         SpinupModelArg::Stiffened => {
             flexhub_beam::spinup(&scene, Model::Stiffened, args.dt, t_end, args.modes)?
         }
-        SpinupModelArg::SecondOrder => {
-            flexhub_beam::spinup(&scene, Model::SecondOrder, args.dt, t_end, args.modes)?
-        }
+        SpinupModelArg::SecondOrder => match args.ea_ratio {
+            Some(k) => flexhub_beam::spinup_extensible(&scene, args.dt, t_end, args.modes, k)?,
+            None => flexhub_beam::spinup(&scene, Model::SecondOrder, args.dt, t_end, args.modes)?,
+        },
         SpinupModelArg::Reference => ReferenceBeam::new(scene.beam)
             .elements(args.elements)
-            .ea_ratio(args.ea_ratio)
+            .ea_ratio(args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO))
             .spinup(&profile, args.dt, t_end)?,
     };
     let mut csv = csv::Writer::from_writer(out);

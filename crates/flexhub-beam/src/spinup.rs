@@ -190,18 +190,41 @@ pub fn spinup_observed(
     modes: usize,
     mut observe: impl FnMut(&FlexBeam) -> Result<(), BeamError>,
 ) -> Result<Vec<SpinUpRow>, BeamError> {
+    let builder = scene.beam_builder().modes(modes).model(model);
+    spinup_built(scene, builder, dt, t_end, &mut observe)
+}
+
+/// [`spinup`] of the extensible [`Model::SecondOrder`] beam with
+/// `K = ea_ratio` and the default axial modes
+/// ([`crate::FlexBeamBuilder::ea_ratio`]; the stretch starts at rest).
+///
+/// # Errors
+/// As [`spinup`], and a bad `ea_ratio` ([`crate::Extensible::validate`]).
+pub fn spinup_extensible(
+    scene: &Scene,
+    dt: f64,
+    t_end: f64,
+    modes: usize,
+    ea_ratio: f64,
+) -> Result<Vec<SpinUpRow>, BeamError> {
+    let builder = scene.beam_builder().modes(modes).model(Model::SecondOrder).ea_ratio(ea_ratio);
+    spinup_built(scene, builder, dt, t_end, &mut |_| Ok(()))
+}
+
+/// The spin-up of the beam `builder` builds (implicit midpoint, divergence allowed).
+fn spinup_built(
+    scene: &Scene,
+    builder: crate::FlexBeamBuilder,
+    dt: f64,
+    t_end: f64,
+    observe: &mut impl FnMut(&FlexBeam) -> Result<(), BeamError>,
+) -> Result<Vec<SpinUpRow>, BeamError> {
     positive("dt", dt)?;
     non_negative("t_end", t_end)?;
     let profile = scene.profile();
     profile.validate()?;
     let clock = SpinUpClock::new(dt, t_end)?;
-    let mut beam = scene
-        .beam_builder()
-        .modes(modes)
-        .model(model)
-        .integrator(Integrator::ImplicitMidpoint)
-        .allow_divergence(true)
-        .build()?;
+    let mut beam = builder.integrator(Integrator::ImplicitMidpoint).allow_divergence(true).build()?;
     clock.run(
         &mut beam,
         |beam, t0| {

@@ -27,7 +27,8 @@ use flexhub_exact::{frequencies, Plane, Problem};
 /// boundary layers make it pre-asymptotic at large `K`).
 fn reference(alpha: f64, mu: f64, k: f64) -> (f64, f64) {
     let p = Problem::new(Plane::InPlane, 10.0, alpha, mu).unwrap();
-    let w: Vec<f64> = [16, 32, 64].iter().map(|&n| flexhub_reference::modal(&p, n, k, 1).unwrap()[0].omega).collect();
+    let w: Vec<f64> =
+        [16, 32, 64].iter().map(|&n| flexhub_reference::modal(&p, n, k, 1).unwrap()[0].omega).collect();
     let (d1, d2) = (w[1] - w[0], w[2] - w[1]);
     let order = (d1 / d2).abs().log2().max(1.0);
     let extrapolated = w[2] + d2 / (2f64.powf(order) - 1.0);
@@ -73,4 +74,42 @@ fn reference_and_second_order_shifts_with_finite_ea() {
         }
         assert!(relative[1] < relative[0], "agreement improves with K: {relative:?}");
     }
+}
+
+/// The Kane spin-up (`Omega_s = 6`, `dt = 1 ms`) with `K = 1e4`: the peak
+/// tip deflection deepens with the stretch in both models;
+/// the second-order model's move is converged in modes (`n = 8 -> 10`)
+/// and the reference's in elements (`N = 16 -> 32`), and they differ by
+/// more than both (the models of the stretch differ, as for the
+/// frequencies above).
+#[test]
+fn kane_peak_with_finite_ea() {
+    let scene =
+        flexhub_beam::Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))
+            .unwrap()
+            .with_omega_s(6.0);
+    let t_end = scene.spinup.t_end;
+    let peak = |rows: &[flexhub_beam::SpinUpRow]| flexhub_beam::peak_tip_inplane(rows);
+    let so = |n| peak(&flexhub_beam::spinup_extensible(&scene, 1e-3, t_end, n, 1e4).unwrap());
+    let so_inf = peak(&flexhub_beam::spinup(&scene, Model::SecondOrder, 1e-3, t_end, 10).unwrap());
+    let reference = |n, k| {
+        peak(
+            &flexhub_reference::ReferenceBeam::new(scene.beam)
+                .elements(n)
+                .ea_ratio(k)
+                .spinup(&scene.profile(), 1e-3, t_end)
+                .unwrap(),
+        )
+    };
+    let (s8, s10) = (so(8), so(10));
+    let (r16, r32) = (reference(16, 1e4), reference(32, 1e4));
+    let (r16_inf, r32_inf) = (reference(16, 1e7), reference(32, 1e7));
+    let (e_so, e_ref) = ((s10 - s8).abs(), (r32 - r16).abs() + (r32_inf - r16_inf).abs());
+    let (shift_so, shift_ref) = (s10 - so_inf, r32 - r32_inf);
+    println!(
+        "Kane Omega_s = 6, K = 1e4: peak second-order {s10:.8} m (+-{e_so:.1e}; inextensible {so_inf:.8}), \
+         reference {r32:.8} m (+-{e_ref:.1e}; K = 1e7: {r32_inf:.8}); shifts {shift_so:.3e} / {shift_ref:.3e} m"
+    );
+    assert!(shift_so < 0.0 && shift_ref < 0.0, "the stretch deepens the lag");
+    assert!((shift_so - shift_ref).abs() > 2.0 * (e_so + e_ref), "a model difference");
 }
