@@ -2,8 +2,8 @@
 //!
 //! A uniform Euler-Bernoulli cantilever on a moving rigid base, in a
 //! floating frame, expanded in `n` assumed modes per bending plane; three
-//! models ([`Model::Linear`], [`Model::Stiffened`], [`Model::SecondOrder`]), two bases
-//! ([`Basis::Static`], [`Basis::Rotating`]), eigen-analysis at constant
+//! models ([`Model::Linear`], [`Model::Stiffened`], [`Model::SecondOrder`]), three bases
+//! ([`Basis::Static`], [`Basis::Rotating`], [`Basis::Enriched`]), eigen-analysis at constant
 //! spin ([`modal_eigen`], [`FlexBeam::eigen`]), time integration for a
 //! prescribed base motion ([`FlexBeam::step`], [`Integrator`]), the
 //! reaction on the base ([`FlexBeam::reaction`]) and TOML scenes with the
@@ -201,8 +201,8 @@ pub use second_step::{SECOND_ORDER_MAX_ITERATIONS, SECOND_ORDER_TOLERANCE};
 pub use section::SectionBuilder;
 pub use spin::{SpinProfile, UserSpin};
 pub use spinup::{
-    peak_tip_inplane, spinup, spinup_extensible, spinup_observed, substeps, SpinUpClock, SpinUpRow,
-    SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL,
+    peak_tip_inplane, spinup, spinup_extensible, spinup_in_basis, spinup_observed, substeps, SpinUpClock,
+    SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL,
 };
 
 /// Largest number of modes per plane a basis may have.
