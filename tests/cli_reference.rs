@@ -3,7 +3,8 @@
 //! for the same beam, digit for digit at the printed 15 significant
 //! digits, with the other spin-up models' time grid and header; and the
 //! modal beam's options are refused with the reference model (and the
-//! reference's with the modal beams).
+//! reference's with the modal beams); `flexhub modal --model second-order
+//! --ea-ratio K` prints the library's extensible second-order frequencies.
 
 mod cli_support;
 
@@ -75,6 +76,56 @@ fn options_of_the_other_models_are_refused() {
         assert_eq!(code, 2, "{extra:?}: {out}");
         assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
     }
+}
+
+/// `flexhub modal --model second-order --ea-ratio K` prints the library's
+/// frequencies about the stretched steady spin (`modal_eigen` with
+/// `ea_ratio`); bad axial input is refused with one line.
+#[test]
+fn second_order_modal_takes_the_axial_stiffness() {
+    let args =
+        ["modal", "--model", "second-order", "--plane", "in", "--eta", "10", "--n", "6", "--modes", "2"];
+    let (code, out, err) = flexhub(&[&args[..], &["--ea-ratio", "1e4", "--axial-modes", "5"]].concat());
+    assert_eq!(code, 0, "{err}");
+    let mut req = flexhub_beam::ModalRequest::new(Plane::InPlane, 10.0);
+    req.model = flexhub_beam::Model::SecondOrder;
+    (req.n, req.modes, req.ea_ratio, req.axial_modes) = (6, 2, Some(1e4), 5);
+    let lib = flexhub_beam::modal_eigen(&req).expect("library");
+    let printed = column(&out, 1);
+    assert_eq!(printed.len(), 2);
+    for (w, m) in printed.iter().zip(&lib) {
+        assert!((w / m.omega - 1.0).abs() < 1e-14, "{w} vs {}", m.omega);
+    }
+    for extra in [
+        &["--ea-ratio", "-1"][..],
+        &["--ea-ratio", "nan"],
+        &["--ea-ratio", "1e4", "--axial-modes", "0"],
+        &["--axial-modes", "4"],
+    ] {
+        let (code, out, err) = flexhub(&[&args[..], extra].concat());
+        assert_ne!(code, 0, "{extra:?}: {out}");
+        assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
+    }
+}
+
+/// `flexhub spinup --model second-order --ea-ratio K` prints
+/// `flexhub_beam::spinup_extensible`'s rows.
+#[test]
+fn second_order_spinup_takes_the_axial_stiffness() {
+    let args = ["spinup", "--model", "second-order", "--modes", "3", "--ea-ratio", "1e4", "--t-end", "0.5"];
+    let (code, out, err) = flexhub(&args);
+    assert_eq!(code, 0, "{err}");
+    let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/models/kane.toml")).expect("scene");
+    let rows = flexhub_beam::spinup_extensible(&scene, 1e-3, 0.5, 3, 1e4).expect("library");
+    let (inplane, axial) = (column(&out, 1), column(&out, 2));
+    assert_eq!(inplane.len(), rows.len());
+    for ((w, a), row) in inplane.iter().zip(&axial).zip(&rows) {
+        assert!((w - row.tip_inplane).abs() <= 1e-14 * row.tip_inplane.abs().max(1e-300), "{w} vs {row:?}");
+        assert!((a - row.tip_axial).abs() <= 1e-14 * row.tip_axial.abs().max(1e-300), "{a} vs {row:?}");
+    }
+    let (code, _, err) = flexhub(&["spinup", "--model", "second-order", "--ea-ratio", "0", "--t-end", "0.1"]);
+    assert_ne!(code, 0);
+    assert!(err.contains("ea_ratio"), "{err}");
 }
 
 /// `modal --basis enriched` prints the library's enriched-basis

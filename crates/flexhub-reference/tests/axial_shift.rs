@@ -1,0 +1,115 @@
+//! Measurement: the shift of the in-plane omega_1 at eta = 10 with finite
+//! `K = EA l^2 / EI` in the reference beam (ANCF cable, converged in
+//! elements by Richardson extrapolation) and in the extensible
+//! second-order model (`flexhub_beam`, `ea_ratio`, converged in bending and
+//! axial modes; it agrees with an independent extensible beam to <= 3e-7,
+//! `flexhub-beam/tests/extensible.rs`).
+//!
+//! Invariant: the two are different models of the stretch at finite `K`
+//! and the test pins where: the shifts agree to first order in `1/K`
+//! (their relative difference falls from `K = 1e3` to `1e4`), and at
+//! `K = 1e3` and `1e4` they differ by more than both error estimates. The
+//! reference's cable element differs from the extensible beam in two
+//! places that matter at finite `K` (crate docs of `flexhub_beam::axial`):
+//! its bending energy `EI/2 int |r''|^2` also stiffens the stretch
+//! gradient `u''`, and its root clamps the slope `r'(0) = e_x`, so the
+//! root cannot stretch. Both vanish as `K -> infinity`.
+//!
+//! `cargo test --release -p flexhub-reference --test axial_shift -- --nocapture`
+//! prints the table (about a minute).
+
+use flexhub_beam::{modal_eigen, ModalRequest, Model};
+use flexhub_exact::{frequencies, Plane, Problem};
+
+/// The reference's omega_1 at `N = 16, 32, 64` elements: Richardson
+/// extrapolation with the observed order and the error estimate
+/// `|omega_64 - extrapolated|` (the order is not assumed: the stretch's
+/// boundary layers make it pre-asymptotic at large `K`).
+fn reference(alpha: f64, mu: f64, k: f64) -> (f64, f64) {
+    let p = Problem::new(Plane::InPlane, 10.0, alpha, mu).unwrap();
+    let w: Vec<f64> =
+        [16, 32, 64].iter().map(|&n| flexhub_reference::modal(&p, n, k, 1).unwrap()[0].omega).collect();
+    let (d1, d2) = (w[1] - w[0], w[2] - w[1]);
+    let order = (d1 / d2).abs().log2().max(1.0);
+    let extrapolated = w[2] + d2 / (2f64.powf(order) - 1.0);
+    (extrapolated, (w[2] - extrapolated).abs())
+}
+
+/// The second-order omega_1 with `(n, m)` modes (`k = None`: inextensible).
+fn second_order(alpha: f64, mu: f64, k: Option<f64>, n: usize, m: usize) -> f64 {
+    let mut r = ModalRequest::new(Plane::InPlane, 10.0);
+    r.model = Model::SecondOrder;
+    (r.n, r.alpha, r.mu, r.modes, r.ea_ratio, r.axial_modes) = (n, alpha, mu, 1, k, m);
+    modal_eigen(&r).unwrap()[0].omega
+}
+
+#[test]
+fn reference_and_second_order_shifts_with_finite_ea() {
+    for (alpha, mu) in [(0.0, 0.0), (0.5, 0.5)] {
+        // The inextensible omega_1: the exact solver (the reference's K -> infinity limit).
+        let exact = frequencies(&Problem::new(Plane::InPlane, 10.0, alpha, mu).unwrap(), 1).unwrap().omega[0];
+        let so_inf = [second_order(alpha, mu, None, 10, 1), second_order(alpha, mu, None, 12, 1)];
+        let mut relative = Vec::new();
+        for k in [1e3, 1e4, 1e5] {
+            let (w_ref, e_ref) = reference(alpha, mu, k);
+            let s_ref = w_ref / exact - 1.0;
+            let e_ref = e_ref / exact;
+            let so = [
+                second_order(alpha, mu, Some(k), 10, 8) / so_inf[0] - 1.0,
+                second_order(alpha, mu, Some(k), 12, 10) / so_inf[1] - 1.0,
+            ];
+            let e_so = (so[1] - so[0]).abs();
+            let diff = so[1] - s_ref;
+            println!(
+                "alpha {alpha} mu {mu} K {k:.0e}: reference shift {s_ref:.6e} +- {e_ref:.1e}, \
+                 second-order {:.6e} +- {e_so:.1e}, difference {diff:.2e} ({:.1}% of the shift)",
+                so[1],
+                100.0 * (diff / s_ref).abs()
+            );
+            assert!(e_so <= 1e-5, "the second-order shift is converged: {e_so}");
+            if k < 1e5 {
+                assert!(diff.abs() > 2.0 * (e_ref + e_so), "a model difference, not discretisation: {diff}");
+            }
+            relative.push((diff / s_ref).abs());
+        }
+        assert!(relative[1] < relative[0], "agreement improves with K: {relative:?}");
+    }
+}
+
+/// The Kane spin-up (`Omega_s = 6`, `dt = 1 ms`) with `K = 1e4`: the peak
+/// tip deflection deepens with the stretch in both models;
+/// the second-order model's move is converged in modes (`n = 8 -> 10`)
+/// and the reference's in elements (`N = 16 -> 32`), and they differ by
+/// more than both (the models of the stretch differ, as for the
+/// frequencies above).
+#[test]
+fn kane_peak_with_finite_ea() {
+    let scene =
+        flexhub_beam::Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))
+            .unwrap()
+            .with_omega_s(6.0);
+    let t_end = scene.spinup.t_end;
+    let peak = |rows: &[flexhub_beam::SpinUpRow]| flexhub_beam::peak_tip_inplane(rows);
+    let so = |n| peak(&flexhub_beam::spinup_extensible(&scene, 1e-3, t_end, n, 1e4).unwrap());
+    let so_inf = peak(&flexhub_beam::spinup(&scene, Model::SecondOrder, 1e-3, t_end, 10).unwrap());
+    let reference = |n, k| {
+        peak(
+            &flexhub_reference::ReferenceBeam::new(scene.beam)
+                .elements(n)
+                .ea_ratio(k)
+                .spinup(&scene.profile(), 1e-3, t_end)
+                .unwrap(),
+        )
+    };
+    let (s8, s10) = (so(8), so(10));
+    let (r16, r32) = (reference(16, 1e4), reference(32, 1e4));
+    let (r16_inf, r32_inf) = (reference(16, 1e7), reference(32, 1e7));
+    let (e_so, e_ref) = ((s10 - s8).abs(), (r32 - r16).abs() + (r32_inf - r16_inf).abs());
+    let (shift_so, shift_ref) = (s10 - so_inf, r32 - r32_inf);
+    println!(
+        "Kane Omega_s = 6, K = 1e4: peak second-order {s10:.8} m (+-{e_so:.1e}; inextensible {so_inf:.8}), \
+         reference {r32:.8} m (+-{e_ref:.1e}; K = 1e7: {r32_inf:.8}); shifts {shift_so:.3e} / {shift_ref:.3e} m"
+    );
+    assert!(shift_so < 0.0 && shift_ref < 0.0, "the stretch deepens the lag");
+    assert!((shift_so - shift_ref).abs() > 2.0 * (e_so + e_ref), "a model difference");
+}
