@@ -256,17 +256,20 @@ fn normalised(mut c: DMatrix<f64>) -> Result<DMatrix<f64>, BeamError> {
     let m = c.nrows();
     let mut f = Vec::new();
     let samples = 2001;
-    for col in 0..c.ncols() {
-        let (mut peak, mut tip) = (0.0_f64, 0.0);
-        for s in 0..samples {
-            let x = s as f64 / (samples - 1) as f64;
-            legendre_functions(m, x, &mut f);
+    let (mut peaks, mut tips) = (vec![0.0_f64; c.ncols()], vec![0.0; c.ncols()]);
+    for s in 0..samples {
+        let x = s as f64 / (samples - 1) as f64;
+        legendre_functions(m, x, &mut f);
+        for col in 0..c.ncols() {
             let v: f64 = (0..m).map(|j| c[(j, col)] * f[j][0]).sum();
-            peak = peak.max(v.abs());
+            peaks[col] = peaks[col].max(v.abs());
             if s == samples - 1 {
-                tip = v;
+                tips[col] = v;
             }
         }
+    }
+    for col in 0..c.ncols() {
+        let (peak, tip) = (peaks[col], tips[col]);
         let scale = if tip < 0.0 { -1.0 / peak } else { 1.0 / peak };
         if !scale.is_finite() {
             return Err(BeamError::Singular { what: "Ritz mode normalisation" });
