@@ -76,6 +76,12 @@ fn options_of_the_other_models_are_refused() {
         assert_eq!(code, 2, "{extra:?}: {out}");
         assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
     }
+    // `spinup --ea-ratio` belongs to the extensible models only.
+    for model in ["linear", "stiffened", "mujoco", "rapier-chain", "rapier-hook"] {
+        let (code, out, err) = flexhub(&["spinup", "--model", model, "--ea-ratio", "1e4", "--t-end", "0.01"]);
+        assert_eq!(code, 2, "{model}: {out}");
+        assert!(err.contains("ea-ratio") && err.lines().count() == 1, "{err}");
+    }
 }
 
 /// `flexhub modal --model second-order --ea-ratio K` prints the library's

@@ -1,6 +1,7 @@
 //! `flexhub modal`: eigen-analysis at constant spin, of the modal beam or
 //! of the reference beam linearised about its steady spin.
 
+use super::only_with;
 use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{BasisArg, ModelArg};
 use clap::Args;
@@ -65,13 +66,6 @@ pub fn run(args: &ModalArgs, out: &mut impl Write) -> Result<(), CliError> {
         csv.write_record([(k + 1).to_string(), sig15(*omega), sig15(*sigma)])?;
     }
     csv.flush()?;
-    Ok(())
-}
-
-fn only_with(name: &'static str, given: bool, model: &str) -> Result<(), CliError> {
-    if given {
-        return Err(CliError::Argument { name, reason: format!("only meaningful with --model {model}") });
-    }
     Ok(())
 }
 

@@ -50,6 +50,8 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         scene.spinup.omega_s = flexhub_check::non_negative("omega-s", w)?;
     }
     let t_end = args.t_end.unwrap_or(scene.spinup.t_end);
+    let extensible = matches!(args.model, SpinupModelArg::SecondOrder | SpinupModelArg::Reference);
+    super::only_with("ea-ratio", args.ea_ratio.is_some() && !extensible, "second-order or reference")?;
     // Each model's own spin-up, as the report's families call it: one
     // profile (the scene's), one clock and sub-step rule, one row type.
     let profile = scene.profile();
