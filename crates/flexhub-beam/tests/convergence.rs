@@ -8,7 +8,7 @@
 
 #![allow(clippy::needless_range_loop)] // index loops mirror the modal equations
 
-use flexhub_beam::{modal_eigen, Basis, ModalRequest, Model, Plane};
+use flexhub_beam::{modal_eigen, Basis, ModalEigen, ModalRequest, Model, Plane};
 use flexhub_exact::{frequencies, Problem};
 
 struct Errs<'a>(&'a [f64]);
@@ -21,16 +21,27 @@ impl std::fmt::LowerExp for Errs<'_> {
     }
 }
 
-/// Relative error of the discrete first frequency.
-fn error(basis: Basis, n: usize, plane: Plane, eta: f64, alpha: f64, mu: f64, exact: f64) -> f64 {
+/// The first `modes` frequencies of the Stiffened model on `basis` with `n` modes.
+fn stiffened(
+    basis: Basis,
+    n: usize,
+    plane: Plane,
+    (eta, alpha, mu): (f64, f64, f64),
+    modes: usize,
+) -> Vec<ModalEigen> {
     let mut r = ModalRequest::new(plane, eta);
     r.model = Model::Stiffened;
     r.basis = basis;
     r.n = n;
     r.alpha = alpha;
     r.mu = mu;
-    r.modes = 1;
-    let e = modal_eigen(&r).expect("modal analysis");
+    r.modes = modes;
+    modal_eigen(&r).expect("modal analysis")
+}
+
+/// Relative error of the discrete first frequency.
+fn error(basis: Basis, n: usize, plane: Plane, eta: f64, alpha: f64, mu: f64, exact: f64) -> f64 {
+    let e = stiffened(basis, n, plane, (eta, alpha, mu), 1);
     assert_eq!(e[0].sigma, 0.0, "stiffened model must be stable (seed eq. 18)");
     (e[0].omega - exact) / exact
 }
@@ -118,13 +129,7 @@ fn worst_low_pair(basis: Basis, n: usize) -> f64 {
             for &eta in &[0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 10.0] {
                 for plane in [Plane::OutOfPlane, Plane::InPlane] {
                     let exact = frequencies(&Problem::new(plane, eta, alpha, mu).unwrap(), 2).unwrap();
-                    let mut r = ModalRequest::new(plane, eta);
-                    r.basis = basis;
-                    r.n = n;
-                    r.alpha = alpha;
-                    r.mu = mu;
-                    r.modes = 2;
-                    let got = modal_eigen(&r).expect("modal analysis");
+                    let got = stiffened(basis, n, plane, (eta, alpha, mu), 2);
                     for k in 0..2 {
                         let amplify = exact.s[k] / exact.omega[k].powi(2);
                         let e = (got[k].omega - exact.omega[k]) / exact.omega[k];
