@@ -18,28 +18,11 @@
 //! round-off floor (corrections of 5e-13 to 3e-12 of the velocity scale,
 //! above the 64 x 16 eps it accepted) and returned `NoConvergence` after
 //! 35 and 64 steps.
-use ::nalgebra::DVector;
-use flexhub_beam::{BaseMotion, FlexBeamBuilder, Model};
-use flexhub_rapier::flex_body::{storage_drift_bound, FlexBodySet, FlexBodyWarning, MotionScales};
-use flexhub_rapier::rapier::prelude::*;
-use flexhub_rapier::FlexBodyError;
+mod support;
 
-/// The ball of `density` with the blade bent in plane to `ratio` of its length.
-fn bent(ratio: f64, density: Real) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    let body = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
-    world.insert_collider(ColliderBuilder::ball(0.1).density(density), Some(body));
-    let mut beam = FlexBeamBuilder::new(10.0, 1.2, 1.4e4).modes(4).model(Model::Stiffened).build().unwrap();
-    let mut q = DVector::zeros(8);
-    q[0] = 1.0;
-    beam.set_state(0.0, q.clone(), DVector::zeros(8), &BaseMotion::default()).unwrap();
-    q[0] = ratio * 10.0 / beam.tip_deflection()[1];
-    beam.set_state(0.0, q, DVector::zeros(8), &BaseMotion::default()).unwrap();
-    let mut beams = FlexBodySet::new();
-    beams.insert(beam, body, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
-    (world, beams, body)
-}
+use flexhub_rapier::flex_body::{storage_drift_bound, FlexBodyWarning, MotionScales};
+use flexhub_rapier::FlexBodyError;
+use support::bent_blade_on_ball as bent;
 
 #[test]
 fn a_light_free_host_steps_then_reports_the_models_range() {

@@ -15,6 +15,8 @@
 //! refused at insertion, not silently replaced. Modal damping on a dynamic host
 //! decays a free vibration as `exp(-zeta omega_1 t)` and keeps the
 //! angular momentum about the axis.
+mod support;
+
 use ::nalgebra::{DVector, Vector3};
 use flexhub_beam::{BaseMotion, BeamError, FlexBeamBuilder, Integrator, Model};
 use flexhub_rapier::flex_body::{
@@ -337,19 +339,7 @@ fn a_second_order_beam_is_refused_at_insertion() {
 /// 10 m Stiffened blade (4 modes, no gravity, at rest) started bent in
 /// plane to a tip deflection of `ratio` of its length (first mode).
 fn bent_boom(ratio: f64) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    let body = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
-    world.insert_collider(ColliderBuilder::ball(0.1).density(10.0), Some(body));
-    let mut beam = FlexBeamBuilder::new(10.0, 1.2, 1.4e4).modes(4).model(Model::Stiffened).build().unwrap();
-    let mut q = DVector::zeros(8);
-    q[0] = 1.0;
-    beam.set_state(0.0, q.clone(), DVector::zeros(8), &BaseMotion::default()).unwrap();
-    q[0] = ratio * 10.0 / beam.tip_deflection()[1];
-    beam.set_state(0.0, q, DVector::zeros(8), &BaseMotion::default()).unwrap();
-    let mut beams = FlexBodySet::new();
-    beams.insert(beam, body, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
-    (world, beams, body)
+    support::bent_blade_on_ball(ratio, 10.0)
 }
 
 /// A free host's inertia (host plus beams about the centre of mass) must

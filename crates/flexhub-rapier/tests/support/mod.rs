@@ -4,7 +4,8 @@
 #![allow(dead_code)] // each includer uses a part
 
 use ::nalgebra::DVector;
-use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder};
+use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder, Model};
+use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 
 /// A world without gravity, stepping at `dt` \[s\].
@@ -92,4 +93,24 @@ pub fn arm_link(
 pub fn ball_density(inertia: f64, r: f64) -> f64 {
     let mass = inertia / (0.4 * r * r);
     mass / (4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
+}
+
+/// A free ball (radius 0.1 m of `density`; at 10: 0.04 kg, 1.7e-4 kg m^2)
+/// carrying one 10 m Stiffened Kane blade (4 modes; no gravity, at rest)
+/// started bent in plane to a tip deflection of `ratio` of its length
+/// (first mode).
+pub fn bent_blade_on_ball(ratio: f64, density: Real) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    let body = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
+    world.insert_collider(ColliderBuilder::ball(0.1).density(density), Some(body));
+    let mut beam = FlexBeamBuilder::new(10.0, 1.2, 1.4e4).modes(4).model(Model::Stiffened).build().unwrap();
+    let mut q = DVector::zeros(8);
+    q[0] = 1.0;
+    beam.set_state(0.0, q.clone(), DVector::zeros(8), &BaseMotion::default()).unwrap();
+    q[0] = ratio * 10.0 / beam.tip_deflection()[1];
+    beam.set_state(0.0, q, DVector::zeros(8), &BaseMotion::default()).unwrap();
+    let mut beams = FlexBodySet::new();
+    beams.insert(beam, body, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    (world, beams, body)
 }
