@@ -21,8 +21,10 @@
 //! any table: the frequencies converge to the exact ones of the table from
 //! above as the number of modes grows (measured in `tests/section.rs`),
 //! more slowly the further the table is from uniform. A rotating basis
-//! (the table's own exact shapes at a design speed) is not available:
-//! [`Basis::Rotating`] is refused with [`BeamError::SectionUnsupported`].
+//! (the table's own exact shapes at a design speed) is not available, nor
+//! the enriched basis (its corrections would have to be the table's):
+//! [`Basis::Rotating`] and [`Basis::Enriched`] are refused with
+//! [`BeamError::SectionUnsupported`].
 //!
 //! ## Models
 //!

@@ -113,6 +113,8 @@ fn linear_equals_stiffened_at_rest_and_unsupported_features_are_refused() {
     let rotating =
         SectionBuilder::new(&link).basis(flexhub_beam::Basis::Rotating { design_eta: 2.0 }).build();
     assert!(matches!(rotating, Err(BeamError::SectionUnsupported { .. })), "{rotating:?}");
+    let enriched = SectionBuilder::new(&link).basis(flexhub_beam::Basis::Enriched).build();
+    assert!(matches!(enriched, Err(BeamError::SectionUnsupported { .. })), "{enriched:?}");
     // The link's flap-to-edge ratio is 1/2 at every station: proportional planes, damping allowed.
     assert!(SectionBuilder::new(&link).damping(0.02).build().is_ok());
     let varying =
