@@ -102,6 +102,9 @@ fn second_order_modal_takes_the_axial_stiffness() {
     for (w, m) in printed.iter().zip(&lib) {
         assert!((w / m.omega - 1.0).abs() < 1e-14, "{w} vs {}", m.omega);
     }
+    // The stretched steady spin is stable: a growth rate of exactly 0 (the
+    // eigen-solver's round-off real parts are not printed as growth).
+    assert!(column(&out, 2).iter().all(|&s| s == 0.0), "{out}");
     for extra in [
         &["--ea-ratio", "-1"][..],
         &["--ea-ratio", "nan"],

@@ -217,7 +217,11 @@ impl FlexBeam {
 }
 
 /// The eigenvalues of a real first-order matrix `a` of a Hamiltonian
-/// system as [`FlexBeam::eigen`] reports them.
+/// system as [`FlexBeam::eigen`] reports them. A conservative system's
+/// stable modes are exactly imaginary; the non-symmetric eigen-solver
+/// gives them real parts of its own round-off (measured: about 3e-11 on
+/// the extensible second-order beam), so a real or imaginary part within
+/// `1e-9` of the spectral radius is reported as 0.
 pub(crate) fn eigen_pairs(a: &DMatrix<f64>) -> Result<Vec<ModalEigen>, BeamError> {
     let lam = a.complex_eigenvalues();
     if lam.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
@@ -229,7 +233,8 @@ pub(crate) fn eigen_pairs(a: &DMatrix<f64>) -> Result<Vec<ModalEigen>, BeamError
     let mut real: Vec<f64> = Vec::new();
     for z in lam.iter() {
         if z.im > tol {
-            complex.push(ModalEigen { omega: z.im, sigma: z.re });
+            let sigma = if z.re.abs() <= tol { 0.0 } else { z.re };
+            complex.push(ModalEigen { omega: z.im, sigma });
         } else if z.im.abs() <= tol {
             real.push(z.re);
         }
