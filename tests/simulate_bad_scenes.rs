@@ -242,3 +242,52 @@ fn an_enriched_basis_runs_and_takes_no_design_rate() {
         "{err}"
     );
 }
+
+/// `section = "FILE"` builds the beam from a section-table scene (here the
+/// tapered link, `models/tapered_link.toml`) in place of
+/// `[beam.properties]`; both, neither, a missing file and a rotating
+/// basis are each refused at their field.
+#[test]
+fn a_section_table_beam_runs_and_its_mistakes_are_located() {
+    let link = concat!(env!("CARGO_MANIFEST_DIR"), "/models/tapered_link.toml");
+    let props = "[beam.properties]\nlength = 5.0\nrho_a = 10.0\nei = 1.0e6\n";
+    let section = GOOD.replacen(props, &format!("section = \"{link}\"\n"), 1);
+    assert_ne!(section, GOOD);
+    let (code, _, err) = run("section", &section, &[]);
+    assert_eq!(code, 0, "{err}");
+    let cases = [
+        (
+            "section_both",
+            GOOD.replacen(props, &format!("section = \"{link}\"\n{props}"), 1),
+            "beam.section",
+            "not both",
+        ),
+        ("section_none", GOOD.replacen(props, "", 1), "beam.name", "needs `[beam.properties]` or `section`"),
+        (
+            "section_missing",
+            section.replacen("tapered_link.toml", "no_such_file.toml", 1),
+            "beam.section",
+            "no_such_file",
+        ),
+        (
+            "section_rotating",
+            section.replacen("section = ", "basis = \"rotating\"\ndesign_rate = 3.0\nsection = ", 1),
+            "beam.design_rate",
+            "static basis only",
+        ),
+        (
+            "section_enriched",
+            section.replacen("section = ", "basis = \"enriched\"\nsection = ", 1),
+            "beam.section",
+            "basis",
+        ),
+    ];
+    for (name, text, field, says) in cases {
+        let (code, _, err) = run(name, &text, &[]);
+        assert_eq!(code, 2, "{name}: {err}");
+        assert!(
+            err.lines().count() == 1 && err.contains(&format!("(field `{field}`)")) && err.contains(says),
+            "{name}: {err}"
+        );
+    }
+}

@@ -5,8 +5,9 @@ use crate::tables::{checked, finite3, finite3_or, refused};
 use crate::tables::{BasisWord, BeamEntry, BodyKind, BodyTable, JointKind, JointTable, ModelWord};
 use crate::tables::{MjcfTable, MotorTable, ShapeKind};
 use ::nalgebra::{Rotation3, UnitQuaternion, Vector3};
-use flexhub_beam::{Basis, FlexBeamBuilder, Model, SceneError};
+use flexhub_beam::{Basis, FlexBeamBuilder, Model, SceneError, SectionBuilder};
 use flexhub_check::{finite, non_negative, positive};
+use flexhub_exact::SectionBeam;
 use flexhub_rapier::contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};
 use flexhub_rapier::rapier::prelude::*;
 use flexhub_rapier::{FlexBodyHandle, FlexBodySet};
@@ -294,49 +295,40 @@ fn frame_of(text: &str, e: &BeamEntry) -> Result<Pose, SceneError> {
     Ok(Pose::from_parts(v3(origin), rot))
 }
 
-/// The located beam error of a `[[beam]]` entry whose properties or model the beam refuses.
+/// The located beam error of a `[[beam]]` entry whose properties (or
+/// section) or model the beam refuses.
 fn beam_error(text: &str, e: &BeamEntry, error: &flexhub_beam::BeamError) -> SceneError {
-    refused(text, "beam.properties", &e.properties, error)
+    match (&e.properties, &e.section) {
+        (Some(p), _) => refused(text, "beam.properties", p, error),
+        (None, Some(s)) => refused(text, "beam.section", s, error),
+        (None, None) => refused(text, "beam.name", &e.name, error),
+    }
 }
 
-/// One `[[beam]]`: builds the beam, hooks it to its host, and gives it
-/// capsules when it has a `collider_radius`.
-pub(crate) fn insert_beam(
-    text: &str,
-    e: &BeamEntry,
-    names: &Names,
-    world: &mut PhysicsWorld,
-    beams: &mut FlexBodySet,
-    contacts: &mut Option<FlexContactSet>,
-) -> Result<FlexBodyHandle, SceneError> {
-    let host = lookup(text, names, &e.host, "beam.host")?;
-    let props = e.properties.get_ref().to_beam(text).map_err(|err| match err {
-        SceneError::Invalid { line, column, field, message } => SceneError::Invalid {
-            line,
-            column,
-            field: field.map(|f| f.replacen("beam.", "beam.properties.", 1)),
-            message,
-        },
-        other => other,
-    })?;
-    let frame = frame_of(text, e)?;
-    let mut builder: FlexBeamBuilder = props.builder();
-    if let Some(n) = &e.modes {
-        let modes = usize::try_from(*n.get_ref())
+/// The model settings of a `[[beam]]`, for either builder.
+struct Settings {
+    modes: usize,
+    model: Model,
+    basis: Option<Basis>,
+    design_rate: Option<f64>,
+    damping: Option<f64>,
+}
+
+fn settings(text: &str, e: &BeamEntry) -> Result<Settings, SceneError> {
+    let modes = match &e.modes {
+        Some(n) => usize::try_from(*n.get_ref())
             .ok()
             .filter(|&n| n >= 1)
-            .ok_or_else(|| refused(text, "beam.modes", n, "must be a positive whole number"))?;
-        builder = builder.modes(modes);
-    } else {
-        builder = builder.modes(4);
-    }
-    builder = builder.model(match e.model {
+            .ok_or_else(|| refused(text, "beam.modes", n, "must be a positive whole number"))?,
+        None => 4,
+    };
+    let model = match e.model {
         ModelWord::Stiffened => Model::Stiffened,
         ModelWord::Linear => Model::Linear,
-    });
-    match (e.basis, &e.design_rate) {
+    };
+    let (basis, design_rate) = match (e.basis, &e.design_rate) {
         (BasisWord::Rotating, Some(rate)) => {
-            builder = builder.rotating_basis_at(checked(text, rate, non_negative, "beam.design_rate")?)
+            (None, Some(checked(text, rate, non_negative, "beam.design_rate")?))
         }
         (BasisWord::Rotating, None) => {
             return Err(refused(text, "beam.design_rate", &e.name, "a rotating basis needs `design_rate`"))
@@ -344,13 +336,84 @@ pub(crate) fn insert_beam(
         (BasisWord::Static | BasisWord::Enriched, Some(rate)) => {
             return Err(refused(text, "beam.design_rate", rate, "`design_rate` needs `basis = \"rotating\"`"))
         }
-        (BasisWord::Enriched, None) => builder = builder.basis(Basis::Enriched),
-        (BasisWord::Static, None) => {}
+        (BasisWord::Enriched, None) => (Some(Basis::Enriched), None),
+        (BasisWord::Static, None) => (None, None),
+    };
+    let damping = e.damping.as_ref().map(|z| checked(text, z, non_negative, "beam.damping")).transpose()?;
+    Ok(Settings { modes, model, basis, design_rate, damping })
+}
+
+/// The beam of a `[[beam]]` entry: from `[beam.properties]`, or from the
+/// section-table scene `section` names (relative to `base`).
+fn build_beam(text: &str, base: &Path, e: &BeamEntry) -> Result<flexhub_beam::FlexBeam, SceneError> {
+    let s = settings(text, e)?;
+    match (&e.properties, &e.section) {
+        (Some(p), None) => {
+            let props = p.get_ref().to_beam(text).map_err(|err| match err {
+                SceneError::Invalid { line, column, field, message } => SceneError::Invalid {
+                    line,
+                    column,
+                    field: field.map(|f| f.replacen("beam.", "beam.properties.", 1)),
+                    message,
+                },
+                other => other,
+            })?;
+            let mut builder: FlexBeamBuilder = props.builder().modes(s.modes).model(s.model);
+            if let Some(b) = s.basis {
+                builder = builder.basis(b);
+            }
+            if let Some(w) = s.design_rate {
+                builder = builder.rotating_basis_at(w);
+            }
+            if let Some(z) = s.damping {
+                builder = builder.damping(z);
+            }
+            builder.build().map_err(|err| beam_error(text, e, &err))
+        }
+        (None, Some(file)) => {
+            let path = base.join(file.get_ref());
+            let link =
+                SectionBeam::from_file(&path).map_err(|err| refused(text, "beam.section", file, err))?;
+            let mut builder = SectionBuilder::new(&link).modes(s.modes).model(s.model);
+            if let Some(b) = s.basis {
+                builder = builder.basis(b);
+            }
+            if let (Some(_), Some(rate)) = (s.design_rate, &e.design_rate) {
+                return Err(refused(
+                    text,
+                    "beam.design_rate",
+                    rate,
+                    "a section-table beam takes the static basis only",
+                ));
+            }
+            if let Some(z) = s.damping {
+                builder = builder.damping(z);
+            }
+            builder.build().map_err(|err| beam_error(text, e, &err))
+        }
+        (Some(_), Some(file)) => {
+            Err(refused(text, "beam.section", file, "give either `section` or `[beam.properties]`, not both"))
+        }
+        (None, None) => {
+            Err(refused(text, "beam.name", &e.name, "a beam needs `[beam.properties]` or `section`"))
+        }
     }
-    if let Some(z) = &e.damping {
-        builder = builder.damping(checked(text, z, non_negative, "beam.damping")?);
-    }
-    let beam = builder.build().map_err(|err| beam_error(text, e, &err))?;
+}
+
+/// One `[[beam]]`: builds the beam, hooks it to its host, and gives it
+/// capsules when it has a `collider_radius`.
+pub(crate) fn insert_beam(
+    text: &str,
+    base: &Path,
+    e: &BeamEntry,
+    names: &Names,
+    world: &mut PhysicsWorld,
+    beams: &mut FlexBodySet,
+    contacts: &mut Option<FlexContactSet>,
+) -> Result<FlexBodyHandle, SceneError> {
+    let host = lookup(text, names, &e.host, "beam.host")?;
+    let frame = frame_of(text, e)?;
+    let beam = build_beam(text, base, e)?;
     let handle = beams
         .insert(beam, host, frame, &mut world.bodies, &world.colliders)
         .map_err(|err| refused(text, "beam.host", &e.host, err))?;

@@ -141,7 +141,7 @@ impl Simulation {
                 )
                 .into());
             }
-            let h = insert_beam(text, e, &names, &mut world, &mut beams, &mut contacts)?;
+            let h = insert_beam(text, base, e, &names, &mut world, &mut beams, &mut contacts)?;
             beam_names.push((e.name.get_ref().clone(), h));
         }
         Ok(Self {

@@ -199,7 +199,8 @@ pub enum BasisWord {
 
 /// `[[beam]]`: a hooked beam, its attachment and model; its physical
 /// properties are the `[beam.properties]` sub-table, the beam's own
-/// [`BeamTable`].
+/// [`BeamTable`], or, for a beam whose section varies, a section-table
+/// scene file (`section`, read by [`flexhub_exact::SectionBeam::from_file`]).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BeamEntry {
@@ -229,8 +230,14 @@ pub struct BeamEntry {
     /// `collider_radius` \[m\]: capsules of this radius on the deformed
     /// centreline collide with rapier's colliders (none: no contact).
     pub collider_radius: Option<Spanned<f64>>,
-    /// `[beam.properties]`: length, rho_a, ei, ei_out, tip_mass, hub_radius.
-    pub properties: Spanned<BeamTable>,
+    /// `[beam.properties]`: length, rho_a, ei, ei_out, tip_mass, hub_radius
+    /// (exactly one of `properties` and `section`).
+    pub properties: Option<Spanned<BeamTable>>,
+    /// `section = "FILE"`: a section-table scene (`[beam]` length, hub
+    /// radius, tip mass and a `[section]` table or an ElastoDyn blade
+    /// file), relative to this scene's folder; the beam is then built by
+    /// [`flexhub_beam::SectionBuilder`] (static basis, Linear or Stiffened).
+    pub section: Option<Spanned<String>>,
 }
 
 /// The located error of a refused value at `span`.
