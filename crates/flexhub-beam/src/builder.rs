@@ -228,8 +228,12 @@ impl FlexBeamBuilder {
             None => self.basis,
         };
         let modal = ModalBasis::new(basis, self.modes, p.alpha(), p.mu())?;
-        let mut beam = FlexBeam::from_basis(p, &modal, self.model, self.integrator)?;
+        // An extensible beam's second-order tables are built once, with its
+        // axial shapes (from_basis would build the inextensible ones first).
+        let first = if extensible.is_some() { Model::Stiffened } else { self.model };
+        let mut beam = FlexBeam::from_basis(p, &modal, first, self.integrator)?;
         if extensible.is_some() {
+            beam.model = Model::SecondOrder;
             beam.build_second_order(extensible)?;
         }
         beam.allow_divergence = self.allow_divergence;

@@ -189,7 +189,8 @@ pub fn spinup_in_basis(
     t_end: f64,
     modes: usize,
 ) -> Result<Vec<SpinUpRow>, BeamError> {
-    run_spinup(scene, (model, basis), dt, t_end, modes, |_| Ok(()))
+    let builder = scene.beam_builder().modes(modes).model(model).basis(basis);
+    spinup_built(scene, builder, dt, t_end, &mut |_| Ok(()))
 }
 
 /// [`spinup`], showing the beam to `observe` at every output row (the
@@ -204,22 +205,9 @@ pub fn spinup_observed(
     dt: f64,
     t_end: f64,
     modes: usize,
-    observe: impl FnMut(&FlexBeam) -> Result<(), BeamError>,
-) -> Result<Vec<SpinUpRow>, BeamError> {
-    run_spinup(scene, (model, Basis::Static), dt, t_end, modes, observe)
-}
-
-/// The one spin-up loop of [`spinup_observed`] and [`spinup_in_basis`].
-fn run_spinup(
-    scene: &Scene,
-    (model, basis): (Model, Basis),
-    dt: f64,
-    t_end: f64,
-    modes: usize,
     mut observe: impl FnMut(&FlexBeam) -> Result<(), BeamError>,
 ) -> Result<Vec<SpinUpRow>, BeamError> {
-    let builder = scene.beam_builder().modes(modes).model(model).basis(basis);
-    spinup_built(scene, builder, dt, t_end, &mut observe)
+    spinup_built(scene, scene.beam_builder().modes(modes).model(model), dt, t_end, &mut observe)
 }
 
 /// [`spinup`] of the extensible [`Model::SecondOrder`] beam with
