@@ -31,7 +31,7 @@ pub enum Command {
     Shape(ShapeArgs),
     /// Eigen-analysis of the modal beam model at constant spin (CSV `mode,omega,sigma`).
     Modal(ModalArgs),
-    /// Spin-up of a scene (CSV `t,tip_inplane,tip_axial`, seconds and metres).
+    /// Spin-up of a scene (CSV `t,tip_inplane,tip_axial,tip_outofplane`, seconds and metres).
     Spinup(SpinupArgs),
     /// Frequencies of a rigid-link chain in an engine at constant spin (CSV `mode,omega`).
     Chain(ChainArgs),

@@ -22,7 +22,7 @@ fn spinup_prints_the_library_rows() {
     let args = ["spinup", "--model", "reference", "--elements", "3", "--ea-ratio", "1e6", "--t-end", "0.3"];
     let (code, out, err) = flexhub(&args);
     assert_eq!(code, 0, "{err}");
-    assert_eq!(out.lines().next(), Some("t,tip_inplane,tip_axial"));
+    assert_eq!(out.lines().next(), Some("t,tip_inplane,tip_axial,tip_outofplane"));
     let (_, stiff, _) = flexhub(&["spinup", "--model", "stiffened", "--t-end", "0.3"]);
     assert_eq!(column(&out, 0), column(&stiff, 0), "the same time grid");
     let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/models/kane.toml")).expect("scene");
@@ -160,5 +160,31 @@ fn modal_enriched_basis_is_the_library_and_within_1e_4_at_eight_modes() {
     for k in 0..2 {
         assert!((printed[k] / lib[k].omega - 1.0).abs() < 1e-14, "{} vs {}", printed[k], lib[k].omega);
         assert!((printed[k] / exact.omega[k] - 1.0).abs() < 1e-4, "{} vs {}", printed[k], exact.omega[k]);
+    }
+}
+
+/// A scene with `[spinup] gravity` (the drooping blade): the models that
+/// carry gravity print the droop in `tip_outofplane`, the library's value;
+/// the planar link chains and the hooked driver refuse it with a message.
+#[test]
+fn spinup_under_gravity_droops_or_is_refused() {
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/models/drooping_blade.toml");
+    let (code, out, err) =
+        flexhub(&["spinup", "--model", "second-order", "--scene", scene, "--t-end", "0.5"]);
+    assert_eq!(code, 0, "{err}");
+    let droop = column(&out, 3);
+    let s = Scene::from_path(scene).expect("scene");
+    let rows = flexhub_beam::spinup(&s, flexhub_beam::Model::SecondOrder, 1e-3, 0.5, 4).expect("library");
+    assert!(droop[50] < -0.1, "the tip falls under 1 g: {}", droop[50]);
+    for (printed, row) in droop.iter().zip(&rows) {
+        assert!(
+            (printed - row.tip_outofplane).abs() <= 1e-14 * row.tip_outofplane.abs(),
+            "{printed} vs {row:?}"
+        );
+    }
+    for model in ["mujoco", "rapier-chain", "rapier-hook"] {
+        let (code, _, err) = flexhub(&["spinup", "--model", model, "--scene", scene, "--t-end", "0.1"]);
+        assert_ne!(code, 0, "{model}");
+        assert!(err.contains("gravity"), "{model}: {err}");
     }
 }

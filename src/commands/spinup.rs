@@ -52,6 +52,18 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
     let t_end = args.t_end.unwrap_or(scene.spinup.t_end);
     let extensible = matches!(args.model, SpinupModelArg::SecondOrder | SpinupModelArg::Reference);
     super::only_with("ea-ratio", args.ea_ratio.is_some() && !extensible, "second-order or reference")?;
+    let planar = matches!(
+        args.model,
+        SpinupModelArg::Mujoco | SpinupModelArg::RapierChain | SpinupModelArg::RapierHook
+    );
+    if planar && scene.spinup.has_gravity() {
+        return Err(CliError::Argument {
+            name: "scene",
+            reason: "its [spinup] gravity is not modelled by the link chains or the hooked driver; \
+                     use --model linear, stiffened, second-order or reference"
+                .into(),
+        });
+    }
     // Each model's own spin-up, as the report's families call it: one
     // profile (the scene's), one clock and sub-step rule, one row type.
     let profile = scene.profile();
@@ -79,12 +91,14 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         SpinupModelArg::Reference => ReferenceBeam::new(scene.beam)
             .elements(args.elements)
             .ea_ratio(args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO))
+            .gravity(scene.spinup.gravity)
             .spinup(&profile, args.dt, t_end)?,
     };
     let mut csv = csv::Writer::from_writer(out);
-    csv.write_record(["t", "tip_inplane", "tip_axial"])?;
+    csv.write_record(["t", "tip_inplane", "tip_axial", "tip_outofplane"])?;
     for r in &rows {
-        csv.write_record([format!("{:.2}", r.t), sig15(r.tip_inplane), sig15(r.tip_axial)])?;
+        let t = format!("{:.2}", r.t);
+        csv.write_record([t, sig15(r.tip_inplane), sig15(r.tip_axial), sig15(r.tip_outofplane)])?;
     }
     csv.flush()?;
     Ok(())

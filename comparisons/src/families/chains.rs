@@ -34,8 +34,8 @@
 //!   (`l = rhoA = EI = 1`, the same chain rescaled) and cached per setting.
 
 use super::{
-    fmt_dt, kane_scene, Description, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt,
-    SpinCase, Stepper,
+    fmt_dt, kane_scene, no_gravity, Description, Family, FamilyError, FamilyResult, Measured, Mode,
+    ModeQuery, ModesAt, SpinCase, Stepper,
 };
 use flexhub_beam::{Plane, Scene, SceneBeam, SpinProfile, SpinUpRow};
 use flexhub_chain::ChainSpec;
@@ -216,6 +216,7 @@ impl Family for MujocoChain {
     /// [`flexhub_mujoco::spinup`] on the scene's profile (the step rounded
     /// down by the shared sub-step rule).
     fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
+        no_gravity(scene, "the MuJoCo chain is planar: it has no freedom along the spin axis for gravity")?;
         let spec = self.physical(&scene.beam, Plane::InPlane)?;
         Ok(flexhub_mujoco::spinup(&spec, &scene.profile(), scene.spinup.t_end)?)
     }

@@ -39,7 +39,8 @@ pub enum FamilyError {
     /// handed out more than once.
     #[error(transparent)]
     Mujoco(#[from] Arc<flexhub_mujoco::MujocoError>),
-    /// The setting does not answer this question (the sentence says why).
+    /// The setting does not answer this question (the sentence says why;
+    /// e.g. a planar chain asked for a spin-up under gravity, [`no_gravity`]).
     #[error("{0}")]
     Unsupported(&'static str),
     /// A mode the setting does not have.
@@ -75,6 +76,18 @@ impl From<flexhub_mujoco::MujocoError> for FamilyError {
     fn from(e: flexhub_mujoco::MujocoError) -> Self {
         Self::Mujoco(Arc::new(e))
     }
+}
+
+/// Refuses a spin-up `scene` with gravity for a setting that cannot model
+/// it (`why`), instead of running it without.
+///
+/// # Errors
+/// [`FamilyError::Unsupported`] with `why` when the scene has gravity.
+pub fn no_gravity(scene: &flexhub_beam::Scene, why: &'static str) -> FamilyResult<()> {
+    if scene.spinup.has_gravity() {
+        return Err(FamilyError::Unsupported(why));
+    }
+    Ok(())
 }
 
 #[cfg(test)]

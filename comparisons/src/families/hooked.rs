@@ -12,8 +12,8 @@
 //! (spin-up, free-vibration frequencies) are in [`experiments`].
 
 use super::{
-    Description, Family, FamilyError, FamilyResult, Measured, ModalBeam, Mode, ModeQuery, ModesAt, SpinCase,
-    Stepper,
+    no_gravity, Description, Family, FamilyError, FamilyResult, Measured, ModalBeam, Mode, ModeQuery,
+    ModesAt, SpinCase, Stepper,
 };
 use flexhub_beam::{Integrator, Scene, SpinProfile, SpinUpRow};
 
@@ -82,6 +82,7 @@ impl Family for HookedModalBeam {
 
     /// [`hook_spinup`] (static basis).
     fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
+        no_gravity(scene, "the hooked spin-up driver's rapier world has no gravity")?;
         if self.beam.basis != flexhub_beam::Basis::Static {
             return Err(FamilyError::Unsupported("the hooked spin-up driver uses the static basis"));
         }

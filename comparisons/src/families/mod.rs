@@ -30,7 +30,7 @@ mod modal;
 mod reference;
 pub mod settings;
 
-pub use error::{FamilyError, FamilyResult};
+pub use error::{no_gravity, FamilyError, FamilyResult};
 pub use family::{
     fmt_dt, Description, Family, Measured, Mode, ModeQuery, ModesAt, SpinCase, Stepper, GROWTH_TOL,
 };

@@ -40,7 +40,7 @@ impl Family for ReferenceFamily {
 
     /// [`ReferenceBeam::spinup`] on the scene's beam and profile.
     fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
-        let beam = ReferenceBeam::new(scene.beam).elements(self.elements);
+        let beam = ReferenceBeam::new(scene.beam).elements(self.elements).gravity(scene.spinup.gravity);
         Ok(beam.spinup(&scene.profile(), self.dt, scene.spinup.t_end)?)
     }
 

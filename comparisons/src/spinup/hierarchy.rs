@@ -48,21 +48,24 @@ const RUNGS: [(&str, &str); 7] = [
 /// One setting at one spin rate (`hierarchy_kane.csv`).
 #[derive(Serialize)]
 pub(super) struct HierarchyRow {
-    omega_s: Num,
+    pub omega_s: Num,
     rung: &'static str,
-    setting: String,
-    knobs: String,
+    pub setting: String,
+    pub knobs: String,
     peak_tip: Value,
     /// `|peak - truth| / |truth|` plus the truth's relative error estimate.
-    error_bound: Value,
+    pub error_bound: Value,
 }
+
+/// Every setting's cost row and timing, in the table's order.
+pub(super) type Costs = Vec<(CostRow, Option<Timing>)>;
 
 /// One setting's cost (`timing_hierarchy.csv`).
 #[derive(Serialize)]
-struct CostRow {
+pub(super) struct CostRow {
     rung: &'static str,
-    setting: String,
-    knobs: String,
+    pub setting: String,
+    pub knobs: String,
     spin: Num,
     cpu_s_per_sim_s: Value,
     min: Value,
@@ -139,12 +142,7 @@ pub(super) fn rows(
 }
 
 /// Times every rung's settings in interleaved rounds; rows and timings in order.
-fn costs(
-    base: &Scene,
-    curves: &[Box<dyn Family>],
-    studies: &[Study],
-    quick: bool,
-) -> Vec<(CostRow, Option<Timing>)> {
+fn costs(base: &Scene, curves: &[Box<dyn Family>], studies: &[Study], quick: bool) -> Costs {
     let (min_seconds, reps) = if quick { (0.005, 3) } else { (0.02, 7) };
     let list = settings(curves, studies);
     let case = |rung: &str| {
@@ -182,11 +180,7 @@ fn costs(
 
 /// The cheapest setting whose error bound is below `level` at every spin
 /// rate: `(setting, cost)`; settings without a timing are not candidates.
-fn cheapest<'a>(
-    rows: &'a [HierarchyRow],
-    costs: &'a [(CostRow, Option<Timing>)],
-    level: f64,
-) -> Option<(&'a str, f64)> {
+fn cheapest<'a>(rows: &'a [HierarchyRow], costs: &'a Costs, level: f64) -> Option<(&'a str, f64)> {
     costs
         .iter()
         .filter_map(|(c, t)| Some((c, t.as_ref()?.median)))
@@ -200,7 +194,8 @@ fn cheapest<'a>(
         .map(|(c, m)| (c.setting.as_str(), m))
 }
 
-/// Writes `hierarchy_kane.csv` and `timing_hierarchy.csv`; returns the text.
+/// Writes `hierarchy_kane.csv` and `timing_hierarchy.csv`; returns the
+/// text and the costs.
 ///
 /// # Errors
 /// A CSV could not be written.
@@ -211,7 +206,7 @@ pub(super) fn write(
     studies: &[Study],
     rows: &[HierarchyRow],
     quick: bool,
-) -> Result<String, ReportError> {
+) -> Result<(String, Costs), ReportError> {
     let costs = costs(base, curves, studies, quick);
     report.rows("hierarchy_kane.csv", rows)?;
     let cost_rows: Vec<&CostRow> = costs.iter().map(|(c, _)| c).collect();
@@ -260,5 +255,5 @@ pub(super) fn write(
     }
     md.pop();
     md.push_str(".\n\n");
-    Ok(md)
+    Ok((md, costs))
 }

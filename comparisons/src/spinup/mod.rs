@@ -6,6 +6,7 @@
 mod animation;
 mod converged;
 mod hierarchy;
+mod validity;
 
 use crate::cells::{Num, Value};
 use crate::common::{progress, sci};
@@ -441,7 +442,9 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     let limits = converged::converged_rows(&conv, &OMEGA_S);
     md.push_str(&converged::converged_text(&limits));
     let ladder = hierarchy::rows(&curves, &studies, &peaks, &conv, &limits);
-    md.push_str(&hierarchy::write(report, &base, &curves, &studies, &ladder, options.quick)?);
+    let (text, costs) = hierarchy::write(report, &base, &curves, &studies, &ladder, options.quick)?;
+    md.push_str(&text);
+    md.push_str(&validity::write(report, &base, options, &ladder, &conv, &limits, &costs)?);
     report.md(&md);
     report.rows("spinup_convergence.csv", &conv)?;
     report.rows("spinup_converged.csv", &limits)?;

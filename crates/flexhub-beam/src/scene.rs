@@ -36,6 +36,12 @@ pub struct SceneSpinup {
     pub t_s: f64,
     /// End of the simulation \[s\].
     pub t_end: f64,
+    /// Acceleration of gravity in the hub's inertial frame, whose `z` axis
+    /// is the spin axis and whose `x` axis is the beam at `t = 0`
+    /// \[m/s^2\] (`[spinup] gravity = [gx, gy, gz]`; none by default). The
+    /// drooping blade of `models/drooping_blade.toml` has `[0, 0, -9.81]`:
+    /// along the spin axis, normal to the plane of rotation.
+    pub gravity: [f64; 3],
 }
 
 /// A validated scene.
@@ -59,7 +65,16 @@ impl SceneSpinup {
             ("spinup.omega_s", self.omega_s, Rule::Finite),
             ("spinup.t_s", self.t_s, Rule::Positive),
             ("spinup.t_end", self.t_end, Rule::NonNegative),
+            ("spinup.gravity", self.gravity[0], Rule::Finite),
+            ("spinup.gravity", self.gravity[1], Rule::Finite),
+            ("spinup.gravity", self.gravity[2], Rule::Finite),
         ])
+    }
+
+    /// Whether the manoeuvre has gravity (any non-zero component).
+    #[must_use]
+    pub fn has_gravity(&self) -> bool {
+        self.gravity.iter().any(|&g| g != 0.0)
     }
 }
 
@@ -131,6 +146,9 @@ pub struct SpinupTable {
     pub t_s: Spanned<f64>,
     /// `t_end` \[s\].
     pub t_end: Spanned<f64>,
+    /// `gravity` \[m/s^2\], optional.
+    #[serde(default)]
+    pub gravity: Option<Spanned<[f64; 3]>>,
 }
 
 impl SpinupTable {
@@ -145,14 +163,16 @@ impl SpinupTable {
             omega_s: *self.omega_s.get_ref(),
             t_s: *self.t_s.get_ref(),
             t_end: *self.t_end.get_ref(),
+            gravity: self.gravity.as_ref().map_or([0.0; 3], |g| *g.get_ref()),
         };
         spinup.validate().map_err(|e| {
-            let span = match e.name {
-                "spinup.omega_s" => &self.omega_s,
-                "spinup.t_s" => &self.t_s,
-                _ => &self.t_end,
+            let span = match (e.name, &self.gravity) {
+                ("spinup.omega_s", _) => self.omega_s.span(),
+                ("spinup.t_s", _) => self.t_s.span(),
+                ("spinup.gravity", Some(g)) => g.span(),
+                _ => self.t_end.span(),
             };
-            value_error(text, span, e)
+            SceneError::at(text, e.name, span, e)
         })?;
         Ok(spinup)
     }

@@ -181,6 +181,27 @@ impl SpinProfile {
     pub fn motion(&self, t: f64) -> BaseMotion {
         BaseMotion::spin_z(self.rate(t), self.acceleration(t))
     }
+
+    /// [`Self::motion`] under gravity `g` \[m/s^2\] given in the inertial
+    /// frame (the hub's `z` axis is the spin axis), turned into the hub
+    /// frame at [`Self::angle`] ([`rotating_gravity`]). Without gravity it
+    /// is [`Self::motion`], the angle unused.
+    #[must_use]
+    pub fn motion_under(&self, g: [f64; 3], t: f64) -> BaseMotion {
+        if g == [0.0; 3] {
+            return self.motion(t);
+        }
+        let [x, y, z] = rotating_gravity(g, self.angle(t));
+        self.motion(t).with_gravity(nalgebra::Vector3::new(x, y, z))
+    }
+}
+
+/// Gravity `g` given in the inertial frame, seen in the frame turned by
+/// `theta` \[rad\] about `z`: `R_z(-theta) g`.
+#[must_use]
+pub fn rotating_gravity(g: [f64; 3], theta: f64) -> [f64; 3] {
+    let (s, c) = theta.sin_cos();
+    [c * g[0] + s * g[1], -s * g[0] + c * g[1], g[2]]
 }
 
 #[cfg(test)]
@@ -191,6 +212,14 @@ mod tests {
     /// `|f'''| <= (2 pi / T_s)^2 Omega_s / T_s ~ 0.07` and rounding
     /// `eps |f| / h`, `h = 1e-5` leaves `< 1e-9` for the rate and `< 1e-8`
     /// for the acceleration (one more derivative, `|f''''| ~ 0.03`).
+    #[test]
+    fn gravity_turns_with_the_hub() {
+        let g = rotating_gravity([1.0, 0.0, -9.81], PI / 2.0);
+        assert!((g[0]).abs() < 1e-15 && (g[1] + 1.0).abs() < 1e-15 && g[2] == -9.81);
+        let m = SpinProfile::Constant { omega: 1.0 }.motion_under([1.0, 0.0, 0.0], PI / 2.0);
+        assert!(m.gravity[0].abs() < 1e-15 && (m.gravity[1] + 1.0).abs() < 1e-15);
+    }
+
     #[test]
     fn kane_profile_is_consistent() {
         let p = SpinProfile::KANE;

@@ -40,6 +40,10 @@ pub struct SpinUpRow {
     pub tip_inplane: f64,
     /// Axial tip displacement (foreshortening), positive outward \[m\].
     pub tip_axial: f64,
+    /// Tip deflection normal to the plane of rotation (along the spin
+    /// axis) \[m\]; 0 for the planar link chains, which have no such
+    /// freedom (they refuse a scene with gravity).
+    pub tip_outofplane: f64,
 }
 
 /// The peak of a spin-up as the report takes it: the `tip_inplane` of the
@@ -47,7 +51,7 @@ pub struct SpinUpRow {
 ///
 /// ```
 /// use flexhub_beam::{peak_tip_inplane, SpinUpRow};
-/// let row = |tip_inplane| SpinUpRow { t: 0.0, tip_inplane, tip_axial: 0.0 };
+/// let row = |tip_inplane| SpinUpRow { t: 0.0, tip_inplane, tip_axial: 0.0, tip_outofplane: 0.0 };
 /// assert_eq!(peak_tip_inplane(&[row(0.1), row(-0.3), row(0.2)]), -0.3);
 /// ```
 #[must_use]
@@ -127,7 +131,7 @@ impl SpinUpClock {
         (r - 1) as f64 * SPINUP_OUTPUT_INTERVAL + s as f64 * self.h
     }
 
-    /// Runs the grid on `state`: `sample` gives `(tip_inplane, tip_axial)`
+    /// Runs the grid on `state`: `sample` gives `(tip_inplane, tip_axial, tip_outofplane)`
     /// at `t = 0` and after every interval, `step(state, t0)` takes one step
     /// of [`Self::h`] from `t0` ([`Self::step_start`]).
     ///
@@ -137,7 +141,7 @@ impl SpinUpClock {
         &self,
         state: &mut S,
         mut step: impl FnMut(&mut S, f64) -> Result<(), E>,
-        mut sample: impl FnMut(&mut S) -> Result<(f64, f64), E>,
+        mut sample: impl FnMut(&mut S) -> Result<(f64, f64, f64), E>,
     ) -> Result<Vec<SpinUpRow>, E> {
         let mut out = Vec::with_capacity(self.rows);
         for r in 0..self.rows {
@@ -146,8 +150,9 @@ impl SpinUpClock {
                     step(state, self.step_start(r, s))?;
                 }
             }
-            let (tip_inplane, tip_axial) = sample(state)?;
-            out.push(SpinUpRow { t: r as f64 * SPINUP_OUTPUT_INTERVAL, tip_inplane, tip_axial });
+            let (tip_inplane, tip_axial, tip_outofplane) = sample(state)?;
+            let t = r as f64 * SPINUP_OUTPUT_INTERVAL;
+            out.push(SpinUpRow { t, tip_inplane, tip_axial, tip_outofplane });
         }
         Ok(out)
     }
@@ -240,17 +245,18 @@ fn spinup_built(
     let profile = scene.profile();
     profile.validate()?;
     let clock = SpinUpClock::new(dt, t_end)?;
+    let g = scene.spinup.gravity;
     let mut beam = builder.integrator(Integrator::ImplicitMidpoint).allow_divergence(true).build()?;
     clock.run(
         &mut beam,
         |beam, t0| {
             beam.state.time = t0;
-            beam.step_with(clock.h, |t| profile.motion(t))
+            beam.step_with(clock.h, |t| profile.motion_under(g, t))
         },
         |beam| {
             observe(beam)?;
-            let [axial, inplane, _] = beam.tip_deflection();
-            Ok((inplane, axial))
+            let [axial, inplane, outofplane] = beam.tip_deflection();
+            Ok((inplane, axial, outofplane))
         },
     )
 }

@@ -96,6 +96,18 @@ fn scene_err(text: &str) -> (usize, Option<String>) {
 }
 
 #[test]
+fn scene_gravity_is_read_and_checked_in_place() {
+    let with = |g: &str| format!("{GOOD}gravity = {g}\n");
+    let line = with("[0.0, 0.0, -9.81]").lines().count();
+    let scene = Scene::from_toml_str(&with("[0.0, 0.0, -9.81]")).unwrap();
+    assert_eq!(scene.spinup.gravity, [0.0, 0.0, -9.81]);
+    assert!(scene.spinup.has_gravity() && !Scene::from_toml_str(GOOD).unwrap().spinup.has_gravity());
+    // A non-finite component, and a vector of the wrong length: located.
+    assert_eq!(scene_err(&with("[0.0, nan, -9.81]")), (line, Some("spinup.gravity".into())));
+    assert_eq!(scene_err(&with("[0.0, -9.81]")).0, line);
+}
+
+#[test]
 fn scene_errors_carry_line_and_field() {
     assert!(Scene::from_toml_str(GOOD).is_ok());
     // Negative value on line 3.

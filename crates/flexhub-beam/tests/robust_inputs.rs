@@ -225,7 +225,7 @@ proptest! {
         // Scene fields are public: a hand-made scene bypasses the parser.
         let scene = Scene {
             beam: SceneBeam { length: 10.0, rho_a: 1.2, ei: 14000.0, ei_out: 14000.0, tip_mass: 0.0, hub_radius: 0.0 },
-            spinup: SceneSpinup { omega_s, t_s, t_end },
+            spinup: SceneSpinup { omega_s, t_s, t_end, gravity: [0.0; 3] },
         };
         let model = if linear { Model::Linear } else { Model::Stiffened };
         match spinup(&scene, model, dt, t_end, modes) {

@@ -43,7 +43,10 @@ fn run_terms(omega_s: f64, terms: SecondOrderTerms, n: usize, dt: f64) -> f64 {
                 }
                 b.step_with(clock.h, |t| profile.motion(t))
             },
-            |b| Ok::<_, flexhub_beam::BeamError>((b.tip_deflection()[1], b.tip_deflection()[0])),
+            |b| {
+                let [axial, inplane, outofplane] = b.tip_deflection();
+                Ok::<_, flexhub_beam::BeamError>((inplane, axial, outofplane))
+            },
         )
         .unwrap();
     peak_tip_inplane(&rows)

@@ -120,11 +120,11 @@ impl HubDrive {
 /// relative to the undeformed tip `(R + l, 0, 0)`: in-plane positive in
 /// the direction of rotation, axial positive outward (the chain only
 /// shortens).
-fn tip_deflection(data: &Data<'_>, drive: &HubDrive, spec: &ChainModel, tip_site: usize) -> (f64, f64) {
+fn tip_deflection(data: &Data<'_>, drive: &HubDrive, spec: &ChainModel, tip_site: usize) -> (f64, f64, f64) {
     let th = drive.angle(data);
     let p = &data.site_xpos()[3 * tip_site..3 * tip_site + 3];
     let (s, c) = th.sin_cos();
-    (-s * p[0] + c * p[1], c * p[0] + s * p[1] - (spec.chain.hub_radius + spec.chain.length))
+    (-s * p[0] + c * p[1], c * p[0] + s * p[1] - (spec.chain.hub_radius + spec.chain.length), p[2])
 }
 
 /// The spin-up of `spec` with its hub on `profile`, one [`SpinUpRow`] per

@@ -51,7 +51,7 @@ pub fn spinup_observed(
         |c| {
             observe(c)?;
             let p = c.tip_in_hub_frame();
-            Ok((p[1], p[0] - x0))
+            Ok((p[1], p[0] - x0, p[2]))
         },
     )
 }

@@ -5,16 +5,9 @@
 use crate::mesh::Mesh;
 use crate::step::{Drive, State, StepInfo, Stepper};
 use crate::{ReferenceBeam, ReferenceError};
+pub use flexhub_beam::rotating_gravity;
 use flexhub_beam::{SpinProfile, SpinUpClock, SpinUpRow};
 use flexhub_check::finite;
-
-/// Gravity `g` given in the inertial frame, seen in the frame turned by
-/// `theta` \[rad\] about `z`: `R_z(-theta) g`.
-#[must_use]
-pub fn rotating_gravity(g: [f64; 3], theta: f64) -> [f64; 3] {
-    let (s, c) = theta.sin_cos();
-    [c * g[0] + s * g[1], -s * g[0] + c * g[1], g[2]]
-}
 
 /// The hub's motion at `t` \[s\] from a profile, gravity turned into the
 /// rotating frame; every value checked finite.
@@ -64,11 +57,12 @@ impl ReferenceRun {
         self.stepper.step(&self.mesh, &mut self.state, h, drive)
     }
 
-    /// Tip displacement in the rotating frame: `(in-plane y, axial x - (R + l))` \[m\].
+    /// Tip displacement in the rotating frame: `(in-plane y, axial x - (R + l),
+    /// out-of-plane z)` \[m\].
     #[must_use]
-    pub fn tip(&self) -> (f64, f64) {
+    pub fn tip(&self) -> (f64, f64, f64) {
         let t = self.mesh.tip_index();
-        (self.state.d[t + 1], self.state.d[t])
+        (self.state.d[t + 1], self.state.d[t], self.state.d[t + 2])
     }
 }
 
@@ -76,7 +70,7 @@ impl ReferenceBeam {
     /// Simulates the beam from rest under the hub's spin `profile` with
     /// steps of the largest `0.01 s / k <= dt` up to `t_end` \[s\], one
     /// [`SpinUpRow`] per 0.01 s (tip displacement in the rotating frame:
-    /// `tip_inplane = y`, `tip_axial = x - (R + l)`).
+    /// `tip_inplane = y`, `tip_axial = x - (R + l)`, `tip_outofplane = z`).
     ///
     /// # Errors
     /// The checks of [`ReferenceBeam::validate`], of [`SpinUpClock::new`]
@@ -101,16 +95,5 @@ impl ReferenceBeam {
             },
             |run| Ok(run.tip()),
         )
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn gravity_turns_with_the_hub() {
-        let g = rotating_gravity([1.0, 0.0, -9.81], std::f64::consts::FRAC_PI_2);
-        assert!((g[0]).abs() < 1e-15 && (g[1] + 1.0).abs() < 1e-15 && g[2] == -9.81);
     }
 }

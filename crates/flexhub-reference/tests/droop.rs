@@ -15,76 +15,29 @@
 //! its in-plane peak within 1e-2 (the fourth power of the slope, 8e-3, is
 //! the order of the terms it drops), and the Stiffened droop outside 1e-3.
 
-use flexhub_beam::{FlexBeam, Model, Scene, SpinUpClock};
-use flexhub_reference::spinup::drive_at;
-use flexhub_reference::{ReferenceBeam, ReferenceRun};
-use nalgebra::Vector3;
+use flexhub_beam::{peak_tip_inplane, spinup, Model, Scene, SpinUpRow};
+use flexhub_reference::ReferenceBeam;
 
-const G: [f64; 3] = [0.0, 0.0, -9.81];
-
-fn kane() -> Scene {
-    Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml")).expect("scene")
+/// The scene: the Kane beam and spin-up under 1 g along the spin axis.
+fn drooping() -> Scene {
+    Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/drooping_blade.toml")).expect("scene")
 }
 
-/// (peak in-plane, peak droop) of `samples` at the 0.01 s grid.
-fn peaks(samples: &[(f64, f64)]) -> (f64, f64) {
-    let pick = |f: fn(&(f64, f64)) -> f64| {
-        samples.iter().map(f).fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a })
-    };
-    (pick(|s| s.0), pick(|s| s.1))
+/// (peak in-plane, peak droop) of a spin-up's rows (largest magnitudes).
+fn peaks(rows: &[SpinUpRow]) -> (f64, f64) {
+    let droop =
+        rows.iter().map(|r| r.tip_outofplane).fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a });
+    (peak_tip_inplane(rows), droop)
 }
 
 fn reference(elements: usize, dt: f64, t_end: f64) -> (f64, f64) {
-    let scene = kane();
-    let profile = scene.profile();
-    let clock = SpinUpClock::new(dt, t_end).unwrap();
-    let beam = ReferenceBeam::new(scene.beam).elements(elements).gravity(G);
-    let mut run = ReferenceRun::new(&beam).unwrap();
-    let mut samples = Vec::new();
-    clock
-        .run(
-            &mut run,
-            |run, t0| {
-                run.state.t = t0;
-                let drive = drive_at(&profile, G, t0 + 0.5 * clock.h)?;
-                run.step(clock.h, &drive).map(|_| ())
-            },
-            |run| {
-                let t = run.mesh().tip_index();
-                samples.push((run.state.d[t + 1], run.state.d[t + 2]));
-                Ok::<_, flexhub_reference::ReferenceError>((0.0, 0.0))
-            },
-        )
-        .unwrap();
-    peaks(&samples)
+    let scene = drooping();
+    let beam = ReferenceBeam::new(scene.beam).elements(elements).gravity(scene.spinup.gravity);
+    peaks(&beam.spinup(&scene.profile(), dt, t_end).unwrap())
 }
 
 fn modal(model: Model, n: usize, dt: f64, t_end: f64) -> (f64, f64) {
-    let scene = kane();
-    let profile = scene.profile();
-    let clock = SpinUpClock::new(dt, t_end).unwrap();
-    let mut beam: FlexBeam = scene.beam_builder().modes(n).model(model).build().unwrap();
-    let g = Vector3::from(G);
-    let mut samples = Vec::new();
-    clock
-        .run(
-            &mut beam,
-            |b, t0| {
-                // The clock's start times, not a sum of steps (no-op but for round-off drift).
-                if (b.state().time - t0).abs() > 1e-9 {
-                    let (q, v) = (b.state().q.clone(), b.state().v.clone());
-                    b.set_state(t0, q, v, &profile.motion(t0).with_gravity(g))?;
-                }
-                b.step_with(clock.h, |t| profile.motion(t).with_gravity(g))
-            },
-            |b| {
-                let d = b.tip_deflection();
-                samples.push((d[1], d[2]));
-                Ok::<_, flexhub_beam::BeamError>((0.0, 0.0))
-            },
-        )
-        .unwrap();
-    peaks(&samples)
+    peaks(&spinup(&drooping(), model, dt, t_end, n).unwrap())
 }
 
 fn relative(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
@@ -93,7 +46,7 @@ fn relative(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
 
 #[test]
 fn the_drooping_blade_is_within_1e_3_in_second_order_only() {
-    let t_end = kane().spinup.t_end;
+    let t_end = drooping().spinup.t_end;
     let r = reference(16, 1e-3, t_end);
     let second = relative(modal(Model::SecondOrder, 6, 1e-3, t_end), r);
     let stiff = relative(modal(Model::Stiffened, 6, 1e-3, t_end), r);
@@ -108,7 +61,7 @@ fn the_drooping_blade_is_within_1e_3_in_second_order_only() {
 #[test]
 #[ignore = "measurement, about a minute"]
 fn drooping_blade_peaks_measured() {
-    let t_end = kane().spinup.t_end;
+    let t_end = drooping().spinup.t_end;
     let r = [16, 32].map(|e| reference(e, 1e-3, t_end));
     println!("reference N = 16, 32 at 1 ms: {r:?}");
     for model in [Model::Stiffened, Model::SecondOrder] {

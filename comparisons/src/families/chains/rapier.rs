@@ -2,8 +2,8 @@
 
 use super::{plane_ei, reference_beam, time_scale};
 use crate::families::{
-    fmt_dt, Description, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt, SpinCase,
-    Stepper,
+    fmt_dt, no_gravity, Description, Family, FamilyError, FamilyResult, Measured, Mode, ModeQuery, ModesAt,
+    SpinCase, Stepper,
 };
 use flexhub_beam::{Plane, Scene, SpinProfile, SpinUpRow};
 use flexhub_chain::{ChainMode, ChainSpec, Section};
@@ -110,6 +110,7 @@ impl Family for RapierLinkChain {
     /// [`flexhub_rapier_chain::spinup()`] on the scene's profile (the step
     /// rounded down by the shared sub-step rule).
     fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
+        no_gravity(scene, "the rapier chain is planar: it has no freedom along the spin axis for gravity")?;
         Ok(flexhub_rapier_chain::spinup(
             &self.scene_chain(scene)?,
             &scene.profile(),

@@ -97,8 +97,8 @@ pub fn hook_spinup(
         &mut hooked,
         |hooked, t0| hooked.step(t0, clock.h),
         |hooked| {
-            let [axial, inplane, _] = hooked.beam().tip_deflection();
-            Ok((inplane, axial))
+            let [axial, inplane, outofplane] = hooked.beam().tip_deflection();
+            Ok((inplane, axial, outofplane))
         },
     )
 }

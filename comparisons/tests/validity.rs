@@ -1,0 +1,152 @@
+//! The drooping blade and the regions of validity (committed quick report,
+//! `validity_droop.csv`, `validity_regions.csv`): the truth of every
+//! drooping scene is the reference runs' Richardson limit in elements plus
+//! the step correction; every setting's error bound is the larger over its
+//! two peaks of `|peak - truth| / |truth|` plus the truth's relative error;
+//! and every region is the largest deflection over length (or step) up to
+//! which all points are below the level, re-derived here from those rows,
+//! the Kane hierarchy (`hierarchy_kane.csv`) and `spinup_converged.csv`.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+type Row = HashMap<String, String>;
+
+fn rows(file: &str) -> Vec<Row> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("report-quick").join(file);
+    let mut reader = csv::Reader::from_path(&path).unwrap_or_else(|e| panic!("{file}: {e}"));
+    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_owned).collect();
+    reader
+        .records()
+        .map(|r| header.iter().cloned().zip(r.unwrap().iter().map(str::to_owned)).collect())
+        .collect()
+}
+
+fn num(row: &Row, key: &str) -> Option<f64> {
+    row[key].parse().ok()
+}
+
+/// Ten significant digits in every cell.
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-8 * b.abs().max(a.abs()) + 1e-12
+}
+
+/// Relative rounding of a cell: ten significant digits.
+const CELL: f64 = 5e-10;
+
+/// A bound or error estimate formed from differences of peaks: `tol` is
+/// the cells' rounding carried through the extrapolations, relative to the truth.
+fn close_bound(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= (1e-8 + tol) * b.abs() + tol
+}
+
+/// Richardson limit and error of three points whose knob doubles; the last
+/// value and change when the changes do not shrink. Third: how much a
+/// cell's rounding can grow in the limit: the correction `d2 x`,
+/// `x = 1 / (r - 1) = d2 / (d1 - d2)`, moves by `(2|x| + x^2)` times a
+/// change in `d2` and `x^2` times one in `d1`, each change two cells.
+fn limit(v: [f64; 3]) -> (f64, f64, f64) {
+    let (d1, d2) = (v[1] - v[0], v[2] - v[1]);
+    if d2 == 0.0 {
+        return (v[2], 0.0, 3.0);
+    }
+    let r = d1 / d2;
+    if r > 1.0 {
+        let x = 1.0 / (r - 1.0);
+        (v[2] + d2 * x, (d2 * x).abs(), 1.0 + 4.0 * x.abs() + 4.0 * x * x)
+    } else {
+        (v[2], d2.abs(), 3.0)
+    }
+}
+
+/// The scenes' rows, grouped by `(gravity, omega_s)` in file order.
+fn scenes(droop: &[Row]) -> Vec<Vec<&Row>> {
+    let mut out: Vec<Vec<&Row>> = Vec::new();
+    for r in droop {
+        match out.last_mut() {
+            Some(s) if s[0]["gravity"] == r["gravity"] && s[0]["omega_s"] == r["omega_s"] => s.push(r),
+            _ => out.push(vec![r]),
+        }
+    }
+    out
+}
+
+#[test]
+fn the_truth_and_every_bound_follow_from_the_runs() {
+    let droop = rows("validity_droop.csv");
+    let all = scenes(&droop);
+    assert_eq!(all.len(), 9, "three gravity scales at three spin rates");
+    for scene in all {
+        let truth = scene.iter().find(|r| r["setting"] == "truth").unwrap();
+        // The reference rows: three element counts at 1 ms, then three steps at the coarsest.
+        let refs: Vec<&&Row> = scene.iter().filter(|r| r["setting"].starts_with("reference")).collect();
+        assert_eq!(refs.len(), 6);
+        let mut t = [(0.0, 0.0); 2];
+        let mut tol: f64 = 0.0;
+        for (k, key) in ["peak_inplane", "peak_outofplane"].iter().enumerate() {
+            let v: Vec<f64> = refs.iter().map(|r| num(r, key).unwrap()).collect();
+            let (s, es, gs) = limit([v[0], v[1], v[2]]);
+            let (d, ed, gd) = limit([v[3], v[4], v[5]]);
+            t[k] = (s + d - v[0], es + ed);
+            // Each cell's rounding, carried through both extrapolations.
+            let grow = CELL * (gs + gd + 1.0);
+            assert!((num(truth, key).unwrap() - t[k].0).abs() <= grow * v[0].abs(), "{truth:?}: {key} {t:?}");
+            tol = tol.max(2.0 * grow * v[0].abs() / t[k].0.abs());
+        }
+        let rel = (t[0].1 / t[0].0.abs()).max(t[1].1 / t[1].0.abs());
+        assert!(close_bound(num(truth, "error_bound").unwrap(), rel, tol), "{truth:?}");
+        let d = t[0].0.abs().max(t[1].0.abs()) / 10.0;
+        for r in &scene {
+            assert!(close(num(r, "d_over_l").unwrap(), d), "{r:?}");
+            let Some(bound) = num(r, "error_bound") else { continue };
+            if r["setting"] == "truth" {
+                continue;
+            }
+            let e =
+                |key: &str, (v, err): (f64, f64)| (num(r, key).unwrap() - v).abs() / v.abs() + err / v.abs();
+            let expected = e("peak_inplane", t[0]).max(e("peak_outofplane", t[1]));
+            assert!(close_bound(bound, expected, tol), "{r:?}: {bound} vs {expected}");
+        }
+    }
+}
+
+#[test]
+fn every_region_is_the_largest_deflection_below_its_level() {
+    let droop = rows("validity_droop.csv");
+    let kane = rows("hierarchy_kane.csv");
+    let truth = rows("spinup_converged.csv");
+    let regions = rows("validity_regions.csv");
+    let mut checked = 0;
+    for g in regions.iter().filter(|g| g["axis"] == "d/l") {
+        let level = num(g, "level").unwrap();
+        let mine = |r: &&Row| {
+            r["setting"] == g["setting"] && r["knobs"] == g["knobs"] && r["omega_s"] == g["omega_s"]
+        };
+        let mut pts: Vec<(f64, Option<f64>)> =
+            droop.iter().filter(mine).map(|r| (num(r, "d_over_l").unwrap(), num(r, "error_bound"))).collect();
+        let t =
+            truth.iter().find(|t| t["omega_s"] == g["omega_s"] && t["family"] == "reference beam").unwrap();
+        let kane_err = kane.iter().find(mine).and_then(|r| num(r, "error_bound"));
+        pts.push((num(t, "peak_tip").unwrap().abs() / 10.0, kane_err));
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let expected = pts.iter().take_while(|p| p.1.is_some_and(|e| e <= level)).last().map(|p| p.0);
+        match expected {
+            Some(d) => assert!(close(num(g, "largest").unwrap(), d), "{g:?}: {d}"),
+            None => assert_eq!(g["largest"], "none", "{g:?}"),
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 9 * 3 * 3, "nine settings, three levels, three spin rates");
+    // The claim on the drooping blade (1 g, Omega_s = 6): the
+    // second-order model is within 1e-2 where the Stiffened one is not.
+    let at = |setting: &str| {
+        droop
+            .iter()
+            .find(|r| {
+                r["gravity"].starts_with("9.81") && r["omega_s"].starts_with('6') && r["setting"] == setting
+            })
+            .and_then(|r| num(r, "error_bound"))
+            .unwrap()
+    };
+    assert!(at("SecondOrder static n=8") < 1e-2 && at("Stiffened static n=8") > 1e-1);
+}
