@@ -62,15 +62,18 @@
 //!
 //! The bending energy stays that of the transverse curvature (S6): the
 //! stretch gradient `u_e''` does not bend the beam, and the root clamps
-//! `u_e(0) = 0` only, not the root strain. (A cable element with bending
-//! energy `EI/2 int |r''|^2` and a clamped root slope `r'(0) = e_x`, such
-//! as `flexhub-reference`, adds both, with boundary layers of width
-//! `l / sqrt(K)`; its frequency shifts at finite `K` differ from this
-//! model's by more than both discretisation errors, less as `K` grows:
-//! `flexhub-reference/tests/axial_shift.rs`. Against an extensible beam
-//! solved independently the shifts agree to `<= 3e-7` relative of
-//! `omega_1`: `tests/extensible.rs`.)
-//! The bending stiffness is not scaled by the stretch. As `K` grows the
+//! `u_e(0) = 0` only, not the root strain. The bending stiffness is not
+//! scaled by the stretch: about the stretched straight beam the bending
+//! energy is `EI/2 int v''^2`. That is a constitutive choice, and at
+//! finite `K` it matters as much as `EA` itself: `flexhub-reference`
+//! bends with the rate of turn of its tangent, `EI/2 int ((v'/lambda)')^2`
+//! linearised (`lambda = 1 + e`), and its in-plane shift of omega_1 at
+//! eta = 10 is larger by 29.6 % (`alpha = mu = 0`) and 8 % (`alpha = mu =
+//! 0.5`), first order in `1/K` like the shift; an independent extensible
+//! beam reproduces each model with its law (this one to `<= 3e-7`
+//! relative of `omega_1`, `tests/extensible.rs`; the reference to
+//! `<= 1e-6`, and the difference of the two to `<= 3e-6`,
+//! `flexhub-reference/tests/axial_shift.rs`). As `K` grows the
 //! axial modes stiffen like `sqrt(K)` and the model tends to the
 //! inextensible one at the rate `1/K`.
 

@@ -6,8 +6,9 @@
 //!
 //! References (flexhub-reference, `K = 1e7`, `cargo test --release -p
 //! flexhub-reference --test kane_convergence -- --ignored --nocapture`):
-//! converged peaks -0.40010316 (error 6e-8), -0.57375107 (+-1e-6 incl. the
-//! finite `K`), -0.85786447 (error 1.8e-7) m.
+//! converged peaks -0.40010324 (error 4.9e-8), -0.57375129 (+-1e-6 incl. the
+//! finite `K`: `K = 1e7 -> 1e9` moves it by 7.1e-7 m at N = 64), -0.85786514
+//! (error 2.2e-8) m.
 
 use flexhub_beam::{
     peak_tip_inplane, spinup, BaseMotion, FlexBeamBuilder, Integrator, Model, Scene, SecondOrderTerms,
@@ -54,7 +55,7 @@ fn run_terms(omega_s: f64, terms: SecondOrderTerms, n: usize, dt: f64) -> f64 {
 
 /// (Omega_s, converged reference peak, its error estimate) [rad/s, m, m].
 const REFERENCE: [(f64, f64, f64); 3] =
-    [(4.0, -0.400_103_16, 6e-8), (6.0, -0.573_751_07, 1e-6), (10.0, -0.857_864_47, 1.8e-7)];
+    [(4.0, -0.400_103_24, 4.9e-8), (6.0, -0.573_751_29, 1e-6), (10.0, -0.857_865_14, 2.2e-8)];
 
 #[test]
 #[ignore = "convergence study of the second-order model, about a minute"]
@@ -75,7 +76,7 @@ fn kane_convergence_in_modes_and_time_step() {
 
 /// Issue 16: within 1e-4 relative of the reference at the three spin
 /// rates. Measured (`kane_convergence_in_modes_and_time_step`): at n = 8,
-/// dt = 1 ms the peaks are 3.1e-7, 3.1e-6, 1.6e-5 relative from the
+/// dt = 1 ms the peaks are 1.1e-7, 2.7e-6, 1.5e-5 relative from the
 /// reference; the residuals of that run are below 4.4e-6 relative in `n`
 /// (n = 8 against 10; the differences fall by 4-5 per two modes) and
 /// 1.1e-7 in `dt` (Richardson, order 2.00), the reference's own error below

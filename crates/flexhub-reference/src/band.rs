@@ -13,14 +13,14 @@
 pub const HALF_BAND: usize = 11;
 
 /// Receives matrix entries `(i, j, value)` by full degree-of-freedom index
-/// (the clamped root node's indices `0..6` included; a sink drops them).
+/// (the clamped root indices included; a sink drops them).
 pub trait Sink {
     /// Adds `value` to entry `(i, j)`.
     fn add(&mut self, i: usize, j: usize, value: f64);
 }
 
-/// A square band matrix of the free degrees of freedom (full index minus
-/// the 6 clamped ones), half-bandwidth [`HALF_BAND`].
+/// A square band matrix of the free degrees of freedom ([`free_index`]),
+/// half-bandwidth [`HALF_BAND`].
 #[derive(Debug, Clone)]
 pub struct Band {
     n: usize,
@@ -31,8 +31,41 @@ pub struct Band {
 /// Band storage width.
 const W: usize = 2 * HALF_BAND + 1;
 
-/// Clamped degrees of freedom of the root node.
-pub const CLAMPED: usize = 6;
+/// Clamped degrees of freedom of the root node: its position `0..3` and
+/// the transverse components `4, 5` of its slope (theory T1).
+pub const CLAMPED: usize = 5;
+
+/// The root's free degree of freedom: the axial component of its slope,
+/// the root's stretch (the clamp holds the direction of `r'(0)` only).
+pub const ROOT_STRETCH: usize = 3;
+
+/// The band index of full index `i` (`None` for a clamped one): the
+/// root's stretch first, then the other nodes in order (`i - CLAMPED`),
+/// so an element's entries stay within [`HALF_BAND`].
+#[must_use]
+pub fn free_index(i: usize) -> Option<usize> {
+    match i {
+        ROOT_STRETCH => Some(0),
+        0..=5 => None,
+        _ => Some(i - CLAMPED),
+    }
+}
+
+/// The full index of band index `k` (the inverse of [`free_index`]).
+#[must_use]
+pub fn full_index(k: usize) -> usize {
+    if k == 0 {
+        ROOT_STRETCH
+    } else {
+        k + CLAMPED
+    }
+}
+
+/// The full indices of the free degrees of freedom of a full vector of
+/// length `n`, in band order.
+pub fn free_dofs(n: usize) -> impl Iterator<Item = usize> {
+    std::iter::once(ROOT_STRETCH).chain(6..n)
+}
 
 impl Band {
     /// A zero matrix of `n` free degrees of freedom.
@@ -95,10 +128,9 @@ impl Band {
 
 impl Sink for Band {
     fn add(&mut self, i: usize, j: usize, value: f64) {
-        if i < CLAMPED || j < CLAMPED {
+        let (Some(i), Some(j)) = (free_index(i), free_index(j)) else {
             return;
-        }
-        let (i, j) = (i - CLAMPED, j - CLAMPED);
+        };
         debug_assert!(i.abs_diff(j) <= HALF_BAND, "entry ({i}, {j}) outside the band");
         let k = self.at(i, j);
         self.a[k] += value;
@@ -124,7 +156,7 @@ mod tests {
         };
         for i in 0..n {
             for j in i.saturating_sub(HALF_BAND)..(i + HALF_BAND + 1).min(n) {
-                m.add(i + CLAMPED, j + CLAMPED, entry(i, j));
+                m.add(full_index(i), full_index(j), entry(i, j));
             }
         }
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();

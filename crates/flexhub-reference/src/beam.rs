@@ -15,8 +15,9 @@ pub const MAX_ELEMENTS: usize = 256;
 /// Default `K = EA l^2 / EI`: the inextensible limit to about `1e-7`
 /// relative (the axial strain under the Kane beam's centrifugal load at
 /// `Omega = 6 rad/s` is `1.5e-6` at this `K`; its effect on the
-/// frequencies falls like `1 / K`, measured in `tests/modal_vs_exact.rs`:
-/// in-plane at eta = 10 it is `-7e-4 / (K / 1e5)` relative).
+/// frequencies falls like `1 / K`, measured in `tests/modal_vs_exact.rs`
+/// and `tests/axial_shift.rs`: in-plane at eta = 10 it is
+/// `-9.8e-4 / (K / 1e5)` relative).
 pub const DEFAULT_EA_RATIO: f64 = 1e7;
 
 /// Smallest and largest `K = EA l^2 / EI` accepted.

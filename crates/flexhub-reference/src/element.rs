@@ -19,8 +19,11 @@ use flexhub_exact::{Plane, Section};
 /// stiffens the bending (measured: the Kane peak at 8 elements moves by
 /// 5e-3 relative from `K = 1e5` to `1e9`). Two points are as many
 /// constraints per element as the element has axial unknowns; the one
-/// axial mode they do not see (`u'` vanishing at both points) is a global
-/// mode with equal `u'` at every node, which the clamp removes.
+/// axial mode they do not see (`u'` vanishing at both points of every
+/// element, equal at every node) has no bending energy either (a stretch
+/// along the tangent does not bend, `crate::curvature`), which the
+/// root's free stretch would otherwise leave without energy: the
+/// [`RootStrain`] condition holds it.
 pub const AXIAL_GAUSS_POINTS: usize = 2;
 
 /// Theory T1: the cubic Hermite shape functions on an element of length
@@ -107,7 +110,8 @@ pub fn mass(le: f64, rho_a: f64) -> [[f64; 4]; 4] {
 }
 
 /// Theory T3: the bending matrix `EI int N_a'' N_b'' dx` of one element
-/// (4 x 4 scalar, in N/m, N and N m), from `U_b = EI/2 int |r''|^2 dx`.
+/// (4 x 4 scalar, in N/m, N and N m): the tangent of the bending energy
+/// at the straight beam in each transverse component (T3, `crate::curvature`).
 #[must_use]
 pub fn bending(le: f64, ei: f64) -> [[f64; 4]; 4] {
     let (l, c) = (le, ei / (le * le * le));
@@ -152,6 +156,42 @@ impl AxialQuadrature {
         let points =
             rule.nodes.iter().zip(&rule.weights).map(|(&x, &w)| (ea(x) * w * le, shape_dx(x, le))).collect();
         Self { points }
+    }
+}
+
+/// Theory T4: the root strain's extrapolation condition. The root's
+/// stretch (the axial component of `r'(0)`) is free, one axial unknown
+/// more than the `2` Gauss points per element constrain; the axial mode
+/// they leave (`u'` vanishing at both points of every element, equal at
+/// every node) is held by the energy `W/2 e^2` of the defect
+/// `e = eps(0) - eps_lin(0)` between the root strain and its linear
+/// extrapolation from the root element's two Gauss points,
+/// `eps_lin(0) = (1 + sqrt 3)/2 eps(x_1) - (sqrt 3 - 1)/2 eps(x_2)`, with
+/// `W = EA l_e` \[N m\]. `e` vanishes for every strain linear over the
+/// element, so on a smooth solution it is `O(l_e^2 eps'')` and the term
+/// `O(l_e^5)`; as `K -> infinity` it holds `eps(0) = 0`, the unstretched
+/// root of the inextensible beam.
+#[derive(Debug, Clone)]
+pub struct RootStrain {
+    /// `W = EA l_e` \[N m\].
+    pub weight: f64,
+    /// `(c_k, [N_a'(x_k)])` at `x = 0, x_1, x_2` of the root element: `e = sum_k c_k eps(x_k)`.
+    pub points: [(f64, [f64; 4]); 3],
+}
+
+impl RootStrain {
+    /// The condition of a root element of length `le` \[m\] with the
+    /// root's axial stiffness `ea` \[N\].
+    #[must_use]
+    pub fn new(le: f64, ea: f64) -> Self {
+        let r3 = 3f64.sqrt();
+        let (x1, x2) = ((1.0 - 1.0 / r3) / 2.0, (1.0 + 1.0 / r3) / 2.0);
+        let points = [
+            (1.0, shape_dx(0.0, le)),
+            (-(1.0 + r3) / 2.0, shape_dx(x1, le)),
+            ((r3 - 1.0) / 2.0, shape_dx(x2, le)),
+        ];
+        Self { weight: ea * le, points }
     }
 }
 

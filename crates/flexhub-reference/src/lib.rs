@@ -44,12 +44,14 @@
 //! - Frequencies about the steady spin converge to flexhub-exact at order
 //!   4 in the elements (observed 3.7-4.0 over 6 cases x 2 planes x 2 modes,
 //!   `tests/modal_vs_exact.rs`); in-plane the finite-`EA` shift falls like
-//!   `1/K` (`-7e-4` at `K = 1e5`, eta = 10).
+//!   `1/K` (`-9.84e-4` at `K = 1e5`, eta = 10) and is that of an
+//!   independent extensible beam with the same bending law to `<= 1e-6`
+//!   at `K = 1e3..1e5` (`tests/axial_shift.rs`).
 //! - Kane peak tip deflection (`K = 1e7`, `tests/kane_convergence.rs`,
 //!   `--ignored`): order 4.0 in the elements (N = 16, 32, 64), 2.0 in the
-//!   time step; converged -0.40010316, -0.57375107, -0.85786447 m at
-//!   `Omega_s` = 4, 6, 10 rad/s, Richardson error 6e-8, 9e-8, 1.8e-7 m;
-//!   at N = 64, `K = 1e7` to `1e9` moves the `Omega_s = 6` peak by 9e-7 m.
+//!   time step; converged -0.40010324, -0.57375129, -0.85786514 m at
+//!   `Omega_s` = 4, 6, 10 rad/s, Richardson error 4.9e-8, 5.5e-8, 2.2e-8 m;
+//!   at N = 64, `K = 1e7` to `1e9` moves the `Omega_s = 6` peak by 7.1e-7 m.
 //! - The Jacobi integral at constant spin is conserved to 5e-12 J of
 //!   7200 J over 3000 steps (`tests/energy.rs`).
 //!
@@ -65,7 +67,7 @@
 //! torsion and shear (slender, isotropic, no torque about the beam's
 //! axis); two different bending stiffnesses (`ei != ei_out` is refused
 //! with [`ReferenceError::Anisotropic`]: the bending energy
-//! `EI/2 int |r''|^2` has no section frame to tell the planes apart; a
+//! `EI/2 int |t'|^2` has no section frame to tell the planes apart; a
 //! section table's flap and edge columns are used one plane at a time,
 //! [`modal_section`] taking the `EI(x)` of its problem's plane, exact for
 //! that planar problem);
@@ -82,6 +84,7 @@
 
 pub mod band;
 mod beam;
+pub mod curvature;
 pub mod element;
 mod error;
 pub mod mesh;

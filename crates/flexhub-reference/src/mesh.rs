@@ -1,15 +1,20 @@
 //! The assembled beam: the mesh's constant matrices applied element by
-//! element, the axial energy with its gradient and tangent, and the
-//! component patterns of the rotating frame (theory T2-T6).
+//! element, the bending and axial energies with their gradients and
+//! tangents, and the component patterns of the rotating frame (theory
+//! T2-T6).
 //!
 //! Vectors are *full*: `6 (elements + 1)` values, node `k` at
 //! `6k..6k+6` (`r` then `r'`), so the scalar Hermite value `s = 2k` (the
 //! position) or `2k + 1` (the slope) of component `c` sits at `3 s + c`.
-//! The root node (indices `0..6`) is clamped: its displacement and velocity
-//! stay zero and matrix sinks drop its rows and columns.
+//! The root node is clamped but for its stretch: its position (`0..3`)
+//! and the transverse components of its slope (`4, 5`) stay zero and
+//! matrix sinks drop their rows and columns; the axial component of its
+//! slope (index [`crate::band::ROOT_STRETCH`]) is free (theory T1), held
+//! by the root strain's extrapolation condition (T4, [`RootStrain`]).
 
 use crate::band::Sink;
-use crate::element::{self, AxialQuadrature};
+use crate::curvature::{self, BendingQuadrature};
+use crate::element::{self, AxialQuadrature, RootStrain};
 use crate::ReferenceBeam;
 use flexhub_exact::{Plane, Section};
 
@@ -39,12 +44,14 @@ pub struct Mesh {
     pub tip_mass: f64,
     /// Element mass matrices (scalar, T2), one per element.
     me: Vec<[[f64; 4]; 4]>,
-    /// Element bending matrices (scalar, T3).
-    ke: Vec<[[f64; 4]; 4]>,
+    /// Bending quadratures (T3).
+    bend: Vec<BendingQuadrature>,
     /// Element unit body-force loads (scalar, T5).
     fe: Vec<[f64; 4]>,
     /// Axial quadratures (T4).
     axial: Vec<AxialQuadrature>,
+    /// The root strain's extrapolation condition (T4).
+    root: RootStrain,
     /// The straight reference configuration `r = (R + x, 0, 0)`,
     /// `r' = e_x` (full vector) \[m, -\].
     pub q_ref: Vec<f64>,
@@ -59,9 +66,10 @@ impl Mesh {
         let le = p.length / n as f64;
         Self {
             me: vec![element::mass(le, p.rho_a); n],
-            ke: vec![element::bending(le, p.ei); n],
+            bend: vec![BendingQuadrature::new(le, p.ei); n],
             fe: vec![element::unit_load(le, p.rho_a); n],
             axial: vec![AxialQuadrature::new(le, beam.ea()); n],
+            root: RootStrain::new(le, beam.ea()),
             ..Self::straight(beam)
         }
     }
@@ -87,11 +95,15 @@ impl Mesh {
             let ea = |t: f64| k * table.stiffness_at(plane, (e as f64 + t) * le / p.length);
             AxialQuadrature::varying(le, ea)
         });
+        let root = RootStrain::new(le, k * table.stiffness_at(plane, 0.0));
         Self {
             me: elements.iter().map(|m| m.mass).collect(),
-            ke: elements.iter().map(|m| m.bending).collect(),
+            bend: (0..n)
+                .map(|e| BendingQuadrature::tabled(e as f64 * le, le, p.length, table, plane))
+                .collect(),
             fe: elements.iter().map(|m| m.load).collect(),
             axial: axial.collect(),
+            root,
             ..Self::straight(beam)
         }
     }
@@ -112,9 +124,10 @@ impl Mesh {
             hub_radius: p.hub_radius,
             tip_mass: p.tip_mass,
             me: Vec::new(),
-            ke: Vec::new(),
+            bend: Vec::new(),
             fe: Vec::new(),
             axial: Vec::new(),
+            root: RootStrain::new(le, 0.0),
             q_ref,
         }
     }
@@ -151,11 +164,6 @@ impl Mesh {
         for c in 0..3 {
             out[t + c] += self.tip_mass * x[t + c];
         }
-    }
-
-    /// `out += K_b x`: the bending stiffness (T3).
-    pub fn bending_apply(&self, x: &[f64], out: &mut [f64]) {
-        self.apply(&self.ke, x, out);
     }
 
     /// `out += F`: the load of the body force `g` \[m/s^2\] on the beam
@@ -196,14 +204,69 @@ impl Mesh {
         }
     }
 
-    /// Adds `scale K_b`.
-    pub fn add_bending(&self, scale: f64, sink: &mut impl Sink) {
-        self.add_matrix(&self.ke, IDENTITY, scale, sink);
+    /// Theory T3: the bending energy `U_b(d) = EI/2 int |t'|^2 dx` \[J\]
+    /// of the displacement `d` (full vector, [`crate::curvature`]); adds
+    /// `grad_scale * dU_b/dd` to `grad` and `hess_scale * d^2U_b/dd^2` to
+    /// `hess` when given.
+    pub fn bending(
+        &self,
+        d: &[f64],
+        mut grad: Option<(&mut [f64], f64)>,
+        mut hess: Option<TangentSink<'_>>,
+    ) -> f64 {
+        let mut energy = 0.0;
+        for (e, rule) in self.bend.iter().enumerate() {
+            let base = 6 * e;
+            for (w, g, b) in &rule.points {
+                let (mut p, mut c) = ([1.0, 0.0, 0.0], [0.0; 3]);
+                for a in 0..4 {
+                    for k in 0..3 {
+                        p[k] += g[a] * d[base + 3 * a + k];
+                        c[k] += b[a] * d[base + 3 * a + k];
+                    }
+                }
+                let (f, fp, fc) = curvature::density(&p, &c);
+                energy += 0.5 * w * f;
+                if let Some((grad, s)) = grad.as_mut() {
+                    for a in 0..4 {
+                        for k in 0..3 {
+                            grad[base + 3 * a + k] += *s * 0.5 * w * (g[a] * fp[k] + b[a] * fc[k]);
+                        }
+                    }
+                }
+                if let Some((add, s)) = hess.as_mut() {
+                    let [hpp, hpc, hcc] = curvature::density_hessian(&p, &c);
+                    for a in 0..4 {
+                        for bb in 0..4 {
+                            let f = *s * 0.5 * w;
+                            for k in 0..3 {
+                                for l in 0..3 {
+                                    let v = g[a] * g[bb] * hpp[k][l]
+                                        + g[a] * b[bb] * hpc[k][l]
+                                        + b[a] * g[bb] * hpc[l][k]
+                                        + b[a] * b[bb] * hcc[k][l];
+                                    add(base + 3 * a + k, base + 3 * bb + l, f * v);
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        energy
+    }
+
+    /// Adds `scale d^2U_b/dd^2` at `d` to `sink`.
+    pub fn add_bending_tangent(&self, d: &[f64], scale: f64, sink: &mut impl Sink) {
+        let mut add = |i, j, v| sink.add(i, j, v);
+        self.bending(d, None, Some((&mut add, scale)));
     }
 
     /// Theory T4: the axial energy `U_a(d) = EA/2 int eps^2 dx` \[J\] of the
-    /// displacement `d` (full vector); adds `grad_scale * dU_a/dd` to `grad`
-    /// and `hess_scale * d^2U_a/dd^2` to `hess` when given.
+    /// displacement `d` (full vector), with the root strain's
+    /// extrapolation condition ([`RootStrain`]); adds
+    /// `grad_scale * dU_a/dd` to `grad` and `hess_scale * d^2U_a/dd^2` to
+    /// `hess` when given.
     pub fn axial(
         &self,
         d: &[f64],
@@ -243,7 +306,53 @@ impl Mesh {
                 }
             }
         }
-        energy
+        energy + self.root_strain(d, grad, hess)
+    }
+
+    /// The root strain's condition ([`RootStrain`]): its energy
+    /// `W e^2 / 2` at `d`, with gradient and tangent as [`Mesh::axial`].
+    fn root_strain(
+        &self,
+        d: &[f64],
+        mut grad: Option<(&mut [f64], f64)>,
+        mut hess: Option<TangentSink<'_>>,
+    ) -> f64 {
+        let mut de = [[0.0; 3]; 4];
+        for (a, da) in de.iter_mut().enumerate() {
+            da.copy_from_slice(&d[3 * a..3 * a + 3]);
+        }
+        let w = self.root.weight;
+        let (mut defect, mut a) = (0.0, [[0.0; 3]; 4]);
+        for (c, g) in &self.root.points {
+            let (dp, eps) = element::strain(g, &de);
+            defect += c * eps;
+            for (k, ga) in g.iter().enumerate() {
+                for (i, r) in [1.0 + dp[0], dp[1], dp[2]].iter().enumerate() {
+                    a[k][i] += c * ga * r;
+                }
+            }
+        }
+        if let Some((grad, s)) = grad.as_mut() {
+            for (k, ak) in a.iter().enumerate() {
+                for i in 0..3 {
+                    grad[3 * k + i] += *s * w * defect * ak[i];
+                }
+            }
+        }
+        if let Some((add, s)) = hess.as_mut() {
+            for k in 0..4 {
+                for l in 0..4 {
+                    let geo: f64 = self.root.points.iter().map(|(c, g)| c * g[k] * g[l]).sum();
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            let delta = if i == j { defect * geo } else { 0.0 };
+                            add(3 * k + i, 3 * l + j, *s * w * (a[k][i] * a[l][j] + delta));
+                        }
+                    }
+                }
+            }
+        }
+        0.5 * w * defect * defect
     }
 
     /// Adds `scale d^2U_a/dd^2` at `d` to `sink`.
@@ -280,45 +389,90 @@ mod tests {
         }
     }
 
-    /// The axial gradient and tangent are the derivatives of the axial
-    /// energy: central differences agree to their O(h^2) truncation.
+    /// The axial and bending gradients and tangents are the derivatives
+    /// of their energies: central differences agree to their O(h^2)
+    /// truncation.
     #[test]
-    fn axial_gradient_and_tangent_are_derivatives() {
+    fn gradients_and_tangents_are_derivatives() {
         let m = Mesh::new(&beam());
         let n = m.dofs();
-        let d: Vec<f64> = (0..n).map(|i| if i < 6 { 0.0 } else { 0.05 * ((i as f64) * 1.3).sin() }).collect();
-        let mut g = vec![0.0; n];
-        m.axial(&d, Some((&mut g, 1.0)), None);
-        let mut h = Dense(vec![vec![0.0; n]; n]);
-        m.add_axial_tangent(&d, 1.0, &mut h);
-        let step = 1e-5;
-        for i in 6..n {
-            let mut dp = d.clone();
-            let mut dm = d.clone();
-            dp[i] += step;
-            dm[i] -= step;
-            let fd = (m.axial(&dp, None, None) - m.axial(&dm, None, None)) / (2.0 * step);
-            assert!((fd - g[i]).abs() < 1e-6 * (1.0 + g[i].abs()), "grad {i}: {fd} vs {}", g[i]);
-            let (mut gp, mut gm) = (vec![0.0; n], vec![0.0; n]);
-            m.axial(&dp, Some((&mut gp, 1.0)), None);
-            m.axial(&dm, Some((&mut gm, 1.0)), None);
-            for j in 6..n {
-                let fd = (gp[j] - gm[j]) / (2.0 * step);
-                assert!((fd - h.0[j][i]).abs() < 1e-6 * (1.0 + fd.abs()), "hess {j},{i}");
+        let free: Vec<usize> = crate::band::free_dofs(n).collect();
+        let d: Vec<f64> =
+            (0..n).map(|i| if free.contains(&i) { 0.05 * ((i as f64) * 1.3).sin() } else { 0.0 }).collect();
+        type Energy = fn(&Mesh, &[f64], Option<(&mut [f64], f64)>, Option<TangentSink<'_>>) -> f64;
+        let energies: [(&str, Energy); 2] = [("axial", Mesh::axial), ("bending", Mesh::bending)];
+        for (name, energy) in energies {
+            let mut g = vec![0.0; n];
+            energy(&m, &d, Some((&mut g, 1.0)), None);
+            let mut h = Dense(vec![vec![0.0; n]; n]);
+            let mut add = |i: usize, j: usize, v: f64| h.0[i][j] += v;
+            energy(&m, &d, None, Some((&mut add, 1.0)));
+            let step = 1e-5;
+            for &i in &free {
+                let mut dp = d.clone();
+                let mut dm = d.clone();
+                dp[i] += step;
+                dm[i] -= step;
+                let fd = (energy(&m, &dp, None, None) - energy(&m, &dm, None, None)) / (2.0 * step);
+                assert!((fd - g[i]).abs() < 1e-6 * (1.0 + g[i].abs()), "{name} grad {i}: {fd} vs {}", g[i]);
+                let (mut gp, mut gm) = (vec![0.0; n], vec![0.0; n]);
+                energy(&m, &dp, Some((&mut gp, 1.0)), None);
+                energy(&m, &dm, Some((&mut gm, 1.0)), None);
+                for &j in &free {
+                    let fd = (gp[j] - gm[j]) / (2.0 * step);
+                    assert!((fd - h.0[j][i]).abs() < 1e-6 * (1.0 + fd.abs()), "{name} hess {j},{i}");
+                }
             }
         }
     }
 
-    /// A rigid translation and the straight configuration carry no bending
-    /// energy; the mass matrix gives the beam's plus the tip's mass.
+    /// The bending energy vanishes for the straight beam turned rigidly
+    /// and stretched along itself; its tangent there is the cubic beam's
+    /// bending matrix in the two transverse directions and none along the
+    /// beam; the mass matrix gives the beam's plus the tip's mass.
     #[test]
     fn rigid_modes_and_total_mass() {
         let b = beam();
         let m = Mesh::new(&b);
         let n = m.dofs();
-        let mut out = vec![0.0; n];
-        m.bending_apply(&m.q_ref, &mut out);
-        assert!(out.iter().all(|v| v.abs() < 1e-12), "{out:?}");
+        let (s, c) = 0.6_f64.sin_cos();
+        // A rigid turn of the straight beam (positions and slopes), stretched
+        // uniformly by 1.3 along itself: r = 1.3 (x - R) t + R t, r' = 1.3 t.
+        let t = [c, s, 0.0];
+        let mut d = vec![0.0; n];
+        for k in 0..=b.elements {
+            let x = m.q_ref[6 * k] - b.beam.hub_radius;
+            for j in 0..3 {
+                d[6 * k + j] = (b.beam.hub_radius + 1.3 * x) * t[j] - m.q_ref[6 * k + j];
+                d[6 * k + 3 + j] = 1.3 * t[j] - m.q_ref[6 * k + 3 + j];
+            }
+        }
+        assert!(m.bending(&d, None, None).abs() < 1e-12, "{}", m.bending(&d, None, None));
+        let mut h = Dense(vec![vec![0.0; n]; n]);
+        m.add_bending_tangent(&vec![0.0; n], 1.0, &mut h);
+        let le = b.beam.length / b.elements as f64;
+        let kb = element::bending(le, b.beam.ei);
+        for i in (0..n).step_by(3) {
+            assert!((0..n).all(|j| h.0[i][j] == 0.0), "no bending stiffness along the beam");
+        }
+        // The transverse part, assembled: compare the quadratic forms.
+        let probe: Vec<f64> =
+            (0..n).map(|i| if i % 3 == 0 { 0.0 } else { ((i as f64) * 0.7).cos() }).collect();
+        let quad = |mat: &dyn Fn(usize, usize) -> f64| -> f64 {
+            (0..n).map(|i| (0..n).map(|j| probe[i] * mat(i, j) * probe[j]).sum::<f64>()).sum()
+        };
+        let tangent = quad(&|i, j| h.0[i][j]);
+        let mut cubic = 0.0;
+        for e in 0..b.elements {
+            for (a, row) in kb.iter().enumerate() {
+                for (bb, &k) in row.iter().enumerate() {
+                    for c in 1..3 {
+                        cubic += probe[6 * e + 3 * a + c] * k * probe[6 * e + 3 * bb + c];
+                    }
+                }
+            }
+        }
+        assert!((tangent - cubic).abs() < 1e-12 * cubic.abs(), "{tangent} vs {cubic}");
         let unit_x: Vec<f64> = (0..n).map(|i| if i % 6 == 0 { 1.0 } else { 0.0 }).collect();
         let mut mx = vec![0.0; n];
         m.mass_apply(&unit_x, &mut mx);

@@ -3,7 +3,7 @@
 //! frame is the gyroscopic problem
 //!
 //! ```text
-//! M x'' + G x' + K x = 0,   G = 2 Omega M (x) J,   K = K_T(d*) = K_b + d^2U_a/dd^2(d*) - Omega^2 M (x) P
+//! M x'' + G x' + K x = 0,   G = 2 Omega M (x) J,   K = K_T(d*) = d^2(U_b + U_a)/dd^2(d*) - Omega^2 M (x) P
 //! ```
 //!
 //! The out-of-plane (`z`) motion decouples exactly (`J` and `P` have no
@@ -160,9 +160,9 @@ fn plane_modes(
     let d = steady_state(mesh, om, [0.0; 3])?;
     let mut map = vec![None; mesh.dofs()];
     let mut n = 0;
-    for (i, slot) in map.iter_mut().enumerate().skip(6) {
+    for i in crate::band::free_dofs(mesh.dofs()) {
         if components.contains(&(i % 3)) {
-            *slot = Some(n);
+            map[i] = Some(n);
             n += 1;
         }
     }
@@ -174,7 +174,7 @@ fn plane_modes(
     let mass = sink(&|s| mesh.add_mass(IDENTITY, 1.0, s));
     let gyro = sink(&|s| mesh.add_mass(SPIN, 2.0 * om, s));
     let stiff = sink(&|s| {
-        mesh.add_bending(1.0, s);
+        mesh.add_bending_tangent(&d, 1.0, s);
         mesh.add_axial_tangent(&d, 1.0, s);
         mesh.add_mass(PLANE, -om * om, s);
     });

@@ -3,13 +3,13 @@
 //! gravity),
 //!
 //! ```text
-//! K_b d + dU_a/dd - Omega^2 M P (q_ref + d) - F = 0,
+//! dU_b/dd + dU_a/dd - Omega^2 M P (q_ref + d) - F = 0,
 //! ```
 //!
-//! by Newton's method with the tangent `K_T = K_b + d^2U_a/dd^2 - Omega^2 M (x) P`
+//! by Newton's method with the tangent `K_T = d^2U_b/dd^2 + d^2U_a/dd^2 - Omega^2 M (x) P`
 //! from the straight beam.
 
-use crate::band::{Band, CLAMPED};
+use crate::band::{free_dofs, Band, CLAMPED};
 use crate::mesh::{Mesh, PLANE};
 use crate::step::{MAX_NEWTON_ITERATIONS, NEWTON_TOLERANCE};
 use crate::ReferenceError;
@@ -33,7 +33,7 @@ pub fn steady_state(mesh: &Mesh, omega: f64, gravity: [f64; 3]) -> Result<Vec<f6
     let mut increment = f64::INFINITY;
     for _ in 0..MAX_NEWTON_ITERATIONS {
         r.fill(0.0);
-        mesh.bending_apply(&d, &mut r);
+        mesh.bending(&d, Some((&mut r, 1.0)), None);
         mesh.axial(&d, Some((&mut r, 1.0)), None);
         for i in 0..n {
             pq[i] = if i % 3 == 2 { 0.0 } else { -om2 * (mesh.q_ref[i] + d[i]) };
@@ -42,11 +42,11 @@ pub fn steady_state(mesh: &Mesh, omega: f64, gravity: [f64; 3]) -> Result<Vec<f6
         pq.fill(0.0);
         mesh.gravity_load(gravity, &mut pq);
         band.clear();
-        mesh.add_bending(1.0, &mut band);
+        mesh.add_bending_tangent(&d, 1.0, &mut band);
         mesh.add_axial_tangent(&d, 1.0, &mut band);
         mesh.add_mass(PLANE, -om2, &mut band);
-        for (b, (r, f)) in rhs.iter_mut().zip(r[CLAMPED..].iter().zip(&pq[CLAMPED..])) {
-            *b = f - r;
+        for (b, i) in rhs.iter_mut().zip(free_dofs(n)) {
+            *b = pq[i] - r[i];
         }
         band.solve_in_place(&mut rhs).map_err(|pivot| ReferenceError::Singular {
             stage: "steady spin",
@@ -54,8 +54,8 @@ pub fn steady_state(mesh: &Mesh, omega: f64, gravity: [f64; 3]) -> Result<Vec<f6
             pivot,
         })?;
         increment = 0.0;
-        for (d, x) in d[CLAMPED..].iter_mut().zip(&rhs) {
-            *d += x;
+        for (i, x) in free_dofs(n).zip(&rhs) {
+            d[i] += x;
             increment = increment.max(x.abs());
         }
         if !increment.is_finite() {

@@ -1,12 +1,13 @@
 //! Theory T7: one time step of the energy-consistent integrator (the
 //! average-vector-field discrete gradient, which is the implicit midpoint
-//! rule on every term but the quartic axial energy), solved by Newton's
+//! rule on every term but the elastic energies), solved by Newton's
 //! method with the analytic tangent; and the Jacobi integral it conserves
 //! at constant spin.
 
-use crate::band::{Band, CLAMPED};
+use crate::band::{free_dofs, Band, CLAMPED};
 use crate::mesh::{spin_j, Mesh, PLANE, SPIN};
 use crate::ReferenceError;
+use flexhub_exact::quadrature::GaussLegendre;
 
 /// Newton iterations allowed per step before [`ReferenceError::NoConvergence`].
 pub const MAX_NEWTON_ITERATIONS: usize = 30;
@@ -14,6 +15,11 @@ pub const MAX_NEWTON_ITERATIONS: usize = 30;
 /// Newton stops when the max-norm of its increment is below this times
 /// the beam's size `l + R` (positions \[m\]; slopes are of order 1).
 pub const NEWTON_TOLERANCE: f64 = 1e-12;
+
+/// Points of the Gauss rule along the step for the mean of the bending
+/// gradient (theory T7): its error is `O(|Delta|^7)` and an exact energy
+/// balance restores the rest.
+pub const AVF_POINTS: usize = 3;
 
 /// The hub's motion during a step, taken at its midpoint: spin rate
 /// `Omega` \[rad/s\] and acceleration `dOmega/dt` \[rad/s^2\] about `z`,
@@ -29,7 +35,7 @@ pub struct Drive {
 }
 
 /// The beam's state in the rotating frame: time, displacement `d = q -
-/// q_ref` and velocity (full vectors, root entries zero).
+/// q_ref` and velocity (full vectors, clamped entries zero: `band::free_dofs`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
     /// Time \[s\].
@@ -67,6 +73,9 @@ pub struct Stepper {
     jx: Vec<f64>,
     w: Vec<f64>,
     g_n: Vec<f64>,
+    u_b: f64,
+    gb: Vec<f64>,
+    avf: GaussLegendre,
     delta: Vec<f64>,
     trial: Vec<f64>,
     rhs: Vec<f64>,
@@ -85,9 +94,43 @@ impl Stepper {
             jx: v.clone(),
             w: v.clone(),
             g_n: v.clone(),
+            u_b: 0.0,
+            gb: v.clone(),
+            avf: GaussLegendre::new(AVF_POINTS),
             delta: v.clone(),
             trial: v.clone(),
             rhs: vec![0.0; n - CLAMPED],
+        }
+    }
+
+    /// The mean of the bending gradient along the step into `self.gb`
+    /// (theory T7): the Gauss rule in `tau` on `dU_b/dd (d_n + tau Delta)`,
+    /// then along `Delta` the defect of the energy balance
+    /// `gb . Delta = U_b(d_n + Delta) - U_b(d_n)` when it exceeds the
+    /// energies' round-off.
+    fn bending_mean(&mut self, mesh: &Mesh, s: &State) {
+        let n = mesh.dofs();
+        self.gb.fill(0.0);
+        for (&tau, &w) in self.avf.nodes.iter().zip(&self.avf.weights) {
+            for i in 0..n {
+                self.trial[i] = s.d[i] + tau * self.delta[i];
+            }
+            mesh.bending(&self.trial, Some((&mut self.gb, w)), None);
+        }
+        for i in 0..n {
+            self.trial[i] = s.d[i] + self.delta[i];
+        }
+        let u_next = mesh.bending(&self.trial, None, None);
+        let (mut work, mut norm) = (0.0, 0.0);
+        for i in free_dofs(n) {
+            work += self.gb[i] * self.delta[i];
+            norm += self.delta[i] * self.delta[i];
+        }
+        let defect = u_next - self.u_b - work;
+        if norm > 0.0 && defect.abs() > 4.0 * f64::EPSILON * (u_next.abs() + self.u_b.abs()) {
+            for i in free_dofs(n) {
+                self.gb[i] += defect / norm * self.delta[i];
+            }
         }
     }
 
@@ -95,16 +138,16 @@ impl Stepper {
     ///
     /// ```text
     /// R = M [ 2 Delta / h^2 - 2 v_n / h + J (2 Omega Delta / h + Omega' w) - Omega^2 P w ]
-    ///   + K_b (d_n + Delta/2) + (g(d_n) + 4 g(d_n + Delta/2) + g(d_n + Delta)) / 6 - F,
-    /// w = q_ref + d_n + Delta / 2,   g = dU_a/dd
+    ///   + gb + (g(d_n) + 4 g(d_n + Delta/2) + g(d_n + Delta)) / 6 - F,
+    /// w = q_ref + d_n + Delta / 2,   g = dU_a/dd,   gb the mean of dU_b/dd
     /// ```
     fn residual(&mut self, mesh: &Mesh, s: &State, h: f64, dr: &Drive) {
         let n = mesh.dofs();
+        self.bending_mean(mesh, s);
+        self.r.copy_from_slice(&self.gb);
         for i in 0..n {
             self.w[i] = s.d[i] + 0.5 * self.delta[i];
         }
-        self.r.fill(0.0);
-        mesh.bending_apply(&self.w, &mut self.r);
         mesh.axial(&self.w, Some((&mut self.r, 4.0 / 6.0)), None);
         for i in 0..n {
             self.trial[i] = s.d[i] + self.delta[i];
@@ -137,8 +180,13 @@ impl Stepper {
         mesh.add_mass(crate::mesh::IDENTITY, 2.0 / (h * h), &mut self.band);
         mesh.add_mass(SPIN, 2.0 * dr.omega / h + 0.5 * dr.omega_dot, &mut self.band);
         mesh.add_mass(PLANE, -0.5 * dr.omega * dr.omega, &mut self.band);
-        mesh.add_bending(0.5, &mut self.band);
         let n = mesh.dofs();
+        for (&tau, &w) in self.avf.nodes.iter().zip(&self.avf.weights) {
+            for i in 0..n {
+                self.trial[i] = s.d[i] + tau * self.delta[i];
+            }
+            mesh.add_bending_tangent(&self.trial, w * tau, &mut self.band);
+        }
         for i in 0..n {
             self.w[i] = s.d[i] + 0.5 * self.delta[i];
             self.trial[i] = s.d[i] + self.delta[i];
@@ -164,6 +212,7 @@ impl Stepper {
         let scale = mesh.length + mesh.hub_radius;
         self.g_n.fill(0.0);
         mesh.axial(&s.d, Some((&mut self.g_n, 1.0)), None);
+        self.u_b = mesh.bending(&s.d, None, None);
         for i in 0..n {
             self.delta[i] = h * s.v[i];
         }
@@ -171,13 +220,8 @@ impl Stepper {
         for iterations in 0..=MAX_NEWTON_ITERATIONS {
             self.residual(mesh, s, h, drive);
             if increment <= NEWTON_TOLERANCE * scale {
-                let energy_residual = self.r[CLAMPED..]
-                    .iter()
-                    .zip(&self.delta[CLAMPED..])
-                    .map(|(r, d)| r * d)
-                    .sum::<f64>()
-                    .abs();
-                for i in CLAMPED..n {
+                let energy_residual = free_dofs(n).map(|i| self.r[i] * self.delta[i]).sum::<f64>().abs();
+                for i in free_dofs(n) {
                     s.d[i] += self.delta[i];
                     s.v[i] = 2.0 * self.delta[i] / h - s.v[i];
                 }
@@ -188,8 +232,8 @@ impl Stepper {
                 break;
             }
             self.tangent(mesh, s, h, drive);
-            for (b, r) in self.rhs.iter_mut().zip(&self.r[CLAMPED..]) {
-                *b = -r;
+            for (b, i) in self.rhs.iter_mut().zip(free_dofs(n)) {
+                *b = -self.r[i];
             }
             self.band.solve_in_place(&mut self.rhs).map_err(|pivot| ReferenceError::Singular {
                 stage: "time step",
@@ -197,8 +241,8 @@ impl Stepper {
                 pivot,
             })?;
             increment = 0.0;
-            for (d, x) in self.delta[CLAMPED..].iter_mut().zip(&self.rhs) {
-                *d += x;
+            for (i, x) in free_dofs(n).zip(&self.rhs) {
+                self.delta[i] += x;
                 increment = increment.max(x.abs());
             }
             if !increment.is_finite() {
@@ -218,7 +262,7 @@ impl Stepper {
 /// rotating-frame gravity `g` \[m/s^2\] (theory T7):
 ///
 /// ```text
-/// H = v.M v / 2 + d.K_b d / 2 + U_a(d) - Omega^2 q.M P q / 2 - F.d,   q = q_ref + d
+/// H = v.M v / 2 + U_b(d) + U_a(d) - Omega^2 q.M P q / 2 - F.d,   q = q_ref + d
 /// ```
 ///
 /// \[J\]; the integrator conserves it up to the Newton residuals
@@ -230,9 +274,7 @@ pub fn jacobi_integral(mesh: &Mesh, s: &State, omega: f64, g: [f64; 3]) -> f64 {
     let mut tmp = vec![0.0; n];
     mesh.mass_apply(&s.v, &mut tmp);
     let kinetic = 0.5 * dot(&s.v, &tmp);
-    tmp.fill(0.0);
-    mesh.bending_apply(&s.d, &mut tmp);
-    let bending = 0.5 * dot(&s.d, &tmp);
+    let bending = mesh.bending(&s.d, None, None);
     let axial = mesh.axial(&s.d, None, None);
     let q: Vec<f64> = (0..n).map(|i| if i % 3 == 2 { 0.0 } else { mesh.q_ref[i] + s.d[i] }).collect();
     tmp.fill(0.0);

@@ -1,30 +1,37 @@
 //! Measurement: the shift of the in-plane omega_1 at eta = 10 with finite
-//! `K = EA l^2 / EI` in the reference beam (ANCF cable, converged in
-//! elements by Richardson extrapolation) and in the extensible
-//! second-order model (`flexhub_beam`, `ea_ratio`, converged in bending and
-//! axial modes; it agrees with an independent extensible beam to <= 3e-7,
-//! `flexhub-beam/tests/extensible.rs`).
+//! `K = EA l^2 / EI` (relative to the inextensible omega_1) in the
+//! reference beam (converged in elements by Richardson extrapolation), in
+//! an independent extensible beam (`flexhub-beam/tests/support/
+//! extensible_beam.rs`: a Green-strain bar linearised about its steady
+//! stretch, Galerkin on Legendre polynomials) and in the extensible
+//! second-order model (converged in bending and axial modes).
 //!
-//! Invariant: the two are different models of the stretch at finite `K`
-//! and the test pins where: the shifts agree to first order in `1/K`
-//! (their relative difference falls from `K = 1e3` to `1e4`), and at
-//! `K = 1e3` and `1e4` they differ by more than both error estimates. The
-//! reference's cable element differs from the extensible beam in two
-//! places that matter at finite `K` (crate docs of `flexhub_beam::axial`):
-//! its bending energy `EI/2 int |r''|^2` also stiffens the stretch
-//! gradient `u''`, and its root clamps the slope `r'(0) = e_x`, so the
-//! root cannot stretch. Both vanish as `K -> infinity`.
+//! Invariants:
+//! * the reference's shift is the independent beam's with the reference's
+//!   bending law (`BendingLaw::Rotation`, the rate of turn of the tangent,
+//!   theory T3) to within both error estimates and to `1e-5`;
+//! * the second-order model bends with the transverse curvature `v''`,
+//!   not scaled by the stretch (`flexhub_beam::axial`): its shift differs
+//!   from the reference's by more than both error estimates, and by what
+//!   the two laws give the independent beam, to within the four estimates
+//!   and `1e-5`. That difference is first order in `1/K`, as the shift:
+//!   about 30 % of it at `alpha = mu = 0`, 8 % at `alpha = mu = 0.5`.
 //!
 //! `cargo test --release -p flexhub-reference --test axial_shift -- --nocapture`
-//! prints the table (about a minute).
+//! prints the table (about 10 s); add `-- --ignored` for the Kane
+//! spin-up with `K = 1e4` (about 2 minutes).
 
+#[path = "../../flexhub-beam/tests/support/extensible_beam.rs"]
+mod extensible_beam;
+
+use extensible_beam::{independent, BendingLaw};
 use flexhub_beam::{modal_eigen, ModalRequest, Model};
 use flexhub_exact::{frequencies, Plane, Problem};
 
 /// The reference's omega_1 at `N = 16, 32, 64` elements: Richardson
 /// extrapolation with the observed order and the error estimate
 /// `|omega_64 - extrapolated|` (the order is not assumed: the stretch's
-/// boundary layers make it pre-asymptotic at large `K`).
+/// gradient makes it pre-asymptotic at large `K`).
 fn reference(alpha: f64, mu: f64, k: f64) -> (f64, f64) {
     let p = Problem::new(Plane::InPlane, 10.0, alpha, mu).unwrap();
     let w: Vec<f64> =
@@ -43,36 +50,52 @@ fn second_order(alpha: f64, mu: f64, k: Option<f64>, n: usize, m: usize) -> f64 
     modal_eigen(&r).unwrap()[0].omega
 }
 
+/// The independent beam's shift with `law` at 10 and 12 functions per
+/// field: the finer one and their difference (its error estimate).
+fn extensible(alpha: f64, mu: f64, k: f64, law: BendingLaw) -> (f64, f64) {
+    let shift = |basis| {
+        let w = |k| independent(Plane::InPlane, 10.0, alpha, mu, k, basis, law);
+        w(Some(k)) / w(None) - 1.0
+    };
+    let (coarse, fine) = (shift(10), shift(12));
+    (fine, (fine - coarse).abs())
+}
+
 #[test]
-fn reference_and_second_order_shifts_with_finite_ea() {
+fn the_shifts_of_the_reference_the_extensible_beam_and_the_second_order_model() {
     for (alpha, mu) in [(0.0, 0.0), (0.5, 0.5)] {
         // The inextensible omega_1: the exact solver (the reference's K -> infinity limit).
         let exact = frequencies(&Problem::new(Plane::InPlane, 10.0, alpha, mu).unwrap(), 1).unwrap().omega[0];
         let so_inf = [second_order(alpha, mu, None, 10, 1), second_order(alpha, mu, None, 12, 1)];
-        let mut relative = Vec::new();
         for k in [1e3, 1e4, 1e5] {
             let (w_ref, e_ref) = reference(alpha, mu, k);
-            let s_ref = w_ref / exact - 1.0;
-            let e_ref = e_ref / exact;
+            let (s_ref, e_ref) = (w_ref / exact - 1.0, e_ref / exact);
+            let (s_rot, e_rot) = extensible(alpha, mu, k, BendingLaw::Rotation);
+            let (s_tr, e_tr) = extensible(alpha, mu, k, BendingLaw::Transverse);
             let so = [
                 second_order(alpha, mu, Some(k), 10, 8) / so_inf[0] - 1.0,
                 second_order(alpha, mu, Some(k), 12, 10) / so_inf[1] - 1.0,
             ];
-            let e_so = (so[1] - so[0]).abs();
-            let diff = so[1] - s_ref;
+            let (s_so, e_so) = (so[1], (so[1] - so[0]).abs());
             println!(
-                "alpha {alpha} mu {mu} K {k:.0e}: reference shift {s_ref:.6e} +- {e_ref:.1e}, \
-                 second-order {:.6e} +- {e_so:.1e}, difference {diff:.2e} ({:.1}% of the shift)",
-                so[1],
-                100.0 * (diff / s_ref).abs()
+                "alpha {alpha} mu {mu} K {k:.0e}: reference {s_ref:.7e} +- {e_ref:.1e}, extensible beam \
+                 (rotation) {s_rot:.7e} +- {e_rot:.1e}, second order {s_so:.7e} +- {e_so:.1e}, extensible \
+                 beam (transverse) {s_tr:.7e} +- {e_tr:.1e}"
             );
-            assert!(e_so <= 1e-5, "the second-order shift is converged: {e_so}");
-            if k < 1e5 {
-                assert!(diff.abs() > 2.0 * (e_ref + e_so), "a model difference, not discretisation: {diff}");
-            }
-            relative.push((diff / s_ref).abs());
+            let agreement = (s_ref - s_rot).abs();
+            println!("  reference - extensible beam (rotation): {agreement:.1e}");
+            assert!(agreement <= 2.0 * (e_ref + e_rot) + 1e-9 && agreement <= 1e-5, "{agreement}");
+            let (gap, law) = (s_so - s_ref, s_tr - s_rot);
+            println!(
+                "  second order - reference: {gap:.4e} ({:.1} % of the shift); the laws' difference \
+                 {law:.4e}; residual {:.1e}",
+                100.0 * (gap / s_ref).abs(),
+                (gap - law).abs()
+            );
+            assert!(gap.abs() > 2.0 * (e_so + e_ref), "a model difference, not discretisation: {gap}");
+            let budget = 2.0 * (e_so + e_ref + e_rot + e_tr) + 1e-9;
+            assert!((gap - law).abs() <= budget.min(1e-5), "the bending law: {gap} vs {law}");
         }
-        assert!(relative[1] < relative[0], "agreement improves with K: {relative:?}");
     }
 }
 
@@ -83,6 +106,7 @@ fn reference_and_second_order_shifts_with_finite_ea() {
 /// more than both (the models of the stretch differ, as for the
 /// frequencies above).
 #[test]
+#[ignore = "measurement, about 2 minutes"]
 fn kane_peak_with_finite_ea() {
     let scene =
         flexhub_beam::Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))

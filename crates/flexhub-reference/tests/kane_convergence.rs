@@ -7,7 +7,8 @@
 //!
 //! The fast test measures the time-step order on a coarse mesh; the
 //! `#[ignore]`d study (`cargo test --release -p flexhub-reference --test
-//! kane_convergence -- --ignored --nocapture`, about 2 minutes) measures
+//! kane_convergence -- --ignored --nocapture`, about 11 minutes on a shared
+//! machine) measures
 //! both orders at Omega_s = 4, 6 and 10 rad/s and prints the converged peaks.
 
 use flexhub_beam::{peak_tip_inplane, Scene};
@@ -44,7 +45,7 @@ fn time_step_order_is_two() {
 }
 
 #[test]
-#[ignore = "convergence study, about 2 minutes"]
+#[ignore = "convergence study, about 11 minutes"]
 fn kane_peaks_converge_in_elements_and_time_step() {
     for omega_s in [4.0, 6.0, 10.0] {
         let n = [16, 32, 64].map(|n| run(omega_s, n, 1e-3, 1e7));

@@ -13,7 +13,7 @@ use flexhub_exact::{frequencies, Plane, Problem};
 use flexhub_reference::modal;
 
 /// K far enough in the inextensible limit that its 1/K effect (measured
-/// below: at most 7e-4 relative at K = 1e5, so 7e-9 at 1e10) is far
+/// below: at most 1e-3 relative at K = 1e5, so 1e-8 at 1e10) is far
 /// below the N = 16 discretisation error.
 const STIFF: f64 = 1e10;
 
