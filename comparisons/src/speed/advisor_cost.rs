@@ -13,7 +13,7 @@ use crate::common::{time_interleaved, Timing};
 use crate::families::{kane_scene, Family, FamilyResult, ModalBeam, SpinCase, Stepper};
 use crate::output::Report;
 use crate::ReportError;
-use flexhub_advisor::cost::StepCost;
+use flexhub_advisor::cost::{StepCost, StepCosts};
 use flexhub_beam::{Model, Plane};
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -50,17 +50,19 @@ struct CostRow {
     refit_ns: Num,
 }
 
-/// Times the Stiffened and Linear beams at each of [`MODES`], writes the
+/// Times the Stiffened, Linear and SecondOrder beams at each of [`MODES`], writes the
 /// CSV and returns the paragraph for the section's README.
 ///
 /// # Errors
 /// The CSV could not be written.
 pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> {
     let (min_seconds, reps) = (sp.min_seconds, sp.reps);
-    let advisor = StepCost::default();
+    let advisor = StepCosts::default();
     let case = SpinCase::nondimensional(&kane_scene()?, Plane::InPlane, ETA, 0.0, 0.0);
-    let settings: Vec<(Model, usize)> =
-        [Model::Stiffened, Model::Linear].into_iter().flat_map(|m| MODES.map(|n| (m, n))).collect();
+    let settings: Vec<(Model, usize)> = [Model::Stiffened, Model::Linear, Model::SecondOrder]
+        .into_iter()
+        .flat_map(|m| MODES.map(|n| (m, n)))
+        .collect();
     let beams: Vec<ModalBeam> = settings.iter().map(|&(m, n)| ModalBeam::new(m, n).dt(DT)).collect();
     let built: Vec<FamilyResult<Stepper<'_>>> = beams.iter().map(|b| b.stepper(&case)).collect();
     let mut steppers: Vec<Stepper<'_>> = Vec::new();
@@ -81,18 +83,21 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
         measured.iter().filter(|m| m.0 == which).filter_map(|&(_, n, t)| Some((n, 1e9 * t?.median))).collect()
     };
     let stiffened = table(Model::Stiffened);
-    let refit = (stiffened.len() >= 3).then(|| StepCost::fit(&stiffened));
-    let predict = |c: &StepCost, model: Model, n: usize| match model {
-        Model::Linear => c.linear_ns(n),
-        _ => c.stiffened_ns(n),
-    };
+    let second = table(Model::SecondOrder);
+    let refit = (stiffened.len() >= 3 && second.len() >= 3)
+        .then(|| StepCosts { stiffened: StepCost::fit(&stiffened), second_order: StepCost::fit(&second) });
+    let predict = |c: &StepCosts, model: Model, n: usize| c.ns(model, n);
     let rows: Vec<CostRow> = measured
         .iter()
         .map(|&(model, n, t)| {
             let t = t.unwrap_or(Timing::NONE);
             let a = predict(&advisor, model, n);
             CostRow {
-                model: if model == Model::Linear { "linear" } else { "stiffened" },
+                model: match model {
+                    Model::Linear => "linear",
+                    Model::SecondOrder => "second-order",
+                    _ => "stiffened",
+                },
                 n,
                 measured_ns_median: Num(1e9 * t.median),
                 measured_ns_min: Num(1e9 * t.min),
@@ -118,12 +123,12 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
     let _ = write!(
         md,
         "the standalone beam's step (the Kane beam at eta = {ETA}, static basis, implicit midpoint, dt = {DT} s), \
-         Stiffened and Linear at n = {MODES:?}, timed in {} interleaved rounds (so that a change of the machine's \
-         load falls on all ten alike), beside `flexhub_advisor::cost::StepCost`'s prediction (fitted to such a \
+         Stiffened, Linear and SecondOrder at n = {MODES:?}, timed in {} interleaved rounds (so that a change of the machine's \
+         load falls on all fifteen alike), beside `flexhub_advisor::cost::StepCost`'s prediction (fitted to such a \
          run). Predicted/measured is {scale:.2} at the median (this machine today against the table's run) and \
          within {worst:.2}x of that everywhere: the model's relative costs **{}** with this run (criterion: \
          within {COST_AGREEMENT:.3}x, below which two models whose costs differ by a doubling of n cannot swap; the \
-         advisor ranks by these ratios). `refit_ns` is the same model fitted to this run's Stiffened timings.\n\n",
+         advisor ranks by these ratios). `refit_ns` is the same model fitted to this run's Stiffened and SecondOrder timings.\n\n",
         reps,
         if agrees { "agree" } else { "do not agree" }
     );

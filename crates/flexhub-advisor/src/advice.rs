@@ -23,6 +23,14 @@ pub enum Choice {
         /// The basis.
         basis: Basis,
     },
+    /// [`Model::SecondOrder`] (inextensible, implicit midpoint) with `n`
+    /// modes per plane of `basis` (static or enriched).
+    SecondOrder {
+        /// Modes per plane.
+        n: usize,
+        /// The basis.
+        basis: Basis,
+    },
 }
 
 impl Choice {
@@ -31,7 +39,7 @@ impl Choice {
     pub fn modes(&self) -> usize {
         match *self {
             Choice::Rigid => 0,
-            Choice::Linear { n } | Choice::Stiffened { n, .. } => n,
+            Choice::Linear { n } | Choice::Stiffened { n, .. } | Choice::SecondOrder { n, .. } => n,
         }
     }
 
@@ -42,6 +50,7 @@ impl Choice {
             Choice::Rigid => None,
             Choice::Linear { .. } => Some(Model::Linear),
             Choice::Stiffened { .. } => Some(Model::Stiffened),
+            Choice::SecondOrder { .. } => Some(Model::SecondOrder),
         }
     }
 
@@ -51,7 +60,7 @@ impl Choice {
         match *self {
             Choice::Rigid => None,
             Choice::Linear { .. } => Some(Basis::Static),
-            Choice::Stiffened { basis, .. } => Some(basis),
+            Choice::Stiffened { basis, .. } | Choice::SecondOrder { basis, .. } => Some(basis),
         }
     }
 }
@@ -61,11 +70,18 @@ impl std::fmt::Display for Choice {
         match *self {
             Choice::Rigid => write!(f, "rigid"),
             Choice::Linear { n } => write!(f, "Linear, n = {n}, static basis"),
-            Choice::Stiffened { n, basis: Basis::Rotating { design_eta } } => {
-                write!(f, "Stiffened, n = {n}, rotating basis at eta_d = {design_eta:.4}")
-            }
-            Choice::Stiffened { n, .. } => write!(f, "Stiffened, n = {n}, static basis"),
+            Choice::Stiffened { n, basis } => write!(f, "Stiffened, n = {n}, {}", basis_text(basis)),
+            Choice::SecondOrder { n, basis } => write!(f, "SecondOrder, n = {n}, {}", basis_text(basis)),
         }
+    }
+}
+
+/// A basis as the advice prints it.
+pub(crate) fn basis_text(basis: Basis) -> String {
+    match basis {
+        Basis::Rotating { design_eta } => format!("rotating basis at eta_d = {design_eta:.4}"),
+        Basis::Enriched => "enriched basis".into(),
+        _ => "static basis".into(),
     }
 }
 
@@ -84,6 +100,10 @@ pub struct Candidate {
     pub time_error: f64,
     /// Quasi-static truncation part (tip quantity) at the worst point.
     pub quasi_static_error: f64,
+    /// Model-error floor (tip quantity): the quasi-static effect of the
+    /// terms the model drops, at the worst spin (`crate::floor`, F1/F2; 0
+    /// for frequencies and rigid).
+    pub model_floor: f64,
     /// Was the modal part extrapolated past n = 8, and with which order.
     pub extrapolation_order: Option<f64>,
     /// Where the worst error sits.
@@ -126,6 +146,11 @@ pub struct Advice {
     pub candidate: Candidate,
     /// Predicted cost per step \[ns\].
     pub predicted_cost_ns: f64,
+    /// The ladder's top rung, the geometrically exact reference beam: its
+    /// cost per step \[ns\] ([`crate::cost::REFERENCE_STEP_NS`]). Reported,
+    /// never chosen: it is the truth the validation measures against, not
+    /// a real-time model.
+    pub reference_cost_ns: f64,
     /// Roles of the chosen model's modes at the host's `dt` (both planes of interest).
     pub modes: Vec<ModeAdvice>,
     /// The prediction is an upper estimate (pre-asymptotic extrapolation
@@ -161,6 +186,11 @@ impl std::fmt::Display for Advice {
             if self.conservative { ", upper estimate" } else { "" }
         )?;
         writeln!(f, "predicted cost: {:.0} ns per step", self.predicted_cost_ns)?;
+        writeln!(
+            f,
+            "reference (geometrically exact, the truth, not for real time): {:.0} ns per step",
+            self.reference_cost_ns
+        )?;
         for m in &self.modes {
             writeln!(
                 f,

@@ -1,14 +1,15 @@
 //! The decision: enumerate the candidates, predict their error and cost,
 //! take the cheapest that meets the tolerance.
 
-use crate::advice::{Advice, Candidate, Choice, ModeAdvice};
+use crate::advice::{basis_text, Advice, Candidate, Choice, ModeAdvice};
 use crate::candidates::{family_candidates, rigid_candidate, Family};
+use crate::cost::REFERENCE_STEP_NS;
 use crate::predict::{exact_omegas, tip_mode_errors, Role, MAX_MODES};
 use crate::request::{AdviceRequest, Allowed, Quantity};
 use crate::scene::AdviceScene;
 use crate::timestep::phase_error;
 use crate::AdviceError;
-use flexhub_beam::{Basis, Model, Plane};
+use flexhub_beam::{Basis, Integrator, Model, Plane};
 
 /// Spins at which the advisor evaluates the error: `count` evenly over the range \[rad/s\].
 pub(crate) fn spin_samples(scene: &AdviceScene, count: usize) -> Vec<f64> {
@@ -67,6 +68,12 @@ pub fn advise(scene: &AdviceScene, request: &AdviceRequest) -> Result<Advice, Ad
     if allowed.rigid {
         candidates.push(rigid_candidate(scene, request, &ends, &mut reasons)?);
     }
+    if allowed.second_order && scene.host.integrator != Integrator::ImplicitMidpoint {
+        reasons.push(
+            "second order: excluded, it steps with the implicit midpoint rule only (the host's integrator is generalized-alpha)"
+                .into(),
+        );
+    }
     let families = families(scene, allowed, linear_diverges);
     candidates.extend(family_candidates(scene, request, &families, &ends)?);
 
@@ -84,6 +91,11 @@ pub fn advise(scene: &AdviceScene, request: &AdviceRequest) -> Result<Advice, Ad
     };
 
     describe_families(&candidates, tol, &mut reasons);
+    reasons.push(format!(
+        "reference: flexhub-reference (geometrically exact, 16 elements), the ladder's top rung: the truth the tip validation measures against, not offered for real time ({:.0} ns per step, {:.0}x the choice)",
+        REFERENCE_STEP_NS,
+        REFERENCE_STEP_NS / best.cost_ns.max(1.0)
+    ));
     let modes = mode_roles(scene, request, &best)?;
     let conservative = explain_choice(&best, &modes, scene.host.dt, tol, &mut reasons);
     Ok(Advice {
@@ -91,6 +103,7 @@ pub fn advise(scene: &AdviceScene, request: &AdviceRequest) -> Result<Advice, Ad
         request: *request,
         predicted_error: best.predicted_error,
         predicted_cost_ns: best.cost_ns,
+        reference_cost_ns: REFERENCE_STEP_NS,
         candidate: best,
         modes,
         conservative,
@@ -119,8 +132,11 @@ fn scene_reason(scene: &AdviceScene) -> String {
     )
 }
 
-/// The allowed beam families: Linear (unless it diverges), Stiffened on
-/// the static basis and on each rotating design point.
+/// The allowed beam families, the ladder's rungs in order: Linear (unless
+/// it diverges), Stiffened on the static basis, on each rotating design
+/// point and on the enriched basis, SecondOrder on the static and the
+/// enriched basis (implicit-midpoint hosts only: its step is the midpoint
+/// rule).
 pub(crate) fn families(scene: &AdviceScene, allowed: Allowed, linear_diverges: bool) -> Vec<Family> {
     let mut families = Vec::new();
     if allowed.linear && !linear_diverges {
@@ -132,6 +148,15 @@ pub(crate) fn families(scene: &AdviceScene, allowed: Allowed, linear_diverges: b
             for eta in design_etas(scene) {
                 families.push(Family { model: Model::Stiffened, basis: Basis::Rotating { design_eta: eta } });
             }
+        }
+        if allowed.enriched_basis {
+            families.push(Family { model: Model::Stiffened, basis: Basis::Enriched });
+        }
+    }
+    if allowed.second_order && scene.host.integrator == Integrator::ImplicitMidpoint {
+        families.push(Family { model: Model::SecondOrder, basis: Basis::Static });
+        if allowed.enriched_basis {
+            families.push(Family { model: Model::SecondOrder, basis: Basis::Enriched });
         }
     }
     families
@@ -199,7 +224,7 @@ fn explain_choice(
         ));
     }
     reasons.push(format!(
-        "cost: {:.0} ns per step (fit c0 + c2 (2n)^2 + c3 (2n)^3 to the beam crate's measured 235 ns .. 17.4 us)",
+        "cost: {:.0} ns per step (c0 + c2 (2n)^2 + c3 (2n)^3 fitted per model to measured step costs, cost module)",
         best.cost_ns
     ));
     reasons.push(format!(
@@ -216,13 +241,15 @@ fn limit_reason(c: &Candidate) -> String {
         ("modal", c.modal_error.abs()),
         ("time step", c.time_error.abs()),
         ("quasi-static", c.quasi_static_error),
+        ("model (dropped terms)", c.model_floor),
     ];
     let (name, _) = parts.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap_or(&parts[0]);
     format!(
-        "dominated by the {name} error: modal {:.2e}, time step {:.2e}, quasi-static {:.2e}{}",
+        "dominated by the {name} error: modal {:.2e}, time step {:.2e}, quasi-static {:.2e}, model {:.2e}{}",
         c.modal_error,
         c.time_error,
         c.quasi_static_error,
+        c.model_floor,
         c.worst_plane.map_or(String::new(), |p| format!(", worst {p:?} at {:.4} rad/s", c.worst_spin))
     )
 }
@@ -233,10 +260,9 @@ fn describe_families(candidates: &[Candidate], tol: f64, reasons: &mut Vec<Strin
     for c in candidates.iter().filter(|c| c.choice != Choice::Rigid) {
         let family = match c.choice {
             Choice::Linear { .. } => "linear".to_string(),
-            Choice::Stiffened { basis: Basis::Rotating { design_eta }, .. } => {
-                format!("stiffened, rotating basis eta_d = {design_eta:.3}")
-            }
-            _ => "stiffened, static basis".to_string(),
+            Choice::Stiffened { basis, .. } => format!("stiffened, {}", basis_text(basis)),
+            Choice::SecondOrder { basis, .. } => format!("second order, {}", basis_text(basis)),
+            Choice::Rigid => "rigid".to_string(),
         };
         if seen.contains(&family) {
             continue;

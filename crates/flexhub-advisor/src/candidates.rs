@@ -2,10 +2,11 @@
 //! its predicted error (modal, integrator, quasi-static) and cost.
 
 use crate::advice::{Candidate, Choice};
-use crate::cost::StepCost;
+use crate::cost::StepCosts;
+use crate::floor::model_floors;
 use crate::predict::{
-    anchor_basis, beam_from, exact_omegas, extrapolate, frequency_total, reference_tip, static_tip,
-    tip_mode_errors, ModalTable, Point, ANCHOR_MODES, MAX_MODES,
+    exact_omegas, extrapolate, frequency_total, reference_tip, static_tip, tip_mode_errors, Anchor,
+    ModalTable, Point, ANCHOR_MODES, MAX_MODES,
 };
 use crate::request::{AdviceRequest, Quantity};
 use crate::scene::AdviceScene;
@@ -18,10 +19,25 @@ pub(crate) struct Family {
     pub(crate) basis: Basis,
 }
 
-fn make_choice(family: &Family, n: usize) -> Choice {
-    match family.model {
-        Model::Linear => Choice::Linear { n },
-        _ => Choice::Stiffened { n, basis: family.basis },
+impl Family {
+    /// The family's configuration with `n` modes per plane.
+    pub(crate) fn choice(&self, n: usize) -> Choice {
+        match self.model {
+            Model::Linear => Choice::Linear { n },
+            Model::SecondOrder => Choice::SecondOrder { n, basis: self.basis },
+            _ => Choice::Stiffened { n, basis: self.basis },
+        }
+    }
+
+    /// The model whose eigen-analysis and static response the predictor
+    /// computes: SecondOrder linearised about the straight beam is
+    /// Stiffened (beam crate, `Model::SecondOrder`), so it shares
+    /// Stiffened's computed rows on the same basis and adds its own floor.
+    fn linearised(&self) -> Model {
+        match self.model {
+            Model::SecondOrder => Model::Stiffened,
+            m => m,
+        }
     }
 }
 
@@ -59,30 +75,43 @@ pub(crate) fn family_candidates(
     families: &[Family],
     ends: &[f64],
 ) -> Result<Vec<Candidate>, AdviceError> {
-    let cost = StepCost::default();
+    let cost = StepCosts::default();
     let planes = request.planes.planes();
+    let floors = match request.quantity {
+        Quantity::TipDeflection => Some(model_floors(scene, planes, ends)?),
+        Quantity::Frequency => None,
+    };
     let mut candidates = Vec::new();
-    // Anchor bases are shared by the Linear and Stiffened static families.
-    let mut static_anchor = None;
+    // Anchors and computed rows are shared between the families of one
+    // basis (Linear and Stiffened static; Stiffened and SecondOrder).
+    let mut anchors: Vec<(Basis, Anchor)> = Vec::new();
+    let mut computed: Vec<((Basis, Model), Vec<Candidate>)> = Vec::new();
     for fam in families {
-        let modal = match fam.basis {
-            Basis::Static => {
-                static_anchor.get_or_insert_with(|| anchor_basis(scene, Basis::Static)).clone()?
+        let key = (fam.basis, fam.linearised());
+        let rows = match computed.iter().find(|(k, _)| *k == key) {
+            Some((_, rows)) => rows.clone(),
+            None => {
+                if !anchors.iter().any(|(b, _)| *b == fam.basis) {
+                    anchors.push((fam.basis, Anchor::new(scene, fam.basis)?));
+                }
+                let anchor = &anchors.iter().find(|(b, _)| *b == fam.basis).expect("pushed above").1;
+                let grid = FamilyGrid { scene, anchor, model: key.1, planes, ends };
+                let rows = match request.quantity {
+                    Quantity::Frequency => grid.frequency_rows(request)?,
+                    Quantity::TipDeflection => grid.tip_rows()?,
+                };
+                computed.push((key, rows.clone()));
+                rows
             }
-            b => anchor_basis(scene, b)?,
-        };
-        let grid = FamilyGrid { scene, modal: &modal, model: fam.model, planes, ends };
-        let rows = match request.quantity {
-            Quantity::Frequency => grid.frequency_rows(request)?,
-            Quantity::TipDeflection => grid.tip_rows()?,
         };
         for (n, mut c) in rows.into_iter().enumerate() {
             let n = n + 1;
-            c.choice = make_choice(fam, n);
-            c.cost_ns = match fam.model {
-                Model::Linear => cost.linear_ns(n),
-                _ => cost.stiffened_ns(n),
-            };
+            c.choice = fam.choice(n);
+            c.cost_ns = cost.ns(fam.model, n);
+            if let Some(f) = floors {
+                c.model_floor = f.of(fam.model);
+                c.predicted_error += c.model_floor;
+            }
             candidates.push(c);
         }
     }
@@ -97,6 +126,7 @@ fn empty_candidate() -> Candidate {
         modal_error: f64::INFINITY,
         time_error: 0.0,
         quasi_static_error: 0.0,
+        model_floor: 0.0,
         extrapolation_order: None,
         worst_plane: None,
         worst_spin: 0.0,
@@ -120,11 +150,11 @@ fn grid<T>(
     Ok(out)
 }
 
-/// One family's anchor basis and the grid (planes of interest times the
+/// One family's anchor and the grid (planes of interest times the
 /// spins of the envelope's ends) its error is predicted on.
 struct FamilyGrid<'a> {
     scene: &'a AdviceScene,
-    modal: &'a flexhub_beam::ModalBasis,
+    anchor: &'a Anchor,
     model: Model,
     planes: &'a [Plane],
     ends: &'a [f64],
@@ -143,7 +173,7 @@ impl FamilyGrid<'_> {
                 exact.push(e);
             }
         }
-        let table = ModalTable::new(scene, self.modal, model, points, exact)?;
+        let table = ModalTable::new(scene, self.anchor, model, points, exact)?;
         let (h, integ) = (scene.host.dt, scene.host.integrator);
         let mut out = Vec::new();
         for n in 1..=MAX_MODES {
@@ -172,7 +202,7 @@ impl FamilyGrid<'_> {
 
     /// Tip predictions for `n = 1..=16`.
     fn tip_rows(&self) -> Result<Vec<Candidate>, AdviceError> {
-        let (scene, modal, model, planes) = (self.scene, self.modal, self.model, self.planes);
+        let (scene, anchor, model, planes) = (self.scene, self.anchor, self.model, self.planes);
         let l = scene.beam.length;
         let hi = scene.motion.max_spin_rate;
         let refs = grid(planes, self.ends, |plane, w| reference_tip(scene, plane, w))?;
@@ -180,7 +210,7 @@ impl FamilyGrid<'_> {
         let mut stat: Vec<Vec<f64>> = Vec::new();
         let mut budget: Vec<Vec<f64>> = Vec::new();
         for n in 1..=ANCHOR_MODES {
-            let beam = beam_from(scene, modal, n, model)?;
+            let beam = anchor.beam(scene, n, model)?;
             stat.push(
                 refs.iter()
                     .map(|&(p, w, r)| static_tip(&beam, scene, p, w).map_or(f64::INFINITY, |d| (d - r) / l))

@@ -23,6 +23,19 @@
 //! same run measured the Linear step equal to the Stiffened one within its
 //! noise (`timing_advisor_cost.csv`), which this small saving respects.
 //! The rigid model has no beam degree of freedom: 0 ns.
+//!
+//! [`Model::SecondOrder`](flexhub_beam::Model::SecondOrder) steps by Newton's method on the same
+//! `2n` unknowns (its cubic force and tangent evaluated at the quadrature
+//! points of its tables, O(m^2) per iteration, one dense `m x m` solve per
+//! iteration, a few iterations): the same form `c0 + c2 m^2 + c3 m^3`,
+//! with its own coefficients, fitted the same way (relative least
+//! squares) to [`MEASURED_SECOND_ORDER_STEP_NS`]. Those come from the same
+//! timing code in the same run as a Stiffened table (the report's
+//! `timing_advisor_cost.csv`, which times both models interleaved) and are
+//! stored on the scale of [`MEASURED_STEP_NS`]: each is that run's
+//! SecondOrder/Stiffened ratio at the same `n` times the Stiffened entry
+//! here, so the two tables compare as the run measured them even though
+//! the machine's speed differed between the runs.
 //! The basis does not change the cost (same matrix sizes), nor does the
 //! integrator to this model's resolution (one dense solve per step either way).
 //! The absolute numbers depend on the machine and its load; the advisor
@@ -34,6 +47,52 @@
 /// 2026-12-18 13:00 UTC (thread CPU time; spreads 0.2 %-5 %).
 pub const MEASURED_STEP_NS: [(usize, f64); 5] =
     [(1, 534.0), (2, 790.0), (4, 1527.0), (8, 4238.0), (16, 17409.0)];
+
+/// Measured SecondOrder step costs (static basis, inextensible, implicit
+/// midpoint): (modes per plane, ns per step) on the scale of
+/// [`MEASURED_STEP_NS`] (module docs): the run of 2026-12-24 14:10 UTC
+/// (`flexhub report --quick`, `timing_advisor_cost.csv`), ratio to that
+/// run's Stiffened step times the Stiffened entry of the same `n`.
+pub const MEASURED_SECOND_ORDER_STEP_NS: [(usize, f64); 5] =
+    [(1, 534.0 * 20.0), (2, 790.0 * 20.0), (4, 1527.0 * 17.0), (8, 4238.0 * 19.0), (16, 17409.0 * 19.0)];
+
+/// Cost of one step of the geometrically exact reference beam
+/// (`flexhub-reference`, 16 elements, inextensible limit `K = 1e7`) on the
+/// scale of [`MEASURED_STEP_NS`] \[ns\]: the full report's
+/// `timing_hierarchy.csv` (run of 2026-12-24, Kane spin-up, dt = 1e-3 s)
+/// measured it at 0.06925 CPU s per simulated s, 44.2 times that run's
+/// Stiffened static n = 8 (0.001567), times the Stiffened n = 8 entry here.
+/// The advisor reports it as the ladder's top rung, the truth, and never
+/// picks it (not for real time).
+pub const REFERENCE_STEP_NS: f64 = 4238.0 * (0.069_254_337_5 / 0.001_566_931_68);
+
+/// The step costs of every model: [`StepCost`] fits per model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepCosts {
+    /// Stiffened (and, less the geometric terms, Linear).
+    pub stiffened: StepCost,
+    /// SecondOrder.
+    pub second_order: StepCost,
+}
+
+impl Default for StepCosts {
+    fn default() -> Self {
+        Self { stiffened: StepCost::default(), second_order: StepCost::fit(&MEASURED_SECOND_ORDER_STEP_NS) }
+    }
+}
+
+impl StepCosts {
+    /// Step cost of `model` with `n` modes per plane \[ns\] (the basis does
+    /// not change it: same matrix sizes).
+    #[must_use]
+    pub fn ns(&self, model: flexhub_beam::Model, n: usize) -> f64 {
+        match model {
+            flexhub_beam::Model::Linear => self.stiffened.linear_ns(n),
+            flexhub_beam::Model::SecondOrder => self.second_order.stiffened_ns(n),
+            _ => self.stiffened.stiffened_ns(n),
+        }
+    }
+}
 
 /// The fitted cost model.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -110,6 +169,23 @@ mod tests {
         }
         for n in 1..16 {
             assert!(c.stiffened_ns(n + 1) > c.stiffened_ns(n), "cost must grow with n");
+        }
+    }
+
+    #[test]
+    fn second_order_fit_reproduces_its_measured_costs_and_costs_more() {
+        let c = StepCosts::default();
+        for &(n, t) in &MEASURED_SECOND_ORDER_STEP_NS {
+            let fit = c.ns(flexhub_beam::Model::SecondOrder, n);
+            assert!((0.75..1.33).contains(&(fit / t)), "n = {n}: fit {fit} vs measured {t}");
+        }
+        for n in 1..=16 {
+            let (so, st) =
+                (c.ns(flexhub_beam::Model::SecondOrder, n), c.ns(flexhub_beam::Model::Stiffened, n));
+            assert!(so > st, "n = {n}: SecondOrder {so} ns must cost more than Stiffened {st} ns");
+            if n < 16 {
+                assert!(c.ns(flexhub_beam::Model::SecondOrder, n + 1) > so, "cost must grow with n");
+            }
         }
     }
 }

@@ -53,6 +53,7 @@ mod build;
 mod candidates;
 pub mod cost;
 mod error;
+mod floor;
 pub mod predict;
 mod request;
 mod scene;

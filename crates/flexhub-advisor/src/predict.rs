@@ -164,7 +164,7 @@ pub(crate) fn plane_stiffness(beam: &FlexBeam, plane: Plane, omega: f64) -> DMat
         Plane::InPlane => &m.stiffness_y - &m.mass * w2,
         Plane::OutOfPlane => m.stiffness_z.clone(),
     };
-    if beam.model() == Model::Stiffened {
+    if beam.model() != Model::Linear {
         K + &m.geometric_spin * w2
     } else {
         K
@@ -231,10 +231,10 @@ pub(crate) fn extrapolate(e6: f64, e8: f64, n: usize, linear: bool) -> (f64, Opt
 }
 
 impl ModalTable {
-    /// Computes the table for `model` on the anchor basis `modal`.
+    /// Computes the table for `model` on `anchor`.
     pub(crate) fn new(
         scene: &AdviceScene,
-        modal: &ModalBasis,
+        anchor: &Anchor,
         model: Model,
         points: Vec<Point>,
         exact: Vec<f64>,
@@ -242,7 +242,7 @@ impl ModalTable {
         let kmax = points.iter().map(|p| p.mode + 1).max().unwrap_or(1);
         let mut err = Vec::with_capacity(MAX_MODES);
         for n in 1..=ANCHOR_MODES {
-            let beam = beam_from(scene, modal, n, model)?;
+            let beam = anchor.beam(scene, n, model)?;
             let mut row = Vec::with_capacity(points.len());
             let mut cache: Vec<(SpinKey, Vec<Option<f64>>)> = Vec::new();
             for (p, &ex) in points.iter().zip(&exact) {
@@ -345,6 +345,39 @@ pub(crate) fn tip_mode_errors(
             (w, (c * d * drift).abs() / l, (c * d).abs() / l)
         })
         .collect())
+}
+
+/// Where a family's `n`-mode bases come from: the first `n` functions of
+/// one nested 8-mode basis (static, rotating), or a basis built for each
+/// `n` ([`Basis::Enriched`], whose functions change with `n`: its first
+/// `ceil(n/2)` static modes and `floor(n/2)` corrections).
+#[derive(Clone)]
+pub(crate) enum Anchor {
+    /// One basis of [`ANCHOR_MODES`] functions, truncated.
+    Nested(ModalBasis),
+    /// A basis of its own per `n`.
+    PerN(Basis),
+}
+
+impl Anchor {
+    /// The anchor of `basis` in `scene`.
+    pub(crate) fn new(scene: &AdviceScene, basis: Basis) -> Result<Self, AdviceError> {
+        Ok(match basis {
+            Basis::Enriched => Anchor::PerN(basis),
+            b => Anchor::Nested(anchor_basis(scene, b)?),
+        })
+    }
+
+    /// The `n`-mode beam of `model` on this anchor.
+    pub(crate) fn beam(&self, scene: &AdviceScene, n: usize, model: Model) -> Result<FlexBeam, AdviceError> {
+        match self {
+            Anchor::Nested(modal) => beam_from(scene, modal, n, model),
+            Anchor::PerN(basis) => {
+                let modal = ModalBasis::new(*basis, n, scene.alpha(), scene.mu())?;
+                Ok(FlexBeam::from_basis(parameters(scene), &modal, model, scene.host.integrator)?)
+            }
+        }
+    }
 }
 
 /// Builds the 8-mode anchor basis.

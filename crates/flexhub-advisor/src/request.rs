@@ -73,11 +73,45 @@ pub struct Allowed {
     pub stiffened: bool,
     /// May the Stiffened model use a [`flexhub_beam::Basis::Rotating`] basis.
     pub rotating_basis: bool,
+    /// [`flexhub_beam::Model::SecondOrder`] (static and, if allowed,
+    /// enriched basis; implicit-midpoint hosts only).
+    pub second_order: bool,
+    /// May the Stiffened and SecondOrder models use the
+    /// [`flexhub_beam::Basis::Enriched`] basis.
+    pub enriched_basis: bool,
 }
 
 impl Default for Allowed {
     fn default() -> Self {
-        Self { rigid: true, linear: true, stiffened: true, rotating_basis: true }
+        Self {
+            rigid: true,
+            linear: true,
+            stiffened: true,
+            rotating_basis: true,
+            second_order: true,
+            enriched_basis: true,
+        }
+    }
+}
+
+impl Allowed {
+    /// Nothing allowed (the start of a `models = [...]` list).
+    #[must_use]
+    pub fn none() -> Self {
+        Self {
+            rigid: false,
+            linear: false,
+            stiffened: false,
+            rotating_basis: false,
+            second_order: false,
+            enriched_basis: false,
+        }
+    }
+
+    /// Is any model allowed at all.
+    #[must_use]
+    pub fn any_model(&self) -> bool {
+        self.rigid || self.linear || self.stiffened || self.second_order
     }
 }
 
@@ -119,8 +153,7 @@ impl AdviceRequest {
         if self.modes == 0 || self.modes > MAX_MODES_OF_INTEREST {
             return Err(ParamError::rule("modes", self.modes as f64, "must be in 1..=4").into());
         }
-        let a = self.allowed;
-        if !(a.rigid || a.linear || a.stiffened) {
+        if !self.allowed.any_model() {
             return Err(AdviceError::Contradiction { message: "no model allowed".into() });
         }
         Ok(())

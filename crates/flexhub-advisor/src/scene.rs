@@ -34,8 +34,9 @@
 //! tolerance = 1e-3                # relative
 //! modes = 1                       # frequencies that must meet it, 1..=4 (default 1)
 //! planes = "both"                 # "in", "out" or "both" (default "both")
-//! models = ["rigid", "linear", "stiffened"]   # allowed (default: all)
+//! models = ["rigid", "linear", "stiffened", "second-order"]   # allowed (default: all)
 //! rotating_basis = true           # may the Stiffened model use a rotating basis (default true)
+//! enriched_basis = true           # may Stiffened / SecondOrder use the enriched basis (default true)
 //! ```
 //!
 //! Without `[motion]`, the envelope is the Kane spin-up's:
@@ -149,6 +150,7 @@ struct RawAccuracy {
     planes: Option<Spanned<String>>,
     models: Option<Spanned<Vec<String>>>,
     rotating_basis: Option<bool>,
+    enriched_basis: Option<bool>,
 }
 
 /// `[beam]` and `[spinup]` are flexhub-beam's tables, read and validated
@@ -457,29 +459,33 @@ fn parse_accuracy(text: &str, a: &RawAccuracy) -> Result<SceneAccuracy, AdviceEr
         },
     };
     let allowed = match &a.models {
-        None => a.rotating_basis.map(|r| Allowed { rotating_basis: r, ..Allowed::default() }),
+        None if a.rotating_basis.is_none() && a.enriched_basis.is_none() => None,
+        None => Some(Allowed {
+            rotating_basis: a.rotating_basis.unwrap_or(true),
+            enriched_basis: a.enriched_basis.unwrap_or(true),
+            ..Allowed::default()
+        }),
         Some(list) => {
-            let mut al = Allowed { rigid: false, linear: false, stiffened: false, rotating_basis: true };
+            let mut al = Allowed::none();
             for m in list.get_ref() {
                 match m.as_str() {
                     "rigid" => al.rigid = true,
                     "linear" => al.linear = true,
                     "stiffened" => al.stiffened = true,
-                    other => {
-                        return at(
-                            text,
-                            "accuracy.models",
-                            list.span(),
-                            AdviceError::Contradiction {
-                                message: format!(
-                                    "unknown model `{other}` (expected rigid, linear, stiffened)"
-                                ),
-                            },
-                        )
-                    }
+                    "second-order" => al.second_order = true,
+                    other => return at(
+                        text,
+                        "accuracy.models",
+                        list.span(),
+                        AdviceError::Contradiction {
+                            message: format!(
+                                "unknown model `{other}` (expected rigid, linear, stiffened, second-order)"
+                            ),
+                        },
+                    ),
                 }
             }
-            if !(al.rigid || al.linear || al.stiffened) {
+            if !al.any_model() {
                 return at(
                     text,
                     "accuracy.models",
@@ -488,6 +494,7 @@ fn parse_accuracy(text: &str, a: &RawAccuracy) -> Result<SceneAccuracy, AdviceEr
                 );
             }
             al.rotating_basis = a.rotating_basis.unwrap_or(true);
+            al.enriched_basis = a.enriched_basis.unwrap_or(true);
             Some(al)
         }
     };

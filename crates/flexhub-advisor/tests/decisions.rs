@@ -6,7 +6,7 @@
 //! refuses; a tolerance no model reaches is refused with the best attempt.
 
 use flexhub_advisor::{advise, AdviceError, AdviceRequest, AdviceScene, Allowed, Choice, PlaneSet, Quantity};
-use flexhub_beam::{Basis, Model};
+use flexhub_beam::{BaseMotion, Basis, Model, Plane};
 
 /// kane.toml's beam (omega_1(0) = 3.7977 rad/s) with a spin envelope.
 fn scene(max_spin: f64, dt: f64) -> AdviceScene {
@@ -47,7 +47,7 @@ fn past_the_first_frequency_linear_is_never_picked_in_plane() {
 #[test]
 fn linear_only_past_onset_is_refused() {
     let mut r = AdviceRequest::new(Quantity::Frequency, 1e-2);
-    r.allowed = Allowed { rigid: false, linear: true, stiffened: false, rotating_basis: false };
+    r.allowed = Allowed { linear: true, ..Allowed::none() };
     match advise(&scene(6.0, 1e-3), &r) {
         Err(AdviceError::LinearDiverges { spin_onset, spin_max, .. }) => {
             assert!((spin_onset - 3.7977).abs() < 1e-3 && spin_max == 6.0);
@@ -96,7 +96,7 @@ fn quasi_static_modes_are_the_fast_ones() {
     assert_eq!(a.choice.basis(), Some(Basis::Static));
     // Mode 1 (of interest) is dynamic; a mode is quasi-static only when its
     // midpoint phase error (w h)^2 / 12 exceeds the tolerance.
-    assert!(a.dynamic_modes(flexhub_beam::Plane::InPlane).contains(&1));
+    assert!(a.dynamic_modes(Plane::InPlane).contains(&1));
     for m in &a.modes {
         if m.role == flexhub_advisor::Role::QuasiStatic {
             assert!(m.index > 1 && m.omega_dt * m.omega_dt / 12.0 > 0.9e-3, "{m:?}");
@@ -115,5 +115,119 @@ fn example_scenes_advise() {
         if expect_rotating {
             assert!(matches!(a.choice.basis(), Some(Basis::Rotating { .. })), "{}", a.choice);
         }
+    }
+}
+
+/// The Kane spin-up (models/kane.toml: 0 -> 6 rad/s in 15 s) as a tip scene.
+fn kane() -> AdviceScene {
+    AdviceScene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml")).unwrap()
+}
+
+#[test]
+fn below_the_stiffened_floor_the_ladder_climbs_to_second_order() {
+    // Stiffened drops terms whose quasi-static effect on the Kane tip is
+    // ~9e-5 of the length (predicted; the reference-measured peak gap is
+    // 6.2e-5): a 1e-5 tolerance needs SecondOrder, 1e-3 does not.
+    let s = kane();
+    let a = advise(&s, &AdviceRequest::new(Quantity::TipDeflection, 1e-5)).unwrap();
+    assert_eq!(a.choice.model(), Some(Model::SecondOrder), "{a}");
+    let stiffened: Vec<_> =
+        a.candidates.iter().filter(|c| c.choice.model() == Some(Model::Stiffened)).collect();
+    assert!(!stiffened.is_empty());
+    for c in &stiffened {
+        assert!(c.predicted_error > 1e-5 && c.model_floor > 1e-5, "{}: {c:?}", c.choice);
+    }
+    // The floor of SecondOrder is the next order: (delta/l)^2 ~ 4e-3 of Stiffened's.
+    let floor = |m| a.candidates.iter().find(|c| c.choice.model() == Some(m)).unwrap().model_floor;
+    let ratio = floor(Model::SecondOrder) / floor(Model::Stiffened);
+    assert!((1e-3..1e-2).contains(&ratio), "floor ratio {ratio}");
+    assert!(
+        a.reference_cost_ns > a.predicted_cost_ns
+            && a.reasons.iter().any(|r| r.contains("not offered for real time"))
+    );
+    let beam = a.build_beam().unwrap().unwrap();
+    assert_eq!(beam.model(), Model::SecondOrder);
+    // Without SecondOrder the tolerance is refused, the floor named.
+    let mut r = AdviceRequest::new(Quantity::TipDeflection, 1e-5);
+    r.allowed.second_order = false;
+    match advise(&s, &r) {
+        Err(AdviceError::NoModelMeetsTolerance { reason, .. }) => {
+            assert!(reason.contains("model (dropped terms)"), "{reason}")
+        }
+        other => panic!("expected NoModelMeetsTolerance, got {other:?}"),
+    }
+    let a = advise(&s, &AdviceRequest::new(Quantity::TipDeflection, 1e-3)).unwrap();
+    assert_ne!(a.choice.model(), Some(Model::SecondOrder), "{a}");
+}
+
+#[test]
+fn the_stiffened_floor_grows_like_the_deflection_cubed() {
+    // (F1) starts at second order in the load: e_S ~ (delta/l)^3. Doubling
+    // a small Euler load (a stiff beam, delta/l ~ 1e-3) multiplies it by
+    // 2^3 = 8, up to the next order's relative (delta/l)^2 ~ 1e-5; and
+    // SecondOrder's (F2) by 2^5 = 32.
+    let floors = |acc: f64| {
+        let s = AdviceScene::from_toml_str(&format!(
+            "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 1400000.0\n\
+             [motion]\nmax_spin_rate = 6.0\nmax_angular_acceleration = {acc}\n"
+        ))
+        .unwrap();
+        let a = advise(&s, &AdviceRequest::new(Quantity::TipDeflection, 0.5)).unwrap();
+        let floor = |m| a.candidates.iter().find(|c| c.choice.model() == Some(m)).unwrap().model_floor;
+        (floor(Model::Stiffened), floor(Model::SecondOrder))
+    };
+    let (s1, t1) = floors(0.8);
+    let (s2, t2) = floors(1.6);
+    assert!(s1 > 0.0 && t1 > 0.0);
+    assert!((s2 / s1 / 8.0 - 1.0).abs() < 1e-2, "Stiffened floor ratio {}", s2 / s1);
+    assert!((t2 / t1 / 32.0 - 1.0).abs() < 1e-2, "SecondOrder floor ratio {}", t2 / t1);
+}
+
+#[test]
+fn second_order_is_not_offered_to_generalized_alpha_hosts() {
+    let mut s = kane();
+    s.host.integrator = flexhub_beam::Integrator::game();
+    let mut r = AdviceRequest::new(Quantity::TipDeflection, 1e-3);
+    r.allowed.enriched_basis = false;
+    let a = advise(&s, &r).unwrap();
+    assert!(a.candidates.iter().all(|c| c.choice.model() != Some(Model::SecondOrder)));
+    assert!(a.candidates.iter().all(|c| c.choice.basis() != Some(Basis::Enriched)));
+    assert!(a.reasons.iter().any(|l| l.contains("midpoint rule only")));
+}
+
+#[test]
+fn the_enriched_basis_is_predicted_on_its_own_basis_per_n() {
+    // eta = 10, mu = 1: the enriched basis converges where the static one
+    // does not (issue 16 item 3: n = 8 within 1e-5; static 1.8e-3). Each
+    // n's prediction is the beam built for that n (not a truncation of the
+    // 8-function one): checked against its own eigenvalues and flexhub-exact.
+    let t = (1.2e4_f64 / 14000.0).sqrt();
+    let omega = 10.0 / t;
+    let s = AdviceScene::from_toml_str(&format!(
+        "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 14000.0\ntip_mass = 12.0\n\
+         [motion]\nmin_spin_rate = {omega}\nmax_spin_rate = {omega}\nmax_angular_acceleration = 0.0\n"
+    ))
+    .unwrap();
+    let mut r = AdviceRequest::new(Quantity::Frequency, 1e-3);
+    r.planes = PlaneSet::InPlane;
+    r.allowed.rotating_basis = false;
+    let a = advise(&s, &r).unwrap();
+    let find = |basis, n| {
+        a.candidates
+            .iter()
+            .find(|c| c.choice == Choice::Stiffened { n, basis })
+            .unwrap_or_else(|| panic!("{basis:?} {n}"))
+    };
+    assert!(find(Basis::Enriched, 8).modal_error.abs() < 1e-5, "{:?}", find(Basis::Enriched, 8));
+    assert!(find(Basis::Static, 8).modal_error.abs() > 1e-3);
+    let problem = flexhub_exact::Problem::new(Plane::InPlane, omega * t, 0.0, 1.0).unwrap();
+    let exact = flexhub_exact::frequencies(&problem, 1).unwrap().omega[0] / t;
+    for n in [2, 4, 6] {
+        let c = find(Basis::Enriched, n);
+        let beam = flexhub_advisor::builder_for(&c.choice, &s.beam, &s.host).unwrap().build().unwrap();
+        let sv = beam.plane_eigenvalues(Plane::InPlane, &BaseMotion::spin_z(omega, 0.0)).unwrap();
+        let own = sv[0].sqrt() / exact - 1.0;
+        // Same computation, same numbers: to round-off of the eigen-solve.
+        assert!((c.modal_error - own).abs() <= 1e-9, "n = {n}: {} vs {own}", c.modal_error);
     }
 }

@@ -145,8 +145,22 @@ fn tip_specs() -> Vec<Spec> {
         tip(15.0, 0.5, 0.5, G, 1e-3, 1e-4, 500.0, 10.0),
         Spec { game: true, ..tip(30.0, 0.0, 0.0, 0.0, FAST, 1e-2, 4.0, 20.0) },
         tip(2.0, 0.0, 0.0, G, 1e-3, 1e-5, 100.0, 10.0),
+        // The ladder's upper rungs: the Kane beam itself (EI x1, T_s = 15 s)
+        // at tolerances below Stiffened's floor (its dropped second-order
+        // terms, ~(delta/l)^3 of the length at the ~6-9 % deflections of
+        // these spin-ups), where SecondOrder is needed: the spin-up to
+        // 10 rad/s (eta 9.258), to 6 rad/s (eta 5.555) at 2e-5, and the
+        // drooping blade (1 g along the spin axis) spun up to 6 rad/s.
+        Spec { quick: true, ..tip(KANE_ETA_10, 0.0, 0.0, 0.0, 1e-3, 1e-4, 1.0, 15.0) },
+        tip(KANE_ETA_6, 0.0, 0.0, 0.0, 1e-3, 2e-5, 1.0, 15.0),
+        tip(KANE_ETA_6, 0.0, 0.0, G, 1e-3, 2e-4, 1.0, 15.0),
     ]
 }
+
+/// `eta` of the Kane beam (`t = sqrt(rhoA l^4 / EI) = sqrt(1.2e4 / 1.4e4)` s) at 10 rad/s.
+const KANE_ETA_10: f64 = 10.0 * 0.925_820_099_772_551_5;
+/// `eta` of the Kane beam at 6 rad/s.
+const KANE_ETA_6: f64 = 6.0 * 0.925_820_099_772_551_5;
 
 /// Every validation scene, frequency scenes first.
 pub(crate) fn specs() -> Vec<Spec> {

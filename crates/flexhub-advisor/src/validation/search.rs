@@ -1,11 +1,17 @@
 //! The cheapest adequate model, found by simulating the candidates: every
 //! family the advisor weighs (Linear on the static basis unless it diverges
-//! in-plane inside the range, Stiffened on the static basis and on each
-//! rotating design point), `n = 1, 2, ...` (each built as
+//! in-plane inside the range, Stiffened on the static basis, on each
+//! rotating design point and on the enriched basis, SecondOrder on the
+//! static and the enriched basis for midpoint hosts), `n = 1, 2, ...` (each built as
 //! [`crate::Advice::build_beam`] builds the chosen one), each measured exactly as the chosen model is
 //! (simulated free vibration for frequency scenes, the time-domain tip
 //! against the reference for tip scenes), at the costs of the same
-//! [`StepCost`] table. Candidates are simulated in increasing cost (ties in
+//! [`StepCosts`] tables. Frequency scenes skip SecondOrder: linearised
+//! about the straight beam it *is* Stiffened (beam crate, tested there)
+//! at a higher cost per step, so it is never the cheapest adequate for a
+//! small-vibration frequency (and a free vibration large enough to show
+//! its nonlinearity would not measure the linear frequency the scene asks
+//! for). Candidates are simulated in increasing cost (ties in
 //! family order), so the first that meets the tolerance is the cheapest,
 //! and in each family that is the first `n` that meets it. Candidates
 //! costing more than `bound` (the chosen model's cost when it met the
@@ -15,12 +21,13 @@ use super::frequency::frequency_error;
 use super::tip::ReferenceTips;
 use crate::advice::Choice;
 use crate::build::builder_for;
-use crate::cost::StepCost;
+use crate::candidates::Family;
+use crate::cost::StepCosts;
 use crate::predict::{exact_omegas, MAX_MODES};
 use crate::request::{AdviceRequest, Quantity};
 use crate::scene::AdviceScene;
 use crate::AdviceError;
-use flexhub_beam::{Basis, FlexBeam, Model, Plane};
+use flexhub_beam::{FlexBeam, Model, Plane};
 
 /// The search's answer.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,12 +44,12 @@ pub struct Cheapest {
 
 /// The families the advisor weighs in `scene` for `req` (its own rule:
 /// Linear unless it diverges in-plane inside the range).
-fn families(scene: &AdviceScene, req: &AdviceRequest) -> Result<Vec<(Model, Basis)>, AdviceError> {
+fn families(scene: &AdviceScene, req: &AdviceRequest) -> Result<Vec<Family>, AdviceError> {
     let onset = exact_omegas(scene, Plane::InPlane, 0.0, 1)?[0];
     let diverges = req.planes.planes().contains(&Plane::InPlane) && scene.motion.max_spin_rate >= onset;
     Ok(crate::advise::families(scene, req.allowed, diverges)
         .into_iter()
-        .map(|f| (f.model, f.basis))
+        .filter(|f| req.quantity == Quantity::TipDeflection || f.model != Model::SecondOrder)
         .collect())
 }
 
@@ -74,13 +81,13 @@ pub fn cheapest_by_simulation(
             }
         }
     }
-    let cost = StepCost::default();
+    let cost = StepCosts::default();
     let families = families(scene, req)?;
     // (cost, family index, n), in increasing cost, ties in family order.
     let mut queue: Vec<(f64, usize, usize)> = Vec::new();
-    for (f, (model, _)) in families.iter().enumerate() {
+    for (f, family) in families.iter().enumerate() {
         for n in 1..=MAX_MODES {
-            let ns = if *model == Model::Linear { cost.linear_ns(n) } else { cost.stiffened_ns(n) };
+            let ns = cost.ns(family.model, n);
             if ns <= bound {
                 queue.push((ns, f, n));
             }
@@ -89,9 +96,7 @@ pub fn cheapest_by_simulation(
     queue.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let mut simulated = 0;
     for (ns, f, n) in queue {
-        let (model, basis) = families[f];
-        let choice =
-            if model == Model::Linear { Choice::Linear { n } } else { Choice::Stiffened { n, basis } };
+        let choice = families[f].choice(n);
         // Built as the advisor's choice would be (`Advice::build_beam`): what a user gets.
         let Some(builder) = builder_for(&choice, &scene.beam, &scene.host) else { continue };
         let mut beam = builder.build()?;

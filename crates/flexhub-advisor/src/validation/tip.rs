@@ -30,7 +30,7 @@ use crate::predict::{parameters, plane_stiffness};
 use crate::request::AdviceRequest;
 use crate::scene::AdviceScene;
 use crate::AdviceError;
-use flexhub_beam::{BaseMotion, FlexBeam, Plane, SpinProfile};
+use flexhub_beam::{BaseMotion, FlexBeam, Model, Plane, SpinProfile};
 use flexhub_reference::spinup::drive_at;
 use flexhub_reference::statics::steady_state;
 use flexhub_reference::{ReferenceBeam, ReferenceRun};
@@ -131,13 +131,19 @@ fn modal_equilibrium(beam: &FlexBeam, motion: &TipMotion, omega: f64) -> Option<
     Some(q)
 }
 
-/// The modal beam's tips on `grid` under `motion`, from its equilibrium at `Omega(0)`.
+/// The modal beam's tips on `grid` under `motion`, from its equilibrium at
+/// `Omega(0)` (SecondOrder: its own steady state, a Newton solve).
 ///
 /// # Errors
 /// The beam's step errors (a Linear beam diverging, a singular step).
 pub fn modal_tips(beam: &mut FlexBeam, motion: &TipMotion, grid: &Grid) -> Result<Tips, AdviceError> {
-    let q = modal_equilibrium(beam, motion, motion.profile.rate(0.0))
-        .ok_or(flexhub_beam::BeamError::Singular { what: "static equilibrium at the start" })?;
+    let q = if beam.model() == Model::SecondOrder {
+        // Its own (nonlinear) equilibrium, as the reference starts in its own.
+        beam.second_order_steady_state(&motion.base(0.0))?
+    } else {
+        modal_equilibrium(beam, motion, motion.profile.rate(0.0))
+            .ok_or(flexhub_beam::BeamError::Singular { what: "static equilibrium at the start" })?
+    };
     let n2 = q.len();
     beam.set_state(0.0, q, DVector::zeros(n2), &motion.base(0.0))?;
     let mut out = Vec::with_capacity(grid.samples);
