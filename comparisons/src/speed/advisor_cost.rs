@@ -124,7 +124,7 @@ pub(super) fn write(report: &Report, sp: &Speed) -> Result<String, ReportError> 
         md,
         "the standalone beam's step (the Kane beam at eta = {ETA}, static basis, implicit midpoint, dt = {DT} s), \
          Stiffened, Linear and SecondOrder at n = {MODES:?}, timed in {} interleaved rounds (so that a change of the machine's \
-         load falls on all fifteen alike), beside `flexhub_advisor::cost::StepCost`'s prediction (fitted to such a \
+         load falls on all fifteen alike), beside `flexhub_advisor::cost::StepCosts`' prediction (fitted to such a \
          run). Predicted/measured is {scale:.2} at the median (this machine today against the table's run) and \
          within {worst:.2}x of that everywhere: the model's relative costs **{}** with this run (criterion: \
          within {COST_AGREEMENT:.3}x, below which two models whose costs differ by a doubling of n cannot swap; the \

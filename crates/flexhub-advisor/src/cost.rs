@@ -50,11 +50,18 @@ pub const MEASURED_STEP_NS: [(usize, f64); 5] =
 
 /// Measured SecondOrder step costs (static basis, inextensible, implicit
 /// midpoint): (modes per plane, ns per step) on the scale of
-/// [`MEASURED_STEP_NS`] (module docs): the run of 2026-12-24 14:10 UTC
-/// (`flexhub report --quick`, `timing_advisor_cost.csv`), ratio to that
-/// run's Stiffened step times the Stiffened entry of the same `n`.
-pub const MEASURED_SECOND_ORDER_STEP_NS: [(usize, f64); 5] =
-    [(1, 534.0 * 20.0), (2, 790.0 * 20.0), (4, 1527.0 * 17.0), (8, 4238.0 * 19.0), (16, 17409.0 * 19.0)];
+/// [`MEASURED_STEP_NS`] (module docs): the run of 2026-12-24 13:53 UTC
+/// (`flexhub report --quick`, `timing_advisor_cost.csv`: the medians of
+/// SecondOrder and Stiffened at each `n`, 3 interleaved rounds, spreads
+/// 2 %-5 %), that run's SecondOrder/Stiffened ratio times the Stiffened
+/// entry of the same `n` (the ratios: 29.9, 23.2, 17.4, 18.4, 23.4).
+pub const MEASURED_SECOND_ORDER_STEP_NS: [(usize, f64); 5] = [
+    (1, 534.0 * (5512.176 / 184.4751)),
+    (2, 790.0 * (7421.050 / 319.8517)),
+    (4, 1527.0 * (10898.59 / 627.3460)),
+    (8, 4238.0 * (33779.72 / 1840.689)),
+    (16, 17409.0 * (180803.5 / 7728.144)),
+];
 
 /// Cost of one step of the geometrically exact reference beam
 /// (`flexhub-reference`, 16 elements, inextensible limit `K = 1e7`) on the

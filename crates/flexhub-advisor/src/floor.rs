@@ -26,11 +26,15 @@
 //! relative, beam crate `tests/second_order.rs`). The difference starts at
 //! second order in the load: `e_S ~ (delta / l)^3` for a tip deflection
 //! `delta`, i.e. a relative error `~ (delta / l)^2`, the scaling of the
-//! report's Kane hierarchy (`hierarchy_kane.csv`: Stiffened static n = 8
-//! is 5.6e-4, 1.1e-3, 2.1e-3 off the reference's peak at
-//! `delta / l` = 0.040, 0.057, 0.086). The rates' terms (foreshortening
-//! Coriolis) vanish in this quasi-static estimate; the validation's
-//! spin-ups measure what they add.
+//! report's Kane hierarchy (`hierarchy_kane.csv`: Stiffened is 5.6e-4,
+//! 1.1e-3, 2.1e-3 off the reference's peak at `delta / l` = 0.040, 0.057,
+//! 0.086). The rates' terms (foreshortening Coriolis) vanish in this
+//! quasi-static estimate; the validation's spin-ups measure what they add.
+//! Because (F1) applies the envelope's largest Euler load at every spin
+//! (a spin-up applies it at one), it is an upper estimate of a spin-up's
+//! floor: on the Kane spin-ups 1.2, 1.4 and 2.2 times the measured
+//! `|peak_Stiffened - peak_reference| / l` (2.2e-5, 6.2e-5, 1.8e-4 at 4, 6,
+//! 10 rad/s; `tests/decisions.rs`).
 //!
 //! ## SecondOrder: the next order
 //!
@@ -41,10 +45,9 @@
 //! e_2(Omega) = e_S(Omega) (delta_2 / l)^2,    delta_2 = |tip(q_2)|              (F2)
 //! ```
 //!
-//! an estimate of the order, not a bound (on the Kane hierarchy the
-//! measured SecondOrder n = 12 errors, 1.2e-6, 5.1e-6, 2.2e-5 relative,
-//! are 1.0-1.5 times `e_S (delta / l)^2` with the measured Stiffened floor
-//! and the peak `delta`).
+//! an estimate of the order, not a bound (on the Kane spin-ups it is 1.1,
+//! 1.2 and 2.3 times SecondOrder n = 12's measured 4.1e-8, 2.8e-7, 1.9e-6
+//! of the length; `tests/decisions.rs`).
 //!
 //! If SecondOrder's Newton solve fails (a deflection too large for it) the
 //! floors are infinite: no modal model is predicted adequate there.

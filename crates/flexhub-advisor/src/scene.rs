@@ -473,16 +473,18 @@ fn parse_accuracy(text: &str, a: &RawAccuracy) -> Result<SceneAccuracy, AdviceEr
                     "linear" => al.linear = true,
                     "stiffened" => al.stiffened = true,
                     "second-order" => al.second_order = true,
-                    other => return at(
-                        text,
-                        "accuracy.models",
-                        list.span(),
-                        AdviceError::Contradiction {
-                            message: format!(
+                    other => {
+                        return at(
+                            text,
+                            "accuracy.models",
+                            list.span(),
+                            AdviceError::Contradiction {
+                                message: format!(
                                 "unknown model `{other}` (expected rigid, linear, stiffened, second-order)"
                             ),
-                        },
-                    ),
+                            },
+                        )
+                    }
                 }
             }
             if !al.any_model() {

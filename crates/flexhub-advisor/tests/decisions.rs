@@ -231,3 +231,49 @@ fn the_enriched_basis_is_predicted_on_its_own_basis_per_n() {
         assert!((c.modal_error - own).abs() <= 1e-9, "n = {n}: {} vs {own}", c.modal_error);
     }
 }
+
+/// Peak tip \[m\] of `setting` at `omega_s` in the committed report's Kane hierarchy.
+fn hierarchy_peak(omega_s: f64, setting: &str) -> f64 {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../comparisons/report/hierarchy_kane.csv");
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines()
+        .skip(1)
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .find(|f| (f[0].parse::<f64>().unwrap() - omega_s).abs() < 1e-9 && f[2] == setting)
+        .unwrap_or_else(|| panic!("{setting} at {omega_s}"))[4]
+        .parse()
+        .unwrap()
+}
+
+#[test]
+fn the_floors_bound_and_estimate_the_kane_hierarchy() {
+    // The report's Kane spin-ups (T_s = 15 s) against the converged
+    // reference: Stiffened's measured floor (n = 12, converged in n) is
+    // below the predicted quasi-static floor (F1 evaluates the envelope's
+    // largest Euler load at every spin, the spin-up applies it at one, so
+    // F1 is an upper estimate; measured 1.2, 1.4, 2.2 times the truth at
+    // 4, 6, 10 rad/s: the envelope's deflection at rest over the spin-up's
+    // peak is 1.05, 1.10, 1.22 there, and the floor grows like its cube).
+    // The upper limit 4 only checks that it stays an estimate of the
+    // floor's size (a factor 4 in a cubic floor is 1.6 in deflection).
+    // SecondOrder's measured (n = 12) is within a factor 3 of (F2), an
+    // estimate of the order, either way.
+    for omega_s in [4.0, 6.0, 10.0] {
+        let s = AdviceScene::from_toml_str(&format!(
+            "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 14000.0\n\
+             [motion]\nmax_spin_rate = {omega_s}\nmax_angular_acceleration = {}\nbandwidth = {}\n",
+            2.0 * omega_s / 15.0,
+            2.0 * std::f64::consts::PI / 15.0
+        ))
+        .unwrap();
+        let a = advise(&s, &AdviceRequest::new(Quantity::TipDeflection, 0.5)).unwrap();
+        let floor = |m| a.candidates.iter().find(|c| c.choice.model() == Some(m)).unwrap().model_floor;
+        let truth = hierarchy_peak(omega_s, "reference N=64");
+        let stiffened = (hierarchy_peak(omega_s, "Stiffened static n=12") - truth).abs() / 10.0;
+        let second = (hierarchy_peak(omega_s, "SecondOrder static n=12") - truth).abs() / 10.0;
+        let (rs, r2) = (floor(Model::Stiffened) / stiffened, floor(Model::SecondOrder) / second);
+        println!("Omega_s {omega_s}: Stiffened floor {:.3e} vs {stiffened:.3e} ({rs:.2}), SecondOrder {:.3e} vs {second:.3e} ({r2:.2})", floor(Model::Stiffened), floor(Model::SecondOrder));
+        assert!((1.0..=4.0).contains(&rs), "Omega_s {omega_s}: Stiffened predicted/measured {rs}");
+        assert!((1.0 / 3.0..=3.0).contains(&r2), "Omega_s {omega_s}: SecondOrder predicted/measured {r2}");
+    }
+}

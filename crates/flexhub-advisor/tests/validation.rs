@@ -9,13 +9,18 @@
 //! the chosen model that the chosen model's bound would hide (the search is
 //! bounded by the chosen cost, so its answer never costs more); frequency
 //! predictions are within a factor 2 of the simulated error or flagged as
-//! upper estimates; tip scenes stay in the small-deflection range the
-//! modal models are written for (peak deflection over length cubed at most
-//! a tenth of the tolerance).
+//! upper estimates; tip scenes stay in the deflection range the chosen
+//! model is written for (its dropped terms' share: peak deflection over
+//! length cubed for the first-order models, to the fifth for SecondOrder,
+//! at most a tenth of the tolerance). The ladder's upper rung is exercised:
+//! on a quick scene below Stiffened's floor (the Kane spin-up to 6 rad/s
+//! at 2e-5 of the length) SecondOrder is chosen, meets the tolerance
+//! against the reference and no simulated Stiffened candidate does.
 
 use flexhub_advisor::validation::tip::REFERENCE_SHARE;
 use flexhub_advisor::validation::{validation_scenes, AGREEMENT_FACTOR};
-use flexhub_advisor::{validation_set, Quantity, ValidationRow, ValidationScope};
+use flexhub_advisor::{validation_set, Choice, Quantity, ValidationRow, ValidationScope};
+use flexhub_beam::Model;
 use std::sync::OnceLock;
 
 fn quick() -> &'static [ValidationRow] {
@@ -75,12 +80,16 @@ fn check(rows: &[ValidationRow]) {
                 r.predicted_error,
                 r.measured_error
             ),
-            Quantity::TipDeflection => assert!(
-                r.peak_tip_over_l.powi(3) <= 0.1 * r.tolerance,
-                "{}: peak deflection {} of the length is outside the small-deflection range",
-                r.label,
-                r.peak_tip_over_l
-            ),
+            Quantity::TipDeflection => {
+                let order = if r.choice.model() == Some(Model::SecondOrder) { 5 } else { 3 };
+                assert!(
+                    r.peak_tip_over_l.powi(order) <= 0.1 * r.tolerance,
+                    "{}: peak deflection {} of the length is outside the range of {}",
+                    r.label,
+                    r.peak_tip_over_l,
+                    r.choice
+                );
+            }
         }
     }
 }
@@ -88,6 +97,28 @@ fn check(rows: &[ValidationRow]) {
 #[test]
 fn chosen_models_meet_the_tolerance_in_simulation() {
     check(quick());
+}
+
+#[test]
+fn below_the_stiffened_floor_second_order_is_chosen_and_nothing_first_order_is_adequate() {
+    let rows: Vec<&ValidationRow> =
+        quick().iter().filter(|r| r.choice.model() == Some(Model::SecondOrder)).collect();
+    assert!(!rows.is_empty(), "no quick scene climbs to SecondOrder");
+    for r in rows {
+        assert!(r.adequate() && r.cheapest_chosen(), "{}", r.markdown_row());
+        // The search simulates in increasing cost: every first-order
+        // candidate cheaper than the choice was simulated before it, and
+        // none met the tolerance.
+        assert!(
+            matches!(r.cheapest, Choice::SecondOrder { .. }),
+            "{}: the simulated search found {} adequate",
+            r.label,
+            r.cheapest
+        );
+        for c in r.advice.candidates.iter().filter(|c| c.choice.model() == Some(Model::Stiffened)) {
+            assert!(c.predicted_error > r.tolerance, "{}: {} predicted adequate", r.label, c.choice);
+        }
+    }
 }
 
 #[test]

@@ -151,8 +151,8 @@ fn tip_specs() -> Vec<Spec> {
         // these spin-ups), where SecondOrder is needed: the spin-up to
         // 10 rad/s (eta 9.258), to 6 rad/s (eta 5.555) at 2e-5, and the
         // drooping blade (1 g along the spin axis) spun up to 6 rad/s.
-        Spec { quick: true, ..tip(KANE_ETA_10, 0.0, 0.0, 0.0, 1e-3, 1e-4, 1.0, 15.0) },
-        tip(KANE_ETA_6, 0.0, 0.0, 0.0, 1e-3, 2e-5, 1.0, 15.0),
+        tip(KANE_ETA_10, 0.0, 0.0, 0.0, 1e-3, 1e-4, 1.0, 15.0),
+        Spec { quick: true, ..tip(KANE_ETA_6, 0.0, 0.0, 0.0, 1e-3, 2e-5, 1.0, 15.0) },
         tip(KANE_ETA_6, 0.0, 0.0, G, 1e-3, 2e-4, 1.0, 15.0),
     ]
 }
