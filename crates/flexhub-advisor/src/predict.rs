@@ -354,7 +354,7 @@ pub(crate) fn tip_mode_errors(
 #[derive(Clone)]
 pub(crate) enum Anchor {
     /// One basis of [`ANCHOR_MODES`] functions, truncated.
-    Nested(ModalBasis),
+    Nested(Box<ModalBasis>),
     /// A basis of its own per `n`.
     PerN(Basis),
 }
@@ -364,7 +364,7 @@ impl Anchor {
     pub(crate) fn new(scene: &AdviceScene, basis: Basis) -> Result<Self, AdviceError> {
         Ok(match basis {
             Basis::Enriched => Anchor::PerN(basis),
-            b => Anchor::Nested(anchor_basis(scene, b)?),
+            b => Anchor::Nested(Box::new(anchor_basis(scene, b)?)),
         })
     }
 

@@ -277,3 +277,20 @@ fn the_floors_bound_and_estimate_the_kane_hierarchy() {
         assert!((1.0 / 3.0..=3.0).contains(&r2), "Omega_s {omega_s}: SecondOrder predicted/measured {r2}");
     }
 }
+
+#[test]
+fn a_scene_may_restrict_the_ladder_to_second_order_on_the_static_basis() {
+    let s = AdviceScene::from_toml_str(
+        "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 14000.0\n[spinup]\nomega_s = 6.0\nt_s = 15.0\n\
+         [accuracy]\nquantity = \"tip\"\ntolerance = 1e-3\nmodels = [\"second-order\"]\nenriched_basis = false\n",
+    )
+    .unwrap();
+    let r = s.request(None, None).unwrap();
+    assert_eq!(r.allowed, Allowed { second_order: true, rotating_basis: true, ..Allowed::none() });
+    let a = advise(&s, &r).unwrap();
+    assert!(matches!(a.choice, Choice::SecondOrder { basis: Basis::Static, .. }), "{a}");
+    assert!(a
+        .candidates
+        .iter()
+        .all(|c| matches!(c.choice, Choice::SecondOrder { basis: Basis::Static, .. })));
+}
