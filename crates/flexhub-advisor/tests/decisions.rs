@@ -281,7 +281,7 @@ fn the_floors_bound_and_estimate_the_kane_hierarchy() {
 #[test]
 fn a_scene_may_restrict_the_ladder_to_second_order_on_the_static_basis() {
     let s = AdviceScene::from_toml_str(
-        "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 14000.0\n[spinup]\nomega_s = 6.0\nt_s = 15.0\n\
+        "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 14000.0\n[spinup]\nomega_s = 6.0\nt_s = 15.0\nt_end = 20.0\n\
          [accuracy]\nquantity = \"tip\"\ntolerance = 1e-3\nmodels = [\"second-order\"]\nenriched_basis = false\n",
     )
     .unwrap();
