@@ -9,7 +9,7 @@ use crate::plot::{Axes, Scale, Series};
 use crate::ReportError;
 use flexhub_advisor::validation::tip::{REFERENCE_ELEMENTS, REFERENCE_SHARE, REFERENCE_STEP};
 use flexhub_advisor::validation::{AGREEMENT_FACTOR, MEASURED_SPINS};
-use flexhub_advisor::{Quantity, ValidationRow, ValidationScope};
+use flexhub_advisor::{Choice, Quantity, ValidationRow, ValidationScope};
 use serde::Serialize;
 use std::fmt::Write as _;
 
@@ -154,7 +154,11 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
     let peak = rows.iter().map(|r| r.peak_tip_over_l).filter(|p| p.is_finite()).fold(0.0_f64, f64::max);
     let tips = || rows.iter().filter(|r| r.quantity == Quantity::TipDeflection);
     let ref_within = tips().filter(|r| r.reference_error <= REFERENCE_SHARE * r.tolerance).count();
-    let small = tips().filter(|r| r.peak_tip_over_l.powi(3) <= 0.1 * r.tolerance).count();
+    // The share of the terms the chosen model drops: (delta/l)^3 of the
+    // length for the first-order models, (delta/l)^5 for SecondOrder.
+    let order = |r: &ValidationRow| if matches!(r.choice, Choice::SecondOrder { .. }) { 5 } else { 3 };
+    let small = tips().filter(|r| r.peak_tip_over_l.powi(order(r)) <= 0.1 * r.tolerance).count();
+    let second = tips().filter(|r| order(r) == 5).count();
     let mut md = String::new();
     md.push_str("## Advisor validation\n\n");
     let _ = writeln!(
@@ -192,11 +196,12 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
     );
     let _ = writeln!(
         md,
-        "The modal models are linear in the deflection; the geometrically exact reference keeps the terms they \
-         drop, which grow faster than the deflection. The tip scenes are chosen in the \
-         small-deflection range: the largest reference tip deflection over the length (`peak_tip_over_l`, at \
-         most {peak:.3} here) has a cube of at most a tenth of the tolerance on {small} of {n_tip} tip scenes. \
-         The advisor's tip predictions are validated in that range only.\n"
+        "Linear and Stiffened are first order in the deflection, SecondOrder second order; the geometrically \
+         exact reference keeps the terms they drop, whose share of the length grows like (delta/l)^3 and \
+         (delta/l)^5. The tip scenes are chosen in each chosen model's range: the largest reference tip \
+         deflection over the length (`peak_tip_over_l`, at most {peak:.3} here) has that power at most a tenth \
+         of the tolerance on {small} of {n_tip} tip scenes ({second} of them SecondOrder choices, below \
+         Stiffened's floor). The advisor's tip predictions are validated in that range only.\n"
     );
     md.push_str("![Advisor: predicted vs simulated error](advisor_validation.svg)\n\n");
     report.md(&md);

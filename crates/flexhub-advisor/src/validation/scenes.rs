@@ -157,10 +157,11 @@ fn tip_specs() -> Vec<Spec> {
     ]
 }
 
-/// `eta` of the Kane beam (`t = sqrt(rhoA l^4 / EI) = sqrt(1.2e4 / 1.4e4)` s) at 10 rad/s.
-const KANE_ETA_10: f64 = 10.0 * 0.925_820_099_772_551_5;
-/// `eta` of the Kane beam at 6 rad/s.
-const KANE_ETA_6: f64 = 6.0 * 0.925_820_099_772_551_5;
+/// `eta` of the Kane beam (`t = sqrt(rhoA l^4 / EI) = sqrt(1.2e4 / 1.4e4)
+/// = 0.92582` s) at 10 rad/s, to four digits (9.9998 rad/s; the labels print it).
+const KANE_ETA_10: f64 = 9.258;
+/// `eta` of the Kane beam at 6 rad/s, to four digits (6.0001 rad/s).
+const KANE_ETA_6: f64 = 5.555;
 
 /// Every validation scene, frequency scenes first.
 pub(crate) fn specs() -> Vec<Spec> {
