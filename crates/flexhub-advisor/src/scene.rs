@@ -19,7 +19,7 @@
 //! min_spin_rate = 0.0             # rad/s (default 0)
 //! max_spin_rate = 6.0             # rad/s
 //! max_angular_acceleration = 0.8  # rad/s^2
-//! gravity = 0.0                   # m/s^2, magnitude (default 0)
+//! gravity = 0.0                   # m/s^2, magnitude (default: the [spinup]'s, else 0)
 //! bandwidth = 0.42                # rad/s, highest frequency of the base motion
 //!                                 # (default: max(max_spin_rate, 2 pi / t_s))
 //!
@@ -42,7 +42,8 @@
 //! Without `[motion]`, the envelope is the Kane spin-up's:
 //! `max_spin_rate = |omega_s|`, `max_angular_acceleration = 2 |omega_s| / t_s`
 //! (the peak of `dOmega/dt = (omega_s/t_s)(1 - cos(2 pi t/t_s))`),
-//! `bandwidth = 2 pi / t_s`, no gravity. So `models/kane.toml` is an advice
+//! `bandwidth = 2 pi / t_s`, `gravity` the magnitude of `[spinup] gravity`
+//! (none by default). So `models/kane.toml` is an advice
 //! scene as it stands.
 
 use crate::request::{Allowed, PlaneSet, Quantity};
@@ -171,6 +172,8 @@ struct RawScene {
 struct Spin {
     omega_s: f64,
     t_s: f64,
+    /// `|gravity|` of the `[spinup]` table \[m/s^2\].
+    gravity: f64,
     span: std::ops::Range<usize>,
 }
 
@@ -211,13 +214,13 @@ impl MotionEnvelope {
     /// The Kane spin-up's envelope: `max_spin_rate = omega_s`,
     /// `max_angular_acceleration = 2 omega_s / t_s` (the peak of
     /// `dOmega/dt = (omega_s/t_s)(1 - cos(2 pi t/t_s))`), bandwidth
-    /// `max(omega_s, 2 pi / t_s)`, no gravity.
-    fn of_spinup(omega_s: f64, t_s: f64) -> Self {
+    /// `max(omega_s, 2 pi / t_s)`, the magnitude of its gravity (none by default).
+    fn of_spinup(omega_s: f64, t_s: f64, gravity: f64) -> Self {
         Self {
             min_spin_rate: 0.0,
             max_spin_rate: omega_s,
             max_angular_acceleration: 2.0 * omega_s / t_s,
-            gravity: 0.0,
+            gravity,
             bandwidth: omega_s.max(2.0 * std::f64::consts::PI / t_s),
         }
     }
@@ -233,7 +236,7 @@ fn parse_motion(text: &str, m: &RawMotion, spin: Option<&Spin>) -> Result<Motion
         return contradiction(text, "motion.min_spin_rate", span, message);
     }
     let acc = checked(text, "motion.max_angular_acceleration", &m.max_angular_acceleration, non_negative)?;
-    if let Some(Spin { omega_s, t_s, span }) = spin.cloned() {
+    if let Some(Spin { omega_s, t_s, span, .. }) = spin.cloned() {
         if omega_s > max * (1.0 + 1e-12) {
             let message = format!("the spin-up reaches {omega_s} rad/s, above motion.max_spin_rate = {max}");
             return contradiction(text, "spinup.omega_s", span, message);
@@ -250,12 +253,13 @@ fn parse_motion(text: &str, m: &RawMotion, spin: Option<&Spin>) -> Result<Motion
             );
         }
     }
+    let default_gravity = spin.map_or(0.0, |s| s.gravity);
     let default_bw = spin.map_or(max, |s| max.max(2.0 * std::f64::consts::PI / s.t_s));
     Ok(MotionEnvelope {
         min_spin_rate: min,
         max_spin_rate: max,
         max_angular_acceleration: acc,
-        gravity: opt(text, "motion.gravity", &m.gravity, non_negative)?.unwrap_or(0.0),
+        gravity: opt(text, "motion.gravity", &m.gravity, non_negative)?.unwrap_or(default_gravity),
         bandwidth: opt(text, "motion.bandwidth", &m.bandwidth, non_negative)?.unwrap_or(default_bw),
     })
 }
@@ -306,13 +310,15 @@ impl AdviceScene {
         let spin = match &raw.spinup {
             Some(table) => {
                 let s = table.to_spinup(text)?;
-                Some(Spin { omega_s: s.omega_s.abs(), t_s: s.t_s, span: table.omega_s.span() })
+                let [gx, gy, gz] = s.gravity;
+                let gravity = (gx * gx + gy * gy + gz * gz).sqrt();
+                Some(Spin { omega_s: s.omega_s.abs(), t_s: s.t_s, gravity, span: table.omega_s.span() })
             }
             None => None,
         };
         let motion = match (&raw.motion, &spin) {
             (Some(m), _) => parse_motion(text, m, spin.as_ref())?,
-            (None, Some(s)) => MotionEnvelope::of_spinup(s.omega_s, s.t_s),
+            (None, Some(s)) => MotionEnvelope::of_spinup(s.omega_s, s.t_s, s.gravity),
             (None, None) => {
                 let message = "missing table `[motion]` (or a `[spinup]` to derive it from)";
                 return Err(SceneError::field("motion", message).into());

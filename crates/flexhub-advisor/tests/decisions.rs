@@ -294,3 +294,17 @@ fn a_scene_may_restrict_the_ladder_to_second_order_on_the_static_basis() {
         .iter()
         .all(|c| matches!(c.choice, Choice::SecondOrder { basis: Basis::Static, .. })));
 }
+
+#[test]
+fn the_drooping_blade_scene_carries_its_gravity_and_needs_second_order_tight() {
+    // models/drooping_blade.toml: the Kane spin-up under 1 g along the spin
+    // axis (a static droop of ~10 % of the length): its [spinup] gravity is
+    // the envelope's; Stiffened's floor there is ~3e-3 of the length.
+    let s = AdviceScene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/drooping_blade.toml"))
+        .unwrap();
+    assert!((s.motion.gravity - 9.81).abs() < 1e-12, "{}", s.motion.gravity);
+    let a = advise(&s, &AdviceRequest::new(Quantity::TipDeflection, 2e-4)).unwrap();
+    assert_eq!(a.choice.model(), Some(Model::SecondOrder), "{a}");
+    let floor = a.candidates.iter().find(|c| c.choice.model() == Some(Model::Stiffened)).unwrap().model_floor;
+    assert!(floor > 1e-3, "Stiffened floor {floor}");
+}
