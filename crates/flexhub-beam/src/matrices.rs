@@ -231,7 +231,7 @@ impl BeamMatrices {
 /// sum over the stations outboard. Each piece uses
 /// [`flexhub_exact::Section::integrate`] with two points: exact, the
 /// integrands being linear and quadratic between stations.
-struct SectionTension<'a> {
+pub(crate) struct SectionTension<'a> {
     beam: &'a SectionBeam,
     rule: GaussLegendre,
     /// `(int_{x_j}^1 m, int_{x_j}^1 m t)` at each station `x_j`.
@@ -239,7 +239,7 @@ struct SectionTension<'a> {
 }
 
 impl<'a> SectionTension<'a> {
-    fn new(beam: &'a SectionBeam) -> Self {
+    pub(crate) fn new(beam: &'a SectionBeam) -> Self {
         let rule = GaussLegendre::new(2);
         let s = beam.section();
         let x = s.stations();
@@ -264,7 +264,7 @@ impl<'a> SectionTension<'a> {
     }
 
     /// `(N_A, N_W)` at `xi`.
-    fn at(&self, xi: f64) -> (f64, f64) {
+    pub(crate) fn at(&self, xi: f64) -> (f64, f64) {
         let b = self.beam;
         let (l, r, mt) = (b.length(), b.hub_radius(), b.tip_mass());
         let x = b.section().stations();

@@ -133,8 +133,7 @@ impl FlexBeam {
     ///
     /// # Errors
     /// [`BeamError::NoConvergence`] if Newton's method fails,
-    /// [`BeamError::Singular`] for a singular Jacobian,
-    /// [`BeamError::SectionUnsupported`] for a beam with a section table.
+    /// [`BeamError::Singular`] for a singular Jacobian.
     pub fn second_order_steady_state(&self, motion: &BaseMotion) -> Result<DVector<f64>, BeamError> {
         self.with_tables(|t| steady(&self.second_order_residual(t, motion), self.params.length))
     }

@@ -37,8 +37,10 @@
 use crate::axial::Extensible;
 use crate::basis::Shapes;
 use crate::builder::BeamParameters;
+use crate::matrices::SectionTension;
 use crate::motion::BaseMotion;
 use flexhub_exact::quadrature::GaussLegendre;
+use flexhub_exact::{Plane, SectionBeam};
 
 /// Gauss points per panel of the second-order tables' rule.
 const POINTS: usize = 12;
@@ -182,7 +184,8 @@ pub(crate) struct Tables {
     n_w: Vec<f64>,
     n_a: Vec<f64>,
     pub(crate) length: f64,
-    ei: [f64; 2],
+    /// `(EI_y, EI_z)` at each beam node \[N m^2\] (S6).
+    ei: Vec<[f64; 2]>,
     /// Axial shapes (S7): `m`, `psi_j` at every point (`m` per point),
     /// `R + X` at every point \[m\], the stiffnesses `k_j` \[N/m\].
     pub(crate) m: usize,
@@ -214,7 +217,17 @@ fn add_slopes(d: &mut [f64], f: &[[f64; 3]], w: f64) {
 }
 
 impl Tables {
-    pub(crate) fn new(shapes: &Shapes, p: &BeamParameters, axial: Option<Extensible>) -> Self {
+    /// The tables of `shapes` on the beam `p`, or, with `section`, on the
+    /// section table's `rhoA(x)`, `EI(x)` per plane and their tension tails
+    /// (`p` then gives only the length, hub radius and tip mass; a table
+    /// has no finite EA here: `axial` must be `None`).
+    pub(crate) fn new(
+        shapes: &Shapes,
+        p: &BeamParameters,
+        section: Option<&SectionBeam>,
+        axial: Option<Extensible>,
+    ) -> Self {
+        let tension = section.map(SectionTension::new);
         let n = shapes.len();
         let m = axial.map_or(0, |a| a.modes);
         let panels_n = panels(n);
@@ -232,7 +245,7 @@ impl Tables {
             n_w: Vec::with_capacity(points),
             n_a: Vec::with_capacity(points),
             length: l,
-            ei: [p.ei, p.ei_out],
+            ei: Vec::with_capacity(points),
             m,
             psi: Vec::with_capacity((points + 1) * m),
             arm: Vec::with_capacity(points + 1),
@@ -265,10 +278,26 @@ impl Tables {
                 t.psi.extend_from_slice(&psi[0]);
                 t.dpsi.extend_from_slice(&psi[1]);
                 t.arm.push(r + xl);
-                t.mass.push(p.rho_a * l * width * w);
                 t.weight.push(width * w);
-                t.n_w.push(p.rho_a * (r * (l - xl) + 0.5 * (l * l - xl * xl)) + mt * (l + r));
-                t.n_a.push(p.rho_a * (l - xl) + mt);
+                match (section, &tension) {
+                    (Some(b), Some(tension)) => {
+                        let s = b.section();
+                        t.mass.push(s.mass_at(xi) * l * width * w);
+                        let (na, nw) = tension.at(xi);
+                        t.n_w.push(nw);
+                        t.n_a.push(na);
+                        t.ei.push([
+                            s.stiffness_at(Plane::InPlane, xi),
+                            s.stiffness_at(Plane::OutOfPlane, xi),
+                        ]);
+                    }
+                    _ => {
+                        t.mass.push(p.rho_a * l * width * w);
+                        t.n_w.push(p.rho_a * (r * (l - xl) + 0.5 * (l * l - xl * xl)) + mt * (l + r));
+                        t.n_a.push(p.rho_a * (l - xl) + mt);
+                        t.ei.push([p.ei, p.ei_out]);
+                    }
+                }
             }
             for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
                 shapes.eval(a + width * x, &mut g, &mut scratch);
@@ -504,7 +533,7 @@ impl Tables {
         }
         if terms.exact_curvature {
             // U = w / (2 l^5) C CE; grad_y = w / (2 l^5) (CE_bar + EI_y C_bar) (phi' r_y + phi'' p_y).
-            let [ey, ez] = self.ei;
+            let [ey, ez] = self.ei[k];
             let c_bar = 0.5 * (py * ry + pz * rz + py1 * ry1 + pz1 * rz1);
             let ce_bar = 0.5 * (ey * (py * ry + py1 * ry1) + ez * (pz * rz + pz1 * rz1));
             let c = w / (2.0 * l.powi(5));
@@ -532,7 +561,6 @@ impl Tables {
         sigma: &[f64],
     ) -> f64 {
         let l = self.length;
-        let [ey, ez] = self.ei;
         let n2 = 2 * self.n;
         let mut e = 0.0;
         for (k, &sig) in sigma.iter().enumerate() {
@@ -563,6 +591,7 @@ impl Tables {
                     e += w * tension / (8.0 * l * l * l) * a * a;
                 }
                 if terms.exact_curvature {
+                    let [ey, ez] = self.ei[k];
                     let (cy, cz) = (v.py[k] * v.ry[k], v.pz[k] * v.rz[k]);
                     e += w / (2.0 * l.powi(5)) * (cy + cz) * (ey * cy + ez * cz);
                 }

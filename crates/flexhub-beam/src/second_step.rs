@@ -161,15 +161,16 @@ impl FlexBeam {
     /// (Re)builds the second-order tables for the axial stiffness
     /// `extensible` (`None`: inextensible); the axial coordinates start at rest.
     pub(crate) fn build_second_order(&mut self, extensible: Option<Extensible>) -> Result<(), BeamError> {
-        if self.section.is_some() {
-            return Err(BeamError::SectionUnsupported { what: "the SecondOrder model" });
+        let section = self.section();
+        if section.is_some() && extensible.is_some() {
+            return Err(BeamError::SectionUnsupported { what: "a finite EA with a section table" });
         }
         if let Some(e) = extensible {
             e.validate()?;
         }
         let (alpha, mu) = self.shape_ratios;
         let (shapes, _) = crate::basis::Shapes::new(self.basis, self.modes(), alpha, mu)?;
-        let tables = Tables::new(&shapes, &self.params, extensible);
+        let tables = Tables::new(&shapes, &self.params, section, extensible);
         self.second = Some(Box::new(SecondOrder::new(tables, extensible)));
         Ok(())
     }

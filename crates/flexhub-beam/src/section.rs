@@ -28,10 +28,13 @@
 //!
 //! ## Models
 //!
-//! [`Model::Linear`] and [`Model::Stiffened`]. [`Model::SecondOrder`]
-//! (whose tables assume a uniform beam) is refused with
-//! [`BeamError::SectionUnsupported`], also when switched to later by
-//! [`FlexBeam::set_model`] (at its next step).
+//! [`Model::Linear`], [`Model::Stiffened`] and [`Model::SecondOrder`]:
+//! the second-order terms (S1-S6 of [`crate::second_order`]) take the
+//! table's `rhoA(x)`, its `EI(x)` per plane and its tension tails at
+//! every quadrature node (a uniform table reproduces the uniform beam to
+//! round-off, and a tapered one follows the reference beam on the same
+//! table: `tests/section_second_order.rs`). A finite EA
+//! ([`crate::FlexBeamBuilder::ea_ratio`]) is not available for a table.
 //!
 //! ## Two planes
 //!
@@ -160,7 +163,7 @@ impl SectionBuilder {
         modes: usize => modes;
         /// Basis (default and only supported: [`Basis::Static`]).
         basis: Basis => basis;
-        /// Model (default [`Model::Stiffened`]; [`Model::SecondOrder`] is refused).
+        /// Model (default [`Model::Stiffened`]).
         model: Model => model;
         /// Time integrator (default [`Integrator::ImplicitMidpoint`]).
         integrator: Integrator => integrator;
@@ -202,16 +205,13 @@ impl SectionBuilder {
     /// Builds the shapes, the matrices and the beam.
     ///
     /// # Errors
-    /// [`BeamError::SectionUnsupported`] for [`Model::SecondOrder`], a
+    /// [`BeamError::SectionUnsupported`] for a
     /// basis other than [`Basis::Static`], or damping on a table whose
     /// planes are not proportional; [`BeamError::InvalidCount`] for
     /// `modes` outside `1..=64`; [`BeamError::InvalidParameter`] for a bad
     /// damping ratio or integrator; [`BeamError::Singular`] as
     /// [`FlexBeam::from_basis`].
     pub fn build(self) -> Result<FlexBeam, BeamError> {
-        if self.model == Model::SecondOrder {
-            return Err(BeamError::SectionUnsupported { what: "the SecondOrder model" });
-        }
         if self.basis != Basis::Static {
             return Err(BeamError::SectionUnsupported {
                 what: "a rotating basis (only the static basis is available for a table)",
@@ -227,6 +227,9 @@ impl SectionBuilder {
         beam.model = self.model;
         beam.allow_divergence = self.allow_divergence;
         beam.section = Some(Box::new(SectionData { beam: self.beam, planes }));
+        if self.model == Model::SecondOrder {
+            beam.build_second_order(None)?;
+        }
         if self.damping != 0.0 {
             beam.set_modal_damping(&vec![self.damping; self.modes])?;
         }

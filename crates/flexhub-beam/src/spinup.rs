@@ -21,7 +21,7 @@ use serde::Serialize;
 use crate::integrate::Integrator;
 use crate::scene::Scene;
 use crate::BeamError;
-use crate::{Basis, FlexBeam, Model};
+use crate::{Basis, FlexBeam, Model, SpinProfile};
 use flexhub_check::{non_negative, positive, ParamError};
 
 /// Interval between output rows of a spin-up \[s\].
@@ -245,8 +245,36 @@ fn spinup_built(
     let profile = scene.profile();
     profile.validate()?;
     let clock = SpinUpClock::new(dt, t_end)?;
-    let g = scene.spinup.gravity;
-    let mut beam = builder.integrator(Integrator::ImplicitMidpoint).allow_divergence(true).build()?;
+    let beam = builder.integrator(Integrator::ImplicitMidpoint).allow_divergence(true).build()?;
+    run_beam(beam, &profile, scene.spinup.gravity, clock, observe)
+}
+
+/// A built beam's spin-up from its current state (straight and at rest
+/// when just built) under `profile` and `gravity` \[m/s^2\] in the
+/// inertial frame ([`SpinProfile::motion_under`]), with its own model,
+/// basis and integrator, on the shared clock: what [`spinup`] does for a
+/// scene, for any beam (a [`crate::SectionBuilder`] table's, say).
+///
+/// # Errors
+/// As [`SpinUpClock::new`] and the profile's check, and a step's error.
+pub fn spinup_of(
+    beam: FlexBeam,
+    profile: &SpinProfile,
+    gravity: [f64; 3],
+    dt: f64,
+    t_end: f64,
+) -> Result<Vec<SpinUpRow>, BeamError> {
+    profile.validate()?;
+    run_beam(beam, profile, gravity, SpinUpClock::new(dt, t_end)?, &mut |_| Ok(()))
+}
+
+fn run_beam(
+    mut beam: FlexBeam,
+    profile: &SpinProfile,
+    g: [f64; 3],
+    clock: SpinUpClock,
+    observe: &mut impl FnMut(&FlexBeam) -> Result<(), BeamError>,
+) -> Result<Vec<SpinUpRow>, BeamError> {
     clock.run(
         &mut beam,
         |beam, t0| {

@@ -108,8 +108,8 @@ fn linear_equals_stiffened_at_rest_and_unsupported_features_are_refused() {
             modal_hz(&link, Model::Stiffened, 6, plane, 0.0, 6)
         );
     }
-    let second = SectionBuilder::new(&link).model(Model::SecondOrder).build();
-    assert!(matches!(second, Err(BeamError::SectionUnsupported { .. })), "{second:?}");
+    // The second-order model takes a table (tests/section_second_order.rs of flexhub-reference).
+    assert!(SectionBuilder::new(&link).model(Model::SecondOrder).build().is_ok());
     let rotating =
         SectionBuilder::new(&link).basis(flexhub_beam::Basis::Rotating { design_eta: 2.0 }).build();
     assert!(matches!(rotating, Err(BeamError::SectionUnsupported { .. })), "{rotating:?}");
@@ -123,11 +123,10 @@ fn linear_equals_stiffened_at_rest_and_unsupported_features_are_refused() {
     let damped = SectionBuilder::new(&varying).damping(0.02).build();
     assert!(matches!(damped, Err(BeamError::SectionUnsupported { .. })), "{damped:?}");
     assert!(matches!(SectionBuilder::new(&link).modes(0).build(), Err(BeamError::InvalidCount { .. })));
-    // Switching a section beam to SecondOrder later: its next step is refused.
+    // Switching a section beam to SecondOrder later: its tables are built at its next step.
     let mut beam = SectionBuilder::new(&link).build().unwrap();
     beam.set_model(Model::SecondOrder);
-    let step = beam.step(1e-3, &BaseMotion::spin_z(1.0, 0.0));
-    assert!(matches!(step, Err(BeamError::SectionUnsupported { .. })), "{step:?}");
+    assert!(beam.step(1e-3, &BaseMotion::spin_z(1.0, 0.0)).is_ok());
 }
 
 /// A table whose planes are not proportional: the Linear divergence check

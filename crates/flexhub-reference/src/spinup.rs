@@ -8,6 +8,7 @@ use crate::{ReferenceBeam, ReferenceError};
 pub use flexhub_beam::rotating_gravity;
 use flexhub_beam::{SpinProfile, SpinUpClock, SpinUpRow};
 use flexhub_check::finite;
+use flexhub_exact::{Plane, Section};
 
 /// The hub's motion at `t` \[s\] from a profile, gravity turned into the
 /// rotating frame; every value checked finite.
@@ -38,8 +39,47 @@ impl ReferenceRun {
     /// As [`ReferenceBeam::validate`].
     pub fn new(beam: &ReferenceBeam) -> Result<Self, ReferenceError> {
         beam.validate()?;
-        let mesh = Mesh::new(beam);
-        Ok(Self { state: State::at_rest(&mesh), stepper: Stepper::new(&mesh), mesh })
+        Ok(Self::on(Mesh::new(beam)))
+    }
+
+    /// The beam straight and at rest at `t = 0`, its section varying as
+    /// `table` ([`Mesh::with_table`]: the `EI` of `plane` in every
+    /// direction, exact for a spin-up in the plane of rotation).
+    ///
+    /// # Errors
+    /// As [`ReferenceBeam::validate`].
+    pub fn with_table(beam: &ReferenceBeam, table: &Section, plane: Plane) -> Result<Self, ReferenceError> {
+        beam.validate()?;
+        Ok(Self::on(Mesh::with_table(beam, table, plane)))
+    }
+
+    fn on(mesh: Mesh) -> Self {
+        Self { state: State::at_rest(&mesh), stepper: Stepper::new(&mesh), mesh }
+    }
+
+    /// Runs this beam from its state under the hub's spin `profile` and
+    /// `gravity` (inertial frame), as [`ReferenceBeam::spinup`].
+    ///
+    /// # Errors
+    /// As [`ReferenceBeam::spinup`].
+    pub fn spinup(
+        mut self,
+        profile: &SpinProfile,
+        gravity: [f64; 3],
+        dt: f64,
+        t_end: f64,
+    ) -> Result<Vec<SpinUpRow>, ReferenceError> {
+        profile.validate()?;
+        let clock = SpinUpClock::new(dt, t_end)?;
+        clock.run(
+            &mut self,
+            |run, t0| {
+                run.state.t = t0;
+                let drive = drive_at(profile, gravity, t0 + 0.5 * clock.h)?;
+                run.step(clock.h, &drive).map(|_| ())
+            },
+            |run| Ok(run.tip()),
+        )
     }
 
     /// The mesh.
@@ -82,18 +122,6 @@ impl ReferenceBeam {
         dt: f64,
         t_end: f64,
     ) -> Result<Vec<SpinUpRow>, ReferenceError> {
-        profile.validate()?;
-        let clock = SpinUpClock::new(dt, t_end)?;
-        let mut run = ReferenceRun::new(self)?;
-        let g = self.gravity;
-        clock.run(
-            &mut run,
-            |run, t0| {
-                run.state.t = t0;
-                let drive = drive_at(profile, g, t0 + 0.5 * clock.h)?;
-                run.step(clock.h, &drive).map(|_| ())
-            },
-            |run| Ok(run.tip()),
-        )
+        ReferenceRun::new(self)?.spinup(profile, self.gravity, dt, t_end)
     }
 }
