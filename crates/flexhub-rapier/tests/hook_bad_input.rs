@@ -244,7 +244,9 @@ proptest! {
                 ),
                 Err(FlexBodyError::InvalidParameter(_) | FlexBodyError::NoConvergence { .. }
                     | FlexBodyError::Beam(_) | FlexBodyError::Singular { .. }
-                    | FlexBodyError::StepTooLong { .. } | FlexBodyError::InertiaNotPhysical { .. }) => break,
+                    | FlexBodyError::StepTooLong { .. } | FlexBodyError::InertiaNotPhysical { .. }
+                    // (a spin about a skew frame's axis now drives the modes as tilt)
+                    | FlexBodyError::LargeDeflection { .. }) => break,
                 Err(other) => prop_assert!(false, "unexpected step error {other:?}"),
             }
         }

@@ -3,7 +3,6 @@
 use super::dynamic_step::StepWork;
 use super::free_coupling::FreeCoupling;
 use super::free_step::FreeStepWork;
-use super::spin_coupling::SpinCoupling;
 use super::FlexBodyError;
 use crate::convert::{iso, vec_out};
 use crate::rapier::dynamics::{RigidBodyHandle, RigidBodySet};
@@ -23,14 +22,13 @@ pub struct FlexBody {
     /// Base frame relative to the body, f64.
     pub(super) frame: Isometry3<f64>,
     pub(super) prescribed: Option<MotionFn>,
-    pub(super) coupling: SpinCoupling,
     /// The centreline table of the last `centreline` call (built on first use).
     pub(super) centreline: Mutex<Option<CentrelineTable>>,
-    /// Conjugate modal momentum `p` (H2), 2n \[kg m/s\].
+    /// Conjugate modal momentum `p = M v + b + w_x E q` (F1; (H2) on a spin axis), 2n \[kg m/s\].
     pub(super) p: DVector<f64>,
-    /// Elastic spin momentum `g` of the last step about the beam's own `+z` (H3) \[kg m^2/s\].
+    /// Elastic angular momentum of the last step about the beam's own `+z` (F4, H10) \[kg m^2/s\].
     pub(super) spin_momentum: f64,
-    /// Elastic energy of the last step (H6) \[J\].
+    /// Elastic energy at the end of the last step (the deflection's kinetic terms of F1, strain, `-g . S`) \[J\].
     pub(super) elastic_energy: f64,
     /// Elastic linear momentum, world \[kg m/s\].
     pub(super) linear_momentum: Vector3<f64>,
@@ -42,7 +40,7 @@ pub struct FlexBody {
     pub(super) work: StepWork,
     /// The beam's side of a free host's step (F1-F4).
     pub(super) free: FreeCoupling,
-    /// `p` holds the free step's conjugate momentum (F2), not the spin-axis one (H2).
+    /// The host took the free step last (the spin-axis step then takes `p` afresh).
     pub(super) free_ready: bool,
     /// Results of the last free step's last trial.
     pub(super) free_step: FreeStepWork,
@@ -78,13 +76,16 @@ impl FlexBody {
         &self.frame_pose
     }
     /// Elastic angular momentum about the beam's base `+z` at the last
-    /// step's midpoint, `g = Omega q^T A q + c^T v_bar` (H3) \[kg m^2/s\]
-    /// (dynamic hosts; 0 before the first step).
+    /// step's midpoint (F4; `g = Omega q^T A q + c^T v_bar` (H3) when the
+    /// host does not tilt) \[kg m^2/s\] (dynamic hosts; 0 before the first step).
     #[must_use]
     pub fn spin_momentum(&self) -> f64 {
         self.spin_momentum
     }
-    /// Elastic energy of the last step, the `sum_b` part of (H6) \[J\] (dynamic hosts).
+    /// Elastic energy at the end of the last step \[J\] (dynamic hosts): the
+    /// deflection's share of the kinetic energy in the frame's motion
+    /// (F1), its strain energy and its potential in gravity `-g . S`; for
+    /// a host that does not tilt, the `sum_b` part of (H6) at the node.
     #[must_use]
     pub fn elastic_energy(&self) -> f64 {
         self.elastic_energy

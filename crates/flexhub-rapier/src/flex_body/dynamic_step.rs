@@ -1,30 +1,57 @@
-//! The coupled step of a dynamic host (theory page, H1-H7): the hub rate
-//! about the shared spin axis and every beam's modes solved together by
-//! Newton's method on the discrete momentum balance, the rate written
-//! back to rapier, the normal momenta exchanged as impulses.
+//! The coupled step of a dynamic host (theory page, H1-H10): the hub
+//! rate about the shared spin axis and every beam's modes solved together
+//! by Newton's method on the discrete momentum balance about the axis, the
+//! rate written back to rapier, the normal momenta exchanged as impulses.
+//! Each beam's modes take the free step's discrete Euler-Lagrange
+//! equations (F2, F3 of [`super::free_coupling`]) under the host's whole
+//! motion: the trial spin rate about the axis plus the tilt rates, gravity
+//! and the frame origin's velocity change, extrapolated to the step (H8).
 
 use super::checks::AXIS_TOLERANCE;
+use super::free_coupling::{ElasticMidpoint, FreeMotion};
 use super::set::{slot, slot_mut, Host, Slot};
-use super::spin_coupling::Loads;
 use super::FlexBodyError;
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{RigidBody, RigidBodyHandle};
 use crate::rapier::math::Vector;
 use flexhub_beam::ParamError;
 use flexhub_beam::{BaseMotion, FlexBeam};
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+
+/// What a beam's last spin-axis step read from rapier and gave the beam,
+/// for the next step's extrapolation (H8), world components.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct SpinHistory {
+    /// The host's angular velocity rapier held at the step's start \[rad/s\].
+    omega: Vector3<f64>,
+    /// The frame origin's velocity rapier held at the step's start \[m/s\].
+    origin_velocity: Vector3<f64>,
+    /// The frame origin's velocity the beam was given for the step (H8) \[m/s\].
+    origin_given: Vector3<f64>,
+    /// The difference of the last two origin velocities rapier held, over
+    /// the step (the acceleration half a step before the last step's
+    /// midpoint); zero at the first step \[m/s^2\].
+    origin_acceleration: Vector3<f64>,
+}
 
 /// Per-beam quantities of one coupled step (kept in the beam: no per-step allocation).
 #[derive(Debug, Clone, Copy, Default)]
 pub(super) struct StepWork {
     /// `+1` if the beam's `z` is along the host's coupled axis, `-1` if anti-parallel.
     sign: f64,
-    /// Base-frame specific loads of the step.
-    loads: Loads,
-    /// World pose of the base frame at the step's start.
-    base: Isometry3<f64>,
-    /// World velocity of the frame origin at the step's start \[m/s\].
-    origin_velocity: Vector3<f64>,
+    /// World rotation of the base frame at the step's predicted midpoint (H8).
+    mid: UnitQuaternion<f64>,
+    /// The step's motion in base components (H8), the angular velocity that of the last trial.
+    motion: FreeMotion,
+    /// Torque about the base `z` of the origin impulse at the step's start,
+    /// over `h`: `(S_k x (-dV))_z / h` (H9) \[N m\].
+    node_torque: f64,
+    /// The elastic momenta of the last trial (F4).
+    last: ElasticMidpoint,
+    /// What this step read and gave, for the next (once the step is done).
+    now: SpinHistory,
+    /// The last spin-axis step's [`SpinHistory`] (`None` after a free step or at the first step).
+    history: Option<SpinHistory>,
 }
 
 /// A dynamic host's pose, centre of mass, linear and angular velocity
@@ -91,7 +118,7 @@ pub(super) fn step_dynamic(
     // (pure torque, torque of the forces at the centre of mass)
     let (torque_user, torque_force) = (a.dot(&vec_in(rb.user_torque())), a.dot(&(c - o).cross(&force)));
     let torque = torque_user + torque_force;
-    // Per-beam setup: sign, loads, previous momentum, rate-independent parts of (H4).
+    // Per-beam setup: sign, the step's motion (H8), previous momentum.
     let mut previous = 0.0;
     // The beams' rigid inertia about the axis (folded into `j`).
     let mut rigid_beams = 0.0;
@@ -99,26 +126,15 @@ pub(super) fn step_dynamic(
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let base = pose * b.frame;
         let cos = (base.rotation * Vector3::z()).dot(&a);
-        if b.free_ready {
-            // The host took the free step before: its conjugate momentum (H2) afresh.
-            let st = b.beam.state();
-            let w_b = omega.dot(&(base.rotation * Vector3::z()));
-            b.p = b.coupling.momentum_of(w_b, &st.v);
-            b.spin_momentum = b.coupling.spin_momentum_of(w_b, &st.q, &st.v);
-            b.free_ready = false;
-        }
         if cos.abs() < 1.0 - AXIS_TOLERANCE {
             return Err(FlexBodyError::NonParallelAxes { body, cos: cos.abs() });
         }
-        let origin = base.translation.vector;
-        let origin_velocity = v_c + omega.cross(&(origin - c));
-        let a_o = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| (origin_velocity - vo) / h);
-        let f = base.rotation.inverse() * (g - a_o);
+        // (the lever at the last step's midpoint, where rapier's velocity is)
+        let lever = UnitQuaternion::from_scaled_axis(omega * (-0.5 * h)) * (base.translation.vector - c);
+        let origin_velocity = v_c + omega.cross(&lever);
+        prepare_beam(b, (&base, cos.signum()), (&omega, &origin_velocity), h, &g);
         previous += cos.signum() * b.spin_momentum;
         rigid_beams += rigid_axial_inertia(&b.beam, &base, &a, &o);
-        let loads = Loads { axial: f.x, y: f.y, z: f.z };
-        b.work = StepWork { sign: cos.signum(), loads, base, origin_velocity };
-        b.coupling.prepare(h, &loads, &b.beam.state().q, &b.p);
     }
     let balance = Balance { j, omega_cur, previous, carry: host.carry, torque };
     let w = solve_rate(slots, handles, body, &balance, h)?;
@@ -131,7 +147,7 @@ pub(super) fn step_dynamic(
     // A Linear beam refuses a diverging motion as on a prescribed host.
     for &handle in handles {
         let b = slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
-        let r_inv = b.work.base.rotation.inverse();
+        let r_inv = b.work.mid.inverse();
         let motion =
             BaseMotion { angular_velocity: r_inv * new_omega, gravity: r_inv * g, ..BaseMotion::default() };
         b.beam.check_linear_divergence(&motion)?;
@@ -159,14 +175,72 @@ pub(super) fn step_dynamic(
     host.carry = (share - 1.0) * h * torque_user;
     rb.set_angvel(angvel, true);
     rb.set_linvel(linvel, true);
-    let (impulse, angular_impulse) = advance_beams(slots, handles, h, g, &a, &new_omega)?;
+    let impulse = advance_beams(slots, handles, h, g, &a, &new_omega)?;
     if impulse.norm_squared() > 0.0 {
         rb.apply_impulse_at_point(vec_out(&impulse), vec_out(&o), true);
     }
-    if angular_impulse.norm_squared() > 0.0 {
-        rb.apply_torque_impulse(vec_out(&angular_impulse), true);
-    }
     Ok(())
+}
+
+/// One beam's motion for the step (H8): the host's angular velocity and
+/// the frame origin's velocity rapier holds (`omega`, `v_o`, world),
+/// extrapolated linearly from the last step's to the step to come (the
+/// velocity rapier's step will move the body with), in the base
+/// components of the predicted midpoint; the origin's velocity change as
+/// an impulse at the step's start (H9). A beam whose last step was a free
+/// one, or its first, starts from rapier's velocities.
+fn prepare_beam(
+    b: &mut super::FlexBody,
+    (base, sign): (&Isometry3<f64>, f64),
+    (omega, v_o): (&Vector3<f64>, &Vector3<f64>),
+    h: f64,
+    g: &Vector3<f64>,
+) {
+    let history = if b.free_ready { None } else { b.work.history };
+    // a_O at the step's midpoint, extrapolated from the last two
+    // differences of the origin's velocity (at the last node and the one
+    // before): the axial load of the Stiffened model (H8).
+    let (omega_pred, v_pred, jump, a_now, a_mid) = match history {
+        Some(last) => {
+            let v_pred = 2.0 * v_o - last.origin_velocity;
+            let a_now = (v_o - last.origin_velocity) / h;
+            let a_mid = if last.origin_acceleration == Vector3::zeros() {
+                a_now
+            } else {
+                2.5 * a_now - 1.5 * last.origin_acceleration
+            };
+            (2.0 * omega - last.omega, v_pred, v_pred - last.origin_given, a_now, a_mid)
+        }
+        None => (*omega, *v_o, Vector3::zeros(), Vector3::zeros(), Vector3::zeros()),
+    };
+    let mid = UnitQuaternion::from_scaled_axis(omega_pred * (0.5 * h)) * base.rotation;
+    let inv = mid.inverse();
+    let (gravity, jump_b) = (inv * g, inv * jump);
+    let motion = FreeMotion {
+        omega: inv * omega_pred,
+        axial_load: gravity.x - (inv * a_mid).x,
+        gravity,
+        origin_velocity: Vector3::zeros(),
+        origin_jump: jump_b,
+    };
+    let st = b.beam.state();
+    if b.free_ready || history.is_none() {
+        // The host took the free step before, or this is the beam's first
+        // step: the conjugate momentum (F2) of its node state afresh.
+        let node = FreeMotion { origin_jump: Vector3::zeros(), ..motion };
+        b.free.momentum_of(&node, &st.q, &st.v, &mut b.p);
+        b.spin_momentum = b.free.node_momenta(&node, &st.q, &st.v).angular.z;
+        b.free_ready = false;
+    }
+    let node_torque = b.free.transverse_moment(&st.q).cross(&(-jump_b)).z / h;
+    let now = SpinHistory {
+        omega: *omega,
+        origin_velocity: *v_o,
+        origin_given: v_pred,
+        origin_acceleration: a_now,
+    };
+    let last = ElasticMidpoint::default();
+    b.work = StepWork { sign, mid, motion, node_torque, last, now, history };
 }
 
 /// The momentum balance about the coupled axis that the hub rate solves (H7).
@@ -184,7 +258,45 @@ struct Balance {
     torque: f64,
 }
 
+/// One trial of every beam at the hub rate `w` (F2 under the motion of
+/// H8 with the base `z` rate `s_b w`): the residual of the balance (H7,
+/// H10) and the size of its terms.
+fn residual(
+    slots: &mut [Slot],
+    handles: &[super::FlexBodyHandle],
+    balance: &Balance,
+    h: f64,
+    w: f64,
+) -> Result<(f64, f64), FlexBodyError> {
+    let Balance { j, omega_cur, previous, carry, torque } = *balance;
+    let mut f = j * (w - omega_cur) - previous - carry - h * torque;
+    let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        let wk = &mut b.work;
+        wk.motion.omega.z = wk.sign * w;
+        let e = b.free.trial(h, &wk.motion, &b.beam.state().q, &b.p)?;
+        wk.last = e;
+        // tau = (S x f - Omega x L)_z + the origin impulse's torque   (H10)
+        let m = &wk.motion;
+        let load = Vector3::new(m.axial_load, m.gravity.y, m.gravity.z);
+        let tau = e.first_moment.cross(&load).z - m.omega.cross(&e.angular).z + wk.node_torque;
+        f += wk.sign * (e.angular.z - h * tau);
+        size += e.angular.z.abs() + (h * tau).abs();
+    }
+    Ok((f, size))
+}
+
 /// Newton on `Omega_bar` for `balance` (H7); the beams' trials are left at the solution.
+///
+/// The derivative is a forward difference at the rate rapier holds, kept
+/// while it works (a chord method): the residual is smooth in the rate
+/// and its derivative `J + sum dg/dOmega >= J_hub > 0` (theory page), so
+/// the relative error `~1e-7` of the difference makes each correction
+/// about `1e-7` of the last; where the corrections stop contracting
+/// fourfold the secant of the last two iterates replaces it. The solve
+/// stops when the correction is below the round-off of the balance, at a
+/// rate whose trials the beams hold.
 fn solve_rate(
     slots: &mut [Slot],
     handles: &[super::FlexBodyHandle],
@@ -192,65 +304,45 @@ fn solve_rate(
     balance: &Balance,
     h: f64,
 ) -> Result<f64, FlexBodyError> {
-    let Balance { j, omega_cur, previous, carry, torque } = *balance;
-    // Newton on Omega_bar, to round-off: the residual is a sum of terms
-    // of size |P|, so it is resolved to ~eps |P| / (dF/dOmega). The last
-    // correction is applied to the trials to first order
-    // (`SpinCoupling::shift`, error O(correction^2)) instead of solving
-    // again, once it is round-off sized, or once Newton's own error
-    // estimate `|F''| correction^2 / (2 |F'|)` for the step after it (`F''`
-    // by the secant of the last two derivatives) is below the tolerance.
-    let mut w = omega_cur;
+    let mut w = balance.omega_cur;
+    let delta = DIFFERENCE_STEP * (w.abs() + 1.0);
+    let (f_ahead, _) = residual(slots, handles, balance, h, w + delta)?;
+    let (mut f, mut size) = residual(slots, handles, balance, h, w)?;
+    let mut slope = (f_ahead - f) / delta;
     let mut correction = f64::INFINITY;
-    let mut previous_slope: Option<(f64, f64)> = None;
-    let mut converged = false;
     for _ in 0..NEWTON_ITERATIONS {
-        let (mut f, mut df) = (j * (w - omega_cur) - previous - carry - h * torque, j);
-        let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
-        for &handle in handles {
-            let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
-            let sign = b.work.sign;
-            let t = b.coupling.trial(h, sign * w, &b.beam.state().q)?;
-            f += sign * (t.momentum - h * t.torque);
-            df += t.d_momentum - h * t.d_torque;
-            size += t.momentum.abs() + (h * t.torque).abs();
+        // (a slope <= 0 is an inertia past the physical range: Newton
+        // goes on, and the caller's check refuses such a solution)
+        if !(slope.is_finite() && slope != 0.0) {
+            break;
         }
         let last = correction;
-        correction = -f / df;
-        let next = w + correction;
-        if !next.is_finite() {
-            break;
-        }
-        let tol = NEWTON_TOLERANCE * (next.abs() + size / df.abs());
-        let predicted = previous_slope.map_or(f64::INFINITY, |(w0, df0)| {
-            let curvature = (df - df0) / (w - w0);
-            0.5 * (curvature / df).abs() * correction * correction
-        });
-        previous_slope = Some((w, df));
+        correction = -f / slope;
+        let tol = NEWTON_TOLERANCE * (w.abs() + size / slope.abs());
         // Converged, or stagnating at round-off.
-        converged = correction.abs() <= tol
-            || predicted <= tol
-            || (correction.abs() <= 64.0 * tol && correction.abs() >= 0.5 * last.abs());
-        if converged {
-            for &handle in handles {
-                let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
-                b.coupling.shift(b.work.sign * correction);
-            }
+        if correction.abs() <= tol || (correction.abs() <= 64.0 * tol && correction.abs() >= 0.5 * last.abs())
+        {
+            return Ok(w);
         }
-        w = next;
-        if converged {
+        if !(w + correction).is_finite() {
             break;
         }
+        let f_last = f;
+        w += correction;
+        (f, size) = residual(slots, handles, balance, h, w)?;
+        // Far from the difference's rate (a strongly nonlinear balance:
+        // large deflections, a light hub) the chord stops contracting
+        // fourfold: the secant of the last two iterates instead.
+        if correction.abs() > 0.25 * last.abs() && correction.abs() > 64.0 * tol {
+            slope = (f - f_last) / correction;
+        }
     }
-    if !converged || !w.is_finite() {
-        return Err(FlexBodyError::NoConvergence { body, correction });
-    }
-    Ok(w)
+    Err(FlexBodyError::NoConvergence { body, correction })
 }
 
-/// Advances every beam of the host to the solved rate (H5) and returns the
-/// impulses (linear at the frame origin, angular) that exchange the change
-/// of their elastic momenta normal to the axis `a` with the host.
+/// Advances every beam of the host to the solved rate (F3) and returns the
+/// impulse at the frame origin that exchanges the change of their elastic
+/// linear momenta with the host.
 fn advance_beams(
     slots: &mut [Slot],
     handles: &[super::FlexBodyHandle],
@@ -258,31 +350,32 @@ fn advance_beams(
     g: Vector3<f64>,
     a: &Vector3<f64>,
     new_omega: &Vector3<f64>,
-) -> Result<(Vector3<f64>, Vector3<f64>), FlexBodyError> {
-    // Advance the beams and exchange the normal momenta.
-    let (mut impulse, mut angular_impulse) = (Vector3::zeros(), Vector3::zeros());
+) -> Result<Vector3<f64>, FlexBodyError> {
+    let mut impulse = Vector3::zeros();
     for &handle in handles {
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let wk = b.work;
         let time = b.beam.state().time + h;
-        let energy = b.coupling.advance(h, &wk.loads, &b.beam.state().q, &mut b.p);
-        let r_inv = wk.base.rotation.inverse();
+        let energy = b.free.midpoint_energy();
+        b.free.advance(h, &b.beam.state().q, &mut b.p);
+        let r_inv = wk.mid.inverse();
         let omega_b = r_inv * new_omega;
         let motion = BaseMotion { angular_velocity: omega_b, gravity: r_inv * g, ..BaseMotion::default() };
-        let (q_next, v_next) = b.coupling.next_state();
+        let (q_next, v_next) = b.free.next_state();
         b.beam.set_state_from(time, q_next, v_next, &motion)?;
-        b.spin_momentum = b.coupling.trial_momentum();
+        b.spin_momentum = wk.last.angular.z;
         b.elastic_energy = energy;
-        let m = b.beam.elastic_momenta(&omega_b);
-        let (lin, ang) = (wk.base.rotation * m.linear, wk.base.rotation * m.angular);
-        let ang_normal = ang - a * ang.dot(a);
+        let lin = wk.mid * b.beam.elastic_momenta(&omega_b).linear;
         impulse -= lin - b.linear_momentum;
-        angular_impulse -= ang_normal - b.normal_momentum;
         b.linear_momentum = lin;
-        b.normal_momentum = ang_normal;
-        b.last_rates = Some((*new_omega, wk.origin_velocity));
+        // The elastic angular momentum normal to the axis (F4), not
+        // exchanged (theory page, "Tilt"): kept for the host's momenta.
+        let ang = wk.mid * wk.last.angular;
+        b.normal_momentum = ang - a * ang.dot(a);
+        b.last_rates = Some((*new_omega, wk.now.origin_given));
+        b.work.history = Some(wk.now);
     }
-    Ok((impulse, angular_impulse))
+    Ok(impulse)
 }
 
 /// The largest `rate * dt` the coupled step takes (theory page, "Step
@@ -297,6 +390,10 @@ pub(super) const MAX_RATE_STEP: f64 = 2.0;
 const NEWTON_TOLERANCE: f64 = 16.0 * f64::EPSILON;
 /// Newton iterations before [`FlexBodyError::NoConvergence`].
 const NEWTON_ITERATIONS: usize = 30;
+/// Step of the forward difference of the balance's derivative, relative to
+/// `|Omega| + 1 rad/s`: near `sqrt(eps)`, where its truncation and
+/// round-off errors are both `~1e-8` relative.
+const DIFFERENCE_STEP: f64 = 1e-7;
 
 /// Refuses a step longer than [`MAX_RATE_STEP`] over the lowest bending
 /// frequency of any beam on the host.
@@ -353,7 +450,8 @@ fn check_inertia(
 ) -> Result<(), FlexBodyError> {
     let mut inertia = j;
     for &handle in handles {
-        inertia += slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?.coupling.spin_inertia();
+        // q_bar^T A q_bar: the z-z entry of the elastic inertia (F4)
+        inertia += slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?.work.last.inertia[(2, 2)];
     }
     if inertia < host.max(0.0) {
         return Err(FlexBodyError::InertiaNotPhysical { body, inertia, host, axis: [a.x, a.y, a.z] });

@@ -71,7 +71,7 @@ pub enum FlexBodyError {
     /// dynamic host. A dynamic host's step is one variational midpoint
     /// rule for the host and the modes together, whose discrete momentum
     /// balance is what conserves the momenta of host plus beams (theory
-    /// page, H1-H7, F1-F7); the generalized-alpha integrator's numerical
+    /// page, H1-H10, F1-F7); the generalized-alpha integrator's numerical
     /// damping would need the host's equations weighted the same way, a
     /// different coupled scheme, so it acts on prescribed hosts only. For
     /// damping on a dynamic host use the beam's modal damping

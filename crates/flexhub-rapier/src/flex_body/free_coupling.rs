@@ -188,6 +188,14 @@ impl FreeCoupling {
         }
     }
 
+    /// The transverse elastic first moment `(0, p0 . q_y, p0 . q_z)` of a
+    /// node state (the part of `S` an origin impulse `-p0 dV` acts on) \[kg m\].
+    pub(crate) fn transverse_moment(&self, q: &DVector<f64>) -> Vector3<f64> {
+        let n = self.n;
+        let (p0, q) = (self.p0.as_slice(), q.as_slice());
+        Vector3::new(0.0, dot(p0, &q[..n]), dot(p0, &q[n..]))
+    }
+
     /// Solves (F2) for the trial `motion` from the node `(q_k, p_k)` and
     /// returns the midpoint elastic momenta (F4):
     ///
@@ -419,6 +427,17 @@ impl FreeCoupling {
         let linear = Vector3::new(0.0, dot(p0, vy), dot(p0, vz)) + w.cross(&s1);
         let first = s1 + Vector3::new(-0.5 * ga_q, 0.0, 0.0);
         kinetic + origin_velocity.dot(&linear) + strain - gravity.dot(&first)
+    }
+
+    /// [`FreeCoupling::node_energy`] at the last trial's midpoint
+    /// `(q_bar, v_bar)` under its motion: the energy (H6) of the spin-axis
+    /// step, whose rate is the step's midpoint rate \[J\].
+    pub(crate) fn midpoint_energy(&mut self) -> f64 {
+        let motion = self.motion;
+        let (q, v) = (std::mem::take(&mut self.q_mid), std::mem::take(&mut self.v_mid));
+        let energy = self.node_energy(&motion, &q, &v);
+        (self.q_mid, self.v_mid) = (q, v);
+        energy
     }
 
     /// `(q_{k+1}, v_{k+1})` of the last [`FreeCoupling::advance`].

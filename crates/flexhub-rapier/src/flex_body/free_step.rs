@@ -23,8 +23,9 @@ pub enum HostCoupling {
     #[default]
     Auto,
     /// The rate about the beams' shared frame `z` is solved with the
-    /// modes; the other momenta are exchanged as impulses (a hub on a
-    /// revolute joint or with its other rotations locked: theory page, H1-H7).
+    /// modes under the host's whole motion; the elastic linear momentum is
+    /// exchanged as an impulse (a hub on a revolute joint or with its other
+    /// rotations locked: theory page, H1-H10).
     SpinAxis,
     /// The host's whole motion is solved with the modes on the balance of
     /// its total linear and angular momentum (a free-floating host: no

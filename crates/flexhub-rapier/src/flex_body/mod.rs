@@ -86,9 +86,11 @@
 //!   host with a locked axis, and in the low-level [`FlexBodySet::step`],
 //!   which cannot see joints): **the base `z` axis must be the hub's
 //!   rotation axis** (the revolute joint's axis) and the frame origin
-//!   should lie on it; that rate is solved with the modes, the other
-//!   momenta are exchanged as impulses, and tilting rates of the host do
-//!   not drive the modes (theory page, H1-H7). A frame whose `z` has a
+//!   should lie on it; that rate is solved with the modes under the
+//!   host's whole motion (tilt rates, gravity, the origin's acceleration,
+//!   extrapolated from rapier's last two states), the elastic linear
+//!   momentum is exchanged as an impulse and the elastic angular momentum
+//!   normal to the axis is left to the joint (theory page, H1-H10). A frame whose `z` has a
 //!   component along a world axis about which the host's rotation is
 //!   locked (`enabled_rotations`, `lock_rotations`) is refused at
 //!   insertion ([`FlexBodyError::AxisNotFree`]); a joint's axis cannot be
@@ -128,11 +130,12 @@
 //! [`FlexBodyError::HostTypeChanged`]). On a spin-axis host the elastic
 //! part about the spin axis (base `z`) is solved together with the hub's
 //! rate by a variational midpoint step that conserves the angular
-//! momentum about that axis and has no secular energy drift; the other
-//! elastic momenta are exchanged as impulses. On a free host the same
+//! momentum about that axis (less the torques of the loads and tilt on
+//! the deflection) and has no secular energy drift; the elastic linear
+//! momentum is exchanged as an impulse. On a free host the same
 //! midpoint rule runs on all `2n` modes under the host's whole motion and
 //! the host's velocity solves the balance of its total momenta, which are
-//! conserved to the Newton tolerance. The derivations (H1-H7, F1-F7),
+//! conserved to the Newton tolerance. The derivations (H1-H10, F1-F7),
 //! the rapier behaviours met while testing (gyroscopic forces, locked
 //! translations, joint motors) and the cost are on the [`theory`] page.
 
@@ -149,7 +152,6 @@ mod prescribed_step;
 mod render;
 mod rounding;
 mod set;
-mod spin_coupling;
 
 #[doc = include_str!("theory.md")]
 pub mod theory {}

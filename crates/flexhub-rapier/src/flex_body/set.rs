@@ -3,9 +3,8 @@
 
 use super::checks::{check_axis_free, StepStamp, AXIS_TOLERANCE};
 use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
-use super::free_coupling::FreeCoupling;
+use super::free_coupling::{FreeCoupling, FreeMotion};
 use super::free_step::{FreeStepWork, HostCoupling};
-use super::spin_coupling::SpinCoupling;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, rb_rotation, vec_in, world_inertia};
 use crate::rapier::dynamics::{
@@ -17,7 +16,7 @@ use crate::rapier::parry::mass_properties::MassProperties;
 use crate::rapier::pipeline::PhysicsWorld;
 use flexhub_beam::ParamError;
 use flexhub_beam::{BaseMotion, FlexBeam};
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{DVector, Isometry3, Vector3};
 use std::collections::HashMap;
 
 /// The beams of one host body.
@@ -55,7 +54,7 @@ impl Host {
         self.coupling == HostCoupling::SpinAxis || !rb.locked_axes().is_empty()
     }
 
-    /// Whether the host takes the free step (F1-F7) rather than the spin-axis one (H1-H7).
+    /// Whether the host takes the free step (F1-F7) rather than the spin-axis one (H1-H10).
     fn is_free(&self, rb: &RigidBody) -> bool {
         match self.coupling {
             HostCoupling::Free => true,
@@ -204,23 +203,24 @@ impl FlexBodySet {
                 }
             }
         }
-        let coupling = SpinCoupling::new(&beam)?;
-        let free = FreeCoupling::new(&beam);
-        // Initial conjugate momentum from the beam's state and the host's
-        // spin (dynamic hosts; unused for prescribed ones).
-        let w_b =
-            if dynamic { omega_w.dot(&(rb_rotation(rb) * frame64.rotation * Vector3::z())) } else { 0.0 };
+        let mut free = FreeCoupling::new(&beam);
+        // Initial conjugate momentum (F2) from the beam's state and the
+        // host's angular velocity (dynamic hosts; unused for prescribed
+        // ones); the first step takes it afresh at the host's velocity then.
+        let omega_b =
+            if dynamic { (rb_rotation(rb) * frame64.rotation).inverse() * omega_w } else { Vector3::zeros() };
         let st = beam.state();
-        let p = coupling.momentum_of(w_b, &st.v);
-        let spin_momentum = coupling.spin_momentum_of(w_b, &st.q, &st.v);
-        let elastic_energy = coupling.energy_of(w_b, &st.q, &st.v);
+        let motion = FreeMotion { omega: omega_b, ..FreeMotion::default() };
+        let mut p = DVector::zeros(st.q.len());
+        free.momentum_of(&motion, &st.q, &st.v, &mut p);
+        let spin_momentum = free.node_momenta(&motion, &st.q, &st.v).angular.z;
+        let elastic_energy = free.node_energy(&motion, &st.q, &st.v);
         let hooked = FlexBody {
             beam,
             body,
             frame_pose: frame,
             frame: frame64,
             prescribed: None,
-            coupling,
             centreline: std::sync::Mutex::new(None),
             p,
             spin_momentum,
@@ -361,7 +361,7 @@ impl FlexBodySet {
 
     /// Total angular momentum of `body` and its beams about the coupled
     /// axis through the first beam's frame origin (rigid part from rapier,
-    /// elastic part (H3) from the last step) \[kg m^2/s\]; `None` if the
+    /// elastic part (F4, H10) from the last step) \[kg m^2/s\]; `None` if the
     /// body carries no beam or is gone.
     #[must_use]
     pub fn axial_momentum(&self, body: RigidBodyHandle, bodies: &RigidBodySet) -> Option<f64> {
