@@ -204,11 +204,14 @@ impl crate::FlexBodySet {
     /// Forgets what the last step saw of every host: call after moving a
     /// host by hand (`set_position`), or before stepping the beams again
     /// after stepping rapier alone on purpose, so that the next step does
-    /// not report [`FlexBodyError::StepOrder`].
+    /// not report [`FlexBodyError::StepOrder`]; a spin-axis host's next
+    /// step then also takes rapier's velocities as they are instead of
+    /// extrapolating them from the last step's (theory page, H8).
     pub fn forget_step_history(&mut self) {
         for host in self.hosts.values_mut() {
             host.stamp = None;
         }
+        self.forget_motion_history();
     }
 
     /// Lists the beams past the deflection limit in [`FlexBodySet::warnings`](crate::FlexBodySet::warnings);

@@ -54,6 +54,13 @@ pub(super) struct StepWork {
     history: Option<SpinHistory>,
 }
 
+impl StepWork {
+    /// Forgets the last step's velocities: the next step starts from rapier's (H8).
+    pub(super) fn forget(&mut self) {
+        self.history = None;
+    }
+}
+
 /// A dynamic host's pose, centre of mass, linear and angular velocity
 /// (world) and mass, f64.
 pub(super) type HostState = (Isometry3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>, f64);

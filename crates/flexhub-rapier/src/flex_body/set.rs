@@ -111,6 +111,16 @@ fn additional_of(rb: &RigidBody, body: RigidBodyHandle) -> Result<MassProperties
 }
 
 impl FlexBodySet {
+    /// Forgets every beam's record of the last spin-axis step's velocities
+    /// (the extrapolation of H8 then restarts from rapier's).
+    pub(super) fn forget_motion_history(&mut self) {
+        for slot in &mut self.slots {
+            if let Slot::Occupied { beam, .. } = slot {
+                beam.work.forget();
+            }
+        }
+    }
+
     /// An empty set.
     #[must_use]
     pub fn new() -> Self {
