@@ -5,22 +5,12 @@
 //! errors share a sign and their ratio is within a factor 2 of (N'/N)^2),
 //! and every point that is not inside is listed in the report's text.
 
+mod committed;
+
+use committed::{dir, rows, Row};
 use std::collections::HashMap;
-use std::path::Path;
 
 const FACTOR: f64 = 2.0;
-
-type Row = HashMap<String, String>;
-
-fn rows(file: &str) -> Vec<Row> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("report-quick").join(file);
-    let mut reader = csv::Reader::from_path(&path).unwrap_or_else(|e| panic!("{file}: {e}"));
-    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_owned).collect();
-    reader
-        .records()
-        .map(|r| header.iter().cloned().zip(r.unwrap().iter().map(str::to_owned)).collect())
-        .collect()
-}
 
 fn links(row: &Row) -> usize {
     let label = &row["setting"];
@@ -83,8 +73,7 @@ fn every_chain_point_has_a_verdict_that_follows_the_criterion() {
 #[test]
 fn every_point_not_inside_is_listed_in_the_text() {
     let band = rows("beam_chain_band.csv");
-    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("report-quick/README.md"))
-        .unwrap();
+    let text = std::fs::read_to_string(dir().join("README.md")).unwrap();
     let inside = band.iter().filter(|r| r["band"] == "inside").count();
     assert!(
         text.contains(&format!("{inside} of {} chain points are inside", band.len())),

@@ -5,27 +5,9 @@
 //! truth, and the text's "cheapest setting below each level" is the
 //! cheapest timed setting whose bounds are below it at every spin rate.
 
-use std::collections::HashMap;
-use std::path::Path;
+mod committed;
 
-type Row = HashMap<String, String>;
-
-fn dir() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("report-quick")
-}
-
-fn rows(file: &str) -> Vec<Row> {
-    let mut reader = csv::Reader::from_path(dir().join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
-    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_owned).collect();
-    reader
-        .records()
-        .map(|r| header.iter().cloned().zip(r.unwrap().iter().map(str::to_owned)).collect())
-        .collect()
-}
-
-fn num(row: &Row, key: &str) -> Option<f64> {
-    row[key].parse().ok()
-}
+use committed::{dir, num, rows, Row};
 
 #[test]
 fn bounds_are_measured_against_the_converged_reference() {

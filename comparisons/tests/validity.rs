@@ -7,24 +7,9 @@
 //! which all points are below the level, re-derived here from those rows,
 //! the Kane hierarchy (`hierarchy_kane.csv`) and `spinup_converged.csv`.
 
-use std::collections::HashMap;
-use std::path::Path;
+mod committed;
 
-type Row = HashMap<String, String>;
-
-fn rows(file: &str) -> Vec<Row> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("report-quick").join(file);
-    let mut reader = csv::Reader::from_path(&path).unwrap_or_else(|e| panic!("{file}: {e}"));
-    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_owned).collect();
-    reader
-        .records()
-        .map(|r| header.iter().cloned().zip(r.unwrap().iter().map(str::to_owned)).collect())
-        .collect()
-}
-
-fn num(row: &Row, key: &str) -> Option<f64> {
-    row[key].parse().ok()
-}
+use committed::{num, rows, Row};
 
 /// Ten significant digits in every cell.
 fn close(a: f64, b: f64) -> bool {

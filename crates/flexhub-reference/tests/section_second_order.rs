@@ -16,6 +16,9 @@ use flexhub_reference::{ReferenceBeam, ReferenceRun};
 
 const T_END: f64 = 20.0;
 const DT: f64 = 1e-3;
+/// The Kane beam (`models/kane.toml`).
+const KANE: BeamParameters =
+    BeamParameters { length: 10.0, rho_a: 1.2, ei: 14000.0, ei_out: 14000.0, tip_mass: 0.0, hub_radius: 0.0 };
 
 fn tapered() -> SectionBeam {
     let table =
@@ -30,14 +33,7 @@ fn modal(beam: &SectionBeam, model: Model, n: usize) -> f64 {
 
 fn reference(beam: &SectionBeam, elements: usize) -> f64 {
     // The length, hub and tip of the table's beam; its rhoA and EI come from the table.
-    let p = BeamParameters {
-        length: 10.0,
-        rho_a: 1.2,
-        ei: 14000.0,
-        ei_out: 14000.0,
-        tip_mass: 0.0,
-        hub_radius: 0.0,
-    };
+    let p = KANE;
     let run =
         ReferenceRun::with_table(&ReferenceBeam::new(p).elements(elements), beam.section(), Plane::InPlane)
             .unwrap();
@@ -46,14 +42,7 @@ fn reference(beam: &SectionBeam, elements: usize) -> f64 {
 
 #[test]
 fn a_uniform_table_is_the_uniform_second_order_beam() {
-    let p = BeamParameters {
-        length: 10.0,
-        rho_a: 1.2,
-        ei: 14000.0,
-        ei_out: 14000.0,
-        tip_mass: 0.0,
-        hub_radius: 0.0,
-    };
+    let p = KANE;
     let table = SectionBeam::new(Section::uniform(1.2, 14000.0, 14000.0).unwrap(), 10.0, 0.0, 0.0).unwrap();
     let uniform = p.builder().model(Model::SecondOrder).modes(4).allow_divergence(true).build().unwrap();
     let a = spinup_of(uniform, &SpinProfile::KANE, [0.0; 3], DT, T_END).unwrap();
