@@ -201,7 +201,6 @@ fn campbell_and_modal_refuse_what_a_table_cannot_do() {
     for args in [
         vec!["campbell", BLADE, "--n", "4"],
         vec!["campbell", BLADE, "--model", "linear", "--n", "2", "--modes", "3"],
-        modal_section_args(&["--model", "second-order", "--n", "4", "--plane", "in", "--eta", "1"]),
         modal_section_args(&[
             "--model",
             "stiffened",
@@ -220,4 +219,11 @@ fn campbell_and_modal_refuse_what_a_table_cannot_do() {
         assert_ne!(code, 0, "{args:?}: {out}");
         assert!(!err.contains("panicked") && err.contains("error"), "{args:?}: {err}");
     }
+    // The second-order model takes a table; linearised about the straight
+    // beam it is the Stiffened model, so its frequencies are Stiffened's.
+    let modal =
+        |model| flexhub(&modal_section_args(&["--model", model, "--n", "4", "--plane", "in", "--eta", "1"]));
+    let (second, stiffened) = (modal("second-order"), modal("stiffened"));
+    assert_eq!(second.0, 0, "{}", second.2);
+    assert_eq!(second.1, stiffened.1);
 }
