@@ -29,7 +29,7 @@ use std::time::{Duration, Instant};
 
 #[path = "../tests/support/mod.rs"]
 mod support;
-use support::hook_bench_scene as scene;
+use support::{hook_bench_scene as scene, hook_bench_with_jointed_bar as with_jointed_bar};
 
 /// Steps per timed batch (10 s of game time); each batch starts from a
 /// fresh scene so that millions of iterations do not drift the state.
@@ -90,30 +90,6 @@ fn batches(
             BatchSize::LargeInput,
         )
     });
-}
-
-/// The bench's jointed hub with, instead of the beam, one more rapier
-/// dynamic body of the beam's mass (a 10 m bar, 12 kg, from the hub's
-/// surface out along `x`) on a revolute joint about the hub's axis
-/// (contacts between the two off, as the beam has no collider): the
-/// issue's yardstick for the cost of a beam (item 8).
-fn with_jointed_bar() -> PhysicsWorld {
-    let (mut world, hub) = scene();
-    let bar = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .translation(Vector::new(5.5, 0.0, 0.0))
-            .angvel(Vector::new(0.0, 0.0, 2.0))
-            .linvel(Vector::new(0.0, 11.0, 0.0))
-            .gyroscopic_forces_enabled(false)
-            .can_sleep(false),
-    );
-    world.insert_collider(ColliderBuilder::cuboid(5.0, 0.05, 0.05).density(120.0), Some(bar));
-    let joint = RevoluteJointBuilder::new(Vector::Z)
-        .local_anchor1(Vector::new(0.5, 0.0, 0.0))
-        .local_anchor2(Vector::new(-5.0, 0.0, 0.0))
-        .contacts_enabled(false);
-    world.insert_impulse_joint(hub, bar, joint);
-    world
 }
 
 /// Steps per scene in the steady-state group (100 s of game time: long

@@ -3,9 +3,14 @@
 //! on a shared machine are not): a dynamic hub on a revolute joint to the
 //! ground with one collider, stepped `steps` times at `dt = 1/60`, bare
 //! (`bare`), with a 4-mode beam hooked on (`hooked`: hook step + rapier
-//! step), the hook step alone (`hook-only`), or rapier's step alone with
-//! the beam attached (`folded`: its rigid mass folded into the hub, the
-//! beam not stepped).
+//! step), rapier's step alone with the beam attached (`folded`: its rigid
+//! mass folded into the hub, the beam not stepped), or with the beam's
+//! rapier yardstick instead of the beam (`bar`: one more dynamic body of
+//! the beam's mass on a revolute joint, the bench group
+//! `hook_beam_vs_jointed_body_600_steps`). The hook's own step is the
+//! `FlexBodySet::step` line of callgrind's inclusive profile of `hooked`
+//! (it cannot run alone: the set refuses two hook steps with no rapier
+//! step between them).
 //!
 //! ```text
 //! cargo build --release -p flexhub-rapier --example hook_cost
@@ -20,27 +25,29 @@ use std::hint::black_box;
 
 #[path = "../tests/support/mod.rs"]
 mod support;
-use support::hook_bench_scene as scene;
+use support::{hook_bench_scene as scene, hook_bench_with_jointed_bar};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: hook_cost bare|hooked|hook-only|folded [steps]";
+    let usage = "usage: hook_cost bare|hooked|folded|bar [steps]";
     let mode = args.first().map(String::as_str).ok_or(usage)?;
     let steps: usize = match args.get(1) {
         Some(s) => s.parse().map_err(|_| usage)?,
         None => 600,
     };
     let (mut world, hub) = scene();
+    if mode == "bar" {
+        world = hook_bench_with_jointed_bar();
+    }
     let mut beams = FlexBodySet::new();
-    if mode != "bare" {
+    if mode == "hooked" || mode == "folded" {
         let beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build()?;
         beams.insert(beam, hub, Pose::IDENTITY, &mut world.bodies, &world.colliders)?;
     }
     for _ in 0..steps {
         match mode {
-            "bare" | "folded" => black_box(&mut world).step(),
+            "bare" | "folded" | "bar" => black_box(&mut world).step(),
             "hooked" => beams.step_world(black_box(&mut world))?,
-            "hook-only" => beams.step(1.0 / 60.0, Vector::ZERO, black_box(&mut world.bodies))?,
             _ => return Err(usage.into()),
         }
     }

@@ -239,6 +239,8 @@ fn prepare_beam(
         b.spin_momentum = b.free.node_momenta(&node, &st.q, &st.v).angular.z;
         b.free_ready = false;
     }
+    // (the trials of the step differ in the spin rate alone)
+    b.free.fix_node(h, motion.omega.x, &st.q, &b.p);
     let node_torque = b.free.transverse_moment(&st.q).cross(&(-jump_b)).z / h;
     let now = SpinHistory {
         omega: *omega,
@@ -282,7 +284,7 @@ fn residual(
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let wk = &mut b.work;
         wk.motion.omega.z = wk.sign * w;
-        let e = b.free.trial(h, &wk.motion, &b.beam.state().q, &b.p)?;
+        let e = b.free.trial_at_node(h, &wk.motion, &b.beam.state().q)?;
         wk.last = e;
         // tau = (S x f - Omega x L)_z + the origin impulse's torque   (H10)
         let m = &wk.motion;

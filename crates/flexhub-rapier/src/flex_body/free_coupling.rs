@@ -84,6 +84,16 @@ pub(crate) struct FreeCoupling {
     p1: DVector<f64>,
     /// Step matrix of (F2), factored in place, 2n x 2n.
     s: DMatrix<f64>,
+    /// `2/h MM + DD` per plane, the part of the step matrix's diagonal
+    /// blocks that only the step `h` changes, for the step [`Self::base_h`].
+    base: [DMatrix<f64>; 2],
+    /// The step `base` was formed for (NaN before the first trial) \[s\].
+    base_h: f64,
+    /// The part of (F2)'s right-hand side that only the node `(q_k, p_k)`,
+    /// `h` and `w_x` set ([`FreeCoupling::fix_node`]), 2n.
+    rhs_node: DVector<f64>,
+    /// The `(h, w_x)` that `rhs_node` was formed for.
+    rhs_key: (f64, f64),
     /// `q_bar` of the last trial, 2n.
     q_mid: DVector<f64>,
     /// `v_bar` of the last trial, 2n.
@@ -135,6 +145,10 @@ impl FreeCoupling {
             p0: m.load_uniform.clone(),
             p1: m.load_moment.clone(),
             s: DMatrix::zeros(2 * n, 2 * n),
+            base: [DMatrix::zeros(n, n), DMatrix::zeros(n, n)],
+            base_h: f64::NAN,
+            rhs_node: DVector::zeros(2 * n),
+            rhs_key: (f64::NAN, f64::NAN),
             q_mid: DVector::zeros(2 * n),
             v_mid: DVector::zeros(2 * n),
             t: [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)],
@@ -217,43 +231,52 @@ impl FreeCoupling {
         q: &DVector<f64>,
         p: &DVector<f64>,
     ) -> Result<ElasticMidpoint, FlexBodyError> {
+        self.fix_node(h, motion.omega.x, q, p);
+        self.trial_at_node(h, motion, q)
+    }
+
+    /// Forms the part of (F2)'s right-hand side that the node `(q_k, p_k)`,
+    /// the step `h` and the roll rate `w_x` set, `p_k + (2/h MM + w_x E +
+    /// DD) q_k`, for the trials of [`FreeCoupling::trial_at_node`] (the
+    /// spin-axis step's trials differ in `w_z` alone).
+    pub(crate) fn fix_node(&mut self, h: f64, w_x: f64, q: &DVector<f64>, p: &DVector<f64>) {
+        let n = self.n;
+        let (qs, x) = (q.as_slice(), self.rhs_node.as_mut_slice());
+        x.copy_from_slice(p.as_slice());
+        let (xy, xz) = x.split_at_mut(n);
+        mat_vec(xy, &self.mass, &qs[..n], 2.0 / h);
+        mat_vec(xz, &self.mass, &qs[n..], 2.0 / h);
+        mat_vec(xy, &self.mass, &qs[n..], -w_x);
+        mat_vec(xz, &self.mass, &qs[..n], w_x);
+        mat_vec(xy, &self.damping[0], &qs[..n], 1.0);
+        mat_vec(xz, &self.damping[1], &qs[n..], 1.0);
+        self.rhs_key = (h, w_x);
+    }
+
+    /// [`FreeCoupling::trial`] from the node of the last
+    /// [`FreeCoupling::fix_node`], which must have been given this `h`,
+    /// this `motion`'s `w_x` and the same `q` (and `p`).
+    ///
+    /// # Errors
+    /// [`FlexBodyError::Beam`] if the step matrix is singular.
+    pub(crate) fn trial_at_node(
+        &mut self,
+        h: f64,
+        motion: &FreeMotion,
+        q: &DVector<f64>,
+    ) -> Result<ElasticMidpoint, FlexBodyError> {
         let n = self.n;
         let (w, jump) = (motion.omega, motion.origin_jump);
+        debug_assert!(self.rhs_key == (h, w.x), "trial_at_node after fix_node of another (h, w_x)");
         let f = Vector3::new(motion.axial_load, motion.gravity.y, motion.gravity.z);
         self.motion = *motion;
-        let spin = w.y * w.y + w.z * w.z;
-        let soft = [w.x * w.x + w.z * w.z, w.x * w.x + w.y * w.y];
-        let cross = 0.5 * h * w.y * w.z;
-        // The step matrix of (F2), block by block.
-        for (b, soft_b) in soft.iter().enumerate() {
-            for j in 0..n {
-                for i in 0..n {
-                    let (m, k, d) = (self.mass[(i, j)], self.stiffness[b][(i, j)], self.damping[b][(i, j)]);
-                    let g = 0.5 * h * (spin * self.gw[(i, j)] + f.x * self.ga[(i, j)]);
-                    self.s[(b * n + i, b * n + j)] = (2.0 / h) * m + d + 0.5 * h * (k - soft_b * m) + g;
-                }
-            }
-        }
-        for j in 0..n {
-            for i in 0..n {
-                let m = self.mass[(i, j)];
-                // rows y, columns z: 2 w_x E_yz + h/2 w_y w_z M = (-2 w_x + h/2 w_y w_z) M
-                self.s[(i, n + j)] = (cross - 2.0 * w.x) * m;
-                self.s[(n + i, j)] = (cross + 2.0 * w.x) * m;
-            }
-        }
+        self.assemble(h, &w, f.x);
         // Right-hand side of (F2) into q_mid.
-        let (qs, ps) = (q.as_slice(), p.as_slice());
+        let qs = q.as_slice();
         let x = self.q_mid.as_mut_slice();
-        x.copy_from_slice(ps);
+        x.copy_from_slice(self.rhs_node.as_slice());
         {
             let (xy, xz) = x.split_at_mut(n);
-            mat_vec(xy, &self.mass, &qs[..n], 2.0 / h);
-            mat_vec(xz, &self.mass, &qs[n..], 2.0 / h);
-            mat_vec(xy, &self.mass, &qs[n..], -w.x);
-            mat_vec(xz, &self.mass, &qs[..n], w.x);
-            mat_vec(xy, &self.damping[0], &qs[..n], 1.0);
-            mat_vec(xz, &self.damping[1], &qs[n..], 1.0);
             for i in 0..n {
                 let (p0, p1) = (self.p0[i], self.p1[i]);
                 xy[i] += -w.z * p1 - jump.y * p0 + 0.5 * h * (f.y * p0 - w.x * w.y * p1);
@@ -266,6 +289,51 @@ impl FreeCoupling {
         }
         self.last = self.midpoint_momenta();
         Ok(self.last)
+    }
+
+    /// The step matrix of (F2) for the angular velocity `w` and the axial
+    /// load `f_x`, block by block, into `s` (column-major slices; `2/h MM +
+    /// DD` formed once per step length).
+    fn assemble(&mut self, h: f64, w: &Vector3<f64>, f_x: f64) {
+        let n = self.n;
+        if self.base_h.to_bits() != h.to_bits() {
+            for (base, d) in self.base.iter_mut().zip(&self.damping) {
+                for ((b, m), d) in base.as_mut_slice().iter_mut().zip(self.mass.as_slice()).zip(d.as_slice())
+                {
+                    *b = (2.0 / h) * m + d;
+                }
+            }
+            self.base_h = h;
+        }
+        let half_h = 0.5 * h;
+        let spin = w.y * w.y + w.z * w.z;
+        let soft = [w.x * w.x + w.z * w.z, w.x * w.x + w.y * w.y];
+        let cross = half_h * w.y * w.z;
+        // rows y, columns z: 2 w_x E_yz + h/2 w_y w_z M = (-2 w_x + h/2 w_y w_z) M
+        let (upper, lower) = (cross - 2.0 * w.x, cross + 2.0 * w.x);
+        let (m, gw, ga) = (self.mass.as_slice(), self.gw.as_slice(), self.ga.as_slice());
+        let s = self.s.as_mut_slice();
+        for j in 0..n {
+            let col = j * n..(j + 1) * n;
+            let (mj, gwj, gaj) = (&m[col.clone()], &gw[col.clone()], &ga[col.clone()]);
+            for (b, soft_b) in soft.iter().enumerate() {
+                let (base, k) =
+                    (&self.base[b].as_slice()[col.clone()], &self.stiffness[b].as_slice()[col.clone()]);
+                let diag = &mut s[(b * n + j) * 2 * n + b * n..][..n];
+                for i in 0..n {
+                    let g = half_h * (spin * gwj[i] + f_x * gaj[i]);
+                    diag[i] = base[i] + half_h * (k[i] - soft_b * mj[i]) + g;
+                }
+            }
+            // The off-diagonal blocks: column j of the z columns holds the
+            // y rows' entries, column j of the y columns the z rows'.
+            for (mi, si) in mj.iter().zip(&mut s[(n + j) * 2 * n..][..n]) {
+                *si = upper * mi;
+            }
+            for (mi, si) in mj.iter().zip(&mut s[j * 2 * n + n..][..n]) {
+                *si = lower * mi;
+            }
+        }
     }
 
     /// (F4) of a node state `(q, v)` under `motion` (a beam's first step).
@@ -322,9 +390,8 @@ impl FreeCoupling {
 
     /// Advances the node momentum `p` in place by (F3) at the last trial and
     /// leaves `q_{k+1}`, `v_{k+1} = MM^{-1} (p_{k+1} - b - w_x E q_{k+1})` in
-    /// [`FreeCoupling::next_state`]; returns the energy of the deflection
-    /// at the end node ([`FreeCoupling::node_energy`]) \[J\].
-    pub(crate) fn advance(&mut self, h: f64, q: &DVector<f64>, p: &mut DVector<f64>) -> f64 {
+    /// [`FreeCoupling::next_state`] (their energy: [`FreeCoupling::end_energy`]).
+    pub(crate) fn advance(&mut self, h: f64, q: &DVector<f64>, p: &mut DVector<f64>) {
         let n = self.n;
         let FreeMotion { omega: w, origin_jump: jump, .. } = self.motion;
         let f = Vector3::new(self.motion.axial_load, self.motion.gravity.y, self.motion.gravity.z);
@@ -385,6 +452,12 @@ impl FreeCoupling {
         let (vy_next, vz_next) = vn.split_at_mut(n);
         mat_vec(vy_next, &self.mass_inverse, ry, 1.0);
         mat_vec(vz_next, &self.mass_inverse, rz, 1.0);
+    }
+
+    /// The energy of the deflection at the end node of the last
+    /// [`FreeCoupling::advance`] under its trial's motion
+    /// ([`FreeCoupling::node_energy`]) \[J\].
+    pub(crate) fn end_energy(&mut self) -> f64 {
         let motion = self.motion;
         let (qn, vn) = (std::mem::take(&mut self.q_next), std::mem::take(&mut self.v_next));
         let energy = self.node_energy(&motion, &qn, &vn);
@@ -467,7 +540,8 @@ mod tests {
         let mut worst = 0.0_f64;
         for _ in 0..600 {
             c.trial(1.0 / 60.0, &motion, &q, &p).unwrap();
-            let e = c.advance(1.0 / 60.0, &q, &mut p);
+            c.advance(1.0 / 60.0, &q, &mut p);
+            let e = c.end_energy();
             q.copy_from(&c.q_next);
             worst = worst.max(((e - e0) / e0).abs());
         }

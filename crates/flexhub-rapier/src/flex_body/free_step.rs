@@ -419,7 +419,8 @@ fn advance_beam(
 ) -> Result<(), FlexBodyError> {
     let work = b.free_step;
     let time = b.beam.state().time + h;
-    let energy = b.free.advance(h, &b.beam.state().q, &mut b.p);
+    b.free.advance(h, &b.beam.state().q, &mut b.p);
+    let energy = b.free.end_energy();
     let inv = work.base.inverse();
     let omega_b = inv * w;
     let previous = b.last_rates.map_or(omega_b, |(w0, _)| inv * w0);

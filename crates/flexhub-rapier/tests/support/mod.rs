@@ -56,6 +56,31 @@ pub fn hook_bench_scene() -> (PhysicsWorld, RigidBodyHandle) {
     (world, hub)
 }
 
+/// The hook bench's scene with, instead of a beam, one more rapier
+/// dynamic body of the bench beam's mass (a 10 m bar, 12 kg, from the
+/// hub's surface out along `x`) on a revolute joint about the hub's axis
+/// (contacts between the two off, as the beam has no collider): the
+/// yardstick for the cost of a beam (issue 14, item 8), shared by
+/// `benches/hook.rs` and the `hook_cost` example.
+pub fn hook_bench_with_jointed_bar() -> PhysicsWorld {
+    let (mut world, hub) = hook_bench_scene();
+    let bar = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .translation(Vector::new(5.5, 0.0, 0.0))
+            .angvel(Vector::new(0.0, 0.0, 2.0))
+            .linvel(Vector::new(0.0, 11.0, 0.0))
+            .gyroscopic_forces_enabled(false)
+            .can_sleep(false),
+    );
+    world.insert_collider(ColliderBuilder::cuboid(5.0, 0.05, 0.05).density(120.0), Some(bar));
+    let joint = RevoluteJointBuilder::new(Vector::Z)
+        .local_anchor1(Vector::new(0.5, 0.0, 0.0))
+        .local_anchor2(Vector::new(-5.0, 0.0, 0.0))
+        .contacts_enabled(false);
+    world.insert_impulse_joint(hub, bar, joint);
+    world
+}
+
 /// The Kane beam (l = 10 m, rhoA = 1.2 kg/m, EI = 14000 N m^2) with
 /// `modes` per plane, at rest in a frame spinning at `spin` \[rad/s\] with
 /// a first-mode deflection `tip_y`, `tip_z` \[m\] at the tip.
