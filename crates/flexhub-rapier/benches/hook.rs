@@ -1,7 +1,9 @@
 //! Cost of the hook: one rapier step of a 1-body scene (a dynamic hub on
 //! a revolute joint to the ground, one collider) against the same scene
-//! with a 4-mode beam hooked to the hub (coupled spin step + rapier step),
-//! and the hook's step alone. The overhead ratio is
+//! with a 4-mode beam hooked to the hub (coupled spin step + rapier step).
+//! (The hook's step alone cannot be timed: the set refuses a second hook
+//! step with no rapier step between; callgrind's inclusive count of
+//! `FlexBodySet::step` in `examples/hook_cost.rs` gives it.) The overhead ratio is
 //! `(hooked - bare) / bare`. Two groups: batches of 600 steps from a
 //! fresh scene (`hook_600_steps`), and single steps of one long-running
 //! scene (`hook_steady_state`; the free rotor conserves its energy, so the
@@ -14,11 +16,14 @@
 //! with its rapier yardstick (issue 14, item 8): the same jointed hub
 //! alone, with one more dynamic body (a bar of the beam's mass) on a
 //! revolute joint, and with the beam; the cost ratio of a beam to a
-//! jointed body is `(beam - alone) / (bar - alone)`. Measured (session
-//! 8, 2 cores shared by four jobs, load 5-8: timings are noisy) per 600
-//! steps: alone 5.60 ms, bar 10.82 ms, beam 10.64 ms, ratio 0.97 (0.88 to
-//! 1.05 from criterion's confidence bounds), i.e. a 4-mode beam costs
-//! about what one jointed rapier body does (the issue's goal: <= 1).
+//! jointed body is `(beam - alone) / (bar - alone)`, the issue's goal
+//! `<= 1`. Session 8 measured 0.97 (0.88 to 1.05); since the spin-axis
+//! step runs the modes through the free step's trial (H8-H10) the
+//! medians over interleaved runs (session 10, load 3-6: noisy) are 1.52
+//! now, 1.60 at H8's landing, 1.13 before it, and the load-independent
+//! instruction counts (`examples/hook_cost.rs`, modes `bare`, `bar`,
+//! `hooked`) 2.20, 2.61 and 1.04: the goal is not met (theory page,
+//! "Cost").
 use criterion::measurement::WallTime;
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkGroup, Criterion};
 use flexhub_beam::FlexBeamBuilder;
@@ -117,16 +122,6 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("hook_600_steps");
     g.sample_size(20);
     batches(&mut g, ["rapier_step_1_body", "rapier_step_1_body_plus_4_mode_beam"], || scene().0, hooked);
-    g.bench_function("hook_step_only_4_modes", |b| {
-        b.iter_batched_ref(
-            hooked,
-            |(world, beams)| {
-                (0..STEPS)
-                    .for_each(|_| beams.step(1.0 / 60.0, Vector::ZERO, black_box(&mut world.bodies)).unwrap())
-            },
-            BatchSize::LargeInput,
-        )
-    });
     g.finish();
     let mut g = c.benchmark_group("hook_steady_state");
     g.bench_function("rapier_step_1_body", |b| {
@@ -135,13 +130,6 @@ fn bench(c: &mut Criterion) {
     g.bench_function("rapier_step_1_body_plus_4_mode_beam", |b| {
         b.iter_custom(|iters| {
             steady(iters, hooked, |(world, beams)| beams.step_world(black_box(world)).unwrap())
-        })
-    });
-    g.bench_function("hook_step_only_4_modes", |b| {
-        b.iter_custom(|iters| {
-            steady(iters, hooked, |(world, beams)| {
-                beams.step(1.0 / 60.0, Vector::ZERO, black_box(&mut world.bodies)).unwrap()
-            })
         })
     });
     g.finish();
