@@ -4,7 +4,7 @@
 //! ## The scheme
 //!
 //! The implicit midpoint rule of the linear part (`integrate.rs`) with
-//! the second-order terms (`second_order.rs`) as a discrete gradient, and
+//! the second-order terms (module `second_order`) as a discrete gradient, and
 //! the axial kinetic energy `1/2 sum dm_k sigma_k^2` carried by the
 //! foreshortening rates `sigma_k` of the quadrature points, updated like
 //! the midpoint rule's rates (`sigma_1 = 2 (s_k(q_1) - s_k(q_0)) / h - sigma_0`):

@@ -34,13 +34,10 @@
 //! matrices `D(xi) = int_0^xi phi' phi'^T` tabulated at its nodes (computed
 //! once per beam).
 
-use crate::axial::Extensible;
-use crate::basis::Shapes;
-use crate::builder::BeamParameters;
-use crate::matrices::SectionTension;
+mod tables;
+
 use crate::motion::BaseMotion;
 use flexhub_exact::quadrature::GaussLegendre;
-use flexhub_exact::{Plane, SectionBeam};
 
 /// Gauss points per panel of the second-order tables' rule.
 const POINTS: usize = 12;
@@ -199,122 +196,7 @@ pub(crate) struct Tables {
     pub(crate) avf: GaussLegendre,
 }
 
-fn push_shapes(t: &mut Tables, f: &[[f64; 3]]) {
-    for v in f {
-        t.phi.push(v[0]);
-        t.dphi.push(v[1]);
-        t.ddphi.push(v[2]);
-    }
-}
-
-fn add_slopes(d: &mut [f64], f: &[[f64; 3]], w: f64) {
-    let n = f.len();
-    for j in 0..n {
-        for i in 0..n {
-            d[i + j * n] += w * f[i][1] * f[j][1];
-        }
-    }
-}
-
 impl Tables {
-    /// The tables of `shapes` on the beam `p`, or, with `section`, on the
-    /// section table's `rhoA(x)`, `EI(x)` per plane and their tension tails
-    /// (`p` then gives only the length, hub radius and tip mass; a table
-    /// has no finite EA here: `axial` must be `None`).
-    pub(crate) fn new(
-        shapes: &Shapes,
-        p: &BeamParameters,
-        section: Option<&SectionBeam>,
-        axial: Option<Extensible>,
-    ) -> Self {
-        let tension = section.map(SectionTension::new);
-        let n = shapes.len();
-        let m = axial.map_or(0, |a| a.modes);
-        let panels_n = panels(n);
-        let points = panels_n * POINTS;
-        let (l, r, mt) = (p.length, p.hub_radius, p.tip_mass);
-        let mut t = Tables {
-            n,
-            points,
-            phi: Vec::with_capacity((points + 1) * n),
-            dphi: Vec::with_capacity((points + 1) * n),
-            ddphi: Vec::with_capacity((points + 1) * n),
-            fore: Vec::with_capacity((points + 1) * n * n),
-            mass: Vec::with_capacity(points + 1),
-            weight: Vec::with_capacity(points),
-            n_w: Vec::with_capacity(points),
-            n_a: Vec::with_capacity(points),
-            length: l,
-            ei: Vec::with_capacity(points),
-            m,
-            psi: Vec::with_capacity((points + 1) * m),
-            arm: Vec::with_capacity(points + 1),
-            ka: axial.map_or_else(Vec::new, |a| a.stiffnesses(l, p.ei)),
-            dpsi: Vec::with_capacity(points * m),
-            ea: axial.map_or(0.0, |a| a.ea_ratio * p.ei / (l * l)),
-            avf: GaussLegendre::new(AVF_POINTS),
-        };
-        let rule = GaussLegendre::new(POINTS);
-        let width = 1.0 / panels_n as f64;
-        let (mut f, mut g, mut scratch) = (Vec::new(), Vec::new(), Vec::new());
-        let mut start = vec![0.0; n * n];
-        for panel in 0..panels_n {
-            let a = panel as f64 * width;
-            for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
-                let xi = a + width * x;
-                // D(xi) = D(a) + int_a^xi phi' phi'^T, on the same rule scaled to [a, xi].
-                let mut d = start.clone();
-                let sub = xi - a;
-                for (&y, &wy) in rule.nodes.iter().zip(&rule.weights) {
-                    shapes.eval(a + sub * y, &mut g, &mut scratch);
-                    add_slopes(&mut d, &g, sub * wy);
-                }
-                t.fore.extend_from_slice(&d);
-                shapes.eval(xi, &mut f, &mut scratch);
-                push_shapes(&mut t, &f);
-                let xl = l * xi;
-                let mut psi = [Vec::new(), Vec::new()];
-                crate::axial::shapes(xi, m, &mut psi);
-                t.psi.extend_from_slice(&psi[0]);
-                t.dpsi.extend_from_slice(&psi[1]);
-                t.arm.push(r + xl);
-                t.weight.push(width * w);
-                match (section, &tension) {
-                    (Some(b), Some(tension)) => {
-                        let s = b.section();
-                        t.mass.push(s.mass_at(xi) * l * width * w);
-                        let (na, nw) = tension.at(xi);
-                        t.n_w.push(nw);
-                        t.n_a.push(na);
-                        t.ei.push([
-                            s.stiffness_at(Plane::InPlane, xi),
-                            s.stiffness_at(Plane::OutOfPlane, xi),
-                        ]);
-                    }
-                    _ => {
-                        t.mass.push(p.rho_a * l * width * w);
-                        t.n_w.push(p.rho_a * (r * (l - xl) + 0.5 * (l * l - xl * xl)) + mt * (l + r));
-                        t.n_a.push(p.rho_a * (l - xl) + mt);
-                        t.ei.push([p.ei, p.ei_out]);
-                    }
-                }
-            }
-            for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
-                shapes.eval(a + width * x, &mut g, &mut scratch);
-                add_slopes(&mut start, &g, width * w);
-            }
-        }
-        shapes.eval(1.0, &mut f, &mut scratch);
-        push_shapes(&mut t, &f);
-        t.fore.extend_from_slice(&start);
-        t.mass.push(mt);
-        let mut psi = [Vec::new(), Vec::new()];
-        crate::axial::shapes(1.0, m, &mut psi);
-        t.psi.extend_from_slice(&psi[0]);
-        t.arm.push(r + l);
-        t
-    }
-
     /// Number of points (beam nodes and the tip).
     pub(crate) fn len(&self) -> usize {
         self.points + 1
