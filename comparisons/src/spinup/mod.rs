@@ -91,6 +91,9 @@ struct ConvergenceRow {
     /// The knob's value as the README shows it.
     #[serde(skip)]
     value: String,
+    /// The setting's time step \[s\] (the step studies' knob).
+    #[serde(skip)]
+    dt: f64,
 }
 
 type Run = Result<Vec<SpinUpRow>, FamilyError>;
@@ -232,6 +235,7 @@ fn convergence_rows(runs: &Runs<'_>, length: f64) -> Vec<ConvergenceRow> {
                     change: Value::or_na(change),
                     ratio: Value::or_na(ratio),
                     value: if knob.starts_with("dt") { fmt_dt(s.dt()) } else { s.label() },
+                    dt: s.dt(),
                 });
             }
         }

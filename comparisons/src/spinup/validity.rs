@@ -292,8 +292,7 @@ fn step_regions(conv: &[ConvergenceRow], limits: &[ConvergedRow]) -> Vec<RegionR
                     let p = study.iter().find(|c| c.omega_s.0 == w && c.knobs == r.knobs)?.peak_tip.num()?;
                     Some(acc.max((p - t).abs() / t.abs() + e / t.abs()))
                 });
-                // `value` is the step as `fmt_dt` writes it (`5e-3`; the studies have no `1/60`).
-                pts.push((r.value.parse::<f64>().unwrap_or(f64::NAN), worst));
+                pts.push((r.dt, worst));
             }
             let largest = largest_below(&mut pts, level);
             out.push(RegionRow {
