@@ -130,19 +130,22 @@ impl Extensible {
     }
 }
 
-/// `psi_j(xi)` and `psi_j'(xi)` (`xi`-derivative), `j = 1..m`, appended to
-/// `out` (module docs; Legendre values by their recurrence).
-pub(crate) fn shapes(xi: f64, m: usize, out: &mut [Vec<f64>; 2]) {
+/// `psi_j(xi)`, `psi_j'(xi)` and `psi_j''(xi)` (`xi`-derivatives), `j = 1..m`,
+/// appended to `out` (module docs; Legendre values and slopes by their
+/// recurrences, `P'_{k+1} = P'_{k-1} + (2k + 1) P_k`).
+pub(crate) fn shapes(xi: f64, m: usize, out: &mut [Vec<f64>; 3]) {
     let y = 2.0 * xi - 1.0;
-    let mut p = vec![1.0, y];
+    let (mut p, mut dp) = (vec![1.0, y], vec![0.0, 1.0]);
     for k in 1..m {
         let kf = k as f64;
         p.push(((2.0 * kf + 1.0) * y * p[k] - kf * p[k - 1]) / (kf + 1.0));
+        dp.push(dp[k - 1] + (2.0 * kf + 1.0) * p[k]);
     }
     for j in 1..=m {
         let value = if j == 1 { xi } else { (p[j] - p[j - 2]) / (2.0 * (2 * j - 1) as f64) };
         out[0].push(value);
         out[1].push(p[j - 1]);
+        out[2].push(2.0 * dp[j - 1]);
     }
 }
 
@@ -204,7 +207,8 @@ mod tests {
     use flexhub_exact::quadrature::GaussLegendre;
 
     /// The derivatives are those of the values (central differences:
-    /// truncation `h^2/6 |psi_j'''| <= h^2/6 4 P_7''(1) < 3e-10` at
+    /// truncation `h^2/6 |psi_j'''| <= h^2/6 4 P_7''(1) < 3e-10` for the
+    /// slope and `h^2/6 8 P_7'''(1) < 5e-9` for the second derivative at
     /// `h = 1e-6`, round-off `~1e-10`), `psi_j(0) = 0`, `psi_j(1) = [j = 1]`,
     /// and the stiffness integral `int psi_i' psi_j' = delta_ij / (2j - 1)`
     /// (Gauss with `m + 1` points, exact for degree `2m - 2`: round-off only).
@@ -212,7 +216,7 @@ mod tests {
     fn shapes_are_integrated_legendre_polynomials() {
         let m = 8;
         let eval = |x: f64| {
-            let mut out = [Vec::new(), Vec::new()];
+            let mut out = [Vec::new(), Vec::new(), Vec::new()];
             shapes(x, m, &mut out);
             out
         };
@@ -227,6 +231,8 @@ mod tests {
             for j in 0..m {
                 let fd = (plus[0][j] - minus[0][j]) / (2.0 * h);
                 assert!((fd - at[1][j]).abs() < 1e-7 * (1.0 + at[1][j].abs()), "{j}");
+                let fd = (plus[1][j] - minus[1][j]) / (2.0 * h);
+                assert!((fd - at[2][j]).abs() < 1e-7 * (1.0 + at[2][j].abs()), "{j}''");
             }
             for i in 0..m {
                 for j in 0..m {

@@ -63,16 +63,25 @@ pub enum Basis {
     /// independent of the spin, converging fast at high `eta` and with
     /// heavy tip masses.
     Enriched,
+    /// The polynomials of degree `<= n + 1` clamped at the root (the span
+    /// of `n` integrated Legendre functions, rotated onto their own
+    /// non-rotating modes): no free-end condition is built in, so it also
+    /// converges fast where the natural conditions are not the
+    /// inextensible beam's, as for the stretch-scaled bending law of an
+    /// extensible [`crate::Model::SecondOrder`] beam (`(v'/lambda)' = 0`
+    /// at the tip, [`crate::axial`]), on which the modal bases converge
+    /// only algebraically.
+    Polynomial,
 }
 
 impl Basis {
     /// The `eta` at which the basis functions are modes (0 for [`Basis::Static`]
-    /// and for [`Basis::Enriched`], whose functions are its space's
-    /// non-rotating modes).
+    /// and for [`Basis::Enriched`] and [`Basis::Polynomial`], whose
+    /// functions are their spaces' non-rotating modes).
     #[must_use]
     pub fn design_eta(&self) -> f64 {
         match *self {
-            Basis::Static | Basis::Enriched => 0.0,
+            Basis::Static | Basis::Enriched | Basis::Polynomial => 0.0,
             Basis::Rotating { design_eta } => design_eta,
         }
     }
@@ -129,6 +138,11 @@ impl Shapes {
         let eta = basis.design_eta();
         if basis == Basis::Enriched {
             return Ok((Shapes::Ritz(enriched_modes(n, alpha, mu)?), ShapeSource::Ritz));
+        }
+        if basis == Basis::Polynomial {
+            let gal = Galerkin::new(n, alpha, mu);
+            let (_, vecs) = linalg::sym_generalized(&gal.k, &gal.a)?;
+            return Ok((Shapes::Ritz(normalised(vecs)?), ShapeSource::Ritz));
         }
         if n <= flexhub_exact::MAX_MODES {
             if let Ok(problem) = Problem::new(Plane::OutOfPlane, eta, alpha, mu) {

@@ -5,13 +5,14 @@
 //!
 //! The extensible beam checked against is independent of the model
 //! (`support/extensible_beam.rs`): a Green-strain bar with the model's
-//! bending law, `EI/2 int v''^2` (not scaled by the stretch), linearised
-//! about its steady stretch and solved by Galerkin on Legendre
-//! polynomials. (The reference beam bends with the rate of turn of its
-//! tangent, `(v'/lambda)'` linearised, which moves the shift at first
-//! order in `1/K`: `flexhub-reference/tests/axial_shift.rs`.)
+//! bending law, the rate of turn of the tangent `EI/2 int ((v'/lambda)')^2`
+//! (the reference's, `flexhub-reference/tests/axial_shift.rs`),
+//! linearised about its steady stretch and solved by Galerkin on Legendre
+//! polynomials. The law's free end has `v'' = v' lambda' / lambda`, which
+//! the modal bases (`v''(1) = 0` built in) reach only algebraically, so the
+//! model is converged on [`Basis::Polynomial`].
 
-use flexhub_beam::{modal_eigen, BaseMotion, BeamError, FlexBeamBuilder, ModalRequest, Model};
+use flexhub_beam::{modal_eigen, BaseMotion, Basis, BeamError, FlexBeamBuilder, ModalRequest, Model};
 use flexhub_exact::Plane;
 use nalgebra::DVector;
 
@@ -20,12 +21,28 @@ mod extensible_beam;
 use extensible_beam::{independent, BendingLaw};
 
 /// The second-order model's bending law.
-const LAW: BendingLaw = BendingLaw::Transverse;
+const LAW: BendingLaw = BendingLaw::Rotation;
 
-/// omega_1 of the second-order model with `n` bending and `m` axial modes.
+/// omega_1 of the second-order model with `n` bending and `m` axial modes
+/// on the polynomial basis.
 fn second_order(plane: Plane, eta: f64, alpha: f64, mu: f64, k: Option<f64>, n: usize, m: usize) -> f64 {
+    in_basis(Basis::Polynomial, plane, eta, alpha, mu, k, n, m)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn in_basis(
+    basis: Basis,
+    plane: Plane,
+    eta: f64,
+    alpha: f64,
+    mu: f64,
+    k: Option<f64>,
+    n: usize,
+    m: usize,
+) -> f64 {
     let mut r = ModalRequest::new(plane, eta);
     r.model = Model::SecondOrder;
+    r.basis = basis;
     (r.n, r.alpha, r.mu, r.modes, r.ea_ratio, r.axial_modes) = (n, alpha, mu, 1, k, m);
     modal_eigen(&r).unwrap()[0].omega
 }
@@ -88,8 +105,10 @@ fn the_shift_falls_like_one_over_k() {
 }
 
 /// At constant spin (with gravity, tip mass, hub radius) the step keeps
-/// `jacobi_energy` (with the axial strain energy and kinetic energy) to
-/// the Newton tolerance: drift bounded by `steps x 64 eps |E|`, as the
+/// `jacobi_energy` (with the axial strain energy and kinetic energy and
+/// the stretch-scaled bending law, rational in the stretch: its discrete
+/// gradient is checked in `second_order/stretched.rs`) to the Newton
+/// tolerance: drift bounded by `steps x 64 eps |E|`, as the
 /// inextensible test in `second_order.rs`.
 #[test]
 fn the_step_conserves_the_energy_with_finite_ea() {

@@ -34,6 +34,7 @@
 //! matrices `D(xi) = int_0^xi phi' phi'^T` tabulated at its nodes (computed
 //! once per beam).
 
+mod stretched;
 mod tables;
 
 use crate::motion::BaseMotion;
@@ -192,6 +193,9 @@ pub(crate) struct Tables {
     /// `psi_j'` at the beam nodes (`xi`-derivatives), `EA` \[N\], and the
     /// 3-point Gauss rule of the strain energy's discrete gradient.
     pub(crate) dpsi: Vec<f64>,
+    /// `psi_j''` at the beam nodes (`xi`-derivatives; the stretch gradient
+    /// of the bending law, S7).
+    pub(crate) ddpsi: Vec<f64>,
     pub(crate) ea: f64,
     pub(crate) avf: GaussLegendre,
 }
@@ -373,9 +377,16 @@ impl Tables {
             }
         }
         if self.m > 0 {
+            let (mut ends, mut scale) = ([0.0; 3], 0.0);
             for k in 0..self.points {
                 self.strain_force(k, q0, dq, out);
+                let node = self.stretched_force(k, q0, dq, terms.exact_curvature, out);
+                for (a, b) in ends.iter_mut().zip(node) {
+                    *a += b;
+                }
+                scale += node[0].abs() + node[1].abs();
             }
+            stretched::balance(out, dq, ends, scale);
         }
     }
 
@@ -389,7 +400,9 @@ impl Tables {
         dq: &[f64],
         out: &mut [f64],
     ) {
-        if !(terms.exact_foreshortening || terms.exact_curvature) {
+        // With finite EA the curvature's quartic is the stretched law's (S7, `stretched.rs`).
+        let curvature = terms.exact_curvature && self.m == 0;
+        if !(terms.exact_foreshortening || curvature) {
             return;
         }
         let n = self.n;
@@ -413,7 +426,7 @@ impl Tables {
             gy += c * pym;
             gz += c * pzm;
         }
-        if terms.exact_curvature {
+        if curvature {
             // U = w / (2 l^5) C CE; grad_y = w / (2 l^5) (CE_bar + EI_y C_bar) (phi' r_y + phi'' p_y).
             let [ey, ez] = self.ei[k];
             let c_bar = 0.5 * (py * ry + pz * rz + py1 * ry1 + pz1 * rz1);
@@ -466,13 +479,14 @@ impl Tables {
                 if self.m > 0 {
                     let [se, sp] = self.strain_values(k, q);
                     e += w * self.strain_density(se, sp).0;
+                    e += self.stretched_energy(k, q, terms.exact_curvature);
                 }
                 if terms.exact_foreshortening {
                     let tension = loads.spin * self.n_w[k] + loads.axial * self.n_a[k];
                     let a = v.py[k] * v.py[k] + v.pz[k] * v.pz[k];
                     e += w * tension / (8.0 * l * l * l) * a * a;
                 }
-                if terms.exact_curvature {
+                if terms.exact_curvature && self.m == 0 {
                     let [ey, ez] = self.ei[k];
                     let (cy, cz) = (v.py[k] * v.ry[k], v.pz[k] * v.rz[k]);
                     e += w / (2.0 * l.powi(5)) * (cy + cz) * (ey * cy + ez * cz);

@@ -62,6 +62,7 @@ impl Tables {
             arm: Vec::with_capacity(points + 1),
             ka: axial.map_or_else(Vec::new, |a| a.stiffnesses(l, p.ei)),
             dpsi: Vec::with_capacity(points * m),
+            ddpsi: Vec::with_capacity(points * m),
             ea: axial.map_or(0.0, |a| a.ea_ratio * p.ei / (l * l)),
             avf: GaussLegendre::new(AVF_POINTS),
         };
@@ -84,10 +85,11 @@ impl Tables {
                 shapes.eval(xi, &mut f, &mut scratch);
                 push_shapes(&mut t, &f);
                 let xl = l * xi;
-                let mut psi = [Vec::new(), Vec::new()];
+                let mut psi = [Vec::new(), Vec::new(), Vec::new()];
                 crate::axial::shapes(xi, m, &mut psi);
                 t.psi.extend_from_slice(&psi[0]);
                 t.dpsi.extend_from_slice(&psi[1]);
+                t.ddpsi.extend_from_slice(&psi[2]);
                 t.arm.push(r + xl);
                 t.weight.push(width * w);
                 match (section, &tension) {
@@ -119,7 +121,7 @@ impl Tables {
         push_shapes(&mut t, &f);
         t.fore.extend_from_slice(&start);
         t.mass.push(mt);
-        let mut psi = [Vec::new(), Vec::new()];
+        let mut psi = [Vec::new(), Vec::new(), Vec::new()];
         crate::axial::shapes(1.0, m, &mut psi);
         t.psi.extend_from_slice(&psi[0]);
         t.arm.push(r + l);
