@@ -51,31 +51,49 @@
 //!   energy (the mass matrix `M_s + int u u^T dm` now includes
 //!   `int psi psi^T dm`).
 //!
-//! New are only `U_a` and the work of the undeformed configuration's
-//! axial load `F_0 = f_x + A_xx (R + X)` (per unit mass) on `u_e`,
-//! `-int F_0 psi . a dm` (on `-s` it is the Stiffened geometric stiffness,
-//! already in the linear part). The step's discrete gradient of `U_a` is
-//! the average of its gradient along the step (3-point Gauss, exact for
-//! its degree), so the step stays energy-consistent.
+//! New are `U_a`, the work of the undeformed configuration's axial load
+//! `F_0 = f_x + A_xx (R + X)` (per unit mass) on `u_e`, `-int F_0 psi . a
+//! dm` (on `-s` it is the Stiffened geometric stiffness, already in the
+//! linear part), and the bending law below. The step's discrete gradient
+//! of `U_a` is the average of its gradient along the step (3-point Gauss,
+//! exact for its degree), so the step stays energy-consistent.
+//!
+//! ## The bending law
+//!
+//! The beam bends with the rate of turn of its tangent per unit reference
+//! length, as `flexhub-reference` does (its theory T3; Reissner's rod):
+//! with the stretch `lambda = 1 + e`, the slope of the stretched
+//! centreline `p = v'/lambda` (`sin` of its angle) and its rate `b = p'`,
+//!
+//! ```text
+//! U_b = EI/2 int b^2 (1 + p^2) dx,   b = (v'/lambda)' = v''/lambda - v' e'/lambda^2
+//! ```
+//!
+//! (both planes, the `p^2` the S6 quartic; `second_order/stretched.rs`).
+//! At `e = 0` it is the inextensible `EI/2 int v''^2 (1 + v'^2)`; about the
+//! stretched straight beam it is `EI/2 int ((v'/lambda)')^2`, whose free
+//! end has `v'' = v' e'/lambda` (the tip's stretch gradient is the
+//! centrifugal load's), which [`crate::Basis::Polynomial`] represents and
+//! the modal bases (`v''(1) = 0`) reach only algebraically. The law is
+//! rational in `e`: its discrete gradient is the 3-point Gauss mean of its
+//! gradient along the step plus Gonzalez's correction of the energy
+//! balance (module `stretched`). At finite `K` the law matters as much as
+//! `EA` itself: the transverse curvature `EI/2 int v''^2` (not scaled by
+//! the stretch, this model's law before) makes the in-plane shift of
+//! omega_1 at eta = 10 smaller by 29.6 % (`alpha = mu = 0`) and 8 %
+//! (`alpha = mu = 0.5`). With this law the shift is that of an independent
+//! extensible beam to `<= 7e-8` relative of `omega_1`
+//! (`tests/extensible.rs`) and the reference's to `<= 9.2e-7`
+//! (`flexhub-reference/tests/axial_shift.rs`), for `K = 1e3..1e5`.
 //!
 //! ## Dropped, and the limit `K -> infinity`
 //!
-//! The bending energy stays that of the transverse curvature (S6): the
-//! stretch gradient `u_e''` does not bend the beam, and the root clamps
-//! `u_e(0) = 0` only, not the root strain. The bending stiffness is not
-//! scaled by the stretch: about the stretched straight beam the bending
-//! energy is `EI/2 int v''^2`. That is a constitutive choice, and at
-//! finite `K` it matters as much as `EA` itself: `flexhub-reference`
-//! bends with the rate of turn of its tangent, `EI/2 int ((v'/lambda)')^2`
-//! linearised (`lambda = 1 + e`), and its in-plane shift of omega_1 at
-//! eta = 10 is larger by 29.6 % (`alpha = mu = 0`) and 8 % (`alpha = mu =
-//! 0.5`), first order in `1/K` like the shift; an independent extensible
-//! beam reproduces each model with its law (this one to `<= 3e-7`
-//! relative of `omega_1`, `tests/extensible.rs`; the reference to
-//! `<= 1e-6`, and the difference of the two to `<= 3e-6`,
-//! `flexhub-reference/tests/axial_shift.rs`). As `K` grows the
-//! axial modes stiffen like `sqrt(K)` and the model tends to the
-//! inextensible one at the rate `1/K`.
+//! The stretch gradient `u_e''` bends the beam only through `b`, and the
+//! root clamps `u_e(0) = 0` only, not the root strain. The stretch of
+//! the centreline is taken as `lambda = 1 + u_e'`: the exact
+//! `|r'| = lambda + O(e v'^2)` differs at sixth order in the energy. As
+//! `K` grows the axial modes stiffen like `sqrt(K)` and the model tends to
+//! the inextensible one at the rate `1/K`.
 
 use crate::second_order::Tables;
 use flexhub_check::ParamError;

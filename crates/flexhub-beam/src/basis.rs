@@ -1,7 +1,7 @@
 //! Assumed-mode bases: the shape functions `phi_k(xi)` of the expansion
 //! `u(x, t) = sum_k phi_k(x / l) q_k(t)`.
 //!
-//! Two choices, both clamped at the root (`phi(0) = phi'(0) = 0`) and
+//! The choices, all clamped at the root (`phi(0) = phi'(0) = 0`) and
 //! normalised to `max |phi| = 1` with `phi(1) > 0`:
 //!
 //! * [`Basis::Static`]: the non-rotating cantilever modes *with the tip
@@ -22,6 +22,15 @@
 //!   (`tests/convergence.rs`): at `n = 8`, `eta <= 10`, `alpha, mu <= 1`
 //!   every `omega_1`, `omega_2` in both planes is within 1e-5 of exact
 //!   (the static basis: 1.8e-3), 7e-7 at `n = 10`.
+//!
+//! * [`Basis::Polynomial`]: the clamped polynomials of degree `<= n + 1`
+//!   (`n` integrated Legendre functions), as their space's own
+//!   non-rotating modes: no free-end condition is built in. Measured
+//!   (`tests/extensible.rs`): the extensible SecondOrder in-plane shift at
+//!   eta = 10, `K = 1e3` is within `1e-9` of the independent beam at
+//!   `n = 10` here; on the static basis it is `3.0e-5` off at `n = 12` and
+//!   still `2.2e-5` at `n = 16` (the law's free end `v'' = v' lambda' /
+//!   lambda`, which the modes' `v''(1) = 0` reach only algebraically).
 //!
 //! Both planes use the same functions: the in-plane and out-of-plane
 //! eigenproblems share their eigenfunctions (`MODEL.md`: they differ only

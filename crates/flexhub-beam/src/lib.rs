@@ -108,7 +108,8 @@
 //!   inextensible foreshortening and curvature; with
 //!   [`FlexBeamBuilder::ea_ratio`] also axial elasticity (S7, [`axial`]:
 //!   axial shapes, the stretch's Coriolis coupling, the loads on the
-//!   stretched position). Still dropped: terms of
+//!   stretched position, and the bending law of the reference, the rate of
+//!   turn of the tangent `(v'/(1 + u_e'))'`, in place of `v''`). Still dropped: terms of
 //!   sixth order in the energy, axial elasticity unless `ea_ratio` is set
 //!   (inextensible: no axial modes), rotary and shear inertia, torsion (for `EI_y != EI_z` bent
 //!   in both planes the curvature term is the twist-free symmetric form).

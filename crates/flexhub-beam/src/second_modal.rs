@@ -17,10 +17,13 @@
 //! axial rows). The derivatives are central differences, Richardson
 //! extrapolated, `D = (4 D(d) - D(2d)) / 3` with `d = `[`DIFF_STEP`]` l`:
 //! this is exact for polynomials of degree `<= 4`, and `Q` is affine in the
-//! rates and at most cubic in `x` (its potentials are quartic), so the
-//! only error is round-off, about `eps |Q| / d` (relative `~1e-12` of the
-//! stiffness; measured: `K_t` of a stretched beam's axial block against
-//! its analytic value in the unit tests). The eigenvalues are those of
+//! rates and, inextensible, at most cubic in `x` (its potentials are
+//! quartic), so the only error is round-off, about `eps |Q| / d` (relative
+//! `~1e-12` of the stiffness; measured: `K_t` of a stretched beam's axial
+//! block against its analytic value in the unit tests). With finite `EA`
+//! the bending law is rational in the stretch `e` (`second_order/
+//! stretched.rs`), which adds the truncation `O(d^4)` of its fifth
+//! derivatives, relative `~(d/l)^4 = 1e-16`. The eigenvalues are those of
 //! the first-order matrix `[0 I; -M^-1 K_t  -M^-1 G]`, as in
 //! [`FlexBeam::eigen`].
 //!

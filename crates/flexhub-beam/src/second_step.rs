@@ -16,7 +16,9 @@
 //! **Energy.** At constant motion (`dot omega = 0`, undamped) every
 //! conservative term of `Q` is the exact discrete gradient of its
 //! potential (`V(q_1) - V(q_0) = -Q . dq`: the point values are quadratic
-//! or linear in `q`, the potentials quadratic in them) and the Coriolis
+//! or linear in `q`, the potentials quadratic in them; with finite `EA`
+//! the strain energy's Gauss mean is exact and the rational bending law's
+//! mean carries Gonzalez's correction, `second_order/stretched.rs`) and the Coriolis
 //! terms are `G(q_m) dq/h` with `G` skew; the `sigma` update makes the
 //! kinetic term's work `sum dm sigma_bar dsigma`. So
 //! `E = 1/2 v^T M_s v + 1/2 sum dm sigma^2 + V(q)` ([`FlexBeam::jacobi_energy`])

@@ -83,6 +83,28 @@ fn frequency_shifts_are_those_of_an_extensible_beam() {
     }
 }
 
+/// The stretched law's free end (`v'' = v' lambda' / lambda`) is not the
+/// modes' (`v''(1) = 0`): on the static basis the in-plane shift at
+/// `K = 1e3` stays `> 2e-5` off the independent beam at `n = 12` and
+/// `> 1e-5` at `n = 16`; on the polynomial basis it is within `1e-9` at
+/// `n = 10` (`flexhub_beam::basis` docs).
+#[test]
+fn the_modal_bases_converge_slowly_on_the_stretched_law() {
+    let want = independent(Plane::InPlane, 10.0, 0.0, 0.0, Some(1e3), 12, LAW)
+        / independent(Plane::InPlane, 10.0, 0.0, 0.0, None, 12, LAW)
+        - 1.0;
+    let shift = |basis, n| {
+        let w = |k| in_basis(basis, Plane::InPlane, 10.0, 0.0, 0.0, k, n, 8);
+        w(Some(1e3)) / w(None) - 1.0
+    };
+    let (s12, s16, p10) = (shift(Basis::Static, 12), shift(Basis::Static, 16), shift(Basis::Polynomial, 10));
+    println!(
+        "K 1e3: independent {want:.9e}, static n 12 {s12:.9e}, n 16 {s16:.9e}, polynomial n 10 {p10:.9e}"
+    );
+    assert!((s12 - want).abs() > 2e-5 && (s16 - want).abs() > 1e-5, "{s12} {s16} vs {want}");
+    assert!((p10 - want).abs() < 1e-9, "{p10} vs {want}");
+}
+
 /// The shift is `c_1 / K + c_2 / K^2 + ...`: `K shift` changes by a factor
 /// ~10 less per decade of `K` (first order in `1/K`).
 #[test]

@@ -46,7 +46,8 @@
 //!   `tests/modal_vs_exact.rs`); in-plane the finite-`EA` shift falls like
 //!   `1/K` (`-9.84e-4` at `K = 1e5`, eta = 10) and is that of an
 //!   independent extensible beam with the same bending law to `<= 1e-6`
-//!   at `K = 1e3..1e5` (`tests/axial_shift.rs`).
+//!   at `K = 1e3..1e5`, and that of the extensible second-order model of
+//!   `flexhub-beam` (the same law) to `<= 9.2e-7` (`tests/axial_shift.rs`).
 //! - Kane peak tip deflection (`K = 1e7`, `tests/kane_convergence.rs`,
 //!   `--ignored`): order 4.0 in the elements (N = 16, 32, 64), 2.0 in the
 //!   time step; converged -0.40010324, -0.57375129, -0.85786514 m at

@@ -4,28 +4,28 @@
 //! an independent extensible beam (`flexhub-beam/tests/support/
 //! extensible_beam.rs`: a Green-strain bar linearised about its steady
 //! stretch, Galerkin on Legendre polynomials) and in the extensible
-//! second-order model (converged in bending and axial modes).
+//! second-order model (converged in bending and axial modes on
+//! `Basis::Polynomial`).
 //!
-//! Invariants:
-//! * the reference's shift is the independent beam's with the reference's
-//!   bending law (`BendingLaw::Rotation`, the rate of turn of the tangent,
-//!   theory T3) to within both error estimates and to `1e-5`;
-//! * the second-order model bends with the transverse curvature `v''`,
-//!   not scaled by the stretch (`flexhub_beam::axial`): its shift differs
-//!   from the reference's by more than both error estimates, and by what
-//!   the two laws give the independent beam, to within the four estimates
-//!   and `1e-5`. That difference is first order in `1/K`, as the shift:
-//!   about 30 % of it at `alpha = mu = 0`, 8 % at `alpha = mu = 0.5`.
+//! Invariant (issue 16's done-means): both models bend with the rate of
+//! turn of the tangent (`BendingLaw::Rotation`, theory T3; the
+//! second-order model's S7, `flexhub_beam::axial`), and the three shifts
+//! agree to within their error estimates and to `1e-5`, for `K = 1e3,
+//! 1e4, 1e5` and `alpha = mu` in `{0, 0.5}`. The model's other law,
+//! `BendingLaw::Transverse` (`EI/2 int v''^2`, not scaled by the stretch,
+//! which it had before), would be 30 % of the shift off at `alpha = mu =
+//! 0` and 8 % at `0.5`: the test also asserts that gap exceeds the
+//! estimates, so the agreement is not one of insensitive numbers.
 //!
 //! `cargo test --release -p flexhub-reference --test axial_shift -- --nocapture`
 //! prints the table (about 10 s); add `-- --ignored` for the Kane
-//! spin-up with `K = 1e4` (about 2 minutes).
+//! spin-up with `K = 1e4` (about 1 minute).
 
 #[path = "../../flexhub-beam/tests/support/extensible_beam.rs"]
 mod extensible_beam;
 
 use extensible_beam::{independent, BendingLaw};
-use flexhub_beam::{modal_eigen, ModalRequest, Model};
+use flexhub_beam::{modal_eigen, Basis, ModalRequest, Model};
 use flexhub_exact::{frequencies, Plane, Problem};
 
 /// The reference's omega_1 at `N = 16, 32, 64` elements: Richardson
@@ -42,10 +42,12 @@ fn reference(alpha: f64, mu: f64, k: f64) -> (f64, f64) {
     (extrapolated, (w[2] - extrapolated).abs())
 }
 
-/// The second-order omega_1 with `(n, m)` modes (`k = None`: inextensible).
+/// The second-order omega_1 with `(n, m)` modes on the polynomial basis
+/// (`k = None`: inextensible).
 fn second_order(alpha: f64, mu: f64, k: Option<f64>, n: usize, m: usize) -> f64 {
     let mut r = ModalRequest::new(Plane::InPlane, 10.0);
     r.model = Model::SecondOrder;
+    r.basis = Basis::Polynomial;
     (r.n, r.alpha, r.mu, r.modes, r.ea_ratio, r.axial_modes) = (n, alpha, mu, 1, k, m);
     modal_eigen(&r).unwrap()[0].omega
 }
@@ -85,28 +87,29 @@ fn the_shifts_of_the_reference_the_extensible_beam_and_the_second_order_model() 
             let agreement = (s_ref - s_rot).abs();
             println!("  reference - extensible beam (rotation): {agreement:.1e}");
             assert!(agreement <= 2.0 * (e_ref + e_rot) + 1e-9 && agreement <= 1e-5, "{agreement}");
-            let (gap, law) = (s_so - s_ref, s_tr - s_rot);
+            let (gap, to_beam) = (s_so - s_ref, s_so - s_rot);
             println!(
-                "  second order - reference: {gap:.4e} ({:.1} % of the shift); the laws' difference \
-                 {law:.4e}; residual {:.1e}",
-                100.0 * (gap / s_ref).abs(),
-                (gap - law).abs()
+                "  second order - reference: {gap:.1e}; second order - extensible beam (rotation): \
+                 {to_beam:.1e}; the other law's gap {:.1} % of the shift",
+                100.0 * ((s_tr - s_rot) / s_rot).abs()
             );
-            assert!(gap.abs() > 2.0 * (e_so + e_ref), "a model difference, not discretisation: {gap}");
-            let budget = 2.0 * (e_so + e_ref + e_rot + e_tr) + 1e-9;
-            assert!((gap - law).abs() <= budget.min(1e-5), "the bending law: {gap} vs {law}");
+            assert!(gap.abs() <= 2.0 * (e_so + e_ref) + 1e-9 && gap.abs() <= 1e-5, "{gap}");
+            assert!(to_beam.abs() <= 2.0 * (e_so + e_rot) + 1e-9 && to_beam.abs() <= 1e-5, "{to_beam}");
+            assert!((s_tr - s_rot).abs() > 2.0 * (e_tr + e_rot + e_so + e_ref), "the law is resolved");
         }
     }
 }
 
 /// The Kane spin-up (`Omega_s = 6`, `dt = 1 ms`) with `K = 1e4`: the peak
-/// tip deflection deepens with the stretch in both models;
-/// the second-order model's move is converged in modes (`n = 8 -> 10`)
-/// and the reference's in elements (`N = 16 -> 32`), and they differ by
-/// more than both (the models of the stretch differ, as for the
-/// frequencies above).
+/// tip deflection deepens with the stretch in both models, the
+/// second-order model's move converged in modes (`n = 8 -> 10`, polynomial
+/// basis) and the reference's in elements (`N = 16 -> 32`; its move is
+/// taken from `K = 1e7`, which still carries `1e4/1e7` of the move at
+/// first order in `1/K`, so it is divided by `1 - 1e-3`), and the two
+/// moves agree to within both estimates (the models share the bending
+/// law; before it, the peaks differed by 3.0e-4 relative).
 #[test]
-#[ignore = "measurement, about 2 minutes"]
+#[ignore = "measurement, about 1 minute"]
 fn kane_peak_with_finite_ea() {
     let scene =
         flexhub_beam::Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))
@@ -114,8 +117,15 @@ fn kane_peak_with_finite_ea() {
             .with_omega_s(6.0);
     let t_end = scene.spinup.t_end;
     let peak = |rows: &[flexhub_beam::SpinUpRow]| flexhub_beam::peak_tip_inplane(rows);
-    let so = |n| peak(&flexhub_beam::spinup_extensible(&scene, 1e-3, t_end, n, 1e4).unwrap());
-    let so_inf = peak(&flexhub_beam::spinup(&scene, Model::SecondOrder, 1e-3, t_end, 10).unwrap());
+    let so = |n, k: Option<f64>| {
+        let mut b = scene.beam_builder().modes(n).model(Model::SecondOrder).basis(Basis::Polynomial);
+        if let Some(k) = k {
+            b = b.ea_ratio(k);
+        }
+        let beam =
+            b.integrator(flexhub_beam::Integrator::ImplicitMidpoint).allow_divergence(true).build().unwrap();
+        peak(&flexhub_beam::spinup_of(beam, &scene.profile(), scene.spinup.gravity, 1e-3, t_end).unwrap())
+    };
     let reference = |n, k| {
         peak(
             &flexhub_reference::ReferenceBeam::new(scene.beam)
@@ -125,15 +135,17 @@ fn kane_peak_with_finite_ea() {
                 .unwrap(),
         )
     };
-    let (s8, s10) = (so(8), so(10));
+    let (s8, s10, so_inf) = (so(8, Some(1e4)), so(10, Some(1e4)), so(10, None));
     let (r16, r32) = (reference(16, 1e4), reference(32, 1e4));
     let (r16_inf, r32_inf) = (reference(16, 1e7), reference(32, 1e7));
     let (e_so, e_ref) = ((s10 - s8).abs(), (r32 - r16).abs() + (r32_inf - r16_inf).abs());
-    let (shift_so, shift_ref) = (s10 - so_inf, r32 - r32_inf);
+    let (shift_so, shift_ref) = (s10 - so_inf, (r32 - r32_inf) / (1.0 - 1e4 / 1e7));
     println!(
         "Kane Omega_s = 6, K = 1e4: peak second-order {s10:.8} m (+-{e_so:.1e}; inextensible {so_inf:.8}), \
          reference {r32:.8} m (+-{e_ref:.1e}; K = 1e7: {r32_inf:.8}); shifts {shift_so:.3e} / {shift_ref:.3e} m"
     );
     assert!(shift_so < 0.0 && shift_ref < 0.0, "the stretch deepens the lag");
-    assert!((shift_so - shift_ref).abs() > 2.0 * (e_so + e_ref), "a model difference");
+    let gap = shift_so - shift_ref;
+    println!("  shift difference {gap:.2e} m, budget {:.2e} m", 2.0 * (e_so + e_ref));
+    assert!(gap.abs() <= 2.0 * (e_so + e_ref), "the same law: {shift_so} vs {shift_ref}");
 }

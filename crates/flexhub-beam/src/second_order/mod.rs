@@ -13,7 +13,8 @@
 //! axial inertia                    -s'' on -s  (mass matrix M_s + int u u^T dm, u = ds/dq)               (S4)
 //! exact foreshortening             U = 1/8 int N (v'^2 + w'^2)^2 dx  (s' = 1 - sqrt(1 - v'^2 - w'^2))   (S5)
 //! exact curvature                  U = 1/2 int c (EI_y v'v'' + EI_z w'w'') dx,  c = v'v'' + w'w''        (S6)
-//! axial elasticity (finite EA)     -s -> u_e - s in S1-S4, U_a = EA/2 int u_e'^2 dx                      (S7)
+//! axial elasticity (finite EA)     -s -> u_e - s in S1-S4, U_a = EA/2 int u_e'^2 dx,                     (S7)
+//!                                  and v', v'' -> p = v'/(1 + u_e'), p' in U_1 and S6
 //! ```
 //!
 //! with `A = (|omega|^2 I - omega omega^T) - [dot omega]x` (the rigid
@@ -24,12 +25,18 @@
 //! with [`crate::FlexBeamBuilder::ea_ratio`], adds axial coordinates
 //! `a` (the stretch `u_e = sum a_j psi_j`); its derivation is in
 //! [`crate::axial`]. The vectors of this module then run over `(q, a)`
-//! (`2n + m` entries) and `s` stands for the shortening `s - psi . a`.
+//! (`2n + m` entries) and `s` stands for the shortening `s - psi . a`;
+//! the bending law becomes the rate of turn of the stretched tangent
+//! (`stretched.rs`; its part beyond the linear `EI/2 int v''^2` is added
+//! here, and S6 is then taken in `p`).
 //!
-//! Every term is a quadratic polynomial in the point values `s`, `v`, `w`,
-//! `v'^2 + w'^2`, `c` (themselves quadratic or linear in `q`), so the
-//! discrete gradient is the midpoint gradient with those values averaged
-//! over the step's ends (`second_step.rs`). The integrals run on the same
+//! Every term of S1-S6 is a quadratic polynomial in the point values `s`,
+//! `v`, `w`, `v'^2 + w'^2`, `c` (themselves quadratic or linear in `q`), so
+//! the discrete gradient is the midpoint gradient with those values
+//! averaged over the step's ends (`second_step.rs`); S7's strain energy is
+//! a polynomial whose gradient's mean along the step a 3-point Gauss rule
+//! integrates exactly, and its bending law, rational in the stretch, adds
+//! Gonzalez's correction to that mean (`stretched.rs`). The integrals run on the same
 //! composite Gauss rule as [`crate::matrices`], with the foreshortening
 //! matrices `D(xi) = int_0^xi phi' phi'^T` tabulated at its nodes (computed
 //! once per beam).
@@ -72,7 +79,8 @@ pub struct SecondOrderTerms {
     pub axial_inertia: bool,
     /// (S5) The fourth-order term of the inextensible foreshortening.
     pub exact_foreshortening: bool,
-    /// (S6) The fourth-order term of the exact curvature.
+    /// (S6) The fourth-order term of the exact curvature (with finite EA,
+    /// in the stretched slope, S7).
     pub exact_curvature: bool,
 }
 

@@ -22,11 +22,13 @@ use nalgebra::DMatrix;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BendingLaw {
     /// `b = v''`: the transverse curvature, not scaled by the stretch
-    /// (the second-order model, `flexhub_beam::axial`).
+    /// (the second-order model's law before issue 16; kept to show the
+    /// law is resolved, `flexhub-reference/tests/axial_shift.rs`).
     Transverse,
     /// `b = (v' / lambda)'`: the rate of turn of the tangent per unit
     /// reference length, linearised (the reference's `|t'|`,
-    /// `flexhub_reference::curvature`; Reissner's rod).
+    /// `flexhub_reference::curvature`; Reissner's rod; the second-order
+    /// model's S7, `flexhub_beam::axial`).
     Rotation,
 }
 
