@@ -40,22 +40,32 @@
 //!
 //! Each step expands the minors in a Taylor (Frobenius) series about the
 //! step's start; the coefficients of `A` are polynomials of degree <= 2, so
-//! the recurrence is short and exact. Step lengths keep `rho h <= 8`, where
+//! the recurrence is short and exact. Step lengths keep `rho h <= 12`, where
 //! `rho` is twice the bound of `root_bound` on the characteristic roots,
 //! hence a bound on the eigenvalues of the local compound generator (sums
 //! of two roots). The sums are run to 1e-18 of their size. A longer step
 //! costs fewer terms per unit length but lets the terms outgrow the sum
 //! (rounding); the bound is pessimistic (the real growth is about half of
-//! it), and at `rho h = 8` the arbitrary-precision table shows no loss
-//! against `rho h = 3` (worst 4.9e-14 over it, both planes checked).
+//! it). Over the arbitrary-precision table (`tests/arbitrary_precision.rs`)
+//! the compound roots' worst relative error is 5.7e-16 at `rho h = 8` and
+//! 7.9e-16 at `rho h = 12` (session 11; 6.5e-16 at 16, 5.8e-16 at 20), so
+//! the longer step costs no accuracy, and 12-16 % fewer instructions at
+//! eta = 10-20 (23 % at eta = 1000; the crate README's speed section).
+//! The step is kept at 12, not longer, for the conjugate-point count
+//! ([`eigenvalue_count`]): `m01` is sampled at the thirds of each step,
+//! `4 / rho` apart, while its zeros lie about `pi / k >= 2 pi / rho` apart
+//! (`k <= s^(1/4) <= rho / 2` the local wavenumber; the clamped-clamped
+//! spacing), a margin of 1.5 (at `rho h = 16` it would be 1.2).
 
 use crate::series::DetValue;
 use crate::Problem;
 
-/// Target for `rho * h` on each step of the compound system.
-const RHO_H: f64 = 8.0;
+/// Target for `rho * h` on each step of the compound system (the section
+/// solver's too).
+pub(crate) const RHO_H: f64 = 12.0;
 /// Taylor terms allowed per step before giving up (never reached for
-/// `rho h <= 8`: about 45 terms reach 1e-18).
+/// `rho h <= 12`: a step that reached it would fail its evaluation, which
+/// no test does; about 45 terms reach 1e-18 at `rho h = 8`).
 const MAX_TAYLOR: usize = 120;
 
 /// Most Taylor terms any step may sum (the uniform and the section sweeps).
@@ -503,7 +513,9 @@ pub(crate) fn evaluate_f64(problem: &Problem, s: f64) -> Option<Evaluation> {
 /// * the negative eigenvalues of `Q_s` on the clamp solutions, a 2x2 form
 ///   in the end values `(u(1), u'(1))` (the end stiffness `K` above).
 ///
-/// A double zero of `m01`, or two zeros inside one step, would be missed;
+/// A double zero of `m01`, or two zeros between two of its samples (the
+/// thirds of each step: the module docs say why that needs a step longer
+/// than `rho h = 12` allows), would be missed;
 /// callers use the count only as a consistency certificate (every count
 /// must fit the bracketing), so a miscount is a typed error, not a wrong
 /// frequency.

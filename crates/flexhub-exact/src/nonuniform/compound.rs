@@ -30,18 +30,18 @@
 //! Between stations `e` and `m` are linear and `g` is a cubic, so each step
 //! expands the minors in an exact Taylor recurrence (the `1/e` handled by
 //! the `e y' = f` form). Steps end at every station (the table's kinks),
-//! and are at most `RHO_H / rho` long (`rho` twice the bound on the local
-//! characteristic roots, `lambda^4 = (T/e) lambda^2 + q/e`) and a third of
+//! and are at most `RHO_H / rho` long (the uniform solver's `rho h <= 12`,
+//! with the same sampling of `m01` at the thirds of each step; `rho` twice
+//! the bound on the local characteristic roots,
+//! `lambda^4 = (T/e) lambda^2 + q/e`) and a third of
 //! the distance to the pole of `1/e`; each series is summed until two
 //! terms in a row fall below `1e-18` of the sum; a step whose series does
 //! not settle within the term limit is halved and retried.
 
 use super::SectionProblem;
-use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum, MAX_TERMS, RECIPROCALS};
+use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum, MAX_TERMS, RECIPROCALS, RHO_H};
 use crate::series::DetValue;
 
-/// Target for `rho * h` on each step (as the uniform solver).
-const RHO_H: f64 = 8.0;
 /// Largest step over the distance to the pole of `1/e`.
 const POLE_FRACTION: f64 = 1.0 / 3.0;
 /// Halvings of a step allowed before the integration gives up.
