@@ -5,17 +5,17 @@
 //! about the world origin and the energy, as `flexhub simulate` prints
 //! them, should stay constant.
 //!
-//! Measured (session 10, after the tilt rates reached the modes): at
-//! dt = 1 ms the angular momentum drifts 0.6 % of its size over 4 s
-//! (0.9 % over 20 s) and the energy by +0.3 %; at 5 ms (the scene's step in
-//! `tilting_rotor.toml`) the run is unstable: the energy grows from 3.5e3 J
-//! past 1e5 J and the step ends in `LargeDeflection` at 3.3 s. Before the
-//! tilt terms (the spin-axis step of session 9) it was bounded for 4 s at
-//! 5 ms but blew up the same way by 6.2 s. The cause named on the theory
-//! page: the beams' angular momentum normal to the shaft is not exchanged
-//! with the host (its explicit exchange was unstable). This test asserts
-//! today's behaviour, both ways, so that it fails, and is turned round,
-//! when the exchange is made stable.
+//! Session 10 (the beams' normal angular momentum not exchanged, their
+//! linear momentum exchanged one step late): bounded at 1 ms, unstable at
+//! 5 ms (energy x137, then `LargeDeflection` at 3.3 s). The cause, measured
+//! by switching parts off: the loop of that late linear exchange with the
+//! origin's extrapolated velocity change (H8). Now (H11) the host and the
+//! nacelle it is jointed to form one composite body, and the beams'
+//! linear and normal angular momenta are exchanged implicitly with it:
+//! bounded at 1 and 5 ms (5 ms for 20 s), the energy not growing; the
+//! angular momentum drifts at first order in `dt` (3.9e-3, 9.0e-3, 1.9e-2
+//! of its size over 4 s at 1, 2.5, 5 ms; session 10: 6.1e-3 at 1 ms). At
+//! 10 ms the run is still unstable (theory page, H11).
 
 mod cli_support;
 
@@ -24,8 +24,8 @@ use cli_support::flexhub;
 const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes/free_tilting_rotor.toml");
 
 /// `(largest |L - L_0| / |L_0|, largest energy / first energy, exit code)` of a run.
-fn run(dt: &str) -> (f64, f64, i32) {
-    let (code, out, _) = flexhub(&["simulate", SCENE, "--t-end", "4", "--dt", dt]);
+fn run(dt: &str, t_end: &str) -> (f64, f64, i32) {
+    let (code, out, _) = flexhub(&["simulate", SCENE, "--t-end", t_end, "--dt", dt]);
     let mut lines = out.lines();
     let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
@@ -44,12 +44,27 @@ fn run(dt: &str) -> (f64, f64, i32) {
 }
 
 #[test]
-fn a_freely_tilting_jointed_rotor_is_bounded_at_1_ms_and_unstable_at_5_ms() {
-    let (drift, growth, code) = run("0.001");
-    println!("dt = 1 ms: |dL|/|L| {drift:.2e}, energy x{growth:.4}");
+fn a_freely_tilting_jointed_rotor_is_bounded_at_1_and_5_ms_its_momentum_drift_first_order() {
+    let (fine, growth_fine, code) = run("0.001", "4");
+    println!("dt = 1 ms: |dL|/|L| {fine:.3e}, energy x{growth_fine:.5}");
     assert_eq!(code, 0);
-    assert!(drift < 2e-2 && growth < 1.01, "bounded at 1 ms: {drift:e}, {growth}");
-    let (drift, growth, code) = run("0.005");
-    println!("dt = 5 ms: |dL|/|L| {drift:.2e}, energy x{growth:.1}, exit {code}");
-    assert!(code != 0 || growth > 2.0, "the instability at 5 ms is gone: turn this test round");
+    let (coarse, growth_coarse, code) = run("0.005", "4");
+    println!("dt = 5 ms: |dL|/|L| {coarse:.3e}, energy x{growth_coarse:.5}");
+    assert_eq!(code, 0, "the 5 ms run fails");
+    // Energy: the scheme adds none (damped modes, symmetric exchange); what
+    // rapier's own step adds to the jointed tumbling bodies is first order
+    // (measured x1.0003 at 1 ms). Unstable runs grew past x2 within 4 s.
+    assert!(growth_fine < 1.01 && growth_coarse < 1.01, "energy grows: {growth_fine}, {growth_coarse}");
+    // The drift is first order in dt (measured 3.9e-3 and 1.9e-2: order
+    // 0.98): at least 5^0.75 and at most 5^1.25 between the two steps.
+    let ratio = coarse / fine;
+    assert!((5f64.powf(0.75)..=5f64.powf(1.25)).contains(&ratio), "drift ratio {ratio} over dt x5");
+}
+
+#[test]
+fn the_5_ms_run_stays_bounded_for_20_s() {
+    let (drift, growth, code) = run("0.005", "20");
+    println!("dt = 5 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
+    assert_eq!(code, 0);
+    assert!(growth < 1.01, "energy x{growth}");
 }

@@ -27,7 +27,10 @@ pub(super) struct SpinHistory {
     /// The frame origin's velocity rapier held at the step's start \[m/s\].
     origin_velocity: Vector3<f64>,
     /// The frame origin's velocity the beam was given for the step (H8) \[m/s\].
-    origin_given: Vector3<f64>,
+    pub(super) origin_given: Vector3<f64>,
+    /// The beam's `z` (world) at the step's predicted midpoint, the
+    /// direction of its spin momentum (H11).
+    pub(super) axis: Vector3<f64>,
     /// The difference of the last two origin velocities rapier held, over
     /// the step (the acceleration half a step before the last step's
     /// midpoint); zero at the first step \[m/s^2\].
@@ -38,20 +41,25 @@ pub(super) struct SpinHistory {
 #[derive(Debug, Clone, Copy, Default)]
 pub(super) struct StepWork {
     /// `+1` if the beam's `z` is along the host's coupled axis, `-1` if anti-parallel.
-    sign: f64,
+    pub(super) sign: f64,
     /// World rotation of the base frame at the step's predicted midpoint (H8).
-    mid: UnitQuaternion<f64>,
+    pub(super) mid: UnitQuaternion<f64>,
     /// The step's motion in base components (H8), the angular velocity that of the last trial.
-    motion: FreeMotion,
+    pub(super) motion: FreeMotion,
     /// Torque about the base `z` of the origin impulse at the step's start,
     /// over `h`: `(S_k x (-dV))_z / h` (H9) \[N m\].
-    node_torque: f64,
+    pub(super) node_torque: f64,
     /// The elastic momenta of the last trial (F4).
-    last: ElasticMidpoint,
+    pub(super) last: ElasticMidpoint,
     /// What this step read and gave, for the next (once the step is done).
-    now: SpinHistory,
+    pub(super) now: SpinHistory,
     /// The last spin-axis step's [`SpinHistory`] (`None` after a free step or at the first step).
-    history: Option<SpinHistory>,
+    pub(super) history: Option<SpinHistory>,
+    /// The frame origin at the step's start (world) \[m\].
+    pub(super) origin: Vector3<f64>,
+    /// The composite's response to the exchange that the last trials saw
+    /// (H11): origin jump and rate (base), origin velocity (world).
+    pub(super) exchange_response: (Vector3<f64>, Vector3<f64>, Vector3<f64>),
 }
 
 impl StepWork {
@@ -144,7 +152,25 @@ pub(super) fn step_dynamic(
         rigid_beams += rigid_axial_inertia(&b.beam, &base, &a, &o);
     }
     let balance = Balance { j, omega_cur, previous, carry: host.carry, torque };
-    let w = solve_rate(slots, handles, body, &balance, h)?;
+    let w = match host.mobility {
+        Some(mobility) => {
+            let (w, exchange) = super::composite::solve_exchanged(
+                slots,
+                handles,
+                (body, &mobility, host.exchange),
+                &balance,
+                h,
+                (&a, o),
+            )?;
+            host.exchange = exchange;
+            w
+        }
+        None => {
+            host.exchange = super::composite::Exchange::default();
+            solve_rate(slots, handles, body, &balance, h)?
+        }
+    };
+    let exchanged = host.mobility.is_some();
     check_rate(body, h, w, "coupled hub rate")?;
     check_inertia(slots, handles, body, (j, j - rigid_beams), &a)?;
     // Write the coupled rate back to rapier, less the rate change its step
@@ -182,8 +208,13 @@ pub(super) fn step_dynamic(
     host.carry = (share - 1.0) * h * torque_user;
     rb.set_angvel(angvel, true);
     rb.set_linvel(linvel, true);
-    let impulse = advance_beams(slots, handles, h, g, &a, &new_omega)?;
-    if impulse.norm_squared() > 0.0 {
+    let impulse = advance_beams(slots, handles, h, g, (&a, exchanged), &new_omega)?;
+    if exchanged {
+        // (H11) the exchange solved with the step
+        let ex = host.exchange;
+        rb.apply_impulse_at_point(vec_out(&ex.linear), vec_out(&ex.point), true);
+        rb.apply_torque_impulse(vec_out(&ex.angular), true);
+    } else if impulse.norm_squared() > 0.0 {
         rb.apply_impulse_at_point(vec_out(&impulse), vec_out(&o), true);
     }
     Ok(())
@@ -247,18 +278,20 @@ fn prepare_beam(
         origin_velocity: *v_o,
         origin_given: v_pred,
         origin_acceleration: a_now,
+        axis: mid * Vector3::z(),
     };
     let last = ElasticMidpoint::default();
-    b.work = StepWork { sign, mid, motion, node_torque, last, now, history };
+    let origin = base.translation.vector;
+    b.work = StepWork { sign, mid, motion, node_torque, last, now, history, origin, ..StepWork::default() };
 }
 
 /// The momentum balance about the coupled axis that the hub rate solves (H7).
 #[derive(Debug, Clone, Copy)]
-struct Balance {
+pub(super) struct Balance {
     /// Host inertia about the axis, rigid beams included \[kg m^2\].
     j: f64,
     /// The rate rapier holds \[rad/s\].
-    omega_cur: f64,
+    pub(super) omega_cur: f64,
     /// The beams' elastic spin momenta of the last step, `sum s_b g_b,prev` \[kg m^2/s\].
     previous: f64,
     /// The host's carried momentum ([`Host::carry`]) \[kg m^2/s\].
@@ -306,7 +339,7 @@ fn residual(
 /// fourfold the secant of the last two iterates replaces it. The solve
 /// stops when the correction is below the round-off of the balance, at a
 /// rate whose trials the beams hold.
-fn solve_rate(
+pub(super) fn solve_rate(
     slots: &mut [Slot],
     handles: &[super::FlexBodyHandle],
     body: RigidBodyHandle,
@@ -357,7 +390,7 @@ fn advance_beams(
     handles: &[super::FlexBodyHandle],
     h: f64,
     g: Vector3<f64>,
-    a: &Vector3<f64>,
+    (a, exchanged): (&Vector3<f64>, bool),
     new_omega: &Vector3<f64>,
 ) -> Result<Vector3<f64>, FlexBodyError> {
     let mut impulse = Vector3::zeros();
@@ -374,6 +407,12 @@ fn advance_beams(
         b.beam.set_state_from(time, q_next, v_next, &motion)?;
         b.spin_momentum = wk.last.angular.z;
         b.elastic_energy = energy;
+        b.last_rates = Some((*new_omega, wk.now.origin_given));
+        b.work.history = Some(wk.now);
+        if exchanged {
+            // (the momenta were exchanged by the step's solve, H11)
+            continue;
+        }
         let lin = wk.mid * b.beam.elastic_momenta(&omega_b).linear;
         impulse -= lin - b.linear_momentum;
         b.linear_momentum = lin;
@@ -381,8 +420,6 @@ fn advance_beams(
         // exchanged (theory page, "Tilt"): kept for the host's momenta.
         let ang = wk.mid * wk.last.angular;
         b.normal_momentum = ang - a * ang.dot(a);
-        b.last_rates = Some((*new_omega, wk.now.origin_given));
-        b.work.history = Some(wk.now);
     }
     Ok(impulse)
 }

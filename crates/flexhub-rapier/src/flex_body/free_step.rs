@@ -25,7 +25,11 @@ pub enum HostCoupling {
     /// The rate about the beams' shared frame `z` is solved with the
     /// modes under the host's whole motion; the elastic linear momentum is
     /// exchanged as an impulse (a hub on a revolute joint or with its other
-    /// rotations locked: theory page, H1-H10).
+    /// rotations locked: theory page, H1-H10). On a host jointed only to
+    /// free dynamic bodies (a rotor on a free nacelle), stepped by
+    /// [`FlexBodySet::step_world`](crate::FlexBodySet::step_world), the
+    /// elastic linear and normal angular momenta are exchanged implicitly
+    /// with the composite those bodies form (H11).
     SpinAxis,
     /// The host's whole motion is solved with the modes on the balance of
     /// its total linear and angular momentum (a free-floating host: no

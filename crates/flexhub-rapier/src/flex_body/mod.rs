@@ -141,6 +141,7 @@
 
 mod body;
 mod checks;
+mod composite;
 mod dynamic_step;
 mod error;
 mod frame;

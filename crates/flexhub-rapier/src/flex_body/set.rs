@@ -2,6 +2,7 @@
 //! the rigid beams into their hosts' mass properties, and the step.
 
 use super::checks::{check_axis_free, StepStamp, AXIS_TOLERANCE};
+use super::composite::{composite, Exchange, Mobility};
 use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
 use super::free_coupling::{FreeCoupling, FreeMotion};
 use super::free_step::{FreeStepWork, HostCoupling};
@@ -38,6 +39,11 @@ pub(super) struct Host {
     pub(super) coupling: HostCoupling,
     /// Whether the host has a joint: known while [`FlexBodySet::step_world`] steps.
     pub(super) jointed: Option<bool>,
+    /// The composite the host's joints make it part of (H11): known while
+    /// [`FlexBodySet::step_world`] steps, `None` otherwise.
+    pub(super) mobility: Option<Mobility>,
+    /// The last implicit exchange (H11): linear impulse, its point, angular impulse (world).
+    pub(super) exchange: Exchange,
     /// `dt` of the last free step (its midpoint configuration, F5).
     pub(super) free_h: Option<f64>,
     /// As `carry`, for a free host's angular momentum \[kg m^2/s\].
@@ -199,6 +205,8 @@ impl FlexBodySet {
                 body_type: rb.body_type(),
                 coupling: HostCoupling::Auto,
                 jointed: None,
+                mobility: None,
+                exchange: Exchange::default(),
                 free_h: None,
                 carry_free: Vector3::zeros(),
                 path_shift: Vector3::zeros(),
@@ -420,7 +428,10 @@ impl FlexBodySet {
     }
 
     /// The one call per frame: [`FlexBodySet::step`] with the world's `dt`
-    /// and gravity (and solver substeps), then `world.step()`. A host that
+    /// and gravity (and solver substeps), then `world.step()`. It also reads
+    /// the joints: a spin-axis host jointed only to free dynamic bodies
+    /// exchanges its beams' momenta with the composite they form (theory
+    /// page, H11). A host that
     /// moved since the last call's rapier step (rapier stepped without the
     /// beams) is refused with [`FlexBodyError::StepOrder`] (module docs,
     /// "Stepping").
@@ -436,14 +447,22 @@ impl FlexBodySet {
             }
         }
         self.substeps = world.integration_parameters.num_solver_iterations;
-        for (&body, host) in &mut self.hosts {
+        let Self { hosts, slots, .. } = &mut *self;
+        for (&body, host) in hosts.iter_mut() {
             let jointed = world.impulse_joints.attached_joints(body).next().is_some()
                 || world.multibody_joints.rigid_body_link(body).is_some();
             host.jointed = Some(jointed);
+            host.mobility = None;
+            let spin_axis = !host.is_free(&world.bodies[body]);
+            if let (true, Some(b)) = (spin_axis, host.beams.first().and_then(|&h| slot(slots, h))) {
+                let a = (iso(world.bodies[body].position()) * b.frame).rotation * Vector3::z();
+                host.mobility = composite(&world.bodies, &world.impulse_joints, body, &a);
+            }
         }
         let stepped = self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies);
         for host in self.hosts.values_mut() {
             host.jointed = None;
+            host.mobility = None;
         }
         stepped?;
         world.step();
