@@ -135,3 +135,48 @@ fn every_region_is_the_largest_deflection_below_its_level() {
     };
     assert!(at("SecondOrder static n=8") < 1e-2 && at("Stiffened static n=8") > 1e-1);
 }
+
+/// The hierarchy at the extremes (`extremes_spinup.csv`): each scene's
+/// truth is its reference runs' Richardson limit in elements plus the
+/// step correction, and every setting's bound is `|peak - truth| / |truth|`
+/// plus the truth's relative error estimate, re-derived from the rows.
+#[test]
+fn the_extremes_truths_and_bounds_follow_from_the_runs() {
+    let all = rows("extremes_spinup.csv");
+    let mut scenes: Vec<Vec<&Row>> = Vec::new();
+    for r in &all {
+        match scenes.last_mut() {
+            Some(s) if s[0]["scene"] == r["scene"] => s.push(r),
+            _ => scenes.push(vec![r]),
+        }
+    }
+    assert_eq!(scenes.len(), 3, "a heavy tip, a large hub, a fast spin");
+    let mut converged = 0;
+    for scene in scenes {
+        let truth = scene.iter().find(|r| r["setting"] == "truth").unwrap();
+        let refs: Vec<Option<f64>> = scene
+            .iter()
+            .filter(|r| r["setting"].starts_with("reference"))
+            .map(|r| num(r, "peak_inplane"))
+            .collect();
+        assert_eq!(refs.len(), 6);
+        let Some(v) = refs.into_iter().collect::<Option<Vec<f64>>>() else {
+            assert_eq!(truth["peak_inplane"], "error", "{truth:?}: a failed reference run leaves no truth");
+            continue;
+        };
+        let (s, es, gs) = limit([v[0], v[1], v[2]]);
+        let (d, ed, gd) = limit([v[3], v[4], v[5]]);
+        let (t, err) = (s + d - v[0], es + ed);
+        let grow = CELL * (gs + gd + 1.0);
+        assert!((num(truth, "peak_inplane").unwrap() - t).abs() <= grow * v[0].abs(), "{truth:?}: {t}");
+        let tol = 2.0 * grow * v[0].abs() / t.abs();
+        assert!(close_bound(num(truth, "error_bound").unwrap(), err / t.abs(), tol), "{truth:?}");
+        for r in scene.iter().filter(|r| r["setting"] != "truth") {
+            let Some(bound) = num(r, "error_bound") else { continue };
+            let expected = (num(r, "peak_inplane").unwrap() - t).abs() / t.abs() + err / t.abs();
+            assert!(close_bound(bound, expected, tol), "{r:?}: {bound} vs {expected}");
+        }
+        converged += 1;
+    }
+    assert!(converged >= 2, "the heavy tip and the large hub converge even in the quick report's meshes");
+}

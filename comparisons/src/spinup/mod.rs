@@ -5,6 +5,7 @@
 
 mod animation;
 mod converged;
+mod extremes;
 mod hierarchy;
 mod validity;
 
@@ -449,6 +450,7 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     let (text, costs) = hierarchy::write(report, &base, &curves, &studies, &ladder, options.quick)?;
     md.push_str(&text);
     md.push_str(&validity::write(report, &base, options, &ladder, &conv, &limits, &costs)?);
+    md.push_str(&extremes::write(report, &base, options, &costs)?);
     report.md(&md);
     report.rows("spinup_convergence.csv", &conv)?;
     report.rows("spinup_converged.csv", &limits)?;

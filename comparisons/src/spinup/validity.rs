@@ -35,7 +35,7 @@ pub const G: f64 = 9.81;
 
 /// The modal settings run on the drooping scenes: settings of the
 /// hierarchy (same labels and knobs, so its timings are theirs).
-fn rungs() -> Vec<Box<dyn Family>> {
+pub(super) fn rungs() -> Vec<Box<dyn Family>> {
     let modal = |model, n, basis| Box::new(ModalBeam::new(model, n).basis(basis)) as Box<dyn Family>;
     vec![
         modal(Model::Linear, 4, Basis::Static),
@@ -51,7 +51,7 @@ fn rungs() -> Vec<Box<dyn Family>> {
 
 /// The reference runs of the truth: elements doubling at 1 ms, then
 /// the step halving at the coarsest mesh (the middle step is 1 ms).
-fn reference_runs(quick: bool) -> (Vec<ReferenceFamily>, Vec<ReferenceFamily>) {
+pub(super) fn reference_runs(quick: bool) -> (Vec<ReferenceFamily>, Vec<ReferenceFamily>) {
     let ns: [usize; 3] = if quick { [4, 8, 16] } else { [8, 16, 32] };
     let space = ns.iter().map(|&elements| ReferenceFamily { elements, dt: 1e-3 }).collect();
     let time = [2e-3, 1e-3, 5e-4].iter().map(|&dt| ReferenceFamily { elements: ns[0], dt }).collect();
@@ -107,19 +107,24 @@ impl Truth {
     }
 }
 
-/// The truth from the reference runs of a scene (`space` then `time`, as
-/// [`reference_runs`]), or `None` when a run failed or a sequence does
-/// not converge.
+/// The truth of one peak from the reference runs of a scene (`space`
+/// then `time`, as [`reference_runs`]): the elements' Richardson limit plus
+/// the step correction, with the sum of both error estimates; `None` when
+/// a run failed or a sequence does not converge.
+pub(super) fn truth_of(space: &[Option<f64>], time: &[Option<f64>]) -> Option<Limit> {
+    let all = |runs: &[Option<f64>]| runs.iter().copied().collect::<Option<Vec<f64>>>();
+    let (s, t) = (richardson(&all(space)?)?, richardson(&all(time)?)?);
+    // The step study's 1 ms point is the space study's coarsest.
+    let at = space[0]?;
+    Some(Limit { value: s.value + t.value - at, error: s.error + t.error, order: s.order })
+}
+
+/// Both peaks' truths ([`truth_of`]) from a scene's reference runs.
 fn truth(space: &[Outcome], time: &[Outcome]) -> Option<Truth> {
-    let pick = |runs: &[Outcome], f: fn(&(f64, f64)) -> f64| -> Option<Vec<f64>> {
+    let pick = |runs: &[Outcome], f: fn(&(f64, f64)) -> f64| -> Vec<Option<f64>> {
         runs.iter().map(|r| r.as_ref().ok().map(f)).collect()
     };
-    let one = |f: fn(&(f64, f64)) -> f64| -> Option<Limit> {
-        let (s, t) = (richardson(&pick(space, f)?)?, richardson(&pick(time, f)?)?);
-        // The step study's 1 ms point is the space study's coarsest.
-        let at = f(space[0].as_ref().ok()?);
-        Some(Limit { value: s.value + t.value - at, error: s.error + t.error, order: s.order })
-    };
+    let one = |f: fn(&(f64, f64)) -> f64| truth_of(&pick(space, f), &pick(time, f));
     Some(Truth { inplane: one(|p| p.0)?, outofplane: one(|p| p.1)? })
 }
 
