@@ -11,7 +11,7 @@
 use super::converged::Limit;
 use super::hierarchy::{Costs, LEVELS};
 use super::peak;
-use super::validity::{reference_runs, rungs, truth_of};
+use super::validity::{reference_runs, rungs, truth_of, TRUTH_KNOBS};
 use crate::cells::{Num, Value};
 use crate::common::{progress, sci};
 use crate::families::{fmt_dt, Family, FamilyError, ReferenceFamily};
@@ -98,12 +98,7 @@ fn measure(base: &Scene, options: &ReportOptions) -> Vec<ExtremeRow> {
         };
         let t = truth.map(|t| t.value);
         let rel = truth.map(|t| t.error / t.value.abs());
-        rows.push(row(
-            "truth".into(),
-            "reference: elements extrapolated plus the step correction".into(),
-            t,
-            rel,
-        ));
+        rows.push(row("truth".into(), TRUTH_KNOBS.into(), t, rel));
         for (f, r) in space.iter().chain(&time).zip(refs) {
             rows.push(row(f.label(), f.knobs(), r.as_ref().ok().copied(), None));
         }

@@ -32,6 +32,8 @@ use serde::Serialize;
 pub const GRAVITY_SCALES: [f64; 3] = [0.1, 0.3, 1.0];
 /// Standard gravity \[m/s^2\].
 pub const G: f64 = 9.81;
+/// The knobs cell of a scene's truth row.
+pub(super) const TRUTH_KNOBS: &str = "reference: elements extrapolated plus the step correction";
 
 /// The modal settings run on the drooping scenes: settings of the
 /// hierarchy (same labels and knobs, so its timings are theirs).
@@ -178,12 +180,7 @@ fn measure(base: &Scene, options: &ReportOptions) -> Droop {
         let rel = truth.map(|t| {
             (t.inplane.error / t.inplane.value.abs()).max(t.outofplane.error / t.outofplane.value.abs())
         });
-        rows.push(row(
-            "truth".into(),
-            "reference: elements extrapolated plus the step correction".into(),
-            t,
-            rel,
-        ));
+        rows.push(row("truth".into(), TRUTH_KNOBS.into(), t, rel));
         for (f, r) in space.iter().chain(&time).zip(refs) {
             rows.push(row(f.label(), f.knobs(), r.as_ref().ok().copied(), None));
         }
