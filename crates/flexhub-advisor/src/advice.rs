@@ -161,8 +161,11 @@ pub struct Advice {
     pub reasons: Vec<String>,
     /// Every candidate weighed (for the report).
     pub candidates: Vec<Candidate>,
-    /// The scene's beam.
+    /// The scene's beam (a table's span averages, see [`crate::AdviceScene::beam`]).
     pub beam: SceneBeam,
+    /// The scene's section table, if it has one: the chosen model is built on it
+    /// ([`Advice::section_builder`], [`Advice::build_beam`]).
+    pub section: Option<flexhub_exact::SectionBeam>,
     /// The scene's host stepping.
     pub host: Host,
 }

@@ -74,6 +74,16 @@ pub fn advise(scene: &AdviceScene, request: &AdviceRequest) -> Result<Advice, Ad
                 .into(),
         );
     }
+    if scene.section.is_some() {
+        for (asked, basis) in [
+            (allowed.rotating_basis, Basis::Rotating { design_eta: 0.0 }),
+            (allowed.enriched_basis, Basis::Enriched),
+        ] {
+            if asked {
+                reasons.push(format!("{}: not offered", crate::predict::table_basis_refusal(basis)));
+            }
+        }
+    }
     let families = families(scene, allowed, linear_diverges);
     candidates.extend(family_candidates(scene, request, &families, &ends)?);
 
@@ -110,6 +120,7 @@ pub fn advise(scene: &AdviceScene, request: &AdviceRequest) -> Result<Advice, Ad
         reasons,
         candidates,
         beam: scene.beam,
+        section: scene.section.clone(),
         host: scene.host,
     })
 }
@@ -118,8 +129,14 @@ pub fn advise(scene: &AdviceScene, request: &AdviceRequest) -> Result<Advice, Ad
 fn scene_reason(scene: &AdviceScene) -> String {
     let (lo, hi) = (scene.motion.min_spin_rate, scene.motion.max_spin_rate);
     let t_in = scene.time_scale(Plane::InPlane);
+    let table = match &scene.section {
+        Some(s) => {
+            format!("section table of {} stations (eta of its span averages), ", s.section().stations().len())
+        }
+        None => String::new(),
+    };
     format!(
-        "scene: spin {:.4}..{:.4} rad/s (eta {:.3}..{:.3} in-plane), alpha = {:.3}, mu = {:.3}, dt = {:.3e} s, {:?}, bandwidth {:.3} rad/s",
+        "scene: {table}spin {:.4}..{:.4} rad/s (eta {:.3}..{:.3} in-plane), alpha = {:.3}, mu = {:.3}, dt = {:.3e} s, {:?}, bandwidth {:.3} rad/s",
         lo,
         hi,
         lo * t_in,
@@ -136,9 +153,16 @@ fn scene_reason(scene: &AdviceScene) -> String {
 /// it diverges), Stiffened on the static basis, on each rotating design
 /// point and on the enriched basis, SecondOrder on the static and the
 /// enriched basis (implicit-midpoint hosts only: its step is the midpoint
-/// rule).
+/// rule); on a section table, the static-basis families only.
 pub(crate) fn families(scene: &AdviceScene, allowed: Allowed, linear_diverges: bool) -> Vec<Family> {
     let mut families = Vec::new();
+    // A section table has the static basis only (crate::section).
+    let table = scene.section.is_some();
+    let allowed = Allowed {
+        rotating_basis: allowed.rotating_basis && !table,
+        enriched_basis: allowed.enriched_basis && !table,
+        ..allowed
+    };
     if allowed.linear && !linear_diverges {
         families.push(Family { model: Model::Linear, basis: Basis::Static });
     }
@@ -302,9 +326,7 @@ fn mode_roles(
     request: &AdviceRequest,
     best: &Candidate,
 ) -> Result<Vec<ModeAdvice>, AdviceError> {
-    let Some(beam) =
-        crate::build::builder_for(&best.choice, &scene.beam, &scene.host).map(|b| b.build()).transpose()?
-    else {
+    let Some(beam) = crate::build::beam_for(&best.choice, scene)? else {
         return Ok(Vec::new());
     };
     let (h, integ, tol) = (scene.host.dt, scene.host.integrator, request.tolerance);

@@ -1,9 +1,10 @@
 //! From an [`Advice`] to a beam: the `FlexBeamBuilder`-ready output.
 
 use crate::advice::{Advice, Choice};
-use crate::scene::Host;
+use crate::scene::{AdviceScene, Host};
 use crate::AdviceError;
-use flexhub_beam::{FlexBeam, FlexBeamBuilder, SceneBeam};
+use flexhub_beam::{FlexBeam, FlexBeamBuilder, SceneBeam, SectionBuilder};
+use flexhub_exact::SectionBeam;
 
 /// The builder for `choice` on `beam` stepped as `host`; `None` for [`Choice::Rigid`].
 pub fn builder_for(choice: &Choice, beam: &SceneBeam, host: &Host) -> Option<FlexBeamBuilder> {
@@ -20,12 +21,45 @@ pub fn builder_for(choice: &Choice, beam: &SceneBeam, host: &Host) -> Option<Fle
     )
 }
 
+/// The [`SectionBuilder`] for `choice` on the table `section` stepped as
+/// `host`; `None` for [`Choice::Rigid`].
+#[must_use]
+pub fn section_builder_for(choice: &Choice, section: &SectionBeam, host: &Host) -> Option<SectionBuilder> {
+    let (model, basis) = (choice.model()?, choice.basis()?);
+    Some(
+        SectionBuilder::new(section)
+            .modes(choice.modes())
+            .basis(basis)
+            .model(model)
+            .integrator(host.integrator),
+    )
+}
+
+/// The beam of `choice` in `scene` (on its table, if it has one); `None` for rigid.
+pub(crate) fn beam_for(choice: &Choice, scene: &AdviceScene) -> Result<Option<FlexBeam>, AdviceError> {
+    Ok(match &scene.section {
+        Some(s) => section_builder_for(choice, s, &scene.host).map(SectionBuilder::build).transpose()?,
+        None => builder_for(choice, &scene.beam, &scene.host).map(FlexBeamBuilder::build).transpose()?,
+    })
+}
+
 impl Advice {
-    /// The `FlexBeamBuilder` of the chosen model (`None` for rigid): the
-    /// rapier builder takes it as it is.
+    /// The `FlexBeamBuilder` of the chosen model (`None` for rigid, and
+    /// for a scene with a section table: see [`Advice::section_builder`]):
+    /// the rapier builder takes it as it is.
     #[must_use]
     pub fn builder(&self) -> Option<FlexBeamBuilder> {
+        if self.section.is_some() {
+            return None;
+        }
         builder_for(&self.choice, &self.beam, &self.host)
+    }
+
+    /// The [`SectionBuilder`] of the chosen model on the scene's section
+    /// table (`None` for rigid or a uniform scene).
+    #[must_use]
+    pub fn section_builder(&self) -> Option<SectionBuilder> {
+        section_builder_for(&self.choice, self.section.as_ref()?, &self.host)
     }
 
     /// Builds the chosen beam (`None` for rigid). All modes are integrated
@@ -35,6 +69,9 @@ impl Advice {
     /// # Errors
     /// The beam crate's build errors.
     pub fn build_beam(&self) -> Result<Option<FlexBeam>, AdviceError> {
+        if self.section.is_some() {
+            return Ok(self.section_builder().map(SectionBuilder::build).transpose()?);
+        }
         Ok(self.builder().map(FlexBeamBuilder::build).transpose()?)
     }
 }

@@ -49,6 +49,14 @@ pub enum AdviceError {
         /// What limits it (modal truncation, time step, ...).
         reason: String,
     },
+    /// The scene has a section table and the request needs what a table
+    /// does not have (a rotating or enriched basis, an out-of-plane
+    /// reference: [`crate::section`]).
+    #[error("section table: {what}")]
+    SectionUnsupported {
+        /// What was asked for, and why a table cannot have it.
+        what: String,
+    },
     /// The beam crate refused (basis construction, singular matrix).
     #[error("beam model: {0}")]
     Beam(#[from] flexhub_beam::BeamError),

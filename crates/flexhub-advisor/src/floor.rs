@@ -49,13 +49,18 @@
 //! 1.2 and 2.3 times SecondOrder n = 12's measured 4.1e-8, 2.8e-7, 1.9e-6
 //! of the length; `tests/decisions.rs`).
 //!
+//! On a section table ([`crate::section`]) both equilibria are the
+//! table's: its SecondOrder and Stiffened beams on the static basis, whose
+//! second-order terms take the table's `rhoA(x)`, `EI(x)` and tension
+//! tails (flexhub-beam, `SectionBuilder`).
+//!
 //! If SecondOrder's Newton solve fails (a deflection too large for it) the
 //! floors are infinite: no modal model is predicted adequate there.
 
 use crate::predict::{parameters, plane_stiffness, ANCHOR_MODES};
 use crate::scene::AdviceScene;
 use crate::AdviceError;
-use flexhub_beam::{BaseMotion, Basis, FlexBeam, Integrator, ModalBasis, Model, Plane};
+use flexhub_beam::{BaseMotion, Basis, FlexBeam, Integrator, ModalBasis, Model, Plane, SectionBuilder};
 use nalgebra::{DVector, Vector3};
 
 /// The floors at the worst prediction spin, relative to the length.
@@ -111,9 +116,18 @@ pub(crate) fn model_floors(
     if g == 0.0 && alpha == 0.0 {
         return Ok(Floors { stiffened: 0.0, second_order: 0.0 });
     }
-    let modal = ModalBasis::new(Basis::Static, ANCHOR_MODES, scene.alpha(), scene.mu())?;
-    let beam =
-        FlexBeam::from_basis(parameters(scene), &modal, Model::SecondOrder, Integrator::ImplicitMidpoint)?;
+    let beam = match &scene.section {
+        // The table's own SecondOrder beam: its rhoA(x), EI(x) and tension tails.
+        Some(section) => SectionBuilder::new(section)
+            .modes(ANCHOR_MODES)
+            .model(Model::SecondOrder)
+            .integrator(Integrator::ImplicitMidpoint)
+            .build()?,
+        None => {
+            let modal = ModalBasis::new(Basis::Static, ANCHOR_MODES, scene.alpha(), scene.mu())?;
+            FlexBeam::from_basis(parameters(scene), &modal, Model::SecondOrder, Integrator::ImplicitMidpoint)?
+        }
+    };
     let mut gravities = vec![Vector3::new(0.0, 0.0, -g)];
     if g > 0.0 {
         gravities.push(Vector3::new(0.0, -g, 0.0));

@@ -69,12 +69,13 @@ mod floor;
 pub mod predict;
 mod request;
 mod scene;
+pub mod section;
 pub mod timestep;
 pub mod validation;
 
 pub use advice::{Advice, Candidate, Choice, ModeAdvice};
 pub use advise::{advise, PREDICTION_SPINS};
-pub use build::builder_for;
+pub use build::{builder_for, section_builder_for};
 pub use error::AdviceError;
 pub use flexhub_beam::SceneError;
 pub use flexhub_check::{ParamError, Reason};

@@ -55,11 +55,29 @@
 //! takes the role with the smaller error.
 
 use crate::scene::AdviceScene;
+use crate::section::TABLE_REFERENCE_MODES;
 use crate::timestep::phase_error;
 use crate::AdviceError;
+use flexhub_beam::SectionBuilder;
 use flexhub_beam::{BaseMotion, Basis, BeamParameters, FlexBeam, Integrator, ModalBasis, Model, Plane};
+use flexhub_exact::SectionBeam;
 use flexhub_exact::{frequencies, Problem};
 use nalgebra::{DMatrix, DVector};
+
+/// A hash of a section table's values (the tip memo's key).
+fn table_hash(section: &SectionBeam) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    let s = section.section();
+    for column in [s.stations(), s.mass(), s.stiffness(Plane::InPlane), s.stiffness(Plane::OutOfPlane)] {
+        column.len().hash(&mut h);
+        for v in column {
+            v.to_bits().hash(&mut h);
+        }
+    }
+    [section.length(), section.hub_radius(), section.tip_mass()].map(f64::to_bits).hash(&mut h);
+    h.finish()
+}
 
 /// Number of modes whose errors are computed, not extrapolated.
 pub const ANCHOR_MODES: usize = 8;
@@ -121,6 +139,11 @@ pub(crate) fn exact_omegas(
     omega: f64,
     k: usize,
 ) -> Result<Vec<f64>, AdviceError> {
+    if let Some(section) = &scene.section {
+        // The table's exact frequencies: flexhub-exact's non-uniform solver.
+        let scale = section.frequency_scale(plane);
+        return Ok(section.spectrum(plane, omega, k)?.omega.iter().map(|w| w * scale).collect());
+    }
     let t = scene.time_scale(plane);
     let eta = omega * t;
     let key = [eta.to_bits(), scene.alpha().to_bits(), scene.mu().to_bits(), k as u64];
@@ -357,11 +380,21 @@ pub(crate) enum Anchor {
     Nested(Box<ModalBasis>),
     /// A basis of its own per `n`.
     PerN(Basis),
+    /// A section table's beam, built for each `n` on the static basis
+    /// ([`SectionBuilder`]; its functions are nested too, but a table's
+    /// matrices are built from the table, not truncated from integrals).
+    Table(Box<SectionBeam>),
 }
 
 impl Anchor {
     /// The anchor of `basis` in `scene`.
     pub(crate) fn new(scene: &AdviceScene, basis: Basis) -> Result<Self, AdviceError> {
+        if let Some(section) = &scene.section {
+            return match basis {
+                Basis::Static => Ok(Anchor::Table(Box::new(section.clone()))),
+                other => Err(AdviceError::SectionUnsupported { what: table_basis_refusal(other) }),
+            };
+        }
         Ok(match basis {
             Basis::Enriched => Anchor::PerN(basis),
             b => Anchor::Nested(Box::new(anchor_basis(scene, b)?)),
@@ -372,6 +405,7 @@ impl Anchor {
     pub(crate) fn beam(&self, scene: &AdviceScene, n: usize, model: Model) -> Result<FlexBeam, AdviceError> {
         match self {
             Anchor::Nested(modal) => beam_from(scene, modal, n, model),
+            Anchor::Table(section) => table_beam(scene, section, n, model),
             Anchor::PerN(basis) => {
                 let modal = ModalBasis::new(*basis, n, scene.alpha(), scene.mu())?;
                 Ok(FlexBeam::from_basis(parameters(scene), &modal, model, scene.host.integrator)?)
@@ -380,14 +414,36 @@ impl Anchor {
     }
 }
 
+/// Why a section table has no `basis` (flexhub-beam refuses it).
+pub(crate) fn table_basis_refusal(basis: Basis) -> String {
+    let which = match basis {
+        Basis::Enriched => "the enriched basis (its corrections would have to be the table's own)",
+        _ => "a rotating basis (it would have to be the table's own exact shapes at a design speed)",
+    };
+    format!(
+        "{which} is not available for a section table: only the static basis (flexhub-beam's SectionBuilder)"
+    )
+}
+
+/// The `n`-mode beam of `model` on a section table (static basis), stepped as the scene's host.
+pub(crate) fn table_beam(
+    scene: &AdviceScene,
+    section: &SectionBeam,
+    n: usize,
+    model: Model,
+) -> Result<FlexBeam, AdviceError> {
+    Ok(SectionBuilder::new(section).modes(n).model(model).integrator(scene.host.integrator).build()?)
+}
+
 /// Builds the 8-mode anchor basis.
 pub(crate) fn anchor_basis(scene: &AdviceScene, basis: Basis) -> Result<ModalBasis, AdviceError> {
     Ok(ModalBasis::new(basis, ANCHOR_MODES, scene.alpha(), scene.mu())?)
 }
 
 /// The reference quasi-static tip deflection \[m\] at spin `omega`: the
-/// Stiffened model on 16 exact modes of that spin (see module docs);
-/// memoised per thread.
+/// Stiffened model on 16 exact modes of that spin (see module docs), or,
+/// for a section table, on [`TABLE_REFERENCE_MODES`] static modes of the
+/// table ([`crate::section`]); memoised per thread.
 pub(crate) fn reference_tip(scene: &AdviceScene, plane: Plane, omega: f64) -> Result<f64, AdviceError> {
     let b = &scene.beam;
     let m = &scene.motion;
@@ -403,12 +459,23 @@ pub(crate) fn reference_tip(scene: &AdviceScene, plane: Plane, omega: f64) -> Re
         omega.to_bits(),
         u64::from(plane == Plane::InPlane),
     ];
+    let mut key = key;
+    if let Some(section) = &scene.section {
+        // The beam fields are the table's span averages: key the table itself.
+        key[2] = table_hash(section);
+    }
     if let Some(v) = TIPS.with(|t| t.borrow().get(&key).copied()) {
         return Ok(v);
     }
-    let eta = omega * scene.time_scale(Plane::InPlane);
-    let modal = ModalBasis::new(Basis::Rotating { design_eta: eta }, MAX_MODES, scene.alpha(), scene.mu())?;
-    let beam = FlexBeam::from_basis(parameters(scene), &modal, Model::Stiffened, scene.host.integrator)?;
+    let beam = match &scene.section {
+        Some(section) => table_beam(scene, section, TABLE_REFERENCE_MODES, Model::Stiffened)?,
+        None => {
+            let eta = omega * scene.time_scale(Plane::InPlane);
+            let basis = Basis::Rotating { design_eta: eta };
+            let modal = ModalBasis::new(basis, MAX_MODES, scene.alpha(), scene.mu())?;
+            FlexBeam::from_basis(parameters(scene), &modal, Model::Stiffened, scene.host.integrator)?
+        }
+    };
     let mut out = None;
     for p in [Plane::InPlane, Plane::OutOfPlane] {
         let v = static_tip(&beam, scene, p, omega).ok_or(AdviceError::Beam(

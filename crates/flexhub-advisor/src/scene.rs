@@ -51,6 +51,7 @@ use crate::AdviceError;
 use flexhub_beam::scene_error::read_scene;
 use flexhub_beam::{BeamTable, Integrator, SceneBeam, SceneError, SpinupTable};
 use flexhub_check::{check_all, finite, in_range, non_negative, positive, ParamError, Rule};
+use flexhub_exact::SectionBeam;
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -114,8 +115,16 @@ impl Default for SceneAccuracy {
 /// A validated advice scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AdviceScene {
-    /// The beam (same fields as `models/kane.toml`).
+    /// The beam (same fields as `models/kane.toml`); for a scene with a
+    /// `[section]` table, the table's span averages (as
+    /// [`flexhub_beam::FlexBeam::parameters`] of a table's beam: `rho_a` the
+    /// mean mass per length, `ei` / `ei_out` the mean edge / flap
+    /// stiffness), which only the scene's summary line uses.
     pub beam: SceneBeam,
+    /// The section table, if the scene has one ([`crate::section`]): the
+    /// advisor then predicts on the table (its exact frequencies, its
+    /// modal beam, its floors).
+    pub section: Option<SectionBeam>,
     /// The envelope of the base motion.
     pub motion: MotionEnvelope,
     /// The host's time step and integrator.
@@ -126,7 +135,7 @@ pub struct AdviceScene {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawMotion {
+pub(crate) struct RawMotion {
     min_spin_rate: Option<Spanned<f64>>,
     max_spin_rate: Spanned<f64>,
     max_angular_acceleration: Spanned<f64>,
@@ -136,7 +145,7 @@ struct RawMotion {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawHost {
+pub(crate) struct RawHost {
     dt: Option<Spanned<f64>>,
     integrator: Option<Spanned<String>>,
     rho_inf: Option<Spanned<f64>>,
@@ -144,7 +153,7 @@ struct RawHost {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawAccuracy {
+pub(crate) struct RawAccuracy {
     quantity: Option<Spanned<String>>,
     tolerance: Option<Spanned<f64>>,
     modes: Option<Spanned<i64>>,
@@ -164,6 +173,63 @@ struct RawScene {
     motion: Option<RawMotion>,
     host: Option<RawHost>,
     accuracy: Option<RawAccuracy>,
+}
+
+/// The tables an advice scene adds to its beam (with or without a
+/// `[section]`): read by both parsers.
+pub(crate) struct Tables<'a> {
+    pub spinup: &'a Option<SpinupTable>,
+    pub motion: &'a Option<RawMotion>,
+    pub host: &'a Option<RawHost>,
+    pub accuracy: &'a Option<RawAccuracy>,
+}
+
+impl Tables<'_> {
+    /// The scene of `beam` (and its `section`, if any) with these tables.
+    pub(crate) fn scene(
+        &self,
+        text: &str,
+        beam: SceneBeam,
+        section: Option<SectionBeam>,
+    ) -> Result<AdviceScene, AdviceError> {
+        let spin = match self.spinup {
+            Some(table) => {
+                let s = table.to_spinup(text)?;
+                let [gx, gy, gz] = s.gravity;
+                let gravity = (gx * gx + gy * gy + gz * gz).sqrt();
+                Some(Spin { omega_s: s.omega_s.abs(), t_s: s.t_s, gravity, span: table.omega_s.span() })
+            }
+            None => None,
+        };
+        let motion = match (self.motion, &spin) {
+            (Some(m), _) => parse_motion(text, m, spin.as_ref())?,
+            (None, Some(s)) => MotionEnvelope::of_spinup(s.omega_s, s.t_s, s.gravity),
+            (None, None) => {
+                let message = "missing table `[motion]` (or a `[spinup]` to derive it from)";
+                return Err(SceneError::field("motion", message).into());
+            }
+        };
+        let derived = [motion.max_angular_acceleration, motion.bandwidth];
+        if let (Some(s), false) = (self.spinup, derived.iter().all(|v| v.is_finite())) {
+            // Only the values derived from [spinup] (2 omega_s / t_s,
+            // 2 pi / t_s) can overflow: the others were checked finite.
+            let message = format!(
+                "the envelope derived from omega_s = {} and t_s = {} overflows f64",
+                s.omega_s.get_ref(),
+                s.t_s.get_ref()
+            );
+            return contradiction(text, "spinup.t_s", s.t_s.span(), message);
+        }
+        let host = match self.host {
+            None => Host { dt: DEFAULT_DT, integrator: Integrator::ImplicitMidpoint },
+            Some(h) => parse_host(text, h)?,
+        };
+        let accuracy = match self.accuracy {
+            None => SceneAccuracy::default(),
+            Some(a) => parse_accuracy(text, a)?,
+        };
+        Ok(AdviceScene { beam, section, motion, host, accuracy })
+    }
 }
 
 /// The `[spinup]` values the envelope needs: `|omega_s|` \[rad/s\], `t_s`
@@ -305,45 +371,25 @@ impl AdviceScene {
     /// `[motion]` envelope, `rho_inf` with the midpoint rule, neither
     /// `[motion]` nor `[spinup]`).
     pub fn from_toml_str(text: &str) -> Result<Self, AdviceError> {
+        Self::from_toml_str_in(text, std::path::Path::new("."))
+    }
+
+    /// Parses a scene whose `[section] file` (if any) is resolved against
+    /// `dir`, the scene's folder ([`AdviceScene::from_path`] passes it).
+    ///
+    /// # Errors
+    /// As [`AdviceScene::from_toml_str`], and for a `[section]` scene as
+    /// [`crate::section`]'s reader.
+    pub fn from_toml_str_in(text: &str, dir: &std::path::Path) -> Result<Self, AdviceError> {
+        let doc: toml::Table = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
+        if doc.contains_key("section") {
+            return crate::section::table_scene(text, &doc, dir);
+        }
         let raw: RawScene = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
         let beam = raw.beam.to_beam(text)?;
-        let spin = match &raw.spinup {
-            Some(table) => {
-                let s = table.to_spinup(text)?;
-                let [gx, gy, gz] = s.gravity;
-                let gravity = (gx * gx + gy * gy + gz * gz).sqrt();
-                Some(Spin { omega_s: s.omega_s.abs(), t_s: s.t_s, gravity, span: table.omega_s.span() })
-            }
-            None => None,
-        };
-        let motion = match (&raw.motion, &spin) {
-            (Some(m), _) => parse_motion(text, m, spin.as_ref())?,
-            (None, Some(s)) => MotionEnvelope::of_spinup(s.omega_s, s.t_s, s.gravity),
-            (None, None) => {
-                let message = "missing table `[motion]` (or a `[spinup]` to derive it from)";
-                return Err(SceneError::field("motion", message).into());
-            }
-        };
-        let derived = [motion.max_angular_acceleration, motion.bandwidth];
-        if let (Some(s), false) = (&raw.spinup, derived.iter().all(|v| v.is_finite())) {
-            // Only the values derived from [spinup] (2 omega_s / t_s,
-            // 2 pi / t_s) can overflow: the others were checked finite.
-            let message = format!(
-                "the envelope derived from omega_s = {} and t_s = {} overflows f64",
-                s.omega_s.get_ref(),
-                s.t_s.get_ref()
-            );
-            return contradiction(text, "spinup.t_s", s.t_s.span(), message);
-        }
-        let host = match &raw.host {
-            None => Host { dt: DEFAULT_DT, integrator: Integrator::ImplicitMidpoint },
-            Some(h) => parse_host(text, h)?,
-        };
-        let accuracy = match &raw.accuracy {
-            None => SceneAccuracy::default(),
-            Some(a) => parse_accuracy(text, a)?,
-        };
-        Ok(Self { beam, motion, host, accuracy })
+        let tables =
+            Tables { spinup: &raw.spinup, motion: &raw.motion, host: &raw.host, accuracy: &raw.accuracy };
+        tables.scene(text, beam, None)
     }
 
     /// Reads and parses a scene file.
@@ -352,7 +398,9 @@ impl AdviceScene {
     /// [`AdviceError::Scene`] ([`SceneError::Io`]) if the file cannot be
     /// read, else as [`AdviceScene::from_toml_str`].
     pub fn from_path(path: impl AsRef<std::path::Path>) -> Result<Self, AdviceError> {
-        Self::from_toml_str(&read_scene(path.as_ref())?)
+        let path = path.as_ref();
+        let dir = path.parent().unwrap_or(std::path::Path::new("."));
+        Self::from_toml_str_in(&read_scene(path)?, dir)
     }
 
     /// Checks every value of a scene built by hand (the fields are
@@ -368,6 +416,15 @@ impl AdviceScene {
     /// for `min_spin_rate > max_spin_rate`.
     pub fn validate(&self) -> Result<(), AdviceError> {
         self.beam.validate()?;
+        if let Some(section) = &self.section {
+            if crate::section::span_averages(section)? != self.beam {
+                return Err(AdviceError::Contradiction {
+                    message: "a scene with a section table must carry the table's span averages as its beam \
+                              (AdviceScene::with_section)"
+                        .into(),
+                });
+            }
+        }
         finite("alpha", self.alpha())?;
         finite("mu", self.mu())?;
         for plane in [flexhub_beam::Plane::InPlane, flexhub_beam::Plane::OutOfPlane] {

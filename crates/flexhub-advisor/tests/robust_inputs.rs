@@ -90,6 +90,7 @@ proptest! {
     ) {
         let scene = AdviceScene {
             beam: SceneBeam { length, rho_a: 1.2, ei, ei_out: ei, tip_mass: tip, hub_radius: 0.0 },
+            section: None,
             motion: MotionEnvelope {
                 min_spin_rate: 0.0,
                 max_spin_rate: max_spin,

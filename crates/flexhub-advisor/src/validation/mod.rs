@@ -20,12 +20,14 @@
 pub mod frequency;
 mod scenes;
 pub mod search;
+pub mod tables;
 pub mod tip;
 
 pub use frequency::{simulated_frequency, MEASURED_SPINS};
 
 use crate::advice::{Advice, Choice};
-use crate::request::Quantity;
+use crate::request::{AdviceRequest, Quantity};
+use crate::scene::AdviceScene;
 use crate::{advise, AdviceError};
 use scenes::{label_of, request_of, scene_of, specs, Spec};
 use search::cheapest_by_simulation;
@@ -145,21 +147,34 @@ impl ValidationRow {
 }
 
 fn row(s: &Spec) -> Result<ValidationRow, AdviceError> {
-    let scene = scene_of(s);
-    let req = request_of(s);
-    let advice = advise(&scene, &req)?;
+    let mut row = evaluate(label_of(s), &scene_of(s), &request_of(s))?;
+    // The spec's own values (the report prints them as written).
+    (row.tolerance, row.eta_max, row.alpha, row.mu, row.gravity, row.dt) =
+        (s.tol, s.eta_max, s.alpha, s.mu, s.gravity, s.dt);
+    Ok(row)
+}
+
+/// Advises on `scene`, simulates the choice against its reference and
+/// searches the cheapest adequate configuration by simulation.
+pub(crate) fn evaluate(
+    label: String,
+    scene: &AdviceScene,
+    request: &AdviceRequest,
+) -> Result<ValidationRow, AdviceError> {
+    let req = *request;
+    let advice = advise(scene, &req)?;
     let l = scene.beam.length;
     let mut beam = advice.build_beam()?;
     let (reference, measured, reference_error, peak) = match req.quantity {
         Quantity::Frequency => {
             let measured = match beam.as_mut() {
                 None => 1.0,
-                Some(b) => frequency::frequency_error(b, &scene, &req)?,
+                Some(b) => frequency::frequency_error(b, scene, &req)?,
             };
             (None, measured, EXACT_ACCURACY, f64::NAN)
         }
         Quantity::TipDeflection => {
-            let r = ReferenceTips::new(&scene, &req)?;
+            let r = ReferenceTips::new(scene, &req)?;
             let measured = beam.as_mut().map_or_else(|| r.rigid_error(&req, l), |b| r.beam_error(b, &req, l));
             let peak = r.tips.iter().map(|t| t[0].abs().max(t[1].abs())).fold(0.0, f64::max) / l;
             let e = r.error;
@@ -168,21 +183,21 @@ fn row(s: &Spec) -> Result<ValidationRow, AdviceError> {
     };
     // The chosen model bounds the search when it met the tolerance.
     let bound = if measured <= req.tolerance { advice.predicted_cost_ns } else { f64::INFINITY };
-    let found = cheapest_by_simulation(&scene, &req, reference.as_ref(), bound)?;
+    let found = cheapest_by_simulation(scene, &req, reference.as_ref(), bound)?;
     let (cheapest, cheapest_cost_ns, cheapest_error, simulated) = match found {
         Some(c) => (c.choice, c.cost_ns, c.error, c.simulated),
         None if measured <= req.tolerance => (advice.choice, advice.predicted_cost_ns, measured, 0),
         None => (advice.choice, f64::NAN, f64::NAN, 0),
     };
     Ok(ValidationRow {
-        label: label_of(s),
+        label,
         quantity: req.quantity,
-        tolerance: s.tol,
-        eta_max: s.eta_max,
-        alpha: s.alpha,
-        mu: s.mu,
-        gravity: s.gravity,
-        dt: s.dt,
+        tolerance: req.tolerance,
+        eta_max: scene.motion.max_spin_rate * scene.time_scale(flexhub_beam::Plane::InPlane),
+        alpha: scene.alpha(),
+        mu: scene.mu(),
+        gravity: scene.motion.gravity,
+        dt: scene.host.dt,
         choice: advice.choice,
         choice_text: advice.choice.to_string(),
         predicted_error: advice.predicted_error,
@@ -229,15 +244,19 @@ fn selected(scope: ValidationScope) -> Vec<Spec> {
 /// # Errors
 /// The first scene the advisor, a simulation or a reference fails on.
 pub fn validation_set(scope: ValidationScope) -> Result<Vec<ValidationRow>, AdviceError> {
-    let specs = selected(scope);
+    in_parallel(&selected(scope), row).into_iter().collect()
+}
+
+/// `f` of every item on two threads, in item order.
+pub(crate) fn in_parallel<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
     let threads = 2;
-    let mut slots: Vec<Option<Result<ValidationRow, AdviceError>>> = vec![None; specs.len()];
+    let mut slots: Vec<Option<R>> = (0..items.len()).map(|_| None).collect();
     std::thread::scope(|s| {
         let chunks: Vec<_> = (0..threads)
             .map(|t| {
-                let specs = &specs;
+                let f = &f;
                 s.spawn(move || {
-                    (t..specs.len()).step_by(threads).map(|i| (i, row(&specs[i]))).collect::<Vec<_>>()
+                    (t..items.len()).step_by(threads).map(|i| (i, f(&items[i]))).collect::<Vec<_>>()
                 })
             })
             .collect();

@@ -189,6 +189,7 @@ pub(crate) fn scene_of(s: &Spec) -> AdviceScene {
             tip_mass: s.mu * rho_a * l,
             hub_radius: s.alpha * l,
         },
+        section: None,
         motion: MotionEnvelope {
             min_spin_rate: s.eta_min / t,
             max_spin_rate: max,

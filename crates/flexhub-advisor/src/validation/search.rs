@@ -20,7 +20,7 @@
 use super::frequency::frequency_error;
 use super::tip::ReferenceTips;
 use crate::advice::Choice;
-use crate::build::builder_for;
+use crate::build::beam_for;
 use crate::candidates::Family;
 use crate::cost::StepCosts;
 use crate::predict::{exact_omegas, MAX_MODES};
@@ -98,8 +98,7 @@ pub fn cheapest_by_simulation(
     for (ns, f, n) in queue {
         let choice = families[f].choice(n);
         // Built as the advisor's choice would be (`Advice::build_beam`): what a user gets.
-        let Some(builder) = builder_for(&choice, &scene.beam, &scene.host) else { continue };
-        let mut beam = builder.build()?;
+        let Some(mut beam) = beam_for(&choice, scene)? else { continue };
         simulated += 1;
         let error = error_of(&mut beam)?;
         if error <= req.tolerance {

@@ -194,7 +194,11 @@ fn reference_run(
     let g = [0.0, 0.0, -motion.gravity];
     let beam =
         ReferenceBeam::new(parameters(scene)).elements(elements).ea_ratio(REFERENCE_EA_RATIO).gravity(g);
-    let mut run = ReferenceRun::new(&beam)?;
+    let mut run = match &scene.section {
+        // The table's rhoA(x) and in-plane EI(x) (the reference bends with one plane's EI).
+        Some(section) => ReferenceRun::with_table(&beam, section.section(), Plane::InPlane)?,
+        None => ReferenceRun::new(&beam)?,
+    };
     let start = drive_at(&motion.profile, g, 0.0)?;
     run.state.d = steady_state(run.mesh(), start.omega, start.gravity)?;
     let spacing = grid.every as f64 * grid.dt;
@@ -246,8 +250,18 @@ impl ReferenceTips {
     /// halves whichever of its two parts is larger.
     ///
     /// # Errors
-    /// The reference beam's errors (a Newton solve that fails, a bad parameter).
+    /// The reference beam's errors (a Newton solve that fails, a bad
+    /// parameter); [`AdviceError::SectionUnsupported`] for a section table
+    /// under gravity (the reference on a table bends with its edge `EI`
+    /// in both planes, exact for an in-plane spin-up only).
     pub fn new(scene: &AdviceScene, req: &AdviceRequest) -> Result<Self, AdviceError> {
+        if scene.section.is_some() && scene.motion.gravity > 0.0 {
+            return Err(AdviceError::SectionUnsupported {
+                what: "the reference beam on a table bends with the in-plane (edge) EI in both planes \
+                       (ReferenceRun::with_table), so it validates a spin-up without gravity only"
+                    .into(),
+            });
+        }
         let motion = TipMotion::of(scene);
         let grid = Grid::new(scene.host.dt, motion.t_end);
         let spacing = grid.every as f64 * grid.dt;

@@ -1,0 +1,165 @@
+//! Advice scenes with a section table: the beam of `flexhub exact
+//! --section` and `flexhub modal --section` (`models/nrel5mw_blade.toml`,
+//! `models/tapered_link.toml`; [`flexhub_exact::SectionBeam`]'s scene
+//! format) plus the advisor's `[spinup]`, `[motion]`, `[host]` and
+//! `[accuracy]`:
+//!
+//! ```toml
+//! [beam]
+//! length = 10.0          # m
+//! hub_radius = 0.0       # m (default 0)
+//! tip_mass = 0.0         # kg (default 0)
+//!
+//! [section]              # as flexhub-exact reads it: inline, or `file = "blade.csv"`
+//! station = [0.0, 1.0]   # (.csv or ElastoDyn .dat beside the scene)
+//! mass = [1.8, 0.6]      # kg/m
+//! flap = [21000.0, 7000.0]
+//! edge = [21000.0, 7000.0]
+//!
+//! [spinup]               # and/or [motion]; [host], [accuracy] as for a uniform beam
+//! omega_s = 6.0
+//! t_s = 15.0
+//! t_end = 20.0
+//! ```
+//!
+//! The table gives the mass and both stiffnesses: a `rho_a`, `ei` or
+//! `ei_out` beside a `[section]` is refused (a located contradiction), as
+//! is any other `[beam]` field (there is no finite EA for a table).
+//!
+//! ## What the advisor predicts on a table
+//!
+//! * Frequencies: the table's exact frequencies (`flexhub-exact`'s
+//!   non-uniform solver, [`SectionBeam::spectrum`]) against the
+//!   eigenvalues of the table's modal beam ([`SectionBuilder`]) for each
+//!   `n <= 8` (extrapolated above as for a uniform beam).
+//! * Bases: only [`flexhub_beam::Basis::Static`]. The rotating and the
+//!   enriched basis are not offered for a table, because flexhub-beam
+//!   refuses them ([`flexhub_beam::BeamError::SectionUnsupported`]): a
+//!   rotating basis would have to be the table's own exact shapes at a
+//!   design speed, and the enriched basis's corrections the table's.
+//!   [`crate::advise`] says so in its reasons, and a request that leaves
+//!   no other family gets [`AdviceError::SectionUnsupported`].
+//! * Tip: the quasi-static tip of the table's Stiffened beam on
+//!   [`TABLE_REFERENCE_MODES`] static modes is the reference
+//!   deflection (a table has no exact rotating modes to sum); the floors
+//!   (F1, F2 of `crate::floor`) come from the table's own SecondOrder and
+//!   Stiffened static equilibria.
+//! * Cost: the uniform fits of [`crate::cost`]. A table's beam steps the
+//!   same matrices (Linear, Stiffened: sizes `2n`, precomputed), and its
+//!   SecondOrder tables have the same quadrature nodes as a uniform beam's
+//!   (the table only changes the values stored at each node), so a step
+//!   does the same operations; the bench `flexhub-beam/benches/step.rs`
+//!   (`second_order_table`) times both.
+
+use crate::scene::{AdviceScene, Host, MotionEnvelope, RawAccuracy, RawHost, RawMotion, Tables};
+use crate::AdviceError;
+use flexhub_beam::{SceneBeam, SceneError, SectionBuilder, SpinupTable};
+use flexhub_check::{non_negative, positive};
+use flexhub_exact::SectionBeam;
+use serde::Deserialize;
+use std::path::Path;
+use toml::Spanned;
+
+/// Static modes of the table's reference quasi-static tip (module docs).
+/// `tests/tables.rs` checks it against twice as many modes.
+pub const TABLE_REFERENCE_MODES: usize = 24;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTableBeam {
+    length: Spanned<f64>,
+    hub_radius: Option<Spanned<f64>>,
+    tip_mass: Option<Spanned<f64>>,
+    rho_a: Option<Spanned<toml::Value>>,
+    ei: Option<Spanned<toml::Value>>,
+    ei_out: Option<Spanned<toml::Value>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTableScene {
+    beam: RawTableBeam,
+    #[allow(dead_code)]
+    section: serde::de::IgnoredAny,
+    spinup: Option<SpinupTable>,
+    motion: Option<RawMotion>,
+    host: Option<RawHost>,
+    accuracy: Option<RawAccuracy>,
+}
+
+/// One `[beam]` value, checked and located.
+fn value(
+    text: &str,
+    field: &'static str,
+    v: &Option<Spanned<f64>>,
+    check: fn(&'static str, f64) -> Result<f64, flexhub_check::ParamError>,
+) -> Result<f64, AdviceError> {
+    match v {
+        None => Ok(0.0),
+        Some(s) => check(field, *s.get_ref())
+            .map_err(|e| AdviceError::from(SceneError::at(text, field, s.span(), AdviceError::from(e)))),
+    }
+}
+
+/// The scene of a TOML text with a `[section]` (module docs); `doc` is the
+/// same text parsed as a table, `dir` the folder a `[section] file` is in.
+pub(crate) fn table_scene(text: &str, doc: &toml::Table, dir: &Path) -> Result<AdviceScene, AdviceError> {
+    let raw: RawTableScene = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
+    let b = &raw.beam;
+    for (field, v) in [("beam.rho_a", &b.rho_a), ("beam.ei", &b.ei), ("beam.ei_out", &b.ei_out)] {
+        if let Some(v) = v {
+            let message = format!(
+                "`{field}` beside a [section]: the table gives the mass per length and both stiffnesses"
+            );
+            return Err(SceneError::at(text, field, v.span(), AdviceError::Contradiction { message }).into());
+        }
+    }
+    let length = value(text, "beam.length", &Some(b.length.clone()), positive)?;
+    let hub_radius = value(text, "beam.hub_radius", &b.hub_radius, non_negative)?;
+    let tip_mass = value(text, "beam.tip_mass", &b.tip_mass, non_negative)?;
+    // flexhub-exact's own reader of the `[beam]` + `[section]` scene.
+    let mut sub = toml::Table::new();
+    let mut beam = toml::Table::new();
+    beam.insert("length".into(), length.into());
+    beam.insert("hub_radius".into(), hub_radius.into());
+    beam.insert("tip_mass".into(), tip_mass.into());
+    sub.insert("beam".into(), beam.into());
+    sub.insert("section".into(), doc["section"].clone());
+    let sub = toml::to_string(&sub).map_err(|e| SceneError::field("section", e))?;
+    let section = SectionBeam::from_toml_str(&sub, dir).map_err(|e| SceneError::field("section", e))?;
+    let tables =
+        Tables { spinup: &raw.spinup, motion: &raw.motion, host: &raw.host, accuracy: &raw.accuracy };
+    tables.scene(text, span_averages(&section)?, Some(section))
+}
+
+/// The table's span averages as a uniform beam (its [`SectionBuilder`]'s
+/// [`flexhub_beam::FlexBeam::parameters`]).
+///
+/// # Errors
+/// The beam crate's refusal of the table.
+pub(crate) fn span_averages(section: &SectionBeam) -> Result<SceneBeam, AdviceError> {
+    Ok(*SectionBuilder::new(section).modes(1).build()?.parameters())
+}
+
+impl AdviceScene {
+    /// The advice scene of a section table (the library entry point of a
+    /// `[section]` scene): `beam` is set to the table's span averages.
+    ///
+    /// # Errors
+    /// The beam crate's refusal of the table; as [`AdviceScene::validate`].
+    pub fn with_section(
+        section: SectionBeam,
+        motion: MotionEnvelope,
+        host: Host,
+    ) -> Result<Self, AdviceError> {
+        let scene = Self {
+            beam: span_averages(&section)?,
+            section: Some(section),
+            motion,
+            host,
+            accuracy: crate::SceneAccuracy::default(),
+        };
+        scene.validate()?;
+        Ok(scene)
+    }
+}
