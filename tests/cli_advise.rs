@@ -22,3 +22,38 @@ fn the_kane_tip_climbs_to_second_order_below_the_stiffened_floor() {
     assert!(out.starts_with("choice: Stiffened"), "{out}");
     assert!(out.contains("- second order, static basis: n = "), "{out}");
 }
+
+/// A beam with a section table: the tapered Kane blade climbs the same
+/// ladder on its own table (static basis only, the others said refused).
+#[test]
+fn a_section_table_is_advised_on_its_own_table() {
+    let (code, out, err) = flexhub(&["advise", "models/advise_tapered_blade.toml"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("choice: Stiffened, n = "), "{out}");
+    assert!(out.contains("section table of 2 stations"), "{out}");
+    assert!(out.contains("is not available for a section table"), "{out}");
+    let (code, out, err) = flexhub(&["advise", "models/advise_tapered_blade.toml", "--tolerance", "1e-5"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("choice: SecondOrder, n = "), "{out}");
+}
+
+/// A table scene that also gives the uniform beam's mass is refused with
+/// the field and the reason, not run with one of the two.
+#[test]
+fn a_table_with_a_uniform_mass_is_refused() {
+    let dir = std::env::temp_dir().join(format!("flexhub-cli-advise-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string("models/advise_tapered_blade.toml").unwrap();
+    let path = dir.join("bad.toml");
+    std::fs::write(&path, text.replace("length = 10.0       # m", "length = 10.0\nrho_a = 1.2")).unwrap();
+    let (code, out, err) = flexhub(&["advise", path.to_str().unwrap()]);
+    assert_ne!(code, 0, "{out}");
+    assert!(err.contains("beam.rho_a") && err.contains("the table gives"), "{err}");
+    let missing = dir.join("missing.toml");
+    let table = "[beam]\nlength = 10.0\n[section]\nfile = \"none.csv\"\n[spinup]\nomega_s = 6.0\nt_s = 15.0\nt_end = 20.0\n";
+    std::fs::write(&missing, table).unwrap();
+    let (code, _, err) = flexhub(&["advise", missing.to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("none.csv"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -1,4 +1,5 @@
-//! `flexhub advise`: the cheapest beam model that meets a scene's accuracy.
+//! `flexhub advise`: the cheapest beam model that meets a scene's accuracy
+//! (a uniform beam, or a beam with a section table: `flexhub_advisor::section`).
 
 use crate::cli::CliError;
 use crate::values::QuantityArg;
@@ -8,7 +9,9 @@ use std::io::Write;
 /// `flexhub advise`.
 #[derive(Debug, Args)]
 pub struct AdviseArgs {
-    /// Scene file (TOML, e.g. models/kane.toml).
+    /// Scene file (TOML, e.g. models/kane.toml; or a beam with a section table,
+    /// e.g. models/advise_tapered_blade.toml: its [beam] and [section] as for
+    /// `flexhub exact --section`).
     pub scene: std::path::PathBuf,
     /// Relative tolerance on the quantity (overrides the accuracy section of the scene).
     #[arg(long, allow_negative_numbers = true)]

@@ -50,6 +50,20 @@
 //! * Cost ([`cost`]): `c0 + c2 (2n)^2 + c3 (2n)^3` fitted per model
 //!   (Stiffened, SecondOrder) to measured step costs; deterministic.
 //!
+//! ## Section tables
+//!
+//! A scene with a `[section]` table (the beam of `flexhub exact/modal
+//! --section`, [`section`]; [`AdviceScene::with_section`] in code) is
+//! advised on the table itself: the table's exact frequencies
+//! (`flexhub-exact`'s non-uniform solver) against the table's modal beam
+//! (`flexhub_beam::SectionBuilder`) for each `n`, the floors from the
+//! table's SecondOrder and Stiffened equilibria, the uniform cost fits
+//! (same step operations). Only the static basis exists for a table: the
+//! rotating and enriched bases are not offered, and the advice says why.
+//! [`validation::tables`] simulates the choices on two tables (a tapered
+//! blade, a tapered robot-arm link) against the reference beam on the
+//! same table.
+//!
 //! [`validation_set`] runs the advisor on its validation scenes (65; a
 //! quick subset of 16, three of them below Stiffened's floor, one quick) and *simulates* each choice against independent
 //! references: frequency scenes against `flexhub-exact` (the frequency of

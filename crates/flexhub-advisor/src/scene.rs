@@ -45,6 +45,10 @@
 //! `bandwidth = 2 pi / t_s`, `gravity` the magnitude of `[spinup] gravity`
 //! (none by default). So `models/kane.toml` is an advice
 //! scene as it stands.
+//!
+//! A scene with a `[section]` table instead of `rho_a` and `ei` (the
+//! scene format of `flexhub exact --section`, e.g.
+//! `models/advise_tapered_blade.toml`) is read by [`crate::section`].
 
 use crate::request::{Allowed, PlaneSet, Quantity};
 use crate::AdviceError;

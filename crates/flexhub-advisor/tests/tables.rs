@@ -6,8 +6,8 @@
 //! typed errors naming the field; and, *by simulation* against the
 //! geometrically exact reference beam on the same table, the rung the
 //! advisor picks meets the tolerance on the tapered Kane blade and on the
-//! tapered robot-arm link at three tolerances each (`#[ignore]`d: about
-//! 2-6 minutes on a loaded 2-core machine; its assertions hold).
+//! tapered robot-arm link at three tolerances each (about 25 s on two
+//! threads).
 
 use flexhub_advisor::section::TABLE_REFERENCE_MODES;
 use flexhub_advisor::validation::tables::{table_validation, tapered_blade, TABLE_TOLERANCES};
@@ -155,7 +155,6 @@ fn bad_table_scenes_are_typed_errors() {
 }
 
 #[test]
-#[ignore = "simulates the spin-ups and their references on the tables: 2-6 minutes"]
 fn the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation() {
     let t0 = std::time::Instant::now();
     let rows = table_validation().expect("every table scene has an answer");
@@ -179,7 +178,11 @@ fn the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation() {
         assert!(r.reference_error <= 0.1 * r.tolerance, "{}: reference {:e}", r.label, r.reference_error);
     }
     // The ladder's rungs appear: the strictest blade tolerance is below
-    // Stiffened's floor and gets SecondOrder.
-    assert!(rows.iter().any(|r| matches!(r.choice, Choice::SecondOrder { .. })));
+    // Stiffened's floor and gets SecondOrder, and in simulation no
+    // Stiffened candidate meets it (all of them, n <= 16, cost less than
+    // the SecondOrder found, so the search simulated them first).
+    let strict = &rows[TABLE_TOLERANCES.len() - 1];
+    assert!(matches!(strict.choice, Choice::SecondOrder { .. }), "{}", strict.choice);
+    assert!(matches!(strict.cheapest, Choice::SecondOrder { .. }), "{}", strict.cheapest);
     assert!(rows.iter().any(|r| matches!(r.choice, Choice::Stiffened { .. } | Choice::Linear { .. })));
 }

@@ -2,6 +2,8 @@
 //! plane) against a bare hand-written n-mode implicit-midpoint loop on flat
 //! arrays (the same algebra: assemble `M + h^2/4 K(t)`, one dense solve,
 //! no reaction, no acceleration refresh): the floor the library is compared to.
+//! The group `table_step` times the Stiffened and SecondOrder steps of
+//! beams built from section tables against the uniform beam's.
 
 #![allow(clippy::needless_range_loop)] // index loops mirror the modal equations
 
@@ -117,9 +119,54 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
+/// One step of a beam built from a section table against the uniform beam
+/// of the same model and `n` (the advisor reuses the uniform cost fit for
+/// tables: same matrix sizes, and SecondOrder's tables have the same
+/// quadrature nodes): the tapered Kane blade (2 stations) and the NREL
+/// 5 MW blade (49 stations), Kane spin-up state, dt = 1 ms.
+fn table_bench(c: &mut Criterion) {
+    use flexhub_beam::SectionBuilder;
+    use flexhub_exact::{Section, SectionBeam};
+    let h = 1e-3;
+    let motion = BaseMotion::spin_z(3.0, 0.4);
+    let tapered =
+        Section::new(vec![0.0, 1.0], vec![1.8, 0.6], vec![21000.0, 7000.0], vec![21000.0, 7000.0]).unwrap();
+    let nrel = flexhub_exact::section::read_section_file(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../models/nrel5mw_blade.csv"
+    )))
+    .unwrap();
+    let tables = [
+        ("tapered", SectionBeam::new(tapered, 10.0, 0.0, 0.0).unwrap()),
+        ("nrel", { SectionBeam::new(nrel, 61.5, 1.5, 0.0).unwrap() }),
+    ];
+    let mut group = c.benchmark_group("table_step");
+    for n in [4usize, 8] {
+        for model in [Model::Stiffened, Model::SecondOrder] {
+            let mut beams = vec![(
+                "uniform",
+                FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(n).model(model).build().unwrap(),
+                1e-3,
+            )];
+            for (name, t) in &tables {
+                let beam = SectionBuilder::new(t).modes(n).model(model).build().unwrap();
+                beams.push((name, beam, 1e-3));
+            }
+            for (name, mut beam, q0) in beams {
+                beam.set_state(0.0, DVector::from_element(2 * n, q0), DVector::zeros(2 * n), &motion)
+                    .unwrap();
+                group.bench_with_input(BenchmarkId::new(format!("{model:?}/{name}"), n), &n, |bch, _| {
+                    bch.iter(|| beam.step(black_box(h), black_box(&motion)).unwrap())
+                });
+            }
+        }
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(30).warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_millis(800));
-    targets = bench
+    targets = bench, table_bench
 }
 criterion_main!(benches);

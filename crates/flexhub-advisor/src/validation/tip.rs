@@ -192,8 +192,13 @@ fn reference_run(
     per_sample: usize,
 ) -> Result<Tips, AdviceError> {
     let g = [0.0, 0.0, -motion.gravity];
-    let beam =
-        ReferenceBeam::new(parameters(scene)).elements(elements).ea_ratio(REFERENCE_EA_RATIO).gravity(g);
+    let mut p = parameters(scene);
+    if scene.section.is_some() {
+        // The table gives rhoA(x) and EI(x); the reference's own values are
+        // only its scales (one EI: it bends with one plane's table).
+        p.ei_out = p.ei;
+    }
+    let beam = ReferenceBeam::new(p).elements(elements).ea_ratio(REFERENCE_EA_RATIO).gravity(g);
     let mut run = match &scene.section {
         // The table's rhoA(x) and in-plane EI(x) (the reference bends with one plane's EI).
         Some(section) => ReferenceRun::with_table(&beam, section.section(), Plane::InPlane)?,
