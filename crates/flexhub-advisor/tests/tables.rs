@@ -6,8 +6,9 @@
 //! typed errors naming the field; and, *by simulation* against the
 //! geometrically exact reference beam on the same table, the rung the
 //! advisor picks meets the tolerance on the tapered Kane blade and on the
-//! tapered robot-arm link at three tolerances each (about 25 s on two
-//! threads).
+//! tapered robot-arm link at three tip tolerances each, and on the tapered
+//! blade and the NREL 5 MW blade for frequencies (25-95 s on two threads,
+//! depending on the machine's load).
 
 use flexhub_advisor::section::TABLE_REFERENCE_MODES;
 use flexhub_advisor::validation::tables::{table_validation, tapered_blade, TABLE_TOLERANCES};
@@ -163,7 +164,7 @@ fn the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation() {
         println!("{}", r.markdown_row());
     }
     println!("took {:.1} s", t0.elapsed().as_secs_f64());
-    assert_eq!(rows.len(), 2 * TABLE_TOLERANCES.len());
+    assert_eq!(rows.len(), 2 * TABLE_TOLERANCES.len() + 3);
     for r in &rows {
         assert!(
             r.adequate(),
@@ -176,6 +177,17 @@ fn the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation() {
         );
         // The reference's own error is a small share of the tolerance.
         assert!(r.reference_error <= 0.1 * r.tolerance, "{}: reference {:e}", r.label, r.reference_error);
+        // Frequencies: the prediction within the agreement factor of the
+        // simulation, or flagged as an upper estimate (as for uniform beams).
+        if r.quantity == Quantity::Frequency {
+            assert!(
+                r.agrees() || r.conservative,
+                "{}: predicted {:e}, measured {:e}",
+                r.label,
+                r.predicted_error,
+                r.measured_error
+            );
+        }
     }
     // The ladder's rungs appear: the strictest blade tolerance is below
     // Stiffened's floor and gets SecondOrder, and in simulation no

@@ -15,6 +15,16 @@
 //!   swung from rest to 8 rad/s in 0.4 s (40 rad/s^2 at the peak); the
 //!   in-plane tip to 1e-3, 1e-4 and 1e-5 of the length.
 //!
+//! * Frequency scenes (the first two modes, both planes): the tapered blade
+//!   over 0..6 rad/s at 1e-3 and 1e-4, and the NREL 5 MW blade
+//!   (`models/nrel5mw_blade.toml`, 49 stations) over 0..12.1 rpm at 1e-2,
+//!   the chosen beam's simulated free vibration ([`super::frequency`])
+//!   against the table's exact frequencies (flexhub-exact's non-uniform
+//!   solver). On the NREL blade the static basis converges slowly and not
+//!   yet asymptotically (`p(6 -> 8)` near 0 in-plane): its extrapolated
+//!   n = 16 error, 2.1e-3, is the advisor's best there, so tighter
+//!   frequency tolerances are refused (`NoModelMeetsTolerance`).
+//!
 //! The reference bends with the table's edge `EI` in both planes, exact
 //! for these in-plane spin-ups without gravity; a table scene with gravity
 //! is refused ([`super::tip::ReferenceTips::new`]).
@@ -80,14 +90,40 @@ pub fn table_scenes() -> Result<Vec<(String, AdviceScene, AdviceRequest)>, Advic
         ),
     ];
     let mut out = Vec::new();
-    for (label, scene) in scenes {
+    for (label, scene) in &scenes {
         for tol in TABLE_TOLERANCES {
             let mut req = AdviceRequest::new(Quantity::TipDeflection, tol);
             req.planes = PlaneSet::InPlane;
             out.push((format!("table: {label}, tip tol {tol:.0e} In"), scene.clone(), req));
         }
     }
+    // Frequencies, both planes, the first two modes: the tapered blade
+    // over its spin-up's range, the NREL 5 MW blade up to its rated 12.1 rpm.
+    let rated = 12.1 * std::f64::consts::TAU / 60.0;
+    let constant = MotionEnvelope { max_angular_acceleration: 0.0, ..spinup(rated, 1.0) };
+    let nrel =
+        AdviceScene::with_section(nrel5mw_blade()?, MotionEnvelope { bandwidth: rated, ..constant }, host)?;
+    let frequency = [
+        ("tapered Kane blade, 0..6 rad/s", &scenes[0].1, 1e-3),
+        ("tapered Kane blade, 0..6 rad/s", &scenes[0].1, 1e-4),
+        ("NREL 5 MW blade, 0..12.1 rpm", &nrel, 1e-2),
+    ];
+    for (label, scene, tol) in frequency {
+        let mut req = AdviceRequest::new(Quantity::Frequency, tol);
+        req.modes = 2;
+        out.push((format!("table: {label}, freq tol {tol:.0e} k=2"), scene.clone(), req));
+    }
     Ok(out)
+}
+
+/// The NREL 5 MW blade of `models/nrel5mw_blade.toml` (61.5 m, 1.5 m hub,
+/// the 49-station table of `models/nrel5mw_blade.csv`).
+///
+/// # Errors
+/// None in practice (the table is fixed); the exact crate's checks.
+pub fn nrel5mw_blade() -> Result<SectionBeam, AdviceError> {
+    let table = Section::from_csv_str(include_str!("../../../../models/nrel5mw_blade.csv"))?;
+    Ok(SectionBeam::new(table, 61.5, 1.5, 0.0)?)
 }
 
 /// Runs the advisor on the table scenes and simulates each choice (and
