@@ -198,3 +198,31 @@ fn the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation() {
     assert!(matches!(strict.cheapest, Choice::SecondOrder { .. }), "{}", strict.cheapest);
     assert!(rows.iter().any(|r| matches!(r.choice, Choice::Stiffened { .. } | Choice::Linear { .. })));
 }
+
+#[test]
+fn the_nrel_blade_refuses_frequency_tolerances_its_static_basis_cannot_reach() {
+    // Pre-asymptotic convergence of the uniform static basis on the NREL
+    // 5 MW table: e(6) ~ e(8), so the extrapolation takes its lowest order
+    // and its n = 16 prediction stays above 1e-3 -- an upper estimate of the
+    // n = 16 beam's true error, which the test computes.
+    let blade = flexhub_advisor::validation::tables::nrel5mw_blade().unwrap();
+    let rated = 12.1 * std::f64::consts::TAU / 60.0;
+    let scene = AdviceScene::with_section(blade.clone(), envelope(rated, 0.0), HOST).unwrap();
+    let req = AdviceRequest::new(Quantity::Frequency, 1e-3);
+    let best = match advise(&scene, &req) {
+        Err(AdviceError::NoModelMeetsTolerance { best_error, best_model, .. }) => {
+            assert!(best_model.contains("n = 16"), "{best_model}");
+            best_error
+        }
+        other => panic!("{other:?}"),
+    };
+    let beam = SectionBuilder::new(&blade).modes(16).build().unwrap();
+    let s = beam
+        .plane_eigenvalues(flexhub_beam::Plane::InPlane, &flexhub_beam::BaseMotion::spin_z(rated, 0.0))
+        .unwrap();
+    let exact =
+        blade.frequencies_hz(flexhub_beam::Plane::InPlane, rated, 1).unwrap()[0] * std::f64::consts::TAU;
+    let true_error = s[0].sqrt() / exact - 1.0;
+    println!("NREL in-plane mode 1 at 12.1 rpm: predicted n = 16 {best:.2e}, computed {true_error:.2e}");
+    assert!(best > 1e-3 && true_error > 0.0 && true_error < best, "{best:e} vs {true_error:e}");
+}
