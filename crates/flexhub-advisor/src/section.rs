@@ -37,19 +37,24 @@
 //!   refuses them ([`flexhub_beam::BeamError::SectionUnsupported`]): a
 //!   rotating basis would have to be the table's own exact shapes at a
 //!   design speed, and the enriched basis's corrections the table's.
-//!   [`crate::advise`] says so in its reasons, and a request that leaves
-//!   no other family gets [`AdviceError::SectionUnsupported`].
+//!   [`crate::advise`] says so in its reasons; asked for directly (the
+//!   predictor's anchor of such a basis on a table) they are
+//!   [`AdviceError::SectionUnsupported`].
 //! * Tip: the quasi-static tip of the table's Stiffened beam on
 //!   [`TABLE_REFERENCE_MODES`] static modes is the reference
-//!   deflection (a table has no exact rotating modes to sum); the floors
+//!   deflection (a table has no exact rotating modes to sum; 1.2e-9 of
+//!   the length from 48 modes on the tapered blade); the floors
 //!   (F1, F2 of `crate::floor`) come from the table's own SecondOrder and
 //!   Stiffened static equilibria.
 //! * Cost: the uniform fits of [`crate::cost`]. A table's beam steps the
 //!   same matrices (Linear, Stiffened: sizes `2n`, precomputed), and its
 //!   SecondOrder tables have the same quadrature nodes as a uniform beam's
 //!   (the table only changes the values stored at each node), so a step
-//!   does the same operations; the bench `flexhub-beam/benches/step.rs`
-//!   (`second_order_table`) times both.
+//!   does the same operations. The bench group `table_step` of
+//!   `flexhub-beam/benches/step.rs` times the table steps against the
+//!   uniform ones (within the noise of each other on 2026-12-24:
+//!   Stiffened n = 4 1006-1015 ns, SecondOrder n = 8 35.3-35.8 us for the
+//!   uniform Kane beam, the tapered blade and the NREL 5 MW blade).
 
 use crate::scene::{AdviceScene, Host, MotionEnvelope, RawAccuracy, RawHost, RawMotion, Tables};
 use crate::AdviceError;
