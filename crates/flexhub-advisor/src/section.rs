@@ -37,9 +37,10 @@
 //!   refuses them ([`flexhub_beam::BeamError::SectionUnsupported`]): a
 //!   rotating basis would have to be the table's own exact shapes at a
 //!   design speed, and the enriched basis's corrections the table's.
-//!   [`crate::advise`] says so in its reasons; asked for directly (the
-//!   predictor's anchor of such a basis on a table) they are
-//!   [`AdviceError::SectionUnsupported`].
+//!   [`crate::advise`] never weighs them and says so in its reasons (the
+//!   predictor itself refuses such a basis on a table with
+//!   [`AdviceError::SectionUnsupported`], the error the validation also
+//!   gives for a table under gravity).
 //! * Tip: the quasi-static tip of the table's Stiffened beam on
 //!   [`TABLE_REFERENCE_MODES`] static modes is the reference
 //!   deflection (a table has no exact rotating modes to sum; 1.2e-9 of
