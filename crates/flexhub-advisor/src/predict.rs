@@ -417,8 +417,14 @@ impl Anchor {
 /// Why a section table has no `basis` (flexhub-beam refuses it).
 pub(crate) fn table_basis_refusal(basis: Basis) -> String {
     let which = match basis {
-        Basis::Enriched => "the enriched basis (its corrections would have to be the table's own)",
-        _ => "a rotating basis (it would have to be the table's own exact shapes at a design speed)",
+        Basis::Enriched => {
+            "the enriched basis (its corrections would have to be the table's own)".to_string()
+        }
+        Basis::Rotating { .. } => {
+            "a rotating basis (it would have to be the table's own exact shapes at a design speed)"
+                .to_string()
+        }
+        other => format!("the basis {other:?}"),
     };
     format!(
         "{which} is not available for a section table: only the static basis (flexhub-beam's SectionBuilder)"
