@@ -60,6 +60,10 @@ pub enum BasisArg {
     Rotating,
     /// Static modes with their centrifugal static corrections (spin-agnostic).
     Enriched,
+    /// Clamped polynomials of degree <= n + 1, with no built-in free-end condition: the
+    /// basis for `second-order --ea-ratio`, whose stretched bending law has `v''(1) != 0`
+    /// (the other bases converge only algebraically there).
+    Polynomial,
 }
 
 /// `chain --engine`.

@@ -117,6 +117,45 @@ fn second_order_modal_takes_the_axial_stiffness() {
     }
 }
 
+/// `--basis polynomial` reaches the library's `Basis::Polynomial`, the basis
+/// on which the extensible second-order model's stretched law converges
+/// (`flexhub-reference/tests/axial_shift.rs`): the printed omega_1 is the
+/// library's, and it differs from the static basis's by the static
+/// basis's slow convergence (1.0e-4 of omega_1 here), far
+/// above the 1e-14 of the printing.
+#[test]
+fn second_order_modal_takes_the_polynomial_basis() {
+    let args = [
+        "modal",
+        "--model",
+        "second-order",
+        "--plane",
+        "in",
+        "--eta",
+        "10",
+        "--n",
+        "10",
+        "--modes",
+        "1",
+        "--ea-ratio",
+        "1e3",
+        "--axial-modes",
+        "8",
+    ];
+    let (code, poly, err) = flexhub(&[&args[..], &["--basis", "polynomial"]].concat());
+    assert_eq!(code, 0, "{err}");
+    let (code, stat, err) = flexhub(&args);
+    assert_eq!(code, 0, "{err}");
+    let mut req = flexhub_beam::ModalRequest::new(Plane::InPlane, 10.0);
+    req.model = flexhub_beam::Model::SecondOrder;
+    req.basis = flexhub_beam::Basis::Polynomial;
+    (req.n, req.modes, req.ea_ratio, req.axial_modes) = (10, 1, Some(1e3), 8);
+    let lib = flexhub_beam::modal_eigen(&req).expect("library")[0].omega;
+    let (p, s) = (column(&poly, 1)[0], column(&stat, 1)[0]);
+    assert!((p / lib - 1.0).abs() < 1e-14, "{p} vs {lib}");
+    assert!((p / s - 1.0).abs() > 1e-6, "the basis is used: {p} vs {s}");
+}
+
 /// `flexhub spinup --model second-order --ea-ratio K` prints
 /// `flexhub_beam::spinup_extensible`'s rows.
 #[test]

@@ -38,7 +38,8 @@ pub struct ModalArgs {
     #[arg(long)]
     pub elements: Option<usize>,
     /// K = EA l^2 / EI of the reference beam (default 1e7, nearly inextensible) or of the
-    /// second-order beam (default: inextensible; its frequencies about the stretched steady spin).
+    /// second-order beam (default: inextensible; its frequencies about the stretched steady spin;
+    /// converged on `--basis polynomial`).
     #[arg(long, allow_negative_numbers = true)]
     pub ea_ratio: Option<f64>,
     /// Axial shapes of the extensible second-order beam (default 6; with --ea-ratio).
@@ -94,6 +95,10 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
             only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
             Basis::Enriched
         }
+        BasisArg::Polynomial => {
+            only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
+            Basis::Polynomial
+        }
     };
     let mut req = ModalRequest::new(args.model_args.plane.into(), args.eta);
     req.model = model;
@@ -118,7 +123,7 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
 fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
     only_with("n", args.n.is_some(), "linear/stiffened (the reference beam takes --elements)")?;
     only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
-    only_with("basis", args.basis != BasisArg::Static, "linear/stiffened")?;
+    only_with("basis", args.basis != BasisArg::Static, "the modal beams (linear, stiffened, second-order)")?;
     only_with("axial-modes", args.axial_modes.is_some(), "second-order --ea-ratio")?;
     let m = &args.model_args;
     let elements = args.elements.unwrap_or(DEFAULT_ELEMENTS);

@@ -214,7 +214,7 @@ impl SectionBuilder {
     pub fn build(self) -> Result<FlexBeam, BeamError> {
         if self.basis != Basis::Static {
             return Err(BeamError::SectionUnsupported {
-                what: "a rotating basis (only the static basis is available for a table)",
+                what: "a basis other than the static one (only the static basis is available for a table)",
             });
         }
         let p = self.averages();
