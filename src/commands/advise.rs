@@ -10,7 +10,7 @@ use std::io::Write;
 #[derive(Debug, Args)]
 pub struct AdviseArgs {
     /// Scene file (TOML, e.g. models/kane.toml; or a beam with a section table,
-    /// e.g. models/advise_tapered_blade.toml: its [beam] and [section] as for
+    /// e.g. models/advise_tapered_blade.toml: its `[beam]` and `[section]` as for
     /// `flexhub exact --section`).
     pub scene: std::path::PathBuf,
     /// Relative tolerance on the quantity (overrides the accuracy section of the scene).
