@@ -8,10 +8,9 @@
 //! a setting's error bound is `|peak - truth| / |truth|` plus the truth's
 //! relative error estimate. Gravity is off: the out-of-plane peak is zero.
 
-use super::converged::Limit;
-use super::hierarchy::{Costs, LEVELS};
+use super::hierarchy::{cost_cell, Costs, LEVELS};
 use super::peak;
-use super::validity::{reference_runs, rungs, truth_of, TRUTH_KNOBS};
+use super::validity::{bound, reference_runs, rungs, truth_of, TRUTH_KNOBS};
 use crate::cells::{Num, Value};
 use crate::common::{progress, sci};
 use crate::families::{fmt_dt, Family, FamilyError, ReferenceFamily};
@@ -49,11 +48,6 @@ struct ExtremeRow {
     knobs: String,
     peak_inplane: Value,
     error_bound: Value,
-}
-
-/// `|peak - truth| / |truth|` plus the truth's relative error.
-fn bound(truth: &Limit, peak: f64) -> f64 {
-    (peak - truth.value).abs() / truth.value.abs() + truth.error / truth.value.abs()
 }
 
 /// Runs every scene's settings and reference runs (in parallel, in order).
@@ -139,11 +133,7 @@ fn table(rows: &[ExtremeRow], costs: &Costs) -> String {
             .map(|&l| bounds.iter().filter(|b| b.is_some_and(|b| b < l)).count().to_string())
             .collect();
         cells.push(format!("{} of {} scenes", below.join(" / "), SCENES.len()));
-        let cost = costs
-            .iter()
-            .find(|(c, _)| c.setting == setting && c.knobs == knobs)
-            .and_then(|(_, t)| t.map(|t| sci(t.median)))
-            .unwrap_or_else(|| "-".into());
+        let cost = cost_cell(costs, setting, knobs);
         cells.push(cost);
         md_row(&mut md, &cells);
     }

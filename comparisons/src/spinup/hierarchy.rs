@@ -60,6 +60,16 @@ pub(super) struct HierarchyRow {
 /// Every setting's cost row and timing, in the table's order.
 pub(super) type Costs = Vec<(CostRow, Option<Timing>)>;
 
+/// The timing of the setting `(setting, knobs)`, if it was timed.
+pub(super) fn cost_of(costs: &Costs, setting: &str, knobs: &str) -> Option<Timing> {
+    costs.iter().find(|(c, _)| c.setting == setting && c.knobs == knobs).and_then(|(_, t)| *t)
+}
+
+/// [`cost_of`]'s median CPU s per simulated s as a cell (`-` when not timed).
+pub(super) fn cost_cell(costs: &Costs, setting: &str, knobs: &str) -> String {
+    cost_of(costs, setting, knobs).map_or_else(|| "-".into(), |t| sci(t.median))
+}
+
 /// One setting's cost (`timing_hierarchy.csv`).
 #[derive(Serialize)]
 pub(super) struct CostRow {
@@ -237,7 +247,7 @@ pub(super) fn write(
                     .map_or("n/a".into(), sci)
             })
             .collect();
-        let cost = costs.iter().find(|(c, _)| c.setting == setting && c.knobs == knobs).and_then(|(_, t)| *t);
+        let cost = cost_of(&costs, setting, knobs);
         let (median, spread) = cost
             .map_or(("-".into(), "-".into()), |t| (sci(t.median), format!("{:.0} %", 100.0 * t.spread())));
         let _ = writeln!(md, "| {rung} | {setting} | {} | {median} | {spread} |", errs.join(" | "));

@@ -17,7 +17,7 @@
 //! length, and `eta = Omega_s sqrt(rhoA l^4 / EI)`.
 
 use super::converged::{richardson, ConvergedRow, Limit};
-use super::hierarchy::{Costs, HierarchyRow, LEVELS};
+use super::hierarchy::{cost_cell, Costs, HierarchyRow, LEVELS};
 use super::{peak, ConvergenceRow, OMEGA_S};
 use crate::cells::{Num, Value};
 use crate::common::{progress, sci};
@@ -91,6 +91,12 @@ struct DroopRow {
     d_over_l: Value,
 }
 
+/// A peak's error bound against its truth: `|peak - truth| / |truth|`
+/// plus the truth's relative error estimate.
+pub(super) fn bound(truth: &Limit, peak: f64) -> f64 {
+    (peak - truth.value).abs() / truth.value.abs() + truth.error / truth.value.abs()
+}
+
 /// The truth at one scene: both peaks with their absolute error estimates.
 #[derive(Clone, Copy)]
 struct Truth {
@@ -100,8 +106,7 @@ struct Truth {
 
 impl Truth {
     fn bound(&self, (v, w): (f64, f64)) -> f64 {
-        let rel = |x: f64, t: &Limit| (x - t.value).abs() / t.value.abs() + t.error / t.value.abs();
-        rel(v, &self.inplane).max(rel(w, &self.outofplane))
+        bound(&self.inplane, v).max(bound(&self.outofplane, w))
     }
 
     fn d_over_l(&self, length: f64) -> f64 {
@@ -330,11 +335,7 @@ fn droop_table(droop: &Droop, costs: &Costs) -> String {
             OMEGA_S.iter().map(|&w| mine(w).and_then(|p| p.5).map_or("n/a".into(), sci)).collect();
         let d: Vec<String> =
             OMEGA_S.iter().map(|&w| mine(w).map_or("n/a".into(), |p| format!("{:.3}", p.4))).collect();
-        let cost = costs
-            .iter()
-            .find(|(c, _)| c.setting == setting && c.knobs == knobs)
-            .and_then(|(_, t)| t.map(|t| sci(t.median)))
-            .unwrap_or_else(|| "-".into());
+        let cost = cost_cell(costs, setting, knobs);
         let mut cells = vec![setting.to_string()];
         cells.extend(errs);
         cells.push(d.join(" / "));
