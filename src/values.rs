@@ -1,6 +1,7 @@
 //! The CLI's word-valued options: one clap `ValueEnum` per option, each
 //! converted to the library type it names.
 
+use crate::cli::CliError;
 use clap::ValueEnum;
 
 /// `--plane`: the bending plane.
@@ -64,6 +65,31 @@ pub enum BasisArg {
     /// basis for `second-order --ea-ratio`, whose stretched bending law has `v''(1) != 0`
     /// (the other bases converge only algebraically there).
     Polynomial,
+}
+
+impl BasisArg {
+    /// The library's basis; a rotating one designed at `design_eta`, or at
+    /// `default_eta` when none is given (`--design-eta` is refused with any
+    /// other basis).
+    ///
+    /// # Errors
+    /// [`CliError::Argument`] for `--design-eta` beside a basis that is not rotating.
+    pub fn basis(self, design_eta: Option<f64>, default_eta: f64) -> Result<flexhub_beam::Basis, CliError> {
+        use flexhub_beam::Basis;
+        if self != Self::Rotating {
+            crate::commands::only_with(
+                "design-eta",
+                design_eta.is_some(),
+                "a modal beam and --basis rotating",
+            )?;
+        }
+        Ok(match self {
+            Self::Static => Basis::Static,
+            Self::Rotating => Basis::Rotating { design_eta: design_eta.unwrap_or(default_eta) },
+            Self::Enriched => Basis::Enriched,
+            Self::Polynomial => Basis::Polynomial,
+        })
+    }
 }
 
 /// `chain --engine`.

@@ -227,3 +227,50 @@ fn spinup_under_gravity_droops_or_is_refused() {
         assert!(err.contains("gravity"), "{model}: {err}");
     }
 }
+
+/// `flexhub spinup --basis` runs the modal beams in the library's basis:
+/// the extensible second-order beam on `polynomial` prints
+/// `flexhub_beam::spinup_with`'s rows for that builder and differs from
+/// the static basis' run; `rotating` is designed at the final spin's eta
+/// unless `--design-eta`; the non-modal models refuse the options.
+#[test]
+fn spinup_takes_the_basis_of_the_modal_beams() {
+    let common = ["spinup", "--model", "second-order", "--modes", "3", "--ea-ratio", "1e3", "--t-end", "0.4"];
+    let (code, out, err) = flexhub(&[&common[..], &["--basis", "polynomial"]].concat());
+    assert_eq!(code, 0, "{err}");
+    let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/models/kane.toml")).expect("scene");
+    let builder = scene.beam_builder().modes(3).model(flexhub_beam::Model::SecondOrder).ea_ratio(1e3);
+    let polynomial = builder.basis(flexhub_beam::Basis::Polynomial);
+    let rows = flexhub_beam::spinup_with(&scene, polynomial, 1e-3, 0.4).expect("library");
+    let axial = column(&out, 2);
+    assert_eq!(axial.len(), rows.len());
+    for (a, row) in axial.iter().zip(&rows) {
+        assert!((a - row.tip_axial).abs() <= 1e-14 * row.tip_axial.abs().max(1e-300), "{a} vs {row:?}");
+    }
+    let (_, stat, _) = flexhub(&common);
+    let last = |o: &str| *column(o, 2).last().expect("rows");
+    assert!(
+        (last(&out) / last(&stat) - 1.0).abs() > 1e-9,
+        "the basis is used: {} vs {}",
+        last(&out),
+        last(&stat)
+    );
+
+    let rot = ["spinup", "--model", "stiffened", "--modes", "2", "--basis", "rotating", "--t-end", "0.3"];
+    let (code, out, err) = flexhub(&rot);
+    assert_eq!(code, 0, "{err}");
+    let eta = scene.spinup.omega_s * scene.beam.time_scale();
+    let (_, given, _) = flexhub(&[&rot[..], &["--design-eta", &eta.to_string()]].concat());
+    assert_eq!(out, given, "the default design eta is the final spin's");
+    let (_, other, _) = flexhub(&[&rot[..], &["--design-eta", "1"]].concat());
+    assert_ne!(out, other, "the design eta is used");
+
+    for bad in [
+        &["spinup", "--model", "reference", "--elements", "2", "--basis", "enriched"][..],
+        &["spinup", "--model", "stiffened", "--design-eta", "3"][..],
+    ] {
+        let (code, _, err) = flexhub(bad);
+        assert_ne!(code, 0, "{bad:?}");
+        assert!(err.contains("basis") || err.contains("design-eta"), "{err}");
+    }
+}

@@ -5,7 +5,7 @@ use super::only_with;
 use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{BasisArg, ModelArg};
 use clap::Args;
-use flexhub_beam::{modal_eigen, modal_eigen_section, Basis, ModalRequest, Model};
+use flexhub_beam::{modal_eigen, modal_eigen_section, ModalRequest, Model};
 use flexhub_exact::{Problem, SectionBeam};
 use flexhub_reference::{DEFAULT_EA_RATIO, DEFAULT_ELEMENTS};
 use std::io::Write;
@@ -85,21 +85,7 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
         name: "n",
         reason: "the number of assumed modes is required for the modal beams".into(),
     })?;
-    let basis = match args.basis {
-        BasisArg::Static => {
-            only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
-            Basis::Static
-        }
-        BasisArg::Rotating => Basis::Rotating { design_eta: args.design_eta.unwrap_or(args.eta) },
-        BasisArg::Enriched => {
-            only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
-            Basis::Enriched
-        }
-        BasisArg::Polynomial => {
-            only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
-            Basis::Polynomial
-        }
-    };
+    let basis = args.basis.basis(args.design_eta, args.eta)?;
     let mut req = ModalRequest::new(args.model_args.plane.into(), args.eta);
     req.model = model;
     req.basis = basis;
@@ -122,7 +108,7 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
 /// `(omega, sigma)` of the reference beam about its steady spin.
 fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
     only_with("n", args.n.is_some(), "linear/stiffened (the reference beam takes --elements)")?;
-    only_with("design-eta", args.design_eta.is_some(), "linear/stiffened --basis rotating")?;
+    only_with("design-eta", args.design_eta.is_some(), "a modal beam and --basis rotating")?;
     only_with("basis", args.basis != BasisArg::Static, "the modal beams (linear, stiffened, second-order)")?;
     only_with("axial-modes", args.axial_modes.is_some(), "second-order --ea-ratio")?;
     let m = &args.model_args;

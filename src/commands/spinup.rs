@@ -1,9 +1,9 @@
 //! `flexhub spinup`: a scene's spin-up in any of the models.
 
 use crate::cli::{sig15, CliError};
-use crate::values::SpinupModelArg;
+use crate::values::{BasisArg, SpinupModelArg};
 use clap::Args;
-use flexhub_beam::{Model, Plane, Scene};
+use flexhub_beam::{Model, Plane, Scene, SpinUpRow};
 use flexhub_chain::{ChainError, ChainSpec, Section};
 use flexhub_comparisons::families::hooked::experiments::hook_spinup;
 use flexhub_mujoco::{ChainModel, MujocoError};
@@ -35,6 +35,14 @@ pub struct SpinupArgs {
     /// Assumed modes per plane.
     #[arg(long, default_value_t = 4)]
     pub modes: usize,
+    /// The assumed modes of the modal beams (linear, stiffened, second-order); `polynomial`
+    /// is the converging basis of `second-order --ea-ratio`.
+    #[arg(long, value_enum, default_value_t = BasisArg::Static)]
+    pub basis: BasisArg,
+    /// Design eta of `--basis rotating` (default: the final spin rate's eta,
+    /// Omega_s sqrt(rhoA l^4 / EI)).
+    #[arg(long, allow_negative_numbers = true)]
+    pub design_eta: Option<f64>,
     /// Elements of the reference beam.
     #[arg(long, default_value_t = DEFAULT_ELEMENTS)]
     pub elements: usize,
@@ -56,6 +64,12 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         args.model,
         SpinupModelArg::Mujoco | SpinupModelArg::RapierChain | SpinupModelArg::RapierHook
     );
+    let modal = matches!(
+        args.model,
+        SpinupModelArg::Linear | SpinupModelArg::Stiffened | SpinupModelArg::SecondOrder
+    );
+    super::only_with("basis", args.basis != BasisArg::Static && !modal, "linear, stiffened or second-order")?;
+    super::only_with("design-eta", args.design_eta.is_some() && !modal, "linear, stiffened or second-order")?;
     if planar && scene.spinup.has_gravity() {
         return Err(CliError::Argument {
             name: "scene",
@@ -80,14 +94,9 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
             flexhub_rapier_chain::spinup(&chain, &profile, args.dt, t_end)?
         }
         SpinupModelArg::RapierHook => hook_spinup(&scene, Model::Stiffened, args.dt, t_end, args.modes)?,
-        SpinupModelArg::Linear => flexhub_beam::spinup(&scene, Model::Linear, args.dt, t_end, args.modes)?,
-        SpinupModelArg::Stiffened => {
-            flexhub_beam::spinup(&scene, Model::Stiffened, args.dt, t_end, args.modes)?
-        }
-        SpinupModelArg::SecondOrder => match args.ea_ratio {
-            Some(k) => flexhub_beam::spinup_extensible(&scene, args.dt, t_end, args.modes, k)?,
-            None => flexhub_beam::spinup(&scene, Model::SecondOrder, args.dt, t_end, args.modes)?,
-        },
+        SpinupModelArg::Linear => modal_spinup(args, &scene, Model::Linear, t_end)?,
+        SpinupModelArg::Stiffened => modal_spinup(args, &scene, Model::Stiffened, t_end)?,
+        SpinupModelArg::SecondOrder => modal_spinup(args, &scene, Model::SecondOrder, t_end)?,
         SpinupModelArg::Reference => ReferenceBeam::new(scene.beam)
             .elements(args.elements)
             .ea_ratio(args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO))
@@ -102,6 +111,24 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
     }
     csv.flush()?;
     Ok(())
+}
+
+/// The spin-up of a modal beam: the scene's, with `--modes`, `--basis`
+/// (a rotating one designed at the final spin rate unless `--design-eta`)
+/// and, for the second-order model, `--ea-ratio`.
+fn modal_spinup(
+    args: &SpinupArgs,
+    scene: &Scene,
+    model: Model,
+    t_end: f64,
+) -> Result<Vec<SpinUpRow>, CliError> {
+    let final_eta = scene.spinup.omega_s * scene.beam.time_scale();
+    let basis = args.basis.basis(args.design_eta, final_eta)?;
+    let mut builder = scene.beam_builder().modes(args.modes).model(model).basis(basis);
+    if let Some(k) = args.ea_ratio {
+        builder = builder.ea_ratio(k);
+    }
+    Ok(flexhub_beam::spinup_with(scene, builder, args.dt, t_end)?)
 }
 
 /// The scene's beam as an in-plane chain of `links` links.

@@ -232,6 +232,24 @@ pub fn spinup_extensible(
     spinup_built(scene, builder, dt, t_end, &mut |_| Ok(()))
 }
 
+/// [`spinup`] of the beam `builder` builds, with its model, basis, modes
+/// and axial stiffness (the scene's beam is [`Scene::beam_builder`]'s
+/// start), stepped by the implicit midpoint rule with divergence allowed:
+/// what [`spinup_in_basis`] and [`spinup_extensible`] do for one option
+/// each, for any combination (an extensible beam on [`Basis::Polynomial`],
+/// say).
+///
+/// # Errors
+/// As [`spinup`], and the builder's errors.
+pub fn spinup_with(
+    scene: &Scene,
+    builder: crate::FlexBeamBuilder,
+    dt: f64,
+    t_end: f64,
+) -> Result<Vec<SpinUpRow>, BeamError> {
+    spinup_built(scene, builder, dt, t_end, &mut |_| Ok(()))
+}
+
 /// The spin-up of the beam `builder` builds (implicit midpoint, divergence allowed).
 fn spinup_built(
     scene: &Scene,
