@@ -113,10 +113,12 @@ pub(crate) enum Shapes {
     Exact(Vec<flexhub_exact::ModeShape>),
     /// Coefficients (Ritz functions x modes) on the integrated Legendre functions.
     Ritz(DMatrix<f64>),
+    /// A section table's own shapes on its piecewise functions ([`crate::section_basis`]).
+    Table(Box<crate::section_basis::TableShapes>),
 }
 
 /// `(psi_j, psi_j', psi_j'')` for `j < m` at `xi` (derivatives in `xi`).
-fn legendre_functions(m: usize, xi: f64, out: &mut Vec<[f64; 3]>) {
+pub(crate) fn legendre_functions(m: usize, xi: f64, out: &mut Vec<[f64; 3]>) {
     let y = 2.0 * xi - 1.0;
     let mut p = vec![0.0; m + 2];
     p[0] = 1.0;
@@ -170,6 +172,7 @@ impl Shapes {
         match self {
             Shapes::Exact(s) => s.len(),
             Shapes::Ritz(c) => c.ncols(),
+            Shapes::Table(t) => t.coefficients.ncols(),
         }
     }
 
@@ -193,6 +196,7 @@ impl Shapes {
                     out.push(v);
                 }
             }
+            Shapes::Table(t) => t.eval(xi, out, scratch),
         }
     }
 }
@@ -200,10 +204,10 @@ impl Shapes {
 /// The Galerkin form of seed eq. (20) (out-of-plane; the in-plane modes
 /// are the same) on `m` integrated Legendre functions: `(K + eta^2 G) c =
 /// s A c`, `A` with the tip mass.
-struct Galerkin {
-    k: DMatrix<f64>,
-    g: DMatrix<f64>,
-    a: DMatrix<f64>,
+pub(crate) struct Galerkin {
+    pub(crate) k: DMatrix<f64>,
+    pub(crate) g: DMatrix<f64>,
+    pub(crate) a: DMatrix<f64>,
 }
 
 impl Galerkin {
@@ -244,38 +248,59 @@ fn ritz_modes(n: usize, eta: f64, alpha: f64, mu: f64) -> Result<DMatrix<f64>, B
 
 /// [`Basis::Enriched`]: the static modes `phi_1..phi_p`, `p = ceil(n/2)`,
 /// and `K^-1 G phi_j` for `j <= n - p`, on `n + RITZ_EXTRA` integrated
-/// Legendre functions, made mass-orthonormal (modified Gram-Schmidt,
-/// twice) and rotated onto the space's own non-rotating modes.
+/// Legendre functions ([`enriched_from`]).
 fn enriched_modes(n: usize, alpha: f64, mu: f64) -> Result<DMatrix<f64>, BeamError> {
-    let gal = Galerkin::new(n + RITZ_EXTRA, alpha, mu);
+    enriched_from(&Galerkin::new(n + RITZ_EXTRA, alpha, mu), n)
+}
+
+/// The enriched space of `n` functions of a Galerkin model (`K`, `G`,
+/// `A` on its Legendre functions: the uniform seed problem's or a section
+/// table's): its first `ceil(n/2)` modes of `K c = s A c` and `K^-1 G`
+/// of the first `floor(n/2)`, as the space's own modes ([`own_modes`]).
+pub(crate) fn enriched_from(gal: &Galerkin, n: usize) -> Result<DMatrix<f64>, BeamError> {
+    normalised(own_modes(enriched_space(gal, n)?, &gal.k, &gal.a)?)
+}
+
+/// The `n` vectors of the enriched space ([`enriched_from`]), not yet orthonormal.
+pub(crate) fn enriched_space(gal: &Galerkin, n: usize) -> Result<Vec<DVector<f64>>, BeamError> {
     let (_, modes) = linalg::sym_generalized(&gal.k, &gal.a)?;
-    let stiffness =
-        gal.k.clone().cholesky().ok_or(BeamError::Singular { what: "Legendre stiffness matrix" })?;
+    let stiffness = gal.k.clone().cholesky().ok_or(BeamError::Singular { what: "Ritz stiffness matrix" })?;
     let p = n.div_ceil(2);
     let mut space: Vec<DVector<f64>> = (0..p).map(|j| modes.column(j).into_owned()).collect();
     space.extend((0..n - p).map(|j| stiffness.solve(&(&gal.g * modes.column(j)))));
-    let mut basis: Vec<DVector<f64>> = Vec::with_capacity(n);
+    Ok(space)
+}
+
+/// The space of the Legendre coefficient vectors `space`, made
+/// `A`-orthonormal (modified Gram-Schmidt, twice) and rotated onto its own
+/// modes of `K c = s A c` (unnormalised).
+pub(crate) fn own_modes(
+    space: Vec<DVector<f64>>,
+    k: &DMatrix<f64>,
+    a: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, BeamError> {
+    let mut basis: Vec<DVector<f64>> = Vec::with_capacity(space.len());
     for mut v in space {
         for _ in 0..2 {
             for u in &basis {
-                let c = u.dot(&(&gal.a * &v));
+                let c = u.dot(&(a * &v));
                 v.axpy(-c, u, 1.0);
             }
         }
-        let norm = v.dot(&(&gal.a * &v)).sqrt();
+        let norm = v.dot(&(a * &v)).sqrt();
         if !(norm > 0.0 && norm.is_finite()) {
             return Err(BeamError::Singular { what: "enriched basis (dependent corrections)" });
         }
         basis.push(v / norm);
     }
     let v = DMatrix::from_columns(&basis);
-    let (_, y) = linalg::sym_generalized(&(v.transpose() * &gal.k * &v), &(v.transpose() * &gal.a * &v))?;
-    normalised(v * y)
+    let (_, y) = linalg::sym_generalized(&(v.transpose() * k * &v), &(v.transpose() * a * &v))?;
+    Ok(v * y)
 }
 
 /// Scales each column of Legendre coefficients to `max |phi| = 1` on a
 /// fine grid with `phi(1) > 0`.
-fn normalised(mut c: DMatrix<f64>) -> Result<DMatrix<f64>, BeamError> {
+pub(crate) fn normalised(mut c: DMatrix<f64>) -> Result<DMatrix<f64>, BeamError> {
     let m = c.nrows();
     let mut f = Vec::new();
     let samples = 2001;
@@ -331,15 +356,15 @@ impl ShapeFunctions {
         Ok(Self { shapes, scratch: Vec::new() })
     }
 
+    /// The functions of built shapes.
+    pub(crate) fn from_shapes(shapes: Shapes) -> Self {
+        Self { shapes, scratch: Vec::new() }
+    }
+
     /// Number of shapes `n`.
     #[must_use]
     pub fn len(&self) -> usize {
         self.shapes.len()
-    }
-
-    /// The shapes themselves (for the matrices of a section table).
-    pub(crate) fn shapes(&self) -> &Shapes {
-        &self.shapes
     }
 
     /// Always false: there is at least one shape.

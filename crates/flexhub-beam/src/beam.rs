@@ -553,8 +553,7 @@ impl FlexBeam {
     /// # Errors
     /// Errors of the basis construction.
     pub fn shape_functions(&self) -> Result<ShapeFunctions, BeamError> {
-        let (alpha, mu) = self.shape_ratios;
-        ShapeFunctions::new(self.basis, self.modes(), alpha, mu)
+        Ok(ShapeFunctions::from_shapes(self.own_shapes()?))
     }
 
     /// Reaction of the beam on its base after the last step (or `set_state`).

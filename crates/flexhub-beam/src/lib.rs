@@ -177,6 +177,7 @@ pub mod second_modal;
 pub mod second_order;
 pub mod second_step;
 pub mod section;
+pub(crate) mod section_basis;
 pub mod spin;
 pub mod spinup;
 pub mod toml_location;

@@ -285,17 +285,22 @@ impl BeamMatrices {
     /// stations gets its own Gauss rule and the table's kinks fall on
     /// piece ends. A uniform table reproduces [`BeamMatrices::new`] to
     /// round-off (tested).
-    pub(crate) fn from_section(shapes: &Shapes, beam: &SectionBeam) -> Self {
+    ///
+    /// `panels` uniform panels with `points` Gauss points on each piece
+    /// between stations; the products of
+    /// shapes that vanish at a node are skipped there (a table's piecewise
+    /// functions, [`crate::section_basis`]).
+    pub(crate) fn from_section(shapes: &Shapes, beam: &SectionBeam, panels: usize, points: usize) -> Self {
         let n = shapes.len();
         let (s, l, r, mt) = (beam.section(), beam.length(), beam.hub_radius(), beam.tip_mass());
         let zeros = || DMatrix::zeros(n, n);
         let [mut mass, mut ky, mut kz, mut gw, mut ga, mut fore] = [(); 6].map(|()| zeros());
         let (mut p0, mut p1) = (DVector::zeros(n), DVector::zeros(n));
         let mut moments = [0.0; 3];
-        let (rule, tension) = (GaussLegendre::new(POINTS), SectionTension::new(beam));
-        let (mut f, mut scratch) = (Vec::new(), Vec::new());
-        for panel in 0..PANELS {
-            let (a, b) = (panel as f64 / PANELS as f64, (panel + 1) as f64 / PANELS as f64);
+        let (rule, tension) = (GaussLegendre::new(points), SectionTension::new(beam));
+        let (mut f, mut scratch, mut nonzero) = (Vec::new(), Vec::new(), Vec::new());
+        for panel in 0..panels {
+            let (a, b) = (panel as f64 / panels as f64, (panel + 1) as f64 / panels as f64);
             s.integrate(a, b, &rule, |x, w| {
                 shapes.eval(x, &mut f, &mut scratch);
                 let rho = w * l * s.mass_at(x);
@@ -305,10 +310,12 @@ impl BeamMatrices {
                 moments[0] += rho;
                 moments[1] += rho * arm;
                 moments[2] += rho * arm * arm;
-                for i in 0..n {
+                nonzero.clear();
+                nonzero.extend((0..n).filter(|&i| f[i] != [0.0; 3]));
+                for (a, &i) in nonzero.iter().enumerate() {
                     p0[i] += rho * f[i][0];
                     p1[i] += rho * arm * f[i][0];
-                    for j in 0..=i {
+                    for &j in &nonzero[..=a] {
                         mass[(i, j)] += rho * f[i][0] * f[j][0];
                         let bend = w * f[i][2] * f[j][2] / (l * l * l);
                         ky[(i, j)] += ey * bend;
@@ -343,6 +350,29 @@ impl BeamMatrices {
             total_mass: moments[0] + mt,
             first_moment: moments[1] + mt * (r + l),
             second_moment: moments[2] + mt * (r + l) * (r + l),
+        }
+    }
+
+    /// The matrices of the shapes `phi_k = sum_j c_jk f_j` whose
+    /// coefficients on this model's functions `f_j` are the columns of `c`:
+    /// `C^T X C` of each matrix, `C^T x` of each vector (every entry is
+    /// linear in each shape), the moments unchanged.
+    pub(crate) fn project(&self, c: &DMatrix<f64>) -> Self {
+        let sq = |x: &DMatrix<f64>| c.transpose() * x * c;
+        let v = |x: &DVector<f64>| c.transpose() * x;
+        Self {
+            mass: sq(&self.mass),
+            stiffness_y: sq(&self.stiffness_y),
+            stiffness_z: sq(&self.stiffness_z),
+            geometric_spin: sq(&self.geometric_spin),
+            geometric_axial: sq(&self.geometric_axial),
+            load_uniform: v(&self.load_uniform),
+            load_moment: v(&self.load_moment),
+            foreshortening: sq(&self.foreshortening),
+            tip: v(&self.tip),
+            total_mass: self.total_mass,
+            first_moment: self.first_moment,
+            second_moment: self.second_moment,
         }
     }
 }

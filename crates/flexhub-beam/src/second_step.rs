@@ -170,8 +170,7 @@ impl FlexBeam {
         if let Some(e) = extensible {
             e.validate()?;
         }
-        let (alpha, mu) = self.shape_ratios;
-        let (shapes, _) = crate::basis::Shapes::new(self.basis, self.modes(), alpha, mu)?;
+        let shapes = self.own_shapes()?;
         let tables = Tables::new(&shapes, &self.params, section, extensible);
         self.second = Some(Box::new(SecondOrder::new(tables, extensible)));
         Ok(())

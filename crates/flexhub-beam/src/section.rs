@@ -61,11 +61,12 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use crate::basis::{Basis, ShapeFunctions};
+use crate::basis::{Basis, Shapes};
 use crate::builder::{BeamParameters, Model};
 use crate::integrate::Integrator;
 use crate::matrices::BeamMatrices;
 use crate::motion::Coefficients;
+use crate::section_basis::{TableModel, TableShapes};
 use crate::{BeamError, FlexBeam};
 use flexhub_exact::quadrature::GaussLegendre;
 use flexhub_exact::{Plane, SectionBeam};
@@ -82,6 +83,8 @@ const PROPORTIONAL: f64 = 1e-12;
 pub(crate) struct SectionData {
     pub beam: SectionBeam,
     pub planes: Option<GeneralPlanes>,
+    /// The beam's shapes, the table's own ([`crate::section_basis`]).
+    pub shapes: TableShapes,
 }
 
 /// `L^{-1} K L^{-T}` of each plane (`M = L L^T`): the mass-normalised
@@ -212,21 +215,27 @@ impl SectionBuilder {
     /// damping ratio or integrator; [`BeamError::Singular`] as
     /// [`FlexBeam::from_basis`].
     pub fn build(self) -> Result<FlexBeam, BeamError> {
-        if self.basis != Basis::Static {
-            return Err(BeamError::SectionUnsupported {
-                what: "a basis other than the static one (only the static basis is available for a table)",
-            });
-        }
         let p = self.averages();
         p.validate()?;
-        let shapes = ShapeFunctions::new(Basis::Static, self.modes, p.alpha(), p.mu())?;
-        let matrices = BeamMatrices::from_section(shapes.shapes(), &self.beam);
-        let planes = if self.proportional() { None } else { Some(GeneralPlanes::new(&matrices)?) };
+        if self.modes == 0 || self.modes > crate::MAX_BASIS {
+            return Err(BeamError::InvalidCount {
+                name: "modes",
+                value: self.modes,
+                reason: "must be in 1..=64",
+            });
+        }
+        flexhub_check::non_negative("design_eta", self.basis.design_eta())?;
+        let model = TableModel::new(&self.beam, self.modes);
+        let spin_per_eta = (p.ei / (p.rho_a * p.length.powi(4))).sqrt();
+        let proportional = self.proportional();
+        let shapes = model.shapes(self.basis, self.modes, spin_per_eta, proportional)?;
+        let matrices = model.matrices.project(&shapes.coefficients);
+        let planes = if proportional { None } else { Some(GeneralPlanes::new(&matrices)?) };
         let mut beam =
-            FlexBeam::from_matrices(p, Basis::Static, (p.alpha(), p.mu()), matrices, self.integrator)?;
+            FlexBeam::from_matrices(p, self.basis, (p.alpha(), p.mu()), matrices, self.integrator)?;
         beam.model = self.model;
         beam.allow_divergence = self.allow_divergence;
-        beam.section = Some(Box::new(SectionData { beam: self.beam, planes }));
+        beam.section = Some(Box::new(SectionData { beam: self.beam, planes, shapes }));
         if self.model == Model::SecondOrder {
             beam.build_second_order(None)?;
         }
@@ -248,5 +257,15 @@ impl FlexBeam {
     /// proportional (a section beam whose flap-to-edge ratio varies).
     pub(crate) fn general_planes(&self) -> Option<&GeneralPlanes> {
         self.section.as_ref().and_then(|s| s.planes.as_ref())
+    }
+
+    /// The beam's shapes: a table's own ([`crate::section_basis`]) or
+    /// those of its basis for its `alpha`, `mu`.
+    pub(crate) fn own_shapes(&self) -> Result<Shapes, BeamError> {
+        if let Some(s) = &self.section {
+            return Ok(Shapes::Table(Box::new(s.shapes.clone())));
+        }
+        let (alpha, mu) = self.shape_ratios;
+        Ok(Shapes::new(self.basis, self.modes(), alpha, mu)?.0)
     }
 }

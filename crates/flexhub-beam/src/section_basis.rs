@@ -1,0 +1,197 @@
+//! The bases of a section table: shapes computed for the table itself
+//! ([`crate::section`] module docs, "Basis").
+//!
+//! A Rayleigh-Ritz model of the table on piecewise polynomials whose
+//! pieces are the table's own (between consecutive stations): on each
+//! piece the cubic Hermite functions of its end values and slopes
+//! (shared with the neighbours, so the functions are `C^1`; the root's are
+//! clamped) and `B` bubbles, the integrated Legendre functions `psi_j`,
+//! `j = 2..B+2` of [`crate::basis`] on the piece (zero value and slope at
+//! both ends), `B` chosen so that the model has at least `n + 24`
+//! functions ([`RITZ_EXTRA`]) and at least [`MIN_BUBBLES`] per piece.
+//! The table's `rhoA`, `EI` are linear and its tension cubic on each
+//! piece, so the mode shapes are smooth there and the model converges
+//! spectrally in `B`, where a single polynomial across the table's kinks
+//! converges only algebraically (measured at order 3: on the NREL 5 MW
+//! blade 1.1e-4, 1.7e-5, 1.6e-6 for 32, 64, 128 Legendre functions).
+//! The model's integrals are exact: `B + 4` Gauss points on each piece
+//! integrate its polynomial products times the table's properties.
+//!
+//! A table with two stations (one piece) gets `n + 22` bubbles: its
+//! model is the uniform Ritz source's space (the clamped polynomials of
+//! degree `<= n + 25`), so a uniform table reproduces the uniform bases.
+
+use crate::basis::{self, Basis, Galerkin, Shapes};
+use crate::matrices::BeamMatrices;
+use crate::{linalg, BeamError};
+use flexhub_exact::{Plane, SectionBeam};
+use nalgebra::{DMatrix, DVector};
+
+/// Functions of a table's model beyond the `n` shapes (the uniform Ritz
+/// source's margin, [`crate::basis`]).
+const RITZ_EXTRA: usize = 24;
+/// Bubbles per piece at least.
+pub(crate) const MIN_BUBBLES: usize = 4;
+
+/// The piecewise functions of a table's model and shapes made of them
+/// (`coefficients`: functions x shapes).
+#[derive(Debug, Clone)]
+pub(crate) struct TableShapes {
+    /// The pieces' ends: the table's stations on `[0, 1]`.
+    pub(crate) ends: Vec<f64>,
+    /// Bubbles per piece `B`.
+    pub(crate) bubbles: usize,
+    /// Coefficients of the shapes on the functions (functions x shapes).
+    pub(crate) coefficients: DMatrix<f64>,
+}
+
+impl TableShapes {
+    /// Number of model functions: the end values and slopes of every
+    /// station but the root, and the bubbles.
+    pub(crate) fn functions(&self) -> usize {
+        let pieces = self.ends.len() - 1;
+        2 * pieces + pieces * self.bubbles
+    }
+
+    /// The nonzero functions at `xi`: `(index, [f, f', f''])` (derivatives in `xi`).
+    fn local(&self, xi: f64, out: &mut Vec<(usize, [f64; 3])>, scratch: &mut Vec<[f64; 3]>) {
+        out.clear();
+        let pieces = self.ends.len() - 1;
+        let e = self.ends.partition_point(|&s| s <= xi).clamp(1, pieces) - 1;
+        let (a, h) = (self.ends[e], self.ends[e + 1] - self.ends[e]);
+        let t = (xi - a) / h;
+        let (t2, t3) = (t * t, t * t * t);
+        let hermite = [
+            [1.0 - 3.0 * t2 + 2.0 * t3, (-6.0 * t + 6.0 * t2) / h, (-6.0 + 12.0 * t) / (h * h)],
+            [h * (t - 2.0 * t2 + t3), 1.0 - 4.0 * t + 3.0 * t2, (-4.0 + 6.0 * t) / h],
+            [3.0 * t2 - 2.0 * t3, (6.0 * t - 6.0 * t2) / h, (6.0 - 12.0 * t) / (h * h)],
+            [h * (t3 - t2), 3.0 * t2 - 2.0 * t, (6.0 * t - 2.0) / h],
+        ];
+        // Node e's value and slope (none at the clamped root), then node e + 1's.
+        for (k, f) in hermite.into_iter().enumerate() {
+            let node = e + k / 2;
+            if node > 0 {
+                out.push((2 * (node - 1) + k % 2, f));
+            }
+        }
+        basis::legendre_functions(self.bubbles + 2, t, scratch);
+        for (b, f) in scratch.iter().skip(2).enumerate() {
+            out.push((2 * pieces + e * self.bubbles + b, [f[0], f[1] / h, f[2] / (h * h)]));
+        }
+    }
+
+    /// `[phi_k, phi_k', phi_k'']` of every shape at `xi` (into `out`).
+    pub(crate) fn eval(&self, xi: f64, out: &mut Vec<[f64; 3]>, scratch: &mut Vec<[f64; 3]>) {
+        let mut local = Vec::with_capacity(4 + self.bubbles);
+        self.local(xi, &mut local, scratch);
+        out.clear();
+        out.resize(self.coefficients.ncols(), [0.0; 3]);
+        for (i, f) in local {
+            for (k, v) in out.iter_mut().enumerate() {
+                let c = self.coefficients[(i, k)];
+                for d in 0..3 {
+                    v[d] += c * f[d];
+                }
+            }
+        }
+    }
+}
+
+/// A table's Ritz model: its piecewise functions and their matrices.
+pub(crate) struct TableModel {
+    functions: TableShapes,
+    pub(crate) matrices: BeamMatrices,
+}
+
+impl TableModel {
+    /// The model of `beam` for `n` shapes (module docs).
+    pub(crate) fn new(beam: &SectionBeam, n: usize) -> Self {
+        let ends = beam.section().stations().to_vec();
+        let pieces = ends.len() - 1;
+        let wanted = (n + RITZ_EXTRA).saturating_sub(2 * pieces);
+        let bubbles = wanted.div_ceil(pieces).max(MIN_BUBBLES);
+        let mut functions = TableShapes { ends, bubbles, coefficients: DMatrix::zeros(0, 0) };
+        functions.coefficients = DMatrix::identity(functions.functions(), functions.functions());
+        let raw = Shapes::Table(Box::new(functions.clone()));
+        let matrices = BeamMatrices::from_section(&raw, beam, 1, bubbles + 4);
+        Self { functions, matrices }
+    }
+
+    /// The model's `(K, G_W, M)` with the stiffness of `plane`.
+    fn galerkin(&self, plane: Plane) -> Galerkin {
+        let m = &self.matrices;
+        let k = match plane {
+            Plane::InPlane => &m.stiffness_y,
+            Plane::OutOfPlane => &m.stiffness_z,
+        };
+        Galerkin { k: k.clone(), g: m.geometric_spin.clone(), a: m.mass.clone() }
+    }
+
+    /// The `n` shapes of `basis` for the table (their coefficients on the
+    /// model's functions); `spin_per_eta` converts a design `eta` to the
+    /// spin \[rad/s\]; `proportional`: whether the planes share their modes
+    /// (else half the shapes come from each plane, [`crate::section`]).
+    ///
+    /// # Errors
+    /// [`BeamError::SectionUnsupported`] for [`Basis::Polynomial`];
+    /// [`BeamError::Singular`] from the eigen-solves.
+    pub(crate) fn shapes(
+        &self,
+        basis: Basis,
+        n: usize,
+        spin_per_eta: f64,
+        proportional: bool,
+    ) -> Result<TableShapes, BeamError> {
+        let spin = basis.design_eta() * spin_per_eta;
+        let plane_space = |plane: Plane, count: usize| -> Result<Vec<DVector<f64>>, BeamError> {
+            let gal = self.galerkin(plane);
+            match basis {
+                Basis::Enriched => basis::enriched_space(&gal, count),
+                Basis::Static | Basis::Rotating { .. } => first_modes(&gal, spin, count),
+                _ => Err(BeamError::SectionUnsupported {
+                    what: "the polynomial basis (for a finite EA, which a table does not take)",
+                }),
+            }
+        };
+        let edge = self.galerkin(Plane::InPlane);
+        let space = if proportional {
+            plane_space(Plane::InPlane, n)?
+        } else {
+            let p = n.div_ceil(2);
+            let mut space = plane_space(Plane::InPlane, p)?;
+            space.extend(plane_space(Plane::OutOfPlane, n - p)?);
+            space
+        };
+        let stiffness = &edge.k + &edge.g * (spin * spin);
+        let coefficients = basis::own_modes(space, &stiffness, &edge.a)?;
+        Ok(TableShapes { coefficients: self.normalised(coefficients)?, ..self.functions.clone() })
+    }
+
+    /// Scales each shape to `max |phi| = 1` on a fine grid, `phi(1) > 0`.
+    fn normalised(&self, mut c: DMatrix<f64>) -> Result<DMatrix<f64>, BeamError> {
+        let shapes = TableShapes { coefficients: c.clone(), ..self.functions.clone() };
+        let (mut f, mut scratch) = (Vec::new(), Vec::new());
+        let samples = 2001;
+        let mut peaks = vec![0.0_f64; c.ncols()];
+        for s in 0..samples {
+            shapes.eval(s as f64 / (samples - 1) as f64, &mut f, &mut scratch);
+            for (p, v) in peaks.iter_mut().zip(&f) {
+                *p = p.max(v[0].abs());
+            }
+        }
+        for (col, peak) in peaks.into_iter().enumerate() {
+            let scale = f.get(col).map_or(f64::NAN, |v| v[0].signum()) / peak;
+            if !scale.is_finite() || scale == 0.0 {
+                return Err(BeamError::Singular { what: "table mode normalisation" });
+            }
+            c.column_mut(col).scale_mut(scale);
+        }
+        Ok(c)
+    }
+}
+
+/// The first `n` modes of `(K + spin^2 G) c = s A c`.
+fn first_modes(gal: &Galerkin, spin: f64, n: usize) -> Result<Vec<DVector<f64>>, BeamError> {
+    let (_, vecs) = linalg::sym_generalized(&(&gal.k + &gal.g * (spin * spin)), &gal.a)?;
+    Ok((0..n).map(|j| vecs.column(j).into_owned()).collect())
+}
