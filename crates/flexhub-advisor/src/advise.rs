@@ -74,16 +74,6 @@ pub fn advise(scene: &AdviceScene, request: &AdviceRequest) -> Result<Advice, Ad
                 .into(),
         );
     }
-    if scene.section.is_some() {
-        for (asked, basis) in [
-            (allowed.rotating_basis, Basis::Rotating { design_eta: 0.0 }),
-            (allowed.enriched_basis, Basis::Enriched),
-        ] {
-            if asked {
-                reasons.push(format!("{}: not offered", crate::predict::table_basis_refusal(basis)));
-            }
-        }
-    }
     let families = families(scene, allowed, linear_diverges);
     candidates.extend(family_candidates(scene, request, &families, &ends)?);
 
@@ -153,16 +143,9 @@ fn scene_reason(scene: &AdviceScene) -> String {
 /// it diverges), Stiffened on the static basis, on each rotating design
 /// point and on the enriched basis, SecondOrder on the static and the
 /// enriched basis (implicit-midpoint hosts only: its step is the midpoint
-/// rule); on a section table, the static-basis families only.
+/// rule); on a section table the same families, on the table's own bases.
 pub(crate) fn families(scene: &AdviceScene, allowed: Allowed, linear_diverges: bool) -> Vec<Family> {
     let mut families = Vec::new();
-    // A section table has the static basis only (crate::section).
-    let table = scene.section.is_some();
-    let allowed = Allowed {
-        rotating_basis: allowed.rotating_basis && !table,
-        enriched_basis: allowed.enriched_basis && !table,
-        ..allowed
-    };
     if allowed.linear && !linear_diverges {
         families.push(Family { model: Model::Linear, basis: Basis::Static });
     }

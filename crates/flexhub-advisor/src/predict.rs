@@ -380,10 +380,10 @@ pub(crate) enum Anchor {
     Nested(Box<ModalBasis>),
     /// A basis of its own per `n`.
     PerN(Basis),
-    /// A section table's beam, built for each `n` on the static basis
-    /// ([`SectionBuilder`]; its functions are nested too, but a table's
-    /// matrices are built from the table, not truncated from integrals).
-    Table(Box<SectionBeam>),
+    /// A section table's beam, built for each `n` on the table's own
+    /// basis ([`SectionBuilder`]: a table's shapes and matrices are built
+    /// from the table, not truncated from integrals).
+    Table(Box<SectionBeam>, Basis),
 }
 
 impl Anchor {
@@ -391,7 +391,9 @@ impl Anchor {
     pub(crate) fn new(scene: &AdviceScene, basis: Basis) -> Result<Self, AdviceError> {
         if let Some(section) = &scene.section {
             return match basis {
-                Basis::Static => Ok(Anchor::Table(Box::new(section.clone()))),
+                Basis::Static | Basis::Rotating { .. } | Basis::Enriched => {
+                    Ok(Anchor::Table(Box::new(section.clone()), basis))
+                }
                 other => Err(AdviceError::SectionUnsupported { what: table_basis_refusal(other) }),
             };
         }
@@ -405,7 +407,7 @@ impl Anchor {
     pub(crate) fn beam(&self, scene: &AdviceScene, n: usize, model: Model) -> Result<FlexBeam, AdviceError> {
         match self {
             Anchor::Nested(modal) => beam_from(scene, modal, n, model),
-            Anchor::Table(section) => table_beam(scene, section, n, model),
+            Anchor::Table(section, basis) => table_beam(scene, section, *basis, n, model),
             Anchor::PerN(basis) => {
                 let modal = ModalBasis::new(*basis, n, scene.alpha(), scene.mu())?;
                 Ok(FlexBeam::from_basis(parameters(scene), &modal, model, scene.host.integrator)?)
@@ -414,31 +416,28 @@ impl Anchor {
     }
 }
 
-/// Why a section table has no `basis` (flexhub-beam refuses it).
+/// Why a section table has no `basis` (flexhub-beam refuses it: the
+/// polynomial basis is for a finite EA, which a table does not take).
 pub(crate) fn table_basis_refusal(basis: Basis) -> String {
-    let which = match basis {
-        Basis::Enriched => {
-            "the enriched basis (its corrections would have to be the table's own)".to_string()
-        }
-        Basis::Rotating { .. } => {
-            "a rotating basis (it would have to be the table's own exact shapes at a design speed)"
-                .to_string()
-        }
-        other => format!("the basis {other:?}"),
-    };
     format!(
-        "{which} is not available for a section table: only the static basis (flexhub-beam's SectionBuilder)"
+        "the basis {basis:?} is not available for a section table: the static, rotating and enriched bases are (flexhub-beam's SectionBuilder)"
     )
 }
 
-/// The `n`-mode beam of `model` on a section table (static basis), stepped as the scene's host.
+/// The `n`-mode beam of `model` on a section table's own `basis`, stepped as the scene's host.
 pub(crate) fn table_beam(
     scene: &AdviceScene,
     section: &SectionBeam,
+    basis: Basis,
     n: usize,
     model: Model,
 ) -> Result<FlexBeam, AdviceError> {
-    Ok(SectionBuilder::new(section).modes(n).model(model).integrator(scene.host.integrator).build()?)
+    Ok(SectionBuilder::new(section)
+        .modes(n)
+        .basis(basis)
+        .model(model)
+        .integrator(scene.host.integrator)
+        .build()?)
 }
 
 /// Builds the 8-mode anchor basis.
@@ -474,7 +473,7 @@ pub(crate) fn reference_tip(scene: &AdviceScene, plane: Plane, omega: f64) -> Re
         return Ok(v);
     }
     let beam = match &scene.section {
-        Some(section) => table_beam(scene, section, TABLE_REFERENCE_MODES, Model::Stiffened)?,
+        Some(section) => table_beam(scene, section, Basis::Static, TABLE_REFERENCE_MODES, Model::Stiffened)?,
         None => {
             let eta = omega * scene.time_scale(Plane::InPlane);
             let basis = Basis::Rotating { design_eta: eta };

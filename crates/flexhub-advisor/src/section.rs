@@ -32,15 +32,18 @@
 //!   non-uniform solver, [`SectionBeam::spectrum`]) against the
 //!   eigenvalues of the table's modal beam ([`SectionBuilder`]) for each
 //!   `n <= 8` (extrapolated above as for a uniform beam).
-//! * Bases: only [`flexhub_beam::Basis::Static`]. The rotating and the
-//!   enriched basis are not offered for a table, because flexhub-beam
-//!   refuses them ([`flexhub_beam::BeamError::SectionUnsupported`]): a
-//!   rotating basis would have to be the table's own exact shapes at a
-//!   design speed, and the enriched basis's corrections the table's.
-//!   [`crate::advise`] never weighs them and says so in its reasons (the
-//!   predictor itself refuses such a basis on a table with
+//! * Bases: the table's own static, rotating and enriched bases
+//!   (flexhub-beam's `section` module docs: shapes computed for the table
+//!   itself, the rotating basis at the design points' `eta` of the span
+//!   averages), weighed as for a uniform beam. The polynomial basis is not
+//!   offered (it is for a finite EA, which a table does not take); the
+//!   predictor refuses it on a table with
 //!   [`AdviceError::SectionUnsupported`], the error the validation also
-//!   gives for a table under gravity).
+//!   gives for a table under gravity. On the NREL 5 MW blade the table's
+//!   own bases answer frequency tolerances down to the host's time-step
+//!   floor (`tests/tables.rs`: 1e-4 on Stiffened n = 4 at 12.1 rpm), where
+//!   the uniform cantilever's modes that stood in for them before refused
+//!   anything below 2e-3.
 //! * Tip: the quasi-static tip of the table's Stiffened beam on
 //!   [`TABLE_REFERENCE_MODES`] static modes is the reference
 //!   deflection (a table has no exact rotating modes to sum; 1.2e-9 of

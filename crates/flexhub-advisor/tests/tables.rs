@@ -7,8 +7,9 @@
 //! geometrically exact reference beam on the same table, the rung the
 //! advisor picks meets the tolerance on the tapered Kane blade and on the
 //! tapered robot-arm link at three tip tolerances each, and on the tapered
-//! blade and the NREL 5 MW blade for frequencies (25-95 s on two threads,
-//! depending on the machine's load).
+//! blade and the NREL 5 MW blade for frequencies (40-120 s on two threads,
+//! depending on the machine's load). The table's own rotating and enriched
+//! bases are offered as for a uniform beam.
 
 use flexhub_advisor::section::TABLE_REFERENCE_MODES;
 use flexhub_advisor::validation::tables::{table_validation, tapered_blade, TABLE_TOLERANCES};
@@ -46,13 +47,15 @@ fn the_tapered_blade_scene_reads_as_a_table() {
     assert_eq!(req.quantity, Quantity::TipDeflection);
     let advice = advise(&scene, &req).unwrap();
     assert!(advice.predicted_error <= req.tolerance);
-    // Only static-basis rungs, and the refusals said.
-    assert!(advice
-        .candidates
-        .iter()
-        .all(|c| c.choice.basis().is_none_or(|b| b == flexhub_beam::Basis::Static)));
-    assert!(advice.reasons.iter().any(|r| r.contains("rotating basis") && r.contains("not offered")));
-    assert!(advice.reasons.iter().any(|r| r.contains("enriched basis") && r.contains("not offered")));
+    // The table's own rotating and enriched bases are weighed with the static one.
+    let has = |f: fn(flexhub_beam::Basis) -> bool| {
+        advice.candidates.iter().any(|c| c.choice.basis().is_some_and(f))
+    };
+    assert!(has(|b| b == flexhub_beam::Basis::Static));
+    assert!(has(|b| matches!(b, flexhub_beam::Basis::Rotating { .. })));
+    let listed: Vec<String> = advice.candidates.iter().map(|c| c.choice.to_string()).collect();
+    assert!(has(|b| b == flexhub_beam::Basis::Enriched), "{listed:?}");
+    assert!(!advice.reasons.iter().any(|r| r.contains("section table:")), "{:?}", advice.reasons);
     // The chosen beam is built on the table.
     let beam = advice.build_beam().unwrap().expect("not rigid");
     assert_eq!(beam.section(), Some(section));
@@ -62,7 +65,7 @@ fn the_tapered_blade_scene_reads_as_a_table() {
 #[test]
 fn a_uniform_table_gets_the_uniform_frequency_advice() {
     // The Kane beam at 6 rad/s, as a uniform table and as a uniform beam,
-    // on the static basis (the only one a table has).
+    // on the static basis.
     let table = SectionBeam::new(Section::uniform(1.2, 14000.0, 14000.0).unwrap(), 10.0, 1.0, 0.5).unwrap();
     let host = Host { dt: 1e-4, ..HOST };
     let on_table = AdviceScene::with_section(table, envelope(6.0, 0.8), host).unwrap();
@@ -164,7 +167,7 @@ fn the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation() {
         println!("{}", r.markdown_row());
     }
     println!("took {:.1} s", t0.elapsed().as_secs_f64());
-    assert_eq!(rows.len(), 2 * TABLE_TOLERANCES.len() + 3);
+    assert_eq!(rows.len(), 2 * TABLE_TOLERANCES.len() + 5);
     for r in &rows {
         assert!(
             r.adequate(),
@@ -190,39 +193,44 @@ fn the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation() {
         }
     }
     // The ladder's rungs appear: the strictest blade tolerance is below
-    // Stiffened's floor and gets SecondOrder, and in simulation no
-    // Stiffened candidate meets it (all of them, n <= 16, cost less than
-    // the SecondOrder found, so the search simulated them first).
+    // Stiffened's predicted floor and gets SecondOrder (in simulation a
+    // Stiffened beam on the table's rotating basis meets it too, at a tenth
+    // of the cost: the floor's prediction is conservative there).
     let strict = &rows[TABLE_TOLERANCES.len() - 1];
     assert!(matches!(strict.choice, Choice::SecondOrder { .. }), "{}", strict.choice);
-    assert!(matches!(strict.cheapest, Choice::SecondOrder { .. }), "{}", strict.cheapest);
     assert!(rows.iter().any(|r| matches!(r.choice, Choice::Stiffened { .. } | Choice::Linear { .. })));
 }
 
+/// The NREL 5 MW blade's frequencies below the 2e-3 that its stand-in basis
+/// (the uniform cantilever's modes) could not reach: the advisor now
+/// answers, and the beam it picks is within the tolerance of the table's
+/// exact frequencies (flexhub-exact's non-uniform solver, 1e-10) at rest
+/// and at the rated speed, both planes, modes 1-2 (the rung's simulated check is
+/// `the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation`).
 #[test]
-fn the_nrel_blade_refuses_frequency_tolerances_its_static_basis_cannot_reach() {
-    // Pre-asymptotic convergence of the uniform static basis on the NREL
-    // 5 MW table: e(6) ~ e(8), so the extrapolation takes its lowest order
-    // and its n = 16 prediction stays above 1e-3 -- an upper estimate of the
-    // n = 16 beam's true error, which the test computes.
+fn the_nrel_blade_gets_frequency_tolerances_below_2e_3() {
     let blade = flexhub_advisor::validation::tables::nrel5mw_blade().unwrap();
     let rated = 12.1 * std::f64::consts::TAU / 60.0;
     let scene = AdviceScene::with_section(blade.clone(), envelope(rated, 0.0), HOST).unwrap();
-    let req = AdviceRequest::new(Quantity::Frequency, 1e-3);
-    let best = match advise(&scene, &req) {
-        Err(AdviceError::NoModelMeetsTolerance { best_error, best_model, .. }) => {
-            assert!(best_model.contains("n = 16"), "{best_model}");
-            best_error
+    for tol in [1e-3, 1e-4] {
+        let mut req = AdviceRequest::new(Quantity::Frequency, tol);
+        req.modes = 2;
+        let advice = advise(&scene, &req).unwrap();
+        let beam = advice.build_beam().unwrap().expect("not rigid");
+        let mut worst = 0.0_f64;
+        for plane in [flexhub_beam::Plane::InPlane, flexhub_beam::Plane::OutOfPlane] {
+            for spin in [0.0, rated] {
+                let s = beam.plane_eigenvalues(plane, &flexhub_beam::BaseMotion::spin_z(spin, 0.0)).unwrap();
+                let exact = blade.frequencies_hz(plane, spin, 2).unwrap();
+                for k in 0..2 {
+                    worst = worst.max((s[k].sqrt() / (exact[k] * std::f64::consts::TAU) - 1.0).abs());
+                }
+            }
         }
-        other => panic!("{other:?}"),
-    };
-    let beam = SectionBuilder::new(&blade).modes(16).build().unwrap();
-    let s = beam
-        .plane_eigenvalues(flexhub_beam::Plane::InPlane, &flexhub_beam::BaseMotion::spin_z(rated, 0.0))
-        .unwrap();
-    let exact =
-        blade.frequencies_hz(flexhub_beam::Plane::InPlane, rated, 1).unwrap()[0] * std::f64::consts::TAU;
-    let true_error = s[0].sqrt() / exact - 1.0;
-    println!("NREL in-plane mode 1 at 12.1 rpm: predicted n = 16 {best:.2e}, computed {true_error:.2e}");
-    assert!(best > 1e-3 && true_error > 0.0 && true_error < best, "{best:e} vs {true_error:e}");
+        println!(
+            "NREL tol {tol:.0e}: {} predicted {:.2e}, modal error at 0 and 12.1 rpm {worst:.2e}",
+            advice.choice, advice.predicted_error
+        );
+        assert!(worst <= tol, "tol {tol:e}: {} computed {worst:e}", advice.choice);
+    }
 }

@@ -18,12 +18,13 @@
 //! * Frequency scenes (the first two modes, both planes): the tapered blade
 //!   over 0..6 rad/s at 1e-3 and 1e-4, and the NREL 5 MW blade
 //!   (`models/nrel5mw_blade.toml`, 49 stations) over 0..12.1 rpm at 1e-2,
-//!   the chosen beam's simulated free vibration ([`super::frequency`])
-//!   against the table's exact frequencies (flexhub-exact's non-uniform
-//!   solver). On the NREL blade the static basis converges slowly and not
-//!   yet asymptotically (`p(6 -> 8)` near 0 in-plane): its extrapolated
-//!   n = 16 error, 2.1e-3, is the advisor's best there, so tighter
-//!   frequency tolerances are refused (`NoModelMeetsTolerance`).
+//!   1e-3 and 1e-4, the chosen beam's simulated free vibration
+//!   ([`super::frequency`]) against the table's exact frequencies
+//!   (flexhub-exact's non-uniform solver). On the table's own bases
+//!   (flexhub-beam's `section` docs) the NREL blade's frequencies converge
+//!   as fast as a uniform beam's; on the uniform cantilever's modes that
+//!   stood in for them until session 12 the in-plane mode 1 was still 4e-3
+//!   off at n = 8 and tolerances below 2e-3 were refused.
 //!
 //! The reference bends with the table's edge `EI` in both planes, exact
 //! for these in-plane spin-ups without gravity; a table scene with gravity
@@ -107,6 +108,8 @@ pub fn table_scenes() -> Result<Vec<(String, AdviceScene, AdviceRequest)>, Advic
         ("tapered Kane blade, 0..6 rad/s", &scenes[0].1, 1e-3),
         ("tapered Kane blade, 0..6 rad/s", &scenes[0].1, 1e-4),
         ("NREL 5 MW blade, 0..12.1 rpm", &nrel, 1e-2),
+        ("NREL 5 MW blade, 0..12.1 rpm", &nrel, 1e-3),
+        ("NREL 5 MW blade, 0..12.1 rpm", &nrel, 1e-4),
     ];
     for (label, scene, tol) in frequency {
         let mut req = AdviceRequest::new(Quantity::Frequency, tol);
