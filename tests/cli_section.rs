@@ -145,6 +145,51 @@ fn modal_beams_take_a_section_table() {
     }
 }
 
+/// `flexhub modal --section TAPER --basis rotating|enriched`: the table's
+/// own bases, in-plane at eta = 3. The rotating basis at the design eta
+/// (the root's units, as `--eta`) is made of the table's in-plane modes at
+/// that spin (the taper's planes are proportional: `flexhub_beam::section`
+/// docs), so its first modes are the exact frequencies to the table
+/// model's floor (1e-9 relative, `crates/flexhub-beam/tests/section.rs`);
+/// the enriched basis is above the exact frequencies (Rayleigh-Ritz); both
+/// print what the library returns, digit for digit (15 significant
+/// digits: 1e-14).
+#[test]
+fn modal_takes_the_tables_own_bases() {
+    let beam = SectionBeam::from_file(Path::new(TAPER)).unwrap();
+    let exact = nonuniform::frequencies(&beam.problem_at_eta(Plane::InPlane, 3.0).unwrap(), 2).unwrap().omega;
+    for (basis, extra) in [("rotating", &["--design-eta", "3"][..]), ("enriched", &[][..])] {
+        let mut args = vec!["--model", "stiffened", "--basis", basis, "--n", "4"];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["--plane", "in", "--eta", "3", "--modes", "2"]);
+        let (code, out, err) = flexhub(&modal_section_args(&args));
+        assert_eq!(code, 0, "{basis}: {err}");
+        let printed = column(&out, 1);
+        let mut req = flexhub_beam::ModalRequest::new(Plane::InPlane, 3.0);
+        req.n = 4;
+        req.modes = 2;
+        req.basis = match basis {
+            "rotating" => flexhub_beam::Basis::Rotating { design_eta: 3.0 },
+            _ => flexhub_beam::Basis::Enriched,
+        };
+        let lib = flexhub_beam::modal_eigen_section(&req, &beam).unwrap();
+        for k in 0..2 {
+            assert!(
+                (printed[k] / lib[k].omega - 1.0).abs() < 1e-14,
+                "{basis}: {} vs {}",
+                printed[k],
+                lib[k].omega
+            );
+            let e = printed[k] / exact[k] - 1.0;
+            println!("{basis} mode {}: {} vs exact {}: {e:.2e}", k + 1, printed[k], exact[k]);
+            assert!(e > -1e-10, "{basis} mode {}: {e:e}", k + 1);
+            if basis == "rotating" {
+                assert!(e < 1e-9, "{basis} mode {}: {e:e}", k + 1);
+            }
+        }
+    }
+}
+
 /// `flexhub campbell --model stiffened --n 8` prints the modal beam's
 /// frequencies (the library's `SectionBuilder` beam, digit for digit),
 /// above the exact ones that `--model exact` prints; `--model linear`
@@ -205,7 +250,7 @@ fn campbell_and_modal_refuse_what_a_table_cannot_do() {
             "--model",
             "stiffened",
             "--basis",
-            "rotating",
+            "polynomial",
             "--n",
             "4",
             "--plane",

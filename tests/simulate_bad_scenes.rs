@@ -245,8 +245,9 @@ fn an_enriched_basis_runs_and_takes_no_design_rate() {
 
 /// `section = "FILE"` builds the beam from a section-table scene (here the
 /// tapered link, `models/tapered_link.toml`) in place of
-/// `[beam.properties]`; both, neither, a missing file and a rotating
-/// basis are each refused at their field.
+/// `[beam.properties]`, on the table's own static, rotating and enriched
+/// bases; both, neither, a missing file and a rotating basis without its
+/// design rate are each refused at their field.
 #[test]
 fn a_section_table_beam_runs_and_its_mistakes_are_located() {
     let link = concat!(env!("CARGO_MANIFEST_DIR"), "/models/tapered_link.toml");
@@ -255,6 +256,14 @@ fn a_section_table_beam_runs_and_its_mistakes_are_located() {
     assert_ne!(section, GOOD);
     let (code, _, err) = run("section", &section, &[]);
     assert_eq!(code, 0, "{err}");
+    for (name, basis) in [
+        ("section_rotating", "basis = \"rotating\"\ndesign_rate = 3.0\n"),
+        ("section_enriched", "basis = \"enriched\"\n"),
+    ] {
+        let (code, _, err) =
+            run(name, &section.replacen("section = ", &format!("{basis}section = "), 1), &[]);
+        assert_eq!(code, 0, "{name}: {err}");
+    }
     let cases = [
         (
             "section_both",
@@ -270,16 +279,10 @@ fn a_section_table_beam_runs_and_its_mistakes_are_located() {
             "no_such_file",
         ),
         (
-            "section_rotating",
-            section.replacen("section = ", "basis = \"rotating\"\ndesign_rate = 3.0\nsection = ", 1),
+            "section_rotating_without_rate",
+            section.replacen("section = ", "basis = \"rotating\"\nsection = ", 1),
             "beam.design_rate",
-            "static basis only",
-        ),
-        (
-            "section_enriched",
-            section.replacen("section = ", "basis = \"enriched\"\nsection = ", 1),
-            "beam.section",
-            "basis",
+            "needs `design_rate`",
         ),
     ];
     for (name, text, field, says) in cases {

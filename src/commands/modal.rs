@@ -46,9 +46,10 @@ pub struct ModalArgs {
     #[arg(long)]
     pub axial_modes: Option<usize>,
     /// A beam with a section table (a TOML scene, e.g. models/nrel5mw_blade.toml): the
-    /// reference beam's elements or the modal beam's matrices (linear, stiffened; static
-    /// basis) integrated from the table; hub radius and tip mass from the scene (not --alpha,
-    /// --mu); --eta and the frequencies in the root's units sqrt(EI_0 / (rhoA_0 l^4)).
+    /// reference beam's elements or the modal beam's matrices (linear, stiffened,
+    /// second-order; on the table's own static, rotating or enriched modes) integrated from
+    /// the table; hub radius and tip mass from the scene (not --alpha, --mu); --eta,
+    /// --design-eta and the frequencies in the root's units sqrt(EI_0 / (rhoA_0 l^4)).
     #[arg(long)]
     pub section: Option<PathBuf>,
 }

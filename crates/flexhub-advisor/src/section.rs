@@ -147,7 +147,9 @@ pub(crate) fn table_scene(text: &str, doc: &toml::Table, dir: &Path) -> Result<A
 /// # Errors
 /// The beam crate's refusal of the table.
 pub(crate) fn span_averages(section: &SectionBeam) -> Result<SceneBeam, AdviceError> {
-    Ok(*SectionBuilder::new(section).modes(1).build()?.parameters())
+    let p = SectionBuilder::new(section).parameters();
+    p.validate()?;
+    Ok(p)
 }
 
 impl AdviceScene {

@@ -113,9 +113,10 @@ pub fn modal_eigen(req: &ModalRequest) -> Result<Vec<ModalEigen>, BeamError> {
 
 /// As [`modal_eigen`] for the modal beam of a section table
 /// ([`crate::SectionBuilder`]; `req.alpha` and `req.mu` are not used: the
-/// table's hub radius and tip mass are), with `eta` and the frequencies in
-/// the units of the table's root in `req.plane`, `sqrt(EI_0 / (rhoA_0 l^4))`
-/// (as [`flexhub_exact::SectionProblem`]).
+/// table's hub radius and tip mass are), with `eta`, a rotating basis'
+/// design `eta` and the frequencies in the units of the table's root in
+/// `req.plane`, `sqrt(EI_0 / (rhoA_0 l^4))` (as
+/// [`flexhub_exact::SectionProblem`]).
 ///
 /// # Errors
 /// As [`modal_eigen`]; [`BeamError::SectionUnsupported`] for what
@@ -128,8 +129,17 @@ pub fn modal_eigen_section(req: &ModalRequest, table: &SectionBeam) -> Result<Ve
     if req.modes == 0 || req.modes > req.n {
         return Err(BeamError::InvalidCount { name: "modes", value: req.modes, reason: "must be in 1..=n" });
     }
-    let beam = crate::SectionBuilder::new(table).modes(req.n).basis(req.basis).model(req.model).build()?;
-    lowest(&beam, req, table.frequency_scale(req.plane))
+    let scale = table.frequency_scale(req.plane);
+    let builder = crate::SectionBuilder::new(table).modes(req.n).basis(req.basis).model(req.model);
+    let builder = match req.basis {
+        // The design eta in the root's units too: the table's modes at that spin.
+        crate::Basis::Rotating { design_eta } => {
+            flexhub_check::non_negative("design_eta", design_eta)?;
+            builder.rotating_basis_at(design_eta * scale)
+        }
+        _ => builder,
+    };
+    lowest(&builder.build()?, req, scale)
 }
 
 /// The lowest `req.modes` eigenvalues of `beam` in `req.plane` under a spin

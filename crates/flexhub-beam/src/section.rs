@@ -177,8 +177,20 @@ impl SectionBuilder {
         damping: f64 => damping;
     }
 
-    /// The span averages of the table as uniform parameters (module docs).
-    fn averages(&self) -> BeamParameters {
+    /// Rotating basis designed for the spin rate `omega` \[rad/s\]: the
+    /// table's own modes at that spin ([`Basis::Rotating`] with the `eta_d`
+    /// of the span averages, [`SectionBuilder::parameters`]).
+    pub fn rotating_basis_at(mut self, omega: f64) -> Self {
+        let p = self.parameters();
+        self.basis = Basis::Rotating { design_eta: omega * (p.rho_a * p.length.powi(4) / p.ei).sqrt() };
+        self
+    }
+
+    /// The span averages of the table as uniform parameters (module docs):
+    /// the built beam's [`FlexBeam::parameters`], whose `rho_a` and in-plane
+    /// `ei` convert a [`Basis::Rotating`]'s `eta_d` to its design spin.
+    #[must_use]
+    pub fn parameters(&self) -> BeamParameters {
         let s = self.beam.section();
         let rule = GaussLegendre::new(1);
         let mut mean = [0.0; 3];
@@ -215,7 +227,7 @@ impl SectionBuilder {
     /// damping ratio or integrator; [`BeamError::Singular`] as
     /// [`FlexBeam::from_basis`].
     pub fn build(self) -> Result<FlexBeam, BeamError> {
-        let p = self.averages();
+        let p = self.parameters();
         p.validate()?;
         if self.modes == 0 || self.modes > crate::MAX_BASIS {
             return Err(BeamError::InvalidCount {

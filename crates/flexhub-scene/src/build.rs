@@ -378,13 +378,8 @@ fn build_beam(text: &str, base: &Path, e: &BeamEntry) -> Result<flexhub_beam::Fl
             if let Some(b) = s.basis {
                 builder = builder.basis(b);
             }
-            if let (Some(_), Some(rate)) = (s.design_rate, &e.design_rate) {
-                return Err(refused(
-                    text,
-                    "beam.design_rate",
-                    rate,
-                    "a section-table beam takes the static basis only",
-                ));
+            if let Some(w) = s.design_rate {
+                builder = builder.rotating_basis_at(w);
             }
             if let Some(z) = s.damping {
                 builder = builder.damping(z);
