@@ -24,14 +24,16 @@ fn the_kane_tip_climbs_to_second_order_below_the_stiffened_floor() {
 }
 
 /// A beam with a section table: the tapered Kane blade climbs the same
-/// ladder on its own table (static basis only, the others said refused).
+/// ladder on its own table, on the table's own bases (none refused).
 #[test]
 fn a_section_table_is_advised_on_its_own_table() {
     let (code, out, err) = flexhub(&["advise", "models/advise_tapered_blade.toml"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("choice: Stiffened, n = "), "{out}");
     assert!(out.contains("section table of 2 stations"), "{out}");
-    assert!(out.contains("is not available for a section table"), "{out}");
+    assert!(!out.contains("is not available for a section table"), "{out}");
+    assert!(out.contains("- stiffened, rotating basis at eta_d = "), "{out}");
+    assert!(out.contains("- stiffened, enriched basis: n = "), "{out}");
     let (code, out, err) = flexhub(&["advise", "models/advise_tapered_blade.toml", "--tolerance", "1e-5"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("choice: SecondOrder, n = "), "{out}");

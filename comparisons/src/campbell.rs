@@ -70,7 +70,7 @@ pub enum CampbellModel {
     /// The exact solver of the table (`flexhub-exact`).
     #[default]
     Exact,
-    /// The modal beam of the table ([`SectionBuilder`]: static basis) with `n` modes per plane.
+    /// The modal beam of the table ([`SectionBuilder`]: the table's own static modes) with `n` modes per plane.
     Modal {
         /// [`Model::Linear`] or [`Model::Stiffened`].
         model: Model,

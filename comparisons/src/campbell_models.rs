@@ -1,5 +1,5 @@
 //! The modal beam on the NREL 5 MW blade's section table (section 6): each
-//! model's (Linear, Stiffened; static basis, n = 4 and 8) error in every
+//! model's (Linear, Stiffened; the table's own static basis, n = 4 and 8) error in every
 //! mode against the exact solver at 0 rpm and the rated 12.1 rpm
 //! (`campbell_nrel5mw_models.csv`), and the thread CPU cost of building
 //! the beam from the table and of one eigen-analysis (both planes at one
@@ -138,12 +138,15 @@ fn paragraph(worst: &[(&str, usize, f64, f64)], costs: &[CostRow]) -> String {
     let mut md = String::from(
         "### The modal beam on the blade's table\n\n\
          The modal beam built from the same table (`flexhub_beam::SectionBuilder`: the matrices integrated from \
-         the table piece by piece between its stations, on the static basis of uniform cantilever shapes), each \
+         the table piece by piece between its stations, on the table's own static modes), each \
          mode's relative error against the exact frequencies above at 0 and 12.1 rpm (rated) in \
          `campbell_nrel5mw_models.csv`; the thread CPU time of building the beam from the table and of one \
          eigen-analysis (both planes, one speed; the exact solver: modes 1-3 of both planes) in \
-         `timing_campbell_models.csv`. The static basis is a Rayleigh-Ritz basis for any table (frequencies \
-         from above); on this table it converges slowly below n = 16 (`crates/flexhub-beam/tests/section.rs`). \
+         `timing_campbell_models.csv`. The static basis is the table's own non-rotating modes, from a \
+         Rayleigh-Ritz model on piecewise polynomials over the table's pieces (frequencies from above; \
+         flexhub-beam's `section` docs). Flap and edge differ along this blade, so an n-mode basis holds the \
+         first n/2 modes of each plane: at n = 4 mode 3 of each plane is far off (the worst errors below). \
+         Building it is the dearer part: dense eigen-solves of the table's 288-function model. \
          Command: `flexhub campbell models/nrel5mw_blade.toml --rpm 0:12.1:2 --modes 3 --model stiffened --n 8`.\n\n\
          | model | n | worst error, 0 rpm | worst error, 12.1 rpm | build [us] | eigen-analysis [us] |\n\
          |---|---|---|---|---|---|\n",

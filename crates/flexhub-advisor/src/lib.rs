@@ -58,8 +58,8 @@
 //! (`flexhub-exact`'s non-uniform solver) against the table's modal beam
 //! (`flexhub_beam::SectionBuilder`) for each `n`, the floors from the
 //! table's SecondOrder and Stiffened equilibria, the uniform cost fits
-//! (same step operations). Only the static basis exists for a table: the
-//! rotating and enriched bases are not offered, and the advice says why.
+//! (same step operations), on the table's own static, rotating and
+//! enriched bases (flexhub-beam's `section` docs).
 //! [`validation::tables`] simulates the choices on two tables (a tapered
 //! blade, a tapered robot-arm link) against the reference beam on the
 //! same table.

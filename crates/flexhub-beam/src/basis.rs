@@ -36,6 +36,11 @@
 //! eigenproblems share their eigenfunctions (`MODEL.md`: they differ only
 //! by the shift `s = omega^2 + eta^2`).
 //!
+//! These are the uniform beam's shapes. A beam built from a section table
+//! ([`crate::SectionBuilder`]) has the table's own static, rotating and
+//! enriched shapes instead, computed for the table itself
+//! ([`crate::section`], "Basis").
+//!
 //! ## Where the shapes come from
 //!
 //! For `n <= 10` and parameters inside the exact solver's validated range

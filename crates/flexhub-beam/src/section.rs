@@ -14,17 +14,56 @@
 //!
 //! ## Basis
 //!
-//! Only [`Basis::Static`]: the non-rotating modes of the *uniform*
-//! cantilever with the same hub ratio `alpha = R / l` and the tip-mass
-//! ratio `mu = M_tip / (m_beam)` of the table's total beam mass. They are
-//! clamped at the root, complete, and so a valid Rayleigh-Ritz basis for
-//! any table: the frequencies converge to the exact ones of the table from
-//! above as the number of modes grows (measured in `tests/section.rs`),
-//! more slowly the further the table is from uniform. A rotating basis
-//! (the table's own exact shapes at a design speed) is not available, nor
-//! the enriched basis (its corrections would have to be the table's):
-//! [`Basis::Rotating`] and [`Basis::Enriched`] are refused with
-//! [`BeamError::SectionUnsupported`].
+//! The table's own shapes, computed for the table itself
+//! (`section_basis`: a Rayleigh-Ritz model on piecewise
+//! polynomials whose pieces are the table's, `C^1`, clamped, with exact
+//! integrals; its low frequencies are the exact solver's to 1e-9 relative
+//! on the NREL 5 MW blade, `tests/section.rs`):
+//!
+//! * [`Basis::Static`]: the table's non-rotating modes (with its hub
+//!   radius and tip mass in the tension).
+//! * [`Basis::Rotating`]: the table's modes at the design spin
+//!   `Omega_d = eta_d sqrt(EI / (rhoA l^4))` with the span averages of
+//!   [`SectionBuilder::parameters`] ([`SectionBuilder::rotating_basis_at`]
+//!   takes the spin itself): the eigenvectors of `K + Omega_d^2 G_W` with
+//!   the centrifugal tension of the table's own mass.
+//! * [`Basis::Enriched`]: the table's first `ceil(n/2)` static modes and
+//!   the static responses `K^-1 G_W phi_j` of the table to the centrifugal
+//!   load on the first `floor(n/2)` of them, as the space's own modes (as
+//!   for a uniform beam, [`crate::basis`]; the gravity load has no
+//!   correction here either).
+//! * [`Basis::Polynomial`] is refused ([`BeamError::SectionUnsupported`]):
+//!   it is for a finite EA, which a table does not take.
+//!
+//! When the planes are proportional (flap-to-edge ratio constant along
+//! the span) the shapes are the in-plane problem's, as a uniform beam's:
+//! at rest they are the modes of both planes; at a design spin the
+//! in-plane ones (a uniform beam's rotating basis is its in-plane modes at
+//! `eta_d` too). When the planes differ, the first `ceil(n/2)` shapes come
+//! from the in-plane problem and the other `floor(n/2)` from the
+//! out-of-plane one (each plane's modes, or its enriched space), made
+//! mass-orthonormal and rotated onto their space's in-plane modes: a
+//! shared basis then holds the first `n/2` modes of each plane, where the
+//! in-plane modes alone left the flap frequencies of the NREL 5 MW blade
+//! 1e-3 off at n = 8.
+//!
+//! Measured on the NREL 5 MW blade (`tests/section.rs`, modes 1-3 in both
+//! planes): at rest the static basis has the exact frequencies of the
+//! modes it holds to 6e-11 from n = 4 on; at the rated 12.1 rpm its
+//! in-plane mode 1 is 1.1e-6 off at n = 4, 3.6e-8 at n = 8 and 2.9e-10 at
+//! n = 16 (observed order 4.9), the enriched basis's 9.6e-10 and 9.2e-13
+//! at n = 4 and 8, and the rotating basis at 12.1 rpm is exact there. The
+//! uniform cantilever's modes that stood in for the table's until session
+//! 12 were 4.3e-3, 4.3e-3 and 3.9e-4 off at n = 4, 8, 16. A uniform table
+//! reproduces the uniform beam's bases (its Ritz source: the same space,
+//! the same frequencies at rest to round-off; `tests/section.rs`).
+//!
+//! Cost: the model has `2 + B` functions per piece, `B = max(4, ...)`
+//! bubbles (at least `n + 24` functions in all): 288 on the NREL blade's
+//! 48 pieces, whose dense eigen-solves make a build of the blade take
+//! 117 ms at n = 4 and 128 ms at n = 8 (criterion bench
+//! `section_build_nrel5mw` of `benches/build.rs`, 2026-12-24, on a machine
+//! shared by four agents); a build is once per beam, not per step.
 //!
 //! ## Models
 //!
@@ -164,7 +203,7 @@ impl SectionBuilder {
     flexhub_check::setters! {
         /// Number of assumed modes per bending plane (default 4).
         modes: usize => modes;
-        /// Basis (default and only supported: [`Basis::Static`]).
+        /// Basis (default [`Basis::Static`]; the table's own, module docs).
         basis: Basis => basis;
         /// Model (default [`Model::Stiffened`]).
         model: Model => model;
@@ -220,9 +259,9 @@ impl SectionBuilder {
     /// Builds the shapes, the matrices and the beam.
     ///
     /// # Errors
-    /// [`BeamError::SectionUnsupported`] for a
-    /// basis other than [`Basis::Static`], or damping on a table whose
-    /// planes are not proportional; [`BeamError::InvalidCount`] for
+    /// [`BeamError::SectionUnsupported`] for
+    /// [`Basis::Polynomial`], or damping on a table whose planes are not
+    /// proportional; [`BeamError::InvalidCount`] for
     /// `modes` outside `1..=64`; [`BeamError::InvalidParameter`] for a bad
     /// damping ratio or integrator; [`BeamError::Singular`] as
     /// [`FlexBeam::from_basis`].
