@@ -1,7 +1,9 @@
 //! Building a modal beam, 4 and 8 modes per plane:
 //! - `section_build_nrel5mw`: from a section table (`SectionBuilder::build`:
-//!   shapes, the table's matrices with their tension weights, the planes'
-//!   whitening), the NREL 5 MW blade's 49 stations;
+//!   the table's piecewise Ritz model (288 functions on the blade's 48
+//!   pieces) with its tension weights, its eigen-solves for the table's own
+//!   modes of each plane, the projected matrices, the planes' whitening),
+//!   the NREL 5 MW blade's 49 stations;
 //! - `basis_build_kane_mu0.5`: a uniform beam (`FlexBeamBuilder::build`:
 //!   the basis' shapes, their integrals, the matrices) in each basis, static
 //!   (exact non-rotating modes), rotating (exact modes at eta_d = 10) and
