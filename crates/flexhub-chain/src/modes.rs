@@ -220,23 +220,48 @@ pub fn identify(
     problem: &Problem,
     modes: usize,
 ) -> Result<Vec<ChainMode>, ChainError> {
-    if geometry.hinges.len() != map.links() {
-        return Err(ChainError::Estimation("one hinge position per hinge of the step map"));
-    }
-    if modes == 0 || modes > map.links() {
-        return Err(flexhub_check::ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
-    }
+    check_request(map, geometry, modes)?;
     // Exact modes 1..=modes and the next one (the upper neighbour), within
     // what the exact solver validates.
-    let shapes: Vec<Vec<f64>> = (1..=(modes + 1).min(flexhub_exact::MAX_MODES))
-        .map(|k| {
-            let shape = mode_shape(problem, k)?;
-            Ok(geometry.chord_slopes(&|xi| shape.phi(xi)))
-        })
-        .collect::<Result<_, ChainError>>()?;
+    let shapes = (1..=(modes + 1).min(flexhub_exact::MAX_MODES))
+        .map(|k| mode_shape(problem, k))
+        .collect::<Result<Vec<_>, _>>()?;
+    let phis: Vec<_> = shapes.iter().map(|shape| move |xi: f64| shape.phi(xi)).collect();
+    let reference: Vec<&dyn Fn(f64) -> f64> = phis.iter().map(|phi| phi as &dyn Fn(f64) -> f64).collect();
+    let omega_ref = flexhub_exact::frequencies(problem, 1)?.omega[0];
+    identify_against(map, geometry, &reference, omega_ref, modes)
+}
+
+/// [`identify`] against given mode shapes `reference[k](xi)` of the beam
+/// (modes `1..`, at least `modes` of them; one more, the upper
+/// neighbour, makes the separation check of mode `modes` complete): for
+/// a beam whose shapes come from elsewhere than [`mode_shape`] (a section
+/// table's, say). The rule is the module docs' step 4 with these shapes
+/// in place of the exact ones; `omega_ref` (an estimate of `omega_1`)
+/// balances rates against angles.
+///
+/// # Errors
+/// As [`identify`]; [`ChainError::InvalidParameter`] for fewer shapes
+/// than `modes`.
+pub fn identify_against(
+    map: &StepMap,
+    geometry: &ChainGeometry,
+    reference: &[&dyn Fn(f64) -> f64],
+    omega_ref: f64,
+    modes: usize,
+) -> Result<Vec<ChainMode>, ChainError> {
+    check_request(map, geometry, modes)?;
+    if reference.len() < modes {
+        return Err(flexhub_check::ParamError::rule(
+            "reference shapes",
+            reference.len() as f64,
+            "must be at least one per mode asked for",
+        )
+        .into());
+    }
+    let shapes: Vec<Vec<f64>> = reference.iter().map(|phi| geometry.chord_slopes(phi)).collect();
     let real = |c: &[f64]| c.iter().map(|&c| Complex::new(c, 0.0)).collect::<Vec<_>>();
-    let omega_ref = flexhub_exact::frequencies(problem, 1)?.omega[0].max(1e-3);
-    let pairs = eigenpairs(map, omega_ref)?;
+    let pairs = eigenpairs(map, omega_ref.max(1e-3))?;
     (0..modes)
         .map(|k| {
             let separated = [k.checked_sub(1), Some(k + 1)]
@@ -260,6 +285,17 @@ pub fn identify(
             }
         })
         .collect()
+}
+
+/// One hinge position per hinge of the map, and `modes` in `1..=links`.
+fn check_request(map: &StepMap, geometry: &ChainGeometry, modes: usize) -> Result<(), ChainError> {
+    if geometry.hinges.len() != map.links() {
+        return Err(ChainError::Estimation("one hinge position per hinge of the step map"));
+    }
+    if modes == 0 || modes > map.links() {
+        return Err(flexhub_check::ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
+    }
+    Ok(())
 }
 
 /// Modes `1..=modes` of the chain whose step map is `map`, taken as its
