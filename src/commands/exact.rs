@@ -2,8 +2,9 @@
 
 use crate::cli::{sig15, CliError, ModelArgs};
 use clap::Args;
-use flexhub_exact::{frequencies, Problem};
+use flexhub_exact::{frequencies, nonuniform, Problem, SectionBeam};
 use std::io::Write;
+use std::path::PathBuf;
 
 /// `flexhub exact`.
 #[derive(Debug, Args)]
@@ -24,36 +25,55 @@ pub struct ExactArgs {
     /// Number of modes, 1..=10.
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
+    /// A beam with a section table (a TOML scene, e.g. models/nrel5mw_blade.toml): its exact
+    /// non-uniform frequencies (the certified compound solver); hub radius and tip mass from
+    /// the scene (not --alpha, --mu); --eta and the frequencies in the root's units
+    /// sqrt(EI_0 / (rhoA_0 l^4)) of the plane's stiffness, as `flexhub modal --section`.
+    #[arg(long)]
+    pub section: Option<PathBuf>,
 }
 
 pub fn run(args: &ExactArgs, out: &mut impl Write) -> Result<(), CliError> {
     let m = &args.model;
-    let mut csv = csv::Writer::from_writer(out);
-    match (&args.eta_range, args.eta) {
-        (Some(range), _) => {
-            let etas = parse_range(range)?;
-            // Validate everything before printing anything.
-            let problems = etas
-                .iter()
-                .map(|&eta| Problem::new(m.plane.into(), eta, m.alpha, m.mu))
-                .collect::<Result<Vec<_>, _>>()?;
-            csv.write_record(["eta", "mode", "omega"])?;
-            for p in &problems {
-                let sp = frequencies(p, args.modes)?;
-                for (k, w) in sp.omega.iter().enumerate() {
-                    csv.write_record([sig15(p.eta), (k + 1).to_string(), sig15(*w)])?;
-                }
-            }
-        }
-        (None, Some(eta)) => {
-            let p = Problem::new(m.plane.into(), eta, m.alpha, m.mu)?;
-            let sp = frequencies(&p, args.modes)?;
-            csv.write_record(["mode", "omega"])?;
-            for (k, w) in sp.omega.iter().enumerate() {
-                csv.write_record([(k + 1).to_string(), sig15(*w)])?;
-            }
-        }
+    let etas = match (&args.eta_range, args.eta) {
+        (Some(range), _) => parse_range(range)?,
+        (None, Some(eta)) => vec![eta],
         (None, None) => unreachable!("clap requires --eta or --eta-range"),
+    };
+    let table = match &args.section {
+        Some(path) => {
+            m.none_beside_a_section()?;
+            Some(SectionBeam::from_file(path)?)
+        }
+        None => None,
+    };
+    // Every problem is validated, and every spectrum solved, before anything is printed.
+    let spectra = etas
+        .iter()
+        .map(|&eta| -> Result<Vec<f64>, CliError> {
+            Ok(match &table {
+                Some(t) => {
+                    nonuniform::frequencies(&t.problem_at_eta(m.plane.into(), eta)?, args.modes)?.omega
+                }
+                None => frequencies(&Problem::new(m.plane.into(), eta, m.alpha, m.mu)?, args.modes)?.omega,
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut csv = csv::Writer::from_writer(out);
+    if args.eta_range.is_some() {
+        csv.write_record(["eta", "mode", "omega"])?;
+    } else {
+        csv.write_record(["mode", "omega"])?;
+    }
+    for (eta, omega) in etas.iter().zip(&spectra) {
+        for (k, w) in omega.iter().enumerate() {
+            let (mode, w) = ((k + 1).to_string(), sig15(*w));
+            if args.eta_range.is_some() {
+                csv.write_record([sig15(*eta), mode, w])?;
+            } else {
+                csv.write_record([mode, w])?;
+            }
+        }
     }
     csv.flush()?;
     Ok(())
