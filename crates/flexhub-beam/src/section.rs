@@ -96,7 +96,9 @@
 //! let beam = SectionBuilder::new(&link).modes(6).model(Model::Stiffened).build()?;
 //! let omega = beam.plane_eigenvalues(Plane::OutOfPlane, &flexhub_beam::BaseMotion::spin_z(0.0, 0.0))?[0].sqrt();
 //! let exact = link.frequencies_hz(Plane::OutOfPlane, 0.0, 1)?[0] * std::f64::consts::TAU;
-//! assert!(omega >= exact && omega < exact * (1.0 + 1e-4));
+//! // The table's own first mode is in the basis: its frequency to the model's
+//! // floor (1e-9), above the exact one to the exact solver's 1e-10.
+//! assert!((omega / exact - 1.0).abs() < 1e-9);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
