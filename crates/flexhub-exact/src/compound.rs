@@ -212,6 +212,7 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
     /// Adds the next term: `Some(true)` once the sum has settled,
     /// `Some(false)` if it is no longer finite, `None` to go on.
     #[allow(clippy::needless_range_loop)] // componentwise sums, as written in the step
+    #[inline(always)] // once per Taylor term, in the sweeps' innermost loops
     pub(crate) fn add(&mut self, next: &[R; N]) -> Option<bool> {
         let tau = [R::of(1.0 / 3.0), R::of(2.0 / 3.0)];
         for i in 0..N {
@@ -247,32 +248,6 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
     /// `m01` at a third and two thirds of the step.
     pub(crate) fn inner(&self) -> [f64; 2] {
         self.sub.map(R::to_f64)
-    }
-
-    /// One step: sums the terms `term(k)`, `k = 0, 1, ...` (scaled
-    /// coefficients `n_{k+1}`) onto `m` until the sum settles; then `m`
-    /// holds the value at the step's end, `inner` its `m01` at a third and
-    /// two thirds of the step, and the answer is `true`. `false` if a term
-    /// is not finite or `max_terms` pass first.
-    pub(crate) fn step(
-        m: &mut [R; N],
-        inner: &mut [f64; 2],
-        max_terms: usize,
-        mut term: impl FnMut(usize) -> [R; N],
-    ) -> bool {
-        let mut sum = Self::new(m);
-        for k in 0..max_terms {
-            match sum.add(&term(k)) {
-                Some(true) => {
-                    *m = sum.total;
-                    *inner = sum.inner();
-                    return true;
-                }
-                Some(false) => return false,
-                None => {}
-            }
-        }
-        false
     }
 }
 

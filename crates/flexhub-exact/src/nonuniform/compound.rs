@@ -39,7 +39,7 @@
 //! not settle within the term limit is halved and retried.
 
 use super::SectionProblem;
-use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum, MAX_TERMS, RECIPROCALS, RHO_H};
+use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum, RECIPROCALS, RHO_H};
 use crate::series::DetValue;
 
 /// Largest step over the distance to the pole of `1/e`.
@@ -48,8 +48,8 @@ const POLE_FRACTION: f64 = 1.0 / 3.0;
 const MAX_HALVINGS: usize = 30;
 
 /// Local polynomial coefficients about the start `x0` of a step.
-#[derive(Debug, Clone, Copy)]
-struct Local {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Local {
     /// `e(x0 + t) = e[0] + e[1] t`.
     e: [f64; 2],
     /// `m(x0 + t) = m[0] + m[1] t`.
@@ -69,18 +69,76 @@ impl Local {
     }
 }
 
-/// Bound on the growth rate of the minors over `[x0, x1]` in segment `j`:
-/// twice `sqrt(T_max / e_min) + (s m_max / e_min)^(1/4)`.
-fn rate(p: &SectionProblem, j: usize, x0: f64, x1: f64, s: f64) -> f64 {
-    let e_min = p.stiffness_in(j, x0).0.min(p.stiffness_in(j, x1).0);
-    let m_max = p.mass_in(j, x0).0.max(p.mass_in(j, x1).0);
-    let t_max = p.eta() * p.eta() * p.tension_in(j, x0);
-    2.0 * ((t_max / e_min).sqrt() + (s.abs() * m_max / e_min).sqrt().sqrt())
+/// What every sweep needs of one segment `[x_j, x_{j+1}]` whatever `s`,
+/// computed once per problem ([`segments`]): the local coefficients at
+/// its start, the two ratios of the growth-rate bound ([`Segment::rate`])
+/// and the largest step from its start allowed by the pole of `1/e`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Segment {
+    start: Local,
+    /// `T_max / e_min` over the segment (`T` falls along the span).
+    tension: f64,
+    /// `m_max / e_min` over the segment.
+    mass: f64,
+    /// `POLE_FRACTION e(x_j) / |de/dxi|` (infinite for a constant `e`).
+    pole: f64,
+}
+
+impl Segment {
+    /// Bound on the growth rate of the minors over the segment:
+    /// twice `sqrt(T_max / e_min) + (s m_max / e_min)^(1/4)`.
+    fn rate(&self, s: f64) -> f64 {
+        2.0 * (self.tension.sqrt() + (s.abs() * self.mass).sqrt().sqrt())
+    }
+}
+
+/// The [`Segment`]s of a problem, one per pair of stations.
+pub(crate) fn segments(p: &SectionProblem) -> Vec<Segment> {
+    (0..p.x.len() - 1)
+        .map(|j| {
+            let (x0, x1) = (p.x[j], p.x[j + 1]);
+            let e_min = p.stiffness_in(j, x0).0.min(p.stiffness_in(j, x1).0);
+            let m_max = p.mass_in(j, x0).0.max(p.mass_in(j, x1).0);
+            let t_max = p.eta() * p.eta() * p.tension_in(j, x0);
+            Segment {
+                start: Local::at(p, j, x0),
+                tension: t_max / e_min,
+                mass: m_max / e_min,
+                pole: pole(p, j, x0),
+            }
+        })
+        .collect()
+}
+
+/// The largest step from `x0` in segment `j` allowed by the pole of `1/e`.
+fn pole(p: &SectionProblem, j: usize, x0: f64) -> f64 {
+    let (e, de) = p.stiffness_in(j, x0);
+    if de != 0.0 {
+        POLE_FRACTION * e / de.abs()
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// Advances the minors `(m01, m02, m12, m13, m23)` by `h` from the point
 /// described by `lc`; `inner` receives `m01` at a third and two thirds of
 /// the step. `false` if the series does not settle.
+///
+/// Scaled Taylor coefficients `n_k = v_k h^k` (their sum is the value at
+/// the step's end). With `f = h / (k + 1)`, `g = f / e0` and the
+/// coefficients pre-multiplied by the powers of `h` they meet, the
+/// recurrence of the module docs is
+///
+/// ```text
+/// n01 <- g (n02 - k e1 n01)
+/// n02 <- f (2 n12 + sum_i T_i n01[k - i])
+/// n12 <- f n13
+/// n13 <- g (n23 - sum_i (e q)_i n01[k - i] - k e1 n13)
+/// n23 <- f (sum_i T_i n13[k - i] - sum_i q_i n02[k - i])
+/// ```
+///
+/// (`e y' = F` gives `e0 (k + 1) y_{k+1} + e1 k y_k = F_k`); it reads back
+/// three terms of `n01` and `n13` and one of `n02`, kept in scalars.
 fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2]) -> bool {
     let r = R::of;
     let (e0, e1) = (lc.e[0], lc.e[1]);
@@ -88,30 +146,43 @@ fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2])
     let q = [s * r(lc.m[0]), s * r(lc.m[1] * h)];
     let eq = [s * r(e0 * lc.m[0]), s * r((e0 * lc.m[1] + e1 * lc.m[0]) * h), s * r(e1 * lc.m[1] * h * h)];
     let inv_e0 = 1.0 / e0;
-    let zero = [r(0.0); 5];
-    // ring[k & 3] = n_k (n_{-1} = n_{-2} = n_{-3} = 0).
-    let mut ring = [*v, zero, zero, zero];
-    TaylorSum::step(v, inner, MAX_TERMS, |k| {
-        let n = |d: usize| &ring[k.wrapping_sub(d) & 3];
-        let hk = h * RECIPROCALS[k];
-        let (f, g) = (r(hk), r(hk * inv_e0));
-        let gke1 = g * r(k as f64 * e1);
-        let (n0, n1, n2, n3) = (n(0), n(1), n(2), n(3));
-        // Grouped so that the chain from n_k to n_{k+1} is one product and
-        // two sums: the older terms' share (d >= 1) comes first.
-        let old1 = f * (th[1] * n1[0] + th[2] * n2[0] + th[3] * n3[0]);
-        let old3 = g * (eq[1] * n1[0] + eq[2] * n2[0]);
-        let old4 = f * ((th[1] * n1[3] + th[2] * n2[3] + th[3] * n3[3]) - q[1] * n1[1]);
+    let zero = r(0.0);
+    let mut n = *v;
+    // n01 of n_{k-1}, n_{k-2}, n_{k-3}; n13 of the same; n02 of n_{k-1}.
+    let (mut a0, mut b0, mut c0) = (zero, zero, zero);
+    let (mut a3, mut b3, mut c3) = (zero, zero, zero);
+    let mut a1 = zero;
+    let mut sum = TaylorSum::new(v);
+    for (k, &reciprocal) in RECIPROCALS.iter().enumerate() {
+        let hk = h * reciprocal;
+        let (f, g, ke1) = (r(hk), r(hk * inv_e0), r(k as f64 * e1));
+        // The older terms' share first, so that the chain from n_k to
+        // n_{k+1} is short.
+        let old1 = th[1] * a0 + th[2] * b0 + th[3] * c0;
+        let old3 = eq[1] * a0 + eq[2] * b0;
+        let old4 = (th[1] * a3 + th[2] * b3 + th[3] * c3) - q[1] * a1;
         let next = [
-            g * n0[1] - gke1 * n0[0],
-            (r(2.0) * f * n0[2] + f * th[0] * n0[0]) + old1,
-            f * n0[3],
-            (g * n0[4] - g * eq[0] * n0[0]) - (gke1 * n0[3] + old3),
-            (f * th[0] * n0[3] - f * q[0] * n0[1]) + old4,
+            g * (n[1] - ke1 * n[0]),
+            f * ((n[2] + n[2] + th[0] * n[0]) + old1),
+            f * n[3],
+            g * ((n[4] - eq[0] * n[0]) - (ke1 * n[3] + old3)),
+            f * ((th[0] * n[3] - q[0] * n[1]) + old4),
         ];
-        ring[(k + 1) & 3] = next;
-        next
-    })
+        (c0, b0, a0) = (b0, a0, n[0]);
+        (c3, b3, a3) = (b3, a3, n[3]);
+        a1 = n[1];
+        n = next;
+        match sum.add(&next) {
+            Some(true) => {
+                *v = sum.total;
+                *inner = sum.inner();
+                return true;
+            }
+            Some(false) => return false,
+            None => {}
+        }
+    }
+    false
 }
 
 /// Integrates the compound system at `s`: the determinant (scaled by the
@@ -123,17 +194,16 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
     v[4] = R::of(1.0);
     let mut conjugate = ConjugatePoints::new();
     let mut length_units = 0.0;
-    for j in 0..p.x.len() - 1 {
+    for (j, segment) in p.segments.iter().enumerate() {
         let (mut x0, end) = (p.x[j], p.x[j + 1]);
-        let rho = rate(p, j, x0, end, s64);
-        let de = p.stiffness_in(j, x0).1.abs();
+        let rho = segment.rate(s64);
+        let longest = RHO_H / rho;
+        let (mut lc, mut pole_at) = (segment.start, segment.pole);
         while x0 < end {
-            let pole = if de > 0.0 { POLE_FRACTION * p.stiffness_in(j, x0).0 / de } else { f64::INFINITY };
-            let mut h = (end - x0).min(RHO_H / rho).min(pole);
+            let mut h = (end - x0).min(longest).min(pole_at);
             if end - x0 <= h * (1.0 + 1e-12) {
                 h = end - x0;
             }
-            let lc = Local::at(p, j, x0);
             let mut inner = [0.0; 2];
             let saved = v;
             let mut halvings = 0;
@@ -148,6 +218,9 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
             conjugate.after_step(&mut v, inner)?;
             length_units += (rho * h / 3.0).max(1.0);
             x0 = if h == end - x0 { end } else { x0 + h };
+            if x0 < end {
+                (lc, pole_at) = (Local::at(p, j, x0), pole(p, j, x0));
+            }
         }
     }
     let ms = R::of(p.mu()) * s;

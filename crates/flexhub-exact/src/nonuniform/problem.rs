@@ -27,6 +27,8 @@ pub struct SectionProblem {
     pub(crate) g: Vec<f64>,
     /// Slopes `dm/dxi` and `de/dxi` of each segment `[x_j, x_{j+1}]`.
     slopes: Vec<(f64, f64)>,
+    /// What the compound sweeps need of each segment whatever `s`.
+    pub(crate) segments: Vec<super::compound::Segment>,
 }
 
 /// `int_0^len m(x0 + u) (alpha + x0 + u) du` for `m(x0 + u) = m0 + dm u`.
@@ -59,7 +61,9 @@ impl SectionProblem {
                 ((m[j + 1] - m[j]) / len, (e[j + 1] - e[j]) / len)
             })
             .collect();
-        Ok(Self { plane, eta, alpha, mu, x, m, e, g, slopes })
+        let mut p = Self { plane, eta, alpha, mu, x, m, e, g, slopes, segments: Vec::new() };
+        p.segments = super::compound::segments(&p);
+        Ok(p)
     }
 
     /// Bending plane.
