@@ -173,9 +173,16 @@ pub(crate) fn max_abs<R: Real, const N: usize>(v: &[R; N]) -> f64 {
 /// The partial sums of one step's Taylor series of the minors (scaled
 /// terms `n_k = m_k h^k`, so the sum is the value at the step's end), the
 /// first minor `m01` also summed at a third and two thirds of the step
-/// (for the conjugate-point count), and the stopping rule: two terms in
-/// a row below `1e-2 EPS` of the sum (the terms fall factorially by then,
-/// so the tail is below a hundredth of the rounding of the sum).
+/// (for the conjugate-point count), and the stopping rule: the first term
+/// whose 1-norm is below the unit roundoff `EPS / 2` of the sum's
+/// max-norm. The terms fall factorially by then (each at most about
+/// `rho h / k < 1/2` of the one before), so the tail is below that term:
+/// no more than the rounding of one addition to the sum, which every
+/// term's addition costs anyway. (Session 12; until then two terms in a
+/// row below `1e-2 EPS`, one to three more terms per step; the roots
+/// moved by an ulp or two, the crate README's speed section.) A term of
+/// all five or six minors small by accident, before the factorial decay,
+/// would end a step early; no test meets one.
 pub(crate) struct TaylorSum<R: Real, const N: usize> {
     /// The partial sum.
     pub total: [R; N],
@@ -187,7 +194,6 @@ pub(crate) struct TaylorSum<R: Real, const N: usize> {
     tot: f64,
     // 1e3 negligible tot: terms above it are far from settling.
     near: f64,
-    quiet: u32,
     negligible: f64,
 }
 
@@ -195,8 +201,9 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
     /// Starts the sums at the step's initial value.
     pub(crate) fn new(start: &[R; N]) -> Self {
         let scale = max_abs(start);
-        // Terms below this fraction of the sum are negligible in R.
-        let negligible = (R::EPS * 1e-2).max(1e-36);
+        // Terms below this fraction of the sum are negligible in R (its
+        // unit roundoff).
+        let negligible = (R::EPS * 0.5).max(1e-36);
         Self {
             total: *start,
             sub: [start[0]; 2],
@@ -204,7 +211,6 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
             scale,
             tot: scale,
             near: 1e3 * negligible * scale,
-            quiet: 0,
             negligible,
         }
     }
@@ -229,18 +235,12 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
             if !big.is_finite() {
                 return Some(false);
             }
-            self.quiet = 0;
             return None;
         }
         self.tot = max_abs(&self.total).max(self.scale);
         self.near = 1e3 * self.negligible * self.tot;
         if big <= self.negligible * self.tot {
-            self.quiet += 1;
-            if self.quiet >= 2 {
-                return Some(self.tot.is_finite());
-            }
-        } else {
-            self.quiet = 0;
+            return Some(self.tot.is_finite());
         }
         None
     }
