@@ -40,10 +40,10 @@
 //!
 //! Each step expands the minors in a Taylor (Frobenius) series about the
 //! step's start; the coefficients of `A` are polynomials of degree <= 2, so
-//! the recurrence is short and exact. Step lengths keep `rho h <= 12`, where
+//! the recurrence is short and exact. Step lengths keep `rho h <= 16`, where
 //! `rho` is twice the bound of `root_bound` on the characteristic roots,
 //! hence a bound on the eigenvalues of the local compound generator (sums
-//! of two roots). The sums are run to 1e-18 of their size. A longer step
+//! of two roots). The sums are run to the unit roundoff of their size. A longer step
 //! costs fewer terms per unit length but lets the terms outgrow the sum
 //! (rounding); the bound is pessimistic (the real growth is about half of
 //! it). Over the arbitrary-precision table (`tests/arbitrary_precision.rs`)
@@ -51,20 +51,29 @@
 //! 7.9e-16 at `rho h = 12` (session 11; 6.5e-16 at 16, 5.8e-16 at 20), so
 //! the longer step costs no accuracy, and 12-16 % fewer instructions at
 //! eta = 10-20 (23 % at eta = 1000; the crate README's speed section).
-//! The step is kept at 12, not longer, for the conjugate-point count
-//! ([`eigenvalue_count`]): `m01` is sampled at the thirds of each step,
-//! `4 / rho` apart, while its zeros lie about `pi / k >= 2 pi / rho` apart
-//! (`k <= s^(1/4) <= rho / 2` the local wavenumber; the clamped-clamped
-//! spacing), a margin of 1.5 (at `rho h = 16` it would be 1.2).
+//! Session 12 went to `rho h = 16` (about 10 % fewer instructions at
+//! eta = 20) with `m01` sampled at the quarters of each step instead of
+//! the thirds: for the conjugate-point count ([`eigenvalue_count`]) the
+//! samples must stay [`SAMPLE_SPACING`] `= 4 / rho` apart, while the zeros
+//! of `m01` lie about `pi / k >= 2 pi / rho` apart (`k <= s^(1/4) <= rho /
+//! 2` the local wavenumber; the clamped-clamped spacing), a margin of 1.5.
+//! A step no longer than `4 / rho` needs no inner sample (the section
+//! sweeps' short steps between stations).
 
 use crate::series::DetValue;
 use crate::Problem;
 
 /// Target for `rho * h` on each step of the compound system (the section
-/// solver's too).
-pub(crate) const RHO_H: f64 = 12.0;
+/// solver's too): [`INNER`] + 1 sample spacings.
+pub(crate) const RHO_H: f64 = SAMPLE_SPACING * (INNER as f64 + 1.0);
+/// Largest `rho * dx` between two samples of `m01` for the conjugate-point
+/// count (module docs).
+pub(crate) const SAMPLE_SPACING: f64 = 4.0;
+/// Inner samples of `m01` in a step of the full length [`RHO_H`], at the
+/// quarters of the step.
+pub(crate) const INNER: usize = 3;
 /// Taylor terms allowed per step before giving up (never reached for
-/// `rho h <= 12`: a step that reached it would fail its evaluation, which
+/// `rho h <= 16`: a step that reached it would fail its evaluation, which
 /// no test does; about 45 terms reach 1e-18 at `rho h = 8`).
 const MAX_TAYLOR: usize = 120;
 
@@ -172,8 +181,8 @@ pub(crate) fn max_abs<R: Real, const N: usize>(v: &[R; N]) -> f64 {
 
 /// The partial sums of one step's Taylor series of the minors (scaled
 /// terms `n_k = m_k h^k`, so the sum is the value at the step's end), the
-/// first minor `m01` also summed at a third and two thirds of the step
-/// (for the conjugate-point count), and the stopping rule: the first term
+/// first minor `m01` also summed at the `K` inner points `j / (K + 1)` of
+/// the step (for the conjugate-point count), and the stopping rule: the first term
 /// whose 1-norm is below the unit roundoff `EPS / 2` of the sum's
 /// max-norm. The terms fall factorially by then (each at most about
 /// `rho h / k < 1/2` of the one before), so the tail is below that term:
@@ -183,11 +192,11 @@ pub(crate) fn max_abs<R: Real, const N: usize>(v: &[R; N]) -> f64 {
 /// moved by an ulp or two, the crate README's speed section.) A term of
 /// all five or six minors small by accident, before the factorial decay,
 /// would end a step early; no test meets one.
-pub(crate) struct TaylorSum<R: Real, const N: usize> {
+pub(crate) struct TaylorSum<R: Real, const N: usize, const K: usize> {
     /// The partial sum.
     pub total: [R; N],
-    sub: [R; 2],
-    pw: [R; 2],
+    sub: [R; K],
+    pw: [R; K],
     scale: f64,
     // max |total|, refreshed only when the terms come near the threshold
     // (until then a stale, smaller value only makes the test stricter).
@@ -197,7 +206,7 @@ pub(crate) struct TaylorSum<R: Real, const N: usize> {
     negligible: f64,
 }
 
-impl<R: Real, const N: usize> TaylorSum<R, N> {
+impl<R: Real, const N: usize, const K: usize> TaylorSum<R, N, K> {
     /// Starts the sums at the step's initial value.
     pub(crate) fn new(start: &[R; N]) -> Self {
         let scale = max_abs(start);
@@ -206,8 +215,8 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
         let negligible = (R::EPS * 0.5).max(1e-36);
         Self {
             total: *start,
-            sub: [start[0]; 2],
-            pw: [R::of(1.0); 2],
+            sub: [start[0]; K],
+            pw: [R::of(1.0); K],
             scale,
             tot: scale,
             near: 1e3 * negligible * scale,
@@ -220,11 +229,11 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
     #[allow(clippy::needless_range_loop)] // componentwise sums, as written in the step
     #[inline(always)] // once per Taylor term, in the sweeps' innermost loops
     pub(crate) fn add(&mut self, next: &[R; N]) -> Option<bool> {
-        let tau = [R::of(1.0 / 3.0), R::of(2.0 / 3.0)];
+        let tau: [R; K] = std::array::from_fn(|j| R::of((j + 1) as f64 / (K + 1) as f64));
         for i in 0..N {
             self.total[i] = self.total[i] + next[i];
         }
-        for i in 0..2 {
+        for i in 0..K {
             self.pw[i] = self.pw[i] * tau[i];
             self.sub[i] = self.sub[i] + self.pw[i] * next[0];
         }
@@ -245,8 +254,8 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
         None
     }
 
-    /// `m01` at a third and two thirds of the step.
-    pub(crate) fn inner(&self) -> [f64; 2] {
+    /// `m01` at the step's inner points `j / (K + 1)`.
+    pub(crate) fn inner(&self) -> [f64; K] {
         self.sub.map(R::to_f64)
     }
 }
@@ -257,9 +266,9 @@ impl<R: Real, const N: usize> TaylorSum<R, N> {
 /// value at `x0 + h`; the recurrence reaches back two terms, kept in a
 /// ring of three. Returns `false` if the series failed to converge.
 ///
-/// `inner` receives `m01` at `x0 + h/3` and `x0 + 2h/3` (same scaling as
+/// `inner` receives `m01` at the quarters of the step (same scaling as
 /// the input), for the conjugate-point count of [`eigenvalue_count`].
-fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &mut [f64; 2]) -> bool {
+fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &mut [f64; INNER]) -> bool {
     let (c1, c2) = (lc.c1, lc.c2);
     // Coefficients pre-multiplied by the powers of h they meet.
     let (a0, a1) = (R::of(c1[0]), R::of(c1[1] * h));
@@ -365,7 +374,7 @@ fn evaluate<R: Real>(problem: &Problem, s: R, rho_h: f64) -> Option<Evaluation> 
     for i in 0..steps {
         let x0 = i as f64 * h;
         let lc = LocalCoefficients::at(problem, x0);
-        let mut inner = [0.0; 2];
+        let mut inner = [0.0; INNER];
         if !step(&mut m, s, &lc, h, &mut inner) {
             return None;
         }
@@ -395,11 +404,11 @@ impl ConjugatePoints {
 
     /// After one step: rescales the minors by their max-norm (`None` when
     /// it is zero or not finite) and counts the sign changes of `m01` at
-    /// the step's two inner points (`inner`) and its end.
-    pub(crate) fn after_step<R: Real, const N: usize>(
+    /// the step's inner points (`inner`, in order) and its end.
+    pub(crate) fn after_step<R: Real, const N: usize, const K: usize>(
         &mut self,
         m: &mut [R; N],
-        inner: [f64; 2],
+        inner: [f64; K],
     ) -> Option<()> {
         let norm = max_abs(m);
         if !(norm > 0.0 && norm.is_finite()) {
@@ -409,7 +418,7 @@ impl ConjugatePoints {
         for v in m.iter_mut() {
             *v = *v * inv;
         }
-        for m01 in [inner[0], inner[1], m[0].to_f64()] {
+        for m01 in inner.into_iter().chain([m[0].to_f64()]) {
             if m01 != 0.0 && m01.signum() != self.last {
                 self.count += 1;
                 self.last = m01.signum();
@@ -489,8 +498,8 @@ pub(crate) fn evaluate_f64(problem: &Problem, s: f64) -> Option<Evaluation> {
 ///   in the end values `(u(1), u'(1))` (the end stiffness `K` above).
 ///
 /// A double zero of `m01`, or two zeros between two of its samples (the
-/// thirds of each step: the module docs say why that needs a step longer
-/// than `rho h = 12` allows), would be missed;
+/// quarters of each step: the module docs say why that needs samples
+/// further apart than `rho dx = 4`), would be missed;
 /// callers use the count only as a consistency certificate (every count
 /// must fit the bracketing), so a miscount is a typed error, not a wrong
 /// frequency.

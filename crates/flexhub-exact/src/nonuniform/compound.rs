@@ -30,8 +30,9 @@
 //! Between stations `e` and `m` are linear and `g` is a cubic, so each step
 //! expands the minors in an exact Taylor recurrence (the `1/e` handled by
 //! the `e y' = f` form). Steps end at every station (the table's kinks),
-//! and are at most `RHO_H / rho` long (the uniform solver's `rho h <= 12`,
-//! with the same sampling of `m01` at the thirds of each step; `rho` twice
+//! and are at most `RHO_H / rho` long (the uniform solver's `rho h <= 16`,
+//! with the same sampling of `m01` at the quarters of each step, or at its
+//! ends alone for a step with `rho h <= 4`; `rho` twice
 //! the bound on the local characteristic roots,
 //! `lambda^4 = (T/e) lambda^2 + q/e`) and a third of
 //! the distance to the pole of `1/e`; each series is summed until two
@@ -39,7 +40,9 @@
 //! not settle within the term limit is halved and retried.
 
 use super::SectionProblem;
-use crate::compound::{ConjugatePoints, Evaluation, Real, TaylorSum, RECIPROCALS, RHO_H};
+use crate::compound::{
+    ConjugatePoints, Evaluation, Real, TaylorSum, INNER, RECIPROCALS, RHO_H, SAMPLE_SPACING,
+};
 use crate::series::DetValue;
 
 /// Largest step over the distance to the pole of `1/e`.
@@ -121,8 +124,8 @@ fn pole(p: &SectionProblem, j: usize, x0: f64) -> f64 {
 }
 
 /// Advances the minors `(m01, m02, m12, m13, m23)` by `h` from the point
-/// described by `lc`; `inner` receives `m01` at a third and two thirds of
-/// the step. `false` if the series does not settle.
+/// described by `lc`; `inner` receives `m01` at the `K` inner points
+/// `j / (K + 1)` of the step. `false` if the series does not settle.
 ///
 /// Scaled Taylor coefficients `n_k = v_k h^k` (their sum is the value at
 /// the step's end). With `f = h / (k + 1)`, `g = f / e0` and the
@@ -139,7 +142,7 @@ fn pole(p: &SectionProblem, j: usize, x0: f64) -> f64 {
 ///
 /// (`e y' = F` gives `e0 (k + 1) y_{k+1} + e1 k y_k = F_k`); it reads back
 /// three terms of `n01` and `n13` and one of `n02`, kept in scalars.
-fn step<R: Real>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; 2]) -> bool {
+fn step<R: Real, const K: usize>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner: &mut [f64; K]) -> bool {
     let r = R::of;
     let (e0, e1) = (lc.e[0], lc.e[1]);
     let th = [r(lc.t[0]), r(lc.t[1] * h), r(lc.t[2] * h * h), r(lc.t[3] * h * h * h)];
@@ -204,10 +207,23 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
             if end - x0 <= h * (1.0 + 1e-12) {
                 h = end - x0;
             }
-            let mut inner = [0.0; 2];
             let saved = v;
             let mut halvings = 0;
-            while !step(&mut v, s, &lc, h, &mut inner) {
+            // A step short enough is sampled at its ends alone.
+            loop {
+                if rho * h <= SAMPLE_SPACING {
+                    let mut inner = [0.0; 0];
+                    if step(&mut v, s, &lc, h, &mut inner) {
+                        conjugate.after_step(&mut v, inner)?;
+                        break;
+                    }
+                } else {
+                    let mut inner = [0.0; INNER];
+                    if step(&mut v, s, &lc, h, &mut inner) {
+                        conjugate.after_step(&mut v, inner)?;
+                        break;
+                    }
+                }
                 halvings += 1;
                 if halvings > MAX_HALVINGS {
                     return None;
@@ -215,7 +231,6 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
                 v = saved;
                 h *= 0.5;
             }
-            conjugate.after_step(&mut v, inner)?;
             length_units += (rho * h / 3.0).max(1.0);
             x0 = if h == end - x0 { end } else { x0 + h };
             if x0 < end {
