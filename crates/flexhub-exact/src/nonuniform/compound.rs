@@ -151,28 +151,28 @@ fn step<R: Real, const K: usize>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner
     let inv_e0 = 1.0 / e0;
     let zero = r(0.0);
     let mut n = *v;
-    // n01 of n_{k-1}, n_{k-2}, n_{k-3}; n13 of the same; n02 of n_{k-1}.
-    let (mut a0, mut b0, mut c0) = (zero, zero, zero);
-    let (mut a3, mut b3, mut c3) = (zero, zero, zero);
+    // (n01, n13) of n_{k-1}, n_{k-2}, n_{k-3}, in pairs (both meet the
+    // tension's coefficients), and n02 of n_{k-1}.
+    let (mut a, mut b, mut c) = ([zero; 2], [zero; 2], [zero; 2]);
     let mut a1 = zero;
     let mut sum = TaylorSum::new(v);
     for (k, &reciprocal) in RECIPROCALS.iter().enumerate() {
         let hk = h * reciprocal;
         let (f, g, ke1) = (r(hk), r(hk * inv_e0), r(k as f64 * e1));
-        // The older terms' share first, so that the chain from n_k to
-        // n_{k+1} is short.
-        let old1 = th[1] * a0 + th[2] * b0 + th[3] * c0;
-        let old3 = eq[1] * a0 + eq[2] * b0;
-        let old4 = (th[1] * a3 + th[2] * b3 + th[3] * c3) - q[1] * a1;
+        let p = [n[0], n[3]];
+        // sum_i T_i of the pair's last four terms, and the older terms of
+        // the other sums.
+        let conv: [R; 2] =
+            std::array::from_fn(|i| (th[0] * p[i] + th[1] * a[i]) + (th[2] * b[i] + th[3] * c[i]));
+        let old3 = eq[1] * a[0] + eq[2] * b[0];
         let next = [
-            g * (n[1] - ke1 * n[0]),
-            f * ((n[2] + n[2] + th[0] * n[0]) + old1),
+            g * (n[1] - ke1 * p[0]),
+            f * ((n[2] + n[2]) + conv[0]),
             f * n[3],
-            g * ((n[4] - eq[0] * n[0]) - (ke1 * n[3] + old3)),
-            f * ((th[0] * n[3] - q[0] * n[1]) + old4),
+            g * ((n[4] - eq[0] * p[0]) - (ke1 * p[1] + old3)),
+            f * (conv[1] - (q[0] * n[1] + q[1] * a1)),
         ];
-        (c0, b0, a0) = (b0, a0, n[0]);
-        (c3, b3, a3) = (b3, a3, n[3]);
+        (c, b, a) = (b, a, p);
         a1 = n[1];
         n = next;
         match sum.add(&next) {
