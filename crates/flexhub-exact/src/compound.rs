@@ -274,29 +274,28 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
     let (a0, a1) = (R::of(c1[0]), R::of(c1[1] * h));
     let (b0, b1, b2) = (R::of(c2[0]), R::of(c2[1] * h), R::of(c2[2] * h * h));
     let zero = R::of(0.0);
-    // n = n_k; the recurrence reads back only (p0, p1, p3) of n_{k-1} and
-    // (q1, q3) of n_{k-2}, kept in scalars.
+    // n = n_k; the recurrence reads back only (m01, m02, m12) of n_{k-1}
+    // and (m02, m12) of n_{k-2}, kept in pairs: c1 meets (m01, m12) and c2
+    // meets (m02, m12), written so that the compiler pairs them in vector
+    // registers.
     let mut n = *m;
-    let (mut p0, mut p1, mut p3, mut q1, mut q3) = (zero, zero, zero, zero, zero);
+    let (mut p03, mut p13, mut q13) = ([zero; 2], [zero; 2], [zero; 2]);
     let mut sum = TaylorSum::new(m);
     for &reciprocal in &RECIPROCALS {
-        // Grouped so that the chain from n_k to n_{k+1} is one product and
-        // two sums: the factors and the older terms' share come first.
         let f = R::of(h * reciprocal);
-        let (fa0, fb0, fs) = (f * a0, f * b0, f * s);
-        let old2 = f * (a1 * p0 + b1 * p1 + b2 * q1);
-        let old4 = f * (b1 * p3 + b2 * q3);
-        let old5 = -(f * (a1 * p3));
+        let (n03, n13) = ([n[0], n[3]], [n[1], n[3]]);
+        let c1: [R; 2] = std::array::from_fn(|i| a0 * n03[i] + a1 * p03[i]);
+        let c2: [R; 2] = std::array::from_fn(|i| b0 * n13[i] + (b1 * p13[i] + b2 * q13[i]));
         let next = [
             f * n[1],
-            f * n[3] + f * n[2],
-            (f * n[4] + fa0 * n[0]) + (fb0 * n[1] + old2),
+            f * (n[3] + n[2]),
+            f * ((n[4] + c1[0]) + c2[0]),
             f * n[4],
-            (f * n[5] - fs * n[0]) + (fb0 * n[3] + old4),
-            (old5 - fs * n[1]) - fa0 * n[3],
+            f * ((n[5] - s * n[0]) + c2[1]),
+            -(f * (s * n[1] + c1[1])),
         ];
-        (q1, q3) = (p1, p3);
-        (p0, p1, p3) = (n[0], n[1], n[3]);
+        q13 = p13;
+        (p03, p13) = (n03, n13);
         n = next;
         match sum.add(&next) {
             Some(true) => {
