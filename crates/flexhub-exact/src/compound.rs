@@ -282,17 +282,22 @@ fn step<R: Real>(m: &mut [R; 6], s: R, lc: &LocalCoefficients, h: f64, inner: &m
     let (mut p03, mut p13, mut q13) = ([zero; 2], [zero; 2], [zero; 2]);
     let mut sum = TaylorSum::new(m);
     for &reciprocal in &RECIPROCALS {
+        // The factors and the older terms' share first, so that the chain
+        // from n_k to n_{k+1} is one product and two sums.
         let f = R::of(h * reciprocal);
+        let (fa0, fb0, fs) = (f * a0, f * b0, f * s);
+        let old: [R; 2] = std::array::from_fn(|i| f * (a1 * p03[i]));
+        let old2: [R; 2] = std::array::from_fn(|i| f * (b1 * p13[i] + b2 * q13[i]));
         let (n03, n13) = ([n[0], n[3]], [n[1], n[3]]);
-        let c1: [R; 2] = std::array::from_fn(|i| a0 * n03[i] + a1 * p03[i]);
-        let c2: [R; 2] = std::array::from_fn(|i| b0 * n13[i] + (b1 * p13[i] + b2 * q13[i]));
+        let c1: [R; 2] = std::array::from_fn(|i| fa0 * n03[i]);
+        let c2: [R; 2] = std::array::from_fn(|i| fb0 * n13[i] + old2[i]);
         let next = [
             f * n[1],
-            f * (n[3] + n[2]),
-            f * ((n[4] + c1[0]) + c2[0]),
+            f * n[3] + f * n[2],
+            (f * n[4] + (c1[0] + old[0])) + c2[0],
             f * n[4],
-            f * ((n[5] - s * n[0]) + c2[1]),
-            -(f * (s * n[1] + c1[1])),
+            (f * n[5] - fs * n[0]) + c2[1],
+            -((fs * n[1] + c1[1]) + old[1]),
         ];
         q13 = p13;
         (p03, p13) = (n03, n13);
