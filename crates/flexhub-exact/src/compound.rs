@@ -51,10 +51,14 @@
 //! 7.9e-16 at `rho h = 12` (session 11; 6.5e-16 at 16, 5.8e-16 at 20), so
 //! the longer step costs no accuracy, and 12-16 % fewer instructions at
 //! eta = 10-20 (23 % at eta = 1000; the crate README's speed section).
-//! Session 12 went to `rho h = 16` (about 10 % fewer instructions at
-//! eta = 20) with `m01` sampled at the quarters of each step instead of
-//! the thirds: for the conjugate-point count ([`eigenvalue_count`]) the
-//! samples must stay [`SAMPLE_SPACING`] `= 4 / rho` apart, while the zeros
+//! Session 12 went to `rho h = 16` (about 8 % fewer instructions at
+//! eta = 20) and ended each series at the first term below the unit
+//! roundoff of the sum: the compound roots' worst relative error over the
+//! table (each row's mode `k` solved by `frequencies(p, k)`) is 1.2e-15,
+//! against 9.4e-16 measured the same way before. `m01` is now sampled at
+//! the quarters of each step instead of the thirds: for the
+//! conjugate-point count ([`eigenvalue_count`]) the samples must stay
+//! `SAMPLE_SPACING = 4 / rho` apart, while the zeros
 //! of `m01` lie about `pi / k >= 2 pi / rho` apart (`k <= s^(1/4) <= rho /
 //! 2` the local wavenumber; the clamped-clamped spacing), a margin of 1.5.
 //! A step no longer than `4 / rho` needs no inner sample (the section
@@ -74,7 +78,7 @@ pub(crate) const SAMPLE_SPACING: f64 = 4.0;
 pub(crate) const INNER: usize = 3;
 /// Taylor terms allowed per step before giving up (never reached for
 /// `rho h <= 16`: a step that reached it would fail its evaluation, which
-/// no test does; about 45 terms reach 1e-18 at `rho h = 8`).
+/// no test does).
 const MAX_TAYLOR: usize = 120;
 
 /// Most Taylor terms any step may sum (the uniform and the section sweeps).

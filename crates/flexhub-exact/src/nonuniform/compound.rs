@@ -35,9 +35,10 @@
 //! ends alone for a step with `rho h <= 4`; `rho` twice
 //! the bound on the local characteristic roots,
 //! `lambda^4 = (T/e) lambda^2 + q/e`) and a third of
-//! the distance to the pole of `1/e`; each series is summed until two
-//! terms in a row fall below `1e-18` of the sum; a step whose series does
-//! not settle within the term limit is halved and retried.
+//! the distance to the pole of `1/e`; each series is summed until a term
+//! falls below the unit roundoff of the sum (`crate::compound`'s
+//! `TaylorSum`); a step whose series does not settle within the term limit
+//! is halved and retried.
 
 use super::SectionProblem;
 use crate::compound::{
