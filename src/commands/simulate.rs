@@ -9,7 +9,7 @@ use std::io::Write;
 /// `flexhub simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
-    /// Scene file (TOML, e.g. models/scenes/rotor_y_up.toml; format in docs/simulate.md).
+    /// Scene file (TOML, e.g. models/scenes/rotor_y_up.toml; format in crates/flexhub-scene/README.md).
     pub scene: std::path::PathBuf,
     /// End time in seconds (overrides the scene's `world.t_end`).
     #[arg(long, allow_negative_numbers = true)]

@@ -19,7 +19,7 @@
 //! min_spin_rate = 0.0             # rad/s (default 0)
 //! max_spin_rate = 6.0             # rad/s
 //! max_angular_acceleration = 0.8  # rad/s^2
-//! gravity = 0.0                   # m/s^2, magnitude (default: the [spinup]'s, else 0)
+//! gravity = 0.0                   # m/s^2, magnitude along the spin axis: the steady droop (default 0)
 //! bandwidth = 0.42                # rad/s, highest frequency of the base motion
 //!                                 # (default: max(max_spin_rate, 2 pi / t_s))
 //!
@@ -42,9 +42,13 @@
 //! Without `[motion]`, the envelope is the Kane spin-up's:
 //! `max_spin_rate = |omega_s|`, `max_angular_acceleration = 2 |omega_s| / t_s`
 //! (the peak of `dOmega/dt = (omega_s/t_s)(1 - cos(2 pi t/t_s))`),
-//! `bandwidth = 2 pi / t_s`, `gravity` the magnitude of `[spinup] gravity`
-//! (none by default). So `models/kane.toml` is an advice
-//! scene as it stands.
+//! `bandwidth = 2 pi / t_s`, no gravity. So `models/kane.toml` is an advice
+//! scene as it stands. A `[spinup] gravity` is refused unless `[motion]
+//! gravity` states the envelope: a `[spinup]` releases the blade straight
+//! under gravity, a transient the advisor does not predict (its tips start
+//! in the static droop); and a gravity with a component in the plane of
+//! rotation is refused in any case (the advisor's gravity is along the spin
+//! axis). So `models/drooping_blade.toml` needs a `[motion]` table.
 //!
 //! A scene with a `[section]` table instead of `rho_a` and `ei` (the
 //! scene format of `flexhub exact --section`, e.g.
@@ -201,6 +205,9 @@ impl Tables<'_> {
                 let s = table.to_spinup(text)?;
                 let [gx, gy, gz] = s.gravity;
                 let gravity = (gx * gx + gy * gy + gz * gz).sqrt();
+                if let (Some(g), true) = (&table.gravity, gravity > 0.0) {
+                    released_gravity(text, g.span(), [gx, gy, gz], self.motion)?;
+                }
                 Some(Spin { omega_s: s.omega_s.abs(), t_s: s.t_s, gravity, span: table.omega_s.span() })
             }
             None => None,
@@ -269,6 +276,39 @@ fn opt(
     check: Check,
 ) -> Result<Option<f64>, AdviceError> {
     value.as_ref().map(|v| checked(text, field, v, check)).transpose()
+}
+
+/// Refuses a `[spinup] gravity` the advisor would misread: one with a
+/// component in the plane of rotation (its tip scenes put gravity along the
+/// spin axis), or, unless `[motion] gravity` states the envelope, any: a
+/// `[spinup]` releases the blade straight under gravity, a step load whose
+/// transient droops it up to twice the static droop, while the advisor's
+/// predictions and its validation start in the static equilibrium (the
+/// steady droop of `[motion] gravity`, `validation::tip`). Measured on
+/// `models/drooping_blade.toml` released straight: its picks at 1e-2 to
+/// 2e-4 missed by 3 to 12 times.
+fn released_gravity(
+    text: &str,
+    span: std::ops::Range<usize>,
+    [gx, gy, gz]: [f64; 3],
+    motion: &Option<RawMotion>,
+) -> Result<(), AdviceError> {
+    if gx != 0.0 || gy != 0.0 {
+        let message = format!(
+            "gravity [{gx}, {gy}, {gz}] has a component in the plane of rotation, which the advisor does not \
+             model (its gravity is along the spin axis z, an out-of-plane load)"
+        );
+        return contradiction(text, "spinup.gravity", span, message);
+    }
+    if motion.as_ref().is_none_or(|m| m.gravity.is_none()) {
+        let message =
+            "a [spinup] releases the blade straight under this gravity, a step load whose transient \
+             the advisor does not predict (its tips start in the static droop); state the steady droop's \
+             envelope with `[motion] gravity = |g|`, or remove the gravity"
+                .to_string();
+        return contradiction(text, "spinup.gravity", span, message);
+    }
+    Ok(())
 }
 
 fn contradiction<T>(

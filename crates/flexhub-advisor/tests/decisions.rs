@@ -296,12 +296,33 @@ fn a_scene_may_restrict_the_ladder_to_second_order_on_the_static_basis() {
 }
 
 #[test]
-fn the_drooping_blade_scene_carries_its_gravity_and_needs_second_order_tight() {
+fn the_drooping_blade_released_straight_is_refused_its_steady_droop_needs_second_order_tight() {
     // models/drooping_blade.toml: the Kane spin-up under 1 g along the spin
-    // axis (a static droop of ~10 % of the length): its [spinup] gravity is
-    // the envelope's; Stiffened's floor there is ~3e-3 of the length.
-    let s = AdviceScene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/drooping_blade.toml"))
-        .unwrap();
+    // axis, released straight: a step load whose transient (up to twice the
+    // static droop) the advisor does not predict. Measured by a new user
+    // against the reference (session 12): its picks at 1e-2 to 2e-4 missed
+    // by 3-12 times. Refused, located at the gravity.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/drooping_blade.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    match AdviceScene::from_toml_str(&text) {
+        Err(e) => {
+            let msg = e.to_string();
+            assert!(msg.contains("spinup.gravity") && msg.contains("[motion] gravity"), "{msg}");
+            assert!(msg.contains("line 20"), "located at the gravity's line: {msg}");
+        }
+        Ok(s) => panic!("the released blade was advised: {s:?}"),
+    }
+    // In the plane of rotation: refused whatever [motion] says.
+    let inplane = text.replace("gravity = [0.0, 0.0, -9.81]", "gravity = [0.0, -9.81, 0.0]")
+        + "\n[motion]\nmax_spin_rate = 6.0\nmax_angular_acceleration = 0.8\ngravity = 9.81\n";
+    let e = AdviceScene::from_toml_str(&inplane).unwrap_err().to_string();
+    assert!(e.contains("plane of rotation"), "{e}");
+    // The steady droop stated as the envelope (`[motion] gravity`): a static
+    // droop of ~10 % of the length; Stiffened's floor there is ~3e-3 of the
+    // length, so a tight tip tolerance needs the second-order model.
+    let steady =
+        text.clone() + "\n[motion]\nmax_spin_rate = 6.0\nmax_angular_acceleration = 0.8\ngravity = 9.81\n";
+    let s = AdviceScene::from_toml_str(&steady).unwrap();
     assert!((s.motion.gravity - 9.81).abs() < 1e-12, "{}", s.motion.gravity);
     let a = advise(&s, &AdviceRequest::new(Quantity::TipDeflection, 2e-4)).unwrap();
     assert_eq!(a.choice.model(), Some(Model::SecondOrder), "{a}");

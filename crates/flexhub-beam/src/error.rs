@@ -61,6 +61,22 @@ pub enum BeamError {
         /// Max-norm of the last Newton increment \[m\].
         increment: f64,
     },
+    /// The tip is displaced sideways by more than [`crate::DEFLECTION_HARD_LIMIT`]
+    /// times the beam's length: no deflected inextensible beam is (a
+    /// model or a step driven far outside its range, e.g. a spin-up past
+    /// its validated spin).
+    #[error(
+        "at t = {time} s the tip deflection / length is {ratio}, past {limit}: no inextensible beam \
+         deflects so far; the model is outside its range (reduce the spin, load or step)"
+    )]
+    DeflectionOutOfRange {
+        /// Time of the state \[s\].
+        time: f64,
+        /// `|tip transverse deflection| / length` \[-\].
+        ratio: f64,
+        /// [`crate::DEFLECTION_HARD_LIMIT`].
+        limit: f64,
+    },
     /// A feature that a beam built from a section table does not support
     /// ([`crate::section`]).
     #[error("not available for a beam with a section table: {what}")]

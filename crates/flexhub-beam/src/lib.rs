@@ -209,3 +209,9 @@ pub use spinup::{
 
 /// Largest number of modes per plane a basis may have.
 pub const MAX_BASIS: usize = 64;
+
+/// Tip deflection over length past which a state is refused
+/// ([`BeamError::DeflectionOutOfRange`] in the spin-up drivers; the rapier
+/// hook's `LargeDeflection` on any host): a tip displaced sideways by more
+/// than the beam's length is no deflected inextensible beam at all.
+pub const DEFLECTION_HARD_LIMIT: f64 = 1.0;

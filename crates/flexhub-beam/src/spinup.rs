@@ -262,6 +262,7 @@ fn spinup_built(
     non_negative("t_end", t_end)?;
     let profile = scene.profile();
     profile.validate()?;
+    check_range(scene)?;
     let clock = SpinUpClock::new(dt, t_end)?;
     let beam = builder.integrator(Integrator::ImplicitMidpoint).allow_divergence(true).build()?;
     run_beam(beam, &profile, scene.spinup.gravity, clock, observe)
@@ -286,6 +287,44 @@ pub fn spinup_of(
     run_beam(beam, profile, gravity, SpinUpClock::new(dt, t_end)?, &mut |_| Ok(()))
 }
 
+/// Refuses a scene outside the range the models are validated in (that
+/// of the exact solver they are checked against, [`flexhub_exact::MAX_ETA`],
+/// [`flexhub_exact::MAX_ALPHA`], [`flexhub_exact::MAX_MU`]): the final
+/// spin's `eta`, the hub ratio `alpha` and the tip-mass ratio `mu`.
+fn check_range(scene: &Scene) -> Result<(), BeamError> {
+    let p = &scene.beam;
+    let eta = scene.spinup.omega_s.abs() * p.time_scale();
+    let checks = [
+        (
+            "omega_s",
+            scene.spinup.omega_s,
+            eta,
+            flexhub_exact::MAX_ETA,
+            "gives a final spin eta above 1000, past the range the models are checked in",
+        ),
+        (
+            "hub_radius",
+            p.hub_radius,
+            p.alpha(),
+            flexhub_exact::MAX_ALPHA,
+            "gives alpha = R / l above 10, past the range the models are checked in",
+        ),
+        (
+            "tip_mass",
+            p.tip_mass,
+            p.mu(),
+            flexhub_exact::MAX_MU,
+            "gives mu = M / (rhoA l) above 100, past the range the models are checked in",
+        ),
+    ];
+    for (name, value, ratio, max, what) in checks {
+        if ratio > max {
+            return Err(ParamError::rule(name, value, what).into());
+        }
+    }
+    Ok(())
+}
+
 fn run_beam(
     mut beam: FlexBeam,
     profile: &SpinProfile,
@@ -302,6 +341,16 @@ fn run_beam(
         |beam| {
             observe(beam)?;
             let [axial, inplane, outofplane] = beam.tip_deflection();
+            // (the Linear model's divergence is this driver's demonstration)
+            let ratio = inplane.hypot(outofplane) / beam.parameters().length;
+            if beam.model() != Model::Linear && !(ratio <= crate::DEFLECTION_HARD_LIMIT) {
+                let time = beam.state().time;
+                return Err(BeamError::DeflectionOutOfRange {
+                    time,
+                    ratio,
+                    limit: crate::DEFLECTION_HARD_LIMIT,
+                });
+            }
             Ok((inplane, axial, outofplane))
         },
     )

@@ -17,19 +17,32 @@ const COLUMNS: [(&str, [&str; 2]); 4] = [
     ("edge", ["edge", "edgstff"]),
 ];
 
-/// Index of each of [`COLUMNS`] in a header row.
+/// Index of each of [`COLUMNS`] in a header row: exactly one column must
+/// match each (a second match, e.g. `mass` and `mass_moment_of_inertia`,
+/// is an error naming both, never a silent first pick).
 fn locate(names: &[&str], line: usize) -> Result<[usize; 4], ExactError> {
     let mut at = [0; 4];
     for (slot, (what, prefixes)) in at.iter_mut().zip(COLUMNS) {
-        *slot = names
-            .iter()
-            .position(|n| {
-                let n = n.trim().to_ascii_lowercase();
-                prefixes.iter().any(|p| n.starts_with(p))
-            })
-            .ok_or_else(|| {
-                format_error(line, format!("no `{what}` column (expected one of {prefixes:?})"))
-            })?;
+        let matches = |n: &&str| {
+            let n = n.trim().to_ascii_lowercase();
+            prefixes.iter().any(|p| n.starts_with(p))
+        };
+        let mut found = names.iter().enumerate().filter(|(_, n)| matches(n));
+        let (first, name) = found.next().ok_or_else(|| {
+            format_error(line, format!("no `{what}` column (expected one of {prefixes:?})"))
+        })?;
+        if let Some((_, other)) = found.next() {
+            return Err(format_error(
+                line,
+                format!(
+                    "columns `{}` and `{}` both match `{what}` (names starting with {prefixes:?}): \
+                     rename the one that is not the {what}",
+                    name.trim(),
+                    other.trim()
+                ),
+            ));
+        }
+        *slot = first;
     }
     Ok(at)
 }
@@ -70,8 +83,9 @@ impl Section {
     /// ```
     ///
     /// # Errors
-    /// [`ExactError::SectionFormat`] for a missing column or a field that
-    /// is not a number; [`ExactError::InvalidSection`] for bad values.
+    /// [`ExactError::SectionFormat`] for a missing column, two columns
+    /// matching one name, or a field that is not a number;
+    /// [`ExactError::InvalidSection`] for bad values.
     pub fn from_csv_str(text: &str) -> Result<Self, ExactError> {
         let mut lines = text
             .lines()
@@ -176,5 +190,23 @@ mod tests {
             Section::from_csv_str("station,mass,flap,edge\n0,1,1,1\n1,-1,1,1\n"),
             Err(ExactError::InvalidSection { row: 1, column: "mass", .. })
         ));
+    }
+
+    /// Two columns starting with one role's name (a trap found by a new
+    /// user: `flap_inertia` was read as the flap stiffness) are refused,
+    /// naming both; one match per role reads as before.
+    #[test]
+    fn two_columns_matching_one_name_are_refused() {
+        let trap = "station,mass_moment_of_inertia,mass,flap_inertia,flap,edge\n0,9,1,9,1,1\n1,9,1,9,1,1\n";
+        match Section::from_csv_str(trap) {
+            Err(ExactError::SectionFormat { line: 1, reason }) => {
+                assert!(reason.contains("mass_moment_of_inertia") && reason.contains("`mass`"), "{reason}");
+            }
+            other => panic!("expected an ambiguity error, got {other:?}"),
+        }
+        let plain = Section::from_csv_str(
+            "BlFract,StrcTwst_deg,BMassDen_kg_per_m,FlpStff,EdgStff\n0,1,2,3,4\n1,1,2,3,4\n",
+        );
+        assert_eq!(plain.unwrap().mass(), &[2.0, 2.0]);
     }
 }

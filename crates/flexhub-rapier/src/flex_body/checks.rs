@@ -4,7 +4,7 @@
 
 use super::{FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, vec_in};
-use crate::rapier::dynamics::{LockedAxes, RigidBody, RigidBodyHandle, RigidBodySet, RigidBodyType};
+use crate::rapier::dynamics::{LockedAxes, RigidBody, RigidBodyHandle, RigidBodyType};
 use crate::rapier::math::{Pose, Real, Vector};
 use nalgebra::Vector3;
 
@@ -32,12 +32,13 @@ pub const DEFLECTION_ERROR_CONSTANT: f64 = 0.8;
 /// under the law of [`DEFLECTION_ERROR_CONSTANT`].
 pub const DEFLECTION_ERROR_LEVEL: f64 = 1e-3;
 
-/// Tip deflection over length past which a beam on a *dynamic* host is
-/// refused even outside strict mode: a tip displaced sideways by more
-/// than the beam's length is no deflected inextensible beam at all, and
-/// on a dynamic host that state feeds back into rapier's bodies (on a
-/// prescribed host, one-way coupled, it stays a warning).
-pub const DEFLECTION_HARD_LIMIT: f64 = 1.0;
+/// Tip deflection over length past which a beam is refused on any host,
+/// even outside strict mode: a tip displaced sideways by more than the
+/// beam's length is no deflected inextensible beam at all (on a dynamic
+/// host that state would also feed back into rapier's bodies; on a
+/// prescribed one its numbers would mean nothing). flexhub-beam's
+/// [`flexhub_beam::DEFLECTION_HARD_LIMIT`], the spin-up drivers' limit.
+pub use flexhub_beam::DEFLECTION_HARD_LIMIT;
 
 /// Something the last [`FlexBodySet::step`](crate::FlexBodySet::step) wants
 /// the user to know ([`FlexBodySet::warnings`](crate::FlexBodySet::warnings)).
@@ -216,8 +217,8 @@ impl crate::FlexBodySet {
 
     /// Lists the beams past the deflection limit in [`FlexBodySet::warnings`](crate::FlexBodySet::warnings);
     /// in strict mode the first is an error, and so is, in any mode, a
-    /// beam on a dynamic host past [`DEFLECTION_HARD_LIMIT`].
-    pub(super) fn check_deflections(&mut self, bodies: &RigidBodySet) -> Result<(), FlexBodyError> {
+    /// beam past [`DEFLECTION_HARD_LIMIT`].
+    pub(super) fn check_deflections(&mut self) -> Result<(), FlexBodyError> {
         let limit = self.deflection_limit();
         let mut found = std::mem::take(&mut self.warnings);
         found.clear();
@@ -228,8 +229,7 @@ impl crate::FlexBodySet {
             if ratio > limit {
                 found.push(FlexBodyWarning::LargeDeflection { beam, ratio, limit });
             }
-            let dynamic = bodies.get(b.body()).is_some_and(RigidBody::is_dynamic);
-            if hard.is_none() && dynamic && ratio > DEFLECTION_HARD_LIMIT {
+            if hard.is_none() && !(ratio <= DEFLECTION_HARD_LIMIT) {
                 hard = Some(FlexBodyError::LargeDeflection { beam, ratio, limit: DEFLECTION_HARD_LIMIT });
             }
         }

@@ -189,7 +189,7 @@ pub enum FlexBodyError {
     /// In strict mode ([`FlexBodySet::set_strict`](crate::FlexBodySet::set_strict)): a beam's tip deflection
     /// over its length exceeds the small-deflection limit (the step has
     /// been taken; [`FlexBodyWarning::LargeDeflection`](crate::flex_body::FlexBodyWarning::LargeDeflection) otherwise);
-    /// in any mode, a beam on a dynamic host past
+    /// in any mode, a beam on any host past
     /// [`DEFLECTION_HARD_LIMIT`](crate::flex_body::DEFLECTION_HARD_LIMIT).
     #[error("beam {beam:?}: tip deflection / length = {ratio} exceeds the small-deflection limit {limit}")]
     LargeDeflection {

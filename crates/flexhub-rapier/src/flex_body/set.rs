@@ -540,7 +540,7 @@ impl FlexBodySet {
             }
             host.stamp = Some(StepStamp::of(rb, h));
         }
-        self.check_deflections(bodies)
+        self.check_deflections()
     }
 }
 
