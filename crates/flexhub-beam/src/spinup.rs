@@ -343,7 +343,7 @@ fn run_beam(
             let [axial, inplane, outofplane] = beam.tip_deflection();
             // (the Linear model's divergence is this driver's demonstration)
             let ratio = inplane.hypot(outofplane) / beam.parameters().length;
-            if beam.model() != Model::Linear && !(ratio <= crate::DEFLECTION_HARD_LIMIT) {
+            if beam.model() != Model::Linear && (ratio.is_nan() || ratio > crate::DEFLECTION_HARD_LIMIT) {
                 let time = beam.state().time;
                 return Err(BeamError::DeflectionOutOfRange {
                     time,

@@ -229,7 +229,7 @@ impl crate::FlexBodySet {
             if ratio > limit {
                 found.push(FlexBodyWarning::LargeDeflection { beam, ratio, limit });
             }
-            if hard.is_none() && !(ratio <= DEFLECTION_HARD_LIMIT) {
+            if hard.is_none() && (ratio.is_nan() || ratio > DEFLECTION_HARD_LIMIT) {
                 hard = Some(FlexBodyError::LargeDeflection { beam, ratio, limit: DEFLECTION_HARD_LIMIT });
             }
         }
