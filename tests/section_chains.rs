@@ -197,3 +197,44 @@ fn the_nrel_blade_chain_converges_at_second_order_once_links_resolve_the_table()
         }
     }
 }
+
+/// A table's rapier chain has its modes identified by shape (against the
+/// table's own mode shapes, `flexhub_beam::SectionModeShapes`), no longer
+/// only taken in frequency order: on the taper (N = 16, spinning) every
+/// mode's MAC against the table's mode is at least `MAC_MIN` in both
+/// planes (a chain's mode differs from the beam's by `O(N^-2)`, its MAC by
+/// `O(N^-4)`: module docs of `flexhub_chain::modes`), and on the NREL blade
+/// (N = 32, rated 12.1 rpm) in-plane; its flap modes 1 and 2 are too alike
+/// on 32 equal links for the rule to certify, and fall back to the
+/// frequency order (`mac` 0). The frequencies are within the chains'
+/// `O(N^-2)` of exact (2 % at these N).
+#[test]
+fn table_chains_are_identified_by_shape() {
+    let cases = [(taper(), 16, None, [true, true]), (blade(), 32, Some(12.1), [true, false])];
+    for (beam, n, rpm, certified) in cases {
+        for (plane, certified) in [Plane::InPlane, Plane::OutOfPlane].into_iter().zip(certified) {
+            let eta = rpm.map_or(3.0, |rpm| eta(&beam, plane, rpm));
+            let spec = ChainSpec::from_section_beam(plane, n, &beam).unwrap().with_section(LinkSection::Line);
+            let found =
+                flexhub_rapier_chain::chain_modes(&spec, eta, MODES, &LinearSettings::default()).unwrap();
+            let exact = exact(&beam, plane, eta);
+            for (m, w) in found.modes.iter().zip(&exact) {
+                println!(
+                    "{plane:?} N = {n}: mode {} MAC {:.6}, omega {:.6} (exact {w:.6})",
+                    m.mode, m.mac, m.omega
+                );
+                if certified {
+                    assert!(
+                        m.mac >= flexhub_chain::modes::MAC_MIN,
+                        "{plane:?} mode {}: MAC {}",
+                        m.mode,
+                        m.mac
+                    );
+                } else {
+                    assert_eq!(m.mac, 0.0, "{plane:?} mode {}: now certified, update the test", m.mode);
+                }
+                assert!((m.omega / w - 1.0).abs() < 0.02, "{plane:?} mode {}: {} vs {w}", m.mode, m.omega);
+            }
+        }
+    }
+}

@@ -178,6 +178,7 @@ pub mod second_order;
 pub mod second_step;
 pub mod section;
 pub(crate) mod section_basis;
+pub use section_basis::SectionModeShapes;
 pub mod spin;
 pub mod spinup;
 pub mod toml_location;

@@ -195,3 +195,57 @@ fn first_modes(gal: &Galerkin, spin: f64, n: usize) -> Result<Vec<DVector<f64>>,
     let (_, vecs) = linalg::sym_generalized(&(&gal.k + &gal.g * (spin * spin)), &gal.a)?;
     Ok((0..n).map(|j| vecs.column(j).into_owned()).collect())
 }
+
+/// The natural mode shapes of a section table's beam bending in one plane
+/// at a steady spin, from the table's Ritz model (module docs): what a
+/// chain of the table identifies its modes against (the exact solver has
+/// the table's frequencies, not its shapes). Each is normalised to
+/// `max |phi| = 1` with `phi(1) > 0`.
+#[derive(Debug, Clone)]
+pub struct SectionModeShapes {
+    shapes: TableShapes,
+}
+
+impl SectionModeShapes {
+    /// The first `modes` shapes of `beam` in `plane` at the spin `omega`
+    /// \[rad/s\]: `(K_plane + omega^2 G_W) c = s M c` on the model (the
+    /// in-plane softening `-omega^2 M` shifts `s` only, not the shapes).
+    ///
+    /// # Errors
+    /// [`BeamError::InvalidCount`] for `modes` outside `1..=`[`crate::MAX_BASIS`];
+    /// [`BeamError::InvalidParameter`] for a negative or non-finite `omega`;
+    /// [`BeamError::Singular`] from the eigen-solve.
+    pub fn new(beam: &SectionBeam, plane: Plane, omega: f64, modes: usize) -> Result<Self, BeamError> {
+        if modes == 0 || modes > crate::MAX_BASIS {
+            return Err(BeamError::InvalidCount { name: "modes", value: modes, reason: "must be in 1..=64" });
+        }
+        let omega = flexhub_check::non_negative("omega", omega)?;
+        let model = TableModel::new(beam, modes);
+        let space = first_modes(&model.galerkin(plane), omega, modes)?;
+        let mut c = DMatrix::zeros(model.functions.functions(), modes);
+        for (j, v) in space.iter().enumerate() {
+            c.set_column(j, v);
+        }
+        Ok(Self { shapes: TableShapes { coefficients: model.normalised(c)?, ..model.functions.clone() } })
+    }
+
+    /// Number of shapes.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.shapes.coefficients.ncols()
+    }
+
+    /// Whether there are none (never, once built).
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Shape `k` (0-based) at `xi = x / l` in `[0, 1]`.
+    #[must_use]
+    pub fn phi(&self, k: usize, xi: f64) -> f64 {
+        let (mut out, mut scratch) = (Vec::new(), Vec::new());
+        self.shapes.eval(xi, &mut out, &mut scratch);
+        out.get(k).map_or(f64::NAN, |v| v[0])
+    }
+}

@@ -37,9 +37,14 @@
 //! f/4)`, crate docs), like those of a simulated free vibration:
 //! `omega_damped` is what a run oscillates at.
 
-use flexhub_chain::{identify, in_frequency_order, ChainGeometry, ChainMode, ChainSpec, ParamError, StepMap};
+use flexhub_beam::SectionModeShapes;
+use flexhub_chain::modes::MAC_MIN;
+use flexhub_chain::{
+    identify, identify_against, in_frequency_order, ChainError, ChainGeometry, ChainMode, ChainSpec,
+    ParamError, StepMap,
+};
 use flexhub_check::{check_all, non_negative, Rule};
-use flexhub_exact::{nonuniform, Problem, SectionProblem};
+use flexhub_exact::{nonuniform, Problem, SectionBeam, SectionProblem};
 
 use crate::chain::RapierChain;
 use crate::{RapierChainError, SpinProfile, MAX_RATIO};
@@ -225,18 +230,21 @@ fn nondimensional_map(
 
 /// Modes `1..=modes` of the chain of `spec` spinning at the nondimensional
 /// rate `eta`, by linearisation: what `flexhub chain --engine rapier` and
-/// the report's rapier chain both call. A chain with a section table (its
-/// nondimensional [`SectionProblem`], root scales) has its modes taken in
-/// frequency order ([`flexhub_chain::in_frequency_order`]; flexhub-exact
-/// has no mode shapes of a section problem to identify them by); any other
-/// is identified by shape ([`linear_modes`]).
+/// the report's rapier chain both call. Each mode is identified by its
+/// shape: a chain with a section table (its nondimensional
+/// [`SectionProblem`], root scales) against the table's own mode shapes at
+/// that spin ([`flexhub_beam::SectionModeShapes`], its Ritz model;
+/// flexhub-exact gives a table's frequencies, not its shapes,
+/// [`flexhub_chain::identify_against`]; where two of the table's shapes
+/// are too alike on the chain's links for the rule to certify a matching
+/// eigenvector, the frequency order, unchecked, [`ChainMode::mac`] 0); any
+/// other against the exact ones ([`linear_modes`]).
 ///
 /// # Errors
 /// Invalid spec, `eta`, `modes` or settings
 /// ([`RapierChainError::InvalidParameter`]), divergence, or a mode not
-/// identified ([`RapierChainError::Chain`]; with a section table,
-/// [`flexhub_chain::ChainError::Estimation`] for too few oscillatory
-/// eigenvalues).
+/// identified ([`RapierChainError::Chain`]); with a section table,
+/// [`RapierChainError::Beam`] if its mode shapes fail.
 pub fn chain_modes(
     spec: &ChainSpec,
     eta: f64,
@@ -258,8 +266,30 @@ pub fn chain_modes(
     if let Some(table) = &spec.table {
         let problem = SectionProblem::new(spec.plane, eta, alpha, mu, table).map_err(chain_error)?;
         let omega_1 = nonuniform::frequencies(&problem, 1).map_err(chain_error)?.omega[0];
-        let (nd, _, steps) = nondimensional_map(&build, ChainUnits::of(spec), eta, omega_1, settings)?;
-        return Ok(LinearModes { modes: quiet(in_frequency_order(&nd, omega_1, modes)?), steps });
+        let (nd, geometry, steps) = nondimensional_map(&build, ChainUnits::of(spec), eta, omega_1, settings)?;
+        // The table's own mode shapes at this spin (its Ritz model: the
+        // exact solver gives a table's frequencies, not its shapes), modes
+        // 1..=modes and the upper neighbour, on the problem's own groups.
+        let m0 = table.mass()[0];
+        let beam = SectionBeam::new((**table).clone(), 1.0, alpha, mu * m0).map_err(chain_error)?;
+        let spin = eta * beam.frequency_scale(spec.plane);
+        let count = (modes + 1).min(flexhub_beam::MAX_BASIS);
+        let shapes = SectionModeShapes::new(&beam, spec.plane, spin, count)?;
+        let shapes = &shapes;
+        let phis: Vec<_> = (0..shapes.len()).map(|k| move |xi: f64| shapes.phi(k, xi)).collect();
+        let reference: Vec<&dyn Fn(f64) -> f64> = phis.iter().map(|phi| phi as &dyn Fn(f64) -> f64).collect();
+        let found = match identify_against(&nd, &geometry, &reference, omega_1, modes) {
+            Ok(found) => found,
+            // The eigenvector matched, but two of the table's shapes are too
+            // alike on these links for the rule to certify it (measured: the
+            // NREL 5 MW blade's flap modes 1 and 2 on 32 equal links): the
+            // frequency order, unchecked (`mac` 0), as without shapes.
+            Err(ChainError::ModeNotIdentified { best_mac, .. }) if best_mac >= MAC_MIN => {
+                in_frequency_order(&nd, omega_1, modes)?
+            }
+            Err(e) => return Err(e.into()),
+        };
+        return Ok(LinearModes { modes: quiet(found), steps });
     }
     let problem = Problem::new(spec.plane, eta, alpha, mu).map_err(chain_error)?;
     linear_modes(&build, ChainUnits::of(spec), &problem, modes, settings)
