@@ -59,7 +59,7 @@ impl Residual<'_> {
         let t = self.tables;
         let n2 = self.f.len();
         let mut values = t.point_values();
-        let (mut u, mut qm) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        let (mut u, mut qm, mut prefix) = (vec![0.0; x.len()], vec![0.0; x.len()], vec![0.0; x.len()]);
         t.values(x, &mut u, &mut values);
         let mut out = DVector::zeros(x.len());
         let zero = vec![0.0; x.len()];
@@ -69,7 +69,7 @@ impl Residual<'_> {
             (x, &values),
             &zero,
             v,
-            (&mut u, &mut qm),
+            (&mut u, &mut qm, &mut prefix),
             |_, _, _| 0.0,
             out.as_mut_slice(),
             None,
@@ -171,6 +171,7 @@ impl FlexBeam {
             let gyro = r.jacobian(x.as_slice(), true, DIFF_STEP * l);
             let mut mass = DMatrix::zeros(nx, nx);
             let (mut u, mut qm, mut out) = (vec![0.0; nx], vec![0.0; nx], vec![0.0; nx]);
+            let mut prefix = vec![0.0; nx];
             let mut values = t.point_values();
             t.values(x.as_slice(), &mut u, &mut values);
             let zero = vec![0.0; nx];
@@ -181,7 +182,7 @@ impl FlexBeam {
                 (x.as_slice(), &values),
                 &zero,
                 &zero,
-                (&mut u, &mut qm),
+                (&mut u, &mut qm, &mut prefix),
                 |_, _, _| 0.0,
                 &mut out,
                 Some(mass.as_mut_slice()),

@@ -86,6 +86,10 @@ pub(crate) struct SecondOrder {
     u: Vec<f64>,
     u2: Vec<f64>,
     qm: Vec<f64>,
+    /// The foreshortening remainder's running gradient (`2n + m`) and the
+    /// rates' second derivatives `v^T s_k'' v` at every point.
+    prefix: Vec<f64>,
+    curving: Vec<f64>,
     dq: DVector<f64>,
     rate: DVector<f64>,
     delta: DVector<f64>,
@@ -118,6 +122,8 @@ impl SecondOrder {
             u: vec![0.0; n2],
             u2: vec![0.0; n2],
             qm: vec![0.0; n2],
+            prefix: vec![0.0; n2],
+            curving: vec![0.0; points],
             dq: DVector::zeros(n2),
             rate: DVector::zeros(n2),
             delta: DVector::zeros(n2),
@@ -268,6 +274,8 @@ impl FlexBeam {
             u,
             u2,
             qm,
+            prefix,
+            curving,
             force,
             zero,
             jac,
@@ -283,14 +291,15 @@ impl FlexBeam {
         tables.values(qx, u, values);
         jac.fill(0.0);
         let v = vx.as_slice();
+        tables.double_foreshortening(qx, v, u2, curving);
         tables.force(
             terms,
             &loads,
             (qx, values),
             zero.as_slice(),
             v,
-            (u, qm),
-            |k, _, _| tables.double_foreshortening(k, v, u2),
+            (u, qm, prefix),
+            |k, _, _| curving[k],
             force.as_mut_slice(),
             Some(jac.as_mut_slice()),
         );
@@ -386,6 +395,7 @@ fn newton(so: &mut SecondOrder, h: f64, w: &Workspace, loads: &Loads) -> Result<
         s_start,
         u,
         qm,
+        prefix,
         dq,
         rate,
         delta,
@@ -433,7 +443,7 @@ fn newton(so: &mut SecondOrder, h: f64, w: &Workspace, loads: &Loads) -> Result<
             (q0, values),
             dq.as_slice(),
             rate.as_slice(),
-            (u, qm),
+            (u, qm, prefix),
             |k, _, ds| 2.0 * (ds - h * s0[k]) / (h * h),
             force.as_mut_slice(),
             (it == 0).then_some(tangent.as_mut_slice()),

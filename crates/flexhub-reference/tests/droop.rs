@@ -74,3 +74,18 @@ fn drooping_blade_peaks_measured() {
         }
     }
 }
+
+#[test]
+#[ignore = "scratch"]
+fn scratch_droop() {
+    let t_end = drooping().spinup.t_end;
+    let truth = [(4.0, -0.8973455815), (6.0, -1.064665731), (10.0, -1.290556952)];
+    for (om, tr) in truth {
+        let scene = drooping().with_omega_s(om);
+        for n in [4, 8] {
+            let t = std::time::Instant::now();
+            let m = peaks(&spinup(&scene, Model::SecondOrder, 1e-3, t_end, n).unwrap());
+            println!("Os {om} n {n}: {m:?} rel {:.3e} ({:?})", m.0 / tr - 1.0, t.elapsed());
+        }
+    }
+}

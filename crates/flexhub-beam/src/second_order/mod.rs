@@ -41,6 +41,7 @@
 //! matrices `D(xi) = int_0^xi phi' phi'^T` tabulated at its nodes (computed
 //! once per beam).
 
+mod exact;
 mod stretched;
 mod tables;
 
@@ -206,6 +207,10 @@ pub(crate) struct Tables {
     pub(crate) ddpsi: Vec<f64>,
     pub(crate) ea: f64,
     pub(crate) avf: GaussLegendre,
+    /// The panels' `xi`-width and cumulative weights (`exact.rs`,
+    /// `POINTS x POINTS`, row-major; times the width on the beam).
+    width: f64,
+    within: Vec<f64>,
 }
 
 impl Tables {
@@ -290,6 +295,7 @@ impl Tables {
             (out.py[k], out.pz[k]) = self.pair(&self.dphi, k, q);
             (out.ry[k], out.rz[k]) = self.pair(&self.ddphi, k, q);
         }
+        self.add_remainder(q, &mut out.s);
     }
 
     /// The second-order generalised force of a step from `q0` (point
@@ -307,7 +313,7 @@ impl Tables {
         (q0, v0): (&[f64], &PointValues),
         dq: &[f64],
         rate: &[f64],
-        (u, qm): (&mut [f64], &mut [f64]),
+        (u, qm, prefix): (&mut [f64], &mut [f64], &mut [f64]),
         mut kinetic: impl FnMut(usize, &[f64], f64) -> f64,
         out: &mut [f64],
         mut mass_out: Option<&mut [f64]>,
@@ -319,6 +325,8 @@ impl Tables {
             *m = a + 0.5 * b;
         }
         let il = 1.0 / self.length;
+        prefix.fill(0.0);
+        let mut panel = exact::Panel::default();
         for k in 0..self.len() {
             // u at the midpoint q_m = q0 + dq/2 (in `qm`), column by column.
             let d = &self.fore[k * n * n..(k + 1) * n * n];
@@ -330,6 +338,15 @@ impl Tables {
                     *y += c * a;
                     *z += c * b;
                 }
+            }
+            // The remainder's discrete gradient (`exact.rs`), panel by panel.
+            let first = k - k % POINTS;
+            if k < self.points && k == first {
+                panel = self.panel(first, (&v0.py, &v0.pz), dq);
+            }
+            self.add_remainder_gradient(k, first, &panel, prefix, u);
+            if k < self.points && k + 1 == first + POINTS {
+                self.close_panel(first, &panel, prefix);
             }
             let psi = self.psi_at(k);
             for (uj, &p) in u[n2..].iter_mut().zip(psi) {
@@ -427,22 +444,27 @@ impl Tables {
         let (mut gy, mut gz) = (0.0, 0.0);
         let (mut hy, mut hz) = (0.0, 0.0);
         if terms.exact_foreshortening {
-            // U = w N / (8 l^3) A^2, A = p_y^2 + p_z^2; grad = w N / (2 l^3) A_bar p_m phi'.
+            // U = w l N g(A) (`exact.rs`); grad = its divided difference times grad A(q_m).
             let tension = loads.spin * self.n_w[k] + loads.axial * self.n_a[k];
-            let a_bar = 0.5 * (py * py + pz * pz + py1 * py1 + pz1 * pz1);
-            let c = w * tension / (2.0 * l * l * l) * a_bar;
+            let c = self.tension_slope(k, tension, (py, pz), (py1, pz1));
             gy += c * pym;
             gz += c * pzm;
         }
         if curvature {
-            // U = w / (2 l^5) C CE; grad_y = w / (2 l^5) (CE_bar + EI_y C_bar) (phi' r_y + phi'' p_y).
+            // U = w / (2 l^5) h P, P = C CE, h = 1/(1 - A): the mean of h times P's
+            // discrete gradient, grad_y P = (CE_bar + EI_y C_bar) (phi' r_y + phi'' p_y),
+            // plus P_bar h_0 h_1 grad A (the divided difference of h is h_0 h_1).
             let [ey, ez] = self.ei[k];
-            let c_bar = 0.5 * (py * ry + pz * rz + py1 * ry1 + pz1 * rz1);
-            let ce_bar = 0.5 * (ey * (py * ry + py1 * ry1) + ez * (pz * rz + pz1 * rz1));
+            let (c0, c1) = (py * ry + pz * rz, py1 * ry1 + pz1 * rz1);
+            let (ce0, ce1) = (ey * py * ry + ez * pz * rz, ey * py1 * ry1 + ez * pz1 * rz1);
+            let (c_bar, ce_bar) = (0.5 * (c0 + c1), 0.5 * (ce0 + ce1));
+            let (h0, h1) = (self.curvature_factor(py, pz), self.curvature_factor(py1, pz1));
             let c = w / (2.0 * l.powi(5));
-            let (cy, cz) = (c * (ce_bar + ey * c_bar), c * (ce_bar + ez * c_bar));
-            gy += cy * rym;
-            gz += cz * rzm;
+            let ch = c * 0.5 * (h0 + h1);
+            let (cy, cz) = (ch * (ce_bar + ey * c_bar), ch * (ce_bar + ez * c_bar));
+            let ga = c * 0.5 * (c0 * ce0 + c1 * ce1) * h0 * h1 * 2.0 / (l * l);
+            gy += cy * rym + ga * pym;
+            gz += cz * rzm + ga * pzm;
             hy += cy * pym;
             hz += cz * pzm;
         }
@@ -491,13 +513,13 @@ impl Tables {
                 }
                 if terms.exact_foreshortening {
                     let tension = loads.spin * self.n_w[k] + loads.axial * self.n_a[k];
-                    let a = v.py[k] * v.py[k] + v.pz[k] * v.pz[k];
-                    e += w * tension / (8.0 * l * l * l) * a * a;
+                    e += self.tension_energy(k, tension, v.py[k], v.pz[k]);
                 }
                 if terms.exact_curvature && self.m == 0 {
                     let [ey, ez] = self.ei[k];
                     let (cy, cz) = (v.py[k] * v.ry[k], v.pz[k] * v.rz[k]);
-                    e += w / (2.0 * l.powi(5)) * (cy + cz) * (ey * cy + ez * cz);
+                    let h = self.curvature_factor(v.py[k], v.pz[k]);
+                    e += w / (2.0 * l.powi(5)) * h * (cy + cz) * (ey * cy + ez * cz);
                 }
             }
         }
@@ -510,12 +532,16 @@ impl Tables {
             self.foreshortening(k, q, u);
             *out = u.iter().zip(v).map(|(a, b)| a * b).sum();
         }
+        self.remainder_rates(q, v, false, sigma);
     }
 
-    /// `2 s_k(x)` of the bending part of a rate vector `x` (the `x''` term
-    /// of the continuous acceleration, `v^T (du/dq) v`: `u` is linear in
-    /// `q`, constant in `a`).
-    pub(crate) fn double_foreshortening(&self, k: usize, x: &[f64], u: &mut [f64]) -> f64 {
-        2.0 * self.bending_foreshortening(k, x, u)
+    /// `x^T (d^2 s_k / dq^2) x` at `q` for a rate vector `x` at every point
+    /// into `out` (the `x''` term of the continuous acceleration: `2 s_k(x)`
+    /// of the quadratic part, constant in `a`, plus the remainder's).
+    pub(crate) fn double_foreshortening(&self, q: &[f64], x: &[f64], u: &mut [f64], out: &mut [f64]) {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = 2.0 * self.bending_foreshortening(k, x, u);
+        }
+        self.remainder_rates(q, x, true, out);
     }
 }

@@ -186,7 +186,9 @@ mod tests {
         let force = |dq: &[f64], out: &mut Vec<f64>, u: &mut Vec<f64>, qm: &mut Vec<f64>| {
             let terms = SecondOrderTerms::all();
             let rate = vec![0.0; nx];
-            t.force(&terms, &Loads::default(), (&q0, &v0), dq, &rate, (u, qm), |_, _, _| 0.0, out, None);
+            let mut prefix = vec![0.0; nx];
+            let scratch = (u.as_mut_slice(), qm.as_mut_slice(), prefix.as_mut_slice());
+            t.force(&terms, &Loads::default(), (&q0, &v0), dq, &rate, scratch, |_, _, _| 0.0, out, None);
         };
         force(&dq, &mut out, &mut u, &mut qm);
         let work: f64 = -out.iter().zip(&dq).map(|(a, b)| a * b).sum::<f64>();

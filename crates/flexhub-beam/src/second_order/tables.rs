@@ -65,9 +65,12 @@ impl Tables {
             ddpsi: Vec::with_capacity(points * m),
             ea: axial.map_or(0.0, |a| a.ea_ratio * p.ei / (l * l)),
             avf: GaussLegendre::new(AVF_POINTS),
+            width: 1.0 / panels_n as f64,
+            within: Vec::new(),
         };
         let rule = GaussLegendre::new(POINTS);
-        let width = 1.0 / panels_n as f64;
+        t.within = super::exact::cumulative_weights(&rule);
+        let width = t.width;
         let (mut f, mut g, mut scratch) = (Vec::new(), Vec::new(), Vec::new());
         let mut start = vec![0.0; n * n];
         for panel in 0..panels_n {

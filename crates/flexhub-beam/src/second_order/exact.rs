@@ -1,0 +1,204 @@
+//! The exact inextensible kinematics beyond the fourth-order terms (module
+//! docs of [`super`]): with the squared slope `A = v'^2 + w'^2`, the
+//! foreshortening rate is `s' = 1 - sqrt(1 - A) = A/2 + g(A)` exactly, and
+//! the squared curvature of the centreline `r = (X - s, v, w)` (`X` the arc
+//! length) is `v''^2 + w''^2 + c^2 / (1 - A)`, `c = v'v'' + w'w''`. The
+//! quadratic `A/2` stays in the foreshortening matrices `D(xi)`; this module
+//! adds
+//!
+//! * the remainder `r(x) = int_0^x g(A) dx` to the foreshortening `s` of
+//!   S1-S4 at every point, a cumulative integral on the panels' own Gauss
+//!   nodes (each panel's 12-point interpolant integrated from the panel's
+//!   start: exact for polynomials of degree 11 per panel);
+//! * `g(A)` to the tension's potential (S5: `int N g(A) dx`, of which
+//!   `N A^2 / 8` is the quartic);
+//! * the factor `1 / (1 - A)` to the curvature's quartic (S6).
+//!
+//! Every point value of these terms is a function of `A` at a node, and `A`
+//! is quadratic in `q`, so `A(q_1) - A(q_0) = grad A(q_m) . dq` exactly and
+//! the divided difference `(f(A_1) - f(A_0)) / (A_1 - A_0)` (in closed form,
+//! without cancellation) times `grad A(q_m)` is the exact discrete gradient
+//! of `f(A)`: no Gauss mean and no correction is needed. Slopes reach `A = 1`
+//! only at a vertical tangent; beyond it the point values are NaN and the
+//! step fails with [`crate::BeamError::NoConvergence`].
+
+use super::{Tables, POINTS};
+use flexhub_exact::quadrature::GaussLegendre;
+
+/// `g(A) = 1 - sqrt(1 - A) - A/2` \[-\] (the foreshortening rate beyond `A/2`).
+pub(super) fn beyond(a: f64) -> f64 {
+    let s = 1.0 + (1.0 - a).sqrt();
+    0.5 * a * a / (s * s)
+}
+
+/// The divided difference of [`beyond`] between `a0` and `a1` (its
+/// derivative `1 / (2 sqrt(1 - A)) - 1/2` when they are equal) \[-\].
+pub(super) fn beyond_slope(a0: f64, a1: f64) -> f64 {
+    let (s0, s1) = ((1.0 - a0).sqrt(), (1.0 - a1).sqrt());
+    (a0 / (1.0 + s0) + a1 / (1.0 + s1)) / (2.0 * (s0 + s1))
+}
+
+/// The second derivative of [`beyond`], `1 / (4 (1 - A)^(3/2))` \[-\].
+fn beyond_curvature(a: f64) -> f64 {
+    0.25 / (1.0 - a).powf(1.5)
+}
+
+/// `c_ij = int_0^{x_i} L_j(t) dt` on one panel (`[0, 1]`), row-major, for
+/// the Lagrange polynomials `L_j` of the rule's nodes `x_j`.
+pub(super) fn cumulative_weights(rule: &GaussLegendre) -> Vec<f64> {
+    let x = &rule.nodes;
+    let lagrange = |j: usize, t: f64| -> f64 {
+        (0..x.len()).filter(|&m| m != j).map(|m| (t - x[m]) / (x[j] - x[m])).product()
+    };
+    let mut c = Vec::with_capacity(x.len() * x.len());
+    for &xi in x {
+        for j in 0..x.len() {
+            c.push(xi * rule.nodes.iter().zip(&rule.weights).map(|(&y, &w)| w * lagrange(j, xi * y)).sum::<f64>());
+        }
+    }
+    c
+}
+
+/// The remainder's gradient data at one panel's nodes for a step.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Panel {
+    /// `d(l g(A_j)) / dq`'s coefficients of `phi'_j` per plane (the
+    /// discrete gradient: divided difference times `2 p_m / l`).
+    by: [f64; POINTS],
+    bz: [f64; POINTS],
+}
+
+impl Tables {
+    /// `A` at beam node `k` for the `xi`-slopes `(py, pz)` \[-\].
+    fn squared_slope(&self, py: f64, pz: f64) -> f64 {
+        (py * py + pz * pz) / (self.length * self.length)
+    }
+
+    /// `out(k, l sum_j C_kj f(j))` for every point `k` (the beam nodes and
+    /// the tip) in order: the cumulative integral `int_0^{x_k}` of the node
+    /// values `f` (`xi`-weights `C`, module docs).
+    pub(super) fn cumulate(&self, mut f: impl FnMut(usize) -> f64, mut out: impl FnMut(usize, f64)) {
+        let mut total = 0.0;
+        let mut vals = [0.0; POINTS];
+        for first in (0..self.points).step_by(POINTS) {
+            for (j, v) in vals.iter_mut().enumerate() {
+                *v = f(first + j);
+            }
+            for i in 0..POINTS {
+                let row = &self.within[i * POINTS..(i + 1) * POINTS];
+                let local: f64 = row.iter().zip(&vals).map(|(c, v)| c * v).sum();
+                out(first + i, self.length * (total + self.width * local));
+            }
+            total += vals.iter().zip(&self.weight[first..first + POINTS]).map(|(v, w)| v * w).sum::<f64>();
+        }
+        out(self.points, self.length * total);
+    }
+
+    /// The remainder `r_k` of configuration `q` added to `s` (every point).
+    pub(super) fn add_remainder(&self, q: &[f64], s: &mut [f64]) {
+        self.cumulate(
+            |j| {
+                let (py, pz) = self.pair(&self.dphi, j, q);
+                beyond(self.squared_slope(py, pz))
+            },
+            |k, r| s[k] += r,
+        );
+    }
+
+    /// `dr_k/dq . v` (the remainder's rates, added to `sigma`) and, with
+    /// `second`, `v^T (d^2 r_k / dq^2) v` instead (the `x''` term of the
+    /// continuous acceleration).
+    pub(super) fn remainder_rates(&self, q: &[f64], v: &[f64], second: bool, out: &mut [f64]) {
+        let il2 = 1.0 / (self.length * self.length);
+        self.cumulate(
+            |j| {
+                let (py, pz) = self.pair(&self.dphi, j, q);
+                let (vy, vz) = self.pair(&self.dphi, j, v);
+                let a = self.squared_slope(py, pz);
+                let da = 2.0 * (py * vy + pz * vz) * il2;
+                if second {
+                    beyond_curvature(a) * da * da + beyond_slope(a, a) * 2.0 * (vy * vy + vz * vz) * il2
+                } else {
+                    beyond_slope(a, a) * da
+                }
+            },
+            |k, r| out[k] += r,
+        );
+    }
+
+    /// The panel starting at beam node `first` for the step `q0 -> q0 + dq`
+    /// (`py0`, `pz0` the start's `xi`-slopes at every node).
+    pub(super) fn panel(&self, first: usize, (py0, pz0): (&[f64], &[f64]), dq: &[f64]) -> Panel {
+        let mut p = Panel { by: [0.0; POINTS], bz: [0.0; POINTS] };
+        let c = 2.0 / self.length;
+        for j in 0..POINTS {
+            let k = first + j;
+            let (dy, dz) = self.pair(&self.dphi, k, dq);
+            let (y0, z0) = (py0[k], pz0[k]);
+            let gamma =
+                beyond_slope(self.squared_slope(y0, z0), self.squared_slope(y0 + dy, z0 + dz)) * c;
+            p.by[j] = gamma * (y0 + 0.5 * dy);
+            p.bz[j] = gamma * (z0 + 0.5 * dz);
+        }
+        p
+    }
+
+    /// Adds `d r_k / dq` (the discrete gradient of the step of `panel`) to
+    /// `u[..2n]` at point `k` (a beam node of the panel starting at `first`,
+    /// or the tip), with `prefix` the sum of the previous panels (2n).
+    pub(super) fn add_remainder_gradient(&self, k: usize, first: usize, panel: &Panel, prefix: &[f64], u: &mut [f64]) {
+        let n = self.n;
+        let (uy, uz) = u[..2 * n].split_at_mut(n);
+        for ((y, z), (py, pz)) in uy.iter_mut().zip(uz.iter_mut()).zip(prefix[..n].iter().zip(&prefix[n..2 * n])) {
+            *y += py;
+            *z += pz;
+        }
+        if k >= self.points {
+            return;
+        }
+        let row = &self.within[(k - first) * POINTS..(k - first + 1) * POINTS];
+        for j in 0..POINTS {
+            let dphi = &self.dphi[(first + j) * n..(first + j + 1) * n];
+            let c = self.width * row[j];
+            let (cy, cz) = (c * panel.by[j], c * panel.bz[j]);
+            for ((y, z), d) in uy.iter_mut().zip(uz.iter_mut()).zip(dphi) {
+                *y += cy * d;
+                *z += cz * d;
+            }
+        }
+    }
+
+    /// Adds the panel starting at `first` to `prefix` (its full integral).
+    pub(super) fn close_panel(&self, first: usize, panel: &Panel, prefix: &mut [f64]) {
+        let n = self.n;
+        let (py, pz) = prefix[..2 * n].split_at_mut(n);
+        for j in 0..POINTS {
+            let k = first + j;
+            let dphi = &self.dphi[k * n..(k + 1) * n];
+            let w = self.weight[k];
+            let (cy, cz) = (w * panel.by[j], w * panel.bz[j]);
+            for ((y, z), d) in py.iter_mut().zip(pz.iter_mut()).zip(dphi) {
+                *y += cy * d;
+                *z += cz * d;
+            }
+        }
+    }
+
+    /// The tension's potential on the foreshortening beyond `A/2` (S5): `w l N g(A)` at
+    /// beam node `k` \[J\] for the `xi`-slopes `(py, pz)`.
+    pub(super) fn tension_energy(&self, k: usize, tension: f64, py: f64, pz: f64) -> f64 {
+        self.weight[k] * self.length * tension * beyond(self.squared_slope(py, pz))
+    }
+
+    /// The coefficient `G` of S5's discrete gradient `G p_m phi'` at beam
+    /// node `k` between the `xi`-slopes `(py0, pz0)` and `(py1, pz1)`.
+    pub(super) fn tension_slope(&self, k: usize, tension: f64, (py0, pz0): (f64, f64), (py1, pz1): (f64, f64)) -> f64 {
+        let g = beyond_slope(self.squared_slope(py0, pz0), self.squared_slope(py1, pz1));
+        self.weight[k] * self.length * tension * g * 2.0 / (self.length * self.length)
+    }
+
+    /// `1 / (1 - A)` for the `xi`-slopes `(py, pz)` (S6's factor).
+    pub(super) fn curvature_factor(&self, py: f64, pz: f64) -> f64 {
+        1.0 / (1.0 - self.squared_slope(py, pz))
+    }
+}
