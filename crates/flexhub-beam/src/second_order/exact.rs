@@ -53,7 +53,14 @@ pub(super) fn cumulative_weights(rule: &GaussLegendre) -> Vec<f64> {
     let mut c = Vec::with_capacity(x.len() * x.len());
     for &xi in x {
         for j in 0..x.len() {
-            c.push(xi * rule.nodes.iter().zip(&rule.weights).map(|(&y, &w)| w * lagrange(j, xi * y)).sum::<f64>());
+            c.push(
+                xi * rule
+                    .nodes
+                    .iter()
+                    .zip(&rule.weights)
+                    .map(|(&y, &w)| w * lagrange(j, xi * y))
+                    .sum::<f64>(),
+            );
         }
     }
     c
@@ -135,8 +142,7 @@ impl Tables {
             let k = first + j;
             let (dy, dz) = self.pair(&self.dphi, k, dq);
             let (y0, z0) = (py0[k], pz0[k]);
-            let gamma =
-                beyond_slope(self.squared_slope(y0, z0), self.squared_slope(y0 + dy, z0 + dz)) * c;
+            let gamma = beyond_slope(self.squared_slope(y0, z0), self.squared_slope(y0 + dy, z0 + dz)) * c;
             p.by[j] = gamma * (y0 + 0.5 * dy);
             p.bz[j] = gamma * (z0 + 0.5 * dz);
         }
@@ -146,10 +152,19 @@ impl Tables {
     /// Adds `d r_k / dq` (the discrete gradient of the step of `panel`) to
     /// `u[..2n]` at point `k` (a beam node of the panel starting at `first`,
     /// or the tip), with `prefix` the sum of the previous panels (2n).
-    pub(super) fn add_remainder_gradient(&self, k: usize, first: usize, panel: &Panel, prefix: &[f64], u: &mut [f64]) {
+    pub(super) fn add_remainder_gradient(
+        &self,
+        k: usize,
+        first: usize,
+        panel: &Panel,
+        prefix: &[f64],
+        u: &mut [f64],
+    ) {
         let n = self.n;
         let (uy, uz) = u[..2 * n].split_at_mut(n);
-        for ((y, z), (py, pz)) in uy.iter_mut().zip(uz.iter_mut()).zip(prefix[..n].iter().zip(&prefix[n..2 * n])) {
+        for ((y, z), (py, pz)) in
+            uy.iter_mut().zip(uz.iter_mut()).zip(prefix[..n].iter().zip(&prefix[n..2 * n]))
+        {
             *y += py;
             *z += pz;
         }
@@ -192,7 +207,13 @@ impl Tables {
 
     /// The coefficient `G` of S5's discrete gradient `G p_m phi'` at beam
     /// node `k` between the `xi`-slopes `(py0, pz0)` and `(py1, pz1)`.
-    pub(super) fn tension_slope(&self, k: usize, tension: f64, (py0, pz0): (f64, f64), (py1, pz1): (f64, f64)) -> f64 {
+    pub(super) fn tension_slope(
+        &self,
+        k: usize,
+        tension: f64,
+        (py0, pz0): (f64, f64),
+        (py1, pz1): (f64, f64),
+    ) -> f64 {
         let g = beyond_slope(self.squared_slope(py0, pz0), self.squared_slope(py1, pz1));
         self.weight[k] * self.length * tension * g * 2.0 / (self.length * self.length)
     }
