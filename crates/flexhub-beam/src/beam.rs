@@ -366,6 +366,9 @@ impl FlexBeam {
             flexhub_check::all_finite(name, x.iter())?;
         }
         flexhub_check::finite("time", time)?;
+        if let (Model::SecondOrder, Some(so)) = (self.model, self.second.as_deref()) {
+            so.tables.check_slopes(q.as_slice())?;
+        }
         motion.validate()
     }
 

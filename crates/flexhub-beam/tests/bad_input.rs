@@ -65,12 +65,20 @@ fn second_order_refuses_what_it_cannot_step() {
     let before = beam.state().clone();
     assert_eq!(name_of(beam.step(1e-3, &BaseMotion::spin_z(1.0, 0.0)).unwrap_err()), "rho_inf");
     assert_eq!(beam.state(), &before);
-    // A deflection of twice the length at 100 rad/s, one step of 1 s: far
-    // outside the model (slope ~ 3), the Newton solve diverges.
+    // A deflection of twice the length (slope ~ 3): no inextensible beam
+    // has it, refused by name with the state untouched.
     let mut beam = so().build().unwrap();
     let mut q = nalgebra::DVector::zeros(6);
     q[0] = 20.0;
     let motion = BaseMotion::spin_z(100.0, 50.0);
+    let before = beam.state().clone();
+    let err = beam.set_state(0.0, q.clone(), nalgebra::DVector::zeros(6), &motion).unwrap_err();
+    assert_eq!(name_of(err.clone()), "q");
+    assert!(err.to_string().contains("vertical tangent"), "{err}");
+    assert_eq!(beam.state(), &before);
+    // A deflection of 0.6 lengths (slope ~ 0.9) at 100 rad/s, one step of
+    // 1 s: far outside the model, the Newton solve diverges.
+    q[0] = 6.0;
     beam.set_state(0.0, q, nalgebra::DVector::zeros(6), &motion).unwrap();
     let before = beam.state().clone();
     match beam.step(1.0, &motion).unwrap_err() {

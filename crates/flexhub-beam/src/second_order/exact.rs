@@ -23,6 +23,8 @@
 //! step fails with [`crate::BeamError::NoConvergence`].
 
 use super::{Tables, POINTS};
+use crate::BeamError;
+use flexhub_check::ParamError;
 use flexhub_exact::quadrature::GaussLegendre;
 
 /// `g(A) = 1 - sqrt(1 - A) - A/2` \[-\] (the foreshortening rate beyond `A/2`).
@@ -76,6 +78,26 @@ pub(super) struct Panel {
 }
 
 impl Tables {
+    /// Refuses bending coordinates `q` (2n) whose slope reaches a vertical
+    /// tangent (`A >= 1`) at a node: the kinematics are undefined there.
+    ///
+    /// # Errors
+    /// [`ParamError`] on `q` naming the largest slope `sqrt(A)`.
+    pub(crate) fn check_slopes(&self, q: &[f64]) -> Result<(), BeamError> {
+        let worst = (0..self.points)
+            .map(|k| {
+                let (py, pz) = self.pair(&self.dphi, k, q);
+                self.squared_slope(py, pz)
+            })
+            .fold(0.0, f64::max);
+        if worst < 1.0 {
+            return Ok(());
+        }
+        let reason = "the SecondOrder model's slope sqrt(v'^2 + w'^2) reaches 1 at some point \
+                      (a vertical tangent): outside its inextensible kinematics";
+        Err(ParamError::rule("q", worst.sqrt(), reason).into())
+    }
+
     /// `A` at beam node `k` for the `xi`-slopes `(py, pz)` \[-\].
     fn squared_slope(&self, py: f64, pz: f64) -> f64 {
         (py * py + pz * pz) / (self.length * self.length)
@@ -221,5 +243,132 @@ impl Tables {
     /// `1 / (1 - A)` for the `xi`-slopes `(py, pz)` (S6's factor).
     pub(super) fn curvature_factor(&self, py: f64, pz: f64) -> f64 {
         1.0 / (1.0 - self.squared_slope(py, pz))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{beyond, beyond_slope};
+    use crate::second_order::{Loads, SecondOrderTerms, Tables};
+    use crate::{BaseMotion, FlexBeamBuilder, Model};
+    use nalgebra::Vector3;
+
+    /// An inextensible beam's tables (6 modes, 2 panels).
+    fn tables() -> Tables {
+        let beam = FlexBeamBuilder::new(2.0, 1.5, 3.0).modes(6).model(Model::SecondOrder).build().unwrap();
+        beam.second.as_ref().unwrap().tables.clone()
+    }
+
+    /// A configuration with squared slopes up to about 0.3.
+    fn state(t: &Tables, phase: f64) -> Vec<f64> {
+        (0..t.coordinates()).map(|i| 0.15 / (1 + i % t.n) as f64 * (1.3 * i as f64 + phase).sin()).collect()
+    }
+
+    /// A constant spin about a skew axis (every A term nonzero) under gravity.
+    fn loads() -> Loads {
+        Loads::new(
+            &BaseMotion::constant_spin(Vector3::new(1.0, 2.0, 6.0))
+                .with_gravity(Vector3::new(3.0, -2.0, -9.81)),
+        )
+    }
+
+    fn energy(t: &Tables, loads: &Loads, x: &[f64]) -> f64 {
+        let mut v = t.point_values();
+        t.values(x, &mut vec![0.0; x.len()], &mut v);
+        t.energy(&SecondOrderTerms::all(), loads, x, &v, &vec![0.0; t.len()])
+    }
+
+    /// `g` and its divided difference: the closed forms against the
+    /// definitions (`1e-15` absolute; the divided difference at equal ends
+    /// is the derivative, checked by central differences, step `1e-5`).
+    #[test]
+    fn the_remainder_function_and_its_divided_difference() {
+        for a in [1e-6, 0.01, 0.3, 0.9] {
+            assert!((beyond(a) - (1.0 - (1.0 - a).sqrt() - 0.5 * a)).abs() <= 1e-15);
+            let b = 0.7 * a;
+            let dd = (beyond(a) - beyond(b)) / (a - b);
+            assert!((beyond_slope(a, b) - dd).abs() <= 1e-15 / (a - b), "{a}");
+            let h = 1e-5 * a;
+            let fd = (beyond(a + h) - beyond(a - h)) / (2.0 * h);
+            assert!((beyond_slope(a, a) - fd).abs() <= 1e-8 * fd, "{a}: {} vs {fd}", beyond_slope(a, a));
+        }
+        // The series A^2/8 + A^3/16 + 5 A^4/128 + ...: the sextic and beyond.
+        let a = 0.1_f64;
+        let rest = (beyond(a) - a * a / 8.0 - a.powi(3) / 16.0) / a.powi(4);
+        assert!((0.039..0.05).contains(&rest), "{rest}");
+    }
+
+    /// The cumulative rule integrates a smooth function from the root to
+    /// every point: `int_0^x cos(3 x / l) dx` to `1e-13` of `l`.
+    #[test]
+    fn the_cumulative_rule_integrates_to_every_point() {
+        let t = tables();
+        let (l, r) = (t.length, t.arm[t.points] - t.length);
+        let xi = |k: usize| (t.arm[k] - r) / l;
+        let mut worst = 0.0_f64;
+        t.cumulate(
+            |j| (3.0 * xi(j)).cos(),
+            |k, v| worst = worst.max((v - l * (3.0 * xi(k)).sin() / 3.0).abs()),
+        );
+        assert!(worst <= 1e-13 * l, "{worst:e}");
+    }
+
+    /// Under a constant skew spin the force is the exact discrete gradient
+    /// of the second-order potential: `-Q . dq = V(q_1) - V(q_0)` to
+    /// round-off (`64 eps` of the energies) for a step to slopes near 0.3
+    /// (where the quartic truncation would leave `O(A^3)`); at `dq = 0` it
+    /// is the gradient (central differences, `h = 1e-6`: truncation `~h^2`).
+    /// The rates `sigma = ds/dq . v` and the second derivatives of `s`
+    /// match differences of the point values (`1e-6`).
+    #[test]
+    fn the_exact_terms_are_discrete_gradients() {
+        let (t, loads) = (tables(), loads());
+        let nx = t.coordinates();
+        let (q0, dq) = (state(&t, 0.0), state(&t, 2.0));
+        let q1: Vec<f64> = q0.iter().zip(&dq).map(|(a, b)| a + b).collect();
+        let mut v0 = t.point_values();
+        let (mut u, mut qm, mut prefix, mut out) =
+            (vec![0.0; nx], vec![0.0; nx], vec![0.0; nx], vec![0.0; nx]);
+        t.values(&q0, &mut u, &mut v0);
+        let largest = (0..t.points).map(|k| t.squared_slope(v0.py[k], v0.pz[k])).fold(0.0, f64::max);
+        assert!(largest > 0.1 && largest < 0.6, "slopes^2 up to {largest}");
+        let terms = SecondOrderTerms::all();
+        let zero = vec![0.0; nx];
+        let scratch = (u.as_mut_slice(), qm.as_mut_slice(), prefix.as_mut_slice());
+        t.force(&terms, &loads, (&q0, &v0), &dq, &zero, scratch, |_, _, _| 0.0, &mut out, None);
+        let work: f64 = -out.iter().zip(&dq).map(|(a, b)| a * b).sum::<f64>();
+        let (e0, e1) = (energy(&t, &loads, &q0), energy(&t, &loads, &q1));
+        let round_off = 64.0 * f64::EPSILON * (e0.abs() + e1.abs());
+        println!("V0 {e0:.6e}, V1 {e1:.6e}, balance {:.1e}", e1 - e0 - work);
+        assert!((e1 - e0 - work).abs() <= round_off, "{} vs {round_off}", e1 - e0 - work);
+        let scratch = (u.as_mut_slice(), qm.as_mut_slice(), prefix.as_mut_slice());
+        t.force(&terms, &loads, (&q0, &v0), &zero, &zero, scratch, |_, _, _| 0.0, &mut out, None);
+        let h = 1e-6;
+        let shifted = |i: usize, by: f64| -> Vec<f64> {
+            let mut q = q0.clone();
+            q[i] += by;
+            q
+        };
+        for i in 0..nx {
+            let fd = (energy(&t, &loads, &shifted(i, h)) - energy(&t, &loads, &shifted(i, -h))) / (2.0 * h);
+            assert!((fd + out[i]).abs() <= 1e-6 * (1.0 + fd.abs()), "{i}: {fd} vs {}", -out[i]);
+        }
+        // Rates and second derivatives of s along v = dq.
+        let s_at = |x: f64| -> Vec<f64> {
+            let q: Vec<f64> = q0.iter().zip(&dq).map(|(a, b)| a + x * b).collect();
+            let mut v = t.point_values();
+            t.values(&q, &mut vec![0.0; nx], &mut v);
+            v.s
+        };
+        let (sp, sm, s0) = (s_at(1e-4), s_at(-1e-4), s_at(0.0));
+        let (mut sigma, mut second) = (vec![0.0; t.len()], vec![0.0; t.len()]);
+        t.rates(&q0, &dq, &mut u, &mut sigma);
+        t.double_foreshortening(&q0, &dq, &mut u, &mut second);
+        for k in 0..t.len() {
+            let rate = (sp[k] - sm[k]) / 2e-4;
+            let curve = (sp[k] - 2.0 * s0[k] + sm[k]) / 1e-8;
+            assert!((sigma[k] - rate).abs() <= 1e-6 * (1.0 + rate.abs()), "{k}: {} vs {rate}", sigma[k]);
+            assert!((second[k] - curve).abs() <= 1e-4 * (1.0 + curve.abs()), "{k}: {} vs {curve}", second[k]);
+        }
     }
 }
