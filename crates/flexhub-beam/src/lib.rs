@@ -96,27 +96,32 @@
 //!   changes of `N` due to the deflection itself, the axial inertia of
 //!   the foreshortening, axial elasticity, rotary and shear inertia of
 //!   the cross section, and the tip mass' rotary inertia (Euler-Bernoulli).
-//! * **Kept (SecondOrder only)**: everything of fourth order in the
-//!   energy (third order in the equations) that Stiffened drops, with the
-//!   axial displacement `-s` of (K1) in the kinematics
-//!   ([`second_order`], S1-S6): the Coriolis force of the foreshortening
+//! * **Kept (SecondOrder only)**: everything that Stiffened drops of the
+//!   exact inextensible kinematics, with the axial displacement `-s` of
+//!   (K1) in the kinematics and `s' = 1 - sqrt(1 - v'^2 - w'^2)` not
+//!   truncated ([`second_order`], S1-S6): the Coriolis force of the foreshortening
 //!   and on it, the rigid (Euler, centrifugal, base-acceleration, gravity)
 //!   loads on the foreshortened shape, the deflection-dependent axial load
 //!   (`N` from the actual, not the undeformed, configuration), the axial
 //!   inertia `s''` (the mass matrix `M_s + int u u^T dm`, `u = ds/dq`,
-//!   stays positive definite), and the fourth-order terms of the exact
-//!   inextensible foreshortening and curvature; with
+//!   stays positive definite), and the exact inextensible foreshortening
+//!   and curvature (every order in the slope; slopes reaching a vertical
+//!   tangent are refused); with
 //!   [`FlexBeamBuilder::ea_ratio`] also axial elasticity (S7, [`axial`]:
 //!   axial shapes, the stretch's Coriolis coupling, the loads on the
 //!   stretched position, and the bending law of the reference, the rate of
-//!   turn of the tangent `(v'/(1 + u_e'))'`, in place of `v''`). Still dropped: terms of
-//!   sixth order in the energy, axial elasticity unless `ea_ratio` is set
+//!   turn of the tangent `(v'/(1 + u_e'))'`, in place of `v''`, whose
+//!   curvature term stays the S6 quartic in the stretched slope). Still
+//!   dropped: axial elasticity unless `ea_ratio` is set
 //!   (inextensible: no axial modes), rotary and shear inertia, torsion (for `EI_y != EI_z` bent
 //!   in both planes the curvature term is the twist-free symmetric form).
 //!   The reaction ([`FlexBeam::reaction`]) stays first order. Measured
 //!   against the geometrically exact reference (`flexhub-reference`):
 //!   the Kane peaks agree to a few `1e-6` relative where Stiffened is
-//!   `1e-3` off (`tests/second_order.rs`).
+//!   `1e-3` off (`tests/second_order.rs`); the drooping blade's in-plane
+//!   peak (slopes near 0.3) to below `2e-4` where Stiffened is `0.46` off
+//!   (`flexhub-reference/tests/droop.rs`; the quartic truncation of the
+//!   kinematics left `4e-3`).
 
 //! ## Equations of motion
 //!

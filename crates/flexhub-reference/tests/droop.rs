@@ -75,17 +75,60 @@ fn drooping_blade_peaks_measured() {
     }
 }
 
+/// Richardson limit of three values whose knob doubles (or halves), with
+/// its correction as the error; the last value and change when the
+/// changes do not shrink.
+fn limit(v: [f64; 3]) -> (f64, f64) {
+    let (d1, d2) = (v[1] - v[0], v[2] - v[1]);
+    let r = d1 / d2;
+    if d2 != 0.0 && r > 1.0 {
+        (v[2] + d2 / (r - 1.0), (d2 / (r - 1.0)).abs())
+    } else {
+        (v[2], d2.abs())
+    }
+}
+
+/// Issue 16 item 2 at the three spin rates: the SecondOrder in-plane peak
+/// (static basis, n = 8, 1 ms) within 1e-3 of the reference's truth, where
+/// Stiffened is not. The truth is the full report's: the elements'
+/// Richardson limit (N = 8, 16, 32 at 1 ms) plus the step correction
+/// (N = 8 at 2, 1, 0.5 ms), its error the sum of both corrections. The
+/// budget: `|peak - truth| / |truth|` plus the truth's relative error plus
+/// the modal model's own discretisation (`|peak(n = 8) - peak(n = 6)|` for
+/// the basis, `|peak(1 ms) - peak(0.5 ms)|` for the step: both converge,
+/// so the larger setting's error is below the change), all below 1e-3.
+///
+/// Measured (this test, `--nocapture`, about 5 min): see the crate's
+/// `droop` notes in the module docs.
 #[test]
-#[ignore = "scratch"]
-fn scratch_droop() {
+#[ignore = "the reference's truth at three spin rates, about 5 min"]
+fn drooping_blade_inplane_within_1e_3_at_three_spin_rates() {
     let t_end = drooping().spinup.t_end;
-    let truth = [(4.0, -0.8973455815), (6.0, -1.064665731), (10.0, -1.290556952)];
-    for (om, tr) in truth {
-        let scene = drooping().with_omega_s(om);
-        for n in [4, 8] {
-            let t = std::time::Instant::now();
-            let m = peaks(&spinup(&scene, Model::SecondOrder, 1e-3, t_end, n).unwrap());
-            println!("Os {om} n {n}: {m:?} rel {:.3e} ({:?})", m.0 / tr - 1.0, t.elapsed());
-        }
+    for omega_s in [4.0, 6.0, 10.0] {
+        let scene = drooping().with_omega_s(omega_s);
+        let run = |elements: usize, dt: f64| {
+            let b = ReferenceBeam::new(scene.beam).elements(elements).gravity(scene.spinup.gravity);
+            peaks(&b.spinup(&scene.profile(), dt, t_end).unwrap()).0
+        };
+        let space = [8, 16, 32].map(|e| run(e, 1e-3));
+        let time = [2e-3, 1e-3, 5e-4].map(|dt| run(8, dt));
+        let ((s, es), (d, ed)) = (limit(space), limit(time));
+        let (truth, err) = (s + d - space[0], es + ed);
+        let modal = |model, n, dt| peaks(&spinup(&scene, model, dt, t_end, n).unwrap()).0;
+        let (second, coarse, fine) = (
+            modal(Model::SecondOrder, 8, 1e-3),
+            modal(Model::SecondOrder, 6, 1e-3),
+            modal(Model::SecondOrder, 8, 5e-4),
+        );
+        let gap = (second - truth).abs() / truth.abs();
+        let budget = gap + (err + (second - coarse).abs() + (second - fine).abs()) / truth.abs();
+        let stiffened = (modal(Model::Stiffened, 8, 1e-3) - truth).abs() / truth.abs();
+        println!(
+            "Omega_s = {omega_s}: truth {truth:.9} +- {err:.2e} (space {space:?}, time {time:?}); \
+             SecondOrder n = 8 {second:.9} (n = 6 {coarse:.9}, 0.5 ms {fine:.9}): gap {gap:.2e}, \
+             budget {budget:.2e}; Stiffened {stiffened:.2e}"
+        );
+        assert!(budget <= 1e-3, "Omega_s = {omega_s}: {budget:e}");
+        assert!(stiffened > 1e-3, "Omega_s = {omega_s}: {stiffened:e}");
     }
 }
