@@ -122,18 +122,20 @@ fn every_region_is_the_largest_deflection_below_its_level() {
         checked += 1;
     }
     assert_eq!(checked, 9 * 3 * 3, "nine settings, three levels, three spin rates");
-    // The claim on the drooping blade (1 g, Omega_s = 6): the
-    // second-order model is within 1e-2 where the Stiffened one is not.
-    let at = |setting: &str| {
-        droop
-            .iter()
-            .find(|r| {
-                r["gravity"].starts_with("9.81") && r["omega_s"].starts_with('6') && r["setting"] == setting
-            })
-            .and_then(|r| num(r, "error_bound"))
-            .unwrap()
-    };
-    assert!(at("SecondOrder static n=8") < 1e-2 && at("Stiffened static n=8") > 1e-1);
+    // The claim on the drooping blade (1 g, Omega_s = 4, 6, 10):
+    // every second-order setting is within 1e-3 (its bound: both peaks'
+    // gaps plus the truth's error estimate) where no Stiffened one is.
+    let mut claimed = 0;
+    for r in droop.iter().filter(|r| r["gravity"].starts_with("9.81")) {
+        let Some(bound) = num(r, "error_bound") else { continue };
+        if r["setting"].starts_with("SecondOrder") {
+            assert!(bound <= 1e-3, "{r:?}");
+            claimed += 1;
+        } else if r["setting"].starts_with("Stiffened") {
+            assert!(bound > 1e-3, "{r:?}");
+        }
+    }
+    assert_eq!(claimed, 3 * 4, "four second-order settings at three spin rates");
 }
 
 /// The hierarchy at the extremes (`extremes_spinup.csv`): each scene's

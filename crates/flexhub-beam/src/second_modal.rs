@@ -105,8 +105,10 @@ impl Residual<'_> {
             (rp - rm) / (2.0 * h)
         };
         for j in 0..nx {
-            let richardson = (difference(j, d) * 4.0 - difference(j, 2.0 * d)) / 3.0;
-            jac.set_column(j, &richardson);
+            let (d1, d2, d4) = (difference(j, d), difference(j, 2.0 * d), difference(j, 4.0 * d));
+            // Two Richardson levels: exact for polynomials of degree <= 6.
+            let (r1, r2) = ((&d1 * 4.0 - &d2) / 3.0, (&d2 * 4.0 - &d4) / 3.0);
+            jac.set_column(j, &((r1 * 16.0 - r2) / 15.0));
         }
         jac
     }

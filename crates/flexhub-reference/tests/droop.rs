@@ -7,13 +7,21 @@
 //! -1.0645 m against the Stiffened -0.574.
 //!
 //! Measured (`drooping_blade_peaks_measured`, `--ignored`): reference
-//! N = 16 and 32 at 1 ms differ by 1.1e-4 (in-plane) and 7.5e-5 (droop)
-//! relative; the modal beams at n = 6 and 8 by below 1.2e-5. Against the
-//! N = 32 reference, SecondOrder n = 8: in-plane -3.61e-3, droop +6.94e-4;
-//! Stiffened: in-plane -0.460, droop +1.84e-2. Asserted: the SecondOrder
-//! droop within 1e-3 (the gap plus both discretisation residuals is 7.7e-4),
-//! its in-plane peak within 1e-2 (the fourth power of the slope, 8e-3, is
-//! the order of the terms it drops), and the Stiffened droop outside 1e-3.
+//! N = 16 and 32 at 1 ms differ by 4.5e-6 (in-plane) and 2.9e-6 (droop)
+//! relative; the modal beams at n = 6 and 8 by below 1.3e-5. Against the
+//! N = 32 reference at the same step, SecondOrder n = 8: in-plane -4.1e-6,
+//! droop +8.3e-7 (with the foreshortening truncated at its quartic, before
+//! session 12: -3.61e-3 and +6.94e-4); Stiffened: in-plane -0.460, droop
+//! +1.84e-2. Asserted here: both SecondOrder peaks within 1e-3 of N = 16
+//! (measured 1.2e-5 and 4.3e-6), the Stiffened droop outside 1e-3; and
+//! (`drooping_blade_inplane_within_1e_3_at_three_spin_rates`, ignored) the
+//! in-plane peak at 4, 6, 10 rad/s against the extrapolated truth.
+//!
+//! Measured there (6 min): truth -0.897345581 +- 1.35e-4, -1.064665731 +-
+//! 7.7e-5, -1.290556952 +- 1.2e-4 m; SecondOrder n = 8 at 1 ms is 1.47e-4,
+//! 1.77e-4, 8.3e-5 off, budgets (with the truth's error and the model's
+//! n = 6 and 0.5 ms changes) 4.4e-4, 3.1e-4, 2.0e-4; Stiffened 0.55, 0.46,
+//! 0.33.
 
 use flexhub_beam::{peak_tip_inplane, spinup, Model, Scene, SpinUpRow};
 use flexhub_reference::ReferenceBeam;
@@ -54,7 +62,7 @@ fn the_drooping_blade_is_within_1e_3_in_second_order_only() {
         "reference N = 16 {r:?}; relative (in-plane, droop): SecondOrder {second:?}, Stiffened {stiff:?}"
     );
     assert!(second.1.abs() <= 1e-3, "{second:?}");
-    assert!(second.0.abs() <= 1e-2, "{second:?}");
+    assert!(second.0.abs() <= 1e-3, "{second:?}");
     assert!(stiff.1.abs() > 1e-3 && stiff.0.abs() > 1e-1, "{stiff:?}");
 }
 
@@ -98,10 +106,9 @@ fn limit(v: [f64; 3]) -> (f64, f64) {
 /// the basis, `|peak(1 ms) - peak(0.5 ms)|` for the step: both converge,
 /// so the larger setting's error is below the change), all below 1e-3.
 ///
-/// Measured (this test, `--nocapture`, about 5 min): see the crate's
-/// `droop` notes in the module docs.
+/// Measured: module docs.
 #[test]
-#[ignore = "the reference's truth at three spin rates, about 5 min"]
+#[ignore = "the reference's truth at three spin rates, about 6 min"]
 fn drooping_blade_inplane_within_1e_3_at_three_spin_rates() {
     let t_end = drooping().spinup.t_end;
     for omega_s in [4.0, 6.0, 10.0] {

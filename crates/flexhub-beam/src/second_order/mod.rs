@@ -1,18 +1,20 @@
 //! The terms [`crate::Model::SecondOrder`] adds to [`crate::Model::Stiffened`]:
-//! the foreshortening `s(x) = 1/2 int_0^x (v'^2 + w'^2)` moves the beam's
-//! points axially by `-s`, so (crate docs, "Kept and dropped terms") the
-//! position is `r = (X - s, v, w)` exactly, the kinetic energy keeps
+//! the foreshortening `s(x) = int_0^x (1 - sqrt(1 - v'^2 - w'^2))` moves the
+//! beam's points axially by `-s`, so (crate docs, "Kept and dropped terms")
+//! the position is `r = (X - s, v, w)` exactly, the kinetic energy keeps
 //! `1/2 int s'^2 dm` and the rotating-frame loads act on `r`, not on the
-//! undeformed `(X, v, w)`. To fourth order in the energy (cubic in the
-//! equations) this adds, per unit mass at each point,
+//! undeformed `(X, v, w)`. With `A = v'^2 + w'^2` and `s = s_2 + r`, `s_2 =
+//! 1/2 int_0^x A` (the quadratic part, in the matrices `D`) and `r = int_0^x
+//! g(A)` (the remainder, `g(A) = 1 - sqrt(1 - A) - A/2 = A^2/8 + A^3/16 +
+//! ...`, `exact.rs`), this adds, per unit mass at each point,
 //!
 //! ```text
 //! Coriolis of the foreshortening   2 s' (omega_z, -omega_y) on (v, w);   2 (omega_y w' - omega_z v') on -s   (S1)
 //! rigid loads on -s e_x            -s (A_yx, A_zx) on (v, w)                                             (S2)
 //! deflection-dependent axial load  (-A_xx s + A_xy v + A_xz w) on -s                                     (S3)
 //! axial inertia                    -s'' on -s  (mass matrix M_s + int u u^T dm, u = ds/dq)               (S4)
-//! exact foreshortening             U = 1/8 int N (v'^2 + w'^2)^2 dx  (s' = 1 - sqrt(1 - v'^2 - w'^2))   (S5)
-//! exact curvature                  U = 1/2 int c (EI_y v'v'' + EI_z w'w'') dx,  c = v'v'' + w'w''        (S6)
+//! exact foreshortening             U = int N g(A) dx  (N A^2 / 8 its quartic)                            (S5)
+//! exact curvature                  U = 1/2 int c (EI_y v'v'' + EI_z w'w'') / (1 - A) dx,  c = v'v'' + w'w''   (S6)
 //! axial elasticity (finite EA)     -s -> u_e - s in S1-S4, U_a = EA/2 int u_e'^2 dx,                     (S7)
 //!                                  and v', v'' -> p = v'/(1 + u_e'), p' in U_1 and S6
 //! ```
@@ -28,12 +30,17 @@
 //! (`2n + m` entries) and `s` stands for the shortening `s - psi . a`;
 //! the bending law becomes the rate of turn of the stretched tangent
 //! (`stretched.rs`; its part beyond the linear `EI/2 int v''^2` is added
-//! here, and S6 is then taken in `p`).
+//! here, and S6 is then taken in `p`, as its quartic: the factor
+//! `1 / (1 - A)` is the inextensible curvature's).
 //!
 //! Every term of S1-S6 is a quadratic polynomial in the point values `s`,
-//! `v`, `w`, `v'^2 + w'^2`, `c` (themselves quadratic or linear in `q`), so
+//! `v`, `w`, `c`, `f(A)` (`v`, `w` linear in `q`; `c`, `A` quadratic), so
 //! the discrete gradient is the midpoint gradient with those values
-//! averaged over the step's ends (`second_step.rs`); S7's strain energy is
+//! averaged over the step's ends (`second_step.rs`), where a value's
+//! change over the step is exact: the quadratics' through their midpoint
+//! gradients, `f(A)`'s (`g`, `1/(1 - A)`, and `s`'s remainder, their
+//! cumulative integral) through the divided difference of `f` times `A`'s
+//! midpoint gradient (`exact.rs`); S7's strain energy is
 //! a polynomial whose gradient's mean along the step a 3-point Gauss rule
 //! integrates exactly, and its bending law, rational in the stretch, adds
 //! Gonzalez's correction to that mean (`stretched.rs`). The integrals run on the same
@@ -78,10 +85,11 @@ pub struct SecondOrderTerms {
     pub axial_load: bool,
     /// (S4) The axial inertia of the foreshortening (`s''`).
     pub axial_inertia: bool,
-    /// (S5) The fourth-order term of the inextensible foreshortening.
+    /// (S5) The tension's potential on the foreshortening beyond its
+    /// quadratic (the foreshortening of S1-S4 is exact whatever this flag).
     pub exact_foreshortening: bool,
-    /// (S6) The fourth-order term of the exact curvature (with finite EA,
-    /// in the stretched slope, S7).
+    /// (S6) The curvature beyond `v''^2 + w''^2` (with finite EA, its
+    /// quartic in the stretched slope, S7).
     pub exact_curvature: bool,
 }
 
