@@ -17,13 +17,19 @@
 //! axial rows). The derivatives are central differences, Richardson
 //! extrapolated, `D = (4 D(d) - D(2d)) / 3` with `d = `[`DIFF_STEP`]` l`:
 //! this is exact for polynomials of degree `<= 4`, and `Q` is affine in the
-//! rates and, inextensible, at most cubic in `x` (its potentials are
-//! quartic), so the only error is round-off, about `eps |Q| / d` (relative
-//! `~1e-12` of the stiffness; measured: `K_t` of a stretched beam's axial
-//! block against its analytic value in the unit tests). With finite `EA`
-//! the bending law is rational in the stretch `e` (`second_order/
-//! stretched.rs`), which adds the truncation `O(d^4)` of its fifth
-//! derivatives, relative `~(d/l)^4 = 1e-16`. The eigenvalues are those of
+//! rates and its quartic potentials are exact in it, so the error is
+//! round-off, about `eps |Q| / d` (relative `~1e-12` of the stiffness;
+//! measured: `K_t` of a stretched beam's axial block against its analytic
+//! value in the unit tests), and the truncation of what is not a
+//! polynomial: the exact kinematics' terms beyond the quartic (functions of
+//! the squared slope `A`, `second_order/exact.rs`), relative `~A^2`, and,
+//! with finite `EA`, the bending law rational in the stretch `e`
+//! (`second_order/stretched.rs`), relative `~(d/l)^4 = 1e-16`. So a bending
+//! column's step is `d` divided by its shape's largest slope
+//! `max |phi_j'|` (when above 1): no slope moves by more than `d/l`, `A <=
+//! 1.6e-7` on the stencil, `A^2 < 1e-13` (with `d` itself, the polynomial
+//! basis' steep shapes moved `A` to `~1e-4` and the frequencies by
+//! `~1e-9` relative). The eigenvalues are those of
 //! the first-order matrix `[0 I; -M^-1 K_t  -M^-1 G]`, as in
 //! [`FlexBeam::eigen`].
 //!
@@ -105,10 +111,10 @@ impl Residual<'_> {
             (rp - rm) / (2.0 * h)
         };
         for j in 0..nx {
-            let (d1, d2, d4) = (difference(j, d), difference(j, 2.0 * d), difference(j, 4.0 * d));
-            // Two Richardson levels: exact for polynomials of degree <= 6.
-            let (r1, r2) = ((&d1 * 4.0 - &d2) / 3.0, (&d2 * 4.0 - &d4) / 3.0);
-            jac.set_column(j, &((r1 * 16.0 - r2) / 15.0));
+            // A bending column's step moves no slope by more than `d / l` (module docs).
+            let h = d / self.tables.slope_scale(j).max(1.0);
+            let richardson = (difference(j, h) * 4.0 - difference(j, 2.0 * h)) / 3.0;
+            jac.set_column(j, &richardson);
         }
         jac
     }

@@ -98,6 +98,16 @@ impl Tables {
         Err(ParamError::rule("q", worst.sqrt(), reason).into())
     }
 
+    /// The largest `|phi_j'|` over the nodes (`xi`-derivative) of coordinate
+    /// `j` (`j < 2n`; 0 for an axial coordinate) \[-\].
+    pub(crate) fn slope_scale(&self, j: usize) -> f64 {
+        if j >= 2 * self.n {
+            return 0.0;
+        }
+        let i = j % self.n;
+        (0..self.points).map(|k| self.dphi[k * self.n + i].abs()).fold(0.0, f64::max)
+    }
+
     /// `A` at beam node `k` for the `xi`-slopes `(py, pz)` \[-\].
     fn squared_slope(&self, py: f64, pz: f64) -> f64 {
         (py * py + pz * pz) / (self.length * self.length)
