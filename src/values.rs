@@ -31,8 +31,9 @@ pub enum ModelArg {
     Linear,
     /// With the geometric (centrifugal) stiffness.
     Stiffened,
-    /// Second order in the deflection (linearised about the straight beam
-    /// it is the Stiffened model: same frequencies).
+    /// Stiffened plus the exact inextensible kinematics from the second
+    /// order in the deflection on (linearised about the straight beam it is
+    /// the Stiffened model: same frequencies).
     #[value(alias = "nonlinear")]
     SecondOrder,
     /// The geometrically exact reference beam (`--elements`, `--ea-ratio`),

@@ -38,16 +38,20 @@
 //!
 //! ## SecondOrder: the next order
 //!
-//! SecondOrder drops the terms of sixth order in the energy: one more
-//! factor `(delta / l)^2` of the same series,
+//! Up to session 11 SecondOrder truncated the inextensible kinematics at
+//! the fourth order in the energy, so its floor was the sixth order: one
+//! more factor `(delta / l)^2` of the same series,
 //!
 //! ```text
 //! e_2(Omega) = e_S(Omega) (delta_2 / l)^2,    delta_2 = |tip(q_2)|              (F2)
 //! ```
 //!
-//! an estimate of the order, not a bound (on the Kane spin-ups it is 1.1,
+//! an estimate of the order, not a bound (on the Kane spin-ups it was 1.1,
 //! 1.2 and 2.3 times SecondOrder n = 12's measured 4.1e-8, 2.8e-7, 1.9e-6
-//! of the length; `tests/decisions.rs`).
+//! of the length; `tests/decisions.rs`). Its kinematics are now exact
+//! (flexhub-beam, `second_order` S1-S6), so (F2) is the truncation it no
+//! longer makes: an upper estimate of its floor, kept until the floor of
+//! what it still drops (the reference's finite `EA`, torsion) is derived.
 //!
 //! On a section table ([`crate::section`]) both equilibria are the
 //! table's: its SecondOrder and Stiffened beams on the static basis, whose

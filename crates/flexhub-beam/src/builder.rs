@@ -18,13 +18,14 @@ pub enum Model {
     /// inertial load (seed eqs. 5-6).
     #[default]
     Stiffened,
-    /// [`Model::Stiffened`] plus every term of second order in the
-    /// deflection it drops: the foreshortening's axial displacement with
-    /// its inertia and Coriolis force, the rigid loads on the foreshortened
-    /// shape, the deflection-dependent axial load, and the fourth-order
-    /// terms of the inextensible foreshortening and curvature (crate docs,
-    /// "Kept and dropped terms"; [`crate::second_order`]). The equations
-    /// are cubic in `q`; the step is the energy-consistent midpoint rule
+    /// [`Model::Stiffened`] plus everything of the exact inextensible
+    /// kinematics it drops, from the second order in the deflection on:
+    /// the foreshortening's axial displacement with its inertia and
+    /// Coriolis force, the rigid loads on the foreshortened shape, the
+    /// deflection-dependent axial load, and the exact (not truncated)
+    /// inextensible foreshortening and curvature (crate docs, "Kept and
+    /// dropped terms"; [`crate::second_order`]). The equations are cubic
+    /// in `q` and beyond; the step is the energy-consistent midpoint rule
     /// solved by Newton's method ([`crate::second_step`]). Implicit
     /// midpoint only; linearised about the straight beam it is
     /// [`Model::Stiffened`] (eigen-analysis).
