@@ -289,8 +289,8 @@ fn gap_sentence(rows: &[ConvergedRow]) -> String {
          own error estimate, and it {} with the spin rate. Families that agree with the reference at every spin \
          rate: {}. The chains and the reference keep every term of the rotating beam; the Stiffened model keeps \
          the geometric stiffness to first order and drops the foreshortening's axial Coriolis force and inertia, \
-         the rigid loads on the foreshortened shape, the deflection-dependent axial load and the fourth-order \
-         terms of the exact foreshortening and curvature (crate docs of `flexhub-beam`, \"Kept and dropped \
+         the rigid loads on the foreshortened shape, the deflection-dependent axial load and the exact \
+         foreshortening and curvature beyond their quadratics (crate docs of `flexhub-beam`, \"Kept and dropped \
          terms\"). The second-order model (`Model::SecondOrder`) adds exactly those terms back; its relative gap \
          is {}. {verdict} (What each term does alone: `cargo test --release -p flexhub-beam --test second_order -- --ignored`.)\n\n",
         listed.join(", "),

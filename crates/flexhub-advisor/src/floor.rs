@@ -8,7 +8,7 @@
 //! that [`Model::SecondOrder`] keeps (beam crate docs, "Kept and dropped
 //! terms": the foreshortening's axial inertia and Coriolis force, the rigid
 //! loads on the foreshortened shape, the deflection-dependent axial load,
-//! the fourth-order terms of foreshortening and curvature). Under the
+//! the exact foreshortening and curvature beyond their quadratics). Under the
 //! envelope's loads the floor is computed as the *quasi-static* effect of
 //! exactly those terms: at each prediction spin `Omega`, with the largest
 //! angular acceleration and gravity (along `-z`, the spin axis, and, if

@@ -464,7 +464,8 @@ impl FlexBeam {
 
     /// Tip deflection `(axial, in-plane, out-of-plane)` in the base frame \[m\]:
     /// `axial = -1/2 int (v'^2 + w'^2) dx` (foreshortening, negative = inward;
-    /// plus the stretch `u_e(l)` of an extensible [`Model::SecondOrder`] beam),
+    /// for [`Model::SecondOrder`] the exact `-int (1 - sqrt(1 - v'^2 - w'^2)) dx`
+    /// of its kinematics, plus the stretch `u_e(l)` if extensible),
     /// `in-plane = v(l)` (`+y`, the direction of rotation for a spin about `+z`),
     /// `out-of-plane = w(l)` (`+z`).
     #[must_use]
@@ -480,12 +481,15 @@ impl FlexBeam {
                 quad += f * (q[i] * q[j] + q[n + i] * q[n + j]);
             }
         }
-        // An extensible SecondOrder beam's tip stretch u_e(l) = a_1 (`crate::axial`).
-        let stretch = match (&self.second, self.model) {
-            (Some(so), Model::SecondOrder) => so.axial.first().copied(),
-            _ => None,
+        // SecondOrder's exact foreshortening beyond the quadratic and, if
+        // extensible, its tip stretch u_e(l) = a_1 (`crate::axial`).
+        let (stretch, beyond) = match (&self.second, self.model) {
+            (Some(so), Model::SecondOrder) => {
+                (so.axial.first().copied(), so.tables.tip_remainder(q.as_slice()))
+            }
+            _ => (None, 0.0),
         };
-        let axial = -0.5 * quad;
+        let axial = -0.5 * quad - beyond;
         [stretch.map_or(axial, |a| axial + a), m.tip.dot(&q.rows(0, n)), m.tip.dot(&q.rows(n, n))]
     }
 

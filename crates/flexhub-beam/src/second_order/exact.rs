@@ -144,6 +144,17 @@ impl Tables {
         );
     }
 
+    /// The remainder `r` at the tip of bending coordinates `q` (2n) \[m\].
+    pub(crate) fn tip_remainder(&self, q: &[f64]) -> f64 {
+        let sum: f64 = (0..self.points)
+            .map(|j| {
+                let (py, pz) = self.pair(&self.dphi, j, q);
+                self.weight[j] * beyond(self.squared_slope(py, pz))
+            })
+            .sum();
+        self.length * sum
+    }
+
     /// `dr_k/dq . v` (the remainder's rates, added to `sigma`) and, with
     /// `second`, `v^T (d^2 r_k / dq^2) v` instead (the `x''` term of the
     /// continuous acceleration).
@@ -342,6 +353,9 @@ mod tests {
         t.values(&q0, &mut u, &mut v0);
         let largest = (0..t.points).map(|k| t.squared_slope(v0.py[k], v0.pz[k])).fold(0.0, f64::max);
         assert!(largest > 0.1 && largest < 0.6, "slopes^2 up to {largest}");
+        let tip = t.points;
+        let quadratic = t.bending_foreshortening(tip, &q0, &mut u);
+        assert!((t.tip_remainder(&q0) - (v0.s[tip] - quadratic)).abs() <= 1e-15 * v0.s[tip]);
         let terms = SecondOrderTerms::all();
         let zero = vec![0.0; nx];
         let scratch = (u.as_mut_slice(), qm.as_mut_slice(), prefix.as_mut_slice());
