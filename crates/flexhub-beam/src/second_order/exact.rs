@@ -215,9 +215,9 @@ impl Tables {
             return;
         }
         let row = &self.within[(k - first) * POINTS..(k - first + 1) * POINTS];
-        for j in 0..POINTS {
+        for (j, &cj) in row.iter().enumerate() {
             let dphi = &self.dphi[(first + j) * n..(first + j + 1) * n];
-            let c = self.width * row[j];
+            let c = self.width * cj;
             let (cy, cz) = (c * panel.by[j], c * panel.bz[j]);
             for ((y, z), d) in uy.iter_mut().zip(uz.iter_mut()).zip(dphi) {
                 *y += cy * d;
@@ -373,9 +373,9 @@ mod tests {
             q[i] += by;
             q
         };
-        for i in 0..nx {
+        for (i, &o) in out.iter().enumerate() {
             let fd = (energy(&t, &loads, &shifted(i, h)) - energy(&t, &loads, &shifted(i, -h))) / (2.0 * h);
-            assert!((fd + out[i]).abs() <= 1e-6 * (1.0 + fd.abs()), "{i}: {fd} vs {}", -out[i]);
+            assert!((fd + o).abs() <= 1e-6 * (1.0 + fd.abs()), "{i}: {fd} vs {}", -o);
         }
         // Rates and second derivatives of s along v = dq.
         let s_at = |x: f64| -> Vec<f64> {
