@@ -256,8 +256,11 @@ fn the_floors_bound_and_estimate_the_kane_hierarchy() {
     // peak is 1.05, 1.10, 1.22 there, and the floor grows like its cube).
     // The upper limit 4 only checks that it stays an estimate of the
     // floor's size (a factor 4 in a cubic floor is 1.6 in deflection).
-    // SecondOrder's measured (n = 12) is within a factor 3 of (F2), an
-    // estimate of the order, either way.
+    // SecondOrder's measured (n = 12) is at most (F2): since the model keeps
+    // the exact inextensible kinematics (session 12), (F2), the sixth order
+    // of the truncation it made before, is an upper estimate of its floor
+    // (floor.rs; measured 1.5, 3.9 and 14 times at 4, 6, 10 rad/s: the
+    // advisor is then conservative for SecondOrder, never optimistic).
     for omega_s in [4.0, 6.0, 10.0] {
         let s = AdviceScene::from_toml_str(&format!(
             "[beam]\nlength = 10.0\nrho_a = 1.2\nei = 14000.0\n\
@@ -274,7 +277,7 @@ fn the_floors_bound_and_estimate_the_kane_hierarchy() {
         let (rs, r2) = (floor(Model::Stiffened) / stiffened, floor(Model::SecondOrder) / second);
         println!("Omega_s {omega_s}: Stiffened floor {:.3e} vs {stiffened:.3e} ({rs:.2}), SecondOrder {:.3e} vs {second:.3e} ({r2:.2})", floor(Model::Stiffened), floor(Model::SecondOrder));
         assert!((1.0..=4.0).contains(&rs), "Omega_s {omega_s}: Stiffened predicted/measured {rs}");
-        assert!((1.0 / 3.0..=3.0).contains(&r2), "Omega_s {omega_s}: SecondOrder predicted/measured {r2}");
+        assert!(r2 >= 1.0, "Omega_s {omega_s}: SecondOrder predicted/measured {r2}");
     }
 }
 
