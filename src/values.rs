@@ -74,7 +74,9 @@ impl BasisArg {
     /// other basis).
     ///
     /// # Errors
-    /// [`CliError::Argument`] for `--design-eta` beside a basis that is not rotating.
+    /// [`CliError::Argument`] for `--design-eta` beside a basis that is not
+    /// rotating, or above 1000 ([`flexhub_exact::MAX_ETA`]); a negative or NaN one
+    /// is refused by the basis' construction.
     pub fn basis(self, design_eta: Option<f64>, default_eta: f64) -> Result<flexhub_beam::Basis, CliError> {
         use flexhub_beam::Basis;
         if self != Self::Rotating {
@@ -83,6 +85,12 @@ impl BasisArg {
                 design_eta.is_some(),
                 "a modal beam and --basis rotating",
             )?;
+        }
+        if let Some(eta) = design_eta.filter(|&e| e > flexhub_exact::MAX_ETA) {
+            return Err(CliError::Argument {
+                name: "design-eta",
+                reason: format!("{eta} is above 1000, the range of --eta and of the exact shapes"),
+            });
         }
         Ok(match self {
             Self::Static => Basis::Static,

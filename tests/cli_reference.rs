@@ -268,6 +268,22 @@ fn spinup_takes_the_basis_of_the_modal_beams() {
     for bad in [
         &["spinup", "--model", "reference", "--elements", "2", "--basis", "enriched"][..],
         &["spinup", "--model", "stiffened", "--design-eta", "3"][..],
+        &["spinup", "--model", "stiffened", "--basis", "rotating", "--design-eta", "1e6"][..],
+        &[
+            "modal",
+            "--model",
+            "stiffened",
+            "--basis",
+            "rotating",
+            "--n",
+            "2",
+            "--plane",
+            "in",
+            "--eta",
+            "1",
+            "--design-eta",
+            "1001",
+        ][..],
     ] {
         let (code, _, err) = flexhub(bad);
         assert_ne!(code, 0, "{bad:?}");
