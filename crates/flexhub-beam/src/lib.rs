@@ -209,8 +209,8 @@ pub use second_step::{SECOND_ORDER_MAX_ITERATIONS, SECOND_ORDER_TOLERANCE};
 pub use section::SectionBuilder;
 pub use spin::{rotating_gravity, SpinProfile, UserSpin};
 pub use spinup::{
-    peak_tip_inplane, spinup, spinup_extensible, spinup_in_basis, spinup_observed, spinup_of, spinup_with,
-    substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL,
+    check_step_budget, peak_tip_inplane, spinup, spinup_extensible, spinup_in_basis, spinup_observed,
+    spinup_of, spinup_with, substeps, SpinUpClock, SpinUpRow, SPINUP_MAX_STEPS, SPINUP_OUTPUT_INTERVAL,
 };
 
 /// Largest number of modes per plane a basis may have.

@@ -27,9 +27,40 @@ use flexhub_check::{non_negative, positive, ParamError};
 /// Interval between output rows of a spin-up \[s\].
 pub const SPINUP_OUTPUT_INTERVAL: f64 = 0.01;
 
-/// Most time steps one spin-up run may take (about a minute of stepping
-/// a 4-mode beam); longer requests are refused, not run.
+/// Most time steps one run may take (about a minute of stepping a 4-mode
+/// beam): a spin-up of any backend, and `flexhub simulate`'s scenes
+/// (`flexhub_scene`); longer requests are refused, not run ([`check_step_budget`]).
 pub const SPINUP_MAX_STEPS: u64 = 100_000_000;
+
+/// The one step budget of a run of `intervals` output intervals of
+/// `steps_per_interval` steps each, both whole numbers as `f64` (so a
+/// tiny `dt` or a huge `t_end` is refused before any count overflows).
+///
+/// # Errors
+/// [`ParamError`] naming `dt` (with `dt`) if one interval alone takes more
+/// than [`SPINUP_MAX_STEPS`], else `t_end` (with `t_end`) if the run does.
+///
+/// ```
+/// use flexhub_beam::check_step_budget;
+/// assert!(check_step_budget(10.0, 100.0, (1e-3, 1.0)).is_ok());
+/// assert!(check_step_budget(1e7, 1e3, (1e-9, 10.0)).is_err());
+/// ```
+pub fn check_step_budget(
+    steps_per_interval: f64,
+    intervals: f64,
+    (dt, t_end): (f64, f64),
+) -> Result<(), ParamError> {
+    let max = SPINUP_MAX_STEPS as f64;
+    if steps_per_interval * intervals > max {
+        let (name, value) = if steps_per_interval > max { ("dt", dt) } else { ("t_end", t_end) };
+        return Err(ParamError::rule(
+            name,
+            value,
+            "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
+        ));
+    }
+    Ok(())
+}
 
 /// One output row of a spin-up, whichever model produced it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -111,15 +142,7 @@ impl SpinUpClock {
         // must be refused, not loop for ever or overflow the row count.
         let sub = substeps(SPINUP_OUTPUT_INTERVAL, dt);
         let rows = (t_end / SPINUP_OUTPUT_INTERVAL + 1e-9).floor() + 1.0;
-        let max = SPINUP_MAX_STEPS as f64;
-        if sub * (rows - 1.0) > max {
-            let (name, value) = if sub > max { ("dt", dt) } else { ("t_end", t_end) };
-            return Err(ParamError::rule(
-                name,
-                value,
-                "the run would take more than SPINUP_MAX_STEPS = 1e8 steps",
-            ));
-        }
+        check_step_budget(sub, rows - 1.0, (dt, t_end))?;
         let (substeps, rows) = (sub as usize, rows as usize);
         Ok(Self { substeps, rows, h: SPINUP_OUTPUT_INTERVAL / substeps as f64 })
     }

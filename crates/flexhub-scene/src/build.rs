@@ -1,6 +1,8 @@
 //! From the validated tables to rapier: bodies and their colliders,
 //! joints and motors, the MJCF rigid part, and the hooked beams.
 
+use crate::error::name_handles;
+use crate::mjcf_check::check_mjcf;
 use crate::tables::{checked, finite3, finite3_or, refused};
 use crate::tables::{BasisWord, BeamEntry, BodyKind, BodyTable, JointKind, JointTable, ModelWord};
 use crate::tables::{MjcfTable, MotorTable, ShapeKind};
@@ -57,6 +59,10 @@ pub(crate) fn insert_mjcf(
     world: &mut PhysicsWorld,
 ) -> Result<(Names, HashMap<String, ImpulseJointHandle>, Vector), SceneError> {
     let path = base.join(table.file.get_ref());
+    if let Ok(xml) = std::fs::read_to_string(&path) {
+        let folder = path.parent().unwrap_or(base);
+        check_mjcf(&xml, &path, folder).map_err(|m| refused(text, "mjcf.file", &table.file, m))?;
+    }
     let options = MjcfLoaderOptions {
         make_roots_fixed: table.fixed_root.unwrap_or(true),
         rigid_body_blueprint: RigidBodyBuilder::dynamic()
@@ -77,7 +83,23 @@ pub(crate) fn insert_mjcf(
     let mut names = Names::new();
     for (name, handle) in body_names.into_iter().zip(&handles.bodies).skip(1) {
         if let (Some(name), Some(h)) = (name, handle) {
-            world.bodies[h.body].wake_up(true);
+            let rb = &mut world.bodies[h.body];
+            rb.wake_up(true);
+            // (rapier moves a dynamic body of zero mass by no force at all;
+            // its mass is the colliders' once recomputed, as its step would)
+            rb.recompute_mass_properties_from_colliders(&world.colliders);
+            if rb.is_dynamic() && !(rb.mass() > 0.0) {
+                return Err(refused(
+                    text,
+                    "mjcf.file",
+                    &table.file,
+                    format!(
+                        "{}: body `{name}` has no mass (its geoms and <inertial> give {} kg)",
+                        path.display(),
+                        rb.mass()
+                    ),
+                ));
+            }
             names.push((name, h.body));
         }
     }
@@ -411,7 +433,7 @@ pub(crate) fn insert_beam(
     let beam = build_beam(text, base, e)?;
     let handle = beams
         .insert(beam, host, frame, &mut world.bodies, &world.colliders)
-        .map_err(|err| refused(text, "beam.host", &e.host, err))?;
+        .map_err(|err| refused(text, "beam.host", &e.host, name_handles(&err.to_string(), names, &[])))?;
     if let Some(r) = &e.collider_radius {
         let radius = checked(text, r, positive, "beam.collider_radius")?;
         let set = match contacts {
@@ -421,8 +443,10 @@ pub(crate) fn insert_beam(
                     .map_err(|err| refused(text, "beam.collider_radius", r, err))?,
             ),
         };
-        set.insert(beams, &world.bodies, handle, FlexBodyShape::new(radius))
-            .map_err(|err| refused(text, "beam.collider_radius", r, err))?;
+        let named = [(e.name.get_ref().clone(), handle)];
+        set.insert(beams, &world.bodies, handle, FlexBodyShape::new(radius)).map_err(|err| {
+            refused(text, "beam.collider_radius", r, name_handles(&err.to_string(), names, &named))
+        })?;
     }
     Ok(handle)
 }

@@ -1,7 +1,8 @@
 //! [`SimError`], the crate's one error.
 
 use flexhub_beam::SceneError;
-use flexhub_rapier::FlexBodyError;
+use flexhub_rapier::rapier::prelude::RigidBodyHandle;
+use flexhub_rapier::{FlexBodyError, FlexBodyHandle};
 use thiserror::Error;
 
 /// What loading or running a scene can fail with.
@@ -19,13 +20,16 @@ pub enum SimError {
         source: SceneError,
     },
     /// A step failed (the plugin's typed error), at simulated time `time`.
-    #[error("step at t = {time} s: {source}")]
+    #[error("step at t = {time} s: {message}")]
     Step {
         /// Simulated time of the failed step's start \[s\].
         time: f64,
         /// The plugin's error.
         #[source]
         source: FlexBodyError,
+        /// `source`'s message with the scene's names for the handles it
+        /// holds ([`name_handles`]).
+        message: String,
     },
     /// A run option (`--dt`, `--t-end`) is out of its domain.
     #[error("invalid option `--{name}`: {message}")]
@@ -38,6 +42,28 @@ pub enum SimError {
     /// The row consumer failed (e.g. writing the CSV).
     #[error("cannot write a row: {0}")]
     Output(String),
+}
+
+/// `message` with every body and beam handle of the scene written as the
+/// scene's name for it (`` `hub` `` for `RigidBodyHandle(Index { .. })`):
+/// the one place where the plugin's handles become the user's names, for
+/// step errors, warnings and the errors of attaching a beam. A handle the
+/// scene has no name for (an unnamed MJCF body) is left as it is.
+pub(crate) fn name_handles(
+    message: &str,
+    bodies: &[(String, RigidBodyHandle)],
+    beams: &[(String, FlexBodyHandle)],
+) -> String {
+    // (a handle's Debug text is closed by its brackets, so `index: 1`
+    // never matches inside `index: 11`)
+    let mut out = message.to_string();
+    for (name, handle) in bodies {
+        out = out.replace(&format!("{handle:?}"), &format!("`{name}`"));
+    }
+    for (name, handle) in beams {
+        out = out.replace(&format!("{handle:?}"), &format!("`{name}`"));
+    }
+    out
 }
 
 impl From<SceneError> for SimError {

@@ -3,6 +3,7 @@
 
 mod build;
 mod error;
+mod mjcf_check;
 pub mod record;
 mod simulation;
 pub mod tables;

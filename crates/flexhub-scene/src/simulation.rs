@@ -2,11 +2,12 @@
 //! the stepping loop with one [`Row`] per [`OUTPUT_INTERVAL`].
 
 use crate::build::{apply_motor, insert_beam, insert_body, insert_joint, insert_mjcf, Names};
+use crate::error::name_handles;
 use crate::record::Row;
 use crate::tables::{checked, finite3, refused, SceneFile};
 use crate::SimError;
 use flexhub_beam::scene_error::read_scene;
-use flexhub_beam::SceneError;
+use flexhub_beam::{check_step_budget, SceneError};
 use flexhub_check::positive;
 use flexhub_rapier::contact::FlexContactSet;
 use flexhub_rapier::rapier::prelude::*;
@@ -191,7 +192,11 @@ impl Simulation {
             Some(c) => c.step_world(&mut self.beams, &mut self.world),
             None => self.beams.step_world(&mut self.world),
         };
-        result.map_err(|source| SimError::Step { time: self.time(), source })?;
+        result.map_err(|source| SimError::Step {
+            time: self.time(),
+            message: name_handles(&source.to_string(), &self.body_names, &self.beam_names),
+            source,
+        })?;
         self.steps += 1;
         for w in self.beams.warnings() {
             let (name, text) = match w {
@@ -200,7 +205,7 @@ impl Simulation {
                         self.beam_names.iter().find(|(_, h)| h == beam).map_or("?", |(n, _)| n.as_str());
                     (name, format!("{name}: tip deflection / length {ratio:.3} > {limit}"))
                 }
-                other => ("", other.to_string()),
+                other => ("", name_handles(&other.to_string(), &self.body_names, &self.beam_names)),
             };
             if !self.pending_warnings.iter().any(|p| p.starts_with(&format!("{name}:"))) {
                 self.pending_warnings.push(text);
@@ -213,7 +218,11 @@ impl Simulation {
     /// [`OUTPUT_INTERVAL`].
     ///
     /// # Errors
-    /// [`SimError::Step`]; whatever `out` returns.
+    /// [`SimError::Option`] for a `t_end` that is not positive, or a run
+    /// of more than [`flexhub_beam::SPINUP_MAX_STEPS`] steps (the spin-up's
+    /// budget, [`check_step_budget`]: naming `--dt` if one row alone takes
+    /// more, else `--t-end`), before any row; [`SimError::Step`]; whatever
+    /// `out` returns.
     pub fn run(
         &mut self,
         t_end: f64,
@@ -222,7 +231,12 @@ impl Simulation {
         positive("--t-end", t_end).map_err(|e| SimError::Option { name: "t-end", message: e.to_string() })?;
         let per_row =
             steps_per_row(self.dt).map_err(|m| SimError::Option { name: "dt", message: m.to_string() })?;
-        let rows = (t_end / OUTPUT_INTERVAL).round() as u64;
+        let rows = (t_end / OUTPUT_INTERVAL).round();
+        check_step_budget(per_row as f64, rows, (self.dt, t_end)).map_err(|e| SimError::Option {
+            name: if e.name == "dt" { "dt" } else { "t-end" },
+            message: e.to_string(),
+        })?;
+        let rows = rows as u64;
         out(&self.row())?;
         for _ in 0..rows {
             for _ in 0..per_row {

@@ -194,7 +194,8 @@ pub(super) fn solve_exchanged(
             b.normal_momentum = ang;
             p_new += lin;
             l_new += ang;
-            size += lin.norm() + ang.norm();
+            // (and their round-off through v_bar, ElasticMidpoint::roundoff)
+            size += lin.norm() + ang.norm() + wk.last.roundoff.0 + wk.last.roundoff.1;
         }
         let next = Exchange { linear: -(p_new - p_prev), point, angular: -(l_new - l_prev) };
         let last_change = change;

@@ -324,7 +324,9 @@ fn residual(
         let load = Vector3::new(m.axial_load, m.gravity.y, m.gravity.z);
         let tau = e.first_moment.cross(&load).z - m.omega.cross(&e.angular).z + wk.node_torque;
         f += wk.sign * (e.angular.z - h * tau);
-        size += e.angular.z.abs() + (h * tau).abs();
+        // (the trial's round-off through v_bar, in L_z and in h Omega x L)
+        let (_, roundoff) = e.roundoff;
+        size += e.angular.z.abs() + (h * tau).abs() + roundoff * (1.0 + h * m.omega.norm());
     }
     Ok((f, size))
 }
@@ -337,8 +339,9 @@ fn residual(
 /// the relative error `~1e-7` of the difference makes each correction
 /// about `1e-7` of the last; where the corrections stop contracting
 /// fourfold the secant of the last two iterates replaces it. The solve
-/// stops when the correction is below the round-off of the balance, at a
-/// rate whose trials the beams hold.
+/// stops when the correction is below the round-off of the balance (its
+/// terms and the trials' round-off through `v_bar`, theory page, "Round-off
+/// of a trial"), at a rate whose trials the beams hold.
 pub(super) fn solve_rate(
     slots: &mut [Slot],
     handles: &[super::FlexBodyHandle],
@@ -432,7 +435,8 @@ fn advance_beams(
 /// positive definite and the loads sampled at the step's start turn by
 /// less than 2 rad in the base frame.
 pub(super) const MAX_RATE_STEP: f64 = 2.0;
-/// Newton tolerance on the hub rate, relative to `|Omega| + |P| / J`.
+/// Newton tolerance on the hub rate, relative to `|Omega| + size / J`
+/// (`size` the balance's terms and the trials' round-off scales).
 const NEWTON_TOLERANCE: f64 = 16.0 * f64::EPSILON;
 /// Newton iterations before [`FlexBodyError::NoConvergence`].
 const NEWTON_ITERATIONS: usize = 30;

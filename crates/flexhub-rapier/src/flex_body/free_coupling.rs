@@ -66,6 +66,14 @@ pub(crate) struct ElasticMidpoint {
     /// Elastic change of the inertia about the base origin, `dL/dOmega`
     /// at the midpoint deflection (the `Omega` terms of F4, symmetric) \[kg m^2\].
     pub inertia: Matrix3<f64>,
+    /// The round-off scale of a trial's momenta through `v_bar` (theory
+    /// page, "Round-off of a trial"): `(|p0|_1, |p1|_1 + |M q|_1) 2 |q|_inf / h`,
+    /// what the velocity `2 |q|_inf / h` of the difference quotient `v_bar
+    /// = 2 (q_bar - q_k) / h` would carry into `linear` and `angular`; their
+    /// absolute round-off is a small multiple of `eps` times these. Zero for
+    /// a node state ([`FreeCoupling::node_momenta`], whose velocity is given)
+    /// \[kg m/s, kg m^2/s\].
+    pub roundoff: (f64, f64),
 }
 
 /// One beam's matrices of (F1) and the scratch of its trials (sized at attach time).
@@ -82,6 +90,9 @@ pub(crate) struct FreeCoupling {
     ga: DMatrix<f64>,
     p0: DVector<f64>,
     p1: DVector<f64>,
+    /// `|p0|_1`, `|p1|_1` (the round-off scale of a trial, [`ElasticMidpoint::roundoff`]).
+    p0_l1: f64,
+    p1_l1: f64,
     /// Step matrix of (F2), factored in place, 2n x 2n.
     s: DMatrix<f64>,
     /// `2/h MM + DD` per plane, the part of the step matrix's diagonal
@@ -144,6 +155,8 @@ impl FreeCoupling {
             ga,
             p0: m.load_uniform.clone(),
             p1: m.load_moment.clone(),
+            p0_l1: m.load_uniform.lp_norm(1),
+            p1_l1: m.load_moment.lp_norm(1),
             s: DMatrix::zeros(2 * n, 2 * n),
             base: [DMatrix::zeros(n, n), DMatrix::zeros(n, n)],
             base_h: f64::NAN,
@@ -288,6 +301,13 @@ impl FreeCoupling {
             *v = (qm - qk) * (2.0 / h);
         }
         self.last = self.midpoint_momenta();
+        // v_bar's absolute error is (2/h) times q_bar's, eps |q| (the solve
+        // is backward stable on the well-conditioned 2/h MM + ...): far above
+        // eps |v_bar| at small h, where q_bar - q_k is small.
+        let q_max = self.q_mid.amax().max(q.amax());
+        let mq = self.t[0].lp_norm(1) + self.t[1].lp_norm(1);
+        let v_scale = 2.0 * q_max / h;
+        self.last.roundoff = (self.p0_l1 * v_scale, (self.p1_l1 + mq) * v_scale);
         Ok(self.last)
     }
 
@@ -385,7 +405,8 @@ impl FreeCoupling {
         );
         let angular = inertia * w + Vector3::new(v_e_q, -p1vz, p1vy) + s1.cross(&origin_velocity);
         let linear = Vector3::new(0.0, dot(p0, vy), dot(p0, vz)) + w.cross(&s1);
-        ElasticMidpoint { linear, angular, first_moment: s1 + Vector3::new(-0.5 * ga_q, 0.0, 0.0), inertia }
+        let first_moment = s1 + Vector3::new(-0.5 * ga_q, 0.0, 0.0);
+        ElasticMidpoint { linear, angular, first_moment, inertia, roundoff: (0.0, 0.0) }
     }
 
     /// Advances the node momentum `p` in place by (F3) at the last trial and

@@ -1,0 +1,268 @@
+//! Invariant: `flexhub simulate` fails loudly and intelligibly, never
+//! silently or for ever (issue 14, a new user's findings U1 #4, #12, #13, #14):
+//! - a small step converges: the hub rate's Newton test is relative to
+//!   the trials' own round-off, which grows as `1/dt` (flex_body theory,
+//!   "Round-off of a trial"), so `dt = 1e-5` and `1e-6` run on the Y-up rotor
+//!   and `1e-6` on the robot arm (they failed with `NoConvergence` at a
+//!   correction of `1e-12` rad/s);
+//! - a step error names the scene's beam and body, not the plugin's handles;
+//! - a run of more than the spin-up's step budget (`SPINUP_MAX_STEPS`, 1e8)
+//!   is refused before the first row (it ran until killed);
+//! - an MJCF file with a negative, zero or non-finite size, mass, density or
+//!   inertia is refused with its file, line, element and attribute.
+
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+const SCENES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/scenes");
+
+/// `flexhub simulate` with `args`, killed (and the test failed) after
+/// `limit`: a run that never ends must fail the test, not hang it.
+fn simulate(args: &[&str], limit: Duration) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_flexhub"))
+        .arg("simulate")
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("runs");
+    let start = Instant::now();
+    // (the CSV of a long run would fill the pipe: read it on a thread)
+    let mut stdout = child.stdout.take().expect("piped");
+    let reader = std::thread::spawn(move || {
+        let mut text = Vec::new();
+        std::io::Read::read_to_end(&mut stdout, &mut text).expect("reads stdout");
+        text
+    });
+    loop {
+        if child.try_wait().expect("waits").is_some() {
+            break;
+        }
+        if start.elapsed() > limit {
+            child.kill().expect("kills the run");
+            child.wait().expect("waits");
+            panic!("simulate {args:?} still running after {limit:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let mut out = child.wait_with_output().expect("output");
+    out.stdout = reader.join().expect("reader");
+    out
+}
+
+fn scene(name: &str) -> String {
+    format!("{SCENES}/{name}")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// The last CSV row's fields, all finite.
+fn last_row_finite(out: &Output) {
+    let text = String::from_utf8_lossy(&out.stdout);
+    let last = text.lines().last().expect("rows");
+    let fields: Vec<&str> = last.split(',').collect();
+    let numbers = &fields[..fields.len() - 1];
+    assert!(numbers.iter().all(|x| x.parse::<f64>().is_ok_and(f64::is_finite)), "{last}");
+}
+
+#[test]
+fn small_steps_converge_on_the_rotor_and_the_arm() {
+    for (file, dt, t_end) in [
+        ("rotor_y_up.toml", "1e-5", "0.02"),
+        ("rotor_y_up.toml", "1e-6", "0.011"),
+        ("robot_arm.toml", "1e-6", "0.015"),
+    ] {
+        let out = simulate(&[&scene(file), "--dt", dt, "--t-end", t_end], Duration::from_secs(120));
+        assert!(out.status.success(), "{file} at dt = {dt}: {}", stderr(&out));
+        last_row_finite(&out);
+    }
+}
+
+#[test]
+fn a_step_error_names_the_scenes_beam() {
+    // dt = 0.01 on the arm grows its forearm's second mode until the tip
+    // passes its length (at 3.9 s).
+    let out = simulate(&[&scene("robot_arm.toml"), "--dt", "0.01", "--t-end", "6"], Duration::from_secs(120));
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("beam `flex_forearm`: tip deflection / length"), "{err}");
+    assert!(!err.contains("Handle"), "{err}");
+}
+
+#[test]
+fn a_step_error_names_the_scenes_host() {
+    // The Y-up rotor on a hub of almost no mass: its rate runs away and
+    // the coupled step refuses it, naming the host.
+    let text = std::fs::read_to_string(scene("rotor_y_up.toml")).expect("reads");
+    let light = text.replacen("density = 2000.0", "density = 0.001", 1);
+    assert_ne!(light, text);
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("robust_light_hub.toml");
+    std::fs::write(&path, light).expect("writes");
+    let out = simulate(&[path.to_str().expect("utf-8")], Duration::from_secs(120));
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("host `hub`"), "{err}");
+    assert!(!err.contains("Handle"), "{err}");
+}
+
+#[test]
+fn a_run_over_the_step_budget_is_refused_before_the_first_row() {
+    for (args, option) in [
+        (vec!["satellite_free.toml", "--dt", "1e-11", "--t-end", "0.2"], "`--dt`"),
+        (vec!["rotor_y_up.toml", "--t-end", "1e9"], "`--t-end`"),
+        (vec!["satellite_free.toml", "--dt", "1e-9"], "`--t-end`"),
+    ] {
+        let mut args: Vec<String> = args.into_iter().map(str::to_string).collect();
+        args[0] = scene(&args[0]);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = simulate(&args, Duration::from_secs(60));
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(option) && err.contains("more than SPINUP_MAX_STEPS = 1e8 steps"), "{err}");
+        let lines = String::from_utf8_lossy(&out.stdout).lines().count();
+        assert!(lines <= 1, "{args:?}: {lines} lines (rows before the refusal)");
+    }
+}
+
+#[test]
+fn the_arms_unstable_step_is_its_forearms_second_mode() {
+    // The diagnosis in crates/flexhub-scene/README.md ("Limits"): at
+    // dt = 0.01 the arm with one mode per plane is bounded for 6 s; with
+    // two modes and no modal damping it grows even at dt = 0.005.
+    let text = std::fs::read_to_string(scene("robot_arm.toml")).expect("reads");
+    let variant = |modes: &str, damping: &str, name: &str| {
+        let t = text.replacen("modes = 3", &format!("modes = {modes}"), 1);
+        let t = t.replacen("damping = 0.02", &format!("damping = {damping}"), 1);
+        let t = t.replacen("\"robot_arm.xml\"", &format!("\"{SCENES}/robot_arm.xml\""), 1);
+        let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("robust_{name}.toml"));
+        std::fs::write(&path, t).expect("writes");
+        path.to_str().expect("utf-8").to_string()
+    };
+    let one = variant("1", "0.02", "arm_one_mode");
+    let out = simulate(&[&one, "--dt", "0.01", "--t-end", "6"], Duration::from_secs(120));
+    assert!(out.status.success(), "{}", stderr(&out));
+    last_row_finite(&out);
+    let two = variant("2", "0.0", "arm_two_modes");
+    let out = simulate(&[&two, "--dt", "0.005", "--t-end", "6"], Duration::from_secs(120));
+    assert_eq!(out.status.code(), Some(2), "two undamped modes stayed bounded");
+    // The same forearm, beam and motor jointed to a fixed body: bounded at
+    // dt = 0.01 with two undamped modes (the growth needs the composite).
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("robust_elbow_on_ground.toml");
+    std::fs::write(&path, ELBOW_ON_GROUND).expect("writes");
+    let out = simulate(&[path.to_str().expect("utf-8")], Duration::from_secs(120));
+    assert!(out.status.success(), "{}", stderr(&out));
+    last_row_finite(&out);
+    // (settled: the released droop's ringing has decayed, nothing grew)
+    let tip = last_value(&out, "flex_forearm.tip_inplane");
+    assert!(tip.abs() < 1e-6, "tip_inplane {tip} m at 8 s");
+}
+
+/// The last row's value of `column`.
+fn last_value(out: &Output, column: &str) -> f64 {
+    let text = String::from_utf8_lossy(&out.stdout);
+    let header: Vec<&str> = text.lines().next().expect("header").split(',').collect();
+    let i = header.iter().position(|h| *h == column).expect("column");
+    text.lines().last().expect("rows").split(',').nth(i).expect("field").parse().expect("number")
+}
+
+/// `robot_arm.toml`'s forearm (motor housing and link as one 43 kg
+/// drum), beam and elbow motor, on a revolute joint to a fixed body.
+const ELBOW_ON_GROUND: &str = r#"[world]
+dt = 0.01
+t_end = 8.0
+gravity = [0.0, 0.0, -9.81]
+
+[[body]]
+name = "ground"
+type = "fixed"
+
+[[body]]
+name = "forearm"
+shape = "cylinder"
+radius = 0.25
+half_height = 0.05
+mass = 43.0
+rotation = [1.5707963267948966, 0.0, 0.0]
+gyroscopic = false
+
+[[joint]]
+type = "revolute"
+body1 = "ground"
+body2 = "forearm"
+axis = [0.0, 0.0, 1.0]
+motor = { target_position = 0.5, stiffness = 100.0, damping = 20.0 }
+
+[[beam]]
+name = "flex_forearm"
+host = "forearm"
+axis = [0.0, 0.0, 1.0]
+direction = [1.0, 0.0, 0.0]
+modes = 2
+damping = 0.0
+[beam.properties]
+length = 1.5
+rho_a = 2.0
+ei = 2000.0
+hub_radius = 0.3
+"#;
+
+/// A scene whose rigid part is the MJCF text `xml` (written beside it).
+fn mjcf_scene(name: &str, xml: &str) -> Output {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
+    std::fs::write(dir.join(format!("{name}.xml")), xml).expect("writes");
+    let toml = format!("[world]\nt_end = 0.02\n\n[mjcf]\nfile = \"{name}.xml\"\n");
+    let path = dir.join(format!("{name}.toml"));
+    std::fs::write(&path, toml).expect("writes");
+    simulate(&[path.to_str().expect("utf-8")], Duration::from_secs(60))
+}
+
+const ARM: &str = r#"<mujoco><worldbody>
+<body name="upper_arm"><joint name="shoulder" type="hinge" axis="0 0 1"/>
+<geom type="sphere" size="0.1" mass="2"/>
+<body name="forearm" pos="0.5 0 0"><joint name="elbow" type="hinge" axis="0 0 1"/>
+<geom type="capsule" size="0.05" fromto="0 0 0 0.3 0 0" mass="1"/></body></body>
+</worldbody></mujoco>"#;
+
+#[test]
+fn bad_mjcf_magnitudes_are_located_in_the_file() {
+    assert!(mjcf_scene("robust_arm_good", ARM).status.success());
+    let good = r#"<geom type="sphere" size="0.1" mass="2"/>"#;
+    for (name, bad, says) in [
+        (
+            "robust_arm_size",
+            r#"<geom type="sphere" size="-1" mass="-2"/>"#,
+            "attribute `size` = \"-1\" must be positive",
+        ),
+        (
+            "robust_arm_mass",
+            r#"<geom type="sphere" size="0.1" mass="-2"/>"#,
+            "attribute `mass` = \"-2\" must not be negative",
+        ),
+        ("robust_arm_density", r#"<geom type="sphere" size="0.1" density="inf"/>"#, "must be finite"),
+        (
+            "robust_arm_inertia",
+            r#"<inertial pos="0 0 0" mass="1" diaginertia="0 1 1"/>"#,
+            "attribute `diaginertia`",
+        ),
+    ] {
+        let out = mjcf_scene(name, &ARM.replacen(good, bad, 1));
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        let at = format!("{name}.xml, line 3: <");
+        assert!(
+            err.contains(&at) && err.contains("in body `upper_arm`") && err.contains(says),
+            "{name}: {err}"
+        );
+        assert!(err.contains("(field `mjcf.file`)"), "{err}");
+    }
+    // A body whose only geom is massless (MuJoCo's mass="0") is left without mass.
+    let out = mjcf_scene(
+        "robust_arm_massless",
+        &ARM.replacen(good, r#"<geom type="sphere" size="0.1" mass="0"/>"#, 1),
+    );
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("body `upper_arm` has no mass"), "{err}");
+}
