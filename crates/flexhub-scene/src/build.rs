@@ -74,32 +74,33 @@ pub(crate) fn insert_mjcf(
         refused(text, "mjcf.file", &table.file, format!("cannot load `{}`: {e:#}", path.display()))
     })?;
     let gravity = robot.gravity;
-    let body_names: Vec<Option<String>> = robot.bodies.iter().map(|b| b.name.clone()).collect();
+    // (an intermediate body of a multi-joint MJCF body is massless by design)
+    let body_names: Vec<(Option<String>, bool)> =
+        robot.bodies.iter().map(|b| (b.name.clone(), b.is_intermediate)).collect();
     let mut joint_names: Vec<(usize, String)> =
         robot.joint_name_to_idx.iter().map(|(n, &i)| (i, n.clone())).collect();
     joint_names.sort();
     let handles =
         robot.insert_using_impulse_joints(&mut world.bodies, &mut world.colliders, &mut world.impulse_joints);
     let mut names = Names::new();
-    for (name, handle) in body_names.into_iter().zip(&handles.bodies).skip(1) {
-        if let (Some(name), Some(h)) = (name, handle) {
-            let rb = &mut world.bodies[h.body];
-            rb.wake_up(true);
-            // (rapier moves a dynamic body of zero mass by no force at all;
-            // its mass is the colliders' once recomputed, as its step would)
-            rb.recompute_mass_properties_from_colliders(&world.colliders);
-            if rb.is_dynamic() && !(rb.mass() > 0.0) {
-                return Err(refused(
-                    text,
-                    "mjcf.file",
-                    &table.file,
-                    format!(
-                        "{}: body `{name}` has no mass (its geoms and <inertial> give {} kg)",
-                        path.display(),
-                        rb.mass()
-                    ),
-                ));
-            }
+    for (k, ((name, intermediate), handle)) in body_names.into_iter().zip(&handles.bodies).enumerate().skip(1)
+    {
+        let Some(h) = handle else { continue };
+        let rb = &mut world.bodies[h.body];
+        rb.wake_up(true);
+        // (rapier moves a dynamic body of zero mass by no force at all;
+        // its mass is the colliders' once recomputed, as its step would)
+        rb.recompute_mass_properties_from_colliders(&world.colliders);
+        let mass = rb.mass();
+        if rb.is_dynamic() && !intermediate && (mass.is_nan() || mass <= 0.0) {
+            let which = name
+                .as_ref()
+                .map_or(format!("the unnamed body {k} (in file order)"), |n| format!("body `{n}`"));
+            let message =
+                format!("{}: {which} has no mass (its geoms and <inertial> give {mass} kg)", path.display());
+            return Err(refused(text, "mjcf.file", &table.file, message));
+        }
+        if let Some(name) = name {
             names.push((name, h.body));
         }
     }

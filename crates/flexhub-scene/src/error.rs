@@ -28,7 +28,7 @@ pub enum SimError {
         #[source]
         source: FlexBodyError,
         /// `source`'s message with the scene's names for the handles it
-        /// holds ([`name_handles`]).
+        /// holds (`` `hub` `` for the host `RigidBodyHandle(Index { .. })`).
         message: String,
     },
     /// A run option (`--dt`, `--t-end`) is out of its domain.
