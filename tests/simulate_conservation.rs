@@ -26,7 +26,15 @@ const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/scenes/satellit
 /// The rows, the number of steps, rapier's substeps per step and the
 /// bus's largest motion scales.
 fn rows() -> (Vec<Row>, u64, usize, MotionScales) {
+    rows_to(None)
+}
+
+/// [`rows`] to `t_end` (default the scene's).
+fn rows_to(t_end: Option<f64>) -> (Vec<Row>, u64, usize, MotionScales) {
     let mut sim = Simulation::from_path(SCENE).expect("the scene loads");
+    if let Some(t) = t_end {
+        sim.t_end = t;
+    }
     let bus = sim.body_names.iter().find(|(n, _)| n == "bus").expect("the bus").1;
     let per_row = (0.01 / sim.dt()).round() as u64;
     let steps = (sim.t_end / sim.dt()).round() as u64;
@@ -75,4 +83,32 @@ fn satellite_free_conserves_momentum_and_energy() {
     assert!(linear < tol_p, "linear momentum drift {linear:e} (tolerance {tol_p:e})");
     assert!(angular < tol_l, "angular momentum drift {angular:e} (tolerance {tol_l:e})");
     assert!(e1 < e0 * (1.0 + tol_l), "energy {e0} -> {e1} J");
+}
+
+#[test]
+fn satellite_free_over_200_s_drifts_by_its_f32_position_alone() {
+    // The scene's docs: over 200 s the angular momentum about the world
+    // origin drifts 0.8 % (its y component), within the storage bound,
+    // whose systematic part is the position's; about the bus's origin,
+    // `L - c x P`, that part drops out and the drift is within the
+    // bound's random walk (the bound at distance 0).
+    let (rows, steps, substeps, scales) = rows_to(Some(200.0));
+    let norm = |x: [f64; 3]| x.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let l0 = norm(rows[0].angular_momentum);
+    let about_bus = |r: &Row| {
+        let (c, p, l) = (&r.bodies[0], r.linear_momentum, r.angular_momentum);
+        let cross = [c[1] * p[2] - c[2] * p[1], c[2] * p[0] - c[0] * p[2], c[0] * p[1] - c[1] * p[0]];
+        [l[0] - cross[0], l[1] - cross[1], l[2] - cross[2]]
+    };
+    let world = relative_drift(&rows, |r| r.angular_momentum);
+    let bus = relative_drift(&rows, about_bus) * norm(about_bus(&rows[0])) / l0;
+    let full = storage_drift_bound(steps, substeps, &scales).angular / l0;
+    let walk = storage_drift_bound(steps, substeps, &MotionScales { distance: 0.0, ..scales }).angular / l0;
+    println!("200 s: drift about the origin {world:.3e} (bound {full:.3e}), about the bus {bus:.3e} (walk {walk:.3e})");
+    assert!(world < full, "drift about the origin {world:e} (bound {full:e})");
+    assert!(bus < walk, "drift about the bus {bus:e} (random-walk bound {walk:e})");
+    assert!(
+        world > walk,
+        "the position's drift ({world:e}) is no longer above the walk ({walk:e}): update the scene's docs"
+    );
 }
