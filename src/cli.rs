@@ -118,12 +118,21 @@ impl ModelArgs {
     }
 }
 
-/// Formats a value with 15 significant digits in plain decimal notation.
+/// Formats a value with 15 significant digits: in plain decimal notation
+/// from 1e-6 to below 1e15, else in exponent notation (a blow-up or a
+/// round-off residual is not printed as an 80-digit integer or a row of
+/// zeros); a zero of either sign is `0`.
 pub fn sig15(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
         return format!("{x}");
     }
     let mag = x.abs().log10().floor() as i32;
+    if !(-6..15).contains(&mag) {
+        return format!("{x:.14e}");
+    }
     let decimals = (14 - mag).clamp(0, 40) as usize;
     format!("{x:.decimals$}")
 }
@@ -136,5 +145,9 @@ mod tests {
     fn fifteen_significant_digits() {
         assert_eq!(sig15(11.20232776222133), "11.2023277622213");
         assert_eq!(sig15(0.001234), "0.00123400000000000");
+        assert_eq!((sig15(-0.0), sig15(0.0)), ("0".to_string(), "0".to_string()));
+        assert_eq!(sig15(6.85e-16), "6.85000000000000e-16");
+        assert_eq!(sig15(-1.5e80), "-1.50000000000000e80");
+        assert_eq!(sig15(123456789012345.6), "123456789012346");
     }
 }

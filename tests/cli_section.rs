@@ -4,7 +4,7 @@
 //! chain's and reference's measured discretisation errors of the exact
 //! non-uniform frequencies), and refuse a bad table (unsorted stations,
 //! a negative or NaN value) with the exact crate's typed, located error
-//! (row and column) and a non-zero exit, never a panic or a NaN.
+//! (file, station, line and column) and a non-zero exit, never a panic or a NaN.
 
 mod cli_support;
 
@@ -77,9 +77,14 @@ fn scene_with(name: &str, csv: &str) -> PathBuf {
 #[test]
 fn bad_tables_are_typed_located_errors_through_each_entry_point() {
     let bad = [
-        ("unsorted", "station,mass,flap,edge\n0,1,1,1\n0.7,1,1,1\n0.5,1,1,1\n1,1,1,1\n", "row 2", "station"),
-        ("negative", "station,mass,flap,edge\n0,1,1,1\n0.5,-2,1,1\n1,1,1,1\n", "row 1", "mass"),
-        ("nan", "station,mass,flap,edge\n0,1,1,1\n0.5,1,NaN,1\n1,1,1,1\n", "row 1", "flap"),
+        (
+            "unsorted",
+            "station,mass,flap,edge\n0,1,1,1\n0.7,1,1,1\n0.5,1,1,1\n1,1,1,1\n",
+            "station 3 (line 4)",
+            "station",
+        ),
+        ("negative", "station,mass,flap,edge\n0,1,1,1\n0.5,-2,1,1\n1,1,1,1\n", "station 2 (line 3)", "mass"),
+        ("nan", "station,mass,flap,edge\n0,1,1,1\n0.5,1,NaN,1\n1,1,1,1\n", "station 2 (line 3)", "flap"),
     ];
     for (name, csv, row, col) in bad {
         let scene = scene_with(name, csv);
@@ -92,7 +97,10 @@ fn bad_tables_are_typed_located_errors_through_each_entry_point() {
             let (code, out, err) = flexhub(&args);
             assert_ne!(code, 0, "{name} {args:?}: {out}");
             assert!(!err.contains("panicked"), "{name}: {err}");
-            assert!(err.contains(row) && err.contains(col), "{name} {args:?}: {err}");
+            assert!(
+                err.contains(row) && err.contains(col) && err.contains("t.csv`"),
+                "{name} {args:?}: {err}"
+            );
         }
     }
 }

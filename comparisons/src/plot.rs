@@ -221,6 +221,10 @@ pub fn campbell_svg(
     root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
     let (chart_area, table_area) = root.split_vertically(600);
     let (x0, x1) = range(curves, |p| p.0, Scale::Linear);
+    // One rotor speed: a chart from 0 to twice it (or to 1 rpm at rest),
+    // its points drawn as markers below.
+    let one_speed = curves.iter().all(|c| c.points.len() <= 1);
+    let (x0, x1) = if one_speed { (0.0, if x1 > 0.0 { 2.0 * x1 } else { 1.0 }) } else { (x0, x1) };
     let (_, y1) = range(curves, |p| p.1, Scale::Linear);
     let mut chart = ChartBuilder::on(&chart_area)
         .caption(title, ("sans-serif", 20))
@@ -264,6 +268,12 @@ pub fn campbell_svg(
             .map_err(|e| err(e.to_string()))?
             .label(s.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        if s.points.len() == 1 {
+            // A single point draws no line.
+            chart
+                .draw_series(s.points.iter().map(|&p| Circle::new(p, 4, color.filled())))
+                .map_err(|e| err(e.to_string()))?;
+        }
     }
     legend(&mut chart).map_err(err)?;
     let style = ("sans-serif", 13).into_font();

@@ -8,13 +8,13 @@ use crate::commands::exact::parse_range_named;
 use clap::{Args, ValueEnum};
 use flexhub_beam::Model;
 use flexhub_comparisons::campbell::{Campbell, CampbellModel, Solver};
-use flexhub_exact::SectionBeam;
 use std::io::Write;
 
 /// `flexhub campbell`.
 #[derive(Debug, Args)]
 pub struct CampbellArgs {
-    /// Scene file (TOML with a section table, e.g. models/nrel5mw_blade.toml).
+    /// Scene file: a beam with a section table (e.g. models/nrel5mw_blade.toml) or a uniform
+    /// beam (e.g. models/kane.toml); the tables of other commands in it are left to them.
     pub scene: std::path::PathBuf,
     /// Rotor speeds as START:STOP:COUNT in rpm (COUNT equally spaced values, both ends included; >= 0).
     #[arg(long, default_value = "0:20:21", allow_hyphen_values = true)]
@@ -67,7 +67,7 @@ fn model(args: &CampbellArgs) -> Result<CampbellModel, CliError> {
 
 /// Prints CSV `rpm,plane,mode,freq_hz`; everything is solved before anything is printed.
 pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
-    let beam = SectionBeam::from_file(&args.scene)?;
+    let beam = flexhub_beam::scene::section_of(&args.scene)?;
     let speeds = parse_range_named("rpm", &args.rpm)?;
     let solver = Solver::new(&beam, model(args)?)?;
     let diagram = Campbell::new(&solver, &speeds, args.modes)?;
@@ -79,6 +79,11 @@ pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
         }
         if let Some(path) = &args.crossings {
             let mut csv = csv::Writer::from_path(path)?;
+            if crossings.is_empty() {
+                // No row to take the header from: write it (the
+                // `Crossing` fields, as serialised).
+                csv.write_record(["plane", "mode", "harmonic", "rpm", "freq_hz"])?;
+            }
             for c in &crossings {
                 csv.serialize(c)?;
             }

@@ -4,7 +4,6 @@ use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{EngineArg, MethodArg};
 use clap::Args;
 use flexhub_chain::{ChainSpec, Section as LinkSection};
-use flexhub_exact::SectionBeam;
 use flexhub_mujoco::{chain_frequencies, ChainModel, Method, MujocoError};
 use std::io::Write;
 use std::path::PathBuf;
@@ -50,7 +49,7 @@ fn chain_spec(args: &ChainArgs) -> Result<ChainSpec, CliError> {
         return Ok(ChainSpec::nondimensional(plane, args.links, m.alpha, m.mu).map_err(MujocoError::from)?);
     };
     m.none_beside_a_section()?;
-    let beam = SectionBeam::from_file(path)?;
+    let beam = flexhub_beam::scene::section_of(path)?;
     Ok(ChainSpec::from_section_beam(plane, args.links, &beam).map_err(MujocoError::from)?)
 }
 

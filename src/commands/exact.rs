@@ -2,7 +2,7 @@
 
 use crate::cli::{sig15, CliError, ModelArgs};
 use clap::Args;
-use flexhub_exact::{frequencies, nonuniform, Problem, SectionBeam};
+use flexhub_exact::{frequencies, nonuniform, Problem};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -43,7 +43,7 @@ pub fn run(args: &ExactArgs, out: &mut impl Write) -> Result<(), CliError> {
     let table = match &args.section {
         Some(path) => {
             m.none_beside_a_section()?;
-            Some(SectionBeam::from_file(path)?)
+            Some(flexhub_beam::scene::section_of(path)?)
         }
         None => None,
     };

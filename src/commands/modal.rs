@@ -6,7 +6,7 @@ use crate::cli::{sig15, CliError, ModelArgs};
 use crate::values::{BasisArg, ModelArg};
 use clap::Args;
 use flexhub_beam::{modal_eigen, modal_eigen_section, ModalRequest, Model};
-use flexhub_exact::{Problem, SectionBeam};
+use flexhub_exact::Problem;
 use flexhub_reference::{DEFAULT_EA_RATIO, DEFAULT_ELEMENTS};
 use std::io::Write;
 use std::path::PathBuf;
@@ -100,7 +100,7 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
     }
     if let Some(path) = &args.section {
         args.model_args.none_beside_a_section()?;
-        let table = SectionBeam::from_file(path)?;
+        let table = flexhub_beam::scene::section_of(path)?;
         return Ok(modal_eigen_section(&req, &table)?.iter().map(|e| (e.omega, e.sigma)).collect());
     }
     Ok(modal_eigen(&req)?.iter().map(|e| (e.omega, e.sigma)).collect())
@@ -118,7 +118,7 @@ fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
     let count = args.modes.unwrap_or(REFERENCE_MODES);
     let modes = if let Some(path) = &args.section {
         m.none_beside_a_section()?;
-        let problem = SectionBeam::from_file(path)?.problem_at_eta(m.plane.into(), args.eta)?;
+        let problem = flexhub_beam::scene::section_of(path)?.problem_at_eta(m.plane.into(), args.eta)?;
         flexhub_reference::modal_section(&problem, elements, ea_ratio, count)?
     } else {
         let problem = Problem::new(m.plane.into(), args.eta, m.alpha, m.mu)?;

@@ -3,7 +3,7 @@
 use crate::cli::{sig15, CliError};
 use crate::values::{BasisArg, SpinupModelArg};
 use clap::Args;
-use flexhub_beam::{Model, Plane, Scene, SpinUpRow};
+use flexhub_beam::{Model, Plane, Scene, SpinUpRow, DEFLECTION_HARD_LIMIT};
 use flexhub_chain::{ChainError, ChainSpec, Section};
 use flexhub_comparisons::families::hooked::experiments::hook_spinup;
 use flexhub_mujoco::{ChainModel, MujocoError};
@@ -29,7 +29,7 @@ pub struct SpinupArgs {
     /// End time in seconds (default: the scene's).
     #[arg(long, allow_negative_numbers = true)]
     pub t_end: Option<f64>,
-    /// Time step in seconds; rounded down to a divisor of the 0.01 s output interval.
+    /// Time step in seconds, at most the 0.01 s output interval; rounded down to a divisor of it.
     #[arg(long, default_value_t = 0.001, allow_negative_numbers = true)]
     pub dt: f64,
     /// Assumed modes per plane.
@@ -58,6 +58,19 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         scene.spinup.omega_s = flexhub_check::non_negative("omega-s", w)?;
     }
     let t_end = args.t_end.unwrap_or(scene.spinup.t_end);
+    let interval = flexhub_beam::spinup::SPINUP_OUTPUT_INTERVAL;
+    if args.dt > interval {
+        // Rounding 0.5 s "down" to the 0.01 s interval would be a 50 times
+        // smaller step than asked for, silently.
+        return Err(CliError::Argument {
+            name: "dt",
+            reason: format!(
+                "{} s is above the {interval} s output interval, the largest step a spin-up takes \
+                 (`flexhub simulate` steps a scene at its own dt)",
+                args.dt
+            ),
+        });
+    }
     let extensible = matches!(args.model, SpinupModelArg::SecondOrder | SpinupModelArg::Reference);
     super::only_with("ea-ratio", args.ea_ratio.is_some() && !extensible, "second-order or reference")?;
     let planar = matches!(
@@ -103,6 +116,19 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
             .gravity(scene.spinup.gravity)
             .spinup(&profile, args.dt, t_end)?,
     };
+    // The Linear model's divergence is kept as the demonstration (the
+    // other models refuse a tip past the hard limit): said on stderr.
+    let length = scene.beam.length;
+    let past = rows.iter().find(|r| r.tip_inplane.hypot(r.tip_outofplane) / length > DEFLECTION_HARD_LIMIT);
+    if let Some(r) = past {
+        eprintln!(
+            "flexhub: warning: from t = {:.2} s the tip deflection is {:.3e} beam lengths: \
+             past tip / length = {DEFLECTION_HARD_LIMIT}, the Linear model has diverged (its documented failure \
+             above the first bending frequency); the rows after it are not physical",
+            r.t,
+            r.tip_inplane.hypot(r.tip_outofplane) / length
+        );
+    }
     let mut csv = csv::Writer::from_writer(out);
     csv.write_record(["t", "tip_inplane", "tip_axial", "tip_outofplane"])?;
     for r in &rows {

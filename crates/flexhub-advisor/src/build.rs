@@ -46,7 +46,12 @@ pub(crate) fn beam_for(choice: &Choice, scene: &AdviceScene) -> Result<Option<Fl
 impl Advice {
     /// The `FlexBeamBuilder` of the chosen model (`None` for rigid, and
     /// for a scene with a section table: see [`Advice::section_builder`]):
-    /// the rapier builder takes it as it is.
+    /// the rapier hook takes it as it is on a kinematic or fixed host. A
+    /// dynamic (two-way coupled) host steps [`flexhub_beam::Model::Linear`] and
+    /// [`flexhub_beam::Model::Stiffened`] on the implicit midpoint only: for one, write
+    /// the scene with `[accuracy] models = ["rigid", "linear",
+    /// "stiffened"]` and `[host] integrator = "implicit-midpoint"`
+    /// (`tests/advice_on_rapier.rs` of the workspace runs both cases).
     #[must_use]
     pub fn builder(&self) -> Option<FlexBeamBuilder> {
         if self.section.is_some() {

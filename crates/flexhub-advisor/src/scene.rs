@@ -427,7 +427,7 @@ impl AdviceScene {
     pub fn from_toml_str_in(text: &str, dir: &std::path::Path) -> Result<Self, AdviceError> {
         let doc: toml::Table = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
         if doc.contains_key("section") {
-            return crate::section::table_scene(text, &doc, dir);
+            return crate::section::table_scene(text, dir);
         }
         let raw: RawScene = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
         let beam = raw.beam.to_beam(text)?;
@@ -444,7 +444,10 @@ impl AdviceScene {
     pub fn from_path(path: impl AsRef<std::path::Path>) -> Result<Self, AdviceError> {
         let path = path.as_ref();
         let dir = path.parent().unwrap_or(std::path::Path::new("."));
-        Self::from_toml_str_in(&read_scene(path)?, dir)
+        Self::from_toml_str_in(&read_scene(path)?, dir).map_err(|e| match e {
+            AdviceError::Scene(s) => AdviceError::Scene(s.in_file(path)),
+            other => other,
+        })
     }
 
     /// Checks every value of a scene built by hand (the fields are

@@ -110,9 +110,9 @@ fn value(
     }
 }
 
-/// The scene of a TOML text with a `[section]` (module docs); `doc` is the
-/// same text parsed as a table, `dir` the folder a `[section] file` is in.
-pub(crate) fn table_scene(text: &str, doc: &toml::Table, dir: &Path) -> Result<AdviceScene, AdviceError> {
+/// The scene of a TOML text with a `[section]` (module docs); `dir` is the
+/// folder a `[section] file` is in.
+pub(crate) fn table_scene(text: &str, dir: &Path) -> Result<AdviceScene, AdviceError> {
     let raw: RawTableScene = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
     let b = &raw.beam;
     for (field, v) in [("beam.rho_a", &b.rho_a), ("beam.ei", &b.ei), ("beam.ei_out", &b.ei_out)] {
@@ -123,22 +123,30 @@ pub(crate) fn table_scene(text: &str, doc: &toml::Table, dir: &Path) -> Result<A
             return Err(SceneError::at(text, field, v.span(), AdviceError::Contradiction { message }).into());
         }
     }
-    let length = value(text, "beam.length", &Some(b.length.clone()), positive)?;
-    let hub_radius = value(text, "beam.hub_radius", &b.hub_radius, non_negative)?;
-    let tip_mass = value(text, "beam.tip_mass", &b.tip_mass, non_negative)?;
-    // flexhub-exact's own reader of the `[beam]` + `[section]` scene.
-    let mut sub = toml::Table::new();
-    let mut beam = toml::Table::new();
-    beam.insert("length".into(), length.into());
-    beam.insert("hub_radius".into(), hub_radius.into());
-    beam.insert("tip_mass".into(), tip_mass.into());
-    sub.insert("beam".into(), beam.into());
-    sub.insert("section".into(), doc["section"].clone());
-    let sub = toml::to_string(&sub).map_err(|e| SceneError::field("section", e))?;
-    let section = SectionBeam::from_toml_str(&sub, dir).map_err(|e| SceneError::field("section", e))?;
+    // The beam's values, checked here to be located with their columns;
+    // then flexhub-exact's own reader of the `[beam]` + `[section]` scene
+    // (it leaves this scene's other tables to this crate).
+    value(text, "beam.length", &Some(b.length.clone()), positive)?;
+    value(text, "beam.hub_radius", &b.hub_radius, non_negative)?;
+    value(text, "beam.tip_mass", &b.tip_mass, non_negative)?;
+    let section = SectionBeam::from_toml_str(text, dir).map_err(section_error)?;
     let tables =
         Tables { spinup: &raw.spinup, motion: &raw.motion, host: &raw.host, accuracy: &raw.accuracy };
     tables.scene(text, span_averages(&section)?, Some(section))
+}
+
+/// The section reader's refusal as a scene error, at the line it names.
+fn section_error(e: flexhub_exact::ExactError) -> AdviceError {
+    use flexhub_exact::ExactError as E;
+    let line = match e.innermost() {
+        E::SectionFormat { line, .. } | E::InvalidSection { line, .. } => *line,
+        _ => match &e {
+            E::InFile { line, .. } => *line,
+            _ => 0,
+        },
+    };
+    let message = e.to_string();
+    SceneError::Invalid { file: None, line, column: 0, field: Some("section".into()), message }.into()
 }
 
 /// The table's span averages as a uniform beam (its [`SectionBuilder`]'s

@@ -20,6 +20,14 @@
 //! spin only changes the stiffness). With zeta = 0 (the default) `D = 0`
 //! and a step is bit-for-bit the undamped one.
 //!
+//! **Tables whose planes differ.** A section table whose flap-to-edge
+//! ratio varies along the span ([`crate::section`]) has different natural
+//! modes in each plane: each plane `p` then gets `D_p` from its own
+//! `K_p X_p = M X_p Lambda_p` (`X_p^T M X_p = I`), ratio `i` on its mode
+//! `i` in ascending frequency, so that every natural mode of either plane
+//! decays as `exp(-zeta_i omega_pi t)` at rest (`tests/section.rs` checks
+//! the damped eigenvalues of both planes of the NREL 5 MW blade).
+//!
 //! **Games.** [`GAME_DAMPING_RATIO`] (5 %) on every mode: a blade's
 //! higher modes (hundreds of rad/s) settle within a few frames, the first
 //! one within `1 / (zeta omega_1)` (5 s for a 4 rad/s blade), and nothing
@@ -63,7 +71,6 @@ impl FlexBeam {
     /// [`BeamError::InvalidParameter`] for a negative or non-finite ratio;
     /// [`BeamError::Singular`] if the damping matrices overflow `f64`.
     /// Nothing is changed on error.
-    #[allow(non_snake_case)]
     pub fn set_modal_damping(&mut self, ratios: &[f64]) -> Result<(), BeamError> {
         let n = self.modes();
         if ratios.len() != n {
@@ -76,26 +83,13 @@ impl FlexBeam {
         for &z in ratios {
             flexhub_check::non_negative("damping ratio", z)?;
         }
-        if self.general_planes().is_some() && ratios.iter().any(|&z| z > 0.0) {
-            return Err(BeamError::SectionUnsupported {
-                what: "modal damping when the flap-to-edge stiffness ratio varies along the span",
-            });
-        }
-        let M = &self.matrices.mass;
-        let MX = M * &self.damping.modes;
         let mut planes = [DMatrix::zeros(n, n), DMatrix::zeros(n, n)];
         if ratios.iter().any(|&z| z > 0.0) {
-            for (plane, d) in planes.iter_mut().enumerate() {
-                let r = if plane == 0 { 1.0 } else { self.ei_ratio };
-                let mut scaled = MX.clone();
-                for (i, mut col) in scaled.column_iter_mut().enumerate() {
-                    let omega = (r * self.bending_eigenvalues[i]).max(0.0).sqrt();
-                    col *= 2.0 * ratios[i] * omega;
-                }
-                *d = &scaled * MX.transpose();
-                // Symmetric by construction; symmetrise the round-off.
-                *d = (&*d + d.transpose()) * 0.5;
-            }
+            planes = if self.general_planes().is_some() {
+                self.plane_damping(ratios)?
+            } else {
+                self.shared_damping(ratios)
+            };
         }
         if !planes.iter().all(|d| d.iter().all(|x| x.is_finite())) {
             return Err(BeamError::Singular {
@@ -105,6 +99,49 @@ impl FlexBeam {
         self.damping.ratios = ratios.to_vec();
         self.damping.matrices = planes;
         Ok(())
+    }
+
+    /// `D` of both planes from the natural modes they share (module docs).
+    #[allow(non_snake_case)]
+    fn shared_damping(&self, ratios: &[f64]) -> [DMatrix<f64>; 2] {
+        let MX = &self.matrices.mass * &self.damping.modes;
+        [1.0, self.ei_ratio].map(|r| {
+            let mut scaled = MX.clone();
+            for (i, mut col) in scaled.column_iter_mut().enumerate() {
+                let omega = (r * self.bending_eigenvalues[i]).max(0.0).sqrt();
+                col *= 2.0 * ratios[i] * omega;
+            }
+            symmetric(&scaled * MX.transpose())
+        })
+    }
+
+    /// `D` of each plane from its own natural modes, for a table whose
+    /// planes do not share them (module docs): with `M = L L^T` and
+    /// `L^-1 K_p L^-T = U_p Lambda_p U_p^T`, `X_p = L^-T U_p` and
+    /// `D_p = M X_p diag(2 zeta_i omega_pi) X_p^T M = (L U_p) diag(..) (L U_p)^T`.
+    fn plane_damping(&self, ratios: &[f64]) -> Result<[DMatrix<f64>; 2], BeamError> {
+        let m = &self.matrices;
+        let chol = m.mass.clone().cholesky().ok_or(BeamError::Singular { what: "modal mass matrix" })?;
+        let l = chol.l();
+        let mut out = [DMatrix::zeros(0, 0), DMatrix::zeros(0, 0)];
+        for (d, k) in out.iter_mut().zip([&m.stiffness_y, &m.stiffness_z]) {
+            let mut a = k.clone();
+            l.solve_lower_triangular_mut(&mut a);
+            let mut a = a.transpose();
+            l.solve_lower_triangular_mut(&mut a);
+            let eig = nalgebra::SymmetricEigen::new((&a + a.transpose()) * 0.5);
+            // Natural modes in ascending frequency: ratio i for mode i.
+            let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
+            order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+            let mut lu = DMatrix::zeros(a.nrows(), a.nrows());
+            for (rank, &i) in order.iter().enumerate() {
+                let omega = eig.eigenvalues[i].max(0.0).sqrt();
+                let col = &l * eig.eigenvectors.column(i);
+                lu.set_column(rank, &(col * (2.0 * ratios[rank] * omega).sqrt()));
+            }
+            *d = symmetric(&lu * lu.transpose());
+        }
+        Ok(out)
     }
 
     /// The modal damping ratios, one per mode \[-\] (all 0 by default).
@@ -130,4 +167,9 @@ impl FlexBeam {
         let l1 = self.bending_eigenvalues.first().copied().unwrap_or(0.0).max(0.0);
         (l1 * self.ei_ratio.min(1.0)).sqrt()
     }
+}
+
+/// `(d + d^T) / 2`: symmetric by construction, round-off symmetrised.
+fn symmetric(d: DMatrix<f64>) -> DMatrix<f64> {
+    (&d + d.transpose()) * 0.5
 }

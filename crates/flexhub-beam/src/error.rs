@@ -24,8 +24,9 @@ pub enum BeamError {
     /// A scene file could not be read, or holds an invalid value.
     #[error(transparent)]
     Scene(#[from] crate::SceneError),
-    /// The exact solver (used to build a basis) refused.
-    #[error("basis construction: {0}")]
+    /// The exact solver (building a basis) or the section-table reader
+    /// refused; its own message.
+    #[error(transparent)]
     Exact(#[from] flexhub_exact::ExactError),
     /// The [`crate::Model::Linear`] model was asked to step under a base
     /// motion that makes it diverge (its rotating-frame stiffness has a
@@ -48,6 +49,18 @@ pub enum BeamError {
     Singular {
         /// Which matrix.
         what: &'static str,
+    },
+    /// A step left the representable range: a coordinate or rate above
+    /// `1e100` in magnitude, or NaN (a diverging model, e.g. Linear past
+    /// its divergence speed, or an unstable step). The state is rolled
+    /// back to the step's start.
+    #[error(
+        "the state overflowed (|q| or |v| above 1e100, or NaN) in the step from t = {time} s: \
+         the model diverges or the step is unstable"
+    )]
+    StateOverflow {
+        /// Start of the failed step \[s\].
+        time: f64,
     },
     /// The Newton solve of a [`crate::Model::SecondOrder`] step did not
     /// converge (a deflection or step too large for the iteration; the

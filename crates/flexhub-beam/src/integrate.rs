@@ -156,14 +156,16 @@ impl Workspace {
 }
 
 /// Refuses a step whose `values` (coordinates, rates, ...) leave
-/// [`STATE_LIMIT`] or are NaN: [`BeamError::Singular`].
-pub(crate) fn within_state_limit<'a>(mut values: impl Iterator<Item = &'a f64>) -> Result<(), BeamError> {
+/// [`STATE_LIMIT`] or are NaN: [`BeamError::StateOverflow`] for the step
+/// from `time`.
+pub(crate) fn within_state_limit<'a>(
+    time: f64,
+    mut values: impl Iterator<Item = &'a f64>,
+) -> Result<(), BeamError> {
     if values.all(|x| x.abs() <= STATE_LIMIT) {
         Ok(())
     } else {
-        Err(BeamError::Singular {
-            what: "step produced a non-finite or overflowing state (|q|, |v| > 1e100)",
-        })
+        Err(BeamError::StateOverflow { time })
     }
 }
 
@@ -178,7 +180,7 @@ impl FlexBeam {
     /// clock, or a non-finite component of `motion`;
     /// [`BeamError::LinearDivergence`] for a Linear beam that would diverge
     /// under `motion` (unless opted in, [`FlexBeam::set_allow_divergence`]);
-    /// [`BeamError::Singular`] if the step matrix is singular or the state
+    /// [`BeamError::Singular`] if the step matrix is singular; [`BeamError::StateOverflow`] if the state
     /// overflows. On any error the state is left as it was.
     pub fn step(&mut self, dt: f64, motion: &BaseMotion) -> Result<(), BeamError> {
         step_size("dt", dt)?;
@@ -322,8 +324,8 @@ impl FlexBeam {
                 })
             }
         };
-        let result =
-            solved.and_then(|()| within_state_limit(st.q.iter().chain(st.v.iter()).chain(w.alg_a.iter())));
+        let result = solved
+            .and_then(|()| within_state_limit(st.time, st.q.iter().chain(st.v.iter()).chain(w.alg_a.iter())));
         match result {
             Ok(()) => st.time += h,
             Err(_) => w.restore_start(st),

@@ -186,7 +186,7 @@ pub(crate) mod section_basis;
 pub use section_basis::SectionModeShapes;
 pub mod spin;
 pub mod spinup;
-pub mod toml_location;
+pub use flexhub_check::toml_location;
 
 pub use axial::{Extensible, DEFAULT_AXIAL_MODES};
 pub use basis::{Basis, ModalBasis, ShapeFunctions, ShapeSource};
@@ -198,10 +198,13 @@ pub use damping::GAME_DAMPING_RATIO;
 pub use eigen::{modal_eigen, modal_eigen_section, ModalEigen, ModalRequest};
 pub use error::BeamError;
 pub use flexhub_check::{ParamError, Reason};
-pub use flexhub_exact::Plane;
+pub use flexhub_exact::{Plane, Section, SectionBeam};
 pub use integrate::{Integrator, STATE_LIMIT};
 pub use linalg::solve_in_place;
 pub use motion::BaseMotion;
+/// The nalgebra version of this crate's API (its vectors and matrices),
+/// re-exported so that a user needs no version of their own.
+pub use nalgebra;
 pub use scene::{BeamTable, Scene, SceneBeam, SceneSpinup, SpinupTable};
 pub use scene_error::SceneError;
 pub use second_order::SecondOrderTerms;

@@ -20,6 +20,7 @@ use crate::spin::SpinProfile;
 use crate::FlexBeamBuilder;
 use crate::{BeamError, BeamParameters};
 use flexhub_check::{check_all, ParamError, Rule};
+use flexhub_exact::{Section, SectionBeam};
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -199,7 +200,22 @@ impl Scene {
     /// (non-finite or non-positive length, density, stiffness, times;
     /// negative tip mass or hub radius).
     pub fn from_toml_str(text: &str) -> Result<Self, BeamError> {
-        let raw: RawScene = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
+        let raw: RawScene = toml::from_str(text).map_err(|e| {
+            let has_section =
+                toml::from_str::<toml::Table>(text).is_ok_and(|doc| doc.contains_key("section"));
+            if has_section {
+                let at = text.find("[section]").unwrap_or(0);
+                SceneError::at(
+                    text,
+                    "section",
+                    at..at,
+                    "a spin-up scene has a uniform `[beam]`; a `[section]` table is taken by \
+                     `flexhub campbell`, `exact --section`, `modal --section` and `advise`",
+                )
+            } else {
+                SceneError::parse(text, &e)
+            }
+        })?;
         Ok(Self { beam: raw.beam.to_beam(text)?, spinup: raw.spinup.to_spinup(text)? })
     }
 
@@ -207,9 +223,14 @@ impl Scene {
     ///
     /// # Errors
     /// [`BeamError::Scene`] ([`SceneError::Io`]) if the file cannot be
-    /// read, else as [`Scene::from_toml_str`].
+    /// read, else as [`Scene::from_toml_str`], the scene errors naming the
+    /// file.
     pub fn from_path(path: impl AsRef<std::path::Path>) -> Result<Self, BeamError> {
-        Self::from_toml_str(&read_scene(path.as_ref())?)
+        let path = path.as_ref();
+        Self::from_toml_str(&read_scene(path)?).map_err(|e| match e {
+            BeamError::Scene(s) => BeamError::Scene(s.in_file(path)),
+            other => other,
+        })
     }
 
     /// A builder for the scene's beam.
@@ -230,4 +251,49 @@ impl Scene {
     pub fn profile(&self) -> SpinProfile {
         SpinProfile::KaneSpinUp { omega_s: self.spinup.omega_s, t_s: self.spinup.t_s }
     }
+}
+
+/// The beam of any scene file as a section table, for the commands that
+/// take one (`flexhub campbell`, `exact --section`, `modal --section`,
+/// `chain --section`): a `[section]` scene's own table
+/// ([`SectionBeam::from_file`]), or a uniform `[beam]` (`rho_a`, `ei`,
+/// `ei_out`, as in [`Scene`]) as the two-station table of
+/// [`Section::uniform`] (`flap` = `ei_out`, `edge` = `ei`). Tables other
+/// commands read from the same file
+/// ([`flexhub_exact::section::OTHER_COMMANDS_TABLES`]) are left alone;
+/// any other table is refused, so a misspelt one is not lost.
+///
+/// ```
+/// let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
+/// let kane = flexhub_beam::scene::section_of(&dir.join("kane.toml"))?;
+/// assert_eq!((kane.length(), kane.section().stations()), (10.0, &[0.0, 1.0][..]));
+/// # Ok::<(), flexhub_beam::BeamError>(())
+/// ```
+///
+/// # Errors
+/// [`BeamError::Scene`] naming the file, line and field for a uniform
+/// scene; [`BeamError::Exact`] as [`SectionBeam::from_file`] for a
+/// `[section]` scene.
+pub fn section_of(path: &std::path::Path) -> Result<SectionBeam, BeamError> {
+    use flexhub_exact::section::OTHER_COMMANDS_TABLES;
+    let text = read_scene(path)?;
+    let doc: toml::Table = toml::from_str(&text).map_err(|e| SceneError::parse(&text, &e).in_file(path))?;
+    if doc.contains_key("section") {
+        return Ok(SectionBeam::from_file(path)?);
+    }
+    if let Some(other) = doc.keys().find(|k| *k != "beam" && !OTHER_COMMANDS_TABLES.contains(&k.as_str())) {
+        let message = format!(
+            "unknown table `[{other}]` (a beam scene has `[beam]` or `[beam]` + `[section]`; \
+             tables read by other commands, left to them: {OTHER_COMMANDS_TABLES:?})"
+        );
+        return Err(SceneError::field(other, message).in_file(path).into());
+    }
+    #[derive(Deserialize)]
+    struct BeamOnly {
+        beam: BeamTable,
+    }
+    let raw: BeamOnly = toml::from_str(&text).map_err(|e| SceneError::parse(&text, &e).in_file(path))?;
+    let b = raw.beam.to_beam(&text).map_err(|e| e.in_file(path))?;
+    let table = Section::uniform(b.rho_a, b.ei_out, b.ei)?;
+    Ok(SectionBeam::new(table, b.length, b.hub_radius, b.tip_mass)?)
 }

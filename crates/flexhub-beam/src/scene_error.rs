@@ -13,8 +13,10 @@ use thiserror::Error;
 pub enum SceneError {
     /// A scene file is malformed, misses a field, has an unknown field, a
     /// wrong type, an invalid value, or values that contradict each other.
-    #[error("scene error at line {line}, column {column}{}: {message}", field_suffix(.field))]
+    #[error("{}scene error{}{}: {message}", file_prefix(.file), place(*.line, *.column), field_suffix(.field))]
     Invalid {
+        /// The scene file, when the text was read from one.
+        file: Option<String>,
         /// 1-based line of the offending text (0 if unknown).
         line: usize,
         /// 1-based column of the offending text (0 if unknown).
@@ -34,6 +36,19 @@ pub enum SceneError {
     },
 }
 
+/// ` at line L, column C`, or nothing for an unknown place (line 0).
+fn place(line: usize, column: usize) -> String {
+    match (line, column) {
+        (0, _) => String::new(),
+        (l, 0) => format!(" at line {l}"),
+        (l, c) => format!(" at line {l}, column {c}"),
+    }
+}
+
+fn file_prefix(file: &Option<String>) -> String {
+    file.as_ref().map_or_else(String::new, |f| format!("`{f}`: "))
+}
+
 fn field_suffix(field: &Option<String>) -> String {
     match field {
         Some(f) => format!(" (field `{f}`)"),
@@ -48,20 +63,45 @@ impl SceneError {
     pub fn parse(text: &str, e: &toml::de::Error) -> Self {
         let Location { line, column, field } = locate(text, e);
         let message = e.message().trim().lines().collect::<Vec<_>>().join("; ");
-        Self::Invalid { line, column, field, message }
+        Self::Invalid { file: None, line, column, field, message }
     }
 
     /// A refused value of `field`, written at `span` of `text`.
     #[must_use]
     pub fn at(text: &str, field: &str, span: Range<usize>, message: impl ToString) -> Self {
         let (line, column) = line_col(text, span.start);
-        Self::Invalid { line, column, field: Some(field.to_string()), message: message.to_string() }
+        Self::Invalid {
+            file: None,
+            line,
+            column,
+            field: Some(field.to_string()),
+            message: message.to_string(),
+        }
     }
 
     /// A field that is missing or wrong as a whole (no place in the text).
     #[must_use]
     pub fn field(field: &str, message: impl ToString) -> Self {
-        Self::Invalid { line: 0, column: 0, field: Some(field.to_string()), message: message.to_string() }
+        Self::Invalid {
+            file: None,
+            line: 0,
+            column: 0,
+            field: Some(field.to_string()),
+            message: message.to_string(),
+        }
+    }
+}
+
+impl SceneError {
+    /// The error, naming the scene file it was found in.
+    #[must_use]
+    pub fn in_file(self, path: &Path) -> Self {
+        match self {
+            Self::Invalid { file: None, line, column, field, message } => {
+                Self::Invalid { file: Some(path.display().to_string()), line, column, field, message }
+            }
+            other => other,
+        }
     }
 }
 

@@ -235,7 +235,7 @@ impl FlexBeam {
                     so.axial_rate[j] = 2.0 * da / h - so.axial_rate0[j];
                 }
                 finish_rates(&mut so, h, st.q.as_slice());
-                within_state_limit(st.q.iter().chain(st.v.iter()).chain(so.axial.iter()))
+                within_state_limit(st.time, st.q.iter().chain(st.v.iter()).chain(so.axial.iter()))
             });
         match solved {
             Ok(()) => st.time += h,

@@ -81,8 +81,8 @@
 //! flap-to-edge ratio varies along the span has no such factor, so the two
 //! planes have different natural modes. The Linear model's divergence
 //! check then solves the coupled `2n` symmetric problem instead of `n`
-//! 2x2 blocks, and modal damping (defined in the shared natural modes,
-//! [`crate::damping`]) is refused with [`BeamError::SectionUnsupported`].
+//! 2x2 blocks, and modal damping is defined in each plane's own natural
+//! modes ([`crate::damping`]).
 //!
 //! [`FlexBeam::parameters`] of such a beam holds span averages: `rho_a` the
 //! mean mass per length, `ei` and `ei_out` the mean edge and flap
@@ -262,8 +262,7 @@ impl SectionBuilder {
     ///
     /// # Errors
     /// [`BeamError::SectionUnsupported`] for
-    /// [`Basis::Polynomial`], or damping on a table whose planes are not
-    /// proportional; [`BeamError::InvalidCount`] for
+    /// [`Basis::Polynomial`]; [`BeamError::InvalidCount`] for
     /// `modes` outside `1..=64`; [`BeamError::InvalidParameter`] for a bad
     /// damping ratio or integrator; [`BeamError::Singular`] as
     /// [`FlexBeam::from_basis`].

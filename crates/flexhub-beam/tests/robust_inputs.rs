@@ -25,6 +25,7 @@ fn typed(e: &BeamError) -> bool {
         BeamError::InvalidParameter(_)
             | BeamError::InvalidCount { .. }
             | BeamError::Singular { .. }
+            | BeamError::StateOverflow { .. }
             | BeamError::Exact(_)
             | BeamError::LinearDivergence { .. }
     )
@@ -161,7 +162,7 @@ proptest! {
         if len == 6 && x.is_finite() && t.is_finite() {
             match beam.step(1e-3, &BaseMotion::spin_z(1.0, 0.0)) {
                 Ok(()) => prop_assert!(finite_beam(&beam)),
-                Err(e) => prop_assert!(matches!(e, BeamError::Singular { .. }), "{:?}", e),
+                Err(e) => prop_assert!(matches!(e, BeamError::StateOverflow { .. }), "{:?}", e),
             }
         }
     }
@@ -270,7 +271,7 @@ fn a_step_that_overflows_leaves_the_state_as_it_was() {
     for k in 0..10_000 {
         let before = beam.state().clone();
         if let Err(e) = beam.step(0.1, &m) {
-            assert!(matches!(e, BeamError::Singular { .. }), "{e:?}");
+            assert!(matches!(e, BeamError::StateOverflow { time } if time == before.time), "{e:?}");
             assert_eq!(beam.state(), &before);
             refused = Some(k);
             break;

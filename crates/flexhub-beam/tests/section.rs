@@ -207,13 +207,64 @@ fn linear_equals_stiffened_at_rest_and_unsupported_features_are_refused() {
     let varying =
         Section::new(vec![0.0, 1.0], vec![2.0, 1.0], vec![800.0, 100.0], vec![800.0, 300.0]).unwrap();
     let varying = SectionBeam::new(varying, 1.0, 0.0, 0.0).unwrap();
-    let damped = SectionBuilder::new(&varying).damping(0.02).build();
-    assert!(matches!(damped, Err(BeamError::SectionUnsupported { .. })), "{damped:?}");
+    assert!(SectionBuilder::new(&varying).damping(0.02).build().is_ok());
     assert!(matches!(SectionBuilder::new(&link).modes(0).build(), Err(BeamError::InvalidCount { .. })));
     // Switching a section beam to SecondOrder later: its tables are built at its next step.
     let mut beam = SectionBuilder::new(&link).build().unwrap();
     beam.set_model(Model::SecondOrder);
     assert!(beam.step(1e-3, &BaseMotion::spin_z(1.0, 0.0)).is_ok());
+}
+
+/// Modal damping on a table whose planes are not proportional (the NREL
+/// 5 MW blade): every natural mode of either plane decays at
+/// `zeta omega_i` at rest. Checked on the damped first-order system's own
+/// eigenvalues (a non-symmetric eigen-solve, independent of the
+/// symmetric one the damping is built from): `Re s_i = -zeta omega_i` with
+/// `omega_i` the undamped plane's `|s|`, to the eigen-solves' round-off
+/// (1e-8 relative to `zeta omega_i`, condition of the blade's
+/// 1e3-spread modal matrices times 1e-16, with margin).
+#[test]
+fn modal_damping_on_a_table_with_differing_planes_damps_each_planes_own_modes() {
+    use nalgebra::DMatrix;
+    let zeta = [0.005, 0.01, 0.02, 0.04];
+    let mut beam = SectionBuilder::new(&scene("nrel5mw_blade.toml")).modes(4).build().unwrap();
+    beam.set_modal_damping(&zeta).unwrap();
+    let m = beam.matrices().clone();
+    let (dy, dz) = beam.damping_matrices();
+    let n = m.mass.nrows();
+    let minv = m.mass.clone().try_inverse().unwrap();
+    for (k, d) in [(&m.stiffness_y, dy), (&m.stiffness_z, dz)] {
+        let state = |d: &DMatrix<f64>| {
+            let mut a = DMatrix::zeros(2 * n, 2 * n);
+            a.view_mut((0, n), (n, n)).copy_from(&DMatrix::identity(n, n));
+            a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * k));
+            a.view_mut((n, n), (n, n)).copy_from(&(-&minv * d));
+            a
+        };
+        let sorted = |a: DMatrix<f64>| {
+            let mut s: Vec<_> = a.complex_eigenvalues().iter().copied().filter(|s| s.im > 0.0).collect();
+            s.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+            s
+        };
+        let undamped = sorted(state(&DMatrix::zeros(n, n)));
+        let damped = sorted(state(d));
+        assert_eq!((undamped.len(), damped.len()), (n, n));
+        for i in 0..n {
+            let omega = undamped[i].norm();
+            let rel = (damped[i].re + zeta[i] * omega).abs() / (zeta[i] * omega);
+            assert!(
+                rel < 1e-8,
+                "mode {}: Re s = {} vs -zeta omega = {} ({rel:e})",
+                i + 1,
+                damped[i].re,
+                -zeta[i] * omega
+            );
+            assert!(
+                (damped[i].norm() / omega - 1.0).abs() < 1e-8,
+                "|s| of a classically damped mode is omega"
+            );
+        }
+    }
 }
 
 /// A table whose planes are not proportional: the Linear divergence check

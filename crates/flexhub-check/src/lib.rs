@@ -2,7 +2,8 @@
 //!
 //! The one place where a flexhub crate checks a real-valued parameter
 //! supplied by its user, and the one shape of the error it returns (and,
-//! [`word`], the one way a setting spelled as a word is read).
+//! [`word`], the one way a setting spelled as a word is read, and
+//! [`toml_location`], where in a TOML text an input error sits).
 //! Every check returns the value itself, so a constructor reads as a list
 //! of the rules its inputs obey:
 //!
@@ -25,6 +26,8 @@
 #![deny(missing_docs)]
 
 use thiserror::Error;
+
+pub mod toml_location;
 
 /// A real-valued parameter was rejected.
 #[derive(Debug, Clone, Copy, PartialEq, Error)]

@@ -28,11 +28,14 @@ pub enum ExactError {
         /// Why it was rejected.
         reason: &'static str,
     },
-    /// A section table with a bad value or shape.
-    #[error("invalid section table, row {row}, column `{column}` = {value}: {reason}")]
+    /// A section table with a bad value.
+    #[error("invalid section table, station {}{}, column `{column}` = {value}: {reason}", .row + 1, at_line(*.line))]
     InvalidSection {
-        /// Row (0-based station index; for a shape error, the count found).
+        /// Station index, 0-based (messages count stations from 1).
         row: usize,
+        /// 1-based line of the value in the text it was read from (0 when
+        /// the table was not read from a text).
+        line: usize,
         /// Column name (`station`, `mass`, `flap`, `edge`).
         column: &'static str,
         /// The rejected value.
@@ -40,13 +43,37 @@ pub enum ExactError {
         /// Why it was rejected.
         reason: &'static str,
     },
+    /// A section table whose columns do not fit together: too few
+    /// stations, or a column of another length than the stations'.
+    #[error("invalid section table: column `{column}` has {len} value(s): {reason}")]
+    SectionShape {
+        /// Column name (`station`, `mass`, `flap`, `edge`).
+        column: &'static str,
+        /// How many values it has.
+        len: usize,
+        /// Why that is wrong.
+        reason: &'static str,
+    },
     /// A section table or scene that cannot be parsed.
-    #[error("cannot read the section table (line {line}): {reason}")]
+    #[error("cannot read the section table{}: {reason}", at_line(*.line))]
     SectionFormat {
         /// 1-based line of the problem (0 when not known).
         line: usize,
         /// What is wrong.
         reason: String,
+    },
+    /// An error in a file: its path, the 1-based line of the field at
+    /// fault when the inner error does not locate itself (0 otherwise),
+    /// and the error. A table file named by a scene is one more level:
+    /// the scene's error holds the table file's.
+    #[error("`{path}`{}: {error}", at_line(*.line))]
+    InFile {
+        /// The file, as given.
+        path: String,
+        /// 1-based line, or 0.
+        line: usize,
+        /// What is wrong there.
+        error: Box<ExactError>,
     },
     /// A file that cannot be read.
     #[error("cannot read `{path}`: {reason}")]
@@ -77,4 +104,25 @@ pub enum ExactError {
         /// Which evaluation method lost it.
         method: &'static str,
     },
+}
+
+/// ` (line N)`, or nothing for an unknown line (0).
+fn at_line(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!(" (line {line})")
+    }
+}
+
+impl ExactError {
+    /// The error itself, under any [`ExactError::InFile`] wrappers (which
+    /// only say where): for matching on what went wrong.
+    #[must_use]
+    pub fn innermost(&self) -> &ExactError {
+        match self {
+            ExactError::InFile { error, .. } => error.innermost(),
+            other => other,
+        }
+    }
 }

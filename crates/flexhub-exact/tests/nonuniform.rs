@@ -192,7 +192,9 @@ fn the_shipped_scenes_read() {
 fn bad_tables_are_typed_errors() {
     use flexhub_exact::ExactError;
     let bad = |r: Result<Section, ExactError>, column: &str| match r {
-        Err(ExactError::InvalidSection { column: c, .. }) => assert_eq!(c, column),
+        Err(ExactError::InvalidSection { column: c, .. } | ExactError::SectionShape { column: c, .. }) => {
+            assert_eq!(c, column);
+        }
         other => panic!("expected a bad `{column}`, got {other:?}"),
     };
     let v = |x: &[f64]| x.to_vec();

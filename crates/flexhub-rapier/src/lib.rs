@@ -22,5 +22,9 @@ pub mod flex_body;
 
 pub use contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};
 pub use flex_body::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodySet, FlexBodyWarning};
-/// The beam model, re-exported so that one dependency suffices.
+/// The beam model, re-exported so that one dependency suffices (section
+/// tables: `flexhub_beam::{Section, SectionBeam, SectionBuilder}`).
 pub use flexhub_beam;
+/// The nalgebra of the beam's API (`FlexBeam::set_state`, `BaseMotion`):
+/// not rapier's own `rapier::na`, which is another version.
+pub use flexhub_beam::nalgebra;

@@ -373,7 +373,8 @@ fn build_beam(text: &str, base: &Path, e: &BeamEntry) -> Result<flexhub_beam::Fl
     match (&e.properties, &e.section) {
         (Some(p), None) => {
             let props = p.get_ref().to_beam(text).map_err(|err| match err {
-                SceneError::Invalid { line, column, field, message } => SceneError::Invalid {
+                SceneError::Invalid { file, line, column, field, message } => SceneError::Invalid {
+                    file,
                     line,
                     column,
                     field: field.map(|f| f.replacen("beam.", "beam.properties.", 1)),

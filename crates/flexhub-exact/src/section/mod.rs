@@ -6,7 +6,7 @@ mod read;
 mod scene;
 mod table;
 
-pub use scene::read_section_file;
+pub use scene::{read_section_file, OTHER_COMMANDS_TABLES};
 pub use table::Section;
 
 use crate::nonuniform::{self, SectionProblem, SectionSpectrum};

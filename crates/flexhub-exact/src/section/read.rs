@@ -47,12 +47,14 @@ fn locate(names: &[&str], line: usize) -> Result<[usize; 4], ExactError> {
     Ok(at)
 }
 
-/// Collects the rows `fields` (already split) into a validated table.
+/// Collects the rows `fields` (already split, each with its 1-based line)
+/// into a validated table; a bad value's error carries its line.
 fn collect<'a>(
     rows: impl Iterator<Item = (usize, Vec<&'a str>)>,
     at: [usize; 4],
 ) -> Result<Section, ExactError> {
     let mut cols: [Vec<f64>; 4] = Default::default();
+    let mut lines = Vec::new();
     for (line, fields) in rows {
         for (col, &i) in cols.iter_mut().zip(&at) {
             let text =
@@ -63,9 +65,20 @@ fn collect<'a>(
                 .map_err(|_| format_error(line, format!("`{}` is not a number", text.trim())))?;
             col.push(v);
         }
+        lines.push(line);
     }
     let [station, mass, flap, edge] = cols;
-    Section::new(station, mass, flap, edge)
+    Section::new(station, mass, flap, edge).map_err(|e| with_line(e, |row| lines.get(row).copied()))
+}
+
+/// `e` with the text line of its station (`line_of(row)`), if it names one.
+pub(super) fn with_line(e: ExactError, line_of: impl Fn(usize) -> Option<usize>) -> ExactError {
+    match e {
+        ExactError::InvalidSection { row, column, value, reason, .. } => {
+            ExactError::InvalidSection { row, line: line_of(row).unwrap_or(0), column, value, reason }
+        }
+        other => other,
+    }
 }
 
 impl Section {
@@ -85,7 +98,8 @@ impl Section {
     /// # Errors
     /// [`ExactError::SectionFormat`] for a missing column, two columns
     /// matching one name, or a field that is not a number;
-    /// [`ExactError::InvalidSection`] for bad values.
+    /// [`ExactError::InvalidSection`] for bad values (with the value's
+    /// line); [`ExactError::SectionShape`] for fewer than two rows.
     pub fn from_csv_str(text: &str) -> Result<Self, ExactError> {
         let mut lines = text
             .lines()
@@ -109,7 +123,8 @@ impl Section {
     ///
     /// # Errors
     /// [`ExactError::SectionFormat`] when the table is missing or
-    /// malformed; [`ExactError::InvalidSection`] for bad values.
+    /// malformed; [`ExactError::InvalidSection`] for bad values (with the
+    /// value's line); [`ExactError::SectionShape`] for fewer than two rows.
     pub fn from_elastodyn_str(text: &str) -> Result<Self, ExactError> {
         let lines: Vec<&str> = text.lines().collect();
         let declared = lines.iter().find_map(|l| {
@@ -188,8 +203,13 @@ mod tests {
         ));
         assert!(matches!(
             Section::from_csv_str("station,mass,flap,edge\n0,1,1,1\n1,-1,1,1\n"),
-            Err(ExactError::InvalidSection { row: 1, column: "mass", .. })
+            Err(ExactError::InvalidSection { row: 1, line: 3, column: "mass", .. })
         ));
+        let err = Section::from_csv_str("# c\nstation,mass,flap,edge\n0,1,1,1\n\n1,-1,1,1\n").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "invalid section table, station 2 (line 5), column `mass` = -1: must be positive"
+        );
     }
 
     /// Two columns starting with one role's name (a trap found by a new

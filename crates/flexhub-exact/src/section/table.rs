@@ -32,7 +32,11 @@ pub struct Section {
 }
 
 fn bad(row: usize, column: &'static str, value: f64, reason: &'static str) -> ExactError {
-    ExactError::InvalidSection { row, column, value, reason }
+    ExactError::InvalidSection { row, line: 0, column, value, reason }
+}
+
+fn shape(column: &'static str, len: usize, reason: &'static str) -> ExactError {
+    ExactError::SectionShape { column, len, reason }
 }
 
 impl Section {
@@ -43,7 +47,9 @@ impl Section {
     /// and positive.
     ///
     /// # Errors
-    /// [`ExactError::InvalidSection`] naming the first bad row and column.
+    /// [`ExactError::SectionShape`] for fewer than two stations or columns
+    /// of different lengths; [`ExactError::InvalidSection`] naming the
+    /// first bad station and column.
     pub fn new(
         station: Vec<f64>,
         mass: Vec<f64>,
@@ -52,16 +58,11 @@ impl Section {
     ) -> Result<Self, ExactError> {
         let n = station.len();
         if n < 2 {
-            return Err(bad(n, "station", n as f64, "a section table needs at least two stations"));
+            return Err(shape("station", n, "a section table needs at least two stations"));
         }
         for (column, values) in [("mass", &mass), ("flap", &flap), ("edge", &edge)] {
             if values.len() != n {
-                return Err(bad(
-                    values.len(),
-                    column,
-                    values.len() as f64,
-                    "column length differs from the stations'",
-                ));
+                return Err(shape(column, values.len(), "the column's length differs from the stations'"));
             }
         }
         for (i, &x) in station.iter().enumerate() {

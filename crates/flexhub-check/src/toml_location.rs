@@ -1,6 +1,7 @@
 //! Where in a TOML scene an error sits: 1-based line and column, and the
-//! dotted field name (`beam.length`), for the scene parsers of this crate
-//! and of `flexhub-advisor`.
+//! dotted field name (`beam.length`), for every scene and table parser of
+//! the workspace (flexhub-exact's section scenes, flexhub-beam's and
+//! flexhub-advisor's scenes; re-exported as `flexhub_beam::toml_location`).
 
 /// Location of a scene error.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]

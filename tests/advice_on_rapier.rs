@@ -1,0 +1,64 @@
+//! The advisor's answer on a rapier body (found by a new user: the game
+//! scene's advice carried the scene's generalized-alpha integrator and a
+//! tight tip tolerance picked SecondOrder; the hook refuses both on a
+//! dynamic host). What `Advice::builder` documents, checked: on a kinematic
+//! host the hook takes any advice as it is; on a dynamic (two-way coupled)
+//! host it takes Linear and Stiffened on the implicit midpoint, which a
+//! scene gets with `[accuracy] models = ["linear", "stiffened"]` and a
+//! `[host] integrator = "implicit-midpoint"`.
+
+use flexhub_advisor::{advise, AdviceScene};
+use flexhub_rapier::rapier::prelude::*;
+use flexhub_rapier::{FlexBodyError, FlexBodySet};
+
+const GAME: &str = include_str!("../models/advise_game.toml");
+
+fn advised(text: &str) -> flexhub_beam::FlexBeam {
+    let scene = AdviceScene::from_toml_str(text).expect("scene");
+    let request = scene.request(None, None).expect("request");
+    let advice = advise(&scene, &request).expect("advice");
+    advice.build_beam().expect("builds").expect("a flexible choice")
+}
+
+/// A Y-up hub of the README's kind on a free revolute joint about y; a
+/// dynamic host (`kinematic` false) or a velocity-based kinematic one. No
+/// gravity: the game scene has none (`[motion] gravity = 0`; its beam,
+/// omega_1 = 1.2 rad/s, would droop past its length under 1 g). Returns the insertion's and 120 steps'
+/// result.
+fn run_on_hub(beam: flexhub_beam::FlexBeam, kinematic: bool) -> Result<(), FlexBodyError> {
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    let hub = if kinematic {
+        RigidBodyBuilder::kinematic_velocity_based().angvel(Vector::new(0.0, 1.0, 0.0))
+    } else {
+        RigidBodyBuilder::dynamic().angvel(Vector::new(0.0, 1.0, 0.0)).gyroscopic_forces_enabled(false)
+    };
+    let hub = world.insert_body(hub);
+    world.insert_collider(ColliderBuilder::ball(0.5).density(2000.0), Some(hub));
+    if !kinematic {
+        let ground = world.insert_body(RigidBodyBuilder::fixed());
+        world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Y));
+    }
+    let frame = flexhub_rapier::flex_body::frame_about(Vector::Y, Vector::X, Vector::ZERO)?;
+    let mut bodies = FlexBodySet::new();
+    bodies.insert(beam, hub, frame, &mut world.bodies, &world.colliders)?;
+    for _ in 0..120 {
+        bodies.step_world(&mut world)?;
+    }
+    Ok(())
+}
+
+#[test]
+fn the_game_scenes_advice_runs_on_a_kinematic_hub_and_needs_the_midpoint_on_a_dynamic_one() {
+    // As shipped (generalized-alpha host): fine on a kinematic hub,
+    // refused by name on a dynamic one.
+    run_on_hub(advised(GAME), true).expect("a kinematic hub takes the advice as it is");
+    let refused = run_on_hub(advised(GAME), false);
+    assert!(matches!(refused, Err(FlexBodyError::UnsupportedIntegrator { .. })), "{refused:?}");
+    // With the scene written for a dynamic host, its advice runs there.
+    let dynamic = GAME
+        .replace("integrator = \"generalized-alpha\"", "integrator = \"implicit-midpoint\"")
+        .replace("rho_inf = 0.6", "")
+        .replace("[accuracy]", "[accuracy]\nmodels = [\"rigid\", \"linear\", \"stiffened\"]");
+    run_on_hub(advised(&dynamic), false).expect("a dynamic hub takes the restricted advice");
+}

@@ -1,0 +1,127 @@
+//! One scene file serves every command that reads its beam, and a bad one
+//! is refused with its file, line and field (found by a new user: the
+//! section commands refused the advisor's tables, `campbell` refused a
+//! uniform beam, errors printed "line 0" and 0-based rows without a file
+//! name, and a one-speed Campbell diagram drew nothing and wrote an empty
+//! crossings file).
+
+mod cli_support;
+
+use cli_support::flexhub;
+use std::path::PathBuf;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("flexhub-scene-reuse-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("scratch dir");
+    dir
+}
+
+fn ok(args: &[&str]) -> String {
+    let (code, out, err) = flexhub(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    out
+}
+
+fn refused(args: &[&str]) -> String {
+    let (code, out, err) = flexhub(args);
+    assert_eq!(code, 2, "{args:?}: {out}{err}");
+    assert!(out.is_empty() && err.lines().count() == 1, "{args:?}: {out}{err}");
+    err
+}
+
+#[test]
+fn a_uniform_beam_scene_gives_the_uniform_cantilevers_frequencies() {
+    // models/kane.toml: l = 10 m, rhoA = 1.2 kg/m, EI = EI_out = 14000 N m^2,
+    // no hub, no tip mass: at rest omega_k = lambda_k^2 sqrt(EI / (rhoA l^4))
+    // with the clamped-free roots lambda_1 = 1.875104068711961 and
+    // lambda_2 = 4.694091132974175 of cos(l) cosh(l) = -1, both planes.
+    let out = ok(&["campbell", "models/kane.toml", "--rpm", "0:0:1", "--modes", "2"]);
+    let scale = (14000.0_f64 / (1.2 * 1e4)).sqrt() / std::f64::consts::TAU;
+    let rows: Vec<Vec<&str>> = out.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 4, "{out}");
+    for r in &rows {
+        let root: f64 = if r[2] == "1" { 3.516_015_268_500_15 } else { 22.034_491_564_666_77 };
+        let hz: f64 = r[3].parse().unwrap();
+        // The exact solver's accuracy is 1e-12 relative (flexhub-exact).
+        assert!((hz / (root * scale) - 1.0).abs() < 1e-12, "{r:?}");
+    }
+}
+
+#[test]
+fn the_advisors_table_scene_runs_in_every_section_command() {
+    // models/advise_tapered_blade.toml also has [spinup] and [accuracy].
+    let scene = "models/advise_tapered_blade.toml";
+    ok(&["campbell", scene, "--rpm", "0:30:2", "--modes", "2"]);
+    ok(&["exact", "--section", scene, "--plane", "in", "--eta", "2"]);
+    ok(&["modal", "--section", scene, "--plane", "in", "--eta", "2", "--n", "4", "--model", "stiffened"]);
+    let err = refused(&["spinup", "--model", "stiffened", "--scene", scene]);
+    assert!(
+        err.contains("advise_tapered_blade.toml") && err.contains("`[section]` table is taken by"),
+        "{err}"
+    );
+}
+
+#[test]
+fn bad_scenes_name_the_file_the_line_and_the_station() {
+    let dir = scratch("bad");
+    let table = "[beam]\nlength = 2.0\nhub_radius = 0.5\n[section]\n";
+    let inline =
+        format!("{table}station = [0.0, 1.0]\nmass = [2.0, -1.0]\nflap = [8.0, 1.0]\nedge = [8.0, 1.0]\n");
+    std::fs::write(dir.join("inline.toml"), inline).unwrap();
+    std::fs::write(dir.join("t.csv"), "# c\nstation,mass,flap,edge\n0,1,1,1\n1,0,1,1\n").unwrap();
+    std::fs::write(dir.join("file.toml"), format!("{table}file = \"t.csv\"\n")).unwrap();
+    std::fs::write(dir.join("typo.toml"), format!("{table}file = \"t.csv\"\n\n[spinpu]\nomega_s = 1.0\n"))
+        .unwrap();
+    std::fs::write(dir.join("parse.toml"), "[beam]\nlength = 2.0\nhub_radius = [\n").unwrap();
+    let run = |f: &str| refused(&["campbell", dir.join(f).to_str().unwrap(), "--rpm", "0:1:2"]);
+    let (inline, file, typo, parse) =
+        (run("inline.toml"), run("file.toml"), run("typo.toml"), run("parse.toml"));
+    let advise = refused(&["advise", dir.join("inline.toml").to_str().unwrap(), "--quantity", "frequency"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(
+        inline.contains("inline.toml`: invalid section table, station 2 (line 6), column `mass` = -1"),
+        "{inline}"
+    );
+    assert!(
+        file.contains("file.toml` (line 5): `")
+            && file.contains("t.csv`: invalid section table, station 2 (line 4)"),
+        "{file}"
+    );
+    assert!(
+        typo.contains("typo.toml`: cannot read the section table (line 7)") && typo.contains("spinpu"),
+        "{typo}"
+    );
+    assert!(parse.contains("parse.toml`: scene error at line 4, column 1 (field `beam`)"), "{parse}");
+    assert!(
+        advise.contains("inline.toml`: scene error at line 6") && advise.contains("station 2"),
+        "{advise}"
+    );
+    for e in [&inline, &file, &typo, &parse, &advise] {
+        assert!(!e.contains("line 0") && !e.contains("row "), "{e}");
+    }
+}
+
+#[test]
+fn a_one_speed_campbell_diagram_draws_its_points_and_writes_the_crossings_header() {
+    let dir = scratch("one");
+    let (svg, csv) = (dir.join("one.svg"), dir.join("one.csv"));
+    ok(&[
+        "campbell",
+        "models/nrel5mw_blade.toml",
+        "--rpm",
+        "12.1:12.1:1",
+        "--svg",
+        svg.to_str().unwrap(),
+        "--crossings",
+        csv.to_str().unwrap(),
+    ]);
+    let (svg, csv) = (std::fs::read_to_string(&svg).unwrap(), std::fs::read_to_string(&csv).unwrap());
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(csv, "plane,mode,harmonic,rpm,freq_hz\n");
+    // Six curves (3 modes x 2 planes), one marker each.
+    assert_eq!(svg.matches("<circle").count(), 6, "markers");
+    // The speed axis runs from 0 to twice the speed (ticks 0, 5, ..., 20),
+    // not ten ticks all reading "12.1".
+    let flat = svg.replace('\n', "");
+    assert!(flat.contains(">20</text>") && !flat.contains(">12.1</text>"), "speed axis");
+}
