@@ -125,3 +125,25 @@ fn a_one_speed_campbell_diagram_draws_its_points_and_writes_the_crossings_header
     let flat = svg.replace('\n', "");
     assert!(flat.contains(">20</text>") && !flat.contains(">12.1</text>"), "speed axis");
 }
+
+/// Options of another model than the one asked for are refused by name,
+/// never silently ignored (a new user's `--model stiffened --links 4`
+/// ran the modal beam and dropped the links); so are a spin-up step above
+/// the 0.01 s row interval (it was silently made 0.01 s) and a modal
+/// `--eta` past the range the models are checked in.
+#[test]
+fn options_of_another_model_are_refused_not_ignored() {
+    for (args, option) in [
+        (&["spinup", "--model", "stiffened", "--links", "4"][..], "`links`"),
+        (&["spinup", "--model", "stiffened", "--elements", "4"][..], "`elements`"),
+        (&["spinup", "--model", "reference", "--modes", "8"][..], "`modes`"),
+        (&["spinup", "--model", "mujoco", "--modes", "8"][..], "`modes`"),
+        (&["spinup", "--model", "stiffened", "--dt", "0.5"][..], "`dt`"),
+        (&["modal", "--model", "stiffened", "--plane", "in", "--eta", "1e5", "--n", "2"][..], "`eta`"),
+    ] {
+        let err = refused(args);
+        assert!(err.contains(option), "{args:?}: {err}");
+    }
+    ok(&["spinup", "--model", "stiffened", "--modes", "2", "--t-end", "0.02"]);
+    ok(&["spinup", "--model", "rapier-chain", "--links", "4", "--t-end", "0.02"]);
+}

@@ -58,6 +58,16 @@ pub struct ModalArgs {
 const REFERENCE_MODES: usize = 4;
 
 pub fn run(args: &ModalArgs, out: &mut impl Write) -> Result<(), CliError> {
+    // The range every model is checked in against the exact solver (as
+    // `exact`, `--design-eta` and the spin-ups).
+    if args.eta > flexhub_exact::MAX_ETA {
+        return Err(flexhub_check::ParamError::rule(
+            "eta",
+            args.eta,
+            "is above 1000, past the range the models are checked in against the exact solver",
+        )
+        .into());
+    }
     let rows = match args.model.beam_model() {
         Some(model) => beam_rows(args, model)?,
         None => reference_rows(args)?,

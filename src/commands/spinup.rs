@@ -11,15 +11,20 @@ use flexhub_rapier_chain::RapierChainError;
 use flexhub_reference::{ReferenceBeam, DEFAULT_EA_RATIO, DEFAULT_ELEMENTS};
 use std::io::Write;
 
+/// Links of a chain model unless `--links`.
+const DEFAULT_LINKS: usize = 32;
+/// Modes per plane of a modal beam unless `--modes`.
+const DEFAULT_MODES: usize = 4;
+
 /// `flexhub spinup`.
 #[derive(Debug, Args)]
 pub struct SpinupArgs {
     /// The model that runs the spin-up.
     #[arg(long, value_enum)]
     pub model: SpinupModelArg,
-    /// Links of a chain model.
-    #[arg(long, default_value_t = 32)]
-    pub links: usize,
+    /// Links of a chain model (mujoco, rapier-chain) (default 32).
+    #[arg(long)]
+    pub links: Option<usize>,
     /// Scene file (TOML).
     #[arg(long, default_value = "models/kane.toml")]
     pub scene: std::path::PathBuf,
@@ -32,9 +37,10 @@ pub struct SpinupArgs {
     /// Time step in seconds, at most the 0.01 s output interval; rounded down to a divisor of it.
     #[arg(long, default_value_t = 0.001, allow_negative_numbers = true)]
     pub dt: f64,
-    /// Assumed modes per plane.
-    #[arg(long, default_value_t = 4)]
-    pub modes: usize,
+    /// Assumed modes per plane of the modal beams (linear, stiffened, second-order,
+    /// rapier-hook) (default 4).
+    #[arg(long)]
+    pub modes: Option<usize>,
     /// The assumed modes of the modal beams (linear, stiffened, second-order); `polynomial`
     /// is the converging basis of `second-order --ea-ratio`.
     #[arg(long, value_enum, default_value_t = BasisArg::Static)]
@@ -43,9 +49,9 @@ pub struct SpinupArgs {
     /// Omega_s sqrt(rhoA l^4 / EI)).
     #[arg(long, allow_negative_numbers = true)]
     pub design_eta: Option<f64>,
-    /// Elements of the reference beam.
-    #[arg(long, default_value_t = DEFAULT_ELEMENTS)]
-    pub elements: usize,
+    /// Elements of the reference beam (default 16).
+    #[arg(long)]
+    pub elements: Option<usize>,
     /// K = EA l^2 / EI of the reference beam (default 1e7, nearly inextensible) or of the
     /// second-order beam (default: inextensible).
     #[arg(long, allow_negative_numbers = true)]
@@ -82,6 +88,17 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
         SpinupModelArg::Linear | SpinupModelArg::Stiffened | SpinupModelArg::SecondOrder
     );
     super::only_with("basis", args.basis != BasisArg::Static && !modal, "linear, stiffened or second-order")?;
+    let chain = matches!(args.model, SpinupModelArg::Mujoco | SpinupModelArg::RapierChain);
+    let reference = matches!(args.model, SpinupModelArg::Reference);
+    let modal_or_hook = modal || matches!(args.model, SpinupModelArg::RapierHook);
+    super::only_with("links", args.links.is_some() && !chain, "mujoco or rapier-chain")?;
+    super::only_with("elements", args.elements.is_some() && !reference, "reference")?;
+    super::only_with(
+        "modes",
+        args.modes.is_some() && !modal_or_hook,
+        "linear, stiffened, second-order or rapier-hook",
+    )?;
+    let (links, modes) = (args.links.unwrap_or(DEFAULT_LINKS), args.modes.unwrap_or(DEFAULT_MODES));
     super::only_with("design-eta", args.design_eta.is_some() && !modal, "linear, stiffened or second-order")?;
     if planar && scene.spinup.has_gravity() {
         return Err(CliError::Argument {
@@ -96,22 +113,22 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
     let profile = scene.profile();
     let rows = match args.model {
         SpinupModelArg::Mujoco => {
-            let spec = ChainModel::new(scene_chain(&scene, args.links).map_err(MujocoError::from)?)?;
+            let spec = ChainModel::new(scene_chain(&scene, links).map_err(MujocoError::from)?)?;
             // `dt` if it is below the chain's stability-derived default step.
             let dt = flexhub_check::positive("dt", args.dt)?.min(spec.default_timestep());
             flexhub_mujoco::spinup(&spec.with_timestep(dt)?, &profile, t_end)?
         }
         SpinupModelArg::RapierChain => {
-            let chain = scene_chain(&scene, args.links).map_err(RapierChainError::from)?;
+            let chain = scene_chain(&scene, links).map_err(RapierChainError::from)?;
             let chain = chain.with_section(Section::Line);
             flexhub_rapier_chain::spinup(&chain, &profile, args.dt, t_end)?
         }
-        SpinupModelArg::RapierHook => hook_spinup(&scene, Model::Stiffened, args.dt, t_end, args.modes)?,
+        SpinupModelArg::RapierHook => hook_spinup(&scene, Model::Stiffened, args.dt, t_end, modes)?,
         SpinupModelArg::Linear => modal_spinup(args, &scene, Model::Linear, t_end)?,
         SpinupModelArg::Stiffened => modal_spinup(args, &scene, Model::Stiffened, t_end)?,
         SpinupModelArg::SecondOrder => modal_spinup(args, &scene, Model::SecondOrder, t_end)?,
         SpinupModelArg::Reference => ReferenceBeam::new(scene.beam)
-            .elements(args.elements)
+            .elements(args.elements.unwrap_or(DEFAULT_ELEMENTS))
             .ea_ratio(args.ea_ratio.unwrap_or(DEFAULT_EA_RATIO))
             .gravity(scene.spinup.gravity)
             .spinup(&profile, args.dt, t_end)?,
@@ -150,7 +167,8 @@ fn modal_spinup(
 ) -> Result<Vec<SpinUpRow>, CliError> {
     let final_eta = scene.spinup.omega_s * scene.beam.time_scale();
     let basis = args.basis.basis(args.design_eta, final_eta)?;
-    let mut builder = scene.beam_builder().modes(args.modes).model(model).basis(basis);
+    let mut builder =
+        scene.beam_builder().modes(args.modes.unwrap_or(DEFAULT_MODES)).model(model).basis(basis);
     if let Some(k) = args.ea_ratio {
         builder = builder.ea_ratio(k);
     }
