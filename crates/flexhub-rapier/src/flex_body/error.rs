@@ -1,7 +1,7 @@
 //! The plugin's error type.
 
 use super::FlexBodyHandle;
-use crate::rapier::dynamics::{RigidBodyHandle, RigidBodyType};
+use crate::rapier::dynamics::{ImpulseJointHandle, RigidBodyHandle, RigidBodyType};
 use flexhub_beam::{BeamError, ParamError};
 use thiserror::Error;
 
@@ -214,6 +214,51 @@ pub enum FlexBodyError {
         was: RigidBodyType,
         /// Its type now.
         now: RigidBodyType,
+    },
+    /// A beam's frame `z` is not along the free axis of a revolute joint
+    /// of its spin-axis host, which is the axis the coupled step turns the
+    /// beam about ([`FlexBodySet::step_world`](crate::FlexBodySet::step_world) checks every step).
+    #[error(
+        "beam {beam:?} on host {body:?}: its frame z {frame_z:?} (world) is not along the axis {joint_axis:?} of \
+         revolute joint {joint:?} (|cos| = {cos}); the coupled step turns the beam about its frame z, so build \
+         the frame with z along the joint axis (flex_body::frame_about(joint axis, blade direction, origin))"
+    )]
+    FrameOffJointAxis {
+        /// The beam.
+        beam: FlexBodyHandle,
+        /// The host.
+        body: RigidBodyHandle,
+        /// The joint.
+        joint: ImpulseJointHandle,
+        /// `|z . axis|`.
+        cos: f64,
+        /// The frame's `z` (world).
+        frame_z: [f64; 3],
+        /// The joint's free axis (world).
+        joint_axis: [f64; 3],
+    },
+    /// A joint motor on a spin-axis host's revolute joint acts after the
+    /// coupled step, as an explicit damper on the hub's rate, with a gain
+    /// per step `G / J_N` above [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) = 2: the hub rate would
+    /// alternate from step to step (theory page, "Joint motors").
+    #[error(
+        "joint {joint:?}'s motor on host {body:?} has an explicit gain {gain} per step at dt = {dt} s, above the \
+         stability limit 2 (the hub rate would alternate every step): rapier applies it after the coupled step, \
+         sized for the whole rigid rotor, while the beams' modes leave a step-to-step change of the rate to the \
+         hub's own inertia; lower the motor's damping and stiffness by a factor of at least {gain}/2 or step \
+         with dt <= {limit_dt} s"
+    )]
+    MotorGainTooHigh {
+        /// The host.
+        body: RigidBodyHandle,
+        /// The joint.
+        joint: ImpulseJointHandle,
+        /// The motor's explicit gain per step, `G / J_N` \[-\].
+        gain: f64,
+        /// The step \[s\].
+        dt: f64,
+        /// The longest step with the gain within the limit \[s\].
+        limit_dt: f64,
     },
     /// The axis or radial direction given to [`frame_about`](crate::flex_body::frame_about)
     /// is zero, not finite, or (radial) parallel to the axis.

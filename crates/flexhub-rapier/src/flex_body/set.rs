@@ -6,6 +6,7 @@ use super::composite::{composite, Exchange, Mobility};
 use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
 use super::free_coupling::{FreeCoupling, FreeMotion};
 use super::free_step::{FreeStepWork, HostCoupling};
+use super::joint_checks::check_joints;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, rb_rotation, vec_in, world_inertia};
 use crate::rapier::dynamics::{
@@ -447,7 +448,15 @@ impl FlexBodySet {
             }
         }
         self.substeps = world.integration_parameters.num_solver_iterations;
+        let substeps = if self.substeps == 0 { 4 } else { self.substeps };
+        let dt = f64::from(world.integration_parameters.dt);
         let Self { hosts, slots, .. } = &mut *self;
+        // The beams' frames and the motors against the host's joints (module docs).
+        for (&body, host) in hosts.iter() {
+            if world.bodies[body].is_dynamic() && !host.is_free(&world.bodies[body]) {
+                check_joints(&world.bodies, &world.impulse_joints, body, host, slots, (dt, substeps))?;
+            }
+        }
         for (&body, host) in hosts.iter_mut() {
             let jointed = world.impulse_joints.attached_joints(body).next().is_some()
                 || world.multibody_joints.rigid_body_link(body).is_some();

@@ -1,0 +1,170 @@
+//! What [`FlexBodySet::step_world`](crate::FlexBodySet::step_world) checks
+//! of a spin-axis host's impulse joints before the step (it is the one
+//! call that sees them): every beam's frame `z` along the axis of a
+//! revolute joint of its host, and the explicit gain of that joint's
+//! motor within the coupled step's stability bound (theory page, "Joint
+//! motors"). Multibody joints are not read.
+
+use super::checks::AXIS_TOLERANCE;
+use super::set::{slot, Host, Slot};
+use super::FlexBodyError;
+use crate::convert::{iso, vec_in, world_inertia};
+use crate::rapier::dynamics::{
+    ImpulseJoint, ImpulseJointSet, JointAxesMask, MotorModel, RigidBody, RigidBodyHandle, RigidBodySet,
+};
+use nalgebra::{Isometry3, Vector3};
+
+/// The largest explicit motor gain per step, `G / J_N` (theory page,
+/// "Joint motors"): past it the step-to-step alternating error of the hub
+/// rate grows by `|1 - G / J_N| > 1` per step.
+pub const MOTOR_GAIN_LIMIT: f64 = 2.0;
+
+/// The host's free rotation axis of `joint` (world, unit) when the joint
+/// leaves exactly one rotation free (a revolute joint), else `None`.
+fn revolute_axis(joint: &ImpulseJoint, on_body1: bool, rb: &RigidBody) -> Option<(usize, Vector3<f64>)> {
+    let data = &joint.data;
+    let free: Vec3Mask = [JointAxesMask::ANG_X, JointAxesMask::ANG_Y, JointAxesMask::ANG_Z]
+        .map(|m| !data.locked_axes.contains(m));
+    if free.iter().filter(|&&f| f).count() != 1 {
+        return None;
+    }
+    let k = free.iter().position(|&f| f)?;
+    let frame = if on_body1 { &data.local_frame1 } else { &data.local_frame2 };
+    let local = iso(frame).rotation * Vector3::ith(k, 1.0);
+    Some((k, iso(rb.position()).rotation * local))
+}
+
+type Vec3Mask = [bool; 3];
+
+/// Checks `host`'s beams against its enabled impulse joints (module docs):
+/// [`FlexBodyError::FrameOffJointAxis`] for a frame whose `z` is not along
+/// a revolute joint's axis, [`FlexBodyError::MotorGainTooHigh`] for a motor
+/// on that axis whose explicit gain passes [`MOTOR_GAIN_LIMIT`].
+pub(super) fn check_joints(
+    bodies: &RigidBodySet,
+    joints: &ImpulseJointSet,
+    body: RigidBodyHandle,
+    host: &Host,
+    slots: &[Slot],
+    (h, substeps): (f64, usize),
+) -> Result<(), FlexBodyError> {
+    let Some(rb) = bodies.get(body) else { return Ok(()) };
+    let pose = iso(rb.position());
+    for (b1, b2, handle, joint) in joints.attached_joints(body) {
+        if b1 == b2 || !joint.data.is_enabled() {
+            continue;
+        }
+        let Some((k, axis)) = revolute_axis(joint, b1 == body, rb) else { continue };
+        for &beam in &host.beams {
+            let Some(b) = slot(slots, beam) else { continue };
+            let z = (pose * b.frame).rotation * Vector3::z();
+            let cos = z.dot(&axis);
+            if cos.abs() < 1.0 - AXIS_TOLERANCE {
+                return Err(FlexBodyError::FrameOffJointAxis {
+                    beam,
+                    body,
+                    joint: handle,
+                    cos: cos.abs(),
+                    frame_z: [z.x, z.y, z.z],
+                    joint_axis: [axis.x, axis.y, axis.z],
+                });
+            }
+        }
+        let other = bodies.get(if b1 == body { b2 } else { b1 });
+        check_motor(joint, k, (rb, &pose, &axis), other, host, slots, (h, substeps)).map_err(
+            |(gain, limit_dt)| FlexBodyError::MotorGainTooHigh { body, joint: handle, gain, dt: h, limit_dt },
+        )?;
+    }
+    Ok(())
+}
+
+/// The motor check of [`check_joints`]: `Err((gain, dt limit))` when the
+/// motor on the free axis `k` has an explicit gain `G / J_fast` above
+/// [`MOTOR_GAIN_LIMIT`] (theory page, "Joint motors").
+fn check_motor(
+    joint: &ImpulseJoint,
+    k: usize,
+    (rb, pose, a): (&RigidBody, &Isometry3<f64>, &Vector3<f64>),
+    other: Option<&RigidBody>,
+    host: &Host,
+    slots: &[Slot],
+    (h, substeps): (f64, usize),
+) -> Result<(), (f64, f64)> {
+    let data = &joint.data;
+    let mask = [JointAxesMask::ANG_X, JointAxesMask::ANG_Y, JointAxesMask::ANG_Z][k];
+    let motor = &data.motors[3 + k];
+    let (stiffness, damping) = (f64::from(motor.stiffness), f64::from(motor.damping));
+    if !data.motor_axes.contains(mask) || !(stiffness > 0.0 || damping > 0.0) || motor.max_force <= 0.0 {
+        return Ok(());
+    }
+    let Some(&first) = host.beams.first() else { return Ok(()) };
+    let Some(b0) = slot(slots, first) else { return Ok(()) };
+    let o = (pose * b0.frame).translation.vector;
+    // The inertia rapier's motor row sees about the joint axis (the rigid
+    // beams folded in), the other body's in series when it is dynamic.
+    let axial = |body: &RigidBody| {
+        let c = vec_in(body.center_of_mass());
+        a.dot(&(world_inertia(body) * a)) + f64::from(body.mass()) * a.cross(&(c - o)).norm_squared()
+    };
+    let j = axial(rb);
+    let j_motor = match other {
+        Some(o) if o.is_dynamic() && axial(o) > 0.0 => 1.0 / (1.0 / j + 1.0 / axial(o)),
+        _ => j,
+    };
+    let fast = fast_inertia(j, host, slots);
+    let gain = |h: f64| motor_gain(motor.model, (stiffness, damping), j_motor, (h, substeps)) / fast;
+    let g = gain(h);
+    if g <= MOTOR_GAIN_LIMIT {
+        return Ok(());
+    }
+    // The longest step within the limit (the gain grows with h): bisection.
+    let (mut lo, mut hi) = (0.0, h);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if gain(mid) > MOTOR_GAIN_LIMIT {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Err((g, lo))
+}
+
+/// The angular-momentum impulse rapier's motor applies per unit rate
+/// error in one step, `G` \[kg m^2\]: its soft velocity row, solved once
+/// in each of the `N` substeps of `h / N`, removes the fraction
+/// `f = s / (1 + s)` (acceleration-based) or `s / (s + J)` (force-based)
+/// of the error, `s = h_s (h_s k + c)`; over the step `1 - (1 - f)^N`
+/// of it, on the inertia `J` the row sees.
+fn motor_gain(model: MotorModel, (k, c): (f64, f64), j: f64, (h, substeps): (f64, usize)) -> f64 {
+    let n = substeps.max(1);
+    let hs = h / n as f64;
+    let s = hs * (hs * k + c);
+    let f = match model {
+        MotorModel::AccelerationBased => s / (1.0 + s),
+        MotorModel::ForceBased => s / (s + j),
+    };
+    j * (1.0 - (1.0 - f).powi(n as i32))
+}
+
+/// The inertia the coupled step gives a step-to-step alternating impulse
+/// about the axis, `J_N = J - sum_b p1^T M^{-1} p1` \[kg m^2\]: for a
+/// motion alternating every step the midpoint deflection
+/// `q_bar = (q_k + q_k+1)/2` is zero, so stiffness and damping drop out
+/// of (H4, H5), the conjugate momentum stays put and the modes answer the
+/// hub's rate as free masses, `M v_bar = -Omega_bar c`. What is left is
+/// the host's own inertia plus the part of the rigid beams' that the
+/// retained modes do not represent (at least the host's own, Bessel).
+pub(super) fn fast_inertia(j: f64, host: &Host, slots: &[Slot]) -> f64 {
+    let mut fast = j;
+    for &handle in &host.beams {
+        let Some(b) = slot(slots, handle) else { continue };
+        let (p1, m_inv) = (&b.beam.matrices().load_moment, b.beam.mass_inverse());
+        for r in 0..p1.len() {
+            for c in 0..p1.len() {
+                fast -= p1[r] * m_inv[(r, c)] * p1[c];
+            }
+        }
+    }
+    fast
+}

@@ -1,0 +1,150 @@
+//! What `FlexBodySet::step_world` checks of a spin-axis host's joints
+//! (issue 14, item 3): a beam frame whose `z` is not along the host's
+//! revolute joint axis is refused (`FrameOffJointAxis`), and so is a
+//! joint motor whose explicit gain per step `G / J_fast` passes the
+//! stability limit 2 (`MotorGainTooHigh`; theory page, "Joint motors").
+//! The bound is checked against the motion itself: the same rotor stepped
+//! with the low-level `FlexBodySet::step` (which cannot see joints) falls
+//! into a step-to-step oscillation of the hub rate above the limit and
+//! settles below it.
+//! `cargo test --release -p flexhub-rapier --test hook_joints -- --ignored --nocapture` prints the scan.
+use flexhub_beam::FlexBeamBuilder;
+use flexhub_rapier::flex_body::{frame_about, rotor_frames, FlexBodyError, FlexBodySet};
+use flexhub_rapier::rapier::prelude::*;
+
+/// The new user's Y-up rotor (issue 14, U2 section 1): a ball hub
+/// (r = 0.3 m, `density`) on a revolute joint about world `y` with a
+/// velocity motor to 6 rad/s of `damping` \[1/s\] (acceleration-based,
+/// 2000 N m at most), two 5 m blades (10 kg/m, EI 1e6 N m^2, 4 modes,
+/// omega_1 = 44.5 rad/s) at `frames`, default gravity, started at
+/// 6 rad/s (the motor only holds the speed).
+fn rotor(
+    dt: f32,
+    density: f32,
+    damping: f32,
+    frames: &[Pose],
+) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
+    let mut world = PhysicsWorld::new();
+    world.integration_parameters.dt = dt;
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    let hub = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .angvel(Vector::new(0.0, 6.0, 0.0))
+            .gyroscopic_forces_enabled(false)
+            .can_sleep(false),
+    );
+    world.insert_collider(ColliderBuilder::ball(0.3).density(density), Some(hub));
+    let joint = RevoluteJointBuilder::new(Vector::Y).motor_velocity(6.0, damping).motor_max_force(2000.0);
+    world.insert_impulse_joint(ground, hub, joint);
+    let mut bodies = FlexBodySet::new();
+    for &frame in frames {
+        let beam = FlexBeamBuilder::new(5.0, 10.0, 1.0e6).hub_radius(0.3).modes(4).build().expect("beam");
+        bodies.insert(beam, hub, frame, &mut world.bodies, &world.colliders).expect("insert");
+    }
+    (world, bodies, hub)
+}
+
+fn y_up_frames() -> Vec<Pose> {
+    rotor_frames(Vector::Y, Vector::X, Vector::ZERO, 2).expect("frames")
+}
+
+/// The motor's gain per step that `step_world` reports at its first step (0 if accepted).
+fn reported_gain(dt: f32, density: f32, damping: f32) -> f64 {
+    let (mut world, mut bodies, _) = rotor(dt, density, damping, &y_up_frames());
+    match bodies.step_world(&mut world) {
+        Ok(()) => 0.0,
+        Err(FlexBodyError::MotorGainTooHigh { gain, .. }) => gain,
+        Err(e) => panic!("unexpected error {e}"),
+    }
+}
+
+/// The largest step-to-step change of the hub rate over the last second
+/// of 6 s, stepped with the low-level step (no joint checks) \[rad/s\].
+fn alternation(dt: f32, density: f32, damping: f32) -> f64 {
+    let (mut world, mut bodies, hub) = rotor(dt, density, damping, &y_up_frames());
+    let steps = (6.0 / dt).round() as usize;
+    let (mut last, mut worst) = (f64::from(world.bodies[hub].angvel().y), 0.0f64);
+    for k in 0..steps {
+        bodies.step(f64::from(dt), world.gravity, &mut world.bodies).expect("step");
+        world.step();
+        let w = f64::from(world.bodies[hub].angvel().y);
+        if k as f32 * dt > 5.0 {
+            worst = worst.max((w - last).abs());
+        }
+        last = w;
+    }
+    worst
+}
+
+#[test]
+fn a_frame_off_the_revolute_axis_is_refused_naming_beam_and_joint() {
+    // the z-up habit on a Y-up rotor: frames about z, the joint about y
+    let z_up = rotor_frames(Vector::Z, Vector::X, Vector::ZERO, 2).expect("frames");
+    let (mut world, mut bodies, hub) = rotor(1.0 / 60.0, 100.0, 0.0, &z_up);
+    let before = *world.bodies[hub].position();
+    match bodies.step_world(&mut world) {
+        Err(FlexBodyError::FrameOffJointAxis { body, cos, joint_axis, .. }) => {
+            assert_eq!(body, hub);
+            assert!(cos < 1e-6, "z is normal to the joint axis: cos {cos}");
+            assert!((joint_axis[1].abs() - 1.0).abs() < 1e-6, "the joint axis is world y: {joint_axis:?}");
+        }
+        other => panic!("expected FrameOffJointAxis, got {other:?}"),
+    }
+    // nothing stepped
+    assert_eq!(*world.bodies[hub].position(), before);
+    // the message names the fix
+    let (mut world, mut bodies, _) = rotor(1.0 / 60.0, 100.0, 0.0, &z_up);
+    let msg = bodies.step_world(&mut world).expect_err("refused").to_string();
+    assert!(msg.contains("frame_about") && msg.contains("revolute joint"), "{msg}");
+    // the right frames step
+    let (mut world, mut bodies, _) = rotor(1.0 / 60.0, 100.0, 0.0, &y_up_frames());
+    bodies.step_world(&mut world).expect("frames along the joint axis");
+}
+
+#[test]
+fn an_arm_frame_about_y_on_a_joint_about_z_is_refused() {
+    // U2 section 2: a link on a revolute joint about world z, its forearm
+    // beam attached with frame z along world y
+    for (axis, refused) in [(Vector::Y, true), (Vector::Z, false)] {
+        let mut world = PhysicsWorld::new();
+        let ground = world.insert_body(RigidBodyBuilder::fixed());
+        let link = world.insert_body(RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false));
+        world.insert_collider(ColliderBuilder::cuboid(0.5, 0.05, 0.05).mass(27.0), Some(link));
+        world.insert_impulse_joint(ground, link, RevoluteJointBuilder::new(Vector::Z));
+        let mut bodies = FlexBodySet::new();
+        let beam = FlexBeamBuilder::new(1.5, 2.0, 2000.0).hub_radius(1.0).modes(3).build().expect("beam");
+        let frame = frame_about(axis, Vector::X, Vector::ZERO).expect("frame");
+        bodies.insert(beam, link, frame, &mut world.bodies, &world.colliders).expect("insert");
+        let r = bodies.step_world(&mut world);
+        assert_eq!(
+            matches!(r, Err(FlexBodyError::FrameOffJointAxis { .. })),
+            refused,
+            "axis {axis:?}: {r:?}"
+        );
+        if !refused {
+            r.expect("frame along the joint axis");
+        }
+    }
+}
+
+/// The scan behind the tests below: reported gain and measured alternation.
+#[test]
+#[ignore = "prints the scan (asserts only that it runs)"]
+fn scan_motor_gain_against_the_motion() {
+    for (dt, density) in [
+        (1.0 / 60.0, 100.0),
+        (1.0 / 60.0, 2000.0),
+        (1.0 / 240.0, 100.0),
+        (1.0 / 600.0, 100.0),
+        (0.01, 2000.0),
+        (0.01, 100.0),
+    ] {
+        for damping in [0.1, 0.2, 0.5, 1.0, 2.0, 5.0] {
+            let g = reported_gain(dt, density, damping);
+            let alt = alternation(dt, density, damping);
+            println!(
+                "dt {dt:.5} density {density} damping {damping}: gain {g:.3} alternation {alt:.3e} rad/s"
+            );
+        }
+    }
+}
