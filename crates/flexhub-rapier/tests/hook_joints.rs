@@ -1,15 +1,16 @@
 //! What `FlexBodySet::step_world` checks of a spin-axis host's joints
 //! (issue 14, item 3): a beam frame whose `z` is not along the host's
-//! revolute joint axis is refused (`FrameOffJointAxis`), and so is a
-//! joint motor whose explicit gain per step `G / J_fast` passes the
-//! stability limit 2 (`MotorGainTooHigh`; theory page, "Joint motors").
+//! revolute joint axis is refused (`FrameOffJointAxis`), and a joint
+//! motor whose explicit gain per step `G / J_N` passes the analysis'
+//! stability limit 2 is a warning (`MotorGainTooHigh`, an error in strict
+//! mode; theory page, "Joint motors").
 //! The bound is checked against the motion itself: the same rotor stepped
 //! with the low-level `FlexBodySet::step` (which cannot see joints) falls
 //! into a step-to-step oscillation of the hub rate above the limit and
 //! settles below it.
 //! `cargo test --release -p flexhub-rapier --test hook_joints -- --ignored --nocapture` prints the scan.
 use flexhub_beam::FlexBeamBuilder;
-use flexhub_rapier::flex_body::{frame_about, rotor_frames, FlexBodyError, FlexBodySet};
+use flexhub_rapier::flex_body::{frame_about, rotor_frames, FlexBodyError, FlexBodySet, FlexBodyWarning};
 use flexhub_rapier::rapier::prelude::*;
 
 /// The new user's Y-up rotor (issue 14, U2 section 1): a ball hub
@@ -48,14 +49,28 @@ fn y_up_frames() -> Vec<Pose> {
     rotor_frames(Vector::Y, Vector::X, Vector::ZERO, 2).expect("frames")
 }
 
-/// The motor's gain per step that `step_world` reports at its first step (0 if accepted).
+/// The motor's gain per step that `step_world` reports at its first step
+/// (its warning; 0 if none), and that strict mode refuses it.
 fn reported_gain(dt: f32, density: f32, damping: f32) -> f64 {
     let (mut world, mut bodies, _) = rotor(dt, density, damping, &y_up_frames());
+    bodies.step_world(&mut world).expect("a warning, not an error");
+    let gain = match bodies.warnings().first() {
+        None => 0.0,
+        Some(&FlexBodyWarning::MotorGainTooHigh { gain, .. }) => gain,
+        Some(w) => panic!("unexpected warning {w}"),
+    };
+    let (mut world, mut bodies, hub) = rotor(dt, density, damping, &y_up_frames());
+    bodies.set_strict(true);
+    let before = *world.bodies[hub].position();
     match bodies.step_world(&mut world) {
-        Ok(()) => 0.0,
-        Err(FlexBodyError::MotorGainTooHigh { gain, .. }) => gain,
+        Ok(()) => assert_eq!(gain, 0.0),
+        Err(FlexBodyError::MotorGainTooHigh { gain: g, .. }) => {
+            assert_eq!(g, gain);
+            assert_eq!(*world.bodies[hub].position(), before, "stepped");
+        }
         Err(e) => panic!("unexpected error {e}"),
     }
+    gain
 }
 
 /// The largest step-to-step change of the hub rate over the last second
@@ -127,6 +142,57 @@ fn an_arm_frame_about_y_on_a_joint_about_z_is_refused() {
     }
 }
 
+/// Below the limit the hub rate settles to round-off: its step-to-step
+/// change stays below `SETTLED` (measured 1e-4 - 3e-3 rad/s, the f32
+/// rounding of a 6 rad/s rate, 5e-7, times the solver's iterations and
+/// the modes' ringing); above it the alternation grows until the motor
+/// saturates, `ALTERNATING` (measured 1.3 - 19 rad/s).
+const SETTLED: f64 = 1e-2;
+const ALTERNATING: f64 = 1.0;
+
+#[test]
+fn a_motor_past_the_gain_limit_is_flagged_and_alternates() {
+    // (dt, hub density, motor damping 1/s, predicted gain G / J_N): the
+    // user's light hub (J_N = 3.02 kg m^2) at 1/60 and 0.01 and the heavy
+    // one (J_N = 10.76) at 1/60, on both sides of the limit
+    for (dt, density, damping, gain) in [
+        (1.0 / 60.0, 100.0, 0.5, 2.72),
+        (1.0 / 60.0, 100.0, 2.0, 10.7),
+        (1.0 / 60.0, 2000.0, 2.0, 3.04),
+        (0.01, 100.0, 1.0, 3.26),
+    ] {
+        let reported = reported_gain(dt, density, damping);
+        assert!(
+            (reported - gain).abs() < 0.01 * gain,
+            "dt {dt} density {density} damping {damping}: {reported}"
+        );
+        let alt = alternation(dt, density, damping);
+        assert!(alt > ALTERNATING, "dt {dt} density {density} damping {damping}: alternation {alt}");
+    }
+    // the message gives the limits
+    let (mut world, mut bodies, _) = rotor(1.0 / 60.0, 100.0, 2.0, &y_up_frames());
+    bodies.step_world(&mut world).expect("a warning");
+    let msg = bodies.warnings()[0].to_string();
+    assert!(msg.contains("stability limit 2") && msg.contains("dt <="), "{msg}");
+}
+
+#[test]
+fn a_motor_within_the_gain_limit_is_accepted_and_settles() {
+    // gains 1.09 (light hub, 1/60), 1.53 (heavy, 1/60), 1.84 (the shipped
+    // rotor_y_up.toml's heavy hub at dt = 0.01), 1.09 (light, 1/600)
+    for (dt, density, damping) in
+        [(1.0 / 60.0, 100.0, 0.2), (1.0 / 60.0, 2000.0, 1.0), (0.01, 2000.0, 2.0), (1.0 / 600.0, 100.0, 2.0)]
+    {
+        assert_eq!(reported_gain(dt, density, damping), 0.0, "dt {dt} density {density} damping {damping}");
+        let alt = alternation(dt, density, damping);
+        assert!(alt < SETTLED, "dt {dt} density {density} damping {damping}: alternation {alt}");
+        let (mut world, mut bodies, _) = rotor(dt, density, damping, &y_up_frames());
+        for _ in 0..60 {
+            bodies.step_world(&mut world).expect("accepted");
+        }
+    }
+}
+
 /// The scan behind the tests below: reported gain and measured alternation.
 #[test]
 #[ignore = "prints the scan (asserts only that it runs)"]
@@ -146,5 +212,33 @@ fn scan_motor_gain_against_the_motion() {
                 "dt {dt:.5} density {density} damping {damping}: gain {g:.3} alternation {alt:.3e} rad/s"
             );
         }
+    }
+}
+
+#[test]
+#[ignore = "prints rapier's motor fraction"]
+fn scan_rapier_motor_fraction() {
+    for (k, c) in [
+        (0.0f32, 0.5f32),
+        (0.0, 5.0),
+        (0.0, 50.0),
+        (0.0, 400.0),
+        (0.0, 5000.0),
+        (2.0e3, 4.0e2),
+        (2.0e3, 1.0e2),
+        (1.0e4, 1.0e2),
+    ] {
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::ZERO;
+        let ground = world.insert_body(RigidBodyBuilder::fixed());
+        let hub = world.insert_body(
+            RigidBodyBuilder::dynamic().angvel(Vector::new(0.0, 0.0, 1.0)).gyroscopic_forces_enabled(false),
+        );
+        world.insert_collider(ColliderBuilder::ball(0.3).density(100.0), Some(hub));
+        let joint = RevoluteJointBuilder::new(Vector::Z).motor(0.0, 0.0, k, c);
+        world.insert_impulse_joint(ground, hub, joint);
+        world.step();
+        let w = world.bodies[hub].angvel().z;
+        println!("k {k} c {c}: rapier fraction {}", 1.0 - w);
     }
 }

@@ -209,7 +209,10 @@ fn beams_and_rapier_out_of_lock_step_are_detected() {
 }
 
 /// The issue's scene: two Kane blades on a ball hub of density 100, Y-up,
-/// rapier's default gravity, a joint motor spinning the hub up to 6 rad/s;
+/// rapier's default gravity, the hub spun up to 6 rad/s by a 1.7e3 N m
+/// torque (what the issue's saturated joint motor applied; that motor,
+/// damping 1e4 1/s, is itself refused since `MotorGainTooHigh`, as it
+/// alternates once it leaves saturation: `tests/hook_joints.rs`);
 /// returns the largest `|tip| / length` and hub rate seen, the first
 /// step with a warning, and how the run ended.
 fn issue_scene(strict: bool) -> (f64, f64, Option<usize>, Result<(), FlexBodyError>) {
@@ -218,8 +221,7 @@ fn issue_scene(strict: bool) -> (f64, f64, Option<usize>, Result<(), FlexBodyErr
     let hub =
         world.insert_body(RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false));
     world.insert_collider(ColliderBuilder::ball(0.3).density(100.0), Some(hub));
-    let motor = RevoluteJointBuilder::new(Vector::Y).motor_velocity(6.0, 1.0e4).motor_max_force(1.7e3);
-    world.insert_impulse_joint(ground, hub, motor);
+    world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Y));
     let mut beams = FlexBodySet::new();
     beams.set_strict(strict);
     let mut blades = Vec::new();
@@ -232,6 +234,11 @@ fn issue_scene(strict: bool) -> (f64, f64, Option<usize>, Result<(), FlexBodyErr
     }
     let (mut tip, mut rate, mut warned) = (0.0_f64, 0.0_f64, None);
     for k in 0..600 {
+        let spin = world.bodies[hub].angvel().y;
+        world.bodies[hub].reset_torques(true);
+        if spin < 6.0 {
+            world.bodies[hub].add_torque(Vector::new(0.0, 1.7e3, 0.0), true);
+        }
         let result = beams.step_world(&mut world);
         for &b in &blades {
             let [_, v, w] = beams[b].beam().tip_deflection();

@@ -4,7 +4,7 @@
 
 use super::{FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, vec_in};
-use crate::rapier::dynamics::{LockedAxes, RigidBody, RigidBodyHandle, RigidBodyType};
+use crate::rapier::dynamics::{ImpulseJointHandle, LockedAxes, RigidBody, RigidBodyHandle, RigidBodyType};
 use crate::rapier::math::{Pose, Real, Vector};
 use nalgebra::Vector3;
 
@@ -56,6 +56,38 @@ pub enum FlexBodyWarning {
         /// The limit \[-\].
         limit: f64,
     },
+    /// A joint motor on a spin-axis host's revolute joint whose explicit
+    /// gain per step `G / J_N` passes [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) = 2, where the
+    /// linear analysis has the hub rate alternate from step to step
+    /// (theory page, "Joint motors"); seen by
+    /// [`FlexBodySet::step_world`](crate::FlexBodySet::step_world), an error
+    /// ([`FlexBodyError::MotorGainTooHigh`](crate::FlexBodyError::MotorGainTooHigh)) in strict mode.
+    MotorGainTooHigh {
+        /// The host.
+        body: RigidBodyHandle,
+        /// The joint.
+        joint: ImpulseJointHandle,
+        /// The motor's explicit gain per step, `G / J_N` \[-\].
+        gain: f64,
+        /// The step \[s\].
+        dt: f64,
+        /// The longest step with the gain within the limit \[s\].
+        limit_dt: f64,
+    },
+}
+
+impl FlexBodyWarning {
+    /// The error strict mode makes of the warning.
+    pub(super) fn into_error(self) -> FlexBodyError {
+        match self {
+            FlexBodyWarning::LargeDeflection { beam, ratio, limit } => {
+                FlexBodyError::LargeDeflection { beam, ratio, limit }
+            }
+            FlexBodyWarning::MotorGainTooHigh { body, joint, gain, dt, limit_dt } => {
+                FlexBodyError::MotorGainTooHigh { body, joint, gain, dt, limit_dt }
+            }
+        }
+    }
 }
 
 impl std::fmt::Display for FlexBodyWarning {
@@ -66,6 +98,7 @@ impl std::fmt::Display for FlexBodyWarning {
                 "beam {beam:?}: tip deflection / length = {ratio:.3} exceeds the small-deflection limit \
                  {limit} (results outside the model's range)"
             ),
+            FlexBodyWarning::MotorGainTooHigh { .. } => write!(f, "{}", self.into_error()),
         }
     }
 }
@@ -197,7 +230,10 @@ impl crate::FlexBodySet {
 
     /// Strict mode: a beam past the small-deflection limit makes the
     /// step return [`FlexBodyError::LargeDeflection`] (after the step)
-    /// instead of a warning (default `false`).
+    /// instead of a warning, and a joint motor past
+    /// [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) makes
+    /// [`FlexBodySet::step_world`] return [`FlexBodyError::MotorGainTooHigh`]
+    /// (before the step) (default `false`).
     pub fn set_strict(&mut self, strict: bool) {
         self.strict = strict;
     }

@@ -7,7 +7,7 @@
 
 use super::checks::AXIS_TOLERANCE;
 use super::set::{slot, Host, Slot};
-use super::FlexBodyError;
+use super::{FlexBodyError, FlexBodyWarning};
 use crate::convert::{iso, vec_in, world_inertia};
 use crate::rapier::dynamics::{
     ImpulseJoint, ImpulseJointSet, JointAxesMask, MotorModel, RigidBody, RigidBodyHandle, RigidBodySet,
@@ -38,8 +38,8 @@ type Vec3Mask = [bool; 3];
 
 /// Checks `host`'s beams against its enabled impulse joints (module docs):
 /// [`FlexBodyError::FrameOffJointAxis`] for a frame whose `z` is not along
-/// a revolute joint's axis, [`FlexBodyError::MotorGainTooHigh`] for a motor
-/// on that axis whose explicit gain passes [`MOTOR_GAIN_LIMIT`].
+/// a revolute joint's axis; [`FlexBodyWarning::MotorGainTooHigh`] (the
+/// first) for a motor on that axis whose explicit gain passes [`MOTOR_GAIN_LIMIT`].
 pub(super) fn check_joints(
     bodies: &RigidBodySet,
     joints: &ImpulseJointSet,
@@ -47,8 +47,9 @@ pub(super) fn check_joints(
     host: &Host,
     slots: &[Slot],
     (h, substeps): (f64, usize),
-) -> Result<(), FlexBodyError> {
-    let Some(rb) = bodies.get(body) else { return Ok(()) };
+) -> Result<Option<FlexBodyWarning>, FlexBodyError> {
+    let Some(rb) = bodies.get(body) else { return Ok(None) };
+    let mut warning = None;
     let pose = iso(rb.position());
     for (b1, b2, handle, joint) in joints.attached_joints(body) {
         if b1 == b2 || !joint.data.is_enabled() {
@@ -71,15 +72,23 @@ pub(super) fn check_joints(
             }
         }
         let other = bodies.get(if b1 == body { b2 } else { b1 });
-        check_motor(joint, k, (rb, &pose, &axis), other, host, slots, (h, substeps)).map_err(
-            |(gain, limit_dt)| FlexBodyError::MotorGainTooHigh { body, joint: handle, gain, dt: h, limit_dt },
-        )?;
+        if let Err((gain, limit_dt)) =
+            check_motor(joint, k, (rb, &pose, &axis), other, host, slots, (h, substeps))
+        {
+            warning = warning.or(Some(FlexBodyWarning::MotorGainTooHigh {
+                body,
+                joint: handle,
+                gain,
+                dt: h,
+                limit_dt,
+            }));
+        }
     }
-    Ok(())
+    Ok(warning)
 }
 
 /// The motor check of [`check_joints`]: `Err((gain, dt limit))` when the
-/// motor on the free axis `k` has an explicit gain `G / J_fast` above
+/// motor on the free axis `k` has an explicit gain `G / J_N` above
 /// [`MOTOR_GAIN_LIMIT`] (theory page, "Joint motors").
 fn check_motor(
     joint: &ImpulseJoint,

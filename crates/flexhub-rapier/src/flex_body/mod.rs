@@ -94,7 +94,14 @@
 //!   component along a world axis about which the host's rotation is
 //!   locked (`enabled_rotations`, `lock_rotations`) is refused at
 //!   insertion ([`FlexBodyError::AxisNotFree`]); a joint's axis cannot be
-//!   seen at insertion and is the user's to match.
+//!   seen at insertion: [`FlexBodySet::step_world`] refuses, at every
+//!   step, a beam whose frame `z` is not along the free axis of a
+//!   revolute impulse joint of its host ([`FlexBodyError::FrameOffJointAxis`]),
+//!   and warns about a motor on that joint whose explicit gain per step
+//!   passes [`MOTOR_GAIN_LIMIT`] ([`FlexBodyWarning::MotorGainTooHigh`], an
+//!   error in strict mode: the hub rate alternates every step; theory
+//!   page, "Joint motors"). The
+//!   low-level [`FlexBodySet::step`] cannot see joints and checks neither.
 //!
 //! On a dynamic host the step must resolve the beams' lowest bending
 //! mode and the hub's turn: `omega_1 dt <= 2` and `|Omega| dt <= 2`

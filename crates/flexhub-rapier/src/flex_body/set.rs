@@ -437,9 +437,17 @@ impl FlexBodySet {
     /// beams) is refused with [`FlexBodyError::StepOrder`] (module docs,
     /// "Stepping").
     ///
+    /// Before the step it checks each spin-axis host's revolute impulse
+    /// joints: every beam's frame `z` along the joint's axis, and the
+    /// joint's motor within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint motors").
+    ///
+    /// A motor past the limit is a [`FlexBodyWarning::MotorGainTooHigh`]
+    /// after the step ([`FlexBodySet::warnings`]), an error in strict mode.
+    ///
     /// # Errors
-    /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`]. rapier is
-    /// not stepped on error.
+    /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`],
+    /// [`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::MotorGainTooHigh`] (strict mode).
+    /// rapier is not stepped on error.
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), FlexBodyError> {
         for (&body, host) in &self.hosts {
             let rb = world.bodies.get(body).ok_or(FlexBodyError::MissingBody { body })?;
@@ -450,11 +458,20 @@ impl FlexBodySet {
         self.substeps = world.integration_parameters.num_solver_iterations;
         let substeps = if self.substeps == 0 { 4 } else { self.substeps };
         let dt = f64::from(world.integration_parameters.dt);
+        let strict = self.strict;
         let Self { hosts, slots, .. } = &mut *self;
         // The beams' frames and the motors against the host's joints (module docs).
+        let mut motors = Vec::new();
         for (&body, host) in hosts.iter() {
             if world.bodies[body].is_dynamic() && !host.is_free(&world.bodies[body]) {
-                check_joints(&world.bodies, &world.impulse_joints, body, host, slots, (dt, substeps))?;
+                let checked =
+                    check_joints(&world.bodies, &world.impulse_joints, body, host, slots, (dt, substeps));
+                if let Some(warning) = checked? {
+                    if strict {
+                        return Err(warning.into_error());
+                    }
+                    motors.push(warning);
+                }
             }
         }
         for (&body, host) in hosts.iter_mut() {
@@ -474,6 +491,7 @@ impl FlexBodySet {
             host.mobility = None;
         }
         stepped?;
+        self.warnings.extend(motors);
         world.step();
         for (&body, host) in &mut self.hosts {
             if let (Some(stamp), Some(rb)) = (&mut host.stamp, world.bodies.get(body)) {
