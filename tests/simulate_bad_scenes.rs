@@ -173,7 +173,45 @@ fn a_beam_the_plugin_refuses_is_named_at_the_first_step() {
     let (code, _, err) = run("plugin", &format!("{GOOD}{second}"), &[]);
     assert_eq!(code, 2, "{err}");
     assert!(err.starts_with("flexhub: error: step at t = 0 s: "), "{err}");
-    assert!(err.contains("non-parallel z axes") && err.contains("the coupled axis must be shared"), "{err}");
+    // (the skew beam is also off the revolute joint's axis, which the
+    // plugin checks first)
+    assert!(err.contains("is not along the axis") && err.contains("revolute joint"), "{err}");
+}
+
+#[test]
+fn a_beam_off_its_hosts_joint_axis_is_refused_at_the_first_step() {
+    // the z-up habit on the Y-up rotor: the beam turns about z, the joint about y
+    let text = GOOD.replacen("axis = [0.0, 1.0, 0.0]\ndirection", "axis = [0.0, 0.0, 1.0]\ndirection", 1);
+    assert_ne!(text, GOOD);
+    let (code, _, err) = run("off_axis", &text, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.starts_with("flexhub: error: step at t = 0 s: "), "{err}");
+    assert!(err.contains("is not along the axis") && err.contains("frame_about"), "{err}");
+}
+
+#[test]
+fn a_joint_motor_past_the_gain_limit_is_a_warning_in_the_csv() {
+    // the new user's repro (issue 14, U2): the rotor's light hub (density
+    // 100), a velocity motor of damping 2 1/s, dt = 0.01: gain per step
+    // about 6 > 2 (G = 0.0198 J, J = 497 kg m^2, J_N = 1.7 kg m^2 for this
+    // one blade; flexhub-rapier's theory page, "Joint motors"); the
+    // heavy hub at dt = 0.005: about 0.5
+    let motor =
+        "axis = [0.0, 1.0, 0.0]\nmotor = { target_velocity = 6.0, damping = 2.0, max_torque = 2000.0 }";
+    let light =
+        GOOD.replacen("density = 2000.0", "density = 100.0", 1).replacen("dt = 0.005", "dt = 0.01", 1);
+    for (text, warned) in [
+        (light.replacen("axis = [0.0, 1.0, 0.0]", motor, 1), true),
+        (GOOD.replacen("axis = [0.0, 1.0, 0.0]", motor, 1), false),
+    ] {
+        let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("motor_gain.toml");
+        std::fs::write(&path, &text).expect("writes the scene");
+        let out =
+            Command::new(env!("CARGO_BIN_EXE_flexhub")).arg("simulate").arg(&path).output().expect("runs");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let csv = String::from_utf8(out.stdout).expect("utf-8");
+        assert_eq!(csv.contains("hub: joint motor gain per step"), warned, "{csv}");
+    }
 }
 
 #[test]

@@ -205,6 +205,12 @@ impl Simulation {
                         self.beam_names.iter().find(|(_, h)| h == beam).map_or("?", |(n, _)| n.as_str());
                     (name, format!("{name}: tip deflection / length {ratio:.3} > {limit}"))
                 }
+                FlexBodyWarning::MotorGainTooHigh { body, gain, limit_dt, .. } => {
+                    let name =
+                        self.body_names.iter().find(|(_, h)| h == body).map_or("?", |(n, _)| n.as_str());
+                    // (no commas: the text is one CSV field)
+                    (name, format!("{name}: joint motor gain per step {gain:.3} > 2 (hub rate alternates; dt <= {limit_dt:.3e} s)"))
+                }
                 other => ("", name_handles(&other.to_string(), &self.body_names, &self.beam_names)),
             };
             if !self.pending_warnings.iter().any(|p| p.starts_with(&format!("{name}:"))) {
