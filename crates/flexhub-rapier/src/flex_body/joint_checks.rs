@@ -7,6 +7,8 @@
 
 use super::checks::AXIS_TOLERANCE;
 use super::set::{slot, Host, Slot};
+use crate::rapier::pipeline::PhysicsWorld;
+use std::collections::HashMap;
 use super::{FlexBodyError, FlexBodyWarning};
 use crate::convert::{iso, vec_in, world_inertia};
 use crate::rapier::dynamics::{
@@ -35,6 +37,30 @@ fn revolute_axis(joint: &ImpulseJoint, on_body1: bool, rb: &RigidBody) -> Option
 }
 
 type Vec3Mask = [bool; 3];
+
+/// [`check_joints`] for every dynamic spin-axis host: the motor warnings,
+/// or the first error (in `strict` mode a motor warning is one).
+pub(super) fn check_hosts(
+    world: &PhysicsWorld,
+    hosts: &HashMap<RigidBodyHandle, Host>,
+    slots: &[Slot],
+    step: (f64, usize),
+    strict: bool,
+) -> Result<Vec<FlexBodyWarning>, FlexBodyError> {
+    let mut motors = Vec::new();
+    for (&body, host) in hosts {
+        let Some(rb) = world.bodies.get(body) else { continue };
+        if rb.is_dynamic() && !host.is_free(rb) {
+            if let Some(warning) = check_joints(&world.bodies, &world.impulse_joints, body, host, slots, step)? {
+                if strict {
+                    return Err(warning.into_error());
+                }
+                motors.push(warning);
+            }
+        }
+    }
+    Ok(motors)
+}
 
 /// Checks `host`'s beams against its enabled impulse joints (module docs):
 /// [`FlexBodyError::FrameOffJointAxis`] for a frame whose `z` is not along

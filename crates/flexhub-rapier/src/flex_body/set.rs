@@ -6,7 +6,7 @@ use super::composite::{composite, Exchange, Mobility};
 use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
 use super::free_coupling::{FreeCoupling, FreeMotion};
 use super::free_step::{FreeStepWork, HostCoupling};
-use super::joint_checks::check_joints;
+use super::joint_checks::check_hosts;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, rb_rotation, vec_in, world_inertia};
 use crate::rapier::dynamics::{
@@ -62,7 +62,7 @@ impl Host {
     }
 
     /// Whether the host takes the free step (F1-F7) rather than the spin-axis one (H1-H10).
-    fn is_free(&self, rb: &RigidBody) -> bool {
+    pub(super) fn is_free(&self, rb: &RigidBody) -> bool {
         match self.coupling {
             HostCoupling::Free => true,
             HostCoupling::SpinAxis => false,
@@ -439,10 +439,8 @@ impl FlexBodySet {
     ///
     /// Before the step it checks each spin-axis host's revolute impulse
     /// joints: every beam's frame `z` along the joint's axis, and the
-    /// joint's motor within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint motors").
-    ///
-    /// A motor past the limit is a [`FlexBodyWarning::MotorGainTooHigh`]
-    /// after the step ([`FlexBodySet::warnings`]), an error in strict mode.
+    /// joint's motor within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint
+    /// motors"; else a warning, [`FlexBodyWarning::MotorGainTooHigh`]).
     ///
     /// # Errors
     /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`],
@@ -461,19 +459,7 @@ impl FlexBodySet {
         let strict = self.strict;
         let Self { hosts, slots, .. } = &mut *self;
         // The beams' frames and the motors against the host's joints (module docs).
-        let mut motors = Vec::new();
-        for (&body, host) in hosts.iter() {
-            if world.bodies[body].is_dynamic() && !host.is_free(&world.bodies[body]) {
-                let checked =
-                    check_joints(&world.bodies, &world.impulse_joints, body, host, slots, (dt, substeps));
-                if let Some(warning) = checked? {
-                    if strict {
-                        return Err(warning.into_error());
-                    }
-                    motors.push(warning);
-                }
-            }
-        }
+        let motors = check_hosts(world, hosts, slots, (dt, substeps), strict)?;
         for (&body, host) in hosts.iter_mut() {
             let jointed = world.impulse_joints.attached_joints(body).next().is_some()
                 || world.multibody_joints.rigid_body_link(body).is_some();
