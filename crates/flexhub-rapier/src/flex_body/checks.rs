@@ -232,7 +232,7 @@ impl crate::FlexBodySet {
     /// step return [`FlexBodyError::LargeDeflection`] (after the step)
     /// instead of a warning, and a joint motor past
     /// [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) makes
-    /// [`FlexBodySet::step_world`] return [`FlexBodyError::MotorGainTooHigh`]
+    /// [`FlexBodySet::step_world`](crate::FlexBodySet::step_world) return [`FlexBodyError::MotorGainTooHigh`]
     /// (before the step) (default `false`).
     pub fn set_strict(&mut self, strict: bool) {
         self.strict = strict;

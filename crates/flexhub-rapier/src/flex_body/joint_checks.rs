@@ -7,14 +7,14 @@
 
 use super::checks::AXIS_TOLERANCE;
 use super::set::{slot, Host, Slot};
-use crate::rapier::pipeline::PhysicsWorld;
-use std::collections::HashMap;
 use super::{FlexBodyError, FlexBodyWarning};
 use crate::convert::{iso, vec_in, world_inertia};
 use crate::rapier::dynamics::{
     ImpulseJoint, ImpulseJointSet, JointAxesMask, MotorModel, RigidBody, RigidBodyHandle, RigidBodySet,
 };
+use crate::rapier::pipeline::PhysicsWorld;
 use nalgebra::{Isometry3, Vector3};
+use std::collections::HashMap;
 
 /// The largest explicit motor gain per step, `G / J_N` (theory page,
 /// "Joint motors"): past it the step-to-step alternating error of the hub
@@ -51,7 +51,9 @@ pub(super) fn check_hosts(
     for (&body, host) in hosts {
         let Some(rb) = world.bodies.get(body) else { continue };
         if rb.is_dynamic() && !host.is_free(rb) {
-            if let Some(warning) = check_joints(&world.bodies, &world.impulse_joints, body, host, slots, step)? {
+            if let Some(warning) =
+                check_joints(&world.bodies, &world.impulse_joints, body, host, slots, step)?
+            {
                 if strict {
                     return Err(warning.into_error());
                 }
