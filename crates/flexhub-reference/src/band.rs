@@ -24,12 +24,21 @@ pub trait Sink {
 #[derive(Debug, Clone)]
 pub struct Band {
     n: usize,
-    /// Row-major band storage: entry `(i, j)` at `i * W + (j + HALF_BAND - i)`.
+    /// Half-bandwidth: [`HALF_BAND`], or [`ROLL_HALF_BAND`] with roll unknowns.
+    half: usize,
+    /// Row-major band storage: entry `(i, j)` at `i * w + (j + half - i)`.
     a: Vec<f64>,
+    /// With roll unknowns ([`Band::with_roll`]): the band position of the
+    /// free unknown `k` ([`free_index`] order), which interleaves each
+    /// node's roll with its centreline values; `None`: the identity.
+    perm: Option<Vec<usize>>,
+    /// Scratch for a permuted right-hand side.
+    work: Vec<f64>,
 }
 
-/// Band storage width.
-const W: usize = 2 * HALF_BAND + 1;
+/// Half-bandwidth with a roll unknown per node (theory T3b): two nodes of
+/// 7 values, minus one.
+pub const ROLL_HALF_BAND: usize = 13;
 
 /// Clamped degrees of freedom of the root node: its position `0..3` and
 /// the transverse components `4, 5` of its slope (theory T1).
@@ -71,7 +80,30 @@ impl Band {
     /// A zero matrix of `n` free degrees of freedom.
     #[must_use]
     pub fn zeros(n: usize) -> Self {
-        Self { n, a: vec![0.0; n * W] }
+        Self { n, half: HALF_BAND, a: vec![0.0; n * (2 * HALF_BAND + 1)], perm: None, work: Vec::new() }
+    }
+
+    /// A zero matrix of the free unknowns of a mesh of `elements` elements
+    /// with a roll angle per node (theory T3b; the rolls of nodes
+    /// `1..=elements` after the `6 (elements + 1)` centreline values, the
+    /// root's clamped): in the band, node `k >= 1`'s six values and then
+    /// its roll, half-bandwidth [`ROLL_HALF_BAND`].
+    #[must_use]
+    pub fn with_roll(elements: usize) -> Self {
+        let centreline = 6 * (elements + 1) - CLAMPED;
+        let n = centreline + elements;
+        let perm = (0..n)
+            .map(|k| match k {
+                0 => 0,
+                k if k < centreline => {
+                    let (node, slot) = ((k + CLAMPED) / 6, (k + CLAMPED) % 6);
+                    1 + 7 * (node - 1) + slot
+                }
+                k => 1 + 7 * (k - centreline) + 6,
+            })
+            .collect();
+        let w = 2 * ROLL_HALF_BAND + 1;
+        Self { n, half: ROLL_HALF_BAND, a: vec![0.0; n * w], perm: Some(perm), work: vec![0.0; n] }
     }
 
     /// Sets every entry to zero (keeps the storage).
@@ -80,7 +112,7 @@ impl Band {
     }
 
     fn at(&self, i: usize, j: usize) -> usize {
-        i * W + (j + HALF_BAND - i)
+        i * (2 * self.half + 1) + (j + self.half - i)
     }
 
     /// Factorises in place (`L U`, unit lower `L`) and solves `A x = b`,
@@ -90,13 +122,33 @@ impl Band {
     /// `Err(k)` with the index of the first zero or non-finite pivot.
     #[allow(clippy::needless_range_loop)] // index loops mirror the band elimination
     pub fn solve_in_place(&mut self, b: &mut [f64]) -> Result<(), usize> {
+        if let Some(perm) = self.perm.take() {
+            let mut work = std::mem::take(&mut self.work);
+            for (k, &p) in perm.iter().enumerate() {
+                work[p] = b[k];
+            }
+            let out = self.solve_band(&mut work);
+            for (k, &p) in perm.iter().enumerate() {
+                b[k] = work[p];
+            }
+            self.perm = Some(perm);
+            self.work = work;
+            // A failed pivot is reported by its free-unknown index.
+            return out
+                .map_err(|p| self.perm.as_ref().and_then(|m| m.iter().position(|&q| q == p)).unwrap_or(p));
+        }
+        self.solve_band(b)
+    }
+
+    #[allow(clippy::needless_range_loop)] // index loops mirror the band elimination
+    fn solve_band(&mut self, b: &mut [f64]) -> Result<(), usize> {
         let n = self.n;
         for k in 0..n {
             let pivot = self.a[self.at(k, k)];
             if pivot == 0.0 || !pivot.is_finite() {
                 return Err(k);
             }
-            let end = (k + HALF_BAND + 1).min(n);
+            let end = (k + self.half + 1).min(n);
             for i in k + 1..end {
                 let ik = self.at(i, k);
                 let l = self.a[ik] / pivot;
@@ -112,7 +164,7 @@ impl Band {
             }
         }
         for k in (0..n).rev() {
-            let end = (k + HALF_BAND + 1).min(n);
+            let end = (k + self.half + 1).min(n);
             let mut s = b[k];
             for j in k + 1..end {
                 s -= self.a[self.at(k, j)] * b[j];
@@ -128,10 +180,13 @@ impl Band {
 
 impl Sink for Band {
     fn add(&mut self, i: usize, j: usize, value: f64) {
-        let (Some(i), Some(j)) = (free_index(i), free_index(j)) else {
+        let (Some(mut i), Some(mut j)) = (free_index(i), free_index(j)) else {
             return;
         };
-        debug_assert!(i.abs_diff(j) <= HALF_BAND, "entry ({i}, {j}) outside the band");
+        if let Some(perm) = &self.perm {
+            (i, j) = (perm[i], perm[j]);
+        }
+        debug_assert!(i.abs_diff(j) <= self.half, "entry ({i}, {j}) outside the band");
         let k = self.at(i, j);
         self.a[k] += value;
     }

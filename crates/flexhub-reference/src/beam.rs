@@ -20,6 +20,15 @@ pub const MAX_ELEMENTS: usize = 256;
 /// `-9.8e-4 / (K / 1e5)` relative).
 pub const DEFAULT_EA_RATIO: f64 = 1e7;
 
+/// Default `GJ / max(EI_flap, EI_edge)` of a beam with two bending
+/// stiffnesses (theory T3b): the torsional stiffness that holds the
+/// section's twist near zero. Its effect falls like `1 / ratio`
+/// (measured in `tests/anisotropic.rs`).
+pub const DEFAULT_GJ_RATIO: f64 = 1e4;
+
+/// Smallest and largest `GJ / max(EI)` accepted.
+pub const GJ_RATIO_RANGE: (f64, f64) = (1e-2, 1e8);
+
 /// Smallest and largest `K = EA l^2 / EI` accepted.
 pub const EA_RATIO_RANGE: (f64, f64) = (1e2, 1e12);
 
@@ -48,8 +57,9 @@ pub const MAX_EA_RATIO_TIMES_ELEMENTS_SQUARED: f64 = 4.5e12;
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ReferenceBeam {
-    /// The physical beam; `ei` and `ei_out` must be equal (one isotropic
-    /// section: see the crate docs, "Kept and left out").
+    /// The physical beam: `ei` bends it in the plane of rotation (edge),
+    /// `ei_out` out of it (flap); when they differ it bends on a section
+    /// frame (theory T3b).
     pub beam: BeamParameters,
     /// Number of equal elements.
     pub elements: usize,
@@ -58,13 +68,22 @@ pub struct ReferenceBeam {
     /// Acceleration of gravity in the inertial (hub) frame, whose `z` axis
     /// is the spin axis \[m/s^2\].
     pub gravity: [f64; 3],
+    /// `GJ / max(EI_flap, EI_edge)` when `ei != ei_out` (theory T3b; unused
+    /// by an isotropic beam, which has no twist to hold).
+    pub gj_ratio: f64,
 }
 
 impl ReferenceBeam {
     /// The beam with [`DEFAULT_ELEMENTS`], [`DEFAULT_EA_RATIO`] and no gravity.
     #[must_use]
     pub fn new(beam: BeamParameters) -> Self {
-        Self { beam, elements: DEFAULT_ELEMENTS, ea_ratio: DEFAULT_EA_RATIO, gravity: [0.0; 3] }
+        Self {
+            beam,
+            elements: DEFAULT_ELEMENTS,
+            ea_ratio: DEFAULT_EA_RATIO,
+            gravity: [0.0; 3],
+            gj_ratio: DEFAULT_GJ_RATIO,
+        }
     }
 
     flexhub_check::setters! {
@@ -77,6 +96,9 @@ impl ReferenceBeam {
         /// Sets gravity \[m/s^2\] in the inertial frame.
         #[must_use]
         gravity: [f64; 3] => gravity;
+        /// Sets `GJ / max(EI_flap, EI_edge)` (theory T3b).
+        #[must_use]
+        gj_ratio: f64 => gj_ratio;
     }
 
     /// Axial stiffness `EA = K EI / l^2` \[N\].
@@ -85,18 +107,14 @@ impl ReferenceBeam {
         self.ea_ratio * self.beam.ei / (self.beam.length * self.beam.length)
     }
 
-    /// Checks everything: the beam ([`BeamParameters::validate`]), one
-    /// bending stiffness, `1 <= elements <=` [`MAX_ELEMENTS`], `ea_ratio`
-    /// in [`EA_RATIO_RANGE`], finite gravity.
+    /// Checks everything: the beam ([`BeamParameters::validate`]),
+    /// `1 <= elements <=` [`MAX_ELEMENTS`], `ea_ratio` in
+    /// [`EA_RATIO_RANGE`], `gj_ratio` in [`GJ_RATIO_RANGE`], finite gravity.
     ///
     /// # Errors
-    /// [`ReferenceError::InvalidParameter`], [`ReferenceError::InvalidCount`]
-    /// or [`ReferenceError::Anisotropic`].
+    /// [`ReferenceError::InvalidParameter`] or [`ReferenceError::InvalidCount`].
     pub fn validate(&self) -> Result<(), ReferenceError> {
         self.beam.validate()?;
-        if self.beam.ei_out != self.beam.ei {
-            return Err(ReferenceError::Anisotropic { ei: self.beam.ei, ei_out: self.beam.ei_out });
-        }
         if self.elements == 0 || self.elements > MAX_ELEMENTS {
             return Err(ReferenceError::InvalidCount {
                 name: "elements",
@@ -105,6 +123,7 @@ impl ReferenceBeam {
             });
         }
         in_range("ea_ratio", self.ea_ratio, EA_RATIO_RANGE.0, EA_RATIO_RANGE.1)?;
+        in_range("gj_ratio", self.gj_ratio, GJ_RATIO_RANGE.0, GJ_RATIO_RANGE.1)?;
         let n = self.elements as f64;
         if self.ea_ratio * n * n > MAX_EA_RATIO_TIMES_ELEMENTS_SQUARED {
             return Err(ParamError::rule(

@@ -24,16 +24,6 @@ pub enum ReferenceError {
         /// Why it was rejected.
         reason: &'static str,
     },
-    /// Two different bending stiffnesses: the reference beam has one.
-    #[error(
-        "the reference beam has one bending stiffness (isotropic section): ei = {ei} and ei_out = {ei_out} differ"
-    )]
-    Anisotropic {
-        /// In-plane `EI` \[N m^2\].
-        ei: f64,
-        /// Out-of-plane `EI` \[N m^2\].
-        ei_out: f64,
-    },
     /// Newton's method did not converge (a step, or the steady state).
     #[error(
         "{stage}: Newton's method did not converge at t = {t} s in {iterations} iterations (last increment {increment:e})"

@@ -56,6 +56,16 @@
 //! - The Jacobi integral at constant spin is conserved to 5e-12 J of
 //!   7200 J over 3000 steps (`tests/energy.rs`).
 //!
+//! - Two bending stiffnesses (T3b, `tests/anisotropic_modal.rs`): the
+//!   frequencies in both planes converge to flexhub-exact's at order 4
+//!   (observed 3.5-4.0 for uniform beams with flap / edge = 4 and 0.25 at
+//!   eta = 0, 5, 20; 2.9 at the out-of-plane eta of 40, as the isotropic
+//!   beam there; 4.0 for the tapered link; 2.9-4.0 for the NREL 5 MW
+//!   blade, with its stations unresolved); a spin-up under gravity out of
+//!   the plane of rotation converges at order 4.0 / 4.5 (in-plane /
+//!   out-of-plane tip) in the elements and like `1/GJ` in the torsional
+//!   stiffness; the Jacobi integral is conserved to the Newton residuals
+//!   (`tests/anisotropic_spinup.rs`).
 //! - With a section table ([`modal_section`], `tests/modal_sections.rs`):
 //!   a closed-form taper converges at order 4 in the elements (N = 8, 16,
 //!   32); the NREL 5 MW blade, whose 49 stations the elements do not
@@ -64,21 +74,24 @@
 //!
 //! ## Kept and left out
 //!
-//! Kept: everything in the equations of [`theory`] (T1-T9). Left out:
-//! torsion and shear (slender, isotropic, no torque about the beam's
-//! axis); two different bending stiffnesses (`ei != ei_out` is refused
-//! with [`ReferenceError::Anisotropic`]: the bending energy
-//! `EI/2 int |t'|^2` has no section frame to tell the planes apart; a
-//! section table's flap and edge columns are used one plane at a time,
-//! [`modal_section`] taking the `EI(x)` of its problem's plane, exact for
-//! that planar problem);
+//! Kept: everything in the equations of [`theory`] (T1-T9, T3b). Two
+//! bending stiffnesses (`ei != ei_out`, or a section table's flap and
+//! edge columns, [`ReferenceRun::with_section`], [`modal_beam`]) bend on a
+//! section frame with a roll unknown per node (T3b); assumed there: no
+//! structural twist, principal axes flap/edge at the root, a large
+//! torsional stiffness ([`DEFAULT_GJ_RATIO`]) for the twist-free section,
+//! no rotary inertia of the roll. Left out: shear, torsion of an
+//! isotropic beam (not excited: no torque about the beam's axis);
+//! [`modal_section`] and [`ReferenceRun::with_table`] still bend with one
+//! column of a table, that of their plane (exact for that planar problem);
 //! base motions other than a spin about `z` (the equations are written in
 //! the frame of that spin); a torque-driven hub.
 //!
 //! ## Stages
 //!
 //! `element` (one element's shapes and matrices) -> `mesh` (assembly,
-//! axial energy) -> `step` (the integrator, the Jacobi integral) and
+//! axial energy; `frame` the two-stiffness law, T3b, differentiated by
+//! `jet`) -> `step` (the integrator, the Jacobi integral) and
 //! `statics` (the steady spin) -> `spinup` ([`ReferenceBeam::spinup`]) and
 //! `modal` ([`modal()`]); `band` is the band LU both Newton solves use.
 #![deny(missing_docs)]
@@ -88,6 +101,8 @@ mod beam;
 pub mod curvature;
 pub mod element;
 mod error;
+pub mod frame;
+pub mod jet;
 pub mod mesh;
 pub mod modal;
 pub mod spinup;
@@ -99,10 +114,10 @@ pub mod theory {
 }
 
 pub use beam::{
-    ReferenceBeam, DEFAULT_EA_RATIO, DEFAULT_ELEMENTS, EA_RATIO_RANGE, MAX_EA_RATIO_TIMES_ELEMENTS_SQUARED,
-    MAX_ELEMENTS,
+    ReferenceBeam, DEFAULT_EA_RATIO, DEFAULT_ELEMENTS, DEFAULT_GJ_RATIO, EA_RATIO_RANGE, GJ_RATIO_RANGE,
+    MAX_EA_RATIO_TIMES_ELEMENTS_SQUARED, MAX_ELEMENTS,
 };
 pub use error::ReferenceError;
-pub use modal::{modal, modal_section, ReferenceMode};
+pub use modal::{modal, modal_beam, modal_section, ReferenceMode};
 pub use spinup::ReferenceRun;
 pub use step::{jacobi_integral, Drive, State, StepInfo};

@@ -12,9 +12,10 @@
 //! slope (index [`crate::band::ROOT_STRETCH`]) is free (theory T1), held
 //! by the root strain's extrapolation condition (T4, [`RootStrain`]).
 
-use crate::band::Sink;
+use crate::band::{Band, Sink, CLAMPED};
 use crate::curvature::{self, BendingQuadrature};
 use crate::element::{self, AxialQuadrature, RootStrain};
+use crate::frame::FrameBending;
 use crate::ReferenceBeam;
 use flexhub_exact::{Plane, Section};
 
@@ -52,6 +53,9 @@ pub struct Mesh {
     axial: Vec<AxialQuadrature>,
     /// The root strain's extrapolation condition (T4).
     root: RootStrain,
+    /// Two bending stiffnesses (T3b): the section-frame law and its roll
+    /// unknowns, in place of `bend`.
+    frame: Option<FrameBending>,
     /// The straight reference configuration `r = (R + x, 0, 0)`,
     /// `r' = e_x` (full vector) \[m, -\].
     pub q_ref: Vec<f64>,
@@ -64,14 +68,45 @@ impl Mesh {
         let p = &beam.beam;
         let n = beam.elements;
         let le = p.length / n as f64;
-        Self {
+        let mesh = Self {
             me: vec![element::mass(le, p.rho_a); n],
             bend: vec![BendingQuadrature::new(le, p.ei); n],
             fe: vec![element::unit_load(le, p.rho_a); n],
             axial: vec![AxialQuadrature::new(le, beam.ea()); n],
             root: RootStrain::new(le, beam.ea()),
             ..Self::straight(beam)
+        };
+        if p.ei_out == p.ei {
+            mesh
+        } else {
+            mesh.with_frame(FrameBending::uniform(n, le, p.ei_out, p.ei, beam.gj_ratio))
         }
+    }
+
+    /// The mesh of a beam (already validated) whose section varies as
+    /// `table`, bending with both of its columns: flap `EI(x)` out of the
+    /// plane of rotation and edge `EI(x)` in it (T3b; when the two columns
+    /// are equal, [`Mesh::with_table`]'s isotropic law, T3). `rhoA(x)` and
+    /// `EA(x) = K EI_edge(x) / l^2` as [`Mesh::with_table`] in the plane of
+    /// rotation.
+    #[must_use]
+    pub fn with_section(beam: &ReferenceBeam, table: &Section) -> Self {
+        let mesh = Self::with_table(beam, table, Plane::InPlane);
+        if table.stiffness(Plane::OutOfPlane) == table.stiffness(Plane::InPlane) {
+            mesh
+        } else {
+            let frame = FrameBending::tabled(beam.elements, beam.beam.length, table, beam.gj_ratio);
+            mesh.with_frame(frame)
+        }
+    }
+
+    /// Bends with the section-frame law `frame` (T3b): the roll unknowns
+    /// join the full vector.
+    fn with_frame(mut self, frame: FrameBending) -> Self {
+        self.q_ref.resize(6 * (self.elements + 1) + self.elements, 0.0);
+        self.bend.clear();
+        self.frame = Some(frame);
+        self
     }
 
     /// The mesh of a beam (already validated) whose section varies as
@@ -128,14 +163,39 @@ impl Mesh {
             fe: Vec::new(),
             axial: Vec::new(),
             root: RootStrain::new(le, 0.0),
+            frame: None,
             q_ref,
         }
     }
 
-    /// Length of a full vector.
+    /// Length of a full vector: `6 (elements + 1)` centreline values, and
+    /// with two bending stiffnesses (T3b) the `elements` roll angles of
+    /// nodes `1..=elements` after them ([`crate::frame::roll_index`]).
     #[must_use]
     pub fn dofs(&self) -> usize {
-        6 * (self.elements + 1)
+        6 * (self.elements + 1) + if self.frame.is_some() { self.elements } else { 0 }
+    }
+
+    /// Whether full index `i` is a roll angle (T3b), not a centreline value.
+    #[must_use]
+    pub fn is_roll(&self, i: usize) -> bool {
+        i >= 6 * (self.elements + 1)
+    }
+
+    /// Whether the beam bends with two stiffnesses (T3b).
+    #[must_use]
+    pub fn is_anisotropic(&self) -> bool {
+        self.frame.is_some()
+    }
+
+    /// A zero Newton matrix for this mesh's free unknowns.
+    #[must_use]
+    pub fn band(&self) -> Band {
+        if self.frame.is_some() {
+            Band::with_roll(self.elements)
+        } else {
+            Band::zeros(self.dofs() - CLAMPED)
+        }
     }
 
     /// Full index of the tip node's position.
@@ -214,6 +274,9 @@ impl Mesh {
         mut grad: Option<(&mut [f64], f64)>,
         mut hess: Option<TangentSink<'_>>,
     ) -> f64 {
+        if let Some(fb) = &self.frame {
+            return self.frame_bending(fb, d, grad, hess);
+        }
         let mut energy = 0.0;
         for (e, rule) in self.bend.iter().enumerate() {
             let base = 6 * e;
@@ -394,7 +457,15 @@ mod tests {
     /// truncation.
     #[test]
     fn gradients_and_tangents_are_derivatives() {
-        let m = Mesh::new(&beam());
+        let mut two = beam().gj_ratio(3.0);
+        two.beam.ei_out = 7.0;
+        for m in [Mesh::new(&beam()), Mesh::new(&two)] {
+            derivatives(&m);
+        }
+    }
+
+    /// With two bending stiffnesses (T3b), the roll unknowns included.
+    fn derivatives(m: &Mesh) {
         let n = m.dofs();
         let free: Vec<usize> = crate::band::free_dofs(n).collect();
         let d: Vec<f64> =
@@ -403,21 +474,21 @@ mod tests {
         let energies: [(&str, Energy); 2] = [("axial", Mesh::axial), ("bending", Mesh::bending)];
         for (name, energy) in energies {
             let mut g = vec![0.0; n];
-            energy(&m, &d, Some((&mut g, 1.0)), None);
+            energy(m, &d, Some((&mut g, 1.0)), None);
             let mut h = Dense(vec![vec![0.0; n]; n]);
             let mut add = |i: usize, j: usize, v: f64| h.0[i][j] += v;
-            energy(&m, &d, None, Some((&mut add, 1.0)));
+            energy(m, &d, None, Some((&mut add, 1.0)));
             let step = 1e-5;
             for &i in &free {
                 let mut dp = d.clone();
                 let mut dm = d.clone();
                 dp[i] += step;
                 dm[i] -= step;
-                let fd = (energy(&m, &dp, None, None) - energy(&m, &dm, None, None)) / (2.0 * step);
+                let fd = (energy(m, &dp, None, None) - energy(m, &dm, None, None)) / (2.0 * step);
                 assert!((fd - g[i]).abs() < 1e-6 * (1.0 + g[i].abs()), "{name} grad {i}: {fd} vs {}", g[i]);
                 let (mut gp, mut gm) = (vec![0.0; n], vec![0.0; n]);
-                energy(&m, &dp, Some((&mut gp, 1.0)), None);
-                energy(&m, &dm, Some((&mut gm, 1.0)), None);
+                energy(m, &dp, Some((&mut gp, 1.0)), None);
+                energy(m, &dm, Some((&mut gm, 1.0)), None);
                 for &j in &free {
                     let fd = (gp[j] - gm[j]) / (2.0 * step);
                     assert!((fd - h.0[j][i]).abs() < 1e-6 * (1.0 + fd.abs()), "{name} hess {j},{i}");

@@ -123,6 +123,82 @@ pub fn modal_section(
     plane_modes(&Mesh::with_table(&beam, &table, problem.plane()), problem.plane(), problem.eta(), modes)
 }
 
+/// The lowest `modes` eigenvalues of a dimensional beam linearised about
+/// its steady spin at `omega` \[rad/s\] (no gravity) in `plane`, in rad/s
+/// and 1/s, ascending in `omega` (solved in the units `l = rhoA = ei = 1`
+/// of the beam's values, a table's root values being the natural ones):
+/// uniform (`section` `None`; `ei` in the
+/// plane of rotation, `ei_out` out of it, theory T3b when they differ) or
+/// with a section table's `rhoA(x)` and both `EI(x)` columns
+/// ([`Mesh::with_section`]). About the straight steady state the roll
+/// unknowns decouple from the centreline (the section frame's terms are
+/// of second order in the curvature) and are left out.
+///
+/// ```
+/// use flexhub_beam::BeamParameters;
+/// use flexhub_exact::{frequencies, Plane, Problem};
+/// use flexhub_reference::{modal_beam, ReferenceBeam};
+///
+/// // Flap four times as stiff as edge: the out-of-plane frequencies double.
+/// let p = BeamParameters { length: 1.0, rho_a: 1.0, ei: 1.0, ei_out: 4.0, tip_mass: 0.0, hub_radius: 0.0 };
+/// let beam = ReferenceBeam::new(p).elements(16);
+/// let flap = modal_beam(&beam, None, Plane::OutOfPlane, 0.0, 1)?;
+/// let exact = frequencies(&Problem::new(Plane::OutOfPlane, 0.0, 0.0, 0.0)?, 1)?;
+/// assert!((flap[0].omega / (2.0 * exact.omega[0]) - 1.0).abs() < 1e-5);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// The checks of [`ReferenceBeam::validate`], `omega` finite and
+/// non-negative, `modes` as [`modal()`], and the eigen-analysis' errors.
+pub fn modal_beam(
+    beam: &ReferenceBeam,
+    section: Option<&Section>,
+    plane: Plane,
+    omega: f64,
+    modes: usize,
+) -> Result<Vec<ReferenceMode>, ReferenceError> {
+    beam.validate()?;
+    flexhub_check::non_negative("omega", omega)?;
+    if modes == 0 || modes > 2 * beam.elements {
+        return Err(ReferenceError::InvalidCount {
+            name: "modes",
+            value: modes,
+            reason: "must be between 1 and 2 x elements",
+        });
+    }
+    // Solved nondimensional (l = rhoA = EI_edge = 1, by the beam's values):
+    // in SI units the eigen-analysis of a stiff beam (K near its limit)
+    // is not reliable (measured: spurious real pairs for the tapered link
+    // at K = 1e9 from N = 16, none nondimensional).
+    let p = &beam.beam;
+    let scale = (p.ei / (p.rho_a * p.length.powi(4))).sqrt();
+    let unit = BeamParameters {
+        length: 1.0,
+        rho_a: 1.0,
+        ei: 1.0,
+        ei_out: p.ei_out / p.ei,
+        tip_mass: p.tip_mass / (p.rho_a * p.length),
+        hub_radius: p.hub_radius / p.length,
+    };
+    let scaled = ReferenceBeam { beam: unit, ..*beam };
+    let mesh = match section {
+        Some(t) => {
+            let by = |column: &[f64], v: f64| column.iter().map(|x| x / v).collect::<Vec<_>>();
+            let table = Section::new(
+                t.stations().to_vec(),
+                by(t.mass(), p.rho_a),
+                by(t.stiffness(Plane::OutOfPlane), p.ei),
+                by(t.stiffness(Plane::InPlane), p.ei),
+            )?;
+            Mesh::with_section(&scaled, &table)
+        }
+        None => Mesh::new(&scaled),
+    };
+    let out = plane_modes(&mesh, plane, omega / scale, modes)?;
+    Ok(out.into_iter().map(|m| ReferenceMode { omega: m.omega * scale, sigma: m.sigma * scale }).collect())
+}
+
 /// The checked nondimensional beam (`l = rhoA = EI = 1`) of a modal request.
 fn nondimensional(
     alpha: f64,
@@ -161,7 +237,7 @@ fn plane_modes(
     let mut map = vec![None; mesh.dofs()];
     let mut n = 0;
     for i in crate::band::free_dofs(mesh.dofs()) {
-        if components.contains(&(i % 3)) {
+        if !mesh.is_roll(i) && components.contains(&(i % 3)) {
             map[i] = Some(n);
             n += 1;
         }

@@ -53,6 +53,17 @@ impl ReferenceRun {
         Ok(Self::on(Mesh::with_table(beam, table, plane)))
     }
 
+    /// The beam straight and at rest at `t = 0`, its section varying as
+    /// `table` with both bending columns ([`Mesh::with_section`]: flap
+    /// `EI(x)` out of the plane of rotation, edge `EI(x)` in it, theory T3b).
+    ///
+    /// # Errors
+    /// As [`ReferenceBeam::validate`].
+    pub fn with_section(beam: &ReferenceBeam, table: &Section) -> Result<Self, ReferenceError> {
+        beam.validate()?;
+        Ok(Self::on(Mesh::with_section(beam, table)))
+    }
+
     fn on(mesh: Mesh) -> Self {
         Self { state: State::at_rest(&mesh), stepper: Stepper::new(&mesh), mesh }
     }

@@ -9,7 +9,7 @@
 //! by Newton's method with the tangent `K_T = d^2U_b/dd^2 + d^2U_a/dd^2 - Omega^2 M (x) P`
 //! from the straight beam.
 
-use crate::band::{free_dofs, Band, CLAMPED};
+use crate::band::{free_dofs, CLAMPED};
 use crate::mesh::{Mesh, PLANE};
 use crate::step::{MAX_NEWTON_ITERATIONS, NEWTON_TOLERANCE};
 use crate::ReferenceError;
@@ -28,7 +28,7 @@ pub fn steady_state(mesh: &Mesh, omega: f64, gravity: [f64; 3]) -> Result<Vec<f6
     let mut d = vec![0.0; n];
     let mut r = vec![0.0; n];
     let mut pq = vec![0.0; n];
-    let mut band = Band::zeros(n - CLAMPED);
+    let mut band = mesh.band();
     let mut rhs = vec![0.0; n - CLAMPED];
     let mut increment = f64::INFINITY;
     for _ in 0..MAX_NEWTON_ITERATIONS {

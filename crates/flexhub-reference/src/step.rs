@@ -88,7 +88,7 @@ impl Stepper {
         let n = mesh.dofs();
         let v = vec![0.0; n];
         Self {
-            band: Band::zeros(n - CLAMPED),
+            band: mesh.band(),
             r: v.clone(),
             z: v.clone(),
             jx: v.clone(),

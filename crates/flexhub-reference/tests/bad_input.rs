@@ -39,9 +39,8 @@ fn each_bad_value_is_named() {
     let mut b = kane();
     b.tip_mass = -1.0;
     assert_eq!(name_of(spin(ReferenceBeam::new(b))), "tip_mass");
-    b = kane();
-    b.ei_out = 1.0;
-    assert!(matches!(spin(ReferenceBeam::new(b)), ReferenceError::Anisotropic { .. }));
+    assert_eq!(name_of(spin(ok.gj_ratio(0.0))), "gj_ratio");
+    assert_eq!(name_of(spin(ok.gj_ratio(f64::NAN))), "gj_ratio");
     assert_eq!(name_of(ok.spinup(&p, 0.0, 1.0).unwrap_err()), "dt");
     assert_eq!(name_of(ok.spinup(&p, 1e-3, -1.0).unwrap_err()), "t_end");
     let bad_profile = SpinProfile::KaneSpinUp { omega_s: f64::NAN, t_s: 15.0 };
