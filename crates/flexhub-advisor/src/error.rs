@@ -50,8 +50,8 @@ pub enum AdviceError {
         reason: String,
     },
     /// The scene has a section table and the request needs what a table
-    /// does not have (a rotating or enriched basis, an out-of-plane
-    /// reference: [`crate::section`]).
+    /// does not have (the polynomial basis, which is for a finite EA:
+    /// [`crate::section`]).
     #[error("section table: {what}")]
     SectionUnsupported {
         /// What was asked for, and why a table cannot have it.

@@ -38,8 +38,7 @@
 //!   averages), weighed as for a uniform beam. The polynomial basis is not
 //!   offered (it is for a finite EA, which a table does not take); the
 //!   predictor refuses it on a table with
-//!   [`AdviceError::SectionUnsupported`], the error the validation also
-//!   gives for a table under gravity. On the NREL 5 MW blade the table's
+//!   [`AdviceError::SectionUnsupported`]. On the NREL 5 MW blade the table's
 //!   own bases answer frequency tolerances down to the host's time-step
 //!   floor (`tests/tables.rs`: 1e-4 on Stiffened n = 4 at 12.1 rpm), where
 //!   the uniform cantilever's modes that stood in for them before refused

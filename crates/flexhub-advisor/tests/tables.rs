@@ -6,14 +6,15 @@
 //! typed errors naming the field; and, *by simulation* against the
 //! geometrically exact reference beam on the same table, the rung the
 //! advisor picks meets the tolerance on the tapered Kane blade and on the
-//! tapered robot-arm link at three tip tolerances each, and on the tapered
+//! tapered robot-arm link at three tip tolerances each (the link also under
+//! gravity, its tip in both planes: the reference bends with the table's
+//! flap and edge columns on its section frame), and on the tapered
 //! blade and the NREL 5 MW blade for frequencies (40-120 s on two threads,
 //! depending on the machine's load). The table's own rotating and enriched
 //! bases are offered as for a uniform beam.
 
 use flexhub_advisor::section::TABLE_REFERENCE_MODES;
 use flexhub_advisor::validation::tables::{table_validation, tapered_blade, TABLE_TOLERANCES};
-use flexhub_advisor::validation::tip::ReferenceTips;
 use flexhub_advisor::{
     advise, AdviceError, AdviceRequest, AdviceScene, Allowed, Choice, Host, MotionEnvelope, Quantity,
     SceneError, ValidationRow,
@@ -147,15 +148,6 @@ fn bad_table_scenes_are_typed_errors() {
     scene.beam.rho_a = 2.0;
     let req = AdviceRequest::new(Quantity::Frequency, 1e-3);
     assert!(matches!(advise(&scene, &req), Err(AdviceError::Contradiction { .. })));
-    // Gravity on a table: the reference on a table bends in-plane only.
-    let mut motion = envelope(6.0, 0.8);
-    motion.gravity = 9.81;
-    let scene = AdviceScene::with_section(tapered_blade().unwrap(), motion, HOST).unwrap();
-    let req = AdviceRequest::new(Quantity::TipDeflection, 1e-3);
-    match ReferenceTips::new(&scene, &req) {
-        Err(e @ AdviceError::SectionUnsupported { .. }) => assert!(e.to_string().contains("gravity"), "{e}"),
-        other => panic!("{other:?}"),
-    }
 }
 
 #[test]
@@ -167,7 +159,7 @@ fn the_chosen_rung_meets_the_tolerance_on_the_tables_in_simulation() {
         println!("{}", r.markdown_row());
     }
     println!("took {:.1} s", t0.elapsed().as_secs_f64());
-    assert_eq!(rows.len(), 2 * TABLE_TOLERANCES.len() + 5);
+    assert_eq!(rows.len(), 3 * TABLE_TOLERANCES.len() + 5);
     for r in &rows {
         assert!(
             r.adequate(),

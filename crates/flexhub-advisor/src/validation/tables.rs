@@ -1,6 +1,6 @@
 //! Validation scenes with section tables ([`crate::section`]): the advisor
 //! on a table, its choice *simulated* against the geometrically exact
-//! reference beam on the same table (`flexhub_reference::ReferenceRun::with_table`,
+//! reference beam on the same table (`flexhub_reference::ReferenceRun::with_section`,
 //! refined as for a uniform tip scene, [`super::tip`]), and the cheapest
 //! adequate configuration found by simulation ([`super::search`]).
 //!
@@ -13,7 +13,10 @@
 //! * The tapered robot-arm link of `models/tapered_link.toml` (1.2 m, 0.1 m
 //!   hub, 0.5 kg gripper, three stations, flap and edge not proportional),
 //!   swung from rest to 8 rad/s in 0.4 s (40 rad/s^2 at the peak); the
-//!   in-plane tip to 1e-3, 1e-4 and 1e-5 of the length.
+//!   in-plane tip to 1e-3, 1e-4 and 1e-5 of the length; and the same
+//!   swing under 1 g along the spin axis, the tip in both planes to the
+//!   same tolerances (the motion is in both planes at once and the link's
+//!   flap `EI` is half its edge `EI`).
 //!
 //! * Frequency scenes (the first two modes, both planes): the tapered blade
 //!   over 0..6 rad/s at 1e-3 and 1e-4, and the NREL 5 MW blade
@@ -26,9 +29,11 @@
 //!   stood in for them until session 12 the in-plane mode 1 was still 4e-3
 //!   off at n = 8 and tolerances below 2e-3 were refused.
 //!
-//! The reference bends with the table's edge `EI` in both planes, exact
-//! for these in-plane spin-ups without gravity; a table scene with gravity
-//! is refused ([`super::tip::ReferenceTips::new`]).
+//! The reference bends with both of the table's columns, flap out of the
+//! plane of rotation and edge in it, on its section frame
+//! (`flexhub-reference`'s theory T3b: geometrically exact, no structural
+//! twist, a large torsional stiffness), so tables are validated under
+//! gravity and in both planes.
 
 use super::{evaluate, in_parallel, ValidationRow};
 use crate::request::{AdviceRequest, PlaneSet, Quantity};
@@ -71,6 +76,9 @@ fn spinup(omega_s: f64, t_s: f64) -> MotionEnvelope {
     }
 }
 
+/// Gravity of the table scene under gravity \[m/s^2\] (along `-z`, the spin axis).
+pub const GRAVITY: f64 = 9.81;
+
 /// Tolerances of each table scene (relative to the length).
 pub const TABLE_TOLERANCES: [f64; 3] = [1e-3, 1e-4, 1e-5];
 
@@ -97,6 +105,18 @@ pub fn table_scenes() -> Result<Vec<(String, AdviceScene, AdviceRequest)>, Advic
             req.planes = PlaneSet::InPlane;
             out.push((format!("table: {label}, tip tol {tol:.0e} In"), scene.clone(), req));
         }
+    }
+    // The link under gravity, both planes: flap and edge differ, and the
+    // motion is in both planes at once (the reference's section frame).
+    let heavy = MotionEnvelope { gravity: GRAVITY, ..spinup(8.0, 0.4) };
+    let link = AdviceScene::with_section(tapered_link()?, heavy, host)?;
+    for tol in TABLE_TOLERANCES {
+        let req = AdviceRequest::new(Quantity::TipDeflection, tol);
+        out.push((
+            format!("table: tapered link under 1 g, 8 rad/s in 0.4 s, tip tol {tol:.0e} Both"),
+            link.clone(),
+            req,
+        ));
     }
     // Frequencies, both planes, the first two modes: the tapered blade
     // over its spin-up's range, the NREL 5 MW blade up to its rated 12.1 rpm.

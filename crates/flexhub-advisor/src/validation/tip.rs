@@ -16,7 +16,10 @@
 //!   planes of interest (in-plane `y`, out-of-plane `z`, in the rotating
 //!   frame) at every sample of the comparison grid ([`Grid`]: every
 //!   `k` host steps, `k dt >= 0.01 s`) where `Omega(t) >= min_spin_rate`.
-//! * The reference: [`REFERENCE_ELEMENTS`] cubic ANCF elements,
+//! * The reference: [`REFERENCE_ELEMENTS`] cubic ANCF elements (on a
+//!   section table, its `rhoA(x)` and both `EI(x)` columns,
+//!   `flexhub_reference::ReferenceRun::with_section`; a uniform beam with
+//!   `ei != ei_out` bends likewise on the reference's section frame),
 //!   `K = EA l^2 / EI =` [`REFERENCE_EA_RATIO`], steps of at most
 //!   [`REFERENCE_STEP`] dividing the grid spacing. Its own error is
 //!   estimated per scene by Richardson with the measured orders
@@ -192,16 +195,12 @@ fn reference_run(
     per_sample: usize,
 ) -> Result<Tips, AdviceError> {
     let g = [0.0, 0.0, -motion.gravity];
-    let mut p = parameters(scene);
-    if scene.section.is_some() {
-        // The table gives rhoA(x) and EI(x); the reference's own values are
-        // only its scales (one EI: it bends with one plane's table).
-        p.ei_out = p.ei;
-    }
-    let beam = ReferenceBeam::new(p).elements(elements).ea_ratio(REFERENCE_EA_RATIO).gravity(g);
+    let beam =
+        ReferenceBeam::new(parameters(scene)).elements(elements).ea_ratio(REFERENCE_EA_RATIO).gravity(g);
     let mut run = match &scene.section {
-        // The table's rhoA(x) and in-plane EI(x) (the reference bends with one plane's EI).
-        Some(section) => ReferenceRun::with_table(&beam, section.section(), Plane::InPlane)?,
+        // The table's rhoA(x) and both EI(x) columns: flap out of the plane
+        // of rotation, edge in it (the reference's section frame, its T3b).
+        Some(section) => ReferenceRun::with_section(&beam, section.section())?,
         None => ReferenceRun::new(&beam)?,
     };
     let start = drive_at(&motion.profile, g, 0.0)?;
@@ -256,17 +255,8 @@ impl ReferenceTips {
     ///
     /// # Errors
     /// The reference beam's errors (a Newton solve that fails, a bad
-    /// parameter); [`AdviceError::SectionUnsupported`] for a section table
-    /// under gravity (the reference on a table bends with its edge `EI`
-    /// in both planes, exact for an in-plane spin-up only).
+    /// parameter).
     pub fn new(scene: &AdviceScene, req: &AdviceRequest) -> Result<Self, AdviceError> {
-        if scene.section.is_some() && scene.motion.gravity > 0.0 {
-            return Err(AdviceError::SectionUnsupported {
-                what: "the reference beam on a table bends with the in-plane (edge) EI in both planes \
-                       (ReferenceRun::with_table), so it validates a spin-up without gravity only"
-                    .into(),
-            });
-        }
         let motion = TipMotion::of(scene);
         let grid = Grid::new(scene.host.dt, motion.t_end);
         let spacing = grid.every as f64 * grid.dt;
