@@ -120,14 +120,13 @@ impl Band {
     ///
     /// # Errors
     /// `Err(k)` with the index of the first zero or non-finite pivot.
-    #[allow(clippy::needless_range_loop)] // index loops mirror the band elimination
     pub fn solve_in_place(&mut self, b: &mut [f64]) -> Result<(), usize> {
         if let Some(perm) = self.perm.take() {
             let mut work = std::mem::take(&mut self.work);
             for (k, &p) in perm.iter().enumerate() {
                 work[p] = b[k];
             }
-            let out = self.solve_band(&mut work);
+            let out = self.solve_band::<ROLL_HALF_BAND>(&mut work);
             for (k, &p) in perm.iter().enumerate() {
                 b[k] = work[p];
             }
@@ -137,39 +136,42 @@ impl Band {
             return out
                 .map_err(|p| self.perm.as_ref().and_then(|m| m.iter().position(|&q| q == p)).unwrap_or(p));
         }
-        self.solve_band(b)
+        self.solve_band::<HALF_BAND>(b)
     }
 
+    /// The elimination with the half-bandwidth `H` a constant (the
+    /// isotropic beam's loops as before the roll unknowns).
     #[allow(clippy::needless_range_loop)] // index loops mirror the band elimination
-    fn solve_band(&mut self, b: &mut [f64]) -> Result<(), usize> {
+    fn solve_band<const H: usize>(&mut self, b: &mut [f64]) -> Result<(), usize> {
+        let at = |i: usize, j: usize| i * (2 * H + 1) + (j + H - i);
         let n = self.n;
         for k in 0..n {
-            let pivot = self.a[self.at(k, k)];
+            let pivot = self.a[at(k, k)];
             if pivot == 0.0 || !pivot.is_finite() {
                 return Err(k);
             }
-            let end = (k + self.half + 1).min(n);
+            let end = (k + H + 1).min(n);
             for i in k + 1..end {
-                let ik = self.at(i, k);
+                let ik = at(i, k);
                 let l = self.a[ik] / pivot;
                 if l == 0.0 {
                     continue;
                 }
                 self.a[ik] = l;
                 for j in k + 1..end {
-                    let (ij, kj) = (self.at(i, j), self.at(k, j));
+                    let (ij, kj) = (at(i, j), at(k, j));
                     self.a[ij] -= l * self.a[kj];
                 }
                 b[i] -= l * b[k];
             }
         }
         for k in (0..n).rev() {
-            let end = (k + self.half + 1).min(n);
+            let end = (k + H + 1).min(n);
             let mut s = b[k];
             for j in k + 1..end {
-                s -= self.a[self.at(k, j)] * b[j];
+                s -= self.a[at(k, j)] * b[j];
             }
-            b[k] = s / self.a[self.at(k, k)];
+            b[k] = s / self.a[at(k, k)];
             if !b[k].is_finite() {
                 return Err(k);
             }
