@@ -191,7 +191,7 @@ pub enum FlexBodyError {
     /// been taken; [`FlexBodyWarning::LargeDeflection`](crate::flex_body::FlexBodyWarning::LargeDeflection) otherwise);
     /// in any mode, a beam on any host past
     /// [`DEFLECTION_HARD_LIMIT`](crate::flex_body::DEFLECTION_HARD_LIMIT).
-    #[error("beam {beam:?}: tip deflection / length = {ratio} exceeds the small-deflection limit {limit}")]
+    #[error("beam {beam:?}: tip deflection / length = {ratio} exceeds {}", deflection_limit(*.limit))]
     LargeDeflection {
         /// The beam.
         beam: FlexBodyHandle,
@@ -273,4 +273,14 @@ pub enum FlexBodyError {
     /// do not reproduce its matrices).
     #[error("beam: {0}")]
     Beam(#[from] BeamError),
+}
+
+/// The limit a [`FlexBodyError::LargeDeflection`] passed, in words: the
+/// hard limit of every host, or the small-deflection limit of strict mode.
+fn deflection_limit(limit: f64) -> String {
+    if limit == crate::flex_body::DEFLECTION_HARD_LIMIT {
+        format!("the hard limit {limit} of every host (the beam is far outside its model's range)")
+    } else {
+        format!("the small-deflection limit {limit} (strict mode)")
+    }
 }
