@@ -50,8 +50,17 @@
 //! Rayleigh-Ritz model of the same eigenproblem (`n + 24` integrated
 //! Legendre functions `psi_j'' = P_j(2 xi - 1)`, `psi_j(0) = psi_j'(0) = 0`,
 //! whose stiffness matrix is diagonal). Its low modes agree with the exact
-//! ones to about 1e-10 (tested), so the two sources are interchangeable.
-//! If the exact solver reports an error, the Ritz source is used instead.
+//! ones to about 1e-10 (tested) up to `eta ~ 100`, so the two sources are
+//! interchangeable there. Above, its polynomials of degree `<= n + 25`
+//! cannot hold the modes' boundary layer at the clamp (width `1 / (eta
+//! sqrt(g(0)))`, [`Problem::layer_width`]): a rotating basis of `n = 12`
+//! (this source) at its design `eta` has `omega_1` out of plane 2e-8 above
+//! exact at `eta = 300` and 4.4e-5 at `eta = 1000` (`n = 10`, the exact
+//! source: round-off; measured with `flexhub modal`, session 13). If the
+//! exact solver reports an error, the Ritz source is used instead.
+//!
+//! The exact shapes' layers are why [`crate::matrices`] grades its
+//! quadrature's end panels by the shapes' layer width.
 
 use crate::matrices::ModalIntegrals;
 use crate::{linalg, BeamError};
@@ -178,6 +187,17 @@ impl Shapes {
             Shapes::Exact(s) => s.len(),
             Shapes::Ritz(c) => c.ncols(),
             Shapes::Table(t) => t.coefficients.ncols(),
+        }
+    }
+
+    /// Width of the boundary layers the shapes have at the clamp and the
+    /// tip ([`Problem::layer_width`]): the exact rotating modes' at their
+    /// design `eta`; infinite for shapes without (the static modes, and
+    /// the polynomials of bounded degree of the other sources).
+    pub(crate) fn layer_width(&self) -> f64 {
+        match self {
+            Shapes::Exact(s) => s.iter().map(|m| m.problem.layer_width()).fold(f64::INFINITY, f64::min),
+            Shapes::Ritz(_) | Shapes::Table(_) => f64::INFINITY,
         }
     }
 

@@ -19,12 +19,14 @@ use nalgebra::{DMatrix, DVector};
 /// issue dimforge/nalgebra#1109). A nearly diagonal `A` -- the modal
 /// matrices of a basis of exact modes at its design speed -- meets it.
 /// The Rayleigh quotient is, for each vector, the `s` of least residual
-/// `||A y - s y||`, so no pairing can be better. (The vectors themselves
-/// keep nalgebra's accuracy. Its closing 2 x 2 step builds the rotation
-/// from `lambda - d1`, which cancels when the off-diagonal entry is small,
-/// so they can be well short of backward-stable: residuals of 5e-10
-/// `||A||` occur for 2-mode bases in the advisor's tests. No residual
-/// certificate is therefore imposed here.)
+/// `||A y - s y||`, so no pairing can be better. The vectors themselves
+/// can be well short of backward-stable: nalgebra's closing 2 x 2 step
+/// builds the rotation from `lambda - d1`, which cancels when the
+/// off-diagonal entry is small (residuals of 5e-10 `||A||` for 2-mode
+/// bases in the advisor's tests; a relative 4.4e-4 on the first
+/// eigenvalue of a rotating basis at its design `eta = 800`), so any
+/// vector set whose residual exceeds a backward-stable solver's is
+/// polished by Jacobi rotations first ([`backward_stable`]).
 ///
 /// # Errors
 /// [`BeamError::Singular`] if `M` is not positive definite, or if an
@@ -43,8 +45,9 @@ pub(crate) fn sym_generalized(
         .ok_or(BeamError::Singular { what: "modal mass matrix" })?;
     let a = (&a_t + a_t.transpose()) * 0.5;
     let eig = a.clone().symmetric_eigen();
+    let vectors = backward_stable(&a, eig.eigenvectors);
     let mut rayleigh = Vec::with_capacity(n);
-    for y in eig.eigenvectors.column_iter() {
+    for y in vectors.column_iter() {
         let s = y.dot(&(&a * y)) / y.norm_squared();
         if !s.is_finite() {
             return Err(BeamError::Singular { what: "reduced stiffness matrix (non-finite eigenvalue)" });
@@ -56,12 +59,90 @@ pub(crate) fn sym_generalized(
     let vals: Vec<f64> = order.iter().map(|&i| rayleigh[i]).collect();
     let mut y = DMatrix::zeros(n, n);
     for (c, &i) in order.iter().enumerate() {
-        y.set_column(c, &eig.eigenvectors.column(i));
+        y.set_column(c, &vectors.column(i));
     }
     // x = L^{-T} y
     let x =
         l.transpose().solve_upper_triangular(&y).ok_or(BeamError::Singular { what: "modal mass matrix" })?;
     Ok((vals, x))
+}
+
+/// Residual of a backward-stable symmetric eigen-solver, per unit
+/// `n EPSILON ||A||_F`: what [`backward_stable`] accepts from nalgebra.
+const STABLE_RESIDUAL: f64 = 16.0;
+
+/// The eigenvectors `y` (orthonormal columns) of the symmetric `a` from
+/// nalgebra's `SymmetricEigen`, made backward stable: if any residual
+/// `||a y - (y^T a y) y||` exceeds [`STABLE_RESIDUAL`] `n EPSILON
+/// ||a||_F`, the vectors are rotated by cyclic Jacobi sweeps on `y^T a y`
+/// until it is diagonal to working precision (each off-diagonal entry
+/// below `EPSILON sqrt(|b_pp b_qq|)`), else they are kept as they are.
+///
+/// nalgebra 0.33's closing 2 x 2 step can mix a nearly diagonal matrix's
+/// eigenvectors far beyond round-off (its rotation is built from
+/// `lambda - d1`, which cancels; [`sym_generalized`]): measured on the
+/// 4-mode rotating basis at its design `eta = 800` in-plane (reduced
+/// diagonal `1.7e3 .. 1.74e7`, off-diagonal below `1.3e-7`), the first
+/// vector carried `2.1e-4` of the fourth, which lifted the first
+/// eigenvalue by a relative `4.4e-4`. Jacobi rotations on a nearly
+/// diagonal matrix converge quadratically and keep the small eigenvalues'
+/// relative accuracy.
+fn backward_stable(a: &DMatrix<f64>, mut y: DMatrix<f64>) -> DMatrix<f64> {
+    let n = a.nrows();
+    let ay = a * &y;
+    let limit = STABLE_RESIDUAL * n as f64 * f64::EPSILON * a.norm();
+    let stable = (0..n).all(|j| {
+        let (v, w) = (y.column(j), ay.column(j));
+        (w - v * v.dot(&w)).norm() <= limit
+    });
+    if stable {
+        return y;
+    }
+    let mut b = y.transpose() * ay;
+    b = (&b + b.transpose()) * 0.5;
+    for _sweep in 0..50 {
+        let mut rotated = false;
+        for p in 0..n {
+            for q in p + 1..n {
+                let bpq = b[(p, q)];
+                if bpq.abs() <= f64::EPSILON * (b[(p, p)] * b[(q, q)]).abs().sqrt() {
+                    continue;
+                }
+                rotated = true;
+                // Zero b_pq: tan of the rotation, the root of t^2 + 2 theta t - 1 of least size.
+                let theta = (b[(q, q)] - b[(p, p)]) / (2.0 * bpq);
+                let t = if theta.abs() > 1e150 {
+                    0.5 / theta
+                } else {
+                    theta.signum() / (theta.abs() + theta.mul_add(theta, 1.0).sqrt())
+                };
+                let c = 1.0 / t.mul_add(t, 1.0).sqrt();
+                let s = t * c;
+                rotate(&mut b, p, q, c, s);
+                for k in 0..n {
+                    let (bp, bq) = (b[(p, k)], b[(q, k)]);
+                    b[(p, k)] = c * bp - s * bq;
+                    b[(q, k)] = s * bp + c * bq;
+                }
+                b[(p, q)] = 0.0;
+                b[(q, p)] = 0.0;
+                rotate(&mut y, p, q, c, s);
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    y
+}
+
+/// Columns `p`, `q` of `m` rotated: `(c m_p - s m_q, s m_p + c m_q)`.
+fn rotate(m: &mut DMatrix<f64>, p: usize, q: usize, c: f64, s: f64) {
+    for k in 0..m.nrows() {
+        let (mp, mq) = (m[(k, p)], m[(k, q)]);
+        m[(k, p)] = c * mp - s * mq;
+        m[(k, q)] = s * mp + c * mq;
+    }
 }
 
 /// Solves `a x = b` in place by Gaussian elimination with partial

@@ -34,6 +34,15 @@ const POINTS: usize = 12;
 /// Panels of the composite rule (mode 10 has 9 interior nodes; 192
 /// points integrate its products to round-off).
 const PANELS: usize = 16;
+/// The end panels are graded ([`GaussLegendre::composite_graded`]) down
+/// to this many boundary-layer widths of the shapes
+/// (`Shapes::layer_width`): there `phi''^2 ~ exp(-2 xi / width)`, which
+/// 12 points integrate on a panel of one width to a relative `2^24 (12!)^4
+/// / (25 (24!)^3) = 1.5e-31`. Without it the 16 uniform panels miss the
+/// clamp's layer of the rotating modes above `eta ~ 300`
+/// (`Stiffened`'s Rayleigh quotient of the exact mode fell below the exact
+/// `s` by a relative 5e-7 at `eta = 600` and 1.8e-5 at `eta = 1000`).
+const LAYER_PANEL: f64 = 1.0;
 
 /// Nondimensional integrals of the `n` shape functions over `xi in \[0, 1\]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -78,7 +87,7 @@ impl ModalIntegrals {
         };
         let rule = GaussLegendre::new(POINTS);
         let (mut f, mut scratch) = (Vec::new(), Vec::new());
-        rule.composite(PANELS, |x, w| {
+        rule.composite_graded(PANELS, LAYER_PANEL * shapes.layer_width(), |x, w| {
             shapes.eval(x, &mut f, &mut scratch);
             for i in 0..n {
                 s.first[i] += w * f[i][0];

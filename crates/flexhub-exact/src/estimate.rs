@@ -84,7 +84,7 @@ pub(crate) struct FiniteElements {
 /// elements growing geometrically (ratio 2) from a fraction of the
 /// boundary-layer width up to the uniform size.
 pub(crate) fn mesh(problem: &Problem, n: usize) -> Vec<f64> {
-    let layer = if problem.eta > 0.0 { 1.0 / (problem.eta * problem.epsilon().sqrt()) } else { 1.0 };
+    let layer = if problem.eta > 0.0 { problem.layer_width() } else { 1.0 };
     let uniform = 1.0 / n as f64;
     let mut x = vec![0.0];
     let mut h = LAYER_FRACTION * layer;

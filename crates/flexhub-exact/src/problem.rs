@@ -115,6 +115,15 @@ impl Problem {
         self.alpha + 0.5 + self.mu * (1.0 + self.alpha)
     }
 
+    /// Width `1 / (eta sqrt(g(0)))` of the boundary layer the centrifugal
+    /// tension makes in the modes at the clamp (where `phi''` decays like
+    /// `exp(-xi / width)`); the layer at the free end, under a tension
+    /// `eta^2 g(1) <= eta^2 g(0)`, is no thinner. Infinite at `eta = 0`.
+    #[must_use]
+    pub fn layer_width(&self) -> f64 {
+        1.0 / (self.eta * self.epsilon().sqrt())
+    }
+
     /// Eigenvalue `s` of the shared problem for a frequency in this plane.
     #[must_use]
     pub fn s_from_omega(&self, omega: f64) -> f64 {

@@ -80,6 +80,41 @@ impl GaussLegendre {
             }
         }
     }
+
+    /// As [`GaussLegendre::composite`], with the first and the last of
+    /// the `panels` equal panels each split geometrically towards its end
+    /// of the interval (the cuts at `width / 2, width / 4, ...` from the
+    /// end) until the panel at the end is at most `smallest` wide: a rule
+    /// for integrands with boundary layers of width about `smallest` at
+    /// `0` and `1`. A `k`-point rule on a panel `w` wide integrates
+    /// `exp(-x / delta)` to a relative `(w / delta)^(2k) (k!)^4 / ((2k + 1)
+    /// ((2k)!)^3)` of its size there, and each graded panel is as wide as
+    /// its distance from the end, across which the layer has decayed.
+    /// `smallest >= 1 / panels` (or NaN) gives [`GaussLegendre::composite`]'s nodes.
+    pub fn composite_graded(&self, panels: usize, smallest: f64, mut f: impl FnMut(f64, f64)) {
+        let width = 1.0 / panels as f64;
+        if smallest.is_nan() || width <= smallest {
+            return self.composite(panels, f);
+        }
+        let mut cuts: Vec<f64> = (0..=panels).map(|p| p as f64 * width).collect();
+        let mut w = width;
+        // At most 60 halvings (below 1e-18 of the width: past any layer in f64).
+        for _ in 0..60 {
+            if w <= smallest {
+                break;
+            }
+            w *= 0.5;
+            cuts.extend([w, 1.0 - w]);
+        }
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+        for c in cuts.windows(2) {
+            let (a, h) = (c[0], c[1] - c[0]);
+            for (x, wt) in self.nodes.iter().zip(&self.weights) {
+                f(a + h * x, h * wt);
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -95,5 +130,34 @@ mod tests {
             let exact = 1.0 / (deg as f64 + 1.0);
             assert!((got - exact).abs() < 1e-14, "n = {n}: {got} vs {exact}");
         }
+    }
+
+    /// `int_0^1 exp(-x / d) + exp(-(1 - x) / d) = 2 d (1 - exp(-1 / d))`:
+    /// the graded rule (smallest panel `d`) holds it to round-off for layers
+    /// far thinner than its 16 panels, where the uniform rule misses it,
+    /// down to `3e-5` (the modes' thinnest layer in the exact solver's
+    /// range, `Problem::layer_width` at `eta = 1000`, `alpha = 10`, `mu =
+    /// 100`; much thinner, the tip's layer meets the `EPSILON` spacing of
+    /// `x` near 1); with no layer it is the uniform rule's node for node.
+    #[test]
+    fn the_graded_rule_integrates_boundary_layers_at_both_ends() {
+        let q = GaussLegendre::new(12);
+        for d in [1e-2_f64, 1e-3, 1e-4, 3e-5] {
+            let exact = 2.0 * d * -(-1.0 / d).exp_m1();
+            let layers = |x: f64| (-x / d).exp() + (-(1.0 - x) / d).exp();
+            let (mut graded, mut uniform) = (0.0, 0.0);
+            q.composite_graded(16, d, |x, w| graded += w * layers(x));
+            q.composite(16, |x, w| uniform += w * layers(x));
+            // The sum of ~500 positive terms: a few hundred ulps (measured 1.6e-14 at 3e-5).
+            println!("d = {d:e}: graded {:.2e}, uniform {:.2e}", graded / exact - 1.0, uniform / exact - 1.0);
+            assert!((graded / exact - 1.0).abs() < 1e-13, "d = {d}: {graded} vs {exact}");
+            if d < 1e-3 {
+                assert!((uniform / exact - 1.0).abs() > 1e-6, "d = {d}: the uniform rule too");
+            }
+        }
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        q.composite(16, |x, w| a.push((x, w)));
+        q.composite_graded(16, 1.0 / 16.0, |x, w| b.push((x, w)));
+        assert_eq!(a, b);
     }
 }
