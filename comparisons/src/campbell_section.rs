@@ -57,7 +57,12 @@ pub fn write(report: &mut Report) -> Result<(), ReportError> {
         .collect();
     report.rows("campbell_nrel5mw_crossings.csv", &rows)?;
     let svg = "campbell_nrel5mw.svg";
-    diagram.svg(&report.path(svg), "NREL 5 MW blade: exact flap and edge frequencies, 1P-6P", &crossings)?;
+    crate::campbell::svg(
+        &diagram,
+        &report.path(svg),
+        "NREL 5 MW blade: exact flap and edge frequencies, 1P-6P",
+        &crossings,
+    )?;
     let mut md = String::from("## 6. Campbell diagram of the NREL 5 MW blade\n\n");
     let _ = writeln!(
         md,

@@ -6,8 +6,8 @@
 use crate::cli::{sig15, CliError};
 use crate::commands::exact::parse_range_named;
 use clap::{Args, ValueEnum};
+use flexhub_beam::campbell::{Campbell, CampbellModel, Solver};
 use flexhub_beam::Model;
-use flexhub_comparisons::campbell::{Campbell, CampbellModel, Solver};
 use std::io::Write;
 
 /// `flexhub campbell`.
@@ -75,7 +75,7 @@ pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
         let crossings = diagram.crossings(&solver)?;
         if let Some(path) = &args.svg {
             let title = format!("Campbell diagram: {}", args.scene.display());
-            diagram.svg(path, &title, &crossings)?;
+            flexhub_comparisons::campbell::svg(&diagram, path, &title, &crossings)?;
         }
         if let Some(path) = &args.crossings {
             let mut csv = csv::Writer::from_path(path)?;

@@ -167,6 +167,7 @@ pub mod axial;
 pub mod basis;
 mod beam;
 mod builder;
+pub mod campbell;
 pub mod centreline;
 pub mod coupling;
 pub mod damping;
