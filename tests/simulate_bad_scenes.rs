@@ -4,7 +4,7 @@
 //! `F`): ...`), one test per kind of mistake: malformed TOML, unknown and
 //! missing fields, a bad word, a bad number, a bad beam property,
 //! contradicting or missing shape data, unknown body and joint names, a
-//! step that does not divide the output interval, a degenerate beam frame,
+//! step that is not positive, a degenerate beam frame,
 //! a beam the plugin refuses to attach, an MJCF file that cannot be loaded;
 //! and a bad command-line option or an unreadable file, named as such.
 
@@ -144,8 +144,8 @@ fn a_motor_without_damping_is_located_at_the_motor() {
 }
 
 #[test]
-fn a_step_that_does_not_divide_the_output_interval_is_refused() {
-    refused("dt", "dt = 0.005", "dt = 0.003", 2, "world.dt", "must divide the 0.01 s output interval");
+fn a_step_that_is_not_positive_is_refused() {
+    refused("dt", "dt = 0.005", "dt = -0.003", 2, "world.dt", "must not be negative");
 }
 
 #[test]
@@ -244,12 +244,15 @@ fn an_unknown_mjcf_joint_is_named() {
 
 #[test]
 fn bad_options_and_unreadable_files_are_named() {
-    let (code, _, err) = run("option", GOOD, &["--dt", "0.003"]);
+    let (code, _, err) = run("option", GOOD, &["--dt", "0"]);
     assert_eq!(code, 2);
-    assert!(err.starts_with("flexhub: error: invalid option `--dt`: must divide"), "{err}");
-    let (code, _, err) = run("t_end", GOOD, &["--t-end", "-1"]);
+    assert!(err.starts_with("flexhub: error: invalid option `--dt`:"), "{err}");
+    let (code, path, err) = run("t_end", GOOD, &["--t-end", "-1"]);
     assert_eq!(code, 2);
     assert!(err.starts_with("flexhub: error: invalid option `--t-end`:"), "{err}");
+    // (and no header-only CSV on stdout: the header comes with the first row)
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).args(["simulate", &path, "--t-end", "-1"]).output();
+    assert!(out.expect("runs").stdout.is_empty());
     let out = Command::new(env!("CARGO_BIN_EXE_flexhub"))
         .args(["simulate", "/nonexistent/scene.toml"])
         .output()

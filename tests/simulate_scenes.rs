@@ -34,8 +34,14 @@ impl Table {
 
 /// `flexhub simulate` on a shipped scene, parsed.
 fn simulate(scene: &str, t_end: &str) -> Table {
+    simulate_with(scene, &["--t-end", t_end])
+}
+
+/// `flexhub simulate` on a shipped scene with `args`, parsed.
+fn simulate_with(scene: &str, args: &[&str]) -> Table {
     let out = Command::new(env!("CARGO_BIN_EXE_flexhub"))
-        .args(["simulate", &format!("{SCENES}/{scene}"), "--t-end", t_end])
+        .args(["simulate", &format!("{SCENES}/{scene}")])
+        .args(args)
         .output()
         .expect("runs");
     assert!(out.status.success(), "{scene}: {}", String::from_utf8_lossy(&out.stderr));
@@ -101,6 +107,32 @@ fn rotor_y_up_spins_up_and_droops_by_its_static_deflection() {
     let last = t.rows.len() - 1;
     let w = t.num(last, "hub.wy");
     assert!(w > 0.5 && w < 6.0 + 1e-3, "hub rate {w} rad/s");
+}
+
+/// Rapier's default step 1/60 s is longer than the output interval: one row
+/// per step, at the step's own time, drooping by the same static deflection
+/// as the shipped 5 ms run, with the motor's gain warning (U2 #8: it was
+/// refused). A step
+/// typed to 11 digits (1/300) keeps one row per 0.01 s (U1 #16: refused).
+#[test]
+fn rapiers_default_step_and_a_typed_third_of_a_row_run() {
+    let t = simulate_with("rotor_y_up.toml", &["--t-end", "1", "--dt", "0.0166666666667"]);
+    assert_eq!(t.rows.len(), 61);
+    for r in 0..t.rows.len() {
+        // (t is printed to the nanosecond)
+        assert!((t.num(r, "t") - r as f64 * 0.016_666_666_666_7).abs() <= 0.5e-9, "row {r}");
+    }
+    let stat = 9.81 * 10.0 * 5.0_f64.powi(4) / (8.0 * 1.0e6);
+    let droop = (0..t.rows.len()).map(|r| -t.num(r, "blade_a.tip_outofplane")).fold(0.0, f64::max);
+    assert!(droop > stat && droop < 2.5 * stat, "droop {droop} m, static {stat} m");
+    // ... but its velocity motor, sized for 5 ms, is past the gain limit at 1/60: said on every row.
+    assert!(t.rows[1..].iter().all(|r| r["warnings"].starts_with("hub: joint motor gain per step")));
+    let t = simulate_with("rotor_y_up.toml", &["--t-end", "0.5", "--dt", "0.00333333333"]);
+    assert_eq!(t.rows.len(), 51);
+    for r in 0..t.rows.len() {
+        // Row r after 3r steps: its time 3r 0.00333333333 s, printed to the nanosecond.
+        assert!((t.num(r, "t") - r as f64 * 0.009_999_999_99).abs() <= 1e-9, "row {r}");
+    }
 }
 
 #[test]

@@ -48,7 +48,7 @@ struct Node {
 /// motion and under its spin rate only.
 fn gaps(dt: f64, t_end: f64) -> [f64; 2] {
     let mut sim = Simulation::from_path(SCENE).expect("the scene loads");
-    sim.set_dt(dt).expect("dt divides the output interval");
+    sim.set_dt(dt).expect("a positive dt");
     let handle = sim.beam_names.iter().find(|(n, _)| n == "blade_a").expect("blade_a").1;
     let g = vec_in(sim.world.gravity);
     let node = |sim: &Simulation| {

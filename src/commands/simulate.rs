@@ -14,7 +14,7 @@ pub struct SimulateArgs {
     /// End time in seconds (overrides the scene's `world.t_end`).
     #[arg(long, allow_negative_numbers = true)]
     pub t_end: Option<f64>,
-    /// Step in seconds (overrides the scene's `world.dt`); must divide 0.01 s.
+    /// Step in seconds (overrides the scene's `world.dt`); any positive step: rows at the step nearest each 0.01 s, every step above 0.01 s.
     #[arg(long, allow_negative_numbers = true)]
     pub dt: Option<f64>,
 }
@@ -26,10 +26,13 @@ pub fn run(args: &SimulateArgs, out: &mut impl Write) -> Result<(), CliError> {
     }
     let t_end = args.t_end.unwrap_or(sim.t_end);
     let mut csv = csv::Writer::from_writer(out);
-    csv.write_record(sim.header())?;
+    // The header goes out with the first row, once the run's options are
+    // checked: a refused `--t-end` leaves no header-only CSV.
+    let mut header = Some(sim.header());
     let mut failure = None;
     let result = sim.run(t_end, |row| {
-        csv.write_record(row.fields()).map_err(|e| {
+        let first = header.take().map_or(Ok(()), |h| csv.write_record(h));
+        first.and_then(|()| csv.write_record(row.fields())).map_err(|e| {
             let message = e.to_string();
             failure = Some(e);
             SimError::Output(message)

@@ -40,10 +40,10 @@ pub struct Row {
 impl Row {
     /// The CSV fields of the row, in [`Simulation::header`]'s order
     /// (numbers in Rust's shortest round-trip form, `t` rounded to the
-    /// microsecond; warnings joined by `; `).
+    /// nanosecond; warnings joined by `; `).
     #[must_use]
     pub fn fields(&self) -> Vec<String> {
-        let mut f = vec![((self.t * 1e6).round() / 1e6).to_string()];
+        let mut f = vec![((self.t * 1e9).round() / 1e9).to_string()];
         f.extend(self.linear_momentum.iter().chain(&self.angular_momentum).map(f64::to_string));
         f.push(self.energy.to_string());
         f.extend(self.tips.iter().flatten().map(f64::to_string));

@@ -54,13 +54,43 @@ impl std::fmt::Debug for Simulation {
     }
 }
 
-/// The step as a whole number of steps per output interval, or why not.
-fn steps_per_row(dt: f64) -> Result<u64, &'static str> {
-    let k = (OUTPUT_INTERVAL / dt).round();
-    if k >= 1.0 && ((k * dt - OUTPUT_INTERVAL) / OUTPUT_INTERVAL).abs() <= 1e-9 {
-        Ok(k as u64)
-    } else {
-        Err("must divide the 0.01 s output interval (0.01 / dt a whole number: 0.01, 0.005, 0.0025, 0.002, ...)")
+/// The output schedule of a run of `dt` to `t_end`: the number of steps,
+/// and after which steps a row is written.
+///
+/// Row `r` (time `r OUTPUT_INTERVAL`) goes to the step nearest its time,
+/// `round(r OUTPUT_INTERVAL / dt)`, and the last step always gets one. A
+/// `dt` that divides the interval (to the 1e-9 a typed step carries, e.g.
+/// `0.00333333333` for 1/300) so gives one row exactly every
+/// `OUTPUT_INTERVAL / dt` steps; a `dt` above it (rapier's 1/60) gives one
+/// row per step. The `t` column is always the step's own time.
+#[derive(Debug, Clone, Copy)]
+struct Schedule {
+    steps: u64,
+    dt: f64,
+}
+
+impl Schedule {
+    /// The schedule, or the step budget's refusal ([`check_step_budget`]).
+    fn new(dt: f64, t_end: f64) -> Result<Self, SimError> {
+        let steps = (t_end / dt).round().max(1.0);
+        let per_row = (OUTPUT_INTERVAL / dt).max(1.0);
+        check_step_budget(per_row, steps / per_row, (dt, t_end)).map_err(|e| SimError::Option {
+            name: if e.name == "dt" { "dt" } else { "t-end" },
+            message: e.to_string(),
+        })?;
+        Ok(Self { steps: steps as u64, dt })
+    }
+
+    /// Whether the step that ends at step count `n` (from 1) writes a row:
+    /// the last step, or the step nearest the time of some row `r >= 1`.
+    fn writes_row(&self, n: u64) -> bool {
+        if n == self.steps {
+            return true;
+        }
+        // Rows nearest step n: those with r OUTPUT_INTERVAL / dt in [n - 1/2, n + 1/2).
+        let per = OUTPUT_INTERVAL / self.dt;
+        let first = ((n as f64 - 0.5) / per).ceil().max(1.0);
+        (first * per).round() as u64 == n
     }
 }
 
@@ -119,9 +149,6 @@ impl Simulation {
             None => mjcf_gravity.unwrap_or(world.gravity),
         };
         let dt = w.dt.as_ref().map_or(Ok(DEFAULT_DT), |d| checked(text, d, positive, "world.dt"))?;
-        if let Some(d) = &w.dt {
-            steps_per_row(dt).map_err(|m| refused(text, "world.dt", d, m))?;
-        }
         world.integration_parameters.dt = dt as Real;
         let t_end =
             w.t_end.as_ref().map_or(Ok(DEFAULT_T_END), |t| checked(text, t, positive, "world.t_end"))?;
@@ -173,11 +200,9 @@ impl Simulation {
     /// Overrides the scene's `dt` (before the first step).
     ///
     /// # Errors
-    /// [`SimError::Option`] for a `dt` that is not positive or does not
-    /// divide the output interval.
+    /// [`SimError::Option`] for a `dt` that is not positive and finite.
     pub fn set_dt(&mut self, dt: f64) -> Result<(), SimError> {
         positive("--dt", dt).map_err(|e| SimError::Option { name: "dt", message: e.to_string() })?;
-        steps_per_row(dt).map_err(|m| SimError::Option { name: "dt", message: m.to_string() })?;
         self.dt = dt;
         self.world.integration_parameters.dt = dt as Real;
         Ok(())
@@ -220,8 +245,10 @@ impl Simulation {
         Ok(())
     }
 
-    /// Runs to `t_end` \[s\], handing `out` the row at `t = 0` and one per
-    /// [`OUTPUT_INTERVAL`].
+    /// Runs to `t_end` \[s\] (the step count nearest `t_end / dt`, at
+    /// least one), handing `out` the row at `t = 0`, one per
+    /// [`OUTPUT_INTERVAL`] at the step nearest its time (one per step when
+    /// `dt` is longer), and one after the last step.
     ///
     /// # Errors
     /// [`SimError::Option`] for a `t_end` that is not positive, or a run
@@ -235,21 +262,50 @@ impl Simulation {
         mut out: impl FnMut(&Row) -> Result<(), SimError>,
     ) -> Result<(), SimError> {
         positive("--t-end", t_end).map_err(|e| SimError::Option { name: "t-end", message: e.to_string() })?;
-        let per_row =
-            steps_per_row(self.dt).map_err(|m| SimError::Option { name: "dt", message: m.to_string() })?;
-        let rows = (t_end / OUTPUT_INTERVAL).round();
-        check_step_budget(per_row as f64, rows, (self.dt, t_end)).map_err(|e| SimError::Option {
-            name: if e.name == "dt" { "dt" } else { "t-end" },
-            message: e.to_string(),
-        })?;
-        let rows = rows as u64;
+        let schedule = Schedule::new(self.dt, t_end)?;
         out(&self.row())?;
-        for _ in 0..rows {
-            for _ in 0..per_row {
-                self.step()?;
+        for n in 1..=schedule.steps {
+            self.step()?;
+            if schedule.writes_row(n) {
+                out(&self.row())?;
             }
-            out(&self.row())?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The steps after which rows are written, for `dt` to `t_end`.
+    fn rows(dt: f64, t_end: f64) -> Vec<u64> {
+        let s = Schedule::new(dt, t_end).expect("within budget");
+        (1..=s.steps).filter(|&n| s.writes_row(n)).collect()
+    }
+
+    #[test]
+    fn a_dividing_step_writes_one_row_every_interval() {
+        assert_eq!(rows(0.005, 0.05), (1..=5).map(|r| 2 * r).collect::<Vec<_>>());
+        assert_eq!(rows(0.01, 0.03), vec![1, 2, 3]);
+        assert_eq!(rows(1e-3, 0.02), vec![10, 20]);
+        // 1/300 typed to 11 digits: still every third step, for 1e5 rows.
+        let r = rows(0.003_333_333_33, 1000.0);
+        assert_eq!(r.len(), 100_000);
+        assert!(r.iter().enumerate().all(|(i, &n)| n == 3 * (i as u64 + 1)));
+    }
+
+    #[test]
+    fn a_step_above_the_interval_writes_every_step() {
+        assert_eq!(rows(1.0 / 60.0, 1.0), (1..=60).collect::<Vec<_>>());
+        assert_eq!(rows(0.025, 0.1), vec![1, 2, 3, 4]);
+    }
+
+    #[test]
+    fn other_steps_write_at_the_step_nearest_each_row_and_at_the_end() {
+        // dt = 0.003: rows 0.01, 0.02, 0.03 nearest steps 3 (0.009), 7 (0.021), 10; the end 11 (0.033).
+        assert_eq!(rows(0.003, 0.033), vec![3, 7, 10, 11]);
+        // t_end below one interval: one step, one row.
+        assert_eq!(rows(0.005, 0.005), vec![1]);
     }
 }
