@@ -160,3 +160,40 @@ fn crossings_are_roots_of_the_exact_frequency_minus_the_harmonic_and_none_is_mis
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A linear taper sampled at 20001 stations is the same section as its
+/// 2-station table: `campbell` prints the same Hz, to twice the exact
+/// solver's 1e-10 target plus the 15 printed digits (U3's H1: from 11452
+/// stations every spinning flap mode 1 was exactly 1P and edge mode 1 was 0 Hz,
+/// exit code 0).
+#[test]
+fn twenty_thousand_stations_print_the_two_station_frequencies() {
+    let dir = std::env::temp_dir().join(format!("flexhub-campbell-many-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = |n: usize| {
+        let mut csv = String::from("station,mass,flap,edge\n");
+        for i in 0..n {
+            let x = i as f64 / (n - 1) as f64;
+            csv += &format!("{x},{},{},{}\n", 500.0 - 300.0 * x, 9e9 - 7e9 * x, 9.2e9 - 6e9 * x);
+        }
+        std::fs::write(dir.join(format!("lin{n}.csv")), csv).unwrap();
+        let path = dir.join(format!("lin{n}.toml"));
+        let toml = format!(
+            "[beam]\nlength = 40.0\nhub_radius = 1.2\ntip_mass = 0.0\n\n[section]\nfile = \"lin{n}.csv\"\n"
+        );
+        std::fs::write(&path, toml).unwrap();
+        path
+    };
+    let hz = |path: &std::path::Path| -> Vec<f64> {
+        let (code, out, err) =
+            flexhub(&["campbell", path.to_str().unwrap(), "--rpm", "0:20:3", "--modes", "2"]);
+        assert_eq!(code, 0, "{err}");
+        out.lines().skip(1).map(|l| l.split(',').nth(3).unwrap().parse().unwrap()).collect()
+    };
+    let (two, many) = (hz(&scene(2)), hz(&scene(20_001)));
+    assert_eq!(two.len(), 3 * 2 * 2);
+    for (a, b) in two.iter().zip(&many) {
+        assert!(((b - a) / a).abs() <= 2e-10 + 1e-14, "{b} vs {a}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -242,9 +242,19 @@ pub(crate) fn polish_by(
         ),
     };
     // A few ulps of w, or of s = w^2 + eta^2 where that is coarser (small
-    // in-plane w at large eta: below it the determinant is rounding noise).
+    // in-plane w at large eta: below it the determinant is rounding noise):
+    // the change of w that moves s by its ulp, `eps s / (2 w)`, which as
+    // w -> 0 becomes `sqrt(eps s)` (`w^2 = eps s`), never infinite. (Until
+    // session 14 it was `eps s / (2 w)` alone, infinite at w = 0: a bracket
+    // from w = 0, a section problem's lowest probe, returned w = 0, the
+    // pinned root omega_out = eta, omega_in = 0, with no error. Test
+    // `many_stations_equal_two` in `tests/nonuniform.rs`.)
     let e2 = eta * eta;
-    let tol = |w: f64| 2.0 * f64::EPSILON * w.abs().max((w * w + e2) / (4.0 * w.abs()));
+    let tol = |w: f64| {
+        let s = w * w + e2;
+        let ulp_of_s = (s / (4.0 * w.abs())).min(0.5 * (s / f64::EPSILON).sqrt());
+        2.0 * f64::EPSILON * w.abs().max(ulp_of_s)
+    };
     // Stop once the interpolation's next correction is below ACCEPT (its
     // error is then far smaller still), without the evaluation that would
     // only shrink the bracket to the ulps of `tol`.
@@ -493,7 +503,8 @@ pub fn frequencies(problem: &Problem, modes: usize) -> Result<Spectrum, ExactErr
         // Relative error of omega in the asked plane from that of w.
         let omega = problem.omega_from_s(s);
         let rel_omega = rel * w * w / (omega * omega);
-        if rel_omega > 1e-10 {
+        // A NaN estimate is a lost accuracy too, never a pass.
+        if rel_omega.is_nan() || rel_omega > 1e-10 {
             return Err(ExactError::AccuracyLost {
                 estimate: rel_omega,
                 limit: 1e-10,

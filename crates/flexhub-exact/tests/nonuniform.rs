@@ -221,3 +221,38 @@ fn bad_tables_are_typed_errors() {
         Err(ExactError::InvalidMode { .. })
     ));
 }
+
+/// A linear taper sampled at 20001 stations is the same piecewise-linear
+/// section as its 2-station table, so both give the same frequencies, each
+/// within the 1e-10 target (U3's H1, session 14: from 11452 such stations
+/// every spinning mode 1 came out as the pinned root `w = omega_in = 0`,
+/// i.e. flap = 1P and edge = 0 Hz, with no error; the estimating model of so
+/// many elements had lost its digits, the first bracket started at w = 0
+/// and the polish's tolerance was infinite there).
+#[test]
+fn many_stations_equal_two() {
+    let taper = |x: f64| (1.0 - 0.6 * x, 1.0 - 0.78 * x, 1.0 - 0.65 * x);
+    let two = Section::sampled(2, taper).expect("valid");
+    let many = Section::sampled(20_001, taper).expect("valid");
+    for &eta in &[0.0, 0.5, 5.0, 50.0] {
+        for &(alpha, mu) in &[(0.03, 0.0), (0.5, 0.2)] {
+            for plane in [Plane::OutOfPlane, Plane::InPlane] {
+                let solve = |s: &Section| {
+                    let p = SectionProblem::new(plane, eta, alpha, mu, s).expect("valid");
+                    nonuniform::frequencies(&p, 3).expect("solves")
+                };
+                let (a, b) = (solve(&two), solve(&many));
+                for k in 0..3 {
+                    let d = rel(b.omega[k], a.omega[k]);
+                    assert!(
+                        d <= 2.0 * TARGET,
+                        "eta {eta} alpha {alpha} mu {mu} {plane:?} mode {}: {} vs {}",
+                        k + 1,
+                        b.omega[k],
+                        a.omega[k]
+                    );
+                }
+            }
+        }
+    }
+}

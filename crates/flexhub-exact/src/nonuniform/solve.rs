@@ -136,7 +136,9 @@ pub fn frequencies(problem: &SectionProblem, modes: usize) -> Result<SectionSpec
             method = Method::CompoundDd;
         }
         let rel_omega = rel * factor(w);
-        if rel_omega > 1e-10 {
+        // A NaN estimate (w = 0 gives `inf * 0`) is a lost
+        // accuracy too, never a pass.
+        if rel_omega.is_nan() || rel_omega > 1e-10 {
             return Err(ExactError::AccuracyLost {
                 estimate: rel_omega,
                 limit: 1e-10,
