@@ -6,6 +6,9 @@
 //!   and `1e-6` on the robot arm (they failed with `NoConvergence` at a
 //!   correction of `1e-12` rad/s);
 //! - a step error names the scene's beam and body, not the plugin's handles;
+//! - the robot arm's growth at `dt = 0.01` is the beams' explicit linear
+//!   exchange with a host on a chain (flex_body theory, "The explicit
+//!   exchange on a chain"), which the composite exchange (H11) does not have;
 //! - a run of more than the spin-up's step budget (`SPINUP_MAX_STEPS`, 1e8)
 //!   is refused before the first row (it ran until killed);
 //! - an MJCF file with a negative, zero or non-finite size, mass, density or
@@ -148,7 +151,8 @@ fn the_arms_unstable_step_is_its_forearms_second_mode() {
     let out = simulate(&[&two, "--dt", "0.005", "--t-end", "6"], Duration::from_secs(120));
     assert_eq!(out.status.code(), Some(2), "two undamped modes stayed bounded");
     // The same forearm, beam and motor jointed to a fixed body: bounded at
-    // dt = 0.01 with two undamped modes (the growth needs the composite).
+    // dt = 0.01 with two undamped modes (the growth needs the parent's
+    // mobility: the exchange on a chain, the next test).
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("robust_elbow_on_ground.toml");
     std::fs::write(&path, ELBOW_ON_GROUND).expect("writes");
     let out = simulate(&[path.to_str().expect("utf-8")], Duration::from_secs(120));
@@ -157,6 +161,75 @@ fn the_arms_unstable_step_is_its_forearms_second_mode() {
     // (settled: the released droop's ringing has decayed, nothing grew)
     let tip = last_value(&out, "flex_forearm.tip_inplane");
     assert!(tip.abs() < 1e-6, "tip_inplane {tip} m at 8 s");
+}
+
+#[test]
+fn the_growth_is_the_explicit_exchange_on_a_chain_not_the_composite() {
+    // The forearm, beam and elbow motor of `robot_arm.toml` (two undamped
+    // in-plane modes, 49 and ~310 rad/s), gravity off, jointed to a 200 kg
+    // body that is pinned to the ground 1 m away (a chain: the beam's
+    // linear momentum is exchanged one step late) or floats free (a
+    // composite: the exchange is solved with the step, H11). At dt = 0.01
+    // the chain grows until the step fails (energy 0.9 J at 0.5 s, 68 J at
+    // 1 s, then a refused hub rate at 1.5 s); the composite keeps its energy.
+    let chain = elbow_on_parent(true);
+    let out = simulate(&[&chain], Duration::from_secs(120));
+    assert_eq!(out.status.code(), Some(2), "the chain stayed bounded");
+    let free = elbow_on_parent(false);
+    let out = simulate(&[&free], Duration::from_secs(120));
+    assert!(out.status.success(), "{}", stderr(&out));
+    last_row_finite(&out);
+    // (after the motor has settled, 2 s: 8.0e-6 J; the chain's growth is
+    // a factor 10 per 0.25 s, this bound 1 % in 6 s)
+    let (settled, last) = (value_at(&out, "energy", 2.0), last_value(&out, "energy"));
+    assert!(last <= 1.01 * settled && last > 0.0, "energy {settled} J at 2 s, {last} J at 8 s");
+}
+
+/// `ELBOW_ON_GROUND`'s forearm, beam (two undamped modes) and motor,
+/// gravity off, on a revolute joint to a free 200 kg cube
+/// below it, which is `pinned` by a revolute joint to a fixed body 1 m
+/// away or floats free; dt = 0.01 s, 8 s. The scene's path.
+fn elbow_on_parent(pinned: bool) -> String {
+    let pin = if pinned {
+        "[[body]]\nname = \"pin\"\ntype = \"fixed\"\n\n[[joint]]\ntype = \"revolute\"\nbody1 = \"pin\"\n\
+         body2 = \"parent\"\naxis = [0.0, 0.0, 1.0]\nanchor1 = [-1.0, 0.0, -1.0]\nanchor2 = [-1.0, 0.0, 0.0]\n"
+    } else {
+        ""
+    };
+    let text = ELBOW_ON_GROUND
+        .replacen("gravity = [0.0, 0.0, -9.81]", "gravity = [0.0, 0.0, 0.0]", 1)
+        .replacen(
+            "name = \"ground\"\ntype = \"fixed\"",
+            &format!(
+                "name = \"parent\"\nshape = \"cuboid\"\nhalf_extents = [0.2, 0.2, 0.2]\n\
+                 position = [0.0, 0.0, -1.0]\nmass = 200.0\n\n{pin}"
+            ),
+            1,
+        )
+        .replacen("body1 = \"ground\"", "body1 = \"parent\"\nanchor1 = [0.0, 0.0, 1.0]", 1);
+    assert!(
+        text.contains("mass = 200.0") && !text.contains("ground") && !text.contains("rotation"),
+        "{text}"
+    );
+    let name = if pinned { "robust_elbow_chain.toml" } else { "robust_elbow_free.toml" };
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    std::fs::write(&path, text).expect("writes");
+    path.to_str().expect("utf-8").to_string()
+}
+
+/// The value of `column` in the row at time `t`.
+fn value_at(out: &Output, column: &str, t: f64) -> f64 {
+    let text = String::from_utf8_lossy(&out.stdout);
+    let header: Vec<&str> = text.lines().next().expect("header").split(',').collect();
+    let i = header.iter().position(|h| *h == column).expect("column");
+    let row = text
+        .lines()
+        .skip(1)
+        .find(|l| {
+            l.split(',').next().and_then(|x| x.parse::<f64>().ok()).is_some_and(|x| (x - t).abs() < 1e-9)
+        })
+        .expect("a row at t");
+    row.split(',').nth(i).expect("field").parse().expect("number")
 }
 
 /// The last row's value of `column`.
@@ -168,7 +241,9 @@ fn last_value(out: &Output, column: &str) -> f64 {
 }
 
 /// `robot_arm.toml`'s forearm (motor housing and link as one 43 kg
-/// drum), beam and elbow motor, on a revolute joint to a fixed body.
+/// drum, its axis along the body's `y`: the body is not rotated, so that
+/// the joint's axis is the same line in both bodies' frames), beam and
+/// elbow motor, on a revolute joint to a fixed body.
 const ELBOW_ON_GROUND: &str = r#"[world]
 dt = 0.01
 t_end = 8.0
@@ -184,7 +259,6 @@ shape = "cylinder"
 radius = 0.25
 half_height = 0.05
 mass = 43.0
-rotation = [1.5707963267948966, 0.0, 0.0]
 gyroscopic = false
 
 [[joint]]

@@ -300,5 +300,31 @@ mod tests {
         let lone = world.insert_body(RigidBodyBuilder::dynamic());
         world.step();
         assert!(composite(&world.bodies, &world.impulse_joints, lone, &Vector3::y()).is_none());
+        // A hub at the end of an arm pinned to the ground (the elbow of
+        // models/scenes/robot_arm.toml): a chain, exchanged explicitly
+        // (theory page, "The explicit exchange on a chain"); the same arm
+        // unpinned makes a composite.
+        for pinned in [true, false] {
+            let mut world = PhysicsWorld::new();
+            let base = world.insert_body(RigidBodyBuilder::fixed());
+            let body = |x: f32| {
+                RigidBodyBuilder::dynamic()
+                    .translation(Vector::new(x, 0.0, 0.0))
+                    .additional_mass_properties(MassProperties::new(Vector::ZERO, 6.0, Vector::splat(0.5)))
+            };
+            let (arm, hub) = (world.insert_body(body(0.5)), world.insert_body(body(1.0)));
+            let half = Vector::new(0.5, 0.0, 0.0);
+            if pinned {
+                world.insert_impulse_joint(
+                    base,
+                    arm,
+                    RevoluteJointBuilder::new(Vector::Z).local_anchor2(-half),
+                );
+            }
+            world.insert_impulse_joint(arm, hub, RevoluteJointBuilder::new(Vector::Z).local_anchor1(half));
+            world.step();
+            let mob = composite(&world.bodies, &world.impulse_joints, hub, &Vector3::z());
+            assert_eq!(mob.is_none(), pinned, "pinned {pinned}");
+        }
     }
 }
