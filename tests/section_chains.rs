@@ -198,42 +198,53 @@ fn the_nrel_blade_chain_converges_at_second_order_once_links_resolve_the_table()
     }
 }
 
-/// A table's rapier chain has its modes identified by shape (against the
-/// table's own mode shapes, `flexhub_beam::SectionModeShapes`), no longer
-/// only taken in frequency order: on the taper (N = 16, spinning) every
-/// mode's MAC against the table's mode is at least `MAC_MIN` in both
-/// planes (a chain's mode differs from the beam's by `O(N^-2)`, its MAC by
-/// `O(N^-4)`: module docs of `flexhub_chain::modes`), and on the NREL blade
-/// (N = 32, rated 12.1 rpm) in-plane; its flap modes 1 and 2 are too alike
-/// on 32 equal links for the rule to certify, and fall back to the
-/// frequency order (`mac` 0). The frequencies are within the chains'
-/// `O(N^-2)` of exact (2 % at these N).
+/// A table's chains, in both engines, have their modes identified by
+/// shape (against the table's own mode shapes,
+/// `flexhub_beam::SectionModeShapes`, in the beam's mass metric: one rule,
+/// `flexhub_chain::BeamReference`), no longer taken in frequency order: on
+/// the taper (N = 16, spinning) and on the NREL blade (N = 32, rated
+/// 12.1 rpm) every mode's MAC against the table's mode is at least
+/// `MAC_MIN` in both planes (a chain's mode differs from the beam's by
+/// `O(N^-2)`, its MAC by `O(N^-4)`: module docs of `flexhub_chain::modes`).
+/// The rule's separation test passes on its own terms: neighbouring
+/// shapes' MAC on the links below `MAC_MIN_SEPARATION` (the blade's flap
+/// modes 1 and 2, whose plain MAC of slopes failed it in session 12, are
+/// orthogonal in the mass metric up to their interpolation on the links).
+/// The frequencies are within the chains' `O(N^-2)` of exact (2 % at
+/// these N).
 #[test]
 fn table_chains_are_identified_by_shape() {
-    let cases = [(taper(), 16, None, [true, true]), (blade(), 32, Some(12.1), [true, false])];
-    for (beam, n, rpm, certified) in cases {
-        for (plane, certified) in [Plane::InPlane, Plane::OutOfPlane].into_iter().zip(certified) {
+    use flexhub_chain::modes::{MAC_MIN, MAC_MIN_SEPARATION};
+    for (beam, n, rpm) in [(taper(), 16, None), (blade(), 32, Some(12.1))] {
+        for plane in [Plane::InPlane, Plane::OutOfPlane] {
             let eta = rpm.map_or(3.0, |rpm| eta(&beam, plane, rpm));
             let spec = ChainSpec::from_section_beam(plane, n, &beam).unwrap().with_section(LinkSection::Line);
-            let found =
-                flexhub_rapier_chain::chain_modes(&spec, eta, MODES, &LinearSettings::default()).unwrap();
+            let reference = flexhub_chain::BeamReference::of_spec(&spec, eta, MODES).unwrap();
+            let geometry = flexhub_chain::ChainGeometry::of_spec(&spec);
+            let rapier = flexhub_rapier_chain::chain_modes(&spec, eta, MODES, &LinearSettings::default())
+                .unwrap()
+                .modes;
+            let mujoco =
+                flexhub_mujoco::chain_modes(&ChainModel::new(spec.clone()).unwrap(), eta, MODES).unwrap();
             let exact = exact(&beam, plane, eta);
-            for (m, w) in found.modes.iter().zip(&exact) {
-                println!(
-                    "{plane:?} N = {n}: mode {} MAC {:.6}, omega {:.6} (exact {w:.6})",
-                    m.mode, m.mac, m.omega
-                );
-                if certified {
-                    assert!(
-                        m.mac >= flexhub_chain::modes::MAC_MIN,
-                        "{plane:?} mode {}: MAC {}",
-                        m.mode,
-                        m.mac
+            for k in 0..MODES {
+                let separation = reference.separation(&geometry, k + 1).unwrap();
+                let w = exact[k];
+                for (engine, m) in [("rapier", &rapier[k]), ("mujoco", &mujoco[k])] {
+                    println!(
+                        "{plane:?} N = {n} {engine}: mode {} MAC {:.7}, neighbours' MAC {separation:.2e}, omega {:.6} (exact {w:.6})",
+                        m.mode, m.mac, m.omega
                     );
-                } else {
-                    assert_eq!(m.mac, 0.0, "{plane:?} mode {}: now certified, update the test", m.mode);
+                    assert_eq!(m.mode, k + 1);
+                    assert!(m.mac >= MAC_MIN, "{plane:?} {engine} mode {}: MAC {}", m.mode, m.mac);
+                    assert!(
+                        (m.omega / w - 1.0).abs() < 0.02,
+                        "{plane:?} {engine} mode {}: {} vs {w}",
+                        m.mode,
+                        m.omega
+                    );
                 }
-                assert!((m.omega / w - 1.0).abs() < 0.02, "{plane:?} mode {}: {} vs {w}", m.mode, m.omega);
+                assert!(separation < MAC_MIN_SEPARATION, "{plane:?} mode {}: {separation}", k + 1);
             }
         }
     }

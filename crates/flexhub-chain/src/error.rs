@@ -36,6 +36,18 @@ pub enum ChainError {
     /// The exact solver refused the beam the chain discretises.
     #[error(transparent)]
     Exact(#[from] flexhub_exact::ExactError),
+    /// A section table's mode shapes, which its chain is identified
+    /// against ([`flexhub_beam::SectionModeShapes`]), failed.
+    #[error("section table's mode shapes: {0}")]
+    Beam(#[from] flexhub_beam::BeamError),
+    /// The Schur iteration on a step map did not converge within its
+    /// bound (an absurdly small time step, whose map is the identity to
+    /// round-off).
+    #[error("eigenvalues of the {size}x{size} step map did not converge")]
+    EigenSolver {
+        /// Matrix size.
+        size: usize,
+    },
     /// A sampled response could not be turned into frequencies.
     #[error("frequency estimation failed: {0}")]
     Estimation(&'static str),

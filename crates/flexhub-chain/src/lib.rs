@@ -82,7 +82,10 @@ pub use error::ChainError;
 pub use estimate::{matrix_pencil, Pole};
 pub use flexhub_check::{ParamError, Reason};
 pub use mjcf::{Integrator, MjcfModel, MjcfOptions};
-pub use modes::{identify, identify_against, in_frequency_order, ChainGeometry, ChainMode, StepMap};
+pub use modes::{
+    identify, identify_against, in_frequency_order, separation, BeamMass, BeamReference, ChainGeometry,
+    ChainMode, StepMap,
+};
 pub use segments::{Inertial, Segment};
 pub use spec::{ChainSpec, Discretisation, Plane, Section, AXIAL_INERTIA_FRACTION, MAX_LINKS};
 

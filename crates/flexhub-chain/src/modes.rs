@@ -2,7 +2,8 @@
 //! a result is mode `k` of the beam, or [`ChainError::ModeNotIdentified`],
 //! never another mode, and the same whatever number of modes is asked for.
 //!
-//! Input: the Jacobian `A` of `K` steps of `dt` of a chain at steady spin,
+//! Input: the Jacobian `A` of `K` steps of `dt` of a chain at steady spin
+//! (rapier's over `K` steps, MuJoCo's transition matrix with `K = 1`),
 //! on the state `x = (theta_1..theta_N, theta_dot_1..theta_dot_N)` (hinge
 //! rotations and rates, root first), however the engine obtained it
 //! ([`StepMap`]); the chain's geometry ([`ChainGeometry`]); the exact
@@ -20,35 +21,66 @@
 //!    `r = v_n / q_n`, so the eigenvector's own ratio `r = <theta, theta_dot>
 //!    / <theta, theta>` gives the one-step `s_1 = -ln(1 - r dt) / dt`; `m`
 //!    puts `Im s` nearest `Im s_1`. (Unambiguous while the two agree to
-//!    better than `pi / (K dt)`.)
+//!    better than `pi / (K dt)`.) A one-step map (`K = 1`, MuJoCo's
+//!    transition matrix) has no branch to choose: `Im s` is the
+//!    eigenvalue's argument over `dt`, whatever the integrator.
 //! 3. Shape: the links' absolute angles `psi_j = theta_1 + .. + theta_j`
 //!    against the exact mode's chord slopes over the same links,
 //!    `c_j = (phi(xi_{j+1}) - phi(xi_j)) / (xi_{j+1} - xi_j)` (`xi` of the
-//!    hinges, then of the free end), by the modal assurance criterion
-//!    `MAC = |psi^H c|^2 / (|psi|^2 |c|^2)`.
+//!    hinges, then of the free end), each turned into the displacements of
+//!    the links' ends (`W_{j+1} = W_j + L_j psi_j`, `W_0 = 0`), by the
+//!    modal assurance criterion in the beam's mass metric ([`BeamMass`],
+//!    [`metric`]): `MAC = |<W_psi, W_c>|^2 / (<W_psi, W_psi> <W_c, W_c>)`,
+//!    `<u, v> = int m u v + mu u(1) v(1)` over the links, which on the
+//!    links is the chain's own mass matrix.
 //! 4. The rule: mode `k` is the eigenvector with the largest MAC against
 //!    exact mode `k`, if that MAC is at least [`MAC_MIN`] and exact mode `k`
 //!    is more than [`MAC_MIN_SEPARATION`] away from exact modes `k - 1` and
 //!    `k + 1` on the same links (their MAC is below `0.64`). MAC is
-//!    `cos^2` of the Hermitian angle between the vectors, angles obey the
-//!    triangle inequality, and `acos(sqrt 0.9) = 18.4` degrees is less than
-//!    half of `acos(sqrt 0.64) = 36.9` degrees: an accepted eigenvector is
-//!    closer to mode `k` than to either neighbour, and no eigenvector can be
+//!    `cos^2` of the Hermitian angle between the vectors in the metric's
+//!    inner product, angles obey the triangle inequality, and
+//!    `acos(sqrt 0.9) = 18.4` degrees is less than half of
+//!    `acos(sqrt 0.64) = 36.9` degrees: an accepted eigenvector is closer
+//!    to mode `k` than to either neighbour, and no eigenvector can be
 //!    accepted as two modes. Nothing in the rule depends on how many modes
 //!    are asked for.
+//!
+//! Why the mass metric (and not the plain `|psi^H c|^2 / (|psi|^2 |c|^2)`
+//! of earlier sessions): the beam's modes are orthogonal in it (module
+//! [`metric`]), so neighbouring exact modes are `90` degrees apart there
+//! and their chord interpolants on the links only by the interpolation's
+//! `O(N^-2)` less; the separation test then fails only where the links do
+//! not resolve the modes. The plain MAC of slopes has no such property: on
+//! a strongly tapered blade (the NREL 5 MW blade, flap) the slopes of
+//! modes 1 and 2 are both dominated by the flexible tip, their plain MAC
+//! on 32 equal links is above `0.64`, and the rule could not certify an
+//! eigenvector whose own MAC was `0.9999996`. The chain's modes are
+//! orthogonal in the same metric (its mass matrix), so a chain mode's
+//! angle to the beam's mode is its discretisation error alone.
 //!
 //! Why a threshold of 0.9: a chain's mode differs from the beam's by its
 //! `O(1/N^2)` discretisation, so its MAC is `1 - O(N^-4)` (measured on the
 //! rapier chain: above 0.997 for modes 1-2 at N = 8, 0.995 at N = 20 with
-//! `alpha = mu = 1`, `eta = 10`), far above 0.9; a mixture of two modes
-//! (two eigenvalues so close that the eigenvectors mix) falls below it.
+//! `alpha = mu = 1`, `eta = 10`, in the plain MAC), far above 0.9; a
+//! mixture of two modes (two eigenvalues so close that the eigenvectors
+//! mix) falls below it.
 
-use crate::ChainError;
+mod metric;
+mod reference;
+
+pub use metric::BeamMass;
+use metric::Metric;
+pub use reference::BeamReference;
+
+use crate::{ChainError, ChainSpec};
 use flexhub_exact::{mode_shape, Problem};
 use nalgebra::{Complex, DMatrix, DVector};
 
 /// Least MAC against the exact mode for an eigenvector to be that mode.
 pub const MAC_MIN: f64 = 0.9;
+/// Schur iterations allowed per row of the step map.
+const SCHUR_MAX_ITER_PER_ROW: usize = 100;
+
 /// Largest MAC between neighbouring exact modes on the chain's links for
 /// [`MAC_MIN`] to separate them (module docs, step 4).
 pub const MAC_MIN_SEPARATION: f64 = 0.64;
@@ -114,10 +146,29 @@ impl ChainGeometry {
         Self { hinges: hinges.iter().map(|&r| xi(r)).collect(), end: xi(tip) }
     }
 
+    /// The geometry of the chain of `spec` as written ([`ChainSpec::segments`]:
+    /// a hinge at the inner end of each sprung segment, none at a welded
+    /// stub).
+    #[must_use]
+    pub fn of_spec(spec: &ChainSpec) -> Self {
+        let (mut x, mut hinges) = (0.0, Vec::new());
+        for s in spec.segments() {
+            if s.stiffness.is_some() {
+                hinges.push(x / spec.length);
+            }
+            x += s.length;
+        }
+        Self { hinges, end: x / spec.length }
+    }
+
+    /// The hinges, then the free end.
+    fn nodes(&self) -> Vec<f64> {
+        self.hinges.iter().copied().chain([self.end]).collect()
+    }
+
     /// The exact mode's chord slope over each link (module docs, step 3).
     fn chord_slopes(&self, phi: &dyn Fn(f64) -> f64) -> Vec<f64> {
-        let ends: Vec<f64> = self.hinges.iter().skip(1).copied().chain([self.end]).collect();
-        self.hinges.iter().zip(&ends).map(|(&a, &b)| (phi(b) - phi(a)) / (b - a)).collect()
+        self.nodes().windows(2).map(|w| (phi(w[1]) - phi(w[0])) / (w[1] - w[0])).collect()
     }
 }
 
@@ -145,13 +196,6 @@ struct Eigenpair {
     psi: Vec<Complex<f64>>,
 }
 
-fn mac(psi: &[Complex<f64>], c: &[f64]) -> f64 {
-    let dot: Complex<f64> = psi.iter().zip(c).map(|(p, &c)| p.conj() * c).sum();
-    let pp: f64 = psi.iter().map(|p| p.norm_sqr()).sum();
-    let cc: f64 = c.iter().map(|c| c * c).sum();
-    dot.norm_sqr() / (pp * cc)
-}
-
 /// The oscillatory eigenpairs of `map`, with `s` on its branch (module
 /// docs, steps 1-2). `omega_ref` balances rates against angles.
 fn eigenpairs(map: &StepMap, omega_ref: f64) -> Result<Vec<Eigenpair>, ChainError> {
@@ -167,7 +211,13 @@ fn eigenpairs(map: &StepMap, omega_ref: f64) -> Result<Vec<Eigenpair>, ChainErro
     let scale = a.norm().max(f64::MIN_POSITIVE);
     let mut pairs = Vec::new();
     // One of each conjugate pair (the other has the conjugate eigenvector).
-    for lambda in a.complex_eigenvalues().iter().filter(|z| z.im >= 0.0) {
+    // Bounded Schur iteration (nalgebra's `complex_eigenvalues` iterates
+    // without limit and can hang on a near-identity map).
+    let schur = a
+        .clone()
+        .try_schur(f64::EPSILON, SCHUR_MAX_ITER_PER_ROW * 2 * n)
+        .ok_or(ChainError::EigenSolver { size: 2 * n })?;
+    for lambda in schur.complex_eigenvalues().iter().filter(|z| z.im >= 0.0) {
         let shift = lambda + Complex::new(1e-10 * scale, 1e-10 * scale);
         let m = &ac - DMatrix::from_diagonal_element(2 * n, 2 * n, shift);
         let lu = m.lu();
@@ -186,7 +236,12 @@ fn eigenpairs(map: &StepMap, omega_ref: f64) -> Result<Vec<Eigenpair>, ChainErro
         let r: Complex<f64> = theta.iter().zip(&rate).map(|(t, v)| t.conj() * v).sum::<Complex<f64>>() / tt;
         let s1 = -(Complex::new(1.0, 0.0) - r * map.dt).ln() / map.dt;
         let s0 = lambda.ln() / span;
-        let turns = ((s1.im - s0.im) * span / (2.0 * std::f64::consts::PI)).round();
+        // A one-step map's phase is its eigenvalue's argument: no branch.
+        let turns = if map.steps == 1 {
+            0.0
+        } else {
+            ((s1.im - s0.im) * span / (2.0 * std::f64::consts::PI)).round()
+        };
         let s = s0 + Complex::new(0.0, 2.0 * std::f64::consts::PI * turns / span);
         // The member of the pair with Im s >= 0 (a mode that turned more than
         // half a cycle shows its conjugate at Im lambda >= 0).
@@ -205,15 +260,17 @@ fn eigenpairs(map: &StepMap, omega_ref: f64) -> Result<Vec<Eigenpair>, ChainErro
 }
 
 /// Modes `1..=modes` of the chain whose step map is `map`, identified
-/// against the exact modes of `problem` (module docs). Frequencies are in
-/// the step map's time unit; `problem` is nondimensional, so a chain in
-/// physical units passes its map's `dt` over the time scale.
+/// against the exact modes of `problem` (module docs) in its mass metric
+/// ([`BeamMass::of_problem`]). Frequencies are in the step map's time
+/// unit; `problem` is nondimensional, so a chain in physical units passes
+/// its map's `dt` over the time scale.
 ///
 /// # Errors
 /// [`ChainError::ModeNotIdentified`] for the first mode without an
 /// eigenvector that passes the rule; [`ChainError::Exact`] if an exact
 /// mode fails; [`ChainError::Estimation`] for a map that does not fit the
-/// geometry or a failed decomposition.
+/// geometry or a failed inverse iteration; [`ChainError::EigenSolver`] for
+/// an unconverged Schur iteration.
 pub fn identify(
     map: &StepMap,
     geometry: &ChainGeometry,
@@ -229,16 +286,17 @@ pub fn identify(
     let phis: Vec<_> = shapes.iter().map(|shape| move |xi: f64| shape.phi(xi)).collect();
     let reference: Vec<&dyn Fn(f64) -> f64> = phis.iter().map(|phi| phi as &dyn Fn(f64) -> f64).collect();
     let omega_ref = flexhub_exact::frequencies(problem, 1)?.omega[0];
-    identify_against(map, geometry, &reference, omega_ref, modes)
+    identify_against(map, geometry, &reference, &BeamMass::of_problem(problem)?, omega_ref, modes)
 }
 
 /// [`identify`] against given mode shapes `reference[k](xi)` of the beam
 /// (modes `1..`, at least `modes` of them; one more, the upper
-/// neighbour, makes the separation check of mode `modes` complete): for
-/// a beam whose shapes come from elsewhere than [`mode_shape`] (a section
-/// table's, say). The rule is the module docs' step 4 with these shapes
-/// in place of the exact ones; `omega_ref` (an estimate of `omega_1`)
-/// balances rates against angles.
+/// neighbour, makes the separation check of mode `modes` complete) in the
+/// beam's mass metric `mass`: for a beam whose shapes come from elsewhere
+/// than [`mode_shape`] (a section table's, say, with
+/// [`BeamMass::of_table`]). The rule is the module docs' step 4 with these
+/// shapes in place of the exact ones; `omega_ref` (an estimate of
+/// `omega_1`) balances rates against angles.
 ///
 /// # Errors
 /// As [`identify`]; [`ChainError::InvalidParameter`] for fewer shapes
@@ -247,6 +305,7 @@ pub fn identify_against(
     map: &StepMap,
     geometry: &ChainGeometry,
     reference: &[&dyn Fn(f64) -> f64],
+    mass: &BeamMass,
     omega_ref: f64,
     modes: usize,
 ) -> Result<Vec<ChainMode>, ChainError> {
@@ -259,17 +318,14 @@ pub fn identify_against(
         )
         .into());
     }
-    let shapes: Vec<Vec<f64>> = reference.iter().map(|phi| geometry.chord_slopes(phi)).collect();
-    let real = |c: &[f64]| c.iter().map(|&c| Complex::new(c, 0.0)).collect::<Vec<_>>();
+    let (metric, shapes) = on_links(geometry, reference, mass);
     let pairs = eigenpairs(map, omega_ref.max(1e-3))?;
+    let pairs: Vec<_> = pairs.into_iter().map(|p| (metric.displacements(&p.psi), p)).collect();
     (0..modes)
         .map(|k| {
-            let separated = [k.checked_sub(1), Some(k + 1)]
-                .into_iter()
-                .flatten()
-                .filter(|&j| j < shapes.len())
-                .all(|j| mac(&real(&shapes[k]), &shapes[j]) < MAC_MIN_SEPARATION);
-            let best = pairs.iter().map(|p| (mac(&p.psi, &shapes[k]), p)).max_by(|a, b| a.0.total_cmp(&b.0));
+            let separated = neighbour_mac(&metric, &shapes, k) < MAC_MIN_SEPARATION;
+            let best =
+                pairs.iter().map(|(w, p)| (metric.mac(w, &shapes[k]), p)).max_by(|a, b| a.0.total_cmp(&b.0));
             match best {
                 Some((m, p)) if m >= MAC_MIN && separated => Ok(ChainMode {
                     mode: k + 1,
@@ -287,30 +343,91 @@ pub fn identify_against(
         .collect()
 }
 
+/// The metric on the links of `geometry` and the displacements of the
+/// chord interpolants of `reference` there (module docs, step 3).
+fn on_links(
+    geometry: &ChainGeometry,
+    reference: &[&dyn Fn(f64) -> f64],
+    mass: &BeamMass,
+) -> (Metric, Vec<Vec<Complex<f64>>>) {
+    let metric = Metric::new(mass, &geometry.nodes());
+    let real = |c: &[f64]| c.iter().map(|&c| Complex::new(c, 0.0)).collect::<Vec<_>>();
+    let shapes =
+        reference.iter().map(|phi| metric.displacements(&real(&geometry.chord_slopes(phi)))).collect();
+    (metric, shapes)
+}
+
+/// The largest MAC of shape `k` against its neighbours `k - 1`, `k + 1`
+/// (those given) on the links (module docs, step 4); 0 without any.
+fn neighbour_mac(metric: &Metric, shapes: &[Vec<Complex<f64>>], k: usize) -> f64 {
+    [k.checked_sub(1), Some(k + 1)]
+        .into_iter()
+        .flatten()
+        .filter(|&j| j < shapes.len())
+        .map(|j| metric.mac(&shapes[k], &shapes[j]))
+        .fold(0.0, f64::max)
+}
+
+/// [`identify_against`]'s separation measure: the largest MAC, in the
+/// metric `mass` on the links of `geometry`, of `reference[k]` (0-based)
+/// against its neighbours `reference[k - 1]` and `reference[k + 1]`
+/// (those given). The rule needs it below [`MAC_MIN_SEPARATION`].
+///
+/// # Errors
+/// [`ChainError::Estimation`] for hinges and end not finite and ascending;
+/// [`ChainError::InvalidParameter`] for `k` outside `reference`.
+pub fn separation(
+    geometry: &ChainGeometry,
+    reference: &[&dyn Fn(f64) -> f64],
+    mass: &BeamMass,
+    k: usize,
+) -> Result<f64, ChainError> {
+    check_geometry(geometry)?;
+    if k >= reference.len() {
+        return Err(flexhub_check::ParamError::rule("k", k as f64, "must index a reference shape").into());
+    }
+    let (metric, shapes) = on_links(geometry, reference, mass);
+    Ok(neighbour_mac(&metric, &shapes, k))
+}
+
 /// One hinge position per hinge of the map, and `modes` in `1..=links`.
 fn check_request(map: &StepMap, geometry: &ChainGeometry, modes: usize) -> Result<(), ChainError> {
     if geometry.hinges.len() != map.links() {
         return Err(ChainError::Estimation("one hinge position per hinge of the step map"));
     }
+    check_geometry(geometry)?;
     if modes == 0 || modes > map.links() {
         return Err(flexhub_check::ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
     }
     Ok(())
 }
 
+/// Hinges and free end finite and strictly ascending.
+fn check_geometry(geometry: &ChainGeometry) -> Result<(), ChainError> {
+    let nodes = geometry.nodes();
+    if geometry.hinges.is_empty()
+        || nodes.iter().any(|x| !x.is_finite())
+        || nodes.windows(2).any(|w| w[1] <= w[0])
+    {
+        return Err(ChainError::Estimation("the hinges and the free end must be finite and ascending"));
+    }
+    Ok(())
+}
+
 /// Modes `1..=modes` of the chain whose step map is `map`, taken as its
 /// oscillatory eigenvalues in ascending `|s|` (each on its branch, module
-/// docs steps 1-2; no shape check: `mac` is 0): for a beam with a section
-/// table, whose exact mode shapes flexhub-exact does not give. For a chain
-/// of a planar Sturm-Liouville problem the frequency order is the mode
-/// order (as MuJoCo's linearisation also takes it); a misordered mode would
-/// show as a frequency that does not converge to the exact one in `N`,
-/// which the section tests check. `omega_ref` (an estimate of `omega_1`)
-/// balances rates against angles.
+/// docs steps 1-2; no shape check: `mac` is 0): the fallback of
+/// [`BeamReference::identify`] where the rule's separation test fails (links
+/// too coarse to tell two of the beam's shapes apart). For a chain of a
+/// planar Sturm-Liouville problem the frequency order is the mode order; a
+/// misordered mode would show as a frequency that does not converge to the
+/// exact one in `N`. `omega_ref` (an estimate of `omega_1`) balances rates
+/// against angles.
 ///
 /// # Errors
 /// [`ChainError::InvalidParameter`] for `modes` outside `1..=links`;
-/// [`ChainError::Estimation`] for a failed decomposition or fewer
+/// [`ChainError::EigenSolver`] or [`ChainError::Estimation`] for a failed
+/// decomposition, [`ChainError::Estimation`] for fewer
 /// oscillatory eigenvalues than `modes`.
 pub fn in_frequency_order(map: &StepMap, omega_ref: f64, modes: usize) -> Result<Vec<ChainMode>, ChainError> {
     if modes == 0 || modes > map.links() {

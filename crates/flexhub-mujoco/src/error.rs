@@ -113,11 +113,13 @@ pub enum MujocoError {
     },
 }
 
-/// A bad parameter of the description stays [`MujocoError::InvalidParameter`].
+/// A bad parameter of the description stays [`MujocoError::InvalidParameter`],
+/// a step map's unconverged eigen-solve [`MujocoError::EigenSolver`].
 impl From<flexhub_chain::ChainError> for MujocoError {
     fn from(e: flexhub_chain::ChainError) -> Self {
         match e {
             flexhub_chain::ChainError::InvalidParameter(p) => Self::InvalidParameter(p),
+            flexhub_chain::ChainError::EigenSolver { size } => Self::EigenSolver { size },
             other => Self::Chain(other),
         }
     }

@@ -41,6 +41,7 @@ use crate::drive::HubDrive;
 use crate::engine::{Data, Integrator, Model, ObjKind};
 use crate::{ChainModel, MujocoError};
 use flexhub_beam::SpinProfile;
+use flexhub_chain::{BeamReference, ChainGeometry, ChainMode, StepMap};
 use flexhub_check::{non_negative, positive, ParamError};
 
 /// How to get frequencies out of MuJoCo.
@@ -91,25 +92,65 @@ pub fn chain_frequencies(
     if modes == 0 || modes > spec.links {
         return Err(ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
     }
+    let Method::Fit { duration } = method else {
+        return Ok(chain_modes(spec, eta, modes)?.iter().map(|m| m.omega).collect());
+    };
+    positive("duration", duration)?;
     let scale = spec.time_scale();
-    let omega = eta / scale;
     let model = Model::from_xml_str(&spec.to_mjcf()?)?;
-    let theta = match method {
-        Method::Linearise => step_phases_linearised(&model, spec, omega)?,
-        Method::Fit { duration } => {
-            positive("duration", duration)?;
-            step_phases_fitted(&model, spec, omega, duration * scale, modes)?
-        }
-    };
-    let dt = model.timestep();
-    let name = match method {
-        Method::Linearise => "linearise",
-        Method::Fit { .. } => "fit",
-    };
+    let theta = step_phases_fitted(&model, spec, eta / scale, duration * scale, modes)?;
     if theta.len() < modes {
-        return Err(MujocoError::MissingModes { found: theta.len(), wanted: modes, method: name });
+        return Err(MujocoError::MissingModes { found: theta.len(), wanted: modes, method: "fit" });
     }
+    let dt = model.timestep();
     Ok(theta.iter().take(modes).map(|&th| phase_to_omega(th, dt, spec.options.integrator) * scale).collect())
+}
+
+/// Modes `1..=modes` of `spec` spinning at the nondimensional rate `eta`
+/// by linearisation ([`Method::Linearise`]), each identified by its shape
+/// against the beam of `spec` with the rule the rapier chain uses
+/// ([`flexhub_chain::BeamReference`]: the transition matrix's chain block
+/// is a one-step [`StepMap`], whose eigenvectors' link angles are
+/// compared with the beam's exact shapes, or a section table's own, in
+/// the beam's mass metric). Nondimensional: `omega` is the chain's
+/// frequency from the phase per step by the integrator's dispersion
+/// relation ([`phase_to_omega`]: semi-implicit Euler's time error
+/// removed), `omega_damped` the phase per step over `dt` (what a run
+/// oscillates at), `sigma` the map's growth rate.
+///
+/// # Errors
+/// Invalid `eta`/`modes`, load errors, [`MujocoError::UnstableStepMap`]
+/// when the time step is too large, [`MujocoError::Chain`] for a beam the
+/// exact solver refuses or a mode not identified
+/// ([`flexhub_chain::ChainError::ModeNotIdentified`]).
+pub fn chain_modes(spec: &ChainModel, eta: f64, modes: usize) -> Result<Vec<ChainMode>, MujocoError> {
+    non_negative("eta", eta)?;
+    if modes == 0 || modes > spec.links {
+        return Err(ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
+    }
+    let reference = BeamReference::of_spec(spec, eta, modes)?;
+    let scale = spec.time_scale();
+    let model = Model::from_xml_str(&spec.to_mjcf()?)?;
+    let a = chain_step_map(&model, spec, eta / scale)?;
+    let radius = step_eigenvalues(&a)?.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    if radius > 1.0 + RADIUS_TOL {
+        return Err(MujocoError::UnstableStepMap { spectral_radius: radius, dt: model.timestep() });
+    }
+    // The map in nondimensional time: angles unchanged, rates times T.
+    let n = spec.links;
+    let dt = model.timestep() / scale;
+    let columns: Vec<Vec<f64>> = (0..2 * n)
+        .map(|j| {
+            let col = if j < n { 1.0 } else { 1.0 / scale };
+            (0..2 * n).map(|i| a[(i, j)] * col * if i < n { 1.0 } else { scale }).collect()
+        })
+        .collect();
+    let map = StepMap::from_columns(&columns, dt, 1)?;
+    let mut found = reference.identify(&map, &ChainGeometry::of_spec(spec), modes)?;
+    for m in &mut found {
+        m.omega = phase_to_omega(m.omega_damped * dt, dt, spec.options.integrator);
+    }
+    Ok(found)
 }
 
 /// Angular frequency \[rad/s\] from the phase advance per step `theta`.
@@ -132,38 +173,37 @@ pub(crate) fn steady_state<'m>(
     Ok((data, drive))
 }
 
-/// Phase advances per step of the chain's oscillatory eigenvalues,
-/// ascending, from the transition matrix with the hub's rows removed.
-fn step_phases_linearised(model: &Model, spec: &ChainModel, omega: f64) -> Result<Vec<f64>, MujocoError> {
-    let eig = chain_step_eigenvalues(model, spec, omega)?;
-    let radius = eig.iter().map(|z| z.norm()).fold(0.0, f64::max);
-    if radius > 1.0 + RADIUS_TOL {
-        return Err(MujocoError::UnstableStepMap { spectral_radius: radius, dt: model.timestep() });
-    }
-    let mut theta: Vec<f64> = eig.iter().filter(|z| z.im > 0.0).map(|z| z.im.atan2(z.re)).collect();
-    theta.sort_by(f64::total_cmp);
-    Ok(theta)
-}
-
-/// Eigenvalues of the chain block (hub's position and velocity rows and
-/// columns removed) of `mjd_transitionFD` (centred, `eps = 1e-6`) at steady
-/// spin `omega` \[rad/s\], for the time step and integrator in `model`.
-pub(crate) fn chain_step_eigenvalues(
-    model: &Model,
-    spec: &ChainModel,
-    omega: f64,
-) -> Result<Vec<Complex<f64>>, MujocoError> {
+/// The chain block (hub's position and velocity rows and columns removed)
+/// of `mjd_transitionFD` (centred, `eps = 1e-6`) at steady spin `omega`
+/// \[rad/s\], for the time step and integrator in `model`: the one-step
+/// map on `(hinge angles, hinge rates)`, root first.
+fn chain_step_map(model: &Model, spec: &ChainModel, omega: f64) -> Result<DMatrix<f64>, MujocoError> {
     let (mut data, drive) = steady_state(model, spec, omega)?;
     let a = data.transition_matrix(FD_EPS, true)?;
     let nv = model.nv();
     let hub = drive.dof();
     let keep: Vec<usize> = (0..2 * nv).filter(|&i| i != hub && i != nv + hub).collect();
-    let chain = DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
-    // Bounded Schur iteration: nalgebra's default (`complex_eigenvalues`)
-    // iterates without limit and can hang on a near-identity map (absurdly
-    // small dt); give up with a typed error instead.
+    Ok(DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]))
+}
+
+/// Eigenvalues of the chain block of the transition matrix
+/// ([`chain_step_map`]).
+pub(crate) fn chain_step_eigenvalues(
+    model: &Model,
+    spec: &ChainModel,
+    omega: f64,
+) -> Result<Vec<Complex<f64>>, MujocoError> {
+    step_eigenvalues(&chain_step_map(model, spec, omega)?)
+}
+
+/// Eigenvalues of a step map by a bounded Schur iteration: nalgebra's
+/// default (`complex_eigenvalues`) iterates without limit and can hang on
+/// a near-identity map (absurdly small dt); give up with a typed error
+/// instead.
+fn step_eigenvalues(chain: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, MujocoError> {
     let n = chain.nrows();
     let schur = chain
+        .clone()
         .try_schur(f64::EPSILON, SCHUR_MAX_ITER_PER_ROW * n.max(1))
         .ok_or(MujocoError::EigenSolver { size: n })?;
     Ok(schur.complex_eigenvalues().iter().copied().collect())

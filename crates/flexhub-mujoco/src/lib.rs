@@ -23,5 +23,6 @@ pub mod stability;
 
 pub use drive::{spinup, spinup_tracked, HubDrive, Tracking};
 pub use flexhub_beam::{SpinProfile, SpinUpRow};
-pub use frequencies::{chain_frequencies, Method};
+pub use flexhub_chain::ChainMode;
+pub use frequencies::{chain_frequencies, chain_modes, Method};
 pub use stability::{stability_analysis, stability_limit, StabilityLimit};

@@ -103,3 +103,40 @@ fn rk4_amplifies_under_spin() {
         other => panic!("expected an unstable RK4 map, got {other:?}"),
     }
 }
+
+/// The linearised modes are identified by shape, by the rapier chain's rule
+/// (`flexhub_chain::BeamReference`, the one place): on uniform chains in
+/// both planes, in every spring scheme (the cell-midpoint one with its
+/// welded stub), still and spinning, with and without hub radius and tip
+/// mass, mode `k` is the eigenvector whose MAC against exact mode `k` in
+/// the beam's mass metric is at least `MAC_MIN` (a chain's mode is the
+/// beam's to `O(N^-2)`, its MAC to `1 - O(N^-4)`; the frequency-order
+/// fallback, where the rule's separation test fails, would report `mac`
+/// 0), and the frequencies come out ascending, as `chain_frequencies`
+/// returns them.
+#[test]
+fn linearised_modes_are_identified_by_shape() {
+    use flexhub_chain::modes::MAC_MIN;
+    use flexhub_mujoco::{chain_modes, Discretisation};
+    for plane in [Plane::InPlane, Plane::OutOfPlane] {
+        for scheme in
+            [Discretisation::RootSpring, Discretisation::CellMidpoint, Discretisation::UniformSprings]
+        {
+            for (eta, alpha, mu) in [(0.0, 0.0, 0.0), (10.0, 0.0, 0.0), (5.0, 0.5, 0.5)] {
+                let chain =
+                    ChainSpec::nondimensional(plane, 12, alpha, mu).unwrap().with_discretisation(scheme);
+                let spec = ChainModel::new(chain).unwrap();
+                let modes = chain_modes(&spec, eta, MODES).unwrap();
+                let w = chain_frequencies(&spec, eta, MODES, Method::Linearise).unwrap();
+                for (k, m) in modes.iter().enumerate() {
+                    let case = format!("{plane:?} {scheme:?} eta {eta} alpha {alpha} mu {mu} mode {}", k + 1);
+                    println!("{case}: MAC {:.8}, omega {:.6}", m.mac, m.omega);
+                    assert_eq!(m.mode, k + 1, "{case}");
+                    assert!(m.mac >= MAC_MIN, "{case}: MAC {}", m.mac);
+                    assert_eq!(m.omega, w[k], "{case}");
+                    assert!(k == 0 || m.omega > modes[k - 1].omega, "{case}: not ascending");
+                }
+            }
+        }
+    }
+}

@@ -21,10 +21,6 @@ pub enum RapierChainError {
         /// The MJCF body name (or index) of the child.
         body: String,
     },
-    /// The mode shapes of a section table, which a table's chain is
-    /// identified against ([`flexhub_beam::SectionModeShapes`]), failed.
-    #[error("section table's mode shapes: {0}")]
-    Beam(#[from] flexhub_beam::BeamError),
     /// The simulation produced non-finite values.
     #[error("simulation diverged at t = {t}")]
     Diverged {

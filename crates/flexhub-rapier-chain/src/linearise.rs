@@ -11,9 +11,11 @@
 //!    `-eps_j` and is stepped `K` times; the centred difference of the final
 //!    states over `2 eps_j` is column `j` of the Jacobian of `K` steps.
 //!    Cost: `4 N K` steps.
-//! 2. [`flexhub_chain::identify`] takes its eigenvalues (`s = ln(lambda) /
-//!    (K dt)` on the right branch) and identifies each by MAC against the
-//!    exact mode shape on the chain's links.
+//! 2. [`flexhub_chain::BeamReference::identify`] takes its eigenvalues
+//!    (`s = ln(lambda) / (K dt)` on the right branch) and identifies each by
+//!    MAC, in the beam's mass metric, against the beam's mode shape on the
+//!    chain's links (the rule of [`flexhub_chain::modes`], which MuJoCo's
+//!    chains share).
 //!
 //! Error budget (f32 rapier; measured in `tests/linearise.rs` and while
 //! choosing the defaults, N = 16 and 20, `eta` 0 and 10):
@@ -37,14 +39,9 @@
 //! f/4)`, crate docs), like those of a simulated free vibration:
 //! `omega_damped` is what a run oscillates at.
 
-use flexhub_beam::SectionModeShapes;
-use flexhub_chain::modes::MAC_MIN;
-use flexhub_chain::{
-    identify, identify_against, in_frequency_order, ChainError, ChainGeometry, ChainMode, ChainSpec,
-    ParamError, StepMap,
-};
+use flexhub_chain::{BeamReference, ChainGeometry, ChainMode, ChainSpec, ParamError, StepMap};
 use flexhub_check::{check_all, non_negative, Rule};
-use flexhub_exact::{nonuniform, Problem, SectionBeam, SectionProblem};
+use flexhub_exact::Problem;
 
 use crate::chain::RapierChain;
 use crate::{RapierChainError, SpinProfile, MAX_RATIO};
@@ -181,9 +178,22 @@ pub fn linear_modes(
     settings: &LinearSettings,
 ) -> Result<LinearModes, RapierChainError> {
     settings.validate()?;
-    let omega_1 = flexhub_exact::frequencies(problem, 1).map_err(flexhub_chain::ChainError::from)?.omega[0];
-    let (nd, geometry, steps) = nondimensional_map(build, units, problem.eta, omega_1, settings)?;
-    let modes = identify(&nd, &geometry, problem, modes)?;
+    let reference = BeamReference::of_problem(problem, modes)?;
+    identified(build, units, problem.eta, &reference, modes, settings)
+}
+
+/// The chains `build` makes linearised at `eta` and identified against
+/// `reference`.
+fn identified(
+    build: &dyn Fn() -> Result<RapierChain, RapierChainError>,
+    units: ChainUnits,
+    eta: f64,
+    reference: &BeamReference,
+    modes: usize,
+    settings: &LinearSettings,
+) -> Result<LinearModes, RapierChainError> {
+    let (nd, geometry, steps) = nondimensional_map(build, units, eta, reference.omega_1(), settings)?;
+    let modes = reference.identify(&nd, &geometry, modes)?;
     Ok(LinearModes { modes: quiet(modes), steps })
 }
 
@@ -231,20 +241,16 @@ fn nondimensional_map(
 /// Modes `1..=modes` of the chain of `spec` spinning at the nondimensional
 /// rate `eta`, by linearisation: what `flexhub chain --engine rapier` and
 /// the report's rapier chain both call. Each mode is identified by its
-/// shape: a chain with a section table (its nondimensional
-/// [`SectionProblem`], root scales) against the table's own mode shapes at
-/// that spin ([`flexhub_beam::SectionModeShapes`], its Ritz model;
-/// flexhub-exact gives a table's frequencies, not its shapes,
-/// [`flexhub_chain::identify_against`]; where two of the table's shapes
-/// are too alike on the chain's links for the rule to certify a matching
-/// eigenvector, the frequency order, unchecked, [`ChainMode::mac`] 0); any
-/// other against the exact ones ([`linear_modes`]).
+/// shape against the beam of `spec` ([`flexhub_chain::BeamReference::of_spec`]:
+/// the exact shapes, or a section table's own at that spin; where two of
+/// the beam's shapes are too alike on the chain's links for the rule to
+/// certify a matching eigenvector, the frequency order, unchecked,
+/// [`ChainMode::mac`] 0).
 ///
 /// # Errors
 /// Invalid spec, `eta`, `modes` or settings
 /// ([`RapierChainError::InvalidParameter`]), divergence, or a mode not
-/// identified ([`RapierChainError::Chain`]); with a section table,
-/// [`RapierChainError::Beam`] if its mode shapes fail.
+/// identified or a table's mode shapes failed ([`RapierChainError::Chain`]).
 pub fn chain_modes(
     spec: &ChainSpec,
     eta: f64,
@@ -260,39 +266,8 @@ pub fn chain_modes(
     if modes == 0 || modes > spec.links {
         return Err(ParamError::rule("modes", modes as f64, "must be in 1..=links").into());
     }
-    let (alpha, mu) = (spec.hub_radius / spec.length, spec.tip_mass / (spec.rho_a * spec.length));
-    let build = || RapierChain::from_spec(spec);
-    let chain_error = flexhub_chain::ChainError::from;
-    if let Some(table) = &spec.table {
-        let problem = SectionProblem::new(spec.plane, eta, alpha, mu, table).map_err(chain_error)?;
-        let omega_1 = nonuniform::frequencies(&problem, 1).map_err(chain_error)?.omega[0];
-        let (nd, geometry, steps) = nondimensional_map(&build, ChainUnits::of(spec), eta, omega_1, settings)?;
-        // The table's own mode shapes at this spin (its Ritz model: the
-        // exact solver gives a table's frequencies, not its shapes), modes
-        // 1..=modes and the upper neighbour, on the problem's own groups.
-        let m0 = table.mass()[0];
-        let beam = SectionBeam::new((**table).clone(), 1.0, alpha, mu * m0).map_err(chain_error)?;
-        let spin = eta * beam.frequency_scale(spec.plane);
-        let count = (modes + 1).min(flexhub_beam::MAX_BASIS);
-        let shapes = SectionModeShapes::new(&beam, spec.plane, spin, count)?;
-        let shapes = &shapes;
-        let phis: Vec<_> = (0..shapes.len()).map(|k| move |xi: f64| shapes.phi(k, xi)).collect();
-        let reference: Vec<&dyn Fn(f64) -> f64> = phis.iter().map(|phi| phi as &dyn Fn(f64) -> f64).collect();
-        let found = match identify_against(&nd, &geometry, &reference, omega_1, modes) {
-            Ok(found) => found,
-            // The eigenvector matched, but two of the table's shapes are too
-            // alike on these links for the rule to certify it (measured: the
-            // NREL 5 MW blade's flap modes 1 and 2 on 32 equal links): the
-            // frequency order, unchecked (`mac` 0), as without shapes.
-            Err(ChainError::ModeNotIdentified { best_mac, .. }) if best_mac >= MAC_MIN => {
-                in_frequency_order(&nd, omega_1, modes)?
-            }
-            Err(e) => return Err(e.into()),
-        };
-        return Ok(LinearModes { modes: quiet(found), steps });
-    }
-    let problem = Problem::new(spec.plane, eta, alpha, mu).map_err(chain_error)?;
-    linear_modes(&build, ChainUnits::of(spec), &problem, modes, settings)
+    let reference = BeamReference::of_spec(spec, eta, modes)?;
+    identified(&|| RapierChain::from_spec(spec), ChainUnits::of(spec), eta, &reference, modes, settings)
 }
 
 /// The first `modes` nondimensional natural frequencies (`|s|`) of the
