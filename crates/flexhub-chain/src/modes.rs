@@ -65,8 +65,8 @@
 //! mixture of two modes (two eigenvalues so close that the eigenvectors
 //! mix) falls below it.
 
-mod metric;
-mod reference;
+pub mod metric;
+pub mod reference;
 
 pub use metric::BeamMass;
 use metric::Metric;

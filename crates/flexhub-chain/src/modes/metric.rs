@@ -132,9 +132,11 @@ impl Metric {
     fn inner(&self, a: &[Complex<f64>], b: &[Complex<f64>]) -> Complex<f64> {
         let n = a.len();
         let mut sum = Complex::new(0.0, 0.0);
-        for i in 0..n {
-            for k in i.saturating_sub(1)..(i + 2).min(n) {
-                sum += a[i].conj() * self.matrix[(i, k)] * b[k];
+        for (i, ai) in a.iter().enumerate() {
+            // Tridiagonal: neighbours only.
+            let lo = i.saturating_sub(1);
+            for (k, bk) in b.iter().enumerate().take((i + 2).min(n)).skip(lo) {
+                sum += ai.conj() * self.matrix[(i, k)] * bk;
             }
         }
         sum
