@@ -63,7 +63,12 @@
 //! 48 pieces, whose dense eigen-solves make a build of the blade take
 //! 117 ms at n = 4 and 128 ms at n = 8 (criterion bench
 //! `section_build_nrel5mw` of `benches/build.rs`, 2026-12-24, on a machine
-//! shared by four agents); a build is once per beam, not per step.
+//! shared by four agents); a build is once per beam, not per step. A
+//! table of more than 64 pieces keeps 64 of them, at its largest kinks
+//! (`section_basis` docs, "Dense tables"), so the model never exceeds 384
+//! functions: a 20001-station table builds (it asked for 115 GB before
+//! session 14), in a time linear in the station count (the integrals
+//! still visit every station; `tests/section_dense.rs`).
 //!
 //! ## Models
 //!

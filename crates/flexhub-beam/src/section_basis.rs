@@ -20,11 +20,28 @@
 //! A table with two stations (one piece) gets `n + 22` bubbles: its
 //! model is the uniform Ritz source's space (the clamped polynomials of
 //! degree `<= n + 25`), so a uniform table reproduces the uniform bases.
+//!
+//! **Dense tables.** The model's pieces are the table's own only up to
+//! [`MAX_PIECES`] pieces. A longer table (a finite-element or CFD export
+//! of thousands of stations) keeps as breakpoints only the root, the tip
+//! and the [`MAX_PIECES`]` - 1` stations with the largest kinks (jumps of
+//! the slope of `rhoA`, `EI_edge` or `EI_flap`, relative to the column's
+//! largest value; those within the rounding of the tabulated values do not
+//! count, [`KINK_FLOOR`]): at most `6 MAX_PIECES` functions whatever
+//! the station count, where one piece per station made the dense
+//! eigen-solves grow as the cube of the station count (a 20001-station
+//! table asked for 115 GB). The integrals still split at every station, so
+//! the model is of the table as given; only its functions are polynomials
+//! across the stations dropped (smooth there, or with smaller kinks). A
+//! table refined by stations that do not change its piecewise-linear
+//! columns gets the model of the original table, and a linear taper
+//! sampled at any number of stations gets the 2-station table's
+//! (`tests/section_dense.rs`).
 
 use crate::basis::{self, Basis, Galerkin, Shapes};
 use crate::matrices::BeamMatrices;
 use crate::{linalg, BeamError};
-use flexhub_exact::{Plane, SectionBeam};
+use flexhub_exact::{Plane, Section, SectionBeam};
 use nalgebra::{DMatrix, DVector};
 
 /// Functions of a table's model beyond the `n` shapes (the uniform Ritz
@@ -32,6 +49,40 @@ use nalgebra::{DMatrix, DVector};
 const RITZ_EXTRA: usize = 24;
 /// Bubbles per piece at least.
 pub(crate) const MIN_BUBBLES: usize = 4;
+/// Most pieces of a table's model (module docs, "Dense tables"): above the
+/// 48 of the NREL 5 MW blade, whose model is its own table's.
+pub(crate) const MAX_PIECES: usize = 64;
+/// A slope jump at a station counts as a kink only above this many times
+/// the rounding it can carry from the tabulated values,
+/// `eps max|column| (1/h_left + 1/h_right)`.
+pub(crate) const KINK_FLOOR: f64 = 1e3;
+
+/// The breakpoints of a table's model (module docs, "Dense tables").
+fn breakpoints(s: &Section) -> Vec<f64> {
+    let x = s.stations();
+    let pieces = x.len() - 1;
+    if pieces <= MAX_PIECES {
+        return x.to_vec();
+    }
+    let columns = [s.mass(), s.stiffness(Plane::InPlane), s.stiffness(Plane::OutOfPlane)];
+    let scales = columns.map(|c| c.iter().fold(0.0_f64, |a, v| a.max(v.abs())));
+    let kink = |j: usize| {
+        let (hl, hr) = (x[j] - x[j - 1], x[j + 1] - x[j]);
+        let floor = KINK_FLOOR * f64::EPSILON * (1.0 / hl + 1.0 / hr);
+        columns
+            .iter()
+            .zip(scales)
+            .map(|(c, scale)| ((c[j + 1] - c[j]) / hr - (c[j] - c[j - 1]) / hl).abs() / scale)
+            .filter(|&k| k > floor)
+            .fold(0.0_f64, f64::max)
+    };
+    let mut ranked: Vec<(f64, usize)> = (1..pieces).map(|j| (kink(j), j)).filter(|k| k.0 > 0.0).collect();
+    ranked.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    ranked.truncate(MAX_PIECES - 1);
+    let mut keep: Vec<usize> = ranked.into_iter().map(|k| k.1).collect();
+    keep.sort_unstable();
+    std::iter::once(0.0).chain(keep.into_iter().map(|j| x[j])).chain(std::iter::once(1.0)).collect()
+}
 
 /// The piecewise functions of a table's model and shapes made of them
 /// (`coefficients`: functions x shapes).
@@ -106,7 +157,7 @@ pub(crate) struct TableModel {
 impl TableModel {
     /// The model of `beam` for `n` shapes (module docs).
     pub(crate) fn new(beam: &SectionBeam, n: usize) -> Self {
-        let ends = beam.section().stations().to_vec();
+        let ends = breakpoints(beam.section());
         let pieces = ends.len() - 1;
         let wanted = (n + RITZ_EXTRA).saturating_sub(2 * pieces);
         let bubbles = wanted.div_ceil(pieces).max(MIN_BUBBLES);
@@ -247,5 +298,44 @@ impl SectionModeShapes {
         let (mut out, mut scratch) = (Vec::new(), Vec::new());
         self.shapes.eval(xi, &mut out, &mut scratch);
         out.get(k).map_or(f64::NAN, |v| v[0])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A dense table keeps at most `MAX_PIECES` pieces, at its kinks: a
+    /// linear taper at 20001 stations has none (one piece), the NREL 5 MW
+    /// blade refined by linear interpolation keeps exactly its own 49
+    /// stations (each of its 47 interior ones is a kink).
+    #[test]
+    fn dense_tables_keep_their_kinks() {
+        let taper = Section::sampled(20_001, |x| (2.0 - x, 3.0 - 2.0 * x, 4.0 - x)).unwrap();
+        assert_eq!(breakpoints(&taper), vec![0.0, 1.0]);
+        let nrel = Section::from_csv_str(include_str!("../../../models/nrel5mw_blade.csv")).unwrap();
+        let (x, m) = (nrel.stations(), nrel.mass());
+        let (e, f) = (nrel.stiffness(Plane::InPlane), nrel.stiffness(Plane::OutOfPlane));
+        let mut cols = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
+        for j in 0..x.len() - 1 {
+            for i in 0..20 {
+                let t = f64::from(i) / 20.0;
+                for (col, c) in cols.iter_mut().zip([x, m, f, e]) {
+                    col.push(c[j] + t * (c[j + 1] - c[j]));
+                }
+            }
+        }
+        for (col, c) in cols.iter_mut().zip([x, m, f, e]) {
+            col.push(c[c.len() - 1]);
+        }
+        let [xs, ms, fs, es] = cols;
+        let fine = Section::new(xs, ms, fs, es).unwrap();
+        assert_eq!(fine.stations().len(), 961);
+        assert_eq!(breakpoints(&fine), x.to_vec());
+        // Kinks everywhere: the MAX_PIECES - 1 largest, in order.
+        let zigzag = Section::sampled(1001, |x| (1.0 + 0.1 * (x * 1000.0).sin().abs(), 1.0, 1.0)).unwrap();
+        let b = breakpoints(&zigzag);
+        assert_eq!(b.len(), MAX_PIECES + 1);
+        assert!(b.windows(2).all(|p| p[0] < p[1]) && b[0] == 0.0 && b[MAX_PIECES] == 1.0);
     }
 }

@@ -193,7 +193,13 @@ impl Section {
     /// ```
     pub fn integrate(&self, a: f64, b: f64, rule: &GaussLegendre, mut f: impl FnMut(f64, f64)) {
         let (a, b) = (a.clamp(0.0, 1.0), b.clamp(0.0, 1.0));
-        let inner = self.station.iter().copied().filter(|&x| x > a && x < b);
+        // The stations strictly inside (a, b), found by bisection: a
+        // quadrature point's tension integrates from it outwards, so a
+        // scan of every station here made a modal beam's build quadratic
+        // in the station count.
+        let (first, last) =
+            (self.station.partition_point(|&x| x <= a), self.station.partition_point(|&x| x < b));
+        let inner = self.station[first..last.max(first)].iter().copied();
         let mut lo = a;
         for hi in inner.chain([b]) {
             let width = hi - lo;
