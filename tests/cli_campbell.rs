@@ -73,12 +73,16 @@ fn bad_input_is_one_line_and_exit_code_2() {
         vec!["campbell", SCENE, "--rpm", "-5:5:3"],
         vec!["campbell", SCENE, "--modes", "0"],
         vec!["campbell", SCENE, "--modes", "11"],
+        vec!["campbell", SCENE, "--rpm", "20:0:3"],
     ] {
         let (code, out, err) = flexhub(&args);
         assert_eq!(code, 2, "{args:?}: {out}{err}");
         assert!(out.is_empty(), "{args:?} printed {out}");
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
     }
+    // A descending range is named as typed (U3's L5).
+    let (_, _, err) = flexhub(&["campbell", SCENE, "--rpm", "20:0:3"]);
+    assert!(err.contains("`20:0:3`") && err.contains("ascend"), "{err}");
 }
 
 /// The crossings file of `--crossings`: (plane, mode, harmonic, rpm, Hz).

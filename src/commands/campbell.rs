@@ -16,7 +16,8 @@ pub struct CampbellArgs {
     /// Scene file: a beam with a section table (e.g. models/nrel5mw_blade.toml) or a uniform
     /// beam (e.g. models/kane.toml); the tables of other commands in it are left to them.
     pub scene: std::path::PathBuf,
-    /// Rotor speeds as START:STOP:COUNT in rpm (COUNT equally spaced values, both ends included; >= 0).
+    /// Rotor speeds as START:STOP:COUNT in rpm (COUNT equally spaced values, both ends included;
+    /// ascending: 0 <= START < STOP, or START = STOP with COUNT = 1).
     #[arg(long, default_value = "0:20:21", allow_hyphen_values = true)]
     pub rpm: String,
     /// Number of modes per plane, 1..=10 (the modal beam: at most --n).
@@ -69,6 +70,12 @@ fn model(args: &CampbellArgs) -> Result<CampbellModel, CliError> {
 pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
     let beam = flexhub_beam::scene::section_of(&args.scene)?;
     let speeds = parse_range_named("rpm", &args.rpm)?;
+    if speeds.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(CliError::Argument {
+            name: "rpm",
+            reason: format!("`{}`: the speeds must ascend (START < STOP, or COUNT = 1)", args.rpm),
+        });
+    }
     let solver = Solver::new(&beam, model(args)?)?;
     let diagram = Campbell::new(&solver, &speeds, args.modes)?;
     if args.svg.is_some() || args.crossings.is_some() {

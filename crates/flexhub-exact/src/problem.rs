@@ -67,9 +67,13 @@ pub struct Problem {
 /// (the validated range of the solver).
 pub(crate) fn check(name: &'static str, value: f64, max: f64) -> Result<(), ExactError> {
     if flexhub_check::non_negative(name, value)? > max {
-        return Err(
-            ParamError::rule(name, value, "is outside the validated range of the exact solver").into()
-        );
+        let rule = match name {
+            "eta" => "is outside the validated range 0..=1000 of the exact solver",
+            "alpha" => "is outside the validated range 0..=10 of the exact solver",
+            "mu" => "is outside the validated range 0..=100 of the exact solver",
+            _ => "is outside the validated range of the exact solver",
+        };
+        return Err(ParamError::rule(name, value, rule).into());
     }
     Ok(())
 }

@@ -73,5 +73,24 @@ fn error_messages_name_the_parameter() {
     let e = Problem::new(Plane::OutOfPlane, f64::NAN, 0.0, 0.0).unwrap_err();
     assert!(e.to_string().contains("eta"), "{e}");
     let e = Problem::new(Plane::OutOfPlane, 1.0, 0.0, 101.0).unwrap_err();
-    assert!(e.to_string().contains("mu"), "{e}");
+    assert!(e.to_string().contains("mu") && e.to_string().contains("0..=100 "), "{e}");
+    // The range itself is named (U3's L6).
+    let e = Problem::new(Plane::OutOfPlane, 2000.0, 0.0, 0.0).unwrap_err();
+    assert!(e.to_string().contains("0..=1000 "), "{e}");
+    let e = Problem::new(Plane::OutOfPlane, 1.0, 11.0, 0.0).unwrap_err();
+    assert!(e.to_string().contains("0..=10 "), "{e}");
+}
+
+/// `[section]` with both a file and arrays says "not both"; a missing
+/// array is named (U3's L2).
+#[test]
+fn section_scene_errors_name_what_is_wrong() {
+    let dir = std::path::Path::new(".");
+    let beam = "[beam]\nlength = 1.0\n\n[section]\n";
+    let both = format!("{beam}file = \"x.csv\"\nstation = [0.0, 1.0]\nmass = [1.0, 1.0]\n");
+    let e = flexhub_exact::SectionBeam::from_toml_str(&both, dir).unwrap_err().to_string();
+    assert!(e.contains("not both") && e.contains("`station`"), "{e}");
+    let missing = format!("{beam}station = [0.0, 1.0]\nmass = [1.0, 1.0]\nedge = [1.0, 1.0]\n");
+    let e = flexhub_exact::SectionBeam::from_toml_str(&missing, dir).unwrap_err().to_string();
+    assert!(e.contains("`flap` missing"), "{e}");
 }

@@ -8,34 +8,74 @@ fn format_error(line: usize, reason: impl Into<String>) -> ExactError {
     ExactError::SectionFormat { line, reason: reason.into() }
 }
 
-/// The four columns a table needs, found by their header names
-/// (case-insensitive; a name matches when it starts with one of these).
-const COLUMNS: [(&str, [&str; 2]); 4] = [
-    ("station", ["station", "blfract"]),
-    ("mass", ["mass", "bmassden"]),
-    ("flap", ["flap", "flpstff"]),
-    ("edge", ["edge", "edgstff"]),
+/// The four columns a table needs, found by their header names: one of
+/// the names here (case-insensitive), alone or followed by the SI unit
+/// the table is read in (written any of `_kg_per_m`, `(kg/m)`, `[kg/m]`
+/// for the mass per length; `_N_m2`, `(Nm^2)`, `[N m^2]` for the
+/// stiffnesses; `(-)` for the station). A name with another suffix, e.g.
+/// `mass_lb_per_ft` or `mass_moment_of_inertia`, is not the column (until
+/// session 14 a name *starting* with one of these matched, so
+/// `Mass_lb_per_ft` was read as kg/m); if no column is found, the error
+/// names such near misses.
+const COLUMNS: [(&str, [&str; 2], &[&str]); 4] = [
+    ("station", ["station", "blfract"], &["-"]),
+    ("mass", ["mass", "bmassden"], &["kgperm", "kg/m"]),
+    ("flap", ["flap", "flpstff"], &["nm2"]),
+    ("edge", ["edge", "edgstff"], &["nm2"]),
 ];
 
+/// A header name in lower case without spaces: `(name, suffix after the alias)`
+/// for the first alias it starts with.
+fn split_name<'a>(name: &str, aliases: &[&'a str]) -> Option<(&'a str, String)> {
+    let n: String = name.trim().to_ascii_lowercase().chars().filter(|c| !c.is_whitespace()).collect();
+    let alias = aliases.iter().find(|a| n.starts_with(**a))?;
+    Some((alias, n[alias.len()..].to_string()))
+}
+
+/// Whether `suffix` (after an alias) is empty or one of `units`, written
+/// with any of the separators `_ ( ) [ ] ^ * .`.
+fn is_unit(suffix: &str, units: &[&str]) -> bool {
+    let bare: String = suffix.chars().filter(|c| !"_()[]^*.".contains(*c)).collect();
+    bare.is_empty() || units.iter().any(|u| bare == *u)
+}
+
 /// Index of each of [`COLUMNS`] in a header row: exactly one column must
-/// match each (a second match, e.g. `mass` and `mass_moment_of_inertia`,
-/// is an error naming both, never a silent first pick).
+/// match each (a second match, e.g. `mass` and `Mass_kg_per_m`, is an
+/// error naming both, never a silent first pick).
 fn locate(names: &[&str], line: usize) -> Result<[usize; 4], ExactError> {
     let mut at = [0; 4];
-    for (slot, (what, prefixes)) in at.iter_mut().zip(COLUMNS) {
-        let matches = |n: &&str| {
-            let n = n.trim().to_ascii_lowercase();
-            prefixes.iter().any(|p| n.starts_with(p))
-        };
+    for (slot, (what, aliases, units)) in at.iter_mut().zip(COLUMNS) {
+        let matches = |n: &&str| split_name(n, &aliases).is_some_and(|(_, suffix)| is_unit(&suffix, units));
         let mut found = names.iter().enumerate().filter(|(_, n)| matches(n));
-        let (first, name) = found.next().ok_or_else(|| {
-            format_error(line, format!("no `{what}` column (expected one of {prefixes:?})"))
-        })?;
+        let Some((first, name)) = found.next() else {
+            let near: Vec<String> = names
+                .iter()
+                .filter(|n| split_name(n, &aliases).is_some())
+                .map(|n| format!("`{}`", n.trim()))
+                .collect();
+            let unit = match what {
+                "station" => "a fraction of the length, 0 to 1",
+                "mass" => "kg/m",
+                _ => "N m^2",
+            };
+            let hint = if near.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    "; {} start(s) with that name but the rest is not the unit flexhub reads                      ({unit}): convert the values and name the column `{what}`",
+                    near.join(", ")
+                )
+            };
+            return Err(format_error(
+                line,
+                format!("no `{what}` column (expected one of {aliases:?}, optionally with its unit, {unit}){hint}"),
+            ));
+        };
         if let Some((_, other)) = found.next() {
             return Err(format_error(
                 line,
                 format!(
-                    "columns `{}` and `{}` both match `{what}` (names starting with {prefixes:?}): \
+                    "columns `{}` and `{}` both match `{what}` (names {aliases:?}): \
                      rename the one that is not the {what}",
                     name.trim(),
                     other.trim()
@@ -83,10 +123,12 @@ pub(super) fn with_line(e: ExactError, line_of: impl Fn(usize) -> Option<usize>)
 
 impl Section {
     /// Reads a CSV table: a header row naming the columns (`station` or
-    /// `BlFract`, `mass` or `BMassDen...`, `flap` or `FlpStff...`, `edge`
-    /// or `EdgStff...`; others, e.g. the structural twist, are ignored),
-    /// then one row per station. Blank lines and lines starting with `#`
-    /// are skipped.
+    /// `BlFract`, `mass` or `BMassDen`, `flap` or `FlpStff`, `edge` or
+    /// `EdgStff`, each optionally with its SI unit, e.g. `BMassDen_kg_per_m`
+    /// or `flap (N m^2)`; others, e.g. the structural twist, are ignored),
+    /// then one row per station, comma-separated with `.` decimals. Blank
+    /// lines and lines starting with `#` are skipped, and so is a leading
+    /// UTF-8 byte-order mark (a spreadsheet's "CSV UTF-8").
     ///
     /// ```
     /// let csv = "# a tapered link\nstation,mass,flap,edge\n0,2,8,8\n1,1,1,1\n";
@@ -96,20 +138,54 @@ impl Section {
     /// ```
     ///
     /// # Errors
-    /// [`ExactError::SectionFormat`] for a missing column, two columns
-    /// matching one name, or a field that is not a number;
+    /// [`ExactError::SectionFormat`] for a missing column (naming a column
+    /// with another unit), two columns matching one name, a table
+    /// separated by semicolons or tabs, a row with more fields than the
+    /// header (decimal commas), or a field that is not a number;
     /// [`ExactError::InvalidSection`] for bad values (with the value's
     /// line); [`ExactError::SectionShape`] for fewer than two rows.
     pub fn from_csv_str(text: &str) -> Result<Self, ExactError> {
+        // A spreadsheet's "CSV UTF-8" starts with a byte-order mark.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut lines = text
             .lines()
             .enumerate()
             .map(|(i, l)| (i + 1, l.trim()))
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
         let (line, header) = lines.next().ok_or_else(|| format_error(0, "empty table"))?;
+        for (delimiter, name) in [(';', "semicolons"), ('\t', "tabs")] {
+            if header.contains(delimiter) {
+                return Err(format_error(
+                    line,
+                    format!("the header is separated by {name}: the table must be comma-separated"),
+                ));
+            }
+        }
         let names: Vec<&str> = header.split(',').collect();
         let at = locate(&names, line)?;
-        collect(lines.map(|(i, l)| (i, l.split(',').collect())), at)
+        let rows: Vec<(usize, Vec<&str>)> = lines.map(|(i, l)| (i, l.split(',').collect())).collect();
+        for (i, fields) in &rows {
+            if fields.len() > names.len() {
+                let semi = if fields.iter().any(|f| f.contains(';')) { " or semicolons" } else { "" };
+                return Err(format_error(
+                    *i,
+                    format!(
+                        "{} fields but the header names {}: decimal commas (write 0.02, not 0,02){semi} \
+                         in a comma-separated table?",
+                        fields.len(),
+                        names.len()
+                    ),
+                ));
+            }
+            if let Some(f) = fields.iter().find(|f| f.contains(';') || f.contains('\t')) {
+                let name = if f.contains(';') { "semicolons" } else { "tabs" };
+                return Err(format_error(
+                    *i,
+                    format!("`{}` holds {name}: the rows must be comma-separated, as the header", f.trim()),
+                ));
+            }
+        }
+        collect(rows.into_iter(), at)
     }
 
     /// Reads the `DISTRIBUTED BLADE PROPERTIES` table of an OpenFAST
@@ -212,21 +288,52 @@ mod tests {
         );
     }
 
-    /// Two columns starting with one role's name (a trap found by a new
-    /// user: `flap_inertia` was read as the flap stiffness) are refused,
-    /// naming both; one match per role reads as before.
+    /// Column names are the roles' names, alone or with their SI unit (a
+    /// trap found by a new user: `flap_inertia` was read as the flap
+    /// stiffness; another: `Mass_lb_per_ft` as kg/m). Two columns of one
+    /// role are refused, naming both; a near miss is named.
     #[test]
-    fn two_columns_matching_one_name_are_refused() {
-        let trap = "station,mass_moment_of_inertia,mass,flap_inertia,flap,edge\n0,9,1,9,1,1\n1,9,1,9,1,1\n";
-        match Section::from_csv_str(trap) {
+    fn columns_match_by_name_and_unit() {
+        let trap = "station,mass_moment_of_inertia,mass,flap_inertia,flap,edge\n0,9,1,9,2,3\n1,9,1,9,2,3\n";
+        let s = Section::from_csv_str(trap).unwrap();
+        assert_eq!((s.mass(), s.stiffness(crate::Plane::OutOfPlane)), (&[1.0, 1.0][..], &[2.0, 2.0][..]));
+        match Section::from_csv_str("station,mass,Mass_kg_per_m,flap,edge\n0,1,1,1,1\n1,1,1,1,1\n") {
             Err(ExactError::SectionFormat { line: 1, reason }) => {
-                assert!(reason.contains("mass_moment_of_inertia") && reason.contains("`mass`"), "{reason}");
+                assert!(reason.contains("Mass_kg_per_m") && reason.contains("`mass`"), "{reason}");
             }
             other => panic!("expected an ambiguity error, got {other:?}"),
         }
-        let plain = Section::from_csv_str(
-            "BlFract,StrcTwst_deg,BMassDen_kg_per_m,FlpStff,EdgStff\n0,1,2,3,4\n1,1,2,3,4\n",
-        );
-        assert_eq!(plain.unwrap().mass(), &[2.0, 2.0]);
+        match Section::from_csv_str("station,Mass_lb_per_ft,flap,edge\n0,1,1,1\n1,1,1,1\n") {
+            Err(ExactError::SectionFormat { line: 1, reason }) => {
+                assert!(reason.contains("`Mass_lb_per_ft`") && reason.contains("kg/m"), "{reason}");
+            }
+            other => panic!("expected a unit error, got {other:?}"),
+        }
+        for header in [
+            "BlFract,StrcTwst_deg,BMassDen_kg_per_m,FlpStff_N_m2,EdgStff_N_m2",
+            "station (-),twist,mass (kg/m),flap [N m^2],edge (Nm^2)",
+        ] {
+            let plain = Section::from_csv_str(&format!("{header}\n0,1,2,3,4\n1,1,2,3,4\n"));
+            assert_eq!(plain.unwrap().mass(), &[2.0, 2.0], "{header}");
+        }
+    }
+
+    /// Spreadsheet dialects: a byte-order mark is accepted; semicolons, tabs
+    /// and decimal commas are named.
+    #[test]
+    fn csv_dialects() {
+        let s = Section::from_csv_str("\u{feff}station,mass,flap,edge\n0,1,1,1\n1,1,1,1\n").unwrap();
+        assert_eq!(s.stations(), &[0.0, 1.0]);
+        for (text, word) in [
+            ("station;mass;flap;edge\n0;1;1;1\n1;1;1;1\n", "semicolons"),
+            ("station\tmass\tflap\tedge\n0\t1\t1\t1\n1\t1\t1\t1\n", "tabs"),
+            ("station,mass,flap,edge\n0;1;1;1\n1;1;1;1\n", "semicolons"),
+            ("station,mass,flap,edge\n0,0,1,1,1\n0,5,1,1,1\n1,1,1,1\n", "decimal commas"),
+        ] {
+            match Section::from_csv_str(text) {
+                Err(ExactError::SectionFormat { reason, .. }) => assert!(reason.contains(word), "{reason}"),
+                other => panic!("{text:?}: expected a format error, got {other:?}"),
+            }
+        }
     }
 }

@@ -144,11 +144,23 @@ fn parse(text: &str, dir: &Path) -> Result<SectionBeam, Located> {
                 }
             })?
         }
-        _ => {
-            return Err(format_error(
-                header,
-                "[section] needs either `file` or all of `station`, `mass`, `flap`, `edge`",
-            ))
+        (file, station, mass, flap, edge) => {
+            let given = [("station", station.is_some()), ("mass", mass.is_some())];
+            let given = given.into_iter().chain([("flap", flap.is_some()), ("edge", edge.is_some())]);
+            let (arrays, missing): (Vec<_>, Vec<_>) = given.partition(|g| g.1);
+            let names =
+                |v: Vec<(&str, bool)>| v.iter().map(|g| format!("`{}`", g.0)).collect::<Vec<_>>().join(", ");
+            let reason = if file.is_some() {
+                format!("[section] has both `file` and arrays ({}): give one, not both", names(arrays))
+            } else if arrays.is_empty() {
+                "[section] needs either `file` or all of `station`, `mass`, `flap`, `edge`".to_string()
+            } else {
+                format!(
+                    "[section] arrays: {} missing (a table needs `station`, `mass`, `flap` and `edge`)",
+                    names(missing)
+                )
+            };
+            return Err(format_error(header, reason));
         }
     };
     let b = raw.beam;
