@@ -62,7 +62,8 @@ fn locate(names: &[&str], line: usize) -> Result<[usize; 4], ExactError> {
                 String::new()
             } else {
                 format!(
-                    "; {} start(s) with that name but the rest is not the unit flexhub reads                      ({unit}): convert the values and name the column `{what}`",
+                    "; {} start(s) with that name but the rest is not the unit flexhub reads ({unit}): \
+                     convert the values and name the column `{what}`",
                     near.join(", ")
                 )
             };
@@ -305,7 +306,10 @@ mod tests {
         }
         match Section::from_csv_str("station,Mass_lb_per_ft,flap,edge\n0,1,1,1\n1,1,1,1\n") {
             Err(ExactError::SectionFormat { line: 1, reason }) => {
-                assert!(reason.contains("`Mass_lb_per_ft`") && reason.contains("kg/m"), "{reason}");
+                assert!(
+                    reason.contains("`Mass_lb_per_ft`") && reason.contains("reads (kg/m): convert"),
+                    "{reason}"
+                );
             }
             other => panic!("expected a unit error, got {other:?}"),
         }
