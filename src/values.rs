@@ -83,7 +83,7 @@ impl BasisArg {
             crate::commands::only_with(
                 "design-eta",
                 design_eta.is_some(),
-                "a modal beam and --basis rotating",
+                "linear, stiffened or second-order and --basis rotating",
             )?;
         }
         if let Some(eta) = design_eta.filter(|&e| e > flexhub_exact::MAX_ETA) {

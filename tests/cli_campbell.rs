@@ -85,6 +85,63 @@ fn bad_input_is_one_line_and_exit_code_2() {
     assert!(err.contains("`20:0:3`") && err.contains("ascend"), "{err}");
 }
 
+/// The NREL blade's planes differ (its flap-to-edge ratio varies), so an
+/// n-mode basis holds n/2 modes of each: asking for more is said on stderr
+/// (a new user, U3 M5: mode 3 at n = 4 was 17 % high without a word), and
+/// the held modes are the exact ones at rest to the table model's floor
+/// (1e-9: the static basis is the table's modes at rest).
+/// The tapered link's planes are proportional: its static basis serves both.
+#[test]
+fn modes_beyond_what_the_basis_holds_per_plane_are_warned_about() {
+    let (code, out, err) = flexhub(&[
+        "campbell",
+        SCENE,
+        "--rpm",
+        "0:12.1:2",
+        "--model",
+        "stiffened",
+        "--n",
+        "4",
+        "--modes",
+        "3",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("hold the first 2 flap and 2 edge modes") && err.contains("use --n 6"), "{err}");
+    assert_eq!(out.lines().count(), 1 + 2 * 2 * 3);
+    let (_, exact, _) = flexhub(&["campbell", SCENE, "--rpm", "0:0:1", "--modes", "2"]);
+    let (code, held, err) = flexhub(&[
+        "campbell",
+        SCENE,
+        "--rpm",
+        "0:0:1",
+        "--model",
+        "stiffened",
+        "--n",
+        "4",
+        "--modes",
+        "2",
+    ]);
+    assert_eq!((code, err.as_str()), (0, ""));
+    for (a, b) in exact.lines().skip(1).zip(held.lines().skip(1)) {
+        let hz = |l: &str| l.rsplit(',').next().unwrap().parse::<f64>().unwrap();
+        assert!((hz(b) / hz(a) - 1.0).abs() < 1e-9, "{a} vs {b}");
+    }
+    let link = concat!(env!("CARGO_MANIFEST_DIR"), "/models/tapered_link.toml");
+    let (code, _, err) =
+        flexhub(&["campbell", link, "--rpm", "0:300:2", "--model", "stiffened", "--n", "4", "--modes", "3"]);
+    assert_eq!((code, err.as_str()), (0, ""));
+}
+
+/// Past its first edge frequency (about 2700 rpm on the tapered link) the
+/// Linear model has no in-plane frequency: refused in the CLI's words.
+#[test]
+fn the_linear_models_divergence_is_refused_in_the_clis_words() {
+    let link = concat!(env!("CARGO_MANIFEST_DIR"), "/models/tapered_link.toml");
+    let (code, out, err) = flexhub(&["campbell", link, "--rpm", "0:6000:2", "--model", "linear", "--n", "4"]);
+    assert_eq!(code, 2, "{out}");
+    assert!(err.contains("use --model stiffened") && !err.contains("allow_divergence"), "{err}");
+}
+
 /// The crossings file of `--crossings`: (plane, mode, harmonic, rpm, Hz).
 fn crossings_of(args: &[&str], file: &std::path::Path) -> Vec<(String, usize, usize, f64, f64)> {
     let (code, _, err) = flexhub(args);

@@ -76,6 +76,26 @@ fn options_of_the_other_models_are_refused() {
         assert_eq!(code, 2, "{extra:?}: {out}");
         assert!(err.starts_with("flexhub: error:") && err.lines().count() == 1, "{err}");
     }
+    // Counts name the option the user typed, with the number (U3 L4).
+    for (extra, says) in [
+        (
+            &["--model", "stiffened", "--n", "0"][..],
+            "invalid argument `n`: 0 assumed modes: must be in 1..=64",
+        ),
+        (&["--model", "stiffened", "--n", "65"], "invalid argument `n`: 65 assumed modes: must be in 1..=64"),
+        (
+            &["--model", "stiffened", "--n", "1", "--modes", "2"],
+            "invalid argument `modes`: 2: must be in 1..=n = 1..=1",
+        ),
+        (
+            &["--model", "reference", "--n", "4"],
+            "only meaningful with --model linear, stiffened or second-order",
+        ),
+    ] {
+        let (code, _, err) = flexhub(&[&base[..], extra].concat());
+        assert_eq!(code, 2, "{extra:?}");
+        assert!(err.contains(says), "{extra:?}: {err}");
+    }
     // `spinup --ea-ratio` belongs to the extensible models only.
     for model in ["linear", "stiffened", "mujoco", "rapier-chain", "rapier-hook"] {
         let (code, out, err) = flexhub(&["spinup", "--model", model, "--ea-ratio", "1e4", "--t-end", "0.01"]);

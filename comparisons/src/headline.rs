@@ -61,7 +61,10 @@ struct Onset {
 /// An `extremes.csv` row.
 #[derive(Deserialize)]
 struct Extreme {
+    eta: f64,
+    mu: f64,
     setting: String,
+    eigen_rel_err1: String,
     verdict: String,
 }
 
@@ -71,6 +74,9 @@ struct Advised {
     tolerance: f64,
     measured_error: f64,
     predicted_over_measured: f64,
+    cheapest: String,
+    chosen_cost_ns: f64,
+    cheapest_cost_ns: f64,
 }
 
 fn read<T: for<'de> Deserialize<'de>>(dir: &Path, file: &str) -> Result<Vec<T>, ReportError> {
@@ -167,9 +173,23 @@ fn stability(dir: &Path, md: &mut String) -> Result<(), ReportError> {
     let extremes: Vec<Extreme> = read(dir, "extremes.csv")?;
     let stiffened: Vec<&Extreme> = extremes.iter().filter(|e| e.setting.starts_with("Stiffened")).collect();
     let stable = stiffened.iter().filter(|e| e.verdict == "stable").count();
+    // Stable is not accurate: the worst omega_1 error of those runs, said beside it.
+    let worst = stiffened
+        .iter()
+        .filter_map(|e| e.eigen_rel_err1.parse::<f64>().ok().map(|x| (x.abs(), e)))
+        .max_by(|a, b| a.0.total_cmp(&b.0));
+    let accuracy = worst.map_or(String::new(), |(x, e)| {
+        format!(
+            " Stable is not accurate: its omega_1 error there reaches {} (eta = {}, mu = {}).",
+            short(x),
+            e.eta,
+            e.mu
+        )
+    });
     let _ = writeln!(
         md,
-        "The Stiffened modal beam is stable in {stable} of its {} runs at the tested extremes (`extremes.csv`).",
+        "The Stiffened modal beam is stable in {stable} of its {} runs at the tested extremes \
+         (`extremes.csv`).{accuracy}",
         stiffened.len()
     );
     Ok(())
@@ -183,10 +203,18 @@ fn advisor(dir: &Path, md: &mut String) -> Result<(), ReportError> {
         .iter()
         .map(|r| r.predicted_over_measured.max(1.0 / r.predicted_over_measured))
         .fold(1.0, f64::max);
+    let cheapest = rows.iter().filter(|r| r.cheapest == "yes").count();
+    // (a rigid choice costs 0 ns and is its own cheapest)
+    let dearest = rows
+        .iter()
+        .filter(|r| r.cheapest_cost_ns > 0.0)
+        .map(|r| r.chosen_cost_ns / r.cheapest_cost_ns)
+        .fold(1.0, f64::max);
     let _ = writeln!(
         md,
         "The advisor (`flexhub advise`) met its tolerance on {met} of its {} validation scenes, worst \
-         predicted/measured error ratio {worst:.2} (either way).",
+         predicted/measured error ratio {worst:.2} (either way); its choice was the cheapest adequate one of \
+         the measured candidates in {cheapest} of them, and at most {dearest:.1} times its cost in the others.",
         rows.len()
     );
     Ok(())

@@ -7,7 +7,7 @@ use crate::cli::{sig15, CliError};
 use crate::commands::exact::parse_range_named;
 use clap::{Args, ValueEnum};
 use flexhub_beam::campbell::{Campbell, CampbellModel, Solver};
-use flexhub_beam::Model;
+use flexhub_beam::{Model, Plane};
 use std::io::Write;
 
 /// `flexhub campbell`.
@@ -20,13 +20,15 @@ pub struct CampbellArgs {
     /// ascending: 0 <= START < STOP, or START = STOP with COUNT = 1).
     #[arg(long, default_value = "0:20:21", allow_hyphen_values = true)]
     pub rpm: String,
-    /// Number of modes per plane, 1..=10 (the modal beam: at most --n).
+    /// Number of modes per plane, 1..=10 (the modal beam: at most --n; above the n/2 of each plane
+    /// a table with differing planes holds, a warning).
     #[arg(long, default_value_t = 3)]
     pub modes: usize,
     /// Which model gives the frequencies.
     #[arg(long, value_enum, default_value_t = CampbellModelArg::Exact)]
     pub model: CampbellModelArg,
-    /// Assumed modes per plane of the modal beam (linear, stiffened; default 8).
+    /// Assumed modes of the modal beam (linear, stiffened; default 8), shared by both planes: when
+    /// the table's flap-to-edge ratio varies along the span, half come from each plane.
     #[arg(long)]
     pub n: Option<usize>,
     /// Also draw the diagram, with the 1P..6P lines and a table of their
@@ -54,6 +56,12 @@ pub enum CampbellModelArg {
 const DEFAULT_N: usize = 8;
 
 fn model(args: &CampbellArgs) -> Result<CampbellModel, CliError> {
+    if let Some(n) = args.n.filter(|&n| n == 0 || n > flexhub_beam::MAX_BASIS) {
+        return Err(CliError::Argument {
+            name: "n",
+            reason: format!("{n} assumed modes: must be in 1..=64"),
+        });
+    }
     let modal = |model| CampbellModel::Modal { model, n: args.n.unwrap_or(DEFAULT_N) };
     match args.model {
         CampbellModelArg::Exact if args.n.is_some() => Err(CliError::Argument {
@@ -77,7 +85,28 @@ pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
         });
     }
     let solver = Solver::new(&beam, model(args)?)?;
-    let diagram = Campbell::new(&solver, &speeds, args.modes)?;
+    let diagram = Campbell::new(&solver, &speeds, args.modes).map_err(|e| match e {
+        // (the library's advice names its Rust API; say it in the CLI's words)
+        flexhub_beam::BeamError::LinearDivergence { .. } => CliError::Argument {
+            name: "model",
+            reason: "the Linear model has no in-plane frequency at some of these speeds (it diverges above its \
+                     first edge frequency, the model's documented failure): use --model stiffened, or a lower --rpm"
+                .into(),
+        },
+        e => e.into(),
+    })?;
+    let held = [Plane::OutOfPlane, Plane::InPlane].map(|p| solver.modes_held(p));
+    if args.modes > held[0].min(held[1]) {
+        eprintln!(
+            "flexhub: warning: the modal beam's {} modes hold the first {} flap and {} edge modes of this table \
+             (its planes differ: half come from each); the modes above are far less accurate: use --n {} for --modes {}",
+            args.n.unwrap_or(DEFAULT_N),
+            held[0],
+            held[1],
+            2 * args.modes,
+            args.modes
+        );
+    }
     if args.svg.is_some() || args.crossings.is_some() {
         let crossings = diagram.crossings(&solver)?;
         if let Some(path) = &args.svg {

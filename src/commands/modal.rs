@@ -96,6 +96,19 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
         name: "n",
         reason: "the number of assumed modes is required for the modal beams".into(),
     })?;
+    if n == 0 || n > flexhub_beam::MAX_BASIS {
+        return Err(CliError::Argument {
+            name: "n",
+            reason: format!("{n} assumed modes: must be in 1..=64"),
+        });
+    }
+    let modes = args.modes.unwrap_or(n);
+    if modes == 0 || modes > n {
+        return Err(CliError::Argument {
+            name: "modes",
+            reason: format!("{modes}: must be in 1..=n = 1..={n}"),
+        });
+    }
     let basis = args.basis.basis(args.design_eta, args.eta)?;
     let mut req = ModalRequest::new(args.model_args.plane.into(), args.eta);
     req.model = model;
@@ -103,7 +116,7 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
     req.n = n;
     req.alpha = args.model_args.alpha;
     req.mu = args.model_args.mu;
-    req.modes = args.modes.unwrap_or(n);
+    req.modes = modes;
     req.ea_ratio = args.ea_ratio;
     if let Some(m) = args.axial_modes {
         req.axial_modes = m;
@@ -118,8 +131,16 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
 
 /// `(omega, sigma)` of the reference beam about its steady spin.
 fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
-    only_with("n", args.n.is_some(), "linear/stiffened (the reference beam takes --elements)")?;
-    only_with("design-eta", args.design_eta.is_some(), "a modal beam and --basis rotating")?;
+    only_with(
+        "n",
+        args.n.is_some(),
+        "linear, stiffened or second-order (the reference beam takes --elements)",
+    )?;
+    only_with(
+        "design-eta",
+        args.design_eta.is_some(),
+        "linear, stiffened or second-order and --basis rotating",
+    )?;
     only_with("basis", args.basis != BasisArg::Static, "the modal beams (linear, stiffened, second-order)")?;
     only_with("axial-modes", args.axial_modes.is_some(), "second-order --ea-ratio")?;
     let m = &args.model_args;

@@ -190,18 +190,29 @@ fn costs(base: &Scene, curves: &[Box<dyn Family>], studies: &[Study], quick: boo
 
 /// The cheapest setting whose error bound is below `level` at every spin
 /// rate: `(setting, cost)`; settings without a timing are not candidates.
-fn cheapest<'a>(rows: &'a [HierarchyRow], costs: &'a Costs, level: f64) -> Option<(&'a str, f64)> {
-    costs
+/// The cheapest timed setting whose error bound stays below `level` at
+/// every spin, its timing, and the other such settings whose timings
+/// overlap it (`min <=` its `max`): as cheap within the measurement spread.
+fn cheapest<'a>(
+    rows: &'a [HierarchyRow],
+    costs: &'a Costs,
+    level: f64,
+) -> Option<(&'a str, Timing, Vec<&'a str>)> {
+    let mut good: Vec<(&str, Timing)> = costs
         .iter()
-        .filter_map(|(c, t)| Some((c, t.as_ref()?.median)))
+        .filter_map(|(c, t)| Some((c, (*t)?)))
         .filter(|(c, _)| {
             let mine: Vec<&HierarchyRow> =
                 rows.iter().filter(|r| r.knobs == c.knobs && r.setting == c.setting).collect();
             mine.len() == OMEGA_S.len()
                 && mine.iter().all(|r| r.error_bound.num().is_some_and(|e| e <= level))
         })
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(c, m)| (c.setting.as_str(), m))
+        .map(|(c, t)| (c.setting.as_str(), t))
+        .collect();
+    good.sort_by(|a, b| a.1.median.total_cmp(&b.1.median));
+    let (first, timing) = *good.first()?;
+    let ties = good[1..].iter().filter(|(_, t)| t.min <= timing.max).map(|(s, _)| *s).collect();
+    Some((first, timing, ties))
 }
 
 /// Writes `hierarchy_kane.csv` and `timing_hierarchy.csv`; returns the
@@ -248,20 +259,32 @@ pub(super) fn write(
             })
             .collect();
         let cost = cost_of(&costs, setting, knobs);
-        let (median, spread) = cost
-            .map_or(("-".into(), "-".into()), |t| (sci(t.median), format!("{:.0} %", 100.0 * t.spread())));
+        let (median, spread) = cost.map_or(("-".into(), "-".into()), |t| {
+            let over = if t.spread() > MAX_SPREAD { " (above the bound)" } else { "" };
+            (sci(t.median), format!("{:.0} %{over}", 100.0 * t.spread()))
+        });
         let _ = writeln!(md, "| {rung} | {setting} | {} | {median} | {spread} |", errs.join(" | "));
     }
-    md.push_str("\nCheapest setting whose error bound stays below each level at all three spin rates (computed from the table):");
+    let timed: Vec<Timing> = costs.iter().filter_map(|(_, t)| *t).collect();
+    let over = timed.iter().filter(|t| t.spread() > MAX_SPREAD).count();
+    let _ = write!(
+        md,
+        "\n{over} of the {} timed settings spread more than the {:.0} % bound after re-timing (marked): their \
+         costs are known only to that spread. The costs compare within this table (one interleaved run); the \
+         other sections time other loops, so the same step costs differently there.\n\n\
+         Cheapest setting whose error bound stays below each level at all three spin rates (computed from the \
+         table; with the settings whose timings overlap it, as cheap within the spread):",
+        timed.len(),
+        100.0 * MAX_SPREAD
+    );
     for level in LEVELS {
-        let _ = write!(
-            md,
-            " {level:e}: {};",
-            cheapest(rows, &costs, level).map_or("none of the timed settings".into(), |(s, c)| format!(
-                "{s} ({} CPU s / sim s)",
-                sci(c)
-            ))
-        );
+        let pick =
+            cheapest(rows, &costs, level).map_or("none of the timed settings".into(), |(s, t, ties)| {
+                let ties =
+                    if ties.is_empty() { String::new() } else { format!("; as cheap: {}", ties.join(", ")) };
+                format!("{s} ({} CPU s / sim s{ties})", sci(t.median))
+            });
+        let _ = write!(md, " {level:e}: {pick};");
     }
     md.pop();
     md.push_str(".\n\n");

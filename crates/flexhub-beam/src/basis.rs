@@ -77,6 +77,11 @@ pub enum Basis {
     Static,
     /// Exact modes of the spinning beam at the nondimensional rotation
     /// parameter `design_eta = Omega_d sqrt(rhoA l^4 / EI)` (in-plane `EI`).
+    /// On a uniform beam these are the in-plane modes, so with `ei_out !=
+    /// ei` the out-of-plane frequencies are not exact at `Omega_d` (its flap
+    /// modes are the in-plane ones at `Omega_d sqrt(ei / ei_out)`); a
+    /// section table's rotating basis splits between the planes instead and
+    /// holds the first `n/2` modes of each exactly ([`crate::section`]).
     Rotating {
         /// Design rotation parameter `eta_d >= 0` \[-\].
         design_eta: f64,

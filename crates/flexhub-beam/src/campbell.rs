@@ -81,11 +81,13 @@ pub enum CampbellModel {
     /// The exact solver of the table (`flexhub-exact`).
     #[default]
     Exact,
-    /// The modal beam of the table ([`SectionBuilder`]: the table's own static modes) with `n` modes per plane.
+    /// The modal beam of the table ([`SectionBuilder`]: the table's own
+    /// static modes) with `n` modes, shared by the planes (each holds `n/2`
+    /// when the table's planes differ, [`Solver::modes_held`]).
     Modal {
         /// [`Model::Linear`] or [`Model::Stiffened`].
         model: Model,
-        /// Modes per plane.
+        /// Assumed modes (both planes).
         n: usize,
     },
 }
@@ -116,6 +118,14 @@ impl<'a> Solver<'a> {
     #[must_use]
     pub fn beam(&self) -> &SectionBeam {
         self.beam
+    }
+
+    /// How many modes of `plane` the model is built to hold: every mode for
+    /// the exact solver, [`FlexBeam::modes_held`] for a modal beam (half of
+    /// `n` per plane when the table's planes differ).
+    #[must_use]
+    pub fn modes_held(&self, plane: Plane) -> usize {
+        self.modal.as_ref().map_or(usize::MAX, |b| b.modes_held(plane))
     }
 
     /// The first `modes` frequencies in `plane` at the spin `omega` \[rad/s\],

@@ -35,11 +35,15 @@
 //! * [`Basis::Polynomial`] is refused ([`BeamError::SectionUnsupported`]):
 //!   it is for a finite EA, which a table does not take.
 //!
-//! When the planes are proportional (flap-to-edge ratio constant along
-//! the span) the shapes are the in-plane problem's, as a uniform beam's:
-//! at rest they are the modes of both planes; at a design spin the
-//! in-plane ones (a uniform beam's rotating basis is its in-plane modes at
-//! `eta_d` too). When the planes differ, the first `ceil(n/2)` shapes come
+//! When the planes are proportional (flap-to-edge ratio `r` constant along
+//! the span) the static and enriched shapes are the in-plane problem's,
+//! as a uniform beam's: at rest they are the modes of both planes. At a
+//! design spin `Omega_d` the flap modes are the edge modes at
+//! `Omega_d / sqrt(r)`, so the rotating basis shares the in-plane modes
+//! only when `r = 1`; otherwise it splits as below, and holds the first
+//! `n/2` modes of each plane exactly at its design spin (a uniform beam's
+//! rotating basis is its in-plane modes at `eta_d`, [`crate::Basis`]).
+//! When the planes differ, the first `ceil(n/2)` shapes come
 //! from the in-plane problem and the other `floor(n/2)` from the
 //! out-of-plane one (each plane's modes, or its enriched space), made
 //! mass-orthonormal and rotated onto their space's in-plane modes: a
@@ -131,6 +135,9 @@ pub(crate) struct SectionData {
     pub planes: Option<GeneralPlanes>,
     /// The beam's shapes, the table's own ([`crate::section_basis`]).
     pub shapes: TableShapes,
+    /// Whether the shapes are one plane's modes shared by both (else half
+    /// come from each plane, module docs "Basis").
+    pub shared: bool,
 }
 
 /// `L^{-1} K L^{-T}` of each plane (`M = L L^T`): the mass-normalised
@@ -255,12 +262,14 @@ impl SectionBuilder {
         }
     }
 
-    /// Whether the flap-to-edge ratio is constant along the span.
-    fn proportional(&self) -> bool {
+    /// Whether the flap-to-edge ratio is constant along the span, and
+    /// whether it is 1 there too.
+    fn proportional(&self) -> (bool, bool) {
         let s = self.beam.section();
         let (flap, edge) = (s.stiffness(Plane::OutOfPlane), s.stiffness(Plane::InPlane));
         let r0 = flap[0] / edge[0];
-        flap.iter().zip(edge).all(|(f, e)| (f / e - r0).abs() <= PROPORTIONAL * r0)
+        let constant = flap.iter().zip(edge).all(|(f, e)| (f / e - r0).abs() <= PROPORTIONAL * r0);
+        (constant, constant && (r0 - 1.0).abs() <= PROPORTIONAL)
     }
 
     /// Builds the shapes, the matrices and the beam.
@@ -284,15 +293,19 @@ impl SectionBuilder {
         flexhub_check::non_negative("design_eta", self.basis.design_eta())?;
         let model = TableModel::new(&self.beam, self.modes);
         let spin_per_eta = (p.ei / (p.rho_a * p.length.powi(4))).sqrt();
-        let proportional = self.proportional();
-        let shapes = model.shapes(self.basis, self.modes, spin_per_eta, proportional)?;
+        let (proportional, equal) = self.proportional();
+        // Proportional planes `K_z = r K_y` share their modes at rest, but at
+        // a spin `Omega` the flap modes are the edge modes at `Omega / sqrt(r)`:
+        // a rotating basis shares one plane's modes only when `r = 1`.
+        let shared = proportional && (equal || !matches!(self.basis, Basis::Rotating { .. }));
+        let shapes = model.shapes(self.basis, self.modes, spin_per_eta, shared)?;
         let matrices = model.matrices.project(&shapes.coefficients);
         let planes = if proportional { None } else { Some(GeneralPlanes::new(&matrices)?) };
         let mut beam =
             FlexBeam::from_matrices(p, self.basis, (p.alpha(), p.mu()), matrices, self.integrator)?;
         beam.model = self.model;
         beam.allow_divergence = self.allow_divergence;
-        beam.section = Some(Box::new(SectionData { beam: self.beam, planes, shapes }));
+        beam.section = Some(Box::new(SectionData { beam: self.beam, planes, shapes, shared }));
         if self.model == Model::SecondOrder {
             beam.build_second_order(None)?;
         }
@@ -308,6 +321,25 @@ impl FlexBeam {
     #[must_use]
     pub fn section(&self) -> Option<&SectionBeam> {
         self.section.as_ref().map(|s| &s.beam)
+    }
+
+    /// How many of `plane`'s modes the basis is built to hold: all `n` when
+    /// its shapes serve both planes (a uniform beam; a table whose planes
+    /// share their modes), else the first `ceil(n/2)` in-plane and
+    /// `floor(n/2)` out-of-plane modes ([`crate::section`], "Basis"; of the
+    /// static and rotating bases: an enriched space holds about half). Modes
+    /// above it still come out of the eigen-analysis, but far less accurate
+    /// (the NREL 5 MW blade's flap mode 3 at n = 4: 17 % high).
+    #[must_use]
+    pub fn modes_held(&self, plane: Plane) -> usize {
+        let n = self.modes();
+        match &self.section {
+            Some(s) if !s.shared => match plane {
+                Plane::InPlane => n.div_ceil(2),
+                Plane::OutOfPlane => n / 2,
+            },
+            _ => n,
+        }
     }
 
     /// The mass-normalised stiffness of the two planes when they are not

@@ -89,11 +89,16 @@ fn worst_difference(a: &flexhub_beam::FlexBeam, b: &flexhub_beam::FlexBeam) -> f
 
 #[test]
 fn a_uniform_table_has_the_uniform_bases() {
-    let (l, rho, ey, ez, mt, r) = (2.0, 3.0, 5.0e3, 8.0e3, 1.5, 0.4);
-    let table = SectionBeam::new(Section::uniform(rho, ez, ey).unwrap(), l, r, mt).unwrap();
-    let uniform = FlexBeamBuilder::new(l, rho, ey).ei_out(ez).tip_mass(mt).hub_radius(r);
+    let (l, rho, ey, mt, r) = (2.0, 3.0, 5.0e3, 1.5, 0.4);
     let eta = 3.0;
-    for basis in [Basis::Static, Basis::Rotating { design_eta: eta }, Basis::Enriched] {
+    // A uniform beam's rotating basis is its in-plane modes; a table's splits
+    // between planes of different stiffness (`flexhub_beam::section` docs), so
+    // the two agree on a rotating basis only when the planes are equal.
+    for (basis, ez) in
+        [(Basis::Static, 8.0e3), (Basis::Rotating { design_eta: eta }, ey), (Basis::Enriched, 8.0e3)]
+    {
+        let table = SectionBeam::new(Section::uniform(rho, ez, ey).unwrap(), l, r, mt).unwrap();
+        let uniform = FlexBeamBuilder::new(l, rho, ey).ei_out(ez).tip_mass(mt).hub_radius(r);
         for n in [1, 4, 10, 12, 16] {
             let a = SectionBuilder::new(&table).modes(n).basis(basis).build().unwrap();
             let b = uniform.modes(n).basis(basis).build().unwrap();
@@ -300,6 +305,29 @@ fn the_tapered_link_converges_to_the_exact_frequencies() {
     converges("link", &link, Basis::Static, omega, [4, 8, 16]);
     converges("link", &link, Basis::Rotating { design_eta: design_eta(&link, omega) }, 0.0, [4, 8, 16]);
     converges("link", &link, Basis::Enriched, omega, [4, 8, 16]);
+}
+
+/// The link's flap stiffness is half its edge stiffness all along
+/// (proportional planes, `r = 1/2`): its flap modes at a spin are its edge
+/// modes at another spin, so a rotating basis of the edge modes alone left
+/// the flap frequencies off at the design speed (a new user, U3 M1: 2.5e-4
+/// on a uniform table with `r = 1/3` at eta 10). Split between the planes
+/// (`flexhub_beam::section` docs), n = 4 holds the first two modes of each
+/// plane at the design speed to the table model's floor.
+#[test]
+fn a_rotating_basis_of_proportional_planes_is_exact_in_both_at_its_design_speed() {
+    let link = scene("tapered_link.toml");
+    let omega = 30.0;
+    let rotating = Basis::Rotating { design_eta: design_eta(&link, omega) };
+    for plane in [Plane::InPlane, Plane::OutOfPlane] {
+        let exact = link.frequencies_hz(plane, omega, 2).unwrap();
+        let f = basis_hz(&link, rotating, Model::Stiffened, 4, plane, omega, 2);
+        for k in 0..2 {
+            let e = f[k] / exact[k] - 1.0;
+            println!("link rotating {plane:?} Omega = {omega} mode {} n = 4: error {e:.2e}", k + 1);
+            assert!(e > -1e-10 && e < TABLE_FLOOR, "{plane:?} mode {}: {e:e}", k + 1);
+        }
+    }
 }
 
 /// The NREL 5 MW blade at its rated 12.1 rpm: each basis converges from
