@@ -242,3 +242,36 @@ fn scan_rapier_motor_fraction() {
         println!("k {k} c {c}: rapier fraction {}", 1.0 - w);
     }
 }
+
+/// U3 (issue 14, M3): a beam origin 0.3 m off the axis of the hub's
+/// revolute joint (`origin = [0.3, 0, 0]`) ran and blew up silently
+/// (E = -41797 J at 0.3 s): the coupled step turns the beam about the
+/// axis through its frame origin. It is refused, by `check_joints` before
+/// any step and by `step_world`; an origin moved along the axis is on it.
+#[test]
+fn a_frame_origin_off_the_revolute_axis_is_refused() {
+    let off = rotor_frames(Vector::Y, Vector::X, Vector::new(0.3, 0.0, 0.0), 2).expect("frames");
+    let (mut world, mut bodies, hub) = rotor(1.0 / 60.0, 100.0, 0.0, &off);
+    let before = *world.bodies[hub].position();
+    let expect_off = |r: Result<_, FlexBodyError>| match r {
+        Err(FlexBodyError::OriginOffJointAxis { body, distance, tolerance, joint_axis, .. }) => {
+            assert_eq!(body, hub);
+            // f32 frames: 0.3 m to ~1e-7
+            assert!((distance - 0.3).abs() < 1e-6, "{distance}");
+            // sqrt(2e-6) of the reach 5.3 m
+            assert!((tolerance - 2e-6_f64.sqrt() * 5.3).abs() < 1e-12, "{tolerance}");
+            assert!((joint_axis[1] - 1.0).abs() < 1e-6, "{joint_axis:?}");
+        }
+        other => panic!("expected OriginOffJointAxis, got {other:?}"),
+    };
+    expect_off(bodies.check_joints(&world).map(|_| ()));
+    expect_off(bodies.step_world(&mut world));
+    assert_eq!(*world.bodies[hub].position(), before, "nothing stepped");
+    let msg = bodies.step_world(&mut world).expect_err("refused").to_string();
+    assert!(msg.contains("off the axis") && msg.contains("hub_radius"), "{msg}");
+    // along the axis: on it
+    let along = rotor_frames(Vector::Y, Vector::X, Vector::new(0.0, 0.4, 0.0), 2).expect("frames");
+    let (mut world, mut bodies, _) = rotor(1.0 / 60.0, 100.0, 0.0, &along);
+    assert!(bodies.check_joints(&world).expect("on the axis").is_empty());
+    bodies.step_world(&mut world).expect("an origin on the axis steps");
+}

@@ -1,7 +1,7 @@
 //! From the validated tables to rapier: bodies and their colliders,
 //! joints and motors, the MJCF rigid part, and the hooked beams.
 
-use crate::error::name_handles;
+use crate::error::{name_handles, HandleNames};
 use crate::mjcf_check::check_mjcf;
 use crate::tables::{checked, finite3, finite3_or, refused};
 use crate::tables::{BasisWord, BeamEntry, BodyKind, BodyTable, JointKind, JointTable, ModelWord};
@@ -198,7 +198,7 @@ pub(crate) fn insert_joint(
     j: &JointTable,
     names: &Names,
     world: &mut PhysicsWorld,
-) -> Result<(), SceneError> {
+) -> Result<ImpulseJointHandle, SceneError> {
     let b1 = lookup(text, names, &j.body1, "joint.body1")?;
     let b2 = lookup(text, names, &j.body2, "joint.body2")?;
     let a1 = v3(finite3_or(text, &j.anchor1, "joint.anchor1", [0.0; 3])?);
@@ -254,8 +254,7 @@ pub(crate) fn insert_joint(
         }
         apply_motor(text, m.get_ref(), m.span(), &mut joint)?;
     }
-    world.insert_impulse_joint(b1, b2, joint);
-    Ok(())
+    Ok(world.insert_impulse_joint(b1, b2, joint))
 }
 
 /// Sets a motor on the joint's rotation about its axis (rapier's `AngX`);
@@ -435,7 +434,10 @@ pub(crate) fn insert_beam(
     let beam = build_beam(text, base, e)?;
     let handle = beams
         .insert(beam, host, frame, &mut world.bodies, &world.colliders)
-        .map_err(|err| refused(text, "beam.host", &e.host, name_handles(&err.to_string(), names, &[])))?;
+        .map_err(|err| {
+            let named = HandleNames { bodies: names, beams: &[], joints: &[] };
+            refused(text, "beam.host", &e.host, name_handles(&err.to_string(), named))
+        })?;
     if let Some(r) = &e.collider_radius {
         let radius = checked(text, r, positive, "beam.collider_radius")?;
         let set = match contacts {
@@ -447,7 +449,8 @@ pub(crate) fn insert_beam(
         };
         let named = [(e.name.get_ref().clone(), handle)];
         set.insert(beams, &world.bodies, handle, FlexBodyShape::new(radius)).map_err(|err| {
-            refused(text, "beam.collider_radius", r, name_handles(&err.to_string(), names, &named))
+            let named = HandleNames { bodies: names, beams: &named, joints: &[] };
+            refused(text, "beam.collider_radius", r, name_handles(&err.to_string(), named))
         })?;
     }
     Ok(handle)

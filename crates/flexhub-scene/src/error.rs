@@ -1,7 +1,7 @@
 //! [`SimError`], the crate's one error.
 
 use flexhub_beam::SceneError;
-use flexhub_rapier::rapier::prelude::RigidBodyHandle;
+use flexhub_rapier::rapier::prelude::{ImpulseJointHandle, RigidBodyHandle};
 use flexhub_rapier::{FlexBodyError, FlexBodyHandle};
 use thiserror::Error;
 
@@ -44,26 +44,72 @@ pub enum SimError {
     Output(String),
 }
 
-/// `message` with every body and beam handle of the scene written as the
-/// scene's name for it (`` `hub` `` for `RigidBodyHandle(Index { .. })`):
+/// The scene's names for the plugin's handles: bodies and beams by their
+/// `name`, joints by what the scene calls them (an MJCF joint's name; a
+/// `[[joint]]` by its bodies, `` between `ground` and `hub` ``).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct HandleNames<'a> {
+    pub bodies: &'a [(String, RigidBodyHandle)],
+    pub beams: &'a [(String, FlexBodyHandle)],
+    pub joints: &'a [(String, ImpulseJointHandle)],
+}
+
+/// How a `[[joint]]` of `body1` and `body2` is named in messages.
+pub(crate) fn joint_name(body1: &str, body2: &str) -> String {
+    format!("between `{body1}` and `{body2}`")
+}
+
+/// `message` with every body, beam and joint handle of the scene written
+/// as the scene's name for it (`` `hub` `` for `RigidBodyHandle(Index { .. })`):
 /// the one place where the plugin's handles become the user's names, for
 /// step errors, warnings and the errors of attaching a beam. A handle the
 /// scene has no name for (an unnamed MJCF body) is left as it is.
-pub(crate) fn name_handles(
-    message: &str,
-    bodies: &[(String, RigidBodyHandle)],
-    beams: &[(String, FlexBodyHandle)],
-) -> String {
+pub(crate) fn name_handles(message: &str, names: HandleNames<'_>) -> String {
     // (a handle's Debug text is closed by its brackets, so `index: 1`
     // never matches inside `index: 11`)
     let mut out = message.to_string();
-    for (name, handle) in bodies {
+    for (name, handle) in names.bodies {
         out = out.replace(&format!("{handle:?}"), &format!("`{name}`"));
     }
-    for (name, handle) in beams {
+    for (name, handle) in names.beams {
         out = out.replace(&format!("{handle:?}"), &format!("`{name}`"));
+    }
+    for (name, handle) in names.joints {
+        out = out.replace(&format!("{handle:?}"), name);
     }
     out
+}
+
+/// The scene's wording of a frame the coupled step cannot honour
+/// ([`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`]):
+/// the beam's scene field to change (`axis`, `origin`) and the message;
+/// `None` for other errors.
+pub(crate) fn frame_error(err: &FlexBodyError, names: HandleNames<'_>) -> Option<(&'static str, String)> {
+    let named = |m: String| name_handles(&m, names);
+    let fmt = |v: &[f64; 3]| format!("[{:.6}, {:.6}, {:.6}]", v[0], v[1], v[2]);
+    match err {
+        FlexBodyError::FrameOffJointAxis { beam, body, joint, cos, frame_z, joint_axis } => Some((
+            "axis",
+            named(format!(
+                "beam {beam:?}: its `axis` ({} in the world) is not along the axis {} of the revolute joint \
+                 {joint:?} (|cos| = {cos:.6}); the beam turns with its host {body:?} about its `axis`, so set \
+                 `axis` of beam {beam:?} to the joint's axis (in the host's frame)",
+                fmt(frame_z),
+                fmt(joint_axis)
+            )),
+        )),
+        FlexBodyError::OriginOffJointAxis { beam, body, joint, distance, tolerance, axis_point, .. } => Some((
+            "origin",
+            named(format!(
+                "beam {beam:?}: its `origin` is {distance:.6} m off the axis of the revolute joint {joint:?} \
+                 (through {} in the world; tolerance {tolerance:.3e} m); the beam turns with its host {body:?} \
+                 about the axis through its `origin`, so put `origin` of beam {beam:?} on the joint's axis and \
+                 give the clamp's distance from the axis as `hub_radius`",
+                fmt(axis_point)
+            )),
+        )),
+        _ => None,
+    }
 }
 
 impl From<SceneError> for SimError {

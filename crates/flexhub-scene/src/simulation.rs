@@ -2,7 +2,7 @@
 //! the stepping loop with one [`Row`] per [`OUTPUT_INTERVAL`].
 
 use crate::build::{apply_motor, insert_beam, insert_body, insert_joint, insert_mjcf, Names};
-use crate::error::name_handles;
+use crate::error::{frame_error, joint_name, name_handles, HandleNames};
 use crate::record::Row;
 use crate::tables::{checked, finite3, refused, SceneFile};
 use crate::SimError;
@@ -11,7 +11,7 @@ use flexhub_beam::{check_step_budget, SceneError};
 use flexhub_check::positive;
 use flexhub_rapier::contact::FlexContactSet;
 use flexhub_rapier::rapier::prelude::*;
-use flexhub_rapier::{FlexBodyHandle, FlexBodySet, FlexBodyWarning};
+use flexhub_rapier::{FlexBodyError, FlexBodyHandle, FlexBodySet, FlexBodyWarning};
 use std::path::Path;
 
 /// Time between two output rows \[s\].
@@ -37,6 +37,8 @@ pub struct Simulation {
     pub beam_names: Vec<(String, FlexBodyHandle)>,
     /// The scene's end time \[s\].
     pub t_end: f64,
+    /// Joints as messages name them (MJCF names; `[[joint]]`s by their bodies).
+    joint_names: Vec<(String, ImpulseJointHandle)>,
     dt: f64,
     steps: u64,
     pub(crate) pending_warnings: Vec<String>,
@@ -118,10 +120,11 @@ impl Simulation {
     pub fn from_toml_str(text: &str, base: &Path) -> Result<Self, SimError> {
         let file: SceneFile = toml::from_str(text).map_err(|e| SceneError::parse(text, &e))?;
         let mut world = PhysicsWorld::new();
-        let (mut names, mut mjcf_gravity) = (Names::new(), None);
+        let (mut names, mut mjcf_gravity, mut joint_names) = (Names::new(), None, Vec::new());
         if let Some(m) = &file.mjcf {
             let (bodies, joints, gravity) = insert_mjcf(text, base, m, &mut world)?;
             (names, mjcf_gravity) = (bodies, Some(gravity));
+            joint_names.extend(joints.iter().map(|(n, &h)| (format!("`{n}`"), h)));
             for motor in &m.motor {
                 let Some(name) = &motor.joint else {
                     return Err(SceneError::field("mjcf.motor.joint", "an MJCF motor needs `joint`").into());
@@ -156,7 +159,8 @@ impl Simulation {
             insert_body(text, b, &mut names, &mut world)?;
         }
         for j in &file.joints {
-            insert_joint(text, j, &names, &mut world)?;
+            let h = insert_joint(text, j, &names, &mut world)?;
+            joint_names.push((joint_name(j.body1.get_ref(), j.body2.get_ref()), h));
         }
         let (mut beams, mut contacts, mut beam_names) = (FlexBodySet::new(), None, Vec::new());
         for e in &file.beams {
@@ -172,6 +176,27 @@ impl Simulation {
             let h = insert_beam(text, base, e, &names, &mut world, &mut beams, &mut contacts)?;
             beam_names.push((e.name.get_ref().clone(), h));
         }
+        // A frame the coupled step cannot honour, at its field (the step
+        // would refuse it at t = 0; motor warnings come with the rows).
+        if let Err(err) = beams.check_joints(&world) {
+            let named = HandleNames { bodies: &names, beams: &beam_names, joints: &joint_names };
+            let beam = match &err {
+                FlexBodyError::FrameOffJointAxis { beam, .. } | FlexBodyError::OriginOffJointAxis { beam, .. } => {
+                    beam_names.iter().position(|(_, h)| h == beam)
+                }
+                _ => None,
+            };
+            if let (Some((field, message)), Some(k)) = (frame_error(&err, named), beam) {
+                let e = &file.beams[k];
+                return Err(match (field, &e.origin) {
+                    ("axis", _) => refused(text, "beam.axis", &e.axis, message),
+                    (_, Some(origin)) => refused(text, "beam.origin", origin, message),
+                    // (the default origin, off a joint whose anchor is elsewhere)
+                    (_, None) => refused(text, "beam.origin", &e.name, message),
+                }
+                .into());
+            }
+        }
         Ok(Self {
             world,
             beams,
@@ -179,6 +204,7 @@ impl Simulation {
             body_names: names,
             beam_names,
             t_end,
+            joint_names,
             dt,
             steps: 0,
             pending_warnings: Vec::new(),
@@ -217,9 +243,11 @@ impl Simulation {
             Some(c) => c.step_world(&mut self.beams, &mut self.world),
             None => self.beams.step_world(&mut self.world),
         };
+        let names = HandleNames { bodies: &self.body_names, beams: &self.beam_names, joints: &self.joint_names };
         result.map_err(|source| SimError::Step {
             time: self.time(),
-            message: name_handles(&source.to_string(), &self.body_names, &self.beam_names),
+            message: frame_error(&source, names)
+                .map_or_else(|| name_handles(&source.to_string(), names), |(_, message)| message),
             source,
         })?;
         self.steps += 1;
@@ -236,7 +264,7 @@ impl Simulation {
                     // (no commas: the text is one CSV field)
                     (name, format!("{name}: joint motor gain per step {gain:.3} > 2 (hub rate alternates; dt <= {limit_dt:.3e} s)"))
                 }
-                other => ("", name_handles(&other.to_string(), &self.body_names, &self.beam_names)),
+                other => ("", name_handles(&other.to_string(), names)),
             };
             if !self.pending_warnings.iter().any(|p| p.starts_with(&format!("{name}:"))) {
                 self.pending_warnings.push(text);

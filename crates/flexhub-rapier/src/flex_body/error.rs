@@ -237,6 +237,35 @@ pub enum FlexBodyError {
         /// The joint's free axis (world).
         joint_axis: [f64; 3],
     },
+    /// A beam's frame origin is off the axis line of a revolute joint of
+    /// its spin-axis host: the coupled step turns the beam about the axis
+    /// through its frame origin (its balance is the angular momentum
+    /// about that line, theory page, H7), so the model cannot honour the
+    /// offset ([`FlexBodySet::step_world`](crate::FlexBodySet::step_world) checks every step,
+    /// [`FlexBodySet::check_joints`](crate::FlexBodySet::check_joints) on demand). The tolerance
+    /// is the axis check's: the tip moves by `sqrt(2e-6)` of the beam's
+    /// reach (`hub_radius + length`) within it.
+    #[error(
+        "beam {beam:?} on host {body:?}: its frame origin {origin:?} (world) is {distance} m off the axis of          revolute joint {joint:?} (through {axis_point:?} along {joint_axis:?}; tolerance {tolerance} m); the          coupled step turns the beam about the axis through its frame origin, so put the origin on the joint          axis and give the clamp's distance from the axis as the beam's hub_radius"
+    )]
+    OriginOffJointAxis {
+        /// The beam.
+        beam: FlexBodyHandle,
+        /// The host.
+        body: RigidBodyHandle,
+        /// The joint.
+        joint: ImpulseJointHandle,
+        /// The frame origin's distance from the axis line \[m\].
+        distance: f64,
+        /// The largest distance accepted \[m\].
+        tolerance: f64,
+        /// The frame origin (world).
+        origin: [f64; 3],
+        /// The joint's anchor on the host (world): a point of the axis line.
+        axis_point: [f64; 3],
+        /// The joint's free axis (world).
+        joint_axis: [f64; 3],
+    },
     /// In strict mode ([`FlexBodySet::set_strict`](crate::FlexBodySet::set_strict)): a joint motor on a
     /// spin-axis host's revolute joint acts after the coupled step, as an
     /// explicit damper on the hub's rate, with a gain per step `G / J_N`

@@ -7,10 +7,11 @@
 
 use super::checks::AXIS_TOLERANCE;
 use super::set::{slot, Host, Slot};
-use super::{FlexBodyError, FlexBodyWarning};
+use super::FlexBodySet;
+use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, vec_in, world_inertia};
 use crate::rapier::dynamics::{
-    ImpulseJoint, ImpulseJointSet, JointAxesMask, MotorModel, RigidBody, RigidBodyHandle, RigidBodySet,
+    ImpulseJoint, ImpulseJointHandle, ImpulseJointSet, JointAxesMask, MotorModel, RigidBody, RigidBodyHandle, RigidBodySet,
 };
 use crate::rapier::pipeline::PhysicsWorld;
 use nalgebra::{Isometry3, Vector3};
@@ -37,6 +38,30 @@ fn revolute_axis(joint: &ImpulseJoint, on_body1: bool, rb: &RigidBody) -> Option
 }
 
 type Vec3Mask = [bool; 3];
+
+impl FlexBodySet {
+    /// What [`FlexBodySet::step_world`] checks of the joints before each
+    /// step, on demand (a scene loader calls it once its joints are in, so
+    /// that a frame the coupled step cannot honour is refused before the
+    /// first step): for every dynamic spin-axis host and each of its
+    /// enabled revolute impulse joints, every beam's frame `z` along the
+    /// joint's free axis ([`FlexBodyError::FrameOffJointAxis`]) and its
+    /// origin on the axis line ([`FlexBodyError::OriginOffJointAxis`]);
+    /// a motor on that axis whose explicit gain per step passes
+    /// [`MOTOR_GAIN_LIMIT`] at the world's `dt` is returned as a warning
+    /// (an error in strict mode).
+    ///
+    /// # Errors
+    /// The first of those found.
+    pub fn check_joints(&self, world: &PhysicsWorld) -> Result<Vec<FlexBodyWarning>, FlexBodyError> {
+        let substeps = match world.integration_parameters.num_solver_iterations {
+            0 => 4,
+            n => n,
+        };
+        let dt = f64::from(world.integration_parameters.dt);
+        check_hosts(world, &self.hosts, &self.slots, (dt, substeps), self.strict)
+    }
+}
 
 /// [`check_joints`] for every dynamic spin-axis host: the motor warnings,
 /// or the first error (in `strict` mode a motor warning is one).
@@ -84,6 +109,8 @@ pub(super) fn check_joints(
             continue;
         }
         let Some((k, axis)) = revolute_axis(joint, b1 == body, rb) else { continue };
+        let local = if b1 == body { &joint.data.local_frame1 } else { &joint.data.local_frame2 };
+        let anchor = (pose * iso(local)).translation.vector;
         for &beam in &host.beams {
             let Some(b) = slot(slots, beam) else { continue };
             let z = (pose * b.frame).rotation * Vector3::z();
@@ -98,6 +125,7 @@ pub(super) fn check_joints(
                     joint_axis: [axis.x, axis.y, axis.z],
                 });
             }
+            check_origin(b, (beam, body, handle), &(pose * b.frame).translation.vector, (&anchor, &axis))?;
         }
         let other = bodies.get(if b1 == body { b2 } else { b1 });
         if let Err((gain, limit_dt)) =
@@ -113,6 +141,35 @@ pub(super) fn check_joints(
         }
     }
     Ok(warning)
+}
+
+/// [`FlexBodyError::OriginOffJointAxis`] for a beam whose frame origin `o`
+/// (world) lies farther from the joint's axis line (through `anchor`
+/// along the unit `axis`) than the axis check allows the tip to move: the
+/// angle `sqrt(2 AXIS_TOLERANCE)` times the beam's reach.
+fn check_origin(
+    b: &FlexBody,
+    (beam, body, joint): (FlexBodyHandle, RigidBodyHandle, ImpulseJointHandle),
+    o: &Vector3<f64>,
+    (anchor, axis): (&Vector3<f64>, &Vector3<f64>),
+) -> Result<(), FlexBodyError> {
+    let r = o - anchor;
+    let distance = (r - axis * axis.dot(&r)).norm();
+    let p = b.beam.parameters();
+    let tolerance = (2.0 * AXIS_TOLERANCE).sqrt() * (p.hub_radius + p.length);
+    if distance <= tolerance {
+        return Ok(());
+    }
+    Err(FlexBodyError::OriginOffJointAxis {
+        beam,
+        body,
+        joint,
+        distance,
+        tolerance,
+        origin: [o.x, o.y, o.z],
+        axis_point: [anchor.x, anchor.y, anchor.z],
+        joint_axis: [axis.x, axis.y, axis.z],
+    })
 }
 
 /// The motor check of [`check_joints`]: `Err((gain, dt limit))` when the

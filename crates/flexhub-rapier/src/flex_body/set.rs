@@ -8,7 +8,7 @@ use super::free_coupling::{FreeCoupling, FreeMotion};
 use super::free_step::{FreeStepWork, HostCoupling};
 use super::joint_checks::check_hosts;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
-use crate::convert::{iso, rb_rotation, vec_in, world_inertia};
+use crate::convert::{iso, rb_rotation, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{
     RigidBody, RigidBodyAdditionalMassProps, RigidBodyHandle, RigidBodySet, RigidBodyType,
 };
@@ -81,7 +81,7 @@ pub(super) enum Slot {
 /// The set that owns hooked beams (rapier-style: insert returns a `Copy` handle).
 #[derive(Debug, Default)]
 pub struct FlexBodySet {
-    slots: Vec<Slot>,
+    pub(super) slots: Vec<Slot>,
     free: Vec<u32>,
     pub(super) hosts: HashMap<RigidBodyHandle, Host>,
     len: usize,
@@ -305,6 +305,18 @@ impl FlexBodySet {
     /// hosts keep their own: their motion is the user's, and rapier turns
     /// a velocity-based kinematic body about its centre of mass, which the
     /// beams' mass would move off the body's own (issue 14).
+    ///
+    /// A dynamic host keeps its motion: rapier's `linvel` is the velocity
+    /// of the centre of mass, which the fold moves (one beam, or blades
+    /// that do not balance), so it is set to the velocity the host's
+    /// rigid motion gives the new centre, `v + omega x (c_new - c_old)`.
+    /// Every point of the host then moves as before, the attached rigid
+    /// beam with it, as its undeformed initial state says. Without this a
+    /// one-blade hub given only `angvel` turned about its old centre,
+    /// off its joint: the joint's first impulse took 13 % of the energy
+    /// at `dt = 1e-4`, and the coupled step turned that jump into noise
+    /// at `dt = 5e-3` (issue 14, the scene README's example: the energy
+    /// 867 -> 1593 J in 1 s).
     fn refold(&self, body: RigidBodyHandle, bodies: &mut RigidBodySet, colliders: &ColliderSet) {
         let (Some(host), Some(rb)) = (self.hosts.get(&body), bodies.get_mut(body)) else { return };
         let mut total = host.user_additional;
@@ -313,8 +325,14 @@ impl FlexBodySet {
                 total += rigid_mass_properties(&b.beam).transform_by(&b.frame_pose);
             }
         }
+        let old_centre = rb.center_of_mass();
         rb.set_additional_mass_properties(total, true);
         rb.recompute_mass_properties_from_colliders(colliders);
+        if host.body_type == RigidBodyType::Dynamic {
+            let shift = vec_in(rb.center_of_mass()) - vec_in(old_centre);
+            let v = vec_in(rb.linvel()) + vec_in(rb.angvel()).cross(&shift);
+            rb.set_linvel(vec_out(&v), false);
+        }
     }
 
     /// The beam of `handle`.
@@ -438,14 +456,14 @@ impl FlexBodySet {
     /// "Stepping").
     ///
     /// Before the step it checks each spin-axis host's revolute impulse
-    /// joints: every beam's frame `z` along the joint's axis, and the
-    /// joint's motor within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint
+    /// joints ([`FlexBodySet::check_joints`]): every beam's frame `z` along
+    /// the joint's axis and its origin on it, and the joint's motor within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint
     /// motors"; else a warning, [`FlexBodyWarning::MotorGainTooHigh`]).
     ///
     /// # Errors
     /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`],
-    /// [`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::MotorGainTooHigh`] (strict mode).
-    /// rapier is not stepped on error.
+    /// [`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`],
+    /// [`FlexBodyError::MotorGainTooHigh`] (strict mode). rapier is not stepped on error.
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), FlexBodyError> {
         for (&body, host) in &self.hosts {
             let rb = world.bodies.get(body).ok_or(FlexBodyError::MissingBody { body })?;
