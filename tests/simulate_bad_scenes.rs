@@ -4,7 +4,8 @@
 //! `F`): ...`), one test per kind of mistake: malformed TOML, unknown and
 //! missing fields, a bad word, a bad number, a bad beam property,
 //! contradicting or missing shape data, unknown body and joint names, a
-//! step that is not positive, a degenerate beam frame,
+//! step that is not positive, a degenerate beam frame, a beam frame off
+//! its host's joint axis (its `axis` or its `origin`),
 //! a beam the plugin refuses to attach, an MJCF file that cannot be loaded;
 //! and a bad command-line option or an unreadable file, named as such.
 
@@ -161,32 +162,63 @@ fn a_beam_direction_along_its_axis_is_refused() {
 }
 
 #[test]
-fn a_beam_the_plugin_refuses_is_named_at_the_first_step() {
+fn a_beam_the_plugin_refuses_is_located_at_its_axis() {
     // A second beam on the same jointed dynamic hub whose base z is not
-    // parallel to the first one's (the plugin's `NonParallelAxes`). Since
-    // free hosts accept any frame, the plugin decides at the first step,
-    // once it sees the joint; the error then names the step time and the
-    // rule, not the scene line.
+    // parallel to the first one's (the plugin's `NonParallelAxes`, which
+    // it decides at the first step). It is also off the revolute joint's
+    // axis, which the scene checks once its joints and beams are in
+    // (`FlexBodySet::check_joints`): refused at the beam's `axis`.
     let second =
         "\n[[beam]]\nname = \"skew\"\nhost = \"hub\"\naxis = [1.0, 0.0, 0.0]\ndirection = [0.0, 0.0, 1.0]\n\
                   [beam.properties]\nlength = 5.0\nrho_a = 10.0\nei = 1.0e6\n";
-    let (code, _, err) = run("plugin", &format!("{GOOD}{second}"), &[]);
+    let (code, path, err) = run("plugin", &format!("{GOOD}{second}"), &[]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.starts_with("flexhub: error: step at t = 0 s: "), "{err}");
-    // (the skew beam is also off the revolute joint's axis, which the
-    // plugin checks first)
-    assert!(err.contains("is not along the axis") && err.contains("revolute joint"), "{err}");
+    let line = GOOD.lines().count() + 5;
+    let head = format!("flexhub: error: {path}: scene error at line {line}, column 8 (field `beam.axis`)");
+    assert!(err.starts_with(&head), "{err}\nexpected {head}");
+    assert!(
+        err.contains("beam `skew`: its `axis`") && err.contains("revolute joint between `ground` and `hub`"),
+        "{err}"
+    );
 }
 
 #[test]
-fn a_beam_off_its_hosts_joint_axis_is_refused_at_the_first_step() {
-    // the z-up habit on the Y-up rotor: the beam turns about z, the joint about y
+fn a_beam_off_its_hosts_joint_axis_is_located_at_its_axis() {
+    // the z-up habit on the Y-up rotor: the beam turns about z, the joint
+    // about y. The message names the joint by its bodies and the fix by
+    // the scene's field (U3, M3: it showed `ImpulseJointHandle(Index {..})`
+    // and Rust-API advice)
     let text = GOOD.replacen("axis = [0.0, 1.0, 0.0]\ndirection", "axis = [0.0, 0.0, 1.0]\ndirection", 1);
     assert_ne!(text, GOOD);
-    let (code, _, err) = run("off_axis", &text, &[]);
+    let (code, path, err) = run("off_axis", &text, &[]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.starts_with("flexhub: error: step at t = 0 s: "), "{err}");
-    assert!(err.contains("is not along the axis") && err.contains("frame_about"), "{err}");
+    let head = format!("flexhub: error: {path}: scene error at line 25, column 8 (field `beam.axis`)");
+    assert!(err.starts_with(&head), "{err}\nexpected {head}");
+    assert!(err.contains("revolute joint between `ground` and `hub`"), "{err}");
+    assert!(err.contains("set `axis` of beam `blade` to the joint's axis"), "{err}");
+    assert!(!err.contains("Index") && !err.contains("frame_about"), "{err}");
+}
+
+#[test]
+fn a_beam_origin_off_its_hosts_joint_axis_is_located_at_its_origin() {
+    // U3 (issue 14, M3): `origin = [0.3, 0, 0]` on a spinning jointed hub
+    // ran silently to E = -41797 J at 0.3 s
+    refused(
+        "origin",
+        "axis = [0.0, 1.0, 0.0]\ndirection",
+        "origin = [0.3, 0.0, 0.0]\naxis = [0.0, 1.0, 0.0]\ndirection",
+        25,
+        "beam.origin",
+        "beam `blade`: its `origin` is 0.300000 m off the axis of the revolute joint between `ground` and `hub`",
+    );
+    // on the axis, away from the hub's centre: runs
+    let text = GOOD.replacen(
+        "axis = [0.0, 1.0, 0.0]\ndirection",
+        "origin = [0.0, 0.2, 0.0]\naxis = [0.0, 1.0, 0.0]\ndirection",
+        1,
+    );
+    let (code, _, err) = run("origin_on_axis", &text, &[]);
+    assert_eq!(code, 0, "{err}");
 }
 
 #[test]

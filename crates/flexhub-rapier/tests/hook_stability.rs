@@ -17,7 +17,7 @@
 //! a velocity motor (robot-arm-like, gravity on) likewise.
 use ::nalgebra::DVector;
 use flexhub_beam::{BaseMotion, FlexBeamBuilder, Integrator, SpinProfile};
-use flexhub_rapier::flex_body::FlexBodySet;
+use flexhub_rapier::flex_body::{FlexBodySet, FlexBodyWarning};
 use flexhub_rapier::rapier::prelude::*;
 
 mod support;
@@ -109,23 +109,23 @@ fn motor_driven_arm_with_unresolved_modes_stays_bounded() {
         let ground = world.insert_body(RigidBodyBuilder::fixed());
         let link =
             world.insert_body(RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false));
-        world.insert_collider(ColliderBuilder::cuboid(0.5, 0.1, 0.1).density(500.0), Some(link));
+        // (density 2000: with the clamp on the joint's axis the stiff motor's
+        // gain per step is within the limit 2, theory page "Joint motors";
+        // at 500 it is 2.76 and the rate alternates)
+        world.insert_collider(ColliderBuilder::cuboid(0.5, 0.1, 0.1).density(2000.0), Some(link));
         let joint = RevoluteJointBuilder::new(Vector::Z).motor_velocity(1.5, 5000.0).motor_max_force(4000.0);
         world.insert_impulse_joint(ground, link, joint);
         let mut beams = FlexBodySet::new();
-        let b = FlexBeamBuilder::new(2.0, 0.8, 400.0).modes(modes).build().unwrap();
-        let handle = beams
-            .insert(
-                b,
-                link,
-                Pose::from_translation(Vector::new(0.5, 0.0, 0.0)),
-                &mut world.bodies,
-                &world.colliders,
-            )
-            .unwrap();
+        // The clamp at the link's end, 0.5 m out: the frame's origin stays
+        // on the joint's axis (an origin off it is refused,
+        // `OriginOffJointAxis`), the offset is the beam's hub radius.
+        let b = FlexBeamBuilder::new(2.0, 0.8, 400.0).hub_radius(0.5).modes(modes).build().unwrap();
+        let handle = beams.insert(b, link, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
         let (mut early, mut late) = (0.0_f64, 0.0_f64);
         for k in 0..600 {
             beams.step_world(&mut world).unwrap();
+            let gain = |w: &FlexBodyWarning| matches!(w, FlexBodyWarning::MotorGainTooHigh { .. });
+            assert!(!beams.warnings().iter().any(gain), "{:?}", beams.warnings());
             let [_, y, z] = beams[handle].beam().tip_deflection();
             let peak = if k < 400 { &mut early } else { &mut late };
             *peak = peak.max(y.abs()).max(z.abs());

@@ -432,12 +432,10 @@ pub(crate) fn insert_beam(
     let host = lookup(text, names, &e.host, "beam.host")?;
     let frame = frame_of(text, e)?;
     let beam = build_beam(text, base, e)?;
-    let handle = beams
-        .insert(beam, host, frame, &mut world.bodies, &world.colliders)
-        .map_err(|err| {
-            let named = HandleNames { bodies: names, beams: &[], joints: &[] };
-            refused(text, "beam.host", &e.host, name_handles(&err.to_string(), named))
-        })?;
+    let handle = beams.insert(beam, host, frame, &mut world.bodies, &world.colliders).map_err(|err| {
+        let named = HandleNames { bodies: names, beams: &[], joints: &[] };
+        refused(text, "beam.host", &e.host, name_handles(&err.to_string(), named))
+    })?;
     if let Some(r) = &e.collider_radius {
         let radius = checked(text, r, positive, "beam.collider_radius")?;
         let set = match contacts {

@@ -181,7 +181,8 @@ impl Simulation {
         if let Err(err) = beams.check_joints(&world) {
             let named = HandleNames { bodies: &names, beams: &beam_names, joints: &joint_names };
             let beam = match &err {
-                FlexBodyError::FrameOffJointAxis { beam, .. } | FlexBodyError::OriginOffJointAxis { beam, .. } => {
+                FlexBodyError::FrameOffJointAxis { beam, .. }
+                | FlexBodyError::OriginOffJointAxis { beam, .. } => {
                     beam_names.iter().position(|(_, h)| h == beam)
                 }
                 _ => None,
@@ -243,7 +244,8 @@ impl Simulation {
             Some(c) => c.step_world(&mut self.beams, &mut self.world),
             None => self.beams.step_world(&mut self.world),
         };
-        let names = HandleNames { bodies: &self.body_names, beams: &self.beam_names, joints: &self.joint_names };
+        let names =
+            HandleNames { bodies: &self.body_names, beams: &self.beam_names, joints: &self.joint_names };
         result.map_err(|source| SimError::Step {
             time: self.time(),
             message: frame_error(&source, names)

@@ -11,7 +11,8 @@ use super::FlexBodySet;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, vec_in, world_inertia};
 use crate::rapier::dynamics::{
-    ImpulseJoint, ImpulseJointHandle, ImpulseJointSet, JointAxesMask, MotorModel, RigidBody, RigidBodyHandle, RigidBodySet,
+    ImpulseJoint, ImpulseJointHandle, ImpulseJointSet, JointAxesMask, MotorModel, RigidBody, RigidBodyHandle,
+    RigidBodySet,
 };
 use crate::rapier::pipeline::PhysicsWorld;
 use nalgebra::{Isometry3, Vector3};

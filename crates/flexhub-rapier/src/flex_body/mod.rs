@@ -95,9 +95,10 @@
 //!   locked (`enabled_rotations`, `lock_rotations`) is refused at
 //!   insertion ([`FlexBodyError::AxisNotFree`]); a joint's axis cannot be
 //!   seen at insertion: [`FlexBodySet::step_world`] refuses, at every
-//!   step, a beam whose frame `z` is not along the free axis of a
-//!   revolute impulse joint of its host ([`FlexBodyError::FrameOffJointAxis`]),
-//!   and warns about a motor on that joint whose explicit gain per step
+//!   step (and [`FlexBodySet::check_joints`] on demand), a beam whose
+//!   frame `z` is not along the free axis of a revolute impulse joint of
+//!   its host ([`FlexBodyError::FrameOffJointAxis`]) or whose origin is
+//!   off that axis ([`FlexBodyError::OriginOffJointAxis`]), and warns about a motor on that joint whose explicit gain per step
 //!   passes [`MOTOR_GAIN_LIMIT`] ([`FlexBodyWarning::MotorGainTooHigh`], an
 //!   error in strict mode: the hub rate alternates every step; theory
 //!   page, "Joint motors"). The
@@ -131,7 +132,8 @@
 //! ## Free hubs (dynamic host)
 //!
 //! The rigid beam is folded into the host's mass properties (dynamic
-//! hosts only: a kinematic or fixed host keeps its own, so a beam never
+//! hosts only, which keep their motion: the velocity of each of their
+//! points, so rapier's centre-of-mass `linvel` follows the moved centre; a kinematic or fixed host keeps its own, so a beam never
 //! moves the point a velocity-based kinematic host turns about; a host
 //! whose body type changes under its beams is refused,
 //! [`FlexBodyError::HostTypeChanged`]). On a spin-axis host the elastic

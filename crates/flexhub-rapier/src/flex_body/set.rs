@@ -148,7 +148,9 @@ impl FlexBodySet {
 
     /// Attaches `beam` to `body` at the body-local `frame` (the beam's base
     /// frame, module docs) and folds the rigid beam's mass properties into
-    /// the body. The beam's current deflection state is kept.
+    /// the body; a dynamic body keeps its motion (its centre-of-mass
+    /// velocity is set for the moved centre: theory page, "Limits"). The
+    /// beam's current deflection state is kept.
     ///
     /// # Errors
     /// [`FlexBodyError::MissingBody`], [`FlexBodyError::NonFiniteFrame`],
