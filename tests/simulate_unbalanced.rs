@@ -150,8 +150,9 @@ fn the_one_blade_game_rotor_holds_its_motor_rate_and_converges() {
         // the motor's 3 rad/s; the exchange with the blade's lag within 1 %
         assert!(lo > 2.97 && hi < 3.03, "dt {dt}: rate {lo}..{hi}");
     }
-    // the end energy converges: successive differences shrink at (about) first order
+    // the end energy converges at rapier's first order (its joint and motor)
     let (d1, d2) = ((ends[0] - ends[1]).abs(), (ends[1] - ends[2]).abs());
-    println!("end energy differences {d1:.4e}, {d2:.4e}: order {:.3}", (d1 / d2).log2());
-    assert!(d2 < 0.75 * d1, "end energy {ends:?} does not converge");
+    let order = (d1 / d2).log2();
+    println!("end energy differences {d1:.4e}, {d2:.4e}: order {order:.3}");
+    assert!((0.8..1.25).contains(&order), "end energy {ends:?}: order {order}");
 }
