@@ -98,14 +98,14 @@ pub(crate) fn frame_error(err: &FlexBodyError, names: HandleNames<'_>) -> Option
                 fmt(joint_axis)
             )),
         )),
-        FlexBodyError::OriginOffJointAxis { beam, body, joint, distance, tolerance, axis_point, .. } => Some((
+        FlexBodyError::OriginOffJointAxis { beam, body, joint, distance, tolerance, joint_axis, .. } => Some((
             "origin",
             named(format!(
                 "beam {beam:?}: its `origin` is {distance:.6} m off the axis of the revolute joint {joint:?} \
-                 (through {} in the world; tolerance {tolerance:.3e} m); the beam turns with its host {body:?} \
-                 about the axis through its `origin`, so put `origin` of beam {beam:?} on the joint's axis and \
-                 give the clamp's distance from the axis as `hub_radius`",
-                fmt(axis_point)
+                 (along {} in the world, through the joint's anchor; tolerance {tolerance:.3e} m); the beam \
+                 turns with its host {body:?} about the axis through its `origin`, so put `origin` of beam \
+                 {beam:?} on the joint's axis and give the clamp's distance from the axis as `hub_radius`",
+                fmt(joint_axis)
             )),
         )),
         _ => None,

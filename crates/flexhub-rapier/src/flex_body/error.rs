@@ -246,7 +246,10 @@ pub enum FlexBodyError {
     /// is the axis check's: the tip moves by `sqrt(2e-6)` of the beam's
     /// reach (`hub_radius + length`) within it.
     #[error(
-        "beam {beam:?} on host {body:?}: its frame origin {origin:?} (world) is {distance} m off the axis of          revolute joint {joint:?} (through {axis_point:?} along {joint_axis:?}; tolerance {tolerance} m); the          coupled step turns the beam about the axis through its frame origin, so put the origin on the joint          axis and give the clamp's distance from the axis as the beam's hub_radius"
+        "beam {beam:?} on host {body:?}: its frame origin is {distance} m off the axis of revolute joint \
+         {joint:?} (along {joint_axis:?}, through its anchor; tolerance {tolerance} m); the coupled step \
+         turns the beam about the axis through its frame origin, so put the origin on the joint axis and \
+         give the clamp's distance from the axis as the beam's hub_radius"
     )]
     OriginOffJointAxis {
         /// The beam.
@@ -259,10 +262,6 @@ pub enum FlexBodyError {
         distance: f64,
         /// The largest distance accepted \[m\].
         tolerance: f64,
-        /// The frame origin (world).
-        origin: [f64; 3],
-        /// The joint's anchor on the host (world): a point of the axis line.
-        axis_point: [f64; 3],
         /// The joint's free axis (world).
         joint_axis: [f64; 3],
     },

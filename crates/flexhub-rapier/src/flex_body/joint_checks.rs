@@ -167,8 +167,6 @@ fn check_origin(
         joint,
         distance,
         tolerance,
-        origin: [o.x, o.y, o.z],
-        axis_point: [anchor.x, anchor.y, anchor.z],
         joint_axis: [axis.x, axis.y, axis.z],
     })
 }
