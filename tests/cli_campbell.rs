@@ -109,18 +109,8 @@ fn modes_beyond_what_the_basis_holds_per_plane_are_warned_about() {
     assert!(err.contains("hold the first 2 flap and 2 edge modes") && err.contains("use --n 6"), "{err}");
     assert_eq!(out.lines().count(), 1 + 2 * 2 * 3);
     let (_, exact, _) = flexhub(&["campbell", SCENE, "--rpm", "0:0:1", "--modes", "2"]);
-    let (code, held, err) = flexhub(&[
-        "campbell",
-        SCENE,
-        "--rpm",
-        "0:0:1",
-        "--model",
-        "stiffened",
-        "--n",
-        "4",
-        "--modes",
-        "2",
-    ]);
+    let (code, held, err) =
+        flexhub(&["campbell", SCENE, "--rpm", "0:0:1", "--model", "stiffened", "--n", "4", "--modes", "2"]);
     assert_eq!((code, err.as_str()), (0, ""));
     for (a, b) in exact.lines().skip(1).zip(held.lines().skip(1)) {
         let hz = |l: &str| l.rsplit(',').next().unwrap().parse::<f64>().unwrap();

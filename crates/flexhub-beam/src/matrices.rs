@@ -290,16 +290,15 @@ impl BeamMatrices {
     /// in-plane `EI` from the table's `edge` column, the out-of-plane one
     /// from `flap`) on the given shapes: the integrals of the module docs
     /// with the properties inside them, summed by [`flexhub_exact::Section::integrate`]
-    /// on each of the uniform rule's panels, so that every piece between
-    /// stations gets its own Gauss rule and the table's kinks fall on
-    /// piece ends. A uniform table reproduces [`BeamMatrices::new`] to
-    /// round-off (tested).
+    /// on each panel between consecutive `cuts` (ascending from 0 to 1),
+    /// so that every piece between stations gets its own Gauss rule and
+    /// the table's kinks fall on piece ends. A uniform table reproduces
+    /// [`BeamMatrices::new`] to round-off (tested).
     ///
-    /// `panels` uniform panels with `points` Gauss points on each piece
-    /// between stations; the products of
-    /// shapes that vanish at a node are skipped there (a table's piecewise
-    /// functions, [`crate::section_basis`]).
-    pub(crate) fn from_section(shapes: &Shapes, beam: &SectionBeam, panels: usize, points: usize) -> Self {
+    /// `points` Gauss points on each piece between cuts and stations; the
+    /// products of shapes that vanish at a node are skipped there (a
+    /// table's piecewise functions, [`crate::section_basis`]).
+    pub(crate) fn from_section(shapes: &Shapes, beam: &SectionBeam, cuts: &[f64], points: usize) -> Self {
         let n = shapes.len();
         let (s, l, r, mt) = (beam.section(), beam.length(), beam.hub_radius(), beam.tip_mass());
         let zeros = || DMatrix::zeros(n, n);
@@ -308,9 +307,8 @@ impl BeamMatrices {
         let mut moments = [0.0; 3];
         let (rule, tension) = (GaussLegendre::new(points), SectionTension::new(beam));
         let (mut f, mut scratch, mut nonzero) = (Vec::new(), Vec::new(), Vec::new());
-        for panel in 0..panels {
-            let (a, b) = (panel as f64 / panels as f64, (panel + 1) as f64 / panels as f64);
-            s.integrate(a, b, &rule, |x, w| {
+        for panel in cuts.windows(2) {
+            s.integrate(panel[0], panel[1], &rule, |x, w| {
                 shapes.eval(x, &mut f, &mut scratch);
                 let rho = w * l * s.mass_at(x);
                 let (ey, ez) = (s.stiffness_at(Plane::InPlane, x), s.stiffness_at(Plane::OutOfPlane, x));

@@ -291,8 +291,8 @@ impl SectionBuilder {
             });
         }
         flexhub_check::non_negative("design_eta", self.basis.design_eta())?;
-        let model = TableModel::new(&self.beam, self.modes);
         let spin_per_eta = (p.ei / (p.rho_a * p.length.powi(4))).sqrt();
+        let model = TableModel::new(&self.beam, self.modes, self.basis.design_eta() * spin_per_eta);
         let (proportional, equal) = self.proportional();
         // Proportional planes `K_z = r K_y` share their modes at rest, but at
         // a spin `Omega` the flap modes are the edge modes at `Omega / sqrt(r)`:

@@ -37,9 +37,33 @@
 //! columns gets the model of the original table, and a linear taper
 //! sampled at any number of stations gets the 2-station table's
 //! (`tests/section_dense.rs`).
+//!
+//! At a spin (a rotating basis' design spin, or the spin of
+//! [`SectionModeShapes`]) the modes have boundary layers at the clamp and
+//! at the tip (`graded_ends`: the clamp's `sqrt(EI / T)`, the tip's
+//! turning point or tip mass); where one is thinner than its end piece,
+//! that piece is cut by halving towards its end down to the layer's width
+//! ([`flexhub_exact::quadrature::graded_cuts`], the rule the uniform
+//! beam's graded quadrature uses too), every piece keeping the ungraded
+//! model's `B` (at least [`GRADED_BUBBLES`]): the graded model's space
+//! holds the ungraded one's, so it is never worse. The first modes of a
+//! graded model are refined by subspace iteration (`first_modes`). At
+//! rest, or with layers wider than the end pieces, the model is the
+//! stations' alone, as before.
+//!
+//! Measured (`s` of modes 1-4 against [`flexhub_exact::nonuniform`],
+//! rotating basis at its design spin, `n` = 1, 4, 10, both planes;
+//! isotropic uniform two-station table and an isotropic tapered
+//! three-station table with hub and tip mass; unit tests of this module):
+//! without the grading `+1.3e-7 .. +2.0e-4` at `eta = 300` and `+1.1e-4
+//! .. +1.9e-3` at `eta = 999.9`; with it within `7.6e-12` of `s` from
+//! `eta = 30` to 1000, against a rounding bound of `1e-10 .. 5e-8` (the
+//! module's tests derive it). Cost: the graded two-station model at `eta = 1000`
+//! has about 600 functions for `n = 10`, a build of 2 s on a loaded
+//! machine (10 ms ungraded).
 
 use crate::basis::{self, Basis, Galerkin, Shapes};
-use crate::matrices::BeamMatrices;
+use crate::matrices::{BeamMatrices, SectionTension};
 use crate::{linalg, BeamError};
 use flexhub_exact::{Plane, Section, SectionBeam};
 use nalgebra::{DMatrix, DVector};
@@ -83,6 +107,14 @@ fn breakpoints(s: &Section) -> Vec<f64> {
     keep.sort_unstable();
     std::iter::once(0.0).chain(keep.into_iter().map(|j| x[j])).chain(std::iter::once(1.0)).collect()
 }
+/// Bubbles per piece at least where the end pieces are graded into a
+/// boundary layer ([`graded_ends`]). Measured on a uniform two-station
+/// table at its rotating basis' design `eta` = 3..1000, `n` = 1, 4, 10,
+/// modes 1-4 in both planes (`s` against the exact solver): with 4
+/// bubbles the graded pieces (degree 7) left up to `3e-9` of `s` (at
+/// `eta = 30`); 8 and 12 reach round-off (`|error| <= 1.3e-11` and
+/// `2.5e-11`), 12 at three times the cost.
+const GRADED_BUBBLES: usize = 8;
 
 /// The piecewise functions of a table's model and shapes made of them
 /// (`coefficients`: functions x shapes).
@@ -155,16 +187,18 @@ pub(crate) struct TableModel {
 }
 
 impl TableModel {
-    /// The model of `beam` for `n` shapes (module docs).
-    pub(crate) fn new(beam: &SectionBeam, n: usize) -> Self {
-        let ends = breakpoints(beam.section());
-        let pieces = ends.len() - 1;
+    /// The model of `beam` for `n` shapes at the spin `spin` \[rad/s\]
+    /// (module docs; the spin only grades the end pieces, [`graded_ends`]).
+    pub(crate) fn new(beam: &SectionBeam, n: usize, spin: f64) -> Self {
+        let ends = graded_ends(beam, spin);
+        let pieces = breakpoints(beam.section()).len() - 1;
         let wanted = (n + RITZ_EXTRA).saturating_sub(2 * pieces);
-        let bubbles = wanted.div_ceil(pieces).max(MIN_BUBBLES);
+        let graded = ends.len() - 1 > pieces;
+        let bubbles = wanted.div_ceil(pieces).max(if graded { GRADED_BUBBLES } else { MIN_BUBBLES });
         let mut functions = TableShapes { ends, bubbles, coefficients: DMatrix::zeros(0, 0) };
         functions.coefficients = DMatrix::identity(functions.functions(), functions.functions());
         let raw = Shapes::Table(Box::new(functions.clone()));
-        let matrices = BeamMatrices::from_section(&raw, beam, 1, bubbles + 4);
+        let matrices = BeamMatrices::from_section(&raw, beam, &functions.ends, bubbles + 4);
         Self { functions, matrices }
     }
 
@@ -241,10 +275,57 @@ impl TableModel {
     }
 }
 
+/// The pieces' ends of a table's model at the spin `spin` \[rad/s\]:
+/// the table's stations, with the end pieces cut towards their end of the
+/// span by [`flexhub_exact::quadrature::graded_cuts`] down to the width of
+/// the boundary layer that the centrifugal tension `T` makes there, the
+/// `d` (a fraction of `l`) at which `EI / (l d)^2` matches `T`, with the
+/// smaller `EI` of the two planes:
+/// - at the clamp `delta_0 = sqrt(EI(0) / T(0)) / l`
+///   ([`flexhub_exact::Problem::layer_width`] for a uniform beam);
+/// - at the tip, where `T(1 - d) = T(1) + a d` with `T(1) = spin^2 M_tip
+///   (R + l)` and `a = spin^2 rhoA(1) l (R + l)`, the smaller of
+///   `sqrt(EI(1) / T(1)) / l` (a tip mass' layer) and `(EI(1) / (a
+///   l^2))^(1/3)` (the turning point of a free tip, whose tension falls to
+///   zero: the `(eta^2 (1 + alpha))^(1/3)` of the exact shapes' step rule).
+///
+/// At rest: the stations alone.
+fn graded_ends(beam: &SectionBeam, spin: f64) -> Vec<f64> {
+    let s = beam.section();
+    let (l, r) = (beam.length(), beam.hub_radius());
+    let ei = |x: f64| s.stiffness_at(Plane::InPlane, x).min(s.stiffness_at(Plane::OutOfPlane, x));
+    let root = (ei(0.0) / (spin * spin * SectionTension::new(beam).at(0.0).1)).sqrt() / l;
+    let tip_mass = (ei(1.0) / (spin * spin * beam.tip_mass() * (r + l))).sqrt() / l;
+    let turning = (ei(1.0) / (spin * spin * s.mass_at(1.0) * (r + l) * l * l * l)).cbrt();
+    flexhub_exact::quadrature::graded_cuts(&breakpoints(s), root, tip_mass.min(turning))
+}
+
+/// Subspace-iteration steps that refine the model's first modes (below).
+const REFINE_STEPS: usize = 2;
+
 /// The first `n` modes of `(K + spin^2 G) c = s A c`.
+///
+/// The eigen-solve of the whole model ([`linalg::sym_generalized`]) is
+/// backward stable relative to the model's largest eigenvalue, which the
+/// bubbles of the pieces graded into a boundary layer push to `1e20`
+/// times the first: its first eigenvectors then carry enough of the
+/// neighbouring modes to lift a Rayleigh quotient by `1e-9` of `s`
+/// (measured at `eta = 300`). Subspace iteration with `(K + spin^2
+/// G)^-1 A` on a block of `2 n` of them (at least `n + 8`), each step
+/// rotated onto its own modes ([`basis::own_modes`]), damps the mode
+/// `j` outside the block by `s_k / s_j` per step; a Cholesky solve's
+/// rounding stays at the scale of the entries that the shapes use.
 fn first_modes(gal: &Galerkin, spin: f64, n: usize) -> Result<Vec<DVector<f64>>, BeamError> {
-    let (_, vecs) = linalg::sym_generalized(&(&gal.k + &gal.g * (spin * spin)), &gal.a)?;
-    Ok((0..n).map(|j| vecs.column(j).into_owned()).collect())
+    let k = &gal.k + &gal.g * (spin * spin);
+    let (_, vecs) = linalg::sym_generalized(&k, &gal.a)?;
+    let block = (2 * n).max(n + 8).min(vecs.ncols());
+    let chol = k.clone().cholesky().ok_or(BeamError::Singular { what: "table model stiffness" })?;
+    let mut x = vecs.columns(0, block).into_owned();
+    for _ in 0..REFINE_STEPS {
+        let y = chol.solve(&(&gal.a * &x));
+        x = basis::own_modes(y.column_iter().map(|c| c.into_owned()).collect(), &k, &gal.a)?;
+    }
+    Ok((0..n).map(|j| x.column(j).into_owned()).collect())
 }
 
 /// The natural mode shapes of a section table's beam bending in one plane
@@ -271,7 +352,7 @@ impl SectionModeShapes {
             return Err(BeamError::InvalidCount { name: "modes", value: modes, reason: "must be in 1..=64" });
         }
         let omega = flexhub_check::non_negative("omega", omega)?;
-        let model = TableModel::new(beam, modes);
+        let model = TableModel::new(beam, modes, omega);
         let space = first_modes(&model.galerkin(plane), omega, modes)?;
         let mut c = DMatrix::zeros(model.functions.functions(), modes);
         for (j, v) in space.iter().enumerate() {
@@ -339,3 +420,7 @@ mod tests {
         assert!(b.windows(2).all(|p| p[0] < p[1]) && b[0] == 0.0 && b[MAX_PIECES] == 1.0);
     }
 }
+
+#[cfg(test)]
+#[path = "section_basis_tests.rs"]
+mod high_eta_tests;

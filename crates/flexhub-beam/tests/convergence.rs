@@ -8,8 +8,12 @@
 
 #![allow(clippy::needless_range_loop)] // index loops mirror the modal equations
 
-use flexhub_beam::{modal_eigen, Basis, ModalEigen, ModalRequest, Model, Plane};
+#[path = "support/modal.rs"]
+mod modal;
+
+use flexhub_beam::{modal_eigen, Basis, ModalRequest, Plane};
 use flexhub_exact::{frequencies, Problem};
+use modal::stiffened;
 
 struct Errs<'a>(&'a [f64]);
 impl std::fmt::LowerExp for Errs<'_> {
@@ -19,24 +23,6 @@ impl std::fmt::LowerExp for Errs<'_> {
         }
         Ok(())
     }
-}
-
-/// The first `modes` frequencies of the Stiffened model on `basis` with `n` modes.
-fn stiffened(
-    basis: Basis,
-    n: usize,
-    plane: Plane,
-    (eta, alpha, mu): (f64, f64, f64),
-    modes: usize,
-) -> Vec<ModalEigen> {
-    let mut r = ModalRequest::new(plane, eta);
-    r.model = Model::Stiffened;
-    r.basis = basis;
-    r.n = n;
-    r.alpha = alpha;
-    r.mu = mu;
-    r.modes = modes;
-    modal_eigen(&r).expect("modal analysis")
 }
 
 /// Relative error of the discrete first frequency.

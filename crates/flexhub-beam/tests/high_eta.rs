@@ -17,8 +17,11 @@
 
 #![allow(clippy::needless_range_loop)] // k indexes the exact spectrum and the model's alike
 
-use flexhub_beam::{modal_eigen, Basis, ModalRequest, Model, Plane};
-use flexhub_exact::{frequencies, Problem, Spectrum};
+#[path = "support/modal.rs"]
+mod modal;
+
+use flexhub_beam::{Basis, Plane};
+use flexhub_exact::{frequencies, shape_steps, Problem, Spectrum};
 
 /// Round-off of the Ritz side on a relative error of `s`, beyond the
 /// exact shapes' own (below): the modal integrals sum a few hundred
@@ -29,34 +32,19 @@ use flexhub_exact::{frequencies, Problem, Spectrum};
 const RITZ_ROUND_OFF: f64 = 1e3 * f64::EPSILON;
 
 /// Rounding of the exact mode shapes that the integrals see, relative to
-/// `s`: the Godunov-Conte pass of `flexhub_exact::shape` carries one
-/// relative rounding of the state per step into `phi`, `phi'`, `phi''`,
-/// and it takes `max(64, rate / 1.5)` steps, `rate = eta sqrt(g(0)) +
-/// (eta^2 (1 + alpha))^(1/3) + s^(1/4)` (its bound on the local growth).
+/// `s`: one relative rounding of the state per step of
+/// [`flexhub_exact::shape_steps`] (the shape solver's own step count).
 /// The evaluation errors are not a perturbation of one function, so they
 /// enter the Rayleigh quotient at first order, of either sign: measured
 /// `+1.2e-12` of `s` at `eta = 1000`, `alpha = 10`, `mu = 100` (22 400
 /// steps, `5e-12` here), `+-4e-14` at `alpha = mu = 0` (560 steps).
 fn shape_round_off(p: &Problem, s: f64) -> f64 {
-    let rate = p.eta * p.epsilon().sqrt() + (p.eta * p.eta * (1.0 + p.alpha)).cbrt() + s.sqrt().sqrt();
-    (rate / 1.5).max(64.0) * f64::EPSILON
+    shape_steps(p, s) as f64 * f64::EPSILON
 }
 
-fn stiffened(
-    basis: Basis,
-    n: usize,
-    plane: Plane,
-    (eta, alpha, mu): (f64, f64, f64),
-    modes: usize,
-) -> Vec<f64> {
-    let mut r = ModalRequest::new(plane, eta);
-    r.model = Model::Stiffened;
-    r.basis = basis;
-    r.n = n;
-    r.alpha = alpha;
-    r.mu = mu;
-    r.modes = modes;
-    modal_eigen(&r).expect("modal analysis").iter().map(|e| e.omega).collect()
+/// The first `modes` frequencies of the Stiffened model (`support/modal.rs`).
+fn stiffened(basis: Basis, n: usize, plane: Plane, groups: (f64, f64, f64), modes: usize) -> Vec<f64> {
+    modal::stiffened(basis, n, plane, groups, modes).iter().map(|e| e.omega).collect()
 }
 
 /// The tolerance on mode `k`'s relative frequency error: the exact

@@ -80,4 +80,4 @@ pub use nonuniform::{SectionProblem, SectionSpectrum};
 pub use problem::{Plane, Problem, MAX_ALPHA, MAX_ETA, MAX_MODES, MAX_MU};
 pub use roots::{frequencies, Certificate, Method, Spectrum};
 pub use section::{Section, SectionBeam};
-pub use shape::{mac, mode_shape, ModeShape};
+pub use shape::{mac, mode_shape, shape_steps, ModeShape};

@@ -96,19 +96,8 @@ impl GaussLegendre {
         if smallest.is_nan() || width <= smallest {
             return self.composite(panels, f);
         }
-        let mut cuts: Vec<f64> = (0..=panels).map(|p| p as f64 * width).collect();
-        let mut w = width;
-        // At most 60 halvings (below 1e-18 of the width: past any layer in f64).
-        for _ in 0..60 {
-            if w <= smallest {
-                break;
-            }
-            w *= 0.5;
-            cuts.extend([w, 1.0 - w]);
-        }
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup();
-        for c in cuts.windows(2) {
+        let uniform: Vec<f64> = (0..=panels).map(|p| p as f64 * width).collect();
+        for c in graded_cuts(&uniform, smallest, smallest).windows(2) {
             let (a, h) = (c[0], c[1] - c[0]);
             for (x, wt) in self.nodes.iter().zip(&self.weights) {
                 f(a + h * x, h * wt);
@@ -117,9 +106,42 @@ impl GaussLegendre {
     }
 }
 
+/// The grading rule for boundary layers at the ends of `[0, 1]`, the one
+/// [`GaussLegendre::composite_graded`] and the beam crate's section-table
+/// model use: `cuts` (ascending, from 0 to 1) with the first piece cut at
+/// `h / 2, h / 4, ...` from 0 until the piece at 0 is at most `root` wide
+/// (`h` the piece's width), and the last piece likewise towards 1 down to
+/// `tip`. Each new piece is then as wide as its distance from the end,
+/// across which a layer of that width has decayed. An end piece already
+/// at most as wide as its layer (or with a NaN or infinite width) is
+/// left whole, so widths `>=` the end pieces return `cuts` unchanged.
+#[must_use]
+pub fn graded_cuts(cuts: &[f64], root: f64, tip: f64) -> Vec<f64> {
+    let mut out = cuts.to_vec();
+    let m = cuts.len().saturating_sub(1);
+    if m == 0 {
+        return out;
+    }
+    let (mut first, mut last) = (cuts[1] - cuts[0], cuts[m] - cuts[m - 1]);
+    // At most 60 halvings (below 1e-18 of a piece: past any layer in f64).
+    for _ in 0..60 {
+        if first > root {
+            first *= 0.5;
+            out.push(cuts[0] + first);
+        }
+        if last > tip {
+            last *= 0.5;
+            out.push(cuts[m] - last);
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    out.dedup();
+    out
+}
+
 #[cfg(test)]
 mod tests {
-    use super::GaussLegendre;
+    use super::{graded_cuts, GaussLegendre};
 
     #[test]
     fn integrates_polynomials_of_degree_2n_minus_1_exactly() {
@@ -159,5 +181,18 @@ mod tests {
         q.composite(16, |x, w| a.push((x, w)));
         q.composite_graded(16, 1.0 / 16.0, |x, w| b.push((x, w)));
         assert_eq!(a, b);
+    }
+
+    /// The cuts: each end piece halved towards its end down to `smallest`,
+    /// each end on its own piece's width; nothing cut where no end piece
+    /// is wider than `smallest`.
+    #[test]
+    fn graded_cuts_halve_each_end_piece_to_the_smallest_width() {
+        let both = [0.0, 0.0625, 0.125, 0.25, 0.5, 0.75, 0.875, 0.9375, 1.0];
+        assert_eq!(graded_cuts(&[0.0, 0.5, 1.0], 0.1, 0.1), both);
+        assert_eq!(graded_cuts(&[0.0, 0.5, 1.0], 0.1, f64::INFINITY), [0.0, 0.0625, 0.125, 0.25, 0.5, 1.0]);
+        assert_eq!(graded_cuts(&[0.0, 0.125, 1.0], 0.2, 0.2), [0.0, 0.125, 0.5625, 0.78125, 0.890625, 1.0]);
+        assert_eq!(graded_cuts(&[0.0, 0.5, 1.0], 0.5, 0.5), [0.0, 0.5, 1.0]);
+        assert_eq!(graded_cuts(&[0.0, 1.0], f64::NAN, f64::NAN), [0.0, 1.0]);
     }
 }

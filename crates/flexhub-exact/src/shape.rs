@@ -82,8 +82,20 @@ fn dot(a: &[f64; 4], b: &[f64; 4]) -> f64 {
 }
 
 /// Un-normalised mode state at the step points for eigenvalue `s`.
+/// Number of equal steps the shape of eigenvalue `s` of `problem` is
+/// integrated in ([`mode_shape`]): `max(64, rate / 1.5)` with the
+/// compound solver's bound `rate = eta sqrt(g(0)) + (eta^2 (1 +
+/// alpha))^(1/3) + s^(1/4)` on the local growth of the solutions. Each
+/// step carries one relative rounding of the state into `phi`, `phi'`,
+/// `phi''`, so `steps EPSILON` is the shapes' own rounding (what a
+/// tolerance on integrals of them counts).
+#[must_use]
+pub fn shape_steps(problem: &Problem, s: f64) -> usize {
+    step_count(root_bound(problem, s), RHO_H).max(MIN_STEPS)
+}
+
 fn clamp_solution(problem: &Problem, s: f64) -> (f64, Vec<[f64; 4]>) {
-    let steps = step_count(root_bound(problem, s), RHO_H).max(MIN_STEPS);
+    let steps = shape_steps(problem, s);
     let h = 1.0 / steps as f64;
     let mut q = vec![[[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]];
     let mut r: Vec<[f64; 3]> = Vec::with_capacity(steps);
