@@ -42,7 +42,7 @@ const PANELS: usize = 16;
 /// clamp's layer of the rotating modes above `eta ~ 300`
 /// (`Stiffened`'s Rayleigh quotient of the exact mode fell below the exact
 /// `s` by a relative 5e-7 at `eta = 600` and 1.8e-5 at `eta = 1000`).
-const LAYER_PANEL: f64 = 1.0;
+pub(crate) const LAYER_PANEL: f64 = 1.0;
 
 /// Nondimensional integrals of the `n` shape functions over `xi in \[0, 1\]`.
 #[derive(Debug, Clone, PartialEq)]

@@ -126,7 +126,7 @@ impl Tables {
             for i in 0..POINTS {
                 let row = &self.within[i * POINTS..(i + 1) * POINTS];
                 let local: f64 = row.iter().zip(&vals).map(|(c, v)| c * v).sum();
-                out(first + i, self.length * (total + self.width * local));
+                out(first + i, self.length * (total + self.widths[first / POINTS] * local));
             }
             total += vals.iter().zip(&self.weight[first..first + POINTS]).map(|(v, w)| v * w).sum::<f64>();
         }
@@ -217,7 +217,7 @@ impl Tables {
         let row = &self.within[(k - first) * POINTS..(k - first + 1) * POINTS];
         for (j, &cj) in row.iter().enumerate() {
             let dphi = &self.dphi[(first + j) * n..(first + j + 1) * n];
-            let c = self.width * cj;
+            let c = self.widths[first / POINTS] * cj;
             let (cy, cz) = (c * panel.by[j], c * panel.bz[j]);
             for ((y, z), d) in uy.iter_mut().zip(uz.iter_mut()).zip(dphi) {
                 *y += cy * d;
@@ -393,6 +393,56 @@ mod tests {
             let curve = (sp[k] - 2.0 * s0[k] + sm[k]) / 1e-8;
             assert!((sigma[k] - rate).abs() <= 1e-6 * (1.0 + rate.abs()), "{k}: {} vs {rate}", sigma[k]);
             assert!((second[k] - curve).abs() <= 1e-4 * (1.0 + curve.abs()), "{k}: {} vs {curve}", second[k]);
+        }
+    }
+
+    /// Issue 17: the second-order potential on a rotating basis at its
+    /// design `eta` (exact shapes, with the clamp's boundary layer of width
+    /// `1 / (eta sqrt(g(0)))`) is the converged quadrature's: the tables'
+    /// panels are graded into the layer as the modal integrals' are. On the
+    /// session 13 tables (2 uniform panels for `n = 4`) it was off by a
+    /// relative `-4.3e-4` at `eta = 100`, `+3.0e-3` at 300 and `-5.6e-3` at
+    /// 1000 (against 768 and 3072 points, which agree to 8e-8 at 1000 and
+    /// 1e-14 below). Reference: the tables on 256 uniform panels, graded
+    /// the same way (a refinement of the same rule: every panel's nodes
+    /// resolve the shapes, whose own rounding is one `EPSILON` per step
+    /// of [`flexhub_exact::shape_steps`]). Tolerance: on an isotropic beam at
+    /// a constant spin every term of the potential (the tension's `N g(A)`,
+    /// the curvature's `h C^2 EI`) is non-negative, so the sum over `P`
+    /// points rounds to at most `(P + 32) EPSILON` of it (32 operations per
+    /// node bound a term's own rounding), for each of the two sums, plus
+    /// the shapes' rounding at first order (`2 shape_steps EPSILON` per
+    /// sum: the potential is quartic in them).
+    #[test]
+    fn the_second_order_potential_holds_the_boundary_layer_at_high_eta() {
+        let (l, rho, ei) = (2.0_f64, 1.5, 3.0);
+        for eta in [10.0, 100.0, 300.0, 1000.0] {
+            let spin = eta * (ei / (rho * l.powi(4))).sqrt();
+            let basis = crate::Basis::Rotating { design_eta: eta };
+            let beam = FlexBeamBuilder::new(l, rho, ei)
+                .modes(4)
+                .basis(basis)
+                .model(Model::SecondOrder)
+                .build()
+                .unwrap();
+            let t = beam.second.as_ref().unwrap().tables.clone();
+            let shapes = beam.own_shapes().unwrap();
+            let fine = Tables::on_panels(&shapes, &beam.params, None, None, 256);
+            let loads = Loads::new(&BaseMotion::constant_spin(Vector3::new(0.0, 0.0, spin)));
+            let mut x = vec![0.0; t.coordinates()];
+            (x[0], x[1], x[4]) = (0.05 * l, 0.01 * l, 0.03 * l);
+            let (e, reference) = (energy(&t, &loads, &x), energy(&fine, &loads, &x));
+            let problem =
+                flexhub_exact::Problem::new(flexhub_exact::Plane::OutOfPlane, eta, 0.0, 0.0).unwrap();
+            let s4 = flexhub_exact::frequencies(&problem, 4).unwrap().s[3];
+            let steps = flexhub_exact::shape_steps(&problem, s4) as f64;
+            let tol = (t.points as f64 + fine.points as f64 + 64.0 + 4.0 * steps) * f64::EPSILON;
+            let rel = e / reference - 1.0;
+            println!(
+                "eta {eta}: {} points {e:.15e}, {} points {reference:.15e}: {rel:+.2e} (tol {tol:.1e})",
+                t.points, fine.points
+            );
+            assert!(rel.abs() <= tol, "eta {eta}: {rel:e} > {tol:e}");
         }
     }
 }

@@ -65,7 +65,13 @@ const AVF_POINTS: usize = 3;
 /// Panels of that rule for `n` modes: `max(2, ceil(n / 3))`. Measured: at
 /// `n = 8` the Kane peak (`Omega_s = 6`) with 2, 3 and 16 panels agrees
 /// to 1e-10 m (the integrands are smooth products of four shapes; the
-/// cost of a step is proportional to the number of points).
+/// cost of a step is proportional to the number of points). The end
+/// panels are then graded into the shapes' boundary layers (`tables.rs`,
+/// [`flexhub_exact::quadrature::graded_cuts`] down to
+/// `crate::matrices::LAYER_PANEL` layer widths, as the modal integrals):
+/// on a rotating basis at its design `eta` the 2 uniform panels of
+/// `n = 4` left the potential a relative `-4.3e-4` off at `eta = 100` and
+/// `-5.6e-3` at 1000 (`exact.rs` tests); graded, round-off.
 fn panels(n: usize) -> usize {
     n.div_ceil(3).max(2)
 }
@@ -215,9 +221,10 @@ pub(crate) struct Tables {
     pub(crate) ddpsi: Vec<f64>,
     pub(crate) ea: f64,
     pub(crate) avf: GaussLegendre,
-    /// The panels' `xi`-width and cumulative weights (`exact.rs`,
-    /// `POINTS x POINTS`, row-major; times the width on the beam).
-    width: f64,
+    /// Each panel's `xi`-width (graded into the shapes' boundary layers,
+    /// `tables.rs`) and the cumulative weights (`exact.rs`, `POINTS x
+    /// POINTS`, row-major; times the width on the beam).
+    widths: Vec<f64>,
     within: Vec<f64>,
 }
 

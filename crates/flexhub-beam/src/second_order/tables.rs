@@ -6,7 +6,7 @@ use super::{panels, Tables, AVF_POINTS, POINTS};
 use crate::axial::Extensible;
 use crate::basis::Shapes;
 use crate::builder::BeamParameters;
-use crate::matrices::SectionTension;
+use crate::matrices::{SectionTension, LAYER_PANEL};
 use flexhub_exact::quadrature::GaussLegendre;
 use flexhub_exact::{Plane, SectionBeam};
 
@@ -38,11 +38,26 @@ impl Tables {
         section: Option<&SectionBeam>,
         axial: Option<Extensible>,
     ) -> Self {
+        Self::on_panels(shapes, p, section, axial, panels(shapes.len()))
+    }
+
+    /// As [`Tables::new`] on `uniform` equal panels before the grading.
+    pub(crate) fn on_panels(
+        shapes: &Shapes,
+        p: &BeamParameters,
+        section: Option<&SectionBeam>,
+        axial: Option<Extensible>,
+        uniform: usize,
+    ) -> Self {
         let tension = section.map(SectionTension::new);
         let n = shapes.len();
         let m = axial.map_or(0, |a| a.modes);
-        let panels_n = panels(n);
-        let points = panels_n * POINTS;
+        // The uniform panels, graded into the shapes' boundary layers as the
+        // modal integrals' (`crate::matrices`, `LAYER_PANEL`).
+        let uniform: Vec<f64> = (0..=uniform).map(|p| p as f64 / uniform as f64).collect();
+        let layer = LAYER_PANEL * shapes.layer_width();
+        let cuts = flexhub_exact::quadrature::graded_cuts(&uniform, layer, layer);
+        let points = (cuts.len() - 1) * POINTS;
         let (l, r, mt) = (p.length, p.hub_radius, p.tip_mass);
         let mut t = Tables {
             n,
@@ -65,16 +80,15 @@ impl Tables {
             ddpsi: Vec::with_capacity(points * m),
             ea: axial.map_or(0.0, |a| a.ea_ratio * p.ei / (l * l)),
             avf: GaussLegendre::new(AVF_POINTS),
-            width: 1.0 / panels_n as f64,
+            widths: cuts.windows(2).map(|c| c[1] - c[0]).collect(),
             within: Vec::new(),
         };
         let rule = GaussLegendre::new(POINTS);
         t.within = super::exact::cumulative_weights(&rule);
-        let width = t.width;
         let (mut f, mut g, mut scratch) = (Vec::new(), Vec::new(), Vec::new());
         let mut start = vec![0.0; n * n];
-        for panel in 0..panels_n {
-            let a = panel as f64 * width;
+        for c in cuts.windows(2) {
+            let (a, width) = (c[0], c[1] - c[0]);
             for (&x, &w) in rule.nodes.iter().zip(&rule.weights) {
                 let xi = a + width * x;
                 // D(xi) = D(a) + int_a^xi phi' phi'^T, on the same rule scaled to [a, xi].
