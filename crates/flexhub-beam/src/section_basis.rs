@@ -183,6 +183,8 @@ impl TableShapes {
 /// A table's Ritz model: its piecewise functions and their matrices.
 pub(crate) struct TableModel {
     functions: TableShapes,
+    /// Whether the end pieces are graded ([`graded_ends`]).
+    graded: bool,
     pub(crate) matrices: BeamMatrices,
 }
 
@@ -199,7 +201,7 @@ impl TableModel {
         functions.coefficients = DMatrix::identity(functions.functions(), functions.functions());
         let raw = Shapes::Table(Box::new(functions.clone()));
         let matrices = BeamMatrices::from_section(&raw, beam, &functions.ends, bubbles + 4);
-        Self { functions, matrices }
+        Self { functions, graded, matrices }
     }
 
     /// The model's `(K, G_W, M)` with the stiffness of `plane`.
@@ -232,7 +234,7 @@ impl TableModel {
             let gal = self.galerkin(plane);
             match basis {
                 Basis::Enriched => basis::enriched_space(&gal, count),
-                Basis::Static | Basis::Rotating { .. } => first_modes(&gal, spin, count),
+                Basis::Static | Basis::Rotating { .. } => first_modes(&gal, spin, count, self.graded),
                 _ => Err(BeamError::SectionUnsupported {
                     what: "the polynomial basis (for a finite EA, which a table does not take)",
                 }),
@@ -303,7 +305,8 @@ fn graded_ends(beam: &SectionBeam, spin: f64) -> Vec<f64> {
 /// Subspace-iteration steps that refine the model's first modes (below).
 const REFINE_STEPS: usize = 2;
 
-/// The first `n` modes of `(K + spin^2 G) c = s A c`.
+/// The first `n` modes of `(K + spin^2 G) c = s A c`, refined (`refine`:
+/// a graded model) or as the eigen-solve gives them.
 ///
 /// The eigen-solve of the whole model ([`linalg::sym_generalized`]) is
 /// backward stable relative to the model's largest eigenvalue, which the
@@ -315,9 +318,12 @@ const REFINE_STEPS: usize = 2;
 /// rotated onto its own modes ([`basis::own_modes`]), damps the mode
 /// `j` outside the block by `s_k / s_j` per step; a Cholesky solve's
 /// rounding stays at the scale of the entries that the shapes use.
-fn first_modes(gal: &Galerkin, spin: f64, n: usize) -> Result<Vec<DVector<f64>>, BeamError> {
+fn first_modes(gal: &Galerkin, spin: f64, n: usize, refine: bool) -> Result<Vec<DVector<f64>>, BeamError> {
     let k = &gal.k + &gal.g * (spin * spin);
     let (_, vecs) = linalg::sym_generalized(&k, &gal.a)?;
+    if !refine {
+        return Ok((0..n).map(|j| vecs.column(j).into_owned()).collect());
+    }
     let block = (2 * n).max(n + 8).min(vecs.ncols());
     let chol = k.clone().cholesky().ok_or(BeamError::Singular { what: "table model stiffness" })?;
     let mut x = vecs.columns(0, block).into_owned();
@@ -353,7 +359,7 @@ impl SectionModeShapes {
         }
         let omega = flexhub_check::non_negative("omega", omega)?;
         let model = TableModel::new(beam, modes, omega);
-        let space = first_modes(&model.galerkin(plane), omega, modes)?;
+        let space = first_modes(&model.galerkin(plane), omega, modes, model.graded)?;
         let mut c = DMatrix::zeros(model.functions.functions(), modes);
         for (j, v) in space.iter().enumerate() {
             c.set_column(j, v);
