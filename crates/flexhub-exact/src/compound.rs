@@ -81,6 +81,11 @@ pub(crate) const INNER: usize = 3;
 /// no test does).
 const MAX_TAYLOR: usize = 120;
 
+/// `2^256` and `2^-256` (exact): the range the short-step sweeps keep
+/// their minors in ([`ConjugatePoints::after_short_step`]).
+const POW2_256: f64 = 1.157_920_892_373_162e77;
+const POW2_M256: f64 = 1.0 / POW2_256;
+
 /// Most Taylor terms any step may sum (the uniform and the section sweeps).
 pub(crate) const MAX_TERMS: usize = 2 * MAX_TAYLOR;
 
@@ -426,13 +431,45 @@ impl ConjugatePoints {
         for v in m.iter_mut() {
             *v = *v * inv;
         }
-        for m01 in inner.into_iter().chain([m[0].to_f64()]) {
+        self.count_signs(inner.into_iter().chain([m[0].to_f64()]));
+        Some(())
+    }
+
+    /// [`ConjugatePoints::after_step`] for sweeps of many short steps (the
+    /// section tables'): the minors are rescaled only when their max-norm
+    /// leaves `[2^-256, 2^256]`, and then by a power of two (exact), so a
+    /// step costs no division and adds no rounding. Every later use of the
+    /// minors is homogeneous in them (the series' stopping rule is relative,
+    /// the determinant is divided by the minors' norm and the count reads
+    /// signs), and growth by at most `exp(RHO_H)` per step cannot overflow
+    /// from below `2^256`.
+    pub(crate) fn after_short_step<R: Real, const N: usize, const K: usize>(
+        &mut self,
+        m: &mut [R; N],
+        inner: [f64; K],
+    ) -> Option<()> {
+        let norm = max_abs(m);
+        if !(norm > 0.0 && norm.is_finite()) {
+            return None;
+        }
+        if !(POW2_M256..=POW2_256).contains(&norm) {
+            let scale = R::of(2.0_f64.powi(-(norm.log2().round() as i32)));
+            for v in m.iter_mut() {
+                *v = *v * scale;
+            }
+        }
+        self.count_signs(inner.into_iter().chain([m[0].to_f64()]));
+        Some(())
+    }
+
+    /// Counts the sign changes of the samples `m01` of one step, in order.
+    fn count_signs(&mut self, samples: impl Iterator<Item = f64>) {
+        for m01 in samples {
             if m01 != 0.0 && m01.signum() != self.last {
                 self.count += 1;
                 self.last = m01.signum();
             }
         }
-        Some(())
     }
 
     /// At the free end: the determinant `D = sum of terms`, its rounding

@@ -37,32 +37,36 @@ fn linear_taper(root_to_tip: f64, stiffness_power: i32) -> Section {
     .expect("valid")
 }
 
+/// Issue 17's claim: a uniform table reproduces the uniform solver to
+/// 1e-12, in both planes, up to eta = 1000. In-plane the frequency
+/// `w = sqrt(s - eta^2)` amplifies the error of `s` by `s / (2 w^2)` (up to
+/// 544 on this grid: eta 1000, mu 1, mode 1), so the claim needs `s` from
+/// both solvers to within about 8 ulps there; the section sweep once
+/// missed it (1.1e-12) by rounding its step positions cumulatively, which
+/// changed the beam's length by ulps (the crate README, item 2 of session
+/// 14). The tolerance is the claim itself, never widened.
 #[test]
 fn a_uniform_table_reproduces_the_uniform_solver() {
     let uniform = Section::uniform(1.0, 1.0, 1.0).expect("valid");
-    let mut worst = 0.0_f64;
-    for &eta in &[0.0, 1.0, 10.0, 50.0, 300.0] {
-        for &(alpha, mu) in &[(0.0, 0.0), (1.0, 0.5), (10.0, 10.0)] {
+    let mut worst = (0.0_f64, String::new());
+    for &eta in &[0.0, 1.0, 10.0, 50.0, 300.0, 1000.0] {
+        for &(alpha, mu) in &[(0.0, 0.0), (1.0, 0.5), (10.0, 10.0), (0.0, 1.0)] {
             for plane in [Plane::OutOfPlane, Plane::InPlane] {
                 let a = frequencies(&Problem::new(plane, eta, alpha, mu).expect("valid"), 5).expect("solves");
                 let p = SectionProblem::new(plane, eta, alpha, mu, &uniform).expect("valid");
                 let b = nonuniform::frequencies(&p, 5).expect("solves");
                 for k in 0..5 {
-                    // 1e-12, widened only where the solvers' own rounding
-                    // estimates say their in-plane difference s - eta^2 is coarser.
-                    let tol = 1e-12_f64.max(2.0 * (a.error_estimate[k] + b.error_estimate[k]));
                     let d = rel(b.omega[k], a.omega[k]);
-                    assert!(
-                        d <= tol,
-                        "eta {eta} alpha {alpha} mu {mu} {plane:?} mode {}: {d:e} > {tol:e}",
-                        k + 1
-                    );
-                    worst = worst.max(d);
+                    let case = format!("eta {eta} alpha {alpha} mu {mu} {plane:?} mode {}", k + 1);
+                    assert!(d <= 1e-12, "{case}: {d:e} > 1e-12");
+                    if d > worst.0 {
+                        worst = (d, case);
+                    }
                 }
             }
         }
     }
-    println!("uniform table vs uniform solver: worst {worst:e}");
+    println!("uniform table vs uniform solver: worst {:e} ({})", worst.0, worst.1);
 }
 
 fn check_against_reference(

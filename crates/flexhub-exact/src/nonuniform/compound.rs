@@ -38,8 +38,19 @@
 //! the distance to the pole of `1/e`; each series is summed until a term
 //! falls below the unit roundoff of the sum (`crate::compound`'s
 //! `TaylorSum`); a step whose series does not settle within the term limit
-//! is halved and retried.
+//! is halved and retried. The step positions are summed with their rounding
+//! carried (compensated): rounded at every step, `x0 += h` drifted by up to
+//! an ulp a step, coherently when the steps are equal, which changed the
+//! beam's integrated length by ulps and moved in-plane roots at large eta
+//! (amplified by `s / (2 omega^2)`, ~500 at eta = 1000) by up to 1.1e-12.
+//! The minors are rescaled only by powers of two, and only when they leave
+//! `[2^-256, 2^256]` (`ConjugatePoints::after_short_step`).
+//!
+//! Where the solve has built a segment's transfer matrix (a polynomial in
+//! `s`, the private module `nonuniform::transfer`) and `s` is within its range, the segment is
+//! swept by that matrix in one step instead of by the Taylor series.
 
+use super::transfer::Transfer;
 use super::SectionProblem;
 use crate::compound::{
     ConjugatePoints, Evaluation, Real, TaylorSum, INNER, RECIPROCALS, RHO_H, SAMPLE_SPACING,
@@ -55,11 +66,11 @@ const MAX_HALVINGS: usize = 30;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Local {
     /// `e(x0 + t) = e[0] + e[1] t`.
-    e: [f64; 2],
+    pub(super) e: [f64; 2],
     /// `m(x0 + t) = m[0] + m[1] t`.
-    m: [f64; 2],
+    pub(super) m: [f64; 2],
     /// `T(x0 + t) = sum T[k] t^k`.
-    t: [f64; 4],
+    pub(super) t: [f64; 4],
 }
 
 impl Local {
@@ -79,20 +90,25 @@ impl Local {
 /// and the largest step from its start allowed by the pole of `1/e`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Segment {
-    start: Local,
+    pub(super) start: Local,
     /// `T_max / e_min` over the segment (`T` falls along the span).
-    tension: f64,
+    pub(super) tension: f64,
     /// `m_max / e_min` over the segment.
-    mass: f64,
+    pub(super) mass: f64,
     /// `POLE_FRACTION e(x_j) / |de/dxi|` (infinite for a constant `e`).
-    pole: f64,
+    pub(super) pole: f64,
+    /// `2 sqrt(tension)` and `2 mass^(1/4)`, the two parts of
+    /// [`Segment::rate`] (so that a sweep takes one fourth root per `s`,
+    /// not two square roots per segment).
+    rate_parts: (f64, f64),
 }
 
 impl Segment {
     /// Bound on the growth rate of the minors over the segment:
-    /// twice `sqrt(T_max / e_min) + (s m_max / e_min)^(1/4)`.
-    fn rate(&self, s: f64) -> f64 {
-        2.0 * (self.tension.sqrt() + (s.abs() * self.mass).sqrt().sqrt())
+    /// twice `sqrt(T_max / e_min) + (s m_max / e_min)^(1/4)`, from
+    /// `quarter = |s|^(1/4)`.
+    fn rate(&self, quarter: f64) -> f64 {
+        self.rate_parts.0 + self.rate_parts.1 * quarter
     }
 }
 
@@ -104,11 +120,13 @@ pub(crate) fn segments(p: &SectionProblem) -> Vec<Segment> {
             let e_min = p.stiffness_in(j, x0).0.min(p.stiffness_in(j, x1).0);
             let m_max = p.mass_in(j, x0).0.max(p.mass_in(j, x1).0);
             let t_max = p.eta() * p.eta() * p.tension_in(j, x0);
+            let (tension, mass) = (t_max / e_min, m_max / e_min);
             Segment {
                 start: Local::at(p, j, x0),
-                tension: t_max / e_min,
-                mass: m_max / e_min,
+                tension,
+                mass,
                 pole: pole(p, j, x0),
+                rate_parts: (2.0 * tension.sqrt(), 2.0 * mass.sqrt().sqrt()),
             }
         })
         .collect()
@@ -191,22 +209,43 @@ fn step<R: Real, const K: usize>(v: &mut [R; 5], s: R, lc: &Local, h: f64, inner
 
 /// Integrates the compound system at `s`: the determinant (scaled by the
 /// positive norm of the other minors, with a rounding estimate) and the
-/// eigenvalue count.
-pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> {
+/// eigenvalue count. A segment with a transfer matrix valid at `s`
+/// (`transfers[j]`, [`super::transfer`]; empty for none) is swept by it
+/// in one step.
+pub(crate) fn evaluate<R: Real>(
+    p: &SectionProblem,
+    s: R,
+    transfers: &[Option<Transfer>],
+) -> Option<Evaluation> {
     let s64 = s.to_f64();
     let mut v = [R::of(0.0); 5];
     v[4] = R::of(1.0);
     let mut conjugate = ConjugatePoints::new();
     let mut length_units = 0.0;
+    let quarter = s64.abs().sqrt().sqrt();
     for (j, segment) in p.segments.iter().enumerate() {
+        if let Some(Some(t)) = transfers.get(j) {
+            if s64 <= t.s_cap {
+                t.apply(&mut v, s);
+                conjugate.after_short_step(&mut v, [0.0; 0])?;
+                // rho h <= SHORT < 3: one length unit.
+                length_units += 1.0;
+                continue;
+            }
+        }
         let (mut x0, end) = (p.x[j], p.x[j + 1]);
-        let rho = segment.rate(s64);
+        let rho = segment.rate(quarter);
         let longest = RHO_H / rho;
         let (mut lc, mut pole_at) = (segment.start, segment.pole);
+        // `x0 + lost` is the sum of the steps taken (compensated: rounding
+        // `x0` at every step would drift by an ulp a step, a coherent drift
+        // when the steps are equal, and change the beam's length).
+        let mut lost = 0.0_f64;
         while x0 < end {
-            let mut h = (end - x0).min(longest).min(pole_at);
-            if end - x0 <= h * (1.0 + 1e-12) {
-                h = end - x0;
+            let left = (end - x0) - lost;
+            let mut h = left.min(longest).min(pole_at);
+            if left <= h * (1.0 + 1e-12) {
+                h = left;
             }
             let saved = v;
             let mut halvings = 0;
@@ -215,13 +254,13 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
                 if rho * h <= SAMPLE_SPACING {
                     let mut inner = [0.0; 0];
                     if step(&mut v, s, &lc, h, &mut inner) {
-                        conjugate.after_step(&mut v, inner)?;
+                        conjugate.after_short_step(&mut v, inner)?;
                         break;
                     }
                 } else {
                     let mut inner = [0.0; INNER];
                     if step(&mut v, s, &lc, h, &mut inner) {
-                        conjugate.after_step(&mut v, inner)?;
+                        conjugate.after_short_step(&mut v, inner)?;
                         break;
                     }
                 }
@@ -233,7 +272,13 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
                 h *= 0.5;
             }
             length_units += (rho * h / 3.0).max(1.0);
-            x0 = if h == end - x0 { end } else { x0 + h };
+            if h == left {
+                x0 = end;
+            } else {
+                let next = x0 + h;
+                lost += (x0 - (next - (next - x0))) + (h - (next - x0));
+                x0 = next;
+            }
             if x0 < end {
                 (lc, pole_at) = (Local::at(p, j, x0), pole(p, j, x0));
             }
@@ -246,7 +291,7 @@ pub(crate) fn evaluate<R: Real>(p: &SectionProblem, s: R) -> Option<Evaluation> 
 /// The frequency determinant of a section problem at `s`.
 #[must_use]
 pub fn determinant(problem: &SectionProblem, s: f64) -> Option<DetValue> {
-    evaluate(problem, s).map(|e| e.det)
+    evaluate(problem, s, &[]).map(|e| e.det)
 }
 
 /// The determinant in double-double, `s = w^2 + eta^2` formed in
@@ -255,12 +300,12 @@ pub fn determinant(problem: &SectionProblem, s: f64) -> Option<DetValue> {
 pub fn determinant_dd(problem: &SectionProblem, w: f64) -> Option<DetValue> {
     use twofloat::TwoFloat;
     let eta = TwoFloat::from(problem.eta());
-    evaluate(problem, TwoFloat::from(w) * TwoFloat::from(w) + eta * eta).map(|e| e.det)
+    evaluate(problem, TwoFloat::from(w) * TwoFloat::from(w) + eta * eta, &[]).map(|e| e.det)
 }
 
 /// Number of eigenvalues of the section problem strictly below `s`
 /// (`None` if `s` is one, to rounding, or the integration fails).
 #[must_use]
 pub fn eigenvalue_count(problem: &SectionProblem, s: f64) -> Option<usize> {
-    evaluate(problem, s).and_then(|e| e.count)
+    evaluate(problem, s, &[]).and_then(|e| e.count)
 }

@@ -22,6 +22,7 @@
 pub mod compound;
 mod problem;
 mod solve;
+mod transfer;
 
 pub use problem::SectionProblem;
 pub use solve::{frequencies, SectionSpectrum};

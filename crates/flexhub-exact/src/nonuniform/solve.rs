@@ -2,6 +2,7 @@
 //! isolation (eigenvalue counts around finite-element estimates) and
 //! Brent polish, on the variable-section compound determinant.
 
+use super::transfer::{transfers, Transfer};
 use super::{compound, SectionProblem};
 use crate::compound::Evaluation;
 use crate::estimate::{self, FiniteElements};
@@ -10,6 +11,7 @@ use crate::roots::{
     isolate, polish_by, probe, Certificate, Certified, Method, Probe, Spectrum, COMPOUND_ESTIMATE,
 };
 use crate::ExactError;
+use std::cell::OnceCell;
 
 /// Frequencies of the first modes of a section problem (every root
 /// isolated by the eigenvalue count: there is no fallback; methods
@@ -41,15 +43,45 @@ fn mesh(p: &SectionProblem, n: usize) -> Vec<f64> {
     x
 }
 
-impl Certified for SectionProblem {
+/// One solve's sweeps of a section problem: the problem, and the transfer
+/// matrices of its short segments ([`super::transfer`]), built once the
+/// estimates have placed the probes (up to the highest of them).
+struct Sweep<'a> {
+    problem: &'a SectionProblem,
+    transfers: OnceCell<Vec<Option<Transfer>>>,
+}
+
+impl Sweep<'_> {
+    fn transfers(&self) -> &[Option<Transfer>] {
+        self.transfers.get().map_or(&[], Vec::as_slice)
+    }
+}
+
+impl Certified for Sweep<'_> {
     fn eta(&self) -> f64 {
-        SectionProblem::eta(self)
+        self.problem.eta()
     }
 
     fn evaluate(&self, s: f64) -> Option<Evaluation> {
-        compound::evaluate(self, s)
+        compound::evaluate(self.problem, s, self.transfers())
     }
 
+    fn start(&self, modes: usize) -> Option<(Probe, Option<Vec<f64>>)> {
+        let start = self.problem.start(modes)?;
+        if let (_, Some(probes)) = &start {
+            let p = self.problem;
+            let e2 = p.eta() * p.eta();
+            let top = probes.iter().copied().fold(e2, f64::max);
+            // Set once, in the solve's one call of `start`.
+            let _ = self.transfers.set(transfers(&p.segments, &p.x, e2, top));
+        }
+        Some(start)
+    }
+}
+
+impl SectionProblem {
+    /// [`Certified::start`] of a section problem: the finite-element
+    /// estimates' probes, or a point with count 0 to start the search.
     fn start(&self, modes: usize) -> Option<(Probe, Option<Vec<f64>>)> {
         let e2 = self.eta() * self.eta();
         let n = 10 + 2 * modes + (self.eta() / 20.0).min(50.0) as usize;
@@ -77,7 +109,7 @@ impl Certified for SectionProblem {
         // start of the doubling search.
         let mut w = 0.5;
         for _ in 0..60 {
-            let p = probe(self, w)?;
+            let p = probe(&Sweep { problem: self, transfers: OnceCell::new() }, w)?;
             if p.count == 0 {
                 return Some((p, None));
             }
@@ -115,7 +147,8 @@ impl Certified for SectionProblem {
 pub fn frequencies(problem: &SectionProblem, modes: usize) -> Result<SectionSpectrum, ExactError> {
     check_mode(modes)?;
     let eta = problem.eta();
-    let brackets = isolate(problem, modes).ok_or_else(|| ExactError::RootSearch {
+    let sweep = Sweep { problem, transfers: OnceCell::new() };
+    let brackets = isolate(&sweep, modes).ok_or_else(|| ExactError::RootSearch {
         mode: 1,
         eta,
         reason: "the eigenvalue counts could not isolate the roots".into(),
@@ -123,7 +156,7 @@ pub fn frequencies(problem: &SectionProblem, modes: usize) -> Result<SectionSpec
     let mut out = SectionSpectrum::empty(problem.clone(), modes);
     for (k, (bracket, ends)) in brackets.into_iter().enumerate() {
         let mode = k + 1;
-        let f64_det = |w: f64| compound::determinant(problem, w * w + eta * eta);
+        let f64_det = |w: f64| sweep.evaluate(w * w + eta * eta).map(|e| e.det);
         let (mut w, mut rel) = polish_by(eta, f64_det, bracket, ends, mode)?;
         let mut method = Method::Compound;
         let factor = |w: f64| {
