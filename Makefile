@@ -10,6 +10,8 @@ setup:
 
 test: setup
 	cargo test --workspace --release
+	# the f64 build's conservation claim (issue 14: drift <= 1e-6 in double precision)
+	cargo test --release -p flexhub-rapier --features f64 --test hook_free_body
 
 report: setup
 	cargo run --release -- report --out comparisons/report --readme README.md
