@@ -5,7 +5,8 @@
 //! missing fields, a bad word, a bad number, a bad beam property,
 //! contradicting or missing shape data, unknown body and joint names, a
 //! step that is not positive, a degenerate beam frame, a beam frame off
-//! its host's joint axis (its `axis` or its `origin`),
+//! its host's joint axis (its `axis` or its `origin`), a beam on a welded
+//! host, a joint whose anchors or axes do not meet,
 //! a beam the plugin refuses to attach, an MJCF file that cannot be loaded;
 //! and a bad command-line option or an unreadable file, named as such.
 
@@ -366,4 +367,71 @@ fn a_section_table_beam_runs_and_its_mistakes_are_located() {
             "{name}: {err}"
         );
     }
+}
+
+#[test]
+fn a_joint_whose_anchors_are_apart_is_located_and_the_fix_is_named() {
+    // U4 (issue 14, M2): the hub 1 m from its joint (a forgotten
+    // `anchor1`) lost 75 % of the energy in the first row, and the error
+    // that followed blamed the step length
+    let apart = ("name = \"hub\"\n", "name = \"hub\"\nposition = [0.0, 1.0, 0.0]\n");
+    refused(
+        "anchors_apart",
+        apart.0,
+        apart.1,
+        20,
+        "joint.body2",
+        "the joint's anchors are 1.000e0 m apart at the start",
+    );
+    let text = GOOD.replacen(apart.0, apart.1, 1);
+    let (_, _, err) = run("anchors_apart", &text, &[]);
+    assert!(err.contains("set `anchor1` to [0.000000, 1.000000, 0.000000]"), "{err}");
+    assert!(err.contains("or `anchor2` to [0.000000, -1.000000, 0.000000]"), "{err}");
+    // with the anchor the message names, it runs
+    let fixed = text.replacen("body2 = \"hub\"\n", "body2 = \"hub\"\nanchor2 = [0.0, -1.0, 0.0]\n", 1);
+    let (code, _, err) = run("anchors_met", &fixed, &[]);
+    assert_eq!(code, 0, "{err}");
+}
+
+#[test]
+fn a_revolute_axis_that_differs_between_the_bodies_is_located() {
+    // `axis` is in both bodies' frames: a hub turned about x has it off
+    // the ground's (last session's ELBOW_ON_GROUND test scene did this)
+    refused(
+        "axis_turned",
+        "name = \"hub\"\n",
+        "name = \"hub\"\nrotation = [0.5, 0.0, 0.0]\n",
+        21,
+        "joint.axis",
+        "the bodies are turned differently",
+    );
+    // turned about the axis itself: the joint is assembled, and it runs
+    let text = GOOD.replacen("name = \"hub\"\n", "name = \"hub\"\nrotation = [0.0, 0.5, 0.0]\n", 1);
+    let (code, _, err) = run("axis_turned_about_itself", &text, &[]);
+    assert_eq!(code, 0, "{err}");
+}
+
+#[test]
+fn a_beam_on_a_welded_host_is_located_at_its_host() {
+    // U4 (issue 14, H1): a beam on a block welded by a fixed joint blew up
+    // in three steps, and the step the error asked for shrank with dt
+    let revolute = "type = \"revolute\"\nbody1 = \"ground\"\nbody2 = \"hub\"\naxis = [0.0, 1.0, 0.0]\n";
+    let weld = "type = \"fixed\"\nbody1 = \"ground\"\nbody2 = \"hub\"\n";
+    refused(
+        "welded",
+        revolute,
+        weld,
+        23,
+        "beam.host",
+        "beam `blade`: its host `hub` is welded by the fixed joint between `ground` and `hub`",
+    );
+    // a weld between bodies turned differently is refused at the joint first
+    let turned = GOOD.replacen(revolute, weld, 1).replacen(
+        "name = \"hub\"\n",
+        "name = \"hub\"\nrotation = [0.0, 0.5, 0.0]\n",
+        1,
+    );
+    let (code, _, err) = run("welded_turned", &turned, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("(field `joint.body2`): a fixed joint holds its bodies turned alike"), "{err}");
 }

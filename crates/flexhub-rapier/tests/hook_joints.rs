@@ -275,3 +275,36 @@ fn a_frame_origin_off_the_revolute_axis_is_refused() {
     assert!(bodies.check_joints(&world).expect("on the axis").is_empty());
     bodies.step_world(&mut world).expect("an origin on the axis steps");
 }
+
+/// U4 (issue 14, H1): a beam on a dynamic block welded to the ground by a
+/// fixed joint blew up within three steps, and the dt the error asked for
+/// shrank with dt (the coupled step turned the block about the beam's
+/// frame `z` while the weld held it). Such a host is refused, by
+/// `check_joints` before any step and by `step_world`, and nothing is
+/// stepped; the same block with the weld disabled is not refused by it.
+#[test]
+fn a_host_welded_by_a_fixed_joint_is_refused() {
+    let mut world = PhysicsWorld::new();
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    let block = world.insert_body(RigidBodyBuilder::dynamic());
+    world.insert_collider(ColliderBuilder::cuboid(0.1, 0.1, 0.1).mass(10.0), Some(block));
+    let weld = world.insert_impulse_joint(ground, block, FixedJointBuilder::new());
+    let mut bodies = FlexBodySet::new();
+    let beam = FlexBeamBuilder::new(1.5, 2.0, 2000.0).tip_mass(0.5).modes(3).build().expect("beam");
+    let link =
+        bodies.insert(beam, block, Pose::IDENTITY, &mut world.bodies, &world.colliders).expect("insert");
+    let before = *world.bodies[block].position();
+    let expect_welded = |r: Result<(), FlexBodyError>| match r {
+        Err(FlexBodyError::HostWelded { beam, body, joint }) => {
+            assert_eq!((beam, body, joint), (link, block, weld));
+        }
+        other => panic!("expected HostWelded, got {other:?}"),
+    };
+    expect_welded(bodies.check_joints(&world).map(|_| ()));
+    expect_welded(bodies.step_world(&mut world));
+    assert_eq!(*world.bodies[block].position(), before, "nothing stepped");
+    let msg = bodies.step_world(&mut world).expect_err("refused").to_string();
+    assert!(msg.contains("locks every rotation") && msg.contains("attach the beam to that body"), "{msg}");
+    world.impulse_joints.get_mut(weld, true).expect("weld").data.set_enabled(false);
+    assert!(bodies.check_joints(&world).is_ok(), "a disabled weld holds nothing");
+}

@@ -1,6 +1,7 @@
 //! From the validated tables to rapier: bodies and their colliders,
 //! joints and motors, the MJCF rigid part, and the hooked beams.
 
+use crate::assembly::check_assembled;
 use crate::error::{name_handles, HandleNames};
 use crate::mjcf_check::check_mjcf;
 use crate::tables::{checked, finite3, finite3_or, refused};
@@ -11,6 +12,7 @@ use flexhub_beam::{Basis, FlexBeamBuilder, Model, SceneError, SectionBuilder};
 use flexhub_check::{finite, non_negative, positive};
 use flexhub_exact::SectionBeam;
 use flexhub_rapier::contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};
+use flexhub_rapier::convert::vec_in;
 use flexhub_rapier::rapier::prelude::*;
 use flexhub_rapier::{FlexBodyHandle, FlexBodySet};
 use rapier3d_mjcf::{MjcfLoaderOptions, MjcfRobot};
@@ -254,6 +256,7 @@ pub(crate) fn insert_joint(
         }
         apply_motor(text, m.get_ref(), m.span(), &mut joint)?;
     }
+    check_assembled(text, j, world, (b1, b2), (vec_in(a1), vec_in(a2)))?;
     Ok(world.insert_impulse_joint(b1, b2, joint))
 }
 

@@ -81,8 +81,9 @@ pub(crate) fn name_handles(message: &str, names: HandleNames<'_>) -> String {
 }
 
 /// The scene's wording of a frame the coupled step cannot honour
-/// ([`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`]):
-/// the beam's scene field to change (`axis`, `origin`) and the message;
+/// ([`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`],
+/// [`FlexBodyError::HostWelded`]): the beam's scene field to change (`axis`,
+/// `origin`, `host`) and the message;
 /// `None` for other errors.
 pub(crate) fn frame_error(err: &FlexBodyError, names: HandleNames<'_>) -> Option<(&'static str, String)> {
     let named = |m: String| name_handles(&m, names);
@@ -106,6 +107,15 @@ pub(crate) fn frame_error(err: &FlexBodyError, names: HandleNames<'_>) -> Option
                  turns with its host {body:?} about the axis through its `origin`, so put `origin` of beam \
                  {beam:?} on the joint's axis and give the clamp's distance from the axis as `hub_radius`",
                 fmt(joint_axis)
+            )),
+        )),
+        FlexBodyError::HostWelded { beam, body, joint } => Some((
+            "host",
+            named(format!(
+                "beam {beam:?}: its host {body:?} is welded by the fixed joint {joint:?}, which locks every \
+                 rotation of {body:?}, but the beam turns with its host about its `axis`; a welded body moves \
+                 as the body it is welded to, so set `host` of beam {beam:?} to that body (and give `origin`, \
+                 `axis` and `direction` in its frame)"
             )),
         )),
         _ => None,

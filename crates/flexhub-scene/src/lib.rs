@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 #![deny(missing_docs)]
 
+mod assembly;
 mod build;
 mod error;
 mod mjcf_check;

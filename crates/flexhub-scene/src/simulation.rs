@@ -182,15 +182,15 @@ impl Simulation {
             let named = HandleNames { bodies: &names, beams: &beam_names, joints: &joint_names };
             let beam = match &err {
                 FlexBodyError::FrameOffJointAxis { beam, .. }
-                | FlexBodyError::OriginOffJointAxis { beam, .. } => {
-                    beam_names.iter().position(|(_, h)| h == beam)
-                }
+                | FlexBodyError::OriginOffJointAxis { beam, .. }
+                | FlexBodyError::HostWelded { beam, .. } => beam_names.iter().position(|(_, h)| h == beam),
                 _ => None,
             };
             if let (Some((field, message)), Some(k)) = (frame_error(&err, named), beam) {
                 let e = &file.beams[k];
                 return Err(match (field, &e.origin) {
                     ("axis", _) => refused(text, "beam.axis", &e.axis, message),
+                    ("host", _) => refused(text, "beam.host", &e.host, message),
                     (_, Some(origin)) => refused(text, "beam.origin", origin, message),
                     // (the default origin, off a joint whose anchor is elsewhere)
                     (_, None) => refused(text, "beam.origin", &e.name, message),

@@ -215,6 +215,27 @@ pub enum FlexBodyError {
         /// Its type now.
         now: RigidBodyType,
     },
+    /// A beam's spin-axis host is held by an impulse joint that locks all
+    /// three of its rotations (a fixed joint, a weld): the coupled step
+    /// turns the host with its beams about their frame `z`, which the
+    /// joint does not let it do, and the joint's impulses then fight the
+    /// step every step (the coupled rate it reports grows as `1 / dt`).
+    /// A welded body moves as the body it is welded to: hook the beam to
+    /// that body ([`FlexBodySet::step_world`](crate::FlexBodySet::step_world) checks every step,
+    /// [`FlexBodySet::check_joints`](crate::FlexBodySet::check_joints) on demand).
+    #[error(
+        "beam {beam:?} on host {body:?}: joint {joint:?} locks every rotation of the host (a fixed joint), but \
+         the coupled step turns the host with its beams about the beam's frame z; a welded body moves as the \
+         body it is welded to, so attach the beam to that body (its frame given in that body's frame)"
+    )]
+    HostWelded {
+        /// The beam.
+        beam: FlexBodyHandle,
+        /// The host.
+        body: RigidBodyHandle,
+        /// The joint.
+        joint: ImpulseJointHandle,
+    },
     /// A beam's frame `z` is not along the free axis of a revolute joint
     /// of its spin-axis host, which is the axis the coupled step turns the
     /// beam about ([`FlexBodySet::step_world`](crate::FlexBodySet::step_world) checks every step).

@@ -1,7 +1,7 @@
 //! What [`FlexBodySet::step_world`](crate::FlexBodySet::step_world) checks
 //! of a spin-axis host's impulse joints before the step (it is the one
-//! call that sees them): every beam's frame `z` along the axis of a
-//! revolute joint of its host, and the explicit gain of that joint's
+//! call that sees them): no joint that welds the host, every beam's frame
+//! `z` along the axis of a revolute joint of its host, and the explicit gain of that joint's
 //! motor within the coupled step's stability bound (theory page, "Joint
 //! motors"). Multibody joints are not read.
 
@@ -23,12 +23,17 @@ use std::collections::HashMap;
 /// rate grows by `|1 - G / J_N| > 1` per step.
 pub const MOTOR_GAIN_LIMIT: f64 = 2.0;
 
+/// Which of `joint`'s three rotations are free (not locked).
+fn free_rotations(joint: &ImpulseJoint) -> Vec3Mask {
+    [JointAxesMask::ANG_X, JointAxesMask::ANG_Y, JointAxesMask::ANG_Z]
+        .map(|m| !joint.data.locked_axes.contains(m))
+}
+
 /// The host's free rotation axis of `joint` (world, unit) when the joint
 /// leaves exactly one rotation free (a revolute joint), else `None`.
 fn revolute_axis(joint: &ImpulseJoint, on_body1: bool, rb: &RigidBody) -> Option<(usize, Vector3<f64>)> {
     let data = &joint.data;
-    let free: Vec3Mask = [JointAxesMask::ANG_X, JointAxesMask::ANG_Y, JointAxesMask::ANG_Z]
-        .map(|m| !data.locked_axes.contains(m));
+    let free = free_rotations(joint);
     if free.iter().filter(|&&f| f).count() != 1 {
         return None;
     }
@@ -44,8 +49,9 @@ impl FlexBodySet {
     /// What [`FlexBodySet::step_world`] checks of the joints before each
     /// step, on demand (a scene loader calls it once its joints are in, so
     /// that a frame the coupled step cannot honour is refused before the
-    /// first step): for every dynamic spin-axis host and each of its
-    /// enabled revolute impulse joints, every beam's frame `z` along the
+    /// first step): for every dynamic spin-axis host, no enabled impulse
+    /// joint that locks all its rotations ([`FlexBodyError::HostWelded`]);
+    /// for each of its enabled revolute impulse joints, every beam's frame `z` along the
     /// joint's free axis ([`FlexBodyError::FrameOffJointAxis`]) and its
     /// origin on the axis line ([`FlexBodyError::OriginOffJointAxis`]);
     /// a motor on that axis whose explicit gain per step passes
@@ -91,7 +97,8 @@ pub(super) fn check_hosts(
 }
 
 /// Checks `host`'s beams against its enabled impulse joints (module docs):
-/// [`FlexBodyError::FrameOffJointAxis`] for a frame whose `z` is not along
+/// [`FlexBodyError::HostWelded`] for a joint that locks every rotation of
+/// the host; [`FlexBodyError::FrameOffJointAxis`] for a frame whose `z` is not along
 /// a revolute joint's axis; [`FlexBodyWarning::MotorGainTooHigh`] (the
 /// first) for a motor on that axis whose explicit gain passes [`MOTOR_GAIN_LIMIT`].
 pub(super) fn check_joints(
@@ -108,6 +115,11 @@ pub(super) fn check_joints(
     for (b1, b2, handle, joint) in joints.attached_joints(body) {
         if b1 == b2 || !joint.data.is_enabled() {
             continue;
+        }
+        if free_rotations(joint).iter().all(|&f| !f) {
+            if let Some(&beam) = host.beams.first() {
+                return Err(FlexBodyError::HostWelded { beam, body, joint: handle });
+            }
         }
         let Some((k, axis)) = revolute_axis(joint, b1 == body, rb) else { continue };
         let local = if b1 == body { &joint.data.local_frame1 } else { &joint.data.local_frame2 };

@@ -95,7 +95,8 @@
 //!   locked (`enabled_rotations`, `lock_rotations`) is refused at
 //!   insertion ([`FlexBodyError::AxisNotFree`]); a joint's axis cannot be
 //!   seen at insertion: [`FlexBodySet::step_world`] refuses, at every
-//!   step (and [`FlexBodySet::check_joints`] on demand), a beam whose
+//!   step (and [`FlexBodySet::check_joints`] on demand), a beam on a host
+//!   welded by a joint that locks all its rotations ([`FlexBodyError::HostWelded`]), a beam whose
 //!   frame `z` is not along the free axis of a revolute impulse joint of
 //!   its host ([`FlexBodyError::FrameOffJointAxis`]) or whose origin is
 //!   off that axis ([`FlexBodyError::OriginOffJointAxis`]), and warns about a motor on that joint whose explicit gain per step

@@ -458,13 +458,13 @@ impl FlexBodySet {
     /// "Stepping").
     ///
     /// Before the step it checks each spin-axis host's revolute impulse
-    /// joints ([`FlexBodySet::check_joints`]): every beam's frame `z` along
+    /// joints ([`FlexBodySet::check_joints`]): no joint welding it, every beam's frame `z` along
     /// the joint's axis and its origin on it, and the joint's motor within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint
     /// motors"; else a warning, [`FlexBodyWarning::MotorGainTooHigh`]).
     ///
     /// # Errors
     /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`],
-    /// [`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`],
+    /// [`FlexBodyError::HostWelded`], [`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`],
     /// [`FlexBodyError::MotorGainTooHigh`] (strict mode). rapier is not stepped on error.
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), FlexBodyError> {
         for (&body, host) in &self.hosts {
