@@ -435,3 +435,19 @@ fn a_beam_on_a_welded_host_is_located_at_its_host() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("(field `joint.body2`): a fixed joint holds its bodies turned alike"), "{err}");
 }
+
+#[test]
+fn a_diverging_linear_beam_is_named_in_the_scenes_words() {
+    // U4 (issue 14, M3): the message said `use Model::Stiffened, or opt in
+    // with allow_divergence(true)` (Rust API, no scene key) and `beam:`
+    // without its name. The hub at 60 rad/s, above the blade's first
+    // frequency 44.5 rad/s, where the Linear model has no stable state.
+    let text = GOOD
+        .replacen("gyroscopic = false\n", "gyroscopic = false\nangvel = [0.0, 60.0, 0.0]\n", 1)
+        .replacen("direction = [1.0, 0.0, 0.0]\n", "direction = [1.0, 0.0, 0.0]\nmodel = \"linear\"\n", 1);
+    let (code, _, err) = run("linear_diverges", &text, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("beam `blade` with `model = \"linear\"` diverges under its host's motion"), "{err}");
+    assert!(err.contains("use `model = \"stiffened\"`"), "{err}");
+    assert!(!err.contains("Model::") && !err.contains("allow_divergence"), "{err}");
+}

@@ -256,6 +256,9 @@ pub(crate) fn insert_joint(
         }
         apply_motor(text, m.get_ref(), m.span(), &mut joint)?;
     }
+    if let Some(contacts) = j.contacts {
+        joint.contacts_enabled = contacts;
+    }
     check_assembled(text, j, world, (b1, b2), (vec_in(a1), vec_in(a2)))?;
     Ok(world.insert_impulse_joint(b1, b2, joint))
 }

@@ -1,6 +1,6 @@
 //! [`SimError`], the crate's one error.
 
-use flexhub_beam::SceneError;
+use flexhub_beam::{BeamError, SceneError};
 use flexhub_rapier::rapier::prelude::{ImpulseJointHandle, RigidBodyHandle};
 use flexhub_rapier::{FlexBodyError, FlexBodyHandle};
 use thiserror::Error;
@@ -120,6 +120,32 @@ pub(crate) fn frame_error(err: &FlexBodyError, names: HandleNames<'_>) -> Option
         )),
         _ => None,
     }
+}
+
+/// The scene's wording of a step error: a frame the coupled step cannot
+/// honour as [`frame_error`] says it, a diverging Linear model in the
+/// scene's words (`linear` names the scene's Linear beams), anything else
+/// with its handles named ([`name_handles`]).
+pub(crate) fn step_message(err: &FlexBodyError, names: HandleNames<'_>, linear: &[&str]) -> String {
+    if let Some((_, message)) = frame_error(err, names) {
+        return message;
+    }
+    if let FlexBodyError::Beam(BeamError::LinearDivergence { eigenvalue, .. }) = err {
+        let which = match linear {
+            [one] => format!("beam `{one}`"),
+            many => format!(
+                "one of the beams {}",
+                many.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+            ),
+        };
+        return format!(
+            "{which} with `model = \"linear\"` diverges under its host's motion (lowest rotating-frame \
+             stiffness eigenvalue {eigenvalue:.3e} 1/s^2 < 0): the Linear model has no centrifugal stiffening, \
+             so past its first in-plane frequency it has no stable state; use `model = \"stiffened\"` (the \
+             default)"
+        );
+    }
+    name_handles(&err.to_string(), names)
 }
 
 impl From<SceneError> for SimError {

@@ -2,12 +2,12 @@
 //! the stepping loop with one [`Row`] per [`OUTPUT_INTERVAL`].
 
 use crate::build::{apply_motor, insert_beam, insert_body, insert_joint, insert_mjcf, Names};
-use crate::error::{frame_error, joint_name, name_handles, HandleNames};
+use crate::error::{frame_error, joint_name, name_handles, step_message, HandleNames};
 use crate::record::Row;
 use crate::tables::{checked, finite3, refused, SceneFile};
 use crate::SimError;
 use flexhub_beam::scene_error::read_scene;
-use flexhub_beam::{check_step_budget, SceneError};
+use flexhub_beam::{check_step_budget, Model, SceneError};
 use flexhub_check::positive;
 use flexhub_rapier::contact::FlexContactSet;
 use flexhub_rapier::rapier::prelude::*;
@@ -246,10 +246,15 @@ impl Simulation {
         };
         let names =
             HandleNames { bodies: &self.body_names, beams: &self.beam_names, joints: &self.joint_names };
+        let linear: Vec<&str> = self
+            .beam_names
+            .iter()
+            .filter(|(_, h)| self.beams.get(*h).is_some_and(|b| b.beam().model() == Model::Linear))
+            .map(|(n, _)| n.as_str())
+            .collect();
         result.map_err(|source| SimError::Step {
             time: self.time(),
-            message: frame_error(&source, names)
-                .map_or_else(|| name_handles(&source.to_string(), names), |(_, message)| message),
+            message: step_message(&source, names, &linear),
             source,
         })?;
         self.steps += 1;
@@ -264,7 +269,7 @@ impl Simulation {
                     let name =
                         self.body_names.iter().find(|(_, h)| h == body).map_or("?", |(n, _)| n.as_str());
                     // (no commas: the text is one CSV field)
-                    (name, format!("{name}: joint motor gain per step {gain:.3} > 2 (hub rate alternates; dt <= {limit_dt:.3e} s)"))
+                    (name, format!("{name}: joint motor gain per step {gain:.3} > 2 (the hub rate's step-to-step error grows {:.2}x per step; dt <= {limit_dt:.3e} s)", gain - 1.0))
                 }
                 other => ("", name_handles(&other.to_string(), names)),
             };

@@ -152,6 +152,10 @@ pub struct JointTable {
     pub limits: Option<Spanned<[f64; 2]>>,
     /// `motor = { ... }` (revolute).
     pub motor: Option<Spanned<MotorTable>>,
+    /// `contacts`: whether the two bodies' colliders touch each other
+    /// (default true, rapier's; false for links whose shapes meet at the
+    /// joint, as robot formats do).
+    pub contacts: Option<bool>,
 }
 
 /// A joint motor: a velocity target, or a position target with a stiffness.

@@ -90,12 +90,24 @@ pub enum FlexBodyError {
         /// Which matrix.
         what: &'static str,
     },
-    /// The Newton iteration of the coupled spin step did not converge.
-    #[error("coupled spin step of host {body:?} did not converge (last correction {correction} rad/s)")]
+    /// The iteration of a coupled step (the spin-axis step's Newton on the
+    /// hub rate, the free step's on the host's velocities, the composite's
+    /// exchange) did not reach its round-off tolerance within its budget:
+    /// the step lies outside what the coupling solves (in practice a beam
+    /// far outside its small-deflection range, a host light against its
+    /// beams, or too long a step).
+    #[error(
+        "the coupled step of host {body:?} did not converge: its iteration stopped at a last correction of \
+         {correction:.3e} (rad/s on a spin-axis host, relative on a free host or a composite's exchange), \
+         above its round-off tolerance; the step is outside what the coupling solves: usually a beam far \
+         outside its small-deflection range (see the deflection warnings), a host light against its beams, or \
+         too long a step"
+    )]
     NoConvergence {
         /// The host.
         body: RigidBodyHandle,
-        /// Last Newton correction \[rad/s\].
+        /// The last correction: \[rad/s\] (spin-axis step), relative
+        /// (free step, composite exchange).
         correction: f64,
     },
     /// A count is out of its domain (contact segments).
