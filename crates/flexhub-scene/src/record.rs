@@ -91,8 +91,9 @@ impl Simulation {
     /// Momenta: a dynamic body carrying beams gives the plugin's momenta of
     /// it plus its beams, [`flexhub_rapier::FlexBodySet::momentum`] (the
     /// quantity its step conserves); every other non-fixed body rapier's
-    /// (the rigid beams are folded into their hosts), plus, on a kinematic
-    /// host, each beam's elastic part: the beam's
+    /// (the rigid beams are folded into dynamic hosts), plus, on a
+    /// kinematic host, each beam's: its rigid part (the undeformed line of
+    /// mass moving with the host) and its elastic part, the beam's
     /// [`flexhub_beam::FlexBeam::elastic_momenta`] at its host's angular
     /// velocity, rotated to the world and moved to the origin.
     /// Energy: rapier's kinetic energy of the bodies, `-m g . c` of the
@@ -130,6 +131,21 @@ impl Simulation {
             let lin = base.rotation * em.linear;
             p += lin;
             l += base.rotation * em.angular + base.translation.vector.cross(&lin);
+            // The undeformed beam's rigid motion with its host (only a
+            // dynamic host holds it in its mass): a line of mass along
+            // the base x, its mass, first and second moments about the
+            // base origin o moving at v_o = v_c + w x (o - c).
+            if !rb.is_fixed() {
+                let m = b.beam().matrices();
+                let (o, e) = (base.translation.vector, base.rotation * Vector3::x());
+                let w = vec_in(rb.angvel());
+                let v_o = vec_in(rb.linvel()) + w.cross(&(o - vec_in(rb.center_of_mass())));
+                let rigid = v_o * m.total_mass + w.cross(&e) * m.first_moment;
+                p += rigid;
+                l += o.cross(&rigid)
+                    + e.cross(&v_o) * m.first_moment
+                    + e.cross(&w.cross(&e)) * m.second_moment;
+            }
         }
         let bodies = self.body_names.iter().map(|&(_, h)| body_state(&self.world.bodies[h])).collect();
         Row {
