@@ -451,3 +451,28 @@ fn a_diverging_linear_beam_is_named_in_the_scenes_words() {
     assert!(err.contains("use `model = \"stiffened\"`"), "{err}");
     assert!(!err.contains("Model::") && !err.contains("allow_divergence"), "{err}");
 }
+
+#[test]
+fn the_game_damping_preset_runs_and_a_bad_damping_is_located() {
+    // U4 (issue 14, L3): `damping = "game"` said `invalid type: string`
+    let beam_line = "direction = [1.0, 0.0, 0.0]\n";
+    let game = GOOD.replacen(beam_line, "direction = [1.0, 0.0, 0.0]\ndamping = \"game\"\n", 1);
+    let (code, _, err) = run("damping_game", &game, &[]);
+    assert_eq!(code, 0, "{err}");
+    refused(
+        "damping_typo",
+        beam_line,
+        "direction = [1.0, 0.0, 0.0]\ndamping = \"gaem\"\n",
+        27,
+        "beam.damping",
+        "unknown damping preset `gaem`",
+    );
+    refused(
+        "damping_negative",
+        beam_line,
+        "direction = [1.0, 0.0, 0.0]\ndamping = -0.1\n",
+        27,
+        "beam.damping",
+        "-0.1",
+    );
+}

@@ -5,7 +5,9 @@ use crate::assembly::check_assembled;
 use crate::error::{name_handles, HandleNames};
 use crate::mjcf_check::check_mjcf;
 use crate::tables::{checked, finite3, finite3_or, refused};
-use crate::tables::{BasisWord, BeamEntry, BodyKind, BodyTable, JointKind, JointTable, ModelWord};
+use crate::tables::{
+    BasisWord, BeamEntry, BodyKind, BodyTable, DampingValue, JointKind, JointTable, ModelWord,
+};
 use crate::tables::{MjcfTable, MotorTable, ShapeKind};
 use ::nalgebra::{Rotation3, UnitQuaternion, Vector3};
 use flexhub_beam::{Basis, FlexBeamBuilder, Model, SceneError, SectionBuilder};
@@ -367,7 +369,23 @@ fn settings(text: &str, e: &BeamEntry) -> Result<Settings, SceneError> {
         (BasisWord::Enriched, None) => (Some(Basis::Enriched), None),
         (BasisWord::Static, None) => (None, None),
     };
-    let damping = e.damping.as_ref().map(|z| checked(text, z, non_negative, "beam.damping")).transpose()?;
+    let damping = match &e.damping {
+        None => None,
+        Some(z) => Some(match z.get_ref() {
+            DampingValue::Ratio(r) => {
+                non_negative("beam.damping", *r).map_err(|err| refused(text, "beam.damping", z, err))?
+            }
+            DampingValue::Preset(p) if p == "game" => flexhub_beam::GAME_DAMPING_RATIO,
+            DampingValue::Preset(p) => {
+                return Err(refused(
+                    text,
+                    "beam.damping",
+                    z,
+                    format!("unknown damping preset `{p}`: a ratio (0.05 is 5 % of critical) or \"game\""),
+                ))
+            }
+        }),
+    };
     Ok(Settings { modes, model, basis, design_rate, damping })
 }
 

@@ -168,12 +168,48 @@ pub struct MotorTable {
     pub target_velocity: Option<Spanned<f64>>,
     /// `target_position` \[rad\].
     pub target_position: Option<Spanned<f64>>,
-    /// `stiffness` \[N m/rad\] (position target).
+    /// `stiffness` \[1/s^2\] (position target; rapier's acceleration-based motor).
     pub stiffness: Option<Spanned<f64>>,
-    /// `damping` \[N m s/rad\]: the velocity gain (default 1e3 for a velocity target, 0 else).
+    /// `damping` \[1/s\]: the velocity gain of rapier's acceleration-based motor (required).
     pub damping: Option<Spanned<f64>>,
     /// `max_torque` \[N m\] (default unbounded).
     pub max_torque: Option<Spanned<f64>>,
+}
+
+/// A beam's `damping`: a ratio, or a preset's name.
+#[derive(Debug, Clone)]
+pub enum DampingValue {
+    /// A modal damping ratio \[-\].
+    Ratio(f64),
+    /// A preset: `"game"` ([`flexhub_beam::GAME_DAMPING_RATIO`]).
+    Preset(String),
+}
+
+impl<'de> Deserialize<'de> for DampingValue {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl serde::de::Visitor<'_> for Visitor {
+            type Value = DampingValue;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(
+                    "a modal damping ratio (a number: 0.05 is 5 % of critical) or the preset \"game\"",
+                )
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<DampingValue, E> {
+                Ok(DampingValue::Ratio(v))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<DampingValue, E> {
+                Ok(DampingValue::Ratio(v as f64))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<DampingValue, E> {
+                Ok(DampingValue::Ratio(v as f64))
+            }
+            fn visit_str<E>(self, v: &str) -> Result<DampingValue, E> {
+                Ok(DampingValue::Preset(v.to_string()))
+            }
+        }
+        d.deserialize_any(Visitor)
+    }
 }
 
 /// The beam model's word in a scene.
@@ -229,8 +265,9 @@ pub struct BeamEntry {
     pub basis: BasisWord,
     /// `design_rate` \[rad/s\]: the spin rate of a rotating basis.
     pub design_rate: Option<Spanned<f64>>,
-    /// `damping`: modal damping ratio of every mode (default 0).
-    pub damping: Option<Spanned<f64>>,
+    /// `damping`: modal damping ratio of every mode (default 0), or
+    /// `"game"` for [`flexhub_beam::GAME_DAMPING_RATIO`].
+    pub damping: Option<Spanned<DampingValue>>,
     /// `collider_radius` \[m\]: capsules of this radius on the deformed
     /// centreline collide with rapier's colliders (none: no contact).
     pub collider_radius: Option<Spanned<f64>>,
