@@ -476,3 +476,23 @@ fn the_game_damping_preset_runs_and_a_bad_damping_is_located() {
         "-0.1",
     );
 }
+
+#[test]
+fn a_direction_with_a_part_along_the_axis_is_a_warning_in_the_first_row() {
+    // U4 (issue 14, L1): a coned blade (`direction = [1, 1, 0]` about the
+    // y axis: 45 degrees of precone) was laid flat silently
+    let text = GOOD.replacen("direction = [1.0, 0.0, 0.0]\n", "direction = [1.0, 1.0, 0.0]\n", 1);
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("skew_direction.toml");
+    std::fs::write(&path, &text).expect("writes the scene");
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).arg("simulate").arg(&path).output().expect("runs");
+    assert_eq!(out.status.code(), Some(0));
+    let csv = String::from_utf8(out.stdout).expect("utf-8");
+    let mut lines = csv.lines().skip(1);
+    let first = lines.next().expect("a row at t = 0");
+    assert!(first.ends_with("blade: `direction` is 45.000 deg off the plane normal to `axis`; its part along `axis` was removed (the beam lies in that plane: a precone is not modelled)"), "{first}");
+    assert!(lines.all(|l| !l.contains("precone")), "said once");
+    // in the plane: nothing said
+    std::fs::write(&path, GOOD).expect("writes the scene");
+    let out = Command::new(env!("CARGO_BIN_EXE_flexhub")).arg("simulate").arg(&path).output().expect("runs");
+    assert!(!String::from_utf8(out.stdout).expect("utf-8").contains("precone"));
+}

@@ -325,6 +325,23 @@ fn frame_of(text: &str, e: &BeamEntry) -> Result<Pose, SceneError> {
     Ok(Pose::from_parts(v3(origin), rot))
 }
 
+/// A warning for a `[[beam]]` whose `direction` has a part along its
+/// `axis` beyond the axis check's tolerance (`|cos| > 1e-6`, the
+/// plugin's `AXIS_TOLERANCE`): [`frame_of`] removes it, so a coned blade
+/// (precone) is laid flat in the plane normal to the axis.
+pub(crate) fn skew_warning(e: &BeamEntry) -> Option<String> {
+    let (z, d) = (Vector3::from(*e.axis.get_ref()), Vector3::from(*e.direction.get_ref()));
+    let cos = z.dot(&d) / (z.norm() * d.norm());
+    (cos.abs() > 1e-6).then(|| {
+        format!(
+            "{}: `direction` is {:.3} deg off the plane normal to `axis`; its part along `axis` was removed \
+             (the beam lies in that plane: a precone is not modelled)",
+            e.name.get_ref(),
+            cos.asin().to_degrees()
+        )
+    })
+}
+
 /// The located beam error of a `[[beam]]` entry whose properties (or
 /// section) or model the beam refuses.
 fn beam_error(text: &str, e: &BeamEntry, error: &flexhub_beam::BeamError) -> SceneError {

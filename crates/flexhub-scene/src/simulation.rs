@@ -1,7 +1,7 @@
 //! A loaded scene: the rapier world, its hooked beams, their names, and
 //! the stepping loop with one [`Row`] per [`OUTPUT_INTERVAL`].
 
-use crate::build::{apply_motor, insert_beam, insert_body, insert_joint, insert_mjcf, Names};
+use crate::build::{apply_motor, insert_beam, insert_body, insert_joint, insert_mjcf, skew_warning, Names};
 use crate::error::{frame_error, joint_name, name_handles, step_message, HandleNames};
 use crate::record::Row;
 use crate::tables::{checked, finite3, refused, SceneFile};
@@ -163,6 +163,7 @@ impl Simulation {
             joint_names.push((joint_name(j.body1.get_ref(), j.body2.get_ref()), h));
         }
         let (mut beams, mut contacts, mut beam_names) = (FlexBodySet::new(), None, Vec::new());
+        let mut load_warnings = Vec::new();
         for e in &file.beams {
             if beam_names.iter().any(|(n, _)| n == e.name.get_ref()) {
                 return Err(refused(
@@ -175,6 +176,7 @@ impl Simulation {
             }
             let h = insert_beam(text, base, e, &names, &mut world, &mut beams, &mut contacts)?;
             beam_names.push((e.name.get_ref().clone(), h));
+            load_warnings.extend(skew_warning(e));
         }
         // A frame the coupled step cannot honour, at its field (the step
         // would refuse it at t = 0; motor warnings come with the rows).
@@ -208,7 +210,7 @@ impl Simulation {
             joint_names,
             dt,
             steps: 0,
-            pending_warnings: Vec::new(),
+            pending_warnings: load_warnings,
         })
     }
 
