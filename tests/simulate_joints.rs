@@ -1,5 +1,6 @@
-//! Invariant: a `[[joint]]`'s `contacts` key reaches rapier (U4, issue 14,
-//! M6). A rigid double pendulum whose links meet at the elbow
+//! Invariants: a deflection warning on a beam whose host is jointed to
+//! another dynamic body names that chain (U4, issue 14, H2); a
+//! `[[joint]]`'s `contacts` key reaches rapier (U4, M6). A rigid double pendulum whose links meet at the elbow
 //! (`tests/scenes/double_pendulum.toml`, gravity on, nothing dissipates):
 //! * with `contacts = false` its energy error is rapier's joint error,
 //!   first order in `dt` (measured 1.60, 0.815, 0.412 J over 2 s at 5,
@@ -41,4 +42,42 @@ fn jointed_links_that_meet_stop_grinding_with_contacts_off() {
     }
     assert!(on[1] > 0.5 * on[0], "contacts on: the loss shrinks with dt ({on:?})");
     assert!(on[0] > 10.0 * off[0], "contacts on: no grinding ({on:?} against {off:?})");
+}
+
+/// The warnings of `scene` run to its end.
+fn warnings(scene: &str) -> Vec<String> {
+    let mut sim = Simulation::from_toml_str(scene, std::path::Path::new(".")).expect("loads");
+    let mut out = Vec::new();
+    sim.run(sim.t_end, |r| {
+        out.extend(r.warnings.iter().cloned());
+        Ok(())
+    })
+    .expect("runs");
+    out
+}
+
+#[test]
+fn a_deflection_warning_on_a_chain_host_names_the_chain() {
+    // U4 (issue 14, H2): a beam on a link jointed to another link grew
+    // until the deflection warning, which named only the deflection. A
+    // soft beam that droops past 0.1 of its length under gravity on the
+    // second link: the warning names the chain and where to read about it
+    let chain = include_str!("scenes/soft_link_chain.toml");
+    let said = warnings(chain);
+    assert!(!said.is_empty(), "the droop passes 0.1");
+    let note = "(its host `link2` is jointed to the dynamic body `link1`: on a host jointed into a chain";
+    assert!(
+        said.iter().all(|w| w.starts_with("flex: tip deflection / length") && w.contains(note)),
+        "{said:?}"
+    );
+    assert!(said.iter().all(|w| !w.contains(',')), "one CSV field: {said:?}");
+    // the same link pinned to the ground: the deflection alone
+    let pinned = chain.replacen(
+        "body1 = \"link1\"\nbody2 = \"link2\"\nanchor1 = [0.5, 0.0, 0.0]",
+        "body1 = \"ground\"\nbody2 = \"link2\"\nanchor1 = [1.0, 0.0, 0.0]",
+        1,
+    );
+    assert_ne!(pinned, chain);
+    let said = warnings(&pinned);
+    assert!(!said.is_empty() && said.iter().all(|w| !w.contains("chain")), "{said:?}");
 }

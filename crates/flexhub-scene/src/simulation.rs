@@ -254,18 +254,21 @@ impl Simulation {
             .filter(|(_, h)| self.beams.get(*h).is_some_and(|b| b.beam().model() == Model::Linear))
             .map(|(n, _)| n.as_str())
             .collect();
-        result.map_err(|source| SimError::Step {
-            time: self.time(),
-            message: step_message(&source, names, &linear),
-            source,
-        })?;
+        if let Err(source) = result {
+            let mut message = step_message(&source, names, &linear);
+            if let FlexBodyError::LargeDeflection { beam, .. } = &source {
+                message.extend(self.chain_note(*beam));
+            }
+            return Err(SimError::Step { time: self.time(), message, source });
+        }
         self.steps += 1;
         for w in self.beams.warnings() {
             let (name, text) = match w {
                 FlexBodyWarning::LargeDeflection { beam, ratio, limit } => {
                     let name =
                         self.beam_names.iter().find(|(_, h)| h == beam).map_or("?", |(n, _)| n.as_str());
-                    (name, format!("{name}: tip deflection / length {ratio:.3} > {limit}"))
+                    let note = self.chain_note(*beam).unwrap_or_default();
+                    (name, format!("{name}: tip deflection / length {ratio:.3} > {limit}{note}"))
                 }
                 FlexBodyWarning::MotorGainTooHigh { body, gain, limit_dt, .. } => {
                     let name =
@@ -280,6 +283,31 @@ impl Simulation {
             }
         }
         Ok(())
+    }
+
+    /// For a beam past a deflection limit on a host jointed to another
+    /// dynamic body: the known cause to look at first (no commas: a CSV
+    /// field), else `None`.
+    fn chain_note(&self, beam: FlexBodyHandle) -> Option<String> {
+        let host = self.beams.get(beam)?.body();
+        if !self.world.bodies.get(host)?.is_dynamic() {
+            return None;
+        }
+        let other = self.world.impulse_joints.attached_joints(host).find_map(|(b1, b2, _, j)| {
+            let other = if b1 == host { b2 } else { b1 };
+            (j.data.is_enabled() && self.world.bodies.get(other)?.is_dynamic()).then_some(other)
+        })?;
+        let name = |h: RigidBodyHandle| {
+            self.body_names.iter().find(|(_, b)| *b == h).map_or("?".to_string(), |(n, _)| format!("`{n}`"))
+        };
+        Some(format!(
+            " (its host {} is jointed to the dynamic body {}: on a host jointed into a chain the beam's \
+             exchange with the chain can grow from step to step when the host is light against its beam; a \
+             smaller dt does not cure it; a heavier host or modal damping can: see flexhub-rapier's theory \
+             page on chains)",
+            name(host),
+            name(other)
+        ))
     }
 
     /// Runs to `t_end` \[s\] (the step count nearest `t_end / dt`, at
