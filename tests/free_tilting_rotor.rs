@@ -53,7 +53,7 @@ fn a_freely_tilting_jointed_rotor_is_bounded_at_1_and_5_ms_its_momentum_drift_fi
     assert_eq!(code, 0, "the 5 ms run fails");
     // Energy: the scheme adds none (damped modes, symmetric exchange); what
     // rapier's own step adds to the jointed tumbling bodies is first order
-    // (measured x1.0003 at 1 ms). Unstable runs grew past x2 within 4 s.
+    // (measured x1.0004 at 1 ms). Unstable runs grew past x2 within 4 s.
     assert!(growth_fine < 1.01 && growth_coarse < 1.01, "energy grows: {growth_fine}, {growth_coarse}");
     // The drift is first order in dt (measured 3.9e-3 and 1.9e-2: order
     // 0.98): at least 5^0.75 and at most 5^1.25 between the two steps.

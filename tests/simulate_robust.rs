@@ -6,9 +6,11 @@
 //!   and `1e-6` on the robot arm (they failed with `NoConvergence` at a
 //!   correction of `1e-12` rad/s);
 //! - a step error names the scene's beam and body, not the plugin's handles;
-//! - the robot arm's growth at `dt = 0.01` is the beams' explicit linear
-//!   exchange with a host on a chain (flex_body theory, "The explicit
-//!   exchange on a chain"), which the composite exchange (H11) does not have;
+//! - the robot arm is bounded at `dt = 0.01` (its forearm on an upper arm
+//!   pinned to the ground is a grounded composite, flex_body theory, H11'):
+//!   its energy over 20 s converges at second order in `dt` from 0.01 down,
+//!   so nothing grows at 0.01; with two undamped modes, on the arm and on a
+//!   200 kg parent pinned to the ground, a growth is left (not yet refused);
 //! - a run of more than the spin-up's step budget (`SPINUP_MAX_STEPS`, 1e8)
 //!   is refused before the first row (it ran until killed);
 //! - an MJCF file with a negative, zero or non-finite size, mass, density or
@@ -85,9 +87,20 @@ fn small_steps_converge_on_the_rotor_and_the_arm() {
 
 #[test]
 fn a_step_error_names_the_scenes_beam() {
-    // dt = 0.01 on the arm grows its forearm's second mode until the tip
-    // passes its length (at 3.9 s).
-    let out = simulate(&[&scene("robot_arm.toml"), "--dt", "0.01", "--t-end", "6"], Duration::from_secs(120));
+    // The arm's forearm beam 1000 times softer (EI 2 N m^2): its static
+    // droop, 6 mm at the shipped EI and linear in 1 / EI, would be 6 m
+    // against its 1.5 m length, so the tip deflection passes the length
+    // (at 0.41 s) and the step is refused, naming the beam.
+    let text = std::fs::read_to_string(scene("robot_arm.toml")).expect("reads");
+    let soft = text.replacen("ei = 2000.0", "ei = 2.0", 1).replacen(
+        "\"robot_arm.xml\"",
+        &format!("\"{SCENES}/robot_arm.xml\""),
+        1,
+    );
+    assert!(soft.contains("ei = 2.0") && soft.contains(SCENES), "{soft}");
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("robust_soft_forearm.toml");
+    std::fs::write(&path, soft).expect("writes");
+    let out = simulate(&[path.to_str().expect("utf-8")], Duration::from_secs(120));
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("beam `flex_forearm`: tip deflection / length"), "{err}");
@@ -129,30 +142,81 @@ fn a_run_over_the_step_budget_is_refused_before_the_first_row() {
     }
 }
 
-#[test]
-fn the_arms_unstable_step_is_its_forearms_second_mode() {
-    // The diagnosis in crates/flexhub-scene/README.md ("Limits"): at
-    // dt = 0.01 the arm with one mode per plane is bounded for 6 s; with
-    // two modes and no modal damping it grows even at dt = 0.005.
+/// `robot_arm.toml` with `modes` modes per plane and modal damping
+/// `damping`, written as `name`; its path.
+fn arm_variant(modes: &str, damping: &str, name: &str) -> String {
     let text = std::fs::read_to_string(scene("robot_arm.toml")).expect("reads");
-    let variant = |modes: &str, damping: &str, name: &str| {
-        let t = text.replacen("modes = 3", &format!("modes = {modes}"), 1);
-        let t = t.replacen("damping = 0.02", &format!("damping = {damping}"), 1);
-        let t = t.replacen("\"robot_arm.xml\"", &format!("\"{SCENES}/robot_arm.xml\""), 1);
-        let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("robust_{name}.toml"));
-        std::fs::write(&path, t).expect("writes");
-        path.to_str().expect("utf-8").to_string()
-    };
-    let one = variant("1", "0.02", "arm_one_mode");
+    let t = text.replacen("modes = 3", &format!("modes = {modes}"), 1);
+    let t = t.replacen("damping = 0.02", &format!("damping = {damping}"), 1);
+    let t = t.replacen("\"robot_arm.xml\"", &format!("\"{SCENES}/robot_arm.xml\""), 1);
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("robust_{name}.toml"));
+    std::fs::write(&path, t).expect("writes");
+    path.to_str().expect("utf-8").to_string()
+}
+
+#[test]
+fn the_arm_is_bounded_at_dt_0_01_and_converges_at_second_order() {
+    // Issue 14: at dt = 0.01 the arm's forearm beam's second in-plane mode
+    // (about 310 rad/s, omega dt = 3.1) grew until the tip passed its
+    // length at 3.9 s. As a grounded composite (H11') it runs bounded for
+    // 20 s at every dt from the step rule's 0.04 down, and its energy
+    // (which the shoulder's motor raises, 153 J -> 181 J) converges at the
+    // coupled step's second order: at every whole second the differences
+    // E(h) - E(h/2) and E(h/2) - E(h/4) are in the ratio 2^p with p within
+    // 1/4 of 2 (measured 1.91 to 2.19, the largest spread at h = 0.04). A
+    // growth at one dt that the smaller steps do not have would grow its
+    // difference in time and break the ratio; the error at 0.01 is ~0.92 J
+    // from 1 s to 20 s.
+    let steps = ["0.04", "0.02", "0.01", "0.005", "0.0025"];
+    let runs: Vec<Output> = steps
+        .iter()
+        .map(|dt| {
+            let out =
+                simulate(&[&scene("robot_arm.toml"), "--dt", dt, "--t-end", "20"], Duration::from_secs(120));
+            assert!(out.status.success(), "dt = {dt}: {}", stderr(&out));
+            last_row_finite(&out);
+            out
+        })
+        .collect();
+    for t in (1..=20).map(f64::from) {
+        let e: Vec<f64> = runs.iter().map(|out| value_at(out, "energy", t)).collect();
+        for (i, w) in e.windows(3).enumerate() {
+            let order = ((w[0] - w[1]) / (w[1] - w[2])).log2();
+            assert!(
+                (order - 2.0).abs() <= 0.25,
+                "t = {t} s, dt from {}: energies {w:?} J, observed order {order}",
+                steps[i]
+            );
+        }
+    }
+    // (the in-plane tip at 20 s: -2.1e-4 m at 0.01, -2.8e-4 m at 0.00125;
+    // the out-of-plane one is the 6 mm gravity droop)
+    let tip = last_value(&runs[2], "flex_forearm.tip_inplane");
+    assert!(tip.abs() < 1e-3, "tip_inplane {tip} m at 20 s");
+}
+
+#[test]
+fn two_undamped_modes_still_grow_on_the_arm_but_not_on_a_fixed_elbow() {
+    // Not fixed (crates/flexhub-scene/README.md, "Limits"): with one mode
+    // per plane the arm is bounded at dt = 0.01; with two and no modal
+    // damping its 310 rad/s mode still grows at dt = 0.01 (energy 156 J at
+    // 2 s, 277 J at 4 s, refused at 6.3 s) and at 0.005 (refused at 6.7
+    // s); it is bounded at 0.0025.
+    let one = arm_variant("1", "0.02", "arm_one_mode");
     let out = simulate(&[&one, "--dt", "0.01", "--t-end", "6"], Duration::from_secs(120));
     assert!(out.status.success(), "{}", stderr(&out));
     last_row_finite(&out);
-    let two = variant("2", "0.0", "arm_two_modes");
-    let out = simulate(&[&two, "--dt", "0.005", "--t-end", "6"], Duration::from_secs(120));
-    assert_eq!(out.status.code(), Some(2), "two undamped modes stayed bounded");
+    let two = arm_variant("2", "0.0", "arm_two_modes");
+    for dt in ["0.01", "0.005"] {
+        let out = simulate(&[&two, "--dt", dt, "--t-end", "10"], Duration::from_secs(120));
+        assert_eq!(out.status.code(), Some(2), "two undamped modes stayed bounded at dt = {dt}");
+    }
+    let out = simulate(&[&two, "--dt", "0.0025", "--t-end", "10"], Duration::from_secs(120));
+    assert!(out.status.success(), "{}", stderr(&out));
+    last_row_finite(&out);
     // The same forearm, beam and motor jointed to a fixed body: bounded at
     // dt = 0.01 with two undamped modes (the growth needs the parent's
-    // mobility: the exchange on a chain, the next test).
+    // mobility, the next test).
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("robust_elbow_on_ground.toml");
     std::fs::write(&path, ELBOW_ON_GROUND).expect("writes");
     let out = simulate(&[path.to_str().expect("utf-8")], Duration::from_secs(120));
@@ -164,23 +228,22 @@ fn the_arms_unstable_step_is_its_forearms_second_mode() {
 }
 
 #[test]
-fn the_growth_is_the_explicit_exchange_on_a_chain_not_the_composite() {
+fn two_undamped_modes_grow_on_a_pinned_parent_not_on_a_free_one() {
     // The forearm, beam and elbow motor of `robot_arm.toml` (two undamped
     // in-plane modes, 49 and ~310 rad/s), gravity off, jointed to a 200 kg
-    // body that is pinned to the ground 1 m away (a chain: the beam's
-    // linear momentum is exchanged one step late) or floats free (a
-    // composite: the exchange is solved with the step, H11). At dt = 0.01
-    // the chain grows until the step fails (energy 0.9 J at 0.5 s, 68 J at
-    // 1 s, then a refused hub rate at 1.5 s); the composite keeps its energy.
+    // body that is pinned to the ground 1 m away (a grounded composite,
+    // H11') or floats free (a composite, H11). At dt = 0.01 the pinned one
+    // still grows until the step fails (at 2.1 s; not yet refused by a
+    // limit); the free one keeps its energy.
     let chain = elbow_on_parent(true);
     let out = simulate(&[&chain], Duration::from_secs(120));
-    assert_eq!(out.status.code(), Some(2), "the chain stayed bounded");
+    assert_eq!(out.status.code(), Some(2), "the pinned parent stayed bounded");
     let free = elbow_on_parent(false);
     let out = simulate(&[&free], Duration::from_secs(120));
     assert!(out.status.success(), "{}", stderr(&out));
     last_row_finite(&out);
-    // (after the motor has settled, 2 s: 8.0e-6 J; the chain's growth is
-    // a factor 10 per 0.25 s, this bound 1 % in 6 s)
+    // (after the motor has settled, 2 s: 8.0e-6 J; the pinned parent's
+    // growth is a factor 5 per 0.25 s, this bound 1 % in 6 s)
     let (settled, last) = (value_at(&out, "energy", 2.0), last_value(&out, "energy"));
     assert!(last <= 1.01 * settled && last > 0.0, "energy {settled} J at 2 s, {last} J at 8 s");
 }

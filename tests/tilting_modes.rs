@@ -15,14 +15,16 @@
 //! midpoint). Both schemes discretise the same equations (K4 of
 //! `flexhub_beam`) at second order and the hook's extrapolation is second
 //! order for a smooth motion, but the gap converges at first order
-//! (measured 3.4e-2 -> 1.5e-2 of the largest `|q|` from 5 ms to 2.5 ms,
-//! ratio 2.25): about half of it is the start-up (the motor's acceleration
-//! jumps at `t = 0`, which the hook's first step cannot read), the rest a
+//! (measured 3.3e-2 -> 1.5e-2 of the largest `|q|` from 5 ms to 2.5 ms,
+//! ratio 2.20; the hub on its ground-jointed nacelle is a grounded
+//! composite, flex_body theory H11'): about half of it is the start-up
+//! (the motor's acceleration jumps at `t = 0`, which the hook's first
+//! step cannot read), the rest a
 //! first-order term not yet found (theory page, H8-H10, "Measured"). We
 //! assert first order, a ratio of at least `2^0.75` as `dt` halves.
 //! Without the tilt terms (the standalone beam given only the rate and
 //! acceleration about the axis, as the hook was before) the gap is the
-//! size of the deflection itself (0.74) and does not shrink: the
+//! size of the deflection itself (0.72) and does not shrink: the
 //! whole-motion gap must be below a tenth of it.
 
 use flexhub_beam::BaseMotion;

@@ -1,16 +1,18 @@
 //! The composite body of a jointed spin-axis host (theory page, H11): the
 //! host and the dynamic bodies jointed to it move as one rigid body for
 //! translations and for rotations normal to the spin axis, the host's own
-//! spin about the axis free. Its mobility (the velocity change that an
-//! impulse gives) is what the implicit exchange of the beams' elastic
-//! linear momentum and normal angular momentum uses.
+//! spin about the axis free, and what those bodies' joints to fixed or
+//! kinematic bodies lock is locked for the composite too. Its mobility
+//! (the velocity change that an impulse gives) is what the implicit
+//! exchange of the beams' elastic linear momentum and normal angular
+//! momentum uses.
 
 use super::dynamic_step::{solve_rate, Balance};
 use super::set::{slot_mut, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
-use crate::convert::{vec_in, world_inertia};
-use crate::rapier::dynamics::{ImpulseJointSet, RigidBody, RigidBodyHandle, RigidBodySet};
-use nalgebra::{Matrix3, Vector3, Vector6};
+use crate::convert::{iso, vec_in, world_inertia};
+use crate::rapier::dynamics::{ImpulseJoint, ImpulseJointSet, RigidBody, RigidBodyHandle, RigidBodySet};
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 /// The last implicit exchange of a host (H11), world components.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -23,16 +25,25 @@ pub(super) struct Exchange {
     pub angular: Vector3<f64>,
 }
 
-/// Mass, centre of mass and inverse rotational inertia of a composite body
-/// (world, f64), the host's spin about the axis removed from the inertia.
+/// Mass, centre of mass and mobility of a composite body (world, f64),
+/// the host's spin about its joint's axis free, the locks of the members'
+/// joints to the ground holding.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Mobility {
     /// Total mass \[kg\].
     pub mass: f64,
     /// Centre of mass (world) \[m\].
     pub com: Vector3<f64>,
-    /// Inverse of the inertia about `com` for the composite's rotation \[1/(kg m^2)\].
-    pub inv_inertia: Matrix3<f64>,
+    /// The change of the composite's twist (velocity of `com`, angular
+    /// velocity) per impulse (force, moment about `com`), the joints to
+    /// fixed and kinematic bodies holding (H11').
+    pub twist: Matrix6<f64>,
+    /// Orthogonal projector onto the rotations that the members' joints to
+    /// fixed and kinematic bodies leave free (identity when none locks a
+    /// rotation): the part of the exchange's angular impulse that is
+    /// applied to the host. The rest is what those joints' reactions take
+    /// to the ground, as the locked `twist` predicts (H11').
+    pub free_rotation: Matrix3<f64>,
 }
 
 impl Mobility {
@@ -45,27 +56,48 @@ impl Mobility {
         k: &Vector3<f64>,
         x: &Vector3<f64>,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let dw = self.inv_inertia * ((at - self.com).cross(j) + k);
-        (j / self.mass + dw.cross(&(x - self.com)), dw)
+        let m = (at - self.com).cross(j) + k;
+        let d = self.twist * Vector6::new(j.x, j.y, j.z, m.x, m.y, m.z);
+        let (dv, dw) = (Vector3::new(d[0], d[1], d[2]), Vector3::new(d[3], d[4], d[5]));
+        (dv + dw.cross(&(x - self.com)), dw)
+    }
+
+    /// Locks the twist component `g . (v, w) = 0` (H11'): the projection
+    /// `W - W g (W g)^T / (g^T W g)` of the mobility `W`, which keeps the
+    /// locks applied before (a lock already implied is skipped).
+    fn lock(&mut self, g: &Vector6<f64>) {
+        let wg = self.twist * g;
+        let d = g.dot(&wg);
+        let scale = self.twist.trace() * g.norm_squared();
+        if d > 1e-12 * scale {
+            self.twist -= wg * wg.transpose() / d;
+        }
     }
 }
 
 /// The composite of `host` (spin axis `a`, world) and the dynamic bodies
 /// jointed to it by impulse joints, when that set is closed: every joint
-/// of every member joins two members, and every member is dynamic. `None`
-/// otherwise (a member fixed or kinematic: the ground takes what the joint
-/// carries; a longer chain, whose articulated inertia this does not
-/// form; the host alone). Allocation-free.
+/// of every member other than the host joins two members or a member to
+/// a fixed or kinematic body (whose locked axes then lock the composite,
+/// H11'), and every body jointed to the host is dynamic. `None` otherwise
+/// (the host jointed to a fixed or kinematic body: the ground takes what
+/// the joint carries; a longer chain of dynamic bodies, whose articulated
+/// inertia this does not form; the host alone). Allocation-free.
 pub(super) fn composite(
     bodies: &RigidBodySet,
     joints: &ImpulseJointSet,
     host: RigidBodyHandle,
-    a: &Vector3<f64>,
+    (a, o): (&Vector3<f64>, &Vector3<f64>),
 ) -> Option<Mobility> {
     let rb = bodies.get(host)?;
     let neighbour =
         |(b1, b2, _, _): (RigidBodyHandle, RigidBodyHandle, _, _)| if b1 == host { b2 } else { b1 };
     let is_member = |b: RigidBodyHandle| b == host || joints.attached_joints(host).any(|j| neighbour(j) == b);
+    // (a body jointed to the host twice counts once)
+    let first_time = |i: usize, other: RigidBodyHandle| {
+        other != host && !joints.attached_joints(host).take(i).any(|j| neighbour(j) == other)
+    };
+    let grounded = |b: RigidBodyHandle| bodies.get(b).is_some_and(|body| !body.is_dynamic());
     let mut members = 0usize;
     let (mut mass, mut moment) = (0.0, Vector3::zeros());
     let mut add = |body: &RigidBody| {
@@ -76,13 +108,14 @@ pub(super) fn composite(
     add(rb);
     for (i, joint) in joints.attached_joints(host).enumerate() {
         let other = neighbour(joint);
-        // (a body jointed to the host twice counts once)
-        if joints.attached_joints(host).take(i).any(|j| neighbour(j) == other) || other == host {
+        if !first_time(i, other) {
             continue;
         }
         let body = bodies.get(other)?;
         if !body.is_dynamic()
-            || joints.attached_joints(other).any(|(b1, b2, _, _)| !(is_member(b1) && is_member(b2)))
+            || joints
+                .attached_joints(other)
+                .any(|(b1, b2, _, _)| !((is_member(b1) || grounded(b1)) && (is_member(b2) || grounded(b2))))
         {
             return None;
         }
@@ -101,21 +134,80 @@ pub(super) fn composite(
     let mut inertia = parallel(rb);
     for (i, joint) in joints.attached_joints(host).enumerate() {
         let other = neighbour(joint);
-        if joints.attached_joints(host).take(i).any(|j| neighbour(j) == other) || other == host {
+        if first_time(i, other) {
+            inertia += parallel(bodies.get(other)?);
+        }
+    }
+    // The host's spin `s` about the axis `a` through `o` is free: with the
+    // composite's twist `x = (v, w)` (at `com`) the host's centre moves with
+    // `v + w x (c - com) + s a x (c - o)` and it turns with `w + s a`, so
+    // the mass matrix of `(x, s)` is `[[M_x, b], [b^T, J_s]]`, and an
+    // impulse with no moment about the spin axis (the exchange's) sees the
+    // Schur complement `M_x - b b^T / J_s` (H11).
+    let (c, m_host) = (vec_in(rb.center_of_mass()), f64::from(rb.mass()));
+    let i_host = world_inertia(rb);
+    let r = a.cross(&(c - o));
+    let lin = r * m_host;
+    let ang = (c - com).cross(&lin) + i_host * a;
+    let b = Vector6::new(lin.x, lin.y, lin.z, ang.x, ang.y, ang.z);
+    let j_s = a.dot(&(i_host * a)) + m_host * r.norm_squared();
+    let mut mass_matrix = Matrix6::zeros();
+    mass_matrix.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * mass));
+    mass_matrix.fixed_view_mut::<3, 3>(3, 3).copy_from(&((inertia + inertia.transpose()) * 0.5));
+    if j_s > 0.0 {
+        mass_matrix -= b * b.transpose() / j_s;
+    }
+    let twist = mass_matrix.try_inverse()?;
+    let mut mobility =
+        Mobility { mass, com, twist: (twist + twist.transpose()) * 0.5, free_rotation: Matrix3::identity() };
+    // The members' joints to the ground lock the composite (H11').
+    for (i, joint) in joints.attached_joints(host).enumerate() {
+        let other = neighbour(joint);
+        if !first_time(i, other) {
             continue;
         }
-        inertia += parallel(bodies.get(other)?);
+        let body = bodies.get(other)?;
+        for (b1, b2, _, j) in joints.attached_joints(other) {
+            match (b1 == other && grounded(b2), b2 == other && grounded(b1)) {
+                (true, _) => lock_joint(&mut mobility, j, true, body),
+                (_, true) => lock_joint(&mut mobility, j, false, body),
+                _ => {}
+            }
+        }
     }
-    // The host's spin about `a` is free: the Schur complement of its spin
-    // in the inertia of (composite rotation, host spin), `I - u u^T / (a . u)`
-    // with `u = I_host a`.
-    let u = world_inertia(rb) * a;
-    let spin = a.dot(&u);
-    if spin > 0.0 {
-        inertia -= u * u.transpose() / spin;
+    Some(mobility)
+}
+
+/// Locks in `mobility` the axes that `joint` locks between the member
+/// `body` (its first body if `on_body1`) and the ground: a locked linear
+/// axis `e` at the joint's anchor `s`, `e . (v + w x (s - c)) = 0`; a
+/// locked angular axis `e`, `e . w = 0` (H11').
+fn lock_joint(mobility: &mut Mobility, joint: &ImpulseJoint, on_body1: bool, body: &RigidBody) {
+    let data = &joint.data;
+    if !data.is_enabled() {
+        return;
     }
-    let inv_inertia = ((inertia + inertia.transpose()) * 0.5).try_inverse()?;
-    Some(Mobility { mass, com, inv_inertia })
+    let frame = iso(body.position()) * iso(if on_body1 { &data.local_frame1 } else { &data.local_frame2 });
+    let s = frame.translation.vector - mobility.com;
+    let bits = data.locked_axes.bits();
+    for k in 0..6 {
+        if bits & (1 << k) == 0 {
+            continue;
+        }
+        let e = frame.rotation * Vector3::ith(k % 3, 1.0);
+        let g = if k < 3 {
+            let m = s.cross(&e);
+            Vector6::new(e.x, e.y, e.z, m.x, m.y, m.z)
+        } else {
+            let pe = mobility.free_rotation * e;
+            let d = e.dot(&pe);
+            if d > 1e-12 {
+                mobility.free_rotation -= pe * pe.transpose() / d;
+            }
+            Vector6::new(0.0, 0.0, 0.0, e.x, e.y, e.z)
+        };
+        mobility.lock(&g);
+    }
 }
 
 /// Iterations of the exchange's fixed point before [`FlexBodyError::NoConvergence`].
@@ -242,11 +334,11 @@ fn pack(ex: &Exchange) -> Vector6<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::composite;
+    use super::{composite, Mobility};
     use crate::rapier::prelude::{
         MassProperties, PhysicsWorld, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, Vector,
     };
-    use nalgebra::Vector3;
+    use nalgebra::{Matrix3, Vector3};
 
     /// A world with a free 512 kg cube (its inertia 54.6 kg m^2 about each
     /// axis) and a 100 kg disc-like hub above it on a revolute joint about
@@ -279,52 +371,96 @@ mod tests {
     fn the_composite_of_a_hub_on_a_free_nacelle_has_their_mass_and_the_nacelles_spin_inertia() {
         let (world, _, hub) = rotor(false);
         let a = Vector3::y();
-        let mob = composite(&world.bodies, &world.impulse_joints, hub, &a).expect("a composite");
+        let o = Vector3::new(0.0, 0.6, 0.0);
+        let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o)).expect("a composite");
         assert!((mob.mass - 612.0).abs() < 1e-9 * 612.0, "{}", mob.mass);
         let com = 0.6 * 100.0 / 612.0;
         assert!((mob.com - Vector3::new(0.0, com, 0.0)).norm() < 1e-6, "{:?}", mob.com);
         // About the axis the hub spins freely: the nacelle's own inertia.
         // About a normal axis: both bodies, with their parallel-axis terms.
-        let inertia = mob.inv_inertia.try_inverse().expect("invertible");
+        let inertia = mob.twist.fixed_view::<3, 3>(3, 3).into_owned().try_inverse().expect("invertible");
         let cube = 512.0 * 0.8 * 0.8 / 6.0;
         let normal = cube + 2.0 + 512.0 * com * com + 100.0 * (0.6 - com) * (0.6 - com);
         assert!((inertia[(1, 1)] - cube).abs() < 1e-5 * cube, "{}", inertia[(1, 1)]);
         assert!((inertia[(0, 0)] - normal).abs() < 1e-5 * normal, "{}", inertia[(0, 0)]);
+        // Nothing grounds it: the whole angular exchange reaches the host.
+        assert_eq!(mob.free_rotation, Matrix3::identity());
+    }
+
+    /// A hub (40 kg, 1.25 kg m^2 about world `z` at its centre, which is
+    /// `e` off its joint's axis along the arm) on a revolute joint about
+    /// world `z` at the end of a 6 kg, 1 m arm pinned to a fixed base by a
+    /// revolute joint about world `z` at the origin; the composite about
+    /// the hub's joint axis.
+    fn pinned_arm(e: f32) -> Mobility {
+        let mut world = PhysicsWorld::new();
+        let base = world.insert_body(RigidBodyBuilder::fixed());
+        let arm = world.insert_body(
+            RigidBodyBuilder::dynamic().translation(Vector::new(0.5, 0.0, 0.0)).additional_mass_properties(
+                MassProperties::new(Vector::ZERO, 6.0, Vector::new(0.01, 0.5, 0.5)),
+            ),
+        );
+        let hub = world.insert_body(
+            RigidBodyBuilder::dynamic().translation(Vector::new(1.0, 0.0, 0.0)).additional_mass_properties(
+                MassProperties::new(Vector::new(e, 0.0, 0.0), 40.0, Vector::new(0.7, 0.7, 1.25)),
+            ),
+        );
+        world.insert_impulse_joint(
+            base,
+            arm,
+            RevoluteJointBuilder::new(Vector::Z).local_anchor2(Vector::new(-0.5, 0.0, 0.0)),
+        );
+        world.insert_impulse_joint(
+            arm,
+            hub,
+            RevoluteJointBuilder::new(Vector::Z).local_anchor1(Vector::new(0.5, 0.0, 0.0)),
+        );
+        world.gravity = Vector::ZERO;
+        world.step();
+        let (a, o) = (Vector3::z(), Vector3::x());
+        composite(&world.bodies, &world.impulse_joints, hub, (&a, &o)).expect("a composite")
+    }
+
+    #[test]
+    fn a_hub_on_an_arm_pinned_to_the_ground_moves_only_about_the_shoulder() {
+        let elbow = Vector3::x();
+        for e in [0.0, 0.1] {
+            let mob = pinned_arm(e as f32);
+            // The shoulder locks the tilts about x and y: only the turn
+            // about z is left to the angular exchange (f32 frames).
+            let free = Matrix3::from_diagonal(&Vector3::z());
+            assert!((mob.free_rotation - free).norm() < 1e-6, "e = {e}: {}", mob.free_rotation);
+            assert!((mob.mass - 46.0).abs() < 1e-9, "{}", mob.mass);
+            // The elbow moves about the shoulder (r = 1 m) against the arm's
+            // inertia there and the hub's effective mass at its pin, free to
+            // turn about it (struck at `e` off its centre, normal to `e`):
+            // `1 / (1 / m + e^2 / I)`.
+            let hub = 1.0 / (1.0 / 40.0 + e * e / 1.25);
+            let i_s = 0.5 + 6.0 * 0.25 + hub;
+            let (dv, dw) = mob.response((&Vector3::y(), &elbow), &Vector3::zeros(), &elbow);
+            assert!((dv - Vector3::y() / i_s).norm() < 1e-6 / i_s, "e = {e}: {dv:?} against {}", 1.0 / i_s);
+            assert!((dw - Vector3::z() / i_s).norm() < 1e-6 / i_s, "e = {e}: {dw:?}");
+            // Along the arm, out of the plane, or tilting: the shoulder holds.
+            for (j, k) in [
+                (Vector3::x(), Vector3::zeros()),
+                (Vector3::z(), Vector3::zeros()),
+                (Vector3::zeros(), Vector3::x()),
+            ] {
+                let (dv, dw) = mob.response((&j, &elbow), &k, &elbow);
+                assert!(dv.norm() < 1e-9 && dw.norm() < 1e-9, "e = {e}, {j:?} {k:?}: {dv:?} {dw:?}");
+            }
+        }
     }
 
     #[test]
     fn a_hub_jointed_to_a_fixed_body_or_to_nothing_has_no_composite() {
         let (world, _, hub) = rotor(true);
-        assert!(composite(&world.bodies, &world.impulse_joints, hub, &Vector3::y()).is_none());
+        assert!(composite(&world.bodies, &world.impulse_joints, hub, (&Vector3::y(), &Vector3::zeros()))
+            .is_none());
         let mut world = PhysicsWorld::new();
         let lone = world.insert_body(RigidBodyBuilder::dynamic());
         world.step();
-        assert!(composite(&world.bodies, &world.impulse_joints, lone, &Vector3::y()).is_none());
-        // A hub at the end of an arm pinned to the ground (the elbow of
-        // models/scenes/robot_arm.toml): a chain, exchanged explicitly
-        // (theory page, "The explicit exchange on a chain"); the same arm
-        // unpinned makes a composite.
-        for pinned in [true, false] {
-            let mut world = PhysicsWorld::new();
-            let base = world.insert_body(RigidBodyBuilder::fixed());
-            let body = |x: f32| {
-                RigidBodyBuilder::dynamic()
-                    .translation(Vector::new(x, 0.0, 0.0))
-                    .additional_mass_properties(MassProperties::new(Vector::ZERO, 6.0, Vector::splat(0.5)))
-            };
-            let (arm, hub) = (world.insert_body(body(0.5)), world.insert_body(body(1.0)));
-            let half = Vector::new(0.5, 0.0, 0.0);
-            if pinned {
-                world.insert_impulse_joint(
-                    base,
-                    arm,
-                    RevoluteJointBuilder::new(Vector::Z).local_anchor2(-half),
-                );
-            }
-            world.insert_impulse_joint(arm, hub, RevoluteJointBuilder::new(Vector::Z).local_anchor1(half));
-            world.step();
-            let mob = composite(&world.bodies, &world.impulse_joints, hub, &Vector3::z());
-            assert_eq!(mob.is_none(), pinned, "pinned {pinned}");
-        }
+        assert!(composite(&world.bodies, &world.impulse_joints, lone, (&Vector3::y(), &Vector3::zeros()))
+            .is_none());
     }
 }

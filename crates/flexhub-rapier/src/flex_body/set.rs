@@ -40,7 +40,7 @@ pub(super) struct Host {
     pub(super) coupling: HostCoupling,
     /// Whether the host has a joint: known while [`FlexBodySet::step_world`] steps.
     pub(super) jointed: Option<bool>,
-    /// The composite the host's joints make it part of (H11): known while
+    /// The composite the host's joints make it part of (H11, H11'): known while
     /// [`FlexBodySet::step_world`] steps, `None` otherwise.
     pub(super) mobility: Option<Mobility>,
     /// The last implicit exchange (H11): linear impulse, its point, angular impulse (world).
@@ -450,9 +450,9 @@ impl FlexBodySet {
 
     /// The one call per frame: [`FlexBodySet::step`] with the world's `dt`
     /// and gravity (and solver substeps), then `world.step()`. It also reads
-    /// the joints: a spin-axis host jointed only to free dynamic bodies
-    /// exchanges its beams' momenta with the composite they form (theory
-    /// page, H11). A host that
+    /// the joints: a spin-axis host jointed only to dynamic bodies that are
+    /// free or jointed to the ground exchanges its beams' momenta with the
+    /// composite they form (theory page, H11, H11'). A host that
     /// moved since the last call's rapier step (rapier stepped without the
     /// beams) is refused with [`FlexBodyError::StepOrder`] (module docs,
     /// "Stepping").
@@ -487,8 +487,9 @@ impl FlexBodySet {
             host.mobility = None;
             let spin_axis = !host.is_free(&world.bodies[body]);
             if let (true, Some(b)) = (spin_axis, host.beams.first().and_then(|&h| slot(slots, h))) {
-                let a = (iso(world.bodies[body].position()) * b.frame).rotation * Vector3::z();
-                host.mobility = composite(&world.bodies, &world.impulse_joints, body, &a);
+                let base = iso(world.bodies[body].position()) * b.frame;
+                let (a, o) = (base.rotation * Vector3::z(), base.translation.vector);
+                host.mobility = composite(&world.bodies, &world.impulse_joints, body, (&a, &o));
             }
         }
         let stepped = self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies);
