@@ -7,7 +7,7 @@
 //! exchange of the beams' elastic linear momentum and normal angular
 //! momentum uses.
 
-use super::dynamic_step::{solve_rate, Balance};
+use super::dynamic_step::{solve_rate, world_angular, Balance};
 use super::set::{slot_mut, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, vec_in, world_inertia};
@@ -253,6 +253,18 @@ pub(super) fn solve_exchanged(
             wk.now.origin_given -= dv;
         }
     }
+    // The balance takes the whole exchange along the host's axis at the
+    // midpoint, implicitly: the last step's momenta along it (the spin
+    // momenta and what the axis's turn brings of the normal ones), and each
+    // trial's whole momentum along it. The angular impulse is the rest,
+    // normal to it; together they are the negated change of the beams'
+    // momenta (theory page, H11).
+    let axis = match handles.first().and_then(|&h| super::set::slot(slots, h)) {
+        Some(b) => b.work.now.axis * b.work.sign,
+        None => return Ok((balance.omega_cur, last)),
+    };
+    let balance = &balance.along(axis, axis.dot(&l_prev));
+    let normal_to_axis = |v: Vector3<f64>| v - axis * axis.dot(&v);
     let mut ex = Exchange { point, ..last };
     let mut change = f64::INFINITY;
     let mut previous: Option<(Vector6<f64>, Vector6<f64>)> = None;
@@ -278,9 +290,9 @@ pub(super) fn solve_exchanged(
         for &handle in handles {
             let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
             let wk = &b.work;
-            let (lin, first) = (wk.mid * wk.last.linear, wk.mid * wk.last.first_moment);
+            let lin = wk.mid * wk.last.linear;
             // (all but the spin momentum along the beam's z, which the balance exchanges)
-            let full = wk.mid * wk.last.angular + first.cross(&wk.now.origin_given);
+            let full = world_angular(wk, &wk.last);
             let ang = full - wk.now.axis * wk.last.angular.z;
             b.linear_momentum = lin;
             b.normal_momentum = ang;
@@ -289,7 +301,7 @@ pub(super) fn solve_exchanged(
             // (and their round-off through v_bar, ElasticMidpoint::roundoff)
             size += lin.norm() + ang.norm() + wk.last.roundoff.0 + wk.last.roundoff.1;
         }
-        let next = Exchange { linear: -(p_new - p_prev), point, angular: -(l_new - l_prev) };
+        let next = Exchange { linear: -(p_new - p_prev), point, angular: normal_to_axis(l_prev - l_new) };
         let last_change = change;
         change = (next.linear - ex.linear).norm() + (next.angular - ex.angular).norm();
         let tol = EXCHANGE_TOLERANCE * (size + p_prev.norm() + l_prev.norm());

@@ -151,7 +151,7 @@ pub(super) fn step_dynamic(
         previous += cos.signum() * b.spin_momentum;
         rigid_beams += rigid_axial_inertia(&b.beam, &base, &a, &o);
     }
-    let balance = Balance { j, omega_cur, previous, carry: host.carry, torque };
+    let balance = Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None };
     let w = match host.mobility {
         Some(mobility) => {
             let (w, exchange) = super::composite::solve_exchanged(
@@ -294,12 +294,37 @@ pub(super) struct Balance {
     j: f64,
     /// The rate rapier holds \[rad/s\].
     pub(super) omega_cur: f64,
-    /// The beams' elastic spin momenta of the last step, `sum s_b g_b,prev` \[kg m^2/s\].
+    /// The beams' elastic spin momenta of the last step, `sum s_b g_b,prev`
+    /// (with [`Balance::axis`]: their whole elastic angular momentum of
+    /// the last step along it) \[kg m^2/s\].
     previous: f64,
     /// The host's carried momentum ([`Host::carry`]) \[kg m^2/s\].
     carry: f64,
     /// The readable torque about the axis rapier is about to apply \[N m\].
     torque: f64,
+    /// The host's axis at the step's predicted midpoint (world) when the
+    /// balance takes the beams' whole elastic angular momentum along it
+    /// (the composite's exchange, H11): then each trial's term is that
+    /// component of its world momentum ([`world_angular`]) and the axis's
+    /// turn needs no `Omega x L` torque. `None`: the spin momenta `L_z`
+    /// with that torque (H10).
+    axis: Option<Vector3<f64>>,
+}
+
+impl Balance {
+    /// The balance that takes the beams' whole elastic angular momentum
+    /// along `axis` (H11): `turned` is what the last step's momenta have
+    /// along it beyond their spin momenta `sum s_b g_b,prev`.
+    pub(super) fn along(&self, axis: Vector3<f64>, turned: f64) -> Self {
+        Self { previous: self.previous + turned, axis: Some(axis), ..*self }
+    }
+}
+
+/// A beam's elastic angular momentum (F4) about its frame origin at the
+/// trial `e`, world components: the base-frame momentum at the predicted
+/// midpoint plus `S x V_O` with the origin velocity given for the step (H11).
+pub(super) fn world_angular(wk: &StepWork, e: &ElasticMidpoint) -> Vector3<f64> {
+    wk.mid * e.angular + (wk.mid * e.first_moment).cross(&wk.now.origin_given)
 }
 
 /// One trial of every beam at the hub rate `w` (F2 under the motion of
@@ -312,7 +337,7 @@ fn residual(
     h: f64,
     w: f64,
 ) -> Result<(f64, f64), FlexBodyError> {
-    let Balance { j, omega_cur, previous, carry, torque } = *balance;
+    let Balance { j, omega_cur, previous, carry, torque, axis } = *balance;
     let mut f = j * (w - omega_cur) - previous - carry - h * torque;
     let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
     for &handle in handles {
@@ -324,11 +349,16 @@ fn residual(
         // tau = (S x f - Omega x L)_z + the origin impulse's torque   (H10)
         let m = &wk.motion;
         let load = Vector3::new(m.axial_load, m.gravity.y, m.gravity.z);
-        let tau = e.first_moment.cross(&load).z - m.omega.cross(&e.angular).z + wk.node_torque;
-        f += wk.sign * (e.angular.z - h * tau);
-        // (the trial's round-off through v_bar, in L_z and in h Omega x L)
+        let loads = e.first_moment.cross(&load).z + wk.node_torque;
         let (_, roundoff) = e.roundoff;
-        size += e.angular.z.abs() + (h * tau).abs() + roundoff * (1.0 + h * m.omega.norm());
+        let (momentum, tau) = match axis {
+            // (the whole momentum along the axis: its turn is in `previous`, H11)
+            Some(axis) => (axis.dot(&world_angular(wk, &e)), wk.sign * loads),
+            None => (wk.sign * e.angular.z, wk.sign * (loads - m.omega.cross(&e.angular).z)),
+        };
+        f += momentum - h * tau;
+        // (the trial's round-off through v_bar, in L_z and in h Omega x L)
+        size += momentum.abs() + (h * tau).abs() + roundoff * (1.0 + h * m.omega.norm());
     }
     Ok((f, size))
 }
