@@ -13,9 +13,10 @@
 //! nacelle it is jointed to form one composite body, and the beams'
 //! linear and normal angular momenta are exchanged implicitly with it:
 //! bounded at 1 and 5 ms (5 ms for 20 s), the energy not growing; the
-//! angular momentum drifts at first order in `dt` (3.9e-3, 9.0e-3, 1.9e-2
+//! angular momentum drifts at first order in `dt` (3.2e-3, 8.5e-3, 1.9e-2
 //! of its size over 4 s at 1, 2.5, 5 ms; session 10: 6.1e-3 at 1 ms). At
-//! 10 ms the run is still unstable (theory page, H11).
+//! 10 ms the run was still unstable until session 15 found the axis's
+//! turn exchanged twice (theory page, H11); now it is bounded for 20 s.
 
 mod cli_support;
 
@@ -25,7 +26,12 @@ const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes/free_tilt
 
 /// `(largest |L - L_0| / |L_0|, largest energy / first energy, exit code)` of a run.
 fn run(dt: &str, t_end: &str) -> (f64, f64, i32) {
-    let (code, out, _) = flexhub(&["simulate", SCENE, "--t-end", t_end, "--dt", dt]);
+    run_scene(SCENE, dt, t_end)
+}
+
+/// [`run`] on the scene at `scene`.
+fn run_scene(scene: &str, dt: &str, t_end: &str) -> (f64, f64, i32) {
+    let (code, out, _) = flexhub(&["simulate", scene, "--t-end", t_end, "--dt", dt]);
     let mut lines = out.lines();
     let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
@@ -53,10 +59,10 @@ fn a_freely_tilting_jointed_rotor_is_bounded_at_1_and_5_ms_its_momentum_drift_fi
     assert_eq!(code, 0, "the 5 ms run fails");
     // Energy: the scheme adds none (damped modes, symmetric exchange); what
     // rapier's own step adds to the jointed tumbling bodies is first order
-    // (measured x1.0004 at 1 ms). Unstable runs grew past x2 within 4 s.
+    // (measured x1.0001 at 1 ms). Unstable runs grew past x2 within 4 s.
     assert!(growth_fine < 1.01 && growth_coarse < 1.01, "energy grows: {growth_fine}, {growth_coarse}");
-    // The drift is first order in dt (measured 3.9e-3 and 1.9e-2: order
-    // 0.98): at least 5^0.75 and at most 5^1.25 between the two steps.
+    // The drift is first order in dt (measured 3.2e-3 and 1.9e-2: order
+    // 1.09): at least 5^0.75 and at most 5^1.25 between the two steps.
     let ratio = coarse / fine;
     assert!((5f64.powf(0.75)..=5f64.powf(1.25)).contains(&ratio), "drift ratio {ratio} over dt x5");
 }
@@ -65,6 +71,41 @@ fn a_freely_tilting_jointed_rotor_is_bounded_at_1_and_5_ms_its_momentum_drift_fi
 fn the_5_ms_run_stays_bounded_for_20_s() {
     let (drift, growth, code) = run("0.005", "20");
     println!("dt = 5 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
+    assert_eq!(code, 0);
+    assert!(growth < 1.01, "energy x{growth}");
+}
+
+/// The axis's turn was exchanged twice in the composite's step (theory
+/// page, H11, "The 10 ms failure: the axis's turn counted twice"): before
+/// the fix the scene's run at 10 ms blew up (energy x3.2, the tip past its
+/// length at 4.1 s), and undamped with one mode per blade at 2.5 ms its
+/// energy grew x4.4 in 20 s. The bound is the 5 ms run's: the scheme adds
+/// no energy (the modes are damped, the exchange exact), and what rapier's
+/// step does to the rigid bodies, measured on the rigid twin (the beams'
+/// rigid mass only), loses energy at 10 ms (-6.9 % in 20 s).
+#[test]
+fn the_10_ms_run_stays_bounded_for_20_s() {
+    let (drift, growth, code) = run("0.01", "20");
+    println!("dt = 10 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
+    assert_eq!(code, 0, "the 10 ms run fails");
+    assert!(growth < 1.01, "energy x{growth}");
+}
+
+/// Undamped, one mode per blade, at 2.5 ms: bounded for 20 s (before the
+/// fix, energy x4.4 and the tips at 0.88 m). Not at 5 ms: there it still
+/// grows (theory page, H11): a growth the scene's modal damping covers.
+#[test]
+fn undamped_with_one_mode_the_2_5_ms_run_stays_bounded_for_20_s() {
+    let dir = std::env::temp_dir().join(format!("flexhub-free-tilting-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("undamped.toml");
+    let text = std::fs::read_to_string(SCENE).unwrap();
+    let undamped = text.replace("modes = 3", "modes = 1").replace("damping = 0.01", "damping = 0.0");
+    assert_eq!(undamped.matches("modes = 1").count(), 2, "the scene's two beams");
+    std::fs::write(&path, undamped).unwrap();
+    let (drift, growth, code) = run_scene(path.to_str().unwrap(), "0.0025", "20");
+    std::fs::remove_dir_all(&dir).ok();
+    println!("undamped, 1 mode, dt = 2.5 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
     assert_eq!(code, 0);
     assert!(growth < 1.01, "energy x{growth}");
 }

@@ -220,10 +220,12 @@ const EXCHANGE_TOLERANCE: f64 = 1e-12;
 /// the composite `mobility` (H11): the beams' trials see the composite's
 /// response to this step's exchange, and the exchange is the change of
 /// their midpoint momenta. A fixed point over [`solve_rate`]: its gain is
-/// the beams' share of the composite's mobility (below 1). Returns the
-/// rate and the exchange, whose impulses are exactly the negated change
-/// of the beams' momenta at the last trials (the beams' `linear_momentum`
-/// and `normal_momentum` are set to them).
+/// the beams' share of the composite's mobility (below 1). The balance
+/// takes the whole exchange along the axis ([`Balance::along`]), the
+/// angular impulse the rest, normal to it. Returns the rate and the
+/// exchange, which with the rate are exactly the negated change of the
+/// beams' momenta at the last trials (the beams' `linear_momentum` and
+/// `normal_momentum` are set to them).
 pub(super) fn solve_exchanged(
     slots: &mut [Slot],
     handles: &[FlexBodyHandle],

@@ -349,15 +349,22 @@ fn residual(
         // tau = (S x f - Omega x L)_z + the origin impulse's torque   (H10)
         let m = &wk.motion;
         let load = Vector3::new(m.axial_load, m.gravity.y, m.gravity.z);
-        let loads = e.first_moment.cross(&load).z + wk.node_torque;
-        let (_, roundoff) = e.roundoff;
         let (momentum, tau) = match axis {
             // (the whole momentum along the axis: its turn is in `previous`, H11)
-            Some(axis) => (axis.dot(&world_angular(wk, &e)), wk.sign * loads),
-            None => (wk.sign * e.angular.z, wk.sign * (loads - m.omega.cross(&e.angular).z)),
+            Some(axis) => {
+                let tau = e.first_moment.cross(&load).z + wk.node_torque;
+                let momentum = axis.dot(&world_angular(wk, &e));
+                f += momentum - wk.sign * h * tau;
+                (momentum, tau)
+            }
+            None => {
+                let tau = e.first_moment.cross(&load).z - m.omega.cross(&e.angular).z + wk.node_torque;
+                f += wk.sign * (e.angular.z - h * tau);
+                (e.angular.z, tau)
+            }
         };
-        f += momentum - h * tau;
         // (the trial's round-off through v_bar, in L_z and in h Omega x L)
+        let (_, roundoff) = e.roundoff;
         size += momentum.abs() + (h * tau).abs() + roundoff * (1.0 + h * m.omega.norm());
     }
     Ok((f, size))
