@@ -59,7 +59,8 @@ fn a_freely_tilting_jointed_rotor_is_bounded_at_1_and_5_ms_its_momentum_drift_fi
     assert_eq!(code, 0, "the 5 ms run fails");
     // Energy: the scheme adds none (damped modes, symmetric exchange); what
     // rapier's own step adds to the jointed tumbling bodies is first order
-    // (measured x1.0001 at 1 ms). Unstable runs grew past x2 within 4 s.
+    // (measured x1.0004 at 1 ms before session 15; now it never rises at 1
+    // or 5 ms). Unstable runs grew past x2 within 4 s.
     assert!(growth_fine < 1.01 && growth_coarse < 1.01, "energy grows: {growth_fine}, {growth_coarse}");
     // The drift is first order in dt (measured 3.2e-3 and 1.9e-2: order
     // 1.09): at least 5^0.75 and at most 5^1.25 between the two steps.
