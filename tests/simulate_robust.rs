@@ -200,7 +200,7 @@ fn two_undamped_modes_still_grow_on_the_arm_but_not_on_a_fixed_elbow() {
     // Not fixed (crates/flexhub-scene/README.md, "Limits"): with one mode
     // per plane the arm is bounded at dt = 0.01; with two and no modal
     // damping its 310 rad/s mode still grows at dt = 0.01 (energy 156 J at
-    // 2 s, 277 J at 4 s, refused at 6.3 s) and at 0.005 (refused at 6.7
+    // 2 s, 279 J at 4 s, refused at 5.6 s) and at 0.005 (refused at 5.1
     // s); it is bounded at 0.0025.
     let one = arm_variant("1", "0.02", "arm_one_mode");
     let out = simulate(&[&one, "--dt", "0.01", "--t-end", "6"], Duration::from_secs(120));
@@ -233,7 +233,7 @@ fn two_undamped_modes_grow_on_a_pinned_parent_not_on_a_free_one() {
     // in-plane modes, 49 and ~310 rad/s), gravity off, jointed to a 200 kg
     // body that is pinned to the ground 1 m away (a grounded composite,
     // H11') or floats free (a composite, H11). At dt = 0.01 the pinned one
-    // still grows until the step fails (at 2.1 s; not yet refused by a
+    // still grows until the step fails (at 2.0 s; not yet refused by a
     // limit); the free one keeps its energy.
     let chain = elbow_on_parent(true);
     let out = simulate(&[&chain], Duration::from_secs(120));
