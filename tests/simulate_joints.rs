@@ -81,3 +81,21 @@ fn a_deflection_warning_on_a_chain_host_names_the_chain() {
     let said = warnings(&pinned);
     assert!(!said.is_empty() && said.iter().all(|w| !w.contains("chain")), "{said:?}");
 }
+
+#[test]
+fn a_step_error_on_a_light_chain_host_names_the_chain() {
+    // U4 (issue 14, H2): a light elbow jointed to the dynamic upper arm is
+    // refused within a few steps as "too long for the coupled step" (its
+    // coupled rate grows as 1 / dt: the advice to shorten the step chases
+    // itself) or as a step that did not converge; either names the chain
+    let mut sim =
+        Simulation::from_toml_str(include_str!("scenes/light_elbow_arm.toml"), std::path::Path::new("."))
+            .expect("loads");
+    let err = sim.run(sim.t_end, |_| Ok(())).expect_err("the light chain is refused").to_string();
+    assert!(
+        err.contains(
+            "(its host `elbow` is jointed to the dynamic body `upper`: on a host jointed into a chain"
+        ),
+        "{err}"
+    );
+}

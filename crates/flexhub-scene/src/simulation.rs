@@ -256,9 +256,14 @@ impl Simulation {
             .collect();
         if let Err(source) = result {
             let mut message = step_message(&source, names, &linear);
-            if let FlexBodyError::LargeDeflection { beam, .. } = &source {
-                message.extend(self.chain_note(*beam));
-            }
+            let host = match &source {
+                FlexBodyError::LargeDeflection { beam, .. } => self.beams.get(*beam).map(|b| b.body()),
+                // (the coupled rate, not a beam's own frequency: that limit is the beam's)
+                FlexBodyError::StepTooLong { body, what: "coupled hub rate", .. }
+                | FlexBodyError::NoConvergence { body, .. } => Some(*body),
+                _ => None,
+            };
+            message.extend(host.and_then(|h| self.chain_note(h)));
             return Err(SimError::Step { time: self.time(), message, source });
         }
         self.steps += 1;
@@ -267,7 +272,8 @@ impl Simulation {
                 FlexBodyWarning::LargeDeflection { beam, ratio, limit } => {
                     let name =
                         self.beam_names.iter().find(|(_, h)| h == beam).map_or("?", |(n, _)| n.as_str());
-                    let note = self.chain_note(*beam).unwrap_or_default();
+                    let note =
+                        self.beams.get(*beam).and_then(|b| self.chain_note(b.body())).unwrap_or_default();
                     (name, format!("{name}: tip deflection / length {ratio:.3} > {limit}{note}"))
                 }
                 FlexBodyWarning::MotorGainTooHigh { body, gain, limit_dt, .. } => {
@@ -285,11 +291,10 @@ impl Simulation {
         Ok(())
     }
 
-    /// For a beam past a deflection limit on a host jointed to another
-    /// dynamic body: the known cause to look at first (no commas: a CSV
-    /// field), else `None`.
-    fn chain_note(&self, beam: FlexBodyHandle) -> Option<String> {
-        let host = self.beams.get(beam)?.body();
+    /// For a step error or a deflection warning on `host` when it is
+    /// jointed to another dynamic body: the known cause to look at first
+    /// (no commas: a CSV field), else `None`.
+    fn chain_note(&self, host: RigidBodyHandle) -> Option<String> {
         if !self.world.bodies.get(host)?.is_dynamic() {
             return None;
         }
