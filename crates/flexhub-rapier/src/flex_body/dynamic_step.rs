@@ -329,17 +329,19 @@ pub(super) fn world_angular(wk: &StepWork, e: &ElasticMidpoint) -> Vector3<f64> 
 
 /// One trial of every beam at the hub rate `w` (F2 under the motion of
 /// H8 with the base `z` rate `s_b w`): the residual of the balance (H7,
-/// H10) and the size of its terms.
+/// H10), the size of its terms, and (if `slope`) its derivative in `w`
+/// from the trials' factors ([`FreeCoupling::spin_slope`](super::free_coupling::FreeCoupling::spin_slope); else NaN).
 fn residual(
     slots: &mut [Slot],
     handles: &[super::FlexBodyHandle],
     balance: &Balance,
     h: f64,
-    w: f64,
-) -> Result<(f64, f64), FlexBodyError> {
-    let Balance { j, omega_cur, previous, carry, torque, axis } = *balance;
+    (w, slope): (f64, bool),
+) -> Result<(f64, f64, f64), FlexBodyError> {
+    let Balance { j, omega_cur, previous, carry, torque, axis, .. } = *balance;
     let mut f = j * (w - omega_cur) - previous - carry - h * torque;
     let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
+    let mut df = if slope { j } else { f64::NAN };
     for &handle in handles {
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let wk = &mut b.work;
@@ -360,6 +362,14 @@ fn residual(
             None => {
                 let tau = e.first_moment.cross(&load).z - m.omega.cross(&e.angular).z + wk.node_torque;
                 f += wk.sign * (e.angular.z - h * tau);
+                if slope {
+                    // d/dw of s_b (L_z - h tau) at w_z = s_b w is its w_z
+                    // derivative (s_b^2 = 1); Omega_x, Omega_y and the loads are held.
+                    let d = b.free.spin_slope(h);
+                    let d_tau =
+                        d.first_moment.cross(&load).z - (m.omega.x * d.angular.y - m.omega.y * d.angular.x);
+                    df += d.angular.z - h * d_tau;
+                }
                 (e.angular.z, tau)
             }
         };
@@ -367,20 +377,22 @@ fn residual(
         let (_, roundoff) = e.roundoff;
         size += momentum.abs() + (h * tau).abs() + roundoff * (1.0 + h * m.omega.norm());
     }
-    Ok((f, size))
+    Ok((f, size, df))
 }
 
 /// Newton on `Omega_bar` for `balance` (H7); the beams' trials are left at the solution.
 ///
-/// The derivative is a forward difference at the rate rapier holds, kept
-/// while it works (a chord method): the residual is smooth in the rate
-/// and its derivative `J + sum dg/dOmega >= J_hub > 0` (theory page), so
-/// the relative error `~1e-7` of the difference makes each correction
-/// about `1e-7` of the last; where the corrections stop contracting
-/// fourfold the secant of the last two iterates replaces it. The solve
-/// stops when the correction is below the round-off of the balance (its
-/// terms and the trials' round-off through `v_bar`, theory page, "Round-off
-/// of a trial"), at a rate whose trials the beams hold.
+/// The derivative is the balance's at the first rate, from the first
+/// trials' factors (theory page, "Cost"; a forward difference for the
+/// composite's balance along its axis, H11), kept while it works (a
+/// chord method): the residual is smooth in the rate and its derivative
+/// `J + sum dg/dOmega >= J_hub > 0` (theory page), so each correction is
+/// about the last's square in units of the rate's curvature; where the
+/// corrections stop contracting fourfold the secant of the last two
+/// iterates replaces it. The solve stops when the correction is below
+/// the round-off of the balance (its terms and the trials' round-off
+/// through `v_bar`, theory page, "Round-off of a trial"), at a rate whose
+/// trials the beams hold.
 pub(super) fn solve_rate(
     slots: &mut [Slot],
     handles: &[super::FlexBodyHandle],
@@ -389,10 +401,19 @@ pub(super) fn solve_rate(
     h: f64,
 ) -> Result<f64, FlexBodyError> {
     let mut w = balance.omega_cur;
-    let delta = DIFFERENCE_STEP * (w.abs() + 1.0);
-    let (f_ahead, _) = residual(slots, handles, balance, h, w + delta)?;
-    let (mut f, mut size) = residual(slots, handles, balance, h, w)?;
-    let mut slope = (f_ahead - f) / delta;
+    // The composite's balance along its axis (H11) takes the whole world
+    // momentum: its derivative by a forward difference (one more trial,
+    // before the one the beams keep); the spin-axis balance's from the
+    // trials' factors.
+    let analytic = balance.axis.is_none();
+    let ahead = if analytic {
+        None
+    } else {
+        let delta = DIFFERENCE_STEP * (w.abs() + 1.0);
+        Some((residual(slots, handles, balance, h, (w + delta, false))?.0, delta))
+    };
+    let (mut f, mut size, df) = residual(slots, handles, balance, h, (w, analytic))?;
+    let mut slope = ahead.map_or(df, |(f_ahead, delta)| (f_ahead - f) / delta);
     let mut correction = f64::INFINITY;
     for _ in 0..NEWTON_ITERATIONS {
         // (a slope <= 0 is an inertia past the physical range: Newton
@@ -413,9 +434,9 @@ pub(super) fn solve_rate(
         }
         let f_last = f;
         w += correction;
-        (f, size) = residual(slots, handles, balance, h, w)?;
-        // Far from the difference's rate (a strongly nonlinear balance:
-        // large deflections, a light hub) the chord stops contracting
+        (f, size, _) = residual(slots, handles, balance, h, (w, false))?;
+        // Far from the first rate (a strongly nonlinear balance: large
+        // deflections, a light hub) the chord stops contracting
         // fourfold: the secant of the last two iterates instead.
         if correction.abs() > 0.25 * last.abs() && correction.abs() > 64.0 * tol {
             slope = (f - f_last) / correction;
@@ -479,9 +500,9 @@ pub(super) const MAX_RATE_STEP: f64 = 2.0;
 const NEWTON_TOLERANCE: f64 = 16.0 * f64::EPSILON;
 /// Newton iterations before [`FlexBodyError::NoConvergence`].
 const NEWTON_ITERATIONS: usize = 30;
-/// Step of the forward difference of the balance's derivative, relative to
-/// `|Omega| + 1 rad/s`: near `sqrt(eps)`, where its truncation and
-/// round-off errors are both `~1e-8` relative.
+/// Step of the forward difference of the composite balance's derivative
+/// ([`solve_rate`]), relative to `|Omega| + 1 rad/s`: near `sqrt(eps)`,
+/// where its truncation and round-off errors are both `~1e-8` relative.
 const DIFFERENCE_STEP: f64 = 1e-7;
 
 /// Refuses a step longer than [`MAX_RATE_STEP`] over the lowest bending

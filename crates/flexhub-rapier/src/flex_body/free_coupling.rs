@@ -31,9 +31,12 @@
 //! (`DD` the modal damping). The midpoint elastic angular momentum about
 //! the base origin is `dL/dOmega` (F4 in [`FreeCoupling::trial`]).
 
+use super::elimination;
 use crate::flex_body::FlexBodyError;
-use flexhub_beam::{solve_in_place, FlexBeam, Model};
+use flexhub_beam::{FlexBeam, Model};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+
+mod slope;
 
 /// The base motion of one trial, base-frame components.
 #[derive(Debug, Clone, Copy, Default)]
@@ -93,8 +96,10 @@ pub(crate) struct FreeCoupling {
     /// `|p0|_1`, `|p1|_1` (the round-off scale of a trial, [`ElasticMidpoint::roundoff`]).
     p0_l1: f64,
     p1_l1: f64,
-    /// Step matrix of (F2), factored in place, 2n x 2n.
+    /// Step matrix of (F2), factored in place ([`elimination::factor`]), 2n x 2n.
     s: DMatrix<f64>,
+    /// The row exchanges of `s`'s factors, 2n.
+    pivots: Vec<usize>,
     /// `2/h MM + DD` per plane, the part of the step matrix's diagonal
     /// blocks that only the step `h` changes, for the step [`Self::base_h`].
     base: [DMatrix<f64>; 2],
@@ -109,6 +114,9 @@ pub(crate) struct FreeCoupling {
     q_mid: DVector<f64>,
     /// `v_bar` of the last trial, 2n.
     v_mid: DVector<f64>,
+    /// `d q_bar / d w_z` and `d v_bar / d w_z` of the last trial ([`FreeCoupling::spin_slope`]), 2n each.
+    dq: DVector<f64>,
+    dv: DVector<f64>,
     /// Scratch, n (three).
     t: [DVector<f64>; 3],
     /// Motion of the last trial.
@@ -158,12 +166,15 @@ impl FreeCoupling {
             p0_l1: m.load_uniform.lp_norm(1),
             p1_l1: m.load_moment.lp_norm(1),
             s: DMatrix::zeros(2 * n, 2 * n),
+            pivots: vec![0; 2 * n],
             base: [DMatrix::zeros(n, n), DMatrix::zeros(n, n)],
             base_h: f64::NAN,
             rhs_node: DVector::zeros(2 * n),
             rhs_key: (f64::NAN, f64::NAN),
             q_mid: DVector::zeros(2 * n),
             v_mid: DVector::zeros(2 * n),
+            dq: DVector::zeros(2 * n),
+            dv: DVector::zeros(2 * n),
             t: [DVector::zeros(n), DVector::zeros(n), DVector::zeros(n)],
             motion: FreeMotion::default(),
             last: ElasticMidpoint::default(),
@@ -296,7 +307,8 @@ impl FreeCoupling {
                 xz[i] += w.y * p1 - jump.z * p0 + 0.5 * h * (f.z * p0 - w.x * w.z * p1);
             }
         }
-        solve_in_place(&mut self.s, &mut self.q_mid)?;
+        elimination::factor(self.s.as_mut_slice(), &mut self.pivots)?;
+        elimination::solve(self.s.as_slice(), &self.pivots, self.q_mid.as_mut_slice());
         for ((v, qm), qk) in self.v_mid.iter_mut().zip(self.q_mid.iter()).zip(qs) {
             *v = (qm - qk) * (2.0 / h);
         }
@@ -304,8 +316,12 @@ impl FreeCoupling {
         // v_bar's absolute error is (2/h) times q_bar's, eps |q| (the solve
         // is backward stable on the well-conditioned 2/h MM + ...): far above
         // eps |v_bar| at small h, where q_bar - q_k is small.
-        let q_max = self.q_mid.amax().max(q.amax());
-        let mq = self.t[0].lp_norm(1) + self.t[1].lp_norm(1);
+        // (on slices: nalgebra's generic `amax` and `lp_norm(1)` cost
+        // more than the rest of the bookkeeping; same values)
+        let amax = |x: &DVector<f64>| x.as_slice().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let l1 = |x: &DVector<f64>| x.as_slice().iter().fold(0.0, |s, x| s + x.abs());
+        let q_max = amax(&self.q_mid).max(amax(q));
+        let mq = l1(&self.t[0]) + l1(&self.t[1]);
         let v_scale = 2.0 * q_max / h;
         self.last.roundoff = (self.p0_l1 * v_scale, (self.p1_l1 + mq) * v_scale);
         Ok(self.last)

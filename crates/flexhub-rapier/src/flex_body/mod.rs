@@ -153,6 +153,7 @@ mod body;
 mod checks;
 mod composite;
 mod dynamic_step;
+mod elimination;
 mod error;
 mod frame;
 mod free_coupling;
