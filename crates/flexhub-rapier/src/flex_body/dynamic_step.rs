@@ -151,7 +151,15 @@ pub(super) fn step_dynamic(
         previous += cos.signum() * b.spin_momentum;
         rigid_beams += rigid_axial_inertia(&b.beam, &base, &a, &o);
     }
-    let balance = Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None };
+    // Newton's first rate: rapier's plus the last step's coupled change
+    // (its residual then starts near the solution's, one trial fewer).
+    let first_beam = slot(slots, first).ok_or(FlexBodyError::MissingBeam(first))?;
+    let start = match (first_beam.work.history, first_beam.last_rates) {
+        (Some(last), Some((solved, _))) => omega_cur + a.dot(&(solved - last.omega)),
+        _ => omega_cur,
+    };
+    let start = if (start * h).abs() <= MAX_RATE_STEP { start } else { omega_cur };
+    let balance = Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None, start };
     let w = match host.mobility {
         Some(mobility) => {
             let (w, exchange) = super::composite::solve_exchanged(
@@ -309,6 +317,8 @@ pub(super) struct Balance {
     /// turn needs no `Omega x L` torque. `None`: the spin momenta `L_z`
     /// with that torque (H10).
     axis: Option<Vector3<f64>>,
+    /// Newton's first rate \[rad/s\].
+    start: f64,
 }
 
 impl Balance {
@@ -400,7 +410,7 @@ pub(super) fn solve_rate(
     balance: &Balance,
     h: f64,
 ) -> Result<f64, FlexBodyError> {
-    let mut w = balance.omega_cur;
+    let mut w = balance.start;
     // The composite's balance along its axis (H11) takes the whole world
     // momentum: its derivative by a forward difference (one more trial,
     // before the one the beams keep); the spin-axis balance's from the
