@@ -17,13 +17,14 @@
 //! alone, with one more dynamic body (a bar of the beam's mass) on a
 //! revolute joint, and with the beam; the cost ratio of a beam to a
 //! jointed body is `(beam - alone) / (bar - alone)`, the goal
-//! `<= 1`. Session 8 measured 0.97 (0.88 to 1.05); since the spin-axis
-//! step runs the modes through the free step's trial (H8-H10) the
-//! medians over interleaved runs (session 10, load 3-6: noisy) are 1.52
-//! now, 1.60 at H8's landing, 1.13 before it, and the load-independent
+//! `<= 1`. Session 8 measured 0.97 (0.88 to 1.05); the spin-axis step's
+//! trials through the free step (H8-H10) raised it, and session 15's
+//! analytic rate derivative and extrapolated Newton start (2.00 trials a
+//! step, from 3.49) lowered it again: medians over runs alternating with
+//! session 14's build (session 15, load 12-16: very noisy), 1.25 (1.10 to
+//! 1.63, 5 runs) against 1.49 (0.71 to 1.75, 6 runs); the load-independent
 //! instruction counts (`examples/hook_cost.rs`, modes `bare`, `bar`,
-//! `hooked`) 2.20, 2.61 and 1.04: the goal is not met (theory page,
-//! "Cost").
+//! `hooked`) 1.78 against 2.14: the goal is not met (theory page, "Cost").
 use criterion::measurement::WallTime;
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkGroup, Criterion};
 use flexhub_beam::FlexBeamBuilder;
