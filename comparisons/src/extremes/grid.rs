@@ -27,7 +27,8 @@ pub(super) struct Extremes {
     pub jobs: Vec<(usize, usize, usize)>,
     /// Per case: exact in-plane `omega_1, omega_2`.
     pub exact: Vec<Result<[f64; 2], ExactError>>,
-    /// Per `(case, setting)`: the semi-discrete model's modes.
+    /// Per `(case, setting)`: the semi-discrete model's modes
+    /// ([`crate::families::Family::model_modes`]: no time step, so one per case).
     pub eigen: Vec<FamilyResult<Vec<Mode>>>,
     /// Per job: the free vibrations of modes 1 and 2.
     pub sims: Vec<[FamilyResult<Measured>; 2]>,
@@ -67,7 +68,7 @@ impl Extremes {
         let eigen_of = |j: usize| {
             let (eta, mu, alpha) = cases[j / n_set];
             let query = ModeQuery { plane: Plane::InPlane, alpha, mu, modes: 2 };
-            let r = settings::extremes(dts[0])[j % n_set].frequencies_at(&query, eta);
+            let r = settings::extremes(dts[0])[j % n_set].model_modes(&query, eta);
             bar.inc(1);
             r
         };

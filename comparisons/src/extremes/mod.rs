@@ -71,3 +71,39 @@ pub fn write(report: &mut Report, options: &ReportOptions) -> Result<(), ReportE
     report.md(&md);
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::families::chains::RapierLinkChain;
+    use crate::families::{kane_scene, Family, ModeQuery, SpinCase};
+    use flexhub_exact::Plane;
+
+    /// The rapier N = 8 chain on the full report's (eta 100, mu 100,
+    /// alpha 10) case at dt = 1e-3: its run grows (mode 2, at the step's
+    /// Nyquist frequency), and its step map at dt = 1e-5 (what the eigen
+    /// columns used to be) grows too, so the run was called *diverged
+    /// (model)*. The chain's own equations are stable and do not depend on
+    /// dt: the divergence is numerical.
+    #[test]
+    fn a_step_map_chain_is_judged_by_its_model_not_by_its_step_map() {
+        let (eta, mu, alpha) = (100.0, 100.0, 10.0);
+        let query = ModeQuery { plane: Plane::InPlane, alpha, mu, modes: 2 };
+        let model = |dt: f64| RapierLinkChain::new(8, dt).model_modes(&query, eta).unwrap();
+        let m = model(1e-5);
+        assert_eq!(m, model(1e-3), "the model does not depend on dt");
+        assert!(m.iter().all(|m| m.sigma == 0.0 && m.omega > 0.0), "{m:?}");
+        // What the old eigen columns held: the step map at the grid's first dt, growing.
+        let step_map = RapierLinkChain::new(8, 1e-5).frequencies_at(&query, eta).unwrap();
+        assert!(step_map.iter().any(|m| m.sigma > 0.0), "{step_map:?}");
+
+        let scene = kane_scene().unwrap();
+        let case = SpinCase::nondimensional(&scene, Plane::InPlane, eta, alpha, mu);
+        let t = case.time_scale();
+        let chain = RapierLinkChain::new(8, 1e-3);
+        let sim = [1, 2].map(|k| chain.free_vibration(&case, k, 100_000));
+        assert!(sim[1].as_ref().unwrap().grows(t), "{sim:?}");
+        assert_eq!(verdict(&sim, &Ok(m), t), Verdict::DivergedNumerical);
+        assert_eq!(verdict(&sim, &Ok(step_map), t), Verdict::DivergedPhysical, "the old verdict");
+    }
+}

@@ -25,7 +25,10 @@ impl Extremes {
              eigen-analysis has sigma > 0 (the model is unstable, not the integrator); *diverged (numerical)*: it \
              grows although the semi-discrete model is stable; *error*: the model could not be built or stepped. \
              A growth counts when sigma > {GROWTH_TOL:e} of the mode's frequency. Frequency errors against \
-             `flexhub-exact`; `eigen` is the semi-discrete model (no time error), `sim` the simulated run. \
+             `flexhub-exact`; `eigen` is the semi-discrete model (no time error, the same at every dt; for the \
+             rapier chain, whose frequencies elsewhere come from its step map at its own dt, the chain's own \
+             linearised equations at steady spin, `flexhub_chain::steady_spin_squares`, modes in frequency order), \
+             `sim` the simulated run. \
              Command: `flexhub report{}` (section 5). Data: `extremes.csv` (every run), \
              `extremes_out_of_range.csv`, `timing_extremes.csv` (cost).{}\n",
             self.mus.iter().map(|m| m.to_string()).collect::<Vec<_>>().join(", "),
@@ -58,7 +61,9 @@ impl Extremes {
         let j = self.job(c, d, s);
         match (&self.sims[j][k], &self.exact[c], &self.verdicts[j]) {
             (Ok(m), Ok(e), Verdict::Stable) => sci(rel_err(Some(m.omega * self.t_scale), Some(e[k]))),
-            (Ok(m), _, v) if v.diverged() => format!("grows {}/s", sci(m.sigma)),
+            (Ok(m), _, v) if v.diverged() && m.grows(self.t_scale) => format!("grows {}/s", sci(m.sigma)),
+            // The run's other mode grows; this one does not.
+            (Ok(m), _, v) if v.diverged() => format!("does not grow (sigma {}/s)", sci(m.sigma)),
             _ => "n/a".into(),
         }
     }
@@ -176,8 +181,17 @@ impl Extremes {
         let n_set = self.n_set();
         let per_set = self.jobs.len() / n_set;
         let lin_div = self.count(lin, None, &|v| *v == Verdict::DivergedPhysical);
-        let any_num =
-            (0..n_set).map(|s| self.count(s, None, &|v| *v == Verdict::DivergedNumerical)).sum::<usize>();
+        let num_of = |s: usize| self.count(s, None, &|v| *v == Verdict::DivergedNumerical);
+        let stf_num = num_of(stf);
+        let others: Vec<String> = (0..n_set)
+            .filter(|&s| s != stf && num_of(s) > 0)
+            .map(|s| format!("{} {}", self.names[s], num_of(s)))
+            .collect();
+        let others_text = if others.is_empty() {
+            "no other setting has one".to_string()
+        } else {
+            format!("the grid's other numerically diverged runs: {}", others.join(", "))
+        };
         let any_err =
             (0..n_set).map(|s| self.count(s, None, &|v| matches!(v, Verdict::Error(_)))).sum::<usize>();
         let stf_ok = self.count(stf, None, &|v| *v == Verdict::Stable);
@@ -208,7 +222,7 @@ impl Extremes {
              maps a real growth rate sigma to `ln|(1 + sigma dt/2)/(1 - sigma dt/2)|/dt`, so at large sigma dt the \
              simulated growth is far below the model's (see `sim_sigma1_per_s` against `eigen_sigma1`).\n\
              * {} is stable in {stf_ok} of {per_set} runs; the implicit midpoint rule is A-stable and conserves the \
-             energy of every undamped mode, so no dt diverges ({any_num} numerically diverged runs in all). What goes \
+             energy of every undamped mode, so no dt diverges ({stf_num} of its runs diverged numerically; {others_text}). What goes \
              wrong is accuracy: (i) in time, a mode with `omega dt >> 1` is aliased to `(2/dt) atan(omega dt / 2) < \
              pi/dt` (relative error towards -1, e.g. omega_2 at eta = 1000 with dt = 1/60); (ii) in space, the four \
              static (non-rotating) modes cannot represent the shapes of a fast-spinning beam, so the eigen error at \
@@ -255,6 +269,103 @@ impl Extremes {
             return md;
         }
         md.push_str(&chain_causes());
+        for &s in &chain_sets {
+            if self.setting(0, s).family() == "rapier chain" {
+                md.push_str(&self.step_map_divergences(s));
+            }
+        }
+        md
+    }
+
+    /// Why a step-map chain's runs diverge, from its runs: its model's
+    /// stability, the runs that grow at the Nyquist frequency `pi/dt`,
+    /// their `omega_2 dt`, and the cases whose verdict is not monotone in dt.
+    fn step_map_divergences(&self, s: usize) -> String {
+        let model_stable = (0..self.cases.len())
+            .filter(|&c| {
+                self.eigen[c * self.n_set() + s].as_ref().is_ok_and(|v| v.iter().all(|m| m.sigma <= 0.0))
+            })
+            .count();
+        let diverged: Vec<(usize, usize)> = self
+            .jobs
+            .iter()
+            .zip(&self.verdicts)
+            .filter(|(&(_, _, sj), v)| sj == s && v.diverged())
+            .map(|(&(c, d, _), _)| (c, d))
+            .collect();
+        let model_div = diverged
+            .iter()
+            .filter(|&&(c, d)| self.verdicts[self.job(c, d, s)] == Verdict::DivergedPhysical)
+            .count();
+        // The growing mode of each diverged run, and whether it oscillates at pi/dt.
+        let growing = |c: usize, d: usize| {
+            self.sims[self.job(c, d, s)].iter().flatten().find(|m| m.grows(self.t_scale)).copied()
+        };
+        let at_nyquist = |c: usize, d: usize| {
+            growing(c, d).is_some_and(|m| (m.omega * self.dts[d] / std::f64::consts::PI - 1.0).abs() < 1e-6)
+        };
+        let where_ = |c: usize, d: usize| {
+            let (eta, mu, alpha) = self.cases[c];
+            format!("eta = {eta}, mu = {mu}, alpha = {alpha}, dt = {}", fmt_dt(self.dts[d]))
+        };
+        // Exact omega_2 dt (nondimensional) of the Nyquist runs.
+        let nyquist: Vec<f64> = diverged
+            .iter()
+            .filter(|&&(c, d)| at_nyquist(c, d))
+            .filter_map(|&(c, d)| Some(self.exact_omega(c, 1)? * self.dts[d] / self.t_scale))
+            .collect();
+        let (lo, hi) = nyquist.iter().fold((f64::INFINITY, 0.0_f64), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+        let others: Vec<String> = diverged
+            .iter()
+            .filter(|&&(c, d)| !at_nyquist(c, d))
+            .filter_map(|&(c, d)| {
+                let m = growing(c, d)?;
+                Some(format!("{} at {}", sci(m.sigma / m.omega), where_(c, d)))
+            })
+            .collect();
+        // Cases with a diverged run at some dt and a stable one at a larger dt.
+        let non_monotone: Vec<String> = (0..self.cases.len())
+            .filter(|&c| {
+                let v = |d: usize| &self.verdicts[self.job(c, d, s)];
+                (0..self.dts.len())
+                    .any(|d| v(d).diverged() && (d + 1..self.dts.len()).any(|e| *v(e) == Verdict::Stable))
+            })
+            .map(|c| {
+                let (eta, mu, alpha) = self.cases[c];
+                format!("eta = {eta}, mu = {mu}, alpha = {alpha} ({})", self.summary(c, s))
+            })
+            .collect();
+        let list = |v: &[String]| if v.is_empty() { "none".to_string() } else { v.join("; ") };
+        let mut md = String::new();
+        let _ = write!(
+            md,
+            "* {}: its model (the chain's own equations at steady spin, the `eigen` columns) has sigma <= 0 in \
+             {model_stable} of {} cases, so {model_div} of its {} diverged runs are *diverged (model)* and {} \
+             *diverged (numerical)*. {} of them grow at the step's Nyquist frequency `omega = pi/dt` (a step-map \
+             eigenvalue on the negative real axis beyond -1: the state flips sign every step)",
+            self.names[s],
+            self.cases.len(),
+            diverged.len(),
+            diverged.len() - model_div,
+            nyquist.len(),
+        );
+        if !nyquist.is_empty() {
+            let _ = write!(
+                md,
+                ", each with the exact `omega_2 dt` between {} and {} (above pi: the step does not resolve mode 2)",
+                sci(lo),
+                sci(hi)
+            );
+        }
+        let _ = writeln!(
+            md,
+            ". The other {} grow at `sigma / omega` = {} (above the linearisation's noise bound {:e}; not \
+             investigated further). Verdicts not monotone in dt (diverged at one dt, stable at a larger one): {}.",
+            others.len(),
+            list(&others),
+            flexhub_rapier_chain::SIGMA_NOISE,
+            list(&non_monotone)
+        );
         md
     }
 }

@@ -32,6 +32,9 @@
 //!   return another mode do not depend on the perturbation and cancel in
 //!   the centred difference. Runs are made in the nondimensional form
 //!   (`l = rhoA = EI = 1`, the same chain rescaled) and cached per setting.
+//!   Its [`Family::model_modes`] is not the step map but the chain's own
+//!   equations (`flexhub_chain::steady_spin_squares`), the same at every
+//!   `dt`: what says whether a growing run is the model's instability.
 
 use super::{
     fmt_dt, kane_scene, no_gravity, Description, Family, FamilyError, FamilyResult, Measured, Mode,

@@ -148,6 +148,19 @@ pub trait Family: Send + Sync {
     fn frequencies_at(&self, query: &ModeQuery, eta: f64) -> FamilyResult<Vec<Mode>> {
         self.modes_at(query).and_then(|at| at(eta))
     }
+    /// The semi-discrete model's own modes `1..=query.modes` at one `eta`:
+    /// its equations of motion without an integrator, so no time step and
+    /// no time error. A growing run whose model modes all have
+    /// `sigma <= 0` is a numerical instability (section 5's verdicts).
+    /// The default is [`Family::frequencies_at`], which is that analysis
+    /// for every family whose frequencies carry no time error; a family
+    /// whose frequencies come from its step map at its own `dt` overrides it.
+    ///
+    /// # Errors
+    /// Why the setting cannot answer `query`.
+    fn model_modes(&self, query: &ModeQuery, eta: f64) -> FamilyResult<Vec<Mode>> {
+        self.frequencies_at(query, eta)
+    }
     /// The Kane-Ryan-Banerjee spin-up of `scene`: tip rows every 0.01 s
     /// to the scene's `t_end`.
     ///

@@ -215,6 +215,82 @@ fn cheapest<'a>(
     Some((first, timing, ties))
 }
 
+/// A setting whose error bound is below a finer setting's of its study.
+#[derive(Debug, Clone, PartialEq)]
+struct NonMonotone {
+    setting: String,
+    knobs: String,
+    /// Per spin where it happens: `(omega_s, own bound, finer setting, its bound)`,
+    /// the finer setting the one with the largest bound.
+    at: Vec<(f64, f64, String, f64)>,
+}
+
+/// The settings of the hierarchy's studies whose error bound at some spin
+/// is below that of a finer setting (larger `n` or `N`) of the same study
+/// by more than the smallest bound at that spin (every bound contains the
+/// truth's own error estimate, so smaller differences are not resolved):
+/// the error is not monotone in `n`, and such a setting meets a level
+/// partly by its truncation error cancelling the model's own.
+fn non_monotone(rows: &[HierarchyRow], studies: &[(&str, Vec<(String, String)>)]) -> Vec<NonMonotone> {
+    let bound = |w: f64, label: &str, knobs: &str| {
+        rows.iter()
+            .find(|r| r.omega_s.0 == w && r.setting == label && r.knobs == knobs)
+            .and_then(|r| r.error_bound.num())
+    };
+    let mut out = Vec::new();
+    for (_, list) in studies {
+        for (i, (label, knobs)) in list.iter().enumerate() {
+            let mut at = Vec::new();
+            for w in OMEGA_S {
+                let resolution = rows
+                    .iter()
+                    .filter(|r| r.omega_s.0 == w)
+                    .filter_map(|r| r.error_bound.num())
+                    .fold(f64::INFINITY, f64::min);
+                let Some(own) = bound(w, label, knobs) else { continue };
+                let worst_finer = list[i + 1..]
+                    .iter()
+                    .filter_map(|(l, k)| Some((l, bound(w, l, k)?)))
+                    .max_by(|a, b| a.1.total_cmp(&b.1));
+                if let Some((finer, e)) = worst_finer {
+                    if e - own > resolution {
+                        at.push((w, own, finer.clone(), e));
+                    }
+                }
+            }
+            if !at.is_empty() {
+                out.push(NonMonotone { setting: label.clone(), knobs: knobs.clone(), at });
+            }
+        }
+    }
+    out
+}
+
+/// The text of [`non_monotone`]'s settings (empty if none).
+fn non_monotone_text(list: &[NonMonotone]) -> String {
+    if list.is_empty() {
+        return String::new();
+    }
+    let items: Vec<String> = list
+        .iter()
+        .map(|m| {
+            let at: Vec<String> =
+                m.at.iter()
+                    .map(|(w, own, finer, e)| {
+                        format!("{} against {finer}'s {} at Omega_s = {w}", sci(*own), sci(*e))
+                    })
+                    .collect();
+            format!("{} ({})", m.setting, at.join(", "))
+        })
+        .collect();
+    format!(
+        " Not monotone in n or N (a pick marked *non-monotone* is one of these; a bound below a finer setting's of the same study at \
+         the same spin by more than the smallest bound there, so the coarse setting meets a level partly by its \
+         truncation error cancelling the model's own, and need not on another case): {}.",
+        items.join("; ")
+    )
+}
+
 /// Writes `hierarchy_kane.csv` and `timing_hierarchy.csv`; returns the
 /// text and the costs.
 ///
@@ -277,16 +353,86 @@ pub(super) fn write(
         timed.len(),
         100.0 * MAX_SPREAD
     );
+    let study_names: Vec<(&str, Vec<(String, String)>)> = studies
+        .iter()
+        .filter(|(k, _)| RUNGS.iter().any(|(r, _)| r == k))
+        .map(|(k, list)| (*k, list.iter().map(|s| (s.label(), s.knobs())).collect()))
+        .collect();
+    let odd = non_monotone(rows, &study_names);
+    let mark = |s: &str| {
+        if odd.iter().any(|m| m.setting == s) {
+            format!("{s} (*non-monotone*)")
+        } else {
+            s.to_string()
+        }
+    };
     for level in LEVELS {
         let pick =
             cheapest(rows, &costs, level).map_or("none of the timed settings".into(), |(s, t, ties)| {
+                let ties: Vec<String> = ties.iter().map(|t| mark(t)).collect();
                 let ties =
                     if ties.is_empty() { String::new() } else { format!("; as cheap: {}", ties.join(", ")) };
-                format!("{s} ({} CPU s / sim s{ties})", sci(t.median))
+                format!("{} ({} CPU s / sim s{ties})", mark(s), sci(t.median))
             });
         let _ = write!(md, " {level:e}: {pick};");
     }
     md.pop();
-    md.push_str(".\n\n");
+    md.push('.');
+    md.push_str(&non_monotone_text(&odd));
+    md.push_str("\n\n");
     Ok((md, costs))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(w: f64, setting: &str, e: f64) -> HierarchyRow {
+        HierarchyRow {
+            omega_s: Num(w),
+            rung: "Stiffened",
+            setting: setting.into(),
+            knobs: setting.into(),
+            peak_tip: Value::Num(0.0),
+            error_bound: Value::Num(e),
+        }
+    }
+
+    /// The full report's Stiffened static study (U3 L13): n = 2 beats the
+    /// finer n = 4 and 8 at every spin, n = 4 beats n = 8 by more than the
+    /// smallest bound; the monotone study beside it is not listed, nor a
+    /// difference below the resolution (the smallest bound at that spin).
+    #[test]
+    fn lists_the_settings_whose_error_is_not_monotone_in_n() {
+        let mut rows = Vec::new();
+        for w in OMEGA_S {
+            rows.push(row(w, "ref", 2e-7));
+            for (n, e) in [
+                ("n=1", 6.4e-3),
+                ("n=2", 1.69e-4),
+                ("n=4", 5.30e-4),
+                ("n=8", 5.60e-4),
+                ("n=12", 5.60e-4 + 1e-7),
+            ] {
+                rows.push(row(w, n, e));
+            }
+            for (n, e) in [("m=1", 5.8e-3), ("m=2", 7.5e-4), ("m=4", 3.1e-6)] {
+                rows.push(row(w, n, e));
+            }
+        }
+        let names = |v: &[&str]| v.iter().map(|s| (s.to_string(), s.to_string())).collect::<Vec<_>>();
+        let studies =
+            [("n", names(&["n=1", "n=2", "n=4", "n=8", "n=12"])), ("m", names(&["m=1", "m=2", "m=4"]))];
+        let odd = non_monotone(&rows, &studies);
+        let settings: Vec<&str> = odd.iter().map(|m| m.setting.as_str()).collect();
+        assert_eq!(settings, ["n=2", "n=4"], "{odd:?}");
+        assert_eq!(odd[0].at.len(), OMEGA_S.len());
+        assert_eq!(odd[0].at[0].2, "n=12", "the finer setting with the largest bound");
+        assert!(
+            non_monotone_text(&odd).contains("n=2 (1.69e-4 against n=12's"),
+            "{}",
+            non_monotone_text(&odd)
+        );
+        assert!(non_monotone_text(&[]).is_empty());
+    }
 }

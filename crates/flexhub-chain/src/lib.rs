@@ -6,7 +6,9 @@
 //! ([`ChainSpec::segments`]), one MJCF writer ([`ChainSpec::to_mjcf`]) and
 //! one MJCF reader ([`MjcfModel`]) for the subset chains use, and the
 //! matrix-pencil fit ([`estimate`]) that turns a sampled free vibration
-//! into frequencies. `flexhub-mujoco` loads the MJCF this crate writes;
+//! into frequencies; and the chain's own linearised equations at steady
+//! spin ([`linear`], [`steady_spin_squares`]), the semi-discrete model
+//! both engines integrate. `flexhub-mujoco` loads the MJCF this crate writes;
 //! `flexhub-rapier-chain` builds its multibody from the same segments (or
 //! from any MJCF file through the reader).
 //!
@@ -73,6 +75,7 @@
 
 mod error;
 pub mod estimate;
+pub mod linear;
 pub mod mjcf;
 pub mod modes;
 mod segments;
@@ -81,6 +84,7 @@ mod spec;
 pub use error::ChainError;
 pub use estimate::{matrix_pencil, Pole};
 pub use flexhub_check::{ParamError, Reason};
+pub use linear::steady_spin_squares;
 pub use mjcf::{Integrator, MjcfModel, MjcfOptions};
 pub use modes::{
     identify, identify_against, in_frequency_order, separation, BeamMass, BeamReference, ChainGeometry,

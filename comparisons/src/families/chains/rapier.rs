@@ -107,6 +107,28 @@ impl Family for RapierLinkChain {
         }))
     }
 
+    /// The chain's own equations at steady spin, no engine and no step
+    /// ([`flexhub_chain::steady_spin_squares`] on the same nondimensional
+    /// line-section chain): its modes in frequency order, `omega = sqrt(lambda)`
+    /// or, for `lambda < 0`, `sigma = sqrt(-lambda)`. It does not depend on
+    /// `dt`, unlike [`Family::modes_at`] (rapier's step map).
+    fn model_modes(&self, query: &ModeQuery, eta: f64) -> FamilyResult<Vec<Mode>> {
+        let spec = ChainSpec::nondimensional(query.plane, self.links, query.alpha, query.mu)?
+            .with_section(Section::Line);
+        let lambda = flexhub_chain::steady_spin_squares(&spec, eta)?;
+        Ok(lambda
+            .iter()
+            .take(query.modes)
+            .map(|&l| {
+                if l >= 0.0 {
+                    Mode { omega: l.sqrt(), sigma: 0.0 }
+                } else {
+                    Mode { omega: 0.0, sigma: (-l).sqrt() }
+                }
+            })
+            .collect())
+    }
+
     /// [`flexhub_rapier_chain::spinup()`] on the scene's profile (the step
     /// rounded down by the shared sub-step rule).
     fn spinup(&self, scene: &Scene) -> FamilyResult<Vec<SpinUpRow>> {
