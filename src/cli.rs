@@ -118,6 +118,26 @@ impl ModelArgs {
     }
 }
 
+/// The beam of a scene file ([`flexhub_beam::scene::section_of`]), after
+/// a warning on stderr for each thing its reader does not apply
+/// ([`flexhub_exact::section::scene_notes`]: the `Adj*` factors other than
+/// 1 of an ElastoDyn blade file).
+///
+/// # Errors
+/// As [`flexhub_beam::scene::section_of`].
+pub fn section_scene(path: &std::path::Path) -> Result<flexhub_exact::SectionBeam, CliError> {
+    let beam = flexhub_beam::scene::section_of(path)?;
+    warn_scene_notes(path);
+    Ok(beam)
+}
+
+/// [`flexhub_exact::section::scene_notes`] of `path`, each as a warning on stderr.
+pub fn warn_scene_notes(path: &std::path::Path) {
+    for note in flexhub_exact::section::scene_notes(path) {
+        eprintln!("flexhub: warning: {note}");
+    }
+}
+
 /// Formats a value with 15 significant digits: in plain decimal notation
 /// from 1e-6 to below 1e15, else in exponent notation (a blow-up or a
 /// round-off residual is not printed as an 80-digit integer or a row of

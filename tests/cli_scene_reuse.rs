@@ -87,10 +87,7 @@ fn bad_scenes_name_the_file_the_line_and_the_station() {
             && file.contains("t.csv`: invalid section table, station 2 (line 4)"),
         "{file}"
     );
-    assert!(
-        typo.contains("typo.toml`: cannot read the section table (line 7)") && typo.contains("spinpu"),
-        "{typo}"
-    );
+    assert!(typo.contains("typo.toml`: cannot read the scene (line 7)") && typo.contains("spinpu"), "{typo}");
     assert!(parse.contains("parse.toml`: scene error at line 4, column 1 (field `beam`)"), "{parse}");
     assert!(
         advise.contains("inline.toml`: scene error at line 6") && advise.contains("station 2"),

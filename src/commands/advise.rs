@@ -23,6 +23,7 @@ pub struct AdviseArgs {
 
 pub fn run(args: &AdviseArgs, out: &mut impl Write) -> Result<(), CliError> {
     let scene = flexhub_advisor::AdviceScene::from_path(&args.scene)?;
+    crate::cli::warn_scene_notes(&args.scene);
     let request = scene.request(args.tolerance, args.quantity.map(Into::into))?;
     let advice = flexhub_advisor::advise(&scene, &request)?;
     write!(out, "{advice}")?;

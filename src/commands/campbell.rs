@@ -32,7 +32,7 @@ pub struct CampbellArgs {
     #[arg(long)]
     pub n: Option<usize>,
     /// Also draw the diagram, with the 1P..6P lines and a table of their
-    /// crossings, to this SVG file.
+    /// crossings, to this SVG file (its name must end in .svg).
     #[arg(long)]
     pub svg: Option<std::path::PathBuf>,
     /// Also write the crossings (plane, mode, harmonic, rpm, freq_hz) to
@@ -74,9 +74,45 @@ fn model(args: &CampbellArgs) -> Result<CampbellModel, CliError> {
     }
 }
 
+/// The exact solver's `eta` range in the CLI's words: the first speed of
+/// `speeds` and the plane whose `eta` (root units) is above
+/// [`flexhub_exact::MAX_ETA`], and the highest speed the beam allows.
+fn eta_out_of_range(beam: &flexhub_exact::SectionBeam, speeds: &[f64]) -> Option<CliError> {
+    let to_rad_s = std::f64::consts::TAU / 60.0;
+    let limit = |p: Plane| flexhub_exact::MAX_ETA * beam.frequency_scale(p) / to_rad_s;
+    let top = limit(Plane::OutOfPlane).min(limit(Plane::InPlane));
+    speeds.iter().find_map(|&rpm| {
+        flexhub_beam::campbell::PLANES.iter().find_map(|&(plane, name)| {
+            let eta = rpm * to_rad_s / beam.frequency_scale(plane);
+            (eta > flexhub_exact::MAX_ETA).then(|| CliError::Argument {
+                name: "rpm",
+                reason: format!(
+                    "at {rpm} rpm the {name} plane's spin is eta = {} (Omega sqrt(rhoA l^4 / EI) with the \
+                     table's root values), outside the exact solver's validated range 0..={}: this beam allows \
+                     --rpm up to {} rpm",
+                    sig15(eta),
+                    flexhub_exact::MAX_ETA,
+                    sig15(top)
+                ),
+            })
+        })
+    })
+}
+
 /// Prints CSV `rpm,plane,mode,freq_hz`; everything is solved before anything is printed.
 pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
-    let beam = flexhub_beam::scene::section_of(&args.scene)?;
+    if let Some(path) =
+        args.svg.as_ref().filter(|p| !p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")))
+    {
+        return Err(CliError::Argument {
+            name: "svg",
+            reason: format!(
+                "`{}`: the diagram is written as SVG; give a file name ending in .svg",
+                path.display()
+            ),
+        });
+    }
+    let beam = crate::cli::section_scene(&args.scene)?;
     let speeds = parse_range_named("rpm", &args.rpm)?;
     if speeds.windows(2).any(|w| w[1] <= w[0]) {
         return Err(CliError::Argument {
@@ -93,6 +129,9 @@ pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
                      first edge frequency, the model's documented failure): use --model stiffened, or a lower --rpm"
                 .into(),
         },
+        flexhub_beam::BeamError::Exact(flexhub_exact::ExactError::InvalidParameter(p)) if p.name == "eta" => {
+            eta_out_of_range(&beam, &speeds).unwrap_or_else(|| p.into())
+        }
         e => e.into(),
     })?;
     let held = [Plane::OutOfPlane, Plane::InPlane].map(|p| solver.modes_held(p));

@@ -28,7 +28,7 @@ pub struct ChainArgs {
     /// MuJoCo: `linearise` (eigenvalues of mjd_transitionFD about steady spin) or `fit`
     /// (spectrum of a simulated free vibration, 80 time units, Hann window, refined peak).
     /// rapier: always the linearised step map at steady spin, each mode identified by its shape
-    /// against the exact mode (the report's rapier chain runs the same code).
+    /// against the exact mode (the report's rapier chain runs the same code); `fit` is refused.
     #[arg(long, value_enum, default_value_t = MethodArg::Linearise)]
     pub method: MethodArg,
     /// A beam with a section table (a TOML scene, e.g. models/nrel5mw_blade.toml): each link's
@@ -49,7 +49,7 @@ fn chain_spec(args: &ChainArgs) -> Result<ChainSpec, CliError> {
         return Ok(ChainSpec::nondimensional(plane, args.links, m.alpha, m.mu).map_err(MujocoError::from)?);
     };
     m.none_beside_a_section()?;
-    let beam = flexhub_beam::scene::section_of(path)?;
+    let beam = crate::cli::section_scene(path)?;
     Ok(ChainSpec::from_section_beam(plane, args.links, &beam).map_err(MujocoError::from)?)
 }
 
@@ -63,7 +63,15 @@ pub fn run(args: &ChainArgs, out: &mut impl Write) -> Result<(), CliError> {
             let spec = ChainModel::new(chain_spec(args)?)?;
             chain_frequencies(&spec, args.eta, args.modes, method)?
         }
-        // The rapier chain is always linearised, whatever `--method` says.
+        // The rapier chain is always linearised: `fit` is MuJoCo's alone.
+        EngineArg::Rapier if args.method == MethodArg::Fit => {
+            return Err(CliError::Argument {
+                name: "method",
+                reason: "`fit` is MuJoCo's; the rapier chain is always linearised (its step map at steady \
+                         spin, each mode identified by its shape): drop --method, or use --engine mujoco"
+                    .into(),
+            })
+        }
         EngineArg::Rapier => {
             let spec = chain_spec(args)?.with_section(LinkSection::Line);
             let settings = flexhub_rapier_chain::LinearSettings::default();

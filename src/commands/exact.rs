@@ -43,7 +43,7 @@ pub fn run(args: &ExactArgs, out: &mut impl Write) -> Result<(), CliError> {
     let table = match &args.section {
         Some(path) => {
             m.none_beside_a_section()?;
-            Some(flexhub_beam::scene::section_of(path)?)
+            Some(crate::cli::section_scene(path)?)
         }
         None => None,
     };

@@ -123,7 +123,7 @@ fn beam_rows(args: &ModalArgs, model: Model) -> Result<Vec<(f64, f64)>, CliError
     }
     if let Some(path) = &args.section {
         args.model_args.none_beside_a_section()?;
-        let table = flexhub_beam::scene::section_of(path)?;
+        let table = crate::cli::section_scene(path)?;
         return Ok(modal_eigen_section(&req, &table)?.iter().map(|e| (e.omega, e.sigma)).collect());
     }
     Ok(modal_eigen(&req)?.iter().map(|e| (e.omega, e.sigma)).collect())
@@ -149,7 +149,7 @@ fn reference_rows(args: &ModalArgs) -> Result<Vec<(f64, f64)>, CliError> {
     let count = args.modes.unwrap_or(REFERENCE_MODES);
     let modes = if let Some(path) = &args.section {
         m.none_beside_a_section()?;
-        let problem = flexhub_beam::scene::section_of(path)?.problem_at_eta(m.plane.into(), args.eta)?;
+        let problem = crate::cli::section_scene(path)?.problem_at_eta(m.plane.into(), args.eta)?;
         flexhub_reference::modal_section(&problem, elements, ea_ratio, count)?
     } else {
         let problem = Problem::new(m.plane.into(), args.eta, m.alpha, m.mu)?;

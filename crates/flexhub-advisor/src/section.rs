@@ -138,7 +138,7 @@ pub(crate) fn table_scene(text: &str, dir: &Path) -> Result<AdviceScene, AdviceE
 fn section_error(e: flexhub_exact::ExactError) -> AdviceError {
     use flexhub_exact::ExactError as E;
     let line = match e.innermost() {
-        E::SectionFormat { line, .. } | E::InvalidSection { line, .. } => *line,
+        E::SectionFormat { line, .. } | E::SceneFormat { line, .. } | E::InvalidSection { line, .. } => *line,
         _ => match &e {
             E::InFile { line, .. } => *line,
             _ => 0,

@@ -62,6 +62,17 @@ pub enum ExactError {
         /// What is wrong.
         reason: String,
     },
+    /// A section scene (TOML) that cannot be parsed: the line and, when
+    /// known, the scene table (`beam`, `section`) the problem is in.
+    #[error("cannot read the scene{}{}: {reason}", table.as_ref().map_or(String::new(), |t| format!("'s [{t}] table")), at_line(*.line))]
+    SceneFormat {
+        /// 1-based line of the problem (0 when not known).
+        line: usize,
+        /// The scene table at fault, or `None` at the top level.
+        table: Option<String>,
+        /// What is wrong.
+        reason: String,
+    },
     /// An error in a file: its path, the 1-based line of the field at
     /// fault when the inner error does not locate itself (0 otherwise),
     /// and the error. A table file named by a scene is one more level:

@@ -6,7 +6,8 @@ mod read;
 mod scene;
 mod table;
 
-pub use scene::{read_section_file, OTHER_COMMANDS_TABLES};
+pub use read::elastodyn_adjustments;
+pub use scene::{read_section_file, scene_notes, OTHER_COMMANDS_TABLES};
 pub use table::Section;
 
 use crate::nonuniform::{self, SectionProblem, SectionSpectrum};

@@ -236,6 +236,23 @@ impl Section {
     }
 }
 
+/// The adjustment factors of an OpenFAST ElastoDyn blade file that are
+/// not 1 (`AdjBlMs`, `AdjFlSt`, `AdjEdSt`, or any other `Adj*` key: a
+/// line `value Name - description`), in file order.
+/// [`Section::from_elastodyn_str`] does not apply them (the table is taken
+/// as printed), so a caller can say so.
+#[must_use]
+pub fn elastodyn_adjustments(text: &str) -> Vec<(String, f64)> {
+    text.lines()
+        .filter_map(|l| {
+            let mut words = l.split_whitespace();
+            let value = words.next()?.parse::<f64>().ok()?;
+            let name = words.next()?;
+            (name.starts_with("Adj") && value != 1.0).then(|| (name.to_string(), value))
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -252,6 +269,20 @@ mod tests {
         \x20  1.0000000E+00  2.5000000E-01  0.0000000E+00  1.0319000E+01  1.7000000E+05  5.0100000E+06\n\
         ---------------------- BLADE MODE SHAPES ---------------------------------------\n\
         \x20   0.0622   BldFl1Sh(2) - Flap mode 1, coeff of x^2\n";
+
+    #[test]
+    fn lists_the_adjustment_factors_that_are_not_one() {
+        let text = format!(
+            "{ELASTODYN}\n  1.04536   AdjBlMs     - Factor to adjust blade mass density (-)\n\
+             \x20 1.0   AdjFlSt     - Factor to adjust blade flap stiffness (-)\n\
+             \x20 0.9   AdjEdSt     - Factor to adjust blade edge stiffness (-)\n"
+        );
+        assert_eq!(
+            elastodyn_adjustments(&text),
+            [("AdjBlMs".to_string(), 1.04536), ("AdjEdSt".to_string(), 0.9)]
+        );
+        assert!(elastodyn_adjustments(ELASTODYN).is_empty());
+    }
 
     #[test]
     fn reads_the_elastodyn_table_by_column_name() {

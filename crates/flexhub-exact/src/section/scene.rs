@@ -73,8 +73,8 @@ struct RawSection {
 /// field at fault for errors that do not carry their own (0 if unknown).
 type Located = (usize, ExactError);
 
-fn format_error(line: usize, reason: impl Into<String>) -> Located {
-    (0, ExactError::SectionFormat { line, reason: reason.into() })
+fn format_error(line: usize, table: Option<&str>, reason: impl Into<String>) -> Located {
+    (0, ExactError::SceneFormat { line, table: table.map(str::to_string), reason: reason.into() })
 }
 
 /// Reads a section file by its extension: `.dat` is an ElastoDyn blade
@@ -96,6 +96,28 @@ pub fn read_section_file(path: &Path) -> Result<Section, ExactError> {
     read.map_err(|e| in_file(path, 0, e))
 }
 
+/// What a section scene's reader does not apply, one sentence each (for a
+/// command to print as a warning): the `Adj*` factors other than 1 of an
+/// ElastoDyn blade file named by `[section] file`
+/// ([`super::elastodyn_adjustments`]). Empty for any other scene, and for
+/// one that cannot be read (its reader reports that).
+#[must_use]
+pub fn scene_notes(path: &Path) -> Vec<String> {
+    let file = std::fs::read_to_string(path)
+        .ok()
+        .and_then(|t| t.parse::<toml::Table>().ok())
+        .and_then(|t| t.get("section")?.get("file")?.as_str().map(str::to_string));
+    let Some(file) = file.filter(|f| f.to_ascii_lowercase().ends_with(".dat")) else { return Vec::new() };
+    let table = path.parent().unwrap_or(Path::new(".")).join(&file);
+    let Ok(text) = std::fs::read_to_string(&table) else { return Vec::new() };
+    super::elastodyn_adjustments(&text)
+        .into_iter()
+        .map(|(name, value)| {
+            format!("`{}`: {name} = {value} is not applied (the table is read as printed)", table.display())
+        })
+        .collect()
+}
+
 fn in_file(path: &Path, line: usize, error: ExactError) -> ExactError {
     ExactError::InFile { path: path.display().to_string(), line, error: Box::new(error) }
 }
@@ -115,7 +137,9 @@ fn parse(text: &str, dir: &Path) -> Result<SectionBeam, Located> {
         } else {
             message
         };
-        format_error(at.line, message)
+        // `beam.rho_a`: the table is the part before the dot.
+        let table = at.field.as_deref().and_then(|f| f.split_once('.')).map(|(t, _)| t);
+        format_error(at.line, table, message)
     })?;
     let s = raw.section;
     let header = line_col(text, text.find("[section]").unwrap_or(0)).0;
@@ -160,7 +184,7 @@ fn parse(text: &str, dir: &Path) -> Result<SectionBeam, Located> {
                     names(missing)
                 )
             };
-            return Err(format_error(header, reason));
+            return Err(format_error(header, Some("section"), reason));
         }
     };
     let b = raw.beam;
@@ -184,8 +208,8 @@ impl SectionBeam {
     /// ([`OTHER_COMMANDS_TABLES`]) are left alone.
     ///
     /// # Errors
-    /// [`ExactError::SectionFormat`] for TOML that does not fit the scene
-    /// (the TOML error's message, with its line); [`ExactError::Io`] for an
+    /// [`ExactError::SceneFormat`] for TOML that does not fit the scene
+    /// (the TOML error's message, with its line and table); [`ExactError::Io`] for an
     /// unreadable table file; a table file's own error in an
     /// [`ExactError::InFile`] naming it; else as [`SectionBeam::new`].
     pub fn from_toml_str(text: &str, dir: &Path) -> Result<Self, ExactError> {
@@ -226,7 +250,7 @@ mod tests {
             "[beam]\nlength = 2.0\nhub_radius = 0.5\n\n[section]\n{TABLE}\n[spinpu]\nomega_s = 3.0\n"
         );
         match read(&typo) {
-            Err(ExactError::SectionFormat { line: 11, reason }) => {
+            Err(ExactError::SceneFormat { line: 11, table: None, reason }) => {
                 assert!(reason.contains("spinpu") && reason.contains("other commands"), "{reason}");
             }
             other => panic!("expected a located format error, got {other:?}"),
@@ -243,7 +267,15 @@ mod tests {
             "invalid section table, station 2 (line 7), column `mass` = -1: must be positive"
         );
         let err = read("[beam]\nlength = 2.0\nhub_radius = x\n").unwrap_err();
-        assert!(matches!(err, ExactError::SectionFormat { line: 3, .. }), "{err:?}");
+        assert!(matches!(err, ExactError::SceneFormat { line: 3, .. }), "{err:?}");
+        // An unknown key of `[beam]` names the beam table, not the section table (U3 L3).
+        let err = read(&format!("[beam]\nlength = 2.0\nhub_radius = 0.5\n\nrho_a = 1.0\n[section]\n{TABLE}"))
+            .unwrap_err();
+        assert!(
+            err.to_string()
+                .starts_with("cannot read the scene's [beam] table (line 5): unknown field `rho_a`"),
+            "{err}"
+        );
     }
 
     #[test]
