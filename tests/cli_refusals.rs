@@ -88,6 +88,19 @@ fn elastodyn_adjustment_factors_are_reported_as_not_applied() {
     let (code, _, err) = flexhub(&["campbell", scene, "--rpm", "0:1:2"]);
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("AdjBlMs = 1.04536"), "campbell warns too: {err}");
+    // and simulate, in its first row's warnings, once
+    let sim = dir.join("sim.toml");
+    std::fs::write(
+        &sim,
+        "[world]\nt_end = 0.02\n\n[[body]]\nname = \"ground\"\ntype = \"fixed\"\n\n[[beam]]\nname = \"b\"\n\
+         host = \"ground\"\naxis = [0.0, 1.0, 0.0]\ndirection = [1.0, 0.0, 0.0]\nsection = \"blade.toml\"\n",
+    )
+    .unwrap();
+    let (code, out, err) = flexhub(&["simulate", sim.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<&str> = out.lines().skip(1).collect();
+    assert!(rows[0].contains("b: `") && rows[0].contains("AdjBlMs = 1.04536 is not applied"), "{out}");
+    assert!(rows[1..].iter().all(|r| !r.contains("AdjBlMs")), "said once: {out}");
     let scene = elastodyn_scene(&dir, "1.0");
     let (code, _, err) = flexhub(&[
         "exact",

@@ -177,6 +177,11 @@ impl Simulation {
             let h = insert_beam(text, base, e, &names, &mut world, &mut beams, &mut contacts)?;
             beam_names.push((e.name.get_ref().clone(), h));
             load_warnings.extend(skew_warning(e));
+            // (what the section's reader does not apply: an ElastoDyn file's Adj* factors)
+            if let Some(file) = &e.section {
+                let notes = flexhub_exact::section::scene_notes(&base.join(file.get_ref()));
+                load_warnings.extend(notes.into_iter().map(|n| format!("{}: {n}", e.name.get_ref())));
+            }
         }
         // A frame the coupled step cannot honour, at its field (the step
         // would refuse it at t = 0; motor warnings come with the rows).
