@@ -253,13 +253,14 @@ impl Simulation {
         };
         let names =
             HandleNames { bodies: &self.body_names, beams: &self.beam_names, joints: &self.joint_names };
-        let linear: Vec<&str> = self
-            .beam_names
-            .iter()
-            .filter(|(_, h)| self.beams.get(*h).is_some_and(|b| b.beam().model() == Model::Linear))
-            .map(|(n, _)| n.as_str())
-            .collect();
         if let Err(source) = result {
+            // (the scene's Linear beams, for a Linear divergence's message: only on error, not every step)
+            let linear: Vec<&str> = self
+                .beam_names
+                .iter()
+                .filter(|(_, h)| self.beams.get(*h).is_some_and(|b| b.beam().model() == Model::Linear))
+                .map(|(n, _)| n.as_str())
+                .collect();
             let mut message = step_message(&source, names, &linear);
             let host = match &source {
                 FlexBodyError::LargeDeflection { beam, .. } => self.beams.get(*beam).map(|b| b.body()),
