@@ -6,7 +6,7 @@
 
 mod cli_support;
 
-use cli_support::flexhub;
+use cli_support::{flexhub, scratch};
 
 #[test]
 fn the_kane_tip_climbs_to_second_order_below_the_stiffened_floor() {
@@ -43,8 +43,7 @@ fn a_section_table_is_advised_on_its_own_table() {
 /// the field and the reason, not run with one of the two.
 #[test]
 fn a_table_with_a_uniform_mass_is_refused() {
-    let dir = std::env::temp_dir().join(format!("flexhub-cli-advise-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("cli-advise", "run");
     let text = std::fs::read_to_string("models/advise_tapered_blade.toml").unwrap();
     let path = dir.join("bad.toml");
     std::fs::write(&path, text.replace("length = 10.0       # m", "length = 10.0\nrho_a = 1.2")).unwrap();

@@ -13,7 +13,7 @@ mod support;
 
 mod cli_support;
 
-use cli_support::flexhub;
+use cli_support::{flexhub, scratch};
 use flexhub_exact::{Plane, SectionBeam};
 use support::tapered::{section_adaptive, Tapered};
 
@@ -156,8 +156,7 @@ fn crossings_of(args: &[&str], file: &std::path::Path) -> Vec<(String, usize, us
 #[test]
 fn crossings_are_roots_of_the_exact_frequency_minus_the_harmonic_and_none_is_missed() {
     // The diagram of the report: 0-20 rpm, modes 1-3 per plane, 21 speeds.
-    let dir = std::env::temp_dir().join(format!("flexhub-campbell-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("campbell", "svg");
     let (svg, csv) = (dir.join("c.svg"), dir.join("c.csv"));
     let args = [
         "campbell",
@@ -219,8 +218,7 @@ fn crossings_are_roots_of_the_exact_frequency_minus_the_harmonic_and_none_is_mis
 /// exit code 0).
 #[test]
 fn twenty_thousand_stations_print_the_two_station_frequencies() {
-    let dir = std::env::temp_dir().join(format!("flexhub-campbell-many-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("campbell", "many");
     let scene = |n: usize| {
         let mut csv = String::from("station,mass,flap,edge\n");
         for i in 0..n {

@@ -8,14 +8,10 @@
 
 mod cli_support;
 
-use cli_support::flexhub;
+use cli_support::{column, flexhub, scratch};
 use flexhub_exact::{nonuniform, Plane, SectionBeam};
 
 const BLADE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/models/nrel5mw_blade.toml");
-
-fn column(out: &str, i: usize) -> Vec<f64> {
-    out.lines().skip(1).map(|l| l.split(',').nth(i).expect("column").parse().expect("number")).collect()
-}
 
 #[test]
 fn exact_takes_a_section_table() {
@@ -52,8 +48,7 @@ fn exact_takes_a_section_table() {
 /// solver's (`flexhub-exact/tests`, "uniform-as-table").
 #[test]
 fn a_uniform_table_prints_the_uniform_frequencies() {
-    let dir = std::env::temp_dir().join(format!("flexhub-exact-section-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
+    let dir = scratch("exact-section", "uniform");
     let scene = dir.join("uniform.toml");
     let text = "[beam]\nlength = 1.0\nhub_radius = 0.5\ntip_mass = 0.0\n\n[section]\n\
                 station = [0.0, 1.0]\nmass = [1.0, 1.0]\nflap = [1.0, 1.0]\nedge = [1.0, 1.0]\n";

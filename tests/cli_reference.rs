@@ -8,14 +8,10 @@
 
 mod cli_support;
 
-use cli_support::flexhub;
+use cli_support::{column, flexhub};
 use flexhub_beam::Scene;
 use flexhub_exact::{Plane, Problem};
 use flexhub_reference::ReferenceBeam;
-
-fn column(out: &str, i: usize) -> Vec<f64> {
-    out.lines().skip(1).map(|l| l.split(',').nth(i).expect("column").parse().expect("number")).collect()
-}
 
 #[test]
 fn spinup_prints_the_library_rows() {

@@ -6,28 +6,16 @@
 
 mod cli_support;
 
-use cli_support::flexhub;
+use cli_support::{flexhub, refused, scratch};
 use std::path::PathBuf;
+
+const SUITE: &str = "cli-refusals";
 
 const BLADE: &str = "models/nrel5mw_blade.toml";
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("flexhub-cli-refusals-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("scratch dir");
-    dir
-}
-
-/// Exit code 2 and the error line.
-fn refused(args: &[&str]) -> String {
-    let (code, out, err) = flexhub(args);
-    assert_eq!(code, 2, "{args:?} should be refused; stdout {out}");
-    assert!(out.is_empty(), "{args:?} printed {out}");
-    err
-}
-
 #[test]
 fn an_svg_file_must_be_named_svg() {
-    let dir = scratch("svg");
+    let dir = scratch(SUITE, "svg");
     let png = dir.join("x.png");
     let err = refused(&["campbell", BLADE, "--rpm", "0:12:3", "--svg", png.to_str().unwrap()]);
     assert!(!png.exists(), "nothing is written");
@@ -73,7 +61,7 @@ fn elastodyn_scene(dir: &std::path::Path, adj_bl_ms: &str) -> PathBuf {
 
 #[test]
 fn elastodyn_adjustment_factors_are_reported_as_not_applied() {
-    let dir = scratch("adj");
+    let dir = scratch(SUITE, "adj");
     let scene = elastodyn_scene(&dir, "1.04536");
     let scene = scene.to_str().unwrap();
     let (code, out, err) =
@@ -120,7 +108,7 @@ fn elastodyn_adjustment_factors_are_reported_as_not_applied() {
 
 #[test]
 fn an_unknown_key_of_beam_names_the_beam_table() {
-    let dir = scratch("beam");
+    let dir = scratch(SUITE, "beam");
     let scene = dir.join("s.toml");
     std::fs::write(
         &scene,

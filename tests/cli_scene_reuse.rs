@@ -7,25 +7,14 @@
 
 mod cli_support;
 
-use cli_support::flexhub;
-use std::path::PathBuf;
+use cli_support::{ok, scratch};
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("flexhub-scene-reuse-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("scratch dir");
-    dir
-}
+const SUITE: &str = "scene-reuse";
 
-fn ok(args: &[&str]) -> String {
-    let (code, out, err) = flexhub(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    out
-}
-
+/// Refused with a one-line error.
 fn refused(args: &[&str]) -> String {
-    let (code, out, err) = flexhub(args);
-    assert_eq!(code, 2, "{args:?}: {out}{err}");
-    assert!(out.is_empty() && err.lines().count() == 1, "{args:?}: {out}{err}");
+    let err = cli_support::refused(args);
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
     err
 }
 
@@ -63,7 +52,7 @@ fn the_advisors_table_scene_runs_in_every_section_command() {
 
 #[test]
 fn bad_scenes_name_the_file_the_line_and_the_station() {
-    let dir = scratch("bad");
+    let dir = scratch(SUITE, "bad");
     let table = "[beam]\nlength = 2.0\nhub_radius = 0.5\n[section]\n";
     let inline =
         format!("{table}station = [0.0, 1.0]\nmass = [2.0, -1.0]\nflap = [8.0, 1.0]\nedge = [8.0, 1.0]\n");
@@ -100,7 +89,7 @@ fn bad_scenes_name_the_file_the_line_and_the_station() {
 
 #[test]
 fn a_one_speed_campbell_diagram_draws_its_points_and_writes_the_crossings_header() {
-    let dir = scratch("one");
+    let dir = scratch(SUITE, "one");
     let (svg, csv) = (dir.join("one.svg"), dir.join("one.csv"));
     ok(&[
         "campbell",

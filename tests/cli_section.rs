@@ -8,7 +8,7 @@
 
 mod cli_support;
 
-use cli_support::flexhub;
+use cli_support::{column, flexhub, scratch};
 use flexhub_exact::{nonuniform, Plane, SectionBeam};
 use std::path::{Path, PathBuf};
 
@@ -33,10 +33,6 @@ fn taper_out_of_plane_at_eta_3(modes: usize) -> (SectionBeam, Vec<f64>) {
     let p = beam.problem_at_eta(Plane::OutOfPlane, 3.0).unwrap();
     let exact = nonuniform::frequencies(&p, modes).unwrap().omega;
     (beam, exact)
-}
-
-fn column(out: &str, i: usize) -> Vec<f64> {
-    out.lines().skip(1).map(|l| l.split(',').nth(i).unwrap().parse().unwrap()).collect()
 }
 
 #[test]
@@ -65,8 +61,7 @@ fn section_scenes_run_in_the_chains_and_the_reference_beam() {
 
 /// A scene beside a table `csv` in a fresh folder.
 fn scene_with(name: &str, csv: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("flexhub-cli-section-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("cli-section", name);
     std::fs::write(dir.join("t.csv"), csv).unwrap();
     let scene = dir.join("s.toml");
     std::fs::write(&scene, "[beam]\nlength = 2.0\nhub_radius = 0.1\n\n[section]\nfile = \"t.csv\"\n")

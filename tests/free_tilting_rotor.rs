@@ -20,7 +20,7 @@
 
 mod cli_support;
 
-use cli_support::flexhub;
+use cli_support::{flexhub, scratch};
 
 const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes/free_tilting_rotor.toml");
 
@@ -97,8 +97,7 @@ fn the_10_ms_run_stays_bounded_for_20_s() {
 /// grows (theory page, H11): a growth the scene's modal damping covers.
 #[test]
 fn undamped_with_one_mode_the_2_5_ms_run_stays_bounded_for_20_s() {
-    let dir = std::env::temp_dir().join(format!("flexhub-free-tilting-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("free-tilting", "undamped");
     let path = dir.join("undamped.toml");
     let text = std::fs::read_to_string(SCENE).unwrap();
     let undamped = text.replace("modes = 3", "modes = 1").replace("damping = 0.01", "damping = 0.0");
