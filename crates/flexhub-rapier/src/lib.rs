@@ -21,7 +21,7 @@ pub mod convert;
 pub mod flex_body;
 
 pub use contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};
-pub use flex_body::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodySet, FlexBodyWarning};
+pub use flex_body::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodySet, FlexBodyWarning, StepRate};
 /// The beam model, re-exported so that one dependency suffices (section
 /// tables: `flexhub_beam::{Section, SectionBeam, SectionBuilder}`).
 pub use flexhub_beam;

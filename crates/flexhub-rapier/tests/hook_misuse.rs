@@ -20,7 +20,7 @@ mod support;
 use ::nalgebra::{DVector, Vector3};
 use flexhub_beam::{BaseMotion, BeamError, FlexBeamBuilder, Integrator, Model};
 use flexhub_rapier::flex_body::{
-    FlexBodyError, FlexBodySet, FlexBodyWarning, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT,
+    FlexBodyError, FlexBodySet, FlexBodyWarning, StepRate, DEFLECTION_HARD_LIMIT, DEFLECTION_LIMIT,
 };
 use flexhub_rapier::rapier::prelude::*;
 
@@ -90,7 +90,7 @@ fn a_step_longer_than_the_coupled_step_allows_is_refused() {
     let mut world = PhysicsWorld::new();
     let (mut beams, _) = rotor(&mut world, stiff(), 2000.0, 150.0);
     let err = beams.step_world(&mut world).unwrap_err();
-    assert!(matches!(err, FlexBodyError::StepTooLong { what: "hub rate", .. }), "{err}");
+    assert!(matches!(err, FlexBodyError::StepTooLong { what: StepRate::HubRate, .. }), "{err}");
     // rapier's default 1/60 s is inside both limits.
     let mut world = PhysicsWorld::new();
     let (mut beams, _) = rotor(&mut world, stiff(), 2000.0, 2.0);

@@ -11,7 +11,7 @@ use flexhub_beam::{check_step_budget, Model, SceneError};
 use flexhub_check::positive;
 use flexhub_rapier::contact::FlexContactSet;
 use flexhub_rapier::rapier::prelude::*;
-use flexhub_rapier::{FlexBodyError, FlexBodyHandle, FlexBodySet, FlexBodyWarning};
+use flexhub_rapier::{FlexBodyError, FlexBodyHandle, FlexBodySet, FlexBodyWarning, StepRate};
 use std::path::Path;
 
 /// Time between two output rows \[s\].
@@ -265,7 +265,7 @@ impl Simulation {
             let host = match &source {
                 FlexBodyError::LargeDeflection { beam, .. } => self.beams.get(*beam).map(|b| b.body()),
                 // (the coupled rate, not a beam's own frequency: that limit is the beam's)
-                FlexBodyError::StepTooLong { body, what: "coupled hub rate", .. }
+                FlexBodyError::StepTooLong { body, what: StepRate::CoupledHubRate, .. }
                 | FlexBodyError::NoConvergence { body, .. } => Some(*body),
                 _ => None,
             };

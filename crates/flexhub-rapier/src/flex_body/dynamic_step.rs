@@ -10,7 +10,7 @@
 use super::checks::AXIS_TOLERANCE;
 use super::free_coupling::{ElasticMidpoint, FreeMotion};
 use super::set::{slot, slot_mut, Host, Slot};
-use super::FlexBodyError;
+use super::{FlexBodyError, StepRate};
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{RigidBody, RigidBodyHandle};
 use crate::rapier::math::Vector;
@@ -124,7 +124,7 @@ pub(super) fn step_dynamic(
     let ic = world_inertia(rb);
     let j = a.dot(&(ic * a)) + mass * a.cross(&(c - o)).norm_squared();
     let omega_cur = omega.dot(&a);
-    check_rate(body, h, omega_cur, "hub rate")?;
+    check_rate(body, h, omega_cur, StepRate::HubRate)?;
     // The torque about the axis that rapier is about to apply in its own
     // step and that the hook can read (user torque and force, gravity on
     // the folded body): taken into this step's balance and pre-compensated
@@ -179,7 +179,7 @@ pub(super) fn step_dynamic(
         }
     };
     let exchanged = host.mobility.is_some();
-    check_rate(body, h, w, "coupled hub rate")?;
+    check_rate(body, h, w, StepRate::CoupledHubRate)?;
     check_inertia(slots, handles, body, (j, j - rigid_beams), &a)?;
     // Write the coupled rate back to rapier, less the rate change its step
     // will add for `torque`, so that the hub moves with the coupled rate.
@@ -525,7 +525,7 @@ pub(super) fn check_step_length(
 ) -> Result<(), FlexBodyError> {
     for &handle in handles {
         let b = slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
-        check_rate(body, h, b.beam.lowest_frequency(), "the beam's lowest bending frequency")?;
+        check_rate(body, h, b.beam.lowest_frequency(), StepRate::LowestBendingFrequency)?;
     }
     Ok(())
 }
@@ -535,7 +535,7 @@ pub(super) fn check_rate(
     body: RigidBodyHandle,
     h: f64,
     rate: f64,
-    what: &'static str,
+    what: StepRate,
 ) -> Result<(), FlexBodyError> {
     if rate.abs() * h > MAX_RATE_STEP {
         return Err(FlexBodyError::StepTooLong {

@@ -156,8 +156,8 @@ pub enum FlexBodyError {
         limit: f64,
         /// The rate that sets the limit \[rad/s\].
         rate: f64,
-        /// Which rate (`lowest bending frequency`, `hub rate`, `coupled hub rate`).
-        what: &'static str,
+        /// Which rate.
+        what: StepRate,
     },
     /// The beams and rapier were not stepped in lock-step: the beams
     /// twice with no rapier step in between, or rapier without the beams
@@ -343,5 +343,35 @@ fn deflection_limit(limit: f64) -> String {
         format!("the hard limit {limit} of every host (the beam is far outside its model's range)")
     } else {
         format!("the small-deflection limit {limit} (strict mode)")
+    }
+}
+
+/// The rate that sets a [`FlexBodyError::StepTooLong`] limit; its
+/// `Display` is the words the error prints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepRate {
+    /// The lowest bending frequency of a beam on the host.
+    LowestBendingFrequency,
+    /// A spin-axis host's rate at the start of the step.
+    HubRate,
+    /// A spin-axis host's rate at the end of the coupled step (beams
+    /// included): on a host jointed to a dynamic body, the one a chain's
+    /// growth runs into.
+    CoupledHubRate,
+    /// A free host's angular velocity at the start of the step.
+    HostAngularVelocity,
+    /// A free host's angular velocity at the end of the coupled step.
+    CoupledHostAngularVelocity,
+}
+
+impl std::fmt::Display for StepRate {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            StepRate::LowestBendingFrequency => "the beam's lowest bending frequency",
+            StepRate::HubRate => "hub rate",
+            StepRate::CoupledHubRate => "coupled hub rate",
+            StepRate::HostAngularVelocity => "host angular velocity",
+            StepRate::CoupledHostAngularVelocity => "coupled host angular velocity",
+        })
     }
 }

@@ -6,7 +6,7 @@
 use super::dynamic_step::{check_rate, HostStep};
 use super::free_coupling::{ElasticMidpoint, FreeMotion};
 use super::set::{slot, slot_mut, Host, Slot};
-use super::{FlexBodyError, FlexBodyHandle};
+use super::{FlexBodyError, FlexBodyHandle, StepRate};
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{RigidBody, RigidBodyHandle};
 use flexhub_beam::{BaseMotion, ParamError};
@@ -159,7 +159,7 @@ pub(super) fn step_free(
 ) -> Result<(), FlexBodyError> {
     let HostStep { body, substeps, h, g, state: (pose, c, v, w, mass) } = *step;
     let handles = &host.beams[..];
-    check_rate(body, h, w.norm(), "host angular velocity")?;
+    check_rate(body, h, w.norm(), StepRate::HostAngularVelocity)?;
     if rb.gyroscopic_forces_enabled() {
         rb.enable_gyroscopic_forces(false);
     }
@@ -203,7 +203,7 @@ pub(super) fn step_free(
     let (w_new, v_new) =
         solve(slots, handles, body, &geo, (w, v + force * (h / mass)), (l_target, p_target))?;
     check_inertia(slots, handles, body, &geo, &v_new)?;
-    check_rate(body, h, w_new.norm(), "coupled host angular velocity")?;
+    check_rate(body, h, w_new.norm(), StepRate::CoupledHostAngularVelocity)?;
     // Written back less what rapier's step adds for the readable loads
     // (the torque's substep share, module docs "Limits"; the force in full).
     let share = (substeps as f64 + 1.0) / (2.0 * substeps as f64);

@@ -174,7 +174,7 @@ pub use checks::{
     FlexBodyWarning, DEFLECTION_ERROR_CONSTANT, DEFLECTION_ERROR_LEVEL, DEFLECTION_HARD_LIMIT,
     DEFLECTION_LIMIT,
 };
-pub use error::FlexBodyError;
+pub use error::{FlexBodyError, StepRate};
 pub use frame::{frame_about, rotor_frames};
 pub use free_step::HostCoupling;
 pub use handle::FlexBodyHandle;
