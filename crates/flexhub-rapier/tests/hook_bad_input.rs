@@ -54,6 +54,28 @@ fn non_finite_or_degenerate_frames_are_errors() {
     assert!(beams.is_empty());
 }
 
+/// A scaled quaternion would scale the folded inertia by `|q|^4` (a new
+/// user's `(0, 0, 0, 2)`: 4x the rotor's energy, no error); rounding of
+/// a unit quaternion built in `f32` is accepted.
+#[test]
+fn a_non_unit_rotation_is_refused_and_a_rounded_unit_one_accepted() {
+    let (mut world, hub) = world_with_hub();
+    let mut beams = FlexBodySet::new();
+    for (q, norm) in [([0.0, 0.0, 0.0, 2.0], 2.0), ([0.0, 0.0, 0.3, 1.0], 1.09_f64.sqrt())] {
+        let frame = Pose::from_parts(Vector::ZERO, Rotation::from_xyzw(q[0], q[1], q[2], q[3]));
+        match beams.insert(beam(), hub, frame, &mut world.bodies, &world.colliders) {
+            Err(FlexBodyError::NonUnitRotation { norm: n }) => assert!((n - norm).abs() < 1e-6, "{n}"),
+            other => panic!("{q:?}: expected NonUnitRotation, got {other:?}"),
+        }
+    }
+    assert!(beams.is_empty());
+    let eps = f32::EPSILON;
+    let rounded = Pose::from_parts(Vector::ZERO, Rotation::from_xyzw(0.0, 0.0, 0.0, 1.0 + 8.0 * eps));
+    assert!(beams.insert(beam(), hub, rounded, &mut world.bodies, &world.colliders).is_ok());
+    let turned = Pose::from_rotation(Rotation::from_rotation_x(0.7));
+    assert!(beams.insert(beam(), hub, turned, &mut world.bodies, &world.colliders).is_ok());
+}
+
 #[test]
 fn zero_mass_dynamic_host_is_an_error_but_a_massless_kinematic_host_is_fine() {
     let mut world = PhysicsWorld::new();
@@ -105,10 +127,17 @@ fn prescribing_a_dynamic_host_and_bad_steps_are_errors() {
     }
     let err = beams.step(1.0 / 60.0, Vector::new(0.0, f32::NAN, 0.0), &mut world.bodies).unwrap_err();
     assert!(matches!(err, FlexBodyError::InvalidParameter(ParamError { name: "gravity", .. })), "{err:?}");
-    // The host removed from rapier behind the set's back.
+    // The host removed from rapier behind the set's back: named, with the
+    // fix; after the beams are removed the set steps again.
     world.remove_body(hub);
     let err = beams.step(1.0 / 60.0, world.gravity, &mut world.bodies).unwrap_err();
-    assert_eq!(err, FlexBodyError::MissingBody { body: hub });
+    assert_eq!(err, FlexBodyError::HostRemoved { body: hub, beams: 1 });
+    assert!(err.to_string().contains("FlexBodySet::remove"), "{err}");
+    let attached = beams.beams_on(hub).to_vec();
+    for b in attached {
+        assert!(beams.remove(b, &mut world.bodies, &world.colliders).is_some());
+    }
+    assert!(beams.step(1.0 / 60.0, world.gravity, &mut world.bodies).is_ok());
 }
 
 /// Found by the property test: a NaN spin on a dynamic host made the
@@ -228,7 +257,8 @@ proptest! {
         let mut beams = FlexBodySet::new();
         match beams.insert(beam(), hub, frame, &mut world.bodies, &world.colliders) {
             Ok(_) => {}
-            Err(FlexBodyError::NonFiniteFrame { .. } | FlexBodyError::ZeroMassHost { .. }
+            Err(FlexBodyError::NonFiniteFrame { .. } | FlexBodyError::NonUnitRotation { .. }
+                | FlexBodyError::ZeroMassHost { .. }
                 | FlexBodyError::InvalidParameter(_) | FlexBodyError::Singular { .. }) => return Ok(()),
             Err(other) => prop_assert!(false, "unexpected insert error {other:?}"),
         }
@@ -250,5 +280,57 @@ proptest! {
                 Err(other) => prop_assert!(false, "unexpected step error {other:?}"),
             }
         }
+    }
+}
+
+/// A new user's pendulum hub: translations locked, one blade (its centre
+/// of mass 1 m off the axis). rapier turns the body about its centre of
+/// mass, which the locks hold still; the coupled step turns it about the
+/// frame's `z`: it blew up in 6 steps with only the hard deflection limit
+/// to say so. Now the first step is refused, naming the fix; the same hub
+/// with two opposite blades (the README's balanced rotor, inserted one by
+/// one) steps, and so does the one blade on a revolute joint.
+#[test]
+fn locked_translations_with_the_centre_off_the_axis_are_refused_before_the_step() {
+    let blade = || FlexBeamBuilder::new(2.0, 5.0, 2000.0).build().unwrap();
+    let hub = |world: &mut PhysicsWorld| {
+        let b = world.insert_body(
+            RigidBodyBuilder::dynamic().lock_translations().enabled_rotations(false, false, true),
+        );
+        world.insert_collider(ColliderBuilder::ball(0.2).density(1000.0), Some(b));
+        b
+    };
+    let mut world = PhysicsWorld::new();
+    let one = hub(&mut world);
+    let mut beams = FlexBodySet::new();
+    beams.insert(blade(), one, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    let err = beams.step_world(&mut world).unwrap_err();
+    let FlexBodyError::LockedOffAxis { body, offset } = err else { panic!("{err:?}") };
+    // centre: 10 kg at 1 m against the hub's 33.5 kg at 0
+    let hub_mass = 1000.0 * 4.0 / 3.0 * std::f64::consts::PI * 0.008;
+    assert_eq!(body, one);
+    assert!((offset - 10.0 / (10.0 + hub_mass)).abs() < 1e-5, "{offset}");
+    assert!(err.to_string().contains("revolute joint"), "{err}");
+
+    let mut world = PhysicsWorld::new();
+    let two = hub(&mut world);
+    let mut beams = FlexBodySet::new();
+    for angle in [0.0, std::f32::consts::PI] {
+        let frame = Pose::from_rotation(Rotation::from_rotation_z(angle));
+        beams.insert(blade(), two, frame, &mut world.bodies, &world.colliders).unwrap();
+    }
+    for _ in 0..10 {
+        beams.step_world(&mut world).unwrap();
+    }
+
+    let mut world = PhysicsWorld::new();
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    let jointed = world.insert_body(RigidBodyBuilder::dynamic());
+    world.insert_collider(ColliderBuilder::ball(0.2).density(1000.0), Some(jointed));
+    world.insert_impulse_joint(ground, jointed, RevoluteJointBuilder::new(Vector::Z));
+    let mut beams = FlexBodySet::new();
+    beams.insert(blade(), jointed, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
+    for _ in 0..10 {
+        beams.step_world(&mut world).unwrap();
     }
 }

@@ -60,6 +60,14 @@ impl std::fmt::Debug for FlexBody {
 }
 
 impl FlexBody {
+    /// An upper bound of the distance of the rigid beam's centre of mass
+    /// from the host's origin \[m\]: the frame's offset plus the centre's
+    /// distance along the beam.
+    pub(super) fn reach(&self) -> f64 {
+        let m = self.beam.matrices();
+        self.frame.translation.vector.norm() + (m.first_moment / m.total_mass).abs()
+    }
+
     /// The beam (its state, tip deflection, reaction).
     #[must_use]
     pub fn beam(&self) -> &FlexBeam {

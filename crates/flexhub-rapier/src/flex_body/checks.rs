@@ -126,6 +126,41 @@ pub(super) fn check_axis_free(
     Ok(())
 }
 
+/// Refuses a dynamic host whose translations are locked along a
+/// direction normal to its beams' spin axis (`base`: the first beam's
+/// frame in world) while its centre of mass is off that axis
+/// ([`FlexBodyError::LockedOffAxis`]). Tolerance: rapier folds and
+/// stores the centre in `f32`, each part's centre rounded to `eps_32 / 2`
+/// of its distance from the body's origin, so `8 eps_32` times `scale`,
+/// the sum of those distances (the caller's), bounds a balanced rotor's
+/// computed offset.
+pub(super) fn check_locked_centre(
+    rb: &RigidBody,
+    body: RigidBodyHandle,
+    base: &nalgebra::Isometry3<f64>,
+    scale: f64,
+) -> Result<(), FlexBodyError> {
+    let flags = rb.locked_axes();
+    let a = base.rotation * Vector3::z();
+    let locked_normal = [
+        LockedAxes::TRANSLATION_LOCKED_X,
+        LockedAxes::TRANSLATION_LOCKED_Y,
+        LockedAxes::TRANSLATION_LOCKED_Z,
+    ]
+    .iter()
+    .enumerate()
+    .any(|(k, f)| flags.contains(*f) && (1.0 - a[k] * a[k]) > 2.0 * AXIS_TOLERANCE);
+    if !locked_normal {
+        return Ok(());
+    }
+    let d = vec_in(rb.center_of_mass()) - base.translation.vector;
+    let offset = (d - a * d.dot(&a)).norm();
+    if offset > 8.0 * f64::from(Real::EPSILON) * scale {
+        return Err(FlexBodyError::LockedOffAxis { body, offset });
+    }
+    Ok(())
+}
+
 /// What the beams' last step saw of a host, to tell at the next step
 /// whether rapier stepped in between (exactly: a rapier step moves a
 /// moving host's pose, and nothing but a step or the user's hand does).

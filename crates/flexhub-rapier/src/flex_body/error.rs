@@ -27,6 +27,52 @@ pub enum FlexBodyError {
         /// The rejected value.
         value: f64,
     },
+    /// The attachment frame's rotation quaternion is not a unit one (glam's
+    /// `is_normalized`: `|q|^2` within `2e-4` of 1). A scaled quaternion
+    /// would scale the beam's folded inertia by `|q|^4` (a new user's
+    /// `(0, 0, 0, 2)` gave 16 times the rotor's inertia and no error).
+    #[error(
+        "the attachment frame's rotation quaternion has norm {norm}, not 1: normalise it \
+         (Rotation::normalize) or build the frame with frame_about / rotor_frames"
+    )]
+    NonUnitRotation {
+        /// `|q|`.
+        norm: f64,
+    },
+    /// A host was removed from the `RigidBodySet` while beams are still
+    /// attached to it: [`FlexBodySet::step_world`](crate::FlexBodySet::step_world)
+    /// refuses every step until they are removed.
+    #[error(
+        "rigid body {body:?} was removed from the rigid-body set with {beams} beam(s) still attached: \
+         remove them with FlexBodySet::remove (FlexBodySet::beams_on lists them), before or after \
+         removing the body; nothing is stepped until then"
+    )]
+    HostRemoved {
+        /// The removed host.
+        body: RigidBodyHandle,
+        /// How many beams are still attached to it.
+        beams: usize,
+    },
+    /// A dynamic spin-axis host whose translations are locked (normal to
+    /// its beams' frame `z`) while its centre of mass, the beams' rigid
+    /// mass folded in, is off that axis (one blade, unequal blades). rapier
+    /// turns a body about its centre of mass and the locks hold that centre
+    /// still, while the coupled step turns the host and its beams about
+    /// the frame's `z`: the two disagree by the offset every step (a new
+    /// user's one-blade hub blew up in 6 steps). Checked before every step,
+    /// so blades inserted one by one are judged as a set.
+    #[error(
+        "host {body:?} has locked translations, but its centre of mass (beams folded in) is {offset} m off \
+         the beams' spin axis: rapier turns it about that centre while the coupled step turns it about the \
+         axis; put the host on a revolute joint (to a fixed body) along the axis instead of locking its \
+         translations, or balance its beams"
+    )]
+    LockedOffAxis {
+        /// The host.
+        body: RigidBodyHandle,
+        /// Distance of the centre of mass from the axis \[m\].
+        offset: f64,
+    },
     /// A dynamic host without mass (no collider with density, no
     /// additional mass): a free hub must have inertia of its own.
     #[error("dynamic host {body:?} has mass {mass} before the beam is folded in: a free hub needs mass")]
@@ -129,8 +175,9 @@ pub enum FlexBodyError {
     #[error(
         "the frame's z axis (world {axis:?}) is not a free rotation axis of dynamic host {body:?} \
          (rotations locked about world x, y, z: {locked:?}): the coupled step spins the beam about \
-         its frame's z, so build the frame with z along the host's free axis \
-         (for a host free about world y only: Rotation::from_rotation_x(-FRAC_PI_2) turns z onto y)"
+         its frame's z, so build the frame with z along the host's free axis (frame_about(axis, \
+         radial, origin) builds it; a host with every rotation locked is better a fixed or \
+         kinematic body)"
     )]
     AxisNotFree {
         /// The host.

@@ -93,7 +93,12 @@
 //!   normal to the axis is left to the joint (theory page, H1-H10). A frame whose `z` has a
 //!   component along a world axis about which the host's rotation is
 //!   locked (`enabled_rotations`, `lock_rotations`) is refused at
-//!   insertion ([`FlexBodyError::AxisNotFree`]); a joint's axis cannot be
+//!   insertion ([`FlexBodyError::AxisNotFree`]), and so is a rotation
+//!   quaternion that is not a unit one ([`FlexBodyError::NonUnitRotation`]);
+//!   a host with locked translations whose centre of mass (beams folded
+//!   in) is off the beams' axis is refused at every step
+//!   ([`FlexBodyError::LockedOffAxis`]), as is a host removed from rapier
+//!   with beams still attached ([`FlexBodyError::HostRemoved`]); a joint's axis cannot be
 //!   seen at insertion: [`FlexBodySet::step_world`] refuses, at every
 //!   step (and [`FlexBodySet::check_joints`] on demand), a beam on a host
 //!   welded by a joint that locks all its rotations ([`FlexBodyError::HostWelded`]), a beam whose

@@ -1,7 +1,7 @@
 //! The set that owns the flexible bodies: attaching, detaching, folding
 //! the rigid beams into their hosts' mass properties, and the step.
 
-use super::checks::{check_axis_free, StepStamp, AXIS_TOLERANCE};
+use super::checks::{check_axis_free, check_locked_centre, StepStamp, AXIS_TOLERANCE};
 use super::composite::{composite, Exchange, Mobility};
 use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
 use super::free_coupling::{FreeCoupling, FreeMotion};
@@ -154,7 +154,7 @@ impl FlexBodySet {
     ///
     /// # Errors
     /// [`FlexBodyError::MissingBody`], [`FlexBodyError::NonFiniteFrame`],
-    /// [`FlexBodyError::ZeroMassHost`] (dynamic host without mass of its own),
+    /// [`FlexBodyError::NonUnitRotation`], [`FlexBodyError::ZeroMassHost`] (dynamic host without mass of its own),
     /// [`FlexBodyError::AdditionalMassOnly`], [`FlexBodyError::NonParallelAxes`]
     /// (beams' `z` axes differ on a dynamic host with a locked axis or set to
     /// [`HostCoupling::SpinAxis`]; on a jointed host with
@@ -468,7 +468,8 @@ impl FlexBodySet {
     /// [`FlexBodyError::MotorGainTooHigh`] (strict mode). rapier is not stepped on error.
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), FlexBodyError> {
         for (&body, host) in &self.hosts {
-            let rb = world.bodies.get(body).ok_or(FlexBodyError::MissingBody { body })?;
+            let rb =
+                world.bodies.get(body).ok_or(FlexBodyError::HostRemoved { body, beams: host.beams.len() })?;
             if let Some(stamp) = &host.stamp {
                 stamp.check_untouched(rb, body)?;
             }
@@ -519,8 +520,9 @@ impl FlexBodySet {
     ///
     /// # Errors
     /// [`FlexBodyError::InvalidParameter`] for a bad `dt` or gravity or a
-    /// non-finite host state, [`FlexBodyError::MissingBody`] if a host was
-    /// removed from `bodies`, [`FlexBodyError::StepOrder`] (nothing is
+    /// non-finite host state, [`FlexBodyError::HostRemoved`] if a host was
+    /// removed from `bodies` with beams still attached, [`FlexBodyError::LockedOffAxis`],
+    /// [`FlexBodyError::StepOrder`] (nothing is
     /// stepped then), [`FlexBodyError::NonParallelAxes`],
     /// [`FlexBodyError::StepTooLong`], [`FlexBodyError::InertiaNotPhysical`],
     /// [`FlexBodyError::NoConvergence`] (dynamic hosts),
@@ -543,7 +545,7 @@ impl FlexBodySet {
         let substeps = if self.substeps == 0 { 4 } else { self.substeps };
         // Lock-step with rapier, checked for every host before any is stepped.
         for (&body, host) in &self.hosts {
-            let rb = bodies.get(body).ok_or(FlexBodyError::MissingBody { body })?;
+            let rb = bodies.get(body).ok_or(FlexBodyError::HostRemoved { body, beams: host.beams.len() })?;
             if rb.body_type() != host.body_type {
                 return Err(FlexBodyError::HostTypeChanged {
                     body,
@@ -553,6 +555,20 @@ impl FlexBodySet {
             }
             if let Some(stamp) = &host.stamp {
                 stamp.check_repeat(rb, body)?;
+            }
+            if let (true, Some(first)) =
+                (rb.is_dynamic(), host.beams.first().and_then(|&h| slot(&self.slots, h)))
+            {
+                // (the parts' distances from the body's origin: the fold's round-off scale)
+                let own = vec_in(rb.center_of_mass()) - vec_in(rb.translation());
+                let scale = own.norm()
+                    + host
+                        .beams
+                        .iter()
+                        .filter_map(|&h| slot(&self.slots, h))
+                        .map(FlexBody::reach)
+                        .sum::<f64>();
+                check_locked_centre(rb, body, &(iso(rb.position()) * first.frame), scale)?;
             }
         }
         let Self { slots, hosts, .. } = self;
@@ -627,6 +643,9 @@ fn checked_frame(p: &Pose) -> Result<Isometry3<f64>, FlexBodyError> {
     let norm = f64::from(q.length());
     if norm.is_nan() || norm <= 1e-6 {
         return Err(FlexBodyError::NonFiniteFrame { name: "rotation.norm", value: norm });
+    }
+    if !q.is_normalized() {
+        return Err(FlexBodyError::NonUnitRotation { norm });
     }
     Ok(iso(p))
 }
