@@ -28,7 +28,9 @@ pub struct FlexBody {
     pub(super) p: DVector<f64>,
     /// Elastic angular momentum of the last step about the beam's own `+z` (F4, H10) \[kg m^2/s\].
     pub(super) spin_momentum: f64,
-    /// Elastic energy at the end of the last step (the deflection's kinetic terms of F1, strain, `-g . S`) \[J\].
+    /// Elastic energy at the end of the last step (the deflection's kinetic
+    /// terms of F1, strain, `-g . S`) \[J\], unless `free` keeps the last
+    /// spin-axis step's midpoint, whose energy (H6) is then computed when read.
     pub(super) elastic_energy: f64,
     /// Elastic linear momentum, world \[kg m/s\].
     pub(super) linear_momentum: Vector3<f64>,
@@ -54,7 +56,7 @@ impl std::fmt::Debug for FlexBody {
             .field("modes", &self.beam.modes())
             .field("prescribed", &self.prescribed.is_some())
             .field("spin_momentum", &self.spin_momentum)
-            .field("elastic_energy", &self.elastic_energy)
+            .field("elastic_energy", &self.elastic_energy())
             .finish_non_exhaustive()
     }
 }
@@ -96,7 +98,7 @@ impl FlexBody {
     /// a host that does not tilt, the `sum_b` part of (H6) at the node.
     #[must_use]
     pub fn elastic_energy(&self) -> f64 {
-        self.elastic_energy
+        self.free.kept_energy().unwrap_or(self.elastic_energy)
     }
     /// Elastic linear momentum \[kg m/s\] and angular momentum about the
     /// world origin \[kg m^2/s\] (world components) of the last step's

@@ -471,7 +471,6 @@ fn advance_beams(
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let wk = b.work;
         let time = b.beam.state().time + h;
-        let energy = b.free.midpoint_energy();
         b.free.advance(h, &b.beam.state().q, &mut b.p);
         let r_inv = wk.mid.inverse();
         let omega_b = r_inv * new_omega;
@@ -479,7 +478,8 @@ fn advance_beams(
         let (q_next, v_next) = b.free.next_state();
         b.beam.set_state_from(time, q_next, v_next, &motion)?;
         b.spin_momentum = wk.last.angular.z;
-        b.elastic_energy = energy;
+        // (H6 at the midpoint: computed when read, FlexBody::elastic_energy)
+        b.free.keep_midpoint();
         b.last_rates = Some((*new_omega, wk.now.origin_given));
         b.work.history = Some(wk.now);
         if exchanged {

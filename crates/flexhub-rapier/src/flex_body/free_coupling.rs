@@ -126,6 +126,10 @@ pub(crate) struct FreeCoupling {
     /// End of step from [`FreeCoupling::advance`], 2n each.
     q_next: DVector<f64>,
     v_next: DVector<f64>,
+    /// The midpoint and motion of [`FreeCoupling::keep_midpoint`], 2n each.
+    kept_q: DVector<f64>,
+    kept_v: DVector<f64>,
+    kept: Option<FreeMotion>,
 }
 
 /// `y[i] += alpha (A x)[i]` for a column-major n x n `A` given as a slice.
@@ -141,6 +145,19 @@ fn mat_vec(y: &mut [f64], a: &DMatrix<f64>, x: &[f64], alpha: f64) {
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// `x^T A y` for a column-major n x n `A`, row by row with no scratch: the
+/// sums of [`mat_vec`] into zeros then [`dot`] with `x`, term for term in
+/// the same order (so the same bits), but strided (slower than
+/// [`mat_vec`] on the hot paths).
+fn quadratic_form(a: &DMatrix<f64>, x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len();
+    let a = a.as_slice();
+    x.iter()
+        .enumerate()
+        .map(|(i, xi)| xi * y.iter().enumerate().fold(0.0, |s, (j, yj)| s + a[j * n + i] * yj))
+        .sum()
 }
 
 impl FreeCoupling {
@@ -180,6 +197,9 @@ impl FreeCoupling {
             last: ElasticMidpoint::default(),
             q_next: DVector::zeros(2 * n),
             v_next: DVector::zeros(2 * n),
+            kept_q: DVector::zeros(2 * n),
+            kept_v: DVector::zeros(2 * n),
+            kept: None,
         }
     }
 
@@ -385,7 +405,9 @@ impl FreeCoupling {
         self.midpoint_momenta()
     }
 
-    /// (F4) at the last trial, plus `S x V_O`.
+    /// (F4) at the last trial, plus `S x V_O`; leaves `M q_y`, `M q_z` in
+    /// the scratch `t[0]`, `t[1]` (for the round-off scale and
+    /// [`FreeCoupling::spin_slope`]).
     fn midpoint_momenta(&mut self) -> ElasticMidpoint {
         let n = self.n;
         let FreeMotion { omega: w, origin_velocity, .. } = self.motion;
@@ -494,39 +516,29 @@ impl FreeCoupling {
     /// The energy of the deflection at the end node of the last
     /// [`FreeCoupling::advance`] under its trial's motion
     /// ([`FreeCoupling::node_energy`]) \[J\].
-    pub(crate) fn end_energy(&mut self) -> f64 {
-        let motion = self.motion;
-        let (qn, vn) = (std::mem::take(&mut self.q_next), std::mem::take(&mut self.v_next));
-        let energy = self.node_energy(&motion, &qn, &vn);
-        (self.q_next, self.v_next) = (qn, vn);
-        energy
+    pub(crate) fn end_energy(&self) -> f64 {
+        self.node_energy(&self.motion, &self.q_next, &self.v_next)
     }
 
     /// The deflection's energy in a node state `(q, v)` under `motion`: its
     /// share of the kinetic energy `1/2 int |V|^2 dm` (the kinetic terms of
     /// (F1) plus `V_O . (S' + Omega x S)`), its strain energy and its
     /// potential in gravity `-g . S` \[J\].
-    pub(crate) fn node_energy(&mut self, motion: &FreeMotion, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
+    pub(crate) fn node_energy(&self, motion: &FreeMotion, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
         let n = self.n;
         let FreeMotion { omega: w, gravity, origin_velocity, .. } = *motion;
         let (q, v) = (q.as_slice(), v.as_slice());
         let (qy, qz, vy, vz) = (&q[..n], &q[n..], &v[..n], &v[n..]);
-        let [t0, t1, t2] = &mut self.t;
-        let (a, b, c) = (t0.as_mut_slice(), t1.as_mut_slice(), t2.as_mut_slice());
-        let quad = |m: &DMatrix<f64>, x: &[f64], y: &[f64], out: &mut [f64]| {
-            out.fill(0.0);
-            mat_vec(out, m, y, 1.0);
-            dot(x, out)
-        };
+        let quad = quadratic_form;
         let (qmq_y, qmq_z, qy_mqz) =
-            (quad(&self.mass, qy, qy, a), quad(&self.mass, qz, qz, a), quad(&self.mass, qy, qz, a));
+            (quad(&self.mass, qy, qy), quad(&self.mass, qz, qz), quad(&self.mass, qy, qz));
         let (vmv, gw_q, ga_q) = (
-            quad(&self.mass, vy, vy, a) + quad(&self.mass, vz, vz, a),
-            quad(&self.gw, qy, qy, b) + quad(&self.gw, qz, qz, b),
-            quad(&self.ga, qy, qy, c) + quad(&self.ga, qz, qz, c),
+            quad(&self.mass, vy, vy) + quad(&self.mass, vz, vz),
+            quad(&self.gw, qy, qy) + quad(&self.gw, qz, qz),
+            quad(&self.ga, qy, qy) + quad(&self.ga, qz, qz),
         );
-        let strain = 0.5 * (quad(&self.stiffness[0], qy, qy, a) + quad(&self.stiffness[1], qz, qz, a));
-        let v_e_q = quad(&self.mass, qy, vz, a) - quad(&self.mass, qz, vy, a);
+        let strain = 0.5 * (quad(&self.stiffness[0], qy, qy) + quad(&self.stiffness[1], qz, qz));
+        let v_e_q = quad(&self.mass, qy, vz) - quad(&self.mass, qz, vy);
         let (p0, p1) = (self.p0.as_slice(), self.p1.as_slice());
         let spin = w.y * w.y + w.z * w.z;
         let half_a = 0.5 * ((w.x * w.x + w.z * w.z) * qmq_y + (w.x * w.x + w.y * w.y) * qmq_z - spin * gw_q)
@@ -539,15 +551,25 @@ impl FreeCoupling {
         kinetic + origin_velocity.dot(&linear) + strain - gravity.dot(&first)
     }
 
-    /// [`FreeCoupling::node_energy`] at the last trial's midpoint
-    /// `(q_bar, v_bar)` under its motion: the energy (H6) of the spin-axis
-    /// step, whose rate is the step's midpoint rate \[J\].
-    pub(crate) fn midpoint_energy(&mut self) -> f64 {
-        let motion = self.motion;
-        let (q, v) = (std::mem::take(&mut self.q_mid), std::mem::take(&mut self.v_mid));
-        let energy = self.node_energy(&motion, &q, &v);
-        (self.q_mid, self.v_mid) = (q, v);
-        energy
+    /// Keeps the last trial's midpoint `(q_bar, v_bar)` and motion, whose
+    /// energy (H6) [`FreeCoupling::kept_energy`] gives when asked (the
+    /// spin-axis step's energy, at its midpoint rate: computed only when
+    /// read, not at every step).
+    pub(crate) fn keep_midpoint(&mut self) {
+        self.kept_q.copy_from(&self.q_mid);
+        self.kept_v.copy_from(&self.v_mid);
+        self.kept = Some(self.motion);
+    }
+
+    /// Forgets the kept midpoint (the energy is then a value set by the step).
+    pub(crate) fn forget_midpoint(&mut self) {
+        self.kept = None;
+    }
+
+    /// [`FreeCoupling::node_energy`] at the midpoint of the last
+    /// [`FreeCoupling::keep_midpoint`] under its motion; `None` if none is kept \[J\].
+    pub(crate) fn kept_energy(&self) -> Option<f64> {
+        self.kept.map(|motion| self.node_energy(&motion, &self.kept_q, &self.kept_v))
     }
 
     /// `(q_{k+1}, v_{k+1})` of the last [`FreeCoupling::advance`].

@@ -437,6 +437,7 @@ fn advance_beam(
     let (q_next, v_next) = b.free.next_state();
     b.beam.set_state_from(time, q_next, v_next, &motion)?;
     b.elastic_energy = energy;
+    b.free.forget_midpoint();
     let axis = work.base * Vector3::z();
     b.spin_momentum = axis.dot(&(work.momenta.1 - work.origin.cross(&work.momenta.0)));
     b.last_rates = Some((*w, work.origin_velocity));

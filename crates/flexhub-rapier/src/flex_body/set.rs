@@ -434,7 +434,7 @@ impl FlexBodySet {
         let rb = bodies.get(body)?;
         let (v, w) = (vec_in(rb.linvel()), vec_in(rb.angvel()));
         let kin = 0.5 * f64::from(rb.mass()) * v.norm_squared() + 0.5 * w.dot(&(world_inertia(rb) * w));
-        Some(kin + host.beams.iter().filter_map(|&h| self.get(h)).map(|b| b.elastic_energy).sum::<f64>())
+        Some(kin + host.beams.iter().filter_map(|&h| self.get(h)).map(FlexBody::elastic_energy).sum::<f64>())
     }
 
     /// Tells the set how many solver substeps rapier runs per step

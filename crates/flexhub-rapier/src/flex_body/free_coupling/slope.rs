@@ -33,7 +33,9 @@ pub(crate) struct SpinSlope {
 impl FreeCoupling {
     /// The derivatives in `w_z` of the last trial's
     /// ([`FreeCoupling::trial_at_node`]) angular momentum and first
-    /// moment (module docs), at the trial's motion and node. No allocation.
+    /// moment (module docs), at the trial's motion and node; straight
+    /// after the trial (it reads the trial's `M q_bar` from the scratch).
+    /// No allocation.
     pub(crate) fn spin_slope(&mut self, h: f64) -> SpinSlope {
         let n = self.n;
         let w = self.motion.omega;
@@ -62,15 +64,15 @@ impl FreeCoupling {
         let (dq, dv) = (self.dq.as_slice(), self.dv.as_slice());
         let (dqy, dqz, dvy, dvz) = (&dq[..n], &dq[n..], &dv[..n], &dv[n..]);
         let (vy, vz) = (&v[..n], &v[n..]);
-        // (F4) along (dq, dv, e_z): M q and M dq, and the quadratic forms' derivatives.
+        // (F4) along (dq, dv, e_z): M q (the trial's momenta left it in
+        // the scratch, FreeCoupling::midpoint_momenta) and M dq, and the
+        // quadratic forms' derivatives.
         let [mqy, mqz, t] = &mut self.t;
-        let (mqy, mqz, t) = (mqy.as_mut_slice(), mqz.as_mut_slice(), t.as_mut_slice());
+        let (mqy, mqz, t) = (mqy.as_slice(), mqz.as_slice(), t.as_mut_slice());
         let times = |m: &nalgebra::DMatrix<f64>, x: &[f64], out: &mut [f64]| {
             out.fill(0.0);
             mat_vec(out, m, x, 1.0);
         };
-        times(&self.mass, qy, mqy);
-        times(&self.mass, qz, mqz);
         // (M symmetric: d(x^T M y) = dx . M y + dy . M x)
         let d_qmq_y = 2.0 * dot(dqy, mqy);
         let d_qmq_z = 2.0 * dot(dqz, mqz);
