@@ -18,6 +18,9 @@ use flexhub_beam::ParamError;
 use flexhub_beam::{BaseMotion, FlexBeam};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
+#[cfg(test)]
+mod tests;
+
 /// What a beam's last spin-axis step read from rapier and gave the beam,
 /// for the next step's extrapolation (H8), world components.
 #[derive(Debug, Clone, Copy, Default)]
@@ -340,7 +343,8 @@ pub(super) fn world_angular(wk: &StepWork, e: &ElasticMidpoint) -> Vector3<f64> 
 /// One trial of every beam at the hub rate `w` (F2 under the motion of
 /// H8 with the base `z` rate `s_b w`): the residual of the balance (H7,
 /// H10), the size of its terms, and (if `slope`) its derivative in `w`
-/// from the trials' factors ([`FreeCoupling::spin_slope`](super::free_coupling::FreeCoupling::spin_slope); else NaN).
+/// from the trials' factors ([`FreeCoupling::spin_slope`](super::free_coupling::FreeCoupling::spin_slope); else NaN):
+/// the trials' motion depends on `w` through `w_z = s_b w` alone.
 fn residual(
     slots: &mut [Slot],
     handles: &[super::FlexBodyHandle],
@@ -367,6 +371,13 @@ fn residual(
                 let tau = e.first_moment.cross(&load).z + wk.node_torque;
                 let momentum = axis.dot(&world_angular(wk, &e));
                 f += momentum - wk.sign * h * tau;
+                if slope {
+                    // d/dw at w_z = s_b w: s_b times the w_z derivative of
+                    // world_angular along the axis, and of s_b h tau.
+                    let d = b.free.spin_slope(h);
+                    let moved = ElasticMidpoint { angular: d.angular, first_moment: d.first_moment, ..e };
+                    df += wk.sign * axis.dot(&world_angular(wk, &moved)) - h * d.first_moment.cross(&load).z;
+                }
                 (momentum, tau)
             }
             None => {
@@ -393,9 +404,8 @@ fn residual(
 /// Newton on `Omega_bar` for `balance` (H7); the beams' trials are left at the solution.
 ///
 /// The derivative is the balance's at the first rate, from the first
-/// trials' factors (theory page, "Cost"; a forward difference for the
-/// composite's balance along its axis, H11), kept while it works (a
-/// chord method): the residual is smooth in the rate and its derivative
+/// trials' factors (theory page, "Cost"; for the composite's balance
+/// along its axis, H11, too), kept while it works (a chord method): the residual is smooth in the rate and its derivative
 /// `J + sum dg/dOmega >= J_hub > 0` (theory page), so each correction is
 /// about the last's square in units of the rate's curvature; where the
 /// corrections stop contracting fourfold the secant of the last two
@@ -411,19 +421,7 @@ pub(super) fn solve_rate(
     h: f64,
 ) -> Result<f64, FlexBodyError> {
     let mut w = balance.start;
-    // The composite's balance along its axis (H11) takes the whole world
-    // momentum: its derivative by a forward difference (one more trial,
-    // before the one the beams keep); the spin-axis balance's from the
-    // trials' factors.
-    let analytic = balance.axis.is_none();
-    let ahead = if analytic {
-        None
-    } else {
-        let delta = DIFFERENCE_STEP * (w.abs() + 1.0);
-        Some((residual(slots, handles, balance, h, (w + delta, false))?.0, delta))
-    };
-    let (mut f, mut size, df) = residual(slots, handles, balance, h, (w, analytic))?;
-    let mut slope = ahead.map_or(df, |(f_ahead, delta)| (f_ahead - f) / delta);
+    let (mut f, mut size, mut slope) = residual(slots, handles, balance, h, (w, true))?;
     let mut correction = f64::INFINITY;
     for _ in 0..NEWTON_ITERATIONS {
         // (a slope <= 0 is an inertia past the physical range: Newton
@@ -510,10 +508,6 @@ pub(super) const MAX_RATE_STEP: f64 = 2.0;
 const NEWTON_TOLERANCE: f64 = 16.0 * f64::EPSILON;
 /// Newton iterations before [`FlexBodyError::NoConvergence`].
 const NEWTON_ITERATIONS: usize = 30;
-/// Step of the forward difference of the composite balance's derivative
-/// ([`solve_rate`]), relative to `|Omega| + 1 rad/s`: near `sqrt(eps)`,
-/// where its truncation and round-off errors are both `~1e-8` relative.
-const DIFFERENCE_STEP: f64 = 1e-7;
 
 /// Refuses a step longer than [`MAX_RATE_STEP`] over the lowest bending
 /// frequency of any beam on the host.
