@@ -95,7 +95,10 @@ impl FlexBody {
     /// Elastic energy at the end of the last step \[J\] (dynamic hosts): the
     /// deflection's share of the kinetic energy in the frame's motion
     /// (F1), its strain energy and its potential in gravity `-g . S`; for
-    /// a host that does not tilt, the `sum_b` part of (H6) at the node.
+    /// a spin-axis host, the `sum_b` part of (H6). After a step it is that
+    /// of the step's midpoint, whose rate is rapier's; before the first
+    /// step the node's, so a beam started at rest under a load shows a
+    /// one-time step (theory page, "The first step's energy").
     #[must_use]
     pub fn elastic_energy(&self) -> f64 {
         self.free.kept_energy().unwrap_or(self.elastic_energy)
