@@ -10,7 +10,7 @@
 use super::dynamic_step::{solve_rate, world_angular, Balance};
 use super::set::{slot_mut, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
-use crate::convert::{iso, vec_in, world_inertia};
+use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{ImpulseJoint, ImpulseJointSet, RigidBody, RigidBodyHandle, RigidBodySet};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
@@ -38,15 +38,23 @@ pub(super) struct Mobility {
     /// velocity) per impulse (force, moment about `com`), the joints to
     /// fixed and kinematic bodies holding (H11').
     pub twist: Matrix6<f64>,
-    /// Orthogonal projector onto the rotations that the members' joints to
-    /// fixed and kinematic bodies leave free (identity when none locks a
-    /// rotation): the part of the exchange's angular impulse that is
-    /// applied to the host. The rest is what those joints' reactions take
-    /// to the ground, as the locked `twist` predicts (H11').
-    pub free_rotation: Matrix3<f64>,
+    /// The host's spin change per twist change, `-b^T / J_s` (H11'): an
+    /// impulse with no moment about the spin axis leaves the host's
+    /// momentum about it unchanged.
+    spin: Vector6<f64>,
+    /// The host centre's velocity and the host's angular velocity per unit
+    /// of its spin about its joint's axis, `(a x (c_h - o), a)` (world).
+    spin_motion: (Vector3<f64>, Vector3<f64>),
 }
 
 impl Mobility {
+    /// The composite's twist change (velocity of `com`, angular velocity)
+    /// for a linear impulse `j` at `at` and an angular impulse `k` (world).
+    fn twist_change(&self, (j, at): (&Vector3<f64>, &Vector3<f64>), k: &Vector3<f64>) -> Vector6<f64> {
+        let m = (at - self.com).cross(j) + k;
+        self.twist * Vector6::new(j.x, j.y, j.z, m.x, m.y, m.z)
+    }
+
     /// The composite's velocity change at the point `x` and its angular
     /// velocity change for a linear impulse `j` at `at` and an angular
     /// impulse `k` (world) \[m/s, rad/s\].
@@ -56,10 +64,30 @@ impl Mobility {
         k: &Vector3<f64>,
         x: &Vector3<f64>,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let m = (at - self.com).cross(j) + k;
-        let d = self.twist * Vector6::new(j.x, j.y, j.z, m.x, m.y, m.z);
+        let d = self.twist_change((j, at), k);
         let (dv, dw) = (Vector3::new(d[0], d[1], d[2]), Vector3::new(d[3], d[4], d[5]));
         (dv + dw.cross(&(x - self.com)), dw)
+    }
+
+    /// The velocity change of a member's centre `centre` and its angular
+    /// velocity change for the exchange `ex` (H11''): the composite's
+    /// rigid response, plus for the host its spin change about its axis
+    /// \[m/s, rad/s\].
+    pub(super) fn member_change(
+        &self,
+        ex: &Exchange,
+        centre: &Vector3<f64>,
+        is_host: bool,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let d = self.twist_change((&ex.linear, &ex.point), &ex.angular);
+        let (dv, dw) = (Vector3::new(d[0], d[1], d[2]), Vector3::new(d[3], d[4], d[5]));
+        let (v, w) = (dv + dw.cross(&(centre - self.com)), dw);
+        if is_host {
+            let ds = self.spin.dot(&d);
+            (v + self.spin_motion.0 * ds, w + self.spin_motion.1 * ds)
+        } else {
+            (v, w)
+        }
     }
 
     /// Locks the twist component `g . (v, w) = 0` (H11'): the projection
@@ -82,14 +110,22 @@ impl Mobility {
 /// H11'), and every body jointed to the host is dynamic. `None` otherwise
 /// (the host jointed to a fixed or kinematic body: the ground takes what
 /// the joint carries; a longer chain of dynamic bodies, whose articulated
-/// inertia this does not form; the host alone). Allocation-free.
+/// inertia this does not form; a member or the host with locked axes,
+/// which this does not lock; the host alone). `members` is set to the
+/// members other than the host (a scratch the caller keeps: no
+/// allocation once it has the capacity).
 pub(super) fn composite(
     bodies: &RigidBodySet,
     joints: &ImpulseJointSet,
     host: RigidBodyHandle,
     (a, o): (&Vector3<f64>, &Vector3<f64>),
+    members: &mut Vec<RigidBodyHandle>,
 ) -> Option<Mobility> {
+    members.clear();
     let rb = bodies.get(host)?;
+    if !rb.locked_axes().is_empty() {
+        return None;
+    }
     let neighbour =
         |(b1, b2, _, _): (RigidBodyHandle, RigidBodyHandle, _, _)| if b1 == host { b2 } else { b1 };
     let is_member = |b: RigidBodyHandle| b == host || joints.attached_joints(host).any(|j| neighbour(j) == b);
@@ -98,7 +134,6 @@ pub(super) fn composite(
         other != host && !joints.attached_joints(host).take(i).any(|j| neighbour(j) == other)
     };
     let grounded = |b: RigidBodyHandle| bodies.get(b).is_some_and(|body| !body.is_dynamic());
-    let mut members = 0usize;
     let (mut mass, mut moment) = (0.0, Vector3::zeros());
     let mut add = |body: &RigidBody| {
         let m = f64::from(body.mass());
@@ -113,6 +148,7 @@ pub(super) fn composite(
         }
         let body = bodies.get(other)?;
         if !body.is_dynamic()
+            || !body.locked_axes().is_empty()
             || joints
                 .attached_joints(other)
                 .any(|(b1, b2, _, _)| !((is_member(b1) || grounded(b1)) && (is_member(b2) || grounded(b2))))
@@ -120,9 +156,9 @@ pub(super) fn composite(
             return None;
         }
         add(body);
-        members += 1;
+        members.push(other);
     }
-    if members == 0 || mass <= 0.0 {
+    if members.is_empty() || mass <= 0.0 {
         return None;
     }
     let com = moment / mass;
@@ -132,11 +168,8 @@ pub(super) fn composite(
             + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * f64::from(body.mass())
     };
     let mut inertia = parallel(rb);
-    for (i, joint) in joints.attached_joints(host).enumerate() {
-        let other = neighbour(joint);
-        if first_time(i, other) {
-            inertia += parallel(bodies.get(other)?);
-        }
+    for &other in members.iter() {
+        inertia += parallel(bodies.get(other)?);
     }
     // The host's spin `s` about the axis `a` through `o` is free: with the
     // composite's twist `x = (v, w)` (at `com`) the host's centre moves with
@@ -154,18 +187,17 @@ pub(super) fn composite(
     let mut mass_matrix = Matrix6::zeros();
     mass_matrix.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * mass));
     mass_matrix.fixed_view_mut::<3, 3>(3, 3).copy_from(&((inertia + inertia.transpose()) * 0.5));
-    if j_s > 0.0 {
+    let spin = if j_s > 0.0 {
         mass_matrix -= b * b.transpose() / j_s;
-    }
+        -b / j_s
+    } else {
+        Vector6::zeros()
+    };
     let twist = mass_matrix.try_inverse()?;
-    let mut mobility =
-        Mobility { mass, com, twist: (twist + twist.transpose()) * 0.5, free_rotation: Matrix3::identity() };
+    let twist = (twist + twist.transpose()) * 0.5;
+    let mut mobility = Mobility { mass, com, twist, spin, spin_motion: (r, *a) };
     // The members' joints to the ground lock the composite (H11').
-    for (i, joint) in joints.attached_joints(host).enumerate() {
-        let other = neighbour(joint);
-        if !first_time(i, other) {
-            continue;
-        }
+    for &other in members.iter() {
         let body = bodies.get(other)?;
         for (b1, b2, _, j) in joints.attached_joints(other) {
             match (b1 == other && grounded(b2), b2 == other && grounded(b1)) {
@@ -176,6 +208,35 @@ pub(super) fn composite(
         }
     }
     Some(mobility)
+}
+
+/// Gives every member of the composite, the host and `members` (as
+/// [`composite`] set them), its share of the composite's rigid response
+/// to the exchange `ex` (H11''): its velocity change
+/// ([`Mobility::member_change`]), the impulse `m_k dv_k` at its centre and
+/// `I_k dw_k` about it in rapier's mass and world inertia. The joints
+/// between members then carry nothing of it, and the ground joints take
+/// what their locks hold (their reactions, which the locked mobility
+/// eliminated): rapier's step has no impulse to pass along the chain.
+///
+/// # Errors
+/// [`FlexBodyError::MissingBody`] if a member is no longer in `bodies`.
+pub(super) fn give_exchange(
+    bodies: &mut RigidBodySet,
+    (host, members): (RigidBodyHandle, &[RigidBodyHandle]),
+    mobility: &Mobility,
+    ex: &Exchange,
+) -> Result<(), FlexBodyError> {
+    let give = |rb: &mut RigidBody, is_host: bool| {
+        let (dv, dw) = mobility.member_change(ex, &vec_in(rb.center_of_mass()), is_host);
+        rb.set_linvel(vec_out(&(vec_in(rb.linvel()) + dv)), true);
+        rb.set_angvel(vec_out(&(vec_in(rb.angvel()) + dw)), true);
+    };
+    give(bodies.get_mut(host).ok_or(FlexBodyError::MissingBody { body: host })?, true);
+    for &body in members {
+        give(bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?, false);
+    }
+    Ok(())
 }
 
 /// Locks in `mobility` the axes that `joint` locks between the member
@@ -199,11 +260,6 @@ fn lock_joint(mobility: &mut Mobility, joint: &ImpulseJoint, on_body1: bool, bod
             let m = s.cross(&e);
             Vector6::new(e.x, e.y, e.z, m.x, m.y, m.z)
         } else {
-            let pe = mobility.free_rotation * e;
-            let d = e.dot(&pe);
-            if d > 1e-12 {
-                mobility.free_rotation -= pe * pe.transpose() / d;
-            }
             Vector6::new(0.0, 0.0, 0.0, e.x, e.y, e.z)
         };
         mobility.lock(&g);
@@ -348,11 +404,12 @@ fn pack(ex: &Exchange) -> Vector6<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::{composite, Mobility};
+    use super::{composite, give_exchange, Exchange, Mobility};
+    use crate::convert::{vec_in, world_inertia};
     use crate::rapier::prelude::{
         MassProperties, PhysicsWorld, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, Vector,
     };
-    use nalgebra::{Matrix3, Vector3};
+    use nalgebra::Vector3;
 
     /// A world with a free 512 kg cube (its inertia 54.6 kg m^2 about each
     /// axis) and a 100 kg disc-like hub above it on a revolute joint about
@@ -386,7 +443,8 @@ mod tests {
         let (world, _, hub) = rotor(false);
         let a = Vector3::y();
         let o = Vector3::new(0.0, 0.6, 0.0);
-        let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o)).expect("a composite");
+        let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut Vec::new())
+            .expect("a composite");
         assert!((mob.mass - 612.0).abs() < 1e-9 * 612.0, "{}", mob.mass);
         let com = 0.6 * 100.0 / 612.0;
         assert!((mob.com - Vector3::new(0.0, com, 0.0)).norm() < 1e-6, "{:?}", mob.com);
@@ -397,16 +455,14 @@ mod tests {
         let normal = cube + 2.0 + 512.0 * com * com + 100.0 * (0.6 - com) * (0.6 - com);
         assert!((inertia[(1, 1)] - cube).abs() < 1e-5 * cube, "{}", inertia[(1, 1)]);
         assert!((inertia[(0, 0)] - normal).abs() < 1e-5 * normal, "{}", inertia[(0, 0)]);
-        // Nothing grounds it: the whole angular exchange reaches the host.
-        assert_eq!(mob.free_rotation, Matrix3::identity());
     }
 
     /// A hub (40 kg, 1.25 kg m^2 about world `z` at its centre, which is
     /// `e` off its joint's axis along the arm) on a revolute joint about
-    /// world `z` at the end of a 6 kg, 1 m arm pinned to a fixed base by a
-    /// revolute joint about world `z` at the origin; the composite about
-    /// the hub's joint axis.
-    fn pinned_arm(e: f32) -> Mobility {
+    /// world `z` at the end of a 6 kg, 1 m arm, pinned to a fixed base by a
+    /// revolute joint about world `z` at the origin if `shoulder` (else
+    /// free); the arm's and the hub's handles.
+    fn arm_world(e: f32, shoulder: bool) -> (PhysicsWorld, RigidBodyHandle, RigidBodyHandle) {
         let mut world = PhysicsWorld::new();
         let base = world.insert_body(RigidBodyBuilder::fixed());
         let arm = world.insert_body(
@@ -419,11 +475,13 @@ mod tests {
                 MassProperties::new(Vector::new(e, 0.0, 0.0), 40.0, Vector::new(0.7, 0.7, 1.25)),
             ),
         );
-        world.insert_impulse_joint(
-            base,
-            arm,
-            RevoluteJointBuilder::new(Vector::Z).local_anchor2(Vector::new(-0.5, 0.0, 0.0)),
-        );
+        if shoulder {
+            world.insert_impulse_joint(
+                base,
+                arm,
+                RevoluteJointBuilder::new(Vector::Z).local_anchor2(Vector::new(-0.5, 0.0, 0.0)),
+            );
+        }
         world.insert_impulse_joint(
             arm,
             hub,
@@ -431,8 +489,110 @@ mod tests {
         );
         world.gravity = Vector::ZERO;
         world.step();
+        (world, arm, hub)
+    }
+
+    /// The composite of [`arm_world`]'s pinned arm about the hub's joint axis.
+    fn pinned_arm(e: f32) -> Mobility {
+        let (world, _, hub) = arm_world(e, true);
         let (a, o) = (Vector3::z(), Vector3::x());
-        composite(&world.bodies, &world.impulse_joints, hub, (&a, &o)).expect("a composite")
+        composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut Vec::new()).expect("a composite")
+    }
+
+    /// The members' impulses for `ex` (H11''), `m_k dv_k` at each centre
+    /// and `I_k dw_k` in rapier's mass and world inertia: their sum, their
+    /// moment about `about`, and the host's moment about its axis `(a, o)`.
+    fn impulses(
+        world: &PhysicsWorld,
+        mob: &Mobility,
+        ex: &Exchange,
+        (host, members): (RigidBodyHandle, &[RigidBodyHandle]),
+        about: &Vector3<f64>,
+        (a, o): (&Vector3<f64>, &Vector3<f64>),
+    ) -> (Vector3<f64>, Vector3<f64>, f64) {
+        let (mut linear, mut moment, mut axial) = (Vector3::zeros(), Vector3::zeros(), 0.0);
+        for (body, is_host) in [(host, true)].into_iter().chain(members.iter().map(|&m| (m, false))) {
+            let rb = &world.bodies[body];
+            let c = vec_in(rb.center_of_mass());
+            let (dv, dw) = mob.member_change(ex, &c, is_host);
+            let (p, l) = (dv * f64::from(rb.mass()), world_inertia(rb) * dw);
+            linear += p;
+            moment += (c - about).cross(&p) + l;
+            if is_host {
+                axial = a.dot(&((c - o).cross(&p) + l));
+            }
+        }
+        (linear, moment, axial)
+    }
+
+    /// `64 eps cond(W)`: the round-off of the members' impulses through
+    /// the mobility `W` and its inverse, relative.
+    fn roundoff(mob: &Mobility) -> f64 {
+        let inverse = mob.twist.try_inverse().expect("invertible");
+        64.0 * f64::EPSILON * mob.twist.norm() * inverse.norm()
+    }
+
+    #[test]
+    fn the_members_impulses_are_the_exchange_on_a_composite_with_no_ground_joint() {
+        // A hub on a free nacelle (spin axis y, centre on it) and a hub on a
+        // free arm (spin axis z, its centre 0.1 m off it).
+        let (rotor, _, rotor_hub) = rotor(false);
+        let (arm, _, arm_hub) = arm_world(0.1, false);
+        let cases = [
+            (rotor, rotor_hub, Vector3::y(), Vector3::new(0.0, 0.6, 0.0), Vector3::new(0.5, 0.0, -0.4)),
+            (arm, arm_hub, Vector3::z(), Vector3::x(), Vector3::new(0.5, -0.4, 0.0)),
+        ];
+        for (mut world, hub, a, o, k) in cases {
+            let mut members = Vec::new();
+            let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut members)
+                .expect("a composite");
+            assert_eq!(members.len(), 1);
+            // (no moment about the spin axis, as the exchange's)
+            let ex = Exchange { linear: Vector3::new(0.3, -0.7, 0.2), point: o, angular: k };
+            let (linear, moment, axial) = impulses(&world, &mob, &ex, (hub, &members), &mob.com, (&a, &o));
+            let wrench = (o - mob.com).cross(&ex.linear) + ex.angular;
+            let tol = roundoff(&mob) * (ex.linear.norm() + wrench.norm());
+            assert!((linear - ex.linear).norm() < tol, "{linear:?} against {:?} ({tol:e})", ex.linear);
+            assert!((moment - wrench).norm() < tol, "{moment:?} against {wrench:?} ({tol:e})");
+            // The host's momentum about its axis is the balance's: unchanged.
+            assert!(axial.abs() < tol, "{axial:e}");
+            // rapier's bodies (at rest) get these velocity changes, to f32.
+            give_exchange(&mut world.bodies, (hub, &members), &mob, &ex).expect("members in the set");
+            for (body, is_host) in [(hub, true), (members[0], false)] {
+                let rb = &world.bodies[body];
+                let (dv, dw) = mob.member_change(&ex, &vec_in(rb.center_of_mass()), is_host);
+                let given = (vec_in(rb.linvel()) - dv).norm() + (vec_in(rb.angvel()) - dw).norm();
+                assert!(given <= f64::from(f32::EPSILON) * (dv.norm() + dw.norm()), "{given:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn on_a_pinned_arm_the_members_impulses_keep_the_shoulder_still_and_its_axial_momentum() {
+        let (world, arm, hub) = arm_world(0.1, true);
+        let (a, o) = (Vector3::z(), Vector3::x());
+        let mut members = Vec::new();
+        let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut members)
+            .expect("a composite");
+        assert_eq!(members, [arm]);
+        let ex = Exchange {
+            linear: Vector3::new(0.3, -0.7, 0.2),
+            point: o,
+            angular: Vector3::new(0.5, -0.4, 0.0),
+        };
+        // The arm turns about the shoulder's axis alone (f32 frames).
+        let c = vec_in(world.bodies[arm].center_of_mass());
+        let (dv, dw) = mob.member_change(&ex, &c, false);
+        let scale = dv.norm() + dw.norm();
+        assert!((dv + dw.cross(&-c)).norm() < 1e-6 * scale, "the shoulder moves: {dv:?} {dw:?}");
+        assert!(dw.xy().norm() < 1e-6 * scale, "the arm tilts: {dw:?}");
+        // The shoulder's reaction has no moment about its axis: the
+        // impulses have the exchange's moment about it.
+        let (_, moment, axial) = impulses(&world, &mob, &ex, (hub, &members), &Vector3::zeros(), (&a, &o));
+        let wrench = o.cross(&ex.linear) + ex.angular;
+        let tol = 1e-6 * (ex.linear.norm() + wrench.norm());
+        assert!((moment.z - wrench.z).abs() < tol, "{} against {}", moment.z, wrench.z);
+        assert!(axial.abs() < tol, "{axial:e}");
     }
 
     #[test]
@@ -440,10 +600,6 @@ mod tests {
         let elbow = Vector3::x();
         for e in [0.0, 0.1] {
             let mob = pinned_arm(e as f32);
-            // The shoulder locks the tilts about x and y: only the turn
-            // about z is left to the angular exchange (f32 frames).
-            let free = Matrix3::from_diagonal(&Vector3::z());
-            assert!((mob.free_rotation - free).norm() < 1e-6, "e = {e}: {}", mob.free_rotation);
             assert!((mob.mass - 46.0).abs() < 1e-9, "{}", mob.mass);
             // The elbow moves about the shoulder (r = 1 m) against the arm's
             // inertia there and the hub's effective mass at its pin, free to
@@ -469,12 +625,14 @@ mod tests {
     #[test]
     fn a_hub_jointed_to_a_fixed_body_or_to_nothing_has_no_composite() {
         let (world, _, hub) = rotor(true);
-        assert!(composite(&world.bodies, &world.impulse_joints, hub, (&Vector3::y(), &Vector3::zeros()))
-            .is_none());
+        let none = |w: &PhysicsWorld, b| {
+            composite(&w.bodies, &w.impulse_joints, b, (&Vector3::y(), &Vector3::zeros()), &mut Vec::new())
+                .is_none()
+        };
+        assert!(none(&world, hub));
         let mut world = PhysicsWorld::new();
         let lone = world.insert_body(RigidBodyBuilder::dynamic());
         world.step();
-        assert!(composite(&world.bodies, &world.impulse_joints, lone, (&Vector3::y(), &Vector3::zeros()))
-            .is_none());
+        assert!(none(&world, lone));
     }
 }

@@ -220,14 +220,9 @@ pub(super) fn step_dynamic(
     rb.set_angvel(angvel, true);
     rb.set_linvel(linvel, true);
     let impulse = advance_beams(slots, handles, h, g, (&a, exchanged), &new_omega)?;
-    if exchanged {
-        // (H11) the exchange solved with the step
-        let ex = host.exchange;
-        rb.apply_impulse_at_point(vec_out(&ex.linear), vec_out(&ex.point), true);
-        // (H11') less what the ground joints lock: their reactions take it
-        let k = host.mobility.map_or(ex.angular, |m| m.free_rotation * ex.angular);
-        rb.apply_torque_impulse(vec_out(&k), true);
-    } else if impulse.norm_squared() > 0.0 {
+    // (a composite's exchange, solved with the step, is given to all its
+    // members by the set: `composite::give_exchange`, H11'')
+    if !exchanged && impulse.norm_squared() > 0.0 {
         rb.apply_impulse_at_point(vec_out(&impulse), vec_out(&o), true);
     }
     Ok(())

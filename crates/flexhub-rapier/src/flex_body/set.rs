@@ -2,7 +2,7 @@
 //! the rigid beams into their hosts' mass properties, and the step.
 
 use super::checks::{check_axis_free, check_locked_centre, StepStamp, AXIS_TOLERANCE};
-use super::composite::{composite, Exchange, Mobility};
+use super::composite::{composite, give_exchange, Exchange, Mobility};
 use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
 use super::free_coupling::{FreeCoupling, FreeMotion};
 use super::free_step::{FreeStepWork, HostCoupling};
@@ -43,6 +43,8 @@ pub(super) struct Host {
     /// The composite the host's joints make it part of (H11, H11'): known while
     /// [`FlexBodySet::step_world`] steps, `None` otherwise.
     pub(super) mobility: Option<Mobility>,
+    /// The composite's members other than the host (a scratch `composite` sets).
+    pub(super) members: Vec<RigidBodyHandle>,
     /// The last implicit exchange (H11): linear impulse, its point, angular impulse (world).
     pub(super) exchange: Exchange,
     /// `dt` of the last free step (its midpoint configuration, F5).
@@ -209,6 +211,7 @@ impl FlexBodySet {
                 coupling: HostCoupling::Auto,
                 jointed: None,
                 mobility: None,
+                members: Vec::new(),
                 exchange: Exchange::default(),
                 free_h: None,
                 carry_free: Vector3::zeros(),
@@ -490,7 +493,8 @@ impl FlexBodySet {
             if let (true, Some(b)) = (spin_axis, host.beams.first().and_then(|&h| slot(slots, h))) {
                 let base = iso(world.bodies[body].position()) * b.frame;
                 let (a, o) = (base.rotation * Vector3::z(), base.translation.vector);
-                host.mobility = composite(&world.bodies, &world.impulse_joints, body, (&a, &o));
+                host.mobility =
+                    composite(&world.bodies, &world.impulse_joints, body, (&a, &o), &mut host.members);
             }
         }
         let stepped = self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies);
@@ -581,6 +585,9 @@ impl FlexBodySet {
                     super::free_step::step_free(slots, host, rb, &step)?;
                 } else {
                     super::dynamic_step::step_dynamic(slots, host, rb, &step)?;
+                    if let Some(mobility) = &host.mobility {
+                        give_exchange(bodies, (body, &host.members), mobility, &host.exchange)?;
+                    }
                 }
             } else if !rb.is_dynamic() {
                 for &handle in &host.beams {
@@ -588,6 +595,7 @@ impl FlexBodySet {
                     b.step_prescribed(rb, h, g)?;
                 }
             }
+            let rb = bodies.get(body).ok_or(FlexBodyError::MissingBody { body })?;
             host.stamp = Some(StepStamp::of(rb, h));
         }
         self.check_deflections()
