@@ -25,7 +25,8 @@
 //! 1.63, 5 runs) against 1.49 (0.71 to 1.75, 6 runs); the load-independent
 //! instruction counts (`examples/hook_cost.rs`, modes `bare`, `bar`,
 //! `hooked`) 1.78 against 2.14, and 1.66 since session 16 (the midpoint
-//! energy formed when read): the goal is not met (theory page, "Cost").
+//! energy formed when read; criterion medians 1.21 against 1.29, load
+//! 12-14): the goal is not met (theory page, "Cost").
 use criterion::measurement::WallTime;
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkGroup, Criterion};
 use flexhub_beam::FlexBeamBuilder;
