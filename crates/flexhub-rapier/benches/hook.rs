@@ -24,7 +24,7 @@
 //! session 14's build (session 15, load 12-16: very noisy), 1.25 (1.10 to
 //! 1.63, 5 runs) against 1.49 (0.71 to 1.75, 6 runs); the load-independent
 //! instruction counts (`examples/hook_cost.rs`, modes `bare`, `bar`,
-//! `hooked`) 1.78 against 2.14, and 1.66 since session 16 (the midpoint
+//! `hooked`) 1.78 against 2.14, and 1.67 since session 16 (the midpoint
 //! energy formed when read; criterion medians 1.21 against 1.29, load
 //! 12-14): the goal is not met (theory page, "Cost").
 use criterion::measurement::WallTime;
