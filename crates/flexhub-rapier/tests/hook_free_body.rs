@@ -253,16 +253,17 @@ fn standalone_gap(dt: f64, steps: usize, gravity: bool) -> f64 {
 /// takes the rates' changes as impulses at the nodes, the standalone
 /// implicit midpoint their central differences as loads at the
 /// midpoints), so their gap is the integrators' `O(h^2)` error: halving
-/// `dt` must divide it by about 4 (we require 3, order 1.6). Measured
-/// (tumbling, no gravity): 1.0e-2 -> 2.6e-3 of the largest `|q|`. Under
-/// gravity (the box falls) the gap converges at first order only
-/// (measured 2.5e-2 -> 1.1e-2, ratio 2.3: a start-up or rounding term not
-/// yet found; see the theory page, "Free hosts", limits): we require the
-/// first-order ratio 2 there, and both gaps below 5 % at `dt = 1/120`.
+/// `dt` must divide it by about 4 (we require 3, order 1.6). Measured:
+/// 1.31e-2 -> 4.34e-3 of the largest `|q|` tumbling without gravity,
+/// 1.29e-2 -> 4.27e-3 with gravity (the box falls), and both gaps below
+/// 5 % at `dt = 1/120`. Under gravity the gap converged at first order
+/// only (2.5e-2 -> 1.1e-2) while the free step took the origin's velocity
+/// change in the step's midpoint components instead of the node's
+/// (theory page, F3).
 #[test]
 fn a_hooked_beam_follows_the_standalone_beam_under_the_recorded_motion() {
     let t_end = 4.0;
-    for (gravity, order_ratio) in [(false, 3.0), (true, 2.0)] {
+    for gravity in [false, true] {
         let coarse = standalone_gap(1.0 / 60.0, (t_end * 60.0) as usize, gravity);
         let fine = standalone_gap(1.0 / 120.0, (t_end * 120.0) as usize, gravity);
         println!(
@@ -270,7 +271,7 @@ fn a_hooked_beam_follows_the_standalone_beam_under_the_recorded_motion() {
              {fine:.2e} (dt 1/120), ratio {:.2}",
             coarse / fine
         );
-        assert!(coarse / fine >= order_ratio, "gap {coarse:.3e} -> {fine:.3e}: converges too slowly");
+        assert!(coarse / fine >= 3.0, "gap {coarse:.3e} -> {fine:.3e}: converges too slowly");
         assert!(fine < 0.05, "gap {fine:.3e}");
     }
 }

@@ -88,12 +88,16 @@ fn evaluate(
         let jump = b.last_rates.map_or_else(Vector3::zeros, |(_, vo)| v_o - vo);
         let a_o = jump / h;
         let inv = base.inverse();
+        // The jump is an impulse at the node `k`: in the node's base
+        // components, not the midpoint's (F3; half a step of turn on it
+        // pumped energy into a tumbling host).
+        let node = (geo.rotation * b.frame.rotation).inverse();
         let motion = FreeMotion {
             omega: inv * w,
             axial_load: (inv * (geo.g - a_o)).x,
             gravity: inv * geo.g,
             origin_velocity: inv * v_o,
-            origin_jump: inv * jump,
+            origin_jump: node * jump,
         };
         let e = b.free.trial(h, &motion, &b.beam.state().q, &b.p)?;
         let (p_w, l_w) = world_momenta(&e, &base, &o_mid);
