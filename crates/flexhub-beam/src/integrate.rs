@@ -77,6 +77,23 @@ impl Integrator {
         Ok(())
     }
 
+    /// The Chung-Hulbert parameters `(alpha_m, alpha_f, gamma, beta)` of
+    /// [`Integrator::GeneralizedAlpha`] for `rho_inf` (module docs); `None`
+    /// for the midpoint rule.
+    #[must_use]
+    pub fn alpha_parameters(&self) -> Option<AlphaParameters> {
+        match *self {
+            Integrator::ImplicitMidpoint => None,
+            Integrator::GeneralizedAlpha { rho_inf } => {
+                let alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
+                let alpha_f = rho_inf / (rho_inf + 1.0);
+                let gamma = 0.5 - alpha_m + alpha_f;
+                let beta = 0.25 * (1.0 - alpha_m + alpha_f) * (1.0 - alpha_m + alpha_f);
+                Some(AlphaParameters { alpha_m, alpha_f, gamma, beta })
+            }
+        }
+    }
+
     /// Fraction `c` of the step at which the scheme samples the base
     /// motion (`t_k + c h`): 1/2 for the midpoint rule, `1 - alpha_f` for
     /// generalized-alpha.
@@ -87,6 +104,19 @@ impl Integrator {
             Integrator::GeneralizedAlpha { rho_inf } => 1.0 - rho_inf / (rho_inf + 1.0),
         }
     }
+}
+
+/// The parameters of a generalized-alpha step ([`Integrator::alpha_parameters`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AlphaParameters {
+    /// `alpha_m = (2 rho_inf - 1) / (rho_inf + 1)`, the weight of the start's acceleration.
+    pub alpha_m: f64,
+    /// `alpha_f = rho_inf / (rho_inf + 1)`, the weight of the start's state and load.
+    pub alpha_f: f64,
+    /// Newmark's `gamma = 1/2 - alpha_m + alpha_f`.
+    pub gamma: f64,
+    /// Newmark's `beta = (1 - alpha_m + alpha_f)^2 / 4`.
+    pub beta: f64,
 }
 
 /// Preallocated buffers of one beam's step (no allocation per step).
@@ -272,8 +302,8 @@ impl FlexBeam {
         let mass = &self.matrices.mass;
         let st = &mut self.state;
         w.save_start(st);
-        let solved = match self.integrator {
-            Integrator::ImplicitMidpoint => {
+        let solved = match self.integrator.alpha_parameters() {
+            None => {
                 // S = M_s + h/2 C + h^2/4 K; rhs = h M_s v + h^2/2 (F - K q).
                 let (a, b) = (0.5 * h, 0.25 * h * h);
                 for j in 0..2 * n {
@@ -290,11 +320,7 @@ impl FlexBeam {
                     st.v.axpy(2.0 / h, &w.rhs, -1.0);
                 })
             }
-            Integrator::GeneralizedAlpha { rho_inf } => {
-                let am = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
-                let af = rho_inf / (rho_inf + 1.0);
-                let gamma = 0.5 - am + af;
-                let beta = 0.25 * (1.0 - am + af) * (1.0 - am + af);
+            Some(AlphaParameters { alpha_m: am, alpha_f: af, gamma, beta }) => {
                 let (cc, ck) = ((1.0 - af) * gamma * h, (1.0 - af) * beta * h * h);
                 for j in 0..2 * n {
                     for i in 0..2 * n {

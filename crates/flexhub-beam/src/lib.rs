@@ -200,7 +200,7 @@ pub use eigen::{modal_eigen, modal_eigen_section, ModalEigen, ModalRequest};
 pub use error::BeamError;
 pub use flexhub_check::{ParamError, Reason};
 pub use flexhub_exact::{Plane, Section, SectionBeam};
-pub use integrate::{Integrator, STATE_LIMIT};
+pub use integrate::{AlphaParameters, Integrator, STATE_LIMIT};
 pub use linalg::solve_in_place;
 pub use motion::BaseMotion;
 /// The nalgebra version of this crate's API (its vectors and matrices),

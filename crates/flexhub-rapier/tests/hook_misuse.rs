@@ -11,8 +11,9 @@
 //! strict mode; a light hub whose model inertia would turn negative is
 //! refused instead of running away, and so is a free host whose model
 //! inertia is not positive definite). The generalized-alpha integrator on
-//! a dynamic host (which steps host and modes with one midpoint rule) is
-//! refused at insertion, not silently replaced. Modal damping on a dynamic host
+//! a dynamic host stepped on its spin axis (which steps host and modes
+//! with one midpoint rule) is refused at the step, not silently replaced;
+//! a free host takes it. Modal damping on a dynamic host
 //! decays a free vibration as `exp(-zeta omega_1 t)` and keeps the
 //! angular momentum about the axis.
 mod support;
@@ -371,21 +372,33 @@ fn a_free_host_whose_model_inertia_is_not_positive_is_refused() {
 }
 
 #[test]
-fn the_game_integrator_is_refused_on_a_dynamic_host() {
-    // Before: accepted and silently stepped with the implicit midpoint rule.
+fn the_game_integrator_is_refused_on_a_spin_axis_host_and_runs_on_a_free_one() {
+    // Before session 16: refused at insertion on every dynamic host. The
+    // generalized-alpha step couples to the free host's balance only
+    // (theory page, G1-G5): a host stepped on its spin axis (here one
+    // with locked axes) refuses it at the step, before anything moves.
     let mut world = PhysicsWorld::new();
     let hub = y_hub(&mut world, 2000.0, 2.0);
     let mut beams = FlexBodySet::new();
     let game = || kane().integrator(Integrator::game()).build().unwrap();
-    let err = beams.insert(game(), hub, y_up(0.0), &mut world.bodies, &world.colliders).unwrap_err();
+    let handle = beams.insert(game(), hub, y_up(0.0), &mut world.bodies, &world.colliders).unwrap();
+    let err = beams.step_world(&mut world).unwrap_err();
     assert!(
         matches!(err, FlexBodyError::UnsupportedIntegrator { integrator } if integrator == Integrator::game()),
         "{err}"
     );
     assert!(err.to_string().contains("GAME_DAMPING_RATIO"), "{err}");
-    assert!(beams.is_empty());
+    assert_eq!(beams[handle].beam().state().time, 0.0, "nothing was stepped");
     // On a kinematic host it is the beam's own integrator, and accepted.
     let kinematic = world.insert_body(RigidBodyBuilder::kinematic_position_based());
-    beams.insert(game(), kinematic, y_up(0.0), &mut world.bodies, &world.colliders).unwrap();
-    beams.step_world(&mut world).unwrap();
+    let mut others = FlexBodySet::new();
+    others.insert(game(), kinematic, y_up(0.0), &mut world.bodies, &world.colliders).unwrap();
+    others.step_world(&mut world).unwrap();
+    // On a free host (no joint, no locked axis) the free step takes it.
+    let free = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
+    world.insert_collider(ColliderBuilder::ball(0.3).density(2000.0), Some(free));
+    let mut floating = FlexBodySet::new();
+    let h = floating.insert(game(), free, y_up(0.0), &mut world.bodies, &world.colliders).unwrap();
+    floating.step_world(&mut world).unwrap();
+    assert!(floating[h].beam().state().time > 0.0);
 }

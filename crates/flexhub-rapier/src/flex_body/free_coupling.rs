@@ -36,6 +36,7 @@ use crate::flex_body::FlexBodyError;
 use flexhub_beam::{FlexBeam, Model};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
+mod alpha;
 mod slope;
 
 /// The base motion of one trial, base-frame components.
@@ -130,6 +131,9 @@ pub(crate) struct FreeCoupling {
     kept_q: DVector<f64>,
     kept_v: DVector<f64>,
     kept: Option<FreeMotion>,
+    /// The generalized-alpha step's state, for a beam with that integrator
+    /// (theory page, G1-G5; `None`: the midpoint rule, F2-F3).
+    alpha: Option<alpha::Alpha>,
 }
 
 /// `y[i] += alpha (A x)[i]` for a column-major n x n `A` given as a slice.
@@ -200,6 +204,7 @@ impl FreeCoupling {
             kept_q: DVector::zeros(2 * n),
             kept_v: DVector::zeros(2 * n),
             kept: None,
+            alpha: beam.integrator().alpha_parameters().map(|par| alpha::Alpha::new(par, n)),
         }
     }
 
@@ -275,6 +280,9 @@ impl FreeCoupling {
         q: &DVector<f64>,
         p: &DVector<f64>,
     ) -> Result<ElasticMidpoint, FlexBodyError> {
+        if self.alpha.is_some() {
+            return self.alpha_trial(h, motion, q, p);
+        }
         self.fix_node(h, motion.omega.x, q, p);
         self.trial_at_node(h, motion, q)
     }
@@ -451,6 +459,10 @@ impl FreeCoupling {
     /// leaves `q_{k+1}`, `v_{k+1} = MM^{-1} (p_{k+1} - b - w_x E q_{k+1})` in
     /// [`FreeCoupling::next_state`] (their energy: [`FreeCoupling::end_energy`]).
     pub(crate) fn advance(&mut self, h: f64, q: &DVector<f64>, p: &mut DVector<f64>) {
+        if self.alpha.is_some() {
+            self.alpha_advance(p);
+            return;
+        }
         let n = self.n;
         let FreeMotion { omega: w, origin_jump: jump, .. } = self.motion;
         let f = Vector3::new(self.motion.axial_load, self.motion.gravity.y, self.motion.gravity.z);

@@ -298,6 +298,7 @@ fn init_beam(
         origin_jump: Vector3::zeros(),
     };
     let st = b.beam.state();
+    b.free.restart();
     b.free.momentum_of(&motion, &st.q, &st.v, &mut b.p);
     // rapier's velocity is the one of the step to come, so the first jump
     // of the origin's velocity spans a whole step from it while the beam's

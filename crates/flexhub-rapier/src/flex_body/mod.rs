@@ -114,10 +114,14 @@
 //! mode and the hub's turn: `omega_1 dt <= 2` and `|Omega| dt <= 2`
 //! ([`FlexBodyError::StepTooLong`]; theory page, "Step length"). The
 //! beam's modal damping ([`flexhub_beam::damping`]) acts on every host;
-//! its [`flexhub_beam::Integrator`] only on prescribed ones: a beam with
-//! the generalized-alpha integrator is refused on a dynamic host
-//! ([`FlexBodyError::UnsupportedIntegrator`]), whose step is one
-//! momentum-conserving midpoint rule for host and modes together.
+//! its [`flexhub_beam::Integrator`] on prescribed hosts and on free ones
+//! (a generalized-alpha beam's modes take Chung and Hulbert's step inside
+//! the free host's momentum balance, which conserves the momenta as with
+//! the midpoint rule; theory page, "The game integrator on a free host").
+//! A host stepped on its spin axis (jointed, locked axes, or the low-level
+//! [`FlexBodySet::step`] under [`HostCoupling::Auto`]) steps its beams
+//! with the midpoint rule only and refuses a generalized-alpha beam at
+//! its first step ([`FlexBodyError::UnsupportedIntegrator`]).
 //!
 //! ## Prescribed hubs (kinematic or fixed host)
 //!

@@ -163,9 +163,7 @@ impl FlexBodySet {
     /// [`HostCoupling::Auto`] the step refuses them), [`FlexBodyError::AxisNotFree`]
     /// (dynamic host whose rotation is locked about a world axis along
     /// which the frame's `z` has a component), [`FlexBodyError::Singular`],
-    /// [`FlexBodyError::UnsupportedModel`] (a [`flexhub_beam::Model::SecondOrder`] beam),
-    /// [`FlexBodyError::UnsupportedIntegrator`] (a beam whose integrator is
-    /// not the implicit midpoint rule, on a dynamic host).
+    /// [`FlexBodyError::UnsupportedModel`] (a [`flexhub_beam::Model::SecondOrder`] beam).
     pub fn insert(
         &mut self,
         beam: FlexBeam,
@@ -180,9 +178,6 @@ impl FlexBodySet {
         let frame64 = checked_frame(&frame)?;
         let rb = bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?;
         let dynamic = rb.is_dynamic();
-        if dynamic && beam.integrator() != flexhub_beam::Integrator::ImplicitMidpoint {
-            return Err(FlexBodyError::UnsupportedIntegrator { integrator: beam.integrator() });
-        }
         let omega_w = vec_in(rb.angvel());
         if let Some(bad) = omega_w.iter().find(|x| !x.is_finite()).filter(|_| dynamic) {
             return Err(FlexBodyError::InvalidParameter(ParamError::rule(
@@ -526,7 +521,9 @@ impl FlexBodySet {
     /// [`FlexBodyError::InvalidParameter`] for a bad `dt` or gravity or a
     /// non-finite host state, [`FlexBodyError::HostRemoved`] if a host was
     /// removed from `bodies` with beams still attached, [`FlexBodyError::LockedOffAxis`],
-    /// [`FlexBodyError::StepOrder`] (nothing is
+    /// [`FlexBodyError::StepOrder`] and
+    /// [`FlexBodyError::UnsupportedIntegrator`] (a generalized-alpha beam on
+    /// a dynamic host not stepped as [`HostCoupling::Free`]; nothing is
     /// stepped then), [`FlexBodyError::NonParallelAxes`],
     /// [`FlexBodyError::StepTooLong`], [`FlexBodyError::InertiaNotPhysical`],
     /// [`FlexBodyError::NoConvergence`] (dynamic hosts),
@@ -574,6 +571,9 @@ impl FlexBodySet {
                         .sum::<f64>();
                 check_locked_centre(rb, body, &(iso(rb.position()) * first.frame), scale)?;
             }
+            if rb.is_dynamic() && !host.is_free(rb) {
+                check_midpoint_only(&self.slots, &host.beams)?;
+            }
         }
         let Self { slots, hosts, .. } = self;
         for (&body, host) in hosts.iter_mut() {
@@ -600,6 +600,20 @@ impl FlexBodySet {
         }
         self.check_deflections()
     }
+}
+
+/// Refuses a beam whose integrator is not the midpoint rule on a dynamic
+/// host stepped on its spin axis (the generalized-alpha step couples to
+/// the free host's balance only: theory page, "The game integrator on a
+/// free host").
+fn check_midpoint_only(slots: &[Slot], beams: &[FlexBodyHandle]) -> Result<(), FlexBodyError> {
+    for &handle in beams {
+        let integrator = slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?.beam.integrator();
+        if integrator != flexhub_beam::Integrator::ImplicitMidpoint {
+            return Err(FlexBodyError::UnsupportedIntegrator { integrator });
+        }
+    }
+    Ok(())
 }
 
 /// Longest step [`FlexBodySet::step`] takes \[s\]: no game or robot steps

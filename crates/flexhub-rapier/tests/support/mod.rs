@@ -3,9 +3,9 @@
 //! that each is written once.
 #![allow(dead_code)] // each includer uses a part
 
-use ::nalgebra::DVector;
-use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder, Model};
-use flexhub_rapier::flex_body::FlexBodySet;
+use ::nalgebra::{DVector, Matrix3, UnitQuaternion, Vector3};
+use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder, Integrator, Model};
+use flexhub_rapier::flex_body::{frame_about, FlexBodySet, HostCoupling};
 use flexhub_rapier::rapier::prelude::*;
 
 /// A world without gravity, stepping at `dt` \[s\].
@@ -138,4 +138,141 @@ pub fn bent_blade_on_ball(ratio: f64, density: Real) -> (PhysicsWorld, FlexBodyS
     let mut beams = FlexBodySet::new();
     beams.insert(beam, body, Pose::IDENTITY, &mut world.bodies, &world.colliders).unwrap();
     (world, beams, body)
+}
+
+/// A beam of `length` (1 kg/m, three modes, `integrator`) with a
+/// first-mode tip deflection `tip` in both planes.
+pub fn satellite_beam(length: f64, ei: f64, tip: f64, integrator: Integrator) -> FlexBeam {
+    let mut b = FlexBeamBuilder::new(length, 1.0, ei).modes(3).integrator(integrator).build().unwrap();
+    let n = b.modes();
+    let mut q = DVector::zeros(2 * n);
+    q[0] = tip / b.matrices().tip[0];
+    q[n] = -0.5 * tip / b.matrices().tip[0];
+    b.set_state(0.0, q, DVector::zeros(2 * n), &BaseMotion::default()).unwrap();
+    b
+}
+
+/// A box (principal moments about 1 : 2.2 : 2.6 with the beams) with four
+/// beams at skew frames, tumbling at `rate` about its intermediate axis
+/// (plus 1 % about the major one), drifting at (0.3, -0.2, 0.1) m/s; the
+/// beams step with `integrator` (`tests/hook_free_body.rs`,
+/// `tests/hook_game_integrator.rs`).
+pub fn satellite(
+    world: &mut PhysicsWorld,
+    rate: f64,
+    integrator: Integrator,
+) -> (FlexBodySet, RigidBodyHandle) {
+    let body = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
+    world.insert_collider(ColliderBuilder::cuboid(0.4, 0.8, 1.2).density(300.0), Some(body));
+    let mut beams = FlexBodySet::new();
+    let mounts = [
+        (Vector::new(1.0, 0.2, 0.1), Vector::new(0.4, 0.1, 0.0), 3.0, 4000.0, 0.05),
+        (Vector::new(-0.3, 1.0, 0.5), Vector::new(-0.4, 0.3, 0.6), 2.5, 3000.0, -0.04),
+        (Vector::new(0.2, -0.4, 1.0), Vector::new(0.0, -0.8, -0.5), 2.0, 2500.0, 0.03),
+        (Vector::new(0.6, 0.6, -0.8), Vector::new(0.2, 0.5, -1.2), 3.5, 6000.0, 0.06),
+    ];
+    for (axis, origin, length, ei, tip) in mounts {
+        // The radial direction: outward from the centre, normal to the axis.
+        let frame = frame_about(axis, origin, origin).unwrap();
+        beams
+            .insert(
+                satellite_beam(length, ei, tip, integrator),
+                body,
+                frame,
+                &mut world.bodies,
+                &world.colliders,
+            )
+            .unwrap();
+    }
+    beams.set_host_coupling(body, HostCoupling::Free).unwrap();
+    let rb = &mut world.bodies[body];
+    let local = rb.mass_properties().local_mprops.reconstruct_inertia_matrix();
+    let i_local = Matrix3::from_fn(|i, k| f64::from(local.col(k)[i]));
+    let eig = i_local.symmetric_eigen();
+    let mut order = [0, 1, 2];
+    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    let (mid, major) =
+        (eig.eigenvectors.column(order[1]).into_owned(), eig.eigenvectors.column(order[2]).into_owned());
+    let w = (mid + major * 0.01) * rate;
+    rb.set_angvel(Vector::new(w.x as Real, w.y as Real, w.z as Real), true);
+    rb.set_linvel(Vector::new(0.3, -0.2, 0.1), true);
+    (beams, body)
+}
+
+/// `f64` components of a rapier vector.
+pub fn v64(v: Vector) -> Vector3<f64> {
+    Vector3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z))
+}
+
+/// What one step of a free host showed its beam (base-frame components),
+/// recorded from rapier's state: the step's midpoint angular velocity,
+/// the frame origin's midpoint velocity (world) and the base rotation at
+/// the step's midpoint configuration.
+pub struct Seen {
+    pub omega_b: Vector3<f64>,
+    pub origin_velocity: Vector3<f64>,
+    pub base: UnitQuaternion<f64>,
+}
+
+fn rotation64(q: Rotation) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(::nalgebra::Quaternion::new(
+        f64::from(q.w),
+        f64::from(q.x),
+        f64::from(q.y),
+        f64::from(q.z),
+    ))
+}
+
+/// A falling, tumbling box with one skew 3 m beam (first mode 7.8 rad/s),
+/// gravity on or off, its beam stepping with `integrator`, stepped `steps`
+/// times at `dt`: the beam's `q` after every step and what each step
+/// showed it (`tests/hook_free_body.rs`, `tests/hook_game_integrator.rs`).
+pub fn recorded_run(
+    dt: f64,
+    steps: usize,
+    gravity: bool,
+    integrator: Integrator,
+) -> (flexhub_beam::FlexBeam, Vec<DVector<f64>>, Vec<Seen>) {
+    let mut world = PhysicsWorld::new(); // rapier's gravity
+    if !gravity {
+        world.gravity = Vector::ZERO;
+    }
+    world.integration_parameters.dt = dt as Real;
+    let body = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .can_sleep(false)
+            .angvel(Vector::new(0.3, 0.5, -0.4))
+            .linvel(Vector::new(1.0, 2.0, 0.0)),
+    );
+    world.insert_collider(ColliderBuilder::cuboid(0.3, 0.5, 0.7).density(200.0), Some(body));
+    let mut beams = FlexBodySet::new();
+    let start = {
+        let mut b = FlexBeamBuilder::new(3.0, 1.0, 400.0).modes(2).integrator(integrator).build().unwrap();
+        let mut q = DVector::zeros(4);
+        q[0] = 0.05;
+        q[2] = -0.03;
+        b.set_state(0.0, q, DVector::zeros(4), &BaseMotion::default()).unwrap();
+        b
+    };
+    let frame =
+        frame_about(Vector::new(0.3, 1.0, 0.2), Vector::new(1.0, 0.0, 0.4), Vector::new(0.3, 0.1, 0.2))
+            .unwrap();
+    let handle = beams.insert(start.clone(), body, frame, &mut world.bodies, &world.colliders).unwrap();
+    let (f_rot, f_t) = (rotation64(frame.rotation), v64(frame.translation));
+    let (mut qs, mut seen) = (Vec::new(), Vec::new());
+    for _ in 0..steps {
+        let rb = &world.bodies[body];
+        let r_k = rotation64(*rb.rotation());
+        let local_com = v64(rb.mass_properties().local_mprops.local_com);
+        beams.step_world(&mut world).unwrap();
+        let rb = &world.bodies[body];
+        let (w, v) = (v64(rb.angvel()), v64(rb.linvel()));
+        let half = if w.norm() > 0.0 { w * (4.0 * (w.norm() * dt / 8.0).atan() / w.norm()) } else { w };
+        let r_mid = UnitQuaternion::from_scaled_axis(half) * r_k;
+        let arm = r_mid * (f_t - local_com);
+        let base = r_mid * f_rot;
+        seen.push(Seen { omega_b: base.inverse() * w, origin_velocity: v + w.cross(&arm), base });
+        qs.push(beams[handle].beam().state().q.clone());
+    }
+    (start, qs, seen)
 }
