@@ -3,9 +3,10 @@
 //! tight tip tolerance picked SecondOrder; the hook refuses both on a
 //! dynamic host). What `Advice::builder` documents, checked: on a kinematic
 //! host the hook takes any advice as it is; on a dynamic (two-way coupled)
-//! host it takes Linear and Stiffened on the implicit midpoint, which a
-//! scene gets with `[accuracy] models = ["linear", "stiffened"]` and a
-//! `[host] integrator = "implicit-midpoint"`.
+//! host it takes Linear and Stiffened (`[accuracy] models = ["linear",
+//! "stiffened"]`), on a jointed one on the implicit midpoint only (`[host]
+//! integrator = "implicit-midpoint"`), on a free one with either
+//! integrator.
 
 use flexhub_advisor::{advise, AdviceScene};
 use flexhub_rapier::rapier::prelude::*;
@@ -51,7 +52,7 @@ fn run_on_hub(beam: flexhub_beam::FlexBeam, kinematic: bool) -> Result<(), FlexB
 #[test]
 fn the_game_scenes_advice_runs_on_a_kinematic_hub_and_needs_the_midpoint_on_a_dynamic_one() {
     // As shipped (generalized-alpha host): fine on a kinematic hub,
-    // refused by name on a dynamic one.
+    // refused by name on a jointed dynamic one (its first step).
     run_on_hub(advised(GAME), true).expect("a kinematic hub takes the advice as it is");
     let refused = run_on_hub(advised(GAME), false);
     assert!(matches!(refused, Err(FlexBodyError::UnsupportedIntegrator { .. })), "{refused:?}");
@@ -61,4 +62,26 @@ fn the_game_scenes_advice_runs_on_a_kinematic_hub_and_needs_the_midpoint_on_a_dy
         .replace("rho_inf = 0.6", "")
         .replace("[accuracy]", "[accuracy]\nmodels = [\"rigid\", \"linear\", \"stiffened\"]");
     run_on_hub(advised(&dynamic), false).expect("a dynamic hub takes the restricted advice");
+}
+
+/// The game scene's advice as it is (generalized-alpha, the model it
+/// picks) on a free dynamic body (no joint: the free step, whose balance
+/// takes the game integrator; theory page of flexhub-rapier, G1-G5): 120
+/// steps run. Before session 16 it was refused at insertion.
+#[test]
+fn the_game_scenes_advice_runs_as_it_is_on_a_free_dynamic_body() {
+    let beam = advised(GAME);
+    assert_eq!(beam.integrator(), flexhub_beam::Integrator::game(), "the scene's integrator");
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    let body =
+        world.insert_body(RigidBodyBuilder::dynamic().angvel(Vector::new(0.0, 1.0, 0.0)).can_sleep(false));
+    world.insert_collider(ColliderBuilder::ball(0.5).density(2000.0), Some(body));
+    let frame = flexhub_rapier::flex_body::frame_about(Vector::Y, Vector::X, Vector::ZERO).unwrap();
+    let mut bodies = FlexBodySet::new();
+    let handle = bodies.insert(beam, body, frame, &mut world.bodies, &world.colliders).unwrap();
+    for _ in 0..120 {
+        bodies.step_world(&mut world).unwrap();
+    }
+    assert!(bodies[handle].beam().state().time > 1.9, "stepped");
 }

@@ -48,10 +48,12 @@ impl Advice {
     /// for a scene with a section table: see [`Advice::section_builder`]):
     /// the rapier hook takes it as it is on a kinematic or fixed host. A
     /// dynamic (two-way coupled) host steps [`flexhub_beam::Model::Linear`] and
-    /// [`flexhub_beam::Model::Stiffened`] on the implicit midpoint only: for one, write
-    /// the scene with `[accuracy] models = ["rigid", "linear",
-    /// "stiffened"]` and `[host] integrator = "implicit-midpoint"`
-    /// (`tests/advice_on_rapier.rs` of the workspace runs both cases).
+    /// [`flexhub_beam::Model::Stiffened`] only, so write its scene with
+    /// `[accuracy] models = ["rigid", "linear", "stiffened"]`; a free one
+    /// (no joint, no locked axis) takes either integrator, one stepped on
+    /// its spin axis (a jointed hub) the implicit midpoint only (`[host]
+    /// integrator = "implicit-midpoint"`). `tests/advice_on_rapier.rs` of
+    /// the workspace runs these cases.
     #[must_use]
     pub fn builder(&self) -> Option<FlexBeamBuilder> {
         if self.section.is_some() {
