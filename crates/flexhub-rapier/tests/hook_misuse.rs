@@ -376,12 +376,12 @@ fn the_game_integrator_is_refused_on_a_spin_axis_host_and_runs_on_a_free_one() {
     // Before session 16: refused at insertion on every dynamic host. The
     // generalized-alpha step couples to the free host's balance only
     // (theory page, G1-G5): a host stepped on its spin axis (here one
-    // with locked axes) refuses it at the step, before anything moves.
+    // with locked axes, two balanced blades) refuses it at the step,
+    // before anything moves.
     let mut world = PhysicsWorld::new();
-    let hub = y_hub(&mut world, 2000.0, 2.0);
-    let mut beams = FlexBodySet::new();
+    let (mut beams, hub) = rotor(&mut world, kane().integrator(Integrator::game()), 2000.0, 2.0);
     let game = || kane().integrator(Integrator::game()).build().unwrap();
-    let handle = beams.insert(game(), hub, y_up(0.0), &mut world.bodies, &world.colliders).unwrap();
+    let handle = beams.beams_on(hub)[0];
     let err = beams.step_world(&mut world).unwrap_err();
     assert!(
         matches!(err, FlexBodyError::UnsupportedIntegrator { integrator } if integrator == Integrator::game()),
