@@ -222,9 +222,9 @@ fn gap(run: &Samples, reference: &Samples) -> (f64, f64) {
 /// Second order: the game step's gap to the midpoint rule at `dt =
 /// 1/960` (whose own error is `(1/4)^2` of the midpoint's at 1/240,
 /// printed) must shrink by 3 or more (order 1.6) per halving of `dt` from
-/// 1/60 to 1/240 in the modes (measured 4.7e-2, 1.3e-2, 3.7e-3 of the
-/// largest `|q|`, ratios 3.6 and 3.6), and in the host's orientation from
-/// 1/60 to 1/120 (1.7e-4 rad -> 5.4e-5, 3.2). A first-order
+/// 1/60 to 1/240 in the modes (measured 4.6e-2, 1.3e-2, 3.4e-3 of the
+/// largest `|q|`, ratios 3.6 and 3.7), and in the host's orientation from
+/// 1/60 to 1/120 (1.7e-4 rad -> 5.3e-5, 3.3). A first-order
 /// step (the motion sampled at the step's midpoint instead of at the
 /// scheme's time, or the kick left out of the acceleration: theory page)
 /// gives ratios near 2.
@@ -247,8 +247,9 @@ fn the_game_step_converges_at_second_order_to_a_fine_midpoint_reference() {
         assert!(pair[0].0 / pair[1].0 >= 3.0, "q: {:.3e} -> {:.3e}", pair[0].0, pair[1].0);
     }
     // The orientation from 1/60 to 1/120 only: below ~1e-5 rad both
-    // integrators meet the same floor (measured: the midpoint rule's gap
-    // 1.7e-5 at 1/240, 9.8e-6 at 1/480; the game step's 1.9e-5, 1.1e-5),
+    // integrators meet the same floor (measured before main d635ca2: the
+    // midpoint rule's gap 1.7e-5 at 1/240, 9.8e-6 at 1/480; the game
+    // step's 1.9e-5, 1.1e-5; after it 1.6e-5 and 1.7e-5 at 1/240),
     // rapier's f32 orientation rounded every substep in both runs, a
     // random walk of `eps_f32 sqrt(steps substeps)` ~ 5e-6 rad for the
     // reference's 7680 substeps.
