@@ -223,19 +223,24 @@ fn a_beam_origin_off_its_hosts_joint_axis_is_located_at_its_origin() {
 }
 
 #[test]
-fn a_joint_motor_past_the_gain_limit_is_a_warning_in_the_csv() {
+fn a_joint_motor_past_the_gain_limit_is_a_warning_in_the_csv_unless_folded() {
     // the new user's repro (issue 14, U2): the rotor's light hub (density
-    // 100), a velocity motor of damping 2 1/s, dt = 0.01: gain per step
-    // about 6 > 2 (G = 0.0198 J, J = 497 kg m^2, J_N = 1.7 kg m^2 for this
-    // one blade; flexhub-rapier's theory page, "Joint motors"); the
-    // heavy hub at dt = 0.005: about 0.5
+    // 100), a velocity motor of damping 2 1/s, dt = 0.01: explicit gain per
+    // step about 6 > 2 (G = 0.0198 J, J = 497 kg m^2, J_N = 1.7 kg m^2 for
+    // this one blade; flexhub-rapier's theory page, "Joint motors"). The
+    // coupled step folds the hub's motor in (M4-M7): no warning. A second
+    // motorised joint on the hub is not folded: warned; on the heavy hub
+    // at dt = 0.005 its gain is about 0.5: not warned.
     let motor =
         "axis = [0.0, 1.0, 0.0]\nmotor = { target_velocity = 6.0, damping = 2.0, max_torque = 2000.0 }";
+    let second =
+        format!("{motor}\n\n[[joint]]\ntype = \"revolute\"\nbody1 = \"ground\"\nbody2 = \"hub\"\n{motor}");
     let light =
         GOOD.replacen("density = 2000.0", "density = 100.0", 1).replacen("dt = 0.005", "dt = 0.01", 1);
     for (text, warned) in [
-        (light.replacen("axis = [0.0, 1.0, 0.0]", motor, 1), true),
-        (GOOD.replacen("axis = [0.0, 1.0, 0.0]", motor, 1), false),
+        (light.replacen("axis = [0.0, 1.0, 0.0]", motor, 1), false),
+        (light.replacen("axis = [0.0, 1.0, 0.0]", &second, 1), true),
+        (GOOD.replacen("axis = [0.0, 1.0, 0.0]", &second, 1), false),
     ] {
         let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("motor_gain.toml");
         std::fs::write(&path, &text).expect("writes the scene");
@@ -243,7 +248,10 @@ fn a_joint_motor_past_the_gain_limit_is_a_warning_in_the_csv() {
             Command::new(env!("CARGO_BIN_EXE_flexhub")).arg("simulate").arg(&path).output().expect("runs");
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         let csv = String::from_utf8(out.stdout).expect("utf-8");
-        assert_eq!(csv.contains("hub: joint motor gain per step"), warned, "{csv}");
+        assert_eq!(csv.contains("hub: joint motor gain per step"), warned, "{text}\n{csv}");
+        if warned {
+            assert!(csv.contains("does not fold in"), "{csv}");
+        }
     }
 }
 

@@ -1,13 +1,16 @@
 //! What `FlexBodySet::step_world` checks of a spin-axis host's joints
 //! (issue 14, item 3): a beam frame whose `z` is not along the host's
 //! revolute joint axis is refused (`FrameOffJointAxis`), and a joint
-//! motor whose explicit gain per step `G / J_N` passes the analysis'
-//! stability limit 2 is a warning (`MotorGainTooHigh`, an error in strict
-//! mode; theory page, "Joint motors").
-//! The bound is checked against the motion itself: the same rotor stepped
-//! with the low-level `FlexBodySet::step` (which cannot see joints) falls
-//! into a step-to-step oscillation of the hub rate above the limit and
-//! settles below it.
+//! motor the coupled step does not fold in (theory page, "Joint motors":
+//! here a second motor on the host's axis) whose explicit gain per step
+//! `G / J_N` passes the analysis' stability limit 2 is a warning
+//! (`MotorGainTooHigh`, an error in strict mode).
+//! The bound is checked against the motion of an explicit motor: the same
+//! rotor with its one motor stepped with the low-level `FlexBodySet::step`
+//! (which cannot see joints, so rapier applies the motor after the coupled
+//! step) falls into a step-to-step oscillation of the hub rate above the
+//! limit and settles below it. With `step_world` that motor is folded in
+//! and settles at every gain (`tests/hook_motor_fold.rs`).
 //! `cargo test --release -p flexhub-rapier --test hook_joints -- --ignored --nocapture` prints the scan.
 use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::{frame_about, rotor_frames, FlexBodyError, FlexBodySet, FlexBodyWarning};
@@ -18,12 +21,13 @@ use flexhub_rapier::rapier::prelude::*;
 /// velocity motor to 6 rad/s of `damping` \[1/s\] (acceleration-based,
 /// 2000 N m at most), two 5 m blades (10 kg/m, EI 1e6 N m^2, 4 modes,
 /// omega_1 = 44.5 rad/s) at `frames`, default gravity, started at
-/// 6 rad/s (the motor only holds the speed).
-fn rotor(
+/// 6 rad/s (the motor only holds the speed); `motors` such joints.
+fn rotor_with(
     dt: f32,
     density: f32,
     damping: f32,
     frames: &[Pose],
+    motors: usize,
 ) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
     let mut world = PhysicsWorld::new();
     world.integration_parameters.dt = dt;
@@ -35,8 +39,10 @@ fn rotor(
             .can_sleep(false),
     );
     world.insert_collider(ColliderBuilder::ball(0.3).density(density), Some(hub));
-    let joint = RevoluteJointBuilder::new(Vector::Y).motor_velocity(6.0, damping).motor_max_force(2000.0);
-    world.insert_impulse_joint(ground, hub, joint);
+    for _ in 0..motors {
+        let joint = RevoluteJointBuilder::new(Vector::Y).motor_velocity(6.0, damping).motor_max_force(2000.0);
+        world.insert_impulse_joint(ground, hub, joint);
+    }
     let mut bodies = FlexBodySet::new();
     for &frame in frames {
         let beam = FlexBeamBuilder::new(5.0, 10.0, 1.0e6).hub_radius(0.3).modes(4).build().expect("beam");
@@ -45,21 +51,32 @@ fn rotor(
     (world, bodies, hub)
 }
 
+/// The rotor with one motor.
+fn rotor(
+    dt: f32,
+    density: f32,
+    damping: f32,
+    frames: &[Pose],
+) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
+    rotor_with(dt, density, damping, frames, 1)
+}
+
 fn y_up_frames() -> Vec<Pose> {
     rotor_frames(Vector::Y, Vector::X, Vector::ZERO, 2).expect("frames")
 }
 
-/// The motor's gain per step that `step_world` reports at its first step
-/// (its warning; 0 if none), and that strict mode refuses it.
+/// The gain per step that `step_world` reports at its first step for the
+/// motor it does not fold in, a second one on the rotor's joint axis (its
+/// warning; 0 if none), and that strict mode refuses it.
 fn reported_gain(dt: f32, density: f32, damping: f32) -> f64 {
-    let (mut world, mut bodies, _) = rotor(dt, density, damping, &y_up_frames());
+    let (mut world, mut bodies, _) = rotor_with(dt, density, damping, &y_up_frames(), 2);
     bodies.step_world(&mut world).expect("a warning, not an error");
     let gain = match bodies.warnings().first() {
         None => 0.0,
         Some(&FlexBodyWarning::MotorGainTooHigh { gain, .. }) => gain,
         Some(w) => panic!("unexpected warning {w}"),
     };
-    let (mut world, mut bodies, hub) = rotor(dt, density, damping, &y_up_frames());
+    let (mut world, mut bodies, hub) = rotor_with(dt, density, damping, &y_up_frames(), 2);
     bodies.set_strict(true);
     let before = *world.bodies[hub].position();
     match bodies.step_world(&mut world) {
@@ -170,7 +187,7 @@ fn a_motor_past_the_gain_limit_is_flagged_and_alternates() {
         assert!(alt > ALTERNATING, "dt {dt} density {density} damping {damping}: alternation {alt}");
     }
     // the message gives the limits
-    let (mut world, mut bodies, _) = rotor(1.0 / 60.0, 100.0, 2.0, &y_up_frames());
+    let (mut world, mut bodies, _) = rotor_with(1.0 / 60.0, 100.0, 2.0, &y_up_frames(), 2);
     bodies.step_world(&mut world).expect("a warning");
     let msg = bodies.warnings()[0].to_string();
     assert!(msg.contains("stability limit 2") && msg.contains("dt <="), "{msg}");
@@ -186,7 +203,7 @@ fn a_motor_within_the_gain_limit_is_accepted_and_settles() {
         assert_eq!(reported_gain(dt, density, damping), 0.0, "dt {dt} density {density} damping {damping}");
         let alt = alternation(dt, density, damping);
         assert!(alt < SETTLED, "dt {dt} density {density} damping {damping}: alternation {alt}");
-        let (mut world, mut bodies, _) = rotor(dt, density, damping, &y_up_frames());
+        let (mut world, mut bodies, _) = rotor_with(dt, density, damping, &y_up_frames(), 2);
         for _ in 0..60 {
             bodies.step_world(&mut world).expect("accepted");
         }

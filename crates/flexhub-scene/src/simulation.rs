@@ -286,7 +286,7 @@ impl Simulation {
                     let name =
                         self.body_names.iter().find(|(_, h)| h == body).map_or("?", |(n, _)| n.as_str());
                     // (no commas: the text is one CSV field)
-                    (name, format!("{name}: joint motor gain per step {gain:.3} > 2 (the hub rate's step-to-step error grows {:.2}x per step; dt <= {limit_dt:.3e} s)", gain - 1.0))
+                    (name, format!("{name}: joint motor gain per step {gain:.3} > 2 (a motor the coupled step does not fold in: the hub rate's step-to-step error grows {:.2}x per step; dt <= {limit_dt:.3e} s)", gain - 1.0))
                 }
                 other => ("", name_handles(&other.to_string(), names)),
             };

@@ -56,7 +56,10 @@ pub enum FlexBodyWarning {
         /// The limit \[-\].
         limit: f64,
     },
-    /// A joint motor on a spin-axis host's revolute joint whose explicit
+    /// A joint motor on a spin-axis host's revolute joint that the coupled
+    /// step does not fold in (a second motor on the host, or one whose rigid
+    /// substep map reverses the rate: theory page, "Joint motors", M4-M7),
+    /// so that rapier applies it after the coupled step, and whose explicit
     /// gain per step `G / J_N` passes [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) = 2, where the
     /// linear analysis has the hub rate alternate from step to step
     /// (theory page, "Joint motors"); seen by
@@ -265,7 +268,7 @@ impl crate::FlexBodySet {
 
     /// Strict mode: a beam past the small-deflection limit makes the
     /// step return [`FlexBodyError::LargeDeflection`] (after the step)
-    /// instead of a warning, and a joint motor past
+    /// instead of a warning, and a joint motor not folded into the coupled step past
     /// [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) makes
     /// [`FlexBodySet::step_world`](crate::FlexBodySet::step_world) return [`FlexBodyError::MotorGainTooHigh`]
     /// (before the step) (default `false`).

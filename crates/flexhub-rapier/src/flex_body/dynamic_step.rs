@@ -8,7 +8,9 @@
 //! and the frame origin's velocity change, extrapolated to the step (H8).
 
 use super::checks::AXIS_TOLERANCE;
+use super::composite::{Exchange, Mobility};
 use super::free_coupling::{ElasticMidpoint, FreeMotion};
+use super::motor::MotorLaw;
 use super::set::{slot, slot_mut, Host, Slot};
 use super::{FlexBodyError, StepRate};
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
@@ -162,25 +164,20 @@ pub(super) fn step_dynamic(
         _ => omega_cur,
     };
     let start = if (start * h).abs() <= MAX_RATE_STEP { start } else { omega_cur };
-    let balance = Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None, start };
-    let w = match host.mobility {
-        Some(mobility) => {
-            let (w, exchange) = super::composite::solve_exchanged(
-                slots,
-                handles,
-                (body, &mobility, host.exchange),
-                &balance,
-                h,
-                (&a, o),
-            )?;
-            host.exchange = exchange;
-            w
-        }
-        None => {
-            host.exchange = super::composite::Exchange::default();
-            solve_rate(slots, handles, body, &balance, h)?
-        }
+    let motor = host.motor.map(|m| m.law);
+    let mut balance = Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None, start, motor };
+    let solve = |slots: &mut [Slot], exchange: &mut Exchange, balance: &Balance| {
+        solve_balance(slots, (handles, body), (host.mobility, exchange), balance, (h, &a, o))
     };
+    let mut w = solve(slots, &mut host.exchange, &balance)?;
+    // (a motor past its force bound: its impulse held there, M7)
+    if let Some(held) = motor.and_then(|m| m.saturated_at(w, omega_cur)) {
+        balance.motor = Some(held);
+        w = solve(slots, &mut host.exchange, &balance)?;
+    }
+    if let (Some(folded), Some(law)) = (&mut host.motor, balance.motor) {
+        folded.impulse = Some(law.impulse(w, omega_cur));
+    }
     let exchanged = host.mobility.is_some();
     check_rate(body, h, w, StepRate::CoupledHubRate)?;
     check_inertia(slots, handles, body, (j, j - rigid_beams), &a)?;
@@ -226,6 +223,35 @@ pub(super) fn step_dynamic(
         rb.apply_impulse_at_point(vec_out(&impulse), vec_out(&o), true);
     }
     Ok(())
+}
+
+/// The balance solved for the hub rate, with the composite's exchange
+/// when the host is part of one (H11) and without otherwise.
+fn solve_balance(
+    slots: &mut [Slot],
+    (handles, body): (&[super::FlexBodyHandle], RigidBodyHandle),
+    (mobility, exchange): (Option<Mobility>, &mut Exchange),
+    balance: &Balance,
+    (h, a, o): (f64, &Vector3<f64>, Vector3<f64>),
+) -> Result<f64, FlexBodyError> {
+    match mobility {
+        Some(mobility) => {
+            let (w, solved) = super::composite::solve_exchanged(
+                slots,
+                handles,
+                (body, &mobility, *exchange),
+                balance,
+                h,
+                (a, o),
+            )?;
+            *exchange = solved;
+            Ok(w)
+        }
+        None => {
+            *exchange = Exchange::default();
+            solve_rate(slots, handles, body, balance, h)
+        }
+    }
 }
 
 /// One beam's motion for the step (H8): the host's angular velocity and
@@ -317,6 +343,8 @@ pub(super) struct Balance {
     axis: Option<Vector3<f64>>,
     /// Newton's first rate \[rad/s\].
     start: f64,
+    /// The folded joint motor's impulse (M6), solved with the rate.
+    motor: Option<MotorLaw>,
 }
 
 impl Balance {
@@ -347,10 +375,15 @@ fn residual(
     h: f64,
     (w, slope): (f64, bool),
 ) -> Result<(f64, f64, f64), FlexBodyError> {
-    let Balance { j, omega_cur, previous, carry, torque, axis, .. } = *balance;
+    let Balance { j, omega_cur, previous, carry, torque, axis, motor, .. } = *balance;
     let mut f = j * (w - omega_cur) - previous - carry - h * torque;
     let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
     let mut df = if slope { j } else { f64::NAN };
+    if let Some(m) = motor {
+        // (the host takes -along lambda: M6)
+        let lambda = m.impulse(w, omega_cur);
+        (f, size, df) = (f + m.along * lambda, size + lambda.abs(), df + m.along * m.slope);
+    }
     for &handle in handles {
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let wk = &mut b.work;

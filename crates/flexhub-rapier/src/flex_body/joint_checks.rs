@@ -3,9 +3,11 @@
 //! call that sees them): no joint that welds the host, every beam's frame
 //! `z` along the axis of a revolute joint of its host, and the explicit gain of that joint's
 //! motor within the coupled step's stability bound (theory page, "Joint
-//! motors"). Multibody joints are not read.
+//! motors", M3) when the coupled step does not fold the motor in
+//! ([`super::motor`], M4-M7). Multibody joints are not read.
 
 use super::checks::AXIS_TOLERANCE;
+use super::motor::folded_joint;
 use super::set::{slot, Host, Slot};
 use super::FlexBodySet;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
@@ -54,7 +56,9 @@ impl FlexBodySet {
     /// for each of its enabled revolute impulse joints, every beam's frame `z` along the
     /// joint's free axis ([`FlexBodyError::FrameOffJointAxis`]) and its
     /// origin on the axis line ([`FlexBodyError::OriginOffJointAxis`]);
-    /// a motor on that axis whose explicit gain per step passes
+    /// a motor on that axis that the step does not fold in (theory page,
+    /// "Joint motors": a second motor on the host, or one whose rigid
+    /// substep map reverses the rate) whose explicit gain per step passes
     /// [`MOTOR_GAIN_LIMIT`] at the world's `dt` is returned as a warning
     /// (an error in strict mode).
     ///
@@ -112,6 +116,8 @@ pub(super) fn check_joints(
     let Some(rb) = bodies.get(body) else { return Ok(None) };
     let mut warning = None;
     let pose = iso(rb.position());
+    // (the motor the coupled step folds in is implicit: no gain bound)
+    let folded = folded_joint(bodies, joints, body, (h, substeps));
     for (b1, b2, handle, joint) in joints.attached_joints(body) {
         if b1 == b2 || !joint.data.is_enabled() {
             continue;
@@ -141,6 +147,9 @@ pub(super) fn check_joints(
             check_origin(b, (beam, body, handle), &(pose * b.frame).translation.vector, (&anchor, &axis))?;
         }
         let other = bodies.get(if b1 == body { b2 } else { b1 });
+        if folded == Some(handle) {
+            continue;
+        }
         if let Err((gain, limit_dt)) =
             check_motor(joint, k, (rb, &pose, &axis), other, host, slots, (h, substeps))
         {

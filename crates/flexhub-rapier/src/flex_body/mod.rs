@@ -104,11 +104,14 @@
 //!   welded by a joint that locks all its rotations ([`FlexBodyError::HostWelded`]), a beam whose
 //!   frame `z` is not along the free axis of a revolute impulse joint of
 //!   its host ([`FlexBodyError::FrameOffJointAxis`]) or whose origin is
-//!   off that axis ([`FlexBodyError::OriginOffJointAxis`]), and warns about a motor on that joint whose explicit gain per step
+//!   off that axis ([`FlexBodyError::OriginOffJointAxis`]). It folds the
+//!   host's joint motor into the coupled step (implicit, no step limit;
+//!   theory page, "Joint motors", M4-M7) and warns about a motor on such a
+//!   joint that it does not fold (a second one on the host) whose explicit gain per step
 //!   passes [`MOTOR_GAIN_LIMIT`] ([`FlexBodyWarning::MotorGainTooHigh`], an
-//!   error in strict mode: the hub rate alternates every step; theory
-//!   page, "Joint motors"). The
-//!   low-level [`FlexBodySet::step`] cannot see joints and checks neither.
+//!   error in strict mode: the hub rate alternates every step). The
+//!   low-level [`FlexBodySet::step`] cannot see joints: it neither folds
+//!   motors (rapier applies them after the coupled step) nor checks.
 //!
 //! On a dynamic host the step must resolve the beams' lowest bending
 //! mode and the hub's turn: `omega_1 dt <= 2` and `|Omega| dt <= 2`
@@ -170,6 +173,7 @@ mod free_step;
 mod handle;
 mod impulse;
 mod joint_checks;
+mod motor;
 mod prescribed_step;
 mod render;
 mod rounding;

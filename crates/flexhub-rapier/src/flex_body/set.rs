@@ -7,6 +7,7 @@ use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
 use super::free_coupling::{FreeCoupling, FreeMotion};
 use super::free_step::{FreeStepWork, HostCoupling};
 use super::joint_checks::check_hosts;
+use super::motor::{fold_motors, FoldedMotor};
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, rb_rotation, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{
@@ -53,6 +54,9 @@ pub(super) struct Host {
     pub(super) carry_free: Vector3<f64>,
     /// A free host's centre of mass at the last solved velocity less rapier's (`free_step`) \[m\].
     pub(super) path_shift: Vector3<f64>,
+    /// The joint motor the coupled step folds in (theory page, M4-M7): known while
+    /// [`FlexBodySet::step_world`] steps, `None` otherwise.
+    pub(super) motor: Option<FoldedMotor>,
 }
 
 impl Host {
@@ -211,6 +215,7 @@ impl FlexBodySet {
                 free_h: None,
                 carry_free: Vector3::zeros(),
                 path_shift: Vector3::zeros(),
+                motor: None,
             };
             self.hosts.insert(body, host);
         } else if dynamic && self.hosts[&body].spin_axis_only(rb) {
@@ -457,8 +462,12 @@ impl FlexBodySet {
     ///
     /// Before the step it checks each spin-axis host's revolute impulse
     /// joints ([`FlexBodySet::check_joints`]): no joint welding it, every beam's frame `z` along
-    /// the joint's axis and its origin on it, and the joint's motor within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint
-    /// motors"; else a warning, [`FlexBodyWarning::MotorGainTooHigh`]).
+    /// the joint's axis and its origin on it, and a motor it does not fold in within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint
+    /// motors"; else a warning, [`FlexBodyWarning::MotorGainTooHigh`]). The
+    /// host's (first) joint motor is folded into the coupled step: its
+    /// impulse is solved with the hub rate, given to the joint's other body
+    /// in reaction, and the motor is switched off for rapier's step and put
+    /// back exactly after it (M4-M7).
     ///
     /// # Errors
     /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`],
@@ -492,14 +501,29 @@ impl FlexBodySet {
                     composite(&world.bodies, &world.impulse_joints, body, (&a, &o), &mut host.members);
             }
         }
+        // The motor each host's step folds in (theory page, "Joint motors").
+        fold_motors(world, hosts, slots, (dt, substeps));
         let stepped = self.step(f64::from(world.integration_parameters.dt), world.gravity, &mut world.bodies);
         for host in self.hosts.values_mut() {
             host.jointed = None;
             host.mobility = None;
+            if stepped.is_err() {
+                host.motor = None;
+            }
         }
         stepped?;
         self.warnings.extend(motors);
+        // The folded motors' reactions, and the motors off for rapier's
+        // step only (nothing fallible until they are back).
+        for motor in self.hosts.values().filter_map(|h| h.motor.as_ref()) {
+            motor.switch_off(world);
+        }
         world.step();
+        for host in self.hosts.values_mut() {
+            if let Some(motor) = host.motor.take() {
+                motor.restore(world);
+            }
+        }
         for (&body, host) in &mut self.hosts {
             if let (Some(stamp), Some(rb)) = (&mut host.stamp, world.bodies.get(body)) {
                 stamp.after_world(rb);
