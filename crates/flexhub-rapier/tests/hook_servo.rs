@@ -6,7 +6,8 @@
 //! gravity) are therefore taken into the coupled step and pre-compensated
 //! in the rate written back, with the share rapier's 4 solver substeps
 //! apply before the hub moves (module docs of `flexhub_rapier::flex_body`,
-//! "Limits"). Joint motors cannot be read. These tests pin down the
+//! "Limits"). The host's joint motor is folded into the coupled step by
+//! `step_world` (theory page, "Joint motors", M4-M7). These tests pin down the
 //! measured stable ranges ("stable": energy gain below 10 % over 10 s;
 //! `cargo test --release -p flexhub-rapier --test hook_servo -- --ignored --nocapture`
 //! prints the scans):
@@ -19,8 +20,13 @@
 //!   k = 1e4);
 //! * the moderate rapier position servo of `examples/hook_arm.rs`
 //!   (k = 2e3 N m/rad, d = 4e2 N m s/rad) tracks its target and its
-//!   response does not grow (rapier motors: stable only with d = 1e2-4e2
-//!   for k <= 2e3, d = 1e2 up to k = 1e4, never at k = 4e4 or d = 0);
+//!   response does not grow; folded, stiff and undamped ones are bounded
+//!   too (every (k, d) of the scan, k = 5e2-4e4 1/s^2, d = 0-4e3 1/s:
+//!   the last third's tip peak within 1.5 % of the first two thirds',
+//!   the servo's periodic forced response; before the fold, rapier's
+//!   motor acting after the coupled step was stable only with
+//!   d = 1e2-4e2 for k <= 2e3, d = 1e2 up to k = 1e4, never at k = 4e4
+//!   or d = 0);
 //! * an unbalanced arm swinging freely under gravity gains no energy
 //!   beyond the bounded `O(omega h)` oscillation of rapier's first-order
 //!   integrator (`omega` the pendulum frequency).
@@ -179,6 +185,22 @@ fn moderate_rapier_position_servo_tracks_its_target() {
     assert!(run.tracking.late <= 0.25, "tracking error {}", run.tracking.late);
 }
 
+/// Folded into the coupled step, rapier's position servo is bounded where
+/// it grew when rapier applied it after the step (undamped, stiff, and
+/// overdamped: `A <= 0`, its law at the floor of M5): the response of the
+/// last third grows by less than `STABLE_GAIN` over the first two thirds'.
+#[test]
+fn stiff_undamped_and_overdamped_folded_servos_are_bounded() {
+    for (k, d) in [(1.0e4, 0.0), (4.0e4, 0.0), (4.0e4, 1.0e2), (2.0e3, 1.0e3), (5.0e2, 4.0e3)] {
+        let run = arm(Some((k, d)), DT).expect("diverged");
+        println!(
+            "arm servo k = {k:e}, d = {d:e}: peak tip {:.3e} / {:.3e} m, tracking error {:.3e} / {:.3e} rad",
+            run.tip.early, run.tip.late, run.tracking.early, run.tracking.late
+        );
+        assert!(run.tip.late <= (1.0 + STABLE_GAIN) * run.tip.early, "k {k} d {d}: response grows");
+    }
+}
+
 #[test]
 fn unbalanced_arm_under_gravity_gains_no_energy() {
     let run = arm(None, DT).expect("diverged");
@@ -219,8 +241,8 @@ fn servo_stability_limits() {
         let row: Vec<String> = [0.0f32, 1e2, 4e2, 1e3, 4e3]
             .iter()
             .map(|&d| {
-                let ok =
-                    arm(Some((k, d)), DT).is_some_and(|r| r.tip.late <= r.tip.early && r.tip.early < 1.0);
+                let ok = arm(Some((k, d)), DT)
+                    .is_some_and(|r| r.tip.late <= (1.0 + STABLE_GAIN) * r.tip.early && r.tip.early < 1.0);
                 format!("d {d:>5}: {}", if ok { "stable" } else { "UNSTABLE" })
             })
             .collect();

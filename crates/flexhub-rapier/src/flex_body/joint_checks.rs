@@ -57,8 +57,7 @@ impl FlexBodySet {
     /// joint's free axis ([`FlexBodyError::FrameOffJointAxis`]) and its
     /// origin on the axis line ([`FlexBodyError::OriginOffJointAxis`]);
     /// a motor on that axis that the step does not fold in (theory page,
-    /// "Joint motors": a second motor on the host, or one whose rigid
-    /// substep map reverses the rate) whose explicit gain per step passes
+    /// "Joint motors": a second motor on the host) whose explicit gain per step passes
     /// [`MOTOR_GAIN_LIMIT`] at the world's `dt` is returned as a warning
     /// (an error in strict mode).
     ///
@@ -117,7 +116,7 @@ pub(super) fn check_joints(
     let mut warning = None;
     let pose = iso(rb.position());
     // (the motor the coupled step folds in is implicit: no gain bound)
-    let folded = folded_joint(bodies, joints, body, (h, substeps));
+    let folded = folded_joint(bodies, joints, body);
     for (b1, b2, handle, joint) in joints.attached_joints(body) {
         if b1 == b2 || !joint.data.is_enabled() {
             continue;

@@ -91,22 +91,27 @@ type Vec3Mask = [bool; 3];
 
 /// The joint whose motor the fold takes for `body`: the first of its
 /// enabled impulse joints ([`ImpulseJointSet::attached_joints`]' order)
-/// with a motor on its one free rotation ([`driven_axis`]) whose rigid
-/// substep map keeps the rate's sign ([`rapier_map`], `A > 0`). Other
-/// motors on the host stay rapier's (explicit, `check_joints`' gain bound).
+/// with a motor on its one free rotation ([`driven_axis`]) between two
+/// bodies of which one moves. Other motors on the host stay rapier's
+/// (explicit, `check_joints`' gain bound).
 pub(super) fn folded_joint(
     bodies: &RigidBodySet,
     joints: &ImpulseJointSet,
     body: RigidBodyHandle,
-    (h, substeps): (f64, usize),
 ) -> Option<ImpulseJointHandle> {
     joints.attached_joints(body).find_map(|(b1, b2, handle, joint)| {
         let k = driven_axis(joint).filter(|_| b1 != b2)?;
-        let row = row_inertia(bodies, (b1, b2), &axis_of(bodies, joint, b1, k)?)?;
-        let (a, _) = rapier_map(&joint.data.motors[3 + k], row, 0.0, (h, substeps));
-        (a > 0.0).then_some(handle)
+        row_inertia(bodies, (b1, b2), &axis_of(bodies, joint, b1, k)?).map(|_| handle)
     })
 }
+
+/// The smallest share `A` of the start rate's error the fold's law leaves
+/// after a step on the rigid row (M5): a motor whose rigid map has
+/// `A <= MAP_FLOOR` (rapier's substeps remove the whole error, or reverse
+/// it by `|A|`) is taken as the law with `A = MAP_FLOOR` (its `D` at most
+/// `1e6 J_row`), which leaves the rigid rate off rapier's by at most
+/// `(|A| + MAP_FLOOR) |u_0 - v_eff|`.
+pub(super) const MAP_FLOOR: f64 = 1e-6;
 
 /// The world axis of the joint's free rotation `k` (frame 1's).
 fn axis_of(
@@ -214,12 +219,11 @@ impl FoldedMotor {
         let motor = &joint.data.motors[3 + k];
         let d0 = if motor.stiffness > 0.0 { angle_to_target(bodies, joint, (b1, b2), k)? } else { 0.0 };
         let (map_a, map_b) = rapier_map(motor, row, d0, step);
-        if !(map_a > 0.0) {
-            return None;
-        }
         // lambda = D (u - v_eff) reproduces u_N on the rigid row (M5)
-        let d = row * (1.0 - map_a) / map_a;
+        let floor = map_a.max(MAP_FLOOR);
+        let d = row * (1.0 - floor) / floor;
         let v_eff = map_b / (1.0 - map_a);
+
         let (host, rb_other) = (bodies.get(body)?, bodies.get(other)?);
         // the other body answers the impulse as rapier's row has it
         let d_other = d / (1.0 + d * mobility(rb_other, &n));
@@ -276,7 +280,7 @@ pub(super) fn fold_motors(
         }
         let Some(b) = host.beams.first().and_then(|&h| super::set::slot(slots, h)) else { continue };
         let a = (iso(rb.position()) * b.frame).rotation * Vector3::z();
-        let Some(handle) = folded_joint(&world.bodies, &world.impulse_joints, body, step) else { continue };
+        let Some(handle) = folded_joint(&world.bodies, &world.impulse_joints, body) else { continue };
         let Some(joint) = world.impulse_joints.get(handle) else { continue };
         let Some(k) = driven_axis(joint) else { continue };
         host.motor = FoldedMotor::of(&world.bodies, (handle, joint, k), body, &a, step);
@@ -336,14 +340,19 @@ mod tests {
         }
         let motor = world.impulse_joints.get(handle).expect("joint").data.motors[3 + k];
         let hs = DT / SUBSTEPS as f64;
-        let (erp, f) =
-            coefficients(&motor, 1.0 / (mobility(rb, &a) + mobility(&world.bodies[other], &a)), hs);
+        let row = 1.0 / (mobility(rb, &a) + mobility(&world.bodies[other], &a));
+        let (erp, f) = coefficients(&motor, row, hs);
+        let (map_a, _) = rapier_map(&motor, row, 0.0, (DT, SUBSTEPS));
         world.step();
         let rapier = f64::from(world.bodies[hub].angvel().z);
         let u = rapier.abs().max(w.abs()).max(w_cur.abs()) + law_rate_of(&world, other);
         let n = SUBSTEPS as f64;
-        let bound =
-            64.0 * f64::from(f32::EPSILON) * u + n * (n + 1.0) / 2.0 * erp * f * (hs * u).powi(3) / 12.0;
+        // (a law at the floor: off rapier's by (floor - A) |u_0 - v_eff|, with
+        // u_0 - v_eff = (u_0 - u_N) / (1 - A) on the rigid row)
+        let floor = (MAP_FLOOR - map_a).max(0.0) * (w_cur - rapier).abs() / (1.0 - map_a);
+        let bound = 64.0 * f64::from(f32::EPSILON) * u
+            + n * (n + 1.0) / 2.0 * erp * f * (hs * u).powi(3) / 12.0
+            + floor;
         (rapier, w, bound)
     }
 
@@ -365,6 +374,9 @@ mod tests {
             RevoluteJointBuilder::new(Vector::Z)
                 .motor_position(-0.5, 1.0e3, 10.0)
                 .motor_model(MotorModel::ForceBased),
+            // rapier's substeps reverse the rate's error (A = -5.3e-4: the
+            // servo of tests/hook_servo.rs' scan at d = 1e3)
+            RevoluteJointBuilder::new(Vector::Z).motor_position(0.3, 2.0e3, 1.0e3),
             // saturated in every substep
             RevoluteJointBuilder::new(Vector::Z).motor_velocity(6.0, 50.0).motor_max_force(1.0),
         ];
