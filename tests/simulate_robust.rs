@@ -112,14 +112,24 @@ fn a_step_error_names_the_scenes_beam() {
 
 #[test]
 fn a_step_error_names_the_scenes_host() {
-    // The Y-up rotor on a hub of almost no mass: its rate runs away and
-    // the coupled step refuses it, naming the host.
+    // The Y-up rotor on a hub of almost no mass. Its rate ran away under
+    // rapier's motor after the coupled step (an explicit gain per step far
+    // past 2); folded into the coupled step (flexhub-rapier's theory page,
+    // "Joint motors", M4-M7) the motor spins it up to its 6 rad/s: the
+    // energy at 5 s is the rigid rotor's 1/2 J 6^2 (J = 993 kg m^2) within
+    // 1 % (measured 17823 J of 17874 J). A step too long for its beams is
+    // refused, naming the host.
     let text = std::fs::read_to_string(scene("rotor_y_up.toml")).expect("reads");
     let light = text.replacen("density = 2000.0", "density = 0.001", 1);
     assert_ne!(light, text);
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("robust_light_hub.toml");
     std::fs::write(&path, light).expect("writes");
     let out = simulate(&[path.to_str().expect("utf-8")], Duration::from_secs(120));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let spun = 0.5 * 993.0 * 36.0;
+    let energy = last_value(&out, "energy");
+    assert!((energy - spun).abs() <= 0.01 * spun, "energy {energy} J at 5 s, the spun-up rotor's {spun} J");
+    let out = simulate(&[path.to_str().expect("utf-8"), "--dt", "0.05"], Duration::from_secs(120));
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("host `hub`"), "{err}");

@@ -125,8 +125,10 @@ fn rapiers_default_step_and_a_typed_third_of_a_row_run() {
     let stat = 9.81 * 10.0 * 5.0_f64.powi(4) / (8.0 * 1.0e6);
     let droop = (0..t.rows.len()).map(|r| -t.num(r, "blade_a.tip_outofplane")).fold(0.0, f64::max);
     assert!(droop > stat && droop < 2.5 * stat, "droop {droop} m, static {stat} m");
-    // ... but its velocity motor, sized for 5 ms, is past the gain limit at 1/60: said on every row.
-    assert!(t.rows[1..].iter().all(|r| r["warnings"].starts_with("hub: joint motor gain per step")));
+    // ... and its velocity motor, sized for 5 ms (an explicit gain past the
+    // limit 2 at 1/60), is folded into the coupled step (flexhub-rapier's
+    // theory page, "Joint motors", M4-M7): no warning on any row.
+    assert!(t.rows.iter().all(|r| r["warnings"].is_empty()));
     let t = simulate_with("rotor_y_up.toml", &["--t-end", "0.5", "--dt", "0.00333333333"]);
     assert_eq!(t.rows.len(), 51);
     for r in 0..t.rows.len() {

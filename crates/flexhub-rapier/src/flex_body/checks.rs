@@ -57,8 +57,8 @@ pub enum FlexBodyWarning {
         limit: f64,
     },
     /// A joint motor on a spin-axis host's revolute joint that the coupled
-    /// step does not fold in (a second motor on the host: theory page,
-    /// "Joint motors", M4-M7),
+    /// step does not fold in (to a dynamic body, or a second motor on the
+    /// host: theory page, "Joint motors", M4-M7),
     /// so that rapier applies it after the coupled step, and whose explicit
     /// gain per step `G / J_N` passes [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) = 2, where the
     /// linear analysis has the hub rate alternate from step to step

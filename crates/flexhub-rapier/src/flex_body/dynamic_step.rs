@@ -165,18 +165,10 @@ pub(super) fn step_dynamic(
     };
     let start = if (start * h).abs() <= MAX_RATE_STEP { start } else { omega_cur };
     let motor = host.motor.map(|m| m.law);
-    let mut balance = Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None, start, motor };
-    let solve = |slots: &mut [Slot], exchange: &mut Exchange, balance: &Balance| {
-        solve_balance(slots, (handles, body), (host.mobility, exchange), balance, (h, &a, o))
-    };
-    let mut w = solve(slots, &mut host.exchange, &balance)?;
-    // (a motor past its force bound: its impulse held there, M7)
-    if let Some(held) = motor.and_then(|m| m.saturated_at(w, omega_cur)) {
-        balance.motor = Some(held);
-        w = solve(slots, &mut host.exchange, &balance)?;
-    }
-    if let (Some(folded), Some(law)) = (&mut host.motor, balance.motor) {
-        folded.impulse = Some(law.impulse(w, omega_cur));
+    let balance = Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None, start, motor };
+    let w = solve_balance(slots, (handles, body), (host.mobility, &mut host.exchange), &balance, (h, &a, o))?;
+    if let (Some(folded), Some(law)) = (&mut host.motor, motor) {
+        folded.impulse = Some(law.impulse(w, omega_cur).0);
     }
     let exchanged = host.mobility.is_some();
     check_rate(body, h, w, StepRate::CoupledHubRate)?;
@@ -380,9 +372,9 @@ fn residual(
     let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
     let mut df = if slope { j } else { f64::NAN };
     if let Some(m) = motor {
-        // (the host takes -along lambda: M6)
-        let lambda = m.impulse(w, omega_cur);
-        (f, size, df) = (f + m.along * lambda, size + lambda.abs(), df + m.along * m.slope);
+        // (the host takes -along lambda: M6; held at its bound, M7)
+        let (lambda, d_lambda) = m.impulse(w, omega_cur);
+        (f, size, df) = (f + m.along * lambda, size + lambda.abs(), df + m.along * d_lambda);
     }
     for &handle in handles {
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;

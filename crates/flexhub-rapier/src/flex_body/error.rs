@@ -351,14 +351,15 @@ pub enum FlexBodyError {
     },
     /// In strict mode ([`FlexBodySet::set_strict`](crate::FlexBodySet::set_strict)): a joint motor on a
     /// spin-axis host's revolute joint that the coupled step does not fold
-    /// in (a second motor on the host: theory page, "Joint motors", M4-M7)
+    /// in (to a dynamic body, or a second motor on the host: theory page,
+    /// "Joint motors", M4-M7)
     /// acts after the coupled step, as an
     /// explicit damper on the hub's rate, with a gain per step `G / J_N`
     /// above [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) = 2, where the linear analysis has the hub
     /// rate alternate from step to step (theory page, "Joint motors");
     /// [`FlexBodyWarning::MotorGainTooHigh`](crate::flex_body::FlexBodyWarning::MotorGainTooHigh) otherwise.
     #[error(
-        "joint {joint:?}'s motor on host {body:?}, not folded into the coupled step (the host's first motor is; this is another), \
+        "joint {joint:?}'s motor on host {body:?}, not folded into the coupled step (its other body is dynamic, or the host has a folded one), \
          has an explicit gain {gain} per step at dt = {dt} s, above the \
          stability limit 2 of the linear analysis (the hub rate alternates every step past it): rapier applies it after the coupled step, \
          sized for the whole rigid rotor, while the beams' modes leave a step-to-step change of the rate to the \

@@ -57,7 +57,7 @@ impl FlexBodySet {
     /// joint's free axis ([`FlexBodyError::FrameOffJointAxis`]) and its
     /// origin on the axis line ([`FlexBodyError::OriginOffJointAxis`]);
     /// a motor on that axis that the step does not fold in (theory page,
-    /// "Joint motors": a second motor on the host) whose explicit gain per step passes
+    /// "Joint motors": to a dynamic body, or a second motor on the host) whose explicit gain per step passes
     /// [`MOTOR_GAIN_LIMIT`] at the world's `dt` is returned as a warning
     /// (an error in strict mode).
     ///

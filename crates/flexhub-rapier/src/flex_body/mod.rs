@@ -105,9 +105,10 @@
 //!   frame `z` is not along the free axis of a revolute impulse joint of
 //!   its host ([`FlexBodyError::FrameOffJointAxis`]) or whose origin is
 //!   off that axis ([`FlexBodyError::OriginOffJointAxis`]). It folds the
-//!   host's joint motor into the coupled step (implicit, no step limit;
-//!   theory page, "Joint motors", M4-M7) and warns about a motor on such a
-//!   joint that it does not fold (a second one on the host) whose explicit gain per step
+//!   host's joint motor to a fixed or kinematic body into the coupled step
+//!   (implicit, no step limit; theory page, "Joint motors", M4-M7) and
+//!   warns about a motor on such a joint that it does not fold (to a
+//!   dynamic body, or a second one on the host) whose explicit gain per step
 //!   passes [`MOTOR_GAIN_LIMIT`] ([`FlexBodyWarning::MotorGainTooHigh`], an
 //!   error in strict mode: the hub rate alternates every step). The
 //!   low-level [`FlexBodySet::step`] cannot see joints: it neither folds

@@ -26,7 +26,7 @@ use std::collections::HashMap;
 pub(super) struct MotorLaw {
     /// The impulse at the rate rapier holds \[kg m^2/s\].
     pub(super) at_cur: f64,
-    /// `d lambda / d w` \[kg m^2\] (zero when saturated).
+    /// `d lambda / d w` below the bound \[kg m^2\].
     pub(super) slope: f64,
     /// `sigma (n . a)`: the host's axial impulse is `-along lambda`.
     pub(super) along: f64,
@@ -35,15 +35,15 @@ pub(super) struct MotorLaw {
 }
 
 impl MotorLaw {
-    /// The unclamped impulse at the trial rate `w`.
-    pub(super) fn impulse(&self, w: f64, omega_cur: f64) -> f64 {
-        self.at_cur + self.slope * (w - omega_cur)
-    }
-
-    /// The law with its impulse held at the bound it passes at `w`, if it does.
-    pub(super) fn saturated_at(&self, w: f64, omega_cur: f64) -> Option<Self> {
-        let lambda = self.impulse(w, omega_cur);
-        (lambda.abs() > self.limit).then(|| Self { at_cur: self.limit.copysign(lambda), slope: 0.0, ..*self })
+    /// The impulse at the trial rate `w`, held at its bound `limit` (M7),
+    /// and its derivative in `w` (zero at the bound).
+    pub(super) fn impulse(&self, w: f64, omega_cur: f64) -> (f64, f64) {
+        let lambda = self.at_cur + self.slope * (w - omega_cur);
+        if lambda.abs() > self.limit {
+            (self.limit.copysign(lambda), 0.0)
+        } else {
+            (lambda, self.slope)
+        }
     }
 }
 
@@ -51,12 +51,6 @@ impl MotorLaw {
 #[derive(Debug, Clone, Copy)]
 pub(super) struct FoldedMotor {
     joint: ImpulseJointHandle,
-    /// The joint's other body.
-    other: RigidBodyHandle,
-    /// The joint axis (world, frame 1's), unit.
-    n: Vector3<f64>,
-    /// `+1` if the host is the joint's body 2, `-1` if body 1.
-    sigma: f64,
     /// The joint axis' index among the joint's degrees of freedom (3 + k).
     dof: usize,
     /// The law the step solves.
@@ -91,9 +85,10 @@ type Vec3Mask = [bool; 3];
 
 /// The joint whose motor the fold takes for `body`: the first of its
 /// enabled impulse joints ([`ImpulseJointSet::attached_joints`]' order)
-/// with a motor on its one free rotation ([`driven_axis`]) between two
-/// bodies of which one moves. Other motors on the host stay rapier's
-/// (explicit, `check_joints`' gain bound).
+/// with a motor on its one free rotation ([`driven_axis`]) to a body that
+/// is not dynamic (fixed or kinematic: it takes the joint's reaction, the
+/// force that moves the host's centre included). Other motors on the host
+/// stay rapier's (explicit, `check_joints`' gain bound).
 pub(super) fn folded_joint(
     bodies: &RigidBodySet,
     joints: &ImpulseJointSet,
@@ -101,6 +96,10 @@ pub(super) fn folded_joint(
 ) -> Option<ImpulseJointHandle> {
     joints.attached_joints(body).find_map(|(b1, b2, handle, joint)| {
         let k = driven_axis(joint).filter(|_| b1 != b2)?;
+        let other = if joint.body1() == body { joint.body2() } else { joint.body1() };
+        if bodies.get(other)?.is_dynamic() {
+            return None;
+        }
         row_inertia(bodies, (b1, b2), &axis_of(bodies, joint, b1, k)?).map(|_| handle)
     })
 }
@@ -236,15 +235,14 @@ impl FoldedMotor {
             limit: f64::from(motor.max_force) * step.0,
         };
         let saved = (joint.data.motor_axes, *motor);
-        Some(Self { joint: handle, other, n, sigma, dof: 3 + k, law, impulse: None, saved })
+        Some(Self { joint: handle, dof: 3 + k, law, impulse: None, saved })
     }
 
-    /// Gives the joint's other body the motor's reaction (when dynamic)
-    /// and switches the motor off for rapier's step.
+    /// Switches the motor off for rapier's step (the joint's other body is
+    /// fixed or kinematic: the reaction is its own).
     pub(super) fn switch_off(&self, world: &mut PhysicsWorld) {
-        let Some(lambda) = self.impulse else { return };
-        if let Some(rb) = world.bodies.get_mut(self.other).filter(|rb| rb.is_dynamic()) {
-            rb.apply_torque_impulse(vec_out(&(self.n * (self.sigma * lambda))), true);
+        if self.impulse.is_none() {
+            return;
         }
         if let Some(joint) = world.impulse_joints.get_mut(self.joint, false) {
             joint.data.motor_axes.remove(angular_mask(self.dof - 3));
@@ -302,12 +300,18 @@ mod tests {
     /// (hub rate after rapier's step, the law's rate, the bound of their
     /// difference) for a hub started at `w0` about world z, the other body
     /// fixed or a free ball (`dynamic`), the hub the joint's body 2 or 1
-    /// (`hub_second`). The bound: rapier's `f32` (64 roundings of the
+    /// (`hub_second`), turned by `angle` about z at the start. The bound: rapier's `f32` (64 roundings of the
     /// largest rate) and, for a position motor, its linearised rotation,
     /// which turns by `2 atan(h_s u / 2)` per substep instead of `h_s u`
     /// (off by at most `(h_s u)^3 / 12`), each reaching the rate through
     /// `erp f` in that substep and the later ones.
-    fn rates(joint: RevoluteJointBuilder, w0: f32, dynamic: bool, hub_second: bool) -> (f64, f64, f64) {
+    fn rates(
+        joint: RevoluteJointBuilder,
+        w0: f32,
+        dynamic: bool,
+        hub_second: bool,
+        angle: f32,
+    ) -> (f64, f64, f64) {
         // (the balls overlap: no contact between them)
         let joint = joint.contacts_enabled(false);
         let mut world = PhysicsWorld::new();
@@ -317,7 +321,10 @@ mod tests {
         let other = world.insert_body(other.gyroscopic_forces_enabled(false));
         world.insert_collider(ColliderBuilder::ball(0.5).density(50.0), Some(other));
         let hub = world.insert_body(
-            RigidBodyBuilder::dynamic().angvel(Vector::new(0.0, 0.0, w0)).gyroscopic_forces_enabled(false),
+            RigidBodyBuilder::dynamic()
+                .angvel(Vector::new(0.0, 0.0, w0))
+                .rotation(Vector::new(0.0, 0.0, angle))
+                .gyroscopic_forces_enabled(false),
         );
         world.insert_collider(ColliderBuilder::ball(0.3).density(100.0), Some(hub));
         let handle = if hub_second {
@@ -333,10 +340,11 @@ mod tests {
         let inertia = 1.0 / mobility(rb, &a);
         let law = fold.law;
         let w_cur = f64::from(w0);
-        let solve = |law: MotorLaw| w_cur - law.along * law.at_cur / (inertia + law.along * law.slope);
-        let mut w = solve(law);
-        if let Some(held) = law.saturated_at(w, w_cur) {
-            w = solve(held);
+        // the rigid balance, linear below the bound; at it, the bound's impulse
+        let mut w = w_cur - law.along * law.at_cur / (inertia + law.along * law.slope);
+        let (lambda, slope) = law.impulse(w, w_cur);
+        if slope == 0.0 {
+            w = w_cur - law.along * lambda / inertia;
         }
         let motor = world.impulse_joints.get(handle).expect("joint").data.motors[3 + k];
         let hs = DT / SUBSTEPS as f64;
@@ -381,9 +389,13 @@ mod tests {
             RevoluteJointBuilder::new(Vector::Z).motor_velocity(6.0, 50.0).motor_max_force(1.0),
         ];
         for (i, joint) in builders.into_iter().enumerate() {
-            for (dynamic, hub_second) in [(false, true), (false, false), (true, true), (true, false)] {
-                let (rapier, law, bound) = rates(joint, 1.0, dynamic, hub_second);
-                let what = format!("motor {i}, other body dynamic {dynamic}, hub second {hub_second}");
+            let cases = [(false, true), (false, false), (true, true), (true, false)];
+            // (the hub started turned by 0 and 0.2 rad: the joint angle's sign)
+            for ((dynamic, hub_second), angle) in cases.into_iter().flat_map(|c| [(c, 0.0), (c, 0.2)]) {
+                let (rapier, law, bound) = rates(joint, 1.0, dynamic, hub_second, angle);
+                let what = format!(
+                    "motor {i}, other body dynamic {dynamic}, hub second {hub_second}, angle {angle}"
+                );
                 assert!((rapier - law).abs() <= bound, "{what}: rapier {rapier}, law {law}, bound {bound}");
             }
         }

@@ -464,10 +464,10 @@ impl FlexBodySet {
     /// joints ([`FlexBodySet::check_joints`]): no joint welding it, every beam's frame `z` along
     /// the joint's axis and its origin on it, and a motor it does not fold in within [`MOTOR_GAIN_LIMIT`](crate::flex_body::MOTOR_GAIN_LIMIT) (theory page, "Joint
     /// motors"; else a warning, [`FlexBodyWarning::MotorGainTooHigh`]). The
-    /// host's (first) joint motor is folded into the coupled step: its
-    /// impulse is solved with the hub rate, given to the joint's other body
-    /// in reaction, and the motor is switched off for rapier's step and put
-    /// back exactly after it (M4-M7).
+    /// host's (first) joint motor to a fixed or kinematic body is folded
+    /// into the coupled step: its impulse is solved with the hub rate, and
+    /// the motor is switched off for rapier's step and put back exactly
+    /// after it (M4-M7).
     ///
     /// # Errors
     /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`],

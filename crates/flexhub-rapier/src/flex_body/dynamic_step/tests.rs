@@ -58,8 +58,16 @@ fn prepared() -> (FlexBodySet, Vec<crate::flex_body::FlexBodyHandle>, f64) {
 fn the_balance_slope_matches_a_central_difference_with_and_without_the_axis() {
     let (mut set, handles, h) = prepared();
     let axis = Vector3::new(0.1, -0.05, 1.0).normalize();
-    let spin =
-        Balance { j: 0.0, omega_cur: 2.0, previous: 0.3, carry: 0.1, torque: 0.2, axis: None, start: 2.0 };
+    let spin = Balance {
+        j: 0.0,
+        omega_cur: 2.0,
+        previous: 0.3,
+        carry: 0.1,
+        torque: 0.2,
+        axis: None,
+        start: 2.0,
+        motor: None,
+    };
     for balance in [spin, spin.along(axis, 0.05)] {
         let (w, d) = (2.1, 1e-5);
         let at = |set: &mut FlexBodySet, w: f64| {
