@@ -165,8 +165,28 @@ pub(super) fn step_dynamic(
     };
     let start = if (start * h).abs() <= MAX_RATE_STEP { start } else { omega_cur };
     let motor = host.motor.map(|m| m.law);
-    let balance = Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None, start, motor };
-    let w = solve_balance(slots, (handles, body), (host.mobility, &mut host.exchange), &balance, (h, &a, o))?;
+    // (on its own the host's balance is solved without the motor's bound
+    // and again with the impulse held there if it passes it, M7; a
+    // composite's exchange is solved once, with the bound in the balance)
+    let alone = host.mobility.is_none();
+    let unbounded = motor.map(|m| if alone { MotorLaw { limit: f64::INFINITY, ..m } } else { m });
+    let mut balance =
+        Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None, start, motor: unbounded };
+    let mut w =
+        solve_balance(slots, (handles, body), (host.mobility, &mut host.exchange), &balance, (h, &a, o))?;
+    if let Some(m) = motor.filter(|_| alone) {
+        let raw = m.at_cur + m.slope * (w - omega_cur);
+        if raw.abs() > m.limit {
+            balance.motor = Some(MotorLaw { at_cur: m.limit.copysign(raw), slope: 0.0, ..m });
+            w = solve_balance(
+                slots,
+                (handles, body),
+                (host.mobility, &mut host.exchange),
+                &balance,
+                (h, &a, o),
+            )?;
+        }
+    }
     if let (Some(folded), Some(law)) = (&mut host.motor, motor) {
         folded.impulse = Some(law.impulse(w, omega_cur).0);
     }
