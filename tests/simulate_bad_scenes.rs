@@ -145,6 +145,15 @@ fn a_motor_without_damping_is_located_at_the_motor() {
     refused("motor", "axis = [0.0, 1.0, 0.0]", motor, 21, "motor.damping", "needs `damping`");
 }
 
+/// rapier solves a motor with zero gains as a rigid lock of its joint (a
+/// new user's "motor off" welded the link and the beam left its model in
+/// 34 steps): refused at the motor, naming the fix.
+#[test]
+fn a_motor_with_zero_gains_is_refused_as_a_lock() {
+    let motor = "axis = [0.0, 1.0, 0.0]\nmotor = { target_position = 0.0, stiffness = 0.0, damping = 0.0 }";
+    refused("zero-gains", "axis = [0.0, 1.0, 0.0]", motor, 21, "motor.damping", "rigid lock of the joint");
+}
+
 #[test]
 fn a_step_that_is_not_positive_is_refused() {
     refused("dt", "dt = 0.005", "dt = -0.003", 2, "world.dt", "must not be negative");

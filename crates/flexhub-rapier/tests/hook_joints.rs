@@ -325,3 +325,50 @@ fn a_host_welded_by_a_fixed_joint_is_refused() {
     world.impulse_joints.get_mut(weld, true).expect("weld").data.set_enabled(false);
     assert!(bodies.check_joints(&world).is_ok(), "a disabled weld holds nothing");
 }
+
+/// A new user's "motor off", `motor_position(target, 0.0, 0.0)`: rapier
+/// takes the inverse of the zero gains as 0, so the motor row has no
+/// compliance and holds the joint still, a weld about the one free axis
+/// (the link stayed at -0.005 rad where a free one swung to -0.017 in
+/// 0.1 s, and the beam left its model in 34 steps). Refused before any
+/// step, as a weld is; with damping, or with the motor's force bound set
+/// to 0 (the motor removed), the link swings freely under gravity.
+#[test]
+fn a_motor_with_zero_gains_is_a_lock_and_refused() {
+    let arm = |motor: RevoluteJointBuilder| {
+        let mut world = PhysicsWorld::new();
+        let ground = world.insert_body(RigidBodyBuilder::fixed());
+        let link = world.insert_body(RigidBodyBuilder::dynamic());
+        world.insert_collider(
+            ColliderBuilder::cuboid(0.5, 0.05, 0.05).translation(Vector::new(0.5, 0.0, 0.0)).mass(20.0),
+            Some(link),
+        );
+        let joint = world.insert_impulse_joint(ground, link, motor);
+        let mut beams = FlexBodySet::new();
+        let beam = FlexBeamBuilder::new(1.5, 2.0, 800.0).hub_radius(1.0).modes(3).build().expect("beam");
+        let handle =
+            beams.insert(beam, link, Pose::IDENTITY, &mut world.bodies, &world.colliders).expect("insert");
+        (world, beams, link, joint, handle)
+    };
+    let locked = RevoluteJointBuilder::new(Vector::Z).motor_position(0.0, 0.0, 0.0);
+    let (mut world, mut beams, link, joint, handle) = arm(locked);
+    let before = *world.bodies[link].position();
+    match beams.step_world(&mut world) {
+        Err(FlexBodyError::MotorLocksJoint { beam, body, joint: j }) => {
+            assert_eq!((beam, body, j), (handle, link, joint));
+        }
+        other => panic!("expected MotorLocksJoint, got {other:?}"),
+    }
+    assert!(matches!(beams.check_joints(&world), Err(FlexBodyError::MotorLocksJoint { .. })));
+    assert_eq!(*world.bodies[link].position(), before, "nothing stepped");
+    world.impulse_joints.get_mut(joint, true).expect("joint").data.set_motor_max_force(JointAxis::AngX, 0.0);
+    for _ in 0..6 {
+        beams.step_world(&mut world).expect("a joint whose motor is removed is free");
+    }
+    assert!(world.bodies[link].angvel().z < -0.1, "it swings down: {}", world.bodies[link].angvel().z);
+    let damped = RevoluteJointBuilder::new(Vector::Z).motor_position(0.0, 0.0, 50.0);
+    let (mut world, mut beams, ..) = arm(damped);
+    for _ in 0..6 {
+        beams.step_world(&mut world).expect("a damped motor is no lock");
+    }
+}

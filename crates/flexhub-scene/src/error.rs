@@ -118,6 +118,14 @@ pub(crate) fn frame_error(err: &FlexBodyError, names: HandleNames<'_>) -> Option
                  `axis` and `direction` in its frame)"
             )),
         )),
+        FlexBodyError::MotorLocksJoint { beam, body, joint } => Some((
+            "host",
+            named(format!(
+                "beam {beam:?}: the motor of joint {joint:?} on its host {body:?} has zero stiffness and zero \
+                 damping, which rapier solves as a rigid lock of the joint, so {body:?} is welded; to free \
+                 the joint leave out the joint's `motor` table rather than zero its gains, or give it damping"
+            )),
+        )),
         _ => None,
     }
 }

@@ -299,6 +299,25 @@ pub enum FlexBodyError {
         /// The joint.
         joint: ImpulseJointHandle,
     },
+    /// A beam's host is jointed by a revolute joint whose enabled motor has
+    /// zero stiffness, zero damping and a zero target velocity: rapier
+    /// solves such a motor as a rigid lock of the joint (it takes the inverse of the zero
+    /// coefficients as 0), so the host is welded as by a fixed joint
+    /// ([`FlexBodyError::HostWelded`]) and blew up the same way (a new
+    /// user's "motor off", `motor_position(target, 0.0, 0.0)`).
+    #[error(
+        "beam {beam:?} on host {body:?}: the motor of joint {joint:?} has zero stiffness and zero damping, \
+         which rapier solves as a rigid lock of the joint, so the host is welded; to free the joint remove \
+         its motor (set_motor_max_force(JointAxis::AngX, 0.0)) rather than zero its gains, or give it damping"
+    )]
+    MotorLocksJoint {
+        /// The first beam on the host.
+        beam: FlexBodyHandle,
+        /// The host.
+        body: RigidBodyHandle,
+        /// The joint.
+        joint: ImpulseJointHandle,
+    },
     /// A beam's frame `z` is not along the free axis of a revolute joint
     /// of its spin-axis host, which is the axis the coupled step turns the
     /// beam about ([`FlexBodySet::step_world`](crate::FlexBodySet::step_world) checks every step).

@@ -127,6 +127,9 @@ pub(super) fn check_joints(
             }
         }
         let Some((k, axis)) = revolute_axis(joint, b1 == body, rb) else { continue };
+        if let (true, Some(&beam)) = (motor_locks(joint, k), host.beams.first()) {
+            return Err(FlexBodyError::MotorLocksJoint { beam, body, joint: handle });
+        }
         let local = if b1 == body { &joint.data.local_frame1 } else { &joint.data.local_frame2 };
         let anchor = (pose * iso(local)).translation.vector;
         for &beam in &host.beams {
@@ -194,6 +197,24 @@ fn check_origin(
 /// The motor check of [`check_joints`]: `Err((gain, dt limit))` when the
 /// motor on the free axis `k` has an explicit gain `G / J_N` above
 /// [`MOTOR_GAIN_LIMIT`] (theory page, "Joint motors").
+/// Whether the enabled motor on the joint's free rotation `k` has zero
+/// stiffness, zero damping and a zero target velocity (and a positive
+/// force bound): rapier's motor row then takes the inverse of its zero
+/// coefficients as 0, i.e. no compliance, and holds the joint's rate at
+/// the target velocity, zero: a rigid lock (`MotorModel::combine_coefficients`,
+/// rapier 0.36). (With a target velocity it is a rigid speed drive instead,
+/// not checked here.)
+fn motor_locks(joint: &ImpulseJoint, k: usize) -> bool {
+    let data = &joint.data;
+    let mask = [JointAxesMask::ANG_X, JointAxesMask::ANG_Y, JointAxesMask::ANG_Z][k];
+    let motor = &data.motors[3 + k];
+    data.motor_axes.contains(mask)
+        && motor.stiffness == 0.0
+        && motor.damping == 0.0
+        && motor.target_vel == 0.0
+        && motor.max_force > 0.0
+}
+
 fn check_motor(
     joint: &ImpulseJoint,
     k: usize,

@@ -101,7 +101,8 @@
 //!   with beams still attached ([`FlexBodyError::HostRemoved`]); a joint's axis cannot be
 //!   seen at insertion: [`FlexBodySet::step_world`] refuses, at every
 //!   step (and [`FlexBodySet::check_joints`] on demand), a beam on a host
-//!   welded by a joint that locks all its rotations ([`FlexBodyError::HostWelded`]), a beam whose
+//!   welded by a joint that locks all its rotations ([`FlexBodyError::HostWelded`]) or by a motor
+//!   with zero gains and no target velocity, which rapier solves as a lock ([`FlexBodyError::MotorLocksJoint`]), a beam whose
 //!   frame `z` is not along the free axis of a revolute impulse joint of
 //!   its host ([`FlexBodyError::FrameOffJointAxis`]) or whose origin is
 //!   off that axis ([`FlexBodyError::OriginOffJointAxis`]). It folds the

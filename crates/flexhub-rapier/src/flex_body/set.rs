@@ -471,7 +471,7 @@ impl FlexBodySet {
     ///
     /// # Errors
     /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`],
-    /// [`FlexBodyError::HostWelded`], [`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`],
+    /// [`FlexBodyError::HostWelded`], [`FlexBodyError::MotorLocksJoint`], [`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`],
     /// [`FlexBodyError::MotorGainTooHigh`] (strict mode). rapier is not stepped on error.
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), FlexBodyError> {
         for (&body, host) in &self.hosts {
