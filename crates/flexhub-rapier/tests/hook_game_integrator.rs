@@ -174,26 +174,7 @@ fn a_mode_on_a_free_host_decays_by_the_schemes_spectral_radius() {
 /// beam's `q` and the host's orientation at every 1/60 s (both node
 /// values; rapier's velocity is the last step's, half a step back).
 fn tumbling(integrator: Integrator, dt: f64) -> Samples {
-    let mut world = PhysicsWorld::new();
-    world.gravity = Vector::ZERO;
-    world.integration_parameters.dt = dt as Real;
-    let body = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .can_sleep(false)
-            .angvel(Vector::new(0.3, 0.5, -0.4))
-            .linvel(Vector::new(1.0, 2.0, 0.0)),
-    );
-    world.insert_collider(ColliderBuilder::cuboid(0.3, 0.5, 0.7).density(200.0), Some(body));
-    let mut beam = FlexBeamBuilder::new(3.0, 1.0, 400.0).modes(2).integrator(integrator).build().unwrap();
-    let mut q = DVector::zeros(4);
-    q[0] = 0.05;
-    q[2] = -0.03;
-    beam.set_state(0.0, q, DVector::zeros(4), &BaseMotion::default()).unwrap();
-    let frame =
-        frame_about(Vector::new(0.3, 1.0, 0.2), Vector::new(1.0, 0.0, 0.4), Vector::new(0.3, 0.1, 0.2))
-            .unwrap();
-    let mut beams = FlexBodySet::new();
-    let handle = beams.insert(beam, body, frame, &mut world.bodies, &world.colliders).unwrap();
+    let (mut world, mut beams, body, handle, ..) = support::tumbling_box(dt, false, integrator);
     let per = (1.0 / (60.0 * dt)).round() as usize;
     let mut out = Vec::new();
     for k in 1..=(2.0 / dt).round() as usize {

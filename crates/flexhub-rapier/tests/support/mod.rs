@@ -5,7 +5,7 @@
 
 use ::nalgebra::{DVector, Matrix3, UnitQuaternion, Vector3};
 use flexhub_beam::{BaseMotion, FlexBeam, FlexBeamBuilder, Integrator, Model};
-use flexhub_rapier::flex_body::{frame_about, FlexBodySet, HostCoupling};
+use flexhub_rapier::flex_body::{frame_about, FlexBodyHandle, FlexBodySet, HostCoupling};
 use flexhub_rapier::rapier::prelude::*;
 
 /// A world without gravity, stepping at `dt` \[s\].
@@ -223,16 +223,16 @@ fn rotation64(q: Rotation) -> UnitQuaternion<f64> {
     ))
 }
 
-/// A falling, tumbling box with one skew 3 m beam (first mode 7.8 rad/s),
-/// gravity on or off, its beam stepping with `integrator`, stepped `steps`
-/// times at `dt`: the beam's `q` after every step and what each step
-/// showed it (`tests/hook_free_body.rs`, `tests/hook_game_integrator.rs`).
-pub fn recorded_run(
+/// A tumbling box (dt `dt`, rapier's gravity on or off) with one skew 3 m
+/// beam (first mode 7.8 rad/s, two modes, bent at the start), stepping
+/// with `integrator`: the world, the set, the box, the beam's handle, the
+/// beam as attached and its frame (`recorded_run`,
+/// `tests/hook_game_integrator.rs`).
+pub fn tumbling_box(
     dt: f64,
-    steps: usize,
     gravity: bool,
     integrator: Integrator,
-) -> (flexhub_beam::FlexBeam, Vec<DVector<f64>>, Vec<Seen>) {
+) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle, FlexBodyHandle, FlexBeam, Pose) {
     let mut world = PhysicsWorld::new(); // rapier's gravity
     if !gravity {
         world.gravity = Vector::ZERO;
@@ -258,6 +258,19 @@ pub fn recorded_run(
         frame_about(Vector::new(0.3, 1.0, 0.2), Vector::new(1.0, 0.0, 0.4), Vector::new(0.3, 0.1, 0.2))
             .unwrap();
     let handle = beams.insert(start.clone(), body, frame, &mut world.bodies, &world.colliders).unwrap();
+    (world, beams, body, handle, start, frame)
+}
+
+/// The falling, tumbling box of [`tumbling_box`] stepped `steps` times: the
+/// beam's `q` after every step and what each step showed it
+/// (`tests/hook_free_body.rs`, `tests/hook_game_integrator.rs`).
+pub fn recorded_run(
+    dt: f64,
+    steps: usize,
+    gravity: bool,
+    integrator: Integrator,
+) -> (flexhub_beam::FlexBeam, Vec<DVector<f64>>, Vec<Seen>) {
+    let (mut world, mut beams, body, handle, start, frame) = tumbling_box(dt, gravity, integrator);
     let (f_rot, f_t) = (rotation64(frame.rotation), v64(frame.translation));
     let (mut qs, mut seen) = (Vec::new(), Vec::new());
     for _ in 0..steps {
