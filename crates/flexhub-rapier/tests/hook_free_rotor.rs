@@ -6,7 +6,9 @@
 use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::{rotor_frames, FlexBodySet, HostCoupling};
 use flexhub_rapier::rapier::prelude::*;
-use flexhub_test_support::{allocations, CountingAllocator};
+use flexhub_test_support::CountingAllocator;
+
+mod support;
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
@@ -75,20 +77,7 @@ fn a_tilting_rotor_stays_bounded_and_its_tilt_drives_the_flap() {
 fn allocations_per_100_steps(mode: HostCoupling) -> u64 {
     let (mut world, mut beams, body) = tilting_rotor();
     beams.set_host_coupling(body, mode).unwrap();
-    let (dt, g) = (f64::from(world.integration_parameters.dt), world.gravity);
-    for _ in 0..3 {
-        beams.step(dt, g, &mut world.bodies).unwrap();
-        world.step();
-    }
-    let mut counted = 0;
-    for _ in 0..100 {
-        world.bodies.get_mut(body).unwrap().reset_forces(false);
-        let before = allocations();
-        beams.step(dt, g, &mut world.bodies).unwrap();
-        counted += allocations() - before;
-        world.step();
-    }
-    counted
+    support::allocations_per_100_steps(&mut world, &mut beams, body)
 }
 
 /// Neither dynamic step allocates after warm-up: every buffer is sized at

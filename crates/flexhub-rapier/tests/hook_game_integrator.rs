@@ -22,7 +22,7 @@ use flexhub_rapier::flex_body::{frame_about, storage_drift_bound, FlexBodySet, H
 use flexhub_rapier::rapier::prelude::*;
 
 mod support;
-use flexhub_test_support::{allocations, CountingAllocator};
+use flexhub_test_support::CountingAllocator;
 use support::{recorded_run, satellite, Seen};
 
 #[global_allocator]
@@ -38,19 +38,7 @@ fn the_game_step_allocates_nothing_after_warm_up() {
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::ZERO;
     let (mut beams, body) = satellite(&mut world, 1.0, Integrator::game());
-    let (dt, g) = (f64::from(world.integration_parameters.dt), world.gravity);
-    for _ in 0..3 {
-        beams.step(dt, g, &mut world.bodies).unwrap();
-        world.step();
-    }
-    let mut counted = 0;
-    for _ in 0..100 {
-        world.bodies.get_mut(body).unwrap().reset_forces(false);
-        let before = allocations();
-        beams.step(dt, g, &mut world.bodies).unwrap();
-        counted += allocations() - before;
-        world.step();
-    }
+    let counted = support::allocations_per_100_steps(&mut world, &mut beams, body);
     assert_eq!(counted, 0, "allocations in 100 game steps");
 }
 

@@ -289,3 +289,27 @@ pub fn recorded_run(
     }
     (start, qs, seen)
 }
+
+/// Heap allocations in 100 low-level steps of `beams` (each followed by
+/// rapier's), after 3 warm-up steps (the test binary's global allocator
+/// must be [`flexhub_test_support::CountingAllocator`]).
+pub fn allocations_per_100_steps(
+    world: &mut PhysicsWorld,
+    beams: &mut FlexBodySet,
+    body: RigidBodyHandle,
+) -> u64 {
+    let (dt, g) = (f64::from(world.integration_parameters.dt), world.gravity);
+    for _ in 0..3 {
+        beams.step(dt, g, &mut world.bodies).unwrap();
+        world.step();
+    }
+    let mut counted = 0;
+    for _ in 0..100 {
+        world.bodies.get_mut(body).unwrap().reset_forces(false);
+        let before = flexhub_test_support::allocations();
+        beams.step(dt, g, &mut world.bodies).unwrap();
+        counted += flexhub_test_support::allocations() - before;
+        world.step();
+    }
+    counted
+}
