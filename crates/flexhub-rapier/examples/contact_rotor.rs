@@ -19,9 +19,6 @@ use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 use std::fmt::Write as _;
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-
 const DT: Real = 1.0 / 60.0;
 const BOX_RADIUS: Real = 4.3;
 const BOX_ANGLE: Real = 0.5;
@@ -46,8 +43,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/contact_rotor.toml"))?;
     let omega0 = scene.spinup.omega_s as Real;
 
-    let mut world = support::world(DT);
-    let hub = support::jointed_hub(&mut world, omega0);
+    // No gravity (the rotor plane is horizontal); the hub spins at omega0
+    // on a revolute joint about world z to a fixed ground body.
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    world.integration_parameters.dt = DT;
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    let hub = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .angvel(Vector::new(0.0, 0.0, omega0))
+            .gyroscopic_forces_enabled(false)
+            .can_sleep(false),
+    );
+    world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Z));
     world.insert_collider(ColliderBuilder::cylinder(0.2, 0.5).density(500.0), Some(hub));
     let mut beams = FlexBodySet::new();
     let mut contacts = FlexContactSet::new(FlexContactSettings::default())?;

@@ -9,9 +9,6 @@ use flexhub_beam::Scene;
 use flexhub_rapier::flex_body::FlexBodySet;
 use flexhub_rapier::rapier::prelude::*;
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scene = Scene::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/kane.toml"))?;
     // The scene's beam scaled to 1/5 of its length (EI by 1/25: a stiff
@@ -29,7 +26,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let damp: Real = 4.0e2;
     let mut world = PhysicsWorld::new(); // gravity -9.81 y: the arm swings in the vertical x-y plane
     let motor = RevoluteJointBuilder::new(Vector::Z).motor_position(0.0, stiff, damp);
-    let (link, joint) = support::arm_link(&mut world, motor);
+    // A 1 m link (a cuboid, 800 kg/m^3, centred 0.5 m out along x) on the
+    // motor's revolute joint to a fixed base at the origin.
+    let base = world.insert_body(RigidBodyBuilder::fixed());
+    let link =
+        world.insert_body(RigidBodyBuilder::dynamic().gyroscopic_forces_enabled(false).can_sleep(false));
+    world.insert_collider(
+        ColliderBuilder::cuboid(0.5, 0.08, 0.08).translation(Vector::new(0.5, 0.0, 0.0)).density(800.0),
+        Some(link),
+    );
+    let joint = world.insert_impulse_joint(base, link, motor);
 
     let mut beams = FlexBodySet::new();
     // The base frame sits on the joint axis (base z = joint axis); the clamp

@@ -1,6 +1,8 @@
-//! Scenes shared by the plugin's tests, benches and the `hook_cost`,
-//! `hook_arm` and `contact_rotor` examples (included with `#[path]`), so
-//! that each is written once.
+//! Scenes shared by the plugin's tests, benches and the `hook_cost`
+//! example (included with `#[path]`, so that the bench and callgrind count
+//! the same scene), so that each is written once. The user-facing
+//! examples (`hook_arm`, `contact_rotor`, `hook_rotor`) build their scenes
+//! themselves, so that a user can copy them.
 #![allow(dead_code)] // each includer uses a part
 
 use ::nalgebra::{DVector, Matrix3, UnitQuaternion, Vector3};
