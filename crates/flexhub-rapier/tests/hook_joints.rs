@@ -372,3 +372,24 @@ fn a_motor_with_zero_gains_is_a_lock_and_refused() {
         beams.step_world(&mut world).expect("a damped motor is no lock");
     }
 }
+
+/// A coned blade (its frame turned 1 degree about its own `y`) and a
+/// pitched one (10 degrees about its own `x`) on the Y-up rotor's joint:
+/// both turn the frame's `z` off the joint's axis, and both are refused
+/// (the model's bending planes are the rotor's plane and its normal; the
+/// README says blade pitch and coning are not modelled on a jointed hub).
+#[test]
+fn coned_or_pitched_blades_on_a_jointed_hub_are_refused() {
+    let [a, b] = y_up_frames()[..] else { panic!("two frames") };
+    for (turn, what) in [
+        (Rotation::from_rotation_y(1f32.to_radians()), "coned"),
+        (Rotation::from_rotation_x(10f32.to_radians()), "pitched"),
+    ] {
+        let frames = [Pose::from_parts(a.translation, a.rotation * turn), b];
+        let (mut world, mut bodies, hub) = rotor(1.0 / 60.0, 100.0, 1.0, &frames);
+        match bodies.step_world(&mut world) {
+            Err(FlexBodyError::FrameOffJointAxis { body, .. }) => assert_eq!(body, hub),
+            other => panic!("{what}: expected FrameOffJointAxis, got {other:?}"),
+        }
+    }
+}
