@@ -19,9 +19,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .hub_radius(1.0)
         .modes(4);
 
-    // A moderate position servo: a very stiff one (4e4 N m/rad here) is
-    // beyond the hook (the motor acts after the coupled step; see the
-    // module docs of `flexhub_rapier::flex_body`, "Limits").
+    // A position servo (rapier's default, acceleration-based motor model:
+    // stiffness in 1/s^2, damping in 1/s). Its joint goes to a fixed base,
+    // so `step_world` folds it into the coupled step, implicitly: stiffer
+    // servos (4e4, undamped) are bounded too (theory page of
+    // `flexhub_rapier::flex_body`, "Joint motors", M4-M7).
     let stiff: Real = 2.0e3;
     let damp: Real = 4.0e2;
     let mut world = PhysicsWorld::new(); // gravity -9.81 y: the arm swings in the vertical x-y plane
