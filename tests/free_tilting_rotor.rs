@@ -109,3 +109,33 @@ fn undamped_with_one_mode_the_2_5_ms_run_stays_bounded_for_20_s() {
     assert_eq!(code, 0);
     assert!(growth < 1.01, "energy x{growth}");
 }
+
+/// The dense hub (density x10), undamped, one mode per blade, at 10 ms:
+/// bounded for 20 s. The exchange's angular impulse is normal to the
+/// step's midpoint axis, so it has a moment about the composite's axis at
+/// the step's start; H11'' gave that moment to the nacelle's turn about
+/// the axis (the Schur complement assumes none) and the run's energy grew
+/// x1.69 in 20 s. It goes to the hub's spin now (theory page, H11''').
+/// The bound is the scheme's: it adds no energy (the exchange is exact),
+/// and rapier's step on the rigid bodies loses energy at 10 ms (the rigid
+/// twin: -6.9 % in 20 s); the 5 ms run's largest energy is its first
+/// (1.00000) and the 10 ms run's before H11'' 1.00009. `1e-3` allows ten
+/// times that excursion (a first-order one doubles from 5 to 10 ms).
+#[test]
+fn a_dense_undamped_hub_at_10_ms_stays_bounded_for_20_s() {
+    let dir = scratch("free-tilting", "dense");
+    let path = dir.join("dense.toml");
+    let text = std::fs::read_to_string(SCENE).unwrap();
+    let dense = text
+        .replace("modes = 3", "modes = 1")
+        .replace("damping = 0.01", "damping = 0.0")
+        .replace("density = 3000.0", "density = 30000.0");
+    assert_eq!(dense.matches("modes = 1").count(), 2, "the scene's two beams");
+    assert_eq!(dense.matches("density = 30000.0").count(), 1, "the hub");
+    std::fs::write(&path, dense).unwrap();
+    let (drift, growth, code) = run_scene(path.to_str().unwrap(), "0.01", "20");
+    std::fs::remove_dir_all(&dir).ok();
+    println!("dense hub, undamped, 1 mode, dt = 10 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
+    assert_eq!(code, 0);
+    assert!(growth < 1.001, "energy x{growth}");
+}

@@ -45,14 +45,27 @@ pub(super) struct Mobility {
     /// The host centre's velocity and the host's angular velocity per unit
     /// of its spin about its joint's axis, `(a x (c_h - o), a)` (world).
     spin_motion: (Vector3<f64>, Vector3<f64>),
+    /// A point `o` of the spin axis and `1 / J_s` (0 if `J_s` is 0): an
+    /// impulse's moment about the axis goes to the host's spin (H11''').
+    spin_axis: (Vector3<f64>, f64),
 }
 
 impl Mobility {
-    /// The composite's twist change (velocity of `com`, angular velocity)
-    /// for a linear impulse `j` at `at` and an angular impulse `k` (world).
-    fn twist_change(&self, (j, at): (&Vector3<f64>, &Vector3<f64>), k: &Vector3<f64>) -> Vector6<f64> {
+    /// The composite's twist change `dx` (velocity of `com`, angular
+    /// velocity) and the host's spin change `ds` for a linear impulse `j` at
+    /// `at` and an angular impulse `k` on the host (world): the solve of
+    /// `[[M_x, b], [b^T, J_s]] (dx, ds) = (f, f_s)`, `f_s` the impulse's
+    /// moment about the spin axis, by the Schur complement,
+    /// `dx = W' (f - b f_s / J_s)`, `ds = (f_s - b^T dx) / J_s` (H11''').
+    /// The exchange's angular impulse is normal to the step's midpoint
+    /// axis, not to this one, so `f_s` is not 0: it turns the host's spin
+    /// (was: the Schur complement alone, which gave it to the members).
+    fn twist_change(&self, (j, at): (&Vector3<f64>, &Vector3<f64>), k: &Vector3<f64>) -> (Vector6<f64>, f64) {
         let m = (at - self.com).cross(j) + k;
-        self.twist * Vector6::new(j.x, j.y, j.z, m.x, m.y, m.z)
+        let (o, inv_j_s) = self.spin_axis;
+        let f_s = if inv_j_s > 0.0 { self.spin_motion.1.dot(&((at - o).cross(j) + k)) } else { 0.0 };
+        let d = self.twist * (Vector6::new(j.x, j.y, j.z, m.x, m.y, m.z) + self.spin * f_s);
+        (d, self.spin.dot(&d) + f_s * inv_j_s)
     }
 
     /// The composite's velocity change at the point `x` and its angular
@@ -64,7 +77,7 @@ impl Mobility {
         k: &Vector3<f64>,
         x: &Vector3<f64>,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let d = self.twist_change((j, at), k);
+        let (d, _) = self.twist_change((j, at), k);
         let (dv, dw) = (Vector3::new(d[0], d[1], d[2]), Vector3::new(d[3], d[4], d[5]));
         (dv + dw.cross(&(x - self.com)), dw)
     }
@@ -79,11 +92,10 @@ impl Mobility {
         centre: &Vector3<f64>,
         is_host: bool,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let d = self.twist_change((&ex.linear, &ex.point), &ex.angular);
+        let (d, ds) = self.twist_change((&ex.linear, &ex.point), &ex.angular);
         let (dv, dw) = (Vector3::new(d[0], d[1], d[2]), Vector3::new(d[3], d[4], d[5]));
         let (v, w) = (dv + dw.cross(&(centre - self.com)), dw);
         if is_host {
-            let ds = self.spin.dot(&d);
             (v + self.spin_motion.0 * ds, w + self.spin_motion.1 * ds)
         } else {
             (v, w)
@@ -187,15 +199,15 @@ pub(super) fn composite(
     let mut mass_matrix = Matrix6::zeros();
     mass_matrix.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * mass));
     mass_matrix.fixed_view_mut::<3, 3>(3, 3).copy_from(&((inertia + inertia.transpose()) * 0.5));
-    let spin = if j_s > 0.0 {
+    let (spin, inv_j_s) = if j_s > 0.0 {
         mass_matrix -= b * b.transpose() / j_s;
-        -b / j_s
+        (-b / j_s, 1.0 / j_s)
     } else {
-        Vector6::zeros()
+        (Vector6::zeros(), 0.0)
     };
     let twist = mass_matrix.try_inverse()?;
     let twist = (twist + twist.transpose()) * 0.5;
-    let mut mobility = Mobility { mass, com, twist, spin, spin_motion: (r, *a) };
+    let mut mobility = Mobility { mass, com, twist, spin, spin_motion: (r, *a), spin_axis: (*o, inv_j_s) };
     // The members' joints to the ground lock the composite (H11').
     for &other in members.iter() {
         let body = bodies.get(other)?;
@@ -547,15 +559,21 @@ mod tests {
             let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut members)
                 .expect("a composite");
             assert_eq!(members.len(), 1);
-            // (no moment about the spin axis, as the exchange's)
+            // No moment about the spin axis, and one (the exchange's `K` is
+            // normal to the midpoint axis, not to this one: H11''').
+            for along in [0.0, 0.3] {
+                let angular = k + a * along;
+                let ex = Exchange { linear: Vector3::new(0.3, -0.7, 0.2), point: o, angular };
+                let (linear, moment, axial) =
+                    impulses(&world, &mob, &ex, (hub, &members), &mob.com, (&a, &o));
+                let wrench = (o - mob.com).cross(&ex.linear) + ex.angular;
+                let tol = roundoff(&mob) * (ex.linear.norm() + wrench.norm());
+                assert!((linear - ex.linear).norm() < tol, "{linear:?} against {:?} ({tol:e})", ex.linear);
+                assert!((moment - wrench).norm() < tol, "{moment:?} against {wrench:?} ({tol:e})");
+                // The host's momentum about its axis takes the exchange's moment about it.
+                assert!((axial - along).abs() < tol, "{axial:e} against {along}");
+            }
             let ex = Exchange { linear: Vector3::new(0.3, -0.7, 0.2), point: o, angular: k };
-            let (linear, moment, axial) = impulses(&world, &mob, &ex, (hub, &members), &mob.com, (&a, &o));
-            let wrench = (o - mob.com).cross(&ex.linear) + ex.angular;
-            let tol = roundoff(&mob) * (ex.linear.norm() + wrench.norm());
-            assert!((linear - ex.linear).norm() < tol, "{linear:?} against {:?} ({tol:e})", ex.linear);
-            assert!((moment - wrench).norm() < tol, "{moment:?} against {wrench:?} ({tol:e})");
-            // The host's momentum about its axis is the balance's: unchanged.
-            assert!(axial.abs() < tol, "{axial:e}");
             // rapier's bodies (at rest) get these velocity changes, to f32.
             give_exchange(&mut world.bodies, (hub, &members), &mob, &ex).expect("members in the set");
             for (body, is_host) in [(hub, true), (members[0], false)] {
