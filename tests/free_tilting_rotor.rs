@@ -97,17 +97,25 @@ fn the_10_ms_run_stays_bounded_for_20_s() {
 /// grows (theory page, H11): a growth the scene's modal damping covers.
 #[test]
 fn undamped_with_one_mode_the_2_5_ms_run_stays_bounded_for_20_s() {
-    let dir = scratch("free-tilting", "undamped");
-    let path = dir.join("undamped.toml");
-    let text = std::fs::read_to_string(SCENE).unwrap();
-    let undamped = text.replace("modes = 3", "modes = 1").replace("damping = 0.01", "damping = 0.0");
-    assert_eq!(undamped.matches("modes = 1").count(), 2, "the scene's two beams");
-    std::fs::write(&path, undamped).unwrap();
-    let (drift, growth, code) = run_scene(path.to_str().unwrap(), "0.0025", "20");
-    std::fs::remove_dir_all(&dir).ok();
+    let undamped = |t: &str| t.replace("modes = 3", "modes = 1").replace("damping = 0.01", "damping = 0.0");
+    let (drift, growth, code) = run_variant("undamped", undamped, "0.0025", "20");
     println!("undamped, 1 mode, dt = 2.5 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
     assert_eq!(code, 0);
     assert!(growth < 1.01, "energy x{growth}");
+}
+
+/// Runs the scene edited by `edit` (written to a scratch file named
+/// `name`), which must still have its two one-mode beams, for `t_end` at
+/// `dt`: as [`run_scene`].
+fn run_variant(name: &str, edit: impl Fn(&str) -> String, dt: &str, t_end: &str) -> (f64, f64, i32) {
+    let dir = scratch("free-tilting", name);
+    let path = dir.join(format!("{name}.toml"));
+    let text = edit(&std::fs::read_to_string(SCENE).unwrap());
+    assert_eq!(text.matches("modes = 1").count(), 2, "the scene's two beams");
+    std::fs::write(&path, text).unwrap();
+    let out = run_scene(path.to_str().unwrap(), dt, t_end);
+    std::fs::remove_dir_all(&dir).ok();
+    out
 }
 
 /// The dense hub (density x10), undamped, one mode per blade, at 10 ms:
@@ -123,18 +131,15 @@ fn undamped_with_one_mode_the_2_5_ms_run_stays_bounded_for_20_s() {
 /// times that excursion (a first-order one doubles from 5 to 10 ms).
 #[test]
 fn a_dense_undamped_hub_at_10_ms_stays_bounded_for_20_s() {
-    let dir = scratch("free-tilting", "dense");
-    let path = dir.join("dense.toml");
-    let text = std::fs::read_to_string(SCENE).unwrap();
-    let dense = text
-        .replace("modes = 3", "modes = 1")
-        .replace("damping = 0.01", "damping = 0.0")
-        .replace("density = 3000.0", "density = 30000.0");
-    assert_eq!(dense.matches("modes = 1").count(), 2, "the scene's two beams");
-    assert_eq!(dense.matches("density = 30000.0").count(), 1, "the hub");
-    std::fs::write(&path, dense).unwrap();
-    let (drift, growth, code) = run_scene(path.to_str().unwrap(), "0.01", "20");
-    std::fs::remove_dir_all(&dir).ok();
+    let dense = |t: &str| {
+        let dense = t
+            .replace("modes = 3", "modes = 1")
+            .replace("damping = 0.01", "damping = 0.0")
+            .replace("density = 3000.0", "density = 30000.0");
+        assert_eq!(dense.matches("density = 30000.0").count(), 1, "the hub");
+        dense
+    };
+    let (drift, growth, code) = run_variant("dense", dense, "0.01", "20");
     println!("dense hub, undamped, 1 mode, dt = 10 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
     assert_eq!(code, 0);
     assert!(growth < 1.001, "energy x{growth}");
