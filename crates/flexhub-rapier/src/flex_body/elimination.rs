@@ -58,12 +58,28 @@ fn factor_of(a: &mut [f64], pivots: &mut [usize], n: usize) -> Result<(), BeamEr
             }
         }
         let inv = 1.0 / a[d + c];
-        for r in c + 1..n {
-            let f = a[d + r] * inv;
-            a[d + r] = f;
-            if f != 0.0 {
-                for k in c + 1..n {
-                    a[k * n + r] -= f * a[k * n + c];
+        for f in &mut a[d + c + 1..d + n] {
+            *f *= inv;
+        }
+        // Column by column (each entry takes the same one update `a_rk -=
+        // f_r a_ck` as row by row, so the same bits; a zero multiplier
+        // leaves its row as it is, as in `solve_in_place`), the rows
+        // contiguous: the compiler vectorizes the updates.
+        let (left, right) = a.split_at_mut((c + 1) * n);
+        let multipliers = &left[d + c + 1..d + n];
+        let dense = multipliers.iter().all(|f| *f != 0.0);
+        for col in right.chunks_exact_mut(n) {
+            let x = col[c];
+            let rows = &mut col[c + 1..];
+            if dense {
+                for (y, f) in rows.iter_mut().zip(multipliers) {
+                    *y -= f * x;
+                }
+            } else {
+                for (y, f) in rows.iter_mut().zip(multipliers) {
+                    if *f != 0.0 {
+                        *y -= f * x;
+                    }
                 }
             }
         }
