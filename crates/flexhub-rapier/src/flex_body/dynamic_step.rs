@@ -400,7 +400,12 @@ fn residual(
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let wk = &mut b.work;
         wk.motion.omega.z = wk.sign * w;
-        let e = b.free.trial_at_node(h, &wk.motion, &b.beam.state().q)?;
+        // (the first trial factors the step matrix, the later ones refine from its factors)
+        let e = if slope {
+            b.free.trial_at_node(h, &wk.motion, &b.beam.state().q)?
+        } else {
+            b.free.trial_near(h, &wk.motion, &b.beam.state().q)?
+        };
         wk.last = e;
         // tau = (S x f - Omega x L)_z + the origin impulse's torque   (H10)
         let m = &wk.motion;
@@ -442,6 +447,8 @@ fn residual(
 }
 
 /// Newton on `Omega_bar` for `balance` (H7); the beams' trials are left at the solution.
+/// The first trial factors each beam's step matrix; the later ones refine
+/// from those factors (`free_coupling/refine.rs`, R1-R3).
 ///
 /// The derivative is the balance's at the first rate, from the first
 /// trials' factors (theory page, "Cost"; for the composite's balance

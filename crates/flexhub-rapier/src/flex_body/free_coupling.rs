@@ -37,6 +37,7 @@ use flexhub_beam::{FlexBeam, Model};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
 mod alpha;
+mod refine;
 mod slope;
 
 /// The base motion of one trial, base-frame components.
@@ -99,6 +100,15 @@ pub(crate) struct FreeCoupling {
     p1_l1: f64,
     /// Step matrix of (F2), factored in place ([`elimination::factor`]), 2n x 2n.
     s: DMatrix<f64>,
+    /// The `(h, Omega, f_x)` of the last factorisation of `s`, its
+    /// `|S|_inf` and its trial's `q_bar`, 2n (`refine.rs`).
+    factored: Option<(f64, Vector3<f64>, f64)>,
+    s_norm: f64,
+    q_factored: DVector<f64>,
+    /// Whether `dq` is the rate derivative at the last factorisation.
+    slope_fresh: bool,
+    /// Scratch of a refined trial (`refine.rs`), 2n each.
+    near: [DVector<f64>; 3],
     /// The row exchanges of `s`'s factors, 2n.
     pivots: Vec<usize>,
     /// `2/h MM + DD` per plane, the part of the step matrix's diagonal
@@ -187,6 +197,11 @@ impl FreeCoupling {
             p0_l1: m.load_uniform.lp_norm(1),
             p1_l1: m.load_moment.lp_norm(1),
             s: DMatrix::zeros(2 * n, 2 * n),
+            factored: None,
+            s_norm: 0.0,
+            q_factored: DVector::zeros(2 * n),
+            slope_fresh: false,
+            near: [DVector::zeros(2 * n), DVector::zeros(2 * n), DVector::zeros(2 * n)],
             pivots: vec![0; 2 * n],
             base: [DMatrix::zeros(n, n), DMatrix::zeros(n, n)],
             base_h: f64::NAN,
@@ -317,27 +332,43 @@ impl FreeCoupling {
         motion: &FreeMotion,
         q: &DVector<f64>,
     ) -> Result<ElasticMidpoint, FlexBodyError> {
+        let w = motion.omega;
+        debug_assert!(self.rhs_key == (h, w.x), "trial_at_node after fix_node of another (h, w_x)");
+        self.motion = *motion;
+        self.assemble(h, &w, motion.axial_load);
+        // Right-hand side of (F2) into q_mid.
+        let mut x = std::mem::take(&mut self.q_mid);
+        self.midpoint_rhs(h, motion, x.as_mut_slice());
+        self.q_mid = x;
+        (self.factored, self.slope_fresh) = (None, false);
+        self.s_norm = self.matrix_norm();
+        elimination::factor(self.s.as_mut_slice(), &mut self.pivots)?;
+        self.factored = Some((h, w, motion.axial_load));
+        elimination::solve(self.s.as_slice(), &self.pivots, self.q_mid.as_mut_slice());
+        self.q_factored.copy_from(&self.q_mid);
+        Ok(self.finish_trial(h, q))
+    }
+
+    /// The right-hand side of (F2) for `motion` from the node of the last
+    /// [`FreeCoupling::fix_node`], into `x` (2n).
+    fn midpoint_rhs(&self, h: f64, motion: &FreeMotion, x: &mut [f64]) {
         let n = self.n;
         let (w, jump) = (motion.omega, motion.origin_jump);
-        debug_assert!(self.rhs_key == (h, w.x), "trial_at_node after fix_node of another (h, w_x)");
         let f = Vector3::new(motion.axial_load, motion.gravity.y, motion.gravity.z);
-        self.motion = *motion;
-        self.assemble(h, &w, f.x);
-        // Right-hand side of (F2) into q_mid.
-        let qs = q.as_slice();
-        let x = self.q_mid.as_mut_slice();
         x.copy_from_slice(self.rhs_node.as_slice());
-        {
-            let (xy, xz) = x.split_at_mut(n);
-            for i in 0..n {
-                let (p0, p1) = (self.p0[i], self.p1[i]);
-                xy[i] += -w.z * p1 - jump.y * p0 + 0.5 * h * (f.y * p0 - w.x * w.y * p1);
-                xz[i] += w.y * p1 - jump.z * p0 + 0.5 * h * (f.z * p0 - w.x * w.z * p1);
-            }
+        let (xy, xz) = x.split_at_mut(n);
+        for i in 0..n {
+            let (p0, p1) = (self.p0[i], self.p1[i]);
+            xy[i] += -w.z * p1 - jump.y * p0 + 0.5 * h * (f.y * p0 - w.x * w.y * p1);
+            xz[i] += w.y * p1 - jump.z * p0 + 0.5 * h * (f.z * p0 - w.x * w.z * p1);
         }
-        elimination::factor(self.s.as_mut_slice(), &mut self.pivots)?;
-        elimination::solve(self.s.as_slice(), &self.pivots, self.q_mid.as_mut_slice());
-        for ((v, qm), qk) in self.v_mid.iter_mut().zip(self.q_mid.iter()).zip(qs) {
+    }
+
+    /// A trial's momenta (F4) and round-off scale from its `q_bar` (in
+    /// `q_mid`) and the node `q`: `v_bar` into `v_mid`, the momenta into `last`.
+    fn finish_trial(&mut self, h: f64, q: &DVector<f64>) -> ElasticMidpoint {
+        let qs = q.as_slice();
+        for ((v, qm), qk) in self.v_mid.as_mut_slice().iter_mut().zip(self.q_mid.as_slice()).zip(qs) {
             *v = (qm - qk) * (2.0 / h);
         }
         self.last = self.midpoint_momenta();
@@ -352,7 +383,7 @@ impl FreeCoupling {
         let mq = l1(&self.t[0]) + l1(&self.t[1]);
         let v_scale = 2.0 * q_max / h;
         self.last.roundoff = (self.p0_l1 * v_scale, (self.p1_l1 + mq) * v_scale);
-        Ok(self.last)
+        self.last
     }
 
     /// The step matrix of (F2) for the angular velocity `w` and the axial

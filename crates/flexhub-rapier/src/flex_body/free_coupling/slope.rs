@@ -105,6 +105,7 @@ impl FreeCoupling {
             + Vector3::new(d_veq, -d_p1vz, d_p1vy)
             + ds1.cross(&self.motion.origin_velocity);
         let first_moment = ds1 + Vector3::new(-0.5 * d_ga, 0.0, 0.0);
+        self.slope_fresh = true;
         SpinSlope { angular, first_moment }
     }
 }
