@@ -18,7 +18,7 @@ use flexhub_rapier::rapier::prelude::*;
 
 mod support;
 
-const DT: f32 = 1.0 / 60.0;
+const DT: Real = 1.0 / 60.0;
 const STEPS: usize = 600; // 10 s
 
 struct Run {
@@ -34,10 +34,11 @@ fn rotor(ratio: f64, modes: usize, spin: f64) -> Run {
     let j_beams = 2.0 * 1.2 * 1000.0 / 3.0; // 2 x rhoA l^3 / 3 [kg m^2]
     let (r, j_hub) = (0.5_f64, ratio * j_beams);
     let density = support::ball_density(j_hub, r);
-    let hub = support::locked_hub(&mut world, spin as f32);
-    world.insert_collider(ColliderBuilder::ball(r as f32).density(density as f32), Some(hub));
+    let hub = support::locked_hub(&mut world, spin as Real);
+    world.insert_collider(ColliderBuilder::ball(r as Real).density(density as Real), Some(hub));
     let mut beams = FlexBodySet::new();
-    let frames = [Pose::IDENTITY, Pose::from_rotation(Rotation::from_rotation_z(std::f32::consts::PI))];
+    let frames =
+        [Pose::IDENTITY, Pose::from_rotation(Rotation::from_rotation_z(std::f64::consts::PI as Real))];
     let tips = [(0.5, 0.3), (-0.2, 0.0)];
     for (frame, (ty, tz)) in frames.into_iter().zip(tips) {
         beams

@@ -23,9 +23,9 @@ use flexhub_rapier::rapier::prelude::*;
 /// omega_1 = 44.5 rad/s) at `frames`, default gravity, started at
 /// 6 rad/s (the motor only holds the speed); `motors` such joints.
 fn rotor_with(
-    dt: f32,
-    density: f32,
-    damping: f32,
+    dt: Real,
+    density: Real,
+    damping: Real,
     frames: &[Pose],
     motors: usize,
 ) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
@@ -53,9 +53,9 @@ fn rotor_with(
 
 /// The rotor with one motor.
 fn rotor(
-    dt: f32,
-    density: f32,
-    damping: f32,
+    dt: Real,
+    density: Real,
+    damping: Real,
     frames: &[Pose],
 ) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
     rotor_with(dt, density, damping, frames, 1)
@@ -68,7 +68,7 @@ fn y_up_frames() -> Vec<Pose> {
 /// The gain per step that `step_world` reports at its first step for the
 /// motor it does not fold in, a second one on the rotor's joint axis (its
 /// warning; 0 if none), and that strict mode refuses it.
-fn reported_gain(dt: f32, density: f32, damping: f32) -> f64 {
+fn reported_gain(dt: Real, density: Real, damping: Real) -> f64 {
     let (mut world, mut bodies, _) = rotor_with(dt, density, damping, &y_up_frames(), 2);
     bodies.step_world(&mut world).expect("a warning, not an error");
     let gain = match bodies.warnings().first() {
@@ -92,7 +92,7 @@ fn reported_gain(dt: f32, density: f32, damping: f32) -> f64 {
 
 /// The largest step-to-step change of the hub rate over the last second
 /// of 6 s, stepped with the low-level step (no joint checks) \[rad/s\].
-fn alternation(dt: f32, density: f32, damping: f32) -> f64 {
+fn alternation(dt: Real, density: Real, damping: Real) -> f64 {
     let (mut world, mut bodies, hub) = rotor(dt, density, damping, &y_up_frames());
     let steps = (6.0 / dt).round() as usize;
     let (mut last, mut worst) = (f64::from(world.bodies[hub].angvel().y), 0.0f64);
@@ -100,7 +100,7 @@ fn alternation(dt: f32, density: f32, damping: f32) -> f64 {
         bodies.step(f64::from(dt), world.gravity, &mut world.bodies).expect("step");
         world.step();
         let w = f64::from(world.bodies[hub].angvel().y);
-        if k as f32 * dt > 5.0 {
+        if k as Real * dt > 5.0 {
             worst = worst.max((w - last).abs());
         }
         last = w;
@@ -236,7 +236,7 @@ fn scan_motor_gain_against_the_motion() {
 #[ignore = "prints rapier's motor fraction"]
 fn scan_rapier_motor_fraction() {
     for (k, c) in [
-        (0.0f32, 0.5f32),
+        (0.0, 0.5),
         (0.0, 5.0),
         (0.0, 50.0),
         (0.0, 400.0),
@@ -382,8 +382,8 @@ fn a_motor_with_zero_gains_is_a_lock_and_refused() {
 fn coned_or_pitched_blades_on_a_jointed_hub_are_refused() {
     let [a, b] = y_up_frames()[..] else { panic!("two frames") };
     for (turn, what) in [
-        (Rotation::from_rotation_y(1f32.to_radians()), "coned"),
-        (Rotation::from_rotation_x(10f32.to_radians()), "pitched"),
+        (Rotation::from_rotation_y(Real::to_radians(1.0)), "coned"),
+        (Rotation::from_rotation_x(Real::to_radians(10.0)), "pitched"),
     ] {
         let frames = [Pose::from_parts(a.translation, a.rotation * turn), b];
         let (mut world, mut bodies, hub) = rotor(1.0 / 60.0, 100.0, 1.0, &frames);

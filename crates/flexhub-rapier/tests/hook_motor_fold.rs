@@ -11,7 +11,7 @@ use flexhub_beam::FlexBeamBuilder;
 use flexhub_rapier::flex_body::{rotor_frames, FlexBodyError, FlexBodySet, FlexBodyWarning};
 use flexhub_rapier::rapier::prelude::*;
 
-const TORQUE: f32 = 2000.0;
+const TORQUE: Real = 2000.0;
 
 /// The new user's Y-up rotor of `tests/hook_joints.rs` (ball hub of
 /// `density`, two 5 m blades, 4 modes; at density 100 `J_N = 3.02 kg m^2`
@@ -19,10 +19,10 @@ const TORQUE: f32 = 2000.0;
 /// to 6 rad/s of `damping` 1/s and 2000 N m at most; `motors` such joints
 /// between the ground and the hub.
 fn rotor(
-    dt: f32,
-    density: f32,
-    damping: f32,
-    w0: f32,
+    dt: Real,
+    density: Real,
+    damping: Real,
+    w0: Real,
     motors: usize,
 ) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle, Vec<ImpulseJointHandle>) {
     let mut world = PhysicsWorld::new();
@@ -60,7 +60,10 @@ const SETTLED: f64 = 1e-2;
 /// `tests/hook_joints.rs`). Folded, from rest: while the motor is at its
 /// bound the total axial momentum grows by exactly `2000 h` per step (the
 /// rigid spin-up's closed form with the total inertia, `P = 2000 t`),
-/// within one `f32` rounding of the stored rate per step; then it settles
+/// within one rounding of the stored rate per step (`Real`: `f32` by
+/// default) and the coupled step's Newton tolerance on the rate
+/// (`16 eps_64` of it, what is left with `f64`: measured 1.1e-10 of the
+/// 3960 kg m^2/s at 1.98 s, 2.3e-16 of it per step); then it settles
 /// to its target. The hub's own rate rings about the rotor's mean rate
 /// (the collective lead-lag mode, which the impulsive start excites on
 /// the light hub; the implicit midpoint rule keeps it undamped): that
@@ -88,7 +91,7 @@ fn a_light_hub_past_the_old_gain_limit_spins_up_to_its_target() {
             // (well within the bound's time: the hub's ringing moves the end)
             if t <= 0.8 * t_end {
                 worst_p = worst_p.max((p - p0 - torque * t).abs());
-                bound = k as f64 * 0.5 * f64::from(f32::EPSILON) * p.abs();
+                bound = k as f64 * (0.5 * f64::from(Real::EPSILON) + 16.0 * f64::EPSILON) * p.abs();
             }
             let change = (w - last).abs();
             if k as f64 * h <= 1.0 {

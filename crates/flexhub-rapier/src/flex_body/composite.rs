@@ -419,7 +419,7 @@ mod tests {
     use super::{composite, give_exchange, Exchange, Mobility};
     use crate::convert::{vec_in, world_inertia};
     use crate::rapier::prelude::{
-        MassProperties, PhysicsWorld, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, Vector,
+        MassProperties, PhysicsWorld, Real, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, Vector,
     };
     use nalgebra::Vector3;
 
@@ -474,7 +474,7 @@ mod tests {
     /// world `z` at the end of a 6 kg, 1 m arm, pinned to a fixed base by a
     /// revolute joint about world `z` at the origin if `shoulder` (else
     /// free); the arm's and the hub's handles.
-    fn arm_world(e: f32, shoulder: bool) -> (PhysicsWorld, RigidBodyHandle, RigidBodyHandle) {
+    fn arm_world(e: Real, shoulder: bool) -> (PhysicsWorld, RigidBodyHandle, RigidBodyHandle) {
         let mut world = PhysicsWorld::new();
         let base = world.insert_body(RigidBodyBuilder::fixed());
         let arm = world.insert_body(
@@ -505,7 +505,7 @@ mod tests {
     }
 
     /// The composite of [`arm_world`]'s pinned arm about the hub's joint axis.
-    fn pinned_arm(e: f32) -> Mobility {
+    fn pinned_arm(e: Real) -> Mobility {
         let (world, _, hub) = arm_world(e, true);
         let (a, o) = (Vector3::z(), Vector3::x());
         composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut Vec::new()).expect("a composite")
@@ -580,7 +580,7 @@ mod tests {
                 let rb = &world.bodies[body];
                 let (dv, dw) = mob.member_change(&ex, &vec_in(rb.center_of_mass()), is_host);
                 let given = (vec_in(rb.linvel()) - dv).norm() + (vec_in(rb.angvel()) - dw).norm();
-                assert!(given <= f64::from(f32::EPSILON) * (dv.norm() + dw.norm()), "{given:e}");
+                assert!(given <= f64::from(Real::EPSILON) * (dv.norm() + dw.norm()), "{given:e}");
             }
         }
     }
@@ -617,7 +617,7 @@ mod tests {
     fn a_hub_on_an_arm_pinned_to_the_ground_moves_only_about_the_shoulder() {
         let elbow = Vector3::x();
         for e in [0.0, 0.1] {
-            let mob = pinned_arm(e as f32);
+            let mob = pinned_arm(e as Real);
             assert!((mob.mass - 46.0).abs() < 1e-9, "{}", mob.mass);
             // The elbow moves about the shoulder (r = 1 m) against the arm's
             // inertia there and the hub's effective mass at its pin, free to

@@ -152,7 +152,7 @@ const TOLERANCE: f64 = 16.0 * f64::EPSILON;
 /// `1e-12` of the host velocity's scale measured on a 0.04 kg free ball
 /// carrying a 10 m blade, `tests/hook_free_light.rs`) that the scale does
 /// not see.
-const ROUND_OFF_FLOOR: f64 = 1e-9;
+pub(super) const ROUND_OFF_FLOOR: f64 = 1e-9;
 
 /// The coupled step of a free host (module docs; theory page F1-F7).
 pub(super) fn step_free(

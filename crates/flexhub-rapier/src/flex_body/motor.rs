@@ -307,16 +307,16 @@ mod tests {
     /// `erp f` in that substep and the later ones.
     fn rates(
         joint: RevoluteJointBuilder,
-        w0: f32,
+        w0: Real,
         dynamic: bool,
         hub_second: bool,
-        angle: f32,
+        angle: Real,
     ) -> (f64, f64, f64) {
         // (the balls overlap: no contact between them)
         let joint = joint.contacts_enabled(false);
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::ZERO;
-        world.integration_parameters.dt = DT as f32;
+        world.integration_parameters.dt = DT as Real;
         let other = if dynamic { RigidBodyBuilder::dynamic() } else { RigidBodyBuilder::fixed() };
         let other = world.insert_body(other.gyroscopic_forces_enabled(false));
         world.insert_collider(ColliderBuilder::ball(0.5).density(50.0), Some(other));
@@ -358,7 +358,7 @@ mod tests {
         // (a law at the floor: off rapier's by (floor - A) |u_0 - v_eff|, with
         // u_0 - v_eff = (u_0 - u_N) / (1 - A) on the rigid row)
         let floor = (MAP_FLOOR - map_a).max(0.0) * (w_cur - rapier).abs() / (1.0 - map_a);
-        let bound = 64.0 * f64::from(f32::EPSILON) * u
+        let bound = 64.0 * f64::from(Real::EPSILON) * u
             + n * (n + 1.0) / 2.0 * erp * f * (hs * u).powi(3) / 12.0
             + floor;
         (rapier, w, bound)

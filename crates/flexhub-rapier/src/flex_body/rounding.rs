@@ -1,7 +1,9 @@
-//! How far rapier's storage rounding alone moves the momenta of a host
-//! and its beams: the one bound the conservation tests use
-//! ([`storage_drift_bound`]).
+//! How far rounding alone moves the momenta of a host and its beams:
+//! rapier's storage of the host's state in `Real` and the free step's
+//! acceptance at its residual's round-off floor; the one bound the
+//! conservation tests use ([`storage_drift_bound`]).
 
+use super::free_step::ROUND_OFF_FLOOR;
 use crate::convert::{vec_in, world_inertia};
 use crate::rapier::dynamics::RigidBody;
 use crate::rapier::math::Real;
@@ -66,10 +68,12 @@ const SIGMAS: f64 = 4.0;
 
 /// The drift of the total linear and angular momentum (about the world
 /// origin) of a dynamic host and its beams after `steps` steps of
-/// `substeps` solver substeps each, from rapier's storage of the host's
-/// state in `Real` (`f32` by default) alone; the beams' state and the
-/// coupled step are `f64` and conserve the momenta to their Newton
-/// tolerance, far below this with `f32`.
+/// `substeps` solver substeps each, from rounding alone: rapier's storage
+/// of the host's state in `Real` (`f32` by default), and the free step's
+/// Newton, which may accept a step whose corrections stall at the
+/// residual's round-off floor (the beams' state and the coupled step are
+/// `f64`). With `f32` the first dominates; with `f64` (feature `f64`)
+/// rapier's storage is 2^29 times finer and the second does.
 ///
 /// Derivation (unit roundoff `u = Real::EPSILON / 2`; a stored value is
 /// off by at most `u |x_i|` per component, so `|dx| <= u |x|`):
@@ -98,15 +102,41 @@ const SIGMAS: f64 = 4.0;
 ///   `E |dP|^2 <= (u^2 / 3) m^2 |v|^2`, and after `N` steps the bound is
 ///   4 standard deviations, `4 sqrt(N) sigma`.
 ///
-/// The bound is the sum of both parts. The scales are worst cases
+/// * **The free step's acceptance, a random walk.** Its Newton accepts a
+///   host velocity whose last correction, in the velocity scale
+///   `S = |v| + |omega| l + (|P_t| + |P_e|) / m + (|L_t| + |L_r| + |L_e|) / (m l)`
+///   (`l = sqrt(tr I / m)`; target, rigid and elastic momenta), is at most
+///   `F S` with `F` the round-off floor it accepts a stalled correction at
+///   (`1e-9`; a converged one is below `16 eps_64`). A stalled correction
+///   is the residual's noise, `J dx`, and the accepted iterate's residual,
+///   the momentum the step leaves unbalanced, is noise of the same size,
+///   at most `2 |J dx|` (the factor for the correction that need not
+///   halve). `J` is the balance's Jacobian: `m` and the inertia about the
+///   world origin `I + m |c|^2`, coupled by `m |c|`, the elastic part's
+///   derivatives at most the rigid beams' (Bessel: a factor 2) and the
+///   beams' first moment, at most `sqrt(m I_max)`. With
+///   `sqrt(I_max / m) <= l <= sqrt(3 I_max / m)`, the elastic momenta at
+///   most the rigid ones (`|P_e| <= m |v|`, `|L_e| <= L_r = I_max |omega| + m |c| |v|`)
+///   and the targets at most twice them,
+///   `S <= 4 |v| + |omega| sqrt(3 I_max / m) + 4 L_r / sqrt(I_max m)`, and
+///   per step, with `x = F S`, `|dP| <= 2 (2 m + sqrt(m I_max) / l) x <= 6 m x`
+///   and `|dL| <= 2 (2 (I_max + m |c|^2) / l + m |c| + sqrt(m I_max)) x`,
+///   taken as the standard deviation of independent steps: `4 sqrt(N)` times that
+///   (measured on the 419 kg ball of `tests/hook_free_light.rs` with `f64`:
+///   7.2e-10 kg m^2/s in 600 steps, where the storage part alone gives
+///   5.3e-11). Spin-axis hosts converge to `16 eps_64`; the term
+///   over-bounds them.
+///
+/// The bound is the sum of the parts. The scales are worst cases
 /// (largest moment, errors aligned), so it is an upper bound.
 ///
 /// ```
 /// use flexhub_rapier::flex_body::{storage_drift_bound, MotionScales};
 /// let scales = MotionScales { mass: 160.0, inertia: 155.0, rate: 0.5, speed: 0.11, distance: 2.3 };
 /// let bound = storage_drift_bound(2000, 4, &scales);
-/// // f32 (default): about 3.7e-2 kg m^2/s on the 159 kg m^2/s of the satellite scene.
-/// assert!(bound.angular < 5e-2 && bound.linear < 2e-4);
+/// // f32 (default): about 4.1e-2 kg m^2/s on the 159 kg m^2/s of the satellite scene
+/// // (3.7e-2 from rapier's storage) and 8.4e-4 kg m/s (1.1e-4 from the storage).
+/// assert!(bound.angular < 5e-2 && bound.linear < 1e-3);
 /// ```
 #[must_use]
 pub fn storage_drift_bound(steps: u64, substeps: usize, scales: &MotionScales) -> DriftBound {
@@ -119,5 +149,26 @@ pub fn storage_drift_bound(steps: u64, substeps: usize, scales: &MotionScales) -
     let per_step_linear = u / 3f64.sqrt() * mass * speed;
     let walk = SIGMAS * (steps as f64).sqrt();
     let systematic = steps as f64 * (s + 2.0) * u * moment;
-    DriftBound { linear: walk * per_step_linear, angular: systematic + walk * per_step_angular }
+    let (newton_linear, newton_angular) = newton_floor_per_step(scales);
+    DriftBound {
+        linear: walk * (per_step_linear + newton_linear),
+        angular: systematic + walk * (per_step_angular + newton_angular),
+    }
+}
+
+/// The momenta one free step may leave unbalanced when its Newton accepts
+/// a correction stalled at [`ROUND_OFF_FLOOR`] (`(linear, angular)`; the
+/// derivation in [`storage_drift_bound`]).
+fn newton_floor_per_step(scales: &MotionScales) -> (f64, f64) {
+    let MotionScales { mass, inertia, rate, speed, distance } = *scales;
+    if !(mass > 0.0 && inertia > 0.0) {
+        return (0.0, 0.0);
+    }
+    let ell = (inertia / mass).sqrt();
+    let rigid = inertia * rate + mass * distance * speed;
+    let scale = 4.0 * speed + rate * (3.0 * inertia / mass).sqrt() + 4.0 * rigid / (mass * ell);
+    let x = ROUND_OFF_FLOOR * scale;
+    let angular = 2.0
+        * (2.0 * (inertia + mass * distance * distance) / ell + mass * distance + (mass * inertia).sqrt());
+    (6.0 * mass * x, angular * x)
 }

@@ -5,7 +5,7 @@
 use super::{prepare_beam, residual, Balance};
 use crate::flex_body::set::slot_mut;
 use crate::flex_body::FlexBodySet;
-use crate::rapier::prelude::{MassProperties, PhysicsWorld, Pose, RigidBodyBuilder, Rotation, Vector};
+use crate::rapier::prelude::{MassProperties, PhysicsWorld, Pose, Real, RigidBodyBuilder, Rotation, Vector};
 use flexhub_beam::{BaseMotion, FlexBeamBuilder};
 use nalgebra::{DVector, Isometry3, Vector3};
 
@@ -22,7 +22,8 @@ fn prepared() -> (FlexBodySet, Vec<crate::flex_body::FlexBodyHandle>, f64) {
         Vector::new(2.0, 2.0, 4.0),
     )));
     let mut set = FlexBodySet::new();
-    let frames = [Pose::IDENTITY, Pose::from_rotation(Rotation::from_rotation_x(std::f32::consts::PI))];
+    let frames =
+        [Pose::IDENTITY, Pose::from_rotation(Rotation::from_rotation_x(std::f64::consts::PI as Real))];
     let mut handles = Vec::new();
     for (k, frame) in frames.into_iter().enumerate() {
         let mut beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0).modes(4).build().expect("a beam");
