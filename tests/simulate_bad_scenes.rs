@@ -154,6 +154,18 @@ fn a_motor_with_zero_gains_is_refused_as_a_lock() {
     refused("zero-gains", "axis = [0.0, 1.0, 0.0]", motor, 21, "motor.damping", "rigid lock of the joint");
 }
 
+/// With a target velocity the same zero gains are rapier's rigid speed
+/// drive, which the plugin folds into the coupled step
+/// (`crates/flexhub-rapier/tests/hook_motor_fold.rs` holds it against a
+/// kinematic hub): the scene runs.
+#[test]
+fn a_motor_with_zero_gains_and_a_target_velocity_is_a_speed_drive_and_runs() {
+    let motor = "axis = [0.0, 1.0, 0.0]\nmotor = { target_velocity = 6.0, damping = 0.0 }";
+    assert!(GOOD.contains("axis = [0.0, 1.0, 0.0]"));
+    let (code, _, err) = run("speed-drive", &GOOD.replacen("axis = [0.0, 1.0, 0.0]", motor, 1), &[]);
+    assert_eq!(code, 0, "{err}");
+}
+
 #[test]
 fn a_step_that_is_not_positive_is_refused() {
     refused("dt", "dt = 0.005", "dt = -0.003", 2, "world.dt", "must not be negative");

@@ -159,3 +159,129 @@ fn the_motor_is_given_back_exactly() {
     assert!(matches!(bodies.step_world(&mut world), Err(FlexBodyError::StepOrder { .. })));
     assert_eq!(world.impulse_joints.get(joints[0]).expect("joint").data, before);
 }
+
+/// A rotor about the horizontal world `z` in gravity (`-y`, in the plane
+/// of rotation: the blades bend under their weight once per turn), its
+/// hub spinning at 6 rad/s: dynamic on a revolute joint to the ground
+/// whose motor has zero gains and a target velocity of 6 rad/s
+/// (`driven`), or kinematic, velocity-based, at 6 rad/s (the rate
+/// prescribed exactly). Returns the world, the beams and the hub.
+fn speed_driven_rotor(dt: Real, driven: bool) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle) {
+    let mut world = PhysicsWorld::new();
+    world.integration_parameters.dt = dt;
+    let spin = Vector::new(0.0, 0.0, 6.0);
+    let hub = if driven {
+        let ground = world.insert_body(RigidBodyBuilder::fixed());
+        let hub = world.insert_body(
+            RigidBodyBuilder::dynamic().angvel(spin).gyroscopic_forces_enabled(false).can_sleep(false),
+        );
+        let joint = RevoluteJointBuilder::new(Vector::Z).motor_velocity(6.0, 0.0);
+        world.insert_impulse_joint(ground, hub, joint);
+        hub
+    } else {
+        world.insert_body(RigidBodyBuilder::kinematic_velocity_based().angvel(spin))
+    };
+    world.insert_collider(ColliderBuilder::ball(0.3).density(100.0), Some(hub));
+    let mut bodies = FlexBodySet::new();
+    for frame in rotor_frames(Vector::Z, Vector::X, Vector::ZERO, 2).expect("frames") {
+        let beam = FlexBeamBuilder::new(5.0, 10.0, 1.0e6).hub_radius(0.3).modes(4).build().expect("beam");
+        bodies.insert(beam, hub, frame, &mut world.bodies, &world.colliders).expect("insert");
+    }
+    (world, bodies, hub)
+}
+
+/// rapier solves a motor with zero stiffness and zero damping as a rigid
+/// row (`MotorModel::combine_coefficients` takes the inverse of the zero
+/// gains as 0: no compliance), so with a target velocity it is a rigid
+/// speed drive. Before, the hook did not fold it and took its gain for 0
+/// (the soft row's fraction `s / (1 + s)` at `s = 0`): rapier's rigid row
+/// after the coupled step, on a light hub (`J_N` about 3 kg m^2 of the
+/// rotor's 1e3), alternated (the low-level step, which folds nothing,
+/// shows it: `unfolded_zero_gain_drive`). Folded, it holds the hub at its
+/// target, within the law's floor `A = 1e-6` of the rate (the blades'
+/// exchange is far below `J_row` times it) plus a rounding of the stored
+/// rate; and the blades bend as on a kinematic hub that prescribes the
+/// rate exactly. The two differ by the kinematic step's first-order
+/// sampling of gravity at the step's start (its direction lags the
+/// step's midpoint by `omega h / 2`, so the quasi-static bending under it
+/// by at most that share of the tip's amplitude): measured 4.4e-4 m of
+/// 1.5e-2 m at 1/60 s, halving with `dt` (ratio 2.00 down to 1/480).
+#[test]
+fn a_zero_gain_speed_drive_holds_the_rate_as_a_kinematic_hub() {
+    let mut offs = Vec::new();
+    for dt in [1.0 / 60.0, 1.0 / 120.0, 1.0 / 240.0, 1.0 / 480.0] {
+        let steps = (2.0 / dt).round() as usize;
+        let (mut world, mut bodies, hub) = speed_driven_rotor(dt, true);
+        let (mut twin, mut twin_bodies, _) = speed_driven_rotor(dt, false);
+        assert!(bodies.check_joints(&world).expect("no error").is_empty(), "the drive is folded");
+        let (mut rate_off, mut tip_off, mut tip_max) = (0.0_f64, 0.0_f64, 0.0_f64);
+        for k in 0..steps {
+            let step = bodies.step_world(&mut world);
+            assert!(step.is_ok(), "dt {dt}, step {k}: {step:?}");
+            twin_bodies.step_world(&mut twin).expect("kinematic step");
+            rate_off = rate_off.max((f64::from(world.bodies[hub].angvel().z) - 6.0).abs());
+            for ((_, a), (_, b)) in bodies.iter().zip(twin_bodies.iter()) {
+                let (ta, tb) = (a.beam().tip_deflection(), b.beam().tip_deflection());
+                let d = (0..3).map(|i| (ta[i] - tb[i]).powi(2)).sum::<f64>().sqrt();
+                tip_off = tip_off.max(d);
+                tip_max = tip_max.max(tb.iter().map(|x| x * x).sum::<f64>().sqrt());
+            }
+        }
+        let h = f64::from(dt);
+        println!(
+            "dt {h:.5}: rate off 6 by {rate_off:.3e} rad/s, tip off the kinematic hub's by {tip_off:.3e} m \
+             (tip up to {tip_max:.3e} m)"
+        );
+        assert!(tip_max > 1e-2, "the blades bend under their weight: {tip_max}");
+        let rate_bound = 1e-6 * 6.0 + 4.0 * f64::from(Real::EPSILON) * 6.0;
+        assert!(rate_off <= rate_bound, "dt {h}: rate off by {rate_off} > {rate_bound}");
+        assert!(tip_off <= 6.0 * h / 2.0 * tip_max, "dt {h}: tip off by {tip_off}");
+        offs.push(tip_off);
+    }
+    // first order: the difference halves with the step
+    for pair in offs.windows(2) {
+        let ratio = pair[0] / pair[1];
+        assert!((1.9..=2.1).contains(&ratio), "{offs:?}");
+    }
+}
+
+#[test]
+#[ignore = "prints the zero-gain drive without the fold (the low-level step)"]
+fn unfolded_zero_gain_drive() {
+    let dt = 1.0 / 60.0;
+    let (mut world, mut bodies, hub) = speed_driven_rotor(dt, true);
+    for k in 0..120 {
+        let step = bodies.step(f64::from(dt), world.gravity, &mut world.bodies);
+        let w = world.bodies[hub].angvel().z;
+        println!("step {k}: {step:?}, hub rate {w}");
+        if step.is_err() {
+            break;
+        }
+        world.step();
+    }
+}
+
+/// Not folded (a second motorised joint on the host), the zero-gain drive
+/// is rapier's rigid row after the coupled step: its gain per step is the
+/// whole rotor's inertia over the hub's fast one, `J / J_N` (993.4 / 3.02
+/// kg m^2 on this hub), at any step, so the warning gives no step that
+/// would do (`limit_dt` 0). (Before, the check took its fraction for 0 and
+/// said nothing.)
+#[test]
+fn an_unfolded_zero_gain_drive_is_flagged_at_any_step() {
+    let (mut world, bodies, hub) = speed_driven_rotor(1.0 / 60.0, true);
+    let ground = world.insert_body(RigidBodyBuilder::fixed());
+    world.insert_impulse_joint(ground, hub, RevoluteJointBuilder::new(Vector::Z).motor_velocity(6.0, 0.0));
+    let warnings = bodies.check_joints(&world).expect("a warning");
+    match warnings.as_slice() {
+        [FlexBodyWarning::MotorGainTooHigh { body, joint, gain, limit_dt, .. }] => {
+            // (the fold takes the first in rapier's `attached_joints` order)
+            assert_eq!(*body, hub);
+            assert!(world.impulse_joints.get(*joint).is_some());
+            let expected = 993.4 / 3.02;
+            assert!((gain / expected - 1.0).abs() < 1e-2, "{gain} against {expected}");
+            assert_eq!(*limit_dt, 0.0);
+        }
+        other => panic!("expected one MotorGainTooHigh, got {other:?}"),
+    }
+}

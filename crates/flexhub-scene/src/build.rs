@@ -300,14 +300,16 @@ pub(crate) fn apply_motor(
     let Some(damping) = damping else {
         return Err(SceneError::at(text, "motor.damping", at, "a motor needs `damping` (its velocity gain)"));
     };
-    if damping == 0.0 && stiffness.unwrap_or(0.0) == 0.0 {
-        // (rapier takes the inverse of zero gains as 0: no compliance)
+    if damping == 0.0 && stiffness.unwrap_or(0.0) == 0.0 && velocity.unwrap_or(0.0) == 0.0 {
+        // (rapier takes the inverse of zero gains as 0: no compliance, a
+        // rigid row; with a target velocity a rigid speed drive, which the
+        // plugin folds into the coupled step)
         return Err(SceneError::at(
             text,
             "motor.damping",
             at,
-            "a motor with zero `stiffness` and zero `damping` is a rigid lock of the joint in rapier; \
-             leave out the `motor` table for a free joint",
+            "a motor with zero `stiffness`, zero `damping` and no `target_velocity` is a rigid lock of the \
+             joint in rapier; leave out the `motor` table for a free joint",
         ));
     }
     let r = |x: Option<f64>| x.unwrap_or(0.0) as Real;

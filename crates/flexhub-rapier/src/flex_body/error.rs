@@ -383,7 +383,8 @@ pub enum FlexBodyError {
          stability limit 2 of the linear analysis (the hub rate alternates every step past it): rapier applies it after the coupled step, \
          sized for the whole rigid rotor, while the beams' modes leave a step-to-step change of the rate to the \
          hub's own inertia; lower the motor's damping and stiffness by a factor of at least {gain}/2 or step \
-         with dt <= {limit_dt} s"
+         with dt <= {limit_dt} s (0 for a motor of zero stiffness and damping, a rigid row at any step: give it \
+         damping)"
     )]
     MotorGainTooHigh {
         /// The host.

@@ -7,13 +7,13 @@
 //! ([`super::motor`], M4-M7). Multibody joints are not read.
 
 use super::checks::AXIS_TOLERANCE;
-use super::motor::folded_joint;
+use super::motor::{coefficients, drives, folded_joint};
 use super::set::{slot, Host, Slot};
 use super::FlexBodySet;
 use super::{FlexBody, FlexBodyError, FlexBodyHandle, FlexBodyWarning};
 use crate::convert::{iso, vec_in, world_inertia};
 use crate::rapier::dynamics::{
-    ImpulseJoint, ImpulseJointHandle, ImpulseJointSet, JointAxesMask, MotorModel, RigidBody, RigidBodyHandle,
+    ImpulseJoint, ImpulseJointHandle, ImpulseJointSet, JointAxesMask, JointMotor, RigidBody, RigidBodyHandle,
     RigidBodySet,
 };
 use crate::rapier::pipeline::PhysicsWorld;
@@ -202,8 +202,10 @@ fn check_origin(
 /// force bound): rapier's motor row then takes the inverse of its zero
 /// coefficients as 0, i.e. no compliance, and holds the joint's rate at
 /// the target velocity, zero: a rigid lock (`MotorModel::combine_coefficients`,
-/// rapier 0.36). (With a target velocity it is a rigid speed drive instead,
-/// not checked here.)
+/// rapier 0.36). (With a target velocity it is a rigid speed drive instead:
+/// folded when the joint's other body is fixed or kinematic, M4-M7;
+/// otherwise checked as an explicit motor, whose gain `J / J_N` no step
+/// lowers.)
 fn motor_locks(joint: &ImpulseJoint, k: usize) -> bool {
     let data = &joint.data;
     let mask = [JointAxesMask::ANG_X, JointAxesMask::ANG_Y, JointAxesMask::ANG_Z][k];
@@ -227,8 +229,7 @@ fn check_motor(
     let data = &joint.data;
     let mask = [JointAxesMask::ANG_X, JointAxesMask::ANG_Y, JointAxesMask::ANG_Z][k];
     let motor = &data.motors[3 + k];
-    let (stiffness, damping) = (f64::from(motor.stiffness), f64::from(motor.damping));
-    if !data.motor_axes.contains(mask) || !(stiffness > 0.0 || damping > 0.0) || motor.max_force <= 0.0 {
+    if !data.motor_axes.contains(mask) || !drives(motor) || motor.max_force <= 0.0 {
         return Ok(());
     }
     let Some(&first) = host.beams.first() else { return Ok(()) };
@@ -246,7 +247,7 @@ fn check_motor(
         _ => j,
     };
     let fast = fast_inertia(j, host, slots);
-    let gain = |h: f64| motor_gain(motor.model, (stiffness, damping), j_motor, (h, substeps)) / fast;
+    let gain = |h: f64| motor_gain(motor, j_motor, (h, substeps)) / fast;
     let g = gain(h);
     if g <= MOTOR_GAIN_LIMIT {
         return Ok(());
@@ -266,18 +267,13 @@ fn check_motor(
 
 /// The angular-momentum impulse rapier's motor applies per unit rate
 /// error in one step, `G` \[kg m^2\]: its soft velocity row, solved once
-/// in each of the `N` substeps of `h / N`, removes the fraction
-/// `f = s / (1 + s)` (acceleration-based) or `s / (s + J)` (force-based)
-/// of the error, `s = h_s (h_s k + c)`; over the step `1 - (1 - f)^N`
-/// of it, on the inertia `J` the row sees.
-fn motor_gain(model: MotorModel, (k, c): (f64, f64), j: f64, (h, substeps): (f64, usize)) -> f64 {
+/// in each of the `N` substeps of `h / N`, removes the fraction `f` of the
+/// error ([`coefficients`]: `s / (1 + s)` acceleration-based, `s / (s + J)`
+/// force-based, `s = h_s (h_s k + c)`; 1 for zero gains, a rigid row);
+/// over the step `1 - (1 - f)^N` of it, on the inertia `J` the row sees.
+fn motor_gain(motor: &JointMotor, j: f64, (h, substeps): (f64, usize)) -> f64 {
     let n = substeps.max(1);
-    let hs = h / n as f64;
-    let s = hs * (hs * k + c);
-    let f = match model {
-        MotorModel::AccelerationBased => s / (1.0 + s),
-        MotorModel::ForceBased => s / (s + j),
-    };
+    let f = coefficients(motor, j, h / n as f64).1;
     j * (1.0 - (1.0 - f).powi(n as i32))
 }
 

@@ -77,8 +77,16 @@ pub(super) fn driven_axis(joint: &ImpulseJoint) -> Option<usize> {
     }
     let k = free.iter().position(|&f| f)?;
     let motor = &data.motors[3 + k];
-    let acts = motor.stiffness > 0.0 || motor.damping > 0.0;
-    (data.motor_axes.contains(angular_mask(k)) && acts && motor.max_force > 0.0).then_some(k)
+    (data.motor_axes.contains(angular_mask(k)) && drives(motor) && motor.max_force > 0.0).then_some(k)
+}
+
+/// Whether a motor drives its axis (rather than lock it): stiffness or
+/// damping, or zero gains with a target velocity, which rapier solves as a
+/// rigid row ([`coefficients`]: no compliance), a rigid speed drive. Zero
+/// gains and no target velocity lock the joint
+/// ([`FlexBodyError::MotorLocksJoint`](crate::FlexBodyError::MotorLocksJoint)).
+pub(super) fn drives(motor: &JointMotor) -> bool {
+    motor.stiffness > 0.0 || motor.damping > 0.0 || motor.target_vel != 0.0
 }
 
 type Vec3Mask = [bool; 3];
@@ -169,14 +177,19 @@ pub(super) fn rapier_map(motor: &JointMotor, row: f64, d0: f64, (h, substeps): (
 /// rapier's soft-row coefficients of one substep of `hs` (M4): the angle
 /// gain `erp = k / (h_s k + c)` \[1/s\] and the fraction `f` of the error
 /// one solve removes, `s / (1 + s)` (acceleration-based) or `s / (s + J)`
-/// (force-based, `J` the row's inertia), `s = h_s (h_s k + c)`.
+/// (force-based, `J` the row's inertia), `s = h_s (h_s k + c)`, written as
+/// rapier computes them (`MotorModel::combine_coefficients`, rapier 0.36):
+/// `f = 1 / (1 + cfm)` with `cfm = inv(s)` (force-based `J inv(s)`) and
+/// `inv(x) = 0` for `|x| <= 1e-20`. So zero gains leave no compliance,
+/// `f = 1`: a rigid row (a speed drive to the target velocity), not the
+/// limit `f -> 0` of small gains.
 pub(super) fn coefficients(motor: &JointMotor, row: f64, hs: f64) -> (f64, f64) {
     let (k, c) = (f64::from(motor.stiffness), f64::from(motor.damping));
-    let inv = |x: f64| if x == 0.0 { 0.0 } else { 1.0 / x };
-    let s = hs * (hs * k + c);
+    let inv = |x: f64| if x.abs() <= 1e-20 { 0.0 } else { 1.0 / x };
+    let cfm = inv(hs * (hs * k + c));
     let f = match motor.model {
-        MotorModel::AccelerationBased => s / (1.0 + s),
-        MotorModel::ForceBased => s / (s + row),
+        MotorModel::AccelerationBased => 1.0 / (1.0 + cfm),
+        MotorModel::ForceBased => 1.0 / (1.0 + row * cfm),
     };
     (k * inv(hs * k + c), f)
 }
@@ -387,6 +400,11 @@ mod tests {
             RevoluteJointBuilder::new(Vector::Z).motor_position(0.3, 2.0e3, 1.0e3),
             // saturated in every substep
             RevoluteJointBuilder::new(Vector::Z).motor_velocity(6.0, 50.0).motor_max_force(1.0),
+            // zero gains: rapier's rigid row, a speed drive (A = 0, taken at the floor)
+            RevoluteJointBuilder::new(Vector::Z).motor_velocity(6.0, 0.0),
+            RevoluteJointBuilder::new(Vector::Z)
+                .motor_velocity(-2.0, 0.0)
+                .motor_model(MotorModel::ForceBased),
         ];
         for (i, joint) in builders.into_iter().enumerate() {
             let cases = [(false, true), (false, false), (true, true), (true, false)];
