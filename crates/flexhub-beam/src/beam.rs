@@ -436,12 +436,21 @@ impl FlexBeam {
         });
     }
 
-    /// Recomputes `state.a = M^{-1} (F - C v - K q)` and the reaction under `motion`.
+    /// Recomputes `state.a = M^{-1} (F - C v - K q)` and the reaction under
+    /// `motion` (Linear and Stiffened: without forming `K` and `C`, the same
+    /// bits, `refresh.rs`).
     pub(crate) fn refresh_acceleration(&mut self, motion: &BaseMotion) {
         let c = motion.coefficients();
         let mut w = std::mem::take(&mut self.work);
-        self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
-        self.residual_acceleration(&mut w, motion);
+        if self.model == Model::SecondOrder {
+            self.assemble(&c, &mut w.k, &mut w.c, &mut w.f);
+            self.residual_acceleration(&mut w, motion);
+        } else {
+            self.load_residual(&c, w.rhs.as_mut_slice());
+            let mut a = std::mem::replace(&mut self.state.a, DVector::zeros(0));
+            self.apply_mass_inverse(&w.rhs, &mut a);
+            self.state.a = a;
+        }
         self.work = w;
         self.reaction = self.compute_reaction(motion);
     }

@@ -47,8 +47,9 @@ impl FlexBeam {
         let m = &self.matrices;
         let n = m.modes();
         let s = &self.state;
+        // (on slices: the same products summed in the same order as indexing)
         let dot = |v: &nalgebra::DVector<f64>, x: &nalgebra::DVector<f64>, off: usize| -> f64 {
-            (0..n).map(|i| v[i] * x[off + i]).sum()
+            v.as_slice().iter().zip(&x.as_slice()[off..off + n]).map(|(a, b)| a * b).sum()
         };
         let (p0, p1) = (&m.load_uniform, &m.load_moment);
         let sv = Vector3::new(m.first_moment, dot(p0, &s.q, 0), dot(p0, &s.q, n));

@@ -177,6 +177,7 @@ pub mod integrate;
 mod linalg;
 pub mod matrices;
 pub mod motion;
+mod refresh;
 pub mod scene;
 pub mod scene_error;
 pub mod second_modal;
