@@ -17,6 +17,9 @@
 //! of its size over 4 s at 1, 2.5, 5 ms; session 10: 6.1e-3 at 1 ms). At
 //! 10 ms the run was still unstable until session 15 found the axis's
 //! turn exchanged twice (theory page, H11); now it is bounded for 20 s.
+//! Undamped, with one mode per blade, it is bounded for 20 s at 2.5 and
+//! 5 ms since session 17 (H11'''': the blades' spin momentum turned with
+//! the hub's); at 10 ms its flap still grows (not tested).
 
 mod cli_support;
 
@@ -92,16 +95,38 @@ fn the_10_ms_run_stays_bounded_for_20_s() {
     assert!(growth < 1.01, "energy x{growth}");
 }
 
+/// The scene with one undamped mode per blade.
+fn undamped(t: &str) -> String {
+    t.replace("modes = 3", "modes = 1").replace("damping = 0.01", "damping = 0.0")
+}
+
 /// Undamped, one mode per blade, at 2.5 ms: bounded for 20 s (before the
-/// fix, energy x4.4 and the tips at 0.88 m). Not at 5 ms: there it still
-/// grows (theory page, H11): a growth the scene's modal damping covers.
+/// fix, energy x4.4 and the tips at 0.88 m).
 #[test]
 fn undamped_with_one_mode_the_2_5_ms_run_stays_bounded_for_20_s() {
-    let undamped = |t: &str| t.replace("modes = 3", "modes = 1").replace("damping = 0.01", "damping = 0.0");
     let (drift, growth, code) = run_variant("undamped", undamped, "0.0025", "20");
     println!("undamped, 1 mode, dt = 2.5 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
     assert_eq!(code, 0);
     assert!(growth < 1.01, "energy x{growth}");
+}
+
+/// Undamped, one mode per blade, at 5 ms: bounded for 20 s. The angular
+/// impulse turned the last step's spin momentum of the blades while
+/// rapier's step turns the hub's new one, a torque `Omega x a (g_k -
+/// g_k-1) / h` on the composite that fed the collective lead-lag mode
+/// (theory page, H11''''): the run grew and was refused at 15.7 s (the
+/// in-plane tips from 2 mm to 1.5 m). Now it is held along the turned
+/// axis with this step's spin momentum (measured: largest energy / first
+/// 1.00014 at 1.3 s, falling to 0.974 at 20 s as the damped scene's at
+/// 5 ms does, 0.975; the in-plane tips stay below 3.5 mm). The bound is
+/// the dense-hub test's: the scheme adds no energy, and `1e-3` is ten
+/// times the first-order excursion that rapier's step makes.
+#[test]
+fn undamped_with_one_mode_the_5_ms_run_stays_bounded_for_20_s() {
+    let (drift, growth, code) = run_variant("undamped-5ms", undamped, "0.005", "20");
+    println!("undamped, 1 mode, dt = 5 ms, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
+    assert_eq!(code, 0, "the undamped 5 ms run fails");
+    assert!(growth < 1.001, "energy x{growth}");
 }
 
 /// Runs the scene edited by `edit` (written to a scratch file named

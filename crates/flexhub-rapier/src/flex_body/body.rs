@@ -34,7 +34,9 @@ pub struct FlexBody {
     pub(super) elastic_energy: f64,
     /// Elastic linear momentum, world \[kg m/s\].
     pub(super) linear_momentum: Vector3<f64>,
-    /// Elastic angular momentum normal to the spin axis, world \[kg m^2/s\].
+    /// Elastic angular momentum normal to the spin axis, world \[kg m^2/s\]; in
+    /// a composite (H11'''') plus the turn of the spin momentum by the step's
+    /// rotation, `(R z - z) spin_momentum`.
     pub(super) normal_momentum: Vector3<f64>,
     /// Step-average angular velocity (world) and frame-origin velocity (world) of the last step.
     pub(super) last_rates: Option<(Vector3<f64>, Vector3<f64>)>,

@@ -12,7 +12,7 @@ use super::set::{slot_mut, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{ImpulseJoint, ImpulseJointSet, RigidBody, RigidBodyHandle, RigidBodySet};
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 
 /// The last implicit exchange of a host (H11), world components.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -361,9 +361,14 @@ pub(super) fn solve_exchanged(
             let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
             let wk = &b.work;
             let lin = wk.mid * wk.last.linear;
-            // (all but the spin momentum along the beam's z, which the balance exchanges)
+            // All but the spin momentum along the beam's z, which the balance
+            // exchanges; that one is held along the axis turned by this
+            // step's rotation, as rapier turns the hub's spin momentum in
+            // its step (theory page, H11''''): the angular impulse takes
+            // the turn of this trial's spin momentum, not the last step's.
             let full = world_angular(wk, &wk.last);
-            let ang = full - wk.now.axis * wk.last.angular.z;
+            let turned = UnitQuaternion::from_scaled_axis(wk.mid * wk.motion.omega * h) * wk.now.axis;
+            let ang = full - wk.now.axis * wk.last.angular.z + (turned - wk.now.axis) * wk.last.angular.z;
             b.linear_momentum = lin;
             b.normal_momentum = ang;
             p_new += lin;
