@@ -170,8 +170,17 @@ pub(super) fn step_dynamic(
     // composite's exchange is solved once, with the bound in the balance)
     let alone = host.mobility.is_none();
     let unbounded = motor.map(|m| if alone { MotorLaw { limit: f64::INFINITY, ..m } } else { m });
-    let mut balance =
-        Balance { j, omega_cur, previous, carry: host.carry, torque, axis: None, start, motor: unbounded };
+    let mut balance = Balance {
+        j,
+        host: j - rigid_beams,
+        omega_cur,
+        previous,
+        carry: host.carry,
+        torque,
+        axis: None,
+        start,
+        motor: unbounded,
+    };
     let mut w =
         solve_balance(slots, (handles, body), (host.mobility, &mut host.exchange), &balance, (h, &a, o))?;
     if let Some(m) = motor.filter(|_| alone) {
@@ -193,6 +202,9 @@ pub(super) fn step_dynamic(
     let exchanged = host.mobility.is_some();
     check_rate(body, h, w, StepRate::CoupledHubRate)?;
     check_inertia(slots, handles, body, (j, j - rigid_beams), &a)?;
+    if !exchanged {
+        check_effective_inertia(slots, handles, body, j - rigid_beams, &a, false)?;
+    }
     // Write the coupled rate back to rapier, less the rate change its step
     // will add for `torque`, so that the hub moves with the coupled rate.
     let dw = w - omega_cur;
@@ -261,7 +273,14 @@ fn solve_balance(
         }
         None => {
             *exchange = Exchange::default();
-            solve_rate(slots, handles, body, balance, h)
+            solve_rate(slots, handles, body, balance, h).map_err(|e| match e {
+                // (a balance that did not converge at an effective inertia
+                // past the physical range: that cause, at the node's deflection)
+                FlexBodyError::NoConvergence { .. } => {
+                    check_effective_inertia(slots, handles, body, balance.host, a, true).err().unwrap_or(e)
+                }
+                e => e,
+            })
         }
     }
 }
@@ -336,6 +355,8 @@ fn prepare_beam(
 pub(super) struct Balance {
     /// Host inertia about the axis, rigid beams included \[kg m^2\].
     j: f64,
+    /// The host's own inertia about the axis, rigid beams excluded \[kg m^2\].
+    host: f64,
     /// The rate rapier holds \[rad/s\].
     pub(super) omega_cur: f64,
     /// The beams' elastic spin momenta of the last step, `sum s_b g_b,prev`
@@ -616,6 +637,44 @@ fn check_inertia(
     }
     if inertia < host.max(0.0) {
         return Err(FlexBodyError::InertiaNotPhysical { body, inertia, host, axis: [a.x, a.y, a.z] });
+    }
+    Ok(())
+}
+
+/// Refuses an effective spin inertia `J_eff = J_host + sum_b share_b`,
+/// `share_b = int X^2 dm - p1^T M^-1 p1 + q^T A q` (the balance's slope
+/// for a slow step, theory page, "Large deflection"), that is not
+/// positive with a negative share: there the spin runs away, and a real
+/// deformed beam's share, `int R^2 dm - c^T M^-1 c`, is `>= 0` (Bessel, `R`
+/// its points' distance from the axis, `c` its modes' coupling to the
+/// turn) while the model's `q^T A q` holds the foreshortening `-q^T G_W q`
+/// without its change of `c`. Each share is taken about the beam's own
+/// origin (`int X^2 dm`; the same as on the axis for a beam whose origin is
+/// on it). `q` the last trial's `q_bar`, or (`node`) the step's start.
+fn check_effective_inertia(
+    slots: &[Slot],
+    handles: &[super::FlexBodyHandle],
+    body: RigidBodyHandle,
+    host: f64,
+    a: &Vector3<f64>,
+    node: bool,
+) -> Result<(), FlexBodyError> {
+    let mut share = 0.0;
+    for &handle in handles {
+        let b = slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        let elastic =
+            if node { b.free.spin_inertia_of(&b.beam.state().q) } else { b.work.last.inertia[(2, 2)] };
+        share += b.free.unheld_inertia() + elastic;
+    }
+    let inertia = host + share;
+    if share < 0.0 && inertia <= 0.0 {
+        return Err(FlexBodyError::EffectiveInertiaNotPhysical {
+            body,
+            inertia,
+            share,
+            host,
+            axis: [a.x, a.y, a.z],
+        });
     }
     Ok(())
 }

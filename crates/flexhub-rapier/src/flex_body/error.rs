@@ -249,6 +249,36 @@ pub enum FlexBodyError {
         /// principal axis of the smallest inertia.
         axis: [f64; 3],
     },
+    /// On a spin-axis host ([`HostCoupling::SpinAxis`](crate::flex_body::HostCoupling::SpinAxis)): the effective
+    /// inertia of the second-order model about the axis, the host's
+    /// inertia with its beams' modes free to move, `J - sum p1^T M^-1 p1
+    /// + sum q^T A q`, is not positive, and the beams' share of it
+    /// (`sum int X^2 dm - p1^T M^-1 p1 + q^T A q`) is negative, which real
+    /// deformed beams cannot give (Bessel): the beams' foreshortening
+    /// `-q^T G_W q` outweighs the inertia their modes leave and the host's
+    /// own, and the spin runs away (theory page, "Large deflection"). In
+    /// practice a drooping beam heavy against a light host, at a
+    /// deflection well inside the small-deflection range.
+    #[error(
+        "the effective inertia of host {body:?} about its spin axis {axis:?} (its inertia with the beams' \
+         modes free to move) fell to {inertia:.4e} kg m^2: the second-order model's foreshortening of the \
+         deflected beams gives them a share of {share:.4e} kg m^2, which deformed beams cannot have (theirs \
+         is >= 0), and it outweighs the host's own inertia ({host:.4e} kg m^2, rapier's less the rigid \
+         beams'), so that the spin runs away; the beams are too heavy for this host at this deflection: make \
+         the host heavier about the axis, or the beams lighter, stiffer or less loaded"
+    )]
+    EffectiveInertiaNotPhysical {
+        /// The host.
+        body: RigidBodyHandle,
+        /// The model's effective inertia about the axis \[kg m^2\].
+        inertia: f64,
+        /// The beams' share of it \[kg m^2\].
+        share: f64,
+        /// The host's own inertia about the axis, beams excluded \[kg m^2\].
+        host: f64,
+        /// The spin axis (world, unit).
+        axis: [f64; 3],
+    },
     /// In strict mode ([`FlexBodySet::set_strict`](crate::FlexBodySet::set_strict)): a beam's tip deflection
     /// over its length exceeds the small-deflection limit (the step has
     /// been taken; [`FlexBodyWarning::LargeDeflection`](crate::flex_body::FlexBodyWarning::LargeDeflection) otherwise);

@@ -98,6 +98,11 @@ pub(crate) struct FreeCoupling {
     /// `|p0|_1`, `|p1|_1` (the round-off scale of a trial, [`ElasticMidpoint::roundoff`]).
     p0_l1: f64,
     p1_l1: f64,
+    /// `int X^2 dm - p1^T M^-1 p1 >= 0` (Bessel): the beam's inertia about
+    /// its base `z` that its modes cannot carry, what it adds to the
+    /// host's effective spin inertia when straight (theory page, "Large
+    /// deflection") \[kg m^2\].
+    unheld: f64,
     /// Step matrix of (F2), factored in place ([`elimination::factor`]), 2n x 2n.
     s: DMatrix<f64>,
     /// The `(h, Omega, f_x)` of the last factorisation of `s`, its
@@ -196,6 +201,7 @@ impl FreeCoupling {
             p1: m.load_moment.clone(),
             p0_l1: m.load_uniform.lp_norm(1),
             p1_l1: m.load_moment.lp_norm(1),
+            unheld: m.second_moment - m.load_moment.dot(&(beam.mass_inverse() * &m.load_moment)),
             s: DMatrix::zeros(2 * n, 2 * n),
             factored: None,
             s_norm: 0.0,
@@ -246,6 +252,20 @@ impl FreeCoupling {
             py[i] += omega.z * self.p1[i];
             pz[i] -= omega.y * self.p1[i];
         }
+    }
+
+    /// [`FreeCoupling::unheld`]: `int X^2 dm - p1^T M^-1 p1` \[kg m^2\].
+    pub(crate) fn unheld_inertia(&self) -> f64 {
+        self.unheld
+    }
+
+    /// The elastic change of the inertia about the base `z`, `q_y^T M q_y
+    /// - q^T G_W q` (F4's `L_z` factor of `w_z`), of the deflection `q` \[kg m^2\].
+    pub(crate) fn spin_inertia_of(&self, q: &DVector<f64>) -> f64 {
+        let (qy, qz) = (&q.as_slice()[..self.n], &q.as_slice()[self.n..]);
+        quadratic_form(&self.mass, qy, qy)
+            - quadratic_form(&self.gw, qy, qy)
+            - quadratic_form(&self.gw, qz, qz)
     }
 
     /// `p -= p0 dV` in both planes for a change `dV` of the origin's velocity (base).

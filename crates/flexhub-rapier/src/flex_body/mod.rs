@@ -58,7 +58,11 @@
 //! [`FlexBodyError::LargeDeflection`] instead. Far past the range, a
 //! dynamic host's step refuses a spin-axis inertia below the host's own
 //! and a free host's inertia that is not positive definite
-//! ([`FlexBodyError::InertiaNotPhysical`], theory page) and, in any mode,
+//! ([`FlexBodyError::InertiaNotPhysical`], theory page), a spin-axis
+//! host's effective inertia (its beams' modes free to move) that the
+//! foreshortening of drooping beams heavy against it takes below zero
+//! ([`FlexBodyError::EffectiveInertiaNotPhysical`], at any deflection),
+//! and, in any mode,
 //! a beam whose tip is displaced sideways by more than its length
 //! ([`DEFLECTION_HARD_LIMIT`]).
 //!

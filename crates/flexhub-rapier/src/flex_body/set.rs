@@ -550,6 +550,7 @@ impl FlexBodySet {
     /// a dynamic host not stepped as [`HostCoupling::Free`]; nothing is
     /// stepped then), [`FlexBodyError::NonParallelAxes`],
     /// [`FlexBodyError::StepTooLong`], [`FlexBodyError::InertiaNotPhysical`],
+    /// [`FlexBodyError::EffectiveInertiaNotPhysical`],
     /// [`FlexBodyError::NoConvergence`] (dynamic hosts),
     /// [`FlexBodyError::LargeDeflection`] (strict mode, after the step),
     /// beam errors ([`flexhub_beam::BeamError::LinearDivergence`] on any host).

@@ -61,6 +61,7 @@ fn the_balance_slope_matches_a_central_difference_with_and_without_the_axis() {
     let axis = Vector3::new(0.1, -0.05, 1.0).normalize();
     let spin = Balance {
         j: 0.0,
+        host: 0.0,
         omega_cur: 2.0,
         previous: 0.3,
         carry: 0.1,
