@@ -272,7 +272,13 @@ fn the_light_rotor_under_gravity_warns_and_stops_with_a_typed_error_instead_of_r
         Err(FlexBodyError::LargeDeflection { ratio, limit, .. }) => {
             assert!(limit == DEFLECTION_HARD_LIMIT && ratio > limit, "{ratio} {limit}");
         }
-        Err(FlexBodyError::InertiaNotPhysical { .. } | FlexBodyError::StepTooLong { .. }) => {}
+        // (since session 17 the effective inertia's refusal, theory page
+        // H12, comes first here: at 11 % and 5.6 rad/s)
+        Err(
+            FlexBodyError::InertiaNotPhysical { .. }
+            | FlexBodyError::EffectiveInertiaNotPhysical { .. }
+            | FlexBodyError::StepTooLong { .. },
+        ) => {}
         other => panic!("expected a typed error, got {other:?} (tip / length {tip}, rate {rate})"),
     }
     // Strict mode: the first warning is the error.
