@@ -266,7 +266,8 @@ impl Simulation {
                 FlexBodyError::LargeDeflection { beam, .. } => self.beams.get(*beam).map(|b| b.body()),
                 // (the coupled rate, not a beam's own frequency: that limit is the beam's)
                 FlexBodyError::StepTooLong { body, what: StepRate::CoupledHubRate, .. }
-                | FlexBodyError::NoConvergence { body, .. } => Some(*body),
+                | FlexBodyError::NoConvergence { body, .. }
+                | FlexBodyError::EffectiveInertiaNotPhysical { body, .. } => Some(*body),
                 _ => None,
             };
             message.extend(host.and_then(|h| self.chain_note(h)));
