@@ -251,8 +251,8 @@ pub enum FlexBodyError {
     },
     /// On a spin-axis host ([`HostCoupling::SpinAxis`](crate::flex_body::HostCoupling::SpinAxis)): the effective
     /// inertia of the second-order model about the axis, the host's
-    /// inertia with its beams' modes free to move, `J - sum p1^T M^-1 p1
-    /// + sum q^T A q`, is not positive, and the beams' share of it
+    /// inertia with its beams' modes free to move,
+    /// `J - sum p1^T M^-1 p1 + sum q^T A q`, is not positive, and the beams' share of it
     /// (`sum int X^2 dm - p1^T M^-1 p1 + q^T A q`) is negative, which real
     /// deformed beams cannot give (Bessel): the beams' foreshortening
     /// `-q^T G_W q` outweighs the inertia their modes leave and the host's
