@@ -1,4 +1,6 @@
-//! Invariants: a deflection warning on a beam whose host is jointed to
+//! Invariants: a light link on a grounded chain (the light elbow arm, the
+//! double pendulum with a beam on its second link) runs bounded and
+//! converges in `dt` (issue 14, H13); a deflection warning on a beam whose host is jointed to
 //! another dynamic body names that chain (U4, issue 14, H2); a
 //! `[[joint]]`'s `contacts` key reaches rapier (U4, M6). A rigid double pendulum whose links meet at the elbow
 //! (`tests/scenes/double_pendulum.toml`, gravity on, nothing dissipates):
@@ -82,20 +84,96 @@ fn a_deflection_warning_on_a_chain_host_names_the_chain() {
     assert!(!said.is_empty() && said.iter().all(|w| !w.contains("chain")), "{said:?}");
 }
 
+/// The rows of `scene` run for 4 s at `dt`.
+fn rows_of(scene: &str, dt: f64) -> Vec<flexhub_scene::Row> {
+    let mut sim = Simulation::from_toml_str(scene, std::path::Path::new(".")).expect("loads");
+    sim.set_dt(dt).expect("dt");
+    let mut rows = Vec::new();
+    sim.run(4.0, |r| {
+        rows.push(r.clone());
+        Ok(())
+    })
+    .unwrap_or_else(|e| panic!("dt = {dt}: {e}"));
+    rows
+}
+
+/// The steps of the light-chain runs, and the reference's (a factor 2 below the finest).
+const CHAIN_DTS: [f64; 4] = [0.005, 0.002, 0.001, 0.0005];
+const CHAIN_REFERENCE_DT: f64 = 0.00025;
+
+/// For the chain `scene` (bodies: ground, upper link, host link) with a
+/// beam of `length`, the runs at [`CHAIN_DTS`]: at each the tip stays
+/// within the model's range (0.1 of the length, the hook's deflection
+/// warning; before H13 it passed 1.8 within five steps), and the largest gap of each link's rotation
+/// (quaternion `z`) to the reference run falls at least as the step does
+/// to first order: between two steps a factor `r` apart by at least
+/// `0.8 r` (the reference's own error is a fifth to a half of the finer
+/// run's, which only steepens the fall).
+fn chain_converges(scene: &str, length: f64) -> Vec<Vec<flexhub_scene::Row>> {
+    let reference = rows_of(scene, CHAIN_REFERENCE_DT);
+    let runs: Vec<_> = CHAIN_DTS.iter().map(|&dt| rows_of(scene, dt)).collect();
+    let mut gaps = Vec::new();
+    for (dt, rows) in CHAIN_DTS.iter().zip(&runs) {
+        assert_eq!(rows.len(), reference.len(), "dt = {dt}: rows at the same times");
+        let tip = rows.iter().map(|r| r.tips[0][1].abs().max(r.tips[0][2].abs())).fold(0.0, f64::max);
+        let gap = |k: usize| {
+            rows.iter()
+                .zip(&reference)
+                .map(|(r, f)| (r.bodies[k][6] - f.bodies[k][6]).abs())
+                .fold(0.0, f64::max)
+        };
+        println!("dt = {dt}: tip / length {:.2e}, link gaps {:.3e} {:.3e}", tip / length, gap(1), gap(2));
+        assert!(tip < 0.1 * length, "dt = {dt}: the tip leaves the small deflections ({tip} m)");
+        gaps.push([gap(1), gap(2)]);
+    }
+    for k in 0..CHAIN_DTS.len() - 1 {
+        let r = CHAIN_DTS[k] / CHAIN_DTS[k + 1];
+        for link in 0..2 {
+            let fall = gaps[k][link] / gaps[k + 1][link];
+            assert!(
+                fall >= 0.8 * r,
+                "link {link}: the gap falls {fall:.2}x over a step {r}x shorter ({gaps:?})"
+            );
+        }
+    }
+    runs
+}
+
 #[test]
-fn a_step_error_on_a_light_chain_host_names_the_chain() {
-    // U4 (issue 14, H2): a light elbow jointed to the dynamic upper arm is
-    // refused within a few steps as "too long for the coupled step" (its
-    // coupled rate grows as 1 / dt: the advice to shorten the step chases
-    // itself) or as a step that did not converge; either names the chain
-    let mut sim =
-        Simulation::from_toml_str(include_str!("scenes/light_elbow_arm.toml"), std::path::Path::new("."))
-            .expect("loads");
-    let err = sim.run(sim.t_end, |_| Ok(())).expect_err("the light chain is refused").to_string();
-    assert!(
-        err.contains(
-            "(its host `elbow` is jointed to the dynamic body `upper`: on a host jointed into a chain"
-        ),
-        "{err}"
-    );
+fn a_light_elbow_on_a_dynamic_upper_arm_is_bounded_and_converges_in_dt() {
+    // U4 (issue 14, H2): a light elbow (0.04 kg m^2 about its joint
+    // against its forearm beam's 1.6) on the dynamic upper arm was refused
+    // within a few steps at any dt (its coupled rate ran past 2 / dt at
+    // 0.012 s): the spin balance took the host's inertia about the elbow
+    // as if the upper arm were fixed (1.63 kg m^2 with the beam, its
+    // articulated inertia 0.91). The exchange's moment about the axis now
+    // moves the whole composite (H13): 4 s at 5 to 0.5 ms
+    chain_converges(include_str!("scenes/light_elbow_arm.toml"), 1.2);
+}
+
+#[test]
+fn a_beam_on_the_light_link_of_a_double_pendulum_keeps_its_energy_to_rapiers_joint_error() {
+    // U4's double pendulum with a 1 m, 1 kg beam on its 3 kg second link
+    // left the model within five steps at 5 ms (tip 1.84 L at 0.025 s).
+    // Nothing dissipates but the beam's 2 % modal damping; the energy
+    // error is rapier's joint error, first order in dt: at the run's end
+    // it is at most the rigid double pendulum's (double_pendulum.toml, no
+    // beam) at the same step, and falls with it
+    let runs = chain_converges(include_str!("scenes/pendulum_chain_beam.toml"), 1.0);
+    let mut losses = Vec::new();
+    for (&dt, rows) in CHAIN_DTS.iter().zip(&runs) {
+        let hooked = rows[0].energy - rows[rows.len() - 1].energy;
+        let rigid = {
+            let rigid = rows_of(SCENE, dt);
+            rigid[0].energy - rigid[rigid.len() - 1].energy
+        };
+        println!("dt = {dt}: energy lost over 4 s {hooked:.4} J, the rigid pendulum's {rigid:.4} J");
+        assert!(hooked.abs() <= rigid, "dt = {dt}: {hooked} J lost against rapier's own {rigid} J");
+        losses.push(hooked);
+    }
+    for k in 0..CHAIN_DTS.len() - 1 {
+        let r = CHAIN_DTS[k] / CHAIN_DTS[k + 1];
+        let fall = losses[k] / losses[k + 1];
+        assert!(fall >= 0.8 * r, "the loss falls {fall:.2}x over a step {r}x shorter ({losses:?})");
+    }
 }

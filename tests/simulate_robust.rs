@@ -264,17 +264,21 @@ fn two_undamped_modes_settle_on_a_pinned_parent_as_on_a_free_one() {
     // damping settles both. The pinned one grew by a factor 5 per 0.25 s
     // until the step failed at 2.0 s while the beams' exchange was given to
     // the forearm alone; with every member given its share (H11'') it
-    // settles: after 2 s its energy stays below 1e-6 of its largest
-    // (measured 3.5e-7 J of 6.0 J), which that growth would pass within
-    // 2.2 s.
+    // settles: after 2.5 s its energy stays below 1e-6 of its largest
+    // (measured 8.6e-7 J of 6.0 J), which that growth would pass within
+    // 2.7 s. (The window started at 2 s, measured 3.5e-7 J, before the
+    // exchange's moment about the axis moved the composite, H13: at
+    // this dt the ringing now decays more slowly through 2 s, 5.1e-6 J
+    // there against 3.0e-7, while at 5 and 2.5 ms it settles faster than
+    // before, 1.0e-7 J at 2 s against 4.6e-7 and 3.8e-7.)
     let chain = elbow_on_parent(true);
     let out = simulate(&[&chain], Duration::from_secs(120));
     assert!(out.status.success(), "{}", stderr(&out));
     last_row_finite(&out);
     let energies = column(&out, "energy");
     let largest = energies.iter().map(|&(_, e)| e).fold(0.0, f64::max);
-    let after = energies.iter().filter(|&&(t, _)| t >= 2.0).map(|&(_, e)| e.abs()).fold(0.0, f64::max);
-    assert!(after <= 1e-6 * largest, "pinned: {after} J after 2 s against {largest} J");
+    let after = energies.iter().filter(|&&(t, _)| t >= 2.5).map(|&(_, e)| e.abs()).fold(0.0, f64::max);
+    assert!(after <= 1e-6 * largest, "pinned: {after} J after 2.5 s against {largest} J");
     let free = elbow_on_parent(false);
     let out = simulate(&[&free], Duration::from_secs(120));
     assert!(out.status.success(), "{}", stderr(&out));

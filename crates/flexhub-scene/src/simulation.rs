@@ -313,10 +313,9 @@ impl Simulation {
             self.body_names.iter().find(|(_, b)| *b == h).map_or("?".to_string(), |(n, _)| format!("`{n}`"))
         };
         Some(format!(
-            " (its host {} is jointed to the dynamic body {}: on a host jointed into a chain the beam's \
-             exchange with the chain can grow from step to step when the host is light against its beam; a \
-             smaller dt does not cure it; a heavier host or modal damping can: see flexhub-rapier's theory \
-             page on chains)",
+            " (its host {} is jointed to the dynamic body {}: on a host jointed into a chain the beam \
+             exchanges its momenta with the chain's articulated response only when the chain ends at the \
+             ground or a free body after that one: see flexhub-rapier's theory page on chains)",
             name(host),
             name(other)
         ))

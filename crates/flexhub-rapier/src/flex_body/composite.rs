@@ -7,7 +7,7 @@
 //! exchange of the beams' elastic linear momentum and normal angular
 //! momentum uses.
 
-use super::dynamic_step::{solve_rate, world_angular, Balance};
+use super::dynamic_step::{residual, world_angular, Balance};
 use super::set::{slot_mut, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
@@ -66,6 +66,13 @@ impl Mobility {
         let f_s = if inv_j_s > 0.0 { self.spin_motion.1.dot(&((at - o).cross(j) + k)) } else { 0.0 };
         let d = self.twist * (Vector6::new(j.x, j.y, j.z, m.x, m.y, m.z) + self.spin * f_s);
         (d, self.spin.dot(&d) + f_s * inv_j_s)
+    }
+
+    /// The host's rate change about its axis for the exchange `ex`: the
+    /// composite's turn about it and the host's spin, `a . dw + ds` (H13) \[rad/s\].
+    pub(super) fn spin_rate(&self, ex: &Exchange) -> f64 {
+        let (d, ds) = self.twist_change((&ex.linear, &ex.point), &ex.angular);
+        self.spin_motion.1.dot(&Vector3::new(d[3], d[4], d[5])) + ds
     }
 
     /// The composite's velocity change at the point `x` and its angular
@@ -284,16 +291,17 @@ const EXCHANGE_ITERATIONS: usize = 60;
 const EXCHANGE_TOLERANCE: f64 = 1e-12;
 
 /// The spin-axis balance (H7, H10) solved with the implicit exchange of
-/// the beams' elastic linear momentum and normal angular momentum with
-/// the composite `mobility` (H11): the beams' trials see the composite's
-/// response to this step's exchange, and the exchange is the change of
-/// their midpoint momenta. A fixed point over [`solve_rate`]: its gain is
-/// the beams' share of the composite's mobility (below 1). The balance
-/// takes the whole exchange along the axis ([`Balance::along`]), the
-/// angular impulse the rest, normal to it. Returns the rate and the
-/// exchange, which with the rate are exactly the negated change of the
-/// beams' momenta at the last trials (the beams' `linear_momentum` and
-/// `normal_momentum` are set to them).
+/// the beams' elastic momenta with the composite `mobility` (H11,
+/// H13): the beams' trials see the composite's response to this
+/// step's exchange, whose angular impulse includes the moment about the
+/// axis (the balance's: the host's rate is rapier's plus its response to
+/// the exchange, [`Mobility::spin_rate`], plus what the host alone takes,
+/// [`Balance::host_alone`]), and the exchange is the negated change of
+/// their midpoint momenta. Newton's method on the six impulses (a fixed
+/// point's gain, the beams' share of the mobility, passes 1 on a light
+/// link). Returns the rate and the exchange, which with the rate are
+/// exactly the negated change of the beams' momenta at the last trials
+/// (the beams' `linear_momentum` and `normal_momentum` are set to them).
 pub(super) fn solve_exchanged(
     slots: &mut [Slot],
     handles: &[FlexBodyHandle],
@@ -334,84 +342,165 @@ pub(super) fn solve_exchanged(
         None => return Ok((balance.omega_cur, last)),
     };
     let balance = &balance.along(axis, axis.dot(&l_prev));
-    let normal_to_axis = |v: Vector3<f64>| v - axis * axis.dot(&v);
-    let mut ex = Exchange { point, ..last };
+    let sums = Sums { p_prev, l_prev, axis, point, normal: *a };
+    // Newton on the exchange (H13): the residual `g(x) = next(x) - x`
+    // of the impulses `x` (linear, angular with its moment about the axis),
+    // its Jacobian by forward differences at the first iterate, then
+    // Broyden's update. A fixed point's gain is the beams' share of the
+    // mobility, which passes 1 on a light link (its axial share: the modes
+    // take up most of the rigid beam's inertia about the joint while the
+    // link's articulated inertia is below it); Newton's does not need it.
+    let mut ex = Exchange { point, angular: last.angular, ..last };
+    let (mut next, mut w, mut size) = exchange_trial(slots, handles, (mobility, &ex), balance, h, &sums)?;
     let mut change = f64::INFINITY;
-    let mut previous: Option<(Vector6<f64>, Vector6<f64>)> = None;
+    let mut jacobian: Option<Matrix6<f64>> = None;
+    let mut step_taken: Option<(Vector6<f64>, Vector6<f64>)> = None;
     for _ in 0..EXCHANGE_ITERATIONS {
-        // The beams' motion with the composite's response to `ex`.
-        for &handle in handles {
-            let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
-            let (dv, dw) = mobility.response((&ex.linear, &ex.point), &ex.angular, &b.work.origin);
-            let inv = b.work.mid.inverse();
-            let (jump, omega) = (inv * dv, inv * normal(dw));
-            let q = &b.beam.state().q;
-            let wk = &mut b.work;
-            wk.motion.origin_jump += jump;
-            wk.motion.omega += omega;
-            wk.now.origin_given += dv;
-            b.free.fix_node(h, wk.motion.omega.x, q, &b.p);
-            wk.node_torque = b.free.transverse_moment(q).cross(&(-wk.motion.origin_jump)).z / h;
-            // (taken off again below, once the trials have been solved)
-            wk.exchange_response = (jump, omega, dv);
-        }
-        let w = solve_rate(slots, handles, body, balance, h)?;
-        let (mut p_new, mut l_new, mut size) = (Vector3::zeros(), Vector3::zeros(), 0.0);
-        for &handle in handles {
-            let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
-            let wk = &b.work;
-            let lin = wk.mid * wk.last.linear;
-            // All but the spin momentum along the beam's z, which the balance
-            // exchanges; that one is held along the axis turned by this
-            // step's rotation, as rapier turns the hub's spin momentum in
-            // its step (theory page, H11''''): the angular impulse takes
-            // the turn of this trial's spin momentum, not the last step's.
-            let full = world_angular(wk, &wk.last);
-            let turned = UnitQuaternion::from_scaled_axis(wk.mid * wk.motion.omega * h) * wk.now.axis;
-            let ang = full - wk.now.axis * wk.last.angular.z + (turned - wk.now.axis) * wk.last.angular.z;
-            b.linear_momentum = lin;
-            b.normal_momentum = ang;
-            p_new += lin;
-            l_new += ang;
-            // (and their round-off through v_bar, ElasticMidpoint::roundoff)
-            size += lin.norm() + ang.norm() + wk.last.roundoff.0 + wk.last.roundoff.1;
-        }
-        let next = Exchange { linear: -(p_new - p_prev), point, angular: normal_to_axis(l_prev - l_new) };
+        let g = pack(&next) - pack(&ex);
         let last_change = change;
         change = (next.linear - ex.linear).norm() + (next.angular - ex.angular).norm();
         let tol = EXCHANGE_TOLERANCE * (size + p_prev.norm() + l_prev.norm());
         if change <= tol || (change <= 1e3 * tol && change >= 0.5 * last_change) {
             return Ok((w, next));
         }
-        for &handle in handles {
-            let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
-            let wk = &mut b.work;
-            let (jump, omega, dv) = wk.exchange_response;
-            wk.motion.origin_jump -= jump;
-            wk.motion.omega -= omega;
-            wk.now.origin_given -= dv;
-        }
-        // Anderson's acceleration of depth 1 (the map is near linear, its
-        // gain up to the beams' share of the composite's inertia).
-        let x = pack(&ex);
-        let fx = pack(&next) - x;
-        let mut x_next = x + fx;
-        if let Some((x_last, f_last)) = previous {
-            let df: Vector6<f64> = fx - f_last;
-            let d2 = df.norm_squared();
-            if d2 > 0.0 {
-                let gamma = fx.dot(&df) / d2;
-                x_next -= (x - x_last + df) * gamma;
+        undo_response(slots, handles)?;
+        let jac = match (jacobian, step_taken) {
+            (Some(jac), Some((dx, dg))) => {
+                // Broyden's ("good") update along the last step.
+                let d2 = dx.norm_squared();
+                if d2 > 0.0 {
+                    jac + (dg - jac * dx) * dx.transpose() / d2
+                } else {
+                    jac
+                }
             }
-        }
-        previous = Some((x, fx));
-        ex = Exchange {
-            linear: Vector3::new(x_next[0], x_next[1], x_next[2]),
-            point,
-            angular: Vector3::new(x_next[3], x_next[4], x_next[5]),
+            _ => {
+                // Forward differences: the trials are nearly linear in the
+                // base motion, the step a small share of the momenta's size.
+                let delta = 1e-6 * (size + p_prev.norm() + l_prev.norm() + g.norm()).max(1e-12);
+                let mut jac = Matrix6::zeros();
+                let x = pack(&ex);
+                for i in 0..6 {
+                    let mut xi = x;
+                    xi[i] += delta;
+                    let probe = unpack(&xi, point);
+                    let (n_i, _, _) = exchange_trial(slots, handles, (mobility, &probe), balance, h, &sums)?;
+                    undo_response(slots, handles)?;
+                    jac.set_column(i, &((pack(&n_i) - xi - g) / delta));
+                }
+                jac
+            }
         };
+        jacobian = Some(jac);
+        let Some(dx) = jac.lu().solve(&(-g)) else {
+            break;
+        };
+        let x_next = pack(&ex) + dx;
+        ex = unpack(&x_next, point);
+        (next, w, size) = exchange_trial(slots, handles, (mobility, &ex), balance, h, &sums)?;
+        let g_next = pack(&next) - x_next;
+        step_taken = Some((dx, g_next - g));
     }
     Err(FlexBodyError::NoConvergence { body, correction: change })
+}
+
+/// The momenta of the last step that [`exchange_trial`] balances, with
+/// the midpoint axis `axis` the balance takes (signed as the first
+/// beam's), the exchange's point and the host's axis at the step's start.
+struct Sums {
+    p_prev: Vector3<f64>,
+    l_prev: Vector3<f64>,
+    axis: Vector3<f64>,
+    point: Vector3<f64>,
+    normal: Vector3<f64>,
+}
+
+/// One evaluation of the exchange's map (H13): every beam's motion
+/// given the composite's response to `ex` (its origin's velocity change
+/// and tilt rates; the host's rate about its axis `w`, rapier's plus the
+/// spin response plus what the host alone takes of the carried and
+/// readable torques), its trial at `w`, and the exchange those trials
+/// make: the negated change of the beams' momenta, the part along the
+/// axis included (less the balance's torques `h s_b tau_b`, plus the
+/// last step's momenta along this axis). Returns it, `w` and the size of
+/// the momenta; the beams keep the motion and the trial (undone by
+/// [`undo_response`]).
+fn exchange_trial(
+    slots: &mut [Slot],
+    handles: &[FlexBodyHandle],
+    (mobility, ex): (&Mobility, &Exchange),
+    balance: &Balance,
+    h: f64,
+    sums: &Sums,
+) -> Result<(Exchange, f64, f64), FlexBodyError> {
+    let a = sums.normal;
+    let normal = |v: Vector3<f64>| v - a * a.dot(&v);
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        let (dv, dw) = mobility.response((&ex.linear, &ex.point), &ex.angular, &b.work.origin);
+        let inv = b.work.mid.inverse();
+        let (jump, omega) = (inv * dv, inv * normal(dw));
+        let q = &b.beam.state().q;
+        let wk = &mut b.work;
+        wk.motion.origin_jump += jump;
+        wk.motion.omega += omega;
+        wk.now.origin_given += dv;
+        b.free.fix_node(h, wk.motion.omega.x, q, &b.p);
+        wk.node_torque = b.free.transverse_moment(q).cross(&(-wk.motion.origin_jump)).z / h;
+        wk.exchange_response = (jump, omega, dv);
+    }
+    let w = balance.omega_cur + mobility.spin_rate(ex) + balance.host_alone(h);
+    // (a fresh trial: the motion differs from the last factorisation's in
+    // more than `w_z`, which the refined trials of `solve_rate` assume)
+    let (f, balance_size, _) = residual(slots, handles, balance, h, (w, true))?;
+    let axial = balance.exchanged(w, f, h);
+    let (mut p_new, mut l_new, mut size) = (Vector3::zeros(), Vector3::zeros(), balance_size);
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        let wk = &b.work;
+        let lin = wk.mid * wk.last.linear;
+        // All but the spin momentum along the beam's z, which the balance
+        // exchanges; that one is held along the axis turned by this step's
+        // rotation, as rapier turns the hub's spin momentum in its step
+        // (theory page, H11''''): the angular impulse takes the turn of
+        // this trial's spin momentum, not the last step's.
+        let full = world_angular(wk, &wk.last);
+        let turned = UnitQuaternion::from_scaled_axis(wk.mid * wk.motion.omega * h) * wk.now.axis;
+        let ang = full - wk.now.axis * wk.last.angular.z + (turned - wk.now.axis) * wk.last.angular.z;
+        b.linear_momentum = lin;
+        b.normal_momentum = ang;
+        p_new += lin;
+        l_new += ang;
+        // (and their round-off through v_bar, ElasticMidpoint::roundoff)
+        size += lin.norm() + ang.norm() + wk.last.roundoff.0 + wk.last.roundoff.1;
+    }
+    let rest = sums.l_prev - l_new;
+    let next = Exchange {
+        linear: -(p_new - sums.p_prev),
+        point: sums.point,
+        angular: rest - sums.axis * sums.axis.dot(&rest) + sums.axis * axial,
+    };
+    Ok((next, w, size))
+}
+
+/// Takes off every beam's motion the composite's response to the last
+/// evaluated exchange (what [`exchange_trial`] added).
+fn undo_response(slots: &mut [Slot], handles: &[FlexBodyHandle]) -> Result<(), FlexBodyError> {
+    for &handle in handles {
+        let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
+        let wk = &mut b.work;
+        let (jump, omega, dv) = wk.exchange_response;
+        wk.motion.origin_jump -= jump;
+        wk.motion.omega -= omega;
+        wk.now.origin_given -= dv;
+        wk.exchange_response = Default::default();
+    }
+    Ok(())
+}
+
+/// The exchange of the impulses `x` (linear, angular) at `point`.
+fn unpack(x: &Vector6<f64>, point: Vector3<f64>) -> Exchange {
+    Exchange { linear: Vector3::new(x[0], x[1], x[2]), point, angular: Vector3::new(x[3], x[4], x[5]) }
 }
 
 /// An exchange's impulses as one vector.
@@ -641,6 +730,35 @@ mod tests {
             ] {
                 let (dv, dw) = mob.response((&j, &elbow), &k, &elbow);
                 assert!(dv.norm() < 1e-9 && dw.norm() < 1e-9, "e = {e}, {j:?} {k:?}: {dv:?} {dw:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_moment_about_the_hubs_axis_meets_the_articulated_inertia_of_the_pinned_arm() {
+        // H13: an impulse `tau` about the elbow's axis on the hub (the
+        // balance's) turns the hub against the arm recoiling about the
+        // shoulder. With the shoulder angle `phi` and the hub's angle `psi`
+        // (its centre `e` out along the arm) the kinetic energy is
+        // `1/2 I_a phi'^2 + 1/2 m (phi' + e psi')^2 + 1/2 I_h psi'^2`,
+        // `I_a = 2.0` the arm's about the shoulder, and the impulse is the
+        // generalised impulse `(0, tau)`: the hub's rate changes by
+        // `tau / J_art`, `J_art = (I_a (m e^2 + I_h) + m I_h) / (I_a + m)`,
+        // not by `tau / J_s` (`J_s = m e^2 + I_h`, the arm held).
+        for e in [0.0_f64, 0.1] {
+            let mob = pinned_arm(e as Real);
+            let (m, i_h, i_a) = (40.0, 1.25, 2.0);
+            let j_art = (i_a * (m * e * e + i_h) + m * i_h) / (i_a + m);
+            let ex = Exchange { linear: Vector3::zeros(), point: Vector3::x(), angular: Vector3::z() * 0.7 };
+            let rate = mob.spin_rate(&ex);
+            assert!(
+                (rate - 0.7 / j_art).abs() < 1e-6 * rate.abs(),
+                "e = {e}: {rate} against {}",
+                0.7 / j_art
+            );
+            if e > 0.0 {
+                let j_s = m * e * e + i_h;
+                assert!((rate - 0.7 / j_s).abs() > 0.1 * rate.abs(), "e = {e}: the arm held");
             }
         }
     }

@@ -181,13 +181,13 @@ pub(super) fn step_dynamic(
         start,
         motor: unbounded,
     };
-    let mut w =
+    let (mut w, given) =
         solve_balance(slots, (handles, body), (host.mobility, &mut host.exchange), &balance, (h, &a, o))?;
     if let Some(m) = motor.filter(|_| alone) {
         let raw = m.at_cur + m.slope * (w - omega_cur);
         if raw.abs() > m.limit {
             balance.motor = Some(MotorLaw { at_cur: m.limit.copysign(raw), slope: 0.0, ..m });
-            w = solve_balance(
+            (w, _) = solve_balance(
                 slots,
                 (handles, body),
                 (host.mobility, &mut host.exchange),
@@ -226,7 +226,8 @@ pub(super) fn step_dynamic(
     // joint solve; measured, the full pre-compensation keeps rapier's own
     // energy behaviour there, the substep share does not (tests/hook_servo.rs).
     let share = (substeps as f64 + 1.0) / (2.0 * substeps as f64);
-    let dw_body = dw - (share * torque_user + torque_force) * h / j;
+    // (a composite's exchange gives the host `given` of it: H13)
+    let dw_body = dw - given - (share * torque_user + torque_force) * h / j;
     let (angvel, linvel) = (vec_out(&(omega + a * dw_body)), vec_out(&(v_c + a.cross(&(c - o)) * dw_body)));
     let finite = |v: &Vector| v.x.is_finite() && v.y.is_finite() && v.z.is_finite();
     if !(finite(&angvel) && finite(&linvel)) {
@@ -250,14 +251,16 @@ pub(super) fn step_dynamic(
 }
 
 /// The balance solved for the hub rate, with the composite's exchange
-/// when the host is part of one (H11) and without otherwise.
+/// when the host is part of one (H11) and without otherwise; and the
+/// rate change about the axis that the exchange gives the host (H13:
+/// `composite::give_exchange` gives it, the write-back the rest).
 fn solve_balance(
     slots: &mut [Slot],
     (handles, body): (&[super::FlexBodyHandle], RigidBodyHandle),
     (mobility, exchange): (Option<Mobility>, &mut Exchange),
     balance: &Balance,
     (h, a, o): (f64, &Vector3<f64>, Vector3<f64>),
-) -> Result<f64, FlexBodyError> {
+) -> Result<(f64, f64), FlexBodyError> {
     match mobility {
         Some(mobility) => {
             let (w, solved) = super::composite::solve_exchanged(
@@ -269,18 +272,19 @@ fn solve_balance(
                 (a, o),
             )?;
             *exchange = solved;
-            Ok(w)
+            Ok((w, mobility.spin_rate(&solved)))
         }
         None => {
             *exchange = Exchange::default();
-            solve_rate(slots, handles, body, balance, h).map_err(|e| match e {
+            let w = solve_rate(slots, handles, body, balance, h).map_err(|e| match e {
                 // (a balance that did not converge at an effective inertia
                 // past the physical range: that cause, at the node's deflection)
                 FlexBodyError::NoConvergence { .. } => {
                     check_effective_inertia(slots, handles, body, balance.host, a, true).err().unwrap_or(e)
                 }
                 e => e,
-            })
+            })?;
+            Ok((w, 0.0))
         }
     }
 }
@@ -387,6 +391,21 @@ impl Balance {
     pub(super) fn along(&self, axis: Vector3<f64>, turned: f64) -> Self {
         Self { previous: self.previous + turned, axis: Some(axis), ..*self }
     }
+
+    /// The rate change the host alone takes of the carried momentum and
+    /// the readable torque, `(carry + h tau) / J` (H13): rapier applies
+    /// that torque itself, to the host.
+    pub(super) fn host_alone(&self, h: f64) -> f64 {
+        (self.carry + h * self.torque) / self.j
+    }
+
+    /// What the balance's residual `f` at the rate `w` leaves of the
+    /// impulse about the axis for the exchange: `J (w - Omega_rapier) -
+    /// carry - h tau - f`, the beams' momenta along the axis (last step's
+    /// less this trial's) plus their torques `h s_b tau_b` (H13).
+    pub(super) fn exchanged(&self, w: f64, f: f64, h: f64) -> f64 {
+        self.j * (w - self.omega_cur) - self.carry - h * self.torque - f
+    }
 }
 
 /// A beam's elastic angular momentum (F4) about its frame origin at the
@@ -401,7 +420,7 @@ pub(super) fn world_angular(wk: &StepWork, e: &ElasticMidpoint) -> Vector3<f64> 
 /// H10), the size of its terms, and (if `slope`) its derivative in `w`
 /// from the trials' factors ([`FreeCoupling::spin_slope`](super::free_coupling::FreeCoupling::spin_slope); else NaN):
 /// the trials' motion depends on `w` through `w_z = s_b w` alone.
-fn residual(
+pub(super) fn residual(
     slots: &mut [Slot],
     handles: &[super::FlexBodyHandle],
     balance: &Balance,
