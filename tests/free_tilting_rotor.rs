@@ -19,7 +19,8 @@
 //! turn exchanged twice (theory page, H11); now it is bounded for 20 s.
 //! Undamped, with one mode per blade, it is bounded for 20 s at 2.5 and
 //! 5 ms since session 17 (H11'''': the blades' spin momentum turned with
-//! the hub's); at 10 ms its flap still grows (not tested).
+//! the hub's), and at 6 to 10 ms, with one or three modes, since session
+//! 18 (H13': the trials' rate along the balance's axis).
 
 mod cli_support;
 
@@ -97,7 +98,16 @@ fn the_10_ms_run_stays_bounded_for_20_s() {
 
 /// The scene with one undamped mode per blade.
 fn undamped(t: &str) -> String {
-    t.replace("modes = 3", "modes = 1").replace("damping = 0.01", "damping = 0.0")
+    let one = undamped_three(t).replace("modes = 3", "modes = 1");
+    assert_eq!(one.matches("modes = 1").count(), 2, "the scene's two beams");
+    one
+}
+
+/// The scene with its three modes per blade undamped.
+fn undamped_three(t: &str) -> String {
+    let three = t.replace("damping = 0.01", "damping = 0.0");
+    assert_eq!(three.matches("damping = 0.0\n").count(), 2, "the scene's two beams");
+    three
 }
 
 /// Undamped, one mode per blade, at 2.5 ms: bounded for 20 s (before the
@@ -129,14 +139,46 @@ fn undamped_with_one_mode_the_5_ms_run_stays_bounded_for_20_s() {
     assert!(growth < 1.001, "energy x{growth}");
 }
 
+/// Undamped, one mode per blade, at 6, 7.5 and 10 ms, and with three
+/// modes per blade at 5 and 10 ms: bounded for 20 s since H13' (theory
+/// page): the trials took the host's spin of the normal angular
+/// impulse's moment about the step's starting axis, which the balance
+/// along the midpoint axis counts as normal momentum, and the collective
+/// lead-lag grew (one mode: refused at 16.6 / 11.4 / 8.25 s on H13, x1.47
+/// at 20 s / refused at 14.3 s / x1.89 at 20 s on H11''''; three modes:
+/// refused at 14.25 / 9.9 s on H13, 1.0008 / refused at 18.9 s on
+/// H11''''). Measured now: largest energy / first 1.00033, 1.00064,
+/// 1.00122 and 1.00078, 1.00115. The bound is the undamped 5 ms test's
+/// reasoning with the largest step's excursion: the scheme adds no
+/// energy, and what rapier's step makes of the tumbling bodies' energy
+/// grows with `dt` (1.4e-4 at 5 ms, 1.2e-3 at 10 ms); `1e-2` is eight
+/// times the largest, and the growing runs passed x1.4.
+#[test]
+fn undamped_runs_at_6_to_10_ms_stay_bounded_for_20_s() {
+    let cases = [
+        ("undamped-6ms", "0.006", false),
+        ("undamped-7.5ms", "0.0075", false),
+        ("undamped-10ms", "0.01", false),
+        ("undamped3-5ms", "0.005", true),
+        ("undamped3-10ms", "0.01", true),
+    ];
+    for (name, dt, three) in cases {
+        let edit = if three { undamped_three } else { undamped };
+        let (drift, growth, code) = run_variant(name, edit, dt, "20");
+        let modes = if three { "three modes" } else { "one mode" };
+        println!("undamped, {modes}, dt = {dt}, 20 s: |dL|/|L| {drift:.3e}, energy x{growth:.5}");
+        assert_eq!(code, 0, "the undamped run with {modes} at {dt} fails");
+        assert!(growth < 1.01, "{modes} at {dt}: energy x{growth}");
+    }
+}
+
 /// Runs the scene edited by `edit` (written to a scratch file named
-/// `name`), which must still have its two one-mode beams, for `t_end` at
-/// `dt`: as [`run_scene`].
+/// `name`; the edit checks that it applied) for `t_end` at `dt`: as
+/// [`run_scene`].
 fn run_variant(name: &str, edit: impl Fn(&str) -> String, dt: &str, t_end: &str) -> (f64, f64, i32) {
     let dir = scratch("free-tilting", name);
     let path = dir.join(format!("{name}.toml"));
     let text = edit(&std::fs::read_to_string(SCENE).unwrap());
-    assert_eq!(text.matches("modes = 1").count(), 2, "the scene's two beams");
     std::fs::write(&path, text).unwrap();
     let out = run_scene(path.to_str().unwrap(), dt, t_end);
     std::fs::remove_dir_all(&dir).ok();
@@ -157,10 +199,7 @@ fn run_variant(name: &str, edit: impl Fn(&str) -> String, dt: &str, t_end: &str)
 #[test]
 fn a_dense_undamped_hub_at_10_ms_stays_bounded_for_20_s() {
     let dense = |t: &str| {
-        let dense = t
-            .replace("modes = 3", "modes = 1")
-            .replace("damping = 0.01", "damping = 0.0")
-            .replace("density = 3000.0", "density = 30000.0");
+        let dense = undamped(t).replace("density = 3000.0", "density = 30000.0");
         assert_eq!(dense.matches("density = 30000.0").count(), 1, "the hub");
         dense
     };

@@ -75,6 +75,19 @@ impl Mobility {
         self.spin_motion.1.dot(&Vector3::new(d[3], d[4], d[5])) + ds
     }
 
+    /// The host's rate change about its axis that the beams' trials take
+    /// for the exchange `ex` (H13'): [`Mobility::spin_rate`] less the spin
+    /// that the part of `ex`'s angular impulse normal to the balance's
+    /// midpoint axis `axis` gives through its moment about this axis
+    /// (H11'''). The balance counts that part as normal momentum: with it
+    /// the trials' rate would break the balance along `axis` at its
+    /// solution. The host is still given it ([`Mobility::member_change`]).
+    pub(super) fn trial_spin_rate(&self, ex: &Exchange, axis: &Vector3<f64>) -> f64 {
+        let a = self.spin_motion.1;
+        let normal = ex.angular - axis * axis.dot(&ex.angular);
+        self.spin_rate(&Exchange { angular: ex.angular - a * a.dot(&normal), ..*ex })
+    }
+
     /// The composite's velocity change at the point `x` and its angular
     /// velocity change for a linear impulse `j` at `at` and an angular
     /// impulse `k` (world) \[m/s, rad/s\].
@@ -294,14 +307,16 @@ const EXCHANGE_TOLERANCE: f64 = 1e-12;
 /// the beams' elastic momenta with the composite `mobility` (H11,
 /// H13): the beams' trials see the composite's response to this
 /// step's exchange, whose angular impulse includes the moment about the
-/// axis (the balance's: the host's rate is rapier's plus its response to
-/// the exchange, [`Mobility::spin_rate`], plus what the host alone takes,
-/// [`Balance::host_alone`]), and the exchange is the negated change of
-/// their midpoint momenta. Newton's method on the six impulses (a fixed
-/// point's gain, the beams' share of the mobility, passes 1 on a light
-/// link). Returns the rate and the exchange, which with the rate are
-/// exactly the negated change of the beams' momenta at the last trials
-/// (the beams' `linear_momentum` and `normal_momentum` are set to them).
+/// axis (the balance's: the trials' rate is rapier's plus its response to
+/// the exchange about the balance's axis, [`Mobility::trial_spin_rate`],
+/// plus what the host alone takes, [`Balance::host_alone`]), and the
+/// exchange is the negated change of their midpoint momenta. Newton's
+/// method on the six impulses (a fixed point's gain, the beams' share of
+/// the mobility, passes 1 on a light link). Returns the rate, the exchange,
+/// which with the rate are exactly the negated change of the beams'
+/// momenta at the last trials (the beams' `linear_momentum` and
+/// `normal_momentum` are set to them), and the trials' rate change of the
+/// exchange (the write-back leaves it to `give_exchange`, H13').
 pub(super) fn solve_exchanged(
     slots: &mut [Slot],
     handles: &[FlexBodyHandle],
@@ -309,7 +324,7 @@ pub(super) fn solve_exchanged(
     balance: &Balance,
     h: f64,
     (a, point): (&Vector3<f64>, Vector3<f64>),
-) -> Result<(f64, Exchange), FlexBodyError> {
+) -> Result<(f64, Exchange, f64), FlexBodyError> {
     let normal = |v: Vector3<f64>| v - a * a.dot(&v);
     // The motion each beam is given before this step's exchange: the
     // extrapolation (H8) less the composite's predicted response to the
@@ -339,7 +354,7 @@ pub(super) fn solve_exchanged(
     // momenta (theory page, H11).
     let axis = match handles.first().and_then(|&h| super::set::slot(slots, h)) {
         Some(b) => b.work.now.axis * b.work.sign,
-        None => return Ok((balance.omega_cur, last)),
+        None => return Ok((balance.omega_cur, last, mobility.spin_rate(&last))),
     };
     let balance = &balance.along(axis, axis.dot(&l_prev));
     let sums = Sums { p_prev, l_prev, axis, point, normal: *a };
@@ -361,7 +376,7 @@ pub(super) fn solve_exchanged(
         change = (next.linear - ex.linear).norm() + (next.angular - ex.angular).norm();
         let tol = EXCHANGE_TOLERANCE * (size + p_prev.norm() + l_prev.norm());
         if change <= tol || (change <= 1e3 * tol && change >= 0.5 * last_change) {
-            return Ok((w, next));
+            return Ok((w, next, mobility.trial_spin_rate(&next, &axis)));
         }
         undo_response(slots, handles)?;
         let jac = match (jacobian, step_taken) {
@@ -449,7 +464,7 @@ fn exchange_trial(
         wk.node_torque = b.free.transverse_moment(q).cross(&(-wk.motion.origin_jump)).z / h;
         wk.exchange_response = (jump, omega, dv);
     }
-    let w = balance.omega_cur + mobility.spin_rate(ex) + balance.host_alone(h);
+    let w = balance.omega_cur + mobility.trial_spin_rate(ex, &sums.axis) + balance.host_alone(h);
     // (a fresh trial: the motion differs from the last factorisation's in
     // more than `w_z`, which the refined trials of `solve_rate` assume)
     let (f, balance_size, _) = residual(slots, handles, balance, h, (w, true))?;
@@ -677,6 +692,33 @@ mod tests {
                 assert!(given <= f64::from(Real::EPSILON) * (dv.norm() + dw.norm()), "{given:e}");
             }
         }
+    }
+
+    #[test]
+    fn the_trials_rate_leaves_out_the_spin_of_the_normal_impulses_moment_about_the_start_axis() {
+        // H13': the hub on the free nacelle (its centre on the axis `y`), the
+        // balance's midpoint axis `z` tilted 0.05 rad off `a` about `x`.
+        let (world, _, hub) = rotor(false);
+        let (a, o) = (Vector3::y(), Vector3::new(0.0, 0.6, 0.0));
+        let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut Vec::new())
+            .expect("a composite");
+        let z = Vector3::new(0.0, 0.05f64.cos(), 0.05f64.sin());
+        // An impulse normal to z has a moment about a, which the host's spin takes ...
+        let k_n = Vector3::new(0.0, -0.05f64.sin(), 0.05f64.cos()) * 2.0;
+        let normal = Exchange { linear: Vector3::zeros(), point: o, angular: k_n };
+        let spin = mob.spin_rate(&normal);
+        let j_s = 4.0; // the hub's inertia about its axis (`rotor`)
+        assert!((spin - a.dot(&k_n) / j_s).abs() < 1e-6 * spin.abs(), "{spin} against {}", a.dot(&k_n) / j_s);
+        // ... and the trials do not: the rest of it turns neither the hub about a.
+        let trial = mob.trial_spin_rate(&normal, &z);
+        assert!(trial.abs() < 1e-6 * spin.abs(), "{trial:e} against {spin:e}");
+        // Along z the trials take it whole; with z = a nothing is left out.
+        let along = Exchange { angular: z * 0.7, ..normal };
+        let whole = Exchange { angular: z * 0.7 + k_n, ..normal };
+        let tol = 1e-9 * mob.spin_rate(&along).abs();
+        assert!((mob.trial_spin_rate(&whole, &z) - mob.spin_rate(&along)).abs() < tol);
+        let planar = Exchange { angular: Vector3::new(0.5, 0.7, -0.4), ..normal };
+        assert_eq!(mob.trial_spin_rate(&planar, &a), mob.spin_rate(&planar));
     }
 
     #[test]

@@ -226,7 +226,8 @@ pub(super) fn step_dynamic(
     // joint solve; measured, the full pre-compensation keeps rapier's own
     // energy behaviour there, the substep share does not (tests/hook_servo.rs).
     let share = (substeps as f64 + 1.0) / (2.0 * substeps as f64);
-    // (a composite's exchange gives the host `given` of it: H13)
+    // (a composite's exchange gives the host `given` of it, and the spin
+    // of its normal impulse's moment about `a` on top: H13, H13')
     let dw_body = dw - given - (share * torque_user + torque_force) * h / j;
     let (angvel, linvel) = (vec_out(&(omega + a * dw_body)), vec_out(&(v_c + a.cross(&(c - o)) * dw_body)));
     let finite = |v: &Vector| v.x.is_finite() && v.y.is_finite() && v.z.is_finite();
@@ -252,8 +253,9 @@ pub(super) fn step_dynamic(
 
 /// The balance solved for the hub rate, with the composite's exchange
 /// when the host is part of one (H11) and without otherwise; and the
-/// rate change about the axis that the exchange gives the host (H13:
-/// `composite::give_exchange` gives it, the write-back the rest).
+/// rate change about the axis that the trials take of the exchange (H13,
+/// H13': `composite::give_exchange` gives the host that and the spin of
+/// the normal impulse's moment about `a`, the write-back the rest).
 fn solve_balance(
     slots: &mut [Slot],
     (handles, body): (&[super::FlexBodyHandle], RigidBodyHandle),
@@ -263,7 +265,7 @@ fn solve_balance(
 ) -> Result<(f64, f64), FlexBodyError> {
     match mobility {
         Some(mobility) => {
-            let (w, solved) = super::composite::solve_exchanged(
+            let (w, solved, given) = super::composite::solve_exchanged(
                 slots,
                 handles,
                 (body, &mobility, *exchange),
@@ -272,7 +274,7 @@ fn solve_balance(
                 (a, o),
             )?;
             *exchange = solved;
-            Ok((w, mobility.spin_rate(&solved)))
+            Ok((w, given))
         }
         None => {
             *exchange = Exchange::default();
