@@ -4,9 +4,8 @@
 //! dynamic host). What `Advice::builder` documents, checked: on a kinematic
 //! host the hook takes any advice as it is; on a dynamic (two-way coupled)
 //! host it takes Linear and Stiffened (`[accuracy] models = ["linear",
-//! "stiffened"]`), on a jointed one on the implicit midpoint only (`[host]
-//! integrator = "implicit-midpoint"`), on a free one with either
-//! integrator.
+//! "stiffened"]`), with either integrator, jointed (since session 17) or
+//! free.
 
 use flexhub_advisor::{advise, AdviceScene};
 use flexhub_rapier::rapier::prelude::*;
@@ -50,13 +49,14 @@ fn run_on_hub(beam: flexhub_beam::FlexBeam, kinematic: bool) -> Result<(), FlexB
 }
 
 #[test]
-fn the_game_scenes_advice_runs_on_a_kinematic_hub_and_needs_the_midpoint_on_a_dynamic_one() {
-    // As shipped (generalized-alpha host): fine on a kinematic hub,
-    // refused by name on a jointed dynamic one (its first step).
+fn the_game_scenes_advice_runs_on_a_kinematic_hub_and_on_a_jointed_dynamic_one() {
+    // As shipped (generalized-alpha host): fine on a kinematic hub and,
+    // since session 17, on a jointed dynamic one (refused at its first
+    // step before: the spin-axis balance takes generalized-alpha trials,
+    // flexhub-rapier theory G6-G7).
     run_on_hub(advised(GAME), true).expect("a kinematic hub takes the advice as it is");
-    let refused = run_on_hub(advised(GAME), false);
-    assert!(matches!(refused, Err(FlexBodyError::UnsupportedIntegrator { .. })), "{refused:?}");
-    // With the scene written for a dynamic host, its advice runs there.
+    run_on_hub(advised(GAME), false).expect("a jointed dynamic hub takes the advice as it is");
+    // With the scene written for the midpoint rule its advice runs there too.
     let dynamic = GAME
         .replace("integrator = \"generalized-alpha\"", "integrator = \"implicit-midpoint\"")
         .replace("rho_inf = 0.6", "")

@@ -507,6 +507,30 @@ fn the_game_damping_preset_runs_and_a_bad_damping_is_located() {
 }
 
 #[test]
+fn the_game_integrator_key_runs_and_bad_values_are_located() {
+    // Session 17: `integrator = "game"` (generalized-alpha on the jointed
+    // hub's spin axis, flexhub-rapier theory G6-G7) and its `rho_inf`.
+    let beam_line = "direction = [1.0, 0.0, 0.0]\n";
+    for key in
+        ["integrator = \"game\"\n", "integrator = \"game\"\nrho_inf = 0.3\n", "integrator = \"midpoint\"\n"]
+    {
+        let text = GOOD.replacen(beam_line, &format!("{beam_line}{key}"), 1);
+        let (code, _, err) = run("integrator_game", &text, &[]);
+        assert_eq!(code, 0, "{key}: {err}");
+    }
+    let cases = [
+        ("integrator_typo", "integrator = \"gmae\"\n", "beam.integrator", "unknown integrator `gmae`"),
+        ("rho_inf_alone", "rho_inf = 0.3\n", "beam.rho_inf", "needs `integrator = \"game\"`"),
+        ("rho_inf_midpoint", "integrator = \"midpoint\"\nrho_inf = 0.3\n", "beam.rho_inf", "needs"),
+        ("rho_inf_range", "integrator = \"game\"\nrho_inf = 1.5\n", "beam.rho_inf", "1.5"),
+    ];
+    for (name, key, field, says) in cases {
+        let line = 27 + key.matches('\n').count() - 1;
+        refused(name, beam_line, &format!("{beam_line}{key}"), line, field, says);
+    }
+}
+
+#[test]
 fn a_direction_with_a_part_along_the_axis_is_a_warning_in_the_first_row() {
     // U4 (issue 14, L1): a coned blade (`direction = [1, 1, 0]` about the
     // y axis: 45 degrees of precone) was laid flat silently

@@ -1,6 +1,7 @@
 //! Invariants: a light link on a grounded chain (the light elbow arm, the
 //! double pendulum with a beam on its second link) runs bounded and
-//! converges in `dt` (issue 14, H13); a deflection warning on a beam whose host is jointed to
+//! converges in `dt` (issue 14, H13), with the midpoint rule and with the
+//! game integrator (flexhub-rapier's theory page, G6-G7); a deflection warning on a beam whose host is jointed to
 //! another dynamic body names that chain (U4, issue 14, H2); a
 //! `[[joint]]`'s `contacts` key reaches rapier (U4, M6). A rigid double pendulum whose links meet at the elbow
 //! (`tests/scenes/double_pendulum.toml`, gravity on, nothing dissipates):
@@ -101,42 +102,62 @@ fn rows_of(scene: &str, dt: f64) -> Vec<flexhub_scene::Row> {
 const CHAIN_DTS: [f64; 4] = [0.005, 0.002, 0.001, 0.0005];
 const CHAIN_REFERENCE_DT: f64 = 0.00025;
 
+/// `scene` with its beams stepped by the game integrator (generalized-alpha,
+/// flexhub-rapier's theory page G6-G7) instead of the midpoint rule.
+fn with_game(scene: &str) -> String {
+    assert_eq!(scene.matches("[beam.properties]").count(), 1, "one beam");
+    scene.replace("[beam.properties]", "integrator = \"game\"\n[beam.properties]")
+}
+
 /// For the chain `scene` (bodies: ground, upper link, host link) with a
-/// beam of `length`, the runs at [`CHAIN_DTS`]: at each the tip stays
+/// beam of `length`, the runs at [`CHAIN_DTS`] with the midpoint rule and
+/// with the game integrator: at each the tip stays
 /// within the model's range (0.1 of the length, the hook's deflection
 /// warning; before H13 it passed 1.8 within five steps), and the largest gap of each link's rotation
 /// (quaternion `z`) to the reference run falls at least as the step does
 /// to first order: between two steps a factor `r` apart by at least
 /// `0.8 r` (the reference's own error is a fifth to a half of the finer
-/// run's, which only steepens the fall).
-fn chain_converges(scene: &str, length: f64) -> Vec<Vec<flexhub_scene::Row>> {
+/// run's, which only steepens the fall). The reference is the midpoint
+/// rule's for both: the game integrator's runs converge to the same
+/// motion (the first-order error is rapier's joint error, which both
+/// share). Returns the midpoint's runs and the game's.
+fn chain_converges(scene: &str, length: f64) -> [Vec<Vec<flexhub_scene::Row>>; 2] {
     let reference = rows_of(scene, CHAIN_REFERENCE_DT);
-    let runs: Vec<_> = CHAIN_DTS.iter().map(|&dt| rows_of(scene, dt)).collect();
-    let mut gaps = Vec::new();
-    for (dt, rows) in CHAIN_DTS.iter().zip(&runs) {
-        assert_eq!(rows.len(), reference.len(), "dt = {dt}: rows at the same times");
-        let tip = rows.iter().map(|r| r.tips[0][1].abs().max(r.tips[0][2].abs())).fold(0.0, f64::max);
-        let gap = |k: usize| {
-            rows.iter()
-                .zip(&reference)
-                .map(|(r, f)| (r.bodies[k][6] - f.bodies[k][6]).abs())
-                .fold(0.0, f64::max)
-        };
-        println!("dt = {dt}: tip / length {:.2e}, link gaps {:.3e} {:.3e}", tip / length, gap(1), gap(2));
-        assert!(tip < 0.1 * length, "dt = {dt}: the tip leaves the small deflections ({tip} m)");
-        gaps.push([gap(1), gap(2)]);
-    }
-    for k in 0..CHAIN_DTS.len() - 1 {
-        let r = CHAIN_DTS[k] / CHAIN_DTS[k + 1];
-        for link in 0..2 {
-            let fall = gaps[k][link] / gaps[k + 1][link];
-            assert!(
-                fall >= 0.8 * r,
-                "link {link}: the gap falls {fall:.2}x over a step {r}x shorter ({gaps:?})"
+    let game = with_game(scene);
+    [scene, game.as_str()].map(|text| {
+        let runs: Vec<_> = CHAIN_DTS.iter().map(|&dt| rows_of(text, dt)).collect();
+        let name = if text == scene { "midpoint" } else { "game" };
+        let mut gaps = Vec::new();
+        for (dt, rows) in CHAIN_DTS.iter().zip(&runs) {
+            assert_eq!(rows.len(), reference.len(), "{name}, dt = {dt}: rows at the same times");
+            let tip = rows.iter().map(|r| r.tips[0][1].abs().max(r.tips[0][2].abs())).fold(0.0, f64::max);
+            let gap = |k: usize| {
+                rows.iter()
+                    .zip(&reference)
+                    .map(|(r, f)| (r.bodies[k][6] - f.bodies[k][6]).abs())
+                    .fold(0.0, f64::max)
+            };
+            println!(
+                "{name}, dt = {dt}: tip / length {:.2e}, link gaps {:.3e} {:.3e}",
+                tip / length,
+                gap(1),
+                gap(2)
             );
+            assert!(tip < 0.1 * length, "{name}, dt = {dt}: the tip leaves the small deflections ({tip} m)");
+            gaps.push([gap(1), gap(2)]);
         }
-    }
-    runs
+        for k in 0..CHAIN_DTS.len() - 1 {
+            let r = CHAIN_DTS[k] / CHAIN_DTS[k + 1];
+            for link in 0..2 {
+                let fall = gaps[k][link] / gaps[k + 1][link];
+                assert!(
+                    fall >= 0.8 * r,
+                    "{name}, link {link}: the gap falls {fall:.2}x over a step {r}x shorter ({gaps:?})"
+                );
+            }
+        }
+        runs
+    })
 }
 
 #[test]
@@ -159,21 +180,34 @@ fn a_beam_on_the_light_link_of_a_double_pendulum_keeps_its_energy_to_rapiers_joi
     // error is rapier's joint error, first order in dt: at the run's end
     // it is at most the rigid double pendulum's (double_pendulum.toml, no
     // beam) at the same step, and falls with it
-    let runs = chain_converges(include_str!("scenes/pendulum_chain_beam.toml"), 1.0);
-    let mut losses = Vec::new();
-    for (&dt, rows) in CHAIN_DTS.iter().zip(&runs) {
-        let hooked = rows[0].energy - rows[rows.len() - 1].energy;
-        let rigid = {
+    let [midpoint, game] = chain_converges(include_str!("scenes/pendulum_chain_beam.toml"), 1.0);
+    let rigid: Vec<f64> = CHAIN_DTS
+        .iter()
+        .map(|&dt| {
             let rigid = rows_of(SCENE, dt);
             rigid[0].energy - rigid[rigid.len() - 1].energy
-        };
-        println!("dt = {dt}: energy lost over 4 s {hooked:.4} J, the rigid pendulum's {rigid:.4} J");
-        assert!(hooked.abs() <= rigid, "dt = {dt}: {hooked} J lost against rapier's own {rigid} J");
-        losses.push(hooked);
-    }
-    for k in 0..CHAIN_DTS.len() - 1 {
-        let r = CHAIN_DTS[k] / CHAIN_DTS[k + 1];
-        let fall = losses[k] / losses[k + 1];
-        assert!(fall >= 0.8 * r, "the loss falls {fall:.2}x over a step {r}x shorter ({losses:?})");
+        })
+        .collect();
+    for (name, runs) in [("midpoint", midpoint), ("game", game)] {
+        let mut losses = Vec::new();
+        for ((&dt, rows), &rigid) in CHAIN_DTS.iter().zip(&runs).zip(&rigid) {
+            let hooked = rows[0].energy - rows[rows.len() - 1].energy;
+            println!(
+                "{name}, dt = {dt}: energy lost over 4 s {hooked:.4} J, the rigid pendulum's {rigid:.4} J"
+            );
+            assert!(
+                hooked.abs() <= rigid,
+                "{name}, dt = {dt}: {hooked} J lost against rapier's own {rigid} J"
+            );
+            losses.push(hooked);
+        }
+        for k in 0..CHAIN_DTS.len() - 1 {
+            let r = CHAIN_DTS[k] / CHAIN_DTS[k + 1];
+            let fall = losses[k] / losses[k + 1];
+            assert!(
+                fall >= 0.8 * r,
+                "{name}: the loss falls {fall:.2}x over a step {r}x shorter ({losses:?})"
+            );
+        }
     }
 }

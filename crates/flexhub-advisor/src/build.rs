@@ -49,11 +49,9 @@ impl Advice {
     /// the rapier hook takes it as it is on a kinematic or fixed host. A
     /// dynamic (two-way coupled) host steps [`flexhub_beam::Model::Linear`] and
     /// [`flexhub_beam::Model::Stiffened`] only, so write its scene with
-    /// `[accuracy] models = ["rigid", "linear", "stiffened"]`; a free one
-    /// (no joint, no locked axis) takes either integrator, one stepped on
-    /// its spin axis (a jointed hub) the implicit midpoint only (`[host]
-    /// integrator = "implicit-midpoint"`). `tests/advice_on_rapier.rs` of
-    /// the workspace runs these cases.
+    /// `[accuracy] models = ["rigid", "linear", "stiffened"]`; every host,
+    /// free or jointed, takes either integrator. `tests/advice_on_rapier.rs`
+    /// of the workspace runs these cases.
     #[must_use]
     pub fn builder(&self) -> Option<FlexBeamBuilder> {
         if self.section.is_some() {

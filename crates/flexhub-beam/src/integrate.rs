@@ -68,9 +68,8 @@ impl Integrator {
     ///
     /// It steps a beam whose base motion is given (a standalone beam, a
     /// prescribed host). A coupling that solves the base's motion with the
-    /// beam may take it or not: flexhub-rapier's hook takes it on a free
-    /// dynamic host and refuses it on a host stepped about a spin axis (a
-    /// jointed hub), where modal damping is the game setting.
+    /// beam may take it or not: flexhub-rapier's hook takes it on every
+    /// host (free, or stepped about a spin axis: a jointed hub).
     #[must_use]
     pub fn game() -> Self {
         Integrator::GeneralizedAlpha { rho_inf: 0.6 }

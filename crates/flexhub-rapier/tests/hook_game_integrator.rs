@@ -16,9 +16,20 @@
 //! * standalone: the modes follow flexhub-beam's own generalized-alpha
 //!   stepped with the motion the host showed it, at second order;
 //! * no allocation in the step after warm-up.
+//!
+//! On a spin-axis host (theory page, "The game integrator on a spin
+//! axis", G6-G7; refused there before session 17):
+//! * momenta: a rotor with locked axes keeps its momentum about the axis
+//!   within rapier's `f32` bound, and its energy falls;
+//! * damping: a mode on a heavy jointed hub, in the plane of rotation and
+//!   along the axis, decays per step by the scheme's spectral radius;
+//! * order: the game step and the midpoint rule converge to each other at
+//!   second order.
 use ::nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3};
 use flexhub_beam::{BaseMotion, FlexBeamBuilder, Integrator};
-use flexhub_rapier::flex_body::{frame_about, storage_drift_bound, FlexBodySet, HostCoupling, MotionScales};
+use flexhub_rapier::flex_body::{
+    frame_about, storage_drift_bound, FlexBodyHandle, FlexBodySet, HostCoupling, MotionScales,
+};
 use flexhub_rapier::rapier::prelude::*;
 
 mod support;
@@ -289,4 +300,181 @@ fn a_hooked_game_beam_follows_the_standalone_game_beam_under_the_recorded_motion
     );
     assert!(coarse / fine >= 3.0, "gap {coarse:.3e} -> {fine:.3e}: converges too slowly");
     assert!(fine < 0.05, "gap {fine:.3e}");
+}
+
+// ---- The game integrator on a spin-axis host (theory page, G6-G7) ----
+
+/// A hub spinning at 2 rad/s about world `z` (a ball, r = 0.5 m, of
+/// `density`; its translations and tilts locked, or, `jointed`, on a
+/// revolute joint to the ground) carrying two Kane beams at 0 and pi
+/// with first-mode tips `(0.5, 0.3)` and `(-0.2, 0)` m, both with
+/// `integrator`; no gravity, rapier's step `dt`.
+fn spin_rotor(
+    (integrator, modes): (Integrator, usize),
+    dt: f64,
+    jointed: bool,
+    density: f64,
+) -> (PhysicsWorld, FlexBodySet, RigidBodyHandle, [FlexBodyHandle; 2]) {
+    let mut world = support::world(dt as Real);
+    let hub =
+        if jointed { support::jointed_hub(&mut world, 2.0) } else { support::locked_hub(&mut world, 2.0) };
+    world.insert_collider(ColliderBuilder::ball(0.5).density(density as Real), Some(hub));
+    let mut beams = FlexBodySet::new();
+    let frames = [Pose::IDENTITY, Pose::from_rotation(Rotation::from_rotation_z(std::f32::consts::PI))];
+    let mut handles = Vec::new();
+    for (frame, (ty, tz)) in frames.into_iter().zip([(0.5, 0.3), (-0.2, 0.0)]) {
+        let mut beam = support::kane_beam(modes, ty, tz, 2.0);
+        beam.set_integrator(integrator).unwrap();
+        handles.push(beams.insert(beam, hub, frame, &mut world.bodies, &world.colliders).unwrap());
+    }
+    (world, beams, hub, [handles[0], handles[1]])
+}
+
+/// Game beams on a hub with locked axes (the spin-axis step, H7-H10, with
+/// generalized-alpha trials, G6): the balance conserves the momentum about
+/// the axis exactly up to its Newton tolerance, so what remains is
+/// rapier's `f32` storage of the hub's rate, at most `N eps_32 / 2` after
+/// `N` steps (`tests/hook_long_run.rs`'s bound for the midpoint rule);
+/// the energy falls (the scheme's damping of the beams' high modes) and
+/// never rises above its start by more than the midpoint rule's own
+/// excursion on the same rotor (the coupling terms evaluated at the
+/// step's mean state, not an invariant of either scheme).
+#[test]
+fn game_beams_on_a_spin_axis_hub_conserve_its_momentum_and_lose_energy() {
+    let (dt, steps) = (1.0 / 60.0, 3600);
+    let density = support::ball_density(2.0 * 1.2 * 1000.0 / 3.0, 0.5);
+    let run = |integrator| {
+        let (mut world, mut beams, hub, _) = spin_rotor((integrator, 4), dt, false, density);
+        let p0 = beams.axial_momentum(hub, &world.bodies).unwrap();
+        beams.step_world(&mut world).unwrap();
+        let e0 = beams.energy(hub, &world.bodies).unwrap();
+        let (mut drift, mut rise, mut e) = (0.0_f64, 0.0_f64, e0);
+        for _ in 1..steps {
+            beams.step_world(&mut world).unwrap();
+            let p = beams.axial_momentum(hub, &world.bodies).unwrap();
+            drift = drift.max(((p - p0) / p0).abs());
+            e = beams.energy(hub, &world.bodies).unwrap();
+            rise = rise.max((e - e0) / e0);
+        }
+        (drift, rise, (e - e0) / e0)
+    };
+    let (drift, rise, end) = run(Integrator::game());
+    let (mid_drift, mid_rise, mid_end) = run(Integrator::ImplicitMidpoint);
+    let bound = steps as f64 * f64::from(f32::EPSILON) / 2.0;
+    println!(
+        "spin-axis rotor, 60 s at 1/60: game |dP|/P {drift:.2e}, energy rise {rise:.2e}, end {end:.2e}; \
+         midpoint {mid_drift:.2e}, {mid_rise:.2e}, {mid_end:.2e} (momentum bound {bound:.2e})"
+    );
+    assert!(drift <= bound, "momentum drift {drift:e} above {bound:e}");
+    assert!(rise <= mid_rise.max(0.0), "energy rose by {rise:e} (midpoint {mid_rise:e})");
+    assert!(end < mid_end.min(0.0), "energy {end:e} (midpoint {mid_end:e}): the scheme dissipates");
+}
+
+/// One one-mode beam (as the free host's test above: `omega_1 = 27.8
+/// rad/s`) bent in `plane` (0: in the plane of rotation, `y`; 1: along
+/// the axis, `z`) on a hub at rest on a revolute joint to the ground,
+/// the hub a ball of 1e4 kg/m^3, r = 1 m (its inertia 1.7e4 kg m^2, 8e3
+/// times the beam's `int x^2 dm`), at `omega_1 h = 1.5`: the Casorati
+/// decay per step (above) against the scheme's spectral radius. The
+/// in-plane mode turns the hub (the coupled balance, G6), which shifts
+/// its frequency by the inertia ratio, `1e-4` of `omega h` at most, and
+/// `|lambda|` by less than `1e-5`: the tolerance `1e-4` is ten times
+/// that; the midpoint rule would give 1, `1.7e-2` away.
+#[test]
+fn a_mode_on_a_jointed_hub_decays_by_the_schemes_spectral_radius() {
+    let rho_inf = 0.6;
+    for plane in [0, 1] {
+        let mut beam = FlexBeamBuilder::new(2.0, 1.0, 1000.0)
+            .modes(1)
+            .integrator(Integrator::GeneralizedAlpha { rho_inf })
+            .build()
+            .unwrap();
+        let m = beam.matrices();
+        let omega = (m.stiffness_y[(0, 0)] / m.mass[(0, 0)]).sqrt();
+        let mut q = DVector::zeros(2);
+        q[plane] = 0.05 / m.tip[0];
+        beam.set_state(0.0, q, DVector::zeros(2), &BaseMotion::default()).unwrap();
+        let wh = 1.5;
+        let dt = wh / omega;
+        let mut world = support::world(dt as Real);
+        let hub = support::jointed_hub(&mut world, 0.0);
+        world.insert_collider(ColliderBuilder::ball(1.0).density(1e4), Some(hub));
+        let mut beams = FlexBodySet::new();
+        let frame = frame_about(Vector::Z, Vector::new(1.0, 0.0, 0.0), Vector::ZERO).unwrap();
+        let h = beams.insert(beam, hub, frame, &mut world.bodies, &world.colliders).unwrap();
+        let mut q = Vec::new();
+        for _ in 0..240 {
+            beams.step_world(&mut world).unwrap();
+            q.push(beams[h].beam().state().q[plane]);
+        }
+        let casorati = |k: usize| q[k] * q[k + 2] - q[k + 1] * q[k + 1];
+        let (first, last) = (40, 200);
+        let measured = (casorati(last) / casorati(first)).powf(0.5 / (last - first) as f64);
+        let expected = spectral_radius(wh, rho_inf);
+        // (per period: the scheme's phase per step at this omega h, from the Casorati ratio's angle)
+        let phase = ((q[first] + q[first + 2]) / (2.0 * q[first + 1])).clamp(-1.0, 1.0).acos();
+        let per_period = measured.powf(std::f64::consts::TAU / phase);
+        println!(
+            "jointed hub, plane {plane}, omega h = {wh}: decay per step {measured:.6} (spectral radius {expected:.6}), \
+             amplitude per period {per_period:.4} ({:.4} from the radius)",
+            expected.powf(std::f64::consts::TAU / phase)
+        );
+        assert!((measured - expected).abs() < 1e-4, "plane {plane}: {measured} vs {expected}");
+    }
+}
+
+/// The spin-axis rotor (locked axes, the hub's inertia equal to the
+/// blades', two modes per plane: the highest at `omega h = 0.4` at
+/// `dt = 1/60`) stepped for 2 s: both beams' `q` and the hub's rate at
+/// every 1/60 s.
+fn spin_samples(integrator: Integrator, dt: f64) -> Vec<(DVector<f64>, f64)> {
+    let density = support::ball_density(2.0 * 1.2 * 1000.0 / 3.0, 0.5);
+    let (mut world, mut beams, hub, [a, b]) = spin_rotor((integrator, 2), dt, false, density);
+    let per = (1.0 / (60.0 * dt)).round() as usize;
+    let mut out = Vec::new();
+    for k in 1..=(2.0 / dt).round() as usize {
+        beams.step_world(&mut world).unwrap();
+        if k % per == 0 {
+            let (qa, qb) = (&beams[a].beam().state().q, &beams[b].beam().state().q);
+            let q = DVector::from_iterator(qa.len() + qb.len(), qa.iter().chain(qb.iter()).copied());
+            out.push((q, f64::from(world.bodies[hub].angvel().z)));
+        }
+    }
+    out
+}
+
+/// Second order on the spin axis: the game step and the midpoint rule,
+/// both second order, converge to each other at second order. They are
+/// compared at the same `dt` because both share the coupled step's
+/// start-up error (the beam's node state against rapier's velocity of
+/// the step, half a step apart: H8's "Measured"), first order in the
+/// hub's rate: the midpoint rule's own gap to its `dt = 1/1920` run is
+/// 8.9e-4, 4.0e-4, 1.8e-4 of the rate at `dt = 1/60, 1/120, 1/240`.
+/// Measured: the modes' gap 1.05e-3, 2.6e-4, 5.7e-5 of the largest `|q|`
+/// (ratios 4.0, 4.6), the rate's 2.9e-5, 8.1e-6 of its 2 rad/s (3.6),
+/// then 1.4e-6 at 1/240, at the floor of rapier's `f32` rate (a random
+/// walk of its rounding, `sqrt(480) eps_32 / 2 ~ 1.3e-6`): the ratio is
+/// asserted from 1/60 to 1/120 only. Each ratio must be 3 or more (order
+/// 1.6; first order gives 2).
+#[test]
+fn the_game_step_on_a_spin_axis_converges_at_second_order_to_the_midpoint_rule() {
+    let gaps: Vec<(f64, f64)> = [60.0, 120.0, 240.0]
+        .iter()
+        .map(|&r| {
+            let (game, midpoint) = (
+                spin_samples(Integrator::game(), 1.0 / r),
+                spin_samples(Integrator::ImplicitMidpoint, 1.0 / r),
+            );
+            let q_size = midpoint.iter().map(|(q, _)| q.amax()).fold(0.0, f64::max);
+            game.iter().zip(&midpoint).fold((0.0_f64, 0.0_f64), |(gq, gw), ((q, w), (qm, wm))| {
+                (gq.max((q - qm).amax() / q_size), gw.max((w - wm).abs() / 2.0))
+            })
+        })
+        .collect();
+    let show = gaps.iter().map(|(q, w)| format!("({q:.3e}, {w:.3e})")).collect::<Vec<_>>().join(" ");
+    println!("spin axis, game against midpoint (q, rate) at dt = 1/60, 1/120, 1/240: {show}");
+    for pair in gaps.windows(2) {
+        assert!(pair[0].0 / pair[1].0 >= 3.0, "q: {:.3e} -> {:.3e}", pair[0].0, pair[1].0);
+    }
+    assert!(gaps[0].1 / gaps[1].1 >= 3.0, "rate: {:.3e} -> {:.3e}", gaps[0].1, gaps[1].1);
 }

@@ -10,10 +10,8 @@
 //! drooping outside the small-deflection range (a warning, an error in
 //! strict mode; a light hub whose model inertia would turn negative is
 //! refused instead of running away, and so is a free host whose model
-//! inertia is not positive definite). The generalized-alpha integrator on
-//! a dynamic host stepped on its spin axis (which steps host and modes
-//! with one midpoint rule) is refused at the step, not silently replaced;
-//! a free host takes it. Modal damping on a dynamic host
+//! inertia is not positive definite). The generalized-alpha integrator
+//! runs on every host (once refused on a spin axis). Modal damping on a dynamic host
 //! decays a free vibration as `exp(-zeta omega_1 t)` and keeps the
 //! angular momentum about the axis.
 mod support;
@@ -378,23 +376,18 @@ fn a_free_host_whose_model_inertia_is_not_positive_is_refused() {
 }
 
 #[test]
-fn the_game_integrator_is_refused_on_a_spin_axis_host_and_runs_on_a_free_one() {
-    // Before session 16: refused at insertion on every dynamic host. The
-    // generalized-alpha step couples to the free host's balance only
-    // (theory page, G1-G5): a host stepped on its spin axis (here one
-    // with locked axes, two balanced blades) refuses it at the step,
-    // before anything moves.
+fn the_game_integrator_runs_on_spin_axis_kinematic_and_free_hosts() {
+    // Before session 16: refused at insertion on every dynamic host; in
+    // session 16 refused at the first step of a host stepped on its spin
+    // axis (here one with locked axes, two balanced blades). Since session
+    // 17 the spin-axis balance takes generalized-alpha trials (theory
+    // page, G6-G7): the host steps.
     let mut world = PhysicsWorld::new();
     let (mut beams, hub) = rotor(&mut world, kane().integrator(Integrator::game()), 2000.0, 2.0);
     let game = || kane().integrator(Integrator::game()).build().unwrap();
     let handle = beams.beams_on(hub)[0];
-    let err = beams.step_world(&mut world).unwrap_err();
-    assert!(
-        matches!(err, FlexBodyError::UnsupportedIntegrator { integrator } if integrator == Integrator::game()),
-        "{err}"
-    );
-    assert!(err.to_string().contains("GAME_DAMPING_RATIO"), "{err}");
-    assert_eq!(beams[handle].beam().state().time, 0.0, "nothing was stepped");
+    beams.step_world(&mut world).unwrap();
+    assert!(beams[handle].beam().state().time > 0.0, "stepped");
     // On a kinematic host it is the beam's own integrator, and accepted.
     let kinematic = world.insert_body(RigidBodyBuilder::kinematic_position_based());
     let mut others = FlexBodySet::new();

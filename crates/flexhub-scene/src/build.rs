@@ -10,7 +10,7 @@ use crate::tables::{
 };
 use crate::tables::{MjcfTable, MotorTable, ShapeKind};
 use ::nalgebra::{Rotation3, UnitQuaternion, Vector3};
-use flexhub_beam::{Basis, FlexBeamBuilder, Model, SceneError, SectionBuilder};
+use flexhub_beam::{Basis, FlexBeamBuilder, Integrator, Model, SceneError, SectionBuilder};
 use flexhub_check::{finite, non_negative, positive};
 use flexhub_exact::SectionBeam;
 use flexhub_rapier::contact::{FlexBodyShape, FlexContactSet, FlexContactSettings};
@@ -371,6 +371,33 @@ struct Settings {
     basis: Option<Basis>,
     design_rate: Option<f64>,
     damping: Option<f64>,
+    integrator: Integrator,
+}
+
+/// The integrator of a `[[beam]]`: `integrator` and `rho_inf` (module
+/// docs of the format, the crate's README).
+fn integrator(text: &str, e: &BeamEntry) -> Result<Integrator, SceneError> {
+    let game = "`rho_inf` is the game integrator's: it needs `integrator = \"game\"`";
+    let word = e.integrator.as_ref().map(|w| (w, w.get_ref().as_str()));
+    match (word, &e.rho_inf) {
+        (None | Some((_, "midpoint")), None) => Ok(Integrator::ImplicitMidpoint),
+        (None | Some((_, "midpoint")), Some(r)) => Err(refused(text, "beam.rho_inf", r, game)),
+        (Some((_, "game")), None) => Ok(Integrator::game()),
+        (Some((_, "game")), Some(r)) => {
+            let rho_inf = flexhub_check::in_range("beam.rho_inf", *r.get_ref(), 0.0, 1.0)
+                .map_err(|err| refused(text, "beam.rho_inf", r, err))?;
+            Ok(Integrator::GeneralizedAlpha { rho_inf })
+        }
+        (Some((w, other)), _) => Err(refused(
+            text,
+            "beam.integrator",
+            w,
+            format!(
+                "unknown integrator `{other}`: \"midpoint\" (the default) or \"game\" \
+                 (generalized-alpha, dissipative at high frequency; `rho_inf`, default 0.6)"
+            ),
+        )),
+    }
 }
 
 fn settings(text: &str, e: &BeamEntry) -> Result<Settings, SceneError> {
@@ -415,7 +442,17 @@ fn settings(text: &str, e: &BeamEntry) -> Result<Settings, SceneError> {
             }
         }),
     };
-    Ok(Settings { modes, model, basis, design_rate, damping })
+    Ok(Settings { modes, model, basis, design_rate, damping, integrator: integrator(text, e)? })
+}
+
+/// The built beam set to `integrator` (either builder's).
+fn with_integrator(
+    beam: Result<flexhub_beam::FlexBeam, flexhub_beam::BeamError>,
+    integrator: Integrator,
+) -> Result<flexhub_beam::FlexBeam, flexhub_beam::BeamError> {
+    let mut beam = beam?;
+    beam.set_integrator(integrator)?;
+    Ok(beam)
 }
 
 /// The beam of a `[[beam]]` entry: from `[beam.properties]`, or from the
@@ -444,7 +481,7 @@ fn build_beam(text: &str, base: &Path, e: &BeamEntry) -> Result<flexhub_beam::Fl
             if let Some(z) = s.damping {
                 builder = builder.damping(z);
             }
-            builder.build().map_err(|err| beam_error(text, e, &err))
+            with_integrator(builder.build(), s.integrator).map_err(|err| beam_error(text, e, &err))
         }
         (None, Some(file)) => {
             let path = base.join(file.get_ref());
@@ -460,7 +497,7 @@ fn build_beam(text: &str, base: &Path, e: &BeamEntry) -> Result<flexhub_beam::Fl
             if let Some(z) = s.damping {
                 builder = builder.damping(z);
             }
-            builder.build().map_err(|err| beam_error(text, e, &err))
+            with_integrator(builder.build(), s.integrator).map_err(|err| beam_error(text, e, &err))
         }
         (Some(_), Some(file)) => {
             Err(refused(text, "beam.section", file, "give either `section` or `[beam.properties]`, not both"))

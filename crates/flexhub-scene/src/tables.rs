@@ -268,6 +268,13 @@ pub struct BeamEntry {
     /// `damping`: modal damping ratio of every mode (default 0), or
     /// `"game"` for [`flexhub_beam::GAME_DAMPING_RATIO`].
     pub damping: Option<Spanned<DampingValue>>,
+    /// `integrator`: `"midpoint"` (default, [`flexhub_beam::Integrator::ImplicitMidpoint`])
+    /// or `"game"` ([`flexhub_beam::Integrator::game`]: generalized-alpha,
+    /// numerically dissipative at high frequency).
+    pub integrator: Option<Spanned<String>>,
+    /// `rho_inf` in `[0, 1]`: the game integrator's spectral radius at
+    /// infinite frequency (default 0.6; 1 dissipates nothing).
+    pub rho_inf: Option<Spanned<f64>>,
     /// `collider_radius` \[m\]: capsules of this radius on the deformed
     /// centreline collide with rapier's colliders (none: no contact).
     pub collider_radius: Option<Spanned<f64>>,

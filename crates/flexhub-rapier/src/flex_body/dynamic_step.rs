@@ -335,7 +335,9 @@ fn prepare_beam(
     let st = b.beam.state();
     if b.free_ready || history.is_none() {
         // The host took the free step before, or this is the beam's first
-        // step: the conjugate momentum (F2) of its node state afresh.
+        // step: the conjugate momentum (F2) of its node state afresh (and
+        // a generalized-alpha history from it, G1).
+        b.free.restart();
         let node = FreeMotion { origin_jump: Vector3::zeros(), ..motion };
         b.free.momentum_of(&node, &st.q, &st.v, &mut b.p);
         b.spin_momentum = b.free.node_momenta(&node, &st.q, &st.v).angular.z;
@@ -442,12 +444,9 @@ pub(super) fn residual(
         let b = slot_mut(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?;
         let wk = &mut b.work;
         wk.motion.omega.z = wk.sign * w;
-        // (the first trial factors the step matrix, the later ones refine from its factors)
-        let e = if slope {
-            b.free.trial_at_node(h, &wk.motion, &b.beam.state().q)?
-        } else {
-            b.free.trial_near(h, &wk.motion, &b.beam.state().q)?
-        };
+        // (the first trial factors the step matrix, the later ones refine
+        // from its factors; a generalized-alpha trial is solved afresh)
+        let e = b.free.spin_trial(h, &wk.motion, (&b.beam.state().q, &b.p), slope)?;
         wk.last = e;
         // tau = (S x f - Omega x L)_z + the origin impulse's torque   (H10)
         let m = &wk.motion;

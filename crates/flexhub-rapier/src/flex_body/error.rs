@@ -113,27 +113,6 @@ pub enum FlexBodyError {
         /// The refused model.
         model: flexhub_beam::Model,
     },
-    /// A beam whose integrator is not the implicit midpoint rule on a
-    /// dynamic host that is not stepped as a free host. The
-    /// generalized-alpha step of a dynamic host's beams (theory page, "The
-    /// game integrator on a free host", G1-G5) couples to the free host's
-    /// balance of its whole momentum (F7) only; a host stepped on its spin
-    /// axis (a jointed hub, a host with locked axes, one set to
-    /// [`HostCoupling::SpinAxis`](crate::flex_body::HostCoupling::SpinAxis),
-    /// or any host under the low-level [`FlexBodySet::step`](crate::FlexBodySet::step)
-    /// with [`HostCoupling::Auto`](crate::flex_body::HostCoupling::Auto)) steps its beams with the
-    /// implicit midpoint rule only. For damping there use the beam's modal
-    /// damping ([`flexhub_beam::GAME_DAMPING_RATIO`]).
-    #[error(
-        "the {integrator:?} integrator acts on beams of kinematic, fixed or free-stepped dynamic hosts only; \
-         a dynamic host stepped on its spin axis (jointed, locked axes, or FlexBodySet::step with \
-         HostCoupling::Auto) steps its beams with the implicit midpoint rule (use modal damping, e.g. \
-         GAME_DAMPING_RATIO, or HostCoupling::Free)"
-    )]
-    UnsupportedIntegrator {
-        /// The refused integrator.
-        integrator: flexhub_beam::Integrator,
-    },
     /// A step matrix is singular.
     #[error("singular matrix: {what}")]
     Singular {

@@ -392,9 +392,44 @@ impl FreeCoupling {
             *v = (qm - qk) * (2.0 / h);
         }
         self.last = self.midpoint_momenta();
-        // v_bar's absolute error is (2/h) times q_bar's, eps |q| (the solve
-        // is backward stable on the well-conditioned 2/h MM + ...): far above
-        // eps |v_bar| at small h, where q_bar - q_k is small.
+        self.last.roundoff = self.roundoff_scale(h, q);
+        self.last
+    }
+
+    /// The trial of the spin-axis step (H10) at `motion` from the node
+    /// `(q_k, p_k)`: for the midpoint rule after [`FreeCoupling::fix_node`],
+    /// the step's `first` trial [`FreeCoupling::trial_at_node`] and the
+    /// later ones [`FreeCoupling::trial_near`] (refined from its factors);
+    /// for generalized-alpha its trial (G1-G4) with the round-off scale of
+    /// its momenta ([`ElasticMidpoint::roundoff`]).
+    ///
+    /// # Errors
+    /// [`FlexBodyError::Beam`] if the step matrix is singular.
+    pub(crate) fn spin_trial(
+        &mut self,
+        h: f64,
+        motion: &FreeMotion,
+        (q, p): (&DVector<f64>, &DVector<f64>),
+        first: bool,
+    ) -> Result<ElasticMidpoint, FlexBodyError> {
+        if self.alpha.is_none() {
+            return if first { self.trial_at_node(h, motion, q) } else { self.trial_near(h, motion, q) };
+        }
+        self.alpha_trial(h, motion, q, p)?;
+        self.last.roundoff = self.roundoff_scale(h, q);
+        Ok(self.last)
+    }
+
+    /// The round-off scale of the last trial's momenta
+    /// ([`ElasticMidpoint::roundoff`]), with `M q_bar` in the scratch
+    /// `t[0]`, `t[1]` ([`FreeCoupling::midpoint_momenta`]). The midpoint's
+    /// `v_bar` has the absolute error `(2/h)` times `q_bar`'s, `eps |q|`
+    /// (the solve is backward stable on the well-conditioned `2/h MM +
+    /// ...`): far above `eps |v_bar|` at small `h`, where `q_bar - q_k` is
+    /// small. The generalized-alpha `v_bar` takes `h a_{k+1}`, whose stiff
+    /// part `S^{-1} K q` is `q / ((1 - af) beta h^2)` with the error `eps`
+    /// of it: the same scale within a factor of order one.
+    fn roundoff_scale(&self, h: f64, q: &DVector<f64>) -> (f64, f64) {
         // (on slices: nalgebra's generic `amax` and `lp_norm(1)` cost
         // more than the rest of the bookkeeping; same values)
         let amax = |x: &DVector<f64>| x.as_slice().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -402,8 +437,7 @@ impl FreeCoupling {
         let q_max = amax(&self.q_mid).max(amax(q));
         let mq = l1(&self.t[0]) + l1(&self.t[1]);
         let v_scale = 2.0 * q_max / h;
-        self.last.roundoff = (self.p0_l1 * v_scale, (self.p1_l1 + mq) * v_scale);
-        self.last
+        (self.p0_l1 * v_scale, (self.p1_l1 + mq) * v_scale)
     }
 
     /// The step matrix of (F2) for the angular velocity `w` and the axial

@@ -126,11 +126,12 @@
 //! its [`flexhub_beam::Integrator`] on prescribed hosts and on free ones
 //! (a generalized-alpha beam's modes take Chung and Hulbert's step inside
 //! the free host's momentum balance, which conserves the momenta as with
-//! the midpoint rule; theory page, "The game integrator on a free host").
-//! A host stepped on its spin axis (jointed, locked axes, or the low-level
-//! [`FlexBodySet::step`] under [`HostCoupling::Auto`]) steps its beams
-//! with the midpoint rule only and refuses a generalized-alpha beam at
-//! its first step ([`FlexBodyError::UnsupportedIntegrator`]).
+//! the midpoint rule; theory page, "The game integrator on a free host")
+//! and on hosts stepped on their spin axis (jointed, locked axes, or the
+//! low-level [`FlexBodySet::step`] under [`HostCoupling::Auto`]), whose
+//! balance about the axis, alone or with a composite's exchange, is
+//! solved with Chung and Hulbert's trials (theory page, "The game
+//! integrator on a spin axis", G6-G7).
 //!
 //! ## Prescribed hubs (kinematic or fixed host)
 //!

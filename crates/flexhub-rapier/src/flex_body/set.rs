@@ -545,10 +545,7 @@ impl FlexBodySet {
     /// [`FlexBodyError::InvalidParameter`] for a bad `dt` or gravity or a
     /// non-finite host state, [`FlexBodyError::HostRemoved`] if a host was
     /// removed from `bodies` with beams still attached, [`FlexBodyError::LockedOffAxis`],
-    /// [`FlexBodyError::StepOrder`] and
-    /// [`FlexBodyError::UnsupportedIntegrator`] (a generalized-alpha beam on
-    /// a dynamic host not stepped as [`HostCoupling::Free`]; nothing is
-    /// stepped then), [`FlexBodyError::NonParallelAxes`],
+    /// [`FlexBodyError::StepOrder`], [`FlexBodyError::NonParallelAxes`],
     /// [`FlexBodyError::StepTooLong`], [`FlexBodyError::InertiaNotPhysical`],
     /// [`FlexBodyError::EffectiveInertiaNotPhysical`],
     /// [`FlexBodyError::NoConvergence`] (dynamic hosts),
@@ -596,9 +593,6 @@ impl FlexBodySet {
                         .sum::<f64>();
                 check_locked_centre(rb, body, &(iso(rb.position()) * first.frame), scale)?;
             }
-            if rb.is_dynamic() && !host.is_free(rb) {
-                check_midpoint_only(&self.slots, &host.beams)?;
-            }
         }
         let Self { slots, hosts, .. } = self;
         for (&body, host) in hosts.iter_mut() {
@@ -625,20 +619,6 @@ impl FlexBodySet {
         }
         self.check_deflections()
     }
-}
-
-/// Refuses a beam whose integrator is not the midpoint rule on a dynamic
-/// host stepped on its spin axis (the generalized-alpha step couples to
-/// the free host's balance only: theory page, "The game integrator on a
-/// free host").
-fn check_midpoint_only(slots: &[Slot], beams: &[FlexBodyHandle]) -> Result<(), FlexBodyError> {
-    for &handle in beams {
-        let integrator = slot(slots, handle).ok_or(FlexBodyError::MissingBeam(handle))?.beam.integrator();
-        if integrator != flexhub_beam::Integrator::ImplicitMidpoint {
-            return Err(FlexBodyError::UnsupportedIntegrator { integrator });
-        }
-    }
-    Ok(())
 }
 
 /// Longest step [`FlexBodySet::step`] takes \[s\]: no game or robot steps

@@ -45,6 +45,12 @@ pub(crate) struct Alpha {
     acc_next: DVector<f64>,
     x: DVector<f64>,
     y: DVector<f64>,
+    /// The spin slope's scratch ([`FreeCoupling::alpha_mid_slope`]): the
+    /// `w_z` derivatives of `v_k^+`, `a_k^+`, `a_{k+1}`, and one more, 2n each.
+    d_v: DVector<f64>,
+    d_a: DVector<f64>,
+    d_next: DVector<f64>,
+    d_t: DVector<f64>,
 }
 
 impl Alpha {
@@ -61,6 +67,10 @@ impl Alpha {
             acc_next: z(),
             x: z(),
             y: z(),
+            d_v: z(),
+            d_a: z(),
+            d_next: z(),
+            d_t: z(),
         }
     }
 }
@@ -71,6 +81,31 @@ struct Coefficients {
     w: Vector3<f64>,
     f_x: f64,
     g: Vector3<f64>,
+}
+
+impl Alpha {
+    /// (G2): the trial's rate and gravity are the step's midpoint values,
+    /// the axial load the node's (a backward difference of the origin's
+    /// velocity): each extrapolated to `t_k + (1 - af) h` from the last
+    /// step's (none at a first step).
+    fn coefficients(&self, motion: &FreeMotion) -> Coefficients {
+        let prev = if self.ready { self.prev } else { *motion };
+        let (s_mid, s_node) = (0.5 - self.par.alpha_f, 1.0 - self.par.alpha_f);
+        Coefficients {
+            w: motion.omega + (motion.omega - prev.omega) * s_mid,
+            f_x: motion.axial_load + (motion.axial_load - prev.axial_load) * s_node,
+            g: motion.gravity + (motion.gravity - prev.gravity) * s_mid,
+        }
+    }
+
+    /// `d w_a,z / d w_z` of (G2): `1 + (1/2 - af)` with a last step, 1 without.
+    fn spin_weight(&self) -> f64 {
+        if self.ready {
+            1.5 - self.par.alpha_f
+        } else {
+            1.0
+        }
+    }
 }
 
 impl FreeCoupling {
@@ -199,16 +234,7 @@ impl FreeCoupling {
         let par = al.par;
         self.motion = *motion;
         let (w, jump) = (motion.omega, motion.origin_jump);
-        // (G2): the rate and gravity are the step's midpoint values, the
-        // axial load the node's (a backward difference of the origin's
-        // velocity): each extrapolated to t_k + (1 - af) h.
-        let prev = if al.ready { al.prev } else { *motion };
-        let (s_mid, s_node) = (0.5 - par.alpha_f, 1.0 - par.alpha_f);
-        let c = Coefficients {
-            w: w + (w - prev.omega) * s_mid,
-            f_x: motion.axial_load + (motion.axial_load - prev.axial_load) * s_node,
-            g: motion.gravity + (motion.gravity - prev.gravity) * s_mid,
-        };
+        let c = al.coefficients(motion);
         // (G1) v_k^+ = MM^{-1} (p_k - p0 dV_O - b - w_x E q_k).
         {
             let (qs, x) = (q.as_slice(), al.x.as_mut_slice());
@@ -275,6 +301,113 @@ impl FreeCoupling {
             self.v_mid[i] = 0.5 * (vp[i] + vn);
         }
         Ok(())
+    }
+
+    /// `out += alpha (dK/dw_a,z) x` at the rate `w` (2n): `K = KK + f_x GA
+    /// - A` takes `w_z` through `A`'s `s`, `soft_y` and `w_y w_z`.
+    fn add_dk(&self, w: &Vector3<f64>, x: &[f64], alpha: f64, out: &mut [f64]) {
+        let n = self.n;
+        let (oy, oz) = out.split_at_mut(n);
+        let (xy, xz) = (&x[..n], &x[n..]);
+        mat_vec(oy, &self.gw, xy, 2.0 * w.z * alpha);
+        mat_vec(oy, &self.mass, xy, -2.0 * w.z * alpha);
+        mat_vec(oy, &self.mass, xz, w.y * alpha);
+        mat_vec(oz, &self.gw, xz, 2.0 * w.z * alpha);
+        mat_vec(oz, &self.mass, xy, w.y * alpha);
+    }
+
+    /// `out += alpha dF/dw_a,z = alpha [0; -w_x p1]` (2n).
+    fn add_df(&self, w: &Vector3<f64>, alpha: f64, out: &mut [f64]) {
+        let n = self.n;
+        for (o, p1) in out[n..].iter_mut().zip(self.p1.iter()) {
+            *o -= alpha * w.x * p1;
+        }
+    }
+
+    /// The `w_z` derivatives of the last generalized-alpha trial's
+    /// `q_bar`, `v_bar` (G4) into `dq`, `dv`, from the factors of its step
+    /// matrix (theory page, G6): `w_z` enters the kick through `b`, and
+    /// (G3)'s `K`, `F` through the rate `w_a` of (G2), `dw_a,z/dw_z = k`
+    /// (`1 + 1/2 - af` with a last step, else 1); `C` holds `w_x` only.
+    ///
+    /// ```text
+    /// dv^+ = -MM^{-1} [p1; 0]
+    /// da^+ = -MM^{-1} C dv^+                       (with a last step; a first: MM^{-1} (k dF - C dv^+ - k dK q_k))
+    /// S da_{k+1} = k dF - am MM da^+ - C (dv^+ + (1-af)(1-gamma) h da^+) - K (1-af)(h dv^+ + (1/2-beta) h^2 da^+)
+    ///              - k dK (q_k + (1-af)(h v^+ + (1/2-beta) h^2 a^+) + (1-af) beta h^2 a_{k+1})
+    /// ```
+    ///
+    /// then Newmark's updates and (G4)'s means. No allocation.
+    pub(super) fn alpha_mid_slope(&mut self, h: f64) {
+        let Some(mut al) = self.alpha.take() else {
+            unreachable!("alpha_mid_slope on a midpoint beam");
+        };
+        let n = self.n;
+        let par = al.par;
+        let motion = self.motion;
+        let c = al.coefficients(&motion);
+        let k = al.spin_weight();
+        let af1 = 1.0 - par.alpha_f;
+        // dv^+ = MM^{-1} [-p1; 0]
+        {
+            let t = al.d_t.as_mut_slice();
+            t.fill(0.0);
+            for (ti, p1) in t[..n].iter_mut().zip(self.p1.iter()) {
+                *ti = -p1;
+            }
+        }
+        self.mass_solve(al.d_t.as_slice(), al.d_v.as_mut_slice());
+        // da^+
+        {
+            let t = al.d_t.as_mut_slice();
+            t.fill(0.0);
+            self.add_c(c.w.x, al.d_v.as_slice(), -1.0, t);
+            if !al.ready {
+                self.add_df(&c.w, k, t);
+                // (the node's q_k = 2 q_bar - q_{k+1} of the trial, in d_next for now)
+                let qk = al.d_next.as_mut_slice();
+                for ((qi, qm), qn) in qk.iter_mut().zip(self.q_mid.iter()).zip(self.q_next.iter()) {
+                    *qi = 2.0 * qm - qn;
+                }
+                self.add_dk(&c.w, qk, -k, t);
+            }
+        }
+        self.mass_solve(al.d_t.as_slice(), al.d_a.as_mut_slice());
+        // S da_{k+1} = ...: the right-hand side into d_next.
+        let (dvp, dap) = (al.d_v.as_slice(), al.d_a.as_slice());
+        let r = al.d_next.as_mut_slice();
+        r.fill(0.0);
+        self.add_df(&c.w, k, r);
+        {
+            let (ry, rz) = r.split_at_mut(n);
+            mat_vec(ry, &self.mass, &dap[..n], -par.alpha_m);
+            mat_vec(rz, &self.mass, &dap[n..], -par.alpha_m);
+        }
+        let t = al.d_t.as_mut_slice();
+        for ((ti, dv), da) in t.iter_mut().zip(dvp).zip(dap) {
+            *ti = dv + af1 * h * (1.0 - par.gamma) * da;
+        }
+        self.add_c(c.w.x, t, -1.0, r);
+        for ((ti, dv), da) in t.iter_mut().zip(dvp).zip(dap) {
+            *ti = af1 * (h * dv + h * h * (0.5 - par.beta) * da);
+        }
+        self.add_k(&c, t, -1.0, r);
+        // (the trial left q_k + (1-af)(h v^+ + (1/2-beta) h^2 a^+) in y)
+        let ck = af1 * par.beta * h * h;
+        for ((ti, y), an) in t.iter_mut().zip(al.y.iter()).zip(al.acc_next.iter()) {
+            *ti = y + ck * an;
+        }
+        self.add_dk(&c.w, t, -k, r);
+        elimination::solve(self.s.as_slice(), &self.pivots, r);
+        // Newmark's updates and (G4)'s means.
+        let dan = al.d_next.as_slice();
+        for i in 0..2 * n {
+            let dqn = h * dvp[i] + h * h * ((0.5 - par.beta) * dap[i] + par.beta * dan[i]);
+            let dvn = dvp[i] + h * ((1.0 - par.gamma) * dap[i] + par.gamma * dan[i]);
+            self.dq[i] = 0.5 * dqn;
+            self.dv[i] = 0.5 * (dvp[i] + dvn);
+        }
+        self.alpha = Some(al);
     }
 
     /// (G5) at the last trial: `p_{k+1} = MM v_{k+1} + b + w_x E q_{k+1}`

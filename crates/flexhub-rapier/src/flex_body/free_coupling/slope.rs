@@ -37,11 +37,22 @@ impl FreeCoupling {
     /// after the trial (it reads the trial's `M q_bar` from the scratch).
     /// No allocation.
     pub(crate) fn spin_slope(&mut self, h: f64) -> SpinSlope {
+        if self.alpha.is_some() {
+            self.alpha_mid_slope(h);
+        } else {
+            self.midpoint_mid_slope(h);
+        }
+        self.momenta_slope()
+    }
+
+    /// `d q_bar / d w_z` and `d v_bar / d w_z` of the last midpoint trial
+    /// into `dq`, `dv` (module docs).
+    fn midpoint_mid_slope(&mut self, h: f64) {
         let n = self.n;
         let w = self.motion.omega;
         let half_h = 0.5 * h;
         // dq = S^{-1} (dr - dS q_bar) into dq, then dv = 2/h dq.
-        let (q, v) = (self.q_mid.as_slice(), self.v_mid.as_slice());
+        let q = self.q_mid.as_slice();
         let (qy, qz) = (&q[..n], &q[n..]);
         let dq = self.dq.as_mut_slice();
         {
@@ -61,6 +72,18 @@ impl FreeCoupling {
         for (d, x) in dv.iter_mut().zip(dq.iter()) {
             *d = x * (2.0 / h);
         }
+        // (the later trials of the step refine from it: FreeCoupling::trial_near)
+        self.slope_fresh = true;
+    }
+
+    /// (F4) along `(dq, dv, e_z)` at the last trial's `(q_bar, v_bar)`
+    /// and motion: the momenta's derivatives in `w_z` once `dq`, `dv`
+    /// hold those of `q_bar`, `v_bar`.
+    fn momenta_slope(&mut self) -> SpinSlope {
+        let n = self.n;
+        let w = self.motion.omega;
+        let (q, v) = (self.q_mid.as_slice(), self.v_mid.as_slice());
+        let (qy, qz) = (&q[..n], &q[n..]);
         let (dq, dv) = (self.dq.as_slice(), self.dv.as_slice());
         let (dqy, dqz, dvy, dvz) = (&dq[..n], &dq[n..], &dv[..n], &dv[n..]);
         let (vy, vz) = (&v[..n], &v[n..]);
@@ -105,7 +128,6 @@ impl FreeCoupling {
             + Vector3::new(d_veq, -d_p1vz, d_p1vy)
             + ds1.cross(&self.motion.origin_velocity);
         let first_moment = ds1 + Vector3::new(-0.5 * d_ga, 0.0, 0.0);
-        self.slope_fresh = true;
         SpinSlope { angular, first_moment }
     }
 }
@@ -158,6 +180,77 @@ mod tests {
         for (analytic, difference) in pairs {
             let scale = difference.amax().max(1e-30);
             assert!((analytic - difference).amax() <= 1e-9 * scale, "{analytic} vs {difference}");
+        }
+    }
+}
+
+#[cfg(test)]
+mod alpha_tests {
+    use super::super::FreeMotion;
+    use super::*;
+    use flexhub_beam::{FlexBeamBuilder, Integrator};
+    use nalgebra::DVector;
+
+    /// The generalized-alpha trial's slope (G6) against a central
+    /// difference of two trials at `w_z +- d`, at a beam's first step (no
+    /// history: (G2) holds the trial's rate) and after one (the rate
+    /// extrapolated, `dw_a/dw_z = 1.5 - af`): the error budget of the
+    /// midpoint's test above (truncation and round-off near `2e-11` of
+    /// the slope's scale at `d = 1e-5`); a missing term (the kick's `b`,
+    /// `dK`, `dF`, the step matrix's `dS`, the extrapolation's weight) is
+    /// of the order of the slope.
+    #[test]
+    fn the_alpha_spin_slope_matches_a_central_difference_of_trials() {
+        let beam = FlexBeamBuilder::new(10.0, 1.2, 14000.0)
+            .modes(4)
+            .integrator(Integrator::GeneralizedAlpha { rho_inf: 0.6 })
+            .build()
+            .unwrap();
+        let n = 4;
+        let h = 1.0 / 60.0;
+        let mut q = DVector::zeros(2 * n);
+        let v = DVector::from_fn(2 * n, |i, _| 0.01 * (i as f64 - 3.0));
+        for i in 0..2 * n {
+            q[i] = 0.02 / (1.0 + i as f64) * if i % 3 == 0 { -1.0 } else { 1.0 };
+        }
+        let motion = FreeMotion {
+            omega: Vector3::new(0.3, -0.4, 2.0),
+            axial_load: -3.0,
+            gravity: Vector3::new(-1.0, -9.0, 2.0),
+            origin_velocity: Vector3::zeros(),
+            origin_jump: Vector3::new(0.0, 0.01, -0.02),
+        };
+        for ready in [false, true] {
+            let mut c = FreeCoupling::new(&beam);
+            let mut p = DVector::zeros(2 * n);
+            c.momentum_of(&motion, &q, &v, &mut p);
+            let mut q = q.clone();
+            if ready {
+                // one step at another motion: a history to extrapolate from
+                let before = FreeMotion { omega: Vector3::new(0.25, -0.35, 1.7), axial_load: -2.5, ..motion };
+                c.spin_trial(h, &before, (&q, &p), true).unwrap();
+                c.advance(h, &q, &mut p);
+                q.copy_from(c.next_state().0);
+            }
+            let at = |c: &mut FreeCoupling, wz: f64| {
+                let m = FreeMotion { omega: Vector3::new(motion.omega.x, motion.omega.y, wz), ..motion };
+                c.spin_trial(h, &m, (&q, &p), true).unwrap()
+            };
+            let d = 1e-5;
+            let (up, down) = (at(&mut c, 2.0 + d), at(&mut c, 2.0 - d));
+            at(&mut c, 2.0);
+            let slope = c.spin_slope(h);
+            let pairs = [
+                (slope.angular, (up.angular - down.angular) / (2.0 * d)),
+                (slope.first_moment, (up.first_moment - down.first_moment) / (2.0 * d)),
+            ];
+            for (analytic, difference) in pairs {
+                let scale = difference.amax().max(1e-30);
+                assert!(
+                    (analytic - difference).amax() <= 1e-9 * scale,
+                    "ready {ready}: {analytic} vs {difference}"
+                );
+            }
         }
     }
 }
