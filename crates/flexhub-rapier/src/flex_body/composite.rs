@@ -7,7 +7,7 @@
 //! exchange of the beams' elastic linear momentum and normal angular
 //! momentum uses.
 
-use super::dynamic_step::{residual, world_angular, Balance};
+use super::dynamic_step::{residual, world_angular, Balance, Trials};
 use super::set::{slot_mut, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
@@ -466,8 +466,9 @@ fn exchange_trial(
     }
     let w = balance.omega_cur + mobility.trial_spin_rate(ex, &sums.axis) + balance.host_alone(h);
     // (a fresh trial: the motion differs from the last factorisation's in
-    // more than `w_z`, which the refined trials of `solve_rate` assume)
-    let (f, balance_size, _) = residual(slots, handles, balance, h, (w, true))?;
+    // more than `w_z`, which the refined trials of `solve_rate` assume;
+    // no rate derivative: Newton here differences whole trials)
+    let (f, balance_size, _) = residual(slots, handles, balance, h, (w, Trials::Fresh))?;
     let axial = balance.exchanged(w, f, h);
     let (mut p_new, mut l_new, mut size) = (Vector3::zeros(), Vector3::zeros(), balance_size);
     for &handle in handles {

@@ -419,9 +419,25 @@ pub(super) fn world_angular(wk: &StepWork, e: &ElasticMidpoint) -> Vector3<f64> 
     wk.mid * e.angular + (wk.mid * e.first_moment).cross(&wk.now.origin_given)
 }
 
+/// Which trials [`residual`] takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Trials {
+    /// Each beam's step matrix factored afresh, and the residual's
+    /// derivative in the rate from those factors (Newton's first rate).
+    FreshWithSlope,
+    /// Refined from the last fresh trial's factors (the midpoint rule,
+    /// `free_coupling/refine.rs`: the motion differs from that trial's in
+    /// `w_z` alone), no derivative.
+    Near,
+    /// Factored afresh, no derivative (the composite's exchange, H13:
+    /// its motion differs in more than `w_z`, and its Newton differences
+    /// whole trials).
+    Fresh,
+}
+
 /// One trial of every beam at the hub rate `w` (F2 under the motion of
 /// H8 with the base `z` rate `s_b w`): the residual of the balance (H7,
-/// H10), the size of its terms, and (if `slope`) its derivative in `w`
+/// H10), the size of its terms, and (with [`Trials::FreshWithSlope`]) its derivative in `w`
 /// from the trials' factors ([`FreeCoupling::spin_slope`](super::free_coupling::FreeCoupling::spin_slope); else NaN):
 /// the trials' motion depends on `w` through `w_z = s_b w` alone.
 pub(super) fn residual(
@@ -429,8 +445,9 @@ pub(super) fn residual(
     handles: &[super::FlexBodyHandle],
     balance: &Balance,
     h: f64,
-    (w, slope): (f64, bool),
+    (w, trials): (f64, Trials),
 ) -> Result<(f64, f64, f64), FlexBodyError> {
+    let slope = trials == Trials::FreshWithSlope;
     let Balance { j, omega_cur, previous, carry, torque, axis, motor, .. } = *balance;
     let mut f = j * (w - omega_cur) - previous - carry - h * torque;
     let mut size = (j * w).abs() + (j * omega_cur).abs() + previous.abs();
@@ -446,7 +463,7 @@ pub(super) fn residual(
         wk.motion.omega.z = wk.sign * w;
         // (the first trial factors the step matrix, the later ones refine
         // from its factors; a generalized-alpha trial is solved afresh)
-        let e = b.free.spin_trial(h, &wk.motion, (&b.beam.state().q, &b.p), slope)?;
+        let e = b.free.spin_trial(h, &wk.motion, (&b.beam.state().q, &b.p), trials != Trials::Near)?;
         wk.last = e;
         // tau = (S x f - Omega x L)_z + the origin impulse's torque   (H10)
         let m = &wk.motion;
@@ -509,7 +526,7 @@ pub(super) fn solve_rate(
     h: f64,
 ) -> Result<f64, FlexBodyError> {
     let mut w = balance.start;
-    let (mut f, mut size, mut slope) = residual(slots, handles, balance, h, (w, true))?;
+    let (mut f, mut size, mut slope) = residual(slots, handles, balance, h, (w, Trials::FreshWithSlope))?;
     let mut correction = f64::INFINITY;
     for _ in 0..NEWTON_ITERATIONS {
         // (a slope <= 0 is an inertia past the physical range: Newton
@@ -530,7 +547,7 @@ pub(super) fn solve_rate(
         }
         let f_last = f;
         w += correction;
-        (f, size, _) = residual(slots, handles, balance, h, (w, false))?;
+        (f, size, _) = residual(slots, handles, balance, h, (w, Trials::Near))?;
         // Far from the first rate (a strongly nonlinear balance: large
         // deflections, a light hub) the chord stops contracting
         // fourfold: the secant of the last two iterates instead.

@@ -2,7 +2,7 @@
 //! against a central difference of two residuals, for the spin-axis
 //! balance (H10) and the composite's balance along its axis (H11).
 
-use super::{prepare_beam, residual, Balance};
+use super::{prepare_beam, residual, Balance, Trials};
 use crate::flex_body::set::slot_mut;
 use crate::flex_body::FlexBodySet;
 use crate::rapier::prelude::{MassProperties, PhysicsWorld, Pose, Real, RigidBodyBuilder, Rotation, Vector};
@@ -73,10 +73,11 @@ fn the_balance_slope_matches_a_central_difference_with_and_without_the_axis() {
     for balance in [spin, spin.along(axis, 0.05)] {
         let (w, d) = (2.1, 1e-5);
         let at = |set: &mut FlexBodySet, w: f64| {
-            residual(&mut set.slots, &handles, &balance, h, (w, false)).unwrap()
+            residual(&mut set.slots, &handles, &balance, h, (w, Trials::Near)).unwrap()
         };
         let ((up, size, _), (down, _, _)) = (at(&mut set, w + d), at(&mut set, w - d));
-        let (_, _, slope) = residual(&mut set.slots, &handles, &balance, h, (w, true)).unwrap();
+        let (_, _, slope) =
+            residual(&mut set.slots, &handles, &balance, h, (w, Trials::FreshWithSlope)).unwrap();
         let difference = (up - down) / (2.0 * d);
         let tol = 1e-9 * difference.abs() + 10.0 * f64::EPSILON * size / d;
         assert!(
