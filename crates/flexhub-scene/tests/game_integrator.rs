@@ -7,8 +7,8 @@
 //!   over the last second by 30 and 9 times the scene's own 5 ms run),
 //!   the game step does not;
 //! - `tests/scenes/free_tilting_rotor.toml` (a rotor on a free, tumbling
-//!   nacelle: the composite, H11) with undamped modes, which the midpoint
-//!   rule does not survive at every step (theory page, "Still open"),
+//!   nacelle: the composite, H11) with undamped modes (theory page,
+//!   "Still open"),
 //!   runs 20 s with the game step at 2.5, 5 and 10 ms.
 use flexhub_scene::{Row, Simulation};
 use std::path::Path;
@@ -85,10 +85,11 @@ fn the_y_up_rotor_with_the_game_step_at_dt_1_30_and_1_60_is_bounded_and_does_not
 
 /// The rotor on a free nacelle (the composite, H11) with undamped modes
 /// and the game step, 20 s at 2.5, 5 and 10 ms: it runs (the undamped
-/// midpoint rule's outcome is printed: with H13 it stops with
-/// `NoConvergence` at 14.3 s and 9.9 s at 5 and 10 ms), its energy never
+/// midpoint rule's outcome is printed: it runs too since H13', with tips
+/// of 4.3e-2 m at 10 ms against the game step's 1.7e-2; with H13 alone
+/// it stopped at 14.3 s and 9.9 s at 5 and 10 ms), its energy never
 /// exceeds its start by more than 1e-3
-/// (measured 1.8e-4, 2.4e-4, 4.6e-4; nothing drives the scene), and its
+/// (measured 1.7e-4, 2.2e-4, 4.8e-4; nothing drives the scene), and its
 /// total angular momentum drifts as the shipped damped scene's does with
 /// the midpoint rule (rapier's own drift, 5.1e-2, 7.8e-2, 1.3e-1 of its
 /// size over 20 s: theory page, H11), within 1 % of it (measured 0.1 %).
