@@ -63,3 +63,17 @@ fn a_uniform_table_prints_the_uniform_frequencies() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A section table's CSV (or an ElastoDyn blade file) given where the
+/// section scene goes is named as such, with what a scene is (U6, issue
+/// 14, L4: it said only "scene error at line 1, column 8: expected `.`,
+/// `=`").
+#[test]
+fn a_csv_in_the_scenes_place_is_named_with_what_is_expected() {
+    let csv = concat!(env!("CARGO_MANIFEST_DIR"), "/models/nrel5mw_blade.csv");
+    let err = cli_support::refused(&["exact", "--section", csv, "--plane", "out", "--eta", "2"]);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("nrel5mw_blade.csv`: scene error at line "), "{err}");
+    assert!(err.contains("this is a CSV table (a section table's columns), not a TOML scene"), "{err}");
+    assert!(err.contains("`[section]`, which names such a file as `file = \"NAME\"`"), "{err}");
+}

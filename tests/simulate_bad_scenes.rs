@@ -142,7 +142,7 @@ fn an_unknown_body_is_named() {
 #[test]
 fn a_motor_without_damping_is_located_at_the_motor() {
     let motor = "axis = [0.0, 1.0, 0.0]\nmotor = { target_velocity = 6.0 }";
-    refused("motor", "axis = [0.0, 1.0, 0.0]", motor, 21, "motor.damping", "needs `damping`");
+    refused("motor", "axis = [0.0, 1.0, 0.0]", motor, 21, "joint.motor.damping", "needs `damping`");
 }
 
 /// rapier solves a motor with zero gains as a rigid lock of its joint (a
@@ -151,7 +151,14 @@ fn a_motor_without_damping_is_located_at_the_motor() {
 #[test]
 fn a_motor_with_zero_gains_is_refused_as_a_lock() {
     let motor = "axis = [0.0, 1.0, 0.0]\nmotor = { target_position = 0.0, stiffness = 0.0, damping = 0.0 }";
-    refused("zero-gains", "axis = [0.0, 1.0, 0.0]", motor, 21, "motor.damping", "rigid lock of the joint");
+    refused(
+        "zero-gains",
+        "axis = [0.0, 1.0, 0.0]",
+        motor,
+        21,
+        "joint.motor.damping",
+        "rigid lock of the joint",
+    );
 }
 
 /// With a target velocity the same zero gains are rapier's rigid speed
@@ -181,6 +188,43 @@ fn a_beam_direction_along_its_axis_is_refused() {
         "beam.direction",
         "along the axis",
     );
+}
+
+/// U6 (issue 14, L2): each of these named a field path or line that is
+/// not where the mistake is written (`joint.target_vel`,
+/// `beam.props.props`, `beam.properties` on the line after `modes`, and
+/// `beam.direction` for an `axis` turned onto the direction).
+#[test]
+fn every_located_error_names_the_real_path_and_line() {
+    let axis = "axis = [0.0, 1.0, 0.0]";
+    let typo = "axis = [0.0, 1.0, 0.0]\nmotor = { target_vel = 6.0, damping = 2.0 }";
+    refused("motor_typo", axis, typo, 21, "joint.motor.target_vel", "unknown field `target_vel`");
+    let bad = "axis = [0.0, 1.0, 0.0]\nmotor = { target_velocity = 6.0, damping = -2.0 }";
+    refused("motor_value", axis, bad, 21, "joint.motor.damping", "`joint.motor.damping` = -2");
+    refused("props", "[beam.properties]", "[beam.props]", 27, "beam.props", "unknown field `props`");
+    let beam_line = "direction = [1.0, 0.0, 0.0]\n";
+    let modes = "direction = [1.0, 0.0, 0.0]\nmodes = 100\n";
+    refused("modes", beam_line, modes, 27, "beam.modes", "more than the supported 64 modes");
+    // The axis turned onto the direction, off the hub's joint: the axis.
+    let turned = "axis = [1.0, 0.0, 0.0]\ndirection";
+    refused(
+        "axis_on_direction",
+        "axis = [0.0, 1.0, 0.0]\ndirection",
+        turned,
+        25,
+        "beam.axis",
+        "revolute joint",
+    );
+    // On a free host the direction, naming the axis's line.
+    let free = GOOD.replacen("[[joint]]\ntype = \"revolute\"\nbody1 = \"ground\"\nbody2 = \"hub\"\n", "", 1);
+    let free = free.replacen("axis = [0.0, 1.0, 0.0]\n\n", "", 1);
+    assert!(!free.contains("[[joint]]"), "{free}");
+    let (code, path, err) =
+        run("free_direction_along", &free.replacen(beam_line, "direction = [0.0, -1.0, 0.0]\n", 1), &[]);
+    assert_eq!(code, 2, "{err}");
+    let head = format!("flexhub: error: {path}: scene error at line 20, column 13 (field `beam.direction`)");
+    assert!(err.starts_with(&head), "{err}\nexpected {head}");
+    assert!(err.contains("is along the axis [0.0, 1.0, 0.0] (`axis`, line 19)"), "{err}");
 }
 
 #[test]

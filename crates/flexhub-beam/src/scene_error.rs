@@ -58,11 +58,20 @@ fn field_suffix(field: &Option<String>) -> String {
 
 impl SceneError {
     /// A `toml` deserialisation error of `text`, located by [`locate`]
-    /// (the parser's message on one line: its line breaks become `; `).
+    /// (the parser's message on one line: its line breaks become `; `),
+    /// with what a scene is when the text is a section table's CSV or an
+    /// ElastoDyn blade file given in a scene's place.
     #[must_use]
     pub fn parse(text: &str, e: &toml::de::Error) -> Self {
         let Location { line, column, field } = locate(text, e);
-        let message = e.message().trim().lines().collect::<Vec<_>>().join("; ");
+        let mut message = e.message().trim().lines().collect::<Vec<_>>().join("; ");
+        if let Some(what) = not_a_scene(text) {
+            message = format!(
+                "{message}; this is {what}, not a TOML scene: a section scene has `[beam]` (length, \
+                 hub_radius, tip_mass) and `[section]`, which names such a file as `file = \"NAME\"` \
+                 (as models/nrel5mw_blade.toml does)"
+            );
+        }
         Self::Invalid { file: None, line, column, field, message }
     }
 
@@ -105,6 +114,22 @@ impl SceneError {
     }
 }
 
+/// What a text that fails to parse as TOML is, when it is one of the
+/// section-table files a scene names (U6, issue 14, L4: `flexhub exact
+/// --section blade.csv` said only "expected `.`, `=`"): its first line
+/// that is neither blank nor a `#` comment is a CSV header (commas, no
+/// `=`, no `[`), or an ElastoDyn file's title line.
+fn not_a_scene(text: &str) -> Option<&'static str> {
+    let first = text.lines().map(str::trim).find(|l| !l.is_empty() && !l.starts_with('#'))?;
+    if first.contains(',') && !first.contains('=') && !first.starts_with('[') {
+        Some("a CSV table (a section table's columns)")
+    } else if first.to_ascii_uppercase().contains("ELASTODYN") && !first.contains('=') {
+        Some("an ElastoDyn blade file")
+    } else {
+        None
+    }
+}
+
 /// The text of the scene file at `path`.
 ///
 /// # Errors
@@ -125,5 +150,21 @@ mod tests {
         assert_eq!(e.to_string(), "scene error at line 2, column 10 (field `beam.length`): must be positive");
         let e = read_scene(Path::new("/nonexistent/scene.toml")).unwrap_err();
         assert!(e.to_string().starts_with("cannot read scene `/nonexistent/scene.toml`: "), "{e}");
+    }
+
+    #[test]
+    fn a_section_file_in_a_scenes_place_is_named() {
+        let csv = "# blade\nstation,mass,flap,edge\n0.0,13.0,2.0e5,6.0e6\n";
+        let e = toml::from_str::<toml::Table>(csv).unwrap_err();
+        let e = SceneError::parse(csv, &e).to_string();
+        assert!(e.contains("this is a CSV table (a section table's columns), not a TOML scene"), "{e}");
+        assert!(e.contains("`[section]`, which names such a file as `file = \"NAME\"`"), "{e}");
+        let dat = "------- ELASTODYN V1.00.* INDIVIDUAL BLADE INPUT FILE --------------------------\n";
+        let e = toml::from_str::<toml::Table>(dat).unwrap_err();
+        assert!(SceneError::parse(dat, &e).to_string().contains("an ElastoDyn blade file"));
+        // a TOML typo is not named as either
+        let typo = "[beam]\nlength = = 1\n";
+        let e = toml::from_str::<toml::Table>(typo).unwrap_err();
+        assert!(!SceneError::parse(typo, &e).to_string().contains("not a TOML scene"));
     }
 }

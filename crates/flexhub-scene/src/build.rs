@@ -10,6 +10,7 @@ use crate::tables::{
 };
 use crate::tables::{MjcfTable, MotorTable, ShapeKind};
 use ::nalgebra::{Rotation3, UnitQuaternion, Vector3};
+use flexhub_beam::toml_location::line_col;
 use flexhub_beam::{Basis, FlexBeamBuilder, Integrator, Model, SceneError, SectionBuilder};
 use flexhub_check::{finite, non_negative, positive};
 use flexhub_exact::SectionBeam;
@@ -256,7 +257,7 @@ pub(crate) fn insert_joint(
                 "`joint` names an MJCF joint ([[mjcf.motor]] only)",
             ));
         }
-        apply_motor(text, m.get_ref(), m.span(), &mut joint)?;
+        apply_motor(text, m.get_ref(), (m.span(), MotorAt::Joint), &mut joint)?;
     }
     if let Some(contacts) = j.contacts {
         joint.contacts_enabled = contacts;
@@ -265,40 +266,69 @@ pub(crate) fn insert_joint(
     Ok(world.insert_impulse_joint(b1, b2, joint))
 }
 
+/// Where a motor table is written: a `[[joint]]`'s `motor` or a
+/// `[[mjcf.motor]]`; its fields' paths in the scene.
+#[derive(Clone, Copy)]
+pub(crate) enum MotorAt {
+    /// `[[joint]] motor = { .. }`.
+    Joint,
+    /// `[[mjcf.motor]]`.
+    Mjcf,
+}
+
+impl MotorAt {
+    /// The scene path of the motor's field `key`.
+    ///
+    /// # Panics
+    /// For a key a motor table does not have (a bug of this file).
+    fn field(self, key: &str) -> &'static str {
+        match (self, key) {
+            (Self::Joint, "target_velocity") => "joint.motor.target_velocity",
+            (Self::Joint, "target_position") => "joint.motor.target_position",
+            (Self::Joint, "stiffness") => "joint.motor.stiffness",
+            (Self::Joint, "damping") => "joint.motor.damping",
+            (Self::Joint, "max_torque") => "joint.motor.max_torque",
+            (Self::Mjcf, "target_velocity") => "mjcf.motor.target_velocity",
+            (Self::Mjcf, "target_position") => "mjcf.motor.target_position",
+            (Self::Mjcf, "stiffness") => "mjcf.motor.stiffness",
+            (Self::Mjcf, "damping") => "mjcf.motor.damping",
+            (Self::Mjcf, "max_torque") => "mjcf.motor.max_torque",
+            _ => unreachable!("a motor table has no field `{key}`"),
+        }
+    }
+}
+
 /// Sets a motor on the joint's rotation about its axis (rapier's `AngX`);
-/// `at` is where the motor is written (for errors about it as a whole).
+/// `at` is where the motor is written (for errors about it as a whole),
+/// `table` the table it is written in (for its fields' paths).
 pub(crate) fn apply_motor(
     text: &str,
     m: &MotorTable,
-    at: std::ops::Range<usize>,
+    (at, table): (std::ops::Range<usize>, MotorAt),
     joint: &mut GenericJoint,
 ) -> Result<(), SceneError> {
+    let f = |key| table.field(key);
     let opt = |x: &Option<Spanned<f64>>, check: fn(&'static str, f64) -> _, field| {
         x.as_ref().map(|x| checked(text, x, check, field)).transpose()
     };
-    let velocity = opt(&m.target_velocity, finite, "motor.target_velocity")?;
-    let position = opt(&m.target_position, finite, "motor.target_position")?;
-    let stiffness = opt(&m.stiffness, non_negative, "motor.stiffness")?;
-    let damping = opt(&m.damping, non_negative, "motor.damping")?;
-    let max = opt(&m.max_torque, positive, "motor.max_torque")?;
+    let velocity = opt(&m.target_velocity, finite, f("target_velocity"))?;
+    let position = opt(&m.target_position, finite, f("target_position"))?;
+    let stiffness = opt(&m.stiffness, non_negative, f("stiffness"))?;
+    let damping = opt(&m.damping, non_negative, f("damping"))?;
+    let max = opt(&m.max_torque, positive, f("max_torque"))?;
     if velocity.is_none() && position.is_none() {
         return Err(SceneError::at(
             text,
-            "motor.target_velocity",
+            f("target_velocity"),
             at,
             "a motor needs `target_velocity` or `target_position`",
         ));
     }
     if position.is_some() && stiffness.is_none() {
-        return Err(SceneError::at(
-            text,
-            "motor.stiffness",
-            at.clone(),
-            "a position target needs `stiffness`",
-        ));
+        return Err(SceneError::at(text, f("stiffness"), at.clone(), "a position target needs `stiffness`"));
     }
     let Some(damping) = damping else {
-        return Err(SceneError::at(text, "motor.damping", at, "a motor needs `damping` (its velocity gain)"));
+        return Err(SceneError::at(text, f("damping"), at, "a motor needs `damping` (its velocity gain)"));
     };
     if damping == 0.0 && stiffness.unwrap_or(0.0) == 0.0 && velocity.unwrap_or(0.0) == 0.0 {
         // (rapier takes the inverse of zero gains as 0: no compliance, a
@@ -306,7 +336,7 @@ pub(crate) fn apply_motor(
         // plugin folds into the coupled step)
         return Err(SceneError::at(
             text,
-            "motor.damping",
+            f("damping"),
             at,
             "a motor with zero `stiffness`, zero `damping` and no `target_velocity` is a rigid lock of the \
              joint in rapier; leave out the `motor` table for a free joint",
@@ -321,20 +351,42 @@ pub(crate) fn apply_motor(
 }
 
 /// The beam's base frame in its host's frame: `z` along `axis`, `x` along
-/// `direction` less its part along `axis`.
-fn frame_of(text: &str, e: &BeamEntry) -> Result<Pose, SceneError> {
+/// `direction` less its part along `axis`. A `direction` along a non-zero
+/// `axis` leaves `x` undefined; which of the two is wrong is known only
+/// against the host's joints (U6, issue 14, L2: an `axis` turned onto the
+/// `direction` was blamed on the direction), so the frame is then built
+/// with some `x` normal to `axis` and the direction's error returned
+/// beside it, for the caller to give once the joints are checked.
+fn frame_of(text: &str, e: &BeamEntry) -> Result<(Pose, Option<SceneError>), SceneError> {
     let origin = finite3_or(text, &e.origin, "beam.origin", [0.0; 3])?;
     let z = Vector3::from(finite3(text, &e.axis, "beam.axis")?);
     let d = Vector3::from(finite3(text, &e.direction, "beam.direction")?);
     let z = z
         .try_normalize(1e-12)
         .ok_or_else(|| refused(text, "beam.axis", &e.axis, "the axis must not be zero"))?;
-    let x = (d - z * z.dot(&d)).try_normalize(1e-9 * d.norm().max(f64::MIN_POSITIVE)).ok_or_else(|| {
-        refused(text, "beam.direction", &e.direction, "the direction must not be zero or along the axis")
-    })?;
+    if d.iter().all(|&x| x == 0.0) {
+        return Err(refused(text, "beam.direction", &e.direction, "the direction must not be zero"));
+    }
+    let (x, along) = match (d - z * z.dot(&d)).try_normalize(1e-9 * d.norm()) {
+        Some(x) => (x, None),
+        None => {
+            let axis_line = line_col(text, e.axis.span().start).0;
+            let message = format!(
+                "the direction {:?} is along the axis {:?} (`axis`, line {axis_line}): the beam lies along \
+                 `direction`, normal to its `axis` (the spin axis)",
+                e.direction.get_ref(),
+                e.axis.get_ref()
+            );
+            let x = z
+                .cross(&Vector3::x())
+                .try_normalize(1e-6)
+                .unwrap_or_else(|| z.cross(&Vector3::y()).normalize());
+            (x, Some(refused(text, "beam.direction", &e.direction, message)))
+        }
+    };
     let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_basis_unchecked(&[x, z.cross(&x), z]));
     let rot = Rotation::from_xyzw(q.i as Real, q.j as Real, q.k as Real, q.w as Real);
-    Ok(Pose::from_parts(v3(origin), rot))
+    Ok((Pose::from_parts(v3(origin), rot), along))
 }
 
 /// A warning for a `[[beam]]` whose `direction` has a part along its
@@ -355,8 +407,12 @@ pub(crate) fn skew_warning(e: &BeamEntry) -> Option<String> {
 }
 
 /// The located beam error of a `[[beam]]` entry whose properties (or
-/// section) or model the beam refuses.
+/// section) or model the beam refuses: a refused count of modes at
+/// `modes`, else at the properties.
 fn beam_error(text: &str, e: &BeamEntry, error: &flexhub_beam::BeamError) -> SceneError {
+    if let (flexhub_beam::BeamError::InvalidCount { name: "modes", .. }, Some(n)) = (error, &e.modes) {
+        return refused(text, "beam.modes", n, error);
+    }
     match (&e.properties, &e.section) {
         (Some(p), _) => refused(text, "beam.properties", p, error),
         (None, Some(s)) => refused(text, "beam.section", s, error),
@@ -509,7 +565,9 @@ fn build_beam(text: &str, base: &Path, e: &BeamEntry) -> Result<flexhub_beam::Fl
 }
 
 /// One `[[beam]]`: builds the beam, hooks it to its host, and gives it
-/// capsules when it has a `collider_radius`.
+/// capsules when it has a `collider_radius`; with the error of a
+/// `direction` along its `axis` ([`frame_of`]) to give after the joints'
+/// check.
 pub(crate) fn insert_beam(
     text: &str,
     base: &Path,
@@ -518,9 +576,9 @@ pub(crate) fn insert_beam(
     world: &mut PhysicsWorld,
     beams: &mut FlexBodySet,
     contacts: &mut Option<FlexContactSet>,
-) -> Result<FlexBodyHandle, SceneError> {
+) -> Result<(FlexBodyHandle, Option<SceneError>), SceneError> {
     let host = lookup(text, names, &e.host, "beam.host")?;
-    let frame = frame_of(text, e)?;
+    let (frame, along) = frame_of(text, e)?;
     let beam = build_beam(text, base, e)?;
     let handle = beams.insert(beam, host, frame, &mut world.bodies, &world.colliders).map_err(|err| {
         let named = HandleNames { bodies: names, beams: &[], joints: &[] };
@@ -541,5 +599,5 @@ pub(crate) fn insert_beam(
             refused(text, "beam.collider_radius", r, name_handles(&err.to_string(), named))
         })?;
     }
-    Ok(handle)
+    Ok((handle, along))
 }

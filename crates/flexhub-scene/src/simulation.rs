@@ -1,7 +1,9 @@
 //! A loaded scene: the rapier world, its hooked beams, their names, and
 //! the stepping loop with one [`Row`] per [`OUTPUT_INTERVAL`].
 
-use crate::build::{apply_motor, insert_beam, insert_body, insert_joint, insert_mjcf, skew_warning, Names};
+use crate::build::{
+    apply_motor, insert_beam, insert_body, insert_joint, insert_mjcf, skew_warning, MotorAt, Names,
+};
 use crate::error::{frame_error, joint_name, name_handles, step_message, HandleNames};
 use crate::record::Row;
 use crate::tables::{checked, finite3, refused, SceneFile};
@@ -140,7 +142,7 @@ impl Simulation {
                     )
                 })?;
                 let joint = world.impulse_joints.get_mut(*h, true).expect("inserted by the loader");
-                apply_motor(text, motor, name.span(), &mut joint.data)?;
+                apply_motor(text, motor, (name.span(), MotorAt::Mjcf), &mut joint.data)?;
             }
         }
         let w = &file.world;
@@ -163,7 +165,7 @@ impl Simulation {
             joint_names.push((joint_name(j.body1.get_ref(), j.body2.get_ref()), h));
         }
         let (mut beams, mut contacts, mut beam_names) = (FlexBodySet::new(), None, Vec::new());
-        let mut load_warnings = Vec::new();
+        let (mut load_warnings, mut directions_along) = (Vec::new(), Vec::new());
         for e in &file.beams {
             if beam_names.iter().any(|(n, _)| n == e.name.get_ref()) {
                 return Err(refused(
@@ -174,8 +176,9 @@ impl Simulation {
                 )
                 .into());
             }
-            let h = insert_beam(text, base, e, &names, &mut world, &mut beams, &mut contacts)?;
+            let (h, along) = insert_beam(text, base, e, &names, &mut world, &mut beams, &mut contacts)?;
             beam_names.push((e.name.get_ref().clone(), h));
+            directions_along.extend(along);
             load_warnings.extend(skew_warning(e));
             // (what the section's reader does not apply: an ElastoDyn file's Adj* factors)
             if let Some(file) = &e.section {
@@ -204,6 +207,11 @@ impl Simulation {
                 }
                 .into());
             }
+        }
+        // (a direction along an axis that is on its joint's axis, or on a
+        // host without joints: the direction is what is wrong)
+        if let Some(err) = directions_along.into_iter().next() {
+            return Err(err.into());
         }
         Ok(Self {
             world,
