@@ -58,3 +58,33 @@ fn a_table_with_a_uniform_mass_is_refused() {
     assert!(err.contains("none.csv"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The mode list is the chosen model's, labelled so, with the exact
+/// frequency of each mode at the fastest spin beside it (U6, issue 14,
+/// L5: a model's third mode printed 2.5x the exact one, unlabelled). The
+/// Kane beam spins up to 6 rad/s: eta = 6 sqrt(rho_a l^4 / EI).
+#[test]
+fn the_mode_list_is_the_chosen_models_with_the_exact_frequencies_beside() {
+    use flexhub_exact::{frequencies, Plane, Problem};
+    let (code, out, err) = flexhub(&["advise", "models/kane.toml", "--tolerance", "1e-3"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("modes of the chosen model at the scene's fastest spin: the model's frequency omega, the exact one beside it"), "{out}");
+    let t = (1.2 * 1.0e4 / 14000.0_f64).sqrt();
+    let mut seen = 0;
+    for (plane, word) in [(Plane::OutOfPlane, "OutOfPlane"), (Plane::InPlane, "InPlane")] {
+        let exact = frequencies(&Problem::new(plane, 6.0 * t, 0.0, 0.0).unwrap(), 8).unwrap().omega;
+        for line in out.lines().filter(|l| l.starts_with(&format!("mode {word} "))) {
+            let k: usize = line[5 + word.len() + 1..].split(':').next().unwrap().parse().unwrap();
+            let num = |after: &str| -> f64 {
+                let rest = &line[line.find(after).unwrap() + after.len()..];
+                rest.split([' ', ',']).next().unwrap().parse().unwrap()
+            };
+            let (model, printed, percent) = (num("omega = "), num("(exact "), num("rad/s, "));
+            // printed to 4 decimals; the exact solver is good to 1e-12
+            assert!((printed - exact[k - 1] / t).abs() <= 5e-5 + 1e-9, "{line}: exact {}", exact[k - 1] / t);
+            assert!((percent - 100.0 * (model / printed - 1.0)).abs() < 6e-3, "{line}");
+            seen += 1;
+        }
+    }
+    assert!(seen >= 2, "{out}");
+}

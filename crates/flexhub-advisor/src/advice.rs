@@ -123,8 +123,13 @@ pub struct ModeAdvice {
     pub plane: Plane,
     /// Mode number (1-based).
     pub index: usize,
-    /// Discrete frequency at the fastest spin \[rad/s\].
+    /// The chosen model's discrete frequency at the fastest spin \[rad/s\]
+    /// (0 for a mode the model makes divergent).
     pub omega: f64,
+    /// The exact frequency of the same mode at that spin \[rad/s\]
+    /// (`flexhub-exact`: the uniform beam's, or the section table's), for
+    /// comparison: a model's higher modes can lie far above it.
+    pub exact_omega: f64,
     /// `omega dt` \[-\].
     pub omega_dt: f64,
     /// Integrator phase error at this mode, relative.
@@ -194,11 +199,26 @@ impl std::fmt::Display for Advice {
             "reference (geometrically exact, the truth, not for real time): {:.0} ns per step",
             self.reference_cost_ns
         )?;
+        if !self.modes.is_empty() {
+            writeln!(
+                f,
+                "modes of the chosen model at the scene's fastest spin: the model's frequency omega, the \
+                 exact one beside it, omega dt and the phase error at the host's dt, and the mode's role"
+            )?;
+        }
         for m in &self.modes {
             writeln!(
                 f,
-                "mode {:?} {}: omega = {:.4} rad/s, omega dt = {:.3}, phase error {:.2e}: {:?}",
-                m.plane, m.index, m.omega, m.omega_dt, m.phase_error, m.role
+                "mode {:?} {}: omega = {:.4} rad/s (exact {:.4} rad/s, {:+.2} %), omega dt = {:.3}, phase \
+                 error {:.2e}: {:?}",
+                m.plane,
+                m.index,
+                m.omega,
+                m.exact_omega,
+                100.0 * (m.omega / m.exact_omega - 1.0),
+                m.omega_dt,
+                m.phase_error,
+                m.role
             )?;
         }
         for r in &self.reasons {

@@ -322,7 +322,8 @@ fn mode_roles(
             None
         };
         let w = crate::predict::model_omegas(&beam, plane, hi, beam.modes())?;
-        for (j, w) in w.iter().enumerate() {
+        let exact = exact_omegas(scene, plane, hi, w.len())?;
+        for (j, (w, &exact_omega)) in w.iter().zip(&exact).enumerate() {
             let w = w.unwrap_or(0.0);
             let e_t = phase_error(integ, w, h);
             let role = match &tip {
@@ -341,7 +342,15 @@ fn mode_roles(
                     }
                 }
             };
-            out.push(ModeAdvice { plane, index: j + 1, omega: w, omega_dt: w * h, phase_error: e_t, role });
+            out.push(ModeAdvice {
+                plane,
+                index: j + 1,
+                omega: w,
+                exact_omega,
+                omega_dt: w * h,
+                phase_error: e_t,
+                role,
+            });
         }
     }
     Ok(out)

@@ -26,8 +26,8 @@ pub enum AdviceError {
     /// diverges inside the scene's spin range (seed, section 1).
     #[error(
         "the Linear model diverges in-plane: the scene spins up to {spin_max} rad/s but Linear's first \
-         in-plane frequency sqrt(omega_1(0)^2 - Omega^2) vanishes at Omega = {spin_onset} rad/s \
-         (eta = {eta_onset}); allow the Stiffened model"
+         in-plane frequency sqrt(omega_1(0)^2 - Omega^2) vanishes at Omega = {spin_onset:.4} rad/s \
+         (eta = {eta_onset:.4}); allow the Stiffened model"
     )]
     LinearDiverges {
         /// The scene's largest spin rate \[rad/s\].
@@ -38,7 +38,7 @@ pub enum AdviceError {
         eta_onset: f64,
     },
     /// No allowed model meets the tolerance.
-    #[error("no allowed model meets the tolerance {tolerance:e}: the best is {best_model} at a predicted {best_error:e} ({reason})")]
+    #[error("no allowed model meets the tolerance {tolerance:e}: the best is {best_model} at a predicted {best_error:.3e} ({reason})")]
     NoModelMeetsTolerance {
         /// The requested tolerance.
         tolerance: f64,
@@ -66,4 +66,35 @@ pub enum AdviceError {
     /// The validation's reference beam refused or failed (a Newton solve).
     #[error("reference beam: {0}")]
     Reference(#[from] flexhub_reference::ReferenceError),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// U6 (issue 14, L5): the refusal printed `predicted 5.0053675056408356e-2`.
+    #[test]
+    fn computed_values_are_printed_to_their_digits() {
+        let e = AdviceError::NoModelMeetsTolerance {
+            tolerance: 1e-3,
+            best_error: 5.0053675056408356e-2,
+            best_model: "Stiffened, n = 8".into(),
+            reason: "modal truncation".into(),
+        };
+        assert!(
+            e.to_string()
+                .contains("the tolerance 1e-3: the best is Stiffened, n = 8 at a predicted 5.005e-2"),
+            "{e}"
+        );
+        let e = AdviceError::LinearDiverges {
+            spin_max: 6.0,
+            spin_onset: 3.8002519347382446,
+            eta_onset: 3.5160150213481126,
+        };
+        assert!(
+            e.to_string().contains("up to 6 rad/s")
+                && e.to_string().contains("Omega = 3.8003 rad/s (eta = 3.5160)"),
+            "{e}"
+        );
+    }
 }
