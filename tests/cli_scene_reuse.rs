@@ -43,11 +43,57 @@ fn the_advisors_table_scene_runs_in_every_section_command() {
     ok(&["campbell", scene, "--rpm", "0:30:2", "--modes", "2"]);
     ok(&["exact", "--section", scene, "--plane", "in", "--eta", "2"]);
     ok(&["modal", "--section", scene, "--plane", "in", "--eta", "2", "--n", "4", "--model", "stiffened"]);
-    let err = refused(&["spinup", "--model", "stiffened", "--scene", scene]);
-    assert!(
-        err.contains("advise_tapered_blade.toml") && err.contains("`[section]` table is taken by"),
-        "{err}"
-    );
+    // The spin-up runs on the table's modal beam (U6, issue 14, L1: it was
+    // refused); the chains, the hooked driver and the reference take a
+    // uniform `[beam]` and say so.
+    let out = ok(&["spinup", "--model", "stiffened", "--scene", scene, "--dt", "0.01"]);
+    assert_eq!(out.lines().count(), 1 + 2001, "t = 0, 0.01, ..., 20");
+    for model in ["mujoco", "rapier-chain", "rapier-hook", "reference"] {
+        let err = refused(&["spinup", "--model", model, "--scene", scene]);
+        assert!(
+            err.contains("--model linear, stiffened or second-order") && err.contains("uniform `[beam]`"),
+            "{err}"
+        );
+    }
+    let err = refused(&["spinup", "--model", "second-order", "--scene", scene, "--ea-ratio", "1e4"]);
+    assert!(err.contains("inextensible"), "{err}");
+}
+
+/// A uniform beam written as a section table (two equal stations) spins
+/// up as the uniform scene does. The table's modal beam has the uniform
+/// beam's frequencies to 1e-9 relative when spinning (flexhub-beam's
+/// `tests/section.rs`), so a response drifts apart by at most that times
+/// `1 + omega t` of its size: with the fourth in-plane mode at about
+/// 130 rad/s over the 20 s, 2.6e-6 of the largest tip deflection; asserted
+/// 3e-6, in the Stiffened and the second-order model (Linear diverges here).
+#[test]
+fn a_uniform_table_spins_up_as_the_uniform_beam() {
+    let dir = scratch(SUITE, "uniform-spinup");
+    let table = dir.join("kane_table.toml");
+    std::fs::write(
+        &table,
+        "[beam]\nlength = 10.0\nhub_radius = 0.0\ntip_mass = 0.0\n\n[section]\nstation = [0.0, 1.0]\n\
+         mass = [1.2, 1.2]\nflap = [14000.0, 14000.0]\nedge = [14000.0, 14000.0]\n\n\
+         [spinup]\nomega_s = 6.0\nt_s = 15.0\nt_end = 20.0\n",
+    )
+    .unwrap();
+    let rows = |out: String| -> Vec<Vec<f64>> {
+        out.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect()
+    };
+    for model in ["stiffened", "second-order"] {
+        let args = |scene: &str| {
+            ["spinup", "--model", model, "--scene", scene, "--dt", "0.01", "--t-end", "20"].map(String::from)
+        };
+        let a = rows(ok(&args("models/kane.toml").each_ref().map(String::as_str)));
+        let b = rows(ok(&args(table.to_str().unwrap()).each_ref().map(String::as_str)));
+        assert_eq!(a.len(), b.len());
+        let size = a.iter().flat_map(|r| [r[1].abs(), r[3].abs()]).fold(0.0, f64::max);
+        let worst =
+            a.iter().zip(&b).flat_map(|(x, y)| (1..4).map(move |c| (x[c] - y[c]).abs())).fold(0.0, f64::max);
+        println!("{model}: largest tip {size:.4e} m, largest difference {worst:.2e} m");
+        assert!(worst <= 3e-6 * size, "{model}: {worst:e} > 3e-6 x {size:e}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -59,24 +59,15 @@ pub struct SpinupArgs {
 }
 
 pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
+    if let Some(spinup) = flexhub_beam::scene::section_spinup(&args.scene)? {
+        return run_table(args, spinup, out);
+    }
     let mut scene = Scene::from_path(&args.scene)?;
     if let Some(w) = args.omega_s {
         scene.spinup.omega_s = flexhub_check::non_negative("omega-s", w)?;
     }
     let t_end = args.t_end.unwrap_or(scene.spinup.t_end);
-    let interval = flexhub_beam::spinup::SPINUP_OUTPUT_INTERVAL;
-    if args.dt > interval {
-        // Rounding 0.5 s "down" to the 0.01 s interval would be a 50 times
-        // smaller step than asked for, silently.
-        return Err(CliError::Argument {
-            name: "dt",
-            reason: format!(
-                "{} s is above the {interval} s output interval, the largest step a spin-up takes \
-                 (`flexhub simulate` steps a scene at its own dt)",
-                args.dt
-            ),
-        });
-    }
+    check_dt(args.dt)?;
     let extensible = matches!(args.model, SpinupModelArg::SecondOrder | SpinupModelArg::Reference);
     super::only_with("ea-ratio", args.ea_ratio.is_some() && !extensible, "second-order or reference")?;
     let planar = matches!(
@@ -133,9 +124,83 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
             .gravity(scene.spinup.gravity)
             .spinup(&profile, args.dt, t_end)?,
     };
-    // The Linear model's divergence is kept as the demonstration (the
-    // other models refuse a tip past the hard limit): said on stderr.
-    let length = scene.beam.length;
+    write_rows(&rows, scene.beam.length, out)
+}
+
+/// Refuses a step above the output interval.
+fn check_dt(dt: f64) -> Result<(), CliError> {
+    let interval = flexhub_beam::spinup::SPINUP_OUTPUT_INTERVAL;
+    if dt > interval {
+        // Rounding 0.5 s "down" to the 0.01 s interval would be a 50 times
+        // smaller step than asked for, silently.
+        return Err(CliError::Argument {
+            name: "dt",
+            reason: format!(
+                "{dt} s is above the {interval} s output interval, the largest step a spin-up takes \
+                 (`flexhub simulate` steps a scene at its own dt)"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The spin-up of a scene whose beam is a section table (`[beam]` +
+/// `[section]` + `[spinup]`): the table's modal beam
+/// ([`flexhub_beam::SectionBuilder`] on the table's own modes, as
+/// `campbell --model` and `advise` build it) under the scene's profile
+/// and gravity ([`flexhub_beam::spinup_of`]). The link chains, the hooked
+/// driver and the reference beam take a uniform `[beam]` only.
+fn run_table(
+    args: &SpinupArgs,
+    mut spinup: flexhub_beam::scene::SceneSpinup,
+    out: &mut impl Write,
+) -> Result<(), CliError> {
+    let model =
+        match args.model {
+            SpinupModelArg::Linear => Model::Linear,
+            SpinupModelArg::Stiffened => Model::Stiffened,
+            SpinupModelArg::SecondOrder => Model::SecondOrder,
+            _ => return Err(CliError::Argument {
+                name: "model",
+                reason:
+                    "the scene's beam is a section table, whose spin-up runs on its modal beam: use --model \
+                         linear, stiffened or second-order (the link chains, the hooked driver and the \
+                         reference beam take a uniform `[beam]`)"
+                        .into(),
+            }),
+        };
+    if args.ea_ratio.is_some() {
+        return Err(CliError::Argument {
+            name: "ea-ratio",
+            reason: "a section table's modal beam is inextensible; --ea-ratio needs a uniform `[beam]`"
+                .into(),
+        });
+    }
+    super::only_with("links", args.links.is_some(), "mujoco or rapier-chain")?;
+    super::only_with("elements", args.elements.is_some(), "reference")?;
+    if let Some(w) = args.omega_s {
+        spinup.omega_s = flexhub_check::non_negative("omega-s", w)?;
+    }
+    let t_end = args.t_end.unwrap_or(spinup.t_end);
+    check_dt(args.dt)?;
+    let table = crate::cli::section_scene(&args.scene)?;
+    let builder = flexhub_beam::SectionBuilder::new(&table);
+    let final_eta = spinup.omega_s * builder.parameters().time_scale();
+    let beam = builder
+        .modes(args.modes.unwrap_or(DEFAULT_MODES))
+        .model(model)
+        .basis(args.basis.basis(args.design_eta, final_eta)?)
+        .allow_divergence(true)
+        .build()?;
+    let profile = flexhub_beam::SpinProfile::KaneSpinUp { omega_s: spinup.omega_s, t_s: spinup.t_s };
+    let rows = flexhub_beam::spinup_of(beam, &profile, spinup.gravity, args.dt, t_end)?;
+    write_rows(&rows, table.length(), out)
+}
+
+/// The rows as CSV, after a warning on stderr for a tip past the hard
+/// limit (the Linear model's divergence, kept as the demonstration: the
+/// other models refuse such a tip).
+fn write_rows(rows: &[SpinUpRow], length: f64, out: &mut impl Write) -> Result<(), CliError> {
     let past = rows.iter().find(|r| r.tip_inplane.hypot(r.tip_outofplane) / length > DEFLECTION_HARD_LIMIT);
     if let Some(r) = past {
         eprintln!(
@@ -148,7 +213,7 @@ pub fn run(args: &SpinupArgs, out: &mut impl Write) -> Result<(), CliError> {
     }
     let mut csv = csv::Writer::from_writer(out);
     csv.write_record(["t", "tip_inplane", "tip_axial", "tip_outofplane"])?;
-    for r in &rows {
+    for r in rows {
         let t = format!("{:.2}", r.t);
         csv.write_record([t, sig15(r.tip_inplane), sig15(r.tip_axial), sig15(r.tip_outofplane)])?;
     }

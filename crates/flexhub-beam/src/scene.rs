@@ -209,8 +209,9 @@ impl Scene {
                     text,
                     "section",
                     at..at,
-                    "a spin-up scene has a uniform `[beam]`; a `[section]` table is taken by \
-                     `flexhub campbell`, `exact --section`, `modal --section` and `advise`",
+                    "a spin-up scene has a uniform `[beam]`; a `[section]` table's spin-up is its modal \
+                     beam's (`SectionBuilder`, `spinup_of`, its `[spinup]` by `scene::section_spinup`; \
+                     `flexhub spinup` with the linear, stiffened and second-order models)",
                 )
             } else {
                 SceneError::parse(text, &e)
@@ -251,6 +252,42 @@ impl Scene {
     pub fn profile(&self) -> SpinProfile {
         SpinProfile::KaneSpinUp { omega_s: self.spinup.omega_s, t_s: self.spinup.t_s }
     }
+}
+
+/// The `[spinup]` table of a scene whose beam is a section table
+/// (`[beam]` + `[section]`, [`SectionBeam::from_file`]), for a spin-up of
+/// the table's modal beam ([`crate::SectionBuilder`],
+/// [`crate::spinup::spinup_of`]); `None` for a scene without `[section]`
+/// (a uniform one: [`Scene`]). The file's other tables are the table
+/// reader's to check.
+///
+/// ```
+/// let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
+/// let spinup = flexhub_beam::scene::section_spinup(&dir.join("advise_tapered_blade.toml"))?;
+/// assert_eq!(spinup.map(|s| s.omega_s), Some(6.0));
+/// assert!(flexhub_beam::scene::section_spinup(&dir.join("kane.toml"))?.is_none());
+/// # Ok::<(), flexhub_beam::BeamError>(())
+/// ```
+///
+/// # Errors
+/// [`BeamError::Scene`] naming the file, line and field: malformed TOML,
+/// a `[section]` scene without `[spinup]`, or a refused spin-up value.
+pub fn section_spinup(path: &std::path::Path) -> Result<Option<SceneSpinup>, BeamError> {
+    let text = read_scene(path)?;
+    let doc: toml::Table = toml::from_str(&text).map_err(|e| SceneError::parse(&text, &e).in_file(path))?;
+    if !doc.contains_key("section") {
+        return Ok(None);
+    }
+    #[derive(Deserialize)]
+    struct SpinupOnly {
+        spinup: Option<SpinupTable>,
+    }
+    let raw: SpinupOnly = toml::from_str(&text).map_err(|e| SceneError::parse(&text, &e).in_file(path))?;
+    let Some(table) = raw.spinup else {
+        let message = "a spin-up needs `[spinup]` (omega_s, t_s, t_end; optional gravity)";
+        return Err(SceneError::field("spinup", message).in_file(path).into());
+    };
+    Ok(Some(table.to_spinup(&text).map_err(|e| e.in_file(path))?))
 }
 
 /// The beam of any scene file as a section table, for the commands that
