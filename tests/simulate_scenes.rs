@@ -210,3 +210,67 @@ fn blade_strike_knocks_the_free_box_away() {
     // The strike bent the blade in the plane of rotation.
     assert!(t.max_abs("blade_a.tip_inplane") > 1e-2);
 }
+
+/// The shoulder rate of `robot_arm.toml` (the scene's comment gives these
+/// figures; U6, issue 14, L7: it said "drives the arm towards 1 rad/s",
+/// and the arm reached 0.45 rad/s at 3 s) and of the same arm without its
+/// beam, at `times` \[s\], with the arm's inertias at the start: the upper
+/// arm's own about its centre and the whole arm's about the shoulder axis
+/// (rapier's mass properties, beam folded in) \[kg m^2\].
+fn shoulder_rates(with_beam: bool, times: &[f64]) -> (Vec<f64>, f64, f64) {
+    use flexhub_scene::Simulation;
+    let text = std::fs::read_to_string(format!("{SCENES}/robot_arm.toml")).expect("reads");
+    let text =
+        if with_beam { text.clone() } else { text[..text.find("[[beam]]").expect("a beam")].to_string() };
+    let mut sim = Simulation::from_toml_str(&text, std::path::Path::new(SCENES)).expect("loads");
+    let body = |sim: &Simulation, name: &str| sim.body_names.iter().find(|(n, _)| n == name).expect(name).1;
+    let (upper, fore) = (body(&sim, "upper_arm"), body(&sim, "forearm"));
+    let shoulder = sim.world.bodies[upper].translation();
+    // (the bodies start unturned: their frames' z is the hinges' world z)
+    let about_z = |h: flexhub_rapier::rapier::prelude::RigidBodyHandle| {
+        let rb = &sim.world.bodies[h];
+        let own = f64::from(rb.mass_properties().local_mprops.reconstruct_inertia_matrix().z_axis.z);
+        let d = rb.center_of_mass() - shoulder;
+        (own, own + f64::from(rb.mass()) * f64::from(d.x * d.x + d.y * d.y))
+    };
+    let k = sim.body_names.iter().position(|(n, _)| n == "upper_arm").expect("upper_arm");
+    let (link, upper_j) = about_z(upper);
+    let total = upper_j + about_z(fore).1;
+    let mut rates = Vec::new();
+    let mut next = times.iter().peekable();
+    sim.run(*times.last().expect("times"), |row| {
+        if next.peek().is_some_and(|&&t| (row.t - t).abs() < 1e-9) {
+            next.next();
+            rates.push(row.bodies[k][12]); // `upper_arm.wz`
+        }
+        Ok(())
+    })
+    .expect("runs");
+    (rates, link, total)
+}
+
+#[test]
+fn robot_arms_shoulder_reaches_the_rates_its_comment_gives() {
+    let (rates, link, total) = shoulder_rates(true, &[3.0, 6.0, 12.0]);
+    let (rigid, _, rigid_total) = shoulder_rates(false, &[3.0]);
+    let tau = 6.0 / ((1.0 - rates[1]) / (1.0 - rates[2])).ln();
+    // rapier's fraction per 5 ms step with 4 substeps (M1): f = s / (1 + s), s = h / 4 * 20
+    let s: f64 = 0.005 / 4.0 * 20.0;
+    let g = 1.0 - (1.0 - s / (1.0 + s)).powi(4);
+    println!(
+        "shoulder rate {rates:?} (tau {tau:.3} s, M1 estimate {:.3} s), without the beam {rigid:?}; \
+         inertias: link {link:.4}, arm {total:.3}, without the beam {rigid_total:.3} kg m^2; G/J_link {g:.4}",
+        0.005 * total / (g * link)
+    );
+    // The figures, to the digits the comment prints them with.
+    let near = |x: f64, printed: f64, half_unit: f64| (x - printed).abs() <= half_unit;
+    assert!(
+        near(rates[0], 0.45, 0.005) && near(rates[1], 0.69, 0.005) && near(rates[2], 0.90, 0.005),
+        "{rates:?}"
+    );
+    assert!(near(tau, 5.2, 0.05), "{tau}");
+    assert!(near(rigid[0], 0.52, 0.005), "{rigid:?}");
+    assert!(near(g, 0.094, 0.0005) && near(link, 0.57, 0.005), "{g} {link}");
+    assert!(near(total, 60.5, 0.05) && near(rigid_total, 47.3, 0.05), "{total} {rigid_total}");
+    assert!(near(0.005 * total / (g * link), 5.6, 0.05), "the estimate");
+}
