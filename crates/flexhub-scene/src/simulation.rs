@@ -322,8 +322,8 @@ impl Simulation {
         };
         Some(format!(
             " (its host {} is jointed to the dynamic body {}: on a host jointed into a chain the beam \
-             exchanges its momenta with the chain's articulated response only when the chain ends at the \
-             ground or a free body after that one: see flexhub-rapier's theory page on chains)",
+             exchanges its momenta with the articulated response of the dynamic bodies impulse-jointed to \
+             it (at most 8 of them): see flexhub-rapier's theory page on chains)",
             name(host),
             name(other)
         ))

@@ -1,18 +1,17 @@
-//! The composite body of a jointed spin-axis host (theory page, H11): the
-//! host and the dynamic bodies jointed to it move as one rigid body for
-//! translations and for rotations normal to the spin axis, the host's own
-//! spin about the axis free, and what those bodies' joints to fixed or
-//! kinematic bodies lock is locked for the composite too. Its mobility
-//! (the velocity change that an impulse gives) is what the implicit
-//! exchange of the beams' elastic linear momentum and normal angular
-//! momentum uses.
+//! The composite of a jointed spin-axis host (theory page, H11, H14): the
+//! host and every dynamic body connected to it through enabled impulse
+//! joints, each joint's locked axes holding between its bodies, and what
+//! the members' joints to fixed or kinematic bodies lock held against the
+//! ground. Its mobility (the velocity change of every member that an
+//! impulse on the host gives) is what the implicit exchange of the beams'
+//! elastic momenta uses.
 
 use super::dynamic_step::{residual, world_angular, Balance, Trials};
 use super::set::{slot_mut, Slot};
 use super::{FlexBodyError, FlexBodyHandle};
 use crate::convert::{iso, vec_in, vec_out, world_inertia};
 use crate::rapier::dynamics::{ImpulseJoint, ImpulseJointSet, RigidBody, RigidBodyHandle, RigidBodySet};
-use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix6, UnitQuaternion, Vector3, Vector6};
 
 /// The last implicit exchange of a host (H11), world components.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -25,54 +24,66 @@ pub(super) struct Exchange {
     pub angular: Vector3<f64>,
 }
 
-/// Mass, centre of mass and mobility of a composite body (world, f64),
-/// the host's spin about its joint's axis free, the locks of the members'
-/// joints to the ground holding.
+/// The most bodies (the host and its members) a composite takes: its
+/// mobility is formed densely, `6 n` square (H14); a larger connected set
+/// keeps the explicit exchange.
+pub(super) const MAX_COMPOSITE_BODIES: usize = 8;
+
+/// A member of a composite other than the host: its body and its twist
+/// change (velocity of its centre, angular velocity) per wrench on the host
+/// (force, moment about the host's centre), the locks holding (H14).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Member {
+    /// The member's rigid body.
+    pub body: RigidBodyHandle,
+    /// Its block of the locked mobility against the host's.
+    response: Matrix6<f64>,
+}
+
+/// Mass and the host's mobility in a composite body (world, f64): the
+/// host's twist change per wrench on it, every joint of the connected
+/// set of dynamic bodies and their joints to the ground holding (H14).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Mobility {
     /// Total mass \[kg\].
     pub mass: f64,
     /// Centre of mass (world) \[m\].
     pub com: Vector3<f64>,
-    /// The change of the composite's twist (velocity of `com`, angular
-    /// velocity) per impulse (force, moment about `com`), the joints to
-    /// fixed and kinematic bodies holding (H11').
-    pub twist: Matrix6<f64>,
-    /// The host's spin change per twist change, `-b^T / J_s` (H11'): an
-    /// impulse with no moment about the spin axis leaves the host's
-    /// momentum about it unchanged.
-    spin: Vector6<f64>,
-    /// The host centre's velocity and the host's angular velocity per unit
-    /// of its spin about its joint's axis, `(a x (c_h - o), a)` (world).
-    spin_motion: (Vector3<f64>, Vector3<f64>),
-    /// A point `o` of the spin axis and `1 / J_s` (0 if `J_s` is 0): an
-    /// impulse's moment about the axis goes to the host's spin (H11''').
-    spin_axis: (Vector3<f64>, f64),
+    /// The host's centre (world) \[m\].
+    centre: Vector3<f64>,
+    /// The host's spin axis (world, unit).
+    axis: Vector3<f64>,
+    /// The change of the host's twist (velocity of its centre, angular
+    /// velocity) per wrench on it (force, moment about its centre): the
+    /// host's block of the locked mobility (H14).
+    pub host: Matrix6<f64>,
+}
+
+/// The wrench (force, moment about `about`) of a linear impulse `j` at
+/// `at` and an angular impulse `k`.
+fn wrench((j, at): (&Vector3<f64>, &Vector3<f64>), k: &Vector3<f64>, about: &Vector3<f64>) -> Vector6<f64> {
+    let m = (at - about).cross(j) + k;
+    Vector6::new(j.x, j.y, j.z, m.x, m.y, m.z)
+}
+
+/// A twist's velocity and angular velocity.
+fn split(d: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    (Vector3::new(d[0], d[1], d[2]), Vector3::new(d[3], d[4], d[5]))
 }
 
 impl Mobility {
-    /// The composite's twist change `dx` (velocity of `com`, angular
-    /// velocity) and the host's spin change `ds` for a linear impulse `j` at
-    /// `at` and an angular impulse `k` on the host (world): the solve of
-    /// `[[M_x, b], [b^T, J_s]] (dx, ds) = (f, f_s)`, `f_s` the impulse's
-    /// moment about the spin axis, by the Schur complement,
-    /// `dx = W' (f - b f_s / J_s)`, `ds = (f_s - b^T dx) / J_s` (H11''').
-    /// The exchange's angular impulse is normal to the step's midpoint
-    /// axis, not to this one, so `f_s` is not 0: it turns the host's spin
-    /// (was: the Schur complement alone, which gave it to the members).
-    fn twist_change(&self, (j, at): (&Vector3<f64>, &Vector3<f64>), k: &Vector3<f64>) -> (Vector6<f64>, f64) {
-        let m = (at - self.com).cross(j) + k;
-        let (o, inv_j_s) = self.spin_axis;
-        let f_s = if inv_j_s > 0.0 { self.spin_motion.1.dot(&((at - o).cross(j) + k)) } else { 0.0 };
-        let d = self.twist * (Vector6::new(j.x, j.y, j.z, m.x, m.y, m.z) + self.spin * f_s);
-        (d, self.spin.dot(&d) + f_s * inv_j_s)
+    /// The host's twist change (velocity of its centre, angular velocity)
+    /// for a linear impulse `j` at `at` and an angular impulse `k` on it
+    /// (world), the composite answering (H14).
+    fn host_change(&self, (j, at): (&Vector3<f64>, &Vector3<f64>), k: &Vector3<f64>) -> Vector6<f64> {
+        self.host * wrench((j, at), k, &self.centre)
     }
 
-    /// The host's rate change about its axis for the exchange `ex`: the
-    /// composite's turn about it and the host's spin, `a . dw + ds` (H13) \[rad/s\].
+    /// The host's rate change about its axis for the exchange `ex`, `a . dw_h`
+    /// (H13, H14) \[rad/s\].
     pub(super) fn spin_rate(&self, ex: &Exchange) -> f64 {
-        let (d, ds) = self.twist_change((&ex.linear, &ex.point), &ex.angular);
-        self.spin_motion.1.dot(&Vector3::new(d[3], d[4], d[5])) + ds
+        let (_, dw) = split(&self.host_change((&ex.linear, &ex.point), &ex.angular));
+        self.axis.dot(&dw)
     }
 
     /// The host's rate change about its axis that the beams' trials take
@@ -83,168 +94,250 @@ impl Mobility {
     /// the trials' rate would break the balance along `axis` at its
     /// solution. The host is still given it ([`Mobility::member_change`]).
     pub(super) fn trial_spin_rate(&self, ex: &Exchange, axis: &Vector3<f64>) -> f64 {
-        let a = self.spin_motion.1;
+        let a = self.axis;
         let normal = ex.angular - axis * axis.dot(&ex.angular);
         self.spin_rate(&Exchange { angular: ex.angular - a * a.dot(&normal), ..*ex })
     }
 
-    /// The composite's velocity change at the point `x` and its angular
-    /// velocity change for a linear impulse `j` at `at` and an angular
-    /// impulse `k` (world) \[m/s, rad/s\].
+    /// The host's velocity change at the point `x` (on its spin axis: the
+    /// frame origin of a beam) and its angular velocity change for a
+    /// linear impulse `j` at `at` and an angular impulse `k` (world)
+    /// \[m/s, rad/s\]; the beams take the part of the latter normal to the
+    /// axis, the balance the rest ([`Mobility::spin_rate`]).
     pub(super) fn response(
         &self,
         (j, at): (&Vector3<f64>, &Vector3<f64>),
         k: &Vector3<f64>,
         x: &Vector3<f64>,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let (d, _) = self.twist_change((j, at), k);
-        let (dv, dw) = (Vector3::new(d[0], d[1], d[2]), Vector3::new(d[3], d[4], d[5]));
-        (dv + dw.cross(&(x - self.com)), dw)
+        let (dv, dw) = split(&self.host_change((j, at), k));
+        (dv + dw.cross(&(x - self.centre)), dw)
     }
 
-    /// The velocity change of a member's centre `centre` and its angular
-    /// velocity change for the exchange `ex` (H11''): the composite's
-    /// rigid response, plus for the host its spin change about its axis
-    /// \[m/s, rad/s\].
+    /// The velocity change of the host's centre (`member` `None`) or of a
+    /// member's centre, and its angular velocity change, for the exchange
+    /// `ex` (H11'', H14) \[m/s, rad/s\].
     pub(super) fn member_change(
         &self,
         ex: &Exchange,
-        centre: &Vector3<f64>,
-        is_host: bool,
+        member: Option<&Member>,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let (d, ds) = self.twist_change((&ex.linear, &ex.point), &ex.angular);
-        let (dv, dw) = (Vector3::new(d[0], d[1], d[2]), Vector3::new(d[3], d[4], d[5]));
-        let (v, w) = (dv + dw.cross(&(centre - self.com)), dw);
-        if is_host {
-            (v + self.spin_motion.0 * ds, w + self.spin_motion.1 * ds)
-        } else {
-            (v, w)
-        }
-    }
-
-    /// Locks the twist component `g . (v, w) = 0` (H11'): the projection
-    /// `W - W g (W g)^T / (g^T W g)` of the mobility `W`, which keeps the
-    /// locks applied before (a lock already implied is skipped).
-    fn lock(&mut self, g: &Vector6<f64>) {
-        let wg = self.twist * g;
-        let d = g.dot(&wg);
-        let scale = self.twist.trace() * g.norm_squared();
-        if d > 1e-12 * scale {
-            self.twist -= wg * wg.transpose() / d;
-        }
+        let f = wrench((&ex.linear, &ex.point), &ex.angular, &self.centre);
+        split(&(member.map_or(self.host, |m| m.response) * f))
     }
 }
 
-/// The composite of `host` (spin axis `a`, world) and the dynamic bodies
-/// jointed to it by impulse joints, when that set is closed: every joint
-/// of every member other than the host joins two members or a member to
-/// a fixed or kinematic body (whose locked axes then lock the composite,
-/// H11'), and every body jointed to the host is dynamic. `None` otherwise
-/// (the host jointed to a fixed or kinematic body: the ground takes what
-/// the joint carries; a longer chain of dynamic bodies, whose articulated
-/// inertia this does not form; a member or the host with locked axes,
-/// which this does not lock; the host alone). `members` is set to the
-/// members other than the host (a scratch the caller keeps: no
-/// allocation once it has the capacity).
-pub(super) fn composite(
-    bodies: &RigidBodySet,
-    joints: &ImpulseJointSet,
-    host: RigidBodyHandle,
-    (a, o): (&Vector3<f64>, &Vector3<f64>),
-    members: &mut Vec<RigidBodyHandle>,
-) -> Option<Mobility> {
-    members.clear();
-    let rb = bodies.get(host)?;
-    if !rb.locked_axes().is_empty() {
-        return None;
+/// The largest number of twist components of a composite, `6 n`.
+const MAX_TWISTS: usize = 6 * MAX_COMPOSITE_BODIES;
+
+/// The mobility of a composite's twists `x` (6 per body, the velocity of
+/// its centre and its angular velocity), `n6` square, row-major, dense (H14).
+struct Twists {
+    n6: usize,
+    w: Vec<f64>,
+}
+
+impl Twists {
+    /// The 6 x 6 block of body `i`'s twist per body `j`'s wrench.
+    fn block(&self, i: usize, j: usize) -> Matrix6<f64> {
+        Matrix6::from_fn(|r, c| self.w[(6 * i + r) * self.n6 + 6 * j + c])
     }
-    let neighbour =
-        |(b1, b2, _, _): (RigidBodyHandle, RigidBodyHandle, _, _)| if b1 == host { b2 } else { b1 };
-    let is_member = |b: RigidBodyHandle| b == host || joints.attached_joints(host).any(|j| neighbour(j) == b);
-    // (a body jointed to the host twice counts once)
-    let first_time = |i: usize, other: RigidBodyHandle| {
-        other != host && !joints.attached_joints(host).take(i).any(|j| neighbour(j) == other)
-    };
-    let grounded = |b: RigidBodyHandle| bodies.get(b).is_some_and(|body| !body.is_dynamic());
-    let (mut mass, mut moment) = (0.0, Vector3::zeros());
-    let mut add = |body: &RigidBody| {
-        let m = f64::from(body.mass());
-        mass += m;
-        moment += vec_in(body.center_of_mass()) * m;
-    };
-    add(rb);
-    for (i, joint) in joints.attached_joints(host).enumerate() {
-        let other = neighbour(joint);
-        if !first_time(i, other) {
-            continue;
+
+    /// Locks `g . x = 0` (H11', H14): `W - (W g) (W g)^T / (g^T W g)`, a
+    /// lock that earlier ones imply (`g^T W g = 0`) skipped. `g` is given
+    /// by its blocks on at most two bodies (`(index, 6 entries)`).
+    fn lock(&mut self, g: &[(usize, Vector6<f64>)]) {
+        let n6 = self.n6;
+        let mut wg = [0.0; MAX_TWISTS];
+        for (out, row) in wg[..n6].iter_mut().zip(self.w.chunks_exact(n6)) {
+            *out = g
+                .iter()
+                .map(|(i, gi)| gi.iter().zip(&row[6 * i..6 * i + 6]).map(|(x, y)| x * y).sum::<f64>())
+                .sum();
         }
-        let body = bodies.get(other)?;
-        if !body.is_dynamic()
-            || !body.locked_axes().is_empty()
-            || joints
-                .attached_joints(other)
-                .any(|(b1, b2, _, _)| !((is_member(b1) || grounded(b1)) && (is_member(b2) || grounded(b2))))
-        {
-            return None;
-        }
-        add(body);
-        members.push(other);
-    }
-    if members.is_empty() || mass <= 0.0 {
-        return None;
-    }
-    let com = moment / mass;
-    let parallel = |body: &RigidBody| {
-        let d = vec_in(body.center_of_mass()) - com;
-        world_inertia(body)
-            + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * f64::from(body.mass())
-    };
-    let mut inertia = parallel(rb);
-    for &other in members.iter() {
-        inertia += parallel(bodies.get(other)?);
-    }
-    // The host's spin `s` about the axis `a` through `o` is free: with the
-    // composite's twist `x = (v, w)` (at `com`) the host's centre moves with
-    // `v + w x (c - com) + s a x (c - o)` and it turns with `w + s a`, so
-    // the mass matrix of `(x, s)` is `[[M_x, b], [b^T, J_s]]`, and an
-    // impulse with no moment about the spin axis (the exchange's) sees the
-    // Schur complement `M_x - b b^T / J_s` (H11).
-    let (c, m_host) = (vec_in(rb.center_of_mass()), f64::from(rb.mass()));
-    let i_host = world_inertia(rb);
-    let r = a.cross(&(c - o));
-    let lin = r * m_host;
-    let ang = (c - com).cross(&lin) + i_host * a;
-    let b = Vector6::new(lin.x, lin.y, lin.z, ang.x, ang.y, ang.z);
-    let j_s = a.dot(&(i_host * a)) + m_host * r.norm_squared();
-    let mut mass_matrix = Matrix6::zeros();
-    mass_matrix.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * mass));
-    mass_matrix.fixed_view_mut::<3, 3>(3, 3).copy_from(&((inertia + inertia.transpose()) * 0.5));
-    let (spin, inv_j_s) = if j_s > 0.0 {
-        mass_matrix -= b * b.transpose() / j_s;
-        (-b / j_s, 1.0 / j_s)
-    } else {
-        (Vector6::zeros(), 0.0)
-    };
-    let twist = mass_matrix.try_inverse()?;
-    let twist = (twist + twist.transpose()) * 0.5;
-    let mut mobility = Mobility { mass, com, twist, spin, spin_motion: (r, *a), spin_axis: (*o, inv_j_s) };
-    // The members' joints to the ground lock the composite (H11').
-    for &other in members.iter() {
-        let body = bodies.get(other)?;
-        for (b1, b2, _, j) in joints.attached_joints(other) {
-            match (b1 == other && grounded(b2), b2 == other && grounded(b1)) {
-                (true, _) => lock_joint(&mut mobility, j, true, body),
-                (_, true) => lock_joint(&mut mobility, j, false, body),
-                _ => {}
+        let d: f64 = g
+            .iter()
+            .map(|(i, gi)| gi.iter().zip(&wg[6 * i..6 * i + 6]).map(|(x, y)| x * y).sum::<f64>())
+            .sum();
+        let trace: f64 = (0..n6).map(|r| self.w[r * n6 + r]).sum();
+        let scale = trace * g.iter().map(|(_, gi)| gi.norm_squared()).sum::<f64>();
+        if d > 1e-12 * scale {
+            for (row, &f) in self.w.chunks_exact_mut(n6).zip(&wg[..n6]) {
+                let f = f / d;
+                for (x, y) in row.iter_mut().zip(&wg[..n6]) {
+                    *x -= f * y;
+                }
             }
         }
     }
-    Some(mobility)
+}
+
+/// The composite of `host` (spin axis `a`, world): the host and every
+/// dynamic body connected to it through enabled impulse joints (at most
+/// [`MAX_COMPOSITE_BODIES`]), its mobility the constrained inverse of the
+/// bodies' block-diagonal mass matrix under every such joint's locked axes,
+/// between members and to fixed or kinematic bodies (H14). `None`
+/// otherwise: the host jointed to a fixed or kinematic body (the ground
+/// takes what the joint carries), the host alone, a member or the host
+/// with locked axes or no positive mass and inertia, a larger set.
+/// `members` is set to the members other than the host (a scratch the
+/// caller keeps).
+///
+/// # Errors
+/// [`FlexBodyError::MultibodyHost`] if the host or a body of its
+/// connected set is a multibody link (`multibody`), whose joints the
+/// mobility would miss.
+pub(super) fn composite(
+    bodies: &RigidBodySet,
+    joints: &ImpulseJointSet,
+    multibody: impl Fn(RigidBodyHandle) -> bool,
+    (host, a): (RigidBodyHandle, &Vector3<f64>),
+    members: &mut Vec<Member>,
+) -> Result<Option<Mobility>, FlexBodyError> {
+    members.clear();
+    let mut set: [Option<RigidBodyHandle>; MAX_COMPOSITE_BODIES] = [None; MAX_COMPOSITE_BODIES];
+    // (the set, breadth first from the host, and its mobility)
+    let mobility = connected(bodies, joints, &multibody, (host, a), (&mut set, members));
+    match set.iter().flatten().chain(members.iter().map(|m| &m.body)).find(|&&b| multibody(b)) {
+        Some(&link) => {
+            members.clear();
+            Err(FlexBodyError::MultibodyHost { body: host, link })
+        }
+        None => Ok(mobility),
+    }
+}
+
+/// [`composite`]'s set and mobility; `set` keeps the bodies reached (the
+/// host first) when it stops early.
+fn connected(
+    bodies: &RigidBodySet,
+    joints: &ImpulseJointSet,
+    multibody: &impl Fn(RigidBodyHandle) -> bool,
+    (host, a): (RigidBodyHandle, &Vector3<f64>),
+    (set, members): (&mut [Option<RigidBodyHandle>; MAX_COMPOSITE_BODIES], &mut Vec<Member>),
+) -> Option<Mobility> {
+    let rb = bodies.get(host)?;
+    let usable = |body: &RigidBody| body.is_dynamic() && body.locked_axes().is_empty() && body.mass() > 0.0;
+    set[0] = Some(host);
+    if !usable(rb) || multibody(host) {
+        return None;
+    }
+    let grounded = |b: RigidBodyHandle| bodies.get(b).is_some_and(|body| !body.is_dynamic());
+    // The connected set, breadth first from the host (index 0).
+    let mut n = 1;
+    let index = |set: &[Option<RigidBodyHandle>], b: RigidBodyHandle| set.iter().position(|&s| s == Some(b));
+    let mut next = 0;
+    while next < n {
+        let body = set[next]?;
+        for (b1, b2, _, _) in joints.attached_enabled_joints(body) {
+            let other = if b1 == body { b2 } else { b1 };
+            if grounded(other) {
+                if body == host {
+                    return None;
+                }
+                continue;
+            }
+            if index(&set[..], other).is_some() {
+                continue;
+            }
+            let o = bodies.get(other)?;
+            if multibody(other) && n < MAX_COMPOSITE_BODIES {
+                set[n] = Some(other);
+                return None;
+            }
+            if !usable(o) || n == MAX_COMPOSITE_BODIES {
+                return None;
+            }
+            set[n] = Some(other);
+            n += 1;
+        }
+        next += 1;
+    }
+    if n == 1 {
+        return None;
+    }
+    // The block-diagonal inverse mass matrix of the twists (each body's
+    // velocity of its centre and angular velocity).
+    let n6 = 6 * n;
+    let mut w = Twists { n6, w: vec![0.0; n6 * n6] };
+    let (mut mass, mut moment) = (0.0, Vector3::zeros());
+    let mut centres = [Vector3::zeros(); MAX_COMPOSITE_BODIES];
+    for i in 0..n {
+        let body = bodies.get(set[i]?)?;
+        let m = f64::from(body.mass());
+        let inertia = world_inertia(body);
+        let inv = ((inertia + inertia.transpose()) * 0.5).try_inverse()?;
+        centres[i] = vec_in(body.center_of_mass());
+        mass += m;
+        moment += centres[i] * m;
+        for r in 0..3 {
+            w.w[(6 * i + r) * n6 + 6 * i + r] = 1.0 / m;
+            for c in 0..3 {
+                w.w[(6 * i + 3 + r) * n6 + 6 * i + 3 + c] = 0.5 * (inv[(r, c)] + inv[(c, r)]);
+            }
+        }
+    }
+    // Every joint's locks (H14): those between members once (from the
+    // side of its first body), those to the ground from the member's.
+    for i in 0..n {
+        let handle = set[i]?;
+        let body = bodies.get(handle)?;
+        for (b1, b2, _, joint) in joints.attached_enabled_joints(handle) {
+            let (on_body1, other) = if b1 == handle { (true, b2) } else { (false, b1) };
+            let j = index(&set[..n], other);
+            if j.is_some() && !on_body1 {
+                continue;
+            }
+            lock_joint(&mut w, joint, (body, on_body1), (i, j), &centres);
+        }
+    }
+    let host_block = w.block(0, 0);
+    for (i, body) in set.iter().enumerate().take(n).skip(1) {
+        // (the mobility is symmetric: the block's mean with its mirror's)
+        let response = (w.block(i, 0) + w.block(0, i).transpose()) * 0.5;
+        members.push(Member { body: (*body)?, response });
+    }
+    let host = (host_block + host_block.transpose()) * 0.5;
+    Some(Mobility { mass, com: moment / mass, centre: centres[0], axis: *a, host })
+}
+
+/// Locks in the mobility `w` the axes that `joint` locks, in the frame
+/// of `body` (its first body if `on_body1`), between the bodies `(i, j)`
+/// (`i` that body, `j` the other or `None` for the ground; centres
+/// `centres`): a locked linear axis `e` at the anchor `s` asks the
+/// relative velocity there, `e . (v_j + w_j x (s - c_j) - v_i - w_i x (s - c_i)) = 0`,
+/// a locked angular axis `e . (w_j - w_i) = 0` (H14).
+fn lock_joint(
+    w: &mut Twists,
+    joint: &ImpulseJoint,
+    (body, on_body1): (&RigidBody, bool),
+    (i, j): (usize, Option<usize>),
+    centres: &[Vector3<f64>],
+) {
+    let data = &joint.data;
+    let frame = iso(body.position()) * iso(if on_body1 { &data.local_frame1 } else { &data.local_frame2 });
+    let s = frame.translation.vector;
+    let bits = data.locked_axes.bits();
+    let row = |k: usize, c: &Vector3<f64>, e: &Vector3<f64>| {
+        let ang = if k < 3 { (s - c).cross(e) } else { *e };
+        let lin = if k < 3 { *e } else { Vector3::zeros() };
+        Vector6::new(lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
+    };
+    for k in 0..6 {
+        if bits & (1 << k) == 0 {
+            continue;
+        }
+        let e = frame.rotation * Vector3::ith(k % 3, 1.0);
+        match j {
+            Some(j) => w.lock(&[(i, -row(k, &centres[i], &e)), (j, row(k, &centres[j], &e))]),
+            None => w.lock(&[(i, row(k, &centres[i], &e))]),
+        }
+    }
 }
 
 /// Gives every member of the composite, the host and `members` (as
-/// [`composite`] set them), its share of the composite's rigid response
-/// to the exchange `ex` (H11''): its velocity change
+/// [`composite`] set them), its share of the composite's response to the
+/// exchange `ex` (H11'', H14): its velocity change
 /// ([`Mobility::member_change`]), the impulse `m_k dv_k` at its centre and
 /// `I_k dw_k` about it in rapier's mass and world inertia. The joints
 /// between members then carry nothing of it, and the ground joints take
@@ -255,47 +348,21 @@ pub(super) fn composite(
 /// [`FlexBodyError::MissingBody`] if a member is no longer in `bodies`.
 pub(super) fn give_exchange(
     bodies: &mut RigidBodySet,
-    (host, members): (RigidBodyHandle, &[RigidBodyHandle]),
+    (host, members): (RigidBodyHandle, &[Member]),
     mobility: &Mobility,
     ex: &Exchange,
 ) -> Result<(), FlexBodyError> {
-    let give = |rb: &mut RigidBody, is_host: bool| {
-        let (dv, dw) = mobility.member_change(ex, &vec_in(rb.center_of_mass()), is_host);
+    let give = |rb: &mut RigidBody, member: Option<&Member>| {
+        let (dv, dw) = mobility.member_change(ex, member);
         rb.set_linvel(vec_out(&(vec_in(rb.linvel()) + dv)), true);
         rb.set_angvel(vec_out(&(vec_in(rb.angvel()) + dw)), true);
     };
-    give(bodies.get_mut(host).ok_or(FlexBodyError::MissingBody { body: host })?, true);
-    for &body in members {
-        give(bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?, false);
+    give(bodies.get_mut(host).ok_or(FlexBodyError::MissingBody { body: host })?, None);
+    for member in members {
+        let body = member.body;
+        give(bodies.get_mut(body).ok_or(FlexBodyError::MissingBody { body })?, Some(member));
     }
     Ok(())
-}
-
-/// Locks in `mobility` the axes that `joint` locks between the member
-/// `body` (its first body if `on_body1`) and the ground: a locked linear
-/// axis `e` at the joint's anchor `s`, `e . (v + w x (s - c)) = 0`; a
-/// locked angular axis `e`, `e . w = 0` (H11').
-fn lock_joint(mobility: &mut Mobility, joint: &ImpulseJoint, on_body1: bool, body: &RigidBody) {
-    let data = &joint.data;
-    if !data.is_enabled() {
-        return;
-    }
-    let frame = iso(body.position()) * iso(if on_body1 { &data.local_frame1 } else { &data.local_frame2 });
-    let s = frame.translation.vector - mobility.com;
-    let bits = data.locked_axes.bits();
-    for k in 0..6 {
-        if bits & (1 << k) == 0 {
-            continue;
-        }
-        let e = frame.rotation * Vector3::ith(k % 3, 1.0);
-        let g = if k < 3 {
-            let m = s.cross(&e);
-            Vector6::new(e.x, e.y, e.z, m.x, m.y, m.z)
-        } else {
-            Vector6::new(0.0, 0.0, 0.0, e.x, e.y, e.z)
-        };
-        mobility.lock(&g);
-    }
 }
 
 /// Iterations of the exchange's fixed point before [`FlexBodyError::NoConvergence`].
@@ -526,12 +593,22 @@ fn pack(ex: &Exchange) -> Vector6<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::{composite, give_exchange, Exchange, Mobility};
+    use super::{composite, give_exchange, Exchange, FlexBodyError, Member, Mobility};
     use crate::convert::{vec_in, world_inertia};
     use crate::rapier::prelude::{
         MassProperties, PhysicsWorld, Real, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, Vector,
     };
-    use nalgebra::Vector3;
+    use nalgebra::{DMatrix, DVector, Vector3};
+
+    /// The composite of `hub` with the spin axis `a` and no multibody joint.
+    fn composite_of(
+        world: &PhysicsWorld,
+        hub: RigidBodyHandle,
+        a: &Vector3<f64>,
+        members: &mut Vec<Member>,
+    ) -> Option<Mobility> {
+        composite(&world.bodies, &world.impulse_joints, |_| false, (hub, a), members).expect("no multibody")
+    }
 
     /// A world with a free 512 kg cube (its inertia 54.6 kg m^2 about each
     /// axis) and a 100 kg disc-like hub above it on a revolute joint about
@@ -561,22 +638,31 @@ mod tests {
     }
 
     #[test]
-    fn the_composite_of_a_hub_on_a_free_nacelle_has_their_mass_and_the_nacelles_spin_inertia() {
+    fn the_composite_of_a_hub_on_a_free_nacelle_has_their_mass_and_spins_the_hub_alone_about_its_axis() {
         let (world, _, hub) = rotor(false);
         let a = Vector3::y();
-        let o = Vector3::new(0.0, 0.6, 0.0);
-        let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut Vec::new())
-            .expect("a composite");
+        let mut members = Vec::new();
+        let mob = composite_of(&world, hub, &a, &mut members).expect("a composite");
         assert!((mob.mass - 612.0).abs() < 1e-9 * 612.0, "{}", mob.mass);
         let com = 0.6 * 100.0 / 612.0;
         assert!((mob.com - Vector3::new(0.0, com, 0.0)).norm() < 1e-6, "{:?}", mob.com);
-        // About the axis the hub spins freely: the nacelle's own inertia.
-        // About a normal axis: both bodies, with their parallel-axis terms.
-        let inertia = mob.twist.fixed_view::<3, 3>(3, 3).into_owned().try_inverse().expect("invertible");
+        // About the axis the hub spins on its own inertia (4), the nacelle
+        // still (the joint passes no moment about it). About a normal axis
+        // both turn together, with their parallel-axis terms.
+        let o = Vector3::new(0.0, 0.6, 0.0);
+        let spin = Exchange { linear: Vector3::zeros(), point: o, angular: a * 0.7 };
+        let (_, dw) = mob.member_change(&spin, None);
+        assert!((dw - a * 0.7 / 4.0).norm() < 1e-6 * 0.7 / 4.0, "{dw:?}");
+        let (dv, dw) = mob.member_change(&spin, Some(&members[0]));
+        assert!(dv.norm() + dw.norm() < 1e-9, "the nacelle moves: {dv:?} {dw:?}");
         let cube = 512.0 * 0.8 * 0.8 / 6.0;
         let normal = cube + 2.0 + 512.0 * com * com + 100.0 * (0.6 - com) * (0.6 - com);
-        assert!((inertia[(1, 1)] - cube).abs() < 1e-5 * cube, "{}", inertia[(1, 1)]);
-        assert!((inertia[(0, 0)] - normal).abs() < 1e-5 * normal, "{}", inertia[(0, 0)]);
+        // (a moment alone turns the composite about its centre of mass)
+        let tilt = Exchange { linear: Vector3::zeros(), point: o, angular: Vector3::x() * 0.7 };
+        for member in [None, Some(&members[0])] {
+            let (_, dw) = mob.member_change(&tilt, member);
+            assert!((dw - Vector3::x() * 0.7 / normal).norm() < 1e-5 * 0.7 / normal, "{dw:?}");
+        }
     }
 
     /// A hub (40 kg, 1.25 kg m^2 about world `z` at its centre, which is
@@ -617,8 +703,7 @@ mod tests {
     /// The composite of [`arm_world`]'s pinned arm about the hub's joint axis.
     fn pinned_arm(e: Real) -> Mobility {
         let (world, _, hub) = arm_world(e, true);
-        let (a, o) = (Vector3::z(), Vector3::x());
-        composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut Vec::new()).expect("a composite")
+        composite_of(&world, hub, &Vector3::z(), &mut Vec::new()).expect("a composite")
     }
 
     /// The members' impulses for `ex` (H11''), `m_k dv_k` at each centre
@@ -628,15 +713,16 @@ mod tests {
         world: &PhysicsWorld,
         mob: &Mobility,
         ex: &Exchange,
-        (host, members): (RigidBodyHandle, &[RigidBodyHandle]),
+        (host, members): (RigidBodyHandle, &[Member]),
         about: &Vector3<f64>,
         (a, o): (&Vector3<f64>, &Vector3<f64>),
     ) -> (Vector3<f64>, Vector3<f64>, f64) {
         let (mut linear, mut moment, mut axial) = (Vector3::zeros(), Vector3::zeros(), 0.0);
-        for (body, is_host) in [(host, true)].into_iter().chain(members.iter().map(|&m| (m, false))) {
+        for (body, member) in [(host, None)].into_iter().chain(members.iter().map(|m| (m.body, Some(m)))) {
+            let is_host = member.is_none();
             let rb = &world.bodies[body];
             let c = vec_in(rb.center_of_mass());
-            let (dv, dw) = mob.member_change(ex, &c, is_host);
+            let (dv, dw) = mob.member_change(ex, member);
             let (p, l) = (dv * f64::from(rb.mass()), world_inertia(rb) * dw);
             linear += p;
             moment += (c - about).cross(&p) + l;
@@ -647,11 +733,20 @@ mod tests {
         (linear, moment, axial)
     }
 
-    /// `64 eps cond(W)`: the round-off of the members' impulses through
-    /// the mobility `W` and its inverse, relative.
-    fn roundoff(mob: &Mobility) -> f64 {
-        let inverse = mob.twist.try_inverse().expect("invertible");
-        64.0 * f64::EPSILON * mob.twist.norm() * inverse.norm()
+    /// `64 eps cond(M)`, `M` the block-diagonal mass matrix of the
+    /// composite's bodies: the round-off of the members' impulses `M W' f`
+    /// through the locked mobility `W'` (of the size of `M^-1`), relative.
+    fn roundoff(world: &PhysicsWorld, bodies: &[RigidBodyHandle]) -> f64 {
+        let (mut large, mut small) = (0.0_f64, f64::INFINITY);
+        for &b in bodies {
+            let rb = &world.bodies[b];
+            let eig = world_inertia(rb).symmetric_eigenvalues();
+            for x in [f64::from(rb.mass()), eig.max(), eig.min()] {
+                large = large.max(x);
+                small = small.min(x);
+            }
+        }
+        64.0 * f64::EPSILON * large / small
     }
 
     #[test]
@@ -666,9 +761,9 @@ mod tests {
         ];
         for (mut world, hub, a, o, k) in cases {
             let mut members = Vec::new();
-            let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut members)
-                .expect("a composite");
+            let mob = composite_of(&world, hub, &a, &mut members).expect("a composite");
             assert_eq!(members.len(), 1);
+            let bodies = [hub, members[0].body];
             // No moment about the spin axis, and one (the exchange's `K` is
             // normal to the midpoint axis, not to this one: H11''').
             for along in [0.0, 0.3] {
@@ -677,7 +772,7 @@ mod tests {
                 let (linear, moment, axial) =
                     impulses(&world, &mob, &ex, (hub, &members), &mob.com, (&a, &o));
                 let wrench = (o - mob.com).cross(&ex.linear) + ex.angular;
-                let tol = roundoff(&mob) * (ex.linear.norm() + wrench.norm());
+                let tol = roundoff(&world, &bodies) * (ex.linear.norm() + wrench.norm());
                 assert!((linear - ex.linear).norm() < tol, "{linear:?} against {:?} ({tol:e})", ex.linear);
                 assert!((moment - wrench).norm() < tol, "{moment:?} against {wrench:?} ({tol:e})");
                 // The host's momentum about its axis takes the exchange's moment about it.
@@ -686,9 +781,9 @@ mod tests {
             let ex = Exchange { linear: Vector3::new(0.3, -0.7, 0.2), point: o, angular: k };
             // rapier's bodies (at rest) get these velocity changes, to f32.
             give_exchange(&mut world.bodies, (hub, &members), &mob, &ex).expect("members in the set");
-            for (body, is_host) in [(hub, true), (members[0], false)] {
+            for (body, member) in [(hub, None), (members[0].body, Some(&members[0]))] {
                 let rb = &world.bodies[body];
-                let (dv, dw) = mob.member_change(&ex, &vec_in(rb.center_of_mass()), is_host);
+                let (dv, dw) = mob.member_change(&ex, member);
                 let given = (vec_in(rb.linvel()) - dv).norm() + (vec_in(rb.angvel()) - dw).norm();
                 assert!(given <= f64::from(Real::EPSILON) * (dv.norm() + dw.norm()), "{given:e}");
             }
@@ -701,8 +796,7 @@ mod tests {
         // balance's midpoint axis `z` tilted 0.05 rad off `a` about `x`.
         let (world, _, hub) = rotor(false);
         let (a, o) = (Vector3::y(), Vector3::new(0.0, 0.6, 0.0));
-        let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut Vec::new())
-            .expect("a composite");
+        let mob = composite_of(&world, hub, &a, &mut Vec::new()).expect("a composite");
         let z = Vector3::new(0.0, 0.05f64.cos(), 0.05f64.sin());
         // An impulse normal to z has a moment about a, which the host's spin takes ...
         let k_n = Vector3::new(0.0, -0.05f64.sin(), 0.05f64.cos()) * 2.0;
@@ -727,9 +821,9 @@ mod tests {
         let (world, arm, hub) = arm_world(0.1, true);
         let (a, o) = (Vector3::z(), Vector3::x());
         let mut members = Vec::new();
-        let mob = composite(&world.bodies, &world.impulse_joints, hub, (&a, &o), &mut members)
-            .expect("a composite");
-        assert_eq!(members, [arm]);
+        let mob = composite_of(&world, hub, &a, &mut members).expect("a composite");
+        assert_eq!(members.len(), 1);
+        assert_eq!(members[0].body, arm);
         let ex = Exchange {
             linear: Vector3::new(0.3, -0.7, 0.2),
             point: o,
@@ -737,7 +831,7 @@ mod tests {
         };
         // The arm turns about the shoulder's axis alone (f32 frames).
         let c = vec_in(world.bodies[arm].center_of_mass());
-        let (dv, dw) = mob.member_change(&ex, &c, false);
+        let (dv, dw) = mob.member_change(&ex, Some(&members[0]));
         let scale = dv.norm() + dw.norm();
         assert!((dv + dw.cross(&-c)).norm() < 1e-6 * scale, "the shoulder moves: {dv:?} {dw:?}");
         assert!(dw.xy().norm() < 1e-6 * scale, "the arm tilts: {dw:?}");
@@ -764,7 +858,12 @@ mod tests {
             let i_s = 0.5 + 6.0 * 0.25 + hub;
             let (dv, dw) = mob.response((&Vector3::y(), &elbow), &Vector3::zeros(), &elbow);
             assert!((dv - Vector3::y() / i_s).norm() < 1e-6 / i_s, "e = {e}: {dv:?} against {}", 1.0 / i_s);
-            assert!((dw - Vector3::z() / i_s).norm() < 1e-6 / i_s, "e = {e}: {dw:?}");
+            // (the hub's own turn: about its axis alone; struck through its
+            // centre, e = 0, it does not turn at all)
+            assert!(dw.xy().norm() < 1e-9 / i_s, "e = {e}: {dw:?}");
+            if e == 0.0 {
+                assert!(dw.z.abs() < 1e-6 / i_s, "e = {e}: {dw:?}");
+            }
             // Along the arm, out of the plane, or tilting: the shoulder holds.
             for (j, k) in [
                 (Vector3::x(), Vector3::zeros()),
@@ -806,13 +905,188 @@ mod tests {
         }
     }
 
+    /// A planar chain along world `x` of three links on revolute joints
+    /// about world `z` (lengths 1, 0.8, 0.6 m; 5, 4, 3 kg; each centre at
+    /// `d_i` out from its joint, own inertias 0.4, 0.25, 0.1 kg m^2 about
+    /// `z`), the first pinned to a fixed base at the origin if `grounded`
+    /// (else free); the links' handles.
+    fn chain3(grounded: bool) -> (PhysicsWorld, [RigidBodyHandle; 3]) {
+        let mut world = PhysicsWorld::new();
+        let base = world.insert_body(RigidBodyBuilder::fixed());
+        let (lengths, masses, inertias) = ([1.0, 0.8, 0.6], [5.0, 4.0, 3.0], [0.4, 0.25, 0.1]);
+        let mut links = Vec::new();
+        let mut x = 0.0;
+        for k in 0..3 {
+            let d = CHAIN3_D[k];
+            let link = world.insert_body(
+                RigidBodyBuilder::dynamic().translation(Vector::new(x, 0.0, 0.0)).additional_mass_properties(
+                    MassProperties::new(
+                        Vector::new(d, 0.0, 0.0),
+                        masses[k],
+                        Vector::new(0.05, inertias[k], inertias[k]),
+                    ),
+                ),
+            );
+            if k > 0 {
+                let anchor = Vector::new(lengths[k - 1], 0.0, 0.0);
+                world.insert_impulse_joint(
+                    links[k - 1],
+                    link,
+                    RevoluteJointBuilder::new(Vector::Z).local_anchor1(anchor),
+                );
+            } else if grounded {
+                world.insert_impulse_joint(base, link, RevoluteJointBuilder::new(Vector::Z));
+            }
+            links.push(link);
+            x += lengths[k];
+        }
+        world.gravity = Vector::ZERO;
+        world.step();
+        (world, [links[0], links[1], links[2]])
+    }
+
+    /// The centres' offsets from their joints in [`chain3`] \[m\].
+    const CHAIN3_D: [Real; 3] = [0.5, 0.3, 0.45];
+
+    #[test]
+    fn on_a_grounded_three_link_chain_an_impulse_on_the_last_link_meets_the_chains_mass_matrix() {
+        // H14: the pinned planar chain's absolute angles `theta_i` (along
+        // `x`) give link `i`'s centre the velocity `sum_j A_ij theta_j'`
+        // along `y`, `A_ij = L_j` (j < i), `d_i` (j = i), and the mass
+        // matrix `M = sum_i m_i A_i A_i^T + diag(I_i)`. A moment `tau` about
+        // `z` on link 3 is the generalised impulse `(0, 0, tau)`; a force
+        // `F` along `y` at link 3's joint is `F (L_1, L_2, 0)`. Each link's
+        // rate changes by `M^-1 Q`, the joint point's velocity by
+        // `(L_1, L_2, 0) . M^-1 Q`.
+        let (world, links) = chain3(true);
+        let mut members = Vec::new();
+        let mob = composite_of(&world, links[2], &Vector3::z(), &mut members).expect("a composite");
+        assert_eq!(members.len(), 2);
+        let (l, m, i) = ([1.0, 0.8, 0.6], [5.0, 4.0, 3.0], [0.4, 0.25, 0.1]);
+        let d = CHAIN3_D.map(f64::from);
+        let mut mass = DMatrix::<f64>::zeros(3, 3);
+        for k in 0..3 {
+            let a = DVector::from_fn(3, |j, _| {
+                if j < k {
+                    l[j]
+                } else if j == k {
+                    d[k]
+                } else {
+                    0.0
+                }
+            });
+            mass += &a * a.transpose() * m[k];
+            mass[(k, k)] += i[k];
+        }
+        let inverse = mass.try_inverse().expect("positive definite");
+        let joint = Vector3::new(1.8, 0.0, 0.0);
+        let cases = [
+            (Vector3::zeros(), Vector3::z() * 0.7, DVector::from_vec(vec![0.0, 0.0, 0.7])),
+            (Vector3::y() * 0.4, Vector3::zeros(), DVector::from_vec(vec![0.4 * l[0], 0.4 * l[1], 0.0])),
+        ];
+        for (j, k, q) in cases {
+            let rates = &inverse * q;
+            let ex = Exchange { linear: j, point: joint, angular: k };
+            let scale = rates.norm();
+            assert!(
+                (mob.spin_rate(&ex) - rates[2]).abs() < 1e-6 * scale,
+                "{} against {}",
+                mob.spin_rate(&ex),
+                rates[2]
+            );
+            for member in &members {
+                let rate = if member.body == links[0] { rates[0] } else { rates[1] };
+                let (_, dw) = mob.member_change(&ex, Some(member));
+                assert!((dw - Vector3::z() * rate).norm() < 1e-6 * scale, "{dw:?} against {rate}");
+            }
+            let (dv, _) = mob.response((&j, &joint), &k, &joint);
+            let at_joint = l[0] * rates[0] + l[1] * rates[1];
+            assert!((dv - Vector3::y() * at_joint).norm() < 1e-6 * scale, "{dv:?} against {at_joint}");
+        }
+    }
+
+    #[test]
+    fn on_a_free_three_link_chain_the_members_impulses_are_the_exchange() {
+        // No ground joint: the three links' impulses sum to the exchange's
+        // linear impulse and moment (the joints' reactions cancel), and the
+        // host's momentum about its axis takes the exchange's moment about it.
+        let (mut world, links) = chain3(false);
+        let (a, o) = (Vector3::z(), Vector3::new(1.8, 0.0, 0.0));
+        let mut members = Vec::new();
+        let mob = composite_of(&world, links[2], &a, &mut members).expect("a composite");
+        assert_eq!(members.len(), 2);
+        for along in [0.0, 0.3] {
+            let ex = Exchange {
+                linear: Vector3::new(0.3, -0.7, 0.2),
+                point: o,
+                angular: Vector3::new(0.5, -0.4, along),
+            };
+            let (linear, moment, _) = impulses(&world, &mob, &ex, (links[2], &members), &mob.com, (&a, &o));
+            let wrench = (o - mob.com).cross(&ex.linear) + ex.angular;
+            let tol = roundoff(&world, &links) * (ex.linear.norm() + wrench.norm());
+            assert!((linear - ex.linear).norm() < tol, "{linear:?} against {:?} ({tol:e})", ex.linear);
+            assert!((moment - wrench).norm() < tol, "{moment:?} against {wrench:?} ({tol:e})");
+        }
+        // (rapier's bodies take the changes, as on the two-body composites)
+        let ex = Exchange { linear: Vector3::y(), point: o, angular: Vector3::z() };
+        give_exchange(&mut world.bodies, (links[2], &members), &mob, &ex).expect("members in the set");
+        assert!(world.bodies[links[0]].angvel().z.abs() > 0.0, "the first link recoils");
+    }
+
+    #[test]
+    fn a_chain_with_a_multibody_member_is_refused_and_one_with_too_many_bodies_has_no_composite() {
+        let (world, links) = chain3(true);
+        let mut members = Vec::new();
+        let refused = composite(
+            &world.bodies,
+            &world.impulse_joints,
+            |b| b == links[0],
+            (links[2], &Vector3::z()),
+            &mut members,
+        );
+        match refused {
+            Err(FlexBodyError::MultibodyHost { body, link }) => {
+                assert_eq!((body, link), (links[2], links[0]))
+            }
+            other => panic!("a member on a multibody joint: {other:?}"),
+        }
+        assert!(members.is_empty());
+        // (the host itself)
+        let refused = composite(
+            &world.bodies,
+            &world.impulse_joints,
+            |b| b == links[2],
+            (links[2], &Vector3::z()),
+            &mut members,
+        );
+        assert!(matches!(refused, Err(FlexBodyError::MultibodyHost { .. })), "{refused:?}");
+        // MAX_COMPOSITE_BODIES + 1 free bodies in a row
+        let mut world = PhysicsWorld::new();
+        let mut last = None;
+        for k in 0..=super::MAX_COMPOSITE_BODIES {
+            let body = world.insert_body(
+                RigidBodyBuilder::dynamic()
+                    .translation(Vector::new(k as Real, 0.0, 0.0))
+                    .additional_mass_properties(MassProperties::new(Vector::ZERO, 1.0, Vector::splat(0.1))),
+            );
+            if let Some(prev) = last {
+                world.insert_impulse_joint(
+                    prev,
+                    body,
+                    RevoluteJointBuilder::new(Vector::Z).local_anchor1(Vector::new(1.0, 0.0, 0.0)),
+                );
+            }
+            last = Some(body);
+        }
+        world.gravity = Vector::ZERO;
+        world.step();
+        assert!(composite_of(&world, last.expect("bodies"), &Vector3::z(), &mut Vec::new()).is_none());
+    }
+
     #[test]
     fn a_hub_jointed_to_a_fixed_body_or_to_nothing_has_no_composite() {
         let (world, _, hub) = rotor(true);
-        let none = |w: &PhysicsWorld, b| {
-            composite(&w.bodies, &w.impulse_joints, b, (&Vector3::y(), &Vector3::zeros()), &mut Vec::new())
-                .is_none()
-        };
+        let none = |w: &PhysicsWorld, b| composite_of(w, b, &Vector3::y(), &mut Vec::new()).is_none();
         assert!(none(&world, hub));
         let mut world = PhysicsWorld::new();
         let lone = world.insert_body(RigidBodyBuilder::dynamic());

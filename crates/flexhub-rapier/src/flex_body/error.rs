@@ -308,6 +308,22 @@ pub enum FlexBodyError {
         /// The joint.
         joint: ImpulseJointHandle,
     },
+    /// A spin-axis host, or a dynamic body connected to it through impulse
+    /// joints, is a link of a rapier multibody: the composite whose
+    /// mobility the coupled step exchanges the beams' momenta with (theory
+    /// page, H14) is formed from impulse joints only, so it would miss the
+    /// multibody's joints.
+    #[error(
+        "host {body:?}: the body {link:?} of the set of dynamic bodies jointed to it is a link of a rapier \
+         multibody, whose joints the coupled step does not read (it exchanges the beams' momenta with the \
+         composite of impulse joints, theory page H14); joint that chain with impulse joints"
+    )]
+    MultibodyHost {
+        /// The host.
+        body: RigidBodyHandle,
+        /// The multibody link.
+        link: RigidBodyHandle,
+    },
     /// A beam's host is jointed by a revolute joint whose enabled motor has
     /// zero stiffness, zero damping and a zero target velocity: rapier
     /// solves such a motor as a rigid lock of the joint (it takes the inverse of the zero

@@ -2,7 +2,7 @@
 //! the rigid beams into their hosts' mass properties, and the step.
 
 use super::checks::{check_axis_free, check_locked_centre, StepStamp, AXIS_TOLERANCE};
-use super::composite::{composite, give_exchange, Exchange, Mobility};
+use super::composite::{composite, give_exchange, Exchange, Member, Mobility};
 use super::dynamic_step::{check_step_length, host_state, HostStep, StepWork};
 use super::free_coupling::{FreeCoupling, FreeMotion};
 use super::free_step::{FreeStepWork, HostCoupling};
@@ -45,7 +45,7 @@ pub(super) struct Host {
     /// [`FlexBodySet::step_world`] steps, `None` otherwise.
     pub(super) mobility: Option<Mobility>,
     /// The composite's members other than the host (a scratch `composite` sets).
-    pub(super) members: Vec<RigidBodyHandle>,
+    pub(super) members: Vec<Member>,
     /// The last implicit exchange (H11): linear impulse, its point, angular impulse (world).
     pub(super) exchange: Exchange,
     /// `dt` of the last free step (its midpoint configuration, F5).
@@ -453,9 +453,10 @@ impl FlexBodySet {
 
     /// The one call per frame: [`FlexBodySet::step`] with the world's `dt`
     /// and gravity (and solver substeps), then `world.step()`. It also reads
-    /// the joints: a spin-axis host jointed only to dynamic bodies that are
-    /// free or jointed to the ground exchanges its beams' momenta with the
-    /// composite they form (theory page, H11, H11'). A host that
+    /// the joints: a spin-axis host jointed only to dynamic bodies (free,
+    /// jointed to one another, to the ground) exchanges its beams' momenta
+    /// with the composite they form, the articulated response of the whole
+    /// connected set (theory page, H11, H11', H14). A host that
     /// moved since the last call's rapier step (rapier stepped without the
     /// beams) is refused with [`FlexBodyError::StepOrder`] (module docs,
     /// "Stepping").
@@ -472,7 +473,8 @@ impl FlexBodySet {
     /// # Errors
     /// As [`FlexBodySet::step`]; [`FlexBodyError::StepOrder`],
     /// [`FlexBodyError::HostWelded`], [`FlexBodyError::MotorLocksJoint`], [`FlexBodyError::FrameOffJointAxis`], [`FlexBodyError::OriginOffJointAxis`],
-    /// [`FlexBodyError::MotorGainTooHigh`] (strict mode). rapier is not stepped on error.
+    /// [`FlexBodyError::MotorGainTooHigh`] (strict mode), [`FlexBodyError::MultibodyHost`] (a spin-axis
+    /// host or a dynamic body jointed to it is a multibody link). rapier is not stepped on error.
     pub fn step_world(&mut self, world: &mut PhysicsWorld) -> Result<(), FlexBodyError> {
         for (&body, host) in &self.hosts {
             let rb =
@@ -488,6 +490,7 @@ impl FlexBodySet {
         let Self { hosts, slots, .. } = &mut *self;
         // The beams' frames and the motors against the host's joints (module docs).
         let motors = check_hosts(world, hosts, slots, (dt, substeps), strict)?;
+        let mut refused = None;
         for (&body, host) in hosts.iter_mut() {
             let jointed = world.impulse_joints.attached_joints(body).next().is_some()
                 || world.multibody_joints.rigid_body_link(body).is_some();
@@ -496,10 +499,30 @@ impl FlexBodySet {
             let spin_axis = !host.is_free(&world.bodies[body]);
             if let (true, Some(b)) = (spin_axis, host.beams.first().and_then(|&h| slot(slots, h))) {
                 let base = iso(world.bodies[body].position()) * b.frame;
-                let (a, o) = (base.rotation * Vector3::z(), base.translation.vector);
-                host.mobility =
-                    composite(&world.bodies, &world.impulse_joints, body, (&a, &o), &mut host.members);
+                let a = base.rotation * Vector3::z();
+                let multibody = |b| world.multibody_joints.rigid_body_link(b).is_some();
+                match composite(
+                    &world.bodies,
+                    &world.impulse_joints,
+                    multibody,
+                    (body, &a),
+                    &mut host.members,
+                ) {
+                    Ok(mobility) => host.mobility = mobility,
+                    Err(e) => {
+                        refused = Some(e);
+                        break;
+                    }
+                }
             }
+        }
+        if let Some(e) = refused {
+            // (nothing stepped: the hosts as a step without the world sees them)
+            for host in hosts.values_mut() {
+                host.jointed = None;
+                host.mobility = None;
+            }
+            return Err(e);
         }
         // The motor each host's step folds in (theory page, "Joint motors").
         fold_motors(world, hosts, slots, (dt, substeps));
