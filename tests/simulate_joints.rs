@@ -14,6 +14,9 @@
 //!   at 1.25 ms it is still above half of what it is at 5 ms, and it is
 //!   more than ten times the first-order joint error at 5 ms.
 
+mod chain_support;
+
+use chain_support::{converges, rows_of, CHAIN_DTS, CHAIN_REFERENCE_DT};
 use flexhub_scene::Simulation;
 
 const SCENE: &str = include_str!("scenes/double_pendulum.toml");
@@ -85,23 +88,6 @@ fn a_deflection_warning_on_a_chain_host_names_the_chain() {
     assert!(!said.is_empty() && said.iter().all(|w| !w.contains("chain")), "{said:?}");
 }
 
-/// The rows of `scene` run for 4 s at `dt`.
-fn rows_of(scene: &str, dt: f64) -> Vec<flexhub_scene::Row> {
-    let mut sim = Simulation::from_toml_str(scene, std::path::Path::new(".")).expect("loads");
-    sim.set_dt(dt).expect("dt");
-    let mut rows = Vec::new();
-    sim.run(4.0, |r| {
-        rows.push(r.clone());
-        Ok(())
-    })
-    .unwrap_or_else(|e| panic!("dt = {dt}: {e}"));
-    rows
-}
-
-/// The steps of the light-chain runs, and the reference's (a factor 2 below the finest).
-const CHAIN_DTS: [f64; 4] = [0.005, 0.002, 0.001, 0.0005];
-const CHAIN_REFERENCE_DT: f64 = 0.00025;
-
 /// `scene` with its beams stepped by the game integrator (generalized-alpha,
 /// flexhub-rapier's theory page G6-G7) instead of the midpoint rule.
 fn with_game(scene: &str) -> String {
@@ -110,54 +96,16 @@ fn with_game(scene: &str) -> String {
 }
 
 /// For the chain `scene` (bodies: ground, upper link, host link) with a
-/// beam of `length`, the runs at [`CHAIN_DTS`] with the midpoint rule and
-/// with the game integrator: at each the tip stays
-/// within the model's range (0.1 of the length, the hook's deflection
-/// warning; before H13 it passed 1.8 within five steps), and the largest gap of each link's rotation
-/// (quaternion `z`) to the reference run falls at least as the step does
-/// to first order: between two steps a factor `r` apart by at least
-/// `0.8 r` (the reference's own error is a fifth to a half of the finer
-/// run's, which only steepens the fall). The reference is the midpoint
-/// rule's for both: the game integrator's runs converge to the same
-/// motion (the first-order error is rapier's joint error, which both
-/// share). Returns the midpoint's runs and the game's.
+/// beam of `length`, [`chain_support::converges`] with the midpoint rule
+/// and with the game integrator. The reference is the midpoint rule's for
+/// both: the game integrator's runs converge to the same motion (the
+/// first-order error is rapier's joint error, which both share). Returns
+/// the midpoint's runs and the game's.
 fn chain_converges(scene: &str, length: f64) -> [Vec<Vec<flexhub_scene::Row>>; 2] {
     let reference = rows_of(scene, CHAIN_REFERENCE_DT);
     let game = with_game(scene);
-    [scene, game.as_str()].map(|text| {
-        let runs: Vec<_> = CHAIN_DTS.iter().map(|&dt| rows_of(text, dt)).collect();
-        let name = if text == scene { "midpoint" } else { "game" };
-        let mut gaps = Vec::new();
-        for (dt, rows) in CHAIN_DTS.iter().zip(&runs) {
-            assert_eq!(rows.len(), reference.len(), "{name}, dt = {dt}: rows at the same times");
-            let tip = rows.iter().map(|r| r.tips[0][1].abs().max(r.tips[0][2].abs())).fold(0.0, f64::max);
-            let gap = |k: usize| {
-                rows.iter()
-                    .zip(&reference)
-                    .map(|(r, f)| (r.bodies[k][6] - f.bodies[k][6]).abs())
-                    .fold(0.0, f64::max)
-            };
-            println!(
-                "{name}, dt = {dt}: tip / length {:.2e}, link gaps {:.3e} {:.3e}",
-                tip / length,
-                gap(1),
-                gap(2)
-            );
-            assert!(tip < 0.1 * length, "{name}, dt = {dt}: the tip leaves the small deflections ({tip} m)");
-            gaps.push([gap(1), gap(2)]);
-        }
-        for k in 0..CHAIN_DTS.len() - 1 {
-            let r = CHAIN_DTS[k] / CHAIN_DTS[k + 1];
-            for link in 0..2 {
-                let fall = gaps[k][link] / gaps[k + 1][link];
-                assert!(
-                    fall >= 0.8 * r,
-                    "{name}, link {link}: the gap falls {fall:.2}x over a step {r}x shorter ({gaps:?})"
-                );
-            }
-        }
-        runs
-    })
+    [("midpoint", scene), ("game", game.as_str())]
+        .map(|(name, text)| converges(name, text, &reference, length, 2))
 }
 
 #[test]
