@@ -680,6 +680,27 @@ mod tests {
     use super::*;
     use flexhub_beam::FlexBeamBuilder;
 
+    /// The unit tests' deformed, moving start of `n` modes per plane
+    /// (slope.rs, refine.rs): `q` falling as `0.02 / (1 + i)` with mixed
+    /// signs, `v` a ramp of 0.01 per entry.
+    pub(super) fn test_start(n: usize) -> (DVector<f64>, DVector<f64>) {
+        let q = DVector::from_fn(2 * n, |i, _| 0.02 / (1.0 + i as f64) * if i % 3 == 0 { -1.0 } else { 1.0 });
+        let v = DVector::from_fn(2 * n, |i, _| 0.01 * (i as f64 - 3.0));
+        (q, v)
+    }
+
+    /// The unit tests' base motion with the angular velocity `omega`: an
+    /// axial load, gravity off every axis, a moving origin and a jump.
+    pub(super) fn test_motion(omega: Vector3<f64>) -> FreeMotion {
+        FreeMotion {
+            omega,
+            axial_load: -3.0,
+            gravity: Vector3::new(-1.0, -9.0, 2.0),
+            origin_velocity: Vector3::new(0.5, 1.5, -0.7),
+            origin_jump: Vector3::new(0.0, 0.01, -0.02),
+        }
+    }
+
     #[test]
     fn fixed_base_midpoint_conserves_energy() {
         let beam = FlexBeamBuilder::new(3.0, 1.0, 4000.0).modes(3).build().unwrap();

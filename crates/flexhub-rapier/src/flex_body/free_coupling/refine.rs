@@ -158,6 +158,7 @@ impl FreeCoupling {
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::{test_motion, test_start};
     use super::super::FreeMotion;
     use super::*;
     use flexhub_beam::FlexBeamBuilder;
@@ -184,18 +185,8 @@ mod tests {
             let mut c = FreeCoupling::new(&beam);
             let n = 4;
             let h = 1.0 / 60.0;
-            let mut q = DVector::zeros(2 * n);
-            for i in 0..2 * n {
-                q[i] = 0.02 / (1.0 + i as f64) * if i % 3 == 0 { -1.0 } else { 1.0 };
-            }
-            let v = DVector::from_fn(2 * n, |i, _| 0.01 * (i as f64 - 3.0));
-            let motion = FreeMotion {
-                omega: Vector3::new(0.01, -0.02, 2.0),
-                axial_load: -3.0,
-                gravity: Vector3::new(-1.0, -9.0, 2.0),
-                origin_velocity: Vector3::new(0.5, 1.5, -0.7),
-                origin_jump: Vector3::new(0.0, 0.01, -0.02),
-            };
+            let (q, v) = test_start(n);
+            let motion = test_motion(Vector3::new(0.01, -0.02, 2.0));
             let mut p = DVector::zeros(2 * n);
             c.momentum_of(&motion, &q, &v, &mut p);
             c.fix_node(h, motion.omega.x, &q, &p);
